@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(Choros VERSION 0.1.0 DESCRIPTION "Periodic dance synthesis editor" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CHOROS_BUILD_UI "Build the Qt editor" ON)
+option(CHOROS_BUILD_TESTS "Build the tests" ON)
+option(CHOROS_BUILD_BENCH "Build the benchmarks" ON)
+option(CHOROS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(CHOROS_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CHOROS_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with the shared test data")
+
+include(cmake/Warnings.cmake)
+include(cmake/Dependencies.cmake)
+
+if(CHOROS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(CHOROS_BUILD_TESTS)
+  enable_testing()
+endif()
+
+add_subdirectory(core)
+if(CHOROS_BUILD_UI AND EXISTS ${CMAKE_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+if(CHOROS_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(CHOROS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,13 @@
+# choros-bench: every bench/*.cpp is one group of Google Benchmarks in a single executable.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(bench_sources)
+  add_executable(choros-bench ${bench_sources})
+  set(bench_deps "")
+  foreach(module base motion io sample analysis graph synthesis tempo project cli)
+    if(TARGET choros_${module})
+      list(APPEND bench_deps choros_${module})
+    endif()
+  endforeach()
+  target_link_libraries(choros-bench PRIVATE ${bench_deps} benchmark::benchmark assimp::assimp choros_warnings)
+  target_compile_definitions(choros-bench PRIVATE CHOROS_SHARED_DIR="${CHOROS_SHARED_DIR}")
+endif()

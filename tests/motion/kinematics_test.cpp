@@ -1,0 +1,58 @@
+#include "core/motion/kinematics.h"
+
+#include <gtest/gtest.h>
+
+namespace choros {
+namespace {
+// Root (6 channels, ZYX) -> arm (3 channels, ZXY) -> End Site.
+Clip TwoBoneClip() {
+  Clip clip;
+  Joint root{"root", -1, {0, 0, 0},
+             {Channel::kXposition, Channel::kYposition, Channel::kZposition, Channel::kZrotation,
+              Channel::kYrotation, Channel::kXrotation}, 0, false};
+  Joint arm{"arm", 0, {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation}, 0, false};
+  Joint tip{"arm_end", 1, {1, 0, 0}, {}, 0, true};
+  clip.skeleton.joints = {root, arm, tip};
+  clip.skeleton.AssignChannelColumns();
+  clip.values = Eigen::MatrixXd::Zero(2, 9);
+  clip.values.row(1) << 5, 0, 0, 90, 0, 0, 0, 0, 90;  // root yaw about Z by 90, arm twist about Y by 90
+  return clip;
+}
+}  // namespace
+
+TEST(Kinematics, RestPoseFollowsOffsets) {
+  const Clip clip = TwoBoneClip();
+  ASSERT_TRUE(clip.Validate().ok());
+  const Eigen::Matrix3Xd p = WorldPositionsAt(clip, 0);
+  EXPECT_TRUE(p.col(1).isApprox(Eigen::Vector3d(0, 1, 0)));
+  EXPECT_TRUE(p.col(2).isApprox(Eigen::Vector3d(1, 1, 0)));
+  EXPECT_DOUBLE_EQ(RestPoseExtent(clip.skeleton), 1.0);
+}
+
+TEST(Kinematics, ComposesRotationsInChannelOrder) {
+  const Clip clip = TwoBoneClip();
+  const Eigen::Matrix3Xd p = WorldPositionsAt(clip, 1);
+  // Root at x=5 rotated 90 about Z: arm offset (0,1,0) -> (-1,0,0). Arm twist about its Y turns the
+  // tip offset (1,0,0) into (0,0,-1), then the root's Z turn leaves it at (0,0,-1).
+  EXPECT_TRUE(p.col(0).isApprox(Eigen::Vector3d(5, 0, 0)));
+  EXPECT_TRUE(p.col(1).isApprox(Eigen::Vector3d(4, 0, 0)));
+  EXPECT_LT((p.col(2) - Eigen::Vector3d(4, 0, -1)).norm(), 1e-12);
+  const Eigen::MatrixXd all = WorldPositions(clip);
+  ASSERT_EQ(all.rows(), 2);
+  ASSERT_EQ(all.cols(), 9);
+  EXPECT_LT((all.row(1).segment<3>(6).transpose() - p.col(2)).norm(), 1e-12);
+}
+
+TEST(Clip, ValidateNamesTheProblem) {
+  Clip clip = TwoBoneClip();
+  clip.values(0, 3) = std::nan("");
+  EXPECT_EQ(clip.Validate().error().message, "motion contains non-finite values");
+  clip = TwoBoneClip();
+  clip.frame_rate_hz = 0;
+  EXPECT_EQ(clip.Validate().error().message, "frame rate must be a positive number of frames per second");
+  clip = TwoBoneClip();
+  clip.values = Eigen::MatrixXd::Zero(1, 4);
+  EXPECT_EQ(clip.Validate().error().message, "motion has 4 channels but the skeleton declares 9");
+}
+
+}  // namespace choros
