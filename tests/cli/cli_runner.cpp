@@ -1,0 +1,63 @@
+#include "cli_runner.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace choros::testing {
+namespace {
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+CliRun RunChorosCli(const std::vector<std::string>& args) {
+  const std::string exe = std::string(CHOROS_BINARY_DIR) + "/bin/choros-cli";
+  const std::string dir = MakeTempDir("cli_run_" + std::to_string(::getpid()));
+  const std::string out_path = dir + "/out", err_path = dir + "/err";
+  CliRun run;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int in = ::open("/dev/null", O_RDONLY);
+    const int out = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(in, 0);
+    ::dup2(out, 1);
+    ::dup2(err, 2);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(exe.c_str()));
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  run.out = Slurp(out_path);
+  run.err = Slurp(err_path);
+  std::filesystem::remove_all(dir);
+  return run;
+}
+
+std::string MakeTempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("choros_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string SharedDataPath(const std::string& relative) {
+  return std::string(CHOROS_SHARED_DIR) + "/data/" + relative;
+}
+
+bool SharedDataAvailable() { return std::filesystem::is_directory(std::string(CHOROS_SHARED_DIR) + "/data"); }
+
+}  // namespace choros::testing
