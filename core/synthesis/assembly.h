@@ -1,0 +1,45 @@
+// Assembly (ALGORITHM.md section 6): concatenates the patterns of a walk into one continuous clip.
+//
+// Root: each pattern's horizontal root displacement relative to its own first frame is rotated by
+// the accumulated heading and added to the running position (height kept, one frame of the previous
+// velocity added at each seam so the path does not stall); the root orientation is turned about the
+// up axis so its heading continues the previous pattern. Every rotation channel is moved to the
+// 360-degree alias (or, for three-axis joints, the equivalent Euler triple) closest to the previous
+// output frame, so the result is continuous across seams.
+#pragma once
+
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/base/task.h"
+#include "core/graph/pattern.h"
+
+namespace choros {
+
+struct AssemblySettings {
+  bool in_place = false;  // keep the horizontal root position of the first output frame throughout
+  int up_axis = 1;        // 0 X, 1 Y (BVH default), 2 Z
+  [[nodiscard]] Status Validate() const;
+};
+
+struct AssembledDance {
+  Clip clip;               // exactly output_frames frames; name "synthesized"
+  std::vector<int> seams;  // first output frame of every walk entry after the first (< frame count)
+  std::vector<int> entry_begin_frames;  // first output frame of every entry (entry 0 at 0)
+};
+
+// `entry_frames` as in SnakeWalk: when entry i has a target length, its pattern is resampled in
+// time (linear interpolation on unwrapped angles, source time j * length / target) to that many
+// frames. The last entry is cut so the clip has exactly `output_frames` frames.
+// Errors: empty walk, unknown pattern ids, output_frames < 1, a walk too short for output_frames.
+Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vector<int>& walk,
+                                     int output_frames, const std::vector<int>& entry_frames,
+                                     const AssemblySettings& settings, const TaskContext& task);
+
+// Resamples `frames` (frames x channels) to `target_frames` rows by linear interpolation at source
+// times j * frames.rows() / target_frames; `next_frame` (optional, 1 x channels) is the frame that
+// follows, used between the last row and the end. Angles must already be unwrapped.
+Eigen::MatrixXd ResampleFrames(const Eigen::Ref<const Eigen::MatrixXd>& frames, int target_frames,
+                               const Eigen::RowVectorXd* next_frame = nullptr);
+
+}  // namespace choros

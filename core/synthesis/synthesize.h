@@ -1,0 +1,48 @@
+// The whole synthesis pipeline: patterns -> motion graph -> snake walk -> assembly -> stitching ->
+// metrics. One call for the CLI, the editor's background worker and the beat-sync stage.
+#pragma once
+
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/base/task.h"
+#include "core/graph/motion_graph.h"
+#include "core/graph/pattern.h"
+#include "core/synthesis/assembly.h"
+#include "core/synthesis/metrics.h"
+#include "core/synthesis/stitching.h"
+#include "core/synthesis/walk.h"
+
+namespace choros {
+
+struct SynthesisSettings {
+  int output_frames = 0;  // exactly this many frames (> 0); the last pattern is cut
+  GraphSettings graph;
+  GraphEdits edits;
+  WalkSettings walk;
+  AssemblySettings assembly;  // assembly.up_axis is overridden by graph.up_axis
+  StitchSettings stitch;
+  // Optional per-walk-entry lengths in frames (beat sync); entries beyond it keep their own length.
+  std::vector<int> target_frames;
+  [[nodiscard]] Status Validate() const;
+};
+
+struct Dance {
+  Clip clip;                 // the synthesised motion, output_frames frames
+  PatternSet patterns;
+  MotionGraph graph;
+  Walk walk;
+  std::vector<int> seams;    // first output frame of every walk entry after the first
+  DanceMetrics metrics;
+};
+
+// Runs every stage. Progress: graph 0-5%, walk 5-10%, assembly 10-40%, stitching 40-95%, metrics.
+Result<Dance> SynthesizeDance(const std::vector<Clip>& takes,
+                              const std::vector<std::vector<int>>& boundaries,
+                              const SynthesisSettings& settings, const TaskContext& task);
+
+// The stages after the pattern set, for callers that keep a PatternSet (and maybe a graph) alive.
+Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSettings& settings,
+                                     const TaskContext& task);
+
+}  // namespace choros

@@ -1,0 +1,60 @@
+// Snake walk (ALGORITHM.md section 5): a walk through the motion graph that prefers patterns not
+// yet used and avoids leaving nodes towards already-visited ones.
+//
+// score(q) = deg(q) / (D_u + D_v + D_f), D_u = 1 - sgn M(q), D_v = deg(q) (sgn M(q) + sgn F(q)),
+// D_f = M(q) 2^F(q), deg = out-degree, M(q) = times q was traversed (the start counts once),
+// F(q) = times q was left towards an already-visited node. Ties: cheapest W(c, q), then the lower
+// id, or (tie_break = kSeededRandom) a seeded random choice among the tied candidates.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/base/task.h"
+#include "core/graph/motion_graph.h"
+#include "core/graph/pattern.h"
+
+namespace choros {
+
+enum class TieBreak { kCheapest, kSeededRandom };
+
+// The walk entry `position` (0 = the start) must be `pattern`.
+struct WalkPin {
+  int position = 0;
+  int pattern = 0;
+};
+
+struct WalkSettings {
+  std::optional<int> start_pattern;  // pinned start; else chosen from `seed`
+  std::uint64_t seed = 1;            // start choice and kSeededRandom tie-breaks
+  TieBreak tie_break = TieBreak::kCheapest;
+  // Pins at given walk positions (position > 0, distinct). The walk reaches each pin exactly at its
+  // position: it never moves further (in hops) from the pin than the steps left, and once the hops
+  // left equal the steps left it follows the cheapest (in W) of the shortest-hop paths.
+  std::vector<WalkPin> pins;
+  // The last walk entry, reached along the cheapest path in W once the frames run out.
+  std::optional<int> end_pattern;
+  [[nodiscard]] Status Validate() const;
+};
+
+struct Walk {
+  std::vector<int> patterns;  // pattern ids in order
+  std::vector<int> visits;    // M(q) at the end, per node
+  std::vector<int> failures;  // F(q) at the end, per node
+};
+
+// Walks until the entries cover at least `output_frames` frames. Entry i lasts
+// `entry_frames[i]` frames when i < entry_frames.size() and entry_frames[i] > 0 (beat sync),
+// else its pattern's own length. Errors: output_frames < 1, a start / pin / end pattern that does not
+// exist or is excluded, a pinned last pattern that cannot start within the output, a graph that is
+// not strongly connected and dead-ends.
+Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
+                       const WalkSettings& settings, int output_frames,
+                       const std::vector<int>& entry_frames, const TaskContext& task);
+
+// The snake score of q given its out-degree and bookkeeping (exposed for tests and the graph view).
+double SnakeScore(int out_degree, int visits, int failures);
+
+}  // namespace choros
