@@ -1,0 +1,44 @@
+// Number of periods from the FFT amplitude of the segmentation signal (ALGORITHM.md section 2).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/base/result.h"
+
+namespace choros {
+
+struct PeriodSettings {
+  double min_period_s = 0.8;   // shortest period searched (upper end of the bin band)
+  double max_period_s = 12.0;  // longest period searched (lower end of the bin band)
+  [[nodiscard]] Status Validate() const;  // finite, 0 < min_period_s < max_period_s
+};
+
+struct SpectralPeak {
+  int bin = 0;                // k: exactly k cycles in the n analysed frames
+  double cycles = 0.0;        // parabolic refinement of `bin`, fractional cycles
+  double amplitude = 0.0;     // A(bin)
+  double period_frames = 0.0; // n / cycles
+};
+
+struct Spectrum {
+  int frame_count = 0;             // n
+  std::vector<double> amplitude;   // A(k) = sum_i |X_i(k)| for k = 0..n/2 (channel means removed)
+  int min_bin = 0;                 // search band [min_bin, max_bin], inclusive
+  int max_bin = 0;
+  int peak_bin = 0;                // p_fft = argmax of A over the band
+  double refined_cycles = 0.0;     // c^ (parabolic interpolation around peak_bin)
+  double nominal_period_frames = 0.0;  // P^ = n / c^
+  // Other local maxima of A in the band (peak_bin excluded), strongest first, at most 8: typically
+  // harmonics (the step instead of the whole figure) the user may pick instead.
+  std::vector<SpectralPeak> alternatives;
+};
+
+// `signal` is frames x channels (e.g. PrepareSegmentationSignal). Errors (exact text):
+//  - "the clip is too short: N frames (S s) cannot hold two periods of at least MIN s"
+//  - "the clip is motionless: no spectral peak between MIN s and MAX s"
+//  - invalid settings, non-finite signal, frame rate not finite and > 0.
+Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate_hz,
+                                const PeriodSettings& settings = {});
+
+}  // namespace choros

@@ -1,0 +1,102 @@
+// Optimal temporal segmentation of a periodic dance into p motion patterns (ALGORITHM.md section 3).
+//
+// Energy E = sum_{k=1}^{p-1} d(S[b_{k-1}, b_k), S[b_k, b_{k+1})), minimised exactly by dynamic
+// programming under the length bounds L_min = floor((1-delta) P^) <= b_k - b_{k-1} <= L_max =
+// ceil((1+delta) P^). Without free start the segments tile the clip (b_0 = 0, b_p = n); with free
+// start b_0 is in [0, L_max) and b_p in (n - L_max, n], trimming a lead-in and a tail.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/analysis/period.h"
+#include "core/analysis/signals.h"
+#include "core/base/result.h"
+#include "core/base/task.h"
+#include "core/motion/clip.h"
+
+namespace choros {
+
+enum class SegmentDistance {
+  kResample,  // both segments resampled linearly to K = round(P^) samples; (1/K) sum ||x_j - y_j||^2
+  kLag,       // L = min(len1, len2); (1/L) sum_{j<L} ||S[a+j] - S[b+j]||^2 (fast preview)
+};
+
+struct SegmentationSettings {
+  std::optional<int> periods;      // override p (>= 2); P^ = analysed frames / p
+  std::optional<double> period_s;  // override P^ in seconds (> 0); p from the clip length
+  double tolerance = 0.2;          // delta in (0, 1): allowed relative deviation from P^
+  SegmentDistance distance = SegmentDistance::kResample;
+  bool free_start = false;         // b_0 in [0, L_max), b_p in (n - L_max, n]
+  std::vector<int> pinned_frames;  // hard constraints: each must be some b_k (any order)
+  double q_rule_tolerance = 0.05;  // p-1/p/p+1 rule: keep the largest q within 5% of the best
+  int thread_count = 2;            // distance table workers (>= 1)
+  PeriodSettings period;
+  SignalSettings signal;
+
+  [[nodiscard]] Status Validate() const;
+};
+
+struct Segmentation {
+  std::vector<int> boundaries;       // p + 1 frames; segment k is [boundaries[k-1], boundaries[k])
+  int periods = 0;                   // p
+  double energy = 0.0;               // E (signal units: degrees^2)
+  std::vector<double> pair_energies; // p - 1 terms d(segment k, segment k+1)
+  double nominal_period_frames = 0.0;  // P^
+  int min_length = 0;                // L_min
+  int max_length = 0;                // L_max
+  int resample_length = 0;           // K (0 for the lag distance)
+  Spectrum spectrum;                 // A(k) of the clip (always computed, even with overrides)
+  std::vector<int> candidate_periods_tried;     // q values searched (p-1/p/p+1 rule)
+  std::vector<double> candidate_mean_energies;  // E_q / (q - 1), parallel to the above
+};
+
+// Prepared signal + spectrum + cached distance table for one (clip, P^, delta, distance, free
+// start): re-solving with other pins or another p re-runs only the search.
+class SegmentationProblem {
+ public:
+  // Errors: invalid settings or clip, too short, motionless, override that does not fit,
+  // "cancelled". Pins in `settings` are ignored here (give them to Solve).
+  static Result<SegmentationProblem> Build(const Clip& clip, const SegmentationSettings& settings,
+                                           const TaskContext& ctx = {});
+
+  // Exact global minimum for the given pins. `periods` = nullopt applies the override given at
+  // Build or else the p-1/p/p+1 rule. Errors: pin outside the clip, infeasible bounds or pins,
+  // "cancelled".
+  [[nodiscard]] Result<Segmentation> Solve(const std::vector<int>& pinned_frames,
+                                           std::optional<int> periods = std::nullopt,
+                                           const TaskContext& ctx = {}) const;
+
+  // d(S[a, b), S[b, c)) exactly as used by the search (float table value, as double); +infinity
+  // when a length is outside [L_min, L_max] or a segment leaves the clip.
+  [[nodiscard]] double Distance(int a, int b, int c) const;
+
+  [[nodiscard]] int frame_count() const;
+  [[nodiscard]] int min_length() const;
+  [[nodiscard]] int max_length() const;
+  [[nodiscard]] int resample_length() const;
+  [[nodiscard]] double nominal_period_frames() const;
+  [[nodiscard]] bool free_start() const;
+  [[nodiscard]] const Spectrum& spectrum() const;
+  // p candidates Solve tries without an explicit count (one value when overridden).
+  [[nodiscard]] const std::vector<int>& candidate_periods() const;
+  [[nodiscard]] std::size_t table_bytes() const;  // memory held by the distance table
+
+  struct Data;  // implementation detail (segmentation.cpp)
+
+ private:
+  std::shared_ptr<const Data> data_;  // immutable once built: copies share it, Solve is const
+};
+
+// Build + Solve(settings.pinned_frames). Progress: table 0..0.9, search 0.9..1.
+Result<Segmentation> SegmentClip(const Clip& clip, const SegmentationSettings& settings,
+                                 const TaskContext& ctx = {});
+
+// Several takes, each segmented on its own; the first error is returned, prefixed by the take name.
+Result<std::vector<Segmentation>> SegmentClips(const std::vector<Clip>& clips,
+                                               const SegmentationSettings& settings,
+                                               const TaskContext& ctx = {});
+
+}  // namespace choros
