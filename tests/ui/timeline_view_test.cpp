@@ -1,0 +1,173 @@
+#include "ui/views/timeline_view.h"
+
+#include <gtest/gtest.h>
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include "tests/ui/views_test_util.h"
+
+namespace choros::ui {
+namespace {
+
+// Two takes (5 and 4 patterns, ids 0-4 and 5-8) and a dance of 10 walk entries.
+TimelineData MakeTimelineData() {
+  TimelineData data;
+  data.frame_rate_hz = 30.0;
+  TimelineTrack take_a{"siganos_take1", {}, 330, false, {}};
+  int frame = 12;  // a lead-in that no pattern covers
+  const int lengths_a[] = {62, 58, 66, 60, 64};
+  for (int i = 0; i < 5; ++i) {
+    take_a.clips.push_back({i, frame, frame + lengths_a[i]});
+    frame += lengths_a[i];
+  }
+  TimelineTrack take_b{"siganos_take2", {}, 250, false, {}};
+  frame = 0;
+  const int lengths_b[] = {61, 63, 59, 62};
+  for (int i = 0; i < 4; ++i) {
+    take_b.clips.push_back({5 + i, frame, frame + lengths_b[i]});
+    frame += lengths_b[i];
+  }
+  TimelineTrack dance{"Dance", {}, 0, true, {}};
+  const int walk[] = {0, 1, 6, 7, 2, 3, 8, 5, 4, 0};
+  frame = 0;
+  for (int id : walk) {
+    const int length = id < 5 ? lengths_a[id] : lengths_b[id - 5];
+    if (frame > 0) dance.seam_frames.push_back(frame);
+    dance.clips.push_back({id, frame, frame + length});
+    frame += length;
+  }
+  dance.frame_count = frame;
+  data.tracks = {take_a, take_b, dance};
+  return data;
+}
+
+class TimelineViewTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ApplyDarkTheme(&view_);
+    view_.resize(1200, 220);
+    view_.setData(MakeTimelineData());
+    view_.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view_));
+  }
+  TimelineView view_;
+};
+
+TEST_F(TimelineViewTest, HasOneRectPerClipInsideItsTrack) {
+  const std::vector<TimelineView::ClipHit> hits = view_.clipRects();
+  ASSERT_EQ(hits.size(), 5u + 4u + 10u);
+  for (const TimelineView::ClipHit& hit : hits) {
+    const QRectF lane = view_.trackRect(hit.track);
+    EXPECT_GE(hit.rect.top(), lane.top());
+    EXPECT_LE(hit.rect.bottom(), lane.bottom());
+    EXPECT_GT(hit.rect.width(), 1.0);
+  }
+  // The first take's clips are adjacent: clip i ends where clip i+1 starts.
+  EXPECT_DOUBLE_EQ(hits[0].rect.right(), hits[1].rect.left());
+  EXPECT_EQ(hits[7].pattern_id, 7);
+}
+
+TEST_F(TimelineViewTest, ClickOnClipEmitsItsPatternId) {
+  QSignalSpy clicked(&view_, &TimelineView::patternClicked);
+  QSignalSpy scrubbed(&view_, &TimelineView::frameScrubbed);
+  const std::vector<TimelineView::ClipHit> hits = view_.clipRects();
+  const TimelineView::ClipHit& third_of_take_b = hits[5 + 2];
+  QTest::mouseClick(&view_, Qt::LeftButton, {}, third_of_take_b.rect.center().toPoint());
+  ASSERT_EQ(clicked.count(), 1);
+  EXPECT_EQ(clicked.at(0).at(0).toInt(), 7);
+  EXPECT_EQ(view_.selectedPattern(), 7);
+  EXPECT_EQ(scrubbed.count(), 0);
+  // The dance track's clips carry the walk's pattern ids.
+  const TimelineView::ClipHit& dance_third = hits[9 + 2];
+  QTest::mouseClick(&view_, Qt::LeftButton, {}, dance_third.rect.center().toPoint());
+  ASSERT_EQ(clicked.count(), 2);
+  EXPECT_EQ(clicked.at(1).at(0).toInt(), 6);
+  SaveScreenshot(&view_, "timeline_selected");
+}
+
+TEST_F(TimelineViewTest, DraggingTheRulerScrubsFrames) {
+  QSignalSpy scrubbed(&view_, &TimelineView::frameScrubbed);
+  const int y = 10;  // inside the ruler
+  const QPoint start(static_cast<int>(view_.frameToX(100)), y);
+  const QPoint end(static_cast<int>(view_.frameToX(250)), y);
+  QTest::mousePress(&view_, Qt::LeftButton, {}, start);
+  QTest::mouseMove(&view_, end);
+  QTest::mouseRelease(&view_, Qt::LeftButton, {}, end);
+  ASSERT_GE(scrubbed.count(), 2);
+  EXPECT_NEAR(scrubbed.first().at(0).toInt(), 100, 1);
+  EXPECT_NEAR(scrubbed.last().at(0).toInt(), 250, 1);
+  EXPECT_EQ(view_.playheadFrame(), scrubbed.last().at(0).toInt());
+  // Scrubbing never leaves the longest track.
+  QTest::mousePress(&view_, Qt::LeftButton, {}, QPoint(view_.width() - 2, y));
+  QTest::mouseRelease(&view_, Qt::LeftButton, {}, QPoint(view_.width() - 2, y));
+  EXPECT_LE(view_.playheadFrame(), 619 - 1);  // the dance is 619 frames long
+}
+
+TEST_F(TimelineViewTest, WheelZoomKeepsTheFrameUnderTheCursorAndHomeViewsAll) {
+  const double all_ppf = view_.pixelsPerFrame();
+  const double x = view_.frameToX(300);
+  QWheelEvent wheel(QPointF(x, 80), view_.mapToGlobal(QPointF(x, 80)), QPoint(), QPoint(0, 360),
+                    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(&view_, &wheel);
+  EXPECT_GT(view_.pixelsPerFrame(), all_ppf * 1.5);
+  EXPECT_NEAR(view_.xToFrame(x), 300.0, 0.5);
+  const double first_before_scroll = view_.firstVisibleFrame();
+  QWheelEvent scroll(QPointF(x, 80), view_.mapToGlobal(QPointF(x, 80)), QPoint(), QPoint(0, -120),
+                     Qt::NoButton, Qt::ControlModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(&view_, &scroll);
+  EXPECT_GT(view_.firstVisibleFrame(), first_before_scroll);
+  EXPECT_NEAR(view_.pixelsPerFrame(), all_ppf * std::pow(1.25, 3), 1e-9);
+  SaveScreenshot(&view_, "timeline_zoomed");
+  QTest::keyClick(&view_, Qt::Key_Home);
+  EXPECT_DOUBLE_EQ(view_.pixelsPerFrame(), all_ppf);
+  EXPECT_DOUBLE_EQ(view_.firstVisibleFrame(), 0.0);
+  EXPECT_LE(view_.frameToX(619), view_.width());
+}
+
+TEST_F(TimelineViewTest, UpAndDownVisitTheBoundariesOfTheActiveTrack) {
+  QSignalSpy scrubbed(&view_, &TimelineView::frameScrubbed);
+  ASSERT_EQ(view_.activeTrack(), 2);  // the dance by default
+  view_.setPlayheadFrame(70);
+  QTest::keyClick(&view_, Qt::Key_Down);
+  EXPECT_EQ(view_.playheadFrame(), 62 + 58);  // end of walk entry 1
+  QTest::keyClick(&view_, Qt::Key_Up);
+  EXPECT_EQ(view_.playheadFrame(), 62);
+  QTest::keyClick(&view_, Qt::Key_Up);
+  EXPECT_EQ(view_.playheadFrame(), 0);
+  QTest::keyClick(&view_, Qt::Key_Up);  // nothing before the first boundary
+  EXPECT_EQ(view_.playheadFrame(), 0);
+  ASSERT_EQ(scrubbed.count(), 3);
+  EXPECT_EQ(scrubbed.at(0).at(0).toInt(), 120);
+
+  view_.setActiveTrack(0);  // the first take starts after a 12-frame lead-in
+  view_.setPlayheadFrame(0);
+  view_.goToNextBoundary();
+  EXPECT_EQ(view_.playheadFrame(), 12);
+  view_.goToNextBoundary();
+  EXPECT_EQ(view_.playheadFrame(), 74);
+}
+
+TEST_F(TimelineViewTest, BoundaryAtFindsTheNearestBoundaryWithinTolerance) {
+  const double x = view_.frameToX(12 + 62);
+  const std::optional<TimelineView::BoundaryHit> hit = view_.boundaryAt(x + 2, 0);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(hit->boundary, 1);
+  EXPECT_EQ(hit->frame, 74);
+  EXPECT_FALSE(view_.boundaryAt(view_.frameToX(100), 0).has_value());
+}
+
+TEST_F(TimelineViewTest, ScreenshotWithPinsSeamsAndPlayhead) {
+  view_.setPinnedPatterns({2, 6});
+  view_.setSelectedPattern(3);
+  view_.setPlayheadFrame(200);
+  const QImage image = SaveScreenshot(&view_, "timeline");
+  // The playhead colour is drawn at its frame.
+  const int x = static_cast<int>(std::round(view_.frameToX(200)));
+  const QColor at_playhead = image.pixelColor(x, image.height() - 4);
+  EXPECT_GT(at_playhead.red(), 200);
+  EXPECT_LT(at_playhead.blue(), 120);
+}
+
+}  // namespace
+}  // namespace choros::ui

@@ -1,0 +1,91 @@
+// Plain data the analysis views display. The views never read core results directly: the document
+// (or a test) fills these structs, core_adapters.h converts from the core result types. Frames are
+// 0-based, ranges half-open [begin, end), pattern ids global across takes (= graph node ids).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace choros::ui {
+
+// ---- Timeline ----------------------------------------------------------------------------------
+
+struct TimelineClip {
+  int pattern_id = 0;
+  int begin_frame = 0;  // on its track's time axis
+  int end_frame = 0;    // exclusive
+  [[nodiscard]] int length_frames() const { return end_frame - begin_frame; }
+};
+
+struct TimelineTrack {
+  std::string name;  // take name, or "Dance" for the synthesised track
+  std::vector<TimelineClip> clips;  // sorted by begin_frame, non-overlapping
+  int frame_count = 0;              // length of the take (clips may not cover all of it)
+  bool synthesised = false;         // the dance: clips in walk order, seams between them
+  std::vector<int> seam_frames;     // frames where a new pattern starts (synthesised only)
+};
+
+struct TimelineData {
+  std::vector<TimelineTrack> tracks;  // takes in project order, then the dance (if any)
+  double frame_rate_hz = 30.0;        // shared by every track (the ruler's seconds)
+};
+
+// ---- Motion graph ------------------------------------------------------------------------------
+
+struct GraphNodeInfo {
+  int pattern_id = 0;
+  int take_index = 0;  // nodes of one take sit next to each other in the layout
+  int length_frames = 0;
+  bool excluded = false;  // left out of the walk by the user
+};
+
+enum class GraphEdgeOrigin : unsigned char {
+  kAutomatic,  // cheapest-first insertion
+  kRelaxed,    // second pass that ignored the degree cap to reach strong connectivity
+  kUser,       // added by hand
+};
+
+struct GraphEdgeInfo {
+  int from_pattern = 0;
+  int to_pattern = 0;
+  double cost = 0.0;  // W(u, v)
+  GraphEdgeOrigin origin = GraphEdgeOrigin::kAutomatic;
+};
+
+struct GraphViewData {
+  std::vector<GraphNodeInfo> nodes;  // in take order
+  std::vector<GraphEdgeInfo> edges;  // directed; from == to is a self-loop
+  int max_degree = 10;               // D, informative (shown in tooltips)
+};
+
+// M(q) = times q was traversed, F(q) = times q was left towards an already-visited node, counted
+// over walk[0 .. up_to_index] exactly as ALGORITHM.md section 5 (the start node counts M = 1).
+struct WalkCounts {
+  int traversals = 0;  // M
+  int revisits = 0;    // F
+};
+// One entry per pattern id in [0, pattern_count); ids outside are ignored.
+std::vector<WalkCounts> CountWalk(const std::vector<int>& walk, int pattern_count,
+                                  int up_to_index);
+
+// ---- Plots -------------------------------------------------------------------------------------
+
+struct SpectrumData {
+  std::vector<double> amplitude;  // A(k), index k = cycles in the take
+  int frame_count = 0;            // n, so that period_s(k) = n / (fps k)
+  double frame_rate_hz = 30.0;
+  int search_begin_cycles = 1;    // [begin, end) bins searched for the peak
+  int search_end_cycles = 0;
+  int chosen_periods = 0;         // p of the segmentation
+  std::vector<int> alternative_periods;  // other peaks the user may pick
+  [[nodiscard]] double PeriodSeconds(double cycles) const {
+    return cycles > 0.0 ? frame_count / (frame_rate_hz * cycles) : 0.0;
+  }
+};
+
+struct PairEnergyData {
+  std::vector<double> energies;  // d(pattern k, pattern k+1), k = 0 .. p-2
+  int first_pattern_id = 0;      // global id of pattern 0 of this take
+};
+
+}  // namespace choros::ui

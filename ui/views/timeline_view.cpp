@@ -1,0 +1,523 @@
+#include "ui/views/timeline_view.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+#include "ui/models/pattern_palette.h"
+
+namespace choros::ui {
+namespace {
+
+constexpr double kHeaderWidthPx = 116.0;
+constexpr double kRulerHeightPx = 34.0;
+constexpr double kTrackHeightPx = 40.0;
+constexpr double kTrackGapPx = 6.0;
+constexpr double kMaxPixelsPerFrame = 48.0;
+constexpr double kMinTickSpacingPx = 90.0;
+const QColor kPlayheadColor(255, 112, 67);
+const QColor kSeamColor(255, 204, 92);
+
+QString SecondsLabel(double seconds) {
+  if (std::abs(seconds - std::round(seconds)) < 1e-9) return QStringLiteral("%1 s").arg(seconds, 0, 'f', 0);
+  return QStringLiteral("%1 s").arg(seconds, 0, 'f', seconds < 10 ? 1 : 0);
+}
+
+}  // namespace
+
+TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(true);
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setToolTip(tr("Timeline: click the ruler to scrub, click a pattern to select it.\n"
+                "Wheel: zoom, Ctrl+Wheel: scroll, Alt+Wheel: step, Home: view all,\n"
+                "Up/Down: previous/next pattern boundary"));
+}
+
+void TimelineView::setData(TimelineData data) {
+  data_ = std::move(data);
+  if (!(data_.frame_rate_hz > 0.0)) data_.frame_rate_hz = 30.0;
+  playhead_frame_ = clampFrame(playhead_frame_);
+  if (viewed_all_) {
+    viewAll();
+  } else {
+    clampView();
+    update();
+  }
+}
+
+void TimelineView::setPlayheadFrame(int frame) {
+  const int clamped = clampFrame(frame);
+  if (clamped == playhead_frame_) return;
+  playhead_frame_ = clamped;
+  update();
+}
+
+void TimelineView::setSelectedPattern(int pattern_id) {
+  if (selected_pattern_ == pattern_id) return;
+  selected_pattern_ = pattern_id;
+  update();
+}
+
+void TimelineView::setPinnedPatterns(std::vector<int> pattern_ids) {
+  pinned_patterns_ = std::move(pattern_ids);
+  update();
+}
+
+void TimelineView::setActiveTrack(int track) { active_track_ = track; }
+
+int TimelineView::activeTrack() const {
+  const int track_count = static_cast<int>(data_.tracks.size());
+  if (active_track_ >= 0 && active_track_ < track_count) return active_track_;
+  for (int i = 0; i < track_count; ++i) {
+    if (data_.tracks[static_cast<size_t>(i)].synthesised) return i;
+  }
+  return track_count > 0 ? 0 : -1;
+}
+
+double TimelineView::frameToX(double frame) const {
+  return kHeaderWidthPx + (frame - first_visible_frame_) * pixels_per_frame_;
+}
+
+double TimelineView::xToFrame(double x) const {
+  return first_visible_frame_ + (x - kHeaderWidthPx) / pixels_per_frame_;
+}
+
+double TimelineView::lastVisibleFrame() const { return xToFrame(width()); }
+
+int TimelineView::totalFrames() const {
+  int frames = 0;
+  for (const TimelineTrack& track : data_.tracks) {
+    frames = std::max(frames, track.frame_count);
+    if (!track.clips.empty()) frames = std::max(frames, track.clips.back().end_frame);
+  }
+  return frames;
+}
+
+int TimelineView::clampFrame(double frame) const {
+  const int last = std::max(totalFrames() - 1, 0);
+  if (!std::isfinite(frame)) return 0;
+  return std::clamp(static_cast<int>(std::floor(frame)), 0, last);
+}
+
+void TimelineView::viewAll() {
+  const double lane_px = std::max(width() - kHeaderWidthPx - 12.0, 50.0);
+  const int frames = std::max(totalFrames(), 1);
+  pixels_per_frame_ = std::min(lane_px / frames, kMaxPixelsPerFrame);
+  first_visible_frame_ = 0.0;
+  viewed_all_ = true;
+  update();
+}
+
+void TimelineView::clampView() {
+  const double lane_px = std::max(width() - kHeaderWidthPx, 50.0);
+  const int frames = std::max(totalFrames(), 1);
+  const double min_ppf = 0.5 * lane_px / frames;
+  pixels_per_frame_ = std::clamp(pixels_per_frame_, std::min(min_ppf, kMaxPixelsPerFrame),
+                                 kMaxPixelsPerFrame);
+  const double visible_frames = lane_px / pixels_per_frame_;
+  const double max_first = std::max(frames - 0.5 * visible_frames, 0.0);
+  first_visible_frame_ = std::clamp(first_visible_frame_, -0.25 * visible_frames, max_first);
+}
+
+void TimelineView::zoomAround(double x, double factor) {
+  if (!(factor > 0.0)) return;
+  const double anchor_frame = xToFrame(x);
+  pixels_per_frame_ *= factor;
+  clampView();
+  first_visible_frame_ = anchor_frame - (x - kHeaderWidthPx) / pixels_per_frame_;
+  clampView();
+  viewed_all_ = false;
+  update();
+}
+
+void TimelineView::scrollByPixels(double dx) {
+  first_visible_frame_ += dx / pixels_per_frame_;
+  clampView();
+  viewed_all_ = false;
+  update();
+}
+
+QRectF TimelineView::trackRect(int track) const {
+  const double top = kRulerHeightPx + kTrackGapPx + track * (kTrackHeightPx + kTrackGapPx);
+  return {kHeaderWidthPx, top, std::max(width() - kHeaderWidthPx, 0.0), kTrackHeightPx};
+}
+
+std::vector<TimelineView::ClipHit> TimelineView::clipRects() const {
+  std::vector<ClipHit> hits;
+  for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) {
+    const QRectF lane = trackRect(t);
+    const std::vector<TimelineClip>& clips = data_.tracks[static_cast<size_t>(t)].clips;
+    for (int c = 0; c < static_cast<int>(clips.size()); ++c) {
+      const TimelineClip& clip = clips[static_cast<size_t>(c)];
+      const double x0 = frameToX(clip.begin_frame);
+      const double x1 = frameToX(clip.end_frame);
+      hits.push_back({t, c, clip.pattern_id, QRectF(x0, lane.top() + 2, x1 - x0, lane.height() - 4)});
+    }
+  }
+  return hits;
+}
+
+std::optional<TimelineView::ClipHit> TimelineView::clipAt(QPointF pos) const {
+  if (pos.x() < kHeaderWidthPx) return std::nullopt;
+  for (const ClipHit& hit : clipRects()) {
+    // Clips are half-open: the right edge belongs to the next clip.
+    const QRectF& r = hit.rect;
+    if (pos.x() >= r.left() && pos.x() < r.right() && pos.y() >= r.top() && pos.y() < r.bottom()) {
+      return hit;
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<int> TimelineView::boundaries(int track) const {
+  std::vector<int> frames;
+  if (track < 0 || track >= static_cast<int>(data_.tracks.size())) return frames;
+  for (const TimelineClip& clip : data_.tracks[static_cast<size_t>(track)].clips) {
+    if (frames.empty() || frames.back() != clip.begin_frame) frames.push_back(clip.begin_frame);
+    frames.push_back(clip.end_frame);
+  }
+  return frames;
+}
+
+std::optional<TimelineView::BoundaryHit> TimelineView::boundaryAt(double x, int track,
+                                                                  double tolerance_px) const {
+  const std::vector<int> frames = boundaries(track);
+  std::optional<BoundaryHit> best;
+  double best_distance = tolerance_px;
+  for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
+    const double distance = std::abs(frameToX(frames[static_cast<size_t>(i)]) - x);
+    if (distance <= best_distance) {
+      best_distance = distance;
+      best = BoundaryHit{track, i, frames[static_cast<size_t>(i)]};
+    }
+  }
+  return best;
+}
+
+std::optional<int> TimelineView::previousBoundary(int frame) const {
+  const std::vector<int> frames = boundaries(activeTrack());
+  for (auto it = frames.rbegin(); it != frames.rend(); ++it) {
+    if (*it < frame) return *it;
+  }
+  return std::nullopt;
+}
+
+std::optional<int> TimelineView::nextBoundary(int frame) const {
+  for (int boundary : boundaries(activeTrack())) {
+    // The end of the last clip is exclusive; the playhead stops on its last frame.
+    const int reachable = clampFrame(boundary);
+    if (reachable > frame) return reachable;
+  }
+  return std::nullopt;
+}
+
+void TimelineView::goToPreviousBoundary() {
+  if (const std::optional<int> frame = previousBoundary(playhead_frame_)) {
+    playhead_frame_ = *frame;
+    update();
+    emit frameScrubbed(*frame);
+  }
+}
+
+void TimelineView::goToNextBoundary() {
+  if (const std::optional<int> frame = nextBoundary(playhead_frame_)) {
+    playhead_frame_ = *frame;
+    update();
+    emit frameScrubbed(*frame);
+  }
+}
+
+QSize TimelineView::sizeHint() const {
+  const int tracks = std::max(static_cast<int>(data_.tracks.size()), 2);
+  return {960, static_cast<int>(kRulerHeightPx + tracks * (kTrackHeightPx + kTrackGapPx) + 16)};
+}
+
+QSize TimelineView::minimumSizeHint() const {
+  return {320, static_cast<int>(kRulerHeightPx + kTrackHeightPx + 2 * kTrackGapPx)};
+}
+
+void TimelineView::scrubTo(double x) {
+  const int frame = clampFrame(xToFrame(x) + 0.5);
+  if (frame == playhead_frame_ && scrubbing_) return;
+  playhead_frame_ = frame;
+  update();
+  emit frameScrubbed(frame);
+}
+
+void TimelineView::mousePressEvent(QMouseEvent* event) {
+  const QPointF pos = event->position();
+  if (event->button() == Qt::MiddleButton) {
+    panning_ = true;
+    pan_last_x_ = pos.x();
+    setCursor(Qt::ClosedHandCursor);
+    return;
+  }
+  if (event->button() != Qt::LeftButton || pos.x() < kHeaderWidthPx) return;
+  if (pos.y() >= kRulerHeightPx) {
+    if (const std::optional<ClipHit> hit = clipAt(pos)) {
+      selected_pattern_ = hit->pattern_id;
+      update();
+      emit patternClicked(hit->pattern_id);
+      return;
+    }
+  }
+  // The first frame of a scrub always emits, even when the playhead is already there.
+  scrubbing_ = false;
+  scrubTo(pos.x());
+  scrubbing_ = true;
+}
+
+void TimelineView::mouseMoveEvent(QMouseEvent* event) {
+  const QPointF pos = event->position();
+  if (panning_) {
+    scrollByPixels(pan_last_x_ - pos.x());
+    pan_last_x_ = pos.x();
+  } else if (scrubbing_) {
+    scrubTo(pos.x());
+  }
+}
+
+void TimelineView::mouseReleaseEvent(QMouseEvent* event) {
+  if (event->button() == Qt::MiddleButton) {
+    panning_ = false;
+    unsetCursor();
+  }
+  if (event->button() == Qt::LeftButton) scrubbing_ = false;
+}
+
+void TimelineView::wheelEvent(QWheelEvent* event) {
+  // Alt swaps the wheel axis on some platforms: read whichever component moved.
+  const QPoint angle = event->angleDelta();
+  const int steps_eighths = angle.y() != 0 ? angle.y() : angle.x();
+  if (steps_eighths == 0) return;
+  const double notches = steps_eighths / 120.0;
+  const Qt::KeyboardModifiers mods = event->modifiers();
+  if (mods & Qt::AltModifier) {
+    const int frame = clampFrame(playhead_frame_ + (notches > 0 ? 1 : -1));
+    if (frame != playhead_frame_) {
+      playhead_frame_ = frame;
+      update();
+      emit frameScrubbed(frame);
+    }
+  } else if (mods & Qt::ControlModifier) {
+    scrollByPixels(-notches * 80.0);
+  } else {
+    zoomAround(event->position().x(), std::pow(1.25, notches));
+  }
+  event->accept();
+}
+
+void TimelineView::keyPressEvent(QKeyEvent* event) {
+  switch (event->key()) {
+    case Qt::Key_Home: viewAll(); break;
+    case Qt::Key_Up: goToPreviousBoundary(); break;
+    case Qt::Key_Down: goToNextBoundary(); break;
+    default: QWidget::keyPressEvent(event); return;
+  }
+  event->accept();
+}
+
+void TimelineView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  if (viewed_all_) {
+    viewAll();
+  } else {
+    clampView();
+  }
+}
+
+// ---- painting ----------------------------------------------------------------------------------
+
+void TimelineView::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  const QPalette& pal = palette();
+  painter.fillRect(rect(), pal.color(QPalette::Base));
+
+  for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) paintTrack(painter, t);
+  paintRuler(painter);
+
+  // Header column (drawn last among the static parts so clips scroll under it).
+  const QRectF header(0, 0, kHeaderWidthPx, height());
+  painter.fillRect(header, pal.color(QPalette::Window));
+  painter.setPen(pal.color(QPalette::Mid));
+  painter.drawLine(QPointF(kHeaderWidthPx - 0.5, 0), QPointF(kHeaderWidthPx - 0.5, height()));
+  QFont name_font = font();
+  for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) {
+    const TimelineTrack& track = data_.tracks[static_cast<size_t>(t)];
+    const QRectF lane = trackRect(t);
+    const QRectF label(8, lane.top(), kHeaderWidthPx - 14, lane.height());
+    name_font.setBold(t == activeTrack());
+    painter.setFont(name_font);
+    painter.setPen(pal.color(QPalette::WindowText));
+    const QString name = QString::fromStdString(track.name);
+    const QString elided =
+        painter.fontMetrics().elidedText(name, Qt::ElideMiddle, static_cast<int>(label.width()));
+    painter.drawText(label.adjusted(0, 3, 0, 0), Qt::AlignLeft | Qt::AlignTop, elided);
+    QFont small = font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    painter.setFont(small);
+    painter.setPen(pal.color(QPalette::PlaceholderText));
+    const QString detail =
+        track.synthesised ? tr("%1 seams").arg(track.seam_frames.size())
+                          : tr("%1 patterns").arg(track.clips.size());
+    painter.drawText(label.adjusted(0, 0, 0, -4), Qt::AlignLeft | Qt::AlignBottom, detail);
+  }
+  painter.setFont(font());
+  painter.setPen(pal.color(QPalette::PlaceholderText));
+  painter.drawText(QRectF(8, 0, kHeaderWidthPx - 12, kRulerHeightPx), Qt::AlignLeft | Qt::AlignVCenter,
+                   tr("%1 fps").arg(data_.frame_rate_hz, 0, 'g', 4));
+
+  // Playhead over everything.
+  const double x = frameToX(playhead_frame_);
+  if (x >= kHeaderWidthPx - 1) {
+    painter.setPen(QPen(kPlayheadColor, 1.5));
+    painter.drawLine(QPointF(x, kRulerHeightPx - 8), QPointF(x, height()));
+    QPainterPath handle;
+    handle.moveTo(x - 6, kRulerHeightPx - 16);
+    handle.lineTo(x + 6, kRulerHeightPx - 16);
+    handle.lineTo(x + 6, kRulerHeightPx - 8);
+    handle.lineTo(x, kRulerHeightPx - 2);
+    handle.lineTo(x - 6, kRulerHeightPx - 8);
+    handle.closeSubpath();
+    painter.fillPath(handle, kPlayheadColor);
+    QFont small = font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    painter.setFont(small);
+    const QString label = tr("%1  %2 s").arg(playhead_frame_).arg(
+        playhead_frame_ / data_.frame_rate_hz, 0, 'f', 2);
+    const QRectF label_rect(x + 8, kRulerHeightPx - 17, 120, 14);
+    painter.fillRect(label_rect.adjusted(-2, 0, -120 + painter.fontMetrics().horizontalAdvance(label) + 4, 0),
+                     pal.color(QPalette::Window));
+    painter.setPen(kPlayheadColor);
+    painter.drawText(label_rect, Qt::AlignLeft | Qt::AlignVCenter, label);
+  }
+  if (hasFocus()) {
+    painter.setPen(QPen(pal.color(QPalette::Highlight), 1));
+    painter.drawRect(QRectF(rect()).adjusted(0.5, 0.5, -0.5, -0.5));
+  }
+}
+
+void TimelineView::paintRuler(QPainter& painter) const {
+  const QPalette& pal = palette();
+  const QRectF ruler(kHeaderWidthPx, 0, width() - kHeaderWidthPx, kRulerHeightPx);
+  painter.fillRect(ruler, pal.color(QPalette::Window).lighter(112));
+  painter.setPen(pal.color(QPalette::Mid));
+  painter.drawLine(QPointF(ruler.left(), ruler.bottom() - 0.5), QPointF(ruler.right(), ruler.bottom() - 0.5));
+
+  const double fps = data_.frame_rate_hz;
+  constexpr double kStepsS[] = {0.1, 0.2, 0.5, 1, 2, 5, 10, 15, 30, 60, 120, 300, 600, 1800};
+  double step_s = kStepsS[std::size(kStepsS) - 1];
+  for (double candidate : kStepsS) {
+    if (candidate * fps * pixels_per_frame_ >= kMinTickSpacingPx) {
+      step_s = candidate;
+      break;
+    }
+  }
+  const double minor_s = step_s / 5.0;
+  const double first_s = std::max(0.0, std::floor(xToFrame(kHeaderWidthPx) / fps / minor_s) * minor_s);
+  const double last_s = xToFrame(width()) / fps;
+  QFont small = font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  painter.setFont(small);
+  painter.save();
+  painter.setClipRect(ruler);
+  for (int i = 0;; ++i) {
+    const double t_s = first_s + i * minor_s;
+    if (t_s > last_s) break;
+    const double x = std::round(frameToX(t_s * fps)) + 0.5;
+    const double major_ratio = t_s / step_s;
+    const bool major = std::abs(major_ratio - std::round(major_ratio)) < 1e-6;
+    painter.setPen(major ? pal.color(QPalette::WindowText) : pal.color(QPalette::Mid));
+    painter.drawLine(QPointF(x, kRulerHeightPx - (major ? 12 : 5)), QPointF(x, kRulerHeightPx - 1));
+    if (major) {
+      painter.setPen(pal.color(QPalette::WindowText));
+      painter.drawText(QPointF(x + 4, 13), SecondsLabel(t_s));
+      painter.setPen(pal.color(QPalette::PlaceholderText));
+      painter.drawText(QPointF(x + 4, 25), QString::number(static_cast<long long>(std::llround(t_s * fps))));
+    }
+  }
+  painter.restore();
+}
+
+void TimelineView::paintTrack(QPainter& painter, int t) const {
+  const TimelineTrack& track = data_.tracks[static_cast<size_t>(t)];
+  const QRectF lane = trackRect(t);
+  const QPalette& pal = palette();
+  painter.save();
+  painter.setClipRect(lane.adjusted(0, -2, 0, 2));
+  painter.fillRect(lane, pal.color(QPalette::AlternateBase));
+  // The take's extent, including frames no pattern covers (lead-in, tail).
+  const int frames = std::max(track.frame_count, track.clips.empty() ? 0 : track.clips.back().end_frame);
+  const QRectF extent(frameToX(0), lane.top() + 2, frames * pixels_per_frame_, lane.height() - 4);
+  painter.fillRect(extent, pal.color(QPalette::Window).lighter(125));
+  for (const TimelineClip& clip : track.clips) {
+    const double x0 = frameToX(clip.begin_frame);
+    const double x1 = frameToX(clip.end_frame);
+    if (x1 < kHeaderWidthPx || x0 > width()) continue;
+    paintClip(painter, clip, QRectF(x0, lane.top() + 2, x1 - x0, lane.height() - 4));
+  }
+  if (track.synthesised) {
+    for (int seam : track.seam_frames) {
+      const double x = frameToX(seam);
+      painter.setPen(QPen(kSeamColor, 1.5));
+      painter.drawLine(QPointF(x, lane.top()), QPointF(x, lane.bottom()));
+      QPainterPath marker;
+      marker.moveTo(x - 4, lane.top());
+      marker.lineTo(x + 4, lane.top());
+      marker.lineTo(x, lane.top() + 6);
+      marker.closeSubpath();
+      painter.fillPath(marker, kSeamColor);
+    }
+  }
+  painter.restore();
+}
+
+void TimelineView::paintClip(QPainter& painter, const TimelineClip& clip, const QRectF& rect) const {
+  const bool selected = clip.pattern_id == selected_pattern_;
+  QColor fill = PatternColor(clip.pattern_id);
+  if (selected_pattern_ >= 0 && !selected) fill = fill.darker(135);
+  const QRectF body = rect.adjusted(0.5, 0.5, -0.5, -0.5);
+  painter.setPen(QPen(selected ? QColor(255, 255, 255) : fill.darker(170), selected ? 2.0 : 1.0));
+  painter.setBrush(fill);
+  painter.drawRoundedRect(body, 3, 3);
+
+  const bool pinned =
+      std::find(pinned_patterns_.begin(), pinned_patterns_.end(), clip.pattern_id) != pinned_patterns_.end();
+  double text_right = body.right() - 4;
+  if (pinned && body.width() > 14) {
+    // A drawing-pin glyph in the top-right corner.
+    const QPointF head(body.right() - 8, body.top() + 7);
+    painter.setPen(QPen(QColor(30, 30, 30), 1.5));
+    painter.drawLine(head, head + QPointF(-4, 8));
+    painter.setPen(QPen(QColor(20, 20, 20), 1));
+    painter.setBrush(QColor(240, 72, 72));
+    painter.drawEllipse(head, 3.5, 3.5);
+    text_right -= 14;
+  }
+  if (body.width() < 18) return;
+  const QRectF text_rect(body.left() + 5, body.top() + 1, text_right - body.left() - 5, body.height() - 2);
+  QFont bold = font();
+  bold.setBold(true);
+  painter.setFont(bold);
+  painter.setPen(QColor(250, 250, 250));
+  const QString id = QStringLiteral("P%1").arg(clip.pattern_id);
+  painter.drawText(text_rect, Qt::AlignLeft | Qt::AlignTop, id);
+  QFont small = font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  painter.setFont(small);
+  painter.setPen(QColor(235, 235, 235, 220));
+  const int frames = clip.length_frames();
+  QString length = tr("%1 f · %2 s").arg(frames).arg(frames / data_.frame_rate_hz, 0, 'f', 2);
+  if (painter.fontMetrics().horizontalAdvance(length) > text_rect.width()) length = QString::number(frames);
+  if (painter.fontMetrics().horizontalAdvance(length) <= text_rect.width()) {
+    painter.drawText(text_rect, Qt::AlignLeft | Qt::AlignBottom, length);
+  }
+}
+
+}  // namespace choros::ui

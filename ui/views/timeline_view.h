@@ -1,0 +1,113 @@
+// TimelineView: the bottom dock. One track per take with its patterns as coloured clips (colour =
+// graph node), the synthesised dance as a track of clips in walk order with its seams, a ruler in
+// seconds and frames, and a playhead.
+//
+// Interaction: LMB on the ruler or on empty track space scrubs (frameScrubbed); LMB on a clip
+// selects its pattern (patternClicked); wheel zooms around the cursor, Ctrl+wheel scrolls,
+// Alt+wheel steps the playhead, MMB drag pans; Home = view all; Up/Down = previous/next pattern
+// boundary of the active track. The widget never changes its own data: the owner answers the
+// signals by calling the setters (so selection and playhead stay in the document).
+#pragma once
+
+#include <QWidget>
+#include <optional>
+#include <vector>
+
+#include "ui/models/view_data.h"
+
+namespace choros::ui {
+
+class TimelineView : public QWidget {
+  Q_OBJECT
+
+ public:
+  struct ClipHit {
+    int track = 0;
+    int clip = 0;        // index in the track's clips
+    int pattern_id = 0;
+    QRectF rect;         // widget coordinates
+  };
+  struct BoundaryHit {
+    int track = 0;
+    int boundary = 0;    // 0 = start of clip 0, i = end of clip i-1
+    int frame = 0;
+  };
+
+  explicit TimelineView(QWidget* parent = nullptr);
+
+  void setData(TimelineData data);
+  [[nodiscard]] const TimelineData& data() const { return data_; }
+  // Does not emit frameScrubbed (it is how the document moves the playhead during playback).
+  void setPlayheadFrame(int frame);
+  [[nodiscard]] int playheadFrame() const { return playhead_frame_; }
+  void setSelectedPattern(int pattern_id);  // -1 = none
+  [[nodiscard]] int selectedPattern() const { return selected_pattern_; }
+  void setPinnedPatterns(std::vector<int> pattern_ids);
+  // Track whose boundaries Up/Down visit; defaults to the dance if present, else the first take.
+  void setActiveTrack(int track);
+  [[nodiscard]] int activeTrack() const;
+
+  // View transform: x = header width + (frame - first visible frame) * pixels per frame.
+  [[nodiscard]] double frameToX(double frame) const;
+  [[nodiscard]] double xToFrame(double x) const;
+  [[nodiscard]] double pixelsPerFrame() const { return pixels_per_frame_; }
+  [[nodiscard]] double firstVisibleFrame() const { return first_visible_frame_; }
+  [[nodiscard]] double lastVisibleFrame() const;
+  void zoomAround(double x, double factor);
+  void scrollByPixels(double dx);
+
+  [[nodiscard]] QRectF trackRect(int track) const;  // the clip lane of a track
+  [[nodiscard]] std::vector<ClipHit> clipRects() const;
+  [[nodiscard]] std::optional<ClipHit> clipAt(QPointF pos) const;
+  // The boundary of `track` nearest to x within tolerance_px (for boundary dragging).
+  [[nodiscard]] std::optional<BoundaryHit> boundaryAt(double x, int track,
+                                                      double tolerance_px = 4.0) const;
+  // Boundaries of the active track strictly before / after `frame` (nullopt at the ends).
+  [[nodiscard]] std::optional<int> previousBoundary(int frame) const;
+  [[nodiscard]] std::optional<int> nextBoundary(int frame) const;
+
+  [[nodiscard]] QSize sizeHint() const override;
+  [[nodiscard]] QSize minimumSizeHint() const override;
+
+ public slots:
+  void viewAll();
+  void goToPreviousBoundary();
+  void goToNextBoundary();
+
+ signals:
+  void frameScrubbed(int frame);
+  void patternClicked(int pattern_id);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  [[nodiscard]] int totalFrames() const;
+  [[nodiscard]] std::vector<int> boundaries(int track) const;
+  [[nodiscard]] int clampFrame(double frame) const;
+  void scrubTo(double x);
+  void clampView();
+  void paintRuler(QPainter& painter) const;
+  void paintTrack(QPainter& painter, int track) const;
+  void paintClip(QPainter& painter, const TimelineClip& clip, const QRectF& rect) const;
+
+  TimelineData data_;
+  std::vector<int> pinned_patterns_;
+  int playhead_frame_ = 0;
+  int selected_pattern_ = -1;
+  int active_track_ = -1;  // -1 = automatic
+  double first_visible_frame_ = 0.0;
+  double pixels_per_frame_ = 2.0;
+  bool scrubbing_ = false;
+  bool panning_ = false;
+  double pan_last_x_ = 0.0;
+  bool viewed_all_ = true;  // keep "view all" across resizes until the user zooms
+};
+
+}  // namespace choros::ui
