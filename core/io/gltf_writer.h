@@ -1,0 +1,76 @@
+// glTF 2.0 export of a clip: `.gltf` (+ `.bin` beside it) or `.glb`, chosen by the extension.
+//
+// What the file contains (see CONVENTIONS.md, "glTF 2.0 export"):
+//  - One node per joint, End Sites included as leaves. The rest pose of a node is its OFFSET
+//    (converted to metres) with identity rotation; animated nodes carry TRS, never `matrix`.
+//  - One skin listing every joint, with inverse bind matrices of that rest pose.
+//  - Unless `mesh` is false, a skinned stick figure (one box per bone, every vertex weighted 1 to the
+//    bone's parent joint) on a node at the scene root that is never animated, so any viewer shows the
+//    dancer. Without the mesh the skin is unused (the validator's info UNUSED_OBJECT).
+//  - Animation "dance" (name configurable) over the whole clip: one shared float time accessor
+//    t_i = i / fps with min/max, LINEAR samplers, unit quaternions x, y, z, w made
+//    hemisphere-continuous, translation for every joint with position channels (the root), scale
+//    for joints with scale channels. Optionally more animations, one per named frame range
+//    (e.g. every pattern), each starting at t = 0.
+//  - Units: metres. `metres_per_unit` overrides; otherwise GuessMetresPerUnit.
+//  - Up axis: glTF is +Y up. BVH and Assimp imports are Y-up by convention, so by default nothing is
+//    rotated; `source_z_up` rotates a Z-up clip by -90 degrees about X at the root, (x, y, z) ->
+//    (x, z, -y), which changes the root's rest rotation and its animated rotation/translation.
+//
+// Writing is atomic: for `.gltf` the `.bin` is written first, then the JSON that references it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/motion/clip.h"
+
+namespace choros {
+
+struct NamedFrameRange {
+  std::string name;
+  FrameRange frames;
+};
+
+struct GltfWriteOptions {
+  // Metres per skeleton unit; nullopt = GuessMetresPerUnit(skeleton). Must be finite and > 0.
+  std::optional<double> metres_per_unit;
+  // Adds the skinned stick-figure mesh.
+  bool mesh = true;
+  // The clip is Z-up: rotate it to glTF's +Y up at the root.
+  bool source_z_up = false;
+  // Name of the animation covering the whole clip (non-empty).
+  std::string animation_name = "dance";
+  // Extra animations, each a non-empty range inside the clip, written after the main one.
+  std::vector<NamedFrameRange> extra_animations;
+
+  // Checks the options against the clip they will be used with.
+  [[nodiscard]] Status Validate(const Clip& clip) const;
+};
+
+// Metres per unit guessed from the rest-pose extent (RestPoseExtent) of a human skeleton:
+//   extent < 4        -> metres (1)
+//   4 <= extent < 45  -> CMU units (0.056444, the "scaled" CMU conversions are ~30 tall)
+//   45 <= extent < 110 -> inches (0.0254)
+//   110 <= extent < 450 -> centimetres (0.01)
+//   otherwise          -> millimetres (0.001)
+double GuessMetresPerUnit(const Skeleton& skeleton);
+
+// The bytes of a self-contained `.glb`.
+Result<std::string> EncodeGlb(const Clip& clip, const GltfWriteOptions& options);
+
+// The JSON of a `.gltf` whose single buffer is the file `bin_file_name` (percent-encoded into the
+// URI), and that buffer's bytes.
+struct GltfTextFiles {
+  std::string json;
+  std::string bin;
+};
+Result<GltfTextFiles> EncodeGltf(const Clip& clip, const GltfWriteOptions& options,
+                                 const std::string& bin_file_name);
+
+// Writes `path` (`.glb`, or `.gltf` plus `<stem>.bin` in the same folder).
+Status WriteGltfFile(const Clip& clip, const std::string& path, const GltfWriteOptions& options);
+
+}  // namespace choros

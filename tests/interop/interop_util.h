@@ -1,0 +1,30 @@
+// Helpers of the interop tests: running external tools (node, blender) and temp folders.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace choros::testing {
+
+struct ProcessRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs `program` (a path or a name looked up in PATH) with `args`, stdin from /dev/null.
+ProcessRun RunProcess(const std::string& program, const std::vector<std::string>& args);
+
+// A fresh empty folder, unique per process and `name` (safe under ctest -j).
+std::string MakeUniqueTempDir(const std::string& name);
+
+std::string ReadTextFile(const std::string& path);
+
+// Paths of the external tools found at configure time; empty when missing.
+std::string NodeExecutable();
+std::string BlenderExecutable();
+// tests/interop/validator/validate.js, and whether its node_modules were installed.
+std::string ValidatorScript();
+bool ValidatorInstalled();
+
+}  // namespace choros::testing
