@@ -1,0 +1,142 @@
+#include "core/analysis/period.h"
+
+#include <fftw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <string>
+
+namespace choros {
+namespace {
+
+std::string FormatSeconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", seconds);
+  return text;
+}
+
+// FFTW's planner is not thread-safe; only execution is.
+std::mutex& PlannerMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// Vertex offset of the parabola through (-1, ym), (0, y0), (1, yp), clamped to [-0.5, 0.5].
+double ParabolicOffset(double ym, double y0, double yp) {
+  const double denominator = ym - 2.0 * y0 + yp;
+  if (!(std::abs(denominator) > 0.0)) return 0.0;
+  return std::clamp(0.5 * (ym - yp) / denominator, -0.5, 0.5);
+}
+
+}  // namespace
+
+Status PeriodSettings::Validate() const {
+  if (!std::isfinite(min_period_s) || !std::isfinite(max_period_s) || min_period_s <= 0.0) {
+    return MakeError("period band: min and max period must be finite and > 0 s");
+  }
+  if (min_period_s >= max_period_s) {
+    return MakeError("period band: min period (" + FormatSeconds(min_period_s) +
+                     " s) must be shorter than max period (" + FormatSeconds(max_period_s) + " s)");
+  }
+  return Status::Ok();
+}
+
+Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate_hz,
+                                const PeriodSettings& settings) {
+  if (Status s = settings.Validate(); !s) return s.error();
+  if (!std::isfinite(frame_rate_hz) || frame_rate_hz <= 0.0) {
+    return MakeError("frame rate must be finite and > 0 Hz");
+  }
+  if (signal.cols() == 0) return MakeError("the signal has no channels");
+  if (!signal.allFinite()) return MakeError("the signal contains non-finite values");
+  const int n = static_cast<int>(signal.rows());
+  const double duration_s = n / frame_rate_hz;
+  // Bin k = k cycles in n frames: period n / k frames = n / (k fps) seconds.
+  const int max_bin = static_cast<int>(std::floor(n / (frame_rate_hz * settings.min_period_s) + 1e-9));
+  const int min_bin =
+      std::max(2, static_cast<int>(std::ceil(n / (frame_rate_hz * settings.max_period_s) - 1e-9)));
+  if (max_bin < 2 || max_bin < min_bin) {
+    return MakeError("the clip is too short: " + std::to_string(n) + " frames (" +
+                     FormatSeconds(duration_s) + " s) cannot hold two periods of at least " +
+                     FormatSeconds(settings.min_period_s) + " s");
+  }
+
+  const int m = static_cast<int>(signal.cols());
+  const int bins = n / 2 + 1;
+  double* in = fftw_alloc_real(static_cast<size_t>(n) * static_cast<size_t>(m));
+  fftw_complex* out = fftw_alloc_complex(static_cast<size_t>(bins) * static_cast<size_t>(m));
+  fftw_plan plan;
+  {
+    std::lock_guard<std::mutex> lock(PlannerMutex());
+    plan = fftw_plan_many_dft_r2c(1, &n, m, in, nullptr, 1, n, out, nullptr, 1, bins, FFTW_ESTIMATE);
+  }
+  for (int c = 0; c < m; ++c) {
+    const double mean = signal.col(c).mean();
+    for (int t = 0; t < n; ++t) in[static_cast<size_t>(c) * n + t] = signal(t, c) - mean;
+  }
+  fftw_execute(plan);
+  Spectrum spectrum;
+  spectrum.frame_count = n;
+  spectrum.amplitude.assign(static_cast<size_t>(bins), 0.0);
+  double total_energy = 0.0;
+  for (int c = 0; c < m; ++c) {
+    for (int k = 0; k < bins; ++k) {
+      const fftw_complex& x = out[static_cast<size_t>(c) * bins + k];
+      spectrum.amplitude[static_cast<size_t>(k)] += std::hypot(x[0], x[1]);
+    }
+    for (int t = 0; t < n; ++t) total_energy += in[static_cast<size_t>(c) * n + t] * in[static_cast<size_t>(c) * n + t];
+  }
+  {
+    std::lock_guard<std::mutex> lock(PlannerMutex());
+    fftw_destroy_plan(plan);
+  }
+  fftw_free(in);
+  fftw_free(out);
+
+  const int hi = std::min(max_bin, bins - 1);
+  spectrum.min_bin = min_bin;
+  spectrum.max_bin = hi;
+  const std::vector<double>& a = spectrum.amplitude;
+  int peak = min_bin;
+  for (int k = min_bin; k <= hi; ++k) {
+    if (a[static_cast<size_t>(k)] > a[static_cast<size_t>(peak)]) peak = k;
+  }
+  // Motionless: an RMS below 1e-6 degrees (or no amplitude at all in the band).
+  const double rms = std::sqrt(total_energy / (static_cast<double>(n) * m));
+  if (rms < 1e-6 || !(a[static_cast<size_t>(peak)] > 1e-9 * n)) {
+    return MakeError("the clip is motionless: no spectral peak between " +
+                     FormatSeconds(settings.min_period_s) + " s and " +
+                     FormatSeconds(settings.max_period_s) + " s");
+  }
+  auto refine = [&](int k) {
+    SpectralPeak p;
+    p.bin = k;
+    p.amplitude = a[static_cast<size_t>(k)];
+    const double offset =
+        (k > 0 && k + 1 < bins)
+            ? ParabolicOffset(a[static_cast<size_t>(k - 1)], p.amplitude, a[static_cast<size_t>(k + 1)])
+            : 0.0;
+    p.cycles = k + offset;
+    p.period_frames = n / p.cycles;
+    return p;
+  };
+  const SpectralPeak main_peak = refine(peak);
+  spectrum.peak_bin = peak;
+  spectrum.refined_cycles = main_peak.cycles;
+  spectrum.nominal_period_frames = main_peak.period_frames;
+  for (int k = min_bin; k <= hi; ++k) {
+    if (k == peak) continue;
+    const double left = k > 0 ? a[static_cast<size_t>(k - 1)] : 0.0;
+    const double right = k + 1 < bins ? a[static_cast<size_t>(k + 1)] : 0.0;
+    const double here = a[static_cast<size_t>(k)];
+    if (here > left && here >= right) spectrum.alternatives.push_back(refine(k));
+  }
+  std::stable_sort(spectrum.alternatives.begin(), spectrum.alternatives.end(),
+                   [](const SpectralPeak& x, const SpectralPeak& y) { return x.amplitude > y.amplitude; });
+  if (spectrum.alternatives.size() > 8) spectrum.alternatives.resize(8);
+  return spectrum;
+}
+
+}  // namespace choros

@@ -1,0 +1,433 @@
+#include "core/analysis/segmentation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <barrier>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <thread>
+
+#include "core/analysis/distance_table.h"
+
+namespace choros {
+
+struct SegmentationProblem::Data {
+  int frame_count = 0;
+  double frame_rate_hz = 0.0;
+  double nominal_period_frames = 0.0;
+  int min_length = 0;
+  int max_length = 0;
+  int resample_length = 0;
+  bool free_start = false;
+  bool periods_overridden = false;
+  double q_rule_tolerance = 0.05;
+  int thread_count = 1;
+  Spectrum spectrum;
+  std::vector<int> candidates;
+  internal::DistanceTable table;
+};
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string FormatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+std::string JoinFrames(const std::vector<int>& frames) {
+  std::string text;
+  for (size_t i = 0; i < frames.size(); ++i) text += (i ? ", " : "") + std::to_string(frames[i]);
+  return text;
+}
+
+// Range of b_0 and b_p allowed before pins.
+struct Ends {
+  int start_lo, start_hi, end_lo, end_hi;
+};
+
+Ends EndRanges(int n, int lmax, bool free_start) {
+  if (!free_start) return {0, 0, n, n};
+  return {0, std::min(lmax - 1, n), std::max(0, n - lmax + 1), n};
+}
+
+// Whether q segments of [lmin, lmax] frames fit the end ranges (pins ignored).
+bool Feasible(int q, int n, int lmin, int lmax, bool free_start) {
+  if (q < 2) return false;
+  const Ends e = EndRanges(n, lmax, free_start);
+  const long long shortest = static_cast<long long>(q) * lmin, longest = static_cast<long long>(q) * lmax;
+  return shortest <= e.end_hi - e.start_lo && longest >= e.end_lo - e.start_hi;
+}
+
+struct SearchResult {
+  bool feasible = false;
+  std::vector<int> boundaries;
+  double energy = kInf;
+};
+
+// Exact DP over states (k, b_k, length of segment k). Each layer is split across the workers by
+// middle boundary b; every state (c, j) is written by exactly one b = c - L_j, so no locking.
+Result<SearchResult> Search(const SegmentationProblem::Data& d, int q, const std::vector<int>& pins,
+                            const TaskContext& ctx) {
+  const int n = d.frame_count, lmin = d.min_length, lmax = d.max_length;
+  const int range = lmax - lmin + 1;
+  SearchResult result;
+  Ends ends = EndRanges(n, lmax, d.free_start);
+  if (!pins.empty()) {
+    ends.start_hi = std::min(ends.start_hi, pins.front());
+    ends.end_lo = std::max(ends.end_lo, pins.back());
+  }
+  if (ends.start_lo > ends.start_hi || ends.end_lo > ends.end_hi) return result;
+  std::vector<int> lo(static_cast<size_t>(q + 1)), hi(static_cast<size_t>(q + 1));
+  for (int k = 0; k <= q; ++k) {
+    const long long l = std::max<long long>(ends.start_lo + 1LL * k * lmin, ends.end_lo - 1LL * (q - k) * lmax);
+    const long long h = std::min<long long>(ends.start_hi + 1LL * k * lmax, ends.end_hi - 1LL * (q - k) * lmin);
+    if (l > h) return result;
+    lo[static_cast<size_t>(k)] = static_cast<int>(l);
+    hi[static_cast<size_t>(k)] = static_cast<int>(h);
+  }
+  // next_pin[a] = smallest pin > a (n + 1 when none): segment [a, c) may not contain a pin inside.
+  std::vector<int> next_pin(static_cast<size_t>(n + 1), n + 1);
+  {
+    size_t p = pins.size();
+    for (int a = n; a >= 0; --a) {
+      while (p > 0 && pins[p - 1] > a) --p;
+      next_pin[static_cast<size_t>(a)] = p < pins.size() ? pins[p] : n + 1;
+    }
+  }
+  const auto valid = [&](int a, int c) { return c <= next_pin[static_cast<size_t>(a)]; };
+  const auto width = [&](int k) { return hi[static_cast<size_t>(k)] - lo[static_cast<size_t>(k)] + 1; };
+
+  // Layer 1: V_1(c, j) = 0 when b_0 = c - L_j is an allowed start.
+  std::vector<double> prev(static_cast<size_t>(width(1)) * range, kInf), cur;
+  for (int c = lo[1]; c <= hi[1]; ++c) {
+    for (int j = 0; j < range; ++j) {
+      const int a = c - lmin - j;
+      if (a >= lo[0] && a <= hi[0] && valid(a, c)) prev[static_cast<size_t>(c - lo[1]) * range + j] = 0.0;
+    }
+  }
+  // back[k][(c - lo_k) * R + j] = length index of segment k - 1, for k = 2..q.
+  std::vector<std::vector<std::uint8_t>> back(static_cast<size_t>(q + 1));
+  const int threads = std::max(1, std::min(d.thread_count, 2 * q));
+  std::atomic<bool> cancelled{false};
+  int layer = 2;
+  auto advance = [&]() noexcept {
+    // Runs once per layer after every worker has finished it.
+    prev.swap(cur);
+    if (layer % 8 == 0) {
+      ctx.Report(static_cast<double>(layer) / q);
+      if (ctx.Cancelled()) cancelled.store(true);
+    }
+    ++layer;
+    if (layer <= q && !cancelled.load()) {
+      cur.assign(static_cast<size_t>(width(layer)) * range, kInf);
+      back[static_cast<size_t>(layer)].assign(static_cast<size_t>(width(layer)) * range, 0);
+    }
+  };
+  if (q >= 2) {
+    cur.assign(static_cast<size_t>(width(2)) * range, kInf);
+    back[2].assign(static_cast<size_t>(width(2)) * range, 0);
+  }
+  std::barrier sync(threads, advance);
+  auto worker = [&](int id) {
+    std::vector<double> best(static_cast<size_t>(range));
+    std::vector<std::uint8_t> arg(static_cast<size_t>(range));
+    for (int k = 2; k <= q; ++k) {
+      if (cancelled.load()) {
+        sync.arrive_and_drop();
+        return;
+      }
+      const int b_lo = lo[static_cast<size_t>(k - 1)], b_hi = hi[static_cast<size_t>(k - 1)];
+      const int c_lo = lo[static_cast<size_t>(k)], c_hi = hi[static_cast<size_t>(k)];
+      const int span = b_hi - b_lo + 1;
+      const int my_lo = b_lo + static_cast<int>(1LL * span * id / threads);
+      const int my_hi = b_lo + static_cast<int>(1LL * span * (id + 1) / threads);
+      std::uint8_t* back_k = back[static_cast<size_t>(k)].data();
+      for (int b = my_lo; b < my_hi; ++b) {
+        const double* u = prev.data() + static_cast<size_t>(b - b_lo) * range;
+        if (!d.table.Has(b)) continue;
+        const float* dist = d.table.At(b);
+        std::fill(best.begin(), best.end(), kInf);
+        bool any = false;
+        for (int i = 0; i < range; ++i) {
+          const double ui = u[i];
+          if (ui == kInf) continue;
+          any = true;
+          const float* row = dist + static_cast<size_t>(i) * range;
+          for (int j = 0; j < range; ++j) {
+            const double v = ui + static_cast<double>(row[j]);
+            const bool better = v < best[static_cast<size_t>(j)];
+            best[static_cast<size_t>(j)] = better ? v : best[static_cast<size_t>(j)];
+            arg[static_cast<size_t>(j)] = better ? static_cast<std::uint8_t>(i) : arg[static_cast<size_t>(j)];
+          }
+        }
+        if (!any) continue;
+        for (int j = 0; j < range; ++j) {
+          const int c = b + lmin + j;
+          if (c < c_lo || c > c_hi || !valid(b, c)) continue;
+          const size_t index = static_cast<size_t>(c - c_lo) * range + j;
+          cur[index] = best[static_cast<size_t>(j)];
+          back_k[index] = arg[static_cast<size_t>(j)];
+        }
+      }
+      sync.arrive_and_wait();
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+    worker(0);
+    for (std::thread& thread : pool) thread.join();
+  }
+  if (cancelled.load()) return CancelledError();
+  // After the last layer `prev` holds V_q.
+  double best = kInf;
+  int best_c = -1, best_j = -1;
+  for (int c = lo[static_cast<size_t>(q)]; c <= hi[static_cast<size_t>(q)]; ++c) {
+    for (int j = 0; j < range; ++j) {
+      const double v = prev[static_cast<size_t>(c - lo[static_cast<size_t>(q)]) * range + j];
+      if (v < best) {
+        best = v;
+        best_c = c;
+        best_j = j;
+      }
+    }
+  }
+  if (best_c < 0) return result;
+  result.feasible = true;
+  result.boundaries.assign(static_cast<size_t>(q + 1), 0);
+  int c = best_c, j = best_j;
+  result.boundaries[static_cast<size_t>(q)] = c;
+  for (int k = q; k >= 1; --k) {
+    const int b = c - lmin - j;
+    result.boundaries[static_cast<size_t>(k - 1)] = b;
+    if (k >= 2) {
+      j = back[static_cast<size_t>(k)][static_cast<size_t>(c - lo[static_cast<size_t>(k)]) * range + j];
+      c = b;
+    }
+  }
+  result.energy = best;
+  return result;
+}
+
+std::string BoundsText(int q, int lmin, int lmax, int n) {
+  return std::to_string(q) + " periods of " + std::to_string(lmin) + " to " + std::to_string(lmax) +
+         " frames cannot cover " + std::to_string(n) + " frames";
+}
+
+}  // namespace
+
+Status SegmentationSettings::Validate() const {
+  if (Status s = period.Validate(); !s) return s;
+  if (!std::isfinite(tolerance) || tolerance <= 0.0 || tolerance >= 1.0) {
+    return MakeError("tolerance must be between 0 and 1 (exclusive), got " + FormatNumber(tolerance));
+  }
+  if (periods && period_s) return MakeError("give either a period count or a period length, not both");
+  if (periods && *periods < 2) {
+    return MakeError("the period count must be at least 2, got " + std::to_string(*periods));
+  }
+  if (period_s && (!std::isfinite(*period_s) || *period_s <= 0.0)) {
+    return MakeError("the period length must be finite and > 0 s");
+  }
+  if (!std::isfinite(q_rule_tolerance) || q_rule_tolerance < 0.0) {
+    return MakeError("the period-count rule tolerance must be finite and >= 0");
+  }
+  if (thread_count < 1) return MakeError("the thread count must be at least 1");
+  return Status::Ok();
+}
+
+Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
+                                                       const SegmentationSettings& settings,
+                                                       const TaskContext& ctx) {
+  if (Status s = settings.Validate(); !s) return s.error();
+  Result<Eigen::MatrixXd> signal = PrepareSegmentationSignal(clip, settings.signal);
+  if (!signal) return signal.error();
+  auto data = std::make_shared<Data>();
+  const int n = clip.frame_count();
+  data->frame_count = n;
+  data->frame_rate_hz = clip.frame_rate_hz;
+  data->free_start = settings.free_start;
+  data->q_rule_tolerance = settings.q_rule_tolerance;
+  data->thread_count = settings.thread_count;
+  const bool overridden = settings.periods.has_value() || settings.period_s.has_value();
+  data->periods_overridden = overridden;
+  Result<Spectrum> spectrum = EstimatePeriod(*signal, clip.frame_rate_hz, settings.period);
+  if (spectrum) {
+    data->spectrum = std::move(spectrum).value();
+  } else if (!overridden) {
+    return spectrum.error();
+  } else {
+    data->spectrum.frame_count = n;  // overrides work even when the band holds no peak
+  }
+
+  int p0 = 0;
+  double nominal = 0.0;
+  if (settings.periods) {
+    p0 = *settings.periods;
+    nominal = static_cast<double>(n) / p0;
+  } else if (settings.period_s) {
+    nominal = *settings.period_s * clip.frame_rate_hz;
+    p0 = static_cast<int>(std::lround(n / nominal));
+  } else {
+    p0 = data->spectrum.peak_bin;
+    nominal = data->spectrum.nominal_period_frames;
+  }
+  const int lmin = static_cast<int>(std::floor((1.0 - settings.tolerance) * nominal));
+  const int lmax = static_cast<int>(std::ceil((1.0 + settings.tolerance) * nominal));
+  const int samples = static_cast<int>(std::lround(nominal));
+  if (lmin < 2 || samples < 2) {
+    return MakeError("the period is too short: " + FormatNumber(nominal) +
+                     " frames (segments need at least 2 frames)");
+  }
+  if (lmax - lmin + 1 > 255) {
+    return MakeError("the period is too long for the tolerance: " + std::to_string(lmax - lmin + 1) +
+                     " candidate lengths (at most 255)");
+  }
+  if (overridden && 2 * lmin > n) {
+    return MakeError("the period override does not fit: the clip (" + std::to_string(n) +
+                     " frames) is shorter than two periods of at least " + std::to_string(lmin) + " frames");
+  }
+  data->nominal_period_frames = nominal;
+  data->min_length = lmin;
+  data->max_length = lmax;
+  data->resample_length = settings.distance == SegmentDistance::kResample ? samples : 0;
+  const std::vector<int> tried =
+      settings.periods ? std::vector<int>{p0} : std::vector<int>{p0 - 1, p0, p0 + 1};
+  for (int q : tried) {
+    if (Feasible(q, n, lmin, lmax, settings.free_start)) data->candidates.push_back(q);
+  }
+  if (data->candidates.empty()) {
+    return MakeError(std::string(overridden ? "the period override does not fit: "
+                                            : "infeasible bounds: ") +
+                     BoundsText(p0, lmin, lmax, n));
+  }
+  internal::DistanceTableSpec spec;
+  spec.min_length = lmin;
+  spec.max_length = lmax;
+  spec.resample_length = samples;
+  spec.distance = settings.distance;
+  spec.thread_count = settings.thread_count;
+  Result<internal::DistanceTable> table = BuildDistanceTable(*signal, spec, ctx);
+  if (!table) return table.error();
+  data->table = std::move(table).value();
+  ctx.Report(1.0);
+  SegmentationProblem problem;
+  problem.data_ = std::move(data);
+  return problem;
+}
+
+Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_frames,
+                                                std::optional<int> periods,
+                                                const TaskContext& ctx) const {
+  const Data& d = *data_;
+  const int n = d.frame_count;
+  std::vector<int> pins = pinned_frames;
+  std::sort(pins.begin(), pins.end());
+  pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
+  for (int pin : pins) {
+    if (pin < 0 || pin > n) {
+      return MakeError("pinned frame " + std::to_string(pin) + " is outside the clip (0 to " +
+                       std::to_string(n) + ")");
+    }
+  }
+  std::vector<int> candidates = d.candidates;
+  if (periods) {
+    if (!Feasible(*periods, n, d.min_length, d.max_length, d.free_start)) {
+      return MakeError("the period override does not fit: " +
+                       BoundsText(*periods, d.min_length, d.max_length, n));
+    }
+    candidates = {*periods};
+  }
+  Segmentation out;
+  std::vector<SearchResult> results;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    const TaskContext sub = ctx.Sub(static_cast<double>(c) / candidates.size(),
+                                    static_cast<double>(c + 1) / candidates.size());
+    Result<SearchResult> r = Search(d, candidates[c], pins, sub);
+    if (!r) return r.error();
+    if (r->feasible) {
+      out.candidate_periods_tried.push_back(candidates[c]);
+      out.candidate_mean_energies.push_back(r->energy / (candidates[c] - 1));
+      results.push_back(std::move(r).value());
+    }
+  }
+  if (results.empty()) {
+    const int q = candidates.size() == 1 ? candidates[0] : candidates[candidates.size() / 2];
+    if (!pins.empty()) {
+      return MakeError("infeasible pins: no segmentation into " + std::to_string(q) + " periods of " +
+                       std::to_string(d.min_length) + " to " + std::to_string(d.max_length) +
+                       " frames has a boundary at every pinned frame (" + JoinFrames(pins) + ")");
+    }
+    return MakeError("infeasible bounds: " + BoundsText(q, d.min_length, d.max_length, n));
+  }
+  // p-1/p/p+1 rule: the largest q whose mean pair energy is within the tolerance of the smallest.
+  const double smallest =
+      *std::min_element(out.candidate_mean_energies.begin(), out.candidate_mean_energies.end());
+  size_t chosen = 0;
+  for (size_t c = 0; c < results.size(); ++c) {
+    if (out.candidate_mean_energies[c] <= smallest * (1.0 + d.q_rule_tolerance) + 1e-12) chosen = c;
+  }
+  const SearchResult& best = results[chosen];
+  out.boundaries = best.boundaries;
+  out.periods = static_cast<int>(best.boundaries.size()) - 1;
+  out.energy = 0.0;
+  for (int k = 1; k < out.periods; ++k) {
+    const double e = d.table.Distance(out.boundaries[static_cast<size_t>(k - 1)],
+                                      out.boundaries[static_cast<size_t>(k)],
+                                      out.boundaries[static_cast<size_t>(k + 1)]);
+    out.pair_energies.push_back(e);
+    out.energy += e;
+  }
+  out.nominal_period_frames = d.nominal_period_frames;
+  out.min_length = d.min_length;
+  out.max_length = d.max_length;
+  out.resample_length = d.resample_length;
+  out.spectrum = d.spectrum;
+  ctx.Report(1.0);
+  return out;
+}
+
+double SegmentationProblem::Distance(int a, int b, int c) const { return data_->table.Distance(a, b, c); }
+int SegmentationProblem::frame_count() const { return data_->frame_count; }
+int SegmentationProblem::min_length() const { return data_->min_length; }
+int SegmentationProblem::max_length() const { return data_->max_length; }
+int SegmentationProblem::resample_length() const { return data_->resample_length; }
+double SegmentationProblem::nominal_period_frames() const { return data_->nominal_period_frames; }
+bool SegmentationProblem::free_start() const { return data_->free_start; }
+const Spectrum& SegmentationProblem::spectrum() const { return data_->spectrum; }
+const std::vector<int>& SegmentationProblem::candidate_periods() const { return data_->candidates; }
+std::size_t SegmentationProblem::table_bytes() const {
+  return data_->table.values.size() * sizeof(float);
+}
+
+Result<Segmentation> SegmentClip(const Clip& clip, const SegmentationSettings& settings,
+                                 const TaskContext& ctx) {
+  Result<SegmentationProblem> problem = SegmentationProblem::Build(clip, settings, ctx.Sub(0.0, 0.9));
+  if (!problem) return problem.error();
+  return problem->Solve(settings.pinned_frames, std::nullopt, ctx.Sub(0.9, 1.0));
+}
+
+Result<std::vector<Segmentation>> SegmentClips(const std::vector<Clip>& clips,
+                                               const SegmentationSettings& settings,
+                                               const TaskContext& ctx) {
+  std::vector<Segmentation> out;
+  for (size_t i = 0; i < clips.size(); ++i) {
+    const TaskContext sub = ctx.Sub(static_cast<double>(i) / clips.size(),
+                                    static_cast<double>(i + 1) / clips.size());
+    Result<Segmentation> s = SegmentClip(clips[i], settings, sub);
+    if (!s) {
+      if (IsCancelledError(s.error())) return s.error();
+      const std::string name = clips[i].name.empty() ? "take " + std::to_string(i + 1) : clips[i].name;
+      return MakeError(name + ": " + s.error().message);
+    }
+    out.push_back(std::move(s).value());
+  }
+  return out;
+}
+
+}  // namespace choros
