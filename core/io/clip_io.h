@@ -1,0 +1,49 @@
+// Format-independent clip loading and saving, dispatched on the file extension (case-insensitive).
+// Supported now: .bvh (read and write). Other formats add a branch in clip_io.cpp; an unknown
+// extension is an error naming the supported ones.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/base/task.h"
+#include "core/motion/clip.h"
+
+namespace choros {
+
+struct LoadOptions {
+  // Which animation to take from a multi-animation file (by name); empty = the first. BVH files
+  // hold exactly one, so a non-empty selector is an error for them.
+  std::string animation;
+  TaskContext task;  // cancel + progress
+};
+
+struct SaveOptions {
+  // Multiplies every length on export (e.g. 0.01 for centimetres -> metres). Unset = unchanged
+  // (glTF exporters may apply their own default unit conversion when unset).
+  std::optional<double> scale;
+  // Export a mesh along with the skeleton where the format supports it (glTF/GLB).
+  bool mesh = false;
+  // BVH: decimals of motion values (see BvhWriteOptions::decimals).
+  int bvh_decimals = 6;
+};
+
+struct LoadedClip {
+  Clip clip;
+  std::vector<Error> warnings;  // located problems that did not stop the load
+};
+
+// Loads a clip and its warnings.
+Result<LoadedClip> LoadClipWithWarnings(const std::string& path, const LoadOptions& options = {});
+// Loads a clip; warnings are dropped (use LoadClipWithWarnings to show them).
+Result<Clip> LoadClip(const std::string& path, const LoadOptions& options = {});
+
+Status SaveClip(const std::string& path, const Clip& clip, const SaveOptions& options = {});
+
+// Extensions (lower case, no dot) LoadClip / SaveClip accept, for help texts.
+std::vector<std::string> LoadableExtensions();
+std::vector<std::string> SavableExtensions();
+
+}  // namespace choros
