@@ -1,0 +1,1 @@
+choros_add_test(test_sample SOURCES sample_dance_test.cpp DEPS choros::sample)
