@@ -1,0 +1,121 @@
+#include "ui/views/graph_view.h"
+
+#include <gtest/gtest.h>
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include "tests/ui/views_test_util.h"
+
+namespace choros::ui {
+namespace {
+
+// Nine patterns over two takes (0-4, 5-8): each take's own successor chain, a few cross edges, a
+// self-loop, one relaxed and one user-added edge.
+GraphViewData MakeGraph() {
+  GraphViewData graph;
+  graph.max_degree = 10;
+  for (int i = 0; i < 9; ++i) graph.nodes.push_back({i, i < 5 ? 0 : 1, 60 + i});
+  const auto add = [&](int from, int to, double cost, GraphEdgeOrigin origin) {
+    graph.edges.push_back({from, to, cost, origin});
+  };
+  for (int i = 0; i < 4; ++i) add(i, i + 1, 10.0 + i, GraphEdgeOrigin::kAutomatic);
+  for (int i = 5; i < 8; ++i) add(i, i + 1, 12.0 + i, GraphEdgeOrigin::kAutomatic);
+  add(4, 0, 30.0, GraphEdgeOrigin::kAutomatic);
+  add(8, 5, 28.0, GraphEdgeOrigin::kAutomatic);
+  add(3, 3, 8.0, GraphEdgeOrigin::kAutomatic);  // self-loop
+  add(1, 0, 22.0, GraphEdgeOrigin::kAutomatic);  // opposite of 0->1
+  add(2, 6, 35.0, GraphEdgeOrigin::kAutomatic);
+  add(4, 5, 44.0, GraphEdgeOrigin::kRelaxed);
+  add(8, 0, 40.0, GraphEdgeOrigin::kUser);
+  return graph;
+}
+
+class GraphViewTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ApplyDarkTheme(&view_);
+    view_.resize(520, 520);
+    view_.setGraph(MakeGraph());
+    view_.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view_));
+  }
+  GraphView view_;
+};
+
+TEST_F(GraphViewTest, HasOneItemPerNodeAndEdge) {
+  EXPECT_EQ(view_.nodeItemCount(), 9);
+  EXPECT_EQ(view_.edgeItemCount(), 14);
+  // Edges to unknown patterns are dropped rather than drawn to nowhere.
+  GraphViewData graph = MakeGraph();
+  graph.edges.push_back({2, 42, 1.0, GraphEdgeOrigin::kAutomatic});
+  view_.setGraph(graph);
+  EXPECT_EQ(view_.edgeItemCount(), 14);
+}
+
+TEST_F(GraphViewTest, LayoutIsDeterministicAndSpreadsTheNodes) {
+  const QPointF p0 = view_.nodeCenter(0);
+  view_.setGraph(MakeGraph());
+  EXPECT_EQ(view_.nodeCenter(0), p0);
+  for (int a = 0; a < 9; ++a) {
+    for (int b = a + 1; b < 9; ++b) {
+      const QPointF d = view_.nodeCenter(a) - view_.nodeCenter(b);
+      EXPECT_GT(std::hypot(d.x(), d.y()), 40.0) << a << " " << b;  // two radii apart
+    }
+  }
+}
+
+TEST_F(GraphViewTest, ClickOnNodeEmitsItsId) {
+  QSignalSpy clicked(&view_, &GraphView::nodeClicked);
+  const QPoint pos = view_.mapFromScene(view_.nodeCenter(6));
+  QTest::mouseClick(view_.viewport(), Qt::LeftButton, {}, pos);
+  ASSERT_EQ(clicked.count(), 1);
+  EXPECT_EQ(clicked.at(0).at(0).toInt(), 6);
+  // Empty space emits nothing.
+  QTest::mouseClick(view_.viewport(), Qt::LeftButton, {}, view_.mapFromScene(QPointF(0, 0)));
+  EXPECT_EQ(clicked.count(), 1);
+}
+
+TEST_F(GraphViewTest, HoverTextShowsDegreesAndWalkCounts) {
+  // Walk 0 1 2 6 7 8 0 1 0: 0 is entered 3 times (the start counts); 8->0, 0->1 and 1->0 each
+  // leave towards an already-visited node, so F(8) = F(0) = F(1) = 1.
+  view_.setWalk({0, 1, 2, 6, 7, 8, 0, 1, 0});
+  const QString text = view_.nodeToolTip(0);
+  EXPECT_TRUE(text.contains("M = 3 traversals, F = 1 revisits")) << text.toStdString();
+  EXPECT_TRUE(text.contains("in-degree 3, out-degree 1")) << text.toStdString();
+  EXPECT_TRUE(view_.nodeToolTip(1).contains("M = 2 traversals, F = 1 revisits"));
+  EXPECT_TRUE(view_.nodeToolTip(8).contains("M = 1 traversals, F = 1 revisits"));
+  EXPECT_TRUE(view_.nodeToolTip(3).contains("M = 0 traversals, F = 0 revisits"));
+}
+
+TEST_F(GraphViewTest, PlaybackMarksTraversedAndUpcomingEdges) {
+  view_.setWalk({0, 1, 2, 6, 7, 8, 0, 1, 0});
+  EXPECT_EQ(view_.traversedEdgeCount(), 0);
+  EXPECT_EQ(view_.upcomingEdgeCount(), 0);
+  view_.setCurrentWalkIndex(3);  // at node 6; 0->1, 1->2, 2->6 done; 6->7, 7->8, 8->0 next
+  EXPECT_EQ(view_.traversedEdgeCount(), 3);
+  EXPECT_EQ(view_.upcomingEdgeCount(), 3);
+  EXPECT_TRUE(view_.nodeToolTip(6).contains("M = 1, F = 0 at the playhead"));
+  view_.setSelectedPattern(2);
+  SaveScreenshot(&view_, "graph_view_playback");
+  view_.setCurrentWalkIndex(-1);
+  EXPECT_EQ(view_.traversedEdgeCount(), 0);
+}
+
+TEST_F(GraphViewTest, WheelZoomsAndHomeFramesAll) {
+  const double framed = view_.transform().m11();
+  const QPoint center = view_.viewport()->rect().center();
+  QWheelEvent wheel(center, view_.viewport()->mapToGlobal(center), QPoint(), QPoint(0, 240),
+                    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(view_.viewport(), &wheel);
+  EXPECT_NEAR(view_.transform().m11(), framed * 1.44, 1e-6);
+  QTest::keyClick(&view_, Qt::Key_Home);
+  EXPECT_NEAR(view_.transform().m11(), framed, 1e-9);
+  view_.setSelectedPattern(3);
+  QTest::keyClick(&view_, Qt::Key_F);
+  EXPECT_GT(view_.transform().m11(), framed);
+  SaveScreenshot(&view_, "graph_view_framed_selected");
+}
+
+}  // namespace
+}  // namespace choros::ui

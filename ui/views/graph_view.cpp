@@ -1,0 +1,543 @@
+#include "ui/views/graph_view.h"
+
+#include <QGraphicsItem>
+#include <QGraphicsScene>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QScrollBar>
+#include <QStyleOptionGraphicsItem>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "ui/models/pattern_palette.h"
+
+namespace choros::ui {
+namespace {
+
+constexpr double kNodeRadius = 20.0;
+constexpr int kUpcomingTransitions = 3;
+const QColor kCurrentColor(255, 112, 67);  // the timeline's playhead colour
+
+enum class EdgeState { kNormal, kFaded, kTraversed, kUpcoming };
+
+QPointF Rotate(QPointF v, double radians) {
+  const double c = std::cos(radians);
+  const double s = std::sin(radians);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+QPointF Normalized(QPointF v) {
+  const double length = std::hypot(v.x(), v.y());
+  return length > 0 ? v / length : QPointF(1, 0);
+}
+
+}  // namespace
+
+class GraphNodeItem : public QGraphicsItem {
+ public:
+  GraphNodeItem(const GraphNodeInfo& info) : info_(info) {
+    setAcceptHoverEvents(true);
+    setZValue(2);
+  }
+  [[nodiscard]] int pattern_id() const { return info_.pattern_id; }
+  void setSelectedNode(bool selected) { selected_ = selected; update(); }
+  void setCurrent(bool current) { current_ = current; update(); }
+
+  QRectF boundingRect() const override {
+    const double r = kNodeRadius + 6;
+    return {-r, -r, 2 * r, 2 * r};
+  }
+  QPainterPath shape() const override {
+    QPainterPath path;
+    path.addEllipse(QPointF(0, 0), kNodeRadius, kNodeRadius);
+    return path;
+  }
+  void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override {
+    painter->setRenderHint(QPainter::Antialiasing);
+    QColor fill = info_.excluded ? QColor(90, 90, 94) : PatternColor(info_.pattern_id);
+    if (current_) {
+      painter->setPen(Qt::NoPen);
+      painter->setBrush(QColor(kCurrentColor.red(), kCurrentColor.green(), kCurrentColor.blue(), 90));
+      painter->drawEllipse(QPointF(0, 0), kNodeRadius + 6, kNodeRadius + 6);
+      fill = fill.lighter(135);
+    }
+    QPen outline(fill.darker(170), 1.5);
+    if (current_) outline = QPen(kCurrentColor, 3);
+    if (selected_) outline = QPen(QColor(255, 255, 255), 2.5);
+    painter->setPen(outline);
+    painter->setBrush(fill);
+    painter->drawEllipse(QPointF(0, 0), kNodeRadius, kNodeRadius);
+    QFont font = painter->font();
+    font.setBold(true);
+    painter->setFont(font);
+    painter->setPen(QColor(250, 250, 250));
+    painter->drawText(QRectF(-kNodeRadius, -kNodeRadius, 2 * kNodeRadius, 2 * kNodeRadius),
+                      Qt::AlignCenter, QStringLiteral("P%1").arg(info_.pattern_id));
+    if (info_.excluded) {
+      painter->setPen(QPen(QColor(230, 80, 80), 2));
+      painter->drawLine(QPointF(-12, -12), QPointF(12, 12));
+    }
+  }
+
+ private:
+  GraphNodeInfo info_;
+  bool selected_ = false;
+  bool current_ = false;
+};
+
+class GraphEdgeItem : public QGraphicsItem {
+ public:
+  GraphEdgeItem(const GraphEdgeInfo& info, QColor color) : info_(info), color_(color) {
+    setZValue(1);
+  }
+  [[nodiscard]] const GraphEdgeInfo& info() const { return info_; }
+  [[nodiscard]] EdgeState state() const { return state_; }
+  void setState(EdgeState state) {
+    if (state_ == state) return;
+    state_ = state;
+    setZValue(state == EdgeState::kTraversed || state == EdgeState::kUpcoming ? 1.5 : 1.0);
+    update();
+  }
+  // `center` of the whole layout: self-loops point away from it.
+  void setGeometry(QPointF from, QPointF to, QPointF center) {
+    prepareGeometryChange();
+    path_ = QPainterPath();
+    QPointF tip_direction;
+    if (info_.from_pattern == info_.to_pattern) {
+      const QPointF out = Normalized(from - center);
+      const QPointF start = from + Rotate(out, -0.45) * kNodeRadius;
+      end_ = from + Rotate(out, 0.45) * kNodeRadius;
+      const QPointF c1 = from + Rotate(out, -0.55) * kNodeRadius * 3.2;
+      const QPointF c2 = from + Rotate(out, 0.55) * kNodeRadius * 3.2;
+      path_.moveTo(start);
+      path_.cubicTo(c1, c2, end_);
+      tip_direction = Normalized(end_ - c2);
+    } else {
+      // Bend to the right of the direction so u->v and v->u stay apart.
+      const QPointF delta = to - from;
+      const QPointF normal = Normalized(QPointF(-delta.y(), delta.x()));
+      const double length = std::hypot(delta.x(), delta.y());
+      const QPointF control = (from + to) / 2 + normal * (0.12 * length);
+      const QPointF start = from + Normalized(control - from) * kNodeRadius;
+      end_ = to + Normalized(control - to) * (kNodeRadius + 1);
+      path_.moveTo(start);
+      path_.quadTo(control, end_);
+      tip_direction = Normalized(end_ - control);
+    }
+    const QPointF side(-tip_direction.y(), tip_direction.x());
+    const double head_length = 10.0;
+    arrow_ = QPolygonF({end_, end_ - tip_direction * head_length + side * head_length * 0.45,
+                        end_ - tip_direction * head_length - side * head_length * 0.45});
+  }
+
+  QRectF boundingRect() const override {
+    return path_.boundingRect().united(arrow_.boundingRect()).adjusted(-6, -6, 6, 6);
+  }
+  QPainterPath shape() const override {
+    QPainterPathStroker stroker;
+    stroker.setWidth(6);
+    return stroker.createStroke(path_);
+  }
+  void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override {
+    painter->setRenderHint(QPainter::Antialiasing);
+    QColor color = color_;
+    double width = 1.6;
+    Qt::PenStyle style = Qt::SolidLine;
+    if (info_.origin == GraphEdgeOrigin::kUser) style = Qt::DashLine;
+    if (info_.origin == GraphEdgeOrigin::kRelaxed) style = Qt::DashDotLine;
+    switch (state_) {
+      case EdgeState::kNormal: break;
+      case EdgeState::kFaded: color.setAlpha(70); break;
+      case EdgeState::kTraversed: width = 3.6; break;
+      case EdgeState::kUpcoming:
+        color = QColor(245, 245, 245);
+        width = 2.6;
+        style = Qt::DotLine;
+        break;
+    }
+    QPen pen(color, width, style, Qt::RoundCap);
+    painter->setPen(pen);
+    painter->setBrush(Qt::NoBrush);
+    painter->drawPath(path_);
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(color);
+    painter->drawPolygon(arrow_);
+    if (info_.origin == GraphEdgeOrigin::kUser) {
+      // A small diamond at the middle marks hand-added edges even when they are dotted.
+      const QPointF mid = path_.pointAtPercent(0.5);
+      painter->setBrush(QColor(200, 120, 255));
+      painter->drawPolygon(QPolygonF({mid + QPointF(0, -5), mid + QPointF(5, 0), mid + QPointF(0, 5),
+                                      mid + QPointF(-5, 0)}));
+    }
+  }
+
+ private:
+  GraphEdgeInfo info_;
+  QColor color_;
+  EdgeState state_ = EdgeState::kNormal;
+  QPainterPath path_;
+  QPolygonF arrow_;
+  QPointF end_;
+};
+
+GraphView::GraphView(QWidget* parent) : QGraphicsView(parent) {
+  setScene(new QGraphicsScene(this));
+  setRenderHint(QPainter::Antialiasing);
+  setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+  setResizeAnchor(QGraphicsView::AnchorViewCenter);
+  setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  setViewportUpdateMode(QGraphicsView::FullViewportUpdate);
+  setDragMode(QGraphicsView::NoDrag);
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(true);
+  setToolTip(tr("Motion graph: click a node to select its pattern.\n"
+                "Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected"));
+}
+
+GraphView::~GraphView() = default;
+
+void GraphView::setGraph(GraphViewData graph) {
+  graph_ = std::move(graph);
+  rebuildScene();
+}
+
+void GraphView::setWalk(std::vector<int> walk) {
+  walk_ = std::move(walk);
+  current_walk_index_ = std::min(current_walk_index_, static_cast<int>(walk_.size()) - 1);
+  updatePlaybackStyles();
+}
+
+void GraphView::setCurrentWalkIndex(int index) {
+  const int clamped = std::clamp(index, -1, static_cast<int>(walk_.size()) - 1);
+  if (clamped == current_walk_index_) return;
+  current_walk_index_ = clamped;
+  updatePlaybackStyles();
+}
+
+void GraphView::setSelectedPattern(int pattern_id) {
+  selected_pattern_ = pattern_id;
+  for (GraphNodeItem* node : nodes_) node->setSelectedNode(node->pattern_id() == pattern_id);
+}
+
+GraphNodeItem* GraphView::nodeItem(int pattern_id) const {
+  for (GraphNodeItem* node : nodes_) {
+    if (node->pattern_id() == pattern_id) return node;
+  }
+  return nullptr;
+}
+
+QPointF GraphView::nodeCenter(int pattern_id) const {
+  const GraphNodeItem* node = nodeItem(pattern_id);
+  return node != nullptr ? node->pos() : QPointF();
+}
+
+void GraphView::rebuildScene() {
+  scene()->clear();
+  nodes_.clear();
+  edges_.clear();
+  const int n = static_cast<int>(graph_.nodes.size());
+  // Circle in take order with a one-slot gap between takes, so each take reads as an arc.
+  int take_changes = 0;
+  for (int i = 1; i < n; ++i) {
+    if (graph_.nodes[static_cast<size_t>(i)].take_index !=
+        graph_.nodes[static_cast<size_t>(i - 1)].take_index) {
+      ++take_changes;
+    }
+  }
+  const bool several_takes = take_changes > 0;
+  const int slot_count = n + (several_takes ? take_changes + 1 : 0);
+  const double radius = std::max(110.0, slot_count * (2.6 * kNodeRadius) / (2 * std::numbers::pi));
+  int slot = 0;
+  for (int i = 0; i < n; ++i) {
+    const GraphNodeInfo& info = graph_.nodes[static_cast<size_t>(i)];
+    if (i > 0 && info.take_index != graph_.nodes[static_cast<size_t>(i - 1)].take_index) ++slot;
+    const double angle = -std::numbers::pi / 2 + 2 * std::numbers::pi * slot / std::max(slot_count, 1);
+    auto* item = new GraphNodeItem(info);
+    item->setPos(radius * std::cos(angle), radius * std::sin(angle));
+    item->setSelectedNode(info.pattern_id == selected_pattern_);
+    scene()->addItem(item);
+    nodes_.push_back(item);
+    ++slot;
+  }
+  min_cost_ = 0.0;
+  max_cost_ = 0.0;
+  if (!graph_.edges.empty()) {
+    const auto [lo, hi] = std::minmax_element(
+        graph_.edges.begin(), graph_.edges.end(),
+        [](const GraphEdgeInfo& a, const GraphEdgeInfo& b) { return a.cost < b.cost; });
+    min_cost_ = lo->cost;
+    max_cost_ = hi->cost;
+  }
+  for (const GraphEdgeInfo& info : graph_.edges) {
+    const GraphNodeItem* from = nodeItem(info.from_pattern);
+    const GraphNodeItem* to = nodeItem(info.to_pattern);
+    if (from == nullptr || to == nullptr) continue;
+    auto* item = new GraphEdgeItem(info, CostColor(info.cost, min_cost_, max_cost_));
+    item->setGeometry(from->pos(), to->pos(), QPointF(0, 0));
+    scene()->addItem(item);
+    edges_.push_back(item);
+  }
+  // A generous scene rect so MMB panning can move past the graph.
+  const QRectF bounds = scene()->itemsBoundingRect();
+  const double margin = std::max(bounds.width(), bounds.height()) * 2 + 400;
+  scene()->setSceneRect(bounds.adjusted(-margin, -margin, margin, margin));
+  updatePlaybackStyles();
+  frameAll();
+}
+
+void GraphView::updatePlaybackStyles() {
+  const bool playing = current_walk_index_ >= 0 && !walk_.empty();
+  const int current = playing ? walk_[static_cast<size_t>(current_walk_index_)] : -1;
+  for (GraphNodeItem* node : nodes_) node->setCurrent(node->pattern_id() == current);
+  for (GraphEdgeItem* edge : edges_) {
+    EdgeState state = playing ? EdgeState::kFaded : EdgeState::kNormal;
+    if (playing) {
+      const int last = static_cast<int>(walk_.size()) - 1;
+      for (int j = 0; j < last; ++j) {
+        const bool matches = walk_[static_cast<size_t>(j)] == edge->info().from_pattern &&
+                             walk_[static_cast<size_t>(j + 1)] == edge->info().to_pattern;
+        if (!matches) continue;
+        if (j >= current_walk_index_ && j < current_walk_index_ + kUpcomingTransitions) {
+          state = EdgeState::kUpcoming;
+          break;
+        }
+        if (j < current_walk_index_) state = EdgeState::kTraversed;
+      }
+    }
+    edge->setState(state);
+  }
+  updateToolTips();
+  viewport()->update();
+}
+
+int GraphView::traversedEdgeCount() const {
+  return static_cast<int>(std::count_if(edges_.begin(), edges_.end(), [](const GraphEdgeItem* e) {
+    return e->state() == EdgeState::kTraversed;
+  }));
+}
+
+int GraphView::upcomingEdgeCount() const {
+  return static_cast<int>(std::count_if(edges_.begin(), edges_.end(), [](const GraphEdgeItem* e) {
+    return e->state() == EdgeState::kUpcoming;
+  }));
+}
+
+QString GraphView::nodeToolTip(int pattern_id) const {
+  const GraphNodeItem* node = nodeItem(pattern_id);
+  return node != nullptr ? node->toolTip() : QString();
+}
+
+void GraphView::updateToolTips() {
+  int max_id = -1;
+  for (const GraphNodeInfo& info : graph_.nodes) max_id = std::max(max_id, info.pattern_id);
+  const int pattern_count = max_id + 1;
+  const std::vector<WalkCounts> total =
+      CountWalk(walk_, pattern_count, static_cast<int>(walk_.size()) - 1);
+  const std::vector<WalkCounts> so_far = CountWalk(walk_, pattern_count, current_walk_index_);
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    const GraphNodeInfo& info = graph_.nodes[i];
+    int in_degree = 0;
+    int out_degree = 0;
+    for (const GraphEdgeInfo& edge : graph_.edges) {
+      if (edge.to_pattern == info.pattern_id) ++in_degree;
+      if (edge.from_pattern == info.pattern_id) ++out_degree;
+    }
+    const WalkCounts& t = total[static_cast<size_t>(info.pattern_id)];
+    QString text = tr("<b>Pattern P%1</b> &nbsp; take %2, %3 frames<br>"
+                      "in-degree %4, out-degree %5 (cap D = %6)<br>"
+                      "M = %7 traversals, F = %8 revisits (whole walk)")
+                       .arg(info.pattern_id)
+                       .arg(info.take_index + 1)
+                       .arg(info.length_frames)
+                       .arg(in_degree)
+                       .arg(out_degree)
+                       .arg(graph_.max_degree)
+                       .arg(t.traversals)
+                       .arg(t.revisits);
+    if (current_walk_index_ >= 0) {
+      const WalkCounts& s = so_far[static_cast<size_t>(info.pattern_id)];
+      text += tr("<br>M = %1, F = %2 at the playhead").arg(s.traversals).arg(s.revisits);
+    }
+    if (info.excluded) text += tr("<br><i>excluded from the walk</i>");
+    nodes_[i]->setToolTip(text);
+  }
+}
+
+void GraphView::frameRect(const QRectF& scene_rect) {
+  if (scene_rect.isEmpty()) return;
+  resetTransform();
+  fitInView(scene_rect, Qt::KeepAspectRatio);
+  // Never magnify a small graph beyond 1.6x: nodes would look bloated.
+  if (transform().m11() > 1.6) {
+    resetTransform();
+    scale(1.6, 1.6);
+    centerOn(scene_rect.center());
+  }
+}
+
+void GraphView::frameAll() {
+  const QRectF bounds = scene()->itemsBoundingRect();
+  // Leave room for the legend at the bottom.
+  frameRect(bounds.adjusted(-20, -20, 20, 20 + bounds.height() * 0.12));
+  framed_all_ = true;
+}
+
+void GraphView::frameSelected() {
+  const GraphNodeItem* node = nodeItem(selected_pattern_);
+  if (node == nullptr) {
+    frameAll();
+    return;
+  }
+  QRectF rect = node->sceneBoundingRect();
+  for (const GraphEdgeItem* edge : edges_) {
+    if (edge->info().from_pattern == selected_pattern_ || edge->info().to_pattern == selected_pattern_) {
+      rect = rect.united(nodeItem(edge->info().from_pattern)->sceneBoundingRect());
+      rect = rect.united(nodeItem(edge->info().to_pattern)->sceneBoundingRect());
+    }
+  }
+  frameRect(rect.adjusted(-30, -30, 30, 30));
+  framed_all_ = false;
+}
+
+void GraphView::mousePressEvent(QMouseEvent* event) {
+  if (event->button() == Qt::MiddleButton) {
+    panning_ = true;
+    pan_last_ = event->position().toPoint();
+    viewport()->setCursor(Qt::ClosedHandCursor);
+    event->accept();
+    return;
+  }
+  if (event->button() == Qt::LeftButton) {
+    for (QGraphicsItem* item : items(event->position().toPoint())) {
+      if (auto* node = dynamic_cast<GraphNodeItem*>(item)) {
+        emit nodeClicked(node->pattern_id());
+        event->accept();
+        return;
+      }
+    }
+  }
+  QGraphicsView::mousePressEvent(event);
+}
+
+void GraphView::mouseMoveEvent(QMouseEvent* event) {
+  if (panning_) {
+    const QPoint pos = event->position().toPoint();
+    const QPoint delta = pos - pan_last_;
+    pan_last_ = pos;
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() - delta.x());
+    verticalScrollBar()->setValue(verticalScrollBar()->value() - delta.y());
+    framed_all_ = false;
+    event->accept();
+    return;
+  }
+  QGraphicsView::mouseMoveEvent(event);
+}
+
+void GraphView::mouseReleaseEvent(QMouseEvent* event) {
+  if (event->button() == Qt::MiddleButton && panning_) {
+    panning_ = false;
+    viewport()->unsetCursor();
+    event->accept();
+    return;
+  }
+  QGraphicsView::mouseReleaseEvent(event);
+}
+
+void GraphView::wheelEvent(QWheelEvent* event) {
+  const int delta = event->angleDelta().y();
+  if (delta == 0) return;
+  const double factor = std::pow(1.2, delta / 120.0);
+  const double zoom = transform().m11() * factor;
+  if (zoom < 0.05 || zoom > 8.0) return;
+  scale(factor, factor);
+  framed_all_ = false;
+  event->accept();
+}
+
+void GraphView::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_Home) {
+    frameAll();
+  } else if (event->key() == Qt::Key_F) {
+    frameSelected();
+  } else {
+    QGraphicsView::keyPressEvent(event);
+    return;
+  }
+  event->accept();
+}
+
+void GraphView::resizeEvent(QResizeEvent* event) {
+  QGraphicsView::resizeEvent(event);
+  if (framed_all_) frameAll();
+}
+
+void GraphView::drawBackground(QPainter* painter, const QRectF& rect) {
+  painter->fillRect(rect, palette().color(QPalette::Base));
+  // A faint node-editor grid.
+  const double step = 40.0;
+  QPen pen(palette().color(QPalette::AlternateBase).lighter(115), 0);
+  painter->setPen(pen);
+  const double left = std::floor(rect.left() / step) * step;
+  const double top = std::floor(rect.top() / step) * step;
+  for (double x = left; x < rect.right(); x += step) painter->drawLine(QPointF(x, rect.top()), QPointF(x, rect.bottom()));
+  for (double y = top; y < rect.bottom(); y += step) painter->drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y));
+}
+
+void GraphView::drawForeground(QPainter* painter, const QRectF&) {
+  // The legend in viewport coordinates, bottom left.
+  painter->save();
+  painter->resetTransform();
+  painter->setRenderHint(QPainter::Antialiasing);
+  QFont small = font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  painter->setFont(small);
+  const QFontMetrics metrics(small);
+  const int line_height = metrics.height() + 2;
+  const QRect area(8, viewport()->height() - 4 * line_height - 16, 236, 4 * line_height + 8);
+  QColor panel = palette().color(QPalette::Window);
+  panel.setAlpha(215);
+  painter->setPen(palette().color(QPalette::Mid));
+  painter->setBrush(panel);
+  painter->drawRoundedRect(area, 4, 4);
+  painter->setPen(palette().color(QPalette::WindowText));
+  int y = area.top() + 4;
+  painter->drawText(QRect(area.left() + 8, y, 80, line_height), Qt::AlignVCenter, tr("cost W"));
+  const QRect bar(area.left() + 60, y + 4, 110, line_height - 8);
+  QLinearGradient gradient(bar.topLeft(), bar.topRight());
+  gradient.setColorAt(0, CostColor(0, 0, 1));
+  gradient.setColorAt(1, CostColor(1, 0, 1));
+  painter->fillRect(bar, gradient);
+  painter->drawText(QRect(bar.right() + 6, y, 80, line_height), Qt::AlignVCenter,
+                    QStringLiteral("%1 - %2").arg(min_cost_, 0, 'g', 3).arg(max_cost_, 0, 'g', 3));
+  const auto sample = [&](int row, int column, Qt::PenStyle style, QColor color, double width,
+                          const QString& label) {
+    const int x = area.left() + 8 + column * 112;
+    const int yy = area.top() + 4 + row * line_height + line_height / 2;
+    painter->setPen(QPen(color, width, style));
+    painter->drawLine(x, yy, x + 28, yy);
+    painter->setPen(palette().color(QPalette::WindowText));
+    painter->drawText(QRect(x + 34, yy - line_height / 2, 80, line_height), Qt::AlignVCenter, label);
+  };
+  const QColor neutral(180, 180, 180);
+  sample(1, 0, Qt::SolidLine, neutral, 1.6, tr("automatic"));
+  sample(1, 1, Qt::DashLine, neutral, 1.6, tr("user-added"));
+  sample(2, 0, Qt::DashDotLine, neutral, 1.6, tr("relaxed"));
+  sample(2, 1, Qt::SolidLine, neutral, 3.6, tr("traversed"));
+  sample(3, 0, Qt::DotLine, QColor(245, 245, 245), 2.6, tr("upcoming"));
+  painter->setPen(QPen(kCurrentColor, 3));
+  painter->setBrush(Qt::NoBrush);
+  const int cx = area.left() + 8 + 112 + 14;
+  const int cy = area.top() + 4 + 3 * line_height + line_height / 2;
+  painter->drawEllipse(QPoint(cx, cy), 5, 5);
+  painter->setPen(palette().color(QPalette::WindowText));
+  painter->drawText(QRect(cx + 20, cy - line_height / 2, 80, line_height), Qt::AlignVCenter,
+                    tr("current"));
+  painter->restore();
+}
+
+}  // namespace choros::ui

@@ -1,0 +1,87 @@
+// GraphView: the motion graph as a node editor (right dock). Patterns are nodes on a circle in
+// take order (deterministic), directed edges carry arrowheads, self-loops sit outside the circle,
+// edge colour encodes the cost W(u, v) (legend in the corner), automatic / relaxed / user edges
+// differ in dash style. During playback the current node is lit, traversed transitions are bold
+// and the next few are dotted.
+//
+// Navigation (node-editor conventions): wheel zoom around the cursor, MMB drag pan, Home frames
+// everything, F frames the selected node and its neighbours. LMB on a node emits nodeClicked; the
+// owner answers with setSelectedPattern so the selection lives in the document.
+#pragma once
+
+#include <QGraphicsView>
+#include <vector>
+
+#include "ui/models/view_data.h"
+
+namespace choros::ui {
+
+class GraphNodeItem;
+class GraphEdgeItem;
+
+class GraphView : public QGraphicsView {
+  Q_OBJECT
+
+ public:
+  explicit GraphView(QWidget* parent = nullptr);
+  ~GraphView() override;
+
+  void setGraph(GraphViewData graph);
+  [[nodiscard]] const GraphViewData& graph() const { return graph_; }
+  // The snake walk (pattern ids in order) and the entry being played (-1 = not playing).
+  void setWalk(std::vector<int> walk);
+  void setCurrentWalkIndex(int index);
+  [[nodiscard]] int currentWalkIndex() const { return current_walk_index_; }
+  void setSelectedPattern(int pattern_id);  // -1 = none
+  [[nodiscard]] int selectedPattern() const { return selected_pattern_; }
+
+  [[nodiscard]] int nodeItemCount() const { return static_cast<int>(nodes_.size()); }
+  [[nodiscard]] int edgeItemCount() const { return static_cast<int>(edges_.size()); }
+  // Scene position of a node's centre (a null point for an unknown id).
+  [[nodiscard]] QPointF nodeCenter(int pattern_id) const;
+  // The hover text of a node: id, take, length, in/out degree, M and F.
+  [[nodiscard]] QString nodeToolTip(int pattern_id) const;
+  // Edges drawn bold (traversed) / dotted (upcoming) for the current walk index.
+  [[nodiscard]] int traversedEdgeCount() const;
+  [[nodiscard]] int upcomingEdgeCount() const;
+
+  [[nodiscard]] QSize sizeHint() const override { return {420, 420}; }
+
+ public slots:
+  void frameAll();
+  void frameSelected();
+
+ signals:
+  void nodeClicked(int pattern_id);
+
+ protected:
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void drawBackground(QPainter* painter, const QRectF& rect) override;
+  void drawForeground(QPainter* painter, const QRectF& rect) override;
+
+ private:
+  void rebuildScene();
+  void updatePlaybackStyles();
+  void updateToolTips();
+  [[nodiscard]] GraphNodeItem* nodeItem(int pattern_id) const;
+  void frameRect(const QRectF& scene_rect);
+
+  GraphViewData graph_;
+  std::vector<int> walk_;
+  int current_walk_index_ = -1;
+  int selected_pattern_ = -1;
+  double min_cost_ = 0.0;
+  double max_cost_ = 1.0;
+  std::vector<GraphNodeItem*> nodes_;  // owned by the scene, parallel to graph_.nodes
+  std::vector<GraphEdgeItem*> edges_;  // owned by the scene, parallel to graph_.edges
+  bool panning_ = false;
+  QPoint pan_last_;
+  bool framed_all_ = true;  // keep everything framed across resizes until the user navigates
+};
+
+}  // namespace choros::ui
