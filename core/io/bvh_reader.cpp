@@ -36,7 +36,7 @@ std::string Display(std::string_view token) {
   std::string out;
   for (size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
     const auto u = static_cast<unsigned char>(token[i]);
-    out += (u < 0x20 || u == 0x7f) ? '?' : token[i];
+    out += (u < 0x20 || u >= 0x7f) ? '?' : token[i];
   }
   if (token.size() > kMaxShown) out += "...";
   return "'" + out + "'";
@@ -416,8 +416,9 @@ Status BvhParser::ParseMotionHeader() {
   if (declared_frames_ > max_rows) {
     return ErrorAt(frames_token_, "Frames: " + std::to_string(declared_frames_) +
                                       " cannot fit in the remaining " + std::to_string(remaining) +
-                                      " bytes (at most " + std::to_string(max_rows) + " frames of " +
-                                      std::to_string(channel_count_) + " values)");
+                                      " bytes (at most " + std::to_string(max_rows) + " rows of " +
+                                      std::to_string(channel_count_) +
+                                      " values); the file is truncated or the count is wrong");
   }
   return Status::Ok();
 }
@@ -478,7 +479,7 @@ Status BvhParser::ParseRows() {
     }
     SkipBlanks();
     if (p_ < end_ && !IsNewline(*p_)) {
-      return ErrorHere(row_label + std::to_string(row + 1) + " has more than " +
+      return ErrorHere(row_label + std::to_string(row + 1) + " of " + std::to_string(rows) + " has more than " +
                        std::to_string(channels) + " values");
     }
   }
