@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <mutex>
 #include <string>
@@ -67,6 +68,8 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
   const int bins = n / 2 + 1;
   double* in = fftw_alloc_real(static_cast<size_t>(n) * static_cast<size_t>(m));
   fftw_complex* out = fftw_alloc_complex(static_cast<size_t>(bins) * static_cast<size_t>(m));
+  double* windowed_in = fftw_alloc_real(static_cast<size_t>(n) * static_cast<size_t>(m));
+  fftw_complex* windowed_out = fftw_alloc_complex(static_cast<size_t>(bins) * static_cast<size_t>(m));
   fftw_plan plan;
   {
     std::lock_guard<std::mutex> lock(PlannerMutex());
@@ -76,7 +79,21 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
     const double mean = signal.col(c).mean();
     for (int t = 0; t < n; ++t) in[static_cast<size_t>(c) * n + t] = signal(t, c) - mean;
   }
+  // Hann-windowed copy, used only to refine peak positions: with the rectangular window the
+  // parabola through |X| is biased by up to a third of a bin.
+  for (int t = 0; t < n; ++t) {
+    const double w = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * t / n);
+    for (int c = 0; c < m; ++c) windowed_in[static_cast<size_t>(c) * n + t] = w * in[static_cast<size_t>(c) * n + t];
+  }
   fftw_execute(plan);
+  fftw_execute_dft_r2c(plan, windowed_in, windowed_out);
+  std::vector<double> windowed(static_cast<size_t>(bins), 0.0);
+  for (int c = 0; c < m; ++c) {
+    for (int k = 0; k < bins; ++k) {
+      const fftw_complex& x = windowed_out[static_cast<size_t>(c) * bins + k];
+      windowed[static_cast<size_t>(k)] += std::hypot(x[0], x[1]);
+    }
+  }
   Spectrum spectrum;
   spectrum.frame_count = n;
   spectrum.amplitude.assign(static_cast<size_t>(bins), 0.0);
@@ -94,6 +111,8 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
   }
   fftw_free(in);
   fftw_free(out);
+  fftw_free(windowed_in);
+  fftw_free(windowed_out);
 
   const int hi = std::min(max_bin, bins - 1);
   spectrum.min_bin = min_bin;
@@ -114,10 +133,10 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
     SpectralPeak p;
     p.bin = k;
     p.amplitude = a[static_cast<size_t>(k)];
+    // Parabola through the log of the windowed amplitudes (exact for a Gaussian peak shape).
+    const auto log_w = [&](int bin) { return std::log(std::max(windowed[static_cast<size_t>(bin)], 1e-300)); };
     const double offset =
-        (k > 0 && k + 1 < bins)
-            ? ParabolicOffset(a[static_cast<size_t>(k - 1)], p.amplitude, a[static_cast<size_t>(k + 1)])
-            : 0.0;
+        (k > 0 && k + 1 < bins) ? ParabolicOffset(log_w(k - 1), log_w(k), log_w(k + 1)) : 0.0;
     p.cycles = k + offset;
     p.period_frames = n / p.cycles;
     return p;

@@ -1,0 +1,357 @@
+#include "core/analysis/segmentation.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <functional>
+
+#include "core/analysis/segmentation_reference.h"
+#include "tests/analysis/synthetic_dance.h"
+
+namespace choros {
+namespace {
+
+using testing::MakeSyntheticDance;
+using testing::SyntheticDance;
+using testing::SyntheticDanceSettings;
+
+// Every admissible boundary set, enumerated: the exact minimum of E over the problem's table.
+struct BruteForce {
+  const SegmentationProblem& problem;
+  int q;
+  std::vector<int> pins;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<int> current;
+
+  void Run() {
+    const int start_hi = problem.free_start() ? problem.max_length() - 1 : 0;
+    for (int b0 = 0; b0 <= start_hi; ++b0) {
+      current = {b0};
+      Recurse();
+    }
+  }
+  void Recurse() {
+    const int n = problem.frame_count();
+    if (static_cast<int>(current.size()) == q + 1) {
+      const int end = current.back();
+      const bool end_ok = problem.free_start() ? end > n - problem.max_length() && end <= n : end == n;
+      if (!end_ok) return;
+      for (int pin : pins) {
+        if (std::find(current.begin(), current.end(), pin) == current.end()) return;
+      }
+      double e = 0.0;
+      for (int k = 1; k < q; ++k) e += problem.Distance(current[k - 1], current[k], current[k + 1]);
+      best = std::min(best, e);
+      return;
+    }
+    for (int len = problem.min_length(); len <= problem.max_length(); ++len) {
+      const int next = current.back() + len;
+      if (next > n) break;
+      current.push_back(next);
+      Recurse();
+      current.pop_back();
+    }
+  }
+};
+
+SyntheticDance SmallDance(unsigned seed, int periods, double noise_deg) {
+  SyntheticDanceSettings s;
+  s.seed = seed;
+  s.periods = periods;
+  s.period_s = 0.9;  // 27 frames at 30 fps
+  s.noise_deg = noise_deg;
+  s.joint_count = 4;
+  s.period_jitter = 0.08;
+  return MakeSyntheticDance(s);
+}
+
+TEST(SegmentationExactness, MatchesBruteForceForBothDistancesPinsAndFreeStart) {
+  int cases = 0;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    for (int periods : {3, 5}) {
+      const SyntheticDance dance = SmallDance(seed, periods, 8.0);  // noisy: many near-optimal sets
+      ASSERT_LE(dance.clip.frame_count(), 150);
+      for (SegmentDistance distance : {SegmentDistance::kResample, SegmentDistance::kLag}) {
+        for (bool free_start : {false, true}) {
+          SegmentationSettings settings;
+          settings.distance = distance;
+          settings.free_start = free_start;
+          settings.period_s = 0.9;
+          Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
+          ASSERT_TRUE(problem.ok()) << problem.error().message;
+          const int mid = dance.boundaries[static_cast<size_t>(periods / 2)];
+          for (const std::vector<int>& pins : {std::vector<int>{}, std::vector<int>{mid + 2}}) {
+            for (int q : problem->candidate_periods()) {
+              BruteForce brute{*problem, q, pins, std::numeric_limits<double>::infinity(), {}};
+              brute.Run();
+              Result<Segmentation> dp = problem->Solve(pins, q);
+              if (brute.best == std::numeric_limits<double>::infinity()) {
+                EXPECT_FALSE(dp.ok());
+                continue;
+              }
+              ASSERT_TRUE(dp.ok()) << dp.error().message;
+              EXPECT_NEAR(dp->energy, brute.best, 1e-9 * (1.0 + brute.best))
+                  << "seed " << seed << " q " << q << " free " << free_start;
+              for (int pin : pins) {
+                EXPECT_NE(std::find(dp->boundaries.begin(), dp->boundaries.end(), pin), dp->boundaries.end());
+              }
+              ++cases;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(cases, 40);
+}
+
+TEST(SegmentationExactness, TableMatchesDirectDistancesAndReferenceSearch) {
+  const SyntheticDance dance = SmallDance(7, 5, 2.0);
+  Result<Eigen::MatrixXd> signal = PrepareSegmentationSignal(dance.clip);
+  ASSERT_TRUE(signal.ok());
+  for (SegmentDistance distance : {SegmentDistance::kResample, SegmentDistance::kLag}) {
+    SegmentationSettings settings;
+    settings.distance = distance;
+    settings.periods = 5;
+    Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
+    ASSERT_TRUE(problem.ok());
+    const int n = problem->frame_count();
+    const int k = static_cast<int>(std::lround(problem->nominal_period_frames()));
+    for (int b = problem->min_length(); b + problem->min_length() <= n; b += 3) {
+      for (int l1 = problem->min_length(); l1 <= problem->max_length() && b - l1 >= 0; ++l1) {
+        for (int l2 = problem->min_length(); l2 <= problem->max_length() && b + l2 <= n; l2 += 2) {
+          const double direct = ReferenceSegmentDistance(*signal, b - l1, b, b + l2, distance, k);
+          EXPECT_NEAR(problem->Distance(b - l1, b, b + l2), direct, 1e-5 * (1.0 + direct));
+        }
+      }
+    }
+    ReferenceProblem ref;
+    ref.periods = 5;
+    ref.min_length = problem->min_length();
+    ref.max_length = problem->max_length();
+    ref.resample_length = k;
+    ref.distance = distance;
+    const ReferenceResult expected = ReferenceSegment(*signal, ref);
+    Result<Segmentation> dp = problem->Solve({});
+    ASSERT_TRUE(expected.feasible && dp.ok());
+    EXPECT_NEAR(dp->energy, expected.energy, 1e-4 * (1.0 + expected.energy));
+    EXPECT_EQ(dp->boundaries, expected.boundaries);
+  }
+}
+
+double FractionWithin(const std::vector<int>& found, const std::vector<int>& truth, int frames) {
+  if (found.size() != truth.size()) return 0.0;
+  int good = 0;
+  for (size_t i = 0; i < truth.size(); ++i) good += std::abs(found[i] - truth[i]) <= frames ? 1 : 0;
+  return static_cast<double>(good) / truth.size();
+}
+
+TEST(SegmentationAccuracy, FindsTruePeriodsOnSyntheticDances) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    SyntheticDanceSettings s;
+    s.seed = seed;
+    s.periods = 10 + static_cast<int>(seed);
+    s.period_jitter = 0.08;
+    s.noise_deg = 2.0;
+    s.variant_count = 4 + static_cast<int>(seed % 3);
+    s.period_s = 1.2 + 0.2 * seed;
+    s.turn_deg_per_period = 45.0;
+    const bool lead_in = seed % 2 == 0;
+    s.lead_in_s = lead_in ? 0.6 * s.period_s : 0.0;
+    const SyntheticDance dance = MakeSyntheticDance(s);
+    SegmentationSettings settings;
+    settings.free_start = lead_in;
+    Result<Segmentation> r = SegmentClip(dance.clip, settings);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->periods, s.periods) << "seed " << seed;
+    EXPECT_GE(FractionWithin(r->boundaries, dance.boundaries, 2), 0.95) << "seed " << seed;
+    EXPECT_EQ(r->pair_energies.size(), static_cast<size_t>(r->periods - 1));
+  }
+}
+
+TEST(SegmentationAccuracy, LagDistanceAlsoFindsThePeriods) {
+  SyntheticDanceSettings s;
+  s.seed = 11;
+  s.periods = 14;
+  s.noise_deg = 1.0;
+  const SyntheticDance dance = MakeSyntheticDance(s);
+  SegmentationSettings settings;
+  settings.distance = SegmentDistance::kLag;
+  Result<Segmentation> r = SegmentClip(dance.clip, settings);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->periods, 14);
+  EXPECT_EQ(r->resample_length, 0);
+  EXPECT_GE(FractionWithin(r->boundaries, dance.boundaries, 2), 0.95);
+}
+
+TEST(Segmentation, PinsAreHonouredAndReuseTheTable) {
+  SyntheticDanceSettings s;
+  s.periods = 10;
+  const SyntheticDance dance = MakeSyntheticDance(s);
+  Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, {});
+  ASSERT_TRUE(problem.ok());
+  Result<Segmentation> free = problem->Solve({});
+  ASSERT_TRUE(free.ok());
+  const int pin = free->boundaries[4] + 5;
+  Result<Segmentation> pinned = problem->Solve({pin});
+  ASSERT_TRUE(pinned.ok()) << pinned.error().message;
+  EXPECT_NE(std::find(pinned->boundaries.begin(), pinned->boundaries.end(), pin), pinned->boundaries.end());
+  EXPECT_GE(pinned->energy, free->energy);
+  // Copies share the table.
+  const SegmentationProblem copy = *problem;
+  EXPECT_EQ(copy.table_bytes(), problem->table_bytes());
+  EXPECT_GT(copy.table_bytes(), 0u);
+}
+
+TEST(Segmentation, PeriodCountRuleReportsCandidates) {
+  SyntheticDanceSettings s;
+  s.periods = 12;
+  const SyntheticDance dance = MakeSyntheticDance(s);
+  Result<Segmentation> r = SegmentClip(dance.clip, {});
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->candidate_periods_tried, (std::vector<int>{11, 12, 13}));
+  ASSERT_EQ(r->candidate_mean_energies.size(), 3u);
+  EXPECT_LT(r->candidate_mean_energies[1], r->candidate_mean_energies[2]);
+  EXPECT_EQ(r->spectrum.peak_bin, 12);
+  EXPECT_EQ(r->boundaries.front(), 0);
+  EXPECT_EQ(r->boundaries.back(), dance.clip.frame_count());
+}
+
+TEST(Segmentation, OverridesByCountAndBySeconds) {
+  SyntheticDanceSettings s;
+  s.periods = 12;
+  s.period_s = 1.0;
+  const SyntheticDance dance = MakeSyntheticDance(s);
+  SegmentationSettings settings;
+  settings.periods = 6;  // pairs of figures
+  Result<Segmentation> r = SegmentClip(dance.clip, settings);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->periods, 6);
+  EXPECT_EQ(r->candidate_periods_tried, std::vector<int>{6});
+  settings.periods.reset();
+  settings.period_s = 1.0;
+  r = SegmentClip(dance.clip, settings);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->periods, 12);
+  EXPECT_DOUBLE_EQ(r->nominal_period_frames, 30.0);
+  EXPECT_EQ(r->min_length, 24);
+  EXPECT_EQ(r->max_length, 36);
+  EXPECT_EQ(r->resample_length, 30);
+}
+
+TEST(SegmentationErrors, ReportsInvalidSettings) {
+  SegmentationSettings s;
+  s.tolerance = 0.0;
+  EXPECT_EQ(s.Validate().error().message, "tolerance must be between 0 and 1 (exclusive), got 0");
+  s = {};
+  s.periods = 1;
+  EXPECT_EQ(s.Validate().error().message, "the period count must be at least 2, got 1");
+  s = {};
+  s.periods = 3;
+  s.period_s = 1.0;
+  EXPECT_EQ(s.Validate().error().message, "give either a period count or a period length, not both");
+  s = {};
+  s.period_s = -1.0;
+  EXPECT_EQ(s.Validate().error().message, "the period length must be finite and > 0 s");
+  s = {};
+  s.thread_count = 0;
+  EXPECT_EQ(s.Validate().error().message, "the thread count must be at least 1");
+}
+
+TEST(SegmentationErrors, ShortMotionlessAndOverridesThatDoNotFit) {
+  SyntheticDanceSettings s;
+  s.periods = 10;
+  s.period_s = 1.0;
+  const SyntheticDance dance = MakeSyntheticDance(s);
+  Clip short_clip = dance.clip.Slice({0, 40});
+  Result<Segmentation> r = SegmentClip(short_clip, {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message,
+            "the clip is too short: 40 frames (1.33 s) cannot hold two periods of at least 0.8 s");
+  Clip still = dance.clip;
+  still.values.rowwise() = dance.clip.values.row(0);
+  r = SegmentClip(still, {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, "the clip is motionless: no spectral peak between 0.8 s and 12 s");
+
+  SegmentationSettings settings;
+  settings.period_s = 8.0;
+  r = SegmentClip(dance.clip, settings);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message,
+            "the period override does not fit: the clip (" + std::to_string(dance.clip.frame_count()) +
+                " frames) is shorter than two periods of at least 192 frames");
+
+  Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, {});
+  ASSERT_TRUE(problem.ok());
+  const int n = dance.clip.frame_count();
+  r = problem->Solve({}, 3);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, "the period override does not fit: 3 periods of " +
+                                   std::to_string(problem->min_length()) + " to " +
+                                   std::to_string(problem->max_length()) + " frames cannot cover " +
+                                   std::to_string(n) + " frames");
+}
+
+TEST(SegmentationErrors, InfeasibleAndOutOfRangePins) {
+  SyntheticDanceSettings s;
+  s.periods = 8;
+  s.period_s = 1.0;
+  const SyntheticDance dance = MakeSyntheticDance(s);
+  Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, {});
+  ASSERT_TRUE(problem.ok());
+  Result<Segmentation> r = problem->Solve({100, 103}, 8);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, "infeasible pins: no segmentation into 8 periods of " +
+                                   std::to_string(problem->min_length()) + " to " +
+                                   std::to_string(problem->max_length()) +
+                                   " frames has a boundary at every pinned frame (100, 103)");
+  r = problem->Solve({-4});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, "pinned frame -4 is outside the clip (0 to " +
+                                   std::to_string(dance.clip.frame_count()) + ")");
+}
+
+TEST(Segmentation, CancelsAndReportsProgress) {
+  SyntheticDanceSettings s;
+  s.periods = 12;
+  const SyntheticDance dance = MakeSyntheticDance(s);
+  std::atomic<bool> cancel{true};
+  Result<Segmentation> r = SegmentClip(dance.clip, {}, TaskContext(&cancel, nullptr));
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(IsCancelledError(r.error()));
+  cancel = false;
+  std::vector<double> reported;
+  r = SegmentClip(dance.clip, {}, TaskContext(&cancel, [&](double f) { reported.push_back(f); }));
+  ASSERT_TRUE(r.ok());
+  ASSERT_GT(reported.size(), 3u);
+  EXPECT_DOUBLE_EQ(reported.back(), 1.0);
+  for (double f : reported) {
+    EXPECT_GE(f, 0.0);
+    EXPECT_LE(f, 1.0);
+  }
+}
+
+TEST(Segmentation, SeveralTakesAreSegmentedOnTheirOwn) {
+  SyntheticDanceSettings a, b;
+  a.periods = 9;
+  b.periods = 13;
+  b.seed = 5;
+  b.period_s = 1.1;
+  const std::vector<Clip> clips = {MakeSyntheticDance(a).clip, MakeSyntheticDance(b).clip};
+  Result<std::vector<Segmentation>> r = SegmentClips(clips, {});
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(r->size(), 2u);
+  EXPECT_EQ((*r)[0].periods, 9);
+  EXPECT_EQ((*r)[1].periods, 13);
+  std::vector<Clip> with_short = clips;
+  with_short.push_back(clips[0].Slice({0, 30}));
+  with_short.back().name = "tiny";
+  r = SegmentClips(with_short, {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message,
+            "tiny: the clip is too short: 30 frames (1 s) cannot hold two periods of at least 0.8 s");
+}
+
+}  // namespace
+}  // namespace choros
