@@ -1,0 +1,58 @@
+// choros-cli convert IN OUT: load any supported format, save in the format of OUT's extension.
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/cli/command.h"
+#include "core/io/clip_io.h"
+
+namespace choros::cli {
+namespace {
+
+struct ConvertOptions {
+  std::string input;
+  std::string output;
+  std::string animation;
+  std::optional<double> scale;
+  bool mesh = false;
+  int decimals = 6;
+};
+
+int RunConvert(const ConvertOptions& options) {
+  LoadOptions load;
+  load.animation = options.animation;
+  Result<LoadedClip> loaded = LoadClipWithWarnings(options.input, load);
+  if (!loaded.ok()) return ReportError(loaded.error());
+  for (const Error& w : loaded->warnings) {
+    std::cerr << (w.file.empty() ? "" : w.Format().substr(0, w.Format().size() - w.message.size()))
+              << "warning: " << w.message << '\n';
+  }
+  SaveOptions save;
+  save.scale = options.scale;
+  save.mesh = options.mesh;
+  save.bvh_decimals = options.decimals;
+  if (Status s = SaveClip(options.output, loaded->clip, save); !s) return ReportError(s.error());
+  std::cout << "wrote " << options.output << " (" << loaded->clip.frame_count() << " frames, "
+            << loaded->clip.skeleton.animated_joint_count() << " joints)\n";
+  return kExitOk;
+}
+
+std::function<int()> SetupConvert(CLI::App& app) {
+  auto options = std::make_shared<ConvertOptions>();
+  app.add_option("input", options->input, "Motion file to read")->required();
+  app.add_option("output", options->output, "File to write; its extension picks the format")->required();
+  app.add_option("--animation", options->animation, "Animation to take from a multi-animation file");
+  app.add_option("--scale", options->scale, "Multiply every length by this factor")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--mesh", options->mesh, "Also export a mesh where the format supports it");
+  app.add_option("--decimals", options->decimals, "BVH: decimals of motion values (-1 = shortest exact)")
+      ->check(CLI::Range(-1, 15));
+  return [options] { return RunConvert(*options); };
+}
+
+const bool kRegistered =
+    RegisterCommand({"convert", "Convert a motion file to another file or format (BVH now)", SetupConvert});
+
+}  // namespace
+}  // namespace choros::cli

@@ -1,0 +1,157 @@
+// choros-cli info FILE [--json]: what a motion file contains, as a table or as JSON.
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/cli/command.h"
+#include "core/io/clip_io.h"
+
+namespace choros::cli {
+namespace {
+
+struct InfoOptions {
+  std::string path;
+  std::string animation;
+  bool json = false;
+};
+
+struct UnitGuess {
+  std::string unit;   // "cm", "m", ... or "unknown"
+  double metres_per_unit = 0.0;  // 0 when unknown
+};
+
+// Guesses the length unit from the rest-pose extent of a human-sized skeleton (about 1.0-2.2 m
+// including a T-pose arm span). CMU units are the cgspeed/ASF unit: 1 unit = (1/0.45) * 2.54 cm.
+UnitGuess GuessUnit(double extent) {
+  if (extent >= 0.5 && extent < 3.0) return {"m", 1.0};
+  if (extent >= 12.0 && extent < 45.0) return {"CMU units", 2.54 / 0.45 / 100.0};
+  if (extent >= 45.0 && extent < 95.0) return {"inches", 0.0254};
+  if (extent >= 95.0 && extent < 300.0) return {"cm", 0.01};
+  if (extent >= 800.0 && extent < 3000.0) return {"mm", 0.001};
+  return {"unknown", 0.0};
+}
+
+std::string OrderLabel(const Skeleton& skeleton, int joint) {
+  const std::string label = skeleton.RotationOrderLabel(joint);
+  return label.empty() ? "none" : label;
+}
+
+std::string ChannelList(const Joint& joint) {
+  std::string out;
+  for (Channel c : joint.channels) out += (out.empty() ? "" : " ") + std::string(ChannelName(c));
+  return out;
+}
+
+std::string Fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+int RunInfo(const InfoOptions& options) {
+  LoadOptions load;
+  load.animation = options.animation;
+  Result<LoadedClip> loaded = LoadClipWithWarnings(options.path, load);
+  if (!loaded.ok()) return ReportError(loaded.error());
+  const Clip& clip = loaded->clip;
+  const Skeleton& skeleton = clip.skeleton;
+  const double extent = RestPoseExtent(skeleton);
+  const UnitGuess unit = GuessUnit(extent);
+  std::map<std::string, int> order_counts;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    if (!skeleton.joints[static_cast<size_t>(j)].end_site) ++order_counts[OrderLabel(skeleton, j)];
+  }
+  const int end_sites = skeleton.joint_count() - skeleton.animated_joint_count();
+
+  if (options.json) {
+    nlohmann::json out;
+    out["file"] = options.path;
+    out["format"] = FileExtension(options.path);
+    out["frames"] = clip.frame_count();
+    out["joints"] = skeleton.animated_joint_count();
+    out["end_sites"] = end_sites;
+    out["channels"] = clip.channel_count();
+    out["fps"] = clip.frame_rate_hz;
+    out["frame_time_s"] = 1.0 / clip.frame_rate_hz;
+    out["duration_s"] = clip.duration_s();
+    out["height"] = extent;
+    out["height_unit_guess"] = unit.unit;
+    if (unit.metres_per_unit > 0) {
+      out["height_m"] = extent * unit.metres_per_unit;
+    } else {
+      out["height_m"] = nullptr;
+    }
+    out["rotation_orders"] = order_counts;
+    nlohmann::json names = nlohmann::json::array();
+    nlohmann::json details = nlohmann::json::array();
+    for (int j = 0; j < skeleton.joint_count(); ++j) {
+      const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
+      if (!joint.end_site) names.push_back(joint.name);
+      nlohmann::json d;
+      d["name"] = joint.name;
+      d["parent"] = joint.parent < 0 ? nlohmann::json(nullptr)
+                                     : nlohmann::json(skeleton.joints[static_cast<size_t>(joint.parent)].name);
+      d["end_site"] = joint.end_site;
+      d["channels"] = static_cast<int>(joint.channels.size());
+      d["channel_names"] = ChannelList(joint);
+      d["rotation_order"] = joint.end_site ? "" : OrderLabel(skeleton, j);
+      d["offset"] = {joint.offset.x(), joint.offset.y(), joint.offset.z()};
+      details.push_back(std::move(d));
+    }
+    out["joint_names"] = std::move(names);
+    out["joint_details"] = std::move(details);
+    nlohmann::json warnings = nlohmann::json::array();
+    for (const Error& w : loaded->warnings) warnings.push_back(w.Format());
+    out["warnings"] = std::move(warnings);
+    std::cout << out.dump(2) << '\n';
+    return kExitOk;
+  }
+
+  std::string orders;
+  for (const auto& [label, count] : order_counts) {
+    orders += (orders.empty() ? "" : ", ") + label + " x" + std::to_string(count);
+  }
+  std::string height = Fixed(extent, 3);
+  if (unit.metres_per_unit > 0) {
+    height += " (units look like " + unit.unit + ": about " + Fixed(extent * unit.metres_per_unit, 2) + " m)";
+  } else {
+    height += " (unit unknown)";
+  }
+  std::printf("%-15s%s\n", "file", options.path.c_str());
+  std::printf("%-15s%d (+%d End Sites)\n", "joints", skeleton.animated_joint_count(), end_sites);
+  std::printf("%-15s%d\n", "channels", clip.channel_count());
+  std::printf("%-15s%d\n", "frames", clip.frame_count());
+  std::printf("%-15s%s fps (Frame Time %s s)\n", "frame rate", Fixed(clip.frame_rate_hz, 3).c_str(),
+              Fixed(1.0 / clip.frame_rate_hz, 7).c_str());
+  std::printf("%-15s%s s\n", "duration", Fixed(clip.duration_s(), 3).c_str());
+  std::printf("%-15s%s\n", "height", height.c_str());
+  std::printf("%-15s%s\n", "rotation order", orders.c_str());
+  std::printf("%-15s%zu\n", "warnings", loaded->warnings.size());
+  for (const Error& w : loaded->warnings) std::printf("  %s\n", w.Format().c_str());
+  std::printf("\n%-32s %-24s %-5s %s\n", "joint", "parent", "order", "channels");
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
+    if (joint.end_site) continue;
+    const std::string parent = joint.parent < 0 ? "-" : skeleton.joints[static_cast<size_t>(joint.parent)].name;
+    std::printf("%-32s %-24s %-5s %zu (%s)\n", joint.name.c_str(), parent.c_str(),
+                OrderLabel(skeleton, j).c_str(), joint.channels.size(), ChannelList(joint).c_str());
+  }
+  return kExitOk;
+}
+
+std::function<int()> SetupInfo(CLI::App& app) {
+  auto options = std::make_shared<InfoOptions>();
+  app.add_option("file", options->path, "Motion file (.bvh)")->required();
+  app.add_flag("--json", options->json, "Print JSON instead of a table");
+  app.add_option("--animation", options->animation, "Animation to inspect in a multi-animation file");
+  return [options] { return RunInfo(*options); };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"info", "Show joints, channels, frames, frame rate, duration, rotation orders and height", SetupInfo});
+
+}  // namespace
+}  // namespace choros::cli
