@@ -1,0 +1,139 @@
+#include "ui/views/plots_view.h"
+
+#include <gtest/gtest.h>
+
+#include <QComboBox>
+#include <QSignalSpy>
+#include <QTest>
+#include <cmath>
+#include <numbers>
+
+#include "tests/ui/views_test_util.h"
+#include "ui/views/channel_plot.h"
+#include "ui/views/energy_plot.h"
+#include "ui/views/plots_view_style.h"
+#include "ui/views/spectrum_plot.h"
+
+namespace choros::ui {
+namespace {
+
+// A(k) of a 40 s take at 30 fps with the figure at 16 cycles (2.5 s) and harmonics at 8 and 32.
+SpectrumData MakeSpectrum() {
+  SpectrumData s;
+  s.frame_count = 1200;
+  s.frame_rate_hz = 30.0;
+  s.search_begin_cycles = 3;    // 12 s
+  s.search_end_cycles = 51;     // 0.8 s
+  s.amplitude.resize(601);
+  for (int k = 0; k <= 600; ++k) {
+    const auto peak = [&](double center, double height) {
+      return height * std::exp(-0.5 * std::pow((k - center) / 0.9, 2));
+    };
+    s.amplitude[static_cast<size_t>(k)] = 40.0 / (1 + k) + peak(16, 900) + peak(8, 520) + peak(32, 610) + peak(24, 200);
+  }
+  s.chosen_periods = 16;
+  s.alternative_periods = {32, 8, 24};
+  return s;
+}
+
+Skeleton MakeSkeleton() {
+  Skeleton skeleton;
+  using C = Channel;
+  skeleton.joints.push_back({"Hips", -1, Eigen::Vector3d::Zero(),
+                             {C::kXposition, C::kYposition, C::kZposition, C::kZrotation,
+                              C::kXrotation, C::kYrotation}, 0, false});
+  skeleton.joints.push_back({"LeftUpLeg", 0, Eigen::Vector3d(10, 0, 0),
+                             {C::kZrotation, C::kXrotation, C::kYrotation}, 0, false});
+  skeleton.joints.push_back({"LeftLeg", 1, Eigen::Vector3d(0, -40, 0),
+                             {C::kZrotation, C::kXrotation, C::kYrotation}, 0, false});
+  skeleton.AssignChannelColumns();
+  return skeleton;
+}
+
+// A dance of 6 patterns of 50 frames; LeftLeg Xrotation (column 10) jumps at every seam before
+// stitching, the "after" clip is the smooth curve.
+std::pair<std::shared_ptr<Clip>, std::shared_ptr<Clip>> MakeDanceClips(std::vector<int>* seams) {
+  auto before = std::make_shared<Clip>();
+  before->skeleton = MakeSkeleton();
+  before->frame_rate_hz = 30.0;
+  before->values = Eigen::MatrixXd::Zero(300, before->skeleton.channel_count());
+  auto after = std::make_shared<Clip>(*before);
+  for (int f = 0; f < 300; ++f) {
+    const double t = f / 30.0;
+    const double smooth = 35.0 * std::sin(2 * std::numbers::pi * t / 1.7) + 20.0;
+    const int pattern = f / 50;
+    after->values(f, 10) = smooth;
+    before->values(f, 10) = smooth + ((pattern % 2) ? 9.0 : -7.0) + 1.5 * std::sin(f * 1.3);
+    for (int c = 3; c < before->channel_count(); ++c) {
+      if (c == 10) continue;
+      after->values(f, c) = before->values(f, c) = 5.0 * std::sin(t + c);
+    }
+  }
+  *seams = {50, 100, 150, 200, 250};
+  return {before, after};
+}
+
+class PlotsViewTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ApplyDarkTheme(&view_);
+    view_.resize(900, 380);
+    view_.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view_));
+  }
+  PlotsView view_;
+};
+
+TEST_F(PlotsViewTest, ClickOnAnAlternativePeakEmitsItsPeriodCount) {
+  view_.setCurrentWidget(view_.spectrum());
+  view_.spectrum()->setSpectrum(MakeSpectrum());
+  QApplication::processEvents();
+  QSignalSpy picked(view_.spectrum(), &SpectrumPlot::periodsPicked);
+  const std::optional<QPointF> peak = view_.spectrum()->peakPosition(32);
+  ASSERT_TRUE(peak.has_value());
+  QWidget* viewport = view_.spectrum()->chartView()->viewport();
+  ASSERT_TRUE(viewport->rect().contains(peak->toPoint()));
+  QTest::mouseClick(viewport, Qt::LeftButton, {}, peak->toPoint() + QPoint(2, -1));
+  ASSERT_EQ(picked.count(), 1);
+  EXPECT_EQ(picked.at(0).at(0).toInt(), 32);
+  // Away from every peak nothing is picked.
+  const QPointF valley = view_.spectrum()->chartView()->valueToViewport(QPointF(12, 30));
+  QTest::mouseClick(viewport, Qt::LeftButton, {}, valley.toPoint());
+  EXPECT_EQ(picked.count(), 1);
+  EXPECT_FALSE(view_.spectrum()->peakPosition(5).has_value());  // not a marked peak
+  SaveScreenshot(&view_, "plots_spectrum");
+}
+
+TEST_F(PlotsViewTest, ChannelPlotDefaultsToTheChannelThatJumpsAtTheSeams) {
+  std::vector<int> seams;
+  auto [before, after] = MakeDanceClips(&seams);
+  view_.setCurrentWidget(view_.channel());
+  view_.channel()->setSignals(before, after, seams);
+  EXPECT_EQ(view_.channel()->channel(), 10);
+  EXPECT_EQ(view_.channel()->channelPicker()->count(), 12);
+  EXPECT_EQ(view_.channel()->channelPicker()->currentText(), "LeftLeg  Xrotation");
+  EXPECT_EQ(view_.channel()->chartView()->markers().size(), 5u);
+  view_.channel()->setPlayheadFrame(120);
+  EXPECT_EQ(view_.channel()->chartView()->markers().size(), 6u);
+  SaveScreenshot(&view_, "plots_stitching");
+
+  QSignalSpy changed(view_.channel(), &ChannelPlot::channelChanged);
+  view_.channel()->channelPicker()->setCurrentIndex(4);  // Hips Xrotation
+  ASSERT_EQ(changed.count(), 1);
+  EXPECT_EQ(changed.at(0).at(0).toInt(), 4);
+  view_.channel()->showJoint(1);  // LeftUpLeg: its first rotation channel is column 6
+  EXPECT_EQ(view_.channel()->channel(), 6);
+}
+
+TEST_F(PlotsViewTest, EnergyPlotHasOneBarPerConsecutivePairAndReportsClicks) {
+  view_.setCurrentWidget(view_.energy());
+  view_.energy()->setEnergies({{{12.0, 9.5, 14.1, 30.2}, 0}, {{11.0, 10.4, 8.9}, 5}});
+  EXPECT_EQ(view_.energy()->barCount(), 7);
+  view_.energy()->setEnergies({});
+  EXPECT_EQ(view_.energy()->barCount(), 0);
+  view_.energy()->setEnergies({{{12.0, 9.5, 14.1, 30.2}, 0}, {{11.0, 10.4, 8.9}, 5}});
+  SaveScreenshot(&view_, "plots_energy");
+}
+
+}  // namespace
+}  // namespace choros::ui

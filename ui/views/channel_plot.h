@@ -1,0 +1,61 @@
+// ChannelPlot: one joint-angle channel of the synthesised dance before (assembled) and after the
+// stitching low-pass, with the seams marked (the paper's Fig. 3), and a channel picker. The
+// default channel is the rotation with the largest jumps at the seams, where the filter matters.
+#pragma once
+
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "core/motion/clip.h"
+
+class QChart;
+class QComboBox;
+class QLabel;
+
+namespace choros::ui {
+
+class MarkedChartView;
+
+class ChannelPlot : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ChannelPlot(QWidget* parent = nullptr);
+
+  // `before` may be null (only the stitched curve is drawn). Both clips share one skeleton and
+  // frame count when given; `seam_frames` are frames where a new pattern starts.
+  void setSignals(std::shared_ptr<const Clip> before, std::shared_ptr<const Clip> after,
+                  std::vector<int> seam_frames);
+  void setChannel(int column);  // a column of the clips' value matrix
+  [[nodiscard]] int channel() const { return channel_; }
+  // Picks the first rotation channel of a joint (the viewport's selected joint); ignored for
+  // joints without rotation channels.
+  void showJoint(int joint);
+  // Marks the playhead on the curve (-1 hides it).
+  void setPlayheadFrame(int frame);
+  [[nodiscard]] QComboBox* channelPicker() const { return picker_; }
+  [[nodiscard]] MarkedChartView* chartView() const { return chart_view_; }
+  // Channel whose stitched signal changes most across the seams (the plot's default).
+  [[nodiscard]] static int MostDiscontinuousChannel(const Clip& clip, const std::vector<int>& seams);
+
+ signals:
+  void channelChanged(int column);
+
+ private:
+  void rebuildPicker();
+  void rebuildChart();
+  void updateMarkers();
+
+  std::shared_ptr<const Clip> before_;
+  std::shared_ptr<const Clip> after_;
+  std::vector<int> seams_;
+  int channel_ = -1;
+  int playhead_frame_ = -1;
+  QComboBox* picker_ = nullptr;
+  QLabel* summary_ = nullptr;
+  QChart* chart_ = nullptr;
+  MarkedChartView* chart_view_ = nullptr;
+};
+
+}  // namespace choros::ui

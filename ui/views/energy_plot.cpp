@@ -1,0 +1,111 @@
+#include "ui/views/energy_plot.h"
+
+#include <QBarCategoryAxis>
+#include <QBarSet>
+#include <QChart>
+#include <QLineSeries>
+#include <QStackedBarSeries>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <algorithm>
+
+#include "ui/models/pattern_palette.h"
+#include "ui/views/plots_view_style.h"
+
+namespace choros::ui {
+
+EnergyPlot::EnergyPlot(QWidget* parent) : QWidget(parent) {
+  chart_ = new QChart();
+  chart_view_ = new MarkedChartView(chart_, this);
+  chart_view_->setToolTip(tr("Segmentation energy per consecutive pattern pair; click a bar to "
+                             "select its first pattern"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(chart_view_);
+  rebuild();
+}
+
+void EnergyPlot::setEnergies(std::vector<PairEnergyData> per_take) {
+  per_take_ = std::move(per_take);
+  rebuild();
+}
+
+void EnergyPlot::rebuild() {
+  chart_->removeAllSeries();
+  for (QAbstractAxis* axis : chart_->axes()) {
+    chart_->removeAxis(axis);
+    delete axis;
+  }
+  StyleChart(chart_, palette());
+  bar_pattern_ids_.clear();
+  QStringList categories;
+  for (const PairEnergyData& take : per_take_) {
+    for (size_t k = 0; k < take.energies.size(); ++k) {
+      const int first = take.first_pattern_id + static_cast<int>(k);
+      bar_pattern_ids_.push_back(first);
+      categories << QStringLiteral("%1-%2").arg(first).arg(first + 1);
+    }
+  }
+  bar_count_ = static_cast<int>(bar_pattern_ids_.size());
+  if (bar_count_ == 0) {
+    chart_->setTitle(tr("Pair energies: no segmentation yet"));
+    chart_->legend()->hide();
+    return;
+  }
+  // One bar set per take (zeros elsewhere), stacked, so each take has its own colour.
+  auto* bars = new QStackedBarSeries();
+  bars->setBarWidth(0.75);
+  double sum = 0.0;
+  double max_energy = 0.0;
+  size_t offset = 0;
+  for (size_t t = 0; t < per_take_.size(); ++t) {
+    auto* set = new QBarSet(tr("take %1").arg(t + 1));
+    const QColor color = PatternColor(per_take_[t].first_pattern_id).lighter(110);
+    set->setColor(color);
+    set->setBorderColor(color.darker(150));
+    for (size_t i = 0; i < bar_pattern_ids_.size(); ++i) {
+      const bool mine = i >= offset && i < offset + per_take_[t].energies.size();
+      const double e = mine ? per_take_[t].energies[i - offset] : 0.0;
+      set->append(e);
+      sum += e;
+      max_energy = std::max(max_energy, e);
+    }
+    offset += per_take_[t].energies.size();
+    bars->append(set);
+  }
+  chart_->addSeries(bars);
+  connect(bars, &QStackedBarSeries::clicked, this, [this](int index, QBarSet*) {
+    if (index >= 0 && index < bar_count_) emit pairClicked(bar_pattern_ids_[static_cast<size_t>(index)]);
+  });
+  const double mean = sum / bar_count_;
+  auto* mean_line = new QLineSeries();
+  mean_line->setName(tr("mean %1").arg(mean, 0, 'g', 3));
+  mean_line->append(-0.5, mean);
+  mean_line->append(bar_count_ - 0.5, mean);
+  mean_line->setPen(QPen(QColor(255, 204, 92), 1.4, Qt::DashLine));
+  chart_->addSeries(mean_line);
+
+  auto* x_axis = new QBarCategoryAxis();
+  x_axis->append(categories);
+  StyleAxis(x_axis, palette(), tr("consecutive pattern pair"));
+  if (bar_count_ > 16) x_axis->setLabelsAngle(-90);
+  chart_->addAxis(x_axis, Qt::AlignBottom);
+  auto* hidden_x = new QValueAxis();  // the mean line lives on a numeric axis over the same bars
+  hidden_x->setRange(-0.5, bar_count_ - 0.5);
+  hidden_x->setVisible(false);
+  chart_->addAxis(hidden_x, Qt::AlignBottom);
+  auto* y_axis = new QValueAxis();
+  y_axis->setRange(0, max_energy * 1.15 + 1e-12);
+  y_axis->setLabelFormat("%g");
+  y_axis->applyNiceNumbers();
+  StyleAxis(y_axis, palette(), tr("distance d (deg²)"));
+  chart_->addAxis(y_axis, Qt::AlignLeft);
+  bars->attachAxis(x_axis);
+  bars->attachAxis(y_axis);
+  mean_line->attachAxis(hidden_x);
+  mean_line->attachAxis(y_axis);
+  chart_->legend()->setVisible(true);
+  chart_->setTitle(tr("Energy of consecutive pattern pairs  (E = %1)").arg(sum, 0, 'g', 4));
+}
+
+}  // namespace choros::ui

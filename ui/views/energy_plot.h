@@ -1,0 +1,40 @@
+// EnergyPlot: the distance d(pattern k, pattern k+1) of every consecutive pair of every take as a
+// bar chart (one colour per take) with the mean as a line: a pair far above the mean is where the
+// segmentation is least sure. Clicking a bar emits pairClicked with the first pattern's id.
+#pragma once
+
+#include <QWidget>
+#include <vector>
+
+#include "ui/models/view_data.h"
+
+class QChart;
+
+namespace choros::ui {
+
+class MarkedChartView;
+
+class EnergyPlot : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit EnergyPlot(QWidget* parent = nullptr);
+
+  void setEnergies(std::vector<PairEnergyData> per_take);
+  [[nodiscard]] int barCount() const { return bar_count_; }
+  [[nodiscard]] MarkedChartView* chartView() const { return chart_view_; }
+
+ signals:
+  void pairClicked(int first_pattern_id);
+
+ private:
+  void rebuild();
+
+  std::vector<PairEnergyData> per_take_;
+  std::vector<int> bar_pattern_ids_;  // first pattern id of each bar (category)
+  int bar_count_ = 0;
+  QChart* chart_ = nullptr;
+  MarkedChartView* chart_view_ = nullptr;
+};
+
+}  // namespace choros::ui

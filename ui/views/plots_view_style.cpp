@@ -1,0 +1,103 @@
+#include "ui/views/plots_view_style.h"
+
+#include <QAbstractAxis>
+#include <QChart>
+#include <QLegendMarker>
+#include <QMouseEvent>
+#include <QPainter>
+#include <optional>
+
+namespace choros::ui {
+
+void StyleChart(QChart* chart, const QPalette& palette) {
+  chart->setTheme(QChart::ChartThemeDark);
+  chart->setBackgroundBrush(palette.color(QPalette::Base));
+  chart->setBackgroundRoundness(0);
+  chart->setPlotAreaBackgroundBrush(palette.color(QPalette::Base).lighter(115));
+  chart->setPlotAreaBackgroundVisible(true);
+  chart->setMargins(QMargins(4, 4, 8, 4));
+  chart->setAnimationOptions(QChart::NoAnimation);
+  QFont title_font = chart->titleFont();
+  title_font.setPointSizeF(10);
+  title_font.setBold(true);
+  chart->setTitleFont(title_font);
+  chart->setTitleBrush(palette.color(QPalette::WindowText));
+  chart->legend()->setLabelColor(palette.color(QPalette::WindowText));
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  QFont legend_font = chart->legend()->font();
+  legend_font.setPointSizeF(8.5);
+  chart->legend()->setFont(legend_font);
+}
+
+void StyleAxis(QAbstractAxis* axis, const QPalette& palette, const QString& title) {
+  axis->setTitleText(title);
+  axis->setTitleBrush(palette.color(QPalette::PlaceholderText));
+  QFont title_font = axis->titleFont();
+  title_font.setPointSizeF(8.5);
+  title_font.setBold(false);
+  axis->setTitleFont(title_font);
+  axis->setLabelsColor(palette.color(QPalette::WindowText));
+  QFont labels_font = axis->labelsFont();
+  labels_font.setPointSizeF(8.5);
+  axis->setLabelsFont(labels_font);
+  axis->setGridLineColor(palette.color(QPalette::Mid));
+  axis->setLinePenColor(palette.color(QPalette::Mid));
+}
+
+MarkedChartView::MarkedChartView(QChart* chart, QWidget* parent) : QChartView(chart, parent) {
+  setRenderHint(QPainter::Antialiasing);
+  setFrameShape(QFrame::NoFrame);
+}
+
+void MarkedChartView::setMarkers(std::vector<ChartMarker> markers) {
+  markers_ = std::move(markers);
+  viewport()->update();
+}
+
+void MarkedChartView::setBand(std::optional<ChartBand> band) {
+  band_ = band;
+  viewport()->update();
+}
+
+QPointF MarkedChartView::valueToViewport(QPointF value) const {
+  const QPointF scene = chart()->mapToScene(chart()->mapToPosition(value));
+  return mapFromScene(scene);
+}
+
+void MarkedChartView::drawForeground(QPainter* painter, const QRectF& rect) {
+  QChartView::drawForeground(painter, rect);
+  if (chart()->series().isEmpty()) return;
+  const QRectF plot = chart()->mapRectToScene(chart()->plotArea());
+  painter->save();
+  painter->setClipRect(plot);
+  painter->setRenderHint(QPainter::Antialiasing);
+  const auto scene_x = [&](double x) {
+    return chart()->mapToScene(chart()->mapToPosition(QPointF(x, 0))).x();
+  };
+  if (band_) {
+    const double x0 = std::max(scene_x(band_->begin_x), plot.left());
+    const double x1 = std::min(scene_x(band_->end_x), plot.right());
+    if (x1 > x0) painter->fillRect(QRectF(x0, plot.top(), x1 - x0, plot.height()), band_->color);
+  }
+  QFont small = font();
+  small.setPointSizeF(8);
+  painter->setFont(small);
+  for (const ChartMarker& marker : markers_) {
+    const double x = scene_x(marker.x);
+    if (x < plot.left() || x > plot.right()) continue;
+    painter->setPen(QPen(marker.color, marker.width, marker.style));
+    painter->drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
+    if (!marker.label.isEmpty()) {
+      painter->setPen(marker.color);
+      painter->drawText(QPointF(x + 3, plot.top() + 11), marker.label);
+    }
+  }
+  painter->restore();
+}
+
+void MarkedChartView::mousePressEvent(QMouseEvent* event) {
+  emit pressedAt(event->position(), event->button());
+  QChartView::mousePressEvent(event);
+}
+
+}  // namespace choros::ui

@@ -1,0 +1,177 @@
+#include "ui/views/spectrum_plot.h"
+
+#include <QCategoryAxis>
+#include <QChart>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+
+#include "ui/views/plots_view_style.h"
+
+namespace choros::ui {
+namespace {
+
+const QColor kCurveColor(120, 180, 230);
+const QColor kChosenColor(255, 112, 67);
+const QColor kAlternativeColor(255, 204, 92);
+
+double AmplitudeAt(const SpectrumData& s, int k) {
+  return k >= 0 && k < static_cast<int>(s.amplitude.size()) ? s.amplitude[static_cast<size_t>(k)]
+                                                            : 0.0;
+}
+
+}  // namespace
+
+SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
+  chart_ = new QChart();
+  chart_view_ = new MarkedChartView(chart_, this);
+  chart_view_->setToolTip(tr("FFT amplitude of the take. Click a marked peak to segment the take "
+                             "into that many periods."));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(chart_view_);
+  connect(chart_view_, &MarkedChartView::pressedAt, this, &SpectrumPlot::onPressed);
+  rebuild();
+}
+
+void SpectrumPlot::setSpectrum(SpectrumData spectrum) {
+  spectrum_ = std::move(spectrum);
+  rebuild();
+}
+
+void SpectrumPlot::rebuild() {
+  chart_->removeAllSeries();
+  for (QAbstractAxis* axis : chart_->axes()) {
+    chart_->removeAxis(axis);
+    delete axis;
+  }
+  StyleChart(chart_, palette());
+  const SpectrumData& s = spectrum_;
+  const int bins = static_cast<int>(s.amplitude.size());
+  if (bins < 2 || s.frame_count <= 0) {
+    chart_->setTitle(tr("Spectrum: no take analysed yet"));
+    chart_view_->setMarkers({});
+    chart_view_->setBand(std::nullopt);
+    return;
+  }
+  // Show the search band with some context, but not the (uninteresting) high frequencies.
+  const int max_marked = std::max({s.chosen_periods, s.search_end_cycles,
+                                   s.alternative_periods.empty()
+                                       ? 0
+                                       : *std::max_element(s.alternative_periods.begin(),
+                                                           s.alternative_periods.end())});
+  const int last_bin = std::min(bins - 1, std::max(8, static_cast<int>(max_marked * 1.15) + 2));
+
+  auto* curve = new QLineSeries();
+  curve->setName(tr("amplitude A(k)"));
+  double max_amplitude = 0.0;
+  for (int k = 1; k <= last_bin; ++k) {
+    curve->append(k, AmplitudeAt(s, k));
+    max_amplitude = std::max(max_amplitude, AmplitudeAt(s, k));
+  }
+  curve->setPen(QPen(kCurveColor, 1.6));
+  chart_->addSeries(curve);
+
+  auto* alternatives = new QScatterSeries();
+  alternatives->setName(tr("alternative peaks (click to use)"));
+  alternatives->setMarkerSize(11);
+  alternatives->setColor(kAlternativeColor);
+  alternatives->setBorderColor(kAlternativeColor.darker(160));
+  for (int p : s.alternative_periods) {
+    if (p >= 1 && p <= last_bin) alternatives->append(p, AmplitudeAt(s, p));
+  }
+  chart_->addSeries(alternatives);
+
+  auto* chosen = new QScatterSeries();
+  chosen->setName(tr("chosen p"));
+  chosen->setMarkerSize(14);
+  chosen->setColor(kChosenColor);
+  chosen->setBorderColor(QColor(255, 255, 255));
+  if (s.chosen_periods >= 1 && s.chosen_periods <= last_bin) {
+    chosen->append(s.chosen_periods, AmplitudeAt(s, s.chosen_periods));
+  }
+  chart_->addSeries(chosen);
+
+  auto* x_axis = new QValueAxis();
+  x_axis->setRange(0.5, last_bin + 0.5);
+  x_axis->setLabelFormat("%d");
+  x_axis->setTickType(QValueAxis::TicksDynamic);
+  x_axis->setTickAnchor(0);
+  x_axis->setTickInterval(std::max(1.0, std::round(last_bin / 10.0)));
+  StyleAxis(x_axis, palette(), tr("cycles in the take (p)"));
+  chart_->addAxis(x_axis, Qt::AlignBottom);
+
+  // Top axis: the period length of a bin, at readable round values.
+  auto* period_axis = new QCategoryAxis();
+  period_axis->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+  period_axis->setRange(0.5, last_bin + 0.5);
+  constexpr double kPeriodsS[] = {60, 30, 20, 12, 8, 6, 5, 4, 3, 2.5, 2, 1.5, 1.2, 1, 0.8, 0.6, 0.5};
+  double last_x = -1e9;
+  for (double period_s : kPeriodsS) {
+    const double k = s.frame_count / (s.frame_rate_hz * period_s);
+    if (k < 0.5 || k > last_bin + 0.5) continue;
+    if (k - last_x < last_bin / 14.0) continue;  // keep labels apart
+    period_axis->append(QStringLiteral("%1 s").arg(period_s), k);
+    last_x = k;
+  }
+  StyleAxis(period_axis, palette(), tr("period"));
+  period_axis->setGridLineVisible(false);
+  chart_->addAxis(period_axis, Qt::AlignTop);
+
+  auto* y_axis = new QValueAxis();
+  y_axis->setRange(0.0, max_amplitude * 1.12 + 1e-12);
+  y_axis->setLabelFormat("%g");
+  y_axis->applyNiceNumbers();
+  StyleAxis(y_axis, palette(), tr("amplitude"));
+  chart_->addAxis(y_axis, Qt::AlignLeft);
+  for (QAbstractSeries* series : chart_->series()) {
+    series->attachAxis(x_axis);
+    series->attachAxis(y_axis);
+  }
+  curve->attachAxis(period_axis);
+
+  chart_->setTitle(tr("p = %1 periods, period %2 s")
+                       .arg(s.chosen_periods)
+                       .arg(s.PeriodSeconds(s.chosen_periods), 0, 'f', 2));
+  chart_view_->setBand(ChartBand{static_cast<double>(s.search_begin_cycles) - 0.5,
+                                 static_cast<double>(s.search_end_cycles) - 0.5,
+                                 QColor(120, 180, 230, 22)});
+  chart_view_->setMarkers({ChartMarker{static_cast<double>(s.chosen_periods), kChosenColor,
+                                       Qt::DashLine, 1.2, QString()}});
+}
+
+std::optional<QPointF> SpectrumPlot::peakPosition(int periods) const {
+  const bool drawn = periods == spectrum_.chosen_periods ||
+                     std::find(spectrum_.alternative_periods.begin(),
+                               spectrum_.alternative_periods.end(),
+                               periods) != spectrum_.alternative_periods.end();
+  if (!drawn || chart_->series().isEmpty()) return std::nullopt;
+  return chart_view_->valueToViewport(QPointF(periods, AmplitudeAt(spectrum_, periods)));
+}
+
+std::optional<int> SpectrumPlot::peakAt(QPointF viewport_pos, double tolerance_px) const {
+  std::optional<int> best;
+  double best_distance = tolerance_px;
+  std::vector<int> candidates = spectrum_.alternative_periods;
+  candidates.push_back(spectrum_.chosen_periods);
+  for (int p : candidates) {
+    const std::optional<QPointF> pos = peakPosition(p);
+    if (!pos) continue;
+    const double distance = std::hypot(pos->x() - viewport_pos.x(), pos->y() - viewport_pos.y());
+    if (distance <= best_distance) {
+      best_distance = distance;
+      best = p;
+    }
+  }
+  return best;
+}
+
+void SpectrumPlot::onPressed(QPointF viewport_pos, Qt::MouseButton button) {
+  if (button != Qt::LeftButton) return;
+  if (const std::optional<int> p = peakAt(viewport_pos)) emit periodsPicked(*p);
+}
+
+}  // namespace choros::ui
