@@ -78,6 +78,21 @@ PathTree BuildPathTree(const MotionGraph& graph, int target) {
   return tree;
 }
 
+// reach[r][v]: some walk of exactly r edges leads from v to `target` (r = 0..steps).
+std::vector<std::vector<char>> ExactReach(const MotionGraph& graph, int target, int steps) {
+  std::vector<char> at_target(static_cast<size_t>(graph.node_count), 0);
+  at_target[static_cast<size_t>(target)] = 1;
+  std::vector<std::vector<char>> reach{at_target};
+  reach.resize(static_cast<size_t>(std::max(steps, 0)) + 1,
+               std::vector<char>(static_cast<size_t>(graph.node_count), 0));
+  for (int r = 1; r <= steps; ++r) {
+    for (const GraphEdge& e : graph.edges) {
+      if (reach[r - 1][e.to]) reach[r][e.from] = 1;
+    }
+  }
+  return reach;
+}
+
 std::string Range(int n) { return "patterns are 0-" + std::to_string(n - 1); }
 
 Status CheckPattern(const MotionGraph& graph, int pattern, const std::string& what) {
@@ -159,9 +174,43 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
   };
 
   std::vector<PathTree> pin_trees;
-  for (const WalkPin& pin : pins) pin_trees.push_back(BuildPathTree(graph, pin.pattern));
-  std::optional<PathTree> end_tree;
-  if (settings.end_pattern) end_tree = BuildPathTree(graph, *settings.end_pattern);
+  std::vector<std::vector<std::vector<char>>> pin_reach;
+  for (size_t i = 0; i < pins.size(); ++i) {
+    const int from_position = i == 0 ? 0 : pins[i - 1].position;
+    const int from_pattern = i == 0 ? *start : pins[i - 1].pattern;
+    pin_trees.push_back(BuildPathTree(graph, pins[i].pattern));
+    pin_reach.push_back(ExactReach(graph, pins[i].pattern, pins[i].position - from_position));
+    if (!pin_reach.back().back()[from_pattern]) {
+      return MakeError("pattern " + std::to_string(pins[i].pattern) + " cannot be at walk position " +
+                       std::to_string(pins[i].position) + " after pattern " +
+                       std::to_string(from_pattern) + " at position " + std::to_string(from_position));
+    }
+  }
+  // End pin: can[R][v] = a walk whose entry v starts with R frames left can end with the last
+  // pattern (natural pattern lengths). Beyond the horizon the graph is assumed flexible enough.
+  const bool end_pinned = settings.end_pattern.has_value();
+  int horizon = 0;
+  std::vector<std::vector<char>> can;
+  if (end_pinned) {
+    int longest = 1;
+    for (int u = 0; u < n; ++u) longest = std::max(longest, patterns.FramesOf(u));
+    horizon = static_cast<int>(std::min<long long>(output_frames, 4LL * longest * n + longest));
+    can.assign(static_cast<size_t>(horizon) + 1, std::vector<char>(static_cast<size_t>(n), 0));
+    const int t = *settings.end_pattern;
+    for (int r = 1; r <= horizon; ++r) {
+      for (int v = 0; v < n; ++v) {
+        const int len = patterns.FramesOf(v);
+        bool ok = v == t && len >= r;
+        if (!ok && len < r) {
+          for (int e : graph.out[v]) ok = ok || can[r - len][graph.edges[e].to];
+        }
+        can[r][v] = ok ? 1 : 0;
+      }
+    }
+  }
+  auto end_allows = [&](long long frames_left, int v) {
+    return !end_pinned || frames_left > horizon || can[frames_left][v];
+  };
 
   Walk walk;
   walk.visits.assign(n, 0);
@@ -169,32 +218,13 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
   int c = *start;
   walk.patterns.push_back(c);
   walk.visits[c] = 1;
+  if (end_pinned && !end_allows(output_frames, c)) {
+    return MakeError("the last pattern " + std::to_string(*settings.end_pattern) +
+                     " cannot end a dance of " + std::to_string(output_frames) +
+                     " frames that starts with pattern " + std::to_string(c));
+  }
   long long covered = length_of(0, c);
   size_t next_pin = 0;
-  if (!pins.empty() && pin_trees[0].hops[c] > pins[0].position) {
-    return MakeError("pattern " + std::to_string(pins[0].pattern) + " cannot be reached by walk position " +
-                     std::to_string(pins[0].position) + " from pattern " + std::to_string(c));
-  }
-  // Frames the walk needs, from entry `entry` at node v (not yet counted), to start the end pattern.
-  auto frames_before_end = [&](size_t entry, int v) -> long long {
-    long long frames = 0;
-    int w = v;
-    bool first = true;
-    while (first || w != end_tree->target) {
-      if (w < 0) return std::numeric_limits<long long>::max() / 4;
-      frames += length_of(entry++, w);
-      w = (first && w == end_tree->target) ? end_tree->cycle_next : end_tree->next[w];
-      first = false;
-      if (frames > output_frames) break;
-    }
-    return frames;
-  };
-  // Taking v as entry `entry` keeps the end pattern reachable as the last entry.
-  auto end_feasible = [&](size_t entry, int v) {
-    if (v == end_tree->target && covered + length_of(entry, v) >= output_frames) return true;
-    return covered + frames_before_end(entry, v) < output_frames;
-  };
-
   std::vector<int> tied;
   while (covered < output_frames) {
     if (walk.patterns.size() % 1024 == 0) {
@@ -207,15 +237,17 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
                        " has no outgoing edge; the motion graph is not strongly connected");
     }
     int chosen = -1;
-    const PathTree* pin_tree = next_pin < pins.size() ? &pin_trees[next_pin] : nullptr;
-    const int remaining = pin_tree ? pins[next_pin].position - static_cast<int>(entry) + 1 : 0;
-    if (pin_tree && pin_tree->hops[c] >= remaining) chosen = pin_tree->next[c];  // tight: follow
+    const bool pinned = next_pin < pins.size();
+    const int remaining = pinned ? pins[next_pin].position - static_cast<int>(entry) + 1 : 0;
+    // Tight: the pin is exactly as many hops away as steps remain; follow the cheapest such path.
+    if (pinned && pin_trees[next_pin].hops[c] >= remaining) chosen = pin_trees[next_pin].next[c];
     if (chosen < 0) {
       double best = -1.0;
       tied.clear();
       for (int e : graph.out[c]) {
         const int q = graph.edges[e].to;
-        if (pin_tree && pin_tree->hops[q] > remaining - 1) continue;
+        if (pinned && !pin_reach[next_pin][remaining - 1][q]) continue;
+        if (!pinned && !end_allows(output_frames - covered, q)) continue;
         const double score = SnakeScore(graph.out_degree(q), walk.visits[q], walk.failures[q]);
         if (score > best * (1.0 + 1e-12)) {
           best = score;
@@ -231,24 +263,20 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
         // out[c] is sorted by (cost, target): the first tied edge is the cheapest.
         chosen = graph.edges[tied.front()].to;
       }
-      if (!pin_tree && end_tree && !end_feasible(entry, chosen)) {
-        chosen = c == end_tree->target ? end_tree->cycle_next : end_tree->next[c];
-        if (chosen < 0) return MakeError("the last pattern cannot be reached from pattern " + std::to_string(c));
-      }
     }
     if (walk.visits[chosen] > 0) ++walk.failures[c];
     ++walk.visits[chosen];
     c = chosen;
     walk.patterns.push_back(c);
     covered += length_of(entry, c);
-    if (pin_tree && static_cast<int>(entry) == pins[next_pin].position) ++next_pin;
+    if (pinned && static_cast<int>(entry) == pins[next_pin].position) ++next_pin;
   }
   if (next_pin < pins.size()) {
     return MakeError("the output ends before walk position " + std::to_string(pins[next_pin].position) +
                      " (pinned to pattern " + std::to_string(pins[next_pin].pattern) + ")");
   }
-  if (end_tree && walk.patterns.back() != end_tree->target) {
-    return MakeError("the last pattern " + std::to_string(end_tree->target) + " cannot end a dance of " +
+  if (end_pinned && walk.patterns.back() != *settings.end_pattern) {
+    return MakeError("the last pattern " + std::to_string(*settings.end_pattern) + " cannot end a dance of " +
                      std::to_string(output_frames) + " frames here; try another length or start");
   }
   task.Report(1.0);

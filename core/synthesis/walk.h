@@ -34,7 +34,8 @@ struct WalkSettings {
   // position: it never moves further (in hops) from the pin than the steps left, and once the hops
   // left equal the steps left it follows the cheapest (in W) of the shortest-hop paths.
   std::vector<WalkPin> pins;
-  // The last walk entry, reached along the cheapest path in W once the frames run out.
+  // The last walk entry: near the end the snake only takes patterns from which the remaining frames
+  // can be filled by a walk ending with it (exact for natural pattern lengths).
   std::optional<int> end_pattern;
   [[nodiscard]] Status Validate() const;
 };

@@ -1,0 +1,57 @@
+// Small hand-made clips and graphs for the synthesis tests.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "core/graph/motion_graph.h"
+#include "core/graph/pattern.h"
+#include "core/motion/clip.h"
+
+namespace choros::testing {
+
+// Root (Xpos Ypos Zpos Yrot Xrot Zrot, Y up) -> arm (Zrot Xrot Yrot) -> End Site, all zero.
+inline Clip TinyClip(int frames, double frame_rate_hz = 30.0) {
+  Clip clip;
+  Joint root{"root", -1, {0, 0, 0},
+             {Channel::kXposition, Channel::kYposition, Channel::kZposition, Channel::kYrotation,
+              Channel::kXrotation, Channel::kZrotation}, 0, false};
+  Joint arm{"arm", 0, {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation}, 0, false};
+  Joint tip{"arm_end", 1, {1, 0, 0}, {}, 0, true};
+  clip.skeleton.joints = {root, arm, tip};
+  clip.skeleton.AssignChannelColumns();
+  clip.values = Eigen::MatrixXd::Zero(frames, 9);
+  clip.frame_rate_hz = frame_rate_hz;
+  return clip;
+}
+
+// A graph with exactly the given edges (costs as given); out lists sorted by (cost, target).
+inline MotionGraph MakeGraph(int n, const std::vector<GraphEdge>& edges) {
+  MotionGraph g;
+  g.node_count = n;
+  g.costs = Eigen::MatrixXd::Constant(n, n, 100.0);
+  g.excluded = std::vector<bool>(static_cast<size_t>(std::max(n, 1)), false);
+  g.excluded.resize(static_cast<size_t>(n));
+  g.edges = edges;
+  g.out.assign(n, {});
+  for (size_t e = 0; e < edges.size(); ++e) {
+    g.costs(edges[e].from, edges[e].to) = edges[e].cost;
+    g.out[edges[e].from].push_back(static_cast<int>(e));
+  }
+  for (auto& list : g.out) {
+    std::sort(list.begin(), list.end(), [&](int a, int b) {
+      return std::make_pair(edges[a].cost, edges[a].to) < std::make_pair(edges[b].cost, edges[b].to);
+    });
+  }
+  g.strongly_connected = true;
+  return g;
+}
+
+// `count` patterns of `frames` frames each, consecutive in one take.
+inline PatternSet EqualPatterns(int count, int frames) {
+  std::vector<int> boundaries;
+  for (int k = 0; k <= count; ++k) boundaries.push_back(k * frames);
+  return BuildPatternSet({TinyClip(count * frames)}, {boundaries}).value();
+}
+
+}  // namespace choros::testing

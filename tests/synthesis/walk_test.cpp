@@ -1,0 +1,178 @@
+#include "core/synthesis/walk.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "tests/synthesis/test_util.h"
+
+namespace choros {
+namespace {
+
+using testing::EqualPatterns;
+using testing::MakeGraph;
+
+Eigen::MatrixXd RandomCosts(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  Eigen::MatrixXd costs(n, n);
+  for (int u = 0; u < n; ++u) {
+    for (int v = 0; v < n; ++v) costs(u, v) = uniform(rng);
+  }
+  return costs;
+}
+
+}  // namespace
+
+TEST(SnakeScore, MatchesThePaperFormula) {
+  EXPECT_DOUBLE_EQ(SnakeScore(3, 0, 0), 3.0);                // unvisited: deg / 1
+  EXPECT_DOUBLE_EQ(SnakeScore(3, 1, 0), 3.0 / (3.0 + 1.0));  // D_v = deg, D_f = 1
+  EXPECT_DOUBLE_EQ(SnakeScore(3, 2, 1), 3.0 / (6.0 + 4.0));  // D_v = 2 deg, D_f = 2 * 2
+  EXPECT_DOUBLE_EQ(SnakeScore(1, 1, 3), 1.0 / (2.0 + 8.0));
+  EXPECT_LT(SnakeScore(1, 1, 0), 1.0);  // any visited node scores below every unvisited one
+}
+
+TEST(SnakeWalk, FollowsHandComputedScores) {
+  // deg: 0 -> 2, 1 -> 2, 2 -> 1.
+  const MotionGraph g = MakeGraph(3, {{0, 1, 1.0}, {0, 2, 2.0}, {1, 0, 1.0}, {1, 2, 0.5}, {2, 0, 1.0}});
+  const PatternSet patterns = EqualPatterns(3, 10);
+  WalkSettings settings;
+  settings.start_pattern = 0;
+  Result<Walk> walk = SnakeWalk(g, patterns, settings, 60, {}, {});
+  ASSERT_TRUE(walk.ok()) << walk.error().message;
+  // 0 (M0=1) -> 1 (unvisited 2 beats unvisited 1) -> 2 (unvisited 1 beats visited 2/3)
+  // -> 0 (only edge, visited: F2=1) -> 1 (2/(2+1) beats 1/(1*2+2)) ; F0=1
+  // -> tie 2/(2*2+2*2) = 1/(1*2+1*2) = 0.25 between 0 and 2: cheaper W(1,2) wins; F1=1.
+  EXPECT_EQ(walk->patterns, (std::vector<int>{0, 1, 2, 0, 1, 2}));
+  EXPECT_EQ(walk->visits, (std::vector<int>{2, 2, 2}));
+  EXPECT_EQ(walk->failures, (std::vector<int>{1, 1, 1}));
+}
+
+TEST(SnakeWalk, CoversCompleteGraphInPMinusOneSteps) {
+  const int n = 9;
+  std::vector<GraphEdge> edges;
+  std::mt19937 rng(5);
+  for (int u = 0; u < n; ++u) {
+    for (int v = 0; v < n; ++v) edges.push_back({u, v, std::uniform_real_distribution<double>(0, 1)(rng)});
+  }
+  const MotionGraph g = MakeGraph(n, edges);
+  const PatternSet patterns = EqualPatterns(n, 4);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    WalkSettings settings;
+    settings.seed = seed;
+    Result<Walk> walk = SnakeWalk(g, patterns, settings, n * 4, {}, {});
+    ASSERT_TRUE(walk.ok());
+    ASSERT_EQ(walk->patterns.size(), static_cast<size_t>(n));
+    EXPECT_EQ(std::set<int>(walk->patterns.begin(), walk->patterns.end()).size(), static_cast<size_t>(n));
+  }
+}
+
+TEST(SnakeWalk, NeverStuckOnStronglyConnectedGraphs) {
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    GraphSettings graph_settings;
+    graph_settings.max_degree = 2 + static_cast<int>(seed % 4);
+    Result<MotionGraph> g = BuildMotionGraphFromCosts(RandomCosts(20, seed), graph_settings, {}, {});
+    ASSERT_TRUE(g.ok());
+    const PatternSet patterns = EqualPatterns(20, 3);
+    WalkSettings settings;
+    settings.seed = seed;
+    settings.tie_break = seed % 2 ? TieBreak::kCheapest : TieBreak::kSeededRandom;
+    Result<Walk> walk = SnakeWalk(*g, patterns, settings, 3 * 5000, {}, {});
+    ASSERT_TRUE(walk.ok());
+    ASSERT_EQ(walk->patterns.size(), 5000u);
+    for (size_t i = 1; i < walk->patterns.size(); ++i) {
+      ASSERT_TRUE(g->HasEdge(walk->patterns[i - 1], walk->patterns[i]));
+    }
+    EXPECT_EQ(std::set<int>(walk->patterns.begin(), walk->patterns.end()).size(), 20u);
+  }
+}
+
+TEST(SnakeWalk, SeededStartIsDeterministic) {
+  Result<MotionGraph> g = BuildMotionGraphFromCosts(RandomCosts(12, 2), {}, {}, {});
+  const PatternSet patterns = EqualPatterns(12, 5);
+  WalkSettings settings;
+  settings.seed = 42;
+  Result<Walk> a = SnakeWalk(*g, patterns, settings, 500, {}, {});
+  Result<Walk> b = SnakeWalk(*g, patterns, settings, 500, {}, {});
+  ASSERT_TRUE(a.ok());
+  EXPECT_EQ(a->patterns, b->patterns);
+  std::set<int> starts;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    settings.seed = seed;
+    starts.insert(SnakeWalk(*g, patterns, settings, 5, {}, {})->patterns.front());
+  }
+  EXPECT_GT(starts.size(), 3u);
+}
+
+TEST(SnakeWalk, EntryFramesSetTheWalkLength) {
+  Result<MotionGraph> g = BuildMotionGraphFromCosts(RandomCosts(5, 2), {}, {}, {});
+  const PatternSet patterns = EqualPatterns(5, 10);
+  Result<Walk> walk = SnakeWalk(*g, patterns, {}, 100, std::vector<int>(20, 5), {});
+  ASSERT_TRUE(walk.ok());
+  EXPECT_EQ(walk->patterns.size(), 20u);
+}
+
+TEST(SnakeWalk, ReachesPinsAtTheirPositions) {
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    GraphSettings graph_settings;
+    graph_settings.max_degree = 3;
+    Result<MotionGraph> g = BuildMotionGraphFromCosts(RandomCosts(15, seed), graph_settings, {}, {});
+    ASSERT_TRUE(g.ok());
+    const PatternSet patterns = EqualPatterns(15, 10);
+    WalkSettings settings;
+    settings.start_pattern = 3;
+    settings.pins = {{45, 7}, {8, 11}, {30, 11}};
+    settings.end_pattern = 5;
+    Result<Walk> walk = SnakeWalk(*g, patterns, settings, 600, {}, {});
+    ASSERT_TRUE(walk.ok()) << walk.error().message;
+    EXPECT_EQ(walk->patterns[0], 3);
+    EXPECT_EQ(walk->patterns[8], 11);
+    EXPECT_EQ(walk->patterns[30], 11);
+    EXPECT_EQ(walk->patterns[45], 7);
+    EXPECT_EQ(walk->patterns.back(), 5);
+    for (size_t i = 1; i < walk->patterns.size(); ++i) {
+      ASSERT_TRUE(g->HasEdge(walk->patterns[i - 1], walk->patterns[i]));
+    }
+  }
+}
+
+TEST(SnakeWalk, RejectsUnknownOrExcludedPatterns) {
+  MotionGraph g = MakeGraph(3, {{0, 1, 1.0}, {1, 2, 1.0}, {2, 0, 1.0}});
+  const PatternSet patterns = EqualPatterns(3, 10);
+  WalkSettings settings;
+  settings.start_pattern = 7;
+  EXPECT_EQ(SnakeWalk(g, patterns, settings, 50, {}, {}).error().message,
+            "start pattern 7 does not exist (patterns are 0-2)");
+  g.excluded[1] = true;
+  settings.start_pattern = 1;
+  EXPECT_EQ(SnakeWalk(g, patterns, settings, 50, {}, {}).error().message, "start pattern 1 is excluded");
+  settings.start_pattern.reset();
+  settings.end_pattern = -1;
+  EXPECT_EQ(SnakeWalk(g, patterns, settings, 50, {}, {}).error().message,
+            "last pattern -1 does not exist (patterns are 0-2)");
+  EXPECT_EQ(SnakeWalk(g, patterns, {}, 0, {}, {}).error().message, "the output must have at least 1 frame");
+}
+
+TEST(SnakeWalk, RejectsUnreachablePins) {
+  const MotionGraph g = MakeGraph(3, {{0, 1, 1.0}, {1, 2, 1.0}, {2, 0, 1.0}});  // a 3-cycle
+  WalkSettings settings;
+  settings.start_pattern = 0;
+  settings.pins = {{4, 0}};
+  EXPECT_EQ(SnakeWalk(g, EqualPatterns(3, 10), settings, 100, {}, {}).error().message,
+            "pattern 0 cannot be at walk position 4 after pattern 0 at position 0");
+  settings.pins = {{6, 0}};
+  Result<Walk> walk = SnakeWalk(g, EqualPatterns(3, 10), settings, 100, {}, {});
+  ASSERT_TRUE(walk.ok());
+  EXPECT_EQ(walk->patterns[6], 0);
+}
+
+TEST(SnakeWalk, ReportsDeadEnds) {
+  const MotionGraph g = MakeGraph(3, {{0, 1, 1.0}, {1, 2, 1.0}});
+  WalkSettings settings;
+  settings.start_pattern = 0;
+  EXPECT_EQ(SnakeWalk(g, EqualPatterns(3, 10), settings, 100, {}, {}).error().message,
+            "pattern 2 has no outgoing edge; the motion graph is not strongly connected");
+}
+
+}  // namespace choros
