@@ -1,0 +1,191 @@
+#include "ui/views/inspector.h"
+
+#include <gtest/gtest.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGroupBox>
+#include <QLineEdit>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTest>
+#include <QToolButton>
+
+#include "tests/ui/views_test_util.h"
+
+namespace choros::ui {
+namespace {
+
+class InspectorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ApplyDarkTheme(&inspector_);
+    inspector_.resize(330, 980);
+    inspector_.setFrameRate(30.0);
+    inspector_.setPatternCount(9);
+    inspector_.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&inspector_));
+  }
+  template <typename W>
+  W* Find(const char* name) {
+    W* widget = inspector_.findChild<W*>(name);
+    EXPECT_NE(widget, nullptr) << name;
+    return widget;
+  }
+  // The last settingsChanged of the spy.
+  static PipelineParameters Last(const QSignalSpy& spy) {
+    return spy.last().at(0).value<PipelineParameters>();
+  }
+  static ParameterGroup LastGroup(const QSignalSpy& spy) {
+    return spy.last().at(1).value<ParameterGroup>();
+  }
+  Inspector inspector_;
+};
+
+TEST_F(InspectorTest, ShowsTheDocumentedDefaults) {
+  EXPECT_EQ(inspector_.parameters(), PipelineParameters());
+  EXPECT_TRUE(PipelineParameters().Validate().ok());
+  EXPECT_EQ(Find<QSpinBox>("segmentation.periods_override")->text(), "Auto");
+  EXPECT_EQ(Find<QSpinBox>("segmentation.tolerance")->value(), 20);
+  EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("segmentation.min_period_s")->value(), 0.8);
+  EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("segmentation.max_period_s")->value(), 12.0);
+  EXPECT_EQ(Find<QSpinBox>("graph.max_degree")->value(), 10);
+  EXPECT_EQ(Find<QSpinBox>("graph.min_out_degree")->value(), 1);
+  EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.root_cutoff_hz")->value(), 3.0);
+  EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.joint_cutoff_hz")->value(), 6.0);
+  EXPECT_TRUE(Find<QDoubleSpinBox>("stitching.joint_cutoff_hz")->toolTip().contains("Default: 6.00 Hz"));
+  EXPECT_EQ(Find<QComboBox>("walk.start_pattern")->count(), 1 + 9);
+  SaveScreenshot(&inspector_, "inspector");
+}
+
+TEST_F(InspectorTest, EachEditEmitsTheNewValueAndItsGroup) {
+  QSignalSpy changed(&inspector_, &Inspector::settingsChanged);
+  Find<QSpinBox>("graph.max_degree")->setValue(6);
+  ASSERT_EQ(changed.count(), 1);
+  EXPECT_EQ(Last(changed).graph.max_degree, 6);
+  EXPECT_EQ(LastGroup(changed), ParameterGroup::kGraph);
+
+  Find<QSpinBox>("segmentation.tolerance")->setValue(30);
+  ASSERT_EQ(changed.count(), 2);
+  EXPECT_DOUBLE_EQ(Last(changed).segmentation.period_tolerance_fraction, 0.3);
+  EXPECT_EQ(LastGroup(changed), ParameterGroup::kSegmentation);
+
+  Find<QDoubleSpinBox>("stitching.joint_cutoff_hz")->setValue(4.5);
+  EXPECT_DOUBLE_EQ(Last(changed).stitching.joint_cutoff_hz, 4.5);
+  EXPECT_EQ(LastGroup(changed), ParameterGroup::kStitching);
+
+  Find<QComboBox>("walk.tie_break")->setCurrentIndex(1);
+  EXPECT_EQ(Last(changed).walk.tie_break, WalkTieBreak::kSeededRandom);
+  Find<QComboBox>("walk.start_pattern")->setCurrentIndex(4);
+  EXPECT_EQ(Last(changed).walk.start_pattern, 3);
+  EXPECT_EQ(LastGroup(changed), ParameterGroup::kWalk);
+
+  Find<QCheckBox>("graph.heading_invariant")->setChecked(true);
+  EXPECT_TRUE(Last(changed).graph.heading_invariant);
+  EXPECT_EQ(changed.count(), 6);
+  EXPECT_EQ(inspector_.parameters(), Last(changed));
+  EXPECT_TRUE(inspector_.parameters().Validate().ok());
+}
+
+TEST_F(InspectorTest, TypingAValueEmitsOnceOnEnter) {
+  QSignalSpy changed(&inspector_, &Inspector::settingsChanged);
+  QSpinBox* seed = Find<QSpinBox>("walk.seed");
+  seed->setFocus();
+  seed->selectAll();
+  QTest::keyClicks(seed, "1234");
+  EXPECT_EQ(changed.count(), 0);  // no re-run per keystroke
+  QTest::keyClick(seed, Qt::Key_Return);
+  ASSERT_EQ(changed.count(), 1);
+  EXPECT_EQ(Last(changed).walk.seed, 1234u);
+}
+
+TEST_F(InspectorTest, PeriodCountAndPeriodLengthExcludeEachOther) {
+  QSignalSpy changed(&inspector_, &Inspector::settingsChanged);
+  Find<QDoubleSpinBox>("segmentation.period_override_s")->setValue(2.5);
+  EXPECT_DOUBLE_EQ(Last(changed).segmentation.period_override_s, 2.5);
+  Find<QSpinBox>("segmentation.periods_override")->setValue(12);
+  EXPECT_EQ(Last(changed).segmentation.periods_override, 12);
+  EXPECT_DOUBLE_EQ(Last(changed).segmentation.period_override_s, 0.0);
+  EXPECT_EQ(Find<QDoubleSpinBox>("segmentation.period_override_s")->text(), "Auto");
+  // p = 1 is skipped: one period cannot be segmented.
+  inspector_.setParameters(PipelineParameters());
+  Find<QSpinBox>("segmentation.periods_override")->stepUp();
+  EXPECT_EQ(Last(changed).segmentation.periods_override, 2);
+}
+
+TEST_F(InspectorTest, OutputLengthConvertsBetweenFramesAndSeconds) {
+  QSignalSpy changed(&inspector_, &Inspector::settingsChanged);
+  Find<QSpinBox>("output.length_frames")->setValue(900);
+  ASSERT_GE(changed.count(), 1);
+  EXPECT_DOUBLE_EQ(Last(changed).output.length_s, 30.0);
+  EXPECT_EQ(LastGroup(changed), ParameterGroup::kOutput);
+  Find<QDoubleSpinBox>("output.length_s")->setValue(10.0);
+  EXPECT_EQ(Find<QSpinBox>("output.length_frames")->value(), 300);
+}
+
+TEST_F(InspectorTest, ResetRestoresOneGroupOnly) {
+  PipelineParameters edited;
+  edited.graph.max_degree = 4;
+  edited.stitching.joint_cutoff_hz = 2.0;
+  inspector_.setParameters(edited);
+  QSignalSpy changed(&inspector_, &Inspector::settingsChanged);
+  EXPECT_EQ(changed.count(), 0);  // setParameters is not an edit
+  EXPECT_EQ(Find<QSpinBox>("graph.max_degree")->value(), 4);
+  auto* reset = inspector_.group(ParameterGroup::kGraph)->findChild<QToolButton*>();
+  ASSERT_NE(reset, nullptr);
+  reset->click();
+  ASSERT_EQ(changed.count(), 1);
+  EXPECT_EQ(LastGroup(changed), ParameterGroup::kGraph);
+  EXPECT_EQ(Last(changed).graph.max_degree, 10);
+  EXPECT_DOUBLE_EQ(Last(changed).stitching.joint_cutoff_hz, 2.0);
+  reset->click();  // already at defaults: nothing to re-run
+  EXPECT_EQ(changed.count(), 1);
+}
+
+TEST_F(InspectorTest, BeatSyncFieldsNeedMusic) {
+  QSignalSpy changed(&inspector_, &Inspector::settingsChanged);
+  EXPECT_FALSE(Find<QComboBox>("beat_sync.beats_per_pattern")->isEnabled());
+  QLineEdit* music = Find<QLineEdit>("beat_sync.music_path");
+  music->setText("/music/syrtos.wav");
+  emit music->editingFinished();
+  ASSERT_EQ(changed.count(), 1);
+  EXPECT_EQ(Last(changed).beat_sync.music_path, "/music/syrtos.wav");
+  EXPECT_EQ(LastGroup(changed), ParameterGroup::kBeatSync);
+  QComboBox* beats = Find<QComboBox>("beat_sync.beats_per_pattern");
+  EXPECT_TRUE(beats->isEnabled());
+  beats->setCurrentIndex(beats->findData(4));
+  EXPECT_EQ(Last(changed).beat_sync.beats_per_pattern, 4);
+}
+
+TEST(PipelineParameters, ValidateNamesTheBadField) {
+  PipelineParameters p;
+  p.graph.min_out_degree = 11;
+  ASSERT_FALSE(p.Validate().ok());
+  EXPECT_EQ(p.Validate().error().message, "k_min must lie between 1 and the maximum degree D.");
+  p = {};
+  p.segmentation.min_period_s = 20.0;
+  EXPECT_FALSE(p.Validate().ok());
+  p = {};
+  p.beat_sync.beats_per_pattern = 5;
+  EXPECT_FALSE(p.Validate().ok());
+  p = {};
+  p.stitching.root_cutoff_hz = 0.0;
+  EXPECT_FALSE(p.Validate().ok());
+}
+
+TEST(PipelineParameters, FirstChangedGroupFollowsPipelineOrder) {
+  PipelineParameters a;
+  PipelineParameters b;
+  EXPECT_FALSE(FirstChangedGroup(a, b).has_value());
+  b.stitching.in_place = true;
+  EXPECT_EQ(FirstChangedGroup(a, b), ParameterGroup::kStitching);
+  b.graph.max_degree = 3;
+  EXPECT_EQ(FirstChangedGroup(a, b), ParameterGroup::kGraph);
+  EXPECT_EQ(a.output.LengthFrames(30.0), 0);  // auto
+  a.output.length_s = 2.0;
+  EXPECT_EQ(a.output.LengthFrames(29.97), 60);
+}
+
+}  // namespace
+}  // namespace choros::ui

@@ -1,0 +1,102 @@
+// Inspector: every pipeline parameter in group boxes (segmentation, motion graph, walk,
+// stitching, output, beat sync) with units, defaults in the tooltips and a reset-to-defaults
+// button per group. Edits take effect at once: each one emits settingsChanged with the whole
+// parameter struct and the group that changed, so the document re-runs only the stages affected.
+// setParameters() (undo, project load) updates the widgets without emitting.
+//
+// Widgets carry object names "<group>.<field>" (e.g. "graph.max_degree") for tests and styling.
+#pragma once
+
+#include <QScrollArea>
+#include <vector>
+
+#include "ui/models/pipeline_parameters.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QGroupBox;
+class QLineEdit;
+class QSpinBox;
+class QVBoxLayout;
+
+namespace choros::ui {
+
+class Inspector : public QScrollArea {
+  Q_OBJECT
+
+ public:
+  explicit Inspector(QWidget* parent = nullptr);
+
+  void setParameters(const PipelineParameters& parameters);
+  [[nodiscard]] const PipelineParameters& parameters() const { return parameters_; }
+  // Frame rate of the takes: converts the output length between seconds and frames and bounds the
+  // cutoffs by the Nyquist frequency.
+  void setFrameRate(double frame_rate_hz);
+  // Pattern ids the walk may start at (the start-pattern picker).
+  void setPatternCount(int pattern_count);
+  void setBeatSyncAvailable(bool available);
+  [[nodiscard]] QGroupBox* group(ParameterGroup group) const;
+
+  [[nodiscard]] QSize sizeHint() const override { return {300, 720}; }
+
+ public slots:
+  void resetGroup(choros::ui::ParameterGroup group);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ signals:
+  void settingsChanged(const choros::ui::PipelineParameters& parameters,
+                       choros::ui::ParameterGroup changed_group);
+
+ private:
+  QGroupBox* addGroup(ParameterGroup group, const QString& title, const QString& tooltip);
+  void buildSegmentation();
+  void buildGraph();
+  void buildWalk();
+  void buildStitching();
+  void buildOutput();
+  void buildBeatSync();
+  void writeWidgets();
+  [[nodiscard]] PipelineParameters readWidgets() const;
+  void onEdited();
+  void browseMusic();
+
+  PipelineParameters parameters_;
+  double frame_rate_hz_ = 30.0;
+  bool writing_ = false;  // widgets being set from parameters_: edits are not user edits
+  QVBoxLayout* layout_ = nullptr;
+  std::vector<QGroupBox*> groups_;  // indexed by ParameterGroup
+
+  QSpinBox* periods_override_ = nullptr;
+  QDoubleSpinBox* period_override_s_ = nullptr;
+  QSpinBox* tolerance_percent_ = nullptr;
+  QComboBox* distance_ = nullptr;
+  QCheckBox* free_start_ = nullptr;
+  QDoubleSpinBox* min_period_s_ = nullptr;
+  QDoubleSpinBox* max_period_s_ = nullptr;
+
+  QSpinBox* max_degree_ = nullptr;
+  QSpinBox* min_out_degree_ = nullptr;
+  QCheckBox* heading_invariant_ = nullptr;
+
+  QSpinBox* seed_ = nullptr;
+  QComboBox* start_pattern_ = nullptr;
+  QComboBox* tie_break_ = nullptr;
+
+  QDoubleSpinBox* root_cutoff_hz_ = nullptr;
+  QDoubleSpinBox* joint_cutoff_hz_ = nullptr;
+  QCheckBox* in_place_ = nullptr;
+
+  QDoubleSpinBox* length_s_ = nullptr;
+  QSpinBox* length_frames_ = nullptr;
+
+  QLineEdit* music_path_ = nullptr;
+  QDoubleSpinBox* bpm_override_ = nullptr;
+  QComboBox* beats_per_pattern_ = nullptr;
+  QCheckBox* beat_locked_ = nullptr;
+  QSpinBox* downbeat_beat_ = nullptr;
+};
+
+}  // namespace choros::ui
