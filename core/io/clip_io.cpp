@@ -1,8 +1,12 @@
 #include "core/io/clip_io.h"
 
+#include <algorithm>
+
 #include "core/base/file_util.h"
 #include "core/io/bvh_reader.h"
 #include "core/io/bvh_writer.h"
+#include "core/io/assimp_reader.h"
+#include "core/io/gltf_writer.h"
 
 namespace choros {
 namespace {
@@ -24,8 +28,12 @@ Error UnsupportedFormat(const std::string& path, const std::string& verb,
 
 }  // namespace
 
-std::vector<std::string> LoadableExtensions() { return {"bvh"}; }
-std::vector<std::string> SavableExtensions() { return {"bvh"}; }
+std::vector<std::string> LoadableExtensions() {
+  std::vector<std::string> extensions = {"bvh"};
+  for (const std::string& e : AssimpLoadableExtensions()) extensions.push_back(e);
+  return extensions;
+}
+std::vector<std::string> SavableExtensions() { return {"bvh", "gltf", "glb"}; }
 
 Result<LoadedClip> LoadClipWithWarnings(const std::string& path, const LoadOptions& options) {
   const std::string ext = FileExtension(path);
@@ -36,6 +44,15 @@ Result<LoadedClip> LoadClipWithWarnings(const std::string& path, const LoadOptio
                                options.animation + "' can be selected");
     }
     Result<BvhReadResult> read = ReadBvhFile(path, options.task);
+    if (!read.ok()) return read.error();
+    return LoadedClip{std::move(read->clip), std::move(read->warnings)};
+  }
+  const std::vector<std::string> assimp = AssimpLoadableExtensions();
+  if (std::find(assimp.begin(), assimp.end(), ext) != assimp.end()) {
+    AssimpReadOptions assimp_options;
+    assimp_options.animation = options.animation;
+    assimp_options.task = options.task;
+    Result<AssimpReadResult> read = ReadAssimpFile(path, assimp_options);
     if (!read.ok()) return read.error();
     return LoadedClip{std::move(read->clip), std::move(read->warnings)};
   }
@@ -55,6 +72,12 @@ Status SaveClip(const std::string& path, const Clip& clip, const SaveOptions& op
     bvh.decimals = options.bvh_decimals;
     bvh.scale = options.scale;
     return WriteBvhFile(path, clip, bvh);
+  }
+  if (ext == "gltf" || ext == "glb") {
+    GltfWriteOptions gltf;
+    gltf.metres_per_unit = options.scale;  // unset: guessed from the skeleton's height
+    gltf.mesh = options.mesh;
+    return WriteGltfFile(clip, path, gltf);
   }
   return UnsupportedFormat(path, "save", SavableExtensions());
 }

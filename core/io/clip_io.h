@@ -24,8 +24,9 @@ struct SaveOptions {
   // Multiplies every length on export (e.g. 0.01 for centimetres -> metres). Unset = unchanged
   // (glTF exporters may apply their own default unit conversion when unset).
   std::optional<double> scale;
-  // Export a mesh along with the skeleton where the format supports it (glTF/GLB).
-  bool mesh = false;
+  // Export a mesh along with the skeleton where the format supports it (glTF/GLB: a skinned stick
+  // figure, so any viewer shows the dancer).
+  bool mesh = true;
   // BVH: decimals of motion values (see BvhWriteOptions::decimals).
   int bvh_decimals = 6;
 };

@@ -52,9 +52,9 @@ struct GltfWriteOptions {
 
 // Metres per unit guessed from the rest-pose extent (RestPoseExtent) of a human skeleton:
 //   extent < 4        -> metres (1)
-//   4 <= extent < 45  -> CMU units (0.056444, the "scaled" CMU conversions are ~30 tall)
-//   45 <= extent < 110 -> inches (0.0254)
-//   110 <= extent < 450 -> centimetres (0.01)
+//   4 <= extent < 45  -> CMU units (2.54 / 45 = 0.056444, the ASF unit; cgspeed files are ~30 tall)
+//   45 <= extent < 95 -> inches (0.0254)
+//   95 <= extent < 450 -> centimetres (0.01)
 //   otherwise          -> millimetres (0.001)
 double GuessMetresPerUnit(const Skeleton& skeleton);
 

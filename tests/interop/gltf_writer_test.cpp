@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <set>
 
 #include "core/base/file_util.h"
 #include "core/motion/kinematics.h"
@@ -86,7 +87,7 @@ TEST(GltfWriter, GuessesUnitsFromSkeletonHeight) {
   skeleton.joints.resize(2);
   skeleton.joints[1].parent = 0;
   const std::pair<double, double> cases[] = {
-      {1.7, 1.0}, {30.0, 0.056444}, {68.0, 0.0254}, {175.0, 0.01}, {1750.0, 0.001}};
+      {1.7, 1.0}, {30.0, 2.54 / 45.0}, {68.0, 0.0254}, {175.0, 0.01}, {1750.0, 0.001}};
   for (const auto& [height, metres_per_unit] : cases) {
     skeleton.joints[1].offset = {0.0, height, 0.0};
     EXPECT_DOUBLE_EQ(GuessMetresPerUnit(skeleton), metres_per_unit) << "height " << height;
@@ -122,7 +123,9 @@ TEST(GltfWriter, GlbFollowsTheExportConventions) {
   std::set<std::pair<int, std::string>> targets;
   int time_accessor = -1;
   for (const nlohmann::json& channel : animation["channels"]) {
-    EXPECT_TRUE(targets.insert({channel["target"]["node"], channel["target"]["path"]}).second);
+    const std::pair<int, std::string> target{channel["target"]["node"].get<int>(),
+                                             channel["target"]["path"].get<std::string>()};
+    EXPECT_TRUE(targets.insert(target).second) << "duplicate target";
     const nlohmann::json& sampler = animation["samplers"][channel["sampler"].get<int>()];
     EXPECT_EQ(sampler["interpolation"], "LINEAR");
     if (time_accessor < 0) time_accessor = sampler["input"];
@@ -132,7 +135,9 @@ TEST(GltfWriter, GlbFollowsTheExportConventions) {
       for (size_t k = 0; k + 4 <= q.size(); k += 4) {
         const Eigen::Vector4f v(q[k], q[k + 1], q[k + 2], q[k + 3]);
         EXPECT_NEAR(v.norm(), 1.0f, 1e-5f);
-        if (k >= 4) EXPECT_GE(v.dot(Eigen::Vector4f(q[k - 4], q[k - 3], q[k - 2], q[k - 1])), 0.0f);
+        if (k >= 4) {
+          EXPECT_GE(v.dot(Eigen::Vector4f(q[k - 4], q[k - 3], q[k - 2], q[k - 1])), 0.0f);
+        }
       }
     }
   }
