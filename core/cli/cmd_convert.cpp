@@ -25,8 +25,10 @@ int RunConvert(const ConvertOptions& options) {
   Result<LoadedClip> loaded = LoadClipWithWarnings(options.input, load);
   if (!loaded.ok()) return ReportError(loaded.error());
   for (const Error& w : loaded->warnings) {
-    std::cerr << (w.file.empty() ? "" : w.Format().substr(0, w.Format().size() - w.message.size()))
-              << "warning: " << w.message << '\n';
+    // FILE:LINE:COL: warning: message, like ReportError's errors.
+    Error location = w;
+    location.message.clear();
+    std::cerr << location.Format() << "warning: " << w.message << '\n';
   }
   SaveOptions save;
   save.scale = options.scale;

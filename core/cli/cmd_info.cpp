@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/base/file_util.h"
 #include "core/cli/command.h"
 #include "core/io/clip_io.h"
 
