@@ -1,0 +1,168 @@
+#include "core/synthesis/beat_sync.h"
+
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <functional>
+#include <string>
+
+namespace choros {
+namespace {
+
+constexpr std::array<int, 8> kBeatsPerPatternChoices = {1, 2, 3, 4, 6, 8, 12, 16};
+
+// Beat i on the music clock: tracked when available, else extrapolated at the BPM.
+double BeatTime(const MusicTiming& music, long i) {
+  const double period_s = 60.0 / music.bpm;
+  const auto n = static_cast<long>(music.beat_times_s.size());
+  if (i < 0) return music.beat_times_s.front() + static_cast<double>(i) * period_s;
+  if (i >= n) return music.beat_times_s.back() + static_cast<double>(i - n + 1) * period_s;
+  return music.beat_times_s[static_cast<size_t>(i)];
+}
+
+// The beat index nearest to `time_s` on the (extrapolated) beat grid.
+long NearestBeat(const MusicTiming& music, double time_s) {
+  const auto n = static_cast<long>(music.beat_times_s.size());
+  const double period_s = 60.0 / music.bpm;
+  if (time_s <= music.beat_times_s.front()) {
+    return static_cast<long>(std::lround((time_s - music.beat_times_s.front()) / period_s));
+  }
+  if (time_s >= music.beat_times_s.back()) {
+    return n - 1 + static_cast<long>(std::lround((time_s - music.beat_times_s.back()) / period_s));
+  }
+  long best = 0;
+  for (long i = 1; i < n; ++i) {
+    if (std::abs(music.beat_times_s[i] - time_s) < std::abs(music.beat_times_s[best] - time_s)) {
+      best = i;
+    }
+  }
+  return best;
+}
+
+Status ValidateTiming(const MusicTiming& music) {
+  if (!std::isfinite(music.bpm) || music.bpm <= 0.0) {
+    return MakeError("beat sync needs a tempo > 0 BPM");
+  }
+  if (!std::isfinite(music.duration_s) || music.duration_s < 0.0) {
+    return MakeError("music duration must be a finite number of seconds >= 0");
+  }
+  for (size_t i = 0; i < music.beat_times_s.size(); ++i) {
+    if (!std::isfinite(music.beat_times_s[i]) ||
+        (i > 0 && music.beat_times_s[i] <= music.beat_times_s[i - 1])) {
+      return MakeError("beat times must be finite and strictly increasing");
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status BeatSyncSettings::Validate() const {
+  if (beats_per_pattern < 0 || beats_per_pattern > 64) {
+    return MakeError("beats per pattern must be 0 (automatic) or 1..64");
+  }
+  if (!std::isfinite(downbeat_s)) return MakeError("downbeat must be a finite time in seconds");
+  if (downbeat_s >= 0.0 && downbeat_beat >= 0) {
+    return MakeError("give the downbeat either in seconds or as a beat index, not both");
+  }
+  if (!std::isfinite(length_s) || length_s < 0.0) {
+    return MakeError("output length must be a finite number of seconds >= 0 (0 = music length)");
+  }
+  return Status::Ok();
+}
+
+int ChooseBeatsPerPattern(double mean_pattern_frames, double frame_rate_hz, double bpm) {
+  assert(mean_pattern_frames > 0.0 && frame_rate_hz > 0.0 && bpm > 0.0);
+  const double beat_frames = 60.0 * frame_rate_hz / bpm;
+  int best = kBeatsPerPatternChoices.front();
+  double best_distance = 1e300;
+  for (int b : kBeatsPerPatternChoices) {
+    const double distance = std::abs(std::log(b * beat_frames / mean_pattern_frames));
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = b;
+    }
+  }
+  return best;
+}
+
+Result<BeatSyncPlan> PlanBeatSync(const MusicTiming& music, double mean_pattern_frames,
+                                  double frame_rate_hz, const BeatSyncSettings& settings) {
+  if (Status valid = settings.Validate(); !valid) return valid.error();
+  if (Status valid = ValidateTiming(music); !valid) return valid.error();
+  if (!std::isfinite(frame_rate_hz) || frame_rate_hz <= 0.0) {
+    return MakeError("beat sync needs a frame rate > 0 Hz");
+  }
+  if (!std::isfinite(mean_pattern_frames) || mean_pattern_frames <= 0.0) {
+    return MakeError("beat sync needs a mean pattern length > 0 frames");
+  }
+  const auto beat_count = static_cast<long>(music.beat_times_s.size());
+  if (settings.beat_locked && beat_count < 2) {
+    return MakeError("beat-locked sync needs at least 2 tracked beats");
+  }
+  if (settings.downbeat_beat >= 0 && settings.downbeat_beat >= beat_count) {
+    return MakeError("downbeat beat index " + std::to_string(settings.downbeat_beat) +
+                     " is out of range (" + std::to_string(beat_count) + " beats tracked)");
+  }
+
+  BeatSyncPlan plan;
+  plan.beats_per_pattern =
+      settings.beats_per_pattern > 0
+          ? settings.beats_per_pattern
+          : ChooseBeatsPerPattern(mean_pattern_frames, frame_rate_hz, music.bpm);
+  const int b = plan.beats_per_pattern;
+  plan.pattern_period_frames = b * 60.0 * frame_rate_hz / music.bpm;
+  plan.stretch = plan.pattern_period_frames / mean_pattern_frames;
+  const double length_s = settings.length_s > 0.0 ? settings.length_s : music.duration_s;
+  plan.output_frames = static_cast<int>(std::lround(length_s * frame_rate_hz));
+  if (plan.output_frames < 1) return MakeError("beat sync output is shorter than one frame");
+  if (plan.pattern_period_frames < 2.0) {
+    return MakeError("pattern period is shorter than 2 frames: use fewer beats per pattern");
+  }
+
+  const double period = plan.pattern_period_frames;
+  // boundary(j): output frame of the j-th grid point (j may be negative: before the downbeat).
+  std::function<long(long)> boundary;
+  if (settings.beat_locked) {
+    long phi = 0;
+    if (settings.downbeat_beat >= 0) phi = settings.downbeat_beat;
+    if (settings.downbeat_s >= 0.0) phi = NearestBeat(music, settings.downbeat_s);
+    boundary = [&music, phi, b, frame_rate_hz](long k) {
+      return static_cast<long>(std::lround(frame_rate_hz * BeatTime(music, phi + k * b)));
+    };
+  } else {
+    double origin_s = 0.0;
+    if (beat_count > 0) origin_s = music.beat_times_s.front();
+    if (settings.downbeat_beat >= 0) origin_s = music.beat_times_s[settings.downbeat_beat];
+    if (settings.downbeat_s >= 0.0) origin_s = settings.downbeat_s;
+    const double origin_frames = origin_s * frame_rate_hz;
+    boundary = [origin_frames, period](long k) {
+      return static_cast<long>(std::lround(origin_frames + static_cast<double>(k) * period));
+    };
+  }
+
+  // Entry 0 ends at the first grid point after frame 0 (j); it is a lead-in unless frame 0 is
+  // itself a grid point, and a lead-in shorter than half a period is merged into the next entry.
+  long j = 0;
+  while (boundary(j) > 0) --j;
+  while (boundary(j) <= 0) ++j;
+  const bool lead_in = boundary(j - 1) != 0;
+  if (lead_in && boundary(j) < period / 2.0) ++j;
+  if (lead_in) plan.lead_in_frames = static_cast<int>(boundary(j));
+  long start = 0;
+  while (start < plan.output_frames) {
+    const long end = boundary(j);
+    if (end <= start) {
+      return MakeError("beats are closer than one frame at " + std::to_string(b) +
+                       " beats per pattern");
+    }
+    plan.entry_start_frames.push_back(static_cast<int>(start));
+    plan.entry_frames.push_back(static_cast<int>(end - start));
+    start = end;
+    ++j;
+  }
+  plan.seams.assign(plan.entry_start_frames.begin() + 1, plan.entry_start_frames.end());
+  return plan;
+}
+
+}  // namespace choros
