@@ -129,7 +129,7 @@ sample::BodyTargets MakeTargets(const sample::SampleRig& rig, const sample::Figu
     const double x = s == kLeft ? 1.0 : -1.0;
     t.shoulder_local[static_cast<size_t>(s)] = AxisRotation(2, 4.0 * x);
     t.wrist_in_chest[static_cast<size_t>(s)] =
-        Vector3d(31 * x, 2 + pose.hands_raise_cm, 12 + pose.hands_forward_cm);
+        Vector3d(30 * x, -4 + pose.hands_raise_cm, 13 + pose.hands_forward_cm);
     t.elbow_pole_in_chest[static_cast<size_t>(s)] = Vector3d(0.3 * x, -1, -0.25);
   }
   return t;
