@@ -1,0 +1,68 @@
+// choros: the desktop editor. `choros [FILE]` opens FILE (or the built-in sample dance);
+// `choros --screenshot OUT.png [--frame N] [--size WxH] [FILE]` renders one frame and exits.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <cstdio>
+
+#include "ui/controllers/editor_app.h"
+#include "ui/main_window.h"
+
+int main(int argc, char* argv[]) {
+  QApplication app(argc, argv);
+  choros::ui::InitEditorApplication(app);
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Segments a periodic dance into its motion patterns and synthesises new seamless dances."));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument(QStringLiteral("file"),
+                               QStringLiteral("Take to open (BVH); default: the sample dance."),
+                               QStringLiteral("[FILE]"));
+  const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                      QStringLiteral("Render one frame of the window to OUT.png "
+                                                     "after the pipeline finished, then exit."),
+                                      QStringLiteral("OUT.png"));
+  const QCommandLineOption frame(QStringLiteral("frame"),
+                                 QStringLiteral("Frame to show (default: the middle)."),
+                                 QStringLiteral("N"));
+  const QCommandLineOption size(QStringLiteral("size"),
+                                QStringLiteral("Window size for --screenshot (default 1600x1000)."),
+                                QStringLiteral("WxH"));
+  parser.addOptions({screenshot, frame, size});
+  parser.process(app);
+  const QStringList files = parser.positionalArguments();
+  const QString file = files.isEmpty() ? QString() : files.first();
+
+  if (parser.isSet(screenshot)) {
+    choros::ui::ScreenshotOptions options;
+    options.output_path = parser.value(screenshot);
+    options.input_path = file;
+    if (parser.isSet(frame)) {
+      bool ok = false;
+      options.frame = parser.value(frame).toInt(&ok);
+      if (!ok || options.frame < 0) {
+        std::fprintf(stderr, "choros: --frame needs a frame number >= 0\n");
+        return 2;
+      }
+    }
+    if (parser.isSet(size)) {
+      const QStringList parts = parser.value(size).split(QLatin1Char('x'));
+      bool ok_w = false;
+      bool ok_h = false;
+      const int w = parts.size() == 2 ? parts[0].toInt(&ok_w) : 0;
+      const int h = parts.size() == 2 ? parts[1].toInt(&ok_h) : 0;
+      if (!ok_w || !ok_h || w < 200 || h < 150) {
+        std::fprintf(stderr, "choros: --size needs WxH, at least 200x150 (e.g. 1600x1000)\n");
+        return 2;
+      }
+      options.size = QSize(w, h);
+    }
+    return choros::ui::RunScreenshot(options);
+  }
+
+  choros::ui::MainWindow window;
+  window.show();
+  window.OpenInitial(file);
+  return QApplication::exec();
+}

@@ -1,0 +1,199 @@
+// The background recompute: stale results dropped, cancel, clean shutdown, and a UI thread that
+// keeps serving events while a long segmentation runs.
+#include <gtest/gtest.h>
+
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QThread>
+#include <QTimer>
+#include <atomic>
+
+#include "tests/ui/test_support.h"
+#include "ui/controllers/playback_controller.h"
+#include "ui/document.h"
+#include "ui/main_window.h"
+#include "ui/workers/pipeline_worker.h"
+#include "ui/workers/recompute_controller.h"
+
+#if CHOROS_HAVE_SAMPLE
+#include "core/sample/sample_dance.h"
+#endif
+
+namespace choros::ui {
+namespace {
+
+// A runner that works for `duration_ms` in small slices (honouring cancellation) and marks its
+// result with the first take's frame count, so tests can tell which request produced it.
+PipelineWorker::Runner SlowRunner(int duration_ms, std::atomic<int>* runs = nullptr) {
+  return [duration_ms, runs](const PipelineInput& input,
+                             const TaskContext& task) -> Result<PipelineResult> {
+    if (runs != nullptr) ++*runs;
+    QElapsedTimer clock;
+    clock.start();
+    while (clock.elapsed() < duration_ms) {
+      if (task.Cancelled()) return CancelledError();
+      task.Report(static_cast<double>(clock.elapsed()) / duration_ms);
+      QThread::msleep(2);
+    }
+    PipelineResult result;
+    result.boundaries.push_back({0, input.takes.front()->frame_count()});
+    return result;
+  };
+}
+
+PipelineInput InputWithFrames(int frames) {
+  PipelineInput input;
+  input.takes.push_back(test::MakeSwingClip(frames));
+  return input;
+}
+
+TEST(PipelineWorker, OnlyTheNewestRequestReportsAResult) {
+  std::atomic<int> runs{0};
+  PipelineWorker worker(nullptr, SlowRunner(150, &runs));
+  QSignalSpy finished(&worker, &PipelineWorker::finished);
+  worker.Submit(InputWithFrames(10));
+  QThread::msleep(30);  // the first request is running now
+  worker.Submit(InputWithFrames(20));
+  const quint64 last = worker.Submit(InputWithFrames(30));
+  ASSERT_TRUE(test::WaitUntil([&] { return finished.count() > 0 && !worker.busy(); }, 10000));
+  test::Pump(300);  // nothing else may arrive late
+  ASSERT_EQ(finished.count(), 1);
+  EXPECT_EQ(finished[0][0].toULongLong(), last);
+  const auto result = finished[0][1].value<std::shared_ptr<const PipelineResult>>();
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->boundaries.at(0).back(), 30);
+  // The stale first run was interrupted, the middle one never started or was interrupted too.
+  EXPECT_LE(runs.load(), 3);
+}
+
+TEST(PipelineWorker, CancelReportsCancelledAndNoResult) {
+  PipelineWorker worker(nullptr, SlowRunner(5000));
+  QSignalSpy finished(&worker, &PipelineWorker::finished);
+  QSignalSpy cancelled(&worker, &PipelineWorker::cancelled);
+  worker.Submit(InputWithFrames(10));
+  QThread::msleep(50);
+  QElapsedTimer clock;
+  clock.start();
+  worker.Cancel();
+  ASSERT_TRUE(test::WaitUntil([&] { return cancelled.count() == 1; }, 2000));
+  EXPECT_LT(clock.elapsed(), 1000);
+  EXPECT_EQ(finished.count(), 0);
+  EXPECT_FALSE(worker.busy());
+}
+
+TEST(PipelineWorker, DestroyingDuringARunJoinsPromptly) {
+  QElapsedTimer clock;
+  {
+    PipelineWorker worker(nullptr, SlowRunner(60000));
+    worker.Submit(InputWithFrames(10));
+    QThread::msleep(50);
+    ASSERT_TRUE(worker.busy());
+    clock.start();
+  }
+  EXPECT_LT(clock.elapsed(), 1000);
+}
+
+TEST(PipelineWorker, ErrorsAreReportedWithTheirText) {
+  PipelineWorker worker(nullptr, [](const PipelineInput&, const TaskContext&) {
+    return Result<PipelineResult>(MakeError("the take is motionless"));
+  });
+  QSignalSpy failed(&worker, &PipelineWorker::failed);
+  worker.Submit(InputWithFrames(10));
+  ASSERT_TRUE(test::WaitUntil([&] { return failed.count() == 1; }, 5000));
+  EXPECT_EQ(failed[0][1].toString(), QStringLiteral("the take is motionless"));
+}
+
+TEST(RecomputeController, MergesRequestsAndIgnoresStaleResults) {
+  Document document;
+  std::atomic<int> runs{0};
+  RecomputeController recompute(&document, nullptr, SlowRunner(100, &runs));
+  QSignalSpy changed(&document, &Document::resultChanged);
+  document.ResetTakes(Take{QString(), test::MakeSwingClip(40)});  // one request
+  document.AddTake(Take{QString(), test::MakeSwingClip(40)});     // merged into it
+  changed.clear();
+  ASSERT_TRUE(test::WaitUntil([&] { return recompute.idle(); }, 10000));
+  EXPECT_EQ(runs.load(), 1);
+  EXPECT_EQ(changed.count(), 1);
+  ASSERT_TRUE(document.result());
+  EXPECT_EQ(document.result()->boundaries.at(0).back(), 40);
+}
+
+TEST(RecomputeController, EditsAfterTheFirstResultRerunOnlyLaterStages) {
+  Document document;
+  std::vector<PipelineStage> stages;
+  RecomputeController recompute(&document, nullptr,
+                                [&](const PipelineInput& input, const TaskContext&) {
+                                  stages.push_back(input.first_stage);
+                                  PipelineResult result;
+                                  result.boundaries = {{0, 20, 40}};
+                                  return Result<PipelineResult>(result);
+                                });
+  document.ResetTakes(Take{QString(), test::MakeSwingClip(40)});
+  ASSERT_TRUE(test::WaitUntil([&] { return recompute.idle() && document.result(); }, 5000));
+  document.SetBoundaryOverride(0, {0, 18, 40});
+  ASSERT_TRUE(test::WaitUntil([&] { return recompute.idle(); }, 5000));
+  ASSERT_EQ(stages.size(), 2u);
+  EXPECT_EQ(stages[0], PipelineStage::kSegmentation);
+  EXPECT_EQ(stages[1], PipelineStage::kSynthesis);
+}
+
+// Longest gap between the ticks of a 5 ms timer while `work` keeps the worker busy.
+qint64 MaxEventGapMs(int duration_ms) {
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = 0;
+  qint64 worst = 0;
+  QTimer probe;
+  probe.setTimerType(Qt::PreciseTimer);
+  probe.setInterval(5);
+  QObject::connect(&probe, &QTimer::timeout, [&] {
+    const qint64 now = clock.elapsed();
+    worst = std::max(worst, now - last);
+    last = now;
+  });
+  probe.start();
+  last = clock.elapsed();
+  while (clock.elapsed() < duration_ms) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+  return worst;
+}
+
+TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
+  MainWindowOptions options;
+  options.restore_layout = false;
+  options.error_dialogs = false;
+#if !(CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS)
+  options.runner = SlowRunner(20000);
+#endif
+  MainWindow window(options);
+  window.resize(900, 600);
+  window.show();
+#if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS
+  // A ten-minute take (375 periods of 1.6 s at 30 fps): segmentation takes far longer than the
+  // measurement, so the worker is busy all along.
+  SampleDanceSettings settings;
+  settings.periods = 375;
+  Result<SampleDance> sample = GenerateSampleDance(settings);
+  ASSERT_TRUE(sample.ok()) << sample.error().Format();
+  ASSERT_GE(sample->clip.duration_s(), 590.0);
+  window.document()->ResetTakes(
+      Take{QString(), std::make_shared<const Clip>(std::move(sample->clip))});
+#else
+  window.document()->ResetTakes(Take{QString(), test::MakeSwingClip(18000)});
+#endif
+  ASSERT_TRUE(test::WaitUntil([&] { return window.recompute()->worker()->busy(); }, 5000));
+  window.playback()->Play();
+  const int frame_before = window.document()->current_frame();
+  const qint64 worst_gap_ms = MaxEventGapMs(2500);
+  EXPECT_TRUE(window.recompute()->busy()) << "the recompute ended too early to prove anything";
+  EXPECT_LT(worst_gap_ms, 50) << "an event waited " << worst_gap_ms << " ms";
+  // Playback kept going meanwhile (2.5 s at 30 fps is ~75 frames).
+  EXPECT_GT(window.document()->current_frame() - frame_before, 40);
+  QElapsedTimer clock;
+  clock.start();
+  window.recompute()->Cancel();
+  ASSERT_TRUE(test::WaitUntil([&] { return !window.recompute()->worker()->busy(); }, 5000));
+  EXPECT_LT(clock.elapsed(), 3000);
+}
+
+}  // namespace
+}  // namespace choros::ui

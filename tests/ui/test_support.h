@@ -1,0 +1,31 @@
+// Helpers for the UI tests: small synthetic takes, files, event-loop waiting, screenshots.
+#pragma once
+
+#include <QImage>
+#include <QString>
+#include <functional>
+#include <memory>
+
+#include "core/motion/clip.h"
+
+namespace choros::ui::test {
+
+// A 5-joint stick figure swinging its arms: `frames` frames at `fps`, named `name`.
+std::shared_ptr<const Clip> MakeSwingClip(int frames, double fps = 30.0,
+                                          const std::string& name = "swing");
+
+// Writes `text` to a fresh file in a per-test temporary folder and returns its path.
+QString WriteTempFile(const QString& file_name, const QByteArray& text);
+
+// A small valid BVH (2 joints, `frames` frames).
+QByteArray SmallBvh(int frames);
+
+// Processes events until `condition` holds or `timeout_ms` passed; returns the condition.
+bool WaitUntil(const std::function<bool()>& condition, int timeout_ms);
+// Processes events for `ms` milliseconds.
+void Pump(int ms);
+
+// Saves `image` as CHOROS_TEST_OUTPUT_DIR (or <build>/ui_screenshots)/<name>.png; returns the path.
+QString SaveScreenshot(const QImage& image, const QString& name);
+
+}  // namespace choros::ui::test

@@ -1,0 +1,20 @@
+# choros_ui: every Qt widget, model, command and worker of the editor. app/main.cpp is a thin shell.
+# Sources are globbed so that new views (timeline, graph, plots, inspector) are picked up on their own.
+file(GLOB_RECURSE ui_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+add_library(choros_ui STATIC ${ui_sources} ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
+add_library(choros::ui ALIAS choros_ui)
+target_include_directories(choros_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(choros_ui
+  PUBLIC Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts Qt6::Multimedia
+         choros::base choros::motion
+  PRIVATE choros_warnings)
+# Optional core modules: each one that exists is linked and announced as CHOROS_HAVE_<MODULE>, so the
+# editor builds (with reduced features) while the team is still writing them.
+foreach(module io sample analysis graph synthesis tempo project)
+  if(TARGET choros_${module})
+    string(TOUPPER ${module} module_upper)
+    target_link_libraries(choros_ui PUBLIC choros_${module})
+    target_compile_definitions(choros_ui PUBLIC CHOROS_HAVE_${module_upper}=1)
+  endif()
+endforeach()

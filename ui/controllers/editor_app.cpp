@@ -1,0 +1,101 @@
+#include "ui/controllers/editor_app.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QPalette>
+#include <QStyleFactory>
+#include <QThread>
+#include <QTimer>
+#include <cstdio>
+
+#include "ui/document.h"
+#include "ui/main_window.h"
+#include "ui/views/viewport.h"
+#include "ui/workers/recompute_controller.h"
+
+// Q_INIT_RESOURCE must be used outside any namespace.
+static void InitChorosResources() { Q_INIT_RESOURCE(resources); }
+
+namespace choros::ui {
+
+void InitEditorApplication(QApplication& app) {
+  InitChorosResources();
+  QApplication::setOrganizationName(QStringLiteral("Choros"));
+  QApplication::setApplicationName(QStringLiteral("Choros"));
+  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  app.setStyle(QStyleFactory::create(QStringLiteral("Fusion")));
+  QPalette palette;
+  const QColor window(0x2b, 0x2d, 0x31);
+  const QColor base(0x1e, 0x1f, 0x22);
+  const QColor text(0xdc, 0xdc, 0xe0);
+  const QColor accent(0x3d, 0x8e, 0xd8);
+  palette.setColor(QPalette::Window, window);
+  palette.setColor(QPalette::WindowText, text);
+  palette.setColor(QPalette::Base, base);
+  palette.setColor(QPalette::AlternateBase, QColor(0x26, 0x28, 0x2b));
+  palette.setColor(QPalette::ToolTipBase, QColor(0x3a, 0x3c, 0x41));
+  palette.setColor(QPalette::ToolTipText, text);
+  palette.setColor(QPalette::Text, text);
+  palette.setColor(QPalette::Button, QColor(0x35, 0x37, 0x3c));
+  palette.setColor(QPalette::ButtonText, text);
+  palette.setColor(QPalette::BrightText, QColor(0xff, 0x6b, 0x6b));
+  palette.setColor(QPalette::Highlight, accent);
+  palette.setColor(QPalette::HighlightedText, Qt::white);
+  palette.setColor(QPalette::Link, accent);
+  palette.setColor(QPalette::PlaceholderText, QColor(0x80, 0x80, 0x86));
+  for (const QPalette::ColorRole role :
+       {QPalette::WindowText, QPalette::Text, QPalette::ButtonText}) {
+    palette.setColor(QPalette::Disabled, role, QColor(0x6e, 0x6e, 0x74));
+  }
+  app.setPalette(palette);
+}
+
+bool WaitForPipeline(MainWindow& window, int timeout_ms) {
+  QElapsedTimer clock;
+  clock.start();
+  while (!window.recompute()->idle() && clock.elapsed() < timeout_ms) {
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+    QThread::msleep(2);
+  }
+  QApplication::processEvents();
+  return window.recompute()->idle();
+}
+
+int RunScreenshot(const ScreenshotOptions& options) {
+  MainWindowOptions window_options;
+  window_options.restore_layout = false;
+  window_options.error_dialogs = false;
+  MainWindow window(window_options);
+  QObject::connect(&window, &MainWindow::errorShown, [](const QString& title, const QString& m) {
+    std::fprintf(stderr, "choros: %s: %s\n", qPrintable(title), qPrintable(m));
+  });
+  window.resize(options.size);
+  window.show();
+  if (!window.OpenInitial(options.input_path)) return 1;
+  if (!WaitForPipeline(window, options.timeout_ms)) {
+    std::fprintf(stderr, "choros: the pipeline did not finish within %d ms\n", options.timeout_ms);
+    return 1;
+  }
+  Document* document = window.document();
+  if (document->result() && document->result()->has_dance()) {
+    document->SetViewSource(ViewSource::kDance);
+  }
+  const int frame = options.frame >= 0 ? options.frame : document->frame_count() / 2;
+  document->SetCurrentFrame(frame);
+  if (window.viewport() != nullptr) window.viewport()->FrameAll();
+  // Let layouts settle and the viewport paint once.
+  QElapsedTimer settle;
+  settle.start();
+  while (settle.elapsed() < 300) QApplication::processEvents(QEventLoop::AllEvents, 20);
+  const QImage image = window.GrabImage();
+  if (image.isNull() || !image.save(options.output_path)) {
+    std::fprintf(stderr, "choros: cannot write the screenshot %s\n",
+                 qPrintable(options.output_path));
+    return 1;
+  }
+  std::fprintf(stderr, "choros: saved %s (%dx%d)\n", qPrintable(options.output_path),
+               image.width(), image.height());
+  return 0;
+}
+
+}  // namespace choros::ui

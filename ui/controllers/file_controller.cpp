@@ -1,0 +1,192 @@
+#include "ui/controllers/file_controller.h"
+
+#include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QSettings>
+#include <memory>
+
+#include "ui/document.h"
+#include "ui/views/transport_icons.h"
+
+#if CHOROS_HAVE_IO
+#include "core/io/clip_io.h"
+#endif
+#if CHOROS_HAVE_SAMPLE
+#include "core/sample/sample_dance.h"
+#endif
+
+namespace choros::ui {
+namespace {
+
+constexpr int kMaxRecentFiles = 10;
+const char* const kRecentKey = "recentFiles";
+
+}  // namespace
+
+FileController::FileController(Document* document, QWidget* dialog_parent, QObject* parent)
+    : QObject(parent), document_(document), dialog_parent_(dialog_parent) {
+  open_ = new QAction(TransportIcon(QStringLiteral("open")), tr("&Open…"), this);
+  open_->setShortcut(QKeySequence::Open);
+  open_->setToolTip(tr("Open a take, replacing the current ones (%1)")
+                        .arg(open_->shortcut().toString(QKeySequence::NativeText)));
+  connect(open_, &QAction::triggered, this, &FileController::ShowOpenDialog);
+
+  add_take_ = new QAction(tr("&Add Take…"), this);
+  add_take_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::ShiftModifier | Qt::Key_O));
+  add_take_->setToolTip(tr("Add another take of the same dancer; all takes feed one graph"));
+  connect(add_take_, &QAction::triggered, this, &FileController::ShowAddTakeDialog);
+
+  open_sample_ = new QAction(tr("Open &Sample Dance"), this);
+  open_sample_->setToolTip(tr("The built-in seeded folk dance (16 periods, 3 figures)"));
+  connect(open_sample_, &QAction::triggered, this, &FileController::OpenSample);
+
+  export_dance_ = new QAction(tr("&Export Dance…"), this);
+  export_dance_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::Key_E));
+  export_dance_->setEnabled(false);
+  connect(export_dance_, &QAction::triggered, this, &FileController::ShowExportDialog);
+  connect(document_, &Document::resultChanged, this, [this] {
+    export_dance_->setEnabled(document_->result() && document_->result()->has_dance());
+  });
+
+  recent_menu_ = new QMenu(tr("Open &Recent"), dialog_parent_);
+  connect(recent_menu_, &QMenu::aboutToShow, this, &FileController::RebuildRecentMenu);
+}
+
+QString FileController::OpenFilter() {
+  QStringList patterns;
+#if CHOROS_HAVE_IO
+  for (const std::string& ext : LoadableExtensions()) {
+    patterns << QStringLiteral("*.%1").arg(QString::fromStdString(ext));
+  }
+#else
+  patterns << QStringLiteral("*.bvh");
+#endif
+  return tr("Motion capture (%1);;All files (*)").arg(patterns.join(QLatin1Char(' ')));
+}
+
+void FileController::ShowOpenDialog() {
+  const QString path = QFileDialog::getOpenFileName(dialog_parent_, tr("Open Take"), QString(),
+                                                    OpenFilter());
+  if (!path.isEmpty()) OpenFile(path);
+}
+
+void FileController::ShowAddTakeDialog() {
+  const QStringList paths = QFileDialog::getOpenFileNames(dialog_parent_, tr("Add Takes"),
+                                                          QString(), OpenFilter());
+  for (const QString& path : paths) {
+    if (!AddTakeFile(path)) break;
+  }
+}
+
+void FileController::ShowExportDialog() {
+  const QString path = QFileDialog::getSaveFileName(dialog_parent_, tr("Export Dance"),
+                                                    QStringLiteral("dance.bvh"),
+                                                    tr("BVH (*.bvh);;glTF binary (*.glb)"));
+  if (!path.isEmpty()) ExportDance(path);
+}
+
+bool FileController::OpenFile(const QString& path) { return Load(path, true); }
+
+bool FileController::AddTakeFile(const QString& path) { return Load(path, false); }
+
+bool FileController::Load(const QString& path, bool replace) {
+  const QString title = replace ? tr("Cannot open take") : tr("Cannot add take");
+#if CHOROS_HAVE_IO
+  Result<Clip> clip = LoadClip(QDir::toNativeSeparators(path).toStdString());
+  if (!clip.ok()) {
+    Error error = clip.error();
+    if (error.file.empty()) error.file = path.toStdString();
+    emit errorOccurred(title, QString::fromStdString(error.Format()));
+    return false;
+  }
+  if (clip->name.empty()) clip->name = QFileInfo(path).completeBaseName().toStdString();
+  Take take{QFileInfo(path).absoluteFilePath(),
+            std::make_shared<const Clip>(std::move(clip).value())};
+  if (replace) {
+    document_->ResetTakes(std::move(take));
+  } else {
+    document_->AddTake(std::move(take));
+  }
+  RememberRecent(QFileInfo(path).absoluteFilePath());
+  emit statusMessage(tr("Loaded %1").arg(QFileInfo(path).fileName()));
+  return true;
+#else
+  emit errorOccurred(title, tr("%1: this editor was built without the file readers").arg(path));
+  return false;
+#endif
+}
+
+bool FileController::OpenSample() {
+#if CHOROS_HAVE_SAMPLE
+  Result<SampleDance> sample = GenerateSampleDance(SampleDanceSettings{});
+  if (!sample.ok()) {
+    emit errorOccurred(tr("Cannot create the sample dance"),
+                       QString::fromStdString(sample.error().Format()));
+    return false;
+  }
+  Clip clip = std::move(sample->clip);
+  if (clip.name.empty()) clip.name = "sample dance";
+  document_->ResetTakes(Take{QString(), std::make_shared<const Clip>(std::move(clip))});
+  emit statusMessage(tr("Built-in sample dance"));
+  return true;
+#else
+  emit errorOccurred(tr("Cannot create the sample dance"),
+                     tr("this editor was built without the sample dance"));
+  return false;
+#endif
+}
+
+bool FileController::ExportDance(const QString& path) {
+  const auto& result = document_->result();
+  if (!result || !result->has_dance()) {
+    emit errorOccurred(tr("Cannot export"), tr("there is no synthesised dance yet"));
+    return false;
+  }
+#if CHOROS_HAVE_IO
+  const Status status = SaveClip(path.toStdString(), *result->dance_clip());
+  if (!status.ok()) {
+    emit errorOccurred(tr("Cannot export"), QString::fromStdString(status.error().Format()));
+    return false;
+  }
+  emit statusMessage(tr("Exported %1").arg(QFileInfo(path).fileName()));
+  return true;
+#else
+  emit errorOccurred(tr("Cannot export"), tr("this editor was built without the file writers"));
+  return false;
+#endif
+}
+
+QStringList FileController::RecentFiles() {
+  return QSettings().value(QLatin1String(kRecentKey)).toStringList();
+}
+
+void FileController::RememberRecent(const QString& path) {
+  QStringList files = RecentFiles();
+  files.removeAll(path);
+  files.prepend(path);
+  while (files.size() > kMaxRecentFiles) files.removeLast();
+  QSettings().setValue(QLatin1String(kRecentKey), files);
+}
+
+void FileController::RebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList files = RecentFiles();
+  for (int i = 0; i < files.size(); ++i) {
+    const QString& path = files[i];
+    QAction* action = recent_menu_->addAction(
+        QStringLiteral("&%1  %2").arg(i + 1 < 10 ? QString::number(i + 1) : QStringLiteral("0"),
+                                      QFileInfo(path).fileName()));
+    action->setToolTip(path);
+    action->setStatusTip(path);
+    connect(action, &QAction::triggered, this, [this, path] { OpenFile(path); });
+  }
+  if (files.isEmpty()) recent_menu_->addAction(tr("(none)"))->setEnabled(false);
+  recent_menu_->addSeparator();
+  connect(recent_menu_->addAction(tr("Clear Recent Files")), &QAction::triggered, this,
+          [] { QSettings().remove(QLatin1String(kRecentKey)); });
+}
+
+}  // namespace choros::ui

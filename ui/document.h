@@ -1,0 +1,110 @@
+// Document: the editor's state. Every view reads it and every edit goes through it (later through
+// QUndoCommands pushed on undo_stack()); it emits a signal for each kind of change so views refresh
+// only what changed. Owns no widgets and no threads: the RecomputeController watches the signals and
+// feeds pipeline results back through SetPipelineResult().
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <memory>
+#include <vector>
+
+#include "core/motion/clip.h"
+#include "ui/workers/pipeline.h"
+
+namespace choros::ui {
+
+// What the viewport and the transport show.
+enum class ViewSource { kTake, kDance };
+
+struct Take {
+  QString path;  // empty for generated takes (the built-in sample)
+  std::shared_ptr<const Clip> clip;
+};
+
+class Document : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit Document(QObject* parent = nullptr);
+
+  // --- Takes -------------------------------------------------------------------------------------
+  // Replaces every take with `take` (File > Open); clears results, selection and the undo stack.
+  void ResetTakes(Take take);
+  // Appends a take (File > Add Take). Its skeleton must match the first take's (checked by the
+  // pipeline, which reports a mismatch as an error).
+  void AddTake(Take take);
+  [[nodiscard]] const std::vector<Take>& takes() const { return takes_; }
+  [[nodiscard]] int current_take() const { return current_take_; }
+  void SetCurrentTake(int take);
+  [[nodiscard]] const Take* current_take_ptr() const;
+  [[nodiscard]] QString TakeName(int take) const;
+
+  // --- Pipeline ----------------------------------------------------------------------------------
+  [[nodiscard]] const PipelineSettings& settings() const { return settings_; }
+  // Replaces the settings; `first_affected` is the earliest stage whose output they change.
+  void SetSettings(const PipelineSettings& settings, PipelineStage first_affected);
+  // User-edited boundaries of a take (empty = use the segmentation's). Re-runs synthesis only.
+  void SetBoundaryOverride(int take, std::vector<int> boundaries);
+  [[nodiscard]] const std::vector<std::vector<int>>& boundary_overrides() const {
+    return boundary_overrides_;
+  }
+  // Null until the first pipeline run finished.
+  [[nodiscard]] const std::shared_ptr<const PipelineResult>& result() const { return result_; }
+  void SetPipelineResult(std::shared_ptr<const PipelineResult> result);
+  // The input for a run from `first_stage` (reuses the current result for earlier stages).
+  [[nodiscard]] PipelineInput MakePipelineInput(PipelineStage first_stage) const;
+
+  // --- View --------------------------------------------------------------------------------------
+  [[nodiscard]] ViewSource view_source() const { return view_source_; }
+  void SetViewSource(ViewSource source);
+  // The clip the viewport shows: the current take, or the dance (falls back to the take while no
+  // dance exists). Null when nothing is loaded.
+  [[nodiscard]] const Clip* displayed_clip() const;
+  [[nodiscard]] bool showing_dance() const;
+  [[nodiscard]] int frame_count() const;
+  [[nodiscard]] double frame_rate_hz() const;
+  [[nodiscard]] int current_frame() const { return current_frame_; }
+  // Clamped to [0, frame_count).
+  void SetCurrentFrame(int frame);
+  // Pattern id (graph node) under the current frame, -1 when unknown.
+  [[nodiscard]] int current_pattern() const;
+  // Frames where patterns start in the displayed clip (segment boundaries or dance seams).
+  [[nodiscard]] std::vector<int> DisplayedBoundaries() const;
+
+  // --- Selection ---------------------------------------------------------------------------------
+  [[nodiscard]] int selected_pattern() const { return selected_pattern_; }
+  void SetSelectedPattern(int pattern);  // -1 clears
+  [[nodiscard]] int selected_joint() const { return selected_joint_; }
+  void SetSelectedJoint(int joint);  // -1 clears
+
+  QUndoStack* undo_stack() { return &undo_stack_; }
+
+ signals:
+  void takesChanged();
+  void currentTakeChanged(int take);
+  // A pipeline re-run is needed from `first_stage` on.
+  void recomputeRequested(choros::ui::PipelineStage first_stage);
+  void resultChanged();
+  void displayedClipChanged();
+  void currentFrameChanged(int frame);
+  void selectedPatternChanged(int pattern);
+  void selectedJointChanged(int joint);
+
+ private:
+  void ClampFrame();
+
+  std::vector<Take> takes_;
+  int current_take_ = -1;
+  PipelineSettings settings_;
+  std::vector<std::vector<int>> boundary_overrides_;
+  std::shared_ptr<const PipelineResult> result_;
+  ViewSource view_source_ = ViewSource::kTake;
+  int current_frame_ = 0;
+  int selected_pattern_ = -1;
+  int selected_joint_ = -1;
+  QUndoStack undo_stack_;
+};
+
+}  // namespace choros::ui

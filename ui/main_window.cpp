@@ -1,0 +1,266 @@
+#include "ui/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPainter>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "ui/controllers/file_controller.h"
+#include "ui/controllers/playback_controller.h"
+#include "ui/controllers/view_controller.h"
+#include "ui/document.h"
+#include "ui/views/transport_bar.h"
+#include "ui/views/transport_icons.h"
+#include "ui/views/viewport.h"
+#include "ui/workers/recompute_controller.h"
+#include "ui/workers/task_status_widget.h"
+
+namespace choros::ui {
+
+MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
+    : QMainWindow(parent), options_(std::move(options)) {
+  setObjectName(QStringLiteral("mainWindow"));
+  setWindowIcon(TransportIcon(QStringLiteral("choros")));
+  setAcceptDrops(true);
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks |
+                 QMainWindow::AllowTabbedDocks);
+  document_ = new Document(this);
+  recompute_ = new RecomputeController(document_, this, options_.runner);
+  playback_ = new PlaybackController(document_, this);
+  files_ = new FileController(document_, this, this);
+  connect(files_, &FileController::errorOccurred, this, &MainWindow::ShowError);
+  connect(recompute_, &RecomputeController::failed, this,
+          [this](const QString& message) { ShowError(tr("Recompute failed"), message); });
+
+  CreateCentralArea();
+  view_ = new ViewController(document_, viewport_, this);
+  CreateMenus();
+  CreateToolBar();
+  CreateDocks();
+  CreateStatusBar();
+  connect(document_, &Document::takesChanged, this, &MainWindow::UpdateTitle);
+  connect(document_, &Document::displayedClipChanged, this, &MainWindow::UpdateTitle);
+  UpdateTitle();
+  resize(1400, 900);
+  if (options_.restore_layout) RestoreLayout();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::CreateCentralArea() {
+  auto* central = new QWidget(this);
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  QString reason;
+  if (ProbeOpenGl(&reason)) {
+    viewport_ = new Viewport(document_, central);
+    viewport_widget_ = viewport_;
+  } else {
+    viewport_widget_ = new ViewportMessage(reason, central);
+  }
+  layout->addWidget(viewport_widget_, 1);
+  transport_ = new TransportBar(document_, playback_, central);
+  layout->addWidget(transport_);
+  setCentralWidget(central);
+  // Window-wide shortcuts: the actions live on the window so they work whatever has focus.
+  for (QAction* action : playback_->actions()) addAction(action);
+}
+
+void MainWindow::CreateMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(files_->open_action());
+  file->addMenu(files_->recent_menu());
+  file->addAction(files_->add_take_action());
+  file->addAction(files_->open_sample_action());
+  file->addSeparator();
+  file->addAction(files_->export_dance_action());
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = document_->undo_stack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = document_->undo_stack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(Qt::ControlModifier | Qt::ShiftModifier | Qt::Key_Z),
+                      QKeySequence(Qt::ControlModifier | Qt::Key_Y)});
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(view_->show_take_action());
+  view->addAction(view_->show_dance_action());
+  view->addSeparator();
+  if (viewport_ != nullptr) {
+    QMenu* camera = view->addMenu(tr("&Camera"));
+    for (QAction* action : viewport_->camera_actions()) camera->addAction(action);
+  }
+  view->addAction(view_->follow_root_action());
+  view->addAction(view_->trajectory_action());
+  view->addAction(view_->maya_navigation_action());
+  addAction(view_->follow_root_action());
+  addAction(view_->show_take_action());
+  addAction(view_->show_dance_action());
+  view->addSeparator();
+  panels_menu_ = view->addMenu(tr("&Panels"));
+
+  QMenu* playback = menuBar()->addMenu(tr("&Playback"));
+  for (QAction* action : playback_->actions()) {
+    playback->addAction(action);
+    if (action == playback_->shuttle_forward_action() || action == playback_->to_end_action() ||
+        action == playback_->next_boundary_action()) {
+      playback->addSeparator();
+    }
+  }
+
+  QMenu* pipeline = menuBar()->addMenu(tr("P&ipeline"));
+  QAction* recompute = pipeline->addAction(tr("&Recompute All"), this, [this] {
+    recompute_->Request(PipelineStage::kSegmentation);
+  });
+  recompute->setShortcut(QKeySequence(Qt::Key_F5));
+  QAction* cancel = pipeline->addAction(tr("&Cancel"), recompute_, &RecomputeController::Cancel);
+  cancel->setShortcut(QKeySequence(Qt::Key_Escape));
+  addAction(recompute);
+  addAction(cancel);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Choros"), this, [this] {
+    QMessageBox::about(this, tr("About Choros"),
+                       tr("<b>Choros</b> %1<br>Segments a periodic dance into its patterns and "
+                          "synthesises new seamless dances from them.")
+                           .arg(QApplication::applicationVersion()));
+  });
+}
+
+void MainWindow::CreateToolBar() {
+  tool_bar_ = addToolBar(tr("Main Tool Bar"));
+  tool_bar_->setObjectName(QStringLiteral("mainToolBar"));
+  tool_bar_->setMovable(false);
+  tool_bar_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  tool_bar_->addAction(files_->open_action());
+  tool_bar_->addSeparator();
+  tool_bar_->addWidget(view_->CreateTakeSelector(tool_bar_));
+  tool_bar_->addSeparator();
+  tool_bar_->addAction(view_->show_take_action());
+  tool_bar_->addAction(view_->show_dance_action());
+  tool_bar_->addSeparator();
+  tool_bar_->addAction(view_->follow_root_action());
+  tool_bar_->addAction(view_->trajectory_action());
+}
+
+QDockWidget* MainWindow::AddDock(QWidget* content, const QString& title,
+                                 const QString& object_name, Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(object_name);
+  dock->setWidget(content);
+  addDockWidget(area, dock);
+  panels_menu_->addAction(dock->toggleViewAction());
+  return dock;
+}
+
+void MainWindow::CreateDocks() {
+  // The one place panels are docked (timeline, graph, plots, inspector join here).
+  panels_menu_->addAction(tool_bar_->toggleViewAction());
+  panels_menu_->addSeparator();
+}
+
+void MainWindow::CreateStatusBar() {
+  statusBar()->addPermanentWidget(new TaskStatusWidget(recompute_, statusBar()));
+  connect(recompute_, &RecomputeController::statusMessage, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+  connect(files_, &FileController::statusMessage, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 5000); });
+}
+
+void MainWindow::UpdateTitle() {
+  const Take* take = document_->current_take_ptr();
+  if (take == nullptr) {
+    setWindowTitle(tr("Choros"));
+    setWindowFilePath(QString());
+    return;
+  }
+  QString name = document_->TakeName(document_->current_take());
+  if (document_->takes().size() > 1) {
+    name += tr(" (+%1 takes)").arg(document_->takes().size() - 1);
+  }
+  setWindowFilePath(take->path);
+  setWindowTitle(tr("%1 — Choros").arg(name));
+}
+
+void MainWindow::ShowError(const QString& title, const QString& message) {
+  statusBar()->showMessage(message, 10000);
+  emit errorShown(title, message);
+  if (options_.error_dialogs) QMessageBox::warning(this, title, message);
+}
+
+bool MainWindow::OpenInitial(const QString& path) {
+  return path.isEmpty() ? files_->OpenSample() : files_->OpenFile(path);
+}
+
+QImage MainWindow::GrabImage() {
+  QImage image = grab().toImage();
+  if (viewport_ != nullptr && viewport_->gl_ready() && viewport_->isVisible()) {
+    // QWidget::grab may leave the GL surface black on some platforms; paint the framebuffer in.
+    const QImage frame = viewport_->grabFramebuffer();
+    QPainter painter(&image);
+    painter.drawImage(QRect(viewport_->mapTo(this, QPoint(0, 0)), viewport_->size()), frame);
+  }
+  return image;
+}
+
+void MainWindow::SaveLayout() {
+  QSettings settings;
+  settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("mainWindow/state"), saveState());
+}
+
+void MainWindow::RestoreLayout() {
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  playback_->Pause();
+  if (options_.restore_layout) SaveLayout();
+  recompute_->Cancel();
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (!event->mimeData()->hasUrls()) return;
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (url.isLocalFile()) {
+      event->acceptProposedAction();
+      return;
+    }
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  // The first file replaces the session, further ones are added as takes; Ctrl adds them all.
+  bool replace = !(event->modifiers() & Qt::ControlModifier);
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (!url.isLocalFile()) continue;
+    const QString path = url.toLocalFile();
+    const bool ok = replace ? files_->OpenFile(path) : files_->AddTakeFile(path);
+    if (!ok) break;
+    replace = false;
+  }
+  event->acceptProposedAction();
+}
+
+}  // namespace choros::ui

@@ -1,0 +1,132 @@
+#include "ui/views/transport_bar.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QToolButton>
+#include <algorithm>
+
+#include "ui/controllers/playback_controller.h"
+#include "ui/document.h"
+
+namespace choros::ui {
+
+TransportBar::TransportBar(Document* document, PlaybackController* playback, QWidget* parent)
+    : QWidget(parent), document_(document), playback_(playback) {
+  setObjectName(QStringLiteral("transportBar"));
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(8, 4, 8, 4);
+  layout->setSpacing(4);
+
+  layout->addWidget(AddButton(playback_->to_start_action()));
+  layout->addWidget(AddButton(playback_->step_back_action()));
+  QToolButton* play = AddButton(playback_->play_pause_action());
+  play->setIconSize(QSize(26, 26));
+  layout->addWidget(play);
+  layout->addWidget(AddButton(playback_->step_forward_action()));
+  layout->addWidget(AddButton(playback_->to_end_action()));
+  layout->addSpacing(8);
+
+  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_->setObjectName(QStringLiteral("frameSlider"));
+  slider_->setFocusPolicy(Qt::NoFocus);
+  slider_->setToolTip(tr("Current frame (Left/Right step, Shift+Left/Right start/end, "
+                         "Up/Down pattern boundaries, Alt+wheel in the viewport scrubs)"));
+  layout->addWidget(slider_, 1);
+  layout->addSpacing(8);
+
+  frame_box_ = new QSpinBox(this);
+  frame_box_->setObjectName(QStringLiteral("frameBox"));
+  frame_box_->setToolTip(tr("Current frame (0-based)"));
+  frame_box_->setKeyboardTracking(false);
+  frame_box_->setAlignment(Qt::AlignRight);
+  frame_box_->setButtonSymbols(QAbstractSpinBox::NoButtons);
+  frame_box_->setMinimumWidth(64);
+  layout->addWidget(frame_box_);
+  total_label_ = new QLabel(this);
+  layout->addWidget(total_label_);
+  layout->addSpacing(8);
+  time_label_ = new QLabel(this);
+  time_label_->setObjectName(QStringLiteral("timeLabel"));
+  time_label_->setMinimumWidth(120);
+  layout->addWidget(time_label_);
+
+  layout->addWidget(AddButton(playback_->loop_action()));
+  speed_box_ = new QComboBox(this);
+  speed_box_->setObjectName(QStringLiteral("speedBox"));
+  speed_box_->setFocusPolicy(Qt::NoFocus);
+  speed_box_->setToolTip(tr("Playback speed (J/K/L shuttle multiplies it)"));
+  for (const double speed : PlaybackController::SpeedPresets()) {
+    speed_box_->addItem(QStringLiteral("%1×").arg(speed), speed);
+  }
+  speed_box_->setCurrentIndex(speed_box_->findData(1.0));
+  layout->addWidget(speed_box_);
+  rate_label_ = new QLabel(this);
+  rate_label_->setMinimumWidth(44);
+  rate_label_->setToolTip(tr("Shuttle rate"));
+  layout->addWidget(rate_label_);
+
+  connect(slider_, &QSlider::valueChanged, document_, &Document::SetCurrentFrame);
+  connect(frame_box_, qOverload<int>(&QSpinBox::valueChanged), document_,
+          &Document::SetCurrentFrame);
+  connect(speed_box_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+          [this](int index) { playback_->SetSpeed(speed_box_->itemData(index).toDouble()); });
+  connect(document_, &Document::displayedClipChanged, this, &TransportBar::OnClipChanged);
+  connect(document_, &Document::currentFrameChanged, this, &TransportBar::OnFrameChanged);
+  connect(playback_, &PlaybackController::rateChanged, this, &TransportBar::OnRateChanged);
+  connect(playback_, &PlaybackController::playingChanged, this, &TransportBar::OnRateChanged);
+  OnClipChanged();
+  OnRateChanged();
+}
+
+QToolButton* TransportBar::AddButton(QAction* action) {
+  auto* button = new QToolButton(this);
+  button->setDefaultAction(action);
+  button->setAutoRaise(true);
+  button->setFocusPolicy(Qt::NoFocus);
+  button->setIconSize(QSize(20, 20));
+  return button;
+}
+
+void TransportBar::OnClipChanged() {
+  const int count = document_->frame_count();
+  const QSignalBlocker block_slider(slider_);
+  const QSignalBlocker block_box(frame_box_);
+  slider_->setRange(0, std::max(0, count - 1));
+  frame_box_->setRange(0, std::max(0, count - 1));
+  total_label_->setText(QStringLiteral("/ %1").arg(count));
+  setEnabled(count > 0);
+  OnFrameChanged(document_->current_frame());
+}
+
+void TransportBar::OnFrameChanged(int frame) {
+  {
+    const QSignalBlocker block_slider(slider_);
+    const QSignalBlocker block_box(frame_box_);
+    slider_->setValue(frame);
+    frame_box_->setValue(frame);
+  }
+  const double fps = document_->frame_rate_hz();
+  time_label_->setText(tr("%1 / %2 s")
+                           .arg(frame / fps, 0, 'f', 2)
+                           .arg(document_->frame_count() / fps, 0, 'f', 2));
+}
+
+void TransportBar::OnRateChanged() {
+  const double rate = playback_->rate();
+  const bool show = playback_->playing() && (playback_->shuttle() != 1 || rate < 0);
+  rate_label_->setText(show ? QStringLiteral("%1%2×").arg(rate < 0 ? "◀ " : "▶ ").arg(std::abs(rate))
+                            : QString());
+}
+
+QString TransportBar::counter_text() const {
+  return QStringLiteral("%1 %2 %3")
+      .arg(frame_box_->value())
+      .arg(total_label_->text(), time_label_->text());
+}
+
+}  // namespace choros::ui

@@ -1,0 +1,609 @@
+#include "ui/views/viewport.h"
+
+#include <QAction>
+#include <QFontMetrics>
+#include <QMouseEvent>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "ui/document.h"
+#include "ui/views/viewport_renderer.h"
+
+namespace choros::ui {
+namespace {
+
+const QColor kBackgroundTop(0x4a, 0x4d, 0x52);
+const QColor kBackgroundBottom(0x1f, 0x20, 0x23);
+const QVector3D kLeftColor(0.30f, 0.56f, 0.92f);
+const QVector3D kRightColor(0.95f, 0.56f, 0.22f);
+const QVector3D kCenterColor(0.80f, 0.80f, 0.82f);
+const QVector3D kSelectedColor(1.00f, 0.82f, 0.25f);
+
+QVector3D ToQt(const Eigen::Vector3d& v) {
+  return QVector3D(static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()));
+}
+
+QVector3D ColorOf(BodySide side) {
+  switch (side) {
+    case BodySide::kLeft:
+      return kLeftColor;
+    case BodySide::kRight:
+      return kRightColor;
+    case BodySide::kCenter:
+      break;
+  }
+  return kCenterColor;
+}
+
+std::string Lower(const std::string& s) {
+  std::string out = s;
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+}  // namespace
+
+QSurfaceFormat ViewportSurfaceFormat() {
+  QSurfaceFormat format;
+  format.setRenderableType(QSurfaceFormat::OpenGL);
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setStencilBufferSize(8);
+  format.setSamples(4);
+  return format;
+}
+
+bool ProbeOpenGl(QString* reason) {
+  QOpenGLContext context;
+  context.setFormat(ViewportSurfaceFormat());
+  if (!context.create()) {
+    if (reason != nullptr) *reason = QObject::tr("No OpenGL context could be created.");
+    return false;
+  }
+  const QSurfaceFormat format = context.format();
+  if (context.isOpenGLES() || format.majorVersion() < 3 ||
+      (format.majorVersion() == 3 && format.minorVersion() < 3)) {
+    if (reason != nullptr) {
+      *reason = QObject::tr("OpenGL 3.3 is required; the system offers %1.%2.")
+                    .arg(format.majorVersion())
+                    .arg(format.minorVersion());
+    }
+    return false;
+  }
+  QOffscreenSurface surface;
+  surface.setFormat(format);
+  surface.create();
+  if (!surface.isValid() || !context.makeCurrent(&surface)) {
+    if (reason != nullptr) *reason = QObject::tr("The OpenGL context cannot be made current.");
+    return false;
+  }
+  context.doneCurrent();
+  return true;
+}
+
+BodySide SideOfJoint(const std::string& name) {
+  // Drop namespaces such as "mixamorig:" or "Armature|".
+  const size_t cut = name.find_last_of(":|");
+  const std::string base = cut == std::string::npos ? name : name.substr(cut + 1);
+  const std::string lower = Lower(base);
+  if (lower.find("left") != std::string::npos) return BodySide::kLeft;
+  if (lower.find("right") != std::string::npos) return BodySide::kRight;
+  if (base.size() >= 2) {
+    // CMU style "LHipJoint", "RFemur": an L/R followed by another capital.
+    if (base[0] == 'L' && std::isupper(static_cast<unsigned char>(base[1]))) return BodySide::kLeft;
+    if (base[0] == 'R' && std::isupper(static_cast<unsigned char>(base[1])))
+      return BodySide::kRight;
+    // "l_knee", "L.Arm", "foot_l", "hand.R".
+    const char first = static_cast<char>(std::tolower(static_cast<unsigned char>(base[0])));
+    const bool prefix_sep = base[1] == '_' || base[1] == '.';
+    if (prefix_sep && first == 'l') return BodySide::kLeft;
+    if (prefix_sep && first == 'r') return BodySide::kRight;
+    const char last = lower.back();
+    const char sep = lower[lower.size() - 2];
+    if ((sep == '_' || sep == '.') && last == 'l') return BodySide::kLeft;
+    if ((sep == '_' || sep == '.') && last == 'r') return BodySide::kRight;
+  }
+  return BodySide::kCenter;
+}
+
+Viewport::Viewport(Document* document, QWidget* parent)
+    : QOpenGLWidget(parent), document_(document), renderer_(std::make_unique<ViewportRenderer>()) {
+  setFormat(ViewportSurfaceFormat());
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(320, 240);
+  setMouseTracking(false);
+  setObjectName(QStringLiteral("viewport"));
+  CreateActions();
+  connect(document_, &Document::displayedClipChanged, this, &Viewport::OnClipChanged);
+  connect(document_, &Document::currentFrameChanged, this, &Viewport::OnFrameChanged);
+  connect(document_, &Document::resultChanged, this, qOverload<>(&Viewport::update));
+  connect(document_, &Document::selectedJointChanged, this, qOverload<>(&Viewport::update));
+  connect(this, &Viewport::jointPicked, document_, &Document::SetSelectedJoint);
+  OnClipChanged();
+}
+
+Viewport::~Viewport() {
+  // GL resources must be released with the context current.
+  makeCurrent();
+  renderer_.reset();
+  doneCurrent();
+}
+
+void Viewport::CreateActions() {
+  auto add = [this](const QString& text, const QKeySequence& key, auto slot) {
+    auto* action = new QAction(text, this);
+    action->setShortcut(key);
+    action->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    action->setToolTip(QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
+    connect(action, &QAction::triggered, this, slot);
+    addAction(action);
+    camera_actions_.push_back(action);
+  };
+  add(tr("Frame Selected"), QKeySequence(Qt::Key_F), [this] { FrameSelected(); });
+  add(tr("Frame All"), QKeySequence(Qt::Key_Home), [this] { FrameAll(); });
+  add(tr("Front View"), QKeySequence(Qt::KeypadModifier | Qt::Key_1),
+      [this] { ApplyPreset(CameraPreset::kFront); });
+  add(tr("Back View"), QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_1),
+      [this] { ApplyPreset(CameraPreset::kBack); });
+  add(tr("Side View"), QKeySequence(Qt::KeypadModifier | Qt::Key_3),
+      [this] { ApplyPreset(CameraPreset::kSide); });
+  add(tr("Other Side View"), QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_3),
+      [this] { ApplyPreset(CameraPreset::kOtherSide); });
+  add(tr("Top View"), QKeySequence(Qt::KeypadModifier | Qt::Key_7),
+      [this] { ApplyPreset(CameraPreset::kTop); });
+}
+
+bool Viewport::gl_ready() const { return initialized_ && renderer_ && renderer_->initialized(); }
+
+void Viewport::SetFollowRoot(bool follow) {
+  follow_root_ = follow;
+  if (follow && pose_valid_) {
+    const QVector3D root = ToQt(pose_.positions.col(0));
+    follow_offset_ = camera_.target() - QVector3D(root.x(), 0.0f, root.z());
+  }
+  update();
+}
+
+void Viewport::SetShowTrajectory(bool show) {
+  show_trajectory_ = show;
+  update();
+}
+
+void Viewport::OnClipChanged() {
+  const Clip* clip = document_->displayed_clip();
+  const bool same_rig = clip != nullptr && clip_ != nullptr &&
+                        clip->skeleton.joint_count() == clip_->skeleton.joint_count();
+  clip_ = clip;
+  sides_.clear();
+  root_path_.clear();
+  pose_valid_ = false;
+  if (clip_ != nullptr && clip_->frame_count() > 0 && clip_->skeleton.joint_count() > 0) {
+    for (const Joint& joint : clip_->skeleton.joints) sides_.push_back(SideOfJoint(joint.name));
+    // End Sites inherit their parent's side (their names are derived, e.g. "Head_end").
+    for (size_t j = 0; j < sides_.size(); ++j) {
+      const Joint& joint = clip_->skeleton.joints[j];
+      if (joint.end_site && joint.parent >= 0) sides_[j] = sides_[static_cast<size_t>(joint.parent)];
+    }
+    extent_ = std::max(1e-3f, static_cast<float>(RestPoseExtent(clip_->skeleton)));
+    const Joint& root = clip_->skeleton.joints[0];
+    root_path_.reserve(static_cast<size_t>(clip_->frame_count()));
+    for (int f = 0; f < clip_->frame_count(); ++f) {
+      root_path_.push_back(ToQt(JointLocalTranslation(root, clip_->values.row(f))));
+    }
+    // Ground: the lowest joint over a sample of frames (feet), so rigs that stand on y = 0 and
+    // rigs that float both look grounded.
+    float lowest = std::numeric_limits<float>::max();
+    const int step = std::max(1, clip_->frame_count() / 120);
+    WorldPose pose;
+    for (int f = 0; f < clip_->frame_count(); f += step) {
+      ComputeWorldPose(clip_->skeleton, clip_->values.row(f), pose);
+      lowest = std::min(lowest, static_cast<float>(pose.positions.row(1).minCoeff()));
+    }
+    ground_height_ = lowest;
+    camera_.SetSceneScale(extent_);
+  }
+  UpdatePose();
+  if (!same_rig) FrameAll();
+  update();
+}
+
+void Viewport::OnFrameChanged() {
+  UpdatePose();
+  update();
+}
+
+void Viewport::UpdatePose() {
+  pose_valid_ = false;
+  if (clip_ == nullptr || clip_->frame_count() == 0) return;
+  const int frame = std::clamp(document_->current_frame(), 0, clip_->frame_count() - 1);
+  ComputeWorldPose(clip_->skeleton, clip_->values.row(frame), pose_);
+  pose_valid_ = true;
+  if (follow_root_) {
+    const QVector3D root = ToQt(pose_.positions.col(0));
+    const QVector3D target = QVector3D(root.x(), 0.0f, root.z()) + follow_offset_;
+    camera_.SetTarget(target);
+  }
+}
+
+void Viewport::FrameAll() {
+  if (clip_ == nullptr || root_path_.empty()) {
+    camera_.Frame(QVector3D(0, 1, 0), 2.0f, Aspect());
+    update();
+    return;
+  }
+  QVector3D lo = root_path_.front();
+  QVector3D hi = lo;
+  for (const QVector3D& p : root_path_) {
+    lo = QVector3D(std::min(lo.x(), p.x()), std::min(lo.y(), p.y()), std::min(lo.z(), p.z()));
+    hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
+  }
+  lo.setY(ground_height_);
+  hi.setY(std::max(hi.y(), ground_height_ + extent_));
+  const QVector3D center = (lo + hi) / 2;
+  const float radius = (hi - lo).length() / 2 + extent_ * 0.15f;
+  camera_.Frame(center, radius, Aspect());
+  if (follow_root_) SetFollowRoot(true);
+  update();
+}
+
+void Viewport::FrameSelected() {
+  if (!pose_valid_) return;
+  const int joint = document_->selected_joint();
+  if (joint >= 0 && joint < pose_.positions.cols()) {
+    camera_.Frame(ToQt(pose_.positions.col(joint)), extent_ * 0.25f, Aspect());
+  } else {
+    const Eigen::Vector3d lo = pose_.positions.rowwise().minCoeff();
+    const Eigen::Vector3d hi = pose_.positions.rowwise().maxCoeff();
+    camera_.Frame(ToQt((lo + hi) / 2), static_cast<float>((hi - lo).norm() / 2) * 1.1f, Aspect());
+  }
+  if (follow_root_) SetFollowRoot(true);
+  update();
+}
+
+void Viewport::ApplyPreset(CameraPreset preset) {
+  camera_.ApplyPreset(preset);
+  update();
+}
+
+float Viewport::Aspect() const {
+  return static_cast<float>(std::max(1, width())) / static_cast<float>(std::max(1, height()));
+}
+
+void Viewport::initializeGL() {
+  initialized_ = true;
+  QString error;
+  if (!renderer_->Initialize(&error)) gl_error_ = error;
+}
+
+void Viewport::resizeGL(int, int) {}
+
+void Viewport::paintGL() {
+  ++paint_count_;
+  if (!gl_ready()) {
+    QPainter painter(this);
+    PaintMessage(painter, tr("The 3D view cannot be drawn"), gl_error_);
+    return;
+  }
+  PaintScene();
+  renderer_->EndFrame();
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  PaintHud(painter);
+  PaintAxisGizmo(painter);
+}
+
+void Viewport::PaintScene() {
+  const qreal dpr = devicePixelRatioF();
+  const int w = static_cast<int>(width() * dpr);
+  const int h = static_cast<int>(height() * dpr);
+  renderer_->BeginFrame(w, h, camera_.ViewMatrix(), camera_.ProjectionMatrix(Aspect()));
+  renderer_->DrawBackground(kBackgroundTop, kBackgroundBottom);
+
+  // Grid spacing from the rig's size: 10 cm / 1 m for a 1.7 m dancer in centimetres or metres.
+  const float minor = std::pow(10.0f, std::floor(std::log10(extent_))) / 10.0f;
+  const QVector3D focus = camera_.target();
+  renderer_->DrawGrid(QVector3D(focus.x(), ground_height_, focus.z()), ground_height_, minor, 10,
+                      std::max(extent_ * 6.0f, camera_.distance() * 1.5f));
+  if (!pose_valid_) return;
+
+  const float lift = extent_ * 0.002f;
+  const QVector3D root = ToQt(pose_.positions.col(0));
+  renderer_->DrawShadow(QVector3D(root.x(), ground_height_ + lift, root.z()), extent_ * 0.28f,
+                        0.45f);
+  if (show_trajectory_ && root_path_.size() > 1) {
+    std::vector<LineVertex> path;
+    path.reserve(root_path_.size());
+    const int current = document_->current_frame();
+    for (size_t f = 0; f < root_path_.size(); ++f) {
+      const bool past = static_cast<int>(f) <= current;
+      const QVector4D color = past ? QVector4D(0.35f, 0.80f, 0.85f, 0.85f)
+                                   : QVector4D(0.35f, 0.80f, 0.85f, 0.30f);
+      path.push_back({QVector3D(root_path_[f].x(), ground_height_ + 2 * lift, root_path_[f].z()),
+                      color});
+    }
+    renderer_->DrawLines(path, GL_LINE_STRIP);
+  }
+
+  const Skeleton& skeleton = clip_->skeleton;
+  const int selected = document_->selected_joint();
+  const float bone_radius = extent_ * 0.014f;
+  const float joint_radius = extent_ * 0.022f;
+  std::vector<ShadedCapsule> bones;
+  std::vector<ShadedSphere> joints;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
+    const QVector3D position = ToQt(pose_.positions.col(j));
+    const QVector3D color = ColorOf(sides_[static_cast<size_t>(j)]);
+    if (joint.parent >= 0) {
+      const QVector3D parent = ToQt(pose_.positions.col(joint.parent));
+      bones.push_back({parent, position, joint.end_site ? bone_radius * 0.7f : bone_radius,
+                       color * 0.85f});
+    }
+    if (!joint.end_site) {
+      const float radius = j == 0 ? joint_radius * 1.3f : joint_radius;
+      joints.push_back({position, j == selected ? radius * 1.35f : radius,
+                        j == selected ? kSelectedColor : color * 1.08f});
+    } else if (j == selected) {
+      joints.push_back({position, joint_radius * 1.2f, kSelectedColor});
+    }
+  }
+  renderer_->DrawCapsules(bones);
+  renderer_->DrawSpheres(joints);
+}
+
+QStringList Viewport::HudLines() const {
+  QStringList lines;
+  if (clip_ == nullptr) return lines;
+  if (document_->showing_dance()) {
+    lines << tr("Synthesised dance");
+  } else {
+    lines << document_->TakeName(document_->current_take());
+  }
+  const int pattern = document_->current_pattern();
+  lines << (pattern >= 0 ? tr("Pattern %1").arg(pattern) : tr("Pattern –"));
+  const int frame = document_->current_frame();
+  const double fps = clip_->frame_rate_hz;
+  lines << tr("Frame %1 / %2").arg(frame).arg(clip_->frame_count());
+  lines << tr("%1 s · %2 fps")
+               .arg(static_cast<double>(frame) / fps, 0, 'f', 2)
+               .arg(fps, 0, 'g', 4);
+  return lines;
+}
+
+void Viewport::PaintHud(QPainter& painter) {
+  const QStringList lines = HudLines();
+  if (lines.isEmpty()) {
+    PaintMessage(painter, tr("No take loaded"),
+                 tr("Open a BVH file (Ctrl+O) or drop one onto the window."));
+    return;
+  }
+  QFont title_font = font();
+  title_font.setPointSizeF(title_font.pointSizeF() * 1.15);
+  title_font.setBold(true);
+  QFont body_font = font();
+  const int margin = 12;
+  // Left block: what is shown.
+  painter.setPen(QColor(235, 235, 238));
+  painter.setFont(title_font);
+  const QFontMetrics title_metrics(title_font);
+  painter.drawText(margin, margin + title_metrics.ascent(), lines[0]);
+  painter.setFont(body_font);
+  const QFontMetrics body_metrics(body_font);
+  const int pattern = document_->current_pattern();
+  const QColor pattern_color = pattern >= 0 ? QColor::fromHsv((pattern * 47) % 360, 140, 235)
+                                            : QColor(170, 170, 175);
+  const int pattern_y = margin + title_metrics.height() + body_metrics.ascent() + 2;
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(pattern_color);
+  painter.drawRoundedRect(QRectF(margin, pattern_y - body_metrics.ascent() + 2, 10, 10), 2, 2);
+  painter.setPen(QColor(210, 210, 214));
+  painter.drawText(margin + 16, pattern_y, lines[1]);
+  // Right block: where we are.
+  QFont frame_font = title_font;
+  frame_font.setFamily(QStringLiteral("monospace"));
+  frame_font.setStyleHint(QFont::Monospace);
+  const QFontMetrics frame_metrics(frame_font);
+  painter.setFont(frame_font);
+  painter.setPen(QColor(235, 235, 238));
+  const int right = width() - margin;
+  painter.drawText(right - frame_metrics.horizontalAdvance(lines[2]),
+                   margin + frame_metrics.ascent(), lines[2]);
+  painter.setFont(body_font);
+  painter.setPen(QColor(180, 180, 186));
+  painter.drawText(right - body_metrics.horizontalAdvance(lines[3]),
+                   margin + frame_metrics.height() + body_metrics.ascent() + 2, lines[3]);
+  // Bottom right: how to navigate.
+  const QString hint = navigation_ == NavigationStyle::kBlender
+                           ? tr("MMB orbit · Shift+MMB pan · Wheel zoom · F frame · Home all")
+                           : tr("Alt+LMB orbit · Alt+MMB pan · Alt+RMB zoom · F frame · Home all");
+  painter.setPen(QColor(150, 150, 156));
+  painter.drawText(right - body_metrics.horizontalAdvance(hint), height() - margin, hint);
+  if (follow_root_) {
+    painter.drawText(margin, height() - margin - 70, tr("Following root"));
+  }
+}
+
+void Viewport::PaintAxisGizmo(QPainter& painter) {
+  const QMatrix4x4 view = camera_.ViewMatrix();
+  const QPointF origin(44, height() - 44);
+  const float length = 26.0f;
+  struct Axis {
+    QVector3D direction;
+    QColor color;
+    const char* label;
+  };
+  std::vector<Axis> axes = {{{1, 0, 0}, QColor(230, 80, 80), "X"},
+                            {{0, 1, 0}, QColor(120, 200, 90), "Y"},
+                            {{0, 0, 1}, QColor(80, 140, 240), "Z"}};
+  // Far axes first so near ones draw on top.
+  std::sort(axes.begin(), axes.end(), [&](const Axis& a, const Axis& b) {
+    return view.mapVector(a.direction).z() < view.mapVector(b.direction).z();
+  });
+  painter.setBrush(QColor(0, 0, 0, 60));
+  painter.setPen(Qt::NoPen);
+  painter.drawEllipse(origin, 36, 36);
+  QFont small = font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  small.setBold(true);
+  painter.setFont(small);
+  for (const Axis& axis : axes) {
+    const QVector3D d = view.mapVector(axis.direction);
+    const QPointF tip = origin + QPointF(d.x(), -d.y()) * length;
+    painter.setPen(QPen(axis.color, 2.0));
+    painter.drawLine(origin, tip);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(axis.color);
+    painter.drawEllipse(tip, 7, 7);
+    painter.setPen(QColor(20, 20, 20));
+    painter.drawText(QRectF(tip.x() - 7, tip.y() - 7, 14, 14), Qt::AlignCenter,
+                     QString::fromLatin1(axis.label));
+  }
+}
+
+void Viewport::PaintMessage(QPainter& painter, const QString& title, const QString& detail) {
+  painter.fillRect(rect(), kBackgroundBottom);
+  painter.setPen(QColor(225, 225, 228));
+  QFont title_font = font();
+  title_font.setPointSizeF(title_font.pointSizeF() * 1.3);
+  title_font.setBold(true);
+  painter.setFont(title_font);
+  const QRect top = rect().adjusted(20, 0, -20, -rect().height() / 2);
+  painter.drawText(top, Qt::AlignHCenter | Qt::AlignBottom | Qt::TextWordWrap, title);
+  painter.setFont(font());
+  painter.setPen(QColor(170, 170, 176));
+  const QRect bottom = rect().adjusted(20, rect().height() / 2 + 8, -20, 0);
+  painter.drawText(bottom, Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap, detail);
+}
+
+QPointF Viewport::Project(const QVector3D& world) const {
+  const QMatrix4x4 mvp = camera_.ProjectionMatrix(Aspect()) * camera_.ViewMatrix();
+  const QVector4D clip = mvp * QVector4D(world, 1.0f);
+  if (clip.w() <= 0.0f) return QPointF(-1e9, -1e9);
+  const QVector3D ndc = clip.toVector3DAffine();
+  return QPointF((ndc.x() + 1.0f) / 2 * static_cast<float>(width()),
+                 (1.0f - ndc.y()) / 2 * static_cast<float>(height()));
+}
+
+int Viewport::PickJoint(const QPoint& position_px) const {
+  if (!pose_valid_) return -1;
+  int best = -1;
+  double best_distance = 14.0;
+  for (int j = 0; j < pose_.positions.cols(); ++j) {
+    const QPointF p = Project(ToQt(pose_.positions.col(j)));
+    const double d = std::hypot(p.x() - position_px.x(), p.y() - position_px.y());
+    if (d < best_distance) {
+      best_distance = d;
+      best = j;
+    }
+  }
+  return best;
+}
+
+void Viewport::mousePressEvent(QMouseEvent* event) {
+  last_mouse_ = event->position().toPoint();
+  press_position_ = last_mouse_;
+  const Qt::KeyboardModifiers mods = event->modifiers();
+  const Qt::MouseButton button = event->button();
+  drag_ = Drag::kNone;
+  if (navigation_ == NavigationStyle::kBlender) {
+    if (button == Qt::MiddleButton) {
+      drag_ = (mods & Qt::ShiftModifier)     ? Drag::kPan
+              : (mods & Qt::ControlModifier) ? Drag::kZoom
+                                             : Drag::kOrbit;
+    }
+  } else if (mods & Qt::AltModifier) {
+    drag_ = button == Qt::LeftButton     ? Drag::kOrbit
+            : button == Qt::MiddleButton ? Drag::kPan
+            : button == Qt::RightButton  ? Drag::kZoom
+                                         : Drag::kNone;
+  }
+  if (drag_ != Drag::kNone) {
+    setCursor(drag_ == Drag::kPan ? Qt::SizeAllCursor : Qt::ClosedHandCursor);
+    event->accept();
+    return;
+  }
+  QOpenGLWidget::mousePressEvent(event);
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* event) {
+  const QPoint position = event->position().toPoint();
+  const QPoint delta = position - last_mouse_;
+  last_mouse_ = position;
+  switch (drag_) {
+    case Drag::kOrbit:
+      camera_.Orbit(static_cast<float>(delta.x()), static_cast<float>(delta.y()));
+      break;
+    case Drag::kPan:
+      camera_.Pan(static_cast<float>(delta.x()), static_cast<float>(delta.y()),
+                  static_cast<float>(height()));
+      if (follow_root_) SetFollowRoot(true);
+      break;
+    case Drag::kZoom:
+      camera_.Zoom(static_cast<float>(delta.x() - delta.y()) / 40.0f);
+      break;
+    case Drag::kNone:
+      QOpenGLWidget::mouseMoveEvent(event);
+      return;
+  }
+  update();
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* event) {
+  const bool was_dragging = drag_ != Drag::kNone;
+  drag_ = Drag::kNone;
+  unsetCursor();
+  if (!was_dragging && event->button() == Qt::LeftButton &&
+      (event->position().toPoint() - press_position_).manhattanLength() < 4) {
+    emit jointPicked(PickJoint(event->position().toPoint()));
+  }
+  QOpenGLWidget::mouseReleaseEvent(event);
+}
+
+void Viewport::wheelEvent(QWheelEvent* event) {
+  // Some platforms report Alt+wheel on the horizontal axis.
+  const QPoint angle = event->angleDelta();
+  const int delta = angle.y() != 0 ? angle.y() : angle.x();
+  if (event->modifiers() & Qt::AltModifier) {
+    const int frames = delta > 0 ? -1 : (delta < 0 ? 1 : 0);
+    document_->SetCurrentFrame(document_->current_frame() + frames);
+  } else {
+    camera_.Zoom(static_cast<float>(delta) / 120.0f);
+    update();
+  }
+  event->accept();
+}
+
+ViewportMessage::ViewportMessage(QString reason, QWidget* parent)
+    : QWidget(parent), reason_(std::move(reason)) {
+  setObjectName(QStringLiteral("viewportMessage"));
+  setMinimumSize(320, 240);
+}
+
+void ViewportMessage::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(rect(), kBackgroundBottom);
+  painter.setPen(QColor(225, 225, 228));
+  QFont title_font = font();
+  title_font.setPointSizeF(title_font.pointSizeF() * 1.3);
+  title_font.setBold(true);
+  painter.setFont(title_font);
+  painter.drawText(rect().adjusted(20, 0, -20, -rect().height() / 2),
+                   Qt::AlignHCenter | Qt::AlignBottom | Qt::TextWordWrap,
+                   tr("The 3D view is unavailable"));
+  painter.setFont(font());
+  painter.setPen(QColor(170, 170, 176));
+  painter.drawText(rect().adjusted(20, rect().height() / 2 + 8, -20, 0),
+                   Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap,
+                   reason_ + QLatin1Char('\n') +
+                       tr("Everything else works; run on a display with OpenGL 3.3 to see the "
+                          "dancer."));
+}
+
+}  // namespace choros::ui

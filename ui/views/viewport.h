@@ -1,0 +1,136 @@
+// Viewport: the 3D view of the displayed clip (a take or the synthesised dance). Shaded capsule
+// bones with joint spheres (left side blue, right side orange, as in DCC tools), ground grid, root
+// trajectory, blob shadow, and a HUD with take, pattern and frame.
+//
+// Navigation (Blender defaults): MMB orbit, Shift+MMB pan, Ctrl+MMB or wheel zoom, Alt+wheel scrubs
+// frames. Maya style (option): Alt+LMB orbit, Alt+MMB pan, Alt+RMB zoom. LMB picks a joint.
+// Without a usable OpenGL 3.3 context the widget paints a message instead of the scene; main
+// windows should prefer ProbeOpenGl() and a ViewportMessage before creating one.
+#pragma once
+
+#include <QOpenGLWidget>
+#include <QPoint>
+#include <QString>
+#include <memory>
+#include <vector>
+
+#include "core/motion/kinematics.h"
+#include "ui/views/viewport_camera.h"
+
+class QAction;
+
+namespace choros::ui {
+
+class Document;
+class ViewportRenderer;
+
+enum class NavigationStyle { kBlender, kMaya };
+
+// The surface format the viewport asks for (OpenGL 3.3 core, depth, 4x MSAA).
+QSurfaceFormat ViewportSurfaceFormat();
+// Tries to create and use a context of that format; on failure explains why in `reason`.
+bool ProbeOpenGl(QString* reason);
+
+// Side of a joint from its name (LeftArm, mixamorig:LeftHand, LHipJoint, l_knee, foot.L, ...).
+enum class BodySide { kCenter, kLeft, kRight };
+BodySide SideOfJoint(const std::string& name);
+
+class Viewport : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  explicit Viewport(Document* document, QWidget* parent = nullptr);
+  ~Viewport() override;
+
+  [[nodiscard]] const OrbitCamera& camera() const { return camera_; }
+  [[nodiscard]] NavigationStyle navigation_style() const { return navigation_; }
+  void SetNavigationStyle(NavigationStyle style) { navigation_ = style; }
+  [[nodiscard]] bool follow_root() const { return follow_root_; }
+  void SetFollowRoot(bool follow);
+  void SetShowTrajectory(bool show);
+  [[nodiscard]] bool show_trajectory() const { return show_trajectory_; }
+  // Non-empty when the scene cannot be drawn (no OpenGL 3.3, shader errors).
+  [[nodiscard]] QString gl_error() const { return gl_error_; }
+  [[nodiscard]] bool gl_ready() const;
+  // Number of frames painted so far (tests check that playback repaints).
+  [[nodiscard]] int paint_count() const { return paint_count_; }
+  // The HUD lines currently shown (tests read them instead of OCR).
+  [[nodiscard]] QStringList HudLines() const;
+
+  // Camera actions (F, Home, numpad presets); also listed in the View menu.
+  [[nodiscard]] std::vector<QAction*> camera_actions() const { return camera_actions_; }
+
+ public slots:
+  void FrameAll();
+  void FrameSelected();
+  void ApplyPreset(choros::ui::CameraPreset preset);
+
+ signals:
+  void jointPicked(int joint);
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int width, int height) override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private:
+  enum class Drag { kNone, kOrbit, kPan, kZoom };
+  void CreateActions();
+  void OnClipChanged();
+  void OnFrameChanged();
+  void UpdatePose();
+  void PaintScene();
+  void PaintHud(QPainter& painter);
+  void PaintAxisGizmo(QPainter& painter);
+  void PaintMessage(QPainter& painter, const QString& title, const QString& detail);
+  [[nodiscard]] float Aspect() const;
+  [[nodiscard]] QPointF Project(const QVector3D& world) const;
+  [[nodiscard]] int PickJoint(const QPoint& position_px) const;
+
+  Document* document_;
+  std::unique_ptr<ViewportRenderer> renderer_;
+  OrbitCamera camera_;
+  NavigationStyle navigation_ = NavigationStyle::kBlender;
+  bool follow_root_ = false;
+  bool show_trajectory_ = true;
+  QVector3D follow_offset_;
+  QString gl_error_;
+  bool initialized_ = false;
+  int paint_count_ = 0;
+
+  // Per displayed clip.
+  const Clip* clip_ = nullptr;
+  std::vector<BodySide> sides_;
+  std::vector<QVector3D> root_path_;  // root position per frame
+  float extent_ = 1.0f;               // RestPoseExtent, skeleton units
+  float ground_height_ = 0.0f;
+  // Per frame.
+  WorldPose pose_;
+  bool pose_valid_ = false;
+
+  Drag drag_ = Drag::kNone;
+  QPoint last_mouse_;
+  QPoint press_position_;
+  std::vector<QAction*> camera_actions_;
+};
+
+// What the main window shows in place of the viewport when OpenGL cannot be used.
+class ViewportMessage : public QWidget {
+  Q_OBJECT
+
+ public:
+  ViewportMessage(QString reason, QWidget* parent = nullptr);
+  [[nodiscard]] QString reason() const { return reason_; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  QString reason_;
+};
+
+}  // namespace choros::ui

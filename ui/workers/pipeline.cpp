@@ -1,0 +1,138 @@
+#include "ui/workers/pipeline.h"
+
+#include <algorithm>
+
+namespace choros::ui {
+
+const char* PipelineStageLabel(PipelineStage stage) {
+  switch (stage) {
+    case PipelineStage::kSegmentation:
+      return "Segmenting";
+    case PipelineStage::kSynthesis:
+      return "Synthesising";
+    case PipelineStage::kDone:
+      return "Done";
+  }
+  return "";
+}
+
+bool PipelineResult::has_dance() const { return dance_clip() != nullptr; }
+
+const Clip* PipelineResult::dance_clip() const {
+#if CHOROS_HAVE_SYNTHESIS
+  if (dance) return &dance->clip;
+#endif
+  return nullptr;
+}
+
+int PipelineResult::DancePatternAt(int frame) const {
+#if CHOROS_HAVE_SYNTHESIS
+  if (!dance || frame < 0 || frame >= dance->clip.frame_count()) return -1;
+  const auto& walk = dance->walk.patterns;
+  // seams[i] is the first frame of walk entry i + 1.
+  const auto it = std::upper_bound(dance->seams.begin(), dance->seams.end(), frame);
+  const size_t entry = static_cast<size_t>(it - dance->seams.begin());
+  return entry < walk.size() ? walk[entry] : -1;
+#else
+  (void)frame;
+  return -1;
+#endif
+}
+
+int PipelineResult::TakeSegmentAt(int take, int frame) const {
+  if (take < 0 || take >= static_cast<int>(boundaries.size())) return -1;
+  const std::vector<int>& b = boundaries[static_cast<size_t>(take)];
+  if (b.size() < 2 || frame < b.front() || frame >= b.back()) return -1;
+  const auto it = std::upper_bound(b.begin(), b.end(), frame);
+  return static_cast<int>(it - b.begin()) - 1;
+}
+
+int PipelineResult::PatternIdOf(int take, int segment) const {
+  if (take < 0 || take >= static_cast<int>(boundaries.size()) || segment < 0) return -1;
+  int id = 0;
+  for (int t = 0; t < take; ++t) {
+    id += std::max(0, static_cast<int>(boundaries[static_cast<size_t>(t)].size()) - 1);
+  }
+  const int segments = static_cast<int>(boundaries[static_cast<size_t>(take)].size()) - 1;
+  return segment < segments ? id + segment : -1;
+}
+
+namespace {
+
+#if CHOROS_HAVE_ANALYSIS
+Status RunSegmentation(const PipelineInput& input, const TaskContext& task, PipelineResult& out) {
+  const size_t takes = input.takes.size();
+  out.segmentations.clear();
+  out.boundaries.assign(takes, {});
+  for (size_t t = 0; t < takes; ++t) {
+    const TaskContext sub = task.Sub(static_cast<double>(t) / static_cast<double>(takes),
+                                     static_cast<double>(t + 1) / static_cast<double>(takes));
+    Result<Segmentation> segmentation =
+        SegmentClip(*input.takes[t], input.settings.segmentation, sub);
+    if (!segmentation.ok()) return segmentation.error();
+    out.boundaries[t] = segmentation->boundaries;
+    out.segmentations.push_back(std::move(segmentation).value());
+  }
+  return Status::Ok();
+}
+#endif
+
+#if CHOROS_HAVE_SYNTHESIS
+Status RunSynthesis(const PipelineInput& input, const TaskContext& task, PipelineResult& out) {
+  std::vector<Clip> takes;
+  int total_frames = 0;
+  for (const auto& take : input.takes) {
+    takes.push_back(*take);
+    total_frames += take->frame_count();
+  }
+  SynthesisSettings settings = input.settings.synthesis;
+  if (settings.output_frames <= 0) settings.output_frames = total_frames;
+  Result<Dance> dance = SynthesizeDance(takes, out.boundaries, settings, task);
+  if (!dance.ok()) return dance.error();
+  out.dance = std::make_shared<const Dance>(std::move(dance).value());
+  return Status::Ok();
+}
+#endif
+
+}  // namespace
+
+Result<PipelineResult> RunPipeline(const PipelineInput& input, const TaskContext& task) {
+  PipelineResult out;
+  if (input.takes.empty()) return MakeError("nothing to compute: no take is loaded");
+  const bool reuse = input.first_stage > PipelineStage::kSegmentation && input.previous != nullptr;
+  if (reuse) {
+    out.boundaries = input.previous->boundaries;
+#if CHOROS_HAVE_ANALYSIS
+    out.segmentations = input.previous->segmentations;
+#endif
+  } else {
+#if CHOROS_HAVE_ANALYSIS
+    const Status status = RunSegmentation(input, task.Sub(0.0, 0.6), out);
+    if (!status.ok()) return status.error();
+#else
+    out.boundaries.assign(input.takes.size(), {});
+    out.notes.emplace_back("segmentation is not built into this editor");
+#endif
+  }
+  if (task.Cancelled()) return CancelledError();
+  for (size_t t = 0; t < input.boundary_overrides.size() && t < out.boundaries.size(); ++t) {
+    if (!input.boundary_overrides[t].empty()) out.boundaries[t] = input.boundary_overrides[t];
+  }
+  const bool have_boundaries = std::all_of(out.boundaries.begin(), out.boundaries.end(),
+                                           [](const std::vector<int>& b) { return b.size() >= 2; });
+#if CHOROS_HAVE_SYNTHESIS
+  if (have_boundaries) {
+    const Status status = RunSynthesis(input, task.Sub(reuse ? 0.0 : 0.6, 1.0), out);
+    if (!status.ok()) return status.error();
+  } else {
+    out.notes.emplace_back("no segmentation: synthesis skipped");
+  }
+#else
+  (void)have_boundaries;
+  out.notes.emplace_back("synthesis is not built into this editor");
+#endif
+  task.Report(1.0);
+  return out;
+}
+
+}  // namespace choros::ui

@@ -1,0 +1,72 @@
+// The editor's recompute pipeline: segmentation of every take, then synthesis (graph, walk,
+// assembly, stitching). Pure C++ over the core stages so it can run on a worker thread; the Qt side
+// lives in pipeline_worker.h. Stages whose core module is not built are skipped with a note.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/base/task.h"
+#include "core/motion/clip.h"
+
+#if CHOROS_HAVE_ANALYSIS
+#include "core/analysis/segmentation.h"
+#endif
+#if CHOROS_HAVE_SYNTHESIS
+#include "core/synthesis/synthesize.h"
+#endif
+
+namespace choros::ui {
+
+// Stages in pipeline order. A change invalidates its stage and every later one.
+enum class PipelineStage { kSegmentation = 0, kSynthesis = 1, kDone = 2 };
+
+const char* PipelineStageLabel(PipelineStage stage);
+
+struct PipelineSettings {
+#if CHOROS_HAVE_ANALYSIS
+  SegmentationSettings segmentation;
+#endif
+#if CHOROS_HAVE_SYNTHESIS
+  // output_frames == 0 means "as long as all takes together".
+  SynthesisSettings synthesis;
+#endif
+};
+
+struct PipelineResult {
+  // Per take, parallel to PipelineInput::takes. Boundaries are what synthesis used (user overrides
+  // included); empty when segmentation is not available.
+  std::vector<std::vector<int>> boundaries;
+#if CHOROS_HAVE_ANALYSIS
+  std::vector<Segmentation> segmentations;
+#endif
+#if CHOROS_HAVE_SYNTHESIS
+  std::shared_ptr<const Dance> dance;  // null when synthesis was skipped
+#endif
+  std::vector<std::string> notes;  // why a stage was skipped, for the status bar
+  [[nodiscard]] bool has_dance() const;
+  [[nodiscard]] const Clip* dance_clip() const;
+  // Pattern id of a frame of the dance (-1 outside or without a dance).
+  [[nodiscard]] int DancePatternAt(int frame) const;
+  // Index of the segment of take `take` containing `frame` (-1 when unknown).
+  [[nodiscard]] int TakeSegmentAt(int take, int frame) const;
+  // Pattern id (graph node) of segment `segment` of take `take` (-1 when unknown).
+  [[nodiscard]] int PatternIdOf(int take, int segment) const;
+};
+
+struct PipelineInput {
+  std::vector<std::shared_ptr<const Clip>> takes;
+  // Per take: user-edited boundaries replacing the segmentation's (empty = use the segmentation).
+  std::vector<std::vector<int>> boundary_overrides;
+  PipelineSettings settings;
+  PipelineStage first_stage = PipelineStage::kSegmentation;
+  // Results of the stages before first_stage (required when first_stage > kSegmentation).
+  std::shared_ptr<const PipelineResult> previous;
+};
+
+// Runs the stages from input.first_stage. Returns CancelledError() when the task is cancelled.
+Result<PipelineResult> RunPipeline(const PipelineInput& input, const TaskContext& task);
+
+}  // namespace choros::ui
