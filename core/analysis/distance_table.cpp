@@ -54,7 +54,10 @@ void Merge(std::vector<StencilTerm>& terms) {
 }
 
 // acc[t] += w * g[t] for t in [0, count): the hot loop, kept free of aliasing for the vectoriser.
-void Axpy(double* __restrict acc, const double* __restrict g, double w, int count) {
+// Cloned for AVX2+FMA with a runtime dispatch (ifunc), so the build keeps its baseline ISA.
+__attribute__((target_clones("arch=haswell", "default"))) void Axpy(double* __restrict acc,
+                                                                    const double* __restrict g,
+                                                                    double w, int count) {
   for (int t = 0; t < count; ++t) acc[t] += w * g[t];
 }
 
@@ -86,6 +89,32 @@ bool ParallelFor(int count, int threads, const TaskContext& ctx, Body body) {
 }
 
 }  // namespace
+
+__attribute__((target_clones("arch=haswell", "default"))) bool MinPlusRow(const double* u,
+                                                                         const float* dist,
+                                                                         int range, double* best,
+                                                                         double* arg) {
+  bool any = false;
+  for (int j = 0; j < range; ++j) {
+    best[j] = std::numeric_limits<double>::infinity();
+    arg[j] = 0.0;
+  }
+  for (int i = 0; i < range; ++i) {
+    const double ui = u[i];
+    if (ui == std::numeric_limits<double>::infinity()) continue;
+    any = true;
+    const float* row = dist + static_cast<size_t>(i) * range;
+    const double index = i;
+    // Branch-free compare and blend (arg kept as double so every lane has the same width).
+    for (int j = 0; j < range; ++j) {
+      const double v = ui + static_cast<double>(row[j]);
+      const bool better = v < best[j];
+      best[j] = better ? v : best[j];
+      arg[j] = better ? index : arg[j];
+    }
+  }
+  return any;
+}
 
 Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const DistanceTableSpec& spec,
                                          const TaskContext& ctx) {

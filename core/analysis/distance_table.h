@@ -45,6 +45,10 @@ struct DistanceTable {
   }
 };
 
+// best[j] = min_i u[i] + dist[i * range + j] (float distances, double sums), arg[j] = the first
+// such i; returns false when every u[i] is infinite. Cloned for AVX2 with a runtime dispatch.
+bool MinPlusRow(const double* u, const float* dist, int range, double* best, double* arg);
+
 // `signal` is frames x channels. Reports progress on `ctx`; returns "cancelled" when cancelled.
 Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const DistanceTableSpec& spec,
                                          const TaskContext& ctx);

@@ -136,7 +136,7 @@ Result<SearchResult> Search(const SegmentationProblem::Data& d, int q, const std
   std::barrier sync(threads, advance);
   auto worker = [&](int id) {
     std::vector<double> best(static_cast<size_t>(range));
-    std::vector<std::uint8_t> arg(static_cast<size_t>(range));
+    std::vector<double> arg(static_cast<size_t>(range));
     for (int k = 2; k <= q; ++k) {
       if (cancelled.load()) {
         sync.arrive_and_drop();
@@ -152,27 +152,13 @@ Result<SearchResult> Search(const SegmentationProblem::Data& d, int q, const std
         const double* u = prev.data() + static_cast<size_t>(b - b_lo) * range;
         if (!d.table.Has(b)) continue;
         const float* dist = d.table.At(b);
-        std::fill(best.begin(), best.end(), kInf);
-        bool any = false;
-        for (int i = 0; i < range; ++i) {
-          const double ui = u[i];
-          if (ui == kInf) continue;
-          any = true;
-          const float* row = dist + static_cast<size_t>(i) * range;
-          for (int j = 0; j < range; ++j) {
-            const double v = ui + static_cast<double>(row[j]);
-            const bool better = v < best[static_cast<size_t>(j)];
-            best[static_cast<size_t>(j)] = better ? v : best[static_cast<size_t>(j)];
-            arg[static_cast<size_t>(j)] = better ? static_cast<std::uint8_t>(i) : arg[static_cast<size_t>(j)];
-          }
-        }
-        if (!any) continue;
+        if (!internal::MinPlusRow(u, dist, range, best.data(), arg.data())) continue;
         for (int j = 0; j < range; ++j) {
           const int c = b + lmin + j;
           if (c < c_lo || c > c_hi || !valid(b, c)) continue;
           const size_t index = static_cast<size_t>(c - c_lo) * range + j;
           cur[index] = best[static_cast<size_t>(j)];
-          back_k[index] = arg[static_cast<size_t>(j)];
+          back_k[index] = static_cast<std::uint8_t>(arg[static_cast<size_t>(j)]);
         }
       }
       sync.arrive_and_wait();
