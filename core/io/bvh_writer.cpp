@@ -91,6 +91,24 @@ std::string FormatFrameTime(double frame_time_s) {
   return text;
 }
 
+std::vector<int> DepthFirstOrder(const Skeleton& skeleton) {
+  std::vector<std::vector<int>> children(skeleton.joints.size());
+  for (int j = 1; j < skeleton.joint_count(); ++j) {
+    children[static_cast<size_t>(skeleton.joints[static_cast<size_t>(j)].parent)].push_back(j);
+  }
+  std::vector<int> order;
+  order.reserve(skeleton.joints.size());
+  std::vector<int> stack = {0};
+  while (!stack.empty()) {
+    const int j = stack.back();
+    stack.pop_back();
+    order.push_back(j);
+    const std::vector<int>& c = children[static_cast<size_t>(j)];
+    stack.insert(stack.end(), c.rbegin(), c.rend());
+  }
+  return order;
+}
+
 void Indent(std::string& out, int depth) { out.append(static_cast<size_t>(depth), '\t'); }
 
 void AppendOffset(std::string& out, const Eigen::Vector3d& offset, int depth, int decimals) {
@@ -250,8 +268,12 @@ Result<std::string> FormatBvh(const Clip& clip, const BvhWriteOptions& options) 
   const size_t value_chars = static_cast<size_t>(decimals < 0 ? 20 : decimals + 6);
   out.reserve(4096 + static_cast<size_t>(c.values.size()) * value_chars);
   out += "HIERARCHY\n";
+  // BVH nests children inside their parent, so joints are written depth-first; a Skeleton only
+  // promises parent < index, so its own order may differ (the motion columns follow the written
+  // order).
+  const std::vector<int> order = DepthFirstOrder(skeleton);
   std::vector<int> open;  // joints whose '}' is pending
-  for (int j = 0; j < skeleton.joint_count(); ++j) {
+  for (int j : order) {
     const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
     while (!open.empty() && open.back() != joint.parent) {
       open.pop_back();
@@ -292,11 +314,16 @@ Result<std::string> FormatBvh(const Clip& clip, const BvhWriteOptions& options) 
   out += "\nFrame Time: ";
   out += FormatFrameTime(1.0 / c.frame_rate_hz);
   out += '\n';
-  const Eigen::Index columns = c.values.cols();
+  std::vector<Eigen::Index> columns;  // in written order
+  columns.reserve(static_cast<size_t>(c.values.cols()));
+  for (int j : order) {
+    const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
+    for (size_t i = 0; i < joint.channels.size(); ++i) columns.push_back(joint.first_channel + static_cast<Eigen::Index>(i));
+  }
   for (Eigen::Index f = 0; f < c.values.rows(); ++f) {
-    for (Eigen::Index k = 0; k < columns; ++k) {
+    for (size_t k = 0; k < columns.size(); ++k) {
       if (k > 0) out += ' ';
-      AppendNumber(out, c.values(f, k), decimals);
+      AppendNumber(out, c.values(f, columns[k]), decimals);
     }
     out += '\n';
   }

@@ -204,6 +204,34 @@ TEST(BvhWriter, GivesEveryJointThreeRotationsAndTheRootPositions) {
   EXPECT_LT(MaxWorldDifference(clip, Reparse(*text)), 1e-5 * extent);
 }
 
+// Skeleton only promises parent < index; BVH needs children nested in their parent, so a
+// breadth-first skeleton is written depth-first (joints and motion columns reordered together).
+TEST(BvhWriter, WritesBreadthFirstSkeletonsDepthFirst) {
+  Clip clip;
+  clip.skeleton.joints = {MakeJoint("root", -1, {0, 0, 0}, kPosZxy),
+                          MakeJoint("left", 0, {-5, 0, 0}, kZxy),
+                          MakeJoint("right", 0, {5, 0, 0}, kZxy),
+                          MakeJoint("left_knee", 1, {0, -10, 0}, kZxy),
+                          MakeJoint("right_knee", 2, {0, -10, 0}, kZxy)};
+  clip.skeleton.AssignChannelColumns();
+  clip.values = Eigen::MatrixXd::Zero(2, 18);
+  clip.values.row(1) << 1, 2, 3, 10, 20, 30, 40, 0, 0, 0, 50, 0, 0, 0, 60, 0, 0, 70;
+  const Result<std::string> text = FormatBvh(clip);
+  ASSERT_TRUE(text.ok());
+  const Clip back = Reparse(*text);
+  ASSERT_EQ(back.skeleton.joint_count(), 5);
+  const std::vector<std::string> expected_order = {"root", "left", "left_knee", "right", "right_knee"};
+  const Eigen::MatrixXd before = WorldPositions(clip);
+  const Eigen::MatrixXd after = WorldPositions(back);
+  for (int j = 0; j < 5; ++j) {
+    const std::string& name = back.skeleton.joints[static_cast<size_t>(j)].name;
+    EXPECT_EQ(name, expected_order[static_cast<size_t>(j)]);
+    const int original = clip.skeleton.FindJoint(name);
+    EXPECT_LT((after.middleCols(3 * j, 3) - before.middleCols(3 * original, 3)).cwiseAbs().maxCoeff(), 1e-5)
+        << name;
+  }
+}
+
 TEST(BvhWriter, RefusesScaleThatRotationsCannotExpress) {
   Clip clip;
   clip.skeleton.joints = {MakeJoint("root", -1, {0, 0, 0}, {C::kXscale, C::kYscale, C::kZscale}),
