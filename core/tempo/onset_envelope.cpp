@@ -145,10 +145,12 @@ Result<OnsetEnvelope> ComputeOnsetEnvelope(const AudioSignal &signal, const Onse
   OnsetEnvelope envelope;
   envelope.frame_rate_hz = sr / hop;
   envelope.strength.assign(static_cast<size_t>(frames), 0.0);
-  for (long f = 1; f < frames; ++f) {
+  // Before the first frame is silence (the floor), so sound at time 0 is an onset too.
+  for (long f = 0; f < frames; ++f) {
     double flux = 0.0;
     for (int b = 0; b < bands; ++b) {
-      flux += std::max(0.0f, mel_db[f * bands + b] - mel_db[(f - 1) * bands + b]);
+      const float previous = f > 0 ? mel_db[(f - 1) * bands + b] : floor_db;
+      flux += std::max(0.0f, mel_db[f * bands + b] - previous);
     }
     envelope.strength[f] = flux / bands;
   }

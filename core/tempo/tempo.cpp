@@ -75,6 +75,13 @@ Result<TempoAnalysis> AnalyzeTempo(const AudioSignal &signal, const std::string 
   }
   Result<OnsetEnvelope> envelope = ComputeOnsetEnvelope(signal, settings.onset, task.Sub(0.0, 0.7));
   if (!envelope) return envelope.error();
+  // Mid-file excerpts start with sound, not silence: the first frames' rise is not an onset.
+  if (signal.start_s > 0.0) {
+    const auto lead =
+        static_cast<size_t>(std::ceil(settings.onset.window_s * envelope->frame_rate_hz));
+    for (size_t i = 0; i < std::min(lead, envelope->strength.size()); ++i)
+      envelope->strength[i] = 0.0;
+  }
   if (task.Cancelled()) return CancelledError();
 
   TempoAnalysis analysis;

@@ -241,7 +241,11 @@ Result<TempoEstimate> EstimateTempo(const OnsetEnvelope &envelope,
         best_bpm = bpm;
       }
     }
-    if (best_bpm > 0.0) estimate.alternatives.push_back({best_bpm, best_alt / best_score});
+    // Scores compare family * octave evidence, so another family's tempo is weighed fairly.
+    const double family_ratio = family[runner_up] / family[best_family];
+    if (best_bpm > 0.0) {
+      estimate.alternatives.push_back({best_bpm, family_ratio * best_alt / best_score});
+    }
   }
   std::sort(estimate.alternatives.begin(), estimate.alternatives.end(),
             [](const TempoCandidate &a, const TempoCandidate &b) { return a.score > b.score; });

@@ -33,7 +33,9 @@ struct TempoEstimatorSettings {
 
 struct TempoCandidate {
   double bpm = 0.0;
-  double score = 0.0;  // relative to the best candidate (1 = as strong as the chosen tempo)
+  // Evidence (family comb x prior x octave score) relative to the chosen tempo; the chosen
+  // family wins on its comb, so another family may exceed 1 on prior x octave alone.
+  double score = 0.0;
 };
 
 struct TempoEstimate {

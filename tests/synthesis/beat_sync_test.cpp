@@ -96,7 +96,7 @@ TEST(ChooseBeatsPerPattern, PicksTheLeastStretch) {
   EXPECT_EQ(ChooseBeatsPerPattern(40.0, 30.0, 120.0), 3);  // 45 (x1.13) beats 30 (x0.75)
   EXPECT_EQ(ChooseBeatsPerPattern(5.0, 30.0, 120.0), 1);
   EXPECT_EQ(ChooseBeatsPerPattern(1000.0, 30.0, 120.0), 16);
-  EXPECT_EQ(ChooseBeatsPerPattern(130.0, 30.0, 120.0), 8);  // 120 (x0.92) beats 180 (x1.38)
+  EXPECT_EQ(ChooseBeatsPerPattern(130.0, 30.0, 120.0), 8);   // 120 (x0.92) beats 180 (x1.38)
   EXPECT_EQ(ChooseBeatsPerPattern(150.0, 30.0, 120.0), 12);  // 180 (x1.2) beats 120 (x0.8)
 }
 
