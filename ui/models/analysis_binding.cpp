@@ -1,0 +1,196 @@
+#include "ui/models/analysis_binding.h"
+
+#include <algorithm>
+
+#include "ui/document.h"
+#include "ui/models/core_adapters.h"
+#include "ui/views/channel_plot.h"
+#include "ui/views/energy_plot.h"
+#include "ui/views/graph_view.h"
+#include "ui/views/inspector.h"
+#include "ui/views/plots_view.h"
+#include "ui/views/spectrum_plot.h"
+#include "ui/views/timeline_view.h"
+
+namespace choros::ui {
+
+AnalysisBinding::AnalysisBinding(Document* document, TimelineView* timeline, GraphView* graph,
+                                 PlotsView* plots, Inspector* inspector, QObject* parent)
+    : QObject(parent),
+      document_(document),
+      timeline_(timeline),
+      graph_(graph),
+      plots_(plots),
+      inspector_(inspector) {
+  connect(document_, &Document::takesChanged, this, &AnalysisBinding::refreshResult);
+  connect(document_, &Document::resultChanged, this, &AnalysisBinding::refreshResult);
+  connect(document_, &Document::currentTakeChanged, this, [this] {
+    refreshSpectrum();
+    refreshTimeline();
+  });
+  connect(document_, &Document::displayedClipChanged, this, &AnalysisBinding::refreshTimeline);
+  connect(document_, &Document::currentFrameChanged, this, &AnalysisBinding::refreshFrame);
+  connect(document_, &Document::selectedPatternChanged, this, &AnalysisBinding::refreshSelection);
+
+  if (timeline_ != nullptr) {
+    connect(timeline_, &TimelineView::frameScrubbed, document_, &Document::SetCurrentFrame);
+    connect(timeline_, &TimelineView::patternClicked, document_, &Document::SetSelectedPattern);
+  }
+  if (graph_ != nullptr) {
+    connect(graph_, &GraphView::nodeClicked, document_, &Document::SetSelectedPattern);
+  }
+  if (plots_ != nullptr) {
+    connect(plots_->energy(), &EnergyPlot::pairClicked, document_, &Document::SetSelectedPattern);
+    connect(document_, &Document::selectedJointChanged, plots_->channel(), &ChannelPlot::showJoint);
+    connect(plots_->spectrum(), &SpectrumPlot::periodsPicked, this, [this](int periods) {
+      if (inspector_ == nullptr) return;
+      PipelineParameters parameters = inspector_->parameters();
+      parameters.segmentation.periods_override = periods;
+      parameters.segmentation.period_override_s = 0.0;
+      inspector_->setParameters(parameters);
+      applyParameters();
+    });
+    connect(plots_, &QTabWidget::currentChanged, this, [this] {
+      if (stitching_plot_stale_) refreshStitchingPlot();
+    });
+  }
+  if (inspector_ != nullptr) {
+    inspector_->setParameters(FromSettings(document_->settings(), takeFrameRate()));
+    connect(inspector_, &Inspector::settingsChanged, this, [this](const PipelineParameters&,
+                                                                  ParameterGroup group) {
+      PipelineSettings settings = document_->settings();
+      ApplyToSettings(inspector_->parameters(), takeFrameRate(), settings);
+      document_->SetSettings(settings, StageOf(group));
+    });
+  }
+  refreshResult();
+}
+
+double AnalysisBinding::takeFrameRate() const {
+  const Take* take = document_->current_take_ptr();
+  return take != nullptr && take->clip ? take->clip->frame_rate_hz : 30.0;
+}
+
+void AnalysisBinding::applyParameters() {
+  PipelineSettings settings = document_->settings();
+  ApplyToSettings(inspector_->parameters(), takeFrameRate(), settings);
+  document_->SetSettings(settings, PipelineStage::kSegmentation);
+}
+
+void AnalysisBinding::refreshResult() {
+  const std::shared_ptr<const PipelineResult>& result = document_->result();
+  refreshTimeline();
+  refreshSpectrum();
+  int pattern_count = 0;
+  if (result) {
+    for (const std::vector<int>& b : result->boundaries) {
+      pattern_count += std::max(0, static_cast<int>(b.size()) - 1);
+    }
+  }
+  if (inspector_ != nullptr) {
+    inspector_->setFrameRate(takeFrameRate());
+    inspector_->setPatternCount(pattern_count);
+  }
+#if CHOROS_HAVE_SYNTHESIS
+  if (graph_ != nullptr) {
+    if (result && result->dance) {
+      graph_->setGraph(MakeGraphViewData(*result->dance,
+                                         document_->settings().synthesis.graph.max_degree));
+      graph_->setWalk(result->dance->walk.patterns);
+    } else {
+      graph_->setGraph({});
+      graph_->setWalk({});
+    }
+  }
+#endif
+  if (plots_ != nullptr) {
+    plots_->energy()->setEnergies(result ? MakePairEnergyData(*result)
+                                         : std::vector<PairEnergyData>());
+    stitching_plot_stale_ = true;
+    refreshStitchingPlot();
+  }
+  refreshSelection(document_->selected_pattern());
+  refreshFrame(document_->current_frame());
+}
+
+void AnalysisBinding::refreshTimeline() {
+  if (timeline_ == nullptr) return;
+  std::vector<std::string> names;
+  std::vector<int> frame_counts;
+  for (int t = 0; t < static_cast<int>(document_->takes().size()); ++t) {
+    names.push_back(document_->TakeName(t).toStdString());
+    const Take& take = document_->takes()[static_cast<size_t>(t)];
+    frame_counts.push_back(take.clip ? take.clip->frame_count() : 0);
+  }
+  TimelineData data =
+      MakeTimelineData(names, frame_counts, takeFrameRate(), document_->result().get());
+  const bool has_dance = !data.tracks.empty() && data.tracks.back().synthesised;
+  timeline_->setData(std::move(data));
+  timeline_->setActiveTrack(document_->showing_dance() && has_dance
+                                ? static_cast<int>(document_->takes().size())
+                                : document_->current_take());
+  timeline_->setPlayheadFrame(document_->current_frame());
+}
+
+void AnalysisBinding::refreshSpectrum() {
+  if (plots_ == nullptr) return;
+#if CHOROS_HAVE_ANALYSIS
+  const std::shared_ptr<const PipelineResult>& result = document_->result();
+  const int take = document_->current_take();
+  if (result && take >= 0 && take < static_cast<int>(result->segmentations.size())) {
+    plots_->spectrum()->setSpectrum(
+        MakeSpectrumData(result->segmentations[static_cast<size_t>(take)], takeFrameRate()));
+    return;
+  }
+#endif
+  plots_->spectrum()->setSpectrum({});
+}
+
+void AnalysisBinding::refreshStitchingPlot() {
+  if (plots_ == nullptr) return;
+  // Re-assembling the dance costs a fraction of a synthesis run: only when the tab is shown.
+  if (plots_->currentWidget() != plots_->channel()) return;
+  stitching_plot_stale_ = false;
+#if CHOROS_HAVE_SYNTHESIS
+  const std::shared_ptr<const PipelineResult>& result = document_->result();
+  if (result && result->dance) {
+    const std::shared_ptr<const Dance>& dance = result->dance;
+    const SynthesisSettings& settings = document_->settings().synthesis;
+    AssemblySettings assembly = settings.assembly;
+    assembly.up_axis = settings.graph.up_axis;
+    Result<AssembledDance> before =
+        AssembleDance(dance->patterns, dance->walk.patterns, dance->clip.frame_count(),
+                      settings.target_frames, assembly, TaskContext());
+    std::shared_ptr<const Clip> after(dance, &dance->clip);
+    plots_->channel()->setSignals(
+        before.ok() ? std::make_shared<const Clip>(std::move(before.value().clip)) : nullptr,
+        after, dance->seams);
+    return;
+  }
+#endif
+  plots_->channel()->setSignals(nullptr, nullptr, {});
+}
+
+void AnalysisBinding::refreshFrame(int frame) {
+  if (timeline_ != nullptr) timeline_->setPlayheadFrame(frame);
+  const bool dance = document_->showing_dance();
+  if (plots_ != nullptr) plots_->channel()->setPlayheadFrame(dance ? frame : -1);
+#if CHOROS_HAVE_SYNTHESIS
+  if (graph_ != nullptr) {
+    int index = -1;
+    const std::shared_ptr<const PipelineResult>& result = document_->result();
+    if (dance && result && result->dance) {
+      const std::vector<int>& seams = result->dance->seams;
+      index = static_cast<int>(std::upper_bound(seams.begin(), seams.end(), frame) - seams.begin());
+    }
+    graph_->setCurrentWalkIndex(index);
+  }
+#endif
+}
+
+void AnalysisBinding::refreshSelection(int pattern) {
+  if (timeline_ != nullptr) timeline_->setSelectedPattern(pattern);
+  if (graph_ != nullptr) graph_->setSelectedPattern(pattern);
+}
+
+}  // namespace choros::ui

@@ -1,0 +1,40 @@
+// Conversions between the core / pipeline types and the analysis views' plain data, so the views
+// stay testable without a pipeline run and the main window wires them with one call each.
+// Also the mapping of the inspector's PipelineParameters onto the core settings structs.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ui/models/pipeline_parameters.h"
+#include "ui/models/view_data.h"
+#include "ui/workers/pipeline.h"
+
+namespace choros::ui {
+
+// The stage a change of `group` re-runs (segmentation changes re-run everything).
+PipelineStage StageOf(ParameterGroup group);
+
+// Writes every field PipelineSettings has into `settings` (fields it lacks, such as beat sync, are
+// left to their own stage). `frame_rate_hz` converts the output length to frames.
+void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
+                     PipelineSettings& settings);
+// The inverse, for showing the document's settings (beat sync fields stay default).
+PipelineParameters FromSettings(const PipelineSettings& settings, double frame_rate_hz);
+
+// One track per take (its patterns as clips) and, with a dance, a synthesised track.
+TimelineData MakeTimelineData(const std::vector<std::string>& take_names,
+                              const std::vector<int>& take_frame_counts, double frame_rate_hz,
+                              const PipelineResult* result);
+
+#if CHOROS_HAVE_SYNTHESIS
+GraphViewData MakeGraphViewData(const Dance& dance, int max_degree);
+#endif
+#if CHOROS_HAVE_ANALYSIS
+SpectrumData MakeSpectrumData(const Segmentation& segmentation, double frame_rate_hz);
+#endif
+// Per take: the pair energies of its segmentation with the id of its first pattern.
+std::vector<PairEnergyData> MakePairEnergyData(const PipelineResult& result);
+
+}  // namespace choros::ui
