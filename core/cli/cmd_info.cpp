@@ -1,4 +1,5 @@
 // choros-cli info FILE [--json]: what a motion file contains, as a table or as JSON.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -8,6 +9,7 @@
 
 #include "core/base/file_util.h"
 #include "core/cli/command.h"
+#include "core/io/assimp_reader.h"
 #include "core/io/clip_io.h"
 
 namespace choros::cli {
@@ -52,6 +54,14 @@ std::string Fixed(double value, int decimals) {
   return buffer;
 }
 
+// The animations of a multi-animation file (formats read through Assimp); empty otherwise.
+std::vector<AssimpAnimationInfo> ListAnimations(const std::string& path) {
+  const std::vector<std::string> assimp = AssimpLoadableExtensions();
+  if (std::find(assimp.begin(), assimp.end(), FileExtension(path)) == assimp.end()) return {};
+  Result<AssimpSceneInfo> info = ReadAssimpSceneInfo(path);
+  return info.ok() ? info->animations : std::vector<AssimpAnimationInfo>{};
+}
+
 int RunInfo(const InfoOptions& options) {
   LoadOptions load;
   load.animation = options.animation;
@@ -66,6 +76,7 @@ int RunInfo(const InfoOptions& options) {
     if (!skeleton.joints[static_cast<size_t>(j)].end_site) ++order_counts[OrderLabel(skeleton, j)];
   }
   const int end_sites = skeleton.joint_count() - skeleton.animated_joint_count();
+  const std::vector<AssimpAnimationInfo> animations = ListAnimations(options.path);
 
   if (options.json) {
     nlohmann::json out;
@@ -107,6 +118,15 @@ int RunInfo(const InfoOptions& options) {
     nlohmann::json warnings = nlohmann::json::array();
     for (const Error& w : loaded->warnings) warnings.push_back(w.Format());
     out["warnings"] = std::move(warnings);
+    if (!animations.empty()) {
+      nlohmann::json list = nlohmann::json::array();
+      for (size_t i = 0; i < animations.size(); ++i) {
+        list.push_back({{"index", i}, {"name", animations[i].name}, {"duration_s", animations[i].duration_s},
+                        {"ticks_per_second", animations[i].ticks_per_second},
+                        {"channels", animations[i].channel_count}});
+      }
+      out["animations"] = std::move(list);
+    }
     std::cout << out.dump(2) << '\n';
     return kExitOk;
   }
@@ -132,6 +152,13 @@ int RunInfo(const InfoOptions& options) {
   std::printf("%-15s%s\n", "rotation order", orders.c_str());
   std::printf("%-15s%zu\n", "warnings", loaded->warnings.size());
   for (const Error& w : loaded->warnings) std::printf("  %s\n", w.Format().c_str());
+  if (!animations.empty()) {
+    std::printf("%-15s%zu (select with --animation NAME|INDEX)\n", "animations", animations.size());
+    for (size_t i = 0; i < animations.size(); ++i) {
+      std::printf("  %zu '%s' %s s, %d channels\n", i, animations[i].name.c_str(),
+                  Fixed(animations[i].duration_s, 3).c_str(), animations[i].channel_count);
+    }
+  }
   std::printf("\n%-32s %-24s %-5s %s\n", "joint", "parent", "order", "channels");
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
@@ -145,7 +172,7 @@ int RunInfo(const InfoOptions& options) {
 
 std::function<int()> SetupInfo(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
-  app.add_option("file", options->path, "Motion file (.bvh)")->required();
+  app.add_option("file", options->path, "Motion file (.bvh, .fbx, .dae, .gltf, .glb)")->required();
   app.add_flag("--json", options->json, "Print JSON instead of a table");
   app.add_option("--animation", options->animation, "Animation to inspect in a multi-animation file");
   return [options] { return RunInfo(*options); };
