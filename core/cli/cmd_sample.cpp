@@ -57,14 +57,18 @@ int RunSample(const SampleOptions& options) {
 std::function<int()> SetupSample(CLI::App& app) {
   auto options = std::make_shared<SampleOptions>();
   SampleDanceSettings& s = options->settings;
-  app.add_option("file", options->path, "Output motion file (.bvh); NAME.truth.json is written beside it")
+  app.add_option("file", options->path,
+                 "Output motion file (.bvh); NAME.truth.json is written beside it")
       ->required();
   app.add_option("--seed", s.seed, "Random seed")->capture_default_str();
   app.add_option("--periods", s.periods, "Figure repetitions (1-1000)")->capture_default_str();
-  app.add_option("--variants", s.variant_count, "Distinct figure variants (1-6)")->capture_default_str();
-  app.add_option("--noise", s.noise_deg, "Capture noise std-dev in degrees (0-10)")->capture_default_str();
+  app.add_option("--variants", s.variant_count, "Distinct figure variants (1-6)")
+      ->capture_default_str();
+  app.add_option("--noise", s.noise_deg, "Capture noise std-dev in degrees (0-10)")
+      ->capture_default_str();
   app.add_option("--fps", s.frame_rate_hz, "Frame rate (1-1000)")->capture_default_str();
-  app.add_option("--period", s.period_s, "Mean period length in seconds (0.5-10)")->capture_default_str();
+  app.add_option("--period", s.period_s, "Mean period length in seconds (0.5-10)")
+      ->capture_default_str();
   app.add_option("--jitter", s.period_jitter, "Max relative deviation of a period's length (0-0.1)")
       ->capture_default_str();
   app.add_option("--turn", s.turn_deg_per_period, "Heading change per period in degrees (-90-90)")

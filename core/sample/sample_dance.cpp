@@ -21,7 +21,9 @@ using sample::kRight;
 constexpr double kPi = std::numbers::pi;
 constexpr int kMinPeriodFrames = 8;
 
-bool InRange(double value, double lo, double hi) { return value >= lo && value <= hi; }  // NaN: false
+bool InRange(double value, double lo, double hi) {
+  return value >= lo && value <= hi;
+}  // NaN: false
 
 double WrapDegrees(double degrees) {
   double wrapped = std::fmod(degrees + 180.0, 360.0);
@@ -109,7 +111,8 @@ sample::BodyTargets MakeTargets(const sample::SampleRig& rig, const sample::Figu
   Vector3d hips = path.Point(pelvis_s, pose.pelvis_v_cm, pose.hips_height_cm);
   for (int s = 0; s < 2; ++s) {
     const Vector3d hip_offset =
-        t.hips_rotation * rig.skeleton.joints[static_cast<size_t>(rig.upleg[static_cast<size_t>(s)])].offset;
+        t.hips_rotation *
+        rig.skeleton.joints[static_cast<size_t>(rig.upleg[static_cast<size_t>(s)])].offset;
     const Vector3d to_ankle = t.ankle[static_cast<size_t>(s)] - (hips + hip_offset);
     const double horizontal = std::hypot(to_ankle.x(), to_ankle.z());
     const double vertical = std::sqrt(std::max(leg_cm * leg_cm - horizontal * horizontal, 1.0));
@@ -145,7 +148,8 @@ Status SampleDanceSettings::Validate() const {
   if (variant_count < 1 || variant_count > sample::kFigureVariantCount) {
     return MakeError("variant count must be between 1 and 6");
   }
-  if (!InRange(period_s, 0.5, 10)) return MakeError("period length must be between 0.5 and 10 seconds");
+  if (!InRange(period_s, 0.5, 10))
+    return MakeError("period length must be between 0.5 and 10 seconds");
   if (!InRange(period_jitter, 0, 0.1)) return MakeError("period jitter must be between 0 and 0.1");
   if (!InRange(noise_deg, 0, 10)) return MakeError("noise must be between 0 and 10 degrees");
   if (!InRange(lead_in_s, 0, 60)) return MakeError("lead-in must be between 0 and 60 seconds");
@@ -153,7 +157,8 @@ Status SampleDanceSettings::Validate() const {
     return MakeError("turn per period must be between -90 and 90 degrees");
   }
   if (period_s * (1 - period_jitter) * frame_rate_hz < kMinPeriodFrames) {
-    return MakeError("a period must last at least 8 frames: raise the period length or the frame rate");
+    return MakeError(
+        "a period must last at least 8 frames: raise the period length or the frame rate");
   }
   return Status::Ok();
 }
@@ -169,14 +174,15 @@ Result<SampleDance> GenerateSampleDance(const SampleDanceSettings& settings) {
   SampleDance dance;
   dance.figure_of_period = ChooseFigures(settings, random);
 
-  const int lead_in_frames = static_cast<int>(std::lround(settings.lead_in_s * settings.frame_rate_hz));
+  const int lead_in_frames =
+      static_cast<int>(std::lround(settings.lead_in_s * settings.frame_rate_hz));
   std::vector<int> lengths;
   int frame = lead_in_frames;
   for (int k = 0; k < settings.periods; ++k) {
     const double scale = 1 + settings.period_jitter * (2 * random.Uniform() - 1);
-    const int length = std::max(
-        kMinPeriodFrames,
-        static_cast<int>(std::lround(settings.period_s * scale * settings.frame_rate_hz)));
+    const int length =
+        std::max(kMinPeriodFrames,
+                 static_cast<int>(std::lround(settings.period_s * scale * settings.frame_rate_hz)));
     dance.period_starts.push_back(frame);
     lengths.push_back(length);
     frame += length;
@@ -201,13 +207,13 @@ Result<SampleDance> GenerateSampleDance(const SampleDanceSettings& settings) {
 
   int period = 0;
   for (int f = 0; f < frame; ++f) {
-    while (period + 1 < settings.periods && f >= dance.period_starts[static_cast<size_t>(period) + 1]) {
+    while (period + 1 < settings.periods &&
+           f >= dance.period_starts[static_cast<size_t>(period) + 1]) {
       ++period;
     }
     const int start = dance.period_starts[static_cast<size_t>(period)];
-    const double beat = f < start ? 0.0
-                                  : sample::kFigureBeats * (f - start) /
-                                        lengths[static_cast<size_t>(period)];
+    const double beat =
+        f < start ? 0.0 : sample::kFigureBeats * (f - start) / lengths[static_cast<size_t>(period)];
     const sample::FigurePose pose =
         sample::EvaluateFigure(dance.figure_of_period[static_cast<size_t>(period)], beat);
     const sample::BodyTargets targets =
@@ -216,8 +222,9 @@ Result<SampleDance> GenerateSampleDance(const SampleDanceSettings& settings) {
     for (int j = 0; j < skeleton.joint_count(); ++j) {
       const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
       if (joint.end_site) continue;
-      const Vector3d euler = MatrixToEuler(axes[static_cast<size_t>(j)], local[static_cast<size_t>(j)],
-                                           previous[static_cast<size_t>(j)]);
+      const Vector3d euler =
+          MatrixToEuler(axes[static_cast<size_t>(j)], local[static_cast<size_t>(j)],
+                        previous[static_cast<size_t>(j)]);
       previous[static_cast<size_t>(j)] = euler;
       int r = 0;
       for (size_t c = 0; c < joint.channels.size(); ++c) {
@@ -239,7 +246,8 @@ Result<SampleDance> GenerateSampleDance(const SampleDanceSettings& settings) {
       for (size_t c = 0; c < joint.channels.size(); ++c) {
         if (!IsRotation(joint.channels[c])) continue;
         const Eigen::Index column = joint.first_channel + static_cast<Eigen::Index>(c);
-        if (settings.noise_deg > 0) clip.values(f, column) += settings.noise_deg * random.Gaussian();
+        if (settings.noise_deg > 0)
+          clip.values(f, column) += settings.noise_deg * random.Gaussian();
       }
     }
     clip.values(f, yaw_column) = WrapDegrees(clip.values(f, yaw_column));

@@ -34,16 +34,16 @@ struct SampleDanceSettings {
   bool mixed_rotation_orders = false;  // joints use a mix of Euler orders (ZXY, XYZ, YZX...), like
                                        // converted files; the root always keeps ZXY
   double turn_deg_per_period = 12;     // heading change per period, -90..90 (positive =
-                                       // counter-clockwise); over a take the root yaw wraps past +-180
+                                    // counter-clockwise); over a take the root yaw wraps past +-180
   // Every value in range and finite; a period must last at least 8 frames.
   Status Validate() const;
 };
 
 struct SampleDance {
-  Clip clip;                          // cm, Y up, BVH layout: root 6 channels, 3 rotations elsewhere,
-                                      // End Sites; root yaw (Yrotation) wrapped to (-180, 180]
-  std::vector<int> period_starts;     // first frame of every period (size == periods)
-  int dance_end_frame = 0;            // one past the last frame of the last period (== frame count)
+  Clip clip;                       // cm, Y up, BVH layout: root 6 channels, 3 rotations elsewhere,
+                                   // End Sites; root yaw (Yrotation) wrapped to (-180, 180]
+  std::vector<int> period_starts;  // first frame of every period (size == periods)
+  int dance_end_frame = 0;         // one past the last frame of the last period (== frame count)
   std::vector<int> figure_of_period;  // variant index of every period
 };
 

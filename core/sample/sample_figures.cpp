@@ -33,10 +33,10 @@ struct FootStep {
   int foot;
   double begin_beat, end_beat;
   double to_u_cm, to_v_cm, to_yaw_deg;
-  double lift_cm;        // ankle lift at mid-swing
-  double reach_cm;       // forward overshoot at mid-swing (kicks, brushes)
-  double point_deg;      // toes pointed down at mid-swing
-  bool bears_weight;     // the body moves onto this foot after it lands
+  double lift_cm;     // ankle lift at mid-swing
+  double reach_cm;    // forward overshoot at mid-swing (kicks, brushes)
+  double point_deg;   // toes pointed down at mid-swing
+  bool bears_weight;  // the body moves onto this foot after it lands
 };
 
 // A smooth bump of `amount` over the beats [begin, end].
@@ -46,11 +46,11 @@ struct Accent {
 
 struct FigureDesign {
   std::vector<FootStep> steps;
-  double dip_cm = 2.5;        // knees give after each weight-bearing landing
-  double squat_cm = 0;        // deep knee bend over [squat_begin, squat_end]
+  double dip_cm = 2.5;  // knees give after each weight-bearing landing
+  double squat_cm = 0;  // deep knee bend over [squat_begin, squat_end]
   double squat_begin = 0, squat_end = 0;
-  std::vector<Accent> lean_deg;   // extra forward lean (negative: back) over beat windows
-  std::vector<Accent> hands_cm;   // held hands raised over beat windows
+  std::vector<Accent> lean_deg;  // extra forward lean (negative: back) over beat windows
+  std::vector<Accent> hands_cm;  // held hands raised over beat windows
 };
 
 // A plant relative to a moving centre: `side_cm` to the dancer's left (negative: right) and
@@ -83,7 +83,8 @@ std::vector<FigureDesign> MakeDesigns() {
   // 1 cross: R forward, L crosses in front, rock back onto R, L forward, R brushes through.
   d[1].steps = {Step(kRight, 0.0, 1.5, 24, -kL, 7, true),
                 {kLeft, 2.0, 2.9, 32, -3, -22, 7, 0, 12, true},
-                Step(kRight, 3.0, 3.9, 17, -11, 5, true), Step(kLeft, 4.0, 5.5, kD, kL, 8, true),
+                Step(kRight, 3.0, 3.9, 17, -11, 5, true),
+                Step(kLeft, 4.0, 5.5, kD, kL, 8, true),
                 Step(kRight, 6.0, 7.8, kD, -kL, 12, false)};
   d[1].steps.back().reach_cm = 12;
   d[1].steps.back().point_deg = 25;
@@ -149,7 +150,8 @@ FootState EvaluateFoot(const FigureDesign& design, int foot, double beat) {
   bool pose_done = false;  // the foot is swinging or waits for a later step
   for (const FootStep& step : design.steps) {
     if (step.foot != foot) continue;
-    const double span = std::min(1.6 * (step.end_beat - step.begin_beat), kFigureBeats - step.begin_beat);
+    const double span =
+        std::min(1.6 * (step.end_beat - step.begin_beat), kFigureBeats - step.begin_beat);
     const double slow = Smoother((beat - step.begin_beat) / span);
     state.balance_u += (step.to_u_cm - from_u) * slow;
     state.balance_v += (step.to_v_cm - from_v) * slow;
@@ -196,7 +198,8 @@ double RightWeight(const FigureDesign& design, double beat) {
                        s.end_beat - margin + shift * kFigureBeats, s.foot == kLeft ? 1.0 : 0.0});
     }
   }
-  std::sort(holds.begin(), holds.end(), [](const Hold& a, const Hold& b) { return a.begin < b.begin; });
+  std::sort(holds.begin(), holds.end(),
+            [](const Hold& a, const Hold& b) { return a.begin < b.begin; });
   for (size_t i = 0; i + 1 < holds.size(); ++i) {
     const Hold& a = holds[i];
     const Hold& b = holds[i + 1];
@@ -220,7 +223,8 @@ double CyclicBump(double beat, double begin, double end) {
 }  // namespace
 
 FigurePose EvaluateFigure(int variant, double beat) {
-  const FigureDesign& design = Designs()[static_cast<size_t>(std::clamp(variant, 0, kFigureVariantCount - 1))];
+  const FigureDesign& design =
+      Designs()[static_cast<size_t>(std::clamp(variant, 0, kFigureVariantCount - 1))];
   FigurePose pose;
   const FootState left = EvaluateFoot(design, kLeft, beat);
   const FootState right = EvaluateFoot(design, kRight, beat);

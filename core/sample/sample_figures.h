@@ -23,7 +23,8 @@ struct FootPose {
 struct FigurePose {
   std::array<FootPose, 2> feet;  // kLeft, kRight
   double pelvis_u_cm = 0, pelvis_v_cm = 0, hips_height_cm = 0;
-  double pelvis_yaw_deg = 0, pelvis_pitch_deg = 0, pelvis_roll_deg = 0;  // roll > 0 drops the right hip
+  double pelvis_yaw_deg = 0, pelvis_pitch_deg = 0,
+         pelvis_roll_deg = 0;  // roll > 0 drops the right hip
   double spine_twist_deg = 0, spine_lean_deg = 0, spine_side_deg = 0;
   double head_yaw_deg = 0;    // relative to the line of dance
   double head_pitch_deg = 0;  // positive looks down

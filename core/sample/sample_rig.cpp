@@ -90,12 +90,14 @@ TwoBoneSolution SolveTwoBone(const Vector3d& base, const Vector3d& target, const
   const double l2 = lower_rest.norm();
   Vector3d to_target = target - base;
   double reach = to_target.norm();
-  const Vector3d along = reach > 1e-9 ? Vector3d(to_target / reach) : Vector3d(upper_rest.normalized());
+  const Vector3d along =
+      reach > 1e-9 ? Vector3d(to_target / reach) : Vector3d(upper_rest.normalized());
   reach = std::clamp(reach, std::abs(l1 - l2) + 1e-3, (l1 + l2) * 0.9995);
   Vector3d side = pole - pole.dot(along) * along;
   if (side.norm() < 1e-9) side = along.unitOrthogonal();
   side.normalize();
-  const double cos_a = std::clamp((l1 * l1 + reach * reach - l2 * l2) / (2 * l1 * reach), -1.0, 1.0);
+  const double cos_a =
+      std::clamp((l1 * l1 + reach * reach - l2 * l2) / (2 * l1 * reach), -1.0, 1.0);
   const double sin_a = std::sqrt(1 - cos_a * cos_a);
   const Vector3d middle = base + l1 * (cos_a * along + sin_a * side);
   const Vector3d end = base + reach * along;
@@ -148,7 +150,8 @@ SampleRig MakeSampleRig(bool mixed_rotation_orders) {
 
 Eigen::Vector3d RestOffsetFromChest(const SampleRig& rig, int joint) {
   Vector3d offset = Vector3d::Zero();
-  for (int j = joint; j != rig.spine1 && j >= 0; j = rig.skeleton.joints[static_cast<size_t>(j)].parent) {
+  for (int j = joint; j != rig.spine1 && j >= 0;
+       j = rig.skeleton.joints[static_cast<size_t>(j)].parent) {
     offset += Offset(rig, j);
   }
   return offset;

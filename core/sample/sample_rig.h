@@ -38,8 +38,10 @@ struct BodyTargets {
   Eigen::Matrix3d spine1_local = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d head_world = Eigen::Matrix3d::Identity();
   std::array<Eigen::Vector3d, 2> ankle{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  std::array<Eigen::Matrix3d, 2> foot_world{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
-  std::array<Eigen::Matrix3d, 2> toe_world{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
+  std::array<Eigen::Matrix3d, 2> foot_world{Eigen::Matrix3d::Identity(),
+                                            Eigen::Matrix3d::Identity()};
+  std::array<Eigen::Matrix3d, 2> toe_world{Eigen::Matrix3d::Identity(),
+                                           Eigen::Matrix3d::Identity()};
   std::array<Eigen::Vector3d, 2> knee_pole{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};
   // Arms in the chest (Spine1) frame, relative to the upper-arm joint.
   std::array<Eigen::Matrix3d, 2> shoulder_local{Eigen::Matrix3d::Identity(),

@@ -26,8 +26,8 @@ nlohmann::json ReadJson(const std::string& path) {
 TEST(CliSample, WritesTheDanceAndItsTruthFile) {
   const std::string dir = MakeTempDir("cli_sample_writes");
   const std::string bvh = dir + "/syrtos.bvh";
-  const testing::CliRun run = RunChorosCli(
-      {"sample", bvh, "--seed", "7", "--periods", "5", "--variants", "4", "--noise", "0.2", "--fps", "24"});
+  const testing::CliRun run = RunChorosCli({"sample", bvh, "--seed", "7", "--periods", "5",
+                                            "--variants", "4", "--noise", "0.2", "--fps", "24"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("syrtos.truth.json"), std::string::npos) << run.out;
   ASSERT_TRUE(std::filesystem::exists(bvh));
@@ -78,9 +78,11 @@ TEST(CliSample, MissingFileIsAUsageError) {
 }
 
 TEST(CliSample, UnwritableFolderIsBadInput) {
-  const testing::CliRun run = RunChorosCli({"sample", "/nonexistent-choros-dir/x.bvh", "--periods", "2"});
+  const testing::CliRun run =
+      RunChorosCli({"sample", "/nonexistent-choros-dir/x.bvh", "--periods", "2"});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, "/nonexistent-choros-dir/x.bvh: error: cannot write: No such file or directory\n");
+  EXPECT_EQ(run.err,
+            "/nonexistent-choros-dir/x.bvh: error: cannot write: No such file or directory\n");
 }
 
 }  // namespace

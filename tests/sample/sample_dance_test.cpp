@@ -82,7 +82,8 @@ TEST(SampleDance, DifferentSeedGivesADifferentDance) {
   other.seed = 2;
   const SampleDance a = Generate({});
   const SampleDance b = Generate(other);
-  const bool same_layout = a.period_starts == b.period_starts && a.figure_of_period == b.figure_of_period;
+  const bool same_layout =
+      a.period_starts == b.period_starts && a.figure_of_period == b.figure_of_period;
   const bool same_values =
       a.clip.values.rows() == b.clip.values.rows() && a.clip.values == b.clip.values;
   EXPECT_FALSE(same_layout && same_values);
@@ -143,10 +144,11 @@ TEST(SampleDance, SkeletonIsAHumanSizedBvhRig) {
   const SampleDance dance = Generate({});
   const Skeleton& skeleton = dance.clip.skeleton;
   ASSERT_TRUE(dance.clip.Validate().ok());
-  for (const char* name : {"Hips", "Spine", "Spine1", "Neck", "Head", "LeftShoulder", "LeftArm",
-                           "LeftForeArm", "LeftHand", "RightShoulder", "RightArm", "RightForeArm",
-                           "RightHand", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase",
-                           "RightUpLeg", "RightLeg", "RightFoot", "RightToeBase"}) {
+  for (const char* name :
+       {"Hips",      "Spine",       "Spine1",      "Neck",          "Head",        "LeftShoulder",
+        "LeftArm",   "LeftForeArm", "LeftHand",    "RightShoulder", "RightArm",    "RightForeArm",
+        "RightHand", "LeftUpLeg",   "LeftLeg",     "LeftFoot",      "LeftToeBase", "RightUpLeg",
+        "RightLeg",  "RightFoot",   "RightToeBase"}) {
     EXPECT_GE(skeleton.FindJoint(name), 0) << name;
   }
   EXPECT_EQ(skeleton.animated_joint_count(), 21);

@@ -88,7 +88,8 @@ TEST(SampleDancePath, TravelsCounterClockwiseAlongACircle) {
     radii.push_back(std::hypot(x, z));
     angles.push_back(std::atan2(-z, x) * 180 / std::numbers::pi);  // counter-clockwise from above
   }
-  const double mean = std::accumulate(radii.begin(), radii.end(), 0.0) / static_cast<double>(radii.size());
+  const double mean =
+      std::accumulate(radii.begin(), radii.end(), 0.0) / static_cast<double>(radii.size());
   EXPECT_NEAR(mean, expected_radius_cm, 0.05 * expected_radius_cm);
   for (const double r : radii) EXPECT_NEAR(r, mean, 0.01 * mean);
   for (size_t k = 1; k < angles.size(); ++k) {
@@ -96,7 +97,8 @@ TEST(SampleDancePath, TravelsCounterClockwiseAlongACircle) {
   }
   // Over the whole dance the root stays near the circle (the hips sway a few cm).
   for (int f = 0; f < dance.clip.frame_count(); ++f) {
-    EXPECT_NEAR(std::hypot(dance.clip.values(f, 0), dance.clip.values(f, 2)), expected_radius_cm, 15.0);
+    EXPECT_NEAR(std::hypot(dance.clip.values(f, 0), dance.clip.values(f, 2)), expected_radius_cm,
+                15.0);
   }
 }
 
@@ -110,11 +112,12 @@ TEST(SampleDancePath, HeadingFollowsTheTangent) {
       const int b = dance.period_starts[k + 1];
       EXPECT_NEAR(NearestAlias(RootYawDeg(dance, b) - RootYawDeg(dance, a), 0), turn, 0.5) << k;
       // The chord between two period starts points along the mean heading.
-      const double chord_deg =
-          std::atan2(dance.clip.values(b, 0) - dance.clip.values(a, 0),
-                     dance.clip.values(b, 2) - dance.clip.values(a, 2)) * 180 / std::numbers::pi;
+      const double chord_deg = std::atan2(dance.clip.values(b, 0) - dance.clip.values(a, 0),
+                                          dance.clip.values(b, 2) - dance.clip.values(a, 2)) *
+                               180 / std::numbers::pi;
       const double mean_heading = RootYawDeg(dance, a) + 0.5 * turn;
-      EXPECT_NEAR(NearestAlias(chord_deg - mean_heading, 0), 0, 2.0) << "turn " << turn << " period " << k;
+      EXPECT_NEAR(NearestAlias(chord_deg - mean_heading, 0), 0, 2.0)
+          << "turn " << turn << " period " << k;
     }
   }
 }
@@ -153,7 +156,8 @@ TEST(SampleDanceMotion, JointAnglesAreContinuous) {
         const Eigen::Index column = joint.first_channel + static_cast<Eigen::Index>(c);
         double worst = 0;
         for (int f = 1; f < dance.clip.frame_count(); ++f) {
-          worst = std::max(worst, std::abs(dance.clip.values(f, column) - dance.clip.values(f - 1, column)));
+          worst = std::max(
+              worst, std::abs(dance.clip.values(f, column) - dance.clip.values(f - 1, column)));
         }
         EXPECT_LT(worst, 25.0) << joint.name << " channel " << c << (mixed ? " mixed" : "");
       }
@@ -171,7 +175,8 @@ TEST(SampleDanceMotion, JointsMoveAtHumanSpeedsAcrossPeriodBoundaries) {
   double worst_cm_per_frame = 0;
   for (int f = 1; f < dance.clip.frame_count(); ++f) {
     for (int j = 0; j < joints; ++j) {
-      worst_cm_per_frame = std::max(worst_cm_per_frame, (At(world, f, j) - At(world, f - 1, j)).norm());
+      worst_cm_per_frame =
+          std::max(worst_cm_per_frame, (At(world, f, j) - At(world, f - 1, j)).norm());
     }
   }
   // The fastest parts are the toes and hands in the spin (6-7 m/s, a quick pirouette).
