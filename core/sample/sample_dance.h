@@ -24,26 +24,28 @@ namespace choros {
 
 struct SampleDanceSettings {
   std::uint64_t seed = 1;
-  int periods = 16;                    // figure repetitions, 1..1000
-  double frame_rate_hz = 30.0;         // 1..1000
-  int variant_count = 3;               // distinct figure variants, 1..6
-  double period_s = 1.6;               // mean period length in seconds, 0.5..10
-  double period_jitter = 0.03;         // max relative deviation of each period's length, 0..0.1
-  double noise_deg = 0.3;              // capture noise on every rotation channel (std-dev), 0..10
-  double lead_in_s = 0.0;              // standing still before the first period, 0..60
-  bool mixed_rotation_orders = false;  // joints use a mix of Euler orders (ZXY, XYZ, YZX...), like
-                                       // converted files; the root always keeps ZXY
-  double turn_deg_per_period = 12;     // heading change per period, -90..90 (positive =
-                                    // counter-clockwise); over a take the root yaw wraps past +-180
+  int periods = 16;             // figure repetitions, 1..1000
+  double frame_rate_hz = 30.0;  // 1..1000
+  int variant_count = 3;        // distinct figure variants, 1..6
+  double period_s = 1.6;        // mean period length in seconds, 0.5..10
+  double period_jitter = 0.03;  // max relative deviation of each period's length, 0..0.1
+  double noise_deg = 0.3;       // capture noise on every rotation channel (std-dev), 0..10
+  double lead_in_s = 0.0;       // standing still before the first period, 0..60
+  // Joints use a mix of Euler orders (ZXY, XYZ, YZX...), like converted files; the root keeps ZXY.
+  bool mixed_rotation_orders = false;
+  // Heading change per period, -90..90 (positive = counter-clockwise seen from above); over a take
+  // the root yaw wraps past +-180.
+  double turn_deg_per_period = 12;
   // Every value in range and finite; a period must last at least 8 frames.
   Status Validate() const;
 };
 
 struct SampleDance {
-  Clip clip;                       // cm, Y up, BVH layout: root 6 channels, 3 rotations elsewhere,
-                                   // End Sites; root yaw (Yrotation) wrapped to (-180, 180]
-  std::vector<int> period_starts;  // first frame of every period (size == periods)
-  int dance_end_frame = 0;         // one past the last frame of the last period (== frame count)
+  // cm, Y up, BVH layout: root 6 channels, 3 rotations elsewhere, End Sites; the root yaw
+  // (Yrotation) is wrapped to (-180, 180] as files store it.
+  Clip clip;
+  std::vector<int> period_starts;     // first frame of every period (size == periods)
+  int dance_end_frame = 0;            // one past the last frame of the last period (== frame count)
   std::vector<int> figure_of_period;  // variant index of every period
 };
 
