@@ -51,7 +51,8 @@ inline SyntheticDance MakeSyntheticDance(const SyntheticDanceSettings& s) {
   for (int j = 0; j < s.joint_count; ++j) {
     Joint joint;
     joint.name = "J" + std::to_string(j);
-    joint.parent = j == 0 ? 0 : (j % 3 == 0 ? 0 : j);
+    // Chains of three joints hanging off the root (parents precede children, End Site per chain).
+    joint.parent = j % 3 == 0 ? 0 : static_cast<int>(skeleton.joints.size()) - 1;
     joint.offset = Eigen::Vector3d(0, 10, 0);
     joint.channels = s.mixed_rotation_orders ? orders[static_cast<size_t>(j) % orders.size()] : orders[0];
     skeleton.joints.push_back(joint);

@@ -1,0 +1,167 @@
+// choros-cli segment FILE [--periods P | --period-seconds S] [--tolerance 0.2]
+//   [--distance resample|lag] [--free-start] [--pin FRAME]... [--json]
+// Optimal temporal segmentation of a periodic dance into its motion patterns.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/analysis/segmentation.h"
+#include "core/cli/command.h"
+#include "core/io/clip_io.h"
+
+namespace choros::cli {
+namespace {
+
+struct SegmentOptions {
+  std::string path;
+  std::optional<int> periods;
+  std::optional<double> period_s;
+  double tolerance = 0.2;
+  SegmentDistance distance = SegmentDistance::kResample;
+  bool free_start = false;
+  std::vector<int> pins;
+  bool json = false;
+};
+
+nlohmann::json PeakJson(const SpectralPeak& peak, double fps) {
+  return {{"bin", peak.bin},
+          {"cycles", peak.cycles},
+          {"amplitude", peak.amplitude},
+          {"period_frames", peak.period_frames},
+          {"period_s", peak.period_frames / fps}};
+}
+
+int RunSegment(const SegmentOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Result<Clip> clip = LoadClip(options.path);
+  if (!clip) return ReportError(clip.error());
+  SegmentationSettings settings;
+  settings.periods = options.periods;
+  settings.period_s = options.period_s;
+  settings.tolerance = options.tolerance;
+  settings.distance = options.distance;
+  settings.free_start = options.free_start;
+  settings.pinned_frames = options.pins;
+  if (Status s = settings.Validate(); !s) return ReportError(s.error());
+  Result<Segmentation> seg = [&] {
+    ConsoleProgress progress("segmenting");
+    return SegmentClip(*clip, settings, progress.context());
+  }();
+  if (!seg) return ReportError(seg.error());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double fps = clip->frame_rate_hz;
+  const Segmentation& s = *seg;
+
+  if (options.json) {
+    nlohmann::json spectrum;
+    spectrum["peak_bin"] = s.spectrum.peak_bin;
+    spectrum["refined_cycles"] = s.spectrum.refined_cycles;
+    spectrum["min_bin"] = s.spectrum.min_bin;
+    spectrum["max_bin"] = s.spectrum.max_bin;
+    spectrum["peak_amplitude"] =
+        s.spectrum.amplitude.empty() ? 0.0 : s.spectrum.amplitude[static_cast<size_t>(s.spectrum.peak_bin)];
+    spectrum["amplitude"] = s.spectrum.amplitude;
+    nlohmann::json alternatives = nlohmann::json::array();
+    for (const SpectralPeak& peak : s.spectrum.alternatives) alternatives.push_back(PeakJson(peak, fps));
+    spectrum["alternatives"] = std::move(alternatives);
+    nlohmann::json out;
+    out["file"] = options.path;
+    out["frames"] = clip->frame_count();
+    out["fps"] = fps;
+    out["periods"] = s.periods;
+    out["boundaries"] = s.boundaries;
+    out["energy"] = s.energy;
+    out["pair_energies"] = s.pair_energies;
+    out["nominal_period_frames"] = s.nominal_period_frames;
+    out["min_length"] = s.min_length;
+    out["max_length"] = s.max_length;
+    out["resample_length"] = s.resample_length;
+    out["distance"] = options.distance == SegmentDistance::kLag ? "lag" : "resample";
+    out["free_start"] = options.free_start;
+    out["pins"] = options.pins;
+    out["candidate_periods"] = s.candidate_periods_tried;
+    out["candidate_mean_energies"] = s.candidate_mean_energies;
+    out["spectrum"] = std::move(spectrum);
+    out["seconds"] = seconds;
+    std::cout << out.dump(2) << '\n';
+    return kExitOk;
+  }
+
+  std::printf("%-22s%s\n", "file", options.path.c_str());
+  std::printf("%-22s%d at %.3f fps (%.2f s)\n", "frames", clip->frame_count(), fps, clip->duration_s());
+  std::printf("%-22s%d\n", "periods", s.periods);
+  std::printf("%-22s%.2f frames (%.3f s)\n", "nominal period", s.nominal_period_frames,
+              s.nominal_period_frames / fps);
+  std::printf("%-22s%d to %d frames\n", "allowed lengths", s.min_length, s.max_length);
+  if (s.resample_length > 0) {
+    std::printf("%-22sresample to %d samples\n", "distance", s.resample_length);
+  } else {
+    std::printf("%-22slag\n", "distance");
+  }
+  std::printf("%-22s%.6g (mean pair %.6g)\n", "energy", s.energy,
+              s.periods > 1 ? s.energy / (s.periods - 1) : 0.0);
+  std::string tried;
+  for (size_t i = 0; i < s.candidate_periods_tried.size(); ++i) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%s%d (%.4g)", i ? ", " : "", s.candidate_periods_tried[i],
+                  s.candidate_mean_energies[i]);
+    tried += text;
+  }
+  std::printf("%-22s%s\n", "candidates (mean E)", tried.c_str());
+  if (!s.spectrum.amplitude.empty()) {
+    std::printf("%-22sbin %d (%.2f cycles)", "spectral peak", s.spectrum.peak_bin, s.spectrum.refined_cycles);
+    std::string alternatives;
+    for (size_t i = 0; i < s.spectrum.alternatives.size() && i < 4; ++i) {
+      const SpectralPeak& peak = s.spectrum.alternatives[i];
+      char text[96];
+      std::snprintf(text, sizeof text, "%s%d (%.2f s, %.3g)", i ? ", " : "", peak.bin,
+                    peak.period_frames / fps, peak.amplitude / s.spectrum.amplitude[static_cast<size_t>(s.spectrum.peak_bin)]);
+      alternatives += text;
+    }
+    if (!alternatives.empty()) std::printf("; other peaks (bin, period, relative amplitude): %s", alternatives.c_str());
+    std::printf("\n");
+  }
+  std::printf("%-22s%.3f s\n", "time", seconds);
+  std::printf("\n%7s %8s %8s %7s %9s %14s\n", "pattern", "begin", "end", "frames", "seconds",
+              "E with next");
+  for (int k = 0; k < s.periods; ++k) {
+    const int begin = s.boundaries[static_cast<size_t>(k)], end = s.boundaries[static_cast<size_t>(k + 1)];
+    char energy[32] = "-";
+    if (k + 1 < s.periods) std::snprintf(energy, sizeof energy, "%.6g", s.pair_energies[static_cast<size_t>(k)]);
+    std::printf("%7d %8d %8d %7d %9.3f %14s\n", k + 1, begin, end, end - begin, (end - begin) / fps, energy);
+  }
+  return kExitOk;
+}
+
+std::function<int()> SetupSegment(CLI::App& app) {
+  auto options = std::make_shared<SegmentOptions>();
+  app.add_option("file", options->path, "Motion file (.bvh)")->required();
+  CLI::Option* periods = app.add_option("--periods", options->periods, "Number of periods (overrides the FFT estimate)")
+                             ->check(CLI::Range(2, 100000));
+  CLI::Option* seconds =
+      app.add_option("--period-seconds", options->period_s, "Nominal period length in seconds (overrides the FFT estimate)")
+          ->check(CLI::PositiveNumber);
+  periods->excludes(seconds);
+  app.add_option("--tolerance", options->tolerance, "Allowed relative deviation of a period from the nominal length")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  const std::map<std::string, SegmentDistance> distances = {{"resample", SegmentDistance::kResample},
+                                                            {"lag", SegmentDistance::kLag}};
+  app.add_option("--distance", options->distance, "Segment distance: resample (default) or lag (fast preview)")
+      ->transform(CLI::CheckedTransformer(distances, CLI::ignore_case));
+  app.add_flag("--free-start", options->free_start, "Let the first period start later and the last end earlier (trims a lead-in)");
+  app.add_option("--pin", options->pins, "Frame that must be a period boundary (repeatable)");
+  app.add_flag("--json", options->json, "Print JSON instead of a table");
+  return [options] { return RunSegment(*options); };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"segment", "Split a periodic dance into its motion patterns (optimal temporal segmentation)", SetupSegment});
+
+}  // namespace
+}  // namespace choros::cli
