@@ -1,10 +1,12 @@
 #include "core/synthesis/assembly.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "core/motion/kinematics.h"
 #include "core/motion/rotation.h"
+#include "core/synthesis/metrics.h"
 
 namespace choros {
 namespace {
@@ -83,10 +85,32 @@ void MatchRotations(const JointRotations& joint, const Eigen::RowVectorXd& previ
   for (size_t i = 0; i < direct.size(); ++i) block.col(joint.columns[i]).array() += direct[i];
 }
 
+// Splits the jump at `seam` (beyond the mean velocity of both sides) and fades each half out over
+// up to `blend` frames before and after it. [seam - before, seam + after) must lie in `out`.
+void BlendSeam(Eigen::MatrixXd& out, int seam, int before, int after, int blend) {
+  const int k = std::min({blend, before / 2, after / 2});
+  if (k < 1 || seam < 2 || seam + 1 >= out.rows()) return;
+  const Eigen::RowVectorXd u_last = out.row(seam - 1), u_prev = out.row(seam - 2);
+  const Eigen::RowVectorXd v_first = out.row(seam), v_next = out.row(seam + 1);
+  const Eigen::RowVectorXd half_jump =
+      0.5 * (v_first - u_last - 0.5 * ((u_last - u_prev) + (v_next - v_first)));
+  for (int i = 0; i < k; ++i) {
+    const double weight = 0.5 * (1.0 + std::cos(M_PI * i / k));
+    out.row(seam - 1 - i) += weight * half_jump;
+    out.row(seam + i) -= weight * half_jump;
+  }
+}
+
 }  // namespace
 
 Status AssemblySettings::Validate() const {
   if (up_axis < 0 || up_axis > 2) return MakeError("the up axis must be 0 (X), 1 (Y) or 2 (Z)");
+  if (!std::isfinite(seam_blend_s) || seam_blend_s < 0.0) {
+    return MakeError("the seam blend must be a duration of 0 seconds or more");
+  }
+  if (!std::isfinite(blend_speed_ratio) || blend_speed_ratio < 0.0) {
+    return MakeError("the blend speed ratio must be 0 or more");
+  }
   return Status::Ok();
 }
 
@@ -155,6 +179,26 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
   Eigen::MatrixXd& out = dance.clip.values;
 
   int cursor = 0;
+  int previous_rows = 0;
+  const int blend_frames =
+      static_cast<int>(std::lround(settings.seam_blend_s * patterns.takes[0].frame_rate_hz));
+  double speed_budget = 0.0;  // pose distance per frame a blend may add
+  if (blend_frames > 0 && settings.blend_speed_ratio > 0.0) {
+    std::vector<double> speeds;
+    for (const Clip& take : patterns.takes) {
+      const std::vector<double> s = PoseSpeeds(take);
+      speeds.insert(speeds.end(), s.begin(), s.end());
+    }
+    speed_budget = settings.blend_speed_ratio * Quantile(std::move(speeds), 0.5);
+  }
+  WorldPose seam_pose;
+  auto seam_jump = [&](int seam) {
+    ComputeWorldPose(skeleton, out.row(seam - 1), seam_pose);
+    const Eigen::Matrix3Xd before = seam_pose.positions.colwise() - seam_pose.positions.col(0);
+    ComputeWorldPose(skeleton, out.row(seam), seam_pose);
+    const Eigen::Matrix3Xd after = seam_pose.positions.colwise() - seam_pose.positions.col(0);
+    return (after - before).norm();
+  };
   // Output root state at the last two written frames (horizontal position and heading).
   Eigen::Vector3d last_position = Eigen::Vector3d::Zero(), previous_position = last_position;
   double last_heading = 0.0, previous_heading = 0.0;
@@ -240,8 +284,17 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
       last_heading = heading;
     }
     dance.entry_begin_frames.push_back(cursor);
-    if (cursor > 0) dance.seams.push_back(cursor);
+    if (cursor > 0) {
+      dance.seams.push_back(cursor);
+      int blend = blend_frames;
+      if (blend > 0 && speed_budget > 0.0) {
+        const double needed = std::ceil(M_PI / 4.0 * seam_jump(cursor) / speed_budget);
+        blend = static_cast<int>(std::max<double>(blend, std::min(needed, 1e6)));
+      }
+      BlendSeam(out, cursor, previous_rows, rows, blend);
+    }
     cursor += rows;
+    previous_rows = rows;
   }
   task.Report(1.0);
   return dance;

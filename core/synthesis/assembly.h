@@ -5,7 +5,7 @@
 // velocity added at each seam so the path does not stall); the root orientation is turned about the
 // up axis so its heading continues the previous pattern. Every rotation channel is moved to the
 // 360-degree alias (or, for three-axis joints, the equivalent Euler triple) closest to the previous
-// output frame, so the result is continuous across seams.
+// output frame, so the result is continuous across seams; then the seam blend (see settings).
 #pragma once
 
 #include <vector>
@@ -18,6 +18,15 @@ namespace choros {
 
 struct AssemblySettings {
   bool in_place = false;  // keep the horizontal root position of the first output frame throughout
+  // [ours, beyond the paper] Seam blend: the remaining jump of every channel at a seam (after
+  // aliasing, beyond the mean velocity of both sides) is split in half and faded out over this
+  // many seconds on each side with a raised cosine, so the low-pass only has to smooth a kink, not
+  // a step. 0 = off (the paper's filter alone). Clamped to half of each neighbouring pattern.
+  double seam_blend_s = 0.25;
+  // Larger jumps blend longer: each side lasts at least long enough that the blend adds no more
+  // than this fraction of the sources' median frame-to-frame pose speed (root-relative joint
+  // positions). 0 = always seam_blend_s.
+  double blend_speed_ratio = 0.25;
   int up_axis = 1;        // 0 X, 1 Y (BVH default), 2 Z
   [[nodiscard]] Status Validate() const;
 };

@@ -26,11 +26,17 @@ PatternSet WalkingPatterns() {
   return BuildPatternSet({clip}, {{0, 10, 20}}).value();
 }
 
+AssemblySettings NoBlend() {
+  AssemblySettings settings;
+  settings.seam_blend_s = 0.0;
+  return settings;
+}
+
 }  // namespace
 
 TEST(AssembleDance, ContinuesRootPositionAndHeading) {
   const PatternSet patterns = WalkingPatterns();
-  Result<AssembledDance> dance = AssembleDance(patterns, {0, 1, 0}, 30, {}, {}, {});
+  Result<AssembledDance> dance = AssembleDance(patterns, {0, 1, 0}, 30, {}, NoBlend(), {});
   ASSERT_TRUE(dance.ok()) << dance.error().message;
   const Eigen::MatrixXd& v = dance->clip.values;
   ASSERT_EQ(v.rows(), 30);
@@ -72,7 +78,7 @@ TEST(AssembleDance, UnwrapsAnglesAcrossSeamsAndPicksTheEquivalentEulerTriple) {
   // The arm rotation (180, 20, 30), one degree on, written as its flipped triple (0, 160, -150).
   for (int f = 10; f < 20; ++f) clip.values.row(f).segment<3>(6) << 0.0, 160.0, -150.0;
   const PatternSet patterns = BuildPatternSet({clip}, {{0, 10, 20}}).value();
-  Result<AssembledDance> dance = AssembleDance(patterns, {0, 1}, 20, {}, {}, {});
+  Result<AssembledDance> dance = AssembleDance(patterns, {0, 1}, 20, {}, NoBlend(), {});
   ASSERT_TRUE(dance.ok());
   const Eigen::Vector3d at_seam = dance->clip.values.row(10).segment<3>(6).transpose();
   EXPECT_LT((at_seam - Eigen::Vector3d(180.0, 20.0, 30.0)).norm(), 1e-9);
@@ -86,11 +92,30 @@ TEST(AssembleDance, ResamplesEntriesToTargetLengths) {
   Clip clip = testing::TinyClip(21);
   for (int f = 0; f < 21; ++f) clip.values(f, 7) = 2.0 * f;
   const PatternSet patterns = BuildPatternSet({clip}, {{0, 10, 21}}).value();
-  Result<AssembledDance> dance = AssembleDance(patterns, {0, 0}, 40, {20, 20}, {}, {});
+  Result<AssembledDance> dance = AssembleDance(patterns, {0, 0}, 40, {20, 20}, NoBlend(), {});
   ASSERT_TRUE(dance.ok());
   // Source time j * 10 / 20 = j / 2 frames; the frame after the pattern (20 degrees) closes it.
   for (int j = 0; j < 20; ++j) EXPECT_NEAR(dance->clip.values(j, 7), j, 1e-12);
   EXPECT_EQ(dance->seams, (std::vector<int>{20}));
+}
+
+TEST(AssembleDance, SeamBlendRemovesTheStepButKeepsTheVelocity) {
+  Clip clip = testing::TinyClip(60);
+  for (int f = 0; f < 60; ++f) clip.values(f, 7) = f < 30 ? 1.0 * f : 40.0 + 1.0 * (f - 30);
+  const PatternSet patterns = BuildPatternSet({clip}, {{0, 30, 60}}).value();
+  AssemblySettings settings;
+  settings.seam_blend_s = 0.2;  // 6 frames at 30 fps
+  Result<AssembledDance> dance = AssembleDance(patterns, {0, 1}, 60, {}, settings, {});
+  ASSERT_TRUE(dance.ok());
+  const Eigen::VectorXd x = dance->clip.values.col(7);
+  // Without the blend frame 30 jumps by 11 degrees (29 -> 40); with it every step is close to 1.
+  for (int f = 1; f < 60; ++f) EXPECT_NEAR(x[f] - x[f - 1], 1.0, 1.5) << f;
+  EXPECT_DOUBLE_EQ(x[10], 10.0);  // far from the seam nothing moves
+  EXPECT_DOUBLE_EQ(x[50], 60.0);
+  EXPECT_NEAR(x[30] - x[29], 1.0, 1e-12);
+  settings.seam_blend_s = -1.0;
+  EXPECT_EQ(AssembleDance(patterns, {0, 1}, 60, {}, settings, {}).error().message,
+            "the seam blend must be a duration of 0 seconds or more");
 }
 
 TEST(ResampleFrames, HoldsTheLastFrameWithoutSuccessor) {
