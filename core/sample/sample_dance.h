@@ -9,7 +9,9 @@
 // so every figure starts and ends in the same pose (weight on L, feet side by side) and any figure
 // may follow any other. Variants (the first `variant_count` of these are used):
 //   0 basic travel, 1 cross in front and rock back, 2 kick, 3 side-behind-side (grapevine) facing
-//   the centre, 4 deep dip on the slow step (the leader's squat), 5 spin to the right.
+//   the centre, 4 deep dip on the slow step (the leader's squat), 5 spin to the right (a full
+//   clockwise turn: each spin period moves the unwrapped root yaw by -360 degrees on top of the
+//   circle's turn, which defeats a plain linear detrend of the root orientation).
 // Period k covers frames [period_starts[k], period_starts[k+1]) (the last one ends at
 // dance_end_frame); its figure is played time-warped to that length.
 #pragma once
