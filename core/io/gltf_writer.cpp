@@ -339,7 +339,8 @@ Result<tinygltf::Model> BuildModel(const Clip& clip, const GltfWriteOptions& opt
   AddAnimation(clip, clip.all_frames(), options.animation_name, scale, options.source_z_up,
                time_accessor(clip.frame_count()), builder, model);
   for (const NamedFrameRange& extra : options.extra_animations) {
-    AddAnimation(clip, extra.frames, extra.name, scale, options.source_z_up,
+    AddAnimation(extra.source != nullptr ? *extra.source : clip, extra.frames, extra.name, scale,
+                 options.source_z_up,
                  time_accessor(extra.frames.size()), builder, model);
   }
   model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4, 0);
@@ -386,10 +387,21 @@ Status GltfWriteOptions::Validate(const Clip& clip) const {
   if (animation_name.empty()) return MakeError("the glTF animation name must not be empty");
   for (const NamedFrameRange& extra : extra_animations) {
     if (extra.name.empty()) return MakeError("every extra glTF animation needs a name");
-    if (extra.frames.empty() || extra.frames.begin < 0 || extra.frames.end > clip.frame_count()) {
+    const Clip& source = extra.source != nullptr ? *extra.source : clip;
+    if (extra.source != nullptr) {
+      if (Status s = CompareSkeletons(clip.skeleton, source.skeleton); !s) {
+        return MakeError("extra glTF animation '" + extra.name +
+                         "' comes from a clip with another skeleton: " + s.error().message);
+      }
+      if (source.frame_rate_hz != clip.frame_rate_hz || source.channel_count() != clip.channel_count()) {
+        return MakeError("extra glTF animation '" + extra.name +
+                         "' comes from a clip with another frame rate or channel layout");
+      }
+    }
+    if (extra.frames.empty() || extra.frames.begin < 0 || extra.frames.end > source.frame_count()) {
       return MakeError("extra glTF animation '" + extra.name + "' has frames [" +
                        std::to_string(extra.frames.begin) + ", " + std::to_string(extra.frames.end) +
-                       ") outside the clip's " + std::to_string(clip.frame_count()) + " frames");
+                       ") outside the clip's " + std::to_string(source.frame_count()) + " frames");
     }
   }
   return Status::Ok();

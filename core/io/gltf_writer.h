@@ -32,6 +32,9 @@ namespace choros {
 struct NamedFrameRange {
   std::string name;
   FrameRange frames;
+  // Frames of this clip instead of the exported one (e.g. a pattern of a take beside the dance it
+  // was synthesised into). Borrowed; must have the exported clip's skeleton layout and frame rate.
+  const Clip* source = nullptr;
 };
 
 struct GltfWriteOptions {

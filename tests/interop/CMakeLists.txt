@@ -8,9 +8,11 @@ find_program(CHOROS_NODE_EXECUTABLE node)
 find_program(CHOROS_BLENDER_EXECUTABLE blender)
 file(GLOB interop_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 set(interop_deps choros::io choros::motion choros::base nlohmann_json::nlohmann_json assimp::assimp)
-if(TARGET choros_sample)
-  list(APPEND interop_deps choros_sample)
-endif()
+foreach(module sample synthesis)
+  if(TARGET choros_${module})
+    list(APPEND interop_deps choros_${module})
+  endif()
+endforeach()
 choros_add_test(test_interop
   SOURCES ${interop_test_sources} interop_util.cpp gltf_eval.cpp ${PROJECT_SOURCE_DIR}/tests/cli/cli_runner.cpp
   DEPS ${interop_deps}
@@ -20,7 +22,10 @@ target_compile_definitions(test_interop PRIVATE
   CHOROS_NODE_EXECUTABLE="${CHOROS_NODE_EXECUTABLE}"
   CHOROS_BLENDER_EXECUTABLE="${CHOROS_BLENDER_EXECUTABLE}"
   CHOROS_INTEROP_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-if(TARGET choros_sample)
-  target_compile_definitions(test_interop PRIVATE CHOROS_HAVE_SAMPLE=1)
-endif()
+foreach(module sample synthesis)
+  if(TARGET choros_${module})
+    string(TOUPPER ${module} upper)
+    target_compile_definitions(test_interop PRIVATE CHOROS_HAVE_${upper}=1)
+  endif()
+endforeach()
 # The convert tests run bin/choros-cli: build it too (`--target test_interop choros-cli`).

@@ -10,6 +10,12 @@
 #include "core/io/gltf_writer.h"
 #include "interop_util.h"
 #include "test_clips.h"
+#ifdef CHOROS_HAVE_SAMPLE
+#include "core/sample/sample_dance.h"
+#endif
+#ifdef CHOROS_HAVE_SYNTHESIS
+#include "core/synthesis/synthesize.h"
+#endif
 
 namespace choros {
 namespace {
@@ -81,6 +87,57 @@ TEST(GltfValidator, AcceptsEveryBvhInSharedData) {
   }
   EXPECT_GE(files, 10);
 }
+
+TEST(GltfValidator, AcceptsFbxAndGltfImportsReexported) {
+  if (!testing::SharedDataAvailable()) GTEST_SKIP() << "no shared data";
+  for (const char* file : {"cmu-fbx-isaacgymenvs/55_01_cmu.fbx", "khronos-fox-gltf/Fox.glb"}) {
+    SCOPED_TRACE(file);
+    Result<Clip> clip = LoadClip(testing::SharedDataPath(file));
+    ASSERT_TRUE(clip.ok()) << clip.error().Format();
+    ExportAndValidate(*clip, {}, "import");
+  }
+}
+
+#ifdef CHOROS_HAVE_SAMPLE
+// The sample dance with every period as its own named animation.
+TEST(GltfValidator, AcceptsSampleDanceWithPatternAnimations) {
+  Result<SampleDance> dance = GenerateSampleDance({});
+  ASSERT_TRUE(dance.ok()) << dance.error().Format();
+  GltfWriteOptions options;
+  for (size_t k = 0; k < dance->period_starts.size(); ++k) {
+    const int end = k + 1 < dance->period_starts.size() ? dance->period_starts[k + 1] : dance->dance_end_frame;
+    options.extra_animations.push_back({"pattern_" + std::to_string(k), {dance->period_starts[k], end}});
+  }
+  ExportAndValidate(dance->clip, options, "sample");
+}
+#endif
+
+#if defined(CHOROS_HAVE_SAMPLE) && defined(CHOROS_HAVE_SYNTHESIS)
+// A synthesised dance, with the patterns of its take beside it, and through SaveClip (what
+// `choros-cli synth -o OUT.glb` uses).
+TEST(GltfValidator, AcceptsSynthesisedDance) {
+  SampleDanceSettings sample_settings;
+  sample_settings.periods = 8;
+  Result<SampleDance> sample = GenerateSampleDance(sample_settings);
+  ASSERT_TRUE(sample.ok()) << sample.error().Format();
+  std::vector<int> boundaries = sample->period_starts;
+  boundaries.push_back(sample->dance_end_frame);
+  SynthesisSettings settings;
+  settings.output_frames = 600;
+  Result<Dance> dance = SynthesizeDance({sample->clip}, {boundaries}, settings, {});
+  ASSERT_TRUE(dance.ok()) << dance.error().Format();
+  ASSERT_EQ(dance->clip.frame_count(), 600);
+  GltfWriteOptions options;
+  for (const Pattern& p : dance->patterns.patterns) {
+    options.extra_animations.push_back(
+        {"pattern_" + std::to_string(p.id), p.frames, &dance->patterns.takes[static_cast<size_t>(p.take)]});
+  }
+  ExportAndValidate(dance->clip, options, "synthesised");
+  const std::string path = testing::MakeUniqueTempDir("validator_synth") + "/dance.glb";
+  ASSERT_TRUE(SaveClip(path, dance->clip).ok());
+  ExpectValidatorAccepts(path);
+}
+#endif
 
 }  // namespace
 }  // namespace choros
