@@ -1,1 +1,2 @@
-choros_add_test(test_project SOURCES project_test.cpp DEPS choros::project)
+choros_add_test(test_project SOURCES project_test.cpp pipeline_test.cpp
+  DEPS choros::project choros::sample PkgConfig::SNDFILE)

@@ -1,0 +1,121 @@
+#include "core/project/pipeline.h"
+
+#include <numeric>
+
+#include "core/io/clip_io.h"
+
+namespace choros {
+
+Result<std::vector<Clip>> LoadProjectTakes(const Project& project, const TaskContext& task) {
+  if (project.takes.empty()) return MakeError("the project has no takes");
+  std::vector<Clip> takes;
+  for (size_t i = 0; i < project.takes.size(); ++i) {
+    if (task.Cancelled()) return CancelledError();
+    LoadOptions options;
+    options.animation = project.takes[i].animation;
+    Result<Clip> clip = LoadClip(project.takes[i].path, options);
+    if (!clip) return clip.error();
+    takes.push_back(std::move(clip).value());
+    task.Report(static_cast<double>(i + 1) / static_cast<double>(project.takes.size()));
+  }
+  return takes;
+}
+
+Result<std::optional<Segmentation>> SegmentTake(const Clip& take, const TakeEdits& edits,
+                                                const SegmentationSettings& settings,
+                                                const TaskContext& task) {
+  if (edits.manual_boundaries) {
+    const std::vector<int>& b = *edits.manual_boundaries;
+    if (b.back() > take.frame_count()) {
+      return MakeError("take '" + take.name + "': manual boundary " + std::to_string(b.back()) +
+                       " is past the last frame (" + std::to_string(take.frame_count()) + ")");
+    }
+    return std::optional<Segmentation>();
+  }
+  SegmentationSettings with_pins = settings;
+  with_pins.pinned_frames = edits.pinned_boundaries;
+  Result<Segmentation> segmentation = SegmentClip(take, with_pins, task);
+  if (!segmentation) {
+    Error error = segmentation.error();
+    if (!IsCancelledError(error) && !take.name.empty()) error.message = "take '" + take.name + "': " + error.message;
+    return error;
+  }
+  return std::optional<Segmentation>(std::move(segmentation).value());
+}
+
+Result<SynthesisSettings> ApplyBeatPlan(const SynthesisSettings& settings, const BeatSyncPlan& plan) {
+  SynthesisSettings out = settings;
+  out.output_frames = plan.output_frames;
+  out.target_frames = plan.entry_frames;
+  return out;
+}
+
+Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
+    const MusicSettings& music, const std::vector<std::vector<int>>& boundaries, double frame_rate_hz,
+    std::optional<double> length_s, const TaskContext& task) {
+  if (Status s = music.Validate(); !s) return s.error();
+  tempo::TempoSettings tempo_settings;
+  if (music.bpm) tempo_settings.manual_bpm = *music.bpm;
+  tempo_settings.tempo_factor = music.tempo_factor;
+  Result<tempo::TempoAnalysis> analysis = tempo::AnalyzeTempoFile(music.path, tempo_settings, task);
+  if (!analysis) return analysis.error();
+  double total_frames = 0.0;
+  int patterns = 0;
+  for (const std::vector<int>& b : boundaries) {
+    total_frames += b.back() - b.front();
+    patterns += static_cast<int>(b.size()) - 1;
+  }
+  if (patterns == 0) return MakeError("no patterns to synchronise to the music");
+  MusicTiming timing;
+  timing.bpm = analysis->bpm;
+  timing.beat_times_s = analysis->beat_times_s;
+  timing.duration_s = analysis->duration_s;
+  BeatSyncSettings sync;
+  sync.beats_per_pattern = music.beats_per_pattern.value_or(0);
+  sync.beat_locked = music.beat_locked;
+  if (music.downbeat_s > 0.0) sync.downbeat_s = music.downbeat_s;
+  if (length_s) sync.length_s = *length_s;
+  Result<BeatSyncPlan> plan = PlanBeatSync(timing, total_frames / patterns, frame_rate_hz, sync);
+  if (!plan) return plan.error();
+  return std::make_pair(std::move(analysis).value(), std::move(plan).value());
+}
+
+Result<ProjectRun> RunProject(const Project& project, const TaskContext& task) {
+  if (Status s = project.Validate(); !s) return s.error();
+  ProjectRun run;
+  Result<std::vector<Clip>> takes = LoadProjectTakes(project, task.Sub(0.0, 0.1));
+  if (!takes) return takes.error();
+  run.takes = std::move(takes).value();
+
+  const double per_take = 0.5 / static_cast<double>(run.takes.size());
+  for (size_t t = 0; t < run.takes.size(); ++t) {
+    const double begin = 0.1 + per_take * static_cast<double>(t);
+    Result<std::optional<Segmentation>> segmentation =
+        SegmentTake(run.takes[t], project.takes[t].edits, project.segmentation, task.Sub(begin, begin + per_take));
+    if (!segmentation) return segmentation.error();
+    run.boundaries.push_back(*segmentation ? (*segmentation)->boundaries : *project.takes[t].edits.manual_boundaries);
+    run.segmentations.push_back(std::move(segmentation).value());
+  }
+
+  SynthesisSettings settings = project.synthesis;
+  const double fps = run.takes.front().frame_rate_hz;
+  if (project.music) {
+    std::optional<double> length_s;
+    if (settings.output_frames > 0) length_s = settings.output_frames / fps;
+    auto planned = PlanMusic(*project.music, run.boundaries, fps, length_s, task.Sub(0.6, 0.7));
+    if (!planned) return planned.error();
+    run.tempo = std::move(planned->first);
+    run.beat_plan = std::move(planned->second);
+    Result<SynthesisSettings> synced = ApplyBeatPlan(settings, *run.beat_plan);
+    if (!synced) return synced.error();
+    settings = std::move(synced).value();
+  } else if (settings.output_frames == 0) {
+    settings.output_frames = run.takes.front().frame_count();
+  }
+  Result<Dance> dance = SynthesizeDance(run.takes, run.boundaries, settings, task.Sub(0.7, 1.0));
+  if (!dance) return dance.error();
+  run.dance = std::move(dance).value();
+  return run;
+}
+
+}  // namespace choros

@@ -1,0 +1,53 @@
+// The whole project pipeline as one pure function: load the takes, segment each (its manual
+// boundaries, or the optimiser with its pins), optionally track the music and plan the beat grid,
+// then synthesise the dance. The CLI and the editor's export both call RunProject, so the same
+// project gives the same bytes from either.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/analysis/segmentation.h"
+#include "core/base/result.h"
+#include "core/base/task.h"
+#include "core/motion/clip.h"
+#include "core/project/project.h"
+#include "core/synthesis/beat_sync.h"
+#include "core/synthesis/synthesize.h"
+#include "core/tempo/tempo.h"
+
+namespace choros {
+
+struct ProjectRun {
+  std::vector<Clip> takes;
+  // Per take: the optimiser's result, or nullopt when the take has manual boundaries.
+  std::vector<std::optional<Segmentation>> segmentations;
+  std::vector<std::vector<int>> boundaries;  // per take, p + 1 frames
+  std::optional<tempo::TempoAnalysis> tempo;
+  std::optional<BeatSyncPlan> beat_plan;
+  Dance dance;
+};
+
+// Loads every take of the project (errors name the take's file).
+Result<std::vector<Clip>> LoadProjectTakes(const Project& project, const TaskContext& task = {});
+
+// Segments one take according to its edits. Progress covers the optimiser only.
+Result<std::optional<Segmentation>> SegmentTake(const Clip& take, const TakeEdits& edits,
+                                                const SegmentationSettings& settings,
+                                                const TaskContext& task = {});
+
+// Synthesis settings with the beat plan applied (target lengths and output length), for callers
+// that already hold takes and boundaries.
+Result<SynthesisSettings> ApplyBeatPlan(const SynthesisSettings& settings, const BeatSyncPlan& plan);
+
+// Tracks the music's tempo and plans the beat grid for the given pattern boundaries.
+Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
+    const MusicSettings& music, const std::vector<std::vector<int>>& boundaries, double frame_rate_hz,
+    std::optional<double> length_s, const TaskContext& task = {});
+
+// Every stage. Progress: loading 0-10%, segmentation 10-60%, music 60-70%, synthesis 70-100%.
+// `synthesis.output_frames` = 0 means: as long as the music when there is music, else as long as
+// the first take.
+Result<ProjectRun> RunProject(const Project& project, const TaskContext& task = {});
+
+}  // namespace choros
