@@ -6,6 +6,7 @@
 
 #include <assimp/Importer.hpp>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -57,6 +58,14 @@ const std::string& GeneratedBvhPath() {
   return path;
 }
 
+// CPU time of the calling thread: both parsers are single-threaded, and on a loaded machine wall
+// time mostly measures the neighbours.
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double FileMegabytes(const std::string& path) {
   std::error_code ec;
   return static_cast<double>(std::filesystem::file_size(path, ec)) / 1e6;
@@ -96,13 +105,18 @@ void BM_BvhSpeedupOverAssimp(benchmark::State& state) {
     state.SkipWithError("could not generate the benchmark file");
     return;
   }
-  double choros_s = 0.0, assimp_s = 0.0;
+  double choros_s = 0.0, assimp_s = 0.0, choros_cpu_s = 0.0, assimp_cpu_s = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = ThreadCpuSeconds();
     Result<BvhReadResult> ours = ReadBvhFile(path);
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = ThreadCpuSeconds();
     const bool theirs = AssimpImport(path);
     const auto t2 = std::chrono::steady_clock::now();
+    const double c2 = ThreadCpuSeconds();
+    choros_cpu_s += c1 - c0;
+    assimp_cpu_s += c2 - c1;
     if (!ours.ok() || !theirs) {
       state.SkipWithError(ours.ok() ? "Assimp failed to import the file" : ours.error().Format().c_str());
       return;
@@ -114,7 +128,10 @@ void BM_BvhSpeedupOverAssimp(benchmark::State& state) {
   state.counters["file_MB"] = FileMegabytes(path);
   state.counters["choros_s"] = choros_s / n;
   state.counters["assimp_s"] = assimp_s / n;
-  state.counters["speedup_x"] = assimp_s / choros_s;  // target >= 5
+  state.counters["choros_cpu_s"] = choros_cpu_s / n;
+  state.counters["assimp_cpu_s"] = assimp_cpu_s / n;
+  state.counters["speedup_wall_x"] = assimp_s / choros_s;
+  state.counters["speedup_cpu_x"] = assimp_cpu_s / choros_cpu_s;  // target >= 5
 }
 BENCHMARK(BM_BvhSpeedupOverAssimp)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 

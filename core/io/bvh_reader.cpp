@@ -1,6 +1,14 @@
 #include "core/io/bvh_reader.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <array>
+#include <cerrno>
+#include <cstdint>
+#include <memory>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +27,16 @@ bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
 bool IsNewline(char c) { return c == '\n' || c == '\r'; }
 bool IsSpace(char c) { return IsBlank(c) || IsNewline(c); }
 bool IsDigit(char c) { return c >= '0' && c <= '9'; }
+
+// Asks for transparent huge pages on [data, data + bytes) before it is first touched. Page faults
+// dominate reading and filling tens of megabytes (especially under virtualisation); this is a hint
+// only and harmless where unsupported.
+void AdviseHugePages(void* data, size_t bytes) {
+  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
 
 char Lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
 
@@ -427,7 +445,21 @@ Status BvhParser::ParseRows() {
   const Eigen::Index rows = static_cast<Eigen::Index>(declared_frames_);
   const int channels = channel_count_;
   values_.resize(rows, channels);
-  double* data = values_.data();
+  AdviseHugePages(values_.data(), static_cast<size_t>(values_.size()) * sizeof(double));
+  // Rows are parsed into a small row-major chunk, then copied into the column-major matrix a
+  // chunk at a time: storing each value straight into its column touches one page per channel
+  // per row, which cost more than the number parsing itself.
+  constexpr Eigen::Index kChunkRows = 64;
+  std::vector<double> chunk(static_cast<size_t>(kChunkRows * channels));
+  Eigen::Index chunk_begin = 0;
+  const auto flush = [&](Eigen::Index end_row) {
+    double* column = values_.data();
+    for (int c = 0; c < channels; ++c, column += rows) {
+      const double* in = chunk.data() + c;
+      for (Eigen::Index r = chunk_begin; r < end_row; ++r, in += channels) column[r] = *in;
+    }
+    chunk_begin = end_row;
+  };
   const std::string row_label = "motion row ";
   Eigen::Index row = 0;
   for (; row < rows; ++row) {
@@ -456,7 +488,7 @@ Status BvhParser::ParseRows() {
         return ErrorHere(where + " has " + std::to_string(c) + " values, expected " +
                          std::to_string(channels));
       }
-      double* out = data + static_cast<Eigen::Index>(c) * rows + row;
+      double* out = chunk.data() + (row - chunk_begin) * channels + c;
       const char* start = p_;
       const char* first = (*p_ == '+') ? p_ + 1 : p_;
       const std::from_chars_result r = std::from_chars(first, end_, *out, std::chars_format::general);
@@ -482,7 +514,9 @@ Status BvhParser::ParseRows() {
       return ErrorHere(row_label + std::to_string(row + 1) + " of " + std::to_string(rows) + " has more than " +
                        std::to_string(channels) + " values");
     }
+    if (row + 1 - chunk_begin == kChunkRows) flush(row + 1);
   }
+  flush(row);
   if (row < rows) {
     if (row == 0) {
       return ErrorAt(frames_token_, "Frames: declares " + std::to_string(rows) +
@@ -528,10 +562,66 @@ Result<BvhReadResult> ParseBvh(std::string_view bytes, const std::string& file_n
   return parser.Parse();
 }
 
+namespace {
+
+// A whole regular file read into anonymous memory (not zero-filled first, huge pages advised).
+// Reading, not mapping the file: a mapped file truncated by another process would raise SIGBUS.
+class FileBuffer {
+ public:
+  FileBuffer() = default;
+  FileBuffer(const FileBuffer&) = delete;
+  FileBuffer& operator=(const FileBuffer&) = delete;
+  ~FileBuffer() {
+    if (data_ != nullptr) ::munmap(data_, capacity_);
+  }
+  // False when this fast path does not apply; ReadFileBytes then reads the file or explains why not.
+  bool Read(const std::string& path) {
+    constexpr off_t kMaxBytes = off_t{2} << 30;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return false;
+    struct stat info {};
+    bool ok = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0 && info.st_size <= kMaxBytes;
+    if (ok) {
+      capacity_ = static_cast<size_t>(info.st_size);
+      void* memory = ::mmap(nullptr, capacity_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      ok = memory != MAP_FAILED;
+      if (ok) {
+        data_ = static_cast<char*>(memory);
+        AdviseHugePages(data_, capacity_);
+      }
+    }
+    while (ok && size_ < capacity_) {
+      const ssize_t n = ::read(fd, data_ + size_, capacity_ - size_);
+      if (n < 0 && errno == EINTR) continue;
+      ok = n > 0;  // 0: the file shrank meanwhile; let the slow path report what is there
+      if (ok) size_ += static_cast<size_t>(n);
+    }
+    ::close(fd);
+    return ok;
+  }
+  [[nodiscard]] std::string_view bytes() const { return {data_, size_}; }
+
+ private:
+  char* data_ = nullptr;
+  size_t capacity_ = 0;
+  size_t size_ = 0;
+};
+
+}  // namespace
+
 Result<BvhReadResult> ReadBvhFile(const std::string& path, const TaskContext& task) {
-  Result<std::string> bytes = ReadFileBytes(path);
-  if (!bytes.ok()) return bytes.error();
-  Result<BvhReadResult> read = ParseBvh(*bytes, path, task);
+  FileBuffer buffer;
+  std::string fallback;
+  std::string_view bytes;
+  if (buffer.Read(path)) {
+    bytes = buffer.bytes();
+  } else {
+    Result<std::string> read = ReadFileBytes(path);
+    if (!read.ok()) return read.error();
+    fallback = std::move(read).value();
+    bytes = fallback;
+  }
+  Result<BvhReadResult> read = ParseBvh(bytes, path, task);
   if (!read.ok()) return read.error();
   read->clip.name = std::filesystem::path(path).stem().string();
   return read;
