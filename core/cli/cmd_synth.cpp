@@ -16,7 +16,9 @@
 #include "core/base/file_util.h"
 #include "core/cli/command.h"
 #include "core/io/clip_io.h"
+#include "core/synthesis/beat_sync.h"
 #include "core/synthesis/synthesize.h"
+#include "core/tempo/tempo.h"
 
 namespace choros::cli {
 namespace {
@@ -45,7 +47,66 @@ struct SynthOptions {
   std::optional<double> period_s;
   double tolerance = 0.2;
   bool free_start = false;
+  // Beat sync (ALGORITHM.md section 8): follow a music file's beats or a constant --bpm.
+  std::string music;
+  std::optional<double> bpm;
+  int beats_per_pattern = 0;  // 0 = automatic
+  bool beat_locked = false;
+  std::optional<double> downbeat_s;
 };
+
+// Mean source pattern length in frames over every take's segmentation.
+double MeanPatternFrames(const std::vector<std::vector<int>>& boundaries) {
+  double total = 0.0;
+  int count = 0;
+  for (const std::vector<int>& take : boundaries) {
+    for (size_t k = 1; k < take.size(); ++k) {
+      total += take[k] - take[k - 1];
+      ++count;
+    }
+  }
+  return count > 0 ? total / count : 0.0;
+}
+
+// Fills settings.output_frames / target_frames from the music (or --bpm); returns the report part.
+Result<nlohmann::json> PlanMusic(const SynthOptions& options, double frame_rate_hz,
+                                 double mean_pattern_frames, bool length_given,
+                                 SynthesisSettings& settings) {
+  MusicTiming music;
+  if (!options.music.empty()) {
+    tempo::TempoSettings tempo_settings;
+    if (options.bpm) tempo_settings.manual_bpm = *options.bpm;
+    Result<tempo::TempoAnalysis> analysis = tempo::AnalyzeTempoFile(options.music, tempo_settings);
+    if (!analysis.ok()) return analysis.error();
+    music.bpm = analysis->bpm;
+    music.beat_times_s = analysis->beat_times_s;
+    music.duration_s = analysis->duration_s;
+  } else {
+    music.bpm = *options.bpm;
+    music.duration_s = settings.output_frames / frame_rate_hz;
+  }
+  BeatSyncSettings sync;
+  sync.beats_per_pattern = options.beats_per_pattern;
+  sync.beat_locked = options.beat_locked;
+  if (options.downbeat_s) sync.downbeat_s = *options.downbeat_s;
+  if (length_given || options.music.empty()) sync.length_s = settings.output_frames / frame_rate_hz;
+  Result<BeatSyncPlan> plan = PlanBeatSync(music, mean_pattern_frames, frame_rate_hz, sync);
+  if (!plan.ok()) return plan.error();
+  settings.output_frames = plan->output_frames;
+  settings.target_frames = plan->entry_frames;
+  nlohmann::json report;
+  report["music"] = options.music.empty() ? nlohmann::json(nullptr) : nlohmann::json(options.music);
+  report["bpm"] = music.bpm;
+  report["beats"] = music.beat_times_s;
+  report["beats_per_pattern"] = plan->beats_per_pattern;
+  report["beat_locked"] = options.beat_locked;
+  report["pattern_period_frames"] = plan->pattern_period_frames;
+  report["stretch"] = plan->stretch;
+  report["lead_in_frames"] = plan->lead_in_frames;
+  report["entry_start_frames"] = plan->entry_start_frames;
+  report["entry_frames"] = plan->entry_frames;
+  return report;
+}
 
 nlohmann::json DanceReport(const Dance& dance) {
   nlohmann::json report;
@@ -126,6 +187,14 @@ int RunSynth(const SynthOptions& options) {
   } else {
     settings.output_frames = static_cast<int>(total_frames);
   }
+  nlohmann::json beat_sync;
+  if (!options.music.empty() || options.bpm) {
+    Result<nlohmann::json> planned =
+        PlanMusic(options, takes[0].frame_rate_hz, MeanPatternFrames(boundaries),
+                  options.frames.has_value() || options.seconds.has_value(), settings);
+    if (!planned.ok()) return ReportError(planned.error());
+    beat_sync = std::move(planned).value();
+  }
   settings.graph.max_degree = options.degree;
   settings.graph.min_out_degree = options.min_out_degree;
   settings.graph.heading_invariant = options.heading_invariant;
@@ -144,7 +213,9 @@ int RunSynth(const SynthOptions& options) {
   if (!dance.ok()) return ReportError(dance.error());
   if (Status s = SaveClip(options.output, dance->clip); !s.ok()) return ReportError(s.error());
   if (!options.report.empty()) {
-    if (Status s = WriteFileAtomically(options.report, DanceReport(*dance).dump(2) + "\n"); !s.ok()) {
+    nlohmann::json report = DanceReport(*dance);
+    report["beat_sync"] = beat_sync;
+    if (Status s = WriteFileAtomically(options.report, report.dump(2) + "\n"); !s.ok()) {
       return ReportError(s.error());
     }
   }
@@ -186,6 +257,16 @@ std::function<int()> SetupSynth(CLI::App& app) {
   app.add_flag("--random-ties", o->random_ties, "Break walk ties with the seed instead of the cheapest edge");
   app.add_option("--up-axis", o->up_axis, "Vertical axis: 0 X, 1 Y, 2 Z")->check(CLI::Range(0, 2))->capture_default_str();
   app.add_option("--exclude", o->exclude, "Pattern ids to leave out of the dance");
+  app.add_option("--music", o->music, "Dance to this music: seams on its beats (wav, flac, ogg, mp3)");
+  app.add_option("--bpm", o->bpm, "Tempo to dance to (BPM): with --music it replaces the estimate")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--beats-per-pattern", o->beats_per_pattern,
+                 "Beats per pattern (default: automatic from 1,2,3,4,6,8,12,16)")
+      ->check(CLI::Range(1, 64));
+  app.add_flag("--beat-locked", o->beat_locked,
+               "Start each pattern on a tracked beat (default: constant tempo grid)");
+  app.add_option("--downbeat", o->downbeat_s, "Time of a pattern start in the music (seconds)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--report", o->report, "Write patterns, graph, walk, seams and metrics as JSON");
   app.add_option("--periods", o->periods, "Segmentation: number of periods p per take")->check(CLI::Range(2, 100000));
   app.add_option("--period", o->period_s, "Segmentation: period length in seconds")->check(CLI::PositiveNumber);
