@@ -15,7 +15,9 @@
 namespace choros {
 
 struct SegmentationProblem::Data {
-  int frame_count = 0;
+  int frame_count = 0;  // analysis frames
+  int clip_frame_count = 0;
+  int decimation = 1;
   double frame_rate_hz = 0.0;
   double nominal_period_frames = 0.0;
   int min_length = 0;
@@ -224,6 +226,7 @@ Status SegmentationSettings::Validate() const {
     return MakeError("the period-count rule tolerance must be finite and >= 0");
   }
   if (thread_count < 1) return MakeError("the thread count must be at least 1");
+  if (decimation < 0) return MakeError("the decimation factor must be >= 0 (0 = automatic)");
   return Status::Ok();
 }
 
@@ -234,15 +237,29 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
   Result<Eigen::MatrixXd> signal = PrepareSegmentationSignal(clip, settings.signal);
   if (!signal) return signal.error();
   auto data = std::make_shared<Data>();
-  const int n = clip.frame_count();
+  const int factor = settings.decimation > 0
+                         ? settings.decimation
+                         : std::max(1, static_cast<int>(std::floor(clip.frame_rate_hz / 30.0 + 1e-6)));
+  data->decimation = std::min(factor, std::max(1, clip.frame_count()));
+  data->clip_frame_count = clip.frame_count();
+  if (data->decimation > 1) {
+    // Box-filter and decimate: analysis frame r is the mean of clip frames [r f, r f + f).
+    const int f = data->decimation;
+    const Eigen::Index rows = signal->rows() / f;
+    Eigen::MatrixXd reduced(rows, signal->cols());
+    for (Eigen::Index r = 0; r < rows; ++r) reduced.row(r) = signal->middleRows(r * f, f).colwise().mean();
+    signal = std::move(reduced);
+  }
+  const double analysis_rate_hz = clip.frame_rate_hz / data->decimation;
+  const int n = static_cast<int>(signal->rows());
   data->frame_count = n;
-  data->frame_rate_hz = clip.frame_rate_hz;
+  data->frame_rate_hz = analysis_rate_hz;
   data->free_start = settings.free_start;
   data->q_rule_tolerance = settings.q_rule_tolerance;
   data->thread_count = settings.thread_count;
   const bool overridden = settings.periods.has_value() || settings.period_s.has_value();
   data->periods_overridden = overridden;
-  Result<Spectrum> spectrum = EstimatePeriod(*signal, clip.frame_rate_hz, settings.period);
+  Result<Spectrum> spectrum = EstimatePeriod(*signal, analysis_rate_hz, settings.period);
   if (spectrum) {
     data->spectrum = std::move(spectrum).value();
   } else if (!overridden) {
@@ -257,7 +274,7 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
     p0 = *settings.periods;
     nominal = static_cast<double>(n) / p0;
   } else if (settings.period_s) {
-    nominal = *settings.period_s * clip.frame_rate_hz;
+    nominal = *settings.period_s * analysis_rate_hz;
     p0 = static_cast<int>(std::lround(n / nominal));
   } else {
     p0 = data->spectrum.peak_bin;
@@ -301,6 +318,9 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
   Result<internal::DistanceTable> table = BuildDistanceTable(*signal, spec, ctx);
   if (!table) return table.error();
   data->table = std::move(table).value();
+  // The spectrum reports periods in clip frames (bins are cycles per clip whatever the rate).
+  data->spectrum.nominal_period_frames *= data->decimation;
+  for (SpectralPeak& peak : data->spectrum.alternatives) peak.period_frames *= data->decimation;
   ctx.Report(1.0);
   SegmentationProblem problem;
   problem.data_ = std::move(data);
@@ -312,15 +332,19 @@ Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_f
                                                 const TaskContext& ctx) const {
   const Data& d = *data_;
   const int n = d.frame_count;
-  std::vector<int> pins = pinned_frames;
-  std::sort(pins.begin(), pins.end());
-  pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
-  for (int pin : pins) {
-    if (pin < 0 || pin > n) {
+  const int f = d.decimation;
+  std::vector<int> clip_pins = pinned_frames;
+  std::sort(clip_pins.begin(), clip_pins.end());
+  clip_pins.erase(std::unique(clip_pins.begin(), clip_pins.end()), clip_pins.end());
+  std::vector<int> pins;  // in analysis frames
+  for (int pin : clip_pins) {
+    if (pin < 0 || pin > d.clip_frame_count) {
       return MakeError("pinned frame " + std::to_string(pin) + " is outside the clip (0 to " +
-                       std::to_string(n) + ")");
+                       std::to_string(d.clip_frame_count) + ")");
     }
+    pins.push_back(std::min(n, static_cast<int>(std::lround(static_cast<double>(pin) / f))));
   }
+  pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
   std::vector<int> candidates = d.candidates;
   if (periods) {
     if (!Feasible(*periods, n, d.min_length, d.max_length, d.free_start)) {
@@ -347,7 +371,7 @@ Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_f
     if (!pins.empty()) {
       return MakeError("infeasible pins: no segmentation into " + std::to_string(q) + " periods of " +
                        std::to_string(d.min_length) + " to " + std::to_string(d.max_length) +
-                       " frames has a boundary at every pinned frame (" + JoinFrames(pins) + ")");
+                       " frames has a boundary at every pinned frame (" + JoinFrames(clip_pins) + ")");
     }
     return MakeError("infeasible bounds: " + BoundsText(q, d.min_length, d.max_length, n));
   }
@@ -369,16 +393,28 @@ Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_f
     out.pair_energies.push_back(e);
     out.energy += e;
   }
-  out.nominal_period_frames = d.nominal_period_frames;
-  out.min_length = d.min_length;
-  out.max_length = d.max_length;
+  if (f > 1) {
+    // Back to clip frames: pins exactly, the clip end exactly, the rest scaled.
+    for (int& b : out.boundaries) {
+      const int analysis = b;
+      b = analysis == n ? d.clip_frame_count : analysis * f;
+      for (int pin : clip_pins) {
+        if (std::lround(static_cast<double>(pin) / f) == analysis) b = pin;
+      }
+    }
+  }
+  out.nominal_period_frames = d.nominal_period_frames * f;
+  out.min_length = d.min_length * f;
+  out.max_length = d.max_length * f;
   out.resample_length = d.resample_length;
+  out.decimation = f;
   out.spectrum = d.spectrum;
   ctx.Report(1.0);
   return out;
 }
 
 double SegmentationProblem::Distance(int a, int b, int c) const { return data_->table.Distance(a, b, c); }
+int SegmentationProblem::decimation() const { return data_->decimation; }
 int SegmentationProblem::frame_count() const { return data_->frame_count; }
 int SegmentationProblem::min_length() const { return data_->min_length; }
 int SegmentationProblem::max_length() const { return data_->max_length; }

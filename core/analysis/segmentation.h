@@ -33,6 +33,10 @@ struct SegmentationSettings {
   std::vector<int> pinned_frames;  // hard constraints: each must be some b_k (any order)
   double q_rule_tolerance = 0.05;  // p-1/p/p+1 rule: keep the largest q within 5% of the best
   int thread_count = 2;            // distance table workers (>= 1)
+  // Frames averaged into one analysis frame (>= 0; 0 = auto: floor(fps / 30), so 120 fps takes are
+  // analysed at 30 fps). Boundaries are reported in the clip's frames (multiples of the factor,
+  // except pinned frames and the clip end, which are kept exactly).
+  int decimation = 0;
   PeriodSettings period;
   SignalSettings signal;
 
@@ -44,10 +48,11 @@ struct Segmentation {
   int periods = 0;                   // p
   double energy = 0.0;               // E (signal units: degrees^2)
   std::vector<double> pair_energies; // p - 1 terms d(segment k, segment k+1)
-  double nominal_period_frames = 0.0;  // P^
-  int min_length = 0;                // L_min
-  int max_length = 0;                // L_max
-  int resample_length = 0;           // K (0 for the lag distance)
+  double nominal_period_frames = 0.0;  // P^ (clip frames)
+  int min_length = 0;                // L_min (clip frames: analysis L_min * decimation)
+  int max_length = 0;                // L_max (clip frames)
+  int resample_length = 0;           // K samples (0 for the lag distance)
+  int decimation = 1;                // clip frames per analysis frame
   Spectrum spectrum;                 // A(k) of the clip (always computed, even with overrides)
   std::vector<int> candidate_periods_tried;     // q values searched (p-1/p/p+1 rule)
   std::vector<double> candidate_mean_energies;  // E_q / (q - 1), parallel to the above
@@ -69,6 +74,8 @@ class SegmentationProblem {
                                            std::optional<int> periods = std::nullopt,
                                            const TaskContext& ctx = {}) const;
 
+  // Everything below is in analysis frames (clip frames / decimation()).
+  [[nodiscard]] int decimation() const;
   // d(S[a, b), S[b, c)) exactly as used by the search (float table value, as double); +infinity
   // when a length is outside [L_min, L_max] or a segment leaves the clip.
   [[nodiscard]] double Distance(int a, int b, int c) const;
