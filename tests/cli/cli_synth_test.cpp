@@ -1,0 +1,107 @@
+// End-to-end tests of `choros-cli synth` on the built-in sample dance (written by `choros-cli
+// sample`) and, when the shared data is there, a real take with another skeleton.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/io/clip_io.h"
+#include "tests/cli/cli_runner.h"
+
+namespace choros {
+namespace {
+
+using testing::RunChorosCli;
+
+// A sample dance of 8 periods in a fresh folder; returns its path.
+std::string WriteSample(const std::string& name) {
+  const std::string path = testing::MakeTempDir("synth_" + name) + "/sample.bvh";
+  const testing::CliRun run = RunChorosCli({"sample", path, "--periods", "8", "--seed", "4"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return path;
+}
+
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(CliSynth, WritesExactLengthAndReport) {
+  const std::string input = WriteSample("report");
+  const std::string dir = input.substr(0, input.rfind('/'));
+  const testing::CliRun run =
+      RunChorosCli({"synth", input, "-o", dir + "/dance.bvh", "--frames", "1234", "--periods", "8",
+                    "--seed", "5", "--report", dir + "/report.json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("wrote " + dir + "/dance.bvh (1234 frames"), std::string::npos) << run.out;
+  Result<Clip> dance = LoadClip(dir + "/dance.bvh");
+  ASSERT_TRUE(dance.ok()) << dance.error().Format();
+  EXPECT_EQ(dance->frame_count(), 1234);
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  ASSERT_EQ(report["patterns"].size(), 8u);
+  EXPECT_EQ(report["patterns"][0]["take"], 0);
+  EXPECT_EQ(report["patterns"][1]["begin"], report["patterns"][0]["end"]);
+  EXPECT_EQ(report["graph"]["nodes"], 8);
+  EXPECT_TRUE(report["graph"]["strongly_connected"].get<bool>());
+  EXPECT_TRUE(report["graph"]["relaxed_edges"].is_array());
+  ASSERT_FALSE(report["graph"]["edges"].empty());
+  for (const char* key : {"from", "to", "cost"}) EXPECT_TRUE(report["graph"]["edges"][0].contains(key));
+  const std::vector<int> walk = report["walk"];
+  const std::vector<int> seams = report["seams"];
+  ASSERT_EQ(seams.size() + 1, walk.size());
+  // Seams are the first frames of every pattern after the first, in natural pattern lengths.
+  int frame = 0;
+  for (size_t i = 0; i + 1 < walk.size(); ++i) {
+    frame += report["patterns"][walk[i]]["end"].get<int>() - report["patterns"][walk[i]]["begin"].get<int>();
+    EXPECT_EQ(seams[i], frame);
+  }
+  for (const char* key : {"coverage", "novelty", "seam_smoothness", "filter_rms_deg"}) {
+    EXPECT_TRUE(report["metrics"][key].is_number()) << key;
+  }
+  EXPECT_DOUBLE_EQ(report["metrics"]["coverage"].get<double>(), 1.0);
+}
+
+TEST(CliSynth, StartPatternMustExist) {
+  const std::string input = WriteSample("start");
+  const testing::CliRun run = RunChorosCli(
+      {"synth", input, "-o", input + ".out.bvh", "--periods", "8", "--start", "99"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "error: start pattern 99 does not exist (patterns are 0-7)\n");
+}
+
+TEST(CliSynth, StartsWithTheRequestedPatternAndIsDeterministic) {
+  const std::string input = WriteSample("seeded");
+  const std::string dir = input.substr(0, input.rfind('/'));
+  for (const char* name : {"a", "b"}) {
+    const testing::CliRun run =
+        RunChorosCli({"synth", input, "-o", dir + "/" + name + ".bvh", "--seconds", "20", "--start",
+                      "3", "--in-place", "--report", dir + "/" + name + ".json"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+  }
+  const nlohmann::json a = ReadJson(dir + "/a.json");
+  EXPECT_EQ(a["walk"][0], 3);
+  EXPECT_EQ(a["frames"], 600);  // 20 s at 30 fps
+  EXPECT_EQ(a["walk"], ReadJson(dir + "/b.json")["walk"]);
+}
+
+TEST(CliSynth, FramesAndSecondsAreExclusive) {
+  const testing::CliRun run =
+      RunChorosCli({"synth", "in.bvh", "-o", "out.bvh", "--frames", "10", "--seconds", "2"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("excludes"), std::string::npos) << run.err;
+}
+
+TEST(CliSynth, RefusesTakesWithAnotherSkeleton) {
+  if (!testing::SharedDataAvailable()) GTEST_SKIP() << "shared data not available";
+  const std::string input = WriteSample("skeleton");
+  const std::string salsa = testing::SharedDataPath("cmu-salsa-outworldz/60_10_scaled.bvh");
+  const testing::CliRun run = RunChorosCli({"synth", input, salsa, "-o", input + ".out.bvh"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err.rfind("error: " + salsa + " has another skeleton than " + input + ": ", 0), 0u)
+      << run.err;
+}
+
+}  // namespace choros
