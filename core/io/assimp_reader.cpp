@@ -1,12 +1,12 @@
 #include "core/io/assimp_reader.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/scene.h>
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <charconv>
 #include <cmath>
 #include <exception>
@@ -31,7 +31,8 @@ constexpr EulerAxes kEulerAxes = {2, 0, 1};  // Z X Y, the CMU BVH order
 Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d out;
   for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) out(r, c) = static_cast<double>(m[static_cast<unsigned>(r)][static_cast<unsigned>(c)]);
+    for (int c = 0; c < 4; ++c)
+      out(r, c) = static_cast<double>(m[static_cast<unsigned>(r)][static_cast<unsigned>(c)]);
   }
   return out;
 }
@@ -87,19 +88,22 @@ Eigen::Matrix4d EvaluateLocal(const aiNode* node, const aiNodeAnim* anim, double
   if (anim->mNumPositionKeys > 0) {
     const auto [i, w] = Bracket(anim->mPositionKeys, anim->mNumPositionKeys, time);
     const aiVector3D& a = anim->mPositionKeys[i].mValue;
-    const aiVector3D& b = anim->mPositionKeys[std::min<size_t>(i + 1, anim->mNumPositionKeys - 1)].mValue;
+    const aiVector3D& b =
+        anim->mPositionKeys[std::min<size_t>(i + 1, anim->mNumPositionKeys - 1)].mValue;
     position = a + static_cast<ai_real>(w) * (b - a);
   }
   if (anim->mNumRotationKeys > 0) {
     const auto [i, w] = Bracket(anim->mRotationKeys, anim->mNumRotationKeys, time);
     const aiQuaternion& a = anim->mRotationKeys[i].mValue;
-    const aiQuaternion& b = anim->mRotationKeys[std::min<size_t>(i + 1, anim->mNumRotationKeys - 1)].mValue;
+    const aiQuaternion& b =
+        anim->mRotationKeys[std::min<size_t>(i + 1, anim->mNumRotationKeys - 1)].mValue;
     aiQuaternion::Interpolate(rotation, a, b, static_cast<ai_real>(w));
   }
   if (anim->mNumScalingKeys > 0) {
     const auto [i, w] = Bracket(anim->mScalingKeys, anim->mNumScalingKeys, time);
     const aiVector3D& a = anim->mScalingKeys[i].mValue;
-    const aiVector3D& b = anim->mScalingKeys[std::min<size_t>(i + 1, anim->mNumScalingKeys - 1)].mValue;
+    const aiVector3D& b =
+        anim->mScalingKeys[std::min<size_t>(i + 1, anim->mNumScalingKeys - 1)].mValue;
     scaling = a + static_cast<ai_real>(w) * (b - a);
   }
   rotation.Normalize();
@@ -109,7 +113,8 @@ Eigen::Matrix4d EvaluateLocal(const aiNode* node, const aiNodeAnim* anim, double
 // Loads a scene with Assimp; errors carry the file name and Assimp's message.
 Result<const aiScene*> ImportScene(Assimp::Importer& importer, const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return MakeFileError(path, 0, 0, "cannot open file: no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    return MakeFileError(path, 0, 0, "cannot open file: no such file");
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   const aiScene* scene = nullptr;
   try {
@@ -121,7 +126,9 @@ Result<const aiScene*> ImportScene(Assimp::Importer& importer, const std::string
   }
   if (scene == nullptr || scene->mRootNode == nullptr) {
     const std::string why = importer.GetErrorString();
-    return MakeFileError(path, 0, 0, "Assimp cannot read the file: " + (why.empty() ? std::string("no scene") : why));
+    return MakeFileError(
+        path, 0, 0,
+        "Assimp cannot read the file: " + (why.empty() ? std::string("no scene") : why));
   }
   return scene;
 }
@@ -131,7 +138,8 @@ std::string AnimationName(const aiAnimation* animation, unsigned index) {
   return name.empty() ? "animation " + std::to_string(index) : name;
 }
 
-Result<unsigned> SelectAnimation(const aiScene* scene, const std::string& path, const std::string& selector) {
+Result<unsigned> SelectAnimation(const aiScene* scene, const std::string& path,
+                                 const std::string& selector) {
   if (scene->mNumAnimations == 0) {
     return MakeFileError(path, 0, 0,
                          "the file has no animation (" + std::to_string(scene->mNumMeshes) +
@@ -143,10 +151,13 @@ Result<unsigned> SelectAnimation(const aiScene* scene, const std::string& path, 
   }
   unsigned index = 0;
   const auto [end, ec] = std::from_chars(selector.data(), selector.data() + selector.size(), index);
-  if (ec == std::errc() && end == selector.data() + selector.size() && index < scene->mNumAnimations) return index;
+  if (ec == std::errc() && end == selector.data() + selector.size() &&
+      index < scene->mNumAnimations)
+    return index;
   std::string names;
   for (unsigned i = 0; i < scene->mNumAnimations; ++i) {
-    names += (i ? ", " : "") + std::to_string(i) + " '" + AnimationName(scene->mAnimations[i], i) + "'";
+    names +=
+        (i ? ", " : "") + std::to_string(i) + " '" + AnimationName(scene->mAnimations[i], i) + "'";
   }
   return MakeFileError(path, 0, 0, "no animation '" + selector + "' (the file has " + names + ")");
 }
@@ -157,8 +168,9 @@ struct TimeGrid {
   double frame_rate_hz = 0.0;
 };
 
-TimeGrid MakeTimeGrid(const aiAnimation* animation, double ticks_per_second, double requested_rate_hz,
-                      const std::string& path, std::vector<Error>& warnings) {
+TimeGrid MakeTimeGrid(const aiAnimation* animation, double ticks_per_second,
+                      double requested_rate_hz, const std::string& path,
+                      std::vector<Error>& warnings) {
   std::vector<double> times;
   for (unsigned c = 0; c < animation->mNumChannels; ++c) {
     const aiNodeAnim* a = animation->mChannels[c];
@@ -199,7 +211,8 @@ TimeGrid MakeTimeGrid(const aiAnimation* animation, double ticks_per_second, dou
   grid.frame_rate_hz = ticks_per_second / step_ticks;
   const long frames = static_cast<long>(std::floor(span / step_ticks + 1e-6)) + 1;
   grid.ticks.resize(static_cast<size_t>(frames));
-  for (long i = 0; i < frames; ++i) grid.ticks[static_cast<size_t>(i)] = first + static_cast<double>(i) * step_ticks;
+  for (long i = 0; i < frames; ++i)
+    grid.ticks[static_cast<size_t>(i)] = first + static_cast<double>(i) * step_ticks;
   return grid;
 }
 
@@ -217,7 +230,8 @@ bool IsMotionless(const aiNodeAnim* a) {
   return true;
 }
 
-bool SubtreeHasWanted(const std::vector<SceneNode>& nodes, const std::vector<bool>& wanted, int node) {
+bool SubtreeHasWanted(const std::vector<SceneNode>& nodes, const std::vector<bool>& wanted,
+                      int node) {
   if (wanted[static_cast<size_t>(node)]) return true;
   for (int c : nodes[static_cast<size_t>(node)].children) {
     if (SubtreeHasWanted(nodes, wanted, c)) return true;
@@ -272,15 +286,18 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
   try {
     const std::vector<SceneNode> nodes = FlattenNodes(scene->mRootNode);
     std::map<std::string, int> by_name;
-    for (size_t i = 0; i < nodes.size(); ++i) by_name.emplace(nodes[i].node->mName.C_Str(), static_cast<int>(i));
+    for (size_t i = 0; i < nodes.size(); ++i)
+      by_name.emplace(nodes[i].node->mName.C_Str(), static_cast<int>(i));
     std::vector<const aiNodeAnim*> node_anim(nodes.size(), nullptr);
     std::vector<bool> wanted(nodes.size(), false), bone(nodes.size(), false);
     for (unsigned c = 0; c < animation->mNumChannels; ++c) {
       const aiNodeAnim* a = animation->mChannels[c];
       const auto it = by_name.find(a->mNodeName.C_Str());
       if (it == by_name.end()) {
-        result.warnings.push_back(MakeFileError(
-            path, 0, 0, std::string("animation channel for unknown node '") + a->mNodeName.C_Str() + "' ignored"));
+        result.warnings.push_back(
+            MakeFileError(path, 0, 0,
+                          std::string("animation channel for unknown node '") +
+                              a->mNodeName.C_Str() + "' ignored"));
         continue;
       }
       node_anim[static_cast<size_t>(it->second)] = a;
@@ -296,19 +313,31 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
     }
     // Lowest common ancestor of the wanted nodes.
     int root = -1;
-    auto depth = [&](int n) { int d = 0; for (; nodes[static_cast<size_t>(n)].parent >= 0; n = nodes[static_cast<size_t>(n)].parent) ++d; return d; };
+    auto depth = [&](int n) {
+      int d = 0;
+      for (; nodes[static_cast<size_t>(n)].parent >= 0; n = nodes[static_cast<size_t>(n)].parent)
+        ++d;
+      return d;
+    };
     for (size_t i = 0; i < nodes.size(); ++i) {
       if (!wanted[i]) continue;
-      if (root < 0) { root = static_cast<int>(i); continue; }
+      if (root < 0) {
+        root = static_cast<int>(i);
+        continue;
+      }
       int a = root, b = static_cast<int>(i);
       int da = depth(a), db = depth(b);
       for (; da > db; --da) a = nodes[static_cast<size_t>(a)].parent;
       for (; db > da; --db) b = nodes[static_cast<size_t>(b)].parent;
-      while (a != b) { a = nodes[static_cast<size_t>(a)].parent; b = nodes[static_cast<size_t>(b)].parent; }
+      while (a != b) {
+        a = nodes[static_cast<size_t>(a)].parent;
+        b = nodes[static_cast<size_t>(b)].parent;
+      }
       root = a;
     }
-    // An animated but motionless root with a single animated-or-bone path below it (the FBX armature
-    // node above Hips) is baked into its child, so the skeleton starts at the real root joint.
+    // An animated but motionless root with a single animated-or-bone path below it (the FBX
+    // armature node above Hips) is baked into its child, so the skeleton starts at the real root
+    // joint.
     while (root >= 0) {
       const aiNodeAnim* a = node_anim[static_cast<size_t>(root)];
       if ((a != nullptr && !IsMotionless(a)) || bone[static_cast<size_t>(root)]) break;
@@ -323,14 +352,16 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
       root = next;
     }
     if (root < 0) {
-      return MakeFileError(path, 0, 0, "animation '" + AnimationName(animation, *selected) +
-                                           "' animates no node of the scene; no skeleton to import");
+      return MakeFileError(path, 0, 0,
+                           "animation '" + AnimationName(animation, *selected) +
+                               "' animates no node of the scene; no skeleton to import");
     }
     // Included joints: wanted nodes and their ancestors up to the root; then End Sites.
     std::vector<bool> included(nodes.size(), false);
     for (size_t i = 0; i < nodes.size(); ++i) {
       if (!wanted[i]) continue;
-      for (int n = static_cast<int>(i); n >= 0 && !included[static_cast<size_t>(n)]; n = nodes[static_cast<size_t>(n)].parent) {
+      for (int n = static_cast<int>(i); n >= 0 && !included[static_cast<size_t>(n)];
+           n = nodes[static_cast<size_t>(n)].parent) {
         included[static_cast<size_t>(n)] = true;
         if (n == root) break;
       }
@@ -340,14 +371,16 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
     std::vector<bool> end_site(nodes.size(), false);
     for (size_t i = 0; i < nodes.size(); ++i) {
       const SceneNode& n = nodes[i];
-      if (!included[i] && n.parent >= 0 && included[static_cast<size_t>(n.parent)] && n.children.empty() &&
-          n.node->mNumMeshes == 0) {
+      if (!included[i] && n.parent >= 0 && included[static_cast<size_t>(n.parent)] &&
+          n.children.empty() && n.node->mNumMeshes == 0) {
         end_site[i] = true;
       }
     }
     for (size_t i = 0; i < nodes.size(); ++i) {
       const SceneNode& n = nodes[i];
-      if (!included[i] || static_cast<int>(i) == root || node_anim[i] != nullptr || n.node->mNumMeshes > 0) continue;
+      if (!included[i] || static_cast<int>(i) == root || node_anim[i] != nullptr ||
+          n.node->mNumMeshes > 0)
+        continue;
       const bool leaf = std::none_of(n.children.begin(), n.children.end(), [&](int c) {
         return included[static_cast<size_t>(c)] || end_site[static_cast<size_t>(c)];
       });
@@ -364,7 +397,8 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
     for (size_t i = static_cast<size_t>(root); i < nodes.size(); ++i) {
       if (!included[i] && !end_site[i]) continue;
       Joint joint;
-      joint.parent = static_cast<int>(i) == root ? -1 : node_joint[static_cast<size_t>(nodes[i].parent)];
+      joint.parent =
+          static_cast<int>(i) == root ? -1 : node_joint[static_cast<size_t>(nodes[i].parent)];
       if (static_cast<int>(i) != root && joint.parent < 0) continue;  // outside the root's subtree
       joint.name = UniqueName(nodes[i].node->mName.C_Str(), static_cast<int>(i), used_names);
       joint.end_site = end_site[i];
@@ -373,16 +407,20 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
       skeleton.joints.push_back(std::move(joint));
     }
     if (skeleton.animated_joint_count() < 2) {
-      return MakeFileError(path, 0, 0, "animation '" + AnimationName(animation, *selected) +
-                                           "' moves a single node, not a skeleton");
+      return MakeFileError(path, 0, 0,
+                           "animation '" + AnimationName(animation, *selected) +
+                               "' moves a single node, not a skeleton");
     }
 
     double ticks_per_second = animation->mTicksPerSecond;
     if (!(ticks_per_second > 0.0)) {
       ticks_per_second = kDefaultTicksPerSecond;
-      result.warnings.push_back(MakeFileError(path, 0, 0, "the animation does not state its ticks per second; assuming 25 (Assimp's default)"));
+      result.warnings.push_back(MakeFileError(
+          path, 0, 0,
+          "the animation does not state its ticks per second; assuming 25 (Assimp's default)"));
     }
-    const TimeGrid grid = MakeTimeGrid(animation, ticks_per_second, options.frame_rate_hz, path, result.warnings);
+    const TimeGrid grid =
+        MakeTimeGrid(animation, ticks_per_second, options.frame_rate_hz, path, result.warnings);
     const Eigen::Index frames = static_cast<Eigen::Index>(grid.ticks.size());
     const int joints = skeleton.joint_count();
 
@@ -396,7 +434,9 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
       const double time = grid.ticks[static_cast<size_t>(f)];
       for (size_t i = 0; i < nodes.size(); ++i) {
         const Eigen::Matrix4d local = EvaluateLocal(nodes[i].node, node_anim[i], time);
-        world[i] = nodes[i].parent < 0 ? local : Eigen::Matrix4d(world[static_cast<size_t>(nodes[i].parent)] * local);
+        world[i] = nodes[i].parent < 0
+                       ? local
+                       : Eigen::Matrix4d(world[static_cast<size_t>(nodes[i].parent)] * local);
       }
       for (int j = 0; j < joints; ++j) {
         const Eigen::Matrix4d& w = world[static_cast<size_t>(joint_node[static_cast<size_t>(j)])];
@@ -417,19 +457,22 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
           local_translation = parent_rotation.transpose() * (local_translation - parent_position);
         }
         const Eigen::Vector3d near =
-            f > 0 ? Eigen::Vector3d(euler.block<1, 3>(f - 1, 3 * j).transpose()) : Eigen::Vector3d::Zero();
+            f > 0 ? Eigen::Vector3d(euler.block<1, 3>(f - 1, 3 * j).transpose())
+                  : Eigen::Vector3d::Zero();
         euler.block<1, 3>(f, 3 * j) = MatrixToEuler(kEulerAxes, local_rotation, near).transpose();
         translation.block<1, 3>(f, 3 * j) = local_translation.transpose();
       }
       if (f % 256 == 0) options.task.Report(static_cast<double>(f) / static_cast<double>(frames));
     }
     if (non_uniform_scale) {
-      result.warnings.push_back(MakeFileError(path, 0, 0, "the skeleton has non-uniform scale; only joint positions are kept exactly"));
+      result.warnings.push_back(MakeFileError(
+          path, 0, 0, "the skeleton has non-uniform scale; only joint positions are kept exactly"));
     }
 
     // Offsets from the first frame; position channels where the local translation moves.
     for (int j = 0; j < joints; ++j) {
-      skeleton.joints[static_cast<size_t>(j)].offset = translation.block<1, 3>(0, 3 * j).transpose();
+      skeleton.joints[static_cast<size_t>(j)].offset =
+          translation.block<1, 3>(0, 3 * j).transpose();
     }
     const double extent = std::max(RestPoseExtent(skeleton), 1e-9);
     using C = Channel;
@@ -439,7 +482,8 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
       double largest_motion = 0.0;
       for (Eigen::Index f = 1; f < frames; ++f) {
         for (int k = 0; k < 3; ++k) {
-          largest_motion = std::max(largest_motion, std::abs(translation(f, 3 * j + k) - translation(0, 3 * j + k)));
+          largest_motion = std::max(
+              largest_motion, std::abs(translation(f, 3 * j + k) - translation(0, 3 * j + k)));
         }
       }
       const bool moves = joint.parent < 0 || largest_motion > kStaticTranslationTolerance * extent;
@@ -463,7 +507,8 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
       }
       clip.values.middleCols(column, 3) = euler.middleCols(3 * j, 3);
     }
-    if (Status s = clip.Validate(); !s) return MakeFileError(path, 0, 0, "imported clip is invalid: " + s.error().message);
+    if (Status s = clip.Validate(); !s)
+      return MakeFileError(path, 0, 0, "imported clip is invalid: " + s.error().message);
   } catch (const std::exception& e) {
     return MakeFileError(path, 0, 0, std::string("import failed: ") + e.what());
   }

@@ -3,19 +3,21 @@
 //
 // How a scene becomes a Clip:
 //  - Skeleton: the nodes that are animated by the chosen animation or are mesh bones, plus their
-//    ancestors up to the lowest common ancestor, which becomes the root joint. Childless nodes below
-//    an included node that carry no mesh become End Sites. Everything above the root (the scene
-//    root, FBX/glTF axis or unit conversion nodes) is baked into the root's channels.
+//    ancestors up to the lowest common ancestor, which becomes the root joint. Childless nodes
+//    below an included node that carry no mesh become End Sites. Everything above the root (the
+//    scene root, FBX/glTF axis or unit conversion nodes) is baked into the root's channels.
 //  - Channels: the root gets `Xposition Yposition Zposition Zrotation Xrotation Yrotation`; every
 //    other joint `Zrotation Xrotation Yrotation`, plus position channels when its local translation
 //    varies over the clip (else the translation is its OFFSET). Rotations are decomposed from the
-//    world rotations of Assimp's own node evaluation with each frame closest to the previous one, and
-//    local translations from world positions, so world joint positions equal Assimp's exactly (scale
-//    is baked into the offsets; non-uniform or animated scale is not representable and is warned).
-//  - Units and axes: whatever Assimp's scene space is (no conversion; BVH-like Y-up for FBX and glTF).
+//    world rotations of Assimp's own node evaluation with each frame closest to the previous one,
+//    and local translations from world positions, so world joint positions equal Assimp's exactly
+//    (scale is baked into the offsets; non-uniform or animated scale is not representable and is
+//    warned).
+//  - Units and axes: whatever Assimp's scene space is (no conversion; BVH-like Y-up for FBX and
+//  glTF).
 //  - Timing: keys in ticks; ticks per second 0 means "unspecified" to Assimp, and we then assume 25
-//    (Assimp's own default) with a warning. When every key of every channel lies on one uniform grid
-//    the clip has exactly those frames; otherwise the channels are sampled at 30 fps (or
+//    (Assimp's own default) with a warning. When every key of every channel lies on one uniform
+//    grid the clip has exactly those frames; otherwise the channels are sampled at 30 fps (or
 //    `frame_rate_hz`), positions and scales linearly, rotations by slerp, with a warning.
 #pragma once
 
@@ -62,6 +64,7 @@ Result<AssimpSceneInfo> ReadAssimpSceneInfo(const std::string& path);
 
 // Imports one animation as a clip. Errors name the file: Assimp's own errors, no animation, no
 // skeleton, an unknown animation (listing the available ones).
-Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpReadOptions& options = {});
+Result<AssimpReadResult> ReadAssimpFile(const std::string& path,
+                                        const AssimpReadOptions& options = {});
 
 }  // namespace choros

@@ -10,8 +10,8 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -42,21 +42,25 @@ Eigen::Matrix3d ZUpToYUp() { return AxisRotation(0, -90.0); }
 
 int TypeComponents(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;
+    default:
+      return 0;
   }
 }
 
 // Appends buffer views and accessors to a model with one buffer.
 class ModelBuilder {
  public:
-  explicit ModelBuilder(tinygltf::Model& model) : model_(model) {
-    model_.buffers.resize(1);
-  }
+  explicit ModelBuilder(tinygltf::Model& model) : model_(model) { model_.buffers.resize(1); }
 
   int AddView(const void* bytes, size_t byte_count, int target) {
     std::vector<unsigned char>& data = model_.buffers[0].data;
@@ -81,8 +85,10 @@ class ModelBuilder {
     accessor.type = type;
     accessor.count = values.size() / static_cast<size_t>(components);
     if (with_min_max) {
-      accessor.minValues.assign(static_cast<size_t>(components), std::numeric_limits<double>::max());
-      accessor.maxValues.assign(static_cast<size_t>(components), -std::numeric_limits<double>::max());
+      accessor.minValues.assign(static_cast<size_t>(components),
+                                std::numeric_limits<double>::max());
+      accessor.maxValues.assign(static_cast<size_t>(components),
+                                -std::numeric_limits<double>::max());
       for (size_t i = 0; i < values.size(); ++i) {
         const size_t c = i % static_cast<size_t>(components);
         accessor.minValues[c] = std::min(accessor.minValues[c], static_cast<double>(values[i]));
@@ -134,7 +140,8 @@ RestPose ComputeRestPose(const Skeleton& skeleton, double scale, bool z_up) {
     Eigen::Affine3d local = Eigen::Affine3d::Identity();
     local.linear() = r;
     local.translation() = t;
-    rest.world[i] = joint.parent < 0 ? local : rest.world[static_cast<size_t>(joint.parent)] * local;
+    rest.world[i] =
+        joint.parent < 0 ? local : rest.world[static_cast<size_t>(joint.parent)] * local;
   }
   return rest;
 }
@@ -183,17 +190,21 @@ void AddStickFigureMesh(const Skeleton& skeleton, const RestPose& rest, double h
   if (positions.empty()) return;
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  primitive.attributes["POSITION"] = builder.AddFloats(positions, TINYGLTF_TYPE_VEC3, true, kArrayBuffer);
-  primitive.attributes["NORMAL"] = builder.AddFloats(normals, TINYGLTF_TYPE_VEC3, false, kArrayBuffer);
+  primitive.attributes["POSITION"] =
+      builder.AddFloats(positions, TINYGLTF_TYPE_VEC3, true, kArrayBuffer);
+  primitive.attributes["NORMAL"] =
+      builder.AddFloats(normals, TINYGLTF_TYPE_VEC3, false, kArrayBuffer);
   primitive.attributes["JOINTS_0"] =
       builder.AddIntegers(joints, kUnsignedShort, TINYGLTF_TYPE_VEC4, kArrayBuffer);
-  primitive.attributes["WEIGHTS_0"] = builder.AddFloats(weights, TINYGLTF_TYPE_VEC4, false, kArrayBuffer);
+  primitive.attributes["WEIGHTS_0"] =
+      builder.AddFloats(weights, TINYGLTF_TYPE_VEC4, false, kArrayBuffer);
   if (positions.size() / 3 <= 65535) {
     const std::vector<std::uint16_t> short_indices(indices.begin(), indices.end());
-    primitive.indices =
-        builder.AddIntegers(short_indices, kUnsignedShort, TINYGLTF_TYPE_SCALAR, kElementArrayBuffer);
+    primitive.indices = builder.AddIntegers(short_indices, kUnsignedShort, TINYGLTF_TYPE_SCALAR,
+                                            kElementArrayBuffer);
   } else {
-    primitive.indices = builder.AddIntegers(indices, kUnsignedInt, TINYGLTF_TYPE_SCALAR, kElementArrayBuffer);
+    primitive.indices =
+        builder.AddIntegers(indices, kUnsignedInt, TINYGLTF_TYPE_SCALAR, kElementArrayBuffer);
   }
   tinygltf::Mesh mesh;
   mesh.name = "stick_figure";
@@ -233,7 +244,8 @@ void AddAnimation(const Clip& clip, FrameRange range, const std::string& name, d
     const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
     if (joint.end_site) continue;
     const bool root_fix = joint.parent < 0 && z_up;
-    const bool has_rotation = root_fix || std::any_of(joint.channels.begin(), joint.channels.end(), IsRotation);
+    const bool has_rotation =
+        root_fix || std::any_of(joint.channels.begin(), joint.channels.end(), IsRotation);
     const bool has_position = std::any_of(joint.channels.begin(), joint.channels.end(), IsPosition);
     const bool has_scale = std::any_of(joint.channels.begin(), joint.channels.end(), IsScale);
     std::vector<float> rotations, translations, scales;
@@ -269,11 +281,12 @@ void AddAnimation(const Clip& clip, FrameRange range, const std::string& name, d
     }
     if (has_position) {
       AddChannel(animation, time_accessor,
-                 builder.AddFloats(translations, TINYGLTF_TYPE_VEC3, false, kNoTarget), j, "translation");
+                 builder.AddFloats(translations, TINYGLTF_TYPE_VEC3, false, kNoTarget), j,
+                 "translation");
     }
     if (has_scale) {
-      AddChannel(animation, time_accessor, builder.AddFloats(scales, TINYGLTF_TYPE_VEC3, false, kNoTarget),
-                 j, "scale");
+      AddChannel(animation, time_accessor,
+                 builder.AddFloats(scales, TINYGLTF_TYPE_VEC3, false, kNoTarget), j, "scale");
     }
   }
   if (!animation.channels.empty()) model.animations.push_back(std::move(animation));
@@ -331,7 +344,8 @@ Result<tinygltf::Model> BuildModel(const Clip& clip, const GltfWriteOptions& opt
     auto it = time_accessors.find(frames);
     if (it != time_accessors.end()) return it->second;
     std::vector<float> times(static_cast<size_t>(frames));
-    for (int i = 0; i < frames; ++i) times[static_cast<size_t>(i)] = static_cast<float>(i / clip.frame_rate_hz);
+    for (int i = 0; i < frames; ++i)
+      times[static_cast<size_t>(i)] = static_cast<float>(i / clip.frame_rate_hz);
     const int index = builder.AddFloats(times, TINYGLTF_TYPE_SCALAR, true, kNoTarget);
     time_accessors.emplace(frames, index);
     return index;
@@ -340,8 +354,7 @@ Result<tinygltf::Model> BuildModel(const Clip& clip, const GltfWriteOptions& opt
                time_accessor(clip.frame_count()), builder, model);
   for (const NamedFrameRange& extra : options.extra_animations) {
     AddAnimation(extra.source != nullptr ? *extra.source : clip, extra.frames, extra.name, scale,
-                 options.source_z_up,
-                 time_accessor(extra.frames.size()), builder, model);
+                 options.source_z_up, time_accessor(extra.frames.size()), builder, model);
   }
   model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4, 0);
   return model;
@@ -393,15 +406,17 @@ Status GltfWriteOptions::Validate(const Clip& clip) const {
         return MakeError("extra glTF animation '" + extra.name +
                          "' comes from a clip with another skeleton: " + s.error().message);
       }
-      if (source.frame_rate_hz != clip.frame_rate_hz || source.channel_count() != clip.channel_count()) {
+      if (source.frame_rate_hz != clip.frame_rate_hz ||
+          source.channel_count() != clip.channel_count()) {
         return MakeError("extra glTF animation '" + extra.name +
                          "' comes from a clip with another frame rate or channel layout");
       }
     }
     if (extra.frames.empty() || extra.frames.begin < 0 || extra.frames.end > source.frame_count()) {
       return MakeError("extra glTF animation '" + extra.name + "' has frames [" +
-                       std::to_string(extra.frames.begin) + ", " + std::to_string(extra.frames.end) +
-                       ") outside the clip's " + std::to_string(source.frame_count()) + " frames");
+                       std::to_string(extra.frames.begin) + ", " +
+                       std::to_string(extra.frames.end) + ") outside the clip's " +
+                       std::to_string(source.frame_count()) + " frames");
     }
   }
   return Status::Ok();

@@ -4,16 +4,18 @@
 //  - One node per joint, End Sites included as leaves. The rest pose of a node is its OFFSET
 //    (converted to metres) with identity rotation; animated nodes carry TRS, never `matrix`.
 //  - One skin listing every joint, with inverse bind matrices of that rest pose.
-//  - Unless `mesh` is false, a skinned stick figure (one box per bone, every vertex weighted 1 to the
-//    bone's parent joint) on a node at the scene root that is never animated, so any viewer shows the
-//    dancer. Without the mesh the skin is unused (the validator's info UNUSED_OBJECT).
+//  - Unless `mesh` is false, a skinned stick figure (one box per bone, every vertex weighted 1 to
+//  the
+//    bone's parent joint) on a node at the scene root that is never animated, so any viewer shows
+//    the dancer. Without the mesh the skin is unused (the validator's info UNUSED_OBJECT).
 //  - Animation "dance" (name configurable) over the whole clip: one shared float time accessor
 //    t_i = i / fps with min/max, LINEAR samplers, unit quaternions x, y, z, w made
 //    hemisphere-continuous, translation for every joint with position channels (the root), scale
 //    for joints with scale channels. Optionally more animations, one per named frame range
 //    (e.g. every pattern), each starting at t = 0.
 //  - Units: metres. `metres_per_unit` overrides; otherwise GuessMetresPerUnit.
-//  - Up axis: glTF is +Y up. BVH and Assimp imports are Y-up by convention, so by default nothing is
+//  - Up axis: glTF is +Y up. BVH and Assimp imports are Y-up by convention, so by default nothing
+//  is
 //    rotated; `source_z_up` rotates a Z-up clip by -90 degrees about X at the root, (x, y, z) ->
 //    (x, z, -y), which changes the root's rest rotation and its animated rotation/translation.
 //

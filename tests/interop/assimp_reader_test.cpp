@@ -1,12 +1,11 @@
 #include "core/io/assimp_reader.h"
 
-#include <gtest/gtest.h>
-
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/scene.h>
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <assimp/Importer.hpp>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -34,7 +33,8 @@ Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
 // be a key time of every animated channel) each animated node's transform is T * R * S from its
 // keys at exactly that time; returns world positions by node name.
 std::map<std::string, Eigen::Vector3d> AssimpWorldPositionsAtKey(const aiScene* scene,
-                                                                 const aiAnimation* animation, double time) {
+                                                                 const aiAnimation* animation,
+                                                                 double time) {
   std::map<std::string, const aiNodeAnim*> channels;
   for (unsigned c = 0; c < animation->mNumChannels; ++c) {
     channels[animation->mChannels[c]->mNodeName.C_Str()] = animation->mChannels[c];
@@ -83,12 +83,14 @@ double MaxRelativeErrorAgainstAssimp(const std::string& path, const Clip& clip, 
   const double height = RestPoseExtent(clip.skeleton);
   double worst = 0.0;
   for (int s = 0; s < samples; ++s) {
-    const unsigned key = static_cast<unsigned>((reference->mNumRotationKeys - 1) * s / std::max(samples - 1, 1));
+    const unsigned key =
+        static_cast<unsigned>((reference->mNumRotationKeys - 1) * s / std::max(samples - 1, 1));
     const double time = reference->mRotationKeys[key].mTime;
     const int frame = static_cast<int>(std::lround((time - start) / tps * clip.frame_rate_hz));
     EXPECT_LT(frame, clip.frame_count());
     if (frame >= clip.frame_count()) return 1e9;
-    const std::map<std::string, Eigen::Vector3d> expected = AssimpWorldPositionsAtKey(scene, animation, time);
+    const std::map<std::string, Eigen::Vector3d> expected =
+        AssimpWorldPositionsAtKey(scene, animation, time);
     const Eigen::Matrix3Xd actual = WorldPositionsAt(clip, frame);
     for (int j = 0; j < clip.skeleton.joint_count(); ++j) {
       const auto it = expected.find(clip.skeleton.joints[static_cast<size_t>(j)].name);
@@ -117,21 +119,24 @@ TEST(AssimpReader, ReportsUnreadableFilesWithTheirName) {
   Result<AssimpReadResult> bad = ReadAssimpFile(garbage);
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().file, garbage);
-  EXPECT_NE(bad.error().message.find("Assimp cannot read the file: "), std::string::npos) << bad.error().message;
+  EXPECT_NE(bad.error().message.find("Assimp cannot read the file: "), std::string::npos)
+      << bad.error().message;
 
   const std::string empty_gltf = Write(dir, "empty.gltf", "{");
   EXPECT_FALSE(ReadAssimpFile(empty_gltf).ok());
 
   AssimpReadOptions nan_rate;
   nan_rate.frame_rate_hz = std::nan("");
-  EXPECT_NE(ReadAssimpFile(garbage, nan_rate).error().message.find("frame rate"), std::string::npos);
+  EXPECT_NE(ReadAssimpFile(garbage, nan_rate).error().message.find("frame rate"),
+            std::string::npos);
 }
 
 TEST(AssimpReader, RejectsFilesWithoutAnimationOrSkeleton) {
   const std::string dir = testing::MakeUniqueTempDir("assimp_noanim");
-  const std::string still = Write(dir, "still.gltf",
-                                  R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
-                                  R"("nodes":[{"name":"a","children":[1]},{"name":"b"}]})");
+  const std::string still =
+      Write(dir, "still.gltf",
+            R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
+            R"("nodes":[{"name":"a","children":[1]},{"name":"b"}]})");
   Result<AssimpReadResult> no_animation = ReadAssimpFile(still);
   ASSERT_FALSE(no_animation.ok());
   EXPECT_NE(no_animation.error().message.find("the file has no animation"), std::string::npos)
@@ -192,7 +197,8 @@ TEST(AssimpReader, CmuFbxDanceMatchesAssimpEvaluationAndSurvivesBvh) {
   EXPECT_EQ(clip.skeleton.joints[0].name, "Hips");
   EXPECT_GE(clip.skeleton.animated_joint_count(), 31);
   EXPECT_GE(clip.skeleton.FindJoint("Head_end"), 0);
-  EXPECT_TRUE(clip.skeleton.joints[static_cast<size_t>(clip.skeleton.FindJoint("Head_end"))].end_site);
+  EXPECT_TRUE(
+      clip.skeleton.joints[static_cast<size_t>(clip.skeleton.FindJoint("Head_end"))].end_site);
   EXPECT_LT(MaxRelativeErrorAgainstAssimp(fbx, clip), 1e-5);
 
   // FBX -> BVH -> our BVH reader: the same world positions as Assimp's scene.
@@ -243,7 +249,8 @@ TEST(AssimpReader, FoxAnimationsSelectableByNameOrIndex) {
   options.animation = "Dance";
   Result<AssimpReadResult> unknown = ReadAssimpFile(fox, options);
   ASSERT_FALSE(unknown.ok());
-  EXPECT_NE(unknown.error().message.find("no animation 'Dance' (the file has 0 'Survey', 1 'Walk', 2 'Run')"),
+  EXPECT_NE(unknown.error().message.find(
+                "no animation 'Dance' (the file has 0 'Survey', 1 'Walk', 2 'Run')"),
             std::string::npos)
       << unknown.error().message;
   options.animation = "3";

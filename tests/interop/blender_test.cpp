@@ -31,23 +31,34 @@ std::vector<int> SampleFrames(const Clip& clip) {
   return frames;
 }
 
-// Runs dump_joints.py on `path`; an empty json (and a test failure) when Blender is missing or fails.
-nlohmann::json DumpInBlender(const std::string& path, const Clip& clip, const std::vector<int>& frames) {
+// Runs dump_joints.py on `path`; an empty json (and a test failure) when Blender is missing or
+// fails.
+nlohmann::json DumpInBlender(const std::string& path, const Clip& clip,
+                             const std::vector<int>& frames) {
   const std::string blender = testing::BlenderExecutable();
-  EXPECT_FALSE(blender.empty()) << "blender was not found at configure time: install Debian 'blender' "
-                                   "(3.4) and re-run cmake";
+  EXPECT_FALSE(blender.empty())
+      << "blender was not found at configure time: install Debian 'blender' "
+         "(3.4) and re-run cmake";
   if (blender.empty()) return {};
   const std::string out = path + ".blender.json";
-  std::vector<std::string> args = {"-b", "--factory-startup", "--python-exit-code", "1", "--python",
-                                   std::string(CHOROS_INTEROP_DIR) + "/blender/dump_joints.py", "--", path,
-                                   out, std::to_string(clip.frame_rate_hz)};
+  std::vector<std::string> args = {"-b",
+                                   "--factory-startup",
+                                   "--python-exit-code",
+                                   "1",
+                                   "--python",
+                                   std::string(CHOROS_INTEROP_DIR) + "/blender/dump_joints.py",
+                                   "--",
+                                   path,
+                                   out,
+                                   std::to_string(clip.frame_rate_hz)};
   for (int f : frames) args.push_back(std::to_string(f));
   const testing::ProcessRun run = testing::RunProcess(blender, args);
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
   try {
     return nlohmann::json::parse(testing::ReadTextFile(out));
   } catch (const std::exception& e) {
-    ADD_FAILURE() << "no Blender result for " << path << " (" << e.what() << "):\n" << run.out << run.err;
+    ADD_FAILURE() << "no Blender result for " << path << " (" << e.what() << "):\n"
+                  << run.out << run.err;
     return {};
   }
 }
@@ -70,7 +81,8 @@ void ExpectBlenderImportsGlb(const Clip& clip, const std::string& name) {
   ASSERT_TRUE(dump["frame_range"].is_array());
   EXPECT_NEAR(dump["frame_range"][0].get<double>(), 0.0, 1e-3);
   // Blender's glTF importer maps seconds to frames with the scene's integer fps.
-  const double last_frame = (clip.frame_count() - 1.0) / clip.frame_rate_hz * std::round(clip.frame_rate_hz);
+  const double last_frame =
+      (clip.frame_count() - 1.0) / clip.frame_rate_hz * std::round(clip.frame_rate_hz);
   EXPECT_NEAR(dump["frame_range"][1].get<double>(), last_frame, 0.01);
   const nlohmann::json& bones = dump["bones"];
   EXPECT_EQ(bones.size(), static_cast<size_t>(clip.skeleton.joint_count()));
@@ -116,10 +128,12 @@ void ExpectBlenderImportsBvh(const Clip& clip, const std::string& name) {
         actual = JsonVector(bones[joint.name]["head"][s]);
       } else {
         if (clip.skeleton.Children(joint.parent).size() != 1) continue;
-        actual = JsonVector(bones[clip.skeleton.joints[static_cast<size_t>(joint.parent)].name]["tail"][s]);
+        actual = JsonVector(
+            bones[clip.skeleton.joints[static_cast<size_t>(joint.parent)].name]["tail"][s]);
         ++compared_end_sites;
       }
-      EXPECT_LT((actual - ToBlender(expected.col(j))).norm(), tolerance) << joint.name << " at frame " << frames[s];
+      EXPECT_LT((actual - ToBlender(expected.col(j))).norm(), tolerance)
+          << joint.name << " at frame " << frames[s];
     }
   }
   EXPECT_GT(compared_end_sites, 0);

@@ -1,12 +1,11 @@
 // choros-cli convert / info across formats (runs the real executable; build it with the tests:
 // `cmake --build BUILD --target test_interop choros-cli`).
+#include <assimp/config.h>
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
 
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
-#include <assimp/config.h>
-#include <assimp/scene.h>
-
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -62,7 +61,8 @@ TEST(CliConvert, FbxToBvhGltfAndGlbKeepWorldPositions) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/walk.bin"));
 
   // BVH -> GLB without mesh.
-  const testing::CliRun no_mesh = RunChorosCli({"convert", dir + "/walk.bvh", dir + "/bare.glb", "--no-mesh"});
+  const testing::CliRun no_mesh =
+      RunChorosCli({"convert", dir + "/walk.bvh", dir + "/bare.glb", "--no-mesh"});
   ASSERT_EQ(no_mesh.exit_code, 0) << no_mesh.err;
   std::string error;
   const testing::GltfDocument bare = testing::LoadGltfDocument(dir + "/bare.glb", error);
@@ -82,7 +82,8 @@ TEST(CliConvert, ColladaExportedByAssimpImportsLikeTheFbx) {
     const aiScene* scene = importer.ReadFile(fbx, 0);
     ASSERT_NE(scene, nullptr) << importer.GetErrorString();
     Assimp::Exporter exporter;
-    ASSERT_EQ(exporter.Export(scene, "collada", dae), aiReturn_SUCCESS) << exporter.GetErrorString();
+    ASSERT_EQ(exporter.Export(scene, "collada", dae), aiReturn_SUCCESS)
+        << exporter.GetErrorString();
   }
   Result<Clip> from_fbx = LoadClip(fbx);
   ASSERT_TRUE(from_fbx.ok());
@@ -109,13 +110,16 @@ TEST(CliConvert, AnimationSelectionAndInfoListing) {
   EXPECT_NE(table.out.find("animations     3"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("1 'Walk'"), std::string::npos) << table.out;
 
-  const testing::CliRun by_name = RunChorosCli({"convert", fox, dir + "/walk.bvh", "--animation", "Walk"});
+  const testing::CliRun by_name =
+      RunChorosCli({"convert", fox, dir + "/walk.bvh", "--animation", "Walk"});
   ASSERT_EQ(by_name.exit_code, 0) << by_name.err;
-  const testing::CliRun by_index = RunChorosCli({"convert", fox, dir + "/walk1.bvh", "--animation", "1"});
+  const testing::CliRun by_index =
+      RunChorosCli({"convert", fox, dir + "/walk1.bvh", "--animation", "1"});
   ASSERT_EQ(by_index.exit_code, 0) << by_index.err;
   EXPECT_EQ(testing::ReadTextFile(dir + "/walk.bvh"), testing::ReadTextFile(dir + "/walk1.bvh"));
 
-  const testing::CliRun unknown = RunChorosCli({"convert", fox, dir + "/x.bvh", "--animation", "Dance"});
+  const testing::CliRun unknown =
+      RunChorosCli({"convert", fox, dir + "/x.bvh", "--animation", "Dance"});
   EXPECT_EQ(unknown.exit_code, 1);
   EXPECT_NE(unknown.err.find("no animation 'Dance' (the file has 0 'Survey', 1 'Walk', 2 'Run')"),
             std::string::npos)
@@ -125,17 +129,16 @@ TEST(CliConvert, AnimationSelectionAndInfoListing) {
 
 TEST(CliConvert, ReportsUnsupportedAndBrokenFiles) {
   const std::string dir = testing::MakeUniqueTempDir("cli_bad");
-  {
-    std::ofstream(dir + "/broken.fbx") << "not an fbx";
-  }
+  { std::ofstream(dir + "/broken.fbx") << "not an fbx"; }
   const testing::CliRun broken = RunChorosCli({"convert", dir + "/broken.fbx", dir + "/out.glb"});
   EXPECT_EQ(broken.exit_code, 1);
   EXPECT_NE(broken.err.find(dir + "/broken.fbx"), std::string::npos) << broken.err;
   EXPECT_NE(broken.err.find("Assimp cannot read the file"), std::string::npos) << broken.err;
   if (!testing::SharedDataAvailable()) return;
-  const testing::CliRun to_fbx =
-      RunChorosCli({"convert", testing::SharedDataPath("bandai-namco-motiondataset/dataset-1_run_normal_001.bvh"),
-                    dir + "/out.fbx"});
+  const testing::CliRun to_fbx = RunChorosCli(
+      {"convert",
+       testing::SharedDataPath("bandai-namco-motiondataset/dataset-1_run_normal_001.bvh"),
+       dir + "/out.fbx"});
   EXPECT_EQ(to_fbx.exit_code, 1);
   EXPECT_NE(to_fbx.err.find("supported: .bvh, .gltf, .glb"), std::string::npos) << to_fbx.err;
 }

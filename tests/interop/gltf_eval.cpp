@@ -42,7 +42,8 @@ std::vector<float> ReadFloatAccessor(const GltfDocument& doc, int index) {
   const std::string type = accessor.at("type").get<std::string>();
   const int components = type == "SCALAR" ? 1 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 16;
   const size_t count = accessor.at("count").get<size_t>();
-  const size_t offset = view.value("byteOffset", size_t{0}) + accessor.value("byteOffset", size_t{0});
+  const size_t offset =
+      view.value("byteOffset", size_t{0}) + accessor.value("byteOffset", size_t{0});
   const size_t stride = view.value("byteStride", size_t(components) * 4);
   std::vector<float> out(count * static_cast<size_t>(components));
   for (size_t i = 0; i < count; ++i) {
@@ -67,7 +68,8 @@ Eigen::Matrix3Xd EvaluateNodeWorldPositions(const GltfDocument& doc, int animati
     }
     if (node.contains("rotation")) {
       const nlohmann::json& q = node["rotation"];
-      r[i] = Eigen::Quaterniond(q[3].get<double>(), q[0].get<double>(), q[1].get<double>(), q[2].get<double>());
+      r[i] = Eigen::Quaterniond(q[3].get<double>(), q[0].get<double>(), q[1].get<double>(),
+                                q[2].get<double>());
     }
   }
   if (animation >= 0) {
@@ -78,16 +80,20 @@ Eigen::Matrix3Xd EvaluateNodeWorldPositions(const GltfDocument& doc, int animati
       const size_t node = channel.at("target").at("node").get<size_t>();
       const std::string path = channel.at("target").at("path").get<std::string>();
       const size_t k = static_cast<size_t>(key);
-      if (path == "translation") t[node] = Eigen::Vector3d(values[3 * k], values[3 * k + 1], values[3 * k + 2]);
-      if (path == "scale") s[node] = Eigen::Vector3d(values[3 * k], values[3 * k + 1], values[3 * k + 2]);
+      if (path == "translation")
+        t[node] = Eigen::Vector3d(values[3 * k], values[3 * k + 1], values[3 * k + 2]);
+      if (path == "scale")
+        s[node] = Eigen::Vector3d(values[3 * k], values[3 * k + 1], values[3 * k + 2]);
       if (path == "rotation") {
-        r[node] = Eigen::Quaterniond(values[4 * k + 3], values[4 * k], values[4 * k + 1], values[4 * k + 2]);
+        r[node] = Eigen::Quaterniond(values[4 * k + 3], values[4 * k], values[4 * k + 1],
+                                     values[4 * k + 2]);
       }
     }
   }
   std::vector<Eigen::Affine3d> world(n, Eigen::Affine3d::Identity());
   std::vector<bool> done(n, false);
-  std::function<void(size_t, const Eigen::Affine3d&)> visit = [&](size_t i, const Eigen::Affine3d& parent) {
+  std::function<void(size_t, const Eigen::Affine3d&)> visit = [&](size_t i,
+                                                                  const Eigen::Affine3d& parent) {
     Eigen::Affine3d local = Eigen::Affine3d::Identity();
     local.translate(t[i]);
     local.rotate(r[i].normalized());
@@ -102,7 +108,8 @@ Eigen::Matrix3Xd EvaluateNodeWorldPositions(const GltfDocument& doc, int animati
     visit(root.get<size_t>(), Eigen::Affine3d::Identity());
   }
   Eigen::Matrix3Xd positions(3, static_cast<Eigen::Index>(n));
-  for (size_t i = 0; i < n; ++i) positions.col(static_cast<Eigen::Index>(i)) = world[i].translation();
+  for (size_t i = 0; i < n; ++i)
+    positions.col(static_cast<Eigen::Index>(i)) = world[i].translation();
   return positions;
 }
 

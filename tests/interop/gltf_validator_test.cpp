@@ -58,21 +58,28 @@ void ExportAndValidate(const Clip& clip, const GltfWriteOptions& options, const 
   std::filesystem::remove_all(dir);
 }
 
-TEST(GltfValidator, AcceptsSyntheticClipWithMesh) { ExportAndValidate(testing::MakeTestClip(), {}, "synthetic"); }
+TEST(GltfValidator, AcceptsSyntheticClipWithMesh) {
+  ExportAndValidate(testing::MakeTestClip(), {}, "synthetic");
+}
 
 TEST(GltfValidator, AcceptsSyntheticClipWithoutMeshAndWithPatterns) {
   GltfWriteOptions options;
   options.mesh = false;
-  options.extra_animations = {{"pattern_0", {0, 12}}, {"pattern_1", {12, 24}}, {"pattern_2", {24, 40}}};
+  options.extra_animations = {
+      {"pattern_0", {0, 12}}, {"pattern_1", {12, 24}}, {"pattern_2", {24, 40}}};
   ExportAndValidate(testing::MakeTestClip(), options, "patterns");
 }
 
-TEST(GltfValidator, AcceptsOneFrameClip) { ExportAndValidate(testing::MakeTestClip(1), {}, "one_frame"); }
+TEST(GltfValidator, AcceptsOneFrameClip) {
+  ExportAndValidate(testing::MakeTestClip(1), {}, "one_frame");
+}
 
 TEST(GltfValidator, AcceptsEveryBvhInSharedData) {
-  if (!testing::SharedDataAvailable()) GTEST_SKIP() << "no shared data at " CHOROS_SHARED_DIR "/data";
+  if (!testing::SharedDataAvailable())
+    GTEST_SKIP() << "no shared data at " CHOROS_SHARED_DIR "/data";
   int files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(testing::SharedDataPath(""))) {
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(testing::SharedDataPath(""))) {
     if (entry.path().extension() != ".bvh") continue;
     SCOPED_TRACE(entry.path().string());
     Result<Clip> clip = LoadClip(entry.path().string());
@@ -105,8 +112,10 @@ TEST(GltfValidator, AcceptsSampleDanceWithPatternAnimations) {
   ASSERT_TRUE(dance.ok()) << dance.error().Format();
   GltfWriteOptions options;
   for (size_t k = 0; k < dance->period_starts.size(); ++k) {
-    const int end = k + 1 < dance->period_starts.size() ? dance->period_starts[k + 1] : dance->dance_end_frame;
-    options.extra_animations.push_back({"pattern_" + std::to_string(k), {dance->period_starts[k], end}});
+    const int end =
+        k + 1 < dance->period_starts.size() ? dance->period_starts[k + 1] : dance->dance_end_frame;
+    options.extra_animations.push_back(
+        {"pattern_" + std::to_string(k), {dance->period_starts[k], end}});
   }
   ExportAndValidate(dance->clip, options, "sample");
 }
@@ -129,8 +138,8 @@ TEST(GltfValidator, AcceptsSynthesisedDance) {
   ASSERT_EQ(dance->clip.frame_count(), 600);
   GltfWriteOptions options;
   for (const Pattern& p : dance->patterns.patterns) {
-    options.extra_animations.push_back(
-        {"pattern_" + std::to_string(p.id), p.frames, &dance->patterns.takes[static_cast<size_t>(p.take)]});
+    options.extra_animations.push_back({"pattern_" + std::to_string(p.id), p.frames,
+                                        &dance->patterns.takes[static_cast<size_t>(p.take)]});
   }
   ExportAndValidate(dance->clip, options, "synthesised");
   const std::string path = testing::MakeUniqueTempDir("validator_synth") + "/dance.glb";

@@ -22,7 +22,8 @@ using testing::GltfDocument;
 using testing::LoadGltfDocument;
 using testing::MakeTestClip;
 
-GltfDocument WriteAndLoad(const Clip& clip, const GltfWriteOptions& options, const std::string& name) {
+GltfDocument WriteAndLoad(const Clip& clip, const GltfWriteOptions& options,
+                          const std::string& name) {
   const std::string path = testing::MakeUniqueTempDir("writer") + "/" + name;
   const Status written = WriteGltfFile(clip, path, options);
   EXPECT_TRUE(written.ok()) << (written.ok() ? "" : written.error().Format());
@@ -40,7 +41,8 @@ double MaxPositionError(const GltfDocument& doc, const Clip& clip, double scale,
   for (int f = 0; f < clip.frame_count(); ++f) {
     const Eigen::Matrix3Xd expected = to_gltf * WorldPositionsAt(clip, f) * scale;
     const Eigen::Matrix3Xd actual = testing::EvaluateNodeWorldPositions(doc, 0, f);
-    worst = std::max(worst, (actual.leftCols(expected.cols()) - expected).colwise().norm().maxCoeff());
+    worst =
+        std::max(worst, (actual.leftCols(expected.cols()) - expected).colwise().norm().maxCoeff());
   }
   return worst;
 }
@@ -63,8 +65,9 @@ TEST(GltfWriter, RejectsInvalidInputWithClearErrors) {
   options.extra_animations = {{"pattern_0", {30, 41}}};
   Result<std::string> outside = EncodeGlb(clip, options);
   ASSERT_FALSE(outside.ok());
-  EXPECT_NE(outside.error().message.find("'pattern_0' has frames [30, 41) outside the clip's 40 frames"),
-            std::string::npos);
+  EXPECT_NE(
+      outside.error().message.find("'pattern_0' has frames [30, 41) outside the clip's 40 frames"),
+      std::string::npos);
   options.extra_animations = {{"", {0, 10}}};
   EXPECT_FALSE(EncodeGlb(clip, options).ok());
   options.extra_animations = {{"empty", {5, 5}}};
@@ -77,7 +80,8 @@ TEST(GltfWriter, RejectsInvalidInputWithClearErrors) {
   bad_rate.frame_rate_hz = 0.0;
   EXPECT_FALSE(EncodeGlb(bad_rate, {}).ok());
 
-  const Status bad_extension = WriteGltfFile(clip, testing::MakeUniqueTempDir("ext") + "/a.fbx", {});
+  const Status bad_extension =
+      WriteGltfFile(clip, testing::MakeUniqueTempDir("ext") + "/a.fbx", {});
   ASSERT_FALSE(bad_extension.ok());
   EXPECT_NE(bad_extension.error().message.find(".gltf or .glb"), std::string::npos);
 }
@@ -144,11 +148,14 @@ TEST(GltfWriter, GlbFollowsTheExportConventions) {
   // Root translation and rotation, and the right number of rotation tracks (all non-End-Site
   // joints with rotation channels: every one but Neck).
   EXPECT_TRUE(targets.count({0, "translation"}));
-  EXPECT_EQ(std::count_if(targets.begin(), targets.end(), [](auto& t) { return t.second == "rotation"; }), 7);
+  EXPECT_EQ(
+      std::count_if(targets.begin(), targets.end(), [](auto& t) { return t.second == "rotation"; }),
+      7);
   const nlohmann::json& times = json["accessors"][time_accessor];
   EXPECT_EQ(times["count"], clip.frame_count());
   EXPECT_DOUBLE_EQ(times["min"][0].get<double>(), 0.0);
-  EXPECT_DOUBLE_EQ(times["max"][0].get<double>(), static_cast<double>(static_cast<float>(39.0 / 30.0)));
+  EXPECT_DOUBLE_EQ(times["max"][0].get<double>(),
+                   static_cast<double>(static_cast<float>(39.0 / 30.0)));
   const std::vector<float> t = testing::ReadFloatAccessor(doc, time_accessor);
   for (size_t i = 1; i < t.size(); ++i) EXPECT_LT(t[i - 1], t[i]);
 }
@@ -192,8 +199,9 @@ TEST(GltfWriter, TextGltfWritesItsBinBesideIt) {
   EXPECT_EQ(doc.json["buffers"][0]["uri"], "my%20dance.bin");
   EXPECT_EQ(doc.json["buffers"][0]["byteLength"].get<size_t>(),
             std::filesystem::file_size(dir + "/my dance.bin"));
-  EXPECT_LT(MaxPositionError(testing::GltfDocument{doc.json, ReadFileBytes(dir + "/my dance.bin").value()},
-                             clip, 0.01),
+  EXPECT_LT(MaxPositionError(
+                testing::GltfDocument{doc.json, ReadFileBytes(dir + "/my dance.bin").value()}, clip,
+                0.01),
             1e-5 * RestPoseExtent(clip.skeleton) * 0.01);
 }
 
@@ -211,7 +219,8 @@ TEST(GltfWriter, NoMeshOmitsTheStickFigure) {
 TEST(GltfWriter, ExtraAnimationsAreNamedAndStartAtZero) {
   const Clip clip = MakeTestClip();
   GltfWriteOptions options;
-  options.extra_animations = {{"pattern_0", {0, 12}}, {"pattern_1", {12, 24}}, {"pattern_2", {24, 40}}};
+  options.extra_animations = {
+      {"pattern_0", {0, 12}}, {"pattern_1", {12, 24}}, {"pattern_2", {24, 40}}};
   const GltfDocument doc = WriteAndLoad(clip, options, "dance.glb");
   ASSERT_EQ(doc.json["animations"].size(), 4u);
   EXPECT_EQ(doc.json["animations"][2]["name"], "pattern_1");

@@ -55,9 +55,9 @@ ProcessRun RunProcess(const std::string& program, const std::vector<std::string>
 
 std::string MakeUniqueTempDir(const std::string& name) {
   static int counter = 0;
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("choros_interop_" + std::to_string(::getpid()) + "_" +
-                    std::to_string(counter++) + "_" + name);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("choros_interop_" + std::to_string(::getpid()) +
+                                                "_" + std::to_string(counter++) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

@@ -15,8 +15,8 @@ inline Clip MakeTestClip(int frames = 40) {
   clip.name = "test";
   clip.frame_rate_hz = 30.0;
   using C = Channel;
-  auto add = [&clip](std::string name, int parent, Eigen::Vector3d offset, std::vector<Channel> channels,
-                     bool end_site = false) {
+  auto add = [&clip](std::string name, int parent, Eigen::Vector3d offset,
+                     std::vector<Channel> channels, bool end_site = false) {
     Joint j;
     j.name = std::move(name);
     j.parent = parent;
@@ -25,7 +25,8 @@ inline Clip MakeTestClip(int frames = 40) {
     j.end_site = end_site;
     clip.skeleton.joints.push_back(std::move(j));
   };
-  add("Hips", -1, {0, 95, 0}, {C::kXposition, C::kYposition, C::kZposition, C::kZrotation, C::kXrotation, C::kYrotation});
+  add("Hips", -1, {0, 95, 0},
+      {C::kXposition, C::kYposition, C::kZposition, C::kZrotation, C::kXrotation, C::kYrotation});
   add("Spine", 0, {0, 10, 0}, {C::kXrotation, C::kYrotation, C::kZrotation});
   add("Neck", 1, {0, 45, 2}, {});
   add("Head", 2, {0, 10, 0}, {C::kYrotation, C::kZrotation, C::kXrotation});
@@ -43,10 +44,10 @@ inline Clip MakeTestClip(int frames = 40) {
     for (int c = 0; c < clip.skeleton.channel_count(); ++c) {
       clip.values(f, c) = 40.0 * std::sin(2.0 * t + 0.7 * c) + 5.0 * c;
     }
-    clip.values(f, 0) = 30.0 * t;                          // travel in x
-    clip.values(f, 1) = 95.0 + 3.0 * std::sin(6.0 * t);   // bounce
+    clip.values(f, 0) = 30.0 * t;                        // travel in x
+    clip.values(f, 1) = 95.0 + 3.0 * std::sin(6.0 * t);  // bounce
     clip.values(f, 2) = -10.0 * t;
-    clip.values(f, 5) = 20.0 * f;                          // Yrotation of the root: spins 780 degrees
+    clip.values(f, 5) = 20.0 * f;  // Yrotation of the root: spins 780 degrees
   }
   return clip;
 }
