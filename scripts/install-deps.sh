@@ -14,7 +14,7 @@ build_packages=(
   libeigen3-dev libfftw3-dev libassimp-dev libtinygltf-dev nlohmann-json3-dev
   libaubio-dev libsndfile1-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
-test_packages=(xvfb xauth mesa-utils assimp-utils blender nodejs npm)
+test_packages=(xvfb xauth mesa-utils assimp-utils blender python3-numpy nodejs npm)
 
 packages=("${build_packages[@]}")
 if [[ "$mode" == "test" ]]; then packages+=("${test_packages[@]}"); fi
