@@ -6,8 +6,8 @@
 
 #include <assimp/Importer.hpp>
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -19,8 +19,8 @@
 namespace choros {
 namespace {
 
-constexpr int kJoints = 60;      // root + 59 joints, 3 rotations each, 6 on the root
-constexpr int kFrames = 26000;   // about 52 MB with 6 decimals
+constexpr int kJoints = 60;     // root + 59 joints, 3 rotations each, 6 on the root
+constexpr int kFrames = 26000;  // about 52 MB with 6 decimals
 constexpr double kMinBytes = 50e6;
 
 // A branching synthetic rig with smooth random motion, written once per process to the temp dir.
@@ -48,7 +48,9 @@ const std::string& GeneratedBvhPath() {
     for (Eigen::Index c = 0; c < clip.values.cols(); ++c) {
       const double a = amplitude(rng), p = phase(rng);
       for (Eigen::Index f = 0; f < kFrames; ++f) {
-        clip.values(f, c) = a * std::sin(0.01 * static_cast<double>(f) * (1.0 + 0.1 * static_cast<double>(c % 7)) + p);
+        clip.values(f, c) =
+            a *
+            std::sin(0.01 * static_cast<double>(f) * (1.0 + 0.1 * static_cast<double>(c % 7)) + p);
       }
     }
     const Status s = WriteBvhFile(file.string(), clip);
@@ -118,7 +120,8 @@ void BM_BvhSpeedupOverAssimp(benchmark::State& state) {
     choros_cpu_s += c1 - c0;
     assimp_cpu_s += c2 - c1;
     if (!ours.ok() || !theirs) {
-      state.SkipWithError(ours.ok() ? "Assimp failed to import the file" : ours.error().Format().c_str());
+      state.SkipWithError(ours.ok() ? "Assimp failed to import the file"
+                                    : ours.error().Format().c_str());
       return;
     }
     choros_s += std::chrono::duration<double>(t1 - t0).count();

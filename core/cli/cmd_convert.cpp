@@ -43,15 +43,19 @@ int RunConvert(const ConvertOptions& options) {
 std::function<int()> SetupConvert(CLI::App& app) {
   auto options = std::make_shared<ConvertOptions>();
   app.add_option("input", options->input, "Motion file to read")->required();
-  app.add_option("output", options->output, "File to write; its extension picks the format")->required();
-  app.add_option("--animation", options->animation,
-                 "Animation to take from a multi-animation file (FBX, DAE, glTF): name or 0-based index");
+  app.add_option("output", options->output, "File to write; its extension picks the format")
+      ->required();
+  app.add_option(
+      "--animation", options->animation,
+      "Animation to take from a multi-animation file (FBX, DAE, glTF): name or 0-based index");
   app.add_option("--scale", options->scale,
-                 "Multiply every length by this factor (glTF: metres per unit; default guessed from the height)")
+                 "Multiply every length by this factor (glTF: metres per unit; default guessed "
+                 "from the height)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--mesh,!--no-mesh", options->mesh,
                "glTF/GLB: include (default) or omit the skinned stick-figure mesh");
-  app.add_option("--decimals", options->decimals, "BVH: decimals of motion values (-1 = shortest exact)")
+  app.add_option("--decimals", options->decimals,
+                 "BVH: decimals of motion values (-1 = shortest exact)")
       ->check(CLI::Range(-1, 15));
   return [options] { return RunConvert(*options); };
 }

@@ -22,7 +22,7 @@ struct InfoOptions {
 };
 
 struct UnitGuess {
-  std::string unit;   // "cm", "m", ... or "unknown"
+  std::string unit;              // "cm", "m", ... or "unknown"
   double metres_per_unit = 0.0;  // 0 when unknown
 };
 
@@ -104,8 +104,9 @@ int RunInfo(const InfoOptions& options) {
       if (!joint.end_site) names.push_back(joint.name);
       nlohmann::json d;
       d["name"] = joint.name;
-      d["parent"] = joint.parent < 0 ? nlohmann::json(nullptr)
-                                     : nlohmann::json(skeleton.joints[static_cast<size_t>(joint.parent)].name);
+      d["parent"] = joint.parent < 0
+                        ? nlohmann::json(nullptr)
+                        : nlohmann::json(skeleton.joints[static_cast<size_t>(joint.parent)].name);
       d["end_site"] = joint.end_site;
       d["channels"] = static_cast<int>(joint.channels.size());
       d["channel_names"] = ChannelList(joint);
@@ -121,7 +122,9 @@ int RunInfo(const InfoOptions& options) {
     if (!animations.empty()) {
       nlohmann::json list = nlohmann::json::array();
       for (size_t i = 0; i < animations.size(); ++i) {
-        list.push_back({{"index", i}, {"name", animations[i].name}, {"duration_s", animations[i].duration_s},
+        list.push_back({{"index", i},
+                        {"name", animations[i].name},
+                        {"duration_s", animations[i].duration_s},
                         {"ticks_per_second", animations[i].ticks_per_second},
                         {"channels", animations[i].channel_count}});
       }
@@ -137,7 +140,8 @@ int RunInfo(const InfoOptions& options) {
   }
   std::string height = Fixed(extent, 3);
   if (unit.metres_per_unit > 0) {
-    height += " (units look like " + unit.unit + ": about " + Fixed(extent * unit.metres_per_unit, 2) + " m)";
+    height += " (units look like " + unit.unit + ": about " +
+              Fixed(extent * unit.metres_per_unit, 2) + " m)";
   } else {
     height += " (unit unknown)";
   }
@@ -163,7 +167,8 @@ int RunInfo(const InfoOptions& options) {
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
     if (joint.end_site) continue;
-    const std::string parent = joint.parent < 0 ? "-" : skeleton.joints[static_cast<size_t>(joint.parent)].name;
+    const std::string parent =
+        joint.parent < 0 ? "-" : skeleton.joints[static_cast<size_t>(joint.parent)].name;
     std::printf("%-32s %-24s %-5s %zu (%s)\n", joint.name.c_str(), parent.c_str(),
                 OrderLabel(skeleton, j).c_str(), joint.channels.size(), ChannelList(joint).c_str());
   }
@@ -174,12 +179,14 @@ std::function<int()> SetupInfo(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
   app.add_option("file", options->path, "Motion file (.bvh, .fbx, .dae, .gltf, .glb)")->required();
   app.add_flag("--json", options->json, "Print JSON instead of a table");
-  app.add_option("--animation", options->animation, "Animation to inspect in a multi-animation file");
+  app.add_option("--animation", options->animation,
+                 "Animation to inspect in a multi-animation file");
   return [options] { return RunInfo(*options); };
 }
 
 const bool kRegistered = RegisterCommand(
-    {"info", "Show joints, channels, frames, frame rate, duration, rotation orders and height", SetupInfo});
+    {"info", "Show joints, channels, frames, frame rate, duration, rotation orders and height",
+     SetupInfo});
 
 }  // namespace
 }  // namespace choros::cli

@@ -7,12 +7,12 @@
 
 #include <array>
 #include <cerrno>
-#include <cstdint>
-#include <memory>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "core/base/file_util.h"
@@ -103,8 +103,12 @@ struct Token {
 class BvhParser {
  public:
   BvhParser(std::string_view bytes, const std::string& file_name, const TaskContext& task)
-      : begin_(bytes.data()), p_(bytes.data()), end_(bytes.data() + bytes.size()),
-        line_start_(bytes.data()), file_(file_name), task_(task) {}
+      : begin_(bytes.data()),
+        p_(bytes.data()),
+        end_(bytes.data() + bytes.size()),
+        line_start_(bytes.data()),
+        file_(file_name),
+        task_(task) {}
 
   Result<BvhReadResult> Parse();
 
@@ -215,7 +219,8 @@ Status BvhParser::ParseHierarchy() {
   const Token first = Next();
   if (first.eof()) return ErrorAt(first, "unexpected end of file: expected HIERARCHY");
   if (!first.Is("hierarchy")) {
-    return ErrorAt(first, "expected HIERARCHY at the start of a BVH file, found " + Display(first.text));
+    return ErrorAt(first,
+                   "expected HIERARCHY at the start of a BVH file, found " + Display(first.text));
   }
   const Token root = Next();
   if (root.eof()) return ErrorAt(root, "unexpected end of file: expected ROOT");
@@ -230,7 +235,8 @@ Status BvhParser::ParseHierarchy() {
 
   const Token after = Next();
   if (after.Is("motion")) return Status::Ok();
-  if (after.eof()) return ErrorAt(after, "unexpected end of file: expected MOTION after the hierarchy");
+  if (after.eof())
+    return ErrorAt(after, "unexpected end of file: expected MOTION after the hierarchy");
   if (after.Is("root")) {
     return ErrorAt(after, "a second ROOT is not supported: Choros reads one skeleton per file");
   }
@@ -271,8 +277,8 @@ Status BvhParser::ParseJointBody(int joint, int depth) {
       if (Status s = ParseChannels(joint); !s) return s;
     } else if (t.Is("joint")) {
       if (depth >= kMaxBvhDepth) {
-        return ErrorAt(t, "joints are nested more than " + std::to_string(kMaxBvhDepth) +
-                              " levels deep");
+        return ErrorAt(
+            t, "joints are nested more than " + std::to_string(kMaxBvhDepth) + " levels deep");
       }
       has_children = true;
       const Token child_name = RestOfLineName();
@@ -304,7 +310,8 @@ Status BvhParser::ParseJointBody(int joint, int depth) {
 
 Status BvhParser::ParseChannels(int joint) {
   const Token count_token = Next();
-  if (count_token.eof()) return ErrorAt(count_token, "unexpected end of file: expected a channel count");
+  if (count_token.eof())
+    return ErrorAt(count_token, "unexpected end of file: expected a channel count");
   int count = -1;
   const char* b = count_token.text.data();
   const char* e = b + count_token.text.size();
@@ -354,12 +361,14 @@ Status BvhParser::ParseEndSite(int parent, const Token& keyword) {
   end_site.parent = parent;
   end_site.end_site = true;
   end_site.first_channel = channel_count_;
-  const std::string what = "End Site of joint '" + skeleton_.joints[static_cast<size_t>(parent)].name + "'";
+  const std::string what =
+      "End Site of joint '" + skeleton_.joints[static_cast<size_t>(parent)].name + "'";
   if (Status s = ExpectOpenBrace(what); !s) return s;
   const Token offset = Next();
   if (!offset.Is("offset")) {
-    return ErrorAt(offset, offset.eof() ? "unexpected end of file: expected OFFSET in " + what
-                                        : "expected OFFSET in " + what + ", found " + Display(offset.text));
+    return ErrorAt(offset, offset.eof()
+                               ? "unexpected end of file: expected OFFSET in " + what
+                               : "expected OFFSET in " + what + ", found " + Display(offset.text));
   }
   for (int axis = 0; axis < 3; ++axis) {
     Result<double> v = ReadNumber("an OFFSET coordinate");
@@ -368,8 +377,9 @@ Status BvhParser::ParseEndSite(int parent, const Token& keyword) {
   }
   const Token close = Next();
   if (close.text != "}") {
-    return ErrorAt(close, close.eof() ? "unexpected end of file: " + what + " is not closed (missing '}')"
-                                      : "expected '}' to close " + what + ", found " + Display(close.text));
+    return ErrorAt(close, close.eof()
+                              ? "unexpected end of file: " + what + " is not closed (missing '}')"
+                              : "expected '}' to close " + what + ", found " + Display(close.text));
   }
   skeleton_.joints.push_back(std::move(end_site));
   return Status::Ok();
@@ -386,19 +396,22 @@ Status BvhParser::ParseMotionHeader() {
                               : "expected 'Frames:' after MOTION, found " + Display(t.text));
   }
   frames_token_ = Next();
-  if (frames_token_.eof()) return ErrorAt(frames_token_, "unexpected end of file: expected the number of frames");
+  if (frames_token_.eof())
+    return ErrorAt(frames_token_, "unexpected end of file: expected the number of frames");
   {
     const char* b = frames_token_.text.data();
     const char* e = b + frames_token_.text.size();
     const std::from_chars_result r = std::from_chars(b, e, declared_frames_);
     if (r.ec == std::errc::result_out_of_range && r.ptr == e) {
-      return ErrorAt(frames_token_, "Frames: count " + Display(frames_token_.text) + " is out of range");
+      return ErrorAt(frames_token_,
+                     "Frames: count " + Display(frames_token_.text) + " is out of range");
     }
     if (r.ec != std::errc() || r.ptr != e || declared_frames_ < 0) {
       return ErrorAt(frames_token_, "Frames: must be a whole number of frames, found " +
                                         Display(frames_token_.text));
     }
-    if (declared_frames_ == 0) return ErrorAt(frames_token_, "Frames: is 0; a clip needs at least one frame");
+    if (declared_frames_ == 0)
+      return ErrorAt(frames_token_, "Frames: is 0; a clip needs at least one frame");
   }
   // "Frame Time:", "Frame Time :", "FrameTime:".
   t = Next();
@@ -413,20 +426,25 @@ Status BvhParser::ParseMotionHeader() {
   } else {
     ok = t.Is("frametime:");
   }
-  if (!ok) return ErrorAt(t, "missing 'Frame Time:' after 'Frames:' (the frame rate is never guessed)");
+  if (!ok)
+    return ErrorAt(t, "missing 'Frame Time:' after 'Frames:' (the frame rate is never guessed)");
   const Token dt = Next();
   if (dt.eof()) return ErrorAt(dt, "unexpected end of file: expected the Frame Time in seconds");
-  const NumberParse status = ParseNumber(dt.text.data(), dt.text.data() + dt.text.size(), &frame_time_s_);
-  if (status != NumberParse::kOk) return ErrorAt(dt, NumberMessage(status, dt.text, "the Frame Time in seconds"));
+  const NumberParse status =
+      ParseNumber(dt.text.data(), dt.text.data() + dt.text.size(), &frame_time_s_);
+  if (status != NumberParse::kOk)
+    return ErrorAt(dt, NumberMessage(status, dt.text, "the Frame Time in seconds"));
   if (frame_time_s_ <= 0.0) {
-    return ErrorAt(dt, "Frame Time must be a positive number of seconds, found " + Display(dt.text));
+    return ErrorAt(dt,
+                   "Frame Time must be a positive number of seconds, found " + Display(dt.text));
   }
   SkipBlanks();
   if (p_ < end_ && !IsNewline(*p_)) {
     const Token extra = Next();
     return ErrorAt(extra, "unexpected " + Display(extra.text) + " after the Frame Time");
   }
-  if (channel_count_ == 0) return ErrorAt(dt, "the hierarchy declares no channels, so there is no motion");
+  if (channel_count_ == 0)
+    return ErrorAt(dt, "the hierarchy declares no channels, so there is no motion");
   // Every value needs at least one digit and one separator: refuse counts the bytes cannot hold
   // before allocating anything.
   const long long remaining = static_cast<long long>(end_ - p_);
@@ -480,7 +498,8 @@ Status BvhParser::ParseRows() {
     for (int c = 0; c < channels; ++c) {
       SkipBlanks();
       if (p_ >= end_ || IsNewline(*p_)) {
-        const std::string where = row_label + std::to_string(row + 1) + " of " + std::to_string(rows);
+        const std::string where =
+            row_label + std::to_string(row + 1) + " of " + std::to_string(rows);
         if (p_ >= end_) {
           return ErrorHere("unexpected end of file in " + where + ": it has " + std::to_string(c) +
                            " of " + std::to_string(channels) + " values (the file is truncated)");
@@ -491,7 +510,8 @@ Status BvhParser::ParseRows() {
       double* out = chunk.data() + (row - chunk_begin) * channels + c;
       const char* start = p_;
       const char* first = (*p_ == '+') ? p_ + 1 : p_;
-      const std::from_chars_result r = std::from_chars(first, end_, *out, std::chars_format::general);
+      const std::from_chars_result r =
+          std::from_chars(first, end_, *out, std::chars_format::general);
       if (r.ec == std::errc() && (r.ptr == end_ || IsSpace(*r.ptr)) && std::isfinite(*out) &&
           (first == p_ || (first < end_ && *first != '-' && *first != '+'))) {
         p_ = r.ptr;
@@ -511,8 +531,8 @@ Status BvhParser::ParseRows() {
     }
     SkipBlanks();
     if (p_ < end_ && !IsNewline(*p_)) {
-      return ErrorHere(row_label + std::to_string(row + 1) + " of " + std::to_string(rows) + " has more than " +
-                       std::to_string(channels) + " values");
+      return ErrorHere(row_label + std::to_string(row + 1) + " of " + std::to_string(rows) +
+                       " has more than " + std::to_string(channels) + " values");
     }
     if (row + 1 - chunk_begin == kChunkRows) flush(row + 1);
   }
@@ -522,9 +542,9 @@ Status BvhParser::ParseRows() {
       return ErrorAt(frames_token_, "Frames: declares " + std::to_string(rows) +
                                         " frames but the file has no motion rows");
     }
-    warnings_.push_back(ErrorAt(frames_token_, "Frames: declares " + std::to_string(rows) +
-                                                   " frames but the file has " + std::to_string(row) +
-                                                   " rows; using " + std::to_string(row)));
+    warnings_.push_back(ErrorAt(
+        frames_token_, "Frames: declares " + std::to_string(rows) + " frames but the file has " +
+                           std::to_string(row) + " rows; using " + std::to_string(row)));
     Eigen::MatrixXd kept = values_.topRows(row);
     values_ = std::move(kept);
     return Status::Ok();
@@ -574,16 +594,19 @@ class FileBuffer {
   ~FileBuffer() {
     if (data_ != nullptr) ::munmap(data_, capacity_);
   }
-  // False when this fast path does not apply; ReadFileBytes then reads the file or explains why not.
+  // False when this fast path does not apply; ReadFileBytes then reads the file or explains why
+  // not.
   bool Read(const std::string& path) {
     constexpr off_t kMaxBytes = off_t{2} << 30;
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) return false;
     struct stat info {};
-    bool ok = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0 && info.st_size <= kMaxBytes;
+    bool ok = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0 &&
+              info.st_size <= kMaxBytes;
     if (ok) {
       capacity_ = static_cast<size_t>(info.st_size);
-      void* memory = ::mmap(nullptr, capacity_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      void* memory =
+          ::mmap(nullptr, capacity_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
       ok = memory != MAP_FAILED;
       if (ok) {
         data_ = static_cast<char*>(memory);

@@ -6,11 +6,13 @@
 // scientific notation, a leading '+', and keywords in any letter case. `{` may end the JOINT line.
 //
 // Policy where files disagree with themselves:
-//  - `Frames: N` with fewer complete rows before the end of the file: a warning, the rows present are
+//  - `Frames: N` with fewer complete rows before the end of the file: a warning, the rows present
+//  are
 //    kept (hand-edited and re-saved files often carry a stale count). A row cut short by the end of
 //    the file is an error (the file is truncated, its last row would be garbage).
 //  - Rows beyond N: an error ("trailing data"); a silently ignored tail is worse than a refusal.
-//  - `Frames:` larger than the remaining bytes could hold (each value needs at least two bytes) is an
+//  - `Frames:` larger than the remaining bytes could hold (each value needs at least two bytes) is
+//  an
 //    error raised before anything is allocated.
 //  - A missing, zero, negative or non-finite Frame Time is an error: it is never replaced.
 //  - Joints nested deeper than kMaxBvhDepth levels are refused (no unbounded recursion or state).

@@ -16,8 +16,12 @@ namespace {
 constexpr EulerAxes kDefaultAxes = {2, 0, 1};  // Z X Y, the most common BVH order
 constexpr double kConstantRelativeTolerance = 1e-9;
 
-Channel RotationChannel(int axis) { return static_cast<Channel>(static_cast<int>(Channel::kXrotation) + axis); }
-Channel PositionChannel(int axis) { return static_cast<Channel>(static_cast<int>(Channel::kXposition) + axis); }
+Channel RotationChannel(int axis) {
+  return static_cast<Channel>(static_cast<int>(Channel::kXrotation) + axis);
+}
+Channel PositionChannel(int axis) {
+  return static_cast<Channel>(static_cast<int>(Channel::kXposition) + axis);
+}
 
 bool ColumnIsConstant(const Eigen::MatrixXd& values, int column, double tolerance) {
   const double first = values(0, column);
@@ -33,7 +37,8 @@ std::optional<EulerAxes> OwnEulerAxes(const Joint& joint) {
     if (count == 3) return std::nullopt;
     axes[static_cast<size_t>(count++)] = ChannelAxis(c);
   }
-  if (count != 3 || axes[0] == axes[1] || axes[1] == axes[2] || axes[0] == axes[2]) return std::nullopt;
+  if (count != 3 || axes[0] == axes[1] || axes[1] == axes[2] || axes[0] == axes[2])
+    return std::nullopt;
   return axes;
 }
 
@@ -45,12 +50,14 @@ std::optional<double> UniformScale(const Clip& clip, int joint_index) {
     if (!IsScale(joint.channels[i])) continue;
     const int column = joint.first_channel + static_cast<int>(i);
     const double first = clip.values(0, column);
-    if (!ColumnIsConstant(clip.values, column, kConstantRelativeTolerance * std::abs(first))) return std::nullopt;
+    if (!ColumnIsConstant(clip.values, column, kConstantRelativeTolerance * std::abs(first)))
+      return std::nullopt;
     axis_scale[static_cast<size_t>(ChannelAxis(joint.channels[i]))] *= first;
   }
   const double s = axis_scale[0];
   const double tolerance = kConstantRelativeTolerance * std::abs(s);
-  if (std::abs(axis_scale[1] - s) > tolerance || std::abs(axis_scale[2] - s) > tolerance) return std::nullopt;
+  if (std::abs(axis_scale[1] - s) > tolerance || std::abs(axis_scale[2] - s) > tolerance)
+    return std::nullopt;
   if (!(s > 0.0)) return std::nullopt;  // a mirror or collapse is not a rotation either
   return s;
 }
@@ -72,9 +79,11 @@ void AppendNumber(std::string& out, double value, int decimals) {
   char buffer[400];
   const std::to_chars_result r =
       decimals < 0 ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
-                   : std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+                   : std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed,
+                                   decimals);
   const char* begin = buffer;
-  if (buffer[0] == '-' && std::all_of(buffer + 1, r.ptr, [](char c) { return c == '0' || c == '.'; })) {
+  if (buffer[0] == '-' &&
+      std::all_of(buffer + 1, r.ptr, [](char c) { return c == '0' || c == '.'; })) {
     ++begin;
   }
   out.append(begin, static_cast<size_t>(r.ptr - begin));
@@ -124,8 +133,10 @@ void AppendOffset(std::string& out, const Eigen::Vector3d& offset, int depth, in
 }  // namespace
 
 Status BvhWriteOptions::Validate() const {
-  if (decimals < -1 || decimals > 15) return MakeError("BVH decimals must be -1 (shortest) or 0 to 15");
-  if (scale && !(std::isfinite(*scale) && *scale > 0)) return MakeError("scale must be a positive number");
+  if (decimals < -1 || decimals > 15)
+    return MakeError("BVH decimals must be -1 (shortest) or 0 to 15");
+  if (scale && !(std::isfinite(*scale) && *scale > 0))
+    return MakeError("scale must be a positive number");
   return Status::Ok();
 }
 
@@ -258,7 +269,8 @@ Result<std::string> FormatBvh(const Clip& clip, const BvhWriteOptions& options) 
     for (Joint& joint : c.skeleton.joints) {
       joint.offset *= *options.scale;
       for (size_t i = 0; i < joint.channels.size(); ++i) {
-        if (IsPosition(joint.channels[i])) c.values.col(joint.first_channel + static_cast<int>(i)) *= *options.scale;
+        if (IsPosition(joint.channels[i]))
+          c.values.col(joint.first_channel + static_cast<int>(i)) *= *options.scale;
       }
     }
   }
@@ -318,7 +330,8 @@ Result<std::string> FormatBvh(const Clip& clip, const BvhWriteOptions& options) 
   columns.reserve(static_cast<size_t>(c.values.cols()));
   for (int j : order) {
     const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
-    for (size_t i = 0; i < joint.channels.size(); ++i) columns.push_back(joint.first_channel + static_cast<Eigen::Index>(i));
+    for (size_t i = 0; i < joint.channels.size(); ++i)
+      columns.push_back(joint.first_channel + static_cast<Eigen::Index>(i));
   }
   for (Eigen::Index f = 0; f < c.values.rows(); ++f) {
     for (size_t k = 0; k < columns.size(); ++k) {

@@ -5,8 +5,8 @@
 //
 // Converting other layouts to the profile (ToBvhWriterProfile) preserves world joint positions:
 //  - A joint that already has exactly three distinct rotation channels keeps its order and values
-//    verbatim. Other joints (0-2 rotations, repeated axes, scale interleaved) get `Z X Y` with angles
-//    decomposed from the local rotation, each frame closest to the previous one.
+//    verbatim. Other joints (0-2 rotations, repeated axes, scale interleaved) get `Z X Y` with
+//    angles decomposed from the local rotation, each frame closest to the previous one.
 //  - Position channels on a non-root joint that are constant over the clip are folded into its
 //    OFFSET and dropped. If they vary, they are kept (the joint writes 6 channels): that leaves the
 //    profile, but dropping real motion would be worse. `ToBvhWriterProfile` reports it as a note.

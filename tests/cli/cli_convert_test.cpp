@@ -26,8 +26,10 @@ std::string WriteSixChannelBvh(const std::string& dir, int declared_frames = 2) 
          "\t\tEnd Site\r\n\t\t{\r\n\t\t\tOFFSET 0 5 0\r\n\t\t}\r\n\t}\r\n}\r\nMOTION\r\nFrames: "
       << declared_frames
       << "\r\nFrame Time: 0.0333333\r\n"
-         "0.000000 90.000000 0.000000 0.000000 0.000000 0.000000 0.000000 10.000000 0.000000 10.000000 0.000000 0.000000\r\n"
-         "1.000000 90.000000 0.000000 5.000000 0.000000 0.000000 0.000000 10.000000 0.000000 20.000000 0.000000 0.000000\r\n";
+         "0.000000 90.000000 0.000000 0.000000 0.000000 0.000000 0.000000 10.000000 0.000000 "
+         "10.000000 0.000000 0.000000\r\n"
+         "1.000000 90.000000 0.000000 5.000000 0.000000 0.000000 0.000000 10.000000 0.000000 "
+         "20.000000 0.000000 0.000000\r\n";
   return path;
 }
 
@@ -61,7 +63,8 @@ TEST(CliConvert, PrintsWarningsAndStillConverts) {
   const std::string in = WriteSixChannelBvh(dir, 3);
   const CliRun run = RunChorosCli({"convert", in, dir + "/out.bvh"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_EQ(run.err, in + ":17:9: warning: Frames: declares 3 frames but the file has 2 rows; using 2\n");
+  EXPECT_EQ(run.err,
+            in + ":17:9: warning: Frames: declares 3 frames but the file has 2 rows; using 2\n");
 }
 
 TEST(CliConvert, BadInputGivesLocatedErrorExit1AndWritesNothing) {
@@ -77,7 +80,9 @@ TEST(CliConvert, UnsupportedOutputFormatExits1) {
   const std::string dir = MakeTempDir("cli_convert_format");
   const CliRun run = RunChorosCli({"convert", WriteSixChannelBvh(dir), dir + "/out.xyz"});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err.rfind(dir + "/out.xyz: error: unsupported format: cannot save '.xyz' files", 0), 0u) << run.err;
+  EXPECT_EQ(run.err.rfind(dir + "/out.xyz: error: unsupported format: cannot save '.xyz' files", 0),
+            0u)
+      << run.err;
 }
 
 TEST(CliConvert, UsageErrorsExit2AndHelpExits0) {

@@ -20,7 +20,8 @@ std::string WriteTinyBvh(const std::string& dir, const std::string& frames_line 
   std::ofstream(path, std::ios::binary)
       << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n"
          "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-         "  JOINT Upper Spine\n  {\n    OFFSET 0 150 0\n    CHANNELS 3 Yrotation Xrotation Zrotation\n"
+         "  JOINT Upper Spine\n  {\n    OFFSET 0 150 0\n    CHANNELS 3 Yrotation Xrotation "
+         "Zrotation\n"
          "    End Site\n    {\n      OFFSET 0 20 0\n    }\n  }\n}\nMOTION\n"
       << frames_line
       << "\nFrame Time: 0.0333333\n"
@@ -59,8 +60,10 @@ TEST(CliInfo, PrintsReadableTable) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("joints         2 (+1 End Sites)\n"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("frames         3\n"), std::string::npos);
-  EXPECT_NE(run.out.find("frame rate     30.000 fps (Frame Time 0.0333333 s)\n"), std::string::npos);
-  EXPECT_NE(run.out.find("height         170.000 (units look like cm: about 1.70 m)\n"), std::string::npos);
+  EXPECT_NE(run.out.find("frame rate     30.000 fps (Frame Time 0.0333333 s)\n"),
+            std::string::npos);
+  EXPECT_NE(run.out.find("height         170.000 (units look like cm: about 1.70 m)\n"),
+            std::string::npos);
   EXPECT_NE(run.out.find("rotation order YXZ x1, ZXY x1\n"), std::string::npos);
   EXPECT_NE(run.out.find("Upper Spine"), std::string::npos);
 }
@@ -72,7 +75,9 @@ TEST(CliInfo, ReportsFramesMismatchAsWarning) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["frames"], 3);
-  EXPECT_EQ(j["warnings"], nlohmann::json::array({path + ":17:9: Frames: declares 4 frames but the file has 3 rows; using 3"}));
+  EXPECT_EQ(j["warnings"],
+            nlohmann::json::array(
+                {path + ":17:9: Frames: declares 4 frames but the file has 3 rows; using 3"}));
 }
 
 TEST(CliInfo, BadFileGivesLocatedErrorAndExitCode1) {
@@ -89,7 +94,9 @@ TEST(CliInfo, MissingAndUnsupportedFilesExit1) {
   EXPECT_EQ(run.err, "/nonexistent/x.bvh: error: cannot open file: No such file or directory\n");
   run = RunChorosCli({"info", "/nonexistent/x.c3d"});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err.rfind("/nonexistent/x.c3d: error: unsupported format: cannot load '.c3d' files", 0), 0u)
+  EXPECT_EQ(
+      run.err.rfind("/nonexistent/x.c3d: error: unsupported format: cannot load '.c3d' files", 0),
+      0u)
       << run.err;
 }
 
@@ -103,7 +110,8 @@ TEST(CliInfo, UsageErrorsExit2AndHelpExits0) {
 
 TEST(CliInfo, DescribesRealSalsaClip) {
   if (!SharedDataAvailable()) GTEST_SKIP() << "no shared data";
-  const CliRun run = RunChorosCli({"info", SharedDataPath("cmu-salsa-outworldz/60_01_scaled.bvh"), "--json"});
+  const CliRun run =
+      RunChorosCli({"info", SharedDataPath("cmu-salsa-outworldz/60_01_scaled.bvh"), "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["frames"], 2242);
@@ -118,7 +126,8 @@ TEST(CliInfo, DescribesRealSalsaClip) {
 
 TEST(CliInfo, GuessesCmuUnitsForCgspeedClip) {
   if (!SharedDataAvailable()) GTEST_SKIP() << "no shared data";
-  const CliRun run = RunChorosCli({"info", SharedDataPath("cmu-cgspeed-jonathanalderson/05_16.bvh"), "--json"});
+  const CliRun run =
+      RunChorosCli({"info", SharedDataPath("cmu-cgspeed-jonathanalderson/05_16.bvh"), "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["height_unit_guess"], "CMU units");

@@ -28,7 +28,7 @@ std::vector<std::string> RealBvhFiles() {
   return files;
 }
 
-#define SKIP_WITHOUT_DATA()                                                       \
+#define SKIP_WITHOUT_DATA() \
   if (!std::filesystem::is_directory(DataDir())) GTEST_SKIP() << "no shared data"
 
 TEST(BvhRealData, EveryFileLoadsWithoutWarnings) {
@@ -77,7 +77,8 @@ TEST(BvhRealData, MatchesDocumentedCounts) {
 
 TEST(BvhRealData, CgspeedRootUsesZyxAndMixedLineEndsParse) {
   SKIP_WITHOUT_DATA();
-  const Result<BvhReadResult> read = ReadBvhFile(DataDir() + "/cmu-cgspeed-jonathanalderson/05_16.bvh");
+  const Result<BvhReadResult> read =
+      ReadBvhFile(DataDir() + "/cmu-cgspeed-jonathanalderson/05_16.bvh");
   ASSERT_TRUE(read.ok()) << read.error().Format();
   EXPECT_EQ(read->clip.skeleton.joints[0].name, "Hips");
   EXPECT_EQ(read->clip.skeleton.RotationOrderLabel(0), "ZYX");
@@ -87,7 +88,8 @@ TEST(BvhRealData, CgspeedRootUsesZyxAndMixedLineEndsParse) {
 // Read -> write -> read keeps the hierarchy, the frame time and world joint positions.
 TEST(BvhRealData, RoundTripKeepsHierarchyFrameTimeAndWorldPositions) {
   SKIP_WITHOUT_DATA();
-  const std::string dir = (std::filesystem::temp_directory_path() / "choros_test_bvh_roundtrip").string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "choros_test_bvh_roundtrip").string();
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   for (const std::string& path : RealBvhFiles()) {
@@ -105,7 +107,8 @@ TEST(BvhRealData, RoundTripKeepsHierarchyFrameTimeAndWorldPositions) {
     ASSERT_EQ(a.joint_count(), b.joint_count());
     for (int j = 0; j < a.joint_count(); ++j) {
       EXPECT_EQ(a.joints[static_cast<size_t>(j)].parent, b.joints[static_cast<size_t>(j)].parent);
-      EXPECT_EQ(a.joints[static_cast<size_t>(j)].end_site, b.joints[static_cast<size_t>(j)].end_site);
+      EXPECT_EQ(a.joints[static_cast<size_t>(j)].end_site,
+                b.joints[static_cast<size_t>(j)].end_site);
       if (!a.joints[static_cast<size_t>(j)].end_site) {
         EXPECT_EQ(a.joints[static_cast<size_t>(j)].name, b.joints[static_cast<size_t>(j)].name);
       }

@@ -115,7 +115,8 @@ TEST(BvhReader, ReadsChannelsInAnyOrderWithAnyCount) {
   const std::string text =
       "HIERARCHY\nROOT world\n{\n OFFSET 0 0 0\n CHANNELS 0\n"
       " JOINT hip\n {\n  OFFSET 1 2 3\n"
-      "  CHANNELS 9 Xscale Zrotation Yposition Xposition Yrotation Zposition Xrotation Yscale Zscale\n"
+      "  CHANNELS 9 Xscale Zrotation Yposition Xposition Yrotation Zposition Xrotation Yscale "
+      "Zscale\n"
       "  JOINT knee\n  {\n   OFFSET 0 -4 0\n"
       "   CHANNELS 6 Yrotation Xposition Xrotation Yposition Zrotation Zposition\n"
       "   End Site\n   {\n    OFFSET 0 -4 0\n   }\n  }\n }\n}\n"
@@ -168,10 +169,12 @@ TEST(BvhReader, ReportsLineAndColumnOfBadNumberAfterCrlf) {
 }
 
 TEST(BvhReader, ShortensAndMasksBinaryTokensInMessages) {
-  const Result<BvhReadResult> r = ParseBvh(std::string("\x01\x02garbage_that_goes_on_and_on_for_a_while", 40), "bin");
+  const Result<BvhReadResult> r =
+      ParseBvh(std::string("\x01\x02garbage_that_goes_on_and_on_for_a_while", 40), "bin");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().Format(),
-            "bin:1:1: expected HIERARCHY at the start of a BVH file, found '??garbage_that_goes_on_and_on_fo...'");
+            "bin:1:1: expected HIERARCHY at the start of a BVH file, found "
+            "'??garbage_that_goes_on_and_on_fo...'");
 }
 
 TEST(BvhReader, HonoursCancellation) {
@@ -199,7 +202,8 @@ TEST(BvhReader, RejectsEmptyFile) {
 TEST(BvhReader, ReadFileNamesClipAfterStemAndReportsMissingFile) {
   const Result<BvhReadResult> r = ReadBvhFile("/nonexistent/dir/x.bvh");
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().Format(), "/nonexistent/dir/x.bvh: cannot open file: No such file or directory");
+  EXPECT_EQ(r.error().Format(),
+            "/nonexistent/dir/x.bvh: cannot open file: No such file or directory");
 }
 
 // Every byte-prefix of a small valid file (LF and CRLF) gives a clip or a located error.

@@ -40,7 +40,7 @@ Clip ProfileClipFixture() {
   clip.skeleton.AssignChannelColumns();
   clip.values.resize(3, 9);
   clip.values << 0, 90, 0, 0, 0, 0, 10, 0, 0,  //
-      1, 90, 0.5, 5, -0, 0, 20, 1e-20, 0,       //
+      1, 90, 0.5, 5, -0, 0, 20, 1e-20, 0,      //
       2, 91, 1e20, 10, 3, 0, 30, 0, -7.25;
   clip.frame_rate_hz = 30.0;
   return clip;
@@ -61,34 +61,36 @@ TEST(BvhWriter, WritesTheProfileExactly) {
   clip.values(2, 2) = 0.0;  // keep the text short
   const Result<std::string> text = FormatBvh(clip);
   ASSERT_TRUE(text.ok()) << text.error().Format();
-  EXPECT_EQ(*text,
-            "HIERARCHY\n"
-            "ROOT mixamorig:Hips\n"
-            "{\n"
-            "\tOFFSET 0.000000 0.000000 0.000000\n"
-            "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-            "\tJOINT Spine Upper.1\n"
-            "\t{\n"
-            "\t\tOFFSET 0.000000 10.000000 0.000000\n"
-            "\t\tCHANNELS 3 Yrotation Xrotation Zrotation\n"
-            "\t\tEnd Site\n"
-            "\t\t{\n"
-            "\t\t\tOFFSET 0.000000 5.000000 0.000000\n"
-            "\t\t}\n"
-            "\t}\n"
-            "}\n"
-            "MOTION\n"
-            "Frames: 3\n"
-            "Frame Time: 0.03333333333\n"
-            "0.000000 90.000000 0.000000 0.000000 0.000000 0.000000 10.000000 0.000000 0.000000\n"
-            "1.000000 90.000000 0.500000 5.000000 0.000000 0.000000 20.000000 0.000000 0.000000\n"
-            "2.000000 91.000000 0.000000 10.000000 3.000000 0.000000 30.000000 0.000000 -7.250000\n");
+  EXPECT_EQ(
+      *text,
+      "HIERARCHY\n"
+      "ROOT mixamorig:Hips\n"
+      "{\n"
+      "\tOFFSET 0.000000 0.000000 0.000000\n"
+      "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+      "\tJOINT Spine Upper.1\n"
+      "\t{\n"
+      "\t\tOFFSET 0.000000 10.000000 0.000000\n"
+      "\t\tCHANNELS 3 Yrotation Xrotation Zrotation\n"
+      "\t\tEnd Site\n"
+      "\t\t{\n"
+      "\t\t\tOFFSET 0.000000 5.000000 0.000000\n"
+      "\t\t}\n"
+      "\t}\n"
+      "}\n"
+      "MOTION\n"
+      "Frames: 3\n"
+      "Frame Time: 0.03333333333\n"
+      "0.000000 90.000000 0.000000 0.000000 0.000000 0.000000 10.000000 0.000000 0.000000\n"
+      "1.000000 90.000000 0.500000 5.000000 0.000000 0.000000 20.000000 0.000000 0.000000\n"
+      "2.000000 91.000000 0.000000 10.000000 3.000000 0.000000 30.000000 0.000000 -7.250000\n");
 }
 
 TEST(BvhWriter, NeverWritesScientificNotation) {
   const Result<std::string> text = FormatBvh(ProfileClipFixture());
   ASSERT_TRUE(text.ok());
-  EXPECT_EQ(text->find_first_of("eE", text->find('\n', text->find("Frame Time:"))), std::string::npos);
+  EXPECT_EQ(text->find_first_of("eE", text->find('\n', text->find("Frame Time:"))),
+            std::string::npos);
   EXPECT_NE(text->find(" 100000000000000000000.000000 "), std::string::npos);
   EXPECT_EQ(Reparse(*text).values(2, 2), 1e20);
 }
@@ -131,20 +133,20 @@ TEST(BvhWriter, ScaleMultipliesOffsetsAndPositionsOnly) {
   EXPECT_DOUBLE_EQ(clip.values(2, 0), 0.02);
   EXPECT_DOUBLE_EQ(clip.values(2, 3), 10.0);  // rotations untouched
   options.scale = -1;
-  EXPECT_EQ(FormatBvh(ProfileClipFixture(), options).error().message, "scale must be a positive number");
+  EXPECT_EQ(FormatBvh(ProfileClipFixture(), options).error().message,
+            "scale must be a positive number");
 }
 
 TEST(BvhWriter, FoldsConstantJointPositionsIntoOffsetsAndKeepsAnimatedOnes) {
   Clip clip;
-  clip.skeleton.joints = {MakeJoint("root", -1, {0, 0, 0}, kPosZxy),
-                          MakeJoint("still", 0, {0, 10, 0}, kPosZxy),
-                          MakeJoint("stretchy", 1, {0, 10, 0}, kPosZxy),
-                          MakeJoint("tip", 2, {0, 3, 0}, {}, true)};
+  clip.skeleton.joints = {
+      MakeJoint("root", -1, {0, 0, 0}, kPosZxy), MakeJoint("still", 0, {0, 10, 0}, kPosZxy),
+      MakeJoint("stretchy", 1, {0, 10, 0}, kPosZxy), MakeJoint("tip", 2, {0, 3, 0}, {}, true)};
   clip.skeleton.AssignChannelColumns();
   clip.values = Eigen::MatrixXd::Zero(4, 18);
   for (int f = 0; f < 4; ++f) {
     clip.values.row(f).segment<6>(0) << f, 90, 0, 10.0 * f, 0, 0;
-    clip.values.row(f).segment<6>(6) << 1, 12, 0, 0, 5.0 * f, 0;     // constant position
+    clip.values.row(f).segment<6>(6) << 1, 12, 0, 0, 5.0 * f, 0;       // constant position
     clip.values.row(f).segment<6>(12) << 0, 10 + f, 0, 0, 0, 3.0 * f;  // animated position
   }
   const Result<ProfileClip> profile = ToBvhWriterProfile(clip);
@@ -154,7 +156,8 @@ TEST(BvhWriter, FoldsConstantJointPositionsIntoOffsetsAndKeepsAnimatedOnes) {
   EXPECT_EQ(s.joints[1].offset, Eigen::Vector3d(1, 12, 0));
   EXPECT_EQ(s.joints[2].channels, kPosZxy);
   ASSERT_EQ(profile->notes.size(), 1u);
-  EXPECT_EQ(profile->notes[0], "joint 'stretchy' keeps its animated position channels (6 channels)");
+  EXPECT_EQ(profile->notes[0],
+            "joint 'stretchy' keeps its animated position channels (6 channels)");
   EXPECT_LT(MaxWorldDifference(clip, profile->clip), 1e-12);
 }
 
@@ -187,7 +190,8 @@ TEST(BvhWriter, GivesEveryJointThreeRotationsAndTheRootPositions) {
   EXPECT_EQ(s.joints[0].channels, kPosZxy);
   EXPECT_EQ(s.joints[1].channels, kZxy);
   EXPECT_EQ(s.joints[2].channels, kZxy);
-  EXPECT_EQ(s.joints[3].channels, (std::vector<Channel>{C::kXrotation, C::kZrotation, C::kYrotation}));
+  EXPECT_EQ(s.joints[3].channels,
+            (std::vector<Channel>{C::kXrotation, C::kZrotation, C::kYrotation}));
   EXPECT_EQ(s.joints[4].channels, kZxy);
   EXPECT_EQ(profile->clip.values(7, 0), 1.0);  // root holds its OFFSET
   const double extent = RestPoseExtent(clip.skeleton);
@@ -195,7 +199,8 @@ TEST(BvhWriter, GivesEveryJointThreeRotationsAndTheRootPositions) {
   // Angles follow the previous frame: the two-turn sweep stays continuous.
   const Eigen::MatrixXd& v = profile->clip.values;
   const int hinge_x = s.ChannelColumn(1, C::kXrotation);
-  for (int f = 1; f < frames; ++f) EXPECT_LT(std::abs(v(f, hinge_x) - v(f - 1, hinge_x)), 20.0) << f;
+  for (int f = 1; f < frames; ++f)
+    EXPECT_LT(std::abs(v(f, hinge_x) - v(f - 1, hinge_x)), 20.0) << f;
   EXPECT_NEAR(v(frames - 1, hinge_x), 720.0, 1e-6);
 
   // Through text and back the world positions still agree.
@@ -208,11 +213,10 @@ TEST(BvhWriter, GivesEveryJointThreeRotationsAndTheRootPositions) {
 // breadth-first skeleton is written depth-first (joints and motion columns reordered together).
 TEST(BvhWriter, WritesBreadthFirstSkeletonsDepthFirst) {
   Clip clip;
-  clip.skeleton.joints = {MakeJoint("root", -1, {0, 0, 0}, kPosZxy),
-                          MakeJoint("left", 0, {-5, 0, 0}, kZxy),
-                          MakeJoint("right", 0, {5, 0, 0}, kZxy),
-                          MakeJoint("left_knee", 1, {0, -10, 0}, kZxy),
-                          MakeJoint("right_knee", 2, {0, -10, 0}, kZxy)};
+  clip.skeleton.joints = {
+      MakeJoint("root", -1, {0, 0, 0}, kPosZxy), MakeJoint("left", 0, {-5, 0, 0}, kZxy),
+      MakeJoint("right", 0, {5, 0, 0}, kZxy), MakeJoint("left_knee", 1, {0, -10, 0}, kZxy),
+      MakeJoint("right_knee", 2, {0, -10, 0}, kZxy)};
   clip.skeleton.AssignChannelColumns();
   clip.values = Eigen::MatrixXd::Zero(2, 18);
   clip.values.row(1) << 1, 2, 3, 10, 20, 30, 40, 0, 0, 0, 50, 0, 0, 0, 60, 0, 0, 70;
@@ -220,14 +224,17 @@ TEST(BvhWriter, WritesBreadthFirstSkeletonsDepthFirst) {
   ASSERT_TRUE(text.ok());
   const Clip back = Reparse(*text);
   ASSERT_EQ(back.skeleton.joint_count(), 5);
-  const std::vector<std::string> expected_order = {"root", "left", "left_knee", "right", "right_knee"};
+  const std::vector<std::string> expected_order = {"root", "left", "left_knee", "right",
+                                                   "right_knee"};
   const Eigen::MatrixXd before = WorldPositions(clip);
   const Eigen::MatrixXd after = WorldPositions(back);
   for (int j = 0; j < 5; ++j) {
     const std::string& name = back.skeleton.joints[static_cast<size_t>(j)].name;
     EXPECT_EQ(name, expected_order[static_cast<size_t>(j)]);
     const int original = clip.skeleton.FindJoint(name);
-    EXPECT_LT((after.middleCols(3 * j, 3) - before.middleCols(3 * original, 3)).cwiseAbs().maxCoeff(), 1e-5)
+    EXPECT_LT(
+        (after.middleCols(3 * j, 3) - before.middleCols(3 * original, 3)).cwiseAbs().maxCoeff(),
+        1e-5)
         << name;
   }
 }
@@ -246,9 +253,10 @@ TEST(BvhWriter, RefusesScaleThatRotationsCannotExpress) {
 TEST(BvhWriter, RefusesNamesThatWouldNotReadBack) {
   Clip clip = ProfileClipFixture();
   clip.skeleton.joints[1].name = "Spine\nJOINT";
-  EXPECT_EQ(FormatBvh(clip).error().message,
-            "joint name 'Spine\nJOINT' cannot be written to BVH (line breaks, braces and surrounding "
-            "spaces would not read back)");
+  EXPECT_EQ(
+      FormatBvh(clip).error().message,
+      "joint name 'Spine\nJOINT' cannot be written to BVH (line breaks, braces and surrounding "
+      "spaces would not read back)");
   clip.skeleton.joints[1].name = " Spine";
   EXPECT_FALSE(FormatBvh(clip).ok());
 }
@@ -300,11 +308,14 @@ TEST(ClipIo, RejectsUnsupportedFormatsByName) {
   const Result<Clip> r = LoadClip("/tmp/dance.xyz");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().file, "/tmp/dance.xyz");
-  EXPECT_EQ(r.error().message.rfind("unsupported format: cannot load '.xyz' files (supported: .bvh", 0), 0u)
+  EXPECT_EQ(
+      r.error().message.rfind("unsupported format: cannot load '.xyz' files (supported: .bvh", 0),
+      0u)
       << r.error().message;
   const Status s = SaveClip("/tmp/dance", ProfileClipFixture());
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.error().message.rfind("unsupported format: cannot save a file without extension", 0), 0u)
+  EXPECT_EQ(s.error().message.rfind("unsupported format: cannot save a file without extension", 0),
+            0u)
       << s.error().message;
 }
 
