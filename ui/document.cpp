@@ -7,10 +7,18 @@ namespace choros::ui {
 
 Document::Document(QObject* parent) : QObject(parent) {}
 
+Document::~Document() {
+  // QUndoStack::~QUndoStack clears the stack and emits canUndoChanged & co. to undo actions whose
+  // menus may already be half torn down with the window; nobody needs those signals any more.
+  undo_stack_.blockSignals(true);
+  blockSignals(true);
+}
+
 void Document::ResetTakes(Take take) {
   takes_.clear();
   takes_.push_back(std::move(take));
   boundary_overrides_.assign(1, {});
+  pinned_boundaries_.assign(1, {});
   current_take_ = 0;
   result_.reset();
   selected_pattern_ = -1;
@@ -33,8 +41,55 @@ void Document::AddTake(Take take) {
   }
   takes_.push_back(std::move(take));
   boundary_overrides_.resize(takes_.size());
+  pinned_boundaries_.resize(takes_.size());
   emit takesChanged();
   emit recomputeRequested(PipelineStage::kSegmentation);
+}
+
+void Document::RemoveLastTake() {
+  if (takes_.size() < 2) return;
+  takes_.pop_back();
+  boundary_overrides_.resize(takes_.size());
+  pinned_boundaries_.resize(takes_.size());
+  if (current_take_ >= static_cast<int>(takes_.size())) {
+    current_take_ = static_cast<int>(takes_.size()) - 1;
+    emit currentTakeChanged(current_take_);
+  }
+  result_.reset();
+  emit takesChanged();
+  emit resultChanged();
+  ClampFrame();
+  emit displayedClipChanged();
+  emit recomputeRequested(PipelineStage::kSegmentation);
+}
+
+void Document::ClearTakes() {
+  takes_.clear();
+  boundary_overrides_.clear();
+  pinned_boundaries_.clear();
+  current_take_ = -1;
+  result_.reset();
+  selected_pattern_ = -1;
+  current_frame_ = 0;
+  undo_stack_.clear();
+  emit takesChanged();
+  emit currentTakeChanged(current_take_);
+  emit resultChanged();
+  emit displayedClipChanged();
+  emit currentFrameChanged(current_frame_);
+  emit selectedPatternChanged(-1);
+}
+
+void Document::SetTakeEdits(int take, std::vector<int> pinned, std::vector<int> manual) {
+  if (take < 0 || take >= static_cast<int>(takes_.size())) return;
+  const size_t t = static_cast<size_t>(take);
+  const bool pins_changed = pinned_boundaries_[t] != pinned;
+  // Only setting manual boundaries can reuse the segmentation; dropping them needs its boundaries.
+  const bool resegment = pins_changed || manual.empty() || !result_;
+  pinned_boundaries_[t] = std::move(pinned);
+  boundary_overrides_[t] = std::move(manual);
+  emit takeEditsChanged(take);
+  emit recomputeRequested(resegment ? PipelineStage::kSegmentation : PipelineStage::kSynthesis);
 }
 
 void Document::SetCurrentTake(int take) {
@@ -61,6 +116,7 @@ QString Document::TakeName(int take) const {
 
 void Document::SetSettings(const PipelineSettings& settings, PipelineStage first_affected) {
   settings_ = settings;
+  emit settingsChanged();
   if (!takes_.empty()) emit recomputeRequested(first_affected);
 }
 
@@ -84,6 +140,7 @@ PipelineInput Document::MakePipelineInput(PipelineStage first_stage) const {
   PipelineInput input;
   for (const Take& take : takes_) input.takes.push_back(take.clip);
   input.boundary_overrides = boundary_overrides_;
+  input.pinned_boundaries = pinned_boundaries_;
   input.settings = settings_;
   input.previous = result_;
   input.first_stage = result_ ? first_stage : PipelineStage::kSegmentation;

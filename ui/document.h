@@ -28,6 +28,7 @@ class Document : public QObject {
 
  public:
   explicit Document(QObject* parent = nullptr);
+  ~Document() override;
 
   // --- Takes -------------------------------------------------------------------------------------
   // Replaces every take with `take` (File > Open); clears results, selection and the undo stack.
@@ -35,6 +36,10 @@ class Document : public QObject {
   // Appends a take (File > Add Take). Its skeleton must match the first take's (checked by the
   // pipeline, which reports a mismatch as an error).
   void AddTake(Take take);
+  // Removes the last take (undo of Add Take; ui/commands). Needs at least two takes.
+  void RemoveLastTake();
+  // Forgets every take, result and edit (File > New Project); clears the undo stack.
+  void ClearTakes();
   [[nodiscard]] const std::vector<Take>& takes() const { return takes_; }
   [[nodiscard]] int current_take() const { return current_take_; }
   void SetCurrentTake(int take);
@@ -49,6 +54,12 @@ class Document : public QObject {
   void SetBoundaryOverride(int take, std::vector<int> boundaries);
   [[nodiscard]] const std::vector<std::vector<int>>& boundary_overrides() const {
     return boundary_overrides_;
+  }
+  // Per-take edits (ui/commands change them): `pinned` frames the optimiser must make boundaries,
+  // `manual` boundaries replacing the segmentation (empty = none). Re-runs what they affect.
+  void SetTakeEdits(int take, std::vector<int> pinned, std::vector<int> manual);
+  [[nodiscard]] const std::vector<std::vector<int>>& pinned_boundaries() const {
+    return pinned_boundaries_;
   }
   // Null until the first pipeline run finished.
   [[nodiscard]] const std::shared_ptr<const PipelineResult>& result() const { return result_; }
@@ -86,6 +97,8 @@ class Document : public QObject {
   void currentTakeChanged(int take);
   // A pipeline re-run is needed from `first_stage` on.
   void recomputeRequested(choros::ui::PipelineStage first_stage);
+  void settingsChanged();
+  void takeEditsChanged(int take);
   void resultChanged();
   void displayedClipChanged();
   void currentFrameChanged(int frame);
@@ -99,6 +112,7 @@ class Document : public QObject {
   int current_take_ = -1;
   PipelineSettings settings_;
   std::vector<std::vector<int>> boundary_overrides_;
+  std::vector<std::vector<int>> pinned_boundaries_;  // parallel to takes_
   std::shared_ptr<const PipelineResult> result_;
   ViewSource view_source_ = ViewSource::kTake;
   int current_frame_ = 0;

@@ -14,3 +14,6 @@ set_target_properties(test_ui PROPERTIES
   CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh)
 gtest_discover_tests(test_ui DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
   PROPERTIES TIMEOUT 180 ENVIRONMENT "CHOROS_TEST_OUTPUT_DIR=${PROJECT_BINARY_DIR}/ui_screenshots")
+if(TARGET choros)
+  add_dependencies(test_ui choros)  # screenshot_test.cpp runs the real executable
+endif()

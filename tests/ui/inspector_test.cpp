@@ -10,6 +10,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
+#include <QWheelEvent>
 #include <QToolButton>
 
 #include "tests/ui/views_test_util.h"
@@ -156,6 +157,23 @@ TEST_F(InspectorTest, BeatSyncFieldsNeedMusic) {
   EXPECT_TRUE(beats->isEnabled());
   beats->setCurrentIndex(beats->findData(4));
   EXPECT_EQ(Last(changed).beat_sync.beats_per_pattern, 4);
+}
+
+TEST_F(InspectorTest, WheelOverAnUnfocusedFieldDoesNotEditIt) {
+  QSignalSpy changed(&inspector_, &Inspector::settingsChanged);
+  QSpinBox* degree = Find<QSpinBox>("graph.max_degree");
+  const QPointF center = QPointF(degree->rect().center());
+  QWheelEvent wheel(center, degree->mapToGlobal(center), QPoint(), QPoint(0, 120), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(degree, &wheel);
+  EXPECT_EQ(degree->value(), 10);
+  EXPECT_EQ(changed.count(), 0);
+  degree->setFocus();
+  QWheelEvent focused_wheel(center, degree->mapToGlobal(center), QPoint(), QPoint(0, 120),
+                            Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(degree, &focused_wheel);
+  EXPECT_EQ(degree->value(), 11);
+  EXPECT_EQ(changed.count(), 1);
 }
 
 TEST(PipelineParameters, ValidateNamesTheBadField) {

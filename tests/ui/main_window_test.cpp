@@ -2,7 +2,9 @@
 // the saved dock layout and a screenshot of every panel.
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QDockWidget>
+#include <QMenu>
 #include <QDropEvent>
 #include <QLabel>
 #include <QMimeData>
@@ -85,7 +87,7 @@ TEST(MainWindow, BadBvhShowsErrorWithFileAndLineAndKeepsThePreviousTake) {
   const Clip* before = window.document()->displayed_clip();
 
   QByteArray broken = test::SmallBvh(3);
-  broken.replace("0 90 1 0 0 0 1 0 0", "0 90 1 0 zero 0 1 0 0");  // line 19: a bad number
+  broken.replace("0 90 1 0 0 0 1 0 0", "0 90 1 0 zero 0 1 0 0");  // line 20, column 10: a bad number
   const QString bad = test::WriteTempFile(QStringLiteral("broken.bvh"), broken);
   QStringList errors;
   QObject::connect(&window, &MainWindow::errorShown,
@@ -93,7 +95,7 @@ TEST(MainWindow, BadBvhShowsErrorWithFileAndLineAndKeepsThePreviousTake) {
   EXPECT_FALSE(window.files()->OpenFile(bad));
 
   ASSERT_EQ(errors.size(), 1);
-  EXPECT_TRUE(errors[0].contains(QStringLiteral("broken.bvh:19"))) << errors[0].toStdString();
+  EXPECT_TRUE(errors[0].contains(QStringLiteral("broken.bvh:20:10"))) << errors[0].toStdString();
   EXPECT_EQ(window.document()->displayed_clip(), before);
   EXPECT_EQ(window.document()->frame_count(), 25);
   EXPECT_TRUE(window.windowTitle().startsWith(QStringLiteral("good.bvh")));

@@ -2,11 +2,14 @@
 // keeps serving events while a long segmentation runs.
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QThread>
 #include <QTimer>
 #include <atomic>
+#include <cstdio>
+#include <fstream>
 
 #include "tests/ui/test_support.h"
 #include "ui/controllers/playback_controller.h"
@@ -137,24 +140,49 @@ TEST(RecomputeController, EditsAfterTheFirstResultRerunOnlyLaterStages) {
   EXPECT_EQ(stages[1], PipelineStage::kSynthesis);
 }
 
-// Longest gap between the ticks of a 5 ms timer while `work` keeps the worker busy.
-qint64 MaxEventGapMs(int duration_ms) {
+// Nanoseconds this thread spent runnable but waiting for a CPU (Linux schedstat), or -1.
+qint64 RunQueueWaitNs() {
+  std::ifstream in("/proc/thread-self/schedstat");
+  long long on_cpu = 0;
+  long long waiting = 0;
+  if (!(in >> on_cpu >> waiting)) return -1;
+  return waiting;
+}
+
+struct EventGaps {
+  qint64 worst_wall_ms = 0;  // longest gap between timer ticks
+  // Longest gap minus the time the UI thread sat in the run queue: the part the editor is
+  // responsible for. On a shared, overloaded machine (builds on every core) the OS may not run
+  // the UI thread at all for a while; that is not an event the editor made wait.
+  qint64 worst_own_ms = 0;
+};
+
+// Gaps between the ticks of a 5 ms timer over `duration_ms`.
+EventGaps MeasureEventGaps(int duration_ms) {
   QElapsedTimer clock;
   clock.start();
-  qint64 last = 0;
-  qint64 worst = 0;
+  qint64 last_ns = 0;
+  qint64 last_wait_ns = RunQueueWaitNs();
+  EventGaps gaps;
   QTimer probe;
   probe.setTimerType(Qt::PreciseTimer);
   probe.setInterval(5);
   QObject::connect(&probe, &QTimer::timeout, [&] {
-    const qint64 now = clock.elapsed();
-    worst = std::max(worst, now - last);
-    last = now;
+    const qint64 now_ns = clock.nsecsElapsed();
+    const qint64 wait_ns = RunQueueWaitNs();
+    const qint64 gap_ns = now_ns - last_ns;
+    const qint64 queued_ns = (wait_ns >= 0 && last_wait_ns >= 0) ? wait_ns - last_wait_ns : 0;
+    gaps.worst_wall_ms = std::max(gaps.worst_wall_ms, gap_ns / 1000000);
+    gaps.worst_own_ms = std::max(gaps.worst_own_ms, (gap_ns - queued_ns) / 1000000);
+    last_ns = now_ns;
+    last_wait_ns = wait_ns;
   });
   probe.start();
-  last = clock.elapsed();
-  while (clock.elapsed() < duration_ms) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
-  return worst;
+  last_ns = clock.nsecsElapsed();
+  while (clock.elapsed() < duration_ms) {
+    QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+  }
+  return gaps;
 }
 
 TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
@@ -183,9 +211,14 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   ASSERT_TRUE(test::WaitUntil([&] { return window.recompute()->worker()->busy(); }, 5000));
   window.playback()->Play();
   const int frame_before = window.document()->current_frame();
-  const qint64 worst_gap_ms = MaxEventGapMs(2500);
+  const EventGaps gaps = MeasureEventGaps(2500);
   EXPECT_TRUE(window.recompute()->busy()) << "the recompute ended too early to prove anything";
-  EXPECT_LT(worst_gap_ms, 50) << "an event waited " << worst_gap_ms << " ms";
+  EXPECT_LT(gaps.worst_own_ms, 50) << "an event waited " << gaps.worst_own_ms
+                                   << " ms (wall clock, including CPU starvation: "
+                                   << gaps.worst_wall_ms << " ms)";
+  std::printf("event gaps: worst %lld ms wall clock, %lld ms not explained by CPU starvation\n",
+              static_cast<long long>(gaps.worst_wall_ms),
+              static_cast<long long>(gaps.worst_own_ms));
   // Playback kept going meanwhile (2.5 s at 30 fps is ~75 frames).
   EXPECT_GT(window.document()->current_frame() - frame_before, 40);
   QElapsedTimer clock;

@@ -8,6 +8,7 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "ui/controllers/language.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
 #include "ui/views/viewport.h"
@@ -24,6 +25,7 @@ void InitEditorApplication(QApplication& app) {
   QApplication::setApplicationName(QStringLiteral("Choros"));
   QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
   app.setStyle(QStyleFactory::create(QStringLiteral("Fusion")));
+  InstallTranslator();  // before any widget builds its texts
   QPalette palette;
   const QColor window(0x2b, 0x2d, 0x31);
   const QColor base(0x1e, 0x1f, 0x22);
@@ -82,7 +84,7 @@ int RunScreenshot(const ScreenshotOptions& options) {
   }
   const int frame = options.frame >= 0 ? options.frame : document->frame_count() / 2;
   document->SetCurrentFrame(frame);
-  if (window.viewport() != nullptr) window.viewport()->FrameAll();
+  if (window.viewport() != nullptr) window.viewport()->FrameDancer();
   // Let layouts settle and the viewport paint once.
   QElapsedTimer settle;
   settle.start();

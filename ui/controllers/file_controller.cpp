@@ -8,6 +8,7 @@
 #include <QSettings>
 #include <memory>
 
+#include "ui/commands/edit_operations.h"
 #include "ui/document.h"
 #include "ui/views/transport_icons.h"
 
@@ -108,7 +109,8 @@ bool FileController::Load(const QString& path, bool replace) {
   if (replace) {
     document_->ResetTakes(std::move(take));
   } else {
-    document_->AddTake(std::move(take));
+    // Undoable once a take is loaded (the first one starts a new history).
+    if (!EditOperations::AddTake(*document_, take)) document_->AddTake(std::move(take));
   }
   RememberRecent(QFileInfo(path).absoluteFilePath());
   emit statusMessage(tr("Loaded %1").arg(QFileInfo(path).fileName()));

@@ -185,7 +185,11 @@ void Viewport::OnClipChanged() {
   root_path_.clear();
   pose_valid_ = false;
   if (clip_ != nullptr && clip_->frame_count() > 0 && clip_->skeleton.joint_count() > 0) {
-    for (const Joint& joint : clip_->skeleton.joints) sides_.push_back(SideOfJoint(joint.name));
+    head_joints_.clear();
+    for (const Joint& joint : clip_->skeleton.joints) {
+      sides_.push_back(SideOfJoint(joint.name));
+      head_joints_.push_back(Lower(joint.name).find("head") != std::string::npos);
+    }
     // End Sites inherit their parent's side (their names are derived, e.g. "Head_end").
     for (size_t j = 0; j < sides_.size(); ++j) {
       const Joint& joint = clip_->skeleton.joints[j];
@@ -210,7 +214,7 @@ void Viewport::OnClipChanged() {
     camera_.SetSceneScale(extent_);
   }
   UpdatePose();
-  if (!same_rig) FrameAll();
+  if (!same_rig) FrameDancer();
   update();
 }
 
@@ -249,6 +253,20 @@ void Viewport::FrameAll() {
   const QVector3D center = (lo + hi) / 2;
   const float radius = (hi - lo).length() / 2 + extent_ * 0.15f;
   camera_.Frame(center, radius, Aspect());
+  if (follow_root_) SetFollowRoot(true);
+  update();
+}
+
+void Viewport::FrameDancer() {
+  if (!pose_valid_) {
+    FrameAll();
+    return;
+  }
+  // The dancer at about half the view height, standing on the grid, seen from slightly above.
+  const QVector3D root = ToQt(pose_.positions.col(0));
+  const QVector3D center(root.x(), ground_height_ + extent_ * 0.5f, root.z());
+  camera_.SetAngles(28.0f, 14.0f);
+  camera_.Frame(center, extent_ * 1.05f, Aspect());
   if (follow_root_) SetFollowRoot(true);
   update();
 }
@@ -333,8 +351,8 @@ void Viewport::PaintScene() {
 
   const Skeleton& skeleton = clip_->skeleton;
   const int selected = document_->selected_joint();
-  const float bone_radius = extent_ * 0.014f;
-  const float joint_radius = extent_ * 0.022f;
+  const float bone_radius = extent_ * 0.019f;
+  const float joint_radius = extent_ * 0.027f;
   std::vector<ShadedCapsule> bones;
   std::vector<ShadedSphere> joints;
   for (int j = 0; j < skeleton.joint_count(); ++j) {
@@ -345,6 +363,12 @@ void Viewport::PaintScene() {
       const QVector3D parent = ToQt(pose_.positions.col(joint.parent));
       bones.push_back({parent, position, joint.end_site ? bone_radius * 0.7f : bone_radius,
                        color * 0.85f});
+    }
+    if (joint.end_site && joint.parent >= 0 && head_joints_[static_cast<size_t>(joint.parent)]) {
+      // A head reads better as a head: a sphere between the head joint and its end.
+      const QVector3D head = ToQt(pose_.positions.col(joint.parent));
+      const float size = std::max((position - head).length() * 0.75f, joint_radius * 2.2f);
+      joints.push_back({(head + position) / 2, size, color * 0.95f});
     }
     if (!joint.end_site) {
       const float radius = j == 0 ? joint_radius * 1.3f : joint_radius;

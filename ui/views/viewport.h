@@ -63,6 +63,8 @@ class Viewport : public QOpenGLWidget {
  public slots:
   void FrameAll();
   void FrameSelected();
+  // The current pose, large and centred, from a three-quarter view (used when a take opens).
+  void FrameDancer();
   void ApplyPreset(choros::ui::CameraPreset preset);
 
  signals:
@@ -105,6 +107,7 @@ class Viewport : public QOpenGLWidget {
   // Per displayed clip.
   const Clip* clip_ = nullptr;
   std::vector<BodySide> sides_;
+  std::vector<bool> head_joints_;     // joints whose end site is drawn as a head
   std::vector<QVector3D> root_path_;  // root position per frame
   float extent_ = 1.0f;               // RestPoseExtent, skeleton units
   float ground_height_ = 0.0f;

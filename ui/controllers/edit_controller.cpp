@@ -1,0 +1,243 @@
+#include "ui/controllers/edit_controller.h"
+
+#include <QAction>
+#include <QWidget>
+#include <algorithm>
+#include <cstdlib>
+
+#include "ui/commands/edit_operations.h"
+#include "ui/document.h"
+#include "ui/models/core_adapters.h"
+#include "ui/views/inspector.h"
+
+namespace choros::ui {
+
+EditController::EditController(Document* document, Inspector* inspector, QObject* parent)
+    : QObject(parent), document_(document), inspector_(inspector) {
+  split_ = AddAction(tr("&Split Pattern at Playhead"),
+                     tr("Split the pattern under the playhead in two (manual boundaries)"),
+                     &EditController::Split);
+  split_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::Key_K));
+  merge_ = AddAction(tr("&Merge at Nearest Boundary"),
+                     tr("Join the two patterns on both sides of the boundary nearest the playhead"),
+                     &EditController::Merge);
+  merge_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::ShiftModifier | Qt::Key_K));
+  move_boundary_ = AddAction(
+      tr("Move Nearest &Boundary to Playhead"),
+      tr("Pin the nearest boundary at the playhead and re-optimise the others"),
+      &EditController::MoveBoundary);
+  move_only_boundary_ = AddAction(
+      tr("Move &Only Nearest Boundary to Playhead"),
+      tr("Move just this boundary (Alt-drag): the take's boundaries become manual"),
+      &EditController::MoveOnlyBoundary);
+  reset_take_ = AddAction(tr("&Reset Take to Automatic"),
+                          tr("Drop the take's pins and manual boundaries"),
+                          &EditController::ResetTake);
+  exclude_pattern_ = AddAction(tr("E&xclude Selected Pattern"),
+                               tr("Keep the selected pattern (graph node) out of the dance"),
+                               &EditController::ToggleExcluded);
+  exclude_pattern_->setCheckable(true);
+  pin_start_ = AddAction(tr("Pin Selected Pattern as &Start"),
+                         tr("The dance starts with the selected pattern"),
+                         &EditController::PinStart);
+  pin_at_position_ = AddAction(
+      tr("Pin Selected Pattern at &Walk Position"),
+      tr("The walk entry under the playhead must be the selected pattern"),
+      &EditController::PinAtPosition);
+  pin_end_ = AddAction(tr("Pin Selected Pattern as &Last"),
+                       tr("The dance ends with the selected pattern"), &EditController::PinEnd);
+  clear_pins_ = AddAction(tr("&Clear Walk Pins"), tr("Unpin the start, the last pattern and every "
+                                                     "walk position"),
+                          &EditController::ClearPins);
+  add_edge_ = AddAction(tr("&Add Edge from Selected to Playhead Pattern"),
+                        tr("Allow the dance to go from the selected pattern to the pattern under "
+                           "the playhead"),
+                        &EditController::AddEdge);
+  remove_edge_ = AddAction(tr("Remove &Edge into Playhead Pattern"),
+                           tr("Forbid the transition the dance takes into the pattern under the "
+                              "playhead (or from the selected pattern to it)"),
+                           &EditController::RemoveEdge);
+  for (QAction* action : boundary_actions() + graph_actions()) {
+    if (!action->shortcut().isEmpty()) {
+      action->setToolTip(QStringLiteral("%1 (%2)").arg(
+          action->toolTip(), action->shortcut().toString(QKeySequence::NativeText)));
+    }
+  }
+
+  connect(document_, &Document::resultChanged, this, &EditController::UpdateActions);
+  connect(document_, &Document::takesChanged, this, &EditController::UpdateActions);
+  connect(document_, &Document::displayedClipChanged, this, &EditController::UpdateActions);
+  connect(document_, &Document::currentFrameChanged, this, &EditController::UpdateActions);
+  connect(document_, &Document::selectedPatternChanged, this, &EditController::UpdateActions);
+  connect(document_, &Document::settingsChanged, this, &EditController::UpdateActions);
+  connect(document_, &Document::settingsChanged, this, &EditController::RefreshInspector);
+  UpdateActions();
+}
+
+QAction* EditController::AddAction(const QString& text, const QString& tip,
+                                   void (EditController::*slot)()) {
+  auto* action = new QAction(text, this);
+  action->setToolTip(tip);
+  action->setStatusTip(tip);
+  connect(action, &QAction::triggered, this, slot);
+  return action;
+}
+
+QList<QAction*> EditController::boundary_actions() const {
+  return {split_, merge_, move_boundary_, move_only_boundary_, reset_take_};
+}
+
+QList<QAction*> EditController::graph_actions() const {
+  return {exclude_pattern_, pin_start_, pin_at_position_, pin_end_,
+          clear_pins_,      add_edge_,  remove_edge_};
+}
+
+void EditController::AttachContextMenu(QWidget* widget, bool boundary_actions_too,
+                                       bool graph_actions_too) {
+  widget->setContextMenuPolicy(Qt::ActionsContextMenu);
+  if (boundary_actions_too) widget->addActions(boundary_actions());
+  if (boundary_actions_too && graph_actions_too) {
+    auto* separator = new QAction(widget);
+    separator->setSeparator(true);
+    widget->addAction(separator);
+  }
+  if (graph_actions_too) widget->addActions(graph_actions());
+}
+
+int EditController::NearestBoundary() const {
+  if (document_->showing_dance()) return -1;
+  const std::vector<int> b = EditOperations::CurrentBoundaries(*document_, document_->current_take());
+  int best = -1;
+  for (int i = 1; i + 1 < static_cast<int>(b.size()); ++i) {
+    const int distance = std::abs(b[static_cast<size_t>(i)] - document_->current_frame());
+    if (best < 0 || distance < std::abs(b[static_cast<size_t>(best)] - document_->current_frame())) {
+      best = i;
+    }
+  }
+  return best;
+}
+
+int EditController::WalkPositionAtPlayhead() const {
+  if (!document_->showing_dance()) return -1;
+  const std::vector<int> starts = document_->DisplayedBoundaries();  // 0, then the seams
+  const auto it = std::upper_bound(starts.begin(), starts.end(), document_->current_frame());
+  return static_cast<int>(it - starts.begin()) - 1;
+}
+
+void EditController::UpdateActions() {
+  const bool on_take = !document_->showing_dance() && document_->current_take() >= 0;
+  const bool boundary = NearestBoundary() >= 0;
+  const bool selected = document_->selected_pattern() >= 0;
+  split_->setEnabled(on_take && !EditOperations::CurrentBoundaries(*document_,
+                                                                   document_->current_take())
+                                      .empty());
+  merge_->setEnabled(boundary);
+  move_boundary_->setEnabled(boundary);
+  move_only_boundary_->setEnabled(boundary);
+  reset_take_->setEnabled(on_take);
+  exclude_pattern_->setEnabled(selected);
+#if CHOROS_HAVE_SYNTHESIS
+  const std::vector<int>& excluded = document_->settings().synthesis.edits.excluded_patterns;
+  exclude_pattern_->setChecked(selected && std::find(excluded.begin(), excluded.end(),
+                                                     document_->selected_pattern()) !=
+                                               excluded.end());
+#endif
+  pin_start_->setEnabled(selected);
+  pin_at_position_->setEnabled(selected && WalkPositionAtPlayhead() >= 0);
+  pin_end_->setEnabled(selected);
+  clear_pins_->setEnabled(document_->current_take() >= 0);
+  add_edge_->setEnabled(selected && document_->current_pattern() >= 0);
+  remove_edge_->setEnabled(document_->current_pattern() >= 0 &&
+                           (selected || WalkPositionAtPlayhead() > 0));
+}
+
+void EditController::RefreshInspector() {
+  if (inspector_ == nullptr) return;
+  const Take* take = document_->current_take_ptr();
+  const double rate = take != nullptr && take->clip ? take->clip->frame_rate_hz : 30.0;
+  PipelineParameters parameters = FromSettings(document_->settings(), rate);
+  // The beat sync group is not part of the pipeline settings yet: keep what the inspector shows.
+  parameters.beat_sync = inspector_->parameters().beat_sync;
+  // Equal while the user types (the edit came from the inspector): leave the widgets alone.
+  if (parameters == inspector_->parameters()) return;
+  inspector_->setParameters(parameters);
+}
+
+void EditController::Split() {
+  EditOperations::SplitAt(*document_, document_->current_take(), document_->current_frame());
+}
+
+void EditController::Merge() {
+  EditOperations::MergeAt(*document_, document_->current_take(), NearestBoundary());
+}
+
+void EditController::MoveBoundary() {
+  EditOperations::MoveBoundary(*document_, document_->current_take(), NearestBoundary(),
+                               document_->current_frame(), false);
+}
+
+void EditController::MoveOnlyBoundary() {
+  EditOperations::MoveBoundary(*document_, document_->current_take(), NearestBoundary(),
+                               document_->current_frame(), true);
+}
+
+void EditController::ResetTake() {
+  EditOperations::ResetTake(*document_, document_->current_take());
+}
+
+void EditController::ToggleExcluded() {
+  const int pattern = document_->selected_pattern();
+#if CHOROS_HAVE_SYNTHESIS
+  const std::vector<int>& excluded = document_->settings().synthesis.edits.excluded_patterns;
+  const bool is_excluded = std::find(excluded.begin(), excluded.end(), pattern) != excluded.end();
+  EditOperations::SetPatternExcluded(*document_, pattern, !is_excluded);
+#else
+  (void)pattern;
+#endif
+  UpdateActions();
+}
+
+void EditController::PinStart() {
+  EditOperations::PinStartPattern(*document_, document_->selected_pattern());
+}
+
+void EditController::PinAtPosition() {
+  EditOperations::PinPatternAt(*document_, WalkPositionAtPlayhead(), document_->selected_pattern());
+}
+
+void EditController::PinEnd() {
+  EditOperations::PinEndPattern(*document_, document_->selected_pattern());
+}
+
+void EditController::ClearPins() {
+#if CHOROS_HAVE_SYNTHESIS
+  PipelineSettings settings = document_->settings();
+  WalkSettings& walk = settings.synthesis.walk;
+  if (!walk.start_pattern && !walk.end_pattern && walk.pins.empty()) return;
+  walk.start_pattern.reset();
+  walk.end_pattern.reset();
+  walk.pins.clear();
+  EditOperations::ChangeSettings(*document_, settings, PipelineStage::kSynthesis,
+                                 tr("Clear Walk Pins"));
+#endif
+}
+
+void EditController::AddEdge() {
+  EditOperations::AddEdge(*document_, document_->selected_pattern(), document_->current_pattern());
+}
+
+void EditController::RemoveEdge() {
+  const int to = document_->current_pattern();
+  int from = document_->selected_pattern();
+#if CHOROS_HAVE_SYNTHESIS
+  const int position = WalkPositionAtPlayhead();
+  const std::shared_ptr<const PipelineResult>& result = document_->result();
+  if (position > 0 && result && result->dance &&
+      position < static_cast<int>(result->dance->walk.patterns.size())) {
+    from = result->dance->walk.patterns[static_cast<size_t>(position - 1)];
+  }
+#endif
+  EditOperations::RemoveEdge(*document_, from, to);
+}
+
+}  // namespace choros::ui

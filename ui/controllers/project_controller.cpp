@@ -1,0 +1,299 @@
+#include "ui/controllers/project_controller.h"
+
+#include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QStandardPaths>
+#include <QUndoStack>
+
+#include "core/io/clip_io.h"
+#include "ui/controllers/project_mapping.h"
+#include "ui/document.h"
+
+namespace choros::ui {
+namespace {
+
+constexpr int kDefaultAutosaveMs = 60 * 1000;
+
+QString ProjectFilter() { return ProjectController::tr("Choros project (*.choros)"); }
+
+// A file name made of the clip's name, safe on every file system.
+QString SafeFileName(const std::string& name) {
+  QString safe = QString::fromStdString(name).trimmed();
+  for (QChar& c : safe) {
+    if (!c.isLetterOrNumber() && c != QLatin1Char('-') && c != QLatin1Char('_')) {
+      c = QLatin1Char('_');
+    }
+  }
+  return safe.isEmpty() ? QStringLiteral("take") : safe;
+}
+
+}  // namespace
+
+ProjectController::ProjectController(Document* document, QWidget* dialog_parent, QObject* parent)
+    : QObject(parent), document_(document), dialog_parent_(dialog_parent) {
+  recovery_dir_ = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                  QStringLiteral("/recovery");
+
+  new_ = new QAction(tr("&New Project"), this);
+  new_->setShortcut(QKeySequence::New);
+  new_->setToolTip(tr("Close the takes and start an empty project"));
+  connect(new_, &QAction::triggered, this, &ProjectController::NewProject);
+
+  open_ = new QAction(tr("Open &Project…"), this);
+  open_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::AltModifier | Qt::Key_O));
+  open_->setToolTip(tr("Open a .choros project: takes, settings, edits and pins"));
+  connect(open_, &QAction::triggered, this, [this] {
+    if (!MaybeSave()) return;
+    QString path;
+    if (RunChooser(false, &path)) OpenProject(path);
+  });
+
+  save_ = new QAction(tr("&Save Project"), this);
+  save_->setShortcut(QKeySequence::Save);
+  connect(save_, &QAction::triggered, this, &ProjectController::Save);
+
+  save_as_ = new QAction(tr("Save Project &As…"), this);
+  save_as_->setShortcut(QKeySequence::SaveAs);
+  connect(save_as_, &QAction::triggered, this, [this] {
+    QString path;
+    if (RunChooser(true, &path)) SaveAs(path);
+  });
+  for (QAction* action : {new_, open_, save_, save_as_}) {
+    const QString tip = action->toolTip().isEmpty() ? action->text().remove(QLatin1Char('&'))
+                                                    : action->toolTip();
+    action->setToolTip(
+        QStringLiteral("%1 (%2)").arg(tip, action->shortcut().toString(QKeySequence::NativeText)));
+  }
+  auto update = [this] {
+    const bool has_takes = !document_->takes().empty();
+    save_->setEnabled(has_takes);
+    save_as_->setEnabled(has_takes);
+  };
+  connect(document_, &Document::takesChanged, this, update);
+  update();
+
+  connect(&autosave_timer_, &QTimer::timeout, this, &ProjectController::Autosave);
+  SetAutosaveInterval(kDefaultAutosaveMs);
+}
+
+void ProjectController::SetAutosaveInterval(int interval_ms) {
+  autosave_timer_.start(std::max(100, interval_ms));
+}
+
+bool ProjectController::dirty() const {
+  return restored_unsaved_ || !document_->undo_stack()->isClean();
+}
+
+QString ProjectController::AutosaveFile() const {
+  return QString::fromStdString(
+      AutosavePath(project_path_.toStdString(), recovery_dir_.toStdString()));
+}
+
+bool ProjectController::RunChooser(bool save, QString* path) {
+  if (hooks_.choose_project_path) {
+    *path = hooks_.choose_project_path(save);
+  } else if (save) {
+    *path = QFileDialog::getSaveFileName(dialog_parent_, tr("Save Project"), project_path_,
+                                         ProjectFilter());
+    if (!path->isEmpty() && QFileInfo(*path).suffix().isEmpty()) *path += QStringLiteral(".choros");
+  } else {
+    *path = QFileDialog::getOpenFileName(dialog_parent_, tr("Open Project"), QString(),
+                                         ProjectFilter());
+  }
+  return !path->isEmpty();
+}
+
+bool ProjectController::MaybeSave() {
+  if (!dirty() || document_->takes().empty()) return true;
+  SaveChoice choice = SaveChoice::kCancel;
+  if (hooks_.ask_save_changes) {
+    choice = hooks_.ask_save_changes();
+  } else {
+    const auto button = QMessageBox::question(
+        dialog_parent_, tr("Unsaved Changes"), tr("Save the changes to the project first?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    choice = button == QMessageBox::Save      ? SaveChoice::kSave
+             : button == QMessageBox::Discard ? SaveChoice::kDiscard
+                                              : SaveChoice::kCancel;
+  }
+  if (choice == SaveChoice::kCancel) return false;
+  if (choice == SaveChoice::kSave) return Save();
+  RemoveRecoveryFile();
+  return true;
+}
+
+bool ProjectController::NewProject() {
+  if (!MaybeSave()) return false;
+  document_->ClearTakes();
+  document_->SetSettings(PipelineSettings{}, PipelineStage::kSegmentation);
+  document_->undo_stack()->clear();
+  music_.reset();
+  restored_unsaved_ = false;
+  SetProjectPath(QString());
+  emit statusMessage(tr("New project"));
+  return true;
+}
+
+void ProjectController::SetProjectPath(const QString& path) {
+  project_path_ = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
+  autosaved_index_ = -1;
+  emit projectPathChanged(project_path_);
+}
+
+Result<Project> ProjectController::MakeProject(const QString& project_path) {
+  Project project = DocumentToProject(*document_, music_);
+  const QDir dir = QFileInfo(project_path).absoluteDir();
+  for (size_t t = 0; t < project.takes.size(); ++t) {
+    if (!project.takes[t].path.empty()) continue;
+    // A generated take (the sample) has no file: write it beside the project, once.
+    const Clip& clip = *document_->takes()[t].clip;
+    const QString path = dir.filePath(SafeFileName(clip.name) + QStringLiteral(".bvh"));
+    if (!QFileInfo::exists(path)) {
+      if (Status status = SaveClip(path.toStdString(), clip); !status.ok()) return status.error();
+    }
+    project.takes[t].path = path.toStdString();
+  }
+  return project;
+}
+
+bool ProjectController::Save() {
+  if (project_path_.isEmpty()) {
+    QString path;
+    return RunChooser(true, &path) && SaveAs(path);
+  }
+  return SaveAs(project_path_);
+}
+
+bool ProjectController::SaveAs(const QString& path) {
+  const QString title = tr("Cannot save the project");
+  if (document_->takes().empty()) {
+    emit errorOccurred(title, tr("There is nothing to save: open a take first."));
+    return false;
+  }
+  Result<Project> project = MakeProject(path);
+  Status status = project.ok() ? SaveProject(path.toStdString(), *project)
+                               : Status(project.error());
+  if (!status.ok()) {
+    emit errorOccurred(title, QString::fromStdString(status.error().Format()));
+    return false;
+  }
+  RemoveRecoveryFile();  // the old project's (or the unsaved session's)
+  SetProjectPath(path);
+  RemoveRecoveryFile();
+  document_->undo_stack()->setClean();
+  restored_unsaved_ = false;
+  emit statusMessage(tr("Saved %1").arg(QFileInfo(path).fileName()));
+  return true;
+}
+
+bool ProjectController::Autosave() {
+  if (!dirty() || document_->takes().empty()) return false;
+  const int index = document_->undo_stack()->index();
+  if (index == autosaved_index_ && !restored_unsaved_) return false;
+  const QString file = AutosaveFile();
+  QDir().mkpath(QFileInfo(file).absolutePath());
+  Result<Project> project = MakeProject(file);
+  Status status = project.ok() ? SaveProject(file.toStdString(), *project)
+                               : Status(project.error());
+  if (!status.ok()) {
+    emit statusMessage(tr("Autosave failed: %1")
+                           .arg(QString::fromStdString(status.error().Format())));
+    return false;
+  }
+  autosaved_index_ = index;
+  return true;
+}
+
+void ProjectController::RemoveRecoveryFile() {
+  const QString file = AutosaveFile();
+  if (QFileInfo::exists(file)) QFile::remove(file);
+  autosaved_index_ = -1;
+}
+
+bool ProjectController::OfferRecovery() {
+  const QString file = AutosaveFile();
+  const QFileInfo recovery(file);
+  if (!recovery.exists()) return false;
+  if (!project_path_.isEmpty() &&
+      recovery.lastModified() <= QFileInfo(project_path_).lastModified()) {
+    return false;
+  }
+  const bool restore = hooks_.ask_restore
+                           ? hooks_.ask_restore(file)
+                           : QMessageBox::question(
+                                 dialog_parent_, tr("Restore Unsaved Changes?"),
+                                 tr("Choros found changes that were not saved (autosaved %1). "
+                                    "Restore them?")
+                                     .arg(recovery.lastModified().toString(Qt::TextDate))) ==
+                                 QMessageBox::Yes;
+  if (!restore) {
+    QFile::remove(file);
+    return false;
+  }
+  Result<Project> project = LoadProject(file.toStdString());
+  if (!project.ok()) {
+    emit errorOccurred(tr("Cannot restore the unsaved changes"),
+                       QString::fromStdString(project.error().Format()));
+    return false;
+  }
+  if (!Apply(*project, file, tr("Cannot restore the unsaved changes"))) return false;
+  restored_unsaved_ = true;
+  emit statusMessage(tr("Restored unsaved changes"));
+  return true;
+}
+
+bool ProjectController::OpenProject(const QString& path) {
+  const QString title = tr("Cannot open the project");
+  Result<Project> project = LoadProject(path.toStdString());
+  if (!project.ok()) {
+    emit errorOccurred(title, QString::fromStdString(project.error().Format()));
+    return false;
+  }
+  const bool was_restored = restored_unsaved_;
+  restored_unsaved_ = false;  // Apply sets it when takes were relocated
+  if (!Apply(*project, path, title)) {
+    restored_unsaved_ = was_restored;
+    return false;
+  }
+  SetProjectPath(path);
+  emit statusMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
+  OfferRecovery();
+  return true;
+}
+
+bool ProjectController::Apply(const Project& project_in, const QString& file_for_errors,
+                              const QString& title) {
+  Project project = project_in;
+  const bool relocated = !MissingTakes(project).empty();
+  for (const int index : MissingTakes(project)) {
+    ProjectTake& take = project.takes[static_cast<size_t>(index)];
+    const QString missing = QString::fromStdString(take.path);
+    QString found;
+    if (hooks_.locate_take) {
+      found = hooks_.locate_take(missing);
+    } else {
+      found = QFileDialog::getOpenFileName(
+          dialog_parent_, tr("Where is %1?").arg(QFileInfo(missing).fileName()),
+          QFileInfo(file_for_errors).absolutePath());
+    }
+    if (found.isEmpty()) {
+      emit errorOccurred(title, tr("%1: take '%2' was not found.").arg(file_for_errors, missing));
+      return false;
+    }
+    take.path = QFileInfo(found).absoluteFilePath().toStdString();
+  }
+  Result<LoadedProject> loaded = LoadProjectForEditor(project);
+  if (!loaded.ok()) {
+    emit errorOccurred(title, QString::fromStdString(loaded.error().Format()));
+    return false;
+  }
+  music_ = loaded->music;
+  ApplyToDocument(std::move(loaded).value(), *document_);
+  if (relocated) restored_unsaved_ = true;  // the new places are saved with the next Save
+  return true;
+}
+
+}  // namespace choros::ui

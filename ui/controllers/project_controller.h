@@ -1,0 +1,102 @@
+// ProjectController: File > New Project / Open Project / Save / Save As (.choros through
+// core/project), the autosave to a recovery file and the offer to restore it.
+//
+// - Opening never half-applies: the project is parsed and every take loaded first; a newer or
+//   corrupt file, or a take that cannot be found, reports the exact error and leaves the document
+//   as it was. Takes that moved are asked for (locate_take hook, a file dialog by default).
+// - Generated takes (the built-in sample) are written as BVH next to the project on save.
+// - Autosave: every autosave_interval_ms while there are unsaved changes, the project is written
+//   atomically to AutosavePath(project, recovery_dir). Saving removes the recovery file. When a
+//   recovery file is newer than its project (or exists for an unsaved session), OfferRecovery asks
+//   (ask_restore hook) and restores it as unsaved changes.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <functional>
+#include <optional>
+
+#include "core/project/project.h"
+
+class QAction;
+class QWidget;
+
+namespace choros::ui {
+
+class Document;
+
+class ProjectController : public QObject {
+  Q_OBJECT
+
+ public:
+  enum class SaveChoice { kSave, kDiscard, kCancel };
+  // Hooks for dialogs (tests replace them). Empty strings mean "cancelled".
+  struct Hooks {
+    std::function<QString(const QString& missing_path)> locate_take;
+    std::function<bool(const QString& recovery_path)> ask_restore;
+    std::function<SaveChoice()> ask_save_changes;
+    std::function<QString(bool save)> choose_project_path;
+  };
+
+  ProjectController(Document* document, QWidget* dialog_parent, QObject* parent = nullptr);
+
+  QAction* new_action() { return new_; }
+  QAction* open_action() { return open_; }
+  QAction* save_action() { return save_; }
+  QAction* save_as_action() { return save_as_; }
+
+  Hooks& hooks() { return hooks_; }
+  [[nodiscard]] const QString& project_path() const { return project_path_; }
+  // Unsaved edits (or a restored recovery file not yet saved).
+  [[nodiscard]] bool dirty() const;
+  [[nodiscard]] const std::optional<MusicSettings>& music() const { return music_; }
+
+  void SetRecoveryDir(const QString& dir) { recovery_dir_ = dir; }
+  [[nodiscard]] const QString& recovery_dir() const { return recovery_dir_; }
+  void SetAutosaveInterval(int interval_ms);
+  // The recovery file of the current project (or of the unsaved session).
+  [[nodiscard]] QString AutosaveFile() const;
+
+  // Each returns false when it did not happen (error reported through errorOccurred, or
+  // cancelled); the document is then unchanged.
+  bool NewProject();
+  bool OpenProject(const QString& path);
+  bool Save();
+  bool SaveAs(const QString& path);
+  // Writes the recovery file now when there are unsaved changes; true when written.
+  bool Autosave();
+  // Offers to restore a recovery file newer than the project; true when restored.
+  bool OfferRecovery();
+  // Asks to save unsaved changes; false when the user cancelled (or saving failed).
+  bool MaybeSave();
+  // The project of the current state for `project_path` (generated takes written beside it).
+  Result<Project> MakeProject(const QString& project_path);
+
+ signals:
+  void errorOccurred(const QString& title, const QString& message);
+  void statusMessage(const QString& message);
+  void projectPathChanged(const QString& path);
+
+ private:
+  bool Apply(const Project& project, const QString& file_for_errors, const QString& title);
+  void SetProjectPath(const QString& path);
+  void RemoveRecoveryFile();
+  bool RunChooser(bool save, QString* path);
+
+  Document* document_;
+  QWidget* dialog_parent_;
+  Hooks hooks_;
+  QString project_path_;
+  QString recovery_dir_;
+  std::optional<MusicSettings> music_;
+  bool restored_unsaved_ = false;
+  int autosaved_index_ = -1;  // undo index of the last autosave (-1: none since the last save)
+  QTimer autosave_timer_;
+  QAction* new_ = nullptr;
+  QAction* open_ = nullptr;
+  QAction* save_ = nullptr;
+  QAction* save_as_ = nullptr;
+};
+
+}  // namespace choros::ui

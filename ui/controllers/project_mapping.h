@@ -1,0 +1,42 @@
+// Document <-> core Project. The document holds loaded clips, the pipeline settings and per-take
+// edits; a Project holds take paths, the same settings and edits, and the music. The mapping is the
+// one place that knows both, so File > Save, the autosave, the export (RunProject on the mapped
+// project, byte-identical with choros-cli synth) and the tests agree on what "the state" is.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/project/project.h"
+#include "ui/document.h"
+
+namespace choros::ui {
+
+// The project of the document's current state. Takes keep their absolute paths (generated takes
+// have an empty path: save them to a file first, see ProjectController). `music` is carried
+// through unchanged (the editor does not edit it yet).
+Project DocumentToProject(const Document& document,
+                          const std::optional<MusicSettings>& music = std::nullopt);
+
+// A project with its takes loaded, ready to replace the document's state in one step.
+struct LoadedProject {
+  std::vector<Take> takes;
+  PipelineSettings settings;
+  std::vector<std::vector<int>> pinned_boundaries;  // per take
+  std::vector<std::vector<int>> manual_boundaries;  // per take, empty = none
+  std::optional<MusicSettings> music;
+};
+
+// Loads every take (errors name the take's file). Touches no document.
+Result<LoadedProject> LoadProjectForEditor(const Project& project);
+
+// Replaces the document's takes, settings and edits; clears its undo history.
+void ApplyToDocument(LoadedProject loaded, Document& document);
+
+// Canonical text of the document's editable state (the project JSON with absolute paths); equal
+// texts mean equal states. For tests and dirty checks.
+std::string DocumentStateText(const Document& document);
+
+}  // namespace choros::ui
