@@ -23,7 +23,7 @@ GraphViewData MakeGraph() {
   for (int i = 5; i < 8; ++i) add(i, i + 1, 12.0 + i, GraphEdgeOrigin::kAutomatic);
   add(4, 0, 30.0, GraphEdgeOrigin::kAutomatic);
   add(8, 5, 28.0, GraphEdgeOrigin::kAutomatic);
-  add(3, 3, 8.0, GraphEdgeOrigin::kAutomatic);  // self-loop
+  add(3, 3, 8.0, GraphEdgeOrigin::kAutomatic);   // self-loop
   add(1, 0, 22.0, GraphEdgeOrigin::kAutomatic);  // opposite of 0->1
   add(2, 6, 35.0, GraphEdgeOrigin::kAutomatic);
   add(4, 5, 44.0, GraphEdgeOrigin::kRelaxed);

@@ -10,10 +10,13 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
-#include <QWheelEvent>
 #include <QToolButton>
+#include <QWheelEvent>
 
 #include "tests/ui/views_test_util.h"
+#if CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
+#include "ui/models/core_adapters.h"
+#endif
 
 namespace choros::ui {
 namespace {
@@ -55,7 +58,8 @@ TEST_F(InspectorTest, ShowsTheDocumentedDefaults) {
   EXPECT_EQ(Find<QSpinBox>("graph.min_out_degree")->value(), 1);
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.root_cutoff_hz")->value(), 3.0);
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.joint_cutoff_hz")->value(), 6.0);
-  EXPECT_TRUE(Find<QDoubleSpinBox>("stitching.joint_cutoff_hz")->toolTip().contains("Default: 6.00 Hz"));
+  EXPECT_TRUE(
+      Find<QDoubleSpinBox>("stitching.joint_cutoff_hz")->toolTip().contains("Default: 6.00 Hz"));
   EXPECT_EQ(Find<QComboBox>("walk.start_pattern")->count(), 1 + 9);
   SaveScreenshot(&inspector_, "inspector");
 }
@@ -168,7 +172,10 @@ TEST_F(InspectorTest, WheelOverAnUnfocusedFieldDoesNotEditIt) {
   QApplication::sendEvent(degree, &wheel);
   EXPECT_EQ(degree->value(), 10);
   EXPECT_EQ(changed.count(), 0);
+  inspector_.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&inspector_));
   degree->setFocus();
+  ASSERT_TRUE(degree->hasFocus());
   QWheelEvent focused_wheel(center, degree->mapToGlobal(center), QPoint(), QPoint(0, 120),
                             Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(degree, &focused_wheel);
@@ -204,6 +211,37 @@ TEST(PipelineParameters, FirstChangedGroupFollowsPipelineOrder) {
   a.output.length_s = 2.0;
   EXPECT_EQ(a.output.LengthFrames(29.97), 60);
 }
+
+#if CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
+TEST(PipelineParameters, MapOntoTheCoreSettingsAndBack) {
+  const PipelineSettings core_defaults;
+  EXPECT_EQ(FromSettings(core_defaults, 30.0), PipelineParameters())
+      << "UI defaults drifted from the core settings' defaults";
+  PipelineParameters p;
+  p.segmentation.periods_override = 12;
+  p.segmentation.distance = SegmentDistance::kLagMse;
+  p.graph.max_degree = 6;
+  p.walk.start_pattern = 3;
+  p.walk.tie_break = WalkTieBreak::kSeededRandom;
+  p.stitching.root_cutoff_hz = 2.0;
+  p.stitching.in_place = true;
+  p.output.length_s = 20.0;
+  PipelineSettings settings;
+  ApplyToSettings(p, 30.0, settings);
+  EXPECT_EQ(settings.segmentation.periods, 12);
+  EXPECT_FALSE(settings.segmentation.period_s.has_value());
+  EXPECT_EQ(settings.segmentation.distance, choros::SegmentDistance::kLag);
+  EXPECT_EQ(settings.synthesis.output_frames, 600);
+  EXPECT_EQ(settings.synthesis.graph.max_degree, 6);
+  EXPECT_EQ(settings.synthesis.walk.start_pattern, 3);
+  EXPECT_DOUBLE_EQ(settings.synthesis.stitch.root_translation_cutoff_hz, 2.0);
+  EXPECT_TRUE(settings.synthesis.assembly.in_place);
+  EXPECT_TRUE(settings.synthesis.Validate().ok());
+  EXPECT_EQ(FromSettings(settings, 30.0), p);
+  EXPECT_EQ(StageOf(ParameterGroup::kSegmentation), PipelineStage::kSegmentation);
+  EXPECT_EQ(StageOf(ParameterGroup::kStitching), PipelineStage::kSynthesis);
+}
+#endif
 
 }  // namespace
 }  // namespace choros::ui

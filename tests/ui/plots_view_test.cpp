@@ -22,14 +22,15 @@ SpectrumData MakeSpectrum() {
   SpectrumData s;
   s.frame_count = 1200;
   s.frame_rate_hz = 30.0;
-  s.search_begin_cycles = 3;    // 12 s
-  s.search_end_cycles = 51;     // 0.8 s
+  s.search_begin_cycles = 3;  // 12 s
+  s.search_end_cycles = 51;   // 0.8 s
   s.amplitude.resize(601);
   for (int k = 0; k <= 600; ++k) {
     const auto peak = [&](double center, double height) {
       return height * std::exp(-0.5 * std::pow((k - center) / 0.9, 2));
     };
-    s.amplitude[static_cast<size_t>(k)] = 40.0 / (1 + k) + peak(16, 900) + peak(8, 520) + peak(32, 610) + peak(24, 200);
+    s.amplitude[static_cast<size_t>(k)] =
+        40.0 / (1 + k) + peak(16, 900) + peak(8, 520) + peak(32, 610) + peak(24, 200);
   }
   s.chosen_periods = 16;
   s.alternative_periods = {32, 8, 24};
@@ -39,13 +40,25 @@ SpectrumData MakeSpectrum() {
 Skeleton MakeSkeleton() {
   Skeleton skeleton;
   using C = Channel;
-  skeleton.joints.push_back({"Hips", -1, Eigen::Vector3d::Zero(),
-                             {C::kXposition, C::kYposition, C::kZposition, C::kZrotation,
-                              C::kXrotation, C::kYrotation}, 0, false});
-  skeleton.joints.push_back({"LeftUpLeg", 0, Eigen::Vector3d(10, 0, 0),
-                             {C::kZrotation, C::kXrotation, C::kYrotation}, 0, false});
-  skeleton.joints.push_back({"LeftLeg", 1, Eigen::Vector3d(0, -40, 0),
-                             {C::kZrotation, C::kXrotation, C::kYrotation}, 0, false});
+  skeleton.joints.push_back(
+      {"Hips",
+       -1,
+       Eigen::Vector3d::Zero(),
+       {C::kXposition, C::kYposition, C::kZposition, C::kZrotation, C::kXrotation, C::kYrotation},
+       0,
+       false});
+  skeleton.joints.push_back({"LeftUpLeg",
+                             0,
+                             Eigen::Vector3d(10, 0, 0),
+                             {C::kZrotation, C::kXrotation, C::kYrotation},
+                             0,
+                             false});
+  skeleton.joints.push_back({"LeftLeg",
+                             1,
+                             Eigen::Vector3d(0, -40, 0),
+                             {C::kZrotation, C::kXrotation, C::kYrotation},
+                             0,
+                             false});
   skeleton.AssignChannelColumns();
   return skeleton;
 }

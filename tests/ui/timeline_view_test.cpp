@@ -6,6 +6,9 @@
 #include <QTest>
 
 #include "tests/ui/views_test_util.h"
+#if CHOROS_HAVE_ANALYSIS
+#include "ui/models/core_adapters.h"
+#endif
 
 namespace choros::ui {
 namespace {
@@ -168,6 +171,22 @@ TEST_F(TimelineViewTest, ScreenshotWithPinsSeamsAndPlayhead) {
   EXPECT_GT(at_playhead.red(), 200);
   EXPECT_LT(at_playhead.blue(), 120);
 }
+
+#if CHOROS_HAVE_ANALYSIS
+TEST(TimelineAdapter, OneTrackPerTakeWithGlobalPatternIds) {
+  PipelineResult result;
+  result.boundaries = {{10, 70, 130}, {0, 50, 100, 150}};
+  const TimelineData data = MakeTimelineData({"a", "b"}, {140, 160}, 25.0, &result);
+  ASSERT_EQ(data.tracks.size(), 2u);  // no dance: no synthesised track
+  EXPECT_DOUBLE_EQ(data.frame_rate_hz, 25.0);
+  ASSERT_EQ(data.tracks[1].clips.size(), 3u);
+  EXPECT_EQ(data.tracks[0].clips[0].begin_frame, 10);
+  EXPECT_EQ(data.tracks[1].clips[0].pattern_id, 2);  // take b's patterns follow take a's
+  EXPECT_EQ(data.tracks[1].clips[2].end_frame, 150);
+  EXPECT_EQ(data.tracks[1].frame_count, 160);
+  EXPECT_TRUE(MakeTimelineData({"a"}, {140}, 25.0, nullptr).tracks[0].clips.empty());
+}
+#endif
 
 }  // namespace
 }  // namespace choros::ui

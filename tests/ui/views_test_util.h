@@ -49,5 +49,4 @@ inline QImage SaveScreenshot(QWidget* widget, const std::string& name) {
   return image;
 }
 
-
 }  // namespace choros::ui

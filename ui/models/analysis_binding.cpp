@@ -56,12 +56,12 @@ AnalysisBinding::AnalysisBinding(Document* document, TimelineView* timeline, Gra
   }
   if (inspector_ != nullptr) {
     inspector_->setParameters(FromSettings(document_->settings(), takeFrameRate()));
-    connect(inspector_, &Inspector::settingsChanged, this, [this](const PipelineParameters&,
-                                                                  ParameterGroup group) {
-      PipelineSettings settings = document_->settings();
-      ApplyToSettings(inspector_->parameters(), takeFrameRate(), settings);
-      document_->SetSettings(settings, StageOf(group));
-    });
+    connect(inspector_, &Inspector::settingsChanged, this,
+            [this](const PipelineParameters&, ParameterGroup group) {
+              PipelineSettings settings = document_->settings();
+              ApplyToSettings(inspector_->parameters(), takeFrameRate(), settings);
+              document_->SetSettings(settings, StageOf(group));
+            });
   }
   refreshResult();
 }
@@ -94,8 +94,8 @@ void AnalysisBinding::refreshResult() {
 #if CHOROS_HAVE_SYNTHESIS
   if (graph_ != nullptr) {
     if (result && result->dance) {
-      graph_->setGraph(MakeGraphViewData(*result->dance,
-                                         document_->settings().synthesis.graph.max_degree));
+      graph_->setGraph(
+          MakeGraphViewData(*result->dance, document_->settings().synthesis.graph.max_degree));
       graph_->setWalk(result->dance->walk.patterns);
     } else {
       graph_->setGraph({});
@@ -163,8 +163,8 @@ void AnalysisBinding::refreshStitchingPlot() {
                       settings.target_frames, assembly, TaskContext());
     std::shared_ptr<const Clip> after(dance, &dance->clip);
     plots_->channel()->setSignals(
-        before.ok() ? std::make_shared<const Clip>(std::move(before.value().clip)) : nullptr,
-        after, dance->seams);
+        before.ok() ? std::make_shared<const Clip>(std::move(before.value().clip)) : nullptr, after,
+        dance->seams);
     return;
   }
 #endif

@@ -111,7 +111,8 @@ TimelineData MakeTimelineData(const std::vector<std::string>& take_names,
     track.seam_frames = dance.seams;
     const std::vector<int>& walk = dance.walk.patterns;
     for (size_t i = 0; i < walk.size(); ++i) {
-      const int begin = i == 0 ? 0 : (i - 1 < dance.seams.size() ? dance.seams[i - 1] : track.frame_count);
+      const int begin =
+          i == 0 ? 0 : (i - 1 < dance.seams.size() ? dance.seams[i - 1] : track.frame_count);
       const int end = i < dance.seams.size() ? dance.seams[i] : track.frame_count;
       if (end > begin) track.clips.push_back({walk[i], begin, end});
     }

@@ -27,7 +27,8 @@ Status PipelineParameters::Validate() const {
   if (graph.min_out_degree < 1 || graph.min_out_degree > graph.max_degree) {
     return MakeError("k_min must lie between 1 and the maximum degree D.");
   }
-  if (walk.start_pattern < -1) return MakeError("The start pattern must be -1 (automatic) or an id.");
+  if (walk.start_pattern < -1)
+    return MakeError("The start pattern must be -1 (automatic) or an id.");
   if (!(stitching.root_cutoff_hz > 0.0) || !(stitching.joint_cutoff_hz > 0.0)) {
     return MakeError("Stitching cutoffs must be above 0 Hz.");
   }
@@ -37,9 +38,9 @@ Status PipelineParameters::Validate() const {
   const BeatSyncParameters& b = beat_sync;
   if (!(b.bpm_override >= 0.0)) return MakeError("The BPM override must be 0 (detected) or more.");
   const bool valid_beats =
-      b.beats_per_pattern == 0 || std::find(std::begin(kBeatsPerPatternChoices),
-                                            std::end(kBeatsPerPatternChoices),
-                                            b.beats_per_pattern) != std::end(kBeatsPerPatternChoices);
+      b.beats_per_pattern == 0 ||
+      std::find(std::begin(kBeatsPerPatternChoices), std::end(kBeatsPerPatternChoices),
+                b.beats_per_pattern) != std::end(kBeatsPerPatternChoices);
   if (!valid_beats) return MakeError("Beats per pattern must be automatic or one of 1-16.");
   if (b.downbeat_beat < 0) return MakeError("The downbeat index must be 0 or more.");
   return Status::Ok();
@@ -59,12 +60,24 @@ std::optional<ParameterGroup> FirstChangedGroup(const PipelineParameters& before
 void ResetGroup(PipelineParameters& parameters, ParameterGroup group) {
   const PipelineParameters defaults;
   switch (group) {
-    case ParameterGroup::kSegmentation: parameters.segmentation = defaults.segmentation; break;
-    case ParameterGroup::kGraph: parameters.graph = defaults.graph; break;
-    case ParameterGroup::kWalk: parameters.walk = defaults.walk; break;
-    case ParameterGroup::kStitching: parameters.stitching = defaults.stitching; break;
-    case ParameterGroup::kOutput: parameters.output = defaults.output; break;
-    case ParameterGroup::kBeatSync: parameters.beat_sync = defaults.beat_sync; break;
+    case ParameterGroup::kSegmentation:
+      parameters.segmentation = defaults.segmentation;
+      break;
+    case ParameterGroup::kGraph:
+      parameters.graph = defaults.graph;
+      break;
+    case ParameterGroup::kWalk:
+      parameters.walk = defaults.walk;
+      break;
+    case ParameterGroup::kStitching:
+      parameters.stitching = defaults.stitching;
+      break;
+    case ParameterGroup::kOutput:
+      parameters.output = defaults.output;
+      break;
+    case ParameterGroup::kBeatSync:
+      parameters.beat_sync = defaults.beat_sync;
+      break;
   }
 }
 

@@ -32,8 +32,8 @@ enum class SegmentDistance : std::uint8_t {
 };
 
 enum class WalkTieBreak : std::uint8_t {
-  kCheapest,       // equal scores: the cheapest edge W(c, q) wins
-  kSeededRandom,   // equal scores: a seeded random pick
+  kCheapest,      // equal scores: the cheapest edge W(c, q) wins
+  kSeededRandom,  // equal scores: a seeded random pick
 };
 
 struct SegmentationParameters {
@@ -53,8 +53,8 @@ struct SegmentationParameters {
 };
 
 struct GraphParameters {
-  int max_degree = 10;      // D: in- and out-degree cap of the cheapest-first insertion, >= 1
-  int min_out_degree = 1;   // k_min: 1 = stop exactly at strong connectivity; 1 <= k_min <= D
+  int max_degree = 10;     // D: in- and out-degree cap of the cheapest-first insertion, >= 1
+  int min_out_degree = 1;  // k_min: 1 = stop exactly at strong connectivity; 1 <= k_min <= D
   bool heading_invariant = false;  // also remove root yaw before comparing poses
   friend bool operator==(const GraphParameters&, const GraphParameters&) = default;
 };
@@ -82,11 +82,11 @@ struct OutputParameters {
 };
 
 struct BeatSyncParameters {
-  std::string music_path;      // empty = no beat synchronisation
-  double bpm_override = 0.0;   // 0 = the tempo tracked from the music
-  int beats_per_pattern = 0;   // 0 = automatic (least stretch among {1,2,3,4,6,8,12,16})
-  bool beat_locked = false;    // follow the tracked beats instead of a constant tempo
-  int downbeat_beat = 0;       // phi: index of the tracked beat where the first pattern starts
+  std::string music_path;     // empty = no beat synchronisation
+  double bpm_override = 0.0;  // 0 = the tempo tracked from the music
+  int beats_per_pattern = 0;  // 0 = automatic (least stretch among {1,2,3,4,6,8,12,16})
+  bool beat_locked = false;   // follow the tracked beats instead of a constant tempo
+  int downbeat_beat = 0;      // phi: index of the tracked beat where the first pattern starts
   [[nodiscard]] bool enabled() const { return !music_path.empty(); }
   friend bool operator==(const BeatSyncParameters&, const BeatSyncParameters&) = default;
 };

@@ -18,7 +18,7 @@ struct TimelineClip {
 };
 
 struct TimelineTrack {
-  std::string name;  // take name, or "Dance" for the synthesised track
+  std::string name;                 // take name, or "Dance" for the synthesised track
   std::vector<TimelineClip> clips;  // sorted by begin_frame, non-overlapping
   int frame_count = 0;              // length of the take (clips may not cover all of it)
   bool synthesised = false;         // the dance: clips in walk order, seams between them
@@ -65,8 +65,7 @@ struct WalkCounts {
   int revisits = 0;    // F
 };
 // One entry per pattern id in [0, pattern_count); ids outside are ignored.
-std::vector<WalkCounts> CountWalk(const std::vector<int>& walk, int pattern_count,
-                                  int up_to_index);
+std::vector<WalkCounts> CountWalk(const std::vector<int>& walk, int pattern_count, int up_to_index);
 
 // ---- Plots -------------------------------------------------------------------------------------
 
@@ -74,9 +73,9 @@ struct SpectrumData {
   std::vector<double> amplitude;  // A(k), index k = cycles in the take
   int frame_count = 0;            // n, so that period_s(k) = n / (fps k)
   double frame_rate_hz = 30.0;
-  int search_begin_cycles = 1;    // [begin, end) bins searched for the peak
+  int search_begin_cycles = 1;  // [begin, end) bins searched for the peak
   int search_end_cycles = 0;
-  int chosen_periods = 0;         // p of the segmentation
+  int chosen_periods = 0;                // p of the segmentation
   std::vector<int> alternative_periods;  // other peaks the user may pick
   [[nodiscard]] double PeriodSeconds(double cycles) const {
     return cycles > 0.0 ? frame_count / (frame_rate_hz * cycles) : 0.0;

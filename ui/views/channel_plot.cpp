@@ -203,15 +203,18 @@ void ChannelPlot::rebuildChart() {
   double jump_after = 0.0;
   for (int seam : seams_) {
     if (seam <= 0 || seam >= reference->frame_count()) continue;
-    if (before_) jump_before = std::max(jump_before, std::abs(before_->values(seam, channel_) - before_->values(seam - 1, channel_)));
-    if (after_) jump_after = std::max(jump_after, std::abs(after_->values(seam, channel_) - after_->values(seam - 1, channel_)));
+    if (before_)
+      jump_before = std::max(jump_before, std::abs(before_->values(seam, channel_) -
+                                                   before_->values(seam - 1, channel_)));
+    if (after_)
+      jump_after = std::max(jump_after, std::abs(after_->values(seam, channel_) -
+                                                 after_->values(seam - 1, channel_)));
   }
-  summary_->setText(before_ && after_
-                        ? tr("%1 seams · largest seam jump %2° → %3°")
-                              .arg(seams_.size())
-                              .arg(jump_before, 0, 'f', 1)
-                              .arg(jump_after, 0, 'f', 1)
-                        : tr("%1 seams").arg(seams_.size()));
+  summary_->setText(before_ && after_ ? tr("%1 seams · largest seam jump %2° → %3°")
+                                            .arg(seams_.size())
+                                            .arg(jump_before, 0, 'f', 1)
+                                            .arg(jump_after, 0, 'f', 1)
+                                      : tr("%1 seams").arg(seams_.size()));
   updateMarkers();
 }
 
@@ -220,7 +223,8 @@ void ChannelPlot::updateMarkers() {
   markers.reserve(seams_.size() + 1);
   // Seam s sits between frames s-1 and s.
   for (int seam : seams_) markers.push_back({seam - 0.5, kSeamColor, Qt::DashLine, 1.0, QString()});
-  if (playhead_frame_ >= 0) markers.push_back({double(playhead_frame_), kPlayheadColor, Qt::SolidLine, 1.5, QString()});
+  if (playhead_frame_ >= 0)
+    markers.push_back({double(playhead_frame_), kPlayheadColor, Qt::SolidLine, 1.5, QString()});
   chart_view_->setMarkers(std::move(markers));
 }
 

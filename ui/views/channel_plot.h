@@ -37,7 +37,8 @@ class ChannelPlot : public QWidget {
   [[nodiscard]] QComboBox* channelPicker() const { return picker_; }
   [[nodiscard]] MarkedChartView* chartView() const { return chart_view_; }
   // Channel whose stitched signal changes most across the seams (the plot's default).
-  [[nodiscard]] static int MostDiscontinuousChannel(const Clip& clip, const std::vector<int>& seams);
+  [[nodiscard]] static int MostDiscontinuousChannel(const Clip& clip,
+                                                    const std::vector<int>& seams);
 
  signals:
   void channelChanged(int column);

@@ -17,8 +17,9 @@ namespace choros::ui {
 EnergyPlot::EnergyPlot(QWidget* parent) : QWidget(parent) {
   chart_ = new QChart();
   chart_view_ = new MarkedChartView(chart_, this);
-  chart_view_->setToolTip(tr("Segmentation energy per consecutive pattern pair; click a bar to "
-                             "select its first pattern"));
+  chart_view_->setToolTip(
+      tr("Segmentation energy per consecutive pattern pair; click a bar to "
+         "select its first pattern"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(chart_view_);
@@ -75,7 +76,8 @@ void EnergyPlot::rebuild() {
   }
   chart_->addSeries(bars);
   connect(bars, &QStackedBarSeries::clicked, this, [this](int index, QBarSet*) {
-    if (index >= 0 && index < bar_count_) emit pairClicked(bar_pattern_ids_[static_cast<size_t>(index)]);
+    if (index >= 0 && index < bar_count_)
+      emit pairClicked(bar_pattern_ids_[static_cast<size_t>(index)]);
   });
   const double mean = sum / bar_count_;
   auto* mean_line = new QLineSeries();

@@ -44,8 +44,14 @@ class GraphNodeItem : public QGraphicsItem {
     setZValue(2);
   }
   [[nodiscard]] int pattern_id() const { return info_.pattern_id; }
-  void setSelectedNode(bool selected) { selected_ = selected; update(); }
-  void setCurrent(bool current) { current_ = current; update(); }
+  void setSelectedNode(bool selected) {
+    selected_ = selected;
+    update();
+  }
+  void setCurrent(bool current) {
+    current_ = current;
+    update();
+  }
 
   QRectF boundingRect() const override {
     const double r = kNodeRadius + 6;
@@ -61,7 +67,8 @@ class GraphNodeItem : public QGraphicsItem {
     QColor fill = info_.excluded ? QColor(90, 90, 94) : PatternColor(info_.pattern_id);
     if (current_) {
       painter->setPen(Qt::NoPen);
-      painter->setBrush(QColor(kCurrentColor.red(), kCurrentColor.green(), kCurrentColor.blue(), 90));
+      painter->setBrush(
+          QColor(kCurrentColor.red(), kCurrentColor.green(), kCurrentColor.blue(), 90));
       painter->drawEllipse(QPointF(0, 0), kNodeRadius + 6, kNodeRadius + 6);
       fill = fill.lighter(135);
     }
@@ -150,9 +157,14 @@ class GraphEdgeItem : public QGraphicsItem {
     if (info_.origin == GraphEdgeOrigin::kUser) style = Qt::DashLine;
     if (info_.origin == GraphEdgeOrigin::kRelaxed) style = Qt::DashDotLine;
     switch (state_) {
-      case EdgeState::kNormal: break;
-      case EdgeState::kFaded: color.setAlpha(70); break;
-      case EdgeState::kTraversed: width = 3.6; break;
+      case EdgeState::kNormal:
+        break;
+      case EdgeState::kFaded:
+        color.setAlpha(70);
+        break;
+      case EdgeState::kTraversed:
+        width = 3.6;
+        break;
       case EdgeState::kUpcoming:
         color = QColor(245, 245, 245);
         width = 2.6;
@@ -170,8 +182,8 @@ class GraphEdgeItem : public QGraphicsItem {
       // A small diamond at the middle marks hand-added edges even when they are dotted.
       const QPointF mid = path_.pointAtPercent(0.5);
       painter->setBrush(QColor(200, 120, 255));
-      painter->drawPolygon(QPolygonF({mid + QPointF(0, -5), mid + QPointF(5, 0), mid + QPointF(0, 5),
-                                      mid + QPointF(-5, 0)}));
+      painter->drawPolygon(QPolygonF(
+          {mid + QPointF(0, -5), mid + QPointF(5, 0), mid + QPointF(0, 5), mid + QPointF(-5, 0)}));
     }
   }
 
@@ -195,8 +207,9 @@ GraphView::GraphView(QWidget* parent) : QGraphicsView(parent) {
   setDragMode(QGraphicsView::NoDrag);
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
-  setToolTip(tr("Motion graph: click a node to select its pattern.\n"
-                "Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected"));
+  setToolTip(
+      tr("Motion graph: click a node to select its pattern.\n"
+         "Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected"));
 }
 
 GraphView::~GraphView() = default;
@@ -256,7 +269,8 @@ void GraphView::rebuildScene() {
   for (int i = 0; i < n; ++i) {
     const GraphNodeInfo& info = graph_.nodes[static_cast<size_t>(i)];
     if (i > 0 && info.take_index != graph_.nodes[static_cast<size_t>(i - 1)].take_index) ++slot;
-    const double angle = -std::numbers::pi / 2 + 2 * std::numbers::pi * slot / std::max(slot_count, 1);
+    const double angle =
+        -std::numbers::pi / 2 + 2 * std::numbers::pi * slot / std::max(slot_count, 1);
     auto* item = new GraphNodeItem(info);
     item->setPos(radius * std::cos(angle), radius * std::sin(angle));
     item->setSelectedNode(info.pattern_id == selected_pattern_);
@@ -395,7 +409,8 @@ void GraphView::frameSelected() {
   }
   QRectF rect = node->sceneBoundingRect();
   for (const GraphEdgeItem* edge : edges_) {
-    if (edge->info().from_pattern == selected_pattern_ || edge->info().to_pattern == selected_pattern_) {
+    if (edge->info().from_pattern == selected_pattern_ ||
+        edge->info().to_pattern == selected_pattern_) {
       rect = rect.united(nodeItem(edge->info().from_pattern)->sceneBoundingRect());
       rect = rect.united(nodeItem(edge->info().to_pattern)->sceneBoundingRect());
     }
@@ -484,8 +499,10 @@ void GraphView::drawBackground(QPainter* painter, const QRectF& rect) {
   painter->setPen(pen);
   const double left = std::floor(rect.left() / step) * step;
   const double top = std::floor(rect.top() / step) * step;
-  for (double x = left; x < rect.right(); x += step) painter->drawLine(QPointF(x, rect.top()), QPointF(x, rect.bottom()));
-  for (double y = top; y < rect.bottom(); y += step) painter->drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y));
+  for (double x = left; x < rect.right(); x += step)
+    painter->drawLine(QPointF(x, rect.top()), QPointF(x, rect.bottom()));
+  for (double y = top; y < rect.bottom(); y += step)
+    painter->drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y));
 }
 
 void GraphView::drawForeground(QPainter* painter, const QRectF&) {
@@ -521,7 +538,8 @@ void GraphView::drawForeground(QPainter* painter, const QRectF&) {
     painter->setPen(QPen(color, width, style));
     painter->drawLine(x, yy, x + 28, yy);
     painter->setPen(palette().color(QPalette::WindowText));
-    painter->drawText(QRect(x + 34, yy - line_height / 2, 80, line_height), Qt::AlignVCenter, label);
+    painter->drawText(QRect(x + 34, yy - line_height / 2, 80, line_height), Qt::AlignVCenter,
+                      label);
   };
   const QColor neutral(180, 180, 180);
   sample(1, 0, Qt::SolidLine, neutral, 1.6, tr("automatic"));

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFileDialog>
@@ -96,7 +97,14 @@ Inspector::Inspector(QWidget* parent) : QScrollArea(parent) {
   for (QFormLayout* form : forms) {
     for (int row = 0; row < form->rowCount(); ++row) {
       QLayoutItem* item = form->itemAt(row, QFormLayout::LabelRole);
-      if (item != nullptr && item->widget() != nullptr) item->widget()->setMinimumWidth(label_width);
+      if (item != nullptr && item->widget() != nullptr)
+        item->widget()->setMinimumWidth(label_width);
+    }
+  }
+  for (QWidget* field : content->findChildren<QWidget*>()) {
+    if (qobject_cast<QAbstractSpinBox*>(field) != nullptr ||
+        qobject_cast<QComboBox*>(field) != nullptr) {
+      field->installEventFilter(this);
     }
   }
   setWidget(content);
@@ -136,6 +144,17 @@ QGroupBox* Inspector::addGroup(ParameterGroup g, const QString& title, const QSt
 }
 
 bool Inspector::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::Wheel) {
+    // Scrolling the panel must not edit the field under the cursor: only a focused field takes
+    // the wheel, otherwise the panel scrolls.
+    auto* field = qobject_cast<QWidget*>(watched);
+    if (field != nullptr && !field->hasFocus() &&
+        (qobject_cast<QAbstractSpinBox*>(field) != nullptr ||
+         qobject_cast<QComboBox*>(field) != nullptr)) {
+      QCoreApplication::sendEvent(viewport(), event);
+      return true;
+    }
+  }
   if (event->type() == QEvent::Resize || event->type() == QEvent::Show) {
     if (auto* box = qobject_cast<QGroupBox*>(watched)) {
       if (auto* reset = box->findChild<QToolButton*>(QString(), Qt::FindDirectChildrenOnly)) {
@@ -184,13 +203,13 @@ void Inspector::buildSegmentation() {
                                          "a lead-in (and a tail) is left out"),
                                       tr("off")));
   form->addRow(tr("Free start"), free_start_);
-  min_period_s_ = MakeDoubleSpin("segmentation.min_period_s", 0.1, 60.0, 0.1, 2, tr(" s"),
-                                 WithDefault(tr("Shortest period the FFT search considers"),
-                                             tr("0.80 s")));
+  min_period_s_ =
+      MakeDoubleSpin("segmentation.min_period_s", 0.1, 60.0, 0.1, 2, tr(" s"),
+                     WithDefault(tr("Shortest period the FFT search considers"), tr("0.80 s")));
   form->addRow(tr("Min period"), min_period_s_);
-  max_period_s_ = MakeDoubleSpin("segmentation.max_period_s", 0.2, 120.0, 0.5, 2, tr(" s"),
-                                 WithDefault(tr("Longest period the FFT search considers"),
-                                             tr("12.00 s")));
+  max_period_s_ =
+      MakeDoubleSpin("segmentation.max_period_s", 0.2, 120.0, 0.5, 2, tr(" s"),
+                     WithDefault(tr("Longest period the FFT search considers"), tr("12.00 s")));
   form->addRow(tr("Max period"), max_period_s_);
   for (QSpinBox* spin : {periods_override_, tolerance_percent_}) {
     connect(spin, &QSpinBox::valueChanged, this, &Inspector::onEdited);
@@ -236,9 +255,9 @@ void Inspector::buildWalk() {
                                   "ties in seeded-random mode"),
                                QStringLiteral("1")));
   form->addRow(tr("Seed"), seed_);
-  start_pattern_ = MakeCombo("walk.start_pattern",
-                             WithDefault(tr("Pattern the dance starts with"),
-                                         tr("the pinned pattern, else from the seed")));
+  start_pattern_ =
+      MakeCombo("walk.start_pattern", WithDefault(tr("Pattern the dance starts with"),
+                                                  tr("the pinned pattern, else from the seed")));
   form->addRow(tr("Start pattern"), start_pattern_);
   start_pattern_->addItem(tr("Pinned, else from seed"), -1);
   tie_break_ = MakeCombo("walk.tie_break",
@@ -262,9 +281,9 @@ void Inspector::buildStitching() {
                                                   "translation (paper: 10% of the spectrum)"),
                                                tr("3.00 Hz")));
   form->addRow(tr("Root cutoff"), root_cutoff_hz_);
-  joint_cutoff_hz_ = MakeDoubleSpin("stitching.joint_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
-                                    WithDefault(tr("Cutoff for every other joint (paper: 20%)"),
-                                                tr("6.00 Hz")));
+  joint_cutoff_hz_ =
+      MakeDoubleSpin("stitching.joint_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
+                     WithDefault(tr("Cutoff for every other joint (paper: 20%)"), tr("6.00 Hz")));
   form->addRow(tr("Joint cutoff"), joint_cutoff_hz_);
   in_place_ = MakeCheck("stitching.in_place", tr("Dance in place"),
                         WithDefault(tr("Keep the horizontal root position fixed"), tr("off")));
@@ -275,8 +294,8 @@ void Inspector::buildStitching() {
 }
 
 void Inspector::buildOutput() {
-  QGroupBox* box = addGroup(ParameterGroup::kOutput, tr("Output"),
-                            tr("Length of the synthesised dance"));
+  QGroupBox* box =
+      addGroup(ParameterGroup::kOutput, tr("Output"), tr("Length of the synthesised dance"));
   QFormLayout* form = FormOf(box);
   const QString tip = WithDefault(tr("Length of the new dance; the walk stops once it is "
                                      "reached. Auto = as long as all takes together."),
@@ -313,9 +332,9 @@ void Inspector::buildBeatSync() {
   row->addWidget(music_path_, 1);
   row->addWidget(browse);
   form->addRow(tr("Music"), row);
-  bpm_override_ = MakeDoubleSpin("beat_sync.bpm_override", 0.0, 400.0, 0.5, 1, tr(" BPM"),
-                                 WithDefault(tr("Tempo to follow instead of the tracked one"),
-                                             tr("Detected")));
+  bpm_override_ =
+      MakeDoubleSpin("beat_sync.bpm_override", 0.0, 400.0, 0.5, 1, tr(" BPM"),
+                     WithDefault(tr("Tempo to follow instead of the tracked one"), tr("Detected")));
   bpm_override_->setSpecialValueText(tr("Detected"));
   form->addRow(tr("Tempo"), bpm_override_);
   beats_per_pattern_ = MakeCombo("beat_sync.beats_per_pattern",
@@ -323,16 +342,17 @@ void Inspector::buildBeatSync() {
                                                 "that stretches the motion least"),
                                              tr("Auto")));
   beats_per_pattern_->addItem(tr("Auto"), 0);
-  for (int beats : kBeatsPerPatternChoices) beats_per_pattern_->addItem(QString::number(beats), beats);
+  for (int beats : kBeatsPerPatternChoices)
+    beats_per_pattern_->addItem(QString::number(beats), beats);
   form->addRow(tr("Beats / pattern"), beats_per_pattern_);
   beat_locked_ = MakeCheck("beat_sync.beat_locked", tr("Follow tracked beats"),
                            WithDefault(tr("Lock each pattern to the tracked beats instead of a "
                                           "constant tempo"),
                                        tr("off")));
   form->addRow(tr("Beat-locked"), beat_locked_);
-  downbeat_beat_ = MakeSpin("beat_sync.downbeat_beat", 0, 9999, QString(),
-                            WithDefault(tr("Tracked beat where the first pattern starts"),
-                                        QStringLiteral("0")));
+  downbeat_beat_ =
+      MakeSpin("beat_sync.downbeat_beat", 0, 9999, QString(),
+               WithDefault(tr("Tracked beat where the first pattern starts"), QStringLiteral("0")));
   downbeat_beat_->setPrefix(tr("beat "));
   form->addRow(tr("Downbeat"), downbeat_beat_);
   connect(music_path_, &QLineEdit::editingFinished, this, &Inspector::onEdited);
@@ -346,9 +366,9 @@ void Inspector::buildBeatSync() {
 }
 
 void Inspector::browseMusic() {
-  const QString path = QFileDialog::getOpenFileName(
-      this, tr("Music for beat sync"), music_path_->text(),
-      tr("Audio (*.wav *.flac *.ogg *.mp3 *.aiff);;All files (*)"));
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Music for beat sync"), music_path_->text(),
+                                   tr("Audio (*.wav *.flac *.ogg *.mp3 *.aiff);;All files (*)"));
   if (path.isEmpty()) return;
   music_path_->setText(path);
   onEdited();
@@ -375,7 +395,8 @@ void Inspector::setPatternCount(int pattern_count) {
   writing_ = true;
   start_pattern_->clear();
   start_pattern_->addItem(tr("Pinned, else from seed"), -1);
-  for (int id = 0; id < pattern_count; ++id) start_pattern_->addItem(QStringLiteral("P%1").arg(id), id);
+  for (int id = 0; id < pattern_count; ++id)
+    start_pattern_->addItem(QStringLiteral("P%1").arg(id), id);
   writing_ = false;
   writeWidgets();
 }
@@ -389,7 +410,8 @@ void Inspector::writeWidgets() {
   const PipelineParameters& p = parameters_;
   periods_override_->setValue(p.segmentation.periods_override);
   period_override_s_->setValue(p.segmentation.period_override_s);
-  tolerance_percent_->setValue(static_cast<int>(std::lround(p.segmentation.period_tolerance_fraction * 100)));
+  tolerance_percent_->setValue(
+      static_cast<int>(std::lround(p.segmentation.period_tolerance_fraction * 100)));
   distance_->setCurrentIndex(distance_->findData(static_cast<int>(p.segmentation.distance)));
   free_start_->setChecked(p.segmentation.free_start);
   min_period_s_->setValue(p.segmentation.min_period_s);
@@ -418,7 +440,8 @@ void Inspector::writeWidgets() {
   beat_locked_->setChecked(p.beat_sync.beat_locked);
   downbeat_beat_->setValue(p.beat_sync.downbeat_beat);
   const bool beats = p.beat_sync.enabled();
-  for (QWidget* w : std::initializer_list<QWidget*>{bpm_override_, beats_per_pattern_, beat_locked_, downbeat_beat_}) {
+  for (QWidget* w : std::initializer_list<QWidget*>{bpm_override_, beats_per_pattern_, beat_locked_,
+                                                    downbeat_beat_}) {
     w->setEnabled(beats);
   }
   writing_ = false;

@@ -21,7 +21,7 @@ struct ChartMarker {
   QColor color;
   Qt::PenStyle style = Qt::SolidLine;
   double width = 1.0;
-  QString label;   // drawn at the top of the line (empty = none)
+  QString label;  // drawn at the top of the line (empty = none)
 };
 
 // A vertical band [begin_x, end_x) shaded lighter than the plot area (e.g. the FFT search band).

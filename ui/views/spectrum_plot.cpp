@@ -28,8 +28,9 @@ double AmplitudeAt(const SpectrumData& s, int k) {
 SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
   chart_ = new QChart();
   chart_view_ = new MarkedChartView(chart_, this);
-  chart_view_->setToolTip(tr("FFT amplitude of the take. Click a marked peak to segment the take "
-                             "into that many periods."));
+  chart_view_->setToolTip(
+      tr("FFT amplitude of the take. Click a marked peak to segment the take "
+         "into that many periods."));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(chart_view_);
@@ -58,11 +59,11 @@ void SpectrumPlot::rebuild() {
     return;
   }
   // Show the search band with some context, but not the (uninteresting) high frequencies.
-  const int max_marked = std::max({s.chosen_periods, s.search_end_cycles,
-                                   s.alternative_periods.empty()
-                                       ? 0
-                                       : *std::max_element(s.alternative_periods.begin(),
-                                                           s.alternative_periods.end())});
+  const int max_marked =
+      std::max({s.chosen_periods, s.search_end_cycles,
+                s.alternative_periods.empty() ? 0
+                                              : *std::max_element(s.alternative_periods.begin(),
+                                                                  s.alternative_periods.end())});
   const int last_bin = std::min(bins - 1, std::max(8, static_cast<int>(max_marked * 1.15) + 2));
 
   auto* curve = new QLineSeries();
@@ -108,7 +109,8 @@ void SpectrumPlot::rebuild() {
   auto* period_axis = new QCategoryAxis();
   period_axis->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
   period_axis->setRange(0.5, last_bin + 0.5);
-  constexpr double kPeriodsS[] = {60, 30, 20, 12, 8, 6, 5, 4, 3, 2.5, 2, 1.5, 1.2, 1, 0.8, 0.6, 0.5};
+  constexpr double kPeriodsS[] = {60,  30, 20,  12,  8, 6,   5,   4,  3,
+                                  2.5, 2,  1.5, 1.2, 1, 0.8, 0.6, 0.5};
   double last_x = -1e9;
   for (double period_s : kPeriodsS) {
     const double k = s.frame_count / (s.frame_rate_hz * period_s);
@@ -144,10 +146,10 @@ void SpectrumPlot::rebuild() {
 }
 
 std::optional<QPointF> SpectrumPlot::peakPosition(int periods) const {
-  const bool drawn = periods == spectrum_.chosen_periods ||
-                     std::find(spectrum_.alternative_periods.begin(),
-                               spectrum_.alternative_periods.end(),
-                               periods) != spectrum_.alternative_periods.end();
+  const bool drawn =
+      periods == spectrum_.chosen_periods ||
+      std::find(spectrum_.alternative_periods.begin(), spectrum_.alternative_periods.end(),
+                periods) != spectrum_.alternative_periods.end();
   if (!drawn || chart_->series().isEmpty()) return std::nullopt;
   return chart_view_->valueToViewport(QPointF(periods, AmplitudeAt(spectrum_, periods)));
 }

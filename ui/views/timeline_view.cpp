@@ -23,7 +23,8 @@ const QColor kPlayheadColor(255, 112, 67);
 const QColor kSeamColor(255, 204, 92);
 
 QString SecondsLabel(double seconds) {
-  if (std::abs(seconds - std::round(seconds)) < 1e-9) return QStringLiteral("%1 s").arg(seconds, 0, 'f', 0);
+  if (std::abs(seconds - std::round(seconds)) < 1e-9)
+    return QStringLiteral("%1 s").arg(seconds, 0, 'f', 0);
   return QStringLiteral("%1 s").arg(seconds, 0, 'f', seconds < 10 ? 1 : 0);
 }
 
@@ -33,9 +34,10 @@ TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
   setAttribute(Qt::WA_OpaquePaintEvent);
-  setToolTip(tr("Timeline: click the ruler to scrub, click a pattern to select it.\n"
-                "Wheel: zoom, Ctrl+Wheel: scroll, Alt+Wheel: step, Home: view all,\n"
-                "Up/Down: previous/next pattern boundary"));
+  setToolTip(
+      tr("Timeline: click the ruler to scrub, click a pattern to select it.\n"
+         "Wheel: zoom, Ctrl+Wheel: scroll, Alt+Wheel: step, Home: view all,\n"
+         "Up/Down: previous/next pattern boundary"));
 }
 
 void TimelineView::setData(TimelineData data) {
@@ -117,8 +119,8 @@ void TimelineView::clampView() {
   const double lane_px = std::max(width() - kHeaderWidthPx, 50.0);
   const int frames = std::max(totalFrames(), 1);
   const double min_ppf = 0.5 * lane_px / frames;
-  pixels_per_frame_ = std::clamp(pixels_per_frame_, std::min(min_ppf, kMaxPixelsPerFrame),
-                                 kMaxPixelsPerFrame);
+  pixels_per_frame_ =
+      std::clamp(pixels_per_frame_, std::min(min_ppf, kMaxPixelsPerFrame), kMaxPixelsPerFrame);
   const double visible_frames = lane_px / pixels_per_frame_;
   const double max_first = std::max(frames - 0.5 * visible_frames, 0.0);
   first_visible_frame_ = std::clamp(first_visible_frame_, -0.25 * visible_frames, max_first);
@@ -156,7 +158,8 @@ std::vector<TimelineView::ClipHit> TimelineView::clipRects() const {
       const TimelineClip& clip = clips[static_cast<size_t>(c)];
       const double x0 = frameToX(clip.begin_frame);
       const double x1 = frameToX(clip.end_frame);
-      hits.push_back({t, c, clip.pattern_id, QRectF(x0, lane.top() + 2, x1 - x0, lane.height() - 4)});
+      hits.push_back(
+          {t, c, clip.pattern_id, QRectF(x0, lane.top() + 2, x1 - x0, lane.height() - 4)});
     }
   }
   return hits;
@@ -314,10 +317,18 @@ void TimelineView::wheelEvent(QWheelEvent* event) {
 
 void TimelineView::keyPressEvent(QKeyEvent* event) {
   switch (event->key()) {
-    case Qt::Key_Home: viewAll(); break;
-    case Qt::Key_Up: goToPreviousBoundary(); break;
-    case Qt::Key_Down: goToNextBoundary(); break;
-    default: QWidget::keyPressEvent(event); return;
+    case Qt::Key_Home:
+      viewAll();
+      break;
+    case Qt::Key_Up:
+      goToPreviousBoundary();
+      break;
+    case Qt::Key_Down:
+      goToNextBoundary();
+      break;
+    default:
+      QWidget::keyPressEvent(event);
+      return;
   }
   event->accept();
 }
@@ -363,14 +374,14 @@ void TimelineView::paintEvent(QPaintEvent*) {
     small.setPointSizeF(small.pointSizeF() * 0.85);
     painter.setFont(small);
     painter.setPen(pal.color(QPalette::PlaceholderText));
-    const QString detail =
-        track.synthesised ? tr("%1 seams").arg(track.seam_frames.size())
-                          : tr("%1 patterns").arg(track.clips.size());
+    const QString detail = track.synthesised ? tr("%1 seams").arg(track.seam_frames.size())
+                                             : tr("%1 patterns").arg(track.clips.size());
     painter.drawText(label.adjusted(0, 0, 0, -4), Qt::AlignLeft | Qt::AlignBottom, detail);
   }
   painter.setFont(font());
   painter.setPen(pal.color(QPalette::PlaceholderText));
-  painter.drawText(QRectF(8, 0, kHeaderWidthPx - 12, kRulerHeightPx), Qt::AlignLeft | Qt::AlignVCenter,
+  painter.drawText(QRectF(8, 0, kHeaderWidthPx - 12, kRulerHeightPx),
+                   Qt::AlignLeft | Qt::AlignVCenter,
                    tr("%1 fps").arg(data_.frame_rate_hz, 0, 'g', 4));
 
   // Playhead over everything.
@@ -389,11 +400,12 @@ void TimelineView::paintEvent(QPaintEvent*) {
     QFont small = font();
     small.setPointSizeF(small.pointSizeF() * 0.85);
     painter.setFont(small);
-    const QString label = tr("%1  %2 s").arg(playhead_frame_).arg(
-        playhead_frame_ / data_.frame_rate_hz, 0, 'f', 2);
+    const QString label =
+        tr("%1  %2 s").arg(playhead_frame_).arg(playhead_frame_ / data_.frame_rate_hz, 0, 'f', 2);
     const QRectF label_rect(x + 8, kRulerHeightPx - 17, 120, 14);
-    painter.fillRect(label_rect.adjusted(-2, 0, -120 + painter.fontMetrics().horizontalAdvance(label) + 4, 0),
-                     pal.color(QPalette::Window));
+    painter.fillRect(
+        label_rect.adjusted(-2, 0, -120 + painter.fontMetrics().horizontalAdvance(label) + 4, 0),
+        pal.color(QPalette::Window));
     painter.setPen(kPlayheadColor);
     painter.drawText(label_rect, Qt::AlignLeft | Qt::AlignVCenter, label);
   }
@@ -408,7 +420,8 @@ void TimelineView::paintRuler(QPainter& painter) const {
   const QRectF ruler(kHeaderWidthPx, 0, width() - kHeaderWidthPx, kRulerHeightPx);
   painter.fillRect(ruler, pal.color(QPalette::Window).lighter(112));
   painter.setPen(pal.color(QPalette::Mid));
-  painter.drawLine(QPointF(ruler.left(), ruler.bottom() - 0.5), QPointF(ruler.right(), ruler.bottom() - 0.5));
+  painter.drawLine(QPointF(ruler.left(), ruler.bottom() - 0.5),
+                   QPointF(ruler.right(), ruler.bottom() - 0.5));
 
   const double fps = data_.frame_rate_hz;
   constexpr double kStepsS[] = {0.1, 0.2, 0.5, 1, 2, 5, 10, 15, 30, 60, 120, 300, 600, 1800};
@@ -420,7 +433,8 @@ void TimelineView::paintRuler(QPainter& painter) const {
     }
   }
   const double minor_s = step_s / 5.0;
-  const double first_s = std::max(0.0, std::floor(xToFrame(kHeaderWidthPx) / fps / minor_s) * minor_s);
+  const double first_s =
+      std::max(0.0, std::floor(xToFrame(kHeaderWidthPx) / fps / minor_s) * minor_s);
   const double last_s = xToFrame(width()) / fps;
   QFont small = font();
   small.setPointSizeF(small.pointSizeF() * 0.85);
@@ -439,7 +453,8 @@ void TimelineView::paintRuler(QPainter& painter) const {
       painter.setPen(pal.color(QPalette::WindowText));
       painter.drawText(QPointF(x + 4, 13), SecondsLabel(t_s));
       painter.setPen(pal.color(QPalette::PlaceholderText));
-      painter.drawText(QPointF(x + 4, 25), QString::number(static_cast<long long>(std::llround(t_s * fps))));
+      painter.drawText(QPointF(x + 4, 25),
+                       QString::number(static_cast<long long>(std::llround(t_s * fps))));
     }
   }
   painter.restore();
@@ -453,7 +468,8 @@ void TimelineView::paintTrack(QPainter& painter, int t) const {
   painter.setClipRect(lane.adjusted(0, -2, 0, 2));
   painter.fillRect(lane, pal.color(QPalette::AlternateBase));
   // The take's extent, including frames no pattern covers (lead-in, tail).
-  const int frames = std::max(track.frame_count, track.clips.empty() ? 0 : track.clips.back().end_frame);
+  const int frames =
+      std::max(track.frame_count, track.clips.empty() ? 0 : track.clips.back().end_frame);
   const QRectF extent(frameToX(0), lane.top() + 2, frames * pixels_per_frame_, lane.height() - 4);
   painter.fillRect(extent, pal.color(QPalette::Window).lighter(125));
   for (const TimelineClip& clip : track.clips) {
@@ -478,7 +494,8 @@ void TimelineView::paintTrack(QPainter& painter, int t) const {
   painter.restore();
 }
 
-void TimelineView::paintClip(QPainter& painter, const TimelineClip& clip, const QRectF& rect) const {
+void TimelineView::paintClip(QPainter& painter, const TimelineClip& clip,
+                             const QRectF& rect) const {
   const bool selected = clip.pattern_id == selected_pattern_;
   QColor fill = PatternColor(clip.pattern_id);
   if (selected_pattern_ >= 0 && !selected) fill = fill.darker(135);
@@ -487,8 +504,8 @@ void TimelineView::paintClip(QPainter& painter, const TimelineClip& clip, const 
   painter.setBrush(fill);
   painter.drawRoundedRect(body, 3, 3);
 
-  const bool pinned =
-      std::find(pinned_patterns_.begin(), pinned_patterns_.end(), clip.pattern_id) != pinned_patterns_.end();
+  const bool pinned = std::find(pinned_patterns_.begin(), pinned_patterns_.end(),
+                                clip.pattern_id) != pinned_patterns_.end();
   double text_right = body.right() - 4;
   if (pinned && body.width() > 14) {
     // A drawing-pin glyph in the top-right corner.
@@ -501,7 +518,8 @@ void TimelineView::paintClip(QPainter& painter, const TimelineClip& clip, const 
     text_right -= 14;
   }
   if (body.width() < 18) return;
-  const QRectF text_rect(body.left() + 5, body.top() + 1, text_right - body.left() - 5, body.height() - 2);
+  const QRectF text_rect(body.left() + 5, body.top() + 1, text_right - body.left() - 5,
+                         body.height() - 2);
   QFont bold = font();
   bold.setBold(true);
   painter.setFont(bold);
@@ -514,7 +532,8 @@ void TimelineView::paintClip(QPainter& painter, const TimelineClip& clip, const 
   painter.setPen(QColor(235, 235, 235, 220));
   const int frames = clip.length_frames();
   QString length = tr("%1 f · %2 s").arg(frames).arg(frames / data_.frame_rate_hz, 0, 'f', 2);
-  if (painter.fontMetrics().horizontalAdvance(length) > text_rect.width()) length = QString::number(frames);
+  if (painter.fontMetrics().horizontalAdvance(length) > text_rect.width())
+    length = QString::number(frames);
   if (painter.fontMetrics().horizontalAdvance(length) <= text_rect.width()) {
     painter.drawText(text_rect, Qt::AlignLeft | Qt::AlignBottom, length);
   }

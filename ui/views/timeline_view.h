@@ -23,13 +23,13 @@ class TimelineView : public QWidget {
  public:
   struct ClipHit {
     int track = 0;
-    int clip = 0;        // index in the track's clips
+    int clip = 0;  // index in the track's clips
     int pattern_id = 0;
-    QRectF rect;         // widget coordinates
+    QRectF rect;  // widget coordinates
   };
   struct BoundaryHit {
     int track = 0;
-    int boundary = 0;    // 0 = start of clip 0, i = end of clip i-1
+    int boundary = 0;  // 0 = start of clip 0, i = end of clip i-1
     int frame = 0;
   };
 
