@@ -54,11 +54,22 @@ Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
     const MusicSettings& music, const std::vector<std::vector<int>>& boundaries, double frame_rate_hz,
     std::optional<double> length_s, const TaskContext& task) {
   if (Status s = music.Validate(); !s) return s.error();
-  tempo::TempoSettings tempo_settings;
-  if (music.bpm) tempo_settings.manual_bpm = *music.bpm;
-  tempo_settings.tempo_factor = music.tempo_factor;
-  Result<tempo::TempoAnalysis> analysis = tempo::AnalyzeTempoFile(music.path, tempo_settings, task);
-  if (!analysis) return analysis.error();
+  tempo::TempoAnalysis tempo_only;
+  Result<tempo::TempoAnalysis> analysis = tempo_only;
+  if (music.path.empty()) {
+    // A constant tempo without audio: the grid starts at time 0 and lasts as long as asked.
+    if (!length_s) return MakeError("a tempo without music needs an output length");
+    tempo_only.bpm = *music.bpm * music.tempo_factor;
+    tempo_only.confidence = 1.0;
+    tempo_only.duration_s = *length_s;
+    analysis = tempo_only;
+  } else {
+    tempo::TempoSettings tempo_settings;
+    if (music.bpm) tempo_settings.manual_bpm = *music.bpm;
+    tempo_settings.tempo_factor = music.tempo_factor;
+    analysis = tempo::AnalyzeTempoFile(music.path, tempo_settings, task);
+    if (!analysis) return analysis.error();
+  }
   double total_frames = 0.0;
   int patterns = 0;
   for (const std::vector<int>& b : boundaries) {
@@ -86,6 +97,12 @@ Result<ProjectRun> RunProject(const Project& project, const TaskContext& task) {
   Result<std::vector<Clip>> takes = LoadProjectTakes(project, task.Sub(0.0, 0.1));
   if (!takes) return takes.error();
   run.takes = std::move(takes).value();
+  for (size_t t = 1; t < run.takes.size(); ++t) {
+    if (Status s = CompareSkeletons(run.takes[0].skeleton, run.takes[t].skeleton); !s) {
+      return MakeError(project.takes[t].path + " has another skeleton than " + project.takes[0].path + ": " +
+                       s.error().message);
+    }
+  }
 
   const double per_take = 0.5 / static_cast<double>(run.takes.size());
   for (size_t t = 0; t < run.takes.size(); ++t) {
@@ -110,7 +127,7 @@ Result<ProjectRun> RunProject(const Project& project, const TaskContext& task) {
     if (!synced) return synced.error();
     settings = std::move(synced).value();
   } else if (settings.output_frames == 0) {
-    settings.output_frames = run.takes.front().frame_count();
+    for (const Clip& take : run.takes) settings.output_frames += take.frame_count();
   }
   Result<Dance> dance = SynthesizeDance(run.takes, run.boundaries, settings, task.Sub(0.7, 1.0));
   if (!dance) return dance.error();

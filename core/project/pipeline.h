@@ -47,7 +47,7 @@ Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
 
 // Every stage. Progress: loading 0-10%, segmentation 10-60%, music 60-70%, synthesis 70-100%.
 // `synthesis.output_frames` = 0 means: as long as the music when there is music, else as long as
-// the first take.
+// all takes together. Takes must share one skeleton (the error names the first difference).
 Result<ProjectRun> RunProject(const Project& project, const TaskContext& task = {});
 
 }  // namespace choros

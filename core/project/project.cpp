@@ -216,7 +216,7 @@ std::pair<int, int> LineColumn(std::string_view text, std::size_t offset) {
 }  // namespace
 
 Status MusicSettings::Validate() const {
-  if (path.empty()) return MakeError("music: no audio file given");
+  if (path.empty() && !bpm) return MakeError("music: give an audio file or a tempo (BPM)");
   if (bpm && (!std::isfinite(*bpm) || *bpm < 20.0 || *bpm > 400.0))
     return MakeError("music: tempo must be between 20 and 400 BPM");
   if (tempo_factor != 0.5 && tempo_factor != 1.0 && tempo_factor != 2.0)

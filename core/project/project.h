@@ -36,7 +36,7 @@ struct ProjectTake {
 };
 
 struct MusicSettings {
-  std::string path;                      // audio file; absolute in memory
+  std::string path;                      // audio file, absolute in memory; "" = a tempo only (bpm)
   std::optional<double> bpm;             // manual tempo; else tracked from the audio
   double tempo_factor = 1.0;             // x2 / /2 corrections: 0.5, 1 or 2
   std::optional<int> beats_per_pattern;  // else chosen automatically (least stretch)
