@@ -26,6 +26,7 @@ struct SegmentationProblem::Data {
   bool free_start = false;
   bool periods_overridden = false;
   double q_rule_tolerance = 0.05;
+  double q_rule_extra_pair_factor = 1.5;
   int thread_count = 1;
   Spectrum spectrum;
   std::vector<int> candidates;
@@ -225,6 +226,9 @@ Status SegmentationSettings::Validate() const {
   if (!std::isfinite(q_rule_tolerance) || q_rule_tolerance < 0.0) {
     return MakeError("the period-count rule tolerance must be finite and >= 0");
   }
+  if (!std::isfinite(q_rule_extra_pair_factor) || q_rule_extra_pair_factor < 0.0) {
+    return MakeError("the period-count rule extra pair factor must be finite and >= 0");
+  }
   if (thread_count < 1) return MakeError("the thread count must be at least 1");
   if (decimation < 0) return MakeError("the decimation factor must be >= 0 (0 = automatic)");
   return Status::Ok();
@@ -256,6 +260,7 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
   data->frame_rate_hz = analysis_rate_hz;
   data->free_start = settings.free_start;
   data->q_rule_tolerance = settings.q_rule_tolerance;
+  data->q_rule_extra_pair_factor = settings.q_rule_extra_pair_factor;
   data->thread_count = settings.thread_count;
   const bool overridden = settings.periods.has_value() || settings.period_s.has_value();
   data->periods_overridden = overridden;
@@ -375,12 +380,40 @@ Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_f
     }
     return MakeError("infeasible bounds: " + BoundsText(q, d.min_length, d.max_length, n));
   }
-  // p-1/p/p+1 rule: the largest q whose mean pair energy is within the tolerance of the smallest.
+  // p-1/p/p+1 rule (see SegmentationSettings::q_rule_tolerance): start from the smallest q; a larger
+  // q replaces the current choice only when its mean pair energy is within the tolerance of the
+  // smallest AND the pairs it adds cost no more than the current choice's median pair energy
+  // (times q_rule_extra_pair_factor). The mean alone barely moves when one bad extra pair (a lead-in cut into a
+  // period of its own) is spread over many periods.
   const double smallest =
       *std::min_element(out.candidate_mean_energies.begin(), out.candidate_mean_energies.end());
+  const auto pair_terms = [&](const SearchResult& r) {
+    std::vector<double> terms;
+    for (size_t k = 1; k + 1 < r.boundaries.size(); ++k) {
+      terms.push_back(d.table.Distance(r.boundaries[k - 1], r.boundaries[k], r.boundaries[k + 1]));
+    }
+    return terms;
+  };
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const auto near_best = [&](size_t c) {
+    return out.candidate_mean_energies[c] <= smallest * (1.0 + d.q_rule_tolerance) + 1e-12;
+  };
   size_t chosen = 0;
   for (size_t c = 0; c < results.size(); ++c) {
-    if (out.candidate_mean_energies[c] <= smallest * (1.0 + d.q_rule_tolerance) + 1e-12) chosen = c;
+    if (near_best(c)) {
+      chosen = c;
+      break;
+    }
+  }
+  for (size_t c = chosen + 1; c < results.size(); ++c) {
+    if (!near_best(c)) continue;
+    const double added = results[c].energy - results[chosen].energy;
+    const int extra = static_cast<int>(results[c].boundaries.size() - results[chosen].boundaries.size());
+    const double typical = median(pair_terms(results[chosen]));
+    if (added <= extra * typical * d.q_rule_extra_pair_factor + 1e-12) chosen = c;
   }
   const SearchResult& best = results[chosen];
   out.boundaries = best.boundaries;

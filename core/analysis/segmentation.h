@@ -31,7 +31,14 @@ struct SegmentationSettings {
   SegmentDistance distance = SegmentDistance::kResample;
   bool free_start = false;         // b_0 in [0, L_max), b_p in (n - L_max, n]
   std::vector<int> pinned_frames;  // hard constraints: each must be some b_k (any order)
-  double q_rule_tolerance = 0.05;  // p-1/p/p+1 rule: keep the largest q within 5% of the best
+  // p-1/p/p+1 rule [ours]: candidates q whose mean pair energy E_q / (q - 1) is within this
+  // tolerance of the smallest are eligible; starting from the smallest eligible q, a larger eligible
+  // q is kept only when the energy it adds, E_q' - E_q, is at most (q' - q) times the median pair
+  // energy of the current choice times q_rule_extra_pair_factor: an extra period must cost about
+  // what a typical pair costs (a lead-in cut off as a period of its own costs ~2x; figure variants
+  // and jitter ~1.2x on the synthetic dances). Both finite and >= 0.
+  double q_rule_tolerance = 0.05;
+  double q_rule_extra_pair_factor = 1.5;
   int thread_count = 2;            // distance table workers (>= 1)
   // Frames averaged into one analysis frame (>= 0; 0 = auto: floor(fps / 30), so 120 fps takes are
   // analysed at 30 fps). Boundaries are reported in the clip's frames (multiples of the factor,

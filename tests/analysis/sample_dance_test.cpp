@@ -44,9 +44,8 @@ TEST(SampleDanceSegmentation, FindsTruePeriodsAndBoundaries) {
     }
     std::printf("sample seed %d: p %d (true %d), %d of %zu boundaries within 2 frames\n",
                 static_cast<int>(c.dance.seed), s->periods, c.dance.periods, good, truth.size());
-    // KNOWN LIMITATION: with a 1 s standing lead-in (free start) the p-1/p/p+1 rule keeps p+1
-    // (its mean pair energy is within 5% of p's), so that case is printed, not asserted.
-    if (c.free_start) continue;
+    // The 1 s standing lead-in cases (free start) once kept p + 1: the q rule now requires the
+    // extra period to cost no more than a typical pair.
     EXPECT_EQ(s->periods, c.dance.periods) << "seed " << c.dance.seed;
     EXPECT_GE(good, 0.95 * truth.size()) << "seed " << c.dance.seed;
   }

@@ -355,3 +355,14 @@ TEST(Segmentation, SeveralTakesAreSegmentedOnTheirOwn) {
 
 }  // namespace
 }  // namespace choros
+
+namespace choros {
+namespace {
+TEST(SegmentationSettings, RejectsBadExtraPairFactor) {
+  SegmentationSettings settings;
+  settings.q_rule_extra_pair_factor = -1.0;
+  EXPECT_EQ(settings.Validate().error().message,
+            "the period-count rule extra pair factor must be finite and >= 0");
+}
+}  // namespace
+}  // namespace choros
