@@ -7,7 +7,8 @@
 //    assembly + stitching of a 3-minute dance stays under 50 ms (ratio to the 50 ms budget).
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <algorithm>
+#include <ctime>
 #include <fstream>
 #include <string>
 
@@ -18,9 +19,11 @@
 namespace choros {
 namespace {
 
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
+// Process CPU seconds: the shared build machine is loaded, and every stage here is single-threaded,
+// so CPU time compares stages more fairly than wall time.
+using Clock = std::clock_t;
+Clock Now() { return std::clock(); }
+double Seconds(Clock since) { return static_cast<double>(std::clock() - since) / CLOCKS_PER_SEC; }
 
 // Linux: resets the peak RSS counter, then reads it (kB) from /proc/self/status.
 void ResetPeakMemory() { std::ofstream("/proc/self/clear_refs") << "5"; }
@@ -58,23 +61,24 @@ void RunAgainstBvh(benchmark::State& state, int frames) {
   for (auto _ : state) {
     const double rss_before_kb = ReadKb("VmRSS:");
     ResetPeakMemory();
-    auto start = std::chrono::steady_clock::now();
+    Clock start = Now();
     Result<Dance> dance = SynthesizeFromPatterns(patterns, Frames(frames), {});
     synth_s = Seconds(start);
     if (!dance.ok()) {
       state.SkipWithError(dance.error().message.c_str());
       return;
     }
-    const double output_kb = static_cast<double>(dance->clip.values.size()) * sizeof(double) / 1024.0;
+    const double output_kb =
+        static_cast<double>(dance->clip.values.size()) * sizeof(double) / 1024.0;
     peak_ratio = (ReadKb("VmHWM:") - rss_before_kb) / output_kb;
-    start = std::chrono::steady_clock::now();
+    start = Now();
     Result<std::string> text = FormatBvh(dance->clip);
     bvh_s = Seconds(start);
     benchmark::DoNotOptimize(text);
   }
   state.counters["synth_s"] = synth_s;
   state.counters["bvh_write_s"] = bvh_s;
-  state.counters["synth_over_bvh"] = synth_s / bvh_s;  // target <= 2 (1M frames)
+  state.counters["synth_over_bvh"] = synth_s / bvh_s;   // target <= 2 (1M frames)
   state.counters["peak_mem_over_output"] = peak_ratio;  // target < 3 (includes the Dance result)
 }
 
@@ -94,7 +98,7 @@ void BM_InteractiveEdit3Minutes(benchmark::State& state) {
   for (auto _ : state) {
     settings.edits.excluded_patterns = {excluded};
     excluded = (excluded + 1) % patterns.size();
-    const auto start = std::chrono::steady_clock::now();
+    const Clock start = Now();
     Result<Dance> dance = SynthesizeFromPatterns(patterns, settings, {});
     worst_s = std::max(worst_s, Seconds(start));
     benchmark::DoNotOptimize(dance);

@@ -112,7 +112,8 @@ nlohmann::json DanceReport(const Dance& dance) {
   nlohmann::json report;
   nlohmann::json& patterns = report["patterns"] = nlohmann::json::array();
   for (const Pattern& p : dance.patterns.patterns) {
-    patterns.push_back({{"id", p.id}, {"take", p.take}, {"begin", p.frames.begin}, {"end", p.frames.end}});
+    patterns.push_back(
+        {{"id", p.id}, {"take", p.take}, {"begin", p.frames.begin}, {"end", p.frames.end}});
   }
   nlohmann::json& graph = report["graph"];
   graph["nodes"] = dance.graph.node_count;
@@ -121,7 +122,8 @@ nlohmann::json DanceReport(const Dance& dance) {
     const char* origin = e.origin == EdgeOrigin::kUser      ? "user"
                          : e.origin == EdgeOrigin::kRelaxed ? "relaxed"
                                                             : "automatic";
-    graph["edges"].push_back({{"from", e.from}, {"to", e.to}, {"cost", e.cost}, {"origin", origin}});
+    graph["edges"].push_back(
+        {{"from", e.from}, {"to", e.to}, {"cost", e.cost}, {"origin", origin}});
   }
   graph["strongly_connected"] = dance.graph.strongly_connected;
   graph["relaxed_edges"] = nlohmann::json::array();
@@ -169,9 +171,9 @@ int RunSynth(const SynthOptions& options) {
                                      options.inputs[0] + ": " + s.error().message));
       }
     }
-    Result<Segmentation> segments = SegmentClip(
-        takes[i], segmentation,
-        task.Sub(0.1 + 0.4 * i / takes.size(), 0.1 + 0.4 * (i + 1) / takes.size()));
+    Result<Segmentation> segments =
+        SegmentClip(takes[i], segmentation,
+                    task.Sub(0.1 + 0.4 * i / takes.size(), 0.1 + 0.4 * (i + 1) / takes.size()));
     if (!segments.ok()) {
       return ReportError(MakeError(options.inputs[i] + ": " + segments.error().message));
     }
@@ -182,8 +184,10 @@ int RunSynth(const SynthOptions& options) {
   if (options.frames) {
     settings.output_frames = *options.frames;
   } else if (options.seconds) {
-    settings.output_frames = static_cast<int>(std::lround(*options.seconds * takes[0].frame_rate_hz));
-    if (settings.output_frames < 1) return ReportError(MakeError("--seconds gives no frame at this frame rate"));
+    settings.output_frames =
+        static_cast<int>(std::lround(*options.seconds * takes[0].frame_rate_hz));
+    if (settings.output_frames < 1)
+      return ReportError(MakeError("--seconds gives no frame at this frame rate"));
   } else {
     settings.output_frames = static_cast<int>(total_frames);
   }
@@ -221,43 +225,62 @@ int RunSynth(const SynthOptions& options) {
   }
   progress.Finish();
   const DanceMetrics& m = dance->metrics;
-  std::printf("wrote %s (%d frames, %.3f s) from %d patterns in %zu takes\n", options.output.c_str(),
-              dance->clip.frame_count(), dance->clip.duration_s(), dance->patterns.size(),
-              takes.size());
+  std::printf("wrote %s (%d frames, %.3f s) from %d patterns in %zu takes\n",
+              options.output.c_str(), dance->clip.frame_count(), dance->clip.duration_s(),
+              dance->patterns.size(), takes.size());
   std::printf("graph: %zu edges%s, %zu relaxed\n", dance->graph.edges.size(),
               dance->graph.strongly_connected ? ", strongly connected" : ", NOT strongly connected",
               dance->graph.relaxed_edges.size());
-  std::printf("walk: %zu patterns, coverage %.3f, novelty %.3f, seam smoothness %.3f, filter RMS %.3f deg\n",
-              dance->walk.patterns.size(), m.coverage, m.novelty, m.seam_smoothness, m.filter_rms_deg);
+  std::printf(
+      "walk: %zu patterns, coverage %.3f, novelty %.3f, seam smoothness %.3f, filter RMS %.3f "
+      "deg\n",
+      dance->walk.patterns.size(), m.coverage, m.novelty, m.seam_smoothness, m.filter_rms_deg);
   return kExitOk;
 }
 
 std::function<int()> SetupSynth(CLI::App& app) {
   auto o = std::make_shared<SynthOptions>();
-  app.add_option("inputs", o->inputs, "Motion takes of one periodic dance (same skeleton)")->required();
-  app.add_option("-o,--output", o->output, "Dance to write; its extension picks the format")->required();
-  auto* frames = app.add_option("--frames", o->frames, "Exact output length in frames (default: the "
-                                "inputs' total length)")->check(CLI::PositiveNumber);
+  app.add_option("inputs", o->inputs, "Motion takes of one periodic dance (same skeleton)")
+      ->required();
+  app.add_option("-o,--output", o->output, "Dance to write; its extension picks the format")
+      ->required();
+  auto* frames = app.add_option("--frames", o->frames,
+                                "Exact output length in frames (default: the "
+                                "inputs' total length)")
+                     ->check(CLI::PositiveNumber);
   app.add_option("--seconds", o->seconds, "Output length in seconds")
-      ->check(CLI::PositiveNumber)->excludes(frames);
-  app.add_option("--seed", o->seed, "Seed of the start pattern and random tie-breaks")->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->excludes(frames);
+  app.add_option("--seed", o->seed, "Seed of the start pattern and random tie-breaks")
+      ->capture_default_str();
   app.add_option("--start", o->start, "Pattern id the dance starts with (see --report)");
   app.add_option("--end", o->end, "Pattern id the dance ends with");
   app.add_option("--degree", o->degree, "Maximum in/out degree D of the motion graph")
-      ->check(CLI::Range(1, 1000))->capture_default_str();
-  app.add_option("--min-out-degree", o->min_out_degree, "Every pattern gets at least this many successors")
-      ->check(CLI::Range(1, 1000))->capture_default_str();
-  app.add_flag("--heading-invariant", o->heading_invariant, "Ignore the root yaw when comparing poses");
-  app.add_option("--cutoff-root", o->cutoff_root_hz, "Low-pass cutoff of the root rotation and translation (Hz)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--min-out-degree", o->min_out_degree,
+                 "Every pattern gets at least this many successors")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_flag("--heading-invariant", o->heading_invariant,
+               "Ignore the root yaw when comparing poses");
+  app.add_option("--cutoff-root", o->cutoff_root_hz,
+                 "Low-pass cutoff of the root rotation and translation (Hz)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--cutoff-joints", o->cutoff_joints_hz, "Low-pass cutoff of the other joints (Hz)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--no-filter", o->no_filter, "Skip the stitching low-pass (for comparisons)");
   app.add_flag("--in-place", o->in_place, "Keep the root's horizontal position fixed");
-  app.add_flag("--random-ties", o->random_ties, "Break walk ties with the seed instead of the cheapest edge");
-  app.add_option("--up-axis", o->up_axis, "Vertical axis: 0 X, 1 Y, 2 Z")->check(CLI::Range(0, 2))->capture_default_str();
+  app.add_flag("--random-ties", o->random_ties,
+               "Break walk ties with the seed instead of the cheapest edge");
+  app.add_option("--up-axis", o->up_axis, "Vertical axis: 0 X, 1 Y, 2 Z")
+      ->check(CLI::Range(0, 2))
+      ->capture_default_str();
   app.add_option("--exclude", o->exclude, "Pattern ids to leave out of the dance");
-  app.add_option("--music", o->music, "Dance to this music: seams on its beats (wav, flac, ogg, mp3)");
+  app.add_option("--music", o->music,
+                 "Dance to this music: seams on its beats (wav, flac, ogg, mp3)");
   app.add_option("--bpm", o->bpm, "Tempo to dance to (BPM): with --music it replaces the estimate")
       ->check(CLI::PositiveNumber);
   app.add_option("--beats-per-pattern", o->beats_per_pattern,
@@ -268,16 +291,21 @@ std::function<int()> SetupSynth(CLI::App& app) {
   app.add_option("--downbeat", o->downbeat_s, "Time of a pattern start in the music (seconds)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--report", o->report, "Write patterns, graph, walk, seams and metrics as JSON");
-  app.add_option("--periods", o->periods, "Segmentation: number of periods p per take")->check(CLI::Range(2, 100000));
-  app.add_option("--period", o->period_s, "Segmentation: period length in seconds")->check(CLI::PositiveNumber);
-  app.add_option("--tolerance", o->tolerance, "Segmentation: allowed relative deviation of a period")
-      ->check(CLI::Range(0.01, 0.99))->capture_default_str();
+  app.add_option("--periods", o->periods, "Segmentation: number of periods p per take")
+      ->check(CLI::Range(2, 100000));
+  app.add_option("--period", o->period_s, "Segmentation: period length in seconds")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--tolerance", o->tolerance,
+                 "Segmentation: allowed relative deviation of a period")
+      ->check(CLI::Range(0.01, 0.99))
+      ->capture_default_str();
   app.add_flag("--free-start", o->free_start, "Segmentation: trim a lead-in and a tail");
   return [o] { return RunSynth(*o); };
 }
 
 const bool kRegistered = RegisterCommand(
-    {"synth", "Synthesize a new seamless dance of any length from takes of a periodic dance", SetupSynth});
+    {"synth", "Synthesize a new seamless dance of any length from takes of a periodic dance",
+     SetupSynth});
 
 }  // namespace
 }  // namespace choros::cli

@@ -92,8 +92,7 @@ Eigen::VectorXd PoseFeature(const Clip& clip, int frame, bool heading_invariant,
   ComputeWorldPose(clip.skeleton, clip.values.row(frame), pose);
   Eigen::Matrix3Xd relative = pose.positions.colwise() - pose.positions.col(0);
   if (heading_invariant) {
-    const Eigen::Matrix3d unturn =
-        AxisRotation(up_axis, -RootHeadingDegrees(clip, frame, up_axis));
+    const Eigen::Matrix3d unturn = AxisRotation(up_axis, -RootHeadingDegrees(clip, frame, up_axis));
     relative = unturn * relative;
   }
   return Eigen::Map<const Eigen::VectorXd>(relative.data(), relative.size());
@@ -206,7 +205,8 @@ Result<MotionGraph> BuildMotionGraphFromCosts(const Eigen::MatrixXd& costs,
   std::vector<bool> taken(pairs.size(), false);
   for (size_t i = 0; i < pairs.size(); ++i) {
     const EdgeRef& e = pairs[i];
-    if (base.out_degree[e.from] >= settings.max_degree || base.in_degree[e.to] >= settings.max_degree) {
+    if (base.out_degree[e.from] >= settings.max_degree ||
+        base.in_degree[e.to] >= settings.max_degree) {
       continue;
     }
     base.Add(e.from, e.to);
@@ -247,9 +247,8 @@ Result<MotionGraph> BuildMotionGraphFromCosts(const Eigen::MatrixXd& costs,
   }
   for (size_t i = 0; i < keep; ++i) {
     final_graph.Add(accepted[i].from, accepted[i].to);
-    graph.edges.push_back(
-        {accepted[i].from, accepted[i].to, costs(accepted[i].from, accepted[i].to),
-         EdgeOrigin::kAutomatic});
+    graph.edges.push_back({accepted[i].from, accepted[i].to,
+                           costs(accepted[i].from, accepted[i].to), EdgeOrigin::kAutomatic});
   }
   // Capped-out fallback: ignore the cap, add only edges joining different components (cheapest
   // first), then the cheapest missing out-edges of nodes still below k_min.
@@ -273,7 +272,8 @@ Result<MotionGraph> BuildMotionGraphFromCosts(const Eigen::MatrixXd& costs,
     }
   }
   graph.out.assign(n, {});
-  for (size_t e = 0; e < graph.edges.size(); ++e) graph.out[graph.edges[e].from].push_back(static_cast<int>(e));
+  for (size_t e = 0; e < graph.edges.size(); ++e)
+    graph.out[graph.edges[e].from].push_back(static_cast<int>(e));
   for (std::vector<int>& list : graph.out) {
     std::sort(list.begin(), list.end(), [&](int a, int b) {
       return std::make_tuple(graph.edges[a].cost, graph.edges[a].to) <

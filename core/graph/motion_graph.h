@@ -19,10 +19,10 @@
 namespace choros {
 
 struct GraphSettings {
-  int max_degree = 10;            // D: cap on in- and out-degree during the first pass (>= 1)
-  int min_out_degree = 1;         // k_min: keep inserting until every node has this out-degree
-  bool heading_invariant = false; // also remove the root yaw before comparing poses
-  int up_axis = 1;                // vertical axis of the skeleton: 0 X, 1 Y (BVH default), 2 Z
+  int max_degree = 10;             // D: cap on in- and out-degree during the first pass (>= 1)
+  int min_out_degree = 1;          // k_min: keep inserting until every node has this out-degree
+  bool heading_invariant = false;  // also remove the root yaw before comparing poses
+  int up_axis = 1;                 // vertical axis of the skeleton: 0 X, 1 Y (BVH default), 2 Z
   [[nodiscard]] Status Validate() const;
 };
 

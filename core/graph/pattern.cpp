@@ -21,7 +21,8 @@ Result<PatternSet> BuildPatternSet(std::vector<Clip> takes,
   for (size_t t = 0; t < takes.size(); ++t) {
     const std::string take_name =
         "take " + std::to_string(t) + (takes[t].name.empty() ? "" : " ('" + takes[t].name + "')");
-    if (Status s = takes[t].Validate(); !s.ok()) return MakeError(take_name + ": " + s.error().message);
+    if (Status s = takes[t].Validate(); !s.ok())
+      return MakeError(take_name + ": " + s.error().message);
     if (t > 0) {
       if (Status s = CompareSkeletons(takes[0].skeleton, takes[t].skeleton); !s.ok()) {
         return MakeError(take_name + " has another skeleton than take 0: " + s.error().message);
@@ -44,8 +45,8 @@ Result<PatternSet> BuildPatternSet(std::vector<Clip> takes,
                          std::to_string(b[k - 1]) + " then " + std::to_string(b[k]) + ")");
       }
       if (k > 0) {
-        set.patterns.push_back({static_cast<int>(set.patterns.size()), static_cast<int>(t),
-                                {b[k - 1], b[k]}});
+        set.patterns.push_back(
+            {static_cast<int>(set.patterns.size()), static_cast<int>(t), {b[k - 1], b[k]}});
       }
     }
   }

@@ -14,14 +14,14 @@
 namespace choros {
 
 struct Pattern {
-  int id = 0;          // index into PatternSet::patterns (and node of the motion graph)
-  int take = 0;        // index into PatternSet::takes
-  FrameRange frames;   // half-open, in the take's frames
+  int id = 0;         // index into PatternSet::patterns (and node of the motion graph)
+  int take = 0;       // index into PatternSet::takes
+  FrameRange frames;  // half-open, in the take's frames
   friend bool operator==(const Pattern&, const Pattern&) = default;
 };
 
 struct PatternSet {
-  std::vector<Clip> takes;         // owned copies; all share takes[0].skeleton and frame rate
+  std::vector<Clip> takes;  // owned copies; all share takes[0].skeleton and frame rate
   std::vector<Pattern> patterns;
 
   [[nodiscard]] int size() const { return static_cast<int>(patterns.size()); }

@@ -15,8 +15,8 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 
 // How the rotation channels of one joint are made continuous with the previous output frame.
 struct JointRotations {
-  std::vector<int> columns;  // rotation channel columns in channel order
-  bool euler_triple = false; // three distinct axes: the flipped Euler triple is an alternative
+  std::vector<int> columns;   // rotation channel columns in channel order
+  bool euler_triple = false;  // three distinct axes: the flipped Euler triple is an alternative
   EulerAxes axes{0, 1, 2};
 };
 
@@ -243,8 +243,8 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
     double turn_deg = 0.0;
     if (cursor > 0) {
       const bool extrapolate = cursor > 1;
-      origin = extrapolate ? Eigen::Vector3d(2.0 * last_position - previous_position)
-                           : last_position;
+      origin =
+          extrapolate ? Eigen::Vector3d(2.0 * last_position - previous_position) : last_position;
       const double heading_step =
           extrapolate ? NearestAlias(last_heading - previous_heading, 0.0) : 0.0;
       turn_deg = NearestAlias(last_heading + heading_step - source_heading, 0.0);
@@ -266,10 +266,10 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
       double heading = 0.0;
       if (root_triple) {
         const Eigen::Matrix3d rotation = turn * JointLocalRotation(root, block.row(f));
-        const Eigen::Vector3d near =
-            cursor + f > 0 ? root_euler
-                           : Eigen::Vector3d(frame[layout[0].columns[0]], frame[layout[0].columns[1]],
-                                             frame[layout[0].columns[2]]);
+        const Eigen::Vector3d near = cursor + f > 0 ? root_euler
+                                                    : Eigen::Vector3d(frame[layout[0].columns[0]],
+                                                                      frame[layout[0].columns[1]],
+                                                                      frame[layout[0].columns[2]]);
         root_euler = (cursor + f == 0) ? near : MatrixToEuler(layout[0].axes, rotation, near);
         for (int i = 0; i < 3; ++i) frame[layout[0].columns[i]] = root_euler[i];
         heading = Heading(rotation, up);

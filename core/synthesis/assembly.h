@@ -27,7 +27,7 @@ struct AssemblySettings {
   // than this fraction of the sources' median frame-to-frame pose speed (root-relative joint
   // positions). 0 = always seam_blend_s.
   double blend_speed_ratio = 0.25;
-  int up_axis = 1;        // 0 X, 1 Y (BVH default), 2 Z
+  int up_axis = 1;  // 0 X, 1 Y (BVH default), 2 Z
   [[nodiscard]] Status Validate() const;
 };
 

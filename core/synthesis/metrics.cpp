@@ -33,10 +33,11 @@ std::vector<double> PoseSpeeds(const Clip& clip) {
 
 double Quantile(std::vector<double> values, double q) {
   if (values.empty()) return 0.0;
-  const size_t rank = std::min(values.size() - 1,
-                               static_cast<size_t>(std::ceil(q * static_cast<double>(values.size()))) -
-                                   (q > 0.0 ? 1 : 0));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank), values.end());
+  const size_t rank = std::min(
+      values.size() - 1,
+      static_cast<size_t>(std::ceil(q * static_cast<double>(values.size()))) - (q > 0.0 ? 1 : 0));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank),
+                   values.end());
   return values[rank];
 }
 
@@ -53,7 +54,8 @@ DanceMetrics ComputeMetrics(const PatternSet& patterns, const std::vector<bool>&
   metrics.coverage = active > 0 ? static_cast<double>(used.size()) / active : 0.0;
   if (walk.size() > 1) {
     int novel = 0;
-    for (size_t i = 1; i < walk.size(); ++i) novel += patterns.IsRecordedSuccessor(walk[i - 1], walk[i]) ? 0 : 1;
+    for (size_t i = 1; i < walk.size(); ++i)
+      novel += patterns.IsRecordedSuccessor(walk[i - 1], walk[i]) ? 0 : 1;
     metrics.novelty = static_cast<double>(novel) / static_cast<double>(walk.size() - 1);
   }
   std::vector<double> source_speeds;

@@ -16,7 +16,8 @@ struct DanceMetrics {
   // percentile of the same frame-to-frame displacement over the source takes (<= 1: as smooth as
   // the source).
   double seam_smoothness = 0.0;
-  double filter_rms_deg = 0.0;  // RMS change the filter made to non-seam frames (rotations, degrees)
+  double filter_rms_deg =
+      0.0;  // RMS change the filter made to non-seam frames (rotations, degrees)
 };
 
 // Frame-to-frame displacement of the stacked root-relative joint positions, per frame transition

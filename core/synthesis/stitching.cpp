@@ -126,7 +126,8 @@ Result<StitchReport> StitchClip(Clip& clip, const std::vector<int>& seams,
         cutoff = IsPosition(channel) ? settings.root_translation_cutoff_hz
                                      : settings.root_orientation_cutoff_hz;
       }
-      Eigen::Ref<Eigen::VectorXd> series = clip.values.col(joint.first_channel + static_cast<int>(i));
+      Eigen::Ref<Eigen::VectorXd> series =
+          clip.values.col(joint.first_channel + static_cast<int>(i));
       if (rotation) {
         UnwrapDegrees(series);
         before = series;

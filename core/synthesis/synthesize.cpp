@@ -52,15 +52,15 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
   dance.clip = std::move(assembled->clip);
   dance.seams = std::move(assembled->seams);
   // Frames within half a period of the lowest cutoff of a seam count as "seam" frames.
-  const double lowest_hz = std::min({settings.stitch.root_orientation_cutoff_hz,
-                                     settings.stitch.root_translation_cutoff_hz,
-                                     settings.stitch.joint_cutoff_hz});
+  const double lowest_hz =
+      std::min({settings.stitch.root_orientation_cutoff_hz,
+                settings.stitch.root_translation_cutoff_hz, settings.stitch.joint_cutoff_hz});
   const int margin = static_cast<int>(std::ceil(dance.clip.frame_rate_hz / (2.0 * lowest_hz)));
   Result<StitchReport> stitched =
       StitchClip(dance.clip, dance.seams, settings.stitch, task.Sub(0.4, 0.95), margin);
   if (!stitched.ok()) return stitched.error();
-  dance.metrics = ComputeMetrics(patterns, graph->excluded, walk->patterns, dance.clip,
-                                 dance.seams, stitched->filter_rms_deg);
+  dance.metrics = ComputeMetrics(patterns, graph->excluded, walk->patterns, dance.clip, dance.seams,
+                                 stitched->filter_rms_deg);
   dance.graph = std::move(graph).value();
   dance.walk = std::move(walk).value();
   dance.patterns = std::move(patterns);

@@ -28,11 +28,11 @@ struct SynthesisSettings {
 };
 
 struct Dance {
-  Clip clip;                 // the synthesised motion, output_frames frames
+  Clip clip;  // the synthesised motion, output_frames frames
   PatternSet patterns;
   MotionGraph graph;
   Walk walk;
-  std::vector<int> seams;    // first output frame of every walk entry after the first
+  std::vector<int> seams;  // first output frame of every walk entry after the first
   DanceMetrics metrics;
 };
 

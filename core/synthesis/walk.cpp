@@ -19,7 +19,6 @@ struct PathTree {
   std::vector<int> hops;
   std::vector<double> cost;
   std::vector<int> next;
-  int cycle_next = -1;  // first step of the cheapest cycle target -> ... -> target
 };
 
 PathTree BuildPathTree(const MotionGraph& graph, int target) {
@@ -59,22 +58,6 @@ PathTree BuildPathTree(const MotionGraph& graph, int target) {
     }
     layer = std::move(next_layer);
   }
-  auto cycle_key = [&](int e) {
-    const int w = graph.edges[e].to;
-    return std::make_tuple(w == target ? 0 : tree.hops[w], graph.edges[e].cost + tree.cost[w], w);
-  };
-  for (int e : graph.out[target]) {
-    if (tree.hops[graph.edges[e].to] == kUnreachable) continue;
-    if (tree.cycle_next < 0) {
-      tree.cycle_next = graph.edges[e].to;
-      continue;
-    }
-    for (int f : graph.out[target]) {
-      if (graph.edges[f].to == tree.cycle_next && cycle_key(e) < cycle_key(f)) {
-        tree.cycle_next = graph.edges[e].to;
-      }
-    }
-  }
   return tree;
 }
 
@@ -100,7 +83,8 @@ Status CheckPattern(const MotionGraph& graph, int pattern, const std::string& wh
     return MakeError(what + " " + std::to_string(pattern) + " does not exist (" +
                      Range(graph.node_count) + ")");
   }
-  if (graph.excluded[pattern]) return MakeError(what + " " + std::to_string(pattern) + " is excluded");
+  if (graph.excluded[pattern])
+    return MakeError(what + " " + std::to_string(pattern) + " is excluded");
   return Status::Ok();
 }
 
@@ -170,7 +154,7 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
   }
   auto length_of = [&](size_t entry, int pattern) {
     return entry < entry_frames.size() && entry_frames[entry] > 0 ? entry_frames[entry]
-                                                                   : patterns.FramesOf(pattern);
+                                                                  : patterns.FramesOf(pattern);
   };
 
   std::vector<PathTree> pin_trees;
@@ -181,9 +165,10 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
     pin_trees.push_back(BuildPathTree(graph, pins[i].pattern));
     pin_reach.push_back(ExactReach(graph, pins[i].pattern, pins[i].position - from_position));
     if (!pin_reach.back().back()[from_pattern]) {
-      return MakeError("pattern " + std::to_string(pins[i].pattern) + " cannot be at walk position " +
-                       std::to_string(pins[i].position) + " after pattern " +
-                       std::to_string(from_pattern) + " at position " + std::to_string(from_position));
+      return MakeError("pattern " + std::to_string(pins[i].pattern) +
+                       " cannot be at walk position " + std::to_string(pins[i].position) +
+                       " after pattern " + std::to_string(from_pattern) + " at position " +
+                       std::to_string(from_position));
     }
   }
   // End pin: can[R][v] = a walk whose entry v starts with R frames left can end with the last
@@ -272,12 +257,14 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
     if (pinned && static_cast<int>(entry) == pins[next_pin].position) ++next_pin;
   }
   if (next_pin < pins.size()) {
-    return MakeError("the output ends before walk position " + std::to_string(pins[next_pin].position) +
-                     " (pinned to pattern " + std::to_string(pins[next_pin].pattern) + ")");
+    return MakeError("the output ends before walk position " +
+                     std::to_string(pins[next_pin].position) + " (pinned to pattern " +
+                     std::to_string(pins[next_pin].pattern) + ")");
   }
   if (end_pinned && walk.patterns.back() != *settings.end_pattern) {
-    return MakeError("the last pattern " + std::to_string(*settings.end_pattern) + " cannot end a dance of " +
-                     std::to_string(output_frames) + " frames here; try another length or start");
+    return MakeError("the last pattern " + std::to_string(*settings.end_pattern) +
+                     " cannot end a dance of " + std::to_string(output_frames) +
+                     " frames here; try another length or start");
   }
   task.Report(1.0);
   return walk;

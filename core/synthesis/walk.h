@@ -48,9 +48,9 @@ struct Walk {
 
 // Walks until the entries cover at least `output_frames` frames. Entry i lasts
 // `entry_frames[i]` frames when i < entry_frames.size() and entry_frames[i] > 0 (beat sync),
-// else its pattern's own length. Errors: output_frames < 1, a start / pin / end pattern that does not
-// exist or is excluded, a pinned last pattern that cannot start within the output, a graph that is
-// not strongly connected and dead-ends.
+// else its pattern's own length. Errors: output_frames < 1, a start / pin / end pattern that does
+// not exist or is excluded, a pinned last pattern that cannot start within the output, a graph that
+// is not strongly connected and dead-ends.
 Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
                        const WalkSettings& settings, int output_frames,
                        const std::vector<int>& entry_frames, const TaskContext& task);

@@ -48,14 +48,16 @@ TEST(CliSynth, WritesExactLengthAndReport) {
   EXPECT_TRUE(report["graph"]["strongly_connected"].get<bool>());
   EXPECT_TRUE(report["graph"]["relaxed_edges"].is_array());
   ASSERT_FALSE(report["graph"]["edges"].empty());
-  for (const char* key : {"from", "to", "cost"}) EXPECT_TRUE(report["graph"]["edges"][0].contains(key));
+  for (const char* key : {"from", "to", "cost"})
+    EXPECT_TRUE(report["graph"]["edges"][0].contains(key));
   const std::vector<int> walk = report["walk"];
   const std::vector<int> seams = report["seams"];
   ASSERT_EQ(seams.size() + 1, walk.size());
   // Seams are the first frames of every pattern after the first, in natural pattern lengths.
   int frame = 0;
   for (size_t i = 0; i + 1 < walk.size(); ++i) {
-    frame += report["patterns"][walk[i]]["end"].get<int>() - report["patterns"][walk[i]]["begin"].get<int>();
+    frame += report["patterns"][walk[i]]["end"].get<int>() -
+             report["patterns"][walk[i]]["begin"].get<int>();
     EXPECT_EQ(seams[i], frame);
   }
   for (const char* key : {"coverage", "novelty", "seam_smoothness", "filter_rms_deg"}) {
@@ -66,8 +68,8 @@ TEST(CliSynth, WritesExactLengthAndReport) {
 
 TEST(CliSynth, StartPatternMustExist) {
   const std::string input = WriteSample("start");
-  const testing::CliRun run = RunChorosCli(
-      {"synth", input, "-o", input + ".out.bvh", "--periods", "8", "--start", "99"});
+  const testing::CliRun run =
+      RunChorosCli({"synth", input, "-o", input + ".out.bvh", "--periods", "8", "--start", "99"});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.err, "error: start pattern 99 does not exist (patterns are 0-7)\n");
 }

@@ -43,7 +43,8 @@ TEST(StronglyConnectedComponents, FindsCyclesAndSingletons) {
   EXPECT_NE(c[0], c[2]);
   EXPECT_NE(c[4], c[0]);
   EXPECT_NE(c[4], c[2]);
-  const std::vector<int> without = StronglyConnectedComponents(adjacency, {true, true, false, true, false});
+  const std::vector<int> without =
+      StronglyConnectedComponents(adjacency, {true, true, false, true, false});
   EXPECT_EQ(without[2], -1);
   EXPECT_EQ(ComponentCount(without), 2);
 }
@@ -150,18 +151,21 @@ TEST(MotionGraph, UserEditsOverrideTheAutomaticGraph) {
 }
 
 TEST(MotionGraph, RejectsInvalidInputWithClearErrors) {
-  auto error = [](const Eigen::MatrixXd& costs, const GraphSettings& settings, const GraphEdits& edits) {
+  auto error = [](const Eigen::MatrixXd& costs, const GraphSettings& settings,
+                  const GraphEdits& edits) {
     Result<MotionGraph> g = BuildMotionGraphFromCosts(costs, settings, edits, {});
     return g.ok() ? std::string("ok") : g.error().message;
   };
   const Eigen::MatrixXd four = RandomCosts(4, 1);
-  EXPECT_EQ(error(RandomCosts(1, 1), {}, {}), "need at least 2 patterns to build a motion graph, got 1");
+  EXPECT_EQ(error(RandomCosts(1, 1), {}, {}),
+            "need at least 2 patterns to build a motion graph, got 1");
   GraphEdits all;
   all.excluded_patterns = {0, 1, 2, 3};
   EXPECT_EQ(error(four, {}, all), "all 4 patterns are excluded; include at least 2");
   GraphEdits three;
   three.excluded_patterns = {0, 1, 2};
-  EXPECT_EQ(error(four, {}, three), "only 1 pattern is not excluded; a motion graph needs at least 2");
+  EXPECT_EQ(error(four, {}, three),
+            "only 1 pattern is not excluded; a motion graph needs at least 2");
   GraphEdits unknown;
   unknown.excluded_patterns = {9};
   EXPECT_EQ(error(four, {}, unknown), "excluded pattern 9 does not exist (patterns are 0-3)");
@@ -171,7 +175,8 @@ TEST(MotionGraph, RejectsInvalidInputWithClearErrors) {
             "added edge 1->7 names pattern 7, which does not exist (patterns are 0-3)");
   GraphSettings settings;
   settings.min_out_degree = 11;
-  EXPECT_EQ(error(four, settings, {}), "the minimum out-degree (11) cannot exceed the maximum degree (10)");
+  EXPECT_EQ(error(four, settings, {}),
+            "the minimum out-degree (11) cannot exceed the maximum degree (10)");
   settings = {};
   settings.max_degree = 0;
   EXPECT_EQ(error(four, settings, {}), "the maximum degree D must be at least 1");

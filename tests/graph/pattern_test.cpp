@@ -10,10 +10,15 @@ namespace {
 // Root (6 channels, Y up) -> arm -> End Site; `frames` frames of a slow arm swing.
 Clip ArmClip(int frames, double arm_length = 1.0) {
   Clip clip;
-  Joint root{"root", -1, {0, 0, 0},
+  Joint root{"root",
+             -1,
+             {0, 0, 0},
              {Channel::kXposition, Channel::kYposition, Channel::kZposition, Channel::kZrotation,
-              Channel::kYrotation, Channel::kXrotation}, 0, false};
-  Joint arm{"arm", 0, {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation}, 0, false};
+              Channel::kYrotation, Channel::kXrotation},
+             0,
+             false};
+  Joint arm{"arm", 0,    {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation},
+            0,     false};
   Joint tip{"arm_end", 1, {arm_length, 0, 0}, {}, 0, true};
   clip.skeleton.joints = {root, arm, tip};
   clip.skeleton.AssignChannelColumns();
@@ -52,8 +57,10 @@ TEST(PatternSet, RejectsBadBoundaries) {
             "take 0 ('arm'): boundaries must be strictly increasing (10 then 10)");
   EXPECT_EQ(BuildPatternSet({ArmClip(20)}, {{0}}).error().message,
             "take 0 ('arm') needs at least 2 boundaries (one pattern)");
-  EXPECT_EQ(BuildPatternSet({ArmClip(20)}, {}).error().message, "got boundaries for 0 takes but 1 takes");
-  EXPECT_EQ(BuildPatternSet({}, {}).error().message, "no takes given; need at least one motion clip");
+  EXPECT_EQ(BuildPatternSet({ArmClip(20)}, {}).error().message,
+            "got boundaries for 0 takes but 1 takes");
+  EXPECT_EQ(BuildPatternSet({}, {}).error().message,
+            "no takes given; need at least one motion clip");
 }
 
 TEST(TransitionCosts, DistanceOfRootRelativeLastAndFirstPoses) {

@@ -66,7 +66,8 @@ TEST(AssembleDance, CutsTheLastPatternToTheExactLength) {
 TEST(AssembleDance, InPlaceKeepsTheHorizontalRootFixed) {
   AssemblySettings settings;
   settings.in_place = true;
-  Result<AssembledDance> dance = AssembleDance(WalkingPatterns(), {0, 1, 0, 1}, 40, {}, settings, {});
+  Result<AssembledDance> dance =
+      AssembleDance(WalkingPatterns(), {0, 1, 0, 1}, 40, {}, settings, {});
   ASSERT_TRUE(dance.ok());
   EXPECT_LT(dance->clip.values.col(0).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT(dance->clip.values.col(2).cwiseAbs().maxCoeff(), 1e-12);

@@ -48,8 +48,9 @@ TEST(LowPassSeries, SmoothsAStep) {
   for (int i = 0; i < 240; ++i) step[i] = i < 120 ? 0.0 : 10.0;
   LowPassSeries(step, 30.0, 3.0, false);
   double largest_jump = 0.0;
-  for (int i = 1; i < 240; ++i) largest_jump = std::max(largest_jump, std::abs(step[i] - step[i - 1]));
-  EXPECT_LT(largest_jump, 3.5);  // was 10 in one frame
+  for (int i = 1; i < 240; ++i)
+    largest_jump = std::max(largest_jump, std::abs(step[i] - step[i - 1]));
+  EXPECT_LT(largest_jump, 3.5);                   // was 10 in one frame
   EXPECT_NEAR(step[119] + step[120], 10.0, 0.5);  // symmetric around the middle
   EXPECT_NEAR(step[60], 0.0, 0.5);
   EXPECT_NEAR(step[180], 10.0, 0.5);
@@ -58,9 +59,9 @@ TEST(LowPassSeries, SmoothsAStep) {
 TEST(StitchClip, SteadyRotationThrough180DegreesGivesNoPop) {
   Clip clip = testing::TinyClip(200);
   for (int f = 0; f < 200; ++f) {
-    const double angle = 100.0 + 1.5 * f;                    // 100 .. 398.5 degrees, steady
-    clip.values(f, 6) = NearestAlias(angle, 0.0);            // wrapped into (-180, 180]
-    clip.values(f, 3) = NearestAlias(-3.0 * f, 0.0);         // root yaw spinning the other way
+    const double angle = 100.0 + 1.5 * f;             // 100 .. 398.5 degrees, steady
+    clip.values(f, 6) = NearestAlias(angle, 0.0);     // wrapped into (-180, 180]
+    clip.values(f, 3) = NearestAlias(-3.0 * f, 0.0);  // root yaw spinning the other way
   }
   Result<StitchReport> report = StitchClip(clip, {}, {}, {});
   ASSERT_TRUE(report.ok());
@@ -73,7 +74,8 @@ TEST(StitchClip, SteadyRotationThrough180DegreesGivesNoPop) {
 
 TEST(StitchClip, ReportsRmsChangeAwayFromSeams) {
   Clip clip = testing::TinyClip(300);
-  for (int f = 0; f < 300; ++f) clip.values(f, 6) = 2.0 * std::cos(2.0 * M_PI * 10.0 * (f + 0.5) / 30.0);
+  for (int f = 0; f < 300; ++f)
+    clip.values(f, 6) = 2.0 * std::cos(2.0 * M_PI * 10.0 * (f + 0.5) / 30.0);
   Result<StitchReport> report = StitchClip(clip, {150}, {}, {}, 5);
   ASSERT_TRUE(report.ok());
   // A 10 Hz wave of amplitude 2 is removed: RMS 2 / sqrt(2) on its channel, 0 on the other 5.

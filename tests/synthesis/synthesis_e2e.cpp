@@ -30,7 +30,8 @@ Eigen::Matrix3Xd RootRelativePositions(const Skeleton& skeleton, const Eigen::Ro
       const int axis = static_cast<int>(joint.channels[c]) % 3;
       if (IsPosition(joint.channels[c])) translation[axis] = v;
       if (IsRotation(joint.channels[c])) {
-        local = local * Eigen::AngleAxisd(v * M_PI / 180.0, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
+        local = local *
+                Eigen::AngleAxisd(v * M_PI / 180.0, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
       }
     }
     if (joint.parent < 0) {
@@ -44,7 +45,9 @@ Eigen::Matrix3Xd RootRelativePositions(const Skeleton& skeleton, const Eigen::Ro
     }
   }
   Eigen::Vector3d root = Eigen::Vector3d::Zero();
-  if (n > 0) root = world.empty() ? root : Eigen::Vector3d(positions(0, 0), positions(1, 0), positions(2, 0));
+  if (n > 0)
+    root =
+        world.empty() ? root : Eigen::Vector3d(positions(0, 0), positions(1, 0), positions(2, 0));
   positions.colwise() -= root;
   return positions;
 }
@@ -195,7 +198,8 @@ TEST(SynthesisEndToEnd, RefusesTakesWithAnotherSkeleton) {
   ASSERT_TRUE(salsa.ok());
   SynthesisSettings settings;
   settings.output_frames = 100;
-  Result<Dance> dance = SynthesizeDance({sample->clip, *salsa}, {{0, 48, 96}, {0, 100, 200}}, settings, {});
+  Result<Dance> dance =
+      SynthesizeDance({sample->clip, *salsa}, {{0, 48, 96}, {0, 100, 200}}, settings, {});
   ASSERT_FALSE(dance.ok());
   EXPECT_EQ(dance.error().message.rfind("take 1 ('", 0), 0u) << dance.error().message;
   EXPECT_NE(dance.error().message.find("has another skeleton than take 0: joint count differs"),
@@ -214,7 +218,8 @@ TEST(SynthesisPipeline, ClearErrors) {
   std::vector<int> b = sample->period_starts;
   b.push_back(sample->dance_end_frame);
   settings.edits.excluded_patterns.resize(b.size() - 1);
-  for (size_t i = 0; i + 1 < b.size(); ++i) settings.edits.excluded_patterns[i] = static_cast<int>(i);
+  for (size_t i = 0; i + 1 < b.size(); ++i)
+    settings.edits.excluded_patterns[i] = static_cast<int>(i);
   EXPECT_EQ(SynthesizeDance({clip}, {b}, settings, {}).error().message,
             "all 16 patterns are excluded; include at least 2");
   settings.edits = {};

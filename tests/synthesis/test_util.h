@@ -13,10 +13,15 @@ namespace choros::testing {
 // Root (Xpos Ypos Zpos Yrot Xrot Zrot, Y up) -> arm (Zrot Xrot Yrot) -> End Site, all zero.
 inline Clip TinyClip(int frames, double frame_rate_hz = 30.0) {
   Clip clip;
-  Joint root{"root", -1, {0, 0, 0},
+  Joint root{"root",
+             -1,
+             {0, 0, 0},
              {Channel::kXposition, Channel::kYposition, Channel::kZposition, Channel::kYrotation,
-              Channel::kXrotation, Channel::kZrotation}, 0, false};
-  Joint arm{"arm", 0, {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation}, 0, false};
+              Channel::kXrotation, Channel::kZrotation},
+             0,
+             false};
+  Joint arm{"arm", 0,    {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation},
+            0,     false};
   Joint tip{"arm_end", 1, {1, 0, 0}, {}, 0, true};
   clip.skeleton.joints = {root, arm, tip};
   clip.skeleton.AssignChannelColumns();
@@ -40,7 +45,8 @@ inline MotionGraph MakeGraph(int n, const std::vector<GraphEdge>& edges) {
   }
   for (auto& list : g.out) {
     std::sort(list.begin(), list.end(), [&](int a, int b) {
-      return std::make_pair(edges[a].cost, edges[a].to) < std::make_pair(edges[b].cost, edges[b].to);
+      return std::make_pair(edges[a].cost, edges[a].to) <
+             std::make_pair(edges[b].cost, edges[b].to);
     });
   }
   g.strongly_connected = true;

@@ -35,7 +35,8 @@ TEST(SnakeScore, MatchesThePaperFormula) {
 
 TEST(SnakeWalk, FollowsHandComputedScores) {
   // deg: 0 -> 2, 1 -> 2, 2 -> 1.
-  const MotionGraph g = MakeGraph(3, {{0, 1, 1.0}, {0, 2, 2.0}, {1, 0, 1.0}, {1, 2, 0.5}, {2, 0, 1.0}});
+  const MotionGraph g =
+      MakeGraph(3, {{0, 1, 1.0}, {0, 2, 2.0}, {1, 0, 1.0}, {1, 2, 0.5}, {2, 0, 1.0}});
   const PatternSet patterns = EqualPatterns(3, 10);
   WalkSettings settings;
   settings.start_pattern = 0;
@@ -54,7 +55,8 @@ TEST(SnakeWalk, CoversCompleteGraphInPMinusOneSteps) {
   std::vector<GraphEdge> edges;
   std::mt19937 rng(5);
   for (int u = 0; u < n; ++u) {
-    for (int v = 0; v < n; ++v) edges.push_back({u, v, std::uniform_real_distribution<double>(0, 1)(rng)});
+    for (int v = 0; v < n; ++v)
+      edges.push_back({u, v, std::uniform_real_distribution<double>(0, 1)(rng)});
   }
   const MotionGraph g = MakeGraph(n, edges);
   const PatternSet patterns = EqualPatterns(n, 4);
@@ -64,7 +66,8 @@ TEST(SnakeWalk, CoversCompleteGraphInPMinusOneSteps) {
     Result<Walk> walk = SnakeWalk(g, patterns, settings, n * 4, {}, {});
     ASSERT_TRUE(walk.ok());
     ASSERT_EQ(walk->patterns.size(), static_cast<size_t>(n));
-    EXPECT_EQ(std::set<int>(walk->patterns.begin(), walk->patterns.end()).size(), static_cast<size_t>(n));
+    EXPECT_EQ(std::set<int>(walk->patterns.begin(), walk->patterns.end()).size(),
+              static_cast<size_t>(n));
   }
 }
 
@@ -72,7 +75,8 @@ TEST(SnakeWalk, NeverStuckOnStronglyConnectedGraphs) {
   for (unsigned seed = 1; seed <= 10; ++seed) {
     GraphSettings graph_settings;
     graph_settings.max_degree = 2 + static_cast<int>(seed % 4);
-    Result<MotionGraph> g = BuildMotionGraphFromCosts(RandomCosts(20, seed), graph_settings, {}, {});
+    Result<MotionGraph> g =
+        BuildMotionGraphFromCosts(RandomCosts(20, seed), graph_settings, {}, {});
     ASSERT_TRUE(g.ok());
     const PatternSet patterns = EqualPatterns(20, 3);
     WalkSettings settings;
@@ -117,7 +121,8 @@ TEST(SnakeWalk, ReachesPinsAtTheirPositions) {
   for (unsigned seed = 1; seed <= 10; ++seed) {
     GraphSettings graph_settings;
     graph_settings.max_degree = 3;
-    Result<MotionGraph> g = BuildMotionGraphFromCosts(RandomCosts(15, seed), graph_settings, {}, {});
+    Result<MotionGraph> g =
+        BuildMotionGraphFromCosts(RandomCosts(15, seed), graph_settings, {}, {});
     ASSERT_TRUE(g.ok());
     const PatternSet patterns = EqualPatterns(15, 10);
     WalkSettings settings;
@@ -146,12 +151,14 @@ TEST(SnakeWalk, RejectsUnknownOrExcludedPatterns) {
             "start pattern 7 does not exist (patterns are 0-2)");
   g.excluded[1] = true;
   settings.start_pattern = 1;
-  EXPECT_EQ(SnakeWalk(g, patterns, settings, 50, {}, {}).error().message, "start pattern 1 is excluded");
+  EXPECT_EQ(SnakeWalk(g, patterns, settings, 50, {}, {}).error().message,
+            "start pattern 1 is excluded");
   settings.start_pattern.reset();
   settings.end_pattern = -1;
   EXPECT_EQ(SnakeWalk(g, patterns, settings, 50, {}, {}).error().message,
             "last pattern -1 does not exist (patterns are 0-2)");
-  EXPECT_EQ(SnakeWalk(g, patterns, {}, 0, {}, {}).error().message, "the output must have at least 1 frame");
+  EXPECT_EQ(SnakeWalk(g, patterns, {}, 0, {}, {}).error().message,
+            "the output must have at least 1 frame");
 }
 
 TEST(SnakeWalk, RejectsUnreachablePins) {
