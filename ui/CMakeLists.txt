@@ -18,3 +18,7 @@ foreach(module io sample analysis graph synthesis tempo project)
     target_compile_definitions(choros_ui PUBLIC CHOROS_HAVE_${module_upper}=1)
   endif()
 endforeach()
+# Greek translation: translations/choros_el.ts (lupdate over ui/ and app/, filled in by hand) is
+# compiled by lrelease and embedded as :/i18n/choros_el.qm (ui/controllers/language.h loads it).
+qt_add_translations(choros_ui TS_FILES ${PROJECT_SOURCE_DIR}/translations/choros_el.ts
+                    RESOURCE_PREFIX /i18n LRELEASE_OPTIONS -silent)

@@ -20,6 +20,7 @@
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/playback_controller.h"
 #include "ui/controllers/view_controller.h"
+#include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
 #include "ui/views/transport_bar.h"
 #include "ui/views/transport_icons.h"
@@ -50,6 +51,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   CreateToolBar();
   CreateDocks();
   CreateStatusBar();
+  new WorkflowSetup(this, options_.error_dialogs);  // projects, export, undoable edits, history
   connect(document_, &Document::takesChanged, this, &MainWindow::UpdateTitle);
   connect(document_, &Document::displayedClipChanged, this, &MainWindow::UpdateTitle);
   UpdateTitle();

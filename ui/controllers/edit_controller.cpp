@@ -22,32 +22,32 @@ EditController::EditController(Document* document, Inspector* inspector, QObject
                      tr("Join the two patterns on both sides of the boundary nearest the playhead"),
                      &EditController::Merge);
   merge_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::ShiftModifier | Qt::Key_K));
-  move_boundary_ = AddAction(
-      tr("Move Nearest &Boundary to Playhead"),
-      tr("Pin the nearest boundary at the playhead and re-optimise the others"),
-      &EditController::MoveBoundary);
-  move_only_boundary_ = AddAction(
-      tr("Move &Only Nearest Boundary to Playhead"),
-      tr("Move just this boundary (Alt-drag): the take's boundaries become manual"),
-      &EditController::MoveOnlyBoundary);
-  reset_take_ = AddAction(tr("&Reset Take to Automatic"),
-                          tr("Drop the take's pins and manual boundaries"),
-                          &EditController::ResetTake);
+  move_boundary_ =
+      AddAction(tr("Move Nearest &Boundary to Playhead"),
+                tr("Pin the nearest boundary at the playhead and re-optimise the others"),
+                &EditController::MoveBoundary);
+  move_only_boundary_ =
+      AddAction(tr("Move &Only Nearest Boundary to Playhead"),
+                tr("Move just this boundary (Alt-drag): the take's boundaries become manual"),
+                &EditController::MoveOnlyBoundary);
+  reset_take_ =
+      AddAction(tr("&Reset Take to Automatic"), tr("Drop the take's pins and manual boundaries"),
+                &EditController::ResetTake);
   exclude_pattern_ = AddAction(tr("E&xclude Selected Pattern"),
                                tr("Keep the selected pattern (graph node) out of the dance"),
                                &EditController::ToggleExcluded);
   exclude_pattern_->setCheckable(true);
-  pin_start_ = AddAction(tr("Pin Selected Pattern as &Start"),
-                         tr("The dance starts with the selected pattern"),
-                         &EditController::PinStart);
-  pin_at_position_ = AddAction(
-      tr("Pin Selected Pattern at &Walk Position"),
-      tr("The walk entry under the playhead must be the selected pattern"),
-      &EditController::PinAtPosition);
+  pin_start_ =
+      AddAction(tr("Pin Selected Pattern as &Start"),
+                tr("The dance starts with the selected pattern"), &EditController::PinStart);
+  pin_at_position_ = AddAction(tr("Pin Selected Pattern at &Walk Position"),
+                               tr("The walk entry under the playhead must be the selected pattern"),
+                               &EditController::PinAtPosition);
   pin_end_ = AddAction(tr("Pin Selected Pattern as &Last"),
                        tr("The dance ends with the selected pattern"), &EditController::PinEnd);
-  clear_pins_ = AddAction(tr("&Clear Walk Pins"), tr("Unpin the start, the last pattern and every "
-                                                     "walk position"),
+  clear_pins_ = AddAction(tr("&Clear Walk Pins"),
+                          tr("Unpin the start, the last pattern and every "
+                             "walk position"),
                           &EditController::ClearPins);
   add_edge_ = AddAction(tr("&Add Edge from Selected to Playhead Pattern"),
                         tr("Allow the dance to go from the selected pattern to the pattern under "
@@ -106,11 +106,13 @@ void EditController::AttachContextMenu(QWidget* widget, bool boundary_actions_to
 
 int EditController::NearestBoundary() const {
   if (document_->showing_dance()) return -1;
-  const std::vector<int> b = EditOperations::CurrentBoundaries(*document_, document_->current_take());
+  const std::vector<int> b =
+      EditOperations::CurrentBoundaries(*document_, document_->current_take());
   int best = -1;
   for (int i = 1; i + 1 < static_cast<int>(b.size()); ++i) {
     const int distance = std::abs(b[static_cast<size_t>(i)] - document_->current_frame());
-    if (best < 0 || distance < std::abs(b[static_cast<size_t>(best)] - document_->current_frame())) {
+    if (best < 0 ||
+        distance < std::abs(b[static_cast<size_t>(best)] - document_->current_frame())) {
       best = i;
     }
   }
@@ -128,9 +130,8 @@ void EditController::UpdateActions() {
   const bool on_take = !document_->showing_dance() && document_->current_take() >= 0;
   const bool boundary = NearestBoundary() >= 0;
   const bool selected = document_->selected_pattern() >= 0;
-  split_->setEnabled(on_take && !EditOperations::CurrentBoundaries(*document_,
-                                                                   document_->current_take())
-                                      .empty());
+  split_->setEnabled(
+      on_take && !EditOperations::CurrentBoundaries(*document_, document_->current_take()).empty());
   merge_->setEnabled(boundary);
   move_boundary_->setEnabled(boundary);
   move_only_boundary_->setEnabled(boundary);
@@ -138,9 +139,9 @@ void EditController::UpdateActions() {
   exclude_pattern_->setEnabled(selected);
 #if CHOROS_HAVE_SYNTHESIS
   const std::vector<int>& excluded = document_->settings().synthesis.edits.excluded_patterns;
-  exclude_pattern_->setChecked(selected && std::find(excluded.begin(), excluded.end(),
-                                                     document_->selected_pattern()) !=
-                                               excluded.end());
+  exclude_pattern_->setChecked(
+      selected &&
+      std::find(excluded.begin(), excluded.end(), document_->selected_pattern()) != excluded.end());
 #endif
   pin_start_->setEnabled(selected);
   pin_at_position_->setEnabled(selected && WalkPositionAtPlayhead() >= 0);

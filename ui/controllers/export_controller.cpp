@@ -119,16 +119,16 @@ bool ExportController::ExportDance(const ExportOptions& options, bool show_progr
   auto cancel = std::make_shared<std::atomic<bool>>(false);
   auto progress = std::make_shared<std::atomic<double>>(0.0);
   auto status = std::make_shared<Status>();
-  QThread* thread = QThread::create([project = std::move(project).value(), options, cancel,
-                                     progress, status] {
-    const TaskContext task(cancel.get(), [progress](double f) { progress->store(f); });
-    *status = ExportProjectDance(project, options, task);
-  });
+  QThread* thread =
+      QThread::create([project = std::move(project).value(), options, cancel, progress, status] {
+        const TaskContext task(cancel.get(), [progress](double f) { progress->store(f); });
+        *status = ExportProjectDance(project, options, task);
+      });
   std::unique_ptr<QProgressDialog> dialog;
   if (show_progress) {
-    dialog = std::make_unique<QProgressDialog>(tr("Exporting %1…").arg(QFileInfo(options.path)
-                                                                            .fileName()),
-                                               tr("Cancel"), 0, 1000, dialog_parent_);
+    dialog = std::make_unique<QProgressDialog>(
+        tr("Exporting %1…").arg(QFileInfo(options.path).fileName()), tr("Cancel"), 0, 1000,
+        dialog_parent_);
     dialog->setWindowModality(Qt::WindowModal);
     dialog->setMinimumDuration(300);
     connect(dialog.get(), &QProgressDialog::canceled, this, [cancel] { cancel->store(true); });
@@ -174,25 +174,24 @@ QByteArray ExportController::SegmentationJson(const Document& document) {
     const double rate = TakeRate(document, t);
     QJsonArray patterns;
     for (const PatternRow& row : PatternRows(document, t)) {
-      patterns.append(QJsonObject{
-          {QStringLiteral("id"), row.id},
-          {QStringLiteral("start_frame"), row.start_frame},
-          {QStringLiteral("end_frame"), row.end_frame},
-          {QStringLiteral("length_frames"), row.end_frame - row.start_frame},
-          {QStringLiteral("start_s"), row.start_frame / rate},
-          {QStringLiteral("length_s"), (row.end_frame - row.start_frame) / rate},
-          {QStringLiteral("pinned_start"), row.pinned_start}});
+      patterns.append(
+          QJsonObject{{QStringLiteral("id"), row.id},
+                      {QStringLiteral("start_frame"), row.start_frame},
+                      {QStringLiteral("end_frame"), row.end_frame},
+                      {QStringLiteral("length_frames"), row.end_frame - row.start_frame},
+                      {QStringLiteral("start_s"), row.start_frame / rate},
+                      {QStringLiteral("length_s"), (row.end_frame - row.start_frame) / rate},
+                      {QStringLiteral("pinned_start"), row.pinned_start}});
     }
     QJsonArray boundaries;
     for (const int b : EditOperations::CurrentBoundaries(document, t)) boundaries.append(b);
     const size_t ti = static_cast<size_t>(t);
-    takes.append(QJsonObject{
-        {QStringLiteral("name"), document.TakeName(t)},
-        {QStringLiteral("path"), document.takes()[ti].path},
-        {QStringLiteral("frame_rate_hz"), rate},
-        {QStringLiteral("manual"), !document.boundary_overrides()[ti].empty()},
-        {QStringLiteral("boundaries"), boundaries},
-        {QStringLiteral("patterns"), patterns}});
+    takes.append(QJsonObject{{QStringLiteral("name"), document.TakeName(t)},
+                             {QStringLiteral("path"), document.takes()[ti].path},
+                             {QStringLiteral("frame_rate_hz"), rate},
+                             {QStringLiteral("manual"), !document.boundary_overrides()[ti].empty()},
+                             {QStringLiteral("boundaries"), boundaries},
+                             {QStringLiteral("patterns"), patterns}});
   }
   return QJsonDocument(QJsonObject{{QStringLiteral("takes"), takes}}).toJson();
 }
@@ -221,7 +220,8 @@ QByteArray ExportController::SegmentationCsv(const Document& document) {
 }
 
 bool ExportController::ExportSegmentation(const QString& path) {
-  const bool csv = QFileInfo(path).suffix().compare(QStringLiteral("csv"), Qt::CaseInsensitive) == 0;
+  const bool csv =
+      QFileInfo(path).suffix().compare(QStringLiteral("csv"), Qt::CaseInsensitive) == 0;
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly) ||
       file.write(csv ? SegmentationCsv(*document_) : SegmentationJson(*document_)) < 0 ||

@@ -28,9 +28,10 @@ QString ResolveLanguage(const QString& setting, const QString& system_locale_nam
 
 QString InstallTranslator(const QString& setting) {
   const QString chosen =
-      setting.isEmpty()
-          ? QSettings().value(QLatin1String(kLanguageSettingKey), QStringLiteral("system")).toString()
-          : setting;
+      setting.isEmpty() ? QSettings()
+                              .value(QLatin1String(kLanguageSettingKey), QStringLiteral("system"))
+                              .toString()
+                        : setting;
   const QString language = ResolveLanguage(chosen, QLocale::system().name());
   if (g_translator != nullptr) {
     QCoreApplication::removeTranslator(g_translator);

@@ -62,8 +62,8 @@ ProjectController::ProjectController(Document* document, QWidget* dialog_parent,
     if (RunChooser(true, &path)) SaveAs(path);
   });
   for (QAction* action : {new_, open_, save_, save_as_}) {
-    const QString tip = action->toolTip().isEmpty() ? action->text().remove(QLatin1Char('&'))
-                                                    : action->toolTip();
+    const QString tip =
+        action->toolTip().isEmpty() ? action->text().remove(QLatin1Char('&')) : action->toolTip();
     action->setToolTip(
         QStringLiteral("%1 (%2)").arg(tip, action->shortcut().toString(QKeySequence::NativeText)));
   }
@@ -174,8 +174,8 @@ bool ProjectController::SaveAs(const QString& path) {
     return false;
   }
   Result<Project> project = MakeProject(path);
-  Status status = project.ok() ? SaveProject(path.toStdString(), *project)
-                               : Status(project.error());
+  Status status =
+      project.ok() ? SaveProject(path.toStdString(), *project) : Status(project.error());
   if (!status.ok()) {
     emit errorOccurred(title, QString::fromStdString(status.error().Format()));
     return false;
@@ -196,11 +196,11 @@ bool ProjectController::Autosave() {
   const QString file = AutosaveFile();
   QDir().mkpath(QFileInfo(file).absolutePath());
   Result<Project> project = MakeProject(file);
-  Status status = project.ok() ? SaveProject(file.toStdString(), *project)
-                               : Status(project.error());
+  Status status =
+      project.ok() ? SaveProject(file.toStdString(), *project) : Status(project.error());
   if (!status.ok()) {
-    emit statusMessage(tr("Autosave failed: %1")
-                           .arg(QString::fromStdString(status.error().Format())));
+    emit statusMessage(
+        tr("Autosave failed: %1").arg(QString::fromStdString(status.error().Format())));
     return false;
   }
   autosaved_index_ = index;
@@ -221,14 +221,14 @@ bool ProjectController::OfferRecovery() {
       recovery.lastModified() <= QFileInfo(project_path_).lastModified()) {
     return false;
   }
-  const bool restore = hooks_.ask_restore
-                           ? hooks_.ask_restore(file)
-                           : QMessageBox::question(
-                                 dialog_parent_, tr("Restore Unsaved Changes?"),
-                                 tr("Choros found changes that were not saved (autosaved %1). "
-                                    "Restore them?")
-                                     .arg(recovery.lastModified().toString(Qt::TextDate))) ==
-                                 QMessageBox::Yes;
+  const bool restore =
+      hooks_.ask_restore
+          ? hooks_.ask_restore(file)
+          : QMessageBox::question(dialog_parent_, tr("Restore Unsaved Changes?"),
+                                  tr("Choros found changes that were not saved (autosaved %1). "
+                                     "Restore them?")
+                                      .arg(recovery.lastModified().toString(Qt::TextDate))) ==
+                QMessageBox::Yes;
   if (!restore) {
     QFile::remove(file);
     return false;
@@ -275,9 +275,9 @@ bool ProjectController::Apply(const Project& project_in, const QString& file_for
     if (hooks_.locate_take) {
       found = hooks_.locate_take(missing);
     } else {
-      found = QFileDialog::getOpenFileName(
-          dialog_parent_, tr("Where is %1?").arg(QFileInfo(missing).fileName()),
-          QFileInfo(file_for_errors).absolutePath());
+      found = QFileDialog::getOpenFileName(dialog_parent_,
+                                           tr("Where is %1?").arg(QFileInfo(missing).fileName()),
+                                           QFileInfo(file_for_errors).absolutePath());
     }
     if (found.isEmpty()) {
       emit errorOccurred(title, tr("%1: take '%2' was not found.").arg(file_for_errors, missing));

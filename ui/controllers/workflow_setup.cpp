@@ -43,8 +43,7 @@ WorkflowSetup::WorkflowSetup(MainWindow* window, bool interactive)
 
   projects_ = new ProjectController(document, window, this);
   exports_ = new ExportController(
-      document, [this](const QString& path) { return projects_->MakeProject(path); }, window,
-      this);
+      document, [this](const QString& path) { return projects_->MakeProject(path); }, window, this);
   // Errors and messages go the main window's way (dialog + status bar + errorShown).
   connect(projects_, &ProjectController::errorOccurred, window->files(),
           &FileController::errorOccurred);
@@ -80,10 +79,9 @@ void WorkflowSetup::AddMenus() {
     QAction* old_export = window_->files()->export_dance_action();
     old_export->setVisible(false);
     old_export->setShortcut(QKeySequence());
-    exports_->export_dance_action()->setShortcut(
-        QKeySequence(Qt::ControlModifier | Qt::Key_E));
-    file->insertActions(old_export, {exports_->export_dance_action(),
-                                     exports_->export_segmentation_action()});
+    exports_->export_dance_action()->setShortcut(QKeySequence(Qt::ControlModifier | Qt::Key_E));
+    file->insertActions(old_export,
+                        {exports_->export_dance_action(), exports_->export_segmentation_action()});
   }
   if (QMenu* edit = TopMenu(window_, 1)) {
     edit->addSeparator();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "ui/commands/edit_operations.h"
 #include "ui/document.h"
 #include "ui/models/core_adapters.h"
 #include "ui/views/channel_plot.h"
@@ -60,7 +61,10 @@ AnalysisBinding::AnalysisBinding(Document* document, TimelineView* timeline, Gra
             [this](const PipelineParameters&, ParameterGroup group) {
               PipelineSettings settings = document_->settings();
               ApplyToSettings(inspector_->parameters(), takeFrameRate(), settings);
-              document_->SetSettings(settings, StageOf(group));
+              // Undoable: one step per group, quick successive edits merge (ui/commands).
+              EditOperations::ChangeSettings(*document_, settings, StageOf(group),
+                                             EditOperations::SettingsText(group),
+                                             static_cast<int>(group));
             });
   }
   refreshResult();
@@ -74,7 +78,8 @@ double AnalysisBinding::takeFrameRate() const {
 void AnalysisBinding::applyParameters() {
   PipelineSettings settings = document_->settings();
   ApplyToSettings(inspector_->parameters(), takeFrameRate(), settings);
-  document_->SetSettings(settings, PipelineStage::kSegmentation);
+  EditOperations::ChangeSettings(*document_, settings, PipelineStage::kSegmentation,
+                                 EditOperations::SettingsText(ParameterGroup::kSegmentation));
 }
 
 void AnalysisBinding::refreshResult() {

@@ -67,8 +67,9 @@ Status RunSegmentation(const PipelineInput& input, const TaskContext& task, Pipe
   for (size_t t = 0; t < takes; ++t) {
     const TaskContext sub = task.Sub(static_cast<double>(t) / static_cast<double>(takes),
                                      static_cast<double>(t + 1) / static_cast<double>(takes));
-    Result<Segmentation> segmentation =
-        SegmentClip(*input.takes[t], input.settings.segmentation, sub);
+    SegmentationSettings settings = input.settings.segmentation;
+    if (t < input.pinned_boundaries.size()) settings.pinned_frames = input.pinned_boundaries[t];
+    Result<Segmentation> segmentation = SegmentClip(*input.takes[t], settings, sub);
     if (!segmentation.ok()) return segmentation.error();
     out.boundaries[t] = segmentation->boundaries;
     out.segmentations.push_back(std::move(segmentation).value());

@@ -60,6 +60,8 @@ struct PipelineInput {
   std::vector<std::shared_ptr<const Clip>> takes;
   // Per take: user-edited boundaries replacing the segmentation's (empty = use the segmentation).
   std::vector<std::vector<int>> boundary_overrides;
+  // Per take: frames the optimiser must make boundaries (replaces settings.segmentation's pins).
+  std::vector<std::vector<int>> pinned_boundaries;
   PipelineSettings settings;
   PipelineStage first_stage = PipelineStage::kSegmentation;
   // Results of the stages before first_stage (required when first_stage > kSegmentation).

@@ -1,0 +1,1500 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="el_GR">
+<context>
+    <name>ChannelPlot</name>
+    <message>
+        <source>Joint-angle channel to plot</source>
+        <translation>Κανάλι γωνίας άρθρωσης για το διάγραμμα</translation>
+    </message>
+    <message>
+        <source>Drag to zoom into frames, right-click to zoom out</source>
+        <translation>Σύρετε για μεγέθυνση σε καρέ, δεξί κλικ για σμίκρυνση</translation>
+    </message>
+    <message>
+        <source>Channel</source>
+        <translation>Κανάλι</translation>
+    </message>
+    <message>
+        <source>Stitching: no dance synthesised yet</source>
+        <translation>Συρραφή: δεν έχει συντεθεί ακόμη χορός</translation>
+    </message>
+    <message>
+        <source>before stitching A(s)</source>
+        <translation>πριν τη συρραφή A(s)</translation>
+    </message>
+    <message>
+        <source>after stitching F(s)</source>
+        <translation>μετά τη συρραφή F(s)</translation>
+    </message>
+    <message>
+        <source>frame  (%1 fps)</source>
+        <translation>καρέ  (%1 fps)</translation>
+    </message>
+    <message>
+        <source>angle (degrees)</source>
+        <translation>γωνία (μοίρες)</translation>
+    </message>
+    <message>
+        <source>%1 seams · largest seam jump %2° → %3°</source>
+        <translation>%1 ραφές · μεγαλύτερο άλμα ραφής %2° → %3°</translation>
+    </message>
+    <message>
+        <source>%1 seams</source>
+        <translation>%1 ραφές</translation>
+    </message>
+</context>
+<context>
+    <name>EditController</name>
+    <message>
+        <source>&amp;Split Pattern at Playhead</source>
+        <translation>&amp;Διαίρεση μοτίβου στην κεφαλή</translation>
+    </message>
+    <message>
+        <source>Split the pattern under the playhead in two (manual boundaries)</source>
+        <translation>Διαίρεση του μοτίβου κάτω από την κεφαλή στα δύο (χειροκίνητα όρια)</translation>
+    </message>
+    <message>
+        <source>&amp;Merge at Nearest Boundary</source>
+        <translation>&amp;Συγχώνευση στο πλησιέστερο όριο</translation>
+    </message>
+    <message>
+        <source>Join the two patterns on both sides of the boundary nearest the playhead</source>
+        <translation>Ένωση των δύο μοτίβων εκατέρωθεν του ορίου που είναι πλησιέστερα στην κεφαλή</translation>
+    </message>
+    <message>
+        <source>Move Nearest &amp;Boundary to Playhead</source>
+        <translation>Μετακίνηση πλησιέστερου &amp;ορίου στην κεφαλή</translation>
+    </message>
+    <message>
+        <source>Pin the nearest boundary at the playhead and re-optimise the others</source>
+        <translation>Καρφίτσωμα του πλησιέστερου ορίου στην κεφαλή και επαναβελτιστοποίηση των υπολοίπων</translation>
+    </message>
+    <message>
+        <source>Move &amp;Only Nearest Boundary to Playhead</source>
+        <translation>Μετακίνηση &amp;μόνο του πλησιέστερου ορίου στην κεφαλή</translation>
+    </message>
+    <message>
+        <source>Move just this boundary (Alt-drag): the take's boundaries become manual</source>
+        <translation>Μετακίνηση μόνο αυτού του ορίου (Alt-σύρσιμο): τα όρια της λήψης γίνονται χειροκίνητα</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Take to Automatic</source>
+        <translation>&amp;Επαναφορά λήψης σε αυτόματη</translation>
+    </message>
+    <message>
+        <source>Drop the take's pins and manual boundaries</source>
+        <translation>Αφαίρεση των καρφιτσών και των χειροκίνητων ορίων της λήψης</translation>
+    </message>
+    <message>
+        <source>E&amp;xclude Selected Pattern</source>
+        <translation>Ε&amp;ξαίρεση επιλεγμένου μοτίβου</translation>
+    </message>
+    <message>
+        <source>Keep the selected pattern (graph node) out of the dance</source>
+        <translation>Το επιλεγμένο μοτίβο (κόμβος του γράφου) μένει έξω από τον χορό</translation>
+    </message>
+    <message>
+        <source>Pin Selected Pattern as &amp;Start</source>
+        <translation>Καρφίτσωμα επιλεγμένου μοτίβου ως &amp;αρχικού</translation>
+    </message>
+    <message>
+        <source>The dance starts with the selected pattern</source>
+        <translation>Ο χορός αρχίζει με το επιλεγμένο μοτίβο</translation>
+    </message>
+    <message>
+        <source>Pin Selected Pattern at &amp;Walk Position</source>
+        <translation>Καρφίτσωμα επιλεγμένου μοτίβου στη &amp;θέση διαδρομής</translation>
+    </message>
+    <message>
+        <source>The walk entry under the playhead must be the selected pattern</source>
+        <translation>Η θέση της διαδρομής κάτω από την κεφαλή πρέπει να είναι το επιλεγμένο μοτίβο</translation>
+    </message>
+    <message>
+        <source>Pin Selected Pattern as &amp;Last</source>
+        <translation>Καρφίτσωμα επιλεγμένου μοτίβου ως &amp;τελευταίου</translation>
+    </message>
+    <message>
+        <source>The dance ends with the selected pattern</source>
+        <translation>Ο χορός τελειώνει με το επιλεγμένο μοτίβο</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Walk Pins</source>
+        <translation>&amp;Καθαρισμός καρφιτσών διαδρομής</translation>
+    </message>
+    <message>
+        <source>Unpin the start, the last pattern and every walk position</source>
+        <translation>Ξεκαρφίτσωμα της αρχής, του τελευταίου μοτίβου και κάθε θέσης της διαδρομής</translation>
+    </message>
+    <message>
+        <source>&amp;Add Edge from Selected to Playhead Pattern</source>
+        <translation>&amp;Προσθήκη ακμής από το επιλεγμένο στο μοτίβο της κεφαλής</translation>
+    </message>
+    <message>
+        <source>Allow the dance to go from the selected pattern to the pattern under the playhead</source>
+        <translation>Να επιτρέπεται στον χορό η μετάβαση από το επιλεγμένο μοτίβο στο μοτίβο κάτω από την κεφαλή</translation>
+    </message>
+    <message>
+        <source>Remove &amp;Edge into Playhead Pattern</source>
+        <translation>Αφαίρεση &amp;ακμής προς το μοτίβο της κεφαλής</translation>
+    </message>
+    <message>
+        <source>Forbid the transition the dance takes into the pattern under the playhead (or from the selected pattern to it)</source>
+        <translation>Απαγόρευση της μετάβασης που κάνει ο χορός προς το μοτίβο κάτω από την κεφαλή (ή από το επιλεγμένο μοτίβο προς αυτό)</translation>
+    </message>
+    <message>
+        <source>Clear Walk Pins</source>
+        <translation>Καθαρισμός καρφιτσών διαδρομής</translation>
+    </message>
+</context>
+<context>
+    <name>EditOperations</name>
+    <message>
+        <source>Change Segmentation Settings</source>
+        <translation>Αλλαγή ρυθμίσεων τμηματοποίησης</translation>
+    </message>
+    <message>
+        <source>Change Graph Settings</source>
+        <translation>Αλλαγή ρυθμίσεων γράφου</translation>
+    </message>
+    <message>
+        <source>Change Walk Settings</source>
+        <translation>Αλλαγή ρυθμίσεων διαδρομής</translation>
+    </message>
+    <message>
+        <source>Change Stitching Settings</source>
+        <translation>Αλλαγή ρυθμίσεων συρραφής</translation>
+    </message>
+    <message>
+        <source>Change Output Settings</source>
+        <translation>Αλλαγή ρυθμίσεων εξόδου</translation>
+    </message>
+    <message>
+        <source>Change Beat Sync Settings</source>
+        <translation>Αλλαγή ρυθμίσεων συγχρονισμού</translation>
+    </message>
+    <message>
+        <source>Change Settings</source>
+        <translation>Αλλαγή ρυθμίσεων</translation>
+    </message>
+    <message>
+        <source>Move Only Boundary %1 to Frame %2</source>
+        <translation>Μετακίνηση μόνο του ορίου %1 στο καρέ %2</translation>
+    </message>
+    <message>
+        <source>Move Boundary %1 to Frame %2</source>
+        <translation>Μετακίνηση ορίου %1 στο καρέ %2</translation>
+    </message>
+    <message>
+        <source>Split Pattern at Frame %1</source>
+        <translation>Διαίρεση μοτίβου στο καρέ %1</translation>
+    </message>
+    <message>
+        <source>Merge Patterns at Frame %1</source>
+        <translation>Συγχώνευση μοτίβων στο καρέ %1</translation>
+    </message>
+    <message>
+        <source>Reset %1 to Automatic</source>
+        <translation>Επαναφορά του %1 σε αυτόματο</translation>
+    </message>
+    <message>
+        <source>Exclude Pattern %1</source>
+        <translation>Εξαίρεση μοτίβου %1</translation>
+    </message>
+    <message>
+        <source>Include Pattern %1</source>
+        <translation>Συμπερίληψη μοτίβου %1</translation>
+    </message>
+    <message>
+        <source>Add Edge %1 → %2</source>
+        <translation>Προσθήκη ακμής %1 → %2</translation>
+    </message>
+    <message>
+        <source>Remove Edge %1 → %2</source>
+        <translation>Αφαίρεση ακμής %1 → %2</translation>
+    </message>
+    <message>
+        <source>Pin Start Pattern %1</source>
+        <translation>Καρφίτσωμα αρχικού μοτίβου %1</translation>
+    </message>
+    <message>
+        <source>Unpin Start Pattern</source>
+        <translation>Ξεκαρφίτσωμα αρχικού μοτίβου</translation>
+    </message>
+    <message>
+        <source>Pin Pattern %1 at Walk Position %2</source>
+        <translation>Καρφίτσωμα μοτίβου %1 στη θέση διαδρομής %2</translation>
+    </message>
+    <message>
+        <source>Unpin Walk Position %1</source>
+        <translation>Ξεκαρφίτσωμα θέσης διαδρομής %1</translation>
+    </message>
+    <message>
+        <source>Pin Last Pattern %1</source>
+        <translation>Καρφίτσωμα τελευταίου μοτίβου %1</translation>
+    </message>
+    <message>
+        <source>Unpin Last Pattern</source>
+        <translation>Ξεκαρφίτσωμα τελευταίου μοτίβου</translation>
+    </message>
+</context>
+<context>
+    <name>EnergyPlot</name>
+    <message>
+        <source>Segmentation energy per consecutive pattern pair; click a bar to select its first pattern</source>
+        <translation>Ενέργεια τμηματοποίησης ανά ζεύγος διαδοχικών μοτίβων· κάντε κλικ σε μια μπάρα για να επιλέξετε το πρώτο μοτίβο της</translation>
+    </message>
+    <message>
+        <source>Pair energies: no segmentation yet</source>
+        <translation>Ενέργειες ζευγών: δεν υπάρχει ακόμη τμηματοποίηση</translation>
+    </message>
+    <message>
+        <source>take %1</source>
+        <translation>λήψη %1</translation>
+    </message>
+    <message>
+        <source>mean %1</source>
+        <translation>μέσος όρος %1</translation>
+    </message>
+    <message>
+        <source>consecutive pattern pair</source>
+        <translation>ζεύγος διαδοχικών μοτίβων</translation>
+    </message>
+    <message>
+        <source>distance d (deg²)</source>
+        <translation>απόσταση d (μοίρες²)</translation>
+    </message>
+    <message>
+        <source>Energy of consecutive pattern pairs  (E = %1)</source>
+        <translation>Ενέργεια διαδοχικών ζευγών μοτίβων  (E = %1)</translation>
+    </message>
+</context>
+<context>
+    <name>ExportController</name>
+    <message>
+        <source>E&amp;xport Dance…</source>
+        <translation>Ε&amp;ξαγωγή χορού…</translation>
+    </message>
+    <message>
+        <source>Write the dance as BVH, glTF or GLB (scale, mesh, frame range); the same bytes as choros-cli synth (%1)</source>
+        <translation>Εγγραφή του χορού ως BVH, glTF ή GLB (κλίμακα, πλέγμα, εύρος καρέ)· τα ίδια bytes με το choros-cli synth (%1)</translation>
+    </message>
+    <message>
+        <source>Export Se&amp;gmentation…</source>
+        <translation>Εξαγωγή τ&amp;μηματοποίησης…</translation>
+    </message>
+    <message>
+        <source>Write the pattern boundaries of every take as JSON or CSV</source>
+        <translation>Εγγραφή των ορίων μοτίβων κάθε λήψης ως JSON ή CSV</translation>
+    </message>
+    <message>
+        <source>Cannot export the dance</source>
+        <translation>Αδύνατη η εξαγωγή του χορού</translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation>Εξαγωγή του %1…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Ακύρωση</translation>
+    </message>
+    <message>
+        <source>Export cancelled</source>
+        <translation>Η εξαγωγή ακυρώθηκε</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Εξήχθη το %1</translation>
+    </message>
+    <message>
+        <source>Cannot export the segmentation</source>
+        <translation>Αδύνατη η εξαγωγή της τμηματοποίησης</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Export Segmentation</source>
+        <translation>Εξαγωγή τμηματοποίησης</translation>
+    </message>
+    <message>
+        <source>JSON (*.json);;CSV (*.csv)</source>
+        <translation>JSON (*.json);;CSV (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>ExportDialog</name>
+    <message>
+        <source>Export Dance</source>
+        <translation>Εξαγωγή χορού</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Αναζήτηση…</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>Αρχείο:</translation>
+    </message>
+    <message>
+        <source>BVH (.bvh)</source>
+        <translation>BVH (.bvh)</translation>
+    </message>
+    <message>
+        <source>glTF (.gltf + .bin)</source>
+        <translation>glTF (.gltf + .bin)</translation>
+    </message>
+    <message>
+        <source>glTF binary (.glb)</source>
+        <translation>Δυαδικό glTF (.glb)</translation>
+    </message>
+    <message>
+        <source>Format:</source>
+        <translation>Μορφή:</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>Προεπιλογή</translation>
+    </message>
+    <message>
+        <source>Multiplies every length (0.01: centimetres to metres). Default: the format's usual units</source>
+        <translation>Πολλαπλασιάζει κάθε μήκος (0,01: εκατοστά σε μέτρα). Προεπιλογή: οι συνήθεις μονάδες της μορφής</translation>
+    </message>
+    <message>
+        <source>Scale:</source>
+        <translation>Κλίμακα:</translation>
+    </message>
+    <message>
+        <source>Include a skinned stick-figure mesh</source>
+        <translation>Συμπερίληψη πλέγματος ανθρωπάκι με επιδερμίδα</translation>
+    </message>
+    <message>
+        <source>Mesh:</source>
+        <translation>Πλέγμα:</translation>
+    </message>
+    <message>
+        <source>Frames:</source>
+        <translation>Καρέ:</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Εξαγωγή</translation>
+    </message>
+    <message>
+        <source>BVH (*.bvh);;glTF (*.gltf);;glTF binary (*.glb)</source>
+        <translation>BVH (*.bvh);;glTF (*.gltf);;Δυαδικό glTF (*.glb)</translation>
+    </message>
+    <message>
+        <source>%1 frames, %2 s</source>
+        <translation>%1 καρέ, %2 s</translation>
+    </message>
+</context>
+<context>
+    <name>FileController</name>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Άνοιγμα…</translation>
+    </message>
+    <message>
+        <source>Open a take, replacing the current ones (%1)</source>
+        <translation>Άνοιγμα λήψης που αντικαθιστά τις τρέχουσες (%1)</translation>
+    </message>
+    <message>
+        <source>&amp;Add Take…</source>
+        <translation>&amp;Προσθήκη λήψης…</translation>
+    </message>
+    <message>
+        <source>Add another take of the same dancer; all takes feed one graph</source>
+        <translation>Προσθήκη άλλης λήψης του ίδιου χορευτή· όλες οι λήψεις τροφοδοτούν έναν γράφο</translation>
+    </message>
+    <message>
+        <source>Open &amp;Sample Dance</source>
+        <translation>Άνοιγμα χορού-&amp;δείγματος</translation>
+    </message>
+    <message>
+        <source>The built-in seeded folk dance (16 periods, 3 figures)</source>
+        <translation>Ο ενσωματωμένος παραδοσιακός χορός με σπόρο (16 περίοδοι, 3 φιγούρες)</translation>
+    </message>
+    <message>
+        <source>&amp;Export Dance…</source>
+        <translation>&amp;Εξαγωγή χορού…</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Άνοιγμα &amp;πρόσφατου</translation>
+    </message>
+    <message>
+        <source>Motion capture (%1);;All files (*)</source>
+        <translation>Καταγραφή κίνησης (%1);;Όλα τα αρχεία (*)</translation>
+    </message>
+    <message>
+        <source>Open Take</source>
+        <translation>Άνοιγμα λήψης</translation>
+    </message>
+    <message>
+        <source>Add Takes</source>
+        <translation>Προσθήκη λήψεων</translation>
+    </message>
+    <message>
+        <source>Export Dance</source>
+        <translation>Εξαγωγή χορού</translation>
+    </message>
+    <message>
+        <source>BVH (*.bvh);;glTF binary (*.glb)</source>
+        <translation>BVH (*.bvh);;Δυαδικό glTF (*.glb)</translation>
+    </message>
+    <message>
+        <source>Cannot open take</source>
+        <translation>Αδύνατο το άνοιγμα της λήψης</translation>
+    </message>
+    <message>
+        <source>Cannot add take</source>
+        <translation>Αδύνατη η προσθήκη λήψης</translation>
+    </message>
+    <message>
+        <source>Loaded %1</source>
+        <translation>Φορτώθηκε το %1</translation>
+    </message>
+    <message>
+        <source>%1: this editor was built without the file readers</source>
+        <translation>%1: αυτός ο επεξεργαστής δημιουργήθηκε χωρίς αναγνώστες αρχείων</translation>
+    </message>
+    <message>
+        <source>Cannot create the sample dance</source>
+        <translation>Αδύνατη η δημιουργία του χορού-δείγματος</translation>
+    </message>
+    <message>
+        <source>Built-in sample dance</source>
+        <translation>Ενσωματωμένος χορός-δείγμα</translation>
+    </message>
+    <message>
+        <source>this editor was built without the sample dance</source>
+        <translation>αυτός ο επεξεργαστής δημιουργήθηκε χωρίς τον χορό-δείγμα</translation>
+    </message>
+    <message>
+        <source>Cannot export</source>
+        <translation>Αδύνατη η εξαγωγή</translation>
+    </message>
+    <message>
+        <source>there is no synthesised dance yet</source>
+        <translation>δεν υπάρχει ακόμη συντεθειμένος χορός</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Εξήχθη το %1</translation>
+    </message>
+    <message>
+        <source>this editor was built without the file writers</source>
+        <translation>αυτός ο επεξεργαστής δημιουργήθηκε χωρίς εγγραφείς αρχείων</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(κανένα)</translation>
+    </message>
+    <message>
+        <source>Clear Recent Files</source>
+        <translation>Καθαρισμός πρόσφατων αρχείων</translation>
+    </message>
+</context>
+<context>
+    <name>GraphView</name>
+    <message>
+        <source>Motion graph: click a node to select its pattern.
+Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
+        <translation>Γράφος κίνησης: κάντε κλικ σε έναν κόμβο για να επιλέξετε το μοτίβο του.
+Ροδέλα: ζουμ, σύρσιμο ΜΚ: μετατόπιση, Home: πλαισίωση όλων, F: πλαισίωση επιλεγμένου</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Pattern P%1&lt;/b&gt; &amp;nbsp; take %2, %3 frames&lt;br&gt;in-degree %4, out-degree %5 (cap D = %6)&lt;br&gt;M = %7 traversals, F = %8 revisits (whole walk)</source>
+        <translation>&lt;b&gt;Μοτίβο P%1&lt;/b&gt; &amp;nbsp; λήψη %2, %3 καρέ&lt;br&gt;βαθμός εισόδου %4, βαθμός εξόδου %5 (όριο D = %6)&lt;br&gt;M = %7 διελεύσεις, F = %8 επανεπισκέψεις (όλη η διαδρομή)</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;M = %1, F = %2 at the playhead</source>
+        <translation>&lt;br&gt;M = %1, F = %2 στην κεφαλή</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;&lt;i&gt;excluded from the walk&lt;/i&gt;</source>
+        <translation>&lt;br&gt;&lt;i&gt;εξαιρείται από τη διαδρομή&lt;/i&gt;</translation>
+    </message>
+    <message>
+        <source>cost W</source>
+        <translation>κόστος W</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>αυτόματη</translation>
+    </message>
+    <message>
+        <source>user-added</source>
+        <translation>προστέθηκε από τον χρήστη</translation>
+    </message>
+    <message>
+        <source>relaxed</source>
+        <translation>χαλαρωμένη</translation>
+    </message>
+    <message>
+        <source>traversed</source>
+        <translation>διασχισμένη</translation>
+    </message>
+    <message>
+        <source>upcoming</source>
+        <translation>επερχόμενη</translation>
+    </message>
+    <message>
+        <source>current</source>
+        <translation>τρέχον</translation>
+    </message>
+</context>
+<context>
+    <name>HistoryPanel</name>
+    <message>
+        <source>&lt;Opened&gt;</source>
+        <translation>&lt;Άνοιγμα&gt;</translation>
+    </message>
+    <message>
+        <source>Every edit since the take or project was opened; click an entry to go back to it</source>
+        <translation>Κάθε αλλαγή από το άνοιγμα της λήψης ή του έργου· κάντε κλικ σε μια καταχώριση για να επιστρέψετε εκεί</translation>
+    </message>
+</context>
+<context>
+    <name>Inspector</name>
+    <message>
+        <source>Reset the %1 parameters to their defaults</source>
+        <translation>Επαναφορά των παραμέτρων %1 στις προεπιλογές</translation>
+    </message>
+    <message>
+        <source>Segmentation</source>
+        <translation>Τμηματοποίηση</translation>
+    </message>
+    <message>
+        <source>How each take is cut into motion patterns (one per period)</source>
+        <translation>Πώς κόβεται κάθε λήψη σε μοτίβα κίνησης (ένα ανά περίοδο)</translation>
+    </message>
+    <message>
+        <source>Number of periods p of each take. Auto uses the FFT peak and the p-1/p/p+1 rule; setting it clears the period length.</source>
+        <translation>Πλήθος περιόδων p κάθε λήψης. Το Αυτόματο χρησιμοποιεί την κορυφή FFT και τον κανόνα p-1/p/p+1· ο ορισμός του καθαρίζει τη διάρκεια περιόδου.</translation>
+    </message>
+    <message>
+        <source>Auto</source>
+        <translation>Αυτόματο</translation>
+    </message>
+    <message>
+        <source>Periods p</source>
+        <translation>Περίοδοι p</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Nominal period length; p follows from the take length. Setting it clears the period count.</source>
+        <translation>Ονομαστική διάρκεια περιόδου· το p προκύπτει από τη διάρκεια της λήψης. Ο ορισμός της καθαρίζει το πλήθος περιόδων.</translation>
+    </message>
+    <message>
+        <source>Period length</source>
+        <translation>Διάρκεια περιόδου</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>delta: segment lengths may deviate this much from the nominal period</source>
+        <translation>delta: πόσο μπορούν να αποκλίνουν οι διάρκειες τμημάτων από την ονομαστική περίοδο</translation>
+    </message>
+    <message>
+        <source>20 %</source>
+        <translation>20 %</translation>
+    </message>
+    <message>
+        <source>Tolerance</source>
+        <translation>Ανοχή</translation>
+    </message>
+    <message>
+        <source>Distance between consecutive segments. Lag-MSE is a fast approximation for live previews.</source>
+        <translation>Απόσταση διαδοχικών τμημάτων. Το Lag-MSE είναι γρήγορη προσέγγιση για ζωντανή προεπισκόπηση.</translation>
+    </message>
+    <message>
+        <source>Resample-MSE</source>
+        <translation>Resample-MSE</translation>
+    </message>
+    <message>
+        <source>Resample-MSE (exact)</source>
+        <translation>Resample-MSE (ακριβές)</translation>
+    </message>
+    <message>
+        <source>Lag-MSE (fast preview)</source>
+        <translation>Lag-MSE (γρήγορη προεπισκόπηση)</translation>
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation>Απόσταση</translation>
+    </message>
+    <message>
+        <source>Trim lead-in and tail</source>
+        <translation>Αποκοπή εισαγωγής και ουράς</translation>
+    </message>
+    <message>
+        <source>Let the first boundary move into the first period so a lead-in (and a tail) is left out</source>
+        <translation>Το πρώτο όριο μπορεί να μετακινηθεί μέσα στην πρώτη περίοδο ώστε να παραλειφθεί η εισαγωγή (και η ουρά)</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>ανενεργό</translation>
+    </message>
+    <message>
+        <source>Free start</source>
+        <translation>Ελεύθερη αρχή</translation>
+    </message>
+    <message>
+        <source>Shortest period the FFT search considers</source>
+        <translation>Η μικρότερη περίοδος που εξετάζει η αναζήτηση FFT</translation>
+    </message>
+    <message>
+        <source>0.80 s</source>
+        <translation>0,80 s</translation>
+    </message>
+    <message>
+        <source>Min period</source>
+        <translation>Ελάχιστη περίοδος</translation>
+    </message>
+    <message>
+        <source>Longest period the FFT search considers</source>
+        <translation>Η μεγαλύτερη περίοδος που εξετάζει η αναζήτηση FFT</translation>
+    </message>
+    <message>
+        <source>12.00 s</source>
+        <translation>12,00 s</translation>
+    </message>
+    <message>
+        <source>Max period</source>
+        <translation>Μέγιστη περίοδος</translation>
+    </message>
+    <message>
+        <source>Motion graph</source>
+        <translation>Γράφος κίνησης</translation>
+    </message>
+    <message>
+        <source>Which transitions between patterns the walk may take</source>
+        <translation>Ποιες μεταβάσεις μεταξύ μοτίβων μπορεί να πάρει η διαδρομή</translation>
+    </message>
+    <message>
+        <source>D: cap on the in- and out-degree of every node while the cheapest edges are inserted</source>
+        <translation>D: όριο στον βαθμό εισόδου και εξόδου κάθε κόμβου κατά την εισαγωγή των φθηνότερων ακμών</translation>
+    </message>
+    <message>
+        <source>Max degree D</source>
+        <translation>Μέγιστος βαθμός D</translation>
+    </message>
+    <message>
+        <source>k_min: keep inserting edges until every node has at least this many successors (1 = stop at strong connectivity)</source>
+        <translation>k_min: συνέχιση της εισαγωγής ακμών μέχρι κάθε κόμβος να έχει τουλάχιστον τόσους διαδόχους (1 = διακοπή στην ισχυρή συνεκτικότητα)</translation>
+    </message>
+    <message>
+        <source>Min out-degree</source>
+        <translation>Ελάχιστος βαθμός εξόδου</translation>
+    </message>
+    <message>
+        <source>Ignore facing direction</source>
+        <translation>Αγνόηση της κατεύθυνσης</translation>
+    </message>
+    <message>
+        <source>Remove the root yaw before comparing poses, so a figure may follow one danced facing elsewhere</source>
+        <translation>Αφαίρεση της περιστροφής της ρίζας πριν από τη σύγκριση στάσεων, ώστε μια φιγούρα να μπορεί να ακολουθήσει άλλη που χορεύτηκε με άλλη κατεύθυνση</translation>
+    </message>
+    <message>
+        <source>Heading</source>
+        <translation>Κατεύθυνση</translation>
+    </message>
+    <message>
+        <source>Walk</source>
+        <translation>Διαδρομή</translation>
+    </message>
+    <message>
+        <source>The snake walk that orders the patterns of the new dance</source>
+        <translation>Η διαδρομή φιδιού που διατάσσει τα μοτίβα του νέου χορού</translation>
+    </message>
+    <message>
+        <source>Chooses the start pattern (unless one is set) and breaks ties in seeded-random mode</source>
+        <translation>Επιλέγει το αρχικό μοτίβο (αν δεν έχει οριστεί) και λύνει τις ισοπαλίες στην τυχαία λειτουργία</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Σπόρος</translation>
+    </message>
+    <message>
+        <source>Pattern the dance starts with</source>
+        <translation>Το μοτίβο με το οποίο αρχίζει ο χορός</translation>
+    </message>
+    <message>
+        <source>the pinned pattern, else from the seed</source>
+        <translation>το καρφιτσωμένο μοτίβο, αλλιώς από τον σπόρο</translation>
+    </message>
+    <message>
+        <source>Start pattern</source>
+        <translation>Αρχικό μοτίβο</translation>
+    </message>
+    <message>
+        <source>Pinned, else from seed</source>
+        <translation>Καρφιτσωμένο, αλλιώς από τον σπόρο</translation>
+    </message>
+    <message>
+        <source>Equal snake scores: take the cheapest transition, or a seeded random one</source>
+        <translation>Ίσες βαθμολογίες φιδιού: η φθηνότερη μετάβαση ή μια τυχαία με σπόρο</translation>
+    </message>
+    <message>
+        <source>Cheapest</source>
+        <translation>Φθηνότερη</translation>
+    </message>
+    <message>
+        <source>Cheapest transition</source>
+        <translation>Φθηνότερη μετάβαση</translation>
+    </message>
+    <message>
+        <source>Seeded random</source>
+        <translation>Τυχαία με σπόρο</translation>
+    </message>
+    <message>
+        <source>Tie-break</source>
+        <translation>Λύση ισοπαλίας</translation>
+    </message>
+    <message>
+        <source>Stitching</source>
+        <translation>Συρραφή</translation>
+    </message>
+    <message>
+        <source>FFT low-pass over the assembled dance that hides the seams</source>
+        <translation>Χαμηλοπερατό φίλτρο FFT στον συναρμολογημένο χορό που κρύβει τις ραφές</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source>Cutoff for the root orientation and translation (paper: 10% of the spectrum)</source>
+        <translation>Συχνότητα αποκοπής για τον προσανατολισμό και τη μετατόπιση της ρίζας (άρθρο: 10% του φάσματος)</translation>
+    </message>
+    <message>
+        <source>3.00 Hz</source>
+        <translation>3,00 Hz</translation>
+    </message>
+    <message>
+        <source>Root cutoff</source>
+        <translation>Αποκοπή ρίζας</translation>
+    </message>
+    <message>
+        <source>Cutoff for every other joint (paper: 20%)</source>
+        <translation>Συχνότητα αποκοπής για κάθε άλλη άρθρωση (άρθρο: 20%)</translation>
+    </message>
+    <message>
+        <source>6.00 Hz</source>
+        <translation>6,00 Hz</translation>
+    </message>
+    <message>
+        <source>Joint cutoff</source>
+        <translation>Αποκοπή αρθρώσεων</translation>
+    </message>
+    <message>
+        <source>Dance in place</source>
+        <translation>Χορός επί τόπου</translation>
+    </message>
+    <message>
+        <source>Keep the horizontal root position fixed</source>
+        <translation>Σταθερή οριζόντια θέση της ρίζας</translation>
+    </message>
+    <message>
+        <source>Root</source>
+        <translation>Ρίζα</translation>
+    </message>
+    <message>
+        <source>Output</source>
+        <translation>Έξοδος</translation>
+    </message>
+    <message>
+        <source>Length of the synthesised dance</source>
+        <translation>Διάρκεια του συντεθειμένου χορού</translation>
+    </message>
+    <message>
+        <source>Length of the new dance; the walk stops once it is reached. Auto = as long as all takes together.</source>
+        <translation>Διάρκεια του νέου χορού· η διαδρομή σταματά μόλις τη φτάσει. Αυτόματο = όσο όλες οι λήψεις μαζί.</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Διάρκεια</translation>
+    </message>
+    <message>
+        <source> frames</source>
+        <translation> καρέ</translation>
+    </message>
+    <message>
+        <source>in frames</source>
+        <translation>σε καρέ</translation>
+    </message>
+    <message>
+        <source>Beat sync</source>
+        <translation>Συγχρονισμός με τον ρυθμό</translation>
+    </message>
+    <message>
+        <source>Resample the patterns so the dance follows the music's tempo</source>
+        <translation>Επαναδειγματοληψία των μοτίβων ώστε ο χορός να ακολουθεί το τέμπο της μουσικής</translation>
+    </message>
+    <message>
+        <source>no music: no beat sync</source>
+        <translation>χωρίς μουσική: χωρίς συγχρονισμό</translation>
+    </message>
+    <message>
+        <source>Audio file whose beats the dance follows</source>
+        <translation>Αρχείο ήχου του οποίου τους χτύπους ακολουθεί ο χορός</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>κανένα</translation>
+    </message>
+    <message>
+        <source>Choose a music file</source>
+        <translation>Επιλογή αρχείου μουσικής</translation>
+    </message>
+    <message>
+        <source>Music</source>
+        <translation>Μουσική</translation>
+    </message>
+    <message>
+        <source> BPM</source>
+        <translation> BPM</translation>
+    </message>
+    <message>
+        <source>Tempo to follow instead of the tracked one</source>
+        <translation>Τέμπο που ακολουθείται αντί για το ανιχνευμένο</translation>
+    </message>
+    <message>
+        <source>Detected</source>
+        <translation>Ανιχνεύθηκε</translation>
+    </message>
+    <message>
+        <source>Tempo</source>
+        <translation>Τέμπο</translation>
+    </message>
+    <message>
+        <source>Beats one pattern spans; Auto picks the value that stretches the motion least</source>
+        <translation>Χτύποι που καλύπτει ένα μοτίβο· το Αυτόματο διαλέγει την τιμή που τεντώνει λιγότερο την κίνηση</translation>
+    </message>
+    <message>
+        <source>Beats / pattern</source>
+        <translation>Χτύποι / μοτίβο</translation>
+    </message>
+    <message>
+        <source>Follow tracked beats</source>
+        <translation>Ακολούθηση των ανιχνευμένων χτύπων</translation>
+    </message>
+    <message>
+        <source>Lock each pattern to the tracked beats instead of a constant tempo</source>
+        <translation>Κλείδωμα κάθε μοτίβου στους ανιχνευμένους χτύπους αντί για σταθερό τέμπο</translation>
+    </message>
+    <message>
+        <source>Beat-locked</source>
+        <translation>Κλειδωμένο στους χτύπους</translation>
+    </message>
+    <message>
+        <source>Tracked beat where the first pattern starts</source>
+        <translation>Ο ανιχνευμένος χτύπος όπου αρχίζει το πρώτο μοτίβο</translation>
+    </message>
+    <message>
+        <source>beat </source>
+        <translation>χτύπος </translation>
+    </message>
+    <message>
+        <source>Downbeat</source>
+        <translation>Ισχυρός χρόνος</translation>
+    </message>
+    <message>
+        <source>Music for beat sync</source>
+        <translation>Μουσική για συγχρονισμό</translation>
+    </message>
+    <message>
+        <source>Audio (*.wav *.flac *.ogg *.mp3 *.aiff);;All files (*)</source>
+        <translation>Ήχος (*.wav *.flac *.ogg *.mp3 *.aiff);;Όλα τα αρχεία (*)</translation>
+    </message>
+</context>
+<context>
+    <name>LanguageText</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Γλώσσα</translation>
+    </message>
+    <message>
+        <source>System</source>
+        <translation>Σύστημα</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Γλώσσα</translation>
+    </message>
+    <message>
+        <source>The language changes when Choros starts again.</source>
+        <translation>Η γλώσσα αλλάζει στην επόμενη εκκίνηση του Choros.</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>Recompute failed</source>
+        <translation>Ο επανυπολογισμός απέτυχε</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Αρχείο</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Έξοδος</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Επεξεργασία</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Αναίρεση</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Επανάληψη</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Προβολή</translation>
+    </message>
+    <message>
+        <source>&amp;Camera</source>
+        <translation>&amp;Κάμερα</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Πάνελ</translation>
+    </message>
+    <message>
+        <source>&amp;Playback</source>
+        <translation>&amp;Αναπαραγωγή</translation>
+    </message>
+    <message>
+        <source>P&amp;ipeline</source>
+        <translation>Δ&amp;ιεργασία</translation>
+    </message>
+    <message>
+        <source>&amp;Recompute All</source>
+        <translation>&amp;Επανυπολογισμός όλων</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Ακύρωση</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Βοήθεια</translation>
+    </message>
+    <message>
+        <source>&amp;About Choros</source>
+        <translation>&amp;Σχετικά με το Choros</translation>
+    </message>
+    <message>
+        <source>About Choros</source>
+        <translation>Σχετικά με το Choros</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Choros&lt;/b&gt; %1&lt;br&gt;Segments a periodic dance into its patterns and synthesises new seamless dances from them.</source>
+        <translation>&lt;b&gt;Choros&lt;/b&gt; %1&lt;br&gt;Τεμαχίζει έναν περιοδικό χορό στα μοτίβα του και συνθέτει από αυτά νέους χορούς χωρίς ραφές.</translation>
+    </message>
+    <message>
+        <source>Main Tool Bar</source>
+        <translation>Κύρια γραμμή εργαλείων</translation>
+    </message>
+    <message>
+        <source>Inspector</source>
+        <translation>Επιθεωρητής</translation>
+    </message>
+    <message>
+        <source>Motion Graph</source>
+        <translation>Γράφος κίνησης</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Διαγράμματα</translation>
+    </message>
+    <message>
+        <source>Timeline</source>
+        <translation>Χρονολόγιο</translation>
+    </message>
+    <message>
+        <source>Choros</source>
+        <translation>Choros</translation>
+    </message>
+    <message>
+        <source> (+%1 takes)</source>
+        <translation> (+%1 λήψεις)</translation>
+    </message>
+    <message>
+        <source>%1 — Choros</source>
+        <translation>%1 — Choros</translation>
+    </message>
+</context>
+<context>
+    <name>PlaybackController</name>
+    <message>
+        <source>Play / Pause</source>
+        <translation>Αναπαραγωγή / Παύση</translation>
+    </message>
+    <message>
+        <source>Shuttle Backward</source>
+        <translation>Γρήγορα πίσω</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Παύση</translation>
+    </message>
+    <message>
+        <source>Shuttle Forward</source>
+        <translation>Γρήγορα μπροστά</translation>
+    </message>
+    <message>
+        <source>Previous Frame</source>
+        <translation>Προηγούμενο καρέ</translation>
+    </message>
+    <message>
+        <source>Next Frame</source>
+        <translation>Επόμενο καρέ</translation>
+    </message>
+    <message>
+        <source>Go to Start</source>
+        <translation>Μετάβαση στην αρχή</translation>
+    </message>
+    <message>
+        <source>Go to End</source>
+        <translation>Μετάβαση στο τέλος</translation>
+    </message>
+    <message>
+        <source>Previous Pattern Boundary</source>
+        <translation>Προηγούμενο όριο μοτίβου</translation>
+    </message>
+    <message>
+        <source>Next Pattern Boundary</source>
+        <translation>Επόμενο όριο μοτίβου</translation>
+    </message>
+    <message>
+        <source>Loop Playback</source>
+        <translation>Αναπαραγωγή σε βρόχο</translation>
+    </message>
+</context>
+<context>
+    <name>PlotsView</name>
+    <message>
+        <source>Spectrum</source>
+        <translation>Φάσμα</translation>
+    </message>
+    <message>
+        <source>FFT amplitude of the current take; pick another peak to change p</source>
+        <translation>Πλάτος FFT της τρέχουσας λήψης· διαλέξτε άλλη κορυφή για να αλλάξει το p</translation>
+    </message>
+    <message>
+        <source>Stitching</source>
+        <translation>Συρραφή</translation>
+    </message>
+    <message>
+        <source>A joint angle before and after the stitching filter, seams dashed</source>
+        <translation>Μια γωνία άρθρωσης πριν και μετά το φίλτρο συρραφής, οι ραφές διακεκομμένες</translation>
+    </message>
+    <message>
+        <source>Pair energy</source>
+        <translation>Ενέργεια ζεύγους</translation>
+    </message>
+    <message>
+        <source>Distance between consecutive patterns of the segmentation</source>
+        <translation>Απόσταση διαδοχικών μοτίβων της τμηματοποίησης</translation>
+    </message>
+</context>
+<context>
+    <name>ProjectController</name>
+    <message>
+        <source>Choros project (*.choros)</source>
+        <translation>Έργο Choros (*.choros)</translation>
+    </message>
+    <message>
+        <source>&amp;New Project</source>
+        <translation>&amp;Νέο έργο</translation>
+    </message>
+    <message>
+        <source>Close the takes and start an empty project</source>
+        <translation>Κλείσιμο των λήψεων και έναρξη κενού έργου</translation>
+    </message>
+    <message>
+        <source>Open &amp;Project…</source>
+        <translation>Άνοιγμα έ&amp;ργου…</translation>
+    </message>
+    <message>
+        <source>Open a .choros project: takes, settings, edits and pins</source>
+        <translation>Άνοιγμα έργου .choros: λήψεις, ρυθμίσεις, αλλαγές και καρφίτσες</translation>
+    </message>
+    <message>
+        <source>&amp;Save Project</source>
+        <translation>&amp;Αποθήκευση έργου</translation>
+    </message>
+    <message>
+        <source>Save Project &amp;As…</source>
+        <translation>Αποθήκευση έργου &amp;ως…</translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation>Αποθήκευση έργου</translation>
+    </message>
+    <message>
+        <source>Open Project</source>
+        <translation>Άνοιγμα έργου</translation>
+    </message>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation>Μη αποθηκευμένες αλλαγές</translation>
+    </message>
+    <message>
+        <source>Save the changes to the project first?</source>
+        <translation>Να αποθηκευτούν πρώτα οι αλλαγές του έργου;</translation>
+    </message>
+    <message>
+        <source>New project</source>
+        <translation>Νέο έργο</translation>
+    </message>
+    <message>
+        <source>Cannot save the project</source>
+        <translation>Αδύνατη η αποθήκευση του έργου</translation>
+    </message>
+    <message>
+        <source>There is nothing to save: open a take first.</source>
+        <translation>Δεν υπάρχει τίποτα για αποθήκευση: ανοίξτε πρώτα μια λήψη.</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Αποθηκεύτηκε το %1</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Η αυτόματη αποθήκευση απέτυχε: %1</translation>
+    </message>
+    <message>
+        <source>Restore Unsaved Changes?</source>
+        <translation>Επαναφορά μη αποθηκευμένων αλλαγών;</translation>
+    </message>
+    <message>
+        <source>Choros found changes that were not saved (autosaved %1). Restore them?</source>
+        <translation>Το Choros βρήκε αλλαγές που δεν αποθηκεύτηκαν (αυτόματη αποθήκευση %1). Να επανέλθουν;</translation>
+    </message>
+    <message>
+        <source>Cannot restore the unsaved changes</source>
+        <translation>Αδύνατη η επαναφορά των μη αποθηκευμένων αλλαγών</translation>
+    </message>
+    <message>
+        <source>Restored unsaved changes</source>
+        <translation>Επανήλθαν οι μη αποθηκευμένες αλλαγές</translation>
+    </message>
+    <message>
+        <source>Cannot open the project</source>
+        <translation>Αδύνατο το άνοιγμα του έργου</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>Άνοιξε το %1</translation>
+    </message>
+    <message>
+        <source>Where is %1?</source>
+        <translation>Πού βρίσκεται το %1;</translation>
+    </message>
+    <message>
+        <source>%1: take '%2' was not found.</source>
+        <translation>%1: η λήψη '%2' δεν βρέθηκε.</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>No OpenGL context could be created.</source>
+        <translation>Δεν ήταν δυνατή η δημιουργία περιβάλλοντος OpenGL.</translation>
+    </message>
+    <message>
+        <source>OpenGL 3.3 is required; the system offers %1.%2.</source>
+        <translation>Απαιτείται OpenGL 3.3· το σύστημα προσφέρει %1.%2.</translation>
+    </message>
+    <message>
+        <source>The OpenGL context cannot be made current.</source>
+        <translation>Το περιβάλλον OpenGL δεν μπορεί να ενεργοποιηθεί.</translation>
+    </message>
+</context>
+<context>
+    <name>RecomputeController</name>
+    <message>
+        <source>Pipeline finished</source>
+        <translation>Η διεργασία ολοκληρώθηκε</translation>
+    </message>
+    <message>
+        <source>Dance synthesised: %1 frames</source>
+        <translation>Ο χορός συντέθηκε: %1 καρέ</translation>
+    </message>
+    <message>
+        <source>Recompute failed: %1</source>
+        <translation>Ο επανυπολογισμός απέτυχε: %1</translation>
+    </message>
+    <message>
+        <source>Recompute cancelled</source>
+        <translation>Ο επανυπολογισμός ακυρώθηκε</translation>
+    </message>
+</context>
+<context>
+    <name>SpectrumPlot</name>
+    <message>
+        <source>FFT amplitude of the take. Click a marked peak to segment the take into that many periods.</source>
+        <translation>Πλάτος FFT της λήψης. Κάντε κλικ σε μια σημειωμένη κορυφή για να τμηματοποιηθεί η λήψη σε τόσες περιόδους.</translation>
+    </message>
+    <message>
+        <source>Spectrum: no take analysed yet</source>
+        <translation>Φάσμα: δεν έχει αναλυθεί ακόμη λήψη</translation>
+    </message>
+    <message>
+        <source>amplitude A(k)</source>
+        <translation>πλάτος A(k)</translation>
+    </message>
+    <message>
+        <source>alternative peaks (click to use)</source>
+        <translation>εναλλακτικές κορυφές (κλικ για χρήση)</translation>
+    </message>
+    <message>
+        <source>chosen p</source>
+        <translation>επιλεγμένο p</translation>
+    </message>
+    <message>
+        <source>cycles in the take (p)</source>
+        <translation>κύκλοι στη λήψη (p)</translation>
+    </message>
+    <message>
+        <source>period</source>
+        <translation>περίοδος</translation>
+    </message>
+    <message>
+        <source>amplitude</source>
+        <translation>πλάτος</translation>
+    </message>
+    <message>
+        <source>p = %1 periods, period %2 s</source>
+        <translation>p = %1 περίοδοι, περίοδος %2 s</translation>
+    </message>
+</context>
+<context>
+    <name>TaskStatusWidget</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Ακύρωση</translation>
+    </message>
+    <message>
+        <source>Stop the running recompute; the last result stays on screen</source>
+        <translation>Διακοπή του τρέχοντος επανυπολογισμού· το τελευταίο αποτέλεσμα μένει στην οθόνη</translation>
+    </message>
+</context>
+<context>
+    <name>TimelineView</name>
+    <message>
+        <source>Timeline: click the ruler to scrub, click a pattern to select it.
+Wheel: zoom, Ctrl+Wheel: scroll, Alt+Wheel: step, Home: view all,
+Up/Down: previous/next pattern boundary</source>
+        <translation>Χρονολόγιο: κάντε κλικ στον χάρακα για κύλιση, κλικ σε ένα μοτίβο για επιλογή.
+Ροδέλα: ζουμ, Ctrl+Ροδέλα: κύλιση, Alt+Ροδέλα: βήμα, Home: προβολή όλων,
+Πάνω/Κάτω: προηγούμενο/επόμενο όριο μοτίβου</translation>
+    </message>
+    <message>
+        <source>%1 seams</source>
+        <translation>%1 ραφές</translation>
+    </message>
+    <message>
+        <source>%1 patterns</source>
+        <translation>%1 μοτίβα</translation>
+    </message>
+    <message>
+        <source>%1 fps</source>
+        <translation>%1 fps</translation>
+    </message>
+    <message>
+        <source>%1  %2 s</source>
+        <translation>%1  %2 s</translation>
+    </message>
+    <message>
+        <source>%1 f · %2 s</source>
+        <translation>%1 κ · %2 s</translation>
+    </message>
+</context>
+<context>
+    <name>TransportBar</name>
+    <message>
+        <source>Current frame (Left/Right step, Shift+Left/Right start/end, Up/Down pattern boundaries, Alt+wheel in the viewport scrubs)</source>
+        <translation>Τρέχον καρέ (Αριστερά/Δεξιά βήμα, Shift+Αριστερά/Δεξιά αρχή/τέλος, Πάνω/Κάτω όρια μοτίβων, Alt+ροδέλα στην προβολή για κύλιση)</translation>
+    </message>
+    <message>
+        <source>Current frame (0-based)</source>
+        <translation>Τρέχον καρέ (από το 0)</translation>
+    </message>
+    <message>
+        <source>Playback speed (J/K/L shuttle multiplies it)</source>
+        <translation>Ταχύτητα αναπαραγωγής (το J/K/L την πολλαπλασιάζει)</translation>
+    </message>
+    <message>
+        <source>Shuttle rate</source>
+        <translation>Ρυθμός κύλισης</translation>
+    </message>
+    <message>
+        <source>%1 / %2 s</source>
+        <translation>%1 / %2 s</translation>
+    </message>
+</context>
+<context>
+    <name>ViewController</name>
+    <message>
+        <source>Source &amp;Take</source>
+        <translation>Αρχική &amp;λήψη</translation>
+    </message>
+    <message>
+        <source>Show the captured take</source>
+        <translation>Προβολή της καταγεγραμμένης λήψης</translation>
+    </message>
+    <message>
+        <source>Synthesised &amp;Dance</source>
+        <translation>Συντεθειμένος &amp;χορός</translation>
+    </message>
+    <message>
+        <source>Show the synthesised dance</source>
+        <translation>Προβολή του συντεθειμένου χορού</translation>
+    </message>
+    <message>
+        <source>&amp;Follow Root</source>
+        <translation>&amp;Ακολούθηση ρίζας</translation>
+    </message>
+    <message>
+        <source>Camera travels with the dancer</source>
+        <translation>Η κάμερα ταξιδεύει με τον χορευτή</translation>
+    </message>
+    <message>
+        <source>Root &amp;Trajectory</source>
+        <translation>&amp;Τροχιά ρίζας</translation>
+    </message>
+    <message>
+        <source>Show the path of the root on the ground</source>
+        <translation>Προβολή της διαδρομής της ρίζας στο έδαφος</translation>
+    </message>
+    <message>
+        <source>&amp;Maya Navigation (Alt+LMB/MMB/RMB)</source>
+        <translation>&amp;Πλοήγηση Maya (Alt+ΑΚ/ΜΚ/ΔΚ)</translation>
+    </message>
+    <message>
+        <source>Alt+LMB orbit, Alt+MMB pan, Alt+RMB zoom instead of Blender's MMB, Shift+MMB, wheel</source>
+        <translation>Alt+ΑΚ περιστροφή, Alt+ΜΚ μετατόπιση, Alt+ΔΚ ζουμ αντί για ΜΚ, Shift+ΜΚ, ροδέλα του Blender</translation>
+    </message>
+    <message>
+        <source>Current take</source>
+        <translation>Τρέχουσα λήψη</translation>
+    </message>
+</context>
+<context>
+    <name>Viewport</name>
+    <message>
+        <source>Frame Selected</source>
+        <translation>Πλαισίωση επιλεγμένου</translation>
+    </message>
+    <message>
+        <source>Frame All</source>
+        <translation>Πλαισίωση όλων</translation>
+    </message>
+    <message>
+        <source>Front View</source>
+        <translation>Πρόσοψη</translation>
+    </message>
+    <message>
+        <source>Back View</source>
+        <translation>Πίσω όψη</translation>
+    </message>
+    <message>
+        <source>Side View</source>
+        <translation>Πλάγια όψη</translation>
+    </message>
+    <message>
+        <source>Other Side View</source>
+        <translation>Άλλη πλάγια όψη</translation>
+    </message>
+    <message>
+        <source>Top View</source>
+        <translation>Κάτοψη</translation>
+    </message>
+    <message>
+        <source>The 3D view cannot be drawn</source>
+        <translation>Η τρισδιάστατη προβολή δεν μπορεί να σχεδιαστεί</translation>
+    </message>
+    <message>
+        <source>Synthesised dance</source>
+        <translation>Συντεθειμένος χορός</translation>
+    </message>
+    <message>
+        <source>Pattern %1</source>
+        <translation>Μοτίβο %1</translation>
+    </message>
+    <message>
+        <source>Pattern –</source>
+        <translation>Μοτίβο –</translation>
+    </message>
+    <message>
+        <source>Frame %1 / %2</source>
+        <translation>Καρέ %1 / %2</translation>
+    </message>
+    <message>
+        <source>%1 s · %2 fps</source>
+        <translation>%1 s · %2 fps</translation>
+    </message>
+    <message>
+        <source>No take loaded</source>
+        <translation>Δεν έχει φορτωθεί λήψη</translation>
+    </message>
+    <message>
+        <source>Open a BVH file (Ctrl+O) or drop one onto the window.</source>
+        <translation>Ανοίξτε ένα αρχείο BVH (Ctrl+O) ή αφήστε ένα πάνω στο παράθυρο.</translation>
+    </message>
+    <message>
+        <source>MMB orbit · Shift+MMB pan · Wheel zoom · F frame · Home all</source>
+        <translation>ΜΚ περιστροφή · Shift+ΜΚ μετατόπιση · Ροδέλα ζουμ · F πλαισίωση · Home όλα</translation>
+    </message>
+    <message>
+        <source>Alt+LMB orbit · Alt+MMB pan · Alt+RMB zoom · F frame · Home all</source>
+        <translation>Alt+ΑΚ περιστροφή · Alt+ΜΚ μετατόπιση · Alt+ΔΚ ζουμ · F πλαισίωση · Home όλα</translation>
+    </message>
+    <message>
+        <source>Following root</source>
+        <translation>Ακολούθηση ρίζας</translation>
+    </message>
+</context>
+<context>
+    <name>ViewportMessage</name>
+    <message>
+        <source>The 3D view is unavailable</source>
+        <translation>Η τρισδιάστατη προβολή δεν είναι διαθέσιμη</translation>
+    </message>
+    <message>
+        <source>Everything else works; run on a display with OpenGL 3.3 to see the dancer.</source>
+        <translation>Όλα τα άλλα λειτουργούν· εκτελέστε σε οθόνη με OpenGL 3.3 για να δείτε τον χορευτή.</translation>
+    </message>
+</context>
+<context>
+    <name>WorkflowSetup</name>
+    <message>
+        <source>History</source>
+        <translation>Ιστορικό</translation>
+    </message>
+</context>
+<context>
+    <name>choros::ui::Commands</name>
+    <message>
+        <source>Add Take %1</source>
+        <translation>Προσθήκη λήψης %1</translation>
+    </message>
+</context>
+</TS>

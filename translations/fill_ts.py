@@ -1,0 +1,31 @@
+#!/usr/bin/env python3
+"""Fills choros_el.ts with the Greek texts of greek.py (run after lupdate):
+   /usr/lib/qt6/bin/lupdate -no-obsolete -locations none ui app -ts translations/choros_el.ts
+   python3 translations/fill_ts.py
+Exits non-zero and lists the sources that have no translation yet."""
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from greek import EL  # noqa: E402
+
+path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "choros_el.ts")
+tree = ET.parse(path)
+root = tree.getroot()
+root.set("language", "el_GR")
+missing = []
+for message in root.iter("message"):
+    source = message.find("source").text or ""
+    translation = message.find("translation")
+    if source in EL:
+        translation.text = EL[source]
+        translation.attrib.pop("type", None)
+    else:
+        missing.append(source)
+with open(path, "wb") as out:
+    out.write(b'<?xml version="1.0" encoding="utf-8"?>\n<!DOCTYPE TS>\n')
+    tree.write(out, encoding="utf-8")
+for source in missing:
+    print("missing:", repr(source))
+sys.exit(1 if missing else 0)

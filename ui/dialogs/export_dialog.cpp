@@ -1,0 +1,122 @@
+#include "ui/dialogs/export_dialog.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+
+namespace choros::ui {
+
+ExportDialog::ExportDialog(int frame_count, double frame_rate_hz, QWidget* parent)
+    : QDialog(parent), frame_count_(frame_count), frame_rate_hz_(frame_rate_hz) {
+  setWindowTitle(tr("Export Dance"));
+  auto* form = new QFormLayout(this);
+
+  auto* file_row = new QHBoxLayout;
+  path_ = new QLineEdit(this);
+  path_->setObjectName(QStringLiteral("exportPath"));
+  auto* browse = new QPushButton(tr("Browse…"), this);
+  connect(browse, &QPushButton::clicked, this, &ExportDialog::Browse);
+  file_row->addWidget(path_, 1);
+  file_row->addWidget(browse);
+  form->addRow(tr("File:"), file_row);
+
+  format_ = new QComboBox(this);
+  format_->addItem(tr("BVH (.bvh)"), QStringLiteral("bvh"));
+  format_->addItem(tr("glTF (.gltf + .bin)"), QStringLiteral("gltf"));
+  format_->addItem(tr("glTF binary (.glb)"), QStringLiteral("glb"));
+  connect(format_, &QComboBox::currentIndexChanged, this, [this] {
+    const QString ext = format_->currentData().toString();
+    QFileInfo info(path_->text());
+    if (!path_->text().isEmpty() && info.suffix().toLower() != ext) {
+      path_->setText(info.path() + QLatin1Char('/') + info.completeBaseName() + QLatin1Char('.') +
+                     ext);
+    }
+    mesh_->setEnabled(ext != QStringLiteral("bvh"));
+  });
+  form->addRow(tr("Format:"), format_);
+
+  scale_ = new QDoubleSpinBox(this);
+  scale_->setDecimals(4);
+  scale_->setRange(0.0, 1000.0);
+  scale_->setSingleStep(0.01);
+  scale_->setSpecialValueText(tr("Default"));
+  scale_->setToolTip(
+      tr("Multiplies every length (0.01: centimetres to metres). Default: the "
+         "format's usual units"));
+  form->addRow(tr("Scale:"), scale_);
+
+  mesh_ = new QCheckBox(tr("Include a skinned stick-figure mesh"), this);
+  mesh_->setChecked(true);
+  form->addRow(tr("Mesh:"), mesh_);
+
+  auto* range_row = new QHBoxLayout;
+  first_frame_ = new QSpinBox(this);
+  end_frame_ = new QSpinBox(this);
+  first_frame_->setRange(0, std::max(0, frame_count - 1));
+  end_frame_->setRange(1, std::max(1, frame_count));
+  end_frame_->setValue(std::max(1, frame_count));
+  range_label_ = new QLabel(this);
+  range_row->addWidget(first_frame_);
+  range_row->addWidget(new QLabel(QStringLiteral("–"), this));
+  range_row->addWidget(end_frame_);
+  range_row->addWidget(range_label_, 1);
+  form->addRow(tr("Frames:"), range_row);
+  connect(first_frame_, &QSpinBox::valueChanged, this, &ExportDialog::SyncRangeLabel);
+  connect(end_frame_, &QSpinBox::valueChanged, this, &ExportDialog::SyncRangeLabel);
+  SyncRangeLabel();
+
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+  buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
+  connect(buttons, &QDialogButtonBox::accepted, this, [this] {
+    if (!path_->text().isEmpty() && first_frame_->value() < end_frame_->value()) accept();
+  });
+  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  form->addRow(buttons);
+  connect(path_, &QLineEdit::textChanged, this, &ExportDialog::SyncFormat);
+}
+
+void ExportDialog::Browse() {
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Export Dance"), path_->text(),
+                                   tr("BVH (*.bvh);;glTF (*.gltf);;glTF binary (*.glb)"));
+  if (!path.isEmpty()) path_->setText(path);
+}
+
+void ExportDialog::SyncFormat() {
+  const int index = format_->findData(QFileInfo(path_->text()).suffix().toLower());
+  if (index >= 0 && index != format_->currentIndex()) format_->setCurrentIndex(index);
+}
+
+void ExportDialog::SyncRangeLabel() {
+  const int frames = std::max(0, end_frame_->value() - first_frame_->value());
+  range_label_->setText(tr("%1 frames, %2 s").arg(frames).arg(frames / frame_rate_hz_, 0, 'f', 2));
+}
+
+void ExportDialog::setOptions(const ExportOptions& options) {
+  path_->setText(options.path);
+  scale_->setValue(options.scale.value_or(0.0));
+  mesh_->setChecked(options.mesh);
+  first_frame_->setValue(options.first_frame);
+  end_frame_->setValue(options.end_frame < 0 ? frame_count_ : options.end_frame);
+}
+
+ExportOptions ExportDialog::options() const {
+  ExportOptions options;
+  options.path = path_->text();
+  if (scale_->value() > 0.0) options.scale = scale_->value();
+  options.mesh = mesh_->isChecked();
+  options.first_frame = first_frame_->value();
+  options.end_frame = end_frame_->value() >= frame_count_ ? -1 : end_frame_->value();
+  return options;
+}
+
+}  // namespace choros::ui
