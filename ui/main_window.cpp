@@ -22,6 +22,11 @@
 #include "ui/controllers/view_controller.h"
 #include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
+#include "ui/models/analysis_binding.h"
+#include "ui/views/graph_view.h"
+#include "ui/views/inspector.h"
+#include "ui/views/plots_view.h"
+#include "ui/views/timeline_view.h"
 #include "ui/views/transport_bar.h"
 #include "ui/views/transport_icons.h"
 #include "ui/views/viewport.h"
@@ -177,6 +182,18 @@ void MainWindow::CreateDocks() {
   // The one place panels are docked (timeline, graph, plots, inspector join here).
   panels_menu_->addAction(tool_bar_->toggleViewAction());
   panels_menu_->addSeparator();
+  // Analysis views: plain widgets kept in step with the document by one AnalysisBinding. The
+  // timeline is created first so that, without a viewport, it (not an inspector field, which
+  // would take Up/Down) is the first widget to get the keyboard focus.
+  auto* timeline = new TimelineView(this);
+  auto* graph = new GraphView(this);
+  auto* plots = new PlotsView(this);
+  auto* inspector = new Inspector(this);
+  AddDock(inspector, tr("Inspector"), QStringLiteral("inspectorDock"), Qt::LeftDockWidgetArea);
+  AddDock(graph, tr("Motion Graph"), QStringLiteral("graphDock"), Qt::RightDockWidgetArea);
+  AddDock(plots, tr("Plots"), QStringLiteral("plotsDock"), Qt::RightDockWidgetArea);
+  AddDock(timeline, tr("Timeline"), QStringLiteral("timelineDock"), Qt::BottomDockWidgetArea);
+  new AnalysisBinding(document_, timeline, graph, plots, inspector, this);
 }
 
 void MainWindow::CreateStatusBar() {

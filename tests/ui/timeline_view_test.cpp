@@ -14,7 +14,7 @@ namespace choros::ui {
 namespace {
 
 // Two takes (5 and 4 patterns, ids 0-4 and 5-8) and a dance of 10 walk entries.
-TimelineData MakeTimelineData() {
+TimelineData MakeSampleTimeline() {
   TimelineData data;
   data.frame_rate_hz = 30.0;
   TimelineTrack take_a{"siganos_take1", {}, 330, false, {}};
@@ -50,7 +50,7 @@ class TimelineViewTest : public ::testing::Test {
   void SetUp() override {
     ApplyDarkTheme(&view_);
     view_.resize(1200, 220);
-    view_.setData(MakeTimelineData());
+    view_.setData(MakeSampleTimeline());
     view_.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&view_));
   }
