@@ -11,6 +11,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QStyle>
 #include <QToolButton>
@@ -109,6 +110,8 @@ Inspector::Inspector(QWidget* parent) : QScrollArea(parent) {
   }
   setWidget(content);
   setWidgetResizable(true);
+  // Never narrower than the fields need: the horizontal scroll bar is off, so clip nothing.
+  setMinimumWidth(content->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width());
   setFrameShape(QFrame::NoFrame);
   setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   writeWidgets();
