@@ -1,5 +1,7 @@
 #include "core/analysis/period.h"
 
+#include "core/base/fftw_lock.h"
+
 #include <fftw3.h>
 
 #include <algorithm>
@@ -18,11 +20,8 @@ std::string FormatSeconds(double seconds) {
   return text;
 }
 
-// FFTW's planner is not thread-safe; only execution is.
-std::mutex& PlannerMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
+// FFTW's planner is not thread-safe (only execution is): one process-wide lock for every module.
+std::mutex& PlannerMutex() { return FftwPlannerMutex(); }
 
 // Vertex offset of the parabola through (-1, ym), (0, y0), (1, yp), clamped to [-0.5, 0.5].
 double ParabolicOffset(double ym, double y0, double yp) {

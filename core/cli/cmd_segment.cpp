@@ -13,6 +13,7 @@
 #include "core/analysis/segmentation.h"
 #include "core/cli/command.h"
 #include "core/io/clip_io.h"
+#include "core/project/project.h"
 
 namespace choros::cli {
 namespace {
@@ -26,6 +27,7 @@ struct SegmentOptions {
   bool free_start = false;
   std::vector<int> pins;
   bool json = false;
+  int take = 0;  // with a .choros project: which take
 };
 
 nlohmann::json PeakJson(const SpectralPeak& peak, double fps) {
@@ -36,17 +38,40 @@ nlohmann::json PeakJson(const SpectralPeak& peak, double fps) {
           {"period_s", peak.period_frames / fps}};
 }
 
-int RunSegment(const SegmentOptions& options) {
+int RunSegment(const SegmentOptions& options, const CLI::App& app) {
   const auto start = std::chrono::steady_clock::now();
-  Result<Clip> clip = LoadClip(options.path);
-  if (!clip) return ReportError(clip.error());
+  // A .choros project gives the take (--take, default the first), its pins and the settings; the
+  // options given explicitly on the command line override them.
   SegmentationSettings settings;
-  settings.periods = options.periods;
-  settings.period_s = options.period_s;
-  settings.tolerance = options.tolerance;
-  settings.distance = options.distance;
-  settings.free_start = options.free_start;
-  settings.pinned_frames = options.pins;
+  std::string take_path = options.path;
+  std::string animation;
+  const bool from_project = IsProjectPath(options.path);
+  if (from_project) {
+    Result<Project> project = LoadProject(options.path);
+    if (!project) return ReportError(project.error());
+    if (options.take < 0 || options.take >= static_cast<int>(project->takes.size())) {
+      return ReportError(MakeError(options.path + ": the project has no take " + std::to_string(options.take) +
+                                   " (it has " + std::to_string(project->takes.size()) + ")"));
+    }
+    const ProjectTake& take = project->takes[static_cast<size_t>(options.take)];
+    settings = project->segmentation;
+    settings.pinned_frames = take.edits.pinned_boundaries;
+    take_path = take.path;
+    animation = take.animation;
+  }
+  const auto given = [&](const char* name) { return !from_project || app.count(name) > 0; };
+  LoadOptions load;
+  load.animation = animation;
+  Result<Clip> clip = LoadClip(take_path, load);
+  if (!clip) return ReportError(clip.error());
+  if (given("--periods") || given("--period-seconds")) {
+    settings.periods = options.periods;
+    settings.period_s = options.period_s;
+  }
+  if (given("--tolerance")) settings.tolerance = options.tolerance;
+  if (given("--distance")) settings.distance = options.distance;
+  if (given("--free-start")) settings.free_start = options.free_start;
+  if (given("--pin")) settings.pinned_frames = options.pins;
   if (Status s = settings.Validate(); !s) return ReportError(s.error());
   Result<Segmentation> seg = [&] {
     ConsoleProgress progress("segmenting");
@@ -140,7 +165,9 @@ int RunSegment(const SegmentOptions& options) {
 
 std::function<int()> SetupSegment(CLI::App& app) {
   auto options = std::make_shared<SegmentOptions>();
-  app.add_option("file", options->path, "Motion file (.bvh)")->required();
+  app.add_option("file", options->path, "Motion file (BVH, FBX, DAE, glTF) or a .choros project")->required();
+  app.add_option("--take", options->take, "With a project: the take to segment (0 = the first)")
+      ->check(CLI::NonNegativeNumber);
   CLI::Option* periods = app.add_option("--periods", options->periods, "Number of periods (overrides the FFT estimate)")
                              ->check(CLI::Range(2, 100000));
   CLI::Option* seconds =
@@ -157,7 +184,7 @@ std::function<int()> SetupSegment(CLI::App& app) {
   app.add_flag("--free-start", options->free_start, "Let the first period start later and the last end earlier (trims a lead-in)");
   app.add_option("--pin", options->pins, "Frame that must be a period boundary (repeatable)");
   app.add_flag("--json", options->json, "Print JSON instead of a table");
-  return [options] { return RunSegment(*options); };
+  return [options, &app] { return RunSegment(*options, app); };
 }
 
 const bool kRegistered = RegisterCommand(

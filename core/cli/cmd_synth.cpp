@@ -1,6 +1,7 @@
 // choros-cli synth IN... -o OUT: segments the takes, builds the motion graph, walks it and writes a
 // new seamless dance of any length, plus an optional JSON report (patterns, graph, walk, seams,
-// metrics). Options live in one struct and the work in SynthesizeDance, so new stages (beat sync)
+// metrics). The options become a Project (or override a .choros input) and the work is RunProject,
+// the same pipeline the editor exports with, so both give the same bytes. New stages (beat sync)
 // add a field, an option line and a settings line.
 #include <cmath>
 #include <cstdint>
@@ -16,6 +17,8 @@
 #include "core/base/file_util.h"
 #include "core/cli/command.h"
 #include "core/io/clip_io.h"
+#include "core/project/pipeline.h"
+#include "core/project/project.h"
 #include "core/synthesis/beat_sync.h"
 #include "core/synthesis/synthesize.h"
 #include "core/tempo/tempo.h"
@@ -55,56 +58,21 @@ struct SynthOptions {
   std::optional<double> downbeat_s;
 };
 
-// Mean source pattern length in frames over every take's segmentation.
-double MeanPatternFrames(const std::vector<std::vector<int>>& boundaries) {
-  double total = 0.0;
-  int count = 0;
-  for (const std::vector<int>& take : boundaries) {
-    for (size_t k = 1; k < take.size(); ++k) {
-      total += take[k] - take[k - 1];
-      ++count;
-    }
-  }
-  return count > 0 ? total / count : 0.0;
-}
-
-// Fills settings.output_frames / target_frames from the music (or --bpm); returns the report part.
-Result<nlohmann::json> PlanMusic(const SynthOptions& options, double frame_rate_hz,
-                                 double mean_pattern_frames, bool length_given,
-                                 SynthesisSettings& settings) {
-  MusicTiming music;
-  if (!options.music.empty()) {
-    tempo::TempoSettings tempo_settings;
-    if (options.bpm) tempo_settings.manual_bpm = *options.bpm;
-    Result<tempo::TempoAnalysis> analysis = tempo::AnalyzeTempoFile(options.music, tempo_settings);
-    if (!analysis.ok()) return analysis.error();
-    music.bpm = analysis->bpm;
-    music.beat_times_s = analysis->beat_times_s;
-    music.duration_s = analysis->duration_s;
-  } else {
-    music.bpm = *options.bpm;
-    music.duration_s = settings.output_frames / frame_rate_hz;
-  }
-  BeatSyncSettings sync;
-  sync.beats_per_pattern = options.beats_per_pattern;
-  sync.beat_locked = options.beat_locked;
-  if (options.downbeat_s) sync.downbeat_s = *options.downbeat_s;
-  if (length_given || options.music.empty()) sync.length_s = settings.output_frames / frame_rate_hz;
-  Result<BeatSyncPlan> plan = PlanBeatSync(music, mean_pattern_frames, frame_rate_hz, sync);
-  if (!plan.ok()) return plan.error();
-  settings.output_frames = plan->output_frames;
-  settings.target_frames = plan->entry_frames;
+// The beat-sync part of the report (null without music).
+nlohmann::json BeatSyncReport(const ProjectRun& run, const Project& project) {
+  if (!run.beat_plan || !run.tempo) return nullptr;
+  const BeatSyncPlan& plan = *run.beat_plan;
   nlohmann::json report;
-  report["music"] = options.music.empty() ? nlohmann::json(nullptr) : nlohmann::json(options.music);
-  report["bpm"] = music.bpm;
-  report["beats"] = music.beat_times_s;
-  report["beats_per_pattern"] = plan->beats_per_pattern;
-  report["beat_locked"] = options.beat_locked;
-  report["pattern_period_frames"] = plan->pattern_period_frames;
-  report["stretch"] = plan->stretch;
-  report["lead_in_frames"] = plan->lead_in_frames;
-  report["entry_start_frames"] = plan->entry_start_frames;
-  report["entry_frames"] = plan->entry_frames;
+  report["music"] = project.music->path.empty() ? nlohmann::json(nullptr) : nlohmann::json(project.music->path);
+  report["bpm"] = run.tempo->bpm;
+  report["beats"] = run.tempo->beat_times_s;
+  report["beats_per_pattern"] = plan.beats_per_pattern;
+  report["beat_locked"] = project.music->beat_locked;
+  report["pattern_period_frames"] = plan.pattern_period_frames;
+  report["stretch"] = plan.stretch;
+  report["lead_in_frames"] = plan.lead_in_frames;
+  report["entry_start_frames"] = plan.entry_start_frames;
+  report["entry_frames"] = plan.entry_frames;
   return report;
 }
 
@@ -146,95 +114,95 @@ nlohmann::json DanceReport(const Dance& dance) {
   return report;
 }
 
-int RunSynth(const SynthOptions& options) {
+// The project the command runs: a .choros input, or the takes given. With a project, only the
+// options given explicitly on the command line override its settings.
+Result<Project> ProjectFromOptions(const SynthOptions& o, const CLI::App& app) {
+  Project project;
+  bool from_project = false;
+  for (const std::string& input : o.inputs) {
+    if (!IsProjectPath(input)) continue;
+    if (o.inputs.size() != 1) return MakeError(input + ": a project must be the only input");
+    Result<Project> loaded = LoadProject(input);
+    if (!loaded.ok()) return loaded.error();
+    project = std::move(loaded).value();
+    from_project = true;
+  }
+  if (!from_project) {
+    for (const std::string& input : o.inputs) {
+      ProjectTake take;
+      take.path = input;
+      project.takes.push_back(take);
+    }
+  }
+  const auto given = [&](const char* name) { return !from_project || app.count(name) > 0; };
+  SegmentationSettings& seg = project.segmentation;
+  if (given("--periods")) seg.periods = o.periods;
+  if (given("--period")) seg.period_s = o.period_s;
+  if (given("--tolerance")) seg.tolerance = o.tolerance;
+  if (given("--free-start")) seg.free_start = o.free_start;
+  SynthesisSettings& syn = project.synthesis;
+  if (o.frames) syn.output_frames = *o.frames;
+  if (given("--degree")) syn.graph.max_degree = o.degree;
+  if (given("--min-out-degree")) syn.graph.min_out_degree = o.min_out_degree;
+  if (given("--heading-invariant")) syn.graph.heading_invariant = o.heading_invariant;
+  if (given("--up-axis")) syn.graph.up_axis = o.up_axis;
+  if (given("--exclude")) syn.edits.excluded_patterns = o.exclude;
+  if (given("--start")) syn.walk.start_pattern = o.start;
+  if (given("--end")) syn.walk.end_pattern = o.end;
+  if (given("--seed")) syn.walk.seed = o.seed;
+  if (given("--random-ties")) syn.walk.tie_break = o.random_ties ? TieBreak::kSeededRandom : TieBreak::kCheapest;
+  if (given("--in-place")) syn.assembly.in_place = o.in_place;
+  if (given("--cutoff-root")) {
+    syn.stitch.root_orientation_cutoff_hz = o.cutoff_root_hz;
+    syn.stitch.root_translation_cutoff_hz = o.cutoff_root_hz;
+  }
+  if (given("--cutoff-joints")) syn.stitch.joint_cutoff_hz = o.cutoff_joints_hz;
+  if (given("--no-filter")) syn.stitch.enabled = !o.no_filter;
+  if (!o.music.empty() || o.bpm) {
+    MusicSettings music = project.music.value_or(MusicSettings{});
+    if (!o.music.empty()) music.path = o.music;
+    if (o.bpm) music.bpm = o.bpm;
+    if (o.beats_per_pattern > 0) music.beats_per_pattern = o.beats_per_pattern;
+    if (o.beat_locked) music.beat_locked = true;
+    if (o.downbeat_s) music.downbeat_s = *o.downbeat_s;
+    project.music = music;
+  }
+  return project;
+}
+
+int RunSynth(const SynthOptions& options, const CLI::App& app) {
   ConsoleProgress progress("synth");
   const TaskContext task = progress.context();
-  std::vector<Clip> takes;
-  for (size_t i = 0; i < options.inputs.size(); ++i) {
-    LoadOptions load;
-    load.task = task.Sub(0.1 * i / options.inputs.size(), 0.1 * (i + 1) / options.inputs.size());
-    Result<Clip> clip = LoadClip(options.inputs[i], load);
-    if (!clip.ok()) return ReportError(clip.error());
-    takes.push_back(std::move(clip).value());
+  Result<Project> project = ProjectFromOptions(options, app);
+  if (!project.ok()) return ReportError(project.error());
+  Result<std::vector<Clip>> takes = LoadProjectTakes(*project, task.Sub(0.0, 0.1));
+  if (!takes.ok()) return ReportError(takes.error());
+  if (options.seconds) {
+    const int frames = static_cast<int>(std::lround(*options.seconds * takes->front().frame_rate_hz));
+    if (frames < 1) return ReportError(MakeError("--seconds gives no frame at this frame rate"));
+    project->synthesis.output_frames = frames;
   }
-  SegmentationSettings segmentation;
-  segmentation.periods = options.periods;
-  segmentation.period_s = options.period_s;
-  segmentation.tolerance = options.tolerance;
-  segmentation.free_start = options.free_start;
-  std::vector<std::vector<int>> boundaries;
-  long long total_frames = 0;
-  for (size_t i = 0; i < takes.size(); ++i) {
-    if (i > 0) {
-      if (Status s = CompareSkeletons(takes[0].skeleton, takes[i].skeleton); !s.ok()) {
-        return ReportError(MakeError(options.inputs[i] + " has another skeleton than " +
-                                     options.inputs[0] + ": " + s.error().message));
-      }
-    }
-    Result<Segmentation> segments =
-        SegmentClip(takes[i], segmentation,
-                    task.Sub(0.1 + 0.4 * i / takes.size(), 0.1 + 0.4 * (i + 1) / takes.size()));
-    if (!segments.ok()) {
-      return ReportError(MakeError(options.inputs[i] + ": " + segments.error().message));
-    }
-    boundaries.push_back(segments->boundaries);
-    total_frames += takes[i].frame_count();
-  }
-  SynthesisSettings settings;
-  if (options.frames) {
-    settings.output_frames = *options.frames;
-  } else if (options.seconds) {
-    settings.output_frames =
-        static_cast<int>(std::lround(*options.seconds * takes[0].frame_rate_hz));
-    if (settings.output_frames < 1)
-      return ReportError(MakeError("--seconds gives no frame at this frame rate"));
-  } else {
-    settings.output_frames = static_cast<int>(total_frames);
-  }
-  nlohmann::json beat_sync;
-  if (!options.music.empty() || options.bpm) {
-    Result<nlohmann::json> planned =
-        PlanMusic(options, takes[0].frame_rate_hz, MeanPatternFrames(boundaries),
-                  options.frames.has_value() || options.seconds.has_value(), settings);
-    if (!planned.ok()) return ReportError(planned.error());
-    beat_sync = std::move(planned).value();
-  }
-  settings.graph.max_degree = options.degree;
-  settings.graph.min_out_degree = options.min_out_degree;
-  settings.graph.heading_invariant = options.heading_invariant;
-  settings.graph.up_axis = options.up_axis;
-  settings.edits.excluded_patterns = options.exclude;
-  settings.walk.start_pattern = options.start;
-  settings.walk.end_pattern = options.end;
-  settings.walk.seed = options.seed;
-  settings.walk.tie_break = options.random_ties ? TieBreak::kSeededRandom : TieBreak::kCheapest;
-  settings.assembly.in_place = options.in_place;
-  settings.stitch.root_orientation_cutoff_hz = options.cutoff_root_hz;
-  settings.stitch.root_translation_cutoff_hz = options.cutoff_root_hz;
-  settings.stitch.joint_cutoff_hz = options.cutoff_joints_hz;
-  settings.stitch.enabled = !options.no_filter;
-  Result<Dance> dance = SynthesizeDance(takes, boundaries, settings, task.Sub(0.5, 0.9));
-  if (!dance.ok()) return ReportError(dance.error());
-  if (Status s = SaveClip(options.output, dance->clip); !s.ok()) return ReportError(s.error());
+  Result<ProjectRun> run = RunProjectWithTakes(*project, std::move(takes).value(), task);
+  if (!run.ok()) return ReportError(run.error());
+  const Dance& dance = run->dance;
+  if (Status s = SaveClip(options.output, dance.clip); !s.ok()) return ReportError(s.error());
   if (!options.report.empty()) {
-    nlohmann::json report = DanceReport(*dance);
-    report["beat_sync"] = beat_sync;
+    nlohmann::json report = DanceReport(dance);
+    report["beat_sync"] = BeatSyncReport(*run, *project);
     if (Status s = WriteFileAtomically(options.report, report.dump(2) + "\n"); !s.ok()) {
       return ReportError(s.error());
     }
   }
   progress.Finish();
-  const DanceMetrics& m = dance->metrics;
-  std::printf("wrote %s (%d frames, %.3f s) from %d patterns in %zu takes\n",
-              options.output.c_str(), dance->clip.frame_count(), dance->clip.duration_s(),
-              dance->patterns.size(), takes.size());
-  std::printf("graph: %zu edges%s, %zu relaxed\n", dance->graph.edges.size(),
-              dance->graph.strongly_connected ? ", strongly connected" : ", NOT strongly connected",
-              dance->graph.relaxed_edges.size());
-  std::printf(
-      "walk: %zu patterns, coverage %.3f, novelty %.3f, seam smoothness %.3f, filter RMS %.3f "
-      "deg\n",
-      dance->walk.patterns.size(), m.coverage, m.novelty, m.seam_smoothness, m.filter_rms_deg);
+  const DanceMetrics& m = dance.metrics;
+  std::printf("wrote %s (%d frames, %.3f s) from %d patterns in %zu takes\n", options.output.c_str(),
+              dance.clip.frame_count(), dance.clip.duration_s(), dance.patterns.size(),
+              run->takes.size());
+  std::printf("graph: %zu edges%s, %zu relaxed\n", dance.graph.edges.size(),
+              dance.graph.strongly_connected ? ", strongly connected" : ", NOT strongly connected",
+              dance.graph.relaxed_edges.size());
+  std::printf("walk: %zu patterns, coverage %.3f, novelty %.3f, seam smoothness %.3f, filter RMS %.3f deg\n",
+              dance.walk.patterns.size(), m.coverage, m.novelty, m.seam_smoothness, m.filter_rms_deg);
   return kExitOk;
 }
 
@@ -300,7 +268,7 @@ std::function<int()> SetupSynth(CLI::App& app) {
       ->check(CLI::Range(0.01, 0.99))
       ->capture_default_str();
   app.add_flag("--free-start", o->free_start, "Segmentation: trim a lead-in and a tail");
-  return [o] { return RunSynth(*o); };
+  return [o, &app] { return RunSynth(*o, app); };
 }
 
 const bool kRegistered = RegisterCommand(

@@ -93,10 +93,18 @@ Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
 
 Result<ProjectRun> RunProject(const Project& project, const TaskContext& task) {
   if (Status s = project.Validate(); !s) return s.error();
-  ProjectRun run;
   Result<std::vector<Clip>> takes = LoadProjectTakes(project, task.Sub(0.0, 0.1));
   if (!takes) return takes.error();
-  run.takes = std::move(takes).value();
+  return RunProjectWithTakes(project, std::move(takes).value(), task);
+}
+
+Result<ProjectRun> RunProjectWithTakes(const Project& project, std::vector<Clip> takes,
+                                       const TaskContext& task) {
+  if (Status s = project.Validate(); !s) return s.error();
+  if (takes.empty()) return MakeError("the project has no takes");
+  if (takes.size() != project.takes.size()) return MakeError("one loaded clip is needed per project take");
+  ProjectRun run;
+  run.takes = std::move(takes);
   for (size_t t = 1; t < run.takes.size(); ++t) {
     if (Status s = CompareSkeletons(run.takes[0].skeleton, run.takes[t].skeleton); !s) {
       return MakeError(project.takes[t].path + " has another skeleton than " + project.takes[0].path + ": " +
@@ -116,6 +124,9 @@ Result<ProjectRun> RunProject(const Project& project, const TaskContext& task) {
 
   SynthesisSettings settings = project.synthesis;
   const double fps = run.takes.front().frame_rate_hz;
+  if (project.music && project.music->path.empty() && settings.output_frames == 0) {
+    for (const Clip& take : run.takes) settings.output_frames += take.frame_count();
+  }
   if (project.music) {
     std::optional<double> length_s;
     if (settings.output_frames > 0) length_s = settings.output_frames / fps;

@@ -49,5 +49,8 @@ Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
 // `synthesis.output_frames` = 0 means: as long as the music when there is music, else as long as
 // all takes together. Takes must share one skeleton (the error names the first difference).
 Result<ProjectRun> RunProject(const Project& project, const TaskContext& task = {});
+// The same with the takes already loaded (one per project take, in order); progress starts at 10%.
+Result<ProjectRun> RunProjectWithTakes(const Project& project, std::vector<Clip> takes,
+                                       const TaskContext& task = {});
 
 }  // namespace choros

@@ -1,5 +1,7 @@
 #include "core/synthesis/stitching.h"
 
+#include "core/base/fftw_lock.h"
+
 #include <fftw3.h>
 
 #include <cmath>
@@ -10,11 +12,8 @@
 namespace choros {
 namespace {
 
-// FFTW's planner is not thread-safe; execution on distinct buffers is.
-std::mutex& PlannerMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
+// FFTW's planner is not thread-safe (execution on distinct buffers is): one process-wide lock.
+std::mutex& PlannerMutex() { return FftwPlannerMutex(); }
 
 // One r2c/c2r plan pair for a padded length, reused over the channels of a clip.
 class LowPassPlan {

@@ -1,5 +1,7 @@
 #include "core/tempo/onset_envelope.h"
 
+#include "core/base/fftw_lock.h"
+
 #include <fftw3.h>
 
 #include <algorithm>
@@ -11,12 +13,9 @@
 namespace choros::tempo {
 namespace {
 
-// FFTW's planner is not thread-safe; plans are created and destroyed under this
-// lock.
-std::mutex &FftwPlannerMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
+// FFTW's planner is not thread-safe; plans are created and destroyed under the
+// process-wide lock shared with the other modules.
+std::mutex &FftwPlannerMutex() { return choros::FftwPlannerMutex(); }
 
 double HzToMel(double hz) { return 2595.0 * std::log10(1.0 + hz / 700.0); }
 double MelToHz(double mel) { return 700.0 * (std::pow(10.0, mel / 2595.0) - 1.0); }
