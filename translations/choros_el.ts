@@ -2,7 +2,7 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="el_GR">
 <context>
-    <name>ChannelPlot</name>
+    <name>choros::ui::ChannelPlot</name>
     <message>
         <source>Joint-angle channel to plot</source>
         <translation>Κανάλι γωνίας άρθρωσης για το διάγραμμα</translation>
@@ -45,7 +45,7 @@
     </message>
 </context>
 <context>
-    <name>EditController</name>
+    <name>choros::ui::EditController</name>
     <message>
         <source>&amp;Split Pattern at Playhead</source>
         <translation>&amp;Διαίρεση μοτίβου στην κεφαλή</translation>
@@ -239,7 +239,7 @@
     </message>
 </context>
 <context>
-    <name>EnergyPlot</name>
+    <name>choros::ui::EnergyPlot</name>
     <message>
         <source>Segmentation energy per consecutive pattern pair; click a bar to select its first pattern</source>
         <translation>Ενέργεια τμηματοποίησης ανά ζεύγος διαδοχικών μοτίβων· κάντε κλικ σε μια μπάρα για να επιλέξετε το πρώτο μοτίβο της</translation>
@@ -270,7 +270,7 @@
     </message>
 </context>
 <context>
-    <name>ExportController</name>
+    <name>choros::ui::ExportController</name>
     <message>
         <source>E&amp;xport Dance…</source>
         <translation>Ε&amp;ξαγωγή χορού…</translation>
@@ -325,7 +325,7 @@
     </message>
 </context>
 <context>
-    <name>ExportDialog</name>
+    <name>choros::ui::ExportDialog</name>
     <message>
         <source>Export Dance</source>
         <translation>Εξαγωγή χορού</translation>
@@ -392,7 +392,7 @@
     </message>
 </context>
 <context>
-    <name>FileController</name>
+    <name>choros::ui::FileController</name>
     <message>
         <source>&amp;Open…</source>
         <translation>&amp;Άνοιγμα…</translation>
@@ -499,7 +499,7 @@
     </message>
 </context>
 <context>
-    <name>GraphView</name>
+    <name>choros::ui::GraphView</name>
     <message>
         <source>Motion graph: click a node to select its pattern.
 Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
@@ -548,7 +548,7 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     </message>
 </context>
 <context>
-    <name>HistoryPanel</name>
+    <name>choros::ui::HistoryPanel</name>
     <message>
         <source>&lt;Opened&gt;</source>
         <translation>&lt;Άνοιγμα&gt;</translation>
@@ -559,7 +559,7 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     </message>
 </context>
 <context>
-    <name>Inspector</name>
+    <name>choros::ui::Inspector</name>
     <message>
         <source>Reset the %1 parameters to their defaults</source>
         <translation>Επαναφορά των παραμέτρων %1 στις προεπιλογές</translation>
@@ -937,7 +937,7 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>choros::ui::MainWindow</name>
     <message>
         <source>Recompute failed</source>
         <translation>Ο επανυπολογισμός απέτυχε</translation>
@@ -1040,7 +1040,7 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     </message>
 </context>
 <context>
-    <name>PlaybackController</name>
+    <name>choros::ui::PlaybackController</name>
     <message>
         <source>Play / Pause</source>
         <translation>Αναπαραγωγή / Παύση</translation>
@@ -1087,7 +1087,7 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     </message>
 </context>
 <context>
-    <name>PlotsView</name>
+    <name>choros::ui::PlotsView</name>
     <message>
         <source>Spectrum</source>
         <translation>Φάσμα</translation>
@@ -1114,7 +1114,7 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     </message>
 </context>
 <context>
-    <name>ProjectController</name>
+    <name>choros::ui::ProjectController</name>
     <message>
         <source>Choros project (*.choros)</source>
         <translation>Έργο Choros (*.choros)</translation>
@@ -1228,7 +1228,7 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     </message>
 </context>
 <context>
-    <name>RecomputeController</name>
+    <name>choros::ui::RecomputeController</name>
     <message>
         <source>Pipeline finished</source>
         <translation>Η διεργασία ολοκληρώθηκε</translation>
@@ -1247,7 +1247,7 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     </message>
 </context>
 <context>
-    <name>SpectrumPlot</name>
+    <name>choros::ui::SpectrumPlot</name>
     <message>
         <source>FFT amplitude of the take. Click a marked peak to segment the take into that many periods.</source>
         <translation>Πλάτος FFT της λήψης. Κάντε κλικ σε μια σημειωμένη κορυφή για να τμηματοποιηθεί η λήψη σε τόσες περιόδους.</translation>
@@ -1286,7 +1286,7 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     </message>
 </context>
 <context>
-    <name>TaskStatusWidget</name>
+    <name>choros::ui::TaskStatusWidget</name>
     <message>
         <source>Cancel</source>
         <translation>Ακύρωση</translation>
@@ -1297,7 +1297,7 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     </message>
 </context>
 <context>
-    <name>TimelineView</name>
+    <name>choros::ui::TimelineView</name>
     <message>
         <source>Timeline: click the ruler to scrub, click a pattern to select it.
 Wheel: zoom, Ctrl+Wheel: scroll, Alt+Wheel: step, Home: view all,
@@ -1328,7 +1328,7 @@ Up/Down: previous/next pattern boundary</source>
     </message>
 </context>
 <context>
-    <name>TransportBar</name>
+    <name>choros::ui::TransportBar</name>
     <message>
         <source>Current frame (Left/Right step, Shift+Left/Right start/end, Up/Down pattern boundaries, Alt+wheel in the viewport scrubs)</source>
         <translation>Τρέχον καρέ (Αριστερά/Δεξιά βήμα, Shift+Αριστερά/Δεξιά αρχή/τέλος, Πάνω/Κάτω όρια μοτίβων, Alt+ροδέλα στην προβολή για κύλιση)</translation>
@@ -1351,7 +1351,7 @@ Up/Down: previous/next pattern boundary</source>
     </message>
 </context>
 <context>
-    <name>ViewController</name>
+    <name>choros::ui::ViewController</name>
     <message>
         <source>Source &amp;Take</source>
         <translation>Αρχική &amp;λήψη</translation>
@@ -1398,7 +1398,7 @@ Up/Down: previous/next pattern boundary</source>
     </message>
 </context>
 <context>
-    <name>Viewport</name>
+    <name>choros::ui::Viewport</name>
     <message>
         <source>Frame Selected</source>
         <translation>Πλαισίωση επιλεγμένου</translation>
@@ -1473,7 +1473,7 @@ Up/Down: previous/next pattern boundary</source>
     </message>
 </context>
 <context>
-    <name>ViewportMessage</name>
+    <name>choros::ui::ViewportMessage</name>
     <message>
         <source>The 3D view is unavailable</source>
         <translation>Η τρισδιάστατη προβολή δεν είναι διαθέσιμη</translation>
@@ -1484,7 +1484,7 @@ Up/Down: previous/next pattern boundary</source>
     </message>
 </context>
 <context>
-    <name>WorkflowSetup</name>
+    <name>choros::ui::WorkflowSetup</name>
     <message>
         <source>History</source>
         <translation>Ιστορικό</translation>

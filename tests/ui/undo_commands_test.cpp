@@ -116,7 +116,7 @@ TEST(UndoCommands, MoveSemantics) {
   EXPECT_EQ(document.boundary_overrides()[1], std::vector<int>({0, 30, 60, 80, 120}));
   // A boundary cannot cross its neighbours.
   ASSERT_TRUE(EditOperations::MoveBoundary(document, 1, 1, 500, true));
-  EXPECT_EQ(document.boundary_overrides()[1], std::vector<int>({0, 59, 60, 90, 120}));
+  EXPECT_EQ(document.boundary_overrides()[1], std::vector<int>({0, 59, 60, 80, 120}));
 }
 
 TEST(UndoCommands, ADragIsOneStep) {

@@ -93,7 +93,10 @@ bool EditOperations::MoveBoundary(Document& document, int take, int index, int f
     manual = boundaries;
     text = tr("Move Only Boundary %1 to Frame %2").arg(index).arg(frame);
   } else {
-    Erase(pinned, boundaries[i]);
+    // Any pin between the neighbours is this boundary's (the result may still show the
+    // boundary where it was before the previous move of this drag).
+    std::erase_if(pinned,
+                  [&](int pin) { return pin > boundaries[i - 1] && pin < boundaries[i + 1]; });
     pinned.push_back(frame);
     std::sort(pinned.begin(), pinned.end());
     text = tr("Move Boundary %1 to Frame %2").arg(index).arg(frame);
