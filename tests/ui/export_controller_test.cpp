@@ -94,12 +94,6 @@ TEST(ExportController, DanceBytesEqualTheProjectPipeline) {
 TEST(ExportController, DanceBytesEqualChorosCli) {
   const QString cli = QStringLiteral(CHOROS_BINARY_DIR "/bin/choros-cli");
   if (!QFileInfo::exists(cli)) GTEST_SKIP() << "choros-cli is not built in " CHOROS_BINARY_DIR;
-  QProcess help;
-  help.start(cli, {QStringLiteral("synth"), QStringLiteral("--help")});
-  ASSERT_TRUE(help.waitForFinished(30000));
-  if (!help.readAllStandardOutput().contains(".choros")) {
-    GTEST_SKIP() << "choros-cli synth does not read .choros projects yet";
-  }
   ExportFixture f;
   ExportOptions options;
   options.path = f.dir.filePath(QStringLiteral("gui.bvh"));
@@ -109,7 +103,19 @@ TEST(ExportController, DanceBytesEqualChorosCli) {
   process.start(cli, {QStringLiteral("synth"), f.project_path, QStringLiteral("-o"), out});
   ASSERT_TRUE(process.waitForFinished(300000));
   ASSERT_EQ(process.exitCode(), 0) << process.readAllStandardError().toStdString();
-  EXPECT_EQ(ReadAll(options.path), ReadAll(out));
+  const QByteArray gui = ReadAll(options.path);
+  EXPECT_GT(gui.size(), 1000);
+  EXPECT_EQ(gui, ReadAll(out));
+
+  // GLB (default scale, with the stick-figure mesh) as well.
+  ExportOptions glb;
+  glb.path = f.dir.filePath(QStringLiteral("gui.glb"));
+  ASSERT_TRUE(f.exports.ExportDance(glb, false));
+  const QString cli_glb = f.dir.filePath(QStringLiteral("cli.glb"));
+  process.start(cli, {QStringLiteral("synth"), f.project_path, QStringLiteral("-o"), cli_glb});
+  ASSERT_TRUE(process.waitForFinished(300000));
+  ASSERT_EQ(process.exitCode(), 0) << process.readAllStandardError().toStdString();
+  EXPECT_EQ(ReadAll(glb.path), ReadAll(cli_glb));
 }
 
 TEST(ExportController, FrameRangeAndErrors) {

@@ -56,7 +56,7 @@ ProjectController::ProjectController(Document* document, QWidget* dialog_parent,
   connect(save_, &QAction::triggered, this, &ProjectController::Save);
 
   save_as_ = new QAction(tr("Save Project &As…"), this);
-  save_as_->setShortcut(QKeySequence::SaveAs);
+  save_as_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::ShiftModifier | Qt::Key_S));
   connect(save_as_, &QAction::triggered, this, [this] {
     QString path;
     if (RunChooser(true, &path)) SaveAs(path);
