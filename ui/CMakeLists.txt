@@ -2,6 +2,12 @@
 # Sources are globbed so that new views (timeline, graph, plots, inspector) are picked up on their own.
 file(GLOB_RECURSE ui_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+# While many people edit ui/ at once, a developer may leave someone's half-written folder out of
+# their own build dir, e.g. -DCHOROS_UI_EXCLUDE_REGEX=/ui/dialogs/ (empty = build everything).
+set(CHOROS_UI_EXCLUDE_REGEX "" CACHE STRING "Regex of ui/ sources to leave out (local builds only)")
+if(CHOROS_UI_EXCLUDE_REGEX)
+  list(FILTER ui_sources EXCLUDE REGEX "${CHOROS_UI_EXCLUDE_REGEX}")
+endif()
 add_library(choros_ui STATIC ${ui_sources} ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 add_library(choros::ui ALIAS choros_ui)
 target_include_directories(choros_ui PUBLIC ${PROJECT_SOURCE_DIR})

@@ -211,14 +211,20 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   ASSERT_TRUE(test::WaitUntil([&] { return window.recompute()->worker()->busy(); }, 5000));
   window.playback()->Play();
   const int frame_before = window.document()->current_frame();
+  test::StartEventTiming();
   const EventGaps gaps = MeasureEventGaps(2500);
+  const test::SlowestEvent slowest = test::StopEventTiming();
   EXPECT_TRUE(window.recompute()->busy()) << "the recompute ended too early to prove anything";
   EXPECT_LT(gaps.worst_own_ms, 50) << "an event waited " << gaps.worst_own_ms
                                    << " ms (wall clock, including CPU starvation: "
-                                   << gaps.worst_wall_ms << " ms)";
-  std::printf("event gaps: worst %lld ms wall clock, %lld ms not explained by CPU starvation\n",
-              static_cast<long long>(gaps.worst_wall_ms),
-              static_cast<long long>(gaps.worst_own_ms));
+                                   << gaps.worst_wall_ms << " ms); slowest: "
+                                   << slowest.ms << " ms in " << slowest.what.toStdString()
+                                   << "; slowest paint: " << slowest.paint_ms << " ms in "
+                                   << slowest.paint_what.toStdString();
+  std::printf("event gaps: worst %lld ms wall clock, %lld ms not explained by CPU starvation; "
+              "slowest event %lld ms (%s)\n",
+              static_cast<long long>(gaps.worst_wall_ms), static_cast<long long>(gaps.worst_own_ms),
+              static_cast<long long>(slowest.ms), qPrintable(slowest.what));
   // Playback kept going meanwhile (2.5 s at 30 fps is ~75 frames).
   EXPECT_GT(window.document()->current_frame() - frame_before, 40);
   QElapsedTimer clock;

@@ -12,12 +12,12 @@
 namespace choros::ui {
 namespace {
 
-struct Run {
+struct ChildRun {
   int exit_code = -1;
   QString stderr_text;
 };
 
-Run RunChoros(const QStringList& arguments, bool offscreen) {
+ChildRun RunChoros(const QStringList& arguments, bool offscreen) {
   QProcess process;
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
   if (offscreen) env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
@@ -39,7 +39,7 @@ QString OutputPath(const QString& name) {
 
 TEST(Screenshot, RendersTheSampleDanceAndExitsZero) {
   const QString out = OutputPath(QStringLiteral("choros_screenshot"));
-  const Run run = RunChoros({QStringLiteral("--screenshot"), out, QStringLiteral("--size"),
+  const ChildRun run = RunChoros({QStringLiteral("--screenshot"), out, QStringLiteral("--size"),
                              QStringLiteral("1280x800"), QStringLiteral("--frame"),
                              QStringLiteral("40")},
                             false);
@@ -51,7 +51,7 @@ TEST(Screenshot, RendersTheSampleDanceAndExitsZero) {
 
 TEST(Screenshot, WithoutOpenGlTheWindowStillRendersWithAMessage) {
   const QString out = OutputPath(QStringLiteral("choros_screenshot_offscreen"));
-  const Run run = RunChoros({QStringLiteral("--screenshot"), out, QStringLiteral("--size"),
+  const ChildRun run = RunChoros({QStringLiteral("--screenshot"), out, QStringLiteral("--size"),
                              QStringLiteral("1000x700")},
                             true);
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text.toStdString();
@@ -61,7 +61,7 @@ TEST(Screenshot, WithoutOpenGlTheWindowStillRendersWithAMessage) {
 TEST(Screenshot, BadFileExitsNonZeroNamingTheFile) {
   const QString bad = test::WriteTempFile(QStringLiteral("not_a_take.bvh"), "HIERARCHY\nROOT\n");
   const QString out = OutputPath(QStringLiteral("never_written"));
-  const Run run = RunChoros({QStringLiteral("--screenshot"), out, bad}, true);
+  const ChildRun run = RunChoros({QStringLiteral("--screenshot"), out, bad}, true);
   EXPECT_NE(run.exit_code, 0);
   EXPECT_TRUE(run.stderr_text.contains(QStringLiteral("not_a_take.bvh")))
       << run.stderr_text.toStdString();
@@ -69,7 +69,7 @@ TEST(Screenshot, BadFileExitsNonZeroNamingTheFile) {
 }
 
 TEST(Screenshot, RejectsMalformedSize) {
-  const Run run = RunChoros({QStringLiteral("--screenshot"), QStringLiteral("/tmp/x.png"),
+  const ChildRun run = RunChoros({QStringLiteral("--screenshot"), QStringLiteral("/tmp/x.png"),
                              QStringLiteral("--size"), QStringLiteral("huge")},
                             true);
   EXPECT_EQ(run.exit_code, 2);

@@ -3,11 +3,36 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
+#include "tests/ui/test_support.h"
 #include "ui/controllers/editor_app.h"
+
+namespace {
+
+// Times every top-level event so responsiveness tests can name the slowest one.
+class TimingApplication : public QApplication {
+ public:
+  using QApplication::QApplication;
+  bool notify(QObject* receiver, QEvent* event) override {
+    if (depth_ > 0 && event->type() != QEvent::Paint) return QApplication::notify(receiver, event);
+    ++depth_;
+    QElapsedTimer clock;
+    clock.start();
+    const bool handled = QApplication::notify(receiver, event);
+    choros::ui::test::RecordEvent(clock.nsecsElapsed(), receiver, event);
+    --depth_;
+    return handled;
+  }
+
+ private:
+  int depth_ = 0;
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
@@ -15,7 +40,7 @@ int main(int argc, char** argv) {
   QTemporaryDir settings_dir;
   qputenv("XDG_CONFIG_HOME", settings_dir.path().toLocal8Bit());
   QStandardPaths::setTestModeEnabled(true);
-  QApplication app(argc, argv);
+  TimingApplication app(argc, argv);
   choros::ui::InitEditorApplication(app);
   QApplication::setOrganizationName(QStringLiteral("ChorosTest"));
   QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_dir.path());

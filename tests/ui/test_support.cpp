@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QEvent>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QThread>
@@ -114,6 +115,34 @@ void Pump(int ms) {
     QApplication::processEvents(QEventLoop::AllEvents, 10);
     QThread::msleep(1);
   }
+}
+
+namespace {
+bool g_timing = false;
+SlowestEvent g_slowest;
+}  // namespace
+
+void StartEventTiming() {
+  g_slowest = {};
+  g_timing = true;
+}
+
+SlowestEvent StopEventTiming() {
+  g_timing = false;
+  return g_slowest;
+}
+
+void RecordEvent(qint64 ns, const QObject* receiver, const QEvent* event) {
+  if (g_timing && event->type() == QEvent::Paint && ns / 1000000 > g_slowest.paint_ms) {
+    g_slowest.paint_ms = ns / 1000000;
+    g_slowest.paint_what = QString::fromLatin1(receiver->metaObject()->className());
+  }
+  if (!g_timing || event->type() == QEvent::Paint || ns / 1000000 <= g_slowest.ms) return;
+  g_slowest.ms = ns / 1000000;
+  g_slowest.what = QStringLiteral("event %1 -> %2(%3)")
+                       .arg(static_cast<int>(event->type()))
+                       .arg(QString::fromLatin1(receiver->metaObject()->className()),
+                            receiver->objectName());
 }
 
 QString SaveScreenshot(const QImage& image, const QString& name) {

@@ -1,6 +1,7 @@
 // Helpers for the UI tests: small synthetic takes, files, event-loop waiting, screenshots.
 #pragma once
 
+#include <QEvent>
 #include <QImage>
 #include <QString>
 #include <functional>
@@ -27,5 +28,18 @@ void Pump(int ms);
 
 // Saves `image` as CHOROS_TEST_OUTPUT_DIR (or <build>/ui_screenshots)/<name>.png; returns the path.
 QString SaveScreenshot(const QImage& image, const QString& name);
+
+// The slowest top-level event delivered on the UI thread between Start and Stop (test_main's
+// QApplication times every event): how long it took and "EventType -> ClassName(objectName)".
+struct SlowestEvent {
+  qint64 ms = 0;
+  QString what;
+  qint64 paint_ms = 0;  // the slowest widget paint (also when nested in a window update)
+  QString paint_what;
+};
+void StartEventTiming();
+SlowestEvent StopEventTiming();
+// Called by test_main's QApplication::notify override.
+void RecordEvent(qint64 ns, const QObject* receiver, const QEvent* event);
 
 }  // namespace choros::ui::test

@@ -56,7 +56,10 @@ QSurfaceFormat ViewportSurfaceFormat() {
   format.setProfile(QSurfaceFormat::CoreProfile);
   format.setDepthBufferSize(24);
   format.setStencilBufferSize(8);
-  format.setSamples(4);
+  // 4x MSAA by default; CHOROS_VIEWPORT_SAMPLES overrides (0 = off, for slow software GL).
+  bool ok = false;
+  const int samples = qEnvironmentVariableIntValue("CHOROS_VIEWPORT_SAMPLES", &ok);
+  format.setSamples(ok ? samples : 4);
   return format;
 }
 

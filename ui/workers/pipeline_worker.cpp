@@ -3,6 +3,12 @@
 #include <QElapsedTimer>
 #include <QMutexLocker>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 namespace choros::ui {
 
 PipelineWorker::PipelineWorker(QObject* parent, Runner runner)
@@ -44,6 +50,12 @@ void PipelineWorker::Cancel() {
 }
 
 void PipelineWorker::run() {
+#ifdef __linux__
+  // QThread::LowPriority means nothing to Linux's default scheduler; a per-thread nice value does,
+  // and the stages' own worker threads inherit it. The UI thread (and the GL driver's threads)
+  // then win every contended core, so playback stays smooth while a long take is segmented.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+#endif
   for (;;) {
     PipelineInput input;
     quint64 generation = 0;
