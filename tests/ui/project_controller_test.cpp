@@ -231,6 +231,17 @@ TEST(ProjectController, GeneratedTakesAreWrittenBesideTheProject) {
   EXPECT_EQ(other.takes()[0].clip->frame_count(), 60);
 }
 
+TEST(ProjectController, OpeningATakeForgetsTheProjectFile) {
+  Fixture f;
+  f.MakeEditedState();
+  ASSERT_TRUE(f.projects.SaveAs(f.dir.filePath(QStringLiteral("dance.choros"))));
+  EXPECT_FALSE(f.projects.project_path().isEmpty());
+  EditOperations::AddTake(f.document, Take{f.take_a, test::MakeSwingClip(30)});  // same project
+  EXPECT_FALSE(f.projects.project_path().isEmpty());
+  f.document.ResetTakes(Take{f.take_b, test::MakeSwingClip(90)});  // File > Open of a take
+  EXPECT_TRUE(f.projects.project_path().isEmpty());
+}
+
 TEST(ProjectController, NewProjectEmptiesTheDocument) {
   Fixture f;
   f.MakeEditedState();

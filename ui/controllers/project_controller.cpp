@@ -74,6 +74,15 @@ ProjectController::ProjectController(Document* document, QWidget* dialog_parent,
   };
   connect(document_, &Document::takesChanged, this, update);
   update();
+  // File > Open of a take (or the sample) starts a new session: no project file any more, so Save
+  // asks where to write instead of overwriting the project that was open.
+  connect(document_, &Document::takesChanged, this, [this] {
+    if (applying_ || document_->takes().size() != 1 || document_->undo_stack()->count() != 0) {
+      return;
+    }
+    restored_unsaved_ = false;
+    if (!project_path_.isEmpty()) SetProjectPath(QString());
+  });
 
   connect(&autosave_timer_, &QTimer::timeout, this, &ProjectController::Autosave);
   SetAutosaveInterval(kDefaultAutosaveMs);
@@ -291,7 +300,9 @@ bool ProjectController::Apply(const Project& project_in, const QString& file_for
     return false;
   }
   music_ = loaded->music;
+  applying_ = true;
   ApplyToDocument(std::move(loaded).value(), *document_);
+  applying_ = false;
   if (relocated) restored_unsaved_ = true;  // the new places are saved with the next Save
   return true;
 }

@@ -91,6 +91,7 @@ class ProjectController : public QObject {
   QString recovery_dir_;
   std::optional<MusicSettings> music_;
   bool restored_unsaved_ = false;
+  bool applying_ = false;     // a project is being applied to the document
   int autosaved_index_ = -1;  // undo index of the last autosave (-1: none since the last save)
   QTimer autosave_timer_;
   QAction* new_ = nullptr;
