@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QFontMetrics>
+#include <QGuiApplication>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
@@ -64,6 +65,12 @@ QSurfaceFormat ViewportSurfaceFormat() {
 }
 
 bool ProbeOpenGl(QString* reason) {
+  // Qt's offscreen platform may hand out a context, but QOpenGLWidget cannot render with it
+  // (Qt says "QOpenGLWidget is not supported on this platform" and drawing crashes).
+  if (QGuiApplication::platformName() == QStringLiteral("offscreen")) {
+    if (reason != nullptr) *reason = QObject::tr("No OpenGL context could be created.");
+    return false;
+  }
   QOpenGLContext context;
   context.setFormat(ViewportSurfaceFormat());
   if (!context.create()) {
@@ -134,6 +141,7 @@ Viewport::Viewport(Document* document, QWidget* parent)
 
 Viewport::~Viewport() {
   // GL resources must be released with the context current.
+  QObject::disconnect(context_destroyed_);
   makeCurrent();
   renderer_.reset();
   doneCurrent();
@@ -298,6 +306,15 @@ float Viewport::Aspect() const {
 }
 
 void Viewport::initializeGL() {
+  // A new context (first use, or after the old one was destroyed): fresh GL objects.
+  if (renderer_ == nullptr || renderer_->initialized()) renderer_ = std::make_unique<ViewportRenderer>();
+  QObject::disconnect(context_destroyed_);
+  context_destroyed_ = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    makeCurrent();
+    renderer_ = std::make_unique<ViewportRenderer>();
+    initialized_ = false;
+    doneCurrent();
+  });
   initialized_ = true;
   QString error;
   if (!renderer_->Initialize(&error)) gl_error_ = error;
@@ -307,7 +324,12 @@ void Viewport::resizeGL(int, int) {}
 
 void Viewport::paintGL() {
   ++paint_count_;
-  if (!gl_ready()) {
+  // On platforms without QOpenGLWidget support (e.g. QT_QPA_PLATFORM=offscreen) paintGL can run
+  // with no current context even after initializeGL succeeded: never issue GL calls then.
+  const QOpenGLContext* current = QOpenGLContext::currentContext();
+  const bool context_usable = current != nullptr && current == context() && current->isValid();
+  if (!gl_ready() || !context_usable) {
+    if (gl_error_.isEmpty() && !context_usable) gl_error_ = QObject::tr("The OpenGL context cannot be made current.");
     QPainter painter(this);
     PaintMessage(painter, tr("The 3D view cannot be drawn"), gl_error_);
     return;

@@ -102,6 +102,9 @@ class Viewport : public QOpenGLWidget {
   QVector3D follow_offset_;
   QString gl_error_;
   bool initialized_ = false;
+  // Set while a GL context exists: its destruction (QOpenGLWidget recreates the context when the
+  // widget is re-parented, e.g. by the dock layout) must release the renderer's GL objects.
+  QMetaObject::Connection context_destroyed_;
   int paint_count_ = 0;
 
   // Per displayed clip.

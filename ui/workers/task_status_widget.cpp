@@ -17,6 +17,10 @@ TaskStatusWidget::TaskStatusWidget(RecomputeController* recompute, QWidget* pare
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(6);
   label_ = new QLabel(this);
+  // A fixed size: progress text changes must not re-layout the window (with software OpenGL a
+  // relayout that resizes the viewport costs a full repaint of the window).
+  label_->setFixedWidth(220);
+  label_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1000);
   progress_->setTextVisible(false);
@@ -29,6 +33,10 @@ TaskStatusWidget::TaskStatusWidget(RecomputeController* recompute, QWidget* pare
   layout->addWidget(label_);
   layout->addWidget(progress_);
   layout->addWidget(cancel_);
+  // Keep the space while hidden, so showing it when a recompute starts does not re-layout the window.
+  QSizePolicy policy = sizePolicy();
+  policy.setRetainSizeWhenHidden(true);
+  setSizePolicy(policy);
   setVisible(false);
 
   connect(cancel_, &QToolButton::clicked, recompute, &RecomputeController::Cancel);
