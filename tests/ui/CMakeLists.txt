@@ -13,7 +13,10 @@ target_compile_definitions(test_ui PRIVATE
 set_target_properties(test_ui PROPERTIES
   CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh)
 gtest_discover_tests(test_ui DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
-  PROPERTIES TIMEOUT 180 ENVIRONMENT "CHOROS_TEST_OUTPUT_DIR=${PROJECT_BINARY_DIR}/ui_screenshots")
+  # RUN_SERIAL: GUI tests share one X display under ./test.sh; a window of a test running beside it
+  # would take the keyboard focus (window shortcuts only fire in the active window).
+  PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE
+  ENVIRONMENT "CHOROS_TEST_OUTPUT_DIR=${PROJECT_BINARY_DIR}/ui_screenshots")
 if(TARGET choros)
   add_dependencies(test_ui choros)  # screenshot_test.cpp runs the real executable
 endif()
