@@ -1,5 +1,7 @@
 #include "ui/main_window.h"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -198,6 +200,9 @@ void MainWindow::CreateDocks() {
 
 void MainWindow::CreateStatusBar() {
   statusBar()->addPermanentWidget(new TaskStatusWidget(recompute_, statusBar()));
+  // A constant height: messages and the progress widget coming and going must never resize the
+  // central viewport (with software OpenGL that costs a full repaint of the window).
+  statusBar()->setFixedHeight(std::max(statusBar()->sizeHint().height(), fontMetrics().height() + 12));
   connect(recompute_, &RecomputeController::statusMessage, this,
           [this](const QString& message) { statusBar()->showMessage(message, 8000); });
   connect(files_, &FileController::statusMessage, this,

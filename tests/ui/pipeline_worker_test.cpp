@@ -2,6 +2,8 @@
 // keeps serving events while a long segmentation runs.
 #include <gtest/gtest.h>
 
+#include <QStatusBar>
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
@@ -201,6 +203,10 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   window.document()->ResetTakes(Take{QString(), test::MakeSwingClip(600)});
   ASSERT_TRUE(test::WaitUntil([&] { return !window.recompute()->busy(); }, 60000));
   window.playback()->Play();
+  // Status messages expire on timers and re-layout the window when they do; that is not the
+  // recompute's doing, so no message is pending during either measurement.
+  window.statusBar()->clearMessage();
+  test::WaitUntil([] { return false; }, 300);
   const EventGaps baseline = MeasureEventGaps(1500);
   window.playback()->Pause();
 #if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS
@@ -219,6 +225,7 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   ASSERT_TRUE(test::WaitUntil([&] { return window.recompute()->worker()->busy(); }, 5000));
   window.playback()->Play();
   // Let the one-off work of starting (progress widget shown, new take drawn) settle first.
+  window.statusBar()->clearMessage();
   test::WaitUntil([] { return false; }, 300);
   const int frame_before = window.document()->current_frame();
   test::StartEventTiming();

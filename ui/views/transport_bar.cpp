@@ -45,14 +45,18 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   frame_box_->setKeyboardTracking(false);
   frame_box_->setAlignment(Qt::AlignRight);
   frame_box_->setButtonSymbols(QAbstractSpinBox::NoButtons);
-  frame_box_->setMinimumWidth(64);
+  frame_box_->setFixedWidth(std::max(72, frame_box_->fontMetrics().horizontalAdvance(QStringLiteral("0000000")) + 16));
   layout->addWidget(frame_box_);
   total_label_ = new QLabel(this);
   layout->addWidget(total_label_);
   layout->addSpacing(8);
   time_label_ = new QLabel(this);
   time_label_->setObjectName(QStringLiteral("timeLabel"));
-  time_label_->setMinimumWidth(120);
+  // Fixed sizes: the labels change every played frame, and a label whose size may change makes
+  // the whole window re-layout (and, with software OpenGL, repaint) on every frame.
+  time_label_->setFixedSize(
+      std::max(120, time_label_->fontMetrics().horizontalAdvance(QStringLiteral("00000.00 / 00000.00 s")) + 8),
+      time_label_->sizeHint().height());
   layout->addWidget(time_label_);
 
   layout->addWidget(AddButton(playback_->loop_action()));
@@ -66,7 +70,8 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   speed_box_->setCurrentIndex(speed_box_->findData(1.0));
   layout->addWidget(speed_box_);
   rate_label_ = new QLabel(this);
-  rate_label_->setMinimumWidth(44);
+  rate_label_->setFixedSize(std::max(56, rate_label_->fontMetrics().horizontalAdvance(QStringLiteral("◀ 16×")) + 8),
+                            rate_label_->sizeHint().height());
   rate_label_->setToolTip(tr("Shuttle rate"));
   layout->addWidget(rate_label_);
 
