@@ -122,3 +122,25 @@ TEST(ProjectPipeline, MusicPutsSeamsOnTheBeatGrid) {
 }
 
 }  // namespace choros
+
+namespace choros {
+
+TEST(ProjectPipeline, BeatSyncedSeamsAreAsSmoothAsUnsyncedOnes) {
+  Fixture f = MakeFixture("smooth", 12);
+  f.project.synthesis.output_frames = 1500;
+  Result<ProjectRun> free_run = RunProject(f.project);
+  ASSERT_TRUE(free_run.ok()) << free_run.error().Format();
+  MusicSettings music;
+  music.bpm = 100.0;  // a constant tempo: patterns stretched to 3 beats (1.8 s) or 2 (1.2 s)
+  f.project.music = music;
+  Result<ProjectRun> synced = RunProject(f.project);
+  ASSERT_TRUE(synced.ok()) << synced.error().Format();
+  ASSERT_TRUE(synced->beat_plan.has_value());
+  EXPECT_EQ(synced->dance.clip.frame_count(), 1500);
+  const double free_smoothness = free_run->dance.metrics.seam_smoothness;
+  const double synced_smoothness = synced->dance.metrics.seam_smoothness;
+  std::printf("seam smoothness: unsynced %.3f, beat-synced %.3f\n", free_smoothness, synced_smoothness);
+  EXPECT_LE(synced_smoothness, std::max(1.0, free_smoothness * 1.25));
+}
+
+}  // namespace choros
