@@ -45,7 +45,8 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   frame_box_->setKeyboardTracking(false);
   frame_box_->setAlignment(Qt::AlignRight);
   frame_box_->setButtonSymbols(QAbstractSpinBox::NoButtons);
-  frame_box_->setFixedWidth(std::max(72, frame_box_->fontMetrics().horizontalAdvance(QStringLiteral("0000000")) + 16));
+  frame_box_->setFixedSize(std::max(72, frame_box_->fontMetrics().horizontalAdvance(QStringLiteral("0000000")) + 16),
+                           frame_box_->sizeHint().height());
   layout->addWidget(frame_box_);
   total_label_ = new QLabel(this);
   layout->addWidget(total_label_);
