@@ -18,11 +18,12 @@ std::string Slurp(const std::string& path) {
 }
 }  // namespace
 
-CliRun RunChorosCli(const std::vector<std::string>& args) {
-  const std::string exe = std::string(CHOROS_BINARY_DIR) + "/bin/choros-cli";
-  const std::string dir = MakeTempDir("cli_run_" + std::to_string(::getpid()));
+ProcessRun RunProcess(const std::string& program, const std::vector<std::string>& args) {
+  static int counter = 0;
+  const std::string dir =
+      MakeTempDir("run_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const std::string out_path = dir + "/out", err_path = dir + "/err";
-  CliRun run;
+  ProcessRun run;
   const pid_t pid = ::fork();
   if (pid == 0) {
     const int in = ::open("/dev/null", O_RDONLY);
@@ -32,10 +33,10 @@ CliRun RunChorosCli(const std::vector<std::string>& args) {
     ::dup2(out, 1);
     ::dup2(err, 2);
     std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(exe.c_str()));
+    argv.push_back(const_cast<char*>(program.c_str()));
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    ::execv(exe.c_str(), argv.data());
+    ::execvp(program.c_str(), argv.data());
     ::_exit(127);
   }
   int status = 0;
@@ -45,6 +46,10 @@ CliRun RunChorosCli(const std::vector<std::string>& args) {
   run.err = Slurp(err_path);
   std::filesystem::remove_all(dir);
   return run;
+}
+
+CliRun RunChorosCli(const std::vector<std::string>& args) {
+  return RunProcess(std::string(CHOROS_BINARY_DIR) + "/bin/choros-cli", args);
 }
 
 std::string MakeTempDir(const std::string& name) {

@@ -1,4 +1,5 @@
-// Runs the built choros-cli as a child process and captures its exit code, stdout and stderr.
+// Runs child processes (the built choros-cli, or external tools such as node and blender) and
+// captures their exit code, stdout and stderr. Shared by the CLI and interop tests.
 #pragma once
 
 #include <string>
@@ -6,13 +7,18 @@
 
 namespace choros::testing {
 
-struct CliRun {
-  int exit_code = -1;
+struct ProcessRun {
+  int exit_code = -1;  // 128 + signal when killed by a signal, 127 when it could not be started
   std::string out;
   std::string err;
 };
+using CliRun = ProcessRun;
 
-// Arguments are passed verbatim (no shell); `stdin` is /dev/null.
+// Runs `program` (a path, or a name looked up in PATH) with `args` passed verbatim (no shell);
+// stdin is /dev/null.
+ProcessRun RunProcess(const std::string& program, const std::vector<std::string>& args);
+
+// RunProcess on the built choros-cli.
 CliRun RunChorosCli(const std::vector<std::string>& args);
 
 // A fresh empty folder under the system temp dir for one test.

@@ -4,16 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "tests/cli/cli_runner.h"  // RunProcess, ProcessRun
+
 namespace choros::testing {
-
-struct ProcessRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs `program` (a path or a name looked up in PATH) with `args`, stdin from /dev/null.
-ProcessRun RunProcess(const std::string& program, const std::vector<std::string>& args);
 
 // A fresh empty folder, unique per process and `name` (safe under ctest -j).
 std::string MakeUniqueTempDir(const std::string& name);
