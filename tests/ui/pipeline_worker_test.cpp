@@ -19,6 +19,7 @@
 #include "ui/controllers/playback_controller.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
+#include "ui/workers/pipeline.h"
 #include "ui/workers/pipeline_worker.h"
 #include "ui/workers/recompute_controller.h"
 
@@ -45,6 +46,19 @@ PipelineWorker::Runner SlowRunner(int duration_ms, std::atomic<int>* runs = null
     PipelineResult result;
     result.boundaries.push_back({0, input.takes.front()->frame_count()});
     return result;
+  };
+}
+
+// The real pipeline, rerun on the same input for as long as `*keep_busy` holds: the workload is
+// the editor's own (FFTW, the segmentation search, allocation), but how long it lasts no longer
+// depends on how fast the machine is.
+PipelineWorker::Runner RepeatingRealRunner(const std::atomic<bool>* keep_busy) {
+  return [keep_busy](const PipelineInput& input,
+                     const TaskContext& task) -> Result<PipelineResult> {
+    for (;;) {
+      Result<PipelineResult> result = RunPipeline(input, task);
+      if (!result.ok() || task.Cancelled() || !keep_busy->load()) return result;
+    }
   };
 }
 
@@ -203,7 +217,10 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   MainWindowOptions options;
   options.restore_layout = false;
   options.error_dialogs = false;
-#if !(CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS)
+  std::atomic<bool> keep_busy{false};
+#if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS
+  options.runner = RepeatingRealRunner(&keep_busy);
+#else
   options.runner = SlowRunner(20000);
 #endif
   MainWindow window(options);
@@ -222,10 +239,11 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   const EventGaps baseline = MeasureEventGaps(1500);
   window.playback()->Pause();
 #if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS
-  // A ten-minute take (375 periods of 1.6 s at 30 fps): segmentation takes far longer than the
-  // measurement, so the worker is busy all along.
+  // A ten-minute take (375 periods of 1.6 s at 30 fps), segmented over and over until the
+  // measurement is done, so the worker is busy all along however fast the machine is.
   SampleDanceSettings settings;
   settings.periods = 375;
+  keep_busy = true;
   Result<SampleDance> sample = GenerateSampleDance(settings);
   ASSERT_TRUE(sample.ok()) << sample.error().Format();
   ASSERT_GE(sample->clip.duration_s(), 590.0);
@@ -265,6 +283,7 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
               static_cast<long long>(slowest.ms), qPrintable(slowest.what));
   // Playback kept going meanwhile (2.5 s at 30 fps is ~75 frames).
   EXPECT_GT(window.document()->current_frame() - frame_before, 40);
+  keep_busy = false;
   QElapsedTimer clock;
   clock.start();
   window.recompute()->Cancel();
