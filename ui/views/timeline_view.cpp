@@ -113,6 +113,7 @@ void TimelineView::viewAll() {
   first_visible_frame_ = 0.0;
   viewed_all_ = true;
   update();
+  emit viewChanged();
 }
 
 void TimelineView::clampView() {
@@ -124,6 +125,7 @@ void TimelineView::clampView() {
   const double visible_frames = lane_px / pixels_per_frame_;
   const double max_first = std::max(frames - 0.5 * visible_frames, 0.0);
   first_visible_frame_ = std::clamp(first_visible_frame_, -0.25 * visible_frames, max_first);
+  emit viewChanged();
 }
 
 void TimelineView::zoomAround(double x, double factor) {

@@ -77,6 +77,9 @@ class TimelineView : public QWidget {
  signals:
   void frameScrubbed(int frame);
   void patternClicked(int pattern_id);
+  // The view transform (first visible frame, pixels per frame or width) may have changed: views
+  // drawn on the same time axis (the music track) repaint.
+  void viewChanged();
 
  protected:
   void paintEvent(QPaintEvent* event) override;
