@@ -10,28 +10,9 @@
 #include <string>
 #include <thread>
 
-#include "core/analysis/distance_table.h"
+#include "core/analysis/segmentation_internal.h"
 
 namespace choros {
-
-struct SegmentationProblem::Data {
-  int frame_count = 0;  // analysis frames
-  int clip_frame_count = 0;
-  int decimation = 1;
-  double frame_rate_hz = 0.0;
-  double nominal_period_frames = 0.0;
-  int min_length = 0;
-  int max_length = 0;
-  int resample_length = 0;
-  bool free_start = false;
-  bool periods_overridden = false;
-  double q_rule_tolerance = 0.05;
-  double q_rule_extra_pair_factor = 1.5;
-  int thread_count = 1;
-  Spectrum spectrum;
-  std::vector<int> candidates;
-  internal::DistanceTable table;
-};
 
 namespace {
 
@@ -49,29 +30,10 @@ std::string JoinFrames(const std::vector<int>& frames) {
   return text;
 }
 
-// Range of b_0 and b_p allowed before pins.
-struct Ends {
-  int start_lo, start_hi, end_lo, end_hi;
-};
-
-Ends EndRanges(int n, int lmax, bool free_start) {
-  if (!free_start) return {0, 0, n, n};
-  return {0, std::min(lmax - 1, n), std::max(0, n - lmax + 1), n};
-}
-
-// Whether q segments of [lmin, lmax] frames fit the end ranges (pins ignored).
-bool Feasible(int q, int n, int lmin, int lmax, bool free_start) {
-  if (q < 2) return false;
-  const Ends e = EndRanges(n, lmax, free_start);
-  const long long shortest = static_cast<long long>(q) * lmin, longest = static_cast<long long>(q) * lmax;
-  return shortest <= e.end_hi - e.start_lo && longest >= e.end_lo - e.start_hi;
-}
-
-struct SearchResult {
-  bool feasible = false;
-  std::vector<int> boundaries;
-  double energy = kInf;
-};
+using internal::Ends;
+using internal::EndRanges;
+using internal::Feasible;
+using internal::SearchResult;
 
 // Exact DP over states (k, b_k, length of segment k). Each layer is split across the workers by
 // middle boundary b; every state (c, j) is written by exactly one b = c - L_j, so no locking.
@@ -211,6 +173,22 @@ std::string BoundsText(int q, int lmin, int lmax, int n) {
 
 }  // namespace
 
+namespace internal {
+
+Ends EndRanges(int n, int lmax, bool free_start) {
+  if (!free_start) return {0, 0, n, n};
+  return {0, std::min(lmax - 1, n), std::max(0, n - lmax + 1), n};
+}
+
+bool Feasible(int q, int n, int lmin, int lmax, bool free_start) {
+  if (q < 2) return false;
+  const Ends e = EndRanges(n, lmax, free_start);
+  const long long shortest = static_cast<long long>(q) * lmin, longest = static_cast<long long>(q) * lmax;
+  return shortest <= e.end_hi - e.start_lo && longest >= e.end_lo - e.start_hi;
+}
+
+}  // namespace internal
+
 Status SegmentationSettings::Validate() const {
   if (Status s = period.Validate(); !s) return s;
   if (!std::isfinite(tolerance) || tolerance <= 0.0 || tolerance >= 1.0) {
@@ -332,44 +310,57 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
   return problem;
 }
 
-Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_frames,
-                                                std::optional<int> periods,
-                                                const TaskContext& ctx) const {
-  const Data& d = *data_;
-  const int n = d.frame_count;
-  const int f = d.decimation;
-  std::vector<int> clip_pins = pinned_frames;
+namespace internal {
+
+Result<std::vector<int>> AnalysisPins(const SegmentationProblem::Data& d,
+                                      const std::vector<int>& pinned_frames,
+                                      std::vector<int>& clip_pins) {
+  clip_pins = pinned_frames;
   std::sort(clip_pins.begin(), clip_pins.end());
   clip_pins.erase(std::unique(clip_pins.begin(), clip_pins.end()), clip_pins.end());
-  std::vector<int> pins;  // in analysis frames
+  std::vector<int> pins;
   for (int pin : clip_pins) {
     if (pin < 0 || pin > d.clip_frame_count) {
       return MakeError("pinned frame " + std::to_string(pin) + " is outside the clip (0 to " +
                        std::to_string(d.clip_frame_count) + ")");
     }
-    pins.push_back(std::min(n, static_cast<int>(std::lround(static_cast<double>(pin) / f))));
+    pins.push_back(std::min(d.frame_count, static_cast<int>(std::lround(static_cast<double>(pin) / d.decimation))));
   }
   pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
-  std::vector<int> candidates = d.candidates;
-  if (periods) {
-    if (!Feasible(*periods, n, d.min_length, d.max_length, d.free_start)) {
-      return MakeError("the period override does not fit: " +
-                       BoundsText(*periods, d.min_length, d.max_length, n));
-    }
-    candidates = {*periods};
+  return pins;
+}
+
+Result<std::vector<int>> SolveCandidates(const SegmentationProblem::Data& d, std::optional<int> periods) {
+  if (!periods) return d.candidates;
+  if (!Feasible(*periods, d.frame_count, d.min_length, d.max_length, d.free_start)) {
+    return MakeError("the period override does not fit: " +
+                     BoundsText(*periods, d.min_length, d.max_length, d.frame_count));
   }
+  return std::vector<int>{*periods};
+}
+
+Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::vector<int>& candidates,
+                                 std::vector<SearchResult> all, const std::vector<int>& pins,
+                                 const std::vector<int>& clip_pins) {
+  const int n = d.frame_count;
+  const int f = d.decimation;
+  const auto pair_terms = [&](const SearchResult& r) {
+    std::vector<double> terms;
+    for (size_t k = 1; k + 1 < r.boundaries.size(); ++k) {
+      terms.push_back(d.table.Distance(r.boundaries[k - 1], r.boundaries[k], r.boundaries[k + 1]));
+    }
+    return terms;
+  };
   Segmentation out;
   std::vector<SearchResult> results;
-  for (size_t c = 0; c < candidates.size(); ++c) {
-    const TaskContext sub = ctx.Sub(static_cast<double>(c) / candidates.size(),
-                                    static_cast<double>(c + 1) / candidates.size());
-    Result<SearchResult> r = Search(d, candidates[c], pins, sub);
-    if (!r) return r.error();
-    if (r->feasible) {
-      out.candidate_periods_tried.push_back(candidates[c]);
-      out.candidate_mean_energies.push_back(r->energy / (candidates[c] - 1));
-      results.push_back(std::move(r).value());
-    }
+  for (size_t c = 0; c < candidates.size() && c < all.size(); ++c) {
+    if (!all[c].feasible) continue;
+    double energy = 0.0;
+    for (double term : pair_terms(all[c])) energy += term;
+    all[c].energy = energy;
+    out.candidate_periods_tried.push_back(candidates[c]);
+    out.candidate_mean_energies.push_back(energy / (candidates[c] - 1));
+    results.push_back(std::move(all[c]));
   }
   if (results.empty()) {
     const int q = candidates.size() == 1 ? candidates[0] : candidates[candidates.size() / 2];
@@ -387,13 +378,6 @@ Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_f
   // period of its own) is spread over many periods.
   const double smallest =
       *std::min_element(out.candidate_mean_energies.begin(), out.candidate_mean_energies.end());
-  const auto pair_terms = [&](const SearchResult& r) {
-    std::vector<double> terms;
-    for (size_t k = 1; k + 1 < r.boundaries.size(); ++k) {
-      terms.push_back(d.table.Distance(r.boundaries[k - 1], r.boundaries[k], r.boundaries[k + 1]));
-    }
-    return terms;
-  };
   const auto median = [](std::vector<double> v) {
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
     return v[v.size() / 2];
@@ -418,14 +402,8 @@ Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_f
   const SearchResult& best = results[chosen];
   out.boundaries = best.boundaries;
   out.periods = static_cast<int>(best.boundaries.size()) - 1;
-  out.energy = 0.0;
-  for (int k = 1; k < out.periods; ++k) {
-    const double e = d.table.Distance(out.boundaries[static_cast<size_t>(k - 1)],
-                                      out.boundaries[static_cast<size_t>(k)],
-                                      out.boundaries[static_cast<size_t>(k + 1)]);
-    out.pair_energies.push_back(e);
-    out.energy += e;
-  }
+  out.pair_energies = pair_terms(best);
+  out.energy = best.energy;
   if (f > 1) {
     // Back to clip frames: pins exactly, the clip end exactly, the rest scaled.
     for (int& b : out.boundaries) {
@@ -442,7 +420,30 @@ Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_f
   out.resample_length = d.resample_length;
   out.decimation = f;
   out.spectrum = d.spectrum;
-  ctx.Report(1.0);
+  return out;
+}
+
+}  // namespace internal
+
+Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_frames,
+                                                std::optional<int> periods,
+                                                const TaskContext& ctx) const {
+  const Data& d = *data_;
+  std::vector<int> clip_pins;
+  Result<std::vector<int>> pins = internal::AnalysisPins(d, pinned_frames, clip_pins);
+  if (!pins) return pins.error();
+  Result<std::vector<int>> candidates = internal::SolveCandidates(d, periods);
+  if (!candidates) return candidates.error();
+  std::vector<SearchResult> results;
+  for (size_t c = 0; c < candidates->size(); ++c) {
+    const TaskContext sub = ctx.Sub(static_cast<double>(c) / candidates->size(),
+                                    static_cast<double>(c + 1) / candidates->size());
+    Result<SearchResult> r = Search(d, (*candidates)[c], *pins, sub);
+    if (!r) return r.error();
+    results.push_back(std::move(r).value());
+  }
+  Result<Segmentation> out = internal::FinishSolve(d, *candidates, std::move(results), *pins, clip_pins);
+  if (out) ctx.Report(1.0);
   return out;
 }
 

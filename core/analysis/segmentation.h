@@ -66,7 +66,9 @@ struct Segmentation {
 };
 
 // Prepared signal + spectrum + cached distance table for one (clip, P^, delta, distance, free
-// start): re-solving with other pins or another p re-runs only the search.
+// start): re-solving with other pins or another p re-runs only the search. For interactive pin
+// edits (add, move, drag, remove) PinEditSolver (pin_edits.h) gives the same results in
+// milliseconds.
 class SegmentationProblem {
  public:
   // Errors: invalid settings or clip, too short, motionless, override that does not fit,
@@ -98,9 +100,10 @@ class SegmentationProblem {
   [[nodiscard]] const std::vector<int>& candidate_periods() const;
   [[nodiscard]] std::size_t table_bytes() const;  // memory held by the distance table
 
-  struct Data;  // implementation detail (segmentation.cpp)
+  struct Data;  // implementation detail (segmentation_internal.h)
 
  private:
+  friend class PinEditSolver;
   std::shared_ptr<const Data> data_;  // immutable once built: copies share it, Solve is const
 };
 

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "core/analysis/segmentation_reference.h"
+#include "tests/analysis/segmentation_brute_force.h"
 #include "tests/analysis/synthetic_dance.h"
 
 namespace choros {
@@ -14,45 +15,7 @@ namespace {
 using testing::MakeSyntheticDance;
 using testing::SyntheticDance;
 using testing::SyntheticDanceSettings;
-
-// Every admissible boundary set, enumerated: the exact minimum of E over the problem's table.
-struct BruteForce {
-  const SegmentationProblem& problem;
-  int q;
-  std::vector<int> pins;
-  double best = std::numeric_limits<double>::infinity();
-  std::vector<int> current;
-
-  void Run() {
-    const int start_hi = problem.free_start() ? problem.max_length() - 1 : 0;
-    for (int b0 = 0; b0 <= start_hi; ++b0) {
-      current = {b0};
-      Recurse();
-    }
-  }
-  void Recurse() {
-    const int n = problem.frame_count();
-    if (static_cast<int>(current.size()) == q + 1) {
-      const int end = current.back();
-      const bool end_ok = problem.free_start() ? end > n - problem.max_length() && end <= n : end == n;
-      if (!end_ok) return;
-      for (int pin : pins) {
-        if (std::find(current.begin(), current.end(), pin) == current.end()) return;
-      }
-      double e = 0.0;
-      for (int k = 1; k < q; ++k) e += problem.Distance(current[k - 1], current[k], current[k + 1]);
-      best = std::min(best, e);
-      return;
-    }
-    for (int len = problem.min_length(); len <= problem.max_length(); ++len) {
-      const int next = current.back() + len;
-      if (next > n) break;
-      current.push_back(next);
-      Recurse();
-      current.pop_back();
-    }
-  }
-};
+using testing::BruteForce;
 
 SyntheticDance SmallDance(unsigned seed, int periods, double noise_deg) {
   SyntheticDanceSettings s;

@@ -1,0 +1,68 @@
+// Internal: the prepared problem's data and the pieces of SegmentationProblem::Solve that the pin
+// edit solver (pin_edits.h) shares, so both give the same results, errors and period-count rule.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/analysis/distance_table.h"
+#include "core/analysis/segmentation.h"
+
+namespace choros {
+
+struct SegmentationProblem::Data {
+  int frame_count = 0;  // analysis frames
+  int clip_frame_count = 0;
+  int decimation = 1;
+  double frame_rate_hz = 0.0;
+  double nominal_period_frames = 0.0;
+  int min_length = 0;
+  int max_length = 0;
+  int resample_length = 0;
+  bool free_start = false;
+  bool periods_overridden = false;
+  double q_rule_tolerance = 0.05;
+  double q_rule_extra_pair_factor = 1.5;
+  int thread_count = 1;
+  Spectrum spectrum;
+  std::vector<int> candidates;
+  internal::DistanceTable table;
+};
+
+namespace internal {
+
+// Range of b_0 and b_p allowed before pins.
+struct Ends {
+  int start_lo, start_hi, end_lo, end_hi;
+};
+
+Ends EndRanges(int n, int lmax, bool free_start);
+
+// Whether q segments of [lmin, lmax] frames fit the end ranges (pins ignored).
+bool Feasible(int q, int n, int lmin, int lmax, bool free_start);
+
+struct SearchResult {
+  bool feasible = false;
+  std::vector<int> boundaries;  // analysis frames
+  double energy = 0.0;
+};
+
+// Pins in clip frames -> sorted, unique analysis frames; `clip_pins` receives the sorted, unique clip
+// frames. Error when a pin is outside the clip.
+Result<std::vector<int>> AnalysisPins(const SegmentationProblem::Data& d,
+                                      const std::vector<int>& pinned_frames,
+                                      std::vector<int>& clip_pins);
+
+// The period counts a solve tries: `periods` (checked against the bounds) or the problem's candidates.
+Result<std::vector<int>> SolveCandidates(const SegmentationProblem::Data& d, std::optional<int> periods);
+
+// Builds the Segmentation from one search result per candidate (parallel to `candidates`; infeasible
+// ones are skipped): applies the p-1/p/p+1 rule, the pair energies and the clip-frame conversion.
+// Energies are recomputed as the in-order sum of the pair terms, so every search gives the same
+// numbers for the same boundaries. Error when no candidate is feasible.
+Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::vector<int>& candidates,
+                                 std::vector<SearchResult> results, const std::vector<int>& pins,
+                                 const std::vector<int>& clip_pins);
+
+}  // namespace internal
+}  // namespace choros

@@ -1,0 +1,302 @@
+#include "core/analysis/pin_edits.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <random>
+
+#include "core/analysis/segmentation_reference.h"
+#include "tests/analysis/segmentation_brute_force.h"
+#include "tests/analysis/synthetic_dance.h"
+
+namespace choros {
+namespace {
+
+using testing::BruteForce;
+using testing::MakeSyntheticDance;
+using testing::SyntheticDance;
+using testing::SyntheticDanceSettings;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+SyntheticDance Dance(unsigned seed, int periods, double period_s, double noise_deg, int joints = 4) {
+  SyntheticDanceSettings s;
+  s.seed = seed;
+  s.periods = periods;
+  s.period_s = period_s;
+  s.noise_deg = noise_deg;  // noisy: many near-optimal boundary sets
+  s.joint_count = joints;
+  s.period_jitter = 0.08;
+  return MakeSyntheticDance(s);
+}
+
+bool Contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+// One random pin edit: add a frame, move a pin, or remove a pin (pins stay sorted and unique).
+std::vector<int> RandomEdit(std::vector<int> pins, int frames, std::mt19937& rng) {
+  std::uniform_int_distribution<int> kind(0, 2), frame(0, frames), shift(-40, 40);
+  const int k = pins.empty() ? 0 : kind(rng);
+  if (k == 0 || pins.size() < 1) {
+    pins.push_back(frame(rng));
+  } else {
+    const size_t i = std::uniform_int_distribution<size_t>(0, pins.size() - 1)(rng);
+    if (k == 1) {
+      pins[i] = std::clamp(pins[i] + shift(rng), 0, frames);
+    } else {
+      pins.erase(pins.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+  }
+  std::sort(pins.begin(), pins.end());
+  pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
+  return pins;
+}
+
+// The solver's answer equals the full search's: same feasibility, same energy (to rounding), pins
+// honoured, and the reported energy is that of the reported boundaries.
+void ExpectSameAsFullSearch(const SegmentationProblem& problem, const PinEditSolver& solver,
+                            const std::vector<int>& pins, std::optional<int> periods,
+                            const std::string& where, int& feasible_cases) {
+  Result<Segmentation> full = problem.Solve(pins, periods);
+  Result<Segmentation> fast = solver.Solve(pins);
+  ASSERT_EQ(full.ok(), fast.ok()) << where << (full.ok() ? fast.error().message : full.error().message);
+  if (!full.ok()) {
+    EXPECT_EQ(fast.error().message, full.error().message) << where;
+    return;
+  }
+  ++feasible_cases;
+  EXPECT_EQ(fast->periods, full->periods) << where;
+  EXPECT_NEAR(fast->energy, full->energy, 1e-9 * (1.0 + full->energy)) << where;
+  EXPECT_EQ(fast->candidate_periods_tried, full->candidate_periods_tried) << where;
+  for (int pin : pins) EXPECT_TRUE(Contains(fast->boundaries, pin)) << where << " pin " << pin;
+  double sum = 0.0;
+  for (size_t k = 1; k + 1 < fast->boundaries.size(); ++k) {
+    sum += problem.Distance(fast->boundaries[k - 1], fast->boundaries[k], fast->boundaries[k + 1]);
+  }
+  EXPECT_NEAR(sum, fast->energy, 1e-9 * (1.0 + sum)) << where;
+}
+
+TEST(PinEditSolver, RejectsInvalidSettingsAndPins) {
+  const SyntheticDance dance = Dance(1, 5, 0.9, 2.0);
+  SegmentationSettings settings;
+  settings.period_s = 0.9;
+  Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
+  ASSERT_TRUE(problem.ok());
+  PinEditSettings bad;
+  bad.checkpoint_spacing = 0;
+  Result<PinEditSolver> solver = PinEditSolver::Build(*problem, {}, bad);
+  ASSERT_FALSE(solver.ok());
+  EXPECT_EQ(solver.error().message, "the checkpoint spacing must be at least 1 period, got 0");
+  bad = {};
+  bad.periods = 1;
+  solver = PinEditSolver::Build(*problem, {}, bad);
+  ASSERT_FALSE(solver.ok());
+  EXPECT_EQ(solver.error().message, "the period count must be at least 2, got 1");
+  bad.periods = 40;
+  solver = PinEditSolver::Build(*problem, {}, bad);
+  ASSERT_FALSE(solver.ok());
+  EXPECT_EQ(solver.error().message, problem->Solve({}, 40).error().message);
+  solver = PinEditSolver::Build(*problem, {-3});
+  ASSERT_FALSE(solver.ok());
+  EXPECT_EQ(solver.error().message, "pinned frame -3 is outside the clip (0 to " +
+                                        std::to_string(dance.clip.frame_count()) + ")");
+  solver = PinEditSolver::Build(*problem, {});
+  ASSERT_TRUE(solver.ok()) << solver.error().message;
+  Result<Segmentation> r = solver->Solve({dance.clip.frame_count() + 1});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, problem->Solve({dance.clip.frame_count() + 1}).error().message);
+  // Infeasible pins: the same sentence as the full search.
+  r = solver->Solve({40, 42});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, problem->Solve({40, 42}).error().message);
+}
+
+// Random small problems, random pin sets and random edit sequences: every answer equals the brute
+// force minimum, the straightforward reference DP and the full search; with and without rebasing,
+// both distances, free start, fixed and rule-chosen period counts, every checkpoint spacing.
+TEST(PinEditSolver, MatchesBruteForceReferenceAndFullSearchUnderRandomEdits) {
+  int feasible = 0, brute_checked = 0, reference_checked = 0;
+  std::mt19937 rng(20261212);
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const SyntheticDance dance = Dance(seed, 5, 0.9, 8.0);
+    Result<Eigen::MatrixXd> signal = PrepareSegmentationSignal(dance.clip);
+    ASSERT_TRUE(signal.ok());
+    for (SegmentDistance distance : {SegmentDistance::kResample, SegmentDistance::kLag}) {
+      for (bool free_start : {false, true}) {
+        SegmentationSettings settings;
+        settings.distance = distance;
+        settings.free_start = free_start;
+        settings.period_s = 0.9;
+        Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
+        ASSERT_TRUE(problem.ok()) << problem.error().message;
+        const int n = problem->frame_count();
+        for (int spacing : {1, 2, 5}) {
+          for (std::optional<int> periods : {std::optional<int>(), std::optional<int>(5)}) {
+            PinEditSettings pe;
+            pe.periods = periods;
+            pe.checkpoint_spacing = spacing;
+            std::vector<int> pins = RandomEdit({}, n, rng);
+            Result<PinEditSolver> solver = PinEditSolver::Build(*problem, pins, pe);
+            ASSERT_TRUE(solver.ok()) << solver.error().message;
+            for (int step = 0; step < 12; ++step) {
+              const std::string where = "seed " + std::to_string(seed) + " free " + std::to_string(free_start) +
+                                        " spacing " + std::to_string(spacing) + " step " + std::to_string(step);
+              const std::vector<int> edited = RandomEdit(pins, n, rng);
+              ExpectSameAsFullSearch(*problem, *solver, edited, periods, where, feasible);
+              if (periods && step % 3 == 0) {
+                BruteForce brute{*problem, *periods, edited, kInf, {}};
+                brute.Run();
+                Result<Segmentation> fast = solver->Solve(edited);
+                ASSERT_EQ(brute.best < kInf, fast.ok()) << where;
+                if (fast.ok()) {
+                  EXPECT_NEAR(fast->energy, brute.best, 1e-9 * (1.0 + brute.best)) << where;
+                }
+                ++brute_checked;
+              }
+              if (periods && step % 4 == 1) {
+                ReferenceProblem ref;
+                ref.periods = *periods;
+                ref.min_length = problem->min_length();
+                ref.max_length = problem->max_length();
+                ref.resample_length = static_cast<int>(std::lround(problem->nominal_period_frames()));
+                ref.distance = distance;
+                ref.free_start = free_start;
+                ref.pinned_frames = edited;
+                const ReferenceResult expected = ReferenceSegment(*signal, ref);
+                Result<Segmentation> fast = solver->Solve(edited);
+                ASSERT_EQ(expected.feasible, fast.ok()) << where;
+                if (fast.ok()) {
+                  EXPECT_NEAR(fast->energy, expected.energy, 1e-4 * (1.0 + expected.energy)) << where;
+                }
+                ++reference_checked;
+              }
+              // Half of the edits are committed (rebase), the others stay edits of an older base.
+              if (step % 2 == 1) {
+                ASSERT_TRUE(solver->Rebase(edited).ok());
+                EXPECT_EQ(solver->base_pins(), edited);
+                ExpectSameAsFullSearch(*problem, *solver, edited, periods, where + " rebased", feasible);
+              }
+              pins = edited;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(feasible, 300);
+  EXPECT_GT(brute_checked, 50);
+  EXPECT_GT(reference_checked, 40);
+}
+
+// A longer clip (40 periods), so solves run in the middle with several checkpoints on each side:
+// drags of one pin over +-1.5 periods, added pins anywhere, removals, every answer against the full
+// search, the base kept fixed through each drag as the editor does.
+TEST(PinEditSolver, DragsAddsAndRemovalsOnALongerClipMatchTheFullSearch) {
+  const SyntheticDance dance = Dance(9, 40, 1.0, 4.0, 6);
+  for (bool free_start : {false, true}) {
+    SegmentationSettings settings;
+    settings.free_start = free_start;
+    Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
+    ASSERT_TRUE(problem.ok()) << problem.error().message;
+    Result<Segmentation> unpinned = problem->Solve({});
+    ASSERT_TRUE(unpinned.ok());
+    const int p = unpinned->periods;
+    const std::vector<int>& b = unpinned->boundaries;
+    PinEditSettings pe;
+    pe.periods = p;
+    std::vector<int> pins = {b[10] + 3, b[25] - 2};
+    Result<PinEditSolver> solver = PinEditSolver::Build(*problem, pins, pe);
+    ASSERT_TRUE(solver.ok()) << solver.error().message;
+    int feasible = 0;
+    // Drag the second pin: the base (pins at drag start) stays, every position is one solve.
+    for (int offset = -45; offset <= 45; offset += 5) {
+      std::vector<int> dragged = {pins[0], pins[1] + offset};
+      ExpectSameAsFullSearch(*problem, *solver, dragged, p, "drag " + std::to_string(offset), feasible);
+    }
+    // Added pins across the whole clip, including near both ends.
+    for (int frame : {1, 17, b[3] + 7, b[18] + 11, b[33] - 5, dance.clip.frame_count() - 9,
+                      dance.clip.frame_count()}) {
+      std::vector<int> added = pins;
+      added.push_back(frame);
+      ExpectSameAsFullSearch(*problem, *solver, added, p, "add " + std::to_string(frame), feasible);
+    }
+    // Removals and a far move.
+    ExpectSameAsFullSearch(*problem, *solver, {pins[0]}, p, "remove second", feasible);
+    ExpectSameAsFullSearch(*problem, *solver, {pins[1]}, p, "remove first", feasible);
+    ExpectSameAsFullSearch(*problem, *solver, {}, p, "remove both", feasible);
+    ExpectSameAsFullSearch(*problem, *solver, {pins[0], b[36] + 4}, p, "far move", feasible);
+    EXPECT_GT(feasible, 25);
+    // The rule-chosen count is kept exactly too (three tables).
+    Result<PinEditSolver> rule = PinEditSolver::Build(*problem, pins);
+    ASSERT_TRUE(rule.ok());
+    EXPECT_EQ(rule->periods(), problem->candidate_periods());
+    EXPECT_GT(rule->table_bytes(), solver->table_bytes());
+    for (int offset : {-30, 0, 12, 40}) {
+      ExpectSameAsFullSearch(*problem, *rule, {pins[0] + offset, pins[1]}, std::nullopt,
+                             "rule " + std::to_string(offset), feasible);
+      Result<Segmentation> full = problem->Solve({pins[0] + offset, pins[1]});
+      Result<Segmentation> fast = rule->Solve({pins[0] + offset, pins[1]});
+      ASSERT_TRUE(full.ok() && fast.ok());
+      EXPECT_EQ(fast->boundaries, full->boundaries);
+      EXPECT_EQ(fast->pair_energies.size(), full->pair_energies.size());
+      EXPECT_EQ(fast->candidate_mean_energies.size(), full->candidate_mean_energies.size());
+    }
+  }
+}
+
+TEST(PinEditSolver, KeepsClipFramePinsOfDecimatedTakes) {
+  SyntheticDanceSettings s;
+  s.periods = 10;
+  s.frame_rate_hz = 120.0;  // analysed at 30 fps (decimation 4)
+  s.joint_count = 4;
+  const SyntheticDance dance = MakeSyntheticDance(s);
+  Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, {});
+  ASSERT_TRUE(problem.ok());
+  ASSERT_EQ(problem->decimation(), 4);
+  Result<PinEditSolver> solver = PinEditSolver::Build(*problem, {});
+  ASSERT_TRUE(solver.ok());
+  for (const std::vector<int>& pins : {std::vector<int>{401}, std::vector<int>{401, 1203}, std::vector<int>{}}) {
+    Result<Segmentation> full = problem->Solve(pins);
+    Result<Segmentation> fast = solver->Solve(pins);
+    ASSERT_TRUE(full.ok() && fast.ok());
+    EXPECT_EQ(fast->boundaries, full->boundaries);
+    EXPECT_EQ(fast->decimation, 4);
+    for (int pin : pins) EXPECT_TRUE(Contains(fast->boundaries, pin));
+  }
+}
+
+TEST(PinEditSolver, CancelledBuildFailsAndCancelledRebaseFallsBackToTheFullSearch) {
+  const SyntheticDance dance = Dance(4, 30, 1.0, 2.0);
+  Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, {});
+  ASSERT_TRUE(problem.ok());
+  std::atomic<bool> cancel{true};
+  Result<PinEditSolver> cancelled = PinEditSolver::Build(*problem, {}, {}, TaskContext(&cancel, nullptr));
+  ASSERT_FALSE(cancelled.ok());
+  EXPECT_TRUE(IsCancelledError(cancelled.error()));
+  cancel = false;
+  std::vector<double> progress;
+  Result<PinEditSolver> solver =
+      PinEditSolver::Build(*problem, {}, {}, TaskContext(&cancel, [&](double f) { progress.push_back(f); }));
+  ASSERT_TRUE(solver.ok());
+  ASSERT_GT(progress.size(), 3u);
+  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+  EXPECT_FALSE(solver->stale());
+  const Result<Segmentation> before = problem->Solve({200});
+  cancel = true;
+  const Status rebase = solver->Rebase({200}, TaskContext(&cancel, nullptr));
+  ASSERT_FALSE(rebase.ok());
+  EXPECT_TRUE(IsCancelledError(rebase.error()));
+  EXPECT_TRUE(solver->stale());
+  cancel = false;
+  Result<Segmentation> after = solver->Solve({200});
+  ASSERT_TRUE(after.ok() && before.ok());
+  EXPECT_EQ(after->boundaries, before->boundaries);
+  ASSERT_TRUE(solver->Rebase({200}).ok());
+  EXPECT_FALSE(solver->stale());
+  after = solver->Solve({200, 400});
+  Result<Segmentation> full = problem->Solve({200, 400});
+  ASSERT_TRUE(after.ok() && full.ok());
+  EXPECT_EQ(after->boundaries, full->boundaries);
+}
+
+}  // namespace
+}  // namespace choros
