@@ -21,22 +21,6 @@ struct InfoOptions {
   bool json = false;
 };
 
-struct UnitGuess {
-  std::string unit;              // "cm", "m", ... or "unknown"
-  double metres_per_unit = 0.0;  // 0 when unknown
-};
-
-// Guesses the length unit from the rest-pose extent of a human-sized skeleton (about 1.0-2.2 m
-// including a T-pose arm span). CMU units are the cgspeed/ASF unit: 1 unit = (1/0.45) * 2.54 cm.
-UnitGuess GuessUnit(double extent) {
-  if (extent >= 0.5 && extent < 3.0) return {"m", 1.0};
-  if (extent >= 12.0 && extent < 45.0) return {"CMU units", 2.54 / 0.45 / 100.0};
-  if (extent >= 45.0 && extent < 95.0) return {"inches", 0.0254};
-  if (extent >= 95.0 && extent < 300.0) return {"cm", 0.01};
-  if (extent >= 800.0 && extent < 3000.0) return {"mm", 0.001};
-  return {"unknown", 0.0};
-}
-
 std::string OrderLabel(const Skeleton& skeleton, int joint) {
   const std::string label = skeleton.RotationOrderLabel(joint);
   return label.empty() ? "none" : label;
@@ -70,7 +54,7 @@ int RunInfo(const InfoOptions& options) {
   const Clip& clip = loaded->clip;
   const Skeleton& skeleton = clip.skeleton;
   const double extent = RestPoseExtent(skeleton);
-  const UnitGuess unit = GuessUnit(extent);
+  const LengthUnitGuess unit = GuessLengthUnit(skeleton);
   std::map<std::string, int> order_counts;
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     if (!skeleton.joints[static_cast<size_t>(j)].end_site) ++order_counts[OrderLabel(skeleton, j)];
@@ -90,8 +74,8 @@ int RunInfo(const InfoOptions& options) {
     out["frame_time_s"] = 1.0 / clip.frame_rate_hz;
     out["duration_s"] = clip.duration_s();
     out["height"] = extent;
-    out["height_unit_guess"] = unit.unit;
-    if (unit.metres_per_unit > 0) {
+    out["height_unit_guess"] = unit.plausible ? unit.name : "unknown";
+    if (unit.plausible) {
       out["height_m"] = extent * unit.metres_per_unit;
     } else {
       out["height_m"] = nullptr;
@@ -139,8 +123,8 @@ int RunInfo(const InfoOptions& options) {
     orders += (orders.empty() ? "" : ", ") + label + " x" + std::to_string(count);
   }
   std::string height = Fixed(extent, 3);
-  if (unit.metres_per_unit > 0) {
-    height += " (units look like " + unit.unit + ": about " +
+  if (unit.plausible) {
+    height += " (units look like " + std::string(unit.name) + ": about " +
               Fixed(extent * unit.metres_per_unit, 2) + " m)";
   } else {
     height += " (unit unknown)";

@@ -423,12 +423,7 @@ Status GltfWriteOptions::Validate(const Clip& clip) const {
 }
 
 double GuessMetresPerUnit(const Skeleton& skeleton) {
-  const double extent = RestPoseExtent(skeleton);
-  if (extent < 4.0) return 1.0;
-  if (extent < 45.0) return 2.54 / 45.0;  // CMU ASF unit: (1 / 0.45) inch
-  if (extent < 95.0) return 0.0254;
-  if (extent < 450.0) return 0.01;
-  return 0.001;
+  return GuessLengthUnit(skeleton).metres_per_unit;
 }
 
 Result<std::string> EncodeGlb(const Clip& clip, const GltfWriteOptions& options) {

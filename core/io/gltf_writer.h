@@ -55,12 +55,7 @@ struct GltfWriteOptions {
   [[nodiscard]] Status Validate(const Clip& clip) const;
 };
 
-// Metres per unit guessed from the rest-pose extent (RestPoseExtent) of a human skeleton:
-//   extent < 4        -> metres (1)
-//   4 <= extent < 45  -> CMU units (2.54 / 45 = 0.056444, the ASF unit; cgspeed files are ~30 tall)
-//   45 <= extent < 95 -> inches (0.0254)
-//   95 <= extent < 450 -> centimetres (0.01)
-//   otherwise          -> millimetres (0.001)
+// Metres per unit guessed from the rest-pose extent: GuessLengthUnit(skeleton).metres_per_unit.
 double GuessMetresPerUnit(const Skeleton& skeleton);
 
 // The bytes of a self-contained `.glb`.

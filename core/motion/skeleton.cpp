@@ -117,6 +117,25 @@ double RestPoseExtent(const Skeleton& skeleton) {
   return (hi - lo).maxCoeff();
 }
 
+LengthUnitGuess GuessLengthUnit(const Skeleton& skeleton) {
+  const double extent = RestPoseExtent(skeleton);
+  LengthUnitGuess guess;
+  if (extent < 4.0) {
+    guess = {"m", 1.0, false};
+  } else if (extent < 45.0) {
+    guess = {"CMU units", 2.54 / 45.0, false};
+  } else if (extent < 95.0) {
+    guess = {"inches", 0.0254, false};
+  } else if (extent < 450.0) {
+    guess = {"cm", 0.01, false};
+  } else {
+    guess = {"mm", 0.001, false};
+  }
+  const double height_m = extent * guess.metres_per_unit;
+  guess.plausible = height_m >= 0.5 && height_m <= 3.0;
+  return guess;
+}
+
 Status CompareSkeletons(const Skeleton& a, const Skeleton& b, double relative_tolerance) {
   if (a.joint_count() != b.joint_count()) {
     return MakeError("joint count differs (" + std::to_string(a.joint_count()) + " vs " +

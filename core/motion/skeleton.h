@@ -70,6 +70,21 @@ struct Skeleton {
 // units, whatever its up axis. Used for unit guessing and for relative tolerances.
 double RestPoseExtent(const Skeleton& skeleton);
 
+// The length unit of a human skeleton, guessed from its rest-pose extent. Every extent maps to a
+// unit (exporters need a scale); `plausible` says whether the resulting height is a human one
+// (0.5 to 3 m including a T-pose arm span), so reports can say "unknown" when it is not.
+//   extent < 4         -> metres
+//   4 <= extent < 45   -> CMU units (2.54 / 45 m, the ASF unit; cgspeed files are ~30 tall)
+//   45 <= extent < 95  -> inches
+//   95 <= extent < 450 -> centimetres
+//   otherwise          -> millimetres
+struct LengthUnitGuess {
+  const char* name = "m";  // "m", "CMU units", "inches", "cm" or "mm"
+  double metres_per_unit = 1.0;
+  bool plausible = false;
+};
+LengthUnitGuess GuessLengthUnit(const Skeleton& skeleton);
+
 // Two skeletons describe the same rig (names, parents, channel layouts, offsets within `tolerance`
 // relative to the extent). On mismatch the error names the first difference.
 Status CompareSkeletons(const Skeleton& a, const Skeleton& b, double relative_tolerance = 1e-3);

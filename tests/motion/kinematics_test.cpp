@@ -29,6 +29,37 @@ TEST(Kinematics, RestPoseFollowsOffsets) {
   EXPECT_DOUBLE_EQ(RestPoseExtent(clip.skeleton), 1.0);
 }
 
+// A standing skeleton `height` units tall: root -> head End Site straight up.
+Skeleton StandingSkeleton(double height) {
+  Skeleton skeleton;
+  skeleton.joints = {Joint{"hips", -1, {0, 0, 0}, {Channel::kYrotation}, 0, false},
+                     Joint{"head", 0, {0, height, 0}, {}, 0, true}};
+  skeleton.AssignChannelColumns();
+  return skeleton;
+}
+
+TEST(Skeleton, LengthUnitGuessCoversEveryExtentAndFlagsImplausibleHeights) {
+  struct Case {
+    double extent;
+    const char* unit;
+    double metres_per_unit;
+    bool plausible;
+  };
+  const Case cases[] = {
+      {1.7, "m", 1.0, true},          {0.2, "m", 1.0, false},
+      {30.0, "CMU units", 2.54 / 45.0, true}, {5.0, "CMU units", 2.54 / 45.0, false},
+      {68.0, "inches", 0.0254, true}, {170.0, "cm", 0.01, true},
+      {400.0, "cm", 0.01, false},     {1700.0, "mm", 0.001, true},
+      {90000.0, "mm", 0.001, false},
+  };
+  for (const Case& c : cases) {
+    const LengthUnitGuess guess = GuessLengthUnit(StandingSkeleton(c.extent));
+    EXPECT_STREQ(guess.name, c.unit) << "extent " << c.extent;
+    EXPECT_DOUBLE_EQ(guess.metres_per_unit, c.metres_per_unit) << "extent " << c.extent;
+    EXPECT_EQ(guess.plausible, c.plausible) << "extent " << c.extent;
+  }
+}
+
 TEST(Kinematics, ComposesRotationsInChannelOrder) {
   const Clip clip = TwoBoneClip();
   const Eigen::Matrix3Xd p = WorldPositionsAt(clip, 1);
