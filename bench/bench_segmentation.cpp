@@ -4,9 +4,13 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <time.h>
+
+#include <algorithm>
 #include <chrono>
 #include <map>
 
+#include "core/analysis/pin_edits.h"
 #include "core/analysis/segmentation.h"
 #include "core/analysis/segmentation_reference.h"
 #include "tests/analysis/synthetic_dance.h"
@@ -66,11 +70,23 @@ void BM_BuildTableTenMinutes(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildTableTenMinutes)->Unit(benchmark::kMillisecond)->Iterations(3)->MeasureProcessCPUTime()->UseRealTime();
 
-// A pin edit keeps P^ and delta: only the search re-runs. Arg 0: the chosen p only (what the editor
-// does after a pin drag); arg 1: the full p-1/p/p+1 rule (three searches).
+double ProcessCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// The 10-minute problem (distance table built once, shared by the pin benchmarks).
+Result<SegmentationProblem>& TenMinuteProblem() {
+  static Result<SegmentationProblem> problem = SegmentationProblem::Build(Dance(300).clip, {});
+  return problem;
+}
+
+// A pin edit keeps P^ and delta: only the search re-runs. Full search (SegmentationProblem::Solve,
+// the baseline of BM_PinEditTenMinutes). Arg 0: the chosen p only; arg 1: the full p-1/p/p+1 rule
+// (three searches).
 void BM_ResolveAfterPinEditTenMinutes(benchmark::State& state) {
-  const testing::SyntheticDance& dance = Dance(300);
-  static Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, {});
+  Result<SegmentationProblem>& problem = TenMinuteProblem();
   if (!problem) {
     state.SkipWithError(problem.error().message.c_str());
     return;
@@ -89,6 +105,90 @@ void BM_ResolveAfterPinEditTenMinutes(benchmark::State& state) {
 BENCHMARK(BM_ResolveAfterPinEditTenMinutes)
     ->Arg(0)
     ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// Pin edits through PinEditSolver on the same problem, against the full search measured in the same
+// run on the same edits. The base has two pins (boundaries 60 and 240, moved a few frames); each
+// solve is one editor edit against that base: a new pin dragged over +-1 period around boundary 150,
+// the first pin dragged over +-1 period, the second pin removed. Arg 0: the chosen p only; arg 1:
+// the p-1/p/p+1 rule re-run (three tables). Counters: CPU ms per pin-edit solve (mean and worst),
+// the full search per edit, their ratio, the one-off build and a rebase after a committed edit,
+// the tables' memory and the process's peak RSS.
+void BM_PinEditTenMinutes(benchmark::State& state) {
+  Result<SegmentationProblem>& problem = TenMinuteProblem();
+  if (!problem) {
+    state.SkipWithError(problem.error().message.c_str());
+    return;
+  }
+  static const Result<Segmentation> first = problem->Solve({});
+  const bool rule = state.range(0) == 1;
+  const std::vector<int>& b = first->boundaries;
+  const std::vector<int> base = {b[60] + 2, b[240] - 4};
+  std::vector<std::vector<int>> edits;
+  for (int offset = -60; offset <= 60; offset += 8) {
+    edits.push_back({base[0], b[150] + offset, base[1]});  // a new pin, dragged
+    edits.push_back({base[0] + offset, base[1]});          // the first pin, dragged
+  }
+  edits.push_back({base[0]});  // the second pin removed
+  PinEditSettings settings;
+  if (!rule) settings.periods = first->periods;
+  const std::optional<int> periods = settings.periods;
+  double t0 = ProcessCpuSeconds();
+  Result<PinEditSolver> solver = PinEditSolver::Build(*problem, base, settings);
+  const double build_s = ProcessCpuSeconds() - t0;
+  if (!solver) {
+    state.SkipWithError(solver.error().message.c_str());
+    return;
+  }
+  // Baseline in this run: the full search on a third of the edits; both must agree.
+  double full_s = 0.0;
+  int full_count = 0;
+  bool same = true;
+  for (size_t i = 0; i < edits.size(); i += 3) {
+    t0 = ProcessCpuSeconds();
+    Result<Segmentation> full = problem->Solve(edits[i], periods);
+    full_s += ProcessCpuSeconds() - t0;
+    ++full_count;
+    Result<Segmentation> fast = solver->Solve(edits[i]);
+    same = same && full.ok() && fast.ok() && std::abs(full->energy - fast->energy) <= 1e-9 * (1.0 + full->energy) &&
+           full->periods == fast->periods;
+  }
+  double worst_s = 0.0, total_s = 0.0;
+  size_t i = 0;
+  int solves = 0;
+  for (auto _ : state) {
+    t0 = ProcessCpuSeconds();
+    Result<Segmentation> r = solver->Solve(edits[i]);
+    const double dt = ProcessCpuSeconds() - t0;
+    if (!r) state.SkipWithError(r.error().message.c_str());
+    benchmark::DoNotOptimize(r);
+    worst_s = std::max(worst_s, dt);
+    total_s += dt;
+    ++solves;
+    i = (i + 1) % edits.size();
+  }
+  // A committed edit: the tables move to the new pins (in the editor, after the answer is shown).
+  t0 = ProcessCpuSeconds();
+  const Status rebased = solver->Rebase(edits[0]);
+  const double rebase_s = ProcessCpuSeconds() - t0;
+  if (!rebased.ok()) state.SkipWithError(rebased.error().message.c_str());
+  const double mean_s = total_s / std::max(1, solves);
+  state.counters["pin_edit_ms"] = 1e3 * mean_s;
+  state.counters["pin_edit_worst_ms"] = 1e3 * worst_s;
+  state.counters["full_search_ms"] = 1e3 * full_s / full_count;
+  state.counters["speedup"] = (full_s / full_count) / mean_s;
+  state.counters["same_energy"] = same ? 1 : 0;
+  state.counters["build_s"] = build_s;
+  state.counters["rebase_s"] = rebase_s;
+  state.counters["tables_MB"] = static_cast<double>(solver->table_bytes()) / (1024.0 * 1024.0);
+  state.counters["peak_rss_MB"] = PeakRssMegabytes();
+}
+BENCHMARK(BM_PinEditTenMinutes)
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(62)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

@@ -20,12 +20,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// best[j] = min_l dist[j * range + l] + w[l] (float distances, double sums), arg[j] = the first such
-// l; false when every w[l] is infinite. The backward counterpart of internal::MinPlusRow.
-__attribute__((target_clones("arch=haswell", "default"))) bool MinPlusColumn(const double* w,
-                                                                            const float* dist,
-                                                                            int range, double* best,
-                                                                            std::uint8_t* arg) {
+// best[j] = min_l dist[j * range + l] + w[l] (float distances, double sums), arg[j] = the first
+// such l; false when every w[l] is infinite. The backward counterpart of internal::MinPlusRow.
+__attribute__((target_clones("arch=haswell", "default"))) bool MinPlusColumn(
+    const double* w, const float* dist, int range, double* best, std::uint8_t* arg) {
   bool any = false;
   for (int l = 0; l < range; ++l) any = any || w[l] != kInf;
   if (!any) return false;
@@ -82,7 +80,9 @@ bool RunSteps(int count, int threads, Body body, Between between) {
 // Frames whose values one side keeps: rank[b] = kept frames before b (size n + 2).
 struct KeptFrames {
   std::vector<int> rank;
-  [[nodiscard]] bool Kept(int b) const { return rank[static_cast<size_t>(b) + 1] > rank[static_cast<size_t>(b)]; }
+  [[nodiscard]] bool Kept(int b) const {
+    return rank[static_cast<size_t>(b) + 1] > rank[static_cast<size_t>(b)];
+  }
   [[nodiscard]] int Count(int lo, int hi) const {
     return lo > hi ? 0 : rank[static_cast<size_t>(hi) + 1] - rank[static_cast<size_t>(lo)];
   }
@@ -98,7 +98,9 @@ KeptFrames MakeKept(int n, int spacing, int lmax, bool forward) {
   }
   KeptFrames out;
   out.rank.assign(static_cast<size_t>(n + 2), 0);
-  for (int b = 0; b <= n; ++b) out.rank[static_cast<size_t>(b) + 1] = out.rank[static_cast<size_t>(b)] + kept[static_cast<size_t>(b)];
+  for (int b = 0; b <= n; ++b)
+    out.rank[static_cast<size_t>(b) + 1] =
+        out.rank[static_cast<size_t>(b)] + kept[static_cast<size_t>(b)];
   return out;
 }
 
@@ -131,19 +133,21 @@ PinContext MakePinContext(const Data& d, const std::vector<int>& pins) {
 // Forward and backward DP values of one period count under the base pins (see pin_edits.h).
 struct PinEditSolver::Tables {
   int q = 0;
-  bool windows_ok = false;       // every layer window non-empty
-  std::vector<int> lo, hi;       // b_k window without pins, k = 0..q
-  std::vector<size_t> offset;    // first state of layer k in back_f / back_w
+  bool windows_ok = false;           // every layer window non-empty
+  std::vector<int> lo, hi;           // b_k window without pins, k = 0..q
+  std::vector<size_t> offset;        // first state of layer k in back_f / back_w
   std::vector<std::uint8_t> back_f;  // F_k(c, j): length index of segment k - 1 (k >= 2)
   std::vector<std::uint8_t> back_w;  // W_k(a, j): length index of segment k + 2 (k <= q - 2)
   std::vector<std::vector<double>> f_values, w_values;  // per layer: kept frames x R
-  SearchResult base;             // optimum under the base pins
+  SearchResult base;                                    // optimum under the base pins
 
   [[nodiscard]] std::uint8_t* BackF(int k, int c, int range) {
-    return back_f.data() + offset[static_cast<size_t>(k)] + static_cast<size_t>(c - lo[static_cast<size_t>(k)]) * range;
+    return back_f.data() + offset[static_cast<size_t>(k)] +
+           static_cast<size_t>(c - lo[static_cast<size_t>(k)]) * range;
   }
   [[nodiscard]] std::uint8_t* BackW(int k, int a, int range) {
-    return back_w.data() + offset[static_cast<size_t>(k)] + static_cast<size_t>(a - lo[static_cast<size_t>(k)]) * range;
+    return back_w.data() + offset[static_cast<size_t>(k)] +
+           static_cast<size_t>(a - lo[static_cast<size_t>(k)]) * range;
   }
   [[nodiscard]] const std::uint8_t* BackF(int k, int c, int range) const {
     return const_cast<Tables*>(this)->BackF(k, c, range);
@@ -173,7 +177,8 @@ struct Layout {
 const double* KeptValue(const std::vector<double>& values, const KeptFrames& kept, int layer_lo,
                         int b, int range) {
   return values.data() + static_cast<size_t>(kept.rank[static_cast<size_t>(b)] -
-                                             kept.rank[static_cast<size_t>(layer_lo)]) * range;
+                                             kept.rank[static_cast<size_t>(layer_lo)]) *
+                             range;
 }
 
 void InitTables(const Layout& layout, int q, Tables& t) {
@@ -186,8 +191,10 @@ void InitTables(const Layout& layout, int q, Tables& t) {
   t.offset.assign(static_cast<size_t>(q + 2), 0);
   t.windows_ok = true;
   for (int k = 0; k <= q; ++k) {
-    const long long l = std::max<long long>(e.start_lo + 1LL * k * lmin, e.end_lo - 1LL * (q - k) * lmax);
-    const long long h = std::min<long long>(e.start_hi + 1LL * k * lmax, e.end_hi - 1LL * (q - k) * lmin);
+    const long long l =
+        std::max<long long>(e.start_lo + 1LL * k * lmin, e.end_lo - 1LL * (q - k) * lmax);
+    const long long h =
+        std::min<long long>(e.start_hi + 1LL * k * lmax, e.end_hi - 1LL * (q - k) * lmin);
     if (l > h) {
       t.windows_ok = false;
       t.lo[static_cast<size_t>(k)] = 0;
@@ -196,7 +203,8 @@ void InitTables(const Layout& layout, int q, Tables& t) {
       t.lo[static_cast<size_t>(k)] = static_cast<int>(l);
       t.hi[static_cast<size_t>(k)] = static_cast<int>(h);
     }
-    const size_t width = static_cast<size_t>(t.hi[static_cast<size_t>(k)] - t.lo[static_cast<size_t>(k)] + 1);
+    const size_t width =
+        static_cast<size_t>(t.hi[static_cast<size_t>(k)] - t.lo[static_cast<size_t>(k)] + 1);
     t.offset[static_cast<size_t>(k) + 1] = t.offset[static_cast<size_t>(k)] + width * range;
   }
   t.back_f.assign(t.offset.back(), 0);
@@ -205,8 +213,10 @@ void InitTables(const Layout& layout, int q, Tables& t) {
   t.w_values.assign(static_cast<size_t>(q + 1), {});
   for (int k = 0; k <= q; ++k) {
     const int lo = t.lo[static_cast<size_t>(k)], hi = t.hi[static_cast<size_t>(k)];
-    t.f_values[static_cast<size_t>(k)].assign(static_cast<size_t>(layout.kept_f.Count(lo, hi)) * range, kInf);
-    t.w_values[static_cast<size_t>(k)].assign(static_cast<size_t>(layout.kept_w.Count(lo, hi)) * range, kInf);
+    t.f_values[static_cast<size_t>(k)].assign(
+        static_cast<size_t>(layout.kept_f.Count(lo, hi)) * range, kInf);
+    t.w_values[static_cast<size_t>(k)].assign(
+        static_cast<size_t>(layout.kept_w.Count(lo, hi)) * range, kInf);
   }
 }
 
@@ -245,7 +255,8 @@ Status ForwardPass(const Layout& layout, const Tables& t, const PinContext& pc, 
       for (int c = cur_lo; c <= cur_hi; ++c) {
         for (int j = 0; j < range; ++j) {
           const int a = c - lmin - j;
-          if (a >= pc.ends.start_lo && a <= pc.ends.start_hi && a >= t.lo[0] && a <= t.hi[0] && pc.Valid(a, c)) {
+          if (a >= pc.ends.start_lo && a <= pc.ends.start_hi && a >= t.lo[0] && a <= t.hi[0] &&
+              pc.Valid(a, c)) {
             cur[static_cast<size_t>(c - cur_lo) * range + j] = 0.0;
           }
         }
@@ -263,7 +274,8 @@ Status ForwardPass(const Layout& layout, const Tables& t, const PinContext& pc, 
     for (int b = my_lo; b < my_hi; ++b) {
       if (!d.table.Has(b)) continue;
       const double* u = b > from ? prev.data() + static_cast<size_t>(b - prev_lo) * range
-                                 : KeptValue(t.f_values[static_cast<size_t>(k - 1)], layout.kept_f, layer_lo, b, range);
+                                 : KeptValue(t.f_values[static_cast<size_t>(k - 1)], layout.kept_f,
+                                             layer_lo, b, range);
       if (!internal::MinPlusRow(u, d.table.At(b), range, best.data(), arg.data())) continue;
       for (int j = 0; j < range; ++j) {
         const int c = b + lmin + j;
@@ -339,7 +351,8 @@ Status BackwardPass(const Layout& layout, Tables& t, const PinContext& pc, int u
     for (int c = my_lo; c < my_hi; ++c) {
       if (!d.table.Has(c)) continue;
       const double* w = c < until ? prev.data() + static_cast<size_t>(c - prev_lo) * range
-                                  : KeptValue(t.w_values[static_cast<size_t>(k + 1)], layout.kept_w, layer_lo, c, range);
+                                  : KeptValue(t.w_values[static_cast<size_t>(k + 1)], layout.kept_w,
+                                              layer_lo, c, range);
       if (!MinPlusColumn(w, d.table.At(c), range, best.data(), arg.data())) continue;
       for (int j = 0; j < range; ++j) {
         const int a = c - lmin - j;
@@ -359,7 +372,8 @@ Status BackwardPass(const Layout& layout, Tables& t, const PinContext& pc, int u
       std::copy_n(cur.data() + static_cast<size_t>(a - cur_lo) * range, range,
                   t.w_values[static_cast<size_t>(k)].data() +
                       static_cast<size_t>(layout.kept_w.rank[static_cast<size_t>(a)] -
-                                          layout.kept_w.rank[static_cast<size_t>(layer_lo)]) * range);
+                                          layout.kept_w.rank[static_cast<size_t>(layer_lo)]) *
+                          range);
     }
     if (step % 8 == 7) {
       ctx.Report(static_cast<double>(step + 1) / layers);
@@ -393,9 +407,11 @@ struct StoreSink final : ForwardSink {
     for (int c = c_lo; c <= c_hi; ++c) {
       const double* row = values + static_cast<size_t>(c - c_lo) * range;
       if (layout.kept_f.Kept(c)) {
-        std::copy_n(row, range, t.f_values[static_cast<size_t>(k)].data() +
-                                    static_cast<size_t>(layout.kept_f.rank[static_cast<size_t>(c)] -
-                                                        layout.kept_f.rank[static_cast<size_t>(layer_lo)]) * range);
+        std::copy_n(row, range,
+                    t.f_values[static_cast<size_t>(k)].data() +
+                        static_cast<size_t>(layout.kept_f.rank[static_cast<size_t>(c)] -
+                                            layout.kept_f.rank[static_cast<size_t>(layer_lo)]) *
+                            range);
       }
       if (k == t.q && c >= pc.ends.end_lo && c <= pc.ends.end_hi) {
         for (int j = 0; j < range; ++j) {
@@ -470,7 +486,8 @@ struct QuerySink final : ForwardSink {
       if (!d.table.Has(z)) continue;
       const double* u = values + static_cast<size_t>(z - c_lo) * range;
       if (!internal::MinPlusRow(u, d.table.At(z), range, best_row.data(), arg_row.data())) continue;
-      const double* w = KeptValue(t.w_values[static_cast<size_t>(k)], layout.kept_w, layer_lo, z, range);
+      const double* w =
+          KeptValue(t.w_values[static_cast<size_t>(k)], layout.kept_w, layer_lo, z, range);
       for (int j = 0; j < range; ++j) {
         const double v = best_row[static_cast<size_t>(j)] + w[j];
         if (v < best) {
@@ -500,7 +517,8 @@ void TraceBack(int lmin, int k, int c, int j, std::vector<int>& boundaries, Back
 }
 
 // Boundaries from segment k + 1 = [a, a + L_j) on to b_q, through the stored W back pointers.
-void TraceForward(int lmin, int range, int k, int a, int j, const Tables& t, std::vector<int>& boundaries) {
+void TraceForward(int lmin, int range, int k, int a, int j, const Tables& t,
+                  std::vector<int>& boundaries) {
   boundaries[static_cast<size_t>(k)] = a;
   for (;;) {
     const int c = a + lmin + j;
@@ -513,9 +531,12 @@ void TraceForward(int lmin, int range, int k, int a, int j, const Tables& t, std
 }
 
 // Largest forward checkpoint <= limit (0 = start from scratch).
-int ForwardCheckpoint(int limit, int spacing) { return limit < spacing ? 0 : limit / spacing * spacing; }
+int ForwardCheckpoint(int limit, int spacing) {
+  return limit < spacing ? 0 : limit / spacing * spacing;
+}
 
-Status Rebuild(const Layout& layout, Tables& t, const PinContext& pc, int x, int y, const TaskContext& ctx) {
+Status Rebuild(const Layout& layout, Tables& t, const PinContext& pc, int x, int y,
+               const TaskContext& ctx) {
   const Data& d = *layout.d;
   const int n = d.frame_count;
   const internal::Ends e = internal::EndRanges(n, d.max_length, d.free_start);
@@ -524,14 +545,16 @@ Status Rebuild(const Layout& layout, Tables& t, const PinContext& pc, int x, int
   // Forward from a checkpoint before x (and before every end state, so the optimum is seen).
   const int from = ForwardCheckpoint(std::min(x, e.end_lo - 1), layout.spacing);
   StoreSink store(layout, t, pc);
-  if (Status s = ForwardPass(layout, t, pc, from, n, d.thread_count, ctx.Sub(0.0, 0.5), store); !s) return s;
+  if (Status s = ForwardPass(layout, t, pc, from, n, d.thread_count, ctx.Sub(0.0, 0.5), store); !s)
+    return s;
   // Backward from a checkpoint after y.
   int until = n + 1;
   if (y <= n) {
     const int t_after = (y + layout.spacing - 1) / layout.spacing * layout.spacing;
     if (t_after <= n) until = t_after;
   }
-  if (Status s = BackwardPass(layout, t, pc, until, d.thread_count, ctx.Sub(0.5, 1.0)); !s) return s;
+  if (Status s = BackwardPass(layout, t, pc, until, d.thread_count, ctx.Sub(0.5, 1.0)); !s)
+    return s;
   if (store.best_c >= 0) {
     t.base.feasible = true;
     t.base.energy = store.best;
@@ -542,12 +565,13 @@ Status Rebuild(const Layout& layout, Tables& t, const PinContext& pc, int x, int
   return Status::Ok();
 }
 
-Result<SearchResult> Query(const Layout& layout, const Tables& t, const PinContext& pc, int x, int y,
-                           const TaskContext& ctx) {
+Result<SearchResult> Query(const Layout& layout, const Tables& t, const PinContext& pc, int x,
+                           int y, const TaskContext& ctx) {
   const Data& d = *layout.d;
   const int n = d.frame_count, lmax = d.max_length;
   SearchResult result;
-  if (!t.windows_ok || pc.ends.start_lo > pc.ends.start_hi || pc.ends.end_lo > pc.ends.end_hi) return result;
+  if (!t.windows_ok || pc.ends.start_lo > pc.ends.start_hi || pc.ends.end_lo > pc.ends.end_hi)
+    return result;
   const internal::Ends e = internal::EndRanges(n, lmax, d.free_start);
   const int from = ForwardCheckpoint(std::min(x, e.end_lo - 1), layout.spacing);
   // Window: a backward strip [z, z + L_max) after y, strictly inside (start_hi, end_lo), so every
@@ -567,7 +591,9 @@ Result<SearchResult> Query(const Layout& layout, const Tables& t, const PinConte
     return c > from ? sink.Back(k, c) : t.BackF(k, c, layout.range);
   };
   TraceBack(d.min_length, sink.best_k, sink.best_c, sink.best_i, result.boundaries, back_at);
-  if (window >= 0) TraceForward(d.min_length, layout.range, sink.best_k, sink.best_c, sink.best_j, t, result.boundaries);
+  if (window >= 0)
+    TraceForward(d.min_length, layout.range, sink.best_k, sink.best_c, sink.best_j, t,
+                 result.boundaries);
   return result;
 }
 
@@ -597,16 +623,19 @@ void ChangedSpan(const std::vector<int>& a, const std::vector<int>& b, int& x, i
 }  // namespace
 
 Status PinEditSettings::Validate() const {
-  if (periods && *periods < 2) return MakeError("the period count must be at least 2, got " + std::to_string(*periods));
+  if (periods && *periods < 2)
+    return MakeError("the period count must be at least 2, got " + std::to_string(*periods));
   if (checkpoint_spacing < 1) {
-    return MakeError("the checkpoint spacing must be at least 1 period, got " + std::to_string(checkpoint_spacing));
+    return MakeError("the checkpoint spacing must be at least 1 period, got " +
+                     std::to_string(checkpoint_spacing));
   }
   return Status::Ok();
 }
 
 Result<PinEditSolver> PinEditSolver::Build(const SegmentationProblem& problem,
                                            const std::vector<int>& base_pins,
-                                           const PinEditSettings& settings, const TaskContext& ctx) {
+                                           const PinEditSettings& settings,
+                                           const TaskContext& ctx) {
   if (Status s = settings.Validate(); !s) return s.error();
   const Data& d = *problem.data_;
   Result<std::vector<int>> candidates = internal::SolveCandidates(d, settings.periods);
@@ -654,7 +683,8 @@ Status PinEditSolver::Rebase(const std::vector<int>& pins_clip, const TaskContex
   return Status::Ok();
 }
 
-Result<Segmentation> PinEditSolver::Solve(const std::vector<int>& pinned_frames, const TaskContext& ctx) const {
+Result<Segmentation> PinEditSolver::Solve(const std::vector<int>& pinned_frames,
+                                          const TaskContext& ctx) const {
   const Data& d = *problem_.data_;
   if (stale_) return problem_.Solve(pinned_frames, settings_.periods, ctx);
   std::vector<int> clip_pins;

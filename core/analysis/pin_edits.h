@@ -1,15 +1,15 @@
 // Exact re-solves after pin edits (adding, moving, dragging or removing pinned boundaries) in
 // milliseconds, for the editor.
 //
-// The search of SegmentationProblem::Solve is a shortest path over states (k, b_k, length of segment
-// k). PinEditSolver keeps, for every period count it covers, the forward values F_k(b, i) (best
-// energy of segments 1..k with segment k = [b - L_i, b)) and the backward values W_k(b, j) (best
-// energy of the pairs after boundary k with segment k + 1 = [b, b + L_j)) of the optimum under a
-// base pin set P, with one back pointer per state. For another pin set P' whose pins differ from P
-// only inside [x, y], F under P' equals F under P at every b <= x and W under P' equals W under P
-// at every b >= y (no path there can see the changed pins). A solve therefore recomputes F only
-// from a checkpoint before x to a checkpoint after y and combines it with the stored W over L_max
-// consecutive frames, which every admissible boundary set crosses:
+// The search of SegmentationProblem::Solve is a shortest path over states (k, b_k, length of
+// segment k). PinEditSolver keeps, for every period count it covers, the forward values F_k(b, i)
+// (best energy of segments 1..k with segment k = [b - L_i, b)) and the backward values W_k(b, j)
+// (best energy of the pairs after boundary k with segment k + 1 = [b, b + L_j)) of the optimum
+// under a base pin set P, with one back pointer per state. For another pin set P' whose pins differ
+// from P only inside [x, y], F under P' equals F under P at every b <= x and W under P' equals W
+// under P at every b >= y (no path there can see the changed pins). A solve therefore recomputes F
+// only from a checkpoint before x to a checkpoint after y and combines it with the stored W over
+// L_max consecutive frames, which every admissible boundary set crosses:
 //   E*(P') = min over b in the window, k, i, j of F'_k(b, i) + d(b - L_i, b, b + L_j) + W_k(b, j).
 // That is the same minimum as the full search (not an approximation); its cost grows with y - x
 // plus about two checkpoint spacings, not with the clip length. Values are kept only on
@@ -58,23 +58,25 @@ class PinEditSolver {
   // base optimum).
   static Result<PinEditSolver> Build(const SegmentationProblem& problem,
                                      const std::vector<int>& base_pins,
-                                     const PinEditSettings& settings = {}, const TaskContext& ctx = {});
+                                     const PinEditSettings& settings = {},
+                                     const TaskContext& ctx = {});
 
   // Exactly the result of problem().Solve(pins, settings.periods) (same energy; the same boundaries
   // unless several boundary sets tie). Thread-safe against other Solve calls, not against Rebase.
   // Errors: as SegmentationProblem::Solve.
-  [[nodiscard]] Result<Segmentation> Solve(const std::vector<int>& pins, const TaskContext& ctx = {}) const;
+  [[nodiscard]] Result<Segmentation> Solve(const std::vector<int>& pins,
+                                           const TaskContext& ctx = {}) const;
 
   // Moves the base to `pins`, so later solves near them are fast; costs about one full search per
-  // period count (less when the pins change near an end). When cancelled (or on error) the tables are
-  // marked stale: Solve then runs the full search until a later Rebase completes.
+  // period count (less when the pins change near an end). When cancelled (or on error) the tables
+  // are marked stale: Solve then runs the full search until a later Rebase completes.
   Status Rebase(const std::vector<int>& pins, const TaskContext& ctx = {});
 
   [[nodiscard]] const SegmentationProblem& problem() const;
   [[nodiscard]] const std::vector<int>& base_pins() const;  // clip frames, sorted
   [[nodiscard]] bool stale() const;
-  [[nodiscard]] const std::vector<int>& periods() const;     // period counts covered
-  [[nodiscard]] std::size_t table_bytes() const;             // memory held by the DP tables
+  [[nodiscard]] const std::vector<int>& periods() const;  // period counts covered
+  [[nodiscard]] std::size_t table_bytes() const;          // memory held by the DP tables
 
   struct Tables;  // implementation detail (pin_edits.cpp)
 

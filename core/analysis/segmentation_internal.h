@@ -47,20 +47,23 @@ struct SearchResult {
   double energy = 0.0;
 };
 
-// Pins in clip frames -> sorted, unique analysis frames; `clip_pins` receives the sorted, unique clip
-// frames. Error when a pin is outside the clip.
+// Pins in clip frames -> sorted, unique analysis frames; `clip_pins` receives the sorted, unique
+// clip frames. Error when a pin is outside the clip.
 Result<std::vector<int>> AnalysisPins(const SegmentationProblem::Data& d,
                                       const std::vector<int>& pinned_frames,
                                       std::vector<int>& clip_pins);
 
-// The period counts a solve tries: `periods` (checked against the bounds) or the problem's candidates.
-Result<std::vector<int>> SolveCandidates(const SegmentationProblem::Data& d, std::optional<int> periods);
+// The period counts a solve tries: `periods` (checked against the bounds) or the problem's
+// candidates.
+Result<std::vector<int>> SolveCandidates(const SegmentationProblem::Data& d,
+                                         std::optional<int> periods);
 
-// Builds the Segmentation from one search result per candidate (parallel to `candidates`; infeasible
-// ones are skipped): applies the p-1/p/p+1 rule, the pair energies and the clip-frame conversion.
-// Energies are recomputed as the in-order sum of the pair terms, so every search gives the same
-// numbers for the same boundaries. Error when no candidate is feasible.
-Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::vector<int>& candidates,
+// Builds the Segmentation from one search result per candidate (parallel to `candidates`;
+// infeasible ones are skipped): applies the p-1/p/p+1 rule, the pair energies and the clip-frame
+// conversion. Energies are recomputed as the in-order sum of the pair terms, so every search gives
+// the same numbers for the same boundaries. Error when no candidate is feasible.
+Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d,
+                                 const std::vector<int>& candidates,
                                  std::vector<SearchResult> results, const std::vector<int>& pins,
                                  const std::vector<int>& clip_pins);
 

@@ -19,7 +19,8 @@ using testing::SyntheticDanceSettings;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-SyntheticDance Dance(unsigned seed, int periods, double period_s, double noise_deg, int joints = 4) {
+SyntheticDance Dance(unsigned seed, int periods, double period_s, double noise_deg,
+                     int joints = 4) {
   SyntheticDanceSettings s;
   s.seed = seed;
   s.periods = periods;
@@ -30,7 +31,9 @@ SyntheticDance Dance(unsigned seed, int periods, double period_s, double noise_d
   return MakeSyntheticDance(s);
 }
 
-bool Contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+bool Contains(const std::vector<int>& v, int x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
 
 // One random pin edit: add a frame, move a pin, or remove a pin (pins stay sorted and unique).
 std::vector<int> RandomEdit(std::vector<int> pins, int frames, std::mt19937& rng) {
@@ -58,7 +61,8 @@ void ExpectSameAsFullSearch(const SegmentationProblem& problem, const PinEditSol
                             const std::string& where, int& feasible_cases) {
   Result<Segmentation> full = problem.Solve(pins, periods);
   Result<Segmentation> fast = solver.Solve(pins);
-  ASSERT_EQ(full.ok(), fast.ok()) << where << (full.ok() ? fast.error().message : full.error().message);
+  ASSERT_EQ(full.ok(), fast.ok()) << where
+                                  << (full.ok() ? fast.error().message : full.error().message);
   if (!full.ok()) {
     EXPECT_EQ(fast.error().message, full.error().message) << where;
     return;
@@ -138,8 +142,9 @@ TEST(PinEditSolver, MatchesBruteForceReferenceAndFullSearchUnderRandomEdits) {
             Result<PinEditSolver> solver = PinEditSolver::Build(*problem, pins, pe);
             ASSERT_TRUE(solver.ok()) << solver.error().message;
             for (int step = 0; step < 12; ++step) {
-              const std::string where = "seed " + std::to_string(seed) + " free " + std::to_string(free_start) +
-                                        " spacing " + std::to_string(spacing) + " step " + std::to_string(step);
+              const std::string where = "seed " + std::to_string(seed) + " free " +
+                                        std::to_string(free_start) + " spacing " +
+                                        std::to_string(spacing) + " step " + std::to_string(step);
               const std::vector<int> edited = RandomEdit(pins, n, rng);
               ExpectSameAsFullSearch(*problem, *solver, edited, periods, where, feasible);
               if (periods && step % 3 == 0) {
@@ -157,7 +162,8 @@ TEST(PinEditSolver, MatchesBruteForceReferenceAndFullSearchUnderRandomEdits) {
                 ref.periods = *periods;
                 ref.min_length = problem->min_length();
                 ref.max_length = problem->max_length();
-                ref.resample_length = static_cast<int>(std::lround(problem->nominal_period_frames()));
+                ref.resample_length =
+                    static_cast<int>(std::lround(problem->nominal_period_frames()));
                 ref.distance = distance;
                 ref.free_start = free_start;
                 ref.pinned_frames = edited;
@@ -165,7 +171,8 @@ TEST(PinEditSolver, MatchesBruteForceReferenceAndFullSearchUnderRandomEdits) {
                 Result<Segmentation> fast = solver->Solve(edited);
                 ASSERT_EQ(expected.feasible, fast.ok()) << where;
                 if (fast.ok()) {
-                  EXPECT_NEAR(fast->energy, expected.energy, 1e-4 * (1.0 + expected.energy)) << where;
+                  EXPECT_NEAR(fast->energy, expected.energy, 1e-4 * (1.0 + expected.energy))
+                      << where;
                 }
                 ++reference_checked;
               }
@@ -173,7 +180,8 @@ TEST(PinEditSolver, MatchesBruteForceReferenceAndFullSearchUnderRandomEdits) {
               if (step % 2 == 1) {
                 ASSERT_TRUE(solver->Rebase(edited).ok());
                 EXPECT_EQ(solver->base_pins(), edited);
-                ExpectSameAsFullSearch(*problem, *solver, edited, periods, where + " rebased", feasible);
+                ExpectSameAsFullSearch(*problem, *solver, edited, periods, where + " rebased",
+                                       feasible);
               }
               pins = edited;
             }
@@ -185,6 +193,46 @@ TEST(PinEditSolver, MatchesBruteForceReferenceAndFullSearchUnderRandomEdits) {
   EXPECT_GT(feasible, 300);
   EXPECT_GT(brute_checked, 50);
   EXPECT_GT(reference_checked, 40);
+}
+
+// The smallest period counts (2 and 3: one or two pairs, no inner backward layer) against brute
+// force, every pin set of up to two pins on a grid.
+TEST(PinEditSolver, SmallestPeriodCountsMatchBruteForce) {
+  const SyntheticDance dance = Dance(5, 3, 0.9, 6.0);
+  int counts_checked = 0;
+  for (bool free_start : {false, true}) {
+    SegmentationSettings settings;
+    settings.free_start = free_start;
+    settings.periods = 3;
+    Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
+    ASSERT_TRUE(problem.ok()) << problem.error().message;
+    const int n = problem->frame_count();
+    for (int q : {2, 3}) {
+      if (!problem->Solve({}, q).ok()) continue;
+      PinEditSettings pe;
+      pe.periods = q;
+      pe.checkpoint_spacing = 1;
+      Result<PinEditSolver> solver = PinEditSolver::Build(*problem, {n / 2}, pe);
+      ASSERT_TRUE(solver.ok()) << solver.error().message;
+      int feasible = 0;
+      for (int a = 0; a <= n; a += 7) {
+        for (int b = a; b <= n; b += 11) {
+          const std::vector<int> pins = a == b ? std::vector<int>{a} : std::vector<int>{a, b};
+          BruteForce brute{*problem, q, pins, kInf, {}};
+          brute.Run();
+          Result<Segmentation> fast = solver->Solve(pins);
+          ASSERT_EQ(brute.best < kInf, fast.ok()) << "q " << q << " pins " << a << " " << b;
+          if (!fast.ok()) continue;
+          ++feasible;
+          EXPECT_NEAR(fast->energy, brute.best, 1e-9 * (1.0 + brute.best))
+              << "q " << q << " pins " << a << " " << b;
+        }
+      }
+      EXPECT_GT(feasible, 3) << "q " << q;
+      ++counts_checked;
+    }
+  }
+  EXPECT_GE(counts_checked, 3);
 }
 
 // A longer clip (40 periods), so solves run in the middle with several checkpoints on each side:
@@ -210,7 +258,8 @@ TEST(PinEditSolver, DragsAddsAndRemovalsOnALongerClipMatchTheFullSearch) {
     // Drag the second pin: the base (pins at drag start) stays, every position is one solve.
     for (int offset = -45; offset <= 45; offset += 5) {
       std::vector<int> dragged = {pins[0], pins[1] + offset};
-      ExpectSameAsFullSearch(*problem, *solver, dragged, p, "drag " + std::to_string(offset), feasible);
+      ExpectSameAsFullSearch(*problem, *solver, dragged, p, "drag " + std::to_string(offset),
+                             feasible);
     }
     // Added pins across the whole clip, including near both ends.
     for (int frame : {1, 17, b[3] + 7, b[18] + 11, b[33] - 5, dance.clip.frame_count() - 9,
@@ -254,7 +303,8 @@ TEST(PinEditSolver, KeepsClipFramePinsOfDecimatedTakes) {
   ASSERT_EQ(problem->decimation(), 4);
   Result<PinEditSolver> solver = PinEditSolver::Build(*problem, {});
   ASSERT_TRUE(solver.ok());
-  for (const std::vector<int>& pins : {std::vector<int>{401}, std::vector<int>{401, 1203}, std::vector<int>{}}) {
+  for (const std::vector<int>& pins :
+       {std::vector<int>{401}, std::vector<int>{401, 1203}, std::vector<int>{}}) {
     Result<Segmentation> full = problem->Solve(pins);
     Result<Segmentation> fast = solver->Solve(pins);
     ASSERT_TRUE(full.ok() && fast.ok());
@@ -269,13 +319,14 @@ TEST(PinEditSolver, CancelledBuildFailsAndCancelledRebaseFallsBackToTheFullSearc
   Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, {});
   ASSERT_TRUE(problem.ok());
   std::atomic<bool> cancel{true};
-  Result<PinEditSolver> cancelled = PinEditSolver::Build(*problem, {}, {}, TaskContext(&cancel, nullptr));
+  Result<PinEditSolver> cancelled =
+      PinEditSolver::Build(*problem, {}, {}, TaskContext(&cancel, nullptr));
   ASSERT_FALSE(cancelled.ok());
   EXPECT_TRUE(IsCancelledError(cancelled.error()));
   cancel = false;
   std::vector<double> progress;
-  Result<PinEditSolver> solver =
-      PinEditSolver::Build(*problem, {}, {}, TaskContext(&cancel, [&](double f) { progress.push_back(f); }));
+  Result<PinEditSolver> solver = PinEditSolver::Build(
+      *problem, {}, {}, TaskContext(&cancel, [&](double f) { progress.push_back(f); }));
   ASSERT_TRUE(solver.ok());
   ASSERT_GT(progress.size(), 3u);
   EXPECT_DOUBLE_EQ(progress.back(), 1.0);

@@ -29,7 +29,8 @@ struct BruteForce {
     const int n = problem.frame_count();
     if (static_cast<int>(current.size()) == q + 1) {
       const int end = current.back();
-      const bool end_ok = problem.free_start() ? end > n - problem.max_length() && end <= n : end == n;
+      const bool end_ok =
+          problem.free_start() ? end > n - problem.max_length() && end <= n : end == n;
       if (!end_ok) return;
       for (int pin : pins) {
         if (std::find(current.begin(), current.end(), pin) == current.end()) return;
