@@ -16,9 +16,13 @@
 // checkpoint strips (L_max frames every `checkpoint_spacing` L_max frames) to bound memory; back
 // pointers are kept for every state.
 //
-// Typical editor use: Build once per take after the table (or lazily on the first pin edit); Solve
-// for every edit and every drag position (the base stays the pin set at drag start); after a
-// committed edit, Rebase on the new pins in the background so the next edit is local again.
+// Typical editor use (one solver per take, kept next to its SegmentationProblem): Build once per
+// take after the table (or lazily on the first pin edit); Solve for every edit and every drag
+// position (the base stays the pin set at drag start, so a drag never rebases); after a committed
+// edit, Rebase on the new pins when idle so the next edit is local again. Solve and Rebase must not
+// run at the same time (one worker thread). 10-minute take at 30 fps (18,039 frames, 300 periods,
+// default spacing): tables 84 MB for one period count, 251 MB for three; Build 0.8 s / 2.6 s CPU,
+// Rebase 0.3 s / 1.2 s, Solve for one edit 8 ms / 23 ms (bench/bench_segmentation.cpp).
 #pragma once
 
 #include <cstddef>
