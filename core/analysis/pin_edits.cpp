@@ -140,6 +140,8 @@ struct PinEditSolver::Tables {
   std::vector<std::uint8_t> back_w;  // W_k(a, j): length index of segment k + 2 (k <= q - 2)
   std::vector<std::vector<double>> f_values, w_values;  // per layer: kept frames x R
   SearchResult base;                                    // optimum under the base pins
+  std::vector<int> base_pins;                           // analysis frames, sorted
+  bool stale = true;  // values unusable (never built, or an update was interrupted)
 
   [[nodiscard]] std::uint8_t* BackF(int k, int c, int range) {
     return back_f.data() + offset[static_cast<size_t>(k)] +
@@ -662,23 +664,22 @@ Status PinEditSolver::Rebase(const std::vector<int>& pins_clip, const TaskContex
   std::vector<int> clip_pins;
   Result<std::vector<int>> pins = internal::AnalysisPins(d, pins_clip, clip_pins);
   if (!pins) return pins.error();
-  int x = 0, y = d.frame_count + 1;  // everything when stale
-  if (!stale_) ChangedSpan(base_pins_, *pins, x, y);
-  if (x > y) {
-    base_clip_pins_ = clip_pins;
-    return Status::Ok();
-  }
-  stale_ = true;
   const Layout layout = MakeLayout(d, settings_.checkpoint_spacing);
   const PinContext pc = MakePinContext(d, *pins);
   for (size_t i = 0; i < tables_.size(); ++i) {
+    Tables& t = *tables_[i];
+    int x = 0, y = d.frame_count + 1;  // everything when stale
+    if (!t.stale) ChangedSpan(t.base_pins, *pins, x, y);
+    if (x > y) continue;
+    if (ctx.Cancelled()) return CancelledError();  // between tables: nothing is left half-done
     const TaskContext sub = ctx.Sub(static_cast<double>(i) / tables_.size(),
                                     static_cast<double>(i + 1) / tables_.size());
-    if (Status s = Rebuild(layout, *tables_[i], pc, x, y, sub); !s) return s;
+    t.stale = true;
+    if (Status s = Rebuild(layout, t, pc, x, y, sub); !s) return s;
+    t.base_pins = *pins;
+    t.stale = false;
   }
-  base_pins_ = std::move(pins).value();
   base_clip_pins_ = clip_pins;
-  stale_ = false;
   ctx.Report(1.0);
   return Status::Ok();
 }
@@ -686,32 +687,38 @@ Status PinEditSolver::Rebase(const std::vector<int>& pins_clip, const TaskContex
 Result<Segmentation> PinEditSolver::Solve(const std::vector<int>& pinned_frames,
                                           const TaskContext& ctx) const {
   const Data& d = *problem_.data_;
-  if (stale_) return problem_.Solve(pinned_frames, settings_.periods, ctx);
   std::vector<int> clip_pins;
   Result<std::vector<int>> pins = internal::AnalysisPins(d, pinned_frames, clip_pins);
   if (!pins) return pins.error();
-  int x = 0, y = 0;
-  ChangedSpan(base_pins_, *pins, x, y);
+  const Layout layout = MakeLayout(d, settings_.checkpoint_spacing);
+  const PinContext pc = MakePinContext(d, *pins);
   std::vector<SearchResult> results;
-  if (x > y) {
-    for (const auto& t : tables_) results.push_back(t->base);
-  } else {
-    const Layout layout = MakeLayout(d, settings_.checkpoint_spacing);
-    const PinContext pc = MakePinContext(d, *pins);
-    for (size_t i = 0; i < tables_.size(); ++i) {
-      const TaskContext sub = ctx.Sub(static_cast<double>(i) / tables_.size(),
-                                      static_cast<double>(i + 1) / tables_.size());
-      Result<SearchResult> r = Query(layout, *tables_[i], pc, x, y, sub);
-      if (!r) return r.error();
-      results.push_back(std::move(r).value());
-    }
+  for (size_t i = 0; i < tables_.size(); ++i) {
+    const Tables& t = *tables_[i];
+    const TaskContext sub = ctx.Sub(static_cast<double>(i) / tables_.size(),
+                                    static_cast<double>(i + 1) / tables_.size());
+    int x = 0, y = 0;
+    if (!t.stale) ChangedSpan(t.base_pins, *pins, x, y);
+    Result<SearchResult> r = t.stale ? internal::FullSearch(d, t.q, *pins, sub)
+                             : x > y ? Result<SearchResult>(t.base)
+                                     : Query(layout, t, pc, x, y, sub);
+    if (!r) return r.error();
+    results.push_back(std::move(r).value());
   }
   return internal::FinishSolve(d, periods_, std::move(results), *pins, clip_pins);
 }
 
 const SegmentationProblem& PinEditSolver::problem() const { return problem_; }
 const std::vector<int>& PinEditSolver::base_pins() const { return base_clip_pins_; }
-bool PinEditSolver::stale() const { return stale_; }
+bool PinEditSolver::stale() const {
+  const Data& d = *problem_.data_;
+  std::vector<int> clip_pins;
+  Result<std::vector<int>> pins = internal::AnalysisPins(d, base_clip_pins_, clip_pins);
+  for (const auto& t : tables_) {
+    if (t->stale || !pins || t->base_pins != *pins) return true;
+  }
+  return false;
+}
 const std::vector<int>& PinEditSolver::periods() const { return periods_; }
 std::size_t PinEditSolver::table_bytes() const {
   std::size_t bytes = 0;

@@ -72,13 +72,15 @@ class PinEditSolver {
                                            const TaskContext& ctx = {}) const;
 
   // Moves the base to `pins`, so later solves near them are fast; costs about one full search per
-  // period count (less when the pins change near an end). When cancelled (or on error) the tables
-  // are marked stale: Solve then runs the full search until a later Rebase completes.
+  // period count (less when the pins change near an end). Each period count's tables move on their
+  // own: a cancellation between them leaves every table consistent (some on the old base), one
+  // during a table's update marks that table stale, and Solve then runs the full search for that
+  // period count until a later Rebase rebuilds it.
   Status Rebase(const std::vector<int>& pins, const TaskContext& ctx = {});
 
   [[nodiscard]] const SegmentationProblem& problem() const;
   [[nodiscard]] const std::vector<int>& base_pins() const;  // clip frames, sorted
-  [[nodiscard]] bool stale() const;
+  [[nodiscard]] bool stale() const;  // some table is stale or on an older base than base_pins()
   [[nodiscard]] const std::vector<int>& periods() const;  // period counts covered
   [[nodiscard]] std::size_t table_bytes() const;          // memory held by the DP tables
 
@@ -89,9 +91,7 @@ class PinEditSolver {
   SegmentationProblem problem_;
   PinEditSettings settings_;
   std::vector<int> periods_;
-  std::vector<int> base_clip_pins_;
-  std::vector<int> base_pins_;  // analysis frames
-  bool stale_ = true;
+  std::vector<int> base_clip_pins_;              // pins of the last Rebase that completed
   std::vector<std::shared_ptr<Tables>> tables_;  // one per entry of periods_
 };
 

@@ -187,6 +187,11 @@ bool Feasible(int q, int n, int lmin, int lmax, bool free_start) {
   return shortest <= e.end_hi - e.start_lo && longest >= e.end_lo - e.start_hi;
 }
 
+Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q, const std::vector<int>& pins,
+                                const TaskContext& ctx) {
+  return Search(d, q, pins, ctx);
+}
+
 }  // namespace internal
 
 Status SegmentationSettings::Validate() const {

@@ -47,6 +47,11 @@ struct SearchResult {
   double energy = 0.0;
 };
 
+// The exact search of SegmentationProblem::Solve for one period count and sorted, unique pins
+// (analysis frames).
+Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q,
+                                const std::vector<int>& pins, const TaskContext& ctx);
+
 // Pins in clip frames -> sorted, unique analysis frames; `clip_pins` receives the sorted, unique
 // clip frames. Error when a pin is outside the clip.
 Result<std::vector<int>> AnalysisPins(const SegmentationProblem::Data& d,

@@ -314,10 +314,11 @@ TEST(PinEditSolver, KeepsClipFramePinsOfDecimatedTakes) {
   }
 }
 
-TEST(PinEditSolver, CancelledBuildFailsAndCancelledRebaseFallsBackToTheFullSearch) {
+TEST(PinEditSolver, CancelledBuildFailsAndCancelledRebasesStayExact) {
   const SyntheticDance dance = Dance(4, 30, 1.0, 2.0);
   Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, {});
   ASSERT_TRUE(problem.ok());
+  ASSERT_EQ(problem->candidate_periods().size(), 3u);
   std::atomic<bool> cancel{true};
   Result<PinEditSolver> cancelled =
       PinEditSolver::Build(*problem, {}, {}, TaskContext(&cancel, nullptr));
@@ -331,22 +332,40 @@ TEST(PinEditSolver, CancelledBuildFailsAndCancelledRebaseFallsBackToTheFullSearc
   ASSERT_GT(progress.size(), 3u);
   EXPECT_DOUBLE_EQ(progress.back(), 1.0);
   EXPECT_FALSE(solver->stale());
-  const Result<Segmentation> before = problem->Solve({200});
+  const auto expect_exact = [&](const std::vector<int>& pins, const std::string& where) {
+    Result<Segmentation> full = problem->Solve(pins);
+    Result<Segmentation> fast = solver->Solve(pins);
+    ASSERT_TRUE(full.ok() && fast.ok()) << where;
+    EXPECT_EQ(fast->boundaries, full->boundaries) << where;
+    EXPECT_EQ(fast->periods, full->periods) << where;
+  };
+  // Cancelled before it starts: nothing changes.
   cancel = true;
-  const Status rebase = solver->Rebase({200}, TaskContext(&cancel, nullptr));
+  Status rebase = solver->Rebase({200}, TaskContext(&cancel, nullptr));
+  ASSERT_FALSE(rebase.ok());
+  EXPECT_TRUE(IsCancelledError(rebase.error()));
+  EXPECT_FALSE(solver->stale());
+  EXPECT_TRUE(solver->base_pins().empty());
+  expect_exact({200}, "cancelled before");
+  // Cancelled inside the second period count's update: that table is stale (full search), the
+  // first is on the new base, the third on the old one; every answer stays exact.
+  cancel = false;
+  int reports = 0;
+  rebase = solver->Rebase({200}, TaskContext(&cancel, [&](double f) {
+                            if (f > 0.34 && ++reports == 2) cancel = true;
+                          }));
   ASSERT_FALSE(rebase.ok());
   EXPECT_TRUE(IsCancelledError(rebase.error()));
   EXPECT_TRUE(solver->stale());
   cancel = false;
-  Result<Segmentation> after = solver->Solve({200});
-  ASSERT_TRUE(after.ok() && before.ok());
-  EXPECT_EQ(after->boundaries, before->boundaries);
+  for (const std::vector<int>& pins : {std::vector<int>{200}, std::vector<int>{200, 420},
+                                       std::vector<int>{}, std::vector<int>{77}}) {
+    expect_exact(pins, "after a cancelled rebase, " + std::to_string(pins.size()) + " pins");
+  }
   ASSERT_TRUE(solver->Rebase({200}).ok());
   EXPECT_FALSE(solver->stale());
-  after = solver->Solve({200, 400});
-  Result<Segmentation> full = problem->Solve({200, 400});
-  ASSERT_TRUE(after.ok() && full.ok());
-  EXPECT_EQ(after->boundaries, full->boundaries);
+  EXPECT_EQ(solver->base_pins(), std::vector<int>{200});
+  expect_exact({200, 400}, "rebased");
 }
 
 }  // namespace
