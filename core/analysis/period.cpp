@@ -1,5 +1,6 @@
 #include "core/analysis/period.h"
 
+#include "core/analysis/periodicity.h"
 #include "core/base/fftw_lock.h"
 
 #include <fftw3.h>
@@ -39,6 +40,9 @@ Status PeriodSettings::Validate() const {
   if (min_period_s >= max_period_s) {
     return MakeError("period band: min period (" + FormatSeconds(min_period_s) +
                      " s) must be shorter than max period (" + FormatSeconds(max_period_s) + " s)");
+  }
+  if (!std::isfinite(autocorrelation_margin) || autocorrelation_margin < 0.0 || autocorrelation_margin > 1.0) {
+    return MakeError("the autocorrelation margin must be between 0 and 1");
   }
   return Status::Ok();
 }
@@ -140,16 +144,64 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
     p.period_frames = n / p.cycles;
     return p;
   };
-  const SpectralPeak main_peak = refine(peak);
-  spectrum.peak_bin = peak;
-  spectrum.refined_cycles = main_peak.cycles;
-  spectrum.nominal_period_frames = main_peak.period_frames;
+  spectrum.amplitude_peak_bin = peak;
+  std::vector<int> local_maxima;  // of A in the band, the argmax included
   for (int k = min_bin; k <= hi; ++k) {
-    if (k == peak) continue;
     const double left = k > 0 ? a[static_cast<size_t>(k - 1)] : 0.0;
     const double right = k + 1 < bins ? a[static_cast<size_t>(k + 1)] : 0.0;
     const double here = a[static_cast<size_t>(k)];
-    if (here > left && here >= right) spectrum.alternatives.push_back(refine(k));
+    if (k == peak || (here > left && here >= right)) local_maxima.push_back(k);
+  }
+  SpectralPeak main_peak = refine(peak);
+  if (settings.confirm_with_autocorrelation) {
+    const int min_lag = std::max(2, static_cast<int>(std::ceil(settings.min_period_s * frame_rate_hz - 1e-9)));
+    const int max_lag = std::min(n / 2, static_cast<int>(std::floor(settings.max_period_s * frame_rate_hz + 1e-9)));
+    const int highpass = static_cast<int>(std::lround(settings.max_period_s * frame_rate_hz));
+    spectrum.autocorrelation =
+        internal::Autocorrelation(internal::VelocityForPeriodicity(signal, frame_rate_hz), max_lag + 1, highpass);
+    const std::vector<double>& r = spectrum.autocorrelation;
+    const std::vector<int> lags = internal::AutocorrelationPeaks(r, min_lag, max_lag);
+    double best = 0.0;
+    for (int lag : lags) best = std::max(best, r[static_cast<size_t>(lag)]);
+    for (int lag : lags) {
+      if (r[static_cast<size_t>(lag)] < best - settings.autocorrelation_margin) continue;
+      // The shortest lag that correlates about as well as the best one.
+      const double cycles = n / internal::RefineLag(r, lag);
+      int nearest = -1;
+      for (int k : local_maxima) {
+        if (std::abs(k - cycles) <= 1.0 && (nearest < 0 || std::abs(k - cycles) < std::abs(nearest - cycles))) nearest = k;
+      }
+      if (nearest >= 0) {
+        main_peak = refine(nearest);
+      } else {
+        main_peak.bin = std::clamp(static_cast<int>(std::lround(cycles)), min_bin, hi);
+        main_peak.amplitude = a[static_cast<size_t>(main_peak.bin)];
+        main_peak.cycles = cycles;
+        main_peak.period_frames = n / cycles;
+      }
+      break;
+    }
+  }
+  // Highest r at the lags of bin k.
+  const auto bin_autocorrelation = [&](int k) {
+    const std::vector<double>& r = spectrum.autocorrelation;
+    if (r.empty()) return 0.0;
+    const int lo = std::max(1, static_cast<int>(std::ceil(n / (k + 0.5))));
+    const int hi_lag = std::min(static_cast<int>(r.size()) - 1, static_cast<int>(std::floor(n / (k - 0.5))));
+    double best = lo <= hi_lag ? r[static_cast<size_t>(lo)] : 0.0;
+    for (int l = lo; l <= hi_lag; ++l) best = std::max(best, r[static_cast<size_t>(l)]);
+    return best;
+  };
+  main_peak.autocorrelation = bin_autocorrelation(main_peak.bin);
+  spectrum.peak_bin = main_peak.bin;
+  spectrum.refined_cycles = main_peak.cycles;
+  spectrum.nominal_period_frames = main_peak.period_frames;
+  spectrum.peak_autocorrelation = main_peak.autocorrelation;
+  for (int k : local_maxima) {
+    if (k == main_peak.bin) continue;
+    SpectralPeak alternative = refine(k);
+    alternative.autocorrelation = bin_autocorrelation(k);
+    spectrum.alternatives.push_back(alternative);
   }
   std::stable_sort(spectrum.alternatives.begin(), spectrum.alternatives.end(),
                    [](const SpectralPeak& x, const SpectralPeak& y) { return x.amplitude > y.amplitude; });

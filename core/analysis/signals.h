@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "core/base/result.h"
@@ -10,20 +11,59 @@
 
 namespace choros {
 
+enum class SignalRepresentation {
+  // Default. Per joint with rotation channels, three columns: the rotation log map (axis times
+  // angle, degrees) of R_mean^-1 R(t), R_mean the joint's mean rotation over the clip. Euler-free,
+  // so a joint's distances do not depend on its channel order or on gimbal. The body root (see
+  // BodyRootJoints) uses its world rotation with the heading about the up axis removed (when
+  // detrend_root_orientation is set): spins and turns do not enter the signal.
+  kRotationLog,
+  // The raw Euler channels, one column per rotation channel: unwrapped, Euler flips repaired, the
+  // root joint's channels linearly detrended. What Choros used before issue 3; kept for comparison.
+  kEulerAngles,
+};
+
 struct SignalSettings {
-  // Optional weight per clip column (size 0 = every channel weight 1). Each signal channel is
-  // multiplied by sqrt(weight), so squared distances are weighted by `weight`. Weights of
-  // non-rotation columns are ignored (those channels are not part of the signal). Finite, >= 0.
+  SignalRepresentation representation = SignalRepresentation::kRotationLog;
+  // Optional weight per clip column (size 0 = every channel weight 1). Each signal column is
+  // multiplied by sqrt(weight), so squared distances are weighted by `weight`. Rotation log: the
+  // column for axis a of a joint takes the weight of that joint's rotation channel about a (the
+  // mean of its rotation channel weights when it has none about a). Weights of non-rotation columns
+  // are ignored (those channels are not part of the signal). Finite, >= 0.
   std::vector<double> channel_weights;
-  // Subtract the least-squares line from every root rotation channel (the dancer turns).
+  // The dancer turns. Rotation log: remove the heading (twist about up_axis) of the body roots.
+  // Euler angles: subtract the least-squares line from every root rotation channel.
   bool detrend_root_orientation = true;
+  int up_axis = 1;  // vertical axis of the skeleton: 0 X, 1 Y (BVH default), 2 Z
+  // Periodicity weights [ours, issue 3]: every joint's columns are multiplied by 0.5 + 0.5 s_j,
+  // s_j in [0, 1] the joint's periodicity score: the highest autocorrelation peak of the joint's
+  // columns (taken together, as a band-passed velocity with drift slower than
+  // periodic_max_period_s removed) at lags in [periodic_min_period_s, periodic_max_period_s]. A
+  // joint that repeats (the legs of a salsa basic) keeps its weight, one that does not (arms leading
+  // free figures) counts half as much. Half, not zero: with s_j alone the boundaries moved to where
+  // the whole-body pose matched less well (a synthesised salsa seam 4% above the source's 99.5th
+  // speed percentile, tests/synthesis/synthesis_e2e.cpp).
+  bool periodicity_weights = true;
+  double periodic_min_period_s = 0.4;  // > 0
+  double periodic_max_period_s = 4.0;  // > periodic_min_period_s
 
   [[nodiscard]] Status Validate(int clip_channel_count) const;
 };
 
-// Clip columns that form the segmentation signal, in order: every rotation channel of every joint.
-// Root translation and scale channels are dropped (the dancer travels).
+// Clip columns that carry the rotations the segmentation signal is made of, in order: every
+// rotation channel of every joint. Root translation and scale channels are dropped (the dancer
+// travels). kEulerAngles: signal column i is clip column i of this list. kRotationLog: one block of
+// three columns per joint with at least one rotation channel, in joint order (SignalColumnCount).
 std::vector<int> SegmentationColumns(const Skeleton& skeleton);
+int SignalColumnCount(const Skeleton& skeleton, SignalRepresentation representation);
+
+// Joints whose rotation carries the dancer's heading: joints with a rotation channel that varies
+// over the clip and whose ancestors' rotations are all constant (usually just the root; the Hips
+// of rigs with a static root such as the Bandai Namco captures).
+std::vector<int> BodyRootJoints(const Clip& clip);
+
+// Log map of a unit quaternion (axis times angle, radians, angle in [0, pi]).
+Eigen::Vector3d QuaternionLog(const Eigen::Quaterniond& q);
 
 // Repairs Euler flips of one joint's three rotation series (degrees, in channel order, axes
 // distinct): wherever a frame jumps by more than 90 degrees from the previous repaired frame and the
@@ -32,8 +72,15 @@ std::vector<int> SegmentationColumns(const Skeleton& skeleton);
 int RepairEulerFlips(Eigen::Ref<Eigen::VectorXd> a, Eigen::Ref<Eigen::VectorXd> b,
                      Eigen::Ref<Eigen::VectorXd> c);
 
-// frames x SegmentationColumns(clip.skeleton).size() matrix in DEGREES: unwrapped, Euler flips
-// repaired (joints with three rotation channels), root orientation linearly detrended, weighted.
+// Periodicity score of each joint (0 for joints without rotation channels) as used by
+// SignalSettings::periodicity_weights, computed on `signal` (PrepareSegmentationSignal without
+// periodicity weights) at about 30 fps.
+std::vector<double> JointPeriodicity(const Clip& clip, const Eigen::MatrixXd& signal,
+                                     const SignalSettings& settings);
+
+// frames x SignalColumnCount(clip.skeleton, settings.representation) matrix in DEGREES, weighted
+// (see SignalRepresentation and SignalSettings). Every column is continuous: log maps take the branch closest to the
+// previous frame, Euler channels are unwrapped and flip-repaired.
 // Errors: invalid clip, invalid settings, clip without rotation channels.
 Result<Eigen::MatrixXd> PrepareSegmentationSignal(const Clip& clip,
                                                   const SignalSettings& settings = {});

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <random>
+
+#include "core/analysis/periodicity.h"
 
 namespace choros {
 namespace {
@@ -33,6 +36,70 @@ TEST(EstimatePeriod, FindsPeakAndRefinesFractionalCycles) {
   EXPECT_GT(r->alternatives[0].amplitude, 0.0);
 }
 
+TEST(EstimatePeriod, AutocorrelationOfASineIsOneAtItsPeriod) {
+  Eigen::MatrixXd s(400, 2);
+  for (int t = 0; t < 400; ++t) {
+    s(t, 0) = std::sin(2.0 * std::numbers::pi * t / 40.0) + 3.0;
+    s(t, 1) = 0.5 * std::cos(2.0 * std::numbers::pi * t / 40.0);
+  }
+  const std::vector<double> r = internal::Autocorrelation(s, 100, 0);
+  ASSERT_EQ(r.size(), 101u);
+  EXPECT_NEAR(r[0], 1.0, 1e-9);
+  EXPECT_NEAR(r[40], 1.0, 1e-6);
+  EXPECT_NEAR(r[80], 1.0, 1e-6);
+  EXPECT_NEAR(r[20], -1.0, 1e-6);
+  EXPECT_EQ(internal::AutocorrelationPeaks(r, 10, 99), std::vector<int>({40, 80}));
+  EXPECT_NEAR(internal::RefineLag(r, 40), 40.0, 0.01);
+}
+
+// A figure of 45 frames (1.5 s at 30 fps) under a random-walk drift, the pink spectrum of real
+// takes: the plain FFT maximum is a slow drift bin, the autocorrelation confirms the figure.
+Eigen::MatrixXd FigureUnderDrift() {
+  const int n = 900;
+  Eigen::MatrixXd s(n, 4);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> step(0.0, 2.0);
+  for (int c = 0; c < 4; ++c) {
+    double drift = 0.0;
+    for (int t = 0; t < n; ++t) {
+      const double phase = 2.0 * std::numbers::pi * t / 45.0;
+      drift += step(rng);
+      s(t, c) = 6.0 * std::sin(phase + c) + 2.0 * std::sin(2.0 * phase + 0.5 * c) + drift;
+    }
+  }
+  return s;
+}
+
+TEST(EstimatePeriod, AutocorrelationConfirmsTheFigureUnderDrift) {
+  const Eigen::MatrixXd s = FigureUnderDrift();
+  PeriodSettings plain;
+  plain.confirm_with_autocorrelation = false;
+  Result<Spectrum> amplitude_only = EstimatePeriod(s, 30.0, plain);
+  ASSERT_TRUE(amplitude_only.ok());
+  EXPECT_LE(amplitude_only->peak_bin, 5) << "the drift wins the plain maximum";
+  EXPECT_TRUE(amplitude_only->autocorrelation.empty());
+  Result<Spectrum> confirmed = EstimatePeriod(s, 30.0);
+  ASSERT_TRUE(confirmed.ok());
+  EXPECT_EQ(confirmed->peak_bin, 20);  // 900 / 45
+  EXPECT_NEAR(confirmed->nominal_period_frames, 45.0, 0.3);
+  EXPECT_EQ(confirmed->amplitude_peak_bin, amplitude_only->peak_bin);
+  EXPECT_GT(confirmed->peak_autocorrelation, 0.3);
+  // The drift bin stays available as an alternative for the user.
+  bool drift_listed = false;
+  for (const SpectralPeak& peak : confirmed->alternatives) drift_listed |= peak.bin == amplitude_only->peak_bin;
+  EXPECT_TRUE(drift_listed);
+}
+
+TEST(EstimatePeriod, ConfirmationPrefersThePeriodToItsMultiples) {
+  // 10.3 cycles of a figure with a strong second harmonic (the step): the lag of the whole figure
+  // correlates best; its multiples correlate as well but are longer.
+  const Eigen::MatrixXd s = Sines(600, 10.3, 25.0);
+  Result<Spectrum> r = EstimatePeriod(s, 30.0);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->peak_bin, 10);
+  EXPECT_NEAR(r->refined_cycles, 10.3, 0.05);
+}
+
 TEST(EstimatePeriod, ReportsTooShortAndMotionless) {
   Result<Spectrum> r = EstimatePeriod(Sines(40, 1.0, 0.0), 30.0);
   ASSERT_FALSE(r.ok());
@@ -52,6 +119,9 @@ TEST(EstimatePeriod, RejectsInvalidInput) {
   EXPECT_EQ(r.error().message, "period band: min period (2 s) must be shorter than max period (1 s)");
   band.min_period_s = -1.0;
   EXPECT_EQ(band.Validate().error().message, "period band: min and max period must be finite and > 0 s");
+  PeriodSettings margin;
+  margin.autocorrelation_margin = 1.5;
+  EXPECT_EQ(margin.Validate().error().message, "the autocorrelation margin must be between 0 and 1");
   r = EstimatePeriod(Sines(300, 5, 0), 0.0);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, "frame rate must be finite and > 0 Hz");

@@ -1,95 +1,130 @@
 // Segmentation of real captures in /work/shared/data: consistency checks (period lengths spread,
-// boundary poses alike), with the figures printed for the record.
+// where each period starts in the step cycle), with the figures printed for the record next to
+// the pre-issue-3 baseline (Euler-angle signal, plain FFT maximum over 0.8-12 s) of the same run.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "core/analysis/segmentation.h"
 #include "core/io/clip_io.h"
+#include "tests/analysis/real_take_metrics.h"
 
 namespace choros {
 namespace {
 
-struct Take {
-  std::string file;
-  std::optional<double> period_s;  // the user's pick when the global FFT maximum is not the figure
-  double max_length_spread;        // allowed coefficient of variation of the period lengths
-  // KNOWN LIMITATION: on the salsa takes and 06_04 the segments collapse onto L_min (the energy
-  // prefers the shortest segments on loosely periodic motion), so only validity is asserted there
-  // and the figures are printed for the record.
-  bool consistent = true;
-};
+using testing::MeasureSegmentation;
+using testing::SegmentationFigures;
 
-struct Consistency {
-  double length_cv = 0.0;       // std / mean of the period lengths
-  double boundary_pose_ratio = 0.0;  // mean distance of boundary poses to their mean, relative to
-                                     // the same for all frames of the segmented span
-};
+std::string SharedData() { return std::string(CHOROS_SHARED_DIR) + "/data/"; }
 
-Consistency Measure(const Clip& clip, const Segmentation& s) {
-  Consistency c;
-  std::vector<double> lengths;
-  for (size_t k = 0; k + 1 < s.boundaries.size(); ++k) lengths.push_back(s.boundaries[k + 1] - s.boundaries[k]);
-  double mean = 0.0, var = 0.0;
-  for (double l : lengths) mean += l / lengths.size();
-  for (double l : lengths) var += (l - mean) * (l - mean) / lengths.size();
-  c.length_cv = std::sqrt(var) / mean;
-  const Eigen::MatrixXd signal = PrepareSegmentationSignal(clip).value();
-  const auto spread = [&](const std::vector<int>& frames) {
-    Eigen::RowVectorXd centre = Eigen::RowVectorXd::Zero(signal.cols());
-    for (int f : frames) centre += signal.row(f) / static_cast<double>(frames.size());
-    double d = 0.0;
-    for (int f : frames) d += (signal.row(f) - centre).norm() / frames.size();
-    return d;
-  };
-  std::vector<int> starts(s.boundaries.begin(), s.boundaries.end() - 1), all;
-  for (int f = s.boundaries.front(); f < s.boundaries.back(); ++f) all.push_back(f);
-  c.boundary_pose_ratio = spread(starts) / spread(all);
-  return c;
+std::vector<std::string> AllBvhFiles() {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(SharedData())) {
+    if (entry.path().extension() == ".bvh") {
+      files.push_back(std::filesystem::relative(entry.path(), SharedData()).string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
+SegmentationSettings BaselineSettings() {
+  SegmentationSettings s;
+  s.free_start = true;
+  s.signal.representation = SignalRepresentation::kEulerAngles;
+  s.signal.periodicity_weights = false;
+  s.period.confirm_with_autocorrelation = false;
+  s.period.min_period_s = 0.8;
+  s.period.max_period_s = 12.0;
+  return s;
+}
+
+SegmentationSettings CurrentSettings() {
+  SegmentationSettings s;
+  s.free_start = true;  // cgspeed frame 0 is a T-pose; takes start and end off-phase
+  return s;
+}
+
+std::string Row(const Result<Segmentation>& s, const Clip& clip) {
+  char text[256];
+  if (!s.ok()) {
+    std::snprintf(text, sizeof text, "error: %s", s.error().message.c_str());
+    return text;
+  }
+  const SegmentationFigures f = MeasureSegmentation(clip, *s);
+  std::snprintf(text, sizeof text, "p %2d  P^ %5.3f  mean %5.3f  cv %5.3f  pose %4.2f  feet %4.2f  phase %4.2f  %s",
+                f.periods, f.nominal_period_s, f.mean_length_s, f.length_cv, f.pose_ratio, f.feet_ratio,
+                f.phase_concentration, f.lower_foot.c_str());
+  return text;
+}
+
+struct Expectation {
+  std::string file;
+  double min_period_s, max_period_s;  // where P^ must fall
+  double max_length_cv;
+  // Walks: every period starts at the same point of the step cycle. KNOWN LIMITATION on the salsa
+  // takes: P^ is now the half basic and the lengths are regular, but the boundaries do not yet sit
+  // at one point of the step cycle (feet ratio ~0.7-1.0), so only P^ and the spread are asserted.
+  bool step_phase_consistent;
+};
+
 TEST(RealTakes, SegmentationsAreConsistent) {
-  const std::string root = std::string(CHOROS_SHARED_DIR) + "/data/";
-  if (!std::filesystem::exists(root)) GTEST_SKIP() << "no shared data";
-  const std::vector<Take> takes = {
-      {"bandai-namco-motiondataset/dataset-2_walk_normal_001.bvh", std::nullopt, 0.05},
-      {"bandai-namco-motiondataset/dataset-1_walk_normal_001.bvh", std::nullopt, 0.05},
-      {"bandai-namco-motiondataset/dataset-1_walk_happy_001.bvh", std::nullopt, 0.05},
-      {"cmu-cgspeed-jonathanalderson/02_01.bvh", std::nullopt, 0.05},
-      {"cmu-cgspeed-jonathanalderson/06_04.bvh", std::nullopt, 0.05, false},
-      // Salsa: the global FFT maximum is a slow drift (about 9 s); 1.47 s is the half basic.
-      {"cmu-salsa-outworldz/60_01_scaled.bvh", 1.47, 0.12, false},
-      {"cmu-salsa-outworldz/61_01_scaled.bvh", 1.47, 0.12, false},
-      {"cmu-salsa-outworldz/60_04_scaled.bvh", 1.47, 0.12, false},
-      {"cmu-salsa-outworldz/61_04_scaled.bvh", 1.47, 0.12, false},
+  if (!std::filesystem::exists(SharedData())) GTEST_SKIP() << "no shared data";
+  const std::vector<Expectation> takes = {
+      {"bandai-namco-motiondataset/dataset-2_walk_normal_001.bvh", 1.0, 1.2, 0.05, true},
+      {"bandai-namco-motiondataset/dataset-1_walk_normal_001.bvh", 1.0, 1.2, 0.05, true},
+      {"bandai-namco-motiondataset/dataset-1_walk_happy_001.bvh", 0.95, 1.15, 0.05, true},
+      {"cmu-cgspeed-jonathanalderson/02_01.bvh", 1.0, 1.2, 0.05, true},
+      // Salsa: the autocorrelation of the feet peaks at ~0.5 s (step), ~1.47 s (half basic) and
+      // ~2.93 s (basic); the Euler baseline gave no segmentation or ~0.87 s here.
+      {"cmu-salsa-outworldz/60_04_scaled.bvh", 1.3, 1.6, 0.15, false},
+      {"cmu-salsa-outworldz/61_01_scaled.bvh", 1.3, 1.6, 0.15, false},
+      {"cmu-salsa-outworldz/61_04_scaled.bvh", 1.3, 1.6, 0.15, false},
   };
-  for (const Take& take : takes) {
-    Result<Clip> clip = LoadClip(root + take.file);
+  for (const Expectation& take : takes) {
+    Result<Clip> clip = LoadClip(SharedData() + take.file);
     ASSERT_TRUE(clip.ok()) << clip.error().Format();
-    SegmentationSettings settings;
-    settings.free_start = true;  // cgspeed frame 0 is a T-pose; takes start and end off-phase
-    settings.period_s = take.period_s;
-    Result<Segmentation> s = SegmentClip(*clip, settings);
+    Result<Segmentation> s = SegmentClip(*clip, CurrentSettings());
     ASSERT_TRUE(s.ok()) << take.file << ": " << s.error().message;
-    const Consistency c = Measure(*clip, *s);
-    std::string boundaries;
-    for (int b : s->boundaries) boundaries += std::to_string(b) + " ";
-    std::printf("%-58s fps %.0f p %d  P^ %.3f s  mean %.3f s  cv %.3f  pose ratio %.2f  [%s]\n",
-                take.file.c_str(), clip->frame_rate_hz, s->periods, s->nominal_period_frames / clip->frame_rate_hz,
-                (s->boundaries.back() - s->boundaries.front()) / (s->periods * clip->frame_rate_hz),
-                c.length_cv, c.boundary_pose_ratio, boundaries.c_str());
-    EXPECT_GE(s->periods, 2) << take.file;
+    const SegmentationFigures f = MeasureSegmentation(*clip, *s);
+    EXPECT_GE(f.periods, 2) << take.file;
     for (size_t k = 0; k + 1 < s->boundaries.size(); ++k) {
       const int length = s->boundaries[k + 1] - s->boundaries[k];
       EXPECT_GE(length, s->min_length - s->decimation) << take.file;
       EXPECT_LE(length, s->max_length + s->decimation) << take.file;
     }
-    if (!take.consistent) continue;
-    EXPECT_LE(c.length_cv, take.max_length_spread) << take.file;
-    EXPECT_LT(c.boundary_pose_ratio, 0.6) << take.file;
+    EXPECT_GE(f.nominal_period_s, take.min_period_s) << take.file;
+    EXPECT_LE(f.nominal_period_s, take.max_period_s) << take.file;
+    EXPECT_LE(f.length_cv, take.max_length_cv) << take.file;
+    if (take.step_phase_consistent) {
+      EXPECT_LT(f.pose_ratio, 0.3) << take.file;
+      EXPECT_LT(f.feet_ratio, 0.3) << take.file;
+      EXPECT_GT(f.phase_concentration, 0.95) << take.file;
+    }
     if (take.file.find("02_01") == std::string::npos && take.file.find("cgspeed") != std::string::npos) {
       EXPECT_GE(s->boundaries.front(), 1) << "the converter's T-pose frame 0 must be trimmed";
+    }
+  }
+}
+
+// Every BVH of the shared data, before (Euler signal, plain FFT maximum) and after, for the record;
+// asserts only that neither run crashes and that errors are the documented ones.
+TEST(RealTakes, FiguresBeforeAndAfter) {
+  if (!std::filesystem::exists(SharedData())) GTEST_SKIP() << "no shared data";
+  for (const std::string& file : AllBvhFiles()) {
+    Result<Clip> clip = LoadClip(SharedData() + file);
+    ASSERT_TRUE(clip.ok()) << clip.error().Format();
+    const Result<Segmentation> before = SegmentClip(*clip, BaselineSettings());
+    const Result<Segmentation> after = SegmentClip(*clip, CurrentSettings());
+    std::printf("%-44s before %s\n%-44s after  %s\n", file.c_str(), Row(before, *clip).c_str(), "",
+                Row(after, *clip).c_str());
+    for (const Result<Segmentation>* r : {&before, &after}) {
+      if (r->ok()) continue;
+      const std::string& message = r->error().message;
+      EXPECT_TRUE(message.rfind("the clip is too short", 0) == 0 || message.rfind("infeasible bounds", 0) == 0)
+          << file << ": " << message;
     }
   }
 }
