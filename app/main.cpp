@@ -1,4 +1,5 @@
-// choros: the desktop editor. `choros [FILE]` opens FILE (or the built-in sample dance);
+// choros: the desktop editor. `choros [FILE...]` opens FILE, a .choros project or a take (or the
+// built-in sample dance), and adds further files as takes;
 // `choros --screenshot OUT.png [--frame N] [--size WxH] [FILE]` renders one frame and exits.
 #include <QApplication>
 #include <QCommandLineParser>
@@ -16,9 +17,11 @@ int main(int argc, char* argv[]) {
       "Segments a periodic dance into its motion patterns and synthesises new seamless dances."));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("file"),
-                               QStringLiteral("Take to open (BVH); default: the sample dance."),
-                               QStringLiteral("[FILE]"));
+  parser.addPositionalArgument(
+      QStringLiteral("file"),
+      QStringLiteral("A .choros project or a take (BVH, FBX, DAE, glTF) to open; further takes "
+                     "are added. Default: the sample dance."),
+      QStringLiteral("[FILE...]"));
   const QCommandLineOption screenshot(QStringLiteral("screenshot"),
                                       QStringLiteral("Render one frame of the window to OUT.png "
                                                      "after the pipeline finished, then exit."),
@@ -63,6 +66,6 @@ int main(int argc, char* argv[]) {
 
   choros::ui::MainWindow window;
   window.show();
-  window.OpenInitial(file);
+  window.OpenInitial(files);
   return QApplication::exec();
 }

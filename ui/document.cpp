@@ -15,23 +15,9 @@ Document::~Document() {
 }
 
 void Document::ResetTakes(Take take) {
-  takes_.clear();
-  takes_.push_back(std::move(take));
-  boundary_overrides_.assign(1, {});
-  pinned_boundaries_.assign(1, {});
-  current_take_ = 0;
-  result_.reset();
-  selected_pattern_ = -1;
-  selected_joint_ = -1;
-  current_frame_ = 0;
-  undo_stack_.clear();
-  emit takesChanged();
-  emit currentTakeChanged(current_take_);
-  emit resultChanged();
-  emit displayedClipChanged();
-  emit currentFrameChanged(current_frame_);
-  emit selectedPatternChanged(-1);
-  emit recomputeRequested(PipelineStage::kSegmentation);
+  std::vector<Take> takes;
+  takes.push_back(std::move(take));
+  ReplaceTakes(std::move(takes));
 }
 
 void Document::AddTake(Take take) {
@@ -63,13 +49,16 @@ void Document::RemoveLastTake() {
   emit recomputeRequested(PipelineStage::kSegmentation);
 }
 
-void Document::ClearTakes() {
-  takes_.clear();
-  boundary_overrides_.clear();
-  pinned_boundaries_.clear();
-  current_take_ = -1;
+void Document::ClearTakes() { ReplaceTakes({}); }
+
+void Document::ReplaceTakes(std::vector<Take> takes) {
+  takes_ = std::move(takes);
+  boundary_overrides_.assign(takes_.size(), {});
+  pinned_boundaries_.assign(takes_.size(), {});
+  current_take_ = takes_.empty() ? -1 : 0;
   result_.reset();
   selected_pattern_ = -1;
+  selected_joint_ = -1;
   current_frame_ = 0;
   undo_stack_.clear();
   emit takesChanged();
@@ -78,6 +67,8 @@ void Document::ClearTakes() {
   emit displayedClipChanged();
   emit currentFrameChanged(current_frame_);
   emit selectedPatternChanged(-1);
+  emit selectedJointChanged(-1);
+  if (!takes_.empty()) emit recomputeRequested(PipelineStage::kSegmentation);
 }
 
 void Document::SetTakeEdits(int take, std::vector<int> pinned, std::vector<int> manual) {

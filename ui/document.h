@@ -106,6 +106,9 @@ class Document : public QObject {
   void selectedJointChanged(int joint);
 
  private:
+  // ResetTakes and ClearTakes: `takes` (none or one) replace every take; results, edits,
+  // selection, playhead and history of the old ones are forgotten.
+  void ReplaceTakes(std::vector<Take> takes);
   void ClampFrame();
 
   std::vector<Take> takes_;

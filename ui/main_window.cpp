@@ -17,6 +17,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include "ui/controllers/file_controller.h"
@@ -58,7 +59,8 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   CreateToolBar();
   CreateDocks();
   CreateStatusBar();
-  new WorkflowSetup(this, options_.error_dialogs);  // projects, export, undoable edits, history
+  // Projects, export, undoable edits, history; File > Open & co. route .choros files to projects.
+  files_->AttachProjects((new WorkflowSetup(this, options_.error_dialogs))->projects());
   connect(document_, &Document::takesChanged, this, &MainWindow::UpdateTitle);
   connect(document_, &Document::displayedClipChanged, this, &MainWindow::UpdateTitle);
   UpdateTitle();
@@ -101,11 +103,28 @@ void MainWindow::CreateMenus() {
   quit->setShortcut(QKeySequence::Quit);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = document_->undo_stack()->createUndoAction(this, tr("&Undo"));
+  // Own undo / redo actions (not QUndoStack::createUndoAction, whose prefix would stay in the
+  // language it was created in): their texts are built with tr() on every change.
+  QUndoStack* stack = document_->undo_stack();
+  auto* undo = new QAction(tr("&Undo"), this);
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = document_->undo_stack()->createRedoAction(this, tr("&Redo"));
+  auto* redo = new QAction(tr("&Redo"), this);
   redo->setShortcuts({QKeySequence(Qt::ControlModifier | Qt::ShiftModifier | Qt::Key_Z),
                       QKeySequence(Qt::ControlModifier | Qt::Key_Y)});
+  connect(undo, &QAction::triggered, stack, &QUndoStack::undo);
+  connect(redo, &QAction::triggered, stack, &QUndoStack::redo);
+  const auto refresh_undo = [this, stack, undo, redo] {
+    undo->setEnabled(stack->canUndo());
+    undo->setText(stack->canUndo() ? tr("&Undo %1").arg(stack->undoText()) : tr("&Undo"));
+    redo->setEnabled(stack->canRedo());
+    redo->setText(stack->canRedo() ? tr("&Redo %1").arg(stack->redoText()) : tr("&Redo"));
+  };
+  connect(stack, &QUndoStack::indexChanged, this, refresh_undo);
+  connect(stack, &QUndoStack::canUndoChanged, this, refresh_undo);
+  connect(stack, &QUndoStack::canRedoChanged, this, refresh_undo);
+  connect(stack, &QUndoStack::undoTextChanged, this, refresh_undo);
+  connect(stack, &QUndoStack::redoTextChanged, this, refresh_undo);
+  refresh_undo();
   edit->addAction(undo);
   edit->addAction(redo);
 
@@ -232,6 +251,15 @@ void MainWindow::ShowError(const QString& title, const QString& message) {
 
 bool MainWindow::OpenInitial(const QString& path) {
   return path.isEmpty() ? files_->OpenSample() : files_->OpenFile(path);
+}
+
+bool MainWindow::OpenInitial(const QStringList& paths) {
+  if (paths.isEmpty()) return files_->OpenSample();
+  if (!files_->OpenFile(paths.first())) return false;
+  for (qsizetype i = 1; i < paths.size(); ++i) {
+    if (!files_->AddTakeFile(paths[i])) return false;
+  }
+  return true;
 }
 
 QImage MainWindow::GrabImage() {

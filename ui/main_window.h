@@ -8,6 +8,7 @@
 
 #include <QImage>
 #include <QMainWindow>
+#include <QStringList>
 
 #include "ui/workers/pipeline_worker.h"
 
@@ -53,8 +54,11 @@ class MainWindow : public QMainWindow {
                        Qt::DockWidgetArea area);
   // The whole window as on screen, OpenGL content included.
   [[nodiscard]] QImage GrabImage();
-  // Opens `path`, or the built-in sample when empty. False when it failed (error reported).
+  // Opens `path` (a .choros project or a take), or the built-in sample when empty. False when it
+  // failed (error reported).
   bool OpenInitial(const QString& path);
+  // The command line: the first file is opened, further ones are added as takes.
+  bool OpenInitial(const QStringList& paths);
 
  signals:
   // Every error the user is told about (also when dialogs are disabled).

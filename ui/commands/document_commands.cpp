@@ -56,6 +56,8 @@ bool SetTakeEditsCommand::mergeWith(const QUndoCommand* other) {
   setText(next->text());
   pinned_after_ = next->pinned_after_;
   manual_after_ = next->manual_after_;
+  // A drag that ends where it started (or is cancelled) leaves no step behind.
+  setObsolete(pinned_after_ == pinned_before_ && manual_after_ == manual_before_);
   return true;
 }
 

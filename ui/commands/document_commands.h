@@ -46,7 +46,8 @@ class SetSettingsCommand : public QUndoCommand {
 class SetTakeEditsCommand : public QUndoCommand {
  public:
   // `merge_key` < 0: never merges; else merges with the previous command on the same take with the
-  // same key (one drag of one boundary).
+  // same key (one drag of one boundary). A merge back to the state before the first command makes
+  // the step obsolete: QUndoStack drops it (a cancelled drag leaves no history).
   SetTakeEditsCommand(Document* document, int take, std::vector<int> pinned,
                       std::vector<int> manual, const QString& text, int merge_key = -1);
   void undo() override;

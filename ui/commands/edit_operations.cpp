@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "ui/commands/boundary_limits.h"
 #include "ui/commands/document_commands.h"
 
 namespace choros::ui {
@@ -76,35 +77,106 @@ bool EditOperations::ChangeSettings(Document& document, const PipelineSettings& 
   return true;
 }
 
-bool EditOperations::MoveBoundary(Document& document, int take, int index, int frame,
-                                  bool only_this) {
-  std::vector<int> boundaries = CurrentBoundaries(document, take);
-  const int count = static_cast<int>(boundaries.size());
-  if (index <= 0 || index >= count - 1) return false;
-  const size_t i = static_cast<size_t>(index);
-  // A boundary stays strictly between its neighbours.
-  frame = std::clamp(frame, boundaries[i - 1] + 1, boundaries[i + 1] - 1);
-  if (frame == boundaries[i]) return false;
-  std::vector<int> pinned = document.pinned_boundaries()[static_cast<size_t>(take)];
-  std::vector<int> manual;
-  QString text;
+namespace {
+
+// The take's pins and manual boundaries with origin's boundary at `frame` (inside the neighbours).
+void EditsForMove(const BoundaryDragOrigin& origin, int frame, bool only_this,
+                  std::vector<int>& pinned, std::vector<int>& manual) {
+  const size_t i = static_cast<size_t>(origin.index);
+  const std::vector<int>& b = origin.boundaries;
+  pinned = origin.pinned;
+  manual.clear();
   if (only_this) {
-    boundaries[i] = frame;
-    manual = boundaries;
-    text = tr("Move Only Boundary %1 to Frame %2").arg(index).arg(frame);
+    manual = b;
+    manual[i] = frame;
   } else {
-    // Any pin between the neighbours is this boundary's (the result may still show the
-    // boundary where it was before the previous move of this drag).
-    std::erase_if(pinned,
-                  [&](int pin) { return pin > boundaries[i - 1] && pin < boundaries[i + 1]; });
+    // Any pin between the neighbours is this boundary's: the new frame replaces it.
+    std::erase_if(pinned, [&](int pin) { return pin > b[i - 1] && pin < b[i + 1]; });
     pinned.push_back(frame);
     std::sort(pinned.begin(), pinned.end());
-    text = tr("Move Boundary %1 to Frame %2").arg(index).arg(frame);
   }
-  // A drag pushes one command per mouse move; they merge. The merged text names the end frame.
-  document.undo_stack()->push(new SetTakeEditsCommand(
-      &document, take, std::move(pinned), std::move(manual), text, MoveMergeKey(index, only_this)));
+}
+
+}  // namespace
+
+bool EditOperations::MoveBoundary(Document& document, int take, int index, int frame,
+                                  bool only_this) {
+  const std::vector<int> boundaries = CurrentBoundaries(document, take);
+  const int count = static_cast<int>(boundaries.size());
+  if (index <= 0 || index >= count - 1) return false;
+  std::optional<BoundaryDragOrigin> origin =
+      DragOrigin(document, take, index, boundaries[static_cast<size_t>(index)]);
+  if (!origin) return false;
+  // A boundary stays strictly between its neighbours.
+  frame = std::clamp(frame, origin->min_frame(), origin->max_frame());
+  if (frame == origin->frame()) return false;
+  // Repeated moves of one boundary merge (the merged text names the end frame).
+  return MoveBoundaryFrom(document, *origin, frame, only_this, MoveMergeKey(index, only_this));
+}
+
+std::optional<BoundaryDragOrigin> EditOperations::DragOrigin(const Document& document, int take,
+                                                             int index, int expected_frame) {
+  std::vector<int> boundaries = CurrentBoundaries(document, take);
+  if (index <= 0 || index >= static_cast<int>(boundaries.size()) - 1) return std::nullopt;
+  if (boundaries[static_cast<size_t>(index)] != expected_frame) return std::nullopt;
+  const size_t t = static_cast<size_t>(take);
+  return BoundaryDragOrigin{take, index, std::move(boundaries), document.pinned_boundaries()[t],
+                            document.boundary_overrides()[t]};
+}
+
+QString EditOperations::MoveProblem(const Document& document, const BoundaryDragOrigin& origin,
+                                    int frame, bool only_this) {
+  if (frame < origin.min_frame() || frame > origin.max_frame()) {
+    return tr("a boundary stays between its neighbours (frames %1 to %2)")
+        .arg(origin.min_frame())
+        .arg(origin.max_frame());
+  }
+#if CHOROS_HAVE_ANALYSIS
+  const std::shared_ptr<const PipelineResult>& result = document.result();
+  if (!result || origin.take >= static_cast<int>(result->segmentations.size()) ||
+      !ValidTake(document, origin.take)) {
+    return tr("the take is not segmented yet");
+  }
+  const Segmentation& segmentation = result->segmentations[static_cast<size_t>(origin.take)];
+  const size_t i = static_cast<size_t>(origin.index);
+  if (only_this) {
+    return BoundaryLimits::CheckManualMove(segmentation.min_length, segmentation.max_length,
+                                           origin.boundaries[i - 1], frame,
+                                           origin.boundaries[i + 1]);
+  }
+  std::vector<int> pinned;
+  std::vector<int> manual;
+  EditsForMove(origin, frame, false, pinned, manual);
+  const Take& take = document.takes()[static_cast<size_t>(origin.take)];
+  return BoundaryLimits::CheckPins(segmentation, document.settings().segmentation,
+                                   take.clip ? take.clip->frame_count() : 0, pinned);
+#else
+  (void)document;
+  (void)only_this;
+  return {};
+#endif
+}
+
+bool EditOperations::MoveBoundaryFrom(Document& document, const BoundaryDragOrigin& origin,
+                                      int frame, bool only_this, int merge_key) {
+  if (!ValidTake(document, origin.take)) return false;
+  if (frame < origin.min_frame() || frame > origin.max_frame()) return false;
+  std::vector<int> pinned;
+  std::vector<int> manual;
+  EditsForMove(origin, frame, only_this, pinned, manual);
+  const QString text = only_this
+                           ? tr("Move Only Boundary %1 to Frame %2").arg(origin.index).arg(frame)
+                           : tr("Move Boundary %1 to Frame %2").arg(origin.index).arg(frame);
+  document.undo_stack()->push(new SetTakeEditsCommand(&document, origin.take, std::move(pinned),
+                                                      std::move(manual), text, merge_key));
   return true;
+}
+
+void EditOperations::RestoreDragOrigin(Document& document, const BoundaryDragOrigin& origin,
+                                       int merge_key, bool moved) {
+  if (!moved || !ValidTake(document, origin.take)) return;
+  document.undo_stack()->push(new SetTakeEditsCommand(&document, origin.take, origin.pinned,
+                                                      origin.manual, QString(), merge_key));
 }
 
 bool EditOperations::SplitAt(Document& document, int take, int frame) {

@@ -14,6 +14,20 @@
 
 namespace choros::ui {
 
+// A boundary as it was when a drag began. Every position of the drag is computed from this state,
+// so re-optimised results landing mid-drag never change which boundary is dragged or its limits.
+struct BoundaryDragOrigin {
+  int take = -1;
+  int index = -1;               // interior boundary, 1..p-1
+  std::vector<int> boundaries;  // the take's boundaries at the start
+  std::vector<int> pinned;      // its pins and manual boundaries at the start
+  std::vector<int> manual;
+  [[nodiscard]] int frame() const { return boundaries[static_cast<size_t>(index)]; }
+  // The frames the boundary may take: strictly between its neighbours.
+  [[nodiscard]] int min_frame() const { return boundaries[static_cast<size_t>(index) - 1] + 1; }
+  [[nodiscard]] int max_frame() const { return boundaries[static_cast<size_t>(index) + 1] - 1; }
+};
+
 class EditOperations {
   Q_DECLARE_TR_FUNCTIONS(EditOperations)
 
@@ -33,6 +47,26 @@ class EditOperations {
   // `only_this` (Alt-drag): the take's boundaries become manual with just this one moved. Repeated
   // moves of the same boundary merge into one undo step (a drag).
   static bool MoveBoundary(Document& document, int take, int index, int frame, bool only_this);
+
+  // Boundary drags (the timeline). DragOrigin: nullopt unless `index` is an interior boundary of
+  // `take` and its frame is `expected_frame` (what the user grabbed; the timeline may show a result
+  // older than the document's manual boundaries).
+  static std::optional<BoundaryDragOrigin> DragOrigin(const Document& document, int take,
+                                                      int index, int expected_frame);
+  // Why the drag cannot be dropped at `frame` (BoundaryLimits against the take's last
+  // segmentation); empty when it can. Frames outside the neighbours are never accepted.
+  static QString MoveProblem(const Document& document, const BoundaryDragOrigin& origin, int frame,
+                             bool only_this);
+  // Sets the take's edits to "origin with its boundary at `frame`", merging with the previous
+  // command of the same `merge_key` (one step per drag). False when `frame` is outside the
+  // neighbours. Does not check MoveProblem.
+  static bool MoveBoundaryFrom(Document& document, const BoundaryDragOrigin& origin, int frame,
+                               bool only_this, int merge_key);
+  // Puts the take's edits back as they were at `origin`, merged into the drag's step, which then
+  // disappears from the history (a cancelled or refused drag). Pushes nothing when `moved` is
+  // false (the drag never changed the document).
+  static void RestoreDragOrigin(Document& document, const BoundaryDragOrigin& origin, int merge_key,
+                                bool moved);
   // Splits the pattern containing `frame` at `frame` (manual boundaries).
   static bool SplitAt(Document& document, int take, int frame);
   // Merges the patterns on both sides of interior boundary `index` (manual boundaries).

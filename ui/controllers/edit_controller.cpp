@@ -1,6 +1,8 @@
 #include "ui/controllers/edit_controller.h"
 
 #include <QAction>
+#include <QMainWindow>
+#include <QStatusBar>
 #include <QWidget>
 #include <algorithm>
 #include <cstdlib>
@@ -9,6 +11,7 @@
 #include "ui/document.h"
 #include "ui/models/core_adapters.h"
 #include "ui/views/inspector.h"
+#include "ui/views/timeline_view.h"
 
 namespace choros::ui {
 
@@ -102,6 +105,119 @@ void EditController::AttachContextMenu(QWidget* widget, bool boundary_actions_to
     widget->addAction(separator);
   }
   if (graph_actions_too) widget->addActions(graph_actions());
+  if (auto* timeline = qobject_cast<TimelineView*>(widget)) AttachTimeline(timeline);
+}
+
+void EditController::AttachTimeline(TimelineView* timeline) {
+  if (timeline_ == timeline) return;
+  timeline_ = timeline;
+  connect(timeline, &TimelineView::boundaryDragStarted, this, &EditController::OnDragStarted);
+  connect(timeline, &TimelineView::boundaryDragMoved, this, &EditController::OnDragMoved);
+  connect(timeline, &TimelineView::boundaryDropped, this, &EditController::OnDropped);
+  connect(timeline, &TimelineView::boundaryDragCancelled, this, &EditController::OnDragCancelled);
+  connect(document_, &Document::resultChanged, this, &EditController::OnResultDuringDrag);
+  connect(this, &EditController::statusMessage, timeline, [timeline](const QString& message) {
+    for (QWidget* w = timeline; w != nullptr; w = w->parentWidget()) {
+      if (auto* window = qobject_cast<QMainWindow*>(w)) {
+        window->statusBar()->showMessage(message, 8000);
+        return;
+      }
+    }
+  });
+}
+
+// ---- boundary drags ----------------------------------------------------------------------------
+
+void EditController::OnDragStarted(int track, int boundary, int frame, bool only_this) {
+  EndDrag();
+  drag_ = EditOperations::DragOrigin(*document_, track, boundary, frame);
+  if (!drag_) {
+    // The timeline shows a result older than the take's edits (a recompute is on its way).
+    timeline_->cancelBoundaryDrag();
+    emit statusMessage(tr("The timeline is being updated; drag the boundary again in a moment"));
+    return;
+  }
+  drag_only_this_ = only_this;
+  drag_merge_key_ = (1 << 20) + ++drag_serial_;  // never the key of the menu moves
+  drag_moved_ = false;
+  drag_pushed_frame_ = drag_->frame();
+  timeline_->setDragFeedback(only_this ? tr("Only this boundary moves")
+                                       : tr("Pinned here, the others re-optimised"),
+                             true);
+}
+
+void EditController::OnDragMoved(int track, int boundary, int frame, bool only_this) {
+  if (!drag_ || drag_->take != track || drag_->index != boundary) return;
+  const QString problem = EditOperations::MoveProblem(*document_, *drag_, frame, only_this);
+  if (!problem.isEmpty()) {
+    // Refused: the document keeps the last feasible position until the drop decides.
+    timeline_->setDragFeedback(tr("Cannot drop here: %1").arg(problem), false);
+    return;
+  }
+  if (frame == drag_->frame()) {
+    EditOperations::RestoreDragOrigin(*document_, *drag_, drag_merge_key_, drag_moved_);
+    drag_moved_ = false;
+  } else if (frame != drag_pushed_frame_ || !drag_moved_) {
+    drag_moved_ =
+        EditOperations::MoveBoundaryFrom(*document_, *drag_, frame, only_this, drag_merge_key_) ||
+        drag_moved_;
+  }
+  drag_pushed_frame_ = frame;
+  if (only_this) {
+    const size_t i = static_cast<size_t>(drag_->index);
+    timeline_->setDragFeedback(tr("Only this boundary: %1 f | %2 f")
+                                   .arg(frame - drag_->boundaries[i - 1])
+                                   .arg(drag_->boundaries[i + 1] - frame),
+                               true);
+  } else {
+    timeline_->setDragFeedback(tr("Pinned here, re-optimising the others…"), true);
+  }
+}
+
+void EditController::OnResultDuringDrag() {
+  if (!drag_ || drag_only_this_ || !drag_moved_ || timeline_ == nullptr) return;
+  const std::shared_ptr<const PipelineResult>& result = document_->result();
+  if (!result || drag_->take >= static_cast<int>(result->boundaries.size())) return;
+  const std::vector<int>& b = result->boundaries[static_cast<size_t>(drag_->take)];
+  if (std::find(b.begin(), b.end(), drag_pushed_frame_) != b.end()) {
+    timeline_->setDragFeedback(tr("Pinned here, the others re-optimised"), true);
+  }
+}
+
+void EditController::OnDropped(int track, int boundary, int frame, bool only_this) {
+  if (!drag_ || drag_->take != track || drag_->index != boundary) return;
+  const BoundaryDragOrigin origin = *drag_;
+  const QString problem = EditOperations::MoveProblem(*document_, origin, frame, only_this);
+  if (!problem.isEmpty()) {
+    EditOperations::RestoreDragOrigin(*document_, origin, drag_merge_key_, drag_moved_);
+    emit statusMessage(tr("Boundary %1 not moved: %2").arg(origin.index).arg(problem));
+  } else if (frame == origin.frame()) {
+    EditOperations::RestoreDragOrigin(*document_, origin, drag_merge_key_, drag_moved_);
+  } else {
+    if (frame != drag_pushed_frame_ || !drag_moved_) {
+      EditOperations::MoveBoundaryFrom(*document_, origin, frame, only_this, drag_merge_key_);
+    }
+    emit statusMessage(
+        only_this ? tr("Boundary %1 moved to frame %2; the others stay").arg(origin.index).arg(frame)
+                  : tr("Boundary %1 pinned at frame %2; the others are re-optimised")
+                        .arg(origin.index)
+                        .arg(frame));
+  }
+  EndDrag();
+}
+
+void EditController::OnDragCancelled() {
+  if (!drag_) return;
+  EditOperations::RestoreDragOrigin(*document_, *drag_, drag_merge_key_, drag_moved_);
+  emit statusMessage(tr("Boundary drag cancelled"));
+  EndDrag();
+}
+
+void EditController::EndDrag() {
+  drag_.reset();
+  drag_moved_ = false;
+  drag_pushed_frame_ = -1;
+  drag_merge_key_ = -1;
 }
 
 int EditController::NearestBoundary() const {
@@ -157,8 +273,6 @@ void EditController::RefreshInspector() {
   const Take* take = document_->current_take_ptr();
   const double rate = take != nullptr && take->clip ? take->clip->frame_rate_hz : 30.0;
   PipelineParameters parameters = FromSettings(document_->settings(), rate);
-  // The beat sync group is not part of the pipeline settings yet: keep what the inspector shows.
-  parameters.beat_sync = inspector_->parameters().beat_sync;
   // Equal while the user types (the edit came from the inspector): leave the widgets alone.
   if (parameters == inspector_->parameters()) return;
   inspector_->setParameters(parameters);

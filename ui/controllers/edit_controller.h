@@ -4,10 +4,20 @@
 // it) and, in the dance, the walk entry under the playhead. Every action goes through
 // EditOperations, so it is one undoable step. It also keeps the inspector's widgets in step with
 // settings changed by undo / redo.
+//
+// Boundary drags on the timeline (AttachTimeline): a drag is one undo step. Every new frame is
+// checked against the optimiser's rules first (EditOperations::MoveProblem); a feasible one is
+// pushed at once (merged into the drag's step), so the pipeline recomputes the latest position
+// while stale runs are dropped by the RecomputeController. An infeasible frame is drawn as refused
+// and never pushed; dropping there, or Escape, puts the take back as it was before the drag and
+// leaves no history. The outcome goes to statusMessage (and the window's status bar).
 #pragma once
 
 #include <QList>
 #include <QObject>
+#include <optional>
+
+#include "ui/commands/edit_operations.h"
 
 class QAction;
 class QWidget;
@@ -16,6 +26,7 @@ namespace choros::ui {
 
 class Document;
 class Inspector;
+class TimelineView;
 
 class EditController : public QObject {
   Q_OBJECT
@@ -24,8 +35,11 @@ class EditController : public QObject {
   // `inspector` may be null.
   EditController(Document* document, Inspector* inspector, QObject* parent = nullptr);
 
-  // Adds the actions as the context menu of `widget` (timeline, graph view).
+  // Adds the actions as the context menu of `widget` (timeline, graph view). A TimelineView also
+  // gets its boundary drags handled (AttachTimeline).
   void AttachContextMenu(QWidget* widget, bool boundary_actions, bool graph_actions);
+  // Answers the timeline's boundary drags (track t < number of takes is take t).
+  void AttachTimeline(TimelineView* timeline);
 
   [[nodiscard]] QList<QAction*> boundary_actions() const;
   [[nodiscard]] QList<QAction*> graph_actions() const;
@@ -47,8 +61,20 @@ class EditController : public QObject {
   [[nodiscard]] int NearestBoundary() const;
   // Walk position (entry index) under the playhead in the dance; -1 when not showing the dance.
   [[nodiscard]] int WalkPositionAtPlayhead() const;
+  [[nodiscard]] bool dragging() const { return drag_.has_value(); }
+
+ signals:
+  // Outcome of a boundary drag (moved, refused and why, cancelled).
+  void statusMessage(const QString& message);
 
  private:
+  void OnDragStarted(int track, int boundary, int frame, bool only_this);
+  void OnDragMoved(int track, int boundary, int frame, bool only_this);
+  void OnDropped(int track, int boundary, int frame, bool only_this);
+  void OnDragCancelled();
+  void OnResultDuringDrag();
+  void EndDrag();
+
   QAction* AddAction(const QString& text, const QString& tip, void (EditController::*slot)());
   void UpdateActions();
   void RefreshInspector();
@@ -79,6 +105,14 @@ class EditController : public QObject {
   QAction* clear_pins_ = nullptr;
   QAction* add_edge_ = nullptr;
   QAction* remove_edge_ = nullptr;
+
+  TimelineView* timeline_ = nullptr;
+  std::optional<BoundaryDragOrigin> drag_;
+  bool drag_only_this_ = false;
+  int drag_merge_key_ = -1;
+  int drag_serial_ = 0;
+  bool drag_moved_ = false;  // the drag's step is on the undo stack
+  int drag_pushed_frame_ = -1;
 };
 
 }  // namespace choros::ui

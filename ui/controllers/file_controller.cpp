@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "ui/commands/edit_operations.h"
+#include "ui/controllers/project_controller.h"
 #include "ui/document.h"
 #include "ui/views/transport_icons.h"
 
@@ -24,6 +25,19 @@ namespace {
 
 constexpr int kMaxRecentFiles = 10;
 const char* const kRecentKey = "recentFiles";
+
+// "*.bvh *.fbx ..." from core's LoadableExtensions().
+QString MotionPatterns() {
+  QStringList patterns;
+#if CHOROS_HAVE_IO
+  for (const std::string& ext : LoadableExtensions()) {
+    patterns << QStringLiteral("*.%1").arg(QString::fromStdString(ext));
+  }
+#else
+  patterns << QStringLiteral("*.bvh");
+#endif
+  return patterns.join(QLatin1Char(' '));
+}
 
 }  // namespace
 
@@ -57,20 +71,19 @@ FileController::FileController(Document* document, QWidget* dialog_parent, QObje
 }
 
 QString FileController::OpenFilter() {
-  QStringList patterns;
-#if CHOROS_HAVE_IO
-  for (const std::string& ext : LoadableExtensions()) {
-    patterns << QStringLiteral("*.%1").arg(QString::fromStdString(ext));
-  }
-#else
-  patterns << QStringLiteral("*.bvh");
-#endif
-  return tr("Motion capture (%1);;All files (*)").arg(patterns.join(QLatin1Char(' ')));
+  return tr("Motion capture (%1);;All files (*)").arg(MotionPatterns());
 }
 
 void FileController::ShowOpenDialog() {
-  const QString path = QFileDialog::getOpenFileName(dialog_parent_, tr("Open Take"), QString(),
-                                                    OpenFilter());
+  QString filter = OpenFilter();
+  if (projects_ != nullptr) {
+    filter = tr("Projects and takes (*.choros %1);;Choros project (*.choros);;")
+                 .arg(MotionPatterns()) +
+             filter;
+  }
+  const QString path =
+      open_dialog_ ? open_dialog_(filter)
+                   : QFileDialog::getOpenFileName(dialog_parent_, tr("Open"), QString(), filter);
   if (!path.isEmpty()) OpenFile(path);
 }
 
@@ -89,9 +102,34 @@ void FileController::ShowExportDialog() {
   if (!path.isEmpty()) ExportDance(path);
 }
 
-bool FileController::OpenFile(const QString& path) { return Load(path, true); }
+void FileController::AttachProjects(ProjectController* projects) {
+  projects_ = projects;
+  open_->setToolTip(tr("Open a project or a take, replacing the current session (%1)")
+                        .arg(open_->shortcut().toString(QKeySequence::NativeText)));
+  connect(projects, &ProjectController::projectPathChanged, this, [](const QString& path) {
+    if (!path.isEmpty()) RememberRecent(QFileInfo(path).absoluteFilePath());
+  });
+}
 
-bool FileController::AddTakeFile(const QString& path) { return Load(path, false); }
+bool FileController::IsProjectFile(const QString& path) {
+  return QFileInfo(path).suffix().compare(QLatin1String("choros"), Qt::CaseInsensitive) == 0;
+}
+
+bool FileController::OpenFile(const QString& path) {
+  if (projects_ != nullptr && IsProjectFile(path)) {
+    return projects_->MaybeSave() && projects_->OpenProject(path);
+  }
+  return Load(path, true);
+}
+
+bool FileController::AddTakeFile(const QString& path) {
+  if (IsProjectFile(path)) {
+    emit errorOccurred(tr("Cannot add take"),
+                       tr("%1 is a Choros project, not a take; open it on its own").arg(path));
+    return false;
+  }
+  return Load(path, false);
+}
 
 bool FileController::Load(const QString& path, bool replace) {
   const QString title = replace ? tr("Cannot open take") : tr("Cannot add take");
@@ -161,6 +199,18 @@ bool FileController::ExportDance(const QString& path) {
 #endif
 }
 
+void FileController::OpenRecent(const QString& path) {
+  if (!QFileInfo::exists(path)) {
+    QStringList files = RecentFiles();
+    files.removeAll(path);
+    QSettings().setValue(QLatin1String(kRecentKey), files);
+    emit errorOccurred(tr("Cannot open recent file"),
+                       tr("%1 no longer exists; it was removed from the recent files").arg(path));
+    return;
+  }
+  OpenFile(path);
+}
+
 QStringList FileController::RecentFiles() {
   return QSettings().value(QLatin1String(kRecentKey)).toStringList();
 }
@@ -183,7 +233,7 @@ void FileController::RebuildRecentMenu() {
                                       QFileInfo(path).fileName()));
     action->setToolTip(path);
     action->setStatusTip(path);
-    connect(action, &QAction::triggered, this, [this, path] { OpenFile(path); });
+    connect(action, &QAction::triggered, this, [this, path] { OpenRecent(path); });
   }
   if (files.isEmpty()) recent_menu_->addAction(tr("(none)"))->setEnabled(false);
   recent_menu_->addSeparator();

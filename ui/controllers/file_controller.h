@@ -2,11 +2,17 @@
 // sample dance, recent files (QSettings "recentFiles"), export of the dance. Every load goes through
 // core LoadClip; failures are reported through errorOccurred() (the main window shows a dialog that
 // names file and line) and leave the document as it was.
+//
+// Routing: once AttachProjects() was called, every way of opening a file (File > Open, Open Recent,
+// drag and drop onto the window, the command line) sends .choros files to the project loader and
+// everything else to the take loader. Recent files list both (at most 10, newest first); a recent
+// file that no longer exists is removed from the list with a message.
 #pragma once
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <functional>
 
 class QAction;
 class QMenu;
@@ -15,6 +21,7 @@ class QWidget;
 namespace choros::ui {
 
 class Document;
+class ProjectController;
 
 class FileController : public QObject {
   Q_OBJECT
@@ -30,7 +37,17 @@ class FileController : public QObject {
   // Filled on demand from QSettings.
   QMenu* recent_menu() { return recent_menu_; }
 
-  // Each returns false (and emits errorOccurred) when the file cannot be used.
+  // .choros projects go to `projects` (and join the recent files when opened or saved).
+  void AttachProjects(ProjectController* projects);
+  [[nodiscard]] static bool IsProjectFile(const QString& path);
+  // File > Open's dialog: returns the chosen path (empty = cancelled) for a filter. Default: a
+  // QFileDialog; tests replace it.
+  void SetOpenDialog(std::function<QString(const QString& filter)> dialog) {
+    open_dialog_ = std::move(dialog);
+  }
+
+  // Each returns false (and emits errorOccurred) when the file cannot be used. OpenFile routes a
+  // project to the project loader; AddTakeFile refuses one.
   bool OpenFile(const QString& path);
   bool AddTakeFile(const QString& path);
   bool OpenSample();
@@ -48,12 +65,15 @@ class FileController : public QObject {
   void ShowAddTakeDialog();
   void ShowExportDialog();
   void RebuildRecentMenu();
+  void OpenRecent(const QString& path);
   static void RememberRecent(const QString& path);
   struct Loaded;
   bool Load(const QString& path, bool replace);
 
   Document* document_;
   QWidget* dialog_parent_;
+  ProjectController* projects_ = nullptr;
+  std::function<QString(const QString& filter)> open_dialog_;
   QAction* open_ = nullptr;
   QAction* add_take_ = nullptr;
   QAction* open_sample_ = nullptr;

@@ -21,6 +21,9 @@ constexpr double kMaxPixelsPerFrame = 48.0;
 constexpr double kMinTickSpacingPx = 90.0;
 const QColor kPlayheadColor(255, 112, 67);
 const QColor kSeamColor(255, 204, 92);
+const QColor kDragColor(120, 220, 255);
+const QColor kRefusedColor(255, 90, 90);
+constexpr double kBoundaryGrabPx = 4.0;
 
 QString SecondsLabel(double seconds) {
   if (std::abs(seconds - std::round(seconds)) < 1e-9)
@@ -36,6 +39,8 @@ TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
   setAttribute(Qt::WA_OpaquePaintEvent);
   setToolTip(
       tr("Timeline: click the ruler to scrub, click a pattern to select it.\n"
+         "Drag a boundary to pin it there and re-optimise the others,\n"
+         "Alt+drag to move only that boundary, Escape cancels the drag.\n"
          "Wheel: zoom, Ctrl+Wheel: scroll, Alt+Wheel: step, Home: view all,\n"
          "Up/Down: previous/next pattern boundary"));
 }
@@ -43,6 +48,13 @@ TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
 void TimelineView::setData(TimelineData data) {
   data_ = std::move(data);
   if (!(data_.frame_rate_hz > 0.0)) data_.frame_rate_hz = 30.0;
+  if (drag_) {
+    const int track = drag_->hit.track;
+    if (track >= static_cast<int>(data_.tracks.size()) ||
+        data_.tracks[static_cast<size_t>(track)].synthesised) {
+      cancelBoundaryDrag();
+    }
+  }
   playhead_frame_ = clampFrame(playhead_frame_);
   if (viewed_all_) {
     viewAll();
@@ -204,6 +216,45 @@ std::optional<TimelineView::BoundaryHit> TimelineView::boundaryAt(double x, int 
   return best;
 }
 
+std::optional<TimelineView::BoundaryHit> TimelineView::draggableBoundaryAt(QPointF pos) const {
+  if (pos.x() < kHeaderWidthPx) return std::nullopt;
+  for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) {
+    if (data_.tracks[static_cast<size_t>(t)].synthesised) continue;
+    const QRectF lane = trackRect(t);
+    if (pos.y() < lane.top() || pos.y() >= lane.bottom()) continue;
+    const std::optional<BoundaryHit> hit = boundaryAt(pos.x(), t, kBoundaryGrabPx);
+    const int count = static_cast<int>(boundaries(t).size());
+    if (hit && hit->boundary > 0 && hit->boundary < count - 1) return hit;
+    return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+void TimelineView::setDragFeedback(const QString& text, bool feasible) {
+  drag_feedback_ = text;
+  drag_feasible_ = feasible;
+  if (drag_) update();
+}
+
+void TimelineView::cancelBoundaryDrag() {
+  if (!drag_) return;
+  const BoundaryHit hit = drag_->hit;
+  drag_.reset();
+  update();
+  emit boundaryDragCancelled(hit.track, hit.boundary);
+}
+
+void TimelineView::updateHoverCursor(QPointF pos) {
+  const bool over = draggableBoundaryAt(pos).has_value();
+  if (over == resize_cursor_) return;
+  resize_cursor_ = over;
+  if (over) {
+    setCursor(Qt::SizeHorCursor);
+  } else {
+    unsetCursor();
+  }
+}
+
 std::optional<int> TimelineView::previousBoundary(int frame) const {
   const std::vector<int> frames = boundaries(activeTrack());
   for (auto it = frames.rbegin(); it != frames.rend(); ++it) {
@@ -263,6 +314,20 @@ void TimelineView::mousePressEvent(QMouseEvent* event) {
     return;
   }
   if (event->button() != Qt::LeftButton || pos.x() < kHeaderWidthPx) return;
+  if (drag_) return;
+  if (const std::optional<BoundaryHit> hit = draggableBoundaryAt(pos)) {
+    const std::vector<int> frames = boundaries(hit->track);
+    const size_t i = static_cast<size_t>(hit->boundary);
+    drag_ = BoundaryDrag{*hit, hit->frame, frames[i - 1] + 1, frames[i + 1] - 1,
+                         (event->modifiers() & Qt::AltModifier) != 0};
+    drag_feedback_.clear();
+    drag_feasible_ = true;
+    setFocus(Qt::MouseFocusReason);  // Escape must reach the drag
+    setCursor(Qt::SizeHorCursor);
+    update();
+    emit boundaryDragStarted(hit->track, hit->boundary, hit->frame, drag_->only_this);
+    return;
+  }
   if (pos.y() >= kRulerHeightPx) {
     if (const std::optional<ClipHit> hit = clipAt(pos)) {
       selected_pattern_ = hit->pattern_id;
@@ -282,8 +347,21 @@ void TimelineView::mouseMoveEvent(QMouseEvent* event) {
   if (panning_) {
     scrollByPixels(pan_last_x_ - pos.x());
     pan_last_x_ = pos.x();
+  } else if (drag_) {
+    const double wanted = std::round(xToFrame(pos.x()));
+    const int frame = std::isfinite(wanted) ? static_cast<int>(std::clamp(
+                                                  wanted, static_cast<double>(drag_->min_frame),
+                                                  static_cast<double>(drag_->max_frame)))
+                                            : drag_->frame;
+    if (frame != drag_->frame) {
+      drag_->frame = frame;
+      update();
+      emit boundaryDragMoved(drag_->hit.track, drag_->hit.boundary, frame, drag_->only_this);
+    }
   } else if (scrubbing_) {
     scrubTo(pos.x());
+  } else if (event->buttons() == Qt::NoButton) {
+    updateHoverCursor(pos);
   }
 }
 
@@ -292,7 +370,27 @@ void TimelineView::mouseReleaseEvent(QMouseEvent* event) {
     panning_ = false;
     unsetCursor();
   }
-  if (event->button() == Qt::LeftButton) scrubbing_ = false;
+  if (event->button() == Qt::LeftButton) {
+    scrubbing_ = false;
+    if (drag_) {
+      const BoundaryDrag drag = *drag_;
+      drag_.reset();
+      resize_cursor_ = false;
+      updateHoverCursor(event->position());
+      update();
+      emit boundaryDropped(drag.hit.track, drag.hit.boundary, drag.frame, drag.only_this);
+    }
+  }
+}
+
+bool TimelineView::event(QEvent* event) {
+  // Escape during a drag is the drag's, not the window's (Pipeline > Cancel has it as a shortcut).
+  if (event->type() == QEvent::ShortcutOverride && drag_ &&
+      static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
+    event->accept();
+    return true;
+  }
+  return QWidget::event(event);
 }
 
 void TimelineView::wheelEvent(QWheelEvent* event) {
@@ -318,6 +416,13 @@ void TimelineView::wheelEvent(QWheelEvent* event) {
 }
 
 void TimelineView::keyPressEvent(QKeyEvent* event) {
+  if (drag_ && event->key() == Qt::Key_Escape) {
+    cancelBoundaryDrag();
+    resize_cursor_ = false;
+    unsetCursor();
+    event->accept();
+    return;
+  }
   switch (event->key()) {
     case Qt::Key_Home:
       viewAll();
@@ -386,6 +491,8 @@ void TimelineView::paintEvent(QPaintEvent*) {
                    Qt::AlignLeft | Qt::AlignVCenter,
                    tr("%1 fps").arg(data_.frame_rate_hz, 0, 'g', 4));
 
+  paintDrag(painter);
+
   // Playhead over everything.
   const double x = frameToX(playhead_frame_);
   if (x >= kHeaderWidthPx - 1) {
@@ -415,6 +522,58 @@ void TimelineView::paintEvent(QPaintEvent*) {
     painter.setPen(QPen(pal.color(QPalette::Highlight), 1));
     painter.drawRect(QRectF(rect()).adjusted(0.5, 0.5, -0.5, -0.5));
   }
+}
+
+void TimelineView::paintDrag(QPainter& painter) const {
+  if (!drag_) return;
+  const QRectF lane = trackRect(drag_->hit.track);
+  const QColor color = drag_feasible_ ? kDragColor : kRefusedColor;
+  painter.save();
+  painter.setClipRect(QRectF(kHeaderWidthPx, 0, width() - kHeaderWidthPx, height()));
+  // Where the boundary was at the press, then where it is now.
+  const double origin_x = frameToX(drag_->hit.frame);
+  painter.setPen(QPen(palette().color(QPalette::WindowText), 1, Qt::DashLine));
+  painter.drawLine(QPointF(origin_x, lane.top()), QPointF(origin_x, lane.bottom()));
+  const double x = frameToX(drag_->frame);
+  painter.setPen(QPen(color, 2.5));
+  painter.drawLine(QPointF(x, kRulerHeightPx), QPointF(x, lane.bottom() + 4));
+  QPainterPath grip;
+  grip.addRoundedRect(QRectF(x - 3, lane.center().y() - 9, 6, 18), 2, 2);
+  painter.fillPath(grip, color);
+
+  QFont small = font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  painter.setFont(small);
+  const int delta = drag_->frame - drag_->hit.frame;
+  const QString readout = tr("Frame %1 (%2%3) · %4 s")
+                              .arg(drag_->frame)
+                              .arg(delta >= 0 ? QStringLiteral("+") : QString())
+                              .arg(delta)
+                              .arg(drag_->frame / data_.frame_rate_hz, 0, 'f', 2);
+  const QString mode = drag_->only_this ? tr("Only this boundary") : tr("Pin, re-optimise others");
+  const QString detail = drag_feedback_.isEmpty() ? mode : drag_feedback_;
+  const QFontMetricsF metrics(small);
+  const double text_w =
+      std::min(std::max(metrics.horizontalAdvance(readout), metrics.horizontalAdvance(detail)) + 12,
+               std::max(width() - kHeaderWidthPx - 8, 60.0));
+  const double box_h = 2 * metrics.height() + 8;
+  // Below the lane when there is room, else above it; right of the line unless that overflows.
+  double box_x = x + 8;
+  if (box_x + text_w > width() - 4) box_x = std::max(kHeaderWidthPx + 2, x - 8 - text_w);
+  double box_y = lane.bottom() + 6;
+  if (box_y + box_h > height() - 2) box_y = std::max(kRulerHeightPx + 2, lane.top() - box_h - 4);
+  const QRectF box(box_x, box_y, text_w, box_h);
+  painter.setPen(QPen(color, 1));
+  painter.setBrush(palette().color(QPalette::ToolTipBase));
+  painter.drawRoundedRect(box, 3, 3);
+  painter.setPen(palette().color(QPalette::ToolTipText));
+  const QRectF text_box = box.adjusted(6, 4, -6, -4);
+  painter.drawText(text_box, Qt::AlignLeft | Qt::AlignTop,
+                   metrics.elidedText(readout, Qt::ElideRight, text_box.width()));
+  painter.setPen(drag_feasible_ ? palette().color(QPalette::ToolTipText) : kRefusedColor);
+  painter.drawText(text_box, Qt::AlignLeft | Qt::AlignBottom,
+                   metrics.elidedText(detail, Qt::ElideRight, text_box.width()));
+  painter.restore();
 }
 
 void TimelineView::paintRuler(QPainter& painter) const {

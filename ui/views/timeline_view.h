@@ -7,6 +7,13 @@
 // Alt+wheel steps the playhead, MMB drag pans; Home = view all; Up/Down = previous/next pattern
 // boundary of the active track. The widget never changes its own data: the owner answers the
 // signals by calling the setters (so selection and playhead stay in the document).
+//
+// Boundary drags: over an interior boundary of a take track the cursor becomes a resize cursor;
+// LMB drags it (Alt held at the press: "only this boundary"). The view draws the dragged line with
+// a frame readout and the owner's feedback (setDragFeedback), keeps the frame strictly between the
+// boundary's neighbours as they were at the press, and reports boundaryDragStarted / Moved (once per
+// new frame) / Dropped; Escape or cancelBoundaryDrag() ends it with boundaryDragCancelled. New data
+// arriving mid-drag (the re-optimised result) is drawn under the line; the drag goes on.
 #pragma once
 
 #include <QWidget>
@@ -65,6 +72,24 @@ class TimelineView : public QWidget {
   // Boundaries of the active track strictly before / after `frame` (nullopt at the ends).
   [[nodiscard]] std::optional<int> previousBoundary(int frame) const;
   [[nodiscard]] std::optional<int> nextBoundary(int frame) const;
+  // The interior take boundary a press at `pos` would drag (nullopt: none there).
+  [[nodiscard]] std::optional<BoundaryHit> draggableBoundaryAt(QPointF pos) const;
+
+  // The boundary drag in progress.
+  struct BoundaryDrag {
+    BoundaryHit hit;        // track, boundary index, frame at the press
+    int frame = 0;          // where it is now
+    int min_frame = 0;      // limits: strictly between the neighbours at the press
+    int max_frame = 0;
+    bool only_this = false;  // Alt-drag
+  };
+  [[nodiscard]] const std::optional<BoundaryDrag>& boundaryDrag() const { return drag_; }
+  // Text under the frame readout while dragging; `feasible` false draws the line as refused.
+  void setDragFeedback(const QString& text, bool feasible);
+  [[nodiscard]] const QString& dragFeedback() const { return drag_feedback_; }
+  [[nodiscard]] bool dragFeasible() const { return drag_feasible_; }
+  // Ends the drag without a drop (emits boundaryDragCancelled). No-op when not dragging.
+  void cancelBoundaryDrag();
 
   [[nodiscard]] QSize sizeHint() const override;
   [[nodiscard]] QSize minimumSizeHint() const override;
@@ -77,6 +102,10 @@ class TimelineView : public QWidget {
  signals:
   void frameScrubbed(int frame);
   void patternClicked(int pattern_id);
+  void boundaryDragStarted(int track, int boundary, int frame, bool only_this);
+  void boundaryDragMoved(int track, int boundary, int frame, bool only_this);
+  void boundaryDropped(int track, int boundary, int frame, bool only_this);
+  void boundaryDragCancelled(int track, int boundary);
   // The view transform (first visible frame, pixels per frame or width) may have changed: views
   // drawn on the same time axis (the music track) repaint.
   void viewChanged();
@@ -89,6 +118,7 @@ class TimelineView : public QWidget {
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
+  bool event(QEvent* event) override;
 
  private:
   [[nodiscard]] int totalFrames() const;
@@ -99,6 +129,8 @@ class TimelineView : public QWidget {
   void paintRuler(QPainter& painter) const;
   void paintTrack(QPainter& painter, int track) const;
   void paintClip(QPainter& painter, const TimelineClip& clip, const QRectF& rect) const;
+  void paintDrag(QPainter& painter) const;
+  void updateHoverCursor(QPointF pos);
 
   TimelineData data_;
   std::vector<int> pinned_patterns_;
@@ -111,6 +143,10 @@ class TimelineView : public QWidget {
   bool panning_ = false;
   double pan_last_x_ = 0.0;
   bool viewed_all_ = true;  // keep "view all" across resizes until the user zooms
+  std::optional<BoundaryDrag> drag_;
+  QString drag_feedback_;
+  bool drag_feasible_ = true;
+  bool resize_cursor_ = false;  // the hover cursor is the boundary one
 };
 
 }  // namespace choros::ui
