@@ -165,6 +165,7 @@ Result<Project> ProjectFromOptions(const SynthOptions& o, const CLI::App& app) {
     if (o.beats_per_pattern > 0) music.beats_per_pattern = o.beats_per_pattern;
     if (o.beat_locked) music.beat_locked = true;
     if (o.downbeat_s) music.downbeat_s = *o.downbeat_s;
+    music.beat_sync = true;  // asked for on the command line
     project.music = music;
   }
   return project;

@@ -50,43 +50,58 @@ Result<SynthesisSettings> ApplyBeatPlan(const SynthesisSettings& settings, const
   return out;
 }
 
-Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
-    const MusicSettings& music, const std::vector<std::vector<int>>& boundaries, double frame_rate_hz,
-    std::optional<double> length_s, const TaskContext& task) {
+tempo::TempoSettings MusicTempoSettings(const MusicSettings& music) {
+  tempo::TempoSettings settings;
+  if (music.bpm) settings.manual_bpm = *music.bpm;
+  settings.tempo_factor = music.tempo_factor;
+  return settings;
+}
+
+Result<tempo::TempoAnalysis> AnalyzeMusic(const MusicSettings& music, std::optional<double> length_s,
+                                          const TaskContext& task) {
   if (Status s = music.Validate(); !s) return s.error();
-  tempo::TempoAnalysis tempo_only;
-  Result<tempo::TempoAnalysis> analysis = tempo_only;
   if (music.path.empty()) {
     // A constant tempo without audio: the grid starts at time 0 and lasts as long as asked.
     if (!length_s) return MakeError("a tempo without music needs an output length");
+    tempo::TempoAnalysis tempo_only;
     tempo_only.bpm = *music.bpm * music.tempo_factor;
     tempo_only.confidence = 1.0;
     tempo_only.duration_s = *length_s;
-    analysis = tempo_only;
-  } else {
-    tempo::TempoSettings tempo_settings;
-    if (music.bpm) tempo_settings.manual_bpm = *music.bpm;
-    tempo_settings.tempo_factor = music.tempo_factor;
-    analysis = tempo::AnalyzeTempoFile(music.path, tempo_settings, task);
-    if (!analysis) return analysis.error();
+    return tempo_only;
   }
+  return tempo::AnalyzeTempoFile(music.path, MusicTempoSettings(music), task);
+}
+
+Result<BeatSyncPlan> PlanBeatGrid(const MusicSettings& music, const tempo::TempoAnalysis& analysis,
+                                  const std::vector<std::vector<int>>& boundaries,
+                                  double frame_rate_hz, std::optional<double> length_s) {
+  if (Status s = music.Validate(); !s) return s.error();
   double total_frames = 0.0;
   int patterns = 0;
   for (const std::vector<int>& b : boundaries) {
+    if (b.size() < 2) continue;
     total_frames += b.back() - b.front();
     patterns += static_cast<int>(b.size()) - 1;
   }
   if (patterns == 0) return MakeError("no patterns to synchronise to the music");
   MusicTiming timing;
-  timing.bpm = analysis->bpm;
-  timing.beat_times_s = analysis->beat_times_s;
-  timing.duration_s = analysis->duration_s;
+  timing.bpm = analysis.bpm;
+  timing.beat_times_s = analysis.beat_times_s;
+  timing.duration_s = analysis.duration_s;
   BeatSyncSettings sync;
   sync.beats_per_pattern = music.beats_per_pattern.value_or(0);
   sync.beat_locked = music.beat_locked;
   if (music.downbeat_s > 0.0) sync.downbeat_s = music.downbeat_s;
   if (length_s) sync.length_s = *length_s;
-  Result<BeatSyncPlan> plan = PlanBeatSync(timing, total_frames / patterns, frame_rate_hz, sync);
+  return PlanBeatSync(timing, total_frames / patterns, frame_rate_hz, sync);
+}
+
+Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
+    const MusicSettings& music, const std::vector<std::vector<int>>& boundaries, double frame_rate_hz,
+    std::optional<double> length_s, const TaskContext& task) {
+  Result<tempo::TempoAnalysis> analysis = AnalyzeMusic(music, length_s, task);
+  if (!analysis) return analysis.error();
+  Result<BeatSyncPlan> plan = PlanBeatGrid(music, *analysis, boundaries, frame_rate_hz, length_s);
   if (!plan) return plan.error();
   return std::make_pair(std::move(analysis).value(), std::move(plan).value());
 }
@@ -124,10 +139,12 @@ Result<ProjectRun> RunProjectWithTakes(const Project& project, std::vector<Clip>
 
   SynthesisSettings settings = project.synthesis;
   const double fps = run.takes.front().frame_rate_hz;
-  if (project.music && project.music->path.empty() && settings.output_frames == 0) {
+  // Music that is only carried along (beat_sync off) leaves the dance alone.
+  const bool sync = project.music && project.music->beat_sync;
+  if (sync && project.music->path.empty() && settings.output_frames == 0) {
     for (const Clip& take : run.takes) settings.output_frames += take.frame_count();
   }
-  if (project.music) {
+  if (sync) {
     std::optional<double> length_s;
     if (settings.output_frames > 0) length_s = settings.output_frames / fps;
     auto planned = PlanMusic(*project.music, run.boundaries, fps, length_s, task.Sub(0.6, 0.7));

@@ -40,6 +40,20 @@ Result<std::optional<Segmentation>> SegmentTake(const Clip& take, const TakeEdit
 // that already hold takes and boundaries.
 Result<SynthesisSettings> ApplyBeatPlan(const SynthesisSettings& settings, const BeatSyncPlan& plan);
 
+// The tempo settings AnalyzeMusic tracks `music`'s file with (its manual BPM and tempo factor).
+tempo::TempoSettings MusicTempoSettings(const MusicSettings& music);
+
+// The tempo analysis PlanMusic uses for `music` (its file tracked with its manual BPM and tempo
+// factor, or a constant tempo lasting `length_s` when it has no file).
+Result<tempo::TempoAnalysis> AnalyzeMusic(const MusicSettings& music, std::optional<double> length_s,
+                                          const TaskContext& task = {});
+
+// The beat grid for the given pattern boundaries from an analysis of `music` (AnalyzeMusic), so a
+// caller holding the analysis (the editor) plans exactly what PlanMusic plans.
+Result<BeatSyncPlan> PlanBeatGrid(const MusicSettings& music, const tempo::TempoAnalysis& analysis,
+                                  const std::vector<std::vector<int>>& boundaries,
+                                  double frame_rate_hz, std::optional<double> length_s);
+
 // Tracks the music's tempo and plans the beat grid for the given pattern boundaries.
 Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
     const MusicSettings& music, const std::vector<std::vector<int>>& boundaries, double frame_rate_hz,

@@ -316,7 +316,8 @@ std::string SerializeProject(const Project& project, const std::string& project_
                     {"tempo_factor", m.tempo_factor},
                     {"beats_per_pattern", m.beats_per_pattern ? json(*m.beats_per_pattern) : json(nullptr)},
                     {"beat_locked", m.beat_locked},
-                    {"downbeat_s", m.downbeat_s}};
+                    {"downbeat_s", m.downbeat_s},
+                    {"beat_sync", m.beat_sync}};
   }
   return doc.dump(2) + "\n";
 }
@@ -385,6 +386,7 @@ Result<Project> ParseProject(std::string_view text, const std::string& file_name
     r.OptionalNumber(*m, "beats_per_pattern", "music.", music.beats_per_pattern);
     r.Bool(*m, "beat_locked", "music.", music.beat_locked);
     r.Number(*m, "downbeat_s", "music.", music.downbeat_s);
+    r.Bool(*m, "beat_sync", "music.", music.beat_sync);
     music.path = Resolve(music.path, project_dir);
     project.music = music;
   }

@@ -42,6 +42,9 @@ struct MusicSettings {
   std::optional<int> beats_per_pattern;  // else chosen automatically (least stretch)
   bool beat_locked = false;              // follow the tracked beats instead of a constant tempo
   double downbeat_s = 0.0;               // offset of the first pattern's beat
+  // false: the music is only carried along (the editor shows and plays it), the dance is not
+  // synchronised to it. Absent from older files = true.
+  bool beat_sync = true;
   [[nodiscard]] Status Validate() const;
 };
 
