@@ -135,7 +135,16 @@ PipelineInput Document::MakePipelineInput(PipelineStage first_stage) const {
   input.settings = settings_;
   input.previous = result_;
   input.first_stage = result_ ? first_stage : PipelineStage::kSegmentation;
+#if CHOROS_HAVE_PROJECT
+  input.music_cache = music_cache_;
+#endif
   return input;
+}
+
+void Document::SetMusic(std::shared_ptr<const MusicData> music) {
+  if (music == music_) return;
+  music_ = std::move(music);
+  emit musicChanged();
 }
 
 void Document::SetViewSource(ViewSource source) {

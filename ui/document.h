@@ -15,6 +15,9 @@
 
 namespace choros::ui {
 
+struct MusicData;           // ui/workers/music_loader.h
+class MusicAnalysisCache;   // ui/workers/music_loader.h
+
 // What the viewport and the transport show.
 enum class ViewSource { kTake, kDance };
 
@@ -90,6 +93,16 @@ class Document : public QObject {
   [[nodiscard]] int selected_joint() const { return selected_joint_; }
   void SetSelectedJoint(int joint);  // -1 clears
 
+  // --- Music -------------------------------------------------------------------------------------
+  // The decoded music (waveform and tempo analysis, MusicController) for settings().music; null
+  // when none is loaded. Its settings are in settings().music (undoable), this is only their data.
+  [[nodiscard]] const std::shared_ptr<const MusicData>& music() const { return music_; }
+  void SetMusic(std::shared_ptr<const MusicData> music);
+  // Tempo analyses shared by the MusicController and the pipeline's beat stage (never null).
+  [[nodiscard]] const std::shared_ptr<MusicAnalysisCache>& music_cache() const {
+    return music_cache_;
+  }
+
   QUndoStack* undo_stack() { return &undo_stack_; }
 
  signals:
@@ -104,6 +117,7 @@ class Document : public QObject {
   void currentFrameChanged(int frame);
   void selectedPatternChanged(int pattern);
   void selectedJointChanged(int joint);
+  void musicChanged();
 
  private:
   // ResetTakes and ClearTakes: `takes` (none or one) replace every take; results, edits,
@@ -121,6 +135,8 @@ class Document : public QObject {
   int current_frame_ = 0;
   int selected_pattern_ = -1;
   int selected_joint_ = -1;
+  std::shared_ptr<const MusicData> music_;
+  std::shared_ptr<MusicAnalysisCache> music_cache_ = std::make_shared<MusicAnalysisCache>();
   QUndoStack undo_stack_;
 };
 

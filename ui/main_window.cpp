@@ -21,6 +21,8 @@
 #include <QVBoxLayout>
 
 #include "ui/controllers/file_controller.h"
+#include "ui/controllers/music_controller.h"
+#include "ui/controllers/music_player.h"
 #include "ui/controllers/playback_controller.h"
 #include "ui/controllers/view_controller.h"
 #include "ui/controllers/workflow_setup.h"
@@ -28,6 +30,7 @@
 #include "ui/models/analysis_binding.h"
 #include "ui/views/graph_view.h"
 #include "ui/views/inspector.h"
+#include "ui/views/music_track.h"
 #include "ui/views/plots_view.h"
 #include "ui/views/timeline_view.h"
 #include "ui/views/transport_bar.h"
@@ -213,8 +216,40 @@ void MainWindow::CreateDocks() {
   AddDock(inspector, tr("Inspector"), QStringLiteral("inspectorDock"), Qt::LeftDockWidgetArea);
   AddDock(graph, tr("Motion Graph"), QStringLiteral("graphDock"), Qt::RightDockWidgetArea);
   AddDock(plots, tr("Plots"), QStringLiteral("plotsDock"), Qt::RightDockWidgetArea);
-  AddDock(timeline, tr("Timeline"), QStringLiteral("timelineDock"), Qt::BottomDockWidgetArea);
+  // Music (File > Load Music): its track under the dance track, on the timeline's time axis.
+  auto* timeline_panel = new QWidget(this);
+  auto* timeline_layout = new QVBoxLayout(timeline_panel);
+  timeline_layout->setContentsMargins(0, 0, 0, 0);
+  timeline_layout->setSpacing(0);
+  timeline_layout->addWidget(timeline, 1);
+  auto* music_track = new MusicTrack(timeline, timeline_panel);
+  timeline_layout->addWidget(music_track);
+  AddDock(timeline_panel, tr("Timeline"), QStringLiteral("timelineDock"),
+          Qt::BottomDockWidgetArea);
   new AnalysisBinding(document_, timeline, graph, plots, inspector, this);
+  CreateMusic(inspector, music_track);
+}
+
+void MainWindow::CreateMusic(Inspector* inspector, MusicTrack* track) {
+  auto* music = new MusicController(document_, this, inspector, track, this);
+  auto* player = new MusicPlayer(document_, playback_, this);
+  connect(music, &MusicController::errorOccurred, this, &MainWindow::ShowError);
+  for (QObject* source : {static_cast<QObject*>(music), static_cast<QObject*>(player)}) {
+    connect(source, SIGNAL(statusMessage(QString)), files_, SIGNAL(statusMessage(QString)));
+  }
+  const QList<QAction*> menus = menuBar()->actions();
+  if (QMenu* file = menus.isEmpty() ? nullptr : menus.front()->menu()) {
+    const QList<QAction*> items = file->actions();
+    const qsizetype after = items.indexOf(files_->open_sample_action());
+    QAction* before = after >= 0 && after + 1 < items.size() ? items[after + 1] : nullptr;
+    file->insertActions(before, {music->load_action(), music->remove_action()});
+  }
+  if (QMenu* playback = menus.size() > 3 ? menus[3]->menu() : nullptr) {
+    playback->addSeparator();
+    playback->addAction(player->mute_action());
+  }
+  addAction(music->load_action());
+  statusBar()->addPermanentWidget(music->CreateStatusWidget(statusBar()));
 }
 
 void MainWindow::CreateStatusBar() {
@@ -308,6 +343,12 @@ void MainWindow::dropEvent(QDropEvent* event) {
   for (const QUrl& url : event->mimeData()->urls()) {
     if (!url.isLocalFile()) continue;
     const QString path = url.toLocalFile();
+    if (MusicController::IsAudioPath(path)) {  // music joins the session, whatever Ctrl says
+      if (auto* music = findChild<MusicController*>(QStringLiteral("musicController"))) {
+        music->LoadFile(path);
+      }
+      continue;
+    }
     const bool ok = replace ? files_->OpenFile(path) : files_->AddTakeFile(path);
     if (!ok) break;
     replace = false;

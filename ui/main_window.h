@@ -74,6 +74,7 @@ class MainWindow : public QMainWindow {
   void CreateMenus();
   void CreateToolBar();
   void CreateDocks();
+  void CreateMusic(class Inspector* inspector, class MusicTrack* track);
   void CreateStatusBar();
   void UpdateTitle();
   void ShowError(const QString& title, const QString& message);

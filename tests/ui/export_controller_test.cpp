@@ -15,6 +15,7 @@
 
 #include "core/io/clip_io.h"
 #include "core/project/pipeline.h"
+#include "tests/ui/click_track.h"
 #include "tests/ui/test_support.h"
 #include "ui/controllers/project_controller.h"
 #include "ui/document.h"
@@ -116,6 +117,46 @@ TEST(ExportController, DanceBytesEqualChorosCli) {
   ASSERT_TRUE(process.waitForFinished(300000));
   ASSERT_EQ(process.exitCode(), 0) << process.readAllStandardError().toStdString();
   EXPECT_EQ(ReadAll(glb.path), ReadAll(cli_glb));
+}
+
+TEST(ExportController, BeatSyncedDanceBytesEqualChorosCli) {
+  const QString cli = QStringLiteral(CHOROS_BINARY_DIR "/bin/choros-cli");
+  if (!QFileInfo::exists(cli)) GTEST_SKIP() << "choros-cli is not built in " CHOROS_BINARY_DIR;
+  ExportFixture f;
+  const test::ClickTrack click;  // 120 BPM, 20 s
+  const QString music_path = f.dir.filePath(QStringLiteral("click.wav"));
+  ASSERT_TRUE(click.Write(music_path));
+  PipelineSettings settings = f.document.settings();
+  MusicSettings music;
+  music.path = music_path.toStdString();
+  music.beats_per_pattern = 4;
+  settings.music = music;
+  settings.synthesis.output_frames = 0;  // as long as the music
+  f.document.SetSettings(settings, PipelineStage::kSynthesis);
+  ASSERT_TRUE(f.projects.SaveAs(f.project_path));
+  ExportOptions options;
+  options.path = f.dir.filePath(QStringLiteral("gui_music.bvh"));
+  ASSERT_TRUE(f.exports.ExportDance(options, false));
+  const QString out = f.dir.filePath(QStringLiteral("cli_music.bvh"));
+  QProcess process;
+  process.start(cli, {QStringLiteral("synth"), f.project_path, QStringLiteral("-o"), out});
+  ASSERT_TRUE(process.waitForFinished(300000));
+  ASSERT_EQ(process.exitCode(), 0) << process.readAllStandardError().toStdString();
+  const QByteArray gui = ReadAll(options.path);
+  EXPECT_EQ(gui, ReadAll(out));
+  EXPECT_EQ(gui, f.Reference(f.dir.filePath(QStringLiteral("ref_music.bvh")), SaveOptions{}));
+  Result<Clip> back = LoadClip(options.path.toStdString());
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back->frame_count(), static_cast<int>(std::lround(click.duration_s * back->frame_rate_hz)));
+  // The synced dance differs from the unsynced one: the music really was applied.
+  settings.music->beat_sync = false;
+  settings.synthesis.output_frames = back->frame_count();
+  f.document.SetSettings(settings, PipelineStage::kSynthesis);
+  ASSERT_TRUE(f.projects.SaveAs(f.project_path));
+  ExportOptions unsynced = options;
+  unsynced.path = f.dir.filePath(QStringLiteral("gui_unsynced.bvh"));
+  ASSERT_TRUE(f.exports.ExportDance(unsynced, false));
+  EXPECT_NE(ReadAll(unsynced.path), gui);
 }
 
 TEST(ExportController, FrameRangeAndErrors) {

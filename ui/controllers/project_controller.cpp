@@ -139,7 +139,6 @@ bool ProjectController::NewProject() {
   document_->ClearTakes();
   document_->SetSettings(PipelineSettings{}, PipelineStage::kSegmentation);
   document_->undo_stack()->clear();
-  music_.reset();
   restored_unsaved_ = false;
   SetProjectPath(QString());
   emit statusMessage(tr("New project"));
@@ -153,7 +152,7 @@ void ProjectController::SetProjectPath(const QString& path) {
 }
 
 Result<Project> ProjectController::MakeProject(const QString& project_path) {
-  Project project = DocumentToProject(*document_, music_);
+  Project project = DocumentToProject(*document_);
   const QDir dir = QFileInfo(project_path).absoluteDir();
   for (size_t t = 0; t < project.takes.size(); ++t) {
     if (!project.takes[t].path.empty()) continue;
@@ -299,7 +298,6 @@ bool ProjectController::Apply(const Project& project_in, const QString& file_for
     emit errorOccurred(title, QString::fromStdString(loaded.error().Format()));
     return false;
   }
-  music_ = loaded->music;
   applying_ = true;
   ApplyToDocument(std::move(loaded).value(), *document_);
   applying_ = false;

@@ -50,7 +50,6 @@ class ProjectController : public QObject {
   [[nodiscard]] const QString& project_path() const { return project_path_; }
   // Unsaved edits (or a restored recovery file not yet saved).
   [[nodiscard]] bool dirty() const;
-  [[nodiscard]] const std::optional<MusicSettings>& music() const { return music_; }
 
   void SetRecoveryDir(const QString& dir) { recovery_dir_ = dir; }
   [[nodiscard]] const QString& recovery_dir() const { return recovery_dir_; }
@@ -89,7 +88,6 @@ class ProjectController : public QObject {
   Hooks hooks_;
   QString project_path_;
   QString recovery_dir_;
-  std::optional<MusicSettings> music_;
   bool restored_unsaved_ = false;
   bool applying_ = false;     // a project is being applied to the document
   int autosaved_index_ = -1;  // undo index of the last autosave (-1: none since the last save)

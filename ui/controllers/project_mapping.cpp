@@ -8,7 +8,7 @@
 
 namespace choros::ui {
 
-Project DocumentToProject(const Document& document, const std::optional<MusicSettings>& music) {
+Project DocumentToProject(const Document& document) {
   Project project;
   const std::vector<Take>& takes = document.takes();
   for (size_t t = 0; t < takes.size(); ++t) {
@@ -25,7 +25,7 @@ Project DocumentToProject(const Document& document, const std::optional<MusicSet
   project.segmentation = document.settings().segmentation;
   project.segmentation.pinned_frames.clear();  // per take in a project
   project.synthesis = document.settings().synthesis;
-  project.music = music;
+  project.music = document.settings().music;
   return project;
 }
 
@@ -51,7 +51,7 @@ Result<LoadedProject> LoadProjectForEditor(const Project& project) {
   }
   loaded.settings.segmentation = project.segmentation;
   loaded.settings.synthesis = project.synthesis;
-  loaded.music = project.music;
+  loaded.settings.music = project.music;
   return loaded;
 }
 

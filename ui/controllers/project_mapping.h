@@ -15,10 +15,9 @@
 namespace choros::ui {
 
 // The project of the document's current state. Takes keep their absolute paths (generated takes
-// have an empty path: save them to a file first, see ProjectController). `music` is carried
-// through unchanged (the editor does not edit it yet).
-Project DocumentToProject(const Document& document,
-                          const std::optional<MusicSettings>& music = std::nullopt);
+// have an empty path: save them to a file first, see ProjectController); the music is
+// settings().music (File > Load Music, the inspector's beat sync group).
+Project DocumentToProject(const Document& document);
 
 // A project with its takes loaded, ready to replace the document's state in one step.
 struct LoadedProject {
@@ -26,10 +25,10 @@ struct LoadedProject {
   PipelineSettings settings;
   std::vector<std::vector<int>> pinned_boundaries;  // per take
   std::vector<std::vector<int>> manual_boundaries;  // per take, empty = none
-  std::optional<MusicSettings> music;
 };
 
-// Loads every take (errors name the take's file). Touches no document.
+// Loads every take (errors name the take's file); the music goes into settings.music (its file is
+// decoded later by the MusicController, which reports a missing one). Touches no document.
 Result<LoadedProject> LoadProjectForEditor(const Project& project);
 
 // Replaces the document's takes, settings and edits; clears its undo history.

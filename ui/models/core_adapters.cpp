@@ -44,6 +44,22 @@ void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
   syn.stitch.joint_cutoff_hz = parameters.stitching.joint_cutoff_hz;
   syn.assembly.in_place = parameters.stitching.in_place;
 #endif
+#if CHOROS_HAVE_PROJECT
+  const BeatSyncParameters& b = parameters.beat_sync;
+  if (b.has_music()) {
+    MusicSettings music;
+    music.path = b.music_path;
+    music.beat_sync = b.enabled;
+    if (b.bpm_override > 0.0) music.bpm = b.bpm_override;
+    music.tempo_factor = b.tempo_factor;
+    if (b.beats_per_pattern > 0) music.beats_per_pattern = b.beats_per_pattern;
+    music.beat_locked = b.beat_locked;
+    music.downbeat_s = b.downbeat_s;
+    settings.music = music;
+  } else if (settings.music && !settings.music->path.empty()) {
+    settings.music.reset();  // a tempo without a file (from a CLI project) is kept
+  }
+#endif
   (void)parameters;
   (void)frame_rate_hz;
   (void)settings;
@@ -77,6 +93,18 @@ PipelineParameters FromSettings(const PipelineSettings& settings, double frame_r
   p.stitching.root_cutoff_hz = syn.stitch.root_orientation_cutoff_hz;
   p.stitching.joint_cutoff_hz = syn.stitch.joint_cutoff_hz;
   p.stitching.in_place = syn.assembly.in_place;
+#endif
+#if CHOROS_HAVE_PROJECT
+  if (settings.music && !settings.music->path.empty()) {
+    const MusicSettings& music = *settings.music;
+    p.beat_sync.music_path = music.path;
+    p.beat_sync.enabled = music.beat_sync;
+    p.beat_sync.bpm_override = music.bpm.value_or(0.0);
+    p.beat_sync.tempo_factor = music.tempo_factor;
+    p.beat_sync.beats_per_pattern = music.beats_per_pattern.value_or(0);
+    p.beat_sync.beat_locked = music.beat_locked;
+    p.beat_sync.downbeat_s = music.downbeat_s;
+  }
 #endif
   (void)settings;
   (void)frame_rate_hz;

@@ -16,11 +16,11 @@ namespace choros::ui {
 // The stage a change of `group` re-runs (segmentation changes re-run everything).
 PipelineStage StageOf(ParameterGroup group);
 
-// Writes every field PipelineSettings has into `settings` (fields it lacks, such as beat sync, are
-// left to their own stage). `frame_rate_hz` converts the output length to frames.
+// Writes every field into `settings` (beat sync becomes settings.music: none without a music
+// file). `frame_rate_hz` converts the output length to frames.
 void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
                      PipelineSettings& settings);
-// The inverse, for showing the document's settings (beat sync fields stay default).
+// The inverse, for showing the document's settings.
 PipelineParameters FromSettings(const PipelineSettings& settings, double frame_rate_hz);
 
 // One track per take (its patterns as clips) and, with a dance, a synthesised track.

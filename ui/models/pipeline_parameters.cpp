@@ -36,13 +36,20 @@ Status PipelineParameters::Validate() const {
     return MakeError("The output length must be 0 s (as long as the takes) or more.");
   }
   const BeatSyncParameters& b = beat_sync;
-  if (!(b.bpm_override >= 0.0)) return MakeError("The BPM override must be 0 (detected) or more.");
+  if (!(b.bpm_override == 0.0 || (b.bpm_override >= 20.0 && b.bpm_override <= 400.0))) {
+    return MakeError("The BPM override must be 0 (detected) or between 20 and 400 BPM.");
+  }
+  if (b.tempo_factor != 0.5 && b.tempo_factor != 1.0 && b.tempo_factor != 2.0) {
+    return MakeError("The tempo factor must be 0.5, 1 or 2.");
+  }
   const bool valid_beats =
       b.beats_per_pattern == 0 ||
       std::find(std::begin(kBeatsPerPatternChoices), std::end(kBeatsPerPatternChoices),
                 b.beats_per_pattern) != std::end(kBeatsPerPatternChoices);
   if (!valid_beats) return MakeError("Beats per pattern must be automatic or one of 1-16.");
-  if (b.downbeat_beat < 0) return MakeError("The downbeat index must be 0 or more.");
+  if (!(b.downbeat_s >= 0.0) || !std::isfinite(b.downbeat_s)) {
+    return MakeError("The downbeat must be 0 s (the first beat) or later.");
+  }
   return Status::Ok();
 }
 
@@ -75,9 +82,13 @@ void ResetGroup(PipelineParameters& parameters, ParameterGroup group) {
     case ParameterGroup::kOutput:
       parameters.output = defaults.output;
       break;
-    case ParameterGroup::kBeatSync:
+    case ParameterGroup::kBeatSync: {
+      // Resetting the settings keeps the music (File > Remove Music removes it).
+      const std::string music_path = parameters.beat_sync.music_path;
       parameters.beat_sync = defaults.beat_sync;
+      parameters.beat_sync.music_path = music_path;
       break;
+    }
   }
 }
 

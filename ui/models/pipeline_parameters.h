@@ -82,12 +82,16 @@ struct OutputParameters {
 };
 
 struct BeatSyncParameters {
-  std::string music_path;     // empty = no beat synchronisation
-  double bpm_override = 0.0;  // 0 = the tempo tracked from the music
+  std::string music_path;     // empty = no music (nothing to show, play or follow)
+  bool enabled = true;        // synchronise the dance to the music (with music loaded)
+  double bpm_override = 0.0;  // 0 = the tempo tracked from the music; else 20-400 BPM
+  double tempo_factor = 1.0;  // octave correction of the tracked tempo: 0.5, 1 or 2
   int beats_per_pattern = 0;  // 0 = automatic (least stretch among {1,2,3,4,6,8,12,16})
   bool beat_locked = false;   // follow the tracked beats instead of a constant tempo
-  int downbeat_beat = 0;      // phi: index of the tracked beat where the first pattern starts
-  [[nodiscard]] bool enabled() const { return !music_path.empty(); }
+  double downbeat_s = 0.0;    // music time where a pattern starts; 0 = the first tracked beat
+  [[nodiscard]] bool has_music() const { return !music_path.empty(); }
+  // The dance follows the music.
+  [[nodiscard]] bool active() const { return enabled && has_music(); }
   friend bool operator==(const BeatSyncParameters&, const BeatSyncParameters&) = default;
 };
 

@@ -323,7 +323,7 @@ void Inspector::buildBeatSync() {
   QFormLayout* form = FormOf(box);
   music_path_ = new QLineEdit();
   music_path_->setObjectName("beat_sync.music_path");
-  music_path_->setPlaceholderText(tr("no music: no beat sync"));
+  music_path_->setPlaceholderText(tr("no music: File > Load Music"));
   music_path_->setClearButtonEnabled(true);
   music_path_->setToolTip(WithDefault(tr("Audio file whose beats the dance follows"), tr("none")));
   auto* browse = new QToolButton();
@@ -335,11 +335,38 @@ void Inspector::buildBeatSync() {
   row->addWidget(music_path_, 1);
   row->addWidget(browse);
   form->addRow(tr("Music"), row);
+  sync_enabled_ = MakeCheck("beat_sync.enabled", tr("Follow the beat"),
+                            WithDefault(tr("Lay the pattern seams on the music's beat grid; off "
+                                           "keeps the music for playback only"),
+                                        tr("on")));
+  form->addRow(tr("Sync"), sync_enabled_);
+  tempo_info_ = new QLabel(tr("no music"));
+  tempo_info_->setObjectName("beat_sync.tempo");
+  tempo_info_->setWordWrap(true);
+  tempo_info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  tempo_info_->setToolTip(tr("The tempo the dance follows and the tracker's estimate"));
+  form->addRow(tr("Tempo"), tempo_info_);
   bpm_override_ =
-      MakeDoubleSpin("beat_sync.bpm_override", 0.0, 400.0, 0.5, 1, tr(" BPM"),
-                     WithDefault(tr("Tempo to follow instead of the tracked one"), tr("Detected")));
+      MakeDoubleSpin("beat_sync.bpm_override", 0.0, 400.0, 0.5, 2, tr(" BPM"),
+                     WithDefault(tr("Tempo to follow instead of the tracked one (20-400 BPM); "
+                                    "the beats are tracked again at this tempo"),
+                                 tr("Detected")));
   bpm_override_->setSpecialValueText(tr("Detected"));
-  form->addRow(tr("Tempo"), bpm_override_);
+  form->addRow(tr("Override"), bpm_override_);
+  tempo_factor_ = MakeCombo("beat_sync.tempo_factor",
+                            WithDefault(tr("Correct a tempo tracked at half or double speed"),
+                                        QStringLiteral("×1")));
+  tempo_factor_->addItem(QStringLiteral("×1"), 1.0);
+  tempo_factor_->addItem(tr("×2 (double)"), 2.0);
+  tempo_factor_->addItem(tr("×½ (half)"), 0.5);
+  form->addRow(tr("Octave"), tempo_factor_);
+  mode_ = MakeCombo("beat_sync.mode",
+                    WithDefault(tr("Constant tempo: a regular grid at the BPM. Beat-locked: each "
+                                   "pattern spans tracked beats, following tempo changes"),
+                                tr("Constant tempo")));
+  mode_->addItem(tr("Constant tempo"), false);
+  mode_->addItem(tr("Beat-locked"), true);
+  form->addRow(tr("Mode"), mode_);
   beats_per_pattern_ = MakeCombo("beat_sync.beats_per_pattern",
                                  WithDefault(tr("Beats one pattern spans; Auto picks the value "
                                                 "that stretches the motion least"),
@@ -348,24 +375,27 @@ void Inspector::buildBeatSync() {
   for (int beats : kBeatsPerPatternChoices)
     beats_per_pattern_->addItem(QString::number(beats), beats);
   form->addRow(tr("Beats / pattern"), beats_per_pattern_);
-  beat_locked_ = MakeCheck("beat_sync.beat_locked", tr("Follow tracked beats"),
-                           WithDefault(tr("Lock each pattern to the tracked beats instead of a "
-                                          "constant tempo"),
-                                       tr("off")));
-  form->addRow(tr("Beat-locked"), beat_locked_);
-  downbeat_beat_ =
-      MakeSpin("beat_sync.downbeat_beat", 0, 9999, QString(),
-               WithDefault(tr("Tracked beat where the first pattern starts"), QStringLiteral("0")));
-  downbeat_beat_->setPrefix(tr("beat "));
-  form->addRow(tr("Downbeat"), downbeat_beat_);
+  downbeat_s_ = MakeDoubleSpin(
+      "beat_sync.downbeat_s", 0.0, 36000.0, 0.01, 3, tr(" s"),
+      WithDefault(tr("Music time where a pattern starts (right-click a beat on the music track "
+                     "to pick one)"),
+                  tr("First beat")));
+  downbeat_s_->setSpecialValueText(tr("First beat"));
+  form->addRow(tr("Downbeat"), downbeat_s_);
   connect(music_path_, &QLineEdit::editingFinished, this, &Inspector::onEdited);
   connect(music_path_, &QLineEdit::textChanged, this, [this](const QString& text) {
     if (text.isEmpty()) onEdited();  // the clear button
   });
+  connect(sync_enabled_, &QCheckBox::toggled, this, &Inspector::onEdited);
   connect(bpm_override_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
+  connect(tempo_factor_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
+  connect(mode_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
   connect(beats_per_pattern_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
-  connect(beat_locked_, &QCheckBox::toggled, this, &Inspector::onEdited);
-  connect(downbeat_beat_, &QSpinBox::valueChanged, this, &Inspector::onEdited);
+  connect(downbeat_s_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
+}
+
+void Inspector::setTempoInfo(const QString& text) {
+  tempo_info_->setText(text.isEmpty() ? tr("no music") : text);
 }
 
 void Inspector::browseMusic() {
@@ -437,15 +467,19 @@ void Inspector::writeWidgets() {
   in_place_->setChecked(p.stitching.in_place);
   length_s_->setValue(p.output.length_s);
   length_frames_->setValue(p.output.LengthFrames(frame_rate_hz_));
-  music_path_->setText(QString::fromStdString(p.beat_sync.music_path));
-  bpm_override_->setValue(p.beat_sync.bpm_override);
-  beats_per_pattern_->setCurrentIndex(beats_per_pattern_->findData(p.beat_sync.beats_per_pattern));
-  beat_locked_->setChecked(p.beat_sync.beat_locked);
-  downbeat_beat_->setValue(p.beat_sync.downbeat_beat);
-  const bool beats = p.beat_sync.enabled();
-  for (QWidget* w : std::initializer_list<QWidget*>{bpm_override_, beats_per_pattern_, beat_locked_,
-                                                    downbeat_beat_}) {
-    w->setEnabled(beats);
+  const BeatSyncParameters& b = p.beat_sync;
+  music_path_->setText(QString::fromStdString(b.music_path));
+  sync_enabled_->setChecked(b.enabled);
+  bpm_override_->setValue(b.bpm_override);
+  tempo_factor_->setCurrentIndex(std::max(0, tempo_factor_->findData(b.tempo_factor)));
+  mode_->setCurrentIndex(mode_->findData(b.beat_locked));
+  beats_per_pattern_->setCurrentIndex(beats_per_pattern_->findData(b.beats_per_pattern));
+  downbeat_s_->setValue(b.downbeat_s);
+  for (QWidget* w : std::initializer_list<QWidget*>{sync_enabled_, bpm_override_, tempo_factor_}) {
+    w->setEnabled(b.has_music());
+  }
+  for (QWidget* w : std::initializer_list<QWidget*>{mode_, beats_per_pattern_, downbeat_s_}) {
+    w->setEnabled(b.active());
   }
   writing_ = false;
 }
@@ -469,11 +503,15 @@ PipelineParameters Inspector::readWidgets() const {
   p.stitching.joint_cutoff_hz = joint_cutoff_hz_->value();
   p.stitching.in_place = in_place_->isChecked();
   p.output.length_s = length_s_->value();
-  p.beat_sync.music_path = music_path_->text().trimmed().toStdString();
-  p.beat_sync.bpm_override = bpm_override_->value();
-  p.beat_sync.beats_per_pattern = beats_per_pattern_->currentData().toInt();
-  p.beat_sync.beat_locked = beat_locked_->isChecked();
-  p.beat_sync.downbeat_beat = downbeat_beat_->value();
+  BeatSyncParameters& b = p.beat_sync;
+  b.music_path = music_path_->text().trimmed().toStdString();
+  b.enabled = sync_enabled_->isChecked();
+  // 0 is "detected"; a typed tempo below the tracker's range is raised to its floor.
+  b.bpm_override = bpm_override_->value() > 0.0 ? std::max(bpm_override_->value(), 20.0) : 0.0;
+  b.tempo_factor = tempo_factor_->currentData().toDouble();
+  b.beat_locked = mode_->currentData().toBool();
+  b.beats_per_pattern = beats_per_pattern_->currentData().toInt();
+  b.downbeat_s = downbeat_s_->value();
   return p;
 }
 

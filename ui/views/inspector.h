@@ -16,6 +16,7 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QGroupBox;
+class QLabel;
 class QLineEdit;
 class QSpinBox;
 class QVBoxLayout;
@@ -36,6 +37,8 @@ class Inspector : public QScrollArea {
   // Pattern ids the walk may start at (the start-pattern picker).
   void setPatternCount(int pattern_count);
   void setBeatSyncAvailable(bool available);
+  // The beat sync group's read-out of the music's tempo ("" = no music).
+  void setTempoInfo(const QString& text);
   [[nodiscard]] QGroupBox* group(ParameterGroup group) const;
 
   [[nodiscard]] QSize sizeHint() const override { return {300, 720}; }
@@ -93,10 +96,13 @@ class Inspector : public QScrollArea {
   QSpinBox* length_frames_ = nullptr;
 
   QLineEdit* music_path_ = nullptr;
+  QCheckBox* sync_enabled_ = nullptr;
+  QLabel* tempo_info_ = nullptr;
   QDoubleSpinBox* bpm_override_ = nullptr;
+  QComboBox* tempo_factor_ = nullptr;
+  QComboBox* mode_ = nullptr;
   QComboBox* beats_per_pattern_ = nullptr;
-  QCheckBox* beat_locked_ = nullptr;
-  QSpinBox* downbeat_beat_ = nullptr;
+  QDoubleSpinBox* downbeat_s_ = nullptr;
 };
 
 }  // namespace choros::ui

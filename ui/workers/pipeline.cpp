@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#if CHOROS_HAVE_PROJECT
+#include "core/project/pipeline.h"
+#endif
+
 namespace choros::ui {
 
 const char* PipelineStageLabel(PipelineStage stage) {
@@ -78,6 +82,46 @@ Status RunSegmentation(const PipelineInput& input, const TaskContext& task, Pipe
 }
 #endif
 
+#if CHOROS_HAVE_PROJECT
+// The beat plan stage, as RunProjectWithTakes runs it: `settings` gets the plan's entry lengths
+// and output length. The analysis comes from the input, the previous result or the file.
+Status RunBeatPlan(const PipelineInput& input, const TaskContext& task, double frame_rate_hz,
+                   SynthesisSettings& settings, PipelineResult& out) {
+  const MusicSettings& music = *input.settings.music;
+  std::optional<double> length_s;
+  if (settings.output_frames > 0) length_s = settings.output_frames / frame_rate_hz;
+  std::shared_ptr<const MusicAnalysis> analysis;
+  if (input.music_cache && !music.path.empty()) {
+    Result<std::shared_ptr<const MusicAnalysis>> shared = input.music_cache->GetOrCompute(
+        music, [&] { return AnalyzeMusic(music, length_s, task); }, task);
+    if (!shared) return shared.error();
+    analysis = std::move(shared).value();
+  } else if (input.previous && input.previous->music_analysis &&
+             input.previous->music_analysis->Matches(music) && !music.path.empty()) {
+    analysis = input.previous->music_analysis;
+  } else {
+    Result<tempo::TempoAnalysis> tempo = AnalyzeMusic(music, length_s, task);
+    if (!tempo) return tempo.error();
+    auto made = std::make_shared<MusicAnalysis>();
+    made->path = music.path;
+    made->bpm = music.bpm;
+    made->tempo_factor = music.tempo_factor;
+    made->tempo = std::move(tempo).value();
+    analysis = std::move(made);
+  }
+  if (task.Cancelled()) return CancelledError();
+  Result<BeatSyncPlan> plan =
+      PlanBeatGrid(music, analysis->tempo, out.boundaries, frame_rate_hz, length_s);
+  if (!plan) return MakeError("beat sync: " + plan.error().message);
+  Result<SynthesisSettings> synced = ApplyBeatPlan(settings, *plan);
+  if (!synced) return synced.error();
+  settings = std::move(synced).value();
+  out.music_analysis = std::move(analysis);
+  out.beat_plan = std::move(plan).value();
+  return Status::Ok();
+}
+#endif
+
 #if CHOROS_HAVE_SYNTHESIS
 Status RunSynthesis(const PipelineInput& input, const TaskContext& task, PipelineResult& out) {
   std::vector<Clip> takes;
@@ -87,8 +131,24 @@ Status RunSynthesis(const PipelineInput& input, const TaskContext& task, Pipelin
     total_frames += take->frame_count();
   }
   SynthesisSettings settings = input.settings.synthesis;
-  if (settings.output_frames <= 0) settings.output_frames = total_frames;
-  Result<Dance> dance = SynthesizeDance(takes, out.boundaries, settings, task);
+  TaskContext synthesis_task = task;
+#if CHOROS_HAVE_PROJECT
+  const bool sync = input.settings.music && input.settings.music->beat_sync;
+  if (sync) {
+    // A constant tempo without a file lasts as long as the takes; with a file, as the music.
+    if (input.settings.music->path.empty() && settings.output_frames <= 0) {
+      settings.output_frames = total_frames;
+    }
+    const Status status =
+        RunBeatPlan(input, task.Sub(0.0, 0.2), input.takes.front()->frame_rate_hz, settings, out);
+    if (!status.ok()) return status;
+    synthesis_task = task.Sub(0.2, 1.0);
+  }
+#else
+  const bool sync = false;
+#endif
+  if (!sync && settings.output_frames <= 0) settings.output_frames = total_frames;
+  Result<Dance> dance = SynthesizeDance(takes, out.boundaries, settings, synthesis_task);
   if (!dance.ok()) return dance.error();
   out.dance = std::make_shared<const Dance>(std::move(dance).value());
   return Status::Ok();

@@ -1,6 +1,7 @@
-// The editor's recompute pipeline: segmentation of every take, then synthesis (graph, walk,
-// assembly, stitching). Pure C++ over the core stages so it can run on a worker thread; the Qt side
-// lives in pipeline_worker.h. Stages whose core module is not built are skipped with a note.
+// The editor's recompute pipeline: segmentation of every take, then the beat plan (with music and
+// beat sync on), then synthesis (graph, walk, assembly, stitching). Pure C++ over the core stages
+// so it can run on a worker thread; the Qt side lives in pipeline_worker.h. Stages whose core
+// module is not built are skipped with a note.
 #pragma once
 
 #include <memory>
@@ -17,6 +18,13 @@
 #if CHOROS_HAVE_SYNTHESIS
 #include "core/synthesis/synthesize.h"
 #endif
+#if CHOROS_HAVE_PROJECT
+#include <optional>
+
+#include "core/project/project.h"
+#include "core/synthesis/beat_sync.h"
+#include "ui/workers/music_loader.h"
+#endif
 
 namespace choros::ui {
 
@@ -30,8 +38,13 @@ struct PipelineSettings {
   SegmentationSettings segmentation;
 #endif
 #if CHOROS_HAVE_SYNTHESIS
-  // output_frames == 0 means "as long as all takes together".
+  // output_frames == 0 means "as long as all takes together" (as long as the music with beat sync).
   SynthesisSettings synthesis;
+#endif
+#if CHOROS_HAVE_PROJECT
+  // The loaded music (File > Load Music). With music->beat_sync the synthesis follows its beat
+  // grid exactly as RunProject does for the same project (core/project/pipeline.h).
+  std::optional<MusicSettings> music;
 #endif
 };
 
@@ -44,6 +57,11 @@ struct PipelineResult {
 #endif
 #if CHOROS_HAVE_SYNTHESIS
   std::shared_ptr<const Dance> dance;  // null when synthesis was skipped
+#endif
+#if CHOROS_HAVE_PROJECT
+  // With beat sync: the tempo analysis the dance followed and the beat grid it was laid on.
+  std::shared_ptr<const MusicAnalysis> music_analysis;
+  std::optional<BeatSyncPlan> beat_plan;
 #endif
   std::vector<std::string> notes;  // why a stage was skipped, for the status bar
   [[nodiscard]] bool has_dance() const;
@@ -66,6 +84,12 @@ struct PipelineInput {
   PipelineStage first_stage = PipelineStage::kSegmentation;
   // Results of the stages before first_stage (required when first_stage > kSegmentation).
   std::shared_ptr<const PipelineResult> previous;
+#if CHOROS_HAVE_PROJECT
+  // Analyses shared with the MusicController (Document::music_cache): the beat stage takes the
+  // music's analysis from it, or waits for the one being made, instead of analysing twice. Null:
+  // the stage analyses the file itself (or reuses previous's).
+  std::shared_ptr<MusicAnalysisCache> music_cache;
+#endif
 };
 
 // Runs the stages from input.first_stage. Returns CancelledError() when the task is cancelled.

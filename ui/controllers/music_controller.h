@@ -1,0 +1,95 @@
+// MusicController: File > Load Music / Remove Music and everything that follows the loaded music.
+//
+// - The music's settings live in the document's settings().music (undoable, saved in the project,
+//   fed to the pipeline's beat plan). This controller keeps Document::music() (the decoded
+//   waveform and tempo analysis) in step with them: whenever the path, the manual tempo or the
+//   tempo factor change (load, undo/redo, project open, inspector edit) it decodes and analyses on
+//   a worker thread, with progress and Cancel, and hands the result to the document.
+// - Load Music decodes first and changes the settings only when the file could be read, so a
+//   corrupt file never enters the document; the error names the file.
+// - It binds the music views: the MusicTrack under the timeline (waveform, beats, downbeats of the
+//   plan, playhead) and the inspector's tempo read-out.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/project/project.h"
+
+class QAction;
+class QLabel;
+class QProgressBar;
+class QThread;
+class QWidget;
+
+namespace choros::ui {
+
+class Document;
+class Inspector;
+class MusicTrack;
+struct MusicData;
+
+class MusicController : public QObject {
+  Q_OBJECT
+
+ public:
+  // `dialog_parent` hosts the file dialog; `inspector` and `track` may be null.
+  MusicController(Document* document, QWidget* dialog_parent, Inspector* inspector,
+                  MusicTrack* track, QObject* parent = nullptr);
+  ~MusicController() override;
+
+  QAction* load_action() { return load_; }
+  QAction* remove_action() { return remove_; }
+
+  // File extensions (lower case, no dot) Load Music and drag-and-drop accept.
+  static bool IsAudioPath(const QString& path);
+
+  // Decodes and analyses `path` in the background; on success the music is set (one undo step).
+  // Returns false when nothing was started (empty path); errors arrive through errorOccurred.
+  bool LoadFile(const QString& path);
+  // Removes the music (one undo step); the dance is no longer synchronised.
+  void RemoveMusic();
+  // Stops the running decode/analysis; the previous music stays.
+  void Cancel();
+  [[nodiscard]] bool busy() const { return job_ != nullptr; }
+
+  // Label, progress bar and Cancel button for the status bar, shown while busy.
+  QWidget* CreateStatusWidget(QWidget* parent);
+
+ signals:
+  void busyChanged(bool busy);
+  void progressChanged(double fraction, const QString& label);
+  void errorOccurred(const QString& title, const QString& message);
+  void statusMessage(const QString& message);
+  // A load (or re-analysis) finished and Document::music() holds its result.
+  void musicReady();
+
+ private:
+  struct Job;
+  void SyncWithSettings();
+  void Start(const MusicSettings& music, bool apply_to_settings);
+  void Finish(quint64 generation);
+  void UpdateActions();
+  void RefreshViews();
+
+  Document* document_;
+  QWidget* dialog_parent_;
+  Inspector* inspector_;
+  MusicTrack* track_;
+  QAction* load_ = nullptr;
+  QAction* remove_ = nullptr;
+  std::unique_ptr<Job> job_;                 // the current decode/analysis
+  std::vector<std::unique_ptr<Job>> stale_;  // superseded or cancelled, finishing in the background
+  quint64 generation_ = 0;
+  QTimer progress_timer_;
+  // The last loaded music besides the current one: undo/redo of Load Music swaps without decoding.
+  std::shared_ptr<const MusicData> previous_;
+};
+
+}  // namespace choros::ui
