@@ -18,6 +18,7 @@
 #include "ui/document.h"
 #include "ui/main_window.h"
 #include "ui/views/inspector.h"
+#include "ui/views/timeline_view.h"
 
 namespace choros::ui {
 namespace {
@@ -215,8 +216,10 @@ TEST(UndoCommands, EditMenuContextMenusAndHistoryPanel) {
   // The timeline and the graph offer the same actions in their context menus.
   auto* timeline_dock = window.findChild<QDockWidget*>(QStringLiteral("timelineDock"));
   ASSERT_NE(timeline_dock, nullptr);
-  EXPECT_TRUE(timeline_dock->widget()->actions().contains(split));
-  EXPECT_EQ(timeline_dock->widget()->contextMenuPolicy(), Qt::ActionsContextMenu);
+  auto* timeline = timeline_dock->findChild<TimelineView*>();  // above the music track
+  ASSERT_NE(timeline, nullptr);
+  EXPECT_TRUE(timeline->actions().contains(split));
+  EXPECT_EQ(timeline->contextMenuPolicy(), Qt::ActionsContextMenu);
 
   auto* history_dock = window.findChild<QDockWidget*>(QStringLiteral("historyDock"));
   ASSERT_NE(history_dock, nullptr);
