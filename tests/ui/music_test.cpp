@@ -4,13 +4,20 @@
 // silent playback without an audio device, and a screenshot of the music track.
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QDir>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFile>
 #include <QGroupBox>
 #include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMimeData>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QUndoStack>
+#include <QUrl>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -536,6 +543,34 @@ TEST(MusicEditor, PlaybackWithoutAnAudioDeviceStaysSilentAndKeepsPlaying) {
   // Mute is a toggle in the Playback menu either way.
   player->mute_action()->trigger();
   EXPECT_TRUE(player->mute_action()->isChecked());
+}
+
+TEST(MusicEditor, DroppingAnAudioFileLoadsItAsMusicBesideTheTake) {
+  MusicFiles files;
+  MainWindow window(Quiet());
+  window.show();
+  ASSERT_TRUE(window.OpenInitial(QString()));
+  auto* music = window.findChild<MusicController*>(QStringLiteral("musicController"));
+  ASSERT_NE(music, nullptr);
+  QMimeData data;
+  data.setUrls({QUrl::fromLocalFile(files.click_path)});
+  QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window, &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window, &drop);
+  ASSERT_TRUE(WaitIdle(window, *music));
+  EXPECT_EQ(window.document()->takes().size(), 1U);  // the take stays
+  ASSERT_TRUE(window.document()->settings().music.has_value());
+  EXPECT_EQ(window.document()->settings().music->path, files.click_path.toStdString());
+  ASSERT_NE(window.document()->music(), nullptr);
+  // File > Load Music and Remove Music are in the File menu; Remove empties it again.
+  QMenu* file = window.menuBar()->actions().front()->menu();
+  EXPECT_TRUE(file->actions().contains(music->load_action()));
+  EXPECT_TRUE(file->actions().contains(music->remove_action()));
+  music->remove_action()->trigger();
+  EXPECT_FALSE(window.document()->settings().music.has_value());
+  EXPECT_EQ(window.document()->music(), nullptr);
 }
 
 TEST(MusicEditor, ScreenshotOfTheTimelineWithWaveformAndBeats) {
