@@ -87,7 +87,7 @@ TEST(WaveformPeaks, RangeEqualsBruteForceAtEveryZoom) {
 TEST(DownbeatIndices, EveryNthBeatFromTheBeatNearestTheDownbeat) {
   const std::vector<double> beats = {0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5};
   EXPECT_EQ(DownbeatIndices(beats, 0.0, 4), (std::vector<int>{0, 4, 8}));
-  EXPECT_EQ(DownbeatIndices(beats, 1.45, 4), (std::vector<int>{2, 6}));  // nearest: beat 2
+  EXPECT_EQ(DownbeatIndices(beats, 1.45, 4), (std::vector<int>{2, 6}));    // nearest: beat 2
   EXPECT_EQ(DownbeatIndices(beats, 9.0, 3), (std::vector<int>{2, 5, 8}));  // past the end: last
   EXPECT_TRUE(DownbeatIndices(beats, 0.0, 0).empty());
   EXPECT_TRUE(DownbeatIndices({}, 0.0, 4).empty());
@@ -296,7 +296,8 @@ TEST(MusicController, LoadShowsTempoWaveformAndBeatMarkersAtTheClicks) {
   ASSERT_NE(tempo_label, nullptr);
   const double bpm = v.document.music()->analysis->tempo.bpm;
   EXPECT_NEAR(bpm, 120.0, 1.2);
-  EXPECT_TRUE(tempo_label->text().startsWith(QString::number(bpm, 'f', 2))) << tempo_label->text().toStdString();
+  EXPECT_TRUE(tempo_label->text().startsWith(QString::number(bpm, 'f', 2)))
+      << tempo_label->text().toStdString();
 
   // Track: visible, a marker at every click within one frame, downbeats every 4th beat.
   EXPECT_FALSE(v.track.isHidden());
@@ -337,7 +338,8 @@ TEST(MusicController, LoadShowsTempoWaveformAndBeatMarkersAtTheClicks) {
   ASSERT_TRUE(v.music.busy());
   ASSERT_TRUE(v.WaitReady());
   EXPECT_NEAR(v.document.music()->analysis->tempo.bpm, 60.0, 0.6);
-  EXPECT_TRUE(tempo_label->text().startsWith(QStringLiteral("60"))) << tempo_label->text().toStdString();
+  EXPECT_TRUE(tempo_label->text().startsWith(QStringLiteral("60")))
+      << tempo_label->text().toStdString();
 
   v.music.RemoveMusic();
   EXPECT_FALSE(v.document.settings().music.has_value());
@@ -410,8 +412,8 @@ TEST(MusicEditor, BeatSyncedDanceHasItsSeamsOnTheClicksAndEqualsTheProjectPipeli
   ASSERT_FALSE(window.document()->result()->beat_plan.has_value());
   ASSERT_TRUE(music->LoadFile(files.click_path));
   ASSERT_TRUE(WaitIdle(window, *music));
-  ASSERT_TRUE(test::WaitUntil([&] { return window.document()->result()->beat_plan.has_value(); },
-                              180000));
+  ASSERT_TRUE(
+      test::WaitUntil([&] { return window.document()->result()->beat_plan.has_value(); }, 180000));
   ASSERT_TRUE(WaitIdle(window, *music));
   const PipelineResult& result = *window.document()->result();
   const BeatSyncPlan& plan = *result.beat_plan;
@@ -448,7 +450,8 @@ TEST(MusicEditor, BeatSyncedDanceHasItsSeamsOnTheClicksAndEqualsTheProjectPipeli
   ASSERT_TRUE(test::WaitUntil(
       [&] {
         const auto& r = window.document()->result();
-        return window.recompute()->idle() && r && r->beat_plan && r->beat_plan->beats_per_pattern == 2;
+        return window.recompute()->idle() && r && r->beat_plan &&
+               r->beat_plan->beats_per_pattern == 2;
       },
       180000));
   const std::vector<int>& seams = window.document()->result()->dance->seams;
@@ -583,8 +586,8 @@ TEST(MusicEditor, ScreenshotOfTheTimelineWithWaveformAndBeats) {
   ASSERT_NE(music, nullptr);
   ASSERT_TRUE(music->LoadFile(files.click_path));
   ASSERT_TRUE(WaitIdle(window, *music));
-  ASSERT_TRUE(test::WaitUntil([&] { return window.document()->result()->beat_plan.has_value(); },
-                              180000));
+  ASSERT_TRUE(
+      test::WaitUntil([&] { return window.document()->result()->beat_plan.has_value(); }, 180000));
   window.document()->SetViewSource(ViewSource::kDance);
   window.document()->SetCurrentFrame(100);
   test::Pump(200);

@@ -38,7 +38,7 @@ struct MusicController::Job {
   std::atomic<double> progress{0.0};
   std::shared_ptr<const MusicData> reuse;
   std::shared_ptr<MusicAnalysisCache> cache;  // shared with the pipeline's beat stage
-  std::optional<Result<MusicData>> result;  // written by the thread, read after it finished
+  std::optional<Result<MusicData>> result;    // written by the thread, read after it finished
   QThread* thread = nullptr;
 };
 
@@ -188,8 +188,9 @@ void MusicController::Start(const MusicSettings& music, bool apply_to_settings) 
     raw->result = LoadMusicData(raw->music, task, raw->reuse.get(), raw->cache.get());
   });
   const quint64 generation = job->generation;
-  connect(job->thread, &QThread::finished, this, [this, generation] { Finish(generation); },
-          Qt::QueuedConnection);
+  connect(
+      job->thread, &QThread::finished, this, [this, generation] { Finish(generation); },
+      Qt::QueuedConnection);
   job_ = std::move(job);
   job_->thread->start();
   progress_timer_.start();
@@ -267,8 +268,7 @@ void MusicController::RefreshViews() {
       int beats = plan != nullptr ? plan->beats_per_pattern : 0;
       if (beats <= 0 && settings) beats = settings->beats_per_pattern.value_or(4);
       const double downbeat_s = settings ? settings->downbeat_s : 0.0;
-      track_->setDownbeats(
-          DownbeatIndices(music->analysis->tempo.beat_times_s, downbeat_s, beats));
+      track_->setDownbeats(DownbeatIndices(music->analysis->tempo.beat_times_s, downbeat_s, beats));
     }
     track_->setPlayheadFrame(document_->current_frame());
   }

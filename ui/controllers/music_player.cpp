@@ -62,14 +62,14 @@ bool MusicPlayer::EnsurePlayer() {
   output_->setMuted(mute_->isChecked());
   player_ = new QMediaPlayer(this);
   player_->setAudioOutput(output_);
-  connect(player_, &QMediaPlayer::errorOccurred, this,
-          [this](QMediaPlayer::Error error, const QString& message) {
-            if (error == QMediaPlayer::NoError) return;
-            emit statusMessage(tr("Music playback failed (%1): the dance plays silently")
-                                   .arg(message));
-            sounding_ = false;
-            player_->stop();
-          });
+  connect(
+      player_, &QMediaPlayer::errorOccurred, this,
+      [this](QMediaPlayer::Error error, const QString& message) {
+        if (error == QMediaPlayer::NoError) return;
+        emit statusMessage(tr("Music playback failed (%1): the dance plays silently").arg(message));
+        sounding_ = false;
+        player_->stop();
+      });
   return true;
 }
 

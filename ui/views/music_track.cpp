@@ -28,8 +28,9 @@ MusicTrack::MusicTrack(TimelineView* timeline, QWidget* parent)
   setAttribute(Qt::WA_OpaquePaintEvent);
   setMouseTracking(true);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-  setToolTip(tr("Music: click to scrub, wheel to zoom like the timeline,\n"
-                "right-click a beat to make it the downbeat"));
+  setToolTip(
+      tr("Music: click to scrub, wheel to zoom like the timeline,\n"
+         "right-click a beat to make it the downbeat"));
   connect(timeline_, &TimelineView::viewChanged, this, qOverload<>(&QWidget::update));
   setVisible(false);
 }
@@ -120,16 +121,16 @@ void MusicTrack::paintEvent(QPaintEvent*) {
     auto begin = std::lower_bound(beats.begin(), beats.end(), first_t);
     auto end = std::upper_bound(beats.begin(), beats.end(), last_t);
     // Ticks closer than 3 px merge into a grey band: skip them when zoomed far out.
-    const double beat_px =
-        beats.size() > 1 ? (timeToX(beats.back()) - timeToX(beats.front())) /
-                               static_cast<double>(beats.size() - 1)
-                         : 100.0;
+    const double beat_px = beats.size() > 1 ? (timeToX(beats.back()) - timeToX(beats.front())) /
+                                                  static_cast<double>(beats.size() - 1)
+                                            : 100.0;
     if (beat_px >= 3.0) {
       painter.setPen(QPen(kBeatColor, 1.0));
       for (auto it = begin; it != end; ++it) {
         const double x = std::round(timeToX(*it)) + 0.5;
         painter.drawLine(QPointF(x, lane_top), QPointF(x, lane_top + 9));
-        painter.drawLine(QPointF(x, lane_top + lane_height - 9), QPointF(x, lane_top + lane_height));
+        painter.drawLine(QPointF(x, lane_top + lane_height - 9),
+                         QPointF(x, lane_top + lane_height));
       }
     }
     painter.setPen(QPen(kDownbeatColor, 1.5));
@@ -150,9 +151,9 @@ void MusicTrack::paintEvent(QPaintEvent*) {
     const QRectF label(8, lane_top, header - 14, lane_height);
     painter.setPen(pal.color(QPalette::WindowText));
     const QString name = QString::fromStdString(music_->path).section(QLatin1Char('/'), -1);
-    painter.drawText(label.adjusted(0, 3, 0, 0), Qt::AlignLeft | Qt::AlignTop,
-                     painter.fontMetrics().elidedText(name, Qt::ElideMiddle,
-                                                      static_cast<int>(label.width())));
+    painter.drawText(
+        label.adjusted(0, 3, 0, 0), Qt::AlignLeft | Qt::AlignTop,
+        painter.fontMetrics().elidedText(name, Qt::ElideMiddle, static_cast<int>(label.width())));
     QFont small = font();
     small.setPointSizeF(small.pointSizeF() * 0.85);
     painter.setFont(small);

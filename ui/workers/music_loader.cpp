@@ -171,7 +171,8 @@ Result<MusicData> LoadMusicData(const MusicSettings& music, const TaskContext& t
   task.Report(0.25);
   if (!keep_waveform) {
     data.path = music.path;
-    data.duration_s = signal->file_duration_s > 0.0 ? signal->file_duration_s : signal->duration_s();
+    data.duration_s =
+        signal->file_duration_s > 0.0 ? signal->file_duration_s : signal->duration_s();
     data.sample_rate_hz = signal->sample_rate_hz;
     data.peaks = WaveformPeaks::Build(signal->samples, signal->sample_rate_hz);
   }

@@ -82,7 +82,7 @@ class MusicAnalysisCache {
 
  private:
   struct Entry {
-    std::string stamp;  // path, tempo, factor, file size and time
+    std::string stamp;                              // path, tempo, factor, file size and time
     std::shared_ptr<const MusicAnalysis> analysis;  // null while being computed
   };
   mutable std::mutex mutex_;
