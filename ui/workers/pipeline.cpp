@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#if CHOROS_HAVE_ANALYSIS
+#include "ui/workers/segmentation_cache.h"
+#endif
 #if CHOROS_HAVE_PROJECT
 #include "core/project/pipeline.h"
 #endif
@@ -66,6 +69,7 @@ namespace {
 #if CHOROS_HAVE_ANALYSIS
 Status RunSegmentation(const PipelineInput& input, const TaskContext& task, PipelineResult& out) {
   const size_t takes = input.takes.size();
+  if (input.segmentation_cache) input.segmentation_cache->Retain(input.takes);  // frees gone takes
   out.segmentations.clear();
   out.boundaries.assign(takes, {});
   for (size_t t = 0; t < takes; ++t) {
@@ -73,7 +77,10 @@ Status RunSegmentation(const PipelineInput& input, const TaskContext& task, Pipe
                                      static_cast<double>(t + 1) / static_cast<double>(takes));
     SegmentationSettings settings = input.settings.segmentation;
     if (t < input.pinned_boundaries.size()) settings.pinned_frames = input.pinned_boundaries[t];
-    Result<Segmentation> segmentation = SegmentClip(*input.takes[t], settings, sub);
+    // The cache gives exactly SegmentClip's result, in milliseconds after a pin edit.
+    Result<Segmentation> segmentation =
+        input.segmentation_cache ? input.segmentation_cache->Segment(input.takes[t], settings, sub)
+                                 : SegmentClip(*input.takes[t], settings, sub);
     if (!segmentation.ok()) return segmentation.error();
     out.boundaries[t] = segmentation->boundaries;
     out.segmentations.push_back(std::move(segmentation).value());

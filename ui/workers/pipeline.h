@@ -28,6 +28,10 @@
 
 namespace choros::ui {
 
+#if CHOROS_HAVE_ANALYSIS
+class SegmentationCache;
+#endif
+
 // Stages in pipeline order. A change invalidates its stage and every later one.
 enum class PipelineStage { kSegmentation = 0, kSynthesis = 1, kDone = 2 };
 
@@ -80,6 +84,12 @@ struct PipelineInput {
   std::vector<std::vector<int>> boundary_overrides;
   // Per take: frames the optimiser must make boundaries (replaces settings.segmentation's pins).
   std::vector<std::vector<int>> pinned_boundaries;
+#if CHOROS_HAVE_ANALYSIS
+  // Per-take problems and pin-edit solvers kept between runs (segmentation_cache.h), so a pin edit
+  // re-solves in milliseconds; null: every take is segmented from scratch (the same results).
+  // Used only by the thread running the pipeline (PipelineWorker owns the editor's).
+  std::shared_ptr<SegmentationCache> segmentation_cache;
+#endif
   PipelineSettings settings;
   PipelineStage first_stage = PipelineStage::kSegmentation;
   // Results of the stages before first_stage (required when first_stage > kSegmentation).

@@ -1,7 +1,12 @@
 #include "ui/workers/pipeline_worker.h"
 
+#include <QDeadlineTimer>
 #include <QElapsedTimer>
 #include <QMutexLocker>
+
+#if CHOROS_HAVE_ANALYSIS
+#include "ui/workers/segmentation_cache.h"
+#endif
 
 #ifdef __linux__
 #include <sys/resource.h>
@@ -12,7 +17,13 @@
 namespace choros::ui {
 
 PipelineWorker::PipelineWorker(QObject* parent, Runner runner)
-    : QThread(parent), runner_(runner ? std::move(runner) : Runner(&RunPipeline)) {
+    : QThread(parent),
+      runner_(runner ? std::move(runner) : Runner(&RunPipeline))
+#if CHOROS_HAVE_ANALYSIS
+      ,
+      segmentation_cache_(std::make_shared<SegmentationCache>())
+#endif
+{
   qRegisterMetaType<std::shared_ptr<const PipelineResult>>();
   qRegisterMetaType<choros::ui::PipelineStage>();
 }
@@ -49,6 +60,62 @@ void PipelineWorker::Cancel() {
   interrupt_ = true;
 }
 
+void PipelineWorker::ReleaseCaches() {
+  QMutexLocker lock(&mutex_);
+  release_caches_ = true;
+  if (idle_running_) interrupt_ = true;
+  if (isRunning()) condition_.wakeOne();
+}
+
+namespace {
+
+// Idle work starts this long after the last result. During a boundary drag requests come every few
+// tens of milliseconds; a rebase started between two of them would be cancelled half-way, and a
+// table cancelled mid-update is stale (its period count runs the full search until rebuilt), so the
+// drag would get slower, not faster. The drag's base stays the pins at drag start instead.
+constexpr int kIdleWorkDelayMs = 250;
+
+}  // namespace
+
+bool PipelineWorker::WaitForRequest(QMutexLocker<QMutex>& lock) {
+  for (;;) {
+    if (quit_) return false;
+    if (pending_) return true;
+#if CHOROS_HAVE_ANALYSIS
+    if (release_caches_) {
+      release_caches_ = false;
+      lock.unlock();
+      segmentation_cache_->Clear();
+      lock.relock();
+      continue;
+    }
+    if (segmentation_cache_->has_idle_work()) {
+      if (!idle_after_.hasExpired()) {
+        condition_.wait(&mutex_, idle_after_);
+        continue;
+      }
+      // interrupt_ is reset under the mutex: a Submit or Cancel from now on cancels this step.
+      interrupt_ = false;
+      idle_running_ = true;
+      lock.unlock();
+      emit idleWorkStarted();
+      const TaskContext idle(&interrupt_, nullptr);
+      const Status status = segmentation_cache_->RunIdleStep(idle);
+      const bool completed = status.ok();
+      const bool more = segmentation_cache_->has_idle_work();
+      emit idleWorkFinished(completed, more);
+      lock.relock();
+      idle_running_ = false;
+      // A step cancelled by Cancel() alone (nothing pending) resumes on the next pass.
+      continue;
+    }
+#else
+    release_caches_ = false;
+#endif
+    condition_.wait(&mutex_);
+  }
+}
+
 void PipelineWorker::run() {
 #ifdef __linux__
   // QThread::LowPriority means nothing to Linux's default scheduler; a per-thread nice value does,
@@ -61,8 +128,7 @@ void PipelineWorker::run() {
     quint64 generation = 0;
     {
       QMutexLocker lock(&mutex_);
-      while (!pending_ && !quit_) condition_.wait(&mutex_);
-      if (quit_) return;
+      if (!WaitForRequest(lock)) return;
       input = std::move(*pending_);
       pending_.reset();
       generation = pending_generation_;
@@ -82,6 +148,9 @@ void PipelineWorker::run() {
       last_fraction = fraction;
       emit progressed(generation, fraction);
     });
+#if CHOROS_HAVE_ANALYSIS
+    if (!input.segmentation_cache) input.segmentation_cache = segmentation_cache_;
+#endif
     Result<PipelineResult> result = runner_(input, task);
 
     bool stale = false;
@@ -92,6 +161,7 @@ void PipelineWorker::run() {
       cancelled_by_user = user_cancel_.load();
       busy_ = pending_.has_value();
     }
+    idle_after_ = QDeadlineTimer(kIdleWorkDelayMs);
     if (stale) continue;  // a newer request is waiting: drop this result unseen
     if (cancelled_by_user || (!result.ok() && IsCancelledError(result.error()))) {
       emit cancelled(generation);

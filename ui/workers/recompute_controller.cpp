@@ -15,6 +15,10 @@ RecomputeController::RecomputeController(Document* document, QObject* parent,
   submit_timer_.setInterval(0);
   connect(&submit_timer_, &QTimer::timeout, this, &RecomputeController::Submit);
   connect(document_, &Document::recomputeRequested, this, &RecomputeController::Request);
+  // No take left means no recompute to drop the cached segmentations of the old ones: free them.
+  connect(document_, &Document::takesChanged, this, [this] {
+    if (document_->takes().empty()) worker_->ReleaseCaches();
+  });
 
   connect(worker_.get(), &PipelineWorker::progressed, this, [this](quint64 generation, double f) {
     if (generation != generation_) return;
