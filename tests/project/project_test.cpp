@@ -120,6 +120,28 @@ TEST(Project, StoresPathsRelativeToTheProjectFolder) {
   fs::remove_all(moved);
 }
 
+TEST(Project, MusicBeatSyncFlagRoundTripsAndIsOnInOlderFiles) {
+  const std::string dir = TempDir("beat_sync");
+  Project p = FullProject(dir);
+  MusicSettings music;
+  music.path = dir + "/song.wav";
+  music.beat_sync = false;  // carried for the editor's playback only
+  p.music = music;
+  const std::string text = SerializeProject(p, dir);
+  const std::string key = "\"beat_sync\": false,\n";
+  ASSERT_NE(text.find(key), std::string::npos) << text;
+  Result<Project> back = ParseProject(text, "p.choros", dir);
+  ASSERT_TRUE(back.ok()) << back.error().Format();
+  ASSERT_TRUE(back->music.has_value());
+  EXPECT_FALSE(back->music->beat_sync);
+  // A file written before the flag existed synchronises, as it did then.
+  std::string older = text;
+  older.erase(older.find(key), key.size());  // still valid JSON (only the indentation grows)
+  Result<Project> old_back = ParseProject(older, "old.choros", dir);
+  ASSERT_TRUE(old_back.ok()) << old_back.error().Format() << older;
+  EXPECT_TRUE(old_back->music->beat_sync);
+}
+
 TEST(Project, RefusesANewerSchema) {
   Result<Project> r = ParseProject(R"({"format": "choros-project", "schema_version": 7})", "new.choros", "/");
   ASSERT_FALSE(r.ok());
