@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <mutex>
 #include <random>
 #include <string>
 #include <thread>
@@ -29,9 +30,10 @@ namespace choros::ui {
 namespace {
 
 std::shared_ptr<const Clip> SampleTake(int periods, double frame_rate_hz = 30.0,
-                                       std::uint64_t seed = 1) {
+                                       std::uint64_t seed = 1, double period_s = 1.6) {
   SampleDanceSettings settings;
   settings.periods = periods;
+  settings.period_s = period_s;
   settings.frame_rate_hz = frame_rate_hz;
   settings.seed = seed;
   Result<SampleDance> sample = GenerateSampleDance(settings);
@@ -410,39 +412,57 @@ TEST(PipelineWorker, NewRequestCancelsIdleSolverBuild) {
   ASSERT_NE(take, nullptr);
   PipelineWorker worker;
   QSignalSpy finished(&worker, &PipelineWorker::finished);
-  // When each idle step starts and ends (ms on `clock`), and whether it completed.
+  // When each idle step starts and ends (ms on `clock`), recorded on the worker thread itself so
+  // the UI thread's event delivery is not part of the figures.
   QElapsedTimer clock;
   clock.start();
+  std::mutex log_mutex;
   std::vector<qint64> idle_starts, idle_ends;
   std::vector<bool> idle_completed, idle_more;
-  QObject::connect(&worker, &PipelineWorker::idleWorkStarted, &worker,
-                   [&] { idle_starts.push_back(clock.elapsed()); });
-  QObject::connect(&worker, &PipelineWorker::idleWorkFinished, &worker,
-                   [&](bool completed, bool more) {
-                     idle_ends.push_back(clock.elapsed());
-                     idle_completed.push_back(completed);
-                     idle_more.push_back(more);
-                   });
+  QObject::connect(
+      &worker, &PipelineWorker::idleWorkStarted, &worker,
+      [&] {
+        const std::lock_guard lock(log_mutex);
+        idle_starts.push_back(clock.elapsed());
+      },
+      Qt::DirectConnection);
+  QObject::connect(
+      &worker, &PipelineWorker::idleWorkFinished, &worker,
+      [&](bool completed, bool more) {
+        const std::lock_guard lock(log_mutex);
+        idle_ends.push_back(clock.elapsed());
+        idle_completed.push_back(completed);
+        idle_more.push_back(more);
+      },
+      Qt::DirectConnection);
+  const auto locked = [&](const std::function<bool()>& condition) {
+    return [&, condition] {
+      const std::lock_guard lock(log_mutex);
+      return condition();
+    };
+  };
   PipelineInput input;
   input.takes = {take};
   input.pinned_boundaries = {{}};
   worker.Submit(input);
   ASSERT_TRUE(test::WaitUntil([&] { return finished.count() == 1; }, 60000));
-  ASSERT_TRUE(test::WaitUntil([&] { return idle_starts.size() == 1; }, 10000));
+  ASSERT_TRUE(test::WaitUntil(locked([&] { return idle_starts.size() == 1; }), 10000));
   test::Pump(30);  // the build is under way
-  ASSERT_TRUE(idle_ends.empty()) << "the solver build finished within 30 ms: take too short";
+  ASSERT_TRUE(locked([&] { return idle_ends.empty(); })())
+      << "the solver build finished within 30 ms: take too short";
   const qint64 submitted_ms = clock.elapsed();
   input.pinned_boundaries = {{take->frame_count() / 2}};
   worker.Submit(input);
   ASSERT_TRUE(test::WaitUntil([&] { return finished.count() == 2; }, 60000));
   const qint64 result_ms = clock.elapsed();
-  ASSERT_GE(idle_ends.size(), 1u);
-  EXPECT_FALSE(idle_completed[0]);  // cancelled by the request
-  const qint64 stop_ms = idle_ends[0] - submitted_ms;
   // Then the build restarts on the new pins and completes.
   ASSERT_TRUE(test::WaitUntil(
-      [&] { return !idle_completed.empty() && idle_completed.back() && !idle_more.back(); },
+      locked([&] { return !idle_completed.empty() && idle_completed.back() && !idle_more.back(); }),
       60000));
+  const std::lock_guard lock(log_mutex);
+  ASSERT_GE(idle_ends.size(), 2u);
+  EXPECT_FALSE(idle_completed[0]);  // cancelled by the request
+  const qint64 stop_ms = idle_ends[0] - submitted_ms;
   ASSERT_GE(idle_starts.size(), 2u);
   const qint64 build_ms = idle_ends.back() - idle_starts.back();
   std::printf(
@@ -451,8 +471,8 @@ TEST(PipelineWorker, NewRequestCancelsIdleSolverBuild) {
       static_cast<long long>(build_ms), static_cast<long long>(stop_ms),
       static_cast<double>(stop_ms) / static_cast<double>(build_ms),
       static_cast<long long>(result_ms - submitted_ms));
-  // Loose: the worker thread is niced, so on a loaded machine it notices late; the cache-level
-  // test above measures the cancellation itself.
+  // The worker thread is niced: on a loaded machine it also notices late; the cache-level test
+  // above measures the cancellation itself.
   EXPECT_LT(stop_ms * 3, build_ms);
   auto result = finished.at(1).at(1).value<std::shared_ptr<const PipelineResult>>();
   ASSERT_NE(result, nullptr);
@@ -468,7 +488,7 @@ TEST(PipelineWorker, NewRequestCancelsIdleSolverBuild) {
 // The editor's path: a pin edit (Document::SetTakeEdits, as the timeline does) after the solver
 // is ready comes back much faster than the take's first recompute, and equals SegmentClip.
 TEST(RecomputeController, PinEditResultArrivesMuchFasterThanTheFirstSegmentation) {
-  const std::shared_ptr<const Clip> take = SampleTake(150);
+  const std::shared_ptr<const Clip> take = SampleTake(60, 30.0, 1, 3.0);
   ASSERT_NE(take, nullptr);
   Document document;
   RecomputeController recompute(&document);
@@ -476,6 +496,9 @@ TEST(RecomputeController, PinEditResultArrivesMuchFasterThanTheFirstSegmentation
   QObject::connect(recompute.worker(), &PipelineWorker::idleWorkFinished, &recompute,
                    [&](bool completed, bool more) { idle.emplace_back(completed, more); });
   const auto solver_ready = [&] { return !idle.empty() && idle.back() == std::pair(true, false); };
+  int idle_starts = 0;
+  QObject::connect(recompute.worker(), &PipelineWorker::idleWorkStarted, &recompute,
+                   [&] { ++idle_starts; });
   QElapsedTimer clock;
   clock.start();
   document.ResetTakes(Take{QString(), take});
@@ -488,9 +511,9 @@ TEST(RecomputeController, PinEditResultArrivesMuchFasterThanTheFirstSegmentation
   std::vector<qint64> edit_ms;
   std::vector<int> pins;
   for (int edit = 0; edit < 3; ++edit) {
-    pins = edit == 0   ? std::vector<int>{b[75] + 6}
-           : edit == 1 ? std::vector<int>{b[75] + 9}  // dragged on
-                       : std::vector<int>{b[75] + 9, b[30] - 5};
+    pins = edit == 0   ? std::vector<int>{b[40] + 6}
+           : edit == 1 ? std::vector<int>{b[40] + 9}  // dragged on
+                       : std::vector<int>{b[40] + 9, b[15] - 5};
     const auto before = document.result();
     idle.clear();
     clock.restart();
@@ -517,6 +540,25 @@ TEST(RecomputeController, PinEditResultArrivesMuchFasterThanTheFirstSegmentation
       static_cast<double>(worst_ms) / static_cast<double>(first_ms));
   // Both include the synthesis, which is not cached (about 40 ms of each edit here).
   EXPECT_LT(worst_ms * 3, first_ms);
+
+  // A drag: a new position every ~40 ms. No rebase starts in between (it would be cancelled
+  // half-way and leave a stale table); every position is answered, the last one exactly.
+  idle_starts = 0;
+  for (int offset = 1; offset <= 6; ++offset) {
+    const auto before = document.result();
+    pins = {b[40] + 9, b[15] - 5 + offset};
+    document.SetTakeEdits(0, pins, {});
+    ASSERT_TRUE(test::WaitUntil(
+        [&] { return recompute.idle() && document.result() != before && document.result(); },
+        60000));
+    test::Pump(40);
+  }
+  EXPECT_EQ(idle_starts, 0);
+  settings.pinned_frames = pins;
+  want = SegmentClip(*take, settings);
+  ASSERT_TRUE(want.ok());
+  EXPECT_EQ(document.result()->segmentations.at(0).boundaries, want->boundaries);
+  EXPECT_EQ(document.result()->segmentations.at(0).energy, want->energy);
 }
 
 }  // namespace
