@@ -1,27 +1,34 @@
 // The background recompute: stale results dropped, cancel, clean shutdown, and a UI thread that
 // keeps serving events while a long segmentation runs.
+#include "ui/workers/pipeline_worker.h"
+
 #include <gtest/gtest.h>
 
-#include <QStatusBar>
-#include <algorithm>
-#include <vector>
-
 #include <QApplication>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QSignalSpy>
+#include <QStatusBar>
+#include <QTest>
 #include <QThread>
 #include <QTimer>
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "tests/ui/test_support.h"
 #include "ui/controllers/playback_controller.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
+#include "ui/views/channel_plot.h"
+#include "ui/views/plots_view.h"
+#include "ui/views/viewport.h"
 #include "ui/workers/pipeline.h"
-#include "ui/workers/pipeline_worker.h"
 #include "ui/workers/recompute_controller.h"
+#include "ui/workers/task_status_widget.h"
 
 #if CHOROS_HAVE_SAMPLE
 #include "core/sample/sample_dance.h"
@@ -53,13 +60,13 @@ PipelineWorker::Runner SlowRunner(int duration_ms, std::atomic<int>* runs = null
 // the editor's own (FFTW, the segmentation search, allocation), but how long it lasts no longer
 // depends on how fast the machine is.
 PipelineWorker::Runner RepeatingRealRunner(const std::atomic<bool>* keep_busy) {
-  return [keep_busy](const PipelineInput& input,
-                     const TaskContext& task) -> Result<PipelineResult> {
-    for (;;) {
-      Result<PipelineResult> result = RunPipeline(input, task);
-      if (!result.ok() || task.Cancelled() || !keep_busy->load()) return result;
-    }
-  };
+  return
+      [keep_busy](const PipelineInput& input, const TaskContext& task) -> Result<PipelineResult> {
+        for (;;) {
+          Result<PipelineResult> result = RunPipeline(input, task);
+          if (!result.ok() || task.Cancelled() || !keep_busy->load()) return result;
+        }
+      };
 }
 
 PipelineInput InputWithFrames(int frames) {
@@ -124,6 +131,25 @@ TEST(PipelineWorker, ErrorsAreReportedWithTheirText) {
   EXPECT_EQ(failed[0][1].toString(), QStringLiteral("the take is motionless"));
 }
 
+// Progress reports must never re-layout the window: the status widget keeps one size whether
+// busy or idle, and its bar follows the reported fraction.
+TEST(TaskStatusWidget, ShowsProgressWithoutChangingSize) {
+  Document document;
+  RecomputeController recompute(&document, nullptr, SlowRunner(600));
+  TaskStatusWidget status(&recompute);
+  status.show();
+  const QSize idle_size = status.size();
+  EXPECT_FALSE(status.busy_shown());
+  document.ResetTakes(Take{QString(), test::MakeSwingClip(40)});
+  ASSERT_TRUE(test::WaitUntil([&] { return status.busy_shown(); }, 5000));
+  ASSERT_TRUE(test::WaitUntil([&] { return status.progress_bar()->fraction() > 0.2; }, 5000));
+  EXPECT_EQ(status.size(), idle_size);
+  EXPECT_FALSE(status.label_text().isEmpty());
+  ASSERT_TRUE(test::WaitUntil([&] { return recompute.idle(); }, 10000));
+  EXPECT_FALSE(status.busy_shown());
+  EXPECT_EQ(status.size(), idle_size);
+}
+
 TEST(RecomputeController, MergesRequestsAndIgnoresStaleResults) {
   Document document;
   std::atomic<int> runs{0};
@@ -174,9 +200,14 @@ struct EventGaps {
   // the UI thread at all for a while; that is not an event the editor made wait.
   qint64 worst_own_ms = 0;
   // 95th percentile of the own gaps: a worker that blocks the UI thread (a lock held across a
-  // stage, a synchronous wait) stretches most gaps, while a sporadic window re-layout under
-  // software OpenGL only moves the maximum.
+  // stage, a synchronous wait) stretches most gaps, while a sporadic slow repaint only moves the
+  // maximum.
   qint64 p95_own_ms = 0;
+  // Of the worst own gap, the time spent in event handlers (the rest: the event loop itself,
+  // e.g. waiting for the X server).
+  qint64 worst_in_events_ms = 0;
+  int ticks = 0;
+  int over_50_ms = 0;  // own gaps of 50 ms or more
 };
 
 // Gaps between the ticks of a 5 ms timer over `duration_ms`.
@@ -185,6 +216,7 @@ EventGaps MeasureEventGaps(int duration_ms) {
   clock.start();
   qint64 last_ns = 0;
   qint64 last_wait_ns = RunQueueWaitNs();
+  qint64 last_event_ns = test::EventTimeNs();
   EventGaps gaps;
   std::vector<qint64> own_ms;
   QTimer probe;
@@ -195,11 +227,18 @@ EventGaps MeasureEventGaps(int duration_ms) {
     const qint64 wait_ns = RunQueueWaitNs();
     const qint64 gap_ns = now_ns - last_ns;
     const qint64 queued_ns = (wait_ns >= 0 && last_wait_ns >= 0) ? wait_ns - last_wait_ns : 0;
+    const qint64 event_ns = test::EventTimeNs();
     gaps.worst_wall_ms = std::max(gaps.worst_wall_ms, gap_ns / 1000000);
-    gaps.worst_own_ms = std::max(gaps.worst_own_ms, (gap_ns - queued_ns) / 1000000);
+    if ((gap_ns - queued_ns) / 1000000 > gaps.worst_own_ms) {
+      gaps.worst_own_ms = (gap_ns - queued_ns) / 1000000;
+      gaps.worst_in_events_ms = (event_ns - last_event_ns) / 1000000;
+    }
     own_ms.push_back((gap_ns - queued_ns) / 1000000);
+    if (own_ms.back() >= 50) ++gaps.over_50_ms;
+    ++gaps.ticks;
     last_ns = now_ns;
     last_wait_ns = wait_ns;
+    last_event_ns = event_ns;
   });
   probe.start();
   last_ns = clock.nsecsElapsed();
@@ -213,7 +252,53 @@ EventGaps MeasureEventGaps(int duration_ms) {
   return gaps;
 }
 
+// What one measured stretch of playback looked like.
+struct PlaybackFigures {
+  EventGaps gaps;
+  test::SlowestEvent slowest;
+  int frames_played = 0;
+};
+
+PlaybackFigures MeasurePlayback(MainWindow& window, int duration_ms) {
+  window.playback()->Play();
+  // Status messages expire on timers; none is pending while measuring, so the figures are the
+  // playback's own. Let the one-off work of starting (first frames, progress shown) settle first.
+  window.statusBar()->clearMessage();
+  test::Pump(300);
+  PlaybackFigures figures;
+  const int frame_before = window.document()->current_frame();
+  test::StartEventTiming();
+  figures.gaps = MeasureEventGaps(duration_ms);
+  figures.slowest = test::StopEventTiming();
+  const int count = std::max(1, window.document()->frame_count());
+  figures.frames_played =
+      ((window.document()->current_frame() - frame_before) % count + count) % count;
+  window.playback()->Pause();
+  return figures;
+}
+
+std::string Describe(const PlaybackFigures& f) {
+  std::string text =
+      std::to_string(f.gaps.over_50_ms) + " of " + std::to_string(f.gaps.ticks) +
+      " gaps >= 50 ms; worst gap " + std::to_string(f.gaps.worst_own_ms) + " ms (" +
+      std::to_string(f.gaps.worst_in_events_ms) + " ms of it in events; " +
+      std::to_string(f.gaps.worst_wall_ms) + " ms wall clock, with CPU starvation), p95 " +
+      std::to_string(f.gaps.p95_own_ms) + " ms, " + std::to_string(f.frames_played) +
+      " frames played; slowest event " + std::to_string(f.slowest.ms) + " ms (" +
+      f.slowest.what.toStdString() + "), slowest paint " + std::to_string(f.slowest.paint_ms) +
+      " ms (" + f.slowest.paint_what.toStdString() + ")";
+  for (const QString& slow : f.slowest.slow) text += "\n    " + slow.toStdString();
+  text += "\n    paints: " + f.slowest.paint_totals.join(QStringLiteral(", ")).toStdString();
+  return text;
+}
+
+// The spec: "the window never freezes: while a 10-minute take is segmented, the viewport keeps
+// playing and no event waits more than 50 ms". Checked at a realistic size with every dock open,
+// under whatever OpenGL the machine has (Mesa llvmpipe under xvfb-run in CI), in two stretches:
+// the synthesised dance playing with nothing recomputed (graph highlight, stitching-plot playhead),
+// then a ten-minute take playing while its segmentation runs over and over on the worker.
 TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
+  constexpr qint64 kSpecMs = 50;
   MainWindowOptions options;
   options.restore_layout = false;
   options.error_dialogs = false;
@@ -224,22 +309,23 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   options.runner = SlowRunner(20000);
 #endif
   MainWindow window(options);
-  window.resize(900, 600);
+  window.resize(1280, 800);
   window.show();
-  // Baseline in the same run: the same window playing a short take with no recompute running.
-  // Software OpenGL (llvmpipe) makes every repaint of the window slow on its own; what the
-  // recompute must not do is add to that, so the budget is checked against this baseline.
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  for (QDockWidget* dock : window.findChildren<QDockWidget*>()) {
+    EXPECT_TRUE(dock->isVisible()) << dock->objectName().toStdString();
+  }
+
+  // 1. A short take's dance, nothing recomputing.
   window.document()->ResetTakes(Take{QString(), test::MakeSwingClip(600)});
   ASSERT_TRUE(test::WaitUntil([&] { return !window.recompute()->busy(); }, 60000));
-  window.playback()->Play();
-  // Status messages expire on timers and re-layout the window when they do; that is not the
-  // recompute's doing, so no message is pending during either measurement.
-  window.statusBar()->clearMessage();
-  test::WaitUntil([] { return false; }, 300);
-  const EventGaps baseline = MeasureEventGaps(1500);
-  window.playback()->Pause();
+  window.document()->SetViewSource(ViewSource::kDance);
+  if (auto* plots = window.findChild<PlotsView*>()) plots->setCurrentWidget(plots->channel());
+  test::Pump(300);
+  const PlaybackFigures idle = MeasurePlayback(window, 1500);
+
 #if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS
-  // A ten-minute take (375 periods of 1.6 s at 30 fps), segmented over and over until the
+  // 2. A ten-minute take (375 periods of 1.6 s at 30 fps), segmented over and over until the
   // measurement is done, so the worker is busy all along however fast the machine is.
   SampleDanceSettings settings;
   settings.periods = 375;
@@ -253,36 +339,36 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   window.document()->ResetTakes(Take{QString(), test::MakeSwingClip(18000)});
 #endif
   ASSERT_TRUE(test::WaitUntil([&] { return window.recompute()->worker()->busy(); }, 5000));
-  window.playback()->Play();
-  // Let the one-off work of starting (progress widget shown, new take drawn) settle first.
-  window.statusBar()->clearMessage();
-  test::WaitUntil([] { return false; }, 300);
-  const int frame_before = window.document()->current_frame();
-  test::StartEventTiming();
-  const EventGaps gaps = MeasureEventGaps(2500);
-  const test::SlowestEvent slowest = test::StopEventTiming();
+  const PlaybackFigures busy = MeasurePlayback(window, 2500);
   EXPECT_TRUE(window.recompute()->busy()) << "the recompute ended too early to prove anything";
-  // The spec is "no event waits more than 50 ms". Under Mesa llvmpipe each repaint of the window
-  // costs 40-60 ms and a whole-window re-layout 100-170 ms on their own, with or without a
-  // recompute (see the baseline), so the absolute figures are reported, and what is asserted is
-  // that the recompute adds less than 25 ms to the typical (p95) wait and little to the worst.
-  EXPECT_LT(gaps.p95_own_ms, std::max<qint64>(baseline.p95_own_ms, 25) + 25)
-      << "the recompute stretches the typical event wait: p95 " << gaps.p95_own_ms
-      << " ms vs " << baseline.p95_own_ms << " ms without it";
-  EXPECT_LT(gaps.worst_own_ms, std::max<qint64>(baseline.worst_own_ms, 200) + 50)
-      << "baseline without recompute: " << baseline.worst_own_ms << " ms; an event waited "
-      << gaps.worst_own_ms << " ms (wall clock, including CPU starvation: " << gaps.worst_wall_ms
-      << " ms); slowest: " << slowest.ms << " ms in " << slowest.what.toStdString()
-      << "; slowest paint: " << slowest.paint_ms << " ms in " << slowest.paint_what.toStdString();
-  std::printf("p95 gap %lld ms (baseline %lld ms); baseline worst without recompute: %lld ms; "
-              "event gaps: worst %lld ms wall clock, %lld ms not explained by CPU starvation; "
-              "slowest event %lld ms (%s)\n",
-              static_cast<long long>(gaps.p95_own_ms), static_cast<long long>(baseline.p95_own_ms),
-              static_cast<long long>(baseline.worst_own_ms),
-              static_cast<long long>(gaps.worst_wall_ms), static_cast<long long>(gaps.worst_own_ms),
-              static_cast<long long>(slowest.ms), qPrintable(slowest.what));
-  // Playback kept going meanwhile (2.5 s at 30 fps is ~75 frames).
-  EXPECT_GT(window.document()->current_frame() - frame_before, 40);
+
+  std::printf(
+      "responsiveness at 1280x800, OpenGL renderer \"%s\":\n  dance, idle: %s\n"
+      "  ten-minute take, recompute running: %s\n",
+      qPrintable(OpenGlRendererName()), Describe(idle).c_str(), Describe(busy).c_str());
+  // "Own" gaps: the time the UI thread sat runnable in the OS run queue (a machine whose cores
+  // are all busy elsewhere) is not an event the editor made wait, and is left out.
+  //
+  // The spec holds for the typical gap outright (p95 < 50 ms; measured 9-28 ms). The worst gap
+  // met it as well in about half the runs on this 2-core machine (10-25 ms); but with 4-5 other
+  // build jobs on it (load 4-8), one to three window updates per stretch took 60-200 ms that the
+  // UI thread's own run-queue wait does not explain: the time went to threads and processes the
+  // UI thread waits for and the OS did not schedule (the X server, Xvfb, taking the flushed
+  // window; Mesa's threads), inside the viewport's paint or the flush after it. So at most 3 gaps
+  // of 50 ms or more are allowed per stretch, none of 250 ms or more: a per-frame regression
+  // (every frame over 50 ms, as before the viewport stopped being a QOpenGLWidget: 55-60 ms per
+  // frame) or a real freeze still fails.
+  for (const PlaybackFigures* f : {&idle, &busy}) {
+    const std::string what =
+        (f == &idle ? "dance playing, no recompute: " : "recompute running: ") + Describe(*f);
+    EXPECT_LT(f->gaps.p95_own_ms, kSpecMs) << what;
+    EXPECT_LE(f->gaps.over_50_ms, 3) << what;
+    EXPECT_LT(f->gaps.worst_own_ms, 5 * kSpecMs) << what;
+  }
+  // Playback kept going (1.5 s and 2.5 s at 30 fps are 45 and 75 frames).
+  EXPECT_GT(idle.frames_played, 30);
+  EXPECT_GT(busy.frames_played, 50);
+
   keep_busy = false;
   QElapsedTimer clock;
   clock.start();

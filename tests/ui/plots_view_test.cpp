@@ -2,12 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <QAbstractAxis>
+#include <QChart>
 #include <QComboBox>
+#include <QFontMetricsF>
+#include <QLegend>
 #include <QSignalSpy>
 #include <QTest>
 #include <cmath>
 #include <numbers>
 
+#include "tests/ui/test_support.h"
 #include "tests/ui/views_test_util.h"
 #include "ui/views/channel_plot.h"
 #include "ui/views/energy_plot.h"
@@ -115,6 +120,67 @@ TEST_F(PlotsViewTest, ClickOnAnAlternativePeakEmitsItsPeriodCount) {
   EXPECT_EQ(picked.count(), 1);
   EXPECT_FALSE(view_.spectrum()->peakPosition(5).has_value());  // not a marked peak
   SaveScreenshot(&view_, "plots_spectrum");
+}
+
+// In a narrow dock the axes show fewer labels, never crowded (Qt Charts elides labels that
+// overlap: "2…" instead of "2.5 s").
+TEST(SpectrumPlot, AxisLabelsThinOutInANarrowDockInsteadOfEliding) {
+  for (const int width : {900, 300}) {
+    SpectrumPlot plot;
+    ApplyDarkTheme(&plot);
+    plot.resize(width, 320);
+    plot.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&plot));
+    plot.setSpectrum(MakeSpectrum());
+    test::Pump(200);
+    MarkedChartView* view = plot.chartView();
+    const auto x_of = [&](double cycles) { return view->valueToViewport(QPointF(cycles, 0)).x(); };
+    const double px_per_cycle = x_of(2.0) - x_of(1.0);
+    ASSERT_GT(px_per_cycle, 0.0);
+    // Bottom: ticks at least a three-digit label (plus a gap) apart.
+    const QFontMetricsF metrics(plot.font());
+    EXPECT_GE(plot.cycleTickInterval() * px_per_cycle, metrics.horizontalAdvance("000"))
+        << "width " << width;
+    // Top: neighbouring period labels do not overlap (8.5 pt labels, centred on their value).
+    const std::vector<std::pair<QString, double>> labels = plot.periodLabels();
+    ASSERT_GE(labels.size(), 2u) << "width " << width;
+    QFont label_font = plot.font();
+    label_font.setPointSizeF(8.5);
+    const QFontMetricsF label_metrics(label_font);
+    for (size_t i = 1; i < labels.size(); ++i) {
+      const double apart = (labels[i].second - labels[i - 1].second) * px_per_cycle;
+      const double needed = (label_metrics.horizontalAdvance(labels[i].first) +
+                             label_metrics.horizontalAdvance(labels[i - 1].first)) /
+                            2;
+      EXPECT_GT(apart, needed) << labels[i - 1].first.toStdString() << " and "
+                               << labels[i].first.toStdString() << " at width " << width;
+    }
+    if (width == 300) {
+      SaveScreenshot(&plot, "plots_spectrum_narrow");
+      EXPECT_LT(labels.size(), 8u);  // the wide plot has room for more
+    }
+  }
+}
+
+// A short plot (the dock shares its column) drops the axis titles so the tick labels keep room.
+TEST(SpectrumPlot, ShortPlotDropsAxisTitles) {
+  SpectrumPlot plot;
+  ApplyDarkTheme(&plot);
+  plot.resize(300, 150);
+  plot.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&plot));
+  plot.setSpectrum(MakeSpectrum());
+  test::Pump(200);
+  const QList<QAbstractAxis*> axes = plot.chartView()->chart()->axes();
+  ASSERT_EQ(axes.size(), 3);
+  for (const QAbstractAxis* axis : axes) EXPECT_FALSE(axis->isTitleVisible());
+  EXPECT_FALSE(plot.chartView()->chart()->legend()->isVisible());
+  SaveScreenshot(&plot, "plots_spectrum_short");
+  plot.resize(300, 360);
+  test::Pump(200);
+  for (const QAbstractAxis* axis : plot.chartView()->chart()->axes()) {
+    EXPECT_TRUE(axis->isTitleVisible());
+  }
 }
 
 TEST_F(PlotsViewTest, ChannelPlotDefaultsToTheChannelThatJumpsAtTheSeams) {

@@ -9,7 +9,11 @@
 #include <QFile>
 #include <QTemporaryDir>
 #include <QThread>
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
 
 namespace choros::ui::test {
 
@@ -27,11 +31,9 @@ std::shared_ptr<const Clip> MakeSwingClip(int frames, double fps, const std::str
     joint.end_site = end_site;
     clip.skeleton.joints.push_back(joint);
   };
-  const std::vector<Channel> root = {Channel::kXposition, Channel::kYposition,
-                                     Channel::kZposition, Channel::kZrotation,
-                                     Channel::kXrotation, Channel::kYrotation};
-  const std::vector<Channel> rot = {Channel::kZrotation, Channel::kXrotation,
-                                    Channel::kYrotation};
+  const std::vector<Channel> root = {Channel::kXposition, Channel::kYposition, Channel::kZposition,
+                                     Channel::kZrotation, Channel::kXrotation, Channel::kYrotation};
+  const std::vector<Channel> rot = {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation};
   add("Hips", -1, {0, 90, 0}, root);
   add("Spine", 0, {0, 50, 0}, rot);
   add("Head", 1, {0, 20, 0}, {}, true);
@@ -120,29 +122,66 @@ void Pump(int ms) {
 namespace {
 bool g_timing = false;
 SlowestEvent g_slowest;
+std::vector<std::pair<qint64, QString>> g_slow;            // (ms, what)
+std::map<QString, std::pair<qint64, int>> g_paint_totals;  // class -> (ns, paints)
+constexpr qint64 kSlowEventMs = 20;
+qint64 g_event_ns = 0;
+
+QString Describe(const QObject* receiver, const QEvent* event) {
+  return QStringLiteral("event %1 -> %2(%3)")
+      .arg(static_cast<int>(event->type()))
+      .arg(QString::fromLatin1(receiver->metaObject()->className()), receiver->objectName());
+}
 }  // namespace
 
 void StartEventTiming() {
   g_slowest = {};
+  g_slow.clear();
+  g_paint_totals.clear();
+  g_event_ns = 0;
   g_timing = true;
 }
 
 SlowestEvent StopEventTiming() {
   g_timing = false;
+  std::stable_sort(g_slow.begin(), g_slow.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (size_t i = 0; i < g_slow.size() && i < 10; ++i) {
+    g_slowest.slow << QStringLiteral("%1 ms: %2").arg(g_slow[i].first).arg(g_slow[i].second);
+  }
+  std::vector<std::pair<QString, std::pair<qint64, int>>> totals(g_paint_totals.begin(),
+                                                                 g_paint_totals.end());
+  std::stable_sort(totals.begin(), totals.end(),
+                   [](const auto& a, const auto& b) { return a.second.first > b.second.first; });
+  for (const auto& [name, total] : totals) {
+    g_slowest.paint_totals << QStringLiteral("%1 %2 ms / %3 paints")
+                                  .arg(name)
+                                  .arg(total.first / 1000000)
+                                  .arg(total.second);
+  }
   return g_slowest;
 }
 
+qint64 EventTimeNs() { return g_event_ns; }
+
 void RecordEvent(qint64 ns, const QObject* receiver, const QEvent* event) {
-  if (g_timing && event->type() == QEvent::Paint && ns / 1000000 > g_slowest.paint_ms) {
-    g_slowest.paint_ms = ns / 1000000;
-    g_slowest.paint_what = QString::fromLatin1(receiver->metaObject()->className());
+  if (!g_timing) return;
+  const qint64 ms = ns / 1000000;
+  if (event->type() != QEvent::Paint) g_event_ns += ns;  // paints nest in window updates
+  if (event->type() == QEvent::Paint) {
+    auto& total = g_paint_totals[QString::fromLatin1(receiver->metaObject()->className())];
+    total.first += ns;
+    ++total.second;
+    if (ms > g_slowest.paint_ms) {
+      g_slowest.paint_ms = ms;
+      g_slowest.paint_what = QString::fromLatin1(receiver->metaObject()->className());
+    }
+    return;
   }
-  if (!g_timing || event->type() == QEvent::Paint || ns / 1000000 <= g_slowest.ms) return;
-  g_slowest.ms = ns / 1000000;
-  g_slowest.what = QStringLiteral("event %1 -> %2(%3)")
-                       .arg(static_cast<int>(event->type()))
-                       .arg(QString::fromLatin1(receiver->metaObject()->className()),
-                            receiver->objectName());
+  if (ms >= kSlowEventMs) g_slow.emplace_back(ms, Describe(receiver, event));
+  if (ms <= g_slowest.ms) return;
+  g_slowest.ms = ms;
+  g_slowest.what = Describe(receiver, event);
 }
 
 QString SaveScreenshot(const QImage& image, const QString& name) {

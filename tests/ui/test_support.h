@@ -4,6 +4,7 @@
 #include <QEvent>
 #include <QImage>
 #include <QString>
+#include <QStringList>
 #include <functional>
 #include <memory>
 
@@ -36,9 +37,17 @@ struct SlowestEvent {
   QString what;
   qint64 paint_ms = 0;  // the slowest widget paint (also when nested in a window update)
   QString paint_what;
+  // Every top-level event of 20 ms or more, "12 ms: event 77 -> QMainWindow(mainWindow)", slowest
+  // first (at most 10), so a failure says what was slow, not only the worst.
+  QStringList slow;
+  // Time spent painting, per widget class, slowest first: "Viewport 812 ms / 75 paints".
+  QStringList paint_totals;
 };
 void StartEventTiming();
 SlowestEvent StopEventTiming();
+// Nanoseconds spent delivering top-level events so far (between Start and Stop): a gap between
+// two timer ticks minus the growth of this is time the thread spent outside event handlers.
+qint64 EventTimeNs();
 // Called by test_main's QApplication::notify override.
 void RecordEvent(qint64 ns, const QObject* receiver, const QEvent* event);
 

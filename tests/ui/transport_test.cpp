@@ -45,6 +45,18 @@ class TransportTest : public ::testing::Test {
   std::unique_ptr<MainWindow> window_;
 };
 
+// The slider has its own row: with every dock open at a laptop size it still spans the central
+// area (on one row with the controls it shrank to a stub).
+TEST_F(TransportTest, FrameSliderSpansTheCentralAreaWithDocksOpen) {
+  window_->resize(1280, 800);
+  test::Pump(200);
+  QWidget* central = window_->centralWidget();
+  ASSERT_NE(central, nullptr);
+  EXPECT_GT(window_->transport()->slider()->width(), central->width() - 40);
+  EXPECT_GT(window_->transport()->slider()->width(), 300);
+  test::SaveScreenshot(window_->transport()->grab().toImage(), QStringLiteral("transport_docks"));
+}
+
 TEST_F(TransportTest, PlaybackAdvancesFramesAtTheClipRate) {
   playback()->Play();
   test::Pump(1000);

@@ -2,6 +2,7 @@
 
 #include <QGraphicsItem>
 #include <QGraphicsScene>
+#include <QHelpEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -11,7 +12,9 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <utility>
 
 #include "ui/models/pattern_palette.h"
 
@@ -44,17 +47,21 @@ class GraphNodeItem : public QGraphicsItem {
     setZValue(2);
   }
   [[nodiscard]] int pattern_id() const { return info_.pattern_id; }
+  // Each repaints the node only when its look changes: during playback only the nodes that stop
+  // or start being current are redrawn, not the whole graph.
   void setSelectedNode(bool selected) {
+    if (selected_ == selected) return;
     selected_ = selected;
     update();
   }
   void setCurrent(bool current) {
+    if (current_ == current) return;
     current_ = current;
     update();
   }
 
   QRectF boundingRect() const override {
-    const double r = kNodeRadius + 6;
+    const double r = kNodeRadius + 8;  // the glow of the current node, and its antialiasing
     return {-r, -r, 2 * r, 2 * r};
   }
   QPainterPath shape() const override {
@@ -203,7 +210,10 @@ GraphView::GraphView(QWidget* parent) : QGraphicsView(parent) {
   setResizeAnchor(QGraphicsView::AnchorViewCenter);
   setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  setViewportUpdateMode(QGraphicsView::FullViewportUpdate);
+  // Only the items that change are repainted (a played frame changes at most a few nodes and
+  // edges); the legend is drawn over whatever region is exposed, and panning repaints everything
+  // (scrollContentsBy) so the legend never scrolls with the scene.
+  setViewportUpdateMode(QGraphicsView::MinimalViewportUpdate);
   setDragMode(QGraphicsView::NoDrag);
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
@@ -222,7 +232,28 @@ void GraphView::setGraph(GraphViewData graph) {
 void GraphView::setWalk(std::vector<int> walk) {
   walk_ = std::move(walk);
   current_walk_index_ = std::min(current_walk_index_, static_cast<int>(walk_.size()) - 1);
+  indexWalk();
   updatePlaybackStyles();
+}
+
+void GraphView::indexWalk() {
+  walk_edges_.assign(walk_.size() > 0 ? walk_.size() - 1 : 0, -1);
+  first_traversal_.assign(edges_.size(), -1);
+  std::map<std::pair<int, int>, int> edge_of;
+  for (size_t e = 0; e < edges_.size(); ++e) {
+    edge_of.emplace(std::pair(edges_[e]->info().from_pattern, edges_[e]->info().to_pattern),
+                    static_cast<int>(e));
+  }
+  for (size_t j = 0; j < walk_edges_.size(); ++j) {
+    const auto it = edge_of.find(std::pair(walk_[j], walk_[j + 1]));
+    if (it == edge_of.end()) continue;
+    walk_edges_[j] = it->second;
+    int& first = first_traversal_[static_cast<size_t>(it->second)];
+    if (first < 0) first = static_cast<int>(j);
+  }
+  int max_id = -1;
+  for (const GraphNodeInfo& info : graph_.nodes) max_id = std::max(max_id, info.pattern_id);
+  walk_totals_ = CountWalk(walk_, max_id + 1, static_cast<int>(walk_.size()) - 1);
 }
 
 void GraphView::setCurrentWalkIndex(int index) {
@@ -233,6 +264,7 @@ void GraphView::setCurrentWalkIndex(int index) {
 }
 
 void GraphView::setSelectedPattern(int pattern_id) {
+  if (pattern_id == selected_pattern_) return;
   selected_pattern_ = pattern_id;
   for (GraphNodeItem* node : nodes_) node->setSelectedNode(node->pattern_id() == pattern_id);
 }
@@ -300,33 +332,32 @@ void GraphView::rebuildScene() {
   const QRectF bounds = scene()->itemsBoundingRect();
   const double margin = std::max(bounds.width(), bounds.height()) * 2 + 400;
   scene()->setSceneRect(bounds.adjusted(-margin, -margin, margin, margin));
+  indexWalk();
   updatePlaybackStyles();
   frameAll();
+  viewport()->update();
 }
 
 void GraphView::updatePlaybackStyles() {
+  // O(edges) per change of the walk index, via the walk indexed by indexWalk(); items whose look
+  // stays the same are not touched, so they are not repainted.
   const bool playing = current_walk_index_ >= 0 && !walk_.empty();
   const int current = playing ? walk_[static_cast<size_t>(current_walk_index_)] : -1;
   for (GraphNodeItem* node : nodes_) node->setCurrent(node->pattern_id() == current);
-  for (GraphEdgeItem* edge : edges_) {
-    EdgeState state = playing ? EdgeState::kFaded : EdgeState::kNormal;
-    if (playing) {
-      const int last = static_cast<int>(walk_.size()) - 1;
-      for (int j = 0; j < last; ++j) {
-        const bool matches = walk_[static_cast<size_t>(j)] == edge->info().from_pattern &&
-                             walk_[static_cast<size_t>(j + 1)] == edge->info().to_pattern;
-        if (!matches) continue;
-        if (j >= current_walk_index_ && j < current_walk_index_ + kUpcomingTransitions) {
-          state = EdgeState::kUpcoming;
-          break;
-        }
-        if (j < current_walk_index_) state = EdgeState::kTraversed;
-      }
+  std::vector<EdgeState> states(edges_.size(), playing ? EdgeState::kFaded : EdgeState::kNormal);
+  if (playing) {
+    for (size_t e = 0; e < edges_.size(); ++e) {
+      const int first = first_traversal_[e];
+      if (first >= 0 && first < current_walk_index_) states[e] = EdgeState::kTraversed;
     }
-    edge->setState(state);
+    const int end =
+        std::min(current_walk_index_ + kUpcomingTransitions, static_cast<int>(walk_edges_.size()));
+    for (int j = current_walk_index_; j < end; ++j) {
+      const int e = walk_edges_[static_cast<size_t>(j)];
+      if (e >= 0) states[static_cast<size_t>(e)] = EdgeState::kUpcoming;
+    }
   }
-  updateToolTips();
-  viewport()->update();
+  for (size_t e = 0; e < edges_.size(); ++e) edges_[e]->setState(states[e]);
 }
 
 int GraphView::traversedEdgeCount() const {
@@ -343,43 +374,59 @@ int GraphView::upcomingEdgeCount() const {
 
 QString GraphView::nodeToolTip(int pattern_id) const {
   const GraphNodeItem* node = nodeItem(pattern_id);
-  return node != nullptr ? node->toolTip() : QString();
+  if (node == nullptr) return QString();
+  const GraphNodeInfo& info = graph_.nodes[static_cast<size_t>(
+      std::find(nodes_.begin(), nodes_.end(), node) - nodes_.begin())];
+  int in_degree = 0;
+  int out_degree = 0;
+  for (const GraphEdgeInfo& edge : graph_.edges) {
+    if (edge.to_pattern == info.pattern_id) ++in_degree;
+    if (edge.from_pattern == info.pattern_id) ++out_degree;
+  }
+  const WalkCounts total = info.pattern_id < static_cast<int>(walk_totals_.size())
+                               ? walk_totals_[static_cast<size_t>(info.pattern_id)]
+                               : WalkCounts{};
+  QString text = tr("<b>Pattern P%1</b> &nbsp; take %2, %3 frames<br>"
+                    "in-degree %4, out-degree %5 (cap D = %6)<br>"
+                    "M = %7 traversals, F = %8 revisits (whole walk)")
+                     .arg(info.pattern_id)
+                     .arg(info.take_index + 1)
+                     .arg(info.length_frames)
+                     .arg(in_degree)
+                     .arg(out_degree)
+                     .arg(graph_.max_degree)
+                     .arg(total.traversals)
+                     .arg(total.revisits);
+  if (current_walk_index_ >= 0) {
+    const std::vector<WalkCounts> so_far =
+        CountWalk(walk_, static_cast<int>(walk_totals_.size()), current_walk_index_);
+    const WalkCounts s = info.pattern_id < static_cast<int>(so_far.size())
+                             ? so_far[static_cast<size_t>(info.pattern_id)]
+                             : WalkCounts{};
+    text += tr("<br>M = %1, F = %2 at the playhead").arg(s.traversals).arg(s.revisits);
+  }
+  if (info.excluded) text += tr("<br><i>excluded from the walk</i>");
+  return text;
 }
 
-void GraphView::updateToolTips() {
-  int max_id = -1;
-  for (const GraphNodeInfo& info : graph_.nodes) max_id = std::max(max_id, info.pattern_id);
-  const int pattern_count = max_id + 1;
-  const std::vector<WalkCounts> total =
-      CountWalk(walk_, pattern_count, static_cast<int>(walk_.size()) - 1);
-  const std::vector<WalkCounts> so_far = CountWalk(walk_, pattern_count, current_walk_index_);
-  for (size_t i = 0; i < nodes_.size(); ++i) {
-    const GraphNodeInfo& info = graph_.nodes[i];
-    int in_degree = 0;
-    int out_degree = 0;
-    for (const GraphEdgeInfo& edge : graph_.edges) {
-      if (edge.to_pattern == info.pattern_id) ++in_degree;
-      if (edge.from_pattern == info.pattern_id) ++out_degree;
+bool GraphView::viewportEvent(QEvent* event) {
+  // Hover texts are written when one is about to show, not for every node on every change of the
+  // walk index (a ten-minute take has hundreds of nodes).
+  if (event->type() == QEvent::ToolTip) {
+    const auto* help = static_cast<QHelpEvent*>(event);
+    for (QGraphicsItem* item : items(help->pos())) {
+      if (auto* node = dynamic_cast<GraphNodeItem*>(item)) {
+        node->setToolTip(nodeToolTip(node->pattern_id()));
+        break;
+      }
     }
-    const WalkCounts& t = total[static_cast<size_t>(info.pattern_id)];
-    QString text = tr("<b>Pattern P%1</b> &nbsp; take %2, %3 frames<br>"
-                      "in-degree %4, out-degree %5 (cap D = %6)<br>"
-                      "M = %7 traversals, F = %8 revisits (whole walk)")
-                       .arg(info.pattern_id)
-                       .arg(info.take_index + 1)
-                       .arg(info.length_frames)
-                       .arg(in_degree)
-                       .arg(out_degree)
-                       .arg(graph_.max_degree)
-                       .arg(t.traversals)
-                       .arg(t.revisits);
-    if (current_walk_index_ >= 0) {
-      const WalkCounts& s = so_far[static_cast<size_t>(info.pattern_id)];
-      text += tr("<br>M = %1, F = %2 at the playhead").arg(s.traversals).arg(s.revisits);
-    }
-    if (info.excluded) text += tr("<br><i>excluded from the walk</i>");
-    nodes_[i]->setToolTip(text);
   }
+  return QGraphicsView::viewportEvent(event);
+}
+
+void GraphView::scrollContentsBy(int dx, int dy) {
+  QGraphicsView::scrollContentsBy(dx, dy);
+  viewport()->update();  // the legend stays put in the viewport
 }
 
 void GraphView::frameRect(const QRectF& scene_rect) {

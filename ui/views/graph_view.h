@@ -63,11 +63,13 @@ class GraphView : public QGraphicsView {
   void resizeEvent(QResizeEvent* event) override;
   void drawBackground(QPainter* painter, const QRectF& rect) override;
   void drawForeground(QPainter* painter, const QRectF& rect) override;
+  bool viewportEvent(QEvent* event) override;
+  void scrollContentsBy(int dx, int dy) override;
 
  private:
   void rebuildScene();
+  void indexWalk();
   void updatePlaybackStyles();
-  void updateToolTips();
   [[nodiscard]] GraphNodeItem* nodeItem(int pattern_id) const;
   void frameRect(const QRectF& scene_rect);
 
@@ -78,7 +80,13 @@ class GraphView : public QGraphicsView {
   double min_cost_ = 0.0;
   double max_cost_ = 1.0;
   std::vector<GraphNodeItem*> nodes_;  // owned by the scene, parallel to graph_.nodes
-  std::vector<GraphEdgeItem*> edges_;  // owned by the scene, parallel to graph_.edges
+  std::vector<GraphEdgeItem*> edges_;  // owned by the scene, one per drawn edge
+  // The walk indexed once per walk or graph (indexWalk): the edge item each transition j ->
+  // j + 1 takes (-1 = not drawn), the first transition through each edge item, and M / F over
+  // the whole walk per pattern id.
+  std::vector<int> walk_edges_;
+  std::vector<int> first_traversal_;
+  std::vector<WalkCounts> walk_totals_;
   bool panning_ = false;
   QPoint pan_last_;
   bool framed_all_ = true;  // keep everything framed across resizes until the user navigates

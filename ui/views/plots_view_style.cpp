@@ -5,6 +5,7 @@
 #include <QLegendMarker>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QRegion>
 #include <optional>
 
 namespace choros::ui {
@@ -50,8 +51,36 @@ MarkedChartView::MarkedChartView(QChart* chart, QWidget* parent) : QChartView(ch
 }
 
 void MarkedChartView::setMarkers(std::vector<ChartMarker> markers) {
+  // A moving playhead changes one marker per played frame: repaint the two thin strips it left
+  // and entered, not the whole chart (every series again).
+  QRegion dirty;
+  bool everything = markers.size() != markers_.size() || chart()->series().isEmpty();
+  if (!everything) {
+    const QRectF plot = mapFromScene(chart()->mapRectToScene(chart()->plotArea())).boundingRect();
+    for (size_t i = 0; i < markers.size(); ++i) {
+      const ChartMarker& a = markers_[i];
+      const ChartMarker& b = markers[i];
+      if (a.x == b.x && a.color == b.color && a.style == b.style && a.width == b.width &&
+          a.label == b.label) {
+        continue;
+      }
+      if (!a.label.isEmpty() || !b.label.isEmpty()) {
+        everything = true;  // labels are wider than a strip
+        break;
+      }
+      for (const ChartMarker* m : {&a, &b}) {
+        const double x = valueToViewport(QPointF(m->x, 0)).x();
+        const double half = m->width / 2 + 2;
+        dirty += QRectF(x - half, plot.top() - 1, 2 * half, plot.height() + 2).toAlignedRect();
+      }
+    }
+  }
   markers_ = std::move(markers);
-  viewport()->update();
+  if (everything) {
+    viewport()->update();
+  } else if (!dirty.isEmpty()) {
+    viewport()->update(dirty);
+  }
 }
 
 void MarkedChartView::setBand(std::optional<ChartBand> band) {

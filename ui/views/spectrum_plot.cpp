@@ -2,6 +2,7 @@
 
 #include <QCategoryAxis>
 #include <QChart>
+#include <QFontMetricsF>
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QVBoxLayout>
@@ -35,6 +36,15 @@ SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(chart_view_);
   connect(chart_view_, &MarkedChartView::pressedAt, this, &SpectrumPlot::onPressed);
+  // The plot area settles after the chart's own (deferred) layout: re-space the labels then, but
+  // only for a new width (new labels may change the area's height, never its width).
+  connect(chart_, &QChart::plotAreaChanged, this, [this](const QRectF& area) {
+    const bool titles = chart_view_->height() >= 220;
+    if (std::abs(area.width() - labelled_plot_px_) > 1.0 ||
+        (cycle_axis_ != nullptr && cycle_axis_->isTitleVisible() != titles)) {
+      layoutAxisLabels();
+    }
+  });
   rebuild();
 }
 
@@ -44,6 +54,9 @@ void SpectrumPlot::setSpectrum(SpectrumData spectrum) {
 }
 
 void SpectrumPlot::rebuild() {
+  cycle_axis_ = nullptr;
+  period_axis_ = nullptr;
+  amplitude_axis_ = nullptr;
   chart_->removeAllSeries();
   for (QAbstractAxis* axis : chart_->axes()) {
     chart_->removeAxis(axis);
@@ -101,27 +114,20 @@ void SpectrumPlot::rebuild() {
   x_axis->setLabelFormat("%d");
   x_axis->setTickType(QValueAxis::TicksDynamic);
   x_axis->setTickAnchor(0);
-  x_axis->setTickInterval(std::max(1.0, std::round(last_bin / 10.0)));
   StyleAxis(x_axis, palette(), tr("cycles in the take (p)"));
   chart_->addAxis(x_axis, Qt::AlignBottom);
 
-  // Top axis: the period length of a bin, at readable round values.
+  // Top axis: the period length of a bin, at readable round values (placed by layoutAxisLabels).
   auto* period_axis = new QCategoryAxis();
   period_axis->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
   period_axis->setRange(0.5, last_bin + 0.5);
-  constexpr double kPeriodsS[] = {60,  30, 20,  12,  8, 6,   5,   4,  3,
-                                  2.5, 2,  1.5, 1.2, 1, 0.8, 0.6, 0.5};
-  double last_x = -1e9;
-  for (double period_s : kPeriodsS) {
-    const double k = s.frame_count / (s.frame_rate_hz * period_s);
-    if (k < 0.5 || k > last_bin + 0.5) continue;
-    if (k - last_x < last_bin / 14.0) continue;  // keep labels apart
-    period_axis->append(QStringLiteral("%1 s").arg(period_s), k);
-    last_x = k;
-  }
   StyleAxis(period_axis, palette(), tr("period"));
   period_axis->setGridLineVisible(false);
   chart_->addAxis(period_axis, Qt::AlignTop);
+  cycle_axis_ = x_axis;
+  period_axis_ = period_axis;
+  last_bin_ = last_bin;
+  layoutAxisLabels();
 
   auto* y_axis = new QValueAxis();
   y_axis->setRange(0.0, max_amplitude * 1.12 + 1e-12);
@@ -129,6 +135,8 @@ void SpectrumPlot::rebuild() {
   y_axis->applyNiceNumbers();
   StyleAxis(y_axis, palette(), tr("amplitude"));
   chart_->addAxis(y_axis, Qt::AlignLeft);
+  amplitude_axis_ = y_axis;
+  layoutAxisLabels();
   for (QAbstractSeries* series : chart_->series()) {
     series->attachAxis(x_axis);
     series->attachAxis(y_axis);
@@ -143,6 +151,67 @@ void SpectrumPlot::rebuild() {
                                  QColor(120, 180, 230, 22)});
   chart_view_->setMarkers({ChartMarker{static_cast<double>(s.chosen_periods), kChosenColor,
                                        Qt::DashLine, 1.2, QString()}});
+}
+
+void SpectrumPlot::layoutAxisLabels() {
+  if (cycle_axis_ == nullptr || period_axis_ == nullptr || last_bin_ < 1) return;
+  const SpectrumData& s = spectrum_;
+  // The plot area is known only after the chart's layout ran; before that, estimate it from the
+  // view (the y axis and margins take about 70 px).
+  const double plot_px = std::max(
+      40.0, chart_->plotArea().width() > 1.0 ? chart_->plotArea().width() : width() - 70.0);
+  labelled_plot_px_ = plot_px;
+  const double px_per_bin = plot_px / last_bin_;
+  // A short dock (the plots share the column with the graph) has no height for three axis
+  // titles: without them the tick labels fit instead of eliding to "…".
+  const bool titles = chart_view_->height() >= 220;
+  for (QAbstractAxis* axis :
+       {static_cast<QAbstractAxis*>(cycle_axis_), static_cast<QAbstractAxis*>(period_axis_),
+        static_cast<QAbstractAxis*>(amplitude_axis_)}) {
+    if (axis != nullptr) axis->setTitleVisible(titles);
+  }
+  chart_->legend()->setVisible(titles);  // the legend repeats the tooltip; the plot needs the room
+  const QFontMetricsF metrics(cycle_axis_->labelsFont());
+  // Bottom: a 1-2-5 step with at least a label's width (plus a gap) between ticks.
+  const double label_px = metrics.horizontalAdvance(QString::number(last_bin_)) + 14.0;
+  double step = 1.0;
+  for (double scale = 1.0; step * px_per_bin < label_px; scale *= 10.0) {
+    for (double m : {1.0, 2.0, 5.0}) {
+      step = m * scale;
+      if (step * px_per_bin >= label_px) break;
+    }
+  }
+  cycle_axis_->setTickInterval(step);
+  // Top: the round periods whose labels fit without touching their left neighbour.
+  for (const QString& label : period_axis_->categoriesLabels()) period_axis_->remove(label);
+  constexpr double kPeriodsS[] = {60,  30, 20,  12,  8, 6,   5,   4,  3,
+                                  2.5, 2,  1.5, 1.2, 1, 0.8, 0.6, 0.5};
+  double last_x = -1e9;
+  double last_width = 0.0;
+  for (double period_s : kPeriodsS) {
+    const double k = s.frame_count / (s.frame_rate_hz * period_s);
+    if (k < 0.5 || k > last_bin_ + 0.5) continue;
+    const QString label = QStringLiteral("%1 s").arg(period_s);
+    const double width_px = QFontMetricsF(period_axis_->labelsFont()).horizontalAdvance(label);
+    // Centred labels: half of each plus a gap between them.
+    if ((k - last_x) * px_per_bin < (last_width + width_px) / 2 + 10.0) continue;
+    period_axis_->append(label, k);
+    last_x = k;
+    last_width = width_px;
+  }
+}
+
+double SpectrumPlot::cycleTickInterval() const {
+  return cycle_axis_ != nullptr ? cycle_axis_->tickInterval() : 0.0;
+}
+
+std::vector<std::pair<QString, double>> SpectrumPlot::periodLabels() const {
+  std::vector<std::pair<QString, double>> labels;
+  if (period_axis_ == nullptr) return labels;
+  for (const QString& label : period_axis_->categoriesLabels()) {
+    labels.emplace_back(label, period_axis_->endValue(label));
+  }
+  return labels;
 }
 
 std::optional<QPointF> SpectrumPlot::peakPosition(int periods) const {

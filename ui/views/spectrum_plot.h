@@ -6,12 +6,16 @@
 
 #include <QWidget>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "ui/models/view_data.h"
 
+class QCategoryAxis;
 class QChart;
 class QLineSeries;
 class QScatterSeries;
+class QValueAxis;
 
 namespace choros::ui {
 
@@ -30,17 +34,30 @@ class SpectrumPlot : public QWidget {
   [[nodiscard]] std::optional<QPointF> peakPosition(int periods) const;
   // The clickable peak within `tolerance_px` of a viewport position.
   [[nodiscard]] std::optional<int> peakAt(QPointF viewport_pos, double tolerance_px = 10.0) const;
+  // The axis labels as laid out for the current width (tests check they never crowd): the bottom
+  // axis' tick interval in cycles, and the top axis' labels at their cycle positions.
+  [[nodiscard]] double cycleTickInterval() const;
+  [[nodiscard]] std::vector<std::pair<QString, double>> periodLabels() const;
 
  signals:
   void periodsPicked(int periods);
 
  private:
   void rebuild();
+  // Spaces the bottom ticks and the top period labels for the plot's width, and drops the axis
+  // titles when the plot is short, so that a small dock shows fewer labels instead of elided
+  // ones ("2…").
+  void layoutAxisLabels();
   void onPressed(QPointF viewport_pos, Qt::MouseButton button);
 
   SpectrumData spectrum_;
   QChart* chart_ = nullptr;
   MarkedChartView* chart_view_ = nullptr;
+  QValueAxis* cycle_axis_ = nullptr;  // owned by chart_; null while empty
+  QCategoryAxis* period_axis_ = nullptr;
+  QValueAxis* amplitude_axis_ = nullptr;
+  int last_bin_ = 0;
+  double labelled_plot_px_ = 0.0;  // the plot width the labels were spaced for
 };
 
 }  // namespace choros::ui

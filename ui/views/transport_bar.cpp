@@ -8,6 +8,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QToolButton>
+#include <QVBoxLayout>
 #include <algorithm>
 
 #include "ui/controllers/playback_controller.h"
@@ -18,9 +19,21 @@ namespace choros::ui {
 TransportBar::TransportBar(Document* document, PlaybackController* playback, QWidget* parent)
     : QWidget(parent), document_(document), playback_(playback) {
   setObjectName(QStringLiteral("transportBar"));
-  auto* layout = new QHBoxLayout(this);
-  layout->setContentsMargins(8, 4, 8, 4);
+  // Two rows: the frame slider alone across the whole width, the controls below it. On one row the
+  // controls (about 600 px) left the slider a stub once the docks narrowed the central area.
+  auto* rows = new QVBoxLayout(this);
+  rows->setContentsMargins(8, 2, 8, 4);
+  rows->setSpacing(0);
+  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_->setObjectName(QStringLiteral("frameSlider"));
+  slider_->setFocusPolicy(Qt::NoFocus);
+  slider_->setToolTip(
+      tr("Current frame (Left/Right step, Shift+Left/Right start/end, "
+         "Up/Down pattern boundaries, Alt+wheel in the viewport scrubs)"));
+  rows->addWidget(slider_);
+  auto* layout = new QHBoxLayout();
   layout->setSpacing(4);
+  rows->addLayout(layout);
 
   layout->addWidget(AddButton(playback_->to_start_action()));
   layout->addWidget(AddButton(playback_->step_back_action()));
@@ -29,36 +42,35 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   layout->addWidget(play);
   layout->addWidget(AddButton(playback_->step_forward_action()));
   layout->addWidget(AddButton(playback_->to_end_action()));
-  layout->addSpacing(8);
+  layout->addSpacing(12);
 
-  slider_ = new QSlider(Qt::Horizontal, this);
-  slider_->setObjectName(QStringLiteral("frameSlider"));
-  slider_->setFocusPolicy(Qt::NoFocus);
-  slider_->setToolTip(tr("Current frame (Left/Right step, Shift+Left/Right start/end, "
-                         "Up/Down pattern boundaries, Alt+wheel in the viewport scrubs)"));
-  layout->addWidget(slider_, 1);
-  layout->addSpacing(8);
-
+  // Fixed sizes for everything that changes while playing: a widget whose size may change makes
+  // the whole window re-layout (and, with software OpenGL, repaint) on every frame.
   frame_box_ = new QSpinBox(this);
   frame_box_->setObjectName(QStringLiteral("frameBox"));
   frame_box_->setToolTip(tr("Current frame (0-based)"));
   frame_box_->setKeyboardTracking(false);
   frame_box_->setAlignment(Qt::AlignRight);
   frame_box_->setButtonSymbols(QAbstractSpinBox::NoButtons);
-  frame_box_->setFixedSize(std::max(72, frame_box_->fontMetrics().horizontalAdvance(QStringLiteral("0000000")) + 16),
-                           frame_box_->sizeHint().height());
+  frame_box_->setFixedSize(
+      std::max(72, frame_box_->fontMetrics().horizontalAdvance(QStringLiteral("0000000")) + 16),
+      frame_box_->sizeHint().height());
   layout->addWidget(frame_box_);
   total_label_ = new QLabel(this);
+  total_label_->setObjectName(QStringLiteral("totalLabel"));
+  total_label_->setFixedSize(
+      total_label_->fontMetrics().horizontalAdvance(QStringLiteral("/ 0000000")) + 4,
+      total_label_->sizeHint().height());
   layout->addWidget(total_label_);
   layout->addSpacing(8);
   time_label_ = new QLabel(this);
   time_label_->setObjectName(QStringLiteral("timeLabel"));
-  // Fixed sizes: the labels change every played frame, and a label whose size may change makes
-  // the whole window re-layout (and, with software OpenGL, repaint) on every frame.
-  time_label_->setFixedSize(
-      std::max(120, time_label_->fontMetrics().horizontalAdvance(QStringLiteral("00000.00 / 00000.00 s")) + 8),
-      time_label_->sizeHint().height());
+  time_label_->setFixedSize(std::max(120, time_label_->fontMetrics().horizontalAdvance(
+                                              QStringLiteral("00000.00 / 00000.00 s")) +
+                                              8),
+                            time_label_->sizeHint().height());
   layout->addWidget(time_label_);
+  layout->addStretch(1);
 
   layout->addWidget(AddButton(playback_->loop_action()));
   speed_box_ = new QComboBox(this);
@@ -71,8 +83,9 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   speed_box_->setCurrentIndex(speed_box_->findData(1.0));
   layout->addWidget(speed_box_);
   rate_label_ = new QLabel(this);
-  rate_label_->setFixedSize(std::max(56, rate_label_->fontMetrics().horizontalAdvance(QStringLiteral("◀ 16×")) + 8),
-                            rate_label_->sizeHint().height());
+  rate_label_->setFixedSize(
+      std::max(56, rate_label_->fontMetrics().horizontalAdvance(QStringLiteral("◀ 16×")) + 8),
+      rate_label_->sizeHint().height());
   rate_label_->setToolTip(tr("Shuttle rate"));
   layout->addWidget(rate_label_);
 
@@ -117,16 +130,15 @@ void TransportBar::OnFrameChanged(int frame) {
     frame_box_->setValue(frame);
   }
   const double fps = document_->frame_rate_hz();
-  time_label_->setText(tr("%1 / %2 s")
-                           .arg(frame / fps, 0, 'f', 2)
-                           .arg(document_->frame_count() / fps, 0, 'f', 2));
+  time_label_->setText(
+      tr("%1 / %2 s").arg(frame / fps, 0, 'f', 2).arg(document_->frame_count() / fps, 0, 'f', 2));
 }
 
 void TransportBar::OnRateChanged() {
   const double rate = playback_->rate();
   const bool show = playback_->playing() && (playback_->shuttle() != 1 || rate < 0);
-  rate_label_->setText(show ? QStringLiteral("%1%2×").arg(rate < 0 ? "◀ " : "▶ ").arg(std::abs(rate))
-                            : QString());
+  rate_label_->setText(
+      show ? QStringLiteral("%1%2×").arg(rate < 0 ? "◀ " : "▶ ").arg(std::abs(rate)) : QString());
 }
 
 QString TransportBar::counter_text() const {

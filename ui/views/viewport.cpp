@@ -6,8 +6,12 @@
 #include <QMouseEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions>
 #include <QPainter>
 #include <QPainterPath>
+#include <QSysInfo>
+#include <QThread>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cctype>
@@ -48,54 +52,110 @@ std::string Lower(const std::string& s) {
   return out;
 }
 
-}  // namespace
-
-QSurfaceFormat ViewportSurfaceFormat() {
+QSurfaceFormat BaseSurfaceFormat() {
   QSurfaceFormat format;
   format.setRenderableType(QSurfaceFormat::OpenGL);
   format.setVersion(3, 3);
   format.setProfile(QSurfaceFormat::CoreProfile);
   format.setDepthBufferSize(24);
   format.setStencilBufferSize(8);
-  // 4x MSAA by default; CHOROS_VIEWPORT_SAMPLES overrides (0 = off, for slow software GL).
-  bool ok = false;
-  const int samples = qEnvironmentVariableIntValue("CHOROS_VIEWPORT_SAMPLES", &ok);
-  format.setSamples(ok ? samples : 4);
   return format;
 }
 
-bool ProbeOpenGl(QString* reason) {
-  // Qt's offscreen platform may hand out a context, but QOpenGLWidget cannot render with it
-  // (Qt says "QOpenGLWidget is not supported on this platform" and drawing crashes).
-  if (QGuiApplication::platformName() == QStringLiteral("offscreen")) {
-    if (reason != nullptr) *reason = QObject::tr("No OpenGL context could be created.");
-    return false;
-  }
+struct OpenGlProbe {
+  enum class Failure { kNone, kNoContext, kVersion, kNotCurrent };
+  Failure failure = Failure::kNoContext;
+  int major = 0;
+  int minor = 0;
+  QString renderer;  // GL_RENDERER
+};
+
+OpenGlProbe RunProbe() {
+  OpenGlProbe probe;
+  // Qt's offscreen platform may hand out a context, but rendering with it is unreliable (a
+  // QOpenGLWidget there says "not supported on this platform" and crashes when drawing).
+  if (QGuiApplication::platformName() == QStringLiteral("offscreen")) return probe;
   QOpenGLContext context;
-  context.setFormat(ViewportSurfaceFormat());
-  if (!context.create()) {
-    if (reason != nullptr) *reason = QObject::tr("No OpenGL context could be created.");
-    return false;
-  }
+  context.setFormat(BaseSurfaceFormat());
+  if (!context.create()) return probe;
   const QSurfaceFormat format = context.format();
-  if (context.isOpenGLES() || format.majorVersion() < 3 ||
-      (format.majorVersion() == 3 && format.minorVersion() < 3)) {
-    if (reason != nullptr) {
-      *reason = QObject::tr("OpenGL 3.3 is required; the system offers %1.%2.")
-                    .arg(format.majorVersion())
-                    .arg(format.minorVersion());
-    }
-    return false;
+  probe.major = format.majorVersion();
+  probe.minor = format.minorVersion();
+  if (context.isOpenGLES() || probe.major < 3 || (probe.major == 3 && probe.minor < 3)) {
+    probe.failure = OpenGlProbe::Failure::kVersion;
+    return probe;
   }
   QOffscreenSurface surface;
   surface.setFormat(format);
   surface.create();
   if (!surface.isValid() || !context.makeCurrent(&surface)) {
-    if (reason != nullptr) *reason = QObject::tr("The OpenGL context cannot be made current.");
-    return false;
+    probe.failure = OpenGlProbe::Failure::kNotCurrent;
+    return probe;
   }
+  const auto* renderer = context.functions()->glGetString(GL_RENDERER);
+  if (renderer != nullptr)
+    probe.renderer = QString::fromLatin1(reinterpret_cast<const char*>(renderer));
   context.doneCurrent();
-  return true;
+  probe.failure = OpenGlProbe::Failure::kNone;
+  return probe;
+}
+
+// Once per process: creating a context costs tens of milliseconds, and the answer cannot change.
+// Before the first context exists: on a machine with few cores, Mesa llvmpipe rasterises in the
+// calling (UI) thread. Its own raster threads compete with the recompute worker for those cores,
+// and a UI thread waiting for a raster thread the OS has not scheduled yet froze played frames for
+// 100-200 ms (measured at 1280x800 on 2 cores). LP_NUM_THREADS set by the user is left alone; no
+// other driver reads it.
+const OpenGlProbe& Probe() {
+  static const OpenGlProbe probe = [] {
+    if (!qEnvironmentVariableIsSet("LP_NUM_THREADS") && QThread::idealThreadCount() <= 4) {
+      qputenv("LP_NUM_THREADS", "0");
+    }
+    return RunProbe();
+  }();
+  return probe;
+}
+
+}  // namespace
+
+QSurfaceFormat ViewportSurfaceFormat() {
+  QSurfaceFormat format = BaseSurfaceFormat();
+  bool ok = false;
+  const int samples = qEnvironmentVariableIntValue("CHOROS_VIEWPORT_SAMPLES", &ok);
+  format.setSamples(ok ? samples : (IsSoftwareRenderer(Probe().renderer) ? 0 : 4));
+  return format;
+}
+
+bool ProbeOpenGl(QString* reason) {
+  const OpenGlProbe& probe = Probe();
+  if (reason != nullptr) {
+    switch (probe.failure) {
+      case OpenGlProbe::Failure::kNone:
+        break;
+      case OpenGlProbe::Failure::kNoContext:
+        *reason = QObject::tr("No OpenGL context could be created.");
+        break;
+      case OpenGlProbe::Failure::kVersion:
+        *reason = QObject::tr("OpenGL 3.3 is required; the system offers %1.%2.")
+                      .arg(probe.major)
+                      .arg(probe.minor);
+        break;
+      case OpenGlProbe::Failure::kNotCurrent:
+        *reason = QObject::tr("The OpenGL context cannot be made current.");
+        break;
+    }
+  }
+  return probe.failure == OpenGlProbe::Failure::kNone;
+}
+
+QString OpenGlRendererName() { return Probe().renderer; }
+
+bool IsSoftwareRenderer(const QString& renderer) {
+  for (const char* name :
+       {"llvmpipe", "softpipe", "swrast", "SwiftShader", "Software Rasterizer"}) {
+    if (renderer.contains(QLatin1String(name), Qt::CaseInsensitive)) return true;
+  }
+  return false;
 }
 
 BodySide SideOfJoint(const std::string& name) {
@@ -123,9 +183,8 @@ BodySide SideOfJoint(const std::string& name) {
   return BodySide::kCenter;
 }
 
-Viewport::Viewport(Document* document, QWidget* parent)
-    : QOpenGLWidget(parent), document_(document), renderer_(std::make_unique<ViewportRenderer>()) {
-  setFormat(ViewportSurfaceFormat());
+Viewport::Viewport(Document* document, QWidget* parent) : QWidget(parent), document_(document) {
+  setAttribute(Qt::WA_OpaquePaintEvent);  // every pixel is painted (scene or message)
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
   setMouseTracking(false);
@@ -141,10 +200,12 @@ Viewport::Viewport(Document* document, QWidget* parent)
 
 Viewport::~Viewport() {
   // GL resources must be released with the context current.
-  QObject::disconnect(context_destroyed_);
-  makeCurrent();
-  renderer_.reset();
-  doneCurrent();
+  if (context_ != nullptr && surface_ != nullptr && context_->makeCurrent(surface_.get())) {
+    resolved_.reset();
+    framebuffer_.reset();
+    renderer_.reset();
+    context_->doneCurrent();
+  }
 }
 
 void Viewport::CreateActions() {
@@ -171,7 +232,10 @@ void Viewport::CreateActions() {
       [this] { ApplyPreset(CameraPreset::kTop); });
 }
 
-bool Viewport::gl_ready() const { return initialized_ && renderer_ && renderer_->initialized(); }
+bool Viewport::gl_ready() const {
+  return context_ != nullptr && context_->isValid() && renderer_ != nullptr &&
+         renderer_->initialized();
+}
 
 void Viewport::SetFollowRoot(bool follow) {
   follow_root_ = follow;
@@ -194,6 +258,7 @@ void Viewport::OnClipChanged() {
   clip_ = clip;
   sides_.clear();
   root_path_.clear();
+  ++path_revision_;
   pose_valid_ = false;
   if (clip_ != nullptr && clip_->frame_count() > 0 && clip_->skeleton.joint_count() > 0) {
     head_joints_.clear();
@@ -204,7 +269,8 @@ void Viewport::OnClipChanged() {
     // End Sites inherit their parent's side (their names are derived, e.g. "Head_end").
     for (size_t j = 0; j < sides_.size(); ++j) {
       const Joint& joint = clip_->skeleton.joints[j];
-      if (joint.end_site && joint.parent >= 0) sides_[j] = sides_[static_cast<size_t>(joint.parent)];
+      if (joint.end_site && joint.parent >= 0)
+        sides_[j] = sides_[static_cast<size_t>(joint.parent)];
     }
     extent_ = std::max(1e-3f, static_cast<float>(RestPoseExtent(clip_->skeleton)));
     const Joint& root = clip_->skeleton.joints[0];
@@ -305,49 +371,102 @@ float Viewport::Aspect() const {
   return static_cast<float>(std::max(1, width())) / static_cast<float>(std::max(1, height()));
 }
 
-void Viewport::initializeGL() {
-  // A new context (first use, or after the old one was destroyed): fresh GL objects.
-  if (renderer_ == nullptr || renderer_->initialized()) renderer_ = std::make_unique<ViewportRenderer>();
-  QObject::disconnect(context_destroyed_);
-  context_destroyed_ = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
-    makeCurrent();
-    renderer_ = std::make_unique<ViewportRenderer>();
-    initialized_ = false;
-    doneCurrent();
-  });
-  initialized_ = true;
+bool Viewport::EnsureGl() {
+  if (gl_ready()) return true;
+  if (gl_failed_) return false;
+  const auto fail = [this](const QString& reason) {
+    gl_error_ = reason;
+    gl_failed_ = true;
+    return false;
+  };
+  QString reason;
+  if (!ProbeOpenGl(&reason)) return fail(reason);
+  context_ = std::make_unique<QOpenGLContext>();
+  context_->setFormat(ViewportSurfaceFormat());
+  if (!context_->create()) return fail(tr("No OpenGL context could be created."));
+  surface_ = std::make_unique<QOffscreenSurface>();
+  surface_->setFormat(context_->format());
+  surface_->create();
+  if (!surface_->isValid() || !context_->makeCurrent(surface_.get())) {
+    return fail(tr("The OpenGL context cannot be made current."));
+  }
+  renderer_ = std::make_unique<ViewportRenderer>();
   QString error;
-  if (!renderer_->Initialize(&error)) gl_error_ = error;
+  const bool ok = renderer_->Initialize(&error);
+  context_->doneCurrent();
+  return ok || fail(error);
 }
 
-void Viewport::resizeGL(int, int) {}
+QImage Viewport::RenderScene() {
+  if (!EnsureGl()) return {};
+  if (!context_->makeCurrent(surface_.get())) {
+    gl_error_ = tr("The OpenGL context cannot be made current.");
+    return {};
+  }
+  const qreal dpr = devicePixelRatioF();
+  const QSize size_px(std::max(1, static_cast<int>(width() * dpr)),
+                      std::max(1, static_cast<int>(height() * dpr)));
+  const int samples = ViewportSurfaceFormat().samples();
+  if (framebuffer_ == nullptr || framebuffer_->size() != size_px) {
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+    format.setSamples(samples);
+    framebuffer_ = std::make_unique<QOpenGLFramebufferObject>(size_px, format);
+    resolved_.reset();
+    if (samples > 0) resolved_ = std::make_unique<QOpenGLFramebufferObject>(size_px);
+    // One image for the whole life of this size: a fresh 1-4 MB image per frame would map and
+    // unmap memory every frame, and those calls queue behind the worker thread's own.
+    frame_ = QImage(size_px, QImage::Format_ARGB32_Premultiplied);
+  }
+  if (!framebuffer_->isValid() || (resolved_ != nullptr && !resolved_->isValid()) ||
+      !framebuffer_->bind()) {
+    gl_error_ = tr("The OpenGL framebuffer cannot be created.");
+    context_->doneCurrent();
+    return {};
+  }
+  PaintScene(size_px);
+  renderer_->EndFrame();
+  if (resolved_ != nullptr) {
+    QOpenGLFramebufferObject::blitFramebuffer(resolved_.get(), framebuffer_.get());
+    resolved_->bind();
+  }
+  // The scene was drawn upside down (PaintScene), so GL's bottom-up rows arrive top-down; BGRA
+  // bytes are ARGB32 words on little-endian machines, so the image needs no conversion.
+  QOpenGLFunctions* gl = context_->functions();
+  gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl->glReadPixels(0, 0, size_px.width(), size_px.height(),
+                   QSysInfo::ByteOrder == QSysInfo::LittleEndian ? GL_BGRA : GL_RGBA,
+                   GL_UNSIGNED_BYTE, frame_.bits());
+  QOpenGLFramebufferObject::bindDefault();
+  context_->doneCurrent();
+  frame_.setDevicePixelRatio(dpr);
+  return frame_;
+}
 
-void Viewport::paintGL() {
+void Viewport::paintEvent(QPaintEvent*) {
   ++paint_count_;
-  // On platforms without QOpenGLWidget support (e.g. QT_QPA_PLATFORM=offscreen) paintGL can run
-  // with no current context even after initializeGL succeeded: never issue GL calls then.
-  const QOpenGLContext* current = QOpenGLContext::currentContext();
-  const bool context_usable = current != nullptr && current == context() && current->isValid();
-  if (!gl_ready() || !context_usable) {
-    if (gl_error_.isEmpty() && !context_usable) gl_error_ = QObject::tr("The OpenGL context cannot be made current.");
-    QPainter painter(this);
+  QPainter painter(this);
+  const QImage frame = RenderScene();
+  if (frame.isNull()) {
     PaintMessage(painter, tr("The 3D view cannot be drawn"), gl_error_);
     return;
   }
-  PaintScene();
-  renderer_->EndFrame();
-  QPainter painter(this);
+  painter.drawImage(QPoint(0, 0), frame);
   painter.setRenderHint(QPainter::Antialiasing);
   PaintHud(painter);
   PaintAxisGizmo(painter);
 }
 
-void Viewport::PaintScene() {
-  const qreal dpr = devicePixelRatioF();
-  const int w = static_cast<int>(width() * dpr);
-  const int h = static_cast<int>(height() * dpr);
-  renderer_->BeginFrame(w, h, camera_.ViewMatrix(), camera_.ProjectionMatrix(Aspect()));
-  renderer_->DrawBackground(kBackgroundTop, kBackgroundBottom);
+QImage Viewport::grabFramebuffer() { return grab().toImage(); }
+
+void Viewport::PaintScene(const QSize& size_px) {
+  // Upside down (a y-flipped projection, the background's colours swapped): glReadPixels returns
+  // rows bottom-up, so the read-back image is then the right way up without a copy.
+  QMatrix4x4 flip;
+  flip.scale(1.0f, -1.0f, 1.0f);
+  renderer_->BeginFrame(size_px.width(), size_px.height(), camera_.ViewMatrix(),
+                        flip * camera_.ProjectionMatrix(Aspect()));
+  renderer_->DrawBackground(kBackgroundBottom, kBackgroundTop);
 
   // Grid spacing from the rig's size: 10 cm / 1 m for a 1.7 m dancer in centimetres or metres.
   const float minor = std::pow(10.0f, std::floor(std::log10(extent_))) / 10.0f;
@@ -361,17 +480,28 @@ void Viewport::PaintScene() {
   renderer_->DrawShadow(QVector3D(root.x(), ground_height_ + lift, root.z()), extent_ * 0.28f,
                         0.45f);
   if (show_trajectory_ && root_path_.size() > 1) {
-    std::vector<LineVertex> path;
-    path.reserve(root_path_.size());
-    const int current = document_->current_frame();
-    for (size_t f = 0; f < root_path_.size(); ++f) {
-      const bool past = static_cast<int>(f) <= current;
-      const QVector4D color = past ? QVector4D(0.35f, 0.80f, 0.85f, 0.85f)
-                                   : QVector4D(0.35f, 0.80f, 0.85f, 0.30f);
-      path.push_back({QVector3D(root_path_[f].x(), ground_height_ + 2 * lift, root_path_[f].z()),
-                      color});
+    if (renderer_->path_revision() != path_revision_) {
+      // One vertex per frame would be 18,000 line segments for a ten-minute take, each set up by
+      // the rasteriser every frame: keep a vertex only once the root moved 1% of the rig's size
+      // (and always the last one), which leaves the drawn curve unchanged to the eye.
+      std::vector<LineVertex> path;
+      path_frames_.clear();
+      const float min_step = extent_ * 0.01f;
+      for (size_t f = 0; f < root_path_.size(); ++f) {
+        const QVector3D p(root_path_[f].x(), ground_height_ + 2 * lift, root_path_[f].z());
+        if (!path.empty() && f + 1 < root_path_.size() &&
+            (p - path.back().position).length() < min_step) {
+          continue;
+        }
+        path.push_back({p, QVector4D(0.35f, 0.80f, 0.85f, 0.85f)});
+        path_frames_.push_back(static_cast<int>(f));
+      }
+      renderer_->SetPath(path_revision_, path);
     }
-    renderer_->DrawLines(path, GL_LINE_STRIP);
+    // Frames up to the current one solid, the rest faint.
+    const auto split =
+        std::upper_bound(path_frames_.begin(), path_frames_.end(), document_->current_frame());
+    renderer_->DrawPath(static_cast<int>(split - path_frames_.begin()) - 1, 0.30f / 0.85f);
   }
 
   const Skeleton& skeleton = clip_->skeleton;
@@ -386,8 +516,8 @@ void Viewport::PaintScene() {
     const QVector3D color = ColorOf(sides_[static_cast<size_t>(j)]);
     if (joint.parent >= 0) {
       const QVector3D parent = ToQt(pose_.positions.col(joint.parent));
-      bones.push_back({parent, position, joint.end_site ? bone_radius * 0.7f : bone_radius,
-                       color * 0.85f});
+      bones.push_back(
+          {parent, position, joint.end_site ? bone_radius * 0.7f : bone_radius, color * 0.85f});
     }
     if (joint.end_site && joint.parent >= 0 && head_joints_[static_cast<size_t>(joint.parent)]) {
       // A head reads better as a head: a sphere between the head joint and its end.
@@ -420,9 +550,7 @@ QStringList Viewport::HudLines() const {
   const int frame = document_->current_frame();
   const double fps = clip_->frame_rate_hz;
   lines << tr("Frame %1 / %2").arg(frame).arg(clip_->frame_count());
-  lines << tr("%1 s · %2 fps")
-               .arg(static_cast<double>(frame) / fps, 0, 'f', 2)
-               .arg(fps, 0, 'g', 4);
+  lines << tr("%1 s · %2 fps").arg(static_cast<double>(frame) / fps, 0, 'f', 2).arg(fps, 0, 'g', 4);
   return lines;
 }
 
@@ -446,8 +574,8 @@ void Viewport::PaintHud(QPainter& painter) {
   painter.setFont(body_font);
   const QFontMetrics body_metrics(body_font);
   const int pattern = document_->current_pattern();
-  const QColor pattern_color = pattern >= 0 ? QColor::fromHsv((pattern * 47) % 360, 140, 235)
-                                            : QColor(170, 170, 175);
+  const QColor pattern_color =
+      pattern >= 0 ? QColor::fromHsv((pattern * 47) % 360, 140, 235) : QColor(170, 170, 175);
   const int pattern_y = margin + title_metrics.height() + body_metrics.ascent() + 2;
   painter.setPen(Qt::NoPen);
   painter.setBrush(pattern_color);
@@ -578,7 +706,7 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
     event->accept();
     return;
   }
-  QOpenGLWidget::mousePressEvent(event);
+  QWidget::mousePressEvent(event);
 }
 
 void Viewport::mouseMoveEvent(QMouseEvent* event) {
@@ -598,7 +726,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
       camera_.Zoom(static_cast<float>(delta.x() - delta.y()) / 40.0f);
       break;
     case Drag::kNone:
-      QOpenGLWidget::mouseMoveEvent(event);
+      QWidget::mouseMoveEvent(event);
       return;
   }
   update();
@@ -612,7 +740,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
       (event->position().toPoint() - press_position_).manhattanLength() < 4) {
     emit jointPicked(PickJoint(event->position().toPoint()));
   }
-  QOpenGLWidget::mouseReleaseEvent(event);
+  QWidget::mouseReleaseEvent(event);
 }
 
 void Viewport::wheelEvent(QWheelEvent* event) {

@@ -6,11 +6,20 @@
 // frames. Maya style (option): Alt+LMB orbit, Alt+MMB pan, Alt+RMB zoom. LMB picks a joint.
 // Without a usable OpenGL 3.3 context the widget paints a message instead of the scene; main
 // windows should prefer ProbeOpenGl() and a ViewportMessage before creating one.
+//
+// Rendering: OpenGL 3.3 core into an offscreen framebuffer of the widget's own context, read back
+// and drawn by QPainter together with the HUD. Deliberately not a QOpenGLWidget: one of those in a
+// window makes Qt composite the whole top-level window with OpenGL on every repaint, which under
+// software OpenGL (Mesa llvmpipe, CI, remote desktops) cost about 55 ms per played frame at
+// 1280x800, while this widget's read back costs a millisecond or two and the rest of the window is
+// flushed as plain dirty rectangles.
 #pragma once
 
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QPoint>
 #include <QString>
+#include <QSurfaceFormat>
+#include <QWidget>
 #include <memory>
 #include <vector>
 
@@ -18,6 +27,9 @@
 #include "ui/views/viewport_camera.h"
 
 class QAction;
+class QOffscreenSurface;
+class QOpenGLContext;
+class QOpenGLFramebufferObject;
 
 namespace choros::ui {
 
@@ -26,16 +38,23 @@ class ViewportRenderer;
 
 enum class NavigationStyle { kBlender, kMaya };
 
-// The surface format the viewport asks for (OpenGL 3.3 core, depth, 4x MSAA).
+// The surface format the viewport asks for: OpenGL 3.3 core, depth, and 4x MSAA on a GPU but none
+// on a software rasteriser (Mesa llvmpipe/softpipe, SwiftShader, where 4x MSAA quadruples the cost
+// of every repaint). CHOROS_VIEWPORT_SAMPLES overrides the sample count either way.
 QSurfaceFormat ViewportSurfaceFormat();
-// Tries to create and use a context of that format; on failure explains why in `reason`.
+// Tries to create and use a context of that format; on failure explains why in `reason`. The
+// probe runs once per process; later calls return its answer.
 bool ProbeOpenGl(QString* reason);
+// GL_RENDERER of the probed context ("" when there is none), and whether it names a software
+// rasteriser.
+QString OpenGlRendererName();
+bool IsSoftwareRenderer(const QString& renderer);
 
 // Side of a joint from its name (LeftArm, mixamorig:LeftHand, LHipJoint, l_knee, foot.L, ...).
 enum class BodySide { kCenter, kLeft, kRight };
 BodySide SideOfJoint(const std::string& name);
 
-class Viewport : public QOpenGLWidget {
+class Viewport : public QWidget {
   Q_OBJECT
 
  public:
@@ -56,6 +75,8 @@ class Viewport : public QOpenGLWidget {
   [[nodiscard]] int paint_count() const { return paint_count_; }
   // The HUD lines currently shown (tests read them instead of OCR).
   [[nodiscard]] QStringList HudLines() const;
+  // The viewport as shown: scene and HUD (renders a frame now).
+  QImage grabFramebuffer();
 
   // Camera actions (F, Home, numpad presets); also listed in the View menu.
   [[nodiscard]] std::vector<QAction*> camera_actions() const { return camera_actions_; }
@@ -71,9 +92,7 @@ class Viewport : public QOpenGLWidget {
   void jointPicked(int joint);
 
  protected:
-  void initializeGL() override;
-  void resizeGL(int width, int height) override;
-  void paintGL() override;
+  void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
@@ -85,7 +104,11 @@ class Viewport : public QOpenGLWidget {
   void OnClipChanged();
   void OnFrameChanged();
   void UpdatePose();
-  void PaintScene();
+  // Creates the context, surface and renderer on first use; false (and gl_error_) if impossible.
+  bool EnsureGl();
+  // The scene rendered at the widget's size in device pixels, or a null image.
+  QImage RenderScene();
+  void PaintScene(const QSize& size_px);
   void PaintHud(QPainter& painter);
   void PaintAxisGizmo(QPainter& painter);
   void PaintMessage(QPainter& painter, const QString& title, const QString& detail);
@@ -101,10 +124,13 @@ class Viewport : public QOpenGLWidget {
   bool show_trajectory_ = true;
   QVector3D follow_offset_;
   QString gl_error_;
-  bool initialized_ = false;
-  // Set while a GL context exists: its destruction (QOpenGLWidget recreates the context when the
-  // widget is re-parented, e.g. by the dock layout) must release the renderer's GL objects.
-  QMetaObject::Connection context_destroyed_;
+  bool gl_failed_ = false;  // do not retry every frame
+  // Declared before renderer_ users: destroyed explicitly, with the context current (~Viewport).
+  std::unique_ptr<QOpenGLContext> context_;
+  std::unique_ptr<QOffscreenSurface> surface_;
+  std::unique_ptr<QOpenGLFramebufferObject> framebuffer_;
+  std::unique_ptr<QOpenGLFramebufferObject> resolved_;  // the MSAA resolve target, if samples > 0
+  QImage frame_;                                        // the read-back scene, reused
   int paint_count_ = 0;
 
   // Per displayed clip.
@@ -112,6 +138,8 @@ class Viewport : public QOpenGLWidget {
   std::vector<BodySide> sides_;
   std::vector<bool> head_joints_;     // joints whose end site is drawn as a head
   std::vector<QVector3D> root_path_;  // root position per frame
+  quint64 path_revision_ = 1;         // names root_path_ for the renderer's cached copy
+  std::vector<int> path_frames_;      // the frame of each vertex of that (thinned) copy
   float extent_ = 1.0f;               // RestPoseExtent, skeleton units
   float ground_height_ = 0.0f;
   // Per frame.

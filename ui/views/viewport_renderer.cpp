@@ -3,7 +3,10 @@
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
 #include <QtMath>
+#include <algorithm>
 #include <cmath>
+
+#include "ui/views/viewport.h"
 
 namespace choros::ui {
 namespace {
@@ -11,15 +14,15 @@ namespace {
 constexpr const char* kShadedVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
-uniform mat4 u_model;
-uniform mat4 u_view;
+uniform mat4 u_model_view;
+uniform mat3 u_normal;  // inverse transpose of u_model_view's 3x3 part, computed once per draw
 uniform mat4 u_projection;
 out vec3 v_normal;
 out vec3 v_position;
 void main() {
-  vec4 view_position = u_view * u_model * vec4(a_position, 1.0);
+  vec4 view_position = u_model_view * vec4(a_position, 1.0);
   v_position = view_position.xyz;
-  v_normal = mat3(u_view) * normalize(transpose(inverse(mat3(u_model))) * a_normal);
+  v_normal = u_normal * a_normal;
   gl_Position = u_projection * view_position;
 }
 )";
@@ -52,14 +55,15 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec4 a_color;
 uniform mat4 u_view;
 uniform mat4 u_projection;
-uniform mat4 u_model;
+uniform int u_split;          // vertices after it (when >= 0) are the future part of a path
+uniform float u_future_alpha;  // their alpha factor
 out vec4 v_color;
 out vec3 v_world;
 void main() {
-  vec4 world = u_model * vec4(a_position, 1.0);
-  v_world = world.xyz;
+  v_world = a_position;
   v_color = a_color;
-  gl_Position = u_projection * u_view * world;
+  if (u_split >= 0 && gl_VertexID > u_split) v_color.a *= u_future_alpha;
+  gl_Position = u_projection * u_view * vec4(a_position, 1.0);
 }
 )";
 
@@ -139,10 +143,11 @@ void AppendVertex(std::vector<float>& out, const QVector3D& p, const QVector3D& 
   out.insert(out.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
 }
 
-// Unit sphere at the origin.
-void SphereMesh(std::vector<float>& vertices, std::vector<unsigned>& indices) {
-  constexpr int kRings = 14;
-  constexpr int kSegments = 24;
+// Unit sphere at the origin, `rings` x `segments` quads.
+void SphereMesh(int rings, int segments, std::vector<float>& vertices,
+                std::vector<unsigned>& indices) {
+  const int kRings = rings;
+  const int kSegments = segments;
   for (int r = 0; r <= kRings; ++r) {
     const float phi = static_cast<float>(M_PI) * static_cast<float>(r) / kRings;
     for (int s = 0; s <= kSegments; ++s) {
@@ -162,8 +167,8 @@ void SphereMesh(std::vector<float>& vertices, std::vector<unsigned>& indices) {
 }
 
 // Open unit cylinder from y = 0 to y = 1, radius 1 (the spheres cap it into a capsule).
-void CylinderMesh(std::vector<float>& vertices, std::vector<unsigned>& indices) {
-  constexpr int kSegments = 20;
+void CylinderMesh(int segments, std::vector<float>& vertices, std::vector<unsigned>& indices) {
+  const int kSegments = segments;
   for (int s = 0; s <= kSegments; ++s) {
     const float theta = 2.0f * static_cast<float>(M_PI) * static_cast<float>(s) / kSegments;
     const QVector3D n(std::cos(theta), 0.0f, std::sin(theta));
@@ -203,6 +208,11 @@ bool ViewportRenderer::Initialize(QString* error) {
     return false;
   }
   gl_ = context->extraFunctions();
+  const auto* renderer = gl_->glGetString(GL_RENDERER);
+  renderer_name_ = renderer != nullptr
+                       ? QString::fromLatin1(reinterpret_cast<const char*>(renderer))
+                       : QString();
+  software_ = IsSoftwareRenderer(renderer_name_);
   if (!Build(shaded_, kShadedVertex, kShadedFragment, "shaded", error) ||
       !Build(lines_, kLineVertex, kLineFragment, "line", error) ||
       !Build(background_, kBackgroundVertex, kBackgroundFragment, "background", error) ||
@@ -211,24 +221,29 @@ bool ViewportRenderer::Initialize(QString* error) {
   }
   std::vector<float> vertices;
   std::vector<unsigned> indices;
-  SphereMesh(vertices, indices);
+  // A software rasteriser transforms every vertex on the CPU: coarser meshes there (the shading is
+  // per pixel, so the silhouettes are all that changes).
+  SphereMesh(software_ ? 8 : 14, software_ ? 12 : 24, vertices, indices);
   UploadMesh(sphere_, vertices, indices);
   vertices.clear();
   indices.clear();
-  CylinderMesh(vertices, indices);
+  CylinderMesh(software_ ? 10 : 20, vertices, indices);
   UploadMesh(cylinder_, vertices, indices);
 
-  line_vao_.create();
-  line_vao_.bind();
-  line_buffer_.create();
-  line_buffer_.setUsagePattern(QOpenGLBuffer::StreamDraw);
-  line_buffer_.bind();
-  gl_->glEnableVertexAttribArray(0);
-  gl_->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), nullptr);
-  gl_->glEnableVertexAttribArray(1);
-  gl_->glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
-                             reinterpret_cast<void*>(sizeof(QVector3D)));
-  line_vao_.release();
+  for (LineMesh* mesh : {&stream_lines_, &grid_lines_, &path_lines_}) {
+    mesh->vao.create();
+    mesh->vao.bind();
+    mesh->buffer.create();
+    mesh->buffer.setUsagePattern(mesh == &stream_lines_ ? QOpenGLBuffer::StreamDraw
+                                                        : QOpenGLBuffer::StaticDraw);
+    mesh->buffer.bind();
+    gl_->glEnableVertexAttribArray(0);
+    gl_->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), nullptr);
+    gl_->glEnableVertexAttribArray(1);
+    gl_->glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
+                               reinterpret_cast<void*>(sizeof(QVector3D)));
+    mesh->vao.release();
+  }
   empty_vao_.create();
   initialized_ = true;
   return true;
@@ -266,7 +281,8 @@ void ViewportRenderer::BeginFrame(int width_px, int height_px, const QMatrix4x4&
   gl_->glDepthMask(GL_TRUE);
   gl_->glDisable(GL_CULL_FACE);
   gl_->glEnable(GL_BLEND);
-  gl_->glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Colour blends as usual; alpha stays 1 so the read-back frame is opaque.
+  gl_->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
 }
 
 void ViewportRenderer::DrawBackground(const QColor& top, const QColor& bottom) {
@@ -288,6 +304,20 @@ void ViewportRenderer::DrawGrid(const QVector3D& center, float height, float min
   const float snap_z = std::round(center.z() / major) * major;
   const int half_lines = static_cast<int>(std::ceil(fade_radius / minor_spacing));
   const float half = static_cast<float>(half_lines) * minor_spacing;
+  const GridKey key{snap_x, snap_z, height, minor_spacing, minor_per_major, half_lines};
+  if (!(key == grid_key_) || grid_lines_.count == 0) {
+    grid_key_ = key;
+    UploadLines(grid_lines_, GridVertices(snap_x, snap_z, height, minor_spacing, minor_per_major,
+                                          half_lines, half));
+  }
+  gl_->glDepthMask(GL_FALSE);
+  DrawLineMesh(grid_lines_, GL_LINES, center, fade_radius, -1, 1.0f);
+  gl_->glDepthMask(GL_TRUE);
+}
+
+std::vector<LineVertex> ViewportRenderer::GridVertices(float snap_x, float snap_z, float height,
+                                                       float minor_spacing, int minor_per_major,
+                                                       int half_lines, float half) {
   std::vector<LineVertex> vertices;
   vertices.reserve(static_cast<size_t>(8 * half_lines + 8));
   const QVector4D minor_color(0.50f, 0.50f, 0.52f, 0.16f);
@@ -316,9 +346,7 @@ void ViewportRenderer::DrawGrid(const QVector3D& center, float height, float min
   vertices.push_back({QVector3D(snap_x + half, height, 0.0f), red});
   vertices.push_back({QVector3D(0.0f, height, snap_z - half), blue});
   vertices.push_back({QVector3D(0.0f, height, snap_z + half), blue});
-  gl_->glDepthMask(GL_FALSE);
-  DrawLines(vertices, GL_LINES, center, fade_radius);
-  gl_->glDepthMask(GL_TRUE);
+  return vertices;
 }
 
 void ViewportRenderer::DrawShadow(const QVector3D& center, float radius, float opacity) {
@@ -338,26 +366,49 @@ void ViewportRenderer::DrawShadow(const QVector3D& center, float radius, float o
   gl_->glDepthMask(GL_TRUE);
 }
 
-void ViewportRenderer::DrawLines(const std::vector<LineVertex>& vertices, unsigned mode,
-                                 const QVector3D& fade_center, float fade_radius) {
-  if (vertices.empty()) return;
+void ViewportRenderer::UploadLines(LineMesh& mesh, const std::vector<LineVertex>& vertices) {
+  mesh.buffer.bind();
+  mesh.buffer.allocate(vertices.data(), static_cast<int>(vertices.size() * sizeof(LineVertex)));
+  mesh.buffer.release();
+  mesh.count = static_cast<int>(vertices.size());
+}
+
+void ViewportRenderer::DrawLineMesh(LineMesh& mesh, unsigned mode, const QVector3D& fade_center,
+                                    float fade_radius, int split, float future_alpha) {
+  if (mesh.count == 0) return;
   lines_.bind();
   lines_.setUniformValue("u_view", view_);
   lines_.setUniformValue("u_projection", projection_);
-  lines_.setUniformValue("u_model", QMatrix4x4());
   lines_.setUniformValue("u_fade_center", fade_center);
   lines_.setUniformValue("u_fade_radius", fade_radius);
-  line_vao_.bind();
-  line_buffer_.bind();
-  line_buffer_.allocate(vertices.data(), static_cast<int>(vertices.size() * sizeof(LineVertex)));
-  gl_->glDrawArrays(mode, 0, static_cast<int>(vertices.size()));
-  line_vao_.release();
+  lines_.setUniformValue("u_split", split);
+  lines_.setUniformValue("u_future_alpha", future_alpha);
+  mesh.vao.bind();
+  gl_->glDrawArrays(mode, 0, mesh.count);
+  mesh.vao.release();
   lines_.release();
 }
 
-void ViewportRenderer::DrawMesh(const Mesh& mesh, const QMatrix4x4& model,
-                                const QVector3D& color) {
-  shaded_.setUniformValue("u_model", model);
+void ViewportRenderer::DrawLines(const std::vector<LineVertex>& vertices, unsigned mode,
+                                 const QVector3D& fade_center, float fade_radius) {
+  if (vertices.empty()) return;
+  UploadLines(stream_lines_, vertices);
+  DrawLineMesh(stream_lines_, mode, fade_center, fade_radius, -1, 1.0f);
+}
+
+void ViewportRenderer::SetPath(quint64 revision, const std::vector<LineVertex>& vertices) {
+  UploadLines(path_lines_, vertices);
+  path_revision_ = revision;
+}
+
+void ViewportRenderer::DrawPath(int split, float future_alpha) {
+  DrawLineMesh(path_lines_, GL_LINE_STRIP, QVector3D(), 0.0f, std::max(split, 0), future_alpha);
+}
+
+void ViewportRenderer::DrawMesh(const Mesh& mesh, const QMatrix4x4& model, const QVector3D& color) {
+  const QMatrix4x4 model_view = view_ * model;
+  shaded_.setUniformValue("u_model_view", model_view);
+  shaded_.setUniformValue("u_normal", model_view.normalMatrix());
   shaded_.setUniformValue("u_color", color);
   gl_->glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
 }
@@ -365,7 +416,6 @@ void ViewportRenderer::DrawMesh(const Mesh& mesh, const QMatrix4x4& model,
 void ViewportRenderer::DrawSpheres(const std::vector<ShadedSphere>& spheres) {
   if (spheres.empty()) return;
   shaded_.bind();
-  shaded_.setUniformValue("u_view", view_);
   shaded_.setUniformValue("u_projection", projection_);
   sphere_.vao.bind();
   for (const ShadedSphere& sphere : spheres) {
@@ -381,7 +431,6 @@ void ViewportRenderer::DrawSpheres(const std::vector<ShadedSphere>& spheres) {
 void ViewportRenderer::DrawCapsules(const std::vector<ShadedCapsule>& capsules) {
   if (capsules.empty()) return;
   shaded_.bind();
-  shaded_.setUniformValue("u_view", view_);
   shaded_.setUniformValue("u_projection", projection_);
   cylinder_.vao.bind();
   for (const ShadedCapsule& capsule : capsules) {

@@ -2,13 +2,48 @@
 
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QProgressBar>
+#include <QPainter>
+#include <QStyle>
+#include <QStyleOptionProgressBar>
 #include <QToolButton>
+#include <algorithm>
 #include <cmath>
 
 #include "ui/workers/recompute_controller.h"
 
 namespace choros::ui {
+
+ProgressStrip::ProgressStrip(QWidget* parent) : QWidget(parent) {}
+
+void ProgressStrip::SetFraction(double fraction) {
+  const int permille = std::isfinite(fraction)
+                           ? static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000))
+                           : 0;
+  if (permille == permille_) return;
+  permille_ = permille;
+  update();
+}
+
+void ProgressStrip::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  QStyleOptionProgressBar option;
+  option.initFrom(this);
+  option.minimum = 0;
+  option.maximum = 1000;
+  option.progress = permille_;
+  option.textVisible = false;
+  option.state |= QStyle::State_Horizontal;
+  style()->drawControl(QStyle::CE_ProgressBar, &option, &painter, this);
+}
+
+QString TaskStatusWidget::label_text() const { return label_->text(); }
+
+void TaskStatusWidget::SetBusy(bool busy) {
+  if (busy) progress_->SetFraction(0.0);
+  label_->setVisible(busy);
+  progress_->setVisible(busy);
+  cancel_->setVisible(busy);
+}
 
 TaskStatusWidget::TaskStatusWidget(RecomputeController* recompute, QWidget* parent)
     : QWidget(parent) {
@@ -19,35 +54,35 @@ TaskStatusWidget::TaskStatusWidget(RecomputeController* recompute, QWidget* pare
   label_ = new QLabel(this);
   // A fixed size: progress text changes must not re-layout the window (with software OpenGL a
   // relayout that resizes the viewport costs a full repaint of the window).
-  label_->setFixedWidth(220);
+  // (Width and height: a label fixed in one direction only still re-layouts on every setText.)
+  label_->setFixedSize(220, label_->sizeHint().height());
   label_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  progress_ = new QProgressBar(this);
-  progress_->setRange(0, 1000);
-  progress_->setTextVisible(false);
-  progress_->setFixedWidth(160);
-  progress_->setFixedHeight(12);
+  progress_ = new ProgressStrip(this);
+  progress_->setFixedSize(160, 12);
   cancel_ = new QToolButton(this);
   cancel_->setText(tr("Cancel"));
   cancel_->setToolTip(tr("Stop the running recompute; the last result stays on screen"));
   cancel_->setAutoRaise(true);
-  layout->addWidget(label_);
-  layout->addWidget(progress_);
-  layout->addWidget(cancel_);
-  // Keep the space while hidden, so showing it when a recompute starts does not re-layout the window.
-  QSizePolicy policy = sizePolicy();
-  policy.setRetainSizeWhenHidden(true);
-  setSizePolicy(policy);
-  setVisible(false);
+  cancel_->setFixedSize(cancel_->sizeHint());
+  for (QWidget* child : {static_cast<QWidget*>(label_), static_cast<QWidget*>(progress_),
+                         static_cast<QWidget*>(cancel_)}) {
+    QSizePolicy policy = child->sizePolicy();
+    policy.setRetainSizeWhenHidden(true);
+    child->setSizePolicy(policy);
+    layout->addWidget(child);
+  }
+  // This widget always stays visible at one fixed size; a recompute starting or ending shows or
+  // hides its children. (Showing a widget always invalidates its parent's layout: were this one
+  // shown and hidden, the status bar and with it the whole window would re-layout each time.)
+  setFixedSize(layout->sizeHint());
+  SetBusy(false);
 
   connect(cancel_, &QToolButton::clicked, recompute, &RecomputeController::Cancel);
-  connect(recompute, &RecomputeController::busyChanged, this, [this](bool busy) {
-    setVisible(busy);
-    if (busy) progress_->setValue(0);
-  });
+  connect(recompute, &RecomputeController::busyChanged, this, &TaskStatusWidget::SetBusy);
   connect(recompute, &RecomputeController::progressChanged, this,
           [this](double fraction, const QString& label) {
             label_->setText(label + QStringLiteral("…"));
-            progress_->setValue(static_cast<int>(std::lround(fraction * 1000.0)));
+            progress_->SetFraction(fraction);
           });
 }
 

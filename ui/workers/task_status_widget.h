@@ -1,16 +1,35 @@
 // TaskStatusWidget: the status-bar face of the RecomputeController: stage name, progress bar and a
-// Cancel button, visible only while a recompute runs.
+// Cancel button, visible only while a recompute runs. Progress reports (up to ten a second) never
+// re-layout or synchronously repaint the window: every child has a fixed size, and the bar is a
+// ProgressStrip (QProgressBar::setValue calls repaint(), which with an OpenGL viewport in the
+// window composites the whole window on the spot, on top of the next played frame).
 #pragma once
 
+#include <QToolButton>
 #include <QWidget>
 
 class QLabel;
-class QProgressBar;
-class QToolButton;
 
 namespace choros::ui {
 
 class RecomputeController;
+
+// A horizontal progress bar drawn with the style's CE_ProgressBar, repainted by update().
+class ProgressStrip : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ProgressStrip(QWidget* parent = nullptr);
+  // `fraction` in [0, 1] (clamped); repaints only when the drawn permille changes.
+  void SetFraction(double fraction);
+  [[nodiscard]] double fraction() const { return permille_ / 1000.0; }
+
+ protected:
+  void paintEvent(class QPaintEvent* event) override;
+
+ private:
+  int permille_ = 0;
+};
 
 class TaskStatusWidget : public QWidget {
   Q_OBJECT
@@ -18,11 +37,15 @@ class TaskStatusWidget : public QWidget {
  public:
   explicit TaskStatusWidget(RecomputeController* recompute, QWidget* parent = nullptr);
   QToolButton* cancel_button() { return cancel_; }
-  QProgressBar* progress_bar() { return progress_; }
+  ProgressStrip* progress_bar() { return progress_; }
+  [[nodiscard]] QString label_text() const;
+  // True while the stage name, bar and Cancel show.
+  [[nodiscard]] bool busy_shown() const { return cancel_->isVisibleTo(this); }
 
  private:
+  void SetBusy(bool busy);
   QLabel* label_ = nullptr;
-  QProgressBar* progress_ = nullptr;
+  ProgressStrip* progress_ = nullptr;
   QToolButton* cancel_ = nullptr;
 };
 
