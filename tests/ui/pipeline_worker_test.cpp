@@ -349,15 +349,16 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   // "Own" gaps: the time the UI thread sat runnable in the OS run queue (a machine whose cores
   // are all busy elsewhere) is not an event the editor made wait, and is left out.
   //
-  // The spec holds for the typical gap outright (p95 < 50 ms; measured 9-28 ms). The worst gap
-  // met it as well in about half the runs on this 2-core machine (10-25 ms); but with 4-5 other
-  // build jobs on it (load 4-8), one to three window updates per stretch took 60-200 ms that the
-  // UI thread's own run-queue wait does not explain: the time went to threads and processes the
-  // UI thread waits for and the OS did not schedule (the X server, Xvfb, taking the flushed
-  // window; Mesa's threads), inside the viewport's paint or the flush after it. So at most 3 gaps
-  // of 50 ms or more are allowed per stretch, none of 250 ms or more: a per-frame regression
-  // (every frame over 50 ms, as before the viewport stopped being a QOpenGLWidget: 55-60 ms per
-  // frame) or a real freeze still fails.
+  // The spec holds for the typical gap outright (p95 < 50 ms; measured 11-19 ms). The worst gap
+  // met it as well in about half the stretches on this 2-core VM (10-25 ms); in the others, with
+  // 4-5 build jobs beside it (load 4-8), one to three gaps of 100-120 ms per stretch remained that
+  // the UI thread's own run-queue wait does not explain. Either they lay outside every event
+  // handler ("0 ms of it in events": the thread was not even runnable, and each lasted ~100 ms,
+  // the period of a CPU quota, so most likely the whole VM was held), or inside a window update
+  // waiting for threads and processes the OS did not schedule (the X server Xvfb taking the
+  // flushed window, Mesa's threads). So at most 3 gaps of 50 ms or more are allowed per stretch,
+  // none of 250 ms or more: a per-frame regression (every frame over 50 ms, as before the
+  // viewport stopped being a QOpenGLWidget: 55-60 ms per frame) or a real freeze still fails.
   for (const PlaybackFigures* f : {&idle, &busy}) {
     const std::string what =
         (f == &idle ? "dance playing, no recompute: " : "recompute running: ") + Describe(*f);
