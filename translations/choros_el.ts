@@ -2,6 +2,37 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="el_GR">
 <context>
+    <name>choros::ui::BoundaryLimits</name>
+    <message>
+        <source>the take has no segmentation to pin against</source>
+        <translation>η λήψη δεν έχει τμηματοποίηση για καρφίτσωμα</translation>
+    </message>
+    <message>
+        <source>frame %1 is outside the take (0 to %2)</source>
+        <translation>το καρέ %1 είναι έξω από τη λήψη (0 έως %2)</translation>
+    </message>
+    <message>
+        <source>no segmentation into %1 periods of %2 to %3 frames has a boundary at every pinned frame (%4)</source>
+        <translation>καμία τμηματοποίηση σε %1 περιόδους των %2 έως %3 καρέ δεν έχει όριο σε κάθε καρφιτσωμένο καρέ (%4)</translation>
+    </message>
+    <message>
+        <source>the pattern before it would be %1 frames, shorter than the shortest period (%2)</source>
+        <translation>το μοτίβο πριν από αυτό θα είχε %1 καρέ, λιγότερα από τη μικρότερη περίοδο (%2)</translation>
+    </message>
+    <message>
+        <source>the pattern after it would be %1 frames, shorter than the shortest period (%2)</source>
+        <translation>το μοτίβο μετά από αυτό θα είχε %1 καρέ, λιγότερα από τη μικρότερη περίοδο (%2)</translation>
+    </message>
+    <message>
+        <source>the pattern before it would be %1 frames, longer than the longest period (%2)</source>
+        <translation>το μοτίβο πριν από αυτό θα είχε %1 καρέ, περισσότερα από τη μεγαλύτερη περίοδο (%2)</translation>
+    </message>
+    <message>
+        <source>the pattern after it would be %1 frames, longer than the longest period (%2)</source>
+        <translation>το μοτίβο μετά από αυτό θα είχε %1 καρέ, περισσότερα από τη μεγαλύτερη περίοδο (%2)</translation>
+    </message>
+</context>
+<context>
     <name>choros::ui::ChannelPlot</name>
     <message>
         <source>Joint-angle channel to plot</source>
@@ -143,6 +174,46 @@
         <translation>Απαγόρευση της μετάβασης που κάνει ο χορός προς το μοτίβο κάτω από την κεφαλή (ή από το επιλεγμένο μοτίβο προς αυτό)</translation>
     </message>
     <message>
+        <source>The timeline is being updated; drag the boundary again in a moment</source>
+        <translation>Το χρονολόγιο ενημερώνεται· σύρετε ξανά το όριο σε λίγο</translation>
+    </message>
+    <message>
+        <source>Only this boundary moves</source>
+        <translation>Μετακινείται μόνο αυτό το όριο</translation>
+    </message>
+    <message>
+        <source>Pinned here, the others re-optimised</source>
+        <translation>Καρφιτσώθηκε εδώ, τα άλλα βελτιστοποιήθηκαν ξανά</translation>
+    </message>
+    <message>
+        <source>Cannot drop here: %1</source>
+        <translation>Δεν μπορεί να αφεθεί εδώ: %1</translation>
+    </message>
+    <message>
+        <source>Only this boundary: %1 f | %2 f</source>
+        <translation>Μόνο αυτό το όριο: %1 κ | %2 κ</translation>
+    </message>
+    <message>
+        <source>Pinned here, re-optimising the others…</source>
+        <translation>Καρφιτσώθηκε εδώ, νέα βελτιστοποίηση των άλλων…</translation>
+    </message>
+    <message>
+        <source>Boundary %1 not moved: %2</source>
+        <translation>Το όριο %1 δεν μετακινήθηκε: %2</translation>
+    </message>
+    <message>
+        <source>Boundary %1 moved to frame %2; the others stay</source>
+        <translation>Το όριο %1 μετακινήθηκε στο καρέ %2· τα άλλα μένουν</translation>
+    </message>
+    <message>
+        <source>Boundary %1 pinned at frame %2; the others are re-optimised</source>
+        <translation>Το όριο %1 καρφιτσώθηκε στο καρέ %2· τα άλλα βελτιστοποιούνται ξανά</translation>
+    </message>
+    <message>
+        <source>Boundary drag cancelled</source>
+        <translation>Το σύρσιμο ορίου ακυρώθηκε</translation>
+    </message>
+    <message>
         <source>Clear Walk Pins</source>
         <translation>Καθαρισμός καρφιτσών διαδρομής</translation>
     </message>
@@ -236,6 +307,14 @@
     <message>
         <source>Unpin Last Pattern</source>
         <translation>Ξεκαρφίτσωμα τελευταίου μοτίβου</translation>
+    </message>
+    <message>
+        <source>a boundary stays between its neighbours (frames %1 to %2)</source>
+        <translation>ένα όριο μένει ανάμεσα στους γείτονές του (καρέ %1 έως %2)</translation>
+    </message>
+    <message>
+        <source>the take is not segmented yet</source>
+        <translation>η λήψη δεν έχει τμηματοποιηθεί ακόμη</translation>
     </message>
 </context>
 <context>
@@ -430,8 +509,12 @@
         <translation>Καταγραφή κίνησης (%1);;Όλα τα αρχεία (*)</translation>
     </message>
     <message>
-        <source>Open Take</source>
-        <translation>Άνοιγμα λήψης</translation>
+        <source>Projects and takes (*.choros %1);;Choros project (*.choros);;</source>
+        <translation>Έργα και λήψεις (*.choros %1);;Έργο Choros (*.choros);;</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Άνοιγμα</translation>
     </message>
     <message>
         <source>Add Takes</source>
@@ -446,12 +529,20 @@
         <translation>BVH (*.bvh);;Δυαδικό glTF (*.glb)</translation>
     </message>
     <message>
-        <source>Cannot open take</source>
-        <translation>Αδύνατο το άνοιγμα της λήψης</translation>
+        <source>Open a project or a take, replacing the current session (%1)</source>
+        <translation>Άνοιγμα έργου ή λήψης, αντικαθιστώντας την τρέχουσα συνεδρία (%1)</translation>
     </message>
     <message>
         <source>Cannot add take</source>
         <translation>Αδύνατη η προσθήκη λήψης</translation>
+    </message>
+    <message>
+        <source>%1 is a Choros project, not a take; open it on its own</source>
+        <translation>το %1 είναι έργο Choros, όχι λήψη· ανοίξτε το μόνο του</translation>
+    </message>
+    <message>
+        <source>Cannot open take</source>
+        <translation>Αδύνατο το άνοιγμα της λήψης</translation>
     </message>
     <message>
         <source>Loaded %1</source>
@@ -488,6 +579,14 @@
     <message>
         <source>this editor was built without the file writers</source>
         <translation>αυτός ο επεξεργαστής δημιουργήθηκε χωρίς εγγραφείς αρχείων</translation>
+    </message>
+    <message>
+        <source>Cannot open recent file</source>
+        <translation>Αδύνατο το άνοιγμα πρόσφατου αρχείου</translation>
+    </message>
+    <message>
+        <source>%1 no longer exists; it was removed from the recent files</source>
+        <translation>το %1 δεν υπάρχει πια· αφαιρέθηκε από τα πρόσφατα αρχεία</translation>
     </message>
     <message>
         <source>(none)</source>
@@ -841,8 +940,8 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Επαναδειγματοληψία των μοτίβων ώστε ο χορός να ακολουθεί το τέμπο της μουσικής</translation>
     </message>
     <message>
-        <source>no music: no beat sync</source>
-        <translation>χωρίς μουσική: χωρίς συγχρονισμό</translation>
+        <source>no music: File &gt; Load Music</source>
+        <translation>χωρίς μουσική: Αρχείο &gt; Φόρτωση μουσικής</translation>
     </message>
     <message>
         <source>Audio file whose beats the dance follows</source>
@@ -861,20 +960,80 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Μουσική</translation>
     </message>
     <message>
+        <source>Follow the beat</source>
+        <translation>Ακολούθηση του ρυθμού</translation>
+    </message>
+    <message>
+        <source>Lay the pattern seams on the music's beat grid; off keeps the music for playback only</source>
+        <translation>Οι ραφές των μοτίβων πέφτουν στο πλέγμα χτύπων της μουσικής· ανενεργό κρατά τη μουσική μόνο για αναπαραγωγή</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>ενεργό</translation>
+    </message>
+    <message>
+        <source>Sync</source>
+        <translation>Συγχρονισμός</translation>
+    </message>
+    <message>
+        <source>no music</source>
+        <translation>χωρίς μουσική</translation>
+    </message>
+    <message>
+        <source>The tempo the dance follows and the tracker's estimate</source>
+        <translation>Το τέμπο που ακολουθεί ο χορός και η εκτίμηση του ανιχνευτή</translation>
+    </message>
+    <message>
+        <source>Tempo</source>
+        <translation>Τέμπο</translation>
+    </message>
+    <message>
         <source> BPM</source>
         <translation> BPM</translation>
     </message>
     <message>
-        <source>Tempo to follow instead of the tracked one</source>
-        <translation>Τέμπο που ακολουθείται αντί για το ανιχνευμένο</translation>
+        <source>Tempo to follow instead of the tracked one (20-400 BPM); the beats are tracked again at this tempo</source>
+        <translation>Τέμπο που ακολουθείται αντί του ανιχνευμένου (20-400 BPM)· οι χτύποι ανιχνεύονται ξανά σε αυτό το τέμπο</translation>
     </message>
     <message>
         <source>Detected</source>
         <translation>Ανιχνεύθηκε</translation>
     </message>
     <message>
-        <source>Tempo</source>
-        <translation>Τέμπο</translation>
+        <source>Override</source>
+        <translation>Παράκαμψη</translation>
+    </message>
+    <message>
+        <source>Correct a tempo tracked at half or double speed</source>
+        <translation>Διόρθωση τέμπο που ανιχνεύθηκε στη μισή ή τη διπλή ταχύτητα</translation>
+    </message>
+    <message>
+        <source>×2 (double)</source>
+        <translation>×2 (διπλό)</translation>
+    </message>
+    <message>
+        <source>×½ (half)</source>
+        <translation>×½ (μισό)</translation>
+    </message>
+    <message>
+        <source>Octave</source>
+        <translation>Οκτάβα</translation>
+    </message>
+    <message>
+        <source>Constant tempo: a regular grid at the BPM. Beat-locked: each pattern spans tracked beats, following tempo changes</source>
+        <translation>Σταθερό τέμπο: κανονικό πλέγμα στα BPM. Κλείδωμα στους χτύπους: κάθε μοτίβο καλύπτει ανιχνευμένους χτύπους και ακολουθεί τις αλλαγές τέμπο</translation>
+    </message>
+    <message>
+        <source>Constant tempo</source>
+        <translation>Σταθερό τέμπο</translation>
+    </message>
+    <message>
+        <source>Beat-locked</source>
+        <translation>Κλειδωμένο στους χτύπους</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Λειτουργία</translation>
     </message>
     <message>
         <source>Beats one pattern spans; Auto picks the value that stretches the motion least</source>
@@ -885,24 +1044,12 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Χτύποι / μοτίβο</translation>
     </message>
     <message>
-        <source>Follow tracked beats</source>
-        <translation>Ακολούθηση των ανιχνευμένων χτύπων</translation>
+        <source>Music time where a pattern starts (right-click a beat on the music track to pick one)</source>
+        <translation>Χρόνος της μουσικής όπου ξεκινά ένα μοτίβο (δεξί κλικ σε χτύπο στο κανάλι μουσικής για επιλογή)</translation>
     </message>
     <message>
-        <source>Lock each pattern to the tracked beats instead of a constant tempo</source>
-        <translation>Κλείδωμα κάθε μοτίβου στους ανιχνευμένους χτύπους αντί για σταθερό τέμπο</translation>
-    </message>
-    <message>
-        <source>Beat-locked</source>
-        <translation>Κλειδωμένο στους χτύπους</translation>
-    </message>
-    <message>
-        <source>Tracked beat where the first pattern starts</source>
-        <translation>Ο ανιχνευμένος χτύπος όπου αρχίζει το πρώτο μοτίβο</translation>
-    </message>
-    <message>
-        <source>beat </source>
-        <translation>χτύπος </translation>
+        <source>First beat</source>
+        <translation>Πρώτος χτύπος</translation>
     </message>
     <message>
         <source>Downbeat</source>
@@ -926,14 +1073,6 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <message>
         <source>System</source>
         <translation>Σύστημα</translation>
-    </message>
-    <message>
-        <source>Language</source>
-        <translation>Γλώσσα</translation>
-    </message>
-    <message>
-        <source>The language changes when Choros starts again.</source>
-        <translation>Η γλώσσα αλλάζει στην επόμενη εκκίνηση του Choros.</translation>
     </message>
 </context>
 <context>
@@ -961,6 +1100,14 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <message>
         <source>&amp;Redo</source>
         <translation>&amp;Επανάληψη</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Αναίρεση %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Επανάληψη %1</translation>
     </message>
     <message>
         <source>&amp;View</source>
@@ -1037,6 +1184,123 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <message>
         <source>%1 — Choros</source>
         <translation>%1 — Choros</translation>
+    </message>
+</context>
+<context>
+    <name>choros::ui::MusicController</name>
+    <message>
+        <source>Load &amp;Music…</source>
+        <translation>Φόρτωση &amp;μουσικής…</translation>
+    </message>
+    <message>
+        <source>Load a music file: its waveform and beats appear under the timeline, it plays with the dance and the dance follows its beat (%1)</source>
+        <translation>Φόρτωση αρχείου μουσικής: η κυματομορφή και οι χτύποι του εμφανίζονται κάτω από τη γραμμή χρόνου, παίζει μαζί με τον χορό και ο χορός ακολουθεί τον ρυθμό του (%1)</translation>
+    </message>
+    <message>
+        <source>Load Music</source>
+        <translation>Φόρτωση μουσικής</translation>
+    </message>
+    <message>
+        <source>Audio (*.wav *.flac *.ogg *.oga *.opus *.mp3 *.aiff *.aif);;All files (*)</source>
+        <translation>Ήχος (*.wav *.flac *.ogg *.oga *.opus *.mp3 *.aiff *.aif);;Όλα τα αρχεία (*)</translation>
+    </message>
+    <message>
+        <source>Remove Music</source>
+        <translation>Αφαίρεση μουσικής</translation>
+    </message>
+    <message>
+        <source>Forget the music: no waveform, no playback, no beat sync</source>
+        <translation>Αφαίρεση της μουσικής: χωρίς κυματομορφή, αναπαραγωγή ή συγχρονισμό με τον ρυθμό</translation>
+    </message>
+    <message>
+        <source>Analysing %1</source>
+        <translation>Ανάλυση του %1</translation>
+    </message>
+    <message>
+        <source>Set Downbeat</source>
+        <translation>Ορισμός ισχυρού χρόνου</translation>
+    </message>
+    <message>
+        <source>Music removed</source>
+        <translation>Η μουσική αφαιρέθηκε</translation>
+    </message>
+    <message>
+        <source>Music analysis cancelled</source>
+        <translation>Η ανάλυση της μουσικής ακυρώθηκε</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot load the music</source>
+        <translation>Αδυναμία φόρτωσης της μουσικής</translation>
+    </message>
+    <message>
+        <source>%1: %2 BPM, %3 beats, %4 s</source>
+        <translation>%1: %2 BPM, %3 χτύποι, %4 s</translation>
+    </message>
+    <message>
+        <source>%1 BPM</source>
+        <translation>%1 BPM</translation>
+    </message>
+    <message>
+        <source> (estimate %1)</source>
+        <translation> (εκτίμηση %1)</translation>
+    </message>
+    <message>
+        <source>, confidence %1%</source>
+        <translation>, βεβαιότητα %1%</translation>
+    </message>
+    <message>
+        <source>
+%1 beats / pattern, stretch ×%2</source>
+        <translation>
+%1 χτύποι / μοτίβο, επιμήκυνση ×%2</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Ακύρωση</translation>
+    </message>
+    <message>
+        <source>Stop analysing the music; the previous music stays</source>
+        <translation>Διακοπή της ανάλυσης της μουσικής· η προηγούμενη μουσική παραμένει</translation>
+    </message>
+</context>
+<context>
+    <name>choros::ui::MusicPlayer</name>
+    <message>
+        <source>Mute Music</source>
+        <translation>Σίγαση μουσικής</translation>
+    </message>
+    <message>
+        <source>Play the dance without its music</source>
+        <translation>Αναπαραγωγή του χορού χωρίς τη μουσική του</translation>
+    </message>
+    <message>
+        <source>No audio output device: the dance plays without its music</source>
+        <translation>Δεν υπάρχει συσκευή εξόδου ήχου: ο χορός παίζει χωρίς τη μουσική του</translation>
+    </message>
+    <message>
+        <source>Music playback failed (%1): the dance plays silently</source>
+        <translation>Η αναπαραγωγή της μουσικής απέτυχε (%1): ο χορός παίζει χωρίς ήχο</translation>
+    </message>
+</context>
+<context>
+    <name>choros::ui::MusicTrack</name>
+    <message>
+        <source>Music: click to scrub, wheel to zoom like the timeline,
+right-click a beat to make it the downbeat</source>
+        <translation>Μουσική: κλικ για μετακίνηση, ροδέλα για μεγέθυνση όπως στη γραμμή χρόνου,
+δεξί κλικ σε χτύπο για να γίνει ο ισχυρός χρόνος</translation>
+    </message>
+    <message>
+        <source>%1 BPM</source>
+        <translation>%1 BPM</translation>
+    </message>
+    <message>
+        <source>Make Beat %1 (%2 s) the Downbeat</source>
+        <translation>Ο χτύπος %1 (%2 s) ως ισχυρός χρόνος</translation>
     </message>
 </context>
 <context>
@@ -1300,9 +1564,13 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <name>choros::ui::TimelineView</name>
     <message>
         <source>Timeline: click the ruler to scrub, click a pattern to select it.
+Drag a boundary to pin it there and re-optimise the others,
+Alt+drag to move only that boundary, Escape cancels the drag.
 Wheel: zoom, Ctrl+Wheel: scroll, Alt+Wheel: step, Home: view all,
 Up/Down: previous/next pattern boundary</source>
         <translation>Χρονολόγιο: κάντε κλικ στον χάρακα για κύλιση, κλικ σε ένα μοτίβο για επιλογή.
+Σύρετε ένα όριο για να το καρφιτσώσετε εκεί και να βελτιστοποιηθούν ξανά τα άλλα,
+Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Escape ακυρώνει το σύρσιμο.
 Ροδέλα: ζουμ, Ctrl+Ροδέλα: κύλιση, Alt+Ροδέλα: βήμα, Home: προβολή όλων,
 Πάνω/Κάτω: προηγούμενο/επόμενο όριο μοτίβου</translation>
     </message>
@@ -1321,6 +1589,18 @@ Up/Down: previous/next pattern boundary</source>
     <message>
         <source>%1  %2 s</source>
         <translation>%1  %2 s</translation>
+    </message>
+    <message>
+        <source>Frame %1 (%2%3) · %4 s</source>
+        <translation>Καρέ %1 (%2%3) · %4 s</translation>
+    </message>
+    <message>
+        <source>Only this boundary</source>
+        <translation>Μόνο αυτό το όριο</translation>
+    </message>
+    <message>
+        <source>Pin, re-optimise others</source>
+        <translation>Καρφίτσωμα, νέα βελτιστοποίηση των άλλων</translation>
     </message>
     <message>
         <source>%1 f · %2 s</source>
@@ -1426,6 +1706,18 @@ Up/Down: previous/next pattern boundary</source>
     <message>
         <source>Top View</source>
         <translation>Κάτοψη</translation>
+    </message>
+    <message>
+        <source>No OpenGL context could be created.</source>
+        <translation>Δεν ήταν δυνατή η δημιουργία περιβάλλοντος OpenGL.</translation>
+    </message>
+    <message>
+        <source>The OpenGL context cannot be made current.</source>
+        <translation>Το περιβάλλον OpenGL δεν μπορεί να ενεργοποιηθεί.</translation>
+    </message>
+    <message>
+        <source>The OpenGL framebuffer cannot be created.</source>
+        <translation>Δεν ήταν δυνατή η δημιουργία του framebuffer OpenGL.</translation>
     </message>
     <message>
         <source>The 3D view cannot be drawn</source>

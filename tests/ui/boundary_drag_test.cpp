@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QMouseEvent>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTest>
@@ -91,9 +92,16 @@ class BoundaryDragTest : public ::testing::Test {
 };
 
 TEST_F(BoundaryDragTest, ResizeCursorOverABoundaryOnly) {
-  QTest::mouseMove(timeline_, At(before_[4]));
+  // Hover moves sent to the timeline itself (QTest::mouseMove goes through the window system,
+  // which under Xvfb may deliver a bare hover move to whichever widget last had the pointer).
+  const auto hover = [&](QPoint at) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(at), timeline_->mapToGlobal(QPointF(at)),
+                     Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(timeline_, &move);
+  };
+  hover(At(before_[4]));
   EXPECT_EQ(timeline_->cursor().shape(), Qt::SizeHorCursor);
-  QTest::mouseMove(timeline_, At((before_[4] + before_[5]) / 2));
+  hover(At((before_[4] + before_[5]) / 2));
   EXPECT_NE(timeline_->cursor().shape(), Qt::SizeHorCursor);
   // The take's first and last boundaries are not draggable.
   EXPECT_FALSE(timeline_->draggableBoundaryAt(At(before_.front())).has_value());

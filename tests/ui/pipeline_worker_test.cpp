@@ -62,8 +62,11 @@ PipelineWorker::Runner SlowRunner(int duration_ms, std::atomic<int>* runs = null
 PipelineWorker::Runner RepeatingRealRunner(const std::atomic<bool>* keep_busy) {
   return
       [keep_busy](const PipelineInput& input, const TaskContext& task) -> Result<PipelineResult> {
+        // Without the segmentation cache: every round is a full segmentation, not a cache hit.
+        PipelineInput uncached = input;
+        uncached.segmentation_cache.reset();
         for (;;) {
-          Result<PipelineResult> result = RunPipeline(input, task);
+          Result<PipelineResult> result = RunPipeline(uncached, task);
           if (!result.ok() || task.Cancelled() || !keep_busy->load()) return result;
         }
       };

@@ -473,7 +473,7 @@ TEST(PipelineWorker, NewRequestCancelsIdleSolverBuild) {
       static_cast<long long>(result_ms - submitted_ms));
   // The worker thread is niced: on a loaded machine it also notices late; the cache-level test
   // above measures the cancellation itself.
-  EXPECT_LT(stop_ms * 3, build_ms);
+  EXPECT_LT(stop_ms * 2, build_ms);
   auto result = finished.at(1).at(1).value<std::shared_ptr<const PipelineResult>>();
   ASSERT_NE(result, nullptr);
   SegmentationSettings settings;
