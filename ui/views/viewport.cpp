@@ -291,8 +291,22 @@ void Viewport::OnClipChanged() {
     camera_.SetSceneScale(extent_);
   }
   UpdatePose();
-  if (!same_rig) FrameDancer();
+  // A new rig, a switch between the take and the dance (which travels elsewhere), or a dancer a
+  // recompute moved out of sight: frame the dancer. Otherwise the user's view stays as it is.
+  const bool switched = document_->showing_dance() != showed_dance_;
+  showed_dance_ = document_->showing_dance();
+  if (!same_rig || switched || DancerOutOfView()) FrameDancer();
   update();
+}
+
+bool Viewport::DancerOutOfView() const {
+  if (!pose_valid_ || follow_root_) return false;
+  const QVector4D clip_space = camera_.ProjectionMatrix(Aspect()) * camera_.ViewMatrix() *
+                               QVector4D(ToQt(pose_.positions.col(0)), 1.0f);
+  if (clip_space.w() <= 0.0f) return true;  // behind the camera
+  const float x = clip_space.x() / clip_space.w();
+  const float y = clip_space.y() / clip_space.w();
+  return std::abs(x) > 0.9f || std::abs(y) > 0.9f;
 }
 
 void Viewport::OnFrameChanged() {

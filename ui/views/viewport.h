@@ -75,6 +75,8 @@ class Viewport : public QWidget {
   [[nodiscard]] int paint_count() const { return paint_count_; }
   // The HUD lines currently shown (tests read them instead of OCR).
   [[nodiscard]] QStringList HudLines() const;
+  // The dancer's root is outside the view (e.g. a recomputed dance starts elsewhere).
+  [[nodiscard]] bool DancerOutOfView() const;
   // The viewport as shown: scene and HUD (renders a frame now).
   QImage grabFramebuffer();
 
@@ -121,6 +123,8 @@ class Viewport : public QWidget {
   OrbitCamera camera_;
   NavigationStyle navigation_ = NavigationStyle::kBlender;
   bool follow_root_ = false;
+  // Whether the clip shown last was the dance (a switch between take and dance re-frames).
+  bool showed_dance_ = false;
   bool show_trajectory_ = true;
   QVector3D follow_offset_;
   QString gl_error_;
