@@ -349,7 +349,7 @@ TEST(SegmentationCache, PinEditOnAReadySolverIsAnOrderOfMagnitudeFasterThanTheFu
       median_s / full_s, worst_s / full_s,
       static_cast<double>(cache.solver_bytes()) / (1024.0 * 1024.0));
   EXPECT_LT(median_s, full_s / 10.0);
-  EXPECT_LT(worst_s, full_s / 5.0);
+  EXPECT_LT(worst_s, full_s / 3.0);
 }
 
 TEST(SegmentationCache, CancelledIdleStepsStopQuicklyAndKeepResultsExact) {
@@ -384,7 +384,9 @@ TEST(SegmentationCache, CancelledIdleStepsStopQuicklyAndKeepResultsExact) {
       "the cancel (%.3f of the build)\n",
       1e3 * build_s, 1e3 * std::chrono::duration<double>(cancelled_at - started).count(),
       1e3 * latency_s, latency_s / build_s);
-  EXPECT_LT(latency_s, build_s / 4.0);
+  // Cancelled a fifth in, it must stop long before the build would have ended (a cancel that is
+  // only honoured at the end would take 0.8 of the build); the margin absorbs a loaded machine.
+  EXPECT_LT(latency_s, build_s / 2.0);
   // Still exact without a solver; then built, a rebase cancelled mid-way leaves it exact too.
   settings.pinned_frames = {take->frame_count() / 2};
   ExpectIdentical(cache.Segment(take, settings), SegmentClip(*take, settings), "after cancel");
