@@ -10,7 +10,6 @@
 #include <numbers>
 #include <cstdio>
 #include <mutex>
-#include <optional>
 #include <string>
 
 namespace choros {
@@ -45,28 +44,17 @@ Status PeriodSettings::Validate() const {
   if (!std::isfinite(autocorrelation_margin) || autocorrelation_margin < 0.0 || autocorrelation_margin > 1.0) {
     return MakeError("the autocorrelation margin must be between 0 and 1");
   }
-  if (!std::isfinite(mirror_correlation) || mirror_correlation <= 0.0 || mirror_correlation > 1.0) {
-    return MakeError("the mirror correlation threshold must be above 0 and at most 1");
-  }
   return Status::Ok();
 }
 
 Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate_hz,
-                                const PeriodSettings& settings, const MirrorChannels& mirror) {
+                                const PeriodSettings& settings) {
   if (Status s = settings.Validate(); !s) return s.error();
   if (!std::isfinite(frame_rate_hz) || frame_rate_hz <= 0.0) {
     return MakeError("frame rate must be finite and > 0 Hz");
   }
   if (signal.cols() == 0) return MakeError("the signal has no channels");
   if (!signal.allFinite()) return MakeError("the signal contains non-finite values");
-  for (const std::vector<int>* columns : {&mirror.left_columns, &mirror.right_columns}) {
-    for (int c : *columns) {
-      if (c < 0 || c >= signal.cols()) return MakeError("mirror channels: column " + std::to_string(c) + " is outside the signal");
-    }
-  }
-  if (mirror.right_signs.size() != mirror.left_columns.size() || mirror.right_columns.size() != mirror.left_columns.size()) {
-    return MakeError("mirror channels: the left, right and sign lists differ in size");
-  }
   const int n = static_cast<int>(signal.rows());
   const double duration_s = n / frame_rate_hz;
   // Bin k = k cycles in n frames: period n / k frames = n / (k fps) seconds.
@@ -165,21 +153,6 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
     if (k == peak || (here > left && here >= right)) local_maxima.push_back(k);
   }
   SpectralPeak main_peak = refine(peak);
-  // The FFT peak nearest to `cycles` (within one bin), refined; or `cycles` itself without one.
-  const auto peak_at_cycles = [&](double cycles) {
-    int nearest = -1;
-    for (int k : local_maxima) {
-      if (std::abs(k - cycles) <= 1.0 && (nearest < 0 || std::abs(k - cycles) < std::abs(nearest - cycles))) nearest = k;
-    }
-    if (nearest >= 0) return refine(nearest);
-    SpectralPeak p;
-    p.bin = std::clamp(static_cast<int>(std::lround(cycles)), min_bin, hi);
-    p.amplitude = a[static_cast<size_t>(p.bin)];
-    p.cycles = cycles;
-    p.period_frames = n / cycles;
-    return p;
-  };
-  std::optional<SpectralPeak> mirrored_half;  // P when the mirror rule doubled it
   if (settings.confirm_with_autocorrelation) {
     const int min_lag = std::max(2, static_cast<int>(std::ceil(settings.min_period_s * frame_rate_hz - 1e-9)));
     const int max_lag = std::min(n / 2, static_cast<int>(std::floor(settings.max_period_s * frame_rate_hz + 1e-9)));
@@ -193,37 +166,20 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
     for (int lag : lags) {
       if (r[static_cast<size_t>(lag)] < best - settings.autocorrelation_margin) continue;
       // The shortest lag that correlates about as well as the best one.
-      main_peak = peak_at_cycles(n / internal::RefineLag(r, lag));
-      break;
-    }
-    // The mirror rule needs the autocorrelation peak the period came from (P) and one near 2P.
-    const double period = main_peak.period_frames;
-    int period_lag = -1, double_lag = -1;
-    for (int lag : lags) {
-      if (std::abs(lag - period) <= 0.1 * period &&
-          (period_lag < 0 || r[static_cast<size_t>(lag)] > r[static_cast<size_t>(period_lag)])) period_lag = lag;
-      if (std::abs(lag - 2.0 * period) <= 0.2 * period &&
-          (double_lag < 0 || r[static_cast<size_t>(lag)] > r[static_cast<size_t>(double_lag)])) double_lag = lag;
-    }
-    if (settings.mirror_rule && !mirror.empty() && period_lag > 0 && double_lag > 0) {
-      const Eigen::MatrixXd velocity = internal::VelocityForPeriodicity(signal, frame_rate_hz);
-      const std::vector<double> ra =
-          internal::Autocorrelation(internal::AntisymmetricPart(velocity, mirror), max_lag + 1, highpass);
-      const std::vector<double> rs =
-          internal::Autocorrelation(internal::SymmetricPart(velocity, mirror), max_lag + 1, highpass);
-      MirrorTest& test = spectrum.mirror;
-      test.tested = true;
-      test.period_frames = period;
-      test.antisymmetric_at_period = ra[static_cast<size_t>(period_lag)];
-      test.antisymmetric_at_double = ra[static_cast<size_t>(double_lag)];
-      test.symmetric_at_period = rs[static_cast<size_t>(period_lag)];
-      const double threshold = settings.mirror_correlation;
-      test.doubled = test.antisymmetric_at_period <= -threshold && test.antisymmetric_at_double >= threshold &&
-                     test.symmetric_at_period >= threshold;
-      if (test.doubled) {
-        mirrored_half = main_peak;
-        main_peak = peak_at_cycles(n / internal::RefineLag(r, double_lag));  // the full left-right cycle
+      const double cycles = n / internal::RefineLag(r, lag);
+      int nearest = -1;
+      for (int k : local_maxima) {
+        if (std::abs(k - cycles) <= 1.0 && (nearest < 0 || std::abs(k - cycles) < std::abs(nearest - cycles))) nearest = k;
       }
+      if (nearest >= 0) {
+        main_peak = refine(nearest);
+      } else {
+        main_peak.bin = std::clamp(static_cast<int>(std::lround(cycles)), min_bin, hi);
+        main_peak.amplitude = a[static_cast<size_t>(main_peak.bin)];
+        main_peak.cycles = cycles;
+        main_peak.period_frames = n / cycles;
+      }
+      break;
     }
   }
   // Highest r at the lags of bin k.
@@ -243,29 +199,12 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
   spectrum.peak_autocorrelation = main_peak.autocorrelation;
   for (int k : local_maxima) {
     if (k == main_peak.bin) continue;
-    SpectralPeak alternative = mirrored_half && mirrored_half->bin == k ? *mirrored_half : refine(k);
+    SpectralPeak alternative = refine(k);
     alternative.autocorrelation = bin_autocorrelation(k);
     spectrum.alternatives.push_back(alternative);
   }
-  const auto listed = [&](int k) {
-    return std::any_of(spectrum.alternatives.begin(), spectrum.alternatives.end(), [&](const SpectralPeak& x) { return x.bin == k; });
-  };
-  // The mirrored half P is always offered, first, even when A has no local maximum there.
-  std::optional<SpectralPeak> half_alternative;
-  if (mirrored_half && mirrored_half->bin != main_peak.bin) {
-    if (!listed(mirrored_half->bin)) {
-      half_alternative = *mirrored_half;
-      half_alternative->autocorrelation = bin_autocorrelation(mirrored_half->bin);
-    } else {
-      for (const SpectralPeak& x : spectrum.alternatives) {
-        if (x.bin == mirrored_half->bin) half_alternative = x;
-      }
-      std::erase_if(spectrum.alternatives, [&](const SpectralPeak& x) { return x.bin == mirrored_half->bin; });
-    }
-  }
   std::stable_sort(spectrum.alternatives.begin(), spectrum.alternatives.end(),
                    [](const SpectralPeak& x, const SpectralPeak& y) { return x.amplitude > y.amplitude; });
-  if (half_alternative) spectrum.alternatives.insert(spectrum.alternatives.begin(), *half_alternative);
   if (spectrum.alternatives.size() > 8) spectrum.alternatives.resize(8);
   return spectrum;
 }

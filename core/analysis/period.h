@@ -4,7 +4,6 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/analysis/mirror.h"
 #include "core/base/result.h"
 
 namespace choros {
@@ -21,15 +20,6 @@ struct PeriodSettings {
   // FFT maximum is used.
   bool confirm_with_autocorrelation = true;
   double autocorrelation_margin = 0.1;  // finite, in [0, 1]
-  // Mirror rule [ours] (needs confirm_with_autocorrelation and MirrorChannels). Let P be the
-  // chosen period, l_P the autocorrelation peak within 10% of P and l_2P the highest one within 10%
-  // of 2P (both in the band, so 2P <= n / 2). The antisymmetric part A of the paired left/right
-  // joints and the symmetric part S (mirror.h) are band-passed like the period's autocorrelation;
-  // if r_A(l_P) <= -mirror_correlation, r_A(l_2P) >= mirror_correlation and r_S(l_P) >=
-  // mirror_correlation, the motion after P is the mirror image of itself and the period is l_2P
-  // (a full left-right cycle, refined like the period); P is then the first alternative.
-  bool mirror_rule = true;
-  double mirror_correlation = 0.3;  // finite, in (0, 1]
   [[nodiscard]] Status Validate() const;  // finite, 0 < min_period_s < max_period_s, margin in [0, 1]
 };
 
@@ -41,17 +31,6 @@ struct SpectralPeak {
   // Highest autocorrelation r(l) at the lags of this bin, l in [n / (bin + 0.5), n / (bin - 0.5)]
   // (0 when none is computed): how well the motion repeats after one such period.
   double autocorrelation = 0.0;
-};
-
-// What the mirror rule measured (PeriodSettings::mirror_rule), band-passed like the period's
-// autocorrelation. `tested` is false when the rule did not apply (off, no pairs, no 2P candidate).
-struct MirrorTest {
-  bool tested = false;
-  bool doubled = false;                  // the period was changed from P to 2P
-  double period_frames = 0.0;            // P tested (analysed frames)
-  double antisymmetric_at_period = 0.0;  // r_A(l_P), see PeriodSettings::mirror_rule
-  double antisymmetric_at_double = 0.0;  // r_A(l_2P)
-  double symmetric_at_period = 0.0;      // r_S(l_P)
 };
 
 struct Spectrum {
@@ -71,16 +50,13 @@ struct Spectrum {
   std::vector<SpectralPeak> alternatives;
   // r(l) for lags l = 0..size-1 analysed frames (empty without confirmation); see PeriodSettings.
   std::vector<double> autocorrelation;
-  MirrorTest mirror;
 };
 
 // `signal` is frames x channels (e.g. PrepareSegmentationSignal). Errors (exact text):
 //  - "the clip is too short: N frames (S s) cannot hold two periods of at least MIN s"
 //  - "the clip is motionless: no spectral peak between MIN s and MAX s"
 //  - invalid settings, non-finite signal, frame rate not finite and > 0.
-// `mirror` pairs the signal's left/right columns (MirrorSignalChannels) for the mirror rule; empty
-// = no mirror rule. Its columns must lie inside the signal.
 Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate_hz,
-                                const PeriodSettings& settings = {}, const MirrorChannels& mirror = {});
+                                const PeriodSettings& settings = {});
 
 }  // namespace choros

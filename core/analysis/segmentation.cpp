@@ -247,8 +247,7 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
   data->thread_count = settings.thread_count;
   const bool overridden = settings.periods.has_value() || settings.period_s.has_value();
   data->periods_overridden = overridden;
-  Result<Spectrum> spectrum = EstimatePeriod(*signal, analysis_rate_hz, settings.period,
-                                             MirrorSignalChannels(clip.skeleton, settings.signal.representation));
+  Result<Spectrum> spectrum = EstimatePeriod(*signal, analysis_rate_hz, settings.period);
   if (spectrum) {
     data->spectrum = std::move(spectrum).value();
   } else if (!overridden) {

@@ -57,15 +57,7 @@ std::string Row(const Result<Segmentation>& s, const Clip& clip) {
   std::snprintf(text, sizeof text, "p %2d  P^ %5.3f  mean %5.3f  cv %5.3f  pose %4.2f  feet %4.2f  phase %4.2f  %s",
                 f.periods, f.nominal_period_s, f.mean_length_s, f.length_cv, f.pose_ratio, f.feet_ratio,
                 f.phase_concentration, f.lower_foot.c_str());
-  std::string row = text;
-  if (const MirrorTest& m = s->spectrum.mirror; m.tested) {
-    // Mirror rule figures at the tested P: r_A(P), r_A(2P), r_S(P).
-    std::snprintf(text, sizeof text, "  mirror at P %.2f s: A(P) %+5.2f A(2P) %+5.2f S(P) %+5.2f%s",
-                  m.period_frames * s->decimation / clip.frame_rate_hz, m.antisymmetric_at_period,
-                  m.antisymmetric_at_double, m.symmetric_at_period, m.doubled ? " doubled" : "");
-    row += text;
-  }
-  return row;
+  return text;
 }
 
 struct Expectation {
