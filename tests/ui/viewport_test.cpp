@@ -22,6 +22,10 @@ TEST(SideOfJoint, RecognisesTheCommonNamingSchemes) {
   EXPECT_EQ(SideOfJoint("LowerBack"), BodySide::kCenter);  // 'L' + lower case is not a side
   EXPECT_EQ(SideOfJoint("Rib"), BodySide::kCenter);
   EXPECT_EQ(SideOfJoint("Neck1"), BodySide::kCenter);
+  EXPECT_EQ(SideOfJoint("lThigh"), BodySide::kLeft);  // Poser/DAZ (the CMU salsa rigs)
+  EXPECT_EQ(SideOfJoint("rShldr"), BodySide::kRight);
+  EXPECT_EQ(SideOfJoint("rib"), BodySide::kCenter);
+  EXPECT_EQ(SideOfJoint("leftEye"), BodySide::kLeft);
 }
 
 TEST(OrbitCamera, FrameFitsTheSphereAndLooksAtIt) {

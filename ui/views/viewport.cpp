@@ -166,10 +166,11 @@ BodySide SideOfJoint(const std::string& name) {
   if (lower.find("left") != std::string::npos) return BodySide::kLeft;
   if (lower.find("right") != std::string::npos) return BodySide::kRight;
   if (base.size() >= 2) {
-    // CMU style "LHipJoint", "RFemur": an L/R followed by another capital.
-    if (base[0] == 'L' && std::isupper(static_cast<unsigned char>(base[1]))) return BodySide::kLeft;
-    if (base[0] == 'R' && std::isupper(static_cast<unsigned char>(base[1])))
-      return BodySide::kRight;
+    // CMU style "LHipJoint", "RFemur" and Poser/DAZ style "lThigh", "rShldr": an L/R (either
+    // case) followed by a capital.
+    const bool capital_next = std::isupper(static_cast<unsigned char>(base[1])) != 0;
+    if ((base[0] == 'L' || base[0] == 'l') && capital_next) return BodySide::kLeft;
+    if ((base[0] == 'R' || base[0] == 'r') && capital_next) return BodySide::kRight;
     // "l_knee", "L.Arm", "foot_l", "hand.R".
     const char first = static_cast<char>(std::tolower(static_cast<unsigned char>(base[0])));
     const bool prefix_sep = base[1] == '_' || base[1] == '.';
