@@ -5,6 +5,7 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include "tests/ui/test_support.h"
 #include "tests/ui/views_test_util.h"
 #if CHOROS_HAVE_ANALYSIS
 #include "ui/models/core_adapters.h"
@@ -185,6 +186,19 @@ TEST(TimelineAdapter, OneTrackPerTakeWithGlobalPatternIds) {
   EXPECT_EQ(data.tracks[1].clips[2].end_frame, 150);
   EXPECT_EQ(data.tracks[1].frame_count, 160);
   EXPECT_TRUE(MakeTimelineData({"a"}, {140}, 25.0, nullptr).tracks[0].clips.empty());
+}
+
+TEST(SpectrumAdapter, PeriodOfADecimatedTakeIsInSeconds) {
+  // A 120 fps take is analysed at 30 fps: the spectrum's frames are analysed frames, so the
+  // period the plot shows (frames / (rate * p)) must use the analysed rate.
+  const std::shared_ptr<const Clip> take = test::MakeSwingClip(1440, 120.0);
+  Result<Segmentation> segmentation = SegmentClip(*take, SegmentationSettings{});
+  ASSERT_TRUE(segmentation.ok()) << segmentation.error().Format();
+  ASSERT_GT(segmentation->decimation, 1);
+  const SpectrumData data = MakeSpectrumData(*segmentation, take->frame_rate_hz);
+  const double shown_period_s = data.frame_count / (data.frame_rate_hz * data.chosen_periods);
+  const double true_period_s = take->duration_s() / segmentation->periods;
+  EXPECT_NEAR(shown_period_s, true_period_s, 0.02 * true_period_s);
 }
 #endif
 

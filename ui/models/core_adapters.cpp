@@ -176,7 +176,9 @@ SpectrumData MakeSpectrumData(const Segmentation& segmentation, double frame_rat
   SpectrumData data;
   data.amplitude = spectrum.amplitude;
   data.frame_count = spectrum.frame_count;
-  data.frame_rate_hz = frame_rate_hz;
+  // The spectrum is over the analysed frames: a decimated take (120 fps analysed at 30 fps) has
+  // frame_count / decimation of them, at frame_rate_hz / decimation.
+  data.frame_rate_hz = frame_rate_hz / std::max(1, segmentation.decimation);
   data.search_begin_cycles = spectrum.min_bin;
   data.search_end_cycles = spectrum.max_bin + 1;  // inclusive band -> half-open
   data.chosen_periods = segmentation.periods;
