@@ -1575,6 +1575,10 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
 Πάνω/Κάτω: προηγούμενο/επόμενο όριο μοτίβου</translation>
     </message>
     <message>
+        <source>Dance</source>
+        <translation>Χορός</translation>
+    </message>
+    <message>
         <source>%1 seams</source>
         <translation>%1 ραφές</translation>
     </message>

@@ -427,4 +427,6 @@ EL = {
 # --- latency (issue 7: responsive playback) ---
 'The OpenGL framebuffer cannot be created.': 'Δεν ήταν δυνατή η δημιουργία του framebuffer OpenGL.',
 # --- end latency ---
+# --- lead: timeline dance track name ---
+'Dance': 'Χορός',
 }

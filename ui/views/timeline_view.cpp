@@ -473,7 +473,8 @@ void TimelineView::paintEvent(QPaintEvent*) {
     name_font.setBold(t == activeTrack());
     painter.setFont(name_font);
     painter.setPen(pal.color(QPalette::WindowText));
-    const QString name = QString::fromStdString(track.name);
+    // The dance track is named when painted, so it follows the interface language.
+    const QString name = track.synthesised ? tr("Dance") : QString::fromStdString(track.name);
     const QString elided =
         painter.fontMetrics().elidedText(name, Qt::ElideMiddle, static_cast<int>(label.width()));
     painter.drawText(label.adjusted(0, 3, 0, 0), Qt::AlignLeft | Qt::AlignTop, elided);
