@@ -1,13 +1,13 @@
 #include "core/project/pipeline.h"
 
 #include <gtest/gtest.h>
-#include <sndfile.h>
 
 #include <cmath>
 #include <filesystem>
 
 #include "core/io/clip_io.h"
 #include "core/sample/sample_dance.h"
+#include "tests/tempo/click_track.h"
 
 namespace choros {
 namespace {
@@ -36,23 +36,15 @@ Fixture MakeFixture(const std::string& name, int periods = 8) {
   return f;
 }
 
+// A click on every beat from t = 0 (the shared test click track, tests/tempo/click_track.h).
 void WriteClickTrack(const std::string& path, double bpm, double seconds) {
-  const int rate = 22050;
-  SF_INFO info{};
-  info.samplerate = rate;
-  info.channels = 1;
-  info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-  SNDFILE* file = sf_open(path.c_str(), SFM_WRITE, &info);
-  ASSERT_NE(file, nullptr);
-  std::vector<float> samples(static_cast<size_t>(seconds * rate), 0.0f);
-  const double beat_s = 60.0 / bpm;
-  for (double t = 0.0; t < seconds; t += beat_s) {
-    const size_t start = static_cast<size_t>(t * rate);
-    for (size_t i = 0; i < 400 && start + i < samples.size(); ++i)
-      samples[start + i] = static_cast<float>(0.8 * std::sin(2 * M_PI * 1000.0 * static_cast<double>(i) / rate) * std::exp(-static_cast<double>(i) / 80.0));
-  }
-  sf_writef_float(file, samples.data(), static_cast<sf_count_t>(samples.size()));
-  sf_close(file);
+  tempo::testing::ClickTrack track;
+  track.bpm = bpm;
+  track.first_beat_s = 0.0;
+  track.duration_s = seconds;
+  track.sample_rate_hz = 22050.0;
+  ASSERT_TRUE(tempo::testing::WriteAudio(path, tempo::testing::RenderClickTrack(track),
+                                         track.sample_rate_hz, "wav"));
 }
 
 }  // namespace

@@ -6,7 +6,7 @@ if(NOT TARGET choros_ui)
 endif()
 file(GLOB ui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(test_ui ${ui_test_sources} test_main.cpp test_support.cpp test_support.h)
-target_link_libraries(test_ui PRIVATE choros_ui Qt6::Test GTest::gtest GTest::gmock choros_warnings)
+target_link_libraries(test_ui PRIVATE choros_ui choros_test_click_track Qt6::Test GTest::gtest GTest::gmock choros_warnings)
 target_compile_definitions(test_ui PRIVATE
   CHOROS_SHARED_DIR="${CHOROS_SHARED_DIR}" CHOROS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CHOROS_BINARY_DIR="${PROJECT_BINARY_DIR}")

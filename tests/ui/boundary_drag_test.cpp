@@ -30,32 +30,16 @@ namespace {
 
 #if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
 
-MainWindowOptions Quiet() {
-  MainWindowOptions options;
-  options.restore_layout = false;
-  options.error_dialogs = false;
-  return options;
-}
-
-bool WaitForDance(MainWindow& window) {
-  return test::WaitUntil(
-      [&] {
-        const auto& result = window.document()->result();
-        return window.recompute()->idle() && result != nullptr && result->has_dance();
-      },
-      120000);
-}
-
 class BoundaryDragTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    window_ = std::make_unique<MainWindow>(Quiet());
+    window_ = std::make_unique<MainWindow>(test::QuietWindowOptions());
     window_->resize(1600, 1000);
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
     window_->activateWindow();
     ASSERT_TRUE(window_->OpenInitial(QString()));
-    ASSERT_TRUE(WaitForDance(*window_));
+    ASSERT_TRUE(test::WaitForDance(*window_));
     timeline_ = window_->findChild<TimelineView*>();
     ASSERT_NE(timeline_, nullptr);
     edits_ = WorkflowSetup::Of(window_.get())->edits();
@@ -132,7 +116,7 @@ TEST_F(BoundaryDragTest, DragPinsTheDropFrameAndReoptimisesTheRest) {
   test::SaveScreenshot(window_->GrabImage(), QStringLiteral("boundary_drag_mid"));
   Release(target);
   EXPECT_FALSE(timeline_->boundaryDrag().has_value());
-  ASSERT_TRUE(WaitForDance(*window_));
+  ASSERT_TRUE(test::WaitForDance(*window_));
   // One step, named after the drop frame.
   EXPECT_EQ(document_->undo_stack()->count(), undo_count + 1);
   EXPECT_EQ(document_->undo_stack()->text(undo_count),
@@ -160,7 +144,7 @@ TEST_F(BoundaryDragTest, AltDragMovesOnlyThatBoundary) {
   EXPECT_TRUE(timeline_->boundaryDrag()->only_this);
   MoveThrough(before_[index], target, 5);
   Release(target, Qt::AltModifier);
-  ASSERT_TRUE(WaitForDance(*window_));
+  ASSERT_TRUE(test::WaitForDance(*window_));
   std::vector<int> expected = before_;
   expected[static_cast<size_t>(index)] = target;
   EXPECT_EQ(document_->boundary_overrides()[0], expected);
@@ -177,19 +161,19 @@ TEST_F(BoundaryDragTest, OneUndoStepRestoresExactly) {
   MoveThrough(before_[index], before_[index] + 9, 9);
   MoveThrough(before_[index] + 9, before_[index] - 4, 13);
   Release(before_[index] - 4);
-  ASSERT_TRUE(WaitForDance(*window_));
+  ASSERT_TRUE(test::WaitForDance(*window_));
   ASSERT_EQ(document_->undo_stack()->count(), 1);
   ASSERT_NE(Boundaries(), before_);
   document_->undo_stack()->undo();
   EXPECT_TRUE(document_->pinned_boundaries()[0].empty());
   EXPECT_TRUE(document_->boundary_overrides()[0].empty());
-  ASSERT_TRUE(WaitForDance(*window_));
+  ASSERT_TRUE(test::WaitForDance(*window_));
   EXPECT_EQ(Boundaries(), before_);
   // And redo brings the drop back.
   document_->undo_stack()->redo();
   EXPECT_EQ(document_->pinned_boundaries()[0], std::vector<int>({before_[index] - 4}));
   // Two drags are two steps.
-  ASSERT_TRUE(WaitForDance(*window_));
+  ASSERT_TRUE(test::WaitForDance(*window_));
   const std::vector<int> after_first = Boundaries();
   Press(after_first[7]);
   MoveThrough(after_first[7], after_first[7] + 3, 3);
@@ -211,7 +195,7 @@ TEST_F(BoundaryDragTest, EscapeCancelsTheDrag) {
   // Nothing left behind: no pin, no history, the segmentation as before.
   EXPECT_TRUE(document_->pinned_boundaries()[0].empty());
   EXPECT_EQ(document_->undo_stack()->count(), 0);
-  ASSERT_TRUE(WaitForDance(*window_));
+  ASSERT_TRUE(test::WaitForDance(*window_));
   EXPECT_EQ(Boundaries(), before_);
 }
 
@@ -252,7 +236,7 @@ TEST_F(BoundaryDragTest, InfeasibleDropIsRefusedWithAMessage) {
   // The document is as before: no pin, no step, no pipeline error.
   EXPECT_TRUE(document_->pinned_boundaries()[0].empty());
   EXPECT_EQ(document_->undo_stack()->count(), 0);
-  ASSERT_TRUE(WaitForDance(*window_));
+  ASSERT_TRUE(test::WaitForDance(*window_));
   EXPECT_EQ(Boundaries(), before_);
   EXPECT_EQ(errors.count(), 0);
 

@@ -16,22 +16,6 @@ namespace choros::ui {
 namespace {
 
 #if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
-MainWindowOptions Quiet() {
-  MainWindowOptions options;
-  options.restore_layout = false;
-  options.error_dialogs = false;
-  return options;
-}
-
-bool WaitForDance(MainWindow& window) {
-  return test::WaitUntil(
-      [&] {
-        const auto& result = window.document()->result();
-        return !window.recompute()->busy() && result != nullptr && result->has_dance();
-      },
-      120000);
-}
-
 int SourceClips(const TimelineView& timeline) {
   int clips = 0;
   for (const TimelineView::ClipHit& hit : timeline.clipRects()) clips += hit.track == 0;
@@ -39,11 +23,11 @@ int SourceClips(const TimelineView& timeline) {
 }
 
 TEST(EditorLive, SampleFillsTimelineAndGraphWithOnePerPattern) {
-  MainWindow window(Quiet());
+  MainWindow window(test::QuietWindowOptions());
   window.resize(1400, 900);
   window.show();
   ASSERT_TRUE(window.OpenInitial(QString()));
-  ASSERT_TRUE(WaitForDance(window));
+  ASSERT_TRUE(test::WaitForDance(window));
   const int periods = static_cast<int>(window.document()->result()->boundaries[0].size()) - 1;
   EXPECT_EQ(periods, 16);  // the sample's default: 16 periods
   auto* timeline = window.findChild<TimelineView*>();
@@ -55,11 +39,11 @@ TEST(EditorLive, SampleFillsTimelineAndGraphWithOnePerPattern) {
 }
 
 TEST(EditorLive, ChangingDegreeOrSeedUpdatesGraphAndDance) {
-  MainWindow window(Quiet());
+  MainWindow window(test::QuietWindowOptions());
   window.resize(1400, 900);
   window.show();
   ASSERT_TRUE(window.OpenInitial(QString()));
-  ASSERT_TRUE(WaitForDance(window));
+  ASSERT_TRUE(test::WaitForDance(window));
   const auto before = window.document()->result();
   const size_t edges_before = before->dance->graph.edges.size();
 
@@ -67,7 +51,7 @@ TEST(EditorLive, ChangingDegreeOrSeedUpdatesGraphAndDance) {
   settings.synthesis.graph.max_degree = 2;
   window.document()->SetSettings(settings, PipelineStage::kSynthesis);
   ASSERT_TRUE(test::WaitUntil([&] { return window.document()->result() != before; }, 60000));
-  ASSERT_TRUE(WaitForDance(window));
+  ASSERT_TRUE(test::WaitForDance(window));
   const auto after_degree = window.document()->result();
   for (int u = 0; u < after_degree->dance->graph.node_count; ++u) {
     EXPECT_LE(static_cast<int>(after_degree->dance->graph.out[u].size()), 2 + 1);  // cap (+relaxed)
@@ -77,17 +61,17 @@ TEST(EditorLive, ChangingDegreeOrSeedUpdatesGraphAndDance) {
   settings.synthesis.walk.seed = 12345;
   window.document()->SetSettings(settings, PipelineStage::kSynthesis);
   ASSERT_TRUE(test::WaitUntil([&] { return window.document()->result() != after_degree; }, 60000));
-  ASSERT_TRUE(WaitForDance(window));
+  ASSERT_TRUE(test::WaitForDance(window));
   const auto after_seed = window.document()->result();
   EXPECT_NE(after_seed->dance->walk.patterns, after_degree->dance->walk.patterns);
 }
 
 TEST(EditorLive, ClickingAGraphNodeSelectsItsClip) {
-  MainWindow window(Quiet());
+  MainWindow window(test::QuietWindowOptions());
   window.resize(1400, 900);
   window.show();
   ASSERT_TRUE(window.OpenInitial(QString()));
-  ASSERT_TRUE(WaitForDance(window));
+  ASSERT_TRUE(test::WaitForDance(window));
   auto* timeline = window.findChild<TimelineView*>();
   auto* graph = window.findChild<GraphView*>();
   ASSERT_NE(timeline, nullptr);

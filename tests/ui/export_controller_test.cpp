@@ -15,7 +15,7 @@
 
 #include "core/io/clip_io.h"
 #include "core/project/pipeline.h"
-#include "tests/ui/click_track.h"
+#include "tests/tempo/click_track.h"
 #include "tests/ui/test_support.h"
 #include "ui/controllers/project_controller.h"
 #include "ui/document.h"
@@ -123,9 +123,9 @@ TEST(ExportController, BeatSyncedDanceBytesEqualChorosCli) {
   const QString cli = QStringLiteral(CHOROS_BINARY_DIR "/bin/choros-cli");
   if (!QFileInfo::exists(cli)) GTEST_SKIP() << "choros-cli is not built in " CHOROS_BINARY_DIR;
   ExportFixture f;
-  const test::ClickTrack click;  // 120 BPM, 20 s
+  const tempo::testing::ClickTrack click;  // 120 BPM, 20 s
   const QString music_path = f.dir.filePath(QStringLiteral("click.wav"));
-  ASSERT_TRUE(click.Write(music_path));
+  ASSERT_TRUE(tempo::testing::WriteAudio(music_path.toStdString(), tempo::testing::RenderClickTrack(click), click.sample_rate_hz, "wav"));
   PipelineSettings settings = f.document.settings();
   MusicSettings music;
   music.path = music_path.toStdString();

@@ -23,13 +23,6 @@
 namespace choros::ui {
 namespace {
 
-MainWindowOptions QuietOptions() {
-  MainWindowOptions options;
-  options.restore_layout = false;
-  options.error_dialogs = false;
-  return options;
-}
-
 // Number of distinct colours in a sparse sample of the image (a blank panel has one or two).
 int DistinctColors(const QImage& image) {
   QSet<QRgb> colors;
@@ -40,7 +33,7 @@ int DistinctColors(const QImage& image) {
 }
 
 TEST(MainWindow, StartsEmptyAndSaysSo) {
-  MainWindow window(QuietOptions());
+  MainWindow window(test::QuietWindowOptions());
   window.show();
   EXPECT_EQ(window.windowTitle(), QStringLiteral("Choros"));
   EXPECT_EQ(window.document()->frame_count(), 0);
@@ -49,7 +42,7 @@ TEST(MainWindow, StartsEmptyAndSaysSo) {
 
 #if CHOROS_HAVE_SAMPLE
 TEST(MainWindow, OpeningTheSampleShowsItInTitleAndHud) {
-  MainWindow window(QuietOptions());
+  MainWindow window(test::QuietWindowOptions());
   window.resize(1200, 800);
   window.show();
   ASSERT_TRUE(window.OpenInitial(QString()));
@@ -68,7 +61,7 @@ TEST(MainWindow, OpeningTheSampleShowsItInTitleAndHud) {
 
 #if CHOROS_HAVE_IO
 TEST(MainWindow, OpensABvhAndRemembersItInRecentFiles) {
-  MainWindow window(QuietOptions());
+  MainWindow window(test::QuietWindowOptions());
   window.show();
   const QString path = test::WriteTempFile(QStringLiteral("small_take.bvh"), test::SmallBvh(40));
   ASSERT_TRUE(window.files()->OpenFile(path));
@@ -80,7 +73,7 @@ TEST(MainWindow, OpensABvhAndRemembersItInRecentFiles) {
 }
 
 TEST(MainWindow, BadBvhShowsErrorWithFileAndLineAndKeepsThePreviousTake) {
-  MainWindow window(QuietOptions());
+  MainWindow window(test::QuietWindowOptions());
   window.show();
   const QString good = test::WriteTempFile(QStringLiteral("good.bvh"), test::SmallBvh(25));
   ASSERT_TRUE(window.files()->OpenFile(good));
@@ -102,7 +95,7 @@ TEST(MainWindow, BadBvhShowsErrorWithFileAndLineAndKeepsThePreviousTake) {
 }
 
 TEST(MainWindow, MissingFileIsReportedByName) {
-  MainWindow window(QuietOptions());
+  MainWindow window(test::QuietWindowOptions());
   QStringList errors;
   QObject::connect(&window, &MainWindow::errorShown,
                    [&](const QString&, const QString& message) { errors << message; });
@@ -112,7 +105,7 @@ TEST(MainWindow, MissingFileIsReportedByName) {
 }
 
 TEST(MainWindow, DroppingFilesOpensTheFirstAndAddsTheRest) {
-  MainWindow window(QuietOptions());
+  MainWindow window(test::QuietWindowOptions());
   window.show();
   const QString a = test::WriteTempFile(QStringLiteral("drop_a.bvh"), test::SmallBvh(30));
   const QString b = test::WriteTempFile(QStringLiteral("drop_b.bvh"), test::SmallBvh(50));
@@ -132,7 +125,7 @@ TEST(MainWindow, DroppingFilesOpensTheFirstAndAddsTheRest) {
 
 TEST(MainWindow, DockLayoutIsRestoredOnTheNextRun) {
   QSettings().remove(QStringLiteral("mainWindow"));
-  MainWindowOptions options = QuietOptions();
+  MainWindowOptions options = test::QuietWindowOptions();
   options.restore_layout = true;
   {
     MainWindow first(options);
@@ -164,7 +157,7 @@ TEST(MainWindow, DockLayoutIsRestoredOnTheNextRun) {
 }
 
 TEST(MainWindow, ScreenshotsOfEveryPanel) {
-  MainWindow window(QuietOptions());
+  MainWindow window(test::QuietWindowOptions());
   window.resize(1400, 880);
   window.show();
   std::shared_ptr<const Clip> clip = test::MakeSwingClip(120);

@@ -24,7 +24,7 @@
 #include <thread>
 
 #include "core/project/pipeline.h"
-#include "tests/ui/click_track.h"
+#include "tests/tempo/click_track.h"
 #include "tests/ui/test_support.h"
 #include "ui/controllers/music_controller.h"
 #include "ui/controllers/music_player.h"
@@ -174,12 +174,12 @@ TEST(BeatSyncParameters, MapOntoTheProjectMusicAndBack) {
 
 struct MusicFiles {
   QTemporaryDir dir;
-  test::ClickTrack click;
+  tempo::testing::ClickTrack click;
   QString click_path;
   MusicFiles() {
     QDir(dir.path()).mkpath(QStringLiteral("music"));
     click_path = dir.filePath(QStringLiteral("music/click120.wav"));
-    EXPECT_TRUE(click.Write(click_path));
+    EXPECT_TRUE(tempo::testing::WriteAudio(click_path.toStdString(), tempo::testing::RenderClickTrack(click), click.sample_rate_hz, "wav"));
   }
 };
 
@@ -203,7 +203,7 @@ TEST(MusicLoader, ClickTrackTempoWithinOnePercentAndBeatsOnTheClicks) {
   EXPECT_EQ(data->sample_rate_hz, 44100.0);
   const tempo::TempoAnalysis& tempo = data->analysis->tempo;
   EXPECT_NEAR(tempo.bpm, files.click.bpm, files.click.bpm * 0.01);
-  const std::vector<double> clicks = files.click.ClickTimes();
+  const std::vector<double> clicks = tempo::testing::ClickBeatTimes(files.click);
   ASSERT_GE(tempo.beat_times_s.size(), clicks.size() - 2);
   for (const double beat : tempo.beat_times_s) {
     EXPECT_LT(std::abs(beat - NearestBeat(clicks, beat)), 1.0 / kFps) << "beat at " << beat;
@@ -241,10 +241,10 @@ TEST(MusicLoader, MissingShortOrCorruptFilesAreErrorsNamingTheFile) {
   ASSERT_FALSE(broken.ok());
   EXPECT_NE(broken.error().Format().find("broken.wav"), std::string::npos)
       << broken.error().Format();
-  test::ClickTrack short_track;
+  tempo::testing::ClickTrack short_track;
   short_track.duration_s = 2.0;
   const QString short_path = files.dir.filePath(QStringLiteral("short.wav"));
-  ASSERT_TRUE(short_track.Write(short_path));
+  ASSERT_TRUE(tempo::testing::WriteAudio(short_path.toStdString(), tempo::testing::RenderClickTrack(short_track), short_track.sample_rate_hz, "wav"));
   music.path = short_path.toStdString();
   Result<MusicData> too_short = LoadMusicData(music);
   ASSERT_FALSE(too_short.ok());
@@ -301,7 +301,7 @@ TEST(MusicController, LoadShowsTempoWaveformAndBeatMarkersAtTheClicks) {
 
   // Track: visible, a marker at every click within one frame, downbeats every 4th beat.
   EXPECT_FALSE(v.track.isHidden());
-  const std::vector<double> clicks = files.click.ClickTimes();
+  const std::vector<double> clicks = tempo::testing::ClickBeatTimes(files.click);
   const std::vector<double>& beats = v.document.music()->analysis->tempo.beat_times_s;
   for (const double click : clicks) {
     const int beat = v.track.beatAt(v.track.timeToX(click), v.timeline.pixelsPerFrame());
@@ -383,13 +383,6 @@ TEST(MusicController, CancelKeepsThePreviousMusic) {
 // ---- The editor with the real pipeline --------------------------------------------------------
 
 #if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
-MainWindowOptions Quiet() {
-  MainWindowOptions options;
-  options.restore_layout = false;
-  options.error_dialogs = false;
-  return options;
-}
-
 bool WaitIdle(MainWindow& window, MusicController& music) {
   return test::WaitUntil(
       [&] {
@@ -402,7 +395,7 @@ bool WaitIdle(MainWindow& window, MusicController& music) {
 
 TEST(MusicEditor, BeatSyncedDanceHasItsSeamsOnTheClicksAndEqualsTheProjectPipeline) {
   MusicFiles files;
-  MainWindow window(Quiet());
+  MainWindow window(test::QuietWindowOptions());
   window.resize(1400, 900);
   window.show();
   ASSERT_TRUE(window.OpenInitial(QString()));
@@ -422,7 +415,7 @@ TEST(MusicEditor, BeatSyncedDanceHasItsSeamsOnTheClicksAndEqualsTheProjectPipeli
   EXPECT_EQ(dance.clip.frame_count(), static_cast<int>(std::lround(files.click.duration_s * kFps)));
   EXPECT_EQ(dance.seams, plan.seams);
   ASSERT_GE(dance.seams.size(), 5U);
-  const std::vector<double> clicks = files.click.ClickTimes();
+  const std::vector<double> clicks = tempo::testing::ClickBeatTimes(files.click);
   for (const int seam : dance.seams) {
     const double t = seam / kFps;
     EXPECT_LE(std::abs(t - NearestBeat(clicks, t)), 1.0 / kFps + 1e-9) << "seam at frame " << seam;
@@ -471,7 +464,7 @@ TEST(MusicEditor, BeatSyncedDanceHasItsSeamsOnTheClicksAndEqualsTheProjectPipeli
 
 TEST(MusicEditor, ProjectRoundTripKeepsTheMusicAndItsSettings) {
   MusicFiles files;
-  MainWindow window(Quiet());
+  MainWindow window(test::QuietWindowOptions());
   window.show();
   ASSERT_TRUE(window.OpenInitial(QString()));
   auto* music = window.findChild<MusicController*>(QStringLiteral("musicController"));
@@ -521,7 +514,7 @@ TEST(MusicEditor, ProjectRoundTripKeepsTheMusicAndItsSettings) {
 
 TEST(MusicEditor, PlaybackWithoutAnAudioDeviceStaysSilentAndKeepsPlaying) {
   MusicFiles files;
-  MainWindow window(Quiet());
+  MainWindow window(test::QuietWindowOptions());
   window.show();
   ASSERT_TRUE(window.OpenInitial(QString()));
   auto* music = window.findChild<MusicController*>(QStringLiteral("musicController"));
@@ -550,7 +543,7 @@ TEST(MusicEditor, PlaybackWithoutAnAudioDeviceStaysSilentAndKeepsPlaying) {
 
 TEST(MusicEditor, DroppingAnAudioFileLoadsItAsMusicBesideTheTake) {
   MusicFiles files;
-  MainWindow window(Quiet());
+  MainWindow window(test::QuietWindowOptions());
   window.show();
   ASSERT_TRUE(window.OpenInitial(QString()));
   auto* music = window.findChild<MusicController*>(QStringLiteral("musicController"));
@@ -578,7 +571,7 @@ TEST(MusicEditor, DroppingAnAudioFileLoadsItAsMusicBesideTheTake) {
 
 TEST(MusicEditor, ScreenshotOfTheTimelineWithWaveformAndBeats) {
   MusicFiles files;
-  MainWindow window(Quiet());
+  MainWindow window(test::QuietWindowOptions());
   window.resize(1500, 950);
   window.show();
   ASSERT_TRUE(window.OpenInitial(QString()));

@@ -35,13 +35,6 @@ QString WriteFile(const QString& path, const QByteArray& bytes) {
   return path;
 }
 
-MainWindowOptions Quiet() {
-  MainWindowOptions options;
-  options.restore_layout = false;
-  options.error_dialogs = false;
-  return options;
-}
-
 // A folder with two takes and a project of take a with a recognisable setting.
 struct Files {
   QTemporaryDir dir;
@@ -69,7 +62,7 @@ class OpenRoutingTest : public ::testing::Test {
  protected:
   void SetUp() override {
     QSettings().remove(QStringLiteral("recentFiles"));
-    window_ = std::make_unique<MainWindow>(Quiet());
+    window_ = std::make_unique<MainWindow>(test::QuietWindowOptions());
     projects_ = WorkflowSetup::Of(window_.get())->projects();
     projects_->SetRecoveryDir(files_.dir.filePath(QStringLiteral("recovery")));
     projects_->hooks().ask_restore = [](const QString&) { return false; };

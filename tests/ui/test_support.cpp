@@ -15,6 +15,9 @@
 #include <utility>
 #include <vector>
 
+#include "ui/document.h"
+#include "ui/workers/recompute_controller.h"
+
 namespace choros::ui::test {
 
 std::shared_ptr<const Clip> MakeSwingClip(int frames, double fps, const std::string& name) {
@@ -191,6 +194,22 @@ QString SaveScreenshot(const QImage& image, const QString& name) {
   const QString path = QDir(dir).filePath(name + QStringLiteral(".png"));
   EXPECT_TRUE(image.save(path)) << path.toStdString();
   return path;
+}
+
+MainWindowOptions QuietWindowOptions() {
+  MainWindowOptions options;
+  options.restore_layout = false;
+  options.error_dialogs = false;
+  return options;
+}
+
+bool WaitForDance(MainWindow& window, int timeout_ms) {
+  return WaitUntil(
+      [&] {
+        const auto& result = window.document()->result();
+        return window.recompute()->idle() && result != nullptr && result->has_dance();
+      },
+      timeout_ms);
 }
 
 }  // namespace choros::ui::test

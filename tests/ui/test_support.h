@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/motion/clip.h"
+#include "ui/main_window.h"
 
 namespace choros::ui::test {
 
@@ -50,5 +51,11 @@ SlowestEvent StopEventTiming();
 qint64 EventTimeNs();
 // Called by test_main's QApplication::notify override.
 void RecordEvent(qint64 ns, const QObject* receiver, const QEvent* event);
+
+// Main-window options for tests: no saved layout restored, errors without modal dialogs.
+MainWindowOptions QuietWindowOptions();
+
+// Waits until the recompute is idle and the document holds a synthesised dance.
+bool WaitForDance(MainWindow& window, int timeout_ms = 120000);
 
 }  // namespace choros::ui::test

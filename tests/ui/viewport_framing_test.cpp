@@ -10,7 +10,6 @@
 #include "ui/document.h"
 #include "ui/main_window.h"
 #include "ui/views/viewport.h"
-#include "ui/workers/recompute_controller.h"
 
 namespace choros::ui {
 namespace {
@@ -31,20 +30,12 @@ int ColouredPixels(const QImage& image) {
 }
 
 TEST(ViewportFraming, SwitchingToTheDanceFramesTheDancer) {
-  MainWindowOptions options;
-  options.restore_layout = false;
-  options.error_dialogs = false;
-  MainWindow window(options);
+  MainWindow window(test::QuietWindowOptions());
   window.resize(1400, 900);
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   ASSERT_TRUE(window.OpenInitial(QString()));
-  ASSERT_TRUE(test::WaitUntil(
-      [&] {
-        const auto& result = window.document()->result();
-        return window.recompute()->idle() && result != nullptr && result->has_dance();
-      },
-      120000));
+  ASSERT_TRUE(test::WaitForDance(window));
   auto* viewport = window.findChild<Viewport*>();
   ASSERT_NE(viewport, nullptr);
   if (!viewport->gl_ready()) GTEST_SKIP() << "no OpenGL: " << viewport->gl_error().toStdString();
