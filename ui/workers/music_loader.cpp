@@ -83,6 +83,16 @@ bool MusicAnalysis::Matches(const MusicSettings& music) const {
   return path == music.path && bpm == music.bpm && tempo_factor == music.tempo_factor;
 }
 
+std::shared_ptr<MusicAnalysis> MusicAnalysis::Of(const MusicSettings& music,
+                                                 tempo::TempoAnalysis tempo) {
+  auto analysis = std::make_shared<MusicAnalysis>();
+  analysis->path = music.path;
+  analysis->bpm = music.bpm;
+  analysis->tempo_factor = music.tempo_factor;
+  analysis->tempo = std::move(tempo);
+  return analysis;
+}
+
 namespace {
 
 std::string Stamp(const MusicSettings& music) {
@@ -122,11 +132,8 @@ Result<std::shared_ptr<const MusicAnalysis>> MusicAnalysisCache::GetOrCompute(
     finished_.notify_all();
     return tempo.error();
   }
-  auto analysis = std::make_shared<MusicAnalysis>();
-  analysis->path = music.path;
-  analysis->bpm = music.bpm;
-  analysis->tempo_factor = music.tempo_factor;
-  analysis->tempo = std::move(tempo).value();
+  std::shared_ptr<const MusicAnalysis> analysis =
+      MusicAnalysis::Of(music, std::move(tempo).value());
   if (it != entries_.end()) it->analysis = analysis;
   size_t finished = 0;
   for (const Entry& e : entries_) finished += e.analysis != nullptr;
@@ -193,12 +200,7 @@ Result<MusicData> LoadMusicData(const MusicSettings& music, const TaskContext& t
   } else {
     Result<tempo::TempoAnalysis> tempo = analyse();
     if (!tempo) return tempo.error();
-    auto analysis = std::make_shared<MusicAnalysis>();
-    analysis->path = music.path;
-    analysis->bpm = music.bpm;
-    analysis->tempo_factor = music.tempo_factor;
-    analysis->tempo = std::move(tempo).value();
-    data.analysis = std::move(analysis);
+    data.analysis = MusicAnalysis::Of(music, std::move(tempo).value());
   }
   task.Report(1.0);
   return data;

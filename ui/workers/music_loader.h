@@ -62,6 +62,8 @@ struct MusicAnalysis {
   tempo::TempoAnalysis tempo;
   // True when it was made for what `music` asks (path, manual tempo, factor).
   [[nodiscard]] bool Matches(const MusicSettings& music) const;
+  // The analysis `tempo` of `music`, tagged with what it was made for.
+  static std::shared_ptr<MusicAnalysis> Of(const MusicSettings& music, tempo::TempoAnalysis tempo);
 };
 
 // Tempo analyses shared by the MusicController and the recompute pipeline (both on worker

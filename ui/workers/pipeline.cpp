@@ -109,12 +109,7 @@ Status RunBeatPlan(const PipelineInput& input, const TaskContext& task, double f
   } else {
     Result<tempo::TempoAnalysis> tempo = AnalyzeMusic(music, length_s, task);
     if (!tempo) return tempo.error();
-    auto made = std::make_shared<MusicAnalysis>();
-    made->path = music.path;
-    made->bpm = music.bpm;
-    made->tempo_factor = music.tempo_factor;
-    made->tempo = std::move(tempo).value();
-    analysis = std::move(made);
+    analysis = MusicAnalysis::Of(music, std::move(tempo).value());
   }
   if (task.Cancelled()) return CancelledError();
   Result<BeatSyncPlan> plan =
