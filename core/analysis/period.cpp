@@ -24,6 +24,11 @@ std::string FormatSeconds(double seconds) {
 // FFTW's planner is not thread-safe (only execution is): one process-wide lock for every module.
 std::mutex& PlannerMutex() { return FftwPlannerMutex(); }
 
+// Autocorrelation confirmation without a peak in the band: a peak at least this high at a lag
+// shorter than the band (but at least kShortestRepeatS) means the motion's period is below the band.
+constexpr double kShortestRepeatS = 0.25;
+constexpr double kClearRepeatCorrelation = 0.5;
+
 // Vertex offset of the parabola through (-1, ym), (0, y0), (1, yp), clamped to [-0.5, 0.5].
 double ParabolicOffset(double ym, double y0, double yp) {
   const double denominator = ym - 2.0 * y0 + yp;
@@ -140,7 +145,9 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
     const auto log_w = [&](int bin) { return std::log(std::max(windowed[static_cast<size_t>(bin)], 1e-300)); };
     const double offset =
         (k > 0 && k + 1 < bins) ? ParabolicOffset(log_w(k - 1), log_w(k), log_w(k + 1)) : 0.0;
-    p.cycles = k + offset;
+    // Kept inside the band: at its edge the parabola can point past it (1.5 cycles at min_bin 2,
+    // a period of two thirds of the clip that no two periods can cover).
+    p.cycles = std::clamp(k + offset, static_cast<double>(min_bin), static_cast<double>(std::max(min_bin, hi)));
     p.period_frames = n / p.cycles;
     return p;
   };
@@ -161,6 +168,20 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
         internal::Autocorrelation(internal::VelocityForPeriodicity(signal, frame_rate_hz), max_lag + 1, highpass);
     const std::vector<double>& r = spectrum.autocorrelation;
     const std::vector<int> lags = internal::AutocorrelationPeaks(r, min_lag, max_lag);
+    if (lags.empty()) {
+      // Nothing repeats within the band. A motion that repeats clearly at a shorter lag (a run
+      // cycle of 0.73 s against the 0.8 s default) would otherwise get the FFT maximum at the band
+      // edge: a period the motion does not have. Say what the motion does instead.
+      const int shortest = std::max(2, static_cast<int>(std::lround(kShortestRepeatS * frame_rate_hz)));
+      for (int lag : internal::AutocorrelationPeaks(r, shortest, min_lag - 1)) {
+        if (r[static_cast<size_t>(lag)] < kClearRepeatCorrelation) continue;
+        const double seconds = internal::RefineLag(r, lag) / frame_rate_hz;
+        return MakeError("no period between " + FormatSeconds(settings.min_period_s) + " s and " +
+                         FormatSeconds(max_lag / frame_rate_hz) + " s: the motion repeats every " +
+                         FormatSeconds(seconds) + " s, below the minimum period; lower the minimum period or set the period to " +
+                         FormatSeconds(seconds) + " s");
+      }
+    }
     double best = 0.0;
     for (int lag : lags) best = std::max(best, r[static_cast<size_t>(lag)]);
     for (int lag : lags) {

@@ -55,6 +55,9 @@ struct Spectrum {
 // `signal` is frames x channels (e.g. PrepareSegmentationSignal). Errors (exact text):
 //  - "the clip is too short: N frames (S s) cannot hold two periods of at least MIN s"
 //  - "the clip is motionless: no spectral peak between MIN s and MAX s"
+//  - with confirm_with_autocorrelation, when no lag of the band (up to half the clip) repeats but
+//    a shorter one does clearly (r >= 0.5): "no period between MIN s and MAX s: the motion repeats
+//    every S s, below the minimum period; lower the minimum period or set the period to S s"
 //  - invalid settings, non-finite signal, frame rate not finite and > 0.
 Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate_hz,
                                 const PeriodSettings& settings = {});

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -108,6 +109,40 @@ TEST(EstimatePeriod, ReportsTooShortAndMotionless) {
   r = EstimatePeriod(Eigen::MatrixXd::Constant(300, 4, 12.5), 30.0);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, "the clip is motionless: no spectral peak between 0.8 s and 12 s");
+}
+
+// A run of 68 frames at 30 fps whose cycle is 22 frames (0.733 s), below the default 0.8 s band
+// (the Bandai Namco run). Two periods of the band fit only up to 34 frames, where nothing repeats;
+// the plain FFT maximum would be the band edge (a period the motion does not have), so the
+// estimate must say what the motion does instead.
+TEST(EstimatePeriod, AMotionRepeatingFasterThanTheBandIsNamed) {
+  const Eigen::MatrixXd s = Sines(68, 68.0 / 22.0, 0.0);
+  Result<Spectrum> r = EstimatePeriod(s, 30.0);
+  ASSERT_FALSE(r.ok());
+  double seconds = 0.0, again = 0.0;
+  ASSERT_EQ(std::sscanf(r.error().message.c_str(),
+                        "no period between 0.8 s and 1.13 s: the motion repeats every %lf s, below the minimum "
+                        "period; lower the minimum period or set the period to %lf s",
+                        &seconds, &again),
+            2)
+      << r.error().message;
+  EXPECT_NEAR(seconds, 22.0 / 30.0, 0.1 / 30.0);  // within a tenth of a frame
+  EXPECT_EQ(seconds, again);
+  PeriodSettings lower;
+  lower.min_period_s = 0.6;
+  r = EstimatePeriod(s, 30.0, lower);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_NEAR(r->nominal_period_frames, 22.0, 1.0);
+  // Without the confirmation the FFT maximum is used, but refined inside the band: at least two
+  // periods (here exactly two, the band's only bin) instead of the 1.5 cycles the parabola asks for.
+  PeriodSettings plain;
+  plain.confirm_with_autocorrelation = false;
+  const Eigen::MatrixXd slow = Sines(68, 1.6, 0.0);
+  r = EstimatePeriod(slow, 30.0, plain);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->peak_bin, 2);
+  EXPECT_GE(r->refined_cycles, 2.0);
+  EXPECT_LE(r->nominal_period_frames, 34.0);
 }
 
 TEST(EstimatePeriod, RejectsInvalidInput) {

@@ -123,7 +123,8 @@ TEST(RealTakes, FiguresBeforeAndAfter) {
     for (const Result<Segmentation>* r : {&before, &after}) {
       if (r->ok()) continue;
       const std::string& message = r->error().message;
-      EXPECT_TRUE(message.rfind("the clip is too short", 0) == 0 || message.rfind("infeasible bounds", 0) == 0)
+      EXPECT_TRUE(message.rfind("the clip is too short", 0) == 0 || message.rfind("infeasible bounds", 0) == 0 ||
+                  message.rfind("no period between", 0) == 0)
           << file << ": " << message;
     }
   }
