@@ -7,6 +7,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <assimp/Importer.hpp>
+#include <assimp/ProgressHandler.hpp>
 #include <charconv>
 #include <cmath>
 #include <exception>
@@ -110,12 +111,59 @@ Eigen::Matrix4d EvaluateLocal(const aiNode* node, const aiNodeAnim* anim, double
   return ToEigen(aiMatrix4x4(scaling, rotation, position));
 }
 
-// Loads a scene with Assimp; errors carry the file name and Assimp's message.
-Result<const aiScene*> ImportScene(Assimp::Importer& importer, const std::string& path) {
+// Share of the progress given to Assimp's own import (parse and scene conversion); the rest goes to
+// our frame-by-frame evaluation. Measured on the CMU FBX files the import is 25-70% of the load
+// (55_01: 0.09 s of 0.38 s; 07_01: 0.05 s of 0.08 s).
+constexpr double kImportProgressShare = 0.4;
+
+// Forwards Assimp's import progress to a TaskContext and asks Assimp to abort once it is
+// cancelled. Assimp calls it when the file read starts and ends and per post-processing step; the
+// FBX, COLLADA and glTF parsers do not report in between (Assimp 5.2), and they do not poll the
+// answer either, so a cancel during a parse takes effect when that parse returns.
+class TaskProgressHandler final : public Assimp::ProgressHandler {
+ public:
+  explicit TaskProgressHandler(TaskContext task) : task_(std::move(task)) {}
+
+  // `percentage` is a fraction in [0, 1] despite its name (Assimp's own UpdateFileRead passes
+  // 0.5 * step / steps); -1 means "no estimate". Reports never go backwards.
+  bool Update(float percentage = -1.F) override {
+    if (std::isfinite(percentage) && percentage >= 0.0F) {
+      const double fraction = std::clamp(static_cast<double>(percentage), 0.0, 1.0);
+      if (fraction > reported_) {
+        reported_ = fraction;
+        task_.Report(fraction);
+      }
+    }
+    cancelled_ = cancelled_ || task_.Cancelled();
+    return !cancelled_;
+  }
+  // No post-processing is requested, so the file read is the whole import.
+  void UpdateFileRead(int current_step, int step_count) override {
+    Update(step_count > 0 ? static_cast<float>(current_step) / static_cast<float>(step_count)
+                          : 1.F);
+  }
+  void UpdatePostProcess(int, int) override { Update(); }
+  [[nodiscard]] bool cancelled() const { return cancelled_; }
+
+ private:
+  TaskContext task_;
+  double reported_ = 0.0;
+  bool cancelled_ = false;
+};
+
+// Loads a scene with Assimp; errors carry the file name and Assimp's message. `task` receives the
+// import's progress; cancellation (checked before and after Assimp's read, and whenever Assimp
+// reports) gives CancelledError().
+Result<const aiScene*> ImportScene(Assimp::Importer& importer, const std::string& path,
+                                   const TaskContext& task = {}) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     return MakeFileError(path, 0, 0, "cannot open file: no such file");
+  if (task.Cancelled()) return CancelledError();
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+  // The importer owns (and deletes) its progress handler.
+  auto* progress = new TaskProgressHandler(task);
+  importer.SetProgressHandler(progress);
   const aiScene* scene = nullptr;
   try {
     scene = importer.ReadFile(path, 0);
@@ -124,6 +172,7 @@ Result<const aiScene*> ImportScene(Assimp::Importer& importer, const std::string
   } catch (...) {
     return MakeFileError(path, 0, 0, "Assimp failed with an unknown exception");
   }
+  if (progress->cancelled() || task.Cancelled()) return CancelledError();
   if (scene == nullptr || scene->mRootNode == nullptr) {
     const std::string why = importer.GetErrorString();
     return MakeFileError(
@@ -275,7 +324,8 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
     return MakeFileError(path, 0, 0, "the resampling frame rate must be a finite number >= 0");
   }
   Assimp::Importer importer;
-  Result<const aiScene*> imported = ImportScene(importer, path);
+  Result<const aiScene*> imported =
+      ImportScene(importer, path, options.task.Sub(0.0, kImportProgressShare));
   if (!imported) return imported.error();
   const aiScene* scene = *imported;
   Result<unsigned> selected = SelectAnimation(scene, path, options.animation);
@@ -462,7 +512,11 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
         euler.block<1, 3>(f, 3 * j) = MatrixToEuler(kEulerAxes, local_rotation, near).transpose();
         translation.block<1, 3>(f, 3 * j) = local_translation.transpose();
       }
-      if (f % 256 == 0) options.task.Report(static_cast<double>(f) / static_cast<double>(frames));
+      if (f % 256 == 0) {
+        options.task.Report(kImportProgressShare + (1.0 - kImportProgressShare) *
+                                                       static_cast<double>(f) /
+                                                       static_cast<double>(frames));
+      }
     }
     if (non_uniform_scale) {
       result.warnings.push_back(MakeFileError(

@@ -64,6 +64,11 @@ Result<AssimpSceneInfo> ReadAssimpSceneInfo(const std::string& path);
 
 // Imports one animation as a clip. Errors name the file: Assimp's own errors, no animation, no
 // skeleton, an unknown animation (listing the available ones).
+// `options.task`: progress 0-0.4 for Assimp's import (through an Assimp::ProgressHandler, which
+// Assimp's FBX/COLLADA/glTF parsers only call at the start and end of their read), 0.4-1 over the
+// frames, non-decreasing and ending at 1 on success. Cancellation is checked before and after
+// Assimp's read and on every frame; it gives CancelledError() ("cancelled"). A cancel while
+// Assimp parses takes effect when the parse returns.
 Result<AssimpReadResult> ReadAssimpFile(const std::string& path,
                                         const AssimpReadOptions& options = {});
 

@@ -483,7 +483,8 @@ Status BvhParser::ParseRows() {
   for (; row < rows; ++row) {
     if ((row % kRowsPerProgressReport) == 0 && row > 0) {
       if (task_.Cancelled()) return CancelledError();
-      task_.Report(static_cast<double>(row) / static_cast<double>(rows));
+      // By bytes consumed: monotonic, and right also when Frames: overstates the rows present.
+      task_.Report(static_cast<double>(p_ - begin_) / static_cast<double>(end_ - begin_));
     }
     // Skip blank lines before the row.
     for (;;) {
@@ -644,6 +645,7 @@ Result<BvhReadResult> ReadBvhFile(const std::string& path, const TaskContext& ta
     fallback = std::move(read).value();
     bytes = fallback;
   }
+  if (task.Cancelled()) return CancelledError();
   Result<BvhReadResult> read = ParseBvh(bytes, path, task);
   if (!read.ok()) return read.error();
   read->clip.name = std::filesystem::path(path).stem().string();

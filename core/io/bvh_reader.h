@@ -39,11 +39,14 @@ struct BvhReadResult {
 };
 
 // Parses BVH text. `file_name` is only used in messages; the clip's name is left empty.
-// `task` may cancel (polled every few thousand rows) and receives progress over the motion rows.
+// `task` may cancel (polled every 4096 motion rows; a cancelled parse returns
+// CancelledError()) and receives progress as the fraction of the bytes parsed, reported at
+// the same interval, non-decreasing and ending at exactly 1 on success.
 Result<BvhReadResult> ParseBvh(std::string_view bytes, const std::string& file_name,
                                const TaskContext& task = {});
 
-// Reads and parses a file; the clip is named after the file stem.
+// Reads and parses a file; the clip is named after the file stem. `task` as for ParseBvh (and
+// polled once more between reading and parsing).
 Result<BvhReadResult> ReadBvhFile(const std::string& path, const TaskContext& task = {});
 
 }  // namespace choros

@@ -17,7 +17,10 @@ struct LoadOptions {
   // Which animation to take from a multi-animation file (by name); empty = the first. BVH files
   // hold exactly one, so a non-empty selector is an error for them.
   std::string animation;
-  TaskContext task;  // cancel + progress
+  // Cancel + progress (default: neither). Progress is non-decreasing and ends at 1 on success; a
+  // cancelled load returns CancelledError() ("cancelled", no file). BVH polls every 4096 rows,
+  // Assimp formats before and after Assimp's parse and on every frame (see assimp_reader.h).
+  TaskContext task;
 };
 
 struct SaveOptions {
