@@ -212,10 +212,61 @@ Status SegmentationSettings::Validate() const {
   if (!std::isfinite(q_rule_extra_pair_factor) || q_rule_extra_pair_factor < 0.0) {
     return MakeError("the period-count rule extra pair factor must be finite and >= 0");
   }
+  if (!std::isfinite(step_weight) || step_weight < 0.0) {
+    return MakeError("the step weight must be finite and >= 0");
+  }
   if (thread_count < 1) return MakeError("the thread count must be at least 1");
   if (decimation < 0) return MakeError("the decimation factor must be >= 0 (0 = automatic)");
   return Status::Ok();
 }
+
+namespace {
+
+// SegmentationSettings::step_weight: phi = z-scored heights and vertical velocities of both feet.
+void AddStepStateTerm(const Eigen::MatrixXd& foot_heights, double weight, internal::DistanceTable& table) {
+  const int n = static_cast<int>(foot_heights.rows());
+  Eigen::MatrixXd phi(n, 4);
+  for (int t = 0; t < n; ++t) {
+    const int before = std::max(0, t - 1), after = std::min(n - 1, t + 1);
+    for (int side = 0; side < 2; ++side) {
+      phi(t, side) = foot_heights(t, side);
+      phi(t, 2 + side) = (foot_heights(after, side) - foot_heights(before, side)) / std::max(1, after - before);
+    }
+  }
+  for (int c = 0; c < 4; ++c) {
+    const double mean = phi.col(c).mean();
+    const double sd = std::sqrt((phi.col(c).array() - mean).square().mean());
+    // A foot that never moves carries no step state.
+    phi.col(c) = sd > 1e-9 ? Eigen::VectorXd((phi.col(c).array() - mean) / sd) : Eigen::VectorXd::Zero(n);
+  }
+  // Median of the finite distances (a sample of at most ~100k, the table can hold millions).
+  std::vector<float> sample;
+  const size_t stride = std::max<size_t>(1, table.values.size() / 100000);
+  for (size_t i = 0; i < table.values.size(); i += stride) {
+    if (std::isfinite(table.values[i])) sample.push_back(table.values[i]);
+  }
+  if (sample.empty()) return;
+  std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(sample.size() / 2), sample.end());
+  const double scale = weight * static_cast<double>(sample[sample.size() / 2]) / 8.0 * 0.5;
+  const int range = table.range;
+  std::vector<float> left(static_cast<size_t>(range)), right(static_cast<size_t>(range));
+  for (int b = table.first_b; b < table.first_b + table.b_count; ++b) {
+    float* block = table.values.data() + static_cast<size_t>(b - table.first_b) * range * range;
+    for (int i = 0; i < range; ++i) {
+      const int a = b - (table.min_length + i);
+      // c = n is the clip end: its state is that of the last frame.
+      const int c = std::min(b + table.min_length + i, n - 1);
+      left[static_cast<size_t>(i)] = a < 0 ? 0.0f : static_cast<float>(scale * (phi.row(a) - phi.row(b)).squaredNorm());
+      right[static_cast<size_t>(i)] = static_cast<float>(scale * (phi.row(b) - phi.row(c)).squaredNorm());
+    }
+    for (int i = 0; i < range; ++i) {
+      float* row = block + static_cast<size_t>(i) * range;
+      for (int j = 0; j < range; ++j) row[j] += left[static_cast<size_t>(i)] + right[static_cast<size_t>(j)];
+    }
+  }
+}
+
+}  // namespace
 
 Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
                                                        const SegmentationSettings& settings,
@@ -247,6 +298,11 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
   data->thread_count = settings.thread_count;
   const bool overridden = settings.periods.has_value() || settings.period_s.has_value();
   data->periods_overridden = overridden;
+  // Foot heights for the step-state term.
+  const FootJoints feet = FindFootJoints(clip.skeleton);
+  const bool use_feet = feet.found() && settings.signal.up_axis >= 0 && settings.signal.up_axis <= 2 && n >= 2;
+  const Eigen::MatrixXd foot_heights =
+      use_feet ? FootHeights(clip, feet, settings.signal.up_axis, data->decimation) : Eigen::MatrixXd();
   Result<Spectrum> spectrum = EstimatePeriod(*signal, analysis_rate_hz, settings.period);
   if (spectrum) {
     data->spectrum = std::move(spectrum).value();
@@ -306,6 +362,7 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
   Result<internal::DistanceTable> table = BuildDistanceTable(*signal, spec, ctx);
   if (!table) return table.error();
   data->table = std::move(table).value();
+  if (use_feet && settings.step_weight > 0.0) AddStepStateTerm(foot_heights, settings.step_weight, data->table);
   // The spectrum reports periods in clip frames (bins are cycles per clip whatever the rate).
   data->spectrum.nominal_period_frames *= data->decimation;
   for (SpectralPeak& peak : data->spectrum.alternatives) peak.period_frames *= data->decimation;

@@ -2,11 +2,13 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <string>
 
 #include "core/analysis/periodicity.h"
+#include "core/motion/kinematics.h"
 #include "core/motion/rotation.h"
 
 namespace choros {
@@ -184,6 +186,42 @@ std::vector<int> BodyRootJoints(const Clip& clip) {
     if (ancestors_static && varies) roots.push_back(j);
   }
   return roots;
+}
+
+FootJoints FindFootJoints(const Skeleton& skeleton) {
+  const auto side_of = [](std::string name) {
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (name.find("foot") == std::string::npos) return 0;
+    const bool ends_l = name.size() >= 2 && name.compare(name.size() - 2, 2, "_l") == 0;
+    const bool ends_r = name.size() >= 2 && name.compare(name.size() - 2, 2, "_r") == 0;
+    const bool left = name.find("left") != std::string::npos || name.front() == 'l' || ends_l;
+    const bool right = name.find("right") != std::string::npos || name.front() == 'r' || ends_r;
+    return left == right ? 0 : (left ? -1 : 1);
+  };
+  FootJoints feet;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
+    if (joint.end_site) continue;
+    const int side = side_of(joint.name);
+    if (side < 0 && feet.left < 0) feet.left = j;
+    if (side > 0 && feet.right < 0) feet.right = j;
+  }
+  return feet;
+}
+
+Eigen::MatrixXd FootHeights(const Clip& clip, FootJoints feet, int up_axis, int decimation) {
+  const int f = std::max(1, decimation);
+  const int rows = clip.frame_count() / f;
+  Eigen::MatrixXd heights = Eigen::MatrixXd::Zero(rows, 2);
+  WorldPose pose;
+  for (int r = 0; r < rows; ++r) {
+    for (int k = 0; k < f; ++k) {
+      ComputeWorldPose(clip.skeleton, clip.values.row(static_cast<Eigen::Index>(r) * f + k), pose);
+      heights(r, 0) += pose.positions(up_axis, feet.left) / f;
+      heights(r, 1) += pose.positions(up_axis, feet.right) / f;
+    }
+  }
+  return heights;
 }
 
 std::vector<int> SegmentationColumns(const Skeleton& skeleton) {

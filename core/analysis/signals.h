@@ -62,6 +62,21 @@ int SignalColumnCount(const Skeleton& skeleton, SignalRepresentation representat
 // of rigs with a static root such as the Bandai Namco captures).
 std::vector<int> BodyRootJoints(const Clip& clip);
 
+// The foot joints of a rig, found by name (not End Sites): the first joint whose lower-case name
+// contains "foot" and marks the side ("left"/"l..."/"..._l", "right"/"r..."/"..._r": LeftFoot,
+// lFoot, foot_l). -1 where none is found.
+struct FootJoints {
+  int left = -1;
+  int right = -1;
+  [[nodiscard]] bool found() const { return left >= 0 && right >= 0; }
+};
+FootJoints FindFootJoints(const Skeleton& skeleton);
+
+// World height (along up_axis, skeleton units) of the left and right foot joints per analysis frame:
+// frames x 2, frame r the mean of clip frames [r f, r f + f) for decimation f >= 1 (rows =
+// frame_count / f, as the segmentation analyses the clip). `feet` must be found().
+Eigen::MatrixXd FootHeights(const Clip& clip, FootJoints feet, int up_axis, int decimation);
+
 // Log map of a unit quaternion (axis times angle, radians, angle in [0, pi]).
 Eigen::Vector3d QuaternionLog(const Eigen::Quaterniond& q);
 

@@ -23,6 +23,7 @@ struct SegmentOptions {
   std::optional<int> periods;
   std::optional<double> period_s;
   double tolerance = 0.2;
+  double step_weight = SegmentationSettings{}.step_weight;
   SegmentDistance distance = SegmentDistance::kResample;
   bool free_start = false;
   std::vector<int> pins;
@@ -69,6 +70,7 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
     settings.period_s = options.period_s;
   }
   if (given("--tolerance")) settings.tolerance = options.tolerance;
+  if (given("--step-weight")) settings.step_weight = options.step_weight;
   if (given("--distance")) settings.distance = options.distance;
   if (given("--free-start")) settings.free_start = options.free_start;
   if (given("--pin")) settings.pinned_frames = options.pins;
@@ -176,6 +178,10 @@ std::function<int()> SetupSegment(CLI::App& app) {
   periods->excludes(seconds);
   app.add_option("--tolerance", options->tolerance, "Allowed relative deviation of a period from the nominal length")
       ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--step-weight", options->step_weight,
+                 "Weight of the foot step state at period starts (0 = off; consecutive periods start at the same point of the step cycle)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   const std::map<std::string, SegmentDistance> distances = {{"resample", SegmentDistance::kResample},
                                                             {"lag", SegmentDistance::kLag}};

@@ -145,6 +145,7 @@ void ReadSegmentation(Reader& r, const json& s, SegmentationSettings& out) {
   }
   r.Bool(s, "free_start", p, out.free_start);
   r.Number(s, "q_rule_tolerance", p, out.q_rule_tolerance);
+  r.Number(s, "step_weight", p, out.step_weight);
   r.Number(s, "min_period_s", p, out.period.min_period_s);
   r.Number(s, "max_period_s", p, out.period.max_period_s);
   r.Bool(s, "detrend_root_orientation", p, out.signal.detrend_root_orientation);
@@ -280,6 +281,7 @@ std::string SerializeProject(const Project& project, const std::string& project_
   s["distance"] = seg.distance == SegmentDistance::kLag ? "lag" : "resample";
   s["free_start"] = seg.free_start;
   s["q_rule_tolerance"] = seg.q_rule_tolerance;
+  s["step_weight"] = seg.step_weight;
   s["min_period_s"] = seg.period.min_period_s;
   s["max_period_s"] = seg.period.max_period_s;
   s["detrend_root_orientation"] = seg.signal.detrend_root_orientation;

@@ -5,7 +5,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -35,23 +34,6 @@ struct SegmentationFigures {
   double phase_concentration = 0.0;
   std::string lower_foot;  // per period start: L or R = that foot lower, = when level (|h| < 0.2 std)
 };
-
-inline bool IsFootName(std::string name, bool left) {
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (name.find("foot") == std::string::npos) return false;
-  const bool is_left = name.find("left") != std::string::npos || name.rfind("l", 0) == 0 ||
-                       name.find("_l") == name.size() - 2;
-  const bool is_right = name.find("right") != std::string::npos || name.rfind("r", 0) == 0 ||
-                        name.find("_r") == name.size() - 2;
-  return left ? is_left && !is_right : is_right && !is_left;
-}
-
-inline int FindFoot(const Skeleton& skeleton, bool left) {
-  for (int j = 0; j < skeleton.joint_count(); ++j) {
-    if (!skeleton.joints[static_cast<size_t>(j)].end_site && IsFootName(skeleton.joints[static_cast<size_t>(j)].name, left)) return j;
-  }
-  return -1;
-}
 
 // Mean distance of the rows `frames` of `features` to their centroid.
 inline double Spread(const Eigen::MatrixXd& features, const std::vector<int>& frames) {
@@ -127,8 +109,9 @@ inline SegmentationFigures MeasureSegmentation(const Clip& clip, const Segmentat
   for (int f = s.boundaries.front(); f < s.boundaries.back(); ++f) span.push_back(f);
   out.pose_ratio = Spread(positions, starts) / Spread(positions, span);
 
-  const int left = FindFoot(clip.skeleton, true), right = FindFoot(clip.skeleton, false);
-  if (left < 0 || right < 0) return out;
+  const FootJoints foot_joints = FindFootJoints(clip.skeleton);
+  if (!foot_joints.found()) return out;
+  const int left = foot_joints.left, right = foot_joints.right;
   Eigen::MatrixXd feet(n, 4);
   for (int t = 0; t < n; ++t) {
     // Heights from the world positions: body root height + root-relative height.

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "core/analysis/segmentation_reference.h"
+#include "core/sample/sample_dance.h"
 #include "tests/analysis/segmentation_brute_force.h"
 #include "tests/analysis/synthetic_dance.h"
 
@@ -202,6 +203,85 @@ TEST(Segmentation, OverridesByCountAndBySeconds) {
   EXPECT_EQ(r->resample_length, 30);
 }
 
+TEST(StepState, FindsTheFeetOfCommonRigs) {
+  const auto feet_of = [](std::vector<std::string> names) {
+    Skeleton skeleton;
+    for (size_t i = 0; i < names.size(); ++i) {
+      Joint joint;
+      joint.name = names[i];
+      joint.parent = i == 0 ? -1 : 0;
+      skeleton.joints.push_back(joint);
+    }
+    const FootJoints feet = FindFootJoints(skeleton);
+    return std::pair<int, int>(feet.left, feet.right);
+  };
+  using P = std::pair<int, int>;
+  EXPECT_EQ(feet_of({"Hips", "LeftUpLeg", "LeftFoot", "RightFoot"}), P(2, 3));  // CMU cgspeed
+  EXPECT_EQ(feet_of({"hip", "rFoot", "lFoot"}), P(2, 1));                        // CMU salsa (Poser)
+  EXPECT_EQ(feet_of({"joint_Root", "Foot_L", "Foot_R"}), P(1, 2));               // Bandai Namco
+  EXPECT_EQ(feet_of({"root", "foot"}), P(-1, -1));                               // no side
+  EXPECT_FALSE(FindFootJoints(Skeleton{}).found());
+}
+
+// The term is step_weight x (median distance / 8) x (|phi(a) - phi(b)|^2 + |phi(b) - phi(c)|^2) / 2
+// on top of the pose distance, phi the z-scored foot heights and vertical velocities: checked
+// against phi computed here from the foot heights, up to the one scale factor, and linear in the
+// weight.
+TEST(StepState, AddsTheFootStateDifferenceOfTheBoundaries) {
+  SampleDanceSettings dance_settings;
+  dance_settings.periods = 6;
+  Result<SampleDance> dance = GenerateSampleDance(dance_settings);
+  ASSERT_TRUE(dance.ok());
+  const FootJoints feet = FindFootJoints(dance->clip.skeleton);
+  ASSERT_TRUE(feet.found());
+  SegmentationSettings off;
+  off.step_weight = 0.0;
+  SegmentationSettings on = off;
+  on.step_weight = 0.3;
+  SegmentationSettings twice = off;
+  twice.step_weight = 0.6;
+  Result<SegmentationProblem> p0 = SegmentationProblem::Build(dance->clip, off);
+  Result<SegmentationProblem> p1 = SegmentationProblem::Build(dance->clip, on);
+  Result<SegmentationProblem> p2 = SegmentationProblem::Build(dance->clip, twice);
+  ASSERT_TRUE(p0.ok() && p1.ok() && p2.ok());
+  const int f = p0->decimation();
+  const Eigen::MatrixXd h = FootHeights(dance->clip, feet, 1, f);
+  const int n = static_cast<int>(h.rows());
+  ASSERT_EQ(n, p0->frame_count());
+  Eigen::MatrixXd phi(n, 4);
+  for (int t = 0; t < n; ++t) {
+    for (int side = 0; side < 2; ++side) {
+      phi(t, side) = h(t, side);
+      phi(t, 2 + side) = (h(std::min(n - 1, t + 1), side) - h(std::max(0, t - 1), side)) /
+                         (std::min(n - 1, t + 1) - std::max(0, t - 1));
+    }
+  }
+  for (int c = 0; c < 4; ++c) {
+    const double mean = phi.col(c).mean();
+    phi.col(c) = (phi.col(c).array() - mean) / std::sqrt((phi.col(c).array() - mean).square().mean());
+  }
+  double scale = 0.0;  // the one unknown: weight x median / 16
+  int checked = 0;
+  const int lmin = p0->min_length(), lmax = p0->max_length();
+  for (int b = lmax; b + lmax < n; b += 7) {
+    for (int l1 : {lmin, (lmin + lmax) / 2, lmax}) {
+      for (int l2 : {lmin, lmax}) {
+        const int a = b - l1, c = b + l2;
+        const double expected = (phi.row(a) - phi.row(b)).squaredNorm() + (phi.row(b) - phi.row(c)).squaredNorm();
+        const double added = p1->Distance(a, b, c) - p0->Distance(a, b, c);
+        EXPECT_GE(added, -1e-3 * (1.0 + p0->Distance(a, b, c)));
+        EXPECT_NEAR(p2->Distance(a, b, c) - p0->Distance(a, b, c), 2.0 * added, 1e-3 * (1.0 + p0->Distance(a, b, c)));
+        if (expected < 1.0) continue;  // too small to read the scale off float table values
+        if (scale == 0.0) scale = added / expected;
+        EXPECT_NEAR(added, scale * expected, 2e-3 * (1.0 + p0->Distance(a, b, c))) << a << " " << b << " " << c;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 20);
+  EXPECT_GT(scale, 0.0);
+}
+
 TEST(SegmentationErrors, ReportsInvalidSettings) {
   SegmentationSettings s;
   s.tolerance = 0.0;
@@ -219,6 +299,9 @@ TEST(SegmentationErrors, ReportsInvalidSettings) {
   s = {};
   s.thread_count = 0;
   EXPECT_EQ(s.Validate().error().message, "the thread count must be at least 1");
+  s = {};
+  s.step_weight = -0.1;
+  EXPECT_EQ(s.Validate().error().message, "the step weight must be finite and >= 0");
 }
 
 TEST(SegmentationErrors, ShortMotionlessAndOverridesThatDoNotFit) {

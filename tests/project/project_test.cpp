@@ -35,6 +35,7 @@ Project FullProject(const std::string& dir) {
   p.segmentation.tolerance = 0.15;
   p.segmentation.distance = SegmentDistance::kLag;
   p.segmentation.free_start = true;
+  p.segmentation.step_weight = 0.4;
   p.segmentation.period.min_period_s = 0.6;
   p.synthesis.output_frames = 900;
   p.synthesis.graph.max_degree = 4;
@@ -78,6 +79,7 @@ TEST(Project, SaveLoadRoundTripKeepsEverySetting) {
   EXPECT_DOUBLE_EQ(back->segmentation.tolerance, 0.15);
   EXPECT_EQ(back->segmentation.distance, SegmentDistance::kLag);
   EXPECT_TRUE(back->segmentation.free_start);
+  EXPECT_DOUBLE_EQ(back->segmentation.step_weight, 0.4);
   EXPECT_DOUBLE_EQ(back->segmentation.period.min_period_s, 0.6);
   EXPECT_EQ(back->synthesis.output_frames, 900);
   EXPECT_EQ(back->synthesis.graph.max_degree, 4);

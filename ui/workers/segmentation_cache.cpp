@@ -15,7 +15,7 @@ namespace {
 // missed would let a stale distance table answer for new settings).
 [[maybe_unused]] void GuardSegmentationSettingsFields(const SegmentationSettings& s) {
   [[maybe_unused]] const auto& [periods, period_s, tolerance, distance, free_start, pinned_frames,
-                                q_rule_tolerance, q_rule_extra_pair_factor, thread_count,
+                                q_rule_tolerance, q_rule_extra_pair_factor, step_weight, thread_count,
                                 decimation, period, signal] = s;
 }
 [[maybe_unused]] void GuardPeriodSettingsFields(const PeriodSettings& s) {
@@ -54,7 +54,7 @@ bool SameProblemSettings(const SegmentationSettings& a, const SegmentationSettin
   return a.periods == b.periods && a.period_s == b.period_s && a.tolerance == b.tolerance &&
          a.distance == b.distance && a.free_start == b.free_start &&
          a.q_rule_tolerance == b.q_rule_tolerance &&
-         a.q_rule_extra_pair_factor == b.q_rule_extra_pair_factor &&
+         a.q_rule_extra_pair_factor == b.q_rule_extra_pair_factor && a.step_weight == b.step_weight &&
          a.thread_count == b.thread_count && a.decimation == b.decimation &&
          SamePeriodSettings(a.period, b.period) && SameSignalSettings(a.signal, b.signal);
 }
