@@ -429,4 +429,9 @@ EL = {
 # --- end latency ---
 # --- lead: timeline dance track name ---
 'Dance': 'Χορός',
+# --- loading (takes load on a worker with progress and Cancel) ---
+'Loading %1': 'Φόρτωση του %1',
+'Loading %1 cancelled': 'Η φόρτωση του %1 ακυρώθηκε',
+'Stop loading the take; the document stays as it was': 'Διακοπή της φόρτωσης της λήψης· το έγγραφο μένει όπως ήταν',
+# --- end loading ---
 }

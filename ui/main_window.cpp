@@ -253,6 +253,7 @@ void MainWindow::CreateMusic(Inspector* inspector, MusicTrack* track) {
 }
 
 void MainWindow::CreateStatusBar() {
+  statusBar()->addPermanentWidget(files_->CreateStatusWidget(statusBar()));
   statusBar()->addPermanentWidget(new TaskStatusWidget(recompute_, statusBar()));
   // A constant height: messages and the progress widget coming and going must never resize the
   // central viewport (with software OpenGL that costs a full repaint of the window).

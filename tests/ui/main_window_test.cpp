@@ -64,7 +64,7 @@ TEST(MainWindow, OpensABvhAndRemembersItInRecentFiles) {
   MainWindow window(test::QuietWindowOptions());
   window.show();
   const QString path = test::WriteTempFile(QStringLiteral("small_take.bvh"), test::SmallBvh(40));
-  ASSERT_TRUE(window.files()->OpenFile(path));
+  ASSERT_TRUE(test::OpenAndWait(window, path));
   EXPECT_EQ(window.document()->frame_count(), 40);
   EXPECT_TRUE(window.windowTitle().startsWith(QStringLiteral("small_take.bvh")))
       << window.windowTitle().toStdString();
@@ -76,7 +76,7 @@ TEST(MainWindow, BadBvhShowsErrorWithFileAndLineAndKeepsThePreviousTake) {
   MainWindow window(test::QuietWindowOptions());
   window.show();
   const QString good = test::WriteTempFile(QStringLiteral("good.bvh"), test::SmallBvh(25));
-  ASSERT_TRUE(window.files()->OpenFile(good));
+  ASSERT_TRUE(test::OpenAndWait(window, good));
   const Clip* before = window.document()->displayed_clip();
 
   QByteArray broken = test::SmallBvh(3);
@@ -85,7 +85,7 @@ TEST(MainWindow, BadBvhShowsErrorWithFileAndLineAndKeepsThePreviousTake) {
   QStringList errors;
   QObject::connect(&window, &MainWindow::errorShown,
                    [&](const QString&, const QString& message) { errors << message; });
-  EXPECT_FALSE(window.files()->OpenFile(bad));
+  EXPECT_FALSE(test::OpenAndWait(window, bad));
 
   ASSERT_EQ(errors.size(), 1);
   EXPECT_TRUE(errors[0].contains(QStringLiteral("broken.bvh:20:10"))) << errors[0].toStdString();
@@ -99,7 +99,7 @@ TEST(MainWindow, MissingFileIsReportedByName) {
   QStringList errors;
   QObject::connect(&window, &MainWindow::errorShown,
                    [&](const QString&, const QString& message) { errors << message; });
-  EXPECT_FALSE(window.files()->OpenFile(QStringLiteral("/nonexistent/nowhere.bvh")));
+  EXPECT_FALSE(test::OpenAndWait(window, QStringLiteral("/nonexistent/nowhere.bvh")));
   ASSERT_EQ(errors.size(), 1);
   EXPECT_TRUE(errors[0].contains(QStringLiteral("nowhere.bvh"))) << errors[0].toStdString();
 }
@@ -116,6 +116,7 @@ TEST(MainWindow, DroppingFilesOpensTheFirstAndAddsTheRest) {
   EXPECT_TRUE(enter.isAccepted());
   QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(&window, &drop);
+  ASSERT_TRUE(test::WaitForLoads(window));
   ASSERT_EQ(window.document()->takes().size(), 2u);
   EXPECT_EQ(window.document()->TakeName(0), QStringLiteral("drop_a.bvh"));
   EXPECT_EQ(window.document()->TakeName(1), QStringLiteral("drop_b.bvh"));

@@ -91,6 +91,7 @@ class OpenRoutingTest : public ::testing::Test {
     QDropEvent drop(QPointF(50, 50), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(window_.get(), &drop);
     delete mime;
+    EXPECT_TRUE(test::WaitForLoads(*window_));
   }
 
   Files files_;
@@ -111,9 +112,11 @@ TEST_F(OpenRoutingTest, FileOpenRoutesProjectsAndTakes) {
   ExpectProjectOpen();
   chosen = files_.take_b;
   window_->files()->open_action()->trigger();
+  ASSERT_TRUE(test::WaitForLoads(*window_));
   ExpectTakeOpen(files_.take_b);
   chosen.clear();  // cancelled: nothing changes
   window_->files()->open_action()->trigger();
+  EXPECT_FALSE(window_->files()->loading());
   ExpectTakeOpen(files_.take_b);
 }
 
@@ -139,6 +142,7 @@ TEST_F(OpenRoutingTest, CommandLineRoutesProjectsAndTakes) {
   ASSERT_TRUE(window_->OpenInitial(QStringList{files_.project}));
   ExpectProjectOpen();
   ASSERT_TRUE(window_->OpenInitial(QStringList{files_.take_a, files_.take_b}));
+  ASSERT_TRUE(test::WaitForLoads(*window_));
   ASSERT_EQ(window_->document()->takes().size(), 2u);
   EXPECT_EQ(window_->document()->takes()[1].path, files_.take_b);
 }
@@ -169,8 +173,8 @@ TEST_F(OpenRoutingTest, ExecutableOpensAProjectFromTheCommandLine) {
 }
 
 TEST_F(OpenRoutingTest, RecentFilesListBothKeepTenAndDropMissingOnes) {
-  ASSERT_TRUE(window_->files()->OpenFile(files_.take_b));
-  ASSERT_TRUE(window_->files()->OpenFile(files_.project));
+  ASSERT_TRUE(test::OpenAndWait(*window_, files_.take_b));
+  ASSERT_TRUE(test::OpenAndWait(*window_, files_.project));
   QStringList recent = FileController::RecentFiles();
   ASSERT_GE(recent.size(), 2);
   EXPECT_EQ(recent[0], files_.project);
@@ -183,7 +187,7 @@ TEST_F(OpenRoutingTest, RecentFilesListBothKeepTenAndDropMissingOnes) {
   for (int i = 0; i < 12; ++i) {
     const QString path = files_.dir.filePath(QStringLiteral("t%1.bvh").arg(i));
     WriteFile(path, test::SmallBvh(60));
-    ASSERT_TRUE(window_->files()->OpenFile(path));
+    ASSERT_TRUE(test::OpenAndWait(*window_, path));
   }
   recent = FileController::RecentFiles();
   ASSERT_EQ(recent.size(), 10);

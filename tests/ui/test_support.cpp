@@ -12,9 +12,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <utility>
 #include <vector>
 
+#include "ui/controllers/file_controller.h"
 #include "ui/document.h"
 #include "ui/workers/recompute_controller.h"
 
@@ -210,6 +212,26 @@ bool WaitForDance(MainWindow& window, int timeout_ms) {
         return window.recompute()->idle() && result != nullptr && result->has_dance();
       },
       timeout_ms);
+}
+
+bool WaitForLoads(MainWindow& window, int timeout_ms) {
+  return WaitUntil([&] { return !window.files()->loading(); }, timeout_ms);
+}
+
+bool OpenAndWait(MainWindow& window, const QString& path, bool add, int timeout_ms) {
+  FileController* files = window.files();
+  std::optional<bool> loaded;  // this path's loadFinished
+  const QMetaObject::Connection connection = QObject::connect(
+      files, &FileController::loadFinished, [&loaded, &path](const QString& file, bool ok) {
+        if (file == path) loaded = ok;
+      });
+  const bool accepted = add ? files->AddTakeFile(path) : files->OpenFile(path);
+  const bool finished = WaitForLoads(window, timeout_ms);
+  QObject::disconnect(connection);
+  EXPECT_TRUE(finished) << "loading " << path.toStdString() << " did not end";
+  // A project opens synchronously (no loadFinished); a take must have arrived.
+  const bool project = FileController::IsProjectFile(path) && !add;
+  return accepted && finished && (project ? !loaded.has_value() : loaded.value_or(false));
 }
 
 }  // namespace choros::ui::test

@@ -58,4 +58,12 @@ MainWindowOptions QuietWindowOptions();
 // Waits until the recompute is idle and the document holds a synthesised dance.
 bool WaitForDance(MainWindow& window, int timeout_ms = 120000);
 
+// Takes load on a worker thread (FileController / ClipLoader). WaitForLoads processes events until
+// no take is loading or queued; false on timeout.
+bool WaitForLoads(MainWindow& window, int timeout_ms = 60000);
+// FileController::OpenFile (or AddTakeFile with `add`) followed by WaitForLoads: true when the
+// file was accepted and, for a take, loaded into the document (false after errorOccurred).
+bool OpenAndWait(MainWindow& window, const QString& path, bool add = false,
+                 int timeout_ms = 60000);
+
 }  // namespace choros::ui::test

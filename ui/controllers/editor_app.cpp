@@ -8,6 +8,7 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "ui/controllers/file_controller.h"
 #include "ui/controllers/language.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
@@ -55,12 +56,14 @@ void InitEditorApplication(QApplication& app) {
 bool WaitForPipeline(MainWindow& window, int timeout_ms) {
   QElapsedTimer clock;
   clock.start();
-  while (!window.recompute()->idle() && clock.elapsed() < timeout_ms) {
+  // Takes load on a worker first; the recompute starts once they are in the document.
+  while ((window.files()->loading() || !window.recompute()->idle()) &&
+         clock.elapsed() < timeout_ms) {
     QApplication::processEvents(QEventLoop::AllEvents, 20);
     QThread::msleep(2);
   }
   QApplication::processEvents();
-  return window.recompute()->idle();
+  return !window.files()->loading() && window.recompute()->idle();
 }
 
 int RunScreenshot(const ScreenshotOptions& options) {
@@ -73,8 +76,13 @@ int RunScreenshot(const ScreenshotOptions& options) {
   });
   window.resize(options.size);
   window.show();
+  bool load_failed = false;
+  QObject::connect(window.files(), &FileController::loadFinished,
+                   [&load_failed](const QString&, bool ok) { load_failed = load_failed || !ok; });
   if (!window.OpenInitial(options.input_path)) return 1;
-  if (!WaitForPipeline(window, options.timeout_ms)) {
+  const bool finished = WaitForPipeline(window, options.timeout_ms);
+  if (load_failed) return 1;  // the error was printed through errorShown
+  if (!finished) {
     std::fprintf(stderr, "choros: the pipeline did not finish within %d ms\n", options.timeout_ms);
     return 1;
   }

@@ -12,6 +12,8 @@
 #include "ui/controllers/project_controller.h"
 #include "ui/document.h"
 #include "ui/views/transport_icons.h"
+#include "ui/workers/clip_loader.h"
+#include "ui/workers/task_status_widget.h"
 
 #if CHOROS_HAVE_IO
 #include "core/io/clip_io.h"
@@ -68,6 +70,29 @@ FileController::FileController(Document* document, QWidget* dialog_parent, QObje
 
   recent_menu_ = new QMenu(tr("Open &Recent"), dialog_parent_);
   connect(recent_menu_, &QMenu::aboutToShow, this, &FileController::RebuildRecentMenu);
+
+  loader_ = new ClipLoader(
+      [this](const ClipLoader::Request& request, Result<Clip> clip) {
+        Apply(request.path, request.replace, std::move(clip));
+      },
+      this);
+  connect(loader_, &ClipLoader::cancelled, this, [this](const QString& path) {
+    emit statusMessage(tr("Loading %1 cancelled").arg(QFileInfo(path).fileName()));
+  });
+}
+
+bool FileController::loading() const { return loader_->busy(); }
+
+void FileController::CancelLoading() { loader_->Cancel(); }
+
+QWidget* FileController::CreateStatusWidget(QWidget* parent) {
+  auto* widget = new TaskStatusWidget(
+      loader_, tr("Stop loading the take; the document stays as it was"), parent);
+  widget->setObjectName(QStringLiteral("loadStatus"));
+  // Hidden while idle (the recompute's widget keeps its place; this one appears with a load).
+  widget->setVisible(loader_->busy());
+  connect(loader_, &ClipLoader::busyChanged, widget, &QWidget::setVisible);
+  return widget;
 }
 
 QString FileController::OpenFilter() {
@@ -117,7 +142,9 @@ bool FileController::IsProjectFile(const QString& path) {
 
 bool FileController::OpenFile(const QString& path) {
   if (projects_ != nullptr && IsProjectFile(path)) {
-    return projects_->MaybeSave() && projects_->OpenProject(path);
+    if (!projects_->MaybeSave()) return false;
+    loader_->Cancel();  // the project replaces the session a pending take would have replaced
+    return projects_->OpenProject(path);
   }
   return Load(path, true);
 }
@@ -132,14 +159,24 @@ bool FileController::AddTakeFile(const QString& path) {
 }
 
 bool FileController::Load(const QString& path, bool replace) {
-  const QString title = replace ? tr("Cannot open take") : tr("Cannot add take");
 #if CHOROS_HAVE_IO
-  Result<Clip> clip = LoadClip(QDir::toNativeSeparators(path).toStdString());
+  loader_->Load(path, replace);
+  return true;
+#else
+  emit errorOccurred(replace ? tr("Cannot open take") : tr("Cannot add take"),
+                     tr("%1: this editor was built without the file readers").arg(path));
+  return false;
+#endif
+}
+
+void FileController::Apply(const QString& path, bool replace, Result<Clip> clip) {
+  const QString title = replace ? tr("Cannot open take") : tr("Cannot add take");
   if (!clip.ok()) {
     Error error = clip.error();
     if (error.file.empty()) error.file = path.toStdString();
     emit errorOccurred(title, QString::fromStdString(error.Format()));
-    return false;
+    emit loadFinished(path, false);
+    return;
   }
   if (clip->name.empty()) clip->name = QFileInfo(path).completeBaseName().toStdString();
   Take take{QFileInfo(path).absoluteFilePath(),
@@ -152,15 +189,12 @@ bool FileController::Load(const QString& path, bool replace) {
   }
   RememberRecent(QFileInfo(path).absoluteFilePath());
   emit statusMessage(tr("Loaded %1").arg(QFileInfo(path).fileName()));
-  return true;
-#else
-  emit errorOccurred(title, tr("%1: this editor was built without the file readers").arg(path));
-  return false;
-#endif
+  emit loadFinished(path, true);
 }
 
 bool FileController::OpenSample() {
 #if CHOROS_HAVE_SAMPLE
+  loader_->Cancel();  // the sample replaces the session a pending take would have replaced
   Result<SampleDance> sample = GenerateSampleDance(SampleDanceSettings{});
   if (!sample.ok()) {
     emit errorOccurred(tr("Cannot create the sample dance"),

@@ -1,7 +1,12 @@
 // FileController: File menu behaviour. Open (replaces the session's takes), Add Take, the built-in
-// sample dance, recent files (QSettings "recentFiles"), export of the dance. Every load goes through
-// core LoadClip; failures are reported through errorOccurred() (the main window shows a dialog that
-// names file and line) and leave the document as it was.
+// sample dance, recent files (QSettings "recentFiles"), export of the dance. Every take load goes
+// through core LoadClip on a worker thread (ClipLoader): OpenFile / AddTakeFile return once the
+// load is queued, the window stays responsive, the status bar shows progress and Cancel
+// (CreateStatusWidget), and the loaded clip then enters the document exactly as a synchronous load
+// did (Open: ResetTakes; Add Take: one undo step). Failures are reported through errorOccurred()
+// (the main window shows a dialog that names file and line) and leave the document as it was, as
+// does Cancel. Opening anything else (another take, a project, the sample) while a take loads
+// cancels that load; Add Take waits behind it. loadFinished() tells when each load ended.
 //
 // Routing: once AttachProjects() was called, every way of opening a file (File > Open, Open Recent,
 // drag and drop onto the window, the command line) sends .choros files to the project loader and
@@ -14,12 +19,16 @@
 #include <QStringList>
 #include <functional>
 
+#include "core/base/result.h"
+#include "core/motion/clip.h"
+
 class QAction;
 class QMenu;
 class QWidget;
 
 namespace choros::ui {
 
+class ClipLoader;
 class Document;
 class ProjectController;
 
@@ -46,10 +55,18 @@ class FileController : public QObject {
     open_dialog_ = std::move(dialog);
   }
 
-  // Each returns false (and emits errorOccurred) when the file cannot be used. OpenFile routes a
-  // project to the project loader; AddTakeFile refuses one.
+  // OpenFile routes a project to the project loader (synchronous: it returns false on failure);
+  // a take is queued for the ClipLoader and true returned, its outcome arriving later through
+  // loadFinished() (and errorOccurred). AddTakeFile refuses a project at once (false).
   bool OpenFile(const QString& path);
   bool AddTakeFile(const QString& path);
+  // True while a take is loading or queued.
+  [[nodiscard]] bool loading() const;
+  // Stops the running take load and drops the queued ones; the document stays as it was.
+  void CancelLoading();
+  ClipLoader* loader() { return loader_; }
+  // Label, progress bar and Cancel for the status bar (a TaskStatusWidget), shown while loading.
+  QWidget* CreateStatusWidget(QWidget* parent);
   bool OpenSample();
   bool ExportDance(const QString& path);
   [[nodiscard]] static QStringList RecentFiles();
@@ -59,6 +76,9 @@ class FileController : public QObject {
  signals:
   void errorOccurred(const QString& title, const QString& message);
   void statusMessage(const QString& message);
+  // A queued take load ended: `ok` when the take entered the document (after errorOccurred when
+  // not). Not emitted for cancelled or superseded loads.
+  void loadFinished(const QString& path, bool ok);
 
  private:
   void ShowOpenDialog();
@@ -67,8 +87,8 @@ class FileController : public QObject {
   void RebuildRecentMenu();
   void OpenRecent(const QString& path);
   static void RememberRecent(const QString& path);
-  struct Loaded;
   bool Load(const QString& path, bool replace);
+  void Apply(const QString& path, bool replace, Result<Clip> clip);
 
   Document* document_;
   QWidget* dialog_parent_;
@@ -79,6 +99,7 @@ class FileController : public QObject {
   QAction* open_sample_ = nullptr;
   QAction* export_dance_ = nullptr;
   QMenu* recent_menu_ = nullptr;
+  ClipLoader* loader_ = nullptr;
 };
 
 }  // namespace choros::ui

@@ -45,8 +45,16 @@ void TaskStatusWidget::SetBusy(bool busy) {
   cancel_->setVisible(busy);
 }
 
+void TaskStatusWidget::ShowProgress(double fraction, const QString& label) {
+  label_->setText(label + QStringLiteral("…"));
+  progress_->SetFraction(fraction);
+}
+
 TaskStatusWidget::TaskStatusWidget(RecomputeController* recompute, QWidget* parent)
-    : QWidget(parent) {
+    : TaskStatusWidget(recompute, tr("Stop the running recompute; the last result stays on screen"),
+                       parent) {}
+
+void TaskStatusWidget::Build(const QString& cancel_tip) {
   setObjectName(QStringLiteral("taskStatus"));
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -61,7 +69,7 @@ TaskStatusWidget::TaskStatusWidget(RecomputeController* recompute, QWidget* pare
   progress_->setFixedSize(160, 12);
   cancel_ = new QToolButton(this);
   cancel_->setText(tr("Cancel"));
-  cancel_->setToolTip(tr("Stop the running recompute; the last result stays on screen"));
+  cancel_->setToolTip(cancel_tip);
   cancel_->setAutoRaise(true);
   cancel_->setFixedSize(cancel_->sizeHint());
   for (QWidget* child : {static_cast<QWidget*>(label_), static_cast<QWidget*>(progress_),
@@ -76,14 +84,6 @@ TaskStatusWidget::TaskStatusWidget(RecomputeController* recompute, QWidget* pare
   // shown and hidden, the status bar and with it the whole window would re-layout each time.)
   setFixedSize(layout->sizeHint());
   SetBusy(false);
-
-  connect(cancel_, &QToolButton::clicked, recompute, &RecomputeController::Cancel);
-  connect(recompute, &RecomputeController::busyChanged, this, &TaskStatusWidget::SetBusy);
-  connect(recompute, &RecomputeController::progressChanged, this,
-          [this](double fraction, const QString& label) {
-            label_->setText(label + QStringLiteral("…"));
-            progress_->SetFraction(fraction);
-          });
 }
 
 }  // namespace choros::ui

@@ -1,5 +1,6 @@
-// TaskStatusWidget: the status-bar face of the RecomputeController: stage name, progress bar and a
-// Cancel button, visible only while a recompute runs. Progress reports (up to ten a second) never
+// TaskStatusWidget: the status-bar face of the RecomputeController (and of any other background
+// task with the same signals, e.g. the ClipLoader): stage name, progress bar and a Cancel button,
+// visible only while the task runs. Progress reports (up to ten a second) never
 // re-layout or synchronously repaint the window: every child has a fixed size, and the bar is a
 // ProgressStrip (QProgressBar::setValue calls repaint(), which with an OpenGL viewport in the
 // window composites the whole window on the spot, on top of the next played frame).
@@ -36,6 +37,17 @@ class TaskStatusWidget : public QWidget {
 
  public:
   explicit TaskStatusWidget(RecomputeController* recompute, QWidget* parent = nullptr);
+  // The same face for another task: `Source` has the signals busyChanged(bool) and
+  // progressChanged(double fraction, const QString& label) and a Cancel() member; `cancel_tip` is
+  // the Cancel button's tool tip.
+  template <typename Source>
+  TaskStatusWidget(Source* source, const QString& cancel_tip, QWidget* parent = nullptr)
+      : QWidget(parent) {
+    Build(cancel_tip);
+    connect(cancel_, &QToolButton::clicked, source, &Source::Cancel);
+    connect(source, &Source::busyChanged, this, &TaskStatusWidget::SetBusy);
+    connect(source, &Source::progressChanged, this, &TaskStatusWidget::ShowProgress);
+  }
   QToolButton* cancel_button() { return cancel_; }
   ProgressStrip* progress_bar() { return progress_; }
   [[nodiscard]] QString label_text() const;
@@ -43,7 +55,9 @@ class TaskStatusWidget : public QWidget {
   [[nodiscard]] bool busy_shown() const { return cancel_->isVisibleTo(this); }
 
  private:
+  void Build(const QString& cancel_tip);
   void SetBusy(bool busy);
+  void ShowProgress(double fraction, const QString& label);
   QLabel* label_ = nullptr;
   ProgressStrip* progress_ = nullptr;
   QToolButton* cancel_ = nullptr;
