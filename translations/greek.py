@@ -434,4 +434,9 @@ EL = {
 'Loading %1 cancelled': 'Η φόρτωση του %1 ακυρώθηκε',
 'Stop loading the take; the document stays as it was': 'Διακοπή της φόρτωσης της λήψης· το έγγραφο μένει όπως ήταν',
 # --- end loading ---
+# --- lead: moved music file ---
+'Where is the music %1?': 'Πού βρίσκεται η μουσική %1;',
+'the music %1 was not found and is left out': 'η μουσική %1 δεν βρέθηκε και παραλείπεται',
+'%1; %2': '%1· %2',
+# --- end moved music ---
 }

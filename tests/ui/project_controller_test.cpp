@@ -151,6 +151,54 @@ TEST(ProjectController, MovedTakesAreAskedForAndCancelChangesNothing) {
   EXPECT_TRUE(opener.dirty());  // the new place is saved with the next Save
 }
 
+// A music file that moved is asked for like a take; without an answer the project still opens,
+// without its music, says so in the status bar and counts as changed.
+TEST(ProjectController, MovedMusicIsAskedForAndCanBeLeftOut) {
+  Fixture f;
+  f.MakeEditedState();
+  const QString song = WriteFile(f.dir.filePath(QStringLiteral("song.wav")), QByteArray("RIFF"));
+  PipelineSettings settings = f.document.settings();
+  MusicSettings music;
+  music.path = QFileInfo(song).absoluteFilePath().toStdString();
+  music.bpm = 120.0;
+  music.beats_per_pattern = 4;
+  settings.music = music;
+  EditOperations::ChangeSettings(f.document, settings, PipelineStage::kSynthesis, QStringLiteral("music"));
+  const QString path = f.dir.filePath(QStringLiteral("dance.choros"));
+  ASSERT_TRUE(f.projects.SaveAs(path));
+  const QString moved = f.dir.filePath(QStringLiteral("moved_song.wav"));
+  ASSERT_TRUE(QFile::rename(song, moved));
+
+  for (const bool answer : {true, false}) {
+    Document other;
+    ProjectController opener(&other, nullptr);
+    opener.SetRecoveryDir(f.dir.filePath(QStringLiteral("recovery")));
+    QStringList asked;
+    opener.hooks().locate_music = [&](const QString& missing) {
+      asked << missing;
+      return answer ? moved : QString();
+    };
+    QSignalSpy errors(&opener, &ProjectController::errorOccurred);
+    QSignalSpy status(&opener, &ProjectController::statusMessage);
+    ASSERT_TRUE(opener.OpenProject(path)) << answer;
+    EXPECT_EQ(errors.count(), 0);
+    EXPECT_EQ(asked, QStringList{QFileInfo(song).absoluteFilePath()});
+    ASSERT_EQ(other.takes().size(), 2u);
+    EXPECT_TRUE(opener.dirty());
+    ASSERT_GE(status.count(), 1);
+    const QString last = status.last().at(0).toString();
+    if (answer) {
+      ASSERT_TRUE(other.settings().music.has_value());
+      EXPECT_EQ(QString::fromStdString(other.settings().music->path), QFileInfo(moved).absoluteFilePath());
+      EXPECT_EQ(other.settings().music->beats_per_pattern, 4);
+      EXPECT_FALSE(last.contains(QStringLiteral("not found"))) << last.toStdString();
+    } else {
+      EXPECT_FALSE(other.settings().music.has_value());
+      EXPECT_TRUE(last.contains(QStringLiteral("song.wav was not found"))) << last.toStdString();
+    }
+  }
+}
+
 TEST(ProjectController, AutosaveWritesARecoveryFileThatRestores) {
   Fixture f;
   f.MakeEditedState();

@@ -249,7 +249,8 @@ bool ProjectController::OfferRecovery() {
   }
   if (!Apply(*project, file, tr("Cannot restore the unsaved changes"))) return false;
   restored_unsaved_ = true;
-  emit statusMessage(tr("Restored unsaved changes"));
+  const QString restored = tr("Restored unsaved changes");
+  emit statusMessage(apply_note_.isEmpty() ? restored : tr("%1; %2").arg(restored, apply_note_));
   return true;
 }
 
@@ -267,7 +268,8 @@ bool ProjectController::OpenProject(const QString& path) {
     return false;
   }
   SetProjectPath(path);
-  emit statusMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
+  const QString opened = tr("Opened %1").arg(QFileInfo(path).fileName());
+  emit statusMessage(apply_note_.isEmpty() ? opened : tr("%1; %2").arg(opened, apply_note_));
   OfferRecovery();
   return true;
 }
@@ -293,6 +295,26 @@ bool ProjectController::Apply(const Project& project_in, const QString& file_for
     }
     take.path = QFileInfo(found).absoluteFilePath().toStdString();
   }
+  bool music_dropped = false, music_relocated = false;
+  if (project.music && !project.music->path.empty() &&
+      !QFileInfo::exists(QString::fromStdString(project.music->path))) {
+    const QString missing = QString::fromStdString(project.music->path);
+    QString found;
+    if (hooks_.locate_music) {
+      found = hooks_.locate_music(missing);
+    } else {
+      found = QFileDialog::getOpenFileName(dialog_parent_,
+                                           tr("Where is the music %1?").arg(QFileInfo(missing).fileName()),
+                                           QFileInfo(file_for_errors).absolutePath());
+    }
+    if (found.isEmpty()) {
+      project.music.reset();
+      music_dropped = true;
+    } else {
+      project.music->path = QFileInfo(found).absoluteFilePath().toStdString();
+      music_relocated = true;
+    }
+  }
   Result<LoadedProject> loaded = LoadProjectForEditor(project);
   if (!loaded.ok()) {
     emit errorOccurred(title, QString::fromStdString(loaded.error().Format()));
@@ -301,7 +323,11 @@ bool ProjectController::Apply(const Project& project_in, const QString& file_for
   applying_ = true;
   ApplyToDocument(std::move(loaded).value(), *document_);
   applying_ = false;
-  if (relocated) restored_unsaved_ = true;  // the new places are saved with the next Save
+  // The new places (or the music left out) are saved with the next Save.
+  if (relocated || music_relocated || music_dropped) restored_unsaved_ = true;
+  apply_note_ = music_dropped ? tr("the music %1 was not found and is left out")
+                                    .arg(QString::fromStdString(project_in.music->path))
+                              : QString();
   return true;
 }
 

@@ -3,7 +3,9 @@
 //
 // - Opening never half-applies: the project is parsed and every take loaded first; a newer or
 //   corrupt file, or a take that cannot be found, reports the exact error and leaves the document
-//   as it was. Takes that moved are asked for (locate_take hook, a file dialog by default).
+//   as it was. Takes that moved are asked for (locate_take hook, a file dialog by default); so is
+//   a music file that moved (locate_music), and without one the project opens without its music
+//   (a status message says so, and the project counts as changed).
 // - Generated takes (the built-in sample) are written as BVH next to the project on save.
 // - Autosave: every autosave_interval_ms while there are unsaved changes, the project is written
 //   atomically to AutosavePath(project, recovery_dir). Saving removes the recovery file. When a
@@ -34,6 +36,8 @@ class ProjectController : public QObject {
   // Hooks for dialogs (tests replace them). Empty strings mean "cancelled".
   struct Hooks {
     std::function<QString(const QString& missing_path)> locate_take;
+    // A music file that moved; empty = open the project without its music.
+    std::function<QString(const QString& missing_path)> locate_music;
     std::function<bool(const QString& recovery_path)> ask_restore;
     std::function<SaveChoice()> ask_save_changes;
     std::function<QString(bool save)> choose_project_path;
@@ -89,6 +93,7 @@ class ProjectController : public QObject {
   QString project_path_;
   QString recovery_dir_;
   bool restored_unsaved_ = false;
+  QString apply_note_;  // what the last Apply left out (a music file not found), for the status bar
   bool applying_ = false;     // a project is being applied to the document
   int autosaved_index_ = -1;  // undo index of the last autosave (-1: none since the last save)
   QTimer autosave_timer_;
