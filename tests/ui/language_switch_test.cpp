@@ -3,13 +3,22 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QCheckBox>
 #include <QCoreApplication>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
 #include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
 #include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
 #include <QStatusBar>
+#include <QStyle>
+#include <QStyleOptionGroupBox>
+#include <QToolButton>
 
 #include "tests/ui/test_support.h"
 #include "ui/controllers/editor_app.h"
@@ -119,6 +128,164 @@ TEST(LanguageSwitch, TemplatesKeepTheirArguments) {
             QStringLiteral("siganos_take1.bvh"));
   ASSERT_EQ(InstallTranslator(QStringLiteral("en")), QStringLiteral("en"));
   EXPECT_EQ(RetranslateText(greek), english);
+}
+
+// "Motion graph" (the inspector's group) and "Motion Graph" (the main window's dock) are both
+// "Γράφος κίνησης": started in Greek, English again gives each its own source back.
+TEST(LanguageSwitch, GreekStartGivesSharedTextsTheirOwnEnglish) {
+  ASSERT_EQ(InstallTranslator(QStringLiteral("el")), QStringLiteral("el"));
+  {
+    MainWindow window(test::QuietWindowOptions());
+    window.show();
+    test::Pump(200);
+    auto* inspector = window.findChild<Inspector*>();
+    auto* dock = window.findChild<QDockWidget*>(QStringLiteral("graphDock"));
+    ASSERT_NE(inspector, nullptr);
+    ASSERT_NE(dock, nullptr);
+    QGroupBox* graph_group = inspector->group(ParameterGroup::kGraph);
+    const QString shared = QStringLiteral("Γράφος κίνησης");
+    ASSERT_EQ(graph_group->title(), shared);
+    ASSERT_EQ(dock->windowTitle(), shared);
+
+    SwitchLanguage(QStringLiteral("en"));
+    test::Pump(100);
+    EXPECT_EQ(graph_group->title(), QStringLiteral("Motion graph"));
+    EXPECT_EQ(dock->windowTitle(), QStringLiteral("Motion Graph"));
+    EXPECT_EQ(dock->toggleViewAction()->text(), QStringLiteral("Motion Graph"));
+
+    // And round again: each keeps its source.
+    SwitchLanguage(QStringLiteral("el"));
+    test::Pump(100);
+    EXPECT_EQ(graph_group->title(), shared);
+    EXPECT_EQ(dock->windowTitle(), shared);
+    SwitchLanguage(QStringLiteral("en"));
+    test::Pump(100);
+    EXPECT_EQ(graph_group->title(), QStringLiteral("Motion graph"));
+    EXPECT_EQ(dock->windowTitle(), QStringLiteral("Motion Graph"));
+  }
+  QSettings().remove(QLatin1String(kLanguageSettingKey));
+}
+
+// Spin boxes format their numbers in the language's locale from the moment of the switch.
+TEST(LanguageSwitch, SpinBoxesFollowTheNewLocale) {
+  ASSERT_EQ(InstallTranslator(QStringLiteral("en")), QStringLiteral("en"));
+  {
+    MainWindow window(test::QuietWindowOptions());
+    window.show();
+    test::Pump(100);
+    auto* spin = window.findChild<QDoubleSpinBox*>(QStringLiteral("segmentation.min_period_s"));
+    ASSERT_NE(spin, nullptr);
+    ASSERT_DOUBLE_EQ(spin->value(), 0.8);
+    const QString english = QLocale::system().toString(0.8, 'f', 2);
+    EXPECT_EQ(spin->text(), english + QStringLiteral(" s"));
+
+    SwitchLanguage(QStringLiteral("el"));
+    test::Pump(100);
+    EXPECT_EQ(spin->locale().decimalPoint(), QStringLiteral(","));
+    EXPECT_EQ(spin->text(), QStringLiteral("0,80 s"));
+    EXPECT_DOUBLE_EQ(spin->value(), 0.8);
+    // What the user types is read in the new locale too.
+    auto* edit = spin->findChild<QLineEdit*>();
+    ASSERT_NE(edit, nullptr);
+    edit->setText(QStringLiteral("1,25 s"));
+    spin->interpretText();
+    EXPECT_DOUBLE_EQ(spin->value(), 1.25);
+
+    SwitchLanguage(QStringLiteral("en"));
+    test::Pump(100);
+    EXPECT_EQ(spin->text(), QLocale::system().toString(1.25, 'f', 2) + QStringLiteral(" s"));
+    EXPECT_DOUBLE_EQ(spin->value(), 1.25);
+  }
+  QSettings().remove(QLatin1String(kLanguageSettingKey));
+}
+
+// Every inspector text that does not fit where it is drawn: "label: needs N px, has M px".
+QStringList ClippedInspectorTexts(Inspector& inspector) {
+  QStringList clipped;
+  // The horizontal scroll bar is off: content wider than the view is cut off at the right.
+  if (inspector.widget()->width() > inspector.viewport()->width()) {
+    clipped << QStringLiteral("inspector content: needs %1 px, has %2 px")
+                   .arg(inspector.widget()->width())
+                   .arg(inspector.viewport()->width());
+  }
+  // Nor may the dock (or the window) be narrower than the inspector.
+  for (QWidget* w = inspector.parentWidget(); w != nullptr; w = w->parentWidget()) {
+    const QRect inside(inspector.mapTo(w, QPoint(0, 0)), inspector.size());
+    if (!w->rect().contains(inside)) {
+      clipped << QStringLiteral("inspector: %1 px wide, %2 has %3 px")
+                     .arg(inspector.width())
+                     .arg(w->metaObject()->className())
+                     .arg(w->width() - inside.left());
+    }
+  }
+  for (QFormLayout* form : inspector.findChildren<QFormLayout*>()) {
+    for (int row = 0; row < form->rowCount(); ++row) {
+      QLayoutItem* item = form->itemAt(row, QFormLayout::LabelRole);
+      auto* label = item != nullptr ? qobject_cast<QLabel*>(item->widget()) : nullptr;
+      if (label == nullptr) continue;
+      const int needed = label->fontMetrics().horizontalAdvance(label->text());
+      const int has = label->contentsRect().width();
+      if (needed > has)
+        clipped
+            << QStringLiteral("%1: needs %2 px, has %3 px").arg(label->text()).arg(needed).arg(has);
+    }
+  }
+  for (QCheckBox* check : inspector.findChildren<QCheckBox*>()) {
+    if (check->sizeHint().width() > check->width()) {
+      clipped << QStringLiteral("%1: needs %2 px, has %3 px")
+                     .arg(check->text())
+                     .arg(check->sizeHint().width())
+                     .arg(check->width());
+    }
+  }
+  for (QGroupBox* box : inspector.findChildren<QGroupBox*>()) {
+    QStyleOptionGroupBox option;
+    option.initFrom(box);
+    option.text = box->title();
+    option.textAlignment = box->alignment();
+    option.subControls = QStyle::SC_GroupBoxLabel | QStyle::SC_GroupBoxFrame;
+    const QRect title =
+        box->style()->subControlRect(QStyle::CC_GroupBox, &option, QStyle::SC_GroupBoxLabel, box);
+    const int needed = title.left() + box->fontMetrics().horizontalAdvance(box->title());
+    auto* reset = box->findChild<QToolButton*>(QString(), Qt::FindDirectChildrenOnly);
+    const int has = reset != nullptr ? reset->geometry().left() : box->width();
+    if (needed > has)
+      clipped << QStringLiteral("%1 (title): needs %2 px, has %3 px")
+                     .arg(box->title())
+                     .arg(needed)
+                     .arg(has);
+  }
+  return clipped;
+}
+
+// Greek labels are longer: at the default window size none is cut off, whether the editor started
+// in Greek or switched to it while running.
+TEST(LanguageSwitch, GreekInspectorTextsFitAtTheDefaultSize) {
+  for (const bool switched : {false, true}) {
+    SCOPED_TRACE(switched ? "switched to Greek" : "started in Greek");
+    ASSERT_EQ(InstallTranslator(switched ? QStringLiteral("en") : QStringLiteral("el")),
+              switched ? QStringLiteral("en") : QStringLiteral("el"));
+    MainWindow window(test::QuietWindowOptions());  // its default size
+    window.show();
+    test::Pump(200);
+    auto* inspector = window.findChild<Inspector*>();
+    ASSERT_NE(inspector, nullptr);
+    if (switched) {
+      EXPECT_EQ(ClippedInspectorTexts(*inspector).join(QStringLiteral("; ")).toStdString(), "");
+      test::SaveScreenshot(window.grab().toImage(), QStringLiteral("inspector_english"));
+      SwitchLanguage(QStringLiteral("el"));
+      test::Pump(200);
+    }
+    ASSERT_EQ(inspector->group(ParameterGroup::kSegmentation)->title(),
+              QStringLiteral("Τμηματοποίηση"));
+    EXPECT_EQ(ClippedInspectorTexts(*inspector).join(QStringLiteral("; ")).toStdString(), "");
+    test::SaveScreenshot(window.grab().toImage(), switched
+                                                      ? QStringLiteral("inspector_greek_switched")
+                                                      : QStringLiteral("inspector_greek"));
+    window.close();
+  }
+  ASSERT_EQ(InstallTranslator(QStringLiteral("en")), QStringLiteral("en"));
+  QSettings().remove(QLatin1String(kLanguageSettingKey));
 }
 
 }  // namespace

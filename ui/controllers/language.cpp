@@ -47,6 +47,12 @@ struct SourceKey {
   QByteArray source;
   QByteArray disambiguation;
   int n = -1;
+
+  // One source whatever the count: a plural text is matched through its %n template.
+  [[nodiscard]] bool SameSource(const SourceKey& other) const {
+    return context == other.context && source == other.source &&
+           disambiguation == other.disambiguation && (n < 0) == (other.n < 0);
+  }
 };
 
 // How a shown text was made: its source and the arguments put into it.
@@ -116,8 +122,12 @@ class RecordingTranslator : public QTranslator {
       QMutexLocker lock(&mutex_);
       if (inner_) result = inner_->translate(context, source, disambiguation, n);
       const QString text = result.isEmpty() ? QString::fromUtf8(source) : result;
-      if (!known_.contains(text)) {
-        known_.insert(text, SourceKey{context, source, disambiguation, n});
+      QList<SourceKey>& sources = known_[text];
+      SourceKey key{context, source, disambiguation, n};
+      if (std::none_of(sources.cbegin(), sources.cend(),
+                       [&](const SourceKey& known) { return known.SameSource(key); })) {
+        sources.push_back(std::move(key));
+        ++known_count_;
       }
     }
     return result;
@@ -129,27 +139,46 @@ class RecordingTranslator : public QTranslator {
     inner_ = std::move(inner);
   }
 
-  // The source of `text`: exact, a template with its arguments, or nullopt.
-  std::optional<Memo> Match(const QString& text) const {
+  // The source of `text`: exact, a template with its arguments, or nullopt. A text several sources
+  // share ("Motion graph" in the inspector and "Motion Graph" in the main window are both
+  // "Γράφος κίνησης") is given the source whose context is the class of `owner` or of its nearest
+  // ancestor: tr() takes its context from the class that calls it, and that class built the text.
+  std::optional<Memo> Match(const QString& text, const QObject* owner = nullptr) const {
     if (text.isEmpty()) return std::nullopt;
-    std::optional<SourceKey> exact;
+    QList<SourceKey> exact;
     std::vector<Template> templates;
     {
       QMutexLocker lock(&mutex_);
       const auto it = known_.constFind(text);
-      if (it != known_.constEnd()) exact = *it;
-      if (templates_size_ != known_.size()) RebuildTemplates();
+      if (it != known_.constEnd()) {
+        for (const SourceKey& key : *it) {
+          if (key.n < 0) exact.push_back(key);
+        }
+      }
+      if (templates_size_ != known_count_) RebuildTemplates();
       templates = templates_;
     }
-    if (exact && exact->n < 0) return Memo{*exact, {}, {}};
-    for (const Template& t : templates) {
-      const QRegularExpressionMatch match = t.pattern.match(text);
-      if (!match.hasMatch()) continue;
-      Memo memo{t.key, t.names, {}};
-      for (const QString& name : t.names) memo.values << match.captured(name);
-      return memo;
+    if (!exact.isEmpty()) {
+      std::vector<const SourceKey*> candidates;
+      for (const SourceKey& key : exact) candidates.push_back(&key);
+      return Memo{*Nearest(candidates, owner), {}, {}};
     }
-    return std::nullopt;
+    // The most specific templates that match (templates_ is sorted by literal length).
+    std::vector<const Template*> matching;
+    for (const Template& t : templates) {
+      if (!matching.empty() && t.literal_length < matching.front()->literal_length) break;
+      if (t.pattern.match(text).hasMatch()) matching.push_back(&t);
+    }
+    if (matching.empty()) return std::nullopt;
+    std::vector<const SourceKey*> candidates;
+    for (const Template* t : matching) candidates.push_back(&t->key);
+    const SourceKey* chosen = Nearest(candidates, owner);
+    const Template& t = **std::find_if(matching.begin(), matching.end(),
+                                       [&](const Template* m) { return &m->key == chosen; });
+    const QRegularExpressionMatch match = t.pattern.match(text);
+    Memo memo{t.key, t.names, {}};
+    for (const QString& name : t.names) memo.values << match.captured(name);
+    return memo;
   }
 
   // The text of `memo` in the current language.
@@ -171,13 +200,13 @@ class RecordingTranslator : public QTranslator {
     return out;
   }
 
-  QString Retranslate(const QString& text) const {
-    if (const std::optional<Memo> memo = Match(text)) return Apply(*memo);
+  QString Retranslate(const QString& text, const QObject* owner = nullptr) const {
+    if (const std::optional<Memo> memo = Match(text, owner)) return Apply(*memo);
     // "Tool tip (Ctrl+K)": the shortcut appended to a translated text.
     const qsizetype open = text.lastIndexOf(QStringLiteral(" ("));
     if (open > 0 && text.endsWith(QLatin1Char(')'))) {
       const QString head = text.left(open);
-      const QString translated = Retranslate(head);
+      const QString translated = Retranslate(head, owner);
       if (translated != head) return translated + text.mid(open);
     }
     return text;
@@ -190,24 +219,42 @@ class RecordingTranslator : public QTranslator {
         key.disambiguation.isEmpty() ? nullptr : key.disambiguation.constData(), n);
   }
 
+  // The candidate whose context is the class (or a base class) of `owner` or of its nearest
+  // ancestor; the first one recorded when no ancestor names any.
+  static const SourceKey* Nearest(const std::vector<const SourceKey*>& candidates,
+                                  const QObject* owner) {
+    if (candidates.size() == 1) return candidates.front();
+    for (const QObject* o = owner; o != nullptr; o = o->parent()) {
+      for (const QMetaObject* meta = o->metaObject(); meta != nullptr; meta = meta->superClass()) {
+        for (const SourceKey* key : candidates) {
+          if (key->context == meta->className()) return key;
+        }
+      }
+    }
+    return candidates.front();
+  }
+
   void RebuildTemplates() const {  // mutex_ held
     templates_.clear();
     for (auto it = known_.constBegin(); it != known_.constEnd(); ++it) {
       if (!it.key().contains(QLatin1Char('%'))) continue;
-      if (std::optional<Template> t = MakeTemplate(it.key(), it.value())) {
-        templates_.push_back(std::move(*t));
+      for (const SourceKey& key : it.value()) {
+        if (std::optional<Template> t = MakeTemplate(it.key(), key)) {
+          templates_.push_back(std::move(*t));
+        }
       }
     }
     // The most specific template first.
     std::stable_sort(
         templates_.begin(), templates_.end(),
         [](const Template& a, const Template& b) { return a.literal_length > b.literal_length; });
-    templates_size_ = known_.size();
+    templates_size_ = known_count_;
   }
 
   mutable QMutex mutex_;
   std::unique_ptr<QTranslator> inner_;
-  mutable QHash<QString, SourceKey> known_;
+  mutable QHash<QString, QList<SourceKey>> known_;  // every source of each text handed out
+  mutable qsizetype known_count_ = 0;               // sources in known_
   mutable std::vector<Template> templates_;
   mutable qsizetype templates_size_ = -1;
 };
@@ -257,9 +304,10 @@ void Update(QObject* owner, const QByteArray& slot, Get get, Set set) {
   std::optional<Memo> memo =
       owner != nullptr ? DecodeMemo(owner->property(property.constData()).toStringList(), before)
                        : std::nullopt;
-  if (!memo) memo = g_translator->Match(before);
+  if (!memo) memo = g_translator->Match(before, owner);
   if (!memo) {
-    const QString after = RetranslateText(before);  // e.g. a tool tip with its shortcut
+    // e.g. a tool tip with its shortcut
+    const QString after = g_translator->Retranslate(before, owner);
     if (after != before) set(after);
     return;
   }
@@ -471,6 +519,9 @@ QString SwitchLanguage(const QString& setting) {
   QSettings().setValue(QLatin1String(kLanguageSettingKey), setting);
   const QString language = InstallTranslator(setting);
   for (QWidget* window : QApplication::topLevelWidgets()) {
+    // Numbers too: a window without a locale of its own takes the new default and hands it down,
+    // so every spin box reformats (and parses what is typed) in the new locale.
+    if (!window->testAttribute(Qt::WA_SetLocale)) window->unsetLocale();
     RetranslateTree(window);
     window->update();
   }

@@ -7,9 +7,15 @@
 // produced every text it handed out, in either language. RetranslateApplication() then walks every
 // widget, action, menu, dock, tab, combo box, spin box affix, chart and undo command and replaces
 // each text it recognises: exactly, or as a template whose %1..%9 arguments are carried over
-// ("Move Boundary %1 to Frame %2"), or with a trailing " (shortcut)" kept. Texts that came from no
-// tr() (file names, numbers, "English", "Ελληνικά") are left alone. Texts painted on demand call
-// tr() at paint time and follow on the next repaint. Widgets also receive QEvent::LanguageChange.
+// ("Move Boundary %1 to Frame %2"), or with a trailing " (shortcut)" kept. Each text slot then
+// remembers its source, so later switches need no matching. A text several sources share (the
+// inspector's "Motion graph" and the main window's "Motion Graph" are both "Γράφος κίνησης") is
+// given the source whose tr() context is the class of the object showing it or of its nearest
+// ancestor. Texts that came from no tr() (file names, numbers, "English", "Ελληνικά") are left
+// alone. Texts painted on demand call tr() at paint time and follow on the next repaint. Numbers
+// follow too: the new language's locale becomes the default and every window takes it, so spin
+// boxes reformat at once. Widgets also receive QEvent::LanguageChange, posted, so after the texts
+// are rewritten (the inspector then re-measures its labels).
 #pragma once
 
 #include <QString>

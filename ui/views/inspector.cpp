@@ -16,6 +16,7 @@
 #include <QStyle>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <climits>
 #include <cmath>
 
@@ -85,23 +86,7 @@ Inspector::Inspector(QWidget* parent) : QScrollArea(parent) {
   buildOutput();
   buildBeatSync();
   layout_->addStretch(1);
-  // One label column width for every group, so the fields line up down the whole inspector.
-  int label_width = 0;
-  const QList<QFormLayout*> forms = content->findChildren<QFormLayout*>();
-  for (QFormLayout* form : forms) {
-    for (int row = 0; row < form->rowCount(); ++row) {
-      if (QLayoutItem* item = form->itemAt(row, QFormLayout::LabelRole)) {
-        label_width = std::max(label_width, item->sizeHint().width());
-      }
-    }
-  }
-  for (QFormLayout* form : forms) {
-    for (int row = 0; row < form->rowCount(); ++row) {
-      QLayoutItem* item = form->itemAt(row, QFormLayout::LabelRole);
-      if (item != nullptr && item->widget() != nullptr)
-        item->widget()->setMinimumWidth(label_width);
-    }
-  }
+  alignLabels(content);
   for (QWidget* field : content->findChildren<QWidget*>()) {
     if (qobject_cast<QAbstractSpinBox*>(field) != nullptr ||
         qobject_cast<QComboBox*>(field) != nullptr) {
@@ -110,14 +95,62 @@ Inspector::Inspector(QWidget* parent) : QScrollArea(parent) {
   }
   setWidget(content);
   setWidgetResizable(true);
-  // Never narrower than the fields need: the horizontal scroll bar is off, so clip nothing.
-  setMinimumWidth(content->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width());
+  fitWidth();
   setFrameShape(QFrame::NoFrame);
   setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   writeWidgets();
 }
 
 QGroupBox* Inspector::group(ParameterGroup g) const { return groups_[static_cast<size_t>(g)]; }
+
+void Inspector::alignLabels(QWidget* content) {
+  // One label column width for every group, so the fields line up down the whole inspector.
+  const QList<QFormLayout*> forms = content->findChildren<QFormLayout*>();
+  std::vector<QWidget*> labels;
+  for (QFormLayout* form : forms) {
+    for (int row = 0; row < form->rowCount(); ++row) {
+      QLayoutItem* item = form->itemAt(row, QFormLayout::LabelRole);
+      if (item != nullptr && item->widget() != nullptr) labels.push_back(item->widget());
+    }
+  }
+  int label_width = 0;
+  for (QWidget* label : labels) {
+    label->setMinimumWidth(0);  // measure the text, not the width set for the last language
+    label_width = std::max(label_width, label->sizeHint().width());
+  }
+  for (QWidget* label : labels) label->setMinimumWidth(label_width);
+}
+
+void Inspector::fitWidth() {
+  // Never narrower than the labels and fields need: the horizontal scroll bar is off, so clip
+  // nothing. The dock follows this minimum, also when a language switch lengthens the labels.
+  QWidget* content = widget();
+  // Right after new texts the layouts still hold the old sizes (their update is posted): measure
+  // each group, then the column of groups.
+  for (QGroupBox* box : groups_) box->layout()->activate();
+  content->layout()->invalidate();
+  content->layout()->activate();
+  setMinimumWidth(content->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width());
+}
+
+void Inspector::changeEvent(QEvent* event) {
+  // Posted after a language switch has rewritten the texts (SwitchLanguage): the labels have
+  // their new lengths.
+  if (event->type() == QEvent::LanguageChange && widget() != nullptr) {
+    for (QGroupBox* box : groups_) {
+      if (auto* reset = box->findChild<QToolButton*>(QString(), Qt::FindDirectChildrenOnly)) {
+        reset->setToolTip(resetToolTip(box->title()));
+      }
+    }
+    alignLabels(widget());
+    fitWidth();
+  }
+  QScrollArea::changeEvent(event);
+}
+
+QString Inspector::resetToolTip(const QString& title) {
+  return tr("Reset the %1 parameters to their defaults").arg(title.toLower());
+}
 
 QGroupBox* Inspector::addGroup(ParameterGroup g, const QString& title, const QString& tooltip) {
   auto* box = new QGroupBox(title);
@@ -132,7 +165,7 @@ QGroupBox* Inspector::addGroup(ParameterGroup g, const QString& title, const QSt
   reset->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
   reset->setIconSize(QSize(14, 14));
   reset->setAutoRaise(true);
-  reset->setToolTip(tr("Reset the %1 parameters to their defaults").arg(title.toLower()));
+  reset->setToolTip(resetToolTip(title));
   connect(reset, &QToolButton::clicked, this, [this, g] { resetGroup(g); });
   box->installEventFilter(this);
   auto* form = new QFormLayout();

@@ -48,13 +48,19 @@ class Inspector : public QScrollArea {
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
+  void changeEvent(QEvent* event) override;
 
  signals:
   void settingsChanged(const choros::ui::PipelineParameters& parameters,
                        choros::ui::ParameterGroup changed_group);
 
  private:
+  static QString resetToolTip(const QString& title);
   QGroupBox* addGroup(ParameterGroup group, const QString& title, const QString& tooltip);
+  // Gives every form label the width of the longest one (measured anew after a language switch).
+  static void alignLabels(QWidget* content);
+  // Sets the minimum width to what the labels and fields need.
+  void fitWidth();
   void buildSegmentation();
   void buildGraph();
   void buildWalk();
