@@ -152,6 +152,11 @@ TEST(LanguageSwitch, GreekStartGivesSharedTextsTheirOwnEnglish) {
     EXPECT_EQ(graph_group->title(), QStringLiteral("Motion graph"));
     EXPECT_EQ(dock->windowTitle(), QStringLiteral("Motion Graph"));
     EXPECT_EQ(dock->toggleViewAction()->text(), QStringLiteral("Motion Graph"));
+    // The reset button names its group in the new language too.
+    auto* reset = graph_group->findChild<QToolButton*>(QString(), Qt::FindDirectChildrenOnly);
+    ASSERT_NE(reset, nullptr);
+    EXPECT_EQ(reset->toolTip(),
+              QStringLiteral("Reset the motion graph parameters to their defaults"));
 
     // And round again: each keeps its source.
     SwitchLanguage(QStringLiteral("el"));
