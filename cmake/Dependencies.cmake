@@ -17,8 +17,6 @@ if(CHOROS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 if(CHOROS_BUILD_UI)
-  set(CMAKE_AUTOMOC ON)
-  set(CMAKE_AUTORCC ON)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Charts Multimedia LinguistTools Test)
 endif()
 

@@ -10,6 +10,8 @@ if(CHOROS_UI_EXCLUDE_REGEX)
 endif()
 add_library(choros_ui STATIC ${ui_sources} ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 add_library(choros::ui ALIAS choros_ui)
+# moc and rcc only where Qt's meta-objects and resources live (not on core, tests or tools).
+set_target_properties(choros_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(choros_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(choros_ui
   PUBLIC Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts Qt6::Multimedia
