@@ -44,7 +44,8 @@ Clip MakeChainClip(int joints, int frames) {
   clip.values.resize(frames, clip.skeleton.channel_count());
   for (Eigen::Index f = 0; f < frames; ++f) {
     for (Eigen::Index c = 0; c < clip.values.cols(); ++c) {
-      clip.values(f, c) = 20.0 * std::sin(0.05 * static_cast<double>(f) + 0.3 * static_cast<double>(c));
+      clip.values(f, c) =
+          20.0 * std::sin(0.05 * static_cast<double>(f) + 0.3 * static_cast<double>(c));
     }
   }
   clip.frame_rate_hz = 30.0;

@@ -8,8 +8,8 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
-#include <QSettings>
 #include <QFileInfo>
+#include <QSettings>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoStack>
@@ -22,8 +22,8 @@
 #include "ui/controllers/file_controller.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
-#include "ui/workers/recompute_controller.h"
 #include "ui/workers/clip_loader.h"
+#include "ui/workers/recompute_controller.h"
 #include "ui/workers/task_status_widget.h"
 
 #if CHOROS_HAVE_IO
@@ -94,7 +94,9 @@ class ClipLoadingTest : public ::testing::Test {
                      [this](const QString&, const QString& message) { errors_ << message; });
   }
   // The small take's recompute done, so only the load runs during a measurement.
-  void WaitForRecompute() { ASSERT_TRUE(test::WaitUntil([&] { return window_->recompute()->idle(); }, 60000)); }
+  void WaitForRecompute() {
+    ASSERT_TRUE(test::WaitUntil([&] { return window_->recompute()->idle(); }, 60000));
+  }
   void TearDown() override {
     test::WaitForLoads(*window_);
     window_.reset();
@@ -144,8 +146,8 @@ TEST_F(ClipLoadingTest, BigBvhLoadsWhileTheEventLoopKeepsRunning) {
   QObject::connect(loader(), &ClipLoader::progressChanged, [&](double fraction, const QString&) {
     fractions.push_back(fraction);
     status_shown = status_shown || (LoadStatus()->isVisible() && LoadStatus()->busy_shown());
-    label_names_file = label_names_file ||
-                       LoadStatus()->label_text().contains(QStringLiteral("big_take.bvh"));
+    label_names_file =
+        label_names_file || LoadStatus()->label_text().contains(QStringLiteral("big_take.bvh"));
   });
   qint64 done_ns = -1;
   QEventLoop loop;
@@ -185,8 +187,9 @@ TEST_F(ClipLoadingTest, BigBvhLoadsWhileTheEventLoopKeepsRunning) {
       "largest gap %.1f ms = %.3f of the load; %zu progress reports\n",
       direct_s, load_s, load_s / direct_s, points.size() - 2, gap_s * 1e3, gap_s / load_s,
       fractions.size());
-  std::printf("[ clip loading ] slowest event %lld ms: %s\n%s\n", static_cast<long long>(slowest.ms),
-              qPrintable(slowest.what), qPrintable(slowest.slow.join('\n')));
+  std::printf("[ clip loading ] slowest event %lld ms: %s\n%s\n",
+              static_cast<long long>(slowest.ms), qPrintable(slowest.what),
+              qPrintable(slowest.slow.join('\n')));
   // A synchronous load is one gap as long as the load (ratio 1); here the loop keeps ticking
   // (measured 0.03-0.15 on a loaded 2-core machine; the bound leaves room for scheduling noise).
   EXPECT_LT(gap_s / load_s, 0.3);
@@ -214,8 +217,7 @@ TEST_F(ClipLoadingTest, CancelLeavesThePreviousTakes) {
   ASSERT_TRUE(window_->files()->OpenFile(big_));
   // Cancel from the status bar once the worker is parsing (Cancel wins whenever the result has
   // not been delivered yet: delivery happens only in this thread's event loop).
-  ASSERT_TRUE(test::WaitUntil([&] { return loader()->progress() > 0.0; }, 60000))
-      << "no progress";
+  ASSERT_TRUE(test::WaitUntil([&] { return loader()->progress() > 0.0; }, 60000)) << "no progress";
   ASSERT_TRUE(window_->files()->loading());
   ASSERT_TRUE(LoadStatus()->busy_shown());
   EXPECT_TRUE(LoadStatus()->label_text().contains(QStringLiteral("big_take.bvh")));
@@ -265,7 +267,8 @@ TEST_F(ClipLoadingTest, AddTakeWaitsBehindOpenAndAFailureDropsTheRest) {
   ASSERT_TRUE(window_->files()->AddTakeFile(small_));
   ASSERT_TRUE(test::WaitForLoads(*window_));
   ASSERT_EQ(errors_.size(), 1);
-  EXPECT_TRUE(errors_[0].contains(QStringLiteral("broken_take.bvh:20:10"))) << errors_[0].toStdString();
+  EXPECT_TRUE(errors_[0].contains(QStringLiteral("broken_take.bvh:20:10")))
+      << errors_[0].toStdString();
   EXPECT_EQ(window_->document()->takes().size(), 2u);
 }
 

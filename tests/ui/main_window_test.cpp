@@ -77,6 +77,9 @@ TEST(MainWindow, BadBvhShowsErrorWithFileAndLineAndKeepsThePreviousTake) {
   window.show();
   const QString good = test::WriteTempFile(QStringLiteral("good.bvh"), test::SmallBvh(25));
   ASSERT_TRUE(test::OpenAndWait(window, good));
+  // Its recompute reports (25 frames are too short for two periods) before the errors are counted.
+  ASSERT_TRUE(test::WaitUntil([&] { return window.recompute()->idle(); }, 60000));
+  test::Pump(20);
   const Clip* before = window.document()->displayed_clip();
 
   QByteArray broken = test::SmallBvh(3);

@@ -63,7 +63,6 @@ bool WaitForDance(MainWindow& window, int timeout_ms = 120000);
 bool WaitForLoads(MainWindow& window, int timeout_ms = 60000);
 // FileController::OpenFile (or AddTakeFile with `add`) followed by WaitForLoads: true when the
 // file was accepted and, for a take, loaded into the document (false after errorOccurred).
-bool OpenAndWait(MainWindow& window, const QString& path, bool add = false,
-                 int timeout_ms = 60000);
+bool OpenAndWait(MainWindow& window, const QString& path, bool add = false, int timeout_ms = 60000);
 
 }  // namespace choros::ui::test

@@ -55,8 +55,8 @@ void ClipLoader::Load(const QString& path, bool replace) {
 }
 
 void ClipLoader::Cancel() {
-  const QString path = job_ ? job_->request.path
-                            : (queue_.empty() ? QString() : queue_.front().path);
+  const QString path =
+      job_ ? job_->request.path : (queue_.empty() ? QString() : queue_.front().path);
   if (!busy()) return;
   DropAll();
   SetBusy(false);
@@ -101,7 +101,8 @@ void ClipLoader::StartNext() {
 #endif
   });
   const quint64 id = job->id;
-  connect(job->thread, &QThread::finished, this, [this, id] { Finish(id); }, Qt::QueuedConnection);
+  connect(
+      job->thread, &QThread::finished, this, [this, id] { Finish(id); }, Qt::QueuedConnection);
   job_ = std::move(job);
   job_->thread->start();
   SetBusy(true);

@@ -1,7 +1,8 @@
 // ClipLoader: reads motion files (core LoadClip: BVH, FBX, COLLADA, glTF) on worker threads so the
 // window stays responsive, with progress and Cancel (a TaskStatusWidget binds to its signals). The
 // same job pattern as MusicController: one QThread per load, an atomic cancel flag and progress
-// the UI polls twenty times a second (a 60 MB BVH loads in ~0.15 s), superseded jobs left to finish in the background and dropped.
+// the UI polls twenty times a second (a 60 MB BVH loads in ~0.15 s), superseded jobs left to finish
+// in the background and dropped.
 //
 // Requests run one at a time in the order given. A replacing request (File > Open) cancels the
 // running and queued ones first, so a second Open while one loads replaces it; an adding request
