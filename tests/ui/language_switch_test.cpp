@@ -146,6 +146,7 @@ TEST(LanguageSwitch, GreekStartGivesSharedTextsTheirOwnEnglish) {
     const QString shared = QStringLiteral("Γράφος κίνησης");
     ASSERT_EQ(graph_group->title(), shared);
     ASSERT_EQ(dock->windowTitle(), shared);
+    EXPECT_EQ(graph_group->objectName(), QStringLiteral("graph"));  // not named by its title
 
     SwitchLanguage(QStringLiteral("en"));
     test::Pump(100);

@@ -154,7 +154,10 @@ QString Inspector::resetToolTip(const QString& title) {
 
 QGroupBox* Inspector::addGroup(ParameterGroup g, const QString& title, const QString& tooltip) {
   auto* box = new QGroupBox(title);
-  box->setObjectName(title.toLower());
+  // Named like its fields ("graph" for "graph.max_degree"), the same in every language.
+  static constexpr const char* kGroupNames[kParameterGroupCount] = {
+      "segmentation", "graph", "walk", "stitching", "output", "beat_sync"};
+  box->setObjectName(QLatin1String(kGroupNames[static_cast<size_t>(g)]));
   box->setToolTip(tooltip);
   auto* outer = new QVBoxLayout(box);
   outer->setContentsMargins(8, 8, 8, 8);

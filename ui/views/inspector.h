@@ -4,7 +4,8 @@
 // parameter struct and the group that changed, so the document re-runs only the stages affected.
 // setParameters() (undo, project load) updates the widgets without emitting.
 //
-// Widgets carry object names "<group>.<field>" (e.g. "graph.max_degree") for tests and styling.
+// Widgets carry object names "<group>.<field>" (e.g. "graph.max_degree") for tests and styling;
+// the group boxes are named "<group>" ("graph"), whatever the language.
 #pragma once
 
 #include <QScrollArea>
