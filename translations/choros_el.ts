@@ -76,6 +76,13 @@
     </message>
 </context>
 <context>
+    <name>choros::ui::ClipLoader</name>
+    <message>
+        <source>Loading %1</source>
+        <translation>Φόρτωση του %1</translation>
+    </message>
+</context>
+<context>
     <name>choros::ui::EditController</name>
     <message>
         <source>&amp;Split Pattern at Playhead</source>
@@ -505,6 +512,14 @@
         <translation>Άνοιγμα &amp;πρόσφατου</translation>
     </message>
     <message>
+        <source>Loading %1 cancelled</source>
+        <translation>Η φόρτωση του %1 ακυρώθηκε</translation>
+    </message>
+    <message>
+        <source>Stop loading the take; the document stays as it was</source>
+        <translation>Διακοπή της φόρτωσης της λήψης· το έγγραφο μένει όπως ήταν</translation>
+    </message>
+    <message>
         <source>Motion capture (%1);;All files (*)</source>
         <translation>Καταγραφή κίνησης (%1);;Όλα τα αρχεία (*)</translation>
     </message>
@@ -545,12 +560,12 @@
         <translation>Αδύνατο το άνοιγμα της λήψης</translation>
     </message>
     <message>
-        <source>Loaded %1</source>
-        <translation>Φορτώθηκε το %1</translation>
-    </message>
-    <message>
         <source>%1: this editor was built without the file readers</source>
         <translation>%1: αυτός ο επεξεργαστής δημιουργήθηκε χωρίς αναγνώστες αρχείων</translation>
+    </message>
+    <message>
+        <source>Loaded %1</source>
+        <translation>Φορτώθηκε το %1</translation>
     </message>
     <message>
         <source>Cannot create the sample dance</source>
@@ -770,6 +785,18 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <message>
         <source>Max period</source>
         <translation>Μέγιστη περίοδος</translation>
+    </message>
+    <message>
+        <source>Step anchoring: how strongly consecutive periods must start with the feet in the same state (same foot lifting or planted). 0 = off: boundaries follow the whole-body pose only. Loosely periodic dances get more consistent starts, at some cost in seam smoothness.</source>
+        <translation>Αγκύρωση βημάτων: πόσο αυστηρά οι διαδοχικές περίοδοι πρέπει να ξεκινούν με τα πόδια στην ίδια κατάσταση (το ίδιο πόδι να σηκώνεται ή να πατά). 0 = ανενεργή: τα όρια ακολουθούν μόνο τη στάση όλου του σώματος. Οι χαλαρά περιοδικοί χοροί αποκτούν πιο συνεπείς αρχές, με κάποιο κόστος στην ομαλότητα των ραφών.</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>Ανενεργή</translation>
+    </message>
+    <message>
+        <source>Step anchoring</source>
+        <translation>Αγκύρωση βημάτων</translation>
     </message>
     <message>
         <source>Motion graph</source>
@@ -1460,6 +1487,10 @@ right-click a beat to make it the downbeat</source>
         <translation>Επανήλθαν οι μη αποθηκευμένες αλλαγές</translation>
     </message>
     <message>
+        <source>%1; %2</source>
+        <translation>%1· %2</translation>
+    </message>
+    <message>
         <source>Cannot open the project</source>
         <translation>Αδύνατο το άνοιγμα του έργου</translation>
     </message>
@@ -1474,6 +1505,14 @@ right-click a beat to make it the downbeat</source>
     <message>
         <source>%1: take '%2' was not found.</source>
         <translation>%1: η λήψη '%2' δεν βρέθηκε.</translation>
+    </message>
+    <message>
+        <source>Where is the music %1?</source>
+        <translation>Πού βρίσκεται η μουσική %1;</translation>
+    </message>
+    <message>
+        <source>the music %1 was not found and is left out</source>
+        <translation>η μουσική %1 δεν βρέθηκε και παραλείπεται</translation>
     </message>
 </context>
 <context>
@@ -1552,12 +1591,12 @@ right-click a beat to make it the downbeat</source>
 <context>
     <name>choros::ui::TaskStatusWidget</name>
     <message>
-        <source>Cancel</source>
-        <translation>Ακύρωση</translation>
-    </message>
-    <message>
         <source>Stop the running recompute; the last result stays on screen</source>
         <translation>Διακοπή του τρέχοντος επανυπολογισμού· το τελευταίο αποτέλεσμα μένει στην οθόνη</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Ακύρωση</translation>
     </message>
 </context>
 <context>

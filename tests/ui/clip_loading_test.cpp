@@ -19,6 +19,8 @@
 #include <vector>
 
 #include "tests/ui/test_support.h"
+#include "ui/controllers/project_controller.h"
+#include "ui/controllers/workflow_setup.h"
 #include "ui/controllers/file_controller.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
@@ -245,6 +247,21 @@ TEST_F(ClipLoadingTest, SecondOpenReplacesTheRunningOne) {
   ASSERT_EQ(window_->document()->takes().size(), 1u);
   EXPECT_EQ(window_->document()->takes()[0].path, QFileInfo(other_).absoluteFilePath());
   EXPECT_EQ(window_->document()->frame_count(), 70);
+}
+
+// File > New Project while a take loads: the new, empty project stays empty (the load is void).
+TEST_F(ClipLoadingTest, NewProjectCancelsAPendingLoad) {
+  ProjectController* projects = WorkflowSetup::Of(window_.get())->projects();
+  projects->SetRecoveryDir(dir_->filePath(QStringLiteral("recovery_new_project")));
+  projects->hooks().ask_save_changes = [] { return ProjectController::SaveChoice::kDiscard; };
+  ASSERT_TRUE(test::OpenAndWait(*window_, small_));
+  ASSERT_TRUE(window_->files()->OpenFile(big_));
+  ASSERT_TRUE(window_->files()->loading());
+  ASSERT_TRUE(projects->NewProject());
+  EXPECT_FALSE(window_->files()->loading());
+  test::Pump(1500);  // the cancelled worker finishes or stops; nothing is delivered
+  EXPECT_TRUE(errors_.isEmpty()) << errors_.join('\n').toStdString();
+  EXPECT_TRUE(window_->document()->takes().empty());
 }
 
 TEST_F(ClipLoadingTest, AddTakeWaitsBehindOpenAndAFailureDropsTheRest) {

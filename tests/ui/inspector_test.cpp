@@ -54,6 +54,7 @@ TEST_F(InspectorTest, ShowsTheDocumentedDefaults) {
   EXPECT_EQ(Find<QSpinBox>("segmentation.tolerance")->value(), 20);
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("segmentation.min_period_s")->value(), 0.8);
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("segmentation.max_period_s")->value(), 12.0);
+  EXPECT_EQ(Find<QDoubleSpinBox>("segmentation.step_weight")->text(), "Off");
   EXPECT_EQ(Find<QSpinBox>("graph.max_degree")->value(), 10);
   EXPECT_EQ(Find<QSpinBox>("graph.min_out_degree")->value(), 1);
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.root_cutoff_hz")->value(), 3.0);
@@ -89,6 +90,11 @@ TEST_F(InspectorTest, EachEditEmitsTheNewValueAndItsGroup) {
   Find<QCheckBox>("graph.heading_invariant")->setChecked(true);
   EXPECT_TRUE(Last(changed).graph.heading_invariant);
   EXPECT_EQ(changed.count(), 6);
+
+  Find<QDoubleSpinBox>("segmentation.step_weight")->setValue(0.15);
+  ASSERT_EQ(changed.count(), 7);
+  EXPECT_DOUBLE_EQ(Last(changed).segmentation.step_weight, 0.15);
+  EXPECT_EQ(LastGroup(changed), ParameterGroup::kSegmentation);
   EXPECT_EQ(inspector_.parameters(), Last(changed));
   EXPECT_TRUE(inspector_.parameters().Validate().ok());
 }
@@ -220,6 +226,7 @@ TEST(PipelineParameters, MapOntoTheCoreSettingsAndBack) {
   PipelineParameters p;
   p.segmentation.periods_override = 12;
   p.segmentation.distance = SegmentDistance::kLagMse;
+  p.segmentation.step_weight = 0.4;
   p.graph.max_degree = 6;
   p.walk.start_pattern = 3;
   p.walk.tie_break = WalkTieBreak::kSeededRandom;
@@ -231,6 +238,7 @@ TEST(PipelineParameters, MapOntoTheCoreSettingsAndBack) {
   EXPECT_EQ(settings.segmentation.periods, 12);
   EXPECT_FALSE(settings.segmentation.period_s.has_value());
   EXPECT_EQ(settings.segmentation.distance, choros::SegmentDistance::kLag);
+  EXPECT_DOUBLE_EQ(settings.segmentation.step_weight, 0.4);
   EXPECT_EQ(settings.synthesis.output_frames, 600);
   EXPECT_EQ(settings.synthesis.graph.max_degree, 6);
   EXPECT_EQ(settings.synthesis.walk.start_pattern, 3);

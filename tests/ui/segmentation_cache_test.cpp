@@ -182,6 +182,7 @@ TEST(SegmentationCache, ComparesEverySettingButThePins) {
       {"q_rule_tolerance", [](SegmentationSettings& s) { s.q_rule_tolerance = 0.1; }},
       {"q_rule_extra_pair_factor",
        [](SegmentationSettings& s) { s.q_rule_extra_pair_factor = 2.0; }},
+      {"step_weight", [](SegmentationSettings& s) { s.step_weight = 0.3; }},
       {"thread_count", [](SegmentationSettings& s) { s.thread_count = 1; }},
       {"decimation", [](SegmentationSettings& s) { s.decimation = 2; }},
       {"period.min_period_s", [](SegmentationSettings& s) { s.period.min_period_s = 0.9; }},

@@ -134,6 +134,9 @@ void FileController::AttachProjects(ProjectController* projects) {
   connect(projects, &ProjectController::projectPathChanged, this, [](const QString& path) {
     if (!path.isEmpty()) RememberRecent(QFileInfo(path).absoluteFilePath());
   });
+  // File > New Project, a project opened from its own action or a recovery replaces the session a
+  // pending take would have replaced.
+  connect(projects, &ProjectController::sessionReplaced, loader_, &ClipLoader::Cancel);
 }
 
 bool FileController::IsProjectFile(const QString& path) {

@@ -136,6 +136,7 @@ bool ProjectController::MaybeSave() {
 
 bool ProjectController::NewProject() {
   if (!MaybeSave()) return false;
+  emit sessionReplaced();
   document_->ClearTakes();
   document_->SetSettings(PipelineSettings{}, PipelineStage::kSegmentation);
   document_->undo_stack()->clear();
@@ -320,6 +321,7 @@ bool ProjectController::Apply(const Project& project_in, const QString& file_for
     emit errorOccurred(title, QString::fromStdString(loaded.error().Format()));
     return false;
   }
+  emit sessionReplaced();
   applying_ = true;
   ApplyToDocument(std::move(loaded).value(), *document_);
   applying_ = false;

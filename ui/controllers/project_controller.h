@@ -80,6 +80,8 @@ class ProjectController : public QObject {
   void errorOccurred(const QString& title, const QString& message);
   void statusMessage(const QString& message);
   void projectPathChanged(const QString& path);
+  // The document was replaced by a new, opened or restored project (a pending take load is void).
+  void sessionReplaced();
 
  private:
   bool Apply(const Project& project, const QString& file_for_errors, const QString& title);

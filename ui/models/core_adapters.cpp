@@ -25,6 +25,7 @@ void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
   seg.free_start = s.free_start;
   seg.period.min_period_s = s.min_period_s;
   seg.period.max_period_s = s.max_period_s;
+  seg.step_weight = s.step_weight;
 #endif
 #if CHOROS_HAVE_SYNTHESIS
   SynthesisSettings& syn = settings.synthesis;
@@ -78,6 +79,7 @@ PipelineParameters FromSettings(const PipelineSettings& settings, double frame_r
   p.segmentation.free_start = seg.free_start;
   p.segmentation.min_period_s = seg.period.min_period_s;
   p.segmentation.max_period_s = seg.period.max_period_s;
+  p.segmentation.step_weight = seg.step_weight;
 #endif
 #if CHOROS_HAVE_SYNTHESIS
   const SynthesisSettings& syn = settings.synthesis;

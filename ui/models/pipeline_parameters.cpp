@@ -23,6 +23,9 @@ Status PipelineParameters::Validate() const {
   if (!(s.min_period_s > 0.0 && s.min_period_s < s.max_period_s)) {
     return MakeError("The minimum period must be above 0 s and below the maximum period.");
   }
+  if (!(s.step_weight >= 0.0) || !std::isfinite(s.step_weight)) {
+    return MakeError("The step anchoring weight must be 0 (off) or more.");
+  }
   if (graph.max_degree < 1) return MakeError("The maximum degree D must be at least 1.");
   if (graph.min_out_degree < 1 || graph.min_out_degree > graph.max_degree) {
     return MakeError("k_min must lie between 1 and the maximum degree D.");

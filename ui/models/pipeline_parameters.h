@@ -49,6 +49,9 @@ struct SegmentationParameters {
   // FFT search range of the period, T_min < T_max.
   double min_period_s = 0.8;
   double max_period_s = 12.0;
+  // Step anchoring (core SegmentationSettings::step_weight): pulls consecutive period starts to
+  // the same foot state. 0 = off (the default), >= 0.
+  double step_weight = 0.0;
   friend bool operator==(const SegmentationParameters&, const SegmentationParameters&) = default;
 };
 

@@ -250,10 +250,19 @@ void Inspector::buildSegmentation() {
       MakeDoubleSpin("segmentation.max_period_s", 0.2, 120.0, 0.5, 2, tr(" s"),
                      WithDefault(tr("Longest period the FFT search considers"), tr("12.00 s")));
   form->addRow(tr("Max period"), max_period_s_);
+  step_weight_ = MakeDoubleSpin(
+      "segmentation.step_weight", 0.0, 5.0, 0.05, 2, QString(),
+      WithDefault(tr("Step anchoring: how strongly consecutive periods must start with the feet in "
+                     "the same state (same foot lifting or planted). 0 = off: boundaries follow "
+                     "the whole-body pose only. Loosely periodic dances get more consistent "
+                     "starts, at some cost in seam smoothness."),
+                  tr("off")));
+  step_weight_->setSpecialValueText(tr("Off"));
+  form->addRow(tr("Step anchoring"), step_weight_);
   for (QSpinBox* spin : {periods_override_, tolerance_percent_}) {
     connect(spin, &QSpinBox::valueChanged, this, &Inspector::onEdited);
   }
-  for (QDoubleSpinBox* spin : {period_override_s_, min_period_s_, max_period_s_}) {
+  for (QDoubleSpinBox* spin : {period_override_s_, min_period_s_, max_period_s_, step_weight_}) {
     connect(spin, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
   }
   connect(distance_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
@@ -485,6 +494,7 @@ void Inspector::writeWidgets() {
   free_start_->setChecked(p.segmentation.free_start);
   min_period_s_->setValue(p.segmentation.min_period_s);
   max_period_s_->setValue(p.segmentation.max_period_s);
+  step_weight_->setValue(p.segmentation.step_weight);
   max_degree_->setValue(p.graph.max_degree);
   min_out_degree_->setMaximum(p.graph.max_degree);
   min_out_degree_->setValue(p.graph.min_out_degree);
@@ -529,6 +539,7 @@ PipelineParameters Inspector::readWidgets() const {
   p.segmentation.free_start = free_start_->isChecked();
   p.segmentation.min_period_s = min_period_s_->value();
   p.segmentation.max_period_s = max_period_s_->value();
+  p.segmentation.step_weight = step_weight_->value();
   p.graph.max_degree = max_degree_->value();
   p.graph.min_out_degree = std::min(min_out_degree_->value(), p.graph.max_degree);
   p.graph.heading_invariant = heading_invariant_->isChecked();

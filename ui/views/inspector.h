@@ -85,6 +85,7 @@ class Inspector : public QScrollArea {
   QComboBox* distance_ = nullptr;
   QCheckBox* free_start_ = nullptr;
   QDoubleSpinBox* min_period_s_ = nullptr;
+  QDoubleSpinBox* step_weight_ = nullptr;
   QDoubleSpinBox* max_period_s_ = nullptr;
 
   QSpinBox* max_degree_ = nullptr;
