@@ -444,4 +444,7 @@ EL = {
 'Step anchoring: how strongly consecutive periods must start with the feet in the same state (same foot lifting or planted). 0 = off: boundaries follow the whole-body pose only. Loosely periodic dances get more consistent starts, at some cost in seam smoothness.': 'Αγκύρωση βημάτων: πόσο αυστηρά οι διαδοχικές περίοδοι πρέπει να ξεκινούν με τα πόδια στην ίδια κατάσταση (το ίδιο πόδι να σηκώνεται ή να πατά). 0 = ανενεργή: τα όρια ακολουθούν μόνο τη στάση όλου του σώματος. Οι χαλαρά περιοδικοί χοροί αποκτούν πιο συνεπείς αρχές, με κάποιο κόστος στην ομαλότητα των ραφών.',
 'Off': 'Ανενεργή',
 # --- end step anchoring ---
+# --- projload: project takes load on a worker with progress and Cancel ---
+'Stop opening the project; the document stays as it was': 'Διακοπή του ανοίγματος του έργου· το έγγραφο μένει όπως ήταν',
+# --- end projload ---
 }

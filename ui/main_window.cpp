@@ -24,6 +24,7 @@
 #include "ui/controllers/music_controller.h"
 #include "ui/controllers/music_player.h"
 #include "ui/controllers/playback_controller.h"
+#include "ui/controllers/project_controller.h"
 #include "ui/controllers/view_controller.h"
 #include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
@@ -63,7 +64,10 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   CreateDocks();
   CreateStatusBar();
   // Projects, export, undoable edits, history; File > Open & co. route .choros files to projects.
-  files_->AttachProjects((new WorkflowSetup(this, options_.error_dialogs))->projects());
+  ProjectController* projects = (new WorkflowSetup(this, options_.error_dialogs))->projects();
+  files_->AttachProjects(projects);
+  // Opening a project: its takes load with one progress bar and Cancel, left of the take loader's.
+  statusBar()->insertPermanentWidget(0, projects->CreateStatusWidget(statusBar()));
   connect(document_, &Document::takesChanged, this, &MainWindow::UpdateTitle);
   connect(document_, &Document::displayedClipChanged, this, &MainWindow::UpdateTitle);
   UpdateTitle();

@@ -493,7 +493,7 @@ TEST(MusicEditor, ProjectRoundTripKeepsTheMusicAndItsSettings) {
   ASSERT_TRUE(projects->NewProject());
   EXPECT_FALSE(window.document()->settings().music.has_value());
   EXPECT_EQ(window.document()->music(), nullptr);
-  ASSERT_TRUE(projects->OpenProject(path));
+  ASSERT_TRUE(test::OpenProjectAndWait(*projects, path));
   ASSERT_TRUE(window.document()->settings().music.has_value());
   const MusicSettings& after = *window.document()->settings().music;
   EXPECT_EQ(after.path, before.path);

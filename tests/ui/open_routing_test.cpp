@@ -107,6 +107,7 @@ TEST_F(OpenRoutingTest, FileOpenRoutesProjectsAndTakes) {
     return chosen;
   });
   window_->files()->open_action()->trigger();
+  ASSERT_TRUE(test::WaitForLoads(*window_));
   EXPECT_TRUE(filter.startsWith(QStringLiteral("Projects and takes (*.choros *.bvh")))
       << filter.toStdString();
   ExpectProjectOpen();
@@ -140,6 +141,7 @@ TEST_F(OpenRoutingTest, DropRoutesProjectsAndTakes) {
 
 TEST_F(OpenRoutingTest, CommandLineRoutesProjectsAndTakes) {
   ASSERT_TRUE(window_->OpenInitial(QStringList{files_.project}));
+  ASSERT_TRUE(test::WaitForLoads(*window_));
   ExpectProjectOpen();
   ASSERT_TRUE(window_->OpenInitial(QStringList{files_.take_a, files_.take_b}));
   ASSERT_TRUE(test::WaitForLoads(*window_));
@@ -202,6 +204,7 @@ TEST_F(OpenRoutingTest, RecentFilesListBothKeepTenAndDropMissingOnes) {
   ASSERT_FALSE(menu->actions().isEmpty());
   EXPECT_EQ(menu->actions()[0]->toolTip(), files_.project);
   menu->actions()[0]->trigger();
+  ASSERT_TRUE(test::WaitForLoads(*window_));
   ExpectProjectOpen();
 
   // A file that disappeared: removed from the list, with a message; the document stays.

@@ -82,7 +82,7 @@ TEST(ProjectController, SaveThenOpenRestoresTheExactState) {
   Document other;
   ProjectController opener(&other, nullptr);
   opener.SetRecoveryDir(f.dir.filePath(QStringLiteral("recovery")));
-  ASSERT_TRUE(opener.OpenProject(path));
+  ASSERT_TRUE(test::OpenProjectAndWait(opener, path));
   EXPECT_EQ(DocumentStateText(other), state);
   EXPECT_EQ(other.undo_stack()->count(), 0);
   EXPECT_FALSE(opener.dirty());
@@ -145,7 +145,7 @@ TEST(ProjectController, MovedTakesAreAskedForAndCancelChangesNothing) {
   EXPECT_EQ(DocumentStateText(other), before);
 
   opener.hooks().locate_take = [&](const QString&) { return moved; };
-  ASSERT_TRUE(opener.OpenProject(path));
+  ASSERT_TRUE(test::OpenProjectAndWait(opener, path));
   ASSERT_EQ(other.takes().size(), 2u);
   EXPECT_EQ(other.takes()[1].path, QFileInfo(moved).absoluteFilePath());
   EXPECT_TRUE(opener.dirty());  // the new place is saved with the next Save
@@ -180,7 +180,7 @@ TEST(ProjectController, MovedMusicIsAskedForAndCanBeLeftOut) {
     };
     QSignalSpy errors(&opener, &ProjectController::errorOccurred);
     QSignalSpy status(&opener, &ProjectController::statusMessage);
-    ASSERT_TRUE(opener.OpenProject(path)) << answer;
+    ASSERT_TRUE(test::OpenProjectAndWait(opener, path)) << answer;
     EXPECT_EQ(errors.count(), 0);
     EXPECT_EQ(asked, QStringList{QFileInfo(song).absoluteFilePath()});
     ASSERT_EQ(other.takes().size(), 2u);
@@ -218,7 +218,7 @@ TEST(ProjectController, AutosaveWritesARecoveryFileThatRestores) {
     asked = file == recovery;
     return true;
   };
-  ASSERT_TRUE(session.OfferRecovery());
+  ASSERT_TRUE(test::RecoverAndWait(session));
   EXPECT_TRUE(asked);
   EXPECT_EQ(DocumentStateText(restored), state);
   EXPECT_TRUE(session.dirty());
@@ -248,7 +248,7 @@ TEST(ProjectController, RecoveryOlderThanTheProjectIsNotOffered) {
     ++offers;
     return true;
   };
-  ASSERT_TRUE(opener.OpenProject(path));
+  ASSERT_TRUE(test::OpenProjectAndWait(opener, path));
   EXPECT_EQ(offers, 1);
   EXPECT_EQ(DocumentStateText(other), edited);
 
@@ -262,7 +262,7 @@ TEST(ProjectController, RecoveryOlderThanTheProjectIsNotOffered) {
   ProjectController later(&third, nullptr);
   later.SetRecoveryDir(f.projects.recovery_dir());
   later.hooks().ask_restore = opener.hooks().ask_restore;
-  ASSERT_TRUE(later.OpenProject(path));
+  ASSERT_TRUE(test::OpenProjectAndWait(later, path));
   EXPECT_EQ(offers, 1);
 }
 
@@ -274,7 +274,7 @@ TEST(ProjectController, GeneratedTakesAreWrittenBesideTheProject) {
   EXPECT_TRUE(QFileInfo::exists(f.dir.filePath(QStringLiteral("my_sample.bvh"))));
   Document other;
   ProjectController opener(&other, nullptr);
-  ASSERT_TRUE(opener.OpenProject(path));
+  ASSERT_TRUE(test::OpenProjectAndWait(opener, path));
   ASSERT_EQ(other.takes().size(), 1u);
   EXPECT_EQ(other.takes()[0].clip->frame_count(), 60);
 }

@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "ui/controllers/file_controller.h"
+#include "ui/controllers/project_controller.h"
+#include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
 #include "ui/workers/recompute_controller.h"
 
@@ -220,18 +222,56 @@ bool WaitForLoads(MainWindow& window, int timeout_ms) {
 
 bool OpenAndWait(MainWindow& window, const QString& path, bool add, int timeout_ms) {
   FileController* files = window.files();
-  std::optional<bool> loaded;  // this path's loadFinished
-  const QMetaObject::Connection connection = QObject::connect(
-      files, &FileController::loadFinished, [&loaded, &path](const QString& file, bool ok) {
-        if (file == path) loaded = ok;
-      });
+  std::optional<bool> loaded;  // this path's loadFinished (a take's or a project's)
+  const auto record = [&loaded, &path](const QString& file, bool ok) {
+    if (file == path && !loaded.has_value()) loaded = ok;
+  };
+  const QMetaObject::Connection take_connection =
+      QObject::connect(files, &FileController::loadFinished, record);
+  QMetaObject::Connection project_connection;
+  if (WorkflowSetup* setup = WorkflowSetup::Of(&window)) {
+    project_connection =
+        QObject::connect(setup->projects(), &ProjectController::loadFinished, record);
+  }
   const bool accepted = add ? files->AddTakeFile(path) : files->OpenFile(path);
   const bool finished = WaitForLoads(window, timeout_ms);
-  QObject::disconnect(connection);
+  QObject::disconnect(take_connection);
+  QObject::disconnect(project_connection);
   EXPECT_TRUE(finished) << "loading " << path.toStdString() << " did not end";
-  // A project opens synchronously (no loadFinished); a take must have arrived.
-  const bool project = FileController::IsProjectFile(path) && !add;
-  return accepted && finished && (project ? !loaded.has_value() : loaded.value_or(false));
+  return accepted && finished && loaded.value_or(false);
+}
+
+bool WaitForProject(ProjectController& projects, int timeout_ms) {
+  const bool idle = WaitUntil([&] { return !projects.loading(); }, timeout_ms);
+  EXPECT_TRUE(idle) << "the project load did not end";
+  return idle;
+}
+
+namespace {
+// `start` (OpenProject, OfferRecovery) and the wait; true when `start` returned true and a load
+// finished ok for `path` (any path when empty).
+bool StartAndWait(ProjectController& projects, const QString& path,
+                  const std::function<bool()>& start, int timeout_ms) {
+  std::optional<bool> loaded;
+  const QMetaObject::Connection connection = QObject::connect(
+      &projects, &ProjectController::loadFinished, [&](const QString& file, bool ok) {
+        if ((path.isEmpty() || file == path) && !loaded.has_value()) loaded = ok;
+      });
+  const bool accepted = start();
+  const bool finished = WaitForProject(projects, timeout_ms);
+  QObject::disconnect(connection);
+  return accepted && finished && loaded.value_or(false);
+}
+}  // namespace
+
+bool OpenProjectAndWait(ProjectController& projects, const QString& path, int timeout_ms) {
+  return StartAndWait(
+      projects, path, [&] { return projects.OpenProject(path); }, timeout_ms);
+}
+
+bool RecoverAndWait(ProjectController& projects, int timeout_ms) {
+  return StartAndWait(
+      projects, QString(), [&] { return projects.OfferRecovery(); }, timeout_ms);
 }
 
 }  // namespace choros::ui::test

@@ -11,6 +11,10 @@
 #include "core/motion/clip.h"
 #include "ui/main_window.h"
 
+namespace choros::ui {
+class ProjectController;
+}
+
 namespace choros::ui::test {
 
 // A 5-joint stick figure swinging its arms: `frames` frames at `fps`, named `name`.
@@ -58,11 +62,22 @@ MainWindowOptions QuietWindowOptions();
 // Waits until the recompute is idle and the document holds a synthesised dance.
 bool WaitForDance(MainWindow& window, int timeout_ms = 120000);
 
-// Takes load on a worker thread (FileController / ClipLoader). WaitForLoads processes events until
-// no take is loading or queued; false on timeout.
+// Takes load on a worker thread (FileController / ClipLoader, projects through ProjectController /
+// ProjectLoader). WaitForLoads processes events until no take or project is loading or queued;
+// false on timeout.
 bool WaitForLoads(MainWindow& window, int timeout_ms = 60000);
 // FileController::OpenFile (or AddTakeFile with `add`) followed by WaitForLoads: true when the
-// file was accepted and, for a take, loaded into the document (false after errorOccurred).
+// file was accepted and loaded into the document (false after errorOccurred).
 bool OpenAndWait(MainWindow& window, const QString& path, bool add = false, int timeout_ms = 60000);
+
+// The project equivalents for a ProjectController on its own: WaitForProject processes events
+// until no project loads (false on timeout); OpenProjectAndWait is OpenProject followed by it, true
+// when the project was accepted and replaced the document (its loadFinished said ok). Without
+// `path`'s loadFinished (cancelled, superseded) it is false. A recovery restore that the opened
+// project offers is waited for too.
+bool WaitForProject(ProjectController& projects, int timeout_ms = 60000);
+bool OpenProjectAndWait(ProjectController& projects, const QString& path, int timeout_ms = 60000);
+// OfferRecovery followed by WaitForProject: true when a restore was queued and applied.
+bool RecoverAndWait(ProjectController& projects, int timeout_ms = 60000);
 
 }  // namespace choros::ui::test

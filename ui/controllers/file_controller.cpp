@@ -81,7 +81,9 @@ FileController::FileController(Document* document, QWidget* dialog_parent, QObje
   });
 }
 
-bool FileController::loading() const { return loader_->busy(); }
+bool FileController::loading() const {
+  return loader_->busy() || (projects_ != nullptr && projects_->loading());
+}
 
 void FileController::CancelLoading() { loader_->Cancel(); }
 

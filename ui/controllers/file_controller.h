@@ -60,7 +60,7 @@ class FileController : public QObject {
   // loadFinished() (and errorOccurred). AddTakeFile refuses a project at once (false).
   bool OpenFile(const QString& path);
   bool AddTakeFile(const QString& path);
-  // True while a take is loading or queued.
+  // True while a take is loading or queued, or the attached projects load one.
   [[nodiscard]] bool loading() const;
   // Stops the running take load and drops the queued ones; the document stays as it was.
   void CancelLoading();

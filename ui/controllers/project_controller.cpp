@@ -11,6 +11,8 @@
 #include "core/io/clip_io.h"
 #include "ui/controllers/project_mapping.h"
 #include "ui/document.h"
+#include "ui/workers/project_loader.h"
+#include "ui/workers/task_status_widget.h"
 
 namespace choros::ui {
 namespace {
@@ -84,6 +86,16 @@ ProjectController::ProjectController(Document* document, QWidget* dialog_parent,
     if (!project_path_.isEmpty()) SetProjectPath(QString());
   });
 
+  loader_ = new ProjectLoader(this);
+  connect(loader_, &ProjectLoader::cancelled, this, [this](const QString& name) {
+    emit statusMessage(tr("Loading %1 cancelled").arg(name));
+  });
+  // A take that enters the document while a project loads (File > Open of a take, the sample)
+  // was asked for later: it wins, the project load is void.
+  connect(document_, &Document::takesChanged, this, [this] {
+    if (!applying_ && loader_->busy()) loader_->Cancel();
+  });
+
   connect(&autosave_timer_, &QTimer::timeout, this, &ProjectController::Autosave);
   SetAutosaveInterval(kDefaultAutosaveMs);
 }
@@ -134,8 +146,23 @@ bool ProjectController::MaybeSave() {
   return true;
 }
 
+bool ProjectController::loading() const { return loader_->busy(); }
+
+void ProjectController::CancelLoading() { loader_->Cancel(); }
+
+QWidget* ProjectController::CreateStatusWidget(QWidget* parent) {
+  auto* widget = new TaskStatusWidget(
+      loader_, tr("Stop opening the project; the document stays as it was"), parent);
+  widget->setObjectName(QStringLiteral("projectLoadStatus"));
+  // Hidden while idle, like the take loader's widget.
+  widget->setVisible(loader_->busy());
+  connect(loader_, &ProjectLoader::busyChanged, widget, &QWidget::setVisible);
+  return widget;
+}
+
 bool ProjectController::NewProject() {
   if (!MaybeSave()) return false;
+  loader_->Cancel();  // a project still loading would replace the new one
   emit sessionReplaced();
   document_->ClearTakes();
   document_->SetSettings(PipelineSettings{}, PipelineStage::kSegmentation);
@@ -223,6 +250,7 @@ void ProjectController::RemoveRecoveryFile() {
 }
 
 bool ProjectController::OfferRecovery() {
+  if (loader_->busy()) return false;  // the project being opened offers its own once it is open
   const QString file = AutosaveFile();
   const QFileInfo recovery(file);
   if (!recovery.exists()) return false;
@@ -242,43 +270,53 @@ bool ProjectController::OfferRecovery() {
     QFile::remove(file);
     return false;
   }
+  const QString title = tr("Cannot restore the unsaved changes");
   Result<Project> project = LoadProject(file.toStdString());
   if (!project.ok()) {
-    emit errorOccurred(tr("Cannot restore the unsaved changes"),
-                       QString::fromStdString(project.error().Format()));
+    emit errorOccurred(title, QString::fromStdString(project.error().Format()));
     return false;
   }
-  if (!Apply(*project, file, tr("Cannot restore the unsaved changes"))) return false;
-  restored_unsaved_ = true;
-  const QString restored = tr("Restored unsaved changes");
-  emit statusMessage(apply_note_.isEmpty() ? restored : tr("%1; %2").arg(restored, apply_note_));
+  std::optional<Prepared> prepared = Prepare(*project, file, title);
+  if (!prepared) return false;
+  StartLoad(
+      std::move(*prepared), file, title,
+      [this] {
+        restored_unsaved_ = true;
+        const QString restored = tr("Restored unsaved changes");
+        emit statusMessage(apply_note_.isEmpty() ? restored
+                                                 : tr("%1; %2").arg(restored, apply_note_));
+      },
+      /*offer_recovery=*/false);
   return true;
 }
 
 bool ProjectController::OpenProject(const QString& path) {
   const QString title = tr("Cannot open the project");
+  loader_->Cancel();  // a new Open replaces a project still loading, whatever becomes of it
   Result<Project> project = LoadProject(path.toStdString());
   if (!project.ok()) {
     emit errorOccurred(title, QString::fromStdString(project.error().Format()));
     return false;
   }
-  const bool was_restored = restored_unsaved_;
-  restored_unsaved_ = false;  // Apply sets it when takes were relocated
-  if (!Apply(*project, path, title)) {
-    restored_unsaved_ = was_restored;
-    return false;
-  }
-  SetProjectPath(path);
-  const QString opened = tr("Opened %1").arg(QFileInfo(path).fileName());
-  emit statusMessage(apply_note_.isEmpty() ? opened : tr("%1; %2").arg(opened, apply_note_));
-  OfferRecovery();
+  std::optional<Prepared> prepared = Prepare(*project, path, title);
+  if (!prepared) return false;
+  StartLoad(
+      std::move(*prepared), path, title,
+      [this, path] {
+        SetProjectPath(path);
+        const QString opened = tr("Opened %1").arg(QFileInfo(path).fileName());
+        emit statusMessage(apply_note_.isEmpty() ? opened : tr("%1; %2").arg(opened, apply_note_));
+      },
+      /*offer_recovery=*/true);
   return true;
 }
 
-bool ProjectController::Apply(const Project& project_in, const QString& file_for_errors,
-                              const QString& title) {
-  Project project = project_in;
-  const bool relocated = !MissingTakes(project).empty();
+std::optional<ProjectController::Prepared> ProjectController::Prepare(
+    const Project& project_in, const QString& file_for_errors, const QString& title) {
+  Prepared prepared;
+  Project& project = prepared.project;
+  project = project_in;
+  prepared.relocated = !MissingTakes(project).empty();
   for (const int index : MissingTakes(project)) {
     ProjectTake& take = project.takes[static_cast<size_t>(index)];
     const QString missing = QString::fromStdString(take.path);
@@ -292,11 +330,10 @@ bool ProjectController::Apply(const Project& project_in, const QString& file_for
     }
     if (found.isEmpty()) {
       emit errorOccurred(title, tr("%1: take '%2' was not found.").arg(file_for_errors, missing));
-      return false;
+      return std::nullopt;
     }
     take.path = QFileInfo(found).absoluteFilePath().toStdString();
   }
-  bool music_dropped = false, music_relocated = false;
   if (project.music && !project.music->path.empty() &&
       !QFileInfo::exists(QString::fromStdString(project.music->path))) {
     const QString missing = QString::fromStdString(project.music->path);
@@ -310,27 +347,44 @@ bool ProjectController::Apply(const Project& project_in, const QString& file_for
     }
     if (found.isEmpty()) {
       project.music.reset();
-      music_dropped = true;
+      prepared.dropped_music = missing;
     } else {
       project.music->path = QFileInfo(found).absoluteFilePath().toStdString();
-      music_relocated = true;
     }
+    prepared.relocated = true;
   }
-  Result<LoadedProject> loaded = LoadProjectForEditor(project);
-  if (!loaded.ok()) {
-    emit errorOccurred(title, QString::fromStdString(loaded.error().Format()));
-    return false;
-  }
+  return prepared;
+}
+
+void ProjectController::StartLoad(Prepared prepared, const QString& path, const QString& title,
+                                  std::function<void()> applied, bool offer_recovery) {
+  // A pending take load is void from now on: the project replaces the session it would have.
   emit sessionReplaced();
-  applying_ = true;
-  ApplyToDocument(std::move(loaded).value(), *document_);
-  applying_ = false;
-  // The new places (or the music left out) are saved with the next Save.
-  if (relocated || music_relocated || music_dropped) restored_unsaved_ = true;
-  apply_note_ = music_dropped ? tr("the music %1 was not found and is left out")
-                                    .arg(QString::fromStdString(project_in.music->path))
-                              : QString();
-  return true;
+  const bool relocated = prepared.relocated;
+  const QString dropped_music = prepared.dropped_music;
+  loader_->Load(std::move(prepared.project), QFileInfo(path).fileName(),
+                [this, path, title, relocated, dropped_music, offer_recovery,
+                 applied = std::move(applied)](Result<LoadedProject> loaded) {
+                  if (!loaded.ok()) {
+                    emit errorOccurred(title, QString::fromStdString(loaded.error().Format()));
+                    emit loadFinished(path, false);
+                    return;
+                  }
+                  applying_ = true;
+                  ApplyToDocument(std::move(loaded).value(), *document_);
+                  applying_ = false;
+                  // The new places (or the music left out) are saved with the next Save.
+                  restored_unsaved_ = relocated;
+                  apply_note_ =
+                      dropped_music.isEmpty()
+                          ? QString()
+                          : tr("the music %1 was not found and is left out").arg(dropped_music);
+                  applied();
+                  emit loadFinished(path, true);
+                  // An opened project's recovery file, when newer (not after a restore: its file
+                  // stays until the next save and would be offered again).
+                  if (offer_recovery) OfferRecovery();
+                });
 }
 
 }  // namespace choros::ui

@@ -6,6 +6,13 @@
 //   as it was. Takes that moved are asked for (locate_take hook, a file dialog by default); so is
 //   a music file that moved (locate_music), and without one the project opens without its music
 //   (a status message says so, and the project counts as changed).
+// - The takes load on a worker thread (ProjectLoader) after those questions: OpenProject (and a
+//   restore in OfferRecovery) returns once the load is queued, the status bar shows one progress
+//   bar over all takes with Cancel (CreateStatusWidget), and the loaded project then replaces the
+//   document in one step (loadFinished tells when). Cancel, or a take that fails to load, leaves
+//   the document as it was. A new Open or New Project while a project loads cancels it, as does
+//   a take entering the document meanwhile (File > Open of a take, the sample: the later request
+//   wins).
 // - Generated takes (the built-in sample) are written as BVH next to the project on save.
 // - Autosave: every autosave_interval_ms while there are unsaved changes, the project is written
 //   atomically to AutosavePath(project, recovery_dir). Saving removes the recovery file. When a
@@ -27,6 +34,7 @@ class QWidget;
 namespace choros::ui {
 
 class Document;
+class ProjectLoader;
 
 class ProjectController : public QObject {
   Q_OBJECT
@@ -62,29 +70,59 @@ class ProjectController : public QObject {
   [[nodiscard]] QString AutosaveFile() const;
 
   // Each returns false when it did not happen (error reported through errorOccurred, or
-  // cancelled); the document is then unchanged.
+  // cancelled); the document is then unchanged. OpenProject returns true once the project is
+  // parsed, its moved files asked for and its takes queued for loading; the outcome arrives
+  // through loadFinished() (after errorOccurred on failure).
   bool NewProject();
   bool OpenProject(const QString& path);
   bool Save();
   bool SaveAs(const QString& path);
   // Writes the recovery file now when there are unsaved changes; true when written.
   bool Autosave();
-  // Offers to restore a recovery file newer than the project; true when restored.
+  // Offers to restore a recovery file newer than the project; true when the restore was queued
+  // (it arrives like an opened project, through loadFinished). Does nothing while a project loads:
+  // that project offers its own recovery file once it is open.
   bool OfferRecovery();
   // Asks to save unsaved changes; false when the user cancelled (or saving failed).
   bool MaybeSave();
   // The project of the current state for `project_path` (generated takes written beside it).
   Result<Project> MakeProject(const QString& project_path);
 
+  // True while a project's takes load (OpenProject or a restore); false when idle.
+  [[nodiscard]] bool loading() const;
+  // Stops the running project load; the document stays as it was.
+  void CancelLoading();
+  ProjectLoader* loader() { return loader_; }
+  // Label ("Loading <project>.choros"), progress bar and Cancel for the status bar (a
+  // TaskStatusWidget named "projectLoadStatus"), shown while a project loads.
+  QWidget* CreateStatusWidget(QWidget* parent);
+
  signals:
   void errorOccurred(const QString& title, const QString& message);
   void statusMessage(const QString& message);
   void projectPathChanged(const QString& path);
-  // The document was replaced by a new, opened or restored project (a pending take load is void).
+  // A new, opened or restored project replaces the session (emitted when New Project empties the
+  // document and when a project's load starts): a pending take load is void.
   void sessionReplaced();
+  // A queued project load (`path`: the project or recovery file) ended: `ok` when the project
+  // replaced the document (after errorOccurred when not). Not emitted for cancelled or
+  // superseded loads.
+  void loadFinished(const QString& path, bool ok);
 
  private:
-  bool Apply(const Project& project, const QString& file_for_errors, const QString& title);
+  // A project with its moved files resolved (asked for on the UI thread), ready to load.
+  struct Prepared {
+    Project project;
+    bool relocated = false;  // takes or music found elsewhere, or the music left out
+    QString dropped_music;   // the music file left out (empty: none)
+  };
+  // Asks for moved takes and music; nullopt after reporting an error (a take not found).
+  std::optional<Prepared> Prepare(const Project& project, const QString& file_for_errors,
+                                  const QString& title);
+  // Loads the prepared project's takes on the worker; `applied` runs after it replaced the
+  // document (then, with `offer_recovery`, OfferRecovery), an error is reported under `title`.
+  void StartLoad(Prepared prepared, const QString& path, const QString& title,
+                 std::function<void()> applied, bool offer_recovery);
   void SetProjectPath(const QString& path);
   void RemoveRecoveryFile();
   bool RunChooser(bool save, QString* path);
@@ -97,6 +135,7 @@ class ProjectController : public QObject {
   bool restored_unsaved_ = false;
   QString apply_note_;  // what the last Apply left out (a music file not found), for the status bar
   bool applying_ = false;     // a project is being applied to the document
+  ProjectLoader* loader_ = nullptr;
   int autosaved_index_ = -1;  // undo index of the last autosave (-1: none since the last save)
   QTimer autosave_timer_;
   QAction* new_ = nullptr;

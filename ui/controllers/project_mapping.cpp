@@ -2,8 +2,10 @@
 
 #include <QFileInfo>
 #include <QUndoStack>
+#include <algorithm>
 #include <memory>
 
+#include "core/base/task.h"
 #include "core/io/clip_io.h"
 
 namespace choros::ui {
@@ -29,18 +31,33 @@ Project DocumentToProject(const Document& document) {
   return project;
 }
 
-Result<LoadedProject> LoadProjectForEditor(const Project& project) {
+Result<LoadedProject> LoadProjectForEditor(const Project& project, const TaskContext& task) {
   if (project.takes.empty()) return MakeError("the project has no takes");
-  LoadedProject loaded;
+  // One progress range over all takes, each take's share its file's size.
+  std::vector<double> weights;
+  double total = 0.0;
   for (const ProjectTake& take : project.takes) {
+    weights.push_back(static_cast<double>(
+        std::max<qint64>(1, QFileInfo(QString::fromStdString(take.path)).size())));
+    total += weights.back();
+  }
+  LoadedProject loaded;
+  double done = 0.0;
+  for (size_t t = 0; t < project.takes.size(); ++t) {
+    const ProjectTake& take = project.takes[t];
+    if (task.Cancelled()) return CancelledError();
     LoadOptions options;
     options.animation = take.animation;
+    options.task = task.Sub(done / total, (done + weights[t]) / total);
     Result<Clip> clip = LoadClip(take.path, options);
     if (!clip.ok()) {
       Error error = clip.error();
+      if (IsCancelledError(error)) return error;
       if (error.file.empty()) error.file = take.path;
       return error;
     }
+    done += weights[t];
+    task.Report(done / total);
     if (clip->name.empty()) {
       clip->name = QFileInfo(QString::fromStdString(take.path)).completeBaseName().toStdString();
     }

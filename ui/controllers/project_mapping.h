@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/base/result.h"
+#include "core/base/task.h"
 #include "core/project/project.h"
 #include "ui/document.h"
 
@@ -28,8 +29,11 @@ struct LoadedProject {
 };
 
 // Loads every take (errors name the take's file); the music goes into settings.music (its file is
-// decoded later by the MusicController, which reports a missing one). Touches no document.
-Result<LoadedProject> LoadProjectForEditor(const Project& project);
+// decoded later by the MusicController, which reports a missing one). Touches no document, so it
+// runs on a worker thread (ProjectLoader). `task`: one progress range over all takes (each take's
+// share is its file size) and cancellation, checked between takes and inside LoadClip; a cancelled
+// load returns CancelledError().
+Result<LoadedProject> LoadProjectForEditor(const Project& project, const TaskContext& task = {});
 
 // Replaces the document's takes, settings and edits; clears its undo history.
 void ApplyToDocument(LoadedProject loaded, Document& document);

@@ -1,0 +1,71 @@
+// ProjectLoader: loads the takes of a .choros project (LoadProjectForEditor: core LoadClip for each
+// take) on a worker thread, so opening a project with large takes keeps the window responsive.
+// The same job pattern as ClipLoader: one QThread per load, an atomic cancel flag, one progress
+// fraction over all takes (each take weighted by its file size) polled twenty times a second for a
+// TaskStatusWidget, superseded loads left to finish in the background and dropped.
+//
+// One project loads at a time: a new Load replaces the running one (its result is dropped). The
+// result reaches the load's `done` callback on the UI thread; a cancelled or superseded load never
+// calls it. Pure transport: what the loaded project does to the document is the caller's business
+// (ProjectController), so Cancel leaves the document untouched.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/project/project.h"
+#include "ui/controllers/project_mapping.h"
+
+namespace choros::ui {
+
+class ProjectLoader : public QObject {
+  Q_OBJECT
+
+ public:
+  // Called on the UI thread with the loaded takes, or the first take's error exactly as
+  // LoadProjectForEditor returns it.
+  using Done = std::function<void(Result<LoadedProject> loaded)>;
+
+  explicit ProjectLoader(QObject* parent = nullptr);
+  // Cancels the running load and waits for the worker threads.
+  ~ProjectLoader() override;
+
+  // Loads `project`'s takes (paths already resolved), replacing a running load. `name` (the
+  // project's file name) names the load in the status bar: "Loading <name>".
+  void Load(Project project, const QString& name, Done done);
+  // Stops the running load; emits cancelled() if there was one. Its `done` is never called.
+  void Cancel();
+  // True while a load runs; superseded loads still finishing do not count.
+  [[nodiscard]] bool busy() const { return job_ != nullptr; }
+  // The running load's name (empty when idle) and its latest progress in [0, 1] (0 when idle).
+  [[nodiscard]] QString current_name() const;
+  [[nodiscard]] double progress() const;
+
+ signals:
+  void busyChanged(bool busy);
+  void progressChanged(double fraction, const QString& label);
+  // Cancel() stopped the load named `name`.
+  void cancelled(const QString& name);
+
+ private:
+  struct Job;
+  void Drop();
+  void Finish(quint64 id);
+  void SetBusy(bool busy);
+  [[nodiscard]] QString Label() const;
+
+  std::unique_ptr<Job> job_;                 // the running load
+  std::vector<std::unique_ptr<Job>> stale_;  // cancelled or superseded, finishing in the background
+  quint64 next_id_ = 0;
+  bool busy_shown_ = false;
+  QTimer progress_timer_;
+};
+
+}  // namespace choros::ui
