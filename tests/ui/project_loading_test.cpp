@@ -13,6 +13,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoStack>
@@ -287,6 +288,9 @@ TEST_F(ProjectLoadingTest, CancelKeepsThePreviousDocument) {
   ASSERT_TRUE(window_->files()->loading());
   ASSERT_TRUE(LoadStatus()->busy_shown());
   EXPECT_EQ(LoadStatus()->label_text(), QStringLiteral("Loading big.choros…"));
+  // The status bar only (a window grab with the GL viewport could outlast the load).
+  test::SaveScreenshot(window_->statusBar()->grab().toImage(),
+                       QStringLiteral("project_loading_progress"));
   LoadStatus()->cancel_button()->click();
   EXPECT_FALSE(projects_->loading());
   test::Pump(50);
