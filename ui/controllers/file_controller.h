@@ -55,9 +55,11 @@ class FileController : public QObject {
     open_dialog_ = std::move(dialog);
   }
 
-  // OpenFile routes a project to the project loader (synchronous: it returns false on failure);
-  // a take is queued for the ClipLoader and true returned, its outcome arriving later through
-  // loadFinished() (and errorOccurred). AddTakeFile refuses a project at once (false).
+  // OpenFile routes a project to ProjectController::OpenProject (false at once when the project
+  // file is unreadable or a moved take was not found; otherwise its takes load on a worker and
+  // the outcome arrives through ProjectController::loadFinished); a take is queued for the
+  // ClipLoader and true returned, its outcome arriving later through loadFinished() (and
+  // errorOccurred). AddTakeFile refuses a project at once (false).
   bool OpenFile(const QString& path);
   bool AddTakeFile(const QString& path);
   // True while a take is loading or queued, or the attached projects load one.
