@@ -2,6 +2,7 @@
 
 #include <QChart>
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineSeries>
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/util/number_format.h"
 #include "ui/views/plots_view_style.h"
 
 namespace choros::ui {
@@ -184,8 +186,9 @@ void ChannelPlot::rebuildChart() {
 
   auto* x_axis = new QValueAxis();
   x_axis->setRange(0, std::max(reference->frame_count() - 1, 1));
-  x_axis->setLabelFormat("%d");
-  StyleAxis(x_axis, palette(), tr("frame  (%1 fps)").arg(reference->frame_rate_hz, 0, 'g', 4));
+  x_axis->setLabelFormat("%.0d");  // localized labels need a precision (see StyleChart)
+  StyleAxis(x_axis, palette(),
+            tr("frame  (%1 fps)").arg(FormatSignificant(reference->frame_rate_hz, 4)));
   chart_->addAxis(x_axis, Qt::AlignBottom);
   auto* y_axis = new QValueAxis();
   const double pad = std::max((hi - lo) * 0.08, 0.5);
@@ -212,10 +215,18 @@ void ChannelPlot::rebuildChart() {
   }
   summary_->setText(before_ && after_ ? tr("%1 seams · largest seam jump %2° → %3°")
                                             .arg(seams_.size())
-                                            .arg(jump_before, 0, 'f', 1)
-                                            .arg(jump_after, 0, 'f', 1)
+                                            .arg(FormatFixed(jump_before, 1))
+                                            .arg(FormatFixed(jump_after, 1))
                                       : tr("%1 seams").arg(seams_.size()));
   updateMarkers();
+}
+
+void ChannelPlot::changeEvent(QEvent* event) {
+  if (chart_ != nullptr &&
+      (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange)) {
+    rebuildChart();
+  }
+  QWidget::changeEvent(event);
 }
 
 void ChannelPlot::updateMarkers() {

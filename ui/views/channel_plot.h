@@ -43,6 +43,9 @@ class ChannelPlot : public QWidget {
  signals:
   void channelChanged(int column);
 
+ protected:
+  void changeEvent(QEvent* event) override;  // rebuilds the texts for a new language or locale
+
  private:
   void rebuildPicker();
   void rebuildChart();

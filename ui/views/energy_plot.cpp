@@ -3,6 +3,7 @@
 #include <QBarCategoryAxis>
 #include <QBarSet>
 #include <QChart>
+#include <QEvent>
 #include <QLineSeries>
 #include <QStackedBarSeries>
 #include <QVBoxLayout>
@@ -10,6 +11,7 @@
 #include <algorithm>
 
 #include "ui/models/pattern_palette.h"
+#include "ui/util/number_format.h"
 #include "ui/views/plots_view_style.h"
 
 namespace choros::ui {
@@ -81,7 +83,7 @@ void EnergyPlot::rebuild() {
   });
   const double mean = sum / bar_count_;
   auto* mean_line = new QLineSeries();
-  mean_line->setName(tr("mean %1").arg(mean, 0, 'g', 3));
+  mean_line->setName(tr("mean %1").arg(FormatSignificant(mean, 3)));
   mean_line->append(-0.5, mean);
   mean_line->append(bar_count_ - 0.5, mean);
   mean_line->setPen(QPen(QColor(255, 204, 92), 1.4, Qt::DashLine));
@@ -98,7 +100,7 @@ void EnergyPlot::rebuild() {
   chart_->addAxis(hidden_x, Qt::AlignBottom);
   auto* y_axis = new QValueAxis();
   y_axis->setRange(0, max_energy * 1.15 + 1e-12);
-  y_axis->setLabelFormat("%g");
+  y_axis->setLabelFormat("%.6g");  // localized labels need a precision (see StyleChart)
   y_axis->applyNiceNumbers();
   StyleAxis(y_axis, palette(), tr("distance d (deg²)"));
   chart_->addAxis(y_axis, Qt::AlignLeft);
@@ -107,7 +109,16 @@ void EnergyPlot::rebuild() {
   mean_line->attachAxis(hidden_x);
   mean_line->attachAxis(y_axis);
   chart_->legend()->setVisible(true);
-  chart_->setTitle(tr("Energy of consecutive pattern pairs  (E = %1)").arg(sum, 0, 'g', 4));
+  chart_->setTitle(
+      tr("Energy of consecutive pattern pairs  (E = %1)").arg(FormatSignificant(sum, 4)));
+}
+
+void EnergyPlot::changeEvent(QEvent* event) {
+  if (chart_ != nullptr &&
+      (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange)) {
+    rebuild();
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace choros::ui

@@ -27,6 +27,9 @@ class EnergyPlot : public QWidget {
  signals:
   void pairClicked(int first_pattern_id);
 
+ protected:
+  void changeEvent(QEvent* event) override;  // rebuilds the texts for a new language or locale
+
  private:
   void rebuild();
 

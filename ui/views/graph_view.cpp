@@ -1,5 +1,6 @@
 #include "ui/views/graph_view.h"
 
+#include <QEvent>
 #include <QGraphicsItem>
 #include <QGraphicsScene>
 #include <QHelpEvent>
@@ -12,11 +13,13 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <utility>
 
 #include "ui/models/pattern_palette.h"
+#include "ui/util/number_format.h"
 
 namespace choros::ui {
 namespace {
@@ -552,57 +555,122 @@ void GraphView::drawBackground(QPainter* painter, const QRectF& rect) {
     painter->drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y));
 }
 
+GraphLegendLayout GraphView::legendLayout() const {
+  QFont small = font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  const QFontMetrics metrics(small);
+  const auto text_width = [&](const QString& text) { return metrics.horizontalAdvance(text) + 2; };
+  GraphLegendLayout layout;
+  const int line_height = metrics.height() + 2;
+  layout.line_height = line_height;
+  constexpr int kMargin = 8;       // viewport edge to panel
+  constexpr int kPad = 8;          // panel edge to content
+  constexpr int kSampleLine = 34;  // a sample's line (28 px) and its gap before the text
+  constexpr int kColumnGap = 14;
+  constexpr int kMinColumnOffset = 112;
+  constexpr int kBarWidth = 110;
+  constexpr int kMinBarWidth = 40;
+  // Row 0: "cost W", the gradient, the cost range.
+  const QString cost_label = tr("cost W");
+  const QString range = QStringLiteral("%1 - %2").arg(FormatSignificant(min_cost_, 3),
+                                                      FormatSignificant(max_cost_, 3));
+  const int bar_offset = std::max(52, text_width(cost_label) + 6);
+  const int row0_rest = bar_offset + 6 + text_width(range);  // all of row 0 but the bar
+  // Then the samples, in drawForeground's order; the "current" node marker is the last.
+  const QString samples[] = {tr("automatic"), tr("user-added"), tr("relaxed"),
+                             tr("traversed"), tr("upcoming"),   tr("current")};
+  int column_text[2] = {0, 0};
+  int widest_text = 0;
+  for (size_t i = 0; i < std::size(samples); ++i) {
+    column_text[i % 2] = std::max(column_text[i % 2], text_width(samples[i]));
+    widest_text = std::max(widest_text, text_width(samples[i]));
+  }
+  // Two columns when they fit the viewport, else one (longer Greek texts in a narrow dock).
+  const int column1_offset = std::max(kMinColumnOffset, kSampleLine + column_text[0] + kColumnGap);
+  const int two_columns_width =
+      std::max(row0_rest + kBarWidth, column1_offset + kSampleLine + column_text[1]);
+  const int available = viewport()->width() - 2 * kMargin - 2 * kPad;
+  const bool two_columns = two_columns_width <= available;
+  const int rows = 1 + (two_columns ? 3 : static_cast<int>(std::size(samples)));
+  const int bar_width =
+      two_columns ? kBarWidth : std::clamp(available - row0_rest, kMinBarWidth, kBarWidth);
+  const int content_width =
+      two_columns ? two_columns_width : std::max(row0_rest + bar_width, kSampleLine + widest_text);
+  const int height = rows * line_height + 8;
+  layout.panel =
+      QRect(kMargin, viewport()->height() - height - kMargin, content_width + 2 * kPad, height);
+  const int left = layout.panel.left() + kPad;
+  const int top = layout.panel.top() + 4;
+  layout.cost_bar = QRect(left + bar_offset, top + 4, bar_width, line_height - 8);
+  layout.texts.push_back({cost_label, QRect(left, top, text_width(cost_label), line_height)});
+  layout.texts.push_back(
+      {range, QRect(layout.cost_bar.right() + 6, top, text_width(range), line_height)});
+  for (size_t i = 0; i < std::size(samples); ++i) {
+    const int column = two_columns ? static_cast<int>(i % 2) : 0;
+    const int row = 1 + (two_columns ? static_cast<int>(i / 2) : static_cast<int>(i));
+    const int x = left + (column == 1 ? column1_offset : 0) + kSampleLine;
+    const int width = two_columns ? column_text[column] : widest_text;
+    layout.texts.push_back({samples[i], QRect(x, top + row * line_height, width, line_height)});
+  }
+  return layout;
+}
+
 void GraphView::drawForeground(QPainter* painter, const QRectF&) {
   // The legend in viewport coordinates, bottom left.
+  const GraphLegendLayout layout = legendLayout();
   painter->save();
   painter->resetTransform();
   painter->setRenderHint(QPainter::Antialiasing);
   QFont small = font();
   small.setPointSizeF(small.pointSizeF() * 0.85);
   painter->setFont(small);
-  const QFontMetrics metrics(small);
-  const int line_height = metrics.height() + 2;
-  const QRect area(8, viewport()->height() - 4 * line_height - 16, 236, 4 * line_height + 8);
   QColor panel = palette().color(QPalette::Window);
   panel.setAlpha(215);
   painter->setPen(palette().color(QPalette::Mid));
   painter->setBrush(panel);
-  painter->drawRoundedRect(area, 4, 4);
-  painter->setPen(palette().color(QPalette::WindowText));
-  int y = area.top() + 4;
-  painter->drawText(QRect(area.left() + 8, y, 80, line_height), Qt::AlignVCenter, tr("cost W"));
-  const QRect bar(area.left() + 60, y + 4, 110, line_height - 8);
-  QLinearGradient gradient(bar.topLeft(), bar.topRight());
+  painter->drawRoundedRect(layout.panel, 4, 4);
+  QLinearGradient gradient(layout.cost_bar.topLeft(), layout.cost_bar.topRight());
   gradient.setColorAt(0, CostColor(0, 0, 1));
   gradient.setColorAt(1, CostColor(1, 0, 1));
-  painter->fillRect(bar, gradient);
-  painter->drawText(QRect(bar.right() + 6, y, 80, line_height), Qt::AlignVCenter,
-                    QStringLiteral("%1 - %2").arg(min_cost_, 0, 'g', 3).arg(max_cost_, 0, 'g', 3));
-  const auto sample = [&](int row, int column, Qt::PenStyle style, QColor color, double width,
-                          const QString& label) {
-    const int x = area.left() + 8 + column * 112;
-    const int yy = area.top() + 4 + row * line_height + line_height / 2;
-    painter->setPen(QPen(color, width, style));
-    painter->drawLine(x, yy, x + 28, yy);
-    painter->setPen(palette().color(QPalette::WindowText));
-    painter->drawText(QRect(x + 34, yy - line_height / 2, 80, line_height), Qt::AlignVCenter,
-                      label);
-  };
+  painter->fillRect(layout.cost_bar, gradient);
+  // Each sample's line (or the current node's ring) sits left of its text.
   const QColor neutral(180, 180, 180);
-  sample(1, 0, Qt::SolidLine, neutral, 1.6, tr("automatic"));
-  sample(1, 1, Qt::DashLine, neutral, 1.6, tr("user-added"));
-  sample(2, 0, Qt::DashDotLine, neutral, 1.6, tr("relaxed"));
-  sample(2, 1, Qt::SolidLine, neutral, 3.6, tr("traversed"));
-  sample(3, 0, Qt::DotLine, QColor(245, 245, 245), 2.6, tr("upcoming"));
-  painter->setPen(QPen(kCurrentColor, 3));
-  painter->setBrush(Qt::NoBrush);
-  const int cx = area.left() + 8 + 112 + 14;
-  const int cy = area.top() + 4 + 3 * line_height + line_height / 2;
-  painter->drawEllipse(QPoint(cx, cy), 5, 5);
+  struct Sample {
+    Qt::PenStyle style;
+    QColor color;
+    double width;
+  };
+  const Sample samples[] = {{Qt::SolidLine, neutral, 1.6},
+                            {Qt::DashLine, neutral, 1.6},
+                            {Qt::DashDotLine, neutral, 1.6},
+                            {Qt::SolidLine, neutral, 3.6},
+                            {Qt::DotLine, QColor(245, 245, 245), 2.6}};
+  for (size_t i = 2; i < layout.texts.size(); ++i) {
+    const QRect& text_rect = layout.texts[i].rect;
+    const int x = text_rect.left() - 34;
+    const int y = text_rect.center().y();
+    if (i - 2 < std::size(samples)) {
+      const Sample& sample = samples[i - 2];
+      painter->setPen(QPen(sample.color, sample.width, sample.style));
+      painter->drawLine(x, y, x + 28, y);
+    } else {
+      painter->setPen(QPen(kCurrentColor, 3));
+      painter->setBrush(Qt::NoBrush);
+      painter->drawEllipse(QPoint(x + 14, y), 5, 5);
+    }
+  }
   painter->setPen(palette().color(QPalette::WindowText));
-  painter->drawText(QRect(cx + 20, cy - line_height / 2, 80, line_height), Qt::AlignVCenter,
-                    tr("current"));
+  for (const GraphLegendLayout::Text& text : layout.texts) {
+    painter->drawText(text.rect, Qt::AlignLeft | Qt::AlignVCenter, text.text);
+  }
   painter->restore();
+}
+
+void GraphView::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange) {
+    viewport()->update();
+  }
+  QGraphicsView::changeEvent(event);
 }
 
 }  // namespace choros::ui

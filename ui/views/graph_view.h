@@ -10,6 +10,8 @@
 #pragma once
 
 #include <QGraphicsView>
+#include <QRect>
+#include <QString>
 #include <vector>
 
 #include "ui/models/view_data.h"
@@ -18,6 +20,20 @@ namespace choros::ui {
 
 class GraphNodeItem;
 class GraphEdgeItem;
+
+// The corner legend, laid out from its texts in the current language and font (viewport
+// coordinates): the panel, the cost gradient bar, and every text with the rect it is drawn in. The
+// edge and node samples sit in two columns, or in one when two would not fit the viewport.
+struct GraphLegendLayout {
+  struct Text {
+    QString text;
+    QRect rect;
+  };
+  QRect panel;
+  QRect cost_bar;
+  std::vector<Text> texts;  // "cost W", the cost range, then the edge and node samples
+  int line_height = 0;
+};
 
 class GraphView : public QGraphicsView {
   Q_OBJECT
@@ -44,6 +60,8 @@ class GraphView : public QGraphicsView {
   // Edges drawn bold (traversed) / dotted (upcoming) for the current walk index.
   [[nodiscard]] int traversedEdgeCount() const;
   [[nodiscard]] int upcomingEdgeCount() const;
+  // The legend as drawForeground paints it: sized so that its widest text fits.
+  [[nodiscard]] GraphLegendLayout legendLayout() const;
 
   [[nodiscard]] QSize sizeHint() const override { return {420, 420}; }
 
@@ -65,6 +83,7 @@ class GraphView : public QGraphicsView {
   void drawForeground(QPainter* painter, const QRectF& rect) override;
   bool viewportEvent(QEvent* event) override;
   void scrollContentsBy(int dx, int dy) override;
+  void changeEvent(QEvent* event) override;  // repaints the legend for a new language or locale
 
  private:
   void rebuildScene();

@@ -1,6 +1,7 @@
 #include "ui/views/music_track.h"
 
 #include <QContextMenuEvent>
+#include <QEvent>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/util/number_format.h"
 #include "ui/views/timeline_view.h"
 #include "ui/workers/music_loader.h"
 
@@ -159,7 +161,7 @@ void MusicTrack::paintEvent(QPaintEvent*) {
     painter.setFont(small);
     painter.setPen(pal.color(QPalette::PlaceholderText));
     painter.drawText(label.adjusted(0, 0, 0, -4), Qt::AlignLeft | Qt::AlignBottom,
-                     tr("%1 BPM").arg(music_->analysis->tempo.bpm, 0, 'f', 1));
+                     tr("%1 BPM").arg(FormatFixed(music_->analysis->tempo.bpm, 1)));
   }
   const double x = timeline_->frameToX(playhead_frame_);
   if (x >= header - 1 && x <= width()) {
@@ -205,12 +207,18 @@ void MusicTrack::wheelEvent(QWheelEvent* event) {
   event->accept();
 }
 
+void MusicTrack::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange) update();
+  QWidget::changeEvent(event);
+}
+
 void MusicTrack::contextMenuEvent(QContextMenuEvent* event) {
   const int beat = beatAt(event->pos().x(), 12.0);
   if (beat < 0 || !music_) return;
   const double t = music_->analysis->tempo.beat_times_s[static_cast<size_t>(beat)];
   QMenu menu(this);
-  QAction* set = menu.addAction(tr("Make Beat %1 (%2 s) the Downbeat").arg(beat).arg(t, 0, 'f', 3));
+  QAction* set =
+      menu.addAction(tr("Make Beat %1 (%2 s) the Downbeat").arg(beat).arg(FormatFixed(t, 3)));
   if (menu.exec(event->globalPos()) == set) emit downbeatPicked(t);
 }
 

@@ -54,6 +54,7 @@ class MusicTrack : public QWidget {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void contextMenuEvent(QContextMenuEvent* event) override;
+  void changeEvent(QEvent* event) override;  // repaints for a new language or locale
 
  private:
   [[nodiscard]] double frameRate() const;

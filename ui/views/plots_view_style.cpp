@@ -3,6 +3,7 @@
 #include <QAbstractAxis>
 #include <QChart>
 #include <QLegendMarker>
+#include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QRegion>
@@ -18,6 +19,13 @@ void StyleChart(QChart* chart, const QPalette& palette) {
   chart->setPlotAreaBackgroundVisible(true);
   chart->setMargins(QMargins(4, 4, 8, 4));
   chart->setAnimationOptions(QChart::NoAnimation);
+  // Axis labels in the interface's locale, like every other number shown (decimal comma in Greek).
+  // Localized, Qt Charts only understands label formats with a precision ("%.0d", "%.6g", "%.1f"):
+  // "%d" or "%g" would give empty labels.
+  chart->setLocalizeNumbers(true);
+  QLocale locale;
+  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+  chart->setLocale(locale);
   QFont title_font = chart->titleFont();
   title_font.setPointSizeF(10);
   title_font.setBold(true);

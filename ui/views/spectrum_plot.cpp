@@ -2,6 +2,7 @@
 
 #include <QCategoryAxis>
 #include <QChart>
+#include <QEvent>
 #include <QFontMetricsF>
 #include <QLineSeries>
 #include <QScatterSeries>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/util/number_format.h"
 #include "ui/views/plots_view_style.h"
 
 namespace choros::ui {
@@ -111,7 +113,7 @@ void SpectrumPlot::rebuild() {
 
   auto* x_axis = new QValueAxis();
   x_axis->setRange(0.5, last_bin + 0.5);
-  x_axis->setLabelFormat("%d");
+  x_axis->setLabelFormat("%.0d");  // localized labels need a precision (see StyleChart)
   x_axis->setTickType(QValueAxis::TicksDynamic);
   x_axis->setTickAnchor(0);
   StyleAxis(x_axis, palette(), tr("cycles in the take (p)"));
@@ -131,7 +133,7 @@ void SpectrumPlot::rebuild() {
 
   auto* y_axis = new QValueAxis();
   y_axis->setRange(0.0, max_amplitude * 1.12 + 1e-12);
-  y_axis->setLabelFormat("%g");
+  y_axis->setLabelFormat("%.6g");  // localized labels need a precision (see StyleChart)
   y_axis->applyNiceNumbers();
   StyleAxis(y_axis, palette(), tr("amplitude"));
   chart_->addAxis(y_axis, Qt::AlignLeft);
@@ -145,7 +147,7 @@ void SpectrumPlot::rebuild() {
 
   chart_->setTitle(tr("p = %1 periods, period %2 s")
                        .arg(s.chosen_periods)
-                       .arg(s.PeriodSeconds(s.chosen_periods), 0, 'f', 2));
+                       .arg(FormatFixed(s.PeriodSeconds(s.chosen_periods), 2)));
   chart_view_->setBand(ChartBand{static_cast<double>(s.search_begin_cycles) - 0.5,
                                  static_cast<double>(s.search_end_cycles) - 0.5,
                                  QColor(120, 180, 230, 22)});
@@ -191,7 +193,7 @@ void SpectrumPlot::layoutAxisLabels() {
   for (double period_s : kPeriodsS) {
     const double k = s.frame_count / (s.frame_rate_hz * period_s);
     if (k < 0.5 || k > last_bin_ + 0.5) continue;
-    const QString label = QStringLiteral("%1 s").arg(period_s);
+    const QString label = QStringLiteral("%1 s").arg(FormatSignificant(period_s, 3));
     const double width_px = QFontMetricsF(period_axis_->labelsFont()).horizontalAdvance(label);
     // Centred labels: half of each plus a gap between them.
     if ((k - last_x) * px_per_bin < (last_width + width_px) / 2 + 10.0) continue;
@@ -199,6 +201,14 @@ void SpectrumPlot::layoutAxisLabels() {
     last_x = k;
     last_width = width_px;
   }
+}
+
+void SpectrumPlot::changeEvent(QEvent* event) {
+  if (chart_ != nullptr &&
+      (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange)) {
+    rebuild();
+  }
+  QWidget::changeEvent(event);
 }
 
 double SpectrumPlot::cycleTickInterval() const {

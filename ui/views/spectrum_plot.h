@@ -42,6 +42,9 @@ class SpectrumPlot : public QWidget {
  signals:
   void periodsPicked(int periods);
 
+ protected:
+  void changeEvent(QEvent* event) override;  // rebuilds the texts for a new language or locale
+
  private:
   void rebuild();
   // Spaces the bottom ticks and the top period labels for the plot's width, and drops the axis

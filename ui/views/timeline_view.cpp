@@ -1,5 +1,6 @@
 #include "ui/views/timeline_view.h"
 
+#include <QEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -9,6 +10,7 @@
 #include <cmath>
 
 #include "ui/models/pattern_palette.h"
+#include "ui/util/number_format.h"
 
 namespace choros::ui {
 namespace {
@@ -25,13 +27,27 @@ const QColor kDragColor(120, 220, 255);
 const QColor kRefusedColor(255, 90, 90);
 constexpr double kBoundaryGrabPx = 4.0;
 
-QString SecondsLabel(double seconds) {
-  if (std::abs(seconds - std::round(seconds)) < 1e-9)
-    return QStringLiteral("%1 s").arg(seconds, 0, 'f', 0);
-  return QStringLiteral("%1 s").arg(seconds, 0, 'f', seconds < 10 ? 1 : 0);
+}  // namespace
+
+QString TimelineView::rulerSecondsText(double seconds) {
+  const bool whole = std::abs(seconds - std::round(seconds)) < 1e-9;
+  return QStringLiteral("%1 s").arg(FormatFixed(seconds, whole || seconds >= 10 ? 0 : 1));
 }
 
-}  // namespace
+QString TimelineView::clipLengthText(int frames) const {
+  return tr("%1 f · %2 s").arg(frames).arg(FormatFixed(frames / data_.frame_rate_hz, 2));
+}
+
+QString TimelineView::playheadText() const {
+  return tr("%1  %2 s")
+      .arg(playhead_frame_)
+      .arg(FormatFixed(playhead_frame_ / data_.frame_rate_hz, 2));
+}
+
+void TimelineView::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange) update();
+  QWidget::changeEvent(event);
+}
 
 TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
@@ -349,10 +365,11 @@ void TimelineView::mouseMoveEvent(QMouseEvent* event) {
     pan_last_x_ = pos.x();
   } else if (drag_) {
     const double wanted = std::round(xToFrame(pos.x()));
-    const int frame = std::isfinite(wanted) ? static_cast<int>(std::clamp(
-                                                  wanted, static_cast<double>(drag_->min_frame),
-                                                  static_cast<double>(drag_->max_frame)))
-                                            : drag_->frame;
+    const int frame =
+        std::isfinite(wanted)
+            ? static_cast<int>(std::clamp(wanted, static_cast<double>(drag_->min_frame),
+                                          static_cast<double>(drag_->max_frame)))
+            : drag_->frame;
     if (frame != drag_->frame) {
       drag_->frame = frame;
       update();
@@ -490,7 +507,7 @@ void TimelineView::paintEvent(QPaintEvent*) {
   painter.setPen(pal.color(QPalette::PlaceholderText));
   painter.drawText(QRectF(8, 0, kHeaderWidthPx - 12, kRulerHeightPx),
                    Qt::AlignLeft | Qt::AlignVCenter,
-                   tr("%1 fps").arg(data_.frame_rate_hz, 0, 'g', 4));
+                   tr("%1 fps").arg(FormatSignificant(data_.frame_rate_hz, 4)));
 
   paintDrag(painter);
 
@@ -510,8 +527,7 @@ void TimelineView::paintEvent(QPaintEvent*) {
     QFont small = font();
     small.setPointSizeF(small.pointSizeF() * 0.85);
     painter.setFont(small);
-    const QString label =
-        tr("%1  %2 s").arg(playhead_frame_).arg(playhead_frame_ / data_.frame_rate_hz, 0, 'f', 2);
+    const QString label = playheadText();
     const QRectF label_rect(x + 8, kRulerHeightPx - 17, 120, 14);
     painter.fillRect(
         label_rect.adjusted(-2, 0, -120 + painter.fontMetrics().horizontalAdvance(label) + 4, 0),
@@ -550,7 +566,7 @@ void TimelineView::paintDrag(QPainter& painter) const {
                               .arg(drag_->frame)
                               .arg(delta >= 0 ? QStringLiteral("+") : QString())
                               .arg(delta)
-                              .arg(drag_->frame / data_.frame_rate_hz, 0, 'f', 2);
+                              .arg(FormatFixed(drag_->frame / data_.frame_rate_hz, 2));
   const QString mode = drag_->only_this ? tr("Only this boundary") : tr("Pin, re-optimise others");
   const QString detail = drag_feedback_.isEmpty() ? mode : drag_feedback_;
   const QFontMetricsF metrics(small);
@@ -613,7 +629,7 @@ void TimelineView::paintRuler(QPainter& painter) const {
     painter.drawLine(QPointF(x, kRulerHeightPx - (major ? 12 : 5)), QPointF(x, kRulerHeightPx - 1));
     if (major) {
       painter.setPen(pal.color(QPalette::WindowText));
-      painter.drawText(QPointF(x + 4, 13), SecondsLabel(t_s));
+      painter.drawText(QPointF(x + 4, 13), rulerSecondsText(t_s));
       painter.setPen(pal.color(QPalette::PlaceholderText));
       painter.drawText(QPointF(x + 4, 25),
                        QString::number(static_cast<long long>(std::llround(t_s * fps))));
@@ -693,7 +709,7 @@ void TimelineView::paintClip(QPainter& painter, const TimelineClip& clip,
   painter.setFont(small);
   painter.setPen(QColor(235, 235, 235, 220));
   const int frames = clip.length_frames();
-  QString length = tr("%1 f · %2 s").arg(frames).arg(frames / data_.frame_rate_hz, 0, 'f', 2);
+  QString length = clipLengthText(frames);
   if (painter.fontMetrics().horizontalAdvance(length) > text_rect.width())
     length = QString::number(frames);
   if (painter.fontMetrics().horizontalAdvance(length) <= text_rect.width()) {

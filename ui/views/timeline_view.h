@@ -11,9 +11,9 @@
 // Boundary drags: over an interior boundary of a take track the cursor becomes a resize cursor;
 // LMB drags it (Alt held at the press: "only this boundary"). The view draws the dragged line with
 // a frame readout and the owner's feedback (setDragFeedback), keeps the frame strictly between the
-// boundary's neighbours as they were at the press, and reports boundaryDragStarted / Moved (once per
-// new frame) / Dropped; Escape or cancelBoundaryDrag() ends it with boundaryDragCancelled. New data
-// arriving mid-drag (the re-optimised result) is drawn under the line; the drag goes on.
+// boundary's neighbours as they were at the press, and reports boundaryDragStarted / Moved (once
+// per new frame) / Dropped; Escape or cancelBoundaryDrag() ends it with boundaryDragCancelled. New
+// data arriving mid-drag (the re-optimised result) is drawn under the line; the drag goes on.
 #pragma once
 
 #include <QWidget>
@@ -77,9 +77,9 @@ class TimelineView : public QWidget {
 
   // The boundary drag in progress.
   struct BoundaryDrag {
-    BoundaryHit hit;        // track, boundary index, frame at the press
-    int frame = 0;          // where it is now
-    int min_frame = 0;      // limits: strictly between the neighbours at the press
+    BoundaryHit hit;    // track, boundary index, frame at the press
+    int frame = 0;      // where it is now
+    int min_frame = 0;  // limits: strictly between the neighbours at the press
     int max_frame = 0;
     bool only_this = false;  // Alt-drag
   };
@@ -90,6 +90,13 @@ class TimelineView : public QWidget {
   [[nodiscard]] bool dragFeasible() const { return drag_feasible_; }
   // Ends the drag without a drop (emits boundaryDragCancelled). No-op when not dragging.
   void cancelBoundaryDrag();
+
+  // The texts painted for a clip of `frames` frames ("42 f · 1,40 s" in Greek), at the playhead
+  // ("320  10,67 s") and on the ruler for `seconds`: numbers in the current locale (tests read
+  // them).
+  [[nodiscard]] QString clipLengthText(int frames) const;
+  [[nodiscard]] QString playheadText() const;
+  [[nodiscard]] static QString rulerSecondsText(double seconds);
 
   [[nodiscard]] QSize sizeHint() const override;
   [[nodiscard]] QSize minimumSizeHint() const override;
@@ -119,6 +126,7 @@ class TimelineView : public QWidget {
   void keyPressEvent(QKeyEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
   bool event(QEvent* event) override;
+  void changeEvent(QEvent* event) override;  // repaints for a new language or locale
 
  private:
   [[nodiscard]] int totalFrames() const;

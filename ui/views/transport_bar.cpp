@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSignalBlocker>
@@ -13,8 +14,14 @@
 
 #include "ui/controllers/playback_controller.h"
 #include "ui/document.h"
+#include "ui/util/number_format.h"
 
 namespace choros::ui {
+namespace {
+
+QString SpeedText(double speed) { return QStringLiteral("%1×").arg(FormatSignificant(speed, 6)); }
+
+}  // namespace
 
 TransportBar::TransportBar(Document* document, PlaybackController* playback, QWidget* parent)
     : QWidget(parent), document_(document), playback_(playback) {
@@ -78,7 +85,7 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   speed_box_->setFocusPolicy(Qt::NoFocus);
   speed_box_->setToolTip(tr("Playback speed (J/K/L shuttle multiplies it)"));
   for (const double speed : PlaybackController::SpeedPresets()) {
-    speed_box_->addItem(QStringLiteral("%1×").arg(speed), speed);
+    speed_box_->addItem(SpeedText(speed), speed);
   }
   speed_box_->setCurrentIndex(speed_box_->findData(1.0));
   layout->addWidget(speed_box_);
@@ -131,14 +138,30 @@ void TransportBar::OnFrameChanged(int frame) {
   }
   const double fps = document_->frame_rate_hz();
   time_label_->setText(
-      tr("%1 / %2 s").arg(frame / fps, 0, 'f', 2).arg(document_->frame_count() / fps, 0, 'f', 2));
+      tr("%1 / %2 s")
+          .arg(FormatFixed(frame / fps, 2), FormatFixed(document_->frame_count() / fps, 2)));
 }
 
 void TransportBar::OnRateChanged() {
   const double rate = playback_->rate();
   const bool show = playback_->playing() && (playback_->shuttle() != 1 || rate < 0);
-  rate_label_->setText(
-      show ? QStringLiteral("%1%2×").arg(rate < 0 ? "◀ " : "▶ ").arg(std::abs(rate)) : QString());
+  rate_label_->setText(show ? QStringLiteral("%1%2×").arg(rate < 0 ? "◀ " : "▶ ",
+                                                          FormatSignificant(std::abs(rate), 6))
+                            : QString());
+}
+
+void TransportBar::changeEvent(QEvent* event) {
+  // The texts hold numbers: rebuild them in the new locale (the language switch would only carry
+  // the old digits over).
+  if (speed_box_ != nullptr &&
+      (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange)) {
+    for (int i = 0; i < speed_box_->count(); ++i) {
+      speed_box_->setItemText(i, SpeedText(speed_box_->itemData(i).toDouble()));
+    }
+    OnFrameChanged(document_->current_frame());
+    OnRateChanged();
+  }
+  QWidget::changeEvent(event);
 }
 
 QString TransportBar::counter_text() const {

@@ -27,6 +27,9 @@ class TransportBar : public QWidget {
   QComboBox* speed_box() { return speed_box_; }
   [[nodiscard]] QString counter_text() const;
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
   void OnClipChanged();
   void OnFrameChanged(int frame);

@@ -1,6 +1,7 @@
 #include "ui/views/viewport.h"
 
 #include <QAction>
+#include <QEvent>
 #include <QFontMetrics>
 #include <QGuiApplication>
 #include <QMouseEvent>
@@ -18,6 +19,7 @@
 #include <cmath>
 
 #include "ui/document.h"
+#include "ui/util/number_format.h"
 #include "ui/views/viewport_renderer.h"
 
 namespace choros::ui {
@@ -565,8 +567,14 @@ QStringList Viewport::HudLines() const {
   const int frame = document_->current_frame();
   const double fps = clip_->frame_rate_hz;
   lines << tr("Frame %1 / %2").arg(frame).arg(clip_->frame_count());
-  lines << tr("%1 s · %2 fps").arg(static_cast<double>(frame) / fps, 0, 'f', 2).arg(fps, 0, 'g', 4);
+  lines << tr("%1 s · %2 fps")
+               .arg(FormatFixed(static_cast<double>(frame) / fps, 2), FormatSignificant(fps, 4));
   return lines;
+}
+
+void Viewport::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange) update();
+  QWidget::changeEvent(event);
 }
 
 void Viewport::PaintHud(QPainter& painter) {

@@ -99,6 +99,7 @@ class Viewport : public QWidget {
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void changeEvent(QEvent* event) override;  // repaints the HUD for a new language or locale
 
  private:
   enum class Drag { kNone, kOrbit, kPan, kZoom };
