@@ -7,6 +7,7 @@
 
 #include <QAction>
 #include <QChart>
+#include <QComboBox>
 #include <QFontMetrics>
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
@@ -39,6 +40,11 @@ void UseLanguage(const QString& language) {
   if (language == QStringLiteral("en")) QLocale::setDefault(kEnglish);
 }
 
+// Puts the test binary's usual state back (English, the system locale) when a test ends.
+struct RestoreLanguage {
+  ~RestoreLanguage() { InstallTranslator(QStringLiteral("en")); }
+};
+
 TEST(NumberFormat, FixedDecimalsInTheGivenLocale) {
   EXPECT_EQ(FormatFixed(12.7667, 2, kGreek), QStringLiteral("12,77"));
   EXPECT_EQ(FormatFixed(12.7667, 2, kEnglish), QStringLiteral("12.77"));
@@ -60,6 +66,7 @@ TEST(NumberFormat, SignificantDigitsDropTrailingZeros) {
 }
 
 TEST(NumberFormat, DefaultLocaleFollowsTheInterfaceLanguage) {
+  const RestoreLanguage restore;
   UseLanguage(QStringLiteral("el"));
   EXPECT_EQ(FormatFixed(1.57, 2), QStringLiteral("1,57"));
   UseLanguage(QStringLiteral("en"));
@@ -67,6 +74,7 @@ TEST(NumberFormat, DefaultLocaleFollowsTheInterfaceLanguage) {
 }
 
 TEST(NumberFormat, TimelineClipAndPlayheadLabels) {
+  const RestoreLanguage restore;
   TimelineView timeline;
   TimelineData data;
   data.frame_rate_hz = 30.0;
@@ -125,6 +133,7 @@ GraphViewData SmallGraph() {
 }
 
 TEST(NumberFormat, GraphLegendFitsItsGreekTexts) {
+  const RestoreLanguage restore;
   GraphView view;
   ApplyDarkTheme(&view);
   view.resize(420, 360);
@@ -149,6 +158,7 @@ TEST(NumberFormat, GraphLegendFitsItsGreekTexts) {
 // In a dock too narrow for two columns of Greek samples the legend stacks them in one column
 // instead of cutting them off, and stays inside the viewport.
 TEST(NumberFormat, GraphLegendStacksInANarrowDock) {
+  const RestoreLanguage restore;
   GraphView view;
   ApplyDarkTheme(&view);
   view.setGraph(SmallGraph());
@@ -175,6 +185,7 @@ TEST(NumberFormat, GraphLegendStacksInANarrowDock) {
 // timeline's playhead label and the spectrum title with a decimal comma, and English brings the
 // dot back.
 TEST(NumberFormat, LiveLanguageSwitchReformatsTheViews) {
+  const RestoreLanguage restore;
   QSettings().remove(QLatin1String(kLanguageSettingKey));
   UseLanguage(QStringLiteral("en"));
   MainWindow window(test::QuietWindowOptions());
@@ -204,6 +215,10 @@ TEST(NumberFormat, LiveLanguageSwitchReformatsTheViews) {
     EXPECT_TRUE(transport->counter_text().contains(
         now + QStringLiteral(" / ") + seconds(window.document()->frame_count() / fps, locale)))
         << transport->counter_text().toStdString();
+    const int half_speed = transport->speed_box()->findData(0.5);
+    ASSERT_GE(half_speed, 0);
+    EXPECT_EQ(transport->speed_box()->itemText(half_speed),
+              FormatSignificant(0.5, 3, locale) + QStringLiteral("×"));
     EXPECT_TRUE(timeline->playheadText().endsWith(now + QStringLiteral(" s")))
         << timeline->playheadText().toStdString();
     const SpectrumData& s = spectrum->spectrum();
