@@ -13,6 +13,7 @@
 
 #include "ui/commands/edit_operations.h"
 #include "ui/document.h"
+#include "ui/util/number_format.h"
 #include "ui/views/inspector.h"
 #include "ui/views/music_track.h"
 #include "ui/workers/music_loader.h"
@@ -245,9 +246,9 @@ void MusicController::Finish(quint64 generation) {
   const tempo::TempoAnalysis& tempo = data->analysis->tempo;
   emit statusMessage(tr("%1: %2 BPM, %3 beats, %4 s")
                          .arg(name)
-                         .arg(tempo.bpm, 0, 'f', 1)
+                         .arg(FormatFixed(tempo.bpm, 1))
                          .arg(tempo.beat_times_s.size())
-                         .arg(data->duration_s, 0, 'f', 1));
+                         .arg(FormatFixed(data->duration_s, 1)));
   emit musicReady();
 }
 
@@ -277,9 +278,9 @@ void MusicController::RefreshViews() {
       inspector_->setTempoInfo(QString());
     } else {
       const tempo::TempoAnalysis& tempo = music->analysis->tempo;
-      QString text = tr("%1 BPM").arg(tempo.bpm, 0, 'f', 2);
+      QString text = tr("%1 BPM").arg(FormatFixed(tempo.bpm, 2));
       if (tempo.estimated_bpm > 0.0 && std::abs(tempo.estimated_bpm - tempo.bpm) > 0.05) {
-        text += tr(" (estimate %1)").arg(tempo.estimated_bpm, 0, 'f', 2);
+        text += tr(" (estimate %1)").arg(FormatFixed(tempo.estimated_bpm, 2));
       }
       if (tempo.estimated_bpm > 0.0) {
         text += tr(", confidence %1%").arg(std::lround(tempo.confidence * 100.0));
@@ -287,7 +288,7 @@ void MusicController::RefreshViews() {
       if (plan != nullptr) {
         text += tr("\n%1 beats / pattern, stretch ×%2")
                     .arg(plan->beats_per_pattern)
-                    .arg(plan->stretch, 0, 'f', 2);
+                    .arg(FormatFixed(plan->stretch, 2));
       }
       inspector_->setTempoInfo(text);
     }

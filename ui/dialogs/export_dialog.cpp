@@ -13,6 +13,8 @@
 #include <QPushButton>
 #include <QSpinBox>
 
+#include "ui/util/number_format.h"
+
 namespace choros::ui {
 
 ExportDialog::ExportDialog(int frame_count, double frame_rate_hz, QWidget* parent)
@@ -98,7 +100,7 @@ void ExportDialog::SyncFormat() {
 
 void ExportDialog::SyncRangeLabel() {
   const int frames = std::max(0, end_frame_->value() - first_frame_->value());
-  range_label_->setText(tr("%1 frames, %2 s").arg(frames).arg(frames / frame_rate_hz_, 0, 'f', 2));
+  range_label_->setText(tr("%1 frames, %2 s").arg(frames).arg(FormatFixed(frames / frame_rate_hz_, 2)));
 }
 
 void ExportDialog::setOptions(const ExportOptions& options) {
