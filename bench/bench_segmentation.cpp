@@ -13,6 +13,7 @@
 #include "core/analysis/pin_edits.h"
 #include "core/analysis/segmentation.h"
 #include "core/analysis/segmentation_reference.h"
+#include "core/sample/sample_dance.h"
 #include "tests/analysis/synthetic_dance.h"
 
 namespace choros {
@@ -70,11 +71,44 @@ void BM_BuildTableTenMinutes(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildTableTenMinutes)->Unit(benchmark::kMillisecond)->Iterations(3)->MeasureProcessCPUTime()->UseRealTime();
 
+
 double ProcessCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
+
+// Step anchoring (SegmentationSettings::step_weight, off by default) costs the foot heights
+// (forward kinematics of every frame) and one pass over the table. Ten minutes of the built-in
+// sample dance (which has feet; the synthetic dance above has none), built with the term and,
+// as the baseline in the same run, without it: counter step_cost = with / without.
+void BM_BuildTableTenMinutesStepAnchored(benchmark::State& state) {
+  static const Result<SampleDance> dance = [] {
+    SampleDanceSettings s;
+    s.periods = 375;  // x 1.6 s = 10 min at 30 fps
+    return GenerateSampleDance(s);
+  }();
+  if (!dance) {
+    state.SkipWithError(dance.error().message.c_str());
+    return;
+  }
+  SegmentationSettings off, on;
+  on.step_weight = 0.15;
+  double with_s = 0.0, without_s = 0.0;
+  bool first_anchored = false;  // alternates, so neither order pays the first allocations alone
+  for (auto _ : state) {
+    first_anchored = !first_anchored;
+    for (const bool anchored : {first_anchored, !first_anchored}) {
+      const double begin = ProcessCpuSeconds();
+      Result<SegmentationProblem> p = SegmentationProblem::Build(dance->clip, anchored ? on : off);
+      if (!p) state.SkipWithError(p.error().message.c_str());
+      (anchored ? with_s : without_s) += ProcessCpuSeconds() - begin;
+    }
+  }
+  state.counters["frames"] = dance->clip.frame_count();
+  state.counters["step_cost"] = without_s > 0.0 ? with_s / without_s : 0.0;
+}
+BENCHMARK(BM_BuildTableTenMinutesStepAnchored)->Unit(benchmark::kMillisecond)->Iterations(4)->MeasureProcessCPUTime()->UseRealTime();
 
 // The 10-minute problem (distance table built once, shared by the pin benchmarks).
 Result<SegmentationProblem>& TenMinuteProblem() {

@@ -300,7 +300,8 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
   data->periods_overridden = overridden;
   // Foot heights for the step-state term.
   const FootJoints feet = FindFootJoints(clip.skeleton);
-  const bool use_feet = feet.found() && settings.signal.up_axis >= 0 && settings.signal.up_axis <= 2 && n >= 2;
+  const bool use_feet = settings.step_weight > 0.0 && feet.found() && settings.signal.up_axis >= 0 &&
+                        settings.signal.up_axis <= 2 && n >= 2;
   const Eigen::MatrixXd foot_heights =
       use_feet ? FootHeights(clip, feet, settings.signal.up_axis, data->decimation) : Eigen::MatrixXd();
   Result<Spectrum> spectrum = EstimatePeriod(*signal, analysis_rate_hz, settings.period);
@@ -362,7 +363,7 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
   Result<internal::DistanceTable> table = BuildDistanceTable(*signal, spec, ctx);
   if (!table) return table.error();
   data->table = std::move(table).value();
-  if (use_feet && settings.step_weight > 0.0) AddStepStateTerm(foot_heights, settings.step_weight, data->table);
+  if (use_feet) AddStepStateTerm(foot_heights, settings.step_weight, data->table);
   // The spectrum reports periods in clip frames (bins are cycles per clip whatever the rate).
   data->spectrum.nominal_period_frames *= data->decimation;
   for (SpectralPeak& peak : data->spectrum.alternatives) peak.period_frames *= data->decimation;
