@@ -1,8 +1,8 @@
 // ClipLoader: reads motion files (core LoadClip: BVH, FBX, COLLADA, glTF) on worker threads so the
-// window stays responsive, with progress and Cancel (a TaskStatusWidget binds to its signals). The
-// same job pattern as MusicController: one QThread per load, an atomic cancel flag and progress
-// the UI polls twenty times a second (a 60 MB BVH loads in ~0.15 s), superseded jobs left to finish
-// in the background and dropped.
+// window stays responsive, with progress and Cancel (a TaskStatusWidget binds to its signals). Each
+// load is a BackgroundJob (one QThread per load, an atomic cancel flag, progress polled twenty
+// times a second; a 60 MB BVH loads in ~0.15 s; superseded loads finish in the background and are
+// dropped).
 //
 // Requests run one at a time in the order given. A replacing request (File > Open) cancels the
 // running and queued ones first, so a second Open while one loads replaces it; an adding request
@@ -14,16 +14,12 @@
 
 #include <QObject>
 #include <QString>
-#include <QTimer>
-#include <atomic>
 #include <deque>
 #include <functional>
-#include <memory>
-#include <optional>
-#include <vector>
 
 #include "core/base/result.h"
 #include "core/motion/clip.h"
+#include "ui/workers/background_job.h"
 
 namespace choros::ui {
 
@@ -41,14 +37,14 @@ class ClipLoader : public QObject {
 
   explicit ClipLoader(Handler handler, QObject* parent = nullptr);
   // Cancels everything and waits for the worker threads (a load inside Assimp's parser finishes
-  // that parse first).
-  ~ClipLoader() override;
+  // that parse first: BackgroundJob's destructor).
+  ~ClipLoader() override = default;
 
   void Load(const QString& path, bool replace);
   // Cancels the running load and drops the queued ones; emits cancelled() if there were any.
   void Cancel();
   // True while a load runs or waits; superseded loads still finishing do not count.
-  [[nodiscard]] bool busy() const { return job_ != nullptr || !queue_.empty(); }
+  [[nodiscard]] bool busy() const { return job_.running() || !queue_.empty(); }
   // The running load's file (empty when idle) and its latest progress in [0, 1] (0 when idle).
   [[nodiscard]] QString current_path() const;
   [[nodiscard]] double progress() const;
@@ -60,20 +56,16 @@ class ClipLoader : public QObject {
   void cancelled(const QString& path);
 
  private:
-  struct Job;
   void DropAll();
   void StartNext();
-  void Finish(quint64 id);
+  void Deliver(const Request& request, Result<Clip> result);
   void SetBusy(bool busy);
-  [[nodiscard]] QString Label() const;
 
   Handler handler_;
   std::deque<Request> queue_;
-  std::unique_ptr<Job> job_;                 // the running load
-  std::vector<std::unique_ptr<Job>> stale_;  // cancelled or superseded, finishing in the background
-  quint64 next_id_ = 0;
+  Request current_;     // the running load's request (valid while job_.running())
+  BackgroundJob job_;   // the running load
   bool busy_shown_ = false;
-  QTimer progress_timer_;
 };
 
 }  // namespace choros::ui

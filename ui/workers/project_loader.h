@@ -1,8 +1,8 @@
 // ProjectLoader: loads the takes of a .choros project (LoadProjectForEditor: core LoadClip for each
 // take) on a worker thread, so opening a project with large takes keeps the window responsive.
-// The same job pattern as ClipLoader: one QThread per load, an atomic cancel flag, one progress
-// fraction over all takes (each take weighted by its file size) polled twenty times a second for a
-// TaskStatusWidget, superseded loads left to finish in the background and dropped.
+// A BackgroundJob, like ClipLoader's loads: one QThread per load, an atomic cancel flag, one
+// progress fraction over all takes (each take weighted by its file size) polled twenty times a
+// second for a TaskStatusWidget, superseded loads left to finish in the background and dropped.
 //
 // One project loads at a time: a new Load replaces the running one (its result is dropped). The
 // result reaches the load's `done` callback on the UI thread; a cancelled or superseded load never
@@ -12,16 +12,12 @@
 
 #include <QObject>
 #include <QString>
-#include <QTimer>
-#include <atomic>
 #include <functional>
-#include <memory>
-#include <optional>
-#include <vector>
 
 #include "core/base/result.h"
 #include "core/project/project.h"
 #include "ui/controllers/project_mapping.h"
+#include "ui/workers/background_job.h"
 
 namespace choros::ui {
 
@@ -34,8 +30,8 @@ class ProjectLoader : public QObject {
   using Done = std::function<void(Result<LoadedProject> loaded)>;
 
   explicit ProjectLoader(QObject* parent = nullptr);
-  // Cancels the running load and waits for the worker threads.
-  ~ProjectLoader() override;
+  // Cancels the running load and waits for the worker threads (BackgroundJob's destructor).
+  ~ProjectLoader() override = default;
 
   // Loads `project`'s takes (paths already resolved), replacing a running load. `name` (the
   // project's file name) names the load in the status bar: "Loading <name>".
@@ -43,7 +39,7 @@ class ProjectLoader : public QObject {
   // Stops the running load; emits cancelled() if there was one. Its `done` is never called.
   void Cancel();
   // True while a load runs; superseded loads still finishing do not count.
-  [[nodiscard]] bool busy() const { return job_ != nullptr; }
+  [[nodiscard]] bool busy() const { return job_.running(); }
   // The running load's name (empty when idle) and its latest progress in [0, 1] (0 when idle).
   [[nodiscard]] QString current_name() const;
   [[nodiscard]] double progress() const;
@@ -55,17 +51,11 @@ class ProjectLoader : public QObject {
   void cancelled(const QString& name);
 
  private:
-  struct Job;
-  void Drop();
-  void Finish(quint64 id);
   void SetBusy(bool busy);
-  [[nodiscard]] QString Label() const;
 
-  std::unique_ptr<Job> job_;                 // the running load
-  std::vector<std::unique_ptr<Job>> stale_;  // cancelled or superseded, finishing in the background
-  quint64 next_id_ = 0;
+  QString name_;       // the running load's name (valid while job_.running())
+  BackgroundJob job_;  // the running load
   bool busy_shown_ = false;
-  QTimer progress_timer_;
 };
 
 }  // namespace choros::ui
