@@ -13,44 +13,12 @@
 
 #include "core/base/task.h"
 #include "core/io/clip_io.h"
+#include "tests/io/chain_clip.h"
 
 namespace choros {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A chain of `joints` joints (root with positions), `frames` frames of smooth motion.
-Clip MakeChainClip(int joints, int frames) {
-  Clip clip;
-  for (int j = 0; j < joints; ++j) {
-    Joint joint;
-    joint.name = "joint" + std::to_string(j);
-    joint.parent = j - 1;
-    joint.offset = Eigen::Vector3d(0.0, j == 0 ? 0.0 : 10.0, 0.0);
-    if (j == 0) {
-      joint.channels = {Channel::kXposition, Channel::kYposition, Channel::kZposition};
-    }
-    joint.channels.insert(joint.channels.end(),
-                          {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation});
-    clip.skeleton.joints.push_back(joint);
-  }
-  Joint end;
-  end.name = "end";
-  end.parent = joints - 1;
-  end.offset = Eigen::Vector3d(0.0, 5.0, 0.0);
-  end.end_site = true;
-  clip.skeleton.joints.push_back(end);
-  clip.skeleton.AssignChannelColumns();
-  clip.values.resize(frames, clip.skeleton.channel_count());
-  for (Eigen::Index f = 0; f < frames; ++f) {
-    for (Eigen::Index c = 0; c < clip.values.cols(); ++c) {
-      clip.values(f, c) =
-          20.0 * std::sin(0.05 * static_cast<double>(f) + 0.3 * static_cast<double>(c));
-    }
-  }
-  clip.frame_rate_hz = 30.0;
-  return clip;
-}
 
 fs::path TestDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("choros_test_load_progress_" + name);
@@ -94,7 +62,7 @@ class BvhLoadProgress : public ::testing::Test {
   static void SetUpTestSuite() {
     // 20 joints, 63 channels, 40000 rows: ~10 reports at one per 4096 rows.
     path_ = (TestDir("bvh") / "long.bvh").string();
-    ASSERT_TRUE(SaveClip(path_, MakeChainClip(20, 40000)).ok());
+    ASSERT_TRUE(SaveClip(path_, testing::MakeChainClip(20, 40000, 30.0)).ok());
   }
   static std::string path_;
 };
@@ -173,7 +141,7 @@ class AssimpLoadProgress : public ::testing::Test {
     path_ = (TestDir("assimp") / "chain.glb").string();
     SaveOptions save;
     save.mesh = false;
-    ASSERT_TRUE(SaveClip(path_, MakeChainClip(8, 1200), save).ok());
+    ASSERT_TRUE(SaveClip(path_, testing::MakeChainClip(8, 1200, 30.0), save).ok());
   }
   static std::string path_;
 };

@@ -30,43 +30,13 @@
 
 #if CHOROS_HAVE_IO
 #include "core/io/clip_io.h"
+#include "tests/io/chain_clip.h"
 #endif
 
 namespace choros::ui {
 namespace {
 
 #if CHOROS_HAVE_IO
-
-// A chain of `joints` joints (root with positions) over `frames` frames of smooth motion.
-Clip MakeChainClip(int joints, int frames) {
-  Clip clip;
-  for (int j = 0; j < joints; ++j) {
-    Joint joint;
-    joint.name = "joint" + std::to_string(j);
-    joint.parent = j - 1;
-    joint.offset = Eigen::Vector3d(0.0, j == 0 ? 0.0 : 10.0, 0.0);
-    if (j == 0) joint.channels = {Channel::kXposition, Channel::kYposition, Channel::kZposition};
-    joint.channels.insert(joint.channels.end(),
-                          {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation});
-    clip.skeleton.joints.push_back(joint);
-  }
-  Joint end;
-  end.name = "end";
-  end.parent = joints - 1;
-  end.offset = Eigen::Vector3d(0.0, 5.0, 0.0);
-  end.end_site = true;
-  clip.skeleton.joints.push_back(end);
-  clip.skeleton.AssignChannelColumns();
-  clip.values.resize(frames, clip.skeleton.channel_count());
-  for (Eigen::Index f = 0; f < frames; ++f) {
-    for (Eigen::Index c = 0; c < clip.values.cols(); ++c) {
-      clip.values(f, c) =
-          20.0 * std::sin(0.05 * static_cast<double>(f) + 0.3 * static_cast<double>(c));
-    }
-  }
-  clip.frame_rate_hz = 120.0;
-  return clip;
-}
 
 constexpr int kBigFrames = 80000;  // x 78 channels: ~60 MB of BVH text
 
@@ -75,7 +45,7 @@ class ClipLoadingTest : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new QTemporaryDir();
     big_ = dir_->filePath(QStringLiteral("big_take.bvh"));
-    ASSERT_TRUE(SaveClip(big_.toStdString(), MakeChainClip(25, kBigFrames)).ok());
+    ASSERT_TRUE(SaveClip(big_.toStdString(), testing::MakeChainClip(25, kBigFrames, 120.0)).ok());
     std::printf("[ clip loading ] %s: %.1f MB\n", qPrintable(QFileInfo(big_).fileName()),
                 static_cast<double>(QFileInfo(big_).size()) / 1e6);
   }
@@ -294,7 +264,7 @@ TEST_F(ClipLoadingTest, AssimpFormatCancelsAndLoads) {
   const QString glb = dir_->filePath(QStringLiteral("long_take.glb"));
   SaveOptions save;
   save.mesh = false;
-  ASSERT_TRUE(SaveClip(glb.toStdString(), MakeChainClip(20, 40000), save).ok());
+  ASSERT_TRUE(SaveClip(glb.toStdString(), testing::MakeChainClip(20, 40000, 120.0), save).ok());
   const Result<Clip> direct = LoadClip(glb.toStdString());
   ASSERT_TRUE(direct.ok()) << direct.error().Format();
   ASSERT_TRUE(test::OpenAndWait(*window_, small_));

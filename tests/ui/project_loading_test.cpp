@@ -35,43 +35,13 @@
 
 #if CHOROS_HAVE_IO && CHOROS_HAVE_PROJECT
 #include "core/io/clip_io.h"
+#include "tests/io/chain_clip.h"
 #endif
 
 namespace choros::ui {
 namespace {
 
 #if CHOROS_HAVE_IO && CHOROS_HAVE_PROJECT
-
-// A chain of `joints` joints (root with positions) over `frames` frames of smooth motion.
-Clip MakeChainClip(int joints, int frames) {
-  Clip clip;
-  for (int j = 0; j < joints; ++j) {
-    Joint joint;
-    joint.name = "joint" + std::to_string(j);
-    joint.parent = j - 1;
-    joint.offset = Eigen::Vector3d(0.0, j == 0 ? 0.0 : 10.0, 0.0);
-    if (j == 0) joint.channels = {Channel::kXposition, Channel::kYposition, Channel::kZposition};
-    joint.channels.insert(joint.channels.end(),
-                          {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation});
-    clip.skeleton.joints.push_back(joint);
-  }
-  Joint end;
-  end.name = "end";
-  end.parent = joints - 1;
-  end.offset = Eigen::Vector3d(0.0, 5.0, 0.0);
-  end.end_site = true;
-  clip.skeleton.joints.push_back(end);
-  clip.skeleton.AssignChannelColumns();
-  clip.values.resize(frames, clip.skeleton.channel_count());
-  for (Eigen::Index f = 0; f < frames; ++f) {
-    for (Eigen::Index c = 0; c < clip.values.cols(); ++c) {
-      clip.values(f, c) =
-          20.0 * std::sin(0.05 * static_cast<double>(f) + 0.3 * static_cast<double>(c));
-    }
-  }
-  clip.frame_rate_hz = 120.0;
-  return clip;
-}
 
 constexpr int kBigFrames = 65000;  // x 78 channels: ~50 MB of BVH text
 constexpr int kSmallFrames = 70;
@@ -101,7 +71,7 @@ class ProjectLoadingTest : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new QTemporaryDir();
     big_take_ = dir_->filePath(QStringLiteral("big_take.bvh"));
-    ASSERT_TRUE(SaveClip(big_take_.toStdString(), MakeChainClip(25, kBigFrames)).ok());
+    ASSERT_TRUE(SaveClip(big_take_.toStdString(), testing::MakeChainClip(25, kBigFrames, 120.0)).ok());
     small_take_ =
         test::WriteTempFile(QStringLiteral("project_small.bvh"), test::SmallBvh(kSmallFrames));
     big_project_ = WriteProject(dir_->filePath(QStringLiteral("big.choros")),
