@@ -16,10 +16,12 @@
 #include <QMimeData>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QUrl>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <thread>
 
@@ -366,18 +368,34 @@ TEST(MusicController, CancelKeepsThePreviousMusic) {
   MusicFiles files;
   MusicViews v;
   QSignalSpy status(&v.music, &MusicController::statusMessage);
+  QSignalSpy ready(&v.music, &MusicController::musicReady);
+  std::unique_ptr<QWidget> face(v.music.CreateStatusWidget(nullptr));
+  auto* cancel = face->findChild<QToolButton*>(QStringLiteral("musicCancel"));
+  ASSERT_NE(cancel, nullptr);
+  EXPECT_TRUE(face->isHidden()) << "the status face shows only while music is analysed";
   ASSERT_TRUE(v.music.LoadFile(files.click_path));
-  v.music.Cancel();
+  EXPECT_TRUE(v.music.busy());
+  EXPECT_TRUE(face->isVisible());
+  // The result reaches the UI thread only through its event loop: Cancel before any event is
+  // processed always stops the load, however fast the worker was.
+  cancel->click();
+  EXPECT_FALSE(v.music.busy()) << "Cancel takes effect at once; the worker finishes unseen";
+  EXPECT_FALSE(face->isVisible());
+  bool said = false;
+  for (const QList<QVariant>& args : status) said |= args.at(0).toString().contains("cancelled");
+  EXPECT_TRUE(said);
+  // The dropped job's result never arrives, however long we wait.
+  test::Pump(1500);
+  EXPECT_EQ(ready.count(), 0);
+  EXPECT_EQ(v.document.music(), nullptr);
+  EXPECT_FALSE(v.document.settings().music.has_value());
+  EXPECT_FALSE(v.document.undo_stack()->canUndo());
+  // The next load goes through.
+  ASSERT_TRUE(v.music.LoadFile(files.click_path));
   ASSERT_TRUE(v.WaitReady());
-  // Either it was cancelled (nothing changed) or it finished first; never half-applied.
-  if (v.document.music() == nullptr) {
-    EXPECT_FALSE(v.document.settings().music.has_value());
-    bool said = false;
-    for (const QList<QVariant>& args : status) said |= args.at(0).toString().contains("cancelled");
-    EXPECT_TRUE(said);
-  } else {
-    EXPECT_TRUE(v.document.settings().music.has_value());
-  }
+  EXPECT_EQ(ready.count(), 1);
+  EXPECT_NE(v.document.music(), nullptr);
+  EXPECT_TRUE(v.document.settings().music.has_value());
 }
 
 // ---- The editor with the real pipeline --------------------------------------------------------

@@ -3,19 +3,17 @@
 #include <QAction>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QHBoxLayout>
-#include <QLabel>
-#include <QProgressBar>
 #include <QSettings>
-#include <QThread>
-#include <QToolButton>
 #include <cmath>
+#include <memory>
+#include <optional>
 
 #include "ui/commands/edit_operations.h"
 #include "ui/document.h"
 #include "ui/util/number_format.h"
 #include "ui/views/inspector.h"
 #include "ui/views/music_track.h"
+#include "ui/workers/task_status_widget.h"
 #include "ui/workers/music_loader.h"
 
 namespace choros::ui {
@@ -30,18 +28,6 @@ QString FileName(const std::string& path) {
 }
 
 }  // namespace
-
-struct MusicController::Job {
-  quint64 generation = 0;
-  MusicSettings music;
-  bool apply_to_settings = false;  // Load Music: set the settings once the file decoded
-  std::atomic<bool> cancel{false};
-  std::atomic<double> progress{0.0};
-  std::shared_ptr<const MusicData> reuse;
-  std::shared_ptr<MusicAnalysisCache> cache;  // shared with the pipeline's beat stage
-  std::optional<Result<MusicData>> result;    // written by the thread, read after it finished
-  QThread* thread = nullptr;
-};
 
 MusicController::MusicController(Document* document, QWidget* dialog_parent, Inspector* inspector,
                                  MusicTrack* track, QObject* parent)
@@ -70,13 +56,7 @@ MusicController::MusicController(Document* document, QWidget* dialog_parent, Ins
   remove_->setToolTip(tr("Forget the music: no waveform, no playback, no beat sync"));
   connect(remove_, &QAction::triggered, this, &MusicController::RemoveMusic);
 
-  progress_timer_.setInterval(100);
-  connect(&progress_timer_, &QTimer::timeout, this, [this] {
-    if (job_) {
-      emit progressChanged(job_->progress.load(),
-                           tr("Analysing %1").arg(FileName(job_->music.path)));
-    }
-  });
+  connect(&job_, &BackgroundJob::progressChanged, this, &MusicController::progressChanged);
   connect(document_, &Document::settingsChanged, this, [this] {
     SyncWithSettings();
     RefreshViews();
@@ -100,14 +80,7 @@ MusicController::MusicController(Document* document, QWidget* dialog_parent, Ins
   SyncWithSettings();
 }
 
-MusicController::~MusicController() {
-  if (job_) stale_.push_back(std::move(job_));
-  for (std::unique_ptr<Job>& job : stale_) {
-    job->cancel.store(true);
-    job->thread->wait();
-    delete job->thread;
-  }
-}
+MusicController::~MusicController() = default;
 
 bool MusicController::IsAudioPath(const QString& path) {
   static const QStringList kExtensions = {QStringLiteral("wav"),  QStringLiteral("flac"),
@@ -143,24 +116,30 @@ void MusicController::RemoveMusic() {
 }
 
 void MusicController::Cancel() {
-  if (job_) job_->cancel.store(true);
+  if (!job_.Cancel()) return;
+  emit busyChanged(false);
+  emit statusMessage(tr("Music analysis cancelled"));
+  if (!current_applies_) DropStaleMusic();
+}
+
+void MusicController::DropStaleMusic() {
+  if (!document_->music()) return;
+  previous_ = document_->music();
+  document_->SetMusic(nullptr);
 }
 
 void MusicController::SyncWithSettings() {
   const std::optional<MusicSettings>& music = document_->settings().music;
   if (!music || music->path.empty()) {
-    if (job_ && !job_->apply_to_settings) Cancel();
-    if (document_->music()) {
-      previous_ = document_->music();
-      document_->SetMusic(nullptr);
-    }
+    if (job_.running() && !current_applies_) Cancel();
+    DropStaleMusic();
     UpdateActions();
     return;
   }
   UpdateActions();
   const std::shared_ptr<const MusicData>& current = document_->music();
   if (current && current->analysis->Matches(*music)) return;
-  if (job_ && SameKey(job_->music, *music)) return;  // already on its way
+  if (job_.running() && SameKey(current_, *music)) return;  // already on its way
   if (previous_ && previous_->analysis->Matches(*music)) {
     std::shared_ptr<const MusicData> swap = current;
     document_->SetMusic(previous_);
@@ -171,50 +150,30 @@ void MusicController::SyncWithSettings() {
 }
 
 void MusicController::Start(const MusicSettings& music, bool apply_to_settings) {
-  if (job_) {
-    // Superseded: it stops at its next cancellation check and its result is dropped (the UI
-    // never waits for it).
-    job_->cancel.store(true);
-    stale_.push_back(std::move(job_));
-  }
-  auto job = std::make_unique<Job>();
-  job->generation = ++generation_;
-  job->music = music;
-  job->apply_to_settings = apply_to_settings;
-  if (document_->music() && document_->music()->path == music.path) job->reuse = document_->music();
-  job->cache = document_->music_cache();
-  Job* raw = job.get();
-  job->thread = QThread::create([raw] {
-    const TaskContext task(&raw->cancel, [raw](double f) { raw->progress.store(f); });
-    raw->result = LoadMusicData(raw->music, task, raw->reuse.get(), raw->cache.get());
-  });
-  const quint64 generation = job->generation;
-  connect(
-      job->thread, &QThread::finished, this, [this, generation] { Finish(generation); },
-      Qt::QueuedConnection);
-  job_ = std::move(job);
-  job_->thread->start();
-  progress_timer_.start();
+  current_ = music;
+  current_applies_ = apply_to_settings;
+  std::shared_ptr<const MusicData> reuse;
+  if (document_->music() && document_->music()->path == music.path) reuse = document_->music();
+  // Shared with the pipeline's beat stage.
+  std::shared_ptr<MusicAnalysisCache> cache = document_->music_cache();
+  // Written by the worker, read by Finish after the thread finished.
+  auto result = std::make_shared<std::optional<Result<MusicData>>>();
+  // A running job is superseded: it stops at its next cancellation check and its result is
+  // dropped (the UI never waits for it).
+  job_.Start(
+      tr("Analysing %1").arg(FileName(music.path)),
+      [result, music, reuse, cache](const TaskContext& task) {
+        *result = LoadMusicData(music, task, reuse.get(), cache.get());
+      },
+      [this, result] { Finish(std::move(**result)); });
   emit busyChanged(true);
-  emit progressChanged(0.0, tr("Analysing %1").arg(FileName(music.path)));
 }
 
-void MusicController::Finish(quint64 generation) {
-  for (auto it = stale_.begin(); it != stale_.end(); ++it) {
-    if ((*it)->generation != generation) continue;
-    (*it)->thread->wait();
-    delete (*it)->thread;
-    stale_.erase(it);
-    return;
-  }
-  if (!job_ || job_->generation != generation) return;
-  job_->thread->wait();
-  delete job_->thread;
-  std::unique_ptr<Job> job = std::move(job_);
-  progress_timer_.stop();
+void MusicController::Finish(Result<MusicData> result) {
   emit busyChanged(false);
-  Result<MusicData>& result = *job->result;
-  const QString name = FileName(job->music.path);
+  const MusicSettings music = current_;
+  const bool applies = current_applies_;
+  const QString name = FileName(music.path);
   if (!result.ok()) {
     if (IsCancelledError(result.error())) {
       emit statusMessage(tr("Music analysis cancelled"));
@@ -225,18 +184,15 @@ void MusicController::Finish(quint64 generation) {
     }
     // Music set by a project or a typed path that cannot be read: show none rather than the
     // previous file's waveform under the new name (the pipeline reports the same error).
-    if (!job->apply_to_settings && document_->music()) {
-      previous_ = document_->music();
-      document_->SetMusic(nullptr);
-    }
+    if (!applies) DropStaleMusic();
     return;
   }
   auto data = std::make_shared<const MusicData>(std::move(result).value());
   if (document_->music()) previous_ = document_->music();
   document_->SetMusic(data);
-  if (job->apply_to_settings) {
+  if (applies) {
     PipelineSettings settings = document_->settings();
-    settings.music = job->music;
+    settings.music = music;
     EditOperations::ChangeSettings(*document_, settings, PipelineStage::kSynthesis,
                                    tr("Load Music"));
   } else {
@@ -296,42 +252,16 @@ void MusicController::RefreshViews() {
 }
 
 QWidget* MusicController::CreateStatusWidget(QWidget* parent) {
-  auto* widget = new QWidget(parent);
+  auto* widget =
+      new TaskStatusWidget(this, tr("Stop analysing the music; the previous music stays"), parent);
   widget->setObjectName(QStringLiteral("musicStatus"));
-  auto* layout = new QHBoxLayout(widget);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->setSpacing(6);
-  auto* label = new QLabel(widget);
-  label->setFixedWidth(220);  // fixed: progress text must not re-layout the window
-  label->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  auto* progress = new QProgressBar(widget);
-  progress->setRange(0, 1000);
-  progress->setTextVisible(false);
-  progress->setFixedWidth(120);
-  progress->setFixedHeight(12);
-  auto* cancel = new QToolButton(widget);
-  cancel->setObjectName(QStringLiteral("musicCancel"));
-  cancel->setText(tr("Cancel"));
-  cancel->setToolTip(tr("Stop analysing the music; the previous music stays"));
-  cancel->setAutoRaise(true);
-  layout->addWidget(label);
-  layout->addWidget(progress);
-  layout->addWidget(cancel);
+  widget->cancel_button()->setObjectName(QStringLiteral("musicCancel"));
+  // Hidden while idle; keeps its place in the status bar when it hides.
   QSizePolicy policy = widget->sizePolicy();
   policy.setRetainSizeWhenHidden(true);
   widget->setSizePolicy(policy);
   widget->setVisible(busy());
-  connect(cancel, &QToolButton::clicked, this, &MusicController::Cancel);
-  connect(this, &MusicController::busyChanged, widget, [widget, progress](bool busy) {
-    widget->setVisible(busy);
-    if (busy) progress->setValue(0);
-  });
-  connect(this, &MusicController::progressChanged, widget,
-          [label, progress](double fraction, const QString& text) {
-            label->setText(label->fontMetrics().elidedText(text + QStringLiteral("…"),
-                                                           Qt::ElideMiddle, label->width()));
-            progress->setValue(static_cast<int>(std::lround(fraction * 1000.0)));
-          });
+  connect(this, &MusicController::busyChanged, widget, &QWidget::setVisible);
   return widget;
 }
 

@@ -13,19 +13,13 @@
 
 #include <QObject>
 #include <QString>
-#include <QTimer>
-#include <atomic>
 #include <memory>
-#include <optional>
-#include <vector>
 
 #include "core/base/result.h"
 #include "core/project/project.h"
+#include "ui/workers/background_job.h"
 
 class QAction;
-class QLabel;
-class QProgressBar;
-class QThread;
 class QWidget;
 
 namespace choros::ui {
@@ -55,11 +49,13 @@ class MusicController : public QObject {
   bool LoadFile(const QString& path);
   // Removes the music (one undo step); the dance is no longer synchronised.
   void RemoveMusic();
-  // Stops the running decode/analysis; the previous music stays.
+  // Stops the running decode/analysis (it finishes in the background, its result dropped); the
+  // previous music stays.
   void Cancel();
-  [[nodiscard]] bool busy() const { return job_ != nullptr; }
+  [[nodiscard]] bool busy() const { return job_.running(); }
 
-  // Label, progress bar and Cancel button for the status bar, shown while busy.
+  // Label, progress bar and Cancel button for the status bar (a TaskStatusWidget), shown while
+  // busy.
   QWidget* CreateStatusWidget(QWidget* parent);
 
  signals:
@@ -71,10 +67,12 @@ class MusicController : public QObject {
   void musicReady();
 
  private:
-  struct Job;
   void SyncWithSettings();
   void Start(const MusicSettings& music, bool apply_to_settings);
-  void Finish(quint64 generation);
+  void Finish(Result<MusicData> result);
+  // A job that mirrors the settings (not Load Music) ended without a result: show no music rather
+  // than the previous file's waveform under the new settings.
+  void DropStaleMusic();
   void UpdateActions();
   void RefreshViews();
 
@@ -84,10 +82,10 @@ class MusicController : public QObject {
   MusicTrack* track_;
   QAction* load_ = nullptr;
   QAction* remove_ = nullptr;
-  std::unique_ptr<Job> job_;                 // the current decode/analysis
-  std::vector<std::unique_ptr<Job>> stale_;  // superseded or cancelled, finishing in the background
-  quint64 generation_ = 0;
-  QTimer progress_timer_;
+  // The running decode/analysis: what it was asked for (valid while job_.running()).
+  MusicSettings current_;
+  bool current_applies_ = false;  // Load Music: set the settings once the file decoded
+  BackgroundJob job_;
   // The last loaded music besides the current one: undo/redo of Load Music swaps without decoding.
   std::shared_ptr<const MusicData> previous_;
 };
