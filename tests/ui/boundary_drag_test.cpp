@@ -214,7 +214,7 @@ TEST_F(BoundaryDragTest, BoundaryStaysBetweenItsNeighbours) {
 TEST_F(BoundaryDragTest, InfeasibleDropIsRefusedWithAMessage) {
   QSignalSpy errors(window_.get(), &MainWindow::errorShown);
   QSignalSpy messages(edits_, &EditController::statusMessage);
-  const Segmentation& segmentation = SegmentationOfTake();
+  const Segmentation segmentation = SegmentationOfTake();  // a copy: the result is replaced when the dance is recomputed
   ASSERT_FALSE(document_->settings().segmentation.free_start);
   // Pinning boundary 1 three frames after the take start leaves a first period far shorter than
   // L_min: no segmentation has a boundary there.
