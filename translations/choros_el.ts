@@ -751,8 +751,8 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Αποκοπή εισαγωγής και ουράς</translation>
     </message>
     <message>
-        <source>Let the first boundary move into the first period so a lead-in (and a tail) is left out</source>
-        <translation>Το πρώτο όριο μπορεί να μετακινηθεί μέσα στην πρώτη περίοδο ώστε να παραλειφθεί η εισαγωγή (και η ουρά)</translation>
+        <source>Leave out a lead-in and a tail: standing or warming up at the start and end of the take (however long), and up to one period more at either end</source>
+        <translation>Παράλειψη εισαγωγής και ουράς: στάση ή προθέρμανση στην αρχή και στο τέλος της λήψης (όσο κι αν διαρκούν), και έως μία ακόμη περίοδο σε κάθε άκρο</translation>
     </message>
     <message>
         <source>off</source>
@@ -1240,10 +1240,6 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Αφαίρεση της μουσικής: χωρίς κυματομορφή, αναπαραγωγή ή συγχρονισμό με τον ρυθμό</translation>
     </message>
     <message>
-        <source>Analysing %1</source>
-        <translation>Ανάλυση του %1</translation>
-    </message>
-    <message>
         <source>Set Downbeat</source>
         <translation>Ορισμός ισχυρού χρόνου</translation>
     </message>
@@ -1254,6 +1250,10 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <message>
         <source>Music analysis cancelled</source>
         <translation>Η ανάλυση της μουσικής ακυρώθηκε</translation>
+    </message>
+    <message>
+        <source>Analysing %1</source>
+        <translation>Ανάλυση του %1</translation>
     </message>
     <message>
         <source>%1: %2</source>
@@ -1284,10 +1284,6 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
 %1 beats / pattern, stretch ×%2</source>
         <translation>
 %1 χτύποι / μοτίβο, επιμήκυνση ×%2</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Ακύρωση</translation>
     </message>
     <message>
         <source>Stop analysing the music; the previous music stays</source>
@@ -1435,6 +1431,10 @@ right-click a beat to make it the downbeat</source>
         <translation>Αποθήκευση έργου &amp;ως…</translation>
     </message>
     <message>
+        <source>Loading %1 cancelled</source>
+        <translation>Η φόρτωση του %1 ακυρώθηκε</translation>
+    </message>
+    <message>
         <source>Save Project</source>
         <translation>Αποθήκευση έργου</translation>
     </message>
@@ -1449,6 +1449,10 @@ right-click a beat to make it the downbeat</source>
     <message>
         <source>Save the changes to the project first?</source>
         <translation>Να αποθηκευτούν πρώτα οι αλλαγές του έργου;</translation>
+    </message>
+    <message>
+        <source>Stop opening the project; the document stays as it was</source>
+        <translation>Διακοπή του ανοίγματος του έργου· το έγγραφο μένει όπως ήταν</translation>
     </message>
     <message>
         <source>New project</source>
@@ -1513,6 +1517,13 @@ right-click a beat to make it the downbeat</source>
     <message>
         <source>the music %1 was not found and is left out</source>
         <translation>η μουσική %1 δεν βρέθηκε και παραλείπεται</translation>
+    </message>
+</context>
+<context>
+    <name>choros::ui::ProjectLoader</name>
+    <message>
+        <source>Loading %1</source>
+        <translation>Φόρτωση του %1</translation>
     </message>
 </context>
 <context>
@@ -1602,6 +1613,14 @@ right-click a beat to make it the downbeat</source>
 <context>
     <name>choros::ui::TimelineView</name>
     <message>
+        <source>%1 f · %2 s</source>
+        <translation>%1 κ · %2 s</translation>
+    </message>
+    <message>
+        <source>%1  %2 s</source>
+        <translation>%1  %2 s</translation>
+    </message>
+    <message>
         <source>Timeline: click the ruler to scrub, click a pattern to select it.
 Drag a boundary to pin it there and re-optimise the others,
 Alt+drag to move only that boundary, Escape cancels the drag.
@@ -1630,10 +1649,6 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
         <translation>%1 fps</translation>
     </message>
     <message>
-        <source>%1  %2 s</source>
-        <translation>%1  %2 s</translation>
-    </message>
-    <message>
         <source>Frame %1 (%2%3) · %4 s</source>
         <translation>Καρέ %1 (%2%3) · %4 s</translation>
     </message>
@@ -1644,10 +1659,6 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
     <message>
         <source>Pin, re-optimise others</source>
         <translation>Καρφίτσωμα, νέα βελτιστοποίηση των άλλων</translation>
-    </message>
-    <message>
-        <source>%1 f · %2 s</source>
-        <translation>%1 κ · %2 s</translation>
     </message>
 </context>
 <context>

@@ -173,7 +173,7 @@ EL = {
 'Length': 'Διάρκεια',
 'Length of the new dance; the walk stops once it is reached. Auto = as long as all takes together.': 'Διάρκεια του νέου χορού· η διαδρομή σταματά μόλις τη φτάσει. Αυτόματο = όσο όλες οι λήψεις μαζί.',
 'Length of the synthesised dance': 'Διάρκεια του συντεθειμένου χορού',
-'Let the first boundary move into the first period so a lead-in (and a tail) is left out': 'Το πρώτο όριο μπορεί να μετακινηθεί μέσα στην πρώτη περίοδο ώστε να παραλειφθεί η εισαγωγή (και η ουρά)',
+'Leave out a lead-in and a tail: standing or warming up at the start and end of the take (however long), and up to one period more at either end': 'Παράλειψη εισαγωγής και ουράς: στάση ή προθέρμανση στην αρχή και στο τέλος της λήψης (όσο κι αν διαρκούν), και έως μία ακόμη περίοδο σε κάθε άκρο',
 'Loaded %1': 'Φορτώθηκε το %1',
 'Lock each pattern to the tracked beats instead of a constant tempo': 'Κλείδωμα κάθε μοτίβου στους ανιχνευμένους χτύπους αντί για σταθερό τέμπο',
 'Longest period the FFT search considers': 'Η μεγαλύτερη περίοδος που εξετάζει η αναζήτηση FFT',

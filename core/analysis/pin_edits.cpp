@@ -114,7 +114,7 @@ struct PinContext {
 PinContext MakePinContext(const Data& d, const std::vector<int>& pins) {
   const int n = d.frame_count;
   PinContext pc;
-  pc.ends = internal::EndRanges(n, d.max_length, d.free_start);
+  pc.ends = internal::EndRanges(d);
   if (!pins.empty()) {
     pc.ends.start_hi = std::min(pc.ends.start_hi, pins.front());
     pc.ends.end_lo = std::max(pc.ends.end_lo, pins.back());
@@ -185,8 +185,8 @@ const double* KeptValue(const std::vector<double>& values, const KeptFrames& kep
 
 void InitTables(const Layout& layout, int q, Tables& t) {
   const Data& d = *layout.d;
-  const int n = d.frame_count, lmin = d.min_length, lmax = d.max_length, range = layout.range;
-  const internal::Ends e = internal::EndRanges(n, lmax, d.free_start);
+  const int lmin = d.min_length, lmax = d.max_length, range = layout.range;
+  const internal::Ends e = internal::EndRanges(d);
   t.q = q;
   t.lo.assign(static_cast<size_t>(q + 1), 0);
   t.hi.assign(static_cast<size_t>(q + 1), -1);
@@ -541,7 +541,7 @@ Status Rebuild(const Layout& layout, Tables& t, const PinContext& pc, int x, int
                const TaskContext& ctx) {
   const Data& d = *layout.d;
   const int n = d.frame_count;
-  const internal::Ends e = internal::EndRanges(n, d.max_length, d.free_start);
+  const internal::Ends e = internal::EndRanges(d);
   t.base = {};
   if (!t.windows_ok) return Status::Ok();
   // Forward from a checkpoint before x (and before every end state, so the optimum is seen).
@@ -574,7 +574,7 @@ Result<SearchResult> Query(const Layout& layout, const Tables& t, const PinConte
   SearchResult result;
   if (!t.windows_ok || pc.ends.start_lo > pc.ends.start_hi || pc.ends.end_lo > pc.ends.end_hi)
     return result;
-  const internal::Ends e = internal::EndRanges(n, lmax, d.free_start);
+  const internal::Ends e = internal::EndRanges(d);
   const int from = ForwardCheckpoint(std::min(x, e.end_lo - 1), layout.spacing);
   // Window: a backward strip [z, z + L_max) after y, strictly inside (start_hi, end_lo), so every
   // admissible boundary set has an inner boundary there.

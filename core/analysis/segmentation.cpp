@@ -42,7 +42,7 @@ Result<SearchResult> Search(const SegmentationProblem::Data& d, int q, const std
   const int n = d.frame_count, lmin = d.min_length, lmax = d.max_length;
   const int range = lmax - lmin + 1;
   SearchResult result;
-  Ends ends = EndRanges(n, lmax, d.free_start);
+  Ends ends = EndRanges(d);
   if (!pins.empty()) {
     ends.start_hi = std::min(ends.start_hi, pins.front());
     ends.end_lo = std::max(ends.end_lo, pins.back());
@@ -175,14 +175,18 @@ std::string BoundsText(int q, int lmin, int lmax, int n) {
 
 namespace internal {
 
-Ends EndRanges(int n, int lmax, bool free_start) {
+Ends EndRanges(int n, int lmax, bool free_start, int lead_in, int tail) {
   if (!free_start) return {0, 0, n, n};
-  return {0, std::min(lmax - 1, n), std::max(0, n - lmax + 1), n};
+  const int begin = std::clamp(lead_in, 0, n), end = std::clamp(n - tail, begin, n);
+  return {begin, std::min(begin + lmax - 1, end), std::max(begin, end - lmax + 1), end};
 }
 
-bool Feasible(int q, int n, int lmin, int lmax, bool free_start) {
+Ends EndRanges(const SegmentationProblem::Data& d) {
+  return EndRanges(d.frame_count, d.max_length, d.free_start, d.lead_in, d.tail);
+}
+
+bool Feasible(int q, int lmin, int lmax, const Ends& e) {
   if (q < 2) return false;
-  const Ends e = EndRanges(n, lmax, free_start);
   const long long shortest = static_cast<long long>(q) * lmin, longest = static_cast<long long>(q) * lmax;
   return shortest <= e.end_hi - e.start_lo && longest >= e.end_lo - e.start_hi;
 }
@@ -211,6 +215,9 @@ Status SegmentationSettings::Validate() const {
   }
   if (!std::isfinite(q_rule_extra_pair_factor) || q_rule_extra_pair_factor < 0.0) {
     return MakeError("the period-count rule extra pair factor must be finite and >= 0");
+  }
+  if (!std::isfinite(lead_in_speed) || lead_in_speed < 0.0 || lead_in_speed >= 1.0) {
+    return MakeError("the lead-in speed must be at least 0 and below 1, got " + FormatNumber(lead_in_speed));
   }
   if (!std::isfinite(step_weight) || step_weight < 0.0) {
     return MakeError("the step weight must be finite and >= 0");
@@ -313,21 +320,48 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
     data->spectrum.frame_count = n;  // overrides work even when the band holds no peak
   }
 
-  int p0 = 0;
-  double nominal = 0.0;
-  if (settings.periods) {
-    p0 = *settings.periods;
-    nominal = static_cast<double>(n) / p0;
-  } else if (settings.period_s) {
-    nominal = *settings.period_s * analysis_rate_hz;
-    p0 = static_cast<int>(std::lround(n / nominal));
-  } else {
-    p0 = data->spectrum.peak_bin;
-    nominal = data->spectrum.nominal_period_frames;
+  // Free start: the lead-in and tail where the dancer barely moves (lead_in_speed).
+  MotionSpan span{0, n};
+  if (settings.free_start && settings.lead_in_speed > 0.0) {
+    span = FindMotionSpan(*signal, analysis_rate_hz, settings.lead_in_speed);
   }
-  const int lmin = static_cast<int>(std::floor((1.0 - settings.tolerance) * nominal));
-  const int lmax = static_cast<int>(std::ceil((1.0 + settings.tolerance) * nominal));
-  const int samples = static_cast<int>(std::lround(nominal));
+  // p0, P^ and the candidate counts for a lead-in and tail; none feasible -> empty candidates.
+  struct Plan {
+    int lead_in = 0, tail = 0, p0 = 0, lmin = 0, lmax = 0, samples = 0;
+    double nominal = 0.0;
+    std::vector<int> candidates;
+  };
+  const auto plan = [&](int lead_in, int tail) {
+    Plan out;
+    out.lead_in = lead_in;
+    out.tail = tail;
+    const int active = n - lead_in - tail;
+    const bool trimmed = lead_in > 0 || tail > 0;
+    if (settings.periods) {
+      out.p0 = *settings.periods;
+      out.nominal = static_cast<double>(active) / out.p0;
+    } else if (settings.period_s) {
+      out.nominal = *settings.period_s * analysis_rate_hz;
+      out.p0 = static_cast<int>(std::lround(active / out.nominal));
+    } else {
+      out.nominal = data->spectrum.nominal_period_frames;
+      out.p0 = trimmed ? static_cast<int>(std::lround(active / out.nominal)) : data->spectrum.peak_bin;
+    }
+    out.lmin = static_cast<int>(std::floor((1.0 - settings.tolerance) * out.nominal));
+    out.lmax = static_cast<int>(std::ceil((1.0 + settings.tolerance) * out.nominal));
+    out.samples = static_cast<int>(std::lround(out.nominal));
+    const std::vector<int> tried =
+        settings.periods ? std::vector<int>{out.p0} : std::vector<int>{out.p0 - 1, out.p0, out.p0 + 1};
+    const Ends ends = EndRanges(n, out.lmax, settings.free_start, lead_in, tail);
+    for (int q : tried) {
+      if (out.lmin >= 2 && Feasible(q, out.lmin, out.lmax, ends)) out.candidates.push_back(q);
+    }
+    return out;
+  };
+  Plan chosen = plan(span.begin, n - span.end);
+  if (chosen.candidates.empty() && (chosen.lead_in > 0 || chosen.tail > 0)) chosen = plan(0, 0);
+  const double nominal = chosen.nominal;
+  const int lmin = chosen.lmin, lmax = chosen.lmax, samples = chosen.samples;
   if (lmin < 2 || samples < 2) {
     return MakeError("the period is too short: " + FormatNumber(nominal) +
                      " frames (segments need at least 2 frames)");
@@ -344,15 +378,13 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
   data->min_length = lmin;
   data->max_length = lmax;
   data->resample_length = settings.distance == SegmentDistance::kResample ? samples : 0;
-  const std::vector<int> tried =
-      settings.periods ? std::vector<int>{p0} : std::vector<int>{p0 - 1, p0, p0 + 1};
-  for (int q : tried) {
-    if (Feasible(q, n, lmin, lmax, settings.free_start)) data->candidates.push_back(q);
-  }
+  data->lead_in = chosen.lead_in;
+  data->tail = chosen.tail;
+  data->candidates = chosen.candidates;
   if (data->candidates.empty()) {
     return MakeError(std::string(overridden ? "the period override does not fit: "
                                             : "infeasible bounds: ") +
-                     BoundsText(p0, lmin, lmax, n));
+                     BoundsText(chosen.p0, lmin, lmax, n));
   }
   internal::DistanceTableSpec spec;
   spec.min_length = lmin;
@@ -395,7 +427,7 @@ Result<std::vector<int>> AnalysisPins(const SegmentationProblem::Data& d,
 
 Result<std::vector<int>> SolveCandidates(const SegmentationProblem::Data& d, std::optional<int> periods) {
   if (!periods) return d.candidates;
-  if (!Feasible(*periods, d.frame_count, d.min_length, d.max_length, d.free_start)) {
+  if (!Feasible(*periods, d.min_length, d.max_length, EndRanges(d))) {
     return MakeError("the period override does not fit: " +
                      BoundsText(*periods, d.min_length, d.max_length, d.frame_count));
   }
@@ -427,6 +459,18 @@ Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::
   }
   if (results.empty()) {
     const int q = candidates.size() == 1 ? candidates[0] : candidates[candidates.size() / 2];
+    if (!pins.empty() && d.free_start && (d.lead_in > 0 || d.tail > 0)) {
+      for (const int clip_pin : clip_pins) {
+        const int pin = std::min(n, static_cast<int>(std::lround(static_cast<double>(clip_pin) / f)));
+        if (pin >= d.lead_in && pin <= n - d.tail) continue;
+        const bool lead = pin < d.lead_in;
+        const int from = lead ? 0 : (n - d.tail) * f, to = lead ? d.lead_in * f : d.clip_frame_count;
+        return MakeError("infeasible pins: pinned frame " + std::to_string(clip_pin) + " lies in the " +
+                         (lead ? "lead-in" : "tail") + " that Free start trims (frames " + std::to_string(from) +
+                         " to " + std::to_string(to) +
+                         ", where the dancer barely moves); pin a frame of the dance or turn Free start off");
+      }
+    }
     if (!pins.empty()) {
       return MakeError("infeasible pins: no segmentation into " + std::to_string(q) + " periods of " +
                        std::to_string(d.min_length) + " to " + std::to_string(d.max_length) +
@@ -482,6 +526,8 @@ Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::
   out.max_length = d.max_length * f;
   out.resample_length = d.resample_length;
   out.decimation = f;
+  out.lead_in_frames = d.lead_in * f;
+  out.tail_frames = d.tail > 0 ? d.clip_frame_count - (n - d.tail) * f : 0;
   out.spectrum = d.spectrum;
   return out;
 }
@@ -518,6 +564,8 @@ int SegmentationProblem::max_length() const { return data_->max_length; }
 int SegmentationProblem::resample_length() const { return data_->resample_length; }
 double SegmentationProblem::nominal_period_frames() const { return data_->nominal_period_frames; }
 bool SegmentationProblem::free_start() const { return data_->free_start; }
+int SegmentationProblem::lead_in() const { return data_->lead_in; }
+int SegmentationProblem::tail() const { return data_->tail; }
 const Spectrum& SegmentationProblem::spectrum() const { return data_->spectrum; }
 const std::vector<int>& SegmentationProblem::candidate_periods() const { return data_->candidates; }
 std::size_t SegmentationProblem::table_bytes() const {

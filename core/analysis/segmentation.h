@@ -29,7 +29,14 @@ struct SegmentationSettings {
   std::optional<double> period_s;  // override P^ in seconds (> 0); p from the clip length
   double tolerance = 0.2;          // delta in (0, 1): allowed relative deviation from P^
   SegmentDistance distance = SegmentDistance::kResample;
-  bool free_start = false;         // b_0 in [0, L_max), b_p in (n - L_max, n]
+  bool free_start = false;         // b_0 in [s, s + L_max), b_p in (e - L_max, e]; see below
+  // Free start's lead-in and tail [ours, issue 3]: [s, e) is FindMotionSpan(signal, rate,
+  // lead_in_speed) (signals.h): before the first and after the last second in which the dancer
+  // moves at lead_in_speed x the clip's median speed or more, the clip is lead-in and tail (standing,
+  // warming up), never a period, however long; p then counts the periods of [s, e). s = 0 and e = n
+  // when the span would not hold the periods, when lead_in_speed = 0 or without free start (then
+  // only the L_max windows trim). In [0, 1).
+  double lead_in_speed = 0.3;
   std::vector<int> pinned_frames;  // hard constraints: each must be some b_k (any order)
   // p-1/p/p+1 rule [ours]: candidates q whose mean pair energy E_q / (q - 1) is within this
   // tolerance of the smallest are eligible; starting from the smallest eligible q, a larger eligible
@@ -73,6 +80,10 @@ struct Segmentation {
   int max_length = 0;                // L_max (clip frames)
   int resample_length = 0;           // K samples (0 for the lag distance)
   int decimation = 1;                // clip frames per analysis frame
+  // Free start: clip frames before s and from e on (see lead_in_speed), 0 when nothing is trimmed
+  // beyond the L_max windows.
+  int lead_in_frames = 0;
+  int tail_frames = 0;
   Spectrum spectrum;                 // A(k) of the clip (always computed, even with overrides)
   std::vector<int> candidate_periods_tried;     // q values searched (p-1/p/p+1 rule)
   std::vector<double> candidate_mean_energies;  // E_q / (q - 1), parallel to the above
@@ -108,6 +119,10 @@ class SegmentationProblem {
   [[nodiscard]] int resample_length() const;
   [[nodiscard]] double nominal_period_frames() const;
   [[nodiscard]] bool free_start() const;
+  // Lead-in and tail trimmed by free start (lead_in_speed), 0 without: b_0 in
+  // [lead_in, lead_in + L_max), b_p in (n - tail - L_max, n - tail].
+  [[nodiscard]] int lead_in() const;
+  [[nodiscard]] int tail() const;
   [[nodiscard]] const Spectrum& spectrum() const;
   // p candidates Solve tries without an explicit count (one value when overridden).
   [[nodiscard]] const std::vector<int>& candidate_periods() const;

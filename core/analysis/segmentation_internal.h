@@ -20,6 +20,8 @@ struct SegmentationProblem::Data {
   int max_length = 0;
   int resample_length = 0;
   bool free_start = false;
+  int lead_in = 0;  // free start: frames before b_0's window (SegmentationSettings::lead_in_speed)
+  int tail = 0;     // free start: frames after b_p's window
   bool periods_overridden = false;
   double q_rule_tolerance = 0.05;
   double q_rule_extra_pair_factor = 1.5;
@@ -36,10 +38,13 @@ struct Ends {
   int start_lo, start_hi, end_lo, end_hi;
 };
 
-Ends EndRanges(int n, int lmax, bool free_start);
+// Without free start {0, 0, n, n}; with it b_0 in [lead_in, lead_in + lmax) and b_p in
+// (n - tail - lmax, n - tail].
+Ends EndRanges(int n, int lmax, bool free_start, int lead_in = 0, int tail = 0);
+Ends EndRanges(const SegmentationProblem::Data& d);
 
 // Whether q segments of [lmin, lmax] frames fit the end ranges (pins ignored).
-bool Feasible(int q, int n, int lmin, int lmax, bool free_start);
+bool Feasible(int q, int lmin, int lmax, const Ends& ends);
 
 struct SearchResult {
   bool feasible = false;

@@ -60,15 +60,18 @@ ReferenceResult ReferenceSegment(const Eigen::MatrixXd& signal, const ReferenceP
     }
     return false;
   };
-  const int start_hi = problem.free_start ? lmax - 1 : 0;
-  const int end_lo = problem.free_start ? n - lmax + 1 : n;
+  // Free start: b_0 in [lead_in, lead_in + lmax), b_q in (end - lmax, end], end = n - tail.
+  const int start_lo = problem.free_start ? problem.lead_in : 0;
+  const int end_hi = problem.free_start ? n - problem.tail : n;
+  const int start_hi = problem.free_start ? start_lo + lmax - 1 : 0;
+  const int end_lo = problem.free_start ? end_hi - lmax + 1 : n;
   // v[(b * R + j)] = best energy of segments 1..k with segment k = [b - L_j, b).
   std::vector<double> v(static_cast<size_t>(n + 1) * range, inf), next;
   std::vector<std::vector<int>> from(static_cast<size_t>(q + 1));
   for (int b = 0; b <= n; ++b) {
     for (int j = 0; j < range; ++j) {
       const int a = b - lmin - j;
-      if (a < 0 || a > start_hi || contains_pin(a, b)) continue;
+      if (a < start_lo || a > start_hi || contains_pin(a, b)) continue;
       if (!problem.pinned_frames.empty() && a > problem.pinned_frames.front()) continue;
       v[static_cast<size_t>(b) * range + j] = 0.0;
     }
@@ -96,7 +99,7 @@ ReferenceResult ReferenceSegment(const Eigen::MatrixXd& signal, const ReferenceP
   ReferenceResult result;
   double best = inf;
   int best_c = -1, best_j = -1;
-  for (int c = std::max(0, end_lo); c <= n; ++c) {
+  for (int c = std::max(0, end_lo); c <= end_hi; ++c) {
     if (!problem.pinned_frames.empty() && c < problem.pinned_frames.back()) continue;
     for (int j = 0; j < range; ++j) {
       if (v[static_cast<size_t>(c) * range + j] < best) {

@@ -224,6 +224,41 @@ Eigen::MatrixXd FootHeights(const Clip& clip, FootJoints feet, int up_axis, int 
   return heights;
 }
 
+MotionSpan FindMotionSpan(const Eigen::Ref<const Eigen::MatrixXd>& signal, double rate_hz,
+                          double speed_fraction, double min_run_s) {
+  const int n = static_cast<int>(signal.rows());
+  const MotionSpan whole{0, n};
+  if (n < 2 || !(speed_fraction > 0.0) || !(rate_hz > 0.0)) return whole;
+  std::vector<double> speed(static_cast<size_t>(n));
+  for (int t = 0; t + 1 < n; ++t) speed[static_cast<size_t>(t)] = (signal.row(t + 1) - signal.row(t)).norm();
+  speed[static_cast<size_t>(n - 1)] = speed[static_cast<size_t>(n - 2)];
+  // Centred moving mean over 0.5 s through a prefix sum.
+  const int half = std::max(0, static_cast<int>(std::lround(0.25 * rate_hz)));
+  std::vector<double> prefix(static_cast<size_t>(n + 1), 0.0);
+  for (int t = 0; t < n; ++t) prefix[static_cast<size_t>(t + 1)] = prefix[static_cast<size_t>(t)] + speed[static_cast<size_t>(t)];
+  std::vector<double> smooth(static_cast<size_t>(n));
+  for (int t = 0; t < n; ++t) {
+    const int lo = std::max(0, t - half), hi = std::min(n, t + half + 1);
+    smooth[static_cast<size_t>(t)] = (prefix[static_cast<size_t>(hi)] - prefix[static_cast<size_t>(lo)]) / (hi - lo);
+  }
+  std::vector<double> sorted = smooth;
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const double threshold = speed_fraction * sorted[static_cast<size_t>(n / 2)];
+  if (!(threshold > 0.0) || !std::isfinite(threshold)) return whole;
+  const int run = std::max(1, static_cast<int>(std::lround(min_run_s * rate_hz)));
+  MotionSpan span{-1, -1};
+  for (int t = 0, length = 0; t < n && span.begin < 0; ++t) {
+    length = smooth[static_cast<size_t>(t)] >= threshold ? length + 1 : 0;
+    if (length >= run) span.begin = t - run + 1;
+  }
+  for (int t = n - 1, length = 0; t >= 0 && span.end < 0; --t) {
+    length = smooth[static_cast<size_t>(t)] >= threshold ? length + 1 : 0;
+    if (length >= run) span.end = t + run;
+  }
+  if (span.begin < 0 || span.end <= span.begin) return whole;
+  return span;
+}
+
 std::vector<int> SegmentationColumns(const Skeleton& skeleton) {
   std::vector<int> columns;
   for (const Joint& joint : skeleton.joints) {

@@ -77,6 +77,20 @@ FootJoints FindFootJoints(const Skeleton& skeleton);
 // frame_count / f, as the segmentation analyses the clip). `feet` must be found().
 Eigen::MatrixXd FootHeights(const Clip& clip, FootJoints feet, int up_axis, int decimation);
 
+// Where the dancer dances [ours, issue 3]: the half-open span of frames from the first to the last
+// stretch of at least `min_run_s` in which the signal's speed (|x(t+1) - x(t)| per second, a
+// centred 0.5 s mean) stays at or above `speed_fraction` times its median over the clip. What lies
+// before and after is lead-in and tail: standing, or stepping in and out at a fraction of the
+// dance's speed (the CMU salsa takes stand for ~1 s, then warm up for another ~1-2 s). A short burst
+// in the lead-in (a capture glitch, the jump from a T-pose frame) does not count as dancing.
+// {0, rows} when no stretch qualifies, when `speed_fraction` <= 0 or for fewer than 2 frames.
+struct MotionSpan {
+  int begin = 0;
+  int end = 0;
+};
+MotionSpan FindMotionSpan(const Eigen::Ref<const Eigen::MatrixXd>& signal, double rate_hz,
+                          double speed_fraction, double min_run_s = 1.0);
+
 // Log map of a unit quaternion (axis times angle, radians, angle in [0, pi]).
 Eigen::Vector3d QuaternionLog(const Eigen::Quaterniond& q);
 

@@ -24,6 +24,7 @@ struct SegmentOptions {
   std::optional<double> period_s;
   double tolerance = 0.2;
   double step_weight = SegmentationSettings{}.step_weight;
+  double lead_in_speed = SegmentationSettings{}.lead_in_speed;
   SegmentDistance distance = SegmentDistance::kResample;
   bool free_start = false;
   std::vector<int> pins;
@@ -73,6 +74,7 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
   if (given("--step-weight")) settings.step_weight = options.step_weight;
   if (given("--distance")) settings.distance = options.distance;
   if (given("--free-start")) settings.free_start = options.free_start;
+  if (given("--lead-in-speed")) settings.lead_in_speed = options.lead_in_speed;
   if (given("--pin")) settings.pinned_frames = options.pins;
   if (Status s = settings.Validate(); !s) return ReportError(s.error());
   Result<Segmentation> seg = [&] {
@@ -110,6 +112,8 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
     out["resample_length"] = s.resample_length;
     out["distance"] = options.distance == SegmentDistance::kLag ? "lag" : "resample";
     out["free_start"] = options.free_start;
+    out["lead_in_frames"] = s.lead_in_frames;
+    out["tail_frames"] = s.tail_frames;
     out["pins"] = options.pins;
     out["candidate_periods"] = s.candidate_periods_tried;
     out["candidate_mean_energies"] = s.candidate_mean_energies;
@@ -125,6 +129,10 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
   std::printf("%-22s%.2f frames (%.3f s)\n", "nominal period", s.nominal_period_frames,
               s.nominal_period_frames / fps);
   std::printf("%-22s%d to %d frames\n", "allowed lengths", s.min_length, s.max_length);
+  if (s.lead_in_frames > 0 || s.tail_frames > 0) {
+    std::printf("%-22s%d frames (%.2f s) lead-in, %d frames (%.2f s) tail\n", "trimmed", s.lead_in_frames,
+                s.lead_in_frames / fps, s.tail_frames, s.tail_frames / fps);
+  }
   if (s.resample_length > 0) {
     std::printf("%-22sresample to %d samples\n", "distance", s.resample_length);
   } else {
@@ -188,6 +196,10 @@ std::function<int()> SetupSegment(CLI::App& app) {
   app.add_option("--distance", options->distance, "Segment distance: resample (default) or lag (fast preview)")
       ->transform(CLI::CheckedTransformer(distances, CLI::ignore_case));
   app.add_flag("--free-start", options->free_start, "Let the first period start later and the last end earlier (trims a lead-in)");
+  app.add_option("--lead-in-speed", options->lead_in_speed,
+                 "With --free-start: opening and closing stretches slower than this fraction of the median speed are lead-in and tail, never periods (0 = off)")
+      ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
   app.add_option("--pin", options->pins, "Frame that must be a period boundary (repeatable)");
   app.add_flag("--json", options->json, "Print JSON instead of a table");
   return [options, &app] { return RunSegment(*options, app); };

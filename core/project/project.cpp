@@ -144,6 +144,7 @@ void ReadSegmentation(Reader& r, const json& s, SegmentationSettings& out) {
     r.Fail(p + "distance", "must be \"resample\" or \"lag\"");
   }
   r.Bool(s, "free_start", p, out.free_start);
+  r.Number(s, "lead_in_speed", p, out.lead_in_speed);
   r.Number(s, "q_rule_tolerance", p, out.q_rule_tolerance);
   r.Number(s, "step_weight", p, out.step_weight);
   r.Number(s, "min_period_s", p, out.period.min_period_s);
@@ -280,6 +281,7 @@ std::string SerializeProject(const Project& project, const std::string& project_
   s["tolerance"] = seg.tolerance;
   s["distance"] = seg.distance == SegmentDistance::kLag ? "lag" : "resample";
   s["free_start"] = seg.free_start;
+  s["lead_in_speed"] = seg.lead_in_speed;
   s["q_rule_tolerance"] = seg.q_rule_tolerance;
   s["step_weight"] = seg.step_weight;
   s["min_period_s"] = seg.period.min_period_s;

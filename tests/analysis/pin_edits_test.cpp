@@ -166,6 +166,8 @@ TEST(PinEditSolver, MatchesBruteForceReferenceAndFullSearchUnderRandomEdits) {
                     static_cast<int>(std::lround(problem->nominal_period_frames()));
                 ref.distance = distance;
                 ref.free_start = free_start;
+                ref.lead_in = problem->lead_in();
+                ref.tail = problem->tail();
                 ref.pinned_frames = edited;
                 const ReferenceResult expected = ReferenceSegment(*signal, ref);
                 Result<Segmentation> fast = solver->Solve(edited);
@@ -193,6 +195,68 @@ TEST(PinEditSolver, MatchesBruteForceReferenceAndFullSearchUnderRandomEdits) {
   EXPECT_GT(feasible, 300);
   EXPECT_GT(brute_checked, 50);
   EXPECT_GT(reference_checked, 40);
+}
+
+// Free start with a trimmed lead-in and tail (SegmentationSettings::lead_in_speed): the b_0 and b_p
+// windows move inward; random edits, pins in the lead-in and tail included (refused with the same
+// sentence as the full search), equal the full search and brute force.
+TEST(PinEditSolver, MatchesFullSearchWithATrimmedLeadInAndTail) {
+  int feasible = 0, refused = 0, brute_checked = 0;
+  std::mt19937 rng(20261218);
+  for (unsigned seed = 1; seed <= 2; ++seed) {
+    SyntheticDanceSettings s;
+    s.seed = seed;
+    s.periods = 4;
+    s.period_s = 0.9;
+    s.noise_deg = 0.5;
+    s.joint_count = 4;
+    s.period_jitter = 0.08;
+    s.lead_in_s = 1.6 * s.period_s;
+    s.tail_s = 1.2 * s.period_s;
+    const SyntheticDance dance = MakeSyntheticDance(s);
+    for (SegmentDistance distance : {SegmentDistance::kResample, SegmentDistance::kLag}) {
+      SegmentationSettings settings;
+      settings.distance = distance;
+      settings.free_start = true;
+      settings.period_s = 0.9;
+      Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
+      ASSERT_TRUE(problem.ok()) << problem.error().message;
+      ASSERT_GT(problem->lead_in(), 0);
+      ASSERT_GT(problem->tail(), 0);
+      const int n = problem->frame_count();
+      for (std::optional<int> periods : {std::optional<int>(), std::optional<int>(4)}) {
+        PinEditSettings pe;
+        pe.periods = periods;
+        std::vector<int> pins;
+        Result<PinEditSolver> solver = PinEditSolver::Build(*problem, pins, pe);
+        ASSERT_TRUE(solver.ok()) << solver.error().message;
+        for (int step = 0; step < 16; ++step) {
+          const std::string where = "seed " + std::to_string(seed) + " step " + std::to_string(step);
+          const std::vector<int> edited = RandomEdit(pins, n, rng);
+          const int before = feasible;
+          ExpectSameAsFullSearch(*problem, *solver, edited, periods, where, feasible);
+          refused += feasible == before ? 1 : 0;
+          if (periods && step % 4 == 0) {
+            BruteForce brute{*problem, *periods, edited, kInf, {}};
+            brute.Run();
+            Result<Segmentation> fast = solver->Solve(edited);
+            ASSERT_EQ(brute.best < kInf, fast.ok()) << where;
+            if (fast.ok()) {
+              EXPECT_NEAR(fast->energy, brute.best, 1e-9 * (1.0 + brute.best)) << where;
+            }
+            ++brute_checked;
+          }
+          if (step % 2 == 1) {
+            ASSERT_TRUE(solver->Rebase(edited).ok());
+          }
+          pins = edited;
+        }
+      }
+    }
+  }
+  EXPECT_GT(feasible, 10);
+  EXPECT_GT(refused, 5);
+  EXPECT_GE(brute_checked, 8);
 }
 
 // The smallest period counts (2 and 3: one or two pairs, no inner backward layer) against brute

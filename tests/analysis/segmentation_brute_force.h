@@ -19,8 +19,9 @@ struct BruteForce {
   std::vector<int> current;
 
   void Run() {
-    const int start_hi = problem.free_start() ? problem.max_length() - 1 : 0;
-    for (int b0 = 0; b0 <= start_hi; ++b0) {
+    const int start_lo = problem.free_start() ? problem.lead_in() : 0;
+    const int start_hi = problem.free_start() ? start_lo + problem.max_length() - 1 : 0;
+    for (int b0 = start_lo; b0 <= start_hi; ++b0) {
       current = {b0};
       Recurse();
     }
@@ -29,8 +30,9 @@ struct BruteForce {
     const int n = problem.frame_count();
     if (static_cast<int>(current.size()) == q + 1) {
       const int end = current.back();
+      const int last = n - (problem.free_start() ? problem.tail() : 0);
       const bool end_ok =
-          problem.free_start() ? end > n - problem.max_length() && end <= n : end == n;
+          problem.free_start() ? end > last - problem.max_length() && end <= last : end == n;
       if (!end_ok) return;
       for (int pin : pins) {
         if (std::find(current.begin(), current.end(), pin) == current.end()) return;

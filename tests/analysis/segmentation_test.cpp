@@ -69,6 +69,51 @@ TEST(SegmentationExactness, MatchesBruteForceForBothDistancesPinsAndFreeStart) {
   EXPECT_GT(cases, 40);
 }
 
+// The same with a lead-in and a tail that free start trims (b_0 and b_p windows moved inward).
+TEST(SegmentationExactness, MatchesBruteForceWithATrimmedLeadInAndTail) {
+  int cases = 0;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    SyntheticDanceSettings s;
+    s.seed = seed;
+    s.periods = 4;
+    s.period_s = 0.9;
+    s.noise_deg = 0.5;
+    s.joint_count = 4;
+    s.period_jitter = 0.08;
+    s.lead_in_s = 1.6 * s.period_s;
+    s.tail_s = 1.2 * s.period_s;
+    const SyntheticDance dance = MakeSyntheticDance(s);
+    for (SegmentDistance distance : {SegmentDistance::kResample, SegmentDistance::kLag}) {
+      SegmentationSettings settings;
+      settings.distance = distance;
+      settings.free_start = true;
+      settings.period_s = 0.9;
+      Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
+      ASSERT_TRUE(problem.ok()) << problem.error().message;
+      ASSERT_GT(problem->lead_in(), problem->max_length() / 2) << "seed " << seed;
+      ASSERT_GT(problem->tail(), 0) << "seed " << seed;
+      const int mid = dance.boundaries[2];
+      for (const std::vector<int>& pins : {std::vector<int>{}, std::vector<int>{mid + 1}}) {
+        for (int q : problem->candidate_periods()) {
+          BruteForce brute{*problem, q, pins, std::numeric_limits<double>::infinity(), {}};
+          brute.Run();
+          Result<Segmentation> dp = problem->Solve(pins, q);
+          if (brute.best == std::numeric_limits<double>::infinity()) {
+            EXPECT_FALSE(dp.ok());
+            continue;
+          }
+          ASSERT_TRUE(dp.ok()) << dp.error().message;
+          EXPECT_NEAR(dp->energy, brute.best, 1e-9 * (1.0 + brute.best)) << "seed " << seed << " q " << q;
+          EXPECT_GE(dp->boundaries.front(), problem->lead_in());
+          EXPECT_LE(dp->boundaries.back(), problem->frame_count() - problem->tail());
+          ++cases;
+        }
+      }
+    }
+  }
+  EXPECT_GT(cases, 8);
+}
+
 TEST(SegmentationExactness, TableMatchesDirectDistancesAndReferenceSearch) {
   const SyntheticDance dance = SmallDance(7, 5, 2.0);
   Result<Eigen::MatrixXd> signal = PrepareSegmentationSignal(dance.clip);
@@ -130,6 +175,96 @@ TEST(SegmentationAccuracy, FindsTruePeriodsOnSyntheticDances) {
     EXPECT_EQ(r->periods, s.periods) << "seed " << seed;
     EXPECT_GE(FractionWithin(r->boundaries, dance.boundaries, 2), 0.95) << "seed " << seed;
     EXPECT_EQ(r->pair_energies.size(), static_cast<size_t>(r->periods - 1));
+  }
+}
+
+// A lead-in and a tail much longer than L_max (the CMU salsa takes stand and warm up for 2-3 s):
+// free start trims them whole, so the dance segments exactly as it does without them, instead of
+// standing still being cut into periods.
+TEST(SegmentationAccuracy, FreeStartTrimsLongStandingLeadInAndTail) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    SyntheticDanceSettings s;
+    s.seed = seed;
+    s.periods = 10;
+    s.period_s = 1.3;
+    s.period_jitter = 0.06;
+    s.noise_deg = 0.3;
+    const SyntheticDance plain = MakeSyntheticDance(s);
+    s.lead_in_s = 2.6 * s.period_s;
+    s.tail_s = 1.8 * s.period_s;
+    const SyntheticDance dance = MakeSyntheticDance(s);
+    const int lead = dance.boundaries.front(), end = dance.boundaries.back();
+    SegmentationSettings settings;
+    settings.free_start = true;
+    Result<Segmentation> r = SegmentClip(dance.clip, settings);
+    Result<Segmentation> reference = SegmentClip(plain.clip, settings);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_TRUE(reference.ok()) << reference.error().message;
+    // What was trimmed: standing only, all but the last ~0.25 s of it (the speed's 0.5 s mean).
+    EXPECT_LE(r->lead_in_frames, lead) << "seed " << seed;
+    EXPECT_GE(r->lead_in_frames, lead - 10) << "seed " << seed;
+    EXPECT_LE(r->tail_frames, dance.clip.frame_count() - end) << "seed " << seed;
+    EXPECT_GE(r->tail_frames, dance.clip.frame_count() - end - 10) << "seed " << seed;
+    // The same periods as the dance without standing (the p-1/p/p+1 rule may drop an end period
+    // under free start in both), on the true boundaries.
+    EXPECT_EQ(r->periods, reference->periods) << "seed " << seed;
+    std::vector<int> shifted = reference->boundaries;
+    for (int& b : shifted) b += lead;
+    EXPECT_GE(FractionWithin(r->boundaries, shifted, 2), 0.95) << "seed " << seed;
+    int on_truth = 0;
+    for (int b : r->boundaries) {
+      for (int t : dance.boundaries) on_truth += std::abs(b - t) <= 2 ? 1 : 0;
+    }
+    EXPECT_EQ(on_truth, static_cast<int>(r->boundaries.size())) << "every boundary on a true one, seed " << seed;
+    EXPECT_GE(r->periods, s.periods - 1) << "seed " << seed;
+    // Without it the L_max windows cannot reach the dance: standing becomes periods.
+    settings.lead_in_speed = 0.0;
+    Result<Segmentation> untrimmed = SegmentClip(dance.clip, settings);
+    ASSERT_TRUE(untrimmed.ok()) << untrimmed.error().message;
+    EXPECT_EQ(untrimmed->lead_in_frames, 0);
+    EXPECT_LT(untrimmed->boundaries.front(), lead - untrimmed->min_length);
+    // Without free start nothing is trimmed either.
+    settings = {};
+    Result<Segmentation> whole = SegmentClip(dance.clip, settings);
+    ASSERT_TRUE(whole.ok()) << whole.error().message;
+    EXPECT_EQ(whole->lead_in_frames, 0);
+    EXPECT_EQ(whole->tail_frames, 0);
+    EXPECT_EQ(whole->boundaries.front(), 0);
+    EXPECT_EQ(whole->boundaries.back(), dance.clip.frame_count());
+  }
+}
+
+TEST(Segmentation, PinInTheTrimmedLeadInIsRefusedWithTheReason) {
+  SyntheticDanceSettings s;
+  s.periods = 8;
+  s.noise_deg = 0.3;
+  s.lead_in_s = 4.0;
+  const SyntheticDance dance = MakeSyntheticDance(s);
+  SegmentationSettings settings;
+  settings.free_start = true;
+  Result<Segmentation> free = SegmentClip(dance.clip, settings);
+  ASSERT_TRUE(free.ok()) << free.error().message;
+  ASSERT_GT(free->lead_in_frames, 60);
+  settings.pinned_frames = {30};
+  Result<Segmentation> pinned = SegmentClip(dance.clip, settings);
+  ASSERT_FALSE(pinned.ok());
+  EXPECT_EQ(pinned.error().message,
+            "infeasible pins: pinned frame 30 lies in the lead-in that Free start trims (frames 0 to " +
+                std::to_string(free->lead_in_frames) +
+                ", where the dancer barely moves); pin a frame of the dance or turn Free start off");
+  // A pin in the dance is honoured as usual.
+  settings.pinned_frames = {free->boundaries[3] + 4};
+  pinned = SegmentClip(dance.clip, settings);
+  ASSERT_TRUE(pinned.ok()) << pinned.error().message;
+  EXPECT_EQ(pinned->lead_in_frames, free->lead_in_frames);
+}
+
+TEST(Segmentation, LeadInSpeedIsValidated) {
+  SegmentationSettings settings;
+  for (double bad : {-0.1, 1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    settings.lead_in_speed = bad;
+    ASSERT_FALSE(settings.Validate().ok());
+    EXPECT_EQ(settings.Validate().error().message.rfind("the lead-in speed must be at least 0 and below 1", 0), 0u);
   }
 }
 

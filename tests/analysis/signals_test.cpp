@@ -283,3 +283,67 @@ TEST(SegmentationSignal, RejectsBadWeightsAndClipsWithoutRotations) {
 
 }  // namespace
 }  // namespace choros
+
+namespace choros {
+namespace {
+
+// A 30 Hz signal: still for `still_s`, then a 1 Hz sine for `move_s`, then still again.
+Eigen::MatrixXd StillMoveStill(double still_s, double move_s, double tail_s, double amplitude = 20.0) {
+  const double rate = 30.0;
+  const int lead = static_cast<int>(still_s * rate), move = static_cast<int>(move_s * rate);
+  const int n = lead + move + static_cast<int>(tail_s * rate);
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n, 2);
+  for (int t = lead; t < n; ++t) {
+    const double u = std::min(t, lead + move) - lead;
+    x(t, 0) = amplitude * std::sin(2.0 * std::numbers::pi * u / rate);
+    x(t, 1) = amplitude * std::cos(2.0 * std::numbers::pi * u / rate) - amplitude;
+  }
+  return x;
+}
+
+TEST(MotionSpan, FindsTheDanceBetweenStandingStretches) {
+  const Eigen::MatrixXd x = StillMoveStill(3.0, 10.0, 2.0);
+  const MotionSpan span = FindMotionSpan(x, 30.0, 0.3);
+  // The 0.5 s mean starts rising 0.25 s (8 frames) before the motion does.
+  EXPECT_GE(span.begin, 90 - 8);
+  EXPECT_LE(span.begin, 90);
+  EXPECT_GE(span.end, 390);
+  EXPECT_LE(span.end, 390 + 8);
+}
+
+TEST(MotionSpan, IgnoresAShortBurstInTheLeadIn) {
+  Eigen::MatrixXd x = StillMoveStill(3.0, 10.0, 0.0);
+  // A capture glitch: frames 3-5 jump far away and back (the CMU salsa takes open like this).
+  for (int t = 3; t < 6; ++t) x.row(t).setConstant(200.0);
+  const MotionSpan span = FindMotionSpan(x, 30.0, 0.3);
+  EXPECT_GE(span.begin, 90 - 8);
+  EXPECT_LE(span.begin, 90);
+  EXPECT_EQ(span.end, x.rows());
+}
+
+TEST(MotionSpan, WholeClipWhenNothingQualifiesOrWhenOff) {
+  const Eigen::MatrixXd moving = StillMoveStill(0.0, 6.0, 0.0);
+  MotionSpan span = FindMotionSpan(moving, 30.0, 0.3);
+  EXPECT_EQ(span.begin, 0);
+  EXPECT_EQ(span.end, moving.rows());
+  const Eigen::MatrixXd still = Eigen::MatrixXd::Zero(100, 3);  // motionless: no speed at all
+  span = FindMotionSpan(still, 30.0, 0.3);
+  EXPECT_EQ(span.begin, 0);
+  EXPECT_EQ(span.end, 100);
+  const Eigen::MatrixXd lead = StillMoveStill(3.0, 10.0, 2.0);
+  span = FindMotionSpan(lead, 30.0, 0.0);  // off
+  EXPECT_EQ(span.begin, 0);
+  EXPECT_EQ(span.end, lead.rows());
+  // Moving for less than the required run anywhere: no dance found, the whole clip.
+  const Eigen::MatrixXd brief = StillMoveStill(3.0, 0.5, 3.0);
+  span = FindMotionSpan(brief, 30.0, 0.3, 1.0);
+  EXPECT_EQ(span.begin, 0);
+  EXPECT_EQ(span.end, brief.rows());
+  span = FindMotionSpan(Eigen::MatrixXd::Zero(1, 2), 30.0, 0.3);
+  EXPECT_EQ(span.end, 1);
+  span = FindMotionSpan(lead, 0.0, 0.3);  // no rate: the whole clip
+  EXPECT_EQ(span.end, lead.rows());
+}
+
+}  // namespace
+}  // namespace choros

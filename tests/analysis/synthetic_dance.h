@@ -23,6 +23,7 @@ struct SyntheticDanceSettings {
   int variant_count = 4;
   int joint_count = 12;          // non-root joints (3 rotation channels each)
   double lead_in_s = 0.0;        // standing in the start pose
+  double tail_s = 0.0;           // standing in the end pose after the last period
   bool mixed_rotation_orders = true;
   double turn_deg_per_period = 30.0;
 };
@@ -100,7 +101,8 @@ inline SyntheticDance MakeSyntheticDance(const SyntheticDanceSettings& s) {
   for (int k = 0; k < s.periods; ++k) {
     lengths.push_back(static_cast<int>(std::lround(period_frames * (1.0 + s.period_jitter * unit(rng)))));
   }
-  int n = lead;
+  const int tail = static_cast<int>(std::lround(s.tail_s * s.frame_rate_hz));
+  int n = lead + tail;
   for (int len : lengths) n += len;
   dance.clip.values = Eigen::MatrixXd::Zero(n, channels);
   dance.clip.frame_rate_hz = s.frame_rate_hz;
@@ -131,6 +133,15 @@ inline SyntheticDance MakeSyntheticDance(const SyntheticDanceSettings& s) {
     yaw += s.turn_deg_per_period;
   }
   dance.boundaries.push_back(frame);
+  for (int t = 0; t < tail; ++t, ++frame) {
+    for (size_t r = 0; r < amp1.size(); ++r) {
+      dance.clip.values(frame, 3 + static_cast<int>(r)) = pose(figures.back(), r, 1.0);
+    }
+    dance.clip.values(frame, 0) = 0.1 * (frame - t);
+    dance.clip.values(frame, 1) = 90.0;
+    dance.clip.values(frame, 2) = 0.05 * (frame - t);
+    dance.clip.values(frame, 4) += yaw;
+  }
   for (int t = 0; t < n; ++t) {
     for (int r = 0; r < rotation_channels; ++r) dance.clip.values(t, 3 + r) += s.noise_deg * gauss(rng);
     // Wrap every rotation channel to (-180, 180], as a file would store it.

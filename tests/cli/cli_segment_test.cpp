@@ -89,6 +89,36 @@ TEST(CliSegment, HonoursOverridesPinsLagAndFreeStart) {
   EXPECT_NEAR(out["nominal_period_frames"].get<double>(), 36.0, 1e-6);
 }
 
+TEST(CliSegment, FreeStartTrimsALongStandingLeadInAndReportsIt) {
+  testing::SyntheticDanceSettings s = TenPeriods();
+  s.noise_deg = 0.3;
+  s.variant_count = 1;
+  s.lead_in_s = 3.5;  // longer than any period: the L_max window alone cannot reach the dance
+  s.tail_s = 2.5;
+  const DanceFile file = WriteDance("lead_in", s);
+  testing::CliRun run = RunChorosCli({"segment", file.path, "--free-start", "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  nlohmann::json out = nlohmann::json::parse(run.out);
+  const int lead = file.boundaries.front(), tail = file.frames - file.boundaries.back();
+  EXPECT_LE(out["lead_in_frames"].get<int>(), lead);
+  EXPECT_GE(out["lead_in_frames"].get<int>(), lead - 10);
+  EXPECT_LE(out["tail_frames"].get<int>(), tail);
+  EXPECT_GE(out["tail_frames"].get<int>(), tail - 10);
+  EXPECT_NEAR(out["boundaries"].front().get<int>(), lead, 2);
+  EXPECT_NEAR(out["boundaries"].back().get<int>(), file.boundaries.back(), 2);
+  run = RunChorosCli({"segment", file.path, "--free-start"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("trimmed               "), std::string::npos) << run.out;
+  // --lead-in-speed 0: only the L_max windows trim, so standing is cut into periods.
+  run = RunChorosCli({"segment", file.path, "--free-start", "--lead-in-speed", "0", "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  out = nlohmann::json::parse(run.out);
+  EXPECT_EQ(out["lead_in_frames"], 0);
+  EXPECT_LT(out["boundaries"].front().get<int>(), lead - 30);
+  run = RunChorosCli({"segment", file.path, "--free-start", "--lead-in-speed", "1.5"});
+  EXPECT_EQ(run.exit_code, 2);
+}
+
 TEST(CliSegment, ReportsBadInputAndUsage) {
   const DanceFile file = WriteDance("errors", TenPeriods());
   testing::CliRun run = RunChorosCli({"segment", file.path, "--pin", "100", "--pin", "102"});

@@ -36,6 +36,7 @@ Project FullProject(const std::string& dir) {
   p.segmentation.distance = SegmentDistance::kLag;
   p.segmentation.free_start = true;
   p.segmentation.step_weight = 0.4;
+  p.segmentation.lead_in_speed = 0.45;
   p.segmentation.period.min_period_s = 0.6;
   p.synthesis.output_frames = 900;
   p.synthesis.graph.max_degree = 4;
@@ -80,6 +81,7 @@ TEST(Project, SaveLoadRoundTripKeepsEverySetting) {
   EXPECT_EQ(back->segmentation.distance, SegmentDistance::kLag);
   EXPECT_TRUE(back->segmentation.free_start);
   EXPECT_DOUBLE_EQ(back->segmentation.step_weight, 0.4);
+  EXPECT_DOUBLE_EQ(back->segmentation.lead_in_speed, 0.45);
   EXPECT_DOUBLE_EQ(back->segmentation.period.min_period_s, 0.6);
   EXPECT_EQ(back->synthesis.output_frames, 900);
   EXPECT_EQ(back->synthesis.graph.max_degree, 4);

@@ -238,8 +238,9 @@ void Inspector::buildSegmentation() {
   distance_->addItem(tr("Lag-MSE (fast preview)"), static_cast<int>(SegmentDistance::kLagMse));
   form->addRow(tr("Distance"), distance_);
   free_start_ = MakeCheck("segmentation.free_start", tr("Trim lead-in and tail"),
-                          WithDefault(tr("Let the first boundary move into the first period so "
-                                         "a lead-in (and a tail) is left out"),
+                          WithDefault(tr("Leave out a lead-in and a tail: standing or warming up "
+                                         "at the start and end of the take (however long), and "
+                                         "up to one period more at either end"),
                                       tr("off")));
   form->addRow(tr("Free start"), free_start_);
   min_period_s_ =

@@ -14,8 +14,8 @@ namespace {
 // these settings stops the build here until SameProblemSettings below compares it too (a field it
 // missed would let a stale distance table answer for new settings).
 [[maybe_unused]] void GuardSegmentationSettingsFields(const SegmentationSettings& s) {
-  [[maybe_unused]] const auto& [periods, period_s, tolerance, distance, free_start, pinned_frames,
-                                q_rule_tolerance, q_rule_extra_pair_factor, step_weight, thread_count,
+  [[maybe_unused]] const auto& [periods, period_s, tolerance, distance, free_start, lead_in_speed,
+                                pinned_frames, q_rule_tolerance, q_rule_extra_pair_factor, step_weight, thread_count,
                                 decimation, period, signal] = s;
 }
 [[maybe_unused]] void GuardPeriodSettingsFields(const PeriodSettings& s) {
@@ -53,6 +53,7 @@ std::vector<int> SortedUnique(std::vector<int> pins) {
 bool SameProblemSettings(const SegmentationSettings& a, const SegmentationSettings& b) {
   return a.periods == b.periods && a.period_s == b.period_s && a.tolerance == b.tolerance &&
          a.distance == b.distance && a.free_start == b.free_start &&
+         a.lead_in_speed == b.lead_in_speed &&
          a.q_rule_tolerance == b.q_rule_tolerance &&
          a.q_rule_extra_pair_factor == b.q_rule_extra_pair_factor && a.step_weight == b.step_weight &&
          a.thread_count == b.thread_count && a.decimation == b.decimation &&
