@@ -33,6 +33,7 @@ std::vector<std::string> AllBvhFiles() {
 SegmentationSettings BaselineSettings() {
   SegmentationSettings s;
   s.free_start = true;
+  s.lead_in_speed = 0.0;  // free start trimmed only within the L_max windows then
   s.signal.representation = SignalRepresentation::kEulerAngles;
   s.signal.periodicity_weights = false;
   s.period.confirm_with_autocorrelation = false;
@@ -54,9 +55,11 @@ std::string Row(const Result<Segmentation>& s, const Clip& clip) {
     return text;
   }
   const SegmentationFigures f = MeasureSegmentation(clip, *s);
-  std::snprintf(text, sizeof text, "p %2d  P^ %5.3f  mean %5.3f  cv %5.3f  pose %4.2f  feet %4.2f  phase %4.2f  %s",
+  std::snprintf(text, sizeof text,
+                "p %2d  P^ %5.3f  mean %5.3f  cv %5.3f  pose %4.2f  feet %4.2f  phase %4.2f  trimmed %4.2f/%4.2f s  %s",
                 f.periods, f.nominal_period_s, f.mean_length_s, f.length_cv, f.pose_ratio, f.feet_ratio,
-                f.phase_concentration, f.lower_foot.c_str());
+                f.phase_concentration, s->lead_in_frames / clip.frame_rate_hz, s->tail_frames / clip.frame_rate_hz,
+                f.lower_foot.c_str());
   return text;
 }
 
@@ -109,7 +112,8 @@ TEST(RealTakes, SegmentationsAreConsistent) {
   }
 }
 
-// Every BVH of the shared data, before (Euler signal, plain FFT maximum) and after, for the record;
+// Every BVH of the shared data, before (Euler signal, plain FFT maximum), after without the free
+// start lead-in trim (lead_in_speed 0) and after, for the record;
 // asserts only that neither run crashes and that errors are the documented ones.
 TEST(RealTakes, FiguresBeforeAndAfter) {
   if (!std::filesystem::exists(SharedData())) GTEST_SKIP() << "no shared data";
@@ -118,9 +122,12 @@ TEST(RealTakes, FiguresBeforeAndAfter) {
     ASSERT_TRUE(clip.ok()) << clip.error().Format();
     const Result<Segmentation> before = SegmentClip(*clip, BaselineSettings());
     const Result<Segmentation> after = SegmentClip(*clip, CurrentSettings());
-    std::printf("%-44s before %s\n%-44s after  %s\n", file.c_str(), Row(before, *clip).c_str(), "",
-                Row(after, *clip).c_str());
-    for (const Result<Segmentation>* r : {&before, &after}) {
+    SegmentationSettings untrimmed_settings = CurrentSettings();
+    untrimmed_settings.lead_in_speed = 0.0;  // free start within the L_max windows only
+    const Result<Segmentation> untrimmed = SegmentClip(*clip, untrimmed_settings);
+    std::printf("%-44s before %s\n%-44s untrim %s\n%-44s after  %s\n", file.c_str(), Row(before, *clip).c_str(), "",
+                Row(untrimmed, *clip).c_str(), "", Row(after, *clip).c_str());
+    for (const Result<Segmentation>* r : {&before, &untrimmed, &after}) {
       if (r->ok()) continue;
       const std::string& message = r->error().message;
       EXPECT_TRUE(message.rfind("the clip is too short", 0) == 0 || message.rfind("infeasible bounds", 0) == 0 ||
