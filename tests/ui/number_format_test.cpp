@@ -223,7 +223,7 @@ TEST(NumberFormat, LiveLanguageSwitchReformatsTheViews) {
         << timeline->playheadText().toStdString();
     const SpectrumData& s = spectrum->spectrum();
     EXPECT_TRUE(spectrum->chartView()->chart()->title().contains(
-        seconds(s.PeriodSeconds(s.chosen_periods), locale) + QStringLiteral(" s")))
+        seconds(s.ChosenPeriodSeconds(), locale) + QStringLiteral(" s")))
         << spectrum->chartView()->chart()->title().toStdString();
     EXPECT_EQ(spectrum->chartView()->chart()->locale().decimalPoint(), locale.decimalPoint());
     // The axes still have their numeric labels (a localized chart drops those whose format it

@@ -5,6 +5,7 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include "tests/analysis/synthetic_dance.h"
 #include "tests/ui/test_support.h"
 #include "tests/ui/views_test_util.h"
 #if CHOROS_HAVE_ANALYSIS
@@ -199,6 +200,27 @@ TEST(SpectrumAdapter, PeriodOfADecimatedTakeIsInSeconds) {
   const double shown_period_s = data.frame_count / (data.frame_rate_hz * data.chosen_periods);
   const double true_period_s = take->duration_s() / segmentation->periods;
   EXPECT_NEAR(shown_period_s, true_period_s, 0.02 * true_period_s);
+  EXPECT_NEAR(data.ChosenPeriodSeconds(), segmentation->nominal_period_frames / take->frame_rate_hz, 1e-9);
+  EXPECT_NEAR(data.ChosenPeriodSeconds(), true_period_s, 0.05 * true_period_s);
+}
+
+TEST(SpectrumAdapter, PeriodIsTheSegmentationsWhenFreeStartTrimmedALeadIn) {
+  // 3 s of standing, then 1.2 s periods: bin p of the whole take means a longer period than the
+  // one the segmentation cut, so the plot reports P^.
+  testing::SyntheticDanceSettings s;
+  s.periods = 10;
+  s.period_s = 1.2;
+  s.noise_deg = 0.3;
+  s.lead_in_s = 3.0;
+  const testing::SyntheticDance dance = testing::MakeSyntheticDance(s);
+  SegmentationSettings settings;
+  settings.free_start = true;
+  Result<Segmentation> segmentation = SegmentClip(dance.clip, settings);
+  ASSERT_TRUE(segmentation.ok()) << segmentation.error().Format();
+  ASSERT_GT(segmentation->lead_in_frames, 60);
+  const SpectrumData data = MakeSpectrumData(*segmentation, dance.clip.frame_rate_hz);
+  EXPECT_NEAR(data.ChosenPeriodSeconds(), 1.2, 0.05);
+  EXPECT_GT(data.PeriodSeconds(data.chosen_periods), 1.4);  // what the bin alone would say
 }
 #endif
 

@@ -184,6 +184,7 @@ SpectrumData MakeSpectrumData(const Segmentation& segmentation, double frame_rat
   data.search_begin_cycles = spectrum.min_bin;
   data.search_end_cycles = spectrum.max_bin + 1;  // inclusive band -> half-open
   data.chosen_periods = segmentation.periods;
+  data.nominal_period_s = frame_rate_hz > 0.0 ? segmentation.nominal_period_frames / frame_rate_hz : 0.0;
   if (spectrum.peak_bin != segmentation.periods && spectrum.peak_bin > 0) {
     data.alternative_periods.push_back(spectrum.peak_bin);  // the FFT's own choice stays pickable
   }

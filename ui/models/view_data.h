@@ -76,9 +76,15 @@ struct SpectrumData {
   int search_begin_cycles = 1;  // [begin, end) bins searched for the peak
   int search_end_cycles = 0;
   int chosen_periods = 0;                // p of the segmentation
+  // P^ of the segmentation (seconds; 0 = unknown): the nominal length its periods were cut to,
+  // which differs from PeriodSeconds(chosen_periods) when free start trimmed a lead-in or tail.
+  double nominal_period_s = 0.0;
   std::vector<int> alternative_periods;  // other peaks the user may pick
   [[nodiscard]] double PeriodSeconds(double cycles) const {
     return cycles > 0.0 ? frame_count / (frame_rate_hz * cycles) : 0.0;
+  }
+  [[nodiscard]] double ChosenPeriodSeconds() const {
+    return nominal_period_s > 0.0 ? nominal_period_s : PeriodSeconds(chosen_periods);
   }
 };
 

@@ -147,7 +147,7 @@ void SpectrumPlot::rebuild() {
 
   chart_->setTitle(tr("p = %1 periods, period %2 s")
                        .arg(s.chosen_periods)
-                       .arg(FormatFixed(s.PeriodSeconds(s.chosen_periods), 2)));
+                       .arg(FormatFixed(s.ChosenPeriodSeconds(), 2)));
   chart_view_->setBand(ChartBand{static_cast<double>(s.search_begin_cycles) - 0.5,
                                  static_cast<double>(s.search_end_cycles) - 0.5,
                                  QColor(120, 180, 230, 22)});
