@@ -787,8 +787,8 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Μέγιστη περίοδος</translation>
     </message>
     <message>
-        <source>Step anchoring: how strongly consecutive periods must start with the feet in the same state (same foot lifting or planted). 0 = off: boundaries follow the whole-body pose only. Loosely periodic dances get more consistent starts, at some cost in seam smoothness.</source>
-        <translation>Αγκύρωση βημάτων: πόσο αυστηρά οι διαδοχικές περίοδοι πρέπει να ξεκινούν με τα πόδια στην ίδια κατάσταση (το ίδιο πόδι να σηκώνεται ή να πατά). 0 = ανενεργή: τα όρια ακολουθούν μόνο τη στάση όλου του σώματος. Οι χαλαρά περιοδικοί χοροί αποκτούν πιο συνεπείς αρχές, με κάποιο κόστος στην ομαλότητα των ραφών.</translation>
+        <source>Step anchoring: how strongly consecutive periods must start with the feet in the same state (same foot lifting or planted). 0 = off: boundaries follow the whole-body pose only. Loosely periodic step dances (salsa) get more consistent starts at about 0.15; use it with Free start, without which their seams get rougher.</source>
+        <translation>Αγκύρωση βημάτων: πόσο αυστηρά οι διαδοχικές περίοδοι πρέπει να ξεκινούν με τα πόδια στην ίδια κατάσταση (το ίδιο πόδι να σηκώνεται ή να πατά). 0 = ανενεργή: τα όρια ακολουθούν μόνο τη στάση όλου του σώματος. Οι χαλαρά περιοδικοί χοροί με βήματα (σάλσα) αποκτούν πιο συνεπείς αρχές γύρω στο 0,15· χρησιμοποιήστε την μαζί με την ελεύθερη αρχή, χωρίς την οποία οι ραφές τους γίνονται τραχύτερες.</translation>
     </message>
     <message>
         <source>Off</source>

@@ -441,7 +441,7 @@ EL = {
 # --- end moved music ---
 # --- lead: step anchoring in the inspector ---
 'Step anchoring': 'Αγκύρωση βημάτων',
-'Step anchoring: how strongly consecutive periods must start with the feet in the same state (same foot lifting or planted). 0 = off: boundaries follow the whole-body pose only. Loosely periodic dances get more consistent starts, at some cost in seam smoothness.': 'Αγκύρωση βημάτων: πόσο αυστηρά οι διαδοχικές περίοδοι πρέπει να ξεκινούν με τα πόδια στην ίδια κατάσταση (το ίδιο πόδι να σηκώνεται ή να πατά). 0 = ανενεργή: τα όρια ακολουθούν μόνο τη στάση όλου του σώματος. Οι χαλαρά περιοδικοί χοροί αποκτούν πιο συνεπείς αρχές, με κάποιο κόστος στην ομαλότητα των ραφών.',
+'Step anchoring: how strongly consecutive periods must start with the feet in the same state (same foot lifting or planted). 0 = off: boundaries follow the whole-body pose only. Loosely periodic step dances (salsa) get more consistent starts at about 0.15; use it with Free start, without which their seams get rougher.': 'Αγκύρωση βημάτων: πόσο αυστηρά οι διαδοχικές περίοδοι πρέπει να ξεκινούν με τα πόδια στην ίδια κατάσταση (το ίδιο πόδι να σηκώνεται ή να πατά). 0 = ανενεργή: τα όρια ακολουθούν μόνο τη στάση όλου του σώματος. Οι χαλαρά περιοδικοί χοροί με βήματα (σάλσα) αποκτούν πιο συνεπείς αρχές γύρω στο 0,15· χρησιμοποιήστε την μαζί με την ελεύθερη αρχή, χωρίς την οποία οι ραφές τους γίνονται τραχύτερες.',
 'Off': 'Ανενεργή',
 # --- end step anchoring ---
 # --- projload: project takes load on a worker with progress and Cancel ---

@@ -154,11 +154,10 @@ TEST(SynthesisEndToEnd, SampleDanceThroughSegmentation) {
   ExpectSeamsAsSmoothAsSource(*dance, {source->clip});
 }
 
-TEST(SynthesisEndToEnd, RealSalsaTakes) {
+// Two CMU salsa takes segmented with `segmentation`, a two-minute dance from them, its seams
+// against the takes' own roughness.
+void ExpectSmoothSalsaDance(const SegmentationSettings& segmentation) {
   const std::string folder = std::string(CHOROS_SHARED_DIR) + "/data/cmu-salsa-outworldz/";
-  if (!std::filesystem::is_directory(std::string(CHOROS_SHARED_DIR) + "/data")) {
-    GTEST_SKIP() << "shared data not available";
-  }
   std::vector<Clip> takes;
   std::vector<std::vector<int>> boundaries;
   for (const char* name : {"60_01_scaled.bvh", "60_04_scaled.bvh"}) {
@@ -167,8 +166,6 @@ TEST(SynthesisEndToEnd, RealSalsaTakes) {
     // The takes open with a capture glitch: the first 4 frames move 20x faster than the median
     // pose speed. Cut 10 frames (1/12 s) so seams are compared with the real dance.
     Result<Clip> clip = loaded->Slice({10, loaded->frame_count()});
-    SegmentationSettings segmentation;
-    segmentation.period_s = 1.45;  // half a basic step (4 beats), see SOURCES.md
     Result<Segmentation> segments = SegmentClip(*clip, segmentation, {});
     ASSERT_TRUE(segments.ok()) << segments.error().message;
     boundaries.push_back(segments->boundaries);
@@ -185,6 +182,30 @@ TEST(SynthesisEndToEnd, RealSalsaTakes) {
   EXPECT_DOUBLE_EQ(dance->metrics.coverage, 1.0);
   EXPECT_GE(dance->metrics.novelty, 0.3);
   ExpectSeamsAsSmoothAsSource(*dance, takes);
+}
+
+TEST(SynthesisEndToEnd, RealSalsaTakes) {
+  if (!std::filesystem::is_directory(std::string(CHOROS_SHARED_DIR) + "/data")) {
+    GTEST_SKIP() << "shared data not available";
+  }
+  SegmentationSettings segmentation;
+  segmentation.period_s = 1.45;  // half a basic step (4 beats), see SOURCES.md
+  ExpectSmoothSalsaDance(segmentation);
+}
+
+// Step anchoring with free start: the periods start at like foot states, none is standing still,
+// and the seams stay as smooth as the takes (highest seam speed 0.83 of the takes' 99.5th
+// percentile here; without free start two seams reach 1.07 and 1.39, which is why step anchoring
+// is off by default).
+TEST(SynthesisEndToEnd, RealSalsaTakesWithFreeStartAndStepAnchoring) {
+  if (!std::filesystem::is_directory(std::string(CHOROS_SHARED_DIR) + "/data")) {
+    GTEST_SKIP() << "shared data not available";
+  }
+  SegmentationSettings segmentation;
+  segmentation.period_s = 1.45;
+  segmentation.free_start = true;
+  segmentation.step_weight = 0.15;
+  ExpectSmoothSalsaDance(segmentation);
 }
 
 TEST(SynthesisEndToEnd, RefusesTakesWithAnotherSkeleton) {

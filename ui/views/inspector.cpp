@@ -255,8 +255,9 @@ void Inspector::buildSegmentation() {
       "segmentation.step_weight", 0.0, 5.0, 0.05, 2, QString(),
       WithDefault(tr("Step anchoring: how strongly consecutive periods must start with the feet in "
                      "the same state (same foot lifting or planted). 0 = off: boundaries follow "
-                     "the whole-body pose only. Loosely periodic dances get more consistent "
-                     "starts, at some cost in seam smoothness."),
+                     "the whole-body pose only. Loosely periodic step dances (salsa) get more "
+                     "consistent starts at about 0.15; use it with Free start, without which "
+                     "their seams get rougher."),
                   tr("off")));
   step_weight_->setSpecialValueText(tr("Off"));
   form->addRow(tr("Step anchoring"), step_weight_);
