@@ -1660,6 +1660,14 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
         <source>Pin, re-optimise others</source>
         <translation>Καρφίτσωμα, νέα βελτιστοποίηση των άλλων</translation>
     </message>
+    <message>
+        <source>lead-in</source>
+        <translation>εισαγωγή</translation>
+    </message>
+    <message>
+        <source>tail</source>
+        <translation>ουρά</translation>
+    </message>
 </context>
 <context>
     <name>choros::ui::TransportBar</name>

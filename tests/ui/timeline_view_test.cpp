@@ -189,6 +189,30 @@ TEST(TimelineAdapter, OneTrackPerTakeWithGlobalPatternIds) {
   EXPECT_TRUE(MakeTimelineData({"a"}, {140}, 25.0, nullptr).tracks[0].clips.empty());
 }
 
+TEST(TimelineTrimmed, LeadInAndTailAreTheFramesNoPatternCovers) {
+  TimelineTrack take;
+  take.frame_count = 300;
+  take.clips = {TimelineClip{}, TimelineClip{}};
+  take.clips[0].begin_frame = 40;
+  take.clips[0].end_frame = 120;
+  take.clips[1].begin_frame = 120;
+  take.clips[1].end_frame = 250;
+  TrimmedRanges r = TrimmedRangesOf(take);
+  EXPECT_TRUE(r.has_lead_in());
+  EXPECT_EQ(r.lead_in_end, 40);
+  EXPECT_TRUE(r.has_tail());
+  EXPECT_EQ(r.tail_begin, 250);
+  take.clips[0].begin_frame = 0;
+  take.clips[1].end_frame = 300;
+  r = TrimmedRangesOf(take);
+  EXPECT_FALSE(r.has_lead_in());
+  EXPECT_FALSE(r.has_tail());
+  take.synthesised = true;  // the dance has seams, not a lead-in
+  take.clips[0].begin_frame = 40;
+  EXPECT_FALSE(TrimmedRangesOf(take).has_lead_in());
+  EXPECT_FALSE(TrimmedRangesOf(TimelineTrack{}).has_tail());
+}
+
 TEST(SpectrumAdapter, PeriodOfADecimatedTakeIsInSeconds) {
   // A 120 fps take is analysed at 30 fps: the spectrum's frames are analysed frames, so the
   // period the plot shows (frames / (rate * p)) must use the analysed rate.

@@ -3,6 +3,7 @@
 // 0-based, ranges half-open [begin, end), pattern ids global across takes (= graph node ids).
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,26 @@ struct TimelineTrack {
   bool synthesised = false;         // the dance: clips in walk order, seams between them
   std::vector<int> seam_frames;     // frames where a new pattern starts (synthesised only)
 };
+
+// Frames of a take track that no pattern covers: [0, first clip) is the lead-in, [last clip,
+// frame_count) the tail that free start trimmed (empty ranges when the patterns cover them, and
+// for the synthesised track).
+struct TrimmedRanges {
+  int lead_in_end = 0;     // lead-in = [0, lead_in_end)
+  int tail_begin = 0;      // tail = [tail_begin, frame_count)
+  int frame_count = 0;
+  [[nodiscard]] bool has_lead_in() const { return lead_in_end > 0; }
+  [[nodiscard]] bool has_tail() const { return tail_begin < frame_count; }
+};
+inline TrimmedRanges TrimmedRangesOf(const TimelineTrack& track) {
+  TrimmedRanges r;
+  r.frame_count = track.frame_count;
+  r.tail_begin = track.frame_count;
+  if (track.synthesised || track.clips.empty()) return r;
+  r.lead_in_end = std::max(0, track.clips.front().begin_frame);
+  r.tail_begin = std::min(track.frame_count, track.clips.back().end_frame);
+  return r;
+}
 
 struct TimelineData {
   std::vector<TimelineTrack> tracks;  // takes in project order, then the dance (if any)

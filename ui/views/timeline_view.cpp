@@ -3,6 +3,7 @@
 #include <QEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QFontMetrics>
 #include <QPainter>
 #include <QPainterPath>
 #include <QWheelEvent>
@@ -650,6 +651,16 @@ void TimelineView::paintTrack(QPainter& painter, int t) const {
       std::max(track.frame_count, track.clips.empty() ? 0 : track.clips.back().end_frame);
   const QRectF extent(frameToX(0), lane.top() + 2, frames * pixels_per_frame_, lane.height() - 4);
   painter.fillRect(extent, pal.color(QPalette::Window).lighter(125));
+  // What free start left out, named where there is room for the word.
+  const TrimmedRanges trimmed = TrimmedRangesOf(track);
+  painter.setPen(pal.color(QPalette::PlaceholderText));
+  const QFontMetrics metrics(font());
+  const auto label = [&](int begin, int end, const QString& text) {
+    const QRectF gap(frameToX(begin), lane.top() + 2, (end - begin) * pixels_per_frame_, lane.height() - 4);
+    if (gap.width() >= metrics.horizontalAdvance(text) + 8) painter.drawText(gap, Qt::AlignCenter, text);
+  };
+  if (trimmed.has_lead_in()) label(0, trimmed.lead_in_end, tr("lead-in"));
+  if (trimmed.has_tail()) label(trimmed.tail_begin, trimmed.frame_count, tr("tail"));
   for (const TimelineClip& clip : track.clips) {
     const double x0 = frameToX(clip.begin_frame);
     const double x1 = frameToX(clip.end_frame);
