@@ -204,16 +204,7 @@ TEST(PinEditSolver, MatchesFullSearchWithATrimmedLeadInAndTail) {
   int feasible = 0, refused = 0, brute_checked = 0;
   std::mt19937 rng(20261218);
   for (unsigned seed = 1; seed <= 2; ++seed) {
-    SyntheticDanceSettings s;
-    s.seed = seed;
-    s.periods = 4;
-    s.period_s = 0.9;
-    s.noise_deg = 0.5;
-    s.joint_count = 4;
-    s.period_jitter = 0.08;
-    s.lead_in_s = 1.6 * s.period_s;
-    s.tail_s = 1.2 * s.period_s;
-    const SyntheticDance dance = MakeSyntheticDance(s);
+    const SyntheticDance dance = testing::SmallDanceWithLeadInAndTail(seed);
     for (SegmentDistance distance : {SegmentDistance::kResample, SegmentDistance::kLag}) {
       SegmentationSettings settings;
       settings.distance = distance;

@@ -29,6 +29,39 @@ SyntheticDance SmallDance(unsigned seed, int periods, double noise_deg) {
   return MakeSyntheticDance(s);
 }
 
+// Solve(pins, q) of every candidate q against brute force for each pin set: same feasibility, the
+// same minimum, pins honoured and the ends inside free start's windows. Returns the feasible cases.
+int ExpectMatchesBruteForce(const SegmentationProblem& problem, const std::vector<std::vector<int>>& pin_sets,
+                            const std::string& where) {
+  int cases = 0;
+  for (const std::vector<int>& pins : pin_sets) {
+    for (int q : problem.candidate_periods()) {
+      BruteForce brute{problem, q, pins, std::numeric_limits<double>::infinity(), {}};
+      brute.Run();
+      Result<Segmentation> dp = problem.Solve(pins, q);
+      if (brute.best == std::numeric_limits<double>::infinity()) {
+        EXPECT_FALSE(dp.ok()) << where << " q " << q;
+        continue;
+      }
+      if (!dp.ok()) {
+        ADD_FAILURE() << where << " q " << q << ": " << dp.error().message;
+        continue;
+      }
+      EXPECT_NEAR(dp->energy, brute.best, 1e-9 * (1.0 + brute.best)) << where << " q " << q;
+      for (int pin : pins) {
+        EXPECT_NE(std::find(dp->boundaries.begin(), dp->boundaries.end(), pin), dp->boundaries.end())
+            << where;
+      }
+      if (problem.free_start()) {
+        EXPECT_GE(dp->boundaries.front(), problem.lead_in()) << where;
+        EXPECT_LE(dp->boundaries.back(), problem.frame_count() - problem.tail()) << where;
+      }
+      ++cases;
+    }
+  }
+  return cases;
+}
+
 TEST(SegmentationExactness, MatchesBruteForceForBothDistancesPinsAndFreeStart) {
   int cases = 0;
   for (unsigned seed = 1; seed <= 3; ++seed) {
@@ -44,24 +77,8 @@ TEST(SegmentationExactness, MatchesBruteForceForBothDistancesPinsAndFreeStart) {
           Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
           ASSERT_TRUE(problem.ok()) << problem.error().message;
           const int mid = dance.boundaries[static_cast<size_t>(periods / 2)];
-          for (const std::vector<int>& pins : {std::vector<int>{}, std::vector<int>{mid + 2}}) {
-            for (int q : problem->candidate_periods()) {
-              BruteForce brute{*problem, q, pins, std::numeric_limits<double>::infinity(), {}};
-              brute.Run();
-              Result<Segmentation> dp = problem->Solve(pins, q);
-              if (brute.best == std::numeric_limits<double>::infinity()) {
-                EXPECT_FALSE(dp.ok());
-                continue;
-              }
-              ASSERT_TRUE(dp.ok()) << dp.error().message;
-              EXPECT_NEAR(dp->energy, brute.best, 1e-9 * (1.0 + brute.best))
-                  << "seed " << seed << " q " << q << " free " << free_start;
-              for (int pin : pins) {
-                EXPECT_NE(std::find(dp->boundaries.begin(), dp->boundaries.end(), pin), dp->boundaries.end());
-              }
-              ++cases;
-            }
-          }
+          cases += ExpectMatchesBruteForce(*problem, {{}, {mid + 2}},
+                                           "seed " + std::to_string(seed) + " free " + std::to_string(free_start));
         }
       }
     }
@@ -73,16 +90,7 @@ TEST(SegmentationExactness, MatchesBruteForceForBothDistancesPinsAndFreeStart) {
 TEST(SegmentationExactness, MatchesBruteForceWithATrimmedLeadInAndTail) {
   int cases = 0;
   for (unsigned seed = 1; seed <= 3; ++seed) {
-    SyntheticDanceSettings s;
-    s.seed = seed;
-    s.periods = 4;
-    s.period_s = 0.9;
-    s.noise_deg = 0.5;
-    s.joint_count = 4;
-    s.period_jitter = 0.08;
-    s.lead_in_s = 1.6 * s.period_s;
-    s.tail_s = 1.2 * s.period_s;
-    const SyntheticDance dance = MakeSyntheticDance(s);
+    const SyntheticDance dance = testing::SmallDanceWithLeadInAndTail(seed);
     for (SegmentDistance distance : {SegmentDistance::kResample, SegmentDistance::kLag}) {
       SegmentationSettings settings;
       settings.distance = distance;
@@ -92,23 +100,7 @@ TEST(SegmentationExactness, MatchesBruteForceWithATrimmedLeadInAndTail) {
       ASSERT_TRUE(problem.ok()) << problem.error().message;
       ASSERT_GT(problem->lead_in(), problem->max_length() / 2) << "seed " << seed;
       ASSERT_GT(problem->tail(), 0) << "seed " << seed;
-      const int mid = dance.boundaries[2];
-      for (const std::vector<int>& pins : {std::vector<int>{}, std::vector<int>{mid + 1}}) {
-        for (int q : problem->candidate_periods()) {
-          BruteForce brute{*problem, q, pins, std::numeric_limits<double>::infinity(), {}};
-          brute.Run();
-          Result<Segmentation> dp = problem->Solve(pins, q);
-          if (brute.best == std::numeric_limits<double>::infinity()) {
-            EXPECT_FALSE(dp.ok());
-            continue;
-          }
-          ASSERT_TRUE(dp.ok()) << dp.error().message;
-          EXPECT_NEAR(dp->energy, brute.best, 1e-9 * (1.0 + brute.best)) << "seed " << seed << " q " << q;
-          EXPECT_GE(dp->boundaries.front(), problem->lead_in());
-          EXPECT_LE(dp->boundaries.back(), problem->frame_count() - problem->tail());
-          ++cases;
-        }
-      }
+      cases += ExpectMatchesBruteForce(*problem, {{}, {dance.boundaries[2] + 1}}, "seed " + std::to_string(seed));
     }
   }
   EXPECT_GT(cases, 8);

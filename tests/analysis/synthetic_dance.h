@@ -153,4 +153,20 @@ inline SyntheticDance MakeSyntheticDance(const SyntheticDanceSettings& s) {
   return dance;
 }
 
+// Four 0.9 s periods of a 4-joint dance between 1.44 s of standing and 1.08 s of standing: small
+// enough for brute force (about 230 frames at 30 fps), with a lead-in and tail that free start
+// trims beyond its L_max windows.
+inline SyntheticDance SmallDanceWithLeadInAndTail(unsigned seed) {
+  SyntheticDanceSettings s;
+  s.seed = seed;
+  s.periods = 4;
+  s.period_s = 0.9;
+  s.noise_deg = 0.5;
+  s.joint_count = 4;
+  s.period_jitter = 0.08;
+  s.lead_in_s = 1.6 * s.period_s;
+  s.tail_s = 1.2 * s.period_s;
+  return MakeSyntheticDance(s);
+}
+
 }  // namespace choros::testing
