@@ -12,6 +12,14 @@
         <translation>το καρέ %1 είναι έξω από τη λήψη (0 έως %2)</translation>
     </message>
     <message>
+        <source>frame %1 lies in the lead-in that Free start trims (frames 0 to %2)</source>
+        <translation>το καρέ %1 βρίσκεται στην εισαγωγή που αποκόπτει η ελεύθερη αρχή (καρέ 0 έως %2)</translation>
+    </message>
+    <message>
+        <source>frame %1 lies in the tail that Free start trims (frames %2 to %3)</source>
+        <translation>το καρέ %1 βρίσκεται στην ουρά που αποκόπτει η ελεύθερη αρχή (καρέ %2 έως %3)</translation>
+    </message>
+    <message>
         <source>no segmentation into %1 periods of %2 to %3 frames has a boundary at every pinned frame (%4)</source>
         <translation>καμία τμηματοποίηση σε %1 περιόδους των %2 έως %3 καρέ δεν έχει όριο σε κάθε καρφιτσωμένο καρέ (%4)</translation>
     </message>

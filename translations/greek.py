@@ -152,6 +152,8 @@ EL = {
 'Frame Selected': 'Πλαισίωση επιλεγμένου',
 'Frames:': 'Καρέ:',
 'Free start': 'Ελεύθερη αρχή',
+'frame %1 lies in the lead-in that Free start trims (frames 0 to %2)': 'το καρέ %1 βρίσκεται στην εισαγωγή που αποκόπτει η ελεύθερη αρχή (καρέ 0 έως %2)',
+'frame %1 lies in the tail that Free start trims (frames %2 to %3)': 'το καρέ %1 βρίσκεται στην ουρά που αποκόπτει η ελεύθερη αρχή (καρέ %2 έως %3)',
 'lead-in': 'εισαγωγή',
 'tail': 'ουρά',
 'Front View': 'Πρόσοψη',

@@ -254,8 +254,10 @@ TEST_F(BoundaryDragTest, InfeasibleDropIsRefusedWithAMessage) {
 }
 
 // BoundaryLimits::CheckPins says "feasible" exactly when the core solver finds a segmentation.
-void ExpectSameVerdictAsSolver(bool free_start) {
-  Result<SampleDance> sample = GenerateSampleDance(SampleDanceSettings{});
+void ExpectSameVerdictAsSolver(bool free_start, double lead_in_s = 0.0) {
+  SampleDanceSettings dance;
+  dance.lead_in_s = lead_in_s;
+  Result<SampleDance> sample = GenerateSampleDance(dance);
   ASSERT_TRUE(sample.ok());
   const Clip& clip = sample->clip;
   SegmentationSettings settings;
@@ -264,6 +266,9 @@ void ExpectSameVerdictAsSolver(bool free_start) {
   ASSERT_TRUE(problem.ok()) << problem.error().Format();
   Result<Segmentation> plain = problem->Solve({});
   ASSERT_TRUE(plain.ok());
+  if (lead_in_s > 0.0) {
+    ASSERT_GT(plain->lead_in_frames, plain->max_length) << "the case needs a trimmed lead-in";
+  }
   const int n = clip.frame_count();
   int infeasible = 0;
   int checked = 0;
@@ -290,6 +295,23 @@ void ExpectSameVerdictAsSolver(bool free_start) {
 TEST(BoundaryLimits, PinVerdictMatchesTheSolver) { ExpectSameVerdictAsSolver(false); }
 
 TEST(BoundaryLimits, PinVerdictMatchesTheSolverWithFreeStart) { ExpectSameVerdictAsSolver(true); }
+
+// 4 s of standing that free start trims: pins there are refused, and the period counts the
+// optimiser tries are those of the danced span.
+TEST(BoundaryLimits, PinVerdictMatchesTheSolverWithATrimmedLeadIn) {
+  ExpectSameVerdictAsSolver(true, 4.0);
+  SampleDanceSettings dance;
+  dance.lead_in_s = 4.0;
+  Result<SampleDance> sample = GenerateSampleDance(dance);
+  ASSERT_TRUE(sample.ok());
+  SegmentationSettings settings;
+  settings.free_start = true;
+  Result<Segmentation> plain = SegmentClip(sample->clip, settings);
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(BoundaryLimits::CheckPins(*plain, settings, sample->clip.frame_count(), {30}),
+            QStringLiteral("frame 30 lies in the lead-in that Free start trims (frames 0 to %1)")
+                .arg(plain->lead_in_frames));
+}
 
 #endif
 

@@ -16,12 +16,14 @@ struct FrameRange {
 long long CeilDiv(long long a, long long b) { return a >= 0 ? (a + b - 1) / b : -((-a) / b); }
 long long FloorDiv(long long a, long long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
-// Ranges of b_0 and b_q (SegmentationProblem's end rule).
-FrameRange StartRange(long long n, long long lmax, bool free_start) {
-  return free_start ? FrameRange{0, std::min(lmax - 1, n)} : FrameRange{0, 0};
+// Ranges of b_0 and b_q (SegmentationProblem's end rule): with free start b_0 in
+// [begin, begin + lmax), b_q in (end - lmax, end], [begin, end) the span left after the lead-in and
+// tail it trimmed.
+FrameRange StartRange(long long lmax, bool free_start, long long begin, long long end) {
+  return free_start ? FrameRange{begin, std::min(begin + lmax - 1, end)} : FrameRange{0, 0};
 }
-FrameRange EndRange(long long n, long long lmax, bool free_start) {
-  return free_start ? FrameRange{std::max(0LL, n - lmax + 1), n} : FrameRange{n, n};
+FrameRange EndRange(long long n, long long lmax, bool free_start, long long begin, long long end) {
+  return free_start ? FrameRange{std::max(begin, end - lmax + 1), end} : FrameRange{n, n};
 }
 
 // Segment counts k >= 0 that can join some a in `from` to some c in `to`: k L_min <= c - a <= k
@@ -65,16 +67,35 @@ QString BoundaryLimits::CheckPins(const Segmentation& segmentation,
   }
   analysis_pins.erase(std::unique(analysis_pins.begin(), analysis_pins.end()), analysis_pins.end());
 
+  // The lead-in and tail free start trimmed (analysis frames): pins there are refused.
+  const long long begin = settings.free_start ? segmentation.lead_in_frames / f : 0;
+  const long long stop =
+      settings.free_start && segmentation.tail_frames > 0 ? (clip_frames - segmentation.tail_frames) / f : n;
+  for (int pin : clip_pins) {
+    const long long analysis = std::min(n, std::llround(static_cast<double>(pin) / f));
+    if (analysis < begin) {
+      return tr("frame %1 lies in the lead-in that Free start trims (frames 0 to %2)")
+          .arg(pin)
+          .arg(segmentation.lead_in_frames);
+    }
+    if (analysis > stop) {
+      return tr("frame %1 lies in the tail that Free start trims (frames %2 to %3)")
+          .arg(pin)
+          .arg(clip_frames - segmentation.tail_frames)
+          .arg(clip_frames);
+    }
+  }
   // The period counts the optimiser tries (SegmentationProblem::Build).
+  const bool trimmed = begin > 0 || stop < n;
+  const double nominal = segmentation.nominal_period_frames / f;
   long long p0 = segmentation.spectrum.peak_bin;
   if (settings.periods) {
     p0 = *settings.periods;
-  } else if (settings.period_s) {
-    const double nominal = segmentation.nominal_period_frames / f;
-    p0 = nominal > 0.0 ? std::llround(static_cast<double>(n) / nominal) : 0;
+  } else if (settings.period_s || trimmed) {
+    p0 = nominal > 0.0 ? std::llround(static_cast<double>(stop - begin) / nominal) : 0;
   }
-  const FrameRange start = StartRange(n, lmax, settings.free_start);
-  const FrameRange end = EndRange(n, lmax, settings.free_start);
+  const FrameRange start = StartRange(lmax, settings.free_start, begin, stop);
+  const FrameRange end = EndRange(n, lmax, settings.free_start, begin, stop);
   std::vector<long long> candidates;
   for (long long q = settings.periods ? p0 : p0 - 1; q <= p0 + (settings.periods ? 0 : 1); ++q) {
     if (q < 2) continue;
