@@ -50,6 +50,8 @@ struct SynthOptions {
   std::optional<double> period_s;
   double tolerance = 0.2;
   bool free_start = false;
+  double lead_in_speed = SegmentationSettings{}.lead_in_speed;
+  double step_weight = SegmentationSettings{}.step_weight;
   // Beat sync (ALGORITHM.md section 8): follow a music file's beats or a constant --bpm.
   std::string music;
   std::optional<double> bpm;
@@ -140,6 +142,8 @@ Result<Project> ProjectFromOptions(const SynthOptions& o, const CLI::App& app) {
   if (given("--period")) seg.period_s = o.period_s;
   if (given("--tolerance")) seg.tolerance = o.tolerance;
   if (given("--free-start")) seg.free_start = o.free_start;
+  if (given("--lead-in-speed")) seg.lead_in_speed = o.lead_in_speed;
+  if (given("--step-weight")) seg.step_weight = o.step_weight;
   SynthesisSettings& syn = project.synthesis;
   if (o.frames) syn.output_frames = *o.frames;
   if (given("--degree")) syn.graph.max_degree = o.degree;
@@ -269,6 +273,16 @@ std::function<int()> SetupSynth(CLI::App& app) {
       ->check(CLI::Range(0.01, 0.99))
       ->capture_default_str();
   app.add_flag("--free-start", o->free_start, "Segmentation: trim a lead-in and a tail");
+  app.add_option("--lead-in-speed", o->lead_in_speed,
+                 "Segmentation, with --free-start: opening and closing stretches slower than this "
+                 "fraction of the median speed are lead-in and tail (0 = off)")
+      ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
+  app.add_option("--step-weight", o->step_weight,
+                 "Segmentation: step anchoring, the weight of the feet's state at period starts (0 = off; "
+                 "about 0.15 with --free-start for loosely periodic step dances)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   return [o, &app] { return RunSynth(*o, app); };
 }
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/io/clip_io.h"
+#include "tests/analysis/synthetic_dance.h"
 #include "tests/cli/cli_runner.h"
 
 namespace choros {
@@ -28,6 +29,35 @@ nlohmann::json ReadJson(const std::string& path) {
 }
 
 }  // namespace
+
+// A dance that stands for 3.5 s first: --free-start leaves the standing out of the patterns,
+// --lead-in-speed 0 keeps it (the L_max window alone cannot reach the dance), --step-weight is
+// taken.
+TEST(CliSynth, SegmentationOptionsTrimTheLeadIn) {
+  testing::SyntheticDanceSettings s;
+  s.periods = 8;
+  s.period_s = 1.2;
+  s.noise_deg = 0.3;
+  s.variant_count = 1;
+  s.lead_in_s = 3.5;
+  const testing::SyntheticDance dance = testing::MakeSyntheticDance(s);
+  const std::string dir = testing::MakeTempDir("synth_lead_in");
+  ASSERT_TRUE(SaveClip(dir + "/take.bvh", dance.clip).ok());
+  const int lead = dance.boundaries.front();
+  testing::CliRun run = RunChorosCli({"synth", dir + "/take.bvh", "-o", dir + "/dance.bvh", "--frames", "600",
+                                      "--free-start", "--step-weight", "0.15", "--report", dir + "/trimmed.json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  nlohmann::json report = ReadJson(dir + "/trimmed.json");
+  ASSERT_FALSE(report["patterns"].empty());
+  EXPECT_NEAR(report["patterns"][0]["begin"].get<int>(), lead, 2);
+  run = RunChorosCli({"synth", dir + "/take.bvh", "-o", dir + "/dance.bvh", "--frames", "600", "--free-start",
+                      "--lead-in-speed", "0", "--report", dir + "/untrimmed.json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  report = ReadJson(dir + "/untrimmed.json");
+  EXPECT_LT(report["patterns"][0]["begin"].get<int>(), lead - 30);
+  run = RunChorosCli({"synth", dir + "/take.bvh", "-o", dir + "/dance.bvh", "--step-weight", "-1"});
+  EXPECT_EQ(run.exit_code, 2);
+}
 
 TEST(CliSynth, WritesExactLengthAndReport) {
   const std::string input = WriteSample("report");
