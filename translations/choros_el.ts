@@ -771,6 +771,26 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Ελεύθερη αρχή</translation>
     </message>
     <message>
+        <source> × median</source>
+        <translation> × διάμεση</translation>
+    </message>
+    <message>
+        <source>With Free start: where the dancer moves slower than this fraction of the take's median speed at the start and end of the take, that is lead-in and tail, never a period. Lower it to keep a slow start; 0 = off (only up to one period is trimmed at either end).</source>
+        <translation>Με ελεύθερη αρχή: όπου ο χορευτής κινείται πιο αργά από αυτό το κλάσμα της διάμεσης ταχύτητας της λήψης στην αρχή και στο τέλος της, εκεί είναι εισαγωγή και ουρά, ποτέ περίοδος. Μειώστε το για να κρατήσετε μια αργή αρχή· 0 = ανενεργό (αποκόπτεται έως μία περίοδος σε κάθε άκρο).</translation>
+    </message>
+    <message>
+        <source>0.30</source>
+        <translation>0,30</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>Ανενεργή</translation>
+    </message>
+    <message>
+        <source>Lead-in speed</source>
+        <translation>Ταχύτητα εισαγωγής</translation>
+    </message>
+    <message>
         <source>Shortest period the FFT search considers</source>
         <translation>Η μικρότερη περίοδος που εξετάζει η αναζήτηση FFT</translation>
     </message>
@@ -797,10 +817,6 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <message>
         <source>Step anchoring: how strongly consecutive periods must start with the feet in the same state (same foot lifting or planted). 0 = off: boundaries follow the whole-body pose only. Loosely periodic step dances (salsa) get more consistent starts at about 0.15; use it with Free start, without which their seams get rougher.</source>
         <translation>Αγκύρωση βημάτων: πόσο αυστηρά οι διαδοχικές περίοδοι πρέπει να ξεκινούν με τα πόδια στην ίδια κατάσταση (το ίδιο πόδι να σηκώνεται ή να πατά). 0 = ανενεργή: τα όρια ακολουθούν μόνο τη στάση όλου του σώματος. Οι χαλαρά περιοδικοί χοροί με βήματα (σάλσα) αποκτούν πιο συνεπείς αρχές γύρω στο 0,15· χρησιμοποιήστε την μαζί με την ελεύθερη αρχή, χωρίς την οποία οι ραφές τους γίνονται τραχύτερες.</translation>
-    </message>
-    <message>
-        <source>Off</source>
-        <translation>Ανενεργή</translation>
     </message>
     <message>
         <source>Step anchoring</source>

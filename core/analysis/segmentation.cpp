@@ -468,7 +468,8 @@ Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::
         return MakeError("infeasible pins: pinned frame " + std::to_string(clip_pin) + " lies in the " +
                          (lead ? "lead-in" : "tail") + " that Free start trims (frames " + std::to_string(from) +
                          " to " + std::to_string(to) +
-                         ", where the dancer barely moves); pin a frame of the dance or turn Free start off");
+                         ", where the dancer barely moves); pin a frame of the dance, lower the lead-in speed or "
+                         "turn Free start off");
       }
     }
     if (!pins.empty()) {

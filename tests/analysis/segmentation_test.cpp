@@ -243,7 +243,8 @@ TEST(Segmentation, PinInTheTrimmedLeadInIsRefusedWithTheReason) {
   EXPECT_EQ(pinned.error().message,
             "infeasible pins: pinned frame 30 lies in the lead-in that Free start trims (frames 0 to " +
                 std::to_string(free->lead_in_frames) +
-                ", where the dancer barely moves); pin a frame of the dance or turn Free start off");
+                ", where the dancer barely moves); pin a frame of the dance, lower the lead-in speed or "
+                "turn Free start off");
   // A pin in the dance is honoured as usual.
   settings.pinned_frames = {free->boundaries[3] + 4};
   pinned = SegmentClip(dance.clip, settings);

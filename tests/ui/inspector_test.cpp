@@ -55,6 +55,9 @@ TEST_F(InspectorTest, ShowsTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("segmentation.min_period_s")->value(), 0.8);
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("segmentation.max_period_s")->value(), 12.0);
   EXPECT_EQ(Find<QDoubleSpinBox>("segmentation.step_weight")->text(), "Off");
+  EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("segmentation.lead_in_speed")->value(), 0.3);
+  EXPECT_FALSE(Find<QDoubleSpinBox>("segmentation.lead_in_speed")->isEnabled())
+      << "the lead-in speed applies with free start only";
   EXPECT_EQ(Find<QSpinBox>("graph.max_degree")->value(), 10);
   EXPECT_EQ(Find<QSpinBox>("graph.min_out_degree")->value(), 1);
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.root_cutoff_hz")->value(), 3.0);
@@ -94,6 +97,15 @@ TEST_F(InspectorTest, EachEditEmitsTheNewValueAndItsGroup) {
   Find<QDoubleSpinBox>("segmentation.step_weight")->setValue(0.15);
   ASSERT_EQ(changed.count(), 7);
   EXPECT_DOUBLE_EQ(Last(changed).segmentation.step_weight, 0.15);
+  EXPECT_EQ(LastGroup(changed), ParameterGroup::kSegmentation);
+
+  Find<QCheckBox>("segmentation.free_start")->setChecked(true);
+  ASSERT_EQ(changed.count(), 8);
+  EXPECT_TRUE(Last(changed).segmentation.free_start);
+  EXPECT_TRUE(Find<QDoubleSpinBox>("segmentation.lead_in_speed")->isEnabled());
+  Find<QDoubleSpinBox>("segmentation.lead_in_speed")->setValue(0.5);
+  ASSERT_EQ(changed.count(), 9);
+  EXPECT_DOUBLE_EQ(Last(changed).segmentation.lead_in_speed, 0.5);
   EXPECT_EQ(LastGroup(changed), ParameterGroup::kSegmentation);
   EXPECT_EQ(inspector_.parameters(), Last(changed));
   EXPECT_TRUE(inspector_.parameters().Validate().ok());
@@ -227,6 +239,7 @@ TEST(PipelineParameters, MapOntoTheCoreSettingsAndBack) {
   p.segmentation.periods_override = 12;
   p.segmentation.distance = SegmentDistance::kLagMse;
   p.segmentation.step_weight = 0.4;
+  p.segmentation.lead_in_speed = 0.45;
   p.graph.max_degree = 6;
   p.walk.start_pattern = 3;
   p.walk.tie_break = WalkTieBreak::kSeededRandom;
@@ -239,6 +252,7 @@ TEST(PipelineParameters, MapOntoTheCoreSettingsAndBack) {
   EXPECT_FALSE(settings.segmentation.period_s.has_value());
   EXPECT_EQ(settings.segmentation.distance, choros::SegmentDistance::kLag);
   EXPECT_DOUBLE_EQ(settings.segmentation.step_weight, 0.4);
+  EXPECT_DOUBLE_EQ(settings.segmentation.lead_in_speed, 0.45);
   EXPECT_EQ(settings.synthesis.output_frames, 600);
   EXPECT_EQ(settings.synthesis.graph.max_degree, 6);
   EXPECT_EQ(settings.synthesis.walk.start_pattern, 3);

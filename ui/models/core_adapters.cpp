@@ -23,6 +23,7 @@ void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
   seg.distance = s.distance == SegmentDistance::kLagMse ? choros::SegmentDistance::kLag
                                                         : choros::SegmentDistance::kResample;
   seg.free_start = s.free_start;
+  seg.lead_in_speed = s.lead_in_speed;
   seg.period.min_period_s = s.min_period_s;
   seg.period.max_period_s = s.max_period_s;
   seg.step_weight = s.step_weight;
@@ -77,6 +78,7 @@ PipelineParameters FromSettings(const PipelineSettings& settings, double frame_r
                                 ? SegmentDistance::kLagMse
                                 : SegmentDistance::kResampleMse;
   p.segmentation.free_start = seg.free_start;
+  p.segmentation.lead_in_speed = seg.lead_in_speed;
   p.segmentation.min_period_s = seg.period.min_period_s;
   p.segmentation.max_period_s = seg.period.max_period_s;
   p.segmentation.step_weight = seg.step_weight;

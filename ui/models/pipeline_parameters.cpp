@@ -23,6 +23,9 @@ Status PipelineParameters::Validate() const {
   if (!(s.min_period_s > 0.0 && s.min_period_s < s.max_period_s)) {
     return MakeError("The minimum period must be above 0 s and below the maximum period.");
   }
+  if (!(s.lead_in_speed >= 0.0 && s.lead_in_speed < 1.0)) {
+    return MakeError("The lead-in speed must be 0 (off) or more, and below 1.");
+  }
   if (!(s.step_weight >= 0.0) || !std::isfinite(s.step_weight)) {
     return MakeError("The step anchoring weight must be 0 (off) or more.");
   }

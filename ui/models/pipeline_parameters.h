@@ -46,6 +46,9 @@ struct SegmentationParameters {
   SegmentDistance distance = SegmentDistance::kResampleMse;
   // Let the first boundary move into [0, L_max) so a lead-in is trimmed.
   bool free_start = false;
+  // With free start: opening and closing stretches slower than this fraction of the take's median
+  // speed are lead-in and tail (core SegmentationSettings::lead_in_speed). 0 = off, in [0, 1).
+  double lead_in_speed = 0.3;
   // FFT search range of the period, T_min < T_max.
   double min_period_s = 0.8;
   double max_period_s = 12.0;

@@ -243,6 +243,15 @@ void Inspector::buildSegmentation() {
                                          "up to one period more at either end"),
                                       tr("off")));
   form->addRow(tr("Free start"), free_start_);
+  lead_in_speed_ = MakeDoubleSpin(
+      "segmentation.lead_in_speed", 0.0, 0.95, 0.05, 2, tr(" × median"),
+      WithDefault(tr("With Free start: where the dancer moves slower than this fraction of the "
+                     "take's median speed at the start and end of the take, that is lead-in and "
+                     "tail, never a period. Lower it to keep a slow start; 0 = off (only up to one "
+                     "period is trimmed at either end)."),
+                  tr("0.30")));
+  lead_in_speed_->setSpecialValueText(tr("Off"));
+  form->addRow(tr("Lead-in speed"), lead_in_speed_);
   min_period_s_ =
       MakeDoubleSpin("segmentation.min_period_s", 0.1, 60.0, 0.1, 2, tr(" s"),
                      WithDefault(tr("Shortest period the FFT search considers"), tr("0.80 s")));
@@ -264,11 +273,15 @@ void Inspector::buildSegmentation() {
   for (QSpinBox* spin : {periods_override_, tolerance_percent_}) {
     connect(spin, &QSpinBox::valueChanged, this, &Inspector::onEdited);
   }
-  for (QDoubleSpinBox* spin : {period_override_s_, min_period_s_, max_period_s_, step_weight_}) {
+  for (QDoubleSpinBox* spin :
+       {period_override_s_, min_period_s_, max_period_s_, step_weight_, lead_in_speed_}) {
     connect(spin, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
   }
   connect(distance_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
   connect(free_start_, &QCheckBox::toggled, this, &Inspector::onEdited);
+  // The lead-in speed means something only with free start.
+  connect(free_start_, &QCheckBox::toggled, lead_in_speed_, &QWidget::setEnabled);
+  lead_in_speed_->setEnabled(free_start_->isChecked());
 }
 
 void Inspector::buildGraph() {
@@ -494,6 +507,7 @@ void Inspector::writeWidgets() {
       static_cast<int>(std::lround(p.segmentation.period_tolerance_fraction * 100)));
   distance_->setCurrentIndex(distance_->findData(static_cast<int>(p.segmentation.distance)));
   free_start_->setChecked(p.segmentation.free_start);
+  lead_in_speed_->setValue(p.segmentation.lead_in_speed);
   min_period_s_->setValue(p.segmentation.min_period_s);
   max_period_s_->setValue(p.segmentation.max_period_s);
   step_weight_->setValue(p.segmentation.step_weight);
@@ -539,6 +553,7 @@ PipelineParameters Inspector::readWidgets() const {
   p.segmentation.period_tolerance_fraction = tolerance_percent_->value() / 100.0;
   p.segmentation.distance = static_cast<SegmentDistance>(distance_->currentData().toInt());
   p.segmentation.free_start = free_start_->isChecked();
+  p.segmentation.lead_in_speed = lead_in_speed_->value();
   p.segmentation.min_period_s = min_period_s_->value();
   p.segmentation.max_period_s = max_period_s_->value();
   p.segmentation.step_weight = step_weight_->value();

@@ -84,6 +84,7 @@ class Inspector : public QScrollArea {
   QSpinBox* tolerance_percent_ = nullptr;
   QComboBox* distance_ = nullptr;
   QCheckBox* free_start_ = nullptr;
+  QDoubleSpinBox* lead_in_speed_ = nullptr;
   QDoubleSpinBox* min_period_s_ = nullptr;
   QDoubleSpinBox* step_weight_ = nullptr;
   QDoubleSpinBox* max_period_s_ = nullptr;
