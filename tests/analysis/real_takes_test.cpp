@@ -106,6 +106,11 @@ TEST(RealTakes, SegmentationsAreConsistent) {
       EXPECT_LT(f.feet_ratio, 0.3) << take.file;
       EXPECT_GT(f.phase_concentration, 0.95) << take.file;
     }
+    if (take.file.find("salsa") != std::string::npos) {
+      // The dancers stand, then warm up, for 0.7-1.6 s: free start leaves it out of the periods.
+      EXPECT_GE(s->lead_in_frames / clip->frame_rate_hz, 0.5) << take.file;
+      EXPECT_GE(s->boundaries.front(), s->lead_in_frames) << take.file;
+    }
     if (take.file.find("02_01") == std::string::npos && take.file.find("cgspeed") != std::string::npos) {
       EXPECT_GE(s->boundaries.front(), 1) << "the converter's T-pose frame 0 must be trimmed";
     }
