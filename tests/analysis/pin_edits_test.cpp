@@ -54,6 +54,18 @@ std::vector<int> RandomEdit(std::vector<int> pins, int frames, std::mt19937& rng
   return pins;
 }
 
+// The solver's answer for `periods` periods equals the brute-force minimum (same feasibility).
+void ExpectSameAsBruteForce(const SegmentationProblem& problem, const PinEditSolver& solver,
+                            const std::vector<int>& pins, int periods, const std::string& where) {
+  BruteForce brute{problem, periods, pins, kInf, {}};
+  brute.Run();
+  Result<Segmentation> fast = solver.Solve(pins);
+  ASSERT_EQ(brute.best < kInf, fast.ok()) << where;
+  if (fast.ok()) {
+    EXPECT_NEAR(fast->energy, brute.best, 1e-9 * (1.0 + brute.best)) << where;
+  }
+}
+
 // The solver's answer equals the full search's: same feasibility, same energy (to rounding), pins
 // honoured, and the reported energy is that of the reported boundaries.
 void ExpectSameAsFullSearch(const SegmentationProblem& problem, const PinEditSolver& solver,
@@ -148,13 +160,7 @@ TEST(PinEditSolver, MatchesBruteForceReferenceAndFullSearchUnderRandomEdits) {
               const std::vector<int> edited = RandomEdit(pins, n, rng);
               ExpectSameAsFullSearch(*problem, *solver, edited, periods, where, feasible);
               if (periods && step % 3 == 0) {
-                BruteForce brute{*problem, *periods, edited, kInf, {}};
-                brute.Run();
-                Result<Segmentation> fast = solver->Solve(edited);
-                ASSERT_EQ(brute.best < kInf, fast.ok()) << where;
-                if (fast.ok()) {
-                  EXPECT_NEAR(fast->energy, brute.best, 1e-9 * (1.0 + brute.best)) << where;
-                }
+                ExpectSameAsBruteForce(*problem, *solver, edited, *periods, where);
                 ++brute_checked;
               }
               if (periods && step % 4 == 1) {
@@ -228,13 +234,7 @@ TEST(PinEditSolver, MatchesFullSearchWithATrimmedLeadInAndTail) {
           ExpectSameAsFullSearch(*problem, *solver, edited, periods, where, feasible);
           refused += feasible == before ? 1 : 0;
           if (periods && step % 4 == 0) {
-            BruteForce brute{*problem, *periods, edited, kInf, {}};
-            brute.Run();
-            Result<Segmentation> fast = solver->Solve(edited);
-            ASSERT_EQ(brute.best < kInf, fast.ok()) << where;
-            if (fast.ok()) {
-              EXPECT_NEAR(fast->energy, brute.best, 1e-9 * (1.0 + brute.best)) << where;
-            }
+            ExpectSameAsBruteForce(*problem, *solver, edited, *periods, where);
             ++brute_checked;
           }
           if (step % 2 == 1) {
