@@ -527,6 +527,7 @@ Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::
   out.max_length = d.max_length * f;
   out.resample_length = d.resample_length;
   out.decimation = f;
+  out.candidate_periods = d.candidates;
   out.lead_in_frames = d.lead_in * f;
   out.tail_frames = d.tail > 0 ? d.clip_frame_count - (n - d.tail) * f : 0;
   out.spectrum = d.spectrum;

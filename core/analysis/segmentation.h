@@ -85,6 +85,9 @@ struct Segmentation {
   int lead_in_frames = 0;
   int tail_frames = 0;
   Spectrum spectrum;                 // A(k) of the clip (always computed, even with overrides)
+  // q values the problem allows (p-1/p/p+1 or the override, within the bounds and free start's end
+  // ranges), whatever the pins; the editor checks pin edits against them.
+  std::vector<int> candidate_periods;
   std::vector<int> candidate_periods_tried;     // q values searched (p-1/p/p+1 rule)
   std::vector<double> candidate_mean_energies;  // E_q / (q - 1), parallel to the above
 };

@@ -83,6 +83,7 @@ void ExpectSameAsFullSearch(const SegmentationProblem& problem, const PinEditSol
   EXPECT_EQ(fast->periods, full->periods) << where;
   EXPECT_NEAR(fast->energy, full->energy, 1e-9 * (1.0 + full->energy)) << where;
   EXPECT_EQ(fast->candidate_periods_tried, full->candidate_periods_tried) << where;
+  EXPECT_EQ(fast->candidate_periods, full->candidate_periods) << where;
   for (int pin : pins) EXPECT_TRUE(Contains(fast->boundaries, pin)) << where << " pin " << pin;
   double sum = 0.0;
   for (size_t k = 1; k + 1 < fast->boundaries.size(); ++k) {

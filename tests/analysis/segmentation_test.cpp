@@ -302,6 +302,7 @@ TEST(Segmentation, PeriodCountRuleReportsCandidates) {
   Result<Segmentation> r = SegmentClip(dance.clip, {});
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->candidate_periods_tried, (std::vector<int>{11, 12, 13}));
+  EXPECT_EQ(r->candidate_periods, r->candidate_periods_tried);
   ASSERT_EQ(r->candidate_mean_energies.size(), 3u);
   EXPECT_LT(r->candidate_mean_energies[1], r->candidate_mean_energies[2]);
   EXPECT_EQ(r->spectrum.peak_bin, 12);

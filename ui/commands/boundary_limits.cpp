@@ -85,22 +85,11 @@ QString BoundaryLimits::CheckPins(const Segmentation& segmentation,
           .arg(clip_frames);
     }
   }
-  // The period counts the optimiser tries (SegmentationProblem::Build).
-  const bool trimmed = begin > 0 || stop < n;
-  const double nominal = segmentation.nominal_period_frames / f;
-  long long p0 = segmentation.spectrum.peak_bin;
-  if (settings.periods) {
-    p0 = *settings.periods;
-  } else if (settings.period_s || trimmed) {
-    p0 = nominal > 0.0 ? std::llround(static_cast<double>(stop - begin) / nominal) : 0;
-  }
+  // The period counts the optimiser tries (SegmentationProblem::Build's, feasible without pins).
   const FrameRange start = StartRange(lmax, settings.free_start, begin, stop);
   const FrameRange end = EndRange(n, lmax, settings.free_start, begin, stop);
-  std::vector<long long> candidates;
-  for (long long q = settings.periods ? p0 : p0 - 1; q <= p0 + (settings.periods ? 0 : 1); ++q) {
-    if (q < 2) continue;
-    if (q * lmin <= end.hi - start.lo && q * lmax >= end.lo - start.hi) candidates.push_back(q);
-  }
+  const std::vector<long long> candidates(segmentation.candidate_periods.begin(),
+                                          segmentation.candidate_periods.end());
 
   // Fixed points in order: the start range, every pin, the end range; counts add up over the gaps.
   std::vector<FrameRange> points;
@@ -122,7 +111,7 @@ QString BoundaryLimits::CheckPins(const Segmentation& segmentation,
                            [&](long long q) { return q >= total.lo && q <= total.hi; });
   }
   if (feasible) return {};
-  const long long q = candidates.empty() ? p0 : candidates[candidates.size() / 2];
+  const long long q = candidates.empty() ? segmentation.periods : candidates[candidates.size() / 2];
   return tr("no segmentation into %1 periods of %2 to %3 frames has a boundary at every pinned "
             "frame (%4)")
       .arg(q)
