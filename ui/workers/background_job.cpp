@@ -30,8 +30,6 @@ BackgroundJob::~BackgroundJob() {
   }
 }
 
-QString BackgroundJob::label() const { return job_ ? job_->label : QString(); }
-
 double BackgroundJob::progress() const { return job_ ? job_->progress.load() : 0.0; }
 
 void BackgroundJob::Start(const QString& label, Work work, Deliver deliver) {

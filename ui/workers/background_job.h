@@ -37,8 +37,7 @@ class BackgroundJob : public QObject {
   // Cancels the running job (its deliver is never called); false when none was running.
   bool Cancel();
   [[nodiscard]] bool running() const { return job_ != nullptr; }
-  // The running job's label and latest progress in [0, 1] (empty and 0 when idle).
-  [[nodiscard]] QString label() const;
+  // The running job's latest progress in [0, 1] (0 when idle).
   [[nodiscard]] double progress() const;
 
  signals:

@@ -19,8 +19,6 @@ ClipLoader::ClipLoader(Handler handler, QObject* parent)
   connect(&job_, &BackgroundJob::progressChanged, this, &ClipLoader::progressChanged);
 }
 
-QString ClipLoader::current_path() const { return job_.running() ? current_.path : QString(); }
-
 double ClipLoader::progress() const { return job_.progress(); }
 
 void ClipLoader::Load(const QString& path, bool replace) {

@@ -45,8 +45,7 @@ class ClipLoader : public QObject {
   void Cancel();
   // True while a load runs or waits; superseded loads still finishing do not count.
   [[nodiscard]] bool busy() const { return job_.running() || !queue_.empty(); }
-  // The running load's file (empty when idle) and its latest progress in [0, 1] (0 when idle).
-  [[nodiscard]] QString current_path() const;
+  // The running load's latest progress in [0, 1] (0 when idle).
   [[nodiscard]] double progress() const;
 
  signals:

@@ -12,8 +12,6 @@ ProjectLoader::ProjectLoader(QObject* parent) : QObject(parent) {
   connect(&job_, &BackgroundJob::progressChanged, this, &ProjectLoader::progressChanged);
 }
 
-QString ProjectLoader::current_name() const { return job_.running() ? name_ : QString(); }
-
 double ProjectLoader::progress() const { return job_.progress(); }
 
 void ProjectLoader::Load(Project project, const QString& name, Done done) {

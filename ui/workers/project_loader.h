@@ -40,8 +40,7 @@ class ProjectLoader : public QObject {
   void Cancel();
   // True while a load runs; superseded loads still finishing do not count.
   [[nodiscard]] bool busy() const { return job_.running(); }
-  // The running load's name (empty when idle) and its latest progress in [0, 1] (0 when idle).
-  [[nodiscard]] QString current_name() const;
+  // The running load's latest progress in [0, 1] (0 when idle).
   [[nodiscard]] double progress() const;
 
  signals:
