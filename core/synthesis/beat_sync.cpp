@@ -1,10 +1,12 @@
 #include "core/synthesis/beat_sync.h"
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace choros {
 namespace {
@@ -39,6 +41,58 @@ long NearestBeat(const MusicTiming& music, double time_s) {
   return best;
 }
 
+// Half-width of the window, in beats, inside which a tracked beat counts as on the grid when the
+// constant grid's phase is fitted: wide enough for tracker jitter, narrow enough that an off-beat
+// or a pickup in an intro does not pull the grid.
+constexpr double kPhaseWindowBeats = 0.1;
+
+// Origin (seconds) of the constant beat grid of period 60 / bpm that fits the tracked beats in
+// [0, span_s] best: the phase holding the most beats within kPhaseWindowBeats of a grid line
+// (the circular mean of those beats), placed on the grid line nearest the first beat in the span.
+// Every tracked beat is used when none lies in the span. Requires at least one beat.
+double FitGridOrigin(const MusicTiming& music, double span_s) {
+  const double beat_s = 60.0 / music.bpm;
+  std::vector<double> in_span;
+  for (double t : music.beat_times_s) {
+    if (t >= 0.0 && t <= span_s) in_span.push_back(t);
+  }
+  const std::vector<double>& beats = in_span.empty() ? music.beat_times_s : in_span;
+  // Phases in [0, 1) beats, sorted, then repeated shifted by one beat so a window may wrap.
+  std::vector<double> phases;
+  phases.reserve(2 * beats.size());
+  for (double t : beats) {
+    const double phase = t / beat_s - std::floor(t / beat_s);
+    phases.push_back(phase >= 1.0 ? 0.0 : phase);
+  }
+  std::sort(phases.begin(), phases.end());
+  const size_t n = phases.size();
+  for (size_t i = 0; i < n; ++i) phases.push_back(phases[i] + 1.0);
+  // Sliding window [phases[i], phases[i] + 2 w]: most beats inside, then the tightest.
+  size_t best_begin = 0, best_count = 0;
+  double best_width = 1e300;
+  size_t end = 0;
+  for (size_t i = 0; i < n; ++i) {
+    end = std::max(end, i);
+    while (end + 1 < 2 * n && end + 1 < i + n &&
+           phases[end + 1] - phases[i] <= 2.0 * kPhaseWindowBeats) {
+      ++end;
+    }
+    const size_t count = end - i + 1;
+    const double width = phases[end] - phases[i];
+    if (count > best_count || (count == best_count && width < best_width)) {
+      best_begin = i;
+      best_count = count;
+      best_width = width;
+    }
+  }
+  double sum = 0.0;
+  for (size_t i = best_begin; i < best_begin + best_count; ++i) sum += phases[i];
+  const double phase_s = (sum / static_cast<double>(best_count)) * beat_s;
+  // The grid line nearest the first beat in the span.
+  const double k = std::round((beats.front() - phase_s) / beat_s);
+  return phase_s + k * beat_s;
+}
+
 Status ValidateTiming(const MusicTiming& music) {
   if (!std::isfinite(music.bpm) || music.bpm <= 0.0) {
     return MakeError("beat sync needs a tempo > 0 BPM");
@@ -62,6 +116,10 @@ Status BeatSyncSettings::Validate() const {
     return MakeError("beats per pattern must be 0 (automatic) or 1..64");
   }
   if (!std::isfinite(downbeat_s)) return MakeError("downbeat must be a finite time in seconds");
+  if (downbeat_s > kMaxDownbeatSeconds) {
+    return MakeError("downbeat must be at most " +
+                     std::to_string(static_cast<int>(kMaxDownbeatSeconds)) + " s (10 hours)");
+  }
   if (downbeat_s >= 0.0 && downbeat_beat >= 0) {
     return MakeError("give the downbeat either in seconds or as a beat index, not both");
   }
@@ -123,27 +181,35 @@ Result<BeatSyncPlan> PlanBeatSync(const MusicTiming& music, double mean_pattern_
   const double period = plan.pattern_period_frames;
   // boundary(j): output frame of the j-th grid point (j may be negative: before the downbeat).
   std::function<long(long)> boundary;
+  // j: a grid index at or next to the first grid point after frame 0, computed directly so that
+  // a far downbeat costs nothing (the loops below then move it by at most a step or two).
+  long j = 0;
   if (settings.beat_locked) {
     long phi = 0;
     if (settings.downbeat_beat >= 0) phi = settings.downbeat_beat;
     if (settings.downbeat_s >= 0.0) phi = NearestBeat(music, settings.downbeat_s);
+    plan.downbeat_s = BeatTime(music, phi);
     boundary = [&music, phi, b, frame_rate_hz](long k) {
       return static_cast<long>(std::lround(frame_rate_hz * BeatTime(music, phi + k * b)));
     };
+    const long first_beat = NearestBeat(music, 0.0);
+    j = (first_beat - phi) / b;
   } else {
+    const double span_s = static_cast<double>(plan.output_frames) / frame_rate_hz;
     double origin_s = 0.0;
-    if (beat_count > 0) origin_s = music.beat_times_s.front();
+    if (beat_count > 0) origin_s = FitGridOrigin(music, span_s);
     if (settings.downbeat_beat >= 0) origin_s = music.beat_times_s[settings.downbeat_beat];
     if (settings.downbeat_s >= 0.0) origin_s = settings.downbeat_s;
+    plan.downbeat_s = origin_s;
     const double origin_frames = origin_s * frame_rate_hz;
     boundary = [origin_frames, period](long k) {
       return static_cast<long>(std::lround(origin_frames + static_cast<double>(k) * period));
     };
+    j = static_cast<long>(std::ceil(-origin_frames / period));
   }
 
   // Entry 0 ends at the first grid point after frame 0 (j); it is a lead-in unless frame 0 is
   // itself a grid point, and a lead-in shorter than half a period is merged into the next entry.
-  long j = 0;
   while (boundary(j) > 0) --j;
   while (boundary(j) <= 0) ++j;
   const bool lead_in = boundary(j - 1) != 0;

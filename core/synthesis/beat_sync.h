@@ -8,10 +8,15 @@
 // whose pattern period stretches the motion least (|log(period / mean pattern length)| minimal).
 //
 // Grid. Boundary j (j = 0 is the downbeat) at output frame
-//   constant tempo: round(origin * fps + j * T), T = b * 60 * fps / BPM  (computed from j, no
-//   drift) beat-locked:    round(fps * beat(phi + j * b)), beat(i) = the i-th tracked beat,
-//   extrapolated
+//   constant tempo: round(origin * fps + j * T), T = b * 60 * fps / BPM (computed from j, no
+//                   drift);
+//   beat-locked:    round(fps * beat(phi + j * b)), beat(i) = the i-th tracked beat, extrapolated
 //                   at the BPM before the first and after the last tracked beat.
+// Default downbeat (none given): in constant-tempo mode the phase of the beat grid that fits the
+// tracked beats over the dance's span best (the most beats within a tenth of a beat of a grid
+// line), on the grid line nearest the first tracked beat of the span; so an intro whose first
+// beats are off the tempo, a pickup or an early drift does not put every seam off the beat. In
+// beat-locked mode the first tracked beat.
 // Walk entry k covers [start_k, start_{k+1}). The first entry starts at frame 0: when the downbeat
 // is later than frame 0 the first entry is a lead-in ending at the first boundary after frame 0, or
 // at the one after that when the lead-in would be shorter than half a pattern period (so no entry
@@ -32,12 +37,15 @@ struct MusicTiming {
   double duration_s = 0.0;           // music length, the default output length
 };
 
+// The latest downbeat accepted (10 hours), so a typo such as 1e308 is refused with a message.
+inline constexpr double kMaxDownbeatSeconds = 36000.0;
+
 struct BeatSyncSettings {
   int beats_per_pattern = 0;  // 0 = automatic; else 1..64
   bool beat_locked = false;   // follow the tracked beats instead of a constant-tempo grid
-  // Where a pattern starts (the downbeat): at most one of these two. Default: the first tracked
-  // beat (time 0 when no beats are given).
-  double downbeat_s = -1.0;  // seconds; < 0 = unset
+  // Where a pattern starts (the downbeat): at most one of these two. Default: see the grid above
+  // (time 0 when no beats are given).
+  double downbeat_s = -1.0;  // seconds, <= kMaxDownbeatSeconds; < 0 = unset
   int downbeat_beat = -1;    // index into beat_times_s; < 0 = unset
   double length_s = 0.0;     // output length in seconds; 0 = the music's duration
   [[nodiscard]] Status Validate() const;
@@ -52,6 +60,7 @@ struct BeatSyncPlan {
   std::vector<int> entry_start_frames;  // first output frame of each entry (entry 0 at 0)
   std::vector<int> seams;               // entry_start_frames without the leading 0
   int lead_in_frames = 0;               // > 0 when entry 0 is a lead-in before the downbeat grid
+  double downbeat_s = 0.0;  // the downbeat used (grid point j = 0), seconds on the music clock
 };
 
 // The b in {1, 2, 3, 4, 6, 8, 12, 16} whose period b * 60 * fps / bpm is closest (in log ratio) to
