@@ -62,8 +62,18 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
   if (!signal.allFinite()) return MakeError("the signal contains non-finite values");
   const int n = static_cast<int>(signal.rows());
   const double duration_s = n / frame_rate_hz;
-  // Bin k = k cycles in n frames: period n / k frames = n / (k fps) seconds.
-  const int max_bin = static_cast<int>(std::floor(n / (frame_rate_hz * settings.min_period_s) + 1e-9));
+  // The longest period searched must span at least two frames, or no bin up to Nyquist (n / 2)
+  // lies in the band. Checked first, so the bin bounds below fit an int.
+  if (!(settings.max_period_s * frame_rate_hz >= 2.0)) {
+    return MakeError("the frame rate is too low for the period band: one frame every " +
+                     FormatSeconds(1.0 / frame_rate_hz) + " s, so the longest period searched (" +
+                     FormatSeconds(settings.max_period_s) + " s) spans fewer than 2 frames");
+  }
+  // Bin k = k cycles in n frames: period n / k frames = n / (k fps) seconds. Clamped to Nyquist
+  // in double, before the conversion to int.
+  const int bins = n / 2 + 1;
+  const int max_bin = static_cast<int>(
+      std::min<double>(bins - 1, std::floor(n / (frame_rate_hz * settings.min_period_s) + 1e-9)));
   const int min_bin =
       std::max(2, static_cast<int>(std::ceil(n / (frame_rate_hz * settings.max_period_s) - 1e-9)));
   if (max_bin < 2 || max_bin < min_bin) {
@@ -73,7 +83,6 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
   }
 
   const int m = static_cast<int>(signal.cols());
-  const int bins = n / 2 + 1;
   double* in = fftw_alloc_real(static_cast<size_t>(n) * static_cast<size_t>(m));
   fftw_complex* out = fftw_alloc_complex(static_cast<size_t>(bins) * static_cast<size_t>(m));
   double* windowed_in = fftw_alloc_real(static_cast<size_t>(n) * static_cast<size_t>(m));

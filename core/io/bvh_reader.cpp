@@ -634,6 +634,7 @@ class FileBuffer {
 }  // namespace
 
 Result<BvhReadResult> ReadBvhFile(const std::string& path, const TaskContext& task) {
+  if (Status s = CheckRegularFile(path); !s) return s.error();  // a FIFO would block the open
   FileBuffer buffer;
   std::string fallback;
   std::string_view bytes;

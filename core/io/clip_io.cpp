@@ -37,6 +37,12 @@ std::vector<std::string> SavableExtensions() { return {"bvh", "gltf", "glb"}; }
 
 Result<LoadedClip> LoadClipWithWarnings(const std::string& path, const LoadOptions& options) {
   const std::string ext = FileExtension(path);
+  const std::vector<std::string> assimp = AssimpLoadableExtensions();
+  const bool loadable =
+      ext == "bvh" || std::find(assimp.begin(), assimp.end(), ext) != assimp.end();
+  if (!loadable) return UnsupportedFormat(path, "load", LoadableExtensions());
+  // Before any reader opens it: a FIFO would block the open, a device would never end.
+  if (Status s = CheckRegularFile(path); !s) return s.error();
   if (ext == "bvh") {
     if (!options.animation.empty()) {
       return MakeFileError(path, 0, 0,
@@ -47,16 +53,12 @@ Result<LoadedClip> LoadClipWithWarnings(const std::string& path, const LoadOptio
     if (!read.ok()) return read.error();
     return LoadedClip{std::move(read->clip), std::move(read->warnings)};
   }
-  const std::vector<std::string> assimp = AssimpLoadableExtensions();
-  if (std::find(assimp.begin(), assimp.end(), ext) != assimp.end()) {
-    AssimpReadOptions assimp_options;
-    assimp_options.animation = options.animation;
-    assimp_options.task = options.task;
-    Result<AssimpReadResult> read = ReadAssimpFile(path, assimp_options);
-    if (!read.ok()) return read.error();
-    return LoadedClip{std::move(read->clip), std::move(read->warnings)};
-  }
-  return UnsupportedFormat(path, "load", LoadableExtensions());
+  AssimpReadOptions assimp_options;
+  assimp_options.animation = options.animation;
+  assimp_options.task = options.task;
+  Result<AssimpReadResult> read = ReadAssimpFile(path, assimp_options);
+  if (!read.ok()) return read.error();
+  return LoadedClip{std::move(read->clip), std::move(read->warnings)};
 }
 
 Result<Clip> LoadClip(const std::string& path, const LoadOptions& options) {

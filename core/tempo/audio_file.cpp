@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <memory>
 
+#include "core/base/file_util.h"
+
 namespace choros::tempo {
 namespace {
 
@@ -31,15 +33,14 @@ Status AudioReadOptions::Validate() const {
         "audio excerpt length must be a finite number of seconds "
         ">= 0 (0 = all)");
   }
+  if (max_samples == 0) return MakeError("the audio sample limit must be > 0");
   return Status::Ok();
 }
 
 Result<AudioSignal> ReadAudioMono(const std::string &path, const AudioReadOptions &options) {
   if (Status valid = options.Validate(); !valid) return valid.error();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    return MakeFileError(path, 0, 0, "cannot open audio file: no such file");
-  }
+  // Before libsndfile opens it: a FIFO would block the open, /dev/zero would never end.
+  if (Status regular = CheckRegularFile(path, "audio file"); !regular) return regular.error();
   SF_INFO info{};
   std::unique_ptr<SNDFILE, SndfileCloser> file(sf_open(path.c_str(), SFM_READ, &info));
   if (!file) {
@@ -51,41 +52,62 @@ Result<AudioSignal> ReadAudioMono(const std::string &path, const AudioReadOption
   if (info.channels <= 0 || info.samplerate <= 0) {
     return MakeFileError(path, 0, 0, "cannot decode audio file: no channels or no sample rate");
   }
+  // The header's frame count is only a hint: a truncated OGG gives SF_COUNT_MAX, FLAC's "unknown"
+  // total of 0 gives SF_COUNT_MAX and a damaged one any value. It sizes nothing; the decoder is read
+  // until it stops, and the length is what it delivered.
+  const bool header_length_known = info.frames >= 0 && info.frames < SF_COUNT_MAX;
   AudioSignal signal;
   signal.sample_rate_hz = info.samplerate;
-  signal.file_duration_s = static_cast<double>(info.frames) / info.samplerate;
   const auto start_frame = static_cast<sf_count_t>(std::llround(options.start_s * info.samplerate));
   if (start_frame > 0) {
-    if (start_frame >= info.frames) {
+    if (header_length_known && start_frame >= info.frames) {
       return MakeFileError(path, 0, 0,
                            "audio excerpt starts at " + FormatSeconds(options.start_s) +
                                ", after the end of the file (" +
-                               FormatSeconds(signal.file_duration_s) + ")");
+                               FormatSeconds(static_cast<double>(info.frames) / info.samplerate) +
+                               ")");
     }
     if (sf_seek(file.get(), start_frame, SEEK_SET) < 0) {
       return MakeFileError(path, 0, 0,
-                           "cannot seek in audio file: " + std::string(sf_strerror(file.get())));
+                           "cannot seek to " + FormatSeconds(options.start_s) +
+                               " in audio file: " + std::string(sf_strerror(file.get())));
     }
     signal.start_s = static_cast<double>(start_frame) / info.samplerate;
   }
-  sf_count_t frames_wanted = info.frames - start_frame;
+  // Excerpt length in frames; -1 = to the end of the file.
+  sf_count_t frames_wanted = -1;
   if (options.max_duration_s > 0.0) {
-    frames_wanted = std::min<sf_count_t>(
-        frames_wanted,
-        static_cast<sf_count_t>(std::llround(options.max_duration_s * info.samplerate)));
+    frames_wanted = std::max<sf_count_t>(
+        1, static_cast<sf_count_t>(std::llround(options.max_duration_s * info.samplerate)));
   }
-  // Some decoders (mp3) only estimate `frames`; read until the decoder stops
-  // either way.
   const sf_count_t chunk_frames = 8192;
   std::vector<float> interleaved(static_cast<size_t>(chunk_frames * info.channels));
-  signal.samples.reserve(static_cast<size_t>(std::max<sf_count_t>(frames_wanted, 0)));
+  if (header_length_known) {
+    const sf_count_t expected =
+        frames_wanted >= 0 ? std::min(frames_wanted, info.frames - start_frame)
+                           : info.frames - start_frame;
+    signal.samples.reserve(static_cast<size_t>(
+        std::clamp<sf_count_t>(expected, 0, static_cast<sf_count_t>(options.max_samples))));
+  }
   const float channel_weight = 1.0f / static_cast<float>(info.channels);
   sf_count_t frames_read_total = 0;
-  while (options.max_duration_s <= 0.0 || frames_read_total < frames_wanted) {
+  bool reached_end = false;
+  while (frames_wanted < 0 || frames_read_total < frames_wanted) {
     sf_count_t want = chunk_frames;
-    if (options.max_duration_s > 0.0) want = std::min(want, frames_wanted - frames_read_total);
+    if (frames_wanted >= 0) want = std::min(want, frames_wanted - frames_read_total);
     const sf_count_t got = sf_readf_float(file.get(), interleaved.data(), want);
-    if (got <= 0) break;
+    if (got <= 0) {
+      reached_end = true;
+      break;
+    }
+    if (signal.samples.size() + static_cast<size_t>(got) > options.max_samples) {
+      return MakeFileError(
+          path, 0, 0,
+          "audio file is too long: more than " +
+              FormatSeconds(static_cast<double>(options.max_samples) / info.samplerate) + " at " +
+              std::to_string(info.samplerate) + " Hz (at most " +
+              std::to_string(options.max_samples) + " samples are decoded)");
+    }
     for (sf_count_t f = 0; f < got; ++f) {
       float sum = 0.0f;
       for (int c = 0; c < info.channels; ++c) sum += interleaved[f * info.channels + c];
@@ -95,10 +117,24 @@ Result<AudioSignal> ReadAudioMono(const std::string &path, const AudioReadOption
   }
   if (sf_error(file.get()) != SF_ERR_NO_ERROR) {
     return MakeFileError(path, 0, 0,
-                         "cannot decode audio file: " + std::string(sf_strerror(file.get())));
+                         "cannot decode audio file after " +
+                             FormatSeconds(static_cast<double>(start_frame + frames_read_total) /
+                                           info.samplerate) +
+                             " (damaged or truncated?): " + std::string(sf_strerror(file.get())));
   }
   if (signal.samples.empty()) {
+    if (start_frame > 0) {
+      return MakeFileError(path, 0, 0,
+                           "audio excerpt starts at " + FormatSeconds(options.start_s) +
+                               ", after the end of the file");
+    }
     return MakeFileError(path, 0, 0, "audio file has no samples");
+  }
+  if (reached_end) {
+    signal.file_duration_s =
+        static_cast<double>(start_frame + frames_read_total) / info.samplerate;
+  } else if (header_length_known && info.frames >= start_frame + frames_read_total) {
+    signal.file_duration_s = static_cast<double>(info.frames) / info.samplerate;
   }
   return signal;
 }

@@ -3,6 +3,7 @@
 // supports; any sample rate).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,8 @@ struct AudioSignal {
   // Where `samples[0]` sits in the file, seconds (non-zero when an excerpt was
   // read).
   double start_s = 0.0;
-  // Length of the whole file, seconds (not only of the excerpt in `samples`).
+  // Length of the whole file, seconds (not only of the excerpt in `samples`); 0 when unknown (an
+  // excerpt that stopped before the end of a file whose header states no usable length).
   double file_duration_s = 0.0;
 
   [[nodiscard]] double duration_s() const {
@@ -28,11 +30,17 @@ struct AudioSignal {
 struct AudioReadOptions {
   double start_s = 0.0;         // skip this much of the file first
   double max_duration_s = 0.0;  // read at most this much; 0 = to the end
+  // Memory bound: a file (or excerpt) decoding to more mono samples is refused (default 2^28
+  // samples, 1 GiB: 100 minutes at 44.1 kHz).
+  size_t max_samples = size_t{1} << 28;
   [[nodiscard]] Status Validate() const;
 };
 
-// Errors (all located at `path`): missing file, a file libsndfile cannot
-// decode, a file with no samples, or an excerpt that starts after the end.
+// Errors (all located at `path`): missing file, not a regular file (FIFO,
+// device, directory), a file libsndfile cannot decode or that breaks off
+// mid-stream, more than `max_samples` samples, a file with no samples, or an
+// excerpt that starts after the end. The header's length is not trusted: the
+// decoder is read until it stops.
 Result<AudioSignal> ReadAudioMono(const std::string &path, const AudioReadOptions &options = {});
 
 }  // namespace choros::tempo

@@ -145,6 +145,27 @@ TEST(EstimatePeriod, AMotionRepeatingFasterThanTheBandIsNamed) {
   EXPECT_LE(r->nominal_period_frames, 34.0);
 }
 
+// A Frame Time of several seconds: the longest period of the band spans fewer than two frames, so
+// no bin up to Nyquist lies in it (the band's bins were once indexed past the spectrum).
+TEST(EstimatePeriod, RefusesAFrameRateTooLowForTheBand) {
+  for (const double frame_time_s : {6.5, 10.0, 1e6}) {
+    for (const int frames : {4, 5, 40}) {
+      Result<Spectrum> r = EstimatePeriod(Sines(frames, 1.0, 0.0), 1.0 / frame_time_s);
+      ASSERT_FALSE(r.ok()) << frame_time_s << " s, " << frames << " frames";
+      EXPECT_EQ(r.error().message, "the frame rate is too low for the period band: one frame every " +
+                                       std::string(frame_time_s == 6.5   ? "6.5"
+                                                   : frame_time_s == 10.0 ? "10"
+                                                                          : "1e+06") +
+                                       " s, so the longest period searched (12 s) spans fewer than 2 frames");
+    }
+  }
+  // Exactly two frames per longest period and an odd frame count: the band's lowest bin (3) lies
+  // above Nyquist (2), which is too short, not out of bounds.
+  Result<Spectrum> r = EstimatePeriod(Sines(5, 1.0, 0.0), 2.0 / 12.0);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message.rfind("the clip is too short: 5 frames", 0), 0u) << r.error().message;
+}
+
 TEST(EstimatePeriod, RejectsInvalidInput) {
   PeriodSettings band;
   band.min_period_s = 2.0;

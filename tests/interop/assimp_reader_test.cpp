@@ -113,7 +113,7 @@ TEST(AssimpReader, ReportsUnreadableFilesWithTheirName) {
   Result<AssimpReadResult> missing = ReadAssimpFile(dir + "/missing.fbx");
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().file, dir + "/missing.fbx");
-  EXPECT_NE(missing.error().message.find("no such file"), std::string::npos);
+  EXPECT_NE(missing.error().message.find("No such file or directory"), std::string::npos);
 
   const std::string garbage = Write(dir, "garbage.fbx", "this is not an FBX file at all");
   Result<AssimpReadResult> bad = ReadAssimpFile(garbage);
