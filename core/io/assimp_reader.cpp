@@ -10,12 +10,15 @@
 #include <assimp/ProgressHandler.hpp>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <new>
 #include <set>
 
+#include "core/base/file_util.h"
 #include "core/motion/rotation.h"
 
 namespace choros {
@@ -156,9 +159,7 @@ class TaskProgressHandler final : public Assimp::ProgressHandler {
 // reports) gives CancelledError().
 Result<const aiScene*> ImportScene(Assimp::Importer& importer, const std::string& path,
                                    const TaskContext& task = {}) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    return MakeFileError(path, 0, 0, "cannot open file: no such file");
+  if (Status s = CheckRegularFile(path); !s) return s.error();
   if (task.Cancelled()) return CancelledError();
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   // The importer owns (and deletes) its progress handler.
@@ -167,6 +168,8 @@ Result<const aiScene*> ImportScene(Assimp::Importer& importer, const std::string
   const aiScene* scene = nullptr;
   try {
     scene = importer.ReadFile(path, 0);
+  } catch (const std::bad_alloc&) {
+    return MakeFileError(path, 0, 0, "out of memory while Assimp read the file (damaged or too large?)");
   } catch (const std::exception& e) {
     return MakeFileError(path, 0, 0, std::string("Assimp failed: ") + e.what());
   } catch (...) {
@@ -217,9 +220,18 @@ struct TimeGrid {
   double frame_rate_hz = 0.0;
 };
 
-TimeGrid MakeTimeGrid(const aiAnimation* animation, double ticks_per_second,
-                      double requested_rate_hz, const std::string& path,
-                      std::vector<Error>& warnings) {
+// The import's memory grows with frames x joints (about 100 bytes each); a file whose key times
+// span days is refused before anything is sized by them.
+constexpr double kMaxJointFrames = double{1 << 24};
+
+// Key times are stored as floats (glTF: seconds, which Assimp turns into float milliseconds), so
+// a uniform grid jitters by a few float ulps: 0.002 ms at 25 s, which over 3,000 frames adds up to
+// more than one frame. A time is on the grid when it lies within a thousandth of a step plus this
+// multiple of its magnitude (about 3 float ulps) of its grid point.
+constexpr double kFloatTimeJitter = 4e-7;
+
+// The key times, sorted, with times closer than float jitter merged.
+std::vector<double> DistinctKeyTimes(const aiAnimation* animation) {
   std::vector<double> times;
   for (unsigned c = 0; c < animation->mNumChannels; ++c) {
     const aiNodeAnim* a = animation->mChannels[c];
@@ -228,40 +240,87 @@ TimeGrid MakeTimeGrid(const aiAnimation* animation, double ticks_per_second,
     for (unsigned k = 0; k < a->mNumScalingKeys; ++k) times.push_back(a->mScalingKeys[k].mTime);
   }
   std::sort(times.begin(), times.end());
+  std::vector<double> distinct;
+  for (const double t : times) {
+    if (!std::isfinite(t)) continue;
+    if (!distinct.empty() &&
+        t - distinct.back() <= kFloatTimeJitter * std::max(std::abs(t), std::abs(distinct.front())))
+      continue;
+    distinct.push_back(t);
+  }
+  return distinct;
+}
+
+// The step (ticks) of the uniform grid the distinct key times lie on, or 0 when they lie on none.
+// Keys may skip grid points. Each key's grid index is found from the previous one, with the step
+// re-estimated from the first key to the last placed one (whose error shrinks with the distance),
+// then the step is fitted to all of them by least squares.
+double UniformStep(const std::vector<double>& times) {
+  double smallest = times.back() - times.front();
+  for (size_t i = 1; i < times.size(); ++i) smallest = std::min(smallest, times[i] - times[i - 1]);
+  std::vector<double> index(times.size(), 0.0);
+  double step = smallest;
+  for (size_t i = 1; i < times.size(); ++i) {
+    index[i] = index[i - 1] + std::max(1.0, std::round((times[i] - times[i - 1]) / step));
+    step = (times[i] - times.front()) / index[i];
+  }
+  double kk = 0.0, kt = 0.0;
+  for (size_t i = 1; i < times.size(); ++i) {
+    kk += index[i] * index[i];
+    kt += index[i] * (times[i] - times.front());
+  }
+  step = kt / kk;
+  for (size_t i = 0; i < times.size(); ++i) {
+    const double off_grid = std::abs(times[i] - (times.front() + index[i] * step));
+    if (off_grid > 1e-3 * step + kFloatTimeJitter * std::abs(times[i])) return 0.0;
+  }
+  return step;
+}
+
+Result<TimeGrid> MakeTimeGrid(const aiAnimation* animation, double ticks_per_second,
+                              double requested_rate_hz, int joints, const std::string& path,
+                              std::vector<Error>& warnings) {
+  const std::vector<double> times = DistinctKeyTimes(animation);
   TimeGrid grid;
-  if (times.empty() || times.back() - times.front() <= 0.0) {
+  if (times.size() < 2) {
     grid.frame_rate_hz = requested_rate_hz > 0.0 ? requested_rate_hz : kDefaultResampleRateHz;
     grid.ticks = {times.empty() ? 0.0 : times.front()};
     return grid;
   }
   const double first = times.front(), span = times.back() - times.front();
-  double step = span;
-  for (size_t i = 1; i < times.size(); ++i) {
-    const double d = times[i] - times[i - 1];
-    if (d > 1e-9 * span) step = std::min(step, d);
-  }
-  // Float key times jitter: take the step that divides the span into a whole number of frames.
-  step = span / std::max(1.0, std::round(span / step));
-  bool uniform = ticks_per_second / step <= kMaxGridRateHz;
-  for (size_t i = 0; i < times.size() && uniform; ++i) {
-    const double k = (times[i] - first) / step;
-    uniform = std::abs(k - std::round(k)) < 1e-3;
-  }
-  double step_ticks = step;
+  const double uniform_step = UniformStep(times);
+  const bool uniform = uniform_step > 0.0 && ticks_per_second / uniform_step <= kMaxGridRateHz;
+  double step_ticks = uniform_step;
+  double frames = 0.0;
   if (requested_rate_hz > 0.0) {
     step_ticks = ticks_per_second / requested_rate_hz;
   } else if (!uniform) {
     step_ticks = ticks_per_second / kDefaultResampleRateHz;
+  }
+  if (uniform && requested_rate_hz <= 0.0) {
+    frames = std::round(span / step_ticks) + 1.0;  // exact: the keys' own grid
+  } else {
+    frames = std::floor(span / step_ticks + 1e-6) + 1.0;
+  }
+  grid.frame_rate_hz = ticks_per_second / step_ticks;
+  if (!(frames * joints <= kMaxJointFrames)) {
+    char what[160];
+    std::snprintf(what, sizeof what, "%.0f frames of %d joints (%.6g s at %.6g fps)", frames,
+                  joints, span / ticks_per_second, grid.frame_rate_hz);
+    return MakeFileError(path, 0, 0,
+                         std::string("the animation is too long to import: ") + what +
+                             "; at most " + std::to_string(static_cast<long>(kMaxJointFrames)) +
+                             " joint-frames are read (check the last key times)");
+  }
+  if (requested_rate_hz <= 0.0 && !uniform) {
     warnings.push_back(MakeFileError(path, 0, 0,
                                      "animation keys are not on a uniform grid; resampled at " +
                                          std::to_string(static_cast<int>(kDefaultResampleRateHz)) +
                                          " fps (linear/slerp interpolation)"));
   }
-  grid.frame_rate_hz = ticks_per_second / step_ticks;
-  const long frames = static_cast<long>(std::floor(span / step_ticks + 1e-6)) + 1;
   grid.ticks.resize(static_cast<size_t>(frames));
-  for (long i = 0; i < frames; ++i)
-    grid.ticks[static_cast<size_t>(i)] = first + static_cast<double>(i) * step_ticks;
+  for (size_t i = 0; i < grid.ticks.size(); ++i)
+    grid.ticks[i] = first + static_cast<double>(i) * step_ticks;
   return grid;
 }
 
@@ -469,8 +528,10 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
           path, 0, 0,
           "the animation does not state its ticks per second; assuming 25 (Assimp's default)"));
     }
-    const TimeGrid grid =
-        MakeTimeGrid(animation, ticks_per_second, options.frame_rate_hz, path, result.warnings);
+    Result<TimeGrid> made = MakeTimeGrid(animation, ticks_per_second, options.frame_rate_hz,
+                                         skeleton.joint_count(), path, result.warnings);
+    if (!made) return made.error();
+    const TimeGrid& grid = *made;
     const Eigen::Index frames = static_cast<Eigen::Index>(grid.ticks.size());
     const int joints = skeleton.joint_count();
 
@@ -563,6 +624,8 @@ Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpRea
     }
     if (Status s = clip.Validate(); !s)
       return MakeFileError(path, 0, 0, "imported clip is invalid: " + s.error().message);
+  } catch (const std::bad_alloc&) {
+    return MakeFileError(path, 0, 0, "out of memory while converting the animation to a clip");
   } catch (const std::exception& e) {
     return MakeFileError(path, 0, 0, std::string("import failed: ") + e.what());
   }

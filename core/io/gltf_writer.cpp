@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include <sstream>
 
 #include "core/base/file_util.h"
+#include "core/base/utf8.h"
 #include "core/motion/kinematics.h"
 #include "core/motion/rotation.h"
 
@@ -84,6 +86,8 @@ class ModelBuilder {
     accessor.componentType = kFloat;
     accessor.type = type;
     accessor.count = values.size() / static_cast<size_t>(components);
+    all_finite_ = all_finite_ && std::all_of(values.begin(), values.end(),
+                                             [](float v) { return std::isfinite(v); });
     if (with_min_max) {
       accessor.minValues.assign(static_cast<size_t>(components),
                                 std::numeric_limits<double>::max());
@@ -110,9 +114,55 @@ class ModelBuilder {
     return static_cast<int>(model_.accessors.size()) - 1;
   }
 
+  // False once any float added was Infinity or NaN (a double beyond float's range).
+  [[nodiscard]] bool all_finite() const { return all_finite_; }
+
  private:
   tinygltf::Model& model_;
+  bool all_finite_ = true;
 };
+
+std::string FormatValue(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+// glTF stores 32-bit floats and UTF-8 text. Refuses, naming the joint, a name that is not UTF-8
+// and a length that would become Infinity once scaled (a root position of 1e39).
+Status CheckGltfCanHold(const Clip& clip, double scale, const GltfWriteOptions& options) {
+  const auto check_name = [](const std::string& name, const std::string& what) {
+    if (IsValidUtf8(name)) return Status::Ok();
+    return Status(MakeError(what + " '" + ToValidUtf8(name) +
+                            "' is not valid UTF-8, which glTF requires (rename it)"));
+  };
+  if (Status s = check_name(options.animation_name, "the animation name"); !s) return s;
+  for (const NamedFrameRange& extra : options.extra_animations) {
+    if (Status s = check_name(extra.name, "the animation name"); !s) return s;
+  }
+  constexpr double kMaxFloat = std::numeric_limits<float>::max();
+  const auto too_large = [&](const Joint& joint, const std::string& what, double value) {
+    return MakeError("joint '" + ToValidUtf8(joint.name) + "': " + what + " (" +
+                     FormatValue(value) + " after scaling by " + FormatValue(scale) +
+                     ") is too large for glTF's 32-bit floats (at most 3.4e+38)");
+  };
+  const Skeleton& skeleton = clip.skeleton;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
+    if (Status s = check_name(joint.name, "the name of joint " + std::to_string(j)); !s) return s;
+    const double offset = (joint.offset * scale).cwiseAbs().maxCoeff();
+    if (!(offset <= kMaxFloat)) return too_large(joint, "the offset", offset);
+    const bool moves = std::any_of(joint.channels.begin(), joint.channels.end(), IsPosition);
+    for (int f = 0; moves && f < clip.frame_count(); ++f) {
+      const double position =
+          (JointLocalTranslation(joint, clip.values.row(f)) * scale).cwiseAbs().maxCoeff();
+      if (!(position <= kMaxFloat)) {
+        return too_large(joint, "the position at frame " + std::to_string(f), position);
+      }
+    }
+  }
+  return Status::Ok();
+}
 
 // Rest pose of every joint in glTF space (metres, Y-up): local TRS and world transforms.
 struct RestPose {
@@ -297,6 +347,7 @@ Result<tinygltf::Model> BuildModel(const Clip& clip, const GltfWriteOptions& opt
   if (Status s = options.Validate(clip); !s) return s.error();
   const Skeleton& skeleton = clip.skeleton;
   const double scale = options.metres_per_unit.value_or(GuessMetresPerUnit(skeleton));
+  if (Status s = CheckGltfCanHold(clip, scale, options); !s) return s.error();
   const RestPose rest = ComputeRestPose(skeleton, scale, options.source_z_up);
 
   tinygltf::Model model;
@@ -357,6 +408,12 @@ Result<tinygltf::Model> BuildModel(const Clip& clip, const GltfWriteOptions& opt
                  options.source_z_up, time_accessor(extra.frames.size()), builder, model);
   }
   model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4, 0);
+  // What CheckGltfCanHold does not see joint by joint (a skeleton whose summed offsets overflow,
+  // an extra animation's source clip) is still never written as Infinity.
+  if (!builder.all_finite()) {
+    return MakeError("the clip has lengths too large for glTF's 32-bit floats (at most 3.4e+38 "
+                     "after scaling by " + FormatValue(scale) + ")");
+  }
   return model;
 }
 
