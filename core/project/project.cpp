@@ -1,10 +1,13 @@
 #include "core/project/project.h"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "core/base/file_util.h"
+#include "core/base/utf8.h"
 
 namespace choros {
 namespace {
@@ -32,6 +35,89 @@ json EdgesToJson(const std::vector<EdgeRef>& edges) {
   return out;
 }
 
+// The value of a JSON integer that fits an int; nothing for any other value (never truncated
+// modulo 2^32: 4294967396 is not 100).
+std::optional<int> ToInt(const json& v) {
+  if (v.is_number_unsigned()) {
+    const std::uint64_t u = v.get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(INT_MAX)) return std::nullopt;
+    return static_cast<int>(u);
+  }
+  if (v.is_number_integer()) {
+    const std::int64_t i = v.get<std::int64_t>();
+    if (i < INT_MIN || i > INT_MAX) return std::nullopt;
+    return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+constexpr const char* kIntRange = "must be an integer from -2147483648 to 2147483647";
+
+// Walks the document as nlohmann's parser does and records where it stops and the key path of
+// the value there, for the errors nlohmann reports without either (a number beyond double's
+// range: "1e400").
+class KeyPathLocator final : public nlohmann::json_sax<json> {
+ public:
+  bool null() override { return Value(); }
+  bool boolean(bool) override { return Value(); }
+  bool number_integer(number_integer_t) override { return Value(); }
+  bool number_unsigned(number_unsigned_t) override { return Value(); }
+  bool number_float(number_float_t, const string_t&) override { return Value(); }
+  bool string(string_t&) override { return Value(); }
+  bool binary(binary_t&) override { return Value(); }
+  bool start_object(std::size_t) override { return Push(false); }
+  bool key(string_t& key) override {
+    levels_.back().key = key;
+    return true;
+  }
+  bool end_object() override { return Pop(); }
+  bool start_array(std::size_t) override { return Push(true); }
+  bool end_array() override { return Pop(); }
+  bool parse_error(std::size_t position, const std::string& last_token,
+                   const nlohmann::detail::exception&) override {
+    token_ = last_token;
+    token_offset_ = position >= last_token.size() ? position - last_token.size() : 0;
+    return false;
+  }
+
+  // "synthesis.stitching.joint_cutoff_hz", "takes[0].pinned_boundaries[2]".
+  [[nodiscard]] std::string path() const {
+    std::string out;
+    for (const Level& level : levels_) {
+      if (level.array) {
+        out += "[" + std::to_string(level.index) + "]";
+      } else {
+        out += (out.empty() ? "" : ".") + level.key;
+      }
+    }
+    return out;
+  }
+  [[nodiscard]] const std::string& token() const { return token_; }
+  [[nodiscard]] std::size_t token_offset() const { return token_offset_; }
+
+ private:
+  struct Level {
+    bool array = false;
+    std::string key;
+    std::size_t index = 0;
+  };
+  bool Push(bool array) {
+    levels_.push_back({array, {}, 0});
+    return true;
+  }
+  bool Pop() {
+    levels_.pop_back();
+    return Value();
+  }
+  bool Value() {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+    return true;
+  }
+  std::vector<Level> levels_;
+  std::string token_;
+  std::size_t token_offset_ = 0;
+};
+
 // Reads typed values out of the parsed document; the first problem wins and names its key path.
 class Reader {
  public:
@@ -55,10 +141,9 @@ class Reader {
   }
   void Integer(const json& obj, const char* key, const std::string& path, int& out) {
     if (!obj.contains(key) || !ok()) return;
-    const json& v = obj.at(key);
-    if (!v.is_number_integer() || v.get<long long>() < -(1ll << 31) || v.get<long long>() >= (1ll << 31))
-      return Fail(path + key, "must be an integer");
-    out = v.get<int>();
+    const std::optional<int> v = ToInt(obj.at(key));
+    if (!v) return Fail(path + key, kIntRange);
+    out = *v;
   }
   void Unsigned(const json& obj, const char* key, const std::string& path, std::uint64_t& out) {
     if (!obj.contains(key) || !ok()) return;
@@ -96,9 +181,10 @@ class Reader {
     const json& v = obj.at(key);
     if (!v.is_array()) return Fail(path + key, "must be a list of integers");
     out.clear();
-    for (const json& item : v) {
-      if (!item.is_number_integer()) return Fail(path + key, "must be a list of integers");
-      out.push_back(item.get<int>());
+    for (size_t i = 0; i < v.size(); ++i) {
+      const std::optional<int> item = ToInt(v[i]);
+      if (!item) return Fail(path + key + "[" + std::to_string(i) + "]", kIntRange);
+      out.push_back(*item);
     }
   }
   void Edges(const json& obj, const char* key, const std::string& path, std::vector<EdgeRef>& out) {
@@ -107,9 +193,9 @@ class Reader {
     if (!v.is_array()) return Fail(path + key, "must be a list of [from, to] pairs");
     out.clear();
     for (const json& item : v) {
-      if (!item.is_array() || item.size() != 2 || !item[0].is_number_integer() || !item[1].is_number_integer())
+      if (!item.is_array() || item.size() != 2 || !ToInt(item[0]) || !ToInt(item[1]))
         return Fail(path + key, "must be a list of [from, to] pairs");
-      out.push_back({item[0].get<int>(), item[1].get<int>()});
+      out.push_back({*ToInt(item[0]), *ToInt(item[1])});
     }
   }
   void Fail(const std::string& key_path, const std::string& problem) {
@@ -183,11 +269,17 @@ void ReadSynthesis(Reader& r, const json& s, SynthesisSettings& out) {
       const json& pins = w->at("pins");
       if (!pins.is_array()) return r.Fail(wp + "pins", "must be a list of {position, pattern}");
       out.walk.pins.clear();
-      for (const json& pin : pins) {
-        if (!pin.is_object() || !pin.contains("position") || !pin.contains("pattern") ||
-            !pin["position"].is_number_integer() || !pin["pattern"].is_number_integer())
+      out.walk.pins.reserve(pins.size());
+      for (size_t i = 0; i < pins.size(); ++i) {
+        const json& pin = pins[i];
+        if (!pin.is_object() || !pin.contains("position") || !pin.contains("pattern"))
           return r.Fail(wp + "pins", "must be a list of {position, pattern}");
-        out.walk.pins.push_back({pin["position"].get<int>(), pin["pattern"].get<int>()});
+        const std::optional<int> position = ToInt(pin["position"]);
+        const std::optional<int> pattern = ToInt(pin["pattern"]);
+        const std::string where = wp + "pins[" + std::to_string(i) + "].";
+        if (!position) return r.Fail(where + "position", kIntRange);
+        if (!pattern) return r.Fail(where + "pattern", kIntRange);
+        out.walk.pins.push_back({*position, *pattern});
       }
     }
   }
@@ -197,7 +289,21 @@ void ReadSynthesis(Reader& r, const json& s, SynthesisSettings& out) {
     r.Number(*st, "root_orientation_cutoff_hz", sp, out.stitch.root_orientation_cutoff_hz);
     r.Number(*st, "root_translation_cutoff_hz", sp, out.stitch.root_translation_cutoff_hz);
     r.Number(*st, "joint_cutoff_hz", sp, out.stitch.joint_cutoff_hz);
-    r.Bool(*st, "enabled", sp, out.stitch.enabled);
+    // Before seam transitions, "enabled" switched the low-pass that was the stitch; old files open
+    // with today's transitions and no denoising (README, "Projects").
+    if (st->contains("transition")) {
+      std::string name;
+      r.String(*st, "transition", sp, name);
+      const std::optional<SeamTransition> transition = ParseSeamTransition(name);
+      if (!transition) {
+        r.Fail(sp + "transition", "must be \"inertialize\", \"raised-cosine\" or \"euler-lowpass\"");
+      } else {
+        out.stitch.transition = *transition;
+      }
+    }
+    r.Number(*st, "transition_s", sp, out.stitch.transition_s);
+    r.Bool(*st, "denoise", sp, out.stitch.denoise);
+    r.Bool(*st, "foot_lock", sp, out.stitch.foot_lock);
   }
 }
 
@@ -213,6 +319,36 @@ std::pair<int, int> LineColumn(std::string_view text, std::size_t offset) {
     }
   }
   return {line, column};
+}
+
+// The walk's pin rules (WalkSettings::Validate's) in O(n log n) rather than its pairwise
+// comparison, plus the output bound: a walk of `output_frames` frames has at most that many
+// entries, so a pin at or past it can never be met (checked here, before anything is sized by a
+// pin's position).
+Status ValidateWalkPins(const std::vector<WalkPin>& pins, int output_frames) {
+  std::vector<int> positions;
+  positions.reserve(pins.size());
+  for (const WalkPin& pin : pins) {
+    if (pin.position < 0) return MakeError("a walk pin position cannot be negative");
+    if (output_frames > 0 && pin.position >= output_frames) {
+      return MakeError("walk pin at position " + std::to_string(pin.position) +
+                       " lies beyond the output: " + std::to_string(output_frames) +
+                       " frames hold at most " + std::to_string(output_frames) + " patterns");
+    }
+    positions.push_back(pin.position);
+  }
+  std::sort(positions.begin(), positions.end());
+  const auto twice = std::adjacent_find(positions.begin(), positions.end());
+  if (twice != positions.end()) return MakeError("two pins at walk position " + std::to_string(*twice));
+  return Status::Ok();
+}
+
+// A name stored in the project must be UTF-8 (JSON text); saving never replaces bytes of a path,
+// which would make the project point at a file that does not exist.
+Status CheckUtf8(const std::string& text, const std::string& what) {
+  if (IsValidUtf8(text)) return Status::Ok();
+  return MakeError(what + " '" + ToValidUtf8(text) +
+                   "' is not valid UTF-8; a project stores names as UTF-8 (rename it)");
 }
 
 }  // namespace
@@ -251,7 +387,10 @@ Status Project::Validate() const {
   }
   if (synthesis.output_frames < 0) return MakeError("output length must not be negative");
   if (Status s = synthesis.graph.Validate(); !s) return s;
-  if (Status s = synthesis.walk.Validate(); !s) return s;
+  if (Status s = ValidateWalkPins(synthesis.walk.pins, synthesis.output_frames); !s) return s;
+  WalkSettings walk_without_pins = synthesis.walk;  // pins checked above
+  walk_without_pins.pins.clear();
+  if (Status s = walk_without_pins.Validate(); !s) return s;
   if (Status s = synthesis.stitch.Validate(); !s) return s;
   if (music) {
     if (Status s = music->Validate(); !s) return s;
@@ -310,7 +449,10 @@ std::string SerializeProject(const Project& project, const std::string& project_
   y["stitching"] = {{"root_orientation_cutoff_hz", syn.stitch.root_orientation_cutoff_hz},
                     {"root_translation_cutoff_hz", syn.stitch.root_translation_cutoff_hz},
                     {"joint_cutoff_hz", syn.stitch.joint_cutoff_hz},
-                    {"enabled", syn.stitch.enabled}};
+                    {"transition", SeamTransitionName(syn.stitch.transition)},
+                    {"transition_s", syn.stitch.transition_s},
+                    {"denoise", syn.stitch.denoise},
+                    {"foot_lock", syn.stitch.foot_lock}};
   doc["synthesis"] = y;
 
   if (project.music) {
@@ -323,7 +465,9 @@ std::string SerializeProject(const Project& project, const std::string& project_
                     {"downbeat_s", m.downbeat_s},
                     {"beat_sync", m.beat_sync}};
   }
-  return doc.dump(2) + "\n";
+  // Invalid UTF-8 cannot be written as JSON; SaveProject refuses it first, other callers (the
+  // editor's snapshots) get U+FFFD instead of an exception.
+  return doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 Result<Project> ParseProject(std::string_view text, const std::string& file_name,
@@ -339,21 +483,37 @@ Result<Project> ParseProject(std::string_view text, const std::string& file_name
     const std::size_t colon = what.rfind(": ");
     if (colon != std::string::npos) what = what.substr(colon + 2);
     return MakeFileError(file_name, line, column, "not a valid project file: " + what);
+  } catch (const json::exception&) {
+    // A number beyond double's range (out_of_range.406), which nlohmann reports without a place.
+    KeyPathLocator locator;
+    json::sax_parse(text.begin(), text.end(), &locator);
+    const auto [line, column] = LineColumn(text, locator.token_offset());
+    const std::string key = locator.path();
+    return MakeFileError(file_name, line, column,
+                         (key.empty() ? std::string("a number") : "'" + key + "'") + " is out of range: " +
+                             locator.token() + " (numbers must lie within +-1.8e308)");
   }
-  if (!doc.is_object() || doc.value("format", std::string()) != "choros-project")
+  const auto is_project = [&] {
+    if (!doc.is_object() || !doc.contains("format")) return false;
+    const json& format = doc["format"];
+    return format.is_string() && format.get<std::string>() == "choros-project";
+  };
+  if (!is_project())
     return MakeFileError(file_name, 0, 0, "not a Choros project file (missing \"format\": \"choros-project\")");
-  if (!doc.contains("schema_version") || !doc["schema_version"].is_number_integer())
+  const json* version = doc.contains("schema_version") ? &doc["schema_version"] : nullptr;
+  if (version == nullptr || !version->is_number_integer())
     return MakeFileError(file_name, 0, 0, "'schema_version' must be an integer");
-  Project project;
-  project.schema_version = doc["schema_version"].get<int>();
-  if (project.schema_version > kProjectSchemaVersion) {
+  if (version->is_number_unsigned() &&
+      version->get<std::uint64_t>() > static_cast<std::uint64_t>(kProjectSchemaVersion)) {
     return MakeFileError(file_name, 0, 0,
                          "was written by a newer Choros (project schema " +
-                             std::to_string(project.schema_version) + "; this version reads up to " +
-                             std::to_string(kProjectSchemaVersion) + ")");
+                             std::to_string(version->get<std::uint64_t>()) +
+                             "; this version reads up to " + std::to_string(kProjectSchemaVersion) + ")");
   }
-  if (project.schema_version < 1)
+  if (!version->is_number_unsigned() || version->get<std::uint64_t>() < 1)
     return MakeFileError(file_name, 0, 0, "'schema_version' must be at least 1");
+  Project project;
+  project.schema_version = static_cast<int>(version->get<std::uint64_t>());
 
   Reader r(file_name);
   if (doc.contains("takes")) {
@@ -408,6 +568,16 @@ Result<Project> LoadProject(const std::string& path) {
 
 Status SaveProject(const std::string& path, const Project& project) {
   if (Status s = project.Validate(); !s) return MakeFileError(path, 0, 0, s.error().message);
+  for (size_t t = 0; t < project.takes.size(); ++t) {
+    const std::string take = "take " + std::to_string(t + 1);
+    Status s = CheckUtf8(project.takes[t].path, take + ": the file name");
+    if (s) s = CheckUtf8(project.takes[t].animation, take + ": the animation name");
+    if (!s) return MakeFileError(path, 0, 0, s.error().message);
+  }
+  if (project.music) {
+    if (Status s = CheckUtf8(project.music->path, "the music file name"); !s)
+      return MakeFileError(path, 0, 0, s.error().message);
+  }
   const std::string dir = fs::absolute(fs::path(path)).parent_path().string();
   return WriteFileAtomically(path, SerializeProject(project, dir));
 }

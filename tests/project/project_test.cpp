@@ -180,6 +180,97 @@ TEST(Project, NamesTheKeyOfAWrongValue) {
             "p.choros: not a Choros project file (missing \"format\": \"choros-project\")");
 }
 
+// Wrong types, numbers beyond double's range and integers beyond int's: each a located error that
+// names the file and the key, never an exception and never a value truncated modulo 2^32.
+TEST(Project, RefusesWrongTypesAndOutOfRangeNumbersNamingTheKey) {
+  const auto parse = [](const std::string& body) {
+    return ParseProject(R"({"format": "choros-project", "schema_version": 1, )" + body + "}", "p.choros", "/");
+  };
+  const std::string not_a_project = "p.choros: not a Choros project file (missing \"format\": \"choros-project\")";
+  for (const char* format : {"5", "null", "[]", "{}"}) {
+    Result<Project> r = ParseProject(std::string(R"({"format": )") + format + R"(, "schema_version": 1})",
+                                     "p.choros", "/");
+    ASSERT_FALSE(r.ok()) << format;
+    EXPECT_EQ(r.error().Format(), not_a_project);
+  }
+  Result<Project> r = ParseProject("{\"format\": \"choros-project\",\n \"schema_version\": 1e400}", "p.choros", "/");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().Format(),
+            "p.choros:2:20: 'schema_version' is out of range: 1e400 (numbers must lie within +-1.8e308)");
+  EXPECT_EQ(parse(R"("segmentation": {"tolerance": -1e400})").error().Format(),
+            "p.choros:1:81: 'segmentation.tolerance' is out of range: -1e400 (numbers must lie within "
+            "+-1.8e308)");
+  EXPECT_EQ(parse(R"("takes": [{"path": "a.bvh", "pinned_boundaries": [3, 1e999]}])").error().message,
+            "'takes[0].pinned_boundaries[1]' is out of range: 1e999 (numbers must lie within +-1.8e308)");
+
+  r = ParseProject(R"({"format": "choros-project", "schema_version": 4294967297})", "p.choros", "/");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().Format(),
+            "p.choros: was written by a newer Choros (project schema 4294967297; this version reads up to 1)");
+  r = ParseProject(R"({"format": "choros-project", "schema_version": -4294967295})", "p.choros", "/");
+  EXPECT_EQ(r.error().Format(), "p.choros: 'schema_version' must be at least 1");
+  const std::string int_range = "must be an integer from -2147483648 to 2147483647";
+  EXPECT_EQ(parse(R"("takes": [{"path": "a.bvh", "pinned_boundaries": [4294967396]}])").error().Format(),
+            "p.choros: 'takes[0].pinned_boundaries[0]' " + int_range);
+  EXPECT_EQ(parse(R"("takes": [{"path": "a.bvh", "pinned_boundaries": [2147483648]}])").error().Format(),
+            "p.choros: 'takes[0].pinned_boundaries[0]' " + int_range);
+  EXPECT_EQ(parse(R"("takes": [{"path": "a.bvh", "manual_boundaries": [0, -2147483649]}])").error().Format(),
+            "p.choros: 'takes[0].manual_boundaries[1]' " + int_range);
+  EXPECT_EQ(parse(R"("synthesis": {"output_frames": 18446744073709551615})").error().Format(),
+            "p.choros: 'synthesis.output_frames' " + int_range);
+  EXPECT_EQ(parse(R"("synthesis": {"walk": {"pins": [{"position": 4294967396, "pattern": 1}]}})").error().Format(),
+            "p.choros: 'synthesis.walk.pins[0].position' " + int_range);
+  EXPECT_EQ(parse(R"("synthesis": {"walk": {"start_pattern": 4294967297}})").error().Format(),
+            "p.choros: 'synthesis.walk.start_pattern' " + int_range);
+  EXPECT_EQ(parse(R"("synthesis": {"graph": {"added_edges": [[1, 4294967298]]}})").error().Format(),
+            "p.choros: 'synthesis.graph.added_edges' must be a list of [from, to] pairs");
+  EXPECT_EQ(parse(R"("music": {"path": "a.ogg", "beats_per_pattern": -2147483652})").error().Format(),
+            "p.choros: 'music.beats_per_pattern' " + int_range);
+  EXPECT_EQ(parse(R"("synthesis": {"walk": {"seed": -1}})").error().Format(),
+            "p.choros: 'synthesis.walk.seed' must be a non-negative integer");
+  EXPECT_EQ(parse(R"("segmentation": null)").error().Format(), "p.choros: 'segmentation' must be an object");
+  EXPECT_EQ(parse(R"("takes": [{"path": []}])").error().Format(), "p.choros: 'takes[0].path' must be a string");
+}
+
+// 200,000 pins: the duplicate check is O(n log n) (a pairwise one took 30 s), and a pin past the
+// output is refused before anything is sized by its position.
+TEST(Project, ChecksManyWalkPinsQuicklyAndBoundsTheirPositions) {
+  std::string pins;
+  for (int i = 0; i < 200000; ++i) {
+    pins += (i ? ", " : "") + std::string(R"({"position": )") + std::to_string(i) + R"(, "pattern": 0})";
+  }
+  const auto parse = [](const std::string& synthesis) {
+    return ParseProject(R"({"format": "choros-project", "schema_version": 1, "synthesis": )" + synthesis + "}",
+                        "p.choros", "/");
+  };
+  Result<Project> r = parse(R"({"walk": {"pins": [)" + pins + "]}}");
+  ASSERT_TRUE(r.ok()) << r.error().Format();
+  EXPECT_EQ(r->synthesis.walk.pins.size(), 200000u);
+  r = parse(R"({"walk": {"pins": [)" + pins + R"(, {"position": 199999, "pattern": 1}]}})");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().Format(), "p.choros: two pins at walk position 199999");
+  r = parse(R"({"output_frames": 900, "walk": {"pins": [{"position": 100000000, "pattern": 1}]}})");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().Format(),
+            "p.choros: walk pin at position 100000000 lies beyond the output: 900 frames hold at most 900 "
+            "patterns");
+}
+
+// Names are bytes on Linux; a project is JSON text. Saving refuses a name that is not UTF-8 (the
+// project would point at a file that does not exist), naming it; serialising never throws.
+TEST(Project, SaveRefusesANonUtf8FileNameNamingIt) {
+  const std::string dir = TempDir("latin1");
+  Project p = FullProject(dir);
+  p.takes[0].path = dir + "/takes/caf\xE9.bvh";
+  const Status saved = SaveProject(dir + "/p.choros", p);
+  ASSERT_FALSE(saved.ok());
+  EXPECT_EQ(saved.error().Format(), dir + "/p.choros: take 1: the file name '" + dir +
+                                        "/takes/caf\xEF\xBF\xBD.bvh' is not valid UTF-8; a project "
+                                        "stores names as UTF-8 (rename it)");
+  EXPECT_FALSE(fs::exists(dir + "/p.choros"));
+  EXPECT_NE(SerializeProject(p, dir).find("caf\xEF\xBF\xBD.bvh"), std::string::npos);
+}
+
 TEST(Project, ListsMissingTakes) {
   const std::string dir = TempDir("missing");
   Project p = FullProject(dir);
