@@ -114,7 +114,7 @@ int RunInfo(const InfoOptions& options) {
       }
       out["animations"] = std::move(list);
     }
-    std::cout << out.dump(2) << '\n';
+    std::cout << JsonText(out) << '\n';
     return kExitOk;
   }
 

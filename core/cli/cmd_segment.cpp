@@ -48,12 +48,18 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
   std::string take_path = options.path;
   std::string animation;
   const bool from_project = IsProjectPath(options.path);
+  // Settings and pins from a project: an error that names no file is about the project's content.
+  const auto report = [&](Error error) {
+    if (from_project && error.file.empty() && !IsCancelledError(error)) error.file = options.path;
+    return ReportError(error);
+  };
   if (from_project) {
     Result<Project> project = LoadProject(options.path);
     if (!project) return ReportError(project.error());
     if (options.take < 0 || options.take >= static_cast<int>(project->takes.size())) {
-      return ReportError(MakeError(options.path + ": the project has no take " + std::to_string(options.take) +
-                                   " (it has " + std::to_string(project->takes.size()) + ")"));
+      return ReportError(MakeFileError(options.path, 0, 0,
+                                       "the project has no take " + std::to_string(options.take) +
+                                           " (it has " + std::to_string(project->takes.size()) + ")"));
     }
     const ProjectTake& take = project->takes[static_cast<size_t>(options.take)];
     settings = project->segmentation;
@@ -76,12 +82,12 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
   if (given("--free-start")) settings.free_start = options.free_start;
   if (given("--lead-in-speed")) settings.lead_in_speed = options.lead_in_speed;
   if (given("--pin")) settings.pinned_frames = options.pins;
-  if (Status s = settings.Validate(); !s) return ReportError(s.error());
+  if (Status s = settings.Validate(); !s) return report(s.error());
   Result<Segmentation> seg = [&] {
     ConsoleProgress progress("segmenting");
     return SegmentClip(*clip, settings, progress.context());
   }();
-  if (!seg) return ReportError(seg.error());
+  if (!seg) return report(seg.error());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double fps = clip->frame_rate_hz;
   const Segmentation& s = *seg;
@@ -119,7 +125,7 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
     out["candidate_mean_energies"] = s.candidate_mean_energies;
     out["spectrum"] = std::move(spectrum);
     out["seconds"] = seconds;
-    std::cout << out.dump(2) << '\n';
+    std::cout << JsonText(out) << '\n';
     return kExitOk;
   }
 

@@ -194,7 +194,7 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
   if (!options.report.empty()) {
     nlohmann::json report = DanceReport(dance);
     report["beat_sync"] = BeatSyncReport(*run, *project);
-    if (Status s = WriteFileAtomically(options.report, report.dump(2) + "\n"); !s.ok()) {
+    if (Status s = WriteFileAtomically(options.report, JsonText(report) + "\n"); !s.ok()) {
       return ReportError(s.error());
     }
   }

@@ -44,7 +44,7 @@ int RunTempo(TempoOptions options) {
       alternatives.push_back({{"bpm", c.bpm}, {"score", c.score}});
     }
     out["alternatives"] = std::move(alternatives);
-    std::cout << out.dump(2) << '\n';
+    std::cout << JsonText(out) << '\n';
     return kExitOk;
   }
   std::printf("%-14s%s\n", "file", options.path.c_str());

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 namespace choros::cli {
@@ -27,6 +28,10 @@ bool RegisterCommand(Command command) {
 }
 
 const std::atomic<bool>& CancelFlag() { return g_cancel; }
+
+std::string JsonText(const nlohmann::json& value) {
+  return value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 int ReportError(const Error& error) {
   if (IsCancelledError(error)) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <iosfwd>
 #include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "core/base/result.h"
@@ -35,6 +36,11 @@ int RunCli(int argc, const char* const* argv);
 
 // Prints `error.Format()` on stderr prefixed by "error: " after the location and returns 1.
 int ReportError(const Error& error);
+
+// The text of a JSON output (--json, --report), indented by 2, without a final newline. File and
+// joint names are bytes and JSON is UTF-8: bytes that are not UTF-8 become U+FFFD rather than an
+// exception.
+std::string JsonText(const nlohmann::json& value);
 
 // A one-line progress bar on stderr (only drawn when stderr is a terminal or `force` is set).
 // Ctrl-C during a command sets the shared cancel flag, which every TaskContext from here observes;
