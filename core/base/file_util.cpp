@@ -17,13 +17,14 @@ namespace choros {
 Status CheckRegularFile(const std::string& path, std::string_view what) {
   const std::string cannot = "cannot open " + std::string(what) + ": ";
   struct stat info {};
-  if (::stat(path.c_str(), &info) != 0) return MakeFileError(path, 0, 0, cannot + std::strerror(errno));
+  if (::stat(path.c_str(), &info) != 0)
+    return MakeFileError(path, 0, 0, cannot + std::strerror(errno));
   if (S_ISREG(info.st_mode)) return Status::Ok();
   if (S_ISDIR(info.st_mode)) return MakeFileError(path, 0, 0, cannot + "it is a directory");
-  const char* kind = S_ISFIFO(info.st_mode)                            ? "a FIFO (named pipe)"
+  const char* kind = S_ISFIFO(info.st_mode)                           ? "a FIFO (named pipe)"
                      : S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode) ? "a device"
-                     : S_ISSOCK(info.st_mode)                          ? "a socket"
-                                                                       : "a special file";
+                     : S_ISSOCK(info.st_mode)                         ? "a socket"
+                                                                      : "a special file";
   return MakeFileError(path, 0, 0, cannot + "it is " + kind + ", not a regular file");
 }
 

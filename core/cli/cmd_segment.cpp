@@ -59,7 +59,8 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
     if (options.take < 0 || options.take >= static_cast<int>(project->takes.size())) {
       return ReportError(MakeFileError(options.path, 0, 0,
                                        "the project has no take " + std::to_string(options.take) +
-                                           " (it has " + std::to_string(project->takes.size()) + ")"));
+                                           " (it has " + std::to_string(project->takes.size()) +
+                                           ")"));
     }
     const ProjectTake& take = project->takes[static_cast<size_t>(options.take)];
     settings = project->segmentation;

@@ -169,7 +169,8 @@ Result<const aiScene*> ImportScene(Assimp::Importer& importer, const std::string
   try {
     scene = importer.ReadFile(path, 0);
   } catch (const std::bad_alloc&) {
-    return MakeFileError(path, 0, 0, "out of memory while Assimp read the file (damaged or too large?)");
+    return MakeFileError(path, 0, 0,
+                         "out of memory while Assimp read the file (damaged or too large?)");
   } catch (const std::exception& e) {
     return MakeFileError(path, 0, 0, std::string("Assimp failed: ") + e.what());
   } catch (...) {

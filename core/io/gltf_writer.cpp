@@ -411,8 +411,10 @@ Result<tinygltf::Model> BuildModel(const Clip& clip, const GltfWriteOptions& opt
   // What CheckGltfCanHold does not see joint by joint (a skeleton whose summed offsets overflow,
   // an extra animation's source clip) is still never written as Infinity.
   if (!builder.all_finite()) {
-    return MakeError("the clip has lengths too large for glTF's 32-bit floats (at most 3.4e+38 "
-                     "after scaling by " + FormatValue(scale) + ")");
+    return MakeError(
+        "the clip has lengths too large for glTF's 32-bit floats (at most 3.4e+38 "
+        "after scaling by " +
+        FormatValue(scale) + ")");
   }
   return model;
 }

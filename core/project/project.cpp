@@ -339,7 +339,8 @@ Status ValidateWalkPins(const std::vector<WalkPin>& pins, int output_frames) {
   }
   std::sort(positions.begin(), positions.end());
   const auto twice = std::adjacent_find(positions.begin(), positions.end());
-  if (twice != positions.end()) return MakeError("two pins at walk position " + std::to_string(*twice));
+  if (twice != positions.end())
+    return MakeError("two pins at walk position " + std::to_string(*twice));
   return Status::Ok();
 }
 
@@ -490,8 +491,9 @@ Result<Project> ParseProject(std::string_view text, const std::string& file_name
     const auto [line, column] = LineColumn(text, locator.token_offset());
     const std::string key = locator.path();
     return MakeFileError(file_name, line, column,
-                         (key.empty() ? std::string("a number") : "'" + key + "'") + " is out of range: " +
-                             locator.token() + " (numbers must lie within +-1.8e308)");
+                         (key.empty() ? std::string("a number") : "'" + key + "'") +
+                             " is out of range: " + locator.token() +
+                             " (numbers must lie within +-1.8e308)");
   }
   const auto is_project = [&] {
     if (!doc.is_object() || !doc.contains("format")) return false;
@@ -508,7 +510,8 @@ Result<Project> ParseProject(std::string_view text, const std::string& file_name
     return MakeFileError(file_name, 0, 0,
                          "was written by a newer Choros (project schema " +
                              std::to_string(version->get<std::uint64_t>()) +
-                             "; this version reads up to " + std::to_string(kProjectSchemaVersion) + ")");
+                             "; this version reads up to " + std::to_string(kProjectSchemaVersion) +
+                             ")");
   }
   if (!version->is_number_unsigned() || version->get<std::uint64_t>() < 1)
     return MakeFileError(file_name, 0, 0, "'schema_version' must be at least 1");

@@ -53,8 +53,8 @@ Result<AudioSignal> ReadAudioMono(const std::string &path, const AudioReadOption
     return MakeFileError(path, 0, 0, "cannot decode audio file: no channels or no sample rate");
   }
   // The header's frame count is only a hint: a truncated OGG gives SF_COUNT_MAX, FLAC's "unknown"
-  // total of 0 gives SF_COUNT_MAX and a damaged one any value. It sizes nothing; the decoder is read
-  // until it stops, and the length is what it delivered.
+  // total of 0 gives SF_COUNT_MAX and a damaged one any value. It sizes nothing; the decoder is
+  // read until it stops, and the length is what it delivered.
   const bool header_length_known = info.frames >= 0 && info.frames < SF_COUNT_MAX;
   AudioSignal signal;
   signal.sample_rate_hz = info.samplerate;
@@ -83,9 +83,9 @@ Result<AudioSignal> ReadAudioMono(const std::string &path, const AudioReadOption
   const sf_count_t chunk_frames = 8192;
   std::vector<float> interleaved(static_cast<size_t>(chunk_frames * info.channels));
   if (header_length_known) {
-    const sf_count_t expected =
-        frames_wanted >= 0 ? std::min(frames_wanted, info.frames - start_frame)
-                           : info.frames - start_frame;
+    const sf_count_t expected = frames_wanted >= 0
+                                    ? std::min(frames_wanted, info.frames - start_frame)
+                                    : info.frames - start_frame;
     signal.samples.reserve(static_cast<size_t>(
         std::clamp<sf_count_t>(expected, 0, static_cast<sf_count_t>(options.max_samples))));
   }
@@ -116,11 +116,11 @@ Result<AudioSignal> ReadAudioMono(const std::string &path, const AudioReadOption
     frames_read_total += got;
   }
   if (sf_error(file.get()) != SF_ERR_NO_ERROR) {
-    return MakeFileError(path, 0, 0,
-                         "cannot decode audio file after " +
-                             FormatSeconds(static_cast<double>(start_frame + frames_read_total) /
-                                           info.samplerate) +
-                             " (damaged or truncated?): " + std::string(sf_strerror(file.get())));
+    return MakeFileError(
+        path, 0, 0,
+        "cannot decode audio file after " +
+            FormatSeconds(static_cast<double>(start_frame + frames_read_total) / info.samplerate) +
+            " (damaged or truncated?): " + std::string(sf_strerror(file.get())));
   }
   if (signal.samples.empty()) {
     if (start_frame > 0) {
@@ -131,8 +131,7 @@ Result<AudioSignal> ReadAudioMono(const std::string &path, const AudioReadOption
     return MakeFileError(path, 0, 0, "audio file has no samples");
   }
   if (reached_end) {
-    signal.file_duration_s =
-        static_cast<double>(start_frame + frames_read_total) / info.samplerate;
+    signal.file_duration_s = static_cast<double>(start_frame + frames_read_total) / info.samplerate;
   } else if (header_length_known && info.frames >= start_frame + frames_read_total) {
     signal.file_duration_s = static_cast<double>(info.frames) / info.samplerate;
   }

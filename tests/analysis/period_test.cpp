@@ -152,11 +152,12 @@ TEST(EstimatePeriod, RefusesAFrameRateTooLowForTheBand) {
     for (const int frames : {4, 5, 40}) {
       Result<Spectrum> r = EstimatePeriod(Sines(frames, 1.0, 0.0), 1.0 / frame_time_s);
       ASSERT_FALSE(r.ok()) << frame_time_s << " s, " << frames << " frames";
-      EXPECT_EQ(r.error().message, "the frame rate is too low for the period band: one frame every " +
-                                       std::string(frame_time_s == 6.5   ? "6.5"
-                                                   : frame_time_s == 10.0 ? "10"
-                                                                          : "1e+06") +
-                                       " s, so the longest period searched (12 s) spans fewer than 2 frames");
+      EXPECT_EQ(r.error().message,
+                "the frame rate is too low for the period band: one frame every " +
+                    std::string(frame_time_s == 6.5    ? "6.5"
+                                : frame_time_s == 10.0 ? "10"
+                                                       : "1e+06") +
+                    " s, so the longest period searched (12 s) spans fewer than 2 frames");
     }
   }
   // Exactly two frames per longest period and an odd frame count: the band's lowest bin (3) lies

@@ -1,7 +1,6 @@
 #include "core/base/file_util.h"
 
 #include <gtest/gtest.h>
-
 #include <sys/stat.h>
 
 #include <filesystem>

@@ -16,15 +16,17 @@
 namespace choros::testing {
 namespace {
 
-const std::string kLatin1 = "caf\xE9";                 // "café" in Latin-1: not UTF-8
-const std::string kReplaced = "caf\xEF\xBF\xBD";       // what JSON shows instead (U+FFFD)
+const std::string kLatin1 = "caf\xE9";            // "café" in Latin-1: not UTF-8
+const std::string kReplaced = "caf\xEF\xBF\xBD";  // what JSON shows instead (U+FFFD)
 
 // Root (6 channels) -> one joint named `joint_name` -> End Site, 3 frames at 30 fps.
 std::string WriteTinyBvh(const std::string& path, const std::string& joint_name) {
   std::ofstream(path, std::ios::binary)
       << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n"
          "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-         "  JOINT " << joint_name << "\n  {\n    OFFSET 0 150 0\n    CHANNELS 3 Zrotation Xrotation "
+         "  JOINT "
+      << joint_name
+      << "\n  {\n    OFFSET 0 150 0\n    CHANNELS 3 Zrotation Xrotation "
          "Yrotation\n    End Site\n    {\n      OFFSET 0 20 0\n    }\n  }\n}\nMOTION\nFrames: 3\n"
          "Frame Time: 0.0333333\n"
          "0 90 0 0 0 0 10 0 0\n1 90 0 5 0 0 20 0 0\n2 90 0 9 0 0 30 0 0\n";

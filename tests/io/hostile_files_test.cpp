@@ -80,7 +80,8 @@ GlbTimes ReadGlbTimes(const std::string& path) {
       doc["accessors"][doc["animations"][0]["samplers"][0]["input"].get<size_t>()];
   const nlohmann::json& view = doc["bufferViews"][accessor["bufferView"].get<size_t>()];
   const size_t bin_data = 20 + json_length + 8;
-  glb.first_time = bin_data + view.value("byteOffset", size_t{0}) + accessor.value("byteOffset", size_t{0});
+  glb.first_time =
+      bin_data + view.value("byteOffset", size_t{0}) + accessor.value("byteOffset", size_t{0});
   glb.count = accessor["count"].get<size_t>();
   return glb;
 }
@@ -97,9 +98,11 @@ TEST(HostileFiles, AGlbWhoseLastKeyTimeIsADayAwayIsRefusedBeforeAllocating) {
   std::ofstream(path, std::ios::binary) << glb.bytes;
   Result<Clip> clip = LoadClip(path);
   ASSERT_FALSE(clip.ok());
-  EXPECT_EQ(clip.error().Format(),
-            path + ": the animation is too long to import: 3000001 frames of 10 joints (100000 s at 30 "
-                   "fps); at most 16777216 joint-frames are read (check the last key times)");
+  EXPECT_EQ(
+      clip.error().Format(),
+      path +
+          ": the animation is too long to import: 3000001 frames of 10 joints (100000 s at 30 "
+          "fps); at most 16777216 joint-frames are read (check the last key times)");
 }
 
 TEST(HostileFiles, GltfExportOfANonUtf8JointNameNamesTheJoint) {
@@ -109,8 +112,9 @@ TEST(HostileFiles, GltfExportOfANonUtf8JointNameNamesTheJoint) {
   const Status saved = SaveClip(dir + "/out.glb", clip);
   ASSERT_FALSE(saved.ok());
   EXPECT_EQ(saved.error().Format(),
-            dir + "/out.glb: the name of joint 1 'caf\xEF\xBF\xBD' is not valid UTF-8, which glTF "
-                  "requires (rename it)");
+            dir +
+                "/out.glb: the name of joint 1 'caf\xEF\xBF\xBD' is not valid UTF-8, which glTF "
+                "requires (rename it)");
   EXPECT_FALSE(fs::exists(dir + "/out.glb"));
 }
 
@@ -124,8 +128,9 @@ TEST(HostileFiles, GltfExportRefusesPositionsBeyondFloat) {
     const Status saved = SaveClip(dir + "/" + name, clip, options);
     ASSERT_FALSE(saved.ok());
     EXPECT_EQ(saved.error().Format(),
-              dir + "/" + name + ": joint 'joint0': the position at frame 4 (1e+39 after scaling by 1) "
-                                 "is too large for glTF's 32-bit floats (at most 3.4e+38)");
+              dir + "/" + name +
+                  ": joint 'joint0': the position at frame 4 (1e+39 after scaling by 1) "
+                  "is too large for glTF's 32-bit floats (at most 3.4e+38)");
   }
   EXPECT_TRUE(fs::is_empty(dir));
 }

@@ -40,7 +40,8 @@ TEST(AudioReadOptions, RejectsNegativeOrNonFiniteTimes) {
 TEST(ReadAudioMono, NamesAMissingFile) {
   Result<AudioSignal> signal = ReadAudioMono("/nonexistent/song.ogg");
   ASSERT_FALSE(signal.ok());
-  EXPECT_EQ(signal.error().Format(), "/nonexistent/song.ogg: cannot open audio file: No such file or directory");
+  EXPECT_EQ(signal.error().Format(),
+            "/nonexistent/song.ogg: cannot open audio file: No such file or directory");
 }
 
 TEST(ReadAudioMono, NamesAFileThatIsNotAudio) {
@@ -167,8 +168,9 @@ TEST(ReadAudioMono, BoundsTheDecodedSamples) {
   Result<AudioSignal> signal = ReadAudioMono(path, options);
   ASSERT_FALSE(signal.ok());
   EXPECT_EQ(signal.error().Format(),
-            path + ": audio file is too long: more than 0.23 s at 44100 Hz (at most 10000 samples "
-                   "are decoded)");
+            path +
+                ": audio file is too long: more than 0.23 s at 44100 Hz (at most 10000 samples "
+                "are decoded)");
 }
 
 TEST(ReadAudioMono, RefusesAFifoOrADevice) {
