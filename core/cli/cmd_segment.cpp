@@ -48,9 +48,10 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
   std::string take_path = options.path;
   std::string animation;
   const bool from_project = IsProjectPath(options.path);
-  // Settings and pins from a project: an error that names no file is about the project's content.
+  // An error that names no file is about the input: the project's content (settings, pins) or
+  // the take.
   const auto report = [&](Error error) {
-    if (from_project && error.file.empty() && !IsCancelledError(error)) error.file = options.path;
+    if (error.file.empty() && !IsCancelledError(error)) error.file = options.path;
     return ReportError(error);
   };
   if (from_project) {
