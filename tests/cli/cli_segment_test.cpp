@@ -143,15 +143,17 @@ TEST(CliSegment, ReportsBadInputAndUsage) {
 // A Frame Time of 10^6 s once read past the spectrum; the refusal names the take.
 TEST(CliSegment, RefusesAFrameTimeOfSeconds) {
   const std::string path = testing::MakeTempDir("cli_segment_frame_time") + "/slow.bvh";
-  std::ofstream(path) << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition "
-                         "Zposition Zrotation Xrotation Yrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\n"
-                         "MOTION\nFrames: 4\nFrame Time: 1000000\n0 0 0 0 0 0\n1 0 0 5 0 0\n0 0 0 0 0 0\n"
-                         "1 0 0 5 0 0\n";
+  std::ofstream(path)
+      << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition "
+         "Zposition Zrotation Xrotation Yrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\n"
+         "MOTION\nFrames: 4\nFrame Time: 1000000\n0 0 0 0 0 0\n1 0 0 5 0 0\n0 0 0 0 0 0\n"
+         "1 0 0 5 0 0\n";
   const testing::CliRun run = RunChorosCli({"segment", path});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, path +
-                         ": error: the frame rate is too low for the period band: one frame every "
-                         "1e+06 s, so the longest period searched (12 s) spans fewer than 2 frames\n");
+  EXPECT_EQ(run.err,
+            path +
+                ": error: the frame rate is too low for the period band: one frame every "
+                "1e+06 s, so the longest period searched (12 s) spans fewer than 2 frames\n");
 }
 
 TEST(CliSegment, RejectsTooShortClip) {
@@ -163,9 +165,10 @@ TEST(CliSegment, RejectsTooShortClip) {
   const testing::CliRun run = RunChorosCli({"segment", file.path});
   EXPECT_EQ(run.exit_code, 1);
   ASSERT_EQ(file.frames, 30);
-  EXPECT_EQ(run.err, file.path +
-                         ": error: the clip is too short: 30 frames (1 s) cannot hold two periods of "
-                         "at least 0.8 s\n");
+  EXPECT_EQ(run.err,
+            file.path +
+                ": error: the clip is too short: 30 frames (1 s) cannot hold two periods of "
+                "at least 0.8 s\n");
 }
 
 }  // namespace
