@@ -17,8 +17,11 @@
 //  glTF).
 //  - Timing: keys in ticks; ticks per second 0 means "unspecified" to Assimp, and we then assume 25
 //    (Assimp's own default) with a warning. When every key of every channel lies on one uniform
-//    grid the clip has exactly those frames; otherwise the channels are sampled at 30 fps (or
-//    `frame_rate_hz`), positions and scales linearly, rotations by slerp, with a warning.
+//    grid (within float precision: glTF key times are floats) the clip has exactly those frames;
+//    otherwise the channels are sampled at 30 fps (or `frame_rate_hz`), positions and scales
+//    linearly, rotations by slerp, with a warning.
+//  - Limits: more than 2^24 frames x joints is refused before anything is allocated (key times
+//    spanning days); FIFOs, devices and directories are refused before they are opened.
 #pragma once
 
 #include <string>
