@@ -188,27 +188,6 @@ std::vector<int> BodyRootJoints(const Clip& clip) {
   return roots;
 }
 
-FootJoints FindFootJoints(const Skeleton& skeleton) {
-  const auto side_of = [](std::string name) {
-    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (name.find("foot") == std::string::npos) return 0;
-    const bool ends_l = name.size() >= 2 && name.compare(name.size() - 2, 2, "_l") == 0;
-    const bool ends_r = name.size() >= 2 && name.compare(name.size() - 2, 2, "_r") == 0;
-    const bool left = name.find("left") != std::string::npos || name.front() == 'l' || ends_l;
-    const bool right = name.find("right") != std::string::npos || name.front() == 'r' || ends_r;
-    return left == right ? 0 : (left ? -1 : 1);
-  };
-  FootJoints feet;
-  for (int j = 0; j < skeleton.joint_count(); ++j) {
-    const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
-    if (joint.end_site) continue;
-    const int side = side_of(joint.name);
-    if (side < 0 && feet.left < 0) feet.left = j;
-    if (side > 0 && feet.right < 0) feet.right = j;
-  }
-  return feet;
-}
-
 Eigen::MatrixXd FootHeights(const Clip& clip, FootJoints feet, int up_axis, int decimation) {
   const int f = std::max(1, decimation);
   const int rows = clip.frame_count() / f;
@@ -256,6 +235,26 @@ MotionSpan FindMotionSpan(const Eigen::Ref<const Eigen::MatrixXd>& signal, doubl
     if (length >= run) span.end = t + run;
   }
   if (span.begin < 0 || span.end <= span.begin) return whole;
+  return span;
+}
+
+MotionSpan WithoutEndJumps(const Eigen::Ref<const Eigen::MatrixXd>& signal, double rate_hz) {
+  const int n = static_cast<int>(signal.rows());
+  MotionSpan span{0, n};
+  if (n < 3 || !(rate_hz > 0.0)) return span;
+  std::vector<double> speed(static_cast<size_t>(n - 1));
+  for (int t = 0; t + 1 < n; ++t) speed[static_cast<size_t>(t)] = (signal.row(t + 1) - signal.row(t)).norm();
+  std::vector<double> sorted = speed;
+  std::nth_element(sorted.begin(), sorted.begin() + (n - 1) / 2, sorted.end());
+  const double jump = 10.0 * sorted[static_cast<size_t>((n - 1) / 2)];
+  if (!(jump > 0.0) || !std::isfinite(jump)) return span;
+  const int reach = std::max(1, static_cast<int>(std::lround(0.25 * rate_hz)));
+  for (int t = 0; t < std::min(reach, n - 2); ++t) {
+    if (speed[static_cast<size_t>(t)] > jump) span.begin = t + 1;
+  }
+  for (int t = n - 2; t >= std::max(span.begin + 1, n - 1 - reach); --t) {
+    if (speed[static_cast<size_t>(t)] > jump) span.end = t + 1;
+  }
   return span;
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/base/result.h"
 #include "core/motion/clip.h"
+#include "core/motion/legs.h"
 
 namespace choros {
 
@@ -62,15 +63,7 @@ int SignalColumnCount(const Skeleton& skeleton, SignalRepresentation representat
 // of rigs with a static root such as the Bandai Namco captures).
 std::vector<int> BodyRootJoints(const Clip& clip);
 
-// The foot joints of a rig, found by name (not End Sites): the first joint whose lower-case name
-// contains "foot" and marks the side ("left"/"l..."/"..._l", "right"/"r..."/"..._r": LeftFoot,
-// lFoot, foot_l). -1 where none is found.
-struct FootJoints {
-  int left = -1;
-  int right = -1;
-  [[nodiscard]] bool found() const { return left >= 0 && right >= 0; }
-};
-FootJoints FindFootJoints(const Skeleton& skeleton);
+// FootJoints and FindFootJoints: core/motion/legs.h.
 
 // World height (along up_axis, skeleton units) of the left and right foot joints per analysis frame:
 // frames x 2, frame r the mean of clip frames [r f, r f + f) for decimation f >= 1 (rows =
@@ -90,6 +83,11 @@ struct MotionSpan {
 };
 MotionSpan FindMotionSpan(const Eigen::Ref<const Eigen::MatrixXd>& signal, double rate_hz,
                           double speed_fraction, double min_run_s = 1.0);
+
+// The clip without a jump at either end: a frame-to-frame move above 10x the median within 0.25 s
+// of the first or last frame (a converter's T-pose frame, a capture glitch) is left outside the
+// span. Run on the full-rate signal, where such a jump is one frame. {0, rows} when there is none.
+MotionSpan WithoutEndJumps(const Eigen::Ref<const Eigen::MatrixXd>& signal, double rate_hz);
 
 // Log map of a unit quaternion (axis times angle, radians, angle in [0, pi]).
 Eigen::Vector3d QuaternionLog(const Eigen::Quaterniond& q);

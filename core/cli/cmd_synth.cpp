@@ -40,6 +40,10 @@ struct SynthOptions {
   double cutoff_root_hz = 3.0;
   double cutoff_joints_hz = 6.0;
   bool no_filter = false;
+  bool denoise = false;
+  std::string transition = SeamTransitionName(StitchSettings{}.transition);
+  double transition_s = StitchSettings{}.transition_s;
+  bool no_foot_lock = false;
   bool in_place = false;
   bool random_ties = false;
   int up_axis = 1;
@@ -161,7 +165,11 @@ Result<Project> ProjectFromOptions(const SynthOptions& o, const CLI::App& app) {
     syn.stitch.root_translation_cutoff_hz = o.cutoff_root_hz;
   }
   if (given("--cutoff-joints")) syn.stitch.joint_cutoff_hz = o.cutoff_joints_hz;
-  if (given("--no-filter")) syn.stitch.enabled = !o.no_filter;
+  if (given("--denoise")) syn.stitch.denoise = o.denoise;
+  if (given("--no-filter") && o.no_filter) syn.stitch.denoise = false;
+  if (given("--transition")) syn.stitch.transition = *ParseSeamTransition(o.transition);
+  if (given("--transition-seconds")) syn.stitch.transition_s = o.transition_s;
+  if (given("--no-foot-lock")) syn.stitch.foot_lock = !o.no_foot_lock;
   if (!o.music.empty() || o.bpm) {
     MusicSettings music = project.music.value_or(MusicSettings{});
     if (!o.music.empty()) music.path = o.music;
@@ -238,13 +246,29 @@ std::function<int()> SetupSynth(CLI::App& app) {
   app.add_flag("--heading-invariant", o->heading_invariant,
                "Ignore the root yaw when comparing poses");
   app.add_option("--cutoff-root", o->cutoff_root_hz,
-                 "Low-pass cutoff of the root rotation and translation (Hz)")
+                 "Denoising low-pass cutoff of the root rotation and translation (Hz)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--cutoff-joints", o->cutoff_joints_hz, "Low-pass cutoff of the other joints (Hz)")
+  app.add_option("--cutoff-joints", o->cutoff_joints_hz, "Denoising low-pass cutoff of the other joints (Hz)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_flag("--no-filter", o->no_filter, "Skip the stitching low-pass (for comparisons)");
+  app.add_flag("--denoise", o->denoise,
+               "Denoise noisy input: the paper's FFT low-pass over the whole dance, on rotations "
+               "(cutoffs --cutoff-root, --cutoff-joints), followed by foot locking");
+  app.add_flag("--no-filter", o->no_filter,
+               "No denoising (the default; seam transitions and foot locking still apply)");
+  app.add_option("--transition", o->transition,
+                 "Seam transition: inertialize (on rotations, seam-local), raised-cosine (blend "
+                 "only) or euler-lowpass (blend, then the low-pass per Euler channel; the old "
+                 "default, for comparison)")
+      ->check(CLI::IsMember({"inertialize", "raised-cosine", "euler-lowpass"}))
+      ->capture_default_str();
+  app.add_option("--transition-seconds", o->transition_s,
+                 "Half width of a seam's transition in seconds")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  app.add_flag("--no-foot-lock", o->no_foot_lock,
+               "Do not restore the source's foot contacts after stitching");
   app.add_flag("--in-place", o->in_place, "Keep the root's horizontal position fixed");
   app.add_flag("--random-ties", o->random_ties,
                "Break walk ties with the seed instead of the cheapest edge");

@@ -1,3 +1,3 @@
 choros_add_core_module(motion
-  SOURCES skeleton.cpp clip.cpp rotation.cpp kinematics.cpp
+  SOURCES skeleton.cpp clip.cpp rotation.cpp kinematics.cpp legs.cpp
   DEPS choros::base Eigen3::Eigen)

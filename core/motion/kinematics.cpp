@@ -1,5 +1,7 @@
 #include "core/motion/kinematics.h"
 
+#include <algorithm>
+
 #include "core/motion/rotation.h"
 
 namespace choros {
@@ -58,6 +60,31 @@ Eigen::MatrixXd WorldPositions(const Clip& clip, FrameRange range) {
     for (Eigen::Index j = 0; j < joints; ++j) out.block<1, 3>(f - range.begin, 3 * j) = pose.positions.col(j).transpose();
   }
   return out;
+}
+
+int MotionRootJoint(const Clip& clip) {
+  const Skeleton& skeleton = clip.skeleton;
+  int root = 0;
+  while (root < skeleton.joint_count()) {
+    const Joint& joint = skeleton.joints[static_cast<size_t>(root)];
+    bool constant = clip.frame_count() > 0;
+    for (size_t c = 0; c < joint.channels.size() && constant; ++c) {
+      const Eigen::VectorXd column = clip.values.col(joint.first_channel + static_cast<int>(c));
+      constant = column.maxCoeff() - column.minCoeff() <= 1e-9;
+    }
+    if (!constant) return root;
+    int animated_child = -1, children = 0;
+    for (int child : skeleton.Children(root)) {
+      if (skeleton.joints[static_cast<size_t>(child)].end_site) continue;
+      ++children;
+      animated_child = child;
+    }
+    if (children != 1) return root;
+    const Joint& child = skeleton.joints[static_cast<size_t>(animated_child)];
+    if (std::none_of(child.channels.begin(), child.channels.end(), IsPosition)) return root;
+    root = animated_child;
+  }
+  return 0;
 }
 
 Eigen::Matrix3Xd WorldPositionsAt(const Clip& clip, int frame) {

@@ -2,55 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/motion/kinematics.h"
 #include "core/motion/rotation.h"
+#include "core/synthesis/channel_layout.h"
 #include "core/synthesis/metrics.h"
 
 namespace choros {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+// How close to a cut a foot contact counts as planted across it (assembly of planted feet).
+constexpr double kContactWindowS = 0.1;
 
-// How the rotation channels of one joint are made continuous with the previous output frame.
-struct JointRotations {
-  std::vector<int> columns;   // rotation channel columns in channel order
-  bool euler_triple = false;  // three distinct axes: the flipped Euler triple is an alternative
-  EulerAxes axes{0, 1, 2};
-};
-
-// Heading of a root rotation about the up axis, degrees.
-double Heading(const Eigen::Matrix3d& rotation, int up_axis) {
-  const Eigen::Vector3d forward = rotation.col((up_axis + 1) % 3);
-  return std::atan2(forward[(up_axis + 2) % 3], forward[(up_axis + 1) % 3]) * kRadToDeg;
-}
-
-std::vector<JointRotations> RotationLayout(const Skeleton& skeleton) {
-  std::vector<JointRotations> layout(skeleton.joints.size());
-  for (size_t j = 0; j < skeleton.joints.size(); ++j) {
-    const Joint& joint = skeleton.joints[j];
-    std::vector<int> axes;
-    bool has_scale = false;
-    for (size_t i = 0; i < joint.channels.size(); ++i) {
-      if (IsRotation(joint.channels[i])) {
-        layout[j].columns.push_back(joint.first_channel + static_cast<int>(i));
-        axes.push_back(ChannelAxis(joint.channels[i]));
-      }
-      has_scale = has_scale || IsScale(joint.channels[i]);
-    }
-    if (axes.size() == 3 && !has_scale && axes[0] != axes[1] && axes[1] != axes[2] &&
-        axes[0] != axes[2]) {
-      layout[j].euler_triple = true;
-      layout[j].axes = {axes[0], axes[1], axes[2]};
-    }
-  }
-  return layout;
-}
-
-// Moves a joint's angles in `block` (whole pattern) to the representation closest to `previous`.
+// Moves a joint's angles in `block` (whole pattern) to the representation whose row
+// `reference_row` is closest to `previous`.
 void MatchRotations(const JointRotations& joint, const Eigen::RowVectorXd& previous,
-                    Eigen::MatrixXd& block) {
+                    Eigen::MatrixXd& block, int reference_row) {
   if (joint.columns.empty()) return;
   auto shift_to = [&](std::vector<double> first, double& distance) {
     std::vector<double> shift(first.size());
@@ -64,7 +33,7 @@ void MatchRotations(const JointRotations& joint, const Eigen::RowVectorXd& previ
     return shift;
   };
   std::vector<double> first(joint.columns.size());
-  for (size_t i = 0; i < first.size(); ++i) first[i] = block(0, joint.columns[i]);
+  for (size_t i = 0; i < first.size(); ++i) first[i] = block(reference_row, joint.columns[i]);
   double direct_distance = 0.0;
   const std::vector<double> direct = shift_to(first, direct_distance);
   if (joint.euler_triple) {
@@ -101,12 +70,67 @@ void BlendSeam(Eigen::MatrixXd& out, int seam, int before, int after, int blend)
   }
 }
 
+// Root-relative joint positions with the root's heading removed, frames x 3 joints.
+Eigen::MatrixXd AlignedPoses(const Clip& clip, int up, int root) {
+  const int joints = clip.skeleton.joint_count();
+  Eigen::MatrixXd out(clip.frame_count(), 3 * joints);
+  WorldPose pose;
+  for (int f = 0; f < clip.frame_count(); ++f) {
+    ComputeWorldPose(clip.skeleton, clip.values.row(f), pose);
+    const Eigen::Matrix3d unturn = AxisRotation(up, -Heading(pose.rotations[root], up));
+    // Joints above the motion root (a static floor root) do not move with the body.
+    for (int j = 0; j < joints; ++j) {
+      out.block<1, 3>(f, 3 * j) =
+          j < root ? Eigen::RowVector3d::Zero()
+                   : Eigen::RowVector3d(
+                         (unturn * (pose.positions.col(j) - pose.positions.col(root))).transpose());
+    }
+  }
+  return out;
+}
+
+// The cut search (AssemblySettings::seam_search_s): shift[e] moves the start of walk entry e and
+// the end of entry e - 1 (shift[0] = shift[walk size] = 0).
+std::vector<int> SearchCuts(const PatternSet& patterns, const std::vector<int>& walk, int up,
+                            int root, int radius) {
+  std::vector<int> shift(walk.size() + 1, 0);
+  if (radius < 1 || walk.size() < 2) return shift;
+  std::vector<Eigen::MatrixXd> poses;
+  for (const Clip& take : patterns.takes) poses.push_back(AlignedPoses(take, up, root));
+  for (size_t e = 1; e < walk.size(); ++e) {
+    const Pattern& u = patterns.patterns[walk[e - 1]];
+    const Pattern& v = patterns.patterns[walk[e]];
+    if (patterns.IsRecordedSuccessor(u.id, v.id)) continue;
+    const Eigen::MatrixXd& pu = poses[static_cast<size_t>(u.take)];
+    const Eigen::MatrixXd& pv = poses[static_cast<size_t>(v.take)];
+    const int u_begin = u.frames.begin + shift[e - 1];
+    double best = std::numeric_limits<double>::infinity();
+    for (int d = -radius; d <= radius; ++d) {
+      const int u_next = u.frames.end + d, v_first = v.frames.begin + d;
+      // Both cut patterns keep at least half their length and real frames on both sides.
+      if (u_next - u_begin < u.frames.size() / 2 || u_next >= pu.rows()) continue;
+      if (v_first < 1 || v.frames.end - v_first < v.frames.size() / 2) continue;
+      const double cost = (pu.row(u_next) - pv.row(v_first)).squaredNorm() +
+                          (pu.row(u_next - 1) - pv.row(v_first - 1)).squaredNorm() +
+                          1e-9 * d * d;
+      if (cost < best) {
+        best = cost;
+        shift[e] = d;
+      }
+    }
+  }
+  return shift;
+}
+
 }  // namespace
 
 Status AssemblySettings::Validate() const {
   if (up_axis < 0 || up_axis > 2) return MakeError("the up axis must be 0 (X), 1 (Y) or 2 (Z)");
   if (!std::isfinite(seam_blend_s) || seam_blend_s < 0.0) {
     return MakeError("the seam blend must be a duration of 0 seconds or more");
+  }
+  if (!std::isfinite(seam_search_s) || seam_search_s < 0.0) {
+    return MakeError("the cut search must be a duration of 0 seconds or more");
   }
   if (!std::isfinite(blend_speed_ratio) || blend_speed_ratio < 0.0) {
     return MakeError("the blend speed ratio must be 0 or more");
@@ -137,11 +161,15 @@ Eigen::MatrixXd ResampleFrames(const Eigen::Ref<const Eigen::MatrixXd>& frames, 
 
 Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vector<int>& walk,
                                      int output_frames, const std::vector<int>& entry_frames,
-                                     const AssemblySettings& settings, const TaskContext& task) {
+                                     const AssemblySettings& settings, const TaskContext& task,
+                                     const std::vector<FootContacts>* contacts) {
   if (Status s = settings.Validate(); !s.ok()) return s.error();
   if (output_frames < 1) return MakeError("the output must have at least 1 frame");
   if (walk.empty()) return MakeError("the walk is empty");
   if (patterns.takes.empty()) return MakeError("no takes given; need at least one motion clip");
+  if (contacts != nullptr && contacts->size() != patterns.takes.size()) {
+    return MakeError("foot contacts are needed for every take");
+  }
   long long total = 0;
   for (size_t i = 0; i < walk.size(); ++i) {
     if (walk[i] < 0 || walk[i] >= patterns.size()) {
@@ -156,10 +184,12 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
                      std::to_string(output_frames) + " were asked for");
   }
   const Skeleton& skeleton = patterns.takes[0].skeleton;
-  const Joint& root = skeleton.joints[0];
   const int up = settings.up_axis;
   const int h1 = (up + 1) % 3, h2 = (up + 2) % 3;
   const std::vector<JointRotations> layout = RotationLayout(skeleton);
+  const int root_index = MotionRootJoint(patterns.takes[0]);
+  const Joint& root = skeleton.joints[static_cast<size_t>(root_index)];
+  const JointRotations& root_layout = layout[static_cast<size_t>(root_index)];
   std::array<int, 3> root_position_column{-1, -1, -1};
   int root_up_rotation_column = -1;
   for (size_t i = 0; i < root.channels.size(); ++i) {
@@ -169,7 +199,7 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
       root_up_rotation_column = column;
     }
   }
-  const bool root_triple = layout[0].euler_triple;
+  const bool root_triple = root_layout.euler_triple;
 
   AssembledDance dance;
   dance.clip.skeleton = skeleton;
@@ -194,15 +224,22 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
   WorldPose seam_pose;
   auto seam_jump = [&](int seam) {
     ComputeWorldPose(skeleton, out.row(seam - 1), seam_pose);
-    const Eigen::Matrix3Xd before = seam_pose.positions.colwise() - seam_pose.positions.col(0);
+    const Eigen::Matrix3Xd before =
+        seam_pose.positions.colwise() - seam_pose.positions.col(root_index);
     ComputeWorldPose(skeleton, out.row(seam), seam_pose);
-    const Eigen::Matrix3Xd after = seam_pose.positions.colwise() - seam_pose.positions.col(0);
+    const Eigen::Matrix3Xd after =
+        seam_pose.positions.colwise() - seam_pose.positions.col(root_index);
     return (after - before).norm();
   };
   // Output root state at the last two written frames (horizontal position and heading).
   Eigen::Vector3d last_position = Eigen::Vector3d::Zero(), previous_position = last_position;
   double last_heading = 0.0, previous_heading = 0.0;
   Eigen::Vector3d root_euler = Eigen::Vector3d::Zero();
+  Eigen::RowVectorXd outgoing_next;  // the previous entry's next source frame, placed like it
+  int outgoing_take = -1, outgoing_last_frame = -1;
+  const std::vector<int> shift = SearchCuts(
+      patterns, walk, up, root_index,
+      static_cast<int>(std::lround(settings.seam_search_s * patterns.takes[0].frame_rate_hz)));
   for (size_t entry = 0; entry < walk.size() && cursor < output_frames; ++entry) {
     if (entry % 256 == 0) {
       if (task.Cancelled()) return CancelledError();
@@ -210,35 +247,62 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
     }
     const Pattern& pattern = patterns.patterns[walk[entry]];
     const Clip& take = patterns.takes[pattern.take];
-    Eigen::MatrixXd block = take.values.middleRows(pattern.frames.begin, pattern.frames.size());
+    const FrameRange frames{pattern.frames.begin + shift[entry],
+                            pattern.frames.end + shift[entry + 1]};
+    const int source_rows = frames.size();
+    Eigen::MatrixXd block = take.values.middleRows(frames.begin, source_rows);
+    // The source frames just before and after the pattern (extrapolated at the take's ends).
+    Eigen::RowVectorXd before_first =
+        frames.begin > 0 ? Eigen::RowVectorXd(take.values.row(frames.begin - 1))
+        : source_rows > 1        ? Eigen::RowVectorXd(2.0 * block.row(0) - block.row(1))
+                                 : Eigen::RowVectorXd(block.row(0));
+    Eigen::RowVectorXd after_last =
+        frames.end < take.frame_count()
+            ? Eigen::RowVectorXd(take.values.row(frames.end))
+        : source_rows > 1 ? Eigen::RowVectorXd(2.0 * block.row(source_rows - 1) -
+                                               block.row(source_rows - 2))
+                          : Eigen::RowVectorXd(block.row(source_rows - 1));
+    for (const JointRotations& joint : layout) {
+      for (int column : joint.columns) {
+        before_first[column] = NearestAlias(before_first[column], block(0, column));
+        after_last[column] = NearestAlias(after_last[column], block(source_rows - 1, column));
+      }
+    }
     const int target = entry < entry_frames.size() && entry_frames[entry] > 0
                            ? entry_frames[entry]
-                           : pattern.frames.size();
-    if (target != pattern.frames.size()) {
+                           : source_rows;
+    if (target != source_rows) {
       for (const JointRotations& joint : layout) {
         for (int column : joint.columns) UnwrapDegrees(block.col(column));
       }
-      if (pattern.frames.end < take.frame_count()) {
-        Eigen::RowVectorXd next = take.values.row(pattern.frames.end);
-        for (const JointRotations& joint : layout) {
-          for (int column : joint.columns) {
-            next[column] = NearestAlias(next[column], block(block.rows() - 1, column));
-          }
+      for (const JointRotations& joint : layout) {
+        for (int column : joint.columns) {
+          after_last[column] = NearestAlias(after_last[column], block(source_rows - 1, column));
+          before_first[column] = NearestAlias(before_first[column], block(0, column));
         }
-        block = ResampleFrames(block, target, &next);
-      } else {
-        block = ResampleFrames(block, target);
       }
+      const Eigen::RowVectorXd first = block.row(0);
+      block = ResampleFrames(block, target, &after_last);
+      // One output frame before the first lies source_rows / target source frames back.
+      before_first = first + (before_first - first) * (static_cast<double>(source_rows) / target);
     }
+    // Matched with the block: the extra rows ride along with the aliasing of the whole pattern.
+    Eigen::MatrixXd extended(block.rows() + 2, block.cols());
+    extended.row(0) = before_first;
+    extended.middleRows(1, block.rows()) = block;
+    extended.row(block.rows() + 1) = after_last;
     if (cursor > 0) {
       const Eigen::RowVectorXd previous = out.row(cursor - 1);
-      for (size_t j = 1; j < layout.size(); ++j) MatchRotations(layout[j], previous, block);
-      if (!root_triple) MatchRotations(layout[0], previous, block);
+      for (size_t j = 0; j < layout.size(); ++j) {
+        if (static_cast<int>(j) != root_index || !root_triple) {
+          MatchRotations(layout[j], previous, extended, 1);
+        }
+      }
     }
     const int rows = std::min<int>(static_cast<int>(block.rows()), output_frames - cursor);
     // Root placement: where this pattern starts and how much it is turned.
-    const Eigen::Vector3d source_origin = JointLocalTranslation(root, block.row(0));
-    const double source_heading = Heading(JointLocalRotation(root, block.row(0)), up);
+    const Eigen::Vector3d source_origin = JointLocalTranslation(root, extended.row(1));
+    const double source_heading = Heading(JointLocalRotation(root, extended.row(1)), up);
     Eigen::Vector3d origin = source_origin;
     double turn_deg = 0.0;
     if (cursor > 0) {
@@ -251,41 +315,102 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
       if (!root_triple && root_up_rotation_column < 0) turn_deg = 0.0;
     }
     const Eigen::Matrix3d turn = AxisRotation(up, turn_deg);
-    for (int f = 0; f < rows; ++f) {
-      Eigen::RowVectorXd frame = block.row(f);
+    const Eigen::RowVectorXd first_output = out.row(0);
+    // One source row placed in the output: root position carried on, root turned. `near` is the
+    // root's Euler triple the result is chosen closest to (three-axis roots).
+    const auto place = [&](const Eigen::RowVectorXd& source_row, const Eigen::Vector3d& near,
+                           bool first_frame, Eigen::Vector3d* euler, double* heading) {
+      Eigen::RowVectorXd frame = source_row;
       const Eigen::Vector3d source = JointLocalTranslation(root, frame);
       Eigen::Vector3d position = origin + turn * (source - source_origin);
       position[up] = source[up];
-      if (settings.in_place && cursor + f > 0) {
-        position[h1] = out.row(0)[root_position_column[h1] >= 0 ? root_position_column[h1] : 0];
-        position[h2] = out.row(0)[root_position_column[h2] >= 0 ? root_position_column[h2] : 0];
+      if (settings.in_place && !first_frame) {
+        position[h1] = first_output[root_position_column[h1] >= 0 ? root_position_column[h1] : 0];
+        position[h2] = first_output[root_position_column[h2] >= 0 ? root_position_column[h2] : 0];
       }
       for (int a = 0; a < 3; ++a) {
         if (root_position_column[a] >= 0) frame[root_position_column[a]] = position[a];
       }
-      double heading = 0.0;
       if (root_triple) {
-        const Eigen::Matrix3d rotation = turn * JointLocalRotation(root, block.row(f));
-        const Eigen::Vector3d near = cursor + f > 0 ? root_euler
-                                                    : Eigen::Vector3d(frame[layout[0].columns[0]],
-                                                                      frame[layout[0].columns[1]],
-                                                                      frame[layout[0].columns[2]]);
-        root_euler = (cursor + f == 0) ? near : MatrixToEuler(layout[0].axes, rotation, near);
-        for (int i = 0; i < 3; ++i) frame[layout[0].columns[i]] = root_euler[i];
-        heading = Heading(rotation, up);
+        const Eigen::Matrix3d rotation = turn * JointLocalRotation(root, source_row);
+        const Eigen::Vector3d angles =
+            first_frame ? Eigen::Vector3d(frame[root_layout.columns[0]], frame[root_layout.columns[1]],
+                                          frame[root_layout.columns[2]])
+                        : MatrixToEuler(root_layout.axes, rotation, near);
+        for (int i = 0; i < 3; ++i) frame[root_layout.columns[i]] = angles[i];
+        if (euler != nullptr) *euler = angles;
+        if (heading != nullptr) *heading = Heading(rotation, up);
       } else {
         if (root_up_rotation_column >= 0) frame[root_up_rotation_column] += turn_deg;
-        heading = Heading(JointLocalRotation(root, frame), up);
+        if (heading != nullptr) *heading = Heading(JointLocalRotation(root, frame), up);
       }
+      return std::make_pair(frame, position);
+    };
+    // Planted feet across the cut: move the incoming pattern so each foot planted near the cut on
+    // both sides (within contact_window_s) lands where the outgoing pattern left it: the outgoing
+    // pattern's last planted frame against the incoming one's first (the transition then carries
+    // the hips over). Both feet: the mean of the two moves.
+    if (cursor > 0 && contacts != nullptr && outgoing_take >= 0 && !settings.in_place) {
+      const FootContacts& out_feet = (*contacts)[static_cast<size_t>(outgoing_take)];
+      const FootContacts& in_feet = (*contacts)[static_cast<size_t>(pattern.take)];
+      const int window = static_cast<int>(std::lround(kContactWindowS * take.frame_rate_hz));
+      Eigen::Vector3d move = Eigen::Vector3d::Zero();
+      int planted = 0;
+      WorldPose u_pose, v_pose;
+      for (int foot = 0; foot < 2; ++foot) {
+        if (!out_feet.found(foot) || !in_feet.found(foot)) continue;
+        const size_t k = static_cast<size_t>(foot);
+        int du = -1, dv = -1;  // frames from the cut to the nearest planted frame on each side
+        for (int d = 0; d <= window && du < 0; ++d) {
+          const int g = outgoing_last_frame - d;
+          if (g >= 0 && d < cursor && out_feet.planted[k][static_cast<size_t>(g)]) du = d;
+        }
+        for (int d = 0; d <= window && dv < 0; ++d) {
+          const int g = frames.begin + d;
+          if (g < frames.end && d < block.rows() && in_feet.planted[k][static_cast<size_t>(g)]) dv = d;
+        }
+        if (du < 0 || dv < 0) continue;
+        ComputeWorldPose(skeleton, out.row(cursor - 1 - du), u_pose);
+        ComputeWorldPose(skeleton, place(extended.row(1 + dv), root_euler, false, nullptr, nullptr).first,
+                         v_pose);
+        const int ankle = out_feet.legs[k].ankle;
+        move += u_pose.positions.col(ankle) - v_pose.positions.col(ankle);
+        ++planted;
+      }
+      if (planted > 0) {
+        move /= planted;
+        move[up] = 0.0;
+        origin += move;
+      }
+    }
+    for (int f = 0; f < rows; ++f) {
+      double heading = 0.0;
+      auto [frame, position] =
+          place(extended.row(f + 1), root_euler, cursor + f == 0, &root_euler, &heading);
       out.row(cursor + f) = frame;
       previous_position = last_position;
       last_position = position;
       previous_heading = last_heading;
       last_heading = heading;
     }
+    // The rows beyond the pattern, placed like it, for the transitions.
+    Eigen::Vector3d first_euler = Eigen::Vector3d::Zero();
+    if (root_triple) {
+      for (int i = 0; i < 3; ++i) first_euler[i] = out(cursor, root_layout.columns[i]);
+    }
+    const Eigen::RowVectorXd incoming_previous =
+        place(extended.row(0), first_euler, false, nullptr, nullptr).first;
     dance.entry_begin_frames.push_back(cursor);
+    SourceSpan span;
+    span.pattern = pattern.id;
+    span.take = pattern.take;
+    span.source = frames;
+    span.output_begin = cursor;
+    span.output_frames = target;
+    dance.entries.push_back(span);
     if (cursor > 0) {
       dance.seams.push_back(cursor);
+      dance.seam_frames.push_back(SeamFrames{cursor, outgoing_next, incoming_previous});
       int blend = blend_frames;
       if (blend > 0 && speed_budget > 0.0) {
         const double needed = std::ceil(M_PI / 4.0 * seam_jump(cursor) / speed_budget);
@@ -293,11 +418,22 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
       }
       BlendSeam(out, cursor, previous_rows, rows, blend);
     }
+    outgoing_next =
+        place(extended.row(block.rows() + 1), root_euler, false, nullptr, nullptr).first;
+    outgoing_take = pattern.take;
+    outgoing_last_frame = frames.end - 1;
     cursor += rows;
     previous_rows = rows;
   }
   task.Report(1.0);
   return dance;
+}
+
+int SourceFrameOf(const SourceSpan& span, int output_frame) {
+  const long long offset = output_frame - span.output_begin;
+  const long long frame =
+      span.source.begin + offset * span.source.size() / std::max(1, span.output_frames);
+  return static_cast<int>(std::clamp<long long>(frame, span.source.begin, span.source.end - 1));
 }
 
 }  // namespace choros

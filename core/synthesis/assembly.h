@@ -13,6 +13,8 @@
 #include "core/base/result.h"
 #include "core/base/task.h"
 #include "core/graph/pattern.h"
+#include "core/synthesis/contacts.h"
+#include "core/synthesis/transitions.h"
 
 namespace choros {
 
@@ -27,23 +29,46 @@ struct AssemblySettings {
   // than this fraction of the sources' median frame-to-frame pose speed (root-relative joint
   // positions). 0 = always seam_blend_s.
   double blend_speed_ratio = 0.25;
+  // Cut search: each seam may move by up to this many seconds (both patterns' cut together, so
+  // lengths, beat placement and the total stay) to where the outgoing pattern's last and next
+  // frames best match the incoming one's previous and first (root-relative, heading-aligned joint
+  // positions). A recorded successor keeps its cut. 0 = cut at the segmentation's boundaries.
+  double seam_search_s = 0.0;
   int up_axis = 1;  // 0 X, 1 Y (BVH default), 2 Z
   [[nodiscard]] Status Validate() const;
 };
+
+// Where the output frames of one walk entry come from.
+struct SourceSpan {
+  int pattern = 0;
+  int take = 0;
+  FrameRange source;       // the pattern's frames in its take
+  int output_begin = 0;    // first output frame
+  int output_frames = 0;   // its length in the output (resampled when it differs from source)
+};
+// The source frame (in the span's take) output frame `output_frame` of the span was made from:
+// the nearest earlier one when the span is resampled.
+int SourceFrameOf(const SourceSpan& span, int output_frame);
 
 struct AssembledDance {
   Clip clip;               // exactly output_frames frames; name "synthesized"
   std::vector<int> seams;  // first output frame of every walk entry after the first (< frame count)
   std::vector<int> entry_begin_frames;  // first output frame of every entry (entry 0 at 0)
+  std::vector<SourceSpan> entries;      // one per entry used (the last may be cut)
+  std::vector<SeamFrames> seam_frames;  // one per seam, for ApplySeamTransitions
 };
 
 // `entry_frames` as in SnakeWalk: when entry i has a target length, its pattern is resampled in
 // time (linear interpolation on unwrapped angles, source time j * length / target) to that many
 // frames. The last entry is cut so the clip has exactly `output_frames` frames.
+// With `contacts` (one per take), a foot planted at both the outgoing pattern's last frame and the
+// incoming one's first keeps its place: the incoming pattern is moved horizontally so that foot
+// lands where the outgoing one left it (both feet planted: the mean of the two moves).
 // Errors: empty walk, unknown pattern ids, output_frames < 1, a walk too short for output_frames.
 Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vector<int>& walk,
                                      int output_frames, const std::vector<int>& entry_frames,
-                                     const AssemblySettings& settings, const TaskContext& task);
+                                     const AssemblySettings& settings, const TaskContext& task,
+                                     const std::vector<FootContacts>* contacts = nullptr);
 
 // Resamples `frames` (frames x channels) to `target_frames` rows by linear interpolation at source
 // times j * frames.rows() / target_frames; `next_frame` (optional, 1 x channels) is the frame that

@@ -4,10 +4,13 @@
 
 #include <fftw3.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <mutex>
 
+#include "core/motion/kinematics.h"
 #include "core/motion/rotation.h"
+#include "core/synthesis/channel_layout.h"
 
 namespace choros {
 namespace {
@@ -73,7 +76,106 @@ Status StitchSettings::Validate() const {
       return MakeError("filter cutoffs must be positive frequencies in Hz");
     }
   }
+  if (!std::isfinite(transition_s) || transition_s < 0.0) {
+    return MakeError("the transition length must be 0 seconds or more");
+  }
+  if (!std::isfinite(cut_search_s) || cut_search_s < 0.0) {
+    return MakeError("the cut search must be a duration of 0 seconds or more");
+  }
   return Status::Ok();
+}
+
+const char* SeamTransitionName(SeamTransition transition) {
+  switch (transition) {
+    case SeamTransition::kInertialize: return "inertialize";
+    case SeamTransition::kRaisedCosine: return "raised-cosine";
+    case SeamTransition::kEulerLowPass: return "euler-lowpass";
+  }
+  return "inertialize";
+}
+
+std::optional<SeamTransition> ParseSeamTransition(std::string_view name) {
+  for (SeamTransition t : {SeamTransition::kInertialize, SeamTransition::kRaisedCosine,
+                           SeamTransition::kEulerLowPass}) {
+    if (name == SeamTransitionName(t)) return t;
+  }
+  return std::nullopt;
+}
+
+Result<StitchReport> DenoiseClip(Clip& clip, const StitchSettings& settings, int up_axis,
+                                 const TaskContext& task) {
+  if (Status s = settings.Validate(); !s.ok()) return s.error();
+  if (Status s = clip.Validate(); !s.ok()) return s.error();
+  if (up_axis < 0 || up_axis > 2) return MakeError("the up axis must be 0 (X), 1 (Y) or 2 (Z)");
+  StitchReport report;
+  const int n = clip.frame_count();
+  if (n < 3) return report;
+  const Skeleton& skeleton = clip.skeleton;
+  const std::vector<JointRotations> layout = RotationLayout(skeleton);
+  LowPassPlan plan(n);
+  const int root_joint = MotionRootJoint(clip);
+  Eigen::MatrixXd& values = clip.values;
+  double squared_sum = 0.0;
+  long long counted = 0;
+  Eigen::VectorXd series(n);
+  for (size_t j = 0; j < skeleton.joints.size(); ++j) {
+    if (task.Cancelled()) return CancelledError();
+    task.Report(static_cast<double>(j) / static_cast<double>(skeleton.joints.size()));
+    const Joint& joint = skeleton.joints[j];
+    const bool root = static_cast<int>(j) == root_joint;
+    const double rotation_hz = root ? settings.root_orientation_cutoff_hz : settings.joint_cutoff_hz;
+    const double position_hz = root ? settings.root_translation_cutoff_hz : settings.joint_cutoff_hz;
+    const JointRotations& rotations = layout[j];
+    for (size_t c = 0; c < joint.channels.size(); ++c) {
+      const Channel channel = joint.channels[c];
+      if (IsScale(channel) || (IsRotation(channel) && rotations.euler_triple)) continue;
+      Eigen::Ref<Eigen::VectorXd> column = values.col(joint.first_channel + static_cast<int>(c));
+      plan.Apply(column, clip.frame_rate_hz, IsRotation(channel) ? rotation_hz : position_hz,
+                 IsRotation(channel));
+    }
+    if (!rotations.euler_triple) continue;
+    // Quaternions (and the root's heading) of every frame, made continuous.
+    Eigen::MatrixXd q(n, 4);
+    Eigen::VectorXd heading(n);
+    Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
+    for (int f = 0; f < n; ++f) {
+      Eigen::Matrix3d r = JointLocalRotation(joint, values.row(f));
+      if (root) {
+        heading[f] = Heading(r, up_axis);
+        if (f > 0) heading[f] = NearestAlias(heading[f], heading[f - 1]);
+        r = AxisRotation(up_axis, -heading[f]) * r;
+      }
+      Eigen::Quaterniond quat(r);
+      if (f > 0 && quat.dot(previous) < 0.0) quat.coeffs() *= -1.0;
+      previous = quat;
+      q.row(f) = quat.coeffs().transpose();
+    }
+    for (int k = 0; k < 4; ++k) {
+      series = q.col(k);
+      plan.Apply(series, clip.frame_rate_hz, rotation_hz, false);
+      q.col(k) = series;
+    }
+    if (root) plan.Apply(heading, clip.frame_rate_hz, rotation_hz, false);
+    for (int f = 0; f < n; ++f) {
+      Eigen::Quaterniond quat(Eigen::Vector4d(q.row(f).transpose()));
+      if (quat.norm() < 1e-9) continue;
+      quat.normalize();
+      Eigen::Matrix3d r = quat.toRotationMatrix();
+      if (root) r = AxisRotation(up_axis, heading[f]) * r;
+      const Eigen::Vector3d own(values(f, rotations.columns[0]), values(f, rotations.columns[1]),
+                                values(f, rotations.columns[2]));
+      const Eigen::Vector3d euler = MatrixToEuler(rotations.axes, r, own);
+      for (int k = 0; k < 3; ++k) {
+        const double d = euler[k] - own[k];
+        squared_sum += d * d;
+        ++counted;
+        values(f, rotations.columns[k]) = euler[k];
+      }
+    }
+  }
+  report.filter_rms_deg = counted > 0 ? std::sqrt(squared_sum / counted) : 0.0;
+  task.Report(1.0);
+  return report;
 }
 
 int SmoothFftSize(int n) {
@@ -98,7 +200,6 @@ Result<StitchReport> StitchClip(Clip& clip, const std::vector<int>& seams,
   if (Status s = settings.Validate(); !s.ok()) return s.error();
   if (Status s = clip.Validate(); !s.ok()) return s.error();
   StitchReport report;
-  if (!settings.enabled) return report;
   const int n = clip.frame_count();
   std::vector<bool> near_seam(n, false);
   for (int seam : seams) {

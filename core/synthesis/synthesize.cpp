@@ -43,24 +43,78 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
   Result<Walk> walk = SnakeWalk(*graph, patterns, settings.walk, settings.output_frames,
                                 settings.target_frames, task.Sub(0.05, 0.1));
   if (!walk.ok()) return walk.error();
+  const StitchSettings& stitch = settings.stitch;
+  const int up = settings.graph.up_axis;
   AssemblySettings assembly = settings.assembly;
-  assembly.up_axis = settings.graph.up_axis;
+  assembly.up_axis = up;
+  if (stitch.transition == SeamTransition::kInertialize) {
+    assembly.seam_blend_s = 0.0;
+    assembly.seam_search_s = stitch.cut_search_s;
+  }
+  std::vector<FootContacts> contacts;
+  if (stitch.foot_lock) {
+    ContactSettings contact_settings;
+    contact_settings.up_axis = up;
+    for (const Clip& take : patterns.takes) {
+      contacts.push_back(DetectFootContacts(take, contact_settings));
+    }
+  }
   Result<AssembledDance> assembled =
       AssembleDance(patterns, walk->patterns, settings.output_frames, settings.target_frames,
-                    assembly, task.Sub(0.1, 0.4));
+                    assembly, task.Sub(0.1, 0.4), stitch.foot_lock ? &contacts : nullptr);
   if (!assembled.ok()) return assembled.error();
   dance.clip = std::move(assembled->clip);
   dance.seams = std::move(assembled->seams);
-  // Frames within half a period of the lowest cutoff of a seam count as "seam" frames.
-  const double lowest_hz =
-      std::min({settings.stitch.root_orientation_cutoff_hz,
-                settings.stitch.root_translation_cutoff_hz, settings.stitch.joint_cutoff_hz});
-  const int margin = static_cast<int>(std::ceil(dance.clip.frame_rate_hz / (2.0 * lowest_hz)));
-  Result<StitchReport> stitched =
-      StitchClip(dance.clip, dance.seams, settings.stitch, task.Sub(0.4, 0.95), margin);
-  if (!stitched.ok()) return stitched.error();
+  dance.entries = std::move(assembled->entries);
+  const int n = dance.clip.frame_count();
+  // Frames the stitching changes, for foot locking.
+  std::vector<std::uint8_t> changed(static_cast<size_t>(n), 0);
+  double filter_rms_deg = 0.0;
+  if (stitch.transition == SeamTransition::kInertialize) {
+    if (Status s = ApplySeamTransitions(dance.clip, assembled->seam_frames, stitch.transition_s, up);
+        !s.ok()) {
+      return s.error();
+    }
+    for (size_t i = 0; i < assembled->seam_frames.size(); ++i) {
+      const int seam = assembled->seam_frames[i].frame;
+      const int w = SeamHalfWidthFrames(assembled->seam_frames, i, n, stitch.transition_s,
+                                        dance.clip.frame_rate_hz);
+      std::fill(changed.begin() + std::max(0, seam - w), changed.begin() + std::min(n, seam + w), 1);
+    }
+  } else {
+    std::fill(changed.begin(), changed.end(), 1);
+  }
+  if (task.Cancelled()) return CancelledError();
+  if (stitch.transition == SeamTransition::kEulerLowPass) {
+    // Frames within half a period of the lowest cutoff of a seam count as "seam" frames.
+    const double lowest_hz = std::min(
+        {stitch.root_orientation_cutoff_hz, stitch.root_translation_cutoff_hz, stitch.joint_cutoff_hz});
+    const int margin = static_cast<int>(std::ceil(dance.clip.frame_rate_hz / (2.0 * lowest_hz)));
+    Result<StitchReport> stitched =
+        StitchClip(dance.clip, dance.seams, stitch, task.Sub(0.4, 0.9), margin);
+    if (!stitched.ok()) return stitched.error();
+    filter_rms_deg = stitched->filter_rms_deg;
+  }
+  if (stitch.denoise) {
+    Result<StitchReport> denoised = DenoiseClip(dance.clip, stitch, up, task.Sub(0.4, 0.9));
+    if (!denoised.ok()) return denoised.error();
+    filter_rms_deg = denoised->filter_rms_deg;
+    std::fill(changed.begin(), changed.end(), 1);
+  }
+  if (stitch.foot_lock) {
+    FootLockSettings lock;
+    lock.up_axis = up;
+    Result<FootLockReport> locked =
+        LockFeet(dance.clip, dance.entries, patterns.takes, contacts, changed, lock);
+    if (!locked.ok()) return locked.error();
+    dance.foot_lock = *locked;
+    for (int foot = 0; foot < 2; ++foot) {
+      dance.contacts[static_cast<size_t>(foot)] = DanceContacts(dance.entries, contacts, foot, n);
+    }
+  }
+  task.Report(0.95);
   dance.metrics = ComputeMetrics(patterns, graph->excluded, walk->patterns, dance.clip, dance.seams,
-                                 stitched->filter_rms_deg);
+                                 filter_rms_deg);
   dance.graph = std::move(graph).value();
   dance.walk = std::move(walk).value();
   dance.patterns = std::move(patterns);

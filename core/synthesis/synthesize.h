@@ -9,6 +9,8 @@
 #include "core/graph/motion_graph.h"
 #include "core/graph/pattern.h"
 #include "core/synthesis/assembly.h"
+#include "core/synthesis/contacts.h"
+#include "core/synthesis/foot_lock.h"
 #include "core/synthesis/metrics.h"
 #include "core/synthesis/stitching.h"
 #include "core/synthesis/walk.h"
@@ -21,7 +23,7 @@ struct SynthesisSettings {
   GraphEdits edits;
   WalkSettings walk;
   AssemblySettings assembly;  // assembly.up_axis is overridden by graph.up_axis
-  StitchSettings stitch;
+  StitchSettings stitch;  // transitions, denoising, foot locking
   // Optional per-walk-entry lengths in frames (beat sync); entries beyond it keep their own length.
   std::vector<int> target_frames;
   [[nodiscard]] Status Validate() const;
@@ -33,10 +35,17 @@ struct Dance {
   MotionGraph graph;
   Walk walk;
   std::vector<int> seams;  // first output frame of every walk entry after the first
+  std::vector<SourceSpan> entries;  // where every output frame comes from
+  // Per foot (0 left, 1 right), per output frame: planted in the source frame it came from
+  // (empty without foot contacts).
+  std::array<std::vector<std::uint8_t>, 2> contacts;
+  FootLockReport foot_lock;
   DanceMetrics metrics;
 };
 
 // Runs every stage. Progress: graph 0-5%, walk 5-10%, assembly 10-40%, stitching 40-95%, metrics.
+// Stitching: the seam transitions of settings.stitch.transition, then the optional denoiser, then
+// foot locking (all three in stitching.h, transitions.h, foot_lock.h).
 Result<Dance> SynthesizeDance(const std::vector<Clip>& takes,
                               const std::vector<std::vector<int>>& boundaries,
                               const SynthesisSettings& settings, const TaskContext& task);

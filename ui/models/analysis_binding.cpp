@@ -163,6 +163,7 @@ void AnalysisBinding::refreshStitchingPlot() {
     const SynthesisSettings& settings = document_->settings().synthesis;
     AssemblySettings assembly = settings.assembly;
     assembly.up_axis = settings.graph.up_axis;
+    assembly.seam_blend_s = 0.0;  // "before": the patterns as cut, every seam's step visible
     Result<AssembledDance> before =
         AssembleDance(dance->patterns, dance->walk.patterns, dance->clip.frame_count(),
                       settings.target_frames, assembly, TaskContext());

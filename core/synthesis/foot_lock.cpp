@@ -1,0 +1,286 @@
+#include "core/synthesis/foot_lock.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "core/motion/kinematics.h"
+#include "core/motion/rotation.h"
+#include "core/synthesis/channel_layout.h"
+
+namespace choros {
+namespace {
+
+// The walk entry an output frame belongs to (entries sorted by output_begin).
+const SourceSpan& SpanOf(const std::vector<SourceSpan>& entries, int frame) {
+  auto it = std::upper_bound(entries.begin(), entries.end(), frame,
+                             [](int f, const SourceSpan& s) { return f < s.output_begin; });
+  return it == entries.begin() ? entries.front() : *(it - 1);
+}
+
+double SmoothStep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+void WriteEuler(Eigen::MatrixXd& values, int frame, const JointRotations& joint,
+                const Eigen::Matrix3d& local) {
+  const Eigen::Vector3d near(values(frame, joint.columns[0]), values(frame, joint.columns[1]),
+                             values(frame, joint.columns[2]));
+  const Eigen::Vector3d euler = MatrixToEuler(joint.axes, local, near);
+  for (int k = 0; k < 3; ++k) values(frame, joint.columns[k]) = euler[k];
+}
+
+}  // namespace
+
+Status FootLockSettings::Validate() const {
+  if (up_axis < 0 || up_axis > 2) return MakeError("the up axis must be 0 (X), 1 (Y) or 2 (Z)");
+  if (!std::isfinite(ramp_s) || ramp_s < 0.0) {
+    return MakeError("the foot lock ramp must be 0 seconds or more");
+  }
+  return Status::Ok();
+}
+
+std::vector<std::uint8_t> DanceContacts(const std::vector<SourceSpan>& entries,
+                                        const std::vector<FootContacts>& contacts, int foot,
+                                        int frame_count) {
+  std::vector<std::uint8_t> planted;
+  for (const FootContacts& c : contacts) {
+    if (!c.found(foot)) return planted;
+  }
+  if (entries.empty()) return planted;
+  planted.assign(static_cast<size_t>(frame_count), 0);
+  for (const SourceSpan& span : entries) {
+    const std::vector<std::uint8_t>& source =
+        contacts[static_cast<size_t>(span.take)].planted[static_cast<size_t>(foot)];
+    const int end = std::min(frame_count, span.output_begin + span.output_frames);
+    for (int f = span.output_begin; f < end; ++f) {
+      planted[static_cast<size_t>(f)] = source[static_cast<size_t>(SourceFrameOf(span, f))];
+    }
+  }
+  return planted;
+}
+
+TwoBoneSolution SolveTwoBone(const Eigen::Vector3d& hip, const Eigen::Vector3d& knee,
+                             const Eigen::Vector3d& ankle, const Eigen::Vector3d& target,
+                             const Eigen::Vector3d& bend_normal) {
+  TwoBoneSolution out;
+  const Eigen::Vector3d thigh = knee - hip, shin = ankle - knee;
+  const double a = thigh.norm(), b = shin.norm();
+  if (a < 1e-9 || b < 1e-9) return out;
+  const double wanted = (target - hip).norm();
+  const double longest = (a + b) * (1.0 - 1e-4), shortest = std::abs(a - b) * (1.0 + 1e-4) + 1e-9;
+  out.reached = wanted <= longest && wanted >= shortest;
+  const double c = std::clamp(wanted, shortest, longest);
+  Eigen::Vector3d normal = thigh.cross(shin);
+  if (normal.norm() < 1e-6 * a * b) normal = bend_normal;
+  if (normal.norm() < 1e-12) return out;
+  normal.normalize();
+  const double current = std::acos(std::clamp((-thigh).dot(shin) / (a * b), -1.0, 1.0));
+  const double desired = std::acos(std::clamp((a * a + b * b - c * c) / (2.0 * a * b), -1.0, 1.0));
+  // Rotating the shin about the bend normal opens or closes the knee; take the sense that reaches c.
+  const Eigen::Matrix3d open = Eigen::AngleAxisd(desired - current, normal).toRotationMatrix();
+  const Eigen::Matrix3d close = Eigen::AngleAxisd(current - desired, normal).toRotationMatrix();
+  const double err_open = std::abs((thigh + open * shin).norm() - c);
+  const double err_close = std::abs((thigh + close * shin).norm() - c);
+  out.knee_delta = err_open <= err_close ? open : close;
+  const Eigen::Vector3d reach = thigh + out.knee_delta * shin;
+  const Eigen::Vector3d to_target = target - hip;
+  if (to_target.norm() > 1e-12 && reach.norm() > 1e-12) {
+    out.hip_delta = Eigen::Quaterniond::FromTwoVectors(reach, to_target).toRotationMatrix();
+  }
+  return out;
+}
+
+Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entries,
+                                const std::vector<Clip>& takes,
+                                const std::vector<FootContacts>& contacts,
+                                const std::vector<std::uint8_t>& changed,
+                                const FootLockSettings& settings) {
+  if (Status s = settings.Validate(); !s.ok()) return s.error();
+  const int n = clip.frame_count();
+  if (static_cast<int>(changed.size()) != n) {
+    return MakeError("the changed-frame mask must have one entry per frame");
+  }
+  if (contacts.size() != takes.size()) return MakeError("foot contacts are needed for every take");
+  FootLockReport report;
+  if (entries.empty() || contacts.empty()) return report;
+  const Skeleton& skeleton = clip.skeleton;
+  const std::vector<JointRotations> layout = RotationLayout(skeleton);
+  const int up = settings.up_axis, h1 = (up + 1) % 3, h2 = (up + 2) % 3;
+  const int ramp = static_cast<int>(std::lround(settings.ramp_s * clip.frame_rate_hz));
+  WorldPose pose, source_pose;
+  struct Lock {
+    int frame = 0;
+    int foot = 0;
+    Eigen::Vector3d target;
+    double weight = 0.0;
+  };
+  std::vector<Lock> locks;
+  // Per foot and frame, the summed lock weights and weighted holds of the runs reaching it: where
+  // the ramps of two runs overlap, the target moves smoothly from one hold to the other.
+  std::array<std::vector<double>, 2> weight_sum;
+  std::array<std::vector<Eigen::Vector3d>, 2> hold_sum;
+  std::array<LegChain, 2> legs;
+  for (int foot = 0; foot < 2; ++foot) {
+    const LegChain leg = contacts.front().legs[static_cast<size_t>(foot)];
+    if (!leg.valid()) continue;
+    if (!layout[leg.hip].euler_triple || !layout[leg.knee].euler_triple ||
+        !layout[leg.ankle].euler_triple) {
+      continue;
+    }
+    const std::vector<std::uint8_t> planted = DanceContacts(entries, contacts, foot, n);
+    if (planted.empty()) continue;
+    legs[static_cast<size_t>(foot)] = leg;
+    weight_sum[static_cast<size_t>(foot)].assign(static_cast<size_t>(n), 0.0);
+    hold_sum[static_cast<size_t>(foot)].assign(static_cast<size_t>(n), Eigen::Vector3d::Zero());
+    for (int a = 0; a < n;) {
+      if (!planted[static_cast<size_t>(a)]) {
+        ++a;
+        continue;
+      }
+      int b = a;
+      while (b < n && planted[static_cast<size_t>(b)]) ++b;
+      bool touched = false, any_unchanged = false;
+      for (int f = a; f < b; ++f) {
+        touched = touched || changed[static_cast<size_t>(f)];
+        any_unchanged = any_unchanged || !changed[static_cast<size_t>(f)];
+      }
+      if (!touched) {
+        a = b;
+        continue;
+      }
+      const int begin = std::max(0, a - ramp), end = std::min(n, b + ramp);
+      // Lock weight inside the run: 1 on changed frames, fading over the ramp into the unchanged
+      // ones (far from a change the run stays the recording).
+      std::vector<int> to_change(static_cast<size_t>(b - a), n);
+      for (int f = a, last = -n; f < b; ++f) {
+        if (changed[static_cast<size_t>(f)]) last = f;
+        to_change[static_cast<size_t>(f - a)] = f - last;
+      }
+      for (int f = b - 1, next = 2 * n; f >= a; --f) {
+        if (changed[static_cast<size_t>(f)]) next = f;
+        int& d = to_change[static_cast<size_t>(f - a)];
+        d = std::min(d, next - f);
+      }
+      const auto run_weight = [&](int f) {
+        return SmoothStep(1.0 - static_cast<double>(to_change[static_cast<size_t>(f - a)]) / (ramp + 1));
+      };
+      // Where the foot is held: horizontally the mean of the unchanged frames next to the changes
+      // (else of the whole run), vertically the mean height the source frames give the planted
+      // foot (the source is discontinuous at a seam; the hold must not be).
+      Eigen::Vector3d hold = Eigen::Vector3d::Zero();
+      int counted = 0;
+      double height = 0.0;
+      for (int f = a; f < b; ++f) {
+        const SourceSpan& span = SpanOf(entries, f);
+        const Clip& take = takes[static_cast<size_t>(span.take)];
+        ComputeWorldPose(take.skeleton, take.values.row(SourceFrameOf(span, f)), source_pose);
+        height += source_pose.positions(up, leg.ankle) / (b - a);
+        const int d = to_change[static_cast<size_t>(f - a)];
+        if (any_unchanged && (d == 0 || d > ramp)) continue;
+        ComputeWorldPose(skeleton, clip.values.row(f), pose);
+        hold += pose.positions.col(leg.ankle);
+        ++counted;
+      }
+      hold /= std::max(1, counted);
+      hold[up] = height;
+      for (int f = begin; f < end; ++f) {
+        double w = 0.0;
+        if (f < a) {
+          w = run_weight(a) * SmoothStep(1.0 - static_cast<double>(a - f) / (ramp + 1));
+        } else if (f >= b) {
+          w = run_weight(b - 1) * SmoothStep(1.0 - static_cast<double>(f - b + 1) / (ramp + 1));
+        } else {
+          w = run_weight(f);
+        }
+        weight_sum[static_cast<size_t>(foot)][static_cast<size_t>(f)] += w;
+        hold_sum[static_cast<size_t>(foot)][static_cast<size_t>(f)] += w * hold;
+      }
+      ++report.locked_runs;
+      a = b;
+    }
+  }
+  for (int foot = 0; foot < 2; ++foot) {
+    if (weight_sum[static_cast<size_t>(foot)].empty()) continue;
+    const LegChain& leg = legs[static_cast<size_t>(foot)];
+    for (int f = 0; f < n; ++f) {
+      const double w = weight_sum[static_cast<size_t>(foot)][static_cast<size_t>(f)];
+      if (w <= 0.0) continue;
+      const Eigen::Vector3d hold = hold_sum[static_cast<size_t>(foot)][static_cast<size_t>(f)] / w;
+      ComputeWorldPose(skeleton, clip.values.row(f), pose);
+      const Eigen::Vector3d ankle = pose.positions.col(leg.ankle);
+      const Eigen::Vector3d target = ankle + std::min(1.0, w) * (hold - ankle);
+      if ((target - ankle).norm() > 1e-9) locks.push_back({f, foot, target, w});
+    }
+  }
+  // Carry the hips where a held foot is out of the leg's reach: the root moves towards the
+  // target by the excess, spread smoothly over the ramp so the body does not jerk.
+  const Joint& root = skeleton.joints[static_cast<size_t>(MotionRootJoint(takes.front()))];
+  std::array<int, 3> root_position{-1, -1, -1};
+  for (size_t c = 0; c < root.channels.size(); ++c) {
+    if (IsPosition(root.channels[c])) {
+      root_position[ChannelAxis(root.channels[c])] = root.first_channel + static_cast<int>(c);
+    }
+  }
+  std::vector<Eigen::Vector3d> need(static_cast<size_t>(n), Eigen::Vector3d::Zero());
+  std::vector<int> needing;
+  for (const Lock& lock : locks) {
+    const LegChain& leg = legs[static_cast<size_t>(lock.foot)];
+    ComputeWorldPose(skeleton, clip.values.row(lock.frame), pose);
+    const Eigen::Vector3d hip = pose.positions.col(leg.hip);
+    const double reach = 0.995 * ((pose.positions.col(leg.knee) - hip).norm() +
+                                  (pose.positions.col(leg.ankle) - pose.positions.col(leg.knee)).norm());
+    const Eigen::Vector3d to_target = lock.target - hip;
+    const double distance = to_target.norm();
+    if (distance <= reach || distance < 1e-12) continue;
+    const Eigen::Vector3d excess = (distance - reach) / distance * to_target;
+    Eigen::Vector3d& slot = need[static_cast<size_t>(lock.frame)];
+    if (slot.isZero()) needing.push_back(lock.frame);
+    if (excess.norm() > slot.norm()) slot = excess;
+  }
+  if (!needing.empty()) {
+    std::vector<Eigen::Vector3d> carry(static_cast<size_t>(n), Eigen::Vector3d::Zero());
+    for (int g : needing) {
+      const Eigen::Vector3d& e = need[static_cast<size_t>(g)];
+      for (int f = std::max(0, g - ramp); f < std::min(n, g + ramp + 1); ++f) {
+        const double w = SmoothStep(1.0 - static_cast<double>(std::abs(f - g)) / (ramp + 1));
+        Eigen::Vector3d& c = carry[static_cast<size_t>(f)];
+        if (w * e.norm() > c.norm()) c = w * e;
+      }
+    }
+    for (int f = 0; f < n; ++f) {
+      for (int axis = 0; axis < 3; ++axis) {
+        if (root_position[axis] >= 0) clip.values(f, root_position[axis]) += carry[static_cast<size_t>(f)][axis];
+      }
+    }
+  }
+  // Solve the legs.
+  std::array<Eigen::Vector3d, 2> bend_normal{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  for (const Lock& lock : locks) {
+    const LegChain& leg = legs[static_cast<size_t>(lock.foot)];
+    const int f = lock.frame;
+    ComputeWorldPose(skeleton, clip.values.row(f), pose);
+    const Eigen::Vector3d hip = pose.positions.col(leg.hip);
+    const Eigen::Vector3d knee = pose.positions.col(leg.knee);
+    const Eigen::Vector3d ankle = pose.positions.col(leg.ankle);
+    const Eigen::Vector3d normal = (knee - hip).cross(ankle - knee);
+    if (normal.norm() > 1e-9) bend_normal[static_cast<size_t>(lock.foot)] = normal;
+    const TwoBoneSolution solution =
+        SolveTwoBone(hip, knee, ankle, lock.target, bend_normal[static_cast<size_t>(lock.foot)]);
+    report.unreachable_frames += solution.reached ? 0 : 1;
+    ++report.locked_frames;
+    const int hip_parent = skeleton.joints[static_cast<size_t>(leg.hip)].parent;
+    const Eigen::Matrix3d parent = hip_parent >= 0 ? pose.rotations[static_cast<size_t>(hip_parent)]
+                                                   : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d thigh = solution.hip_delta * pose.rotations[leg.hip];
+    const Eigen::Matrix3d shin = solution.hip_delta * solution.knee_delta * pose.rotations[leg.knee];
+    const Eigen::Matrix3d foot_world = pose.rotations[leg.ankle];
+    WriteEuler(clip.values, f, layout[leg.hip], parent.transpose() * thigh);
+    WriteEuler(clip.values, f, layout[leg.knee], thigh.transpose() * shin);
+    WriteEuler(clip.values, f, layout[leg.ankle], shin.transpose() * foot_world);
+  }
+  return report;
+}
+
+}  // namespace choros
