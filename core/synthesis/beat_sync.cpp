@@ -46,11 +46,13 @@ long NearestBeat(const MusicTiming& music, double time_s) {
 // or a pickup in an intro does not pull the grid.
 constexpr double kPhaseWindowBeats = 0.1;
 
-// Origin (seconds) of the constant beat grid of period 60 / bpm that fits the tracked beats in
-// [0, span_s] best: the phase holding the most beats within kPhaseWindowBeats of a grid line
-// (the circular mean of those beats), placed on the grid line nearest the first beat in the span.
-// Every tracked beat is used when none lies in the span. Requires at least one beat.
-double FitGridOrigin(const MusicTiming& music, double span_s) {
+// Origin (seconds) of the constant grid of one pattern every b beats (60 / bpm s per beat) that
+// fits the tracked beats in [0, span_s] best. First the beat phase: the one holding the most beats
+// within kPhaseWindowBeats of a grid line (their mean). Then which of the b
+// beats starts a pattern: the one whose pattern starts have the most tracked beats within that
+// window (tracked beats have gaps), the earliest on ties. Every tracked beat is used when none
+// lies in the span. Requires at least one beat.
+double FitGridOrigin(const MusicTiming& music, int b, double span_s) {
   const double beat_s = 60.0 / music.bpm;
   std::vector<double> in_span;
   for (double t : music.beat_times_s) {
@@ -88,9 +90,25 @@ double FitGridOrigin(const MusicTiming& music, double span_s) {
   double sum = 0.0;
   for (size_t i = best_begin; i < best_begin + best_count; ++i) sum += phases[i];
   const double phase_s = (sum / static_cast<double>(best_count)) * beat_s;
-  // The grid line nearest the first beat in the span.
-  const double k = std::round((beats.front() - phase_s) / beat_s);
-  return phase_s + k * beat_s;
+  // The grid line nearest the first beat in the span, then the best of the b pattern phases.
+  const double first_s = phase_s + std::round((beats.front() - phase_s) / beat_s) * beat_s;
+  const double window_s = kPhaseWindowBeats * beat_s;
+  const double pattern_s = b * beat_s;
+  double best_origin_s = first_s;
+  int best_hits = -1;
+  for (int k = 0; k < b; ++k) {
+    const double origin_s = first_s + k * beat_s;
+    int hits = 0;
+    for (double t = origin_s; t <= beats.back() + window_s; t += pattern_s) {
+      const auto it = std::lower_bound(beats.begin(), beats.end(), t - window_s);
+      if (it != beats.end() && *it <= t + window_s) ++hits;
+    }
+    if (hits > best_hits) {
+      best_hits = hits;
+      best_origin_s = origin_s;
+    }
+  }
+  return best_origin_s;
 }
 
 Status ValidateTiming(const MusicTiming& music) {
@@ -197,7 +215,7 @@ Result<BeatSyncPlan> PlanBeatSync(const MusicTiming& music, double mean_pattern_
   } else {
     const double span_s = static_cast<double>(plan.output_frames) / frame_rate_hz;
     double origin_s = 0.0;
-    if (beat_count > 0) origin_s = FitGridOrigin(music, span_s);
+    if (beat_count > 0) origin_s = FitGridOrigin(music, b, span_s);
     if (settings.downbeat_beat >= 0) origin_s = music.beat_times_s[settings.downbeat_beat];
     if (settings.downbeat_s >= 0.0) origin_s = settings.downbeat_s;
     plan.downbeat_s = origin_s;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace choros {
@@ -87,6 +88,29 @@ TEST(PlanBeatSync, RejectsInvalidMusicAndRates) {
   music.bpm = 1000.0;
   EXPECT_EQ(PlanBeatSync(music, 60.0, 30.0, one_beat).error().message,
             "pattern period is shorter than 2 frames: use fewer beats per pattern");
+}
+
+// A far downbeat (a typo such as 1e308, or infinity) is refused with a message; the latest one
+// accepted plans at once (the first grid point is computed, not walked to).
+TEST(PlanBeatSync, RefusesAFarOrInfiniteDownbeatAndPlansTheLatestAtOnce) {
+  const MusicTiming music = SteadyMusic(120.0, 0.0, 10.0);
+  BeatSyncSettings settings;
+  settings.downbeat_s = 1e308;
+  EXPECT_EQ(PlanBeatSync(music, 60.0, 30.0, settings).error().message,
+            "downbeat must be at most 36000 s (10 hours)");
+  settings.downbeat_s = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(PlanBeatSync(music, 60.0, 30.0, settings).error().message,
+            "downbeat must be a finite time in seconds");
+  for (bool locked : {false, true}) {
+    settings.beat_locked = locked;
+    settings.downbeat_s = kMaxDownbeatSeconds;
+    settings.beats_per_pattern = 1;
+    Result<BeatSyncPlan> plan = PlanBeatSync(music, 15.0, 1000.0, settings);
+    ASSERT_TRUE(plan.ok()) << plan.error().message;
+    ExpectContiguous(*plan);
+    // 120 BPM: the downbeat at 36000 s is on a beat, so is every seam.
+    for (int seam : plan->seams) EXPECT_EQ(seam % 500, 0) << seam;
+  }
 }
 
 TEST(ChooseBeatsPerPattern, PicksTheLeastStretch) {
