@@ -108,12 +108,18 @@ KeptFrames MakeKept(int n, int spacing, int lmax, bool forward) {
 struct PinContext {
   std::vector<int> next_pin;  // smallest pin > a (n + 1 when none)
   internal::Ends ends;        // narrowed by the first and last pin
-  [[nodiscard]] bool Valid(int a, int c) const { return c <= next_pin[static_cast<size_t>(a)]; }
+  int n = 0;
+  int last_max = 0;  // internal::LastSegmentMaxLength
+  [[nodiscard]] bool Valid(int a, int c) const {
+    return c <= next_pin[static_cast<size_t>(a)] && (c != n || c - a <= last_max);
+  }
 };
 
 PinContext MakePinContext(const Data& d, const std::vector<int>& pins) {
   const int n = d.frame_count;
   PinContext pc;
+  pc.n = n;
+  pc.last_max = internal::LastSegmentMaxLength(d);
   pc.ends = internal::EndRanges(d);
   if (!pins.empty()) {
     pc.ends.start_hi = std::min(pc.ends.start_hi, pins.front());

@@ -65,7 +65,10 @@ Result<SearchResult> Search(const SegmentationProblem::Data& d, int q, const std
       next_pin[static_cast<size_t>(a)] = p < pins.size() ? pins[p] : n + 1;
     }
   }
-  const auto valid = [&](int a, int c) { return c <= next_pin[static_cast<size_t>(a)]; };
+  const int last_max = internal::LastSegmentMaxLength(d);
+  const auto valid = [&](int a, int c) {
+    return c <= next_pin[static_cast<size_t>(a)] && (c != n || c - a <= last_max);
+  };
   const auto width = [&](int k) { return hi[static_cast<size_t>(k)] - lo[static_cast<size_t>(k)] + 1; };
 
   // Layer 1: V_1(c, j) = 0 when b_0 = c - L_j is an allowed start.
@@ -183,6 +186,11 @@ Ends EndRanges(int n, int lmax, bool free_start, int lead_in, int tail) {
 
 Ends EndRanges(const SegmentationProblem::Data& d) {
   return EndRanges(d.frame_count, d.max_length, d.free_start, d.lead_in, d.tail);
+}
+
+int LastSegmentMaxLength(const SegmentationProblem::Data& d) {
+  const int remainder = d.clip_frame_count - d.frame_count * d.decimation;
+  return remainder > 0 ? d.max_length - 1 : d.max_length;
 }
 
 bool Feasible(int q, int lmin, int lmax, const Ends& e) {

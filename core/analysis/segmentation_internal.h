@@ -43,6 +43,12 @@ struct Ends {
 Ends EndRanges(int n, int lmax, bool free_start, int lead_in = 0, int tail = 0);
 Ends EndRanges(const SegmentationProblem::Data& d);
 
+// Longest analysis length of a segment ending at the clip end (analysis frame n). The clip end is
+// kept exactly in clip frames, so such a segment also holds the clip frames after the last whole
+// analysis frame (fewer than the decimation factor); one analysis frame shorter keeps it within
+// L_max clip frames.
+int LastSegmentMaxLength(const SegmentationProblem::Data& d);
+
 // Whether q segments of [lmin, lmax] frames fit the end ranges (pins ignored).
 bool Feasible(int q, int lmin, int lmax, const Ends& ends);
 

@@ -95,8 +95,8 @@ TEST(RealTakes, SegmentationsAreConsistent) {
     EXPECT_GE(f.periods, 2) << take.file;
     for (size_t k = 0; k + 1 < s->boundaries.size(); ++k) {
       const int length = s->boundaries[k + 1] - s->boundaries[k];
-      EXPECT_GE(length, s->min_length - s->decimation) << take.file;
-      EXPECT_LE(length, s->max_length + s->decimation) << take.file;
+      EXPECT_GE(length, s->min_length) << take.file;
+      EXPECT_LE(length, s->max_length) << take.file;
     }
     EXPECT_GE(f.nominal_period_s, take.min_period_s) << take.file;
     EXPECT_LE(f.nominal_period_s, take.max_period_s) << take.file;
@@ -140,6 +140,37 @@ TEST(RealTakes, FiguresBeforeAndAfter) {
           << file << ": " << message;
     }
   }
+}
+
+// Every period within the reported bounds on a real 120 fps take whose frame count is no multiple
+// of the decimation factor, over period counts, tolerances and free start.
+TEST(RealTakes, EveryPeriodRespectsTheReportedBounds) {
+  if (!std::filesystem::exists(SharedData())) GTEST_SKIP() << "no shared data at " << SharedData();
+  Result<Clip> clip = LoadClip(SharedData() + "cmu-salsa-outworldz/61_01_scaled.bvh");
+  ASSERT_TRUE(clip.ok()) << clip.error().Format();
+  ASSERT_NE(clip->frame_count() % 4, 0);
+  int checked = 0;
+  for (int periods = 6; periods <= 14; ++periods) {
+    for (double tolerance : {0.1, 0.2, 0.3}) {
+      for (bool free_start : {false, true}) {
+        SegmentationSettings settings;
+        settings.periods = periods;
+        settings.tolerance = tolerance;
+        settings.free_start = free_start;
+        Result<Segmentation> s = SegmentClip(*clip, settings);
+        if (!s) continue;
+        ++checked;
+        for (size_t k = 0; k + 1 < s->boundaries.size(); ++k) {
+          const int length = s->boundaries[k + 1] - s->boundaries[k];
+          EXPECT_GE(length, s->min_length) << "p " << periods << ", tolerance " << tolerance
+                                           << ", free start " << free_start << ", period " << k;
+          EXPECT_LE(length, s->max_length) << "p " << periods << ", tolerance " << tolerance
+                                           << ", free start " << free_start << ", period " << k;
+        }
+      }
+    }
+  }
+  EXPECT_GE(checked, 40);
 }
 
 }  // namespace

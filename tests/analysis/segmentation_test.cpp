@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 
 #include "core/analysis/segmentation_reference.h"
 #include "core/sample/sample_dance.h"
@@ -539,5 +540,42 @@ TEST(SegmentationSettings, RejectsBadExtraPairFactor) {
   EXPECT_EQ(settings.Validate().error().message,
             "the period-count rule extra pair factor must be finite and >= 0");
 }
+// Every period of every result lies within the bounds the result reports, in clip frames, also
+// when the clip is decimated and its frame count is no multiple of the factor (the clip end is
+// kept exactly, so the last period holds the frames after the last whole analysis frame).
+TEST(Segmentation, EveryPeriodRespectsTheReportedBoundsWhenDecimated) {
+  SampleDanceSettings sample;
+  sample.frame_rate_hz = 120.0;  // analysed at 30 fps (decimation 4)
+  sample.periods = 8;
+  sample.variant_count = 2;
+  sample.period_jitter = 0.1;
+  const SampleDance dance = GenerateSampleDance(sample).value();
+  int checked = 0;
+  for (int dropped = 0; dropped < 4; ++dropped) {
+    const Clip clip = dance.clip.Slice({0, dance.clip.frame_count() - dropped});
+    for (double tolerance : {0.05, 0.1, 0.2}) {
+      for (bool free_start : {false, true}) {
+        for (std::optional<int> periods : {std::optional<int>(), std::optional<int>(7),
+                                           std::optional<int>(8), std::optional<int>(9)}) {
+          SegmentationSettings settings;
+          settings.tolerance = tolerance;
+          settings.free_start = free_start;
+          settings.periods = periods;
+          Result<Segmentation> s = SegmentClip(clip, settings);
+          if (!s) continue;  // a tight tolerance may admit no segmentation into 7 or 9 periods
+          ++checked;
+          EXPECT_EQ(s->decimation, 4);
+          for (size_t k = 0; k + 1 < s->boundaries.size(); ++k) {
+            const int length = s->boundaries[k + 1] - s->boundaries[k];
+            EXPECT_GE(length, s->min_length) << dropped << " " << tolerance << " " << k;
+            EXPECT_LE(length, s->max_length) << dropped << " " << tolerance << " " << k;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GE(checked, 60);
+}
+
 }  // namespace
 }  // namespace choros
