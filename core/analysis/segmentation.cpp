@@ -179,8 +179,8 @@ std::string BoundsText(int q, int lmin, int lmax, int n) {
 namespace internal {
 
 Ends EndRanges(int n, int lmax, bool free_start, int lead_in, int tail) {
-  if (!free_start) return {0, 0, n, n};
   const int begin = std::clamp(lead_in, 0, n), end = std::clamp(n - tail, begin, n);
+  if (!free_start) return {begin, begin, end, end};
   return {begin, std::min(begin + lmax - 1, end), std::max(begin, end - lmax + 1), end};
 }
 
@@ -295,6 +295,9 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
                          : std::max(1, static_cast<int>(std::floor(clip.frame_rate_hz / 30.0 + 1e-6)));
   data->decimation = std::min(factor, std::max(1, clip.frame_count()));
   data->clip_frame_count = clip.frame_count();
+  // End jumps (a T-pose frame) are lead-in and tail whenever the lead-in is trimmed at all.
+  const MotionSpan jumps = settings.lead_in_speed > 0.0 ? WithoutEndJumps(*signal, clip.frame_rate_hz)
+                                                        : MotionSpan{0, clip.frame_count()};
   if (data->decimation > 1) {
     // Box-filter and decimate: analysis frame r is the mean of clip frames [r f, r f + f).
     const int f = data->decimation;
@@ -328,10 +331,14 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
     data->spectrum.frame_count = n;  // overrides work even when the band holds no peak
   }
 
-  // Free start: the lead-in and tail where the dancer barely moves (lead_in_speed).
+  // The lead-in and tail where the dancer barely moves (lead_in_speed), with or without free start.
   MotionSpan span{0, n};
-  if (settings.free_start && settings.lead_in_speed > 0.0) {
+  if (settings.lead_in_speed > 0.0) {
     span = FindMotionSpan(*signal, analysis_rate_hz, settings.lead_in_speed);
+    const int f = data->decimation;
+    span.begin = std::max(span.begin, (jumps.begin + f - 1) / f);
+    span.end = std::min(span.end, jumps.end / f);
+    if (span.end <= span.begin) span = MotionSpan{0, n};
   }
   // p0, P^ and the candidate counts for a lead-in and tail; none feasible -> empty candidates.
   struct Plan {
@@ -467,17 +474,17 @@ Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::
   }
   if (results.empty()) {
     const int q = candidates.size() == 1 ? candidates[0] : candidates[candidates.size() / 2];
-    if (!pins.empty() && d.free_start && (d.lead_in > 0 || d.tail > 0)) {
+    if (!pins.empty() && (d.lead_in > 0 || d.tail > 0)) {
       for (const int clip_pin : clip_pins) {
         const int pin = std::min(n, static_cast<int>(std::lround(static_cast<double>(clip_pin) / f)));
         if (pin >= d.lead_in && pin <= n - d.tail) continue;
         const bool lead = pin < d.lead_in;
         const int from = lead ? 0 : (n - d.tail) * f, to = lead ? d.lead_in * f : d.clip_frame_count;
         return MakeError("infeasible pins: pinned frame " + std::to_string(clip_pin) + " lies in the " +
-                         (lead ? "lead-in" : "tail") + " that Free start trims (frames " + std::to_string(from) +
+                         (lead ? "lead-in" : "tail") + " that is trimmed (frames " + std::to_string(from) +
                          " to " + std::to_string(to) +
-                         ", where the dancer barely moves); pin a frame of the dance, lower the lead-in speed or "
-                         "turn Free start off");
+                         ", where the dancer barely moves); pin a frame of the dance or lower the lead-in "
+                         "speed (0 keeps the whole take)");
       }
     }
     if (!pins.empty()) {

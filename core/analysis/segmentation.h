@@ -29,13 +29,12 @@ struct SegmentationSettings {
   std::optional<double> period_s;  // override P^ in seconds (> 0); p from the clip length
   double tolerance = 0.2;          // delta in (0, 1): allowed relative deviation from P^
   SegmentDistance distance = SegmentDistance::kResample;
-  bool free_start = false;         // b_0 in [s, s + L_max), b_p in (e - L_max, e]; see below
-  // Free start's lead-in and tail [ours, issue 3]: [s, e) is FindMotionSpan(signal, rate,
-  // lead_in_speed) (signals.h): before the first and after the last second in which the dancer
-  // moves at lead_in_speed x the clip's median speed or more, the clip is lead-in and tail (standing,
-  // warming up), never a period, however long; p then counts the periods of [s, e). s = 0 and e = n
-  // when the span would not hold the periods, when lead_in_speed = 0 or without free start (then
-  // only the L_max windows trim). In [0, 1).
+  bool free_start = false;         // b_0 in [s, s + L_max), b_p in (e - L_max, e]; else b_0 = s, b_p = e
+  // Lead-in and tail: [s, e) is FindMotionSpan(signal, rate, lead_in_speed) (signals.h): before the
+  // first and after the last second in which the dancer moves at lead_in_speed x the clip's median
+  // speed or more, the clip is lead-in and tail (standing, warming up, a converter's T-pose frame),
+  // never a period, however long; p then counts the periods of [s, e). s = 0 and e = n when the
+  // span would not hold the periods or when lead_in_speed = 0. In [0, 1).
   double lead_in_speed = 0.3;
   std::vector<int> pinned_frames;  // hard constraints: each must be some b_k (any order)
   // p-1/p/p+1 rule [ours]: candidates q whose mean pair energy E_q / (q - 1) is within this

@@ -20,6 +20,7 @@
 #include "core/project/pipeline.h"
 #include "core/project/project.h"
 #include "core/synthesis/beat_sync.h"
+#include "core/synthesis/fidelity.h"
 #include "core/synthesis/synthesize.h"
 #include "core/tempo/tempo.h"
 
@@ -82,6 +83,28 @@ nlohmann::json BeatSyncReport(const ProjectRun& run, const Project& project) {
   return report;
 }
 
+// The dance's fidelity to the recording: dance figures and one entry per seam.
+void AddFidelity(const FidelityReport& f, nlohmann::json& report) {
+  nlohmann::json& metrics = report["metrics"];
+  metrics["joints_moved_pct"] = f.joints_moved_pct;
+  metrics["joints_moved_far_pct"] = f.joints_moved_far_pct;
+  metrics["lean_change_deg"] = f.lean_change_deg;
+  metrics["lean_change_p95_deg"] = f.lean_change_p95_deg;
+  metrics["foot_sliding_ratio"] = f.foot_sliding_ratio;
+  metrics["planted_ratio"] = f.planted_ratio;
+  metrics["seam_speed_ratio"] = f.seam_speed_ratio;
+  metrics["seam_acceleration_ratio"] = f.seam_acceleration_ratio;
+  metrics["knee_speed_ratio"] = f.knee_speed_ratio;
+  nlohmann::json& seams = report["seam_quality"] = nlohmann::json::array();
+  for (const SeamQuality& q : f.seams) {
+    seams.push_back({{"frame", q.frame},
+                     {"pose_jump_ratio", q.pose_jump_ratio},
+                     {"peak_acceleration_ratio", q.peak_acceleration_ratio},
+                     {"foot_sliding_ratio", q.foot_sliding_ratio},
+                     {"rough", q.rough()}});
+  }
+}
+
 nlohmann::json DanceReport(const Dance& dance) {
   nlohmann::json report;
   nlohmann::json& patterns = report["patterns"] = nlohmann::json::array();
@@ -110,6 +133,16 @@ nlohmann::json DanceReport(const Dance& dance) {
   }
   graph["excluded"] = excluded;
   report["walk"] = dance.walk.patterns;
+  // Where each walk entry's frames come from: the pattern, its cut moved by the cut search.
+  nlohmann::json& entries = report["entries"] = nlohmann::json::array();
+  for (const SourceSpan& e : dance.entries) {
+    entries.push_back({{"pattern", e.pattern},
+                       {"take", e.take},
+                       {"begin", e.source.begin},
+                       {"end", e.source.end},
+                       {"output_begin", e.output_begin},
+                       {"output_frames", e.output_frames}});
+  }
   report["seams"] = dance.seams;
   report["frames"] = dance.clip.frame_count();
   report["fps"] = dance.clip.frame_rate_hz;
@@ -199,8 +232,13 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
   if (!run.ok()) return ReportError(run.error());
   const Dance& dance = run->dance;
   if (Status s = SaveClip(options.output, dance.clip); !s.ok()) return ReportError(s.error());
+  FidelitySettings fidelity_settings;
+  fidelity_settings.up_axis = project->synthesis.graph.up_axis;
+  const FidelityReport fidelity =
+      MeasureFidelity(dance.patterns.takes, dance.entries, dance.clip, dance.seams, fidelity_settings);
   if (!options.report.empty()) {
     nlohmann::json report = DanceReport(dance);
+    AddFidelity(fidelity, report);
     report["beat_sync"] = BeatSyncReport(*run, *project);
     if (Status s = WriteFileAtomically(options.report, JsonText(report) + "\n"); !s.ok()) {
       return ReportError(s.error());
@@ -216,6 +254,14 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
               dance.graph.relaxed_edges.size());
   std::printf("walk: %zu patterns, coverage %.3f, novelty %.3f, seam smoothness %.3f, filter RMS %.3f deg\n",
               dance.walk.patterns.size(), m.coverage, m.novelty, m.seam_smoothness, m.filter_rms_deg);
+  int rough = 0;
+  for (const SeamQuality& q : fidelity.seams) rough += q.rough() ? 1 : 0;
+  std::printf("against the recording: joints moved %.2f %% (median frame), lean change %.2f / %.2f deg, "
+              "foot sliding %.2fx, planted %.2fx, seams %.2fx speed %.2fx acceleration, %d of %zu "
+              "rougher than the recording\n",
+              fidelity.joints_moved_pct, fidelity.lean_change_deg, fidelity.lean_change_p95_deg,
+              fidelity.foot_sliding_ratio, fidelity.planted_ratio, fidelity.seam_speed_ratio,
+              fidelity.seam_acceleration_ratio, rough, fidelity.seams.size());
   return kExitOk;
 }
 
@@ -287,7 +333,8 @@ std::function<int()> SetupSynth(CLI::App& app) {
                "Start each pattern on a tracked beat (default: constant tempo grid)");
   app.add_option("--downbeat", o->downbeat_s, "Time of a pattern start in the music (seconds)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--report", o->report, "Write patterns, graph, walk, seams and metrics as JSON");
+  app.add_option("--report", o->report,
+                 "Write patterns, graph, walk, seams, metrics and seam quality as JSON");
   app.add_option("--periods", o->periods, "Segmentation: number of periods p per take")
       ->check(CLI::Range(2, 100000));
   app.add_option("--period", o->period_s, "Segmentation: period length in seconds")

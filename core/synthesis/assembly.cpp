@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -90,13 +91,34 @@ Eigen::MatrixXd AlignedPoses(const Clip& clip, int up, int root) {
 }
 
 // The cut search (AssemblySettings::seam_search_s): shift[e] moves the start of walk entry e and
-// the end of entry e - 1 (shift[0] = shift[walk size] = 0).
+// the end of entry e - 1 (shift[0] = shift[walk size] = 0). Cuts next to a rough source frame are
+// not taken (0 when every candidate is rough).
 std::vector<int> SearchCuts(const PatternSet& patterns, const std::vector<int>& walk, int up,
                             int root, int radius) {
   std::vector<int> shift(walk.size() + 1, 0);
   if (radius < 1 || walk.size() < 2) return shift;
   std::vector<Eigen::MatrixXd> poses;
-  for (const Clip& take : patterns.takes) poses.push_back(AlignedPoses(take, up, root));
+  // Per take and frame, whether its pose acceleration is above the take's 98th percentile (a
+  // capture glitch, a sudden move): no cut is moved next to such a frame.
+  std::vector<std::vector<std::uint8_t>> rough;
+  for (const Clip& take : patterns.takes) {
+    poses.push_back(AlignedPoses(take, up, root));
+    const Eigen::MatrixXd& p = poses.back();
+    std::vector<double> acceleration(static_cast<size_t>(p.rows()), 0.0);
+    for (Eigen::Index f = 1; f + 1 < p.rows(); ++f) {
+      acceleration[static_cast<size_t>(f)] = (p.row(f + 1) - 2.0 * p.row(f) + p.row(f - 1)).norm();
+    }
+    const double limit = Quantile(acceleration, 0.98);
+    std::vector<std::uint8_t>& flags = rough.emplace_back(acceleration.size(), 0);
+    for (size_t f = 0; f < acceleration.size(); ++f) flags[f] = acceleration[f] > limit ? 1 : 0;
+  }
+  const auto calm = [&](int take, int from, int to) {  // no rough frame in [from, to]
+    const std::vector<std::uint8_t>& flags = rough[static_cast<size_t>(take)];
+    for (int f = std::max(0, from); f <= std::min<int>(to, static_cast<int>(flags.size()) - 1); ++f) {
+      if (flags[static_cast<size_t>(f)]) return false;
+    }
+    return true;
+  };
   for (size_t e = 1; e < walk.size(); ++e) {
     const Pattern& u = patterns.patterns[walk[e - 1]];
     const Pattern& v = patterns.patterns[walk[e]];
@@ -110,6 +132,7 @@ std::vector<int> SearchCuts(const PatternSet& patterns, const std::vector<int>& 
       // Both cut patterns keep at least half their length and real frames on both sides.
       if (u_next - u_begin < u.frames.size() / 2 || u_next >= pu.rows()) continue;
       if (v_first < 1 || v.frames.end - v_first < v.frames.size() / 2) continue;
+      if (!calm(u.take, u_next - 2, u_next + 1) || !calm(v.take, v_first - 2, v_first + 1)) continue;
       const double cost = (pu.row(u_next) - pv.row(v_first)).squaredNorm() +
                           (pu.row(u_next - 1) - pv.row(v_first - 1)).squaredNorm() +
                           1e-9 * d * d;

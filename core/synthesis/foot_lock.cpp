@@ -18,6 +18,10 @@ const SourceSpan& SpanOf(const std::vector<SourceSpan>& entries, int frame) {
   return it == entries.begin() ? entries.front() : *(it - 1);
 }
 
+// Share of a leg's length beyond which the hips are carried towards a held foot (a knee at about
+// 174 degrees): closer to full extension the knee angle turns too fast with the distance.
+constexpr double kCarryReach = 0.998;
+
 double SmoothStep(double x) {
   x = std::clamp(x, 0.0, 1.0);
   return x * x * (3.0 - 2.0 * x);
@@ -63,7 +67,7 @@ std::vector<std::uint8_t> DanceContacts(const std::vector<SourceSpan>& entries,
 
 TwoBoneSolution SolveTwoBone(const Eigen::Vector3d& hip, const Eigen::Vector3d& knee,
                              const Eigen::Vector3d& ankle, const Eigen::Vector3d& target,
-                             const Eigen::Vector3d& bend_normal) {
+                             const Eigen::Vector3d& knee_axis) {
   TwoBoneSolution out;
   const Eigen::Vector3d thigh = knee - hip, shin = ankle - knee;
   const double a = thigh.norm(), b = shin.norm();
@@ -72,24 +76,42 @@ TwoBoneSolution SolveTwoBone(const Eigen::Vector3d& hip, const Eigen::Vector3d& 
   const double longest = (a + b) * (1.0 - 1e-4), shortest = std::abs(a - b) * (1.0 + 1e-4) + 1e-9;
   out.reached = wanted <= longest && wanted >= shortest;
   const double c = std::clamp(wanted, shortest, longest);
-  Eigen::Vector3d normal = thigh.cross(shin);
-  if (normal.norm() < 1e-6 * a * b) normal = bend_normal;
+  // The bend plane: the knee's axis made perpendicular to the thigh (the current plane when the
+  // axis is degenerate). Bending is measured about it, so a nearly straight knee never flips to
+  // bend backwards.
+  const Eigen::Vector3d along = thigh / a;
+  Eigen::Vector3d normal = knee_axis - knee_axis.dot(along) * along;
+  if (normal.norm() < 1e-6) normal = thigh.cross(shin);
   if (normal.norm() < 1e-12) return out;
   normal.normalize();
-  const double current = std::acos(std::clamp((-thigh).dot(shin) / (a * b), -1.0, 1.0));
-  const double desired = std::acos(std::clamp((a * a + b * b - c * c) / (2.0 * a * b), -1.0, 1.0));
-  // Rotating the shin about the bend normal opens or closes the knee; take the sense that reaches c.
-  const Eigen::Matrix3d open = Eigen::AngleAxisd(desired - current, normal).toRotationMatrix();
-  const Eigen::Matrix3d close = Eigen::AngleAxisd(current - desired, normal).toRotationMatrix();
-  const double err_open = std::abs((thigh + open * shin).norm() - c);
-  const double err_close = std::abs((thigh + close * shin).norm() - c);
-  out.knee_delta = err_open <= err_close ? open : close;
+  const Eigen::Vector3d shin_dir = shin / b;
+  const double bend = std::atan2(along.cross(shin_dir).dot(normal), along.dot(shin_dir));
+  const double interior = std::acos(std::clamp((a * a + b * b - c * c) / (2.0 * a * b), -1.0, 1.0));
+  out.knee_delta = Eigen::AngleAxisd((M_PI - interior) - bend, normal).toRotationMatrix();
   const Eigen::Vector3d reach = thigh + out.knee_delta * shin;
   const Eigen::Vector3d to_target = target - hip;
   if (to_target.norm() > 1e-12 && reach.norm() > 1e-12) {
     out.hip_delta = Eigen::Quaterniond::FromTwoVectors(reach, to_target).toRotationMatrix();
   }
   return out;
+}
+
+Eigen::Vector3d KneeAxisInThigh(const std::vector<Clip>& takes, const LegChain& leg) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  WorldPose pose;
+  for (const Clip& take : takes) {
+    const int step = std::max(1, take.frame_count() / 500);
+    for (int f = 0; f < take.frame_count(); f += step) {
+      ComputeWorldPose(take.skeleton, take.values.row(f), pose);
+      const Eigen::Vector3d thigh = pose.positions.col(leg.knee) - pose.positions.col(leg.hip);
+      const Eigen::Vector3d shin = pose.positions.col(leg.ankle) - pose.positions.col(leg.knee);
+      const Eigen::Vector3d normal = thigh.cross(shin);
+      // Clearly bent knees only (over ~20 degrees).
+      if (normal.norm() < 0.35 * thigh.norm() * shin.norm()) continue;
+      sum += pose.rotations[static_cast<size_t>(leg.hip)].transpose() * normal.normalized();
+    }
+  }
+  return sum.norm() > 1e-9 ? Eigen::Vector3d(sum.normalized()) : Eigen::Vector3d::Zero();
 }
 
 Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entries,
@@ -229,7 +251,7 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     const LegChain& leg = legs[static_cast<size_t>(lock.foot)];
     ComputeWorldPose(skeleton, clip.values.row(lock.frame), pose);
     const Eigen::Vector3d hip = pose.positions.col(leg.hip);
-    const double reach = 0.995 * ((pose.positions.col(leg.knee) - hip).norm() +
+    const double reach = kCarryReach * ((pose.positions.col(leg.knee) - hip).norm() +
                                   (pose.positions.col(leg.ankle) - pose.positions.col(leg.knee)).norm());
     const Eigen::Vector3d to_target = lock.target - hip;
     const double distance = to_target.norm();
@@ -240,13 +262,24 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     if (excess.norm() > slot.norm()) slot = excess;
   }
   if (!needing.empty()) {
-    std::vector<Eigen::Vector3d> carry(static_cast<size_t>(n), Eigen::Vector3d::Zero());
+    // Dilate (the largest need within the ramp), then average twice over half the ramp: a smooth
+    // carry that still covers every frame's need.
+    std::vector<Eigen::Vector3d> dilated(static_cast<size_t>(n), Eigen::Vector3d::Zero());
     for (int g : needing) {
       const Eigen::Vector3d& e = need[static_cast<size_t>(g)];
       for (int f = std::max(0, g - ramp); f < std::min(n, g + ramp + 1); ++f) {
-        const double w = SmoothStep(1.0 - static_cast<double>(std::abs(f - g)) / (ramp + 1));
-        Eigen::Vector3d& c = carry[static_cast<size_t>(f)];
-        if (w * e.norm() > c.norm()) c = w * e;
+        Eigen::Vector3d& d = dilated[static_cast<size_t>(f)];
+        if (e.norm() > d.norm()) d = e;
+      }
+    }
+    const int half = std::max(1, ramp / 2);
+    std::vector<Eigen::Vector3d> carry = dilated;
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<Eigen::Vector3d> prefix(static_cast<size_t>(n + 1), Eigen::Vector3d::Zero());
+      for (int f = 0; f < n; ++f) prefix[static_cast<size_t>(f + 1)] = prefix[static_cast<size_t>(f)] + carry[static_cast<size_t>(f)];
+      for (int f = 0; f < n; ++f) {
+        const int lo = std::max(0, f - half), hi = std::min(n, f + half + 1);
+        carry[static_cast<size_t>(f)] = (prefix[static_cast<size_t>(hi)] - prefix[static_cast<size_t>(lo)]) / (2 * half + 1);
       }
     }
     for (int f = 0; f < n; ++f) {
@@ -256,7 +289,12 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     }
   }
   // Solve the legs.
-  std::array<Eigen::Vector3d, 2> bend_normal{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, 2> knee_axis{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  for (int foot = 0; foot < 2; ++foot) {
+    if (legs[static_cast<size_t>(foot)].valid()) {
+      knee_axis[static_cast<size_t>(foot)] = KneeAxisInThigh(takes, legs[static_cast<size_t>(foot)]);
+    }
+  }
   for (const Lock& lock : locks) {
     const LegChain& leg = legs[static_cast<size_t>(lock.foot)];
     const int f = lock.frame;
@@ -264,10 +302,9 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     const Eigen::Vector3d hip = pose.positions.col(leg.hip);
     const Eigen::Vector3d knee = pose.positions.col(leg.knee);
     const Eigen::Vector3d ankle = pose.positions.col(leg.ankle);
-    const Eigen::Vector3d normal = (knee - hip).cross(ankle - knee);
-    if (normal.norm() > 1e-9) bend_normal[static_cast<size_t>(lock.foot)] = normal;
     const TwoBoneSolution solution =
-        SolveTwoBone(hip, knee, ankle, lock.target, bend_normal[static_cast<size_t>(lock.foot)]);
+        SolveTwoBone(hip, knee, ankle, lock.target,
+                     pose.rotations[static_cast<size_t>(leg.hip)] * knee_axis[static_cast<size_t>(lock.foot)]);
     report.unreachable_frames += solution.reached ? 0 : 1;
     ++report.locked_frames;
     const int hip_parent = skeleton.joints[static_cast<size_t>(leg.hip)].parent;

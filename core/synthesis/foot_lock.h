@@ -47,9 +47,11 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
                                 const FootLockSettings& settings);
 
 // Two-bone IK: world rotations of the upper and lower leg that put the ankle at `target` (as close
-// as the bone lengths allow), keeping the plane of hip, knee and ankle (or, for a straight leg,
-// `bend_normal`). Returns the rotation applied about the hip and the one about the knee, both in
-// world space; false when the target was out of reach (the leg is then stretched towards it).
+// as the bone lengths allow). The knee bends about `knee_axis` (world; made perpendicular to the
+// thigh), the way it bends anatomically, so a straight knee cannot flip; the hip then turns the
+// leg onto the target. Returns the rotation applied about the hip and the one about the knee,
+// both in world space; `reached` false when the target was out of reach (the leg is stretched
+// towards it).
 struct TwoBoneSolution {
   Eigen::Matrix3d hip_delta = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d knee_delta = Eigen::Matrix3d::Identity();
@@ -57,6 +59,10 @@ struct TwoBoneSolution {
 };
 TwoBoneSolution SolveTwoBone(const Eigen::Vector3d& hip, const Eigen::Vector3d& knee,
                              const Eigen::Vector3d& ankle, const Eigen::Vector3d& target,
-                             const Eigen::Vector3d& bend_normal);
+                             const Eigen::Vector3d& knee_axis);
+
+// The knee's bending axis in the upper leg's frame, averaged over the takes' clearly bent frames
+// (zero when the knee never bends).
+Eigen::Vector3d KneeAxisInThigh(const std::vector<Clip>& takes, const LegChain& leg);
 
 }  // namespace choros

@@ -1,9 +1,42 @@
 #include "core/synthesis/synthesize.h"
 
 #include <cmath>
+
+#include "core/motion/kinematics.h"
 #include <string>
 
 namespace choros {
+namespace {
+
+// Seam transitions: the shortest half width, and the share of the recording's 99.5th percentile
+// joint acceleration a transition may add (TransitionSettings::acceleration_budget).
+constexpr double kShortestTransitionS = 0.1;
+constexpr double kTransitionAccelerationShare = 0.5;
+
+// 99.5th percentiles over the takes of the root-relative acceleration per frame (skeleton units /
+// s^2): of the largest joint, and of the whole pose (the norm over all joints).
+std::pair<double, double> SourceAccelerations(const PatternSet& patterns) {
+  std::vector<double> joint, whole;
+  WorldPose pose;
+  for (const Clip& take : patterns.takes) {
+    const int root = MotionRootJoint(take);
+    const double fps2 = take.frame_rate_hz * take.frame_rate_hz;
+    Eigen::Matrix3Xd previous, current, next;
+    for (int f = 0; f < take.frame_count(); ++f) {
+      ComputeWorldPose(take.skeleton, take.values.row(f), pose);
+      previous = std::move(current);
+      current = std::move(next);
+      next = pose.positions.colwise() - pose.positions.col(root);
+      if (f < 2) continue;
+      const Eigen::Matrix3Xd acceleration = next - 2.0 * current + previous;
+      joint.push_back(acceleration.colwise().norm().maxCoeff() * fps2);
+      whole.push_back(acceleration.norm() * fps2);
+    }
+  }
+  return {Quantile(std::move(joint), 0.995), Quantile(std::move(whole), 0.995)};
+}
+
+}  // namespace
 
 Status SynthesisSettings::Validate() const {
   if (output_frames < 1) return MakeError("the output must have at least 1 frame");
@@ -71,14 +104,18 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
   std::vector<std::uint8_t> changed(static_cast<size_t>(n), 0);
   double filter_rms_deg = 0.0;
   if (stitch.transition == SeamTransition::kInertialize) {
-    if (Status s = ApplySeamTransitions(dance.clip, assembled->seam_frames, stitch.transition_s, up);
-        !s.ok()) {
-      return s.error();
-    }
+    TransitionSettings transitions;
+    transitions.max_half_width_s = stitch.transition_s;
+    transitions.min_half_width_s = std::min(stitch.transition_s, kShortestTransitionS);
+    const auto [joint_acceleration, pose_acceleration] = SourceAccelerations(patterns);
+    transitions.acceleration_budget = kTransitionAccelerationShare * joint_acceleration;
+    transitions.pose_acceleration_budget = kTransitionAccelerationShare * pose_acceleration;
+    transitions.up_axis = up;
+    Result<std::vector<int>> widths = ApplySeamTransitions(dance.clip, assembled->seam_frames, transitions);
+    if (!widths.ok()) return widths.error();
     for (size_t i = 0; i < assembled->seam_frames.size(); ++i) {
       const int seam = assembled->seam_frames[i].frame;
-      const int w = SeamHalfWidthFrames(assembled->seam_frames, i, n, stitch.transition_s,
-                                        dance.clip.frame_rate_hz);
+      const int w = (*widths)[i];
       std::fill(changed.begin() + std::max(0, seam - w), changed.begin() + std::min(n, seam + w), 1);
     }
   } else {

@@ -12,8 +12,6 @@
 namespace choros {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
-
 Eigen::Vector3d Log(const Eigen::Quaterniond& q) {
   const Eigen::AngleAxisd aa(q.w() < 0.0 ? Eigen::Quaterniond(-q.coeffs()) : q);
   return aa.axis() * aa.angle();
@@ -87,21 +85,49 @@ double TransitionSlopeWeight(double s) {
   return s - s * s * s * (6.0 - 8.0 * s + 3.0 * s * s);
 }
 
-int SeamHalfWidthFrames(const std::vector<SeamFrames>& seams, size_t i, int frame_count,
-                        double half_width_s, double frame_rate_hz) {
-  const int seam = seams[i].frame;
-  const int before = seam - (i > 0 ? seams[i - 1].frame : 0);
-  const int after = (i + 1 < seams.size() ? seams[i + 1].frame : frame_count) - seam;
-  const int wanted = static_cast<int>(std::lround(half_width_s * frame_rate_hz));
-  return std::max(0, std::min({wanted, before / 2, after / 2}));
-}
-
-Status ApplySeamTransitions(Clip& clip, const std::vector<SeamFrames>& seams, double half_width_s,
-                            int up_axis) {
-  if (!std::isfinite(half_width_s) || half_width_s < 0.0) {
+Status TransitionSettings::Validate() const {
+  if (!std::isfinite(max_half_width_s) || max_half_width_s < 0.0 ||
+      !std::isfinite(min_half_width_s) || min_half_width_s < 0.0) {
     return MakeError("the transition length must be 0 seconds or more");
   }
+  if (!std::isfinite(acceleration_budget) || acceleration_budget < 0.0 ||
+      !std::isfinite(pose_acceleration_budget) || pose_acceleration_budget < 0.0) {
+    return MakeError("the transition acceleration budget must be 0 or more");
+  }
   if (up_axis < 0 || up_axis > 2) return MakeError("the up axis must be 0 (X), 1 (Y) or 2 (Z)");
+  return Status::Ok();
+}
+
+namespace {
+
+// The gap a transition has to absorb, root-relative: at the cut's midpoint (skeleton units) and in
+// velocity (units per frame), of the largest joint and of the whole pose (norm over all joints).
+struct PoseGaps {
+  double joint = 0.0, joint_velocity = 0.0, pose = 0.0, pose_velocity = 0.0;
+};
+
+PoseGaps MeasureGaps(const Skeleton& skeleton, int root, const Eigen::RowVectorXd& u_last,
+                     const Eigen::RowVectorXd& u_next, const Eigen::RowVectorXd& v_prev,
+                     const Eigen::RowVectorXd& v_first) {
+  WorldPose pose;
+  const auto relative = [&](const Eigen::RowVectorXd& row) {
+    ComputeWorldPose(skeleton, row, pose);
+    return Eigen::Matrix3Xd(pose.positions.colwise() - pose.positions.col(root));
+  };
+  const Eigen::Matrix3Xd a = relative(u_last), b = relative(u_next);
+  const Eigen::Matrix3Xd c = relative(v_prev), d = relative(v_first);
+  const Eigen::Matrix3Xd gap = 0.5 * (c + d) - 0.5 * (a + b);
+  const Eigen::Matrix3Xd velocity_gap = (d - c) - (b - a);
+  return {gap.colwise().norm().maxCoeff(), velocity_gap.colwise().norm().maxCoeff(), gap.norm(),
+          velocity_gap.norm()};
+}
+
+}  // namespace
+
+Result<std::vector<int>> ApplySeamTransitions(Clip& clip, const std::vector<SeamFrames>& seams,
+                                              const TransitionSettings& settings) {
+  if (Status s = settings.Validate(); !s.ok()) return s.error();
+  const int up_axis = settings.up_axis;
   const int n = clip.frame_count();
   const int channels = clip.channel_count();
   for (size_t i = 0; i < seams.size(); ++i) {
@@ -118,14 +144,38 @@ Status ApplySeamTransitions(Clip& clip, const std::vector<SeamFrames>& seams, do
   const std::vector<JointRotations> layout = RotationLayout(skeleton);
   const int root_joint = MotionRootJoint(clip);
   Eigen::MatrixXd& values = clip.values;
+  const double fps = clip.frame_rate_hz;
+  const int longest = static_cast<int>(std::lround(settings.max_half_width_s * fps));
+  const int shortest = std::min(longest, static_cast<int>(std::lround(settings.min_half_width_s * fps)));
+  std::vector<int> widths(seams.size(), 0);
   for (size_t i = 0; i < seams.size(); ++i) {
     const SeamFrames& seam = seams[i];
-    const int w = SeamHalfWidthFrames(seams, i, n, half_width_s, clip.frame_rate_hz);
-    if (w < 1) continue;
     const int s = seam.frame;
     const Eigen::RowVectorXd u_last = values.row(s - 1), v_first = values.row(s);
     const Eigen::RowVectorXd& u_next = seam.outgoing_next;
     const Eigen::RowVectorXd& v_prev = seam.incoming_previous;
+    const int before = s - (i > 0 ? seams[i - 1].frame : 0);
+    const int after = (i + 1 < seams.size() ? seams[i + 1].frame : n) - s;
+    int w = longest;
+    if (settings.acceleration_budget > 0.0 || settings.pose_acceleration_budget > 0.0) {
+      // Peak accelerations of the offsets' value and slope parts: 5.77 (D / 2) / T^2 and
+      // 2.89 (dV / 2) / T, T the half width in seconds.
+      const PoseGaps gaps = MeasureGaps(skeleton, root_joint, u_last, u_next, v_prev, v_first);
+      const auto added = [&](double gap, double velocity_gap, double t) {
+        return 2.89 * gap / (t * t) + 1.44 * velocity_gap * fps / t;
+      };
+      for (w = std::max(1, shortest); w < longest; ++w) {
+        const double t = w / fps;
+        const bool joint_ok = settings.acceleration_budget <= 0.0 ||
+                              added(gaps.joint, gaps.joint_velocity, t) <= settings.acceleration_budget;
+        const bool pose_ok = settings.pose_acceleration_budget <= 0.0 ||
+                             added(gaps.pose, gaps.pose_velocity, t) <= settings.pose_acceleration_budget;
+        if (joint_ok && pose_ok) break;
+      }
+    }
+    w = std::max(0, std::min({w, before / 2, after / 2}));
+    widths[i] = w;
+    if (w < 1) continue;
     const int begin = s - w, end = s + w;
     // Original rows of the window: every joint is corrected from them, in any order.
     const Eigen::MatrixXd original = values.middleRows(begin, end - begin);
@@ -187,10 +237,9 @@ Status ApplySeamTransitions(Clip& clip, const std::vector<SeamFrames>& seams, do
         for (int k = 0; k < 3; ++k) values(f, rotations.columns[k]) = euler[k];
         near = euler;
       }
-      (void)kRadToDeg;
     }
   }
-  return Status::Ok();
+  return widths;
 }
 
 }  // namespace choros

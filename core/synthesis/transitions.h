@@ -34,15 +34,24 @@ struct SeamFrames {
 double TransitionValueWeight(double s);
 double TransitionSlopeWeight(double s);
 
-// Applies the transitions to `clip` in place. Each seam's half width is `half_width_s`, limited to
-// half of each neighbouring pattern (the distance to the next seam or the clip end). Seams must be
-// strictly increasing and inside (0, frame count); their frames must have the clip's channel count.
-Status ApplySeamTransitions(Clip& clip, const std::vector<SeamFrames>& seams, double half_width_s,
-                            int up_axis);
+struct TransitionSettings {
+  double max_half_width_s = 0.3;  // longest half width of a seam's transition
+  double min_half_width_s = 0.1;  // shortest, used when the gap is small enough
+  // Acceleration (root-relative, skeleton units / s^2) a transition may add, of the largest joint
+  // and of the whole pose (the norm over all joints): each seam gets the shortest half width in
+  // [min, max] whose offsets stay within both (estimated from the pose and velocity gap at the
+  // cut). 0 = no limit of that kind; both 0 = always the longest.
+  double acceleration_budget = 0.0;
+  double pose_acceleration_budget = 0.0;
+  int up_axis = 1;
+  [[nodiscard]] Status Validate() const;
+};
 
-// Half width in frames ApplySeamTransitions uses for seam i (the frames [frame - w, frame + w)
-// it may change).
-int SeamHalfWidthFrames(const std::vector<SeamFrames>& seams, size_t i, int frame_count,
-                        double half_width_s, double frame_rate_hz);
+// Applies the transitions to `clip` in place and returns each seam's half width in frames (it
+// changed frames [frame - w, frame + w)). A half width is also limited to half of each
+// neighbouring pattern (the distance to the next seam or the clip end). Seams must be strictly
+// increasing and inside (0, frame count); their frames must have the clip's channel count.
+Result<std::vector<int>> ApplySeamTransitions(Clip& clip, const std::vector<SeamFrames>& seams,
+                                              const TransitionSettings& settings);
 
 }  // namespace choros

@@ -216,14 +216,17 @@ TEST(SegmentationAccuracy, FreeStartTrimsLongStandingLeadInAndTail) {
     ASSERT_TRUE(untrimmed.ok()) << untrimmed.error().message;
     EXPECT_EQ(untrimmed->lead_in_frames, 0);
     EXPECT_LT(untrimmed->boundaries.front(), lead - untrimmed->min_length);
-    // Without free start nothing is trimmed either.
+    // Without free start the same lead-in and tail are trimmed, the periods start and end exactly
+    // at the danced span, and no period is dropped: standing never becomes a pattern by default.
     settings = {};
     Result<Segmentation> whole = SegmentClip(dance.clip, settings);
     ASSERT_TRUE(whole.ok()) << whole.error().message;
-    EXPECT_EQ(whole->lead_in_frames, 0);
-    EXPECT_EQ(whole->tail_frames, 0);
-    EXPECT_EQ(whole->boundaries.front(), 0);
-    EXPECT_EQ(whole->boundaries.back(), dance.clip.frame_count());
+    EXPECT_EQ(whole->lead_in_frames, r->lead_in_frames) << "seed " << seed;
+    EXPECT_EQ(whole->tail_frames, r->tail_frames) << "seed " << seed;
+    EXPECT_EQ(whole->boundaries.front(), whole->lead_in_frames) << "seed " << seed;
+    EXPECT_EQ(whole->boundaries.back(), dance.clip.frame_count() - whole->tail_frames)
+        << "seed " << seed;
+    EXPECT_GE(whole->periods, s.periods - 1) << "seed " << seed;
   }
 }
 
@@ -242,10 +245,10 @@ TEST(Segmentation, PinInTheTrimmedLeadInIsRefusedWithTheReason) {
   Result<Segmentation> pinned = SegmentClip(dance.clip, settings);
   ASSERT_FALSE(pinned.ok());
   EXPECT_EQ(pinned.error().message,
-            "infeasible pins: pinned frame 30 lies in the lead-in that Free start trims (frames 0 to " +
+            "infeasible pins: pinned frame 30 lies in the lead-in that is trimmed (frames 0 to " +
                 std::to_string(free->lead_in_frames) +
-                ", where the dancer barely moves); pin a frame of the dance, lower the lead-in speed or "
-                "turn Free start off");
+                ", where the dancer barely moves); pin a frame of the dance or lower the lead-in "
+                "speed (0 keeps the whole take)");
   // A pin in the dance is honoured as usual.
   settings.pinned_frames = {free->boundaries[3] + 4};
   pinned = SegmentClip(dance.clip, settings);

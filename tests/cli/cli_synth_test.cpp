@@ -2,6 +2,8 @@
 // sample`) and, when the shared data is there, a real take with another skeleton.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -83,16 +85,36 @@ TEST(CliSynth, WritesExactLengthAndReport) {
   const std::vector<int> walk = report["walk"];
   const std::vector<int> seams = report["seams"];
   ASSERT_EQ(seams.size() + 1, walk.size());
-  // Seams are the first frames of every pattern after the first, in natural pattern lengths.
+  // Seams are the first output frames of every entry after the first; each entry plays its
+  // pattern with the cut moved by at most the cut search (0.2 s), in natural length.
+  ASSERT_EQ(report["entries"].size(), walk.size());
+  const double fps = report["fps"].get<double>();
   int frame = 0;
-  for (size_t i = 0; i + 1 < walk.size(); ++i) {
-    frame += report["patterns"][walk[i]]["end"].get<int>() -
-             report["patterns"][walk[i]]["begin"].get<int>();
-    EXPECT_EQ(seams[i], frame);
+  for (size_t i = 0; i < walk.size(); ++i) {
+    const nlohmann::json& entry = report["entries"][i];
+    const nlohmann::json& pattern = report["patterns"][walk[i]];
+    EXPECT_EQ(entry["pattern"], walk[i]);
+    EXPECT_EQ(entry["output_begin"].get<int>(), frame);
+    EXPECT_EQ(entry["output_frames"].get<int>(), entry["end"].get<int>() - entry["begin"].get<int>());
+    EXPECT_LE(std::abs(entry["begin"].get<int>() - pattern["begin"].get<int>()), std::lround(0.2 * fps));
+    EXPECT_LE(std::abs(entry["end"].get<int>() - pattern["end"].get<int>()), std::lround(0.2 * fps));
+    if (i > 0) EXPECT_EQ(seams[i - 1], frame);
+    frame += entry["output_frames"].get<int>();
   }
-  for (const char* key : {"coverage", "novelty", "seam_smoothness", "filter_rms_deg"}) {
+  for (const char* key : {"coverage", "novelty", "seam_smoothness", "filter_rms_deg",
+                          "joints_moved_pct", "lean_change_deg", "foot_sliding_ratio",
+                          "planted_ratio", "seam_speed_ratio", "seam_acceleration_ratio"}) {
     EXPECT_TRUE(report["metrics"][key].is_number()) << key;
   }
+  ASSERT_EQ(report["seam_quality"].size(), seams.size());
+  for (size_t i = 0; i < seams.size(); ++i) {
+    EXPECT_EQ(report["seam_quality"][i]["frame"], seams[i]);
+    for (const char* key : {"pose_jump_ratio", "peak_acceleration_ratio", "foot_sliding_ratio"}) {
+      EXPECT_TRUE(report["seam_quality"][i][key].is_number()) << key;
+    }
+  }
+  // On the generated sample the dance is the recording away from seams.
+  EXPECT_LE(report["metrics"]["joints_moved_pct"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(report["metrics"]["coverage"].get<double>(), 1.0);
 }
 
