@@ -10,6 +10,7 @@
 #include "core/motion/rotation.h"
 #include "core/synthesis/channel_layout.h"
 #include "core/synthesis/metrics.h"
+#include "core/synthesis/source_analysis.h"
 
 namespace choros {
 namespace {
@@ -71,49 +72,16 @@ void BlendSeam(Eigen::MatrixXd& out, int seam, int before, int after, int blend)
   }
 }
 
-// Root-relative joint positions with the root's heading removed, frames x 3 joints.
-Eigen::MatrixXd AlignedPoses(const Clip& clip, int up, int root) {
-  const int joints = clip.skeleton.joint_count();
-  Eigen::MatrixXd out(clip.frame_count(), 3 * joints);
-  WorldPose pose;
-  for (int f = 0; f < clip.frame_count(); ++f) {
-    ComputeWorldPose(clip.skeleton, clip.values.row(f), pose);
-    const Eigen::Matrix3d unturn = AxisRotation(up, -Heading(pose.rotations[root], up));
-    // Joints above the motion root (a static floor root) do not move with the body.
-    for (int j = 0; j < joints; ++j) {
-      out.block<1, 3>(f, 3 * j) =
-          j < root ? Eigen::RowVector3d::Zero()
-                   : Eigen::RowVector3d(
-                         (unturn * (pose.positions.col(j) - pose.positions.col(root))).transpose());
-    }
-  }
-  return out;
-}
-
 // The cut search (AssemblySettings::seam_search_s): shift[e] moves the start of walk entry e and
 // the end of entry e - 1 (shift[0] = shift[walk size] = 0). Cuts next to a rough source frame are
 // not taken (0 when every candidate is rough).
-std::vector<int> SearchCuts(const PatternSet& patterns, const std::vector<int>& walk, int up,
-                            int root, int radius) {
+std::vector<int> SearchCuts(const PatternSet& patterns, const std::vector<int>& walk,
+                            const SourceAnalysis& sources, int radius) {
   std::vector<int> shift(walk.size() + 1, 0);
   if (radius < 1 || walk.size() < 2) return shift;
-  std::vector<Eigen::MatrixXd> poses;
-  // Per take and frame, whether its pose acceleration is above the take's 98th percentile (a
-  // capture glitch, a sudden move): no cut is moved next to such a frame.
-  std::vector<std::vector<std::uint8_t>> rough;
-  for (const Clip& take : patterns.takes) {
-    poses.push_back(AlignedPoses(take, up, root));
-    const Eigen::MatrixXd& p = poses.back();
-    std::vector<double> acceleration(static_cast<size_t>(p.rows()), 0.0);
-    for (Eigen::Index f = 1; f + 1 < p.rows(); ++f) {
-      acceleration[static_cast<size_t>(f)] = (p.row(f + 1) - 2.0 * p.row(f) + p.row(f - 1)).norm();
-    }
-    const double limit = Quantile(acceleration, 0.98);
-    std::vector<std::uint8_t>& flags = rough.emplace_back(acceleration.size(), 0);
-    for (size_t f = 0; f < acceleration.size(); ++f) flags[f] = acceleration[f] > limit ? 1 : 0;
-  }
+  const std::vector<Eigen::MatrixXd>& poses = sources.aligned_poses;
   const auto calm = [&](int take, int from, int to) {  // no rough frame in [from, to]
-    const std::vector<std::uint8_t>& flags = rough[static_cast<size_t>(take)];
+    const std::vector<std::uint8_t>& flags = sources.rough[static_cast<size_t>(take)];
     for (int f = std::max(0, from); f <= std::min<int>(to, static_cast<int>(flags.size()) - 1); ++f) {
       if (flags[static_cast<size_t>(f)]) return false;
     }
@@ -185,13 +153,13 @@ Eigen::MatrixXd ResampleFrames(const Eigen::Ref<const Eigen::MatrixXd>& frames, 
 Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vector<int>& walk,
                                      int output_frames, const std::vector<int>& entry_frames,
                                      const AssemblySettings& settings, const TaskContext& task,
-                                     const std::vector<FootContacts>* contacts) {
+                                     const SourceAnalysis* sources) {
   if (Status s = settings.Validate(); !s.ok()) return s.error();
   if (output_frames < 1) return MakeError("the output must have at least 1 frame");
   if (walk.empty()) return MakeError("the walk is empty");
   if (patterns.takes.empty()) return MakeError("no takes given; need at least one motion clip");
-  if (contacts != nullptr && contacts->size() != patterns.takes.size()) {
-    return MakeError("foot contacts are needed for every take");
+  if (sources != nullptr && !sources->Fits(patterns.takes, settings.up_axis)) {
+    return MakeError("the source analysis was made of other takes");
   }
   long long total = 0;
   for (size_t i = 0; i < walk.size(); ++i) {
@@ -260,9 +228,19 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
   Eigen::Vector3d root_euler = Eigen::Vector3d::Zero();
   Eigen::RowVectorXd outgoing_next;  // the previous entry's next source frame, placed like it
   int outgoing_take = -1, outgoing_last_frame = -1;
-  const std::vector<int> shift = SearchCuts(
-      patterns, walk, up, root_index,
-      static_cast<int>(std::lround(settings.seam_search_s * patterns.takes[0].frame_rate_hz)));
+  std::shared_ptr<const SourceAnalysis> own_sources;
+  if (sources == nullptr && (settings.seam_search_s > 0.0 || settings.align_planted_feet)) {
+    own_sources = AnalyzeSources(patterns.takes, up);
+    sources = own_sources.get();
+  }
+  const std::vector<int> shift =
+      sources == nullptr
+          ? std::vector<int>(walk.size() + 1, 0)
+          : SearchCuts(patterns, walk, *sources,
+                       static_cast<int>(std::lround(settings.seam_search_s *
+                                                    patterns.takes[0].frame_rate_hz)));
+  const std::vector<FootContacts>* contacts =
+      settings.align_planted_feet && sources != nullptr ? &sources->contacts : nullptr;
   for (size_t entry = 0; entry < walk.size() && cursor < output_frames; ++entry) {
     if (entry % 256 == 0) {
       if (task.Cancelled()) return CancelledError();

@@ -14,6 +14,7 @@
 #include "core/base/task.h"
 #include "core/graph/pattern.h"
 #include "core/synthesis/contacts.h"
+#include "core/synthesis/source_analysis.h"
 #include "core/synthesis/transitions.h"
 
 namespace choros {
@@ -34,6 +35,9 @@ struct AssemblySettings {
   // frames best match the incoming one's previous and first (root-relative, heading-aligned joint
   // positions). A recorded successor keeps its cut. 0 = cut at the segmentation's boundaries.
   double seam_search_s = 0.0;
+  // Planted feet across a cut: the incoming pattern is moved horizontally so a foot planted near
+  // the cut on both sides (the sources' contacts) lands where the outgoing pattern left it.
+  bool align_planted_feet = false;
   int up_axis = 1;  // 0 X, 1 Y (BVH default), 2 Z
   [[nodiscard]] Status Validate() const;
 };
@@ -61,14 +65,14 @@ struct AssembledDance {
 // `entry_frames` as in SnakeWalk: when entry i has a target length, its pattern is resampled in
 // time (linear interpolation on unwrapped angles, source time j * length / target) to that many
 // frames. The last entry is cut so the clip has exactly `output_frames` frames.
-// With `contacts` (one per take), a foot planted at both the outgoing pattern's last frame and the
-// incoming one's first keeps its place: the incoming pattern is moved horizontally so that foot
-// lands where the outgoing one left it (both feet planted: the mean of the two moves).
-// Errors: empty walk, unknown pattern ids, output_frames < 1, a walk too short for output_frames.
+// `sources` (AnalyzeSources of the takes, optional: computed when the settings need it) serves the
+// cut search and the planted-feet alignment.
+// Errors: empty walk, unknown pattern ids, output_frames < 1, a walk too short for output_frames,
+// a source analysis of other takes.
 Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vector<int>& walk,
                                      int output_frames, const std::vector<int>& entry_frames,
                                      const AssemblySettings& settings, const TaskContext& task,
-                                     const std::vector<FootContacts>* contacts = nullptr);
+                                     const SourceAnalysis* sources = nullptr);
 
 // Resamples `frames` (frames x channels) to `target_frames` rows by linear interpolation at source
 // times j * frames.rows() / target_frames; `next_frame` (optional, 1 x channels) is the frame that

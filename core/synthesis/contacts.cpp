@@ -60,11 +60,15 @@ double BodyHeight(const Eigen::MatrixXd& world, int up_axis) {
 }
 
 FootContacts DetectFootContacts(const Clip& clip, const ContactSettings& settings) {
+  return DetectFootContacts(clip, WorldPositions(clip), settings);
+}
+
+FootContacts DetectFootContacts(const Clip& clip, const Eigen::MatrixXd& world,
+                                const ContactSettings& settings) {
   FootContacts contacts;
   contacts.legs = FindLegs(clip.skeleton);
   const int n = clip.frame_count();
-  if (n < 2 || !settings.Validate()) return contacts;
-  const Eigen::MatrixXd world = WorldPositions(clip);
+  if (n < 2 || !settings.Validate() || world.rows() != n) return contacts;
   const int up = settings.up_axis, h1 = (up + 1) % 3, h2 = (up + 2) % 3;
   contacts.body_height = BodyHeight(world, up);
   const auto point = [&](int f, int joint) -> Eigen::Vector3d {
@@ -86,6 +90,7 @@ FootContacts DetectFootContacts(const Clip& clip, const ContactSettings& setting
     std::vector<double> heights(static_cast<size_t>(n));
     for (int f = 0; f < n; ++f) heights[static_cast<size_t>(f)] = world(f, 3 * leg.ankle + up);
     const double floor = Quantile(heights, 0.01);
+    contacts.heights[static_cast<size_t>(s)] = heights;
     contacts.floor_height[static_cast<size_t>(s)] = floor;
     std::vector<std::uint8_t>& planted = contacts.planted[static_cast<size_t>(s)];
     planted.assign(static_cast<size_t>(n), 0);

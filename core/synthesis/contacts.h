@@ -26,6 +26,7 @@ struct ContactSettings {
 struct FootContacts {
   std::array<LegChain, 2> legs;                      // left, right (FindLegs)
   std::array<std::vector<std::uint8_t>, 2> planted;  // per foot, per frame (empty: leg not found)
+  std::array<std::vector<double>, 2> heights;        // per foot, per frame: the ankle's height
   std::array<double, 2> floor_height{0.0, 0.0};      // per foot, skeleton units along up
   double body_height = 0.0;  // median over frames of the body's vertical extent, skeleton units
   double leg_length = 0.0;   // hip to knee plus knee to ankle (left leg, else right), frame 0
@@ -35,6 +36,9 @@ struct FootContacts {
 // Contacts of one take. Runs shorter than 0.05 s are dropped and gaps up to 0.05 s filled, so a
 // planted foot does not flicker. Takes without recognisable legs give no contacts (found() false).
 FootContacts DetectFootContacts(const Clip& clip, const ContactSettings& settings);
+// The same from the clip's world positions (frames x 3 joints, as WorldPositions returns).
+FootContacts DetectFootContacts(const Clip& clip, const Eigen::MatrixXd& world_positions,
+                                const ContactSettings& settings);
 
 // Vertical extent (max minus min joint height along up_axis) of every frame: the body height is its
 // median. World positions: frames x 3 joints, as WorldPositions returns.

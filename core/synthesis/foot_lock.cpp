@@ -27,6 +27,38 @@ double SmoothStep(double x) {
   return x * x * (3.0 - 2.0 * x);
 }
 
+// The joints from the root down to `joint`, in that order.
+std::vector<int> ChainTo(const Skeleton& skeleton, int joint) {
+  std::vector<int> chain;
+  for (int j = joint; j >= 0; j = skeleton.joints[static_cast<size_t>(j)].parent) chain.push_back(j);
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+// Forward kinematics of the joints of `chain` only (ChainTo); the other entries of `pose` are
+// left as they were. A leg is a handful of joints of a whole skeleton.
+void ChainPose(const Skeleton& skeleton, const std::vector<int>& chain, const FrameRef& frame,
+               WorldPose& pose) {
+  const size_t n = skeleton.joints.size();
+  if (pose.rotations.size() != n) pose.rotations.assign(n, Eigen::Matrix3d::Identity());
+  if (pose.positions.cols() != static_cast<Eigen::Index>(n)) {
+    pose.positions = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(n));
+  }
+  for (int j : chain) {
+    const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
+    const Eigen::Matrix3d local_r = JointLocalRotation(joint, frame);
+    const Eigen::Vector3d local_t = JointLocalTranslation(joint, frame);
+    if (joint.parent < 0) {
+      pose.rotations[static_cast<size_t>(j)] = local_r;
+      pose.positions.col(j) = local_t;
+    } else {
+      const size_t parent = static_cast<size_t>(joint.parent);
+      pose.rotations[static_cast<size_t>(j)] = pose.rotations[parent] * local_r;
+      pose.positions.col(j) = pose.positions.col(joint.parent) + pose.rotations[parent] * local_t;
+    }
+  }
+}
+
 void WriteEuler(Eigen::MatrixXd& values, int frame, const JointRotations& joint,
                 const Eigen::Matrix3d& local) {
   const Eigen::Vector3d near(values(frame, joint.columns[0]), values(frame, joint.columns[1]),
@@ -96,29 +128,12 @@ TwoBoneSolution SolveTwoBone(const Eigen::Vector3d& hip, const Eigen::Vector3d& 
   return out;
 }
 
-Eigen::Vector3d KneeAxisInThigh(const std::vector<Clip>& takes, const LegChain& leg) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  WorldPose pose;
-  for (const Clip& take : takes) {
-    const int step = std::max(1, take.frame_count() / 500);
-    for (int f = 0; f < take.frame_count(); f += step) {
-      ComputeWorldPose(take.skeleton, take.values.row(f), pose);
-      const Eigen::Vector3d thigh = pose.positions.col(leg.knee) - pose.positions.col(leg.hip);
-      const Eigen::Vector3d shin = pose.positions.col(leg.ankle) - pose.positions.col(leg.knee);
-      const Eigen::Vector3d normal = thigh.cross(shin);
-      // Clearly bent knees only (over ~20 degrees).
-      if (normal.norm() < 0.35 * thigh.norm() * shin.norm()) continue;
-      sum += pose.rotations[static_cast<size_t>(leg.hip)].transpose() * normal.normalized();
-    }
-  }
-  return sum.norm() > 1e-9 ? Eigen::Vector3d(sum.normalized()) : Eigen::Vector3d::Zero();
-}
-
 Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entries,
                                 const std::vector<Clip>& takes,
                                 const std::vector<FootContacts>& contacts,
                                 const std::vector<std::uint8_t>& changed,
-                                const FootLockSettings& settings) {
+                                const FootLockSettings& settings,
+                                const std::array<Eigen::Vector3d, 2>& knee_axis) {
   if (Status s = settings.Validate(); !s.ok()) return s.error();
   const int n = clip.frame_count();
   if (static_cast<int>(changed.size()) != n) {
@@ -131,7 +146,7 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
   const std::vector<JointRotations> layout = RotationLayout(skeleton);
   const int up = settings.up_axis, h1 = (up + 1) % 3, h2 = (up + 2) % 3;
   const int ramp = static_cast<int>(std::lround(settings.ramp_s * clip.frame_rate_hz));
-  WorldPose pose, source_pose;
+  WorldPose pose;
   struct Lock {
     int frame = 0;
     int foot = 0;
@@ -144,6 +159,7 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
   std::array<std::vector<double>, 2> weight_sum;
   std::array<std::vector<Eigen::Vector3d>, 2> hold_sum;
   std::array<LegChain, 2> legs;
+  std::array<std::vector<int>, 2> chains;  // root to ankle, per foot
   for (int foot = 0; foot < 2; ++foot) {
     const LegChain leg = contacts.front().legs[static_cast<size_t>(foot)];
     if (!leg.valid()) continue;
@@ -154,6 +170,7 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     const std::vector<std::uint8_t> planted = DanceContacts(entries, contacts, foot, n);
     if (planted.empty()) continue;
     legs[static_cast<size_t>(foot)] = leg;
+    chains[static_cast<size_t>(foot)] = ChainTo(skeleton, leg.ankle);
     weight_sum[static_cast<size_t>(foot)].assign(static_cast<size_t>(n), 0.0);
     hold_sum[static_cast<size_t>(foot)].assign(static_cast<size_t>(n), Eigen::Vector3d::Zero());
     for (int a = 0; a < n;) {
@@ -196,12 +213,12 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
       double height = 0.0;
       for (int f = a; f < b; ++f) {
         const SourceSpan& span = SpanOf(entries, f);
-        const Clip& take = takes[static_cast<size_t>(span.take)];
-        ComputeWorldPose(take.skeleton, take.values.row(SourceFrameOf(span, f)), source_pose);
-        height += source_pose.positions(up, leg.ankle) / (b - a);
+        height += contacts[static_cast<size_t>(span.take)]
+                      .heights[static_cast<size_t>(foot)][static_cast<size_t>(SourceFrameOf(span, f))] /
+                  (b - a);
         const int d = to_change[static_cast<size_t>(f - a)];
         if (any_unchanged && (d == 0 || d > ramp)) continue;
-        ComputeWorldPose(skeleton, clip.values.row(f), pose);
+        ChainPose(skeleton, chains[static_cast<size_t>(foot)], clip.values.row(f), pose);
         hold += pose.positions.col(leg.ankle);
         ++counted;
       }
@@ -230,7 +247,7 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
       const double w = weight_sum[static_cast<size_t>(foot)][static_cast<size_t>(f)];
       if (w <= 0.0) continue;
       const Eigen::Vector3d hold = hold_sum[static_cast<size_t>(foot)][static_cast<size_t>(f)] / w;
-      ComputeWorldPose(skeleton, clip.values.row(f), pose);
+      ChainPose(skeleton, chains[static_cast<size_t>(foot)], clip.values.row(f), pose);
       const Eigen::Vector3d ankle = pose.positions.col(leg.ankle);
       const Eigen::Vector3d target = ankle + std::min(1.0, w) * (hold - ankle);
       if ((target - ankle).norm() > 1e-9) locks.push_back({f, foot, target, w});
@@ -249,7 +266,7 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
   std::vector<int> needing;
   for (const Lock& lock : locks) {
     const LegChain& leg = legs[static_cast<size_t>(lock.foot)];
-    ComputeWorldPose(skeleton, clip.values.row(lock.frame), pose);
+    ChainPose(skeleton, chains[static_cast<size_t>(lock.foot)], clip.values.row(lock.frame), pose);
     const Eigen::Vector3d hip = pose.positions.col(leg.hip);
     const double reach = kCarryReach * ((pose.positions.col(leg.knee) - hip).norm() +
                                   (pose.positions.col(leg.ankle) - pose.positions.col(leg.knee)).norm());
@@ -289,16 +306,10 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     }
   }
   // Solve the legs.
-  std::array<Eigen::Vector3d, 2> knee_axis{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  for (int foot = 0; foot < 2; ++foot) {
-    if (legs[static_cast<size_t>(foot)].valid()) {
-      knee_axis[static_cast<size_t>(foot)] = KneeAxisInThigh(takes, legs[static_cast<size_t>(foot)]);
-    }
-  }
   for (const Lock& lock : locks) {
     const LegChain& leg = legs[static_cast<size_t>(lock.foot)];
     const int f = lock.frame;
-    ComputeWorldPose(skeleton, clip.values.row(f), pose);
+    ChainPose(skeleton, chains[static_cast<size_t>(lock.foot)], clip.values.row(f), pose);
     const Eigen::Vector3d hip = pose.positions.col(leg.hip);
     const Eigen::Vector3d knee = pose.positions.col(leg.knee);
     const Eigen::Vector3d ankle = pose.positions.col(leg.ankle);

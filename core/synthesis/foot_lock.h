@@ -10,6 +10,7 @@
 // world orientation. Runs wholly in unchanged frames are the recording and are left alone.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -39,12 +40,13 @@ std::vector<std::uint8_t> DanceContacts(const std::vector<SourceSpan>& entries,
                                         int frame_count);
 
 // Locks the feet of `clip` (the assembled dance) in place. `changed` marks the output frames the
-// stitching changed (size frame count).
+// stitching changed (size frame count); `knee_axes` are SourceAnalysis::knee_axes.
 Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entries,
                                 const std::vector<Clip>& takes,
                                 const std::vector<FootContacts>& contacts,
                                 const std::vector<std::uint8_t>& changed,
-                                const FootLockSettings& settings);
+                                const FootLockSettings& settings,
+                                const std::array<Eigen::Vector3d, 2>& knee_axes);
 
 // Two-bone IK: world rotations of the upper and lower leg that put the ankle at `target` (as close
 // as the bone lengths allow). The knee bends about `knee_axis` (world; made perpendicular to the
@@ -61,8 +63,5 @@ TwoBoneSolution SolveTwoBone(const Eigen::Vector3d& hip, const Eigen::Vector3d& 
                              const Eigen::Vector3d& ankle, const Eigen::Vector3d& target,
                              const Eigen::Vector3d& knee_axis);
 
-// The knee's bending axis in the upper leg's frame, averaged over the takes' clearly bent frames
-// (zero when the knee never bends).
-Eigen::Vector3d KneeAxisInThigh(const std::vector<Clip>& takes, const LegChain& leg);
 
 }  // namespace choros

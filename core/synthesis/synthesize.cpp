@@ -13,29 +13,6 @@ namespace {
 constexpr double kShortestTransitionS = 0.1;
 constexpr double kTransitionAccelerationShare = 0.5;
 
-// 99.5th percentiles over the takes of the root-relative acceleration per frame (skeleton units /
-// s^2): of the largest joint, and of the whole pose (the norm over all joints).
-std::pair<double, double> SourceAccelerations(const PatternSet& patterns) {
-  std::vector<double> joint, whole;
-  WorldPose pose;
-  for (const Clip& take : patterns.takes) {
-    const int root = MotionRootJoint(take);
-    const double fps2 = take.frame_rate_hz * take.frame_rate_hz;
-    Eigen::Matrix3Xd previous, current, next;
-    for (int f = 0; f < take.frame_count(); ++f) {
-      ComputeWorldPose(take.skeleton, take.values.row(f), pose);
-      previous = std::move(current);
-      current = std::move(next);
-      next = pose.positions.colwise() - pose.positions.col(root);
-      if (f < 2) continue;
-      const Eigen::Matrix3Xd acceleration = next - 2.0 * current + previous;
-      joint.push_back(acceleration.colwise().norm().maxCoeff() * fps2);
-      whole.push_back(acceleration.norm() * fps2);
-    }
-  }
-  return {Quantile(std::move(joint), 0.995), Quantile(std::move(whole), 0.995)};
-}
-
 }  // namespace
 
 Status SynthesisSettings::Validate() const {
@@ -55,15 +32,17 @@ Status SynthesisSettings::Validate() const {
 
 Result<Dance> SynthesizeDance(const std::vector<Clip>& takes,
                               const std::vector<std::vector<int>>& boundaries,
-                              const SynthesisSettings& settings, const TaskContext& task) {
+                              const SynthesisSettings& settings, const TaskContext& task,
+                              std::shared_ptr<const SourceAnalysis> sources) {
   if (Status s = settings.Validate(); !s.ok()) return s.error();
   Result<PatternSet> patterns = BuildPatternSet(takes, boundaries);
   if (!patterns.ok()) return patterns.error();
-  return SynthesizeFromPatterns(std::move(patterns).value(), settings, task);
+  return SynthesizeFromPatterns(std::move(patterns).value(), settings, task, std::move(sources));
 }
 
 Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSettings& settings,
-                                     const TaskContext& task) {
+                                     const TaskContext& task,
+                                     std::shared_ptr<const SourceAnalysis> sources) {
   if (Status s = settings.Validate(); !s.ok()) return s.error();
   if (patterns.size() < 2) {
     return MakeError("need at least 2 patterns to synthesize a dance, got " +
@@ -84,17 +63,14 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
     assembly.seam_blend_s = 0.0;
     assembly.seam_search_s = stitch.cut_search_s;
   }
-  std::vector<FootContacts> contacts;
-  if (stitch.foot_lock) {
-    ContactSettings contact_settings;
-    contact_settings.up_axis = up;
-    for (const Clip& take : patterns.takes) {
-      contacts.push_back(DetectFootContacts(take, contact_settings));
-    }
+  const bool inertialize = stitch.transition == SeamTransition::kInertialize;
+  if ((inertialize || stitch.foot_lock) && (!sources || !sources->Fits(patterns.takes, up))) {
+    sources = AnalyzeSources(patterns.takes, up);
   }
+  assembly.align_planted_feet = stitch.foot_lock;
   Result<AssembledDance> assembled =
       AssembleDance(patterns, walk->patterns, settings.output_frames, settings.target_frames,
-                    assembly, task.Sub(0.1, 0.4), stitch.foot_lock ? &contacts : nullptr);
+                    assembly, task.Sub(0.1, 0.4), sources.get());
   if (!assembled.ok()) return assembled.error();
   dance.clip = std::move(assembled->clip);
   dance.seams = std::move(assembled->seams);
@@ -107,9 +83,8 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
     TransitionSettings transitions;
     transitions.max_half_width_s = stitch.transition_s;
     transitions.min_half_width_s = std::min(stitch.transition_s, kShortestTransitionS);
-    const auto [joint_acceleration, pose_acceleration] = SourceAccelerations(patterns);
-    transitions.acceleration_budget = kTransitionAccelerationShare * joint_acceleration;
-    transitions.pose_acceleration_budget = kTransitionAccelerationShare * pose_acceleration;
+    transitions.acceleration_budget = kTransitionAccelerationShare * sources->joint_acceleration;
+    transitions.pose_acceleration_budget = kTransitionAccelerationShare * sources->pose_acceleration;
     transitions.up_axis = up;
     Result<std::vector<int>> widths = ApplySeamTransitions(dance.clip, assembled->seam_frames, transitions);
     if (!widths.ok()) return widths.error();
@@ -142,16 +117,19 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
     FootLockSettings lock;
     lock.up_axis = up;
     Result<FootLockReport> locked =
-        LockFeet(dance.clip, dance.entries, patterns.takes, contacts, changed, lock);
+        LockFeet(dance.clip, dance.entries, patterns.takes, sources->contacts, changed, lock,
+                 sources->knee_axes);
     if (!locked.ok()) return locked.error();
     dance.foot_lock = *locked;
     for (int foot = 0; foot < 2; ++foot) {
-      dance.contacts[static_cast<size_t>(foot)] = DanceContacts(dance.entries, contacts, foot, n);
+      dance.contacts[static_cast<size_t>(foot)] =
+          DanceContacts(dance.entries, sources->contacts, foot, n);
     }
   }
   task.Report(0.95);
   dance.metrics = ComputeMetrics(patterns, graph->excluded, walk->patterns, dance.clip, dance.seams,
                                  filter_rms_deg);
+  dance.sources = std::move(sources);
   dance.graph = std::move(graph).value();
   dance.walk = std::move(walk).value();
   dance.patterns = std::move(patterns);

@@ -2,6 +2,7 @@
 // metrics. One call for the CLI, the editor's background worker and the beat-sync stage.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "core/base/result.h"
@@ -12,6 +13,7 @@
 #include "core/synthesis/contacts.h"
 #include "core/synthesis/foot_lock.h"
 #include "core/synthesis/metrics.h"
+#include "core/synthesis/source_analysis.h"
 #include "core/synthesis/stitching.h"
 #include "core/synthesis/walk.h"
 
@@ -40,18 +42,25 @@ struct Dance {
   // (empty without foot contacts).
   std::array<std::vector<std::uint8_t>, 2> contacts;
   FootLockReport foot_lock;
+  // The analysis of the takes the dance was made with: pass it to the next synthesis of the same
+  // takes (an edit of the graph or the walk) to skip it.
+  std::shared_ptr<const SourceAnalysis> sources;
   DanceMetrics metrics;
 };
 
 // Runs every stage. Progress: graph 0-5%, walk 5-10%, assembly 10-40%, stitching 40-95%, metrics.
 // Stitching: the seam transitions of settings.stitch.transition, then the optional denoiser, then
 // foot locking (all three in stitching.h, transitions.h, foot_lock.h).
+// `sources`: AnalyzeSources of the takes with the graph's up axis, or null to compute it (one that
+// does not fit the takes is recomputed).
 Result<Dance> SynthesizeDance(const std::vector<Clip>& takes,
                               const std::vector<std::vector<int>>& boundaries,
-                              const SynthesisSettings& settings, const TaskContext& task);
+                              const SynthesisSettings& settings, const TaskContext& task,
+                              std::shared_ptr<const SourceAnalysis> sources = nullptr);
 
 // The stages after the pattern set, for callers that keep a PatternSet (and maybe a graph) alive.
 Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSettings& settings,
-                                     const TaskContext& task);
+                                     const TaskContext& task,
+                                     std::shared_ptr<const SourceAnalysis> sources = nullptr);
 
 }  // namespace choros

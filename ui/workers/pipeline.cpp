@@ -150,7 +150,13 @@ Status RunSynthesis(const PipelineInput& input, const TaskContext& task, Pipelin
   const bool sync = false;
 #endif
   if (!sync && settings.output_frames <= 0) settings.output_frames = total_frames;
-  Result<Dance> dance = SynthesizeDance(takes, out.boundaries, settings, synthesis_task);
+  // The previous dance's analysis of the takes (contacts, accelerations); SynthesizeDance makes
+  // a new one when the takes changed.
+  std::shared_ptr<const SourceAnalysis> sources;
+  if (input.previous != nullptr && input.previous->dance != nullptr) {
+    sources = input.previous->dance->sources;
+  }
+  Result<Dance> dance = SynthesizeDance(takes, out.boundaries, settings, synthesis_task, sources);
   if (!dance.ok()) return dance.error();
   out.dance = std::make_shared<const Dance>(std::move(dance).value());
   return Status::Ok();
