@@ -37,6 +37,7 @@ struct Variant {
   const char* name;
   SeamTransition transition;
   bool foot_lock;
+  bool denoise = false;
 };
 
 constexpr Variant kVariants[] = {
@@ -44,6 +45,7 @@ constexpr Variant kVariants[] = {
     {"raised-cosine blend", SeamTransition::kRaisedCosine, false},
     {"inertialization", SeamTransition::kInertialize, false},
     {"default (inertialization + foot lock)", SeamTransition::kInertialize, true},
+    {"denoise (opt-in) + default", SeamTransition::kInertialize, true, true},
 };
 
 struct Row {
@@ -57,6 +59,7 @@ Row Synthesize(const Clip& take, const std::vector<int>& boundaries, const Varia
   settings.walk.seed = 1;
   settings.stitch.transition = variant.transition;
   settings.stitch.foot_lock = variant.foot_lock;
+  settings.stitch.denoise = variant.denoise;
   const std::clock_t start = std::clock();
   Result<Dance> dance = SynthesizeDance({take}, {boundaries}, settings, {});
   const double cpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
@@ -92,6 +95,14 @@ TEST(FidelityRealTakes, DefaultDanceIsAsFaithfulAsTheRecording) {
                   f.lean_change_deg, f.lean_change_p95_deg, f.foot_sliding_ratio, f.planted_ratio,
                   f.seam_speed_ratio, f.seam_acceleration_ratio, f.knee_speed_ratio,
                   row.cpu_s_per_10k);
+      if (variant.denoise) {
+        // The whole-dance low-pass on rotations no longer tilts the dancer as the Euler one did
+        // (61_01: 4.5 / 19 degrees); what remains is the real motion above the cutoff it removes.
+        // Guards at the figures reached; the target is 1 / 1 degree (README).
+        SCOPED_TRACE(name + " denoised");
+        EXPECT_LE(f.lean_change_deg, 2.0);
+        EXPECT_LE(f.lean_change_p95_deg, 10.0);
+      }
       if (&variant != &kVariants[3]) continue;
       SCOPED_TRACE(name);
       // Met on every take: away from seams the dance is the recording, and its lean is kept.
