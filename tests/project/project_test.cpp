@@ -52,6 +52,10 @@ Project FullProject(const std::string& dir) {
   p.synthesis.walk.pins = {{4, 2}, {9, 0}};
   p.synthesis.assembly.in_place = true;
   p.synthesis.stitch.joint_cutoff_hz = 5.5;
+  p.synthesis.stitch.transition = SeamTransition::kRaisedCosine;
+  p.synthesis.stitch.transition_s = 0.45;
+  p.synthesis.stitch.denoise = true;
+  p.synthesis.stitch.foot_lock = false;
   MusicSettings m;
   m.path = dir + "/song.ogg";
   m.bpm = 128.5;
@@ -98,6 +102,7 @@ TEST(Project, SaveLoadRoundTripKeepsEverySetting) {
   EXPECT_EQ(back->synthesis.walk.pins[1].position, 9);
   EXPECT_TRUE(back->synthesis.assembly.in_place);
   EXPECT_DOUBLE_EQ(back->synthesis.stitch.joint_cutoff_hz, 5.5);
+  EXPECT_EQ(back->synthesis.stitch, p.synthesis.stitch);
   ASSERT_TRUE(back->music.has_value());
   EXPECT_EQ(back->music->path, p.music->path);
   EXPECT_EQ(back->music->bpm, 128.5);
@@ -122,6 +127,33 @@ TEST(Project, StoresPathsRelativeToTheProjectFolder) {
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(back->takes[0].path, moved + "/takes/a.bvh");
   fs::remove_all(moved);
+}
+
+// Before seam transitions, "stitching" held the low-pass that was the stitch: {"enabled", cutoffs}.
+// Such a file opens with today's transitions, foot locking and no denoising; its cutoffs are kept
+// (they are the denoiser's now).
+TEST(Project, OldFilterSettingsOpenWithTodaysTransitions) {
+  const std::string dir = TempDir("old_stitching");
+  const std::string text = R"({"format": "choros-project", "schema_version": 1,
+    "takes": [{"path": "a.bvh"}],
+    "synthesis": {"stitching": {"root_orientation_cutoff_hz": 2.5, "root_translation_cutoff_hz": 2.0,
+                                "joint_cutoff_hz": 5.0, "enabled": false}}})";
+  Result<Project> old = ParseProject(text, "old.choros", dir);
+  ASSERT_TRUE(old.ok()) << old.error().Format();
+  const StitchSettings& stitch = old->synthesis.stitch;
+  EXPECT_EQ(stitch.transition, SeamTransition::kInertialize);
+  EXPECT_FALSE(stitch.denoise);
+  EXPECT_TRUE(stitch.foot_lock);
+  EXPECT_DOUBLE_EQ(stitch.root_orientation_cutoff_hz, 2.5);
+  EXPECT_DOUBLE_EQ(stitch.root_translation_cutoff_hz, 2.0);
+  EXPECT_DOUBLE_EQ(stitch.joint_cutoff_hz, 5.0);
+  std::string unknown = text;
+  unknown.replace(unknown.find("\"enabled\": false"), 16, "\"transition\": \"blur\"");
+  Result<Project> bad = ParseProject(unknown, "bad.choros", dir);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("'synthesis.stitching.transition' must be \"inertialize\""),
+            std::string::npos)
+      << bad.error().message;
 }
 
 TEST(Project, MusicBeatSyncFlagRoundTripsAndIsOnInOlderFiles) {
