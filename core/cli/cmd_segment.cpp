@@ -203,9 +203,9 @@ std::function<int()> SetupSegment(CLI::App& app) {
                                                             {"lag", SegmentDistance::kLag}};
   app.add_option("--distance", options->distance, "Segment distance: resample (default) or lag (fast preview)")
       ->transform(CLI::CheckedTransformer(distances, CLI::ignore_case));
-  app.add_flag("--free-start", options->free_start, "Let the first period start later and the last end earlier (trims a lead-in)");
+  app.add_flag("--free-start", options->free_start, "Let the first period start, and the last end, within one period of the danced span");
   app.add_option("--lead-in-speed", options->lead_in_speed,
-                 "With --free-start: opening and closing stretches slower than this fraction of the median speed are lead-in and tail, never periods (0 = off)")
+                 "Opening and closing stretches slower than this fraction of the median speed are lead-in and tail, never periods (0 = off)")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
   app.add_option("--pin", options->pins, "Frame that must be a period boundary (repeatable)");

@@ -343,10 +343,10 @@ std::function<int()> SetupSynth(CLI::App& app) {
                  "Segmentation: allowed relative deviation of a period")
       ->check(CLI::Range(0.01, 0.99))
       ->capture_default_str();
-  app.add_flag("--free-start", o->free_start, "Segmentation: trim a lead-in and a tail");
+  app.add_flag("--free-start", o->free_start, "Segmentation: the first and last period float within one period of the danced span");
   app.add_option("--lead-in-speed", o->lead_in_speed,
-                 "Segmentation, with --free-start: opening and closing stretches slower than this "
-                 "fraction of the median speed are lead-in and tail (0 = off)")
+                 "Segmentation: opening and closing stretches slower than this fraction of the "
+                 "median speed are lead-in and tail, never a period (0 = off)")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
   app.add_option("--step-weight", o->step_weight,
