@@ -486,6 +486,13 @@
     </message>
 </context>
 <context>
+    <name>choros::ui::FidelityMeter</name>
+    <message>
+        <source>Measuring the dance</source>
+        <translation>Μέτρηση του χορού</translation>
+    </message>
+</context>
+<context>
     <name>choros::ui::FileController</name>
     <message>
         <source>&amp;Open…</source>
@@ -1276,6 +1283,10 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Η ανάλυση της μουσικής ακυρώθηκε</translation>
     </message>
     <message>
+        <source>Dance Quality</source>
+        <translation>Ποιότητα χορού</translation>
+    </message>
+    <message>
         <source>Analysing %1</source>
         <translation>Ανάλυση του %1</translation>
     </message>
@@ -1624,6 +1635,124 @@ right-click a beat to make it the downbeat</source>
     </message>
 </context>
 <context>
+    <name>choros::ui::QualityBinding</name>
+    <message>
+        <source>Jump to &amp;Worst Seam</source>
+        <translation>Μετάβαση στη &amp;χειρότερη ραφή</translation>
+    </message>
+    <message>
+        <source>Move the playhead to the roughest seam of the dance (%1)</source>
+        <translation>Μετακίνηση της κεφαλής στην τραχύτερη ραφή του χορού (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>choros::ui::QualityPanel</name>
+    <message>
+        <source>Joints moved</source>
+        <translation>Μετατόπιση αρθρώσεων</translation>
+    </message>
+    <message>
+        <source>Joints moved away from seams</source>
+        <translation>Μετατόπιση μακριά από ραφές</translation>
+    </message>
+    <message>
+        <source>Lean change</source>
+        <translation>Αλλαγή κλίσης</translation>
+    </message>
+    <message>
+        <source>Lean change (95%)</source>
+        <translation>Αλλαγή κλίσης (95%)</translation>
+    </message>
+    <message>
+        <source>Foot sliding</source>
+        <translation>Γλίστρημα ποδιών</translation>
+    </message>
+    <message>
+        <source>Planted frames</source>
+        <translation>Καρέ με πατημένο πόδι</translation>
+    </message>
+    <message>
+        <source>Seam speed</source>
+        <translation>Ταχύτητα στις ραφές</translation>
+    </message>
+    <message>
+        <source>Seam acceleration</source>
+        <translation>Επιτάχυνση στις ραφές</translation>
+    </message>
+    <message>
+        <source>Knee speed</source>
+        <translation>Ταχύτητα γονάτων</translation>
+    </message>
+    <message>
+        <source>Largest joint deviation from the recorded pose each frame was copied from, root-relative and heading-aligned, median frame, in % of body height</source>
+        <translation>Μέγιστη απόκλιση άρθρωσης από την καταγεγραμμένη στάση από την οποία αντιγράφηκε κάθε καρέ, ως προς τη ρίζα και ευθυγραμμισμένη στην κατεύθυνση, διάμεσο καρέ, σε % του ύψους του σώματος</translation>
+    </message>
+    <message>
+        <source>The same deviation, 95th percentile of the frames more than 0.3 s from any seam: there the dance should be the recording</source>
+        <translation>Η ίδια απόκλιση, 95ο εκατοστημόριο των καρέ που απέχουν πάνω από 0,3 s από κάθε ραφή: εκεί ο χορός πρέπει να είναι η καταγραφή</translation>
+    </message>
+    <message>
+        <source>Change of body lean (root to head against up) from the recorded frame, median</source>
+        <translation>Αλλαγή της κλίσης του σώματος (ρίζα προς κεφάλι ως προς την κατακόρυφο) από το καταγεγραμμένο καρέ, διάμεσος</translation>
+    </message>
+    <message>
+        <source>Change of body lean from the recorded frame, 95th percentile</source>
+        <translation>Αλλαγή της κλίσης του σώματος από το καταγεγραμμένο καρέ, 95ο εκατοστημόριο</translation>
+    </message>
+    <message>
+        <source>Mean horizontal speed of a foot on the floor, dance over recording (1× = as the recording)</source>
+        <translation>Μέση οριζόντια ταχύτητα ενός ποδιού στο πάτωμα, χορός προς καταγραφή (1× = όσο η καταγραφή)</translation>
+    </message>
+    <message>
+        <source>Share of frames with a foot on the floor, dance over recording</source>
+        <translation>Ποσοστό καρέ με πόδι στο πάτωμα, χορός προς καταγραφή</translation>
+    </message>
+    <message>
+        <source>99.5th percentile of joint speed near seams over the recording's</source>
+        <translation>99,5ο εκατοστημόριο της ταχύτητας των αρθρώσεων κοντά στις ραφές προς εκείνο της καταγραφής</translation>
+    </message>
+    <message>
+        <source>99.5th percentile of joint acceleration near seams over the recording's</source>
+        <translation>99,5ο εκατοστημόριο της επιτάχυνσης των αρθρώσεων κοντά στις ραφές προς εκείνο της καταγραφής</translation>
+    </message>
+    <message>
+        <source>99.5th percentile of knee angular speed over the recording's</source>
+        <translation>99,5ο εκατοστημόριο της γωνιακής ταχύτητας των γονάτων προς εκείνο της καταγραφής</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>%1 % of body height</source>
+        <translation>%1 % του ύψους σώματος</translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>No dance yet.</source>
+        <translation>Δεν υπάρχει ακόμη χορός.</translation>
+    </message>
+    <message>
+        <source>Measuring the dance…</source>
+        <translation>Μέτρηση του χορού…</translation>
+    </message>
+    <message>
+        <source>All %1 seams as smooth as the recording.</source>
+        <translation>Και οι %1 ραφές ομαλές όσο και η καταγραφή.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 seams rougher than the recording (red on the timeline).</source>
+        <translation>%1 από %2 ραφές τραχύτερες από την καταγραφή (κόκκινες στο χρονολόγιο).</translation>
+    </message>
+    <message>
+        <source>Jump to Worst Seam</source>
+        <translation>Μετάβαση στη χειρότερη ραφή</translation>
+    </message>
+</context>
+<context>
     <name>choros::ui::TaskStatusWidget</name>
     <message>
         <source>Stop the running recompute; the last result stays on screen</source>
@@ -1708,6 +1837,42 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
         <translation>Ταχύτητα αναπαραγωγής (το J/K/L την πολλαπλασιάζει)</translation>
     </message>
     <message>
+        <source>Seam at frame %1: rougher than the recording</source>
+        <translation>Ραφή στο καρέ %1: τραχύτερη από την καταγραφή</translation>
+    </message>
+    <message>
+        <source>Seam at frame %1: as smooth as the recording</source>
+        <translation>Ραφή στο καρέ %1: ομαλή όσο και η καταγραφή</translation>
+    </message>
+    <message>
+        <source>Pose jump: %1× the recording's 99.5th percentile</source>
+        <translation>Άλμα στάσης: %1× το 99,5ο εκατοστημόριο της καταγραφής</translation>
+    </message>
+    <message>
+        <source>Peak acceleration: %1× the recording's 99.5th percentile</source>
+        <translation>Μέγιστη επιτάχυνση: %1× το 99,5ο εκατοστημόριο της καταγραφής</translation>
+    </message>
+    <message>
+        <source>Foot sliding: %1× the recording's</source>
+        <translation>Γλίστρημα ποδιών: %1× της καταγραφής</translation>
+    </message>
+    <message>
+        <source>Left foot planted at frame %1</source>
+        <translation>Αριστερό πόδι πατημένο στο καρέ %1</translation>
+    </message>
+    <message>
+        <source>Left foot in the air at frame %1</source>
+        <translation>Αριστερό πόδι στον αέρα στο καρέ %1</translation>
+    </message>
+    <message>
+        <source>Right foot planted at frame %1</source>
+        <translation>Δεξί πόδι πατημένο στο καρέ %1</translation>
+    </message>
+    <message>
+        <source>Right foot in the air at frame %1</source>
+        <translation>Δεξί πόδι στον αέρα στο καρέ %1</translation>
+    </message>
+    <message>
         <source>Shuttle rate</source>
         <translation>Ρυθμός κύλισης</translation>
     </message>
@@ -1721,6 +1886,14 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
     <message>
         <source>Source &amp;Take</source>
         <translation>Αρχική &amp;λήψη</translation>
+    </message>
+    <message>
+        <source>L</source>
+        <translation>Α</translation>
+    </message>
+    <message>
+        <source>R</source>
+        <translation>Δ</translation>
     </message>
     <message>
         <source>Show the captured take</source>

@@ -42,6 +42,7 @@ void Document::RemoveLastTake() {
     emit currentTakeChanged(current_take_);
   }
   result_.reset();
+  fidelity_.reset();
   emit takesChanged();
   emit resultChanged();
   ClampFrame();
@@ -57,6 +58,7 @@ void Document::ReplaceTakes(std::vector<Take> takes) {
   pinned_boundaries_.assign(takes_.size(), {});
   current_take_ = takes_.empty() ? -1 : 0;
   result_.reset();
+  fidelity_.reset();
   selected_pattern_ = -1;
   selected_joint_ = -1;
   current_frame_ = 0;
@@ -117,9 +119,16 @@ void Document::SetBoundaryOverride(int take, std::vector<int> boundaries) {
   emit recomputeRequested(result_ ? PipelineStage::kSynthesis : PipelineStage::kSegmentation);
 }
 
+void Document::SetFidelity(const PipelineResult* of, std::shared_ptr<const FidelityReport> report) {
+  if (of == nullptr || of != result_.get()) return;
+  fidelity_ = std::move(report);
+  emit fidelityChanged();
+}
+
 void Document::SetPipelineResult(std::shared_ptr<const PipelineResult> result) {
   const bool was_showing_dance = showing_dance();
   result_ = std::move(result);
+  fidelity_.reset();  // it judged the previous dance; the new one is measured after it arrives
   emit resultChanged();
   if (was_showing_dance || showing_dance()) {
     ClampFrame();

@@ -13,6 +13,10 @@
 #include "core/motion/clip.h"
 #include "ui/workers/pipeline.h"
 
+namespace choros {
+struct FidelityReport;  // core/synthesis/fidelity.h
+}  // namespace choros
+
 namespace choros::ui {
 
 struct MusicData;           // ui/workers/music_loader.h
@@ -67,6 +71,11 @@ class Document : public QObject {
   // Null until the first pipeline run finished.
   [[nodiscard]] const std::shared_ptr<const PipelineResult>& result() const { return result_; }
   void SetPipelineResult(std::shared_ptr<const PipelineResult> result);
+  // How faithful the current result's dance is to the takes, measured on a worker after the result
+  // arrived (FidelityMeter); null until then, and without a dance. A new result clears it.
+  [[nodiscard]] const std::shared_ptr<const FidelityReport>& fidelity() const { return fidelity_; }
+  // Stores the measurement of `of`; ignored unless `of` is still the current result.
+  void SetFidelity(const PipelineResult* of, std::shared_ptr<const FidelityReport> report);
   // The input for a run from `first_stage` (reuses the current result for earlier stages).
   [[nodiscard]] PipelineInput MakePipelineInput(PipelineStage first_stage) const;
 
@@ -113,6 +122,7 @@ class Document : public QObject {
   void settingsChanged();
   void takeEditsChanged(int take);
   void resultChanged();
+  void fidelityChanged();
   void displayedClipChanged();
   void currentFrameChanged(int frame);
   void selectedPatternChanged(int pattern);
@@ -131,6 +141,7 @@ class Document : public QObject {
   std::vector<std::vector<int>> boundary_overrides_;
   std::vector<std::vector<int>> pinned_boundaries_;  // parallel to takes_
   std::shared_ptr<const PipelineResult> result_;
+  std::shared_ptr<const FidelityReport> fidelity_;
   ViewSource view_source_ = ViewSource::kTake;
   int current_frame_ = 0;
   int selected_pattern_ = -1;

@@ -29,10 +29,12 @@
 #include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
 #include "ui/models/analysis_binding.h"
+#include "ui/models/quality_binding.h"
 #include "ui/views/graph_view.h"
 #include "ui/views/inspector.h"
 #include "ui/views/music_track.h"
 #include "ui/views/plots_view.h"
+#include "ui/views/quality_panel.h"
 #include "ui/views/timeline_view.h"
 #include "ui/views/transport_bar.h"
 #include "ui/views/transport_icons.h"
@@ -231,6 +233,16 @@ void MainWindow::CreateDocks() {
   AddDock(timeline_panel, tr("Timeline"), QStringLiteral("timelineDock"),
           Qt::BottomDockWidgetArea);
   new AnalysisBinding(document_, timeline, graph, plots, inspector, this);
+  // The dance's fidelity figures under the inspector; Playback > Jump to Worst Seam.
+  auto* quality = new QualityPanel(this);
+  AddDock(quality, tr("Dance Quality"), QStringLiteral("qualityDock"), Qt::LeftDockWidgetArea);
+  auto* quality_binding = new QualityBinding(document_, quality, this);
+  addAction(quality_binding->jump_action());
+  for (QAction* menu : menuBar()->actions()) {
+    if (menu->menu() == nullptr || menu->text() != tr("&Playback")) continue;
+    menu->menu()->addSeparator();
+    menu->menu()->addAction(quality_binding->jump_action());
+  }
   CreateMusic(inspector, music_track);
 }
 

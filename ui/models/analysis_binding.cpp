@@ -5,6 +5,7 @@
 #include "ui/commands/edit_operations.h"
 #include "ui/document.h"
 #include "ui/models/core_adapters.h"
+#include "ui/models/quality_adapters.h"
 #include "ui/views/channel_plot.h"
 #include "ui/views/energy_plot.h"
 #include "ui/views/graph_view.h"
@@ -30,6 +31,7 @@ AnalysisBinding::AnalysisBinding(Document* document, TimelineView* timeline, Gra
     refreshTimeline();
   });
   connect(document_, &Document::displayedClipChanged, this, &AnalysisBinding::refreshTimeline);
+  connect(document_, &Document::fidelityChanged, this, &AnalysisBinding::refreshTimeline);
   connect(document_, &Document::currentFrameChanged, this, &AnalysisBinding::refreshFrame);
   connect(document_, &Document::selectedPatternChanged, this, &AnalysisBinding::refreshSelection);
 
@@ -129,6 +131,11 @@ void AnalysisBinding::refreshTimeline() {
   }
   TimelineData data =
       MakeTimelineData(names, frame_counts, takeFrameRate(), document_->result().get());
+#if CHOROS_HAVE_SYNTHESIS
+  if (document_->result() && document_->result()->dance) {
+    AddSeamQuality(*document_->result()->dance, document_->fidelity().get(), data);
+  }
+#endif
   const bool has_dance = !data.tracks.empty() && data.tracks.back().synthesised;
   timeline_->setData(std::move(data));
   timeline_->setActiveTrack(document_->showing_dance() && has_dance

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,16 @@ struct TimelineClip {
   int begin_frame = 0;  // on its track's time axis
   int end_frame = 0;    // exclusive
   [[nodiscard]] int length_frames() const { return end_frame - begin_frame; }
+};
+
+// How one seam of the dance compares with the recording (core/synthesis/fidelity.h SeamQuality):
+// ratios to the takes' own 99.5th percentile (jump, acceleration) or mean (foot sliding).
+struct SeamQualityInfo {
+  int frame = 0;  // first output frame after the seam
+  double pose_jump_ratio = 0.0;
+  double peak_acceleration_ratio = 0.0;
+  double foot_sliding_ratio = 0.0;
+  bool rough = false;  // rougher than the recording
 };
 
 struct TimelineTrack {
@@ -49,6 +61,36 @@ inline TrimmedRanges TrimmedRangesOf(const TimelineTrack& track) {
 struct TimelineData {
   std::vector<TimelineTrack> tracks;  // takes in project order, then the dance (if any)
   double frame_rate_hz = 30.0;        // shared by every track (the ruler's seconds)
+  // Of the synthesised track: one entry per seam, by frame (empty until the dance is measured) ...
+  std::vector<SeamQualityInfo> seam_quality;
+  // ... and per foot (0 left, 1 right) and frame, 1 where the foot is planted (both empty when the
+  // rig has no legs).
+  std::array<std::vector<std::uint8_t>, 2> foot_contacts;
+  [[nodiscard]] bool has_contacts() const {
+    return !foot_contacts[0].empty() || !foot_contacts[1].empty();
+  }
+};
+
+// ---- Dance quality -----------------------------------------------------------------------------
+
+// The dance's fidelity figures (core/synthesis/fidelity.h FidelityReport) for the quality panel.
+struct DanceQualityData {
+  bool measured = false;              // false: no dance, or its measurement has not arrived yet
+  double joints_moved_pct = 0.0;      // % of body height, median frame
+  double joints_moved_far_pct = 0.0;  // % of body height, 95th percentile away from seams
+  double lean_change_deg = 0.0;       // median
+  double lean_change_p95_deg = 0.0;   // 95th percentile
+  double foot_sliding_ratio = 0.0;    // dance over recording
+  double planted_ratio = 0.0;         // dance over recording
+  double seam_speed_ratio = 0.0;      // 99.5th percentiles, near seams over the recording
+  double seam_acceleration_ratio = 0.0;
+  double knee_speed_ratio = 0.0;
+  std::vector<SeamQualityInfo> seams;
+  int worst_seam = -1;  // index into seams, -1 when none
+  [[nodiscard]] int rough_seam_count() const {
+    return static_cast<int>(std::count_if(seams.begin(), seams.end(),
+                                          [](const SeamQualityInfo& s) { return s.rough; }));
+  }
 };
 
 // ---- Motion graph ------------------------------------------------------------------------------

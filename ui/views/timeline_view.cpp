@@ -4,8 +4,10 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QFontMetrics>
+#include <QHelpEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -26,6 +28,11 @@ const QColor kPlayheadColor(255, 112, 67);
 const QColor kSeamColor(255, 204, 92);
 const QColor kDragColor(120, 220, 255);
 const QColor kRefusedColor(255, 90, 90);
+const QColor kRoughSeamColor(235, 52, 52);
+const QColor kPlantedColor(96, 200, 140);
+constexpr double kContactStripPx = 6.0;  // one strip per foot under the dance track
+constexpr double kContactGapPx = 3.0;
+constexpr double kSeamHitPx = 6.0;  // tool tips of seam marks within this distance
 constexpr double kBoundaryGrabPx = 4.0;
 
 }  // namespace
@@ -63,7 +70,9 @@ TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
 }
 
 void TimelineView::setData(TimelineData data) {
+  const bool had_contacts = data_.has_contacts();
   data_ = std::move(data);
+  if (data_.has_contacts() != had_contacts) updateGeometry();  // the strips need room
   if (!(data_.frame_rate_hz > 0.0)) data_.frame_rate_hz = 30.0;
   if (drag_) {
     const int track = drag_->hit.track;
@@ -178,6 +187,80 @@ void TimelineView::scrollByPixels(double dx) {
 QRectF TimelineView::trackRect(int track) const {
   const double top = kRulerHeightPx + kTrackGapPx + track * (kTrackHeightPx + kTrackGapPx);
   return {kHeaderWidthPx, top, std::max(width() - kHeaderWidthPx, 0.0), kTrackHeightPx};
+}
+
+int TimelineView::danceTrack() const {
+  for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) {
+    if (data_.tracks[static_cast<size_t>(t)].synthesised) return t;
+  }
+  return -1;
+}
+
+QRectF TimelineView::contactStripRect(int foot) const {
+  const int dance = danceTrack();
+  if (dance < 0 || foot < 0 || foot > 1) return {};
+  if (data_.foot_contacts[static_cast<size_t>(foot)].empty()) return {};
+  // In the gap under the dance lane (the dance is the last track, so nothing else is drawn there).
+  const QRectF lane = trackRect(dance);
+  const double top = lane.bottom() + kContactGapPx + foot * (kContactStripPx + kContactGapPx);
+  return {lane.left(), top, lane.width(), kContactStripPx};
+}
+
+std::optional<int> TimelineView::seamQualityAt(QPointF pos) const {
+  const int dance = danceTrack();
+  if (dance < 0 || pos.x() < kHeaderWidthPx) return std::nullopt;
+  const QRectF lane = trackRect(dance);
+  if (pos.y() < lane.top() - 2 || pos.y() > lane.bottom() + 2) return std::nullopt;
+  const std::vector<SeamQualityInfo>& seams = data_.seam_quality;
+  std::optional<int> best;
+  double best_distance = kSeamHitPx;
+  for (int i = 0; i < static_cast<int>(seams.size()); ++i) {
+    const double distance = std::abs(frameToX(seams[static_cast<size_t>(i)].frame) - pos.x());
+    // Rough seams win ties: they are the ones worth reading.
+    if (distance < best_distance ||
+        (best && distance == best_distance && seams[static_cast<size_t>(i)].rough)) {
+      best_distance = distance;
+      best = i;
+    }
+  }
+  return best;
+}
+
+QString TimelineView::seamToolTip(const SeamQualityInfo& seam) const {
+  const QString title = seam.rough ? tr("Seam at frame %1: rougher than the recording")
+                                   : tr("Seam at frame %1: as smooth as the recording");
+  return title.arg(seam.frame) + QLatin1Char('\n') +
+         tr("Pose jump: %1× the recording's 99.5th percentile")
+             .arg(FormatFixed(seam.pose_jump_ratio, 2)) +
+         QLatin1Char('\n') +
+         tr("Peak acceleration: %1× the recording's 99.5th percentile")
+             .arg(FormatFixed(seam.peak_acceleration_ratio, 2)) +
+         QLatin1Char('\n') +
+         tr("Foot sliding: %1× the recording's").arg(FormatFixed(seam.foot_sliding_ratio, 2));
+}
+
+bool TimelineView::showToolTipAt(const QPoint& pos, const QPoint& global_pos) {
+  if (danceTrack() < 0) return false;
+  if (const std::optional<int> seam = seamQualityAt(pos)) {
+    QToolTip::showText(global_pos, seamToolTip(data_.seam_quality[static_cast<size_t>(*seam)]),
+                       this);
+    return true;
+  }
+  for (int foot = 0; foot < 2; ++foot) {
+    const QRectF strip = contactStripRect(foot).adjusted(0, -1, 0, 1);
+    if (strip.isEmpty() || !strip.contains(pos)) continue;
+    const std::vector<std::uint8_t>& planted = data_.foot_contacts[static_cast<size_t>(foot)];
+    const int frame = clampFrame(xToFrame(pos.x()));
+    const bool down =
+        frame < static_cast<int>(planted.size()) && planted[static_cast<size_t>(frame)];
+    const QString text = foot == 0 ? (down ? tr("Left foot planted at frame %1")
+                                           : tr("Left foot in the air at frame %1"))
+                                   : (down ? tr("Right foot planted at frame %1")
+                                           : tr("Right foot in the air at frame %1"));
+    QToolTip::showText(global_pos, text.arg(frame), this);
+    return true;
+  }
+  return false;
 }
 
 std::vector<TimelineView::ClipHit> TimelineView::clipRects() const {
@@ -307,7 +390,11 @@ void TimelineView::goToNextBoundary() {
 
 QSize TimelineView::sizeHint() const {
   const int tracks = std::max(static_cast<int>(data_.tracks.size()), 2);
-  return {960, static_cast<int>(kRulerHeightPx + tracks * (kTrackHeightPx + kTrackGapPx) + 16)};
+  const int dance = danceTrack();
+  const double strips =
+      dance >= 0 && data_.has_contacts() ? 2 * (kContactStripPx + kContactGapPx) : 0.0;
+  return {960,
+          static_cast<int>(kRulerHeightPx + tracks * (kTrackHeightPx + kTrackGapPx) + strips + 16)};
 }
 
 QSize TimelineView::minimumSizeHint() const {
@@ -402,6 +489,10 @@ void TimelineView::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 bool TimelineView::event(QEvent* event) {
+  if (event->type() == QEvent::ToolTip) {
+    const auto* help = static_cast<QHelpEvent*>(event);
+    if (showToolTipAt(help->pos(), help->globalPos())) return true;
+  }
   // Escape during a drag is the drag's, not the window's (Pipeline > Cancel has it as a shortcut).
   if (event->type() == QEvent::ShortcutOverride && drag_ &&
       static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
@@ -476,6 +567,7 @@ void TimelineView::paintEvent(QPaintEvent*) {
   painter.fillRect(rect(), pal.color(QPalette::Base));
 
   for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) paintTrack(painter, t);
+  paintContacts(painter);
   paintRuler(painter);
 
   // Header column (drawn last among the static parts so clips scroll under it).
@@ -503,6 +595,18 @@ void TimelineView::paintEvent(QPaintEvent*) {
     const QString detail = track.synthesised ? tr("%1 seams").arg(track.seam_frames.size())
                                              : tr("%1 patterns").arg(track.clips.size());
     painter.drawText(label.adjusted(0, 0, 0, -4), Qt::AlignLeft | Qt::AlignBottom, detail);
+  }
+  for (int foot = 0; foot < 2; ++foot) {
+    const QRectF strip = contactStripRect(foot);
+    if (strip.isEmpty()) continue;
+    QFont tiny = font();
+    tiny.setPixelSize(static_cast<int>(kContactStripPx + kContactGapPx));
+    painter.setFont(tiny);
+    painter.setPen(pal.color(QPalette::PlaceholderText));
+    // "L" / "R": the feet's initials, as on a dope sheet.
+    painter.drawText(QRectF(8, strip.top() - kContactGapPx, kHeaderWidthPx - 16,
+                            strip.height() + 2 * kContactGapPx),
+                     Qt::AlignRight | Qt::AlignVCenter, foot == 0 ? tr("L") : tr("R"));
   }
   painter.setFont(font());
   painter.setPen(pal.color(QPalette::PlaceholderText));
@@ -667,17 +771,65 @@ void TimelineView::paintTrack(QPainter& painter, int t) const {
     if (x1 < kHeaderWidthPx || x0 > width()) continue;
     paintClip(painter, clip, QRectF(x0, lane.top() + 2, x1 - x0, lane.height() - 4));
   }
-  if (track.synthesised) {
-    for (int seam : track.seam_frames) {
-      const double x = frameToX(seam);
-      painter.setPen(QPen(kSeamColor, 1.5));
-      painter.drawLine(QPointF(x, lane.top()), QPointF(x, lane.bottom()));
-      QPainterPath marker;
-      marker.moveTo(x - 4, lane.top());
-      marker.lineTo(x + 4, lane.top());
-      marker.lineTo(x, lane.top() + 6);
-      marker.closeSubpath();
-      painter.fillPath(marker, kSeamColor);
+  if (track.synthesised) paintSeams(painter, track, lane);
+  painter.restore();
+}
+
+void TimelineView::paintSeams(QPainter& painter, const TimelineTrack& track,
+                              const QRectF& lane) const {
+  const auto mark = [&](double x, const QColor& color, double half_width, double depth) {
+    painter.setPen(QPen(color, 1.5));
+    painter.drawLine(QPointF(x, lane.top()), QPointF(x, lane.bottom()));
+    QPainterPath marker;
+    marker.moveTo(x - half_width, lane.top());
+    marker.lineTo(x + half_width, lane.top());
+    marker.lineTo(x, lane.top() + depth);
+    marker.closeSubpath();
+    painter.fillPath(marker, color);
+  };
+  for (int seam : track.seam_frames) mark(frameToX(seam), kSeamColor, 4, 6);
+  // Rough seams over the plain ones, larger and with a foot triangle too, so they read at a glance.
+  for (const SeamQualityInfo& seam : data_.seam_quality) {
+    if (!seam.rough) continue;
+    const double x = frameToX(seam.frame);
+    if (x < kHeaderWidthPx - 8 || x > width() + 8) continue;
+    mark(x, kRoughSeamColor, 6, 10);
+    QPainterPath foot;
+    foot.moveTo(x - 5, lane.bottom());
+    foot.lineTo(x + 5, lane.bottom());
+    foot.lineTo(x, lane.bottom() - 8);
+    foot.closeSubpath();
+    painter.fillPath(foot, kRoughSeamColor);
+  }
+}
+
+void TimelineView::paintContacts(QPainter& painter) const {
+  const int first = std::max(0, static_cast<int>(std::floor(xToFrame(kHeaderWidthPx))));
+  const int last_visible = static_cast<int>(std::ceil(lastVisibleFrame()));
+  painter.save();
+  painter.setClipRect(QRectF(kHeaderWidthPx, 0, width() - kHeaderWidthPx, height()));
+  for (int foot = 0; foot < 2; ++foot) {
+    const QRectF strip = contactStripRect(foot);
+    if (strip.isEmpty()) continue;
+    const std::vector<std::uint8_t>& planted = data_.foot_contacts[static_cast<size_t>(foot)];
+    const int end = std::min(static_cast<int>(planted.size()), last_visible + 1);
+    const double x_end = frameToX(static_cast<double>(planted.size()));
+    painter.fillRect(QRectF(frameToX(0), strip.top(), x_end - frameToX(0), strip.height()),
+                     palette().color(QPalette::AlternateBase));
+    // One rectangle per run of planted frames, so a zoomed-out strip costs no more than its runs.
+    for (int f = first; f < end;) {
+      if (!planted[static_cast<size_t>(f)]) {
+        ++f;
+        continue;
+      }
+      int run_end = f;
+      while (run_end < static_cast<int>(planted.size()) && planted[static_cast<size_t>(run_end)]) {
+        ++run_end;
+      }
+      const double x0 = frameToX(f), x1 = frameToX(run_end);
+      painter.fillRect(QRectF(x0, strip.top(), std::max(x1 - x0, 1.0), strip.height()),
+                       kPlantedColor);
+      f = run_end;
     }
   }
   painter.restore();

@@ -1,6 +1,8 @@
 // TimelineView: the bottom dock. One track per take with its patterns as coloured clips (colour =
 // graph node), the synthesised dance as a track of clips in walk order with its seams, a ruler in
-// seconds and frames, and a playhead.
+// seconds and frames, and a playhead. Once the dance is measured, seams rougher than the recording
+// are marked red (their figures in the tool tip), and a thin strip per foot (L, R) under the dance
+// track shows the frames where that foot is planted.
 //
 // Interaction: LMB on the ruler or on empty track space scrubs (frameScrubbed); LMB on a clip
 // selects its pattern (patternClicked); wheel zooms around the cursor, Ctrl+wheel scrolls,
@@ -64,6 +66,13 @@ class TimelineView : public QWidget {
   void scrollByPixels(double dx);
 
   [[nodiscard]] QRectF trackRect(int track) const;  // the clip lane of a track
+  // The strip of foot `foot` (0 left, 1 right) under the dance track where its planted frames are
+  // drawn; empty without a dance or without contacts.
+  [[nodiscard]] QRectF contactStripRect(int foot) const;
+  // Index into the dance track's seam_quality of the seam mark at `pos` (nullopt: none there).
+  [[nodiscard]] std::optional<int> seamQualityAt(QPointF pos) const;
+  // The tool tip of a seam mark: its figures, in the interface locale.
+  [[nodiscard]] QString seamToolTip(const SeamQualityInfo& seam) const;
   [[nodiscard]] std::vector<ClipHit> clipRects() const;
   [[nodiscard]] std::optional<ClipHit> clipAt(QPointF pos) const;
   // The boundary of `track` nearest to x within tolerance_px (for boundary dragging).
@@ -137,6 +146,10 @@ class TimelineView : public QWidget {
   void paintRuler(QPainter& painter) const;
   void paintTrack(QPainter& painter, int track) const;
   void paintClip(QPainter& painter, const TimelineClip& clip, const QRectF& rect) const;
+  void paintSeams(QPainter& painter, const TimelineTrack& track, const QRectF& lane) const;
+  void paintContacts(QPainter& painter) const;
+  [[nodiscard]] int danceTrack() const;  // index of the synthesised track, -1 without one
+  [[nodiscard]] bool showToolTipAt(const QPoint& pos, const QPoint& global_pos);
   void paintDrag(QPainter& painter) const;
   void updateHoverCursor(QPointF pos);
 

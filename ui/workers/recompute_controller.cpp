@@ -10,7 +10,8 @@ RecomputeController::RecomputeController(Document* document, QObject* parent,
                                          PipelineWorker::Runner runner)
     : QObject(parent),
       document_(document),
-      worker_(std::make_unique<PipelineWorker>(nullptr, std::move(runner))) {
+      worker_(std::make_unique<PipelineWorker>(nullptr, std::move(runner))),
+      fidelity_(new FidelityMeter(document, this)) {
   submit_timer_.setSingleShot(true);
   submit_timer_.setInterval(0);
   connect(&submit_timer_, &QTimer::timeout, this, &RecomputeController::Submit);

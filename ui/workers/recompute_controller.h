@@ -1,6 +1,7 @@
 // RecomputeController: turns Document::recomputeRequested into pipeline runs on the worker thread.
 // Requests within one event-loop turn are merged (earliest stage wins); results of superseded
-// requests are dropped; the current result is handed to the Document.
+// requests are dropped; the current result is handed to the Document, and its dance's fidelity
+// figures follow from a FidelityMeter.
 #pragma once
 
 #include <QObject>
@@ -8,6 +9,7 @@
 #include <QTimer>
 #include <memory>
 
+#include "ui/workers/fidelity_meter.h"
 #include "ui/workers/pipeline_worker.h"
 
 namespace choros::ui {
@@ -24,10 +26,13 @@ class RecomputeController : public QObject {
   ~RecomputeController() override;
 
   [[nodiscard]] bool busy() const { return busy_; }
-  // True while a request is merged but not yet submitted, or running.
-  [[nodiscard]] bool idle() const { return !busy_ && !submit_timer_.isActive(); }
+  // False while a request is merged but not yet submitted, running, or its dance being measured.
+  [[nodiscard]] bool idle() const {
+    return !busy_ && !submit_timer_.isActive() && !fidelity_->running();
+  }
   [[nodiscard]] QString last_error() const { return last_error_; }
   PipelineWorker* worker() { return worker_.get(); }
+  FidelityMeter* fidelity_meter() { return fidelity_; }
 
  public slots:
   void Request(choros::ui::PipelineStage first_stage);
@@ -48,6 +53,7 @@ class RecomputeController : public QObject {
 
   Document* document_;
   std::unique_ptr<PipelineWorker> worker_;
+  FidelityMeter* fidelity_ = nullptr;  // a child
   QTimer submit_timer_;
   PipelineStage pending_stage_ = PipelineStage::kDone;
   PipelineStage running_stage_ = PipelineStage::kDone;

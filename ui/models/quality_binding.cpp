@@ -1,0 +1,63 @@
+#include "ui/models/quality_binding.h"
+
+#include <QAction>
+#include <QPushButton>
+
+#include "ui/document.h"
+#include "ui/models/quality_adapters.h"
+#include "ui/views/quality_panel.h"
+
+namespace choros::ui {
+
+QualityBinding::QualityBinding(Document* document, QualityPanel* panel, QObject* parent)
+    : QObject(parent), document_(document), panel_(panel) {
+  jump_ = new QAction(tr("Jump to &Worst Seam"), this);
+  jump_->setObjectName(QStringLiteral("jumpToWorstSeamAction"));
+  const QKeySequence key(Qt::ControlModifier | Qt::Key_J);
+  jump_->setShortcut(key);
+  jump_->setShortcutContext(Qt::WindowShortcut);
+  jump_->setToolTip(tr("Move the playhead to the roughest seam of the dance (%1)")
+                        .arg(key.toString(QKeySequence::NativeText)));
+  connect(jump_, &QAction::triggered, this, &QualityBinding::jumpToWorstSeam);
+  if (panel_ != nullptr) {
+    panel_->jumpButton()->setToolTip(jump_->toolTip());
+    connect(panel_, &QualityPanel::jumpToWorstSeamRequested, this,
+            &QualityBinding::jumpToWorstSeam);
+  }
+  connect(document_, &Document::resultChanged, this, &QualityBinding::refresh);
+  connect(document_, &Document::fidelityChanged, this, &QualityBinding::refresh);
+  refresh();
+}
+
+int QualityBinding::worstSeamFrame() const {
+#if CHOROS_HAVE_SYNTHESIS
+  const std::shared_ptr<const FidelityReport>& report = document_->fidelity();
+  if (!report) return -1;
+  const int worst = report->WorstSeam();
+  if (worst < 0) return -1;
+  return report->seams[static_cast<size_t>(worst)].frame;
+#else
+  return -1;
+#endif
+}
+
+void QualityBinding::jumpToWorstSeam() {
+  const int frame = worstSeamFrame();
+  if (frame < 0) return;
+  // The seam is a frame of the dance, not of a take.
+  document_->SetViewSource(ViewSource::kDance);
+  document_->SetCurrentFrame(frame);
+}
+
+void QualityBinding::refresh() {
+  jump_->setEnabled(worstSeamFrame() >= 0);
+  if (panel_ == nullptr) return;
+  DanceQualityData data;
+  const bool has_dance = document_->result() != nullptr && document_->result()->has_dance();
+#if CHOROS_HAVE_SYNTHESIS
+  if (has_dance && document_->fidelity()) data = MakeDanceQualityData(*document_->fidelity());
+#endif
+  panel_->setData(std::move(data), has_dance);
+}
+
+}  // namespace choros::ui

@@ -1,0 +1,49 @@
+#include "ui/workers/fidelity_meter.h"
+
+#include <memory>
+
+#include "ui/document.h"
+
+#if CHOROS_HAVE_SYNTHESIS
+#include "core/synthesis/fidelity.h"
+#endif
+
+namespace choros::ui {
+
+FidelityMeter::FidelityMeter(Document* document, QObject* parent)
+    : QObject(parent), document_(document) {
+  connect(document_, &Document::resultChanged, this, &FidelityMeter::MeasureCurrent);
+}
+
+void FidelityMeter::MeasureCurrent() {
+#if CHOROS_HAVE_SYNTHESIS
+  if (job_.running()) {
+    // The running measurement is not cancellable half-way: let it end, then measure the newest.
+    again_ = true;
+    return;
+  }
+  again_ = false;
+  std::shared_ptr<const PipelineResult> result = document_->result();
+  if (!result || !result->dance || document_->fidelity()) return;
+  FidelitySettings settings;
+  settings.up_axis = document_->settings().synthesis.graph.up_axis;
+  auto report = std::make_shared<FidelityReport>();
+  job_.Start(
+      tr("Measuring the dance"),
+      [result, settings, report](const TaskContext& task) {
+        if (task.Cancelled()) return;
+        const Dance& dance = *result->dance;
+        *report =
+            MeasureFidelity(dance.patterns.takes, dance.entries, dance.clip, dance.seams, settings);
+      },
+      [this, result, report] {
+        // Stored only while `result` is still the document's (SetFidelity checks).
+        const bool current = document_->result() == result;
+        document_->SetFidelity(result.get(), report);
+        if (current) emit measured();
+        if (again_ || !current) MeasureCurrent();
+      });
+#endif
+}
+
+}  // namespace choros::ui
