@@ -1106,10 +1106,6 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Χρόνος της μουσικής όπου ξεκινά ένα μοτίβο (δεξί κλικ σε χτύπο στο κανάλι μουσικής για επιλογή)</translation>
     </message>
     <message>
-        <source>First beat</source>
-        <translation>Πρώτος χτύπος</translation>
-    </message>
-    <message>
         <source>Downbeat</source>
         <translation>Ισχυρός χρόνος</translation>
     </message>

@@ -430,7 +430,6 @@ EL = {
 'Constant tempo': 'Σταθερό τέμπο',
 'Mode': 'Λειτουργία',
 'Music time where a pattern starts (right-click a beat on the music track to pick one)': 'Χρόνος της μουσικής όπου ξεκινά ένα μοτίβο (δεξί κλικ σε χτύπο στο κανάλι μουσικής για επιλογή)',
-'First beat': 'Πρώτος χτύπος',
 # --- end music ---
 # --- latency (issue 7: responsive playback) ---
 'The OpenGL framebuffer cannot be created.': 'Δεν ήταν δυνατή η δημιουργία του framebuffer OpenGL.',

@@ -67,11 +67,16 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   CreateStatusBar();
   // Projects, export, undoable edits, history; File > Open & co. route .choros files to projects.
   ProjectController* projects = (new WorkflowSetup(this, options_.error_dialogs))->projects();
+  projects_ = projects;
   files_->AttachProjects(projects);
   // Opening a project: its takes load with one progress bar and Cancel, left of the take loader's.
   statusBar()->insertPermanentWidget(0, projects->CreateStatusWidget(statusBar()));
   connect(document_, &Document::takesChanged, this, &MainWindow::UpdateTitle);
   connect(document_, &Document::displayedClipChanged, this, &MainWindow::UpdateTitle);
+  connect(projects, &ProjectController::projectPathChanged, this, &MainWindow::UpdateTitle);
+  connect(projects, &ProjectController::loadFinished, this, &MainWindow::UpdateTitle);
+  connect(document_->undo_stack(), &QUndoStack::cleanChanged, this, &MainWindow::UpdateTitle);
+  connect(document_->undo_stack(), &QUndoStack::indexChanged, this, &MainWindow::UpdateTitle);
   UpdateTitle();
   resize(1400, 900);
   if (options_.restore_layout) RestoreLayout();
@@ -281,18 +286,29 @@ void MainWindow::CreateStatusBar() {
 }
 
 void MainWindow::UpdateTitle() {
+  // "[*]" is Qt's modified marker: shown as "*" while the project has unsaved changes.
+  const bool dirty = projects_ != nullptr && projects_->dirty();
+  const QString project_path = projects_ != nullptr ? projects_->project_path() : QString();
   const Take* take = document_->current_take_ptr();
-  if (take == nullptr) {
+  if (take == nullptr && project_path.isEmpty()) {
     setWindowTitle(tr("Choros"));
     setWindowFilePath(QString());
+    setWindowModified(false);
     return;
   }
-  QString name = document_->TakeName(document_->current_take());
-  if (document_->takes().size() > 1) {
-    name += tr(" (+%1 takes)").arg(document_->takes().size() - 1);
+  QString name;
+  if (!project_path.isEmpty()) {
+    name = QFileInfo(project_path).fileName();
+    setWindowFilePath(project_path);
+  } else {
+    name = document_->TakeName(document_->current_take());
+    if (document_->takes().size() > 1) {
+      name += tr(" (+%1 takes)").arg(document_->takes().size() - 1);
+    }
+    setWindowFilePath(take->path);
   }
-  setWindowFilePath(take->path);
-  setWindowTitle(tr("%1 — Choros").arg(name));
+  setWindowTitle(tr("%1 — Choros").arg(name + QStringLiteral("[*]")));
+  setWindowModified(dirty);
 }
 
 void MainWindow::ShowError(const QString& title, const QString& message) {

@@ -86,6 +86,7 @@ class MainWindow : public QMainWindow {
   RecomputeController* recompute_ = nullptr;
   PlaybackController* playback_ = nullptr;
   FileController* files_ = nullptr;
+  class ProjectController* projects_ = nullptr;
   ViewController* view_ = nullptr;
   Viewport* viewport_ = nullptr;
   QWidget* viewport_widget_ = nullptr;

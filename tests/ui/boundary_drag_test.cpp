@@ -10,6 +10,7 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTest>
+#include <QUndoStack>
 #include <algorithm>
 
 #include "tests/ui/test_support.h"
@@ -199,6 +200,40 @@ TEST_F(BoundaryDragTest, EscapeCancelsTheDrag) {
   EXPECT_EQ(Boundaries(), before_);
 }
 
+// Drop, undo, then a drag cancelled with Escape: the redo entry and the whole stack are as they
+// were before the drag (a drag touches the history only at its drop).
+TEST_F(BoundaryDragTest, CancelledDragKeepsTheRedoHistory) {
+  const int index = 3;
+  Press(before_[index]);
+  MoveThrough(before_[index], before_[index] + 5, 5);
+  Release(before_[index] + 5);
+  ASSERT_TRUE(test::WaitForDance(*window_));
+  QUndoStack* stack = document_->undo_stack();
+  ASSERT_EQ(stack->count(), 1);
+  const QString step = stack->text(0);
+  stack->undo();
+  ASSERT_TRUE(test::WaitForDance(*window_));
+  ASSERT_EQ(Boundaries(), before_);
+  ASSERT_TRUE(stack->canRedo());
+  const int clean_index = stack->cleanIndex();
+
+  Press(before_[index + 2]);
+  MoveThrough(before_[index + 2], before_[index + 2] - 6, 6);
+  QTest::keyClick(timeline_, Qt::Key_Escape);
+  Release(before_[index + 2] - 6);
+  EXPECT_EQ(stack->count(), 1);
+  EXPECT_EQ(stack->index(), 0);
+  EXPECT_EQ(stack->cleanIndex(), clean_index);
+  EXPECT_TRUE(stack->canRedo());
+  EXPECT_EQ(stack->text(0), step);
+  EXPECT_TRUE(document_->pinned_boundaries()[0].empty());
+  ASSERT_TRUE(test::WaitForDance(*window_));
+  EXPECT_EQ(Boundaries(), before_);
+  // The redo entry still works.
+  stack->redo();
+  EXPECT_EQ(document_->pinned_boundaries()[0], std::vector<int>({before_[index] + 5}));
+}
+
 TEST_F(BoundaryDragTest, BoundaryStaysBetweenItsNeighbours) {
   const int index = 5;
   Press(before_[index]);
@@ -311,6 +346,54 @@ TEST(BoundaryLimits, PinVerdictMatchesTheSolverWithATrimmedLeadIn) {
   EXPECT_EQ(BoundaryLimits::CheckPins(*plain, settings, sample->clip.frame_count(), {30}),
             QStringLiteral("frame 30 lies in the lead-in that Free start trims (frames 0 to %1)")
                 .arg(plain->lead_in_frames));
+}
+
+// A refused pin names the period count the track shows when the optimiser may keep it, not
+// whichever candidate happens to sit in the middle of the list.
+TEST(BoundaryLimits, RefusalNamesTheCurrentPeriodCount) {
+  Segmentation segmentation;
+  segmentation.periods = 14;
+  segmentation.candidate_periods = {14, 15};
+  segmentation.min_length = 60;
+  segmentation.max_length = 90;
+  segmentation.decimation = 1;
+  segmentation.spectrum.frame_count = 1000;
+  const QString reason = BoundaryLimits::CheckPins(segmentation, {}, 1000, {10});
+  EXPECT_EQ(reason, QStringLiteral("no segmentation into 14 periods of 60 to 90 frames has a "
+                                   "boundary at every pinned frame (10)"));
+  // A count the optimiser no longer tries is not named.
+  segmentation.periods = 13;
+  segmentation.candidate_periods = {14, 15, 16};
+  EXPECT_TRUE(BoundaryLimits::CheckPins(segmentation, {}, 1000, {10})
+                  .startsWith(QStringLiteral("no segmentation into 15 periods")));
+}
+
+// With clip frames after the last whole analysis frame, the period ending at the clip end may be
+// one analysis frame shorter than L_max at most (as the optimiser allows), so the verdict on a pin
+// next to the end matches the solver on a decimated take.
+TEST(BoundaryLimits, PinVerdictMatchesTheSolverOnADecimatedTake) {
+  SampleDanceSettings dance;
+  dance.frame_rate_hz = 120.0;
+  dance.periods = 6;
+  Result<SampleDance> sample = GenerateSampleDance(dance);
+  ASSERT_TRUE(sample.ok());
+  const Clip clip = sample->clip.Slice({0, sample->clip.frame_count() - 2});
+  SegmentationSettings settings;
+  Result<SegmentationProblem> problem = SegmentationProblem::Build(clip, settings);
+  ASSERT_TRUE(problem.ok()) << problem.error().Format();
+  ASSERT_EQ(problem->decimation(), 4);
+  Result<Segmentation> plain = problem->Solve({});
+  ASSERT_TRUE(plain.ok());
+  const int n = clip.frame_count();
+  int infeasible = 0;
+  for (int pin = n - 3 * plain->max_length; pin <= n; pin += 4) {
+    const bool solver = problem->Solve({pin}).ok();
+    EXPECT_EQ(BoundaryLimits::CheckPins(*plain, settings, n, {pin}).isEmpty(), solver)
+        << pin << " " << BoundaryLimits::CheckPins(*plain, settings, n, {pin}).toStdString() << " n "
+        << n << " lead " << plain->lead_in_frames << " tail " << plain->tail_frames;
+    infeasible += solver ? 0 : 1;
+  }
+  EXPECT_GT(infeasible, 0);
 }
 
 #endif

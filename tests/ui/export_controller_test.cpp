@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <QCheckBox>
+#include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -18,6 +20,7 @@
 #include "tests/tempo/click_track.h"
 #include "tests/ui/test_support.h"
 #include "ui/controllers/project_controller.h"
+#include "ui/dialogs/export_dialog.h"
 #include "ui/document.h"
 
 #if CHOROS_HAVE_SAMPLE
@@ -68,6 +71,21 @@ struct ExportFixture {
     return ReadAll(out);
   }
 };
+
+// The mesh box is for glTF only: disabled while the format is BVH, from the first show on.
+TEST(ExportDialog, MeshBoxIsDisabledForBvh) {
+  ExportDialog dialog(100, 30.0, nullptr);
+  auto* mesh = dialog.findChild<QCheckBox*>();
+  auto* format = dialog.findChild<QComboBox*>();
+  ASSERT_NE(mesh, nullptr);
+  ASSERT_NE(format, nullptr);
+  ASSERT_EQ(format->currentData().toString(), QStringLiteral("bvh"));
+  EXPECT_FALSE(mesh->isEnabled());
+  format->setCurrentIndex(format->findData(QStringLiteral("glb")));
+  EXPECT_TRUE(mesh->isEnabled());
+  format->setCurrentIndex(format->findData(QStringLiteral("bvh")));
+  EXPECT_FALSE(mesh->isEnabled());
+}
 
 TEST(ExportController, DanceBytesEqualTheProjectPipeline) {
   ExportFixture f;

@@ -9,15 +9,18 @@
 #include <QDir>
 #include <QDropEvent>
 #include <QFile>
+#include <QFileInfo>
 #include <QMenu>
 #include <QMimeData>
 #include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QUndoStack>
 #include <QUrl>
 
 #include "tests/ui/test_support.h"
+#include "ui/commands/document_commands.h"
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/project_controller.h"
 #include "ui/controllers/workflow_setup.h"
@@ -119,6 +122,69 @@ TEST_F(OpenRoutingTest, FileOpenRoutesProjectsAndTakes) {
   window_->files()->open_action()->trigger();
   EXPECT_FALSE(window_->files()->loading());
   ExpectTakeOpen(files_.take_b);
+}
+
+// Opening a take while a project is open starts a new project: the project's music, seed and
+// other settings are gone; File > Add Take keeps them.
+TEST_F(OpenRoutingTest, OpeningATakeStartsANewProject) {
+  const QString project = files_.dir.filePath(QStringLiteral("with_music.choros"));
+  {
+    Document document;
+    ProjectController projects(&document, nullptr);
+    projects.SetRecoveryDir(files_.dir.filePath(QStringLiteral("recovery")));
+    document.ResetTakes(Take{files_.take_a, test::MakeSwingClip(120)});
+    PipelineSettings settings = document.settings();
+    settings.segmentation.tolerance = Files::kTolerance;
+    settings.synthesis.walk.seed = 4242;
+    MusicSettings music;
+    music.bpm = 100.0;
+    music.downbeat_s = 0.75;
+    settings.music = music;
+    document.SetSettings(settings, PipelineStage::kSegmentation);
+    ASSERT_TRUE(projects.SaveAs(project));
+  }
+  const PipelineSettings defaults;
+  ASSERT_TRUE(window_->files()->OpenFile(project));
+  ASSERT_TRUE(test::WaitForLoads(*window_));
+  ASSERT_TRUE(window_->document()->settings().music.has_value());
+  EXPECT_EQ(window_->document()->settings().synthesis.walk.seed, 4242u);
+  // Add Take: the same project, its settings kept.
+  ASSERT_TRUE(window_->files()->AddTakeFile(files_.take_b));
+  ASSERT_TRUE(test::WaitForLoads(*window_));
+  EXPECT_EQ(window_->document()->takes().size(), 2u);
+  EXPECT_TRUE(window_->document()->settings().music.has_value());
+  EXPECT_EQ(projects_->project_path(), QFileInfo(project).absoluteFilePath());
+  // Open of a take: a new project with the default settings.
+  ASSERT_TRUE(window_->files()->OpenFile(files_.take_b));
+  ASSERT_TRUE(test::WaitForLoads(*window_));
+  ExpectTakeOpen(files_.take_b);
+  const PipelineSettings& now = window_->document()->settings();
+  EXPECT_FALSE(now.music.has_value());
+  EXPECT_EQ(now.synthesis.walk.seed, defaults.synthesis.walk.seed);
+  EXPECT_DOUBLE_EQ(now.segmentation.tolerance, defaults.segmentation.tolerance);
+}
+
+// The title names the project file with Qt's modified marker: "dance.choros[*] — Choros".
+TEST_F(OpenRoutingTest, TitleNamesTheProjectAndShowsUnsavedChanges) {
+  ASSERT_TRUE(window_->files()->OpenFile(files_.project));
+  ASSERT_TRUE(test::WaitForLoads(*window_));
+  EXPECT_EQ(window_->windowTitle(), QStringLiteral("dance.choros[*] — Choros"));
+  EXPECT_FALSE(window_->isWindowModified());
+  PipelineSettings settings = window_->document()->settings();
+  settings.synthesis.walk.seed += 1;
+  window_->document()->undo_stack()->push(new SetSettingsCommand(
+      window_->document(), settings, PipelineStage::kSynthesis, QStringLiteral("seed")));
+  EXPECT_TRUE(window_->isWindowModified());
+  EXPECT_EQ(window_->windowTitle(), QStringLiteral("dance.choros[*] — Choros"));
+  window_->document()->undo_stack()->undo();
+  EXPECT_FALSE(window_->isWindowModified());
+  // A take on its own: its name, the marker too.
+  ASSERT_TRUE(window_->files()->OpenFile(files_.take_b));
+  ASSERT_TRUE(test::WaitForLoads(*window_));
+  EXPECT_TRUE(window_->windowTitle().startsWith(QStringLiteral("b")))
+      << window_->windowTitle().toStdString();
+  EXPECT_TRUE(window_->windowTitle().endsWith(QStringLiteral("[*] — Choros")))
+      << window_->windowTitle().toStdString();
 }
 
 TEST_F(OpenRoutingTest, DropRoutesProjectsAndTakes) {

@@ -130,6 +130,33 @@ TEST_F(TimelineViewTest, WheelZoomKeepsTheFrameUnderTheCursorAndHomeViewsAll) {
   EXPECT_LE(view_.frameToX(619), view_.width());
 }
 
+// Zoomed in past 10 s the ruler labels every half second: no two labels read the same.
+TEST(TimelineRuler, LabelsNeverRepeatWhenZoomedIn) {
+  QStringList labels;
+  for (double t_s = 20.0; t_s <= 23.0; t_s += 0.5) {
+    labels << TimelineView::rulerSecondsText(t_s, 0.5);
+  }
+  EXPECT_EQ(labels.join(QStringLiteral(", ")),
+            QStringLiteral("20.0 s, 20.5 s, 21.0 s, 21.5 s, 22.0 s, 22.5 s, 23.0 s"));
+  EXPECT_EQ(TimelineView::rulerSecondsText(0.2, 0.1), QStringLiteral("0.2 s"));
+  EXPECT_EQ(TimelineView::rulerSecondsText(30.0, 5.0), QStringLiteral("30 s"));
+}
+
+// Ctrl+Wheel scrolls the zoomed view but never before 0 s.
+TEST_F(TimelineViewTest, CtrlWheelNeverScrollsBeforeTheStart) {
+  const double x = view_.frameToX(100);
+  QWheelEvent zoom(QPointF(x, 80), view_.mapToGlobal(QPointF(x, 80)), QPoint(), QPoint(0, 480),
+                   Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(&view_, &zoom);
+  for (int i = 0; i < 20; ++i) {
+    QWheelEvent scroll(QPointF(x, 80), view_.mapToGlobal(QPointF(x, 80)), QPoint(), QPoint(0, 120),
+                       Qt::NoButton, Qt::ControlModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(&view_, &scroll);
+  }
+  EXPECT_DOUBLE_EQ(view_.firstVisibleFrame(), 0.0);
+  EXPECT_NEAR(view_.xToFrame(view_.frameToX(0)), 0.0, 1e-9);
+}
+
 TEST_F(TimelineViewTest, UpAndDownVisitTheBoundariesOfTheActiveTrack) {
   QSignalSpy scrubbed(&view_, &TimelineView::frameScrubbed);
   ASSERT_EQ(view_.activeTrack(), 2);  // the dance by default

@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <QtMath>
+#include <algorithm>
 
 #include "tests/ui/test_support.h"
 #include "ui/document.h"
+#include "ui/models/pattern_palette.h"
 #include "ui/views/viewport.h"
 #include "ui/views/viewport_camera.h"
 
@@ -82,6 +84,35 @@ TEST(Viewport, HudNamesTakePatternAndFrame) {
   EXPECT_EQ(hud[1], QStringLiteral("Pattern 1"));
   EXPECT_EQ(hud[2], QStringLiteral("Frame 45 / 90"));
   EXPECT_TRUE(hud[3].startsWith(QStringLiteral("1.50 s"))) << hud[3].toStdString();
+}
+
+// The HUD's pattern swatch has the pattern's colour on the timeline and in the graph.
+TEST(Viewport, HudSwatchHasThePatternColor) {
+  Document document;
+  Viewport viewport(&document);
+  viewport.resize(640, 480);
+  viewport.show();
+  document.ResetTakes(Take{QString(), test::MakeSwingClip(90, 30.0, "waltz")});
+  PipelineResult result;
+  result.boundaries = {{0, 30, 60, 90}};
+  document.SetPipelineResult(std::make_shared<const PipelineResult>(result));
+  document.SetCurrentFrame(45);
+  test::Pump(100);
+  const int pattern = document.current_pattern();
+  ASSERT_GE(pattern, 0);
+  EXPECT_EQ(viewport.HudPatternColor(), PatternColor(pattern));
+  if (!viewport.gl_ready()) GTEST_SKIP() << "no OpenGL: " << viewport.gl_error().toStdString();
+  const QImage image = viewport.grabFramebuffer();
+  ASSERT_FALSE(image.isNull());
+  // The swatch: a 10 x 10 square at the left margin (12 px) below the title line.
+  int matching = 0;
+  const QRgb expected = PatternColor(pattern).rgb();
+  for (int y = 0; y < std::min(80, image.height()); ++y) {
+    for (int x = 10; x < 26; ++x) {
+      if ((image.pixel(x, y) & 0xffffff) == (expected & 0xffffff)) ++matching;
+    }
+  }
+  EXPECT_GE(matching, 25) << "swatch pixels in the pattern colour";
 }
 
 TEST(Viewport, RepaintsWhenTheFrameChanges) {

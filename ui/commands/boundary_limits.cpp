@@ -98,10 +98,18 @@ QString BoundaryLimits::CheckPins(const Segmentation& segmentation,
   for (long long pin : analysis_pins) points.push_back({pin, pin});
   points.push_back(end);
   if (!analysis_pins.empty()) points.back().lo = std::max(end.lo, analysis_pins.back());
+  // The clip end is kept exactly in clip frames, so with clip frames after the last whole analysis
+  // frame a period ending there may be one analysis frame shorter than L_max at most (the
+  // optimiser's rule, internal::LastSegmentMaxLength).
+  const bool short_last = clip_frames > n * f;
   bool feasible = points.front().lo <= points.front().hi && points.back().lo <= points.back().hi;
   FrameRange total{0, 0};
   for (size_t i = 1; feasible && i < points.size(); ++i) {
-    const FrameRange counts = SegmentCounts(points[i - 1], points[i], lmin, lmax);
+    FrameRange counts = SegmentCounts(points[i - 1], points[i], lmin, lmax);
+    const long long last_gap = points[i].lo - points[i - 1].hi;
+    if (short_last && i + 1 == points.size() && points[i].lo == n && last_gap > 0) {
+      counts.lo = std::max(counts.lo, CeilDiv(last_gap + 1, lmax));
+    }
     feasible = counts.lo <= counts.hi;
     total.lo += counts.lo;
     total.hi += counts.hi;
@@ -111,7 +119,12 @@ QString BoundaryLimits::CheckPins(const Segmentation& segmentation,
                            [&](long long q) { return q >= total.lo && q <= total.hi; });
   }
   if (feasible) return {};
-  const long long q = candidates.empty() ? segmentation.periods : candidates[candidates.size() / 2];
+  // Name the count the user sees (the current result's) when the optimiser may keep it.
+  long long q = segmentation.periods;
+  if (!candidates.empty() &&
+      std::find(candidates.begin(), candidates.end(), q) == candidates.end()) {
+    q = candidates[candidates.size() / 2];
+  }
   return tr("no segmentation into %1 periods of %2 to %3 frames has a boundary at every pinned "
             "frame (%4)")
       .arg(q)

@@ -46,9 +46,29 @@ SetTakeEditsCommand::SetTakeEditsCommand(Document* document, int take, std::vect
   if (t < document->boundary_overrides().size()) manual_before_ = document->boundary_overrides()[t];
 }
 
+SetTakeEditsCommand::SetTakeEditsCommand(Document* document, int take, std::vector<int> pinned,
+                                         std::vector<int> manual, const QString& text,
+                                         std::vector<int> pinned_before,
+                                         std::vector<int> manual_before)
+    : QUndoCommand(text),
+      document_(document),
+      take_(take),
+      pinned_before_(std::move(pinned_before)),
+      manual_before_(std::move(manual_before)),
+      pinned_after_(std::move(pinned)),
+      manual_after_(std::move(manual)),
+      merge_key_(-1),
+      skip_first_redo_(true) {}
+
 void SetTakeEditsCommand::undo() { document_->SetTakeEdits(take_, pinned_before_, manual_before_); }
 
-void SetTakeEditsCommand::redo() { document_->SetTakeEdits(take_, pinned_after_, manual_after_); }
+void SetTakeEditsCommand::redo() {
+  if (skip_first_redo_) {
+    skip_first_redo_ = false;
+    return;
+  }
+  document_->SetTakeEdits(take_, pinned_after_, manual_after_);
+}
 
 bool SetTakeEditsCommand::mergeWith(const QUndoCommand* other) {
   const auto* next = static_cast<const SetTakeEditsCommand*>(other);

@@ -50,6 +50,12 @@ class SetTakeEditsCommand : public QUndoCommand {
   // the step obsolete: QUndoStack drops it (a cancelled drag leaves no history).
   SetTakeEditsCommand(Document* document, int take, std::vector<int> pinned,
                       std::vector<int> manual, const QString& text, int merge_key = -1);
+  // The document already shows `pinned` / `manual` (a boundary drag's preview) and held
+  // `pinned_before` / `manual_before` before it: the push records the step without applying it
+  // again (no second recompute); undo and redo then work as for the constructor above.
+  SetTakeEditsCommand(Document* document, int take, std::vector<int> pinned,
+                      std::vector<int> manual, const QString& text,
+                      std::vector<int> pinned_before, std::vector<int> manual_before);
   void undo() override;
   void redo() override;
   [[nodiscard]] int id() const override { return kTakeEditsCommandId; }
@@ -63,6 +69,7 @@ class SetTakeEditsCommand : public QUndoCommand {
   std::vector<int> pinned_after_;
   std::vector<int> manual_after_;
   int merge_key_;
+  bool skip_first_redo_ = false;
 };
 
 // Appends a take; undo removes it again. The document must already hold a take (opening the first

@@ -172,11 +172,48 @@ bool EditOperations::MoveBoundaryFrom(Document& document, const BoundaryDragOrig
   return true;
 }
 
-void EditOperations::RestoreDragOrigin(Document& document, const BoundaryDragOrigin& origin,
-                                       int merge_key, bool moved) {
-  if (!moved || !ValidTake(document, origin.take)) return;
-  document.undo_stack()->push(new SetTakeEditsCommand(&document, origin.take, origin.pinned,
-                                                      origin.manual, QString(), merge_key));
+bool EditOperations::PreviewBoundaryMove(Document& document, const BoundaryDragOrigin& origin,
+                                         int frame, bool only_this) {
+  if (!ValidTake(document, origin.take)) return false;
+  if (frame < origin.min_frame() || frame > origin.max_frame()) return false;
+  std::vector<int> pinned;
+  std::vector<int> manual;
+  EditsForMove(origin, frame, only_this, pinned, manual);
+  document.SetTakeEdits(origin.take, std::move(pinned), std::move(manual));
+  return true;
+}
+
+void EditOperations::RestoreDragOrigin(Document& document, const BoundaryDragOrigin& origin) {
+  if (!ValidTake(document, origin.take)) return;
+  const size_t t = static_cast<size_t>(origin.take);
+  if (document.pinned_boundaries()[t] == origin.pinned &&
+      document.boundary_overrides()[t] == origin.manual) {
+    return;
+  }
+  document.SetTakeEdits(origin.take, origin.pinned, origin.manual);
+}
+
+bool EditOperations::CommitBoundaryMove(Document& document, const BoundaryDragOrigin& origin,
+                                        int frame, bool only_this) {
+  if (!ValidTake(document, origin.take)) return false;
+  if (frame < origin.min_frame() || frame > origin.max_frame()) return false;
+  std::vector<int> pinned;
+  std::vector<int> manual;
+  EditsForMove(origin, frame, only_this, pinned, manual);
+  const size_t t = static_cast<size_t>(origin.take);
+  if (document.pinned_boundaries()[t] != pinned || document.boundary_overrides()[t] != manual) {
+    // The preview shows another position (or none): step from the origin as a menu move does.
+    RestoreDragOrigin(document, origin);
+    return MoveBoundaryFrom(document, origin, frame, only_this, -1);
+  }
+  // The preview already shows the drop: record it as one step from the origin's edits.
+  const QString text = only_this
+                           ? tr("Move Only Boundary %1 to Frame %2").arg(origin.index).arg(frame)
+                           : tr("Move Boundary %1 to Frame %2").arg(origin.index).arg(frame);
+  document.undo_stack()->push(new SetTakeEditsCommand(&document, origin.take, std::move(pinned),
+                                                      std::move(manual), text, origin.pinned,
+                                                      origin.manual));
+  return true;
 }
 
 bool EditOperations::SplitAt(Document& document, int take, int frame) {

@@ -62,11 +62,17 @@ class EditOperations {
   // neighbours. Does not check MoveProblem.
   static bool MoveBoundaryFrom(Document& document, const BoundaryDragOrigin& origin, int frame,
                                bool only_this, int merge_key);
-  // Puts the take's edits back as they were at `origin`, merged into the drag's step, which then
-  // disappears from the history (a cancelled or refused drag). Pushes nothing when `moved` is
-  // false (the drag never changed the document).
-  static void RestoreDragOrigin(Document& document, const BoundaryDragOrigin& origin, int merge_key,
-                                bool moved);
+  // Live preview while dragging: sets the take's edits to "origin with its boundary at `frame`"
+  // on the document only, never on the undo stack, so the history (redo entries included) stays
+  // as it was until the drop. False when `frame` is outside the neighbours.
+  static bool PreviewBoundaryMove(Document& document, const BoundaryDragOrigin& origin, int frame,
+                                  bool only_this);
+  // Puts the take's edits back as they were at `origin`, on the document only (a cancelled or
+  // refused drag, or before the drop's one undo step is pushed). No-op when they already are.
+  static void RestoreDragOrigin(Document& document, const BoundaryDragOrigin& origin);
+  // The drop: restores `origin` and pushes the move as one undo step (from the origin's edits).
+  static bool CommitBoundaryMove(Document& document, const BoundaryDragOrigin& origin, int frame,
+                                 bool only_this);
   // Splits the pattern containing `frame` at `frame` (manual boundaries).
   static bool SplitAt(Document& document, int take, int frame);
   // Merges the patterns on both sides of interior boundary `index` (manual boundaries).

@@ -138,7 +138,6 @@ void EditController::OnDragStarted(int track, int boundary, int frame, bool only
     return;
   }
   drag_only_this_ = only_this;
-  drag_merge_key_ = (1 << 20) + ++drag_serial_;  // never the key of the menu moves
   drag_moved_ = false;
   drag_pushed_frame_ = drag_->frame();
   timeline_->setDragFeedback(only_this ? tr("Only this boundary moves")
@@ -154,13 +153,13 @@ void EditController::OnDragMoved(int track, int boundary, int frame, bool only_t
     timeline_->setDragFeedback(tr("Cannot drop here: %1").arg(problem), false);
     return;
   }
+  // The preview changes the document only: the undo stack gets one step at the drop.
   if (frame == drag_->frame()) {
-    EditOperations::RestoreDragOrigin(*document_, *drag_, drag_merge_key_, drag_moved_);
+    EditOperations::RestoreDragOrigin(*document_, *drag_);
     drag_moved_ = false;
   } else if (frame != drag_pushed_frame_ || !drag_moved_) {
     drag_moved_ =
-        EditOperations::MoveBoundaryFrom(*document_, *drag_, frame, only_this, drag_merge_key_) ||
-        drag_moved_;
+        EditOperations::PreviewBoundaryMove(*document_, *drag_, frame, only_this) || drag_moved_;
   }
   drag_pushed_frame_ = frame;
   if (only_this) {
@@ -189,14 +188,12 @@ void EditController::OnDropped(int track, int boundary, int frame, bool only_thi
   const BoundaryDragOrigin origin = *drag_;
   const QString problem = EditOperations::MoveProblem(*document_, origin, frame, only_this);
   if (!problem.isEmpty()) {
-    EditOperations::RestoreDragOrigin(*document_, origin, drag_merge_key_, drag_moved_);
+    EditOperations::RestoreDragOrigin(*document_, origin);
     emit statusMessage(tr("Boundary %1 not moved: %2").arg(origin.index).arg(problem));
   } else if (frame == origin.frame()) {
-    EditOperations::RestoreDragOrigin(*document_, origin, drag_merge_key_, drag_moved_);
+    EditOperations::RestoreDragOrigin(*document_, origin);
   } else {
-    if (frame != drag_pushed_frame_ || !drag_moved_) {
-      EditOperations::MoveBoundaryFrom(*document_, origin, frame, only_this, drag_merge_key_);
-    }
+    EditOperations::CommitBoundaryMove(*document_, origin, frame, only_this);
     emit statusMessage(
         only_this ? tr("Boundary %1 moved to frame %2; the others stay").arg(origin.index).arg(frame)
                   : tr("Boundary %1 pinned at frame %2; the others are re-optimised")
@@ -208,7 +205,7 @@ void EditController::OnDropped(int track, int boundary, int frame, bool only_thi
 
 void EditController::OnDragCancelled() {
   if (!drag_) return;
-  EditOperations::RestoreDragOrigin(*document_, *drag_, drag_merge_key_, drag_moved_);
+  EditOperations::RestoreDragOrigin(*document_, *drag_);
   emit statusMessage(tr("Boundary drag cancelled"));
   EndDrag();
 }
@@ -217,7 +214,6 @@ void EditController::EndDrag() {
   drag_.reset();
   drag_moved_ = false;
   drag_pushed_frame_ = -1;
-  drag_merge_key_ = -1;
 }
 
 int EditController::NearestBoundary() const {

@@ -109,9 +109,7 @@ class EditController : public QObject {
   TimelineView* timeline_ = nullptr;
   std::optional<BoundaryDragOrigin> drag_;
   bool drag_only_this_ = false;
-  int drag_merge_key_ = -1;
-  int drag_serial_ = 0;
-  bool drag_moved_ = false;  // the drag's step is on the undo stack
+  bool drag_moved_ = false;  // the document shows a preview of the drag (not on the undo stack)
   int drag_pushed_frame_ = -1;
 };
 

@@ -1,7 +1,9 @@
 #include "ui/controllers/editor_app.h"
 
+#include <QAbstractSpinBox>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QKeyEvent>
 #include <QPalette>
 #include <QStyleFactory>
 #include <QThread>
@@ -19,6 +21,51 @@
 static void InitChorosResources() { Q_INIT_RESOURCE(resources); }
 
 namespace choros::ui {
+namespace {
+
+// Lets the window's shortcuts through number fields. A focused QLineEdit (the editor of every spin
+// box) claims all printable keys and Emacs-style Ctrl keys such as Ctrl+E in ShortcutOverride, so
+// Ctrl+E (Export) or F (Frame Selected) did nothing after a click into a number; a spin box uses
+// neither letters nor Ctrl keys other than the clipboard, select-all and undo ones.
+class NumberFieldShortcutFilter : public QObject {
+ public:
+  using QObject::QObject;
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() != QEvent::ShortcutOverride) return false;
+    auto* widget = qobject_cast<QWidget*>(watched);
+    if (widget == nullptr || !InSpinBox(widget)) return false;
+    const auto* key = static_cast<QKeyEvent*>(event);
+    if (key->key() < Qt::Key_A || key->key() > Qt::Key_Z) return false;
+    const Qt::KeyboardModifiers mods = key->modifiers() & ~Qt::KeypadModifier;
+    if (mods & (Qt::ControlModifier | Qt::MetaModifier)) {
+      switch (key->key()) {
+        case Qt::Key_A:
+        case Qt::Key_C:
+        case Qt::Key_V:
+        case Qt::Key_X:
+        case Qt::Key_Z:
+        case Qt::Key_Y:
+          return false;  // the field's own editing keys
+        default:
+          break;
+      }
+    }
+    event->ignore();  // not claimed: the shortcut map triggers the window's action
+    return true;
+  }
+
+ private:
+  static bool InSpinBox(const QWidget* widget) {
+    for (const QWidget* w = widget; w != nullptr && !w->isWindow(); w = w->parentWidget()) {
+      if (qobject_cast<const QAbstractSpinBox*>(w) != nullptr) return true;
+    }
+    return false;
+  }
+};
+
+}  // namespace
 
 void InitEditorApplication(QApplication& app) {
   InitChorosResources();
@@ -27,6 +74,7 @@ void InitEditorApplication(QApplication& app) {
   QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
   app.setStyle(QStyleFactory::create(QStringLiteral("Fusion")));
   InstallTranslator();  // before any widget builds its texts
+  app.installEventFilter(new NumberFieldShortcutFilter(&app));
   QPalette palette;
   const QColor window(0x2b, 0x2d, 0x31);
   const QColor base(0x1e, 0x1f, 0x22);

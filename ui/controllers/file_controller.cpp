@@ -151,6 +151,8 @@ bool FileController::OpenFile(const QString& path) {
     loader_->Cancel();  // the project replaces the session a pending take would have replaced
     return projects_->OpenProject(path);
   }
+  // A take opened on its own starts a new project: unsaved changes are offered for saving first.
+  if (projects_ != nullptr && !projects_->MaybeSave()) return false;
   return Load(path, true);
 }
 
@@ -187,6 +189,8 @@ void FileController::Apply(const QString& path, bool replace, Result<Clip> clip)
   Take take{QFileInfo(path).absoluteFilePath(),
             std::make_shared<const Clip>(std::move(clip).value())};
   if (replace) {
+    // A new project: nothing of the previous one (music, seed, downbeat, edits) carries over.
+    document_->SetSettings(PipelineSettings{}, PipelineStage::kSegmentation);
     document_->ResetTakes(std::move(take));
   } else {
     // Undoable once a take is loaded (the first one starts a new history).

@@ -1,4 +1,6 @@
-// FileController: File menu behaviour. Open (replaces the session's takes), Add Take, the built-in
+// FileController: File menu behaviour. Open (a take starts a new project: the previous project's
+// settings, music included, are reset to the defaults, after the offer to save unsaved changes),
+// Add Take (the explicit way to add a take to the current project), the built-in
 // sample dance, recent files (QSettings "recentFiles"), export of the dance. Every take load goes
 // through core LoadClip on a worker thread (ClipLoader): OpenFile / AddTakeFile return once the
 // load is queued, the window stays responsive, the status bar shows progress and Cancel
@@ -59,7 +61,8 @@ class FileController : public QObject {
   // file is unreadable or a moved take was not found; otherwise its takes load on a worker and
   // the outcome arrives through ProjectController::loadFinished); a take is queued for the
   // ClipLoader and true returned, its outcome arriving later through loadFinished() (and
-  // errorOccurred). AddTakeFile refuses a project at once (false).
+  // errorOccurred); false at once when the user cancelled the offer to save unsaved changes.
+  // AddTakeFile refuses a project at once (false).
   bool OpenFile(const QString& path);
   bool AddTakeFile(const QString& path);
   // True while a take is loading or queued, or the attached projects load one.

@@ -4,6 +4,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QSettings>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -224,7 +225,9 @@ void MusicController::RefreshViews() {
       // beats per pattern (the user's choice, else 4 until a plan exists).
       int beats = plan != nullptr ? plan->beats_per_pattern : 0;
       if (beats <= 0 && settings) beats = settings->beats_per_pattern.value_or(4);
-      const double downbeat_s = settings ? settings->downbeat_s : 0.0;
+      // The plan's downbeat is the one its seams follow (the fitted grid when none is set).
+      double downbeat_s = settings ? settings->downbeat_s : 0.0;
+      if (plan != nullptr) downbeat_s = std::max(plan->downbeat_s, 0.0);
       track_->setDownbeats(DownbeatIndices(music->analysis->tempo.beat_times_s, downbeat_s, beats));
     }
     track_->setPlayheadFrame(document_->current_frame());

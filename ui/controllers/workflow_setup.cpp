@@ -60,6 +60,9 @@ WorkflowSetup::WorkflowSetup(MainWindow* window, bool interactive)
   if (interactive) {
     window->installEventFilter(this);
     QTimer::singleShot(0, projects_, &ProjectController::OfferRecovery);
+  } else {
+    // A window without dialogs (tests, screenshots) never asks: opening a take drops the changes.
+    projects_->hooks().ask_save_changes = [] { return ProjectController::SaveChoice::kDiscard; };
   }
 }
 

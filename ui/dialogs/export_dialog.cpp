@@ -58,6 +58,8 @@ ExportDialog::ExportDialog(int frame_count, double frame_rate_hz, QWidget* paren
 
   mesh_ = new QCheckBox(tr("Include a skinned stick-figure mesh"), this);
   mesh_->setChecked(true);
+  // Only glTF carries a mesh; the format's signal keeps this in step from here on.
+  mesh_->setEnabled(format_->currentData().toString() != QStringLiteral("bvh"));
   form->addRow(tr("Mesh:"), mesh_);
 
   auto* range_row = new QHBoxLayout;

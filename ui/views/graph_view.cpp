@@ -524,6 +524,19 @@ void GraphView::wheelEvent(QWheelEvent* event) {
   event->accept();
 }
 
+bool GraphView::event(QEvent* event) {
+  // F and Home are the graph's own while it has focus (the window has F as Frame Selected too).
+  if (event->type() == QEvent::ShortcutOverride) {
+    const auto* key = static_cast<QKeyEvent*>(event);
+    if (key->modifiers() == Qt::NoModifier &&
+        (key->key() == Qt::Key_F || key->key() == Qt::Key_Home)) {
+      event->accept();
+      return true;
+    }
+  }
+  return QGraphicsView::event(event);
+}
+
 void GraphView::keyPressEvent(QKeyEvent* event) {
   if (event->key() == Qt::Key_Home) {
     frameAll();

@@ -439,8 +439,9 @@ void Inspector::buildBeatSync() {
       "beat_sync.downbeat_s", 0.0, 36000.0, 0.01, 3, tr(" s"),
       WithDefault(tr("Music time where a pattern starts (right-click a beat on the music track "
                      "to pick one)"),
-                  tr("First beat")));
-  downbeat_s_->setSpecialValueText(tr("First beat"));
+                  tr("Auto")));
+  // Auto: the constant grid whose phase fits the tracked beats best (BeatSyncSettings).
+  downbeat_s_->setSpecialValueText(tr("Auto"));
   form->addRow(tr("Downbeat"), downbeat_s_);
   connect(music_path_, &QLineEdit::editingFinished, this, &Inspector::onEdited);
   connect(music_path_, &QLineEdit::textChanged, this, [this](const QString& text) {

@@ -37,9 +37,10 @@ constexpr double kBoundaryGrabPx = 4.0;
 
 }  // namespace
 
-QString TimelineView::rulerSecondsText(double seconds) {
-  const bool whole = std::abs(seconds - std::round(seconds)) < 1e-9;
-  return QStringLiteral("%1 s").arg(FormatFixed(seconds, whole || seconds >= 10 ? 0 : 1));
+QString TimelineView::rulerSecondsText(double seconds, double step_s) {
+  // Every ruler step is a multiple of 0.1 s: one decimal whenever the step is below a second, so
+  // neighbouring labels never read the same.
+  return QStringLiteral("%1 s").arg(FormatFixed(seconds, step_s < 1.0 - 1e-9 ? 1 : 0));
 }
 
 QString TimelineView::clipLengthText(int frames) const {
@@ -162,7 +163,8 @@ void TimelineView::clampView() {
       std::clamp(pixels_per_frame_, std::min(min_ppf, kMaxPixelsPerFrame), kMaxPixelsPerFrame);
   const double visible_frames = lane_px / pixels_per_frame_;
   const double max_first = std::max(frames - 0.5 * visible_frames, 0.0);
-  first_visible_frame_ = std::clamp(first_visible_frame_, -0.25 * visible_frames, max_first);
+  // Never before 0 s: there is nothing to see there.
+  first_visible_frame_ = std::clamp(first_visible_frame_, 0.0, max_first);
   emit viewChanged();
 }
 
@@ -734,7 +736,7 @@ void TimelineView::paintRuler(QPainter& painter) const {
     painter.drawLine(QPointF(x, kRulerHeightPx - (major ? 12 : 5)), QPointF(x, kRulerHeightPx - 1));
     if (major) {
       painter.setPen(pal.color(QPalette::WindowText));
-      painter.drawText(QPointF(x + 4, 13), rulerSecondsText(t_s));
+      painter.drawText(QPointF(x + 4, 13), rulerSecondsText(t_s, step_s));
       painter.setPen(pal.color(QPalette::PlaceholderText));
       painter.drawText(QPointF(x + 4, 25),
                        QString::number(static_cast<long long>(std::llround(t_s * fps))));

@@ -105,7 +105,8 @@ class TimelineView : public QWidget {
   // them).
   [[nodiscard]] QString clipLengthText(int frames) const;
   [[nodiscard]] QString playheadText() const;
-  [[nodiscard]] static QString rulerSecondsText(double seconds);
+  // `step_s`: the ruler's label spacing (labels keep a decimal while it is below a second).
+  [[nodiscard]] static QString rulerSecondsText(double seconds, double step_s = 1.0);
 
   [[nodiscard]] QSize sizeHint() const override;
   [[nodiscard]] QSize minimumSizeHint() const override;

@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "ui/document.h"
+#include "ui/models/pattern_palette.h"
 #include "ui/util/number_format.h"
 #include "ui/views/viewport_renderer.h"
 
@@ -222,6 +223,9 @@ void Viewport::CreateActions() {
     camera_actions_.push_back(action);
   };
   add(tr("Frame Selected"), QKeySequence(Qt::Key_F), [this] { FrameSelected(); });
+  // F frames the dancer from anywhere in the window (the transport's frame field included); views
+  // with their own F (the graph) claim it while they have focus.
+  camera_actions_.back()->setShortcutContext(Qt::WindowShortcut);
   add(tr("Frame All"), QKeySequence(Qt::Key_Home), [this] { FrameAll(); });
   add(tr("Front View"), QKeySequence(Qt::KeypadModifier | Qt::Key_1),
       [this] { ApplyPreset(CameraPreset::kFront); });
@@ -369,7 +373,11 @@ void Viewport::FrameSelected() {
   if (!pose_valid_) return;
   const int joint = document_->selected_joint();
   if (joint >= 0 && joint < pose_.positions.cols()) {
-    camera_.Frame(ToQt(pose_.positions.col(joint)), extent_ * 0.25f, Aspect());
+    // Centred on the joint, far enough out that the whole body stays in view.
+    const Eigen::Vector3d centre = pose_.positions.col(joint);
+    const double reach = (pose_.positions.colwise() - centre).colwise().norm().maxCoeff();
+    camera_.Frame(ToQt(centre), std::max(static_cast<float>(reach) * 1.1f, extent_ * 0.1f),
+                  Aspect());
   } else {
     const Eigen::Vector3d lo = pose_.positions.rowwise().minCoeff();
     const Eigen::Vector3d hi = pose_.positions.rowwise().maxCoeff();
@@ -554,6 +562,11 @@ void Viewport::PaintScene(const QSize& size_px) {
   renderer_->DrawSpheres(joints);
 }
 
+QColor Viewport::HudPatternColor() const {
+  const int pattern = document_->current_pattern();
+  return pattern >= 0 ? PatternColor(pattern) : QColor(170, 170, 175);
+}
+
 QStringList Viewport::HudLines() const {
   QStringList lines;
   if (clip_ == nullptr) return lines;
@@ -596,9 +609,7 @@ void Viewport::PaintHud(QPainter& painter) {
   painter.drawText(margin, margin + title_metrics.ascent(), lines[0]);
   painter.setFont(body_font);
   const QFontMetrics body_metrics(body_font);
-  const int pattern = document_->current_pattern();
-  const QColor pattern_color =
-      pattern >= 0 ? QColor::fromHsv((pattern * 47) % 360, 140, 235) : QColor(170, 170, 175);
+  const QColor pattern_color = HudPatternColor();
   const int pattern_y = margin + title_metrics.height() + body_metrics.ascent() + 2;
   painter.setPen(Qt::NoPen);
   painter.setBrush(pattern_color);

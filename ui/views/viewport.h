@@ -75,6 +75,9 @@ class Viewport : public QWidget {
   [[nodiscard]] int paint_count() const { return paint_count_; }
   // The HUD lines currently shown (tests read them instead of OCR).
   [[nodiscard]] QStringList HudLines() const;
+  // The HUD's swatch of the pattern under the playhead: PatternColor, as on the timeline and in the
+  // graph; grey when no pattern is known.
+  [[nodiscard]] QColor HudPatternColor() const;
   // The dancer's root is outside the view (e.g. a recomputed dance starts elsewhere).
   [[nodiscard]] bool DancerOutOfView() const;
   // The viewport as shown: scene and HUD (renders a frame now).
