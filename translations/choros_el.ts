@@ -12,12 +12,12 @@
         <translation>το καρέ %1 είναι έξω από τη λήψη (0 έως %2)</translation>
     </message>
     <message>
-        <source>frame %1 lies in the lead-in that Free start trims (frames 0 to %2)</source>
-        <translation>το καρέ %1 βρίσκεται στην εισαγωγή που αποκόπτει η ελεύθερη αρχή (καρέ 0 έως %2)</translation>
+        <source>frame %1 lies in the lead-in that is trimmed (frames 0 to %2)</source>
+        <translation>το καρέ %1 βρίσκεται στην εισαγωγή που αποκόπτεται (καρέ 0 έως %2)</translation>
     </message>
     <message>
-        <source>frame %1 lies in the tail that Free start trims (frames %2 to %3)</source>
-        <translation>το καρέ %1 βρίσκεται στην ουρά που αποκόπτει η ελεύθερη αρχή (καρέ %2 έως %3)</translation>
+        <source>frame %1 lies in the tail that is trimmed (frames %2 to %3)</source>
+        <translation>το καρέ %1 βρίσκεται στην ουρά που αποκόπτεται (καρέ %2 έως %3)</translation>
     </message>
     <message>
         <source>no segmentation into %1 periods of %2 to %3 frames has a boundary at every pinned frame (%4)</source>
@@ -762,12 +762,12 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Απόσταση</translation>
     </message>
     <message>
-        <source>Trim lead-in and tail</source>
-        <translation>Αποκοπή εισαγωγής και ουράς</translation>
+        <source>Ends float</source>
+        <translation>Ελεύθερα άκρα</translation>
     </message>
     <message>
-        <source>Leave out a lead-in and a tail: standing or warming up at the start and end of the take (however long), and up to one period more at either end</source>
-        <translation>Παράλειψη εισαγωγής και ουράς: στάση ή προθέρμανση στην αρχή και στο τέλος της λήψης (όσο κι αν διαρκούν), και έως μία ακόμη περίοδο σε κάθε άκρο</translation>
+        <source>Let the first period start, and the last end, anywhere within one period of where the dance starts and ends (instead of exactly there)</source>
+        <translation>Η πρώτη περίοδος μπορεί να αρχίζει, και η τελευταία να τελειώνει, οπουδήποτε μέσα σε μία περίοδο από εκεί όπου αρχίζει και τελειώνει ο χορός (αντί για ακριβώς εκεί)</translation>
     </message>
     <message>
         <source>off</source>
@@ -782,8 +782,8 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation> × διάμεση</translation>
     </message>
     <message>
-        <source>With Free start: where the dancer moves slower than this fraction of the take's median speed at the start and end of the take, that is lead-in and tail, never a period. Lower it to keep a slow start; 0 = off (only up to one period is trimmed at either end).</source>
-        <translation>Με ελεύθερη αρχή: όπου ο χορευτής κινείται πιο αργά από αυτό το κλάσμα της διάμεσης ταχύτητας της λήψης στην αρχή και στο τέλος της, εκεί είναι εισαγωγή και ουρά, ποτέ περίοδος. Μειώστε το για να κρατήσετε μια αργή αρχή· 0 = ανενεργό (αποκόπτεται έως μία περίοδος σε κάθε άκρο).</translation>
+        <source>Where the dancer moves slower than this fraction of the take's median speed at the start and end of the take, that is lead-in and tail, never a period. Lower it to keep a slow start; 0 = off (the whole take is danced).</source>
+        <translation>Όπου ο χορευτής κινείται πιο αργά από αυτό το κλάσμα της διάμεσης ταχύτητας της λήψης στην αρχή και στο τέλος της, εκεί είναι εισαγωγή και ουρά, ποτέ περίοδος. Μειώστε το για να κρατήσετε μια αργή αρχή· 0 = ανενεργό (χορεύεται όλη η λήψη).</translation>
     </message>
     <message>
         <source>0.30</source>
@@ -922,16 +922,76 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Συρραφή</translation>
     </message>
     <message>
-        <source>FFT low-pass over the assembled dance that hides the seams</source>
-        <translation>Χαμηλοπερατό φίλτρο FFT στον συναρμολογημένο χορό που κρύβει τις ραφές</translation>
+        <source>How the seams between patterns are hidden; away from seams the dance is the recording</source>
+        <translation>Πώς κρύβονται οι ραφές ανάμεσα στα μοτίβα· μακριά από τις ραφές ο χορός είναι η ηχογράφηση της κίνησης</translation>
+    </message>
+    <message>
+        <source>Seam transition. Inertialization: a short transition on rotations around each seam only. Raised cosine: a blend of every channel. Euler low-pass: the blend, then the paper's filter per Euler channel over the whole dance (tilts turning dancers; for comparison).</source>
+        <translation>Μετάβαση ραφής. Αδρανειακή: σύντομη μετάβαση στις περιστροφές μόνο γύρω από κάθε ραφή. Υψωμένο συνημίτονο: ανάμειξη κάθε καναλιού. Χαμηλοπερατό Euler: η ανάμειξη και μετά το φίλτρο της δημοσίευσης ανά κανάλι Euler σε όλο τον χορό (γέρνει τους χορευτές που στρίβουν· για σύγκριση).</translation>
+    </message>
+    <message>
+        <source>Inertialization</source>
+        <translation>Αδρανειακή</translation>
+    </message>
+    <message>
+        <source>Raised cosine</source>
+        <translation>Υψωμένο συνημίτονο</translation>
+    </message>
+    <message>
+        <source>Euler low-pass</source>
+        <translation>Χαμηλοπερατό Euler</translation>
+    </message>
+    <message>
+        <source>Transition</source>
+        <translation>Μετάβαση</translation>
+    </message>
+    <message>
+        <source>Longest time a transition takes on either side of a seam (shorter where the poses agree)</source>
+        <translation>Ο μέγιστος χρόνος μιας μετάβασης σε κάθε πλευρά της ραφής (λιγότερος όπου οι στάσεις συμφωνούν)</translation>
+    </message>
+    <message>
+        <source>0.30 s</source>
+        <translation>0,30 s</translation>
+    </message>
+    <message>
+        <source>Transition length</source>
+        <translation>Διάρκεια μετάβασης</translation>
+    </message>
+    <message>
+        <source>Keep planted feet planted</source>
+        <translation>Τα πατημένα πόδια μένουν πατημένα</translation>
+    </message>
+    <message>
+        <source>Hold each foot where the recording plants it while the transitions move the legs (two-bone leg IK)</source>
+        <translation>Κάθε πόδι μένει εκεί όπου το πατά η ηχογράφηση ενώ οι μεταβάσεις κινούν τα πόδια (αντίστροφη κινηματική δύο οστών)</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>ενεργό</translation>
+    </message>
+    <message>
+        <source>Feet</source>
+        <translation>Πόδια</translation>
+    </message>
+    <message>
+        <source>Denoise</source>
+        <translation>Αποθορυβοποίηση</translation>
+    </message>
+    <message>
+        <source>For noisy (markerless) input: the paper's FFT low-pass over the whole dance, on rotations, then foot locking</source>
+        <translation>Για θορυβώδη είσοδο (χωρίς δείκτες): το χαμηλοπερατό FFT της δημοσίευσης σε όλο τον χορό, στις περιστροφές, και μετά κλείδωμα ποδιών</translation>
+    </message>
+    <message>
+        <source>Filter</source>
+        <translation>Φίλτρο</translation>
     </message>
     <message>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <source>Cutoff for the root orientation and translation (paper: 10% of the spectrum)</source>
-        <translation>Συχνότητα αποκοπής για τον προσανατολισμό και τη μετατόπιση της ρίζας (άρθρο: 10% του φάσματος)</translation>
+        <source>Denoising cutoff for the root orientation and translation (paper: 10% of the spectrum)</source>
+        <translation>Συχνότητα αποκοπής αποθορυβοποίησης για τον προσανατολισμό και τη μετατόπιση της ρίζας (δημοσίευση: 10% του φάσματος)</translation>
     </message>
     <message>
         <source>3.00 Hz</source>
@@ -942,8 +1002,8 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Αποκοπή ρίζας</translation>
     </message>
     <message>
-        <source>Cutoff for every other joint (paper: 20%)</source>
-        <translation>Συχνότητα αποκοπής για κάθε άλλη άρθρωση (άρθρο: 20%)</translation>
+        <source>Denoising cutoff for every other joint (paper: 20%)</source>
+        <translation>Συχνότητα αποκοπής αποθορυβοποίησης για κάθε άλλη άρθρωση (δημοσίευση: 20%)</translation>
     </message>
     <message>
         <source>6.00 Hz</source>
@@ -1024,10 +1084,6 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <message>
         <source>Lay the pattern seams on the music's beat grid; off keeps the music for playback only</source>
         <translation>Οι ραφές των μοτίβων πέφτουν στο πλέγμα χτύπων της μουσικής· ανενεργό κρατά τη μουσική μόνο για αναπαραγωγή</translation>
-    </message>
-    <message>
-        <source>on</source>
-        <translation>ενεργό</translation>
     </message>
     <message>
         <source>Sync</source>
@@ -1228,6 +1284,10 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Χρονολόγιο</translation>
     </message>
     <message>
+        <source>Dance Quality</source>
+        <translation>Ποιότητα χορού</translation>
+    </message>
+    <message>
         <source>Choros</source>
         <translation>Choros</translation>
     </message>
@@ -1277,10 +1337,6 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <message>
         <source>Music analysis cancelled</source>
         <translation>Η ανάλυση της μουσικής ακυρώθηκε</translation>
-    </message>
-    <message>
-        <source>Dance Quality</source>
-        <translation>Ποιότητα χορού</translation>
     </message>
     <message>
         <source>Analysing %1</source>
@@ -1573,64 +1629,6 @@ right-click a beat to make it the downbeat</source>
     </message>
 </context>
 <context>
-    <name>choros::ui::RecomputeController</name>
-    <message>
-        <source>Pipeline finished</source>
-        <translation>Η διεργασία ολοκληρώθηκε</translation>
-    </message>
-    <message>
-        <source>Dance synthesised: %1 frames</source>
-        <translation>Ο χορός συντέθηκε: %1 καρέ</translation>
-    </message>
-    <message>
-        <source>Recompute failed: %1</source>
-        <translation>Ο επανυπολογισμός απέτυχε: %1</translation>
-    </message>
-    <message>
-        <source>Recompute cancelled</source>
-        <translation>Ο επανυπολογισμός ακυρώθηκε</translation>
-    </message>
-</context>
-<context>
-    <name>choros::ui::SpectrumPlot</name>
-    <message>
-        <source>FFT amplitude of the take. Click a marked peak to segment the take into that many periods.</source>
-        <translation>Πλάτος FFT της λήψης. Κάντε κλικ σε μια σημειωμένη κορυφή για να τμηματοποιηθεί η λήψη σε τόσες περιόδους.</translation>
-    </message>
-    <message>
-        <source>Spectrum: no take analysed yet</source>
-        <translation>Φάσμα: δεν έχει αναλυθεί ακόμη λήψη</translation>
-    </message>
-    <message>
-        <source>amplitude A(k)</source>
-        <translation>πλάτος A(k)</translation>
-    </message>
-    <message>
-        <source>alternative peaks (click to use)</source>
-        <translation>εναλλακτικές κορυφές (κλικ για χρήση)</translation>
-    </message>
-    <message>
-        <source>chosen p</source>
-        <translation>επιλεγμένο p</translation>
-    </message>
-    <message>
-        <source>cycles in the take (p)</source>
-        <translation>κύκλοι στη λήψη (p)</translation>
-    </message>
-    <message>
-        <source>period</source>
-        <translation>περίοδος</translation>
-    </message>
-    <message>
-        <source>amplitude</source>
-        <translation>πλάτος</translation>
-    </message>
-    <message>
-        <source>p = %1 periods, period %2 s</source>
-        <translation>p = %1 περίοδοι, περίοδος %2 s</translation>
-    </message>
-</context>
-<context>
     <name>choros::ui::QualityBinding</name>
     <message>
         <source>Jump to &amp;Worst Seam</source>
@@ -1749,6 +1747,64 @@ right-click a beat to make it the downbeat</source>
     </message>
 </context>
 <context>
+    <name>choros::ui::RecomputeController</name>
+    <message>
+        <source>Pipeline finished</source>
+        <translation>Η διεργασία ολοκληρώθηκε</translation>
+    </message>
+    <message>
+        <source>Dance synthesised: %1 frames</source>
+        <translation>Ο χορός συντέθηκε: %1 καρέ</translation>
+    </message>
+    <message>
+        <source>Recompute failed: %1</source>
+        <translation>Ο επανυπολογισμός απέτυχε: %1</translation>
+    </message>
+    <message>
+        <source>Recompute cancelled</source>
+        <translation>Ο επανυπολογισμός ακυρώθηκε</translation>
+    </message>
+</context>
+<context>
+    <name>choros::ui::SpectrumPlot</name>
+    <message>
+        <source>FFT amplitude of the take. Click a marked peak to segment the take into that many periods.</source>
+        <translation>Πλάτος FFT της λήψης. Κάντε κλικ σε μια σημειωμένη κορυφή για να τμηματοποιηθεί η λήψη σε τόσες περιόδους.</translation>
+    </message>
+    <message>
+        <source>Spectrum: no take analysed yet</source>
+        <translation>Φάσμα: δεν έχει αναλυθεί ακόμη λήψη</translation>
+    </message>
+    <message>
+        <source>amplitude A(k)</source>
+        <translation>πλάτος A(k)</translation>
+    </message>
+    <message>
+        <source>alternative peaks (click to use)</source>
+        <translation>εναλλακτικές κορυφές (κλικ για χρήση)</translation>
+    </message>
+    <message>
+        <source>chosen p</source>
+        <translation>επιλεγμένο p</translation>
+    </message>
+    <message>
+        <source>cycles in the take (p)</source>
+        <translation>κύκλοι στη λήψη (p)</translation>
+    </message>
+    <message>
+        <source>period</source>
+        <translation>περίοδος</translation>
+    </message>
+    <message>
+        <source>amplitude</source>
+        <translation>πλάτος</translation>
+    </message>
+    <message>
+        <source>p = %1 periods, period %2 s</source>
+        <translation>p = %1 περίοδοι, περίοδος %2 s</translation>
+    </message>
+</context>
+<context>
     <name>choros::ui::TaskStatusWidget</name>
     <message>
         <source>Stop the running recompute; the last result stays on screen</source>
@@ -1782,6 +1838,42 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
 Πάνω/Κάτω: προηγούμενο/επόμενο όριο μοτίβου</translation>
     </message>
     <message>
+        <source>Seam at frame %1: rougher than the recording</source>
+        <translation>Ραφή στο καρέ %1: τραχύτερη από την καταγραφή</translation>
+    </message>
+    <message>
+        <source>Seam at frame %1: as smooth as the recording</source>
+        <translation>Ραφή στο καρέ %1: ομαλή όσο και η καταγραφή</translation>
+    </message>
+    <message>
+        <source>Pose jump: %1× the recording's 99.5th percentile</source>
+        <translation>Άλμα στάσης: %1× το 99,5ο εκατοστημόριο της καταγραφής</translation>
+    </message>
+    <message>
+        <source>Peak acceleration: %1× the recording's 99.5th percentile</source>
+        <translation>Μέγιστη επιτάχυνση: %1× το 99,5ο εκατοστημόριο της καταγραφής</translation>
+    </message>
+    <message>
+        <source>Foot sliding: %1× the recording's</source>
+        <translation>Γλίστρημα ποδιών: %1× της καταγραφής</translation>
+    </message>
+    <message>
+        <source>Left foot planted at frame %1</source>
+        <translation>Αριστερό πόδι πατημένο στο καρέ %1</translation>
+    </message>
+    <message>
+        <source>Left foot in the air at frame %1</source>
+        <translation>Αριστερό πόδι στον αέρα στο καρέ %1</translation>
+    </message>
+    <message>
+        <source>Right foot planted at frame %1</source>
+        <translation>Δεξί πόδι πατημένο στο καρέ %1</translation>
+    </message>
+    <message>
+        <source>Right foot in the air at frame %1</source>
+        <translation>Δεξί πόδι στον αέρα στο καρέ %1</translation>
+    </message>
+    <message>
         <source>Dance</source>
         <translation>Χορός</translation>
     </message>
@@ -1792,6 +1884,14 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
     <message>
         <source>%1 patterns</source>
         <translation>%1 μοτίβα</translation>
+    </message>
+    <message>
+        <source>L</source>
+        <translation>Α</translation>
+    </message>
+    <message>
+        <source>R</source>
+        <translation>Δ</translation>
     </message>
     <message>
         <source>%1 fps</source>
@@ -1833,42 +1933,6 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
         <translation>Ταχύτητα αναπαραγωγής (το J/K/L την πολλαπλασιάζει)</translation>
     </message>
     <message>
-        <source>Seam at frame %1: rougher than the recording</source>
-        <translation>Ραφή στο καρέ %1: τραχύτερη από την καταγραφή</translation>
-    </message>
-    <message>
-        <source>Seam at frame %1: as smooth as the recording</source>
-        <translation>Ραφή στο καρέ %1: ομαλή όσο και η καταγραφή</translation>
-    </message>
-    <message>
-        <source>Pose jump: %1× the recording's 99.5th percentile</source>
-        <translation>Άλμα στάσης: %1× το 99,5ο εκατοστημόριο της καταγραφής</translation>
-    </message>
-    <message>
-        <source>Peak acceleration: %1× the recording's 99.5th percentile</source>
-        <translation>Μέγιστη επιτάχυνση: %1× το 99,5ο εκατοστημόριο της καταγραφής</translation>
-    </message>
-    <message>
-        <source>Foot sliding: %1× the recording's</source>
-        <translation>Γλίστρημα ποδιών: %1× της καταγραφής</translation>
-    </message>
-    <message>
-        <source>Left foot planted at frame %1</source>
-        <translation>Αριστερό πόδι πατημένο στο καρέ %1</translation>
-    </message>
-    <message>
-        <source>Left foot in the air at frame %1</source>
-        <translation>Αριστερό πόδι στον αέρα στο καρέ %1</translation>
-    </message>
-    <message>
-        <source>Right foot planted at frame %1</source>
-        <translation>Δεξί πόδι πατημένο στο καρέ %1</translation>
-    </message>
-    <message>
-        <source>Right foot in the air at frame %1</source>
-        <translation>Δεξί πόδι στον αέρα στο καρέ %1</translation>
-    </message>
-    <message>
         <source>Shuttle rate</source>
         <translation>Ρυθμός κύλισης</translation>
     </message>
@@ -1882,14 +1946,6 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
     <message>
         <source>Source &amp;Take</source>
         <translation>Αρχική &amp;λήψη</translation>
-    </message>
-    <message>
-        <source>L</source>
-        <translation>Α</translation>
-    </message>
-    <message>
-        <source>R</source>
-        <translation>Δ</translation>
     </message>
     <message>
         <source>Show the captured take</source>

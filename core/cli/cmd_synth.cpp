@@ -144,6 +144,23 @@ nlohmann::json DanceReport(const Dance& dance) {
                        {"output_frames", e.output_frames}});
   }
   report["seams"] = dance.seams;
+  // Foot contacts of the dance (from the source frames it copies) as [begin, end) runs per foot.
+  nlohmann::json& contacts = report["contacts"];
+  for (int foot = 0; foot < 2; ++foot) {
+    nlohmann::json runs = nlohmann::json::array();
+    const std::vector<std::uint8_t>& planted = dance.contacts[static_cast<size_t>(foot)];
+    for (size_t f = 0; f < planted.size();) {
+      if (!planted[f]) {
+        ++f;
+        continue;
+      }
+      size_t end = f;
+      while (end < planted.size() && planted[end]) ++end;
+      runs.push_back({f, end});
+      f = end;
+    }
+    contacts[foot == 0 ? "left" : "right"] = std::move(runs);
+  }
   report["frames"] = dance.clip.frame_count();
   report["fps"] = dance.clip.frame_rate_hz;
   report["metrics"] = {{"coverage", dance.metrics.coverage},

@@ -52,8 +52,8 @@ Features Measure(const Clip& clip, int up, int root_joint, int head,
     const Eigen::Matrix3d unturn = AxisRotation(up, -Heading(pose.rotations[root_joint], up));
     // Joints above the motion root (a static floor root) stay behind as the body travels.
     for (int j = 0; j < joints; ++j) {
-      const Eigen::Vector3d r = j < root_joint ? Eigen::Vector3d::Zero()
-                                               : Eigen::Vector3d(pose.positions.col(j) - root);
+      const Eigen::Vector3d r =
+          j < root_joint ? Eigen::Vector3d::Zero() : Eigen::Vector3d(pose.positions.col(j) - root);
       out.relative.block<1, 3>(f, 3 * j) = r.transpose();
       out.aligned.block<1, 3>(f, 3 * j) = (unturn * r).transpose();
     }
@@ -159,8 +159,8 @@ FidelityReport MeasureFidelity(const std::vector<Clip>& takes,
       for (Eigen::Index f = 0; f < sources.back().ankles.rows(); ++f) {
         ankle_heights[static_cast<size_t>(k)].push_back(sources.back().ankles(f, 3 * k + up));
         if (f > 0) {
-          knee_speeds.push_back(std::abs(sources.back().knee_deg(f, k) -
-                                         sources.back().knee_deg(f - 1, k)) * fps);
+          knee_speeds.push_back(
+              std::abs(sources.back().knee_deg(f, k) - sources.back().knee_deg(f - 1, k)) * fps);
         }
       }
     }
@@ -205,7 +205,8 @@ FidelityReport MeasureFidelity(const std::vector<Clip>& takes,
   std::vector<double> moved, moved_far, lean;
   size_t span_index = 0;
   for (int f = 0; f < n; ++f) {
-    while (span_index + 1 < entries.size() && entries[span_index + 1].output_begin <= f) ++span_index;
+    while (span_index + 1 < entries.size() && entries[span_index + 1].output_begin <= f)
+      ++span_index;
     const SourceSpan& span = entries[span_index];
     const Features& source = sources[static_cast<size_t>(span.take)];
     const int g = SourceFrameOf(span, f);
@@ -243,8 +244,9 @@ FidelityReport MeasureFidelity(const std::vector<Clip>& takes,
     q.pose_jump_ratio = Ratio(out_speeds[static_cast<size_t>(seam - 1)], speed_p);
     const int begin = std::max(1, seam - near), end = std::min(n - 1, seam + near);
     for (int f = begin; f < end; ++f) {
-      q.peak_acceleration_ratio = std::max(
-          q.peak_acceleration_ratio, Ratio(out_accelerations[static_cast<size_t>(f)], acceleration_p));
+      q.peak_acceleration_ratio =
+          std::max(q.peak_acceleration_ratio,
+                   Ratio(out_accelerations[static_cast<size_t>(f)], acceleration_p));
     }
     FloorStats local;
     floor_stats(out.ankles, local, begin, end);

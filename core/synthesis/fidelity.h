@@ -13,8 +13,8 @@ namespace choros {
 
 struct FidelitySettings {
   int up_axis = 1;
-  double near_seam_s = 0.125;     // frames this close to a seam are "seam" frames
-  double far_from_seam_s = 0.3;   // frames farther than this from every seam should be the recording
+  double near_seam_s = 0.125;    // frames this close to a seam are "seam" frames
+  double far_from_seam_s = 0.3;  // frames farther than this from every seam should be the recording
   double floor_band_fraction = 0.02;  // a foot is on the floor within this share of body height
 };
 
@@ -30,7 +30,9 @@ struct SeamQuality {
   // (0 when no foot is on the floor there).
   double foot_sliding_ratio = 0.0;
   // Rougher than the recording: a jump or an acceleration above 1.1x its 99.5th percentile.
-  [[nodiscard]] bool rough() const { return pose_jump_ratio > 1.1 || peak_acceleration_ratio > 1.1; }
+  [[nodiscard]] bool rough() const {
+    return pose_jump_ratio > 1.1 || peak_acceleration_ratio > 1.1;
+  }
 };
 
 struct FidelityReport {

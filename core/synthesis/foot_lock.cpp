@@ -30,7 +30,8 @@ double SmoothStep(double x) {
 // The joints from the root down to `joint`, in that order.
 std::vector<int> ChainTo(const Skeleton& skeleton, int joint) {
   std::vector<int> chain;
-  for (int j = joint; j >= 0; j = skeleton.joints[static_cast<size_t>(j)].parent) chain.push_back(j);
+  for (int j = joint; j >= 0; j = skeleton.joints[static_cast<size_t>(j)].parent)
+    chain.push_back(j);
   std::reverse(chain.begin(), chain.end());
   return chain;
 }
@@ -144,7 +145,7 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
   if (entries.empty() || contacts.empty()) return report;
   const Skeleton& skeleton = clip.skeleton;
   const std::vector<JointRotations> layout = RotationLayout(skeleton);
-  const int up = settings.up_axis, h1 = (up + 1) % 3, h2 = (up + 2) % 3;
+  const int up = settings.up_axis;
   const int ramp = static_cast<int>(std::lround(settings.ramp_s * clip.frame_rate_hz));
   WorldPose pose;
   struct Lock {
@@ -203,7 +204,8 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
         d = std::min(d, next - f);
       }
       const auto run_weight = [&](int f) {
-        return SmoothStep(1.0 - static_cast<double>(to_change[static_cast<size_t>(f - a)]) / (ramp + 1));
+        return SmoothStep(1.0 -
+                          static_cast<double>(to_change[static_cast<size_t>(f - a)]) / (ramp + 1));
       };
       // Where the foot is held: horizontally the mean of the unchanged frames next to the changes
       // (else of the whole run), vertically the mean height the source frames give the planted
@@ -213,9 +215,10 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
       double height = 0.0;
       for (int f = a; f < b; ++f) {
         const SourceSpan& span = SpanOf(entries, f);
-        height += contacts[static_cast<size_t>(span.take)]
-                      .heights[static_cast<size_t>(foot)][static_cast<size_t>(SourceFrameOf(span, f))] /
-                  (b - a);
+        height +=
+            contacts[static_cast<size_t>(span.take)]
+                .heights[static_cast<size_t>(foot)][static_cast<size_t>(SourceFrameOf(span, f))] /
+            (b - a);
         const int d = to_change[static_cast<size_t>(f - a)];
         if (any_unchanged && (d == 0 || d > ramp)) continue;
         ChainPose(skeleton, chains[static_cast<size_t>(foot)], clip.values.row(f), pose);
@@ -268,8 +271,9 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     const LegChain& leg = legs[static_cast<size_t>(lock.foot)];
     ChainPose(skeleton, chains[static_cast<size_t>(lock.foot)], clip.values.row(lock.frame), pose);
     const Eigen::Vector3d hip = pose.positions.col(leg.hip);
-    const double reach = kCarryReach * ((pose.positions.col(leg.knee) - hip).norm() +
-                                  (pose.positions.col(leg.ankle) - pose.positions.col(leg.knee)).norm());
+    const double reach =
+        kCarryReach * ((pose.positions.col(leg.knee) - hip).norm() +
+                       (pose.positions.col(leg.ankle) - pose.positions.col(leg.knee)).norm());
     const Eigen::Vector3d to_target = lock.target - hip;
     const double distance = to_target.norm();
     if (distance <= reach || distance < 1e-12) continue;
@@ -293,15 +297,19 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     std::vector<Eigen::Vector3d> carry = dilated;
     for (int pass = 0; pass < 2; ++pass) {
       std::vector<Eigen::Vector3d> prefix(static_cast<size_t>(n + 1), Eigen::Vector3d::Zero());
-      for (int f = 0; f < n; ++f) prefix[static_cast<size_t>(f + 1)] = prefix[static_cast<size_t>(f)] + carry[static_cast<size_t>(f)];
+      for (int f = 0; f < n; ++f)
+        prefix[static_cast<size_t>(f + 1)] =
+            prefix[static_cast<size_t>(f)] + carry[static_cast<size_t>(f)];
       for (int f = 0; f < n; ++f) {
         const int lo = std::max(0, f - half), hi = std::min(n, f + half + 1);
-        carry[static_cast<size_t>(f)] = (prefix[static_cast<size_t>(hi)] - prefix[static_cast<size_t>(lo)]) / (2 * half + 1);
+        carry[static_cast<size_t>(f)] =
+            (prefix[static_cast<size_t>(hi)] - prefix[static_cast<size_t>(lo)]) / (2 * half + 1);
       }
     }
     for (int f = 0; f < n; ++f) {
       for (int axis = 0; axis < 3; ++axis) {
-        if (root_position[axis] >= 0) clip.values(f, root_position[axis]) += carry[static_cast<size_t>(f)][axis];
+        if (root_position[axis] >= 0)
+          clip.values(f, root_position[axis]) += carry[static_cast<size_t>(f)][axis];
       }
     }
   }
@@ -313,16 +321,17 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     const Eigen::Vector3d hip = pose.positions.col(leg.hip);
     const Eigen::Vector3d knee = pose.positions.col(leg.knee);
     const Eigen::Vector3d ankle = pose.positions.col(leg.ankle);
-    const TwoBoneSolution solution =
-        SolveTwoBone(hip, knee, ankle, lock.target,
-                     pose.rotations[static_cast<size_t>(leg.hip)] * knee_axis[static_cast<size_t>(lock.foot)]);
+    const TwoBoneSolution solution = SolveTwoBone(
+        hip, knee, ankle, lock.target,
+        pose.rotations[static_cast<size_t>(leg.hip)] * knee_axis[static_cast<size_t>(lock.foot)]);
     report.unreachable_frames += solution.reached ? 0 : 1;
     ++report.locked_frames;
     const int hip_parent = skeleton.joints[static_cast<size_t>(leg.hip)].parent;
     const Eigen::Matrix3d parent = hip_parent >= 0 ? pose.rotations[static_cast<size_t>(hip_parent)]
                                                    : Eigen::Matrix3d::Identity();
     const Eigen::Matrix3d thigh = solution.hip_delta * pose.rotations[leg.hip];
-    const Eigen::Matrix3d shin = solution.hip_delta * solution.knee_delta * pose.rotations[leg.knee];
+    const Eigen::Matrix3d shin =
+        solution.hip_delta * solution.knee_delta * pose.rotations[leg.knee];
     const Eigen::Matrix3d foot_world = pose.rotations[leg.ankle];
     WriteEuler(clip.values, f, layout[leg.hip], parent.transpose() * thigh);
     WriteEuler(clip.values, f, layout[leg.knee], thigh.transpose() * shin);

@@ -28,8 +28,8 @@ struct FootLockSettings {
 };
 
 struct FootLockReport {
-  int locked_runs = 0;    // contact runs held in place
-  int locked_frames = 0;  // frames whose legs were solved (runs plus ramps)
+  int locked_runs = 0;         // contact runs held in place
+  int locked_frames = 0;       // frames whose legs were solved (runs plus ramps)
   int unreachable_frames = 0;  // frames where a target lay beyond the leg's reach
 };
 
@@ -62,6 +62,5 @@ struct TwoBoneSolution {
 TwoBoneSolution SolveTwoBone(const Eigen::Vector3d& hip, const Eigen::Vector3d& knee,
                              const Eigen::Vector3d& ankle, const Eigen::Vector3d& target,
                              const Eigen::Vector3d& knee_axis);
-
 
 }  // namespace choros

@@ -50,9 +50,10 @@ std::shared_ptr<const SourceAnalysis> AnalyzeSources(const std::vector<Clip>& ta
       for (int j = 0; j < joints; ++j) {
         world.block<1, 3>(f, 3 * j) = pose.positions.col(j).transpose();
         aligned.block<1, 3>(f, 3 * j) =
-            j < root ? Eigen::RowVector3d::Zero()
-                     : Eigen::RowVector3d(
-                           (unturn * (pose.positions.col(j) - pose.positions.col(root))).transpose());
+            j < root
+                ? Eigen::RowVector3d::Zero()
+                : Eigen::RowVector3d(
+                      (unturn * (pose.positions.col(j) - pose.positions.col(root))).transpose());
       }
       for (int s = 0; s < 2; ++s) {
         const LegChain& leg = legs[static_cast<size_t>(s)];
@@ -86,7 +87,8 @@ std::shared_ptr<const SourceAnalysis> AnalyzeSources(const std::vector<Clip>& ta
     }
     const double limit = Quantile(aligned_acceleration, 0.98);
     std::vector<std::uint8_t>& rough = out->rough.emplace_back(static_cast<size_t>(n), 0);
-    for (int f = 0; f < n; ++f) rough[static_cast<size_t>(f)] = aligned_acceleration[static_cast<size_t>(f)] > limit;
+    for (int f = 0; f < n; ++f)
+      rough[static_cast<size_t>(f)] = aligned_acceleration[static_cast<size_t>(f)] > limit;
     out->contacts.push_back(DetectFootContacts(take, world, contact_settings));
   }
   out->joint_acceleration = Quantile(std::move(joint_accelerations), 0.995);

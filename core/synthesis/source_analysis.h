@@ -21,7 +21,7 @@ struct SourceAnalysis {
   // values (their sum and sum of squares).
   std::vector<int> frame_counts;
   std::vector<std::array<double, 2>> fingerprints;
-  std::vector<FootContacts> contacts;     // per take
+  std::vector<FootContacts> contacts;  // per take
   // 99.5th percentiles over the takes of the root-relative acceleration per frame (skeleton units
   // / s^2): of the largest joint, and of the whole pose (norm over all joints).
   double joint_acceleration = 0.0;

@@ -1,9 +1,10 @@
 #include "core/synthesis/synthesize.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/motion/kinematics.h"
-#include <string>
 
 namespace choros {
 namespace {
@@ -84,14 +85,17 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
     transitions.max_half_width_s = stitch.transition_s;
     transitions.min_half_width_s = std::min(stitch.transition_s, kShortestTransitionS);
     transitions.acceleration_budget = kTransitionAccelerationShare * sources->joint_acceleration;
-    transitions.pose_acceleration_budget = kTransitionAccelerationShare * sources->pose_acceleration;
+    transitions.pose_acceleration_budget =
+        kTransitionAccelerationShare * sources->pose_acceleration;
     transitions.up_axis = up;
-    Result<std::vector<int>> widths = ApplySeamTransitions(dance.clip, assembled->seam_frames, transitions);
+    Result<std::vector<int>> widths =
+        ApplySeamTransitions(dance.clip, assembled->seam_frames, transitions);
     if (!widths.ok()) return widths.error();
     for (size_t i = 0; i < assembled->seam_frames.size(); ++i) {
       const int seam = assembled->seam_frames[i].frame;
       const int w = (*widths)[i];
-      std::fill(changed.begin() + std::max(0, seam - w), changed.begin() + std::min(n, seam + w), 1);
+      std::fill(changed.begin() + std::max(0, seam - w), changed.begin() + std::min(n, seam + w),
+                1);
     }
   } else {
     std::fill(changed.begin(), changed.end(), 1);
@@ -99,8 +103,8 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
   if (task.Cancelled()) return CancelledError();
   if (stitch.transition == SeamTransition::kEulerLowPass) {
     // Frames within half a period of the lowest cutoff of a seam count as "seam" frames.
-    const double lowest_hz = std::min(
-        {stitch.root_orientation_cutoff_hz, stitch.root_translation_cutoff_hz, stitch.joint_cutoff_hz});
+    const double lowest_hz = std::min({stitch.root_orientation_cutoff_hz,
+                                       stitch.root_translation_cutoff_hz, stitch.joint_cutoff_hz});
     const int margin = static_cast<int>(std::ceil(dance.clip.frame_rate_hz / (2.0 * lowest_hz)));
     Result<StitchReport> stitched =
         StitchClip(dance.clip, dance.seams, stitch, task.Sub(0.4, 0.9), margin);
@@ -116,9 +120,8 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
   if (stitch.foot_lock) {
     FootLockSettings lock;
     lock.up_axis = up;
-    Result<FootLockReport> locked =
-        LockFeet(dance.clip, dance.entries, patterns.takes, sources->contacts, changed, lock,
-                 sources->knee_axes);
+    Result<FootLockReport> locked = LockFeet(dance.clip, dance.entries, patterns.takes,
+                                             sources->contacts, changed, lock, sources->knee_axes);
     if (!locked.ok()) return locked.error();
     dance.foot_lock = *locked;
     for (int foot = 0; foot < 2; ++foot) {

@@ -146,7 +146,8 @@ Result<std::vector<int>> ApplySeamTransitions(Clip& clip, const std::vector<Seam
   Eigen::MatrixXd& values = clip.values;
   const double fps = clip.frame_rate_hz;
   const int longest = static_cast<int>(std::lround(settings.max_half_width_s * fps));
-  const int shortest = std::min(longest, static_cast<int>(std::lround(settings.min_half_width_s * fps)));
+  const int shortest =
+      std::min(longest, static_cast<int>(std::lround(settings.min_half_width_s * fps)));
   std::vector<int> widths(seams.size(), 0);
   for (size_t i = 0; i < seams.size(); ++i) {
     const SeamFrames& seam = seams[i];
@@ -166,10 +167,12 @@ Result<std::vector<int>> ApplySeamTransitions(Clip& clip, const std::vector<Seam
       };
       for (w = std::max(1, shortest); w < longest; ++w) {
         const double t = w / fps;
-        const bool joint_ok = settings.acceleration_budget <= 0.0 ||
-                              added(gaps.joint, gaps.joint_velocity, t) <= settings.acceleration_budget;
-        const bool pose_ok = settings.pose_acceleration_budget <= 0.0 ||
-                             added(gaps.pose, gaps.pose_velocity, t) <= settings.pose_acceleration_budget;
+        const bool joint_ok =
+            settings.acceleration_budget <= 0.0 ||
+            added(gaps.joint, gaps.joint_velocity, t) <= settings.acceleration_budget;
+        const bool pose_ok =
+            settings.pose_acceleration_budget <= 0.0 ||
+            added(gaps.pose, gaps.pose_velocity, t) <= settings.pose_acceleration_budget;
         if (joint_ok && pose_ok) break;
       }
     }
@@ -233,7 +236,8 @@ Result<std::vector<int>> ApplySeamTransitions(Clip& clip, const std::vector<Seam
                                   original(f - begin, rotations.columns[1]),
                                   original(f - begin, rotations.columns[2]));
         // Closest to the joint's own angles (continuous with the untouched frames around).
-        const Eigen::Vector3d euler = MatrixToEuler(rotations.axes, corrected, f == begin ? own : near);
+        const Eigen::Vector3d euler =
+            MatrixToEuler(rotations.axes, corrected, f == begin ? own : near);
         for (int k = 0; k < 3; ++k) values(f, rotations.columns[k]) = euler[k];
         near = euler;
       }

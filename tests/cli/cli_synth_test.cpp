@@ -98,7 +98,9 @@ TEST(CliSynth, WritesExactLengthAndReport) {
     EXPECT_EQ(entry["output_frames"].get<int>(), entry["end"].get<int>() - entry["begin"].get<int>());
     EXPECT_LE(std::abs(entry["begin"].get<int>() - pattern["begin"].get<int>()), std::lround(0.2 * fps));
     EXPECT_LE(std::abs(entry["end"].get<int>() - pattern["end"].get<int>()), std::lround(0.2 * fps));
-    if (i > 0) EXPECT_EQ(seams[i - 1], frame);
+    if (i > 0) {
+      EXPECT_EQ(seams[i - 1], frame);
+    }
     frame += entry["output_frames"].get<int>();
   }
   for (const char* key : {"coverage", "novelty", "seam_smoothness", "filter_rms_deg",
@@ -111,6 +113,15 @@ TEST(CliSynth, WritesExactLengthAndReport) {
     EXPECT_EQ(report["seam_quality"][i]["frame"], seams[i]);
     for (const char* key : {"pose_jump_ratio", "peak_acceleration_ratio", "foot_sliding_ratio"}) {
       EXPECT_TRUE(report["seam_quality"][i][key].is_number()) << key;
+    }
+  }
+  // Foot contacts as [begin, end) runs inside the dance.
+  for (const char* foot : {"left", "right"}) {
+    ASSERT_TRUE(report["contacts"][foot].is_array()) << foot;
+    EXPECT_FALSE(report["contacts"][foot].empty()) << foot;
+    for (const nlohmann::json& run : report["contacts"][foot]) {
+      EXPECT_LT(run[0].get<int>(), run[1].get<int>());
+      EXPECT_LE(run[1].get<int>(), 1234);
     }
   }
   // On the generated sample the dance is the recording away from seams.

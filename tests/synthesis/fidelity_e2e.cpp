@@ -67,15 +67,18 @@ Row Synthesize(const Clip& take, const std::vector<int>& boundaries, const Varia
   Row row;
   if (!dance.ok()) return row;
   row.cpu_s_per_10k = cpu * 10000.0 / settings.output_frames;
-  row.figures = MeasureFidelity(dance->patterns.takes, dance->entries, dance->clip, dance->seams, {});
+  row.figures =
+      MeasureFidelity(dance->patterns.takes, dance->entries, dance->clip, dance->seams, {});
   return row;
 }
 
 TEST(FidelityRealTakes, DefaultDanceIsAsFaithfulAsTheRecording) {
   const std::vector<std::string> takes = RealTakes();
   if (takes.empty()) GTEST_SKIP() << "shared data not available";
-  std::printf("| take | stitch | joints moved %% (median / far p95) | lean change deg (median / p95) "
-              "| foot sliding | planted share | seam speed | seam accel | knee speed | CPU s / 10k frames |\n");
+  std::printf(
+      "| take | stitch | joints moved %% (median / far p95) | lean change deg (median / p95) "
+      "| foot sliding | planted share | seam speed | seam accel | knee speed | CPU s / 10k frames "
+      "|\n");
   int measured = 0, met = 0;
   for (const std::string& path : takes) {
     Result<Clip> clip = LoadClip(path);
@@ -83,18 +86,20 @@ TEST(FidelityRealTakes, DefaultDanceIsAsFaithfulAsTheRecording) {
     Result<Segmentation> segmentation = SegmentClip(*clip, SegmentationSettings{}, {});
     const std::string name = fs::path(path).stem().string();
     if (!segmentation.ok()) {
-      std::printf("| %s | not segmented: %s |\n", name.c_str(), segmentation.error().message.c_str());
+      std::printf("| %s | not segmented: %s |\n", name.c_str(),
+                  segmentation.error().message.c_str());
       continue;
     }
     ++measured;
     for (const Variant& variant : kVariants) {
       const Row row = Synthesize(*clip, segmentation->boundaries, variant);
       const FidelityReport& f = row.figures;
-      std::printf("| %s | %s | %.2f / %.2f | %.2f / %.2f | %.2fx | %.2fx | %.2fx | %.2fx | %.2fx | %.3f |\n",
-                  name.c_str(), variant.name, f.joints_moved_pct, f.joints_moved_far_pct,
-                  f.lean_change_deg, f.lean_change_p95_deg, f.foot_sliding_ratio, f.planted_ratio,
-                  f.seam_speed_ratio, f.seam_acceleration_ratio, f.knee_speed_ratio,
-                  row.cpu_s_per_10k);
+      std::printf(
+          "| %s | %s | %.2f / %.2f | %.2f / %.2f | %.2fx | %.2fx | %.2fx | %.2fx | %.2fx | %.3f "
+          "|\n",
+          name.c_str(), variant.name, f.joints_moved_pct, f.joints_moved_far_pct, f.lean_change_deg,
+          f.lean_change_p95_deg, f.foot_sliding_ratio, f.planted_ratio, f.seam_speed_ratio,
+          f.seam_acceleration_ratio, f.knee_speed_ratio, row.cpu_s_per_10k);
       if (variant.denoise) {
         // The whole-dance low-pass on rotations no longer tilts the dancer as the Euler one did
         // (61_01: 4.5 / 19 degrees); what remains is the real motion above the cutoff it removes.
@@ -118,8 +123,9 @@ TEST(FidelityRealTakes, DefaultDanceIsAsFaithfulAsTheRecording) {
       EXPECT_LE(f.seam_speed_ratio, 2.25);
       EXPECT_LE(f.seam_acceleration_ratio, 2.3);
       EXPECT_LE(f.knee_speed_ratio, 2.7);
-      met += f.lean_change_p95_deg <= 1.0 && f.foot_sliding_ratio <= 1.1 && f.planted_ratio >= 0.95 &&
-             f.seam_speed_ratio <= 1.1 && f.seam_acceleration_ratio <= 1.1 && f.knee_speed_ratio <= 1.1;
+      met += f.lean_change_p95_deg <= 1.0 && f.foot_sliding_ratio <= 1.1 &&
+             f.planted_ratio >= 0.95 && f.seam_speed_ratio <= 1.1 &&
+             f.seam_acceleration_ratio <= 1.1 && f.knee_speed_ratio <= 1.1;
     }
   }
   std::printf("every target met on %d of %d takes\n", met, measured);

@@ -1,6 +1,4 @@
 // Seam transitions, foot contacts and foot locking on small made-up clips with known answers.
-#include "core/synthesis/transitions.h"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -13,6 +11,7 @@
 #include "core/synthesis/fidelity.h"
 #include "core/synthesis/foot_lock.h"
 #include "core/synthesis/synthesize.h"
+#include "core/synthesis/transitions.h"
 #include "tests/synthesis/test_util.h"
 
 namespace choros {
@@ -104,7 +103,8 @@ TEST(SolveTwoBone, PutsTheAnkleOnTheTargetAndBendsTheKneeForwards) {
   const Eigen::Vector3d hip(0, 1, 0), knee(0, 0.5, 0.05), ankle(0, 0, 0);
   const Eigen::Vector3d axis(1, 0, 0);  // the knee bends about X
   for (const Eigen::Vector3d target :
-       {Eigen::Vector3d(0.1, 0.1, 0.0), Eigen::Vector3d(0.0, 0.2, 0.2), Eigen::Vector3d(0, 0.02, 0)}) {
+       {Eigen::Vector3d(0.1, 0.1, 0.0), Eigen::Vector3d(0.0, 0.2, 0.2),
+        Eigen::Vector3d(0, 0.02, 0)}) {
     const TwoBoneSolution s = SolveTwoBone(hip, knee, ankle, target, axis);
     EXPECT_TRUE(s.reached);
     const Eigen::Vector3d new_knee = hip + s.hip_delta * (knee - hip);

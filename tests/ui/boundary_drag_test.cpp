@@ -344,7 +344,7 @@ TEST(BoundaryLimits, PinVerdictMatchesTheSolverWithATrimmedLeadIn) {
   Result<Segmentation> plain = SegmentClip(sample->clip, settings);
   ASSERT_TRUE(plain.ok());
   EXPECT_EQ(BoundaryLimits::CheckPins(*plain, settings, sample->clip.frame_count(), {30}),
-            QStringLiteral("frame 30 lies in the lead-in that Free start trims (frames 0 to %1)")
+            QStringLiteral("frame 30 lies in the lead-in that is trimmed (frames 0 to %1)")
                 .arg(plain->lead_in_frames));
 }
 

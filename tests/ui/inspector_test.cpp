@@ -56,10 +56,15 @@ TEST_F(InspectorTest, ShowsTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("segmentation.max_period_s")->value(), 12.0);
   EXPECT_EQ(Find<QDoubleSpinBox>("segmentation.step_weight")->text(), "Off");
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("segmentation.lead_in_speed")->value(), 0.3);
-  EXPECT_FALSE(Find<QDoubleSpinBox>("segmentation.lead_in_speed")->isEnabled())
-      << "the lead-in speed applies with free start only";
+  EXPECT_TRUE(Find<QDoubleSpinBox>("segmentation.lead_in_speed")->isEnabled())
+      << "the lead-in and tail are trimmed with or without free start";
   EXPECT_EQ(Find<QSpinBox>("graph.max_degree")->value(), 10);
   EXPECT_EQ(Find<QSpinBox>("graph.min_out_degree")->value(), 1);
+  EXPECT_EQ(Find<QComboBox>("stitching.transition")->currentData().toInt(),
+            static_cast<int>(StitchTransition::kInertialize));
+  EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.transition_s")->value(), 0.3);
+  EXPECT_TRUE(Find<QCheckBox>("stitching.foot_lock")->isChecked());
+  EXPECT_FALSE(Find<QCheckBox>("stitching.denoise")->isChecked());
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.root_cutoff_hz")->value(), 3.0);
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.joint_cutoff_hz")->value(), 6.0);
   EXPECT_TRUE(
@@ -109,6 +114,21 @@ TEST_F(InspectorTest, EachEditEmitsTheNewValueAndItsGroup) {
   EXPECT_EQ(LastGroup(changed), ParameterGroup::kSegmentation);
   EXPECT_EQ(inspector_.parameters(), Last(changed));
   EXPECT_TRUE(inspector_.parameters().Validate().ok());
+
+  // The stitching settings reach the core settings through the adapters.
+  Find<QComboBox>("stitching.transition")->setCurrentIndex(2);
+  EXPECT_EQ(Last(changed).stitching.transition, StitchTransition::kEulerLowPass);
+  EXPECT_EQ(LastGroup(changed), ParameterGroup::kStitching);
+  Find<QDoubleSpinBox>("stitching.transition_s")->setValue(0.2);
+  Find<QCheckBox>("stitching.foot_lock")->setChecked(false);
+  Find<QCheckBox>("stitching.denoise")->setChecked(true);
+  PipelineSettings core;
+  ApplyToSettings(Last(changed), 30.0, core);
+  EXPECT_EQ(core.synthesis.stitch.transition, SeamTransition::kEulerLowPass);
+  EXPECT_DOUBLE_EQ(core.synthesis.stitch.transition_s, 0.2);
+  EXPECT_FALSE(core.synthesis.stitch.foot_lock);
+  EXPECT_TRUE(core.synthesis.stitch.denoise);
+  EXPECT_EQ(FromSettings(core, 30.0).stitching, Last(changed).stitching);
 }
 
 TEST_F(InspectorTest, TypingAValueEmitsOnceOnEnter) {

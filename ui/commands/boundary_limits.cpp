@@ -16,14 +16,14 @@ struct FrameRange {
 long long CeilDiv(long long a, long long b) { return a >= 0 ? (a + b - 1) / b : -((-a) / b); }
 long long FloorDiv(long long a, long long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
-// Ranges of b_0 and b_q (SegmentationProblem's end rule): with free start b_0 in
-// [begin, begin + lmax), b_q in (end - lmax, end], [begin, end) the span left after the lead-in and
-// tail it trimmed.
+// Ranges of b_0 and b_q (SegmentationProblem's end rule): [begin, end) is the span left after the
+// lead-in and tail; with free start b_0 in [begin, begin + lmax), b_q in (end - lmax, end], else
+// b_0 = begin and b_q = end.
 FrameRange StartRange(long long lmax, bool free_start, long long begin, long long end) {
-  return free_start ? FrameRange{begin, std::min(begin + lmax - 1, end)} : FrameRange{0, 0};
+  return free_start ? FrameRange{begin, std::min(begin + lmax - 1, end)} : FrameRange{begin, begin};
 }
-FrameRange EndRange(long long n, long long lmax, bool free_start, long long begin, long long end) {
-  return free_start ? FrameRange{std::max(begin, end - lmax + 1), end} : FrameRange{n, n};
+FrameRange EndRange(long long lmax, bool free_start, long long begin, long long end) {
+  return free_start ? FrameRange{std::max(begin, end - lmax + 1), end} : FrameRange{end, end};
 }
 
 // Segment counts k >= 0 that can join some a in `from` to some c in `to`: k L_min <= c - a <= k
@@ -67,19 +67,18 @@ QString BoundaryLimits::CheckPins(const Segmentation& segmentation,
   }
   analysis_pins.erase(std::unique(analysis_pins.begin(), analysis_pins.end()), analysis_pins.end());
 
-  // The lead-in and tail free start trimmed (analysis frames): pins there are refused.
-  const long long begin = settings.free_start ? segmentation.lead_in_frames / f : 0;
-  const long long stop =
-      settings.free_start && segmentation.tail_frames > 0 ? (clip_frames - segmentation.tail_frames) / f : n;
+  // The lead-in and tail the segmentation trimmed (analysis frames): pins there are refused.
+  const long long begin = segmentation.lead_in_frames / f;
+  const long long stop = segmentation.tail_frames > 0 ? (clip_frames - segmentation.tail_frames) / f : n;
   for (int pin : clip_pins) {
     const long long analysis = std::min(n, std::llround(static_cast<double>(pin) / f));
     if (analysis < begin) {
-      return tr("frame %1 lies in the lead-in that Free start trims (frames 0 to %2)")
+      return tr("frame %1 lies in the lead-in that is trimmed (frames 0 to %2)")
           .arg(pin)
           .arg(segmentation.lead_in_frames);
     }
     if (analysis > stop) {
-      return tr("frame %1 lies in the tail that Free start trims (frames %2 to %3)")
+      return tr("frame %1 lies in the tail that is trimmed (frames %2 to %3)")
           .arg(pin)
           .arg(clip_frames - segmentation.tail_frames)
           .arg(clip_frames);
@@ -87,7 +86,7 @@ QString BoundaryLimits::CheckPins(const Segmentation& segmentation,
   }
   // The period counts the optimiser tries (SegmentationProblem::Build's, feasible without pins).
   const FrameRange start = StartRange(lmax, settings.free_start, begin, stop);
-  const FrameRange end = EndRange(n, lmax, settings.free_start, begin, stop);
+  const FrameRange end = EndRange(lmax, settings.free_start, begin, stop);
   const std::vector<long long> candidates(segmentation.candidate_periods.begin(),
                                           segmentation.candidate_periods.end());
 

@@ -41,6 +41,16 @@ void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
   syn.walk.tie_break = parameters.walk.tie_break == WalkTieBreak::kSeededRandom
                            ? TieBreak::kSeededRandom
                            : TieBreak::kCheapest;
+  static_assert(static_cast<int>(StitchTransition::kInertialize) ==
+                    static_cast<int>(SeamTransition::kInertialize) &&
+                static_cast<int>(StitchTransition::kRaisedCosine) ==
+                    static_cast<int>(SeamTransition::kRaisedCosine) &&
+                static_cast<int>(StitchTransition::kEulerLowPass) ==
+                    static_cast<int>(SeamTransition::kEulerLowPass));
+  syn.stitch.transition = static_cast<SeamTransition>(parameters.stitching.transition);
+  syn.stitch.transition_s = parameters.stitching.transition_s;
+  syn.stitch.denoise = parameters.stitching.denoise;
+  syn.stitch.foot_lock = parameters.stitching.foot_lock;
   syn.stitch.root_orientation_cutoff_hz = parameters.stitching.root_cutoff_hz;
   syn.stitch.root_translation_cutoff_hz = parameters.stitching.root_cutoff_hz;
   syn.stitch.joint_cutoff_hz = parameters.stitching.joint_cutoff_hz;
@@ -94,6 +104,10 @@ PipelineParameters FromSettings(const PipelineSettings& settings, double frame_r
   p.walk.start_pattern = syn.walk.start_pattern.value_or(-1);
   p.walk.tie_break = syn.walk.tie_break == TieBreak::kSeededRandom ? WalkTieBreak::kSeededRandom
                                                                    : WalkTieBreak::kCheapest;
+  p.stitching.transition = static_cast<StitchTransition>(syn.stitch.transition);
+  p.stitching.transition_s = syn.stitch.transition_s;
+  p.stitching.denoise = syn.stitch.denoise;
+  p.stitching.foot_lock = syn.stitch.foot_lock;
   p.stitching.root_cutoff_hz = syn.stitch.root_orientation_cutoff_hz;
   p.stitching.joint_cutoff_hz = syn.stitch.joint_cutoff_hz;
   p.stitching.in_place = syn.assembly.in_place;

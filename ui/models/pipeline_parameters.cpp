@@ -35,6 +35,9 @@ Status PipelineParameters::Validate() const {
   }
   if (walk.start_pattern < -1)
     return MakeError("The start pattern must be -1 (automatic) or an id.");
+  if (!(stitching.transition_s >= 0.0) || !std::isfinite(stitching.transition_s)) {
+    return MakeError("The transition length must be 0 s or more.");
+  }
   if (!(stitching.root_cutoff_hz > 0.0) || !(stitching.joint_cutoff_hz > 0.0)) {
     return MakeError("Stitching cutoffs must be above 0 Hz.");
   }

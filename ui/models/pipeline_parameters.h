@@ -72,9 +72,16 @@ struct WalkParameters {
   friend bool operator==(const WalkParameters&, const WalkParameters&) = default;
 };
 
+// Mirrors core SeamTransition (core/synthesis/stitching.h).
+enum class StitchTransition : std::uint8_t { kInertialize, kRaisedCosine, kEulerLowPass };
+
 struct StitchingParameters {
-  double root_cutoff_hz = 3.0;   // root orientation and translation (paper: 10% at 30 fps)
-  double joint_cutoff_hz = 6.0;  // every other joint (paper: 20% at 30 fps)
+  StitchTransition transition = StitchTransition::kInertialize;
+  double transition_s = 0.3;     // longest half width of a seam's transition
+  bool denoise = false;          // the paper's whole-dance low-pass, on rotations
+  double root_cutoff_hz = 3.0;   // denoising: root orientation and translation (paper: 10% at 30 fps)
+  double joint_cutoff_hz = 6.0;  // denoising: every other joint (paper: 20% at 30 fps)
+  bool foot_lock = true;         // restore the source's foot contacts
   bool in_place = false;         // keep the horizontal root position fixed
   friend bool operator==(const StitchingParameters&, const StitchingParameters&) = default;
 };

@@ -237,18 +237,17 @@ void Inspector::buildSegmentation() {
   distance_->addItem(tr("Resample-MSE (exact)"), static_cast<int>(SegmentDistance::kResampleMse));
   distance_->addItem(tr("Lag-MSE (fast preview)"), static_cast<int>(SegmentDistance::kLagMse));
   form->addRow(tr("Distance"), distance_);
-  free_start_ = MakeCheck("segmentation.free_start", tr("Trim lead-in and tail"),
-                          WithDefault(tr("Leave out a lead-in and a tail: standing or warming up "
-                                         "at the start and end of the take (however long), and "
-                                         "up to one period more at either end"),
+  free_start_ = MakeCheck("segmentation.free_start", tr("Ends float"),
+                          WithDefault(tr("Let the first period start, and the last end, anywhere "
+                                         "within one period of where the dance starts and ends "
+                                         "(instead of exactly there)"),
                                       tr("off")));
   form->addRow(tr("Free start"), free_start_);
   lead_in_speed_ = MakeDoubleSpin(
       "segmentation.lead_in_speed", 0.0, 0.95, 0.05, 2, tr(" × median"),
-      WithDefault(tr("With Free start: where the dancer moves slower than this fraction of the "
-                     "take's median speed at the start and end of the take, that is lead-in and "
-                     "tail, never a period. Lower it to keep a slow start; 0 = off (only up to one "
-                     "period is trimmed at either end)."),
+      WithDefault(tr("Where the dancer moves slower than this fraction of the take's median "
+                     "speed at the start and end of the take, that is lead-in and tail, never a "
+                     "period. Lower it to keep a slow start; 0 = off (the whole take is danced)."),
                   tr("0.30")));
   lead_in_speed_->setSpecialValueText(tr("Off"));
   form->addRow(tr("Lead-in speed"), lead_in_speed_);
@@ -279,9 +278,6 @@ void Inspector::buildSegmentation() {
   }
   connect(distance_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
   connect(free_start_, &QCheckBox::toggled, this, &Inspector::onEdited);
-  // The lead-in speed means something only with free start.
-  connect(free_start_, &QCheckBox::toggled, lead_in_speed_, &QWidget::setEnabled);
-  lead_in_speed_->setEnabled(free_start_->isChecked());
 }
 
 void Inspector::buildGraph() {
@@ -337,20 +333,51 @@ void Inspector::buildWalk() {
 
 void Inspector::buildStitching() {
   QGroupBox* box = addGroup(ParameterGroup::kStitching, tr("Stitching"),
-                            tr("FFT low-pass over the assembled dance that hides the seams"));
+                            tr("How the seams between patterns are hidden; away from seams the "
+                               "dance is the recording"));
   QFormLayout* form = FormOf(box);
+  transition_ = MakeCombo("stitching.transition",
+                          WithDefault(tr("Seam transition. Inertialization: a short transition on "
+                                         "rotations around each seam only. Raised cosine: a blend "
+                                         "of every channel. Euler low-pass: the blend, then the "
+                                         "paper's filter per Euler channel over the whole dance "
+                                         "(tilts turning dancers; for comparison)."),
+                                      tr("Inertialization")));
+  transition_->addItem(tr("Inertialization"), static_cast<int>(StitchTransition::kInertialize));
+  transition_->addItem(tr("Raised cosine"), static_cast<int>(StitchTransition::kRaisedCosine));
+  transition_->addItem(tr("Euler low-pass"), static_cast<int>(StitchTransition::kEulerLowPass));
+  form->addRow(tr("Transition"), transition_);
+  transition_s_ = MakeDoubleSpin("stitching.transition_s", 0.0, 2.0, 0.05, 2, tr(" s"),
+                                 WithDefault(tr("Longest time a transition takes on either side "
+                                                "of a seam (shorter where the poses agree)"),
+                                             tr("0.30 s")));
+  form->addRow(tr("Transition length"), transition_s_);
+  foot_lock_ = MakeCheck("stitching.foot_lock", tr("Keep planted feet planted"),
+                         WithDefault(tr("Hold each foot where the recording plants it while the "
+                                        "transitions move the legs (two-bone leg IK)"),
+                                     tr("on")));
+  form->addRow(tr("Feet"), foot_lock_);
+  denoise_ = MakeCheck("stitching.denoise", tr("Denoise"),
+                       WithDefault(tr("For noisy (markerless) input: the paper's FFT low-pass over "
+                                      "the whole dance, on rotations, then foot locking"),
+                                   tr("off")));
+  form->addRow(tr("Filter"), denoise_);
   root_cutoff_hz_ = MakeDoubleSpin("stitching.root_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
-                                   WithDefault(tr("Cutoff for the root orientation and "
+                                   WithDefault(tr("Denoising cutoff for the root orientation and "
                                                   "translation (paper: 10% of the spectrum)"),
                                                tr("3.00 Hz")));
   form->addRow(tr("Root cutoff"), root_cutoff_hz_);
-  joint_cutoff_hz_ =
-      MakeDoubleSpin("stitching.joint_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
-                     WithDefault(tr("Cutoff for every other joint (paper: 20%)"), tr("6.00 Hz")));
+  joint_cutoff_hz_ = MakeDoubleSpin(
+      "stitching.joint_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
+      WithDefault(tr("Denoising cutoff for every other joint (paper: 20%)"), tr("6.00 Hz")));
   form->addRow(tr("Joint cutoff"), joint_cutoff_hz_);
   in_place_ = MakeCheck("stitching.in_place", tr("Dance in place"),
                         WithDefault(tr("Keep the horizontal root position fixed"), tr("off")));
   form->addRow(tr("Root"), in_place_);
+  connect(transition_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
+  connect(transition_s_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
+  connect(foot_lock_, &QCheckBox::toggled, this, &Inspector::onEdited);
+  connect(denoise_, &QCheckBox::toggled, this, &Inspector::onEdited);
   connect(root_cutoff_hz_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
   connect(joint_cutoff_hz_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
   connect(in_place_, &QCheckBox::toggled, this, &Inspector::onEdited);
@@ -525,6 +552,10 @@ void Inspector::writeWidgets() {
   }
   start_pattern_->setCurrentIndex(start_index);
   tie_break_->setCurrentIndex(tie_break_->findData(static_cast<int>(p.walk.tie_break)));
+  transition_->setCurrentIndex(transition_->findData(static_cast<int>(p.stitching.transition)));
+  transition_s_->setValue(p.stitching.transition_s);
+  foot_lock_->setChecked(p.stitching.foot_lock);
+  denoise_->setChecked(p.stitching.denoise);
   root_cutoff_hz_->setValue(p.stitching.root_cutoff_hz);
   joint_cutoff_hz_->setValue(p.stitching.joint_cutoff_hz);
   in_place_->setChecked(p.stitching.in_place);
@@ -564,6 +595,10 @@ PipelineParameters Inspector::readWidgets() const {
   p.walk.seed = static_cast<std::uint32_t>(seed_->value());
   p.walk.start_pattern = start_pattern_->currentData().toInt();
   p.walk.tie_break = static_cast<WalkTieBreak>(tie_break_->currentData().toInt());
+  p.stitching.transition = static_cast<StitchTransition>(transition_->currentData().toInt());
+  p.stitching.transition_s = transition_s_->value();
+  p.stitching.foot_lock = foot_lock_->isChecked();
+  p.stitching.denoise = denoise_->isChecked();
   p.stitching.root_cutoff_hz = root_cutoff_hz_->value();
   p.stitching.joint_cutoff_hz = joint_cutoff_hz_->value();
   p.stitching.in_place = in_place_->isChecked();

@@ -97,6 +97,10 @@ class Inspector : public QScrollArea {
   QComboBox* start_pattern_ = nullptr;
   QComboBox* tie_break_ = nullptr;
 
+  QComboBox* transition_ = nullptr;
+  QDoubleSpinBox* transition_s_ = nullptr;
+  QCheckBox* foot_lock_ = nullptr;
+  QCheckBox* denoise_ = nullptr;
   QDoubleSpinBox* root_cutoff_hz_ = nullptr;
   QDoubleSpinBox* joint_cutoff_hz_ = nullptr;
   QCheckBox* in_place_ = nullptr;
