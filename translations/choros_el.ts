@@ -75,8 +75,8 @@
         <translation>γωνία (μοίρες)</translation>
     </message>
     <message>
-        <source>%1 seams · largest seam jump %2° → %3°</source>
-        <translation>%1 ραφές · μεγαλύτερο άλμα ραφής %2° → %3°</translation>
+        <source>%1 seams · largest seam jump beyond the motion, as cut → stitched: %2° → %3°</source>
+        <translation>%1 ραφές · μεγαλύτερο άλμα ραφής πέρα από την κίνηση, όπως κόπηκε → συρραμμένο: %2° → %3°</translation>
     </message>
     <message>
         <source>%1 seams</source>

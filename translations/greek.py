@@ -37,7 +37,7 @@ EL = {
 '%1 patterns': '%1 μοτίβα',
 '%1 s · %2 fps': '%1 s · %2 fps',
 '%1 seams': '%1 ραφές',
-'%1 seams · largest seam jump %2° → %3°': '%1 ραφές · μεγαλύτερο άλμα ραφής %2° → %3°',
+'%1 seams · largest seam jump beyond the motion, as cut → stitched: %2° → %3°': '%1 ραφές · μεγαλύτερο άλμα ραφής πέρα από την κίνηση, όπως κόπηκε → συρραμμένο: %2° → %3°',
 '%1 — Choros': '%1 — Choros',
 '%1: %2': '%1: %2',
 "%1: take '%2' was not found.": "%1: η λήψη '%2' δεν βρέθηκε.",

@@ -71,8 +71,10 @@ struct GlbTimes {
 
 GlbTimes ReadGlbTimes(const std::string& path) {
   GlbTimes glb;
-  std::ifstream in(path, std::ios::binary);
-  glb.bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  Result<std::string> bytes = ReadFileBytes(path);
+  EXPECT_TRUE(bytes.ok()) << path;
+  if (bytes.ok()) glb.bytes = std::move(bytes).value();
+  if (glb.bytes.size() < 20) return glb;
   std::uint32_t json_length = 0;
   std::memcpy(&json_length, glb.bytes.data() + 12, 4);
   const nlohmann::json doc = nlohmann::json::parse(glb.bytes.substr(20, json_length));

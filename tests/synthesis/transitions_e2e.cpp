@@ -184,3 +184,58 @@ TEST(SynthesizeDance, DenoisingIsARotationFilterAndKeepsTheLean) {
 
 }  // namespace
 }  // namespace choros
+
+namespace choros {
+namespace {
+
+// What the editor's Stitching plot shows: per channel, the largest jump across a seam beyond the
+// motion's own step (the step between the seam's two frames minus the mean of the steps on either
+// side), in the patterns as cut (the same cuts, nothing blended) and in the stitched dance.
+// Stitching must shrink it on the rotation channels of the sample dance.
+TEST(SynthesizeDance, TransitionsShrinkTheLargestStepAcrossASeam) {
+  SampleDanceSettings sample;
+  sample.periods = 10;
+  sample.noise_deg = 0.0;  // the jumps, not the capture noise
+  const SampleDance dance = GenerateSampleDance(sample).value();
+  std::vector<int> boundaries = dance.period_starts;
+  boundaries.push_back(dance.dance_end_frame);
+  SynthesisSettings settings;
+  settings.output_frames = 3 * dance.clip.frame_count();
+  settings.walk.seed = 2;
+  Result<Dance> stitched = SynthesizeDance({dance.clip}, {boundaries}, settings, {});
+  ASSERT_TRUE(stitched.ok()) << stitched.error().message;
+  AssemblySettings as_cut;  // the same cuts (cut search), nothing blended
+  as_cut.seam_blend_s = 0.0;
+  as_cut.seam_search_s = settings.stitch.cut_search_s;
+  Result<AssembledDance> cut =
+      AssembleDance(stitched->patterns, stitched->walk.patterns, stitched->clip.frame_count(), {},
+                    as_cut, {}, stitched->sources.get());
+  ASSERT_TRUE(cut.ok());
+  ASSERT_EQ(cut->seams.size(), stitched->seams.size());
+  double before_total = 0.0, after_total = 0.0;
+  for (const Joint& joint : dance.clip.skeleton.joints) {
+    for (size_t c = 0; c < joint.channels.size(); ++c) {
+      if (!IsRotation(joint.channels[c])) continue;
+      const int column = joint.first_channel + static_cast<int>(c);
+      double before = 0.0, after = 0.0;
+      const auto jump = [&](const Clip& clip, int seam) {
+        const Eigen::VectorXd x = clip.values.col(column);
+        if (seam < 2 || seam + 1 >= x.size()) return 0.0;
+        return std::abs((x[seam] - x[seam - 1]) -
+                        0.5 * ((x[seam - 1] - x[seam - 2]) + (x[seam + 1] - x[seam])));
+      };
+      for (size_t i = 0; i < cut->seams.size(); ++i) {
+        ASSERT_EQ(cut->seams[i], stitched->seams[i]);
+        before = std::max(before, jump(cut->clip, cut->seams[i]));
+        after = std::max(after, jump(stitched->clip, stitched->seams[i]));
+      }
+      before_total += before;
+      after_total += after;
+      EXPECT_LE(after, std::max(before, 1.0)) << joint.name << " channel " << c;
+    }
+  }
+  EXPECT_LT(after_total, 0.5 * before_total);
+}
+
+}  // namespace
+}  // namespace choros

@@ -170,10 +170,14 @@ void AnalysisBinding::refreshStitchingPlot() {
     const SynthesisSettings& settings = document_->settings().synthesis;
     AssemblySettings assembly = settings.assembly;
     assembly.up_axis = settings.graph.up_axis;
-    assembly.seam_blend_s = 0.0;  // "before": the patterns as cut, every seam's step visible
+    // "Before": the patterns as cut (the same cuts as the dance), every seam's step visible.
+    assembly.seam_blend_s = 0.0;
+    if (settings.stitch.transition == SeamTransition::kInertialize) {
+      assembly.seam_search_s = settings.stitch.cut_search_s;
+    }
     Result<AssembledDance> before =
         AssembleDance(dance->patterns, dance->walk.patterns, dance->clip.frame_count(),
-                      settings.target_frames, assembly, TaskContext());
+                      settings.target_frames, assembly, TaskContext(), dance->sources.get());
     std::shared_ptr<const Clip> after(dance, &dance->clip);
     plots_->channel()->setSignals(
         before.ok() ? std::make_shared<const Clip>(std::move(before.value().clip)) : nullptr, after,

@@ -201,19 +201,22 @@ void ChannelPlot::rebuildChart() {
     series->attachAxis(y_axis);
   }
   chart_->setTitle(picker_->currentText());
-  // The largest jump at a seam before and after, the number the filter is there to shrink.
+  // The largest jump of this channel across a seam beyond the motion's own step (the step between
+  // the seam's two frames minus the mean of the steps on either side), in the patterns as cut
+  // (before) and in the stitched dance (after): what the transitions are there to shrink.
+  const auto jump = [&](const Clip& clip, int seam) {
+    if (seam < 2 || seam + 1 >= clip.frame_count()) return 0.0;
+    const auto x = [&](int f) { return clip.values(f, channel_); };
+    return std::abs((x(seam) - x(seam - 1)) - 0.5 * ((x(seam - 1) - x(seam - 2)) + (x(seam + 1) - x(seam))));
+  };
   double jump_before = 0.0;
   double jump_after = 0.0;
   for (int seam : seams_) {
     if (seam <= 0 || seam >= reference->frame_count()) continue;
-    if (before_)
-      jump_before = std::max(jump_before, std::abs(before_->values(seam, channel_) -
-                                                   before_->values(seam - 1, channel_)));
-    if (after_)
-      jump_after = std::max(jump_after, std::abs(after_->values(seam, channel_) -
-                                                 after_->values(seam - 1, channel_)));
+    if (before_) jump_before = std::max(jump_before, jump(*before_, seam));
+    if (after_) jump_after = std::max(jump_after, jump(*after_, seam));
   }
-  summary_->setText(before_ && after_ ? tr("%1 seams · largest seam jump %2° → %3°")
+  summary_->setText(before_ && after_ ? tr("%1 seams · largest seam jump beyond the motion, as cut → stitched: %2° → %3°")
                                             .arg(seams_.size())
                                             .arg(FormatFixed(jump_before, 1))
                                             .arg(FormatFixed(jump_after, 1))
