@@ -79,12 +79,12 @@ TEST(CliHostileNames, SegmentAndTempoJsonAndTheSynthReportAcceptNonUtf8FileNames
   ASSERT_EQ(run.exit_code, 0) << run.err;
   run = RunChorosCli({"segment", take, "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NO_THROW((void)nlohmann::json::parse(run.out));
+  EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;
 
   const std::string music = WriteClicks(dir + "/" + kLatin1 + ".wav", 120.0, 20.0);
   run = RunChorosCli({"tempo", music, "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NO_THROW((void)nlohmann::json::parse(run.out));
+  EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;
 
   run = RunChorosCli({"synth", take, "-o", dir + "/out.bvh", "--seconds", "10", "--music", music,
                       "--report", dir + "/report.json"});

@@ -119,9 +119,9 @@ TEST(CliSynth, WritesExactLengthAndReport) {
   for (const char* foot : {"left", "right"}) {
     ASSERT_TRUE(report["contacts"][foot].is_array()) << foot;
     EXPECT_FALSE(report["contacts"][foot].empty()) << foot;
-    for (const nlohmann::json& run : report["contacts"][foot]) {
-      EXPECT_LT(run[0].get<int>(), run[1].get<int>());
-      EXPECT_LE(run[1].get<int>(), 1234);
+    for (const nlohmann::json& contact : report["contacts"][foot]) {
+      EXPECT_LT(contact[0].get<int>(), contact[1].get<int>());
+      EXPECT_LE(contact[1].get<int>(), 1234);
     }
   }
   // On the generated sample the dance is the recording away from seams.

@@ -102,7 +102,7 @@ TEST(ApplySeamTransitions, RefusesBadSeams) {
 TEST(SolveTwoBone, PutsTheAnkleOnTheTargetAndBendsTheKneeForwards) {
   const Eigen::Vector3d hip(0, 1, 0), knee(0, 0.5, 0.05), ankle(0, 0, 0);
   const Eigen::Vector3d axis(1, 0, 0);  // the knee bends about X
-  for (const Eigen::Vector3d target :
+  for (const Eigen::Vector3d& target :
        {Eigen::Vector3d(0.1, 0.1, 0.0), Eigen::Vector3d(0.0, 0.2, 0.2),
         Eigen::Vector3d(0, 0.02, 0)}) {
     const TwoBoneSolution s = SolveTwoBone(hip, knee, ankle, target, axis);

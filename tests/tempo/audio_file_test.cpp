@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "tests/tempo/click_track.h"
 
@@ -94,7 +95,9 @@ TEST(ReadAudioMono, ReadsAnExcerpt) {
 
 std::string ReadBytes(const std::string &path) {
   std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
 }
 
 void WriteBytes(const std::string &path, const std::string &bytes) {
