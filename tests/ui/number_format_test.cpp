@@ -89,12 +89,12 @@ TEST(NumberFormat, TimelineClipAndPlayheadLabels) {
   UseLanguage(QStringLiteral("el"));
   EXPECT_EQ(timeline.clipLengthText(47), QStringLiteral("47 κ · 1,57 s"));
   EXPECT_EQ(timeline.playheadText(), QStringLiteral("383  12,77 s"));
-  EXPECT_EQ(TimelineView::rulerSecondsText(2.5), QStringLiteral("2,5 s"));
+  EXPECT_EQ(TimelineView::rulerSecondsText(2.5, 0.5), QStringLiteral("2,5 s"));
   EXPECT_EQ(TimelineView::rulerSecondsText(14.0), QStringLiteral("14 s"));
   UseLanguage(QStringLiteral("en"));
   EXPECT_EQ(timeline.clipLengthText(47), QStringLiteral("47 f · 1.57 s"));
   EXPECT_EQ(timeline.playheadText(), QStringLiteral("383  12.77 s"));
-  EXPECT_EQ(TimelineView::rulerSecondsText(2.5), QStringLiteral("2.5 s"));
+  EXPECT_EQ(TimelineView::rulerSecondsText(2.5, 0.5), QStringLiteral("2.5 s"));
 }
 
 // Every text of the legend fits the rect it is drawn in, and every rect lies inside the panel.

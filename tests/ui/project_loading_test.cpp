@@ -388,7 +388,15 @@ TEST_F(ProjectLoadingTest, RecoveryIsOfferedAfterTheLoadAndRestores) {
   const QString recovery = projects_->AutosaveFile();
   ASSERT_TRUE(QFileInfo::exists(recovery));
 
-  ASSERT_TRUE(test::OpenAndWait(*window_, before_take_));  // another session meanwhile
+  // Another session meanwhile: a take opened on its own starts a new project and discards this
+  // one's unsaved changes (their recovery file with them); the recovery file a crashed session
+  // left behind is what the project's next opening must offer, so it is put back.
+  const QString kept = recovery + QStringLiteral(".kept");
+  QFile::remove(kept);
+  ASSERT_TRUE(QFile::copy(recovery, kept));
+  ASSERT_TRUE(test::OpenAndWait(*window_, before_take_));
+  QFile::remove(recovery);
+  ASSERT_TRUE(QFile::rename(kept, recovery));
   int offers = 0;
   bool loading_when_offered = true;
   projects_->hooks().ask_restore = [&](const QString& file) {
