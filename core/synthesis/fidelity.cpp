@@ -8,7 +8,6 @@
 #include "core/motion/kinematics.h"
 #include "core/motion/legs.h"
 #include "core/synthesis/channel_layout.h"
-#include "core/synthesis/contacts.h"
 #include "core/synthesis/metrics.h"
 
 namespace choros {
@@ -34,6 +33,7 @@ struct Features {
   Eigen::MatrixXd ankles;    // frames x 6: world positions of both ankles
   Eigen::VectorXd lean_deg;
   Eigen::MatrixXd knee_deg;  // frames x 2: knee interior angle
+  std::vector<double> vertical_extent;  // per frame: highest minus lowest joint (world, up axis)
 };
 
 Features Measure(const Clip& clip, int up, int root_joint, int head,
@@ -44,6 +44,7 @@ Features Measure(const Clip& clip, int up, int root_joint, int head,
   out.aligned.resize(n, 3 * joints);
   out.ankles = Eigen::MatrixXd::Zero(n, 6);
   out.lean_deg.resize(n);
+  out.vertical_extent.resize(static_cast<size_t>(n));
   out.knee_deg = Eigen::MatrixXd::Zero(n, 2);
   WorldPose pose;
   for (int f = 0; f < n; ++f) {
@@ -58,6 +59,8 @@ Features Measure(const Clip& clip, int up, int root_joint, int head,
       out.aligned.block<1, 3>(f, 3 * j) = (unturn * r).transpose();
     }
     const Eigen::Vector3d spine = pose.positions.col(head) - root;
+    out.vertical_extent[static_cast<size_t>(f)] =
+        pose.positions.row(up).maxCoeff() - pose.positions.row(up).minCoeff();
     out.lean_deg[f] = spine.norm() > 0.0
                           ? std::acos(std::clamp(spine[up] / spine.norm(), -1.0, 1.0)) * kRadToDeg
                           : 0.0;
@@ -165,7 +168,8 @@ FidelityReport MeasureFidelity(const std::vector<Clip>& takes,
       }
     }
   }
-  const double body_height = BodyHeight(WorldPositions(takes.front()), up);
+  // As BodyHeight: the median vertical extent of the first take.
+  const double body_height = Quantile(sources.front().vertical_extent, 0.5);
   const double band = settings.floor_band_fraction * body_height;
   std::array<double, 2> floor{0.0, 0.0};
   for (int k = 0; k < 2; ++k) floor[k] = Quantile(ankle_heights[static_cast<size_t>(k)], 0.01);

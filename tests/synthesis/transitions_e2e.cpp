@@ -17,6 +17,13 @@
 namespace choros {
 namespace {
 
+// The sample dance's true period starts and its end: the boundaries of its patterns.
+std::vector<int> TrueBoundaries(const SampleDance& dance) {
+  std::vector<int> boundaries = dance.period_starts;
+  boundaries.push_back(dance.dance_end_frame);
+  return boundaries;
+}
+
 TEST(TransitionWeights, StartAtTheCutAndVanishSmoothly) {
   EXPECT_DOUBLE_EQ(TransitionValueWeight(0.0), 1.0);
   EXPECT_DOUBLE_EQ(TransitionValueWeight(1.0), 0.0);
@@ -131,8 +138,7 @@ TEST(FootContacts, SampleDanceHasPlantedFeetAndTheLockKeepsThemAtSeams) {
   EXPECT_GT(planted, dance.clip.frame_count() / 10);
   EXPECT_LT(planted, dance.clip.frame_count());
 
-  std::vector<int> boundaries = dance.period_starts;
-  boundaries.push_back(dance.dance_end_frame);
+  const std::vector<int> boundaries = TrueBoundaries(dance);
   SynthesisSettings settings;
   settings.output_frames = 3 * dance.clip.frame_count();
   settings.walk.seed = 3;
@@ -164,8 +170,7 @@ TEST(SynthesizeDance, DenoisingIsARotationFilterAndKeepsTheLean) {
   sample.noise_deg = 2.0;
   const SampleDance noisy = GenerateSampleDance(sample).value();
   ASSERT_EQ(clean.clip.frame_count(), noisy.clip.frame_count());
-  std::vector<int> boundaries = noisy.period_starts;
-  boundaries.push_back(noisy.dance_end_frame);
+  const std::vector<int> boundaries = TrueBoundaries(noisy);
   SynthesisSettings settings;
   settings.output_frames = 2 * noisy.clip.frame_count();
   Result<Dance> raw = SynthesizeDance({noisy.clip}, {boundaries}, settings, {});
@@ -197,8 +202,7 @@ TEST(SynthesizeDance, TransitionsShrinkTheLargestStepAcrossASeam) {
   sample.periods = 10;
   sample.noise_deg = 0.0;  // the jumps, not the capture noise
   const SampleDance dance = GenerateSampleDance(sample).value();
-  std::vector<int> boundaries = dance.period_starts;
-  boundaries.push_back(dance.dance_end_frame);
+  const std::vector<int> boundaries = TrueBoundaries(dance);
   SynthesisSettings settings;
   settings.output_frames = 3 * dance.clip.frame_count();
   settings.walk.seed = 2;
