@@ -55,9 +55,8 @@ void Merge(std::vector<StencilTerm>& terms) {
 
 // acc[t] += w * g[t] for t in [0, count): the hot loop, kept free of aliasing for the vectoriser.
 // Cloned for AVX2+FMA with a runtime dispatch (ifunc), so the build keeps its baseline ISA.
-__attribute__((target_clones("arch=haswell", "default"))) void Axpy(double* __restrict acc,
-                                                                    const double* __restrict g,
-                                                                    double w, int count) {
+CHOROS_CLONE_FOR_AVX2 void Axpy(double* __restrict acc, const double* __restrict g, double w,
+                                int count) {
   for (int t = 0; t < count; ++t) acc[t] += w * g[t];
 }
 
@@ -90,10 +89,8 @@ bool ParallelFor(int count, int threads, const TaskContext& ctx, Body body) {
 
 }  // namespace
 
-__attribute__((target_clones("arch=haswell", "default"))) bool MinPlusRow(const double* u,
-                                                                         const float* dist,
-                                                                         int range, double* best,
-                                                                         double* arg) {
+CHOROS_CLONE_FOR_AVX2 bool MinPlusRow(const double* u, const float* dist, int range, double* best,
+                                      double* arg) {
   bool any = false;
   for (int j = 0; j < range; ++j) {
     best[j] = std::numeric_limits<double>::infinity();

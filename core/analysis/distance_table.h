@@ -10,6 +10,16 @@
 #include "core/base/result.h"
 #include "core/base/task.h"
 
+// CHOROS_CLONE_FOR_AVX2: the hot loops are cloned for AVX2+FMA with a runtime dispatch (ifunc), so
+// the build keeps its baseline ISA. Sanitizer builds (tsan, fuzz) define CHOROS_NO_TARGET_CLONES:
+// an ifunc resolver runs during relocation, before the sanitizer runtime is initialised, and its
+// instrumented code crashes there.
+#if defined(CHOROS_NO_TARGET_CLONES) || defined(__SANITIZE_THREAD__)
+#define CHOROS_CLONE_FOR_AVX2
+#else
+#define CHOROS_CLONE_FOR_AVX2 __attribute__((target_clones("arch=haswell", "default")))
+#endif
+
 namespace choros::internal {
 
 struct DistanceTableSpec {

@@ -22,8 +22,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // best[j] = min_l dist[j * range + l] + w[l] (float distances, double sums), arg[j] = the first
 // such l; false when every w[l] is infinite. The backward counterpart of internal::MinPlusRow.
-__attribute__((target_clones("arch=haswell", "default"))) bool MinPlusColumn(
-    const double* w, const float* dist, int range, double* best, std::uint8_t* arg) {
+CHOROS_CLONE_FOR_AVX2 bool MinPlusColumn(const double* w, const float* dist, int range,
+                                         double* best, std::uint8_t* arg) {
   bool any = false;
   for (int l = 0; l < range; ++l) any = any || w[l] != kInf;
   if (!any) return false;
