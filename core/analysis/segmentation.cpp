@@ -1,22 +1,18 @@
 #include "core/analysis/segmentation.h"
 
 #include <algorithm>
-#include <atomic>
-#include <barrier>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <memory>
+#include <new>
 #include <string>
-#include <thread>
 
 #include "core/analysis/segmentation_internal.h"
 
 namespace choros {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string FormatNumber(double value) {
   char text[32];
@@ -34,140 +30,6 @@ using internal::Ends;
 using internal::EndRanges;
 using internal::Feasible;
 using internal::SearchResult;
-
-// Exact DP over states (k, b_k, length of segment k). Each layer is split across the workers by
-// middle boundary b; every state (c, j) is written by exactly one b = c - L_j, so no locking.
-Result<SearchResult> Search(const SegmentationProblem::Data& d, int q, const std::vector<int>& pins,
-                            const TaskContext& ctx) {
-  const int n = d.frame_count, lmin = d.min_length, lmax = d.max_length;
-  const int range = lmax - lmin + 1;
-  SearchResult result;
-  Ends ends = EndRanges(d);
-  if (!pins.empty()) {
-    ends.start_hi = std::min(ends.start_hi, pins.front());
-    ends.end_lo = std::max(ends.end_lo, pins.back());
-  }
-  if (ends.start_lo > ends.start_hi || ends.end_lo > ends.end_hi) return result;
-  std::vector<int> lo(static_cast<size_t>(q + 1)), hi(static_cast<size_t>(q + 1));
-  for (int k = 0; k <= q; ++k) {
-    const long long l = std::max<long long>(ends.start_lo + 1LL * k * lmin, ends.end_lo - 1LL * (q - k) * lmax);
-    const long long h = std::min<long long>(ends.start_hi + 1LL * k * lmax, ends.end_hi - 1LL * (q - k) * lmin);
-    if (l > h) return result;
-    lo[static_cast<size_t>(k)] = static_cast<int>(l);
-    hi[static_cast<size_t>(k)] = static_cast<int>(h);
-  }
-  // next_pin[a] = smallest pin > a (n + 1 when none): segment [a, c) may not contain a pin inside.
-  std::vector<int> next_pin(static_cast<size_t>(n + 1), n + 1);
-  {
-    size_t p = pins.size();
-    for (int a = n; a >= 0; --a) {
-      while (p > 0 && pins[p - 1] > a) --p;
-      next_pin[static_cast<size_t>(a)] = p < pins.size() ? pins[p] : n + 1;
-    }
-  }
-  const int last_max = internal::LastSegmentMaxLength(d);
-  const auto valid = [&](int a, int c) {
-    return c <= next_pin[static_cast<size_t>(a)] && (c != n || c - a <= last_max);
-  };
-  const auto width = [&](int k) { return hi[static_cast<size_t>(k)] - lo[static_cast<size_t>(k)] + 1; };
-
-  // Layer 1: V_1(c, j) = 0 when b_0 = c - L_j is an allowed start.
-  std::vector<double> prev(static_cast<size_t>(width(1)) * range, kInf), cur;
-  for (int c = lo[1]; c <= hi[1]; ++c) {
-    for (int j = 0; j < range; ++j) {
-      const int a = c - lmin - j;
-      if (a >= lo[0] && a <= hi[0] && valid(a, c)) prev[static_cast<size_t>(c - lo[1]) * range + j] = 0.0;
-    }
-  }
-  // back[k][(c - lo_k) * R + j] = length index of segment k - 1, for k = 2..q.
-  std::vector<std::vector<std::uint8_t>> back(static_cast<size_t>(q + 1));
-  const int threads = std::max(1, std::min(d.thread_count, 2 * q));
-  std::atomic<bool> cancelled{false};
-  int layer = 2;
-  auto advance = [&]() noexcept {
-    // Runs once per layer after every worker has finished it.
-    prev.swap(cur);
-    if (layer % 8 == 0) {
-      ctx.Report(static_cast<double>(layer) / q);
-      if (ctx.Cancelled()) cancelled.store(true);
-    }
-    ++layer;
-    if (layer <= q && !cancelled.load()) {
-      cur.assign(static_cast<size_t>(width(layer)) * range, kInf);
-      back[static_cast<size_t>(layer)].assign(static_cast<size_t>(width(layer)) * range, 0);
-    }
-  };
-  if (q >= 2) {
-    cur.assign(static_cast<size_t>(width(2)) * range, kInf);
-    back[2].assign(static_cast<size_t>(width(2)) * range, 0);
-  }
-  std::barrier sync(threads, advance);
-  auto worker = [&](int id) {
-    std::vector<double> best(static_cast<size_t>(range));
-    std::vector<double> arg(static_cast<size_t>(range));
-    for (int k = 2; k <= q; ++k) {
-      if (cancelled.load()) {
-        sync.arrive_and_drop();
-        return;
-      }
-      const int b_lo = lo[static_cast<size_t>(k - 1)], b_hi = hi[static_cast<size_t>(k - 1)];
-      const int c_lo = lo[static_cast<size_t>(k)], c_hi = hi[static_cast<size_t>(k)];
-      const int span = b_hi - b_lo + 1;
-      const int my_lo = b_lo + static_cast<int>(1LL * span * id / threads);
-      const int my_hi = b_lo + static_cast<int>(1LL * span * (id + 1) / threads);
-      std::uint8_t* back_k = back[static_cast<size_t>(k)].data();
-      for (int b = my_lo; b < my_hi; ++b) {
-        const double* u = prev.data() + static_cast<size_t>(b - b_lo) * range;
-        if (!d.table.Has(b)) continue;
-        const float* dist = d.table.At(b);
-        if (!internal::MinPlusRow(u, dist, range, best.data(), arg.data())) continue;
-        for (int j = 0; j < range; ++j) {
-          const int c = b + lmin + j;
-          if (c < c_lo || c > c_hi || !valid(b, c)) continue;
-          const size_t index = static_cast<size_t>(c - c_lo) * range + j;
-          cur[index] = best[static_cast<size_t>(j)];
-          back_k[index] = static_cast<std::uint8_t>(arg[static_cast<size_t>(j)]);
-        }
-      }
-      sync.arrive_and_wait();
-    }
-  };
-  {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-    worker(0);
-    for (std::thread& thread : pool) thread.join();
-  }
-  if (cancelled.load()) return CancelledError();
-  // After the last layer `prev` holds V_q.
-  double best = kInf;
-  int best_c = -1, best_j = -1;
-  for (int c = lo[static_cast<size_t>(q)]; c <= hi[static_cast<size_t>(q)]; ++c) {
-    for (int j = 0; j < range; ++j) {
-      const double v = prev[static_cast<size_t>(c - lo[static_cast<size_t>(q)]) * range + j];
-      if (v < best) {
-        best = v;
-        best_c = c;
-        best_j = j;
-      }
-    }
-  }
-  if (best_c < 0) return result;
-  result.feasible = true;
-  result.boundaries.assign(static_cast<size_t>(q + 1), 0);
-  int c = best_c, j = best_j;
-  result.boundaries[static_cast<size_t>(q)] = c;
-  for (int k = q; k >= 1; --k) {
-    const int b = c - lmin - j;
-    result.boundaries[static_cast<size_t>(k - 1)] = b;
-    if (k >= 2) {
-      j = back[static_cast<size_t>(k)][static_cast<size_t>(c - lo[static_cast<size_t>(k)]) * range + j];
-      c = b;
-    }
-  }
-  result.energy = best;
-  return result;
-}
 
 std::string BoundsText(int q, int lmin, int lmax, int n) {
   return std::to_string(q) + " periods of " + std::to_string(lmin) + " to " + std::to_string(lmax) +
@@ -197,11 +59,6 @@ bool Feasible(int q, int lmin, int lmax, const Ends& e) {
   if (q < 2) return false;
   const long long shortest = static_cast<long long>(q) * lmin, longest = static_cast<long long>(q) * lmax;
   return shortest <= e.end_hi - e.start_lo && longest >= e.end_lo - e.start_hi;
-}
-
-Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q, const std::vector<int>& pins,
-                                const TaskContext& ctx) {
-  return Search(d, q, pins, ctx);
 }
 
 }  // namespace internal
@@ -283,10 +140,12 @@ void AddStepStateTerm(const Eigen::MatrixXd& foot_heights, double weight, intern
 
 }  // namespace
 
-Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
-                                                       const SegmentationSettings& settings,
-                                                       const TaskContext& ctx) {
-  if (Status s = settings.Validate(); !s) return s.error();
+namespace {
+
+// SegmentationProblem::Build for valid settings.
+Result<std::shared_ptr<SegmentationProblem::Data>> BuildData(const Clip& clip, const SegmentationSettings& settings,
+                                                             const TaskContext& ctx) {
+  using Data = SegmentationProblem::Data;
   Result<Eigen::MatrixXd> signal = PrepareSegmentationSignal(clip, settings.signal);
   if (!signal) return signal.error();
   auto data = std::make_shared<Data>();
@@ -415,12 +274,33 @@ Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
   data->spectrum.nominal_period_frames *= data->decimation;
   for (SpectralPeak& peak : data->spectrum.alternatives) peak.period_frames *= data->decimation;
   ctx.Report(1.0);
-  SegmentationProblem problem;
-  problem.data_ = std::move(data);
-  return problem;
+  return data;
+}
+
+}  // namespace
+
+Result<SegmentationProblem> SegmentationProblem::Build(const Clip& clip,
+                                                       const SegmentationSettings& settings,
+                                                       const TaskContext& ctx) {
+  if (Status s = settings.Validate(); !s) return s.error();
+  // Out of memory is an answer for the user (a take too long for this machine), not a crash.
+  try {
+    Result<std::shared_ptr<Data>> data = BuildData(clip, settings, ctx);
+    if (!data) return data.error();
+    SegmentationProblem problem;
+    problem.data_ = std::move(data).value();
+    return problem;
+  } catch (const std::bad_alloc&) {
+    return internal::OutOfMemoryError(clip.frame_count());
+  }
 }
 
 namespace internal {
+
+Error OutOfMemoryError(int clip_frames) {
+  return MakeError("not enough memory to segment " + std::to_string(clip_frames) +
+                   " frames; close other programs or segment a shorter part of the take");
+}
 
 Result<std::vector<int>> AnalysisPins(const SegmentationProblem::Data& d,
                                       const std::vector<int>& pinned_frames,
@@ -554,6 +434,16 @@ Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::
 Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_frames,
                                                 std::optional<int> periods,
                                                 const TaskContext& ctx) const {
+  try {
+    return SolveUnchecked(pinned_frames, periods, ctx);
+  } catch (const std::bad_alloc&) {
+    return internal::OutOfMemoryError(data_->clip_frame_count);
+  }
+}
+
+Result<Segmentation> SegmentationProblem::SolveUnchecked(const std::vector<int>& pinned_frames,
+                                                         std::optional<int> periods,
+                                                         const TaskContext& ctx) const {
   const Data& d = *data_;
   std::vector<int> clip_pins;
   Result<std::vector<int>> pins = internal::AnalysisPins(d, pinned_frames, clip_pins);
@@ -564,7 +454,7 @@ Result<Segmentation> SegmentationProblem::Solve(const std::vector<int>& pinned_f
   for (size_t c = 0; c < candidates->size(); ++c) {
     const TaskContext sub = ctx.Sub(static_cast<double>(c) / candidates->size(),
                                     static_cast<double>(c + 1) / candidates->size());
-    Result<SearchResult> r = Search(d, (*candidates)[c], *pins, sub);
+    Result<SearchResult> r = internal::FullSearch(d, (*candidates)[c], *pins, sub);
     if (!r) return r.error();
     results.push_back(std::move(r).value());
   }

@@ -98,13 +98,13 @@ struct Segmentation {
 class SegmentationProblem {
  public:
   // Errors: invalid settings or clip, too short, motionless, override that does not fit,
-  // "cancelled". Pins in `settings` are ignored here (give them to Solve).
+  // "cancelled", out of memory. Pins in `settings` are ignored here (give them to Solve).
   static Result<SegmentationProblem> Build(const Clip& clip, const SegmentationSettings& settings,
                                            const TaskContext& ctx = {});
 
   // Exact global minimum for the given pins. `periods` = nullopt applies the override given at
   // Build or else the p-1/p/p+1 rule. Errors: pin outside the clip, infeasible bounds or pins,
-  // "cancelled".
+  // "cancelled", out of memory. Memory: the table plus O(frames x R) for the search.
   [[nodiscard]] Result<Segmentation> Solve(const std::vector<int>& pinned_frames,
                                            std::optional<int> periods = std::nullopt,
                                            const TaskContext& ctx = {}) const;
@@ -131,9 +131,13 @@ class SegmentationProblem {
   [[nodiscard]] std::size_t table_bytes() const;  // memory held by the distance table
 
   struct Data;  // implementation detail (segmentation_internal.h)
+  // For the pin edit solver and the tests of the search (segmentation_internal.h).
+  [[nodiscard]] const Data& data() const { return *data_; }
 
  private:
   friend class PinEditSolver;
+  [[nodiscard]] Result<Segmentation> SolveUnchecked(const std::vector<int>& pinned_frames,
+                                                    std::optional<int> periods, const TaskContext& ctx) const;
   std::shared_ptr<const Data> data_;  // immutable once built: copies share it, Solve is const
 };
 

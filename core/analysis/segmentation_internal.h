@@ -2,6 +2,7 @@
 // edit solver (pin_edits.h) shares, so both give the same results, errors and period-count rule.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -52,16 +53,32 @@ int LastSegmentMaxLength(const SegmentationProblem::Data& d);
 // Whether q segments of [lmin, lmax] frames fit the end ranges (pins ignored).
 bool Feasible(int q, int lmin, int lmax, const Ends& ends);
 
+// What Build, Solve and the search return when an allocation fails.
+Error OutOfMemoryError(int clip_frames);
+
 struct SearchResult {
   bool feasible = false;
+  bool certified_by_penalty = false;  // found by the penalised search (for the tests and benchmarks)
   std::vector<int> boundaries;  // analysis frames
   double energy = 0.0;
 };
 
+// Memory the layered search may use for back pointers and checkpoints (segmentation_search.cpp).
+inline constexpr std::size_t kDefaultSearchBudgetBytes = std::size_t{64} << 20;
+
+struct SearchOptions {
+  // Try the penalised search's certificate before the layered search (same optimum either way).
+  bool penalised = true;
+  // Budget of the layered search (0 = kDefaultSearchBudgetBytes): back pointers are kept for as
+  // many layers as fit, the rest recomputed from checkpoints. A budget at least the whole table
+  // (p x window x R bytes) keeps every back pointer, as a single pass.
+  std::size_t memory_budget_bytes = 0;
+};
+
 // The exact search of SegmentationProblem::Solve for one period count and sorted, unique pins
-// (analysis frames).
-Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q,
-                                const std::vector<int>& pins, const TaskContext& ctx);
+// (analysis frames). Error "cancelled" or, when memory runs out, one that says so.
+Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q, const std::vector<int>& pins,
+                                const TaskContext& ctx, const SearchOptions& options = {});
 
 // Pins in clip frames -> sorted, unique analysis frames; `clip_pins` receives the sorted, unique
 // clip frames. Error when a pin is outside the clip.

@@ -1,4 +1,4 @@
-set(analysis_test_sources signals_test.cpp period_test.cpp segmentation_test.cpp pin_edits_test.cpp)
+set(analysis_test_sources signals_test.cpp period_test.cpp segmentation_test.cpp segmentation_search_test.cpp pin_edits_test.cpp)
 set(analysis_test_deps choros::analysis)
 if(TARGET choros_io AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/real_takes_test.cpp)
   list(APPEND analysis_test_sources real_takes_test.cpp)
