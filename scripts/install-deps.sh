@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the system packages Choros needs, only those missing. Debian/Ubuntu (apt-get).
 #   scripts/install-deps.sh build   compiler, CMake, Qt 6 and the libraries (what ./run.sh needs)
-#   scripts/install-deps.sh test    the above plus Xvfb, Blender, Node.js and the pinned glTF validator
+#   scripts/install-deps.sh test    the above plus Xvfb, Blender, Node.js, the pinned glTF validator,
+#                                   and clang with libFuzzer and llvm-symbolizer (the fuzz preset)
 # As root it runs apt-get; otherwise sudo when available; otherwise it prints the one command to run.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,7 +15,8 @@ build_packages=(
   libeigen3-dev libfftw3-dev libassimp-dev libtinygltf-dev nlohmann-json3-dev
   libaubio-dev libsndfile1-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
-test_packages=(xvfb xauth mesa-utils assimp-utils blender python3-numpy nodejs npm)
+test_packages=(xvfb xauth mesa-utils assimp-utils blender python3-numpy nodejs npm
+  clang libclang-rt-14-dev llvm-14)
 
 packages=("${build_packages[@]}")
 if [[ "$mode" == "test" ]]; then packages+=("${test_packages[@]}"); fi
