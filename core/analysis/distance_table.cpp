@@ -60,13 +60,15 @@ CHOROS_CLONE_FOR_AVX2 void Axpy(double* __restrict acc, const double* __restrict
   for (int t = 0; t < count; ++t) acc[t] += w * g[t];
 }
 
-// Runs body(item) for item in [0, count) on `threads` workers; stops early when cancelled.
+// Runs body(item, worker) for item in [0, count) on `threads` workers (worker in [0, threads));
+// stops early when cancelled.
 template <typename Body>
 bool ParallelFor(int count, int threads, const TaskContext& ctx, Body body) {
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::atomic<bool> cancelled{false};
-  auto worker = [&](bool reporter) {
+  auto worker = [&](int id) {
+    const bool reporter = id == 0;
     for (;;) {
       if (cancelled.load(std::memory_order_relaxed)) return;
       const int item = next.fetch_add(1);
@@ -75,14 +77,14 @@ bool ParallelFor(int count, int threads, const TaskContext& ctx, Body body) {
         cancelled.store(true);
         return;
       }
-      body(item);
+      body(item, id);
       const int finished = done.fetch_add(1) + 1;
       if (reporter) ctx.Report(static_cast<double>(finished) / count);
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, false);
-  worker(true);
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
   for (std::thread& thread : pool) thread.join();
   return !cancelled.load() && !ctx.Cancelled();
 }
@@ -132,27 +134,27 @@ Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const Di
 
   // Centred signal: distances are unchanged, the Gram terms stay small (less cancellation).
   const Eigen::RowVectorXd mean = signal.colwise().mean();
-  const Eigen::MatrixXd x = signal.rowwise() - mean;
-  const int max_lag = spec.distance == SegmentDistance::kResample ? 2 * lmax : lmax;
-  // Banded frame Gram matrix, lag-major: gram[lag * n + u] = x_u . x_{u+lag} (0 past the end).
-  std::vector<double> gram(static_cast<size_t>(max_lag + 1) * n, 0.0);
-  const TaskContext gram_ctx = ctx.Sub(0.0, 0.2);
-  if (!ParallelFor(max_lag + 1, threads, gram_ctx, [&](int lag) {
-        double* row = gram.data() + static_cast<size_t>(lag) * n;
-        const int count = n - lag;
-        for (int c = 0; c < m; ++c) {
-          const double* col = x.col(c).data();
-          for (int u = 0; u < count; ++u) row[u] += col[u] * col[u + lag];
-        }
-      })) {
-    return CancelledError();
-  }
-  const auto gram_row = [&](int lag) { return gram.data() + static_cast<size_t>(lag) * n; };
   const int block = 256;
   const int block_count = (table.b_count + block - 1) / block;
-  const TaskContext table_ctx = ctx.Sub(0.2, 1.0);
 
   if (spec.distance == SegmentDistance::kLag) {
+    const Eigen::MatrixXd x = signal.rowwise() - mean;
+    const int max_lag = lmax;
+    // Banded frame Gram matrix, lag-major: gram[lag * n + u] = x_u . x_{u+lag} (0 past the end).
+    std::vector<double> gram(static_cast<size_t>(max_lag + 1) * n, 0.0);
+    const TaskContext gram_ctx = ctx.Sub(0.0, 0.2);
+    if (!ParallelFor(max_lag + 1, threads, gram_ctx, [&](int lag, int) {
+          double* row = gram.data() + static_cast<size_t>(lag) * n;
+          const int count = n - lag;
+          for (int c = 0; c < m; ++c) {
+            const double* col = x.col(c).data();
+            for (int u = 0; u < count; ++u) row[u] += col[u] * col[u + lag];
+          }
+        })) {
+      return CancelledError();
+    }
+    const auto gram_row = [&](int lag) { return gram.data() + static_cast<size_t>(lag) * n; };
+    const TaskContext table_ctx = ctx.Sub(0.2, 1.0);
     // e_l(t) = ||x_t - x_{t+l}||^2, prefix sums per lag l = L_i; D = (P[a + L] - P[a]) / L.
     std::vector<double> prefix(static_cast<size_t>(range) * (n + 1), 0.0);
     for (int i = 0; i < range; ++i) {
@@ -165,7 +167,7 @@ Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const Di
         p[t + 1] = p[t] + e;
       }
     }
-    if (!ParallelFor(block_count, threads, table_ctx, [&](int blk) {
+    if (!ParallelFor(block_count, threads, table_ctx, [&](int blk, int) {
           const int b_begin = table.first_b + blk * block;
           const int b_end = std::min(table.first_b + table.b_count, b_begin + block);
           for (int b = b_begin; b < b_end; ++b) {
@@ -192,11 +194,10 @@ Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const Di
   const int samples = spec.resample_length;
   std::vector<std::vector<ResampleTap>> taps(static_cast<size_t>(range));
   for (int i = 0; i < range; ++i) taps[static_cast<size_t>(i)] = ResampleTaps(lmin + i, samples);
-  // norms[i * (n + 1) + s] = |resampled x[s, s + L_i)|^2.
-  std::vector<double> norms(static_cast<size_t>(range) * (n + 1), 0.0);
+  // Stencils of norms[i][s] = |resampled x[s, s + L_i)|^2 over the Gram lags 0 and 1.
+  std::vector<std::vector<StencilTerm>> norm_terms(static_cast<size_t>(range));
   for (int i = 0; i < range; ++i) {
-    const int len = lmin + i;
-    std::vector<StencilTerm> terms;
+    std::vector<StencilTerm>& terms = norm_terms[static_cast<size_t>(i)];
     for (const ResampleTap& tap : taps[static_cast<size_t>(i)]) {
       const double f = tap.fraction;
       terms.push_back({0, tap.frame, (1 - f) * (1 - f)});
@@ -204,9 +205,6 @@ Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const Di
       terms.push_back({0, tap.frame + 1, f * f});
     }
     Merge(terms);
-    double* out = norms.data() + static_cast<size_t>(i) * (n + 1);
-    const int count = n - len + 1;
-    for (const StencilTerm& term : terms) Axpy(out, gram_row(term.lag) + term.offset, term.weight, count);
   }
   // Cross stencils per (i, j): x~ from [b - L_i, b), y~ from [b, b + L_j); offsets relative to b.
   std::vector<std::vector<StencilTerm>> cross(static_cast<size_t>(range) * range);
@@ -230,27 +228,76 @@ Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const Di
       Merge(terms);
     }
   }
+  // Per block of middle boundaries [b0, b1): the Gram band of the centred frames its stencils read,
+  // G[lag][u] = x_u . x_{u+lag} for u in [u0, u1) = [b0 - L_max, b1 + L_max) (0 past the clip end),
+  // and the norms of segments starting in [u0, b1). The same sums in the same order as over the
+  // whole clip at once, in memory independent of the clip's length.
+  const int max_lag = 2 * lmax;
+  const int band_width = block + 2 * lmax;
+  const int frames_read = band_width + max_lag;
+  const int norm_width = block + lmax;
+  struct Scratch {
+    std::vector<double> x, gram, norms, acc;
+  };
+  std::vector<Scratch> scratch(static_cast<size_t>(threads));
+  for (Scratch& sc : scratch) {
+    sc.x.resize(static_cast<size_t>(frames_read) * m);
+    sc.gram.resize(static_cast<size_t>(max_lag + 1) * band_width);
+    sc.norms.resize(static_cast<size_t>(range) * norm_width);
+    sc.acc.resize(static_cast<size_t>(block));
+  }
   const double inv_samples = 1.0 / samples;
-  if (!ParallelFor(block_count, threads, table_ctx, [&](int blk) {
+  if (!ParallelFor(block_count, threads, ctx, [&](int blk, int id) {
+        Scratch& sc = scratch[static_cast<size_t>(id)];
         const int b_begin = table.first_b + blk * block;
         const int b_end = std::min(table.first_b + table.b_count, b_begin + block);
-        std::vector<double> acc(static_cast<size_t>(block));
+        const int u0 = std::max(0, b_begin - lmax), u1 = std::min(n, b_end + lmax);
+        const int width = u1 - u0;
+        const int rows = std::min(n, u1 + max_lag) - u0;
+        for (int c = 0; c < m; ++c) {
+          double* col = sc.x.data() + static_cast<size_t>(c) * rows;
+          for (int u = 0; u < rows; ++u) col[u] = signal(u0 + u, c) - mean(c);
+        }
+        std::fill(sc.gram.begin(), sc.gram.end(), 0.0);
+        for (int lag = 0; lag <= max_lag; ++lag) {
+          double* row = sc.gram.data() + static_cast<size_t>(lag) * width;
+          const int count = std::min(u1, n - lag) - u0;
+          for (int c = 0; c < m; ++c) {
+            const double* col = sc.x.data() + static_cast<size_t>(c) * rows;
+            for (int u = 0; u < count; ++u) row[u] += col[u] * col[u + lag];
+          }
+        }
+        const auto gram_at = [&](int lag, int u) {
+          return sc.gram.data() + static_cast<size_t>(lag) * width + (u - u0);
+        };
+        // norms[i][s - u0] for s in [u0, min(b_end, n - L_i + 1)).
+        const int nw = b_end - u0;
+        std::fill(sc.norms.begin(), sc.norms.end(), 0.0);
+        for (int i = 0; i < range; ++i) {
+          const int count = std::min(b_end, n - (lmin + i) + 1) - u0;
+          if (count <= 0) continue;
+          double* out = sc.norms.data() + static_cast<size_t>(i) * nw;
+          for (const StencilTerm& term : norm_terms[static_cast<size_t>(i)]) {
+            Axpy(out, gram_at(term.lag, u0 + term.offset), term.weight, count);
+          }
+        }
         for (int i = 0; i < range; ++i) {
           const int li = lmin + i;
-          const double* left_norm = norms.data() + static_cast<size_t>(i) * (n + 1);
+          const double* left_norm = sc.norms.data() + static_cast<size_t>(i) * nw;
           for (int j = 0; j < range; ++j) {
             const int lj = lmin + j;
             // b valid when b - L_i >= 0 and b + L_j <= n.
             const int lo = std::max(b_begin, li), hi = std::min(b_end, n - lj + 1);
             if (lo >= hi) continue;
             const int count = hi - lo;
-            std::fill(acc.begin(), acc.begin() + count, 0.0);
+            std::fill(sc.acc.begin(), sc.acc.begin() + count, 0.0);
             for (const StencilTerm& term : cross[static_cast<size_t>(i) * range + j]) {
-              Axpy(acc.data(), gram_row(term.lag) + lo + term.offset, term.weight, count);
+              Axpy(sc.acc.data(), gram_at(term.lag, lo + term.offset), term.weight, count);
             }
-            const double* right_norm = norms.data() + static_cast<size_t>(j) * (n + 1);
+            const double* right_norm = sc.norms.data() + static_cast<size_t>(j) * nw;
             for (int b = lo; b < hi; ++b) {
-              const double d = (left_norm[b - li] + right_norm[b] - 2.0 * acc[static_cast<size_t>(b - lo)]) * inv_samples;
+              const double d = (left_norm[b - li - u0] + right_norm[b - u0] -
+                                2.0 * sc.acc[static_cast<size_t>(b - lo)]) * inv_samples;
               table.values[(static_cast<size_t>(b - table.first_b) * range + i) * range + j] =
                   static_cast<float>(std::max(0.0, d));
             }

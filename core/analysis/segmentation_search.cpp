@@ -183,6 +183,7 @@ Result<PenalisedOutcome> PenalisedOptimum(const SegmentationProblem::Data& d, co
     if (path.count == q) return outcome;
   }
   for (int iteration = 0; iteration < 64; ++iteration) {
+    ctx.Report(0.5 * (iteration + 1) / (iteration + 2));  // the number of steps is not known
     const double lambda = (low.energy - high.energy) / (high.count - low.count);
     const double line = low.energy + lambda * low.count;
     PenalisedPath path;
