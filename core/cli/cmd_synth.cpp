@@ -98,6 +98,7 @@ void AddFidelity(const FidelityReport& f, nlohmann::json& report) {
   nlohmann::json& seams = report["seam_quality"] = nlohmann::json::array();
   for (const SeamQuality& q : f.seams) {
     seams.push_back({{"frame", q.frame},
+                     {"cut", q.cut},
                      {"pose_jump_ratio", q.pose_jump_ratio},
                      {"peak_acceleration_ratio", q.peak_acceleration_ratio},
                      {"foot_sliding_ratio", q.foot_sliding_ratio},

@@ -74,7 +74,15 @@ void BlendSeam(Eigen::MatrixXd& out, int seam, int before, int after, int blend)
 
 // The cut search (AssemblySettings::seam_search_s): shift[e] moves the start of walk entry e and
 // the end of entry e - 1 (shift[0] = shift[walk size] = 0). Cuts next to a rough source frame are
-// not taken (0 when every candidate is rough).
+// not taken (0 when every candidate is rough). A cut where a foot is planted on one side and in
+// the air on the other is taken only when no candidate agrees on both feet (after Kovar, Gleicher
+// and Pighin, "Motion Graphs", 2002: a transition joins matching contact states); among those
+// that agree, the closest poses win.
+// How much farther apart than the closest candidate's poses a cut may be and still be preferred
+// for agreeing on the foot contacts: further apart, the pose gap costs more than the contact
+// mismatch (on the CMU takes a contact-first rule doubled the seam speed of 02_01 and 61_04).
+constexpr double kContactCutSlack = 1.5;
+
 std::vector<int> SearchCuts(const PatternSet& patterns, const std::vector<int>& walk,
                             const SourceAnalysis& sources, int radius) {
   std::vector<int> shift(walk.size() + 1, 0);
@@ -94,21 +102,44 @@ std::vector<int> SearchCuts(const PatternSet& patterns, const std::vector<int>& 
     const Eigen::MatrixXd& pu = poses[static_cast<size_t>(u.take)];
     const Eigen::MatrixXd& pv = poses[static_cast<size_t>(v.take)];
     const int u_begin = u.frames.begin + shift[e - 1];
-    double best = std::numeric_limits<double>::infinity();
+    const auto planted = [&](int take, int foot, int frame) {
+      const std::vector<std::uint8_t>& flags =
+          sources.contacts[static_cast<size_t>(take)].planted[static_cast<size_t>(foot)];
+      return frame >= 0 && frame < static_cast<int>(flags.size()) &&
+             flags[static_cast<size_t>(frame)] != 0;
+    };
+    struct Candidate {
+      int shift = 0;
+      int mismatches = 0;
+      double cost = 0.0;
+    };
+    std::vector<Candidate> candidates;
+    double closest = std::numeric_limits<double>::infinity();
     for (int d = -radius; d <= radius; ++d) {
       const int u_next = u.frames.end + d, v_first = v.frames.begin + d;
       // Both cut patterns keep at least half their length and real frames on both sides.
       if (u_next - u_begin < u.frames.size() / 2 || u_next >= pu.rows()) continue;
       if (v_first < 1 || v.frames.end - v_first < v.frames.size() / 2) continue;
       if (!calm(u.take, u_next - 2, u_next + 1) || !calm(v.take, v_first - 2, v_first + 1)) continue;
-      const double cost = (pu.row(u_next) - pv.row(v_first)).squaredNorm() +
-                          (pu.row(u_next - 1) - pv.row(v_first - 1)).squaredNorm() +
-                          1e-9 * d * d;
-      if (cost < best) {
-        best = cost;
-        shift[e] = d;
+      Candidate c;
+      c.shift = d;
+      for (int foot = 0; foot < 2; ++foot) {
+        c.mismatches += planted(u.take, foot, u_next - 1) != planted(v.take, foot, v_first) ? 1 : 0;
+      }
+      c.cost = (pu.row(u_next) - pv.row(v_first)).squaredNorm() +
+               (pu.row(u_next - 1) - pv.row(v_first - 1)).squaredNorm() + 1e-9 * d * d;
+      closest = std::min(closest, c.cost);
+      candidates.push_back(c);
+    }
+    const Candidate* best = nullptr;
+    for (const Candidate& c : candidates) {
+      if (c.cost > kContactCutSlack * closest) continue;
+      if (best == nullptr || c.mismatches < best->mismatches ||
+          (c.mismatches == best->mismatches && c.cost < best->cost)) {
+        best = &c;
       }
     }
+    if (best != nullptr) shift[e] = best->shift;
   }
   return shift;
 }
@@ -435,6 +466,11 @@ int SourceFrameOf(const SourceSpan& span, int output_frame) {
   const long long frame =
       span.source.begin + offset * span.source.size() / std::max(1, span.output_frames);
   return static_cast<int>(std::clamp<long long>(frame, span.source.begin, span.source.end - 1));
+}
+
+bool ContinuesRecording(const SourceSpan& before, const SourceSpan& after) {
+  return before.take == after.take && before.source.end == after.source.begin &&
+         before.output_frames == before.source.size() && after.output_frames == after.source.size();
 }
 
 }  // namespace choros

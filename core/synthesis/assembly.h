@@ -53,6 +53,9 @@ struct SourceSpan {
 // The source frame (in the span's take) output frame `output_frame` of the span was made from:
 // the nearest earlier one when the span is resampled.
 int SourceFrameOf(const SourceSpan& span, int output_frame);
+// Whether `after` plays on where `before` stops in the same take, neither resampled: the walk
+// took a recorded successor, the dance is the recording across that join and nothing is cut.
+bool ContinuesRecording(const SourceSpan& before, const SourceSpan& after);
 
 struct AssembledDance {
   Clip clip;               // exactly output_frames frames; name "synthesized"

@@ -82,6 +82,7 @@ FootContacts DetectFootContacts(const Clip& clip, const Eigen::MatrixXd& world,
   }
   if (contacts.body_height <= 0.0 || contacts.leg_length <= 0.0) return contacts;
   const double band = settings.height_fraction * contacts.body_height;
+  contacts.floor_band = band;
   const double speed_limit = settings.speed_legs_per_s * contacts.leg_length / clip.frame_rate_hz;
   const int short_run = std::max(1, static_cast<int>(std::lround(0.05 * clip.frame_rate_hz)));
   for (int s = 0; s < 2; ++s) {

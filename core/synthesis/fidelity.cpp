@@ -127,6 +127,7 @@ int FidelityReport::WorstSeam() const {
   int worst = -1;
   double score = -1.0;
   for (size_t i = 0; i < seams.size(); ++i) {
+    if (!seams[i].cut) continue;
     const double s = std::max(seams[i].pose_jump_ratio, seams[i].peak_acceleration_ratio);
     if (s > score) {
       score = s;
@@ -186,8 +187,6 @@ FidelityReport MeasureFidelity(const std::vector<Clip>& takes,
       }
     }
   };
-  FloorStats source_floor;
-  for (const Features& s : sources) floor_stats(s.ankles, source_floor, 0, s.ankles.rows());
   const double speed_p = Quantile(speeds, 0.995);
   const double acceleration_p = Quantile(accelerations, 0.995);
   const double knee_p = Quantile(knee_speeds, 0.995);
@@ -199,14 +198,26 @@ FidelityReport MeasureFidelity(const std::vector<Clip>& takes,
   Derivatives(out.relative, fps, out_speeds, out_accelerations);
   const int near = static_cast<int>(std::lround(settings.near_seam_s * fps));
   const int far = static_cast<int>(std::lround(settings.far_from_seam_s * fps));
-  std::vector<int> distance(static_cast<size_t>(n), n);  // frames to the nearest seam
+  // Whether the walk entry starting at output frame `seam` continues the previous one in the
+  // recording (a recorded successor, not resampled): no cut there.
+  const auto continues = [&](int seam) {
+    auto it = std::lower_bound(entries.begin(), entries.end(), seam,
+                               [](const SourceSpan& s, int f) { return s.output_begin < f; });
+    if (it == entries.begin() || it == entries.end() || it->output_begin != seam) return false;
+    return ContinuesRecording(*(it - 1), *it);
+  };
+  std::vector<int> distance(static_cast<size_t>(n), n);  // frames to the nearest cut
   for (int seam : seams) {
+    if (continues(seam)) continue;
     for (int f = std::max(0, seam - far - 1); f < std::min(n, seam + far + 1); ++f) {
       const int d = f < seam ? seam - 1 - f : f - seam;
       distance[static_cast<size_t>(f)] = std::min(distance[static_cast<size_t>(f)], d);
     }
   }
   std::vector<double> moved, moved_far, lean;
+  // The feet of the source frames the dance copies, frame for frame: the dance plays some
+  // patterns more often than the take does, and none of its standing lead-in or tail.
+  FloorStats source_floor;
   size_t span_index = 0;
   for (int f = 0; f < n; ++f) {
     while (span_index + 1 < entries.size() && entries[span_index + 1].output_begin <= f)
@@ -218,6 +229,7 @@ FidelityReport MeasureFidelity(const std::vector<Clip>& takes,
     moved.push_back(m);
     if (distance[static_cast<size_t>(f)] > far) moved_far.push_back(m);
     lean.push_back(std::abs(out.lean_deg[f] - source.lean_deg[g]));
+    if (f + 1 < n) floor_stats(source.ankles, source_floor, g, g + 1);
   }
   report.joints_moved_pct = Quantile(moved, 0.5);
   report.joints_moved_far_pct = Quantile(moved_far, 0.95);
@@ -245,6 +257,7 @@ FidelityReport MeasureFidelity(const std::vector<Clip>& takes,
     if (seam < 1 || seam >= n) continue;
     SeamQuality q;
     q.frame = seam;
+    q.cut = !continues(seam);
     q.pose_jump_ratio = Ratio(out_speeds[static_cast<size_t>(seam - 1)], speed_p);
     const int begin = std::max(1, seam - near), end = std::min(n - 1, seam + near);
     for (int f = begin; f < end; ++f) {

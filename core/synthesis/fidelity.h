@@ -20,18 +20,21 @@ struct FidelitySettings {
 
 struct SeamQuality {
   int frame = 0;  // first output frame after the seam
+  // False where the walk plays a pattern's recorded successor: the dance is the recording across
+  // that join, nothing is cut or stitched, and it counts in none of the seam figures.
+  bool cut = true;
   // Largest root-relative joint move between the seam's two frames, over the recording's 99.5th
   // percentile of the same move between consecutive frames.
   double pose_jump_ratio = 0.0;
   // Largest root-relative joint acceleration within near_seam_s of the seam, over the
   // recording's 99.5th percentile.
   double peak_acceleration_ratio = 0.0;
-  // Mean horizontal speed of feet on the floor within near_seam_s, over the recording's mean
-  // (0 when no foot is on the floor there).
+  // Mean horizontal speed of feet on the floor within near_seam_s, over the mean of the source
+  // frames the whole dance was copied from (0 when no foot is on the floor there).
   double foot_sliding_ratio = 0.0;
   // Rougher than the recording: a jump or an acceleration above 1.1x its 99.5th percentile.
   [[nodiscard]] bool rough() const {
-    return pose_jump_ratio > 1.1 || peak_acceleration_ratio > 1.1;
+    return cut && (pose_jump_ratio > 1.1 || peak_acceleration_ratio > 1.1);
   }
 };
 
@@ -43,12 +46,14 @@ struct FidelityReport {
   // |body lean - source frame's lean| (root -> head against up), degrees: median, 95th percentile.
   double lean_change_deg = 0.0;
   double lean_change_p95_deg = 0.0;
-  // Mean horizontal speed of a foot on the floor, dance over recording.
+  // Mean horizontal speed of a foot on the floor, dance over the source frames it was copied
+  // from (each counted as often as the dance copies it).
   double foot_sliding_ratio = 0.0;
-  // Share of (frame, foot) pairs with the foot on the floor, dance over recording.
+  // Share of (frame, foot) pairs with the foot on the floor, dance over the same source frames.
   double planted_ratio = 0.0;
-  // 99.5th percentile near seams over the recording's 99.5th percentile (all frames) of the
-  // largest root-relative joint speed and acceleration per frame, and of the knee's angular speed.
+  // 99.5th percentile near seams (cuts only, SeamQuality::cut) over the recording's 99.5th
+  // percentile (all frames) of the largest root-relative joint speed and acceleration per frame,
+  // and of the knee's angular speed.
   double seam_speed_ratio = 0.0;
   double seam_acceleration_ratio = 0.0;
   double knee_speed_ratio = 0.0;

@@ -155,10 +155,14 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     double weight = 0.0;
   };
   std::vector<Lock> locks;
-  // Per foot and frame, the summed lock weights and weighted holds of the runs reaching it: where
-  // the ramps of two runs overlap, the target moves smoothly from one hold to the other.
-  std::array<std::vector<double>, 2> weight_sum;
-  std::array<std::vector<Eigen::Vector3d>, 2> hold_sum;
+  // Per foot and frame, the summed lock weights of the runs reaching it, and their weighted
+  // corrections: inside a run the foot goes to the hold (weighted holds, and the weight of the
+  // run frames to subtract the foot's own position later); on a ramp outside the run the foot
+  // keeps its own motion and takes on the run's correction at its nearest frame, so a swinging
+  // foot is not dragged to the floor spot before it lands. Where the ramps of two runs overlap
+  // the correction moves smoothly from one to the other.
+  std::array<std::vector<double>, 2> weight_sum, inside_weight;
+  std::array<std::vector<Eigen::Vector3d>, 2> hold_sum, offset_sum;
   std::array<LegChain, 2> legs;
   std::array<std::vector<int>, 2> chains;  // root to ankle, per foot
   for (int foot = 0; foot < 2; ++foot) {
@@ -173,7 +177,9 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     legs[static_cast<size_t>(foot)] = leg;
     chains[static_cast<size_t>(foot)] = ChainTo(skeleton, leg.ankle);
     weight_sum[static_cast<size_t>(foot)].assign(static_cast<size_t>(n), 0.0);
+    inside_weight[static_cast<size_t>(foot)].assign(static_cast<size_t>(n), 0.0);
     hold_sum[static_cast<size_t>(foot)].assign(static_cast<size_t>(n), Eigen::Vector3d::Zero());
+    offset_sum[static_cast<size_t>(foot)].assign(static_cast<size_t>(n), Eigen::Vector3d::Zero());
     for (int a = 0; a < n;) {
       if (!planted[static_cast<size_t>(a)]) {
         ++a;
@@ -190,7 +196,19 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
         a = b;
         continue;
       }
-      const int begin = std::max(0, a - ramp), end = std::min(n, b + ramp);
+      // The correction is taken on while the foot is still in the air: the frames just before
+      // the run (after it) where the foot is already (still) on the floor get all of it, so it
+      // does not slide there.
+      const auto on_floor = [&](int f) {
+        const SourceSpan& span = SpanOf(entries, f);
+        const FootContacts& c = contacts[static_cast<size_t>(span.take)];
+        return c.heights[static_cast<size_t>(foot)][static_cast<size_t>(SourceFrameOf(span, f))] <=
+               c.floor_height[static_cast<size_t>(foot)] + c.floor_band;
+      };
+      int landed = a, lifted = b;
+      while (landed > std::max(0, a - ramp) && on_floor(landed - 1)) --landed;
+      while (lifted < std::min(n, b + ramp) && on_floor(lifted)) ++lifted;
+      const int begin = std::max(0, landed - ramp), end = std::min(n, lifted + ramp);
       // Lock weight inside the run: 1 on changed frames, fading over the ramp into the unchanged
       // ones (far from a change the run stays the recording).
       std::vector<int> to_change(static_cast<size_t>(b - a), n);
@@ -227,17 +245,28 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
       }
       hold /= std::max(1, counted);
       hold[up] = height;
+      const auto ankle_at = [&](int f) {
+        ChainPose(skeleton, chains[static_cast<size_t>(foot)], clip.values.row(f), pose);
+        return Eigen::Vector3d(pose.positions.col(leg.ankle));
+      };
+      const Eigen::Vector3d landing = hold - ankle_at(a), lifting = hold - ankle_at(b - 1);
       for (int f = begin; f < end; ++f) {
+        const size_t i = static_cast<size_t>(f);
         double w = 0.0;
         if (f < a) {
-          w = run_weight(a) * SmoothStep(1.0 - static_cast<double>(a - f) / (ramp + 1));
+          w = run_weight(a) *
+              SmoothStep(1.0 - static_cast<double>(std::max(0, landed - f)) / (ramp + 1));
+          offset_sum[static_cast<size_t>(foot)][i] += w * landing;
         } else if (f >= b) {
-          w = run_weight(b - 1) * SmoothStep(1.0 - static_cast<double>(f - b + 1) / (ramp + 1));
+          w = run_weight(b - 1) *
+              SmoothStep(1.0 - static_cast<double>(std::max(0, f - lifted + 1)) / (ramp + 1));
+          offset_sum[static_cast<size_t>(foot)][i] += w * lifting;
         } else {
           w = run_weight(f);
+          hold_sum[static_cast<size_t>(foot)][i] += w * hold;
+          inside_weight[static_cast<size_t>(foot)][i] += w;
         }
-        weight_sum[static_cast<size_t>(foot)][static_cast<size_t>(f)] += w;
-        hold_sum[static_cast<size_t>(foot)][static_cast<size_t>(f)] += w * hold;
+        weight_sum[static_cast<size_t>(foot)][i] += w;
       }
       ++report.locked_runs;
       a = b;
@@ -247,12 +276,16 @@ Result<FootLockReport> LockFeet(Clip& clip, const std::vector<SourceSpan>& entri
     if (weight_sum[static_cast<size_t>(foot)].empty()) continue;
     const LegChain& leg = legs[static_cast<size_t>(foot)];
     for (int f = 0; f < n; ++f) {
-      const double w = weight_sum[static_cast<size_t>(foot)][static_cast<size_t>(f)];
+      const size_t i = static_cast<size_t>(f);
+      const double w = weight_sum[static_cast<size_t>(foot)][i];
       if (w <= 0.0) continue;
-      const Eigen::Vector3d hold = hold_sum[static_cast<size_t>(foot)][static_cast<size_t>(f)] / w;
       ChainPose(skeleton, chains[static_cast<size_t>(foot)], clip.values.row(f), pose);
       const Eigen::Vector3d ankle = pose.positions.col(leg.ankle);
-      const Eigen::Vector3d target = ankle + std::min(1.0, w) * (hold - ankle);
+      const Eigen::Vector3d offset = (hold_sum[static_cast<size_t>(foot)][i] -
+                                      inside_weight[static_cast<size_t>(foot)][i] * ankle +
+                                      offset_sum[static_cast<size_t>(foot)][i]) /
+                                     w;
+      const Eigen::Vector3d target = ankle + std::min(1.0, w) * offset;
       if ((target - ankle).norm() > 1e-9) locks.push_back({f, foot, target, w});
     }
   }

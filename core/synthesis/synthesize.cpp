@@ -92,6 +92,8 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
         ApplySeamTransitions(dance.clip, assembled->seam_frames, transitions);
     if (!widths.ok()) return widths.error();
     for (size_t i = 0; i < assembled->seam_frames.size(); ++i) {
+      // A recorded successor has nothing to absorb; its frames are the recording.
+      if (ContinuesRecording(dance.entries[i], dance.entries[i + 1])) continue;
       const int seam = assembled->seam_frames[i].frame;
       const int w = (*widths)[i];
       std::fill(changed.begin() + std::max(0, seam - w), changed.begin() + std::min(n, seam + w),

@@ -111,6 +111,7 @@ TEST(CliSynth, WritesExactLengthAndReport) {
   ASSERT_EQ(report["seam_quality"].size(), seams.size());
   for (size_t i = 0; i < seams.size(); ++i) {
     EXPECT_EQ(report["seam_quality"][i]["frame"], seams[i]);
+    EXPECT_TRUE(report["seam_quality"][i]["cut"].is_boolean());
     for (const char* key : {"pose_jump_ratio", "peak_acceleration_ratio", "foot_sliding_ratio"}) {
       EXPECT_TRUE(report["seam_quality"][i][key].is_number()) << key;
     }

@@ -110,19 +110,20 @@ TEST(FidelityRealTakes, DefaultDanceIsAsFaithfulAsTheRecording) {
       }
       if (&variant != &kVariants[3]) continue;
       SCOPED_TRACE(name);
-      // Met on every take: away from seams the dance is the recording, and its lean is kept.
+      // Met on every take: away from seams the dance is the recording, its lean is kept, and
+      // its feet are on the floor as often as in the frames it copies.
       EXPECT_LE(f.joints_moved_pct, 1.0);
       EXPECT_LE(f.joints_moved_far_pct, 1.0);
       EXPECT_LE(f.lean_change_deg, 1.0);
+      EXPECT_GE(f.planted_ratio, 0.95);
       // Not yet met on every take (README, "Fidelity to the recording"): guards at the figures
       // reached, so a regression fails; the targets are lean p95 <= 1 deg, sliding <= 1.1x,
-      // planted >= 0.95x, seam speed, acceleration and knee speed <= 1.1x.
-      EXPECT_LE(f.lean_change_p95_deg, 2.0);
-      EXPECT_LE(f.foot_sliding_ratio, 1.35);
-      EXPECT_GE(f.planted_ratio, 0.85);
-      EXPECT_LE(f.seam_speed_ratio, 2.25);
-      EXPECT_LE(f.seam_acceleration_ratio, 2.3);
-      EXPECT_LE(f.knee_speed_ratio, 2.7);
+      // seam speed, acceleration and knee speed <= 1.1x.
+      EXPECT_LE(f.lean_change_p95_deg, 1.6);
+      EXPECT_LE(f.foot_sliding_ratio, 1.55);
+      EXPECT_LE(f.seam_speed_ratio, 1.9);
+      EXPECT_LE(f.seam_acceleration_ratio, 1.75);
+      EXPECT_LE(f.knee_speed_ratio, 1.55);
       met += f.lean_change_p95_deg <= 1.0 && f.foot_sliding_ratio <= 1.1 &&
              f.planted_ratio >= 0.95 && f.seam_speed_ratio <= 1.1 &&
              f.seam_acceleration_ratio <= 1.1 && f.knee_speed_ratio <= 1.1;

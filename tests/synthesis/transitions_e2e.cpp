@@ -125,6 +125,107 @@ TEST(SolveTwoBone, PutsTheAnkleOnTheTargetAndBendsTheKneeForwards) {
   EXPECT_FALSE(SolveTwoBone(hip, knee, ankle, Eigen::Vector3d(0, -5, 0), axis).reached);
 }
 
+// A root travelling forwards with one bent leg under it (120 fps): the foot goes along with the
+// root, as a swinging foot does.
+Clip TravellingLeg(int frames) {
+  Clip clip;
+  const std::vector<Channel> rotations{Channel::kZrotation, Channel::kXrotation,
+                                       Channel::kYrotation};
+  Joint root{"Hips", -1, {0, 0, 0}, {}, 0, false};
+  root.channels = {Channel::kXposition, Channel::kYposition, Channel::kZposition,
+                   Channel::kZrotation, Channel::kXrotation, Channel::kYrotation};
+  clip.skeleton.joints = {root,
+                          {"LeftUpLeg", 0, {0.1, 0, 0}, rotations, 0, false},
+                          {"LeftLeg", 1, {0, -0.5, 0}, rotations, 0, false},
+                          {"LeftFoot", 2, {0, -0.5, 0}, rotations, 0, false},
+                          {"LeftFoot_end", 3, {0, 0, 0.1}, {}, 0, true}};
+  clip.skeleton.AssignChannelColumns();
+  clip.frame_rate_hz = 120.0;
+  clip.values = Eigen::MatrixXd::Zero(frames, clip.skeleton.channel_count());
+  const double bend = 20.0;
+  for (int f = 0; f < frames; ++f) {
+    clip.values(f, 1) = std::cos(bend * M_PI / 180.0);  // the foot at height 0
+    clip.values(f, 2) = 0.01 * f;                        // 1.2 units per second forwards
+    clip.values(f, 7) = -bend;                           // hip X
+    clip.values(f, 10) = 2 * bend;                       // knee X
+    clip.values(f, 13) = -bend;                          // ankle X
+  }
+  return clip;
+}
+
+Eigen::Vector3d AnklePosition(const Clip& clip, int frame) {
+  WorldPose pose;
+  ComputeWorldPose(clip.skeleton, clip.values.row(frame), pose);
+  return pose.positions.col(3);
+}
+
+// Before a locked run the foot is still swinging: it takes on the run's correction as an offset
+// to its own motion, and is not pulled to where it will be held while it is still travelling
+// (that snapped the knee straight at seams of the CMU takes).
+TEST(LockFeet, ASwingingFootTakesOnTheCorrectionWithoutBeingDraggedToTheHold) {
+  const int n = 120, run_begin = 60, run_end = 100;
+  const Clip take = TravellingLeg(n);
+  FootContacts contacts;
+  contacts.legs[0] = {1, 2, 3, -1};
+  contacts.planted[0].assign(n, 0);
+  contacts.heights[0].assign(n, 0.2);
+  for (int f = run_begin; f < run_end; ++f) {
+    contacts.planted[0][static_cast<size_t>(f)] = 1;
+    contacts.heights[0][static_cast<size_t>(f)] = 0.0;
+  }
+  contacts.floor_band = 0.02;
+  contacts.body_height = 1.0;
+  contacts.leg_length = 1.0;
+  std::vector<SourceSpan> entries(1);
+  entries[0].source = {0, n};
+  entries[0].output_frames = n;
+  std::vector<std::uint8_t> changed(n, 0);
+  for (int f = 55; f < 70; ++f) changed[static_cast<size_t>(f)] = 1;  // a transition window
+  Clip dance = take;
+  Result<FootLockReport> report =
+      LockFeet(dance, entries, {take}, {contacts}, changed, {},
+               {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitX()});
+  ASSERT_TRUE(report.ok()) << report.error().message;
+  EXPECT_EQ(report->locked_runs, 1);
+  // Held in place over the changed frames of the run.
+  const Eigen::Vector3d held = AnklePosition(dance, run_begin);
+  for (int f = run_begin; f < 70; ++f) {
+    EXPECT_LT((AnklePosition(dance, f) - held).norm(), 1e-6) << "frame " << f;
+  }
+  // On the way in, the foot moves by at most the correction it has on landing.
+  const double landing = (held - AnklePosition(take, run_begin)).norm();
+  ASSERT_GT(landing, 0.01);
+  for (int f = 0; f < run_begin; ++f) {
+    EXPECT_LE((AnklePosition(dance, f) - AnklePosition(take, f)).norm(), landing + 1e-6)
+        << "frame " << f;
+  }
+  // Far from the run the leg is the recording's.
+  EXPECT_LT((AnklePosition(dance, 10) - AnklePosition(take, 10)).norm(), 1e-9);
+}
+
+// Where the walk plays a recorded successor the dance is the recording: that join is no cut, and
+// counts in none of the seam figures.
+TEST(MeasureFidelity, ARecordedSuccessorIsNoCut) {
+  SampleDanceSettings sample;
+  sample.periods = 6;
+  const SampleDance dance = GenerateSampleDance(sample).value();
+  const int half = dance.clip.frame_count() / 2;
+  std::vector<SourceSpan> entries(2);
+  entries[0].source = {0, half};
+  entries[0].output_frames = half;
+  entries[1].source = {half, dance.clip.frame_count()};
+  entries[1].output_begin = half;
+  entries[1].output_frames = dance.clip.frame_count() - half;
+  const FidelityReport report = MeasureFidelity({dance.clip}, entries, dance.clip, {half}, {});
+  ASSERT_EQ(report.seams.size(), 1u);
+  EXPECT_FALSE(report.seams[0].cut);
+  EXPECT_FALSE(report.seams[0].rough());
+  EXPECT_EQ(report.WorstSeam(), -1);
+  EXPECT_EQ(report.seam_speed_ratio, 0.0);  // no frame near a cut
+  EXPECT_NEAR(report.foot_sliding_ratio, 1.0, 1e-12);
+  EXPECT_NEAR(report.planted_ratio, 1.0, 1e-12);
+}
+
 // The built-in sample dance walks and steps with planted feet; its legs are found by name.
 TEST(FootContacts, SampleDanceHasPlantedFeetAndTheLockKeepsThemAtSeams) {
   SampleDanceSettings sample;
