@@ -3,7 +3,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "core/base/file_util.h"
 #include "core/cli/command.h"
 #include "core/io/clip_io.h"
 
@@ -20,8 +22,17 @@ struct ConvertOptions {
 };
 
 int RunConvert(const ConvertOptions& options) {
+  // Before reading: the output must be writable and must not be the input (or its .bin).
+  if (Status s = CheckSavable(options.output); !s) return ReportError(s.error());
+  std::vector<OutputFile> outputs;
+  for (const std::string& file : SavedFiles(options.output)) outputs.push_back({file, "output"});
+  if (Status s = CheckOutputFiles(outputs, LoadedFiles(options.input)); !s) {
+    return ReportError(s.error());
+  }
+  const TaskContext task(&CancelFlag(), nullptr);  // Ctrl-C
   LoadOptions load;
   load.animation = options.animation;
+  load.task = task;
   Result<LoadedClip> loaded = LoadClipWithWarnings(options.input, load);
   if (!loaded.ok()) return ReportError(loaded.error());
   for (const Error& w : loaded->warnings) {
@@ -34,6 +45,7 @@ int RunConvert(const ConvertOptions& options) {
   save.scale = options.scale;
   save.mesh = options.mesh;
   save.bvh_decimals = options.decimals;
+  save.task = task;
   if (Status s = SaveClip(options.output, loaded->clip, save); !s) return ReportError(s.error());
   std::cout << "wrote " << options.output << " (" << loaded->clip.frame_count() << " frames, "
             << loaded->clip.skeleton.animated_joint_count() << " joints)\n";

@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/base/file_util.h"
 #include "core/cli/command.h"
@@ -27,10 +28,20 @@ std::string TruthPath(const std::string& path) {
 }
 
 int RunSample(const SampleOptions& options) {
+  const std::string truth_path = TruthPath(options.path);
+  // Both outputs checked before the dance is generated, so a bad second path writes nothing.
+  if (Status s = CheckSavable(options.path); !s) return ReportError(s.error());
+  std::vector<OutputFile> outputs;
+  for (const std::string& file : SavedFiles(options.path)) outputs.push_back({file, "dance"});
+  outputs.push_back({truth_path, "truth file"});
+  if (Status s = CheckOutputFiles(outputs, {}); !s) return ReportError(s.error());
+  const TaskContext task(&CancelFlag(), nullptr);  // Ctrl-C
   Result<SampleDance> dance = GenerateSampleDance(options.settings);
   if (!dance.ok()) return ReportError(dance.error());
   dance->clip.name = std::filesystem::path(options.path).stem().string();
-  if (Status saved = SaveClip(options.path, dance->clip); !saved.ok()) {
+  SaveOptions save;
+  save.task = task;
+  if (Status saved = SaveClip(options.path, dance->clip, save); !saved.ok()) {
     return ReportError(saved.error());
   }
   nlohmann::json truth;
@@ -44,8 +55,7 @@ int RunSample(const SampleOptions& options) {
   for (int figure : dance->figure_of_period) names.push_back(SampleFigureName(figure));
   truth["figure_names"] = std::move(names);
   truth["seed"] = options.settings.seed;
-  const std::string truth_path = TruthPath(options.path);
-  if (Status saved = WriteFileAtomically(truth_path, truth.dump(2) + "\n"); !saved.ok()) {
+  if (Status saved = WriteFileAtomically(truth_path, truth.dump(2) + "\n", task); !saved.ok()) {
     return ReportError(saved.error());
   }
   std::printf("wrote %s (%d frames at %g fps, %d periods) and %s\n", options.path.c_str(),

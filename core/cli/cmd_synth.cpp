@@ -15,6 +15,7 @@
 
 #include "core/analysis/segmentation.h"
 #include "core/base/file_util.h"
+#include "core/base/limits.h"
 #include "core/cli/command.h"
 #include "core/io/clip_io.h"
 #include "core/project/pipeline.h"
@@ -26,6 +27,13 @@
 
 namespace choros::cli {
 namespace {
+
+// A number as the user would type it: 30, 29.97, 1e+300.
+std::string FormatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", value);
+  return text;
+}
 
 struct SynthOptions {
   std::vector<std::string> inputs;
@@ -239,17 +247,40 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
   const TaskContext task = progress.context();
   Result<Project> project = ProjectFromOptions(options, app);
   if (!project.ok()) return ReportError(project.error());
+  // Before any take is read: a length beyond the limits is refused at once, and every output must
+  // be writable and none of the inputs.
+  if (Status s = project->Validate(); !s) return ReportError(s.error());
+  if (Status s = CheckSavable(options.output); !s) return ReportError(s.error());
+  std::vector<std::string> inputs = options.inputs;  // the takes, or the .choros project
+  for (const ProjectTake& take : project->takes) {
+    for (std::string& file : LoadedFiles(take.path)) inputs.push_back(std::move(file));
+  }
+  if (project->music && !project->music->path.empty()) inputs.push_back(project->music->path);
+  std::vector<OutputFile> outputs;
+  for (const std::string& file : SavedFiles(options.output)) outputs.push_back({file, "dance"});
+  if (!options.report.empty()) outputs.push_back({options.report, "report"});
+  if (Status s = CheckOutputFiles(outputs, inputs); !s) return ReportError(s.error());
   Result<std::vector<Clip>> takes = LoadProjectTakes(*project, task.Sub(0.0, 0.1));
   if (!takes.ok()) return ReportError(takes.error());
   if (options.seconds) {
-    const int frames = static_cast<int>(std::lround(*options.seconds * takes->front().frame_rate_hz));
-    if (frames < 1) return ReportError(MakeError("--seconds gives no frame at this frame rate"));
-    project->synthesis.output_frames = frames;
+    // Rounded as a double and checked before it becomes an int (no wrap modulo 2^32).
+    const double fps = takes->front().frame_rate_hz;
+    const double frames = std::round(*options.seconds * fps);
+    const std::string asked =
+        "--seconds " + FormatNumber(*options.seconds) + " at " + FormatNumber(fps) + " fps";
+    if (Status s = CheckClipSize(frames, takes->front().channel_count(), asked + ": the dance");
+        !s) {
+      return ReportError(s.error());
+    }
+    if (frames < 1) return ReportError(MakeError(asked + " gives no frame"));
+    project->synthesis.output_frames = static_cast<int>(frames);
   }
   Result<ProjectRun> run = RunProjectWithTakes(*project, std::move(takes).value(), task);
   if (!run.ok()) return ReportError(run.error());
   const Dance& dance = run->dance;
-  if (Status s = SaveClip(options.output, dance.clip); !s.ok()) return ReportError(s.error());
+  SaveOptions save;
+  save.task = task;
+  if (Status s = SaveClip(options.output, dance.clip, save); !s.ok()) return ReportError(s.error());
   FidelitySettings fidelity_settings;
   fidelity_settings.up_axis = project->synthesis.graph.up_axis;
   const FidelityReport fidelity =
@@ -258,7 +289,7 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
     nlohmann::json report = DanceReport(dance);
     AddFidelity(fidelity, report);
     report["beat_sync"] = BeatSyncReport(*run, *project);
-    if (Status s = WriteFileAtomically(options.report, JsonText(report) + "\n"); !s.ok()) {
+    if (Status s = WriteFileAtomically(options.report, JsonText(report) + "\n", task); !s.ok()) {
       return ReportError(s.error());
     }
   }

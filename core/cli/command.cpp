@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/base/file_util.h"
+
 namespace choros::cli {
 namespace {
 
@@ -18,7 +20,19 @@ std::vector<Command>& Registry() {
 
 std::atomic<bool> g_cancel{false};
 
-extern "C" void OnInterrupt(int) { g_cancel.store(true); }
+// SIGTERM, SIGHUP and a second Ctrl-C: the temporary files of writes in progress are removed and
+// the process dies of the signal (its exit status says so); the files being replaced stay as they
+// were.
+extern "C" void OnTerminate(int signal_number) {
+  RemovePendingTemporaryFiles();
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
+
+// The first Ctrl-C cancels: every TaskContext stops at its next poll, writes included.
+extern "C" void OnInterrupt(int signal_number) {
+  if (g_cancel.exchange(true)) OnTerminate(signal_number);
+}
 
 }  // namespace
 
@@ -72,6 +86,8 @@ int RunCli(int argc, const char* const* argv) {
   }
   g_cancel.store(false);
   std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnTerminate);
+  std::signal(SIGHUP, OnTerminate);
   for (size_t i = 0; i < subs.size(); ++i) {
     if (subs[i]->parsed()) return runners[i]();
   }

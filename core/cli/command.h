@@ -43,8 +43,10 @@ int ReportError(const Error& error);
 std::string JsonText(const nlohmann::json& value);
 
 // A one-line progress bar on stderr (only drawn when stderr is a terminal or `force` is set).
-// Ctrl-C during a command sets the shared cancel flag, which every TaskContext from here observes;
-// the command then returns the cancelled error and the CLI exits 130.
+// Ctrl-C during a command sets the shared cancel flag, which every TaskContext from here observes
+// (writes included: the file being replaced stays as it was); the command then returns the
+// cancelled error and the CLI exits 130. A second Ctrl-C, SIGTERM or SIGHUP removes the temporary
+// files of writes in progress and ends the process by that signal.
 class ConsoleProgress {
  public:
   explicit ConsoleProgress(std::string label, bool force = false);

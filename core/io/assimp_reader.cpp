@@ -19,6 +19,7 @@
 #include <set>
 
 #include "core/base/file_util.h"
+#include "core/io/gltf_buffers.h"
 #include "core/motion/rotation.h"
 
 namespace choros {
@@ -382,6 +383,10 @@ Result<AssimpSceneInfo> ReadAssimpSceneInfo(const std::string& path) {
 Result<AssimpReadResult> ReadAssimpFile(const std::string& path, const AssimpReadOptions& options) {
   if (!(std::isfinite(options.frame_rate_hz) && options.frame_rate_hz >= 0.0)) {
     return MakeFileError(path, 0, 0, "the resampling frame rate must be a finite number >= 0");
+  }
+  // A .bin from another write would be imported as the wrong numbers without a complaint.
+  if (FileExtension(path) == "gltf") {
+    if (Status s = CheckGltfBuffers(path); !s) return s.error();
   }
   Assimp::Importer importer;
   Result<const aiScene*> imported =

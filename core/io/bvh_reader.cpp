@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "core/base/file_util.h"
+#include "core/base/limits.h"
 
 namespace choros {
 namespace {
@@ -455,6 +456,10 @@ Status BvhParser::ParseMotionHeader() {
                                       " bytes (at most " + std::to_string(max_rows) + " rows of " +
                                       std::to_string(channel_count_) +
                                       " values); the file is truncated or the count is wrong");
+  }
+  if (Status s = CheckClipSize(static_cast<double>(declared_frames_), channel_count_, "the take");
+      !s) {
+    return ErrorAt(frames_token_, s.error().message);
   }
   return Status::Ok();
 }

@@ -260,7 +260,8 @@ Result<ProfileClip> ToBvhWriterProfile(const Clip& clip) {
   return result;
 }
 
-Result<std::string> FormatBvh(const Clip& clip, const BvhWriteOptions& options) {
+Result<std::string> FormatBvh(const Clip& clip, const BvhWriteOptions& options,
+                              const TaskContext& task) {
   if (Status s = options.Validate(); !s) return s.error();
   Result<ProfileClip> profile = ToBvhWriterProfile(clip);
   if (!profile.ok()) return profile.error();
@@ -334,6 +335,7 @@ Result<std::string> FormatBvh(const Clip& clip, const BvhWriteOptions& options) 
       columns.push_back(joint.first_channel + static_cast<Eigen::Index>(i));
   }
   for (Eigen::Index f = 0; f < c.values.rows(); ++f) {
+    if (f % 4096 == 0 && task.Cancelled()) return CancelledError();
     for (size_t k = 0; k < columns.size(); ++k) {
       if (k > 0) out += ' ';
       AppendNumber(out, c.values(f, columns[k]), decimals);
@@ -343,10 +345,14 @@ Result<std::string> FormatBvh(const Clip& clip, const BvhWriteOptions& options) 
   return out;
 }
 
-Status WriteBvhFile(const std::string& path, const Clip& clip, const BvhWriteOptions& options) {
-  Result<std::string> text = FormatBvh(clip, options);
-  if (!text.ok()) return MakeFileError(path, 0, 0, text.error().message);
-  return WriteFileAtomically(path, *text);
+Status WriteBvhFile(const std::string& path, const Clip& clip, const BvhWriteOptions& options,
+                    const TaskContext& task) {
+  Result<std::string> text = FormatBvh(clip, options, task);
+  if (!text.ok()) {
+    if (IsCancelledError(text.error())) return text.error();
+    return MakeFileError(path, 0, 0, text.error().message);
+  }
+  return WriteFileAtomically(path, *text, task);
 }
 
 }  // namespace choros

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/base/result.h"
+#include "core/base/task.h"
 #include "core/motion/clip.h"
 
 namespace choros {
@@ -43,9 +44,12 @@ struct ProfileClip {
 Result<ProfileClip> ToBvhWriterProfile(const Clip& clip);
 
 // BVH text of `clip` (converted to the profile first).
-Result<std::string> FormatBvh(const Clip& clip, const BvhWriteOptions& options = {});
+// `task` is polled every 4096 frames: a cancelled call returns CancelledError().
+Result<std::string> FormatBvh(const Clip& clip, const BvhWriteOptions& options = {},
+                              const TaskContext& task = {});
 
-// FormatBvh + WriteFileAtomically.
-Status WriteBvhFile(const std::string& path, const Clip& clip, const BvhWriteOptions& options = {});
+// FormatBvh + WriteFileAtomically; a cancelled write leaves `path` as it was.
+Status WriteBvhFile(const std::string& path, const Clip& clip, const BvhWriteOptions& options = {},
+                    const TaskContext& task = {});
 
 }  // namespace choros

@@ -3,9 +3,10 @@
 #include <algorithm>
 
 #include "core/base/file_util.h"
+#include "core/io/assimp_reader.h"
 #include "core/io/bvh_reader.h"
 #include "core/io/bvh_writer.h"
-#include "core/io/assimp_reader.h"
+#include "core/io/gltf_buffers.h"
 #include "core/io/gltf_writer.h"
 
 namespace choros {
@@ -67,19 +68,40 @@ Result<Clip> LoadClip(const std::string& path, const LoadOptions& options) {
   return std::move(loaded->clip);
 }
 
+Status CheckSavable(const std::string& path) {
+  const std::vector<std::string> savable = SavableExtensions();
+  if (std::find(savable.begin(), savable.end(), FileExtension(path)) != savable.end()) {
+    return Status::Ok();
+  }
+  return UnsupportedFormat(path, "save", savable);
+}
+
+std::vector<std::string> SavedFiles(const std::string& path) {
+  if (FileExtension(path) == "gltf") return {path, GltfBinPath(path)};
+  return {path};
+}
+
+std::vector<std::string> LoadedFiles(const std::string& path) {
+  std::vector<std::string> files{path};
+  if (FileExtension(path) == "gltf") {
+    for (std::string& buffer : GltfBufferFiles(path)) files.push_back(std::move(buffer));
+  }
+  return files;
+}
+
 Status SaveClip(const std::string& path, const Clip& clip, const SaveOptions& options) {
   const std::string ext = FileExtension(path);
   if (ext == "bvh") {
     BvhWriteOptions bvh;
     bvh.decimals = options.bvh_decimals;
     bvh.scale = options.scale;
-    return WriteBvhFile(path, clip, bvh);
+    return WriteBvhFile(path, clip, bvh, options.task);
   }
   if (ext == "gltf" || ext == "glb") {
     GltfWriteOptions gltf;
     gltf.metres_per_unit = options.scale;  // unset: guessed from the skeleton's height
     gltf.mesh = options.mesh;
-    return WriteGltfFile(clip, path, gltf);
+    return WriteGltfFile(clip, path, gltf, options.task);
   }
   return UnsupportedFormat(path, "save", SavableExtensions());
 }

@@ -32,6 +32,8 @@ struct SaveOptions {
   bool mesh = true;
   // BVH: decimals of motion values (see BvhWriteOptions::decimals).
   int bvh_decimals = 6;
+  // Cancels the write (Ctrl-C); the files being replaced then stay as they were.
+  TaskContext task;
 };
 
 struct LoadedClip {
@@ -45,6 +47,14 @@ Result<LoadedClip> LoadClipWithWarnings(const std::string& path, const LoadOptio
 Result<Clip> LoadClip(const std::string& path, const LoadOptions& options = {});
 
 Status SaveClip(const std::string& path, const Clip& clip, const SaveOptions& options = {});
+
+// Ok when SaveClip can write this format (the extension), else SaveClip's error, to refuse an
+// output before the work that produces it.
+Status CheckSavable(const std::string& path);
+// Every file SaveClip(path, ...) writes: `path`, and for `.gltf` its `.bin`.
+std::vector<std::string> SavedFiles(const std::string& path);
+// Every file LoadClip(path) reads: `path`, and for `.gltf` the buffer files it names.
+std::vector<std::string> LoadedFiles(const std::string& path);
 
 // Extensions (lower case, no dot) LoadClip / SaveClip accept, for help texts.
 std::vector<std::string> LoadableExtensions();

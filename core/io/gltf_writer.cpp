@@ -23,6 +23,7 @@
 
 #include "core/base/file_util.h"
 #include "core/base/utf8.h"
+#include "core/io/gltf_buffers.h"
 #include "core/motion/kinematics.h"
 #include "core/motion/rotation.h"
 
@@ -503,8 +504,10 @@ Result<GltfTextFiles> EncodeGltf(const Clip& clip, const GltfWriteOptions& optio
   if (!text) return text.error();
   try {
     nlohmann::json json = nlohmann::json::parse(*text);
-    json["buffers"] = nlohmann::json::array(
-        {{{"byteLength", files.bin.size()}, {"uri", FileNameToUri(bin_file_name)}}});
+    json["buffers"] =
+        nlohmann::json::array({{{"byteLength", files.bin.size()},
+                                {"uri", FileNameToUri(bin_file_name)},
+                                {"extras", {{kGltfChecksumKey, GltfBufferChecksum(files.bin)}}}}});
     files.json = json.dump(1);
   } catch (const std::exception& e) {
     return MakeError(std::string("glTF serialisation failed: ") + e.what());
@@ -512,20 +515,25 @@ Result<GltfTextFiles> EncodeGltf(const Clip& clip, const GltfWriteOptions& optio
   return files;
 }
 
-Status WriteGltfFile(const Clip& clip, const std::string& path, const GltfWriteOptions& options) {
+Status WriteGltfFile(const Clip& clip, const std::string& path, const GltfWriteOptions& options,
+                     const TaskContext& task) {
   const std::string extension = FileExtension(path);
   if (extension == "glb") {
     Result<std::string> bytes = EncodeGlb(clip, options);
     if (!bytes) return Error{bytes.error().message, path, 0, 0};
-    return WriteFileAtomically(path, *bytes);
+    return WriteFileAtomically(path, *bytes, task);
   }
   if (extension != "gltf") return MakeFileError(path, 0, 0, "expected a .gltf or .glb file name");
-  const std::filesystem::path target(path);
-  const std::filesystem::path bin_path = std::filesystem::path(target).replace_extension(".bin");
-  Result<GltfTextFiles> files = EncodeGltf(clip, options, bin_path.filename().string());
+  const std::string bin_path = GltfBinPath(path);
+  Result<GltfTextFiles> files =
+      EncodeGltf(clip, options, std::filesystem::path(bin_path).filename().string());
   if (!files) return Error{files.error().message, path, 0, 0};
-  if (Status s = WriteFileAtomically(bin_path.string(), files->bin); !s) return s;
-  return WriteFileAtomically(path, files->json);
+  // Both written before either replaces anything, the .bin renamed first.
+  return WriteFilesAtomically({{bin_path, files->bin}, {path, files->json}}, task);
+}
+
+std::string GltfBinPath(const std::string& gltf_path) {
+  return std::filesystem::path(gltf_path).replace_extension(".bin").string();
 }
 
 }  // namespace choros

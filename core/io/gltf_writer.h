@@ -19,7 +19,10 @@
 //    rotated; `source_z_up` rotates a Z-up clip by -90 degrees about X at the root, (x, y, z) ->
 //    (x, z, -y), which changes the root's rest rotation and its animated rotation/translation.
 //
-// Writing is atomic: for `.gltf` the `.bin` is written first, then the JSON that references it.
+// Writing is atomic: for `.gltf` both files are written beside their targets first and then renamed
+// over them, the `.bin` first (see WriteFilesAtomically), so an error, Ctrl-C or SIGTERM leaves the
+// old pair as it was. The buffer carries the checksum of the `.bin` (gltf_buffers.h), so a pair
+// that SIGKILL split between the two renames is refused when read, not misread.
 #pragma once
 
 #include <optional>
@@ -27,6 +30,7 @@
 #include <vector>
 
 #include "core/base/result.h"
+#include "core/base/task.h"
 #include "core/motion/clip.h"
 
 namespace choros {
@@ -70,7 +74,11 @@ struct GltfTextFiles {
 Result<GltfTextFiles> EncodeGltf(const Clip& clip, const GltfWriteOptions& options,
                                  const std::string& bin_file_name);
 
-// Writes `path` (`.glb`, or `.gltf` plus `<stem>.bin` in the same folder).
-Status WriteGltfFile(const Clip& clip, const std::string& path, const GltfWriteOptions& options);
+// Writes `path` (`.glb`, or `.gltf` plus GltfBinPath(path)). `task` can cancel the write.
+Status WriteGltfFile(const Clip& clip, const std::string& path, const GltfWriteOptions& options,
+                     const TaskContext& task = {});
+
+// `<stem>.bin` beside a `.gltf`: the buffer file WriteGltfFile writes with it.
+std::string GltfBinPath(const std::string& gltf_path);
 
 }  // namespace choros

@@ -2,6 +2,7 @@
 
 #include <numeric>
 
+#include "core/base/limits.h"
 #include "core/io/clip_io.h"
 
 namespace choros {
@@ -127,6 +128,12 @@ Result<ProjectRun> RunProjectWithTakes(const Project& project, std::vector<Clip>
     }
   }
 
+  // Before segmenting anything: the dance asked for must fit this skeleton.
+  if (Status s = CheckClipSize(project.synthesis.output_frames, run.takes.front().channel_count(),
+                               "the dance");
+      !s) {
+    return s.error();
+  }
   const double per_take = 0.5 / static_cast<double>(run.takes.size());
   for (size_t t = 0; t < run.takes.size(); ++t) {
     const double begin = 0.1 + per_take * static_cast<double>(t);
@@ -141,8 +148,21 @@ Result<ProjectRun> RunProjectWithTakes(const Project& project, std::vector<Clip>
   const double fps = run.takes.front().frame_rate_hz;
   // Music that is only carried along (beat_sync off) leaves the dance alone.
   const bool sync = project.music && project.music->beat_sync;
+  // The default length is the takes' total: summed wide, since many long takes pass an int.
+  const auto total_frames = [&run]() -> Result<int> {
+    double total = 0.0;
+    for (const Clip& take : run.takes) total += take.frame_count();
+    if (Status s = CheckClipSize(total, run.takes.front().channel_count(),
+                                 "the dance (as long as the takes together)");
+        !s) {
+      return s.error();
+    }
+    return static_cast<int>(total);
+  };
   if (sync && project.music->path.empty() && settings.output_frames == 0) {
-    for (const Clip& take : run.takes) settings.output_frames += take.frame_count();
+    Result<int> total = total_frames();
+    if (!total) return total.error();
+    settings.output_frames = *total;
   }
   if (sync) {
     std::optional<double> length_s;
@@ -155,7 +175,9 @@ Result<ProjectRun> RunProjectWithTakes(const Project& project, std::vector<Clip>
     if (!synced) return synced.error();
     settings = std::move(synced).value();
   } else if (settings.output_frames == 0) {
-    for (const Clip& take : run.takes) settings.output_frames += take.frame_count();
+    Result<int> total = total_frames();
+    if (!total) return total.error();
+    settings.output_frames = *total;
   }
   Result<Dance> dance = SynthesizeDance(run.takes, run.boundaries, settings, task.Sub(0.7, 1.0));
   if (!dance) return dance.error();

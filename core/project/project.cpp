@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/file_util.h"
+#include "core/base/limits.h"
 #include "core/base/utf8.h"
 
 namespace choros {
@@ -321,26 +322,18 @@ std::pair<int, int> LineColumn(std::string_view text, std::size_t offset) {
   return {line, column};
 }
 
-// The walk's pin rules (WalkSettings::Validate's) in O(n log n) rather than its pairwise
-// comparison, plus the output bound: a walk of `output_frames` frames has at most that many
+// The walk's rules plus the output bound: a walk of `output_frames` frames has at most that many
 // entries, so a pin at or past it can never be met (checked here, before anything is sized by a
-// pin's position).
-Status ValidateWalkPins(const std::vector<WalkPin>& pins, int output_frames) {
-  std::vector<int> positions;
-  positions.reserve(pins.size());
-  for (const WalkPin& pin : pins) {
-    if (pin.position < 0) return MakeError("a walk pin position cannot be negative");
+// pin's position; SnakeWalk checks it again against the length it is given).
+Status ValidateWalk(const WalkSettings& walk, int output_frames) {
+  if (Status s = walk.Validate(); !s) return s;
+  for (const WalkPin& pin : walk.pins) {
     if (output_frames > 0 && pin.position >= output_frames) {
       return MakeError("walk pin at position " + std::to_string(pin.position) +
                        " lies beyond the output: " + std::to_string(output_frames) +
                        " frames hold at most " + std::to_string(output_frames) + " patterns");
     }
-    positions.push_back(pin.position);
   }
-  std::sort(positions.begin(), positions.end());
-  const auto twice = std::adjacent_find(positions.begin(), positions.end());
-  if (twice != positions.end())
-    return MakeError("two pins at walk position " + std::to_string(*twice));
   return Status::Ok();
 }
 
@@ -387,11 +380,11 @@ Status Project::Validate() const {
     }
   }
   if (synthesis.output_frames < 0) return MakeError("output length must not be negative");
+  if (Status s = CheckClipSize(synthesis.output_frames, 1, "the dance"); !s) {
+    return MakeError("output length: " + s.error().message);
+  }
   if (Status s = synthesis.graph.Validate(); !s) return s;
-  if (Status s = ValidateWalkPins(synthesis.walk.pins, synthesis.output_frames); !s) return s;
-  WalkSettings walk_without_pins = synthesis.walk;  // pins checked above
-  walk_without_pins.pins.clear();
-  if (Status s = walk_without_pins.Validate(); !s) return s;
+  if (Status s = ValidateWalk(synthesis.walk, synthesis.output_frames); !s) return s;
   if (Status s = synthesis.stitch.Validate(); !s) return s;
   if (music) {
     if (Status s = music->Validate(); !s) return s;

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/base/limits.h"
 #include "core/motion/rotation.h"
 #include "core/sample/sample_figures.h"
 #include "core/sample/sample_random.h"
@@ -194,6 +195,9 @@ Result<SampleDance> GenerateSampleDance(const SampleDanceSettings& settings) {
   clip.skeleton = rig.skeleton;
   clip.frame_rate_hz = settings.frame_rate_hz;
   clip.name = "sample_syrtos";
+  if (Status s = CheckClipSize(frame, clip.skeleton.channel_count(), "the sample dance"); !s.ok()) {
+    return s.error();
+  }
   clip.values.resize(frame, clip.skeleton.channel_count());
 
   const DancePath path(settings.turn_deg_per_period);

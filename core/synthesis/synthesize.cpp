@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/base/limits.h"
 #include "core/motion/kinematics.h"
 
 namespace choros {
@@ -18,6 +19,7 @@ constexpr double kTransitionAccelerationShare = 0.5;
 
 Status SynthesisSettings::Validate() const {
   if (output_frames < 1) return MakeError("the output must have at least 1 frame");
+  if (Status s = CheckClipSize(output_frames, 1, "the dance"); !s.ok()) return s;
   if (Status s = graph.Validate(); !s.ok()) return s;
   if (Status s = walk.Validate(); !s.ok()) return s;
   if (Status s = assembly.Validate(); !s.ok()) return s;
@@ -48,6 +50,12 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
   if (patterns.size() < 2) {
     return MakeError("need at least 2 patterns to synthesize a dance, got " +
                      std::to_string(patterns.size()));
+  }
+  // Before the walk: its entries, the assembly and every stage after it are sized by the output.
+  if (Status s = CheckClipSize(settings.output_frames, patterns.takes.front().channel_count(),
+                               "the dance");
+      !s.ok()) {
+    return s.error();
   }
   Dance dance;
   Result<MotionGraph> graph =

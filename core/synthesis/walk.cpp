@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 
 namespace choros {
 namespace {
@@ -61,20 +62,44 @@ PathTree BuildPathTree(const MotionGraph& graph, int target) {
   return tree;
 }
 
-// reach[r][v]: some walk of exactly r edges leads from v to `target` (r = 0..steps).
-std::vector<std::vector<char>> ExactReach(const MotionGraph& graph, int target, int steps) {
-  std::vector<char> at_target(static_cast<size_t>(graph.node_count), 0);
-  at_target[static_cast<size_t>(target)] = 1;
-  std::vector<std::vector<char>> reach{at_target};
-  reach.resize(static_cast<size_t>(std::max(steps, 0)) + 1,
-               std::vector<char>(static_cast<size_t>(graph.node_count), 0));
-  for (int r = 1; r <= steps; ++r) {
-    for (const GraphEdge& e : graph.edges) {
-      if (reach[r - 1][e.to]) reach[r][e.from] = 1;
+// at(r)[v]: some walk of exactly r edges leads from v to `target` (r = 0..steps). Each set follows
+// from the one before, so the sequence repeats once a set recurs (after at most a few times the
+// graph's size in practice); only the sets up to the first repeat are kept, so a pin a hundred
+// million entries away costs what a near one does.
+class ExactReach {
+ public:
+  ExactReach(const MotionGraph& graph, int target, int steps) {
+    const size_t n = static_cast<size_t>(graph.node_count);
+    std::vector<char> set(n, 0);
+    set[static_cast<size_t>(target)] = 1;
+    std::unordered_map<std::string, int> seen;
+    for (int r = 0; r <= steps; ++r) {
+      std::string key(set.begin(), set.end());
+      const auto [it, inserted] = seen.emplace(std::move(key), r);
+      if (!inserted) {
+        cycle_start_ = it->second;
+        cycle_length_ = r - it->second;
+        break;
+      }
+      sets_.push_back(set);
+      if (r == steps) break;
+      std::vector<char> before(n, 0);
+      for (const GraphEdge& e : graph.edges) {
+        if (set[static_cast<size_t>(e.to)]) before[static_cast<size_t>(e.from)] = 1;
+      }
+      set = std::move(before);
     }
   }
-  return reach;
-}
+  [[nodiscard]] const std::vector<char>& at(int r) const {
+    if (static_cast<size_t>(r) < sets_.size()) return sets_[static_cast<size_t>(r)];
+    return sets_[static_cast<size_t>(cycle_start_ + (r - cycle_start_) % cycle_length_)];
+  }
+
+ private:
+  std::vector<std::vector<char>> sets_;
+  int cycle_start_ = 0;
+  int cycle_length_ = 1;
+};
 
 std::string Range(int n) { return "patterns are 0-" + std::to_string(n - 1); }
 
@@ -91,13 +116,17 @@ Status CheckPattern(const MotionGraph& graph, int pattern, const std::string& wh
 }  // namespace
 
 Status WalkSettings::Validate() const {
-  for (size_t i = 0; i < pins.size(); ++i) {
-    if (pins[i].position < 0) return MakeError("a walk pin position cannot be negative");
-    for (size_t j = 0; j < i; ++j) {
-      if (pins[j].position == pins[i].position) {
-        return MakeError("two pins at walk position " + std::to_string(pins[i].position));
-      }
-    }
+  // Sorted rather than compared pairwise: a project may hold hundreds of thousands of pins.
+  std::vector<int> positions;
+  positions.reserve(pins.size());
+  for (const WalkPin& pin : pins) {
+    if (pin.position < 0) return MakeError("a walk pin position cannot be negative");
+    positions.push_back(pin.position);
+  }
+  std::sort(positions.begin(), positions.end());
+  const auto twice = std::adjacent_find(positions.begin(), positions.end());
+  if (twice != positions.end()) {
+    return MakeError("two pins at walk position " + std::to_string(*twice));
   }
   return Status::Ok();
 }
@@ -158,13 +187,23 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
   };
 
   std::vector<PathTree> pin_trees;
-  std::vector<std::vector<std::vector<char>>> pin_reach;
+  std::vector<ExactReach> pin_reach;
+  for (const WalkPin& pin : pins) {
+    // A walk of output_frames frames has at most that many entries (each lasts a frame or more):
+    // refused before anything is sized by the pin's position.
+    if (pin.position >= output_frames) {
+      return MakeError("walk pin at position " + std::to_string(pin.position) +
+                       " lies beyond the output: " + std::to_string(output_frames) +
+                       " frames hold at most " + std::to_string(output_frames) + " patterns");
+    }
+  }
   for (size_t i = 0; i < pins.size(); ++i) {
     const int from_position = i == 0 ? 0 : pins[i - 1].position;
     const int from_pattern = i == 0 ? *start : pins[i - 1].pattern;
     pin_trees.push_back(BuildPathTree(graph, pins[i].pattern));
-    pin_reach.push_back(ExactReach(graph, pins[i].pattern, pins[i].position - from_position));
-    if (!pin_reach.back().back()[from_pattern]) {
+    const int steps = pins[i].position - from_position;
+    pin_reach.emplace_back(graph, pins[i].pattern, steps);
+    if (!pin_reach.back().at(steps)[static_cast<size_t>(from_pattern)]) {
       return MakeError("pattern " + std::to_string(pins[i].pattern) +
                        " cannot be at walk position " + std::to_string(pins[i].position) +
                        " after pattern " + std::to_string(from_pattern) + " at position " +
@@ -231,7 +270,7 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
       tied.clear();
       for (int e : graph.out[c]) {
         const int q = graph.edges[e].to;
-        if (pinned && !pin_reach[next_pin][remaining - 1][q]) continue;
+        if (pinned && !pin_reach[next_pin].at(remaining - 1)[static_cast<size_t>(q)]) continue;
         if (!pinned && !end_allows(output_frames - covered, q)) continue;
         const double score = SnakeScore(graph.out_degree(q), walk.visits[q], walk.failures[q]);
         if (score > best * (1.0 + 1e-12)) {

@@ -82,7 +82,8 @@ TEST(CliSample, UnwritableFolderIsBadInput) {
       RunChorosCli({"sample", "/nonexistent-choros-dir/x.bvh", "--periods", "2"});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.err,
-            "/nonexistent-choros-dir/x.bvh: error: cannot write: No such file or directory\n");
+            "/nonexistent-choros-dir/x.bvh: error: cannot write the dance: the folder "
+            "'/nonexistent-choros-dir' does not exist\n");
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/file_util.h"
+#include "core/base/limits.h"
+#include "core/io/bvh_reader.h"
 #include "core/io/clip_io.h"
 #include "core/io/gltf_writer.h"
 #include "tests/io/chain_clip.h"
@@ -138,4 +140,20 @@ TEST(HostileFiles, GltfExportRefusesPositionsBeyondFloat) {
 }
 
 }  // namespace
+// The largest take (core/base/limits.h) is refused at its Frames: line before the motion matrix
+// is allocated: 2^24 + 1 frames of one channel fit in the bytes given, but not in the limit.
+TEST(HostileFiles, ABvhBeyondTheFrameLimitIsRefusedAtItsFramesLine) {
+  const long long frames = kMaxClipFrames + 1LL;
+  std::string bytes =
+      "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 1 Xrotation\n  End Site\n  {\n"
+      "    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: " +
+      std::to_string(frames) + "\nFrame Time: 0.01\n";
+  bytes.reserve(bytes.size() + static_cast<size_t>(frames) * 2);
+  for (long long f = 0; f < frames; ++f) bytes += "0\n";
+  Result<BvhReadResult> read = ParseBvh(bytes, "long.bvh");
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().Format(),
+            "long.bvh:12:9: the take would have 16777217 frames; a clip may have at most 16777216");
+}
+
 }  // namespace choros

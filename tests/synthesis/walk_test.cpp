@@ -182,4 +182,47 @@ TEST(SnakeWalk, ReportsDeadEnds) {
             "pattern 2 has no outgoing edge; the motion graph is not strongly connected");
 }
 
+// Two million pins are checked for duplicates by sorting: a pairwise check (2e12 comparisons)
+// would not finish within the test timeout.
+TEST(WalkSettings, FindsADuplicateAmongTwoMillionPins) {
+  WalkSettings settings;
+  constexpr int kPins = 2000000;
+  settings.pins.reserve(kPins + 1);
+  for (int i = 0; i < kPins; ++i) settings.pins.push_back({kPins - i, i % 3});
+  EXPECT_TRUE(settings.Validate().ok());
+  settings.pins.push_back({1234567, 0});
+  EXPECT_EQ(settings.Validate().error().message, "two pins at walk position 1234567");
+  settings.pins.push_back({-5, 0});
+  EXPECT_EQ(settings.Validate().error().message, "a walk pin position cannot be negative");
+}
+
+// A pin no walk of the output's length can reach is refused before anything is sized by its
+// position (it used to allocate about 27 bytes per position: 54 GB here, std::bad_alloc).
+TEST(SnakeWalk, RefusesAPinBeyondTheOutputBeforeSizingAnything) {
+  const MotionGraph g = MakeGraph(3, {{0, 1, 1.0}, {1, 2, 1.0}, {2, 0, 1.0}});
+  WalkSettings settings;
+  settings.start_pattern = 0;
+  settings.pins = {{2000000000, 1}};
+  EXPECT_EQ(SnakeWalk(g, EqualPatterns(3, 10), settings, 100, {}, {}).error().message,
+            "walk pin at position 2000000000 lies beyond the output: 100 frames hold at most 100 "
+            "patterns");
+}
+
+// The reachable sets of a far pin repeat with the graph's cycles: on a 3-cycle a pin three million
+// entries away is reachable exactly at multiples of 3 from its start, as a near one is.
+TEST(SnakeWalk, AFarPinFollowsTheGraphsCycle) {
+  const MotionGraph g = MakeGraph(3, {{0, 1, 1.0}, {1, 2, 1.0}, {2, 0, 1.0}});
+  const PatternSet patterns = EqualPatterns(3, 1);
+  WalkSettings settings;
+  settings.start_pattern = 0;
+  settings.pins = {{3000001, 0}};
+  EXPECT_EQ(SnakeWalk(g, patterns, settings, 3000010, {}, {}).error().message,
+            "pattern 0 cannot be at walk position 3000001 after pattern 0 at position 0");
+  settings.pins = {{3000000, 0}, {3000002, 2}};
+  Result<Walk> walk = SnakeWalk(g, patterns, settings, 3000010, {}, {});
+  ASSERT_TRUE(walk.ok()) << walk.error().message;
+  EXPECT_EQ(walk->patterns[3000000], 0);
+  EXPECT_EQ(walk->patterns[3000002], 2);
+}
+
 }  // namespace choros
