@@ -249,6 +249,10 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
   if (!project.ok()) return ReportError(project.error());
   // Before any take is read: a length beyond the limits is refused at once, and every output must
   // be writable and none of the inputs.
+  if (options.frames) {
+    const std::string asked = "--frames " + std::to_string(*options.frames) + ": the dance";
+    if (Status s = CheckClipSize(*options.frames, 1, asked); !s) return ReportError(s.error());
+  }
   if (Status s = project->Validate(); !s) return ReportError(s.error());
   if (Status s = CheckSavable(options.output); !s) return ReportError(s.error());
   std::vector<std::string> inputs = options.inputs;  // the takes, or the .choros project

@@ -39,7 +39,8 @@ TEST(CliLimits, AnOutputLengthBeyondTheLimitIsRefusedBeforeAnything) {
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(
       run.err,
-      "error: output length: the dance would have 2147483647 frames; a clip may have at most " +
+      "error: --frames 2147483647: the dance would have 2147483647 frames; a clip may have at "
+      "most " +
           kFrameLimit + "\n");
   const std::string project = WriteProject(dir, R"({"output_frames": 2147483647})");
   run = RunChorosCli({"synth", project, "-o", dir + "/d.bvh"});
