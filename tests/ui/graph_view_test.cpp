@@ -117,5 +117,42 @@ TEST_F(GraphViewTest, WheelZoomsAndHomeFramesAll) {
   SaveScreenshot(&view_, "graph_view_framed_selected");
 }
 
+// Framed (on a new graph, Home, a resize) the graph sits beside or above the legend, never under
+// it, also in a narrow dock where the legend stacks its samples in one tall column.
+TEST(GraphViewLegend, FramedGraphLeavesTheLegendFree) {
+  GraphViewData ring;
+  ring.max_degree = 4;
+  for (int i = 0; i < 16; ++i) ring.nodes.push_back({i, 0, 48});
+  for (int i = 0; i < 16; ++i) {
+    ring.edges.push_back({i, (i + 1) % 16, 10.0 + i, GraphEdgeOrigin::kAutomatic});
+    ring.edges.push_back({i, i, 5.0, GraphEdgeOrigin::kAutomatic});
+  }
+  for (const GraphViewData& graph : {MakeGraph(), ring}) {
+    for (const QSize size : {QSize(240, 330), QSize(300, 260), QSize(590, 300), QSize(420, 420)}) {
+      SCOPED_TRACE(testing::Message()
+                   << graph.nodes.size() << " nodes in " << size.width() << "x" << size.height());
+      GraphView view;
+      ApplyDarkTheme(&view);
+      view.resize(size);
+      view.setGraph(graph);
+      view.show();
+      ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+      QApplication::processEvents();
+      const QRect legend = view.legendLayout().panel;
+      ASSERT_TRUE(view.viewport()->rect().contains(legend));
+      const double radius_px = 20.0 * view.transform().m11();
+      EXPECT_GT(radius_px, 4.0);  // still a readable graph
+      for (const GraphNodeInfo& node : graph.nodes) {
+        const QPointF center = view.mapFromScene(view.nodeCenter(node.pattern_id));
+        const QRectF disc(center - QPointF(radius_px, radius_px),
+                          QSizeF(2 * radius_px, 2 * radius_px));
+        EXPECT_FALSE(disc.intersects(QRectF(legend))) << "node " << node.pattern_id;
+        EXPECT_TRUE(QRectF(view.viewport()->rect()).contains(disc)) << "node " << node.pattern_id;
+      }
+      if (size == QSize(240, 330)) SaveScreenshot(&view, "graph_view_narrow_legend");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace choros::ui

@@ -434,20 +434,38 @@ void GraphView::scrollContentsBy(int dx, int dy) {
 
 void GraphView::frameRect(const QRectF& scene_rect) {
   if (scene_rect.isEmpty()) return;
-  resetTransform();
-  fitInView(scene_rect, Qt::KeepAspectRatio);
-  // Never magnify a small graph beyond 1.6x: nodes would look bloated.
-  if (transform().m11() > 1.6) {
-    resetTransform();
-    scale(1.6, 1.6);
-    centerOn(scene_rect.center());
+  // The graph goes where the legend is not: above it or right of it, whichever shows it larger
+  // (a narrow dock stacks the legend's samples in one tall column).
+  const QRectF view = viewport()->rect();
+  const QRect legend = legendLayout().panel;
+  constexpr double kGap = 4.0;
+  const QRectF above(view.left(), view.top(), view.width(), legend.top() - kGap - view.top());
+  const QRectF beside(legend.right() + kGap, view.top(), view.right() - legend.right() - kGap,
+                      view.height());
+  const auto fit_scale = [&](const QRectF& target) {
+    if (target.width() <= 1.0 || target.height() <= 1.0) return 0.0;
+    return std::min(target.width() / scene_rect.width(), target.height() / scene_rect.height());
+  };
+  const bool use_above = fit_scale(above) >= fit_scale(beside);
+  QRectF target = use_above ? above : beside;
+  double s = std::max(fit_scale(target), 0.0);
+  if (s <= 0.0) {  // no room beside the legend either: cover it rather than show nothing
+    target = view;
+    s = fit_scale(view);
   }
+  // Never magnify a small graph beyond 1.6x: nodes would look bloated.
+  s = std::min(s, 1.6);
+  if (s <= 0.0) return;
+  resetTransform();
+  scale(s, s);
+  // centerOn puts a scene point at the viewport's centre: shift it so that the graph's centre
+  // lands at the target's.
+  centerOn(scene_rect.center() + (view.center() - target.center()) / s);
 }
 
 void GraphView::frameAll() {
   const QRectF bounds = scene()->itemsBoundingRect();
-  // Leave room for the legend at the bottom.
-  frameRect(bounds.adjusted(-20, -20, 20, 20 + bounds.height() * 0.12));
+  frameRect(bounds.adjusted(-20, -20, 20, 20));
   framed_all_ = true;
 }
 
