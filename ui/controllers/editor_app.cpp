@@ -98,6 +98,10 @@ void InitEditorApplication(QApplication& app) {
        {QPalette::WindowText, QPalette::Text, QPalette::ButtonText}) {
     palette.setColor(QPalette::Disabled, role, QColor(0x6e, 0x6e, 0x74));
   }
+  // Fusion etches disabled texts (menu items among them) with a 1 px shadow in Light, which the
+  // default palette makes white: on the dark menus the disabled items read as bright as the
+  // enabled ones. The shadow takes the background's colour, so only the grey text remains.
+  palette.setColor(QPalette::Disabled, QPalette::Light, window);
   app.setPalette(palette);
 }
 
