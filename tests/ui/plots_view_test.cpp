@@ -6,6 +6,8 @@
 #include <QChart>
 #include <QComboBox>
 #include <QFontMetricsF>
+#include <QGraphicsScene>
+#include <QGraphicsTextItem>
 #include <QLegend>
 #include <QSignalSpy>
 #include <QTest>
@@ -14,6 +16,7 @@
 
 #include "tests/ui/test_support.h"
 #include "tests/ui/views_test_util.h"
+#include "ui/models/core_adapters.h"
 #include "ui/views/channel_plot.h"
 #include "ui/views/energy_plot.h"
 #include "ui/views/plots_view_style.h"
@@ -182,6 +185,75 @@ TEST(SpectrumPlot, ShortPlotDropsAxisTitles) {
     EXPECT_TRUE(axis->isTitleVisible());
   }
 }
+
+// When the marked p is not the tallest peak the plot says why, on the plot (issue: a salsa take
+// marked p = 14 while the tallest peak was p = 3).
+TEST(SpectrumPlot, SaysWhyTheMarkedPeriodIsNotTheTallestPeak) {
+  SpectrumPlot plot;
+  ApplyDarkTheme(&plot);
+  plot.resize(590, 190);  // the plots dock of the default layout
+  plot.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&plot));
+  SpectrumData data = MakeSpectrum();  // tallest at 16
+  data.tallest_periods = 16;
+  data.fft_periods = 16;
+  plot.setSpectrum(data);
+  EXPECT_EQ(plot.choiceText(), QString());
+  EXPECT_EQ(plot.chartView()->chart()->title(), QStringLiteral("p = 16 periods, period 2.50 s"));
+
+  data.chosen_periods = 32;
+  data.fft_periods = 32;
+  data.alternative_periods = {16, 8, 24};
+  data.choice = SpectrumData::Choice::kRepeats;
+  plot.setSpectrum(data);
+  test::Pump(100);
+  const QString why = plot.choiceText();
+  EXPECT_TRUE(why.contains(QStringLiteral("tallest peak p = 16"))) << why.toStdString();
+  EXPECT_TRUE(why.contains(QStringLiteral("shorter period repeats"))) << why.toStdString();
+  EXPECT_TRUE(why.contains(QStringLiteral("autocorrelation"))) << why.toStdString();
+  EXPECT_TRUE(plot.chartView()->chart()->title().contains(why.toHtmlEscaped()));
+  // Said whole, not elided.
+  for (const QGraphicsItem* item : plot.chartView()->scene()->items()) {
+    if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(item)) {
+      EXPECT_FALSE(text->toPlainText().contains(QChar(0x2026)))
+          << text->toPlainText().toStdString();
+      EXPECT_FALSE(text->toPlainText().contains(QStringLiteral("...")))
+          << text->toPlainText().toStdString();
+    }
+  }
+  SaveScreenshot(&plot, "plots_spectrum_why_not_tallest");
+
+  data.choice = SpectrumData::Choice::kOverride;
+  plot.setSpectrum(data);
+  EXPECT_TRUE(plot.choiceText().contains(QStringLiteral("p set by hand")))
+      << plot.choiceText().toStdString();
+  data.choice = SpectrumData::Choice::kSegmentation;
+  data.chosen_periods = 33;
+  plot.setSpectrum(data);
+  EXPECT_TRUE(plot.choiceText().contains(QStringLiteral("segmentation fits p = 33")))
+      << plot.choiceText().toStdString();
+}
+
+#if CHOROS_HAVE_ANALYSIS
+TEST(SpectrumData, NamesWhyTheSegmentationsPeriodCountIsNotTheTallestPeak) {
+  Segmentation segmentation;
+  segmentation.spectrum.frame_count = 600;
+  segmentation.spectrum.amplitude.assign(301, 1.0);
+  segmentation.spectrum.amplitude_peak_bin = 3;
+  segmentation.spectrum.peak_bin = 14;  // the autocorrelation's choice
+  segmentation.periods = 14;
+  SpectrumData data = MakeSpectrumData(segmentation, 30.0);
+  EXPECT_EQ(data.choice, SpectrumData::Choice::kRepeats);
+  EXPECT_EQ(data.tallest_periods, 3);
+  EXPECT_EQ(data.fft_periods, 14);
+  EXPECT_EQ(MakeSpectrumData(segmentation, 30.0, true).choice, SpectrumData::Choice::kOverride);
+  segmentation.spectrum.amplitude_peak_bin = 14;
+  segmentation.periods = 13;  // the p-1/p/p+1 rule
+  EXPECT_EQ(MakeSpectrumData(segmentation, 30.0).choice, SpectrumData::Choice::kSegmentation);
+  segmentation.periods = 14;
+  EXPECT_EQ(MakeSpectrumData(segmentation, 30.0).choice, SpectrumData::Choice::kTallestPeak);
+}
+#endif
 
 TEST_F(PlotsViewTest, ChannelPlotDefaultsToTheChannelThatJumpsAtTheSeams) {
   std::vector<int> seams;

@@ -150,8 +150,10 @@ void AnalysisBinding::refreshSpectrum() {
   const std::shared_ptr<const PipelineResult>& result = document_->result();
   const int take = document_->current_take();
   if (result && take >= 0 && take < static_cast<int>(result->segmentations.size())) {
+    const SegmentationSettings& settings = document_->settings().segmentation;
     plots_->spectrum()->setSpectrum(
-        MakeSpectrumData(result->segmentations[static_cast<size_t>(take)], takeFrameRate()));
+        MakeSpectrumData(result->segmentations[static_cast<size_t>(take)], takeFrameRate(),
+                         settings.periods.has_value() || settings.period_s.has_value()));
     return;
   }
 #endif

@@ -189,7 +189,8 @@ GraphViewData MakeGraphViewData(const Dance& dance, int max_degree) {
 #endif
 
 #if CHOROS_HAVE_ANALYSIS
-SpectrumData MakeSpectrumData(const Segmentation& segmentation, double frame_rate_hz) {
+SpectrumData MakeSpectrumData(const Segmentation& segmentation, double frame_rate_hz,
+                              bool period_overridden) {
   const Spectrum& spectrum = segmentation.spectrum;
   SpectrumData data;
   data.amplitude = spectrum.amplitude;
@@ -206,6 +207,16 @@ SpectrumData MakeSpectrumData(const Segmentation& segmentation, double frame_rat
   }
   for (const SpectralPeak& peak : spectrum.alternatives) {
     if (peak.bin != segmentation.periods) data.alternative_periods.push_back(peak.bin);
+  }
+  data.tallest_periods = spectrum.amplitude_peak_bin;
+  data.fft_periods = spectrum.peak_bin;
+  using Choice = SpectrumData::Choice;
+  if (period_overridden) {
+    data.choice = Choice::kOverride;
+  } else if (spectrum.peak_bin != spectrum.amplitude_peak_bin) {
+    data.choice = Choice::kRepeats;
+  } else if (segmentation.periods != spectrum.peak_bin) {
+    data.choice = Choice::kSegmentation;
   }
   return data;
 }

@@ -143,6 +143,16 @@ struct SpectrumData {
   // which differs from PeriodSeconds(chosen_periods) when free start trimmed a lead-in or tail.
   double nominal_period_s = 0.0;
   std::vector<int> alternative_periods;  // other peaks the user may pick
+  // Why p is not simply the tallest peak of the band, said on the plot.
+  enum class Choice : std::uint8_t {
+    kTallestPeak,   // p is the tallest peak (or next to it: nothing to explain)
+    kOverride,      // the user set p or the period length (inspector, or a clicked peak)
+    kRepeats,       // autocorrelation: a shorter period repeats as well as the tallest peak's
+    kSegmentation,  // the p-1/p/p+1 rule or a trimmed lead-in moved p off the FFT's choice
+  };
+  Choice choice = Choice::kTallestPeak;
+  int tallest_periods = 0;  // the bin of the highest A(k) in the search band
+  int fft_periods = 0;      // the FFT's choice (tallest peak, or the autocorrelation's)
   [[nodiscard]] double PeriodSeconds(double cycles) const {
     return cycles > 0.0 ? frame_count / (frame_rate_hz * cycles) : 0.0;
   }

@@ -36,7 +36,12 @@ ChannelPlot::ChannelPlot(QWidget* parent) : QWidget(parent) {
   picker_->setMinimumContentsLength(18);
   picker_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   summary_ = new QLabel(this);
+  summary_->setObjectName(QStringLiteral("stitchingSummary"));
   summary_->setForegroundRole(QPalette::PlaceholderText);
+  // Wraps rather than widening the dock (the Greek sentence is longer than the plot).
+  summary_->setWordWrap(true);
+  summary_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  summary_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   chart_ = new QChart();
   chart_view_ = new MarkedChartView(chart_, this);
   chart_view_->setRubberBand(QChartView::HorizontalRubberBand);
@@ -45,8 +50,7 @@ ChannelPlot::ChannelPlot(QWidget* parent) : QWidget(parent) {
   header->setContentsMargins(6, 4, 6, 0);
   header->addWidget(new QLabel(tr("Channel"), this));
   header->addWidget(picker_);
-  header->addStretch(1);
-  header->addWidget(summary_);
+  header->addWidget(summary_, 1);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
@@ -193,14 +197,16 @@ void ChannelPlot::rebuildChart() {
   auto* y_axis = new QValueAxis();
   const double pad = std::max((hi - lo) * 0.08, 0.5);
   y_axis->setRange(lo - pad, hi + pad);
-  y_axis->setLabelFormat("%.0f");
+  y_axis->setLabelFormat("%.0f°");  // the unit on the ticks: a short plot has no axis titles
   StyleAxis(y_axis, palette(), tr("angle (degrees)"));
   chart_->addAxis(y_axis, Qt::AlignLeft);
   for (QAbstractSeries* series : chart_->series()) {
     series->attachAxis(x_axis);
     series->attachAxis(y_axis);
   }
-  chart_->setTitle(picker_->currentText());
+  // No chart title: the picker names the channel, and the plot needs the height.
+  chart_->setTitle(QString());
+  decorations_ = FitChartDecorations(chart_, chart_view_->height());
   // The largest jump of this channel across a seam beyond the motion's own step (the step between
   // the seam's two frames minus the mean of the steps on either side), in the patterns as cut
   // (before) and in the stitched dance (after): what the transitions are there to shrink.
@@ -216,11 +222,19 @@ void ChannelPlot::rebuildChart() {
     if (before_) jump_before = std::max(jump_before, jump(*before_, seam));
     if (after_) jump_after = std::max(jump_after, jump(*after_, seam));
   }
-  summary_->setText(before_ && after_ ? tr("%1 seams · largest seam jump beyond the motion, as cut → stitched: %2° → %3°")
-                                            .arg(seams_.size())
-                                            .arg(FormatFixed(jump_before, 1))
-                                            .arg(FormatFixed(jump_after, 1))
-                                      : tr("%1 seams").arg(seams_.size()));
+  // "as cut" and "stitched" in their curves' colours: a short plot has no legend.
+  const auto colored = [](const QString& text, const QColor& color) {
+    return QStringLiteral("<span style=\"color:%1\">%2</span>")
+        .arg(color.name(), text.toHtmlEscaped());
+  };
+  summary_->setText(
+      before_ && after_
+          ? tr("%1 seams · largest seam jump beyond the motion, %2 → %3: %4° → %5°")
+                .arg(seams_.size())
+                .arg(colored(tr("as cut"), kBeforeColor), colored(tr("stitched"), kAfterColor))
+                .arg(FormatFixed(jump_before, 1))
+                .arg(FormatFixed(jump_after, 1))
+          : tr("%1 seams").arg(seams_.size()));
   updateMarkers();
 }
 
@@ -230,6 +244,13 @@ void ChannelPlot::changeEvent(QEvent* event) {
     rebuildChart();
   }
   QWidget::changeEvent(event);
+}
+
+void ChannelPlot::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);  // the layout has already resized the chart view
+  if ((chart_view_->height() >= kChartDecorationsMinHeight) != decorations_) {
+    decorations_ = FitChartDecorations(chart_, chart_view_->height());
+  }
 }
 
 void ChannelPlot::updateMarkers() {

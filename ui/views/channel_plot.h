@@ -45,6 +45,7 @@ class ChannelPlot : public QWidget {
 
  protected:
   void changeEvent(QEvent* event) override;  // rebuilds the texts for a new language or locale
+  void resizeEvent(QResizeEvent* event) override;  // axis titles and legend only when tall enough
 
  private:
   void rebuildPicker();
@@ -56,6 +57,7 @@ class ChannelPlot : public QWidget {
   std::vector<int> seams_;
   int channel_ = -1;
   int playhead_frame_ = -1;
+  bool decorations_ = true;  // axis titles and legend shown
   QComboBox* picker_ = nullptr;
   QLabel* summary_ = nullptr;
   QChart* chart_ = nullptr;

@@ -4,6 +4,7 @@
 #include <QBarSet>
 #include <QChart>
 #include <QEvent>
+#include <QFontMetricsF>
 #include <QLineSeries>
 #include <QStackedBarSeries>
 #include <QVBoxLayout>
@@ -41,15 +42,19 @@ void EnergyPlot::rebuild() {
   }
   StyleChart(chart_, palette());
   bar_pattern_ids_.clear();
-  QStringList categories;
   for (const PairEnergyData& take : per_take_) {
     for (size_t k = 0; k < take.energies.size(); ++k) {
-      const int first = take.first_pattern_id + static_cast<int>(k);
-      bar_pattern_ids_.push_back(first);
-      categories << QStringLiteral("%1-%2").arg(first).arg(first + 1);
+      bar_pattern_ids_.push_back(take.first_pattern_id + static_cast<int>(k));
     }
   }
   bar_count_ = static_cast<int>(bar_pattern_ids_.size());
+  pair_labels_ = FittingPairLabels();
+  QStringList categories;
+  for (const int first : bar_pattern_ids_) {
+    categories << (pair_labels_ == PairLabels::kPair
+                       ? QStringLiteral("%1-%2").arg(first).arg(first + 1)
+                       : QString::number(first));
+  }
   if (bar_count_ == 0) {
     chart_->setTitle(tr("Pair energies: no segmentation yet"));
     chart_->legend()->hide();
@@ -91,8 +96,10 @@ void EnergyPlot::rebuild() {
 
   auto* x_axis = new QBarCategoryAxis();
   x_axis->append(categories);
-  StyleAxis(x_axis, palette(), tr("consecutive pattern pair"));
-  if (bar_count_ > 16) x_axis->setLabelsAngle(-90);
+  StyleAxis(x_axis, palette(),
+            pair_labels_ == PairLabels::kPair ? tr("consecutive pattern pair")
+                                              : tr("consecutive pattern pair (its first pattern)"));
+  if (pair_labels_ == PairLabels::kFirstUpright) x_axis->setLabelsAngle(-90);
   chart_->addAxis(x_axis, Qt::AlignBottom);
   auto* hidden_x = new QValueAxis();  // the mean line lives on a numeric axis over the same bars
   hidden_x->setRange(-0.5, bar_count_ - 0.5);
@@ -108,9 +115,38 @@ void EnergyPlot::rebuild() {
   bars->attachAxis(y_axis);
   mean_line->attachAxis(hidden_x);
   mean_line->attachAxis(y_axis);
-  chart_->legend()->setVisible(true);
+  decorations_ = FitChartDecorations(chart_, chart_view_->height());
+  // The unit in the title too: a short plot has no axis titles.
   chart_->setTitle(
-      tr("Energy of consecutive pattern pairs  (E = %1)").arg(FormatSignificant(sum, 4)));
+      tr("Distance d of consecutive pattern pairs (deg²), E = %1").arg(FormatSignificant(sum, 4)));
+}
+
+EnergyPlot::PairLabels EnergyPlot::FittingPairLabels() const {
+  if (bar_count_ == 0) return PairLabels::kPair;
+  // The plot area is known only after the chart's layout; estimate it from the view (the y axis
+  // and the margins take about 70 px).
+  const double plot_px = std::max(40.0, chart_view_->width() - 70.0);
+  const double bar_px = plot_px / bar_count_;
+  QFont font = chart_view_->font();
+  font.setPointSizeF(8.5);  // StyleAxis' labels
+  const QFontMetricsF metrics(font);
+  const int last = bar_pattern_ids_.back();
+  const double gap = 6.0;
+  if (metrics.horizontalAdvance(QStringLiteral("%1-%2").arg(last).arg(last + 1)) + gap <= bar_px) {
+    return PairLabels::kPair;
+  }
+  if (metrics.horizontalAdvance(QString::number(last)) + gap <= bar_px) return PairLabels::kFirst;
+  return PairLabels::kFirstUpright;
+}
+
+void EnergyPlot::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);  // the layout has already resized the chart view
+  if (bar_count_ == 0) return;
+  if (FittingPairLabels() != pair_labels_) {
+    rebuild();
+  } else if ((chart_view_->height() >= kChartDecorationsMinHeight) != decorations_) {
+    decorations_ = FitChartDecorations(chart_, chart_view_->height());
+  }
 }
 
 void EnergyPlot::changeEvent(QEvent* event) {

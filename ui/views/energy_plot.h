@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QWidget>
+#include <cstdint>
 #include <vector>
 
 #include "ui/models/view_data.h"
@@ -29,13 +30,20 @@ class EnergyPlot : public QWidget {
 
  protected:
   void changeEvent(QEvent* event) override;  // rebuilds the texts for a new language or locale
+  void resizeEvent(QResizeEvent* event) override;  // labels and titles for the new size
 
  private:
+  // How the pair labels fit under their bars: "3-4", only the first pattern "3", or that turned
+  // upright (Qt Charts elides a label wider than its bar to "1…").
+  enum class PairLabels : std::uint8_t { kPair, kFirst, kFirstUpright };
   void rebuild();
+  [[nodiscard]] PairLabels FittingPairLabels() const;
 
   std::vector<PairEnergyData> per_take_;
   std::vector<int> bar_pattern_ids_;  // first pattern id of each bar (category)
   int bar_count_ = 0;
+  PairLabels pair_labels_ = PairLabels::kPair;
+  bool decorations_ = true;  // axis titles and legend shown (tall enough)
   QChart* chart_ = nullptr;
   MarkedChartView* chart_view_ = nullptr;
 };

@@ -53,6 +53,13 @@ void StyleAxis(QAbstractAxis* axis, const QPalette& palette, const QString& titl
   axis->setLinePenColor(palette.color(QPalette::Mid));
 }
 
+bool FitChartDecorations(QChart* chart, int view_height) {
+  const bool roomy = view_height >= kChartDecorationsMinHeight;
+  for (QAbstractAxis* axis : chart->axes()) axis->setTitleVisible(roomy);
+  chart->legend()->setVisible(roomy);
+  return roomy;
+}
+
 MarkedChartView::MarkedChartView(QChart* chart, QWidget* parent) : QChartView(chart, parent) {
   setRenderHint(QPainter::Antialiasing);
   setFrameShape(QFrame::NoFrame);

@@ -16,6 +16,14 @@ namespace choros::ui {
 void StyleChart(QChart* chart, const QPalette& palette);
 void StyleAxis(QAbstractAxis* axis, const QPalette& palette, const QString& title);
 
+// Axis titles and the legend take about 60 px of height that a short plot (the plots dock shares
+// its column with the graph) does not have: Qt Charts then elides every tick label and title to
+// "…". A chart view lower than this shows neither (the plots put what they said elsewhere).
+inline constexpr int kChartDecorationsMinHeight = 220;
+// Shows or hides the axis titles and the legend of `chart` for a view `view_height` px high;
+// true when they are shown.
+bool FitChartDecorations(QChart* chart, int view_height);
+
 struct ChartMarker {
   double x = 0.0;  // in the chart's x units
   QColor color;

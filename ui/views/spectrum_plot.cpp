@@ -145,9 +145,16 @@ void SpectrumPlot::rebuild() {
   }
   curve->attachAxis(period_axis);
 
-  chart_->setTitle(tr("p = %1 periods, period %2 s")
-                       .arg(s.chosen_periods)
-                       .arg(FormatFixed(s.ChosenPeriodSeconds(), 2)));
+  const QString title = tr("p = %1 periods, period %2 s")
+                            .arg(s.chosen_periods)
+                            .arg(FormatFixed(s.ChosenPeriodSeconds(), 2));
+  const QString why = choiceText();
+  // The reason on a second, smaller line (the chart title is rich text).
+  chart_->setTitle(why.isEmpty() ? title
+                                 : QStringLiteral("<div align=\"center\">%1<br><span "
+                                                  "style=\"font-size:8pt; font-weight:normal\">"
+                                                  "%2</span></div>")
+                                       .arg(title.toHtmlEscaped(), why.toHtmlEscaped()));
   chart_view_->setBand(ChartBand{static_cast<double>(s.search_begin_cycles) - 0.5,
                                  static_cast<double>(s.search_end_cycles) - 0.5,
                                  QColor(120, 180, 230, 22)});
@@ -209,6 +216,28 @@ void SpectrumPlot::changeEvent(QEvent* event) {
     rebuild();
   }
   QWidget::changeEvent(event);
+}
+
+QString SpectrumPlot::choiceText() const {
+  // Short: it shares the title's width with nothing, but a narrow dock elides what is longer.
+  const SpectrumData& s = spectrum_;
+  if (s.chosen_periods <= 0 || s.tallest_periods <= 0) return {};
+  switch (s.choice) {
+    case SpectrumData::Choice::kOverride:
+      return s.chosen_periods == s.tallest_periods
+                 ? QString()
+                 : tr("p set by hand; the tallest peak is p = %1").arg(s.tallest_periods);
+    case SpectrumData::Choice::kRepeats:
+      return tr("tallest peak p = %1, but a shorter period repeats as well (autocorrelation)")
+          .arg(s.tallest_periods);
+    case SpectrumData::Choice::kSegmentation:
+      return tr("spectrum peak p = %1; the segmentation fits p = %2 better")
+          .arg(s.fft_periods)
+          .arg(s.chosen_periods);
+    case SpectrumData::Choice::kTallestPeak:
+      break;
+  }
+  return {};
 }
 
 double SpectrumPlot::cycleTickInterval() const {

@@ -38,6 +38,8 @@ class SpectrumPlot : public QWidget {
   // axis' tick interval in cycles, and the top axis' labels at their cycle positions.
   [[nodiscard]] double cycleTickInterval() const;
   [[nodiscard]] std::vector<std::pair<QString, double>> periodLabels() const;
+  // Why the marked p is not the tallest peak (empty when it is), as the plot's title says it.
+  [[nodiscard]] QString choiceText() const;
 
  signals:
   void periodsPicked(int periods);
