@@ -75,8 +75,16 @@
         <translation>γωνία (μοίρες)</translation>
     </message>
     <message>
-        <source>%1 seams · largest seam jump beyond the motion, as cut → stitched: %2° → %3°</source>
-        <translation>%1 ραφές · μεγαλύτερο άλμα ραφής πέρα από την κίνηση, όπως κόπηκε → συρραμμένο: %2° → %3°</translation>
+        <source>%1 seams · largest seam jump beyond the motion, %2 → %3: %4° → %5°</source>
+        <translation>%1 ραφές · μεγαλύτερο άλμα ραφής πέρα από την κίνηση, %2 → %3: %4° → %5°</translation>
+    </message>
+    <message>
+        <source>as cut</source>
+        <translation>όπως κόπηκε</translation>
+    </message>
+    <message>
+        <source>stitched</source>
+        <translation>συρραμμένο</translation>
     </message>
     <message>
         <source>%1 seams</source>
@@ -355,12 +363,16 @@
         <translation>ζεύγος διαδοχικών μοτίβων</translation>
     </message>
     <message>
+        <source>consecutive pattern pair (its first pattern)</source>
+        <translation>ζεύγος διαδοχικών μοτίβων (το πρώτο του μοτίβο)</translation>
+    </message>
+    <message>
         <source>distance d (deg²)</source>
         <translation>απόσταση d (μοίρες²)</translation>
     </message>
     <message>
-        <source>Energy of consecutive pattern pairs  (E = %1)</source>
-        <translation>Ενέργεια διαδοχικών ζευγών μοτίβων  (E = %1)</translation>
+        <source>Distance d of consecutive pattern pairs (deg²), E = %1</source>
+        <translation>Απόσταση d διαδοχικών ζευγών (μοίρες²), E = %1</translation>
     </message>
 </context>
 <context>
@@ -895,7 +907,7 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     </message>
     <message>
         <source>Pinned, else from seed</source>
-        <translation>Καρφιτσωμένο, αλλιώς από τον σπόρο</translation>
+        <translation>Καρφιτσωμένο ή από σπόρο</translation>
     </message>
     <message>
         <source>Equal snake scores: take the cheapest transition, or a seeded random one</source>
@@ -1802,6 +1814,18 @@ right-click a beat to make it the downbeat</source>
     <message>
         <source>p = %1 periods, period %2 s</source>
         <translation>p = %1 περίοδοι, περίοδος %2 s</translation>
+    </message>
+    <message>
+        <source>p set by hand; the tallest peak is p = %1</source>
+        <translation>p ορισμένο με το χέρι· η ψηλότερη κορυφή είναι p = %1</translation>
+    </message>
+    <message>
+        <source>tallest peak p = %1, but a shorter period repeats as well (autocorrelation)</source>
+        <translation>ψηλότερη κορυφή p = %1, αλλά μικρότερη περίοδος επαναλαμβάνεται εξίσου (αυτοσυσχέτιση)</translation>
+    </message>
+    <message>
+        <source>spectrum peak p = %1; the segmentation fits p = %2 better</source>
+        <translation>κορυφή φάσματος p = %1· η τμηματοποίηση ταιριάζει καλύτερα με p = %2</translation>
     </message>
 </context>
 <context>

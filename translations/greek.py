@@ -37,7 +37,9 @@ EL = {
 '%1 patterns': '%1 μοτίβα',
 '%1 s · %2 fps': '%1 s · %2 fps',
 '%1 seams': '%1 ραφές',
-'%1 seams · largest seam jump beyond the motion, as cut → stitched: %2° → %3°': '%1 ραφές · μεγαλύτερο άλμα ραφής πέρα από την κίνηση, όπως κόπηκε → συρραμμένο: %2° → %3°',
+'%1 seams · largest seam jump beyond the motion, %2 → %3: %4° → %5°': '%1 ραφές · μεγαλύτερο άλμα ραφής πέρα από την κίνηση, %2 → %3: %4° → %5°',
+'as cut': 'όπως κόπηκε',
+'stitched': 'συρραμμένο',
 '%1 — Choros': '%1 — Choros',
 '%1: %2': '%1: %2',
 "%1: take '%2' was not found.": "%1: η λήψη '%2' δεν βρέθηκε.",
@@ -149,7 +151,8 @@ EL = {
 "Drop the take's pins and manual boundaries": 'Αφαίρεση των καρφιτσών και των χειροκίνητων ορίων της λήψης',
 'E&xclude Selected Pattern': 'Ε&ξαίρεση επιλεγμένου μοτίβου',
 'E&xport Dance…': 'Ε&ξαγωγή χορού…',
-'Energy of consecutive pattern pairs  (E = %1)': 'Ενέργεια διαδοχικών ζευγών μοτίβων  (E = %1)',
+'Distance d of consecutive pattern pairs (deg²), E = %1': 'Απόσταση d διαδοχικών ζευγών (μοίρες²), E = %1',
+'consecutive pattern pair (its first pattern)': 'ζεύγος διαδοχικών μοτίβων (το πρώτο του μοτίβο)',
 'Equal snake scores: take the cheapest transition, or a seeded random one': 'Ίσες βαθμολογίες φιδιού: η φθηνότερη μετάβαση ή μια τυχαία με σπόρο',
 'Every edit since the take or project was opened; click an entry to go back to it': 'Κάθε αλλαγή από το άνοιγμα της λήψης ή του έργου· κάντε κλικ σε μια καταχώριση για να επιστρέψετε εκεί',
 'Everything else works; run on a display with OpenGL 3.3 to see the dancer.': 'Όλα τα άλλα λειτουργούν· εκτελέστε σε οθόνη με OpenGL 3.3 για να δείτε τον χορευτή.',
@@ -263,7 +266,7 @@ EL = {
 'Pin Selected Pattern at &Walk Position': 'Καρφίτσωμα επιλεγμένου μοτίβου στη &θέση διαδρομής',
 'Pin Start Pattern %1': 'Καρφίτσωμα αρχικού μοτίβου %1',
 'Pin the nearest boundary at the playhead and re-optimise the others': 'Καρφίτσωμα του πλησιέστερου ορίου στην κεφαλή και επαναβελτιστοποίηση των υπολοίπων',
-'Pinned, else from seed': 'Καρφιτσωμένο, αλλιώς από τον σπόρο',
+'Pinned, else from seed': 'Καρφιτσωμένο ή από σπόρο',
 'Pipeline finished': 'Η διεργασία ολοκληρώθηκε',
 'Play / Pause': 'Αναπαραγωγή / Παύση',
 'Playback speed (J/K/L shuttle multiplies it)': 'Ταχύτητα αναπαραγωγής (το J/K/L την πολλαπλασιάζει)',
@@ -519,4 +522,8 @@ EL = {
 'Move the playhead to the roughest seam of the dance (%1)': 'Μετακίνηση της κεφαλής στην τραχύτερη ραφή του χορού (%1)',
 'Dance Quality': 'Ποιότητα χορού',
 # --- end seams ---
+# --- spectrum: why the marked p is not the tallest peak ---
+'p set by hand; the tallest peak is p = %1': 'p ορισμένο με το χέρι· η ψηλότερη κορυφή είναι p = %1',
+'tallest peak p = %1, but a shorter period repeats as well (autocorrelation)': 'ψηλότερη κορυφή p = %1, αλλά μικρότερη περίοδος επαναλαμβάνεται εξίσου (αυτοσυσχέτιση)',
+'spectrum peak p = %1; the segmentation fits p = %2 better': 'κορυφή φάσματος p = %1· η τμηματοποίηση ταιριάζει καλύτερα με p = %2',
 }

@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -17,6 +18,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QStyleOptionComboBox>
 #include <QStyleOptionGroupBox>
 #include <QToolButton>
 
@@ -242,6 +244,23 @@ QStringList ClippedInspectorTexts(Inspector& inspector) {
                      .arg(check->text())
                      .arg(check->sizeHint().width())
                      .arg(check->width());
+    }
+  }
+  // A combo box shows its current text in its edit field; any item may become the current one.
+  for (QComboBox* combo : inspector.findChildren<QComboBox*>()) {
+    QStyleOptionComboBox option;
+    option.initFrom(combo);
+    option.editable = combo->isEditable();
+    const QRect field = combo->style()->subControlRect(QStyle::CC_ComboBox, &option,
+                                                       QStyle::SC_ComboBoxEditField, combo);
+    for (int i = 0; i < combo->count(); ++i) {
+      const int needed = combo->fontMetrics().horizontalAdvance(combo->itemText(i));
+      if (needed > field.width()) {
+        clipped << QStringLiteral("%1 (item of %2): needs %3 px, has %4 px")
+                       .arg(combo->itemText(i), combo->objectName())
+                       .arg(needed)
+                       .arg(field.width());
+      }
     }
   }
   for (QGroupBox* box : inspector.findChildren<QGroupBox*>()) {

@@ -11,9 +11,11 @@
 #include <QFile>
 #include <QGroupBox>
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QToolButton>
@@ -28,6 +30,7 @@
 #include "core/project/pipeline.h"
 #include "tests/tempo/click_track.h"
 #include "tests/ui/test_support.h"
+#include "ui/controllers/language.h"
 #include "ui/controllers/music_controller.h"
 #include "ui/controllers/music_player.h"
 #include "ui/controllers/playback_controller.h"
@@ -616,6 +619,58 @@ TEST(MusicEditor, ScreenshotOfTheTimelineWithWaveformAndBeats) {
   test::SaveScreenshot(inspector->grab().toImage(), QStringLiteral("music_inspector"));
   EXPECT_FALSE(QImage(path).isNull());
 }
+// The Tempo line of the inspector at the default size: whole (it was cut at "stretch"), and in
+// Greek after a live switch, with a decimal comma (it stayed English with a decimal point).
+TEST(MusicEditor, TempoLineIsWholeAndFollowsTheLanguage) {
+  MusicFiles files;
+  ASSERT_EQ(InstallTranslator(QStringLiteral("en")), QStringLiteral("en"));
+  MainWindow window(test::QuietWindowOptions());
+  window.resize(1600, 1000);
+  window.show();
+  ASSERT_TRUE(window.OpenInitial(QString()));
+  auto* music = window.findChild<MusicController*>(QStringLiteral("musicController"));
+  ASSERT_NE(music, nullptr);
+  ASSERT_TRUE(music->LoadFile(files.click_path));
+  ASSERT_TRUE(WaitIdle(window, *music));
+  ASSERT_TRUE(
+      test::WaitUntil([&] { return window.document()->result()->beat_plan.has_value(); }, 180000));
+  ASSERT_TRUE(WaitIdle(window, *music));
+  auto* inspector = window.findChild<Inspector*>();
+  auto* tempo_label = window.findChild<QLabel*>(QStringLiteral("beat_sync.tempo"));
+  ASSERT_NE(inspector, nullptr);
+  ASSERT_NE(tempo_label, nullptr);
+  const auto expect_whole = [&](const char* when) {
+    inspector->ensureWidgetVisible(inspector->group(ParameterGroup::kBeatSync));
+    test::Pump(200);
+    const int needed = tempo_label->heightForWidth(tempo_label->contentsRect().width());
+    EXPECT_LE(needed, tempo_label->contentsRect().height())
+        << when << ": " << tempo_label->text().toStdString();
+    // Each line fits the label's width once wrapped (no word wider than the label).
+    EXPECT_LE(tempo_label->minimumSizeHint().width(), tempo_label->width()) << when;
+  };
+  const double bpm = window.document()->music()->analysis->tempo.bpm;
+  ASSERT_TRUE(tempo_label->text().contains(QStringLiteral("stretch")))
+      << tempo_label->text().toStdString();
+  expect_whole("English");
+  test::SaveScreenshot(inspector->grab().toImage(), QStringLiteral("music_tempo_line_english"));
+
+  SwitchLanguage(QStringLiteral("el"));
+  test::Pump(300);
+  const QString greek = tempo_label->text();
+  EXPECT_TRUE(greek.startsWith(QLocale(QStringLiteral("el")).toString(bpm, 'f', 2)))
+      << greek.toStdString();
+  EXPECT_TRUE(greek.contains(QStringLiteral("επιμήκυνση"))) << greek.toStdString();
+  EXPECT_FALSE(greek.contains(QStringLiteral("stretch"))) << greek.toStdString();
+  EXPECT_FALSE(greek.contains(QStringLiteral("confidence"))) << greek.toStdString();
+  expect_whole("Greek");
+  test::SaveScreenshot(inspector->grab().toImage(), QStringLiteral("music_tempo_line_greek"));
+  SwitchLanguage(QStringLiteral("en"));
+  test::Pump(300);
+  EXPECT_TRUE(tempo_label->text().startsWith(QString::number(bpm, 'f', 2)))
+      << tempo_label->text().toStdString();
+  QSettings().remove(QLatin1String(kLanguageSettingKey));
+}
+
 #endif
 
 }  // namespace

@@ -77,6 +77,11 @@ MusicController::MusicController(Document* document, QWidget* dialog_parent, Ins
                                      tr("Set Downbeat"));
     });
   }
+  if (inspector_ != nullptr) {
+    // The tempo read-out is built here, from several tr() pieces and numbers: build it again in
+    // the new language and locale (the live retranslation cannot match the joined text).
+    connect(inspector_, &Inspector::languageChanged, this, &MusicController::RefreshViews);
+  }
   UpdateActions();
   SyncWithSettings();
 }

@@ -137,6 +137,13 @@ void Inspector::changeEvent(QEvent* event) {
   // Posted after a language switch has rewritten the texts (SwitchLanguage): the labels have
   // their new lengths.
   if (event->type() == QEvent::LanguageChange && widget() != nullptr) {
+    // A combo box measures its items once and keeps that size (also for the minimum size the
+    // inspector's width comes from): with the new, longer item texts it would cut them
+    // ("Καρφιτσωμένο, αλλιώς από το"). A style change is what makes it measure again.
+    for (QComboBox* combo : widget()->findChildren<QComboBox*>()) {
+      QEvent style_change(QEvent::StyleChange);
+      QCoreApplication::sendEvent(combo, &style_change);
+    }
     for (QGroupBox* box : groups_) {
       if (auto* reset = box->findChild<QToolButton*>(QString(), Qt::FindDirectChildrenOnly)) {
         reset->setToolTip(resetToolTip(box->title()));
@@ -144,6 +151,7 @@ void Inspector::changeEvent(QEvent* event) {
     }
     alignLabels(widget());
     fitWidth();
+    emit languageChanged();
   }
   QScrollArea::changeEvent(event);
 }

@@ -54,6 +54,9 @@ class Inspector : public QScrollArea {
  signals:
   void settingsChanged(const choros::ui::PipelineParameters& parameters,
                        choros::ui::ParameterGroup changed_group);
+  // After a language switch rewrote the texts: texts set from outside (the tempo read-out) are
+  // to be built again in the new language and locale.
+  void languageChanged();
 
  private:
   static QString resetToolTip(const QString& title);
