@@ -260,9 +260,11 @@ void Viewport::SetShowTrajectory(bool show) {
 
 void Viewport::OnClipChanged() {
   const Clip* clip = document_->displayed_clip();
-  const bool same_rig = clip != nullptr && clip_ != nullptr &&
-                        clip->skeleton.joint_count() == clip_->skeleton.joint_count();
+  // clip_ may be gone already (Document::ReplaceTakes frees the old takes before it signals), so
+  // the rig shown last is compared by its remembered joint count, never through clip_.
+  const bool same_rig = clip != nullptr && clip->skeleton.joint_count() == shown_joint_count_;
   clip_ = clip;
+  shown_joint_count_ = clip != nullptr ? clip->skeleton.joint_count() : -1;
   sides_.clear();
   root_path_.clear();
   ++path_revision_;

@@ -141,8 +141,10 @@ class Viewport : public QWidget {
   QImage frame_;                                        // the read-back scene, reused
   int paint_count_ = 0;
 
-  // Per displayed clip.
+  // Per displayed clip. clip_ is the document's and valid only until its next
+  // displayedClipChanged; shown_joint_count_ is its rig's joint count (-1 = none), kept by value.
   const Clip* clip_ = nullptr;
+  int shown_joint_count_ = -1;
   std::vector<BodySide> sides_;
   std::vector<bool> head_joints_;     // joints whose end site is drawn as a head
   std::vector<QVector3D> root_path_;  // root position per frame
