@@ -1,25 +1,34 @@
 #!/usr/bin/env bash
-# ./test.sh          install what is missing (including Blender and the glTF validator), build, run
-#                    every test through ctest (GUI tests under xvfb-run when there is no display)
-# ./test.sh --asan   the same with address + undefined-behaviour sanitizers (core and CLI, no GUI)
+# ./test.sh           install what is missing (including Blender, the glTF validator and clang), build,
+#                     run every test through ctest (GUI tests under xvfb-run when there is no
+#                     display), then each fuzzer for 25 s (build-fuzz; skipped without clang's
+#                     libFuzzer or ../shared/data, and when ctest arguments such as -R are given)
+# ./test.sh --asan    the same with address + undefined-behaviour sanitizers (core and CLI, no GUI)
+# ./test.sh --tsan    ThreadSanitizer (build-tsan): the editor's worker and loader tests and the core
+#                     task tests only; slow, not part of CI
+# ./test.sh --no-fuzz skip the fuzzers
 # Under CI (CI=true) the `ci` preset is used: Release with warnings as errors.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
 preset=release
 [[ "${CI:-}" == "true" ]] && preset=ci
+fuzz=1
 ctest_args=()
 for arg in "$@"; do
   case "$arg" in
     --asan) preset=asan ;;
-    -h|--help) sed -n '2,5p' "$0" | sed 's/^# //'; exit 0 ;;
+    --tsan) preset=tsan; fuzz=0 ;;
+    --no-fuzz) fuzz=0 ;;
+    -h|--help) sed -n '2,10p' "$0" | sed 's/^# //'; exit 0 ;;
     *) ctest_args+=("$arg") ;;
   esac
 done
+((${#ctest_args[@]})) && fuzz=0
 
 scripts/install-deps.sh test
 binary_dir="build"
-case "$preset" in ci) binary_dir="build-ci" ;; asan) binary_dir="build-asan" ;; esac
+case "$preset" in ci) binary_dir="build-ci" ;; asan) binary_dir="build-asan" ;; tsan) binary_dir="build-tsan" ;; esac
 if [[ ! -f "$binary_dir/CMakeCache.txt" ]]; then
   cmake --preset "$preset"
 fi
@@ -27,8 +36,33 @@ cmake --build --preset "$preset"
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-run=(ctest --test-dir "$binary_dir" --output-on-failure -j2 --timeout 1200 "${ctest_args[@]}")
-if [[ -z "${DISPLAY:-}" && -z "${WAYLAND_DISPLAY:-}" ]]; then
-  exec xvfb-run -a -s "-screen 0 1600x1000x24" "${run[@]}"
+run=(ctest --test-dir "$binary_dir" --output-on-failure -j2 --timeout 1200)
+if [[ "$preset" == tsan ]]; then
+  # The threads of the editor: pipeline worker, recompute, take/project/music loaders, solver builds,
+  # fidelity meter, and the viewport test whose use-after-free TSan found; TaskContext in test_base.
+  # Each suppression in tests/tsan.supp says why it is safe.
+  export TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
+  run+=(-R '^(TaskContext|PipelineWorker|RecomputeController|TaskStatusWidget|ClipLoadingTest|ProjectLoadingTest|SegmentationCache|MusicLoader|MusicAnalysisCache|MusicController|DanceQuality|ViewportClipLifetime)\.')
 fi
-exec "${run[@]}"
+run+=("${ctest_args[@]}")
+if [[ -z "${DISPLAY:-}" && -z "${WAYLAND_DISPLAY:-}" ]]; then
+  run=(xvfb-run -a -s "-screen 0 1600x1000x24" "${run[@]}")
+fi
+status=0
+"${run[@]}" || status=$?
+
+# The fuzzers: a short fixed-seed run of each harness (fuzz/run_fuzzer.sh; the long run is
+# `cmake --build --preset fuzz --target fuzz_long`).
+if ((fuzz)); then
+  if [[ ! -d ../shared/data ]]; then
+    echo "test.sh: fuzzers skipped: no ../shared/data to seed them from"
+  elif ! fuzz/run_fuzzer.sh --check; then
+    echo "test.sh: fuzzers skipped: clang++ cannot link a libFuzzer binary (clang, libclang-rt-14-dev)"
+  else
+    [[ -f build-fuzz/CMakeCache.txt ]] || cmake --preset fuzz
+    cmake --build --preset fuzz
+    ctest --preset fuzz -j2 || status=1
+    cat build-fuzz/fuzz/ctest/logs/*/summary.txt 2>/dev/null || true
+  fi
+fi
+exit "$status"
