@@ -144,6 +144,11 @@ TEST_F(DefaultLayout, LanguageSwitchKeepsTheStitchingChannel) {
 // button whole.
 TEST_F(DefaultLayout, GreekSwitchKeepsTheWindowOnTheScreen) {
   std::unique_ptr<MainWindow> window = Open(QStringLiteral("en"));
+  // The Stitching plot fills its summary once shown: its Greek sentence widened the plots dock.
+  auto* plots = window->findChild<PlotsView*>();
+  ASSERT_NE(plots, nullptr);
+  plots->setCurrentWidget(plots->channel());
+  test::Pump(300);
   const QRect screen = window->screen()->availableGeometry();
   ASSERT_GE(screen.width(), kDefaultSize.width());
   const auto check = [&](const char* when) {
