@@ -43,6 +43,9 @@ if [[ "$preset" == tsan ]]; then
   # Each suppression in tests/tsan.supp says why it is safe.
   export TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
   run+=(-R '^(TaskContext|PipelineWorker|RecomputeController|TaskStatusWidget|ClipLoadingTest|ProjectLoadingTest|SegmentationCache|MusicLoader|MusicAnalysisCache|MusicController|DanceQuality|ViewportClipLifetime)\.')
+  # Left out: tests that time the UI thread or compare speeds, and the big-file loads, which TSan's
+  # 5-15x slowdown turns into failures or timeouts that say nothing about threads.
+  run+=(-E 'BigBvhLoads|BigProjectLoads|UiThreadStaysResponsive|MuchFaster|OrderOfMagnitude|RealSalsaTake')
 fi
 run+=("${ctest_args[@]}")
 if [[ -z "${DISPLAY:-}" && -z "${WAYLAND_DISPLAY:-}" ]]; then
