@@ -69,9 +69,10 @@ inline constexpr std::size_t kDefaultSearchBudgetBytes = std::size_t{64} << 20;
 struct SearchOptions {
   // Try the penalised search's certificate before the layered search (same optimum either way).
   bool penalised = true;
-  // Budget of the layered search (0 = kDefaultSearchBudgetBytes): back pointers are kept for as
-  // many layers as fit, the rest recomputed from checkpoints. A budget at least the whole table
-  // (p x window x R bytes) keeps every back pointer, as a single pass.
+  // Budget of the layered search (0 = the larger of kDefaultSearchBudgetBytes and 16 layers of V,
+  // linear in the clip): back pointers are kept for as many layers as fit, the rest recomputed
+  // from checkpoints. A budget at least the whole table (p x window x R bytes) keeps every back
+  // pointer, as a single pass.
   std::size_t memory_budget_bytes = 0;
 };
 

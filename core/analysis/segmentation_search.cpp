@@ -21,6 +21,7 @@
 #include <functional>
 #include <limits>
 #include <new>
+#include <optional>
 #include <thread>
 
 #include "core/analysis/segmentation_internal.h"
@@ -140,6 +141,37 @@ class PenalisedSearch {
     return true;
   }
 
+  // g(c, j) = the least E + mu * (segments after it) of a way from segment [c - L_j, c) to an end
+  // (0 at an end itself): with mu (q - k) subtracted, a lower bound on the energy that the
+  // remaining pairs of any q-segment path add after state (k, c, j), consistent along transitions.
+  Result<bool> Backward(double mu, const TaskContext& ctx, std::vector<double>& g) const {
+    const int n = c_.n, lmin = c_.lmin, range = c_.range;
+    g.assign(static_cast<size_t>(n + 1) * range, kInf);
+    std::vector<double> w(static_cast<size_t>(range));
+    for (int c = n; c >= 0; --c) {
+      if ((c & 1023) == 0 && ctx.Cancelled()) return CancelledError();
+      const bool end = c >= c_.ends.end_lo && c <= c_.ends.end_hi;
+      bool any = false;
+      for (int j = 0; j < range; ++j) {
+        const int next = c + lmin + j;
+        const bool ok = next <= n && c_.Valid(c, next) && g[Index(next, j)] < kInf;
+        w[static_cast<size_t>(j)] = ok ? mu + g[Index(next, j)] : kInf;
+        any = any || ok;
+      }
+      if (!end && (!any || !d_.table.Has(c))) continue;
+      const float* dist = d_.table.Has(c) ? d_.table.At(c) : nullptr;
+      for (int i = 0; i < range; ++i) {
+        double best = end ? 0.0 : kInf;
+        if (any && dist != nullptr) {
+          const float* row = dist + static_cast<size_t>(i) * range;
+          for (int j = 0; j < range; ++j) best = std::min(best, w[static_cast<size_t>(j)] + static_cast<double>(row[j]));
+        }
+        g[Index(c, i)] = best;
+      }
+    }
+    return true;
+  }
+
  private:
   [[nodiscard]] size_t Index(int c, int j) const { return static_cast<size_t>(c) * c_.range + j; }
 
@@ -156,6 +188,11 @@ class PenalisedSearch {
 struct PenalisedOutcome {
   enum Kind { kCertified, kInfeasible, kUncertified } kind = kUncertified;
   PenalisedPath path;
+  // Uncertified between two hull points: the chord's slope mu, its value at q (a lower bound on
+  // the q optimum), a typical pair energy, and g of PenalisedSearch::Backward for mu.
+  bool bounded = false;
+  double mu = 0.0, lower = 0.0, typical_pair = 0.0;
+  std::vector<double> tail_bound;
 };
 
 Result<PenalisedOutcome> PenalisedOptimum(const SegmentationProblem::Data& d, const Constraints& c, int q,
@@ -197,9 +234,17 @@ Result<PenalisedOutcome> PenalisedOptimum(const SegmentationProblem::Data& d, co
     }
     const double value = path.energy + lambda * path.count;
     const double slack = 1e-12 * (std::abs(line) + std::abs(low.energy) + std::abs(high.energy) + 1.0);
-    if (value >= line - slack) return outcome;  // q lies on a hull edge (or above the hull)
     PenalisedPath& replaced = path.count < q ? low : high;
-    if (path.count == replaced.count && path.energy >= replaced.energy - slack) return outcome;
+    if (value >= line - slack || (path.count == replaced.count && path.energy >= replaced.energy - slack)) {
+      // q lies on a hull edge or above the hull: no certificate, but bounds for the layered search.
+      outcome.bounded = true;
+      outcome.mu = lambda;
+      outcome.lower = low.energy + (high.energy - low.energy) * (q - low.count) / (high.count - low.count);
+      outcome.typical_pair = std::abs(high.energy) / std::max(1, high.count - 1);
+      Result<bool> done = search.Backward(lambda, ctx, outcome.tail_bound);
+      if (!done) return done.error();
+      return outcome;
+    }
     replaced = std::move(path);
   }
   return outcome;
@@ -218,6 +263,15 @@ class LayeredSearch {
   LayeredSearch(const SegmentationProblem::Data& d, const Constraints& c, int q, std::size_t budget_bytes)
       : d_(d), c_(c), q_(q), budget_(budget_bytes), lo_(static_cast<size_t>(q + 1)), hi_(static_cast<size_t>(q + 1)) {}
 
+  // Prunes state (k, c, j) with value v when v + g(c, j) - mu (q - k) > limit (see
+  // PenalisedSearch::Backward): exact for every path of energy <= limit. nullptr: no pruning.
+  void SetBound(const std::vector<double>* g, double mu, double limit) {
+    bound_ = g;
+    mu_ = mu;
+    limit_ = limit;
+    tolerance_ = 1e-9 * (std::abs(limit) + std::abs(mu) * q_ + 1.0);
+  }
+
   // Windows of b_k; false when some window is empty.
   bool Plan() {
     for (int k = 0; k <= q_; ++k) {
@@ -230,16 +284,25 @@ class LayeredSearch {
       hi_[static_cast<size_t>(k)] = static_cast<int>(h);
       max_states_ = std::max(max_states_, States(k));
     }
+    // Default budget: enough for 16 layers of V (linear in the clip), at least the fixed default.
+    if (budget_ == 0) budget_ = std::max(kDefaultSearchBudgetBytes, 16 * max_states_ * sizeof(double));
+    seen_lo_.assign(static_cast<size_t>(q_ + 1), std::numeric_limits<int>::max());
+    seen_hi_.assign(static_cast<size_t>(q_ + 1), std::numeric_limits<int>::min());
     return true;
   }
 
   Result<SearchResult> Run(const TaskContext& ctx) {
     SearchResult result;
     std::vector<double> first(States(1), kInf);
+    seen_lo_[1] = std::numeric_limits<int>::max();
+    seen_hi_[1] = std::numeric_limits<int>::min();
     for (int c = lo_[1]; c <= hi_[1]; ++c) {
       for (int j = 0; j < c_.range; ++j) {
         const int a = c - c_.lmin - j;
-        if (a >= lo_[0] && a <= hi_[0] && c_.Valid(a, c)) first[static_cast<size_t>(c - lo_[1]) * c_.range + j] = 0.0;
+        if (a < lo_[0] || a > hi_[0] || !c_.Valid(a, c) || Pruned(1, c, j, 0.0)) continue;
+        first[static_cast<size_t>(c - lo_[1]) * c_.range + j] = 0.0;
+        seen_lo_[1] = std::min(seen_lo_[1], c);
+        seen_hi_[1] = std::max(seen_hi_[1], c);
       }
     }
     boundaries_.assign(static_cast<size_t>(q_ + 1), 0);
@@ -261,10 +324,16 @@ class LayeredSearch {
   [[nodiscard]] size_t Index(int k, const State& s) const {
     return static_cast<size_t>(s.c - lo_[static_cast<size_t>(k)]) * c_.range + s.j;
   }
+  [[nodiscard]] bool Pruned(int k, int c, int j, double value) const {
+    return bound_ != nullptr &&
+           value + (*bound_)[static_cast<size_t>(c) * c_.range + j] - mu_ * (q_ - k) > limit_ + tolerance_;
+  }
 
   // Layers k0 + 1 .. k1 from V_k0 (`v`, replaced by V_k1). `back(k)` gives where layer k's back
   // pointers go (nullptr: not kept), `done(k, V_k)` sees every finished layer. Neither may
-  // allocate: they run in the barrier's completion step. False when cancelled.
+  // allocate: they run in the barrier's completion step. Only rows c in [seen_lo_[k], seen_hi_[k]]
+  // of a layer hold values (the rest may be stale): the finite states' range, the same whenever a
+  // layer is recomputed. False when cancelled.
   bool Forward(int k0, int k1, std::vector<double>& v, const std::function<std::uint8_t*(int)>& back,
                const std::function<void(int, const std::vector<double>&)>& done, bool report) {
     if (k1 <= k0) return true;
@@ -273,13 +342,32 @@ class LayeredSearch {
     v.reserve(max_states_);
     std::vector<double> cur;
     cur.reserve(max_states_);
-    cur.assign(States(k0 + 1), kInf);
+    // Fresh +infinity in the rows of layer k that layer k - 1's finite rows can reach.
+    const auto fill = [&](int k) noexcept {
+      const int c_lo = lo_[static_cast<size_t>(k)];
+      const int from = std::max(c_lo, seen_lo_[static_cast<size_t>(k - 1)] + lmin);
+      const int to = std::min(hi_[static_cast<size_t>(k)], seen_hi_[static_cast<size_t>(k - 1)] + c_.lmax);
+      cur.resize(States(k));  // within the reserved capacity
+      if (from <= to) {
+        std::fill(cur.begin() + static_cast<std::ptrdiff_t>(from - c_lo) * range,
+                  cur.begin() + static_cast<std::ptrdiff_t>(to - c_lo + 1) * range, kInf);
+      }
+    };
+    fill(k0 + 1);
     std::vector<std::vector<double>> best(static_cast<size_t>(threads), std::vector<double>(static_cast<size_t>(range)));
     std::vector<std::vector<double>> arg(best);
+    std::vector<int> worker_lo(static_cast<size_t>(threads)), worker_hi(static_cast<size_t>(threads));
     std::uint8_t* back_k = back ? back(k0 + 1) : nullptr;
     std::atomic<bool> cancelled{false};
     int layer = k0 + 1;
     auto advance = [&]() noexcept {
+      int seen_lo = std::numeric_limits<int>::max(), seen_hi = std::numeric_limits<int>::min();
+      for (int t = 0; t < threads; ++t) {
+        seen_lo = std::min(seen_lo, worker_lo[static_cast<size_t>(t)]);
+        seen_hi = std::max(seen_hi, worker_hi[static_cast<size_t>(t)]);
+      }
+      seen_lo_[static_cast<size_t>(layer)] = seen_lo;
+      seen_hi_[static_cast<size_t>(layer)] = seen_hi;
       if (done) done(layer, cur);
       v.swap(cur);
       if (layer % 8 == 0) {
@@ -288,7 +376,7 @@ class LayeredSearch {
       }
       ++layer;
       if (layer <= k1 && !cancelled.load()) {
-        cur.assign(States(layer), kInf);  // within the reserved capacity
+        fill(layer);
         back_k = back ? back(layer) : nullptr;
       }
     };
@@ -301,23 +389,30 @@ class LayeredSearch {
           sync.arrive_and_drop();
           return;
         }
-        const int b_lo = lo_[static_cast<size_t>(k - 1)], b_hi = hi_[static_cast<size_t>(k - 1)];
+        const int b_lo = lo_[static_cast<size_t>(k - 1)];
+        const int from = std::max(b_lo, seen_lo_[static_cast<size_t>(k - 1)]);
+        const int to = std::min(hi_[static_cast<size_t>(k - 1)], seen_hi_[static_cast<size_t>(k - 1)]);
         const int c_lo = lo_[static_cast<size_t>(k)], c_hi = hi_[static_cast<size_t>(k)];
-        const int span = b_hi - b_lo + 1;
-        const int my_lo = b_lo + static_cast<int>(1LL * span * id / threads);
-        const int my_hi = b_lo + static_cast<int>(1LL * span * (id + 1) / threads);
+        const int span = std::max(0, to - from + 1);
+        const int my_lo = from + static_cast<int>(1LL * span * id / threads);
+        const int my_hi = from + static_cast<int>(1LL * span * (id + 1) / threads);
+        int seen_lo = std::numeric_limits<int>::max(), seen_hi = std::numeric_limits<int>::min();
         for (int b = my_lo; b < my_hi; ++b) {
           if (!d_.table.Has(b)) continue;
           const double* u = v.data() + static_cast<size_t>(b - b_lo) * range;
           if (!MinPlusRow(u, d_.table.At(b), range, best_j, arg_j)) continue;
           for (int j = 0; j < range; ++j) {
             const int c = b + lmin + j;
-            if (c < c_lo || c > c_hi || !c_.Valid(b, c)) continue;
+            if (c < c_lo || c > c_hi || !c_.Valid(b, c) || best_j[j] == kInf || Pruned(k, c, j, best_j[j])) continue;
             const size_t index = static_cast<size_t>(c - c_lo) * range + j;
             cur[index] = best_j[j];
             if (back_k != nullptr) back_k[index] = static_cast<std::uint8_t>(arg_j[j]);
+            seen_lo = std::min(seen_lo, c);
+            seen_hi = std::max(seen_hi, c);
           }
         }
+        worker_lo[static_cast<size_t>(id)] = seen_lo;
+        worker_hi[static_cast<size_t>(id)] = seen_hi;
         sync.arrive_and_wait();
       }
     };
@@ -395,7 +490,9 @@ class LayeredSearch {
 
   bool PickEnd(int k, const std::vector<double>& v, State* s) const {
     double best = kInf;
-    for (int c = lo_[static_cast<size_t>(k)]; c <= hi_[static_cast<size_t>(k)]; ++c) {
+    const int from = std::max(lo_[static_cast<size_t>(k)], seen_lo_[static_cast<size_t>(k)]);
+    const int to = std::min(hi_[static_cast<size_t>(k)], seen_hi_[static_cast<size_t>(k)]);
+    for (int c = from; c <= to; ++c) {
       for (int j = 0; j < c_.range; ++j) {
         const double value = v[static_cast<size_t>(c - lo_[static_cast<size_t>(k)]) * c_.range + j];
         if (value < best) {
@@ -422,6 +519,9 @@ class LayeredSearch {
   size_t max_states_ = 0;
   std::vector<int> boundaries_;
   const TaskContext* ctx_ = nullptr;
+  std::vector<int> seen_lo_, seen_hi_;  // per layer: the rows with finite values
+  const std::vector<double>* bound_ = nullptr;
+  double mu_ = 0.0, limit_ = kInf, tolerance_ = 0.0;
 };
 
 }  // namespace
@@ -433,10 +533,10 @@ Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q, const
     SearchResult result;
     const Constraints constraints(d, pins);
     if (!constraints.EndsPossible()) return result;
-    const std::size_t budget =
-        options.memory_budget_bytes > 0 ? options.memory_budget_bytes : kDefaultSearchBudgetBytes;
-    LayeredSearch layered(d, constraints, q, budget);
+    LayeredSearch layered(d, constraints, q, options.memory_budget_bytes);
     if (!layered.Plan()) return result;
+    std::optional<PenalisedOutcome> bound_holder;
+    const PenalisedOutcome* outcome_bound = nullptr;
     if (options.penalised) {
       Result<PenalisedOutcome> outcome = PenalisedOptimum(d, constraints, q, ctx);
       if (!outcome) return outcome.error();
@@ -448,6 +548,22 @@ Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q, const
         result.energy = outcome->path.energy;
         return result;
       }
+      bound_holder = std::move(outcome).value();
+      outcome_bound = &*bound_holder;
+    }
+    if (options.penalised && outcome_bound != nullptr && outcome_bound->bounded) {
+      // Layered search pruned by the bound, for limits a few typical pairs above the chord, each
+      // exact when it finds a path within its limit.
+      const double slacks[] = {1e-7 * (std::abs(outcome_bound->lower) + 1.0),  // q on a hull edge
+                               2.0 * outcome_bound->typical_pair + 1.0, 64.0 * outcome_bound->typical_pair + 1.0};
+      for (int attempt = 0; attempt < 3; ++attempt) {
+        const double limit = outcome_bound->lower + slacks[attempt];
+        layered.SetBound(&outcome_bound->tail_bound, outcome_bound->mu, limit);
+        Result<SearchResult> r = layered.Run(ctx);
+        if (!r) return r.error();
+        if (r->feasible && r->energy <= limit) return r;
+      }
+      layered.SetBound(nullptr, 0.0, kInf);
     }
     return layered.Run(ctx);
   } catch (const std::bad_alloc&) {
