@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 #include <cstdio>
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -82,54 +83,59 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
                      FormatSeconds(settings.min_period_s) + " s");
   }
 
+  // One channel at a time through one plan: memory a few frames long whatever the channel count
+  // (all channels at once took four frames x channels buffers, 218 MB for an hour at 30 fps).
+  // Sums run over the channels in the same order as before, so the figures are the same.
   const int m = static_cast<int>(signal.cols());
-  double* in = fftw_alloc_real(static_cast<size_t>(n) * static_cast<size_t>(m));
-  fftw_complex* out = fftw_alloc_complex(static_cast<size_t>(bins) * static_cast<size_t>(m));
-  double* windowed_in = fftw_alloc_real(static_cast<size_t>(n) * static_cast<size_t>(m));
-  fftw_complex* windowed_out = fftw_alloc_complex(static_cast<size_t>(bins) * static_cast<size_t>(m));
+  struct FftwFree {
+    void operator()(void* p) const { fftw_free(p); }
+  };
+  const std::unique_ptr<double, FftwFree> in(fftw_alloc_real(static_cast<size_t>(n)));
+  const std::unique_ptr<double, FftwFree> windowed_in(fftw_alloc_real(static_cast<size_t>(n)));
+  const std::unique_ptr<fftw_complex, FftwFree> out(
+      fftw_alloc_complex(static_cast<size_t>(bins)));
+  const std::unique_ptr<fftw_complex, FftwFree> windowed_out(
+      fftw_alloc_complex(static_cast<size_t>(bins)));
+  if (!in || !windowed_in || !out || !windowed_out) {
+    return MakeError("not enough memory for the spectrum of " + std::to_string(n) + " frames");
+  }
   fftw_plan plan;
   {
     std::lock_guard<std::mutex> lock(PlannerMutex());
-    plan = fftw_plan_many_dft_r2c(1, &n, m, in, nullptr, 1, n, out, nullptr, 1, bins, FFTW_ESTIMATE);
+    plan = fftw_plan_dft_r2c_1d(n, in.get(), out.get(), FFTW_ESTIMATE);
   }
-  for (int c = 0; c < m; ++c) {
-    const double mean = signal.col(c).mean();
-    for (int t = 0; t < n; ++t) in[static_cast<size_t>(c) * n + t] = signal(t, c) - mean;
-  }
-  // Hann-windowed copy, used only to refine peak positions: with the rectangular window the
-  // parabola through |X| is biased by up to a third of a bin.
+  if (plan == nullptr) return MakeError("the FFT of " + std::to_string(n) + " frames failed");
+  // Hann window, used only to refine peak positions: with the rectangular window the parabola
+  // through |X| is biased by up to a third of a bin.
+  std::vector<double> hann(static_cast<size_t>(n));
   for (int t = 0; t < n; ++t) {
-    const double w = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * t / n);
-    for (int c = 0; c < m; ++c) windowed_in[static_cast<size_t>(c) * n + t] = w * in[static_cast<size_t>(c) * n + t];
+    hann[static_cast<size_t>(t)] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * t / n);
   }
-  fftw_execute(plan);
-  fftw_execute_dft_r2c(plan, windowed_in, windowed_out);
   std::vector<double> windowed(static_cast<size_t>(bins), 0.0);
-  for (int c = 0; c < m; ++c) {
-    for (int k = 0; k < bins; ++k) {
-      const fftw_complex& x = windowed_out[static_cast<size_t>(c) * bins + k];
-      windowed[static_cast<size_t>(k)] += std::hypot(x[0], x[1]);
-    }
-  }
   Spectrum spectrum;
   spectrum.frame_count = n;
   spectrum.amplitude.assign(static_cast<size_t>(bins), 0.0);
   double total_energy = 0.0;
   for (int c = 0; c < m; ++c) {
-    for (int k = 0; k < bins; ++k) {
-      const fftw_complex& x = out[static_cast<size_t>(c) * bins + k];
-      spectrum.amplitude[static_cast<size_t>(k)] += std::hypot(x[0], x[1]);
+    const double mean = signal.col(c).mean();
+    for (int t = 0; t < n; ++t) {
+      in.get()[t] = signal(t, c) - mean;
+      windowed_in.get()[t] = hann[static_cast<size_t>(t)] * in.get()[t];
     }
-    for (int t = 0; t < n; ++t) total_energy += in[static_cast<size_t>(c) * n + t] * in[static_cast<size_t>(c) * n + t];
+    fftw_execute(plan);
+    fftw_execute_dft_r2c(plan, windowed_in.get(), windowed_out.get());
+    for (int k = 0; k < bins; ++k) {
+      const fftw_complex& x = windowed_out.get()[k];
+      windowed[static_cast<size_t>(k)] += std::hypot(x[0], x[1]);
+      const fftw_complex& y = out.get()[k];
+      spectrum.amplitude[static_cast<size_t>(k)] += std::hypot(y[0], y[1]);
+    }
+    for (int t = 0; t < n; ++t) total_energy += in.get()[t] * in.get()[t];
   }
   {
     std::lock_guard<std::mutex> lock(PlannerMutex());
     fftw_destroy_plan(plan);
   }
-  fftw_free(in);
-  fftw_free(out);
-  fftw_free(windowed_in);
-  fftw_free(windowed_out);
 
   const int hi = std::min(max_bin, bins - 1);
   spectrum.min_bin = min_bin;
