@@ -157,6 +157,7 @@ FidelityReport MeasureFidelity(const std::vector<Clip>& takes,
     sources.push_back(Measure(take, up, root_joint, head, legs));
     std::vector<double> s, a;
     Derivatives(sources.back().relative, fps, s, a);
+    sources.back().relative.resize(0, 0);  // only the dance's is read again
     speeds.insert(speeds.end(), s.begin(), s.end());
     accelerations.insert(accelerations.end(), a.begin() + 1, a.end() - 1);
     for (int k = 0; k < 2; ++k) {
