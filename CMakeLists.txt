@@ -51,7 +51,7 @@ if(CHOROS_BUILD_TESTS OR CHOROS_FUZZ)
 endif()
 
 add_subdirectory(core)
-if(CHOROS_BUILD_UI AND EXISTS ${CMAKE_SOURCE_DIR}/ui/CMakeLists.txt)
+if(CHOROS_BUILD_UI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)

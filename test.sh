@@ -7,6 +7,9 @@
 # ./test.sh --tsan    ThreadSanitizer (build-tsan): the editor's worker and loader tests and the core
 #                     task tests only; slow, not part of CI
 # ./test.sh --no-fuzz skip the fuzzers
+# ./test.sh --quick   the fast loop: builds only the core and CLI test programs (no editor, no
+#                     benchmarks) and runs the tests labelled core and cli (no GUI, no Blender or
+#                     validator, no fuzzers); other ctest arguments may follow
 # Under CI (CI=true) the `ci` preset is used: Release with warnings as errors.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
@@ -14,13 +17,15 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 preset=release
 [[ "${CI:-}" == "true" ]] && preset=ci
 fuzz=1
+quick=0
 ctest_args=()
 for arg in "$@"; do
   case "$arg" in
     --asan) preset=asan ;;
     --tsan) preset=tsan; fuzz=0 ;;
     --no-fuzz) fuzz=0 ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# //'; exit 0 ;;
+    --quick) quick=1; fuzz=0 ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# //'; exit 0 ;;
     *) ctest_args+=("$arg") ;;
   esac
 done
@@ -32,7 +37,9 @@ case "$preset" in ci) binary_dir="build-ci" ;; asan) binary_dir="build-asan" ;; 
 if [[ ! -f "$binary_dir/CMakeCache.txt" ]]; then
   cmake --preset "$preset"
 fi
-cmake --build --preset "$preset"
+build_args=()
+((quick)) && build_args=(--target quick_tests)
+cmake --build --preset "$preset" "${build_args[@]}"
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
@@ -47,6 +54,7 @@ if [[ "$preset" == tsan ]]; then
   # 5-15x slowdown turns into failures or timeouts that say nothing about threads.
   run+=(-E 'BigBvhLoads|BigProjectLoads|UiThreadStaysResponsive|MuchFaster|OrderOfMagnitude|RealSalsaTake')
 fi
+((quick)) && run+=(-L '^(core|cli)$')
 run+=("${ctest_args[@]}")
 if [[ -z "${DISPLAY:-}" && -z "${WAYLAND_DISPLAY:-}" ]]; then
   run=(xvfb-run -a -s "-screen 0 1600x1000x24" "${run[@]}")

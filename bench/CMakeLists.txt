@@ -1,13 +1,8 @@
 # choros-bench: every bench/*.cpp is one group of Google Benchmarks in a single executable.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(bench_sources)
-  add_executable(choros-bench ${bench_sources})
-  set(bench_deps "")
-  foreach(module base motion io sample analysis graph synthesis tempo project cli)
-    if(TARGET choros_${module})
-      list(APPEND bench_deps choros_${module})
-    endif()
-  endforeach()
-  target_link_libraries(choros-bench PRIVATE ${bench_deps} benchmark::benchmark benchmark::benchmark_main assimp::assimp choros_warnings)
-  target_compile_definitions(choros-bench PRIVATE CHOROS_SHARED_DIR="${CHOROS_SHARED_DIR}")
-endif()
+add_executable(choros-bench ${bench_sources})
+target_link_libraries(choros-bench PRIVATE
+  choros_base choros_motion choros_io choros_sample choros_analysis choros_graph choros_synthesis
+  choros_tempo choros_project choros_cli
+  benchmark::benchmark benchmark::benchmark_main assimp::assimp choros_warnings)
+target_compile_definitions(choros-bench PRIVATE CHOROS_SHARED_DIR="${CHOROS_SHARED_DIR}")

@@ -34,13 +34,21 @@ function(choros_add_core_module name)
   target_link_libraries(choros_${name} PUBLIC ${ARG_DEPS} PRIVATE choros_warnings)
 endfunction()
 
-# choros_add_test(NAME SOURCES ... DEPS ...): one GoogleTest executable, tests discovered by ctest.
+# choros_add_test(NAME SOURCES ... DEPS ... [LABEL label] [PROPERTIES ...]): one GoogleTest
+# executable, tests discovered by ctest and labelled (default `core`: no display, no external tool).
+# Executables labelled core or cli also join the `quick_tests` target that `./test.sh --quick` builds.
 function(choros_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PROPERTIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS;PROPERTIES" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL core)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main choros_warnings)
   target_compile_definitions(${name} PRIVATE
     CHOROS_SHARED_DIR="${CHOROS_SHARED_DIR}" CHOROS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CHOROS_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARG_PROPERTIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL} ${ARG_PROPERTIES})
+  if(ARG_LABEL STREQUAL "core" OR ARG_LABEL STREQUAL "cli")
+    add_dependencies(quick_tests ${name})
+  endif()
 endfunction()

@@ -1,11 +1,13 @@
+# Test programs, one per core module plus the CLI, interop and (with the editor) GUI tests.
+# `quick_tests` builds the ones labelled core and cli (see choros_add_test): `./test.sh --quick`.
+add_custom_target(quick_tests)
 foreach(module base motion io sample analysis graph synthesis tempo project cli interop)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
 endforeach()
-if(CHOROS_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+if(CHOROS_BUILD_UI)
   add_subdirectory(ui)
 endif()
 
 add_test(NAME Layering.CoreIsQtFree
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core -P ${CMAKE_CURRENT_SOURCE_DIR}/qt_free_core.cmake)
+set_tests_properties(Layering.CoreIsQtFree PROPERTIES LABELS core)

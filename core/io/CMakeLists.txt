@@ -1,8 +1,5 @@
 # File formats: BVH (own parser and writer), glTF/GLB export (tinygltf), import through Assimp.
 file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT io_sources)
-  return()
-endif()
 choros_add_core_module(io
   SOURCES ${io_sources}
   DEPS choros::motion nlohmann_json::nlohmann_json)

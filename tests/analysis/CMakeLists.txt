@@ -1,11 +1,4 @@
-set(analysis_test_sources signals_test.cpp period_test.cpp segmentation_test.cpp segmentation_search_test.cpp pin_edits_test.cpp)
-set(analysis_test_deps choros::analysis)
-if(TARGET choros_io AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/real_takes_test.cpp)
-  list(APPEND analysis_test_sources real_takes_test.cpp)
-  list(APPEND analysis_test_deps choros_io)
-endif()
-if(TARGET choros_sample AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sample_dance_test.cpp)
-  list(APPEND analysis_test_sources sample_dance_test.cpp)
-  list(APPEND analysis_test_deps choros_sample)
-endif()
-choros_add_test(test_analysis SOURCES ${analysis_test_sources} DEPS ${analysis_test_deps})
+choros_add_test(test_analysis
+  SOURCES signals_test.cpp period_test.cpp segmentation_test.cpp segmentation_search_test.cpp
+          pin_edits_test.cpp real_takes_test.cpp sample_dance_test.cpp
+  DEPS choros::analysis choros_io choros_sample)

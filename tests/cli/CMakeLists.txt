@@ -1,12 +1,7 @@
 # End-to-end tests of choros-cli: each *_test.cpp runs the real executable (see cli_runner.h).
 file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(cli_test_sources AND TARGET choros-cli)
-  set(cli_test_deps choros::base nlohmann_json::nlohmann_json)
-  foreach(module motion io sample analysis graph synthesis tempo project)
-    if(TARGET choros_${module})
-      list(APPEND cli_test_deps choros_${module})
-    endif()
-  endforeach()
-  choros_add_test(test_cli SOURCES ${cli_test_sources} cli_runner.cpp DEPS ${cli_test_deps})
-  add_dependencies(test_cli choros-cli)
-endif()
+choros_add_test(test_cli SOURCES ${cli_test_sources} cli_runner.cpp
+  DEPS choros_base choros_motion choros_io choros_sample choros_analysis choros_graph choros_synthesis
+       choros_tempo choros_project nlohmann_json::nlohmann_json
+  LABEL cli)
+add_dependencies(test_cli choros-cli)

@@ -12,9 +12,7 @@
 #include "core/motion/kinematics.h"
 #include "interop_util.h"
 #include "test_clips.h"
-#ifdef CHOROS_HAVE_SAMPLE
 #include "core/sample/sample_dance.h"
-#endif
 
 namespace choros {
 namespace {
@@ -151,14 +149,12 @@ TEST(Blender, ImportsSyntheticClipGlbAndBvh) {
   ExpectBlenderImportsBvh(clip, "synthetic");
 }
 
-#ifdef CHOROS_HAVE_SAMPLE
 TEST(Blender, ImportsSampleDanceGlbAndBvh) {
   Result<SampleDance> dance = GenerateSampleDance({});
   ASSERT_TRUE(dance.ok()) << dance.error().Format();
   ExpectBlenderImportsGlb(dance->clip, "sample");
   ExpectBlenderImportsBvh(dance->clip, "sample");
 }
-#endif
 
 TEST(Blender, ImportsCmuSalsaGlbAndBvh) {
   if (!testing::SharedDataAvailable()) GTEST_SKIP() << "no shared data";

@@ -10,12 +10,8 @@
 #include "core/io/gltf_writer.h"
 #include "interop_util.h"
 #include "test_clips.h"
-#ifdef CHOROS_HAVE_SAMPLE
 #include "core/sample/sample_dance.h"
-#endif
-#ifdef CHOROS_HAVE_SYNTHESIS
 #include "core/synthesis/synthesize.h"
-#endif
 
 namespace choros {
 namespace {
@@ -105,7 +101,6 @@ TEST(GltfValidator, AcceptsFbxAndGltfImportsReexported) {
   }
 }
 
-#ifdef CHOROS_HAVE_SAMPLE
 // The sample dance with every period as its own named animation.
 TEST(GltfValidator, AcceptsSampleDanceWithPatternAnimations) {
   Result<SampleDance> dance = GenerateSampleDance({});
@@ -119,9 +114,7 @@ TEST(GltfValidator, AcceptsSampleDanceWithPatternAnimations) {
   }
   ExportAndValidate(dance->clip, options, "sample");
 }
-#endif
 
-#if defined(CHOROS_HAVE_SAMPLE) && defined(CHOROS_HAVE_SYNTHESIS)
 // A synthesised dance, with the patterns of its take beside it, and through SaveClip (what
 // `choros-cli synth -o OUT.glb` uses).
 TEST(GltfValidator, AcceptsSynthesisedDance) {
@@ -146,7 +139,6 @@ TEST(GltfValidator, AcceptsSynthesisedDance) {
   ASSERT_TRUE(SaveClip(path, dance->clip).ok());
   ExpectValidatorAccepts(path);
 }
-#endif
 
 }  // namespace
 }  // namespace choros

@@ -1,9 +1,6 @@
 # test_ui: widget tests of the editor. Each *_test.cpp in this folder joins the one executable; the
 # main() in test_main.cpp creates the QApplication. Without a DISPLAY the tests (and their discovery)
 # run inside xvfb-run, so the viewport gets a real (Mesa llvmpipe) OpenGL context.
-if(NOT TARGET choros_ui)
-  return()
-endif()
 file(GLOB ui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(test_ui ${ui_test_sources} test_main.cpp test_support.cpp test_support.h)
 target_link_libraries(test_ui PRIVATE choros_ui choros_test_click_track Qt6::Test GTest::gtest GTest::gmock choros_warnings)
@@ -15,8 +12,6 @@ set_target_properties(test_ui PROPERTIES
 gtest_discover_tests(test_ui DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
   # RUN_SERIAL: GUI tests share one X display under ./test.sh; a window of a test running beside it
   # would take the keyboard focus (window shortcuts only fire in the active window).
-  PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE
+  PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE LABELS gui
   ENVIRONMENT "CHOROS_TEST_OUTPUT_DIR=${PROJECT_BINARY_DIR}/ui_screenshots")
-if(TARGET choros)
-  add_dependencies(test_ui choros)  # screenshot_test.cpp runs the real executable
-endif()
+add_dependencies(test_ui choros)  # screenshot_test.cpp runs the real executable
