@@ -1,6 +1,7 @@
 // Format-independent clip loading and saving, dispatched on the file extension (case-insensitive).
-// Supported now: .bvh (read and write). Other formats add a branch in clip_io.cpp; an unknown
-// extension is an error naming the supported ones.
+// Loads .bvh (our reader) and every format Assimp imports (FBX, COLLADA, glTF/GLB, ...: see
+// AssimpLoadableExtensions); saves .bvh, .gltf (with its .bin) and .glb. An unknown extension is
+// an error naming the supported ones.
 #pragma once
 
 #include <optional>
