@@ -1,7 +1,7 @@
 # Test programs, one per core module plus the CLI, interop and (with the editor) GUI tests.
 # `quick_tests` builds the ones labelled core and cli (see choros_add_test): `./test.sh --quick`.
 add_custom_target(quick_tests)
-foreach(module base motion io sample analysis graph synthesis tempo project cli interop)
+foreach(module base motion io sample analysis graph synthesis tempo project retarget cli interop)
   add_subdirectory(${module})
 endforeach()
 if(CHOROS_BUILD_UI)

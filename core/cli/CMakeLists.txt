@@ -2,4 +2,4 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 choros_add_core_module(cli SOURCES ${cli_sources}
   DEPS choros::base choros_motion choros_io choros_sample choros_analysis choros_graph
-       choros_synthesis choros_tempo choros_project CLI11::CLI11 nlohmann_json::nlohmann_json)
+       choros_synthesis choros_tempo choros_project choros_retarget CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,29 @@
+// Helpers shared by the character loaders (character.cpp, character_gltf.cpp,
+// character_assimp.cpp); not part of the module's interface.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/retarget/character.h"
+
+namespace choros::retarget_internal {
+
+// The rotation nearest to the linear part of `transform` (scale and shear removed).
+Eigen::Matrix3d PureRotation(const Eigen::Matrix4d& transform);
+Eigen::Matrix4d ComposeTrs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r, const Eigen::Vector3d& s);
+void DecomposeTrs(const Eigen::Matrix4d& m, Eigen::Vector3d& t, Eigen::Quaterniond& r, Eigen::Vector3d& s);
+// Computes every joint's rest_world from root_parent_world and the local rest TRS.
+void FinishRestWorld(Character& character);
+// The nodes (depth first, parents before children) on the paths from the lowest common ancestor of `wanted` (stored in
+// `root`) down to each wanted node, in a forest given by parent indices (-1 for roots). Empty when
+// the wanted nodes do not share a root (root -1).
+std::vector<int> TreeJointSet(const std::vector<int>& parent_of, const std::vector<int>& wanted, int& root);
+
+Result<Character> LoadGltfCharacter(const std::string& path);
+Result<Character> LoadAssimpCharacter(const std::string& path);
+
+}  // namespace choros::retarget_internal
