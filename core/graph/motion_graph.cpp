@@ -258,12 +258,12 @@ Result<MotionGraph> BuildMotionGraphFromCosts(const Eigen::MatrixXd& costs,
       graph.edges.push_back({e.from, e.to, costs(e.from, e.to), EdgeOrigin::kRelaxed});
       graph.relaxed_edges.push_back(e);
     };
-    std::vector<int> comp = StronglyConnectedComponents(final_graph.adjacency, active_nodes);
-    for (size_t i = 0; i < pairs.size() && ComponentCount(comp) > 1; ++i) {
-      if (taken[i] || comp[pairs[i].from] == comp[pairs[i].to]) continue;
+    IncrementalComponents components(final_graph.adjacency, active_nodes);
+    for (size_t i = 0; i < pairs.size() && components.count() > 1; ++i) {
+      if (taken[i] || components.Same(pairs[i].from, pairs[i].to)) continue;
       relax(pairs[i]);
       taken[i] = true;
-      comp = StronglyConnectedComponents(final_graph.adjacency, active_nodes);
+      components.AddEdge(pairs[i].from, pairs[i].to);
     }
     for (size_t i = 0; i < pairs.size(); ++i) {
       if (taken[i] || final_graph.out_degree[pairs[i].from] >= settings.min_out_degree) continue;
