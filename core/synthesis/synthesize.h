@@ -12,6 +12,7 @@
 #include "core/synthesis/assembly.h"
 #include "core/synthesis/contacts.h"
 #include "core/synthesis/foot_lock.h"
+#include "core/synthesis/loop.h"
 #include "core/synthesis/metrics.h"
 #include "core/synthesis/source_analysis.h"
 #include "core/synthesis/stitching.h"
@@ -20,7 +21,9 @@
 namespace choros {
 
 struct SynthesisSettings {
-  int output_frames = 0;  // exactly this many frames (> 0); the last pattern is cut
+  // Exactly this many frames (> 0); the last pattern is cut. A loop (walk.loop) lasts the nearest
+  // length a closed walk of whole patterns reaches (Walk::frames), usually exactly this.
+  int output_frames = 0;
   GraphSettings graph;
   GraphEdits edits;
   WalkSettings walk;
@@ -46,9 +49,17 @@ struct Dance {
   // takes (an edit of the graph or the walk) to skip it.
   std::shared_ptr<const SourceAnalysis> sources;
   DanceMetrics metrics;
+  // A loop (settings.walk.loop): the clip starts within the walk's first pattern and ends
+  // just before the same source frame of it, so the last frame flows into the first; `entries`
+  // then has one more item than the walk (the first pattern's two halves) and `loop` is how the
+  // root moves per repetition.
+  bool looped = false;
+  LoopDisplacement loop;
 };
 
-// Runs every stage. Progress: graph 0-5%, walk 5-10%, assembly 10-40%, stitching 40-95%, metrics.
+// Runs every stage. A loop stitches the walk's cycle between copies of itself so that the seam
+// back to its first pattern is made like the others (see Dance::looped). Progress: graph 0-5%,
+// walk 5-10%, assembly and stitching 10-95%, metrics.
 // Stitching: the seam transitions of settings.stitch.transition, then the optional denoiser, then
 // foot locking (all three in stitching.h, transitions.h, foot_lock.h).
 // `sources`: AnalyzeSources of the takes with the graph's up axis, or null to compute it (one that

@@ -235,6 +235,69 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
   auto end_allows = [&](long long frames_left, int v) {
     return !end_pinned || frames_left > horizon || can[frames_left][v];
   };
+  // Loop: closes[r][v] = a walk whose entry v starts with exactly r frames left ends exactly at
+  // the output's end with a pattern that has an edge back to the start (natural lengths).
+  // Beyond the horizon the graph is assumed flexible enough; within it (twice the output, so the
+  // nearest longer loop is seen too) the target length is rounded to the nearest one a closed
+  // walk reaches when the asked one is not.
+  long long target_frames = output_frames;
+  int loop_horizon = 0;
+  std::vector<std::vector<char>> closes;
+  if (settings.loop) {
+    if (end_pinned) return MakeError("a loop ends where it starts; it cannot also pin the last pattern");
+    for (int length : entry_frames) {
+      if (length > 0) return MakeError("a loop keeps its patterns' own lengths; it cannot be beat-synced");
+    }
+    std::vector<char> returns(static_cast<size_t>(n), 0);
+    bool any_return = false;
+    for (const GraphEdge& e : graph.edges) {
+      if (e.to == *start && !graph.excluded[e.from]) returns[static_cast<size_t>(e.from)] = 1;
+      any_return = any_return || (e.to == *start && !graph.excluded[e.from]);
+    }
+    if (!any_return) {
+      return MakeError("no edge leads back to the start pattern " + std::to_string(*start) +
+                       "; a loop cannot close there");
+    }
+    int longest = 1;
+    for (int u = 0; u < n; ++u) longest = std::max(longest, patterns.FramesOf(u));
+    loop_horizon = static_cast<int>(
+        std::min<long long>(std::max<long long>(2LL * output_frames, 1LL * longest * n) + longest,
+                            4LL * longest * n + 2LL * longest));
+    closes.assign(static_cast<size_t>(loop_horizon) + 1,
+                  std::vector<char>(static_cast<size_t>(n), 0));
+    for (int r = 1; r <= loop_horizon; ++r) {
+      for (int v = 0; v < n; ++v) {
+        if (graph.excluded[v]) continue;
+        const int len = patterns.FramesOf(v);
+        bool ok = returns[static_cast<size_t>(v)] && len == r;
+        if (!ok && len < r) {
+          for (int e : graph.out[v]) ok = ok || closes[r - len][graph.edges[e].to];
+        }
+        closes[r][v] = ok ? 1 : 0;
+      }
+    }
+    if (output_frames <= loop_horizon && !closes[output_frames][*start]) {
+      int best = -1;
+      for (int r = 1; r <= loop_horizon; ++r) {
+        if (!closes[r][*start]) continue;
+        if (best < 0 || std::abs(r - output_frames) <= std::abs(best - output_frames)) best = r;
+      }
+      if (best < 0) {
+        return MakeError("no closed walk through the motion graph returns to pattern " +
+                         std::to_string(*start));
+      }
+      target_frames = best;
+    }
+  }
+  // Nearest length within the loop horizon a closed walk starting with `v` reaches, or -1.
+  auto nearest_close = [&](long long frames_left, int v) {
+    int best = -1;
+    for (int r = 1; r <= loop_horizon; ++r) {
+      if (!closes[r][v]) continue;
+      if (best < 0 || std::abs(r - frames_left) <= std::abs(best - frames_left)) best = r;
+    }
+    return best;
+  };
 
   Walk walk;
   walk.visits.assign(n, 0);
@@ -250,7 +313,7 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
   long long covered = length_of(0, c);
   size_t next_pin = 0;
   std::vector<int> tied;
-  while (covered < output_frames) {
+  while (covered < target_frames) {
     if (walk.patterns.size() % 1024 == 0) {
       if (task.Cancelled()) return CancelledError();
       task.Report(static_cast<double>(covered) / output_frames);
@@ -272,6 +335,8 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
         const int q = graph.edges[e].to;
         if (pinned && !pin_reach[next_pin].at(remaining - 1)[static_cast<size_t>(q)]) continue;
         if (!pinned && !end_allows(output_frames - covered, q)) continue;
+        const long long left = target_frames - covered;
+        if (settings.loop && left <= loop_horizon && !closes[static_cast<size_t>(left)][q]) continue;
         const double score = SnakeScore(graph.out_degree(q), walk.visits[q], walk.failures[q]);
         if (score > best * (1.0 + 1e-12)) {
           best = score;
@@ -279,6 +344,21 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
         } else if (score >= best * (1.0 - 1e-12)) {
           tied.push_back(e);
         }
+      }
+      if (tied.empty() && settings.loop && !pinned) {
+        // No successor closes the loop at the length asked: round it to the nearest one a
+        // successor's closed walk reaches.
+        int best_left = -1;
+        const long long left = target_frames - covered;
+        for (int e : graph.out[c]) {
+          const int r = nearest_close(left, graph.edges[e].to);
+          if (r < 0) continue;
+          if (best_left < 0 || std::abs(r - left) < std::abs(best_left - left)) {
+            best_left = r;
+            tied.assign(1, e);
+          }
+        }
+        if (best_left > 0) target_frames = covered + best_left;
       }
       if (tied.empty()) return MakeError("the walk is stuck at pattern " + std::to_string(c));
       if (settings.tie_break == TieBreak::kSeededRandom) {
@@ -305,6 +385,15 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
                      " cannot end a dance of " + std::to_string(output_frames) +
                      " frames here; try another length or start");
   }
+  if (settings.loop) {
+    bool closed = false;
+    for (int e : graph.out[walk.patterns.back()]) closed = closed || graph.edges[e].to == *start;
+    if (!closed || covered != target_frames) {
+      return MakeError("the loop cannot return to pattern " + std::to_string(*start) +
+                       " with these pins; try another length or start");
+    }
+  }
+  walk.frames = covered;
   task.Report(1.0);
   return walk;
 }

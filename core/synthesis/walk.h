@@ -37,6 +37,11 @@ struct WalkSettings {
   // The last walk entry: near the end the snake only takes patterns from which the remaining frames
   // can be filled by a walk ending with it (exact for natural pattern lengths).
   std::optional<int> end_pattern;
+  // A closed loop: the entries, each at its own length, cover the output exactly and the last
+  // pattern has an edge back to the first, so the dance can repeat through a graph edge. When no
+  // closed walk of whole patterns lasts exactly output_frames, the nearest length one reaches is
+  // used (the longer on a tie; Walk::frames says which). Not with end_pattern or entry lengths.
+  bool loop = false;
   [[nodiscard]] Status Validate() const;
 };
 
@@ -44,6 +49,7 @@ struct Walk {
   std::vector<int> patterns;  // pattern ids in order
   std::vector<int> visits;    // M(q) at the end, per node
   std::vector<int> failures;  // F(q) at the end, per node
+  long long frames = 0;       // frames the entries cover (a loop: exactly its length)
 };
 
 // Walks until the entries cover at least `output_frames` frames. Entry i lasts

@@ -60,4 +60,28 @@ inline PatternSet EqualPatterns(int count, int frames) {
   return BuildPatternSet({TinyClip(count * frames)}, {boundaries}).value();
 }
 
+// Brute force: the lengths r <= limit of closed walks v0 -> ... -> v0 (whole patterns, the first
+// counted, back to v0 through an edge): reach[r][v] = some walk from v0 covers r frames and ends
+// with pattern v.
+inline std::vector<char> ClosedLoopLengths(const MotionGraph& g, const PatternSet& patterns, int start,
+                                    int limit) {
+  std::vector<std::vector<char>> reach(static_cast<size_t>(limit) + 1,
+                                       std::vector<char>(static_cast<size_t>(g.node_count), 0));
+  if (patterns.FramesOf(start) <= limit) reach[patterns.FramesOf(start)][start] = 1;
+  std::vector<char> closed(static_cast<size_t>(limit) + 1, 0);
+  for (int r = 1; r <= limit; ++r) {
+    for (int v = 0; v < g.node_count; ++v) {
+      if (!reach[r][v]) continue;
+      for (int e : g.out[v]) {
+        const int w = g.edges[e].to;
+        if (w == start) closed[r] = 1;
+        const int next = r + patterns.FramesOf(w);
+        if (next <= limit) reach[next][w] = 1;
+      }
+    }
+  }
+  return closed;
+}
+
+
 }  // namespace choros::testing

@@ -226,3 +226,95 @@ TEST(SnakeWalk, AFarPinFollowsTheGraphsCycle) {
 }
 
 }  // namespace choros
+
+namespace choros {
+namespace {
+
+// Patterns of the given lengths, consecutive in one take.
+PatternSet PatternsOfLengths(const std::vector<int>& lengths) {
+  std::vector<int> boundaries{0};
+  for (int length : lengths) boundaries.push_back(boundaries.back() + length);
+  return BuildPatternSet({testing::TinyClip(boundaries.back())}, {boundaries}).value();
+}
+
+}  // namespace
+
+TEST(SnakeWalkLoop, ClosesThroughAnEdgeAtTheExactLengthOrTheNearest) {
+  const std::vector<int> lengths{9, 10, 11, 10, 12, 8, 10, 11};
+  const PatternSet patterns = PatternsOfLengths(lengths);
+  int exact = 0, rounded = 0;
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    GraphSettings graph_settings;
+    graph_settings.max_degree = 2;
+    Result<MotionGraph> g = BuildMotionGraphFromCosts(RandomCosts(8, seed), graph_settings, {}, {});
+    ASSERT_TRUE(g.ok());
+    for (int frames : {7, 19, 37, 100, 333, 1001}) {
+      WalkSettings settings;
+      settings.start_pattern = static_cast<int>(seed % 8);
+      settings.loop = true;
+      SCOPED_TRACE("seed " + std::to_string(seed) + ", " + std::to_string(frames) + " frames");
+      Result<Walk> walk = SnakeWalk(*g, patterns, settings, frames, {}, {});
+      ASSERT_TRUE(walk.ok()) << walk.error().message;
+      long long total = 0;
+      for (int p : walk->patterns) total += patterns.FramesOf(p);
+      EXPECT_EQ(walk->frames, total);
+      EXPECT_EQ(walk->patterns.front(), *settings.start_pattern);
+      for (size_t i = 1; i < walk->patterns.size(); ++i) {
+        ASSERT_TRUE(g->HasEdge(walk->patterns[i - 1], walk->patterns[i]));
+      }
+      EXPECT_TRUE(g->HasEdge(walk->patterns.back(), walk->patterns.front()));  // the wrap
+      const std::vector<char> closed =
+          testing::ClosedLoopLengths(*g, patterns, *settings.start_pattern, 2 * frames + 200);
+      if (closed[static_cast<size_t>(frames)]) {
+        EXPECT_EQ(walk->frames, frames);
+        ++exact;
+      } else if (frames <= 100) {
+        // Within the horizon: the nearest length any closed walk has (the longer on a tie).
+        int nearest = -1;
+        for (int r = 1; r < static_cast<int>(closed.size()); ++r) {
+          if (closed[static_cast<size_t>(r)] &&
+              (nearest < 0 || std::abs(r - frames) <= std::abs(nearest - frames))) {
+            nearest = r;
+          }
+        }
+        EXPECT_EQ(walk->frames, nearest);
+        ++rounded;
+      }
+    }
+  }
+  EXPECT_GT(exact, 20);
+  EXPECT_GT(rounded, 5);  // 7 frames is shorter than any pattern
+}
+
+TEST(SnakeWalkLoop, EqualPatternsRoundToWholePeriods) {
+  const MotionGraph g = MakeGraph(3, {{0, 1, 1.0}, {1, 2, 1.0}, {2, 0, 1.0}, {1, 0, 2.0}});
+  WalkSettings settings;
+  settings.start_pattern = 0;
+  settings.loop = true;
+  // Closed walks from 0 last 20 (0 1), 30 (0 1 2) and any sum of those: 20, 30, 40, 50, ...
+  for (const auto& [asked, got] : std::vector<std::pair<int, int>>{
+           {10, 20}, {24, 20}, {25, 30}, {31, 30}, {200, 200}, {205, 210}, {4999, 5000}}) {
+    Result<Walk> walk = SnakeWalk(g, EqualPatterns(3, 10), settings, asked, {}, {});
+    ASSERT_TRUE(walk.ok()) << walk.error().message;
+    EXPECT_EQ(walk->frames, got) << asked;
+    EXPECT_TRUE(g.HasEdge(walk->patterns.back(), 0));
+  }
+}
+
+TEST(SnakeWalkLoop, RefusesWhatCannotLoop) {
+  const MotionGraph g = MakeGraph(3, {{0, 1, 1.0}, {1, 2, 1.0}, {2, 1, 1.0}});
+  WalkSettings settings;
+  settings.start_pattern = 0;
+  settings.loop = true;
+  EXPECT_EQ(SnakeWalk(g, EqualPatterns(3, 10), settings, 100, {}, {}).error().message,
+            "no edge leads back to the start pattern 0; a loop cannot close there");
+  settings.start_pattern = 1;
+  settings.end_pattern = 2;
+  EXPECT_EQ(SnakeWalk(g, EqualPatterns(3, 10), settings, 100, {}, {}).error().message,
+            "a loop ends where it starts; it cannot also pin the last pattern");
+  settings.end_pattern.reset();
+  EXPECT_EQ(SnakeWalk(g, EqualPatterns(3, 10), settings, 100, {12, 12}, {}).error().message,
+            "a loop keeps its patterns' own lengths; it cannot be beat-synced");
+}
+
+}  // namespace choros
