@@ -1,8 +1,10 @@
 // Segmentation of real captures in /work/shared/data: consistency checks (period lengths spread,
 // where each period starts in the step cycle), with the figures printed for the record next to
-// the pre-issue-3 baseline (Euler-angle signal, plain FFT maximum over 0.8-12 s) of the same run.
+// the earlier baseline (Euler-angle signal, plain FFT maximum over 0.8-12 s) of the same run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -111,10 +113,43 @@ TEST(RealTakes, SegmentationsAreConsistent) {
       EXPECT_GE(s->lead_in_frames / clip->frame_rate_hz, 0.5) << take.file;
       EXPECT_GE(s->boundaries.front(), s->lead_in_frames) << take.file;
     }
-    if (take.file.find("02_01") == std::string::npos && take.file.find("cgspeed") != std::string::npos) {
-      EXPECT_GE(s->boundaries.front(), 1) << "the converter's T-pose frame 0 must be trimmed";
+  }
+}
+
+// Sum over the rotation channels of |change| from frame `f` to `f + 1`, in degrees.
+double RotationChange(const Clip& clip, int f) {
+  double sum = 0.0;
+  for (int j = 0; j < clip.skeleton.joint_count(); ++j) {
+    for (Channel c : {Channel::kXrotation, Channel::kYrotation, Channel::kZrotation}) {
+      const int column = clip.skeleton.ChannelColumn(j, c);
+      if (column >= 0) sum += std::abs(clip.values(f + 1, column) - clip.values(f, column));
     }
   }
+  return sum;
+}
+
+// Some converters (cgspeed's CMU set) put a T-pose in frame 0, followed by a jump to the dance.
+// Wherever the shared data has one, no period may contain it.
+TEST(RealTakes, AFirstFrameTPoseIsLeftOutOfThePeriods) {
+  if (!std::filesystem::exists(SharedData())) GTEST_SKIP() << "no shared data";
+  int takes_with_a_t_pose = 0;
+  for (const std::string& file : AllBvhFiles()) {
+    Result<Clip> clip = LoadClip(SharedData() + file);
+    ASSERT_TRUE(clip.ok()) << clip.error().Format();
+    if (clip->frame_count() < 3) continue;
+    std::vector<double> changes;
+    for (int f = 1; f + 1 < clip->frame_count(); ++f) changes.push_back(RotationChange(*clip, f));
+    std::nth_element(changes.begin(), changes.begin() + changes.size() / 2, changes.end());
+    const double median = changes[changes.size() / 2];
+    // cgspeed's T-pose frames jump 22-35 times the median change; every other take's first
+    // change is under 10 times it.
+    if (RotationChange(*clip, 0) < 15.0 * std::max(median, 1e-3)) continue;
+    ++takes_with_a_t_pose;
+    Result<Segmentation> s = SegmentClip(*clip, CurrentSettings());
+    ASSERT_TRUE(s.ok()) << file << ": " << s.error().message;
+    EXPECT_GE(s->boundaries.front(), 1) << file << ": frame 0 is a T-pose";
+  }
+  EXPECT_GE(takes_with_a_t_pose, 4) << "the cgspeed takes 05_02, 05_16, 05_17 and 06_04 start with one";
 }
 
 // Every BVH of the shared data, before (Euler signal, plain FFT maximum), after without the free
