@@ -11,6 +11,7 @@
 #include "core/cli/command.h"
 #include "core/io/assimp_reader.h"
 #include "core/io/clip_io.h"
+#include "core/retarget/character.h"
 
 namespace choros::cli {
 namespace {
@@ -19,6 +20,7 @@ struct InfoOptions {
   std::string path;
   std::string animation;
   bool json = false;
+  bool character = false;
 };
 
 std::string OrderLabel(const Skeleton& skeleton, int joint) {
@@ -46,11 +48,95 @@ std::vector<AssimpAnimationInfo> ListAnimations(const std::string& path) {
   return info.ok() ? info->animations : std::vector<AssimpAnimationInfo>{};
 }
 
+const char* FormatName(CharacterFormat format) {
+  switch (format) {
+    case CharacterFormat::kGltf:
+      return "glTF";
+    case CharacterFormat::kAssimp:
+      return "Assimp";
+    case CharacterFormat::kBvh:
+      return "BVH";
+  }
+  return "";
+}
+
+// The file as a retargeting target: joints (deforming or not), meshes, skins, clips.
+int PrintCharacter(const Character& character, bool json) {
+  const int end_sites = static_cast<int>(std::count_if(character.joints.begin(), character.joints.end(),
+                                                       [](const CharacterJoint& j) { return j.end_site; }));
+  if (json) {
+    nlohmann::json out;
+    out["file"] = character.source_path;
+    out["character"] = true;
+    out["reader"] = FormatName(character.format);
+    out["joints"] = character.joint_count() - end_sites;
+    out["deforming_joints"] = character.deforming_joint_count();
+    nlohmann::json joints = nlohmann::json::array();
+    for (const CharacterJoint& j : character.joints) {
+      if (j.end_site) continue;
+      const Eigen::Vector3d p = j.rest_world.block<3, 1>(0, 3);
+      joints.push_back({{"name", j.name},
+                        {"parent", j.parent < 0 ? nlohmann::json(nullptr)
+                                                : nlohmann::json(character.joints[static_cast<size_t>(j.parent)].name)},
+                        {"deforming", j.deforming},
+                        {"in_skin", j.in_skin},
+                        {"rest_position", {p.x(), p.y(), p.z()}}});
+    }
+    out["joint_details"] = std::move(joints);
+    nlohmann::json meshes = nlohmann::json::array();
+    for (const CharacterMesh& m : character.meshes) {
+      meshes.push_back({{"name", m.name}, {"vertices", m.vertex_count}, {"skin", m.skin}});
+    }
+    out["meshes"] = std::move(meshes);
+    nlohmann::json skins = nlohmann::json::array();
+    for (const CharacterSkin& s : character.skins) skins.push_back({{"name", s.name}, {"joints", s.joints.size()}});
+    out["skins"] = std::move(skins);
+    out["clips"] = character.clip_names;
+    std::cout << JsonText(out) << '\n';
+    return kExitOk;
+  }
+  std::printf("%-15s%s\n", "file", character.source_path.c_str());
+  std::printf("%-15s%s character\n", "reader", FormatName(character.format));
+  std::printf("%-15s%d (%d deforming)\n", "joints", character.joint_count() - end_sites,
+              character.deforming_joint_count());
+  std::printf("%-15s%zu\n", "meshes", character.meshes.size());
+  for (const CharacterMesh& m : character.meshes) {
+    std::printf("  '%s' %d vertices%s\n", m.name.c_str(), m.vertex_count,
+                m.skin >= 0 ? (", skin " + std::to_string(m.skin)).c_str() : ", not skinned");
+  }
+  std::printf("%-15s%zu\n", "skins", character.skins.size());
+  for (const CharacterSkin& s : character.skins) std::printf("  '%s' %zu joints\n", s.name.c_str(), s.joints.size());
+  std::printf("%-15s%zu\n", "clips", character.clip_names.size());
+  for (size_t i = 0; i < character.clip_names.size(); ++i) std::printf("  %zu '%s'\n", i, character.clip_names[i].c_str());
+  std::printf("\n%-32s %-24s %s\n", "joint", "parent", "deforms");
+  for (const CharacterJoint& j : character.joints) {
+    if (j.end_site) continue;
+    const std::string parent = j.parent < 0 ? "-" : character.joints[static_cast<size_t>(j.parent)].name;
+    std::printf("%-32s %-24s %s\n", j.name.c_str(), parent.c_str(),
+                j.deforming ? "yes" : (j.in_skin ? "no (in the skin, no vertex weights)" : "no"));
+  }
+  return kExitOk;
+}
+
 int RunInfo(const InfoOptions& options) {
+  if (options.character) {
+    Result<Character> character = LoadCharacter(options.path);
+    if (!character.ok()) return ReportError(character.error());
+    return PrintCharacter(*character, options.json);
+  }
   LoadOptions load;
   load.animation = options.animation;
   Result<LoadedClip> loaded = LoadClipWithWarnings(options.path, load);
-  if (!loaded.ok()) return ReportError(loaded.error());
+  if (!loaded.ok()) {
+    // A rigged character without clips is still something to show (as a retargeting target).
+    if (options.animation.empty()) {
+      Result<Character> character = LoadCharacter(options.path);
+      if (character.ok() && !character->skins.empty() && character->clip_names.empty()) {
+        return PrintCharacter(*character, options.json);
+      }
+    }
+    return ReportError(loaded.error());
+  }
   const Clip& clip = loaded->clip;
   const Skeleton& skeleton = clip.skeleton;
   const double extent = RestPoseExtent(skeleton);
@@ -165,6 +251,8 @@ std::function<int()> SetupInfo(CLI::App& app) {
   app.add_flag("--json", options->json, "Print JSON instead of a table");
   app.add_option("--animation", options->animation,
                  "Animation to inspect in a multi-animation file");
+  app.add_flag("--character", options->character,
+               "Show the file as a character: joints (deforming or not), meshes, skins, clips");
   return [options] { return RunInfo(*options); };
 }
 
