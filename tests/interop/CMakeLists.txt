@@ -6,7 +6,7 @@ find_program(CHOROS_BLENDER_EXECUTABLE blender)
 file(GLOB interop_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 choros_add_test(test_interop
   SOURCES ${interop_test_sources} interop_util.cpp gltf_eval.cpp ${PROJECT_SOURCE_DIR}/tests/cli/cli_runner.cpp
-  DEPS choros::io choros::motion choros::base choros_sample choros_synthesis nlohmann_json::nlohmann_json
+  DEPS choros::io choros::motion choros::base choros_sample choros_synthesis choros_retarget nlohmann_json::nlohmann_json
        assimp::assimp
   LABEL interop
   PROPERTIES TIMEOUT 900)

@@ -29,51 +29,13 @@ std::vector<int> SampleFrames(const Clip& clip) {
   return frames;
 }
 
-// Runs dump_joints.py on `path`; an empty json (and a test failure) when Blender is missing or
-// fails.
-nlohmann::json DumpInBlender(const std::string& path, const Clip& clip,
-                             const std::vector<int>& frames) {
-  const std::string blender = testing::BlenderExecutable();
-  EXPECT_FALSE(blender.empty())
-      << "blender was not found at configure time: install Debian 'blender' "
-         "(3.4) and re-run cmake";
-  if (blender.empty()) return {};
-  const std::string out = path + ".blender.json";
-  std::vector<std::string> args = {"-b",
-                                   "--factory-startup",
-                                   "--python-exit-code",
-                                   "1",
-                                   "--python",
-                                   std::string(CHOROS_INTEROP_DIR) + "/blender/dump_joints.py",
-                                   "--",
-                                   path,
-                                   out,
-                                   std::to_string(clip.frame_rate_hz)};
-  for (int f : frames) args.push_back(std::to_string(f));
-  const testing::ProcessRun run = testing::RunProcess(blender, args);
-  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
-  try {
-    return nlohmann::json::parse(testing::ReadTextFile(out));
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "no Blender result for " << path << " (" << e.what() << "):\n"
-                  << run.out << run.err;
-    return {};
-  }
-}
-
-Eigen::Vector3d ToBlender(const Eigen::Vector3d& y_up) { return {y_up.x(), -y_up.z(), y_up.y()}; }
-
-Eigen::Vector3d JsonVector(const nlohmann::json& v) {
-  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
-}
-
 // glTF: every joint (End Sites included) is a bone whose head is the joint, in metres.
 void ExpectBlenderImportsGlb(const Clip& clip, const std::string& name) {
   const std::string path = testing::MakeUniqueTempDir("blender_glb") + "/" + name + ".glb";
   ASSERT_TRUE(SaveClip(path, clip).ok());
   const double scale = GuessMetresPerUnit(clip.skeleton);
   const std::vector<int> frames = SampleFrames(clip);
-  const nlohmann::json dump = DumpInBlender(path, clip, frames);
+  const nlohmann::json dump = testing::DumpJointsInBlender(path, clip.frame_rate_hz, frames);
   ASSERT_TRUE(dump.is_object());
   EXPECT_EQ(dump["armatures"], 1);
   ASSERT_TRUE(dump["frame_range"].is_array());
@@ -91,8 +53,8 @@ void ExpectBlenderImportsGlb(const Clip& clip, const std::string& name) {
     for (int j = 0; j < clip.skeleton.joint_count(); ++j) {
       const std::string& joint = clip.skeleton.joints[static_cast<size_t>(j)].name;
       ASSERT_TRUE(bones.contains(joint)) << "no bone " << joint;
-      const Eigen::Vector3d head = JsonVector(bones[joint]["head"][s]);
-      const double error = (head - ToBlender(expected.col(j))).norm();
+      const Eigen::Vector3d head = testing::JsonVector(bones[joint]["head"][s]);
+      const double error = (head - testing::ToBlender(expected.col(j))).norm();
       worst = std::max(worst, error);
       EXPECT_LT(error, tolerance) << joint << " at frame " << frames[s];
     }
@@ -106,7 +68,7 @@ void ExpectBlenderImportsBvh(const Clip& clip, const std::string& name) {
   const std::string path = testing::MakeUniqueTempDir("blender_bvh") + "/" + name + ".bvh";
   ASSERT_TRUE(SaveClip(path, clip).ok());
   const std::vector<int> frames = SampleFrames(clip);
-  const nlohmann::json dump = DumpInBlender(path, clip, frames);
+  const nlohmann::json dump = testing::DumpJointsInBlender(path, clip.frame_rate_hz, frames);
   ASSERT_TRUE(dump.is_object());
   EXPECT_EQ(dump["armatures"], 1);
   ASSERT_TRUE(dump["frame_range"].is_array());
@@ -123,14 +85,14 @@ void ExpectBlenderImportsBvh(const Clip& clip, const std::string& name) {
       Eigen::Vector3d actual;
       if (!joint.end_site) {
         ASSERT_TRUE(bones.contains(joint.name)) << "no bone " << joint.name;
-        actual = JsonVector(bones[joint.name]["head"][s]);
+        actual = testing::JsonVector(bones[joint.name]["head"][s]);
       } else {
         if (clip.skeleton.Children(joint.parent).size() != 1) continue;
-        actual = JsonVector(
+        actual = testing::JsonVector(
             bones[clip.skeleton.joints[static_cast<size_t>(joint.parent)].name]["tail"][s]);
         ++compared_end_sites;
       }
-      EXPECT_LT((actual - ToBlender(expected.col(j))).norm(), tolerance)
+      EXPECT_LT((actual - testing::ToBlender(expected.col(j))).norm(), tolerance)
           << joint.name << " at frame " << frames[s];
     }
   }

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <optional>
 
 #include "interop_util.h"
 
@@ -58,8 +59,15 @@ Eigen::Matrix3Xd EvaluateNodeWorldPositions(const GltfDocument& doc, int animati
   const size_t n = nodes.size();
   std::vector<Eigen::Vector3d> t(n, Eigen::Vector3d::Zero()), s(n, Eigen::Vector3d::Ones());
   std::vector<Eigen::Quaterniond> r(n, Eigen::Quaterniond::Identity());
+  // A node with `matrix` (column-major; never animated) instead of TRS.
+  std::vector<std::optional<Eigen::Matrix4d>> matrix(n);
   for (size_t i = 0; i < n; ++i) {
     const nlohmann::json& node = nodes[i];
+    if (node.contains("matrix")) {
+      Eigen::Matrix4d m;
+      for (int k = 0; k < 16; ++k) m(k % 4, k / 4) = node["matrix"][static_cast<size_t>(k)].get<double>();
+      matrix[i] = m;
+    }
     if (node.contains("translation")) {
       for (int k = 0; k < 3; ++k) t[i][k] = node["translation"][k].get<double>();
     }
@@ -98,6 +106,7 @@ Eigen::Matrix3Xd EvaluateNodeWorldPositions(const GltfDocument& doc, int animati
     local.translate(t[i]);
     local.rotate(r[i].normalized());
     local.scale(s[i]);
+    if (matrix[i]) local.matrix() = *matrix[i];
     world[i] = parent * local;
     done[i] = true;
     if (nodes[i].contains("children")) {

@@ -16,40 +16,13 @@
 namespace choros {
 namespace {
 
-// Runs the validator on `path`; adds a test failure naming every issue that is not acceptable.
-void ExpectValidatorAccepts(const std::string& path) {
-  const std::string node = testing::NodeExecutable();
-  ASSERT_FALSE(node.empty()) << "node was not found at configure time: install Debian 'nodejs' and "
-                                "re-run cmake";
-  ASSERT_TRUE(testing::ValidatorInstalled())
-      << "the glTF validator is not installed: run `npm ci --prefix tests/interop/validator`";
-  const testing::ProcessRun run = testing::RunProcess(node, {testing::ValidatorScript(), path});
-  ASSERT_TRUE(run.exit_code == 0 || run.exit_code == 1) << "validator crashed: " << run.err;
-  nlohmann::json report;
-  try {
-    report = nlohmann::json::parse(run.out);
-  } catch (const std::exception& e) {
-    FAIL() << "validator output is not JSON (" << e.what() << "): " << run.out << run.err;
-  }
-  const nlohmann::json& issues = report["issues"];
-  EXPECT_EQ(issues["numErrors"], 0) << path << "\n" << issues.dump(1);
-  EXPECT_EQ(issues["numWarnings"], 0) << path << "\n" << issues.dump(1);
-  for (const nlohmann::json& message : issues["messages"]) {
-    const int severity = message["severity"];  // 0 error, 1 warning, 2 info, 3 hint
-    if (severity <= 2) {
-      EXPECT_EQ(message["code"], "UNUSED_OBJECT") << path << ": " << message.dump();
-    }
-  }
-  EXPECT_EQ(run.exit_code, 0) << run.out;
-}
-
 void ExportAndValidate(const Clip& clip, const GltfWriteOptions& options, const std::string& name) {
   const std::string dir = testing::MakeUniqueTempDir("validator");
   for (const std::string extension : {".glb", ".gltf"}) {
     const std::string path = dir + "/" + name + extension;
     const Status written = WriteGltfFile(clip, path, options);
     ASSERT_TRUE(written.ok()) << written.error().Format();
-    ExpectValidatorAccepts(path);
+    testing::ExpectGltfValidatorAccepts(path);
   }
   std::filesystem::remove_all(dir);
 }
@@ -84,7 +57,7 @@ TEST(GltfValidator, AcceptsEveryBvhInSharedData) {
     const std::string path = dir + "/" + entry.path().stem().string() + ".glb";
     const Status written = WriteGltfFile(*clip, path, {});
     ASSERT_TRUE(written.ok()) << written.error().Format();
-    ExpectValidatorAccepts(path);
+    testing::ExpectGltfValidatorAccepts(path);
     std::filesystem::remove_all(dir);
     ++files;
   }
@@ -137,7 +110,7 @@ TEST(GltfValidator, AcceptsSynthesisedDance) {
   ExportAndValidate(dance->clip, options, "synthesised");
   const std::string path = testing::MakeUniqueTempDir("validator_synth") + "/dance.glb";
   ASSERT_TRUE(SaveClip(path, dance->clip).ok());
-  ExpectValidatorAccepts(path);
+  testing::ExpectGltfValidatorAccepts(path);
 }
 
 }  // namespace

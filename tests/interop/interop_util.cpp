@@ -1,5 +1,6 @@
 #include "interop_util.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -39,6 +40,62 @@ std::string ValidatorScript() { return std::string(CHOROS_INTEROP_DIR) + "/valid
 bool ValidatorInstalled() {
   return std::filesystem::exists(std::string(CHOROS_INTEROP_DIR) +
                                  "/validator/node_modules/gltf-validator/package.json");
+}
+
+void ExpectGltfValidatorAccepts(const std::string& path) {
+  const std::string node = NodeExecutable();
+  ASSERT_FALSE(node.empty()) << "node was not found at configure time: install Debian 'nodejs' and "
+                                "re-run cmake";
+  ASSERT_TRUE(ValidatorInstalled())
+      << "the glTF validator is not installed: run `npm ci --prefix tests/interop/validator`";
+  const ProcessRun run = RunProcess(node, {ValidatorScript(), path});
+  ASSERT_TRUE(run.exit_code == 0 || run.exit_code == 1) << "validator crashed: " << run.err;
+  nlohmann::json report;
+  try {
+    report = nlohmann::json::parse(run.out);
+  } catch (const std::exception& e) {
+    FAIL() << "validator output is not JSON (" << e.what() << "): " << run.out << run.err;
+  }
+  const nlohmann::json& issues = report["issues"];
+  EXPECT_EQ(issues["numErrors"], 0) << path << "\n" << issues.dump(1);
+  EXPECT_EQ(issues["numWarnings"], 0) << path << "\n" << issues.dump(1);
+  for (const nlohmann::json& message : issues["messages"]) {
+    const int severity = message["severity"];  // 0 error, 1 warning, 2 info, 3 hint
+    if (severity <= 2) {
+      EXPECT_EQ(message["code"], "UNUSED_OBJECT") << path << ": " << message.dump();
+    }
+  }
+  EXPECT_EQ(run.exit_code, 0) << run.out;
+}
+
+nlohmann::json DumpJointsInBlender(const std::string& path, double frame_rate_hz,
+                                   const std::vector<int>& frames) {
+  const std::string blender = BlenderExecutable();
+  EXPECT_FALSE(blender.empty())
+      << "blender was not found at configure time: install Debian 'blender' "
+         "(3.4) and re-run cmake";
+  if (blender.empty()) return {};
+  const std::string out = path + ".blender.json";
+  std::vector<std::string> args = {"-b",
+                                   "--factory-startup",
+                                   "--python-exit-code",
+                                   "1",
+                                   "--python",
+                                   std::string(CHOROS_INTEROP_DIR) + "/blender/dump_joints.py",
+                                   "--",
+                                   path,
+                                   out,
+                                   std::to_string(frame_rate_hz)};
+  for (int f : frames) args.push_back(std::to_string(f));
+  const ProcessRun run = RunProcess(blender, args);
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  try {
+    return nlohmann::json::parse(ReadTextFile(out));
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "no Blender result for " << path << " (" << e.what() << "):\n"
+                  << run.out << run.err;
+    return {};
+  }
 }
 
 }  // namespace choros::testing

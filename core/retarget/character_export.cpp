@@ -1,0 +1,295 @@
+#include "core/retarget/character_export.h"
+
+// The configuration of tinygltf's one implementation unit (core/io/gltf_writer.cpp): no image
+// codecs (images are copied as bytes).
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#define TINYGLTF_NO_EXTERNAL_IMAGE
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <sstream>
+#include <vector>
+
+#include "core/base/file_util.h"
+
+namespace choros {
+namespace {
+
+constexpr double kUnchanged = 1e-7;
+
+// Image bytes are copied as they are; the loader never decodes them.
+bool KeepImageBytes(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                    const unsigned char*, int, void*) {
+  return true;
+}
+
+std::string Lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+// A relative URI's file name: %XX escapes decoded (malformed ones kept as written).
+std::string PercentDecoded(const std::string& uri) {
+  std::string out;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+// Appends `bytes` to the buffer, 4-byte aligned; returns the offset.
+size_t Append(std::vector<unsigned char>& buffer, const void* bytes, size_t size) {
+  while (buffer.size() % 4 != 0) buffer.push_back(0);
+  const size_t offset = buffer.size();
+  const auto* begin = static_cast<const unsigned char*>(bytes);
+  buffer.insert(buffer.end(), begin, begin + size);
+  return offset;
+}
+
+int AddView(tinygltf::Model& model, size_t offset, size_t size) {
+  tinygltf::BufferView view;
+  view.buffer = 0;
+  view.byteOffset = offset;
+  view.byteLength = size;
+  model.bufferViews.push_back(view);
+  return static_cast<int>(model.bufferViews.size()) - 1;
+}
+
+// A float accessor of `type` (TINYGLTF_TYPE_*) over `values`, in a view of its own.
+int AddFloats(tinygltf::Model& model, const std::vector<float>& values, int type, bool min_max) {
+  const int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type));
+  const size_t offset =
+      Append(model.buffers[0].data, values.data(), values.size() * sizeof(float));
+  tinygltf::Accessor accessor;
+  accessor.bufferView = AddView(model, offset, values.size() * sizeof(float));
+  accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  accessor.type = type;
+  accessor.count = values.size() / static_cast<size_t>(components);
+  if (min_max) {
+    accessor.minValues.assign(static_cast<size_t>(components), 0.0);
+    accessor.maxValues.assign(static_cast<size_t>(components), 0.0);
+    for (int c = 0; c < components; ++c) {
+      double lo = values[static_cast<size_t>(c)], hi = lo;
+      for (size_t i = static_cast<size_t>(c); i < values.size(); i += static_cast<size_t>(components)) {
+        lo = std::min<double>(lo, values[i]);
+        hi = std::max<double>(hi, values[i]);
+      }
+      accessor.minValues[static_cast<size_t>(c)] = lo;
+      accessor.maxValues[static_cast<size_t>(c)] = hi;
+    }
+  }
+  model.accessors.push_back(accessor);
+  return static_cast<int>(model.accessors.size()) - 1;
+}
+
+// Every buffer into buffer 0 (the GLB binary chunk); images stored as files beside the source
+// into buffer views.
+Status MergeBuffers(tinygltf::Model& model, const std::string& source) {
+  std::vector<unsigned char> merged;
+  std::vector<size_t> offsets;
+  for (const tinygltf::Buffer& buffer : model.buffers) {
+    offsets.push_back(Append(merged, buffer.data.data(), buffer.data.size()));
+  }
+  for (tinygltf::BufferView& view : model.bufferViews) {
+    if (view.buffer < 0 || view.buffer >= static_cast<int>(offsets.size())) {
+      return MakeFileError(source, 0, 0, "a buffer view names buffer " +
+                                             std::to_string(view.buffer) + ", which does not exist");
+    }
+    view.byteOffset += offsets[static_cast<size_t>(view.buffer)];
+    view.buffer = 0;
+  }
+  model.buffers.assign(1, tinygltf::Buffer{});
+  model.buffers[0].data = std::move(merged);
+  const std::filesystem::path folder = std::filesystem::path(source).parent_path();
+  for (tinygltf::Image& image : model.images) {
+    if (image.bufferView >= 0 || image.uri.empty() || image.uri.rfind("data:", 0) == 0) continue;
+    const std::string file = PercentDecoded(image.uri);
+    const std::string path = (folder / file).string();
+    Result<std::string> bytes = ReadFileBytes(path);
+    if (!bytes.ok()) return bytes.error();
+    const std::string extension = Lower(std::filesystem::path(file).extension().string());
+    image.mimeType = extension == ".png" ? "image/png" : "image/jpeg";
+    const size_t offset = Append(model.buffers[0].data, bytes->data(), bytes->size());
+    image.bufferView = AddView(model, offset, bytes->size());
+    image.uri.clear();
+  }
+  return Status::Ok();
+}
+
+// Skinned mesh nodes with a parent move to the root of the scenes that hold them.
+void RaiseSkinnedMeshes(tinygltf::Model& model) {
+  const int n = static_cast<int>(model.nodes.size());
+  std::vector<int> parent(static_cast<size_t>(n), -1);
+  for (int p = 0; p < n; ++p) {
+    for (int c : model.nodes[static_cast<size_t>(p)].children) {
+      if (c >= 0 && c < n) parent[static_cast<size_t>(c)] = p;
+    }
+  }
+  const auto top_of = [&](int node) {
+    while (parent[static_cast<size_t>(node)] >= 0) node = parent[static_cast<size_t>(node)];
+    return node;
+  };
+  for (int node = 0; node < n; ++node) {
+    const tinygltf::Node& mesh_node = model.nodes[static_cast<size_t>(node)];
+    if (mesh_node.mesh < 0 || mesh_node.skin < 0 || parent[static_cast<size_t>(node)] < 0) continue;
+    const int top = top_of(node);
+    std::vector<int>& siblings = model.nodes[static_cast<size_t>(parent[static_cast<size_t>(node)])].children;
+    siblings.erase(std::remove(siblings.begin(), siblings.end(), node), siblings.end());
+    parent[static_cast<size_t>(node)] = -1;
+    for (tinygltf::Scene& scene : model.scenes) {
+      if (std::find(scene.nodes.begin(), scene.nodes.end(), top) != scene.nodes.end()) {
+        scene.nodes.push_back(node);
+      }
+    }
+  }
+}
+
+Result<std::string> Serialize(tinygltf::Model& model) {
+  try {
+    tinygltf::TinyGLTF gltf;
+    std::ostringstream out;
+    if (!gltf.WriteGltfSceneToStream(&model, out, false, true)) {
+      return MakeError("glTF serialisation failed");
+    }
+    return out.str();
+  } catch (const std::exception& e) {
+    return MakeError(std::string("glTF serialisation failed: ") + e.what());
+  }
+}
+
+}  // namespace
+
+Status CharacterExportOptions::Validate() const {
+  if (animation_name.empty()) return MakeError("the dance's animation name must not be empty");
+  return Status::Ok();
+}
+
+Status SaveCharacterGlb(const std::string& path, const Character& character, const Clip& clip,
+                        const CharacterExportOptions& options, const TaskContext& task) {
+  if (Status s = options.Validate(); !s.ok()) return s;
+  if (Lower(std::filesystem::path(path).extension().string()) != ".glb") {
+    return MakeFileError(path, 0, 0, "a character is written as .glb");
+  }
+  if (character.format != CharacterFormat::kGltf) {
+    return MakeFileError(character.source_path, 0, 0,
+                         "only a glTF or GLB character can be written with its mesh");
+  }
+  if (Status s = clip.Validate(); !s.ok()) return s;
+  if (Status s = CheckRegularFile(character.source_path, "character"); !s.ok()) return s;
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(KeepImageBytes, nullptr);
+  std::string err, warn;
+  const bool binary = Lower(std::filesystem::path(character.source_path).extension().string()) == ".glb";
+  const bool read = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, character.source_path)
+                           : loader.LoadASCIIFromFile(&model, &err, &warn, character.source_path);
+  if (!read) {
+    while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
+    return MakeFileError(character.source_path, 0, 0, "cannot read glTF: " + err);
+  }
+  for (const CharacterJoint& joint : character.joints) {
+    if (!joint.end_site && (joint.source_node < 0 ||
+                            joint.source_node >= static_cast<int>(model.nodes.size()))) {
+      return MakeFileError(character.source_path, 0, 0,
+                           "joint '" + joint.name + "' is not a node of the file any more");
+    }
+  }
+  // Every frame's local pose, checked against the character first.
+  const int frames = clip.frame_count();
+  const int joints = character.joint_count();
+  std::vector<std::vector<JointLocalTransform>> poses;
+  poses.reserve(static_cast<size_t>(frames));
+  for (int f = 0; f < frames; ++f) {
+    if (f % 256 == 0 && task.Cancelled()) return CancelledError();
+    Result<std::vector<JointLocalTransform>> pose = CharacterLocalPose(character, clip, f);
+    if (!pose.ok()) return pose.error();
+    poses.push_back(std::move(pose).value());
+  }
+  if (Status s = MergeBuffers(model, character.source_path); !s.ok()) return s;
+  RaiseSkinnedMeshes(model);
+  if (!options.keep_clips) model.animations.clear();
+
+  tinygltf::Animation animation;
+  animation.name = options.animation_name;
+  for (int suffix = 2;; ++suffix) {
+    const bool taken = std::any_of(model.animations.begin(), model.animations.end(),
+                                   [&](const tinygltf::Animation& a) { return a.name == animation.name; });
+    if (!taken) break;
+    animation.name = options.animation_name + " " + std::to_string(suffix);
+  }
+  std::vector<float> times(static_cast<size_t>(frames));
+  for (int f = 0; f < frames; ++f) times[static_cast<size_t>(f)] = static_cast<float>(f / clip.frame_rate_hz);
+  int time_accessor = -1;
+  const auto add_track = [&](int node, const std::vector<float>& values, int type,
+                             const char* property) {
+    if (time_accessor < 0) time_accessor = AddFloats(model, times, TINYGLTF_TYPE_SCALAR, true);
+    tinygltf::AnimationSampler sampler;
+    sampler.input = time_accessor;
+    sampler.output = AddFloats(model, values, type, false);
+    sampler.interpolation = "LINEAR";
+    animation.samplers.push_back(sampler);
+    tinygltf::AnimationChannel channel;
+    channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
+    channel.target_node = node;
+    channel.target_path = property;
+    animation.channels.push_back(channel);
+  };
+  for (int j = 0; j < joints; ++j) {
+    const CharacterJoint& joint = character.joints[static_cast<size_t>(j)];
+    if (joint.end_site) continue;
+    bool rotates = false, moves = false;
+    for (const std::vector<JointLocalTransform>& pose : poses) {
+      const JointLocalTransform& t = pose[static_cast<size_t>(j)];
+      rotates = rotates || t.rotation.angularDistance(joint.rest_rotation) > kUnchanged;
+      moves = moves || (t.translation - joint.rest_translation).norm() >
+                           kUnchanged * std::max(1.0, joint.rest_translation.norm());
+    }
+    if (rotates) {
+      std::vector<float> values;
+      values.reserve(4 * static_cast<size_t>(frames));
+      Eigen::Quaterniond previous = joint.rest_rotation;
+      for (const std::vector<JointLocalTransform>& pose : poses) {
+        Eigen::Quaterniond q = pose[static_cast<size_t>(j)].rotation.normalized();
+        if (q.dot(previous) < 0.0) q.coeffs() = -q.coeffs();
+        previous = q;
+        for (double v : {q.x(), q.y(), q.z(), q.w()}) values.push_back(static_cast<float>(v));
+      }
+      add_track(joint.source_node, values, TINYGLTF_TYPE_VEC4, "rotation");
+    }
+    if (moves) {
+      std::vector<float> values;
+      values.reserve(3 * static_cast<size_t>(frames));
+      for (const std::vector<JointLocalTransform>& pose : poses) {
+        const Eigen::Vector3d& t = pose[static_cast<size_t>(j)].translation;
+        for (int a = 0; a < 3; ++a) values.push_back(static_cast<float>(t[a]));
+      }
+      add_track(joint.source_node, values, TINYGLTF_TYPE_VEC3, "translation");
+    }
+  }
+  if (animation.channels.empty()) {
+    return MakeError("the dance does not move the character: no joint leaves its rest pose");
+  }
+  model.animations.push_back(std::move(animation));
+  model.buffers[0].uri.clear();
+  if (model.asset.generator.empty() || model.asset.generator.find("Choros") == std::string::npos) {
+    model.asset.generator = (model.asset.generator.empty() ? "" : model.asset.generator + ", ") +
+                            std::string("Choros");
+  }
+  Result<std::string> bytes = Serialize(model);
+  if (!bytes.ok()) return MakeFileError(path, 0, 0, bytes.error().message);
+  return WriteFileAtomically(path, *bytes, task);
+}
+
+}  // namespace choros

@@ -1,0 +1,41 @@
+// The character dancing, as GLB: the character's own glTF document (meshes, skins, materials,
+// textures, node hierarchy, extensions) with a clip on its skeleton added as a new animation.
+//
+// What changes in the document:
+//  - A new animation `animation_name` (a number is appended when a kept clip has that name): one
+//    shared time accessor t_i = i / fps, LINEAR samplers, for every character joint whose pose
+//    moves in the clip a rotation track (unit quaternions, hemisphere-continuous) and, when its
+//    translation moves (the root, the hips below a floor root), a translation track. The values
+//    are CharacterLocalPose of each frame, so the nodes carry the rest scales and every untracked
+//    property keeps its rest value.
+//  - The character's own animations are kept, or dropped (`keep_clips` false; their data stays
+//    in the buffer, unused).
+//  - Buffers are merged into the GLB's one binary chunk; images stored as files beside a .gltf
+//    are embedded; a skinned mesh node that has a parent is moved to the scene's root (glTF ignores
+//    the transforms above a skinned mesh, and the validator warns about such nodes), which changes
+//    nothing a viewer draws.
+// Written atomically (WriteFileAtomically). Only glTF/GLB characters: other formats are refused.
+#pragma once
+
+#include <string>
+
+#include "core/base/result.h"
+#include "core/base/task.h"
+#include "core/motion/clip.h"
+#include "core/retarget/character.h"
+
+namespace choros {
+
+struct CharacterExportOptions {
+  std::string animation_name = "dance";  // non-empty
+  bool keep_clips = true;                // keep the character's own animations
+  [[nodiscard]] Status Validate() const;
+};
+
+// `clip`: a clip on CharacterClipSkeleton(character, ...) (what Retarget returns). Errors name the
+// file: a character that is not glTF, a source file that no longer reads, a clip of another
+// skeleton, an output path that is not .glb.
+Status SaveCharacterGlb(const std::string& path, const Character& character, const Clip& clip,
+                        const CharacterExportOptions& options = {}, const TaskContext& task = {});
+
+}  // namespace choros

@@ -1,0 +1,154 @@
+// The character dancing as GLB (core/retarget/character_export.h) on the test characters of
+// ../shared/data/characters: the Khronos validator reports no error and no warning, the file
+// reads back as the same character with the dance among its clips, and the world joint positions
+// of the animation, evaluated independently (gltf_eval) and as Blender 3.4 imports it, match our
+// forward kinematics (CharacterLocalPose) within 0.1 % of the character's height.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/retarget/character.h"
+#include "core/retarget/character_export.h"
+#include "gltf_eval.h"
+#include "interop_util.h"
+#include "test_clips.h"
+
+namespace choros {
+namespace {
+
+constexpr int kFrames = 48;
+
+double CharacterHeight(const Character& character) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (int j = 0; j < character.joint_count(); ++j) {
+    lo = lo.cwiseMin(character.RestPosition(j));
+    hi = hi.cwiseMax(character.RestPosition(j));
+  }
+  return (hi - lo).maxCoeff();
+}
+
+// The rest pose with every deforming joint swinging about its X channel and the root travelling
+// along X: a clip on the character's skeleton, as retargeting makes.
+Clip SwingingClip(const Character& character) {
+  const Clip rest = CharacterRestClip(character, 30.0);
+  Clip clip = rest;
+  clip.values = rest.values.replicate(kFrames, 1);
+  const double height = CharacterHeight(character);
+  for (int j = 0; j < character.joint_count(); ++j) {
+    if (j > 0 && !character.joints[static_cast<size_t>(j)].deforming) continue;
+    const int column = clip.skeleton.ChannelColumn(j, Channel::kXrotation);
+    if (column < 0) continue;
+    for (int f = 0; f < kFrames; ++f) {
+      clip.values(f, column) += 25.0 * std::sin(2.0 * M_PI * f / kFrames + j);
+    }
+  }
+  const int x = clip.skeleton.ChannelColumn(0, Channel::kXposition);
+  for (int f = 0; f < kFrames; ++f) clip.values(f, x) += 0.5 * height * f / kFrames;
+  return clip;
+}
+
+Eigen::Matrix3Xd OurWorldPositions(const Character& character, const Clip& clip, int frame) {
+  Result<std::vector<JointLocalTransform>> pose = CharacterLocalPose(character, clip, frame);
+  EXPECT_TRUE(pose.ok()) << (pose.ok() ? "" : pose.error().message);
+  return pose.ok() ? CharacterWorldPositions(character, *pose) : Eigen::Matrix3Xd();
+}
+
+void ExpectCharacterDances(const std::string& name) {
+  const std::string source = testing::SharedDataPath("characters/" + name + ".glb");
+  Result<Character> character = LoadCharacter(source);
+  ASSERT_TRUE(character.ok()) << character.error().Format();
+  const Clip clip = SwingingClip(*character);
+  const double height = CharacterHeight(*character);
+  const std::string dir = testing::MakeUniqueTempDir("character_export");
+  for (bool keep : {true, false}) {
+    SCOPED_TRACE(name + (keep ? " keeping its clips" : " without its clips"));
+    const std::string path = dir + "/" + name + (keep ? "_kept" : "_dropped") + ".glb";
+    CharacterExportOptions options;
+    options.keep_clips = keep;
+    const Status written = SaveCharacterGlb(path, *character, clip, options);
+    ASSERT_TRUE(written.ok()) << written.error().Format();
+    testing::ExpectGltfValidatorAccepts(path);
+
+    Result<Character> back = LoadCharacter(path);
+    ASSERT_TRUE(back.ok()) << back.error().Format();
+    ASSERT_EQ(back->joint_count(), character->joint_count());
+    EXPECT_EQ(back->meshes.size(), character->meshes.size());
+    std::vector<std::string> clips = keep ? character->clip_names : std::vector<std::string>{};
+    clips.push_back("dance");
+    EXPECT_EQ(back->clip_names, clips);
+
+    std::string error;
+    const testing::GltfDocument doc = testing::LoadGltfDocument(path, error);
+    ASSERT_TRUE(error.empty()) << error;
+    EXPECT_EQ(doc.json["images"].size(), testing::LoadGltfDocument(source, error).json["images"].size());
+    const int animation = static_cast<int>(doc.json["animations"].size()) - 1;
+    double worst = 0.0;
+    for (int f = 0; f < kFrames; f += 5) {
+      const Eigen::Matrix3Xd ours = OurWorldPositions(*character, clip, f);
+      const Eigen::Matrix3Xd file = testing::EvaluateNodeWorldPositions(doc, animation, f);
+      for (int j = 0; j < character->joint_count(); ++j) {
+        const int node = character->joints[static_cast<size_t>(j)].source_node;
+        worst = std::max(worst, (file.col(node) - ours.col(j)).norm());
+      }
+    }
+    EXPECT_LE(worst, 1e-5 * height);
+    if (keep) continue;
+    // Blender shows the file's only animation.
+    const std::vector<int> frames{0, 11, 23, 35, kFrames - 1};
+    const nlohmann::json dump = testing::DumpJointsInBlender(path, clip.frame_rate_hz, frames);
+    ASSERT_TRUE(dump.is_object());
+    EXPECT_EQ(dump["armatures"], 1);
+    const nlohmann::json& bones = dump["bones"];
+    double blender_worst = 0.0;
+    for (size_t s = 0; s < frames.size(); ++s) {
+      const Eigen::Matrix3Xd ours = OurWorldPositions(*character, clip, frames[s]);
+      for (int j = 0; j < character->joint_count(); ++j) {
+        const std::string& joint = character->joints[static_cast<size_t>(j)].name;
+        ASSERT_TRUE(bones.contains(joint)) << "no bone " << joint;
+        const Eigen::Vector3d head = testing::JsonVector(bones[joint]["head"][s]);
+        const double gap = (head - testing::ToBlender(ours.col(j))).norm();
+        blender_worst = std::max(blender_worst, gap);
+        EXPECT_LT(gap, 1e-3 * height) << joint << " at frame " << frames[s];
+      }
+    }
+    std::printf("%s: Blender's joints within %.2e of height of our FK, the file's within %.2e\n",
+                name.c_str(), blender_worst / height, worst / height);
+  }
+}
+
+}  // namespace
+
+TEST(CharacterExport, CesiumManDancesInTheValidatorBlenderAndOurFk) {
+  if (!testing::SharedDataAvailable()) GTEST_SKIP() << "no shared data";
+  ExpectCharacterDances("CesiumMan");
+}
+
+TEST(CharacterExport, KayKitKnightDancesInTheValidatorBlenderAndOurFk) {
+  if (!testing::SharedDataAvailable()) GTEST_SKIP() << "no shared data";
+  ExpectCharacterDances("KayKit_Knight");
+}
+
+TEST(CharacterExport, RefusesWhatItCannotWrite) {
+  Character bvh = CharacterFromSkeleton(testing::MakeTestClip().skeleton, "/tmp/x.bvh");
+  const Clip rest = CharacterRestClip(bvh, 30.0);
+  EXPECT_EQ(SaveCharacterGlb("/tmp/out.glb", bvh, rest).error().Format(),
+            "/tmp/x.bvh: only a glTF or GLB character can be written with its mesh");
+  EXPECT_EQ(SaveCharacterGlb("/tmp/out.gltf", bvh, rest).error().Format(),
+            "/tmp/out.gltf: a character is written as .glb");
+  if (!testing::SharedDataAvailable()) return;
+  Result<Character> cesium = LoadCharacter(testing::SharedDataPath("characters/CesiumMan.glb"));
+  ASSERT_TRUE(cesium.ok());
+  const std::string dir = testing::MakeUniqueTempDir("character_refusal");
+  EXPECT_EQ(SaveCharacterGlb(dir + "/a.glb", *cesium, rest).error().message,
+            "the clip has fewer joints than the character");
+  EXPECT_EQ(SaveCharacterGlb(dir + "/a.glb", *cesium, CharacterRestClip(*cesium, 30.0)).error().message,
+            "the dance does not move the character: no joint leaves its rest pose");
+  CharacterExportOptions unnamed;
+  unnamed.animation_name = "";
+  EXPECT_EQ(SaveCharacterGlb(dir + "/a.glb", *cesium, SwingingClip(*cesium), unnamed).error().message,
+            "the dance's animation name must not be empty");
+}
+
+}  // namespace choros
