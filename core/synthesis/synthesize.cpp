@@ -328,4 +328,18 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
   return dance;
 }
 
+Result<WrittenDance> DanceAsWritten(const Dance& dance, const SynthesisSettings& settings) {
+  RootMotionSettings root;
+  root.mode = settings.root_motion;
+  root.up_axis = settings.graph.up_axis;
+  Result<Clip> clip = ApplyRootMotion(dance.clip, root);
+  if (!clip.ok()) return clip.error();
+  WrittenDance written;
+  written.clip = std::move(clip).value();
+  written.loop = dance.loop;
+  if (settings.root_motion == RootMotion::kInPlace) written.loop.translation.setZero();
+  if (settings.root_motion == RootMotion::kRootBone) written.loop.root_joint = 0;
+  return written;
+}
+
 }  // namespace choros

@@ -14,6 +14,7 @@
 #include "core/synthesis/foot_lock.h"
 #include "core/synthesis/loop.h"
 #include "core/synthesis/metrics.h"
+#include "core/synthesis/root_motion.h"
 #include "core/synthesis/source_analysis.h"
 #include "core/synthesis/stitching.h"
 #include "core/synthesis/walk.h"
@@ -31,6 +32,8 @@ struct SynthesisSettings {
   StitchSettings stitch;  // transitions, denoising, foot locking
   // Optional per-walk-entry lengths in frames (beat sync); entries beyond it keep their own length.
   std::vector<int> target_frames;
+  // How the written dance carries its root motion (DanceAsWritten); Dance::clip keeps the hips'.
+  RootMotion root_motion = RootMotion::kHips;
   [[nodiscard]] Status Validate() const;
 };
 
@@ -68,6 +71,14 @@ Result<Dance> SynthesizeDance(const std::vector<Clip>& takes,
                               const std::vector<std::vector<int>>& boundaries,
                               const SynthesisSettings& settings, const TaskContext& task,
                               std::shared_ptr<const SourceAnalysis> sources = nullptr);
+
+// The dance as it is written to a file: Dance::clip with settings.root_motion applied
+// (ApplyRootMotion), and the loop's displacement as that clip carries it (no travel in place).
+struct WrittenDance {
+  Clip clip;
+  LoopDisplacement loop;  // meaningful when the dance is a loop
+};
+Result<WrittenDance> DanceAsWritten(const Dance& dance, const SynthesisSettings& settings);
 
 // The stages after the pattern set, for callers that keep a PatternSet (and maybe a graph) alive.
 Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSettings& settings,

@@ -204,3 +204,47 @@ TEST(FidelityRealTakes, LoopWrapIsAsSmoothAsTheOtherSeams) {
 }
 
 }  // namespace choros
+
+namespace choros {
+
+TEST(LoopEndToEnd, WrittenLoopsCarryTheirRootMotionAsEnginesExpect) {
+  SampleDanceSettings sample;
+  sample.periods = 8;
+  Result<SampleDance> source = GenerateSampleDance(sample);
+  ASSERT_TRUE(source.ok()) << source.error().message;
+  std::vector<int> boundaries = source->period_starts;
+  boundaries.push_back(source->dance_end_frame);
+  SynthesisSettings settings;
+  settings.output_frames = 2 * source->clip.frame_count();
+  settings.walk.loop = true;
+  Result<Dance> dance = SynthesizeDance({source->clip}, {boundaries}, settings, {});
+  ASSERT_TRUE(dance.ok()) << dance.error().message;
+  Result<Clip> hips_twice = RepeatLoop(dance->clip, dance->loop, 2, 1);
+  ASSERT_TRUE(hips_twice.ok()) << hips_twice.error().message;
+  const double height = RestPoseExtent(dance->clip.skeleton);
+  const int n = dance->clip.frame_count();
+
+  settings.root_motion = RootMotion::kRootBone;
+  Result<WrittenDance> bone = DanceAsWritten(*dance, settings);
+  ASSERT_TRUE(bone.ok()) << bone.error().message;
+  Result<Clip> bone_twice = RepeatLoop(bone->clip, bone->loop, 2, 1);
+  ASSERT_TRUE(bone_twice.ok()) << bone_twice.error().message;
+  const Eigen::MatrixXd a = WorldPositions(*hips_twice), b = WorldPositions(*bone_twice);
+  EXPECT_LE((a - b.rightCols(a.cols())).cwiseAbs().maxCoeff(), 1e-7 * height);
+
+  settings.root_motion = RootMotion::kInPlace;
+  Result<WrittenDance> in_place = DanceAsWritten(*dance, settings);
+  ASSERT_TRUE(in_place.ok()) << in_place.error().message;
+  EXPECT_EQ(in_place->loop.translation.norm(), 0.0);
+  EXPECT_EQ(in_place->loop.heading_deg, dance->loop.heading_deg);
+  Result<Clip> in_place_twice = RepeatLoop(in_place->clip, in_place->loop, 2, 1);
+  ASSERT_TRUE(in_place_twice.ok()) << in_place_twice.error().message;
+  const int hips = MotionRootJoint(in_place->clip);
+  const Eigen::MatrixXd c = WorldPositions(*in_place_twice);
+  for (int f = 0; f < 2 * n; ++f) {
+    ASSERT_NEAR(c(f, 3 * hips), c(0, 3 * hips), 1e-9 * height) << "frame " << f;
+    ASSERT_NEAR(c(f, 3 * hips + 2), c(0, 3 * hips + 2), 1e-9 * height) << "frame " << f;
+  }
+}
+
+}  // namespace choros
