@@ -88,7 +88,10 @@ Status ExportController::ExportProjectDance(const Project& project, const Export
                                             const TaskContext& task) {
   Result<ProjectRun> run = RunProject(project, task.Sub(0.0, 0.95));
   if (!run.ok()) return run.error();
-  const Clip& dance = run->dance.clip;
+  // As choros-cli synth writes it: the project's root motion arrangement applied.
+  Result<WrittenDance> written = DanceAsWritten(run->dance, project.synthesis);
+  if (!written.ok()) return written.error();
+  const Clip& dance = written->clip;
   SaveOptions save;
   save.scale = options.scale;
   save.mesh = options.mesh;
