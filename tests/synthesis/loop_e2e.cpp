@@ -87,25 +87,31 @@ void ExpectLoopShape(const Dance& dance, int asked_frames) {
   EXPECT_EQ(dance.seams.size(), walk.size());
 }
 
+// A loop of the sample dance with `periods` periods (its true boundaries), lasting about
+// `takes` times the take plus `extra` frames.
+Result<Dance> SampleLoop(int periods, int takes, int extra, SynthesisSettings settings) {
+  SampleDanceSettings sample;
+  sample.periods = periods;
+  Result<SampleDance> source = GenerateSampleDance(sample);
+  if (!source.ok()) return source.error();
+  std::vector<int> boundaries = source->period_starts;
+  boundaries.push_back(source->dance_end_frame);
+  settings.output_frames = takes * source->clip.frame_count() + extra;
+  settings.walk.loop = true;
+  return SynthesizeDance({source->clip}, {boundaries}, settings, {});
+}
+
 }  // namespace
 
 TEST(LoopEndToEnd, SampleDanceLoopsWithTheWrapAsSmoothAsTheOtherSeams) {
-  SampleDanceSettings sample;
-  sample.periods = 12;
-  Result<SampleDance> source = GenerateSampleDance(sample);
-  ASSERT_TRUE(source.ok()) << source.error().message;
-  std::vector<int> boundaries = source->period_starts;
-  boundaries.push_back(source->dance_end_frame);
   for (bool in_place : {false, true}) {
     SCOPED_TRACE(in_place ? "in place" : "travelling");
     SynthesisSettings settings;
-    settings.output_frames = 3 * source->clip.frame_count() + 17;
     settings.walk.seed = 3;
-    settings.walk.loop = true;
     settings.assembly.in_place = in_place;
-    Result<Dance> dance = SynthesizeDance({source->clip}, {boundaries}, settings, {});
+    Result<Dance> dance = SampleLoop(12, 3, 17, settings);
     ASSERT_TRUE(dance.ok()) << dance.error().message;
-    ExpectLoopShape(*dance, settings.output_frames);
+    ExpectLoopShape(*dance, 3 * dance->patterns.takes[0].frame_count() + 17);
     const double height = RestPoseExtent(dance->clip.skeleton);
     if (in_place) {
       EXPECT_LE(dance->loop.translation.norm(), 1e-9 * height);
@@ -120,16 +126,8 @@ TEST(LoopEndToEnd, SampleDanceLoopsWithTheWrapAsSmoothAsTheOtherSeams) {
 }
 
 TEST(RepeatLoop, EveryRepetitionIsTheFirstMovedByTheDisplacement) {
-  SampleDanceSettings sample;
-  sample.periods = 8;
-  Result<SampleDance> source = GenerateSampleDance(sample);
-  ASSERT_TRUE(source.ok()) << source.error().message;
-  std::vector<int> boundaries = source->period_starts;
-  boundaries.push_back(source->dance_end_frame);
   SynthesisSettings settings;
-  settings.output_frames = 2 * source->clip.frame_count();
-  settings.walk.loop = true;
-  Result<Dance> dance = SynthesizeDance({source->clip}, {boundaries}, settings, {});
+  Result<Dance> dance = SampleLoop(8, 2, 0, settings);
   ASSERT_TRUE(dance.ok()) << dance.error().message;
   const int n = dance->clip.frame_count();
   Result<Clip> thrice = RepeatLoop(dance->clip, dance->loop, 3, 1);
@@ -208,16 +206,8 @@ TEST(FidelityRealTakes, LoopWrapIsAsSmoothAsTheOtherSeams) {
 namespace choros {
 
 TEST(LoopEndToEnd, WrittenLoopsCarryTheirRootMotionAsEnginesExpect) {
-  SampleDanceSettings sample;
-  sample.periods = 8;
-  Result<SampleDance> source = GenerateSampleDance(sample);
-  ASSERT_TRUE(source.ok()) << source.error().message;
-  std::vector<int> boundaries = source->period_starts;
-  boundaries.push_back(source->dance_end_frame);
   SynthesisSettings settings;
-  settings.output_frames = 2 * source->clip.frame_count();
-  settings.walk.loop = true;
-  Result<Dance> dance = SynthesizeDance({source->clip}, {boundaries}, settings, {});
+  Result<Dance> dance = SampleLoop(8, 2, 0, settings);
   ASSERT_TRUE(dance.ok()) << dance.error().message;
   Result<Clip> hips_twice = RepeatLoop(dance->clip, dance->loop, 2, 1);
   ASSERT_TRUE(hips_twice.ok()) << hips_twice.error().message;
