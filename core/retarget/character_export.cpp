@@ -128,6 +128,106 @@ Status MergeBuffers(tinygltf::Model& model, const std::string& source) {
   return Status::Ok();
 }
 
+// Drops the character's own animations and the accessors, buffer views and bytes only they used
+// (files with compressed meshes, whose extensions refer to buffer views, keep their bytes).
+void DropAnimations(tinygltf::Model& model) {
+  std::vector<char> animation_data(model.accessors.size(), 0);
+  for (const tinygltf::Animation& animation : model.animations) {
+    for (const tinygltf::AnimationSampler& sampler : animation.samplers) {
+      for (int a : {sampler.input, sampler.output}) {
+        if (a >= 0 && a < static_cast<int>(animation_data.size())) animation_data[static_cast<size_t>(a)] = 1;
+      }
+    }
+  }
+  model.animations.clear();
+  if (!model.extensionsUsed.empty()) {
+    for (const std::string& extension : model.extensionsUsed) {
+      if (extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression" ||
+          extension == "EXT_mesh_gpu_instancing") {
+        return;
+      }
+    }
+  }
+  std::vector<char> keep_accessor(model.accessors.size(), 0);
+  const auto use = [&](int a) {
+    if (a >= 0 && a < static_cast<int>(keep_accessor.size())) keep_accessor[static_cast<size_t>(a)] = 1;
+  };
+  for (size_t a = 0; a < model.accessors.size(); ++a) {
+    if (!animation_data[a]) keep_accessor[a] = 1;
+  }
+  for (const tinygltf::Mesh& mesh : model.meshes) {
+    for (const tinygltf::Primitive& primitive : mesh.primitives) {
+      use(primitive.indices);
+      for (const auto& [name, a] : primitive.attributes) use(a);
+      for (const auto& target : primitive.targets) {
+        for (const auto& [name, a] : target) use(a);
+      }
+    }
+  }
+  for (const tinygltf::Skin& skin : model.skins) use(skin.inverseBindMatrices);
+  std::vector<char> keep_view(model.bufferViews.size(), 0);
+  const auto use_view = [&](int v) {
+    if (v >= 0 && v < static_cast<int>(keep_view.size())) keep_view[static_cast<size_t>(v)] = 1;
+  };
+  for (size_t a = 0; a < model.accessors.size(); ++a) {
+    if (!keep_accessor[a]) continue;
+    const tinygltf::Accessor& accessor = model.accessors[a];
+    use_view(accessor.bufferView);
+    if (accessor.sparse.isSparse) {
+      use_view(accessor.sparse.indices.bufferView);
+      use_view(accessor.sparse.values.bufferView);
+    }
+  }
+  for (const tinygltf::Image& image : model.images) use_view(image.bufferView);
+  // Views no accessor ever named (extension data) stay.
+  std::vector<char> named(model.bufferViews.size(), 0);
+  for (const tinygltf::Accessor& accessor : model.accessors) {
+    if (accessor.bufferView >= 0) named[static_cast<size_t>(accessor.bufferView)] = 1;
+  }
+  for (size_t v = 0; v < keep_view.size(); ++v) keep_view[v] = keep_view[v] || !named[v];
+  // Renumber and repack the bytes of the views kept.
+  std::vector<int> new_view(model.bufferViews.size(), -1);
+  std::vector<tinygltf::BufferView> views;
+  std::vector<unsigned char> data;
+  const std::vector<unsigned char>& old = model.buffers[0].data;
+  for (size_t v = 0; v < model.bufferViews.size(); ++v) {
+    if (!keep_view[v]) continue;
+    tinygltf::BufferView view = model.bufferViews[v];
+    view.byteOffset = Append(data, old.data() + view.byteOffset, view.byteLength);
+    new_view[v] = static_cast<int>(views.size());
+    views.push_back(std::move(view));
+  }
+  const auto view_of = [&](int v) { return v < 0 ? v : new_view[static_cast<size_t>(v)]; };
+  std::vector<int> new_accessor(model.accessors.size(), -1);
+  std::vector<tinygltf::Accessor> accessors;
+  for (size_t a = 0; a < model.accessors.size(); ++a) {
+    if (!keep_accessor[a]) continue;
+    tinygltf::Accessor accessor = model.accessors[a];
+    accessor.bufferView = view_of(accessor.bufferView);
+    if (accessor.sparse.isSparse) {
+      accessor.sparse.indices.bufferView = view_of(accessor.sparse.indices.bufferView);
+      accessor.sparse.values.bufferView = view_of(accessor.sparse.values.bufferView);
+    }
+    new_accessor[a] = static_cast<int>(accessors.size());
+    accessors.push_back(std::move(accessor));
+  }
+  const auto accessor_of = [&](int a) { return a < 0 ? a : new_accessor[static_cast<size_t>(a)]; };
+  for (tinygltf::Mesh& mesh : model.meshes) {
+    for (tinygltf::Primitive& primitive : mesh.primitives) {
+      primitive.indices = accessor_of(primitive.indices);
+      for (auto& [name, a] : primitive.attributes) a = accessor_of(a);
+      for (auto& target : primitive.targets) {
+        for (auto& [name, a] : target) a = accessor_of(a);
+      }
+    }
+  }
+  for (tinygltf::Skin& skin : model.skins) skin.inverseBindMatrices = accessor_of(skin.inverseBindMatrices);
+  for (tinygltf::Image& image : model.images) image.bufferView = view_of(image.bufferView);
+  model.accessors = std::move(accessors);
+  model.bufferViews = std::move(views);
+  model.buffers[0].data = std::move(data);
+}
+
 // Skinned mesh nodes with a parent move to the root of the scenes that hold them.
 void RaiseSkinnedMeshes(tinygltf::Model& model) {
   const int n = static_cast<int>(model.nodes.size());
@@ -219,7 +319,7 @@ Status SaveCharacterGlb(const std::string& path, const Character& character, con
   }
   if (Status s = MergeBuffers(model, character.source_path); !s.ok()) return s;
   RaiseSkinnedMeshes(model);
-  if (!options.keep_clips) model.animations.clear();
+  if (!options.keep_clips) DropAnimations(model);
 
   tinygltf::Animation animation;
   animation.name = options.animation_name;

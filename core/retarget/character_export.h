@@ -8,8 +8,8 @@
 //    translation moves (the root, the hips below a floor root), a translation track. The values
 //    are CharacterLocalPose of each frame, so the nodes carry the rest scales and every untracked
 //    property keeps its rest value.
-//  - The character's own animations are kept, or dropped (`keep_clips` false; their data stays
-//    in the buffer, unused).
+//  - The character's own animations are kept, or dropped (`keep_clips` false) with the data only
+//    they used.
 //  - Buffers are merged into the GLB's one binary chunk; images stored as files beside a .gltf
 //    are embedded; a skinned mesh node that has a parent is moved to the scene's root (glTF ignores
 //    the transforms above a skinned mesh, and the validator warns about such nodes), which changes

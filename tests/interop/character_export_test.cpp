@@ -82,7 +82,14 @@ void ExpectCharacterDances(const std::string& name) {
     std::string error;
     const testing::GltfDocument doc = testing::LoadGltfDocument(path, error);
     ASSERT_TRUE(error.empty()) << error;
-    EXPECT_EQ(doc.json["images"].size(), testing::LoadGltfDocument(source, error).json["images"].size());
+    const testing::GltfDocument original = testing::LoadGltfDocument(source, error);
+    EXPECT_EQ(doc.json["images"].size(), original.json["images"].size());
+    if (!keep && original.json.contains("animations")) {
+      // The dropped clips' data goes with them: only the dance's accessors are new.
+      const size_t dance_accessors = 1 + doc.json["animations"][0]["samplers"].size();
+      EXPECT_LT(doc.json["accessors"].size() - dance_accessors, original.json["accessors"].size());
+      EXPECT_LT(doc.bin.size(), original.bin.size() + 4 * dance_accessors * 4 * kFrames);
+    }
     const int animation = static_cast<int>(doc.json["animations"].size()) - 1;
     double worst = 0.0;
     for (int f = 0; f < kFrames; f += 5) {
