@@ -35,7 +35,12 @@ struct Plan {
   double source_leg = 0.0;
   double target_leg = 0.0;
   double target_floor = 0.0;        // lowest rest foot point, up coordinate
-  double target_ankle_level = 0.0;  // rest ankle height, up coordinate
+  double target_ankle_level = 0.0;  // planted ankle height, up coordinate
+  double source_floor = 0.0;        // the source's floor, up coordinate
+  bool scaled_floor = false;        // the character's floor is the source's, scaled (SetFloors)
+  // Lowest ankle and toe of each source leg over the take, above its floor (toe: 0 without one).
+  std::array<double, 2> source_ankle_low{0.0, 0.0};
+  std::array<double, 2> source_toe_low{0.0, 0.0};
   int up = 1;
 };
 
@@ -281,9 +286,11 @@ Result<Plan> MakePlan(const Clip& source, const Character& character, const Join
     return MakeFileError(file, 0, 0, "the legs have no length (or the feet are not below the hips)");
   }
   plan.scale = target_height / source_height;
-  // The character's floor: its rest pose's lowest foot point when the rest pose stands, else the
-  // scene's origin level (BVH roots such as Bandai's joint_Root stand on the floor). Its planted
-  // ankles are as high above it as in the straight pose.
+  // The character's floor: its rest pose's lowest foot point when the rest pose stands (glTF, FBX
+  // and DAE characters stand on their ground; their planted ankles are as high above it as in the
+  // straight pose). A BVH skeleton's rest pose hangs from its root's offset, and a rest pose that
+  // does not stand says nothing about the floor: there the source's floor and planted ankle level
+  // are scaled (SetFloors), so a skeleton onto itself is the identity.
   double posed_sole = std::numeric_limits<double>::infinity();
   for (int j = 0; j < n; ++j) {
     for (int a = j; a >= 0; a = character.joints[static_cast<size_t>(a)].parent) {
@@ -295,9 +302,42 @@ Result<Plan> MakePlan(const Clip& source, const Character& character, const Join
   }
   const bool rest_stands = tr(plan.up, plan.hips) - 0.5 * (tr(plan.up, feet[0]) + tr(plan.up, feet[1])) >
                            0.5 * plan.target_leg;
-  plan.target_floor = rest_stands ? std::min(LowestBelow(plan.target_rig, feet[0]), LowestBelow(plan.target_rig, feet[1]))
-                                  : 0.0;
+  plan.scaled_floor = !rest_stands || character.format == CharacterFormat::kBvh;
+  plan.target_floor = std::min(LowestBelow(plan.target_rig, feet[0]), LowestBelow(plan.target_rig, feet[1]));
   plan.target_ankle_level = plan.target_floor + (ankle_height - posed_sole);
+  // The source's floor: where its feet go (the 1st percentile over the take of its lowest foot
+  // joint, End Sites included; a BVH rest pose is relative to its root's offset, not the floor).
+  std::vector<int> source_foot_joints;
+  for (int j = 0; j < source.skeleton.joint_count(); ++j) {
+    for (int a = j; a >= 0; a = source.skeleton.joints[static_cast<size_t>(a)].parent) {
+      if (a == plan.source_feet[0] || a == plan.source_feet[1]) {
+        source_foot_joints.push_back(j);
+        break;
+      }
+    }
+  }
+  {
+    std::vector<double> lows(static_cast<size_t>(frames));
+    for (int f = 0; f < frames; ++f) {
+      double low = std::numeric_limits<double>::infinity();
+      for (int j : source_foot_joints) low = std::min(low, source_world(f, 3 * j + plan.up));
+      lows[static_cast<size_t>(f)] = low;
+    }
+    std::sort(lows.begin(), lows.end());
+    plan.source_floor = lows[static_cast<size_t>(frames - 1) / 100];
+  }
+  for (int s = 0; s < 2; ++s) {
+    const int ankle = plan.source_feet[static_cast<size_t>(s)];
+    const int toe = plan.source_toes[static_cast<size_t>(s)];
+    double ankle_low = std::numeric_limits<double>::infinity();
+    double toe_low = toe >= 0 ? std::numeric_limits<double>::infinity() : 0.0;
+    for (int f = 0; f < frames; ++f) {
+      ankle_low = std::min(ankle_low, source_world(f, 3 * ankle + plan.up) - plan.source_floor);
+      if (toe >= 0) toe_low = std::min(toe_low, source_world(f, 3 * toe + plan.up) - plan.source_floor);
+    }
+    plan.source_ankle_low[static_cast<size_t>(s)] = ankle_low;
+    plan.source_toe_low[static_cast<size_t>(s)] = toe_low;
+  }
   return plan;
 }
 
@@ -310,6 +350,13 @@ double SourceAnkleLevel(const Eigen::MatrixXd& world, const Plan& plan, const Fo
   }
   std::sort(heights.begin(), heights.end());
   return heights[heights.size() / 50];
+}
+
+// The character's floor and planted ankle level where they come from the source's.
+void SetFloors(Plan& plan, double source_ankle_level) {
+  if (!plan.scaled_floor) return;
+  plan.target_floor = plan.scale * plan.source_floor;
+  plan.target_ankle_level = plan.scale * source_ankle_level;
 }
 
 // Weight of a foot's lock at every frame: 1 inside a contact run, fading to 0 over `ramp` frames;
@@ -361,21 +408,21 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
   const Eigen::MatrixXd source_world = WorldPositions(source);
   Result<Plan> planned = MakePlan(source, character, map, source_world);
   if (!planned.ok()) return planned.error();
-  const Plan& plan = *planned;
+  Plan& plan = *planned;
   const int n = character.joint_count();
   const int frames = source.frame_count();
   const int up = plan.up;
   const FootContacts contacts = DetectFootContacts(source, source_world, settings.contacts);
   const double ankle_level = SourceAnkleLevel(source_world, plan, contacts);
+  SetFloors(plan, ankle_level);
 
-  // Source point -> character point: scaled about the hips' first place (horizontally) and the
-  // planted ankle level (vertically).
-  Eigen::Vector3d source_origin = source_world.block<1, 3>(0, 3 * plan.source_hips).transpose();
-  source_origin[up] = ankle_level;
-  Eigen::Vector3d target_origin = character.RestPosition(plan.hips);
-  target_origin[up] = plan.target_ankle_level;
+  // Source point -> character point: scaled about the scene origin across (the stride and the
+  // place on the floor) and about the planted ankle levels up, so planted ankles land at the
+  // character's planted ankle height whatever the feet's proportions.
   auto map_point = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
-    return target_origin + plan.scale * (p - source_origin);
+    Eigen::Vector3d out = plan.scale * p;
+    out[up] = plan.target_ankle_level + plan.scale * (p[up] - ankle_level);
+    return out;
   };
 
   // Knee axes of the source legs in their thigh frames, from the most bent frame.
@@ -453,7 +500,19 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
     }
   }
   const int ramp = static_cast<int>(std::lround(settings.ramp_s * source.frame_rate_hz));
-  const double lowest_ankle = plan.target_floor + 0.5 * (plan.target_ankle_level - plan.target_floor);
+  // Floor limits: an ankle stays above half its planted height and a toe above the floor, unless
+  // the source's own go lower (scaled).
+  std::array<double, 2> lowest_ankle{};
+  std::array<double, 2> lowest_toe{};
+  for (int s = 0; s < 2; ++s) {
+    // As far below the character's floor as the source's lowest ankle and toe go below its own
+    // (scaled), and no further.
+    lowest_ankle[static_cast<size_t>(s)] =
+        plan.target_floor + std::min(0.5 * (plan.target_ankle_level - plan.target_floor),
+                                     plan.scale * plan.source_ankle_low[static_cast<size_t>(s)]);
+    lowest_toe[static_cast<size_t>(s)] =
+        plan.target_floor + std::min(0.0, plan.scale * plan.source_toe_low[static_cast<size_t>(s)]);
+  }
   std::array<std::vector<double>, 2> lock_weight;
   std::array<std::vector<Eigen::Vector3d>, 2> held;
   for (int s = 0; s < 2; ++s) {
@@ -532,7 +591,7 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       const double w = lock_weight[static_cast<size_t>(s)][static_cast<size_t>(f)];
       const Eigen::Vector3d ankle = positions.col(leg.end);
       Eigen::Vector3d target = (1.0 - w) * ankle + w * held[static_cast<size_t>(s)][static_cast<size_t>(f)];
-      target[up] = std::max(ankle[up], lowest_ankle);
+      target[up] = std::max(ankle[up], lowest_ankle[static_cast<size_t>(s)]);
       if ((target - ankle).norm() < 1e-9 * plan.target_leg) continue;
       const Eigen::Vector3d axis = pose.rotations[static_cast<size_t>(source_thigh[static_cast<size_t>(s)])] *
                                    knee_axis_local[static_cast<size_t>(s)];
@@ -550,10 +609,11 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
     bool turned = false;
     for (int s = 0; s < 2; ++s) {
       const Limb& leg = plan.roles.legs[static_cast<size_t>(s)];
-      if (leg.tip < 0 || positions(up, leg.tip) >= plan.target_floor) continue;
+      const double floor = lowest_toe[static_cast<size_t>(s)];
+      if (leg.tip < 0 || positions(up, leg.tip) >= floor) continue;
       const Eigen::Vector3d foot = positions.col(leg.tip) - positions.col(leg.end);
       const double length = foot.norm();
-      const double drop = plan.target_floor - positions(up, leg.end);  // wanted foot[up]
+      const double drop = floor - positions(up, leg.end);  // wanted foot[up]
       if (length < 1e-12 || std::abs(drop) > length) continue;
       Eigen::Vector3d across = foot;
       across[up] = 0.0;
@@ -601,7 +661,7 @@ Result<RetargetQuality> MeasureRetarget(const Clip& source, const Character& cha
   const Eigen::MatrixXd sw = WorldPositions(source);
   Result<Plan> planned = MakePlan(source, character, map, sw);
   if (!planned.ok()) return planned.error();
-  const Plan& plan = *planned;
+  Plan& plan = *planned;
   if (retargeted.frame_count() != source.frame_count()) {
     return MakeError("the retargeted clip has " + std::to_string(retargeted.frame_count()) +
                      " frames, the source " + std::to_string(source.frame_count()));
@@ -639,6 +699,7 @@ Result<RetargetQuality> MeasureRetarget(const Clip& source, const Character& cha
   q.direction_max_deg = all.empty() ? 0.0 : *std::max_element(all.begin(), all.end());
   // Sliding over the source's planted frames.
   const FootContacts contacts = DetectFootContacts(source, sw, settings.contacts);
+  SetFloors(plan, SourceAnkleLevel(sw, plan, contacts));
   double source_speed = 0.0;
   double target_speed = 0.0;
   int planted_frames = 0;
@@ -666,28 +727,9 @@ Result<RetargetQuality> MeasureRetarget(const Clip& source, const Character& cha
     q.target_sliding = target_speed * per_second / plan.target_leg;
     q.sliding_ratio = q.source_sliding > 0.0 ? q.target_sliding / q.source_sliding : 0.0;
   }
-  // Lowest feet. The source's floor is where its feet go: the 1st percentile over the take of its
-  // lowest foot joint (ankle, toe or the End Site past them); the character's is its rest pose's
-  // lowest foot point.
-  std::vector<int> source_foot_joints;
-  for (int s = 0; s < 2; ++s) {
-    const int foot = plan.source_feet[static_cast<size_t>(s)];
-    for (int j = 0; j < source.skeleton.joint_count(); ++j) {
-      for (int a = j; a >= 0; a = source.skeleton.joints[static_cast<size_t>(a)].parent) {
-        if (a == foot) {
-          source_foot_joints.push_back(j);
-          break;
-        }
-      }
-    }
-  }
-  std::vector<double> lows(static_cast<size_t>(frames));
-  for (int f = 0; f < frames; ++f) {
-    double low = std::numeric_limits<double>::infinity();
-    for (int j : source_foot_joints) low = std::min(low, sw(f, 3 * j + up));
-    lows[static_cast<size_t>(f)] = low;
-  }
-  const double source_floor = percentile(lows, 0.01);
+  // Lowest feet, each above its own floor (Plan: the rest pose's lowest foot point where the rest
+  // pose stands, else where the feet go).
+  const double source_floor = plan.source_floor;
   q.source_lowest_foot = std::numeric_limits<double>::infinity();
   q.target_lowest_foot = std::numeric_limits<double>::infinity();
   for (int s = 0; s < 2; ++s) {
