@@ -1,6 +1,8 @@
 // choros-cli retarget IN CHARACTER -o OUT [--map MAP.json] [--write-map MAP.json]: the dance of IN
-// on the skeleton of CHARACTER (glTF/GLB, FBX/DAE or a BVH skeleton), written as BVH (or glTF/GLB
-// with the stick figure), with the joint mapping and the quality figures printed.
+// on the skeleton of CHARACTER (glTF/GLB, FBX/DAE or a BVH skeleton), written as BVH, as the
+// character itself dancing (.glb of a glTF/GLB character: its mesh, skin, materials and textures
+// with the dance as a new animation, SaveCharacterGlb) or as glTF/GLB with the stick figure, with
+// the joint mapping and the quality figures printed.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -11,6 +13,7 @@
 #include "core/base/file_util.h"
 #include "core/cli/command.h"
 #include "core/io/clip_io.h"
+#include "core/retarget/character_export.h"
 #include "core/retarget/retarget.h"
 
 namespace choros::cli {
@@ -24,8 +27,14 @@ struct RetargetOptions {
   std::string write_map;
   std::string animation;
   bool plant_feet = true;
+  bool drop_clips = false;
   bool json = false;
 };
+
+// The character's own file with the dance added: a .glb output of a glTF/GLB character.
+bool WritesCharacter(const std::string& output, const Character& character) {
+  return character.format == CharacterFormat::kGltf && FileExtension(output) == "glb";
+}
 
 nlohmann::json QualityJson(const RetargetQuality& q, const RetargetReport& report) {
   nlohmann::json bones = nlohmann::json::array();
@@ -79,9 +88,18 @@ int RunRetarget(const RetargetOptions& options) {
   if (!options.write_map.empty()) {
     if (Status s = WriteJointMap(options.write_map, *map); !s) return ReportError(s.error());
   }
-  SaveOptions save;
-  save.task = task;
-  if (Status s = SaveClip(options.output, result->clip, save); !s) return ReportError(s.error());
+  const bool with_mesh = WritesCharacter(options.output, *character);
+  if (with_mesh) {
+    CharacterExportOptions export_options;
+    export_options.keep_clips = !options.drop_clips;
+    if (Status s = SaveCharacterGlb(options.output, *character, result->clip, export_options, task); !s) {
+      return ReportError(s.error());
+    }
+  } else {
+    SaveOptions save;
+    save.task = task;
+    if (Status s = SaveClip(options.output, result->clip, save); !s) return ReportError(s.error());
+  }
 
   const RetargetQuality& q = *quality;
   if (options.json) {
@@ -113,8 +131,11 @@ int RunRetarget(const RetargetOptions& options) {
               q.source_lowest_foot);
   std::printf("%-28s%d contacts held, %d unreachable (frame, foot)\n", "feet", result->report.locked_runs,
               result->report.unreachable_frames);
-  std::printf("wrote %s (%d frames, %d joints)\n", options.output.c_str(), result->clip.frame_count(),
-              result->clip.skeleton.animated_joint_count());
+  std::printf("wrote %s (%d frames, %d joints%s)\n", options.output.c_str(), result->clip.frame_count(),
+              result->clip.skeleton.animated_joint_count(),
+              !with_mesh                ? ""
+              : options.drop_clips      ? ", the character's mesh, the dance as its only clip"
+                                        : ", the character's mesh and clips, the dance added");
   if (!options.write_map.empty()) std::printf("wrote %s\n", options.write_map.c_str());
   return kExitOk;
 }
@@ -125,8 +146,12 @@ std::function<int()> SetupRetarget(CLI::App& app) {
   app.add_option("character", options->character,
                  "Character to put it on: a rigged .glb/.gltf/.fbx/.dae or a .bvh skeleton")
       ->required();
-  app.add_option("-o,--output", options->output, "File to write (.bvh; .glb/.gltf with a stick figure)")
+  app.add_option("-o,--output", options->output,
+                 "File to write: .bvh; .glb of a glTF/GLB character: the character with its mesh "
+                 "dancing; otherwise .glb/.gltf with a stick figure")
       ->required();
+  app.add_flag("--drop-clips", options->drop_clips,
+               "Leave the character's own animations out of its .glb (kept by default)");
   app.add_option("--map", options->map, "Joint map (JSON) instead of the automatic one");
   app.add_option("--write-map", options->write_map, "Write the joint map used (JSON)");
   app.add_option("--animation", options->animation, "Animation of a multi-animation input: name or index");

@@ -11,6 +11,8 @@
 
 #include "core/retarget/character.h"
 #include "core/retarget/character_export.h"
+#include "core/retarget/retarget.h"
+#include "core/io/clip_io.h"
 #include "gltf_eval.h"
 #include "interop_util.h"
 #include "test_clips.h"
@@ -53,6 +55,35 @@ Eigen::Matrix3Xd OurWorldPositions(const Character& character, const Clip& clip,
   Result<std::vector<JointLocalTransform>> pose = CharacterLocalPose(character, clip, frame);
   EXPECT_TRUE(pose.ok()) << (pose.ok() ? "" : pose.error().message);
   return pose.ok() ? CharacterWorldPositions(character, *pose) : Eigen::Matrix3Xd();
+}
+
+// Blender 3.4 imports the character's .glb (its only animation: the dance) with every joint's bone
+// head where our forward kinematics puts the joint (0.1 % of the character's height).
+void ExpectBlenderShowsOurFk(const std::string& path, const Character& character, const Clip& clip,
+                             const std::string& name, double file_gap) {
+  const double height = CharacterHeight(character);
+  const int last = clip.frame_count() - 1;
+  const std::vector<int> frames{0, last / 4, last / 2, 3 * last / 4, last};
+  const nlohmann::json dump = testing::DumpJointsInBlender(path, clip.frame_rate_hz, frames);
+  ASSERT_TRUE(dump.is_object());
+  EXPECT_EQ(dump["armatures"], 1);
+  const nlohmann::json& bones = dump["bones"];
+  double blender_worst = 0.0;
+  for (size_t s = 0; s < frames.size(); ++s) {
+    const Eigen::Matrix3Xd ours = OurWorldPositions(character, clip, frames[s]);
+    for (int j = 0; j < character.joint_count(); ++j) {
+      const std::string& joint = character.joints[static_cast<size_t>(j)].name;
+      ASSERT_TRUE(bones.contains(joint)) << "no bone " << joint;
+      const Eigen::Vector3d head = testing::JsonVector(bones[joint]["head"][s]);
+      const double gap = (head - testing::ToBlender(ours.col(j))).norm();
+      blender_worst = std::max(blender_worst, gap);
+      EXPECT_LT(gap, 1e-3 * height) << joint << " at frame " << frames[s];
+    }
+  }
+  std::printf("%s: Blender's joints within %.2e of height of our FK", name.c_str(),
+              blender_worst / height);
+  if (file_gap >= 0.0) std::printf(", the file's (gltf_eval) within %.2e", file_gap);
+  std::printf("\n");
 }
 
 void ExpectCharacterDances(const std::string& name) {
@@ -101,27 +132,7 @@ void ExpectCharacterDances(const std::string& name) {
       }
     }
     EXPECT_LE(worst, 1e-5 * height);
-    if (keep) continue;
-    // Blender shows the file's only animation.
-    const std::vector<int> frames{0, 11, 23, 35, kFrames - 1};
-    const nlohmann::json dump = testing::DumpJointsInBlender(path, clip.frame_rate_hz, frames);
-    ASSERT_TRUE(dump.is_object());
-    EXPECT_EQ(dump["armatures"], 1);
-    const nlohmann::json& bones = dump["bones"];
-    double blender_worst = 0.0;
-    for (size_t s = 0; s < frames.size(); ++s) {
-      const Eigen::Matrix3Xd ours = OurWorldPositions(*character, clip, frames[s]);
-      for (int j = 0; j < character->joint_count(); ++j) {
-        const std::string& joint = character->joints[static_cast<size_t>(j)].name;
-        ASSERT_TRUE(bones.contains(joint)) << "no bone " << joint;
-        const Eigen::Vector3d head = testing::JsonVector(bones[joint]["head"][s]);
-        const double gap = (head - testing::ToBlender(ours.col(j))).norm();
-        blender_worst = std::max(blender_worst, gap);
-        EXPECT_LT(gap, 1e-3 * height) << joint << " at frame " << frames[s];
-      }
-    }
-    std::printf("%s: Blender's joints within %.2e of height of our FK, the file's within %.2e\n",
-                name.c_str(), blender_worst / height, worst / height);
+    if (!keep) ExpectBlenderShowsOurFk(path, *character, clip, name, worst / height);
   }
 }
 
@@ -135,6 +146,52 @@ TEST(CharacterExport, CesiumManDancesInTheValidatorBlenderAndOurFk) {
 TEST(CharacterExport, KayKitKnightDancesInTheValidatorBlenderAndOurFk) {
   if (!testing::SharedDataAvailable()) GTEST_SKIP() << "no shared data";
   ExpectCharacterDances("KayKit_Knight");
+}
+
+TEST(CharacterExport, RetargetedSalsaOnCesiumManInTheValidatorAndBlender) {
+  if (!testing::SharedDataAvailable()) GTEST_SKIP() << "no shared data";
+  const std::string take = testing::SharedDataPath("cmu-salsa-outworldz/61_01_scaled.bvh");
+  Result<Clip> source = LoadClip(take);
+  ASSERT_TRUE(source.ok()) << source.error().Format();
+  Result<Character> character = LoadCharacter(testing::SharedDataPath("characters/CesiumMan.glb"));
+  ASSERT_TRUE(character.ok()) << character.error().Format();
+  Result<JointMap> map =
+      AutoMapJoints(MakeRigView(source->skeleton, take), MakeRigView(*character));
+  ASSERT_TRUE(map.ok()) << map.error().Format();
+  Result<RetargetResult> dance = Retarget(source->Slice({0, 600}), *character, *map);
+  ASSERT_TRUE(dance.ok()) << dance.error().Format();
+  const std::string path = testing::MakeUniqueTempDir("character_salsa") + "/salsa.glb";
+  CharacterExportOptions options;
+  options.keep_clips = false;
+  ASSERT_TRUE(SaveCharacterGlb(path, *character, dance->clip, options).ok());
+  testing::ExpectGltfValidatorAccepts(path);
+  ExpectBlenderShowsOurFk(path, *character, dance->clip, "61_01 on CesiumMan", -1.0);
+}
+
+TEST(CharacterExport, CliRetargetWritesTheCharacterWithItsMesh) {
+  if (!testing::SharedDataAvailable()) GTEST_SKIP() << "no shared data";
+  const std::string character = testing::SharedDataPath("characters/KayKit_Knight.glb");
+  const std::string dir = testing::MakeUniqueTempDir("cli_character");
+  for (bool drop : {false, true}) {
+    const std::string out = dir + (drop ? "/dropped.glb" : "/kept.glb");
+    std::vector<std::string> args{"retarget",
+                                  testing::SharedDataPath("cmu-salsa-outworldz/60_01_scaled.bvh"),
+                                  character, "-o", out};
+    if (drop) args.push_back("--drop-clips");
+    const testing::CliRun run = testing::RunChorosCli(args);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find(drop ? "the character's mesh, the dance as its only clip"
+                                : "the character's mesh and clips, the dance added"),
+              std::string::npos)
+        << run.out;
+    testing::ExpectGltfValidatorAccepts(out);
+    Result<Character> original = LoadCharacter(character);
+    Result<Character> back = LoadCharacter(out);
+    ASSERT_TRUE(original.ok() && back.ok());
+    EXPECT_EQ(back->meshes.size(), original->meshes.size());
+    EXPECT_EQ(back->clip_names.size(), drop ? 1u : original->clip_names.size() + 1);
+    EXPECT_EQ(back->clip_names.back(), "dance");
+  }
 }
 
 TEST(CharacterExport, RefusesWhatItCannotWrite) {
