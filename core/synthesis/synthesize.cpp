@@ -323,6 +323,9 @@ Result<Dance> SynthesizeFromPatterns(PatternSet patterns, const SynthesisSetting
   dance.sources = std::move(sources);
   dance.graph = std::move(graph).value();
   dance.walk = std::move(walk).value();
+  // A loop's output ends with the second half of its first pattern: one walk entry per output
+  // entry, as in every other dance.
+  if (dance.looped) dance.walk.patterns.push_back(dance.walk.patterns.front());
   dance.patterns = std::move(patterns);
   task.Report(1.0);
   return dance;

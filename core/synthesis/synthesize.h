@@ -52,10 +52,11 @@ struct Dance {
   // takes (an edit of the graph or the walk) to skip it.
   std::shared_ptr<const SourceAnalysis> sources;
   DanceMetrics metrics;
-  // A loop (settings.walk.loop): the clip starts within the walk's first pattern and ends
-  // just before the same source frame of it, so the last frame flows into the first; `entries`
-  // then has one more item than the walk (the first pattern's two halves) and `loop` is how the
-  // root moves per repetition.
+  // A loop (settings.walk.loop): the clip starts within the first pattern of the closed walk
+  // (SnakeWalk's cycle) and ends just before the same source frame of it, so the last frame flows
+  // into the first. `walk.patterns` is the cycle with its first pattern again at the end (its two
+  // halves are the first and the last entry; walk.frames is the loop's length), and `loop` is
+  // how the root moves per repetition.
   bool looped = false;
   LoopDisplacement loop;
 };

@@ -62,9 +62,10 @@ TwiceFigures MeasureTwice(const Dance& dance, int up_axis) {
 
 void ExpectLoopShape(const Dance& dance, int asked_frames) {
   const std::vector<int>& walk = dance.walk.patterns;
-  ASSERT_FALSE(walk.empty());
+  ASSERT_GE(walk.size(), 2u);
   EXPECT_TRUE(dance.looped);
   EXPECT_EQ(dance.clip.frame_count(), dance.walk.frames);
+  EXPECT_EQ(walk.front(), walk.back());  // the first pattern's two halves
   // The asked length when a closed walk lasts it, else the nearest (brute force).
   const std::vector<char> closed =
       testing::ClosedLoopLengths(dance.graph, dance.patterns, walk.front(), 3 * asked_frames);
@@ -76,15 +77,17 @@ void ExpectLoopShape(const Dance& dance, int asked_frames) {
     }
   }
   EXPECT_EQ(dance.clip.frame_count(), nearest);
-  EXPECT_TRUE(dance.graph.HasEdge(walk.back(), walk.front()));  // the wrap is an edge
-  ASSERT_EQ(dance.entries.size(), walk.size() + 1);
+  for (size_t i = 1; i < walk.size(); ++i) {
+    EXPECT_TRUE(dance.graph.HasEdge(walk[i - 1], walk[i]));  // the last: the cycle's wrap edge
+  }
+  ASSERT_EQ(dance.entries.size(), walk.size());
   EXPECT_EQ(dance.entries.front().pattern, walk.front());
   EXPECT_EQ(dance.entries.back().pattern, walk.front());
   // The last entry stops where the first begins: across the wrap the recording plays on.
   EXPECT_EQ(dance.entries.back().source.end, dance.entries.front().source.begin);
   EXPECT_EQ(dance.entries.back().output_begin + dance.entries.back().output_frames,
             dance.clip.frame_count());
-  EXPECT_EQ(dance.seams.size(), walk.size());
+  EXPECT_EQ(dance.seams.size(), walk.size() - 1);
 }
 
 // A loop of the sample dance with `periods` periods (its true boundaries), lasting about
