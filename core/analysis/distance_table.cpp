@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <thread>
 #include <tuple>
+
+#include "core/analysis/worker_team.h"
 
 namespace choros::internal {
 namespace {
@@ -60,14 +61,15 @@ CHOROS_CLONE_FOR_AVX2 void Axpy(double* __restrict acc, const double* __restrict
   for (int t = 0; t < count; ++t) acc[t] += w * g[t];
 }
 
-// Runs body(item, worker) for item in [0, count) on `threads` workers (worker in [0, threads));
-// stops early when cancelled.
+// Runs body(item, worker) for item in [0, count) on up to `threads` workers (worker in
+// [0, threads)); stops early when cancelled. A body's exception (std::bad_alloc) stops the others
+// and is rethrown here.
 template <typename Body>
 bool ParallelFor(int count, int threads, const TaskContext& ctx, Body body) {
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::atomic<bool> cancelled{false};
-  auto worker = [&](int id) {
+  auto worker = [&](int id, int) {
     const bool reporter = id == 0;
     for (;;) {
       if (cancelled.load(std::memory_order_relaxed)) return;
@@ -77,15 +79,17 @@ bool ParallelFor(int count, int threads, const TaskContext& ctx, Body body) {
         cancelled.store(true);
         return;
       }
-      body(item, id);
+      try {
+        body(item, id);
+      } catch (...) {
+        cancelled.store(true);
+        throw;
+      }
       const int finished = done.fetch_add(1) + 1;
       if (reporter) ctx.Report(static_cast<double>(finished) / count);
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
-  for (std::thread& thread : pool) thread.join();
+  RunTeam(threads, [](int) {}, worker);
   return !cancelled.load() && !ctx.Cancelled();
 }
 

@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <iterator>
 #include <limits>
+#include <new>
+#include <optional>
 #include <string>
-#include <thread>
 
 #include "core/analysis/segmentation_internal.h"
+#include "core/analysis/worker_team.h"
 
 namespace choros {
 
@@ -44,8 +46,9 @@ CHOROS_CLONE_FOR_AVX2 bool MinPlusColumn(const double* w, const float* dist, int
   return true;
 }
 
-// Runs body(step, part, parts) for step in [0, count) on `threads` workers and between(step) on one
-// of them after each step; stops (returning false) when between returns false.
+// Runs body(step, part, parts) for step in [0, count) on up to `threads` workers and between(step)
+// on one of them after each step; stops (returning false) when between returns false. An exception
+// of body or between (std::bad_alloc) stops the steps and is rethrown here.
 template <typename Body, typename Between>
 bool RunSteps(int count, int threads, Body body, Between between) {
   if (count <= 0) return true;
@@ -57,23 +60,32 @@ bool RunSteps(int count, int threads, Body body, Between between) {
     return true;
   }
   std::atomic<bool> stop{false};
+  internal::FirstError error;  // of a step: every worker still arrives, then all stop
   int step = 0;
   auto completion = [&]() noexcept {
-    if (!between(step)) stop.store(true);
+    try {
+      if (error.failed() || !between(step)) stop.store(true);
+    } catch (...) {
+      error.Capture();
+      stop.store(true);
+    }
     ++step;
   };
-  std::barrier sync(threads, completion);
-  auto worker = [&](int id) {
-    for (int s = 0; s < count; ++s) {
-      if (stop.load()) return;
-      body(s, id, threads);
-      sync.arrive_and_wait();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
-  for (std::thread& thread : pool) thread.join();
+  std::optional<std::barrier<decltype(completion)>> sync;
+  internal::RunTeam(
+      threads, [&](int team) { sync.emplace(team, completion); },
+      [&](int id, int team) {
+        for (int s = 0; s < count; ++s) {
+          if (stop.load()) return;
+          try {
+            body(s, id, team);
+          } catch (...) {
+            error.Capture();
+          }
+          sync->arrive_and_wait();
+        }
+      });
+  error.Rethrow();
   return !stop.load();
 }
 
@@ -294,7 +306,7 @@ Status ForwardPass(const Layout& layout, const Tables& t, const PinContext& pc, 
     }
   };
   bool cancelled = false;
-  auto between = [&](int step) noexcept {
+  auto between = [&](int step) {  // may throw std::bad_alloc (prepare): RunSteps rethrows it
     const int k = step + 1;
     sink.Layer(k, cur_lo, cur_hi, cur.data());
     if (k % 8 == 0) {
@@ -371,7 +383,7 @@ Status BackwardPass(const Layout& layout, Tables& t, const PinContext& pc, int u
     }
   };
   bool cancelled = false;
-  auto between = [&](int step) noexcept {
+  auto between = [&](int step) {  // may throw std::bad_alloc (prepare): RunSteps rethrows it
     const int k = q - 1 - step;
     // Keep the strips of this layer.
     const int layer_lo = t.lo[static_cast<size_t>(k)];
@@ -646,26 +658,41 @@ Result<PinEditSolver> PinEditSolver::Build(const SegmentationProblem& problem,
                                            const TaskContext& ctx) {
   if (Status s = settings.Validate(); !s) return s.error();
   const Data& d = *problem.data_;
-  Result<std::vector<int>> candidates = internal::SolveCandidates(d, settings.periods);
-  if (!candidates) return candidates.error();
-  std::vector<int> clip_pins;
-  Result<std::vector<int>> pins = internal::AnalysisPins(d, base_pins, clip_pins);
-  if (!pins) return pins.error();
-  PinEditSolver solver;
-  solver.problem_ = problem;
-  solver.settings_ = settings;
-  solver.periods_ = *candidates;
-  const Layout layout = MakeLayout(d, settings.checkpoint_spacing);
-  for (int q : solver.periods_) {
-    auto tables = std::make_shared<Tables>();
-    InitTables(layout, q, *tables);
-    solver.tables_.push_back(std::move(tables));
+  // Out of memory (the tables, or a worker thread's row buffers) is an answer, not a crash.
+  try {
+    Result<std::vector<int>> candidates = internal::SolveCandidates(d, settings.periods);
+    if (!candidates) return candidates.error();
+    std::vector<int> clip_pins;
+    Result<std::vector<int>> pins = internal::AnalysisPins(d, base_pins, clip_pins);
+    if (!pins) return pins.error();
+    PinEditSolver solver;
+    solver.problem_ = problem;
+    solver.settings_ = settings;
+    solver.periods_ = *candidates;
+    const Layout layout = MakeLayout(d, settings.checkpoint_spacing);
+    for (int q : solver.periods_) {
+      auto tables = std::make_shared<Tables>();
+      InitTables(layout, q, *tables);
+      solver.tables_.push_back(std::move(tables));
+    }
+    if (Status s = solver.Rebase(base_pins, ctx); !s) return s.error();
+    return solver;
+  } catch (const std::bad_alloc&) {
+    return internal::OutOfMemoryError(d.clip_frame_count);
   }
-  if (Status s = solver.Rebase(base_pins, ctx); !s) return s.error();
-  return solver;
 }
 
 Status PinEditSolver::Rebase(const std::vector<int>& pins_clip, const TaskContext& ctx) {
+  const Data& d = *problem_.data_;
+  // Out of memory leaves the table being rebuilt stale (Solve stays exact through the full search).
+  try {
+    return RebaseUnchecked(pins_clip, ctx);
+  } catch (const std::bad_alloc&) {
+    return internal::OutOfMemoryError(d.clip_frame_count);
+  }
+}
+
+Status PinEditSolver::RebaseUnchecked(const std::vector<int>& pins_clip, const TaskContext& ctx) {
   const Data& d = *problem_.data_;
   std::vector<int> clip_pins;
   Result<std::vector<int>> pins = internal::AnalysisPins(d, pins_clip, clip_pins);
@@ -692,6 +719,15 @@ Status PinEditSolver::Rebase(const std::vector<int>& pins_clip, const TaskContex
 
 Result<Segmentation> PinEditSolver::Solve(const std::vector<int>& pinned_frames,
                                           const TaskContext& ctx) const {
+  try {
+    return SolveUnchecked(pinned_frames, ctx);
+  } catch (const std::bad_alloc&) {
+    return internal::OutOfMemoryError(problem_.data_->clip_frame_count);
+  }
+}
+
+Result<Segmentation> PinEditSolver::SolveUnchecked(const std::vector<int>& pinned_frames,
+                                                   const TaskContext& ctx) const {
   const Data& d = *problem_.data_;
   std::vector<int> clip_pins;
   Result<std::vector<int>> pins = internal::AnalysisPins(d, pinned_frames, clip_pins);

@@ -58,7 +58,8 @@ class PinEditSolver {
 
   // Tables for `base_pins` (clip frames, any order). Costs about two full searches per period count
   // (progress reported, cancellable). Errors: invalid settings, a pin outside the clip, a period
-  // override that does not fit, "cancelled". Infeasible base pins are allowed (they just give no
+  // override that does not fit, "cancelled", out of memory (SegmentationProblem's message, also
+  // when a worker thread's allocation fails). Infeasible base pins are allowed (they just give no
   // base optimum).
   static Result<PinEditSolver> Build(const SegmentationProblem& problem,
                                      const std::vector<int>& base_pins,
@@ -75,7 +76,8 @@ class PinEditSolver {
   // period count (less when the pins change near an end). Each period count's tables move on their
   // own: a cancellation between them leaves every table consistent (some on the old base), one
   // during a table's update marks that table stale, and Solve then runs the full search for that
-  // period count until a later Rebase rebuilds it.
+  // period count until a later Rebase rebuilds it; running out of memory does the same (and is
+  // the error returned).
   Status Rebase(const std::vector<int>& pins, const TaskContext& ctx = {});
 
   [[nodiscard]] const SegmentationProblem& problem() const;
@@ -88,6 +90,9 @@ class PinEditSolver {
 
  private:
   PinEditSolver() = default;
+  Status RebaseUnchecked(const std::vector<int>& pins, const TaskContext& ctx);
+  [[nodiscard]] Result<Segmentation> SolveUnchecked(const std::vector<int>& pins,
+                                                    const TaskContext& ctx) const;
   SegmentationProblem problem_;
   PinEditSettings settings_;
   std::vector<int> periods_;

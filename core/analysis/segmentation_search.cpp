@@ -22,9 +22,9 @@
 #include <limits>
 #include <new>
 #include <optional>
-#include <thread>
 
 #include "core/analysis/segmentation_internal.h"
+#include "core/analysis/worker_team.h"
 
 namespace choros::internal {
 namespace {
@@ -360,9 +360,10 @@ class LayeredSearch {
     std::uint8_t* back_k = back ? back(k0 + 1) : nullptr;
     std::atomic<bool> cancelled{false};
     int layer = k0 + 1;
+    int team = threads;  // the workers that started (RunTeam)
     auto advance = [&]() noexcept {
       int seen_lo = std::numeric_limits<int>::max(), seen_hi = std::numeric_limits<int>::min();
-      for (int t = 0; t < threads; ++t) {
+      for (int t = 0; t < team; ++t) {
         seen_lo = std::min(seen_lo, worker_lo[static_cast<size_t>(t)]);
         seen_hi = std::max(seen_hi, worker_hi[static_cast<size_t>(t)]);
       }
@@ -380,13 +381,13 @@ class LayeredSearch {
         back_k = back ? back(layer) : nullptr;
       }
     };
-    std::barrier sync(threads, advance);
-    auto worker = [&](int id) {
+    std::optional<std::barrier<decltype(advance)>> sync;
+    auto worker = [&](int id, int) {
       double* best_j = best[static_cast<size_t>(id)].data();
       double* arg_j = arg[static_cast<size_t>(id)].data();
       for (int k = k0 + 1; k <= k1; ++k) {
         if (cancelled.load()) {
-          sync.arrive_and_drop();
+          sync->arrive_and_drop();
           return;
         }
         const int b_lo = lo_[static_cast<size_t>(k - 1)];
@@ -394,8 +395,8 @@ class LayeredSearch {
         const int to = std::min(hi_[static_cast<size_t>(k - 1)], seen_hi_[static_cast<size_t>(k - 1)]);
         const int c_lo = lo_[static_cast<size_t>(k)], c_hi = hi_[static_cast<size_t>(k)];
         const int span = std::max(0, to - from + 1);
-        const int my_lo = from + static_cast<int>(1LL * span * id / threads);
-        const int my_hi = from + static_cast<int>(1LL * span * (id + 1) / threads);
+        const int my_lo = from + static_cast<int>(1LL * span * id / team);
+        const int my_hi = from + static_cast<int>(1LL * span * (id + 1) / team);
         int seen_lo = std::numeric_limits<int>::max(), seen_hi = std::numeric_limits<int>::min();
         for (int b = my_lo; b < my_hi; ++b) {
           if (!d_.table.Has(b)) continue;
@@ -413,13 +414,18 @@ class LayeredSearch {
         }
         worker_lo[static_cast<size_t>(id)] = seen_lo;
         worker_hi[static_cast<size_t>(id)] = seen_hi;
-        sync.arrive_and_wait();
+        sync->arrive_and_wait();
       }
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-    worker(0);
-    for (std::thread& thread : pool) thread.join();
+    // The layers' values do not depend on how their rows are split, so a smaller team (a thread
+    // that could not start) gives the same answer.
+    RunTeam(
+        threads,
+        [&](int started) {
+          team = started;
+          sync.emplace(started, advance);
+        },
+        worker);
     return !cancelled.load();
   }
 
