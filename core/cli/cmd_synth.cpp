@@ -91,6 +91,21 @@ nlohmann::json BeatSyncReport(const ProjectRun& run, const Project& project) {
   return report;
 }
 
+// A loop's length and its root displacement as the file carries it (null when not a loop): frame
+// N, the first of the next repetition, is frame 0 turned by heading_deg about the vertical line
+// through `pivot` and moved by `translation` (skeleton units, world axes).
+nlohmann::json LoopReport(const Dance& dance, const WrittenDance& written, int asked_frames) {
+  if (!dance.looped) return nullptr;
+  const LoopDisplacement& d = written.loop;
+  const auto vector = [](const Eigen::Vector3d& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
+  return {{"frames", dance.walk.frames},
+          {"asked_frames", asked_frames > 0 ? nlohmann::json(asked_frames) : nlohmann::json(nullptr)},
+          {"root_joint", written.clip.skeleton.joints[static_cast<size_t>(d.root_joint)].name},
+          {"pivot", vector(d.pivot)},
+          {"translation", vector(d.translation)},
+          {"heading_deg", d.heading_deg}};
+}
+
 // The dance's fidelity to the recording: dance figures and one entry per seam.
 void AddFidelity(const FidelityReport& f, nlohmann::json& report) {
   nlohmann::json& metrics = report["metrics"];
@@ -282,9 +297,12 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
   Result<ProjectRun> run = RunProjectWithTakes(*project, std::move(takes).value(), task);
   if (!run.ok()) return ReportError(run.error());
   const Dance& dance = run->dance;
+  // The file carries the project's root motion arrangement (the figures below are the dance's).
+  Result<WrittenDance> written = DanceAsWritten(dance, project->synthesis);
+  if (!written.ok()) return ReportError(written.error());
   SaveOptions save;
   save.task = task;
-  if (Status s = SaveClip(options.output, dance.clip, save); !s.ok()) return ReportError(s.error());
+  if (Status s = SaveClip(options.output, written->clip, save); !s.ok()) return ReportError(s.error());
   FidelitySettings fidelity_settings;
   fidelity_settings.up_axis = project->synthesis.graph.up_axis;
   const FidelityReport fidelity =
@@ -293,6 +311,8 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
     nlohmann::json report = DanceReport(dance);
     AddFidelity(fidelity, report);
     report["beat_sync"] = BeatSyncReport(*run, *project);
+    report["root_motion"] = std::string(RootMotionName(project->synthesis.root_motion));
+    report["loop"] = LoopReport(dance, *written, project->synthesis.output_frames);
     if (Status s = WriteFileAtomically(options.report, JsonText(report) + "\n", task); !s.ok()) {
       return ReportError(s.error());
     }
@@ -315,6 +335,19 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
               fidelity.joints_moved_pct, fidelity.lean_change_deg, fidelity.lean_change_p95_deg,
               fidelity.foot_sliding_ratio, fidelity.planted_ratio, fidelity.seam_speed_ratio,
               fidelity.seam_acceleration_ratio, rough, fidelity.seams.size());
+  if (dance.looped) {
+    const LoopDisplacement& d = written->loop;
+    std::printf("loop: %lld frames of whole patterns%s; per loop the root moves (%.4g, %.4g, %.4g) "
+                "and turns %.2f deg\n",
+                dance.walk.frames,
+                project->synthesis.output_frames > 0 &&
+                        dance.walk.frames != project->synthesis.output_frames
+                    ? (" (asked " + std::to_string(project->synthesis.output_frames) +
+                       ": the nearest length a closed walk has)")
+                          .c_str()
+                    : "",
+                d.translation.x(), d.translation.y(), d.translation.z(), d.heading_deg);
+  }
   return kExitOk;
 }
 
