@@ -1,11 +1,13 @@
 // choros: the desktop editor. `choros [FILE...]` opens FILE, a .choros project or a take (or the
 // built-in sample dance), and adds further files as takes;
-// `choros --screenshot OUT.png [--frame N] [--size WxH] [FILE]` renders one frame and exits.
+// `choros --screenshot OUT.png [--frame N] [--size WxH] [FILE]` renders one frame and exits;
+// `--character CHARACTER` shows the dance on a rigged character (File > Load Character).
 #include <QApplication>
 #include <QCommandLineParser>
 #include <cstdio>
 
 #include "ui/controllers/editor_app.h"
+#include "ui/controllers/character_controller.h"
 #include "ui/main_window.h"
 
 int main(int argc, char* argv[]) {
@@ -32,7 +34,11 @@ int main(int argc, char* argv[]) {
   const QCommandLineOption size(QStringLiteral("size"),
                                 QStringLiteral("Window size for --screenshot (default 1600x1000)."),
                                 QStringLiteral("WxH"));
-  parser.addOptions({screenshot, frame, size});
+  const QCommandLineOption character(QStringLiteral("character"),
+                                     QStringLiteral("A rigged character (glTF/GLB, FBX, DAE, BVH) "
+                                                    "to show the dance on."),
+                                     QStringLiteral("CHARACTER"));
+  parser.addOptions({screenshot, frame, size, character});
   parser.process(app);
   const QStringList files = parser.positionalArguments();
   const QString file = files.isEmpty() ? QString() : files.first();
@@ -41,6 +47,7 @@ int main(int argc, char* argv[]) {
     choros::ui::ScreenshotOptions options;
     options.output_path = parser.value(screenshot);
     options.input_path = file;
+    options.character_path = parser.value(character);
     if (parser.isSet(frame)) {
       bool ok = false;
       options.frame = parser.value(frame).toInt(&ok);
@@ -67,5 +74,6 @@ int main(int argc, char* argv[]) {
   choros::ui::MainWindow window;
   window.show();
   window.OpenInitial(files);
+  if (parser.isSet(character)) window.characters()->LoadFile(parser.value(character));
   return QApplication::exec();
 }

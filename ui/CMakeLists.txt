@@ -19,7 +19,7 @@ target_link_libraries(choros_ui
   PRIVATE choros_warnings)
 # Optional core modules: each one that exists is linked and announced as CHOROS_HAVE_<MODULE>, so the
 # editor builds (with reduced features) while the team is still writing them.
-foreach(module io sample analysis graph synthesis tempo project)
+foreach(module io sample analysis graph synthesis tempo project retarget)
   if(TARGET choros_${module})
     string(TOUPPER ${module} module_upper)
     target_link_libraries(choros_ui PUBLIC choros_${module})

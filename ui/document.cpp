@@ -3,6 +3,8 @@
 #include <QFileInfo>
 #include <algorithm>
 
+#include "ui/workers/character_loader.h"
+
 namespace choros::ui {
 
 Document::Document(QObject* parent) : QObject(parent) {}
@@ -154,6 +156,18 @@ void Document::SetMusic(std::shared_ptr<const MusicData> music) {
   if (music == music_) return;
   music_ = std::move(music);
   emit musicChanged();
+}
+
+void Document::SetCharacter(std::shared_ptr<const LoadedCharacter> character) {
+  if (character == character_) return;
+  character_ = std::move(character);
+  character_dance_ = CharacterDance{};
+  emit characterChanged();
+}
+
+void Document::SetCharacterDance(CharacterDance dance) {
+  character_dance_ = std::move(dance);
+  emit characterDanceChanged();
 }
 
 void Document::SetViewSource(ViewSource source) {

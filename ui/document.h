@@ -19,6 +19,7 @@ struct FidelityReport;  // core/synthesis/fidelity.h
 
 namespace choros::ui {
 
+struct LoadedCharacter;     // ui/workers/character_loader.h
 struct MusicData;           // ui/workers/music_loader.h
 class MusicAnalysisCache;   // ui/workers/music_loader.h
 
@@ -112,6 +113,24 @@ class Document : public QObject {
     return music_cache_;
   }
 
+  // --- Character ---------------------------------------------------------------------------------
+  // The rigged character the dance is shown on (File > Load Character); null when none. Not part
+  // of the undo history or the project: loading one replaces the previous one.
+  [[nodiscard]] const std::shared_ptr<const LoadedCharacter>& character() const { return character_; }
+  void SetCharacter(std::shared_ptr<const LoadedCharacter> character);  // null unloads
+  // The displayed clip retargeted onto the character (CharacterRetargeter), for the clip
+  // `retargeted_from` (compared with displayed_clip(): a clip of another source is not shown).
+  // Null while none is ready: the character stands at rest. A new character or displayed clip
+  // clears it.
+  struct CharacterDance {
+    const Clip* retargeted_from = nullptr;
+    std::shared_ptr<const Clip> clip;  // on CharacterClipSkeleton(character, ...)
+    double scale = 1.0;                // character leg length / source leg length
+    QString note;                      // why there is none (a retargeting error), if so
+  };
+  [[nodiscard]] const CharacterDance& character_dance() const { return character_dance_; }
+  void SetCharacterDance(CharacterDance dance);
+
   QUndoStack* undo_stack() { return &undo_stack_; }
 
  signals:
@@ -128,6 +147,8 @@ class Document : public QObject {
   void selectedPatternChanged(int pattern);
   void selectedJointChanged(int joint);
   void musicChanged();
+  void characterChanged();
+  void characterDanceChanged();
 
  private:
   // ResetTakes and ClearTakes: `takes` (none or one) replace every take; results, edits,
@@ -148,6 +169,8 @@ class Document : public QObject {
   int selected_joint_ = -1;
   std::shared_ptr<const MusicData> music_;
   std::shared_ptr<MusicAnalysisCache> music_cache_ = std::make_shared<MusicAnalysisCache>();
+  std::shared_ptr<const LoadedCharacter> character_;
+  CharacterDance character_dance_;
   QUndoStack undo_stack_;
 };
 

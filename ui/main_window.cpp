@@ -20,6 +20,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "ui/controllers/character_controller.h"
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/music_controller.h"
 #include "ui/controllers/music_player.h"
@@ -65,6 +66,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   CreateToolBar();
   CreateDocks();
   CreateStatusBar();
+  CreateCharacter();
   // Projects, export, undoable edits, history; File > Open & co. route .choros files to projects.
   ProjectController* projects = (new WorkflowSetup(this, options_.error_dialogs))->projects();
   projects_ = projects;
@@ -271,6 +273,37 @@ void MainWindow::CreateMusic(Inspector* inspector, MusicTrack* track) {
   }
   addAction(music->load_action());
   statusBar()->addPermanentWidget(music->CreateStatusWidget(statusBar()));
+}
+
+void MainWindow::CreateCharacter() {
+  characters_ = new CharacterController(document_, viewport_, this, this);
+  connect(characters_, &CharacterController::errorOccurred, this, &MainWindow::ShowError);
+  connect(characters_, &CharacterController::statusMessage, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+  const QList<QAction*> menus = menuBar()->actions();
+  if (QMenu* file = menus.isEmpty() ? nullptr : menus.front()->menu()) {
+    // After Load Music / Remove Music, before the export section.
+    const QList<QAction*> items = file->actions();
+    const qsizetype after = items.indexOf(files_->export_dance_action());
+    QAction* before = after > 0 ? items[after - 1] : nullptr;  // the separator above Export
+    file->insertActions(before, {characters_->load_action(), characters_->unload_action()});
+    // Beside Export Dance.
+    const qsizetype export_at = file->actions().indexOf(files_->export_dance_action());
+    const QList<QAction*> now = file->actions();
+    file->insertAction(export_at + 1 < now.size() ? now[export_at + 1] : nullptr,
+                       characters_->export_action());
+  }
+  for (QAction* menu : menus) {
+    if (menu->menu() == nullptr || menu->text() != tr("&View")) continue;
+    QAction* panels = panels_menu_->menuAction();
+    menu->menu()->insertActions(panels, {characters_->skeleton_action(),
+                                         characters_->overlay_action()});
+    menu->menu()->insertSeparator(panels);
+  }
+  tool_bar_->addSeparator();
+  tool_bar_->addAction(characters_->skeleton_action());
+  tool_bar_->addAction(characters_->overlay_action());
+  statusBar()->addPermanentWidget(characters_->CreateStatusWidget(statusBar()));
 }
 
 void MainWindow::CreateStatusBar() {

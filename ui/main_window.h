@@ -43,6 +43,7 @@ class MainWindow : public QMainWindow {
   PlaybackController* playback() { return playback_; }
   FileController* files() { return files_; }
   ViewController* view_controller() { return view_; }
+  class CharacterController* characters() { return characters_; }
   // Null when OpenGL is unavailable (a message widget stands in its place).
   Viewport* viewport() { return viewport_; }
   QWidget* viewport_widget() { return viewport_widget_; }
@@ -75,6 +76,8 @@ class MainWindow : public QMainWindow {
   void CreateToolBar();
   void CreateDocks();
   void CreateMusic(class Inspector* inspector, class MusicTrack* track);
+  // File > Load/Unload Character, View > Character Skeleton / Overlay Character, status widget.
+  void CreateCharacter();
   void CreateStatusBar();
   void UpdateTitle();
   void ShowError(const QString& title, const QString& message);
@@ -88,6 +91,7 @@ class MainWindow : public QMainWindow {
   FileController* files_ = nullptr;
   class ProjectController* projects_ = nullptr;
   ViewController* view_ = nullptr;
+  class CharacterController* characters_ = nullptr;
   Viewport* viewport_ = nullptr;
   QWidget* viewport_widget_ = nullptr;
   TransportBar* transport_ = nullptr;

@@ -10,6 +10,7 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "ui/controllers/character_controller.h"
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/language.h"
 #include "ui/document.h"
@@ -141,6 +142,26 @@ int RunScreenshot(const ScreenshotOptions& options) {
   Document* document = window.document();
   if (document->result() && document->result()->has_dance()) {
     document->SetViewSource(ViewSource::kDance);
+  }
+  if (!options.character_path.isEmpty()) {
+    bool character_done = false;
+    bool character_ok = false;
+    QObject::connect(window.characters(), &CharacterController::loadFinished, [&](bool ok) {
+      character_done = true;
+      character_ok = ok;
+    });
+    window.characters()->LoadFile(options.character_path);
+    QElapsedTimer clock;
+    clock.start();
+    // Loaded, then retargeted onto (or the reason it cannot be).
+    const auto retargeted = [document] {
+      return document->character_dance().clip != nullptr || !document->character_dance().note.isEmpty();
+    };
+    while ((!character_done || (character_ok && !retargeted())) && clock.elapsed() < options.timeout_ms) {
+      QApplication::processEvents(QEventLoop::AllEvents, 20);
+      QThread::msleep(2);
+    }
+    if (!character_ok) return 1;  // the error was printed through errorShown
   }
   const int frame = options.frame >= 0 ? options.frame : document->frame_count() / 2;
   document->SetCurrentFrame(frame);

@@ -20,10 +20,12 @@ struct ScreenshotOptions {
   int frame = -1;      // -1 = a frame in the middle of the displayed clip
   QSize size{1600, 1000};
   int timeout_ms = 600000;
+  QString character_path;  // a character to show the dance on (File > Load Character); "" = none
 };
 
-// Opens, loads, waits for the pipeline to finish, shows the dance when there is one, renders the
-// frame and saves the whole window. Returns the process exit code (0 on success; messages on
+// Opens, loads, waits for the pipeline to finish, shows the dance when there is one (on the
+// character when one is given, once it is retargeted), renders the frame and saves the whole
+// window. Returns the process exit code (0 on success; messages on
 // stderr otherwise).
 int RunScreenshot(const ScreenshotOptions& options);
 

@@ -21,6 +21,7 @@
 #include "ui/document.h"
 #include "ui/models/pattern_palette.h"
 #include "ui/util/number_format.h"
+#include "ui/views/character_renderer.h"
 #include "ui/views/viewport_renderer.h"
 
 namespace choros::ui {
@@ -199,7 +200,10 @@ Viewport::Viewport(Document* document, QWidget* parent) : QWidget(parent), docum
   connect(document_, &Document::resultChanged, this, qOverload<>(&Viewport::update));
   connect(document_, &Document::selectedJointChanged, this, qOverload<>(&Viewport::update));
   connect(this, &Viewport::jointPicked, document_, &Document::SetSelectedJoint);
+  connect(document_, &Document::characterChanged, this, &Viewport::OnCharacterChanged);
+  connect(document_, &Document::characterDanceChanged, this, &Viewport::OnCharacterDanceChanged);
   OnClipChanged();
+  OnCharacterChanged();
 }
 
 Viewport::~Viewport() {
@@ -207,6 +211,8 @@ Viewport::~Viewport() {
   if (context_ != nullptr && surface_ != nullptr && context_->makeCurrent(surface_.get())) {
     resolved_.reset();
     framebuffer_.reset();
+    if (character_renderer_ != nullptr) character_renderer_->Release();
+    character_renderer_.reset();
     renderer_.reset();
     context_->doneCurrent();
   }
@@ -329,6 +335,7 @@ void Viewport::UpdatePose() {
   const int frame = std::clamp(document_->current_frame(), 0, clip_->frame_count() - 1);
   ComputeWorldPose(clip_->skeleton, clip_->values.row(frame), pose_);
   pose_valid_ = true;
+  UpdateCharacterPose();
   if (follow_root_) {
     const QVector3D root = ToQt(pose_.positions.col(0));
     const QVector3D target = QVector3D(root.x(), 0.0f, root.z()) + follow_offset_;
@@ -364,9 +371,12 @@ void Viewport::FrameDancer() {
   }
   // The dancer at about half the view height, standing on the grid, seen from slightly above.
   const QVector3D root = ToQt(pose_.positions.col(0));
-  const QVector3D center(root.x(), ground_height_ + extent_ * 0.5f, root.z());
+  // With a character beside the dancer, the pair is centred.
+  const bool pair = document_->character() != nullptr && !character_overlaid_;
+  const float beside = pair ? CharacterModel().map(QVector3D()).x() - root.x() : 0.0f;
+  const QVector3D center(root.x() + beside * 0.5f, ground_height_ + extent_ * 0.5f, root.z());
   camera_.SetAngles(28.0f, 14.0f);
-  camera_.Frame(center, extent_ * 1.05f, Aspect());
+  camera_.Frame(center, extent_ * (pair ? 1.3f : 1.05f), Aspect());
   if (follow_root_) SetFollowRoot(true);
   update();
 }
@@ -418,6 +428,8 @@ bool Viewport::EnsureGl() {
     return fail(tr("The OpenGL context cannot be made current."));
   }
   renderer_ = std::make_unique<ViewportRenderer>();
+  character_renderer_ = std::make_unique<CharacterRenderer>();
+  character_dirty_ = true;
   QString error;
   const bool ok = renderer_->Initialize(&error);
   context_->doneCurrent();
@@ -531,6 +543,12 @@ void Viewport::PaintScene(const QSize& size_px) {
     renderer_->DrawPath(static_cast<int>(split - path_frames_.begin()) - 1, 0.30f / 0.85f);
   }
 
+  // The character first, so that an overlaid source dancer is drawn through it.
+  PaintCharacter();
+  PaintSkeleton(character_drawn_ && character_overlaid_);
+}
+
+void Viewport::PaintSkeleton(bool x_ray) {
   const Skeleton& skeleton = clip_->skeleton;
   const int selected = document_->selected_joint();
   const float bone_radius = extent_ * 0.019f;
@@ -560,8 +578,10 @@ void Viewport::PaintScene(const QSize& size_px) {
       joints.push_back({position, joint_radius * 1.2f, kSelectedColor});
     }
   }
+  if (x_ray) context_->functions()->glDisable(GL_DEPTH_TEST);
   renderer_->DrawCapsules(bones);
   renderer_->DrawSpheres(joints);
+  if (x_ray) context_->functions()->glEnable(GL_DEPTH_TEST);
 }
 
 QColor Viewport::HudPatternColor() const {
@@ -618,6 +638,10 @@ void Viewport::PaintHud(QPainter& painter) {
   painter.drawRoundedRect(QRectF(margin, pattern_y - body_metrics.ascent() + 2, 10, 10), 2, 2);
   painter.setPen(QColor(210, 210, 214));
   painter.drawText(margin + 16, pattern_y, lines[1]);
+  if (const QString character = CharacterHudLine(); !character.isEmpty()) {
+    painter.setPen(QColor(150, 215, 165));
+    painter.drawText(margin, pattern_y + body_metrics.height() + 2, character);
+  }
   // Right block: where we are.
   QFont frame_font = title_font;
   frame_font.setFamily(QStringLiteral("monospace"));

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <QImage>
+#include <QMatrix4x4>
 #include <QPoint>
 #include <QString>
 #include <QSurfaceFormat>
@@ -33,6 +34,7 @@ class QOpenGLFramebufferObject;
 
 namespace choros::ui {
 
+class CharacterRenderer;
 class Document;
 class ViewportRenderer;
 
@@ -68,6 +70,24 @@ class Viewport : public QWidget {
   void SetFollowRoot(bool follow);
   void SetShowTrajectory(bool show);
   [[nodiscard]] bool show_trajectory() const { return show_trajectory_; }
+  // The loaded character (Document::character()): drawn skinned beside the source dancer, or on
+  // it when overlaid; its own skeleton drawn over the mesh when asked (viewport_character.cpp).
+  void SetShowCharacterSkeleton(bool show);
+  [[nodiscard]] bool show_character_skeleton() const { return show_character_skeleton_; }
+  void SetCharacterOverlaid(bool overlaid);
+  [[nodiscard]] bool character_overlaid() const { return character_overlaid_; }
+  // Whether the last painted frame drew the character's mesh, and why it could not (empty when
+  // it did or no character is loaded).
+  [[nodiscard]] bool character_drawn() const { return character_drawn_; }
+  [[nodiscard]] QString character_error() const { return character_error_; }
+  // Where the character stands (its rest height's middle) in widget coordinates.
+  [[nodiscard]] QPointF CharacterScreenCenter() const;
+  // The HUD line naming the character and its pose ("" without one), with the reason its mesh is
+  // not drawn when it is not.
+  [[nodiscard]] QString CharacterHudLine() const;
+  // Scene space of the character to the viewport's world: its rest height scaled to the source's,
+  // standing on the source's ground, beside (or on) the source dancer.
+  [[nodiscard]] QMatrix4x4 CharacterModel() const;
   // Non-empty when the scene cannot be drawn (no OpenGL 3.3, shader errors).
   [[nodiscard]] QString gl_error() const { return gl_error_; }
   [[nodiscard]] bool gl_ready() const;
@@ -115,6 +135,13 @@ class Viewport : public QWidget {
   // The scene rendered at the widget's size in device pixels, or a null image.
   QImage RenderScene();
   void PaintScene(const QSize& size_px);
+  void OnCharacterChanged();
+  void OnCharacterDanceChanged();
+  void UpdateCharacterPose();
+  // The document's retargeted dance when it belongs to the displayed clip, else null.
+  [[nodiscard]] const Clip* CharacterDanceClip() const;
+  void PaintCharacter();
+  void PaintSkeleton(bool x_ray);
   void PaintHud(QPainter& painter);
   void PaintAxisGizmo(QPainter& painter);
   void PaintMessage(QPainter& painter, const QString& title, const QString& detail);
@@ -124,6 +151,7 @@ class Viewport : public QWidget {
 
   Document* document_;
   std::unique_ptr<ViewportRenderer> renderer_;
+  std::unique_ptr<CharacterRenderer> character_renderer_;
   OrbitCamera camera_;
   NavigationStyle navigation_ = NavigationStyle::kBlender;
   bool follow_root_ = false;
@@ -155,6 +183,16 @@ class Viewport : public QWidget {
   // Per frame.
   WorldPose pose_;
   bool pose_valid_ = false;
+
+  // The character: uploaded to the GPU on the next paint after it changed.
+  bool character_dirty_ = false;
+  bool character_drawn_ = false;
+  QString character_error_;
+  bool show_character_skeleton_ = false;
+  bool character_overlaid_ = false;
+  std::vector<BodySide> character_sides_;
+  std::vector<Eigen::Matrix4d> character_world_;  // scene-space joint transforms, this frame
+  QVector3D character_origin_;  // the retargeted dance's root at its frame 0 (character space)
 
   Drag drag_ = Drag::kNone;
   QPoint last_mouse_;

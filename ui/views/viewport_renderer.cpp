@@ -5,7 +5,9 @@
 #include <QtMath>
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "ui/views/studio_lighting.h"
 #include "ui/views/viewport.h"
 
 namespace choros::ui {
@@ -27,26 +29,19 @@ void main() {
 }
 )";
 
-// A three-light studio setup in view space (key, fill, rim) plus a hemisphere ambient, so the rig
-// reads well from every orbit angle.
-constexpr const char* kShadedFragment = R"(#version 330 core
+// The studio lighting (studio_lighting.h) on the bone colour; the shader is kShadedFragmentHead,
+// the lighting function, then kShadedFragmentMain.
+constexpr const char* kShadedFragmentHead = R"(#version 330 core
 in vec3 v_normal;
 in vec3 v_position;
 uniform vec3 u_color;
 out vec4 frag_color;
+)";
+constexpr const char* kShadedFragmentMain = R"(
 void main() {
   vec3 n = normalize(v_normal);
   vec3 v = normalize(-v_position);
-  vec3 key = normalize(vec3(0.45, 0.75, 0.55));
-  vec3 fill = normalize(vec3(-0.7, 0.1, 0.4));
-  float diffuse = max(dot(n, key), 0.0);
-  float fill_light = max(dot(n, fill), 0.0) * 0.30;
-  float hemi = 0.5 + 0.5 * n.y;
-  float specular = pow(max(dot(n, normalize(key + v)), 0.0), 40.0) * 0.30;
-  float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.30;
-  vec3 color = u_color * (0.18 + 0.17 * hemi + 0.70 * diffuse + fill_light)
-             + vec3(specular) + rim * vec3(0.55, 0.65, 0.80);
-  frag_color = vec4(pow(color, vec3(1.0 / 1.1)), 1.0);
+  frag_color = vec4(StudioLight(u_color, n, v, vec3(0.18, 0.17, 0.70), vec2(0.30, 0.30)), 1.0);
 }
 )";
 
@@ -213,7 +208,9 @@ bool ViewportRenderer::Initialize(QString* error) {
                        ? QString::fromLatin1(reinterpret_cast<const char*>(renderer))
                        : QString();
   software_ = IsSoftwareRenderer(renderer_name_);
-  if (!Build(shaded_, kShadedVertex, kShadedFragment, "shaded", error) ||
+  static const std::string shaded_fragment =
+      std::string(kShadedFragmentHead) + kStudioLightingGlsl + kShadedFragmentMain;
+  if (!Build(shaded_, kShadedVertex, shaded_fragment.c_str(), "shaded", error) ||
       !Build(lines_, kLineVertex, kLineFragment, "line", error) ||
       !Build(background_, kBackgroundVertex, kBackgroundFragment, "background", error) ||
       !Build(shadow_, kShadowVertex, kShadowFragment, "shadow", error)) {

@@ -1,0 +1,179 @@
+#include "ui/controllers/character_controller.h"
+
+#include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QSettings>
+#include <QToolButton>
+
+#include "core/base/task.h"
+#include "core/retarget/character_export.h"
+#include "ui/document.h"
+#include "ui/views/viewport.h"
+#include "ui/workers/character_loader.h"
+#include "ui/workers/character_retargeter.h"
+#include "ui/workers/task_status_widget.h"
+
+namespace choros::ui {
+
+CharacterController::CharacterController(Document* document, Viewport* viewport,
+                                         QWidget* dialog_parent, QObject* parent)
+    : QObject(parent), document_(document), viewport_(viewport), dialog_parent_(dialog_parent) {
+  setObjectName(QStringLiteral("characterController"));
+  loader_ = new CharacterLoader(
+      [this](const QString& path, Result<LoadedCharacter> loaded) { Finish(path, std::move(loaded)); },
+      this);
+  // The displayed clip follows onto the character (retargeted on a worker) whenever either changes.
+  new CharacterRetargeter(document_, this);
+  connect(loader_, &CharacterLoader::busyChanged, this, &CharacterController::busyChanged);
+  connect(loader_, &CharacterLoader::progressChanged, this, &CharacterController::progressChanged);
+  connect(loader_, &CharacterLoader::cancelled, this, [this](const QString& path) {
+    emit statusMessage(tr("Loading %1 cancelled").arg(QFileInfo(path).fileName()));
+  });
+
+  load_ = new QAction(tr("Load &Character…"), this);
+  load_->setObjectName(QStringLiteral("loadCharacterAction"));
+  load_->setToolTip(tr("Show the dance on a rigged character (glTF/GLB, FBX, DAE or BVH)"));
+  connect(load_, &QAction::triggered, this, [this] {
+    const QString filter = OpenFilter();
+    const QString path = open_dialog_ ? open_dialog_(filter)
+                                      : QFileDialog::getOpenFileName(
+                                            dialog_parent_, tr("Load Character"), QString(), filter);
+    if (!path.isEmpty()) LoadFile(path);
+  });
+  unload_ = new QAction(tr("&Unload Character"), this);
+  unload_->setObjectName(QStringLiteral("unloadCharacterAction"));
+  connect(unload_, &QAction::triggered, this, &CharacterController::Unload);
+
+  export_ = new QAction(tr("Export Dance on &Character…"), this);
+  export_->setObjectName(QStringLiteral("exportCharacterAction"));
+  export_->setToolTip(tr("Save the clip shown in the viewport, retargeted onto the character, as "
+                         "GLB with the character's mesh, skin and textures"));
+  connect(export_, &QAction::triggered, this, [this] {
+    const QString filter = tr("GLB (*.glb)");
+    const QString path = save_dialog_ ? save_dialog_(filter)
+                                      : QFileDialog::getSaveFileName(
+                                            dialog_parent_, tr("Export Dance on Character"),
+                                            QString(), filter);
+    if (!path.isEmpty()) ExportTo(path);
+  });
+  connect(&export_job_, &BackgroundJob::progressChanged, this, &CharacterController::progressChanged);
+  connect(document_, &Document::characterDanceChanged, this, &CharacterController::UpdateActions);
+
+  QSettings settings;
+  skeleton_ = new QAction(tr("Character &Skeleton"), this);
+  skeleton_->setObjectName(QStringLiteral("characterSkeletonAction"));
+  skeleton_->setCheckable(true);
+  skeleton_->setChecked(settings.value(QStringLiteral("viewport/characterSkeleton"), false).toBool());
+  skeleton_->setToolTip(tr("Draw the character's skeleton over its mesh"));
+  overlay_ = new QAction(tr("&Overlay Character"), this);
+  overlay_->setObjectName(QStringLiteral("overlayCharacterAction"));
+  overlay_->setCheckable(true);
+  overlay_->setChecked(settings.value(QStringLiteral("viewport/characterOverlaid"), false).toBool());
+  overlay_->setToolTip(
+      tr("Draw the character where the source dancer is, instead of beside it"));
+  connect(skeleton_, &QAction::toggled, this, [](bool on) {
+    QSettings().setValue(QStringLiteral("viewport/characterSkeleton"), on);
+  });
+  connect(overlay_, &QAction::toggled, this, [](bool on) {
+    QSettings().setValue(QStringLiteral("viewport/characterOverlaid"), on);
+  });
+  if (viewport_ != nullptr) {
+    viewport_->SetShowCharacterSkeleton(skeleton_->isChecked());
+    viewport_->SetCharacterOverlaid(overlay_->isChecked());
+    connect(skeleton_, &QAction::toggled, viewport_, &Viewport::SetShowCharacterSkeleton);
+    connect(overlay_, &QAction::toggled, viewport_, &Viewport::SetCharacterOverlaid);
+  }
+  connect(document_, &Document::characterChanged, this, &CharacterController::UpdateActions);
+  UpdateActions();
+}
+
+CharacterController::~CharacterController() = default;
+
+QString CharacterController::OpenFilter() {
+  return tr("Characters (*.glb *.gltf *.fbx *.dae *.bvh);;glTF (*.glb *.gltf);;FBX (*.fbx);;"
+            "COLLADA (*.dae);;BVH skeleton (*.bvh);;All files (*)");
+}
+
+void CharacterController::LoadFile(const QString& path) { loader_->Load(path); }
+
+void CharacterController::Unload() {
+  if (document_->character() == nullptr) return;
+  document_->SetCharacter(nullptr);
+  emit statusMessage(tr("Character unloaded"));
+}
+
+void CharacterController::Cancel() {
+  loader_->Cancel();
+  if (export_job_.Cancel()) emit busyChanged(false);
+}
+
+bool CharacterController::busy() const { return loader_->busy() || export_job_.running(); }
+
+bool CharacterController::ExportTo(const QString& path) {
+  const std::shared_ptr<const LoadedCharacter> character = document_->character();
+  const std::shared_ptr<const Clip> clip = document_->character_dance().clip;
+  if (character == nullptr || clip == nullptr) return false;
+  const std::string native = QDir::toNativeSeparators(path).toStdString();
+  auto status = std::make_shared<Status>(Status::Ok());
+  emit busyChanged(true);
+  export_job_.Start(
+      tr("Exporting %1").arg(QFileInfo(path).fileName()),
+      [character, clip, native, status](const TaskContext& task) {
+        *status = SaveCharacterGlb(native, character->character, *clip, CharacterExportOptions{}, task);
+      },
+      [this, path, status] {
+        emit busyChanged(loader_->busy());
+        if (!status->ok() && IsCancelledError(status->error())) return;
+        if (!status->ok()) {
+          emit errorOccurred(tr("Export failed"), QString::fromStdString(status->error().Format()));
+          emit exportFinished(false);
+          return;
+        }
+        emit statusMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)));
+        emit exportFinished(true);
+      });
+  return true;
+}
+
+void CharacterController::Finish(const QString& path, Result<LoadedCharacter> loaded) {
+  if (!loaded.ok()) {
+    emit errorOccurred(tr("Cannot load the character"),
+                       QString::fromStdString(loaded.error().Format()));
+    emit loadFinished(false);
+    return;
+  }
+  auto character = std::make_shared<const LoadedCharacter>(std::move(*loaded));
+  document_->SetCharacter(character);
+  QString message = tr("Character %1: %2 joints, %3 triangles")
+                        .arg(QFileInfo(path).fileName())
+                        .arg(character->character.joint_count())
+                        .arg(character->mesh.triangle_count());
+  if (!character->mesh_note.isEmpty()) message += QStringLiteral(" — ") + character->mesh_note;
+  emit statusMessage(message);
+  emit loadFinished(true);
+}
+
+void CharacterController::UpdateActions() {
+  const bool loaded = document_->character() != nullptr;
+  unload_->setEnabled(loaded);
+  export_->setEnabled(loaded && document_->character()->character.format == CharacterFormat::kGltf &&
+                      document_->character_dance().clip != nullptr);
+  skeleton_->setEnabled(viewport_ != nullptr);
+  overlay_->setEnabled(viewport_ != nullptr);
+}
+
+QWidget* CharacterController::CreateStatusWidget(QWidget* parent) {
+  auto* widget = new TaskStatusWidget(this, tr("Stop loading the character"), parent);
+  widget->setObjectName(QStringLiteral("characterStatus"));
+  widget->cancel_button()->setObjectName(QStringLiteral("characterCancel"));
+  QSizePolicy policy = widget->sizePolicy();
+  policy.setRetainSizeWhenHidden(true);
+  widget->setSizePolicy(policy);
+  widget->setVisible(busy());
+  connect(this, &CharacterController::busyChanged, widget, &QWidget::setVisible);
+  return widget;
+}
+
+}  // namespace choros::ui
