@@ -92,6 +92,107 @@
     </message>
 </context>
 <context>
+    <name>choros::ui::CharacterController</name>
+    <message>
+        <source>Loading %1 cancelled</source>
+        <translation>Η φόρτωση του %1 ακυρώθηκε</translation>
+    </message>
+    <message>
+        <source>Load &amp;Character…</source>
+        <translation>Φόρτωση &amp;χαρακτήρα…</translation>
+    </message>
+    <message>
+        <source>Show the dance on a rigged character (glTF/GLB, FBX, DAE or BVH)</source>
+        <translation>Δείτε τον χορό πάνω σε χαρακτήρα με σκελετό (glTF/GLB, FBX, DAE ή BVH)</translation>
+    </message>
+    <message>
+        <source>Load Character</source>
+        <translation>Φόρτωση χαρακτήρα</translation>
+    </message>
+    <message>
+        <source>&amp;Unload Character</source>
+        <translation>Α&amp;φαίρεση χαρακτήρα</translation>
+    </message>
+    <message>
+        <source>Export Dance on &amp;Character…</source>
+        <translation>Εξαγωγή χορού στον &amp;χαρακτήρα…</translation>
+    </message>
+    <message>
+        <source>Save the clip shown in the viewport, retargeted onto the character, as GLB with the character's mesh, skin and textures</source>
+        <translation>Αποθήκευση του κλιπ που εμφανίζεται στην προβολή, μεταφερμένου στον χαρακτήρα, ως GLB με το πλέγμα, το δέρμα και τις υφές του χαρακτήρα</translation>
+    </message>
+    <message>
+        <source>GLB (*.glb)</source>
+        <translation>GLB (*.glb)</translation>
+    </message>
+    <message>
+        <source>Export Dance on Character</source>
+        <translation>Εξαγωγή χορού στον χαρακτήρα</translation>
+    </message>
+    <message>
+        <source>Character &amp;Skeleton</source>
+        <translation>&amp;Σκελετός χαρακτήρα</translation>
+    </message>
+    <message>
+        <source>Draw the character's skeleton over its mesh</source>
+        <translation>Σχεδίαση του σκελετού του χαρακτήρα πάνω από το πλέγμα του</translation>
+    </message>
+    <message>
+        <source>&amp;Overlay Character</source>
+        <translation>&amp;Επικάλυψη χαρακτήρα</translation>
+    </message>
+    <message>
+        <source>Draw the character where the source dancer is, instead of beside it</source>
+        <translation>Σχεδίαση του χαρακτήρα εκεί όπου είναι ο χορευτής της πηγής, αντί για δίπλα του</translation>
+    </message>
+    <message>
+        <source>Characters (*.glb *.gltf *.fbx *.dae *.bvh);;glTF (*.glb *.gltf);;FBX (*.fbx);;COLLADA (*.dae);;BVH skeleton (*.bvh);;All files (*)</source>
+        <translation>Χαρακτήρες (*.glb *.gltf *.fbx *.dae *.bvh);;glTF (*.glb *.gltf);;FBX (*.fbx);;COLLADA (*.dae);;Σκελετός BVH (*.bvh);;Όλα τα αρχεία (*)</translation>
+    </message>
+    <message>
+        <source>Character unloaded</source>
+        <translation>Ο χαρακτήρας αφαιρέθηκε</translation>
+    </message>
+    <message>
+        <source>Exporting %1</source>
+        <translation>Εξαγωγή %1</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Η εξαγωγή απέτυχε</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Εξήχθη το %1</translation>
+    </message>
+    <message>
+        <source>Cannot load the character</source>
+        <translation>Ο χαρακτήρας δεν μπορεί να φορτωθεί</translation>
+    </message>
+    <message>
+        <source>Character %1: %2 joints, %3 triangles</source>
+        <translation>Χαρακτήρας %1: %2 αρθρώσεις, %3 τρίγωνα</translation>
+    </message>
+    <message>
+        <source>Stop loading the character</source>
+        <translation>Διακοπή της φόρτωσης του χαρακτήρα</translation>
+    </message>
+</context>
+<context>
+    <name>choros::ui::CharacterLoader</name>
+    <message>
+        <source>Loading character %1</source>
+        <translation>Φόρτωση χαρακτήρα %1</translation>
+    </message>
+</context>
+<context>
+    <name>choros::ui::CharacterRetargeter</name>
+    <message>
+        <source>Retargeting onto %1</source>
+        <translation>Μεταφορά της κίνησης στον χαρακτήρα %1</translation>
+    </message>
+</context>
+<context>
     <name>choros::ui::ClipLoader</name>
     <message>
         <source>Loading %1</source>
@@ -1639,6 +1740,14 @@ right-click a beat to make it the downbeat</source>
         <source>The OpenGL context cannot be made current.</source>
         <translation>Το περιβάλλον OpenGL δεν μπορεί να ενεργοποιηθεί.</translation>
     </message>
+    <message>
+        <source>A BVH skeleton has no mesh: its skeleton is shown.</source>
+        <translation>Ένας σκελετός BVH δεν έχει πλέγμα: εμφανίζεται ο σκελετός του.</translation>
+    </message>
+    <message>
+        <source>Meshes of FBX/DAE characters are not drawn yet: the skeleton is shown.</source>
+        <translation>Τα πλέγματα χαρακτήρων FBX/DAE δεν σχεδιάζονται ακόμη: εμφανίζεται ο σκελετός.</translation>
+    </message>
 </context>
 <context>
     <name>choros::ui::QualityBinding</name>
@@ -2097,6 +2206,14 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
     <message>
         <source>Following root</source>
         <translation>Ακολούθηση ρίζας</translation>
+    </message>
+    <message>
+        <source>%1 · dancing</source>
+        <translation>%1 · χορεύει</translation>
+    </message>
+    <message>
+        <source>%1 · rest pose</source>
+        <translation>%1 · στάση ηρεμίας</translation>
     </message>
 </context>
 <context>
