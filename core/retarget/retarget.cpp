@@ -118,9 +118,9 @@ void Propagate(const Plan& plan, const Character& character, const Eigen::Vector
   }
 }
 
-// `source_world`: WorldPositions(source).
-Result<Plan> MakePlan(const Clip& source, const Character& character, const JointMap& map,
-                      const Eigen::MatrixXd& source_world) {
+// The structure of the retargeting: roles, the mapped joints and their rest alignment (needs no
+// motion). CalibratePlan adds the scale and the floors.
+Result<Plan> MakePlanStructure(const Clip& source, const Character& character, const JointMap& map) {
   Plan plan;
   plan.source_rig = MakeRigView(source.skeleton, source.name.empty() ? "source" : source.name);
   plan.target_rig = MakeRigView(character);
@@ -246,7 +246,17 @@ Result<Plan> MakePlan(const Clip& source, const Character& character, const Join
     const int c = plan.next[static_cast<size_t>(j)];
     if (c >= 0) plan.bone_local[static_cast<size_t>(j)] = plan.rest_rotation[static_cast<size_t>(j)].transpose() * (tr.col(c) - tr.col(j));
   }
-  // Scale and floor.
+  return plan;
+}
+
+// Scale and floors from the source's motion (`source_world`: WorldPositions(source)).
+Status CalibratePlan(Plan& plan, const Clip& source, const Character& character,
+                     const Eigen::MatrixXd& source_world) {
+  const std::string& file = character.source_path;
+  const int n = character.joint_count();
+  const Eigen::Matrix3Xd& sr = plan.source_rig.rest_positions;
+  const Eigen::Matrix3Xd& tr = plan.target_rig.rest_positions;
+  auto src = [&](int t) { return t < 0 ? -1 : plan.src_of[static_cast<size_t>(t)]; };
   std::array<Limb, 2> source_legs;
   for (int s = 0; s < 2; ++s) {
     const Limb& leg = plan.roles.legs[static_cast<size_t>(s)];
@@ -338,6 +348,14 @@ Result<Plan> MakePlan(const Clip& source, const Character& character, const Join
     plan.source_ankle_low[static_cast<size_t>(s)] = ankle_low;
     plan.source_toe_low[static_cast<size_t>(s)] = toe_low;
   }
+  return Status::Ok();
+}
+
+Result<Plan> MakePlan(const Clip& source, const Character& character, const JointMap& map,
+                      const Eigen::MatrixXd& source_world) {
+  Result<Plan> plan = MakePlanStructure(source, character, map);
+  if (!plan.ok()) return plan;
+  if (Status s = CalibratePlan(*plan, source, character, source_world); !s) return s.error();
   return plan;
 }
 
@@ -405,28 +423,12 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
   if (Status s = settings.Validate(); !s) return s.error();
   if (Status s = source.Validate(); !s) return s.error();
   if (Status s = character.Validate(); !s) return s.error();
-  const Eigen::MatrixXd source_world = WorldPositions(source);
-  Result<Plan> planned = MakePlan(source, character, map, source_world);
+  Result<Plan> planned = MakePlanStructure(source, character, map);
   if (!planned.ok()) return planned.error();
   Plan& plan = *planned;
   const int n = character.joint_count();
   const int frames = source.frame_count();
   const int up = plan.up;
-  const FootContacts contacts = DetectFootContacts(source, source_world, settings.contacts);
-  const double ankle_level = SourceAnkleLevel(source_world, plan, contacts);
-  SetFloors(plan, ankle_level);
-
-  // Source point -> character point: scaled about the scene origin across (the stride and the
-  // place on the floor) and about the planted ankle levels up, so planted ankles land at the
-  // character's planted ankle height whatever the feet's proportions.
-  auto map_point = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
-    Eigen::Vector3d out = plan.scale * p;
-    out[up] = plan.target_ankle_level + plan.scale * (p[up] - ankle_level);
-    return out;
-  };
-
-  // Knee axes of the source legs in their thigh frames, from the most bent frame.
-  std::array<Eigen::Vector3d, 2> knee_axis_local;
   std::array<int, 2> source_thigh{};
   std::array<int, 2> source_shin{};
   for (int s = 0; s < 2; ++s) {
@@ -434,10 +436,11 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
     source_thigh[static_cast<size_t>(s)] = plan.src_of[static_cast<size_t>(leg.upper)];
     source_shin[static_cast<size_t>(s)] = plan.src_of[static_cast<size_t>(leg.lower)];
   }
+  // Knee axes of the source legs in their thigh frames, from the most bent of 200 frames.
+  std::array<Eigen::Vector3d, 2> knee_axis_local = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitX()};
+  WorldPose pose;
   {
     std::array<double, 2> best{-1.0, -1.0};
-    knee_axis_local = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitX()};
-    WorldPose pose;
     const int step = std::max(1, frames / 200);
     for (int f = 0; f < frames; f += step) {
       ComputeWorldPose(source.skeleton, source.values.row(f), pose);
@@ -454,6 +457,50 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       }
     }
   }
+  // One forward kinematics pass over the source: its world positions, and what both passes below
+  // need of its rotations (the mapped joints' world rotations, the knee axes), kept as
+  // quaternions rather than evaluated three times.
+  std::vector<int> mapped;
+  for (int j = 0; j < n; ++j) {
+    if (plan.src_of[static_cast<size_t>(j)] >= 0) mapped.push_back(j);
+  }
+  const size_t mapped_count = mapped.size();
+  Eigen::MatrixXd source_world(frames, 3 * source.skeleton.joint_count());
+  std::vector<Eigen::Quaterniond> mapped_rotations(static_cast<size_t>(frames) * mapped_count);
+  std::array<std::vector<Eigen::Vector3d>, 2> knee_axes;
+  for (auto& axes : knee_axes) axes.resize(static_cast<size_t>(frames));
+  {
+    std::vector<Eigen::Matrix3d> rotations(static_cast<size_t>(n), Eigen::Matrix3d::Identity());
+    for (int f = 0; f < frames; ++f) {
+      if ((f & 1023) == 0 && task.Cancelled()) return CancelledError();
+      ComputeWorldPose(source.skeleton, source.values.row(f), pose);
+      for (int j = 0; j < source.skeleton.joint_count(); ++j) {
+        source_world.block<1, 3>(f, 3 * j) = pose.positions.col(j).transpose();
+      }
+      MappedRotations(plan, pose, rotations);
+      for (size_t k = 0; k < mapped_count; ++k) {
+        mapped_rotations[static_cast<size_t>(f) * mapped_count + k] =
+            Eigen::Quaterniond(rotations[static_cast<size_t>(mapped[k])]);
+      }
+      for (int s = 0; s < 2; ++s) {
+        knee_axes[static_cast<size_t>(s)][static_cast<size_t>(f)] =
+            pose.rotations[static_cast<size_t>(source_thigh[static_cast<size_t>(s)])] * knee_axis_local[static_cast<size_t>(s)];
+      }
+    }
+  }
+  if (Status s = CalibratePlan(plan, source, character, source_world); !s) return s.error();
+  const FootContacts contacts = DetectFootContacts(source, source_world, settings.contacts);
+  const double ankle_level = SourceAnkleLevel(source_world, plan, contacts);
+  SetFloors(plan, ankle_level);
+
+  // Source point -> character point: scaled about the scene origin across (the stride and the
+  // place on the floor) and about the planted ankle levels up, so planted ankles land at the
+  // character's planted ankle height whatever the feet's proportions.
+  auto map_point = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    Eigen::Vector3d out = plan.scale * p;
+    out[up] = plan.target_ankle_level + plan.scale * (p[up] - ankle_level);
+    return out;
+  };
 
   RetargetReport report;
   report.scale = plan.scale;
@@ -468,13 +515,14 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
   Eigen::Matrix3Xd positions(3, n);
   std::vector<Eigen::Vector3d> previous_euler(static_cast<size_t>(n), Eigen::Vector3d::Zero());
   const EulerAxes zxy = {2, 0, 1};
-  WorldPose pose;
+  auto source_at = [&](int f, int j) -> Eigen::Vector3d { return source_world.block<1, 3>(f, 3 * j).transpose(); };
 
   // The pose of frame f from the bone directions alone (no IK); returns the hips' place.
   auto direction_pose = [&](int f, const Eigen::Vector3d& shift) -> Eigen::Vector3d {
-    ComputeWorldPose(source.skeleton, source.values.row(f), pose);
-    MappedRotations(plan, pose, world);
-    Eigen::Vector3d hips_position = map_point(pose.positions.col(plan.source_hips));
+    for (size_t k = 0; k < mapped_count; ++k) {
+      world[static_cast<size_t>(mapped[k])] = mapped_rotations[static_cast<size_t>(f) * mapped_count + k].toRotationMatrix();
+    }
+    Eigen::Vector3d hips_position = map_point(source_at(f, plan.source_hips));
     hips_position += shift;
     Propagate(plan, character, hips_position, world, positions);
     return hips_position;
@@ -496,7 +544,7 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
     for (int s = 0; s < 2; ++s) {
       fk_ankle[static_cast<size_t>(s)][static_cast<size_t>(f)] = positions.col(plan.roles.legs[static_cast<size_t>(s)].end);
       mapped_height[static_cast<size_t>(s)][static_cast<size_t>(f)] =
-          map_point(pose.positions.col(plan.source_feet[static_cast<size_t>(s)]))[up];
+          map_point(source_at(f, plan.source_feet[static_cast<size_t>(s)]))[up];
     }
   }
   const int ramp = static_cast<int>(std::lround(settings.ramp_s * source.frame_rate_hz));
@@ -593,8 +641,7 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       Eigen::Vector3d target = (1.0 - w) * ankle + w * held[static_cast<size_t>(s)][static_cast<size_t>(f)];
       target[up] = std::max(ankle[up], lowest_ankle[static_cast<size_t>(s)]);
       if ((target - ankle).norm() < 1e-9 * plan.target_leg) continue;
-      const Eigen::Vector3d axis = pose.rotations[static_cast<size_t>(source_thigh[static_cast<size_t>(s)])] *
-                                   knee_axis_local[static_cast<size_t>(s)];
+      const Eigen::Vector3d& axis = knee_axes[static_cast<size_t>(s)][static_cast<size_t>(f)];
       const TwoBoneSolution solution =
           SolveTwoBone(positions.col(leg.upper), positions.col(leg.lower), ankle, target, axis);
       report.unreachable_frames += solution.reached ? 0 : 1;
