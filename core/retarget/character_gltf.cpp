@@ -6,6 +6,7 @@
 #define TINYGLTF_NO_EXTERNAL_IMAGE
 #include <tiny_gltf.h>
 
+#include <cmath>
 #include <cstring>
 #include <map>
 
@@ -40,10 +41,10 @@ Eigen::Matrix4d NodeLocal(const tinygltf::Node& node) {
   return ComposeTrs(t, q, s);
 }
 
-// Reads accessor `index` as floats, `components` per element (normalised integers mapped to
-// [0, 1], other integers as their value). Errors name the accessor.
-Status ReadAccessor(const tinygltf::Model& model, int index, int components, std::vector<double>& out,
-                    const std::string& path) {
+}  // namespace
+
+Status ReadGltfAccessor(const tinygltf::Model& model, int index, int components, std::vector<double>& out,
+                        const std::string& path) {
   auto fail = [&](const std::string& why) {
     return Status(MakeFileError(path, 0, 0, "accessor " + std::to_string(index) + ": " + why));
   };
@@ -53,8 +54,9 @@ Status ReadAccessor(const tinygltf::Model& model, int index, int components, std
     return fail("has " + std::to_string(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type))) +
                 " components, expected " + std::to_string(components));
   }
+  if (a.sparse.isSparse) return fail("is sparse, which is not supported");
   out.assign(a.count * static_cast<size_t>(components), 0.0);
-  if (a.bufferView < 0) return Status::Ok();  // all zeros (sparse accessors are not read)
+  if (a.bufferView < 0) return Status::Ok();  // all zeros
   if (a.bufferView >= static_cast<int>(model.bufferViews.size())) return fail("names a missing buffer view");
   const tinygltf::BufferView& view = model.bufferViews[static_cast<size_t>(a.bufferView)];
   if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) {
@@ -99,13 +101,12 @@ Status ReadAccessor(const tinygltf::Model& model, int index, int components, std
         default:
           return fail("has a component type a skin cannot use");
       }
+      if (!std::isfinite(v)) return fail("holds a value that is not finite");
       out[i * static_cast<size_t>(components) + static_cast<size_t>(k)] = v;
     }
   }
   return Status::Ok();
 }
-
-}  // namespace
 
 Result<Character> LoadGltfCharacter(const std::string& path) {
   if (Status s = CheckRegularFile(path); !s) return s.error();
@@ -183,7 +184,7 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
     out.name = skin.name;
     std::vector<double> inverse_binds;
     if (skin.inverseBindMatrices >= 0) {
-      if (Status st = ReadAccessor(model, skin.inverseBindMatrices, 16, inverse_binds, path); !st) {
+      if (Status st = ReadGltfAccessor(model, skin.inverseBindMatrices, 16, inverse_binds, path); !st) {
         return st.error();
       }
       if (inverse_binds.size() < skin.joints.size() * 16) {
@@ -226,8 +227,8 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
         if (joints_attr == primitive.attributes.end() || weights_attr == primitive.attributes.end()) break;
         std::vector<double> joint_ids;
         std::vector<double> weights;
-        if (Status st = ReadAccessor(model, joints_attr->second, 4, joint_ids, path); !st) return st.error();
-        if (Status st = ReadAccessor(model, weights_attr->second, 4, weights, path); !st) return st.error();
+        if (Status st = ReadGltfAccessor(model, joints_attr->second, 4, joint_ids, path); !st) return st.error();
+        if (Status st = ReadGltfAccessor(model, weights_attr->second, 4, weights, path); !st) return st.error();
         if (joint_ids.size() != weights.size()) {
           return MakeFileError(path, 0, 0, "mesh '" + out.name + "': JOINTS_" + std::to_string(set) +
                                                " and WEIGHTS_" + std::to_string(set) + " differ in length");

@@ -10,6 +10,10 @@
 #include "core/base/result.h"
 #include "core/retarget/character.h"
 
+namespace tinygltf {
+class Model;
+}
+
 namespace choros::retarget_internal {
 
 // The rotation nearest to the linear part of `transform` (scale and shear removed).
@@ -22,6 +26,12 @@ void FinishRestWorld(Character& character);
 // `root`) down to each wanted node, in a forest given by parent indices (-1 for roots). Empty when
 // the wanted nodes do not share a root (root -1).
 std::vector<int> TreeJointSet(const std::vector<int>& parent_of, const std::vector<int>& wanted, int& root);
+
+// Reads accessor `index` of a glTF model as doubles, `components` per element (normalised integers
+// mapped to [0, 1], other integers as their value). Errors name `path` and the accessor: missing,
+// sparse, past the end of its buffer, an unusable component type, a value that is not finite.
+Status ReadGltfAccessor(const tinygltf::Model& model, int index, int components, std::vector<double>& out,
+                        const std::string& path);
 
 Result<Character> LoadGltfCharacter(const std::string& path);
 Result<Character> LoadAssimpCharacter(const std::string& path);

@@ -101,6 +101,18 @@ TEST(Character, BvhSkeletonIsATarget) {
   EXPECT_LT(RestClipError(c), 1e-9);
 }
 
+TEST(Character, FbxMocapWithoutSkinIsItsAnimatedSkeleton) {
+  const std::string path = SharedFile("cmu-fbx-isaacgymenvs/07_01_cmu.fbx");
+  SKIP_WITHOUT(path);
+  Result<Character> c = LoadCharacter(path);
+  ASSERT_TRUE(c.ok()) << c.error().Format();
+  EXPECT_EQ(c->format, CharacterFormat::kAssimp);
+  EXPECT_GT(c->joint_count(), 10);
+  EXPECT_EQ(c->clip_names.size(), 1u);
+  EXPECT_TRUE(c->meshes.empty());
+  EXPECT_LT(RestClipError(*c), 1e-6 * RestPoseExtent(CharacterClipSkeleton(*c)) + 1e-9);
+}
+
 TEST(Character, RefusesFileWithoutSkeleton) {
   const std::string dir = testing::TempDir();
   const std::string path = dir + "/no_skeleton.gltf";
