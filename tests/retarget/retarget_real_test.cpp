@@ -20,8 +20,11 @@ struct Case {
 };
 
 TEST(RetargetRealTakes, BoneDirectionsFeetAndFloor) {
-  const std::vector<std::string> sources = {"cmu-salsa-outworldz/60_01_scaled.bvh", "cmu-salsa-outworldz/61_04_scaled.bvh",
-                                            "bandai-namco-motiondataset/dataset-1_walk_normal_001.bvh"};
+  const std::vector<std::string> sources = {
+      "cmu-salsa-outworldz/60_01_scaled.bvh", "cmu-salsa-outworldz/60_04_scaled.bvh",
+      "cmu-salsa-outworldz/60_10_scaled.bvh", "cmu-salsa-outworldz/61_01_scaled.bvh",
+      "cmu-salsa-outworldz/61_04_scaled.bvh", "cmu-salsa-outworldz/61_10_scaled.bvh",
+      "bandai-namco-motiondataset/dataset-1_walk_normal_001.bvh"};
   const std::vector<std::string> targets = {"characters/CesiumMan.glb", "characters/KayKit_Knight.glb",
                                             "bandai-namco-motiondataset/dataset-2_walk_normal_001.bvh",
                                             "cmu-cgspeed-jonathanalderson/02_01.bvh",
@@ -33,6 +36,7 @@ TEST(RetargetRealTakes, BoneDirectionsFeetAndFloor) {
     Result<Clip> source = LoadClip(Shared(s));
     ASSERT_TRUE(source.ok()) << source.error().Format();
     for (const std::string& t : targets) {
+      if (t == s) continue;
       Result<Character> character = LoadCharacter(Shared(t));
       ASSERT_TRUE(character.ok()) << character.error().Format();
       Result<JointMap> map = AutoMapJoints(MakeRigView(source->skeleton, s), MakeRigView(*character));
