@@ -372,11 +372,19 @@ void Viewport::FrameDancer() {
   // The dancer at about half the view height, standing on the grid, seen from slightly above.
   const QVector3D root = ToQt(pose_.positions.col(0));
   // With a character beside the dancer, the pair is centred.
-  const bool pair = document_->character() != nullptr && !character_overlaid_;
-  const float beside = pair ? CharacterModel().map(QVector3D()).x() - root.x() : 0.0f;
-  const QVector3D center(root.x() + beside * 0.5f, ground_height_ + extent_ * 0.5f, root.z());
+  QVector3D middle = root;
+  float radius = extent_ * 1.05f;
+  if (document_->character() != nullptr && !character_overlaid_ && !character_world_.empty()) {
+    const Eigen::Matrix4d& character_root = character_world_[0];
+    const QVector3D other = CharacterModel().map(QVector3D(static_cast<float>(character_root(0, 3)),
+                                                           static_cast<float>(character_root(1, 3)),
+                                                           static_cast<float>(character_root(2, 3))));
+    middle = (root + other) / 2;
+    radius += std::hypot(other.x() - root.x(), other.z() - root.z()) / 2;
+  }
+  const QVector3D center(middle.x(), ground_height_ + extent_ * 0.5f, middle.z());
   camera_.SetAngles(28.0f, 14.0f);
-  camera_.Frame(center, extent_ * (pair ? 1.3f : 1.05f), Aspect());
+  camera_.Frame(center, radius, Aspect());
   if (follow_root_) SetFollowRoot(true);
   update();
 }

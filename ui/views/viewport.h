@@ -192,7 +192,7 @@ class Viewport : public QWidget {
   bool character_overlaid_ = false;
   std::vector<BodySide> character_sides_;
   std::vector<Eigen::Matrix4d> character_world_;  // scene-space joint transforms, this frame
-  QVector3D character_origin_;  // the retargeted dance's root at its frame 0 (character space)
+  QVector3D character_origin_;  // the centre of the retargeted dance's path (character space)
 
   Drag drag_ = Drag::kNone;
   QPoint last_mouse_;

@@ -58,11 +58,21 @@ void Viewport::OnCharacterDanceChanged() {
   character_world_.clear();
   character_origin_ = QVector3D();
   if (const Clip* dance = CharacterDanceClip()) {
-    Result<std::vector<JointLocalTransform>> first =
-        CharacterLocalPose(document_->character()->character, *dance, 0);
-    if (first.ok()) {
-      character_origin_ = Translation(CharacterWorldMatrices(document_->character()->character, *first)[0]);
+    // The centre of the character's path: where its joints are on average, over up to 200 frames
+    // (its root may stay on the floor while the hips travel).
+    const Character& character = document_->character()->character;
+    const int step = std::max(1, dance->frame_count() / 200);
+    QVector3D sum;
+    int count = 0;
+    for (int f = 0; f < dance->frame_count(); f += step) {
+      Result<std::vector<JointLocalTransform>> pose = CharacterLocalPose(character, *dance, f);
+      if (!pose.ok()) continue;
+      for (const Eigen::Matrix4d& world : CharacterWorldMatrices(character, *pose)) {
+        sum += Translation(world);
+        ++count;
+      }
     }
+    if (count > 0) character_origin_ = sum / static_cast<float>(count);
   }
   UpdateCharacterPose();
   update();
@@ -96,8 +106,13 @@ QMatrix4x4 Viewport::CharacterModel() const {
   // its height) then reads at the dancer's size, and takes the steps its own legs take.
   const float scale = extent_ / std::max(loaded->rest_height, 1e-6f);
   if (CharacterDanceClip() != nullptr && !root_path_.empty()) {
-    // Dancing: starting where the dancer starts, then travelling on its own.
-    model.translate(root_path_.front().x() + beside, ground_height_, root_path_.front().z());
+    // Dancing: the centre of its path on the centre of the dancer's. Its steps are its own legs'
+    // (shorter for the Knight), so its path is a scaled copy of the dancer's about that centre,
+    // and the two stay near each other however far the dance travels.
+    QVector3D centre;
+    for (const QVector3D& p : root_path_) centre += p;
+    centre /= static_cast<float>(root_path_.size());
+    model.translate(centre.x() + beside, ground_height_, centre.z());
     model.scale(scale);
     model.translate(-character_origin_.x(), -loaded->rest_floor, -character_origin_.z());
     return model;
