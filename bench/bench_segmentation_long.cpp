@@ -6,17 +6,12 @@
 // Baseline in the same run: the single pass that keeps a back pointer for every (k, b_k, length)
 // state, the search before the penalised certificate and checkpointed recovery.
 #include <benchmark/benchmark.h>
-#include <malloc.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <functional>
 #include <limits>
 #include <map>
+
+#include "bench/child_run.h"
 
 #include "core/analysis/segmentation.h"
 #include "core/analysis/segmentation_internal.h"
@@ -24,6 +19,9 @@
 
 namespace choros {
 namespace {
+
+using bench::ChildRun;
+using bench::InChild;
 
 // `minutes` of the sample dance at 30 fps: 10-minute takes (375 periods of 1.6 s, no turn)
 // generated with consecutive seeds, end to end.
@@ -50,64 +48,6 @@ const Clip& LongTake(int minutes) {
   return cache.emplace(minutes, std::move(clip)).first->second;
 }
 
-// VmRSS or VmHWM (the peak) of this process in MB, from /proc/self/status.
-double StatusMegabytes(const char* key) {
-  std::FILE* status = std::fopen("/proc/self/status", "r");
-  if (status == nullptr) return 0.0;
-  char line[256];
-  double kb = 0.0;
-  const size_t key_length = std::strlen(key);
-  while (std::fgets(line, sizeof line, status) != nullptr) {
-    if (std::strncmp(line, key, key_length) == 0) kb = std::atof(line + key_length + 1);
-  }
-  std::fclose(status);
-  return kb / 1024.0;
-}
-
-struct ChildRun {
-  bool ok = false;
-  double cpu_s = 0.0;
-  double added_mb = 0.0;  // the child's peak RSS above its RSS when `run` started
-  double energy = 0.0;    // what `run` returned (a checksum of its answer)
-};
-
-// Runs `run` in a forked child; the child sends back its answer through a pipe.
-ChildRun InChild(const std::function<double()>& run) {
-  ChildRun out;
-  int fds[2];
-  if (pipe(fds) != 0) return out;
-  const pid_t pid = fork();
-  if (pid < 0) return out;
-  if (pid == 0) {
-    close(fds[0]);
-    // Free heap pages inherited from the parent go back to the system, so that reusing them counts;
-    // then the peak starts at the current RSS (not the parent's peak): "5" to clear_refs resets it.
-    malloc_trim(0);
-    if (std::FILE* clear = std::fopen("/proc/self/clear_refs", "w")) {
-      std::fputs("5", clear);
-      std::fclose(clear);
-    }
-    const double start_mb = StatusMegabytes("VmRSS");
-    double answer[2] = {run(), 0.0};
-    answer[1] = StatusMegabytes("VmHWM") - start_mb;
-    if (write(fds[1], answer, sizeof answer) != static_cast<ssize_t>(sizeof answer)) _exit(2);
-    _exit(0);
-  }
-  close(fds[1]);
-  double answer[2] = {0.0, 0.0};
-  const bool got = read(fds[0], answer, sizeof answer) == static_cast<ssize_t>(sizeof answer);
-  close(fds[0]);
-  int status = 0;
-  rusage usage{};
-  if (wait4(pid, &status, 0, &usage) != pid) return out;
-  out.ok = got && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  out.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-              1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-  out.energy = answer[0];
-  out.added_mb = answer[1];
-  return out;
-}
-
 // SegmentClip end to end (table, p-1/p/p+1 rule, search). Arg: minutes.
 void BM_SegmentLongTake(benchmark::State& state) {
   const Clip& clip = LongTake(static_cast<int>(state.range(0)));
@@ -117,7 +57,7 @@ void BM_SegmentLongTake(benchmark::State& state) {
       Result<Segmentation> r = SegmentClip(clip, {});
       return r ? r->energy : -1.0;
     });
-    if (!run.ok || run.energy < 0.0) state.SkipWithError("segmentation failed");
+    if (!run.ok || run.answer < 0.0) state.SkipWithError("segmentation failed");
   }
   const double clip_mb = static_cast<double>(clip.values.size()) * sizeof(double) / (1024.0 * 1024.0);
   state.counters["frames"] = clip.frame_count();
@@ -165,7 +105,7 @@ void BM_SearchLongTakeAgainstFullTable(benchmark::State& state) {
   state.counters["search_MB"] = fast.added_mb;
   state.counters["baseline_MB"] = baseline.added_mb;
   state.counters["memory_ratio"] = fast.added_mb > 0.0 ? baseline.added_mb / fast.added_mb : 0.0;
-  state.counters["same_result"] = fast.energy == baseline.energy ? 1 : 0;
+  state.counters["same_result"] = fast.answer == baseline.answer ? 1 : 0;
 }
 BENCHMARK(BM_SearchLongTakeAgainstFullTable)->Arg(10)->Arg(30)->Arg(60)->Iterations(1)->Unit(benchmark::kSecond);
 

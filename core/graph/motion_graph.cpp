@@ -5,6 +5,7 @@
 #include <numeric>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include "core/graph/scc.h"
 #include "core/motion/kinematics.h"
@@ -41,6 +42,9 @@ bool MinOutDegreeMet(const std::vector<int>& out_degree, const std::vector<bool>
   }
   return true;
 }
+
+Result<MotionGraph> BuildFromCosts(Eigen::MatrixXd owned_costs, const GraphSettings& settings,
+                                   const GraphEdits& edits, const TaskContext& task);
 
 }  // namespace
 
@@ -122,23 +126,32 @@ Result<MotionGraph> BuildMotionGraph(const PatternSet& patterns, const GraphSett
                      std::to_string(patterns.size()));
   }
   if (task.Cancelled()) return CancelledError();
-  return BuildMotionGraphFromCosts(TransitionCosts(patterns, settings), settings, edits, task);
+  return BuildFromCosts(TransitionCosts(patterns, settings), settings, edits, task);
 }
 
 Result<MotionGraph> BuildMotionGraphFromCosts(const Eigen::MatrixXd& costs,
                                               const GraphSettings& settings,
                                               const GraphEdits& edits, const TaskContext& task) {
+  return BuildFromCosts(costs, settings, edits, task);
+}
+
+namespace {
+
+// The graph takes over `owned_costs` (n x n doubles: moved, not copied, from TransitionCosts).
+Result<MotionGraph> BuildFromCosts(Eigen::MatrixXd owned_costs, const GraphSettings& settings,
+                                   const GraphEdits& edits, const TaskContext& task) {
   if (Status s = settings.Validate(); !s.ok()) return s.error();
-  const int n = static_cast<int>(costs.rows());
+  const int n = static_cast<int>(owned_costs.rows());
   if (n < 2) {
     return MakeError("need at least 2 patterns to build a motion graph, got " + std::to_string(n));
   }
-  if (costs.cols() != n || !costs.allFinite()) {
+  if (owned_costs.cols() != n || !owned_costs.allFinite()) {
     return MakeError("transition costs must be a finite square matrix");
   }
   MotionGraph graph;
   graph.node_count = n;
-  graph.costs = costs;
+  graph.costs = std::move(owned_costs);
+  const Eigen::MatrixXd& costs = graph.costs;
   graph.excluded.assign(n, false);
   for (int x : edits.excluded_patterns) {
     if (x < 0 || x >= n) {
@@ -284,5 +297,7 @@ Result<MotionGraph> BuildMotionGraphFromCosts(const Eigen::MatrixXd& costs,
   task.Report(1.0);
   return graph;
 }
+
+}  // namespace
 
 }  // namespace choros
