@@ -241,11 +241,15 @@ TEST_F(CharacterView, TheKnightDancesTheSampleAndExports) {
     };
     const QRectF first = box_at(10);
     const QImage a = Frame(*viewport);
+    const QRectF moved = box_at(40);  // same camera
+    const QRect around = first.united(moved).toAlignedRect().adjusted(-40, -40, 40, 40);
+    EXPECT_FALSE(ChangedBox(a, Frame(*viewport), around).isEmpty()) << "the character does not move";
+    EXPECT_NE(first, moved);
+    // Framed (the pair in view), then drawn where the CPU skinning of frame 40 says.
+    viewport->FrameDancer();
     const QRectF later = box_at(40);
     const QImage b = Frame(*viewport);
-    const QRect around = first.united(later).toAlignedRect().adjusted(-40, -40, 40, 40);
-    EXPECT_FALSE(ChangedBox(a, b, around).isEmpty()) << "the character does not move";
-    EXPECT_NE(first, later);
+    ASSERT_TRUE(QRectF(viewport->rect()).contains(later)) << "the character is out of the framed view";
     // Frame 40 drawn without the character: the difference is the character (and its shadow).
     window_->characters()->unload_action()->trigger();
     const QImage none = Frame(*viewport);
