@@ -10,7 +10,6 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <numeric>
 
@@ -45,80 +44,16 @@ Eigen::Matrix4d NodeMatrix(const tinygltf::Node& node) {
   return retarget_internal::ComposeTrs(t, q.normalized(), s);
 }
 
-// Reads one vertex attribute or index accessor of a primitive into doubles, `components` per
-// element. Floats as they are, normalised integers mapped to [0, 1], other integers as values.
+// Reads one vertex attribute or index accessor of a primitive (ReadGltfAccessor), naming what it
+// is in errors: "POSITION of mesh 'Knight_Body' (accessor 9: reads past the end of its buffer)".
 class AccessorReader {
  public:
   AccessorReader(const tinygltf::Model& model, const std::string& path) : model_(model), path_(path) {}
 
   Status Read(int index, int components, const std::string& what, std::vector<double>& out) const {
-    auto fail = [&](const std::string& why) {
-      return Status(MakeFileError(path_, 0, 0,
-                                  what + " (accessor " + std::to_string(index) + ") " + why));
-    };
-    if (index < 0 || index >= static_cast<int>(model_.accessors.size())) return fail("does not exist");
-    const tinygltf::Accessor& a = model_.accessors[static_cast<size_t>(index)];
-    const int have = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
-    if (have != components) {
-      return fail("has " + std::to_string(have) + " components per element, expected " +
-                  std::to_string(components));
-    }
-    if (a.sparse.isSparse) return fail("is sparse, which is not supported");
-    out.assign(a.count * static_cast<size_t>(components), 0.0);
-    if (a.bufferView < 0) return Status::Ok();  // all zeros
-    if (a.bufferView >= static_cast<int>(model_.bufferViews.size())) {
-      return fail("names a missing buffer view");
-    }
-    const tinygltf::BufferView& view = model_.bufferViews[static_cast<size_t>(a.bufferView)];
-    if (view.buffer < 0 || view.buffer >= static_cast<int>(model_.buffers.size())) {
-      return fail("names a missing buffer");
-    }
-    const std::vector<unsigned char>& data = model_.buffers[static_cast<size_t>(view.buffer)].data;
-    const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
-    if (size <= 0) return fail("has an unknown component type");
-    const size_t element = static_cast<size_t>(size * components);
-    const size_t stride = view.byteStride > 0 ? view.byteStride : element;
-    const size_t start = view.byteOffset + a.byteOffset;
-    if (a.count > 0) {
-      const size_t end = start + (a.count - 1) * stride + element;
-      if (end > data.size() || end > view.byteOffset + view.byteLength) {
-        return fail("reads past the end of its buffer");
-      }
-    }
-    for (size_t i = 0; i < a.count; ++i) {
-      for (int k = 0; k < components; ++k) {
-        const unsigned char* p = data.data() + start + i * stride + static_cast<size_t>(k * size);
-        double v = 0.0;
-        switch (a.componentType) {
-          case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-            float f;
-            std::memcpy(&f, p, 4);
-            v = f;
-            break;
-          }
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-            v = a.normalized ? *p / 255.0 : *p;
-            break;
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-            std::uint16_t u;
-            std::memcpy(&u, p, 2);
-            v = a.normalized ? u / 65535.0 : u;
-            break;
-          }
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-            std::uint32_t u;
-            std::memcpy(&u, p, 4);
-            v = u;
-            break;
-          }
-          default:
-            return fail("has a component type that is not supported here");
-        }
-        if (!std::isfinite(v)) return fail("holds a value that is not finite");
-        out[i * static_cast<size_t>(components) + static_cast<size_t>(k)] = v;
-      }
-    }
-    return Status::Ok();
+    Status read = retarget_internal::ReadGltfAccessor(model_, index, components, out, path_);
+    if (read.ok()) return read;
+    return MakeFileError(path_, 0, 0, what + " (" + read.error().message + ")");
   }
 
  private:
