@@ -1103,16 +1103,24 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <source>Denoising cutoff for the root orientation and translation (paper: 10% of the spectrum)</source>
-        <translation>Συχνότητα αποκοπής αποθορυβοποίησης για τον προσανατολισμό και τη μετατόπιση της ρίζας (δημοσίευση: 10% του φάσματος)</translation>
+        <source>Denoising cutoff for the root orientation (paper: 10% of the spectrum)</source>
+        <translation>Συχνότητα αποκοπής αποθορυβοποίησης για τον προσανατολισμό της ρίζας (δημοσίευση: 10% του φάσματος)</translation>
     </message>
     <message>
         <source>3.00 Hz</source>
         <translation>3,00 Hz</translation>
     </message>
     <message>
-        <source>Root cutoff</source>
-        <translation>Αποκοπή ρίζας</translation>
+        <source>Root turn cutoff</source>
+        <translation>Αποκοπή στροφής ρίζας</translation>
+    </message>
+    <message>
+        <source>Denoising cutoff for the root position</source>
+        <translation>Συχνότητα αποκοπής αποθορυβοποίησης για τη θέση της ρίζας</translation>
+    </message>
+    <message>
+        <source>Root path cutoff</source>
+        <translation>Αποκοπή διαδρομής ρίζας</translation>
     </message>
     <message>
         <source>Denoising cutoff for every other joint (paper: 20%)</source>

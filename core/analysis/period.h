@@ -21,6 +21,7 @@ struct PeriodSettings {
   bool confirm_with_autocorrelation = true;
   double autocorrelation_margin = 0.1;  // finite, in [0, 1]
   [[nodiscard]] Status Validate() const;  // finite, 0 < min_period_s < max_period_s, margin in [0, 1]
+  friend bool operator==(const PeriodSettings&, const PeriodSettings&) = default;
 };
 
 struct SpectralPeak {

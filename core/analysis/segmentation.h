@@ -67,6 +67,7 @@ struct SegmentationSettings {
   SignalSettings signal;
 
   [[nodiscard]] Status Validate() const;
+  friend bool operator==(const SegmentationSettings&, const SegmentationSettings&) = default;
 };
 
 struct Segmentation {

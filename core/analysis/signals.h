@@ -49,6 +49,7 @@ struct SignalSettings {
   double periodic_max_period_s = 4.0;  // > periodic_min_period_s
 
   [[nodiscard]] Status Validate(int clip_channel_count) const;
+  friend bool operator==(const SignalSettings&, const SignalSettings&) = default;
 };
 
 // Clip columns that carry the rotations the segmentation signal is made of, in order: every

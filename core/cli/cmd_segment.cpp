@@ -1,10 +1,8 @@
-// choros-cli segment FILE [--periods P | --period-seconds S] [--tolerance 0.2]
-//   [--distance resample|lag] [--free-start] [--pin FRAME]... [--json]
+// choros-cli segment FILE [--pin FRAME]... [--json] [segmentation settings: settings.h]
 // Optimal temporal segmentation of a periodic dance into its motion patterns.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,6 +10,7 @@
 
 #include "core/analysis/segmentation.h"
 #include "core/cli/command.h"
+#include "core/cli/setting_options.h"
 #include "core/io/clip_io.h"
 #include "core/project/project.h"
 
@@ -20,16 +19,10 @@ namespace {
 
 struct SegmentOptions {
   std::string path;
-  std::optional<int> periods;
-  std::optional<double> period_s;
-  double tolerance = 0.2;
-  double step_weight = SegmentationSettings{}.step_weight;
-  double lead_in_speed = SegmentationSettings{}.lead_in_speed;
-  SegmentDistance distance = SegmentDistance::kResample;
-  bool free_start = false;
   std::vector<int> pins;
   bool json = false;
   int take = 0;  // with a .choros project: which take
+  std::shared_ptr<SettingOptions> settings;  // the segmentation settings (settings table)
 };
 
 nlohmann::json PeakJson(const SpectralPeak& peak, double fps) {
@@ -69,22 +62,16 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
     take_path = take.path;
     animation = take.animation;
   }
-  const auto given = [&](const char* name) { return !from_project || app.count(name) > 0; };
   LoadOptions load;
   load.animation = animation;
   Result<Clip> clip = LoadClip(take_path, load);
   if (!clip) return ReportError(clip.error());
-  if (given("--periods") || given("--period-seconds")) {
-    settings.periods = options.periods;
-    settings.period_s = options.period_s;
-  }
-  if (given("--tolerance")) settings.tolerance = options.tolerance;
-  if (given("--step-weight")) settings.step_weight = options.step_weight;
-  if (given("--distance")) settings.distance = options.distance;
-  if (given("--free-start")) settings.free_start = options.free_start;
-  if (given("--lead-in-speed")) settings.lead_in_speed = options.lead_in_speed;
-  if (given("--pin")) settings.pinned_frames = options.pins;
-  if (Status s = settings.Validate(); !s) return report(s.error());
+  PipelineSettings pipeline;
+  pipeline.segmentation = settings;
+  options.settings->Apply(pipeline);
+  if (app.count("--pin") > 0) pipeline.segmentation.pinned_frames = options.pins;
+  if (Status s = ValidateSettings(pipeline); !s) return report(s.error());
+  settings = pipeline.segmentation;
   Result<Segmentation> seg = [&] {
     ConsoleProgress progress("segmenting");
     return SegmentClip(*clip, settings, progress.context());
@@ -118,8 +105,8 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
     out["min_length"] = s.min_length;
     out["max_length"] = s.max_length;
     out["resample_length"] = s.resample_length;
-    out["distance"] = options.distance == SegmentDistance::kLag ? "lag" : "resample";
-    out["free_start"] = options.free_start;
+    out["distance"] = settings.distance == SegmentDistance::kLag ? "lag" : "resample";
+    out["free_start"] = settings.free_start;
     out["lead_in_frames"] = s.lead_in_frames;
     out["tail_frames"] = s.tail_frames;
     out["pins"] = options.pins;
@@ -186,28 +173,7 @@ std::function<int()> SetupSegment(CLI::App& app) {
   app.add_option("file", options->path, "Motion file (BVH, FBX, DAE, glTF) or a .choros project")->required();
   app.add_option("--take", options->take, "With a project: the take to segment (0 = the first)")
       ->check(CLI::NonNegativeNumber);
-  CLI::Option* periods = app.add_option("--periods", options->periods, "Number of periods (overrides the FFT estimate)")
-                             ->check(CLI::Range(2, 100000));
-  CLI::Option* seconds =
-      app.add_option("--period-seconds", options->period_s, "Nominal period length in seconds (overrides the FFT estimate)")
-          ->check(CLI::PositiveNumber);
-  periods->excludes(seconds);
-  app.add_option("--tolerance", options->tolerance, "Allowed relative deviation of a period from the nominal length")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  app.add_option("--step-weight", options->step_weight,
-                 "Weight of the foot step state at period starts (0 = off; consecutive periods start at the same point of the step cycle)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  const std::map<std::string, SegmentDistance> distances = {{"resample", SegmentDistance::kResample},
-                                                            {"lag", SegmentDistance::kLag}};
-  app.add_option("--distance", options->distance, "Segment distance: resample (default) or lag (fast preview)")
-      ->transform(CLI::CheckedTransformer(distances, CLI::ignore_case));
-  app.add_flag("--free-start", options->free_start, "Let the first period start, and the last end, within one period of the danced span");
-  app.add_option("--lead-in-speed", options->lead_in_speed,
-                 "Opening and closing stretches slower than this fraction of the median speed are lead-in and tail, never periods (0 = off)")
-      ->check(CLI::Range(0.0, 0.99))
-      ->capture_default_str();
+  options->settings = std::make_shared<SettingOptions>(app, kCliSegment);
   app.add_option("--pin", options->pins, "Frame that must be a period boundary (repeatable)");
   app.add_flag("--json", options->json, "Print JSON instead of a table");
   return [options, &app] { return RunSegment(*options, app); };

@@ -1,8 +1,9 @@
 // choros-cli synth IN... -o OUT: segments the takes, builds the motion graph, walks it and writes a
 // new seamless dance of any length, plus an optional JSON report (patterns, graph, walk, seams,
 // metrics). The options become a Project (or override a .choros input) and the work is RunProject,
-// the same pipeline the editor exports with, so both give the same bytes. New stages (beat sync)
-// add a field, an option line and a settings line.
+// the same pipeline the editor exports with, so both give the same bytes. The settings' options
+// come from the settings table (core/project/settings.h); only the inputs, outputs, the length,
+// graph edits and the music file are declared here.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "core/base/file_util.h"
 #include "core/base/limits.h"
 #include "core/cli/command.h"
+#include "core/cli/setting_options.h"
 #include "core/io/clip_io.h"
 #include "core/project/pipeline.h"
 #include "core/project/project.h"
@@ -40,37 +42,14 @@ struct SynthOptions {
   std::string output;
   std::optional<int> frames;      // exact output length; default: the inputs' total length
   std::optional<double> seconds;  // or a duration, rounded to whole frames
-  std::uint64_t seed = 1;
-  std::optional<int> start;
-  std::optional<int> end;
-  int degree = 10;
-  int min_out_degree = 1;
-  bool heading_invariant = false;
-  double cutoff_root_hz = 3.0;
-  double cutoff_joints_hz = 6.0;
+  // Spellings kept from before the settings table: one cutoff for the root's orientation and
+  // translation, and "no denoising" (the default).
+  std::optional<double> cutoff_root_hz;
   bool no_filter = false;
-  bool denoise = false;
-  std::string transition = SeamTransitionName(StitchSettings{}.transition);
-  double transition_s = StitchSettings{}.transition_s;
-  bool no_foot_lock = false;
-  bool in_place = false;
-  bool random_ties = false;
-  int up_axis = 1;
   std::vector<int> exclude;
   std::string report;
-  // Segmentation overrides.
-  std::optional<int> periods;
-  std::optional<double> period_s;
-  double tolerance = 0.2;
-  bool free_start = false;
-  double lead_in_speed = SegmentationSettings{}.lead_in_speed;
-  double step_weight = SegmentationSettings{}.step_weight;
-  // Beat sync (ALGORITHM.md section 8): follow a music file's beats or a constant --bpm.
-  std::string music;
-  std::optional<double> bpm;
-  int beats_per_pattern = 0;  // 0 = automatic
-  bool beat_locked = false;
-  std::optional<double> downbeat_s;
+  std::string music;  // beat sync (ALGORITHM.md section 8): follow this music file's beats
+  std::shared_ptr<SettingOptions> settings;  // every pipeline setting (settings table)
 };
 
 // The beat-sync part of the report (null without music).
@@ -214,45 +193,23 @@ Result<Project> ProjectFromOptions(const SynthOptions& o, const CLI::App& app) {
       project.takes.push_back(take);
     }
   }
-  const auto given = [&](const char* name) { return !from_project || app.count(name) > 0; };
-  SegmentationSettings& seg = project.segmentation;
-  if (given("--periods")) seg.periods = o.periods;
-  if (given("--period")) seg.period_s = o.period_s;
-  if (given("--tolerance")) seg.tolerance = o.tolerance;
-  if (given("--free-start")) seg.free_start = o.free_start;
-  if (given("--lead-in-speed")) seg.lead_in_speed = o.lead_in_speed;
-  if (given("--step-weight")) seg.step_weight = o.step_weight;
   SynthesisSettings& syn = project.synthesis;
-  if (o.frames) syn.output_frames = *o.frames;
-  if (given("--degree")) syn.graph.max_degree = o.degree;
-  if (given("--min-out-degree")) syn.graph.min_out_degree = o.min_out_degree;
-  if (given("--heading-invariant")) syn.graph.heading_invariant = o.heading_invariant;
-  if (given("--up-axis")) syn.graph.up_axis = o.up_axis;
-  if (given("--exclude")) syn.edits.excluded_patterns = o.exclude;
-  if (given("--start")) syn.walk.start_pattern = o.start;
-  if (given("--end")) syn.walk.end_pattern = o.end;
-  if (given("--seed")) syn.walk.seed = o.seed;
-  if (given("--random-ties")) syn.walk.tie_break = o.random_ties ? TieBreak::kSeededRandom : TieBreak::kCheapest;
-  if (given("--in-place")) syn.assembly.in_place = o.in_place;
-  if (given("--cutoff-root")) {
-    syn.stitch.root_orientation_cutoff_hz = o.cutoff_root_hz;
-    syn.stitch.root_translation_cutoff_hz = o.cutoff_root_hz;
+  if (o.cutoff_root_hz) {
+    syn.stitch.root_orientation_cutoff_hz = *o.cutoff_root_hz;
+    syn.stitch.root_translation_cutoff_hz = *o.cutoff_root_hz;
   }
-  if (given("--cutoff-joints")) syn.stitch.joint_cutoff_hz = o.cutoff_joints_hz;
-  if (given("--denoise")) syn.stitch.denoise = o.denoise;
-  if (given("--no-filter") && o.no_filter) syn.stitch.denoise = false;
-  if (given("--transition")) syn.stitch.transition = *ParseSeamTransition(o.transition);
-  if (given("--transition-seconds")) syn.stitch.transition_s = o.transition_s;
-  if (given("--no-foot-lock")) syn.stitch.foot_lock = !o.no_foot_lock;
-  if (!o.music.empty() || o.bpm) {
-    MusicSettings music = project.music.value_or(MusicSettings{});
-    if (!o.music.empty()) music.path = o.music;
-    if (o.bpm) music.bpm = o.bpm;
-    if (o.beats_per_pattern > 0) music.beats_per_pattern = o.beats_per_pattern;
-    if (o.beat_locked) music.beat_locked = true;
-    if (o.downbeat_s) music.downbeat_s = *o.downbeat_s;
-    music.beat_sync = true;  // asked for on the command line
-    project.music = music;
+  o.settings->Apply(project);  // the flags given; the rest keeps the project's or the defaults
+  if (o.frames) syn.output_frames = *o.frames;
+  if (app.count("--exclude") > 0 || !from_project) syn.edits.excluded_patterns = o.exclude;
+  if (o.no_filter) syn.stitch.denoise = false;
+  bool music_given = !o.music.empty();
+  for (const SettingSpec& spec : PipelineSettingTable()) {
+    if (spec.access.music && o.settings->Given(spec.key)) music_given = true;
+  }
+  if (music_given) {
+    if (!project.music) project.music.emplace();
+    if (!o.music.empty()) project.music->path = o.music;
+    project.music->beat_sync = true;  // asked for on the command line
   }
   return project;
 }
@@ -364,82 +321,17 @@ std::function<int()> SetupSynth(CLI::App& app) {
   app.add_option("--seconds", o->seconds, "Output length in seconds")
       ->check(CLI::PositiveNumber)
       ->excludes(frames);
-  app.add_option("--seed", o->seed, "Seed of the start pattern and random tie-breaks")
-      ->capture_default_str();
-  app.add_option("--start", o->start, "Pattern id the dance starts with (see --report)");
-  app.add_option("--end", o->end, "Pattern id the dance ends with");
-  app.add_option("--degree", o->degree, "Maximum in/out degree D of the motion graph")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  app.add_option("--min-out-degree", o->min_out_degree,
-                 "Every pattern gets at least this many successors")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  app.add_flag("--heading-invariant", o->heading_invariant,
-               "Ignore the root yaw when comparing poses");
+  o->settings = std::make_shared<SettingOptions>(app, kCliSynth);
   app.add_option("--cutoff-root", o->cutoff_root_hz,
-                 "Denoising low-pass cutoff of the root rotation and translation (Hz)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--cutoff-joints", o->cutoff_joints_hz, "Denoising low-pass cutoff of the other joints (Hz)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_flag("--denoise", o->denoise,
-               "Denoise noisy input: the paper's FFT low-pass over the whole dance, on rotations "
-               "(cutoffs --cutoff-root, --cutoff-joints), followed by foot locking");
+                 "Denoising low-pass cutoff of the root rotation and translation together (Hz)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--no-filter", o->no_filter,
                "No denoising (the default; seam transitions and foot locking still apply)");
-  app.add_option("--transition", o->transition,
-                 "Seam transition: inertialize (on rotations, seam-local), raised-cosine (blend "
-                 "only) or euler-lowpass (blend, then the low-pass per Euler channel; the old "
-                 "default, for comparison)")
-      ->check(CLI::IsMember({"inertialize", "raised-cosine", "euler-lowpass"}))
-      ->capture_default_str();
-  app.add_option("--transition-seconds", o->transition_s,
-                 "Half width of a seam's transition in seconds")
-      ->check(CLI::Range(0.0, 10.0))
-      ->capture_default_str();
-  app.add_flag("--no-foot-lock", o->no_foot_lock,
-               "Do not restore the source's foot contacts after stitching");
-  app.add_flag("--in-place", o->in_place, "Keep the root's horizontal position fixed");
-  app.add_flag("--random-ties", o->random_ties,
-               "Break walk ties with the seed instead of the cheapest edge");
-  app.add_option("--up-axis", o->up_axis, "Vertical axis: 0 X, 1 Y, 2 Z")
-      ->check(CLI::Range(0, 2))
-      ->capture_default_str();
   app.add_option("--exclude", o->exclude, "Pattern ids to leave out of the dance");
   app.add_option("--music", o->music,
                  "Dance to this music: seams on its beats (wav, flac, ogg, mp3)");
-  app.add_option("--bpm", o->bpm, "Tempo to dance to (BPM): with --music it replaces the estimate")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--beats-per-pattern", o->beats_per_pattern,
-                 "Beats per pattern (default: automatic from 1,2,3,4,6,8,12,16)")
-      ->check(CLI::Range(1, 64));
-  app.add_flag("--beat-locked", o->beat_locked,
-               "Start each pattern on a tracked beat (default: constant tempo grid)");
-  app.add_option("--downbeat", o->downbeat_s, "Time of a pattern start in the music (seconds)")
-      ->check(CLI::NonNegativeNumber);
   app.add_option("--report", o->report,
                  "Write patterns, graph, walk, seams, metrics and seam quality as JSON");
-  app.add_option("--periods", o->periods, "Segmentation: number of periods p per take")
-      ->check(CLI::Range(2, 100000));
-  app.add_option("--period", o->period_s, "Segmentation: period length in seconds")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--tolerance", o->tolerance,
-                 "Segmentation: allowed relative deviation of a period")
-      ->check(CLI::Range(0.01, 0.99))
-      ->capture_default_str();
-  app.add_flag("--free-start", o->free_start, "Segmentation: the first and last period float within one period of the danced span");
-  app.add_option("--lead-in-speed", o->lead_in_speed,
-                 "Segmentation: opening and closing stretches slower than this fraction of the "
-                 "median speed are lead-in and tail, never a period (0 = off)")
-      ->check(CLI::Range(0.0, 0.99))
-      ->capture_default_str();
-  app.add_option("--step-weight", o->step_weight,
-                 "Segmentation: step anchoring, the weight of the feet's state at period starts (0 = off; "
-                 "about 0.15 with --free-start for loosely periodic step dances)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
   return [o, &app] { return RunSynth(*o, app); };
 }
 

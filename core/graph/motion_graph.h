@@ -24,6 +24,7 @@ struct GraphSettings {
   bool heading_invariant = false;  // also remove the root yaw before comparing poses
   int up_axis = 1;                 // vertical axis of the skeleton: 0 X, 1 Y (BVH default), 2 Z
   [[nodiscard]] Status Validate() const;
+  friend bool operator==(const GraphSettings&, const GraphSettings&) = default;
 };
 
 struct EdgeRef {
@@ -40,6 +41,7 @@ struct GraphEdits {
   [[nodiscard]] bool empty() const {
     return added_edges.empty() && removed_edges.empty() && excluded_patterns.empty();
   }
+  friend bool operator==(const GraphEdits&, const GraphEdits&) = default;
 };
 
 enum class EdgeOrigin { kAutomatic, kRelaxed, kUser };

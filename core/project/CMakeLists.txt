@@ -1,3 +1,3 @@
 choros_add_core_module(project
-  SOURCES project.cpp pipeline.cpp
+  SOURCES settings.cpp project.cpp pipeline.cpp
   DEPS choros::analysis choros::synthesis choros::io choros::tempo nlohmann_json::nlohmann_json)

@@ -216,56 +216,99 @@ class Reader {
   Error error_;
 };
 
-void ReadSegmentation(Reader& r, const json& s, SegmentationSettings& out) {
-  const std::string p = "segmentation.";
-  r.OptionalNumber(s, "periods", p, out.periods);
-  r.OptionalNumber(s, "period_s", p, out.period_s);
-  r.Number(s, "tolerance", p, out.tolerance);
-  std::string distance = out.distance == SegmentDistance::kLag ? "lag" : "resample";
-  r.String(s, "distance", p, distance);
-  if (distance == "lag") {
-    out.distance = SegmentDistance::kLag;
-  } else if (distance == "resample") {
-    out.distance = SegmentDistance::kResample;
-  } else {
-    r.Fail(p + "distance", "must be \"resample\" or \"lag\"");
+std::vector<std::string> KeyParts(std::string_view key) {
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', begin);
+    parts.emplace_back(key.substr(begin, dot == std::string_view::npos ? dot : dot - begin));
+    if (dot == std::string_view::npos) return parts;
+    begin = dot + 1;
   }
-  r.Bool(s, "free_start", p, out.free_start);
-  r.Number(s, "lead_in_speed", p, out.lead_in_speed);
-  r.Number(s, "q_rule_tolerance", p, out.q_rule_tolerance);
-  r.Number(s, "step_weight", p, out.step_weight);
-  r.Number(s, "min_period_s", p, out.period.min_period_s);
-  r.Number(s, "max_period_s", p, out.period.max_period_s);
-  r.Bool(s, "detrend_root_orientation", p, out.signal.detrend_root_orientation);
 }
 
-void ReadSynthesis(Reader& r, const json& s, SynthesisSettings& out) {
+// One table entry from its key path; absent keys keep the default, type errors name the key.
+void ReadSetting(Reader& r, const json& doc, const SettingSpec& spec, PipelineSettings& out) {
+  const std::vector<std::string> parts = KeyParts(spec.key);
+  const json* node = &doc;
+  std::string path;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    node = r.Object(*node, parts[i].c_str(), path);
+    if (node == nullptr || !r.ok()) return;
+    path += parts[i] + ".";
+  }
+  const char* key = parts.back().c_str();
+  if (!node->contains(key) || !r.ok()) return;
+  if (spec.optional() && node->at(key).is_null()) return spec.Set(out, std::monostate{});
+  SettingValue value;
+  switch (spec.type()) {
+    case SettingType::kBool: {
+      bool v = false;
+      r.Bool(*node, key, path, v);
+      value = v;
+      break;
+    }
+    case SettingType::kInt: {
+      int v = 0;
+      r.Integer(*node, key, path, v);
+      value = static_cast<std::int64_t>(v);
+      break;
+    }
+    case SettingType::kUnsigned: {
+      std::uint64_t v = 0;
+      r.Unsigned(*node, key, path, v);
+      value = v;
+      break;
+    }
+    case SettingType::kDouble: {
+      double v = 0.0;
+      r.Number(*node, key, path, v);
+      value = v;
+      break;
+    }
+    case SettingType::kChoice: {
+      std::string name;
+      r.String(*node, key, path, name);
+      if (!r.ok()) return;
+      const std::optional<SettingValue> choice = ParseSettingValue(spec, name);
+      // Names are exact in files (the CLI ignores case).
+      if (!choice || spec.choices[static_cast<size_t>(std::get<std::int64_t>(*choice))].name != name) {
+        return r.Fail(path + key, CheckSettingValue(spec, std::int64_t{-1}));
+      }
+      value = *choice;
+      break;
+    }
+  }
+  if (r.ok()) spec.Set(out, value);
+}
+
+json SettingJson(const SettingSpec& spec, const SettingValue& value) {
+  if (std::holds_alternative<std::monostate>(value)) return nullptr;
+  if (spec.type() == SettingType::kChoice) return FormatSettingValue(spec, value);
+  if (const bool* b = std::get_if<bool>(&value)) return *b;
+  if (const auto* i = std::get_if<std::int64_t>(&value)) return *i;
+  if (const auto* u = std::get_if<std::uint64_t>(&value)) return *u;
+  return std::get<double>(value);
+}
+
+void WriteSetting(json& doc, const SettingSpec& spec, const PipelineSettings& settings) {
+  const std::vector<std::string> parts = KeyParts(spec.key);
+  json* node = &doc;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) node = &(*node)[parts[i]];
+  (*node)[parts.back()] = SettingJson(spec, spec.Get(settings));
+}
+
+// The synthesis edits, which are not settings: graph edits and walk pins.
+void ReadSynthesisEdits(Reader& r, const json& s, SynthesisSettings& out) {
   const std::string p = "synthesis.";
-  r.Integer(s, "output_frames", p, out.output_frames);
   if (const json* g = r.Object(s, "graph", p)) {
     const std::string gp = p + "graph.";
-    r.Integer(*g, "max_degree", gp, out.graph.max_degree);
-    r.Integer(*g, "min_out_degree", gp, out.graph.min_out_degree);
-    r.Bool(*g, "heading_invariant", gp, out.graph.heading_invariant);
-    r.Integer(*g, "up_axis", gp, out.graph.up_axis);
     r.Edges(*g, "added_edges", gp, out.edits.added_edges);
     r.Edges(*g, "removed_edges", gp, out.edits.removed_edges);
     r.IntList(*g, "excluded_patterns", gp, out.edits.excluded_patterns);
   }
   if (const json* w = r.Object(s, "walk", p)) {
     const std::string wp = p + "walk.";
-    r.OptionalNumber(*w, "start_pattern", wp, out.walk.start_pattern);
-    r.OptionalNumber(*w, "end_pattern", wp, out.walk.end_pattern);
-    r.Unsigned(*w, "seed", wp, out.walk.seed);
-    std::string tie = out.walk.tie_break == TieBreak::kSeededRandom ? "seeded_random" : "cheapest";
-    r.String(*w, "tie_break", wp, tie);
-    if (tie == "cheapest") {
-      out.walk.tie_break = TieBreak::kCheapest;
-    } else if (tie == "seeded_random") {
-      out.walk.tie_break = TieBreak::kSeededRandom;
-    } else {
-      r.Fail(wp + "tie_break", "must be \"cheapest\" or \"seeded_random\"");
-    }
     if (w->contains("pins") && r.ok()) {
       const json& pins = w->at("pins");
       if (!pins.is_array()) return r.Fail(wp + "pins", "must be a list of {position, pattern}");
@@ -283,28 +326,6 @@ void ReadSynthesis(Reader& r, const json& s, SynthesisSettings& out) {
         out.walk.pins.push_back({*position, *pattern});
       }
     }
-  }
-  if (const json* a = r.Object(s, "assembly", p)) r.Bool(*a, "in_place", p + "assembly.", out.assembly.in_place);
-  if (const json* st = r.Object(s, "stitching", p)) {
-    const std::string sp = p + "stitching.";
-    r.Number(*st, "root_orientation_cutoff_hz", sp, out.stitch.root_orientation_cutoff_hz);
-    r.Number(*st, "root_translation_cutoff_hz", sp, out.stitch.root_translation_cutoff_hz);
-    r.Number(*st, "joint_cutoff_hz", sp, out.stitch.joint_cutoff_hz);
-    // Before seam transitions, "enabled" switched the low-pass that was the stitch; old files open
-    // with today's transitions and no denoising (README, "Projects").
-    if (st->contains("transition")) {
-      std::string name;
-      r.String(*st, "transition", sp, name);
-      const std::optional<SeamTransition> transition = ParseSeamTransition(name);
-      if (!transition) {
-        r.Fail(sp + "transition", "must be \"inertialize\", \"raised-cosine\" or \"euler-lowpass\"");
-      } else {
-        out.stitch.transition = *transition;
-      }
-    }
-    r.Number(*st, "transition_s", sp, out.stitch.transition_s);
-    r.Bool(*st, "denoise", sp, out.stitch.denoise);
-    r.Bool(*st, "foot_lock", sp, out.stitch.foot_lock);
   }
 }
 
@@ -347,22 +368,10 @@ Status CheckUtf8(const std::string& text, const std::string& what) {
 
 }  // namespace
 
-Status MusicSettings::Validate() const {
-  if (path.empty() && !bpm) return MakeError("music: give an audio file or a tempo (BPM)");
-  if (bpm && (!std::isfinite(*bpm) || *bpm < 20.0 || *bpm > 400.0))
-    return MakeError("music: tempo must be between 20 and 400 BPM");
-  if (tempo_factor != 0.5 && tempo_factor != 1.0 && tempo_factor != 2.0)
-    return MakeError("music: tempo factor must be 0.5, 1 or 2");
-  if (beats_per_pattern && (*beats_per_pattern < 1 || *beats_per_pattern > 64))
-    return MakeError("music: beats per pattern must be between 1 and 64");
-  if (!std::isfinite(downbeat_s) || downbeat_s < 0.0) return MakeError("music: downbeat must be >= 0 s");
-  return Status::Ok();
-}
-
 Status Project::Validate() const {
   if (schema_version > kProjectSchemaVersion || schema_version < 1)
     return MakeError("unsupported project schema version " + std::to_string(schema_version));
-  if (Status s = segmentation.Validate(); !s) return s;
+  if (Status s = ValidateSettings(*this); !s) return s;
   for (size_t t = 0; t < takes.size(); ++t) {
     const ProjectTake& take = takes[t];
     const std::string where = "take " + std::to_string(t + 1);
@@ -383,12 +392,7 @@ Status Project::Validate() const {
   if (Status s = CheckClipSize(synthesis.output_frames, 1, "the dance"); !s) {
     return MakeError("output length: " + s.error().message);
   }
-  if (Status s = synthesis.graph.Validate(); !s) return s;
   if (Status s = ValidateWalk(synthesis.walk, synthesis.output_frames); !s) return s;
-  if (Status s = synthesis.stitch.Validate(); !s) return s;
-  if (music) {
-    if (Status s = music->Validate(); !s) return s;
-  }
   return Status::Ok();
 }
 
@@ -407,58 +411,18 @@ std::string SerializeProject(const Project& project, const std::string& project_
   }
   doc["takes"] = takes;
 
-  const SegmentationSettings& seg = project.segmentation;
-  json s;
-  s["periods"] = seg.periods ? json(*seg.periods) : json(nullptr);
-  s["period_s"] = seg.period_s ? json(*seg.period_s) : json(nullptr);
-  s["tolerance"] = seg.tolerance;
-  s["distance"] = seg.distance == SegmentDistance::kLag ? "lag" : "resample";
-  s["free_start"] = seg.free_start;
-  s["lead_in_speed"] = seg.lead_in_speed;
-  s["q_rule_tolerance"] = seg.q_rule_tolerance;
-  s["step_weight"] = seg.step_weight;
-  s["min_period_s"] = seg.period.min_period_s;
-  s["max_period_s"] = seg.period.max_period_s;
-  s["detrend_root_orientation"] = seg.signal.detrend_root_orientation;
-  doc["segmentation"] = s;
-
+  for (const SettingSpec& spec : PipelineSettingTable()) {
+    if (!spec.access.music || project.music) WriteSetting(doc, spec, project);
+  }
   const SynthesisSettings& syn = project.synthesis;
-  json y;
-  y["output_frames"] = syn.output_frames;
-  y["graph"] = {{"max_degree", syn.graph.max_degree},
-                {"min_out_degree", syn.graph.min_out_degree},
-                {"heading_invariant", syn.graph.heading_invariant},
-                {"up_axis", syn.graph.up_axis},
-                {"added_edges", EdgesToJson(syn.edits.added_edges)},
-                {"removed_edges", EdgesToJson(syn.edits.removed_edges)},
-                {"excluded_patterns", syn.edits.excluded_patterns}};
+  json& graph = doc["synthesis"]["graph"];
+  graph["added_edges"] = EdgesToJson(syn.edits.added_edges);
+  graph["removed_edges"] = EdgesToJson(syn.edits.removed_edges);
+  graph["excluded_patterns"] = syn.edits.excluded_patterns;
   json pins = json::array();
   for (const WalkPin& pin : syn.walk.pins) pins.push_back({{"position", pin.position}, {"pattern", pin.pattern}});
-  y["walk"] = {{"start_pattern", syn.walk.start_pattern ? json(*syn.walk.start_pattern) : json(nullptr)},
-               {"end_pattern", syn.walk.end_pattern ? json(*syn.walk.end_pattern) : json(nullptr)},
-               {"seed", syn.walk.seed},
-               {"tie_break", syn.walk.tie_break == TieBreak::kSeededRandom ? "seeded_random" : "cheapest"},
-               {"pins", pins}};
-  y["assembly"] = {{"in_place", syn.assembly.in_place}};
-  y["stitching"] = {{"root_orientation_cutoff_hz", syn.stitch.root_orientation_cutoff_hz},
-                    {"root_translation_cutoff_hz", syn.stitch.root_translation_cutoff_hz},
-                    {"joint_cutoff_hz", syn.stitch.joint_cutoff_hz},
-                    {"transition", SeamTransitionName(syn.stitch.transition)},
-                    {"transition_s", syn.stitch.transition_s},
-                    {"denoise", syn.stitch.denoise},
-                    {"foot_lock", syn.stitch.foot_lock}};
-  doc["synthesis"] = y;
-
-  if (project.music) {
-    const MusicSettings& m = *project.music;
-    doc["music"] = {{"path", RelativeTo(m.path, project_dir)},
-                    {"bpm", m.bpm ? json(*m.bpm) : json(nullptr)},
-                    {"tempo_factor", m.tempo_factor},
-                    {"beats_per_pattern", m.beats_per_pattern ? json(*m.beats_per_pattern) : json(nullptr)},
-                    {"beat_locked", m.beat_locked},
-                    {"downbeat_s", m.downbeat_s},
-                    {"beat_sync", m.beat_sync}};
-  }
+  doc["synthesis"]["walk"]["pins"] = pins;
+  if (project.music) doc["music"]["path"] = RelativeTo(project.music->path, project_dir);
   // Invalid UTF-8 cannot be written as JSON; SaveProject refuses it first, other callers (the
   // editor's snapshots) get U+FFFD instead of an exception.
   return doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
@@ -536,20 +500,17 @@ Result<Project> ParseProject(std::string_view text, const std::string& file_name
       project.takes.push_back(std::move(take));
     }
   }
-  if (const json* s = r.Object(doc, "segmentation", "")) ReadSegmentation(r, *s, project.segmentation);
-  if (const json* y = r.Object(doc, "synthesis", "")) ReadSynthesis(r, *y, project.synthesis);
-  if (const json* m = r.Object(doc, "music", "")) {
-    MusicSettings music;
-    r.String(*m, "path", "music.", music.path);
-    r.OptionalNumber(*m, "bpm", "music.", music.bpm);
-    r.Number(*m, "tempo_factor", "music.", music.tempo_factor);
-    r.OptionalNumber(*m, "beats_per_pattern", "music.", music.beats_per_pattern);
-    r.Bool(*m, "beat_locked", "music.", music.beat_locked);
-    r.Number(*m, "downbeat_s", "music.", music.downbeat_s);
-    r.Bool(*m, "beat_sync", "music.", music.beat_sync);
-    music.path = Resolve(music.path, project_dir);
-    project.music = music;
+  if (r.ok() && doc.contains("music")) {
+    if (const json* m = r.Object(doc, "music", "")) {
+      project.music.emplace();
+      r.String(*m, "path", "music.", project.music->path);
+      project.music->path = Resolve(project.music->path, project_dir);
+    }
   }
+  for (const SettingSpec& spec : PipelineSettingTable()) {
+    if (!spec.access.music || project.music) ReadSetting(r, doc, spec, project);
+  }
+  if (const json* y = r.Object(doc, "synthesis", "")) ReadSynthesisEdits(r, *y, project.synthesis);
   if (!r.ok()) return r.error();
   if (Status s = project.Validate(); !s) return MakeFileError(file_name, 0, 0, s.error().message);
   return project;

@@ -4,7 +4,7 @@
 //
 // Validity rules (ParseProject checks them, Validate re-checks an in-memory project):
 //  - schema_version <= kProjectSchemaVersion (a newer file is refused, never half-read);
-//  - every setting passes its own Validate(); per-take boundaries are strictly increasing;
+//  - every setting passes ValidateSettings (settings.h); per-take boundaries are strictly increasing;
 //  - take paths are non-empty. Whether the files exist is not a validity rule (MissingTakes).
 #pragma once
 
@@ -15,6 +15,7 @@
 
 #include "core/analysis/segmentation.h"
 #include "core/base/result.h"
+#include "core/project/settings.h"
 #include "core/synthesis/synthesize.h"
 
 namespace choros {
@@ -35,25 +36,10 @@ struct ProjectTake {
   TakeEdits edits;
 };
 
-struct MusicSettings {
-  std::string path;                      // audio file, absolute in memory; "" = a tempo only (bpm)
-  std::optional<double> bpm;             // manual tempo; else tracked from the audio
-  double tempo_factor = 1.0;             // x2 / /2 corrections: 0.5, 1 or 2
-  std::optional<int> beats_per_pattern;  // else chosen automatically (least stretch)
-  bool beat_locked = false;              // follow the tracked beats instead of a constant tempo
-  double downbeat_s = 0.0;               // offset of the first pattern's beat
-  // false: the music is only carried along (the editor shows and plays it), the dance is not
-  // synchronised to it. Absent from older files = true.
-  bool beat_sync = true;
-  [[nodiscard]] Status Validate() const;
-};
-
-struct Project {
+// The settings (segmentation, synthesis, music: settings.h) plus the takes and their edits.
+struct Project : PipelineSettings {
   int schema_version = kProjectSchemaVersion;
   std::vector<ProjectTake> takes;
-  SegmentationSettings segmentation;  // shared by every take; pinned_frames unused (per take)
-  SynthesisSettings synthesis;        // output length, graph, graph edits, walk (seed, pins), ...
-  std::optional<MusicSettings> music;
 
   [[nodiscard]] Status Validate() const;
 };

@@ -40,6 +40,7 @@ struct AssemblySettings {
   bool align_planted_feet = false;
   int up_axis = 1;  // 0 X, 1 Y (BVH default), 2 Z
   [[nodiscard]] Status Validate() const;
+  friend bool operator==(const AssemblySettings&, const AssemblySettings&) = default;
 };
 
 // Where the output frames of one walk entry come from.

@@ -35,6 +35,7 @@ struct SynthesisSettings {
   // How the written dance carries its root motion (DanceAsWritten); Dance::clip keeps the hips'.
   RootMotion root_motion = RootMotion::kHips;
   [[nodiscard]] Status Validate() const;
+  friend bool operator==(const SynthesisSettings&, const SynthesisSettings&) = default;
 };
 
 struct Dance {

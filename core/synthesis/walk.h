@@ -24,6 +24,7 @@ enum class TieBreak { kCheapest, kSeededRandom };
 struct WalkPin {
   int position = 0;
   int pattern = 0;
+  friend bool operator==(const WalkPin&, const WalkPin&) = default;
 };
 
 struct WalkSettings {
@@ -43,6 +44,7 @@ struct WalkSettings {
   // used (the longer on a tie; Walk::frames says which). Not with end_pattern or entry lengths.
   bool loop = false;
   [[nodiscard]] Status Validate() const;
+  friend bool operator==(const WalkSettings&, const WalkSettings&) = default;
 };
 
 struct Walk {

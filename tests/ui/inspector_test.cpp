@@ -65,7 +65,8 @@ TEST_F(InspectorTest, ShowsTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.transition_s")->value(), 0.3);
   EXPECT_TRUE(Find<QCheckBox>("stitching.foot_lock")->isChecked());
   EXPECT_FALSE(Find<QCheckBox>("stitching.denoise")->isChecked());
-  EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.root_cutoff_hz")->value(), 3.0);
+  EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.root_orientation_cutoff_hz")->value(), 3.0);
+  EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.root_translation_cutoff_hz")->value(), 3.0);
   EXPECT_DOUBLE_EQ(Find<QDoubleSpinBox>("stitching.joint_cutoff_hz")->value(), 6.0);
   EXPECT_TRUE(
       Find<QDoubleSpinBox>("stitching.joint_cutoff_hz")->toolTip().contains("Default: 6.00 Hz"));
@@ -186,6 +187,32 @@ TEST_F(InspectorTest, ResetRestoresOneGroupOnly) {
   EXPECT_EQ(changed.count(), 1);
 }
 
+// Projects store the root's orientation and translation cutoffs apart; the inspector shows and
+// edits each (it used to write one value into both).
+TEST_F(InspectorTest, KeepsTheTwoRootCutoffsApart) {
+  PipelineParameters p;
+  p.stitching.root_orientation_cutoff_hz = 2.5;
+  p.stitching.root_translation_cutoff_hz = 1.75;
+  inspector_.setParameters(p);
+  QDoubleSpinBox* orientation = Find<QDoubleSpinBox>("stitching.root_orientation_cutoff_hz");
+  QDoubleSpinBox* translation = Find<QDoubleSpinBox>("stitching.root_translation_cutoff_hz");
+  EXPECT_DOUBLE_EQ(orientation->value(), 2.5);
+  EXPECT_DOUBLE_EQ(translation->value(), 1.75);
+  QSignalSpy changed(&inspector_, &Inspector::settingsChanged);
+  translation->setValue(4.0);
+  ASSERT_EQ(changed.count(), 1);
+  EXPECT_EQ(LastGroup(changed), ParameterGroup::kStitching);
+  EXPECT_DOUBLE_EQ(Last(changed).stitching.root_orientation_cutoff_hz, 2.5);
+  EXPECT_DOUBLE_EQ(Last(changed).stitching.root_translation_cutoff_hz, 4.0);
+#if CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
+  PipelineSettings settings;
+  ApplyToSettings(Last(changed), 30.0, settings);
+  EXPECT_DOUBLE_EQ(settings.synthesis.stitch.root_orientation_cutoff_hz, 2.5);
+  EXPECT_DOUBLE_EQ(settings.synthesis.stitch.root_translation_cutoff_hz, 4.0);
+  EXPECT_EQ(FromSettings(settings, 30.0).stitching, Last(changed).stitching);
+#endif
+}
+
 TEST_F(InspectorTest, BeatSyncFieldsNeedMusic) {
   QSignalSpy changed(&inspector_, &Inspector::settingsChanged);
   EXPECT_FALSE(Find<QComboBox>("beat_sync.beats_per_pattern")->isEnabled());
@@ -233,7 +260,7 @@ TEST(PipelineParameters, ValidateNamesTheBadField) {
   p.beat_sync.beats_per_pattern = 5;
   EXPECT_FALSE(p.Validate().ok());
   p = {};
-  p.stitching.root_cutoff_hz = 0.0;
+  p.stitching.root_translation_cutoff_hz = 0.0;
   EXPECT_FALSE(p.Validate().ok());
 }
 
@@ -263,7 +290,8 @@ TEST(PipelineParameters, MapOntoTheCoreSettingsAndBack) {
   p.graph.max_degree = 6;
   p.walk.start_pattern = 3;
   p.walk.tie_break = WalkTieBreak::kSeededRandom;
-  p.stitching.root_cutoff_hz = 2.0;
+  p.stitching.root_orientation_cutoff_hz = 2.5;
+  p.stitching.root_translation_cutoff_hz = 2.0;
   p.stitching.in_place = true;
   p.output.length_s = 20.0;
   PipelineSettings settings;
@@ -276,6 +304,8 @@ TEST(PipelineParameters, MapOntoTheCoreSettingsAndBack) {
   EXPECT_EQ(settings.synthesis.output_frames, 600);
   EXPECT_EQ(settings.synthesis.graph.max_degree, 6);
   EXPECT_EQ(settings.synthesis.walk.start_pattern, 3);
+  // The two root cutoffs stay apart (one field used to overwrite both).
+  EXPECT_DOUBLE_EQ(settings.synthesis.stitch.root_orientation_cutoff_hz, 2.5);
   EXPECT_DOUBLE_EQ(settings.synthesis.stitch.root_translation_cutoff_hz, 2.0);
   EXPECT_TRUE(settings.synthesis.assembly.in_place);
   EXPECT_TRUE(settings.synthesis.Validate().ok());

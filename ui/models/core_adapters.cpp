@@ -51,8 +51,8 @@ void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
   syn.stitch.transition_s = parameters.stitching.transition_s;
   syn.stitch.denoise = parameters.stitching.denoise;
   syn.stitch.foot_lock = parameters.stitching.foot_lock;
-  syn.stitch.root_orientation_cutoff_hz = parameters.stitching.root_cutoff_hz;
-  syn.stitch.root_translation_cutoff_hz = parameters.stitching.root_cutoff_hz;
+  syn.stitch.root_orientation_cutoff_hz = parameters.stitching.root_orientation_cutoff_hz;
+  syn.stitch.root_translation_cutoff_hz = parameters.stitching.root_translation_cutoff_hz;
   syn.stitch.joint_cutoff_hz = parameters.stitching.joint_cutoff_hz;
   syn.assembly.in_place = parameters.stitching.in_place;
 #endif
@@ -108,7 +108,8 @@ PipelineParameters FromSettings(const PipelineSettings& settings, double frame_r
   p.stitching.transition_s = syn.stitch.transition_s;
   p.stitching.denoise = syn.stitch.denoise;
   p.stitching.foot_lock = syn.stitch.foot_lock;
-  p.stitching.root_cutoff_hz = syn.stitch.root_orientation_cutoff_hz;
+  p.stitching.root_orientation_cutoff_hz = syn.stitch.root_orientation_cutoff_hz;
+  p.stitching.root_translation_cutoff_hz = syn.stitch.root_translation_cutoff_hz;
   p.stitching.joint_cutoff_hz = syn.stitch.joint_cutoff_hz;
   p.stitching.in_place = syn.assembly.in_place;
 #endif

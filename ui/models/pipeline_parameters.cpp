@@ -38,7 +38,8 @@ Status PipelineParameters::Validate() const {
   if (!(stitching.transition_s >= 0.0) || !std::isfinite(stitching.transition_s)) {
     return MakeError("The transition length must be 0 s or more.");
   }
-  if (!(stitching.root_cutoff_hz > 0.0) || !(stitching.joint_cutoff_hz > 0.0)) {
+  if (!(stitching.root_orientation_cutoff_hz > 0.0) ||
+      !(stitching.root_translation_cutoff_hz > 0.0) || !(stitching.joint_cutoff_hz > 0.0)) {
     return MakeError("Stitching cutoffs must be above 0 Hz.");
   }
   if (!(output.length_s >= 0.0) || !std::isfinite(output.length_s)) {

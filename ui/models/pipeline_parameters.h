@@ -1,9 +1,9 @@
 // PipelineParameters: every user-editable setting of the pipeline, as the inspector shows it.
 //
 // A UI-side mirror of the core stage settings (segmentation, graph, walk, stitching, output, beat
-// sync), with the defaults of ALGORITHM.md section 9. Plain data: copyable, comparable, no Qt, so
-// it travels in signals, undo commands and project files. Units are in the names. `Validate()`
-// states the rules once; the inspector's widget ranges keep every edit inside them.
+// sync) whose defaults are read from the core structs (core/project/settings.h declares every
+// setting once; the inspector is not generated from that table yet). Plain data: copyable,
+// comparable, no Qt, so it travels in signals and undo commands. Units are in the names.
 #pragma once
 
 #include <cstdint>
@@ -11,20 +11,24 @@
 #include <string>
 
 #include "core/base/result.h"
+#include "core/project/settings.h"
 
 namespace choros::ui {
 
-// The inspector's groups, in pipeline order: a change to one group re-runs its stage and every
-// later one (pipeline_parameters_core.h maps a group to the editor's PipelineStage).
-enum class ParameterGroup : std::uint8_t {
-  kSegmentation,
-  kGraph,
-  kWalk,
-  kStitching,
-  kOutput,
-  kBeatSync,
-};
-inline constexpr int kParameterGroupCount = 6;
+// The core structs' defaults, which every default below reads.
+inline const choros::PipelineSettings& CoreDefaults() {
+  static const choros::PipelineSettings defaults = [] {
+    choros::PipelineSettings d;
+    d.music.emplace();
+    return d;
+  }();
+  return defaults;
+}
+
+// The inspector's groups, in pipeline order: the settings table's (a change to one group re-runs
+// its stage and every later one; core_adapters.h maps a group to the editor's PipelineStage).
+using ParameterGroup = choros::SettingGroup;
+inline constexpr int kParameterGroupCount = choros::kSettingGroupCount;
 
 enum class SegmentDistance : std::uint8_t {
   kResampleMse,  // exact: both segments resampled to K = round(P^) samples
@@ -42,31 +46,31 @@ struct SegmentationParameters {
   // 0 = automatic. A nominal period length; p = round(take duration / period).
   double period_override_s = 0.0;
   // delta: segment lengths stay within [(1 - delta) P^, (1 + delta) P^]. In (0, 1).
-  double period_tolerance_fraction = 0.2;
+  double period_tolerance_fraction = CoreDefaults().segmentation.tolerance;
   SegmentDistance distance = SegmentDistance::kResampleMse;
   // Let the first boundary move into [0, L_max) so a lead-in is trimmed.
   bool free_start = false;
   // With free start: opening and closing stretches slower than this fraction of the take's median
   // speed are lead-in and tail (core SegmentationSettings::lead_in_speed). 0 = off, in [0, 1).
-  double lead_in_speed = 0.3;
+  double lead_in_speed = CoreDefaults().segmentation.lead_in_speed;
   // FFT search range of the period, T_min < T_max.
-  double min_period_s = 0.8;
-  double max_period_s = 12.0;
+  double min_period_s = CoreDefaults().segmentation.period.min_period_s;
+  double max_period_s = CoreDefaults().segmentation.period.max_period_s;
   // Step anchoring (core SegmentationSettings::step_weight): pulls consecutive period starts to
   // the same foot state. 0 = off (the default), >= 0.
-  double step_weight = 0.0;
+  double step_weight = CoreDefaults().segmentation.step_weight;
   friend bool operator==(const SegmentationParameters&, const SegmentationParameters&) = default;
 };
 
 struct GraphParameters {
-  int max_degree = 10;     // D: in- and out-degree cap of the cheapest-first insertion, >= 1
-  int min_out_degree = 1;  // k_min: 1 = stop exactly at strong connectivity; 1 <= k_min <= D
-  bool heading_invariant = false;  // also remove root yaw before comparing poses
+  int max_degree = CoreDefaults().synthesis.graph.max_degree;  // D: in- and out-degree cap of the cheapest-first insertion, >= 1
+  int min_out_degree = CoreDefaults().synthesis.graph.min_out_degree;  // k_min: 1 = stop exactly at strong connectivity; 1 <= k_min <= D
+  bool heading_invariant = CoreDefaults().synthesis.graph.heading_invariant;  // also remove root yaw before comparing poses
   friend bool operator==(const GraphParameters&, const GraphParameters&) = default;
 };
 
 struct WalkParameters {
-  std::uint32_t seed = 1;
+  std::uint32_t seed = static_cast<std::uint32_t>(CoreDefaults().synthesis.walk.seed);
   int start_pattern = -1;  // global pattern id, -1 = the pinned pattern, else chosen from the seed
   WalkTieBreak tie_break = WalkTieBreak::kCheapest;
   friend bool operator==(const WalkParameters&, const WalkParameters&) = default;
@@ -77,12 +81,15 @@ enum class StitchTransition : std::uint8_t { kInertialize, kRaisedCosine, kEuler
 
 struct StitchingParameters {
   StitchTransition transition = StitchTransition::kInertialize;
-  double transition_s = 0.3;     // longest half width of a seam's transition
-  bool denoise = false;          // the paper's whole-dance low-pass, on rotations
-  double root_cutoff_hz = 3.0;   // denoising: root orientation and translation (paper: 10% at 30 fps)
-  double joint_cutoff_hz = 6.0;  // denoising: every other joint (paper: 20% at 30 fps)
-  bool foot_lock = true;         // restore the source's foot contacts
-  bool in_place = false;         // keep the horizontal root position fixed
+  double transition_s = CoreDefaults().synthesis.stitch.transition_s;  // longest half width
+  bool denoise = CoreDefaults().synthesis.stitch.denoise;  // the paper's whole-dance low-pass
+  // Denoising cutoffs: the root's orientation and its translation (stored apart, as projects do),
+  // every other joint.
+  double root_orientation_cutoff_hz = CoreDefaults().synthesis.stitch.root_orientation_cutoff_hz;
+  double root_translation_cutoff_hz = CoreDefaults().synthesis.stitch.root_translation_cutoff_hz;
+  double joint_cutoff_hz = CoreDefaults().synthesis.stitch.joint_cutoff_hz;
+  bool foot_lock = CoreDefaults().synthesis.stitch.foot_lock;  // restore the source's foot contacts
+  bool in_place = CoreDefaults().synthesis.assembly.in_place;  // keep the horizontal root fixed
   friend bool operator==(const StitchingParameters&, const StitchingParameters&) = default;
 };
 
@@ -96,12 +103,12 @@ struct OutputParameters {
 
 struct BeatSyncParameters {
   std::string music_path;     // empty = no music (nothing to show, play or follow)
-  bool enabled = true;        // synchronise the dance to the music (with music loaded)
+  bool enabled = CoreDefaults().music->beat_sync;  // synchronise the dance to the music (with music loaded)
   double bpm_override = 0.0;  // 0 = the tempo tracked from the music; else 20-400 BPM
-  double tempo_factor = 1.0;  // octave correction of the tracked tempo: 0.5, 1 or 2
+  double tempo_factor = CoreDefaults().music->tempo_factor;  // octave correction of the tracked tempo: 0.5, 1 or 2
   int beats_per_pattern = 0;  // 0 = automatic (least stretch among {1,2,3,4,6,8,12,16})
-  bool beat_locked = false;   // follow the tracked beats instead of a constant tempo
-  double downbeat_s = 0.0;    // music time where a pattern starts; 0 = the first tracked beat
+  bool beat_locked = CoreDefaults().music->beat_locked;  // follow the tracked beats instead of a constant tempo
+  double downbeat_s = CoreDefaults().music->downbeat_s;  // music time where a pattern starts; 0 = the first tracked beat
   [[nodiscard]] bool has_music() const { return !music_path.empty(); }
   // The dance follows the music.
   [[nodiscard]] bool active() const { return enabled && has_music(); }

@@ -370,11 +370,15 @@ void Inspector::buildStitching() {
                                       "the whole dance, on rotations, then foot locking"),
                                    tr("off")));
   form->addRow(tr("Filter"), denoise_);
-  root_cutoff_hz_ = MakeDoubleSpin("stitching.root_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
-                                   WithDefault(tr("Denoising cutoff for the root orientation and "
-                                                  "translation (paper: 10% of the spectrum)"),
-                                               tr("3.00 Hz")));
-  form->addRow(tr("Root cutoff"), root_cutoff_hz_);
+  root_orientation_cutoff_hz_ = MakeDoubleSpin(
+      "stitching.root_orientation_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
+      WithDefault(tr("Denoising cutoff for the root orientation (paper: 10% of the spectrum)"),
+                  tr("3.00 Hz")));
+  form->addRow(tr("Root turn cutoff"), root_orientation_cutoff_hz_);
+  root_translation_cutoff_hz_ =
+      MakeDoubleSpin("stitching.root_translation_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
+                     WithDefault(tr("Denoising cutoff for the root position"), tr("3.00 Hz")));
+  form->addRow(tr("Root path cutoff"), root_translation_cutoff_hz_);
   joint_cutoff_hz_ = MakeDoubleSpin(
       "stitching.joint_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
       WithDefault(tr("Denoising cutoff for every other joint (paper: 20%)"), tr("6.00 Hz")));
@@ -386,7 +390,8 @@ void Inspector::buildStitching() {
   connect(transition_s_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
   connect(foot_lock_, &QCheckBox::toggled, this, &Inspector::onEdited);
   connect(denoise_, &QCheckBox::toggled, this, &Inspector::onEdited);
-  connect(root_cutoff_hz_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
+  connect(root_orientation_cutoff_hz_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
+  connect(root_translation_cutoff_hz_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
   connect(joint_cutoff_hz_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
   connect(in_place_, &QCheckBox::toggled, this, &Inspector::onEdited);
 }
@@ -514,7 +519,8 @@ void Inspector::setFrameRate(double frame_rate_hz) {
   // Cutoffs above Nyquist mean "no filtering"; keep them meaningful.
   const double nyquist_hz = frame_rate_hz / 2.0;
   writing_ = true;
-  root_cutoff_hz_->setMaximum(nyquist_hz);
+  root_orientation_cutoff_hz_->setMaximum(nyquist_hz);
+  root_translation_cutoff_hz_->setMaximum(nyquist_hz);
   joint_cutoff_hz_->setMaximum(nyquist_hz);
   writing_ = false;
   writeWidgets();
@@ -564,7 +570,8 @@ void Inspector::writeWidgets() {
   transition_s_->setValue(p.stitching.transition_s);
   foot_lock_->setChecked(p.stitching.foot_lock);
   denoise_->setChecked(p.stitching.denoise);
-  root_cutoff_hz_->setValue(p.stitching.root_cutoff_hz);
+  root_orientation_cutoff_hz_->setValue(p.stitching.root_orientation_cutoff_hz);
+  root_translation_cutoff_hz_->setValue(p.stitching.root_translation_cutoff_hz);
   joint_cutoff_hz_->setValue(p.stitching.joint_cutoff_hz);
   in_place_->setChecked(p.stitching.in_place);
   length_s_->setValue(p.output.length_s);
@@ -607,7 +614,8 @@ PipelineParameters Inspector::readWidgets() const {
   p.stitching.transition_s = transition_s_->value();
   p.stitching.foot_lock = foot_lock_->isChecked();
   p.stitching.denoise = denoise_->isChecked();
-  p.stitching.root_cutoff_hz = root_cutoff_hz_->value();
+  p.stitching.root_orientation_cutoff_hz = root_orientation_cutoff_hz_->value();
+  p.stitching.root_translation_cutoff_hz = root_translation_cutoff_hz_->value();
   p.stitching.joint_cutoff_hz = joint_cutoff_hz_->value();
   p.stitching.in_place = in_place_->isChecked();
   p.output.length_s = length_s_->value();

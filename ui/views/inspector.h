@@ -104,7 +104,8 @@ class Inspector : public QScrollArea {
   QDoubleSpinBox* transition_s_ = nullptr;
   QCheckBox* foot_lock_ = nullptr;
   QCheckBox* denoise_ = nullptr;
-  QDoubleSpinBox* root_cutoff_hz_ = nullptr;
+  QDoubleSpinBox* root_orientation_cutoff_hz_ = nullptr;
+  QDoubleSpinBox* root_translation_cutoff_hz_ = nullptr;
   QDoubleSpinBox* joint_cutoff_hz_ = nullptr;
   QCheckBox* in_place_ = nullptr;
 

@@ -37,20 +37,8 @@ enum class PipelineStage { kSegmentation = 0, kSynthesis = 1, kDone = 2 };
 
 const char* PipelineStageLabel(PipelineStage stage);
 
-struct PipelineSettings {
-#if CHOROS_HAVE_ANALYSIS
-  SegmentationSettings segmentation;
-#endif
-#if CHOROS_HAVE_SYNTHESIS
-  // output_frames == 0 means "as long as all takes together" (as long as the music with beat sync).
-  SynthesisSettings synthesis;
-#endif
-#if CHOROS_HAVE_PROJECT
-  // The loaded music (File > Load Music). With music->beat_sync the synthesis follows its beat
-  // grid exactly as RunProject does for the same project (core/project/pipeline.h).
-  std::optional<MusicSettings> music;
-#endif
-};
+// The segmentation, synthesis and music settings (core/project/settings.h, one table).
+using PipelineSettings = choros::PipelineSettings;
 
 struct PipelineResult {
   // Per take, parallel to PipelineInput::takes. Boundaries are what synthesis used (user overrides

@@ -10,38 +10,6 @@ namespace choros::ui {
 
 namespace {
 
-// Compile-time guards: a structured binding must name every field, so adding a field to one of
-// these settings stops the build here until SameProblemSettings below compares it too (a field it
-// missed would let a stale distance table answer for new settings).
-[[maybe_unused]] void GuardSegmentationSettingsFields(const SegmentationSettings& s) {
-  [[maybe_unused]] const auto& [periods, period_s, tolerance, distance, free_start, lead_in_speed,
-                                pinned_frames, q_rule_tolerance, q_rule_extra_pair_factor, step_weight, thread_count,
-                                decimation, period, signal] = s;
-}
-[[maybe_unused]] void GuardPeriodSettingsFields(const PeriodSettings& s) {
-  [[maybe_unused]] const auto& [min_period_s, max_period_s, confirm_with_autocorrelation,
-                                autocorrelation_margin] = s;
-}
-[[maybe_unused]] void GuardSignalSettingsFields(const SignalSettings& s) {
-  [[maybe_unused]] const auto& [representation, channel_weights, detrend_root_orientation, up_axis,
-                                periodicity_weights, periodic_min_period_s, periodic_max_period_s] =
-      s;
-}
-
-bool SamePeriodSettings(const PeriodSettings& a, const PeriodSettings& b) {
-  return a.min_period_s == b.min_period_s && a.max_period_s == b.max_period_s &&
-         a.confirm_with_autocorrelation == b.confirm_with_autocorrelation &&
-         a.autocorrelation_margin == b.autocorrelation_margin;
-}
-
-bool SameSignalSettings(const SignalSettings& a, const SignalSettings& b) {
-  return a.representation == b.representation && a.channel_weights == b.channel_weights &&
-         a.detrend_root_orientation == b.detrend_root_orientation && a.up_axis == b.up_axis &&
-         a.periodicity_weights == b.periodicity_weights &&
-         a.periodic_min_period_s == b.periodic_min_period_s &&
-         a.periodic_max_period_s == b.periodic_max_period_s;
-}
-
 std::vector<int> SortedUnique(std::vector<int> pins) {
   std::sort(pins.begin(), pins.end());
   pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
@@ -51,13 +19,13 @@ std::vector<int> SortedUnique(std::vector<int> pins) {
 }  // namespace
 
 bool SameProblemSettings(const SegmentationSettings& a, const SegmentationSettings& b) {
-  return a.periods == b.periods && a.period_s == b.period_s && a.tolerance == b.tolerance &&
-         a.distance == b.distance && a.free_start == b.free_start &&
-         a.lead_in_speed == b.lead_in_speed &&
-         a.q_rule_tolerance == b.q_rule_tolerance &&
-         a.q_rule_extra_pair_factor == b.q_rule_extra_pair_factor && a.step_weight == b.step_weight &&
-         a.thread_count == b.thread_count && a.decimation == b.decimation &&
-         SamePeriodSettings(a.period, b.period) && SameSignalSettings(a.signal, b.signal);
+  // Pins change the solve, not the problem (its distance table); every other field is compared by
+  // the settings' operator==, so a new field can never let a stale table answer for it.
+  SegmentationSettings a_problem = a;
+  SegmentationSettings b_problem = b;
+  a_problem.pinned_frames.clear();
+  b_problem.pinned_frames.clear();
+  return a_problem == b_problem;
 }
 
 SegmentationCache::SegmentationCache() : SegmentationCache(Options{}) {}

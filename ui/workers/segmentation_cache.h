@@ -39,7 +39,7 @@
 namespace choros::ui {
 
 // True when `a` and `b` build the same SegmentationProblem: every field equal except
-// pinned_frames (compared field by field, nested settings included).
+// pinned_frames (compared with the settings' operator==, nested settings included).
 bool SameProblemSettings(const SegmentationSettings& a, const SegmentationSettings& b);
 
 class SegmentationCache {
