@@ -7,6 +7,7 @@
 #include "core/motion/kinematics.h"
 #include "core/motion/rotation.h"
 #include "core/retarget/character_internal.h"
+#include "core/retarget/pose_kernels.h"
 #include "core/synthesis/foot_lock.h"
 
 namespace choros {
@@ -78,29 +79,30 @@ double LowestBelow(const RigView& rig, int joint) {
   return low;
 }
 
-// Mapped joints' world rotations from one source pose: W_source A W_rest, swung onto the source's
-// bone.
-void MappedRotations(const Plan& plan, const WorldPose& source, std::vector<Eigen::Matrix3d>& world) {
+// Mapped joints' world rotations from one source pose (world rotations and positions): W_source A
+// W_rest, swung onto the source's bone.
+void MappedRotations(const Plan& plan, const std::vector<Eigen::Matrix3d>& source_rotations,
+                     const Eigen::Matrix3Xd& source_positions, std::vector<Eigen::Matrix3d>& world) {
   for (size_t j = 0; j < plan.src_of.size(); ++j) {
     const int sj = plan.src_of[j];
     if (sj < 0) continue;
-    Eigen::Matrix3d r = source.rotations[static_cast<size_t>(sj)] * plan.offset_align[j];
+    Eigen::Matrix3d r = source_rotations[static_cast<size_t>(sj)] * plan.offset_align[j];
     const int c = plan.next[j];
     if (c >= 0) {
       const Eigen::Vector3d desired =
-          source.positions.col(plan.src_of[static_cast<size_t>(c)]) - source.positions.col(sj);
+          source_positions.col(plan.src_of[static_cast<size_t>(c)]) - source_positions.col(sj);
       r = MinimalRotation(r * plan.bone_local[j], desired) * r;
     }
     world[j] = r;
   }
 }
 
-// Unmapped joints' rotations from their parents, then every position down the hierarchy with the
-// hips at `hips_position` (a root above the hips stays at rest).
+// Unmapped joints' rotations from their parents, then positions down the hierarchy with the hips
+// at `hips_position` (a root above the hips stays at rest), for `joints` (ascending, each one's
+// parent listed before it or unchanged since it was last propagated).
 void Propagate(const Plan& plan, const Character& character, const Eigen::Vector3d& hips_position,
-               std::vector<Eigen::Matrix3d>& world, Eigen::Matrix3Xd& positions) {
-  const int n = character.joint_count();
-  for (int j = 0; j < n; ++j) {
+               const std::vector<int>& joints, std::vector<Eigen::Matrix3d>& world, Eigen::Matrix3Xd& positions) {
+  for (const int j : joints) {
     const int parent = character.joints[static_cast<size_t>(j)].parent;
     if (plan.src_of[static_cast<size_t>(j)] < 0) {
       world[static_cast<size_t>(j)] =
@@ -116,6 +118,39 @@ void Propagate(const Plan& plan, const Character& character, const Eigen::Vector
                          world[static_cast<size_t>(parent)] * plan.clip_skeleton.joints[static_cast<size_t>(j)].offset;
     }
   }
+}
+
+// Every joint of the character, in order.
+std::vector<int> AllJoints(const Character& character) {
+  std::vector<int> joints(static_cast<size_t>(character.joint_count()));
+  for (int j = 0; j < character.joint_count(); ++j) joints[static_cast<size_t>(j)] = j;
+  return joints;
+}
+
+// The joints on the paths from the root to `ends` (ancestors or self), ascending.
+std::vector<int> JointsAbove(const Character& character, const std::vector<int>& ends) {
+  std::vector<bool> in(static_cast<size_t>(character.joint_count()), false);
+  for (int e : ends) {
+    for (int a = e; a >= 0; a = character.joints[static_cast<size_t>(a)].parent) in[static_cast<size_t>(a)] = true;
+  }
+  std::vector<int> joints;
+  for (int j = 0; j < character.joint_count(); ++j) {
+    if (in[static_cast<size_t>(j)]) joints.push_back(j);
+  }
+  return joints;
+}
+
+// The joints in the subtrees of `tops` (self included), ascending.
+std::vector<int> JointsBelow(const Character& character, const std::vector<int>& tops) {
+  std::vector<bool> in(static_cast<size_t>(character.joint_count()), false);
+  std::vector<int> joints;
+  for (int j = 0; j < character.joint_count(); ++j) {
+    const int parent = character.joints[static_cast<size_t>(j)].parent;
+    in[static_cast<size_t>(j)] = std::find(tops.begin(), tops.end(), j) != tops.end() ||
+                                 (parent >= 0 && in[static_cast<size_t>(parent)]);
+    if (in[static_cast<size_t>(j)]) joints.push_back(j);
+  }
+  return joints;
 }
 
 // The structure of the retargeting: roles, the mapped joints and their rest alignment (needs no
@@ -286,8 +321,8 @@ Status CalibratePlan(Plan& plan, const Clip& source, const Character& character,
   ComputeWorldPose(source.skeleton, source.values.row(straight_frame), straight);
   std::vector<Eigen::Matrix3d> world(static_cast<size_t>(n), Eigen::Matrix3d::Identity());
   Eigen::Matrix3Xd posed(3, n);
-  MappedRotations(plan, straight, world);
-  Propagate(plan, character, Eigen::Vector3d::Zero(), world, posed);
+  MappedRotations(plan, straight.rotations, straight.positions, world);
+  Propagate(plan, character, Eigen::Vector3d::Zero(), AllJoints(character), world, posed);
   const std::array<int, 2> feet = {plan.roles.legs[0].end, plan.roles.legs[1].end};
   const double ankle_height = 0.5 * (posed(plan.up, feet[0]) + posed(plan.up, feet[1]));
   const double target_height = posed(plan.up, plan.hips) - ankle_height;
@@ -459,7 +494,7 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
   }
   // One forward kinematics pass over the source: its world positions, and what both passes below
   // need of its rotations (the mapped joints' world rotations, the knee axes), kept as
-  // quaternions rather than evaluated three times.
+  // quaternions.
   std::vector<int> mapped;
   for (int j = 0; j < n; ++j) {
     if (plan.src_of[static_cast<size_t>(j)] >= 0) mapped.push_back(j);
@@ -470,14 +505,19 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
   std::array<std::vector<Eigen::Vector3d>, 2> knee_axes;
   for (auto& axes : knee_axes) axes.resize(static_cast<size_t>(frames));
   {
+    // Each frame gathered into one contiguous row (the values are column-major), posed by a
+    // forward kinematics specialised to the skeleton.
+    const retarget_internal::SkeletonPoser poser(source.skeleton);
+    std::vector<double> row;
     std::vector<Eigen::Matrix3d> rotations(static_cast<size_t>(n), Eigen::Matrix3d::Identity());
     for (int f = 0; f < frames; ++f) {
       if ((f & 1023) == 0 && task.Cancelled()) return CancelledError();
-      ComputeWorldPose(source.skeleton, source.values.row(f), pose);
+      poser.GatherFrame(source.values, f, row);
+      poser.Pose(row.data(), pose.rotations, pose.positions);
       for (int j = 0; j < source.skeleton.joint_count(); ++j) {
         source_world.block<1, 3>(f, 3 * j) = pose.positions.col(j).transpose();
       }
-      MappedRotations(plan, pose, rotations);
+      MappedRotations(plan, pose.rotations, pose.positions, rotations);
       for (size_t k = 0; k < mapped_count; ++k) {
         mapped_rotations[static_cast<size_t>(f) * mapped_count + k] =
             Eigen::Quaterniond(rotations[static_cast<size_t>(mapped[k])]);
@@ -517,14 +557,29 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
   const EulerAxes zxy = {2, 0, 1};
   auto source_at = [&](int f, int j) -> Eigen::Vector3d { return source_world.block<1, 3>(f, 3 * j).transpose(); };
 
-  // The pose of frame f from the bone directions alone (no IK); returns the hips' place.
-  auto direction_pose = [&](int f, const Eigen::Vector3d& shift) -> Eigen::Vector3d {
-    for (size_t k = 0; k < mapped_count; ++k) {
+  // What each pass poses: pass 1 only the joints down to the ankles; pass 2 every joint, then
+  // again the legs after the IK and the feet after raising a toe.
+  const std::vector<int> all_joints = AllJoints(character);
+  const std::vector<int> to_ankles = JointsAbove(character, {plan.roles.legs[0].end, plan.roles.legs[1].end});
+  const std::vector<int> legs_below = JointsBelow(character, {plan.roles.legs[0].upper, plan.roles.legs[1].upper});
+  const std::vector<int> feet_below = JointsBelow(character, {plan.roles.legs[0].end, plan.roles.legs[1].end});
+  std::vector<size_t> mapped_to_ankles;  // indices into `mapped`
+  for (size_t k = 0; k < mapped_count; ++k) {
+    if (std::binary_search(to_ankles.begin(), to_ankles.end(), mapped[k])) mapped_to_ankles.push_back(k);
+  }
+  std::vector<size_t> every_mapped(mapped_count);
+  for (size_t k = 0; k < mapped_count; ++k) every_mapped[k] = k;
+
+  // The pose of frame f from the bone directions alone (no IK) for `joints` (`mapped_used`: the
+  // mapped ones among them); returns the hips' place.
+  auto direction_pose = [&](int f, const Eigen::Vector3d& shift, const std::vector<size_t>& mapped_used,
+                            const std::vector<int>& joints) -> Eigen::Vector3d {
+    for (const size_t k : mapped_used) {
       world[static_cast<size_t>(mapped[k])] = mapped_rotations[static_cast<size_t>(f) * mapped_count + k].toRotationMatrix();
     }
     Eigen::Vector3d hips_position = map_point(source_at(f, plan.source_hips));
     hips_position += shift;
-    Propagate(plan, character, hips_position, world, positions);
+    Propagate(plan, character, hips_position, joints, world, positions);
     return hips_position;
   };
 
@@ -540,7 +595,7 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       if (task.Cancelled()) return CancelledError();
       task.Report(0.5 * f / frames);
     }
-    direction_pose(f, Eigen::Vector3d::Zero());
+    direction_pose(f, Eigen::Vector3d::Zero(), mapped_to_ankles, to_ankles);
     for (int s = 0; s < 2; ++s) {
       fk_ankle[static_cast<size_t>(s)][static_cast<size_t>(f)] = positions.col(plan.roles.legs[static_cast<size_t>(s)].end);
       mapped_height[static_cast<size_t>(s)][static_cast<size_t>(f)] =
@@ -626,13 +681,34 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
     }
   }
 
+  // Where each joint's channels go. An unmapped joint keeps its rest rotation relative to its
+  // parent (Propagate), so its rotation channels are the same on every frame: those of the first
+  // frame (not of the rest rotation itself, whose half turns can come out as -180 where a posed
+  // frame gives +180 by rounding).
+  struct ChannelSlot {
+    int joint = -1;
+    int rotation = -1;  // Zrotation column when it changes from frame to frame
+    int position = -1;  // Xposition column
+  };
+  std::vector<ChannelSlot> moving_slots;
+  std::vector<ChannelSlot> resting_slots;  // their rotations: from the first frame
+  for (int j = 0; j < n; ++j) {
+    const Joint& joint = out.joints[static_cast<size_t>(j)];
+    if (joint.end_site) continue;
+    const int rz = out.ChannelColumn(j, Channel::kZrotation);
+    if (plan.src_of[static_cast<size_t>(j)] < 0) resting_slots.push_back({j, rz, -1});
+    const ChannelSlot slot{j, plan.src_of[static_cast<size_t>(j)] >= 0 ? rz : -1,
+                           out.ChannelColumn(j, Channel::kXposition)};
+    if (slot.rotation >= 0 || slot.position >= 0) moving_slots.push_back(slot);
+  }
+
   // Pass 2: the same poses with the legs solved onto the held ankles.
   for (int f = 0; f < frames; ++f) {
     if ((f & 255) == 0) {
       if (task.Cancelled()) return CancelledError();
       task.Report(0.5 + 0.5 * f / frames);
     }
-    const Eigen::Vector3d hips_position = direction_pose(f, lift[static_cast<size_t>(f)]);
+    const Eigen::Vector3d hips_position = direction_pose(f, lift[static_cast<size_t>(f)], every_mapped, all_joints);
     bool solved = false;
     for (int s = 0; s < 2; ++s) {
       const Limb& leg = plan.roles.legs[static_cast<size_t>(s)];
@@ -650,7 +726,7 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
           solution.hip_delta * solution.knee_delta * world[static_cast<size_t>(leg.lower)];
       solved = true;
     }
-    if (solved) Propagate(plan, character, hips_position, world, positions);
+    if (solved) Propagate(plan, character, hips_position, legs_below, world, positions);
     // A toe below the floor (a foot longer than the source's, pointing down) is raised to it by
     // turning the foot about the ankle: the foot flattens, the legs keep their directions.
     bool turned = false;
@@ -670,26 +746,34 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       world[static_cast<size_t>(leg.end)] = MinimalRotation(foot, wanted) * world[static_cast<size_t>(leg.end)];
       turned = true;
     }
-    if (turned) Propagate(plan, character, hips_position, world, positions);
-    // Channels.
-    for (int j = 0; j < n; ++j) {
-      const Joint& joint = out.joints[static_cast<size_t>(j)];
-      if (joint.end_site) continue;
-      const int parent = joint.parent;
-      const Eigen::Matrix3d local =
-          parent < 0 ? world[static_cast<size_t>(j)]
-                     : Eigen::Matrix3d(world[static_cast<size_t>(parent)].transpose() * world[static_cast<size_t>(j)]);
-      const Eigen::Vector3d euler = MatrixToEuler(zxy, local, previous_euler[static_cast<size_t>(j)]);
-      previous_euler[static_cast<size_t>(j)] = euler;
-      const int rz = out.ChannelColumn(j, Channel::kZrotation);
-      for (int k = 0; k < 3; ++k) result.clip.values(f, rz + k) = euler[k];
-      const int px = out.ChannelColumn(j, Channel::kXposition);
-      if (px >= 0) {
+    if (turned) Propagate(plan, character, hips_position, feet_below, world, positions);
+    // Channels: the rotations of the mapped joints (the others are constant), the positions.
+    if (f == 0) {
+      for (const ChannelSlot& slot : resting_slots) {
+        const int parent = out.joints[static_cast<size_t>(slot.joint)].parent;
+        const Eigen::Matrix3d local =
+            parent < 0 ? world[static_cast<size_t>(slot.joint)]
+                       : Eigen::Matrix3d(world[static_cast<size_t>(parent)].transpose() * world[static_cast<size_t>(slot.joint)]);
+        const Eigen::Vector3d euler = MatrixToEuler(zxy, local);
+        for (int k = 0; k < 3; ++k) result.clip.values.col(slot.rotation + k).setConstant(euler[k]);
+      }
+    }
+    for (const ChannelSlot& slot : moving_slots) {
+      const int j = slot.joint;
+      const int parent = out.joints[static_cast<size_t>(j)].parent;
+      if (slot.rotation >= 0) {
+        Eigen::Vector3d& euler = previous_euler[static_cast<size_t>(j)];
+        euler = parent < 0 ? retarget_internal::EulerZxy(world[static_cast<size_t>(j)], euler)
+                           : retarget_internal::LocalEulerZxy(world[static_cast<size_t>(parent)],
+                                                              world[static_cast<size_t>(j)], euler);
+        for (int k = 0; k < 3; ++k) result.clip.values(f, slot.rotation + k) = euler[k];
+      }
+      if (slot.position >= 0) {
         const Eigen::Vector3d t =
             parent < 0 ? Eigen::Vector3d(positions.col(j))
                        : Eigen::Vector3d(world[static_cast<size_t>(parent)].transpose() *
                                          (positions.col(j) - positions.col(parent)));
-        for (int k = 0; k < 3; ++k) result.clip.values(f, px + k) = t[k];
+        for (int k = 0; k < 3; ++k) result.clip.values(f, slot.position + k) = t[k];
       }
     }
   }

@@ -1,0 +1,138 @@
+#include "core/retarget/pose_kernels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/motion/kinematics.h"
+#include "core/motion/rotation.h"
+
+namespace choros::retarget_internal {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// m = m * AxisRotation(axis, degrees), touching only the two columns the rotation mixes.
+void TurnAbout(Eigen::Matrix3d& m, int axis, double degrees) {
+  const double r = degrees * kDegToRad;
+  const double c = std::cos(r), s = std::sin(r);
+  const int i = axis == 0 ? 1 : (axis == 1 ? 2 : 0);  // the columns (i, k) of the plane turned
+  const int k = axis == 0 ? 2 : (axis == 1 ? 0 : 1);  // from i towards k
+  const Eigen::Vector3d a = m.col(i);
+  const Eigen::Vector3d b = m.col(k);
+  m.col(i) = a * c + b * s;
+  m.col(k) = b * c - a * s;
+}
+
+// NearestAlias without the division and rounding when the angle is already within 180 degrees
+// (there round() gives 0, so the result is the same).
+double Alias(double degrees, double reference) {
+  const double difference = degrees - reference;
+  return std::abs(difference) < 180.0 ? degrees : NearestAlias(degrees, reference);
+}
+
+// MatrixToEuler for axes (Z, X, Y) from the five elements it reads outside gimbal lock; `gimbal`
+// true asks the caller for the general path.
+Eigen::Vector3d ZxyFromElements(double r21, double r01, double r11, double r20, double r22,
+                                const Eigen::Vector3d& near_degrees, bool& gimbal) {
+  const double sin_beta = std::clamp(r21, -1.0, 1.0);
+  gimbal = std::abs(sin_beta) > 1.0 - 1e-12;
+  if (gimbal) return Eigen::Vector3d::Zero();
+  const double beta = std::asin(sin_beta);
+  const double alpha = std::atan2(-r01, r11);
+  const double gamma = std::atan2(-r20, r22);
+  Eigen::Vector3d first = Eigen::Vector3d(alpha, beta, gamma) * kRadToDeg;
+  Eigen::Vector3d second(first[0] + 180.0, 180.0 - first[1], first[2] + 180.0);
+  for (int i = 0; i < 3; ++i) {
+    first[i] = Alias(first[i], near_degrees[i]);
+    second[i] = Alias(second[i], near_degrees[i]);
+  }
+  return (first - near_degrees).squaredNorm() <= (second - near_degrees).squaredNorm() ? first : second;
+}
+
+constexpr EulerAxes kZxy = {2, 0, 1};
+
+}  // namespace
+
+SkeletonPoser::SkeletonPoser(const Skeleton& skeleton) : skeleton_(&skeleton) {
+  channel_count_ = skeleton.channel_count();
+  joints_.resize(skeleton.joints.size());
+  for (size_t j = 0; j < skeleton.joints.size(); ++j) {
+    const Joint& joint = skeleton.joints[j];
+    JointPlan& plan = joints_[j];
+    plan.parent = joint.parent;
+    plan.offset = joint.offset;
+    for (size_t i = 0; i < joint.channels.size(); ++i) {
+      const Channel c = joint.channels[i];
+      const int column = joint.first_channel + static_cast<int>(i);
+      if (IsPosition(c)) {
+        plan.position_column[static_cast<size_t>(ChannelAxis(c))] = column;
+      } else if (IsRotation(c) && plan.rotation_count < 3) {
+        plan.rotation_axis[static_cast<size_t>(plan.rotation_count)] = ChannelAxis(c);
+        plan.rotation_column[static_cast<size_t>(plan.rotation_count)] = column;
+        ++plan.rotation_count;
+      } else {
+        plan.general = true;  // a scale channel, or a fourth rotation
+      }
+    }
+  }
+}
+
+void SkeletonPoser::GatherFrame(const Eigen::MatrixXd& values, int f, std::vector<double>& frame) const {
+  frame.resize(static_cast<size_t>(channel_count_));
+  const double* column = values.data() + f;
+  const Eigen::Index rows = values.rows();
+  for (int c = 0; c < channel_count_; ++c, column += rows) frame[static_cast<size_t>(c)] = *column;
+}
+
+void SkeletonPoser::Pose(const double* frame, std::vector<Eigen::Matrix3d>& rotations,
+                         Eigen::Matrix3Xd& positions) const {
+  const size_t n = joints_.size();
+  rotations.resize(n);
+  positions.resize(3, static_cast<Eigen::Index>(n));
+  for (size_t j = 0; j < n; ++j) {
+    const JointPlan& plan = joints_[j];
+    Eigen::Vector3d t = plan.offset;
+    for (int a = 0; a < 3; ++a) {
+      if (plan.position_column[static_cast<size_t>(a)] >= 0) t[a] = frame[plan.position_column[static_cast<size_t>(a)]];
+    }
+    const Eigen::Index jj = static_cast<Eigen::Index>(j);
+    Eigen::Matrix3d& world = rotations[j];
+    if (plan.parent < 0) {
+      world.setIdentity();
+      positions.col(jj) = t;
+    } else {
+      const size_t p = static_cast<size_t>(plan.parent);
+      world = rotations[p];
+      positions.col(jj) = positions.col(static_cast<Eigen::Index>(p)) + rotations[p] * t;
+    }
+    if (plan.general) {
+      const Eigen::Map<const Eigen::RowVectorXd> row(frame, channel_count_);
+      world = world * JointLocalRotation(skeleton_->joints[j], row);
+      continue;
+    }
+    for (int r = 0; r < plan.rotation_count; ++r) {
+      TurnAbout(world, plan.rotation_axis[static_cast<size_t>(r)], frame[plan.rotation_column[static_cast<size_t>(r)]]);
+    }
+  }
+}
+
+Eigen::Vector3d LocalEulerZxy(const Eigen::Matrix3d& parent, const Eigen::Matrix3d& world,
+                              const Eigen::Vector3d& near_degrees) {
+  // Elements (i, k) of parent^T * world: column i of the parent against column k of the joint.
+  auto element = [&](int i, int k) { return parent.col(i).dot(world.col(k)); };
+  bool gimbal = false;
+  const Eigen::Vector3d euler =
+      ZxyFromElements(element(2, 1), element(0, 1), element(1, 1), element(2, 0), element(2, 2), near_degrees, gimbal);
+  if (!gimbal) return euler;
+  return MatrixToEuler(kZxy, Eigen::Matrix3d(parent.transpose() * world), near_degrees);
+}
+
+Eigen::Vector3d EulerZxy(const Eigen::Matrix3d& r, const Eigen::Vector3d& near_degrees) {
+  bool gimbal = false;
+  const Eigen::Vector3d euler = ZxyFromElements(r(2, 1), r(0, 1), r(1, 1), r(2, 0), r(2, 2), near_degrees, gimbal);
+  return gimbal ? MatrixToEuler(kZxy, r, near_degrees) : euler;
+}
+
+}  // namespace choros::retarget_internal

@@ -1,0 +1,50 @@
+// The per-frame arithmetic of retargeting, specialised once per skeleton so that a frame costs
+// little more than its sines, cosines and arc tangents: forward kinematics of a clip's skeleton
+// and the Euler decomposition of a local rotation in the character clips' Z X Y order. Both give
+// what core/motion's general ComputeWorldPose and MatrixToEuler give, to rounding.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "core/motion/skeleton.h"
+
+namespace choros::retarget_internal {
+
+// Forward kinematics of one skeleton. Each world rotation is the parent's multiplied by one axis
+// rotation per rotation channel (12 multiplications each; joints with scale channels take
+// core/motion's general path).
+class SkeletonPoser {
+ public:
+  explicit SkeletonPoser(const Skeleton& skeleton);
+
+  [[nodiscard]] int channel_count() const { return channel_count_; }
+  // Gathers frame f of a column-major frames x channels matrix into `frame` (one contiguous row).
+  void GatherFrame(const Eigen::MatrixXd& values, int f, std::vector<double>& frame) const;
+  // World rotations and positions (3 x joints) of one frame of channel values.
+  void Pose(const double* frame, std::vector<Eigen::Matrix3d>& rotations, Eigen::Matrix3Xd& positions) const;
+
+ private:
+  struct JointPlan {
+    int parent = -1;
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    int rotation_count = 0;
+    std::array<int, 3> rotation_axis{};
+    std::array<int, 3> rotation_column{};
+    std::array<int, 3> position_column{-1, -1, -1};  // per axis X, Y, Z
+    bool general = false;                           // scale channels: core/motion's path
+  };
+  const Skeleton* skeleton_;
+  std::vector<JointPlan> joints_;
+  int channel_count_ = 0;
+};
+
+// MatrixToEuler({2, 0, 1}, parent^T * world, near_degrees): the Z X Y angles of a joint's rotation
+// relative to its parent, the solution nearest the previous frame's.
+Eigen::Vector3d LocalEulerZxy(const Eigen::Matrix3d& parent, const Eigen::Matrix3d& world,
+                              const Eigen::Vector3d& near_degrees);
+// The same for a root (the rotation itself).
+Eigen::Vector3d EulerZxy(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& near_degrees);
+
+}  // namespace choros::retarget_internal
