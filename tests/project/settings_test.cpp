@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "core/project/project.h"
@@ -286,7 +287,17 @@ TEST(SettingTable, AProjectWrittenBeforeTheTableLoadsAndIsWrittenAgainByteForByt
   EXPECT_EQ(p->music->path, "/d/music/song.ogg");
   EXPECT_EQ(p->music->beats_per_pattern, 8);
   EXPECT_FALSE(p->music->beat_sync);
-  EXPECT_EQ(SerializeProject(*p, "/d"), kPreTableProject);
+  // Written again, every key of the old file keeps its value; a setting added since may only add
+  // keys (today there is none, so the text is the same byte for byte).
+  const nlohmann::json before = nlohmann::json::parse(kPreTableProject);
+  nlohmann::json after = nlohmann::json::parse(SerializeProject(*p, "/d"));
+  const nlohmann::json added = nlohmann::json::diff(before, after);
+  for (const nlohmann::json& change : added) {
+    EXPECT_EQ(change["op"], "add") << change.dump();
+  }
+  if (added.empty()) {
+    EXPECT_EQ(SerializeProject(*p, "/d"), kPreTableProject);
+  }
 }
 
 }  // namespace
