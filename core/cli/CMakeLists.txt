@@ -1,4 +1,5 @@
 # Every cmd_*.cpp is one subcommand; they self-register, so choros-cli links this whole-archive.
+# setting_options.cpp: the options of the pipeline settings, generated from the settings table.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 choros_add_core_module(cli SOURCES ${cli_sources}
   DEPS choros::base choros_motion choros_io choros_sample choros_analysis choros_graph
