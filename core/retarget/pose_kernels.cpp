@@ -25,6 +25,28 @@ void TurnAbout(Eigen::Matrix3d& m, int axis, double degrees) {
   m.col(k) = b * c - a * s;
 }
 
+// atan(x) for x in [0, 0.66].
+double AtanSeries(double x) {
+  const double z = x * x;
+  const double p = (((-8.750608600031904122785e-01 * z - 1.615753718733365076637e+01) * z -
+                     7.500855792314704667340e+01) * z - 1.228866684490136173410e+02) * z -
+                   6.485021904942025371773e+01;
+  const double q = ((((z + 2.485846490142306297962e+01) * z + 1.650270098316988542046e+02) * z +
+                     4.328810604912902668951e+02) * z + 4.853903996359136964868e+02) * z +
+                   1.945506571482613964425e+02;
+  return x * (z * p / q) + x;
+}
+
+// atan(x) for x >= 0, reduced to [0, 0.66] through atan(x) = pi/2 - atan(1/x) above tan(3 pi/8)
+// and pi/4 + atan((x - 1) / (x + 1)) between.
+double AtanPositive(double x) {
+  constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - double(pi/2)
+  constexpr double kTan3Pi8 = 2.41421356237309504880;
+  if (x <= 0.66) return AtanSeries(x);
+  if (x > kTan3Pi8) return std::numbers::pi / 2 - AtanSeries(1.0 / x) + kMoreBits;
+  return std::numbers::pi / 4 + AtanSeries((x - 1.0) / (x + 1.0)) + 0.5 * kMoreBits;
+}
+
 // NearestAlias without the division and rounding when the angle is already within 180 degrees
 // (there round() gives 0, so the result is the same).
 double Alias(double degrees, double reference) {
@@ -39,9 +61,9 @@ Eigen::Vector3d ZxyFromElements(double r21, double r01, double r11, double r20, 
   const double sin_beta = std::clamp(r21, -1.0, 1.0);
   gimbal = std::abs(sin_beta) > 1.0 - 1e-12;
   if (gimbal) return Eigen::Vector3d::Zero();
-  const double beta = std::asin(sin_beta);
-  const double alpha = std::atan2(-r01, r11);
-  const double gamma = std::atan2(-r20, r22);
+  const double beta = FastAsin(sin_beta);
+  const double alpha = FastAtan2(-r01, r11);
+  const double gamma = FastAtan2(-r20, r22);
   Eigen::Vector3d first = Eigen::Vector3d(alpha, beta, gamma) * kRadToDeg;
   Eigen::Vector3d second(first[0] + 180.0, 180.0 - first[1], first[2] + 180.0);
   for (int i = 0; i < 3; ++i) {
@@ -54,6 +76,22 @@ Eigen::Vector3d ZxyFromElements(double r21, double r01, double r11, double r20, 
 constexpr EulerAxes kZxy = {2, 0, 1};
 
 }  // namespace
+
+double FastAtan2(double y, double x) {
+  if (!(std::isfinite(x) && std::isfinite(y)) || x == 0.0 || y == 0.0) return std::atan2(y, x);
+  const double ratio = y / x;
+  const double q = ratio < 0.0 ? -AtanPositive(-ratio) : AtanPositive(ratio);
+  if (x > 0.0) return q;
+  return q <= 0.0 ? q + std::numbers::pi : q - std::numbers::pi;
+}
+
+double FastAsin(double x) {
+  if (!(std::abs(x) <= 1.0) || x == 0.0) return std::asin(x);
+  const double a = std::abs(x);
+  const double c = std::sqrt((1.0 - a) * (1.0 + a));  // cos(asin(a)), without 1 - a * a's cancellation
+  const double r = a > 0.7 ? std::numbers::pi / 2 - AtanPositive(c / a) : AtanPositive(a / c);
+  return x < 0.0 ? -r : r;
+}
 
 SkeletonPoser::SkeletonPoser(const Skeleton& skeleton) : skeleton_(&skeleton) {
   channel_count_ = skeleton.channel_count();

@@ -40,6 +40,12 @@ class SkeletonPoser {
   int channel_count_ = 0;
 };
 
+// Arc tangent and arc sine to within a few units in the last place of std::atan2 and std::asin
+// (Cephes' rational approximation of atan on [0, 0.66] after range reduction), without the
+// rounding-mode save and restore of the C library's; zeros, infinities and NaN go to the library.
+double FastAtan2(double y, double x);
+double FastAsin(double x);
+
 // MatrixToEuler({2, 0, 1}, parent^T * world, near_degrees): the Z X Y angles of a joint's rotation
 // relative to its parent, the solution nearest the previous frame's.
 Eigen::Vector3d LocalEulerZxy(const Eigen::Matrix3d& parent, const Eigen::Matrix3d& world,
