@@ -79,21 +79,25 @@ double LowestBelow(const RigView& rig, int joint) {
   return low;
 }
 
-// Mapped joints' world rotations from one source pose (world rotations and positions): W_source A
-// W_rest, swung onto the source's bone.
+// The world rotation of mapped joint j from one source pose (world rotations and positions):
+// W_source A W_rest, swung onto the source's bone.
+Eigen::Quaterniond MappedRotation(const Plan& plan, const std::vector<Eigen::Matrix3d>& source_rotations,
+                                  const Eigen::Matrix3Xd& source_positions, size_t j) {
+  const int sj = plan.src_of[j];
+  const Eigen::Matrix3d r = source_rotations[static_cast<size_t>(sj)] * plan.offset_align[j];
+  const int c = plan.next[j];
+  if (c < 0) return Eigen::Quaterniond(r);
+  const Eigen::Vector3d from = r * plan.bone_local[j];
+  const Eigen::Vector3d to = source_positions.col(plan.src_of[static_cast<size_t>(c)]) - source_positions.col(sj);
+  if (from.norm() < 1e-12 || to.norm() < 1e-12) return Eigen::Quaterniond(r);
+  return Eigen::Quaterniond::FromTwoVectors(from, to) * Eigen::Quaterniond(r);
+}
+
+// Every mapped joint's world rotation (MappedRotation) into `world`.
 void MappedRotations(const Plan& plan, const std::vector<Eigen::Matrix3d>& source_rotations,
                      const Eigen::Matrix3Xd& source_positions, std::vector<Eigen::Matrix3d>& world) {
   for (size_t j = 0; j < plan.src_of.size(); ++j) {
-    const int sj = plan.src_of[j];
-    if (sj < 0) continue;
-    Eigen::Matrix3d r = source_rotations[static_cast<size_t>(sj)] * plan.offset_align[j];
-    const int c = plan.next[j];
-    if (c >= 0) {
-      const Eigen::Vector3d desired =
-          source_positions.col(plan.src_of[static_cast<size_t>(c)]) - source_positions.col(sj);
-      r = MinimalRotation(r * plan.bone_local[j], desired) * r;
-    }
-    world[j] = r;
+    if (plan.src_of[j] >= 0) world[j] = MappedRotation(plan, source_rotations, source_positions, j).toRotationMatrix();
   }
 }
 
@@ -509,7 +513,6 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
     // forward kinematics specialised to the skeleton.
     const retarget_internal::SkeletonPoser poser(source.skeleton);
     std::vector<double> row;
-    std::vector<Eigen::Matrix3d> rotations(static_cast<size_t>(n), Eigen::Matrix3d::Identity());
     for (int f = 0; f < frames; ++f) {
       if ((f & 1023) == 0 && task.Cancelled()) return CancelledError();
       poser.GatherFrame(source.values, f, row);
@@ -517,10 +520,9 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       for (int j = 0; j < source.skeleton.joint_count(); ++j) {
         source_world.block<1, 3>(f, 3 * j) = pose.positions.col(j).transpose();
       }
-      MappedRotations(plan, pose.rotations, pose.positions, rotations);
       for (size_t k = 0; k < mapped_count; ++k) {
         mapped_rotations[static_cast<size_t>(f) * mapped_count + k] =
-            Eigen::Quaterniond(rotations[static_cast<size_t>(mapped[k])]);
+            MappedRotation(plan, pose.rotations, pose.positions, static_cast<size_t>(mapped[k]));
       }
       for (int s = 0; s < 2; ++s) {
         knee_axes[static_cast<size_t>(s)][static_cast<size_t>(f)] =
