@@ -1385,6 +1385,10 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>&lt;b&gt;Choros&lt;/b&gt; %1&lt;br&gt;Τεμαχίζει έναν περιοδικό χορό στα μοτίβα του και συνθέτει από αυτά νέους χορούς χωρίς ραφές.</translation>
     </message>
     <message>
+        <source>Test characters: CesiumMan by Cesium, CC BY 4.0; the KayKit Knight by Kay Lousberg, CC0.</source>
+        <translation>Χαρακτήρες δοκιμών: CesiumMan από την Cesium, CC BY 4.0· ο Ιππότης του KayKit από τον Kay Lousberg, CC0.</translation>
+    </message>
+    <message>
         <source>Main Tool Bar</source>
         <translation>Κύρια γραμμή εργαλείων</translation>
     </message>

@@ -84,6 +84,7 @@ EL = {
 '<br>M = %1, F = %2 at the playhead': '<br>M = %1, F = %2 στην κεφαλή',
 'A joint angle before and after the stitching filter, seams dashed': 'Μια γωνία άρθρωσης πριν και μετά το φίλτρο συρραφής, οι ραφές διακεκομμένες',
 'About Choros': 'Σχετικά με το Choros',
+'Test characters: CesiumMan by Cesium, CC BY 4.0; the KayKit Knight by Kay Lousberg, CC0.': 'Χαρακτήρες δοκιμών: CesiumMan από την Cesium, CC BY 4.0· ο Ιππότης του KayKit από τον Kay Lousberg, CC0.',
 'Add Edge %1 → %2': 'Προσθήκη ακμής %1 → %2',
 'Add Take %1': 'Προσθήκη λήψης %1',
 'Add Takes': 'Προσθήκη λήψεων',

@@ -185,7 +185,10 @@ void MainWindow::CreateMenus() {
     QMessageBox::about(this, tr("About Choros"),
                        tr("<b>Choros</b> %1<br>Segments a periodic dance into its patterns and "
                           "synthesises new seamless dances from them.")
-                           .arg(QApplication::applicationVersion()));
+                               .arg(QApplication::applicationVersion()) +
+                           QStringLiteral("<br><br>") +
+                           tr("Test characters: CesiumMan by Cesium, CC BY 4.0; the KayKit Knight "
+                              "by Kay Lousberg, CC0."));
   });
 }
 
