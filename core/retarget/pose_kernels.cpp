@@ -13,10 +13,40 @@ namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
+}  // namespace
+
+void SinCosDegrees(double degrees, double& sine, double& cosine) {
+  if (!(std::abs(degrees) < 1e15)) {
+    const double r = degrees * kDegToRad;
+    sine = std::sin(r);
+    cosine = std::cos(r);
+    return;
+  }
+  // The nearest quarter turn k; degrees - 90 k is exact (Sterbenz) and within 45.
+  const double scaled = degrees / 90.0;
+  const long long k = static_cast<long long>(scaled + (scaled >= 0.0 ? 0.5 : -0.5));
+  const double r = (degrees - 90.0 * static_cast<double>(k)) * kDegToRad;
+  const double z = r * r;
+  const double s = r + r * z * (((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z +
+                                   2.75573136213857245213e-6) * z - 1.98412698295895385996e-4) * z +
+                                 8.33333333332211858878e-3) * z - 1.66666666666666307295e-1);
+  const double c = 1.0 - 0.5 * z + z * z * (((((-1.13585365213876817300e-11 * z + 2.08757008419747316778e-9) * z -
+                                               2.75573141792967388112e-7) * z + 2.48015872888517045348e-5) * z -
+                                             1.38888888888730564116e-3) * z + 4.16666666666665929218e-2);
+  switch (k & 3) {
+    case 0: sine = s; cosine = c; break;
+    case 1: sine = c; cosine = -s; break;
+    case 2: sine = -s; cosine = -c; break;
+    default: sine = -c; cosine = s; break;
+  }
+}
+
+namespace {
+
 // m = m * AxisRotation(axis, degrees), touching only the two columns the rotation mixes.
 void TurnAbout(Eigen::Matrix3d& m, int axis, double degrees) {
-  const double r = degrees * kDegToRad;
-  const double c = std::cos(r), s = std::sin(r);
+  double s = 0.0, c = 1.0;
+  SinCosDegrees(degrees, s, c);
   const int i = axis == 0 ? 1 : (axis == 1 ? 2 : 0);  // the columns (i, k) of the plane turned
   const int k = axis == 0 ? 2 : (axis == 1 ? 0 : 1);  // from i towards k
   const Eigen::Vector3d a = m.col(i);

@@ -45,6 +45,9 @@ class SkeletonPoser {
 // rounding-mode save and restore of the C library's; zeros, infinities and NaN go to the library.
 double FastAtan2(double y, double x);
 double FastAsin(double x);
+// Sine and cosine of an angle in degrees: reduced exactly to within 45 degrees of a multiple of 90
+// (so sin(180) is 0), then Cephes' polynomials; beyond 1e15 degrees the library's.
+void SinCosDegrees(double degrees, double& sine, double& cosine);
 
 // MatrixToEuler({2, 0, 1}, parent^T * world, near_degrees): the Z X Y angles of a joint's rotation
 // relative to its parent, the solution nearest the previous frame's.

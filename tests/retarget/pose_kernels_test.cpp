@@ -62,6 +62,42 @@ TEST(PoseKernels, AsinMatchesTheLibrary) {
   EXPECT_TRUE(std::isnan(FastAsin(1.5)));
 }
 
+TEST(PoseKernels, SinCosDegreesMatchesTheLibrary) {
+  std::mt19937_64 random(15);
+  std::uniform_real_distribution<double> angle(-3600.0, 3600.0);
+  double worst = 0.0;
+  for (int i = 0; i < 2000000; ++i) {
+    const double degrees = i % 4 == 0 ? angle(random) * 1e-6 : angle(random);
+    double s = 0.0, c = 0.0;
+    SinCosDegrees(degrees, s, c);
+    // The library's argument degrees * pi / 180 is itself rounded, by up to 2e-18 per degree.
+    const double r = degrees * M_PI / 180.0;
+    const double allowed = 2e-16 + 4e-18 * std::abs(degrees);
+    worst = std::max(worst, std::max(std::abs(s - std::sin(r)), std::abs(c - std::cos(r))) / allowed);
+  }
+  EXPECT_LE(worst, 1.0);
+  // Quarter turns are exact, and the reduction's boundaries are continuous.
+  for (int k = -8; k <= 8; ++k) {
+    double s = 0.0, c = 0.0;
+    SinCosDegrees(90.0 * k, s, c);
+    EXPECT_EQ(std::abs(s), (k % 2 == 0) ? 0.0 : 1.0) << k;
+    EXPECT_EQ(std::abs(c), (k % 2 == 0) ? 1.0 : 0.0) << k;
+    for (double edge : {-45.0, 45.0}) {
+      const double d = 90.0 * k + edge;
+      double s1 = 0.0, c1 = 0.0, s2 = 0.0, c2 = 0.0;
+      SinCosDegrees(std::nextafter(d, -1e9), s1, c1);
+      SinCosDegrees(std::nextafter(d, 1e9), s2, c2);
+      EXPECT_NEAR(s1, std::sin(d * M_PI / 180.0), 4e-15) << d;  // one ulp of d is 2e-15 rad
+      EXPECT_NEAR(s2, std::sin(d * M_PI / 180.0), 4e-15) << d;
+      EXPECT_NEAR(c1, std::cos(d * M_PI / 180.0), 4e-15) << d;
+      EXPECT_NEAR(c2, std::cos(d * M_PI / 180.0), 4e-15) << d;
+    }
+  }
+  double s = 0.0, c = 0.0;
+  SinCosDegrees(std::nan(""), s, c);
+  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+}
+
 TEST(PoseKernels, EulerZxyMatchesMatrixToEuler) {
   std::mt19937_64 random(13);
   std::uniform_real_distribution<double> angle(-720.0, 720.0);
