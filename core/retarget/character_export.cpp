@@ -16,17 +16,12 @@
 #include <vector>
 
 #include "core/base/file_util.h"
+#include "core/retarget/character_internal.h"
 
 namespace choros {
 namespace {
 
 constexpr double kUnchanged = 1e-7;
-
-// Image bytes are copied as they are; the loader never decodes them.
-bool KeepImageBytes(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                    const unsigned char*, int, void*) {
-  return true;
-}
 
 std::string Lower(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
@@ -287,17 +282,9 @@ Status SaveCharacterGlb(const std::string& path, const Character& character, con
                          "only a glTF or GLB character can be written with its mesh");
   }
   if (Status s = clip.Validate(); !s.ok()) return s;
-  if (Status s = CheckRegularFile(character.source_path, "character"); !s.ok()) return s;
   tinygltf::Model model;
-  tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(KeepImageBytes, nullptr);
-  std::string err, warn;
-  const bool binary = Lower(std::filesystem::path(character.source_path).extension().string()) == ".glb";
-  const bool read = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, character.source_path)
-                           : loader.LoadASCIIFromFile(&model, &err, &warn, character.source_path);
-  if (!read) {
-    while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
-    return MakeFileError(character.source_path, 0, 0, "cannot read glTF: " + err);
+  if (Status s = retarget_internal::ReadGltfModel(character.source_path, model, "character"); !s.ok()) {
+    return s;
   }
   for (const CharacterJoint& joint : character.joints) {
     if (!joint.end_site && (joint.source_node < 0 ||

@@ -16,13 +16,15 @@
 namespace choros::retarget_internal {
 namespace {
 
-// Images are copied by the exporter from the source file; the loader never decodes them.
-bool SkipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
-               int, void*) {
+// Images stay encoded: the exporter copies their bytes, the editor decodes them itself.
+bool LeaveImageEncoded(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                       const unsigned char*, int, void*) {
   return true;
 }
 
-Eigen::Matrix4d NodeLocal(const tinygltf::Node& node) {
+}  // namespace
+
+Eigen::Matrix4d GltfNodeLocal(const tinygltf::Node& node) {
   if (node.matrix.size() == 16) {
     Eigen::Matrix4d m;
     for (int c = 0; c < 4; ++c) {
@@ -40,8 +42,6 @@ Eigen::Matrix4d NodeLocal(const tinygltf::Node& node) {
   if (node.scale.size() == 3) s = {node.scale[0], node.scale[1], node.scale[2]};
   return ComposeTrs(t, q, s);
 }
-
-}  // namespace
 
 Status ReadGltfAccessor(const tinygltf::Model& model, int index, int components, std::vector<double>& out,
                         const std::string& path) {
@@ -108,11 +108,10 @@ Status ReadGltfAccessor(const tinygltf::Model& model, int index, int components,
   return Status::Ok();
 }
 
-Result<Character> LoadGltfCharacter(const std::string& path) {
-  if (Status s = CheckRegularFile(path); !s) return s.error();
-  tinygltf::Model model;
+Status ReadGltfModel(const std::string& path, tinygltf::Model& model, std::string_view what) {
+  if (Status s = CheckRegularFile(path, what); !s) return s;
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(SkipImage, nullptr);
+  loader.SetImageLoader(LeaveImageEncoded, nullptr);
   std::string err;
   std::string warn;
   const bool ok = FileExtension(path) == "glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
@@ -121,6 +120,10 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
     while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
     return MakeFileError(path, 0, 0, "cannot read glTF: " + (err.empty() ? std::string("unknown error") : err));
   }
+  return Status::Ok();
+}
+
+Result<std::vector<int>> GltfNodeParents(const tinygltf::Model& model, const std::string& path) {
   const int node_count = static_cast<int>(model.nodes.size());
   std::vector<int> parent_of(static_cast<size_t>(node_count), -1);
   for (int n = 0; n < node_count; ++n) {
@@ -132,6 +135,16 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
       parent_of[static_cast<size_t>(c)] = n;
     }
   }
+  return parent_of;
+}
+
+Result<Character> LoadGltfCharacter(const std::string& path) {
+  tinygltf::Model model;
+  if (Status s = ReadGltfModel(path, model); !s) return s.error();
+  const int node_count = static_cast<int>(model.nodes.size());
+  Result<std::vector<int>> parents = GltfNodeParents(model, path);
+  if (!parents.ok()) return parents.error();
+  const std::vector<int>& parent_of = *parents;
   // The joints: every skin's joints; without a skin, the animated nodes (a skeleton-only file).
   std::vector<int> wanted;
   for (const tinygltf::Skin& skin : model.skins) {
@@ -165,7 +178,7 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
   character.source_path = path;
   character.format = CharacterFormat::kGltf;
   for (int n = parent_of[static_cast<size_t>(root)]; n >= 0; n = parent_of[static_cast<size_t>(n)]) {
-    character.root_parent_world = NodeLocal(model.nodes[static_cast<size_t>(n)]) * character.root_parent_world;
+    character.root_parent_world = GltfNodeLocal(model.nodes[static_cast<size_t>(n)]) * character.root_parent_world;
   }
   for (int n : nodes) {
     const tinygltf::Node& node = model.nodes[static_cast<size_t>(n)];
@@ -173,7 +186,7 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
     joint.name = node.name.empty() ? "node" + std::to_string(n) : node.name;
     joint.parent = n == root ? -1 : joint_of_node.at(parent_of[static_cast<size_t>(n)]);
     joint.source_node = n;
-    DecomposeTrs(NodeLocal(node), joint.rest_translation, joint.rest_rotation, joint.rest_scale);
+    DecomposeTrs(GltfNodeLocal(node), joint.rest_translation, joint.rest_rotation, joint.rest_scale);
     character.joints.push_back(std::move(joint));
   }
   FinishRestWorld(character);

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/base/result.h"
@@ -12,6 +13,7 @@
 
 namespace tinygltf {
 class Model;
+struct Node;
 }
 
 namespace choros::retarget_internal {
@@ -32,6 +34,15 @@ std::vector<int> TreeJointSet(const std::vector<int>& parent_of, const std::vect
 // sparse, past the end of its buffer, an unusable component type, a value that is not finite.
 Status ReadGltfAccessor(const tinygltf::Model& model, int index, int components, std::vector<double>& out,
                         const std::string& path);
+
+// Reads a .glb (binary) or .gltf into `model`, its images left encoded: the exporter copies their
+// bytes, the editor decodes them itself. `what` names the file in errors ("file", "character").
+Status ReadGltfModel(const std::string& path, tinygltf::Model& model, std::string_view what = "file");
+// A node's local transform: its `matrix`, else its translation, rotation and scale.
+Eigen::Matrix4d GltfNodeLocal(const tinygltf::Node& node);
+// Every node's parent (-1 for a root); a child index out of range, a node's own or one listed by two
+// parents is an error naming the file.
+Result<std::vector<int>> GltfNodeParents(const tinygltf::Model& model, const std::string& path);
 
 Result<Character> LoadGltfCharacter(const std::string& path);
 Result<Character> LoadAssimpCharacter(const std::string& path);

@@ -19,31 +19,6 @@
 namespace choros {
 namespace {
 
-// The image bytes stay encoded (the editor decodes them with its own image readers).
-bool KeepEncodedImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                      const unsigned char*, int, void*) {
-  return true;
-}
-
-Eigen::Matrix4d NodeMatrix(const tinygltf::Node& node) {
-  if (node.matrix.size() == 16) {
-    Eigen::Matrix4d m;
-    for (int c = 0; c < 4; ++c) {
-      for (int r = 0; r < 4; ++r) m(r, c) = node.matrix[static_cast<size_t>(c * 4 + r)];
-    }
-    return m;
-  }
-  Eigen::Vector3d t = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d s = Eigen::Vector3d::Ones();
-  if (node.translation.size() == 3) t = {node.translation[0], node.translation[1], node.translation[2]};
-  if (node.rotation.size() == 4) {
-    q = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
-  }
-  if (node.scale.size() == 3) s = {node.scale[0], node.scale[1], node.scale[2]};
-  return retarget_internal::ComposeTrs(t, q.normalized(), s);
-}
-
 // Reads one vertex attribute or index accessor of a primitive (ReadGltfAccessor), naming what it
 // is in errors: "POSITION of mesh 'Knight_Body' (accessor 9: reads past the end of its buffer)".
 class AccessorReader {
@@ -301,18 +276,8 @@ Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
                                                                                     : "character read through Assimp") +
                                          " is not supported; only glTF/GLB meshes are drawn");
   }
-  if (Status s = CheckRegularFile(path); !s) return s.error();
   tinygltf::Model model;
-  tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(KeepEncodedImage, nullptr);
-  std::string err;
-  std::string warn;
-  const bool ok = FileExtension(path) == "glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                                               : loader.LoadASCIIFromFile(&model, &err, &warn, path);
-  if (!ok) {
-    while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
-    return MakeFileError(path, 0, 0, "cannot read glTF: " + (err.empty() ? std::string("unknown error") : err));
-  }
+  if (Status s = retarget_internal::ReadGltfModel(path, model); !s) return s.error();
   const int node_count = static_cast<int>(model.nodes.size());
   MeshContext context{model, character, path, AccessorReader(model, path), {}, {}};
   for (int j = 0; j < character.joint_count(); ++j) {
@@ -323,16 +288,9 @@ Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
     }
     context.joint_of_node[node] = j;
   }
-  std::vector<int> parent_of(static_cast<size_t>(node_count), -1);
-  for (int n = 0; n < node_count; ++n) {
-    for (int c : model.nodes[static_cast<size_t>(n)].children) {
-      if (c < 0 || c >= node_count || parent_of[static_cast<size_t>(c)] >= 0 || c == n) {
-        return MakeFileError(path, 0, 0, "node " + std::to_string(n) + " has an invalid or shared child " +
-                                             std::to_string(c));
-      }
-      parent_of[static_cast<size_t>(c)] = n;
-    }
-  }
+  Result<std::vector<int>> parents = retarget_internal::GltfNodeParents(model, path);
+  if (!parents.ok()) return parents.error();
+  const std::vector<int>& parent_of = *parents;
   CharacterMeshData data;
   for (int n = 0; n < node_count; ++n) {
     const tinygltf::Node& node = model.nodes[static_cast<size_t>(n)];
@@ -347,7 +305,7 @@ Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
     int rigid_joint = -1;
     int depth = 0;
     for (int a = n; a >= 0 && depth <= node_count; a = parent_of[static_cast<size_t>(a)], ++depth) {
-      node_world = NodeMatrix(model.nodes[static_cast<size_t>(a)]) * node_world;
+      node_world = retarget_internal::GltfNodeLocal(model.nodes[static_cast<size_t>(a)]) * node_world;
       const int above = parent_of[static_cast<size_t>(a)];
       if (rigid_joint < 0 && above >= 0 && context.joint_of_node.count(above) > 0) {
         rigid_joint = context.joint_of_node.at(above);
