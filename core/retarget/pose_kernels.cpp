@@ -23,7 +23,7 @@ void SinCosDegrees(double degrees, double& sine, double& cosine) {
     return;
   }
   // The nearest quarter turn k; degrees - 90 k is exact (Sterbenz) and within 45.
-  const double scaled = degrees / 90.0;
+  const double scaled = degrees * (1.0 / 90.0);  // k need only be within a hair of the nearest
   const long long k = static_cast<long long>(scaled + (scaled >= 0.0 ? 0.5 : -0.5));
   const double r = (degrees - 90.0 * static_cast<double>(k)) * kDegToRad;
   const double z = r * r;
