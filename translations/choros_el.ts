@@ -1031,6 +1031,18 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Λύση ισοπαλίας</translation>
     </message>
     <message>
+        <source>Seamless loop</source>
+        <translation>Συνεχής βρόχος</translation>
+    </message>
+    <message>
+        <source>The walk returns to its first pattern through an edge of the graph and the last frame flows into the first; the length is rounded to whole patterns when no closed walk lasts exactly as long</source>
+        <translation>Η διαδρομή επιστρέφει στο πρώτο της μοτίβο μέσω μιας ακμής του γράφου και το τελευταίο καρέ συνεχίζει ομαλά στο πρώτο· η διάρκεια στρογγυλεύεται σε ολόκληρα μοτίβα όταν καμία κλειστή διαδρομή δεν διαρκεί ακριβώς τόσο</translation>
+    </message>
+    <message>
+        <source>Loop</source>
+        <translation>Βρόχος</translation>
+    </message>
+    <message>
         <source>Stitching</source>
         <translation>Συρραφή</translation>
     </message>
@@ -1151,8 +1163,8 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Έξοδος</translation>
     </message>
     <message>
-        <source>Length of the synthesised dance</source>
-        <translation>Διάρκεια του συντεθειμένου χορού</translation>
+        <source>Length of the synthesised dance, and how its file carries the travel</source>
+        <translation>Διάρκεια του συντιθέμενου χορού και πώς το αρχείο του μεταφέρει τη μετακίνηση</translation>
     </message>
     <message>
         <source>Length of the new dance; the walk stops once it is reached. Auto = as long as all takes together.</source>
@@ -1169,6 +1181,26 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <message>
         <source>in frames</source>
         <translation>σε καρέ</translation>
+    </message>
+    <message>
+        <source>How the written dance carries its travel: on the hips, in place (the hips keep their first horizontal position, height and heading kept), or on a root bone at the floor that carries the horizontal motion and heading (Unreal/Unity)</source>
+        <translation>Πώς μεταφέρει ο γραμμένος χορός τη μετακίνησή του: στη λεκάνη, επί τόπου (η λεκάνη κρατά την πρώτη οριζόντια θέση της, με το ύψος και τον προσανατολισμό να διατηρούνται) ή σε οστό ρίζας στο δάπεδο που φέρει την οριζόντια κίνηση και τον προσανατολισμό (Unreal/Unity)</translation>
+    </message>
+    <message>
+        <source>On the hips</source>
+        <translation>Στη λεκάνη</translation>
+    </message>
+    <message>
+        <source>In place</source>
+        <translation>Επί τόπου</translation>
+    </message>
+    <message>
+        <source>Root bone</source>
+        <translation>Οστό ρίζας</translation>
+    </message>
+    <message>
+        <source>Root motion</source>
+        <translation>Κίνηση ρίζας</translation>
     </message>
     <message>
         <source>Beat sync</source>

@@ -403,6 +403,18 @@ std::vector<SettingSpec> BuildTable() {
       .cli_switch = SettingValue(std::int64_t{static_cast<int>(TieBreak::kSeededRandom)}),
       .cli_help = "Break walk ties with the seed instead of the cheapest edge",
   });
+  t.push_back({
+      .key = "synthesis.walk.loop",
+      .group = G::kWalk,
+      .access = Field<&P::synthesis, &Syn::walk, &WalkSettings::loop>(),
+      .help = QT_TRANSLATE_NOOP("SettingTable", "A seamless loop: the walk returns to its first pattern through an edge of "
+                   "the graph and the last frame flows into the first; the length is rounded to "
+                   "whole patterns when no closed walk lasts exactly as long"),
+      .label = QT_TRANSLATE_NOOP("SettingTable", "Loop"),
+      .check_text = QT_TRANSLATE_NOOP("SettingTable", "Seamless loop"),
+      .cli_flag = "--loop",
+      .cli_commands = kCliSynth,
+  });
   // Stitching.
   t.push_back({
       .key = "synthesis.stitching.transition",
@@ -511,6 +523,20 @@ std::vector<SettingSpec> BuildTable() {
       .label = QT_TRANSLATE_NOOP("SettingTable", "Root"),
       .check_text = QT_TRANSLATE_NOOP("SettingTable", "Dance in place"),
       .cli_flag = "--in-place",
+      .cli_commands = kCliSynth,
+  });
+  t.push_back({
+      .key = "synthesis.root_motion",
+      .group = G::kOutput,
+      .access = Field<&P::synthesis, &Syn::root_motion>(),
+      .choices = {{"hips", 0, QT_TRANSLATE_NOOP("SettingTable", "On the hips")},
+                  {"in-place", 0, QT_TRANSLATE_NOOP("SettingTable", "In place")},
+                  {"root-bone", 0, QT_TRANSLATE_NOOP("SettingTable", "Root bone")}},
+      .help = QT_TRANSLATE_NOOP("SettingTable", "How the written dance carries its travel: on the hips, in place (the hips "
+                   "keep their first horizontal position, height and heading kept), or on a root "
+                   "bone at the floor that carries the horizontal motion and heading (Unreal/Unity)"),
+      .label = QT_TRANSLATE_NOOP("SettingTable", "Root motion"),
+      .cli_flag = "--root-motion",
       .cli_commands = kCliSynth,
   });
   // Output (the CLI spells the length --frames or --seconds: cmd_synth.cpp).

@@ -170,4 +170,36 @@ TEST(CliSynth, RefusesTakesWithAnotherSkeleton) {
       << run.err;
 }
 
+// --loop and --root-motion from the settings table: the loop's length is the file's, its
+// displacement is reported, the root bone is the written skeleton's root; a mode that does not
+// exist is a usage error naming the flag.
+TEST(CliSynth, LoopWithARootBone) {
+  const std::string input = WriteSample("loop");
+  const std::string dir = input.substr(0, input.rfind('/'));
+  const testing::CliRun run =
+      RunChorosCli({"synth", input, "-o", dir + "/loop.bvh", "--seconds", "10", "--loop",
+                    "--root-motion", "root-bone", "--report", dir + "/report.json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("loop: "), std::string::npos) << run.out;
+  Result<Clip> dance = LoadClip(dir + "/loop.bvh");
+  ASSERT_TRUE(dance.ok()) << dance.error().Format();
+  EXPECT_EQ(dance->skeleton.joints[0].name, "root");
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  EXPECT_EQ(report["root_motion"], "root-bone");
+  ASSERT_TRUE(report["loop"].is_object()) << report.dump();
+  EXPECT_EQ(report["loop"]["frames"].get<int>(), dance->frame_count());
+  EXPECT_EQ(report["loop"]["asked_frames"].get<int>(), 300);
+  EXPECT_LE(std::abs(dance->frame_count() - 300), 30);  // whole patterns of about 1.6 s
+  EXPECT_EQ(report["loop"]["translation"].size(), 3u);
+
+  const testing::CliRun plain = RunChorosCli({"synth", input, "-o", dir + "/plain.bvh", "--seconds", "10"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(plain.out.find("loop: "), std::string::npos) << plain.out;
+
+  const testing::CliRun bad =
+      RunChorosCli({"synth", input, "-o", dir + "/bad.bvh", "--root-motion", "sideways"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--root-motion"), std::string::npos) << bad.err;
+}
+
 }  // namespace choros

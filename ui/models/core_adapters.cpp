@@ -49,6 +49,8 @@ void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
                     static_cast<int>(SeamTransition::kEulerLowPass));
   syn.stitch.transition = static_cast<SeamTransition>(parameters.stitching.transition);
   syn.stitch.transition_s = parameters.stitching.transition_s;
+  syn.walk.loop = parameters.walk.loop;
+  syn.root_motion = parameters.output.root_motion;
   syn.stitch.denoise = parameters.stitching.denoise;
   syn.stitch.foot_lock = parameters.stitching.foot_lock;
   syn.stitch.root_orientation_cutoff_hz = parameters.stitching.root_orientation_cutoff_hz;
@@ -106,6 +108,8 @@ PipelineParameters FromSettings(const PipelineSettings& settings, double frame_r
                                                                    : WalkTieBreak::kCheapest;
   p.stitching.transition = static_cast<StitchTransition>(syn.stitch.transition);
   p.stitching.transition_s = syn.stitch.transition_s;
+  p.walk.loop = syn.walk.loop;
+  p.output.root_motion = syn.root_motion;
   p.stitching.denoise = syn.stitch.denoise;
   p.stitching.foot_lock = syn.stitch.foot_lock;
   p.stitching.root_orientation_cutoff_hz = syn.stitch.root_orientation_cutoff_hz;

@@ -73,6 +73,7 @@ struct WalkParameters {
   std::uint32_t seed = static_cast<std::uint32_t>(CoreDefaults().synthesis.walk.seed);
   int start_pattern = -1;  // global pattern id, -1 = the pinned pattern, else chosen from the seed
   WalkTieBreak tie_break = WalkTieBreak::kCheapest;
+  bool loop = CoreDefaults().synthesis.walk.loop;  // a seamless loop back to the first pattern
   friend bool operator==(const WalkParameters&, const WalkParameters&) = default;
 };
 
@@ -97,6 +98,8 @@ struct OutputParameters {
   // Requested length of the synthesised dance; the walk stops once it is reached. 0 = as long as
   // all takes together. Frames follow from the frame rate of the takes (LengthFrames, 0 = auto).
   double length_s = 0.0;
+  // How the written dance carries its travel (core RootMotion: hips, in place, root bone).
+  RootMotion root_motion = CoreDefaults().synthesis.root_motion;
   [[nodiscard]] int LengthFrames(double frame_rate_hz) const;
   friend bool operator==(const OutputParameters&, const OutputParameters&) = default;
 };

@@ -334,7 +334,15 @@ void Inspector::buildWalk() {
   tie_break_->addItem(tr("Cheapest transition"), static_cast<int>(WalkTieBreak::kCheapest));
   tie_break_->addItem(tr("Seeded random"), static_cast<int>(WalkTieBreak::kSeededRandom));
   form->addRow(tr("Tie-break"), tie_break_);
+  loop_ = MakeCheck("walk.loop", tr("Seamless loop"),
+                    WithDefault(tr("The walk returns to its first pattern through an edge of the "
+                                   "graph and the last frame flows into the first; the length is "
+                                   "rounded to whole patterns when no closed walk lasts exactly "
+                                   "as long"),
+                                tr("off")));
+  form->addRow(tr("Loop"), loop_);
   connect(seed_, &QSpinBox::valueChanged, this, &Inspector::onEdited);
+  connect(loop_, &QCheckBox::toggled, this, &Inspector::onEdited);
   connect(start_pattern_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
   connect(tie_break_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
 }
@@ -398,7 +406,8 @@ void Inspector::buildStitching() {
 
 void Inspector::buildOutput() {
   QGroupBox* box =
-      addGroup(ParameterGroup::kOutput, tr("Output"), tr("Length of the synthesised dance"));
+      addGroup(ParameterGroup::kOutput, tr("Output"),
+               tr("Length of the synthesised dance, and how its file carries the travel"));
   QFormLayout* form = FormOf(box);
   const QString tip = WithDefault(tr("Length of the new dance; the walk stops once it is "
                                      "reached. Auto = as long as all takes together."),
@@ -409,6 +418,18 @@ void Inspector::buildOutput() {
   length_frames_ = MakeSpin("output.length_frames", 0, 10'000'000, tr(" frames"), tip);
   length_frames_->setSpecialValueText(tr("Auto"));
   form->addRow(tr("in frames"), length_frames_);
+  root_motion_ = MakeCombo(
+      "output.root_motion",
+      WithDefault(tr("How the written dance carries its travel: on the hips, in place (the hips "
+                     "keep their first horizontal position, height and heading kept), or on a "
+                     "root bone at the floor that carries the horizontal motion and heading "
+                     "(Unreal/Unity)"),
+                  tr("On the hips")));
+  root_motion_->addItem(tr("On the hips"), static_cast<int>(RootMotion::kHips));
+  root_motion_->addItem(tr("In place"), static_cast<int>(RootMotion::kInPlace));
+  root_motion_->addItem(tr("Root bone"), static_cast<int>(RootMotion::kRootBone));
+  form->addRow(tr("Root motion"), root_motion_);
+  connect(root_motion_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
   connect(length_s_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
   connect(length_frames_, &QSpinBox::valueChanged, this, [this](int frames) {
     if (writing_) return;
@@ -566,6 +587,8 @@ void Inspector::writeWidgets() {
   }
   start_pattern_->setCurrentIndex(start_index);
   tie_break_->setCurrentIndex(tie_break_->findData(static_cast<int>(p.walk.tie_break)));
+  loop_->setChecked(p.walk.loop);
+  root_motion_->setCurrentIndex(root_motion_->findData(static_cast<int>(p.output.root_motion)));
   transition_->setCurrentIndex(transition_->findData(static_cast<int>(p.stitching.transition)));
   transition_s_->setValue(p.stitching.transition_s);
   foot_lock_->setChecked(p.stitching.foot_lock);
@@ -610,6 +633,8 @@ PipelineParameters Inspector::readWidgets() const {
   p.walk.seed = static_cast<std::uint32_t>(seed_->value());
   p.walk.start_pattern = start_pattern_->currentData().toInt();
   p.walk.tie_break = static_cast<WalkTieBreak>(tie_break_->currentData().toInt());
+  p.walk.loop = loop_->isChecked();
+  p.output.root_motion = static_cast<RootMotion>(root_motion_->currentData().toInt());
   p.stitching.transition = static_cast<StitchTransition>(transition_->currentData().toInt());
   p.stitching.transition_s = transition_s_->value();
   p.stitching.foot_lock = foot_lock_->isChecked();

@@ -99,6 +99,8 @@ class Inspector : public QScrollArea {
   QSpinBox* seed_ = nullptr;
   QComboBox* start_pattern_ = nullptr;
   QComboBox* tie_break_ = nullptr;
+  QCheckBox* loop_ = nullptr;
+  QComboBox* root_motion_ = nullptr;
 
   QComboBox* transition_ = nullptr;
   QDoubleSpinBox* transition_s_ = nullptr;
