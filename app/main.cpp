@@ -6,8 +6,8 @@
 #include <QCommandLineParser>
 #include <cstdio>
 
-#include "ui/controllers/editor_app.h"
 #include "ui/controllers/character_controller.h"
+#include "ui/controllers/editor_app.h"
 #include "ui/main_window.h"
 
 int main(int argc, char* argv[]) {

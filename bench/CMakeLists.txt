@@ -1,5 +1,12 @@
 # choros-bench: every bench/*.cpp is one group of Google Benchmarks in a single executable.
-file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(bench_sources
+  bench_bvh.cpp
+  bench_retarget.cpp
+  bench_segmentation.cpp
+  bench_segmentation_long.cpp
+  bench_synthesis.cpp
+  bench_synthesis_many_takes.cpp
+)
 add_executable(choros-bench ${bench_sources})
 target_link_libraries(choros-bench PRIVATE
   choros_base choros_motion choros_io choros_sample choros_analysis choros_graph choros_synthesis

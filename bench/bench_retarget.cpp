@@ -28,13 +28,16 @@ const Clip& TenMinuteDance() {
 Character Target(const Skeleton& skeleton) {
   Skeleton other = skeleton;
   for (Joint& joint : other.joints) {
-    const bool leg = joint.name.find("Leg") != std::string::npos || joint.name.find("Foot") != std::string::npos;
+    const bool leg =
+        joint.name.find("Leg") != std::string::npos || joint.name.find("Foot") != std::string::npos;
     joint.offset *= leg ? 1.15 : 0.9;
   }
   return CharacterFromSkeleton(other, "target.bvh");
 }
 
-double Seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
+double Seconds(std::chrono::steady_clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
 
 // CPU time of this thread: the machine running the benchmarks is shared, so the target is judged
 // on CPU time (wall time is reported too).
@@ -51,12 +54,14 @@ void BM_RetargetVersusBvhWrite(benchmark::State& state) {
     return;
   }
   const Character character = Target(dance.skeleton);
-  Result<JointMap> map = AutoMapJoints(MakeRigView(dance.skeleton, "dance"), MakeRigView(character));
+  Result<JointMap> map =
+      AutoMapJoints(MakeRigView(dance.skeleton, "dance"), MakeRigView(character));
   if (!map.ok()) {
     state.SkipWithError(map.error().Format().c_str());
     return;
   }
-  const std::string path = (std::filesystem::temp_directory_path() / "choros_bench_retarget.bvh").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "choros_bench_retarget.bvh").string();
   double retarget_s = 0.0;
   double write_s = 0.0;
   double retarget_cpu_s = 0.0;
@@ -73,7 +78,8 @@ void BM_RetargetVersusBvhWrite(benchmark::State& state) {
     retarget_cpu_s += c1 - c0;
     write_cpu_s += c2 - c1;
     if (!out.ok() || !written.ok()) {
-      state.SkipWithError(out.ok() ? written.error().Format().c_str() : out.error().Format().c_str());
+      state.SkipWithError(out.ok() ? written.error().Format().c_str()
+                                   : out.error().Format().c_str());
       return;
     }
     benchmark::DoNotOptimize(out->clip.values.data());

@@ -47,8 +47,10 @@ void BM_SegmentTenMinutes(benchmark::State& state) {
   Segmentation last;
   for (auto _ : state) {
     Result<Segmentation> r = SegmentClip(clip, {});
-    if (!r) state.SkipWithError(r.error().message.c_str());
-    else last = std::move(r).value();
+    if (!r)
+      state.SkipWithError(r.error().message.c_str());
+    else
+      last = std::move(r).value();
     benchmark::DoNotOptimize(last.energy);
   }
   state.counters["frames"] = clip.frame_count();
@@ -56,21 +58,30 @@ void BM_SegmentTenMinutes(benchmark::State& state) {
   state.counters["periods"] = last.periods;
   state.counters["peak_rss_MB"] = PeakRssMegabytes();
 }
-BENCHMARK(BM_SegmentTenMinutes)->Unit(benchmark::kMillisecond)->Iterations(3)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_SegmentTenMinutes)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_BuildTableTenMinutes(benchmark::State& state) {
   const Clip& clip = Dance(300).clip;
   std::size_t bytes = 0;
   for (auto _ : state) {
     Result<SegmentationProblem> p = SegmentationProblem::Build(clip, {});
-    if (!p) state.SkipWithError(p.error().message.c_str());
-    else bytes = p->table_bytes();
+    if (!p)
+      state.SkipWithError(p.error().message.c_str());
+    else
+      bytes = p->table_bytes();
   }
   state.counters["table_MB"] = static_cast<double>(bytes) / (1024.0 * 1024.0);
   state.counters["peak_rss_MB"] = PeakRssMegabytes();
 }
-BENCHMARK(BM_BuildTableTenMinutes)->Unit(benchmark::kMillisecond)->Iterations(3)->MeasureProcessCPUTime()->UseRealTime();
-
+BENCHMARK(BM_BuildTableTenMinutes)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 double ProcessCpuSeconds() {
   timespec ts{};
@@ -108,7 +119,11 @@ void BM_BuildTableTenMinutesStepAnchored(benchmark::State& state) {
   state.counters["frames"] = dance->clip.frame_count();
   state.counters["step_cost"] = without_s > 0.0 ? with_s / without_s : 0.0;
 }
-BENCHMARK(BM_BuildTableTenMinutesStepAnchored)->Unit(benchmark::kMillisecond)->Iterations(4)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_BuildTableTenMinutesStepAnchored)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(4)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // The 10-minute problem (distance table built once, shared by the pin benchmarks).
 Result<SegmentationProblem>& TenMinuteProblem() {
@@ -145,11 +160,11 @@ BENCHMARK(BM_ResolveAfterPinEditTenMinutes)
 
 // Pin edits through PinEditSolver on the same problem, against the full search measured in the same
 // run on the same edits. The base has two pins (boundaries 60 and 240, moved a few frames); each
-// solve is one editor edit against that base: a new pin dragged over +-1 period around boundary 150,
-// the first pin dragged over +-1 period, the second pin removed. Arg 0: the chosen p only; arg 1:
-// the p-1/p/p+1 rule re-run (three tables). Counters: CPU ms per pin-edit solve (mean and worst),
-// the full search per edit, their ratio, the one-off build and a rebase after a committed edit,
-// the tables' memory and the process's peak RSS.
+// solve is one editor edit against that base: a new pin dragged over +-1 period around boundary
+// 150, the first pin dragged over +-1 period, the second pin removed. Arg 0: the chosen p only; arg
+// 1: the p-1/p/p+1 rule re-run (three tables). Counters: CPU ms per pin-edit solve (mean and
+// worst), the full search per edit, their ratio, the one-off build and a rebase after a committed
+// edit, the tables' memory and the process's peak RSS.
 void BM_PinEditTenMinutes(benchmark::State& state) {
   Result<SegmentationProblem>& problem = TenMinuteProblem();
   if (!problem) {
@@ -186,7 +201,8 @@ void BM_PinEditTenMinutes(benchmark::State& state) {
     full_s += ProcessCpuSeconds() - t0;
     ++full_count;
     Result<Segmentation> fast = solver->Solve(edits[i]);
-    same = same && full.ok() && fast.ok() && std::abs(full->energy - fast->energy) <= 1e-9 * (1.0 + full->energy) &&
+    same = same && full.ok() && fast.ok() &&
+           std::abs(full->energy - fast->energy) <= 1e-9 * (1.0 + full->energy) &&
            full->periods == fast->periods;
   }
   double worst_s = 0.0, total_s = 0.0;

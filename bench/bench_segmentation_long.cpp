@@ -59,7 +59,8 @@ void BM_SegmentLongTake(benchmark::State& state) {
     });
     if (!run.ok || run.answer < 0.0) state.SkipWithError("segmentation failed");
   }
-  const double clip_mb = static_cast<double>(clip.values.size()) * sizeof(double) / (1024.0 * 1024.0);
+  const double clip_mb =
+      static_cast<double>(clip.values.size()) * sizeof(double) / (1024.0 * 1024.0);
   state.counters["frames"] = clip.frame_count();
   state.counters["cpu_s"] = run.cpu_s;
   state.counters["clip_MB"] = clip_mb;
@@ -84,7 +85,8 @@ void BM_SearchLongTakeAgainstFullTable(benchmark::State& state) {
       Result<internal::SearchResult> r = internal::FullSearch(problem->data(), q, {}, {}, options);
       if (!r || !r->feasible) return -1.0;
       checksum += r->energy;
-      for (size_t k = 0; k < r->boundaries.size(); ++k) checksum += 1e-9 * static_cast<double>(k) * r->boundaries[k];
+      for (size_t k = 0; k < r->boundaries.size(); ++k)
+        checksum += 1e-9 * static_cast<double>(k) * r->boundaries[k];
     }
     return checksum;
   };
@@ -107,7 +109,12 @@ void BM_SearchLongTakeAgainstFullTable(benchmark::State& state) {
   state.counters["memory_ratio"] = fast.added_mb > 0.0 ? baseline.added_mb / fast.added_mb : 0.0;
   state.counters["same_result"] = fast.answer == baseline.answer ? 1 : 0;
 }
-BENCHMARK(BM_SearchLongTakeAgainstFullTable)->Arg(10)->Arg(30)->Arg(60)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_SearchLongTakeAgainstFullTable)
+    ->Arg(10)
+    ->Arg(30)
+    ->Arg(60)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace choros

@@ -68,7 +68,13 @@ void BM_SynthesizeManyTakes(benchmark::State& state) {
   state.counters["cpu_ms_per_take"] = 1e3 * run.cpu_s / copies;
   state.counters["MB_per_take"] = run.added_mb / copies;
 }
-BENCHMARK(BM_SynthesizeManyTakes)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_SynthesizeManyTakes)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 // 400 against 50 copies in the same run: CPU and memory ratios (8 when linear in the takes).
 void BM_SynthesisScalingWithTakes(benchmark::State& state) {

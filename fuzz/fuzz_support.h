@@ -29,7 +29,7 @@ class ScratchFile {
  public:
   explicit ScratchFile(const std::string& extension) {
     const char* tmp = std::getenv("TMPDIR");
-    const std::string dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm"
+    const std::string dir = access("/dev/shm", W_OK) == 0      ? "/dev/shm"
                             : (tmp != nullptr && *tmp != '\0') ? tmp
                                                                : "/tmp";
     path_ = dir + "/choros_fuzz_" + std::to_string(getpid()) + "." + extension;

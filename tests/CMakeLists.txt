@@ -11,3 +11,7 @@ endif()
 add_test(NAME Layering.CoreIsQtFree
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core -P ${CMAKE_CURRENT_SOURCE_DIR}/qt_free_core.cmake)
 set_tests_properties(Layering.CoreIsQtFree PROPERTIES LABELS core)
+
+add_test(NAME Layering.EverySourceIsListed
+  COMMAND ${CMAKE_COMMAND} -DROOT_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/source_lists.cmake)
+set_tests_properties(Layering.EverySourceIsListed PROPERTIES LABELS core)

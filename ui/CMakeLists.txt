@@ -1,13 +1,120 @@
 # choros_ui: every Qt widget, model, command and worker of the editor. app/main.cpp is a thin shell.
-# Sources are globbed so that new views (timeline, graph, plots, inspector) are picked up on their own.
-file(GLOB_RECURSE ui_sources CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-# While many people edit ui/ at once, a developer may leave someone's half-written folder out of
-# their own build dir, e.g. -DCHOROS_UI_EXCLUDE_REGEX=/ui/dialogs/ (empty = build everything).
-set(CHOROS_UI_EXCLUDE_REGEX "" CACHE STRING "Regex of ui/ sources to leave out (local builds only)")
-if(CHOROS_UI_EXCLUDE_REGEX)
-  list(FILTER ui_sources EXCLUDE REGEX "${CHOROS_UI_EXCLUDE_REGEX}")
-endif()
+set(ui_sources
+  commands/boundary_limits.cpp
+  commands/boundary_limits.h
+  commands/document_commands.cpp
+  commands/document_commands.h
+  commands/edit_operations.cpp
+  commands/edit_operations.h
+  controllers/character_controller.cpp
+  controllers/character_controller.h
+  controllers/edit_controller.cpp
+  controllers/edit_controller.h
+  controllers/editor_app.cpp
+  controllers/editor_app.h
+  controllers/export_controller.cpp
+  controllers/export_controller.h
+  controllers/file_controller.cpp
+  controllers/file_controller.h
+  controllers/language.cpp
+  controllers/language.h
+  controllers/music_controller.cpp
+  controllers/music_controller.h
+  controllers/music_player.cpp
+  controllers/music_player.h
+  controllers/playback_controller.cpp
+  controllers/playback_controller.h
+  controllers/project_controller.cpp
+  controllers/project_controller.h
+  controllers/project_mapping.cpp
+  controllers/project_mapping.h
+  controllers/view_controller.cpp
+  controllers/view_controller.h
+  controllers/workflow_setup.cpp
+  controllers/workflow_setup.h
+  dialogs/export_dialog.cpp
+  dialogs/export_dialog.h
+  document.cpp
+  document.h
+  main_window.cpp
+  main_window.h
+  models/analysis_binding.cpp
+  models/analysis_binding.h
+  models/core_adapters.cpp
+  models/core_adapters.h
+  models/pattern_palette.cpp
+  models/pattern_palette.h
+  models/pipeline_parameters.cpp
+  models/pipeline_parameters.h
+  models/quality_adapters.cpp
+  models/quality_adapters.h
+  models/quality_binding.cpp
+  models/quality_binding.h
+  models/view_data.cpp
+  models/view_data.h
+  util/number_format.cpp
+  util/number_format.h
+  views/channel_plot.cpp
+  views/channel_plot.h
+  views/character_renderer.cpp
+  views/character_renderer.h
+  views/energy_plot.cpp
+  views/energy_plot.h
+  views/graph_view.cpp
+  views/graph_view.h
+  views/history_panel.cpp
+  views/history_panel.h
+  views/inspector.cpp
+  views/inspector.h
+  views/music_track.cpp
+  views/music_track.h
+  views/plots_view.cpp
+  views/plots_view.h
+  views/plots_view_style.cpp
+  views/plots_view_style.h
+  views/quality_panel.cpp
+  views/quality_panel.h
+  views/spectrum_plot.cpp
+  views/spectrum_plot.h
+  views/studio_lighting.h
+  views/timeline_view.cpp
+  views/timeline_view.h
+  views/transport_bar.cpp
+  views/transport_bar.h
+  views/transport_icons.cpp
+  views/transport_icons.h
+  views/viewport.cpp
+  views/viewport.h
+  views/viewport_camera.cpp
+  views/viewport_camera.h
+  views/viewport_character.cpp
+  views/viewport_renderer.cpp
+  views/viewport_renderer.h
+  workers/background_job.cpp
+  workers/background_job.h
+  workers/character_loader.cpp
+  workers/character_loader.h
+  workers/character_retargeter.cpp
+  workers/character_retargeter.h
+  workers/clip_loader.cpp
+  workers/clip_loader.h
+  workers/fidelity_meter.cpp
+  workers/fidelity_meter.h
+  workers/music_loader.cpp
+  workers/music_loader.h
+  workers/pipeline.cpp
+  workers/pipeline.h
+  workers/pipeline_worker.cpp
+  workers/pipeline_worker.h
+  workers/project_loader.cpp
+  workers/project_loader.h
+  workers/recompute_controller.cpp
+  workers/recompute_controller.h
+  workers/segmentation_cache.cpp
+  workers/segmentation_cache.h
+  workers/task_status_widget.cpp
+  workers/task_status_widget.h
+)
 add_library(choros_ui STATIC ${ui_sources} ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 add_library(choros::ui ALIAS choros_ui)
 # moc and rcc only where Qt's meta-objects and resources live (not on core, tests or tools).
@@ -17,15 +124,8 @@ target_link_libraries(choros_ui
   PUBLIC Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts Qt6::Multimedia
          choros::base choros::motion
   PRIVATE choros_warnings)
-# Optional core modules: each one that exists is linked and announced as CHOROS_HAVE_<MODULE>, so the
-# editor builds (with reduced features) while the team is still writing them.
-foreach(module io sample analysis graph synthesis tempo project retarget)
-  if(TARGET choros_${module})
-    string(TOUPPER ${module} module_upper)
-    target_link_libraries(choros_ui PUBLIC choros_${module})
-    target_compile_definitions(choros_ui PUBLIC CHOROS_HAVE_${module_upper}=1)
-  endif()
-endforeach()
+target_link_libraries(choros_ui PUBLIC choros_io choros_sample choros_analysis choros_graph
+  choros_synthesis choros_tempo choros_project choros_retarget)
 # Greek translation: translations/choros_el.ts (lupdate over ui/ and app/, filled in by hand) is
 # compiled by lrelease and embedded as :/i18n/choros_el.qm (ui/controllers/language.h loads it).
 qt_add_translations(choros_ui TS_FILES ${PROJECT_SOURCE_DIR}/translations/choros_el.ts

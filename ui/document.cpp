@@ -146,9 +146,7 @@ PipelineInput Document::MakePipelineInput(PipelineStage first_stage) const {
   input.settings = settings_;
   input.previous = result_;
   input.first_stage = result_ ? first_stage : PipelineStage::kSegmentation;
-#if CHOROS_HAVE_PROJECT
   input.music_cache = music_cache_;
-#endif
   return input;
 }
 
@@ -220,13 +218,11 @@ int Document::current_pattern() const {
 
 std::vector<int> Document::DisplayedBoundaries() const {
   if (!result_) return {};
-#if CHOROS_HAVE_SYNTHESIS
   if (showing_dance()) {
     std::vector<int> starts{0};
     starts.insert(starts.end(), result_->dance->seams.begin(), result_->dance->seams.end());
     return starts;
   }
-#endif
   if (current_take_ < 0 || current_take_ >= static_cast<int>(result_->boundaries.size())) return {};
   return result_->boundaries[static_cast<size_t>(current_take_)];
 }

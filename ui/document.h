@@ -1,7 +1,7 @@
 // Document: the editor's state. Every view reads it and every edit goes through it (later through
 // QUndoCommands pushed on undo_stack()); it emits a signal for each kind of change so views refresh
-// only what changed. Owns no widgets and no threads: the RecomputeController watches the signals and
-// feeds pipeline results back through SetPipelineResult().
+// only what changed. Owns no widgets and no threads: the RecomputeController watches the signals
+// and feeds pipeline results back through SetPipelineResult().
 #pragma once
 
 #include <QObject>
@@ -19,9 +19,9 @@ struct FidelityReport;  // core/synthesis/fidelity.h
 
 namespace choros::ui {
 
-struct LoadedCharacter;     // ui/workers/character_loader.h
-struct MusicData;           // ui/workers/music_loader.h
-class MusicAnalysisCache;   // ui/workers/music_loader.h
+struct LoadedCharacter;    // ui/workers/character_loader.h
+struct MusicData;          // ui/workers/music_loader.h
+class MusicAnalysisCache;  // ui/workers/music_loader.h
 
 // What the viewport and the transport show.
 enum class ViewSource { kTake, kDance };
@@ -116,7 +116,9 @@ class Document : public QObject {
   // --- Character ---------------------------------------------------------------------------------
   // The rigged character the dance is shown on (File > Load Character); null when none. Not part
   // of the undo history or the project: loading one replaces the previous one.
-  [[nodiscard]] const std::shared_ptr<const LoadedCharacter>& character() const { return character_; }
+  [[nodiscard]] const std::shared_ptr<const LoadedCharacter>& character() const {
+    return character_;
+  }
   void SetCharacter(std::shared_ptr<const LoadedCharacter> character);  // null unloads
   // The displayed clip retargeted onto the character (CharacterRetargeter), for the clip
   // `retargeted_from` (compared with displayed_clip(): a clip of another source is not shown).

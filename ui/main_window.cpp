@@ -171,9 +171,8 @@ void MainWindow::CreateMenus() {
   }
 
   QMenu* pipeline = menuBar()->addMenu(tr("P&ipeline"));
-  QAction* recompute = pipeline->addAction(tr("&Recompute All"), this, [this] {
-    recompute_->Request(PipelineStage::kSegmentation);
-  });
+  QAction* recompute = pipeline->addAction(
+      tr("&Recompute All"), this, [this] { recompute_->Request(PipelineStage::kSegmentation); });
   recompute->setShortcut(QKeySequence(Qt::Key_F5));
   QAction* cancel = pipeline->addAction(tr("&Cancel"), recompute_, &RecomputeController::Cancel);
   cancel->setShortcut(QKeySequence(Qt::Key_Escape));
@@ -208,8 +207,8 @@ void MainWindow::CreateToolBar() {
   tool_bar_->addAction(view_->trajectory_action());
 }
 
-QDockWidget* MainWindow::AddDock(QWidget* content, const QString& title,
-                                 const QString& object_name, Qt::DockWidgetArea area) {
+QDockWidget* MainWindow::AddDock(QWidget* content, const QString& title, const QString& object_name,
+                                 Qt::DockWidgetArea area) {
   auto* dock = new QDockWidget(title, this);
   dock->setObjectName(object_name);
   dock->setWidget(content);
@@ -240,8 +239,7 @@ void MainWindow::CreateDocks() {
   timeline_layout->addWidget(timeline, 1);
   auto* music_track = new MusicTrack(timeline, timeline_panel);
   timeline_layout->addWidget(music_track);
-  AddDock(timeline_panel, tr("Timeline"), QStringLiteral("timelineDock"),
-          Qt::BottomDockWidgetArea);
+  AddDock(timeline_panel, tr("Timeline"), QStringLiteral("timelineDock"), Qt::BottomDockWidgetArea);
   new AnalysisBinding(document_, timeline, graph, plots, inspector, this);
   // The dance's fidelity figures under the inspector; Playback > Jump to Worst Seam.
   auto* quality = new QualityPanel(this);
@@ -299,8 +297,8 @@ void MainWindow::CreateCharacter() {
   for (QAction* menu : menus) {
     if (menu->menu() == nullptr || menu->text() != tr("&View")) continue;
     QAction* panels = panels_menu_->menuAction();
-    menu->menu()->insertActions(panels, {characters_->skeleton_action(),
-                                         characters_->overlay_action()});
+    menu->menu()->insertActions(panels,
+                                {characters_->skeleton_action(), characters_->overlay_action()});
     menu->menu()->insertSeparator(panels);
   }
   tool_bar_->addSeparator();
@@ -314,7 +312,8 @@ void MainWindow::CreateStatusBar() {
   statusBar()->addPermanentWidget(new TaskStatusWidget(recompute_, statusBar()));
   // A constant height: messages and the progress widget coming and going must never resize the
   // central viewport (with software OpenGL that costs a full repaint of the window).
-  statusBar()->setFixedHeight(std::max(statusBar()->sizeHint().height(), fontMetrics().height() + 12));
+  statusBar()->setFixedHeight(
+      std::max(statusBar()->sizeHint().height(), fontMetrics().height() + 12));
   connect(recompute_, &RecomputeController::statusMessage, this,
           [this](const QString& message) { statusBar()->showMessage(message, 8000); });
   connect(files_, &FileController::statusMessage, this,

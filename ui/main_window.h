@@ -1,6 +1,7 @@
 // MainWindow: docks the views around the 3D viewport and wires them to the Document. Behaviour
-// lives in controllers (file, playback, view) and in the RecomputeController; this class only builds
-// menus, tool bar, docks and status bar, and persists the layout (QSettings "mainWindow/...").
+// lives in controllers (file, playback, view) and in the RecomputeController; this class only
+// builds menus, tool bar, docks and status bar, and persists the layout (QSettings
+// "mainWindow/...").
 //
 // Docks: CreateDocks() is the one place where panels are added (AddDock), so the View > Panels menu
 // and the saved layout pick them up.
@@ -43,7 +44,9 @@ class MainWindow : public QMainWindow {
   PlaybackController* playback() { return playback_; }
   FileController* files() { return files_; }
   ViewController* view_controller() { return view_; }
-  class CharacterController* characters() { return characters_; }
+  class CharacterController* characters() {
+    return characters_;
+  }
   // Null when OpenGL is unavailable (a message widget stands in its place).
   Viewport* viewport() { return viewport_; }
   QWidget* viewport_widget() { return viewport_widget_; }

@@ -10,15 +10,16 @@
 namespace choros::internal {
 namespace {
 
-// One term w * G[lag][b + offset] of a quadratic form of the centred signal, G[lag][u] = x_u . x_{u+lag}.
+// One term w * G[lag][b + offset] of a quadratic form of the centred signal, G[lag][u] = x_u .
+// x_{u+lag}.
 struct StencilTerm {
   int lag;
   int offset;
   double weight;
 };
 
-// Linear resampling of a segment of `length` frames to K samples over normalised time (first and last
-// frame included): sample j = (1 - f_j) x_{s + u_j} + f_j x_{s + u_j + 1}.
+// Linear resampling of a segment of `length` frames to K samples over normalised time (first and
+// last frame included): sample j = (1 - f_j) x_{s + u_j} + f_j x_{s + u_j + 1}.
 struct ResampleTap {
   int frame;
   double fraction;
@@ -89,7 +90,8 @@ bool ParallelFor(int count, int threads, const TaskContext& ctx, Body body) {
       if (reporter) ctx.Report(static_cast<double>(finished) / count);
     }
   };
-  RunTeam(threads, [](int) {}, worker);
+  RunTeam(
+      threads, [](int) {}, worker);
   return !cancelled.load() && !ctx.Cancelled();
 }
 
@@ -119,8 +121,8 @@ CHOROS_CLONE_FOR_AVX2 bool MinPlusRow(const double* u, const float* dist, int ra
   return any;
 }
 
-Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const DistanceTableSpec& spec,
-                                         const TaskContext& ctx) {
+Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal,
+                                         const DistanceTableSpec& spec, const TaskContext& ctx) {
   const int n = static_cast<int>(signal.rows());
   const int m = static_cast<int>(signal.cols());
   const int lmin = spec.min_length, lmax = spec.max_length, range = lmax - lmin + 1;
@@ -175,7 +177,8 @@ Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const Di
           const int b_begin = table.first_b + blk * block;
           const int b_end = std::min(table.first_b + table.b_count, b_begin + block);
           for (int b = b_begin; b < b_end; ++b) {
-            float* out = table.values.data() + static_cast<size_t>(b - table.first_b) * range * range;
+            float* out =
+                table.values.data() + static_cast<size_t>(b - table.first_b) * range * range;
             for (int i = 0; i < range; ++i) {
               const int l1 = lmin + i, a = b - l1;
               if (a < 0) continue;
@@ -194,7 +197,8 @@ Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const Di
     return table;
   }
 
-  // Resample distance: D = (|x~|^2 + |y~|^2 - 2 x~.y~) / K with every term a stencil over the Gram band.
+  // Resample distance: D = (|x~|^2 + |y~|^2 - 2 x~.y~) / K with every term a stencil over the Gram
+  // band.
   const int samples = spec.resample_length;
   std::vector<std::vector<ResampleTap>> taps(static_cast<size_t>(range));
   for (int i = 0; i < range; ++i) taps[static_cast<size_t>(i)] = ResampleTaps(lmin + i, samples);
@@ -221,7 +225,8 @@ Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const Di
         const ResampleTap& ty = taps[static_cast<size_t>(j)][static_cast<size_t>(s)];
         for (int e1 = 0; e1 < 2; ++e1) {
           for (int e2 = 0; e2 < 2; ++e2) {
-            const double w = (e1 ? tx.fraction : 1 - tx.fraction) * (e2 ? ty.fraction : 1 - ty.fraction);
+            const double w =
+                (e1 ? tx.fraction : 1 - tx.fraction) * (e2 ? ty.fraction : 1 - ty.fraction);
             if (w == 0.0) continue;
             const int u = -li + tx.frame + e1;  // relative to b
             const int v = ty.frame + e2;
@@ -301,7 +306,8 @@ Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const Di
             const double* right_norm = sc.norms.data() + static_cast<size_t>(j) * nw;
             for (int b = lo; b < hi; ++b) {
               const double d = (left_norm[b - li - u0] + right_norm[b - u0] -
-                                2.0 * sc.acc[static_cast<size_t>(b - lo)]) * inv_samples;
+                                2.0 * sc.acc[static_cast<size_t>(b - lo)]) *
+                               inv_samples;
               table.values[(static_cast<size_t>(b - table.first_b) * range + i) * range + j] =
                   static_cast<float>(std::max(0.0, d));
             }

@@ -23,9 +23,9 @@
 namespace choros::internal {
 
 struct DistanceTableSpec {
-  int min_length = 0;        // L_min >= 2
-  int max_length = 0;        // L_max >= L_min
-  int resample_length = 0;   // K >= 2 (resample distance only)
+  int min_length = 0;       // L_min >= 2
+  int max_length = 0;       // L_max >= L_min
+  int resample_length = 0;  // K >= 2 (resample distance only)
   SegmentDistance distance = SegmentDistance::kResample;
   int thread_count = 1;
 };
@@ -60,7 +60,7 @@ struct DistanceTable {
 bool MinPlusRow(const double* u, const float* dist, int range, double* best, double* arg);
 
 // `signal` is frames x channels. Reports progress on `ctx`; returns "cancelled" when cancelled.
-Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal, const DistanceTableSpec& spec,
-                                         const TaskContext& ctx);
+Result<DistanceTable> BuildDistanceTable(const Eigen::MatrixXd& signal,
+                                         const DistanceTableSpec& spec, const TaskContext& ctx);
 
 }  // namespace choros::internal

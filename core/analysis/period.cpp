@@ -7,10 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <cstdio>
 #include <memory>
 #include <mutex>
+#include <numbers>
 #include <string>
 
 namespace choros {
@@ -26,7 +26,8 @@ std::string FormatSeconds(double seconds) {
 std::mutex& PlannerMutex() { return FftwPlannerMutex(); }
 
 // Autocorrelation confirmation without a peak in the band: a peak at least this high at a lag
-// shorter than the band (but at least kShortestRepeatS) means the motion's period is below the band.
+// shorter than the band (but at least kShortestRepeatS) means the motion's period is below the
+// band.
 constexpr double kShortestRepeatS = 0.25;
 constexpr double kClearRepeatCorrelation = 0.5;
 
@@ -47,7 +48,8 @@ Status PeriodSettings::Validate() const {
     return MakeError("period band: min period (" + FormatSeconds(min_period_s) +
                      " s) must be shorter than max period (" + FormatSeconds(max_period_s) + " s)");
   }
-  if (!std::isfinite(autocorrelation_margin) || autocorrelation_margin < 0.0 || autocorrelation_margin > 1.0) {
+  if (!std::isfinite(autocorrelation_margin) || autocorrelation_margin < 0.0 ||
+      autocorrelation_margin > 1.0) {
     return MakeError("the autocorrelation margin must be between 0 and 1");
   }
   return Status::Ok();
@@ -92,8 +94,7 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
   };
   const std::unique_ptr<double, FftwFree> in(fftw_alloc_real(static_cast<size_t>(n)));
   const std::unique_ptr<double, FftwFree> windowed_in(fftw_alloc_real(static_cast<size_t>(n)));
-  const std::unique_ptr<fftw_complex, FftwFree> out(
-      fftw_alloc_complex(static_cast<size_t>(bins)));
+  const std::unique_ptr<fftw_complex, FftwFree> out(fftw_alloc_complex(static_cast<size_t>(bins)));
   const std::unique_ptr<fftw_complex, FftwFree> windowed_out(
       fftw_alloc_complex(static_cast<size_t>(bins)));
   if (!in || !windowed_in || !out || !windowed_out) {
@@ -157,12 +158,15 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
     p.bin = k;
     p.amplitude = a[static_cast<size_t>(k)];
     // Parabola through the log of the windowed amplitudes (exact for a Gaussian peak shape).
-    const auto log_w = [&](int bin) { return std::log(std::max(windowed[static_cast<size_t>(bin)], 1e-300)); };
+    const auto log_w = [&](int bin) {
+      return std::log(std::max(windowed[static_cast<size_t>(bin)], 1e-300));
+    };
     const double offset =
         (k > 0 && k + 1 < bins) ? ParabolicOffset(log_w(k - 1), log_w(k), log_w(k + 1)) : 0.0;
     // Kept inside the band: at its edge the parabola can point past it (1.5 cycles at min_bin 2,
     // a period of two thirds of the clip that no two periods can cover).
-    p.cycles = std::clamp(k + offset, static_cast<double>(min_bin), static_cast<double>(std::max(min_bin, hi)));
+    p.cycles = std::clamp(k + offset, static_cast<double>(min_bin),
+                          static_cast<double>(std::max(min_bin, hi)));
     p.period_frames = n / p.cycles;
     return p;
   };
@@ -176,25 +180,30 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
   }
   SpectralPeak main_peak = refine(peak);
   if (settings.confirm_with_autocorrelation) {
-    const int min_lag = std::max(2, static_cast<int>(std::ceil(settings.min_period_s * frame_rate_hz - 1e-9)));
-    const int max_lag = std::min(n / 2, static_cast<int>(std::floor(settings.max_period_s * frame_rate_hz + 1e-9)));
+    const int min_lag =
+        std::max(2, static_cast<int>(std::ceil(settings.min_period_s * frame_rate_hz - 1e-9)));
+    const int max_lag =
+        std::min(n / 2, static_cast<int>(std::floor(settings.max_period_s * frame_rate_hz + 1e-9)));
     const int highpass = static_cast<int>(std::lround(settings.max_period_s * frame_rate_hz));
-    spectrum.autocorrelation =
-        internal::Autocorrelation(internal::VelocityForPeriodicity(signal, frame_rate_hz), max_lag + 1, highpass);
+    spectrum.autocorrelation = internal::Autocorrelation(
+        internal::VelocityForPeriodicity(signal, frame_rate_hz), max_lag + 1, highpass);
     const std::vector<double>& r = spectrum.autocorrelation;
     const std::vector<int> lags = internal::AutocorrelationPeaks(r, min_lag, max_lag);
     if (lags.empty()) {
       // Nothing repeats within the band. A motion that repeats clearly at a shorter lag (a run
       // cycle of 0.73 s against the 0.8 s default) would otherwise get the FFT maximum at the band
       // edge: a period the motion does not have. Say what the motion does instead.
-      const int shortest = std::max(2, static_cast<int>(std::lround(kShortestRepeatS * frame_rate_hz)));
+      const int shortest =
+          std::max(2, static_cast<int>(std::lround(kShortestRepeatS * frame_rate_hz)));
       for (int lag : internal::AutocorrelationPeaks(r, shortest, min_lag - 1)) {
         if (r[static_cast<size_t>(lag)] < kClearRepeatCorrelation) continue;
         const double seconds = internal::RefineLag(r, lag) / frame_rate_hz;
-        return MakeError("no period between " + FormatSeconds(settings.min_period_s) + " s and " +
-                         FormatSeconds(max_lag / frame_rate_hz) + " s: the motion repeats every " +
-                         FormatSeconds(seconds) + " s, below the minimum period; lower the minimum period or set the period to " +
-                         FormatSeconds(seconds) + " s");
+        return MakeError(
+            "no period between " + FormatSeconds(settings.min_period_s) + " s and " +
+            FormatSeconds(max_lag / frame_rate_hz) + " s: the motion repeats every " +
+            FormatSeconds(seconds) +
+            " s, below the minimum period; lower the minimum period or set the period to " +
+            FormatSeconds(seconds) + " s");
       }
     }
     double best = 0.0;
@@ -205,7 +214,9 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
       const double cycles = n / internal::RefineLag(r, lag);
       int nearest = -1;
       for (int k : local_maxima) {
-        if (std::abs(k - cycles) <= 1.0 && (nearest < 0 || std::abs(k - cycles) < std::abs(nearest - cycles))) nearest = k;
+        if (std::abs(k - cycles) <= 1.0 &&
+            (nearest < 0 || std::abs(k - cycles) < std::abs(nearest - cycles)))
+          nearest = k;
       }
       if (nearest >= 0) {
         main_peak = refine(nearest);
@@ -223,7 +234,8 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
     const std::vector<double>& r = spectrum.autocorrelation;
     if (r.empty()) return 0.0;
     const int lo = std::max(1, static_cast<int>(std::ceil(n / (k + 0.5))));
-    const int hi_lag = std::min(static_cast<int>(r.size()) - 1, static_cast<int>(std::floor(n / (k - 0.5))));
+    const int hi_lag =
+        std::min(static_cast<int>(r.size()) - 1, static_cast<int>(std::floor(n / (k - 0.5))));
     double best = lo <= hi_lag ? r[static_cast<size_t>(lo)] : 0.0;
     for (int l = lo; l <= hi_lag; ++l) best = std::max(best, r[static_cast<size_t>(l)]);
     return best;
@@ -239,8 +251,9 @@ Result<Spectrum> EstimatePeriod(const Eigen::MatrixXd& signal, double frame_rate
     alternative.autocorrelation = bin_autocorrelation(k);
     spectrum.alternatives.push_back(alternative);
   }
-  std::stable_sort(spectrum.alternatives.begin(), spectrum.alternatives.end(),
-                   [](const SpectralPeak& x, const SpectralPeak& y) { return x.amplitude > y.amplitude; });
+  std::stable_sort(
+      spectrum.alternatives.begin(), spectrum.alternatives.end(),
+      [](const SpectralPeak& x, const SpectralPeak& y) { return x.amplitude > y.amplitude; });
   if (spectrum.alternatives.size() > 8) spectrum.alternatives.resize(8);
   return spectrum;
 }

@@ -46,19 +46,25 @@ std::vector<double> Autocorrelation(const Eigen::Ref<const Eigen::MatrixXd>& sig
   std::vector<double> x(static_cast<size_t>(n)), prefix(static_cast<size_t>(n + 1));
   for (int c = 0; c < m; ++c) {
     prefix[0] = 0.0;
-    for (int t = 0; t < n; ++t) prefix[static_cast<size_t>(t + 1)] = prefix[static_cast<size_t>(t)] + signal(t, c);
+    for (int t = 0; t < n; ++t)
+      prefix[static_cast<size_t>(t + 1)] = prefix[static_cast<size_t>(t)] + signal(t, c);
     const int half = highpass_frames > 1 ? highpass_frames / 2 : n;
     for (int t = 0; t < n; ++t) {
       const int a = std::max(0, t - half), b = std::min(n, t + half + 1);
-      x[static_cast<size_t>(t)] = signal(t, c) - (prefix[static_cast<size_t>(b)] - prefix[static_cast<size_t>(a)]) / (b - a);
+      x[static_cast<size_t>(t)] =
+          signal(t, c) -
+          (prefix[static_cast<size_t>(b)] - prefix[static_cast<size_t>(a)]) / (b - a);
     }
     std::fill(real, real + padded, 0.0);
     for (int t = 0; t < n; ++t) {
       real[t] = x[static_cast<size_t>(t)];
-      energy_prefix[static_cast<size_t>(t + 1)] += x[static_cast<size_t>(t)] * x[static_cast<size_t>(t)];
+      energy_prefix[static_cast<size_t>(t + 1)] +=
+          x[static_cast<size_t>(t)] * x[static_cast<size_t>(t)];
     }
     fftw_execute(forward);
-    for (int k = 0; k < bins; ++k) power[static_cast<size_t>(k)] += spectrum[k][0] * spectrum[k][0] + spectrum[k][1] * spectrum[k][1];
+    for (int k = 0; k < bins; ++k)
+      power[static_cast<size_t>(k)] +=
+          spectrum[k][0] * spectrum[k][0] + spectrum[k][1] * spectrum[k][1];
   }
   for (int k = 0; k < bins; ++k) {
     spectrum[k][0] = power[static_cast<size_t>(k)];
@@ -66,13 +72,15 @@ std::vector<double> Autocorrelation(const Eigen::Ref<const Eigen::MatrixXd>& sig
   }
   fftw_execute(backward);
   // energy_prefix holds per-frame energies; turn it into a running sum.
-  for (int t = 0; t < n; ++t) energy_prefix[static_cast<size_t>(t + 1)] += energy_prefix[static_cast<size_t>(t)];
+  for (int t = 0; t < n; ++t)
+    energy_prefix[static_cast<size_t>(t + 1)] += energy_prefix[static_cast<size_t>(t)];
   const double total = energy_prefix[static_cast<size_t>(n)];
   for (int l = 0; l <= max_lag; ++l) {
     const double head = energy_prefix[static_cast<size_t>(n - l)];
     const double tail = total - energy_prefix[static_cast<size_t>(l)];
     const double denominator = std::sqrt(head * tail);
-    r[static_cast<size_t>(l)] = denominator > 1e-300 * padded ? real[l] / padded / denominator : 0.0;
+    r[static_cast<size_t>(l)] =
+        denominator > 1e-300 * padded ? real[l] / padded / denominator : 0.0;
   }
   {
     std::lock_guard<std::mutex> lock(FftwPlannerMutex());
@@ -84,7 +92,8 @@ std::vector<double> Autocorrelation(const Eigen::Ref<const Eigen::MatrixXd>& sig
   return r;
 }
 
-Eigen::MatrixXd VelocityForPeriodicity(const Eigen::Ref<const Eigen::MatrixXd>& signal, double rate_hz) {
+Eigen::MatrixXd VelocityForPeriodicity(const Eigen::Ref<const Eigen::MatrixXd>& signal,
+                                       double rate_hz) {
   const Eigen::Index n = signal.rows();
   const Eigen::Index d = std::max<Eigen::Index>(1, std::lround(0.1 * rate_hz));
   Eigen::MatrixXd out(n, signal.cols());
@@ -99,14 +108,16 @@ std::vector<int> AutocorrelationPeaks(const std::vector<double>& r, int min_lag,
   const int last = static_cast<int>(r.size()) - 2;
   for (int l = std::max(1, min_lag); l <= std::min(max_lag, last); ++l) {
     const double here = r[static_cast<size_t>(l)];
-    if (here > 0.0 && here > r[static_cast<size_t>(l - 1)] && here >= r[static_cast<size_t>(l + 1)]) peaks.push_back(l);
+    if (here > 0.0 && here > r[static_cast<size_t>(l - 1)] && here >= r[static_cast<size_t>(l + 1)])
+      peaks.push_back(l);
   }
   return peaks;
 }
 
 double RefineLag(const std::vector<double>& r, int lag) {
   if (lag < 1 || lag + 1 >= static_cast<int>(r.size())) return lag;
-  const double ym = r[static_cast<size_t>(lag - 1)], y0 = r[static_cast<size_t>(lag)], yp = r[static_cast<size_t>(lag + 1)];
+  const double ym = r[static_cast<size_t>(lag - 1)], y0 = r[static_cast<size_t>(lag)],
+               yp = r[static_cast<size_t>(lag + 1)];
   const double denominator = ym - 2.0 * y0 + yp;
   if (!(std::abs(denominator) > 0.0)) return lag;
   return lag + std::clamp(0.5 * (ym - yp) / denominator, -0.5, 0.5);

@@ -19,7 +19,8 @@ std::vector<double> Autocorrelation(const Eigen::Ref<const Eigen::MatrixXd>& sig
 // x(t + d) - x(t - d) per column (clamped at the ends), d = max(1, round(0.1 s * rate)): a
 // band-pass that whitens the pink spectrum of real motion (drift and random-walk posture changes
 // vanish, noise above fps / (2 d) is damped) while a periodic motion keeps its period.
-Eigen::MatrixXd VelocityForPeriodicity(const Eigen::Ref<const Eigen::MatrixXd>& signal, double rate_hz);
+Eigen::MatrixXd VelocityForPeriodicity(const Eigen::Ref<const Eigen::MatrixXd>& signal,
+                                       double rate_hz);
 
 // Local maxima of r in [min_lag, max_lag] (r(l) > r(l-1) and r(l) >= r(l+1)) with r > 0, as lags.
 std::vector<int> AutocorrelationPeaks(const std::vector<double>& r, int min_lag, int max_lag);

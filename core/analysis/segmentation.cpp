@@ -26,8 +26,8 @@ std::string JoinFrames(const std::vector<int>& frames) {
   return text;
 }
 
-using internal::Ends;
 using internal::EndRanges;
+using internal::Ends;
 using internal::Feasible;
 using internal::SearchResult;
 
@@ -57,7 +57,8 @@ int LastSegmentMaxLength(const SegmentationProblem::Data& d) {
 
 bool Feasible(int q, int lmin, int lmax, const Ends& e) {
   if (q < 2) return false;
-  const long long shortest = static_cast<long long>(q) * lmin, longest = static_cast<long long>(q) * lmax;
+  const long long shortest = static_cast<long long>(q) * lmin,
+                  longest = static_cast<long long>(q) * lmax;
   return shortest <= e.end_hi - e.start_lo && longest >= e.end_lo - e.start_hi;
 }
 
@@ -66,9 +67,11 @@ bool Feasible(int q, int lmin, int lmax, const Ends& e) {
 Status SegmentationSettings::Validate() const {
   if (Status s = period.Validate(); !s) return s;
   if (!std::isfinite(tolerance) || tolerance <= 0.0 || tolerance >= 1.0) {
-    return MakeError("tolerance must be between 0 and 1 (exclusive), got " + FormatNumber(tolerance));
+    return MakeError("tolerance must be between 0 and 1 (exclusive), got " +
+                     FormatNumber(tolerance));
   }
-  if (periods && period_s) return MakeError("give either a period count or a period length, not both");
+  if (periods && period_s)
+    return MakeError("give either a period count or a period length, not both");
   if (periods && *periods < 2) {
     return MakeError("the period count must be at least 2, got " + std::to_string(*periods));
   }
@@ -82,7 +85,8 @@ Status SegmentationSettings::Validate() const {
     return MakeError("the period-count rule extra pair factor must be finite and >= 0");
   }
   if (!std::isfinite(lead_in_speed) || lead_in_speed < 0.0 || lead_in_speed >= 1.0) {
-    return MakeError("the lead-in speed must be at least 0 and below 1, got " + FormatNumber(lead_in_speed));
+    return MakeError("the lead-in speed must be at least 0 and below 1, got " +
+                     FormatNumber(lead_in_speed));
   }
   if (!std::isfinite(step_weight) || step_weight < 0.0) {
     return MakeError("the step weight must be finite and >= 0");
@@ -95,21 +99,24 @@ Status SegmentationSettings::Validate() const {
 namespace {
 
 // SegmentationSettings::step_weight: phi = z-scored heights and vertical velocities of both feet.
-void AddStepStateTerm(const Eigen::MatrixXd& foot_heights, double weight, internal::DistanceTable& table) {
+void AddStepStateTerm(const Eigen::MatrixXd& foot_heights, double weight,
+                      internal::DistanceTable& table) {
   const int n = static_cast<int>(foot_heights.rows());
   Eigen::MatrixXd phi(n, 4);
   for (int t = 0; t < n; ++t) {
     const int before = std::max(0, t - 1), after = std::min(n - 1, t + 1);
     for (int side = 0; side < 2; ++side) {
       phi(t, side) = foot_heights(t, side);
-      phi(t, 2 + side) = (foot_heights(after, side) - foot_heights(before, side)) / std::max(1, after - before);
+      phi(t, 2 + side) =
+          (foot_heights(after, side) - foot_heights(before, side)) / std::max(1, after - before);
     }
   }
   for (int c = 0; c < 4; ++c) {
     const double mean = phi.col(c).mean();
     const double sd = std::sqrt((phi.col(c).array() - mean).square().mean());
     // A foot that never moves carries no step state.
-    phi.col(c) = sd > 1e-9 ? Eigen::VectorXd((phi.col(c).array() - mean) / sd) : Eigen::VectorXd::Zero(n);
+    phi.col(c) =
+        sd > 1e-9 ? Eigen::VectorXd((phi.col(c).array() - mean) / sd) : Eigen::VectorXd::Zero(n);
   }
   // Median of the finite distances (a sample of at most ~100k, the table can hold millions).
   std::vector<float> sample;
@@ -118,7 +125,8 @@ void AddStepStateTerm(const Eigen::MatrixXd& foot_heights, double weight, intern
     if (std::isfinite(table.values[i])) sample.push_back(table.values[i]);
   }
   if (sample.empty()) return;
-  std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(sample.size() / 2), sample.end());
+  std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(sample.size() / 2),
+                   sample.end());
   const double scale = weight * static_cast<double>(sample[sample.size() / 2]) / 8.0 * 0.5;
   const int range = table.range;
   std::vector<float> left(static_cast<size_t>(range)), right(static_cast<size_t>(range));
@@ -128,12 +136,15 @@ void AddStepStateTerm(const Eigen::MatrixXd& foot_heights, double weight, intern
       const int a = b - (table.min_length + i);
       // c = n is the clip end: its state is that of the last frame.
       const int c = std::min(b + table.min_length + i, n - 1);
-      left[static_cast<size_t>(i)] = a < 0 ? 0.0f : static_cast<float>(scale * (phi.row(a) - phi.row(b)).squaredNorm());
-      right[static_cast<size_t>(i)] = static_cast<float>(scale * (phi.row(b) - phi.row(c)).squaredNorm());
+      left[static_cast<size_t>(i)] =
+          a < 0 ? 0.0f : static_cast<float>(scale * (phi.row(a) - phi.row(b)).squaredNorm());
+      right[static_cast<size_t>(i)] =
+          static_cast<float>(scale * (phi.row(b) - phi.row(c)).squaredNorm());
     }
     for (int i = 0; i < range; ++i) {
       float* row = block + static_cast<size_t>(i) * range;
-      for (int j = 0; j < range; ++j) row[j] += left[static_cast<size_t>(i)] + right[static_cast<size_t>(j)];
+      for (int j = 0; j < range; ++j)
+        row[j] += left[static_cast<size_t>(i)] + right[static_cast<size_t>(j)];
     }
   }
 }
@@ -143,26 +154,30 @@ void AddStepStateTerm(const Eigen::MatrixXd& foot_heights, double weight, intern
 namespace {
 
 // SegmentationProblem::Build for valid settings.
-Result<std::shared_ptr<SegmentationProblem::Data>> BuildData(const Clip& clip, const SegmentationSettings& settings,
+Result<std::shared_ptr<SegmentationProblem::Data>> BuildData(const Clip& clip,
+                                                             const SegmentationSettings& settings,
                                                              const TaskContext& ctx) {
   using Data = SegmentationProblem::Data;
   Result<Eigen::MatrixXd> signal = PrepareSegmentationSignal(clip, settings.signal);
   if (!signal) return signal.error();
   auto data = std::make_shared<Data>();
-  const int factor = settings.decimation > 0
-                         ? settings.decimation
-                         : std::max(1, static_cast<int>(std::floor(clip.frame_rate_hz / 30.0 + 1e-6)));
+  const int factor =
+      settings.decimation > 0
+          ? settings.decimation
+          : std::max(1, static_cast<int>(std::floor(clip.frame_rate_hz / 30.0 + 1e-6)));
   data->decimation = std::min(factor, std::max(1, clip.frame_count()));
   data->clip_frame_count = clip.frame_count();
   // End jumps (a T-pose frame) are lead-in and tail whenever the lead-in is trimmed at all.
-  const MotionSpan jumps = settings.lead_in_speed > 0.0 ? WithoutEndJumps(*signal, clip.frame_rate_hz)
-                                                        : MotionSpan{0, clip.frame_count()};
+  const MotionSpan jumps = settings.lead_in_speed > 0.0
+                               ? WithoutEndJumps(*signal, clip.frame_rate_hz)
+                               : MotionSpan{0, clip.frame_count()};
   if (data->decimation > 1) {
     // Box-filter and decimate: analysis frame r is the mean of clip frames [r f, r f + f).
     const int f = data->decimation;
     const Eigen::Index rows = signal->rows() / f;
     Eigen::MatrixXd reduced(rows, signal->cols());
-    for (Eigen::Index r = 0; r < rows; ++r) reduced.row(r) = signal->middleRows(r * f, f).colwise().mean();
+    for (Eigen::Index r = 0; r < rows; ++r)
+      reduced.row(r) = signal->middleRows(r * f, f).colwise().mean();
     signal = std::move(reduced);
   }
   const double analysis_rate_hz = clip.frame_rate_hz / data->decimation;
@@ -177,10 +192,11 @@ Result<std::shared_ptr<SegmentationProblem::Data>> BuildData(const Clip& clip, c
   data->periods_overridden = overridden;
   // Foot heights for the step-state term.
   const FootJoints feet = FindFootJoints(clip.skeleton);
-  const bool use_feet = settings.step_weight > 0.0 && feet.found() && settings.signal.up_axis >= 0 &&
-                        settings.signal.up_axis <= 2 && n >= 2;
+  const bool use_feet = settings.step_weight > 0.0 && feet.found() &&
+                        settings.signal.up_axis >= 0 && settings.signal.up_axis <= 2 && n >= 2;
   const Eigen::MatrixXd foot_heights =
-      use_feet ? FootHeights(clip, feet, settings.signal.up_axis, data->decimation) : Eigen::MatrixXd();
+      use_feet ? FootHeights(clip, feet, settings.signal.up_axis, data->decimation)
+               : Eigen::MatrixXd();
   Result<Spectrum> spectrum = EstimatePeriod(*signal, analysis_rate_hz, settings.period);
   if (spectrum) {
     data->spectrum = std::move(spectrum).value();
@@ -219,13 +235,15 @@ Result<std::shared_ptr<SegmentationProblem::Data>> BuildData(const Clip& clip, c
       out.p0 = static_cast<int>(std::lround(active / out.nominal));
     } else {
       out.nominal = data->spectrum.nominal_period_frames;
-      out.p0 = trimmed ? static_cast<int>(std::lround(active / out.nominal)) : data->spectrum.peak_bin;
+      out.p0 =
+          trimmed ? static_cast<int>(std::lround(active / out.nominal)) : data->spectrum.peak_bin;
     }
     out.lmin = static_cast<int>(std::floor((1.0 - settings.tolerance) * out.nominal));
     out.lmax = static_cast<int>(std::ceil((1.0 + settings.tolerance) * out.nominal));
     out.samples = static_cast<int>(std::lround(out.nominal));
-    const std::vector<int> tried =
-        settings.periods ? std::vector<int>{out.p0} : std::vector<int>{out.p0 - 1, out.p0, out.p0 + 1};
+    const std::vector<int> tried = settings.periods
+                                       ? std::vector<int>{out.p0}
+                                       : std::vector<int>{out.p0 - 1, out.p0, out.p0 + 1};
     const Ends ends = EndRanges(n, out.lmax, settings.free_start, lead_in, tail);
     for (int q : tried) {
       if (out.lmin >= 2 && Feasible(q, out.lmin, out.lmax, ends)) out.candidates.push_back(q);
@@ -241,12 +259,13 @@ Result<std::shared_ptr<SegmentationProblem::Data>> BuildData(const Clip& clip, c
                      " frames (segments need at least 2 frames)");
   }
   if (lmax - lmin + 1 > 255) {
-    return MakeError("the period is too long for the tolerance: " + std::to_string(lmax - lmin + 1) +
-                     " candidate lengths (at most 255)");
+    return MakeError("the period is too long for the tolerance: " +
+                     std::to_string(lmax - lmin + 1) + " candidate lengths (at most 255)");
   }
   if (overridden && 2 * lmin > n) {
     return MakeError("the period override does not fit: the clip (" + std::to_string(n) +
-                     " frames) is shorter than two periods of at least " + std::to_string(lmin) + " frames");
+                     " frames) is shorter than two periods of at least " + std::to_string(lmin) +
+                     " frames");
   }
   data->nominal_period_frames = nominal;
   data->min_length = lmin;
@@ -256,9 +275,9 @@ Result<std::shared_ptr<SegmentationProblem::Data>> BuildData(const Clip& clip, c
   data->tail = chosen.tail;
   data->candidates = chosen.candidates;
   if (data->candidates.empty()) {
-    return MakeError(std::string(overridden ? "the period override does not fit: "
-                                            : "infeasible bounds: ") +
-                     BoundsText(chosen.p0, lmin, lmax, n));
+    return MakeError(
+        std::string(overridden ? "the period override does not fit: " : "infeasible bounds: ") +
+        BoundsText(chosen.p0, lmin, lmax, n));
   }
   internal::DistanceTableSpec spec;
   spec.min_length = lmin;
@@ -314,13 +333,15 @@ Result<std::vector<int>> AnalysisPins(const SegmentationProblem::Data& d,
       return MakeError("pinned frame " + std::to_string(pin) + " is outside the clip (0 to " +
                        std::to_string(d.clip_frame_count) + ")");
     }
-    pins.push_back(std::min(d.frame_count, static_cast<int>(std::lround(static_cast<double>(pin) / d.decimation))));
+    pins.push_back(std::min(
+        d.frame_count, static_cast<int>(std::lround(static_cast<double>(pin) / d.decimation))));
   }
   pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
   return pins;
 }
 
-Result<std::vector<int>> SolveCandidates(const SegmentationProblem::Data& d, std::optional<int> periods) {
+Result<std::vector<int>> SolveCandidates(const SegmentationProblem::Data& d,
+                                         std::optional<int> periods) {
   if (!periods) return d.candidates;
   if (!Feasible(*periods, d.min_length, d.max_length, EndRanges(d))) {
     return MakeError("the period override does not fit: " +
@@ -329,9 +350,9 @@ Result<std::vector<int>> SolveCandidates(const SegmentationProblem::Data& d, std
   return std::vector<int>{*periods};
 }
 
-Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::vector<int>& candidates,
-                                 std::vector<SearchResult> all, const std::vector<int>& pins,
-                                 const std::vector<int>& clip_pins) {
+Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d,
+                                 const std::vector<int>& candidates, std::vector<SearchResult> all,
+                                 const std::vector<int>& pins, const std::vector<int>& clip_pins) {
   const int n = d.frame_count;
   const int f = d.decimation;
   const auto pair_terms = [&](const SearchResult& r) {
@@ -356,29 +377,33 @@ Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::
     const int q = candidates.size() == 1 ? candidates[0] : candidates[candidates.size() / 2];
     if (!pins.empty() && (d.lead_in > 0 || d.tail > 0)) {
       for (const int clip_pin : clip_pins) {
-        const int pin = std::min(n, static_cast<int>(std::lround(static_cast<double>(clip_pin) / f)));
+        const int pin =
+            std::min(n, static_cast<int>(std::lround(static_cast<double>(clip_pin) / f)));
         if (pin >= d.lead_in && pin <= n - d.tail) continue;
         const bool lead = pin < d.lead_in;
-        const int from = lead ? 0 : (n - d.tail) * f, to = lead ? d.lead_in * f : d.clip_frame_count;
-        return MakeError("infeasible pins: pinned frame " + std::to_string(clip_pin) + " lies in the " +
-                         (lead ? "lead-in" : "tail") + " that is trimmed (frames " + std::to_string(from) +
-                         " to " + std::to_string(to) +
-                         ", where the dancer barely moves); pin a frame of the dance or lower the lead-in "
-                         "speed (0 keeps the whole take)");
+        const int from = lead ? 0 : (n - d.tail) * f,
+                  to = lead ? d.lead_in * f : d.clip_frame_count;
+        return MakeError(
+            "infeasible pins: pinned frame " + std::to_string(clip_pin) + " lies in the " +
+            (lead ? "lead-in" : "tail") + " that is trimmed (frames " + std::to_string(from) +
+            " to " + std::to_string(to) +
+            ", where the dancer barely moves); pin a frame of the dance or lower the lead-in "
+            "speed (0 keeps the whole take)");
       }
     }
     if (!pins.empty()) {
-      return MakeError("infeasible pins: no segmentation into " + std::to_string(q) + " periods of " +
-                       std::to_string(d.min_length) + " to " + std::to_string(d.max_length) +
-                       " frames has a boundary at every pinned frame (" + JoinFrames(clip_pins) + ")");
+      return MakeError(
+          "infeasible pins: no segmentation into " + std::to_string(q) + " periods of " +
+          std::to_string(d.min_length) + " to " + std::to_string(d.max_length) +
+          " frames has a boundary at every pinned frame (" + JoinFrames(clip_pins) + ")");
     }
     return MakeError("infeasible bounds: " + BoundsText(q, d.min_length, d.max_length, n));
   }
-  // p-1/p/p+1 rule (see SegmentationSettings::q_rule_tolerance): start from the smallest q; a larger
-  // q replaces the current choice only when its mean pair energy is within the tolerance of the
-  // smallest AND the pairs it adds cost no more than the current choice's median pair energy
-  // (times q_rule_extra_pair_factor). The mean alone barely moves when one bad extra pair (a lead-in cut into a
-  // period of its own) is spread over many periods.
+  // p-1/p/p+1 rule (see SegmentationSettings::q_rule_tolerance): start from the smallest q; a
+  // larger q replaces the current choice only when its mean pair energy is within the tolerance of
+  // the smallest AND the pairs it adds cost no more than the current choice's median pair energy
+  // (times q_rule_extra_pair_factor). The mean alone barely moves when one bad extra pair (a
+  // lead-in cut into a period of its own) is spread over many periods.
   const double smallest =
       *std::min_element(out.candidate_mean_energies.begin(), out.candidate_mean_energies.end());
   const auto median = [](std::vector<double> v) {
@@ -398,7 +423,8 @@ Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d, const std::
   for (size_t c = chosen + 1; c < results.size(); ++c) {
     if (!near_best(c)) continue;
     const double added = results[c].energy - results[chosen].energy;
-    const int extra = static_cast<int>(results[c].boundaries.size() - results[chosen].boundaries.size());
+    const int extra =
+        static_cast<int>(results[c].boundaries.size() - results[chosen].boundaries.size());
     const double typical = median(pair_terms(results[chosen]));
     if (added <= extra * typical * d.q_rule_extra_pair_factor + 1e-12) chosen = c;
   }
@@ -458,12 +484,15 @@ Result<Segmentation> SegmentationProblem::SolveUnchecked(const std::vector<int>&
     if (!r) return r.error();
     results.push_back(std::move(r).value());
   }
-  Result<Segmentation> out = internal::FinishSolve(d, *candidates, std::move(results), *pins, clip_pins);
+  Result<Segmentation> out =
+      internal::FinishSolve(d, *candidates, std::move(results), *pins, clip_pins);
   if (out) ctx.Report(1.0);
   return out;
 }
 
-double SegmentationProblem::Distance(int a, int b, int c) const { return data_->table.Distance(a, b, c); }
+double SegmentationProblem::Distance(int a, int b, int c) const {
+  return data_->table.Distance(a, b, c);
+}
 int SegmentationProblem::decimation() const { return data_->decimation; }
 int SegmentationProblem::frame_count() const { return data_->frame_count; }
 int SegmentationProblem::min_length() const { return data_->min_length; }
@@ -481,7 +510,8 @@ std::size_t SegmentationProblem::table_bytes() const {
 
 Result<Segmentation> SegmentClip(const Clip& clip, const SegmentationSettings& settings,
                                  const TaskContext& ctx) {
-  Result<SegmentationProblem> problem = SegmentationProblem::Build(clip, settings, ctx.Sub(0.0, 0.9));
+  Result<SegmentationProblem> problem =
+      SegmentationProblem::Build(clip, settings, ctx.Sub(0.0, 0.9));
   if (!problem) return problem.error();
   return problem->Solve(settings.pinned_frames, std::nullopt, ctx.Sub(0.9, 1.0));
 }
@@ -491,12 +521,13 @@ Result<std::vector<Segmentation>> SegmentClips(const std::vector<Clip>& clips,
                                                const TaskContext& ctx) {
   std::vector<Segmentation> out;
   for (size_t i = 0; i < clips.size(); ++i) {
-    const TaskContext sub = ctx.Sub(static_cast<double>(i) / clips.size(),
-                                    static_cast<double>(i + 1) / clips.size());
+    const TaskContext sub =
+        ctx.Sub(static_cast<double>(i) / clips.size(), static_cast<double>(i + 1) / clips.size());
     Result<Segmentation> s = SegmentClip(clips[i], settings, sub);
     if (!s) {
       if (IsCancelledError(s.error())) return s.error();
-      const std::string name = clips[i].name.empty() ? "take " + std::to_string(i + 1) : clips[i].name;
+      const std::string name =
+          clips[i].name.empty() ? "take " + std::to_string(i + 1) : clips[i].name;
       return MakeError(name + ": " + s.error().message);
     }
     out.push_back(std::move(s).value());

@@ -1,4 +1,5 @@
-// Optimal temporal segmentation of a periodic dance into p motion patterns (ALGORITHM.md section 3).
+// Optimal temporal segmentation of a periodic dance into p motion patterns (ALGORITHM.md section
+// 3).
 //
 // Energy E = sum_{k=1}^{p-1} d(S[b_{k-1}, b_k), S[b_k, b_{k+1})), minimised exactly by dynamic
 // programming under the length bounds L_min = floor((1-delta) P^) <= b_k - b_{k-1} <= L_max =
@@ -20,7 +21,8 @@
 namespace choros {
 
 enum class SegmentDistance {
-  kResample,  // both segments resampled linearly to K = round(P^) samples; (1/K) sum ||x_j - y_j||^2
+  kResample,  // both segments resampled linearly to K = round(P^) samples; (1/K) sum ||x_j -
+              // y_j||^2
   kLag,       // L = min(len1, len2); (1/L) sum_{j<L} ||S[a+j] - S[b+j]||^2 (fast preview)
 };
 
@@ -29,7 +31,7 @@ struct SegmentationSettings {
   std::optional<double> period_s;  // override P^ in seconds (> 0); p from the clip length
   double tolerance = 0.2;          // delta in (0, 1): allowed relative deviation from P^
   SegmentDistance distance = SegmentDistance::kResample;
-  bool free_start = false;         // b_0 in [s, s + L_max), b_p in (e - L_max, e]; else b_0 = s, b_p = e
+  bool free_start = false;  // b_0 in [s, s + L_max), b_p in (e - L_max, e]; else b_0 = s, b_p = e
   // Lead-in and tail: [s, e) is FindMotionSpan(signal, rate, lead_in_speed) (signals.h): before the
   // first and after the last second in which the dancer moves at lead_in_speed x the clip's median
   // speed or more, the clip is lead-in and tail (standing, warming up, a converter's T-pose frame),
@@ -38,11 +40,11 @@ struct SegmentationSettings {
   double lead_in_speed = 0.3;
   std::vector<int> pinned_frames;  // hard constraints: each must be some b_k (any order)
   // p-1/p/p+1 rule [ours]: candidates q whose mean pair energy E_q / (q - 1) is within this
-  // tolerance of the smallest are eligible; starting from the smallest eligible q, a larger eligible
-  // q is kept only when the energy it adds, E_q' - E_q, is at most (q' - q) times the median pair
-  // energy of the current choice times q_rule_extra_pair_factor: an extra period must cost about
-  // what a typical pair costs (a lead-in cut off as a period of its own costs ~2x; figure variants
-  // and jitter ~1.2x on the synthetic dances). Both finite and >= 0.
+  // tolerance of the smallest are eligible; starting from the smallest eligible q, a larger
+  // eligible q is kept only when the energy it adds, E_q' - E_q, is at most (q' - q) times the
+  // median pair energy of the current choice times q_rule_extra_pair_factor: an extra period must
+  // cost about what a typical pair costs (a lead-in cut off as a period of its own costs ~2x;
+  // figure variants and jitter ~1.2x on the synthetic dances). Both finite and >= 0.
   double q_rule_tolerance = 0.05;
   double q_rule_extra_pair_factor = 1.5;
   // Step-state term [ours, issue 3]: d(S[a, b), S[b, c)) gains
@@ -56,9 +58,10 @@ struct SegmentationSettings {
   // Finite, >= 0. Off by default: at 0.15 the CMU salsa takes' period starts spread 0.53-0.69
   // instead of 0.69-1.01 in foot state, but two seams of the synthesised salsa dance were then up
   // to 1.4x rougher than the source's 99.5th speed percentile (tests/synthesis/synthesis_e2e.cpp),
-  // and above 0.2 the generated sample dances lost boundaries; see README "Segmentation of real takes".
+  // and above 0.2 the generated sample dances lost boundaries; see README "Segmentation of real
+  // takes".
   double step_weight = 0.0;
-  int thread_count = 2;            // distance table workers (>= 1)
+  int thread_count = 2;  // distance table workers (>= 1)
   // Frames averaged into one analysis frame (>= 0; 0 = auto: floor(fps / 30), so 120 fps takes are
   // analysed at 30 fps). Boundaries are reported in the clip's frames (multiples of the factor,
   // except pinned frames and the clip end, which are kept exactly).
@@ -71,20 +74,20 @@ struct SegmentationSettings {
 };
 
 struct Segmentation {
-  std::vector<int> boundaries;       // p + 1 frames; segment k is [boundaries[k-1], boundaries[k])
-  int periods = 0;                   // p
-  double energy = 0.0;               // E (signal units: degrees^2)
-  std::vector<double> pair_energies; // p - 1 terms d(segment k, segment k+1)
+  std::vector<int> boundaries;        // p + 1 frames; segment k is [boundaries[k-1], boundaries[k])
+  int periods = 0;                    // p
+  double energy = 0.0;                // E (signal units: degrees^2)
+  std::vector<double> pair_energies;  // p - 1 terms d(segment k, segment k+1)
   double nominal_period_frames = 0.0;  // P^ (clip frames)
-  int min_length = 0;                // L_min (clip frames: analysis L_min * decimation)
-  int max_length = 0;                // L_max (clip frames)
-  int resample_length = 0;           // K samples (0 for the lag distance)
-  int decimation = 1;                // clip frames per analysis frame
+  int min_length = 0;                  // L_min (clip frames: analysis L_min * decimation)
+  int max_length = 0;                  // L_max (clip frames)
+  int resample_length = 0;             // K samples (0 for the lag distance)
+  int decimation = 1;                  // clip frames per analysis frame
   // Free start: clip frames before s and from e on (see lead_in_speed), 0 when nothing is trimmed
   // beyond the L_max windows.
   int lead_in_frames = 0;
   int tail_frames = 0;
-  Spectrum spectrum;                 // A(k) of the clip (always computed, even with overrides)
+  Spectrum spectrum;  // A(k) of the clip (always computed, even with overrides)
   // q values the problem allows (p-1/p/p+1 or the override, within the bounds and free start's end
   // ranges), whatever the pins; the editor checks pin edits against them.
   std::vector<int> candidate_periods;
@@ -138,7 +141,8 @@ class SegmentationProblem {
  private:
   friend class PinEditSolver;
   [[nodiscard]] Result<Segmentation> SolveUnchecked(const std::vector<int>& pinned_frames,
-                                                    std::optional<int> periods, const TaskContext& ctx) const;
+                                                    std::optional<int> periods,
+                                                    const TaskContext& ctx) const;
   std::shared_ptr<const Data> data_;  // immutable once built: copies share it, Solve is const
 };
 

@@ -58,7 +58,8 @@ Error OutOfMemoryError(int clip_frames);
 
 struct SearchResult {
   bool feasible = false;
-  bool certified_by_penalty = false;  // found by the penalised search (for the tests and benchmarks)
+  bool certified_by_penalty =
+      false;                    // found by the penalised search (for the tests and benchmarks)
   std::vector<int> boundaries;  // analysis frames
   double energy = 0.0;
 };
@@ -78,8 +79,9 @@ struct SearchOptions {
 
 // The exact search of SegmentationProblem::Solve for one period count and sorted, unique pins
 // (analysis frames). Error "cancelled" or, when memory runs out, one that says so.
-Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q, const std::vector<int>& pins,
-                                const TaskContext& ctx, const SearchOptions& options = {});
+Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q,
+                                const std::vector<int>& pins, const TaskContext& ctx,
+                                const SearchOptions& options = {});
 
 // Pins in clip frames -> sorted, unique analysis frames; `clip_pins` receives the sorted, unique
 // clip frames. Error when a pin is outside the clip.

@@ -22,8 +22,8 @@ struct ReferenceProblem {
   int resample_length = 0;
   SegmentDistance distance = SegmentDistance::kResample;
   bool free_start = false;
-  int lead_in = 0;  // free start: b_0 in [lead_in, lead_in + max_length)
-  int tail = 0;     // free start: b_q in (n - tail - max_length, n - tail]
+  int lead_in = 0;                 // free start: b_0 in [lead_in, lead_in + max_length)
+  int tail = 0;                    // free start: b_q in (n - tail - max_length, n - tail]
   std::vector<int> pinned_frames;  // sorted
 };
 

@@ -6,8 +6,8 @@
 // parts keep it linear:
 //  1. A penalised search without the period count: minimise E + lambda * (number of segments) over
 //     states (b, length) only, O(n R^2) per lambda. A minimiser with exactly q segments is a
-//     minimiser of E among all q-segment paths (for any other q-path E' + lambda q >= E + lambda q),
-//     so when the walk along the lower convex hull of E(q) meets q it is the exact optimum,
+//     minimiser of E among all q-segment paths (for any other q-path E' + lambda q >= E + lambda
+//     q), so when the walk along the lower convex hull of E(q) meets q it is the exact optimum,
 //     certified. It does not when E(q) lies above the hull there (or on one of its edges).
 //  2. Otherwise the layered DP, keeping V only at checkpoint layers and recomputing the back
 //     pointers of one chunk of layers at a time during the backtrack (recursively when a chunk
@@ -40,8 +40,13 @@ struct Constraints {
   std::vector<int> next_pin;  // smallest pin > a (n + 1 when none)
 
   Constraints(const SegmentationProblem::Data& d, const std::vector<int>& pins)
-      : n(d.frame_count), lmin(d.min_length), lmax(d.max_length), range(lmax - lmin + 1),
-        last_max(LastSegmentMaxLength(d)), ends(EndRanges(d)), next_pin(static_cast<size_t>(n + 1), n + 1) {
+      : n(d.frame_count),
+        lmin(d.min_length),
+        lmax(d.max_length),
+        range(lmax - lmin + 1),
+        last_max(LastSegmentMaxLength(d)),
+        ends(EndRanges(d)),
+        next_pin(static_cast<size_t>(n + 1), n + 1) {
     if (!pins.empty()) {
       ends.start_hi = std::min(ends.start_hi, pins.front());
       ends.end_lo = std::max(ends.end_lo, pins.back());
@@ -52,7 +57,9 @@ struct Constraints {
       next_pin[static_cast<size_t>(a)] = p < pins.size() ? pins[p] : n + 1;
     }
   }
-  [[nodiscard]] bool EndsPossible() const { return ends.start_lo <= ends.start_hi && ends.end_lo <= ends.end_hi; }
+  [[nodiscard]] bool EndsPossible() const {
+    return ends.start_lo <= ends.start_hi && ends.end_lo <= ends.end_hi;
+  }
   [[nodiscard]] bool Valid(int a, int c) const {
     return c <= next_pin[static_cast<size_t>(a)] && (c != n || c - a <= last_max);
   }
@@ -78,8 +85,12 @@ double PathEnergy(const SegmentationProblem::Data& d, const std::vector<int>& b)
 class PenalisedSearch {
  public:
   PenalisedSearch(const SegmentationProblem::Data& d, const Constraints& c)
-      : d_(d), c_(c), value_(static_cast<size_t>(c.n + 1) * c.range), back_(value_.size()),
-        best_(static_cast<size_t>(c.range)), arg_(static_cast<size_t>(c.range)) {}
+      : d_(d),
+        c_(c),
+        value_(static_cast<size_t>(c.n + 1) * c.range),
+        back_(value_.size()),
+        best_(static_cast<size_t>(c.range)),
+        arg_(static_cast<size_t>(c.range)) {}
 
   Result<bool> Run(double lambda, const TaskContext& ctx, PenalisedPath& out) {
     const int n = c_.n, lmin = c_.lmin, range = c_.range;
@@ -164,7 +175,8 @@ class PenalisedSearch {
         double best = end ? 0.0 : kInf;
         if (any && dist != nullptr) {
           const float* row = dist + static_cast<size_t>(i) * range;
-          for (int j = 0; j < range; ++j) best = std::min(best, w[static_cast<size_t>(j)] + static_cast<double>(row[j]));
+          for (int j = 0; j < range; ++j)
+            best = std::min(best, w[static_cast<size_t>(j)] + static_cast<double>(row[j]));
         }
         g[Index(c, i)] = best;
       }
@@ -177,7 +189,8 @@ class PenalisedSearch {
 
   const SegmentationProblem::Data& d_;
   const Constraints& c_;
-  std::vector<double> value_;  // (c, j): best E + lambda * count of a path whose last segment is [c - L_j, c)
+  std::vector<double>
+      value_;  // (c, j): best E + lambda * count of a path whose last segment is [c - L_j, c)
   std::vector<std::uint8_t> back_;  // length index of the previous segment, kStart for a first one
   std::vector<double> best_, arg_;
 };
@@ -195,8 +208,8 @@ struct PenalisedOutcome {
   std::vector<double> tail_bound;
 };
 
-Result<PenalisedOutcome> PenalisedOptimum(const SegmentationProblem::Data& d, const Constraints& c, int q,
-                                          const TaskContext& ctx) {
+Result<PenalisedOutcome> PenalisedOptimum(const SegmentationProblem::Data& d, const Constraints& c,
+                                          int q, const TaskContext& ctx) {
   PenalisedOutcome outcome;
   PenalisedSearch search(d, c);
   // A penalty beyond every possible energy makes the fewest (or, negated, the most) segments win.
@@ -204,7 +217,8 @@ Result<PenalisedOutcome> PenalisedOptimum(const SegmentationProblem::Data& d, co
   for (const float v : d.table.values) {
     if (std::isfinite(v)) largest = std::max(largest, v);
   }
-  const double extreme = (static_cast<double>(largest) + 1.0) * 4.0 * (c.n / std::max(1, c.lmin) + 2);
+  const double extreme =
+      (static_cast<double>(largest) + 1.0) * 4.0 * (c.n / std::max(1, c.lmin) + 2);
   PenalisedPath low, high;
   for (const bool fewest : {true, false}) {
     PenalisedPath& path = fewest ? low : high;
@@ -233,13 +247,16 @@ Result<PenalisedOutcome> PenalisedOptimum(const SegmentationProblem::Data& d, co
       return outcome;
     }
     const double value = path.energy + lambda * path.count;
-    const double slack = 1e-12 * (std::abs(line) + std::abs(low.energy) + std::abs(high.energy) + 1.0);
+    const double slack =
+        1e-12 * (std::abs(line) + std::abs(low.energy) + std::abs(high.energy) + 1.0);
     PenalisedPath& replaced = path.count < q ? low : high;
-    if (value >= line - slack || (path.count == replaced.count && path.energy >= replaced.energy - slack)) {
+    if (value >= line - slack ||
+        (path.count == replaced.count && path.energy >= replaced.energy - slack)) {
       // q lies on a hull edge or above the hull: no certificate, but bounds for the layered search.
       outcome.bounded = true;
       outcome.mu = lambda;
-      outcome.lower = low.energy + (high.energy - low.energy) * (q - low.count) / (high.count - low.count);
+      outcome.lower =
+          low.energy + (high.energy - low.energy) * (q - low.count) / (high.count - low.count);
       outcome.typical_pair = std::abs(high.energy) / std::max(1, high.count - 1);
       Result<bool> done = search.Backward(lambda, ctx, outcome.tail_bound);
       if (!done) return done.error();
@@ -260,8 +277,14 @@ struct State {
 
 class LayeredSearch {
  public:
-  LayeredSearch(const SegmentationProblem::Data& d, const Constraints& c, int q, std::size_t budget_bytes)
-      : d_(d), c_(c), q_(q), budget_(budget_bytes), lo_(static_cast<size_t>(q + 1)), hi_(static_cast<size_t>(q + 1)) {}
+  LayeredSearch(const SegmentationProblem::Data& d, const Constraints& c, int q,
+                std::size_t budget_bytes)
+      : d_(d),
+        c_(c),
+        q_(q),
+        budget_(budget_bytes),
+        lo_(static_cast<size_t>(q + 1)),
+        hi_(static_cast<size_t>(q + 1)) {}
 
   // Prunes state (k, c, j) with value v when v + g(c, j) - mu (q - k) > limit (see
   // PenalisedSearch::Backward): exact for every path of energy <= limit. nullptr: no pruning.
@@ -275,17 +298,18 @@ class LayeredSearch {
   // Windows of b_k; false when some window is empty.
   bool Plan() {
     for (int k = 0; k <= q_; ++k) {
-      const long long l =
-          std::max<long long>(c_.ends.start_lo + 1LL * k * c_.lmin, c_.ends.end_lo - 1LL * (q_ - k) * c_.lmax);
-      const long long h =
-          std::min<long long>(c_.ends.start_hi + 1LL * k * c_.lmax, c_.ends.end_hi - 1LL * (q_ - k) * c_.lmin);
+      const long long l = std::max<long long>(c_.ends.start_lo + 1LL * k * c_.lmin,
+                                              c_.ends.end_lo - 1LL * (q_ - k) * c_.lmax);
+      const long long h = std::min<long long>(c_.ends.start_hi + 1LL * k * c_.lmax,
+                                              c_.ends.end_hi - 1LL * (q_ - k) * c_.lmin);
       if (l > h) return false;
       lo_[static_cast<size_t>(k)] = static_cast<int>(l);
       hi_[static_cast<size_t>(k)] = static_cast<int>(h);
       max_states_ = std::max(max_states_, States(k));
     }
     // Default budget: enough for 16 layers of V (linear in the clip), at least the fixed default.
-    if (budget_ == 0) budget_ = std::max(kDefaultSearchBudgetBytes, 16 * max_states_ * sizeof(double));
+    if (budget_ == 0)
+      budget_ = std::max(kDefaultSearchBudgetBytes, 16 * max_states_ * sizeof(double));
     seen_lo_.assign(static_cast<size_t>(q_ + 1), std::numeric_limits<int>::max());
     seen_hi_.assign(static_cast<size_t>(q_ + 1), std::numeric_limits<int>::min());
     return true;
@@ -319,14 +343,16 @@ class LayeredSearch {
 
  private:
   [[nodiscard]] size_t States(int k) const {
-    return static_cast<size_t>(hi_[static_cast<size_t>(k)] - lo_[static_cast<size_t>(k)] + 1) * c_.range;
+    return static_cast<size_t>(hi_[static_cast<size_t>(k)] - lo_[static_cast<size_t>(k)] + 1) *
+           c_.range;
   }
   [[nodiscard]] size_t Index(int k, const State& s) const {
     return static_cast<size_t>(s.c - lo_[static_cast<size_t>(k)]) * c_.range + s.j;
   }
   [[nodiscard]] bool Pruned(int k, int c, int j, double value) const {
     return bound_ != nullptr &&
-           value + (*bound_)[static_cast<size_t>(c) * c_.range + j] - mu_ * (q_ - k) > limit_ + tolerance_;
+           value + (*bound_)[static_cast<size_t>(c) * c_.range + j] - mu_ * (q_ - k) >
+               limit_ + tolerance_;
   }
 
   // Layers k0 + 1 .. k1 from V_k0 (`v`, replaced by V_k1). `back(k)` gives where layer k's back
@@ -334,7 +360,8 @@ class LayeredSearch {
   // allocate: they run in the barrier's completion step. Only rows c in [seen_lo_[k], seen_hi_[k]]
   // of a layer hold values (the rest may be stale): the finite states' range, the same whenever a
   // layer is recomputed. False when cancelled.
-  bool Forward(int k0, int k1, std::vector<double>& v, const std::function<std::uint8_t*(int)>& back,
+  bool Forward(int k0, int k1, std::vector<double>& v,
+               const std::function<std::uint8_t*(int)>& back,
                const std::function<void(int, const std::vector<double>&)>& done, bool report) {
     if (k1 <= k0) return true;
     const int lmin = c_.lmin, range = c_.range;
@@ -346,7 +373,8 @@ class LayeredSearch {
     const auto fill = [&](int k) noexcept {
       const int c_lo = lo_[static_cast<size_t>(k)];
       const int from = std::max(c_lo, seen_lo_[static_cast<size_t>(k - 1)] + lmin);
-      const int to = std::min(hi_[static_cast<size_t>(k)], seen_hi_[static_cast<size_t>(k - 1)] + c_.lmax);
+      const int to =
+          std::min(hi_[static_cast<size_t>(k)], seen_hi_[static_cast<size_t>(k - 1)] + c_.lmax);
       cur.resize(States(k));  // within the reserved capacity
       if (from <= to) {
         std::fill(cur.begin() + static_cast<std::ptrdiff_t>(from - c_lo) * range,
@@ -354,9 +382,11 @@ class LayeredSearch {
       }
     };
     fill(k0 + 1);
-    std::vector<std::vector<double>> best(static_cast<size_t>(threads), std::vector<double>(static_cast<size_t>(range)));
+    std::vector<std::vector<double>> best(static_cast<size_t>(threads),
+                                          std::vector<double>(static_cast<size_t>(range)));
     std::vector<std::vector<double>> arg(best);
-    std::vector<int> worker_lo(static_cast<size_t>(threads)), worker_hi(static_cast<size_t>(threads));
+    std::vector<int> worker_lo(static_cast<size_t>(threads)),
+        worker_hi(static_cast<size_t>(threads));
     std::uint8_t* back_k = back ? back(k0 + 1) : nullptr;
     std::atomic<bool> cancelled{false};
     int layer = k0 + 1;
@@ -392,7 +422,8 @@ class LayeredSearch {
         }
         const int b_lo = lo_[static_cast<size_t>(k - 1)];
         const int from = std::max(b_lo, seen_lo_[static_cast<size_t>(k - 1)]);
-        const int to = std::min(hi_[static_cast<size_t>(k - 1)], seen_hi_[static_cast<size_t>(k - 1)]);
+        const int to =
+            std::min(hi_[static_cast<size_t>(k - 1)], seen_hi_[static_cast<size_t>(k - 1)]);
         const int c_lo = lo_[static_cast<size_t>(k)], c_hi = hi_[static_cast<size_t>(k)];
         const int span = std::max(0, to - from + 1);
         const int my_lo = from + static_cast<int>(1LL * span * id / team);
@@ -404,7 +435,9 @@ class LayeredSearch {
           if (!MinPlusRow(u, d_.table.At(b), range, best_j, arg_j)) continue;
           for (int j = 0; j < range; ++j) {
             const int c = b + lmin + j;
-            if (c < c_lo || c > c_hi || !c_.Valid(b, c) || best_j[j] == kInf || Pruned(k, c, j, best_j[j])) continue;
+            if (c < c_lo || c > c_hi || !c_.Valid(b, c) || best_j[j] == kInf ||
+                Pruned(k, c, j, best_j[j]))
+              continue;
             const size_t index = static_cast<size_t>(c - c_lo) * range + j;
             cur[index] = best_j[j];
             if (back_k != nullptr) back_k[index] = static_cast<std::uint8_t>(arg_j[j]);
@@ -432,8 +465,10 @@ class LayeredSearch {
   // Finds the path through layers k0..k1 given V_k0 (`v0`). With `end` set on entry (`*found`
   // true) the path ends in that state at k1; else the best state of the last layer is chosen
   // (k1 = q) and `*found` says whether any is finite. Writes boundaries_[k0 - 1 .. k1] and leaves
-  // the state at k0 in `*end`. Uses at most about `budget` bytes besides V_k0. False when cancelled.
-  bool Trace(int k0, const std::vector<double>& v0, int k1, std::size_t budget, State* end, bool* found) {
+  // the state at k0 in `*end`. Uses at most about `budget` bytes besides V_k0. False when
+  // cancelled.
+  bool Trace(int k0, const std::vector<double>& v0, int k1, std::size_t budget, State* end,
+             bool* found) {
     size_t back_bytes = 0;
     for (int k = k0 + 1; k <= k1; ++k) back_bytes += States(k);
     const size_t layer_bytes = max_states_ * sizeof(double);
@@ -445,8 +480,10 @@ class LayeredSearch {
         offset[static_cast<size_t>(k - k0)] = offset[static_cast<size_t>(k - k0 - 1)] + States(k);
       }
       std::vector<double> v = v0;
-      if (!Forward(k0, k1, v, [&](int k) { return back.data() + offset[static_cast<size_t>(k - k0 - 1)]; }, {},
-                   !*found)) {
+      if (!Forward(
+              k0, k1, v,
+              [&](int k) { return back.data() + offset[static_cast<size_t>(k - k0 - 1)]; }, {},
+              !*found)) {
         return false;
       }
       State s = *end;
@@ -464,7 +501,8 @@ class LayeredSearch {
     const size_t half = budget / 2;
     const size_t wanted = back_bytes / std::max<size_t>(1, half);  // chunks of about `half` bytes
     const size_t affordable = std::max<size_t>(1, half / std::max<size_t>(1, layer_bytes));
-    const int count = static_cast<int>(std::min<size_t>({wanted, affordable, static_cast<size_t>(k1 - k0 - 1)}));
+    const int count =
+        static_cast<int>(std::min<size_t>({wanted, affordable, static_cast<size_t>(k1 - k0 - 1)}));
     std::vector<int> at;  // checkpoint layers, strictly inside (k0, k1)
     for (int t = 1; t <= std::max(1, count); ++t) {
       const int k = k0 + static_cast<int>(1LL * (k1 - k0) * t / (std::max(1, count) + 1));
@@ -474,9 +512,13 @@ class LayeredSearch {
     for (size_t t = 0; t < at.size(); ++t) saved[t].resize(States(at[t]));
     std::vector<double> v = v0;
     size_t next = 0;
-    if (!Forward(k0, k1, v, {}, [&](int k, const std::vector<double>& layer) {
-          if (next < at.size() && k == at[next]) std::copy(layer.begin(), layer.end(), saved[next++].begin());
-        }, !*found)) {
+    if (!Forward(
+            k0, k1, v, {},
+            [&](int k, const std::vector<double>& layer) {
+              if (next < at.size() && k == at[next])
+                std::copy(layer.begin(), layer.end(), saved[next++].begin());
+            },
+            !*found)) {
       return false;
     }
     State s = *end;
@@ -532,8 +574,9 @@ class LayeredSearch {
 
 }  // namespace
 
-Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q, const std::vector<int>& pins,
-                                const TaskContext& ctx, const SearchOptions& options) {
+Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q,
+                                const std::vector<int>& pins, const TaskContext& ctx,
+                                const SearchOptions& options) {
   if (ctx.Cancelled()) return CancelledError();
   try {
     SearchResult result;
@@ -561,7 +604,8 @@ Result<SearchResult> FullSearch(const SegmentationProblem::Data& d, int q, const
       // Layered search pruned by the bound, for limits a few typical pairs above the chord, each
       // exact when it finds a path within its limit.
       const double slacks[] = {1e-7 * (std::abs(outcome_bound->lower) + 1.0),  // q on a hull edge
-                               2.0 * outcome_bound->typical_pair + 1.0, 64.0 * outcome_bound->typical_pair + 1.0};
+                               2.0 * outcome_bound->typical_pair + 1.0,
+                               64.0 * outcome_bound->typical_pair + 1.0};
       for (int attempt = 0; attempt < 3; ++attempt) {
         const double limit = outcome_bound->lower + slacks[attempt];
         layered.SetBound(&outcome_bound->tail_bound, outcome_bound->mu, limit);

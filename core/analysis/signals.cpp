@@ -26,7 +26,8 @@ Status SignalSettings::Validate(int clip_channel_count) const {
   }
   if (!std::isfinite(periodic_min_period_s) || !std::isfinite(periodic_max_period_s) ||
       periodic_min_period_s <= 0.0 || periodic_min_period_s >= periodic_max_period_s) {
-    return MakeError("periodicity band: the min period must be > 0 s and shorter than the max period");
+    return MakeError(
+        "periodicity band: the min period must be > 0 s and shorter than the max period");
   }
   if (up_axis < 0 || up_axis > 2) {
     return MakeError("up axis must be 0 (X), 1 (Y) or 2 (Z), got " + std::to_string(up_axis));
@@ -70,7 +71,8 @@ Eigen::Quaterniond RemoveTwist(const Eigen::Quaterniond& q, int axis) {
 Eigen::Quaterniond MeanRotation(const std::vector<Eigen::Quaterniond>& qs) {
   Eigen::Vector4d sum = Eigen::Vector4d::Zero();
   for (const Eigen::Quaterniond& q : qs) {
-    sum += q.coeffs().dot(qs.front().coeffs()) < 0.0 ? Eigen::Vector4d(-q.coeffs()) : Eigen::Vector4d(q.coeffs());
+    sum += q.coeffs().dot(qs.front().coeffs()) < 0.0 ? Eigen::Vector4d(-q.coeffs())
+                                                     : Eigen::Vector4d(q.coeffs());
   }
   Eigen::Quaterniond mean = sum.norm() > 1e-12 ? Eigen::Quaterniond(sum / sum.norm()) : qs.front();
   for (int iteration = 0; iteration < 2; ++iteration) {
@@ -120,13 +122,15 @@ Result<Eigen::MatrixXd> RotationLogSignal(const Clip& clip, const SignalSettings
     }
     for (Eigen::Index t = 0; t < n; ++t) {
       Eigen::Quaterniond q = LocalRotation(joint, clip, t);
-      if (body_root && settings.detrend_root_orientation) q = RemoveTwist(parent * q, settings.up_axis);
+      if (body_root && settings.detrend_root_orientation)
+        q = RemoveTwist(parent * q, settings.up_axis);
       series[static_cast<size_t>(t)] = q.normalized();
     }
     const Eigen::Quaterniond mean_inverse = MeanRotation(series).conjugate();
     Eigen::Vector3d previous = Eigen::Vector3d::Zero();
     for (Eigen::Index t = 0; t < n; ++t) {
-      const Eigen::Vector3d v = NearestLogBranch(QuaternionLog(mean_inverse * series[static_cast<size_t>(t)]), previous);
+      const Eigen::Vector3d v =
+          NearestLogBranch(QuaternionLog(mean_inverse * series[static_cast<size_t>(t)]), previous);
       signal.block<1, 3>(t, out) = (v * kRadToDeg).transpose();
       previous = v;
     }
@@ -142,7 +146,8 @@ Result<Eigen::MatrixXd> RotationLogSignal(const Clip& clip, const SignalSettings
         ++rotations;
       }
       mean_weight /= rotations;
-      for (int a = 0; a < 3; ++a) signal.col(out + a) *= std::sqrt(weight[a] >= 0.0 ? weight[a] : mean_weight);
+      for (int a = 0; a < 3; ++a)
+        signal.col(out + a) *= std::sqrt(weight[a] >= 0.0 ? weight[a] : mean_weight);
     }
     out += 3;
   }
@@ -175,7 +180,8 @@ std::vector<int> BodyRootJoints(const Clip& clip) {
   std::vector<bool> static_chain(static_cast<size_t>(skeleton.joint_count()), false);
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
-    const bool ancestors_static = joint.parent < 0 || static_chain[static_cast<size_t>(joint.parent)];
+    const bool ancestors_static =
+        joint.parent < 0 || static_chain[static_cast<size_t>(joint.parent)];
     bool varies = false;
     for (size_t c = 0; c < joint.channels.size() && !varies; ++c) {
       if (!IsRotation(joint.channels[c])) continue;
@@ -209,16 +215,20 @@ MotionSpan FindMotionSpan(const Eigen::Ref<const Eigen::MatrixXd>& signal, doubl
   const MotionSpan whole{0, n};
   if (n < 2 || !(speed_fraction > 0.0) || !(rate_hz > 0.0)) return whole;
   std::vector<double> speed(static_cast<size_t>(n));
-  for (int t = 0; t + 1 < n; ++t) speed[static_cast<size_t>(t)] = (signal.row(t + 1) - signal.row(t)).norm();
+  for (int t = 0; t + 1 < n; ++t)
+    speed[static_cast<size_t>(t)] = (signal.row(t + 1) - signal.row(t)).norm();
   speed[static_cast<size_t>(n - 1)] = speed[static_cast<size_t>(n - 2)];
   // Centred moving mean over 0.5 s through a prefix sum.
   const int half = std::max(0, static_cast<int>(std::lround(0.25 * rate_hz)));
   std::vector<double> prefix(static_cast<size_t>(n + 1), 0.0);
-  for (int t = 0; t < n; ++t) prefix[static_cast<size_t>(t + 1)] = prefix[static_cast<size_t>(t)] + speed[static_cast<size_t>(t)];
+  for (int t = 0; t < n; ++t)
+    prefix[static_cast<size_t>(t + 1)] =
+        prefix[static_cast<size_t>(t)] + speed[static_cast<size_t>(t)];
   std::vector<double> smooth(static_cast<size_t>(n));
   for (int t = 0; t < n; ++t) {
     const int lo = std::max(0, t - half), hi = std::min(n, t + half + 1);
-    smooth[static_cast<size_t>(t)] = (prefix[static_cast<size_t>(hi)] - prefix[static_cast<size_t>(lo)]) / (hi - lo);
+    smooth[static_cast<size_t>(t)] =
+        (prefix[static_cast<size_t>(hi)] - prefix[static_cast<size_t>(lo)]) / (hi - lo);
   }
   std::vector<double> sorted = smooth;
   std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
@@ -243,7 +253,8 @@ MotionSpan WithoutEndJumps(const Eigen::Ref<const Eigen::MatrixXd>& signal, doub
   MotionSpan span{0, n};
   if (n < 3 || !(rate_hz > 0.0)) return span;
   std::vector<double> speed(static_cast<size_t>(n - 1));
-  for (int t = 0; t + 1 < n; ++t) speed[static_cast<size_t>(t)] = (signal.row(t + 1) - signal.row(t)).norm();
+  for (int t = 0; t + 1 < n; ++t)
+    speed[static_cast<size_t>(t)] = (signal.row(t + 1) - signal.row(t)).norm();
   std::vector<double> sorted = speed;
   std::nth_element(sorted.begin(), sorted.begin() + (n - 1) / 2, sorted.end());
   const double jump = 10.0 * sorted[static_cast<size_t>((n - 1) / 2)];
@@ -262,7 +273,8 @@ std::vector<int> SegmentationColumns(const Skeleton& skeleton) {
   std::vector<int> columns;
   for (const Joint& joint : skeleton.joints) {
     for (size_t c = 0; c < joint.channels.size(); ++c) {
-      if (IsRotation(joint.channels[c])) columns.push_back(joint.first_channel + static_cast<int>(c));
+      if (IsRotation(joint.channels[c]))
+        columns.push_back(joint.first_channel + static_cast<int>(c));
     }
   }
   return columns;
@@ -275,11 +287,11 @@ int RepairEulerFlips(Eigen::Ref<Eigen::VectorXd> a, Eigen::Ref<Eigen::VectorXd> 
   bool flipped = false;  // branch of the previous repaired frame relative to the raw data
   for (Eigen::Index t = 1; t < n; ++t) {
     const double pa = a[t - 1], pb = b[t - 1], pc = c[t - 1];
-    const double ra = NearestAlias(a[t], pa), rb = NearestAlias(b[t], pb), rc = NearestAlias(c[t], pc);
+    const double ra = NearestAlias(a[t], pa), rb = NearestAlias(b[t], pb),
+                 rc = NearestAlias(c[t], pc);
     const double fa = NearestAlias(a[t] + 180.0, pa), fb = NearestAlias(180.0 - b[t], pb),
                  fc = NearestAlias(c[t] + 180.0, pc);
-    const double raw_max =
-        std::max({std::abs(ra - pa), std::abs(rb - pb), std::abs(rc - pc)});
+    const double raw_max = std::max({std::abs(ra - pa), std::abs(rb - pb), std::abs(rc - pc)});
     const double raw_sum = std::abs(ra - pa) + std::abs(rb - pb) + std::abs(rc - pc);
     const double flip_sum = std::abs(fa - pa) + std::abs(fb - pb) + std::abs(fc - pc);
     const bool use_flip = raw_max > 90.0 && flip_sum < raw_sum;
@@ -305,7 +317,8 @@ Result<Eigen::MatrixXd> EulerSignal(const Clip& clip, const SignalSettings& sett
   const std::vector<int> columns = SegmentationColumns(clip.skeleton);
   const Eigen::Index n = clip.values.rows();
   Eigen::MatrixXd signal(n, static_cast<Eigen::Index>(columns.size()));
-  for (size_t i = 0; i < columns.size(); ++i) signal.col(static_cast<Eigen::Index>(i)) = clip.values.col(columns[i]);
+  for (size_t i = 0; i < columns.size(); ++i)
+    signal.col(static_cast<Eigen::Index>(i)) = clip.values.col(columns[i]);
 
   // Per joint: repair flips on a full Euler triple, otherwise unwrap each channel.
   Eigen::Index out = 0;
@@ -340,19 +353,22 @@ Result<Eigen::MatrixXd> EulerSignal(const Clip& clip, const SignalSettings& sett
   }
   if (!settings.channel_weights.empty()) {
     for (size_t i = 0; i < columns.size(); ++i) {
-      signal.col(static_cast<Eigen::Index>(i)) *= std::sqrt(settings.channel_weights[static_cast<size_t>(columns[i])]);
+      signal.col(static_cast<Eigen::Index>(i)) *=
+          std::sqrt(settings.channel_weights[static_cast<size_t>(columns[i])]);
     }
   }
   return signal;
 }
 
 // Signal columns of each joint, in joint order: {first column, count} (count 0 without rotations).
-std::vector<std::pair<int, int>> JointColumnBlocks(const Skeleton& skeleton, SignalRepresentation representation) {
+std::vector<std::pair<int, int>> JointColumnBlocks(const Skeleton& skeleton,
+                                                   SignalRepresentation representation) {
   std::vector<std::pair<int, int>> blocks;
   int column = 0;
   for (const Joint& joint : skeleton.joints) {
     const int rotations = RotationChannelCount(joint);
-    const int count = rotations == 0 ? 0 : (representation == SignalRepresentation::kEulerAngles ? rotations : 3);
+    const int count =
+        rotations == 0 ? 0 : (representation == SignalRepresentation::kEulerAngles ? rotations : 3);
     blocks.emplace_back(column, count);
     column += count;
   }
@@ -368,39 +384,49 @@ std::vector<double> JointPeriodicity(const Clip& clip, const Eigen::MatrixXd& si
   const double rate_hz = clip.frame_rate_hz / factor;
   const Eigen::Index rows = signal.rows() / factor;
   Eigen::MatrixXd reduced(rows, signal.cols());
-  for (Eigen::Index r = 0; r < rows; ++r) reduced.row(r) = signal.middleRows(r * factor, factor).colwise().mean();
+  for (Eigen::Index r = 0; r < rows; ++r)
+    reduced.row(r) = signal.middleRows(r * factor, factor).colwise().mean();
   reduced = internal::VelocityForPeriodicity(reduced, rate_hz);
-  const int min_lag = std::max(1, static_cast<int>(std::ceil(settings.periodic_min_period_s * rate_hz)));
-  const int max_lag = std::min(static_cast<int>(rows) / 2, static_cast<int>(std::floor(settings.periodic_max_period_s * rate_hz)));
+  const int min_lag =
+      std::max(1, static_cast<int>(std::ceil(settings.periodic_min_period_s * rate_hz)));
+  const int max_lag =
+      std::min(static_cast<int>(rows) / 2,
+               static_cast<int>(std::floor(settings.periodic_max_period_s * rate_hz)));
   const int highpass = static_cast<int>(std::lround(settings.periodic_max_period_s * rate_hz));
-  const std::vector<std::pair<int, int>> blocks = JointColumnBlocks(clip.skeleton, settings.representation);
+  const std::vector<std::pair<int, int>> blocks =
+      JointColumnBlocks(clip.skeleton, settings.representation);
   std::vector<double> scores(blocks.size(), 0.0);
   if (max_lag < min_lag + 1) return scores;
   for (size_t j = 0; j < blocks.size(); ++j) {
     if (blocks[j].second == 0) continue;
-    const std::vector<double> r =
-        internal::Autocorrelation(reduced.middleCols(blocks[j].first, blocks[j].second), max_lag + 1, highpass);
+    const std::vector<double> r = internal::Autocorrelation(
+        reduced.middleCols(blocks[j].first, blocks[j].second), max_lag + 1, highpass);
     double best = 0.0;
-    for (int lag : internal::AutocorrelationPeaks(r, min_lag, max_lag)) best = std::max(best, r[static_cast<size_t>(lag)]);
+    for (int lag : internal::AutocorrelationPeaks(r, min_lag, max_lag))
+      best = std::max(best, r[static_cast<size_t>(lag)]);
     scores[j] = std::clamp(best, 0.0, 1.0);
   }
   return scores;
 }
 
-Result<Eigen::MatrixXd> PrepareSegmentationSignal(const Clip& clip, const SignalSettings& settings) {
+Result<Eigen::MatrixXd> PrepareSegmentationSignal(const Clip& clip,
+                                                  const SignalSettings& settings) {
   if (Status s = clip.Validate(); !s) return s.error();
   if (Status s = settings.Validate(clip.channel_count()); !s) return s.error();
-  if (SegmentationColumns(clip.skeleton).empty()) return MakeError("the clip has no rotation channels to segment");
+  if (SegmentationColumns(clip.skeleton).empty())
+    return MakeError("the clip has no rotation channels to segment");
   Result<Eigen::MatrixXd> signal = settings.representation == SignalRepresentation::kEulerAngles
                                        ? EulerSignal(clip, settings)
                                        : RotationLogSignal(clip, settings);
   if (!signal || !settings.periodicity_weights) return signal;
   const std::vector<double> scores = JointPeriodicity(clip, *signal, settings);
-  const std::vector<std::pair<int, int>> blocks = JointColumnBlocks(clip.skeleton, settings.representation);
+  const std::vector<std::pair<int, int>> blocks =
+      JointColumnBlocks(clip.skeleton, settings.representation);
   // A clip too short for the band (every score 0) keeps its plain signal.
   if (*std::max_element(scores.begin(), scores.end()) <= 0.0) return signal;
   for (size_t j = 0; j < blocks.size(); ++j) {
-    if (blocks[j].second > 0) signal->middleCols(blocks[j].first, blocks[j].second) *= 0.5 + 0.5 * scores[j];
+    if (blocks[j].second > 0)
+      signal->middleCols(blocks[j].first, blocks[j].second) *= 0.5 + 0.5 * scores[j];
   }
   return signal;
 }

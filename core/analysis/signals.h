@@ -40,10 +40,10 @@ struct SignalSettings {
   // s_j in [0, 1] the joint's periodicity score: the highest autocorrelation peak of the joint's
   // columns (taken together, as a band-passed velocity with drift slower than
   // periodic_max_period_s removed) at lags in [periodic_min_period_s, periodic_max_period_s]. A
-  // joint that repeats (the legs of a salsa basic) keeps its weight, one that does not (arms leading
-  // free figures) counts half as much. Half, not zero: with s_j alone the boundaries moved to where
-  // the whole-body pose matched less well (a synthesised salsa seam 4% above the source's 99.5th
-  // speed percentile, tests/synthesis/synthesis_e2e.cpp).
+  // joint that repeats (the legs of a salsa basic) keeps its weight, one that does not (arms
+  // leading free figures) counts half as much. Half, not zero: with s_j alone the boundaries moved
+  // to where the whole-body pose matched less well (a synthesised salsa seam 4% above the
+  // source's 99.5th speed percentile, tests/synthesis/synthesis_e2e.cpp).
   bool periodicity_weights = true;
   double periodic_min_period_s = 0.4;  // > 0
   double periodic_max_period_s = 4.0;  // > periodic_min_period_s
@@ -66,8 +66,8 @@ std::vector<int> BodyRootJoints(const Clip& clip);
 
 // FootJoints and FindFootJoints: core/motion/legs.h.
 
-// World height (along up_axis, skeleton units) of the left and right foot joints per analysis frame:
-// frames x 2, frame r the mean of clip frames [r f, r f + f) for decimation f >= 1 (rows =
+// World height (along up_axis, skeleton units) of the left and right foot joints per analysis
+// frame: frames x 2, frame r the mean of clip frames [r f, r f + f) for decimation f >= 1 (rows =
 // frame_count / f, as the segmentation analyses the clip). `feet` must be found().
 Eigen::MatrixXd FootHeights(const Clip& clip, FootJoints feet, int up_axis, int decimation);
 
@@ -75,8 +75,8 @@ Eigen::MatrixXd FootHeights(const Clip& clip, FootJoints feet, int up_axis, int 
 // stretch of at least `min_run_s` in which the signal's speed (|x(t+1) - x(t)| per second, a
 // centred 0.5 s mean) stays at or above `speed_fraction` times its median over the clip. What lies
 // before and after is lead-in and tail: standing, or stepping in and out at a fraction of the
-// dance's speed (the CMU salsa takes stand for ~1 s, then warm up for another ~1-2 s). A short burst
-// in the lead-in (a capture glitch, the jump from a T-pose frame) does not count as dancing.
+// dance's speed (the CMU salsa takes stand for ~1 s, then warm up for another ~1-2 s). A short
+// burst in the lead-in (a capture glitch, the jump from a T-pose frame) does not count as dancing.
 // {0, rows} when no stretch qualifies, when `speed_fraction` <= 0 or for fewer than 2 frames.
 struct MotionSpan {
   int begin = 0;
@@ -94,8 +94,8 @@ MotionSpan WithoutEndJumps(const Eigen::Ref<const Eigen::MatrixXd>& signal, doub
 Eigen::Vector3d QuaternionLog(const Eigen::Quaterniond& q);
 
 // Repairs Euler flips of one joint's three rotation series (degrees, in channel order, axes
-// distinct): wherever a frame jumps by more than 90 degrees from the previous repaired frame and the
-// equivalent triple (a + 180, 180 - b, c + 180) is closer, that triple is used. Angles are also
+// distinct): wherever a frame jumps by more than 90 degrees from the previous repaired frame and
+// the equivalent triple (a + 180, 180 - b, c + 180) is closer, that triple is used. Angles are also
 // unwrapped (multiples of 360 chosen closest to the previous frame). Returns the number of flips.
 int RepairEulerFlips(Eigen::Ref<Eigen::VectorXd> a, Eigen::Ref<Eigen::VectorXd> b,
                      Eigen::Ref<Eigen::VectorXd> c);
@@ -107,9 +107,9 @@ std::vector<double> JointPeriodicity(const Clip& clip, const Eigen::MatrixXd& si
                                      const SignalSettings& settings);
 
 // frames x SignalColumnCount(clip.skeleton, settings.representation) matrix in DEGREES, weighted
-// (see SignalRepresentation and SignalSettings). Every column is continuous: log maps take the branch closest to the
-// previous frame, Euler channels are unwrapped and flip-repaired.
-// Errors: invalid clip, invalid settings, clip without rotation channels.
+// (see SignalRepresentation and SignalSettings). Every column is continuous: log maps take the
+// branch closest to the previous frame, Euler channels are unwrapped and flip-repaired. Errors:
+// invalid clip, invalid settings, clip without rotation channels.
 Result<Eigen::MatrixXd> PrepareSegmentationSignal(const Clip& clip,
                                                   const SignalSettings& settings = {});
 

@@ -212,7 +212,8 @@ Status CheckRegularFile(const std::string& path, std::string_view what) {
 Result<std::string> ReadFileBytes(const std::string& path, std::uint64_t max_bytes) {
   if (Status s = CheckRegularFile(path); !s) return s.error();
   std::ifstream in(path, std::ios::binary);
-  if (!in) return MakeFileError(path, 0, 0, std::string("cannot open file: ") + std::strerror(errno));
+  if (!in)
+    return MakeFileError(path, 0, 0, std::string("cannot open file: ") + std::strerror(errno));
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size < 0) return MakeFileError(path, 0, 0, "cannot determine the file size");

@@ -62,8 +62,9 @@ const char* FormatName(CharacterFormat format) {
 
 // The file as a retargeting target: joints (deforming or not), meshes, skins, clips.
 int PrintCharacter(const Character& character, bool json) {
-  const int end_sites = static_cast<int>(std::count_if(character.joints.begin(), character.joints.end(),
-                                                       [](const CharacterJoint& j) { return j.end_site; }));
+  const int end_sites =
+      static_cast<int>(std::count_if(character.joints.begin(), character.joints.end(),
+                                     [](const CharacterJoint& j) { return j.end_site; }));
   if (json) {
     nlohmann::json out;
     out["file"] = character.source_path;
@@ -75,12 +76,14 @@ int PrintCharacter(const Character& character, bool json) {
     for (const CharacterJoint& j : character.joints) {
       if (j.end_site) continue;
       const Eigen::Vector3d p = j.rest_world.block<3, 1>(0, 3);
-      joints.push_back({{"name", j.name},
-                        {"parent", j.parent < 0 ? nlohmann::json(nullptr)
-                                                : nlohmann::json(character.joints[static_cast<size_t>(j.parent)].name)},
-                        {"deforming", j.deforming},
-                        {"in_skin", j.in_skin},
-                        {"rest_position", {p.x(), p.y(), p.z()}}});
+      joints.push_back(
+          {{"name", j.name},
+           {"parent", j.parent < 0
+                          ? nlohmann::json(nullptr)
+                          : nlohmann::json(character.joints[static_cast<size_t>(j.parent)].name)},
+           {"deforming", j.deforming},
+           {"in_skin", j.in_skin},
+           {"rest_position", {p.x(), p.y(), p.z()}}});
     }
     out["joint_details"] = std::move(joints);
     nlohmann::json meshes = nlohmann::json::array();
@@ -89,7 +92,8 @@ int PrintCharacter(const Character& character, bool json) {
     }
     out["meshes"] = std::move(meshes);
     nlohmann::json skins = nlohmann::json::array();
-    for (const CharacterSkin& s : character.skins) skins.push_back({{"name", s.name}, {"joints", s.joints.size()}});
+    for (const CharacterSkin& s : character.skins)
+      skins.push_back({{"name", s.name}, {"joints", s.joints.size()}});
     out["skins"] = std::move(skins);
     out["clips"] = character.clip_names;
     std::cout << JsonText(out) << '\n';
@@ -105,13 +109,16 @@ int PrintCharacter(const Character& character, bool json) {
                 m.skin >= 0 ? (", skin " + std::to_string(m.skin)).c_str() : ", not skinned");
   }
   std::printf("%-15s%zu\n", "skins", character.skins.size());
-  for (const CharacterSkin& s : character.skins) std::printf("  '%s' %zu joints\n", s.name.c_str(), s.joints.size());
+  for (const CharacterSkin& s : character.skins)
+    std::printf("  '%s' %zu joints\n", s.name.c_str(), s.joints.size());
   std::printf("%-15s%zu\n", "clips", character.clip_names.size());
-  for (size_t i = 0; i < character.clip_names.size(); ++i) std::printf("  %zu '%s'\n", i, character.clip_names[i].c_str());
+  for (size_t i = 0; i < character.clip_names.size(); ++i)
+    std::printf("  %zu '%s'\n", i, character.clip_names[i].c_str());
   std::printf("\n%-32s %-24s %s\n", "joint", "parent", "deforms");
   for (const CharacterJoint& j : character.joints) {
     if (j.end_site) continue;
-    const std::string parent = j.parent < 0 ? "-" : character.joints[static_cast<size_t>(j.parent)].name;
+    const std::string parent =
+        j.parent < 0 ? "-" : character.joints[static_cast<size_t>(j.parent)].name;
     std::printf("%-32s %-24s %s\n", j.name.c_str(), parent.c_str(),
                 j.deforming ? "yes" : (j.in_skin ? "no (in the skin, no vertex weights)" : "no"));
   }

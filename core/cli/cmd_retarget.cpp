@@ -83,7 +83,8 @@ int RunRetarget(const RetargetOptions& options) {
   settings.plant_feet = options.plant_feet;
   Result<RetargetResult> result = Retarget(source->clip, *character, *map, settings, task);
   if (!result.ok()) return ReportError(result.error());
-  Result<RetargetQuality> quality = MeasureRetarget(source->clip, *character, *map, result->clip, settings);
+  Result<RetargetQuality> quality =
+      MeasureRetarget(source->clip, *character, *map, result->clip, settings);
   if (!quality.ok()) return ReportError(quality.error());
   if (!options.write_map.empty()) {
     if (Status s = WriteJointMap(options.write_map, *map); !s) return ReportError(s.error());
@@ -92,7 +93,8 @@ int RunRetarget(const RetargetOptions& options) {
   if (with_mesh) {
     CharacterExportOptions export_options;
     export_options.keep_clips = !options.drop_clips;
-    if (Status s = SaveCharacterGlb(options.output, *character, result->clip, export_options, task); !s) {
+    if (Status s = SaveCharacterGlb(options.output, *character, result->clip, export_options, task);
+        !s) {
       return ReportError(s.error());
     }
   } else {
@@ -108,7 +110,8 @@ int RunRetarget(const RetargetOptions& options) {
     out["character"] = options.character;
     out["output"] = options.output;
     nlohmann::json pairs = nlohmann::json::array();
-    for (const JointPair& p : map->pairs) pairs.push_back({{"source", p.source}, {"target", p.target}, {"role", p.role}});
+    for (const JointPair& p : map->pairs)
+      pairs.push_back({{"source", p.source}, {"target", p.target}, {"role", p.role}});
     out["joints"] = std::move(pairs);
     out["unmapped_targets"] = map->unmapped_targets;
     out["quality"] = QualityJson(q, result->report);
@@ -123,26 +126,27 @@ int RunRetarget(const RetargetOptions& options) {
     std::printf("%-34s %-26s %s\n", name.c_str(), "(unmapped: keeps its rest pose)", "");
   }
   std::printf("\n%-28s%.4f\n", "scale (leg)", result->report.scale);
-  std::printf("%-28s%.2f deg median, %.2f deg p95, %.2f deg max\n", "bone directions", q.direction_median_deg,
-              q.direction_p95_deg, q.direction_max_deg);
-  std::printf("%-28s%.4f legs/s on the character, %.4f legs/s in the source (ratio %.3f)\n", "foot sliding",
-              q.target_sliding, q.source_sliding, q.sliding_ratio);
+  std::printf("%-28s%.2f deg median, %.2f deg p95, %.2f deg max\n", "bone directions",
+              q.direction_median_deg, q.direction_p95_deg, q.direction_max_deg);
+  std::printf("%-28s%.4f legs/s on the character, %.4f legs/s in the source (ratio %.3f)\n",
+              "foot sliding", q.target_sliding, q.source_sliding, q.sliding_ratio);
   std::printf("%-28s%.3f legs above the floor (source %.3f)\n", "lowest foot", q.target_lowest_foot,
               q.source_lowest_foot);
-  std::printf("%-28s%d contacts held, %d unreachable (frame, foot)\n", "feet", result->report.locked_runs,
-              result->report.unreachable_frames);
-  std::printf("wrote %s (%d frames, %d joints%s)\n", options.output.c_str(), result->clip.frame_count(),
-              result->clip.skeleton.animated_joint_count(),
-              !with_mesh                ? ""
-              : options.drop_clips      ? ", the character's mesh, the dance as its only clip"
-                                        : ", the character's mesh and clips, the dance added");
+  std::printf("%-28s%d contacts held, %d unreachable (frame, foot)\n", "feet",
+              result->report.locked_runs, result->report.unreachable_frames);
+  std::printf("wrote %s (%d frames, %d joints%s)\n", options.output.c_str(),
+              result->clip.frame_count(), result->clip.skeleton.animated_joint_count(),
+              !with_mesh           ? ""
+              : options.drop_clips ? ", the character's mesh, the dance as its only clip"
+                                   : ", the character's mesh and clips, the dance added");
   if (!options.write_map.empty()) std::printf("wrote %s\n", options.write_map.c_str());
   return kExitOk;
 }
 
 std::function<int()> SetupRetarget(CLI::App& app) {
   auto options = std::make_shared<RetargetOptions>();
-  app.add_option("input", options->input, "Dance to retarget (.bvh, .fbx, .dae, .gltf, .glb)")->required();
+  app.add_option("input", options->input, "Dance to retarget (.bvh, .fbx, .dae, .gltf, .glb)")
+      ->required();
   app.add_option("character", options->character,
                  "Character to put it on: a rigged .glb/.gltf/.fbx/.dae or a .bvh skeleton")
       ->required();
@@ -154,7 +158,8 @@ std::function<int()> SetupRetarget(CLI::App& app) {
                "Leave the character's own animations out of its .glb (kept by default)");
   app.add_option("--map", options->map, "Joint map (JSON) instead of the automatic one");
   app.add_option("--write-map", options->write_map, "Write the joint map used (JSON)");
-  app.add_option("--animation", options->animation, "Animation of a multi-animation input: name or index");
+  app.add_option("--animation", options->animation,
+                 "Animation of a multi-animation input: name or index");
   app.add_flag("--plant-feet,!--no-plant-feet", options->plant_feet,
                "Hold the feet over the source's foot contacts (default on)");
   app.add_flag("--json", options->json, "Print the mapping and the figures as JSON");
@@ -162,7 +167,8 @@ std::function<int()> SetupRetarget(CLI::App& app) {
 }
 
 const bool kRegistered = RegisterCommand(
-    {"retarget", "Put a dance on a character's skeleton (joint mapping, scale, planted feet)", SetupRetarget});
+    {"retarget", "Put a dance on a character's skeleton (joint mapping, scale, planted feet)",
+     SetupRetarget});
 
 }  // namespace
 }  // namespace choros::cli

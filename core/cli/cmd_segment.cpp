@@ -21,7 +21,7 @@ struct SegmentOptions {
   std::string path;
   std::vector<int> pins;
   bool json = false;
-  int take = 0;  // with a .choros project: which take
+  int take = 0;                              // with a .choros project: which take
   std::shared_ptr<SettingOptions> settings;  // the segmentation settings (settings table)
 };
 
@@ -77,7 +77,8 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
     return SegmentClip(*clip, settings, progress.context());
   }();
   if (!seg) return report(seg.error());
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double fps = clip->frame_rate_hz;
   const Segmentation& s = *seg;
 
@@ -88,10 +89,13 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
     spectrum["min_bin"] = s.spectrum.min_bin;
     spectrum["max_bin"] = s.spectrum.max_bin;
     spectrum["peak_amplitude"] =
-        s.spectrum.amplitude.empty() ? 0.0 : s.spectrum.amplitude[static_cast<size_t>(s.spectrum.peak_bin)];
+        s.spectrum.amplitude.empty()
+            ? 0.0
+            : s.spectrum.amplitude[static_cast<size_t>(s.spectrum.peak_bin)];
     spectrum["amplitude"] = s.spectrum.amplitude;
     nlohmann::json alternatives = nlohmann::json::array();
-    for (const SpectralPeak& peak : s.spectrum.alternatives) alternatives.push_back(PeakJson(peak, fps));
+    for (const SpectralPeak& peak : s.spectrum.alternatives)
+      alternatives.push_back(PeakJson(peak, fps));
     spectrum["alternatives"] = std::move(alternatives);
     nlohmann::json out;
     out["file"] = options.path;
@@ -119,14 +123,15 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
   }
 
   std::printf("%-22s%s\n", "file", options.path.c_str());
-  std::printf("%-22s%d at %.3f fps (%.2f s)\n", "frames", clip->frame_count(), fps, clip->duration_s());
+  std::printf("%-22s%d at %.3f fps (%.2f s)\n", "frames", clip->frame_count(), fps,
+              clip->duration_s());
   std::printf("%-22s%d\n", "periods", s.periods);
   std::printf("%-22s%.2f frames (%.3f s)\n", "nominal period", s.nominal_period_frames,
               s.nominal_period_frames / fps);
   std::printf("%-22s%d to %d frames\n", "allowed lengths", s.min_length, s.max_length);
   if (s.lead_in_frames > 0 || s.tail_frames > 0) {
-    std::printf("%-22s%d frames (%.2f s) lead-in, %d frames (%.2f s) tail\n", "trimmed", s.lead_in_frames,
-                s.lead_in_frames / fps, s.tail_frames, s.tail_frames / fps);
+    std::printf("%-22s%d frames (%.2f s) lead-in, %d frames (%.2f s) tail\n", "trimmed",
+                s.lead_in_frames, s.lead_in_frames / fps, s.tail_frames, s.tail_frames / fps);
   }
   if (s.resample_length > 0) {
     std::printf("%-22sresample to %d samples\n", "distance", s.resample_length);
@@ -144,33 +149,41 @@ int RunSegment(const SegmentOptions& options, const CLI::App& app) {
   }
   std::printf("%-22s%s\n", "candidates (mean E)", tried.c_str());
   if (!s.spectrum.amplitude.empty()) {
-    std::printf("%-22sbin %d (%.2f cycles)", "spectral peak", s.spectrum.peak_bin, s.spectrum.refined_cycles);
+    std::printf("%-22sbin %d (%.2f cycles)", "spectral peak", s.spectrum.peak_bin,
+                s.spectrum.refined_cycles);
     std::string alternatives;
     for (size_t i = 0; i < s.spectrum.alternatives.size() && i < 4; ++i) {
       const SpectralPeak& peak = s.spectrum.alternatives[i];
       char text[96];
-      std::snprintf(text, sizeof text, "%s%d (%.2f s, %.3g)", i ? ", " : "", peak.bin,
-                    peak.period_frames / fps, peak.amplitude / s.spectrum.amplitude[static_cast<size_t>(s.spectrum.peak_bin)]);
+      std::snprintf(
+          text, sizeof text, "%s%d (%.2f s, %.3g)", i ? ", " : "", peak.bin,
+          peak.period_frames / fps,
+          peak.amplitude / s.spectrum.amplitude[static_cast<size_t>(s.spectrum.peak_bin)]);
       alternatives += text;
     }
-    if (!alternatives.empty()) std::printf("; other peaks (bin, period, relative amplitude): %s", alternatives.c_str());
+    if (!alternatives.empty())
+      std::printf("; other peaks (bin, period, relative amplitude): %s", alternatives.c_str());
     std::printf("\n");
   }
   std::printf("%-22s%.3f s\n", "time", seconds);
   std::printf("\n%7s %8s %8s %7s %9s %14s\n", "pattern", "begin", "end", "frames", "seconds",
               "E with next");
   for (int k = 0; k < s.periods; ++k) {
-    const int begin = s.boundaries[static_cast<size_t>(k)], end = s.boundaries[static_cast<size_t>(k + 1)];
+    const int begin = s.boundaries[static_cast<size_t>(k)],
+              end = s.boundaries[static_cast<size_t>(k + 1)];
     char energy[32] = "-";
-    if (k + 1 < s.periods) std::snprintf(energy, sizeof energy, "%.6g", s.pair_energies[static_cast<size_t>(k)]);
-    std::printf("%7d %8d %8d %7d %9.3f %14s\n", k + 1, begin, end, end - begin, (end - begin) / fps, energy);
+    if (k + 1 < s.periods)
+      std::snprintf(energy, sizeof energy, "%.6g", s.pair_energies[static_cast<size_t>(k)]);
+    std::printf("%7d %8d %8d %7d %9.3f %14s\n", k + 1, begin, end, end - begin, (end - begin) / fps,
+                energy);
   }
   return kExitOk;
 }
 
 std::function<int()> SetupSegment(CLI::App& app) {
   auto options = std::make_shared<SegmentOptions>();
-  app.add_option("file", options->path, "Motion file (BVH, FBX, DAE, glTF) or a .choros project")->required();
+  app.add_option("file", options->path, "Motion file (BVH, FBX, DAE, glTF) or a .choros project")
+      ->required();
   app.add_option("--take", options->take, "With a project: the take to segment (0 = the first)")
       ->check(CLI::NonNegativeNumber);
   options->settings = std::make_shared<SettingOptions>(app, kCliSegment);
@@ -180,7 +193,8 @@ std::function<int()> SetupSegment(CLI::App& app) {
 }
 
 const bool kRegistered = RegisterCommand(
-    {"segment", "Split a periodic dance into its motion patterns (optimal temporal segmentation)", SetupSegment});
+    {"segment", "Split a periodic dance into its motion patterns (optimal temporal segmentation)",
+     SetupSegment});
 
 }  // namespace
 }  // namespace choros::cli

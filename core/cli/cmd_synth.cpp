@@ -57,7 +57,8 @@ nlohmann::json BeatSyncReport(const ProjectRun& run, const Project& project) {
   if (!run.beat_plan || !run.tempo) return nullptr;
   const BeatSyncPlan& plan = *run.beat_plan;
   nlohmann::json report;
-  report["music"] = project.music->path.empty() ? nlohmann::json(nullptr) : nlohmann::json(project.music->path);
+  report["music"] =
+      project.music->path.empty() ? nlohmann::json(nullptr) : nlohmann::json(project.music->path);
   report["bpm"] = run.tempo->bpm;
   report["beats"] = run.tempo->beat_times_s;
   report["beats_per_pattern"] = plan.beats_per_pattern;
@@ -77,12 +78,13 @@ nlohmann::json LoopReport(const Dance& dance, const WrittenDance& written, int a
   if (!dance.looped) return nullptr;
   const LoopDisplacement& d = written.loop;
   const auto vector = [](const Eigen::Vector3d& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
-  return {{"frames", dance.walk.frames},
-          {"asked_frames", asked_frames > 0 ? nlohmann::json(asked_frames) : nlohmann::json(nullptr)},
-          {"root_joint", written.clip.skeleton.joints[static_cast<size_t>(d.root_joint)].name},
-          {"pivot", vector(d.pivot)},
-          {"translation", vector(d.translation)},
-          {"heading_deg", d.heading_deg}};
+  return {
+      {"frames", dance.walk.frames},
+      {"asked_frames", asked_frames > 0 ? nlohmann::json(asked_frames) : nlohmann::json(nullptr)},
+      {"root_joint", written.clip.skeleton.joints[static_cast<size_t>(d.root_joint)].name},
+      {"pivot", vector(d.pivot)},
+      {"translation", vector(d.translation)},
+      {"heading_deg", d.heading_deg}};
 }
 
 // The dance's fidelity to the recording: dance figures and one entry per seam.
@@ -259,11 +261,12 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
   if (!written.ok()) return ReportError(written.error());
   SaveOptions save;
   save.task = task;
-  if (Status s = SaveClip(options.output, written->clip, save); !s.ok()) return ReportError(s.error());
+  if (Status s = SaveClip(options.output, written->clip, save); !s.ok())
+    return ReportError(s.error());
   FidelitySettings fidelity_settings;
   fidelity_settings.up_axis = project->synthesis.graph.up_axis;
-  const FidelityReport fidelity =
-      MeasureFidelity(dance.patterns.takes, dance.entries, dance.clip, dance.seams, fidelity_settings);
+  const FidelityReport fidelity = MeasureFidelity(dance.patterns.takes, dance.entries, dance.clip,
+                                                  dance.seams, fidelity_settings);
   if (!options.report.empty()) {
     nlohmann::json report = DanceReport(dance);
     AddFidelity(fidelity, report);
@@ -276,34 +279,38 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
   }
   progress.Finish();
   const DanceMetrics& m = dance.metrics;
-  std::printf("wrote %s (%d frames, %.3f s) from %d patterns in %zu takes\n", options.output.c_str(),
-              dance.clip.frame_count(), dance.clip.duration_s(), dance.patterns.size(),
-              run->takes.size());
+  std::printf("wrote %s (%d frames, %.3f s) from %d patterns in %zu takes\n",
+              options.output.c_str(), dance.clip.frame_count(), dance.clip.duration_s(),
+              dance.patterns.size(), run->takes.size());
   std::printf("graph: %zu edges%s, %zu relaxed\n", dance.graph.edges.size(),
               dance.graph.strongly_connected ? ", strongly connected" : ", NOT strongly connected",
               dance.graph.relaxed_edges.size());
-  std::printf("walk: %zu patterns, coverage %.3f, novelty %.3f, seam smoothness %.3f, filter RMS %.3f deg\n",
-              dance.walk.patterns.size(), m.coverage, m.novelty, m.seam_smoothness, m.filter_rms_deg);
+  std::printf(
+      "walk: %zu patterns, coverage %.3f, novelty %.3f, seam smoothness %.3f, filter RMS %.3f "
+      "deg\n",
+      dance.walk.patterns.size(), m.coverage, m.novelty, m.seam_smoothness, m.filter_rms_deg);
   int rough = 0;
   for (const SeamQuality& q : fidelity.seams) rough += q.rough() ? 1 : 0;
-  std::printf("against the recording: joints moved %.2f %% (median frame), lean change %.2f / %.2f deg, "
-              "foot sliding %.2fx, planted %.2fx, seams %.2fx speed %.2fx acceleration, %d of %zu "
-              "rougher than the recording\n",
-              fidelity.joints_moved_pct, fidelity.lean_change_deg, fidelity.lean_change_p95_deg,
-              fidelity.foot_sliding_ratio, fidelity.planted_ratio, fidelity.seam_speed_ratio,
-              fidelity.seam_acceleration_ratio, rough, fidelity.seams.size());
+  std::printf(
+      "against the recording: joints moved %.2f %% (median frame), lean change %.2f / %.2f deg, "
+      "foot sliding %.2fx, planted %.2fx, seams %.2fx speed %.2fx acceleration, %d of %zu "
+      "rougher than the recording\n",
+      fidelity.joints_moved_pct, fidelity.lean_change_deg, fidelity.lean_change_p95_deg,
+      fidelity.foot_sliding_ratio, fidelity.planted_ratio, fidelity.seam_speed_ratio,
+      fidelity.seam_acceleration_ratio, rough, fidelity.seams.size());
   if (dance.looped) {
     const LoopDisplacement& d = written->loop;
-    std::printf("loop: %lld frames of whole patterns%s; per loop the root moves (%.4g, %.4g, %.4g) "
-                "and turns %.2f deg\n",
-                dance.walk.frames,
-                project->synthesis.output_frames > 0 &&
-                        dance.walk.frames != project->synthesis.output_frames
-                    ? (" (asked " + std::to_string(project->synthesis.output_frames) +
-                       ": the nearest length a closed walk has)")
-                          .c_str()
-                    : "",
-                d.translation.x(), d.translation.y(), d.translation.z(), d.heading_deg);
+    std::printf(
+        "loop: %lld frames of whole patterns%s; per loop the root moves (%.4g, %.4g, %.4g) "
+        "and turns %.2f deg\n",
+        dance.walk.frames,
+        project->synthesis.output_frames > 0 &&
+                dance.walk.frames != project->synthesis.output_frames
+            ? (" (asked " + std::to_string(project->synthesis.output_frames) +
+               ": the nearest length a closed walk has)")
+                  .c_str()
+            : "",
+        d.translation.x(), d.translation.y(), d.translation.z(), d.heading_deg);
   }
   return kExitOk;
 }

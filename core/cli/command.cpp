@@ -55,8 +55,9 @@ int ReportError(const Error& error) {
   std::string text = error.Format();
   if (!error.file.empty()) {
     // FILE:LINE:COL: error: message (the compiler style editors and terminals recognise).
-    const std::string located = error.file + (error.line > 0 ? ":" + std::to_string(error.line) : "") +
-                                (error.line > 0 && error.column > 0 ? ":" + std::to_string(error.column) : "");
+    const std::string located =
+        error.file + (error.line > 0 ? ":" + std::to_string(error.line) : "") +
+        (error.line > 0 && error.column > 0 ? ":" + std::to_string(error.column) : "");
     text = located + ": error: " + error.message;
   } else {
     text = "error: " + error.message;
@@ -72,7 +73,8 @@ int RunCli(int argc, const char* const* argv) {
   std::vector<std::function<int()>> runners;
   std::vector<CLI::App*> subs;
   auto& registry = Registry();
-  std::sort(registry.begin(), registry.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
+  std::sort(registry.begin(), registry.end(),
+            [](const Command& a, const Command& b) { return a.name < b.name; });
   for (const Command& command : registry) {
     CLI::App* sub = app.add_subcommand(command.name, command.description);
     runners.push_back(command.setup(*sub));
@@ -110,7 +112,8 @@ void ConsoleProgress::Draw(double fraction) {
   last_percent_ = percent;
   constexpr int kWidth = 30;
   const int filled = percent * kWidth / 100;
-  std::fprintf(stderr, "\r%s [%s%s] %3d%%", label_.c_str(), std::string(static_cast<size_t>(filled), '#').c_str(),
+  std::fprintf(stderr, "\r%s [%s%s] %3d%%", label_.c_str(),
+               std::string(static_cast<size_t>(filled), '#').c_str(),
                std::string(static_cast<size_t>(kWidth - filled), '.').c_str(), percent);
   std::fflush(stderr);
 }

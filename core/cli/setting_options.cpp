@@ -50,7 +50,8 @@ SettingOptions::SettingOptions(CLI::App& app, unsigned command) {
             return CheckSettingValue(*s, *value);
           },
           "");
-      bound->option = app.add_option(flag, bound->text, help)->check(check)->type_name(TypeName(spec));
+      bound->option =
+          app.add_option(flag, bound->text, help)->check(check)->type_name(TypeName(spec));
       const SettingValue fallback = DefaultSettingValue(spec);
       if (!std::holds_alternative<std::monostate>(fallback)) {
         bound->option->default_str(FormatSettingValue(spec, fallback));

@@ -105,9 +105,8 @@ bool IncrementalComponents::Same(int u, int v) {
          Find(node_component_[static_cast<size_t>(v)]);
 }
 
-void IncrementalComponents::Search(int start, std::vector<std::vector<int>>& edges,
-                                   bool forward, int bound, std::vector<int>& mark,
-                                   std::vector<int>& found) {
+void IncrementalComponents::Search(int start, std::vector<std::vector<int>>& edges, bool forward,
+                                   int bound, std::vector<int>& mark, std::vector<int>& found) {
   std::vector<int> stack{start};
   mark[static_cast<size_t>(start)] = stamp_;
   found.push_back(start);

@@ -1,5 +1,12 @@
 # File formats: BVH (own parser and writer), glTF/GLB export (tinygltf), import through Assimp.
-file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(io_sources
+  assimp_reader.cpp
+  bvh_reader.cpp
+  bvh_writer.cpp
+  clip_io.cpp
+  gltf_buffers.cpp
+  gltf_writer.cpp
+)
 choros_add_core_module(io
   SOURCES ${io_sources}
   DEPS choros::motion nlohmann_json::nlohmann_json)

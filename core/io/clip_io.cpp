@@ -23,8 +23,8 @@ Error UnsupportedFormat(const std::string& path, const std::string& verb,
   const std::string ext = FileExtension(path);
   const std::string what = ext.empty() ? "a file without extension" : "'." + ext + "' files";
   return MakeFileError(path, 0, 0,
-                       "unsupported format: cannot " + verb + " " + what + " (supported: " +
-                           JoinExtensions(supported) + ")");
+                       "unsupported format: cannot " + verb + " " + what +
+                           " (supported: " + JoinExtensions(supported) + ")");
 }
 
 }  // namespace

@@ -9,7 +9,8 @@ Status Clip::Validate() const {
   if (!std::isfinite(frame_rate_hz) || frame_rate_hz <= 0.0)
     return MakeError("frame rate must be a positive number of frames per second");
   if (values.cols() != skeleton.channel_count()) {
-    return MakeError("motion has " + std::to_string(values.cols()) + " channels but the skeleton declares " +
+    return MakeError("motion has " + std::to_string(values.cols()) +
+                     " channels but the skeleton declares " +
                      std::to_string(skeleton.channel_count()));
   }
   if (values.rows() == 0) return MakeError("motion has no frames");

@@ -27,7 +27,7 @@ struct Clip {
   Skeleton skeleton;
   Eigen::MatrixXd values;  // frames x channels
   double frame_rate_hz = 30.0;
-  std::string name;        // take name (file stem), informative only
+  std::string name;  // take name (file stem), informative only
 
   [[nodiscard]] int frame_count() const { return static_cast<int>(values.rows()); }
   [[nodiscard]] int channel_count() const { return static_cast<int>(values.cols()); }

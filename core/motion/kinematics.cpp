@@ -26,7 +26,8 @@ Eigen::Vector3d JointLocalTranslation(const Joint& joint, const FrameRef& frame)
   Eigen::Vector3d t = joint.offset;
   for (size_t i = 0; i < joint.channels.size(); ++i) {
     const Channel c = joint.channels[i];
-    if (IsPosition(c)) t[ChannelAxis(c)] = frame[joint.first_channel + static_cast<Eigen::Index>(i)];
+    if (IsPosition(c))
+      t[ChannelAxis(c)] = frame[joint.first_channel + static_cast<Eigen::Index>(i)];
   }
   return t;
 }
@@ -57,7 +58,8 @@ Eigen::MatrixXd WorldPositions(const Clip& clip, FrameRange range) {
   WorldPose pose;
   for (int f = range.begin; f < range.end; ++f) {
     ComputeWorldPose(clip.skeleton, clip.values.row(f), pose);
-    for (Eigen::Index j = 0; j < joints; ++j) out.block<1, 3>(f - range.begin, 3 * j) = pose.positions.col(j).transpose();
+    for (Eigen::Index j = 0; j < joints; ++j)
+      out.block<1, 3>(f - range.begin, 3 * j) = pose.positions.col(j).transpose();
   }
   return out;
 }

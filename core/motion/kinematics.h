@@ -24,12 +24,15 @@ void ComputeWorldPose(const Skeleton& skeleton, const FrameRef& frame, WorldPose
 // World positions of every joint for every frame of `range`:
 // (range.size()) x (3 * joint_count), joint j at columns 3j, 3j+1, 3j+2.
 Eigen::MatrixXd WorldPositions(const Clip& clip, FrameRange range);
-inline Eigen::MatrixXd WorldPositions(const Clip& clip) { return WorldPositions(clip, clip.all_frames()); }
+inline Eigen::MatrixXd WorldPositions(const Clip& clip) {
+  return WorldPositions(clip, clip.all_frames());
+}
 
 // The joint that carries the body through the world: the root, or, when the root's channels are
 // constant over the clip and it has a single animated child with position channels (a static
-// floor root above the hips, as in the Bandai Namco captures), that child, and so on down. Assembly carries this joint's
-// position and heading from pattern to pattern; "root-relative" measures are relative to it.
+// floor root above the hips, as in the Bandai Namco captures), that child, and so on down. Assembly
+// carries this joint's position and heading from pattern to pattern; "root-relative" measures are
+// relative to it.
 int MotionRootJoint(const Clip& clip);
 
 // World positions of one frame, 3 x joint_count.

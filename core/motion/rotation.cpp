@@ -15,9 +15,15 @@ Eigen::Matrix3d AxisRotation(int axis, double degrees) {
   const double c = std::cos(r), s = std::sin(r);
   Eigen::Matrix3d m;
   switch (axis) {
-    case 0: m << 1, 0, 0, 0, c, -s, 0, s, c; break;
-    case 1: m << c, 0, s, 0, 1, 0, -s, 0, c; break;
-    default: m << c, -s, 0, s, c, 0, 0, 0, 1; break;
+    case 0:
+      m << 1, 0, 0, 0, c, -s, 0, s, c;
+      break;
+    case 1:
+      m << c, 0, s, 0, 1, 0, -s, 0, c;
+      break;
+    default:
+      m << c, -s, 0, s, c, 0, 0, 0, 1;
+      break;
   }
   return m;
 }
@@ -30,7 +36,8 @@ Eigen::Matrix3d EulerToMatrix(std::span<const int> axes, std::span<const double>
 }
 
 Eigen::Matrix3d EulerToMatrix(const EulerAxes& axes, const Eigen::Vector3d& degrees) {
-  return AxisRotation(axes[0], degrees[0]) * AxisRotation(axes[1], degrees[1]) * AxisRotation(axes[2], degrees[2]);
+  return AxisRotation(axes[0], degrees[0]) * AxisRotation(axes[1], degrees[1]) *
+         AxisRotation(axes[2], degrees[2]);
 }
 
 double NearestAlias(double degrees, double reference) {
@@ -49,7 +56,8 @@ Eigen::Vector3d MatrixToEuler(const EulerAxes& axes, const Eigen::Matrix3d& r,
     // Gimbal lock: alpha and gamma share one degree of freedom; keep gamma from the reference.
     const double beta = std::asin(sin_beta);
     const double gamma = near_degrees[2] * kDegToRad;
-    const Eigen::Matrix3d ra = r * AxisRotation(c, -near_degrees[2]) * AxisRotation(b, -beta * kRadToDeg);
+    const Eigen::Matrix3d ra =
+        r * AxisRotation(c, -near_degrees[2]) * AxisRotation(b, -beta * kRadToDeg);
     const double sin_alpha = s > 0 ? ra(c, b) : ra(b, c);
     const double alpha = std::atan2(sin_alpha, ra(b, b));
     first = Eigen::Vector3d(alpha, beta, gamma) * kRadToDeg;
@@ -65,11 +73,13 @@ Eigen::Vector3d MatrixToEuler(const EulerAxes& axes, const Eigen::Matrix3d& r,
     first[i] = NearestAlias(first[i], near_degrees[i]);
     second[i] = NearestAlias(second[i], near_degrees[i]);
   }
-  return (first - near_degrees).squaredNorm() <= (second - near_degrees).squaredNorm() ? first : second;
+  return (first - near_degrees).squaredNorm() <= (second - near_degrees).squaredNorm() ? first
+                                                                                       : second;
 }
 
 void UnwrapDegrees(Eigen::Ref<Eigen::VectorXd> series) {
-  for (Eigen::Index i = 1; i < series.size(); ++i) series[i] = NearestAlias(series[i], series[i - 1]);
+  for (Eigen::Index i = 1; i < series.size(); ++i)
+    series[i] = NearestAlias(series[i], series[i - 1]);
 }
 
 }  // namespace choros

@@ -7,21 +7,24 @@
 
 namespace choros {
 namespace {
-constexpr std::array<std::string_view, 9> kChannelNames = {
-    "Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation",
-    "Zrotation", "Xscale",    "Yscale",    "Zscale"};
+constexpr std::array<std::string_view, 9> kChannelNames = {"Xposition", "Yposition", "Zposition",
+                                                           "Xrotation", "Yrotation", "Zrotation",
+                                                           "Xscale",    "Yscale",    "Zscale"};
 
 bool EqualsIgnoreCase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
       return false;
   }
   return true;
 }
 }  // namespace
 
-std::string_view ChannelName(Channel channel) { return kChannelNames[static_cast<size_t>(channel)]; }
+std::string_view ChannelName(Channel channel) {
+  return kChannelNames[static_cast<size_t>(channel)];
+}
 
 std::optional<Channel> ParseChannel(std::string_view token) {
   for (size_t i = 0; i < kChannelNames.size(); ++i) {
@@ -37,7 +40,8 @@ int Skeleton::channel_count() const {
 }
 
 int Skeleton::animated_joint_count() const {
-  return static_cast<int>(std::count_if(joints.begin(), joints.end(), [](const Joint& j) { return !j.end_site; }));
+  return static_cast<int>(
+      std::count_if(joints.begin(), joints.end(), [](const Joint& j) { return !j.end_site; }));
 }
 
 int Skeleton::FindJoint(std::string_view name) const {
@@ -95,10 +99,12 @@ Status Skeleton::Validate() const {
     if (i > 0 && (j.parent < 0 || j.parent >= i))
       return MakeError("joint '" + j.name + "' has an invalid parent");
     if (!j.offset.allFinite()) return MakeError("joint '" + j.name + "' has a non-finite offset");
-    if (j.end_site && !j.channels.empty()) return MakeError("End Site '" + j.name + "' has channels");
+    if (j.end_site && !j.channels.empty())
+      return MakeError("End Site '" + j.name + "' has channels");
     if (j.end_site && i > 0 && joints[static_cast<size_t>(j.parent)].end_site)
       return MakeError("End Site '" + j.name + "' has an End Site parent");
-    if (j.first_channel != column) return MakeError("joint '" + j.name + "' has inconsistent channel columns");
+    if (j.first_channel != column)
+      return MakeError("joint '" + j.name + "' has inconsistent channel columns");
     column += static_cast<int>(j.channels.size());
   }
   return Status::Ok();
@@ -107,10 +113,12 @@ Status Skeleton::Validate() const {
 double RestPoseExtent(const Skeleton& skeleton) {
   if (skeleton.joints.empty()) return 0.0;
   std::vector<Eigen::Vector3d> world(skeleton.joints.size());
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY),
+                  hi = Eigen::Vector3d::Constant(-INFINITY);
   for (size_t i = 0; i < skeleton.joints.size(); ++i) {
     const Joint& j = skeleton.joints[i];
-    world[i] = j.parent < 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(world[static_cast<size_t>(j.parent)] + j.offset);
+    world[i] = j.parent < 0 ? Eigen::Vector3d::Zero()
+                            : Eigen::Vector3d(world[static_cast<size_t>(j.parent)] + j.offset);
     lo = lo.cwiseMin(world[i]);
     hi = hi.cwiseMax(world[i]);
   }
@@ -146,13 +154,16 @@ Status CompareSkeletons(const Skeleton& a, const Skeleton& b, double relative_to
     const Joint& ja = a.joints[i];
     const Joint& jb = b.joints[i];
     const std::string where = "joint " + std::to_string(i) + " ('" + ja.name + "')";
-    if (ja.name != jb.name) return MakeError(where + " is named '" + jb.name + "' in the other skeleton");
+    if (ja.name != jb.name)
+      return MakeError(where + " is named '" + jb.name + "' in the other skeleton");
     if (ja.parent != jb.parent) return MakeError(where + " has a different parent");
-    if (ja.end_site != jb.end_site) return MakeError(where + " is an End Site in only one skeleton");
+    if (ja.end_site != jb.end_site)
+      return MakeError(where + " is an End Site in only one skeleton");
     if (ja.channels != jb.channels) return MakeError(where + " has different channels");
     if ((ja.offset - jb.offset).norm() > tolerance) {
       std::ostringstream s;
-      s << where << " has a different offset (" << ja.offset.transpose() << " vs " << jb.offset.transpose() << ")";
+      s << where << " has a different offset (" << ja.offset.transpose() << " vs "
+        << jb.offset.transpose() << ")";
       return MakeError(s.str());
     }
   }

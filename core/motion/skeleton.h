@@ -4,7 +4,8 @@
 //  - joints[0] is the root (parent -1); every other joint's parent precedes it (parent < index).
 //  - End Sites are leaves with no channels; they are kept so writers can reproduce them.
 //  - first_channel of every joint equals the number of channels declared before it, so a joint's
-//    channels occupy the contiguous columns [first_channel, first_channel + channels.size()) of a clip.
+//    channels occupy the contiguous columns [first_channel, first_channel + channels.size()) of a
+//    clip.
 //  - Offsets are finite; names are non-empty (End Sites are named "<parent>_end" unless given one).
 #pragma once
 
@@ -21,9 +22,15 @@
 namespace choros {
 
 enum class Channel : std::uint8_t {
-  kXposition, kYposition, kZposition,
-  kXrotation, kYrotation, kZrotation,
-  kXscale, kYscale, kZscale,
+  kXposition,
+  kYposition,
+  kZposition,
+  kXrotation,
+  kYrotation,
+  kZrotation,
+  kXscale,
+  kYscale,
+  kZscale,
 };
 
 // "Xposition", "Zrotation", ... exactly as BVH spells them.
@@ -38,10 +45,10 @@ inline int ChannelAxis(Channel c) { return static_cast<int>(c) % 3; }
 
 struct Joint {
   std::string name;
-  int parent = -1;                        // index into Skeleton::joints; -1 for the root
+  int parent = -1;                                   // index into Skeleton::joints; -1 for the root
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // from the parent, in skeleton units
-  std::vector<Channel> channels;          // in file order
-  int first_channel = 0;                  // column of channels[0] in a clip's value matrix
+  std::vector<Channel> channels;                     // in file order
+  int first_channel = 0;  // column of channels[0] in a clip's value matrix
   bool end_site = false;
 };
 

@@ -38,13 +38,15 @@ Result<std::optional<Segmentation>> SegmentTake(const Clip& take, const TakeEdit
   Result<Segmentation> segmentation = SegmentClip(take, with_pins, task);
   if (!segmentation) {
     Error error = segmentation.error();
-    if (!IsCancelledError(error) && !take.name.empty()) error.message = "take '" + take.name + "': " + error.message;
+    if (!IsCancelledError(error) && !take.name.empty())
+      error.message = "take '" + take.name + "': " + error.message;
     return error;
   }
   return std::optional<Segmentation>(std::move(segmentation).value());
 }
 
-Result<SynthesisSettings> ApplyBeatPlan(const SynthesisSettings& settings, const BeatSyncPlan& plan) {
+Result<SynthesisSettings> ApplyBeatPlan(const SynthesisSettings& settings,
+                                        const BeatSyncPlan& plan) {
   SynthesisSettings out = settings;
   out.output_frames = plan.output_frames;
   out.target_frames = plan.entry_frames;
@@ -58,8 +60,8 @@ tempo::TempoSettings MusicTempoSettings(const MusicSettings& music) {
   return settings;
 }
 
-Result<tempo::TempoAnalysis> AnalyzeMusic(const MusicSettings& music, std::optional<double> length_s,
-                                          const TaskContext& task) {
+Result<tempo::TempoAnalysis> AnalyzeMusic(const MusicSettings& music,
+                                          std::optional<double> length_s, const TaskContext& task) {
   if (Status s = music.Validate(); !s) return s.error();
   if (music.path.empty()) {
     // A constant tempo without audio: the grid starts at time 0 and lasts as long as asked.
@@ -98,8 +100,8 @@ Result<BeatSyncPlan> PlanBeatGrid(const MusicSettings& music, const tempo::Tempo
 }
 
 Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
-    const MusicSettings& music, const std::vector<std::vector<int>>& boundaries, double frame_rate_hz,
-    std::optional<double> length_s, const TaskContext& task) {
+    const MusicSettings& music, const std::vector<std::vector<int>>& boundaries,
+    double frame_rate_hz, std::optional<double> length_s, const TaskContext& task) {
   Result<tempo::TempoAnalysis> analysis = AnalyzeMusic(music, length_s, task);
   if (!analysis) return analysis.error();
   Result<BeatSyncPlan> plan = PlanBeatGrid(music, *analysis, boundaries, frame_rate_hz, length_s);
@@ -118,13 +120,14 @@ Result<ProjectRun> RunProjectWithTakes(const Project& project, std::vector<Clip>
                                        const TaskContext& task) {
   if (Status s = project.Validate(); !s) return s.error();
   if (takes.empty()) return MakeError("the project has no takes");
-  if (takes.size() != project.takes.size()) return MakeError("one loaded clip is needed per project take");
+  if (takes.size() != project.takes.size())
+    return MakeError("one loaded clip is needed per project take");
   ProjectRun run;
   run.takes = std::move(takes);
   for (size_t t = 1; t < run.takes.size(); ++t) {
     if (Status s = CompareSkeletons(run.takes[0].skeleton, run.takes[t].skeleton); !s) {
-      return MakeError(project.takes[t].path + " has another skeleton than " + project.takes[0].path + ": " +
-                       s.error().message);
+      return MakeError(project.takes[t].path + " has another skeleton than " +
+                       project.takes[0].path + ": " + s.error().message);
     }
   }
 
@@ -138,9 +141,11 @@ Result<ProjectRun> RunProjectWithTakes(const Project& project, std::vector<Clip>
   for (size_t t = 0; t < run.takes.size(); ++t) {
     const double begin = 0.1 + per_take * static_cast<double>(t);
     Result<std::optional<Segmentation>> segmentation =
-        SegmentTake(run.takes[t], project.takes[t].edits, project.segmentation, task.Sub(begin, begin + per_take));
+        SegmentTake(run.takes[t], project.takes[t].edits, project.segmentation,
+                    task.Sub(begin, begin + per_take));
     if (!segmentation) return segmentation.error();
-    run.boundaries.push_back(*segmentation ? (*segmentation)->boundaries : *project.takes[t].edits.manual_boundaries);
+    run.boundaries.push_back(*segmentation ? (*segmentation)->boundaries
+                                           : *project.takes[t].edits.manual_boundaries);
     run.segmentations.push_back(std::move(segmentation).value());
   }
 

@@ -38,14 +38,16 @@ Result<std::optional<Segmentation>> SegmentTake(const Clip& take, const TakeEdit
 
 // Synthesis settings with the beat plan applied (target lengths and output length), for callers
 // that already hold takes and boundaries.
-Result<SynthesisSettings> ApplyBeatPlan(const SynthesisSettings& settings, const BeatSyncPlan& plan);
+Result<SynthesisSettings> ApplyBeatPlan(const SynthesisSettings& settings,
+                                        const BeatSyncPlan& plan);
 
 // The tempo settings AnalyzeMusic tracks `music`'s file with (its manual BPM and tempo factor).
 tempo::TempoSettings MusicTempoSettings(const MusicSettings& music);
 
 // The tempo analysis PlanMusic uses for `music` (its file tracked with its manual BPM and tempo
 // factor, or a constant tempo lasting `length_s` when it has no file).
-Result<tempo::TempoAnalysis> AnalyzeMusic(const MusicSettings& music, std::optional<double> length_s,
+Result<tempo::TempoAnalysis> AnalyzeMusic(const MusicSettings& music,
+                                          std::optional<double> length_s,
                                           const TaskContext& task = {});
 
 // The beat grid for the given pattern boundaries from an analysis of `music` (AnalyzeMusic), so a
@@ -56,8 +58,8 @@ Result<BeatSyncPlan> PlanBeatGrid(const MusicSettings& music, const tempo::Tempo
 
 // Tracks the music's tempo and plans the beat grid for the given pattern boundaries.
 Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
-    const MusicSettings& music, const std::vector<std::vector<int>>& boundaries, double frame_rate_hz,
-    std::optional<double> length_s, const TaskContext& task = {});
+    const MusicSettings& music, const std::vector<std::vector<int>>& boundaries,
+    double frame_rate_hz, std::optional<double> length_s, const TaskContext& task = {});
 
 // Every stage. Progress: loading 0-10%, segmentation 10-60%, music 60-70%, synthesis 70-100%.
 // `synthesis.output_frames` = 0 means: as long as the music when there is music, else as long as

@@ -137,7 +137,8 @@ class Reader {
   void Number(const json& obj, const char* key, const std::string& path, double& out) {
     if (!obj.contains(key) || !ok()) return;
     const json& v = obj.at(key);
-    if (!v.is_number() || !std::isfinite(v.get<double>())) return Fail(path + key, "must be a finite number");
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
+      return Fail(path + key, "must be a finite number");
     out = v.get<double>();
   }
   void Integer(const json& obj, const char* key, const std::string& path, int& out) {
@@ -165,7 +166,8 @@ class Reader {
     out = v.get<std::string>();
   }
   template <typename T>
-  void OptionalNumber(const json& obj, const char* key, const std::string& path, std::optional<T>& out) {
+  void OptionalNumber(const json& obj, const char* key, const std::string& path,
+                      std::optional<T>& out) {
     if (!obj.contains(key) || obj.at(key).is_null() || !ok()) return;
     if constexpr (std::is_integral_v<T>) {
       int v = 0;
@@ -272,7 +274,8 @@ void ReadSetting(Reader& r, const json& doc, const SettingSpec& spec, PipelineSe
       if (!r.ok()) return;
       const std::optional<SettingValue> choice = ParseSettingValue(spec, name);
       // Names are exact in files (the CLI ignores case).
-      if (!choice || spec.choices[static_cast<size_t>(std::get<std::int64_t>(*choice))].name != name) {
+      if (!choice ||
+          spec.choices[static_cast<size_t>(std::get<std::int64_t>(*choice))].name != name) {
         return r.Fail(path + key, CheckSettingValue(spec, std::int64_t{-1}));
       }
       value = *choice;
@@ -385,7 +388,8 @@ Status Project::Validate() const {
       }
     }
     for (int pin : take.edits.pinned_boundaries) {
-      if (pin < 0) return MakeError(where + ": pinned boundary " + std::to_string(pin) + " is negative");
+      if (pin < 0)
+        return MakeError(where + ": pinned boundary " + std::to_string(pin) + " is negative");
     }
   }
   if (synthesis.output_frames < 0) return MakeError("output length must not be negative");
@@ -420,7 +424,8 @@ std::string SerializeProject(const Project& project, const std::string& project_
   graph["removed_edges"] = EdgesToJson(syn.edits.removed_edges);
   graph["excluded_patterns"] = syn.edits.excluded_patterns;
   json pins = json::array();
-  for (const WalkPin& pin : syn.walk.pins) pins.push_back({{"position", pin.position}, {"pattern", pin.pattern}});
+  for (const WalkPin& pin : syn.walk.pins)
+    pins.push_back({{"position", pin.position}, {"pattern", pin.pattern}});
   doc["synthesis"]["walk"]["pins"] = pins;
   if (project.music) doc["music"]["path"] = RelativeTo(project.music->path, project_dir);
   // Invalid UTF-8 cannot be written as JSON; SaveProject refuses it first, other callers (the
@@ -458,7 +463,8 @@ Result<Project> ParseProject(std::string_view text, const std::string& file_name
     return format.is_string() && format.get<std::string>() == "choros-project";
   };
   if (!is_project())
-    return MakeFileError(file_name, 0, 0, "not a Choros project file (missing \"format\": \"choros-project\")");
+    return MakeFileError(file_name, 0, 0,
+                         "not a Choros project file (missing \"format\": \"choros-project\")");
   const json* version = doc.contains("schema_version") ? &doc["schema_version"] : nullptr;
   if (version == nullptr || !version->is_number_integer())
     return MakeFileError(file_name, 0, 0, "'schema_version' must be an integer");

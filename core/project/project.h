@@ -4,7 +4,8 @@
 //
 // Validity rules (ParseProject checks them, Validate re-checks an in-memory project):
 //  - schema_version <= kProjectSchemaVersion (a newer file is refused, never half-read);
-//  - every setting passes ValidateSettings (settings.h); per-take boundaries are strictly increasing;
+//  - every setting passes ValidateSettings (settings.h); per-take boundaries are strictly
+//  increasing;
 //  - take paths are non-empty. Whether the files exist is not a validity rule (MissingTakes).
 #pragma once
 
@@ -23,7 +24,8 @@ namespace choros {
 inline constexpr int kProjectSchemaVersion = 1;
 
 struct TakeEdits {
-  std::vector<int> pinned_boundaries;  // frames that must be boundaries (the optimiser honours them)
+  std::vector<int>
+      pinned_boundaries;  // frames that must be boundaries (the optimiser honours them)
   // Split/merge edits: when set, the take's boundaries are exactly these (p + 1 frames) and the
   // optimiser is not run for the take.
   std::optional<std::vector<int>> manual_boundaries;
@@ -31,7 +33,7 @@ struct TakeEdits {
 };
 
 struct ProjectTake {
-  std::string path;  // absolute while in memory; relative to the project folder on disk
+  std::string path;       // absolute while in memory; relative to the project folder on disk
   std::string animation;  // Assimp animation selector ("" = the first)
   TakeEdits edits;
 };

@@ -165,8 +165,10 @@ std::vector<SettingSpec> BuildTable() {
       .access = Field<&P::segmentation, &Seg::periods>(),
       .min = 2,
       .max = 100000,
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Number of periods p of each take. Auto uses the FFT peak and the p-1/p/p+1 "
-                   "rule; setting it clears the period length."),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Number of periods p of each take. Auto uses the FFT peak and the p-1/p/p+1 "
+          "rule; setting it clears the period length."),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Periods p"),
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Auto"),
       .ui_max = 999,
@@ -181,8 +183,10 @@ std::vector<SettingSpec> BuildTable() {
       .min = 0,
       .min_open = true,
       .unit = QT_TRANSLATE_NOOP("SettingTable", "s"),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Nominal period length; p follows from the take length. Setting it clears "
-                   "the period count."),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Nominal period length; p follows from the take length. Setting it clears "
+          "the period count."),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Period length"),
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Auto"),
       .ui_step = 0.05,
@@ -200,7 +204,8 @@ std::vector<SettingSpec> BuildTable() {
       .min_open = true,
       .max_open = true,
       .unit = QT_TRANSLATE_NOOP("SettingTable", "%"),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "delta: segment lengths may deviate this much from the nominal period"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable", "delta: segment lengths may deviate this much from the nominal period"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Tolerance"),
       .ui_scale = 100,
       .ui_max = 0.9,
@@ -213,8 +218,10 @@ std::vector<SettingSpec> BuildTable() {
       .access = Field<&P::segmentation, &Seg::distance>(),
       .choices = {{"resample", 0, QT_TRANSLATE_NOOP("SettingTable", "Resample-MSE (exact)")},
                   {"lag", 0, QT_TRANSLATE_NOOP("SettingTable", "Lag-MSE (fast preview)")}},
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Distance between consecutive segments. Lag-MSE is a fast approximation for "
-                   "live previews."),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Distance between consecutive segments. Lag-MSE is a fast approximation for "
+          "live previews."),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Distance"),
       .cli_flag = "--distance",
       .cli_commands = kCliSegment,
@@ -223,8 +230,10 @@ std::vector<SettingSpec> BuildTable() {
       .key = "segmentation.free_start",
       .group = G::kSegmentation,
       .access = Field<&P::segmentation, &Seg::free_start>(),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Let the first period start, and the last end, anywhere within one period of "
-                   "where the dance starts and ends (instead of exactly there)"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Let the first period start, and the last end, anywhere within one period of "
+          "where the dance starts and ends (instead of exactly there)"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Free start"),
       .check_text = QT_TRANSLATE_NOOP("SettingTable", "Ends float"),
       .cli_flag = "--free-start",
@@ -238,9 +247,11 @@ std::vector<SettingSpec> BuildTable() {
       .max = 1,
       .max_open = true,
       .unit = QT_TRANSLATE_NOOP("SettingTable", "× median"),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Where the dancer moves slower than this fraction of the take's median speed "
-                   "at the start and end of the take, that is lead-in and tail, never a period. "
-                   "Lower it to keep a slow start; 0 = off (the whole take is danced)."),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Where the dancer moves slower than this fraction of the take's median speed "
+          "at the start and end of the take, that is lead-in and tail, never a period. "
+          "Lower it to keep a slow start; 0 = off (the whole take is danced)."),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Lead-in speed"),
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Off"),
       .special_min = true,
@@ -285,11 +296,13 @@ std::vector<SettingSpec> BuildTable() {
       .group = G::kSegmentation,
       .access = Field<&P::segmentation, &Seg::step_weight>(),
       .min = 0,
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Step anchoring: how strongly consecutive periods must start with the feet in "
-                   "the same state (same foot lifting or planted). 0 = off: boundaries follow the "
-                   "whole-body pose only. Loosely periodic step dances (salsa) get more "
-                   "consistent starts at about 0.15; use it with Free start, without which their "
-                   "seams get rougher."),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Step anchoring: how strongly consecutive periods must start with the feet in "
+          "the same state (same foot lifting or planted). 0 = off: boundaries follow the "
+          "whole-body pose only. Loosely periodic step dances (salsa) get more "
+          "consistent starts at about 0.15; use it with Free start, without which their "
+          "seams get rougher."),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Step anchoring"),
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Off"),
       .special_min = true,
@@ -319,8 +332,10 @@ std::vector<SettingSpec> BuildTable() {
       .group = G::kGraph,
       .access = Field<&P::synthesis, &Syn::graph, &GraphSettings::max_degree>(),
       .min = 1,
-      .help = QT_TRANSLATE_NOOP("SettingTable", "D: cap on the in- and out-degree of every node while the cheapest edges are "
-                   "inserted"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "D: cap on the in- and out-degree of every node while the cheapest edges are "
+          "inserted"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Max degree D"),
       .ui_max = 99,
       .cli_flag = "--degree",
@@ -331,8 +346,10 @@ std::vector<SettingSpec> BuildTable() {
       .group = G::kGraph,
       .access = Field<&P::synthesis, &Syn::graph, &GraphSettings::min_out_degree>(),
       .min = 1,
-      .help = QT_TRANSLATE_NOOP("SettingTable", "k_min: keep inserting edges until every node has at least this many "
-                   "successors (1 = stop at strong connectivity)"),
+      .help =
+          QT_TRANSLATE_NOOP("SettingTable",
+                            "k_min: keep inserting edges until every node has at least this many "
+                            "successors (1 = stop at strong connectivity)"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Min out-degree"),
       .ui_max = 99,
       .cli_flag = "--min-out-degree",
@@ -342,8 +359,10 @@ std::vector<SettingSpec> BuildTable() {
       .key = "synthesis.graph.heading_invariant",
       .group = G::kGraph,
       .access = Field<&P::synthesis, &Syn::graph, &GraphSettings::heading_invariant>(),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Remove the root yaw before comparing poses, so a figure may follow one "
-                   "danced facing elsewhere"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Remove the root yaw before comparing poses, so a figure may follow one "
+          "danced facing elsewhere"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Heading"),
       .check_text = QT_TRANSLATE_NOOP("SettingTable", "Ignore facing direction"),
       .cli_flag = "--heading-invariant",
@@ -364,8 +383,9 @@ std::vector<SettingSpec> BuildTable() {
       .key = "synthesis.walk.seed",
       .group = G::kWalk,
       .access = Field<&P::synthesis, &Syn::walk, &WalkSettings::seed>(),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Chooses the start pattern (unless one is set) and breaks ties in "
-                   "seeded-random mode"),
+      .help = QT_TRANSLATE_NOOP("SettingTable",
+                                "Chooses the start pattern (unless one is set) and breaks ties in "
+                                "seeded-random mode"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Seed"),
       .ui_max = INT_MAX,
       .cli_flag = "--seed",
@@ -380,7 +400,8 @@ std::vector<SettingSpec> BuildTable() {
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Pinned, else from seed"),
       .cli_flag = "--start",
       .cli_commands = kCliSynth,
-      .cli_help = "Pattern id the dance starts with (see --report; default: the pinned pattern, else from the seed)",
+      .cli_help = "Pattern id the dance starts with (see --report; default: the pinned pattern, "
+                  "else from the seed)",
   });
   t.push_back({
       .key = "synthesis.walk.end_pattern",
@@ -396,7 +417,9 @@ std::vector<SettingSpec> BuildTable() {
       .access = Field<&P::synthesis, &Syn::walk, &WalkSettings::tie_break>(),
       .choices = {{"cheapest", 0, QT_TRANSLATE_NOOP("SettingTable", "Cheapest transition")},
                   {"seeded_random", 0, QT_TRANSLATE_NOOP("SettingTable", "Seeded random")}},
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Equal snake scores: take the cheapest transition, or a seeded random one"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Equal snake scores: take the cheapest transition, or a seeded random one"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Tie-break"),
       .cli_flag = "--random-ties",
       .cli_commands = kCliSynth,
@@ -407,9 +430,11 @@ std::vector<SettingSpec> BuildTable() {
       .key = "synthesis.walk.loop",
       .group = G::kWalk,
       .access = Field<&P::synthesis, &Syn::walk, &WalkSettings::loop>(),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "A seamless loop: the walk returns to its first pattern through an edge of "
-                   "the graph and the last frame flows into the first; the length is rounded to "
-                   "whole patterns when no closed walk lasts exactly as long"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "A seamless loop: the walk returns to its first pattern through an edge of "
+          "the graph and the last frame flows into the first; the length is rounded to "
+          "whole patterns when no closed walk lasts exactly as long"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Loop"),
       .check_text = QT_TRANSLATE_NOOP("SettingTable", "Seamless loop"),
       .cli_flag = "--loop",
@@ -423,10 +448,12 @@ std::vector<SettingSpec> BuildTable() {
       .choices = {{"inertialize", 0, QT_TRANSLATE_NOOP("SettingTable", "Inertialization")},
                   {"raised-cosine", 0, QT_TRANSLATE_NOOP("SettingTable", "Raised cosine")},
                   {"euler-lowpass", 0, QT_TRANSLATE_NOOP("SettingTable", "Euler low-pass")}},
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Seam transition. Inertialization: a short transition on rotations around "
-                   "each seam only. Raised cosine: a blend of every channel. Euler low-pass: the "
-                   "blend, then the paper's filter per Euler channel over the whole dance (tilts "
-                   "turning dancers; for comparison)."),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Seam transition. Inertialization: a short transition on rotations around "
+          "each seam only. Raised cosine: a blend of every channel. Euler low-pass: the "
+          "blend, then the paper's filter per Euler channel over the whole dance (tilts "
+          "turning dancers; for comparison)."),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Transition"),
       .cli_flag = "--transition",
       .cli_commands = kCliSynth,
@@ -437,8 +464,10 @@ std::vector<SettingSpec> BuildTable() {
       .access = Field<&P::synthesis, &Syn::stitch, &StitchSettings::transition_s>(),
       .min = 0,
       .unit = QT_TRANSLATE_NOOP("SettingTable", "s"),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Longest time a transition takes on either side of a seam (shorter where the "
-                   "poses agree)"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Longest time a transition takes on either side of a seam (shorter where the "
+          "poses agree)"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Transition length"),
       .ui_step = 0.05,
       .ui_decimals = 2,
@@ -450,8 +479,10 @@ std::vector<SettingSpec> BuildTable() {
       .key = "synthesis.stitching.foot_lock",
       .group = G::kStitching,
       .access = Field<&P::synthesis, &Syn::stitch, &StitchSettings::foot_lock>(),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Hold each foot where the recording plants it while the transitions move the "
-                   "legs (two-bone leg IK)"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Hold each foot where the recording plants it while the transitions move the "
+          "legs (two-bone leg IK)"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Feet"),
       .check_text = QT_TRANSLATE_NOOP("SettingTable", "Keep planted feet planted"),
       .cli_flag = "--no-foot-lock",
@@ -463,8 +494,10 @@ std::vector<SettingSpec> BuildTable() {
       .key = "synthesis.stitching.denoise",
       .group = G::kStitching,
       .access = Field<&P::synthesis, &Syn::stitch, &StitchSettings::denoise>(),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "For noisy (markerless) input: the paper's FFT low-pass over the whole dance, "
-                   "on rotations, then foot locking"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "For noisy (markerless) input: the paper's FFT low-pass over the whole dance, "
+          "on rotations, then foot locking"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Filter"),
       .check_text = QT_TRANSLATE_NOOP("SettingTable", "Denoise"),
       .cli_flag = "--denoise",
@@ -477,7 +510,8 @@ std::vector<SettingSpec> BuildTable() {
       .min = 0,
       .min_open = true,
       .unit = QT_TRANSLATE_NOOP("SettingTable", "Hz"),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Denoising cutoff for the root orientation (paper: 10% of the spectrum)"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable", "Denoising cutoff for the root orientation (paper: 10% of the spectrum)"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Root turn cutoff"),
       .ui_step = 0.25,
       .ui_decimals = 2,
@@ -507,7 +541,8 @@ std::vector<SettingSpec> BuildTable() {
       .min = 0,
       .min_open = true,
       .unit = QT_TRANSLATE_NOOP("SettingTable", "Hz"),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Denoising cutoff for every other joint (paper: 20%)"),
+      .help =
+          QT_TRANSLATE_NOOP("SettingTable", "Denoising cutoff for every other joint (paper: 20%)"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Joint cutoff"),
       .ui_step = 0.25,
       .ui_decimals = 2,
@@ -532,9 +567,11 @@ std::vector<SettingSpec> BuildTable() {
       .choices = {{"hips", 0, QT_TRANSLATE_NOOP("SettingTable", "On the hips")},
                   {"in-place", 0, QT_TRANSLATE_NOOP("SettingTable", "In place")},
                   {"root-bone", 0, QT_TRANSLATE_NOOP("SettingTable", "Root bone")}},
-      .help = QT_TRANSLATE_NOOP("SettingTable", "How the written dance carries its travel: on the hips, in place (the hips "
-                   "keep their first horizontal position, height and heading kept), or on a root "
-                   "bone at the floor that carries the horizontal motion and heading (Unreal/Unity)"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "How the written dance carries its travel: on the hips, in place (the hips "
+          "keep their first horizontal position, height and heading kept), or on a root "
+          "bone at the floor that carries the horizontal motion and heading (Unreal/Unity)"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Root motion"),
       .cli_flag = "--root-motion",
       .cli_commands = kCliSynth,
@@ -546,8 +583,10 @@ std::vector<SettingSpec> BuildTable() {
       .access = Field<&P::synthesis, &Syn::output_frames>(),
       .min = 0,
       .unit = QT_TRANSLATE_NOOP("SettingTable", "frames"),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Length of the new dance; the walk stops once it is reached. Auto = as long "
-                   "as all takes together."),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Length of the new dance; the walk stops once it is reached. Auto = as long "
+          "as all takes together."),
       .label = QT_TRANSLATE_NOOP("SettingTable", "in frames"),
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Auto"),
       .special_min = true,
@@ -558,8 +597,10 @@ std::vector<SettingSpec> BuildTable() {
       .key = "music.beat_sync",
       .group = G::kBeatSync,
       .access = MusicField<&MusicSettings::beat_sync>(),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Lay the pattern seams on the music's beat grid; off keeps the music for "
-                   "playback only"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Lay the pattern seams on the music's beat grid; off keeps the music for "
+          "playback only"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Sync"),
       .check_text = QT_TRANSLATE_NOOP("SettingTable", "Follow the beat"),
   });
@@ -570,8 +611,10 @@ std::vector<SettingSpec> BuildTable() {
       .min = 20,
       .max = 400,
       .unit = QT_TRANSLATE_NOOP("SettingTable", "BPM"),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Tempo to follow instead of the tracked one (20-400 BPM); the beats are "
-                   "tracked again at this tempo"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Tempo to follow instead of the tracked one (20-400 BPM); the beats are "
+          "tracked again at this tempo"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Override"),
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Detected"),
       .ui_step = 0.5,
@@ -583,7 +626,9 @@ std::vector<SettingSpec> BuildTable() {
       .key = "music.tempo_factor",
       .group = G::kBeatSync,
       .access = MusicField<&MusicSettings::tempo_factor>(),
-      .choices = {{"", 1.0, "×1"}, {"", 2.0, QT_TRANSLATE_NOOP("SettingTable", "×2 (double)")}, {"", 0.5, QT_TRANSLATE_NOOP("SettingTable", "×½ (half)")}},
+      .choices = {{"", 1.0, "×1"},
+                  {"", 2.0, QT_TRANSLATE_NOOP("SettingTable", "×2 (double)")},
+                  {"", 0.5, QT_TRANSLATE_NOOP("SettingTable", "×½ (half)")}},
       .help = QT_TRANSLATE_NOOP("SettingTable", "Correct a tempo tracked at half or double speed"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Octave"),
       .cli_flag = "--tempo-factor",
@@ -594,9 +639,12 @@ std::vector<SettingSpec> BuildTable() {
       .key = "music.beat_locked",
       .group = G::kBeatSync,
       .access = MusicField<&MusicSettings::beat_locked>(),
-      .choices = {{"", 0.0, QT_TRANSLATE_NOOP("SettingTable", "Constant tempo")}, {"", 1.0, QT_TRANSLATE_NOOP("SettingTable", "Beat-locked")}},
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Constant tempo: a regular grid at the BPM. Beat-locked: each pattern spans "
-                   "tracked beats, following tempo changes"),
+      .choices = {{"", 0.0, QT_TRANSLATE_NOOP("SettingTable", "Constant tempo")},
+                  {"", 1.0, QT_TRANSLATE_NOOP("SettingTable", "Beat-locked")}},
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Constant tempo: a regular grid at the BPM. Beat-locked: each pattern spans "
+          "tracked beats, following tempo changes"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Mode"),
       .cli_flag = "--beat-locked",
       .cli_commands = kCliSynth,
@@ -608,8 +656,10 @@ std::vector<SettingSpec> BuildTable() {
       .access = MusicField<&MusicSettings::beats_per_pattern>(),
       .min = 1,
       .max = 64,
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Beats one pattern spans; Auto picks the value that stretches the motion "
-                   "least"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Beats one pattern spans; Auto picks the value that stretches the motion "
+          "least"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Beats / pattern"),
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Auto"),
       .cli_flag = "--beats-per-pattern",
@@ -621,8 +671,10 @@ std::vector<SettingSpec> BuildTable() {
       .access = MusicField<&MusicSettings::downbeat_s>(),
       .min = 0,
       .unit = QT_TRANSLATE_NOOP("SettingTable", "s"),
-      .help = QT_TRANSLATE_NOOP("SettingTable", "Music time where a pattern starts; Auto: the constant grid whose phase fits "
-                   "the tracked beats best"),
+      .help = QT_TRANSLATE_NOOP(
+          "SettingTable",
+          "Music time where a pattern starts; Auto: the constant grid whose phase fits "
+          "the tracked beats best"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Downbeat"),
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Auto"),
       .special_min = true,
@@ -707,7 +759,8 @@ std::string CheckSettingValue(const SettingSpec& spec, const SettingValue& value
       return std::holds_alternative<bool>(value) ? "" : "must be true or false";
     case SettingType::kChoice: {
       const std::int64_t* index = std::get_if<std::int64_t>(&value);
-      if (index == nullptr || *index < 0 || *index >= static_cast<std::int64_t>(spec.choices.size())) {
+      if (index == nullptr || *index < 0 ||
+          *index >= static_cast<std::int64_t>(spec.choices.size())) {
         return "must be " + Quoted(spec.choices);
       }
       return "";
@@ -732,11 +785,13 @@ std::string CheckSettingValue(const SettingSpec& spec, const SettingValue& value
   if (!spec.choices.empty()) {
     const bool listed = std::any_of(spec.choices.begin(), spec.choices.end(),
                                     [&](const SettingChoice& c) { return c.value == x; });
-    if (!listed) return "must be " + Quoted(spec.choices) + ", got " + FormatSettingValue(spec, value);
+    if (!listed)
+      return "must be " + Quoted(spec.choices) + ", got " + FormatSettingValue(spec, value);
   }
   const bool below = spec.min_open ? !(x > spec.min) : !(x >= spec.min);
   const bool above = spec.max_open ? !(x < spec.max) : !(x <= spec.max);
-  if (below || above) return "must be " + RangeText(spec) + ", got " + FormatSettingValue(spec, value);
+  if (below || above)
+    return "must be " + RangeText(spec) + ", got " + FormatSettingValue(spec, value);
   return "";
 }
 
@@ -843,7 +898,8 @@ Status MusicSettings::Validate() const {
     return MakeError("music: tempo factor must be 0.5, 1 or 2");
   if (beats_per_pattern && (*beats_per_pattern < 1 || *beats_per_pattern > 64))
     return MakeError("music: beats per pattern must be between 1 and 64");
-  if (!std::isfinite(downbeat_s) || downbeat_s < 0.0) return MakeError("music: downbeat must be >= 0 s");
+  if (!std::isfinite(downbeat_s) || downbeat_s < 0.0)
+    return MakeError("music: downbeat must be >= 0 s");
   return Status::Ok();
 }
 

@@ -135,9 +135,13 @@ struct SettingSpec {
   [[nodiscard]] bool is_cli_switch() const {
     return !cli_flag.empty() && (cli_switch.has_value() || type() == SettingType::kBool);
   }
-  [[nodiscard]] SettingValue Get(const PipelineSettings& settings) const { return access.get(settings); }
+  [[nodiscard]] SettingValue Get(const PipelineSettings& settings) const {
+    return access.get(settings);
+  }
   // `value` must pass CheckSettingValue (a project with music gains it for a music setting).
-  void Set(PipelineSettings& settings, const SettingValue& value) const { access.set(settings, value); }
+  void Set(PipelineSettings& settings, const SettingValue& value) const {
+    access.set(settings, value);
+  }
 };
 
 // The table, in pipeline order (inspector order within a group).

@@ -20,8 +20,8 @@ int Character::FindJoint(std::string_view name) const {
 }
 
 int Character::deforming_joint_count() const {
-  return static_cast<int>(
-      std::count_if(joints.begin(), joints.end(), [](const CharacterJoint& j) { return j.deforming; }));
+  return static_cast<int>(std::count_if(joints.begin(), joints.end(),
+                                        [](const CharacterJoint& j) { return j.deforming; }));
 }
 
 Eigen::Vector3d Character::RestPosition(int joint) const {
@@ -34,7 +34,8 @@ Status Character::Validate() const {
   if (joints[0].parent != -1) return MakeFileError(where, 0, 0, "the first joint is not the root");
   for (int j = 0; j < joint_count(); ++j) {
     const CharacterJoint& joint = joints[static_cast<size_t>(j)];
-    if (joint.name.empty()) return MakeFileError(where, 0, 0, "joint " + std::to_string(j) + " has no name");
+    if (joint.name.empty())
+      return MakeFileError(where, 0, 0, "joint " + std::to_string(j) + " has no name");
     if (j > 0 && (joint.parent < 0 || joint.parent >= j)) {
       return MakeFileError(where, 0, 0, "joint '" + joint.name + "' does not follow its parent");
     }
@@ -82,10 +83,11 @@ void DecomposeTrs(const Eigen::Matrix4d& m, Eigen::Vector3d& t, Eigen::Quaternio
 void FinishRestWorld(Character& character) {
   for (int j = 0; j < character.joint_count(); ++j) {
     CharacterJoint& joint = character.joints[static_cast<size_t>(j)];
-    const Eigen::Matrix4d parent = joint.parent < 0
-                                       ? character.root_parent_world
-                                       : character.joints[static_cast<size_t>(joint.parent)].rest_world;
-    joint.rest_world = parent * ComposeTrs(joint.rest_translation, joint.rest_rotation, joint.rest_scale);
+    const Eigen::Matrix4d parent =
+        joint.parent < 0 ? character.root_parent_world
+                         : character.joints[static_cast<size_t>(joint.parent)].rest_world;
+    joint.rest_world =
+        parent * ComposeTrs(joint.rest_translation, joint.rest_rotation, joint.rest_scale);
   }
 }
 
@@ -184,8 +186,10 @@ Eigen::Matrix3d RestWorldRotation(const Character& character, int joint) {
 
 Skeleton CharacterClipSkeleton(const Character& character, const std::vector<int>& moving_joints) {
   Skeleton skeleton;
-  const std::vector<Channel> rotations = {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation};
-  const std::vector<Channel> positions = {Channel::kXposition, Channel::kYposition, Channel::kZposition};
+  const std::vector<Channel> rotations = {Channel::kZrotation, Channel::kXrotation,
+                                          Channel::kYrotation};
+  const std::vector<Channel> positions = {Channel::kXposition, Channel::kYposition,
+                                          Channel::kZposition};
   std::vector<int> child_count(character.joints.size(), 0);
   for (const CharacterJoint& joint : character.joints) {
     if (joint.parent >= 0) ++child_count[static_cast<size_t>(joint.parent)];
@@ -203,8 +207,8 @@ Skeleton CharacterClipSkeleton(const Character& character, const std::vector<int
                      (character.RestPosition(j) - character.RestPosition(c.parent));
     }
     if (!c.end_site) {
-      const bool moving = c.parent < 0 || std::find(moving_joints.begin(), moving_joints.end(), j) !=
-                                              moving_joints.end();
+      const bool moving = c.parent < 0 || std::find(moving_joints.begin(), moving_joints.end(),
+                                                    j) != moving_joints.end();
       if (moving) joint.channels = positions;
       joint.channels.insert(joint.channels.end(), rotations.begin(), rotations.end());
     }
@@ -242,7 +246,8 @@ Clip CharacterRestClip(const Character& character, double frame_rate_hz,
     const int parent = joint.parent;
     const Eigen::Matrix3d local =
         RestWorldRotation(character, parent).transpose() * RestWorldRotation(character, j);
-    const Eigen::Vector3d euler = MatrixToEuler(zxy, parent < 0 ? RestWorldRotation(character, j) : local);
+    const Eigen::Vector3d euler =
+        MatrixToEuler(zxy, parent < 0 ? RestWorldRotation(character, j) : local);
     const int rx = clip.skeleton.ChannelColumn(j, Channel::kZrotation);
     for (int k = 0; k < 3; ++k) clip.values(0, rx + k) = euler[k];
     const int px = clip.skeleton.ChannelColumn(j, Channel::kXposition);
@@ -259,9 +264,11 @@ Result<std::vector<JointLocalTransform>> CharacterLocalPose(const Character& cha
     return MakeError("the clip has fewer joints than the character");
   }
   for (int j = 0; j < character.joint_count(); ++j) {
-    if (clip.skeleton.joints[static_cast<size_t>(j)].name != character.joints[static_cast<size_t>(j)].name) {
+    if (clip.skeleton.joints[static_cast<size_t>(j)].name !=
+        character.joints[static_cast<size_t>(j)].name) {
       return MakeError("the clip's joint " + std::to_string(j) + " '" +
-                       clip.skeleton.joints[static_cast<size_t>(j)].name + "' is not the character's '" +
+                       clip.skeleton.joints[static_cast<size_t>(j)].name +
+                       "' is not the character's '" +
                        character.joints[static_cast<size_t>(j)].name + "'");
     }
   }
@@ -290,9 +297,11 @@ Result<std::vector<JointLocalTransform>> CharacterLocalPose(const Character& cha
       if (moving) {
         // The channel is in the parent's rotation frame with scale baked in; the node's translation
         // is in the parent's scaled frame.
-        const Eigen::Matrix4d& parent_world = character.joints[static_cast<size_t>(c.parent)].rest_world;
+        const Eigen::Matrix4d& parent_world =
+            character.joints[static_cast<size_t>(c.parent)].rest_world;
         const Eigen::Matrix3d parent_rotation = RestWorldRotation(character, c.parent);
-        out.translation = parent_world.block<3, 3>(0, 0).inverse() * (parent_rotation * translation);
+        out.translation =
+            parent_world.block<3, 3>(0, 0).inverse() * (parent_rotation * translation);
       }
     }
   }

@@ -48,10 +48,10 @@ enum class CharacterFormat { kGltf, kAssimp, kBvh };
 struct CharacterJoint {
   std::string name;
   int parent = -1;  // index into Character::joints; -1 for the root
-  Eigen::Vector3d rest_translation = Eigen::Vector3d::Zero();  // local, file units
+  Eigen::Vector3d rest_translation = Eigen::Vector3d::Zero();         // local, file units
   Eigen::Quaterniond rest_rotation = Eigen::Quaterniond::Identity();  // local
-  Eigen::Vector3d rest_scale = Eigen::Vector3d::Ones();  // local
-  Eigen::Matrix4d rest_world = Eigen::Matrix4d::Identity();  // scene space
+  Eigen::Vector3d rest_scale = Eigen::Vector3d::Ones();               // local
+  Eigen::Matrix4d rest_world = Eigen::Matrix4d::Identity();           // scene space
   Eigen::Matrix4d inverse_bind = Eigen::Matrix4d::Identity();
   bool in_skin = false;
   bool deforming = false;
@@ -98,7 +98,8 @@ Character CharacterFromSkeleton(const Skeleton& skeleton, std::string source_pat
 
 // The skeleton of clips on this character (layout in the header comment). `moving_joints` get
 // position channels besides the root (e.g. the hips below a floor-level root).
-Skeleton CharacterClipSkeleton(const Character& character, const std::vector<int>& moving_joints = {});
+Skeleton CharacterClipSkeleton(const Character& character,
+                               const std::vector<int>& moving_joints = {});
 
 // One frame holding the rest pose, on CharacterClipSkeleton(character, moving_joints).
 Clip CharacterRestClip(const Character& character, double frame_rate_hz,

@@ -1,8 +1,8 @@
 // FBX, COLLADA and the other Assimp formats: the bones of the meshes, or (a file without skinned
 // meshes) the skeleton of its first animation as the assimp reader builds it.
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <map>
 #include <new>
@@ -27,7 +27,8 @@ void CollectNodes(const aiNode* node, int parent, std::vector<const aiNode*>& no
   const int index = static_cast<int>(nodes.size());
   nodes.push_back(node);
   parent_of.push_back(parent);
-  for (unsigned c = 0; c < node->mNumChildren; ++c) CollectNodes(node->mChildren[c], index, nodes, parent_of);
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    CollectNodes(node->mChildren[c], index, nodes, parent_of);
 }
 
 }  // namespace
@@ -40,19 +41,23 @@ Result<Character> LoadAssimpCharacter(const std::string& path) {
   try {
     scene = importer.ReadFile(path, 0);
   } catch (const std::bad_alloc&) {
-    return MakeFileError(path, 0, 0, "out of memory while Assimp read the file (damaged or too large?)");
+    return MakeFileError(path, 0, 0,
+                         "out of memory while Assimp read the file (damaged or too large?)");
   } catch (const std::exception& e) {
     return MakeFileError(path, 0, 0, std::string("Assimp failed: ") + e.what());
   }
   if (scene == nullptr || scene->mRootNode == nullptr) {
     const std::string why = importer.GetErrorString();
-    return MakeFileError(path, 0, 0, "Assimp cannot read the file: " + (why.empty() ? std::string("no scene") : why));
+    return MakeFileError(
+        path, 0, 0,
+        "Assimp cannot read the file: " + (why.empty() ? std::string("no scene") : why));
   }
   std::vector<const aiNode*> nodes;
   std::vector<int> parent_of;
   CollectNodes(scene->mRootNode, -1, nodes, parent_of);
   std::map<std::string, int> node_of_name;
-  for (size_t n = 0; n < nodes.size(); ++n) node_of_name.emplace(nodes[n]->mName.C_Str(), static_cast<int>(n));
+  for (size_t n = 0; n < nodes.size(); ++n)
+    node_of_name.emplace(nodes[n]->mName.C_Str(), static_cast<int>(n));
 
   std::vector<int> wanted;
   std::map<int, Eigen::Matrix4d> offsets;
@@ -63,12 +68,14 @@ Result<Character> LoadAssimpCharacter(const std::string& path) {
       const aiBone* bone = mesh->mBones[b];
       auto it = node_of_name.find(bone->mName.C_Str());
       if (it == node_of_name.end()) {
-        return MakeFileError(path, 0, 0, std::string("bone '") + bone->mName.C_Str() + "' has no node");
+        return MakeFileError(path, 0, 0,
+                             std::string("bone '") + bone->mName.C_Str() + "' has no node");
       }
       wanted.push_back(it->second);
       offsets[it->second] = ToEigen(bone->mOffsetMatrix);
       bool any = false;
-      for (unsigned w = 0; w < bone->mNumWeights; ++w) any = any || bone->mWeights[w].mWeight > 0.0f;
+      for (unsigned w = 0; w < bone->mNumWeights; ++w)
+        any = any || bone->mWeights[w].mWeight > 0.0f;
       weighted[it->second] = weighted[it->second] || any;
     }
   }
@@ -96,8 +103,10 @@ Result<Character> LoadAssimpCharacter(const std::string& path) {
   if (members.empty()) return MakeFileError(path, 0, 0, "the mesh bones do not form one tree");
   std::map<int, int> joint_of_node;
   for (size_t i = 0; i < members.size(); ++i) joint_of_node[members[i]] = static_cast<int>(i);
-  for (int n = parent_of[static_cast<size_t>(root)]; n >= 0; n = parent_of[static_cast<size_t>(n)]) {
-    character.root_parent_world = ToEigen(nodes[static_cast<size_t>(n)]->mTransformation) * character.root_parent_world;
+  for (int n = parent_of[static_cast<size_t>(root)]; n >= 0;
+       n = parent_of[static_cast<size_t>(n)]) {
+    character.root_parent_world =
+        ToEigen(nodes[static_cast<size_t>(n)]->mTransformation) * character.root_parent_world;
   }
   for (int n : members) {
     CharacterJoint joint;

@@ -33,7 +33,8 @@ std::string Lower(std::string text) {
 std::string PercentDecoded(const std::string& uri) {
   std::string out;
   for (size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+    if (uri[i] == '%' && i + 2 < uri.size() &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
         std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
       out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
       i += 2;
@@ -65,8 +66,7 @@ int AddView(tinygltf::Model& model, size_t offset, size_t size) {
 // A float accessor of `type` (TINYGLTF_TYPE_*) over `values`, in a view of its own.
 int AddFloats(tinygltf::Model& model, const std::vector<float>& values, int type, bool min_max) {
   const int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type));
-  const size_t offset =
-      Append(model.buffers[0].data, values.data(), values.size() * sizeof(float));
+  const size_t offset = Append(model.buffers[0].data, values.data(), values.size() * sizeof(float));
   tinygltf::Accessor accessor;
   accessor.bufferView = AddView(model, offset, values.size() * sizeof(float));
   accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
@@ -77,7 +77,8 @@ int AddFloats(tinygltf::Model& model, const std::vector<float>& values, int type
     accessor.maxValues.assign(static_cast<size_t>(components), 0.0);
     for (int c = 0; c < components; ++c) {
       double lo = values[static_cast<size_t>(c)], hi = lo;
-      for (size_t i = static_cast<size_t>(c); i < values.size(); i += static_cast<size_t>(components)) {
+      for (size_t i = static_cast<size_t>(c); i < values.size();
+           i += static_cast<size_t>(components)) {
         lo = std::min<double>(lo, values[i]);
         hi = std::max<double>(hi, values[i]);
       }
@@ -99,8 +100,9 @@ Status MergeBuffers(tinygltf::Model& model, const std::string& source) {
   }
   for (tinygltf::BufferView& view : model.bufferViews) {
     if (view.buffer < 0 || view.buffer >= static_cast<int>(offsets.size())) {
-      return MakeFileError(source, 0, 0, "a buffer view names buffer " +
-                                             std::to_string(view.buffer) + ", which does not exist");
+      return MakeFileError(
+          source, 0, 0,
+          "a buffer view names buffer " + std::to_string(view.buffer) + ", which does not exist");
     }
     view.byteOffset += offsets[static_cast<size_t>(view.buffer)];
     view.buffer = 0;
@@ -130,7 +132,8 @@ void DropAnimations(tinygltf::Model& model) {
   for (const tinygltf::Animation& animation : model.animations) {
     for (const tinygltf::AnimationSampler& sampler : animation.samplers) {
       for (int a : {sampler.input, sampler.output}) {
-        if (a >= 0 && a < static_cast<int>(animation_data.size())) animation_data[static_cast<size_t>(a)] = 1;
+        if (a >= 0 && a < static_cast<int>(animation_data.size()))
+          animation_data[static_cast<size_t>(a)] = 1;
       }
     }
   }
@@ -145,7 +148,8 @@ void DropAnimations(tinygltf::Model& model) {
   }
   std::vector<char> keep_accessor(model.accessors.size(), 0);
   const auto use = [&](int a) {
-    if (a >= 0 && a < static_cast<int>(keep_accessor.size())) keep_accessor[static_cast<size_t>(a)] = 1;
+    if (a >= 0 && a < static_cast<int>(keep_accessor.size()))
+      keep_accessor[static_cast<size_t>(a)] = 1;
   };
   for (size_t a = 0; a < model.accessors.size(); ++a) {
     if (!animation_data[a]) keep_accessor[a] = 1;
@@ -216,7 +220,8 @@ void DropAnimations(tinygltf::Model& model) {
       }
     }
   }
-  for (tinygltf::Skin& skin : model.skins) skin.inverseBindMatrices = accessor_of(skin.inverseBindMatrices);
+  for (tinygltf::Skin& skin : model.skins)
+    skin.inverseBindMatrices = accessor_of(skin.inverseBindMatrices);
   for (tinygltf::Image& image : model.images) image.bufferView = view_of(image.bufferView);
   model.accessors = std::move(accessors);
   model.bufferViews = std::move(views);
@@ -240,7 +245,8 @@ void RaiseSkinnedMeshes(tinygltf::Model& model) {
     const tinygltf::Node& mesh_node = model.nodes[static_cast<size_t>(node)];
     if (mesh_node.mesh < 0 || mesh_node.skin < 0 || parent[static_cast<size_t>(node)] < 0) continue;
     const int top = top_of(node);
-    std::vector<int>& siblings = model.nodes[static_cast<size_t>(parent[static_cast<size_t>(node)])].children;
+    std::vector<int>& siblings =
+        model.nodes[static_cast<size_t>(parent[static_cast<size_t>(node)])].children;
     siblings.erase(std::remove(siblings.begin(), siblings.end(), node), siblings.end());
     parent[static_cast<size_t>(node)] = -1;
     for (tinygltf::Scene& scene : model.scenes) {
@@ -283,12 +289,13 @@ Status SaveCharacterGlb(const std::string& path, const Character& character, con
   }
   if (Status s = clip.Validate(); !s.ok()) return s;
   tinygltf::Model model;
-  if (Status s = retarget_internal::ReadGltfModel(character.source_path, model, "character"); !s.ok()) {
+  if (Status s = retarget_internal::ReadGltfModel(character.source_path, model, "character");
+      !s.ok()) {
     return s;
   }
   for (const CharacterJoint& joint : character.joints) {
-    if (!joint.end_site && (joint.source_node < 0 ||
-                            joint.source_node >= static_cast<int>(model.nodes.size()))) {
+    if (!joint.end_site &&
+        (joint.source_node < 0 || joint.source_node >= static_cast<int>(model.nodes.size()))) {
       return MakeFileError(character.source_path, 0, 0,
                            "joint '" + joint.name + "' is not a node of the file any more");
     }
@@ -311,13 +318,15 @@ Status SaveCharacterGlb(const std::string& path, const Character& character, con
   tinygltf::Animation animation;
   animation.name = options.animation_name;
   for (int suffix = 2;; ++suffix) {
-    const bool taken = std::any_of(model.animations.begin(), model.animations.end(),
-                                   [&](const tinygltf::Animation& a) { return a.name == animation.name; });
+    const bool taken =
+        std::any_of(model.animations.begin(), model.animations.end(),
+                    [&](const tinygltf::Animation& a) { return a.name == animation.name; });
     if (!taken) break;
     animation.name = options.animation_name + " " + std::to_string(suffix);
   }
   std::vector<float> times(static_cast<size_t>(frames));
-  for (int f = 0; f < frames; ++f) times[static_cast<size_t>(f)] = static_cast<float>(f / clip.frame_rate_hz);
+  for (int f = 0; f < frames; ++f)
+    times[static_cast<size_t>(f)] = static_cast<float>(f / clip.frame_rate_hz);
   int time_accessor = -1;
   const auto add_track = [&](int node, const std::vector<float>& values, int type,
                              const char* property) {
@@ -371,8 +380,8 @@ Status SaveCharacterGlb(const std::string& path, const Character& character, con
   model.animations.push_back(std::move(animation));
   model.buffers[0].uri.clear();
   if (model.asset.generator.empty() || model.asset.generator.find("Choros") == std::string::npos) {
-    model.asset.generator = (model.asset.generator.empty() ? "" : model.asset.generator + ", ") +
-                            std::string("Choros");
+    model.asset.generator =
+        (model.asset.generator.empty() ? "" : model.asset.generator + ", ") + std::string("Choros");
   }
   Result<std::string> bytes = Serialize(model);
   if (!bytes.ok()) return MakeFileError(path, 0, 0, bytes.error().message);

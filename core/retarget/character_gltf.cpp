@@ -35,7 +35,8 @@ Eigen::Matrix4d GltfNodeLocal(const tinygltf::Node& node) {
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
   Eigen::Vector3d s = Eigen::Vector3d::Ones();
-  if (node.translation.size() == 3) t = {node.translation[0], node.translation[1], node.translation[2]};
+  if (node.translation.size() == 3)
+    t = {node.translation[0], node.translation[1], node.translation[2]};
   if (node.rotation.size() == 4) {
     q = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
   }
@@ -43,38 +44,43 @@ Eigen::Matrix4d GltfNodeLocal(const tinygltf::Node& node) {
   return ComposeTrs(t, q, s);
 }
 
-Status ReadGltfAccessor(const tinygltf::Model& model, int index, int components, std::vector<double>& out,
-                        const std::string& path) {
+Status ReadGltfAccessor(const tinygltf::Model& model, int index, int components,
+                        std::vector<double>& out, const std::string& path) {
   auto fail = [&](const std::string& why) {
     return Status(MakeFileError(path, 0, 0, "accessor " + std::to_string(index) + ": " + why));
   };
   if (index < 0 || index >= static_cast<int>(model.accessors.size())) return fail("does not exist");
   const tinygltf::Accessor& a = model.accessors[static_cast<size_t>(index)];
   if (tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)) != components) {
-    return fail("has " + std::to_string(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type))) +
+    return fail("has " +
+                std::to_string(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type))) +
                 " components, expected " + std::to_string(components));
   }
   if (a.sparse.isSparse) return fail("is sparse, which is not supported");
   out.assign(a.count * static_cast<size_t>(components), 0.0);
   if (a.bufferView < 0) return Status::Ok();  // all zeros
-  if (a.bufferView >= static_cast<int>(model.bufferViews.size())) return fail("names a missing buffer view");
+  if (a.bufferView >= static_cast<int>(model.bufferViews.size()))
+    return fail("names a missing buffer view");
   const tinygltf::BufferView& view = model.bufferViews[static_cast<size_t>(a.bufferView)];
   if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) {
     return fail("names a missing buffer");
   }
   const std::vector<unsigned char>& data = model.buffers[static_cast<size_t>(view.buffer)].data;
-  const int component_size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
+  const int component_size =
+      tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
   if (component_size <= 0) return fail("has an unknown component type");
   const size_t element = static_cast<size_t>(component_size * components);
   const size_t stride = view.byteStride > 0 ? view.byteStride : element;
   const size_t start = view.byteOffset + a.byteOffset;
-  if (a.count > 0 && (start + (a.count - 1) * stride + element > data.size() ||
-                      start + (a.count - 1) * stride + element > view.byteOffset + view.byteLength)) {
+  if (a.count > 0 &&
+      (start + (a.count - 1) * stride + element > data.size() ||
+       start + (a.count - 1) * stride + element > view.byteOffset + view.byteLength)) {
     return fail("reads past the end of its buffer");
   }
   for (size_t i = 0; i < a.count; ++i) {
     for (int k = 0; k < components; ++k) {
-      const unsigned char* p = data.data() + start + i * stride + static_cast<size_t>(k * component_size);
+      const unsigned char* p =
+          data.data() + start + i * stride + static_cast<size_t>(k * component_size);
       double v = 0.0;
       switch (a.componentType) {
         case TINYGLTF_COMPONENT_TYPE_FLOAT: {
@@ -114,11 +120,13 @@ Status ReadGltfModel(const std::string& path, tinygltf::Model& model, std::strin
   loader.SetImageLoader(LeaveImageEncoded, nullptr);
   std::string err;
   std::string warn;
-  const bool ok = FileExtension(path) == "glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                                               : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  const bool ok = FileExtension(path) == "glb"
+                      ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                      : loader.LoadASCIIFromFile(&model, &err, &warn, path);
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
-    return MakeFileError(path, 0, 0, "cannot read glTF: " + (err.empty() ? std::string("unknown error") : err));
+    return MakeFileError(path, 0, 0,
+                         "cannot read glTF: " + (err.empty() ? std::string("unknown error") : err));
   }
   return Status::Ok();
 }
@@ -129,8 +137,9 @@ Result<std::vector<int>> GltfNodeParents(const tinygltf::Model& model, const std
   for (int n = 0; n < node_count; ++n) {
     for (int c : model.nodes[static_cast<size_t>(n)].children) {
       if (c < 0 || c >= node_count || parent_of[static_cast<size_t>(c)] >= 0 || c == n) {
-        return MakeFileError(path, 0, 0, "node " + std::to_string(n) + " has an invalid or shared child " +
-                                             std::to_string(c));
+        return MakeFileError(
+            path, 0, 0,
+            "node " + std::to_string(n) + " has an invalid or shared child " + std::to_string(c));
       }
       parent_of[static_cast<size_t>(c)] = n;
     }
@@ -150,8 +159,9 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
   for (const tinygltf::Skin& skin : model.skins) {
     for (int j : skin.joints) {
       if (j < 0 || j >= node_count) {
-        return MakeFileError(path, 0, 0, "skin '" + skin.name + "' names node " + std::to_string(j) +
-                                             ", which does not exist");
+        return MakeFileError(
+            path, 0, 0,
+            "skin '" + skin.name + "' names node " + std::to_string(j) + ", which does not exist");
       }
       wanted.push_back(j);
     }
@@ -159,7 +169,8 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
   if (wanted.empty()) {
     for (const tinygltf::Animation& animation : model.animations) {
       for (const tinygltf::AnimationChannel& channel : animation.channels) {
-        if (channel.target_node >= 0 && channel.target_node < node_count) wanted.push_back(channel.target_node);
+        if (channel.target_node >= 0 && channel.target_node < node_count)
+          wanted.push_back(channel.target_node);
       }
     }
   }
@@ -169,7 +180,8 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
   int root = -1;
   const std::vector<int> nodes = TreeJointSet(parent_of, wanted, root);
   if (nodes.empty()) {
-    return MakeFileError(path, 0, 0, "the skin's joints do not form one tree (no common root node)");
+    return MakeFileError(path, 0, 0,
+                         "the skin's joints do not form one tree (no common root node)");
   }
   std::map<int, int> joint_of_node;
   for (size_t i = 0; i < nodes.size(); ++i) joint_of_node[nodes[i]] = static_cast<int>(i);
@@ -177,8 +189,10 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
   Character character;
   character.source_path = path;
   character.format = CharacterFormat::kGltf;
-  for (int n = parent_of[static_cast<size_t>(root)]; n >= 0; n = parent_of[static_cast<size_t>(n)]) {
-    character.root_parent_world = GltfNodeLocal(model.nodes[static_cast<size_t>(n)]) * character.root_parent_world;
+  for (int n = parent_of[static_cast<size_t>(root)]; n >= 0;
+       n = parent_of[static_cast<size_t>(n)]) {
+    character.root_parent_world =
+        GltfNodeLocal(model.nodes[static_cast<size_t>(n)]) * character.root_parent_world;
   }
   for (int n : nodes) {
     const tinygltf::Node& node = model.nodes[static_cast<size_t>(n)];
@@ -186,7 +200,8 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
     joint.name = node.name.empty() ? "node" + std::to_string(n) : node.name;
     joint.parent = n == root ? -1 : joint_of_node.at(parent_of[static_cast<size_t>(n)]);
     joint.source_node = n;
-    DecomposeTrs(GltfNodeLocal(node), joint.rest_translation, joint.rest_rotation, joint.rest_scale);
+    DecomposeTrs(GltfNodeLocal(node), joint.rest_translation, joint.rest_rotation,
+                 joint.rest_scale);
     character.joints.push_back(std::move(joint));
   }
   FinishRestWorld(character);
@@ -197,11 +212,13 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
     out.name = skin.name;
     std::vector<double> inverse_binds;
     if (skin.inverseBindMatrices >= 0) {
-      if (Status st = ReadGltfAccessor(model, skin.inverseBindMatrices, 16, inverse_binds, path); !st) {
+      if (Status st = ReadGltfAccessor(model, skin.inverseBindMatrices, 16, inverse_binds, path);
+          !st) {
         return st.error();
       }
       if (inverse_binds.size() < skin.joints.size() * 16) {
-        return MakeFileError(path, 0, 0, "skin '" + skin.name + "' has fewer inverse bind matrices than joints");
+        return MakeFileError(
+            path, 0, 0, "skin '" + skin.name + "' has fewer inverse bind matrices than joints");
       }
     }
     for (size_t i = 0; i < skin.joints.size(); ++i) {
@@ -211,7 +228,8 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
       joint.in_skin = true;
       if (!inverse_binds.empty()) {
         for (int c = 0; c < 4; ++c) {
-          for (int r = 0; r < 4; ++r) joint.inverse_bind(r, c) = inverse_binds[i * 16 + static_cast<size_t>(c * 4 + r)];
+          for (int r = 0; r < 4; ++r)
+            joint.inverse_bind(r, c) = inverse_binds[i * 16 + static_cast<size_t>(c * 4 + r)];
         }
       }
     }
@@ -224,34 +242,42 @@ Result<Character> LoadGltfCharacter(const std::string& path) {
     if (node.mesh < 0 || node.mesh >= static_cast<int>(model.meshes.size())) continue;
     const tinygltf::Mesh& mesh = model.meshes[static_cast<size_t>(node.mesh)];
     CharacterMesh out;
-    out.name = mesh.name.empty() ? (node.name.empty() ? "mesh" + std::to_string(node.mesh) : node.name) : mesh.name;
+    out.name = mesh.name.empty()
+                   ? (node.name.empty() ? "mesh" + std::to_string(node.mesh) : node.name)
+                   : mesh.name;
     out.skin = node.skin >= 0 && node.skin < static_cast<int>(model.skins.size()) ? node.skin : -1;
     for (const tinygltf::Primitive& primitive : mesh.primitives) {
       auto position = primitive.attributes.find("POSITION");
       if (position != primitive.attributes.end() && position->second >= 0 &&
           position->second < static_cast<int>(model.accessors.size())) {
-        out.vertex_count += static_cast<int>(model.accessors[static_cast<size_t>(position->second)].count);
+        out.vertex_count +=
+            static_cast<int>(model.accessors[static_cast<size_t>(position->second)].count);
       }
       if (out.skin < 0) continue;
       const tinygltf::Skin& skin = model.skins[static_cast<size_t>(out.skin)];
       for (int set = 0;; ++set) {
         auto joints_attr = primitive.attributes.find("JOINTS_" + std::to_string(set));
         auto weights_attr = primitive.attributes.find("WEIGHTS_" + std::to_string(set));
-        if (joints_attr == primitive.attributes.end() || weights_attr == primitive.attributes.end()) break;
+        if (joints_attr == primitive.attributes.end() || weights_attr == primitive.attributes.end())
+          break;
         std::vector<double> joint_ids;
         std::vector<double> weights;
-        if (Status st = ReadGltfAccessor(model, joints_attr->second, 4, joint_ids, path); !st) return st.error();
-        if (Status st = ReadGltfAccessor(model, weights_attr->second, 4, weights, path); !st) return st.error();
+        if (Status st = ReadGltfAccessor(model, joints_attr->second, 4, joint_ids, path); !st)
+          return st.error();
+        if (Status st = ReadGltfAccessor(model, weights_attr->second, 4, weights, path); !st)
+          return st.error();
         if (joint_ids.size() != weights.size()) {
-          return MakeFileError(path, 0, 0, "mesh '" + out.name + "': JOINTS_" + std::to_string(set) +
-                                               " and WEIGHTS_" + std::to_string(set) + " differ in length");
+          return MakeFileError(path, 0, 0,
+                               "mesh '" + out.name + "': JOINTS_" + std::to_string(set) +
+                                   " and WEIGHTS_" + std::to_string(set) + " differ in length");
         }
         for (size_t i = 0; i < weights.size(); ++i) {
           if (weights[i] <= 0.0) continue;
           const size_t id = static_cast<size_t>(joint_ids[i]);
           if (id >= skin.joints.size()) {
-            return MakeFileError(path, 0, 0, "mesh '" + out.name + "' weights joint " + std::to_string(id) +
-                                                 ", beyond its skin's " + std::to_string(skin.joints.size()));
+            return MakeFileError(path, 0, 0,
+                                 "mesh '" + out.name + "' weights joint " + std::to_string(id) +
+                                     ", beyond its skin's " + std::to_string(skin.joints.size()));
           }
           character.joints[static_cast<size_t>(joint_of_node.at(skin.joints[id]))].deforming = true;
         }

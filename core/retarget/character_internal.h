@@ -14,34 +14,38 @@
 namespace tinygltf {
 class Model;
 struct Node;
-}
+}  // namespace tinygltf
 
 namespace choros::retarget_internal {
 
 // The rotation nearest to the linear part of `transform` (scale and shear removed).
 Eigen::Matrix3d PureRotation(const Eigen::Matrix4d& transform);
-Eigen::Matrix4d ComposeTrs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r, const Eigen::Vector3d& s);
-void DecomposeTrs(const Eigen::Matrix4d& m, Eigen::Vector3d& t, Eigen::Quaterniond& r, Eigen::Vector3d& s);
+Eigen::Matrix4d ComposeTrs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r,
+                           const Eigen::Vector3d& s);
+void DecomposeTrs(const Eigen::Matrix4d& m, Eigen::Vector3d& t, Eigen::Quaterniond& r,
+                  Eigen::Vector3d& s);
 // Computes every joint's rest_world from root_parent_world and the local rest TRS.
 void FinishRestWorld(Character& character);
-// The nodes (depth first, parents before children) on the paths from the lowest common ancestor of `wanted` (stored in
-// `root`) down to each wanted node, in a forest given by parent indices (-1 for roots). Empty when
-// the wanted nodes do not share a root (root -1).
-std::vector<int> TreeJointSet(const std::vector<int>& parent_of, const std::vector<int>& wanted, int& root);
+// The nodes (depth first, parents before children) on the paths from the lowest common ancestor of
+// `wanted` (stored in `root`) down to each wanted node, in a forest given by parent indices (-1 for
+// roots). Empty when the wanted nodes do not share a root (root -1).
+std::vector<int> TreeJointSet(const std::vector<int>& parent_of, const std::vector<int>& wanted,
+                              int& root);
 
 // Reads accessor `index` of a glTF model as doubles, `components` per element (normalised integers
 // mapped to [0, 1], other integers as their value). Errors name `path` and the accessor: missing,
 // sparse, past the end of its buffer, an unusable component type, a value that is not finite.
-Status ReadGltfAccessor(const tinygltf::Model& model, int index, int components, std::vector<double>& out,
-                        const std::string& path);
+Status ReadGltfAccessor(const tinygltf::Model& model, int index, int components,
+                        std::vector<double>& out, const std::string& path);
 
 // Reads a .glb (binary) or .gltf into `model`, its images left encoded: the exporter copies their
 // bytes, the editor decodes them itself. `what` names the file in errors ("file", "character").
-Status ReadGltfModel(const std::string& path, tinygltf::Model& model, std::string_view what = "file");
+Status ReadGltfModel(const std::string& path, tinygltf::Model& model,
+                     std::string_view what = "file");
 // A node's local transform: its `matrix`, else its translation, rotation and scale.
 Eigen::Matrix4d GltfNodeLocal(const tinygltf::Node& node);
-// Every node's parent (-1 for a root); a child index out of range, a node's own or one listed by two
-// parents is an error naming the file.
+// Every node's parent (-1 for a root); a child index out of range, a node's own or one listed by
+// two parents is an error naming the file.
 Result<std::vector<int>> GltfNodeParents(const tinygltf::Model& model, const std::string& path);
 
 Result<Character> LoadGltfCharacter(const std::string& path);

@@ -23,7 +23,8 @@ namespace {
 // is in errors: "POSITION of mesh 'Knight_Body' (accessor 9: reads past the end of its buffer)".
 class AccessorReader {
  public:
-  AccessorReader(const tinygltf::Model& model, const std::string& path) : model_(model), path_(path) {}
+  AccessorReader(const tinygltf::Model& model, const std::string& path)
+      : model_(model), path_(path) {}
 
   Status Read(int index, int components, const std::string& what, std::vector<double>& out) const {
     Status read = retarget_internal::ReadGltfAccessor(model_, index, components, out, path_);
@@ -61,19 +62,21 @@ struct MeshContext {
   std::map<int, int> image_of_texture;  // glTF texture index -> CharacterMeshData::images
 };
 
-void ReadMaterial(MeshContext& context, const tinygltf::Primitive& primitive, CharacterMeshData& data,
-                  CharacterPrimitive& out) {
-  if (primitive.material < 0 || primitive.material >= static_cast<int>(context.model.materials.size())) {
+void ReadMaterial(MeshContext& context, const tinygltf::Primitive& primitive,
+                  CharacterMeshData& data, CharacterPrimitive& out) {
+  if (primitive.material < 0 ||
+      primitive.material >= static_cast<int>(context.model.materials.size())) {
     return;
   }
   const tinygltf::PbrMetallicRoughness& pbr =
       context.model.materials[static_cast<size_t>(primitive.material)].pbrMetallicRoughness;
   if (pbr.baseColorFactor.size() == 4) {
-    for (int k = 0; k < 4; ++k) out.base_color[k] = static_cast<float>(pbr.baseColorFactor[static_cast<size_t>(k)]);
+    for (int k = 0; k < 4; ++k)
+      out.base_color[k] = static_cast<float>(pbr.baseColorFactor[static_cast<size_t>(k)]);
   }
   const int texture = pbr.baseColorTexture.index;
-  if (texture < 0 || texture >= static_cast<int>(context.model.textures.size()) || out.texcoords.empty() ||
-      pbr.baseColorTexture.texCoord != 0) {
+  if (texture < 0 || texture >= static_cast<int>(context.model.textures.size()) ||
+      out.texcoords.empty() || pbr.baseColorTexture.texCoord != 0) {
     return;
   }
   auto known = context.image_of_texture.find(texture);
@@ -87,20 +90,25 @@ void ReadMaterial(MeshContext& context, const tinygltf::Primitive& primitive, Ch
   CharacterImage encoded;
   encoded.name = image.name;
   encoded.mime_type = image.mimeType;
-  if (image.bufferView >= 0 && image.bufferView < static_cast<int>(context.model.bufferViews.size())) {
-    const tinygltf::BufferView& view = context.model.bufferViews[static_cast<size_t>(image.bufferView)];
+  if (image.bufferView >= 0 &&
+      image.bufferView < static_cast<int>(context.model.bufferViews.size())) {
+    const tinygltf::BufferView& view =
+        context.model.bufferViews[static_cast<size_t>(image.bufferView)];
     if (view.buffer >= 0 && view.buffer < static_cast<int>(context.model.buffers.size())) {
-      const std::vector<unsigned char>& bytes = context.model.buffers[static_cast<size_t>(view.buffer)].data;
+      const std::vector<unsigned char>& bytes =
+          context.model.buffers[static_cast<size_t>(view.buffer)].data;
       if (view.byteOffset + view.byteLength <= bytes.size()) {
-        encoded.bytes.assign(bytes.begin() + static_cast<std::ptrdiff_t>(view.byteOffset),
-                             bytes.begin() + static_cast<std::ptrdiff_t>(view.byteOffset + view.byteLength));
+        encoded.bytes.assign(
+            bytes.begin() + static_cast<std::ptrdiff_t>(view.byteOffset),
+            bytes.begin() + static_cast<std::ptrdiff_t>(view.byteOffset + view.byteLength));
       }
     }
   } else {
     encoded.bytes = image.image;  // a data: URI or an external file, as tinygltf read it
   }
   if (encoded.bytes.empty()) {
-    data.notes.push_back("the base colour image of '" + out.name + "' could not be read; drawn untextured");
+    data.notes.push_back("the base colour image of '" + out.name +
+                         "' could not be read; drawn untextured");
     return;
   }
   out.texture = static_cast<int>(data.images.size());
@@ -109,8 +117,8 @@ void ReadMaterial(MeshContext& context, const tinygltf::Primitive& primitive, Ch
 }
 
 // The skin weights of one primitive: every JOINTS_n/WEIGHTS_n set, the four largest per vertex.
-Status ReadWeights(MeshContext& context, const tinygltf::Primitive& primitive, const tinygltf::Skin& skin,
-                   CharacterPrimitive& out) {
+Status ReadWeights(MeshContext& context, const tinygltf::Primitive& primitive,
+                   const tinygltf::Skin& skin, CharacterPrimitive& out) {
   const size_t vertices = out.positions.size();
   std::vector<std::vector<std::pair<double, int>>> influences(vertices);
   for (int set = 0;; ++set) {
@@ -118,33 +126,38 @@ Status ReadWeights(MeshContext& context, const tinygltf::Primitive& primitive, c
     const auto weights_attr = primitive.attributes.find("WEIGHTS_" + std::to_string(set));
     if (joints_attr == primitive.attributes.end() || weights_attr == primitive.attributes.end()) {
       if (set == 0) {
-        return MakeFileError(context.path, 0, 0, "mesh '" + out.name + "' is skinned but has no JOINTS_0/WEIGHTS_0");
+        return MakeFileError(context.path, 0, 0,
+                             "mesh '" + out.name + "' is skinned but has no JOINTS_0/WEIGHTS_0");
       }
       break;
     }
     std::vector<double> ids;
     std::vector<double> weights;
     const std::string suffix = "_" + std::to_string(set) + " of mesh '" + out.name + "'";
-    if (Status s = context.reader.Read(joints_attr->second, 4, "JOINTS" + suffix, ids); !s) return s;
-    if (Status s = context.reader.Read(weights_attr->second, 4, "WEIGHTS" + suffix, weights); !s) return s;
+    if (Status s = context.reader.Read(joints_attr->second, 4, "JOINTS" + suffix, ids); !s)
+      return s;
+    if (Status s = context.reader.Read(weights_attr->second, 4, "WEIGHTS" + suffix, weights); !s)
+      return s;
     if (ids.size() != vertices * 4 || weights.size() != vertices * 4) {
-      return MakeFileError(context.path, 0, 0, "mesh '" + out.name + "': JOINTS" + suffix.substr(0, 2) +
-                                                   " or WEIGHTS" + suffix.substr(0, 2) +
-                                                   " does not have one element per vertex");
+      return MakeFileError(context.path, 0, 0,
+                           "mesh '" + out.name + "': JOINTS" + suffix.substr(0, 2) + " or WEIGHTS" +
+                               suffix.substr(0, 2) + " does not have one element per vertex");
     }
     for (size_t i = 0; i < ids.size(); ++i) {
       if (weights[i] <= 0.0) continue;
       const double id = ids[i];
       if (id < 0 || id >= static_cast<double>(skin.joints.size())) {
-        return MakeFileError(context.path, 0, 0, "mesh '" + out.name + "' weights joint " +
-                                                     std::to_string(static_cast<long long>(id)) +
-                                                     ", beyond its skin's " + std::to_string(skin.joints.size()));
+        return MakeFileError(context.path, 0, 0,
+                             "mesh '" + out.name + "' weights joint " +
+                                 std::to_string(static_cast<long long>(id)) +
+                                 ", beyond its skin's " + std::to_string(skin.joints.size()));
       }
       const int node = skin.joints[static_cast<size_t>(id)];
       const auto joint = context.joint_of_node.find(node);
       if (joint == context.joint_of_node.end()) {
-        return MakeFileError(context.path, 0, 0, "mesh '" + out.name + "' weights node " + std::to_string(node) +
-                                                     ", which is not a joint of the character");
+        return MakeFileError(context.path, 0, 0,
+                             "mesh '" + out.name + "' weights node " + std::to_string(node) +
+                                 ", which is not a joint of the character");
       }
       influences[i / 4].push_back({weights[i], joint->second});
     }
@@ -153,13 +166,15 @@ Status ReadWeights(MeshContext& context, const tinygltf::Primitive& primitive, c
   out.weights.assign(vertices, Eigen::Vector4f::Zero());
   for (size_t v = 0; v < vertices; ++v) {
     std::vector<std::pair<double, int>>& list = influences[v];
-    std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::sort(list.begin(), list.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
     if (list.size() > 4) list.resize(4);
     double sum = 0.0;
     for (const auto& [w, j] : list) sum += w;
     if (!(sum > 0.0)) {
-      return MakeFileError(context.path, 0, 0, "mesh '" + out.name + "': vertex " + std::to_string(v) +
-                                                   " has no joint weight");
+      return MakeFileError(
+          context.path, 0, 0,
+          "mesh '" + out.name + "': vertex " + std::to_string(v) + " has no joint weight");
     }
     for (size_t k = 0; k < list.size(); ++k) {
       out.joints[v][k] = list[k].second;
@@ -170,31 +185,37 @@ Status ReadWeights(MeshContext& context, const tinygltf::Primitive& primitive, c
 }
 
 // One triangle primitive: geometry, weights or the rigid attachment to `rigid_joint`, material.
-Status ReadPrimitive(MeshContext& context, const tinygltf::Primitive& primitive, const tinygltf::Skin* skin,
-                     int rigid_joint, const Eigen::Matrix4d& node_world, CharacterMeshData& data,
-                     CharacterPrimitive& out) {
+Status ReadPrimitive(MeshContext& context, const tinygltf::Primitive& primitive,
+                     const tinygltf::Skin* skin, int rigid_joint, const Eigen::Matrix4d& node_world,
+                     CharacterMeshData& data, CharacterPrimitive& out) {
   const auto position = primitive.attributes.find("POSITION");
   if (position == primitive.attributes.end()) {
     return MakeFileError(context.path, 0, 0, "mesh '" + out.name + "' has no POSITION");
   }
   std::vector<double> values;
-  if (Status s = context.reader.Read(position->second, 3, "POSITION of mesh '" + out.name + "'", values); !s) {
+  if (Status s =
+          context.reader.Read(position->second, 3, "POSITION of mesh '" + out.name + "'", values);
+      !s) {
     return s;
   }
   const size_t vertices = values.size() / 3;
   for (size_t v = 0; v < vertices; ++v) {
-    out.positions.emplace_back(static_cast<float>(values[3 * v]), static_cast<float>(values[3 * v + 1]),
+    out.positions.emplace_back(static_cast<float>(values[3 * v]),
+                               static_cast<float>(values[3 * v + 1]),
                                static_cast<float>(values[3 * v + 2]));
   }
   if (primitive.indices >= 0) {
-    if (Status s = context.reader.Read(primitive.indices, 1, "indices of mesh '" + out.name + "'", values); !s) {
+    if (Status s =
+            context.reader.Read(primitive.indices, 1, "indices of mesh '" + out.name + "'", values);
+        !s) {
       return s;
     }
     for (double i : values) {
       if (i < 0 || i >= static_cast<double>(vertices)) {
-        return MakeFileError(context.path, 0, 0, "mesh '" + out.name + "' has index " +
-                                                     std::to_string(static_cast<long long>(i)) + " beyond its " +
-                                                     std::to_string(vertices) + " vertices");
+        return MakeFileError(context.path, 0, 0,
+                             "mesh '" + out.name + "' has index " +
+                                 std::to_string(static_cast<long long>(i)) + " beyond its " +
+                                 std::to_string(vertices) + " vertices");
       }
       out.indices.push_back(static_cast<std::uint32_t>(i));
     }
@@ -203,32 +224,40 @@ Status ReadPrimitive(MeshContext& context, const tinygltf::Primitive& primitive,
     std::iota(out.indices.begin(), out.indices.end(), 0u);
   }
   if (out.indices.size() % 3 != 0) {
-    return MakeFileError(context.path, 0, 0, "mesh '" + out.name + "' has an index count that is not a multiple of 3");
+    return MakeFileError(context.path, 0, 0,
+                         "mesh '" + out.name + "' has an index count that is not a multiple of 3");
   }
   const auto normal = primitive.attributes.find("NORMAL");
   if (normal != primitive.attributes.end()) {
-    if (Status s = context.reader.Read(normal->second, 3, "NORMAL of mesh '" + out.name + "'", values); !s) {
+    if (Status s =
+            context.reader.Read(normal->second, 3, "NORMAL of mesh '" + out.name + "'", values);
+        !s) {
       return s;
     }
     if (values.size() != vertices * 3) {
-      return MakeFileError(context.path, 0, 0, "mesh '" + out.name + "': NORMAL does not have one element per vertex");
+      return MakeFileError(context.path, 0, 0,
+                           "mesh '" + out.name + "': NORMAL does not have one element per vertex");
     }
     for (size_t v = 0; v < vertices; ++v) {
       Eigen::Vector3f n(static_cast<float>(values[3 * v]), static_cast<float>(values[3 * v + 1]),
                         static_cast<float>(values[3 * v + 2]));
-      out.normals.push_back(n.norm() > 0.0f ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f::UnitY());
+      out.normals.push_back(n.norm() > 0.0f ? Eigen::Vector3f(n.normalized())
+                                            : Eigen::Vector3f::UnitY());
     }
   } else {
     out.normals = ComputeNormals(out.positions, out.indices);
   }
   const auto texcoord = primitive.attributes.find("TEXCOORD_0");
   if (texcoord != primitive.attributes.end()) {
-    if (Status s = context.reader.Read(texcoord->second, 2, "TEXCOORD_0 of mesh '" + out.name + "'", values); !s) {
+    if (Status s = context.reader.Read(texcoord->second, 2, "TEXCOORD_0 of mesh '" + out.name + "'",
+                                       values);
+        !s) {
       return s;
     }
     if (values.size() == vertices * 2) {
       for (size_t v = 0; v < vertices; ++v) {
-        out.texcoords.emplace_back(static_cast<float>(values[2 * v]), static_cast<float>(values[2 * v + 1]));
+        out.texcoords.emplace_back(static_cast<float>(values[2 * v]),
+                                   static_cast<float>(values[2 * v + 1]));
       }
     }
   }
@@ -238,11 +267,13 @@ Status ReadPrimitive(MeshContext& context, const tinygltf::Primitive& primitive,
   } else {
     // Rigid: bind-space positions B v with world * inverse_bind * B = node_world at rest.
     const CharacterJoint& joint = context.character.joints[static_cast<size_t>(rigid_joint)];
-    const Eigen::Matrix4d to_bind = joint.inverse_bind.inverse() * joint.rest_world.inverse() * node_world;
+    const Eigen::Matrix4d to_bind =
+        joint.inverse_bind.inverse() * joint.rest_world.inverse() * node_world;
     const Eigen::Matrix3d normal_matrix = to_bind.block<3, 3>(0, 0).inverse().transpose();
     for (size_t v = 0; v < vertices; ++v) {
-      const Eigen::Vector4d p = to_bind * Eigen::Vector4d(out.positions[v].x(), out.positions[v].y(),
-                                                          out.positions[v].z(), 1.0);
+      const Eigen::Vector4d p =
+          to_bind *
+          Eigen::Vector4d(out.positions[v].x(), out.positions[v].y(), out.positions[v].z(), 1.0);
       out.positions[v] = p.head<3>().cast<float>();
       out.normals[v] = (normal_matrix * out.normals[v].cast<double>()).normalized().cast<float>();
     }
@@ -271,10 +302,12 @@ int CharacterMeshData::triangle_count() const {
 Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
   const std::string& path = character.source_path;
   if (character.format != CharacterFormat::kGltf) {
-    return MakeFileError(path, 0, 0, std::string("drawing the mesh of a ") +
-                                         (character.format == CharacterFormat::kBvh ? "BVH skeleton (which has none)"
-                                                                                    : "character read through Assimp") +
-                                         " is not supported; only glTF/GLB meshes are drawn");
+    return MakeFileError(
+        path, 0, 0,
+        std::string("drawing the mesh of a ") +
+            (character.format == CharacterFormat::kBvh ? "BVH skeleton (which has none)"
+                                                       : "character read through Assimp") +
+            " is not supported; only glTF/GLB meshes are drawn");
   }
   tinygltf::Model model;
   if (Status s = retarget_internal::ReadGltfModel(path, model); !s) return s.error();
@@ -283,8 +316,10 @@ Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
   for (int j = 0; j < character.joint_count(); ++j) {
     const int node = character.joints[static_cast<size_t>(j)].source_node;
     if (node < 0 || node >= node_count) {
-      return MakeFileError(path, 0, 0, "joint '" + character.joints[static_cast<size_t>(j)].name +
-                                           "' does not name a node of the file (was it loaded from another file?)");
+      return MakeFileError(
+          path, 0, 0,
+          "joint '" + character.joints[static_cast<size_t>(j)].name +
+              "' does not name a node of the file (was it loaded from another file?)");
     }
     context.joint_of_node[node] = j;
   }
@@ -296,16 +331,20 @@ Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
     const tinygltf::Node& node = model.nodes[static_cast<size_t>(n)];
     if (node.mesh < 0) continue;
     if (node.mesh >= static_cast<int>(model.meshes.size())) {
-      return MakeFileError(path, 0, 0, "node " + std::to_string(n) + " names mesh " + std::to_string(node.mesh) +
-                                           ", which does not exist");
+      return MakeFileError(path, 0, 0,
+                           "node " + std::to_string(n) + " names mesh " +
+                               std::to_string(node.mesh) + ", which does not exist");
     }
     const tinygltf::Mesh& mesh = model.meshes[static_cast<size_t>(node.mesh)];
-    const std::string name = !node.name.empty() ? node.name : (!mesh.name.empty() ? mesh.name : "mesh" + std::to_string(node.mesh));
+    const std::string name =
+        !node.name.empty() ? node.name
+                           : (!mesh.name.empty() ? mesh.name : "mesh" + std::to_string(node.mesh));
     Eigen::Matrix4d node_world = Eigen::Matrix4d::Identity();
     int rigid_joint = -1;
     int depth = 0;
     for (int a = n; a >= 0 && depth <= node_count; a = parent_of[static_cast<size_t>(a)], ++depth) {
-      node_world = retarget_internal::GltfNodeLocal(model.nodes[static_cast<size_t>(a)]) * node_world;
+      node_world =
+          retarget_internal::GltfNodeLocal(model.nodes[static_cast<size_t>(a)]) * node_world;
       const int above = parent_of[static_cast<size_t>(a)];
       if (rigid_joint < 0 && above >= 0 && context.joint_of_node.count(above) > 0) {
         rigid_joint = context.joint_of_node.at(above);
@@ -315,15 +354,17 @@ Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
     const tinygltf::Skin* skin = nullptr;
     if (node.skin >= 0) {
       if (node.skin >= static_cast<int>(model.skins.size())) {
-        return MakeFileError(path, 0, 0, "node '" + name + "' names skin " + std::to_string(node.skin) +
-                                             ", which does not exist");
+        return MakeFileError(path, 0, 0,
+                             "node '" + name + "' names skin " + std::to_string(node.skin) +
+                                 ", which does not exist");
       }
       skin = &model.skins[static_cast<size_t>(node.skin)];
     } else if (context.joint_of_node.count(n) > 0) {
       rigid_joint = context.joint_of_node.at(n);  // a mesh on a joint node itself
     }
     if (skin == nullptr && rigid_joint < 0) {
-      data.notes.push_back("mesh '" + name + "' is neither skinned nor below a joint; it is not drawn");
+      data.notes.push_back("mesh '" + name +
+                           "' is neither skinned nor below a joint; it is not drawn");
       continue;
     }
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
@@ -334,14 +375,16 @@ Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
         data.notes.push_back("mesh '" + out.name + "' is not made of triangles; it is not drawn");
         continue;
       }
-      if (Status s = ReadPrimitive(context, primitive, skin, rigid_joint, node_world, data, out); !s) {
+      if (Status s = ReadPrimitive(context, primitive, skin, rigid_joint, node_world, data, out);
+          !s) {
         return s.error();
       }
       data.primitives.push_back(std::move(out));
     }
   }
   if (data.primitives.empty()) {
-    return MakeFileError(path, 0, 0, "no skinned mesh: the file has no mesh bound to the character's joints");
+    return MakeFileError(path, 0, 0,
+                         "no skinned mesh: the file has no mesh bound to the character's joints");
   }
   return data;
 }
@@ -353,7 +396,8 @@ std::vector<Eigen::Matrix4d> CharacterWorldMatrices(const Character& character,
     const int parent = character.joints[j].parent;
     const Eigen::Matrix4d local =
         retarget_internal::ComposeTrs(pose[j].translation, pose[j].rotation, pose[j].scale);
-    world[j] = (parent < 0 ? character.root_parent_world : world[static_cast<size_t>(parent)]) * local;
+    world[j] =
+        (parent < 0 ? character.root_parent_world : world[static_cast<size_t>(parent)]) * local;
   }
   return world;
 }
@@ -375,7 +419,8 @@ std::vector<Eigen::Matrix4f> SkinningMatrices(const Character& character,
   return skinning;
 }
 
-void SkinPrimitive(const CharacterPrimitive& primitive, const std::vector<Eigen::Matrix4f>& skinning,
+void SkinPrimitive(const CharacterPrimitive& primitive,
+                   const std::vector<Eigen::Matrix4f>& skinning,
                    std::vector<Eigen::Vector3f>& positions, std::vector<Eigen::Vector3f>& normals) {
   const size_t count = primitive.positions.size();
   positions.resize(count);

@@ -33,7 +33,7 @@
 namespace choros {
 
 struct CharacterPrimitive {
-  std::string name;  // "<mesh>" or "<mesh>#<primitive>"
+  std::string name;                        // "<mesh>" or "<mesh>#<primitive>"
   std::vector<Eigen::Vector3f> positions;  // bind space (see the header comment)
   std::vector<Eigen::Vector3f> normals;    // bind space, unit length
   std::vector<Eigen::Vector2f> texcoords;  // TEXCOORD_0; empty when the primitive has none
@@ -41,8 +41,8 @@ struct CharacterPrimitive {
   std::vector<Eigen::Vector4f> weights;    // sum to 1; unused slots weigh 0 (their joint is 0)
   std::vector<std::uint32_t> indices;      // triangles, three per face
   Eigen::Vector4f base_color = Eigen::Vector4f::Ones();  // linear RGBA factor
-  int texture = -1;      // index into CharacterMeshData::images, -1 for none
-  bool rigid = false;    // a mesh node hanging from a joint, not a skin
+  int texture = -1;    // index into CharacterMeshData::images, -1 for none
+  bool rigid = false;  // a mesh node hanging from a joint, not a skin
   // The mesh node's scene-space transform at rest (where a viewer that ignores skinning would put
   // the positions); for skinned primitives the tests compare the rest-pose skin with it.
   Eigen::Matrix4d node_world = Eigen::Matrix4d::Identity();
@@ -78,7 +78,8 @@ std::vector<Eigen::Matrix4f> SkinningMatrices(const Character& character,
                                               const std::vector<Eigen::Matrix4d>& world);
 
 // CPU linear blend skinning of one primitive (scene-space positions and unit normals).
-void SkinPrimitive(const CharacterPrimitive& primitive, const std::vector<Eigen::Matrix4f>& skinning,
+void SkinPrimitive(const CharacterPrimitive& primitive,
+                   const std::vector<Eigen::Matrix4f>& skinning,
                    std::vector<Eigen::Vector3f>& positions, std::vector<Eigen::Vector3f>& normals);
 
 }  // namespace choros

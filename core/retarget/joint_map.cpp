@@ -13,7 +13,19 @@
 namespace choros {
 namespace {
 
-enum class Part { kNone, kHips, kHead, kShoulder, kUpperArm, kForearm, kHand, kThigh, kShin, kFoot, kToe };
+enum class Part {
+  kNone,
+  kHips,
+  kHead,
+  kShoulder,
+  kUpperArm,
+  kForearm,
+  kHand,
+  kThigh,
+  kShin,
+  kFoot,
+  kToe
+};
 enum Side { kCenter = -1, kLeft = 0, kRight = 1 };
 
 // Words of a joint name: the part after the last ':' (mixamorig:), split at separators, at
@@ -36,8 +48,10 @@ std::vector<std::string> NameWords(const std::string& full) {
     }
     if (!word.empty()) {
       const unsigned char prev = static_cast<unsigned char>(name[i - 1]);
-      const bool next_lower = i + 1 < name.size() && std::islower(static_cast<unsigned char>(name[i + 1]));
-      if ((std::isupper(c) && std::islower(prev)) || (std::isupper(c) && std::isupper(prev) && next_lower) ||
+      const bool next_lower =
+          i + 1 < name.size() && std::islower(static_cast<unsigned char>(name[i + 1]));
+      if ((std::isupper(c) && std::islower(prev)) ||
+          (std::isupper(c) && std::isupper(prev) && next_lower) ||
           (std::isdigit(c) != 0) != (std::isdigit(prev) != 0)) {
         flush();
       }
@@ -77,26 +91,29 @@ NameClass ClassifyName(const std::string& name) {
     }
   }
   // IK targets, controls, twist and helper bones, fingers and props are never body roles.
-  for (const char* word : {"ik", "fk", "end", "nub", "site", "top", "mch", "org", "mesh", "eye", "jaw"}) {
+  for (const char* word :
+       {"ik", "fk", "end", "nub", "site", "top", "mch", "org", "mesh", "eye", "jaw"}) {
     if (Has(rest, word)) return {};
   }
   std::string joined;
   for (const std::string& w : rest) joined += w;
   if (joined.empty()) return {};
-  for (const char* part : {"control", "ctrl", "pole", "target", "roll", "slot", "twist", "thumb", "index",
-                           "middle", "ring", "pinky", "finger", "weapon", "prop", "tongue"}) {
+  for (const char* part :
+       {"control", "ctrl", "pole", "target", "roll", "slot", "twist", "thumb", "index", "middle",
+        "ring", "pinky", "finger", "weapon", "prop", "tongue"}) {
     if (joined.find(part) != std::string::npos) return {};
   }
   auto contains = [&](const char* s) { return joined.find(s) != std::string::npos; };
   if (out.side == kCenter) {
-    if (joined == "hips" || joined == "hip" || joined == "pelvis" || joined == "defhips") out.part = Part::kHips;
+    if (joined == "hips" || joined == "hip" || joined == "pelvis" || joined == "defhips")
+      out.part = Part::kHips;
     if (joined == "head") out.part = Part::kHead;
     return out;
   }
   if (contains("upleg") || contains("thigh") || contains("upperleg") || joined == "legupper") {
     out.part = Part::kThigh;
-  } else if (contains("shin") || contains("calf") || contains("lowerleg") || contains("knee") || joined == "leg" ||
-             joined == "leglower") {
+  } else if (contains("shin") || contains("calf") || contains("lowerleg") || contains("knee") ||
+             joined == "leg" || joined == "leglower") {
     out.part = Part::kShin;
   } else if (contains("foot") || contains("ankle")) {
     out.part = Part::kFoot;
@@ -106,7 +123,8 @@ NameClass ClassifyName(const std::string& name) {
     out.part = Part::kShoulder;
   } else if (contains("upperarm") || contains("shldr") || joined == "arm" || joined == "armupper") {
     out.part = Part::kUpperArm;
-  } else if (contains("forearm") || contains("lowerarm") || contains("elbow") || joined == "armlower") {
+  } else if (contains("forearm") || contains("lowerarm") || contains("elbow") ||
+             joined == "armlower") {
     out.part = Part::kForearm;
   } else if (contains("hand") || contains("wrist")) {
     out.part = Part::kHand;
@@ -159,7 +177,8 @@ Result<HumanoidRoles> RolesByName(const RigView& rig) {
     const NameClass c = ClassifyName(rig.names[static_cast<size_t>(j)]);
     if (c.part == Part::kNone) continue;
     auto [it, inserted] = best.emplace(std::make_pair(c.part, c.side), j);
-    if (!inserted && depth[static_cast<size_t>(j)] < depth[static_cast<size_t>(it->second)]) it->second = j;
+    if (!inserted && depth[static_cast<size_t>(j)] < depth[static_cast<size_t>(it->second)])
+      it->second = j;
   }
   auto get = [&](Part p, int side) {
     auto it = best.find({p, side});
@@ -188,7 +207,8 @@ Result<HumanoidRoles> RolesByName(const RigView& rig) {
     if (!chain_ok(arm)) arm = {};
     if (arm.root >= 0 && !IsAncestor(rig, arm.root, arm.upper)) arm.root = -1;
   }
-  if (!roles.legs[0].found() || !roles.legs[1].found()) return MakeFileError(rig.file, 0, 0, "legs not named");
+  if (!roles.legs[0].found() || !roles.legs[1].found())
+    return MakeFileError(rig.file, 0, 0, "legs not named");
   if (roles.hips < 0 || !IsAncestor(rig, roles.hips, roles.legs[0].upper) ||
       !IsAncestor(rig, roles.hips, roles.legs[1].upper)) {
     // The hips are where the legs meet.
@@ -219,8 +239,9 @@ int LongestPair(const RigView& rig, const std::vector<int>& chain) {
   int best = -1;
   double best_length = -1.0;
   for (size_t i = 0; i + 2 < chain.size(); ++i) {
-    const double length = (rig.rest_positions.col(chain[i + 1]) - rig.rest_positions.col(chain[i])).norm() +
-                          (rig.rest_positions.col(chain[i + 2]) - rig.rest_positions.col(chain[i + 1])).norm();
+    const double length =
+        (rig.rest_positions.col(chain[i + 1]) - rig.rest_positions.col(chain[i])).norm() +
+        (rig.rest_positions.col(chain[i + 2]) - rig.rest_positions.col(chain[i + 1])).norm();
     if (length > best_length * (1.0 + 1e-9)) {
       best_length = length;
       best = static_cast<int>(i);
@@ -241,13 +262,16 @@ Result<HumanoidRoles> RolesByStructure(const RigView& rig) {
     if (!rig.usable[static_cast<size_t>(j)]) continue;
     int low = j;
     for (int c : children[static_cast<size_t>(j)]) {
-      if (height(lowest[static_cast<size_t>(c)]) < height(low)) low = lowest[static_cast<size_t>(c)];
+      if (height(lowest[static_cast<size_t>(c)]) < height(low))
+        low = lowest[static_cast<size_t>(c)];
     }
     lowest[static_cast<size_t>(j)] = low;
   }
   // The hips: the deepest joint with two child branches that both reach far below it (legs), so
   // that the body's lowest points hang from it.
-  const double extent = (rig.rest_positions.rowwise().maxCoeff() - rig.rest_positions.rowwise().minCoeff()).maxCoeff();
+  const double extent =
+      (rig.rest_positions.rowwise().maxCoeff() - rig.rest_positions.rowwise().minCoeff())
+          .maxCoeff();
   int hips = -1;
   std::array<int, 2> leg_roots{-1, -1};
   for (int j = 0; j < rig.size(); ++j) {
@@ -262,7 +286,9 @@ Result<HumanoidRoles> RolesByStructure(const RigView& rig) {
       break;  // parents precede children: the first such joint is the highest
     }
   }
-  if (hips < 0) return MakeFileError(rig.file, 0, 0, "cannot find the legs: no joint has two chains reaching the floor");
+  if (hips < 0)
+    return MakeFileError(rig.file, 0, 0,
+                         "cannot find the legs: no joint has two chains reaching the floor");
   roles.hips = hips;
   // Head: the highest point of the remaining branches.
   int head_branch = -1;
@@ -273,7 +299,9 @@ Result<HumanoidRoles> RolesByStructure(const RigView& rig) {
   if (head_branch < 0) return MakeFileError(rig.file, 0, 0, "cannot find the spine above the hips");
   int head = head_branch;
   for (int j = 0; j < rig.size(); ++j) {
-    if (rig.usable[static_cast<size_t>(j)] && IsAncestor(rig, head_branch, j) && height(j) > height(head)) head = j;
+    if (rig.usable[static_cast<size_t>(j)] && IsAncestor(rig, head_branch, j) &&
+        height(j) > height(head))
+      head = j;
   }
   roles.head = head;
   // Chest: the last joint on the path to the head with more than one usable child.
@@ -285,13 +313,16 @@ Result<HumanoidRoles> RolesByStructure(const RigView& rig) {
   // Legs: single chains down from each leg root; the last joint pointing more forward than down
   // is the toe.
   std::array<std::vector<int>, 2> leg_chains;
-  for (int s = 0; s < 2; ++s) leg_chains[static_cast<size_t>(s)] = SingleChain(children, leg_roots[static_cast<size_t>(s)]);
+  for (int s = 0; s < 2; ++s)
+    leg_chains[static_cast<size_t>(s)] = SingleChain(children, leg_roots[static_cast<size_t>(s)]);
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
   std::array<Limb, 2> legs;
   for (int s = 0; s < 2; ++s) {
     const std::vector<int>& c = leg_chains[static_cast<size_t>(s)];
     const int i = LongestPair(rig, c);
-    if (i < 0) return MakeFileError(rig.file, 0, 0, "cannot find the legs: a leg chain has fewer than three joints");
+    if (i < 0)
+      return MakeFileError(rig.file, 0, 0,
+                           "cannot find the legs: a leg chain has fewer than three joints");
     const size_t k = static_cast<size_t>(i);
     Limb& leg = legs[static_cast<size_t>(s)];
     leg = {-1, c[k], c[k + 1], c[k + 2], k + 3 < c.size() ? c[k + 3] : -1};
@@ -311,7 +342,8 @@ Result<HumanoidRoles> RolesByStructure(const RigView& rig) {
       reach[up] = 0.0;
       arm_chains.push_back({reach.norm(), chain});
     }
-    std::sort(arm_chains.begin(), arm_chains.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::sort(arm_chains.begin(), arm_chains.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
   }
   if (forward.norm() < 1e-9) {
     // No toes: glTF's convention, +Z forward.
@@ -321,7 +353,9 @@ Result<HumanoidRoles> RolesByStructure(const RigView& rig) {
   Eigen::Vector3d up_vector = Eigen::Vector3d::Zero();
   up_vector[up] = 1.0;
   const Eigen::Vector3d left = up_vector.cross(forward.normalized());
-  auto is_left = [&](int j) { return (rig.rest_positions.col(j) - rig.rest_positions.col(hips)).dot(left) > 0.0; };
+  auto is_left = [&](int j) {
+    return (rig.rest_positions.col(j) - rig.rest_positions.col(hips)).dot(left) > 0.0;
+  };
   const bool first_left = is_left(legs[0].end);
   roles.legs[0] = first_left ? legs[0] : legs[1];
   roles.legs[1] = first_left ? legs[1] : legs[0];
@@ -417,7 +451,8 @@ RigView MakeRigView(const Skeleton& skeleton, std::string file, int up_axis) {
     const Joint& joint = skeleton.joints[static_cast<size_t>(j)];
     for (size_t k = 0; k < joint.channels.size(); ++k) {
       if (IsPosition(joint.channels[k])) {
-        rest.values(0, joint.first_channel + static_cast<int>(k)) = joint.offset[ChannelAxis(joint.channels[k])];
+        rest.values(0, joint.first_channel + static_cast<int>(k)) =
+            joint.offset[ChannelAxis(joint.channels[k])];
       }
     }
   }
@@ -456,11 +491,17 @@ Result<HumanoidRoles> FindHumanoidRoles(const RigView& rig) {
     // Named legs but no named head: the highest joint above the hips that is not in an arm.
     int head = -1;
     for (int j = 0; j < rig.size(); ++j) {
-      if (!rig.usable[static_cast<size_t>(j)] || j == roles->hips || !IsAncestor(rig, roles->hips, j)) continue;
+      if (!rig.usable[static_cast<size_t>(j)] || j == roles->hips ||
+          !IsAncestor(rig, roles->hips, j))
+        continue;
       bool limb = false;
-      for (const Limb& l : roles->arms) limb = limb || (l.upper >= 0 && IsAncestor(rig, l.upper, j));
-      for (const Limb& l : roles->legs) limb = limb || (l.upper >= 0 && IsAncestor(rig, l.upper, j));
-      if (!limb && (head < 0 || rig.rest_positions(rig.up_axis, j) > rig.rest_positions(rig.up_axis, head))) head = j;
+      for (const Limb& l : roles->arms)
+        limb = limb || (l.upper >= 0 && IsAncestor(rig, l.upper, j));
+      for (const Limb& l : roles->legs)
+        limb = limb || (l.upper >= 0 && IsAncestor(rig, l.upper, j));
+      if (!limb &&
+          (head < 0 || rig.rest_positions(rig.up_axis, j) > rig.rest_positions(rig.up_axis, head)))
+        head = j;
     }
     roles->head = head;
   }
@@ -479,17 +520,20 @@ Result<JointMap> AutoMapJoints(const RigView& source, const RigView& target) {
   auto add = [&](int sj, int tj, const std::string& role) {
     if (sj < 0 || tj < 0 || mapped.count(tj) != 0) return;
     mapped.insert(tj);
-    map.pairs.push_back({source.names[static_cast<size_t>(sj)], target.names[static_cast<size_t>(tj)], role});
+    map.pairs.push_back(
+        {source.names[static_cast<size_t>(sj)], target.names[static_cast<size_t>(tj)], role});
   };
   add(s->hips, t->hips, "hips");
   // Chains by relative position: target joint i of n takes the source joint nearest to i/(n-1).
   // A source joint is used once: the lower target joints that would share it stay unmapped, so the
   // bone above them stays rigid and points exactly where the source's does.
-  auto chain = [&](const std::vector<int>& sc, const std::vector<int>& tc, const HumanoidRoles& roles) {
+  auto chain = [&](const std::vector<int>& sc, const std::vector<int>& tc,
+                   const HumanoidRoles& roles) {
     if (sc.empty()) return;
     size_t used = sc.size();
     for (size_t i = 0; i < tc.size(); ++i) {
-      const double at = tc.size() == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(tc.size() - 1);
+      const double at =
+          tc.size() == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(tc.size() - 1);
       const size_t k = static_cast<size_t>(std::lround(at * static_cast<double>(sc.size() - 1)));
       if (k == used) continue;
       used = k;
@@ -517,7 +561,8 @@ Result<JointMap> AutoMapJoints(const RigView& source, const RigView& target) {
       // A source foot that ends in an End Site (CMU/Second Life lFoot) still says where its toes
       // point: the End Site stands in for the toe.
       for (int j = sl.end + 1; j < source.size(); ++j) {
-        if (source.parents[static_cast<size_t>(j)] == sl.end && !source.usable[static_cast<size_t>(j)]) {
+        if (source.parents[static_cast<size_t>(j)] == sl.end &&
+            !source.usable[static_cast<size_t>(j)]) {
           source_toe = j;
           break;
         }
@@ -533,7 +578,8 @@ Result<JointMap> AutoMapJoints(const RigView& source, const RigView& target) {
   return map;
 }
 
-Status CheckJointMap(const JointMap& map, const RigView& source, const RigView& target, const std::string& file) {
+Status CheckJointMap(const JointMap& map, const RigView& source, const RigView& target,
+                     const std::string& file) {
   std::set<std::string> targets;
   auto find = [](const RigView& rig, const std::string& name) {
     return std::find(rig.names.begin(), rig.names.end(), name) != rig.names.end();
@@ -542,10 +588,12 @@ Status CheckJointMap(const JointMap& map, const RigView& source, const RigView& 
     const JointPair& p = map.pairs[i];
     const std::string entry = "joints[" + std::to_string(i) + "]: ";
     if (!find(source, p.source)) {
-      return MakeFileError(file, 0, 0, entry + "source joint '" + p.source + "' does not exist in " + source.file);
+      return MakeFileError(
+          file, 0, 0, entry + "source joint '" + p.source + "' does not exist in " + source.file);
     }
     if (!find(target, p.target)) {
-      return MakeFileError(file, 0, 0, entry + "target joint '" + p.target + "' does not exist in " + target.file);
+      return MakeFileError(
+          file, 0, 0, entry + "target joint '" + p.target + "' does not exist in " + target.file);
     }
     if (!targets.insert(p.target).second) {
       return MakeFileError(file, 0, 0, entry + "target joint '" + p.target + "' is mapped twice");
@@ -568,7 +616,8 @@ std::string JointMapJson(const JointMap& map) {
   return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
-Result<JointMap> ReadJointMap(const std::string& path, const RigView& source, const RigView& target) {
+Result<JointMap> ReadJointMap(const std::string& path, const RigView& source,
+                              const RigView& target) {
   Result<std::string> bytes = ReadFileBytes(path, 64ull << 20);
   if (!bytes.ok()) return bytes.error();
   nlohmann::json doc = nlohmann::json::parse(*bytes, nullptr, false);
@@ -581,8 +630,8 @@ Result<JointMap> ReadJointMap(const std::string& path, const RigView& source, co
   for (size_t i = 0; i < joints.size(); ++i) {
     const nlohmann::json& j = joints[i];
     const std::string entry = "joints[" + std::to_string(i) + "]: ";
-    if (!j.is_object() || !j.contains("source") || !j.contains("target") || !j["source"].is_string() ||
-        !j["target"].is_string()) {
+    if (!j.is_object() || !j.contains("source") || !j.contains("target") ||
+        !j["source"].is_string() || !j["target"].is_string()) {
       return MakeFileError(path, 0, 0, entry + "expected {\"source\": NAME, \"target\": NAME}");
     }
     JointPair p{j["source"].get<std::string>(), j["target"].get<std::string>(), ""};
@@ -593,7 +642,8 @@ Result<JointMap> ReadJointMap(const std::string& path, const RigView& source, co
   std::set<std::string> mapped;
   for (const JointPair& p : map.pairs) mapped.insert(p.target);
   for (int j = 0; j < target.size(); ++j) {
-    if (target.usable[static_cast<size_t>(j)] && mapped.count(target.names[static_cast<size_t>(j)]) == 0) {
+    if (target.usable[static_cast<size_t>(j)] &&
+        mapped.count(target.names[static_cast<size_t>(j)]) == 0) {
       map.unmapped_targets.push_back(target.names[static_cast<size_t>(j)]);
     }
   }

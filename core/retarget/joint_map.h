@@ -60,11 +60,11 @@ struct Limb {
 struct HumanoidRoles {
   int hips = -1;
   int head = -1;
-  std::vector<int> spine;  // above the hips up to the chest (the joint the arms hang from)
-  std::vector<int> neck;   // above the chest, below the head
+  std::vector<int> spine;    // above the hips up to the chest (the joint the arms hang from)
+  std::vector<int> neck;     // above the chest, below the head
   std::array<Limb, 2> arms;  // 0 left, 1 right
   std::array<Limb, 2> legs;
-  bool by_name = true;       // false when the structure had to decide
+  bool by_name = true;  // false when the structure had to decide
   // The role of joint `j` ("hips", "spine", "chest", "neck", "head", "thigh.l", ...; "" if none).
   [[nodiscard]] std::string RoleOf(int joint) const;
 };
@@ -94,7 +94,8 @@ Status CheckJointMap(const JointMap& map, const RigView& source, const RigView& 
 
 // JSON text of a map, and the map of a JSON file (checked against the rigs).
 std::string JointMapJson(const JointMap& map);
-Result<JointMap> ReadJointMap(const std::string& path, const RigView& source, const RigView& target);
+Result<JointMap> ReadJointMap(const std::string& path, const RigView& source,
+                              const RigView& target);
 Status WriteJointMap(const std::string& path, const JointMap& map);
 
 }  // namespace choros

@@ -27,17 +27,42 @@ void SinCosDegrees(double degrees, double& sine, double& cosine) {
   const long long k = static_cast<long long>(scaled + (scaled >= 0.0 ? 0.5 : -0.5));
   const double r = (degrees - 90.0 * static_cast<double>(k)) * kDegToRad;
   const double z = r * r;
-  const double s = r + r * z * (((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z +
-                                   2.75573136213857245213e-6) * z - 1.98412698295895385996e-4) * z +
-                                 8.33333333332211858878e-3) * z - 1.66666666666666307295e-1);
-  const double c = 1.0 - 0.5 * z + z * z * (((((-1.13585365213876817300e-11 * z + 2.08757008419747316778e-9) * z -
-                                               2.75573141792967388112e-7) * z + 2.48015872888517045348e-5) * z -
-                                             1.38888888888730564116e-3) * z + 4.16666666666665929218e-2);
+  const double s = r + r * z *
+                           (((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z +
+                               2.75573136213857245213e-6) *
+                                  z -
+                              1.98412698295895385996e-4) *
+                                 z +
+                             8.33333333332211858878e-3) *
+                                z -
+                            1.66666666666666307295e-1);
+  const double c = 1.0 - 0.5 * z +
+                   z * z *
+                       (((((-1.13585365213876817300e-11 * z + 2.08757008419747316778e-9) * z -
+                           2.75573141792967388112e-7) *
+                              z +
+                          2.48015872888517045348e-5) *
+                             z -
+                         1.38888888888730564116e-3) *
+                            z +
+                        4.16666666666665929218e-2);
   switch (k & 3) {
-    case 0: sine = s; cosine = c; break;
-    case 1: sine = c; cosine = -s; break;
-    case 2: sine = -s; cosine = -c; break;
-    default: sine = -c; cosine = s; break;
+    case 0:
+      sine = s;
+      cosine = c;
+      break;
+    case 1:
+      sine = c;
+      cosine = -s;
+      break;
+    case 2:
+      sine = -s;
+      cosine = -c;
+      break;
+    default:
+      sine = -c;
+      cosine = s;
+      break;
   }
 }
 
@@ -59,10 +84,16 @@ void TurnAbout(Eigen::Matrix3d& m, int axis, double degrees) {
 double AtanSeries(double x) {
   const double z = x * x;
   const double p = (((-8.750608600031904122785e-01 * z - 1.615753718733365076637e+01) * z -
-                     7.500855792314704667340e+01) * z - 1.228866684490136173410e+02) * z -
+                     7.500855792314704667340e+01) *
+                        z -
+                    1.228866684490136173410e+02) *
+                       z -
                    6.485021904942025371773e+01;
   const double q = ((((z + 2.485846490142306297962e+01) * z + 1.650270098316988542046e+02) * z +
-                     4.328810604912902668951e+02) * z + 4.853903996359136964868e+02) * z +
+                     4.328810604912902668951e+02) *
+                        z +
+                    4.853903996359136964868e+02) *
+                       z +
                    1.945506571482613964425e+02;
   return x * (z * p / q) + x;
 }
@@ -100,7 +131,8 @@ Eigen::Vector3d ZxyFromElements(double r21, double r01, double r11, double r20, 
     first[i] = Alias(first[i], near_degrees[i]);
     second[i] = Alias(second[i], near_degrees[i]);
   }
-  return (first - near_degrees).squaredNorm() <= (second - near_degrees).squaredNorm() ? first : second;
+  return (first - near_degrees).squaredNorm() <= (second - near_degrees).squaredNorm() ? first
+                                                                                       : second;
 }
 
 constexpr EulerAxes kZxy = {2, 0, 1};
@@ -118,7 +150,8 @@ double FastAtan2(double y, double x) {
 double FastAsin(double x) {
   if (!(std::abs(x) <= 1.0) || x == 0.0) return std::asin(x);
   const double a = std::abs(x);
-  const double c = std::sqrt((1.0 - a) * (1.0 + a));  // cos(asin(a)), without 1 - a * a's cancellation
+  const double c =
+      std::sqrt((1.0 - a) * (1.0 + a));  // cos(asin(a)), without 1 - a * a's cancellation
   const double r = a > 0.7 ? std::numbers::pi / 2 - AtanPositive(c / a) : AtanPositive(a / c);
   return x < 0.0 ? -r : r;
 }
@@ -147,7 +180,8 @@ SkeletonPoser::SkeletonPoser(const Skeleton& skeleton) : skeleton_(&skeleton) {
   }
 }
 
-void SkeletonPoser::GatherFrame(const Eigen::MatrixXd& values, int f, std::vector<double>& frame) const {
+void SkeletonPoser::GatherFrame(const Eigen::MatrixXd& values, int f,
+                                std::vector<double>& frame) const {
   frame.resize(static_cast<size_t>(channel_count_));
   const double* column = values.data() + f;
   const Eigen::Index rows = values.rows();
@@ -163,7 +197,8 @@ void SkeletonPoser::Pose(const double* frame, std::vector<Eigen::Matrix3d>& rota
     const JointPlan& plan = joints_[j];
     Eigen::Vector3d t = plan.offset;
     for (int a = 0; a < 3; ++a) {
-      if (plan.position_column[static_cast<size_t>(a)] >= 0) t[a] = frame[plan.position_column[static_cast<size_t>(a)]];
+      if (plan.position_column[static_cast<size_t>(a)] >= 0)
+        t[a] = frame[plan.position_column[static_cast<size_t>(a)]];
     }
     const Eigen::Index jj = static_cast<Eigen::Index>(j);
     Eigen::Matrix3d& world = rotations[j];
@@ -181,7 +216,8 @@ void SkeletonPoser::Pose(const double* frame, std::vector<Eigen::Matrix3d>& rota
       continue;
     }
     for (int r = 0; r < plan.rotation_count; ++r) {
-      TurnAbout(world, plan.rotation_axis[static_cast<size_t>(r)], frame[plan.rotation_column[static_cast<size_t>(r)]]);
+      TurnAbout(world, plan.rotation_axis[static_cast<size_t>(r)],
+                frame[plan.rotation_column[static_cast<size_t>(r)]]);
     }
   }
 }
@@ -191,15 +227,16 @@ Eigen::Vector3d LocalEulerZxy(const Eigen::Matrix3d& parent, const Eigen::Matrix
   // Elements (i, k) of parent^T * world: column i of the parent against column k of the joint.
   auto element = [&](int i, int k) { return parent.col(i).dot(world.col(k)); };
   bool gimbal = false;
-  const Eigen::Vector3d euler =
-      ZxyFromElements(element(2, 1), element(0, 1), element(1, 1), element(2, 0), element(2, 2), near_degrees, gimbal);
+  const Eigen::Vector3d euler = ZxyFromElements(element(2, 1), element(0, 1), element(1, 1),
+                                                element(2, 0), element(2, 2), near_degrees, gimbal);
   if (!gimbal) return euler;
   return MatrixToEuler(kZxy, Eigen::Matrix3d(parent.transpose() * world), near_degrees);
 }
 
 Eigen::Vector3d EulerZxy(const Eigen::Matrix3d& r, const Eigen::Vector3d& near_degrees) {
   bool gimbal = false;
-  const Eigen::Vector3d euler = ZxyFromElements(r(2, 1), r(0, 1), r(1, 1), r(2, 0), r(2, 2), near_degrees, gimbal);
+  const Eigen::Vector3d euler =
+      ZxyFromElements(r(2, 1), r(0, 1), r(1, 1), r(2, 0), r(2, 2), near_degrees, gimbal);
   return gimbal ? MatrixToEuler(kZxy, r, near_degrees) : euler;
 }
 

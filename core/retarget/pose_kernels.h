@@ -23,7 +23,8 @@ class SkeletonPoser {
   // Gathers frame f of a column-major frames x channels matrix into `frame` (one contiguous row).
   void GatherFrame(const Eigen::MatrixXd& values, int f, std::vector<double>& frame) const;
   // World rotations and positions (3 x joints) of one frame of channel values.
-  void Pose(const double* frame, std::vector<Eigen::Matrix3d>& rotations, Eigen::Matrix3Xd& positions) const;
+  void Pose(const double* frame, std::vector<Eigen::Matrix3d>& rotations,
+            Eigen::Matrix3Xd& positions) const;
 
  private:
   struct JointPlan {
@@ -33,7 +34,7 @@ class SkeletonPoser {
     std::array<int, 3> rotation_axis{};
     std::array<int, 3> rotation_column{};
     std::array<int, 3> position_column{-1, -1, -1};  // per axis X, Y, Z
-    bool general = false;                           // scale channels: core/motion's path
+    bool general = false;                            // scale channels: core/motion's path
   };
   const Skeleton* skeleton_;
   std::vector<JointPlan> joints_;

@@ -19,16 +19,16 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 struct Plan {
   RigView source_rig;
   RigView target_rig;
-  HumanoidRoles roles;              // the character's
-  std::vector<int> src_of;          // per character joint: the mapped source joint, -1
-  std::vector<int> next;            // per character joint: the mapped joint its bone points to, -1
-  std::vector<bool> measured;       // the bone has a length of its own on the character
+  HumanoidRoles roles;         // the character's
+  std::vector<int> src_of;     // per character joint: the mapped source joint, -1
+  std::vector<int> next;       // per character joint: the mapped joint its bone points to, -1
+  std::vector<bool> measured;  // the bone has a length of its own on the character
   std::vector<Eigen::Matrix3d> rest_rotation;  // character scene-space rest rotations
   std::vector<Eigen::Matrix3d> offset_align;   // Q = A * rest rotation, per mapped joint
   std::vector<Eigen::Vector3d> bone_local;     // the rest bone in the joint's own frame
   std::vector<Eigen::Matrix3d> rest_local;     // parent^T * joint, rest
   Skeleton clip_skeleton;
-  int hips = -1;         // character
+  int hips = -1;  // character
   int source_hips = -1;
   std::array<int, 2> source_feet{-1, -1};
   std::array<int, 2> source_toes{-1, -1};
@@ -62,14 +62,16 @@ Eigen::Matrix3d TwoVectorFrame(const Eigen::Vector3d& primary, const Eigen::Vect
 }
 
 double LegLength(const Eigen::Matrix3Xd& rest, const Limb& leg) {
-  return (rest.col(leg.lower) - rest.col(leg.upper)).norm() + (rest.col(leg.end) - rest.col(leg.lower)).norm();
+  return (rest.col(leg.lower) - rest.col(leg.upper)).norm() +
+         (rest.col(leg.end) - rest.col(leg.lower)).norm();
 }
 
 // Lowest rest point of a joint's subtree (End Sites and non-deforming joints included), along up.
 double LowestBelow(const RigView& rig, int joint) {
   double low = rig.rest_positions(rig.up_axis, joint);
   for (int j = joint + 1; j < rig.size(); ++j) {
-    for (int a = rig.parents[static_cast<size_t>(j)]; a >= 0; a = rig.parents[static_cast<size_t>(a)]) {
+    for (int a = rig.parents[static_cast<size_t>(j)]; a >= 0;
+         a = rig.parents[static_cast<size_t>(a)]) {
       if (a == joint) {
         low = std::min(low, rig.rest_positions(rig.up_axis, j));
         break;
@@ -81,23 +83,27 @@ double LowestBelow(const RigView& rig, int joint) {
 
 // The world rotation of mapped joint j from one source pose (world rotations and positions):
 // W_source A W_rest, swung onto the source's bone.
-Eigen::Quaterniond MappedRotation(const Plan& plan, const std::vector<Eigen::Matrix3d>& source_rotations,
+Eigen::Quaterniond MappedRotation(const Plan& plan,
+                                  const std::vector<Eigen::Matrix3d>& source_rotations,
                                   const Eigen::Matrix3Xd& source_positions, size_t j) {
   const int sj = plan.src_of[j];
   const Eigen::Matrix3d r = source_rotations[static_cast<size_t>(sj)] * plan.offset_align[j];
   const int c = plan.next[j];
   if (c < 0) return Eigen::Quaterniond(r);
   const Eigen::Vector3d from = r * plan.bone_local[j];
-  const Eigen::Vector3d to = source_positions.col(plan.src_of[static_cast<size_t>(c)]) - source_positions.col(sj);
+  const Eigen::Vector3d to =
+      source_positions.col(plan.src_of[static_cast<size_t>(c)]) - source_positions.col(sj);
   if (from.norm() < 1e-12 || to.norm() < 1e-12) return Eigen::Quaterniond(r);
   return Eigen::Quaterniond::FromTwoVectors(from, to) * Eigen::Quaterniond(r);
 }
 
 // Every mapped joint's world rotation (MappedRotation) into `world`.
 void MappedRotations(const Plan& plan, const std::vector<Eigen::Matrix3d>& source_rotations,
-                     const Eigen::Matrix3Xd& source_positions, std::vector<Eigen::Matrix3d>& world) {
+                     const Eigen::Matrix3Xd& source_positions,
+                     std::vector<Eigen::Matrix3d>& world) {
   for (size_t j = 0; j < plan.src_of.size(); ++j) {
-    if (plan.src_of[j] >= 0) world[j] = MappedRotation(plan, source_rotations, source_positions, j).toRotationMatrix();
+    if (plan.src_of[j] >= 0)
+      world[j] = MappedRotation(plan, source_rotations, source_positions, j).toRotationMatrix();
   }
 }
 
@@ -105,21 +111,24 @@ void MappedRotations(const Plan& plan, const std::vector<Eigen::Matrix3d>& sourc
 // at `hips_position` (a root above the hips stays at rest), for `joints` (ascending, each one's
 // parent listed before it or unchanged since it was last propagated).
 void Propagate(const Plan& plan, const Character& character, const Eigen::Vector3d& hips_position,
-               const std::vector<int>& joints, std::vector<Eigen::Matrix3d>& world, Eigen::Matrix3Xd& positions) {
+               const std::vector<int>& joints, std::vector<Eigen::Matrix3d>& world,
+               Eigen::Matrix3Xd& positions) {
   for (const int j : joints) {
     const int parent = character.joints[static_cast<size_t>(j)].parent;
     if (plan.src_of[static_cast<size_t>(j)] < 0) {
       world[static_cast<size_t>(j)] =
           parent < 0 ? plan.rest_rotation[0]
-                     : Eigen::Matrix3d(world[static_cast<size_t>(parent)] * plan.rest_local[static_cast<size_t>(j)]);
+                     : Eigen::Matrix3d(world[static_cast<size_t>(parent)] *
+                                       plan.rest_local[static_cast<size_t>(j)]);
     }
     if (j == plan.hips) {
       positions.col(j) = hips_position;
     } else if (parent < 0) {
       positions.col(j) = character.RestPosition(j);
     } else {
-      positions.col(j) = positions.col(parent) +
-                         world[static_cast<size_t>(parent)] * plan.clip_skeleton.joints[static_cast<size_t>(j)].offset;
+      positions.col(j) =
+          positions.col(parent) + world[static_cast<size_t>(parent)] *
+                                      plan.clip_skeleton.joints[static_cast<size_t>(j)].offset;
     }
   }
 }
@@ -135,7 +144,8 @@ std::vector<int> AllJoints(const Character& character) {
 std::vector<int> JointsAbove(const Character& character, const std::vector<int>& ends) {
   std::vector<bool> in(static_cast<size_t>(character.joint_count()), false);
   for (int e : ends) {
-    for (int a = e; a >= 0; a = character.joints[static_cast<size_t>(a)].parent) in[static_cast<size_t>(a)] = true;
+    for (int a = e; a >= 0; a = character.joints[static_cast<size_t>(a)].parent)
+      in[static_cast<size_t>(a)] = true;
   }
   std::vector<int> joints;
   for (int j = 0; j < character.joint_count(); ++j) {
@@ -159,15 +169,18 @@ std::vector<int> JointsBelow(const Character& character, const std::vector<int>&
 
 // The structure of the retargeting: roles, the mapped joints and their rest alignment (needs no
 // motion). CalibratePlan adds the scale and the floors.
-Result<Plan> MakePlanStructure(const Clip& source, const Character& character, const JointMap& map) {
+Result<Plan> MakePlanStructure(const Clip& source, const Character& character,
+                               const JointMap& map) {
   Plan plan;
   plan.source_rig = MakeRigView(source.skeleton, source.name.empty() ? "source" : source.name);
   plan.target_rig = MakeRigView(character);
   const std::string& file = character.source_path;
   if (character.up_axis != 1) {
-    return MakeFileError(file, 0, 0, "the character's scene space is not +Y up (only Y-up scenes are supported)");
+    return MakeFileError(
+        file, 0, 0, "the character's scene space is not +Y up (only Y-up scenes are supported)");
   }
-  if (Status s = CheckJointMap(map, plan.source_rig, plan.target_rig, "joint map"); !s) return s.error();
+  if (Status s = CheckJointMap(map, plan.source_rig, plan.target_rig, "joint map"); !s)
+    return s.error();
   Result<HumanoidRoles> roles = FindHumanoidRoles(plan.target_rig);
   if (!roles.ok()) return roles.error();
   plan.roles = *roles;
@@ -175,20 +188,23 @@ Result<Plan> MakePlanStructure(const Clip& source, const Character& character, c
   const int n = character.joint_count();
   plan.src_of.assign(static_cast<size_t>(n), -1);
   for (const JointPair& p : map.pairs) {
-    plan.src_of[static_cast<size_t>(character.FindJoint(p.target))] = source.skeleton.FindJoint(p.source);
+    plan.src_of[static_cast<size_t>(character.FindJoint(p.target))] =
+        source.skeleton.FindJoint(p.source);
   }
   auto src = [&](int t) { return t < 0 ? -1 : plan.src_of[static_cast<size_t>(t)]; };
   plan.hips = plan.roles.hips;
   plan.source_hips = src(plan.hips);
   if (plan.source_hips < 0) {
-    return MakeFileError(file, 0, 0, "the hips '" + character.joints[static_cast<size_t>(plan.hips)].name +
-                                         "' are not mapped to a source joint");
+    return MakeFileError(file, 0, 0,
+                         "the hips '" + character.joints[static_cast<size_t>(plan.hips)].name +
+                             "' are not mapped to a source joint");
   }
   for (int s = 0; s < 2; ++s) {
     const Limb& leg = plan.roles.legs[static_cast<size_t>(s)];
     if (src(leg.upper) < 0 || src(leg.lower) < 0 || src(leg.end) < 0) {
-      return MakeFileError(file, 0, 0, std::string("the ") + (s == 0 ? "left" : "right") +
-                                           " leg (thigh, shin, foot) is not mapped to source joints");
+      return MakeFileError(file, 0, 0,
+                           std::string("the ") + (s == 0 ? "left" : "right") +
+                               " leg (thigh, shin, foot) is not mapped to source joints");
     }
     plan.source_feet[static_cast<size_t>(s)] = src(leg.end);
     plan.source_toes[static_cast<size_t>(s)] = src(leg.tip);
@@ -217,15 +233,17 @@ Result<Plan> MakePlanStructure(const Clip& source, const Character& character, c
     const bool centre = role == "spine" || role == "chest" || role == "neck" || role == "head";
     const int current = plan.next[static_cast<size_t>(a)];
     const std::string current_role = plan.roles.RoleOf(current);
-    const bool current_centre = current_role == "spine" || current_role == "chest" || current_role == "neck" ||
-                                current_role == "head";
+    const bool current_centre = current_role == "spine" || current_role == "chest" ||
+                                current_role == "neck" || current_role == "head";
     if (current < 0 || (centre && !current_centre)) plan.next[static_cast<size_t>(a)] = j;
   }
   const Eigen::Matrix3Xd& sr = plan.source_rig.rest_positions;
   const Eigen::Matrix3Xd& tr = plan.target_rig.rest_positions;
   // A bone too short to have a direction on either rig (cgspeed's zero offsets) reaches on to the
   // next mapped joint below.
-  auto extent = [](const Eigen::Matrix3Xd& p) { return (p.rowwise().maxCoeff() - p.rowwise().minCoeff()).maxCoeff(); };
+  auto extent = [](const Eigen::Matrix3Xd& p) {
+    return (p.rowwise().maxCoeff() - p.rowwise().minCoeff()).maxCoeff();
+  };
   const double tiny_source = 1e-4 * extent(sr);
   const double tiny_target = 1e-4 * extent(tr);
   plan.measured.assign(static_cast<size_t>(n), true);
@@ -233,7 +251,8 @@ Result<Plan> MakePlanStructure(const Clip& source, const Character& character, c
     int c = plan.next[static_cast<size_t>(j)];
     // A joint at the same place as the joint its bone goes to (cgspeed's Hips and LowerBack) has
     // no bone of its own to measure; the bone continues below.
-    if (c >= 0 && (tr.col(c) - tr.col(j)).norm() < tiny_target) plan.measured[static_cast<size_t>(j)] = false;
+    if (c >= 0 && (tr.col(c) - tr.col(j)).norm() < tiny_target)
+      plan.measured[static_cast<size_t>(j)] = false;
     while (c >= 0 && ((tr.col(c) - tr.col(j)).norm() < tiny_target ||
                       (sr.col(src(c)) - sr.col(src(j))).norm() < tiny_source)) {
       c = plan.next[static_cast<size_t>(c)];
@@ -249,7 +268,8 @@ Result<Plan> MakePlanStructure(const Clip& source, const Character& character, c
     const int c = plan.next[static_cast<size_t>(j)];
     if (c < 0) {
       int a = character.joints[static_cast<size_t>(j)].parent;
-      while (a >= 0 && !has_align[static_cast<size_t>(a)]) a = character.joints[static_cast<size_t>(a)].parent;
+      while (a >= 0 && !has_align[static_cast<size_t>(a)])
+        a = character.joints[static_cast<size_t>(a)].parent;
       if (a >= 0) align[static_cast<size_t>(j)] = align[static_cast<size_t>(a)];
       has_align[static_cast<size_t>(j)] = true;
       continue;
@@ -266,9 +286,11 @@ Result<Plan> MakePlanStructure(const Clip& source, const Character& character, c
       left = plan.roles.arms[0].upper;
       right = plan.roles.arms[1].upper;
     }
-    const double across_target = src(left) >= 0 && src(right) >= 0 ? (tr.col(left) - tr.col(right)).cross(tb).norm() : 0.0;
-    const double across_source =
-        src(left) >= 0 && src(right) >= 0 ? (sr.col(src(left)) - sr.col(src(right))).cross(sb).norm() : 0.0;
+    const double across_target =
+        src(left) >= 0 && src(right) >= 0 ? (tr.col(left) - tr.col(right)).cross(tb).norm() : 0.0;
+    const double across_source = src(left) >= 0 && src(right) >= 0
+                                     ? (sr.col(src(left)) - sr.col(src(right))).cross(sb).norm()
+                                     : 0.0;
     if (across_target > 1e-6 * tb.squaredNorm() && across_source > 1e-6 * sb.squaredNorm()) {
       const Eigen::Matrix3d ft = TwoVectorFrame(tb, tr.col(left) - tr.col(right));
       const Eigen::Matrix3d fs = TwoVectorFrame(sb, sr.col(src(left)) - sr.col(src(right)));
@@ -281,9 +303,12 @@ Result<Plan> MakePlanStructure(const Clip& source, const Character& character, c
   plan.offset_align.resize(static_cast<size_t>(n));
   plan.bone_local.assign(static_cast<size_t>(n), Eigen::Vector3d::Zero());
   for (int j = 0; j < n; ++j) {
-    plan.offset_align[static_cast<size_t>(j)] = align[static_cast<size_t>(j)] * plan.rest_rotation[static_cast<size_t>(j)];
+    plan.offset_align[static_cast<size_t>(j)] =
+        align[static_cast<size_t>(j)] * plan.rest_rotation[static_cast<size_t>(j)];
     const int c = plan.next[static_cast<size_t>(j)];
-    if (c >= 0) plan.bone_local[static_cast<size_t>(j)] = plan.rest_rotation[static_cast<size_t>(j)].transpose() * (tr.col(c) - tr.col(j));
+    if (c >= 0)
+      plan.bone_local[static_cast<size_t>(j)] =
+          plan.rest_rotation[static_cast<size_t>(j)].transpose() * (tr.col(c) - tr.col(j));
   }
   return plan;
 }
@@ -299,7 +324,8 @@ Status CalibratePlan(Plan& plan, const Clip& source, const Character& character,
   std::array<Limb, 2> source_legs;
   for (int s = 0; s < 2; ++s) {
     const Limb& leg = plan.roles.legs[static_cast<size_t>(s)];
-    source_legs[static_cast<size_t>(s)] = {-1, src(leg.upper), src(leg.lower), src(leg.end), src(leg.tip)};
+    source_legs[static_cast<size_t>(s)] = {-1, src(leg.upper), src(leg.lower), src(leg.end),
+                                           src(leg.tip)};
   }
   plan.source_leg = 0.5 * (LegLength(sr, source_legs[0]) + LegLength(sr, source_legs[1]));
   plan.target_leg = 0.5 * (LegLength(tr, plan.roles.legs[0]) + LegLength(tr, plan.roles.legs[1]));
@@ -315,7 +341,8 @@ Status CalibratePlan(Plan& plan, const Clip& source, const Character& character,
   for (int f = 0; f < frames; ++f) {
     double h = 0.0;
     for (int foot : plan.source_feet) {
-      h += 0.5 * (source_world(f, 3 * plan.source_hips + plan.up) - source_world(f, 3 * foot + plan.up));
+      h += 0.5 *
+           (source_world(f, 3 * plan.source_hips + plan.up) - source_world(f, 3 * foot + plan.up));
     }
     heights.push_back({h, f});
   }
@@ -332,7 +359,8 @@ Status CalibratePlan(Plan& plan, const Clip& source, const Character& character,
   const double target_height = posed(plan.up, plan.hips) - ankle_height;
   if (!(plan.source_leg > 1e-9) || !(plan.target_leg > 1e-9) || !(source_height > 1e-9) ||
       !(target_height > 1e-9)) {
-    return MakeFileError(file, 0, 0, "the legs have no length (or the feet are not below the hips)");
+    return MakeFileError(file, 0, 0,
+                         "the legs have no length (or the feet are not below the hips)");
   }
   plan.scale = target_height / source_height;
   // The character's floor: its rest pose's lowest foot point when the rest pose stands (glTF, FBX
@@ -349,10 +377,12 @@ Status CalibratePlan(Plan& plan, const Clip& source, const Character& character,
       }
     }
   }
-  const bool rest_stands = tr(plan.up, plan.hips) - 0.5 * (tr(plan.up, feet[0]) + tr(plan.up, feet[1])) >
-                           0.5 * plan.target_leg;
+  const bool rest_stands =
+      tr(plan.up, plan.hips) - 0.5 * (tr(plan.up, feet[0]) + tr(plan.up, feet[1])) >
+      0.5 * plan.target_leg;
   plan.scaled_floor = !rest_stands || character.format == CharacterFormat::kBvh;
-  plan.target_floor = std::min(LowestBelow(plan.target_rig, feet[0]), LowestBelow(plan.target_rig, feet[1]));
+  plan.target_floor =
+      std::min(LowestBelow(plan.target_rig, feet[0]), LowestBelow(plan.target_rig, feet[1]));
   plan.target_ankle_level = plan.target_floor + (ankle_height - posed_sole);
   // The source's floor: where its feet go (the 1st percentile over the take of its lowest foot
   // joint, End Sites included; a BVH rest pose is relative to its root's offset, not the floor).
@@ -382,7 +412,8 @@ Status CalibratePlan(Plan& plan, const Clip& source, const Character& character,
     double toe_low = toe >= 0 ? std::numeric_limits<double>::infinity() : 0.0;
     for (int f = 0; f < frames; ++f) {
       ankle_low = std::min(ankle_low, source_world(f, 3 * ankle + plan.up) - plan.source_floor);
-      if (toe >= 0) toe_low = std::min(toe_low, source_world(f, 3 * toe + plan.up) - plan.source_floor);
+      if (toe >= 0)
+        toe_low = std::min(toe_low, source_world(f, 3 * toe + plan.up) - plan.source_floor);
     }
     plan.source_ankle_low[static_cast<size_t>(s)] = ankle_low;
     plan.source_toe_low[static_cast<size_t>(s)] = toe_low;
@@ -399,8 +430,10 @@ Result<Plan> MakePlan(const Clip& source, const Character& character, const Join
 }
 
 // Planted ankle level of the source: its contacts' floor, else the 2nd percentile of the ankles.
-double SourceAnkleLevel(const Eigen::MatrixXd& world, const Plan& plan, const FootContacts& contacts) {
-  if (contacts.found(0) && contacts.found(1)) return 0.5 * (contacts.floor_height[0] + contacts.floor_height[1]);
+double SourceAnkleLevel(const Eigen::MatrixXd& world, const Plan& plan,
+                        const FootContacts& contacts) {
+  if (contacts.found(0) && contacts.found(1))
+    return 0.5 * (contacts.floor_height[0] + contacts.floor_height[1]);
   std::vector<double> heights;
   for (int f = 0; f < world.rows(); ++f) {
     for (int foot : plan.source_feet) heights.push_back(world(f, 3 * foot + plan.up));
@@ -418,8 +451,9 @@ void SetFloors(Plan& plan, double source_ankle_level) {
 
 // Weight of a foot's lock at every frame: 1 inside a contact run, fading to 0 over `ramp` frames;
 // and the held place per frame (the run's mean of `targets`; only its horizontal part is used).
-void LockTargets(const std::vector<std::uint8_t>& planted, int ramp, const std::vector<Eigen::Vector3d>& targets,
-                 std::vector<double>& weight, std::vector<Eigen::Vector3d>& held, int& runs) {
+void LockTargets(const std::vector<std::uint8_t>& planted, int ramp,
+                 const std::vector<Eigen::Vector3d>& targets, std::vector<double>& weight,
+                 std::vector<Eigen::Vector3d>& held, int& runs) {
   const int frames = static_cast<int>(targets.size());
   weight.assign(static_cast<size_t>(frames), 0.0);
   held = targets;
@@ -437,7 +471,8 @@ void LockTargets(const std::vector<std::uint8_t>& planted, int ramp, const std::
     ++runs;
     for (int k = std::max(0, f - ramp); k < std::min(frames, e + ramp); ++k) {
       const int distance = k < f ? f - k : (k >= e ? k - e + 1 : 0);
-      const double w = ramp > 0 ? std::max(0.0, 1.0 - static_cast<double>(distance) / (ramp + 1)) : (distance == 0 ? 1.0 : 0.0);
+      const double w = ramp > 0 ? std::max(0.0, 1.0 - static_cast<double>(distance) / (ramp + 1))
+                                : (distance == 0 ? 1.0 : 0.0);
       // Smoothstep, so the lock eases in and out.
       const double eased = w * w * (3.0 - 2.0 * w);
       if (eased <= weight[static_cast<size_t>(k)]) continue;
@@ -476,7 +511,8 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
     source_shin[static_cast<size_t>(s)] = plan.src_of[static_cast<size_t>(leg.lower)];
   }
   // Knee axes of the source legs in their thigh frames, from the most bent of 200 frames.
-  std::array<Eigen::Vector3d, 2> knee_axis_local = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitX()};
+  std::array<Eigen::Vector3d, 2> knee_axis_local = {Eigen::Vector3d::UnitX(),
+                                                    Eigen::Vector3d::UnitX()};
   WorldPose pose;
   {
     std::array<double, 2> best{-1.0, -1.0};
@@ -487,11 +523,13 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
         const int hip = source_thigh[static_cast<size_t>(s)];
         const int knee = source_shin[static_cast<size_t>(s)];
         const int ankle = plan.source_feet[static_cast<size_t>(s)];
-        const Eigen::Vector3d axis = (pose.positions.col(knee) - pose.positions.col(hip))
-                                         .cross(pose.positions.col(ankle) - pose.positions.col(knee));
+        const Eigen::Vector3d axis =
+            (pose.positions.col(knee) - pose.positions.col(hip))
+                .cross(pose.positions.col(ankle) - pose.positions.col(knee));
         if (axis.norm() > best[static_cast<size_t>(s)]) {
           best[static_cast<size_t>(s)] = axis.norm();
-          knee_axis_local[static_cast<size_t>(s)] = pose.rotations[static_cast<size_t>(hip)].transpose() * axis.normalized();
+          knee_axis_local[static_cast<size_t>(s)] =
+              pose.rotations[static_cast<size_t>(hip)].transpose() * axis.normalized();
         }
       }
     }
@@ -526,7 +564,8 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       }
       for (int s = 0; s < 2; ++s) {
         knee_axes[static_cast<size_t>(s)][static_cast<size_t>(f)] =
-            pose.rotations[static_cast<size_t>(source_thigh[static_cast<size_t>(s)])] * knee_axis_local[static_cast<size_t>(s)];
+            pose.rotations[static_cast<size_t>(source_thigh[static_cast<size_t>(s)])] *
+            knee_axis_local[static_cast<size_t>(s)];
       }
     }
   }
@@ -557,27 +596,35 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
   Eigen::Matrix3Xd positions(3, n);
   std::vector<Eigen::Vector3d> previous_euler(static_cast<size_t>(n), Eigen::Vector3d::Zero());
   const EulerAxes zxy = {2, 0, 1};
-  auto source_at = [&](int f, int j) -> Eigen::Vector3d { return source_world.block<1, 3>(f, 3 * j).transpose(); };
+  auto source_at = [&](int f, int j) -> Eigen::Vector3d {
+    return source_world.block<1, 3>(f, 3 * j).transpose();
+  };
 
   // What each pass poses: pass 1 only the joints down to the ankles; pass 2 every joint, then
   // again the legs after the IK and the feet after raising a toe.
   const std::vector<int> all_joints = AllJoints(character);
-  const std::vector<int> to_ankles = JointsAbove(character, {plan.roles.legs[0].end, plan.roles.legs[1].end});
-  const std::vector<int> legs_below = JointsBelow(character, {plan.roles.legs[0].upper, plan.roles.legs[1].upper});
-  const std::vector<int> feet_below = JointsBelow(character, {plan.roles.legs[0].end, plan.roles.legs[1].end});
+  const std::vector<int> to_ankles =
+      JointsAbove(character, {plan.roles.legs[0].end, plan.roles.legs[1].end});
+  const std::vector<int> legs_below =
+      JointsBelow(character, {plan.roles.legs[0].upper, plan.roles.legs[1].upper});
+  const std::vector<int> feet_below =
+      JointsBelow(character, {plan.roles.legs[0].end, plan.roles.legs[1].end});
   std::vector<size_t> mapped_to_ankles;  // indices into `mapped`
   for (size_t k = 0; k < mapped_count; ++k) {
-    if (std::binary_search(to_ankles.begin(), to_ankles.end(), mapped[k])) mapped_to_ankles.push_back(k);
+    if (std::binary_search(to_ankles.begin(), to_ankles.end(), mapped[k]))
+      mapped_to_ankles.push_back(k);
   }
   std::vector<size_t> every_mapped(mapped_count);
   for (size_t k = 0; k < mapped_count; ++k) every_mapped[k] = k;
 
   // The pose of frame f from the bone directions alone (no IK) for `joints` (`mapped_used`: the
   // mapped ones among them); returns the hips' place.
-  auto direction_pose = [&](int f, const Eigen::Vector3d& shift, const std::vector<size_t>& mapped_used,
+  auto direction_pose = [&](int f, const Eigen::Vector3d& shift,
+                            const std::vector<size_t>& mapped_used,
                             const std::vector<int>& joints) -> Eigen::Vector3d {
     for (const size_t k : mapped_used) {
-      world[static_cast<size_t>(mapped[k])] = mapped_rotations[static_cast<size_t>(f) * mapped_count + k].toRotationMatrix();
+      world[static_cast<size_t>(mapped[k])] =
+          mapped_rotations[static_cast<size_t>(f) * mapped_count + k].toRotationMatrix();
     }
     Eigen::Vector3d hips_position = map_point(source_at(f, plan.source_hips));
     hips_position += shift;
@@ -599,7 +646,8 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
     }
     direction_pose(f, Eigen::Vector3d::Zero(), mapped_to_ankles, to_ankles);
     for (int s = 0; s < 2; ++s) {
-      fk_ankle[static_cast<size_t>(s)][static_cast<size_t>(f)] = positions.col(plan.roles.legs[static_cast<size_t>(s)].end);
+      fk_ankle[static_cast<size_t>(s)][static_cast<size_t>(f)] =
+          positions.col(plan.roles.legs[static_cast<size_t>(s)].end);
       mapped_height[static_cast<size_t>(s)][static_cast<size_t>(f)] =
           map_point(source_at(f, plan.source_feet[static_cast<size_t>(s)]))[up];
     }
@@ -621,10 +669,12 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
   std::array<std::vector<double>, 2> lock_weight;
   std::array<std::vector<Eigen::Vector3d>, 2> held;
   for (int s = 0; s < 2; ++s) {
-    const std::vector<std::uint8_t> planted =
-        settings.plant_feet && contacts.found(s) ? contacts.planted[static_cast<size_t>(s)] : std::vector<std::uint8_t>{};
-    LockTargets(planted, ramp, fk_ankle[static_cast<size_t>(s)], lock_weight[static_cast<size_t>(s)],
-                held[static_cast<size_t>(s)], report.locked_runs);
+    const std::vector<std::uint8_t> planted = settings.plant_feet && contacts.found(s)
+                                                  ? contacts.planted[static_cast<size_t>(s)]
+                                                  : std::vector<std::uint8_t>{};
+    LockTargets(planted, ramp, fk_ankle[static_cast<size_t>(s)],
+                lock_weight[static_cast<size_t>(s)], held[static_cast<size_t>(s)],
+                report.locked_runs);
   }
 
   // The hips' place: where the proportions differ (KayKit's thighs are 1.5 shins, the CMU
@@ -641,10 +691,13 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       int count = 0;
       for (int s = 0; s < 2; ++s) {
-        if (!contacts.found(s) || !contacts.planted[static_cast<size_t>(s)][static_cast<size_t>(f)]) continue;
+        if (!contacts.found(s) || !contacts.planted[static_cast<size_t>(s)][static_cast<size_t>(f)])
+          continue;
         const Eigen::Vector3d& fk = fk_ankle[static_cast<size_t>(s)][static_cast<size_t>(f)];
-        Eigen::Vector3d d = settings.plant_feet ? Eigen::Vector3d(held[static_cast<size_t>(s)][static_cast<size_t>(f)] - fk)
-                                                : Eigen::Vector3d::Zero();
+        Eigen::Vector3d d =
+            settings.plant_feet
+                ? Eigen::Vector3d(held[static_cast<size_t>(s)][static_cast<size_t>(f)] - fk)
+                : Eigen::Vector3d::Zero();
         d[up] = mapped_height[static_cast<size_t>(s)][static_cast<size_t>(f)] - fk[up];
         sum += d;
         ++count;
@@ -661,7 +714,8 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       for (int k = last + 1; k < f; ++k) {
         if (last >= 0 && f < frames) {
           const double t = static_cast<double>(k - last) / static_cast<double>(f - last);
-          lift[static_cast<size_t>(k)] = (1.0 - t) * known[static_cast<size_t>(last)] + t * known[static_cast<size_t>(f)];
+          lift[static_cast<size_t>(k)] =
+              (1.0 - t) * known[static_cast<size_t>(last)] + t * known[static_cast<size_t>(f)];
         } else if (last >= 0) {
           lift[static_cast<size_t>(k)] = known[static_cast<size_t>(last)];
         } else if (f < frames) {
@@ -676,7 +730,8 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       for (int f = 0; f < frames; ++f) {
         Eigen::Vector3d sum = Eigen::Vector3d::Zero();
         int count = 0;
-        for (int k = std::max(0, f - ramp); k <= std::min(frames - 1, f + ramp); ++k, ++count) sum += lift[static_cast<size_t>(k)];
+        for (int k = std::max(0, f - ramp); k <= std::min(frames - 1, f + ramp); ++k, ++count)
+          sum += lift[static_cast<size_t>(k)];
         smooth[static_cast<size_t>(f)] = sum / count;
       }
       lift = std::move(smooth);
@@ -710,20 +765,23 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       if (task.Cancelled()) return CancelledError();
       task.Report(0.5 + 0.5 * f / frames);
     }
-    const Eigen::Vector3d hips_position = direction_pose(f, lift[static_cast<size_t>(f)], every_mapped, all_joints);
+    const Eigen::Vector3d hips_position =
+        direction_pose(f, lift[static_cast<size_t>(f)], every_mapped, all_joints);
     bool solved = false;
     for (int s = 0; s < 2; ++s) {
       const Limb& leg = plan.roles.legs[static_cast<size_t>(s)];
       const double w = lock_weight[static_cast<size_t>(s)][static_cast<size_t>(f)];
       const Eigen::Vector3d ankle = positions.col(leg.end);
-      Eigen::Vector3d target = (1.0 - w) * ankle + w * held[static_cast<size_t>(s)][static_cast<size_t>(f)];
+      Eigen::Vector3d target =
+          (1.0 - w) * ankle + w * held[static_cast<size_t>(s)][static_cast<size_t>(f)];
       target[up] = std::max(ankle[up], lowest_ankle[static_cast<size_t>(s)]);
       if ((target - ankle).norm() < 1e-9 * plan.target_leg) continue;
       const Eigen::Vector3d& axis = knee_axes[static_cast<size_t>(s)][static_cast<size_t>(f)];
       const TwoBoneSolution solution =
           SolveTwoBone(positions.col(leg.upper), positions.col(leg.lower), ankle, target, axis);
       report.unreachable_frames += solution.reached ? 0 : 1;
-      world[static_cast<size_t>(leg.upper)] = solution.hip_delta * world[static_cast<size_t>(leg.upper)];
+      world[static_cast<size_t>(leg.upper)] =
+          solution.hip_delta * world[static_cast<size_t>(leg.upper)];
       world[static_cast<size_t>(leg.lower)] =
           solution.hip_delta * solution.knee_delta * world[static_cast<size_t>(leg.lower)];
       solved = true;
@@ -745,7 +803,8 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
       if (across.norm() < 1e-12) continue;
       Eigen::Vector3d wanted = across.normalized() * std::sqrt(length * length - drop * drop);
       wanted[up] = drop;
-      world[static_cast<size_t>(leg.end)] = MinimalRotation(foot, wanted) * world[static_cast<size_t>(leg.end)];
+      world[static_cast<size_t>(leg.end)] =
+          MinimalRotation(foot, wanted) * world[static_cast<size_t>(leg.end)];
       turned = true;
     }
     if (turned) Propagate(plan, character, hips_position, feet_below, world, positions);
@@ -755,7 +814,8 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
         const int parent = out.joints[static_cast<size_t>(slot.joint)].parent;
         const Eigen::Matrix3d local =
             parent < 0 ? world[static_cast<size_t>(slot.joint)]
-                       : Eigen::Matrix3d(world[static_cast<size_t>(parent)].transpose() * world[static_cast<size_t>(slot.joint)]);
+                       : Eigen::Matrix3d(world[static_cast<size_t>(parent)].transpose() *
+                                         world[static_cast<size_t>(slot.joint)]);
         const Eigen::Vector3d euler = MatrixToEuler(zxy, local);
         for (int k = 0; k < 3; ++k) result.clip.values.col(slot.rotation + k).setConstant(euler[k]);
       }
@@ -789,8 +849,9 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
   return result;
 }
 
-Result<RetargetQuality> MeasureRetarget(const Clip& source, const Character& character, const JointMap& map,
-                                        const Clip& retargeted, const RetargetSettings& settings) {
+Result<RetargetQuality> MeasureRetarget(const Clip& source, const Character& character,
+                                        const JointMap& map, const Clip& retargeted,
+                                        const RetargetSettings& settings) {
   const Eigen::MatrixXd sw = WorldPositions(source);
   Result<Plan> planned = MakePlan(source, character, map, sw);
   if (!planned.ok()) return planned.error();
@@ -810,7 +871,8 @@ Result<RetargetQuality> MeasureRetarget(const Clip& source, const Character& cha
   auto percentile = [](std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5))];
+    return v[std::min(v.size() - 1,
+                      static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5))];
   };
   for (int j = 0; j < n; ++j) {
     const int c = plan.next[static_cast<size_t>(j)];
@@ -824,7 +886,8 @@ Result<RetargetQuality> MeasureRetarget(const Clip& source, const Character& cha
       const double cosine = std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0);
       angles[static_cast<size_t>(f)] = std::acos(cosine) * kRadToDeg;
     }
-    q.bones.push_back({character.joints[static_cast<size_t>(j)].name, percentile(angles, 0.5), percentile(angles, 0.95)});
+    q.bones.push_back({character.joints[static_cast<size_t>(j)].name, percentile(angles, 0.5),
+                       percentile(angles, 0.95)});
     all.insert(all.end(), angles.begin(), angles.end());
   }
   q.direction_median_deg = percentile(all, 0.5);
@@ -870,9 +933,12 @@ Result<RetargetQuality> MeasureRetarget(const Clip& source, const Character& cha
     for (int f = 0; f < frames; ++f) {
       for (int tj : {leg.end, leg.tip}) {
         if (tj < 0) continue;
-        q.target_lowest_foot = std::min(q.target_lowest_foot, (tp(f, tj)[up] - plan.target_floor) / plan.target_leg);
+        q.target_lowest_foot =
+            std::min(q.target_lowest_foot, (tp(f, tj)[up] - plan.target_floor) / plan.target_leg);
         const int sj = plan.src_of[static_cast<size_t>(tj)];
-        if (sj >= 0) q.source_lowest_foot = std::min(q.source_lowest_foot, (sp(f, sj)[up] - source_floor) / plan.source_leg);
+        if (sj >= 0)
+          q.source_lowest_foot =
+              std::min(q.source_lowest_foot, (sp(f, sj)[up] - source_floor) / plan.source_leg);
       }
     }
   }

@@ -47,10 +47,10 @@ struct RetargetSettings {
 };
 
 struct RetargetReport {
-  double scale = 1.0;            // character leg length / source leg length
+  double scale = 1.0;  // character leg length / source leg length
   int mapped_joints = 0;
-  int locked_runs = 0;           // contact runs held in place
-  int unreachable_frames = 0;    // (frame, foot) pairs whose ankle target was beyond the leg
+  int locked_runs = 0;         // contact runs held in place
+  int unreachable_frames = 0;  // (frame, foot) pairs whose ankle target was beyond the leg
   std::vector<std::string> notes;
 };
 
@@ -62,7 +62,8 @@ struct RetargetResult {
 // Errors name the file and the problem: a map naming joints that do not exist, hips or legs that
 // are not mapped, a source whose legs cannot be found, a cancelled task.
 Result<RetargetResult> Retarget(const Clip& source, const Character& character, const JointMap& map,
-                                const RetargetSettings& settings = {}, const TaskContext& task = {});
+                                const RetargetSettings& settings = {},
+                                const TaskContext& task = {});
 
 // How well a retargeted clip keeps the source.
 struct BoneDirectionError {

@@ -90,7 +90,8 @@ std::vector<int> SearchCuts(const PatternSet& patterns, const std::vector<int>& 
   const std::vector<Eigen::MatrixXd>& poses = sources.aligned_poses;
   const auto calm = [&](int take, int from, int to) {  // no rough frame in [from, to]
     const std::vector<std::uint8_t>& flags = sources.rough[static_cast<size_t>(take)];
-    for (int f = std::max(0, from); f <= std::min<int>(to, static_cast<int>(flags.size()) - 1); ++f) {
+    for (int f = std::max(0, from); f <= std::min<int>(to, static_cast<int>(flags.size()) - 1);
+         ++f) {
       if (flags[static_cast<size_t>(f)]) return false;
     }
     return true;
@@ -120,7 +121,8 @@ std::vector<int> SearchCuts(const PatternSet& patterns, const std::vector<int>& 
       // Both cut patterns keep at least half their length and real frames on both sides.
       if (u_next - u_begin < u.frames.size() / 2 || u_next >= pu.rows()) continue;
       if (v_first < 1 || v.frames.end - v_first < v.frames.size() / 2) continue;
-      if (!calm(u.take, u_next - 2, u_next + 1) || !calm(v.take, v_first - 2, v_first + 1)) continue;
+      if (!calm(u.take, u_next - 2, u_next + 1) || !calm(v.take, v_first - 2, v_first + 1))
+        continue;
       Candidate c;
       c.shift = d;
       for (int foot = 0; foot < 2; ++foot) {
@@ -268,8 +270,8 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
       sources == nullptr
           ? std::vector<int>(walk.size() + 1, 0)
           : SearchCuts(patterns, walk, *sources,
-                       static_cast<int>(std::lround(settings.seam_search_s *
-                                                    patterns.takes[0].frame_rate_hz)));
+                       static_cast<int>(
+                           std::lround(settings.seam_search_s * patterns.takes[0].frame_rate_hz)));
   const std::vector<FootContacts>* contacts =
       settings.align_planted_feet && sources != nullptr ? &sources->contacts : nullptr;
   for (size_t entry = 0; entry < walk.size() && cursor < output_frames; ++entry) {
@@ -285,24 +287,22 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
     Eigen::MatrixXd block = take.values.middleRows(frames.begin, source_rows);
     // The source frames just before and after the pattern (extrapolated at the take's ends).
     Eigen::RowVectorXd before_first =
-        frames.begin > 0 ? Eigen::RowVectorXd(take.values.row(frames.begin - 1))
-        : source_rows > 1        ? Eigen::RowVectorXd(2.0 * block.row(0) - block.row(1))
-                                 : Eigen::RowVectorXd(block.row(0));
+        frames.begin > 0  ? Eigen::RowVectorXd(take.values.row(frames.begin - 1))
+        : source_rows > 1 ? Eigen::RowVectorXd(2.0 * block.row(0) - block.row(1))
+                          : Eigen::RowVectorXd(block.row(0));
     Eigen::RowVectorXd after_last =
-        frames.end < take.frame_count()
-            ? Eigen::RowVectorXd(take.values.row(frames.end))
-        : source_rows > 1 ? Eigen::RowVectorXd(2.0 * block.row(source_rows - 1) -
-                                               block.row(source_rows - 2))
-                          : Eigen::RowVectorXd(block.row(source_rows - 1));
+        frames.end < take.frame_count() ? Eigen::RowVectorXd(take.values.row(frames.end))
+        : source_rows > 1
+            ? Eigen::RowVectorXd(2.0 * block.row(source_rows - 1) - block.row(source_rows - 2))
+            : Eigen::RowVectorXd(block.row(source_rows - 1));
     for (const JointRotations& joint : layout) {
       for (int column : joint.columns) {
         before_first[column] = NearestAlias(before_first[column], block(0, column));
         after_last[column] = NearestAlias(after_last[column], block(source_rows - 1, column));
       }
     }
-    const int target = entry < entry_frames.size() && entry_frames[entry] > 0
-                           ? entry_frames[entry]
-                           : source_rows;
+    const int target =
+        entry < entry_frames.size() && entry_frames[entry] > 0 ? entry_frames[entry] : source_rows;
     if (target != source_rows) {
       for (const JointRotations& joint : layout) {
         for (int column : joint.columns) UnwrapDegrees(block.col(column));
@@ -366,9 +366,10 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
       if (root_triple) {
         const Eigen::Matrix3d rotation = turn * JointLocalRotation(root, source_row);
         const Eigen::Vector3d angles =
-            first_frame ? Eigen::Vector3d(frame[root_layout.columns[0]], frame[root_layout.columns[1]],
-                                          frame[root_layout.columns[2]])
-                        : MatrixToEuler(root_layout.axes, rotation, near);
+            first_frame
+                ? Eigen::Vector3d(frame[root_layout.columns[0]], frame[root_layout.columns[1]],
+                                  frame[root_layout.columns[2]])
+                : MatrixToEuler(root_layout.axes, rotation, near);
         for (int i = 0; i < 3; ++i) frame[root_layout.columns[i]] = angles[i];
         if (euler != nullptr) *euler = angles;
         if (heading != nullptr) *heading = Heading(rotation, up);
@@ -399,11 +400,13 @@ Result<AssembledDance> AssembleDance(const PatternSet& patterns, const std::vect
         }
         for (int d = 0; d <= window && dv < 0; ++d) {
           const int g = frames.begin + d;
-          if (g < frames.end && d < block.rows() && in_feet.planted[k][static_cast<size_t>(g)]) dv = d;
+          if (g < frames.end && d < block.rows() && in_feet.planted[k][static_cast<size_t>(g)])
+            dv = d;
         }
         if (du < 0 || dv < 0) continue;
         ComputeWorldPose(skeleton, out.row(cursor - 1 - du), u_pose);
-        ComputeWorldPose(skeleton, place(extended.row(1 + dv), root_euler, false, nullptr, nullptr).first,
+        ComputeWorldPose(skeleton,
+                         place(extended.row(1 + dv), root_euler, false, nullptr, nullptr).first,
                          v_pose);
         const int ankle = out_feet.legs[k].ankle;
         move += u_pose.positions.col(ankle) - v_pose.positions.col(ankle);

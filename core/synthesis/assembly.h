@@ -47,9 +47,9 @@ struct AssemblySettings {
 struct SourceSpan {
   int pattern = 0;
   int take = 0;
-  FrameRange source;       // the pattern's frames in its take
-  int output_begin = 0;    // first output frame
-  int output_frames = 0;   // its length in the output (resampled when it differs from source)
+  FrameRange source;      // the pattern's frames in its take
+  int output_begin = 0;   // first output frame
+  int output_frames = 0;  // its length in the output (resampled when it differs from source)
 };
 // The source frame (in the span's take) output frame `output_frame` of the span was made from:
 // the nearest earlier one when the span is resampled.

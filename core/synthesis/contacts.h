@@ -28,7 +28,7 @@ struct FootContacts {
   std::array<std::vector<std::uint8_t>, 2> planted;  // per foot, per frame (empty: leg not found)
   std::array<std::vector<double>, 2> heights;        // per foot, per frame: the ankle's height
   std::array<double, 2> floor_height{0.0, 0.0};      // per foot, skeleton units along up
-  double floor_band = 0.0;  // a foot within this height above its floor level is on the floor
+  double floor_band = 0.0;   // a foot within this height above its floor level is on the floor
   double body_height = 0.0;  // median over frames of the body's vertical extent, skeleton units
   double leg_length = 0.0;   // hip to knee plus knee to ankle (left leg, else right), frame 0
   [[nodiscard]] bool found(int foot) const { return !planted[static_cast<size_t>(foot)].empty(); }

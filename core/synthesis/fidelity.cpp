@@ -32,7 +32,7 @@ struct Features {
   Eigen::MatrixXd aligned;   // frames x 3J: root-relative, heading removed
   Eigen::MatrixXd ankles;    // frames x 6: world positions of both ankles
   Eigen::VectorXd lean_deg;
-  Eigen::MatrixXd knee_deg;  // frames x 2: knee interior angle
+  Eigen::MatrixXd knee_deg;             // frames x 2: knee interior angle
   std::vector<double> vertical_extent;  // per frame: highest minus lowest joint (world, up axis)
 };
 

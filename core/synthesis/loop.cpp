@@ -37,8 +37,8 @@ Result<Clip> RepeatLoop(const Clip& loop, const LoopDisplacement& displacement, 
                         int up_axis) {
   if (times < 1) return MakeError("a loop is played at least once");
   const int n = loop.frame_count();
-  if (Status s = CheckClipSize(static_cast<double>(n) * times, loop.channel_count(),
-                               "the repeated loop");
+  if (Status s =
+          CheckClipSize(static_cast<double>(n) * times, loop.channel_count(), "the repeated loop");
       !s.ok()) {
     return s.error();
   }
@@ -62,8 +62,8 @@ Result<Clip> RepeatLoop(const Clip& loop, const LoopDisplacement& displacement, 
       layout.columns.size() == 1 &&
       root.channels[static_cast<size_t>(first_rotation - root.first_channel)] ==
           static_cast<Channel>(static_cast<int>(Channel::kXrotation) + up_axis);
-  const bool moves = times > 1 && (displacement.translation.norm() > 0.0 ||
-                                   displacement.heading_deg != 0.0);
+  const bool moves =
+      times > 1 && (displacement.translation.norm() > 0.0 || displacement.heading_deg != 0.0);
   if (moves && (position_column[h1] < 0 || position_column[h2] < 0)) {
     return MakeError("joint '" + root.name +
                      "' has no horizontal position channels to carry the loop's travel");
@@ -104,7 +104,8 @@ Result<Clip> RepeatLoop(const Clip& loop, const LoopDisplacement& displacement, 
       const Eigen::Matrix3d local_rotation =
           parent_rotation.transpose() * rotation * pose.rotations[static_cast<size_t>(root_index)];
       const Eigen::Vector3d angles = MatrixToEuler(layout.axes, local_rotation, near);
-      for (int a = 0; a < 3; ++a) out.values(row, layout.columns[static_cast<size_t>(a)]) = angles[a];
+      for (int a = 0; a < 3; ++a)
+        out.values(row, layout.columns[static_cast<size_t>(a)]) = angles[a];
       near = angles;
     }
     if (i == 0 && moves) {

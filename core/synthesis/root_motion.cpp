@@ -43,7 +43,8 @@ Result<Clip> InPlace(const Clip& clip, int up) {
     Eigen::Vector3d world = pose.positions.col(root_index);
     if (world[h1] == start[h1] && world[h2] == start[h2]) continue;
     if (columns[static_cast<size_t>(h1)] < 0 && columns[static_cast<size_t>(h2)] < 0) {
-      return MakeError("joint '" + root.name + "' travels but has no position channels to hold it in place");
+      return MakeError("joint '" + root.name +
+                       "' travels but has no position channels to hold it in place");
     }
     world[h1] = start[h1];
     world[h2] = start[h2];
@@ -55,7 +56,8 @@ Result<Clip> InPlace(const Clip& clip, int up) {
     }
     const Eigen::Vector3d local = parent_rotation.transpose() * (world - parent_position);
     for (int a = 0; a < 3; ++a) {
-      if (columns[static_cast<size_t>(a)] >= 0) out.values(f, columns[static_cast<size_t>(a)]) = local[a];
+      if (columns[static_cast<size_t>(a)] >= 0)
+        out.values(f, columns[static_cast<size_t>(a)]) = local[a];
     }
   }
   return out;
@@ -119,12 +121,15 @@ Result<Clip> RootBone(const Clip& clip, const RootMotionSettings& settings) {
     const Eigen::Matrix3d unturn = AxisRotation(up, -heading);
     const Eigen::Vector3d local = unturn * (pose.positions.col(0) - position);
     const Eigen::Matrix3d rotation = unturn * pose.rotations[0];
-    for (int a = 0; a < 3; ++a) out.values(f, shift + old_positions[static_cast<size_t>(a)]) = local[a];
+    for (int a = 0; a < 3; ++a)
+      out.values(f, shift + old_positions[static_cast<size_t>(a)]) = local[a];
     if (f == 0) {
-      for (int a = 0; a < 3; ++a) near[a] = clip.values(0, old_layout.columns[static_cast<size_t>(a)]);
+      for (int a = 0; a < 3; ++a)
+        near[a] = clip.values(0, old_layout.columns[static_cast<size_t>(a)]);
     }
     near = MatrixToEuler(old_layout.axes, rotation, near);
-    for (int a = 0; a < 3; ++a) out.values(f, shift + old_layout.columns[static_cast<size_t>(a)]) = near[a];
+    for (int a = 0; a < 3; ++a)
+      out.values(f, shift + old_layout.columns[static_cast<size_t>(a)]) = near[a];
   }
   return out;
 }

@@ -87,9 +87,12 @@ Status StitchSettings::Validate() const {
 
 const char* SeamTransitionName(SeamTransition transition) {
   switch (transition) {
-    case SeamTransition::kInertialize: return "inertialize";
-    case SeamTransition::kRaisedCosine: return "raised-cosine";
-    case SeamTransition::kEulerLowPass: return "euler-lowpass";
+    case SeamTransition::kInertialize:
+      return "inertialize";
+    case SeamTransition::kRaisedCosine:
+      return "raised-cosine";
+    case SeamTransition::kEulerLowPass:
+      return "euler-lowpass";
   }
   return "inertialize";
 }
@@ -123,8 +126,10 @@ Result<StitchReport> DenoiseClip(Clip& clip, const StitchSettings& settings, int
     task.Report(static_cast<double>(j) / static_cast<double>(skeleton.joints.size()));
     const Joint& joint = skeleton.joints[j];
     const bool root = static_cast<int>(j) == root_joint;
-    const double rotation_hz = root ? settings.root_orientation_cutoff_hz : settings.joint_cutoff_hz;
-    const double position_hz = root ? settings.root_translation_cutoff_hz : settings.joint_cutoff_hz;
+    const double rotation_hz =
+        root ? settings.root_orientation_cutoff_hz : settings.joint_cutoff_hz;
+    const double position_hz =
+        root ? settings.root_translation_cutoff_hz : settings.joint_cutoff_hz;
     const JointRotations& rotations = layout[j];
     for (size_t c = 0; c < joint.channels.size(); ++c) {
       const Channel channel = joint.channels[c];

@@ -1,9 +1,10 @@
 // Seamless stitching (ALGORITHM.md section 7): how the seams of an assembled dance are made
 // invisible, and the paper's whole-signal FFT low-pass, now an opt-in denoiser.
 //
-// The low-pass, per series: unwrap (rotations); subtract the ramp joining the first and last samples (the FFT is
-// circular); zero-pad to a length with prime factors 2, 3, 5 only; r2c; zero the bins above the
-// cutoff; c2r; divide by the padded length; add the ramp back. Constants and ramps pass unchanged.
+// The low-pass, per series: unwrap (rotations); subtract the ramp joining the first and last
+// samples (the FFT is circular); zero-pad to a length with prime factors 2, 3, 5 only; r2c; zero
+// the bins above the cutoff; c2r; divide by the padded length; add the ramp back. Constants and
+// ramps pass unchanged.
 #pragma once
 
 #include <Eigen/Core>

@@ -7,10 +7,10 @@
 
 #include "core/base/limits.h"
 #include "core/motion/kinematics.h"
+#include "core/motion/rotation.h"
 #include "core/synthesis/channel_layout.h"
 #include "core/synthesis/fidelity.h"
 #include "core/synthesis/loop.h"
-#include "core/motion/rotation.h"
 
 namespace choros {
 namespace {
@@ -171,10 +171,10 @@ int ChooseLoopCut(const Clip& clip, const SourceSpan& second, const SourceSpan& 
     }
     return frames;
   };
-  const Frames incoming = measure(output_of(third, shared_begin) - window - 2,
-                                  output_of(third, shared_end) + 1);
-  const Frames outgoing = measure(output_of(second, shared_begin) - 1,
-                                  output_of(second, shared_end) + window + 2);
+  const Frames incoming =
+      measure(output_of(third, shared_begin) - window - 2, output_of(third, shared_end) + 1);
+  const Frames outgoing =
+      measure(output_of(second, shared_begin) - 1, output_of(second, shared_end) + window + 2);
   const auto at = [](const Frames& frames, int f) -> const Eigen::Matrix3Xd* {
     const int i = f - frames.first;
     return i >= 0 && i < static_cast<int>(frames.relative.size()) ? &frames.relative[i] : nullptr;
@@ -197,7 +197,8 @@ int ChooseLoopCut(const Clip& clip, const SourceSpan& second, const SourceSpan& 
         complete = false;
         break;
       }
-      played[static_cast<size_t>(t + window + 1)] = t < 0 ? *frame : Eigen::Matrix3Xd(rotation * *frame);
+      played[static_cast<size_t>(t + window + 1)] =
+          t < 0 ? *frame : Eigen::Matrix3Xd(rotation * *frame);
     }
     if (!complete) continue;
     double cost = 0.0;
@@ -217,8 +218,8 @@ int ChooseLoopCut(const Clip& clip, const SourceSpan& second, const SourceSpan& 
 // A loop: the cycle is stitched as part of a longer walk (cycle, cycle, its first two patterns
 // again), so the seam back into the first pattern is made like every other seam, and the loop is
 // cut from within the second copy of the first pattern (ChooseLoopCut) to the same source frame
-// of the third: across the wrap the recording plays on. Both copies sit between the same patterns, so
-// they match up to the root's travel (LoopDisplacement).
+// of the third: across the wrap the recording plays on. Both copies sit between the same patterns,
+// so they match up to the root's travel (LoopDisplacement).
 Result<StitchedWalk> StitchLoop(const PatternSet& patterns, const Walk& cycle,
                                 const SynthesisSettings& settings,
                                 std::shared_ptr<const SourceAnalysis>& sources,

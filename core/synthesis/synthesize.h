@@ -29,7 +29,7 @@ struct SynthesisSettings {
   GraphEdits edits;
   WalkSettings walk;
   AssemblySettings assembly;  // assembly.up_axis is overridden by graph.up_axis
-  StitchSettings stitch;  // transitions, denoising, foot locking
+  StitchSettings stitch;      // transitions, denoising, foot locking
   // Optional per-walk-entry lengths in frames (beat sync); entries beyond it keep their own length.
   std::vector<int> target_frames;
   // How the written dance carries its root motion (DanceAsWritten); Dance::clip keeps the hips'.
@@ -43,7 +43,7 @@ struct Dance {
   PatternSet patterns;
   MotionGraph graph;
   Walk walk;
-  std::vector<int> seams;  // first output frame of every walk entry after the first
+  std::vector<int> seams;           // first output frame of every walk entry after the first
   std::vector<SourceSpan> entries;  // where every output frame comes from
   // Per foot (0 left, 1 right), per output frame: planted in the source frame it came from
   // (empty without foot contacts).

@@ -244,9 +244,11 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
   int loop_horizon = 0;
   std::vector<std::vector<char>> closes;
   if (settings.loop) {
-    if (end_pinned) return MakeError("a loop ends where it starts; it cannot also pin the last pattern");
+    if (end_pinned)
+      return MakeError("a loop ends where it starts; it cannot also pin the last pattern");
     for (int length : entry_frames) {
-      if (length > 0) return MakeError("a loop keeps its patterns' own lengths; it cannot be beat-synced");
+      if (length > 0)
+        return MakeError("a loop keeps its patterns' own lengths; it cannot be beat-synced");
     }
     std::vector<char> returns(static_cast<size_t>(n), 0);
     bool any_return = false;
@@ -336,7 +338,8 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
         if (pinned && !pin_reach[next_pin].at(remaining - 1)[static_cast<size_t>(q)]) continue;
         if (!pinned && !end_allows(output_frames - covered, q)) continue;
         const long long left = target_frames - covered;
-        if (settings.loop && left <= loop_horizon && !closes[static_cast<size_t>(left)][q]) continue;
+        if (settings.loop && left <= loop_horizon && !closes[static_cast<size_t>(left)][q])
+          continue;
         const double score = SnakeScore(graph.out_degree(q), walk.visits[q], walk.failures[q]);
         if (score > best * (1.0 + 1e-12)) {
           best = score;

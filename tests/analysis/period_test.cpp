@@ -87,7 +87,8 @@ TEST(EstimatePeriod, AutocorrelationConfirmsTheFigureUnderDrift) {
   EXPECT_GT(confirmed->peak_autocorrelation, 0.3);
   // The drift bin stays available as an alternative for the user.
   bool drift_listed = false;
-  for (const SpectralPeak& peak : confirmed->alternatives) drift_listed |= peak.bin == amplitude_only->peak_bin;
+  for (const SpectralPeak& peak : confirmed->alternatives)
+    drift_listed |= peak.bin == amplitude_only->peak_bin;
   EXPECT_TRUE(drift_listed);
 }
 
@@ -120,11 +121,13 @@ TEST(EstimatePeriod, AMotionRepeatingFasterThanTheBandIsNamed) {
   Result<Spectrum> r = EstimatePeriod(s, 30.0);
   ASSERT_FALSE(r.ok());
   double seconds = 0.0, again = 0.0;
-  ASSERT_EQ(std::sscanf(r.error().message.c_str(),
-                        "no period between 0.8 s and 1.13 s: the motion repeats every %lf s, below the minimum "
-                        "period; lower the minimum period or set the period to %lf s",
-                        &seconds, &again),
-            2)
+  ASSERT_EQ(
+      std::sscanf(
+          r.error().message.c_str(),
+          "no period between 0.8 s and 1.13 s: the motion repeats every %lf s, below the minimum "
+          "period; lower the minimum period or set the period to %lf s",
+          &seconds, &again),
+      2)
       << r.error().message;
   EXPECT_NEAR(seconds, 22.0 / 30.0, 0.1 / 30.0);  // within a tenth of a frame
   EXPECT_EQ(seconds, again);
@@ -134,7 +137,8 @@ TEST(EstimatePeriod, AMotionRepeatingFasterThanTheBandIsNamed) {
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_NEAR(r->nominal_period_frames, 22.0, 1.0);
   // Without the confirmation the FFT maximum is used, but refined inside the band: at least two
-  // periods (here exactly two, the band's only bin) instead of the 1.5 cycles the parabola asks for.
+  // periods (here exactly two, the band's only bin) instead of the 1.5 cycles the parabola asks
+  // for.
   PeriodSettings plain;
   plain.confirm_with_autocorrelation = false;
   const Eigen::MatrixXd slow = Sines(68, 1.6, 0.0);
@@ -173,12 +177,15 @@ TEST(EstimatePeriod, RejectsInvalidInput) {
   band.max_period_s = 1.0;
   Result<Spectrum> r = EstimatePeriod(Sines(300, 5, 0), 30.0, band);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().message, "period band: min period (2 s) must be shorter than max period (1 s)");
+  EXPECT_EQ(r.error().message,
+            "period band: min period (2 s) must be shorter than max period (1 s)");
   band.min_period_s = -1.0;
-  EXPECT_EQ(band.Validate().error().message, "period band: min and max period must be finite and > 0 s");
+  EXPECT_EQ(band.Validate().error().message,
+            "period band: min and max period must be finite and > 0 s");
   PeriodSettings margin;
   margin.autocorrelation_margin = 1.5;
-  EXPECT_EQ(margin.Validate().error().message, "the autocorrelation margin must be between 0 and 1");
+  EXPECT_EQ(margin.Validate().error().message,
+            "the autocorrelation margin must be between 0 and 1");
   r = EstimatePeriod(Sines(300, 5, 0), 0.0);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, "frame rate must be finite and > 0 Hz");

@@ -229,7 +229,8 @@ TEST(PinEditSolver, MatchesFullSearchWithATrimmedLeadInAndTail) {
         Result<PinEditSolver> solver = PinEditSolver::Build(*problem, pins, pe);
         ASSERT_TRUE(solver.ok()) << solver.error().message;
         for (int step = 0; step < 16; ++step) {
-          const std::string where = "seed " + std::to_string(seed) + " step " + std::to_string(step);
+          const std::string where =
+              "seed " + std::to_string(seed) + " step " + std::to_string(step);
           const std::vector<int> edited = RandomEdit(pins, n, rng);
           const int before = feasible;
           ExpectSameAsFullSearch(*problem, *solver, edited, periods, where, feasible);

@@ -29,10 +29,11 @@ struct SegmentationFigures {
   // velocities of both feet, each normalised by its standard deviation over the span.
   double feet_ratio = 0.0;
   // Step-cycle phase at each period start: phase of the analytic signal of h = left foot height -
-  // right foot height (band 0.25-2.5 Hz). phase_concentration = |mean exp(i phase)|, 1 = every period
-  // starts at the same point of the step cycle, ~0 = anywhere (or alternating feet).
+  // right foot height (band 0.25-2.5 Hz). phase_concentration = |mean exp(i phase)|, 1 = every
+  // period starts at the same point of the step cycle, ~0 = anywhere (or alternating feet).
   double phase_concentration = 0.0;
-  std::string lower_foot;  // per period start: L or R = that foot lower, = when level (|h| < 0.2 std)
+  std::string
+      lower_foot;  // per period start: L or R = that foot lower, = when level (|h| < 0.2 std)
 };
 
 // Mean distance of the rows `frames` of `features` to their centroid.
@@ -44,18 +45,22 @@ inline double Spread(const Eigen::MatrixXd& features, const std::vector<int>& fr
   return d;
 }
 
-// Phase (radians) of the analytic signal of x band-limited to [lo_hz, hi_hz] (plain DFT: clips are short).
-inline std::vector<double> AnalyticPhase(const Eigen::VectorXd& x, double rate_hz, double lo_hz, double hi_hz) {
+// Phase (radians) of the analytic signal of x band-limited to [lo_hz, hi_hz] (plain DFT: clips are
+// short).
+inline std::vector<double> AnalyticPhase(const Eigen::VectorXd& x, double rate_hz, double lo_hz,
+                                         double hi_hz) {
   const int n = static_cast<int>(x.size());
   const double mean = x.mean();
   std::vector<std::complex<double>> spectrum(static_cast<size_t>(n));
   std::vector<std::complex<double>> twiddle(static_cast<size_t>(n));
-  for (int k = 0; k < n; ++k) twiddle[static_cast<size_t>(k)] = std::polar(1.0, -2.0 * std::numbers::pi * k / n);
+  for (int k = 0; k < n; ++k)
+    twiddle[static_cast<size_t>(k)] = std::polar(1.0, -2.0 * std::numbers::pi * k / n);
   for (int k = 1; k < n / 2; ++k) {
     const double hz = k * rate_hz / n;
     if (hz < lo_hz || hz > hi_hz) continue;
     std::complex<double> sum = 0.0;
-    for (int t = 0; t < n; ++t) sum += (x[t] - mean) * twiddle[static_cast<size_t>((1LL * k * t) % n)];
+    for (int t = 0; t < n; ++t)
+      sum += (x[t] - mean) * twiddle[static_cast<size_t>((1LL * k * t) % n)];
     spectrum[static_cast<size_t>(k)] = 2.0 * sum;  // positive frequencies only: analytic signal
   }
   std::vector<double> phase(static_cast<size_t>(n));
@@ -63,20 +68,23 @@ inline std::vector<double> AnalyticPhase(const Eigen::VectorXd& x, double rate_h
     std::complex<double> z = 0.0;
     for (int k = 1; k < n / 2; ++k) {
       if (spectrum[static_cast<size_t>(k)] == 0.0) continue;
-      z += spectrum[static_cast<size_t>(k)] * std::conj(twiddle[static_cast<size_t>((1LL * k * t) % n)]);
+      z += spectrum[static_cast<size_t>(k)] *
+           std::conj(twiddle[static_cast<size_t>((1LL * k * t) % n)]);
     }
     phase[static_cast<size_t>(t)] = std::arg(z);
   }
   return phase;
 }
 
-inline SegmentationFigures MeasureSegmentation(const Clip& clip, const Segmentation& s, int up_axis = 1) {
+inline SegmentationFigures MeasureSegmentation(const Clip& clip, const Segmentation& s,
+                                               int up_axis = 1) {
   SegmentationFigures out;
   const double fps = clip.frame_rate_hz;
   out.periods = s.periods;
   out.nominal_period_s = s.nominal_period_frames / fps;
   std::vector<double> lengths;
-  for (size_t k = 0; k + 1 < s.boundaries.size(); ++k) lengths.push_back(s.boundaries[k + 1] - s.boundaries[k]);
+  for (size_t k = 0; k + 1 < s.boundaries.size(); ++k)
+    lengths.push_back(s.boundaries[k + 1] - s.boundaries[k]);
   double mean = 0.0, var = 0.0;
   for (double l : lengths) mean += l / static_cast<double>(lengths.size());
   for (double l : lengths) var += (l - mean) * (l - mean) / static_cast<double>(lengths.size());
@@ -98,11 +106,12 @@ inline SegmentationFigures MeasureSegmentation(const Clip& clip, const Segmentat
     const Eigen::Matrix3d unturn = Eigen::AngleAxisd(-heading, axis).toRotationMatrix();
     const Eigen::Vector3d origin = pose.positions.col(body_root);
     for (int j = 0; j < joints; ++j) {
-      // Joints before the body root (its static ancestors, a rig root at the origin) would carry the
-      // travel.
+      // Joints before the body root (its static ancestors, a rig root at the origin) would carry
+      // the travel.
       const bool ancestor = j < body_root;
       positions.block<1, 3>(t, 3 * j) =
-          ancestor ? Eigen::RowVector3d::Zero() : (unturn * (pose.positions.col(j) - origin)).transpose().eval();
+          ancestor ? Eigen::RowVector3d::Zero()
+                   : (unturn * (pose.positions.col(j) - origin)).transpose().eval();
     }
   }
   std::vector<int> starts(s.boundaries.begin(), s.boundaries.end() - 1), span;
@@ -136,7 +145,8 @@ inline SegmentationFigures MeasureSegmentation(const Clip& clip, const Segmentat
   const std::vector<double> phase = AnalyticPhase(h, fps, 0.25, 2.5);
   std::complex<double> resultant = 0.0;
   for (int f : starts) {
-    resultant += std::polar(1.0, phase[static_cast<size_t>(f)]) / static_cast<double>(starts.size());
+    resultant +=
+        std::polar(1.0, phase[static_cast<size_t>(f)]) / static_cast<double>(starts.size());
     const double centred = h[f] - h.mean();
     out.lower_foot += std::abs(centred) < 0.2 * h_std ? '=' : (centred < 0.0 ? 'L' : 'R');
   }

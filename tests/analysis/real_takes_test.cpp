@@ -58,10 +58,11 @@ std::string Row(const Result<Segmentation>& s, const Clip& clip) {
   }
   const SegmentationFigures f = MeasureSegmentation(clip, *s);
   std::snprintf(text, sizeof text,
-                "p %2d  P^ %5.3f  mean %5.3f  cv %5.3f  pose %4.2f  feet %4.2f  phase %4.2f  trimmed %4.2f/%4.2f s  %s",
-                f.periods, f.nominal_period_s, f.mean_length_s, f.length_cv, f.pose_ratio, f.feet_ratio,
-                f.phase_concentration, s->lead_in_frames / clip.frame_rate_hz, s->tail_frames / clip.frame_rate_hz,
-                f.lower_foot.c_str());
+                "p %2d  P^ %5.3f  mean %5.3f  cv %5.3f  pose %4.2f  feet %4.2f  phase %4.2f  "
+                "trimmed %4.2f/%4.2f s  %s",
+                f.periods, f.nominal_period_s, f.mean_length_s, f.length_cv, f.pose_ratio,
+                f.feet_ratio, f.phase_concentration, s->lead_in_frames / clip.frame_rate_hz,
+                s->tail_frames / clip.frame_rate_hz, f.lower_foot.c_str());
   return text;
 }
 
@@ -149,7 +150,8 @@ TEST(RealTakes, AFirstFrameTPoseIsLeftOutOfThePeriods) {
     ASSERT_TRUE(s.ok()) << file << ": " << s.error().message;
     EXPECT_GE(s->boundaries.front(), 1) << file << ": frame 0 is a T-pose";
   }
-  EXPECT_GE(takes_with_a_t_pose, 4) << "the cgspeed takes 05_02, 05_16, 05_17 and 06_04 start with one";
+  EXPECT_GE(takes_with_a_t_pose, 4)
+      << "the cgspeed takes 05_02, 05_16, 05_17 and 06_04 start with one";
 }
 
 // Every BVH of the shared data, before (Euler signal, plain FFT maximum), after without the free
@@ -165,12 +167,14 @@ TEST(RealTakes, FiguresBeforeAndAfter) {
     SegmentationSettings untrimmed_settings = CurrentSettings();
     untrimmed_settings.lead_in_speed = 0.0;  // free start within the L_max windows only
     const Result<Segmentation> untrimmed = SegmentClip(*clip, untrimmed_settings);
-    std::printf("%-44s before %s\n%-44s untrim %s\n%-44s after  %s\n", file.c_str(), Row(before, *clip).c_str(), "",
-                Row(untrimmed, *clip).c_str(), "", Row(after, *clip).c_str());
+    std::printf("%-44s before %s\n%-44s untrim %s\n%-44s after  %s\n", file.c_str(),
+                Row(before, *clip).c_str(), "", Row(untrimmed, *clip).c_str(), "",
+                Row(after, *clip).c_str());
     for (const Result<Segmentation>* r : {&before, &untrimmed, &after}) {
       if (r->ok()) continue;
       const std::string& message = r->error().message;
-      EXPECT_TRUE(message.rfind("the clip is too short", 0) == 0 || message.rfind("infeasible bounds", 0) == 0 ||
+      EXPECT_TRUE(message.rfind("the clip is too short", 0) == 0 ||
+                  message.rfind("infeasible bounds", 0) == 0 ||
                   message.rfind("no period between", 0) == 0)
           << file << ": " << message;
     }

@@ -39,7 +39,8 @@ TEST(SampleDanceSegmentation, FindsTruePeriodsAndBoundaries) {
     ASSERT_TRUE(s.ok()) << s.error().message;
     int good = 0;
     if (s->boundaries.size() == truth.size()) {
-      for (size_t i = 0; i < truth.size(); ++i) good += std::abs(s->boundaries[i] - truth[i]) <= 2 ? 1 : 0;
+      for (size_t i = 0; i < truth.size(); ++i)
+        good += std::abs(s->boundaries[i] - truth[i]) <= 2 ? 1 : 0;
     }
     std::printf("sample seed %d: p %d (true %d), %d of %zu boundaries within 2 frames\n",
                 static_cast<int>(c.dance.seed), s->periods, c.dance.periods, good, truth.size());
@@ -76,7 +77,8 @@ TEST(SampleDanceSegmentation, SpinFigureNoLongerHidesThePeriod) {
     ASSERT_TRUE(seg.ok()) << seg.error().message;
     int good = 0;
     if (seg->boundaries.size() == truth.size()) {
-      for (size_t i = 0; i < truth.size(); ++i) good += std::abs(seg->boundaries[i] - truth[i]) <= 2 ? 1 : 0;
+      for (size_t i = 0; i < truth.size(); ++i)
+        good += std::abs(seg->boundaries[i] - truth[i]) <= 2 ? 1 : 0;
     }
     SegmentationSettings euler = settings;
     euler.signal.representation = SignalRepresentation::kEulerAngles;
@@ -85,9 +87,10 @@ TEST(SampleDanceSegmentation, SpinFigureNoLongerHidesThePeriod) {
     Result<Segmentation> old = SegmentClip(dance->clip, euler);
     const bool old_right = old.ok() && old->periods == s.periods;
     euler_right += old_right ? 1 : 0;
-    std::printf("spin seed %d: p %d (true %d), %d of %zu boundaries within 2 frames; Euler baseline: %s\n",
-                static_cast<int>(seed), seg->periods, s.periods, good, truth.size(),
-                old.ok() ? ("p " + std::to_string(old->periods)).c_str() : old.error().message.c_str());
+    std::printf(
+        "spin seed %d: p %d (true %d), %d of %zu boundaries within 2 frames; Euler baseline: %s\n",
+        static_cast<int>(seed), seg->periods, s.periods, good, truth.size(),
+        old.ok() ? ("p " + std::to_string(old->periods)).c_str() : old.error().message.c_str());
     EXPECT_EQ(seg->periods, s.periods) << "seed " << seed;
     EXPECT_GE(good, 0.85 * truth.size()) << "seed " << seed;
   }

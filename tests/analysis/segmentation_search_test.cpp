@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
-#include <atomic>
 #include <limits>
 #include <random>
 
@@ -62,7 +62,8 @@ void ExpectSameAsFullTable(const SegmentationProblem& problem, const std::vector
     ++counts.cases;
     counts.feasible += full.feasible ? 1 : 0;
     const SearchOptions defaults;
-    for (const SearchOptions& options : {defaults, Checkpointed(1), Checkpointed(200), Checkpointed(4000)}) {
+    for (const SearchOptions& options :
+         {defaults, Checkpointed(1), Checkpointed(200), Checkpointed(4000)}) {
       const SearchResult r = Search(problem, q, pins, options);
       const std::string what = where + " q " + std::to_string(q) + " penalised " +
                                std::to_string(options.penalised) + " budget " +
@@ -109,7 +110,8 @@ TEST(SegmentationSearch, EveryStrategyGivesTheFullTableOptimumOnRandomCases) {
     std::vector<std::vector<int>> pin_sets = {{}};
     const int f = problem->decimation();
     const auto near = [&](size_t k, int offset) {
-      return std::clamp(dance.boundaries[std::min(k, dance.boundaries.size() - 1)] / f + offset, 0, n);
+      return std::clamp(dance.boundaries[std::min(k, dance.boundaries.size() - 1)] / f + offset, 0,
+                        n);
     };
     pin_sets.push_back({near(dance.boundaries.size() / 2, static_cast<int>(rng() % 5) - 2)});
     pin_sets.push_back({near(1, 1), near(dance.boundaries.size() - 2, -3)});
@@ -143,15 +145,18 @@ TEST(SegmentationSearch, PenalisedAndCheckpointedMatchBruteForce) {
       settings.period_s = 0.7;
       Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
       ASSERT_TRUE(problem.ok()) << problem.error().message;
-      for (const std::vector<int>& pins : std::vector<std::vector<int>>{{}, {dance.boundaries[2] + 2}}) {
+      for (const std::vector<int>& pins :
+           std::vector<std::vector<int>>{{}, {dance.boundaries[2] + 2}}) {
         for (int q : problem->candidate_periods()) {
           testing::BruteForce brute{*problem, q, pins, std::numeric_limits<double>::infinity(), {}};
           brute.Run();
           for (const SearchOptions& options : {SearchOptions{}, Checkpointed(1)}) {
             const SearchResult r = Search(*problem, q, pins, options);
-            EXPECT_EQ(r.feasible, brute.best < std::numeric_limits<double>::infinity()) << "seed " << seed;
+            EXPECT_EQ(r.feasible, brute.best < std::numeric_limits<double>::infinity())
+                << "seed " << seed;
             if (r.feasible) {
-              EXPECT_NEAR(r.energy, brute.best, 1e-9 * (1.0 + brute.best)) << "seed " << seed << " q " << q;
+              EXPECT_NEAR(r.energy, brute.best, 1e-9 * (1.0 + brute.best))
+                  << "seed " << seed << " q " << q;
               ++cases;
             }
           }
@@ -177,7 +182,8 @@ TEST(SegmentationSearch, DeepCheckpointRecursionKeepsThePath) {
   for (int q : problem->candidate_periods()) {
     const SearchResult full = Search(*problem, q, pins, FullTable());
     ASSERT_TRUE(full.feasible);
-    for (std::size_t budget : {std::size_t{1}, std::size_t{5000}, std::size_t{60000}, std::size_t{400000}}) {
+    for (std::size_t budget :
+         {std::size_t{1}, std::size_t{5000}, std::size_t{60000}, std::size_t{400000}}) {
       const SearchResult r = Search(*problem, q, pins, Checkpointed(budget));
       EXPECT_EQ(r.boundaries, full.boundaries) << "q " << q << " budget " << budget;
     }
@@ -193,7 +199,8 @@ TEST(SegmentationSearch, CancelsInEveryStrategy) {
   std::atomic<bool> cancel{true};
   const TaskContext ctx(&cancel, nullptr);
   for (const SearchOptions& options : {SearchOptions{}, Checkpointed(1), FullTable()}) {
-    Result<SearchResult> r = FullSearch(problem->data(), problem->candidate_periods().front(), {}, ctx, options);
+    Result<SearchResult> r =
+        FullSearch(problem->data(), problem->candidate_periods().front(), {}, ctx, options);
     ASSERT_FALSE(r.ok());
     EXPECT_TRUE(IsCancelledError(r.error()));
   }

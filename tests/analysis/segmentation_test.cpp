@@ -14,10 +14,10 @@
 namespace choros {
 namespace {
 
+using testing::BruteForce;
 using testing::MakeSyntheticDance;
 using testing::SyntheticDance;
 using testing::SyntheticDanceSettings;
-using testing::BruteForce;
 
 SyntheticDance SmallDance(unsigned seed, int periods, double noise_deg) {
   SyntheticDanceSettings s;
@@ -32,7 +32,8 @@ SyntheticDance SmallDance(unsigned seed, int periods, double noise_deg) {
 
 // Solve(pins, q) of every candidate q against brute force for each pin set: same feasibility, the
 // same minimum, pins honoured and the ends inside free start's windows. Returns the feasible cases.
-int ExpectMatchesBruteForce(const SegmentationProblem& problem, const std::vector<std::vector<int>>& pin_sets,
+int ExpectMatchesBruteForce(const SegmentationProblem& problem,
+                            const std::vector<std::vector<int>>& pin_sets,
                             const std::string& where) {
   int cases = 0;
   for (const std::vector<int>& pins : pin_sets) {
@@ -50,7 +51,8 @@ int ExpectMatchesBruteForce(const SegmentationProblem& problem, const std::vecto
       }
       EXPECT_NEAR(dp->energy, brute.best, 1e-9 * (1.0 + brute.best)) << where << " q " << q;
       for (int pin : pins) {
-        EXPECT_NE(std::find(dp->boundaries.begin(), dp->boundaries.end(), pin), dp->boundaries.end())
+        EXPECT_NE(std::find(dp->boundaries.begin(), dp->boundaries.end(), pin),
+                  dp->boundaries.end())
             << where;
       }
       if (problem.free_start()) {
@@ -78,8 +80,9 @@ TEST(SegmentationExactness, MatchesBruteForceForBothDistancesPinsAndFreeStart) {
           Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
           ASSERT_TRUE(problem.ok()) << problem.error().message;
           const int mid = dance.boundaries[static_cast<size_t>(periods / 2)];
-          cases += ExpectMatchesBruteForce(*problem, {{}, {mid + 2}},
-                                           "seed " + std::to_string(seed) + " free " + std::to_string(free_start));
+          cases += ExpectMatchesBruteForce(
+              *problem, {{}, {mid + 2}},
+              "seed " + std::to_string(seed) + " free " + std::to_string(free_start));
         }
       }
     }
@@ -101,7 +104,8 @@ TEST(SegmentationExactness, MatchesBruteForceWithATrimmedLeadInAndTail) {
       ASSERT_TRUE(problem.ok()) << problem.error().message;
       ASSERT_GT(problem->lead_in(), problem->max_length() / 2) << "seed " << seed;
       ASSERT_GT(problem->tail(), 0) << "seed " << seed;
-      cases += ExpectMatchesBruteForce(*problem, {{}, {dance.boundaries[2] + 1}}, "seed " + std::to_string(seed));
+      cases += ExpectMatchesBruteForce(*problem, {{}, {dance.boundaries[2] + 1}},
+                                       "seed " + std::to_string(seed));
     }
   }
   EXPECT_GT(cases, 8);
@@ -208,7 +212,8 @@ TEST(SegmentationAccuracy, FreeStartTrimsLongStandingLeadInAndTail) {
     for (int b : r->boundaries) {
       for (int t : dance.boundaries) on_truth += std::abs(b - t) <= 2 ? 1 : 0;
     }
-    EXPECT_EQ(on_truth, static_cast<int>(r->boundaries.size())) << "every boundary on a true one, seed " << seed;
+    EXPECT_EQ(on_truth, static_cast<int>(r->boundaries.size()))
+        << "every boundary on a true one, seed " << seed;
     EXPECT_GE(r->periods, s.periods - 1) << "seed " << seed;
     // Without it the L_max windows cannot reach the dance: standing becomes periods.
     settings.lead_in_speed = 0.0;
@@ -261,7 +266,9 @@ TEST(Segmentation, LeadInSpeedIsValidated) {
   for (double bad : {-0.1, 1.0, std::numeric_limits<double>::quiet_NaN()}) {
     settings.lead_in_speed = bad;
     ASSERT_FALSE(settings.Validate().ok());
-    EXPECT_EQ(settings.Validate().error().message.rfind("the lead-in speed must be at least 0 and below 1", 0), 0u);
+    EXPECT_EQ(settings.Validate().error().message.rfind(
+                  "the lead-in speed must be at least 0 and below 1", 0),
+              0u);
   }
 }
 
@@ -291,7 +298,8 @@ TEST(Segmentation, PinsAreHonouredAndReuseTheTable) {
   const int pin = free->boundaries[4] + 5;
   Result<Segmentation> pinned = problem->Solve({pin});
   ASSERT_TRUE(pinned.ok()) << pinned.error().message;
-  EXPECT_NE(std::find(pinned->boundaries.begin(), pinned->boundaries.end(), pin), pinned->boundaries.end());
+  EXPECT_NE(std::find(pinned->boundaries.begin(), pinned->boundaries.end(), pin),
+            pinned->boundaries.end());
   EXPECT_GE(pinned->energy, free->energy);
   // Copies share the table.
   const SegmentationProblem copy = *problem;
@@ -350,9 +358,9 @@ TEST(StepState, FindsTheFeetOfCommonRigs) {
   };
   using P = std::pair<int, int>;
   EXPECT_EQ(feet_of({"Hips", "LeftUpLeg", "LeftFoot", "RightFoot"}), P(2, 3));  // CMU cgspeed
-  EXPECT_EQ(feet_of({"hip", "rFoot", "lFoot"}), P(2, 1));                        // CMU salsa (Poser)
-  EXPECT_EQ(feet_of({"joint_Root", "Foot_L", "Foot_R"}), P(1, 2));               // Bandai Namco
-  EXPECT_EQ(feet_of({"root", "foot"}), P(-1, -1));                               // no side
+  EXPECT_EQ(feet_of({"hip", "rFoot", "lFoot"}), P(2, 1));                       // CMU salsa (Poser)
+  EXPECT_EQ(feet_of({"joint_Root", "Foot_L", "Foot_R"}), P(1, 2));              // Bandai Namco
+  EXPECT_EQ(feet_of({"root", "foot"}), P(-1, -1));                              // no side
   EXPECT_FALSE(FindFootJoints(Skeleton{}).found());
 }
 
@@ -391,7 +399,8 @@ TEST(StepState, AddsTheFootStateDifferenceOfTheBoundaries) {
   }
   for (int c = 0; c < 4; ++c) {
     const double mean = phi.col(c).mean();
-    phi.col(c) = (phi.col(c).array() - mean) / std::sqrt((phi.col(c).array() - mean).square().mean());
+    phi.col(c) =
+        (phi.col(c).array() - mean) / std::sqrt((phi.col(c).array() - mean).square().mean());
   }
   double scale = 0.0;  // the one unknown: weight x median / 16
   int checked = 0;
@@ -400,13 +409,16 @@ TEST(StepState, AddsTheFootStateDifferenceOfTheBoundaries) {
     for (int l1 : {lmin, (lmin + lmax) / 2, lmax}) {
       for (int l2 : {lmin, lmax}) {
         const int a = b - l1, c = b + l2;
-        const double expected = (phi.row(a) - phi.row(b)).squaredNorm() + (phi.row(b) - phi.row(c)).squaredNorm();
+        const double expected =
+            (phi.row(a) - phi.row(b)).squaredNorm() + (phi.row(b) - phi.row(c)).squaredNorm();
         const double added = p1->Distance(a, b, c) - p0->Distance(a, b, c);
         EXPECT_GE(added, -1e-3 * (1.0 + p0->Distance(a, b, c)));
-        EXPECT_NEAR(p2->Distance(a, b, c) - p0->Distance(a, b, c), 2.0 * added, 1e-3 * (1.0 + p0->Distance(a, b, c)));
+        EXPECT_NEAR(p2->Distance(a, b, c) - p0->Distance(a, b, c), 2.0 * added,
+                    1e-3 * (1.0 + p0->Distance(a, b, c)));
         if (expected < 1.0) continue;  // too small to read the scale off float table values
         if (scale == 0.0) scale = added / expected;
-        EXPECT_NEAR(added, scale * expected, 2e-3 * (1.0 + p0->Distance(a, b, c))) << a << " " << b << " " << c;
+        EXPECT_NEAR(added, scale * expected, 2e-3 * (1.0 + p0->Distance(a, b, c)))
+            << a << " " << b << " " << c;
         ++checked;
       }
     }
@@ -425,7 +437,8 @@ TEST(SegmentationErrors, ReportsInvalidSettings) {
   s = {};
   s.periods = 3;
   s.period_s = 1.0;
-  EXPECT_EQ(s.Validate().error().message, "give either a period count or a period length, not both");
+  EXPECT_EQ(s.Validate().error().message,
+            "give either a period count or a period length, not both");
   s = {};
   s.period_s = -1.0;
   EXPECT_EQ(s.Validate().error().message, "the period length must be finite and > 0 s");
@@ -457,9 +470,9 @@ TEST(SegmentationErrors, ShortMotionlessAndOverridesThatDoNotFit) {
   settings.period_s = 8.0;
   r = SegmentClip(dance.clip, settings);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().message,
-            "the period override does not fit: the clip (" + std::to_string(dance.clip.frame_count()) +
-                " frames) is shorter than two periods of at least 192 frames");
+  EXPECT_EQ(r.error().message, "the period override does not fit: the clip (" +
+                                   std::to_string(dance.clip.frame_count()) +
+                                   " frames) is shorter than two periods of at least 192 frames");
 
   Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, {});
   ASSERT_TRUE(problem.ok());
@@ -528,8 +541,9 @@ TEST(Segmentation, SeveralTakesAreSegmentedOnTheirOwn) {
   with_short.back().name = "tiny";
   r = SegmentClips(with_short, {});
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().message,
-            "tiny: the clip is too short: 30 frames (1 s) cannot hold two periods of at least 0.8 s");
+  EXPECT_EQ(
+      r.error().message,
+      "tiny: the clip is too short: 30 frames (1 s) cannot hold two periods of at least 0.8 s");
 }
 
 }  // namespace

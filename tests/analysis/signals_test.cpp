@@ -103,7 +103,8 @@ TEST(SegmentationSignal, WeightsScaleSquaredDistances) {
   EXPECT_NEAR((weighted->col(3) - plain->col(3)).norm(), 0.0, 1e-9);
 }
 
-// One joint rotating about a fixed tilted axis by a(t) degrees, written with the given channel order.
+// One joint rotating about a fixed tilted axis by a(t) degrees, written with the given channel
+// order.
 Clip AxisMotionClip(const std::vector<Channel>& order, const std::vector<double>& angle_deg,
                     const Eigen::Vector3d& axis, double root_spin_deg_per_frame) {
   Clip clip;
@@ -122,16 +123,19 @@ Clip AxisMotionClip(const std::vector<Channel>& order, const std::vector<double>
   clip.values = Eigen::MatrixXd::Zero(n, clip.skeleton.channel_count());
   clip.frame_rate_hz = 30.0;
   EulerAxes arm_axes{}, root_axes{2, 1, 0};
-  for (int i = 0; i < 3; ++i) arm_axes[static_cast<size_t>(i)] = ChannelAxis(order[static_cast<size_t>(i)]);
+  for (int i = 0; i < 3; ++i)
+    arm_axes[static_cast<size_t>(i)] = ChannelAxis(order[static_cast<size_t>(i)]);
   Eigen::Vector3d near_arm = Eigen::Vector3d::Zero(), near_root = Eigen::Vector3d::Zero();
   for (int t = 0; t < n; ++t) {
     const Eigen::Matrix3d arm_rotation =
-        Eigen::AngleAxisd(angle_deg[static_cast<size_t>(t)] * std::numbers::pi / 180.0, axis.normalized()).toRotationMatrix();
+        Eigen::AngleAxisd(angle_deg[static_cast<size_t>(t)] * std::numbers::pi / 180.0,
+                          axis.normalized())
+            .toRotationMatrix();
     near_arm = MatrixToEuler(arm_axes, arm_rotation, near_arm);
     clip.values.block<1, 3>(t, 6) = near_arm.transpose();
     // Root: a spin about Y on top of a forward lean swaying by 10 +- 5 degrees.
-    const Eigen::Matrix3d root_rotation =
-        AxisRotation(1, root_spin_deg_per_frame * t) * AxisRotation(0, 10.0 + 5.0 * std::sin(0.1 * t));
+    const Eigen::Matrix3d root_rotation = AxisRotation(1, root_spin_deg_per_frame * t) *
+                                          AxisRotation(0, 10.0 + 5.0 * std::sin(0.1 * t));
     near_root = MatrixToEuler(root_axes, root_rotation, near_root);
     clip.values.block<1, 3>(t, 3) = near_root.transpose();
   }
@@ -142,8 +146,10 @@ TEST(SegmentationSignal, RotationLogIsIndependentOfChannelOrderAndHeading) {
   std::vector<double> angle;
   for (int t = 0; t < 240; ++t) angle.push_back(80.0 * std::sin(2.0 * std::numbers::pi * t / 40.0));
   const Eigen::Vector3d axis(0.3, 0.8, 0.5);
-  const Clip zxy = AxisMotionClip({Channel::kZrotation, Channel::kXrotation, Channel::kYrotation}, angle, axis, 0.0);
-  const Clip xyz = AxisMotionClip({Channel::kXrotation, Channel::kYrotation, Channel::kZrotation}, angle, axis, 7.0);
+  const Clip zxy = AxisMotionClip({Channel::kZrotation, Channel::kXrotation, Channel::kYrotation},
+                                  angle, axis, 0.0);
+  const Clip xyz = AxisMotionClip({Channel::kXrotation, Channel::kYrotation, Channel::kZrotation},
+                                  angle, axis, 7.0);
   SignalSettings settings;
   settings.periodicity_weights = false;
   Result<Eigen::MatrixXd> a = PrepareSegmentationSignal(zxy, settings);
@@ -164,9 +170,10 @@ TEST(SegmentationSignal, LogMapIsContinuousThroughHalfTurns) {
   // The arm swings 200 degrees either side of a mean that is itself far from the rest pose, so the
   // rotation from the mean passes through 180 degrees.
   std::vector<double> angle;
-  for (int t = 0; t < 240; ++t) angle.push_back(90.0 + 200.0 * std::sin(2.0 * std::numbers::pi * t / 120.0));
-  const Clip clip = AxisMotionClip({Channel::kZrotation, Channel::kXrotation, Channel::kYrotation}, angle,
-                                   Eigen::Vector3d(0, 0, 1), 0.0);
+  for (int t = 0; t < 240; ++t)
+    angle.push_back(90.0 + 200.0 * std::sin(2.0 * std::numbers::pi * t / 120.0));
+  const Clip clip = AxisMotionClip({Channel::kZrotation, Channel::kXrotation, Channel::kYrotation},
+                                   angle, Eigen::Vector3d(0, 0, 1), 0.0);
   SignalSettings settings;
   settings.periodicity_weights = false;
   Result<Eigen::MatrixXd> signal = PrepareSegmentationSignal(clip, settings);
@@ -221,7 +228,8 @@ TEST(SegmentationSignal, PeriodicityWeightsFadeUnrepeatedJoints) {
     double walk = 0.0;
     for (int t = 0; t < dance.clip.frame_count(); ++t) {
       walk += step(rng);
-      dance.clip.values(t, dance.clip.skeleton.joints[static_cast<size_t>(joint)].first_channel + c) = walk;
+      dance.clip.values(
+          t, dance.clip.skeleton.joints[static_cast<size_t>(joint)].first_channel + c) = walk;
     }
   }
   SignalSettings settings;
@@ -236,7 +244,8 @@ TEST(SegmentationSignal, PeriodicityWeightsFadeUnrepeatedJoints) {
     } else if (j == joint) {
       EXPECT_LT(scores[static_cast<size_t>(j)], 0.4) << "random walk";
     } else {
-      EXPECT_GT(scores[static_cast<size_t>(j)], 0.8) << dance.clip.skeleton.joints[static_cast<size_t>(j)].name;
+      EXPECT_GT(scores[static_cast<size_t>(j)], 0.8)
+          << dance.clip.skeleton.joints[static_cast<size_t>(j)].name;
     }
   }
   Result<Eigen::MatrixXd> weighted = PrepareSegmentationSignal(dance.clip, settings);
@@ -267,7 +276,8 @@ TEST(SegmentationSignal, RejectsBadWeightsAndClipsWithoutRotations) {
   settings.periodic_min_period_s = 5.0;
   r = PrepareSegmentationSignal(dance.clip, settings);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().message, "periodicity band: the min period must be > 0 s and shorter than the max period");
+  EXPECT_EQ(r.error().message,
+            "periodicity band: the min period must be > 0 s and shorter than the max period");
 
   Clip positions;
   Joint root;
@@ -288,7 +298,8 @@ namespace choros {
 namespace {
 
 // A 30 Hz signal: still for `still_s`, then a 1 Hz sine for `move_s`, then still again.
-Eigen::MatrixXd StillMoveStill(double still_s, double move_s, double tail_s, double amplitude = 20.0) {
+Eigen::MatrixXd StillMoveStill(double still_s, double move_s, double tail_s,
+                               double amplitude = 20.0) {
   const double rate = 30.0;
   const int lead = static_cast<int>(still_s * rate), move = static_cast<int>(move_s * rate);
   const int n = lead + move + static_cast<int>(tail_s * rate);

@@ -1,7 +1,7 @@
 // Header-only generator of synthetic periodic dances with known period boundaries, for the analysis
 // tests and the segmentation benchmark. Every figure variant starts and ends in the same pose; the
-// periods are time-warped copies with jitter, plus noise, a standing lead-in, mixed Euler orders and
-// a root yaw that turns and wraps at +-180.
+// periods are time-warped copies with jitter, plus noise, a standing lead-in, mixed Euler orders
+// and a root yaw that turns and wraps at +-180.
 #pragma once
 
 #include <cmath>
@@ -18,12 +18,12 @@ struct SyntheticDanceSettings {
   int periods = 12;
   double frame_rate_hz = 30.0;
   double period_s = 1.5;
-  double period_jitter = 0.05;   // max relative deviation of each period length
-  double noise_deg = 0.5;        // Gaussian std-dev on every rotation channel
+  double period_jitter = 0.05;  // max relative deviation of each period length
+  double noise_deg = 0.5;       // Gaussian std-dev on every rotation channel
   int variant_count = 4;
-  int joint_count = 12;          // non-root joints (3 rotation channels each)
-  double lead_in_s = 0.0;        // standing in the start pose
-  double tail_s = 0.0;           // standing in the end pose after the last period
+  int joint_count = 12;    // non-root joints (3 rotation channels each)
+  double lead_in_s = 0.0;  // standing in the start pose
+  double tail_s = 0.0;     // standing in the end pose after the last period
   bool mixed_rotation_orders = true;
   double turn_deg_per_period = 30.0;
 };
@@ -55,7 +55,8 @@ inline SyntheticDance MakeSyntheticDance(const SyntheticDanceSettings& s) {
     // Chains of three joints hanging off the root (parents precede children, End Site per chain).
     joint.parent = j % 3 == 0 ? 0 : static_cast<int>(skeleton.joints.size()) - 1;
     joint.offset = Eigen::Vector3d(0, 10, 0);
-    joint.channels = s.mixed_rotation_orders ? orders[static_cast<size_t>(j) % orders.size()] : orders[0];
+    joint.channels =
+        s.mixed_rotation_orders ? orders[static_cast<size_t>(j) % orders.size()] : orders[0];
     skeleton.joints.push_back(joint);
     if (j % 3 == 2) {
       Joint end;
@@ -70,9 +71,10 @@ inline SyntheticDance MakeSyntheticDance(const SyntheticDanceSettings& s) {
   const int channels = skeleton.channel_count();
   const int rotation_channels = 3 * s.joint_count + 3;
   // Pose at phase phi in [0, 1] of figure f for rotation channel r: a shared base cycle plus a
-  // variant term that vanishes with its slope at phi = 0 and 1 (every figure starts and ends in the same pose).
-  std::vector<double> amp1(static_cast<size_t>(rotation_channels)), ph1(amp1.size()), amp2(amp1.size()),
-      ph2(amp1.size()), offset(amp1.size());
+  // variant term that vanishes with its slope at phi = 0 and 1 (every figure starts and ends in the
+  // same pose).
+  std::vector<double> amp1(static_cast<size_t>(rotation_channels)), ph1(amp1.size()),
+      amp2(amp1.size()), ph2(amp1.size()), offset(amp1.size());
   for (size_t r = 0; r < amp1.size(); ++r) {
     amp1[r] = 15.0 + 20.0 * std::abs(unit(rng));
     ph1[r] = std::numbers::pi * unit(rng);
@@ -99,7 +101,8 @@ inline SyntheticDance MakeSyntheticDance(const SyntheticDanceSettings& s) {
   const int lead = static_cast<int>(std::lround(s.lead_in_s * s.frame_rate_hz));
   std::vector<int> lengths;
   for (int k = 0; k < s.periods; ++k) {
-    lengths.push_back(static_cast<int>(std::lround(period_frames * (1.0 + s.period_jitter * unit(rng)))));
+    lengths.push_back(
+        static_cast<int>(std::lround(period_frames * (1.0 + s.period_jitter * unit(rng)))));
   }
   const int tail = static_cast<int>(std::lround(s.tail_s * s.frame_rate_hz));
   int n = lead + tail;
@@ -108,11 +111,13 @@ inline SyntheticDance MakeSyntheticDance(const SyntheticDanceSettings& s) {
   dance.clip.frame_rate_hz = s.frame_rate_hz;
   dance.clip.name = "synthetic";
   std::vector<int> figures;
-  for (int k = 0; k < s.periods; ++k) figures.push_back(static_cast<int>(rng() % static_cast<unsigned>(s.variant_count)));
+  for (int k = 0; k < s.periods; ++k)
+    figures.push_back(static_cast<int>(rng() % static_cast<unsigned>(s.variant_count)));
   int frame = 0;
   double yaw = 170.0;
   for (int t = 0; t < lead; ++t, ++frame) {
-    for (size_t r = 0; r < amp1.size(); ++r) dance.clip.values(frame, 3 + static_cast<int>(r)) = pose(0, r, 0.0);
+    for (size_t r = 0; r < amp1.size(); ++r)
+      dance.clip.values(frame, 3 + static_cast<int>(r)) = pose(0, r, 0.0);
     dance.clip.values(frame, 1) = 90.0;
     dance.clip.values(frame, 4) += yaw;
   }
@@ -122,7 +127,8 @@ inline SyntheticDance MakeSyntheticDance(const SyntheticDanceSettings& s) {
     for (int t = 0; t < len; ++t, ++frame) {
       const double phi = static_cast<double>(t) / len;
       for (size_t r = 0; r < amp1.size(); ++r) {
-        dance.clip.values(frame, 3 + static_cast<int>(r)) = pose(figures[static_cast<size_t>(k)], r, phi);
+        dance.clip.values(frame, 3 + static_cast<int>(r)) =
+            pose(figures[static_cast<size_t>(k)], r, phi);
       }
       // Root: travel forward, yaw turning by turn_deg_per_period (column 4 is the root Yrotation).
       dance.clip.values(frame, 0) = 0.1 * frame;
@@ -143,7 +149,8 @@ inline SyntheticDance MakeSyntheticDance(const SyntheticDanceSettings& s) {
     dance.clip.values(frame, 4) += yaw;
   }
   for (int t = 0; t < n; ++t) {
-    for (int r = 0; r < rotation_channels; ++r) dance.clip.values(t, 3 + r) += s.noise_deg * gauss(rng);
+    for (int r = 0; r < rotation_channels; ++r)
+      dance.clip.values(t, 3 + r) += s.noise_deg * gauss(rng);
     // Wrap every rotation channel to (-180, 180], as a file would store it.
     for (int r = 3; r < channels; ++r) {
       double& v = dance.clip.values(t, r);

@@ -30,13 +30,14 @@ constexpr std::size_t kStackBytes = std::size_t{16} << 20;
 // as a new thread's stack, get only the headroom.
 void LimitAddressSpace(std::size_t heap_bytes, std::size_t headroom_bytes) {
   pthread_attr_t attributes;
-  if (pthread_attr_init(&attributes) != 0 || pthread_attr_setstacksize(&attributes, kStackBytes) != 0 ||
+  if (pthread_attr_init(&attributes) != 0 ||
+      pthread_attr_setstacksize(&attributes, kStackBytes) != 0 ||
       pthread_setattr_default_np(&attributes) != 0) {
     std::_Exit(3);
   }
-  mallopt(M_ARENA_MAX, 1);                   // every thread allocates from the main heap
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);       // blocks up to 32 MB come from it, not from mmap
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);        // and freed heap stays mapped
+  mallopt(M_ARENA_MAX, 1);              // every thread allocates from the main heap
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // blocks up to 32 MB come from it, not from mmap
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);   // and freed heap stays mapped
   std::vector<void*> blocks;
   for (std::size_t taken = 0; taken < heap_bytes; taken += std::size_t{1} << 20) {
     blocks.push_back(std::malloc(std::size_t{1} << 20));

@@ -24,7 +24,8 @@ TEST(FileUtil, AtomicWriteReplacesAndReadsBack) {
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(*back, "second");
   int leftovers = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) leftovers += e.path().filename() != "out.txt";
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    leftovers += e.path().filename() != "out.txt";
   EXPECT_EQ(leftovers, 0);
   std::filesystem::remove_all(dir);
 }

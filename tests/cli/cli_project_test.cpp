@@ -48,7 +48,8 @@ TEST(CliProject, SynthFromAProjectEqualsSynthFromItsTakes) {
   project.synthesis.graph.max_degree = 4;
   ASSERT_TRUE(SaveProject(f.dir + "/dance.choros", project).ok());
 
-  const testing::CliRun from_project = RunChorosCli({"synth", f.dir + "/dance.choros", "-o", f.dir + "/a.bvh"});
+  const testing::CliRun from_project =
+      RunChorosCli({"synth", f.dir + "/dance.choros", "-o", f.dir + "/a.bvh"});
   ASSERT_EQ(from_project.exit_code, 0) << from_project.err;
   const testing::CliRun from_take = RunChorosCli(
       {"synth", f.take, "-o", f.dir + "/b.bvh", "--frames", "700", "--seed", "9", "--degree", "4"});
@@ -81,13 +82,14 @@ TEST(CliProject, ReportsABrokenProjectWithItsLocation) {
   std::ofstream(dir + "/bad.choros") << "{\n  \"format\": \"choros-project\",\n  oops\n}\n";
   const testing::CliRun run = RunChorosCli({"synth", dir + "/bad.choros", "-o", dir + "/x.bvh"});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err.rfind(dir + "/bad.choros:3:3: error: not a valid project file: ", 0), 0u) << run.err;
+  EXPECT_EQ(run.err.rfind(dir + "/bad.choros:3:3: error: not a valid project file: ", 0), 0u)
+      << run.err;
 }
 
 TEST(CliProject, ConstantTempoPutsSeamsOnTheBeatGrid) {
   const Folder f = SampleFolder("bpm");
-  const testing::CliRun run = RunChorosCli({"synth", f.take, "-o", f.dir + "/d.bvh", "--frames", "900",
-                                            "--bpm", "96", "--report", f.dir + "/r.json"});
+  const testing::CliRun run = RunChorosCli({"synth", f.take, "-o", f.dir + "/d.bvh", "--frames",
+                                            "900", "--bpm", "96", "--report", f.dir + "/r.json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json report = nlohmann::json::parse(Slurp(f.dir + "/r.json"));
   ASSERT_TRUE(report["beat_sync"].is_object());

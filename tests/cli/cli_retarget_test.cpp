@@ -39,7 +39,8 @@ std::string WriteSnakeBvh(const std::string& dir) {
          "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
          "  JOINT b\n  {\n    OFFSET 10 0 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
          "    JOINT c\n    {\n      OFFSET 10 0 0\n      CHANNELS 3 Zrotation Xrotation Yrotation\n"
-         "      End Site\n      {\n        OFFSET 10 0 0\n      }\n    }\n  }\n}\nMOTION\nFrames: 2\n"
+         "      End Site\n      {\n        OFFSET 10 0 0\n      }\n    }\n  }\n}\nMOTION\nFrames: "
+         "2\n"
          "Frame Time: 0.0333333\n0 0 0 0 0 0 0 0 0 0 0 0\n1 0 0 0 0 0 5 0 0 5 0 0\n";
   return path;
 }
@@ -65,7 +66,8 @@ TEST(CliInfo, ShowsASkinOnlyCharacter) {
 
 TEST(CliInfo, CharacterViewListsNonDeformingBones) {
   if (!SharedDataAvailable()) GTEST_SKIP() << "../shared/data absent";
-  const CliRun run = RunChorosCli({"info", "--character", SharedDataPath("characters/KayKit_Knight.glb")});
+  const CliRun run =
+      RunChorosCli({"info", "--character", SharedDataPath("characters/KayKit_Knight.glb")});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("41 (20 deforming)"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("kneeIK.l"), std::string::npos);
@@ -80,7 +82,8 @@ TEST(CliRetarget, SalsaOntoCesiumManWritesBvhAndMap) {
   const std::string map = dir + "/map.json";
   const std::string source = SharedDataPath("cmu-salsa-outworldz/61_04_scaled.bvh");
   const std::string character = SharedDataPath("characters/CesiumMan.glb");
-  const CliRun run = RunChorosCli({"retarget", source, character, "-o", out, "--write-map", map, "--json"});
+  const CliRun run =
+      RunChorosCli({"retarget", source, character, "-o", out, "--write-map", map, "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_LE(j["quality"]["direction_median_deg"].get<double>(), 2.0);
@@ -94,7 +97,8 @@ TEST(CliRetarget, SalsaOntoCesiumManWritesBvhAndMap) {
   EXPECT_EQ(i["joint_names"][0], "Skeleton_torso_joint_1");
   // The written map reproduces the same result.
   const std::string again = dir + "/again.bvh";
-  const CliRun with_map = RunChorosCli({"retarget", source, character, "-o", again, "--map", map, "--json"});
+  const CliRun with_map =
+      RunChorosCli({"retarget", source, character, "-o", again, "--map", map, "--json"});
   ASSERT_EQ(with_map.exit_code, 0) << with_map.err;
   EXPECT_EQ(nlohmann::json::parse(with_map.out)["quality"], j["quality"]);
 }
@@ -112,10 +116,12 @@ TEST(CliRetarget, BadInputNamesTheFileAndTheProblem) {
   CliRun run = RunChorosCli({"retarget", source, character, "-o", out, "--map", map});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find(map), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("target joint 'leg_joint_L_9' does not exist"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("target joint 'leg_joint_L_9' does not exist"), std::string::npos)
+      << run.err;
   // A character with no skeleton.
   const std::string empty = dir + "/empty.gltf";
-  std::ofstream(empty) << R"({"asset":{"version":"2.0"},"nodes":[{"name":"a"}],"scenes":[{"nodes":[0]}]})";
+  std::ofstream(empty)
+      << R"({"asset":{"version":"2.0"},"nodes":[{"name":"a"}],"scenes":[{"nodes":[0]}]})";
   run = RunChorosCli({"retarget", source, empty, "-o", out});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find(empty), std::string::npos) << run.err;

@@ -63,6 +63,8 @@ std::string SharedDataPath(const std::string& relative) {
   return std::string(CHOROS_SHARED_DIR) + "/data/" + relative;
 }
 
-bool SharedDataAvailable() { return std::filesystem::is_directory(std::string(CHOROS_SHARED_DIR) + "/data"); }
+bool SharedDataAvailable() {
+  return std::filesystem::is_directory(std::string(CHOROS_SHARED_DIR) + "/data");
+}
 
 }  // namespace choros::testing

@@ -46,7 +46,8 @@ TEST(CliSegment, PrintsJsonWithBoundariesAndSpectrum) {
   EXPECT_EQ(out["periods"], 10);
   const std::vector<int> boundaries = out["boundaries"].get<std::vector<int>>();
   ASSERT_EQ(boundaries.size(), 11u);
-  for (size_t i = 0; i < boundaries.size(); ++i) EXPECT_NEAR(boundaries[i], file.boundaries[i], 2) << i;
+  for (size_t i = 0; i < boundaries.size(); ++i)
+    EXPECT_NEAR(boundaries[i], file.boundaries[i], 2) << i;
   EXPECT_EQ(out["pair_energies"].size(), 9u);
   EXPECT_GT(out["energy"].get<double>(), 0.0);
   EXPECT_NEAR(out["nominal_period_frames"].get<double>(), 36.0, 2.0);
@@ -54,7 +55,8 @@ TEST(CliSegment, PrintsJsonWithBoundariesAndSpectrum) {
   EXPECT_EQ(out["resample_length"], std::lround(out["nominal_period_frames"].get<double>()));
   EXPECT_EQ(out["spectrum"]["peak_bin"], 10);
   EXPECT_TRUE(out["spectrum"]["alternatives"].is_array());
-  for (const nlohmann::json& peak : out["spectrum"]["alternatives"]) EXPECT_GT(peak["amplitude"].get<double>(), 0.0);
+  for (const nlohmann::json& peak : out["spectrum"]["alternatives"])
+    EXPECT_GT(peak["amplitude"].get<double>(), 0.0);
   EXPECT_GE(out["seconds"].get<double>(), 0.0);
 }
 
@@ -63,7 +65,8 @@ TEST(CliSegment, PrintsReadableTable) {
   const testing::CliRun run = RunChorosCli({"segment", file.path});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("periods               10\n"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("pattern    begin      end  frames   seconds    E with next"), std::string::npos);
+  EXPECT_NE(run.out.find("pattern    begin      end  frames   seconds    E with next"),
+            std::string::npos);
   EXPECT_NE(run.out.find("\n     10 "), std::string::npos);
 }
 
@@ -72,8 +75,9 @@ TEST(CliSegment, HonoursOverridesPinsLagAndFreeStart) {
   s.lead_in_s = 0.7;
   const DanceFile file = WriteDance("options", s);
   const int pin = file.boundaries[5] + 1;
-  testing::CliRun run = RunChorosCli({"segment", file.path, "--free-start", "--distance", "lag", "--pin",
-                                      std::to_string(pin), "--tolerance", "0.25", "--json"});
+  testing::CliRun run =
+      RunChorosCli({"segment", file.path, "--free-start", "--distance", "lag", "--pin",
+                    std::to_string(pin), "--tolerance", "0.25", "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   nlohmann::json out = nlohmann::json::parse(run.out);
   const std::vector<int> boundaries = out["boundaries"].get<std::vector<int>>();
@@ -124,8 +128,10 @@ TEST(CliSegment, ReportsBadInputAndUsage) {
   const DanceFile file = WriteDance("errors", TenPeriods());
   testing::CliRun run = RunChorosCli({"segment", file.path, "--pin", "100", "--pin", "102"});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.err.find("error: infeasible pins: no segmentation into"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("has a boundary at every pinned frame (100, 102)"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("error: infeasible pins: no segmentation into"), std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("has a boundary at every pinned frame (100, 102)"), std::string::npos)
+      << run.err;
   run = RunChorosCli({"segment", file.path, "--period-seconds", "9"});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.err, file.path + ": error: the period override does not fit: the clip (" +

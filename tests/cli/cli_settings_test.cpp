@@ -39,7 +39,8 @@ std::string OtherArgument(const SettingSpec& spec) {
   const SettingValue fallback = DefaultSettingValue(spec);
   std::vector<SettingValue> candidates;
   if (spec.type() == SettingType::kChoice) {
-    for (size_t i = 0; i < spec.choices.size(); ++i) candidates.emplace_back(static_cast<std::int64_t>(i));
+    for (size_t i = 0; i < spec.choices.size(); ++i)
+      candidates.emplace_back(static_cast<std::int64_t>(i));
   } else if (spec.type() == SettingType::kUnsigned) {
     candidates = {SettingValue(std::uint64_t{18446744073709551615ull})};
   } else {
@@ -108,17 +109,21 @@ TEST(CliSettings, OutOfRangeValuesAreUsageErrorsNamingTheFlag) {
     if (spec.cli_flag.empty() || spec.is_cli_switch()) continue;
     const unsigned command = (spec.cli_commands & kCliSynth) != 0 ? kCliSynth : kCliSegment;
     std::vector<std::string> bad = {"not-a-value"};
-    if (std::isfinite(spec.min)) bad.push_back(FormatSettingValue(spec, spec.min_open ? spec.min : spec.min - 1));
-    if (std::isfinite(spec.max)) bad.push_back(FormatSettingValue(spec, spec.max_open ? spec.max : spec.max + 1));
+    if (std::isfinite(spec.min))
+      bad.push_back(FormatSettingValue(spec, spec.min_open ? spec.min : spec.min - 1));
+    if (std::isfinite(spec.max))
+      bad.push_back(FormatSettingValue(spec, spec.max_open ? spec.max : spec.max + 1));
     for (const std::string& text : bad) {
       const Parsed parsed = Parse(command, {FirstFlag(spec), text});
-      EXPECT_NE(parsed.error.find(FirstFlag(spec)), std::string::npos) << spec.key << " " << text << ": " << parsed.error;
+      EXPECT_NE(parsed.error.find(FirstFlag(spec)), std::string::npos)
+          << spec.key << " " << text << ": " << parsed.error;
       ++checked;
     }
   }
   EXPECT_GT(checked, 40);
-  EXPECT_NE(Parse(kCliSegment, {"--tolerance", "1"}).error.find("must be above 0 and below 1, got 1"),
-            std::string::npos);
+  EXPECT_NE(
+      Parse(kCliSegment, {"--tolerance", "1"}).error.find("must be above 0 and below 1, got 1"),
+      std::string::npos);
 }
 
 // A project's value is kept unless its flag is given; the period count and length replace each

@@ -46,14 +46,15 @@ TEST(CliSynth, SegmentationOptionsTrimTheLeadIn) {
   const std::string dir = testing::MakeTempDir("synth_lead_in");
   ASSERT_TRUE(SaveClip(dir + "/take.bvh", dance.clip).ok());
   const int lead = dance.boundaries.front();
-  testing::CliRun run = RunChorosCli({"synth", dir + "/take.bvh", "-o", dir + "/dance.bvh", "--frames", "600",
-                                      "--free-start", "--step-weight", "0.15", "--report", dir + "/trimmed.json"});
+  testing::CliRun run =
+      RunChorosCli({"synth", dir + "/take.bvh", "-o", dir + "/dance.bvh", "--frames", "600",
+                    "--free-start", "--step-weight", "0.15", "--report", dir + "/trimmed.json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   nlohmann::json report = ReadJson(dir + "/trimmed.json");
   ASSERT_FALSE(report["patterns"].empty());
   EXPECT_NEAR(report["patterns"][0]["begin"].get<int>(), lead, 2);
-  run = RunChorosCli({"synth", dir + "/take.bvh", "-o", dir + "/dance.bvh", "--frames", "600", "--free-start",
-                      "--lead-in-speed", "0", "--report", dir + "/untrimmed.json"});
+  run = RunChorosCli({"synth", dir + "/take.bvh", "-o", dir + "/dance.bvh", "--frames", "600",
+                      "--free-start", "--lead-in-speed", "0", "--report", dir + "/untrimmed.json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   report = ReadJson(dir + "/untrimmed.json");
   EXPECT_LT(report["patterns"][0]["begin"].get<int>(), lead - 30);
@@ -95,9 +96,12 @@ TEST(CliSynth, WritesExactLengthAndReport) {
     const nlohmann::json& pattern = report["patterns"][walk[i]];
     EXPECT_EQ(entry["pattern"], walk[i]);
     EXPECT_EQ(entry["output_begin"].get<int>(), frame);
-    EXPECT_EQ(entry["output_frames"].get<int>(), entry["end"].get<int>() - entry["begin"].get<int>());
-    EXPECT_LE(std::abs(entry["begin"].get<int>() - pattern["begin"].get<int>()), std::lround(0.2 * fps));
-    EXPECT_LE(std::abs(entry["end"].get<int>() - pattern["end"].get<int>()), std::lround(0.2 * fps));
+    EXPECT_EQ(entry["output_frames"].get<int>(),
+              entry["end"].get<int>() - entry["begin"].get<int>());
+    EXPECT_LE(std::abs(entry["begin"].get<int>() - pattern["begin"].get<int>()),
+              std::lround(0.2 * fps));
+    EXPECT_LE(std::abs(entry["end"].get<int>() - pattern["end"].get<int>()),
+              std::lround(0.2 * fps));
     if (i > 0) {
       EXPECT_EQ(seams[i - 1], frame);
     }
@@ -192,7 +196,8 @@ TEST(CliSynth, LoopWithARootBone) {
   EXPECT_LE(std::abs(dance->frame_count() - 300), 30);  // whole patterns of about 1.6 s
   EXPECT_EQ(report["loop"]["translation"].size(), 3u);
 
-  const testing::CliRun plain = RunChorosCli({"synth", input, "-o", dir + "/plain.bvh", "--seconds", "10"});
+  const testing::CliRun plain =
+      RunChorosCli({"synth", input, "-o", dir + "/plain.bvh", "--seconds", "10"});
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_EQ(plain.out.find("loop: "), std::string::npos) << plain.out;
 

@@ -82,7 +82,8 @@ TEST(CliTempo, ReportsMissingUnreadableSilentAndShortAudio) {
   const std::string dir = testing::MakeTempDir("cli_tempo_errors");
   testing::CliRun run = RunChorosCli({"tempo", dir + "/missing.ogg"});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, dir + "/missing.ogg: error: cannot open audio file: No such file or directory\n");
+  EXPECT_EQ(run.err,
+            dir + "/missing.ogg: error: cannot open audio file: No such file or directory\n");
 
   const std::string silent = WriteClicks(dir, 0.0, 8.0);
   run = RunChorosCli({"tempo", silent});

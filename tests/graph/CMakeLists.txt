@@ -1,2 +1,6 @@
-file(GLOB graph_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+set(graph_test_sources
+  incremental_components_test.cpp
+  motion_graph_test.cpp
+  pattern_test.cpp
+)
 choros_add_test(test_graph SOURCES ${graph_test_sources} DEPS choros::graph)

@@ -45,7 +45,8 @@ TEST(IncrementalComponents, MatchesTarjanAfterEveryAddedEdge) {
     std::vector<std::vector<int>> adjacency(static_cast<size_t>(n));
     const int initial = static_cast<int>(rng() % static_cast<unsigned>(2 * n));
     for (int e = 0; e < initial; ++e) {
-      adjacency[rng() % static_cast<unsigned>(n)].push_back(static_cast<int>(rng() % static_cast<unsigned>(n)));
+      adjacency[rng() % static_cast<unsigned>(n)].push_back(
+          static_cast<int>(rng() % static_cast<unsigned>(n)));
     }
     IncrementalComponents incremental(adjacency, active);
     const std::string where = "trial " + std::to_string(trial);
@@ -96,7 +97,8 @@ TEST(MotionGraph, RelaxedEdgesAreThoseOfRecomputingComponentsPerEdge) {
     }
     GraphSettings settings;
     settings.max_degree = 1 + static_cast<int>(rng() % 3);
-    settings.min_out_degree = 1 + static_cast<int>(rng() % static_cast<unsigned>(settings.max_degree));
+    settings.min_out_degree =
+        1 + static_cast<int>(rng() % static_cast<unsigned>(settings.max_degree));
     GraphEdits edits;
     for (int u = 0; u < n; ++u) {
       if (n > 4 && rng() % 8 == 0) edits.excluded_patterns.push_back(u);

@@ -3,7 +3,14 @@
 # node_modules (`npm ci --prefix tests/interop/validator`) or blender are missing.
 find_program(CHOROS_NODE_EXECUTABLE node)
 find_program(CHOROS_BLENDER_EXECUTABLE blender)
-file(GLOB interop_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+set(interop_test_sources
+  assimp_reader_test.cpp
+  blender_test.cpp
+  character_export_test.cpp
+  cli_convert_test.cpp
+  gltf_validator_test.cpp
+  gltf_writer_test.cpp
+)
 choros_add_test(test_interop
   SOURCES ${interop_test_sources} interop_util.cpp gltf_eval.cpp ${PROJECT_SOURCE_DIR}/tests/cli/cli_runner.cpp
   DEPS choros::io choros::motion choros::base choros_sample choros_synthesis choros_retarget nlohmann_json::nlohmann_json

@@ -10,9 +10,9 @@
 #include "core/io/clip_io.h"
 #include "core/io/gltf_writer.h"
 #include "core/motion/kinematics.h"
+#include "core/sample/sample_dance.h"
 #include "interop_util.h"
 #include "test_clips.h"
-#include "core/sample/sample_dance.h"
 
 namespace choros {
 namespace {

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "core/io/clip_io.h"
 #include "core/retarget/character.h"
 #include "core/retarget/character_export.h"
 #include "core/retarget/retarget.h"
-#include "core/io/clip_io.h"
 #include "gltf_eval.h"
 #include "interop_util.h"
 #include "test_clips.h"
@@ -207,12 +207,14 @@ TEST(CharacterExport, RefusesWhatItCannotWrite) {
   const std::string dir = testing::MakeUniqueTempDir("character_refusal");
   EXPECT_EQ(SaveCharacterGlb(dir + "/a.glb", *cesium, rest).error().message,
             "the clip has fewer joints than the character");
-  EXPECT_EQ(SaveCharacterGlb(dir + "/a.glb", *cesium, CharacterRestClip(*cesium, 30.0)).error().message,
-            "the dance does not move the character: no joint leaves its rest pose");
+  EXPECT_EQ(
+      SaveCharacterGlb(dir + "/a.glb", *cesium, CharacterRestClip(*cesium, 30.0)).error().message,
+      "the dance does not move the character: no joint leaves its rest pose");
   CharacterExportOptions unnamed;
   unnamed.animation_name = "";
-  EXPECT_EQ(SaveCharacterGlb(dir + "/a.glb", *cesium, SwingingClip(*cesium), unnamed).error().message,
-            "the dance's animation name must not be empty");
+  EXPECT_EQ(
+      SaveCharacterGlb(dir + "/a.glb", *cesium, SwingingClip(*cesium), unnamed).error().message,
+      "the dance's animation name must not be empty");
 }
 
 }  // namespace choros

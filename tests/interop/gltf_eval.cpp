@@ -65,7 +65,8 @@ Eigen::Matrix3Xd EvaluateNodeWorldPositions(const GltfDocument& doc, int animati
     const nlohmann::json& node = nodes[i];
     if (node.contains("matrix")) {
       Eigen::Matrix4d m;
-      for (int k = 0; k < 16; ++k) m(k % 4, k / 4) = node["matrix"][static_cast<size_t>(k)].get<double>();
+      for (int k = 0; k < 16; ++k)
+        m(k % 4, k / 4) = node["matrix"][static_cast<size_t>(k)].get<double>();
       matrix[i] = m;
     }
     if (node.contains("translation")) {

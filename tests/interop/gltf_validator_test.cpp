@@ -8,10 +8,10 @@
 #include "cli_runner.h"
 #include "core/io/clip_io.h"
 #include "core/io/gltf_writer.h"
-#include "interop_util.h"
-#include "test_clips.h"
 #include "core/sample/sample_dance.h"
 #include "core/synthesis/synthesize.h"
+#include "interop_util.h"
+#include "test_clips.h"
 
 namespace choros {
 namespace {

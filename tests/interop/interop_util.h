@@ -32,7 +32,9 @@ nlohmann::json DumpJointsInBlender(const std::string& path, double frame_rate_hz
                                    const std::vector<int>& frames);
 
 // glTF / our +Y up world to Blender's +Z up world.
-inline Eigen::Vector3d ToBlender(const Eigen::Vector3d& y_up) { return {y_up.x(), -y_up.z(), y_up.y()}; }
+inline Eigen::Vector3d ToBlender(const Eigen::Vector3d& y_up) {
+  return {y_up.x(), -y_up.z(), y_up.y()};
+}
 inline Eigen::Vector3d JsonVector(const nlohmann::json& v) {
   return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
 }

@@ -1,2 +1,9 @@
-file(GLOB io_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+set(io_test_sources
+  bvh_corpus_test.cpp
+  bvh_data_test.cpp
+  bvh_reader_test.cpp
+  bvh_writer_test.cpp
+  clip_load_progress_test.cpp
+  hostile_files_test.cpp
+)
 choros_add_test(test_io SOURCES ${io_test_sources} DEPS choros::io)

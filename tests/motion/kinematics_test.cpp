@@ -7,15 +7,21 @@ namespace {
 // Root (6 channels, ZYX) -> arm (3 channels, ZXY) -> End Site.
 Clip TwoBoneClip() {
   Clip clip;
-  Joint root{"root", -1, {0, 0, 0},
+  Joint root{"root",
+             -1,
+             {0, 0, 0},
              {Channel::kXposition, Channel::kYposition, Channel::kZposition, Channel::kZrotation,
-              Channel::kYrotation, Channel::kXrotation}, 0, false};
-  Joint arm{"arm", 0, {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation}, 0, false};
+              Channel::kYrotation, Channel::kXrotation},
+             0,
+             false};
+  Joint arm{"arm", 0,    {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation},
+            0,     false};
   Joint tip{"arm_end", 1, {1, 0, 0}, {}, 0, true};
   clip.skeleton.joints = {root, arm, tip};
   clip.skeleton.AssignChannelColumns();
   clip.values = Eigen::MatrixXd::Zero(2, 9);
-  clip.values.row(1) << 5, 0, 0, 90, 0, 0, 0, 0, 90;  // root yaw about Z by 90, arm twist about Y by 90
+  clip.values.row(1) << 5, 0, 0, 90, 0, 0, 0, 0,
+      90;  // root yaw about Z by 90, arm twist about Y by 90
   return clip;
 }
 }  // namespace
@@ -46,10 +52,14 @@ TEST(Skeleton, LengthUnitGuessCoversEveryExtentAndFlagsImplausibleHeights) {
     bool plausible;
   };
   const Case cases[] = {
-      {1.7, "m", 1.0, true},          {0.2, "m", 1.0, false},
-      {30.0, "CMU units", 2.54 / 45.0, true}, {5.0, "CMU units", 2.54 / 45.0, false},
-      {68.0, "inches", 0.0254, true}, {170.0, "cm", 0.01, true},
-      {400.0, "cm", 0.01, false},     {1700.0, "mm", 0.001, true},
+      {1.7, "m", 1.0, true},
+      {0.2, "m", 1.0, false},
+      {30.0, "CMU units", 2.54 / 45.0, true},
+      {5.0, "CMU units", 2.54 / 45.0, false},
+      {68.0, "inches", 0.0254, true},
+      {170.0, "cm", 0.01, true},
+      {400.0, "cm", 0.01, false},
+      {1700.0, "mm", 0.001, true},
       {90000.0, "mm", 0.001, false},
   };
   for (const Case& c : cases) {
@@ -80,7 +90,8 @@ TEST(Clip, ValidateNamesTheProblem) {
   EXPECT_EQ(clip.Validate().error().message, "motion contains non-finite values");
   clip = TwoBoneClip();
   clip.frame_rate_hz = 0;
-  EXPECT_EQ(clip.Validate().error().message, "frame rate must be a positive number of frames per second");
+  EXPECT_EQ(clip.Validate().error().message,
+            "frame rate must be a positive number of frames per second");
   clip = TwoBoneClip();
   clip.values = Eigen::MatrixXd::Zero(1, 4);
   EXPECT_EQ(clip.Validate().error().message, "motion has 4 channels but the skeleton declares 9");

@@ -7,8 +7,9 @@
 namespace choros {
 
 TEST(Rotation, EulerRoundTripsForEveryOrderAndStaysNearReference) {
-  const std::array<EulerAxes, 6> orders = {EulerAxes{0, 1, 2}, EulerAxes{0, 2, 1}, EulerAxes{1, 0, 2},
-                                           EulerAxes{1, 2, 0}, EulerAxes{2, 0, 1}, EulerAxes{2, 1, 0}};
+  const std::array<EulerAxes, 6> orders = {EulerAxes{0, 1, 2}, EulerAxes{0, 2, 1},
+                                           EulerAxes{1, 0, 2}, EulerAxes{1, 2, 0},
+                                           EulerAxes{2, 0, 1}, EulerAxes{2, 1, 0}};
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> angle(-179.0, 179.0);
   for (const EulerAxes& axes : orders) {

@@ -131,7 +131,8 @@ TEST(ProjectPipeline, BeatSyncedSeamsAreAsSmoothAsUnsyncedOnes) {
   EXPECT_EQ(synced->dance.clip.frame_count(), 1500);
   const double free_smoothness = free_run->dance.metrics.seam_smoothness;
   const double synced_smoothness = synced->dance.metrics.seam_smoothness;
-  std::printf("seam smoothness: unsynced %.3f, beat-synced %.3f\n", free_smoothness, synced_smoothness);
+  std::printf("seam smoothness: unsynced %.3f, beat-synced %.3f\n", free_smoothness,
+              synced_smoothness);
   EXPECT_LE(synced_smoothness, std::max(1.0, free_smoothness * 1.25));
 }
 

@@ -179,32 +179,39 @@ TEST(Project, MusicBeatSyncFlagRoundTripsAndIsOnInOlderFiles) {
 }
 
 TEST(Project, RefusesANewerSchema) {
-  Result<Project> r = ParseProject(R"({"format": "choros-project", "schema_version": 7})", "new.choros", "/");
+  Result<Project> r =
+      ParseProject(R"({"format": "choros-project", "schema_version": 7})", "new.choros", "/");
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().Format(),
-            "new.choros: was written by a newer Choros (project schema 7; this version reads up to 1)");
+  EXPECT_EQ(
+      r.error().Format(),
+      "new.choros: was written by a newer Choros (project schema 7; this version reads up to 1)");
 }
 
 TEST(Project, ReportsLineAndColumnOfCorruptJson) {
-  const std::string text = "{\n  \"format\": \"choros-project\",\n  \"schema_version\": 1,\n  \"takes\": [,]\n}\n";
+  const std::string text =
+      "{\n  \"format\": \"choros-project\",\n  \"schema_version\": 1,\n  \"takes\": [,]\n}\n";
   Result<Project> r = ParseProject(text, "bad.choros", "/");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().line, 4);
   EXPECT_EQ(r.error().column, 13);
-  EXPECT_EQ(r.error().Format().rfind("bad.choros:4:13: not a valid project file: ", 0), 0u) << r.error().Format();
+  EXPECT_EQ(r.error().Format().rfind("bad.choros:4:13: not a valid project file: ", 0), 0u)
+      << r.error().Format();
 }
 
 TEST(Project, NamesTheKeyOfAWrongValue) {
   const auto parse = [](const std::string& body) {
-    return ParseProject(R"({"format": "choros-project", "schema_version": 1, )" + body + "}", "p.choros", "/");
+    return ParseProject(R"({"format": "choros-project", "schema_version": 1, )" + body + "}",
+                        "p.choros", "/");
   };
   EXPECT_EQ(parse(R"("segmentation": {"tolerance": "wide"})").error().Format(),
             "p.choros: 'segmentation.tolerance' must be a finite number");
   EXPECT_EQ(parse(R"("synthesis": {"walk": {"tie_break": "coin"}})").error().Format(),
             "p.choros: 'synthesis.walk.tie_break' must be \"cheapest\" or \"seeded_random\"");
-  EXPECT_EQ(parse(R"("takes": [{"path": ""}])").error().Format(), "p.choros: 'takes[0].path' must name the take's file");
-  EXPECT_EQ(parse(R"("takes": [{"path": "a.bvh", "manual_boundaries": [0, 5, 5]}])").error().Format(),
-            "p.choros: take 1: manual boundaries must be increasing frame numbers >= 0");
+  EXPECT_EQ(parse(R"("takes": [{"path": ""}])").error().Format(),
+            "p.choros: 'takes[0].path' must name the take's file");
+  EXPECT_EQ(
+      parse(R"("takes": [{"path": "a.bvh", "manual_boundaries": [0, 5, 5]}])").error().Format(),
+      "p.choros: take 1: manual boundaries must be increasing frame numbers >= 0");
   EXPECT_EQ(parse(R"("synthesis": {"graph": {"added_edges": [[1]]}})").error().Format(),
             "p.choros: 'synthesis.graph.added_edges' must be a list of [from, to] pairs");
   EXPECT_FALSE(ParseProject("[1, 2]", "p.choros", "/").ok());
@@ -216,52 +223,70 @@ TEST(Project, NamesTheKeyOfAWrongValue) {
 // names the file and the key, never an exception and never a value truncated modulo 2^32.
 TEST(Project, RefusesWrongTypesAndOutOfRangeNumbersNamingTheKey) {
   const auto parse = [](const std::string& body) {
-    return ParseProject(R"({"format": "choros-project", "schema_version": 1, )" + body + "}", "p.choros", "/");
+    return ParseProject(R"({"format": "choros-project", "schema_version": 1, )" + body + "}",
+                        "p.choros", "/");
   };
-  const std::string not_a_project = "p.choros: not a Choros project file (missing \"format\": \"choros-project\")";
+  const std::string not_a_project =
+      "p.choros: not a Choros project file (missing \"format\": \"choros-project\")";
   for (const char* format : {"5", "null", "[]", "{}"}) {
-    Result<Project> r = ParseProject(std::string(R"({"format": )") + format + R"(, "schema_version": 1})",
-                                     "p.choros", "/");
+    Result<Project> r = ParseProject(
+        std::string(R"({"format": )") + format + R"(, "schema_version": 1})", "p.choros", "/");
     ASSERT_FALSE(r.ok()) << format;
     EXPECT_EQ(r.error().Format(), not_a_project);
   }
-  Result<Project> r = ParseProject("{\"format\": \"choros-project\",\n \"schema_version\": 1e400}", "p.choros", "/");
+  Result<Project> r = ParseProject("{\"format\": \"choros-project\",\n \"schema_version\": 1e400}",
+                                   "p.choros", "/");
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().Format(),
-            "p.choros:2:20: 'schema_version' is out of range: 1e400 (numbers must lie within +-1.8e308)");
-  EXPECT_EQ(parse(R"("segmentation": {"tolerance": -1e400})").error().Format(),
-            "p.choros:1:81: 'segmentation.tolerance' is out of range: -1e400 (numbers must lie within "
-            "+-1.8e308)");
-  EXPECT_EQ(parse(R"("takes": [{"path": "a.bvh", "pinned_boundaries": [3, 1e999]}])").error().message,
-            "'takes[0].pinned_boundaries[1]' is out of range: 1e999 (numbers must lie within +-1.8e308)");
+  EXPECT_EQ(
+      r.error().Format(),
+      "p.choros:2:20: 'schema_version' is out of range: 1e400 (numbers must lie within +-1.8e308)");
+  EXPECT_EQ(
+      parse(R"("segmentation": {"tolerance": -1e400})").error().Format(),
+      "p.choros:1:81: 'segmentation.tolerance' is out of range: -1e400 (numbers must lie within "
+      "+-1.8e308)");
+  EXPECT_EQ(
+      parse(R"("takes": [{"path": "a.bvh", "pinned_boundaries": [3, 1e999]}])").error().message,
+      "'takes[0].pinned_boundaries[1]' is out of range: 1e999 (numbers must lie within +-1.8e308)");
 
-  r = ParseProject(R"({"format": "choros-project", "schema_version": 4294967297})", "p.choros", "/");
+  r = ParseProject(R"({"format": "choros-project", "schema_version": 4294967297})", "p.choros",
+                   "/");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().Format(),
-            "p.choros: was written by a newer Choros (project schema 4294967297; this version reads up to 1)");
-  r = ParseProject(R"({"format": "choros-project", "schema_version": -4294967295})", "p.choros", "/");
+            "p.choros: was written by a newer Choros (project schema 4294967297; this version "
+            "reads up to 1)");
+  r = ParseProject(R"({"format": "choros-project", "schema_version": -4294967295})", "p.choros",
+                   "/");
   EXPECT_EQ(r.error().Format(), "p.choros: 'schema_version' must be at least 1");
   const std::string int_range = "must be an integer from -2147483648 to 2147483647";
-  EXPECT_EQ(parse(R"("takes": [{"path": "a.bvh", "pinned_boundaries": [4294967396]}])").error().Format(),
-            "p.choros: 'takes[0].pinned_boundaries[0]' " + int_range);
-  EXPECT_EQ(parse(R"("takes": [{"path": "a.bvh", "pinned_boundaries": [2147483648]}])").error().Format(),
-            "p.choros: 'takes[0].pinned_boundaries[0]' " + int_range);
-  EXPECT_EQ(parse(R"("takes": [{"path": "a.bvh", "manual_boundaries": [0, -2147483649]}])").error().Format(),
+  EXPECT_EQ(
+      parse(R"("takes": [{"path": "a.bvh", "pinned_boundaries": [4294967396]}])").error().Format(),
+      "p.choros: 'takes[0].pinned_boundaries[0]' " + int_range);
+  EXPECT_EQ(
+      parse(R"("takes": [{"path": "a.bvh", "pinned_boundaries": [2147483648]}])").error().Format(),
+      "p.choros: 'takes[0].pinned_boundaries[0]' " + int_range);
+  EXPECT_EQ(parse(R"("takes": [{"path": "a.bvh", "manual_boundaries": [0, -2147483649]}])")
+                .error()
+                .Format(),
             "p.choros: 'takes[0].manual_boundaries[1]' " + int_range);
   EXPECT_EQ(parse(R"("synthesis": {"output_frames": 18446744073709551615})").error().Format(),
             "p.choros: 'synthesis.output_frames' " + int_range);
-  EXPECT_EQ(parse(R"("synthesis": {"walk": {"pins": [{"position": 4294967396, "pattern": 1}]}})").error().Format(),
+  EXPECT_EQ(parse(R"("synthesis": {"walk": {"pins": [{"position": 4294967396, "pattern": 1}]}})")
+                .error()
+                .Format(),
             "p.choros: 'synthesis.walk.pins[0].position' " + int_range);
   EXPECT_EQ(parse(R"("synthesis": {"walk": {"start_pattern": 4294967297}})").error().Format(),
             "p.choros: 'synthesis.walk.start_pattern' " + int_range);
   EXPECT_EQ(parse(R"("synthesis": {"graph": {"added_edges": [[1, 4294967298]]}})").error().Format(),
             "p.choros: 'synthesis.graph.added_edges' must be a list of [from, to] pairs");
-  EXPECT_EQ(parse(R"("music": {"path": "a.ogg", "beats_per_pattern": -2147483652})").error().Format(),
-            "p.choros: 'music.beats_per_pattern' " + int_range);
+  EXPECT_EQ(
+      parse(R"("music": {"path": "a.ogg", "beats_per_pattern": -2147483652})").error().Format(),
+      "p.choros: 'music.beats_per_pattern' " + int_range);
   EXPECT_EQ(parse(R"("synthesis": {"walk": {"seed": -1}})").error().Format(),
             "p.choros: 'synthesis.walk.seed' must be a non-negative integer");
-  EXPECT_EQ(parse(R"("segmentation": null)").error().Format(), "p.choros: 'segmentation' must be an object");
-  EXPECT_EQ(parse(R"("takes": [{"path": []}])").error().Format(), "p.choros: 'takes[0].path' must be a string");
+  EXPECT_EQ(parse(R"("segmentation": null)").error().Format(),
+            "p.choros: 'segmentation' must be an object");
+  EXPECT_EQ(parse(R"("takes": [{"path": []}])").error().Format(),
+            "p.choros: 'takes[0].path' must be a string");
 }
 
 // 200,000 pins: the duplicate check is O(n log n) (a pairwise one took 30 s), and a pin past the
@@ -269,11 +294,13 @@ TEST(Project, RefusesWrongTypesAndOutOfRangeNumbersNamingTheKey) {
 TEST(Project, ChecksManyWalkPinsQuicklyAndBoundsTheirPositions) {
   std::string pins;
   for (int i = 0; i < 200000; ++i) {
-    pins += (i ? ", " : "") + std::string(R"({"position": )") + std::to_string(i) + R"(, "pattern": 0})";
+    pins += (i ? ", " : "") + std::string(R"({"position": )") + std::to_string(i) +
+            R"(, "pattern": 0})";
   }
   const auto parse = [](const std::string& synthesis) {
-    return ParseProject(R"({"format": "choros-project", "schema_version": 1, "synthesis": )" + synthesis + "}",
-                        "p.choros", "/");
+    return ParseProject(
+        R"({"format": "choros-project", "schema_version": 1, "synthesis": )" + synthesis + "}",
+        "p.choros", "/");
   };
   Result<Project> r = parse(R"({"walk": {"pins": [)" + pins + "]}}");
   ASSERT_TRUE(r.ok()) << r.error().Format();
@@ -284,7 +311,8 @@ TEST(Project, ChecksManyWalkPinsQuicklyAndBoundsTheirPositions) {
   r = parse(R"({"output_frames": 900, "walk": {"pins": [{"position": 100000000, "pattern": 1}]}})");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().Format(),
-            "p.choros: walk pin at position 100000000 lies beyond the output: 900 frames hold at most 900 "
+            "p.choros: walk pin at position 100000000 lies beyond the output: 900 frames hold at "
+            "most 900 "
             "patterns");
 }
 

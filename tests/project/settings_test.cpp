@@ -120,10 +120,12 @@ SettingValue OtherValue(const SettingSpec& spec) {
       candidates = {SettingValue(!std::get<bool>(fallback))};
       break;
     case SettingType::kChoice:
-      for (size_t i = 0; i < spec.choices.size(); ++i) candidates.emplace_back(static_cast<std::int64_t>(i));
+      for (size_t i = 0; i < spec.choices.size(); ++i)
+        candidates.emplace_back(static_cast<std::int64_t>(i));
       break;
     case SettingType::kUnsigned:
-      candidates = {SettingValue(std::uint64_t{18446744073709551615ull}), SettingValue(std::uint64_t{7})};
+      candidates = {SettingValue(std::uint64_t{18446744073709551615ull}),
+                    SettingValue(std::uint64_t{7})};
       break;
     case SettingType::kInt:
     case SettingType::kDouble: {
@@ -222,7 +224,8 @@ TEST(SettingTable, EveryEntryRoundTripsThroughTheProjectFile) {
     Result<Project> back = ParseProject(text, "p.choros", "/d");
     ASSERT_TRUE(back.ok()) << spec.key << ": " << back.error().Format();
     EXPECT_EQ(spec.Get(*back), value) << spec.key << "\n" << text;
-    EXPECT_TRUE(static_cast<const PipelineSettings&>(*back) == static_cast<const PipelineSettings&>(p))
+    EXPECT_TRUE(static_cast<const PipelineSettings&>(*back) ==
+                static_cast<const PipelineSettings&>(p))
         << spec.key;
     if (spec.optional()) {
       spec.Set(p, std::monostate{});
@@ -239,12 +242,14 @@ TEST(SettingTable, OutOfRangeValuesAreRefusedNamingTheKey) {
     std::vector<double> bad;
     if (std::isfinite(spec.min)) bad.push_back(spec.min_open ? spec.min : spec.min - 1);
     if (std::isfinite(spec.max)) bad.push_back(spec.max_open ? spec.max : spec.max + 1);
-    if (!spec.choices.empty() && spec.type() != SettingType::kChoice && spec.type() != SettingType::kBool) {
+    if (!spec.choices.empty() && spec.type() != SettingType::kChoice &&
+        spec.type() != SettingType::kBool) {
       bad.push_back(spec.choices.front().value + 0.125);
     }
     for (double x : bad) {
-      const SettingValue v = spec.type() == SettingType::kInt ? SettingValue(static_cast<std::int64_t>(x))
-                                                              : SettingValue(x);
+      const SettingValue v = spec.type() == SettingType::kInt
+                                 ? SettingValue(static_cast<std::int64_t>(x))
+                                 : SettingValue(x);
       const std::string problem = CheckSettingValue(spec, v);
       EXPECT_FALSE(problem.empty()) << spec.key << " = " << x;
       Project p = BaseProject(spec);
@@ -263,8 +268,10 @@ TEST(SettingTable, OutOfRangeValuesAreRefusedNamingTheKey) {
   // The texts themselves.
   const SettingSpec& tolerance = *FindSetting("segmentation.tolerance");
   EXPECT_EQ(CheckSettingValue(tolerance, 1.0), "must be above 0 and below 1, got 1");
-  EXPECT_EQ(CheckSettingValue(*FindSetting("segmentation.step_weight"), -0.5), "must be at least 0, got -0.5");
-  EXPECT_EQ(CheckSettingValue(*FindSetting("music.tempo_factor"), 3.0), "must be 1, 2 or 0.5, got 3");
+  EXPECT_EQ(CheckSettingValue(*FindSetting("segmentation.step_weight"), -0.5),
+            "must be at least 0, got -0.5");
+  EXPECT_EQ(CheckSettingValue(*FindSetting("music.tempo_factor"), 3.0),
+            "must be 1, 2 or 0.5, got 3");
   EXPECT_EQ(CheckSettingValue(*FindSetting("synthesis.graph.up_axis"), std::int64_t{3}),
             "must be from 0 to 2, got 3");
   EXPECT_EQ(CheckSettingValue(tolerance, std::nan("")), "must be a finite number");

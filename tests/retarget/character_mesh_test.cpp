@@ -25,7 +25,8 @@ std::string TempPath(const std::string& name) {
 
 // Height of the character's rest-pose skin (y extent over every vertex).
 float RestHeight(const Character& character, const CharacterMeshData& mesh) {
-  const std::vector<Eigen::Matrix4f> skinning = SkinningMatrices(character, CharacterRestMatrices(character));
+  const std::vector<Eigen::Matrix4f> skinning =
+      SkinningMatrices(character, CharacterRestMatrices(character));
   float lo = std::numeric_limits<float>::max();
   float hi = -lo;
   std::vector<Eigen::Vector3f> positions;
@@ -43,15 +44,16 @@ float RestHeight(const Character& character, const CharacterMeshData& mesh) {
 // For each character: the rest pose skinned by SkinPrimitive puts every skinned vertex where the
 // mesh node puts it unskinned (both characters are bound in their rest pose), weights sum to 1,
 // every joint and triangle index is in range, normals are unit length.
-void CheckRestSkin(const std::string& path, int expected_primitives, int expected_rigid, float min_height,
-                   float max_height) {
+void CheckRestSkin(const std::string& path, int expected_primitives, int expected_rigid,
+                   float min_height, float max_height) {
   Result<Character> character = LoadCharacter(path);
   ASSERT_TRUE(character.ok()) << character.error().Format();
   Result<CharacterMeshData> mesh = LoadCharacterMesh(*character);
   ASSERT_TRUE(mesh.ok()) << mesh.error().Format();
   EXPECT_EQ(static_cast<int>(mesh->primitives.size()), expected_primitives);
-  const int rigid = static_cast<int>(std::count_if(mesh->primitives.begin(), mesh->primitives.end(),
-                                                   [](const CharacterPrimitive& p) { return p.rigid; }));
+  const int rigid =
+      static_cast<int>(std::count_if(mesh->primitives.begin(), mesh->primitives.end(),
+                                     [](const CharacterPrimitive& p) { return p.rigid; }));
   EXPECT_EQ(rigid, expected_rigid);
   const float height = RestHeight(*character, *mesh);
   EXPECT_GT(height, min_height);
@@ -113,8 +115,9 @@ TEST(CharacterMesh, RigidPartsFollowTheirJoint) {
   ASSERT_TRUE(character.ok()) << character.error().Format();
   Result<CharacterMeshData> mesh = LoadCharacterMesh(*character);
   ASSERT_TRUE(mesh.ok()) << mesh.error().Format();
-  const auto helmet = std::find_if(mesh->primitives.begin(), mesh->primitives.end(),
-                                   [](const CharacterPrimitive& p) { return p.name == "Knight_Helmet"; });
+  const auto helmet =
+      std::find_if(mesh->primitives.begin(), mesh->primitives.end(),
+                   [](const CharacterPrimitive& p) { return p.name == "Knight_Helmet"; });
   ASSERT_NE(helmet, mesh->primitives.end());
   ASSERT_TRUE(helmet->rigid);
   const int joint = helmet->joints[0][0];
@@ -169,7 +172,8 @@ TEST(CharacterMesh, BadInputNamesTheFile) {
     {
       std::ofstream out(path);
       out << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n"
-             " End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.033333\n0 0 0\n";
+             " End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.033333\n0 0 "
+             "0\n";
     }
     Result<Character> character = LoadCharacter(path);
     ASSERT_TRUE(character.ok()) << character.error().Format();
@@ -204,7 +208,8 @@ TEST(CharacterMesh, BadInputNamesTheFile) {
     ASSERT_FALSE(mesh.ok());
     EXPECT_NE(mesh.error().Format().find(path), std::string::npos) << mesh.error().Format();
     EXPECT_NE(mesh.error().Format().find("accessor 0"), std::string::npos) << mesh.error().Format();
-    EXPECT_NE(mesh.error().Format().find("past the end"), std::string::npos) << mesh.error().Format();
+    EXPECT_NE(mesh.error().Format().find("past the end"), std::string::npos)
+        << mesh.error().Format();
     std::filesystem::remove(path);
   }
   // A skeleton (animated nodes) whose only mesh is neither skinned nor below a joint.
@@ -231,7 +236,8 @@ TEST(CharacterMesh, BadInputNamesTheFile) {
     Result<CharacterMeshData> mesh = LoadCharacterMesh(*character);
     ASSERT_FALSE(mesh.ok());
     EXPECT_NE(mesh.error().Format().find(path), std::string::npos) << mesh.error().Format();
-    EXPECT_NE(mesh.error().Format().find("no skinned mesh"), std::string::npos) << mesh.error().Format();
+    EXPECT_NE(mesh.error().Format().find("no skinned mesh"), std::string::npos)
+        << mesh.error().Format();
     std::filesystem::remove(path);
   }
 }

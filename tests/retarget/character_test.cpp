@@ -12,9 +12,11 @@
 namespace choros {
 namespace {
 
-std::string SharedFile(const std::string& relative) { return std::string(CHOROS_SHARED_DIR) + "/data/" + relative; }
+std::string SharedFile(const std::string& relative) {
+  return std::string(CHOROS_SHARED_DIR) + "/data/" + relative;
+}
 
-#define SKIP_WITHOUT(path)                                              \
+#define SKIP_WITHOUT(path) \
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent"
 
 // Largest distance between the clip's FK and the character's rest world positions.
@@ -43,11 +45,13 @@ TEST(Character, CesiumManKeepsMatrixAncestorsAndRestRotations) {
   // (CesiumMan is bound in its rest pose, in the space of the Armature node's parent).
   const Eigen::Matrix4d scene_to_bind = c->root_parent_world.inverse();
   for (const CharacterJoint& joint : c->joints) {
-    EXPECT_TRUE((joint.inverse_bind * scene_to_bind * joint.rest_world).isIdentity(1e-3)) << joint.name
-        << "\n" << joint.inverse_bind * scene_to_bind * joint.rest_world;
+    EXPECT_TRUE((joint.inverse_bind * scene_to_bind * joint.rest_world).isIdentity(1e-3))
+        << joint.name << "\n"
+        << joint.inverse_bind * scene_to_bind * joint.rest_world;
   }
   // The head is up (+Y, scene space) from the hips.
-  EXPECT_GT(c->RestPosition(c->FindJoint("Skeleton_neck_joint_2")).y(), c->RestPosition(0).y() + 0.3);
+  EXPECT_GT(c->RestPosition(c->FindJoint("Skeleton_neck_joint_2")).y(),
+            c->RestPosition(0).y() + 0.3);
   EXPECT_LT(RestClipError(*c), 1e-9);
 }
 

@@ -27,10 +27,12 @@ TEST(PoseKernels, Atan2MatchesTheLibrary) {
   }
   EXPECT_LE(worst, 2e-15);
   // The edges of the range reductions and of the quadrants, and the library's special cases.
-  for (double r : {0.66, std::nextafter(0.66, 1.0), 2.41421356237309504880, 2.4142135623730954, 1.0, 1e-300, 1e300}) {
+  for (double r : {0.66, std::nextafter(0.66, 1.0), 2.41421356237309504880, 2.4142135623730954, 1.0,
+                   1e-300, 1e300}) {
     for (double sy : {1.0, -1.0}) {
       for (double sx : {1.0, -1.0}) {
-        EXPECT_NEAR(FastAtan2(sy * r, sx), std::atan2(sy * r, sx), 1e-15) << r << " " << sy << " " << sx;
+        EXPECT_NEAR(FastAtan2(sy * r, sx), std::atan2(sy * r, sx), 1e-15)
+            << r << " " << sy << " " << sx;
       }
     }
   }
@@ -73,7 +75,8 @@ TEST(PoseKernels, SinCosDegreesMatchesTheLibrary) {
     // The library's argument degrees * pi / 180 is itself rounded, by up to 2e-18 per degree.
     const double r = degrees * M_PI / 180.0;
     const double allowed = 2e-16 + 4e-18 * std::abs(degrees);
-    worst = std::max(worst, std::max(std::abs(s - std::sin(r)), std::abs(c - std::cos(r))) / allowed);
+    worst =
+        std::max(worst, std::max(std::abs(s - std::sin(r)), std::abs(c - std::cos(r))) / allowed);
   }
   EXPECT_LE(worst, 1.0);
   // Quarter turns are exact, and the reduction's boundaries are continuous.
@@ -105,12 +108,15 @@ TEST(PoseKernels, EulerZxyMatchesMatrixToEuler) {
   double worst = 0.0;
   for (int i = 0; i < 200000; ++i) {
     Eigen::Vector3d degrees(angle(random), angle(random), angle(random));
-    if (i % 10 == 0) degrees[1] = (i % 20 == 0 ? 90.0 : -90.0) + (i % 30 == 0 ? 0.0 : 1e-5 * angle(random));
-    const Eigen::Matrix3d parent = EulerToMatrix(zxy, Eigen::Vector3d(angle(random), angle(random), angle(random)));
+    if (i % 10 == 0)
+      degrees[1] = (i % 20 == 0 ? 90.0 : -90.0) + (i % 30 == 0 ? 0.0 : 1e-5 * angle(random));
+    const Eigen::Matrix3d parent =
+        EulerToMatrix(zxy, Eigen::Vector3d(angle(random), angle(random), angle(random)));
     const Eigen::Matrix3d world = parent * EulerToMatrix(zxy, degrees);
     // The previous frame: near the answer or anywhere.
-    const Eigen::Vector3d near = i % 2 == 0 ? Eigen::Vector3d(degrees + Eigen::Vector3d::Constant(3.0))
-                                            : Eigen::Vector3d(angle(random), angle(random), angle(random));
+    const Eigen::Vector3d near = i % 2 == 0
+                                     ? Eigen::Vector3d(degrees + Eigen::Vector3d::Constant(3.0))
+                                     : Eigen::Vector3d(angle(random), angle(random), angle(random));
     const Eigen::Vector3d expected = MatrixToEuler(zxy, parent.transpose() * world, near);
     const Eigen::Vector3d local = LocalEulerZxy(parent, world, near);
     const Eigen::Vector3d root = EulerZxy(world, near);
@@ -126,7 +132,9 @@ TEST(PoseKernels, EulerZxyMatchesMatrixToEuler) {
               cos_beta > 1e-2 ? 1e-9 : 1e-5)
         << i;
   }
-  std::printf("largest difference from MatrixToEuler (scaled to 1e-9 away from gimbal lock): %.3g deg\n", worst);
+  std::printf(
+      "largest difference from MatrixToEuler (scaled to 1e-9 away from gimbal lock): %.3g deg\n",
+      worst);
 }
 
 TEST(PoseKernels, PoserMatchesComputeWorldPose) {
@@ -134,11 +142,12 @@ TEST(PoseKernels, PoserMatchesComputeWorldPose) {
   // path), an End Site.
   Skeleton skeleton;
   const std::vector<std::vector<Channel>> orders = {
-      {Channel::kXposition, Channel::kYposition, Channel::kZposition, Channel::kZrotation, Channel::kXrotation,
-       Channel::kYrotation},
+      {Channel::kXposition, Channel::kYposition, Channel::kZposition, Channel::kZrotation,
+       Channel::kXrotation, Channel::kYrotation},
       {Channel::kXrotation, Channel::kYrotation, Channel::kZrotation},
       {Channel::kYrotation, Channel::kZrotation, Channel::kXrotation},
-      {Channel::kZposition, Channel::kXposition, Channel::kYrotation, Channel::kXrotation, Channel::kZrotation},
+      {Channel::kZposition, Channel::kXposition, Channel::kYrotation, Channel::kXrotation,
+       Channel::kZrotation},
       {Channel::kXrotation, Channel::kZrotation},
       {Channel::kZrotation, Channel::kXscale, Channel::kYrotation},
       {}};
@@ -146,7 +155,8 @@ TEST(PoseKernels, PoserMatchesComputeWorldPose) {
     Joint joint;
     joint.name = "j" + std::to_string(j);
     joint.parent = static_cast<int>(j) - 1;
-    joint.offset = Eigen::Vector3d(1.0 + static_cast<double>(j), 2.0, -0.5 * static_cast<double>(j));
+    joint.offset =
+        Eigen::Vector3d(1.0 + static_cast<double>(j), 2.0, -0.5 * static_cast<double>(j));
     joint.channels = orders[j];
     joint.end_site = orders[j].empty();
     skeleton.joints.push_back(joint);
@@ -169,7 +179,8 @@ TEST(PoseKernels, PoserMatchesComputeWorldPose) {
     ASSERT_EQ(rotations.size(), skeleton.joints.size());
     EXPECT_LT((positions - expected.positions).cwiseAbs().maxCoeff(), 1e-9) << f;
     for (size_t j = 0; j < rotations.size(); ++j) {
-      EXPECT_LT((rotations[j] - expected.rotations[j]).cwiseAbs().maxCoeff(), 1e-12 * 400.0) << f << " " << j;
+      EXPECT_LT((rotations[j] - expected.rotations[j]).cwiseAbs().maxCoeff(), 1e-12 * 400.0)
+          << f << " " << j;
     }
   }
 }

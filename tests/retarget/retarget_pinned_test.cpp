@@ -71,7 +71,8 @@ void CompareWithDump(const std::string& what, const Eigen::MatrixXd& values) {
     if (std::isalnum(static_cast<unsigned char>(ch)) == 0) ch = '_';
   }
   const std::string path = std::string(dir) + "/" + name + ".bin";
-  const std::string_view bytes(reinterpret_cast<const char*>(values.data()), sizeof(double) * static_cast<size_t>(values.size()));
+  const std::string_view bytes(reinterpret_cast<const char*>(values.data()),
+                               sizeof(double) * static_cast<size_t>(values.size()));
   Result<std::string> old = ReadFileBytes(path);
   if (!old.ok()) {
     EXPECT_TRUE(WriteFileAtomically(path, bytes).ok()) << path;
@@ -94,16 +95,19 @@ void CompareWithDump(const std::string& what, const Eigen::MatrixXd& values) {
   EXPECT_LE(worst, 1e-9) << what;
 }
 
-void ExpectPinned(const std::string& what, const RetargetResult& result, const Fingerprint& pinned) {
+void ExpectPinned(const std::string& what, const RetargetResult& result,
+                  const Fingerprint& pinned) {
   CompareWithDump(what, result.clip.values);
   const Fingerprint print = Print(result);
-  std::printf("{%d, %d, {%.17g, %.17g, %.17g, %.17g}, %d, %d, %.17g},  // %s\n", print.rows, print.cols,
-              print.projection[0], print.projection[1], print.projection[2], print.projection[3], print.locked_runs,
-              print.unreachable_frames, print.scale, what.c_str());
+  std::printf("{%d, %d, {%.17g, %.17g, %.17g, %.17g}, %d, %d, %.17g},  // %s\n", print.rows,
+              print.cols, print.projection[0], print.projection[1], print.projection[2],
+              print.projection[3], print.locked_runs, print.unreachable_frames, print.scale,
+              what.c_str());
   EXPECT_EQ(print.rows, pinned.rows) << what;
   EXPECT_EQ(print.cols, pinned.cols) << what;
   for (int k = 0; k < kProjections; ++k) {
-    EXPECT_NEAR(print.projection[static_cast<size_t>(k)], pinned.projection[static_cast<size_t>(k)], 1e-9)
+    EXPECT_NEAR(print.projection[static_cast<size_t>(k)], pinned.projection[static_cast<size_t>(k)],
+                1e-9)
         << what << " projection " << k;
   }
   EXPECT_EQ(print.locked_runs, pinned.locked_runs) << what;
@@ -112,7 +116,8 @@ void ExpectPinned(const std::string& what, const RetargetResult& result, const F
 }
 
 RetargetResult RetargetOnto(const Clip& source, const Character& character) {
-  Result<JointMap> map = AutoMapJoints(MakeRigView(source.skeleton, "source"), MakeRigView(character));
+  Result<JointMap> map =
+      AutoMapJoints(MakeRigView(source.skeleton, "source"), MakeRigView(character));
   EXPECT_TRUE(map.ok()) << map.error().Format();
   if (!map.ok()) return {};
   Result<RetargetResult> out = Retarget(source, character, *map);
@@ -124,7 +129,8 @@ RetargetResult RetargetOnto(const Clip& source, const Character& character) {
 Character Reproportioned(const Skeleton& skeleton) {
   Skeleton other = skeleton;
   for (Joint& joint : other.joints) {
-    const bool leg = joint.name.find("Leg") != std::string::npos || joint.name.find("Foot") != std::string::npos;
+    const bool leg =
+        joint.name.find("Leg") != std::string::npos || joint.name.find("Foot") != std::string::npos;
     joint.offset *= leg ? 1.15 : 0.9;
   }
   return CharacterFromSkeleton(other, "target.bvh");
@@ -139,15 +145,19 @@ Character RestRotated(const Character& plain) {
     CharacterJoint& joint = turned.joints[static_cast<size_t>(j)];
     const double w = Weight(state), x = Weight(state), y = Weight(state), z = Weight(state);
     joint.rest_rotation = Eigen::Quaterniond(w, x, y, z).normalized();
-    const Eigen::Matrix3d parent = joint.parent < 0 ? Eigen::Matrix3d::Identity() : world[static_cast<size_t>(joint.parent)];
+    const Eigen::Matrix3d parent =
+        joint.parent < 0 ? Eigen::Matrix3d::Identity() : world[static_cast<size_t>(joint.parent)];
     world[static_cast<size_t>(j)] = parent * joint.rest_rotation.toRotationMatrix();
-    const Eigen::Vector3d parent_position = joint.parent < 0 ? Eigen::Vector3d::Zero() : plain.RestPosition(joint.parent);
+    const Eigen::Vector3d parent_position =
+        joint.parent < 0 ? Eigen::Vector3d::Zero() : plain.RestPosition(joint.parent);
     joint.rest_translation = parent.transpose() * (plain.RestPosition(j) - parent_position);
     Eigen::Matrix4d local = Eigen::Matrix4d::Identity();
     local.block<3, 3>(0, 0) = joint.rest_rotation.toRotationMatrix();
     local.block<3, 1>(0, 3) = joint.rest_translation;
     joint.rest_world =
-        (joint.parent < 0 ? Eigen::Matrix4d::Identity() : turned.joints[static_cast<size_t>(joint.parent)].rest_world) * local;
+        (joint.parent < 0 ? Eigen::Matrix4d::Identity()
+                          : turned.joints[static_cast<size_t>(joint.parent)].rest_world) *
+        local;
   }
   return turned;
 }
@@ -159,12 +169,25 @@ TEST(RetargetPinned, SampleOntoReproportionedAndRestRotatedCopies) {
   ASSERT_TRUE(dance.ok());
   const Character reproportioned = Reproportioned(dance->clip.skeleton);
   ExpectPinned("sample -> reproportioned", RetargetOnto(dance->clip, reproportioned),
-               {287, 66, {5843.6594951804263, -301.24875335178649, 3170.0480579175405, 2103.2965858651291}, 26, 0, 1.1499999999999997});
-  ExpectPinned("sample -> rest-rotated", RetargetOnto(dance->clip, RestRotated(reproportioned)),
-               {287, 66, {-1587.2488570439923, -219.34467980062453, -1725.1686864404262, -7708.2920196375208}, 26, 0, 1.1499999999999997});
+               {287,
+                66,
+                {5843.6594951804263, -301.24875335178649, 3170.0480579175405, 2103.2965858651291},
+                26,
+                0,
+                1.1499999999999997});
+  ExpectPinned(
+      "sample -> rest-rotated", RetargetOnto(dance->clip, RestRotated(reproportioned)),
+      {287,
+       66,
+       {-1587.2488570439923, -219.34467980062453, -1725.1686864404262, -7708.2920196375208},
+       26,
+       0,
+       1.1499999999999997});
 }
 
-std::string Shared(const std::string& relative) { return std::string(CHOROS_SHARED_DIR) + "/data/" + relative; }
+std::string Shared(const std::string& relative) {
+  return std::string(CHOROS_SHARED_DIR) + "/data/" + relative;
+}
 
 TEST(RetargetPinned, RealTakesOntoCharactersAndSkeletons) {
   struct Case {
@@ -173,18 +196,54 @@ TEST(RetargetPinned, RealTakesOntoCharactersAndSkeletons) {
     Fingerprint pinned;
   };
   const std::vector<Case> cases = {
-      {"cmu-salsa-outworldz/61_01_scaled.bvh", "characters/CesiumMan.glb",
-       {2242, 60, {13066.297239995698, -4987.0562631819048, -29619.972079532716, -13796.959448193345}, 42, 0, 0.98411814951502197}},
-      {"cmu-salsa-outworldz/61_01_scaled.bvh", "characters/KayKit_Knight.glb",
-       {2242, 129, {17054.714794255284, -22502.466289349672, 48266.540585818679, 7402.0772083392085}, 42, 0, 0.41429998973553234}},
-      {"cmu-salsa-outworldz/61_01_scaled.bvh", "cmu-cgspeed-jonathanalderson/02_01.bvh",
-       {2242, 96, {14036.239395070006, -23122.170115780566, -14767.385626622845, -10801.99110099931}, 42, 0, 27.121684565364856}},
-      {"cmu-salsa-outworldz/61_01_scaled.bvh", "bandai-namco-motiondataset/dataset-2_walk_normal_001.bvh",
-       {2242, 72, {-17156.345312965947, 6959.661006203989, -26226.743984195276, 7350.5300436453826}, 42, 0, 132.9351530283987}},
-      {"bandai-namco-motiondataset/dataset-1_walk_normal_001.bvh", "characters/CesiumMan.glb",
-       {195, 60, {-2534.6326677886841, -2011.4167703152837, 3340.8835830508542, -608.86079497370633}, 13, 46, 0.0073976626917318378}},
-      {"cmu-cgspeed-jonathanalderson/02_01.bvh", "characters/KayKit_Knight.glb",
-       {343, 129, {189.34245326937679, -5719.848206159304, 5117.8212626023151, 5671.3679108782771}, 4, 0, 0.015225534312980023}},
+      {"cmu-salsa-outworldz/61_01_scaled.bvh",
+       "characters/CesiumMan.glb",
+       {2242,
+        60,
+        {13066.297239995698, -4987.0562631819048, -29619.972079532716, -13796.959448193345},
+        42,
+        0,
+        0.98411814951502197}},
+      {"cmu-salsa-outworldz/61_01_scaled.bvh",
+       "characters/KayKit_Knight.glb",
+       {2242,
+        129,
+        {17054.714794255284, -22502.466289349672, 48266.540585818679, 7402.0772083392085},
+        42,
+        0,
+        0.41429998973553234}},
+      {"cmu-salsa-outworldz/61_01_scaled.bvh",
+       "cmu-cgspeed-jonathanalderson/02_01.bvh",
+       {2242,
+        96,
+        {14036.239395070006, -23122.170115780566, -14767.385626622845, -10801.99110099931},
+        42,
+        0,
+        27.121684565364856}},
+      {"cmu-salsa-outworldz/61_01_scaled.bvh",
+       "bandai-namco-motiondataset/dataset-2_walk_normal_001.bvh",
+       {2242,
+        72,
+        {-17156.345312965947, 6959.661006203989, -26226.743984195276, 7350.5300436453826},
+        42,
+        0,
+        132.9351530283987}},
+      {"bandai-namco-motiondataset/dataset-1_walk_normal_001.bvh",
+       "characters/CesiumMan.glb",
+       {195,
+        60,
+        {-2534.6326677886841, -2011.4167703152837, 3340.8835830508542, -608.86079497370633},
+        13,
+        46,
+        0.0073976626917318378}},
+      {"cmu-cgspeed-jonathanalderson/02_01.bvh",
+       "characters/KayKit_Knight.glb",
+       {343,
+        129,
+        {189.34245326937679, -5719.848206159304, 5117.8212626023151, 5671.3679108782771},
+        4,
+        0,
+        0.015225534312980023}},
   };
   if (!std::filesystem::exists(Shared(cases[0].source))) GTEST_SKIP() << "../shared/data absent";
   for (const Case& c : cases) {
@@ -192,7 +251,8 @@ TEST(RetargetPinned, RealTakesOntoCharactersAndSkeletons) {
     ASSERT_TRUE(source.ok()) << source.error().Format();
     Result<Character> character = LoadCharacter(Shared(c.target));
     ASSERT_TRUE(character.ok()) << character.error().Format();
-    ExpectPinned(std::string(c.source) + " -> " + c.target, RetargetOnto(*source, *character), c.pinned);
+    ExpectPinned(std::string(c.source) + " -> " + c.target, RetargetOnto(*source, *character),
+                 c.pinned);
   }
 }
 

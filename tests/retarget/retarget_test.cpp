@@ -25,7 +25,8 @@ Clip Sample() {
 }
 
 RetargetResult RetargetOnto(const Clip& source, const Character& character, bool plant_feet) {
-  Result<JointMap> map = AutoMapJoints(MakeRigView(source.skeleton, "sample"), MakeRigView(character));
+  Result<JointMap> map =
+      AutoMapJoints(MakeRigView(source.skeleton, "sample"), MakeRigView(character));
   EXPECT_TRUE(map.ok()) << map.error().Format();
   RetargetSettings settings;
   settings.plant_feet = plant_feet;
@@ -70,8 +71,10 @@ TEST(Retarget, OntoAScaledCopyIsTheScaledMotion) {
   double worst = 0.0;
   for (int f = 0; f < source.frame_count(); ++f) {
     for (int j = 0; j < character.joint_count(); ++j) {
-      const Eigen::Vector3d source_rel = (s.block<1, 3>(f, 3 * j) - s.block<1, 3>(0, 0)).transpose();
-      const Eigen::Vector3d target_rel = (t.block<1, 3>(f, 3 * j) - t.block<1, 3>(0, 0)).transpose();
+      const Eigen::Vector3d source_rel =
+          (s.block<1, 3>(f, 3 * j) - s.block<1, 3>(0, 0)).transpose();
+      const Eigen::Vector3d target_rel =
+          (t.block<1, 3>(f, 3 * j) - t.block<1, 3>(0, 0)).transpose();
       worst = std::max(worst, (target_rel - 2.5 * source_rel).norm());
     }
   }
@@ -87,12 +90,15 @@ TEST(Retarget, OtherRestRotationsSameWorldRestGiveTheSameWorldPositions) {
   std::vector<Eigen::Matrix3d> world(turned.joints.size());
   for (int j = 0; j < turned.joint_count(); ++j) {
     CharacterJoint& joint = turned.joints[static_cast<size_t>(j)];
-    const Eigen::Quaterniond q =
-        Eigen::Quaterniond(coefficient(random), coefficient(random), coefficient(random), coefficient(random)).normalized();
+    const Eigen::Quaterniond q = Eigen::Quaterniond(coefficient(random), coefficient(random),
+                                                    coefficient(random), coefficient(random))
+                                     .normalized();
     joint.rest_rotation = q;
-    const Eigen::Matrix3d parent = joint.parent < 0 ? Eigen::Matrix3d::Identity() : world[static_cast<size_t>(joint.parent)];
+    const Eigen::Matrix3d parent =
+        joint.parent < 0 ? Eigen::Matrix3d::Identity() : world[static_cast<size_t>(joint.parent)];
     world[static_cast<size_t>(j)] = parent * q.toRotationMatrix();
-    const Eigen::Vector3d parent_position = joint.parent < 0 ? Eigen::Vector3d::Zero() : plain.RestPosition(joint.parent);
+    const Eigen::Vector3d parent_position =
+        joint.parent < 0 ? Eigen::Vector3d::Zero() : plain.RestPosition(joint.parent);
     joint.rest_translation = parent.transpose() * (plain.RestPosition(j) - parent_position);
   }
   // FinishRestWorld is internal: recompute rest_world the way the loaders do.
@@ -101,7 +107,10 @@ TEST(Retarget, OtherRestRotationsSameWorldRestGiveTheSameWorldPositions) {
     Eigen::Matrix4d local = Eigen::Matrix4d::Identity();
     local.block<3, 3>(0, 0) = joint.rest_rotation.toRotationMatrix();
     local.block<3, 1>(0, 3) = joint.rest_translation;
-    joint.rest_world = (joint.parent < 0 ? Eigen::Matrix4d::Identity() : turned.joints[static_cast<size_t>(joint.parent)].rest_world) * local;
+    joint.rest_world =
+        (joint.parent < 0 ? Eigen::Matrix4d::Identity()
+                          : turned.joints[static_cast<size_t>(joint.parent)].rest_world) *
+        local;
     ASSERT_LT((turned.RestPosition(j) - plain.RestPosition(j)).norm(), 1e-9);
   }
   const RetargetResult a = RetargetOnto(source, plain, true);
@@ -121,14 +130,17 @@ TEST(Retarget, TPoseSourceOntoAPoseCharacterKeepsArmDirections) {
     const int arm = apose.FindJoint(std::string(side) + "Arm");
     ASSERT_GE(arm, 0);
     const double sign = std::string(side) == "Left" ? -1.0 : 1.0;
-    const Eigen::Matrix3d down = Eigen::AngleAxisd(sign * 40.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d down =
+        Eigen::AngleAxisd(sign * 40.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     for (int j = arm + 1; j < apose.joint_count(); ++j) {
       bool below = false;
-      for (int a = apose.joints[static_cast<size_t>(j)].parent; a >= 0; a = apose.joints[static_cast<size_t>(a)].parent) {
+      for (int a = apose.joints[static_cast<size_t>(j)].parent; a >= 0;
+           a = apose.joints[static_cast<size_t>(a)].parent) {
         below = below || a == arm;
       }
       if (below && apose.joints[static_cast<size_t>(j)].parent == arm) {
-        apose.joints[static_cast<size_t>(j)].rest_translation = down * apose.joints[static_cast<size_t>(j)].rest_translation;
+        apose.joints[static_cast<size_t>(j)].rest_translation =
+            down * apose.joints[static_cast<size_t>(j)].rest_translation;
       }
     }
   }
@@ -136,7 +148,10 @@ TEST(Retarget, TPoseSourceOntoAPoseCharacterKeepsArmDirections) {
     CharacterJoint& joint = apose.joints[static_cast<size_t>(j)];
     Eigen::Matrix4d local = Eigen::Matrix4d::Identity();
     local.block<3, 1>(0, 3) = joint.rest_translation;
-    joint.rest_world = (joint.parent < 0 ? Eigen::Matrix4d::Identity() : apose.joints[static_cast<size_t>(joint.parent)].rest_world) * local;
+    joint.rest_world =
+        (joint.parent < 0 ? Eigen::Matrix4d::Identity()
+                          : apose.joints[static_cast<size_t>(joint.parent)].rest_world) *
+        local;
   }
   Result<JointMap> map = AutoMapJoints(MakeRigView(source.skeleton, "sample"), MakeRigView(apose));
   ASSERT_TRUE(map.ok()) << map.error().Format();
@@ -158,16 +173,20 @@ TEST(Retarget, MapNamingAbsentJointIsAnErrorNamingFileAndJoint) {
   const Character character = CharacterFromSkeleton(source.skeleton, "target.bvh");
   const std::string path = testing::TempDir() + "/bad_map.json";
   ASSERT_TRUE(WriteFileAtomically(path, R"({"joints": [{"source": "Hips", "target": "Hips"},
-    {"source": "NoSuchJoint", "target": "Spine"}]})").ok());
-  Result<JointMap> map = ReadJointMap(path, MakeRigView(source.skeleton, "source.bvh"), MakeRigView(character));
+    {"source": "NoSuchJoint", "target": "Spine"}]})")
+                  .ok());
+  Result<JointMap> map =
+      ReadJointMap(path, MakeRigView(source.skeleton, "source.bvh"), MakeRigView(character));
   ASSERT_FALSE(map.ok());
   EXPECT_EQ(map.error().file, path);
   EXPECT_NE(map.error().message.find("joints[1]"), std::string::npos) << map.error().message;
   EXPECT_NE(map.error().message.find("'NoSuchJoint'"), std::string::npos) << map.error().message;
-  ASSERT_TRUE(WriteFileAtomically(path, R"({"joints": [{"source": "Hips", "target": "Tail"}]})").ok());
+  ASSERT_TRUE(
+      WriteFileAtomically(path, R"({"joints": [{"source": "Hips", "target": "Tail"}]})").ok());
   map = ReadJointMap(path, MakeRigView(source.skeleton, "source.bvh"), MakeRigView(character));
   ASSERT_FALSE(map.ok());
-  EXPECT_NE(map.error().message.find("target joint 'Tail' does not exist in target.bvh"), std::string::npos)
+  EXPECT_NE(map.error().message.find("target joint 'Tail' does not exist in target.bvh"),
+            std::string::npos)
       << map.error().message;
   ASSERT_TRUE(WriteFileAtomically(path, "{not json").ok());
   map = ReadJointMap(path, MakeRigView(source.skeleton, "source.bvh"), MakeRigView(character));
@@ -209,10 +228,12 @@ TEST(Retarget, CharacterWithoutLegsIsAnErrorNamingTheFile) {
   chain.AssignChannelColumns();
   const Character snake = CharacterFromSkeleton(chain, "snake.bvh");
   const Clip source = Sample();
-  Result<JointMap> map = AutoMapJoints(MakeRigView(source.skeleton, "source.bvh"), MakeRigView(snake));
+  Result<JointMap> map =
+      AutoMapJoints(MakeRigView(source.skeleton, "source.bvh"), MakeRigView(snake));
   ASSERT_FALSE(map.ok());
   EXPECT_EQ(map.error().file, "snake.bvh");
-  EXPECT_NE(map.error().message.find("cannot find the legs"), std::string::npos) << map.error().message;
+  EXPECT_NE(map.error().message.find("cannot find the legs"), std::string::npos)
+      << map.error().message;
   // A map that leaves the legs out is refused by the retargeter.
   const Character character = CharacterFromSkeleton(source.skeleton, "target.bvh");
   JointMap partial;
@@ -225,15 +246,19 @@ TEST(Retarget, CharacterWithoutLegsIsAnErrorNamingTheFile) {
 
 TEST(Retarget, FindsRolesOfCommonNamingConventions) {
   struct Rig {
-    std::vector<std::string> names;  // hips, thigh.l, shin.l, foot.l, thigh.r, shin.r, foot.r, spine, head
+    std::vector<std::string>
+        names;  // hips, thigh.l, shin.l, foot.l, thigh.r, shin.r, foot.r, spine, head
   };
   const std::vector<Rig> rigs = {
-      {{"mixamorig:Hips", "mixamorig:LeftUpLeg", "mixamorig:LeftLeg", "mixamorig:LeftFoot", "mixamorig:RightUpLeg",
-        "mixamorig:RightLeg", "mixamorig:RightFoot", "mixamorig:Spine", "mixamorig:Head"}},
-      {{"pelvis", "thigh_l", "calf_l", "foot_l", "thigh_r", "calf_r", "foot_r", "spine_01", "head"}},
+      {{"mixamorig:Hips", "mixamorig:LeftUpLeg", "mixamorig:LeftLeg", "mixamorig:LeftFoot",
+        "mixamorig:RightUpLeg", "mixamorig:RightLeg", "mixamorig:RightFoot", "mixamorig:Spine",
+        "mixamorig:Head"}},
+      {{"pelvis", "thigh_l", "calf_l", "foot_l", "thigh_r", "calf_r", "foot_r", "spine_01",
+        "head"}},
       {{"hips", "thigh.L", "shin.L", "foot.L", "thigh.R", "shin.R", "foot.R", "spine", "head"}},
       {{"hip", "lThigh", "lShin", "lFoot", "rThigh", "rShin", "rFoot", "abdomen", "head"}},
-      {{"Hips", "UpperLeg_L", "LowerLeg_L", "Foot_L", "UpperLeg_R", "LowerLeg_R", "Foot_R", "Spine", "Head"}},
+      {{"Hips", "UpperLeg_L", "LowerLeg_L", "Foot_L", "UpperLeg_R", "LowerLeg_R", "Foot_R", "Spine",
+        "Head"}},
   };
   for (const Rig& rig : rigs) {
     RigView view;
@@ -243,7 +268,7 @@ TEST(Retarget, FindsRolesOfCommonNamingConventions) {
     view.usable.assign(9, true);
     view.rest_positions.resize(3, 9);
     view.rest_positions << 0, 0.1, 0.1, 0.1, -0.1, -0.1, -0.1, 0, 0,  //
-        1, 0.95, 0.5, 0.1, 0.95, 0.5, 0.1, 1.2, 1.6,                   //
+        1, 0.95, 0.5, 0.1, 0.95, 0.5, 0.1, 1.2, 1.6,                  //
         0, 0, 0, 0, 0, 0, 0, 0, 0;
     Result<HumanoidRoles> roles = FindHumanoidRoles(view);
     ASSERT_TRUE(roles.ok()) << rig.names[0] << ": " << roles.error().Format();

@@ -25,8 +25,8 @@ namespace fs = std::filesystem;
 
 struct TwiceFigures {
   FidelityReport fidelity;
-  SeamQuality wrap;            // the loop's last frame into its first, played on
-  double worst_jump = 0.0;     // of the other (cut) seams
+  SeamQuality wrap;         // the loop's last frame into its first, played on
+  double worst_jump = 0.0;  // of the other (cut) seams
   double worst_acceleration = 0.0;
 };
 
@@ -184,14 +184,14 @@ TEST(FidelityRealTakes, LoopWrapIsAsSmoothAsTheOtherSeams) {
     const FidelityReport once =
         MeasureFidelity(dance->patterns.takes, dance->entries, dance->clip, dance->seams, {});
     const TwiceFigures twice = MeasureTwice(*dance, 1);
-    std::printf("| %s | %d / %d | %.2fx | %.2fx | %.2fx | %.2fx | %.2fx / %.2fx | %.2fx / %.2fx | "
-                "%.1f | %.1f |\n",
-                name.c_str(), settings.output_frames, dance->clip.frame_count(),
-                twice.wrap.pose_jump_ratio, twice.worst_jump, twice.wrap.peak_acceleration_ratio,
-                twice.worst_acceleration, once.seam_speed_ratio,
-                twice.fidelity.seam_speed_ratio, once.seam_acceleration_ratio,
-                twice.fidelity.seam_acceleration_ratio, dance->loop.translation.norm(),
-                dance->loop.heading_deg);
+    std::printf(
+        "| %s | %d / %d | %.2fx | %.2fx | %.2fx | %.2fx | %.2fx / %.2fx | %.2fx / %.2fx | "
+        "%.1f | %.1f |\n",
+        name.c_str(), settings.output_frames, dance->clip.frame_count(), twice.wrap.pose_jump_ratio,
+        twice.worst_jump, twice.wrap.peak_acceleration_ratio, twice.worst_acceleration,
+        once.seam_speed_ratio, twice.fidelity.seam_speed_ratio, once.seam_acceleration_ratio,
+        twice.fidelity.seam_acceleration_ratio, dance->loop.translation.norm(),
+        dance->loop.heading_deg);
     ++measured;
     // The wrap plays the recording on: no rougher than the recording or than the dance's other
     // seams; the loop played twice is judged like the loop once.

@@ -30,10 +30,9 @@ double LargestJointGap(const Clip& a, const Clip& b, int offset) {
   const Eigen::MatrixXd wa = WorldPositions(a), wb = WorldPositions(b);
   double gap = 0.0;
   for (Eigen::Index j = 0; j < a.skeleton.joint_count(); ++j) {
-    gap = std::max(gap, (wa.middleCols(3 * j, 3) - wb.middleCols(3 * (j + offset), 3))
-                            .rowwise()
-                            .norm()
-                            .maxCoeff());
+    gap = std::max(
+        gap,
+        (wa.middleCols(3 * j, 3) - wb.middleCols(3 * (j + offset), 3)).rowwise().norm().maxCoeff());
   }
   return gap;
 }
@@ -79,7 +78,8 @@ TEST(RootMotion, RootBoneKeepsEveryJointWhereItWas) {
     }
     // Round trips: BVH and glTF keep the arrangement (glTF in metres: compared to 1e-4 of height).
     for (const char* extension : {".bvh", ".glb"}) {
-      const std::string path = (fs::temp_directory_path() / ("root_bone_test" + std::string(extension))).string();
+      const std::string path =
+          (fs::temp_directory_path() / ("root_bone_test" + std::string(extension))).string();
       ASSERT_TRUE(SaveClip(path, *out).ok());
       Result<Clip> read = LoadClip(path);
       ASSERT_TRUE(read.ok()) << read.error().message;
@@ -88,7 +88,8 @@ TEST(RootMotion, RootBoneKeepsEveryJointWhereItWas) {
       const double scale = RestPoseExtent(read->skeleton) / RestPoseExtent(out->skeleton);
       ASSERT_EQ(a.rows(), b.rows());
       ASSERT_EQ(a.cols(), b.cols());
-      EXPECT_LE((a * scale - b).cwiseAbs().maxCoeff(), 1e-4 * RestPoseExtent(read->skeleton)) << extension;
+      EXPECT_LE((a * scale - b).cwiseAbs().maxCoeff(), 1e-4 * RestPoseExtent(read->skeleton))
+          << extension;
       fs::remove(path);
     }
   }
@@ -113,10 +114,10 @@ TEST(RootMotion, InPlaceHasNoHorizontalTravelAndKeepsThePose) {
       // Root-relative positions and the height are kept.
       EXPECT_NEAR(after(f, 3 * hips + 1), before(f, 3 * hips + 1), 1e-9 * height);
       for (int j = 0; j < clip.skeleton.joint_count(); ++j) {
-        const Eigen::Vector3d a = after.block<1, 3>(f, 3 * j).transpose() -
-                                  after.block<1, 3>(f, 3 * hips).transpose();
-        const Eigen::Vector3d b = before.block<1, 3>(f, 3 * j).transpose() -
-                                  before.block<1, 3>(f, 3 * hips).transpose();
+        const Eigen::Vector3d a =
+            after.block<1, 3>(f, 3 * j).transpose() - after.block<1, 3>(f, 3 * hips).transpose();
+        const Eigen::Vector3d b =
+            before.block<1, 3>(f, 3 * j).transpose() - before.block<1, 3>(f, 3 * hips).transpose();
         pose_change = std::max(pose_change, (a - b).norm());
       }
     }

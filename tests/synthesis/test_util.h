@@ -63,8 +63,8 @@ inline PatternSet EqualPatterns(int count, int frames) {
 // Brute force: the lengths r <= limit of closed walks v0 -> ... -> v0 (whole patterns, the first
 // counted, back to v0 through an edge): reach[r][v] = some walk from v0 covers r frames and ends
 // with pattern v.
-inline std::vector<char> ClosedLoopLengths(const MotionGraph& g, const PatternSet& patterns, int start,
-                                    int limit) {
+inline std::vector<char> ClosedLoopLengths(const MotionGraph& g, const PatternSet& patterns,
+                                           int start, int limit) {
   std::vector<std::vector<char>> reach(static_cast<size_t>(limit) + 1,
                                        std::vector<char>(static_cast<size_t>(g.node_count), 0));
   if (patterns.FramesOf(start) <= limit) reach[patterns.FramesOf(start)][start] = 1;
@@ -82,6 +82,5 @@ inline std::vector<char> ClosedLoopLengths(const MotionGraph& g, const PatternSe
   }
   return closed;
 }
-
 
 }  // namespace choros::testing

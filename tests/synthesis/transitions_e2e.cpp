@@ -145,10 +145,10 @@ Clip TravellingLeg(int frames) {
   const double bend = 20.0;
   for (int f = 0; f < frames; ++f) {
     clip.values(f, 1) = std::cos(bend * M_PI / 180.0);  // the foot at height 0
-    clip.values(f, 2) = 0.01 * f;                        // 1.2 units per second forwards
-    clip.values(f, 7) = -bend;                           // hip X
-    clip.values(f, 10) = 2 * bend;                       // knee X
-    clip.values(f, 13) = -bend;                          // ankle X
+    clip.values(f, 2) = 0.01 * f;                       // 1.2 units per second forwards
+    clip.values(f, 7) = -bend;                          // hip X
+    clip.values(f, 10) = 2 * bend;                      // knee X
+    clip.values(f, 13) = -bend;                         // ankle X
   }
   return clip;
 }
@@ -182,9 +182,8 @@ TEST(LockFeet, ASwingingFootTakesOnTheCorrectionWithoutBeingDraggedToTheHold) {
   std::vector<std::uint8_t> changed(n, 0);
   for (int f = 55; f < 70; ++f) changed[static_cast<size_t>(f)] = 1;  // a transition window
   Clip dance = take;
-  Result<FootLockReport> report =
-      LockFeet(dance, entries, {take}, {contacts}, changed, {},
-               {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitX()});
+  Result<FootLockReport> report = LockFeet(dance, entries, {take}, {contacts}, changed, {},
+                                           {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitX()});
   ASSERT_TRUE(report.ok()) << report.error().message;
   EXPECT_EQ(report->locked_runs, 1);
   // Held in place over the changed frames of the run.

@@ -65,8 +65,8 @@ TEST(AubioCrossCheck, AgreesWithAubioOnAClickTrack) {
   testing::ClickTrack track;
   track.bpm = 123.0;
   track.duration_s = 30.0;
-  ASSERT_TRUE(testing::WriteAudio(path, testing::RenderClickTrack(track), track.sample_rate_hz,
-                                  "wav"));
+  ASSERT_TRUE(
+      testing::WriteAudio(path, testing::RenderClickTrack(track), track.sample_rate_hz, "wav"));
   Result<AudioSignal> audio = ReadAudioMono(path);
   ASSERT_TRUE(audio.ok()) << audio.error().Format();
   Result<TempoAnalysis> ours = AnalyzeTempoFile(path, {});

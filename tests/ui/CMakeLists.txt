@@ -1,7 +1,36 @@
 # test_ui: widget tests of the editor. Each *_test.cpp in this folder joins the one executable; the
 # main() in test_main.cpp creates the QApplication. Without a DISPLAY the tests (and their discovery)
 # run inside xvfb-run, so the viewport gets a real (Mesa llvmpipe) OpenGL context.
-file(GLOB ui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+set(ui_test_sources
+  boundary_drag_test.cpp
+  character_view_test.cpp
+  clip_loading_test.cpp
+  default_layout_test.cpp
+  editor_live_test.cpp
+  export_controller_test.cpp
+  graph_view_test.cpp
+  inspector_test.cpp
+  language_switch_test.cpp
+  language_test.cpp
+  main_window_test.cpp
+  music_test.cpp
+  number_format_test.cpp
+  open_routing_test.cpp
+  pipeline_worker_test.cpp
+  plots_view_test.cpp
+  project_controller_test.cpp
+  project_loading_test.cpp
+  screenshot_test.cpp
+  seam_quality_test.cpp
+  segmentation_cache_test.cpp
+  theme_test.cpp
+  timeline_view_test.cpp
+  transport_test.cpp
+  undo_commands_test.cpp
+  viewport_clip_lifetime_test.cpp
+  viewport_framing_test.cpp
+  viewport_test.cpp
+)
 add_executable(test_ui ${ui_test_sources} test_main.cpp test_support.cpp test_support.h)
 target_link_libraries(test_ui PRIVATE choros_ui choros_test_click_track Qt6::Test GTest::gtest GTest::gmock choros_warnings)
 target_compile_definitions(test_ui PRIVATE

@@ -22,14 +22,11 @@
 #include "ui/views/timeline_view.h"
 #include "ui/workers/recompute_controller.h"
 
-#if CHOROS_HAVE_SAMPLE
 #include "core/sample/sample_dance.h"
-#endif
 
 namespace choros::ui {
 namespace {
 
-#if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
 
 class BoundaryDragTest : public ::testing::Test {
  protected:
@@ -249,7 +246,8 @@ TEST_F(BoundaryDragTest, BoundaryStaysBetweenItsNeighbours) {
 TEST_F(BoundaryDragTest, InfeasibleDropIsRefusedWithAMessage) {
   QSignalSpy errors(window_.get(), &MainWindow::errorShown);
   QSignalSpy messages(edits_, &EditController::statusMessage);
-  const Segmentation segmentation = SegmentationOfTake();  // a copy: the result is replaced when the dance is recomputed
+  const Segmentation segmentation =
+      SegmentationOfTake();  // a copy: the result is replaced when the dance is recomputed
   ASSERT_FALSE(document_->settings().segmentation.free_start);
   // Pinning boundary 1 three frames after the take start leaves a first period far shorter than
   // L_min: no segmentation has a boundary there.
@@ -389,14 +387,13 @@ TEST(BoundaryLimits, PinVerdictMatchesTheSolverOnADecimatedTake) {
   for (int pin = n - 3 * plain->max_length; pin <= n; pin += 4) {
     const bool solver = problem->Solve({pin}).ok();
     EXPECT_EQ(BoundaryLimits::CheckPins(*plain, settings, n, {pin}).isEmpty(), solver)
-        << pin << " " << BoundaryLimits::CheckPins(*plain, settings, n, {pin}).toStdString() << " n "
-        << n << " lead " << plain->lead_in_frames << " tail " << plain->tail_frames;
+        << pin << " " << BoundaryLimits::CheckPins(*plain, settings, n, {pin}).toStdString()
+        << " n " << n << " lead " << plain->lead_in_frames << " tail " << plain->tail_frames;
     infeasible += solver ? 0 : 1;
   }
   EXPECT_GT(infeasible, 0);
 }
 
-#endif
 
 TEST(BoundaryLimits, ManualMoveKeepsBothPatternsInBounds) {
   EXPECT_TRUE(BoundaryLimits::CheckManualMove(20, 30, 0, 25, 50).isEmpty());

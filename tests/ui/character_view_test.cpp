@@ -30,7 +30,8 @@ QString CesiumManPath() {
 bool LoadThroughMenu(MainWindow& window, const QString& path) {
   CharacterController* characters = window.characters();
   characters->SetOpenDialog([path](const QString& filter) {
-    EXPECT_TRUE(filter.contains(QStringLiteral("*.glb")) && filter.contains(QStringLiteral("*.fbx")))
+    EXPECT_TRUE(filter.contains(QStringLiteral("*.glb")) &&
+                filter.contains(QStringLiteral("*.fbx")))
         << filter.toStdString();
     return path;
   });
@@ -69,15 +70,19 @@ QRectF CpuSkinBox(const Viewport& viewport, const LoadedCharacter& loaded,
 
 // The box of the pixels that differ between two frames (by more than a little in any channel),
 // within `area` (the HUD's texts are elsewhere) and above `max_y` (when >= 0).
-QRect ChangedBox(const QImage& a, const QImage& b, const QRect& area, int* count = nullptr, int max_y = -1) {
+QRect ChangedBox(const QImage& a, const QImage& b, const QRect& area, int* count = nullptr,
+                 int max_y = -1) {
   QRect box;
   int changed = 0;
   const QRect within = area & a.rect();
-  for (int y = within.top(); y <= (max_y >= 0 ? std::min(max_y, within.bottom()) : within.bottom()); ++y) {
+  for (int y = within.top(); y <= (max_y >= 0 ? std::min(max_y, within.bottom()) : within.bottom());
+       ++y) {
     for (int x = within.left(); x <= within.right(); ++x) {
       const QColor p = a.pixelColor(x, y);
       const QColor q = b.pixelColor(x, y);
-      if (std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) > 24) {
+      if (std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) +
+              std::abs(p.blue() - q.blue()) >
+          24) {
         box |= QRect(x, y, 1, 1);
         ++changed;
       }
@@ -95,7 +100,8 @@ QImage Frame(Viewport& viewport) {
 class CharacterView : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(CesiumManPath().toStdString())) GTEST_SKIP() << "CesiumMan.glb absent";
+    if (!std::filesystem::exists(CesiumManPath().toStdString()))
+      GTEST_SKIP() << "CesiumMan.glb absent";
     window_ = std::make_unique<MainWindow>(test::QuietWindowOptions());
     window_->resize(1200, 800);
     window_->show();
@@ -118,7 +124,8 @@ TEST_F(CharacterView, LoadCharacterPutsItInTheDocumentAndTheViewport) {
   EXPECT_FALSE(loaded->images[0].isNull()) << "the JPEG texture was not decoded";
   EXPECT_TRUE(window_->characters()->unload_action()->isEnabled());
   Viewport* viewport = window_->viewport();
-  if (viewport == nullptr || !viewport->gl_ready()) GTEST_SKIP() << "no OpenGL for the pixel checks";
+  if (viewport == nullptr || !viewport->gl_ready())
+    GTEST_SKIP() << "no OpenGL for the pixel checks";
   const QImage with = Frame(*viewport);
   EXPECT_TRUE(viewport->character_drawn()) << viewport->character_error().toStdString();
   // Where the GPU drew it is where the CPU skinning puts it (within a few pixels).
@@ -132,12 +139,14 @@ TEST_F(CharacterView, LoadCharacterPutsItInTheDocumentAndTheViewport) {
   int changed = 0;
   // The blob shadow under the character changes the floor too: compare above the knees.
   const QRect around = cpu.toAlignedRect().adjusted(-40, -40, 40, 40);
-  const QRect drawn = ChangedBox(again, without, around, &changed, static_cast<int>(cpu.top() + 0.7 * cpu.height()));
+  const QRect drawn = ChangedBox(again, without, around, &changed,
+                                 static_cast<int>(cpu.top() + 0.7 * cpu.height()));
   ASSERT_GT(changed, 500) << "the character is not drawn";
   EXPECT_NEAR(drawn.left(), cpu.left(), 4);
   EXPECT_NEAR(drawn.right(), cpu.right(), 4);
   EXPECT_NEAR(drawn.top(), cpu.top(), 4);
-  EXPECT_TRUE(ChangedBox(with, again, around).isEmpty()) << "the same character draws the same frame";
+  EXPECT_TRUE(ChangedBox(with, again, around).isEmpty())
+      << "the same character draws the same frame";
   const QPointF centre = viewport->CharacterScreenCenter();
   EXPECT_TRUE(cpu.contains(centre));
 }
@@ -147,7 +156,8 @@ TEST_F(CharacterView, LoadCharacterPutsItInTheDocumentAndTheViewport) {
 TEST_F(CharacterView, SkinnedDrawShowsTheMaterialColour) {
   ASSERT_TRUE(LoadThroughMenu(*window_, CesiumManPath()));
   Viewport* viewport = window_->viewport();
-  if (viewport == nullptr || !viewport->gl_ready()) GTEST_SKIP() << "no OpenGL for the pixel checks";
+  if (viewport == nullptr || !viewport->gl_ready())
+    GTEST_SKIP() << "no OpenGL for the pixel checks";
   auto red = std::make_shared<LoadedCharacter>(*window_->document()->character());
   for (CharacterPrimitive& primitive : red->mesh.primitives) {
     primitive.base_color = Eigen::Vector4f(0.9f, 0.05f, 0.05f, 1.0f);
@@ -177,7 +187,8 @@ TEST_F(CharacterView, SkinnedDrawShowsTheMaterialColour) {
 TEST_F(CharacterView, SkeletonAndOverlayTogglesChangeWhatIsDrawn) {
   ASSERT_TRUE(LoadThroughMenu(*window_, CesiumManPath()));
   Viewport* viewport = window_->viewport();
-  if (viewport == nullptr || !viewport->gl_ready()) GTEST_SKIP() << "no OpenGL for the pixel checks";
+  if (viewport == nullptr || !viewport->gl_ready())
+    GTEST_SKIP() << "no OpenGL for the pixel checks";
   const QImage mesh_only = Frame(*viewport);
   const QRectF cpu = CpuSkinBox(*viewport, *window_->document()->character());
   window_->characters()->skeleton_action()->setChecked(true);
@@ -187,7 +198,8 @@ TEST_F(CharacterView, SkeletonAndOverlayTogglesChangeWhatIsDrawn) {
   const QRect around = cpu.toAlignedRect().adjusted(-40, -40, 40, 40);
   const QRect bones = ChangedBox(mesh_only, with_skeleton, around, &changed);
   EXPECT_GT(changed, 100) << "the skeleton overlay draws nothing";
-  EXPECT_TRUE(cpu.adjusted(-8, -8, 8, 8).contains(QRectF(bones))) << "the bones are not on the character";
+  EXPECT_TRUE(cpu.adjusted(-8, -8, 8, 8).contains(QRectF(bones)))
+      << "the bones are not on the character";
   window_->characters()->skeleton_action()->setChecked(false);
   EXPECT_TRUE(ChangedBox(mesh_only, Frame(*viewport), around).isEmpty());
   // Overlaid: the character moves onto the dancer (the camera re-frames; the character's centre is
@@ -205,10 +217,12 @@ TEST_F(CharacterView, BrokenCharacterFileNamesItAndChangesNothing) {
   ASSERT_TRUE(LoadThroughMenu(*window_, CesiumManPath()));
   const std::shared_ptr<const LoadedCharacter> before = window_->document()->character();
   QSignalSpy errors(window_.get(), &MainWindow::errorShown);
-  const QString broken = test::WriteTempFile(QStringLiteral("broken_character.glb"), QByteArray("glTF\x02garbage", 12));
+  const QString broken = test::WriteTempFile(QStringLiteral("broken_character.glb"),
+                                             QByteArray("glTF\x02garbage", 12));
   EXPECT_FALSE(LoadThroughMenu(*window_, broken));
   ASSERT_EQ(errors.size(), 1);
-  EXPECT_TRUE(errors.front().at(1).toString().contains(broken)) << errors.front().at(1).toString().toStdString();
+  EXPECT_TRUE(errors.front().at(1).toString().contains(broken))
+      << errors.front().at(1).toString().toStdString();
   EXPECT_EQ(window_->document()->character(), before);
 }
 
@@ -216,12 +230,14 @@ TEST_F(CharacterView, BrokenCharacterFileNamesItAndChangesNothing) {
 // drawn where the CPU skinning of the retargeted pose puts it), and Export Dance on Character
 // writes a GLB with the dance among the character's clips.
 TEST_F(CharacterView, TheKnightDancesTheSampleAndExports) {
-  const QString knight = QString::fromUtf8(CHOROS_SHARED_DIR) + QStringLiteral("/data/characters/KayKit_Knight.glb");
+  const QString knight =
+      QString::fromUtf8(CHOROS_SHARED_DIR) + QStringLiteral("/data/characters/KayKit_Knight.glb");
   if (!std::filesystem::exists(knight.toStdString())) GTEST_SKIP() << "KayKit_Knight.glb absent";
   ASSERT_TRUE(window_->OpenInitial(QString()));  // the built-in sample take
-  ASSERT_TRUE(test::WaitForDance(*window_));  // no recompute replaces the displayed clip later
+  ASSERT_TRUE(test::WaitForDance(*window_));     // no recompute replaces the displayed clip later
   ASSERT_TRUE(LoadThroughMenu(*window_, knight));
-  ASSERT_TRUE(test::WaitUntil([&] { return window_->document()->character_dance().clip != nullptr; }, 60000))
+  ASSERT_TRUE(test::WaitUntil(
+      [&] { return window_->document()->character_dance().clip != nullptr; }, 60000))
       << window_->document()->character_dance().note.toStdString();
   const Document::CharacterDance& dance = window_->document()->character_dance();
   EXPECT_EQ(dance.retargeted_from, window_->document()->displayed_clip());
@@ -234,7 +250,8 @@ TEST_F(CharacterView, TheKnightDancesTheSampleAndExports) {
     const std::shared_ptr<const LoadedCharacter> loaded = window_->document()->character();
     const auto box_at = [&](int frame) {
       window_->document()->SetCurrentFrame(frame);
-      Result<std::vector<JointLocalTransform>> pose = CharacterLocalPose(loaded->character, *dance.clip, frame);
+      Result<std::vector<JointLocalTransform>> pose =
+          CharacterLocalPose(loaded->character, *dance.clip, frame);
       EXPECT_TRUE(pose.ok());
       const std::vector<Eigen::Matrix4d> world = CharacterWorldMatrices(loaded->character, *pose);
       return CpuSkinBox(*viewport, *loaded, &world);
@@ -243,26 +260,28 @@ TEST_F(CharacterView, TheKnightDancesTheSampleAndExports) {
     const QImage a = Frame(*viewport);
     const QRectF moved = box_at(40);  // same camera
     const QRect around = first.united(moved).toAlignedRect().adjusted(-40, -40, 40, 40);
-    EXPECT_FALSE(ChangedBox(a, Frame(*viewport), around).isEmpty()) << "the character does not move";
+    EXPECT_FALSE(ChangedBox(a, Frame(*viewport), around).isEmpty())
+        << "the character does not move";
     EXPECT_NE(first, moved);
     // Framed (the pair in view), then drawn where the CPU skinning of frame 40 says.
     viewport->FrameDancer();
     const QRectF later = box_at(40);
     const QImage b = Frame(*viewport);
-    ASSERT_TRUE(QRectF(viewport->rect()).contains(later)) << "the character is out of the framed view";
+    ASSERT_TRUE(QRectF(viewport->rect()).contains(later))
+        << "the character is out of the framed view";
     // Frame 40 drawn without the character: the difference is the character (and its shadow).
     window_->characters()->unload_action()->trigger();
     const QImage none = Frame(*viewport);
     int changed = 0;
-    const QRect drawn =
-        ChangedBox(b, none, later.toAlignedRect().adjusted(-40, -40, 40, 40), &changed,
-                   static_cast<int>(later.top() + 0.6 * later.height()));
+    const QRect drawn = ChangedBox(b, none, later.toAlignedRect().adjusted(-40, -40, 40, 40),
+                                   &changed, static_cast<int>(later.top() + 0.6 * later.height()));
     ASSERT_GT(changed, 300);
     EXPECT_NEAR(drawn.top(), later.top(), 4);
     EXPECT_NEAR(drawn.left(), later.left(), 6);
     EXPECT_NEAR(drawn.right(), later.right(), 6);
     window_->document()->SetCharacter(loaded);
-    ASSERT_TRUE(test::WaitUntil([&] { return window_->document()->character_dance().clip != nullptr; }, 60000));
+    ASSERT_TRUE(test::WaitUntil(
+        [&] { return window_->document()->character_dance().clip != nullptr; }, 60000));
   }
   const QString out = test::WriteTempFile(QStringLiteral("knight_dance.glb"), QByteArray());
   window_->characters()->SetSaveDialog([out](const QString&) { return out; });
@@ -272,7 +291,8 @@ TEST_F(CharacterView, TheKnightDancesTheSampleAndExports) {
   ASSERT_TRUE(exported.front().front().toBool());
   Result<Character> written = LoadCharacter(out.toStdString());
   ASSERT_TRUE(written.ok()) << written.error().Format();
-  EXPECT_NE(std::find(written->clip_names.begin(), written->clip_names.end(), "dance"), written->clip_names.end());
+  EXPECT_NE(std::find(written->clip_names.begin(), written->clip_names.end(), "dance"),
+            written->clip_names.end());
   EXPECT_EQ(written->joint_count(), window_->document()->character()->character.joint_count());
 }
 

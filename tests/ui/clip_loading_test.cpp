@@ -19,24 +19,21 @@
 #include <vector>
 
 #include "tests/ui/test_support.h"
+#include "ui/controllers/file_controller.h"
 #include "ui/controllers/project_controller.h"
 #include "ui/controllers/workflow_setup.h"
-#include "ui/controllers/file_controller.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
 #include "ui/workers/clip_loader.h"
 #include "ui/workers/recompute_controller.h"
 #include "ui/workers/task_status_widget.h"
 
-#if CHOROS_HAVE_IO
 #include "core/io/clip_io.h"
 #include "tests/io/chain_clip.h"
-#endif
 
 namespace choros::ui {
 namespace {
 
-#if CHOROS_HAVE_IO
 
 constexpr int kBigFrames = 80000;  // x 78 channels: ~60 MB of BVH text
 
@@ -284,7 +281,6 @@ TEST_F(ClipLoadingTest, AssimpFormatCancelsAndLoads) {
   EXPECT_EQ(window_->document()->frame_count(), direct->frame_count());
 }
 
-#endif  // CHOROS_HAVE_IO
 
 }  // namespace
 }  // namespace choros::ui

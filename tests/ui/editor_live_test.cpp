@@ -15,7 +15,6 @@
 namespace choros::ui {
 namespace {
 
-#if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
 int SourceClips(const TimelineView& timeline) {
   int clips = 0;
   for (const TimelineView::ClipHit& hit : timeline.clipRects()) clips += hit.track == 0;
@@ -78,8 +77,8 @@ TEST(EditorLive, ClickingAGraphNodeSelectsItsClip) {
   ASSERT_NE(graph, nullptr);
   QApplication::processEvents();
   const QPoint at = graph->mapFromScene(graph->nodeCenter(5));
-  QMouseEvent press(QEvent::MouseButtonPress, at, graph->viewport()->mapToGlobal(at), Qt::LeftButton,
-                    Qt::LeftButton, Qt::NoModifier);
+  QMouseEvent press(QEvent::MouseButtonPress, at, graph->viewport()->mapToGlobal(at),
+                    Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(graph->viewport(), &press);
   QMouseEvent release(QEvent::MouseButtonRelease, at, graph->viewport()->mapToGlobal(at),
                       Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
@@ -88,7 +87,6 @@ TEST(EditorLive, ClickingAGraphNodeSelectsItsClip) {
   EXPECT_EQ(window.document()->selected_pattern(), 5);
   EXPECT_EQ(timeline->selectedPattern(), 5);
 }
-#endif
 
 }  // namespace
 }  // namespace choros::ui

@@ -23,9 +23,7 @@
 #include "ui/dialogs/export_dialog.h"
 #include "ui/document.h"
 
-#if CHOROS_HAVE_SAMPLE
 #include "core/sample/sample_dance.h"
-#endif
 
 namespace choros::ui {
 namespace {
@@ -36,7 +34,6 @@ QByteArray ReadAll(const QString& path) {
   return file.readAll();
 }
 
-#if CHOROS_HAVE_SAMPLE
 struct ExportFixture {
   QTemporaryDir dir;
   Document document;
@@ -143,7 +140,9 @@ TEST(ExportController, BeatSyncedDanceBytesEqualChorosCli) {
   ExportFixture f;
   const tempo::testing::ClickTrack click;  // 120 BPM, 20 s
   const QString music_path = f.dir.filePath(QStringLiteral("click.wav"));
-  ASSERT_TRUE(tempo::testing::WriteAudio(music_path.toStdString(), tempo::testing::RenderClickTrack(click), click.sample_rate_hz, "wav"));
+  ASSERT_TRUE(tempo::testing::WriteAudio(music_path.toStdString(),
+                                         tempo::testing::RenderClickTrack(click),
+                                         click.sample_rate_hz, "wav"));
   PipelineSettings settings = f.document.settings();
   MusicSettings music;
   music.path = music_path.toStdString();
@@ -165,7 +164,8 @@ TEST(ExportController, BeatSyncedDanceBytesEqualChorosCli) {
   EXPECT_EQ(gui, f.Reference(f.dir.filePath(QStringLiteral("ref_music.bvh")), SaveOptions{}));
   Result<Clip> back = LoadClip(options.path.toStdString());
   ASSERT_TRUE(back.ok());
-  EXPECT_EQ(back->frame_count(), static_cast<int>(std::lround(click.duration_s * back->frame_rate_hz)));
+  EXPECT_EQ(back->frame_count(),
+            static_cast<int>(std::lround(click.duration_s * back->frame_rate_hz)));
   // The synced dance differs from the unsynced one: the music really was applied.
   settings.music->beat_sync = false;
   settings.synthesis.output_frames = back->frame_count();
@@ -198,7 +198,6 @@ TEST(ExportController, FrameRangeAndErrors) {
   ASSERT_EQ(errors.size(), 1);
   EXPECT_TRUE(errors[0].contains(QStringLiteral("xyz"))) << errors[0].toStdString();
 }
-#endif
 
 TEST(ExportController, SegmentationAsJsonAndCsv) {
   Document document;

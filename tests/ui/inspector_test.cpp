@@ -14,9 +14,7 @@
 #include <QWheelEvent>
 
 #include "tests/ui/views_test_util.h"
-#if CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
 #include "ui/models/core_adapters.h"
-#endif
 
 namespace choros::ui {
 namespace {
@@ -204,13 +202,11 @@ TEST_F(InspectorTest, KeepsTheTwoRootCutoffsApart) {
   EXPECT_EQ(LastGroup(changed), ParameterGroup::kStitching);
   EXPECT_DOUBLE_EQ(Last(changed).stitching.root_orientation_cutoff_hz, 2.5);
   EXPECT_DOUBLE_EQ(Last(changed).stitching.root_translation_cutoff_hz, 4.0);
-#if CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
   PipelineSettings settings;
   ApplyToSettings(Last(changed), 30.0, settings);
   EXPECT_DOUBLE_EQ(settings.synthesis.stitch.root_orientation_cutoff_hz, 2.5);
   EXPECT_DOUBLE_EQ(settings.synthesis.stitch.root_translation_cutoff_hz, 4.0);
   EXPECT_EQ(FromSettings(settings, 30.0).stitching, Last(changed).stitching);
-#endif
 }
 
 TEST_F(InspectorTest, BeatSyncFieldsNeedMusic) {
@@ -277,7 +273,6 @@ TEST(PipelineParameters, FirstChangedGroupFollowsPipelineOrder) {
   EXPECT_EQ(a.output.LengthFrames(29.97), 60);
 }
 
-#if CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
 TEST(PipelineParameters, MapOntoTheCoreSettingsAndBack) {
   const PipelineSettings core_defaults;
   EXPECT_EQ(FromSettings(core_defaults, 30.0), PipelineParameters())
@@ -313,7 +308,6 @@ TEST(PipelineParameters, MapOntoTheCoreSettingsAndBack) {
   EXPECT_EQ(StageOf(ParameterGroup::kSegmentation), PipelineStage::kSegmentation);
   EXPECT_EQ(StageOf(ParameterGroup::kStitching), PipelineStage::kSynthesis);
 }
-#endif
 
 }  // namespace
 }  // namespace choros::ui

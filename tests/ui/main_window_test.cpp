@@ -4,9 +4,9 @@
 
 #include <QApplication>
 #include <QDockWidget>
-#include <QMenu>
 #include <QDropEvent>
 #include <QLabel>
+#include <QMenu>
 #include <QMimeData>
 #include <QSet>
 #include <QSettings>
@@ -40,7 +40,6 @@ TEST(MainWindow, StartsEmptyAndSaysSo) {
   EXPECT_FALSE(window.transport()->isEnabled());
 }
 
-#if CHOROS_HAVE_SAMPLE
 TEST(MainWindow, OpeningTheSampleShowsItInTitleAndHud) {
   MainWindow window(test::QuietWindowOptions());
   window.resize(1200, 800);
@@ -53,13 +52,10 @@ TEST(MainWindow, OpeningTheSampleShowsItInTitleAndHud) {
     const QStringList hud = window.viewport()->HudLines();
     ASSERT_GE(hud.size(), 3);
     EXPECT_TRUE(hud[0].contains(QStringLiteral("sample"))) << hud[0].toStdString();
-    EXPECT_EQ(hud[2],
-              QStringLiteral("Frame 0 / %1").arg(window.document()->frame_count()));
+    EXPECT_EQ(hud[2], QStringLiteral("Frame 0 / %1").arg(window.document()->frame_count()));
   }
 }
-#endif
 
-#if CHOROS_HAVE_IO
 TEST(MainWindow, OpensABvhAndRemembersItInRecentFiles) {
   MainWindow window(test::QuietWindowOptions());
   window.show();
@@ -83,7 +79,8 @@ TEST(MainWindow, BadBvhShowsErrorWithFileAndLineAndKeepsThePreviousTake) {
   const Clip* before = window.document()->displayed_clip();
 
   QByteArray broken = test::SmallBvh(3);
-  broken.replace("0 90 1 0 0 0 1 0 0", "0 90 1 0 zero 0 1 0 0");  // line 20, column 10: a bad number
+  broken.replace("0 90 1 0 0 0 1 0 0",
+                 "0 90 1 0 zero 0 1 0 0");  // line 20, column 10: a bad number
   const QString bad = test::WriteTempFile(QStringLiteral("broken.bvh"), broken);
   QStringList errors;
   QObject::connect(&window, &MainWindow::errorShown,
@@ -125,7 +122,6 @@ TEST(MainWindow, DroppingFilesOpensTheFirstAndAddsTheRest) {
   EXPECT_EQ(window.document()->TakeName(1), QStringLiteral("drop_b.bvh"));
   EXPECT_EQ(window.document()->frame_count(), 30);
 }
-#endif
 
 TEST(MainWindow, DockLayoutIsRestoredOnTheNextRun) {
   QSettings().remove(QStringLiteral("mainWindow"));
@@ -146,8 +142,8 @@ TEST(MainWindow, DockLayoutIsRestoredOnTheNextRun) {
   QDockWidget* dock = second.AddDock(new QLabel(QStringLiteral("probe")), QStringLiteral("Probe"),
                                      QStringLiteral("probeDock"), Qt::RightDockWidgetArea);
   // Docks are created before the layout is restored; redo it as a new window would.
-  ASSERT_TRUE(second.restoreState(
-      QSettings().value(QStringLiteral("mainWindow/state")).toByteArray()));
+  ASSERT_TRUE(
+      second.restoreState(QSettings().value(QStringLiteral("mainWindow/state")).toByteArray()));
   second.show();
   test::Pump(50);
   EXPECT_FALSE(dock->isVisible());

@@ -184,7 +184,9 @@ struct MusicFiles {
   MusicFiles() {
     QDir(dir.path()).mkpath(QStringLiteral("music"));
     click_path = dir.filePath(QStringLiteral("music/click120.wav"));
-    EXPECT_TRUE(tempo::testing::WriteAudio(click_path.toStdString(), tempo::testing::RenderClickTrack(click), click.sample_rate_hz, "wav"));
+    EXPECT_TRUE(tempo::testing::WriteAudio(click_path.toStdString(),
+                                           tempo::testing::RenderClickTrack(click),
+                                           click.sample_rate_hz, "wav"));
   }
 };
 
@@ -249,7 +251,9 @@ TEST(MusicLoader, MissingShortOrCorruptFilesAreErrorsNamingTheFile) {
   tempo::testing::ClickTrack short_track;
   short_track.duration_s = 2.0;
   const QString short_path = files.dir.filePath(QStringLiteral("short.wav"));
-  ASSERT_TRUE(tempo::testing::WriteAudio(short_path.toStdString(), tempo::testing::RenderClickTrack(short_track), short_track.sample_rate_hz, "wav"));
+  ASSERT_TRUE(tempo::testing::WriteAudio(short_path.toStdString(),
+                                         tempo::testing::RenderClickTrack(short_track),
+                                         short_track.sample_rate_hz, "wav"));
   music.path = short_path.toStdString();
   Result<MusicData> too_short = LoadMusicData(music);
   ASSERT_FALSE(too_short.ok());
@@ -403,7 +407,6 @@ TEST(MusicController, CancelKeepsThePreviousMusic) {
 
 // ---- The editor with the real pipeline --------------------------------------------------------
 
-#if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
 bool WaitIdle(MainWindow& window, MusicController& music) {
   return test::WaitUntil(
       [&] {
@@ -670,8 +673,6 @@ TEST(MusicEditor, TempoLineIsWholeAndFollowsTheLanguage) {
       << tempo_label->text().toStdString();
   QSettings().remove(QLatin1String(kLanguageSettingKey));
 }
-
-#endif
 
 }  // namespace
 }  // namespace choros::ui

@@ -30,7 +30,6 @@
 namespace choros::ui {
 namespace {
 
-#if CHOROS_HAVE_IO && CHOROS_HAVE_PROJECT && CHOROS_HAVE_ANALYSIS
 QString WriteFile(const QString& path, const QByteArray& bytes) {
   QFile file(path);
   EXPECT_TRUE(file.open(QIODevice::WriteOnly));
@@ -290,7 +289,6 @@ TEST_F(OpenRoutingTest, RecentFilesListBothKeepTenAndDropMissingOnes) {
   EXPECT_FALSE(FileController::RecentFiles().contains(gone));
   ExpectProjectOpen();
 }
-#endif
 
 }  // namespace
 }  // namespace choros::ui

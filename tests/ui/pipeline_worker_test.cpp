@@ -30,9 +30,7 @@
 #include "ui/workers/recompute_controller.h"
 #include "ui/workers/task_status_widget.h"
 
-#if CHOROS_HAVE_SAMPLE
 #include "core/sample/sample_dance.h"
-#endif
 
 namespace choros::ui {
 namespace {
@@ -306,11 +304,7 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   options.restore_layout = false;
   options.error_dialogs = false;
   std::atomic<bool> keep_busy{false};
-#if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS
   options.runner = RepeatingRealRunner(&keep_busy);
-#else
-  options.runner = SlowRunner(20000);
-#endif
   MainWindow window(options);
   window.resize(1280, 800);
   window.show();
@@ -327,7 +321,6 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   test::Pump(300);
   const PlaybackFigures idle = MeasurePlayback(window, 1500);
 
-#if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS
   // 2. A ten-minute take (375 periods of 1.6 s at 30 fps), segmented over and over until the
   // measurement is done, so the worker is busy all along however fast the machine is.
   SampleDanceSettings settings;
@@ -338,9 +331,6 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   ASSERT_GE(sample->clip.duration_s(), 590.0);
   window.document()->ResetTakes(
       Take{QString(), std::make_shared<const Clip>(std::move(sample->clip))});
-#else
-  window.document()->ResetTakes(Take{QString(), test::MakeSwingClip(18000)});
-#endif
   ASSERT_TRUE(test::WaitUntil([&] { return window.recompute()->worker()->busy(); }, 5000));
   const PlaybackFigures busy = MeasurePlayback(window, 2500);
   EXPECT_TRUE(window.recompute()->busy()) << "the recompute ended too early to prove anything";

@@ -234,7 +234,6 @@ TEST(SpectrumPlot, SaysWhyTheMarkedPeriodIsNotTheTallestPeak) {
       << plot.choiceText().toStdString();
 }
 
-#if CHOROS_HAVE_ANALYSIS
 TEST(SpectrumData, NamesWhyTheSegmentationsPeriodCountIsNotTheTallestPeak) {
   Segmentation segmentation;
   segmentation.spectrum.frame_count = 600;
@@ -253,7 +252,6 @@ TEST(SpectrumData, NamesWhyTheSegmentationsPeriodCountIsNotTheTallestPeak) {
   segmentation.periods = 14;
   EXPECT_EQ(MakeSpectrumData(segmentation, 30.0).choice, SpectrumData::Choice::kTallestPeak);
 }
-#endif
 
 TEST_F(PlotsViewTest, ChannelPlotDefaultsToTheChannelThatJumpsAtTheSeams) {
   std::vector<int> seams;

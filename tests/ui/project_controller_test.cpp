@@ -163,7 +163,8 @@ TEST(ProjectController, MovedMusicIsAskedForAndCanBeLeftOut) {
   music.bpm = 120.0;
   music.beats_per_pattern = 4;
   settings.music = music;
-  EditOperations::ChangeSettings(f.document, settings, PipelineStage::kSynthesis, QStringLiteral("music"));
+  EditOperations::ChangeSettings(f.document, settings, PipelineStage::kSynthesis,
+                                 QStringLiteral("music"));
   const QString path = f.dir.filePath(QStringLiteral("dance.choros"));
   ASSERT_TRUE(f.projects.SaveAs(path));
   const QString moved = f.dir.filePath(QStringLiteral("moved_song.wav"));
@@ -189,7 +190,8 @@ TEST(ProjectController, MovedMusicIsAskedForAndCanBeLeftOut) {
     const QString last = status.last().at(0).toString();
     if (answer) {
       ASSERT_TRUE(other.settings().music.has_value());
-      EXPECT_EQ(QString::fromStdString(other.settings().music->path), QFileInfo(moved).absoluteFilePath());
+      EXPECT_EQ(QString::fromStdString(other.settings().music->path),
+                QFileInfo(moved).absoluteFilePath());
       EXPECT_EQ(other.settings().music->beats_per_pattern, 4);
       EXPECT_FALSE(last.contains(QStringLiteral("not found"))) << last.toStdString();
     } else {

@@ -33,15 +33,12 @@
 #include "ui/workers/recompute_controller.h"
 #include "ui/workers/task_status_widget.h"
 
-#if CHOROS_HAVE_IO && CHOROS_HAVE_PROJECT
 #include "core/io/clip_io.h"
 #include "tests/io/chain_clip.h"
-#endif
 
 namespace choros::ui {
 namespace {
 
-#if CHOROS_HAVE_IO && CHOROS_HAVE_PROJECT
 
 constexpr int kBigFrames = 65000;  // x 78 channels: ~50 MB of BVH text
 constexpr int kSmallFrames = 70;
@@ -71,7 +68,8 @@ class ProjectLoadingTest : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new QTemporaryDir();
     big_take_ = dir_->filePath(QStringLiteral("big_take.bvh"));
-    ASSERT_TRUE(SaveClip(big_take_.toStdString(), testing::MakeChainClip(25, kBigFrames, 120.0)).ok());
+    ASSERT_TRUE(
+        SaveClip(big_take_.toStdString(), testing::MakeChainClip(25, kBigFrames, 120.0)).ok());
     small_take_ =
         test::WriteTempFile(QStringLiteral("project_small.bvh"), test::SmallBvh(kSmallFrames));
     big_project_ = WriteProject(dir_->filePath(QStringLiteral("big.choros")),
@@ -420,7 +418,6 @@ TEST_F(ProjectLoadingTest, RecoveryIsOfferedAfterTheLoadAndRestores) {
       << messages_.join('\n').toStdString();
 }
 
-#endif  // CHOROS_HAVE_IO && CHOROS_HAVE_PROJECT
 
 }  // namespace
 }  // namespace choros::ui

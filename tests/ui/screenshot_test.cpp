@@ -39,10 +39,10 @@ QString OutputPath(const QString& name) {
 
 TEST(Screenshot, RendersTheSampleDanceAndExitsZero) {
   const QString out = OutputPath(QStringLiteral("choros_screenshot"));
-  const ChildRun run = RunChoros({QStringLiteral("--screenshot"), out, QStringLiteral("--size"),
-                             QStringLiteral("1280x800"), QStringLiteral("--frame"),
-                             QStringLiteral("40")},
-                            false);
+  const ChildRun run =
+      RunChoros({QStringLiteral("--screenshot"), out, QStringLiteral("--size"),
+                 QStringLiteral("1280x800"), QStringLiteral("--frame"), QStringLiteral("40")},
+                false);
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text.toStdString();
   const QImage image(out);
   ASSERT_FALSE(image.isNull());
@@ -51,9 +51,9 @@ TEST(Screenshot, RendersTheSampleDanceAndExitsZero) {
 
 TEST(Screenshot, WithoutOpenGlTheWindowStillRendersWithAMessage) {
   const QString out = OutputPath(QStringLiteral("choros_screenshot_offscreen"));
-  const ChildRun run = RunChoros({QStringLiteral("--screenshot"), out, QStringLiteral("--size"),
-                             QStringLiteral("1000x700")},
-                            true);
+  const ChildRun run = RunChoros(
+      {QStringLiteral("--screenshot"), out, QStringLiteral("--size"), QStringLiteral("1000x700")},
+      true);
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text.toStdString();
   EXPECT_FALSE(QImage(out).isNull());
 }
@@ -70,8 +70,8 @@ TEST(Screenshot, BadFileExitsNonZeroNamingTheFile) {
 
 TEST(Screenshot, RejectsMalformedSize) {
   const ChildRun run = RunChoros({QStringLiteral("--screenshot"), QStringLiteral("/tmp/x.png"),
-                             QStringLiteral("--size"), QStringLiteral("huge")},
-                            true);
+                                  QStringLiteral("--size"), QStringLiteral("huge")},
+                                 true);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(run.stderr_text.contains(QStringLiteral("--size"))) << run.stderr_text.toStdString();
 }

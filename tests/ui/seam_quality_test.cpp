@@ -23,9 +23,7 @@
 #include "ui/views/timeline_view.h"
 #include "ui/workers/recompute_controller.h"
 
-#if CHOROS_HAVE_SYNTHESIS
 #include "core/synthesis/fidelity.h"
-#endif
 
 namespace choros::ui {
 namespace {
@@ -181,7 +179,6 @@ TEST(QualityPanel, ListsTheFiguresWithUnitsInTheInterfaceLocale) {
   ASSERT_EQ(InstallTranslator(QStringLiteral("en")), QStringLiteral("en"));
 }
 
-#if CHOROS_HAVE_SYNTHESIS
 // The dance arrives first; its figures follow from a worker, so the result never waits for them.
 TEST(DanceQuality, EachNewDanceIsMeasuredOffTheUiThreadAndJumpGoesToTheWorstSeam) {
   ASSERT_EQ(InstallTranslator(QStringLiteral("en")), QStringLiteral("en"));
@@ -284,7 +281,6 @@ TEST(DanceQuality, RealSalsaTakeGetsItsFigures) {
   test::Pump(300);
   test::SaveScreenshot(window.GrabImage(), QStringLiteral("dance_quality_salsa"));
 }
-#endif
 
 }  // namespace
 }  // namespace choros::ui

@@ -22,7 +22,6 @@
 #include "ui/workers/pipeline_worker.h"
 #include "ui/workers/recompute_controller.h"
 
-#if CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SAMPLE
 #include "core/sample/sample_dance.h"
 #include "ui/workers/segmentation_cache.h"
 
@@ -572,4 +571,3 @@ TEST(RecomputeController, PinEditResultArrivesMuchFasterThanTheFirstSegmentation
 }  // namespace
 }  // namespace choros::ui
 
-#endif  // CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SAMPLE

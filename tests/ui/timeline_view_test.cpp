@@ -8,9 +8,7 @@
 #include "tests/analysis/synthetic_dance.h"
 #include "tests/ui/test_support.h"
 #include "tests/ui/views_test_util.h"
-#if CHOROS_HAVE_ANALYSIS
 #include "ui/models/core_adapters.h"
-#endif
 
 namespace choros::ui {
 namespace {
@@ -201,7 +199,6 @@ TEST_F(TimelineViewTest, ScreenshotWithPinsSeamsAndPlayhead) {
   EXPECT_LT(at_playhead.blue(), 120);
 }
 
-#if CHOROS_HAVE_ANALYSIS
 TEST(TimelineAdapter, OneTrackPerTakeWithGlobalPatternIds) {
   PipelineResult result;
   result.boundaries = {{10, 70, 130}, {0, 50, 100, 150}};
@@ -251,7 +248,8 @@ TEST(SpectrumAdapter, PeriodOfADecimatedTakeIsInSeconds) {
   const double shown_period_s = data.frame_count / (data.frame_rate_hz * data.chosen_periods);
   const double true_period_s = take->duration_s() / segmentation->periods;
   EXPECT_NEAR(shown_period_s, true_period_s, 0.02 * true_period_s);
-  EXPECT_NEAR(data.ChosenPeriodSeconds(), segmentation->nominal_period_frames / take->frame_rate_hz, 1e-9);
+  EXPECT_NEAR(data.ChosenPeriodSeconds(), segmentation->nominal_period_frames / take->frame_rate_hz,
+              1e-9);
   EXPECT_NEAR(data.ChosenPeriodSeconds(), true_period_s, 0.05 * true_period_s);
 }
 
@@ -273,7 +271,6 @@ TEST(SpectrumAdapter, PeriodIsTheSegmentationsWhenFreeStartTrimmedALeadIn) {
   EXPECT_NEAR(data.ChosenPeriodSeconds(), 1.2, 0.05);
   EXPECT_GT(data.PeriodSeconds(data.chosen_periods), 1.4);  // what the bin alone would say
 }
-#endif
 
 }  // namespace
 }  // namespace choros::ui

@@ -22,7 +22,6 @@
 namespace choros::ui {
 namespace {
 
-#if CHOROS_HAVE_SAMPLE && CHOROS_HAVE_ANALYSIS && CHOROS_HAVE_SYNTHESIS
 
 // Pixels of the rendered viewport in strong colour: the bones (orange/blue), the trajectory
 // (cyan). Background and grid are grey.
@@ -116,7 +115,6 @@ TEST(ViewportFraming, ShortcutsWorkFromNumberFieldsAndFKeepsTheBodyInView) {
   EXPECT_EQ(exported.count(), 1);
 }
 
-#endif
 
 }  // namespace
 }  // namespace choros::ui

@@ -7,7 +7,6 @@
 namespace choros::ui {
 namespace {
 
-#if CHOROS_HAVE_ANALYSIS
 struct FrameRange {
   long long lo = 0;
   long long hi = 0;
@@ -41,11 +40,9 @@ QString JoinFrames(const std::vector<int>& frames) {
   for (int frame : frames) parts << QString::number(frame);
   return parts.join(QStringLiteral(", "));
 }
-#endif
 
 }  // namespace
 
-#if CHOROS_HAVE_ANALYSIS
 QString BoundaryLimits::CheckPins(const Segmentation& segmentation,
                                   const SegmentationSettings& settings, int clip_frames,
                                   const std::vector<int>& pins) {
@@ -69,7 +66,8 @@ QString BoundaryLimits::CheckPins(const Segmentation& segmentation,
 
   // The lead-in and tail the segmentation trimmed (analysis frames): pins there are refused.
   const long long begin = segmentation.lead_in_frames / f;
-  const long long stop = segmentation.tail_frames > 0 ? (clip_frames - segmentation.tail_frames) / f : n;
+  const long long stop =
+      segmentation.tail_frames > 0 ? (clip_frames - segmentation.tail_frames) / f : n;
   for (int pin : clip_pins) {
     const long long analysis = std::min(n, std::llround(static_cast<double>(pin) / f));
     if (analysis < begin) {
@@ -131,7 +129,6 @@ QString BoundaryLimits::CheckPins(const Segmentation& segmentation,
       .arg(segmentation.max_length)
       .arg(JoinFrames(clip_pins));
 }
-#endif
 
 QString BoundaryLimits::CheckManualMove(int min_length, int max_length, int previous, int frame,
                                         int next) {

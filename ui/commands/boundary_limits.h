@@ -26,13 +26,11 @@ class BoundaryLimits {
   Q_DECLARE_TR_FUNCTIONS(BoundaryLimits)
 
  public:
-#if CHOROS_HAVE_ANALYSIS
   // `segmentation` is the take's last result (its bounds, decimation, spectrum), `settings` the
   // segmentation settings it was computed with, `clip_frames` the take's length, `pins` the clip
   // frames that would be pinned.
   static QString CheckPins(const Segmentation& segmentation, const SegmentationSettings& settings,
                            int clip_frames, const std::vector<int>& pins);
-#endif
   // Lengths [previous, frame) and [frame, next) against [min_length, max_length] clip frames.
   static QString CheckManualMove(int min_length, int max_length, int previous, int frame, int next);
 };

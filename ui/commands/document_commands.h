@@ -54,8 +54,8 @@ class SetTakeEditsCommand : public QUndoCommand {
   // `pinned_before` / `manual_before` before it: the push records the step without applying it
   // again (no second recompute); undo and redo then work as for the constructor above.
   SetTakeEditsCommand(Document* document, int take, std::vector<int> pinned,
-                      std::vector<int> manual, const QString& text,
-                      std::vector<int> pinned_before, std::vector<int> manual_before);
+                      std::vector<int> manual, const QString& text, std::vector<int> pinned_before,
+                      std::vector<int> manual_before);
   void undo() override;
   void redo() override;
   [[nodiscard]] int id() const override { return kTakeEditsCommandId; }

@@ -30,12 +30,10 @@ bool Contains(const std::vector<T>& values, const T& value) {
 // Merge keys of boundary drags: one per (boundary index, mode).
 int MoveMergeKey(int index, bool only_this) { return index * 2 + (only_this ? 1 : 0); }
 
-#if CHOROS_HAVE_SYNTHESIS
 bool GraphHasEdge(const Document& document, int from, int to) {
   const std::shared_ptr<const PipelineResult>& result = document.result();
   return result && result->dance && result->dance->graph.HasEdge(from, to);
 }
-#endif
 
 }  // namespace
 
@@ -131,7 +129,6 @@ QString EditOperations::MoveProblem(const Document& document, const BoundaryDrag
         .arg(origin.min_frame())
         .arg(origin.max_frame());
   }
-#if CHOROS_HAVE_ANALYSIS
   const std::shared_ptr<const PipelineResult>& result = document.result();
   if (!result || origin.take >= static_cast<int>(result->segmentations.size()) ||
       !ValidTake(document, origin.take)) {
@@ -150,11 +147,6 @@ QString EditOperations::MoveProblem(const Document& document, const BoundaryDrag
   const Take& take = document.takes()[static_cast<size_t>(origin.take)];
   return BoundaryLimits::CheckPins(segmentation, document.settings().segmentation,
                                    take.clip ? take.clip->frame_count() : 0, pinned);
-#else
-  (void)document;
-  (void)only_this;
-  return {};
-#endif
 }
 
 bool EditOperations::MoveBoundaryFrom(Document& document, const BoundaryDragOrigin& origin,
@@ -253,7 +245,6 @@ bool EditOperations::ResetTake(Document& document, int take) {
   return true;
 }
 
-#if CHOROS_HAVE_SYNTHESIS
 bool EditOperations::SetPatternExcluded(Document& document, int pattern, bool excluded) {
   if (pattern < 0) return false;
   PipelineSettings settings = document.settings();
@@ -336,14 +327,6 @@ bool EditOperations::PinEndPattern(Document& document, std::optional<int> patter
       document, settings, PipelineStage::kSynthesis,
       pattern ? tr("Pin Last Pattern %1").arg(*pattern) : tr("Unpin Last Pattern"));
 }
-#else
-bool EditOperations::SetPatternExcluded(Document&, int, bool) { return false; }
-bool EditOperations::AddEdge(Document&, int, int) { return false; }
-bool EditOperations::RemoveEdge(Document&, int, int) { return false; }
-bool EditOperations::PinStartPattern(Document&, std::optional<int>) { return false; }
-bool EditOperations::PinPatternAt(Document&, int, std::optional<int>) { return false; }
-bool EditOperations::PinEndPattern(Document&, std::optional<int>) { return false; }
-#endif
 
 bool EditOperations::AddTake(Document& document, Take take) {
   if (document.takes().empty() || !take.clip) return false;

@@ -51,8 +51,8 @@ class EditOperations {
   // Boundary drags (the timeline). DragOrigin: nullopt unless `index` is an interior boundary of
   // `take` and its frame is `expected_frame` (what the user grabbed; the timeline may show a result
   // older than the document's manual boundaries).
-  static std::optional<BoundaryDragOrigin> DragOrigin(const Document& document, int take,
-                                                      int index, int expected_frame);
+  static std::optional<BoundaryDragOrigin> DragOrigin(const Document& document, int take, int index,
+                                                      int expected_frame);
   // Why the drag cannot be dropped at `frame` (BoundaryLimits against the take's last
   // segmentation); empty when it can. Frames outside the neighbours are never accepted.
   static QString MoveProblem(const Document& document, const BoundaryDragOrigin& origin, int frame,

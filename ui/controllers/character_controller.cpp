@@ -22,7 +22,9 @@ CharacterController::CharacterController(Document* document, Viewport* viewport,
     : QObject(parent), document_(document), viewport_(viewport), dialog_parent_(dialog_parent) {
   setObjectName(QStringLiteral("characterController"));
   loader_ = new CharacterLoader(
-      [this](const QString& path, Result<LoadedCharacter> loaded) { Finish(path, std::move(loaded)); },
+      [this](const QString& path, Result<LoadedCharacter> loaded) {
+        Finish(path, std::move(loaded));
+      },
       this);
   // The displayed clip follows onto the character (retargeted on a worker) whenever either changes.
   new CharacterRetargeter(document_, this);
@@ -37,9 +39,10 @@ CharacterController::CharacterController(Document* document, Viewport* viewport,
   load_->setToolTip(tr("Show the dance on a rigged character (glTF/GLB, FBX, DAE or BVH)"));
   connect(load_, &QAction::triggered, this, [this] {
     const QString filter = OpenFilter();
-    const QString path = open_dialog_ ? open_dialog_(filter)
-                                      : QFileDialog::getOpenFileName(
-                                            dialog_parent_, tr("Load Character"), QString(), filter);
+    const QString path =
+        open_dialog_
+            ? open_dialog_(filter)
+            : QFileDialog::getOpenFileName(dialog_parent_, tr("Load Character"), QString(), filter);
     if (!path.isEmpty()) LoadFile(path);
   });
   unload_ = new QAction(tr("&Unload Character"), this);
@@ -48,37 +51,38 @@ CharacterController::CharacterController(Document* document, Viewport* viewport,
 
   export_ = new QAction(tr("Export Dance on &Character…"), this);
   export_->setObjectName(QStringLiteral("exportCharacterAction"));
-  export_->setToolTip(tr("Save the clip shown in the viewport, retargeted onto the character, as "
-                         "GLB with the character's mesh, skin and textures"));
+  export_->setToolTip(
+      tr("Save the clip shown in the viewport, retargeted onto the character, as "
+         "GLB with the character's mesh, skin and textures"));
   connect(export_, &QAction::triggered, this, [this] {
     const QString filter = tr("GLB (*.glb)");
-    const QString path = save_dialog_ ? save_dialog_(filter)
-                                      : QFileDialog::getSaveFileName(
-                                            dialog_parent_, tr("Export Dance on Character"),
-                                            QString(), filter);
+    const QString path =
+        save_dialog_ ? save_dialog_(filter)
+                     : QFileDialog::getSaveFileName(dialog_parent_, tr("Export Dance on Character"),
+                                                    QString(), filter);
     if (!path.isEmpty()) ExportTo(path);
   });
-  connect(&export_job_, &BackgroundJob::progressChanged, this, &CharacterController::progressChanged);
+  connect(&export_job_, &BackgroundJob::progressChanged, this,
+          &CharacterController::progressChanged);
   connect(document_, &Document::characterDanceChanged, this, &CharacterController::UpdateActions);
 
   QSettings settings;
   skeleton_ = new QAction(tr("Character &Skeleton"), this);
   skeleton_->setObjectName(QStringLiteral("characterSkeletonAction"));
   skeleton_->setCheckable(true);
-  skeleton_->setChecked(settings.value(QStringLiteral("viewport/characterSkeleton"), false).toBool());
+  skeleton_->setChecked(
+      settings.value(QStringLiteral("viewport/characterSkeleton"), false).toBool());
   skeleton_->setToolTip(tr("Draw the character's skeleton over its mesh"));
   overlay_ = new QAction(tr("&Overlay Character"), this);
   overlay_->setObjectName(QStringLiteral("overlayCharacterAction"));
   overlay_->setCheckable(true);
-  overlay_->setChecked(settings.value(QStringLiteral("viewport/characterOverlaid"), false).toBool());
-  overlay_->setToolTip(
-      tr("Draw the character where the source dancer is, instead of beside it"));
-  connect(skeleton_, &QAction::toggled, this, [](bool on) {
-    QSettings().setValue(QStringLiteral("viewport/characterSkeleton"), on);
-  });
-  connect(overlay_, &QAction::toggled, this, [](bool on) {
-    QSettings().setValue(QStringLiteral("viewport/characterOverlaid"), on);
-  });
+  overlay_->setChecked(
+      settings.value(QStringLiteral("viewport/characterOverlaid"), false).toBool());
+  overlay_->setToolTip(tr("Draw the character where the source dancer is, instead of beside it"));
+  connect(skeleton_, &QAction::toggled, this,
+          [](bool on) { QSettings().setValue(QStringLiteral("viewport/characterSkeleton"), on); });
+  connect(overlay_, &QAction::toggled, this,
+          [](bool on) { QSettings().setValue(QStringLiteral("viewport/characterOverlaid"), on); });
   if (viewport_ != nullptr) {
     viewport_->SetShowCharacterSkeleton(skeleton_->isChecked());
     viewport_->SetCharacterOverlaid(overlay_->isChecked());
@@ -92,8 +96,9 @@ CharacterController::CharacterController(Document* document, Viewport* viewport,
 CharacterController::~CharacterController() = default;
 
 QString CharacterController::OpenFilter() {
-  return tr("Characters (*.glb *.gltf *.fbx *.dae *.bvh);;glTF (*.glb *.gltf);;FBX (*.fbx);;"
-            "COLLADA (*.dae);;BVH skeleton (*.bvh);;All files (*)");
+  return tr(
+      "Characters (*.glb *.gltf *.fbx *.dae *.bvh);;glTF (*.glb *.gltf);;FBX (*.fbx);;"
+      "COLLADA (*.dae);;BVH skeleton (*.bvh);;All files (*)");
 }
 
 void CharacterController::LoadFile(const QString& path) { loader_->Load(path); }
@@ -121,7 +126,8 @@ bool CharacterController::ExportTo(const QString& path) {
   export_job_.Start(
       tr("Exporting %1").arg(QFileInfo(path).fileName()),
       [character, clip, native, status](const TaskContext& task) {
-        *status = SaveCharacterGlb(native, character->character, *clip, CharacterExportOptions{}, task);
+        *status =
+            SaveCharacterGlb(native, character->character, *clip, CharacterExportOptions{}, task);
       },
       [this, path, status] {
         emit busyChanged(loader_->busy());
@@ -158,7 +164,8 @@ void CharacterController::Finish(const QString& path, Result<LoadedCharacter> lo
 void CharacterController::UpdateActions() {
   const bool loaded = document_->character() != nullptr;
   unload_->setEnabled(loaded);
-  export_->setEnabled(loaded && document_->character()->character.format == CharacterFormat::kGltf &&
+  export_->setEnabled(loaded &&
+                      document_->character()->character.format == CharacterFormat::kGltf &&
                       document_->character_dance().clip != nullptr);
   skeleton_->setEnabled(viewport_ != nullptr);
   overlay_->setEnabled(viewport_ != nullptr);

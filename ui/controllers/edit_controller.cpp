@@ -140,9 +140,9 @@ void EditController::OnDragStarted(int track, int boundary, int frame, bool only
   drag_only_this_ = only_this;
   drag_moved_ = false;
   drag_pushed_frame_ = drag_->frame();
-  timeline_->setDragFeedback(only_this ? tr("Only this boundary moves")
-                                       : tr("Pinned here, the others re-optimised"),
-                             true);
+  timeline_->setDragFeedback(
+      only_this ? tr("Only this boundary moves") : tr("Pinned here, the others re-optimised"),
+      true);
 }
 
 void EditController::OnDragMoved(int track, int boundary, int frame, bool only_this) {
@@ -195,10 +195,11 @@ void EditController::OnDropped(int track, int boundary, int frame, bool only_thi
   } else {
     EditOperations::CommitBoundaryMove(*document_, origin, frame, only_this);
     emit statusMessage(
-        only_this ? tr("Boundary %1 moved to frame %2; the others stay").arg(origin.index).arg(frame)
-                  : tr("Boundary %1 pinned at frame %2; the others are re-optimised")
-                        .arg(origin.index)
-                        .arg(frame));
+        only_this
+            ? tr("Boundary %1 moved to frame %2; the others stay").arg(origin.index).arg(frame)
+            : tr("Boundary %1 pinned at frame %2; the others are re-optimised")
+                  .arg(origin.index)
+                  .arg(frame));
   }
   EndDrag();
 }
@@ -249,12 +250,10 @@ void EditController::UpdateActions() {
   move_only_boundary_->setEnabled(boundary);
   reset_take_->setEnabled(on_take);
   exclude_pattern_->setEnabled(selected);
-#if CHOROS_HAVE_SYNTHESIS
   const std::vector<int>& excluded = document_->settings().synthesis.edits.excluded_patterns;
   exclude_pattern_->setChecked(
       selected &&
       std::find(excluded.begin(), excluded.end(), document_->selected_pattern()) != excluded.end());
-#endif
   pin_start_->setEnabled(selected);
   pin_at_position_->setEnabled(selected && WalkPositionAtPlayhead() >= 0);
   pin_end_->setEnabled(selected);
@@ -298,13 +297,9 @@ void EditController::ResetTake() {
 
 void EditController::ToggleExcluded() {
   const int pattern = document_->selected_pattern();
-#if CHOROS_HAVE_SYNTHESIS
   const std::vector<int>& excluded = document_->settings().synthesis.edits.excluded_patterns;
   const bool is_excluded = std::find(excluded.begin(), excluded.end(), pattern) != excluded.end();
   EditOperations::SetPatternExcluded(*document_, pattern, !is_excluded);
-#else
-  (void)pattern;
-#endif
   UpdateActions();
 }
 
@@ -321,7 +316,6 @@ void EditController::PinEnd() {
 }
 
 void EditController::ClearPins() {
-#if CHOROS_HAVE_SYNTHESIS
   PipelineSettings settings = document_->settings();
   WalkSettings& walk = settings.synthesis.walk;
   if (!walk.start_pattern && !walk.end_pattern && walk.pins.empty()) return;
@@ -330,7 +324,6 @@ void EditController::ClearPins() {
   walk.pins.clear();
   EditOperations::ChangeSettings(*document_, settings, PipelineStage::kSynthesis,
                                  tr("Clear Walk Pins"));
-#endif
 }
 
 void EditController::AddEdge() {
@@ -340,14 +333,12 @@ void EditController::AddEdge() {
 void EditController::RemoveEdge() {
   const int to = document_->current_pattern();
   int from = document_->selected_pattern();
-#if CHOROS_HAVE_SYNTHESIS
   const int position = WalkPositionAtPlayhead();
   const std::shared_ptr<const PipelineResult>& result = document_->result();
   if (position > 0 && result && result->dance &&
       position < static_cast<int>(result->dance->walk.patterns.size())) {
     from = result->dance->walk.patterns[static_cast<size_t>(position - 1)];
   }
-#endif
   EditOperations::RemoveEdge(*document_, from, to);
 }
 

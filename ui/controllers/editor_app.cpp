@@ -155,9 +155,11 @@ int RunScreenshot(const ScreenshotOptions& options) {
     clock.start();
     // Loaded, then retargeted onto (or the reason it cannot be).
     const auto retargeted = [document] {
-      return document->character_dance().clip != nullptr || !document->character_dance().note.isEmpty();
+      return document->character_dance().clip != nullptr ||
+             !document->character_dance().note.isEmpty();
     };
-    while ((!character_done || (character_ok && !retargeted())) && clock.elapsed() < options.timeout_ms) {
+    while ((!character_done || (character_ok && !retargeted())) &&
+           clock.elapsed() < options.timeout_ms) {
       QApplication::processEvents(QEventLoop::AllEvents, 20);
       QThread::msleep(2);
     }
@@ -176,8 +178,8 @@ int RunScreenshot(const ScreenshotOptions& options) {
                  qPrintable(options.output_path));
     return 1;
   }
-  std::fprintf(stderr, "choros: saved %s (%dx%d)\n", qPrintable(options.output_path),
-               image.width(), image.height());
+  std::fprintf(stderr, "choros: saved %s (%dx%d)\n", qPrintable(options.output_path), image.width(),
+               image.height());
   return 0;
 }
 

@@ -15,12 +15,8 @@
 #include "ui/workers/clip_loader.h"
 #include "ui/workers/task_status_widget.h"
 
-#if CHOROS_HAVE_IO
 #include "core/io/clip_io.h"
-#endif
-#if CHOROS_HAVE_SAMPLE
 #include "core/sample/sample_dance.h"
-#endif
 
 namespace choros::ui {
 namespace {
@@ -31,13 +27,9 @@ const char* const kRecentKey = "recentFiles";
 // "*.bvh *.fbx ..." from core's LoadableExtensions().
 QString MotionPatterns() {
   QStringList patterns;
-#if CHOROS_HAVE_IO
   for (const std::string& ext : LoadableExtensions()) {
     patterns << QStringLiteral("*.%1").arg(QString::fromStdString(ext));
   }
-#else
-  patterns << QStringLiteral("*.bvh");
-#endif
   return patterns.join(QLatin1Char(' '));
 }
 
@@ -104,9 +96,9 @@ QString FileController::OpenFilter() {
 void FileController::ShowOpenDialog() {
   QString filter = OpenFilter();
   if (projects_ != nullptr) {
-    filter = tr("Projects and takes (*.choros %1);;Choros project (*.choros);;")
-                 .arg(MotionPatterns()) +
-             filter;
+    filter =
+        tr("Projects and takes (*.choros %1);;Choros project (*.choros);;").arg(MotionPatterns()) +
+        filter;
   }
   const QString path =
       open_dialog_ ? open_dialog_(filter)
@@ -115,17 +107,17 @@ void FileController::ShowOpenDialog() {
 }
 
 void FileController::ShowAddTakeDialog() {
-  const QStringList paths = QFileDialog::getOpenFileNames(dialog_parent_, tr("Add Takes"),
-                                                          QString(), OpenFilter());
+  const QStringList paths =
+      QFileDialog::getOpenFileNames(dialog_parent_, tr("Add Takes"), QString(), OpenFilter());
   for (const QString& path : paths) {
     if (!AddTakeFile(path)) break;
   }
 }
 
 void FileController::ShowExportDialog() {
-  const QString path = QFileDialog::getSaveFileName(dialog_parent_, tr("Export Dance"),
-                                                    QStringLiteral("dance.bvh"),
-                                                    tr("BVH (*.bvh);;glTF binary (*.glb)"));
+  const QString path =
+      QFileDialog::getSaveFileName(dialog_parent_, tr("Export Dance"), QStringLiteral("dance.bvh"),
+                                   tr("BVH (*.bvh);;glTF binary (*.glb)"));
   if (!path.isEmpty()) ExportDance(path);
 }
 
@@ -166,14 +158,8 @@ bool FileController::AddTakeFile(const QString& path) {
 }
 
 bool FileController::Load(const QString& path, bool replace) {
-#if CHOROS_HAVE_IO
   loader_->Load(path, replace);
   return true;
-#else
-  emit errorOccurred(replace ? tr("Cannot open take") : tr("Cannot add take"),
-                     tr("%1: this editor was built without the file readers").arg(path));
-  return false;
-#endif
 }
 
 void FileController::Apply(const QString& path, bool replace, Result<Clip> clip) {
@@ -202,7 +188,6 @@ void FileController::Apply(const QString& path, bool replace, Result<Clip> clip)
 }
 
 bool FileController::OpenSample() {
-#if CHOROS_HAVE_SAMPLE
   loader_->Cancel();  // the sample replaces the session a pending take would have replaced
   Result<SampleDance> sample = GenerateSampleDance(SampleDanceSettings{});
   if (!sample.ok()) {
@@ -215,11 +200,6 @@ bool FileController::OpenSample() {
   document_->ResetTakes(Take{QString(), std::make_shared<const Clip>(std::move(clip))});
   emit statusMessage(tr("Built-in sample dance"));
   return true;
-#else
-  emit errorOccurred(tr("Cannot create the sample dance"),
-                     tr("this editor was built without the sample dance"));
-  return false;
-#endif
 }
 
 bool FileController::ExportDance(const QString& path) {
@@ -228,7 +208,6 @@ bool FileController::ExportDance(const QString& path) {
     emit errorOccurred(tr("Cannot export"), tr("there is no synthesised dance yet"));
     return false;
   }
-#if CHOROS_HAVE_IO
   const Status status = SaveClip(path.toStdString(), *result->dance_clip());
   if (!status.ok()) {
     emit errorOccurred(tr("Cannot export"), QString::fromStdString(status.error().Format()));
@@ -236,10 +215,6 @@ bool FileController::ExportDance(const QString& path) {
   }
   emit statusMessage(tr("Exported %1").arg(QFileInfo(path).fileName()));
   return true;
-#else
-  emit errorOccurred(tr("Cannot export"), tr("this editor was built without the file writers"));
-  return false;
-#endif
 }
 
 void FileController::OpenRecent(const QString& path) {
@@ -271,9 +246,8 @@ void FileController::RebuildRecentMenu() {
   const QStringList files = RecentFiles();
   for (int i = 0; i < files.size(); ++i) {
     const QString& path = files[i];
-    QAction* action = recent_menu_->addAction(
-        QStringLiteral("&%1  %2").arg(i + 1 < 10 ? QString::number(i + 1) : QStringLiteral("0"),
-                                      QFileInfo(path).fileName()));
+    QAction* action = recent_menu_->addAction(QStringLiteral("&%1  %2").arg(
+        i + 1 < 10 ? QString::number(i + 1) : QStringLiteral("0"), QFileInfo(path).fileName()));
     action->setToolTip(path);
     action->setStatusTip(path);
     connect(action, &QAction::triggered, this, [this, path] { OpenRecent(path); });

@@ -14,8 +14,8 @@
 #include "ui/util/number_format.h"
 #include "ui/views/inspector.h"
 #include "ui/views/music_track.h"
-#include "ui/workers/task_status_widget.h"
 #include "ui/workers/music_loader.h"
+#include "ui/workers/task_status_widget.h"
 
 namespace choros::ui {
 namespace {

@@ -22,11 +22,11 @@ PlaybackController::PlaybackController(Document* document, QObject* parent)
   connect(pause_, &QAction::triggered, this, &PlaybackController::Pause);
   shuttle_forward_ = MakeAction(tr("Shuttle Forward"), QKeySequence(Qt::Key_L));
   connect(shuttle_forward_, &QAction::triggered, this, &PlaybackController::ShuttleForward);
-  step_back_ = MakeAction(tr("Previous Frame"), QKeySequence(Qt::Key_Left),
-                          QStringLiteral("step_back"));
+  step_back_ =
+      MakeAction(tr("Previous Frame"), QKeySequence(Qt::Key_Left), QStringLiteral("step_back"));
   connect(step_back_, &QAction::triggered, this, [this] { Step(-1); });
-  step_forward_ = MakeAction(tr("Next Frame"), QKeySequence(Qt::Key_Right),
-                             QStringLiteral("step_forward"));
+  step_forward_ =
+      MakeAction(tr("Next Frame"), QKeySequence(Qt::Key_Right), QStringLiteral("step_forward"));
   connect(step_forward_, &QAction::triggered, this, [this] { Step(1); });
   to_start_ = MakeAction(tr("Go to Start"), QKeySequence(Qt::ShiftModifier | Qt::Key_Left),
                          QStringLiteral("to_start"));
@@ -35,8 +35,7 @@ PlaybackController::PlaybackController(Document* document, QObject* parent)
                        QStringLiteral("to_end"));
   connect(to_end_, &QAction::triggered, this, &PlaybackController::GoToEnd);
   previous_boundary_ = MakeAction(tr("Previous Pattern Boundary"), QKeySequence(Qt::Key_Up));
-  connect(previous_boundary_, &QAction::triggered, this,
-          &PlaybackController::GoToPreviousBoundary);
+  connect(previous_boundary_, &QAction::triggered, this, &PlaybackController::GoToPreviousBoundary);
   next_boundary_ = MakeAction(tr("Next Pattern Boundary"), QKeySequence(Qt::Key_Down));
   connect(next_boundary_, &QAction::triggered, this, &PlaybackController::GoToNextBoundary);
   loop_action_ = MakeAction(tr("Loop Playback"), QKeySequence(Qt::ControlModifier | Qt::Key_L),
@@ -65,8 +64,8 @@ QAction* PlaybackController::MakeAction(const QString& text, const QKeySequence&
 }
 
 std::vector<QAction*> PlaybackController::actions() const {
-  return {play_pause_, shuttle_back_,      pause_,         shuttle_forward_,
-          step_back_,  step_forward_,      to_start_,      to_end_,
+  return {play_pause_,        shuttle_back_,  pause_,      shuttle_forward_,
+          step_back_,         step_forward_,  to_start_,   to_end_,
           previous_boundary_, next_boundary_, loop_action_};
 }
 

@@ -1,8 +1,8 @@
 // PlaybackController: the transport's behaviour and its window-wide shortcuts (editor conventions):
 // Space play/pause, J/K/L shuttle (repeated J or L doubles the rate up to 4x), K pause, Left/Right
 // step, Shift+Left/Right start/end, Up/Down previous/next pattern boundary, loop toggle, speed
-// presets. Playback follows wall-clock time (QElapsedTimer) at the clip's frame rate times the rate,
-// so slow frames are skipped rather than slowing the dance down.
+// presets. Playback follows wall-clock time (QElapsedTimer) at the clip's frame rate times the
+// rate, so slow frames are skipped rather than slowing the dance down.
 #pragma once
 
 #include <QAction>
@@ -74,8 +74,8 @@ class PlaybackController : public QObject {
   int anchor_frame_ = 0;   // frame at clock start
   int ticked_frame_ = -1;  // last frame Tick() set
   bool playing_ = false;
-  int direction_ = 1;     // +1 forward, -1 backward
-  int shuttle_ = 1;       // 1, 2, 4
+  int direction_ = 1;  // +1 forward, -1 backward
+  int shuttle_ = 1;    // 1, 2, 4
   double speed_ = 1.0;
   bool loop_ = true;
 

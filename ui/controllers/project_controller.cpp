@@ -341,9 +341,9 @@ std::optional<ProjectController::Prepared> ProjectController::Prepare(
     if (hooks_.locate_music) {
       found = hooks_.locate_music(missing);
     } else {
-      found = QFileDialog::getOpenFileName(dialog_parent_,
-                                           tr("Where is the music %1?").arg(QFileInfo(missing).fileName()),
-                                           QFileInfo(file_for_errors).absolutePath());
+      found = QFileDialog::getOpenFileName(
+          dialog_parent_, tr("Where is the music %1?").arg(QFileInfo(missing).fileName()),
+          QFileInfo(file_for_errors).absolutePath());
     }
     if (found.isEmpty()) {
       project.music.reset();

@@ -134,7 +134,7 @@ class ProjectController : public QObject {
   QString recovery_dir_;
   bool restored_unsaved_ = false;
   QString apply_note_;  // what the last Apply left out (a music file not found), for the status bar
-  bool applying_ = false;     // a project is being applied to the document
+  bool applying_ = false;  // a project is being applied to the document
   ProjectLoader* loader_ = nullptr;
   int autosaved_index_ = -1;  // undo index of the last autosave (-1: none since the last save)
   QTimer autosave_timer_;

@@ -13,8 +13,7 @@ namespace choros::ui {
 namespace {
 
 QString WithShortcut(const QString& text, const QAction* action) {
-  return QStringLiteral("%1 (%2)").arg(text,
-                                      action->shortcut().toString(QKeySequence::NativeText));
+  return QStringLiteral("%1 (%2)").arg(text, action->shortcut().toString(QKeySequence::NativeText));
 }
 
 }  // namespace
@@ -67,12 +66,10 @@ ViewController::ViewController(Document* document, Viewport* viewport, QObject* 
   } else {
     for (QAction* action : {follow_root_, trajectory_, maya_navigation_}) action->setEnabled(false);
   }
-  connect(trajectory_, &QAction::toggled, this, [](bool on) {
-    QSettings().setValue(QStringLiteral("viewport/trajectory"), on);
-  });
-  connect(maya_navigation_, &QAction::toggled, this, [](bool on) {
-    QSettings().setValue(QStringLiteral("viewport/mayaNavigation"), on);
-  });
+  connect(trajectory_, &QAction::toggled, this,
+          [](bool on) { QSettings().setValue(QStringLiteral("viewport/trajectory"), on); });
+  connect(maya_navigation_, &QAction::toggled, this,
+          [](bool on) { QSettings().setValue(QStringLiteral("viewport/mayaNavigation"), on); });
   UpdateSourceActions();
 }
 

@@ -102,7 +102,8 @@ void ExportDialog::SyncFormat() {
 
 void ExportDialog::SyncRangeLabel() {
   const int frames = std::max(0, end_frame_->value() - first_frame_->value());
-  range_label_->setText(tr("%1 frames, %2 s").arg(frames).arg(FormatFixed(frames / frame_rate_hz_, 2)));
+  range_label_->setText(
+      tr("%1 frames, %2 s").arg(frames).arg(FormatFixed(frames / frame_rate_hz_, 2)));
 }
 
 void ExportDialog::setOptions(const ExportOptions& options) {

@@ -98,7 +98,6 @@ void AnalysisBinding::refreshResult() {
     inspector_->setFrameRate(takeFrameRate());
     inspector_->setPatternCount(pattern_count);
   }
-#if CHOROS_HAVE_SYNTHESIS
   if (graph_ != nullptr) {
     if (result && result->dance) {
       graph_->setGraph(
@@ -109,7 +108,6 @@ void AnalysisBinding::refreshResult() {
       graph_->setWalk({});
     }
   }
-#endif
   if (plots_ != nullptr) {
     plots_->energy()->setEnergies(result ? MakePairEnergyData(*result)
                                          : std::vector<PairEnergyData>());
@@ -131,11 +129,9 @@ void AnalysisBinding::refreshTimeline() {
   }
   TimelineData data =
       MakeTimelineData(names, frame_counts, takeFrameRate(), document_->result().get());
-#if CHOROS_HAVE_SYNTHESIS
   if (document_->result() && document_->result()->dance) {
     AddSeamQuality(*document_->result()->dance, document_->fidelity().get(), data);
   }
-#endif
   const bool has_dance = !data.tracks.empty() && data.tracks.back().synthesised;
   timeline_->setData(std::move(data));
   timeline_->setActiveTrack(document_->showing_dance() && has_dance
@@ -146,7 +142,6 @@ void AnalysisBinding::refreshTimeline() {
 
 void AnalysisBinding::refreshSpectrum() {
   if (plots_ == nullptr) return;
-#if CHOROS_HAVE_ANALYSIS
   const std::shared_ptr<const PipelineResult>& result = document_->result();
   const int take = document_->current_take();
   if (result && take >= 0 && take < static_cast<int>(result->segmentations.size())) {
@@ -156,7 +151,6 @@ void AnalysisBinding::refreshSpectrum() {
                          settings.periods.has_value() || settings.period_s.has_value()));
     return;
   }
-#endif
   plots_->spectrum()->setSpectrum({});
 }
 
@@ -165,7 +159,6 @@ void AnalysisBinding::refreshStitchingPlot() {
   // Re-assembling the dance costs a fraction of a synthesis run: only when the tab is shown.
   if (plots_->currentWidget() != plots_->channel()) return;
   stitching_plot_stale_ = false;
-#if CHOROS_HAVE_SYNTHESIS
   const std::shared_ptr<const PipelineResult>& result = document_->result();
   if (result && result->dance) {
     const std::shared_ptr<const Dance>& dance = result->dance;
@@ -186,7 +179,6 @@ void AnalysisBinding::refreshStitchingPlot() {
         dance->seams);
     return;
   }
-#endif
   plots_->channel()->setSignals(nullptr, nullptr, {});
 }
 
@@ -194,7 +186,6 @@ void AnalysisBinding::refreshFrame(int frame) {
   if (timeline_ != nullptr) timeline_->setPlayheadFrame(frame);
   const bool dance = document_->showing_dance();
   if (plots_ != nullptr) plots_->channel()->setPlayheadFrame(dance ? frame : -1);
-#if CHOROS_HAVE_SYNTHESIS
   if (graph_ != nullptr) {
     int index = -1;
     const std::shared_ptr<const PipelineResult>& result = document_->result();
@@ -204,7 +195,6 @@ void AnalysisBinding::refreshFrame(int frame) {
     }
     graph_->setCurrentWalkIndex(index);
   }
-#endif
 }
 
 void AnalysisBinding::refreshSelection(int pattern) {

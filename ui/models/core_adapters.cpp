@@ -12,7 +12,6 @@ PipelineStage StageOf(ParameterGroup group) {
 
 void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
                      PipelineSettings& settings) {
-#if CHOROS_HAVE_ANALYSIS
   const SegmentationParameters& s = parameters.segmentation;
   SegmentationSettings& seg = settings.segmentation;
   seg.periods = s.periods_override > 0 ? std::optional<int>(s.periods_override) : std::nullopt;
@@ -27,8 +26,6 @@ void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
   seg.period.min_period_s = s.min_period_s;
   seg.period.max_period_s = s.max_period_s;
   seg.step_weight = s.step_weight;
-#endif
-#if CHOROS_HAVE_SYNTHESIS
   SynthesisSettings& syn = settings.synthesis;
   syn.output_frames = parameters.output.LengthFrames(frame_rate_hz);  // 0 = all takes together
   syn.graph.max_degree = parameters.graph.max_degree;
@@ -57,8 +54,6 @@ void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
   syn.stitch.root_translation_cutoff_hz = parameters.stitching.root_translation_cutoff_hz;
   syn.stitch.joint_cutoff_hz = parameters.stitching.joint_cutoff_hz;
   syn.assembly.in_place = parameters.stitching.in_place;
-#endif
-#if CHOROS_HAVE_PROJECT
   const BeatSyncParameters& b = parameters.beat_sync;
   if (b.has_music()) {
     MusicSettings music;
@@ -73,7 +68,6 @@ void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
   } else if (settings.music && !settings.music->path.empty()) {
     settings.music.reset();  // a tempo without a file (from a CLI project) is kept
   }
-#endif
   (void)parameters;
   (void)frame_rate_hz;
   (void)settings;
@@ -81,7 +75,6 @@ void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
 
 PipelineParameters FromSettings(const PipelineSettings& settings, double frame_rate_hz) {
   PipelineParameters p;
-#if CHOROS_HAVE_ANALYSIS
   const SegmentationSettings& seg = settings.segmentation;
   p.segmentation.periods_override = seg.periods.value_or(0);
   p.segmentation.period_override_s = seg.period_s.value_or(0.0);
@@ -94,8 +87,6 @@ PipelineParameters FromSettings(const PipelineSettings& settings, double frame_r
   p.segmentation.min_period_s = seg.period.min_period_s;
   p.segmentation.max_period_s = seg.period.max_period_s;
   p.segmentation.step_weight = seg.step_weight;
-#endif
-#if CHOROS_HAVE_SYNTHESIS
   const SynthesisSettings& syn = settings.synthesis;
   p.output.length_s =
       syn.output_frames > 0 && frame_rate_hz > 0.0 ? syn.output_frames / frame_rate_hz : 0.0;
@@ -116,8 +107,6 @@ PipelineParameters FromSettings(const PipelineSettings& settings, double frame_r
   p.stitching.root_translation_cutoff_hz = syn.stitch.root_translation_cutoff_hz;
   p.stitching.joint_cutoff_hz = syn.stitch.joint_cutoff_hz;
   p.stitching.in_place = syn.assembly.in_place;
-#endif
-#if CHOROS_HAVE_PROJECT
   if (settings.music && !settings.music->path.empty()) {
     const MusicSettings& music = *settings.music;
     p.beat_sync.music_path = music.path;
@@ -128,7 +117,6 @@ PipelineParameters FromSettings(const PipelineSettings& settings, double frame_r
     p.beat_sync.beat_locked = music.beat_locked;
     p.beat_sync.downbeat_s = music.downbeat_s;
   }
-#endif
   (void)settings;
   (void)frame_rate_hz;
   return p;
@@ -152,7 +140,6 @@ TimelineData MakeTimelineData(const std::vector<std::string>& take_names,
     }
     data.tracks.push_back(std::move(track));
   }
-#if CHOROS_HAVE_SYNTHESIS
   if (result != nullptr && result->dance) {
     const Dance& dance = *result->dance;
     TimelineTrack track;
@@ -169,11 +156,9 @@ TimelineData MakeTimelineData(const std::vector<std::string>& take_names,
     }
     data.tracks.push_back(std::move(track));
   }
-#endif
   return data;
 }
 
-#if CHOROS_HAVE_SYNTHESIS
 GraphViewData MakeGraphViewData(const Dance& dance, int max_degree) {
   GraphViewData data;
   data.max_degree = max_degree;
@@ -191,9 +176,7 @@ GraphViewData MakeGraphViewData(const Dance& dance, int max_degree) {
   }
   return data;
 }
-#endif
 
-#if CHOROS_HAVE_ANALYSIS
 SpectrumData MakeSpectrumData(const Segmentation& segmentation, double frame_rate_hz,
                               bool period_overridden) {
   const Spectrum& spectrum = segmentation.spectrum;
@@ -206,7 +189,8 @@ SpectrumData MakeSpectrumData(const Segmentation& segmentation, double frame_rat
   data.search_begin_cycles = spectrum.min_bin;
   data.search_end_cycles = spectrum.max_bin + 1;  // inclusive band -> half-open
   data.chosen_periods = segmentation.periods;
-  data.nominal_period_s = frame_rate_hz > 0.0 ? segmentation.nominal_period_frames / frame_rate_hz : 0.0;
+  data.nominal_period_s =
+      frame_rate_hz > 0.0 ? segmentation.nominal_period_frames / frame_rate_hz : 0.0;
   if (spectrum.peak_bin != segmentation.periods && spectrum.peak_bin > 0) {
     data.alternative_periods.push_back(spectrum.peak_bin);  // the FFT's own choice stays pickable
   }
@@ -225,16 +209,13 @@ SpectrumData MakeSpectrumData(const Segmentation& segmentation, double frame_rat
   }
   return data;
 }
-#endif
 
 std::vector<PairEnergyData> MakePairEnergyData(const PipelineResult& result) {
   std::vector<PairEnergyData> energies;
-#if CHOROS_HAVE_ANALYSIS
   for (size_t t = 0; t < result.segmentations.size(); ++t) {
     energies.push_back({result.segmentations[t].pair_energies,
                         std::max(result.PatternIdOf(static_cast<int>(t), 0), 0)});
   }
-#endif
   (void)result;
   return energies;
 }

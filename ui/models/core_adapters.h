@@ -28,15 +28,11 @@ TimelineData MakeTimelineData(const std::vector<std::string>& take_names,
                               const std::vector<int>& take_frame_counts, double frame_rate_hz,
                               const PipelineResult* result);
 
-#if CHOROS_HAVE_SYNTHESIS
 GraphViewData MakeGraphViewData(const Dance& dance, int max_degree);
-#endif
-#if CHOROS_HAVE_ANALYSIS
 // `period_overridden`: the settings fixed p or the period length (SegmentationSettings::periods /
 // period_s), so the plot says p is the user's rather than the spectrum's.
 SpectrumData MakeSpectrumData(const Segmentation& segmentation, double frame_rate_hz,
                               bool period_overridden = false);
-#endif
 // Per take: the pair energies of its segmentation with the id of its first pattern.
 std::vector<PairEnergyData> MakePairEnergyData(const PipelineResult& result);
 

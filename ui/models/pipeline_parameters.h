@@ -63,9 +63,14 @@ struct SegmentationParameters {
 };
 
 struct GraphParameters {
-  int max_degree = CoreDefaults().synthesis.graph.max_degree;  // D: in- and out-degree cap of the cheapest-first insertion, >= 1
-  int min_out_degree = CoreDefaults().synthesis.graph.min_out_degree;  // k_min: 1 = stop exactly at strong connectivity; 1 <= k_min <= D
-  bool heading_invariant = CoreDefaults().synthesis.graph.heading_invariant;  // also remove root yaw before comparing poses
+  int max_degree = CoreDefaults().synthesis.graph.max_degree;  // D: in- and out-degree cap of the
+                                                               // cheapest-first insertion, >= 1
+  int min_out_degree =
+      CoreDefaults().synthesis.graph.min_out_degree;  // k_min: 1 = stop exactly at strong
+                                                      // connectivity; 1 <= k_min <= D
+  bool heading_invariant =
+      CoreDefaults()
+          .synthesis.graph.heading_invariant;  // also remove root yaw before comparing poses
   friend bool operator==(const GraphParameters&, const GraphParameters&) = default;
 };
 
@@ -105,13 +110,18 @@ struct OutputParameters {
 };
 
 struct BeatSyncParameters {
-  std::string music_path;     // empty = no music (nothing to show, play or follow)
-  bool enabled = CoreDefaults().music->beat_sync;  // synchronise the dance to the music (with music loaded)
-  double bpm_override = 0.0;  // 0 = the tempo tracked from the music; else 20-400 BPM
-  double tempo_factor = CoreDefaults().music->tempo_factor;  // octave correction of the tracked tempo: 0.5, 1 or 2
+  std::string music_path;  // empty = no music (nothing to show, play or follow)
+  bool enabled =
+      CoreDefaults().music->beat_sync;  // synchronise the dance to the music (with music loaded)
+  double bpm_override = 0.0;            // 0 = the tempo tracked from the music; else 20-400 BPM
+  double tempo_factor =
+      CoreDefaults().music->tempo_factor;  // octave correction of the tracked tempo: 0.5, 1 or 2
   int beats_per_pattern = 0;  // 0 = automatic (least stretch among {1,2,3,4,6,8,12,16})
-  bool beat_locked = CoreDefaults().music->beat_locked;  // follow the tracked beats instead of a constant tempo
-  double downbeat_s = CoreDefaults().music->downbeat_s;  // music time where a pattern starts; 0 = the first tracked beat
+  bool beat_locked =
+      CoreDefaults().music->beat_locked;  // follow the tracked beats instead of a constant tempo
+  double downbeat_s =
+      CoreDefaults()
+          .music->downbeat_s;  // music time where a pattern starts; 0 = the first tracked beat
   [[nodiscard]] bool has_music() const { return !music_path.empty(); }
   // The dance follows the music.
   [[nodiscard]] bool active() const { return enabled && has_music(); }

@@ -4,7 +4,6 @@
 
 namespace choros::ui {
 
-#if CHOROS_HAVE_SYNTHESIS
 namespace {
 
 std::vector<SeamQualityInfo> SeamInfos(const FidelityReport& report) {
@@ -43,6 +42,5 @@ void AddSeamQuality(const Dance& dance, const FidelityReport* report, TimelineDa
   data.foot_contacts = dance.contacts;
   data.seam_quality = report != nullptr ? SeamInfos(*report) : std::vector<SeamQualityInfo>();
 }
-#endif
 
 }  // namespace choros::ui

@@ -30,15 +30,11 @@ QualityBinding::QualityBinding(Document* document, QualityPanel* panel, QObject*
 }
 
 int QualityBinding::worstSeamFrame() const {
-#if CHOROS_HAVE_SYNTHESIS
   const std::shared_ptr<const FidelityReport>& report = document_->fidelity();
   if (!report) return -1;
   const int worst = report->WorstSeam();
   if (worst < 0) return -1;
   return report->seams[static_cast<size_t>(worst)].frame;
-#else
-  return -1;
-#endif
 }
 
 void QualityBinding::jumpToWorstSeam() {
@@ -54,9 +50,7 @@ void QualityBinding::refresh() {
   if (panel_ == nullptr) return;
   DanceQualityData data;
   const bool has_dance = document_->result() != nullptr && document_->result()->has_dance();
-#if CHOROS_HAVE_SYNTHESIS
   if (has_dance && document_->fidelity()) data = MakeDanceQualityData(*document_->fidelity());
-#endif
   panel_->setData(std::move(data), has_dance);
 }
 

@@ -42,8 +42,8 @@ struct TimelineTrack {
 // frame_count) the tail that free start trimmed (empty ranges when the patterns cover them, and
 // for the synthesised track).
 struct TrimmedRanges {
-  int lead_in_end = 0;     // lead-in = [0, lead_in_end)
-  int tail_begin = 0;      // tail = [tail_begin, frame_count)
+  int lead_in_end = 0;  // lead-in = [0, lead_in_end)
+  int tail_begin = 0;   // tail = [tail_begin, frame_count)
   int frame_count = 0;
   [[nodiscard]] bool has_lead_in() const { return lead_in_end > 0; }
   [[nodiscard]] bool has_tail() const { return tail_begin < frame_count; }
@@ -138,7 +138,7 @@ struct SpectrumData {
   double frame_rate_hz = 30.0;
   int search_begin_cycles = 1;  // [begin, end) bins searched for the peak
   int search_end_cycles = 0;
-  int chosen_periods = 0;                // p of the segmentation
+  int chosen_periods = 0;  // p of the segmentation
   // P^ of the segmentation (seconds; 0 = unknown): the nominal length its periods were cut to,
   // which differs from PeriodSeconds(chosen_periods) when free start trimmed a lead-in or tail.
   double nominal_period_s = 0.0;

@@ -213,7 +213,8 @@ void ChannelPlot::rebuildChart() {
   const auto jump = [&](const Clip& clip, int seam) {
     if (seam < 2 || seam + 1 >= clip.frame_count()) return 0.0;
     const auto x = [&](int f) { return clip.values(f, channel_); };
-    return std::abs((x(seam) - x(seam - 1)) - 0.5 * ((x(seam - 1) - x(seam - 2)) + (x(seam + 1) - x(seam))));
+    return std::abs((x(seam) - x(seam - 1)) -
+                    0.5 * ((x(seam - 1) - x(seam - 2)) + (x(seam + 1) - x(seam))));
   };
   double jump_before = 0.0;
   double jump_after = 0.0;

@@ -150,11 +150,13 @@ bool CharacterRenderer::Upload(const CharacterMeshData& mesh, const std::vector<
       const Eigen::Vector3f& p = primitive.positions[v];
       const Eigen::Vector3f& n = primitive.normals[v];
       const Eigen::Vector2f uv = has_uv ? primitive.texcoords[v] : Eigen::Vector2f::Zero();
-      interleaved.insert(interleaved.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y()});
+      interleaved.insert(interleaved.end(),
+                         {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y()});
       for (int k = 0; k < 4; ++k) {
         const bool used = primitive.weights[v][k] > 0.0f;
         interleaved.push_back(
-            used ? static_cast<float>(slot_of_joint.at(primitive.joints[v][static_cast<size_t>(k)])) : 0.0f);
+            used ? static_cast<float>(slot_of_joint.at(primitive.joints[v][static_cast<size_t>(k)]))
+                 : 0.0f);
       }
       for (int k = 0; k < 4; ++k) interleaved.push_back(primitive.weights[v][k]);
     }
@@ -162,7 +164,8 @@ bool CharacterRenderer::Upload(const CharacterMeshData& mesh, const std::vector<
     out->vao.bind();
     out->vertices.create();
     out->vertices.bind();
-    out->vertices.allocate(interleaved.data(), static_cast<int>(interleaved.size() * sizeof(float)));
+    out->vertices.allocate(interleaved.data(),
+                           static_cast<int>(interleaved.size() * sizeof(float)));
     out->indices.create();
     out->indices.bind();
     out->indices.allocate(primitive.indices.data(),
@@ -172,15 +175,17 @@ bool CharacterRenderer::Upload(const CharacterMeshData& mesh, const std::vector<
     int offset = 0;
     for (GLuint attribute = 0; attribute < 5; ++attribute) {
       gl_->glEnableVertexAttribArray(attribute);
-      gl_->glVertexAttribPointer(attribute, sizes[attribute], GL_FLOAT, GL_FALSE, stride,
-                                 reinterpret_cast<void*>(static_cast<quintptr>(offset * sizeof(float))));
+      gl_->glVertexAttribPointer(
+          attribute, sizes[attribute], GL_FLOAT, GL_FALSE, stride,
+          reinterpret_cast<void*>(static_cast<quintptr>(offset * sizeof(float))));
       offset += sizes[attribute];
     }
     out->vao.release();
     out->index_count = static_cast<int>(primitive.indices.size());
     out->base_color = QVector4D(primitive.base_color.x(), primitive.base_color.y(),
                                 primitive.base_color.z(), primitive.base_color.w());
-    const bool textured = primitive.texture >= 0 && primitive.texture < static_cast<int>(textures_.size()) &&
+    const bool textured = primitive.texture >= 0 &&
+                          primitive.texture < static_cast<int>(textures_.size()) &&
                           textures_[static_cast<size_t>(primitive.texture)] != 0 && has_uv;
     out->texture = textured ? primitive.texture : -1;
     primitives_.push_back(std::move(out));
@@ -189,13 +194,15 @@ bool CharacterRenderer::Upload(const CharacterMeshData& mesh, const std::vector<
 }
 
 void CharacterRenderer::Draw(const QMatrix4x4& view, const QMatrix4x4& projection,
-                             const QMatrix4x4& model, const std::vector<Eigen::Matrix4f>& skinning) {
+                             const QMatrix4x4& model,
+                             const std::vector<Eigen::Matrix4f>& skinning) {
   if (!uploaded() || program_ == nullptr) return;
   palette_data_.assign(std::max<size_t>(1, palette_.size()) * 16, 0.0f);
   for (size_t slot = 0; slot < palette_.size(); ++slot) {
     const size_t joint = static_cast<size_t>(palette_[slot]);
     if (joint >= skinning.size()) continue;
-    std::copy(skinning[joint].data(), skinning[joint].data() + 16, palette_data_.begin() + static_cast<std::ptrdiff_t>(slot * 16));
+    std::copy(skinning[joint].data(), skinning[joint].data() + 16,
+              palette_data_.begin() + static_cast<std::ptrdiff_t>(slot * 16));
   }
   program_->bind();
   const QMatrix4x4 model_view = view * model;
@@ -209,8 +216,9 @@ void CharacterRenderer::Draw(const QMatrix4x4& view, const QMatrix4x4& projectio
   for (const std::unique_ptr<Primitive>& primitive : primitives_) {
     program_->setUniformValue("u_base_color", primitive->base_color);
     program_->setUniformValue("u_textured", primitive->texture >= 0);
-    gl_->glBindTexture(GL_TEXTURE_2D,
-                       primitive->texture >= 0 ? textures_[static_cast<size_t>(primitive->texture)] : 0);
+    gl_->glBindTexture(GL_TEXTURE_2D, primitive->texture >= 0
+                                          ? textures_[static_cast<size_t>(primitive->texture)]
+                                          : 0);
     primitive->vao.bind();
     gl_->glDrawElements(GL_TRIANGLES, primitive->index_count, GL_UNSIGNED_INT, nullptr);
     primitive->vao.release();

@@ -43,8 +43,8 @@ class CharacterRenderer {
   QOpenGLExtraFunctions* gl_ = nullptr;
   std::unique_ptr<QOpenGLShaderProgram> program_;
   std::vector<std::unique_ptr<Primitive>> primitives_;
-  std::vector<unsigned> textures_;  // GL names, 0 for images that could not be decoded
-  std::vector<int> palette_;        // palette slot -> character joint
+  std::vector<unsigned> textures_;   // GL names, 0 for images that could not be decoded
+  std::vector<int> palette_;         // palette slot -> character joint
   std::vector<float> palette_data_;  // per draw: 16 floats per slot
 };
 

@@ -474,9 +474,9 @@ void Inspector::buildBeatSync() {
                                  tr("Detected")));
   bpm_override_->setSpecialValueText(tr("Detected"));
   form->addRow(tr("Override"), bpm_override_);
-  tempo_factor_ = MakeCombo("beat_sync.tempo_factor",
-                            WithDefault(tr("Correct a tempo tracked at half or double speed"),
-                                        QStringLiteral("×1")));
+  tempo_factor_ = MakeCombo(
+      "beat_sync.tempo_factor",
+      WithDefault(tr("Correct a tempo tracked at half or double speed"), QStringLiteral("×1")));
   tempo_factor_->addItem(QStringLiteral("×1"), 1.0);
   tempo_factor_->addItem(tr("×2 (double)"), 2.0);
   tempo_factor_->addItem(tr("×½ (half)"), 0.5);

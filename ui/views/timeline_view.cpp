@@ -1,10 +1,10 @@
 #include "ui/views/timeline_view.h"
 
 #include <QEvent>
-#include <QKeyEvent>
-#include <QMouseEvent>
 #include <QFontMetrics>
 #include <QHelpEvent>
+#include <QKeyEvent>
+#include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
 #include <QToolTip>
@@ -762,8 +762,10 @@ void TimelineView::paintTrack(QPainter& painter, int t) const {
   painter.setPen(pal.color(QPalette::PlaceholderText));
   const QFontMetrics metrics(font());
   const auto label = [&](int begin, int end, const QString& text) {
-    const QRectF gap(frameToX(begin), lane.top() + 2, (end - begin) * pixels_per_frame_, lane.height() - 4);
-    if (gap.width() >= metrics.horizontalAdvance(text) + 8) painter.drawText(gap, Qt::AlignCenter, text);
+    const QRectF gap(frameToX(begin), lane.top() + 2, (end - begin) * pixels_per_frame_,
+                     lane.height() - 4);
+    if (gap.width() >= metrics.horizontalAdvance(text) + 8)
+      painter.drawText(gap, Qt::AlignCenter, text);
   };
   if (trimmed.has_lead_in()) label(0, trimmed.lead_in_end, tr("lead-in"));
   if (trimmed.has_tail()) label(trimmed.tail_begin, trimmed.frame_count, tr("tail"));

@@ -1,6 +1,6 @@
 // Transport and window icons. The SVGs in resources/icons are the source of truth; when the Qt SVG
-// image plugin is missing (it is optional on Linux) the same shapes are painted here instead, so the
-// buttons never come out blank.
+// image plugin is missing (it is optional on Linux) the same shapes are painted here instead, so
+// the buttons never come out blank.
 #pragma once
 
 #include <QIcon>

@@ -376,9 +376,9 @@ void Viewport::FrameDancer() {
   float radius = extent_ * 1.05f;
   if (document_->character() != nullptr && !character_overlaid_ && !character_world_.empty()) {
     const Eigen::Matrix4d& character_root = character_world_[0];
-    const QVector3D other = CharacterModel().map(QVector3D(static_cast<float>(character_root(0, 3)),
-                                                           static_cast<float>(character_root(1, 3)),
-                                                           static_cast<float>(character_root(2, 3))));
+    const QVector3D other = CharacterModel().map(QVector3D(
+        static_cast<float>(character_root(0, 3)), static_cast<float>(character_root(1, 3)),
+        static_cast<float>(character_root(2, 3))));
     middle = (root + other) / 2;
     radius += std::hypot(other.x() - root.x(), other.z() - root.z()) / 2;
   }

@@ -19,7 +19,8 @@ namespace {
 const QVector3D kCharacterBoneColor(0.45f, 0.86f, 0.58f);
 
 QVector3D Translation(const Eigen::Matrix4d& m) {
-  return QVector3D(static_cast<float>(m(0, 3)), static_cast<float>(m(1, 3)), static_cast<float>(m(2, 3)));
+  return QVector3D(static_cast<float>(m(0, 3)), static_cast<float>(m(1, 3)),
+                   static_cast<float>(m(2, 3)));
 }
 
 }  // namespace
@@ -47,8 +48,8 @@ void Viewport::OnCharacterChanged() {
 const Clip* Viewport::CharacterDanceClip() const {
   const Document::CharacterDance& dance = document_->character_dance();
   const std::shared_ptr<const LoadedCharacter>& loaded = document_->character();
-  if (loaded == nullptr || dance.clip == nullptr || clip_ == nullptr || dance.retargeted_from != clip_ ||
-      dance.clip->frame_count() != clip_->frame_count()) {
+  if (loaded == nullptr || dance.clip == nullptr || clip_ == nullptr ||
+      dance.retargeted_from != clip_ || dance.clip->frame_count() != clip_->frame_count()) {
     return nullptr;
   }
   return dance.clip.get();
@@ -86,7 +87,8 @@ void Viewport::UpdateCharacterPose() {
   }
   if (const Clip* dance = CharacterDanceClip()) {
     const int frame = std::clamp(document_->current_frame(), 0, dance->frame_count() - 1);
-    Result<std::vector<JointLocalTransform>> pose = CharacterLocalPose(loaded->character, *dance, frame);
+    Result<std::vector<JointLocalTransform>> pose =
+        CharacterLocalPose(loaded->character, *dance, frame);
     if (pose.ok()) {
       character_world_ = CharacterWorldMatrices(loaded->character, *pose);
       return;
@@ -151,7 +153,8 @@ void Viewport::PaintCharacter() {
   character_drawn_ = false;
   const std::shared_ptr<const LoadedCharacter>& loaded = document_->character();
   if (loaded == nullptr) {
-    if (character_renderer_ != nullptr && character_renderer_->uploaded()) character_renderer_->Release();
+    if (character_renderer_ != nullptr && character_renderer_->uploaded())
+      character_renderer_->Release();
     return;
   }
   if (character_dirty_ && character_renderer_ != nullptr) {
@@ -159,7 +162,8 @@ void Viewport::PaintCharacter() {
     character_renderer_->Release();
     if (!loaded->mesh.primitives.empty()) {
       QString error;
-      if (!character_renderer_->Upload(loaded->mesh, loaded->images, &error)) character_error_ = error;
+      if (!character_renderer_->Upload(loaded->mesh, loaded->images, &error))
+        character_error_ = error;
     } else {
       character_error_ = loaded->mesh_note;
     }
@@ -176,8 +180,8 @@ void Viewport::PaintCharacter() {
   if (mesh) {
     QMatrix4x4 flip;
     flip.scale(1.0f, -1.0f, 1.0f);
-    character_renderer_->Draw(camera_.ViewMatrix(), flip * camera_.ProjectionMatrix(Aspect()), model,
-                              SkinningMatrices(loaded->character, character_world_));
+    character_renderer_->Draw(camera_.ViewMatrix(), flip * camera_.ProjectionMatrix(Aspect()),
+                              model, SkinningMatrices(loaded->character, character_world_));
     character_drawn_ = true;
   }
   // The character's skeleton: over the mesh (x-ray) when asked, and always without a mesh. IK
@@ -191,8 +195,10 @@ void Viewport::PaintCharacter() {
     if (!joint.deforming) continue;
     const QVector3D position = model.map(Translation(character_world_[static_cast<size_t>(j)]));
     joints.push_back({position, bone_radius * 1.4f, kCharacterBoneColor * 1.08f});
-    if (joint.parent >= 0 && loaded->character.joints[static_cast<size_t>(joint.parent)].deforming) {
-      const QVector3D parent = model.map(Translation(character_world_[static_cast<size_t>(joint.parent)]));
+    if (joint.parent >= 0 &&
+        loaded->character.joints[static_cast<size_t>(joint.parent)].deforming) {
+      const QVector3D parent =
+          model.map(Translation(character_world_[static_cast<size_t>(joint.parent)]));
       bones.push_back({parent, position, bone_radius, kCharacterBoneColor * 0.85f});
     }
   }

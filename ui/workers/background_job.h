@@ -25,7 +25,7 @@ class BackgroundJob : public QObject {
 
  public:
   using Work = std::function<void(const TaskContext& task)>;  // runs on the worker thread
-  using Deliver = std::function<void()>;                       // runs on the UI thread
+  using Deliver = std::function<void()>;                      // runs on the UI thread
 
   explicit BackgroundJob(QObject* parent = nullptr);
   // Cancels every job and waits for their threads.

@@ -61,8 +61,9 @@ Result<LoadedCharacter> ReadCharacter(const QString& path, const TaskContext& ta
   } else {
     loaded.mesh_note = loaded.character.format == CharacterFormat::kBvh
                            ? QObject::tr("A BVH skeleton has no mesh: its skeleton is shown.")
-                           : QObject::tr("Meshes of FBX/DAE characters are not drawn yet: the "
-                                         "skeleton is shown.");
+                           : QObject::tr(
+                                 "Meshes of FBX/DAE characters are not drawn yet: the "
+                                 "skeleton is shown.");
   }
   if (task.Cancelled()) return CancelledError();
   task.Report(0.8);

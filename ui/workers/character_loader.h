@@ -26,9 +26,9 @@ namespace choros::ui {
 struct LoadedCharacter {
   QString path;
   Character character;
-  CharacterMeshData mesh;          // no primitives when the format's mesh is not drawn
-  std::vector<QImage> images;      // mesh.images decoded (a null image when undecodable)
-  QString mesh_note;               // why there is no mesh, when there is none
+  CharacterMeshData mesh;      // no primitives when the format's mesh is not drawn
+  std::vector<QImage> images;  // mesh.images decoded (a null image when undecodable)
+  QString mesh_note;           // why there is no mesh, when there is none
   [[nodiscard]] QString name() const;
   // Scene-space height of the rest-pose skin (or skeleton without a mesh), and its lowest point.
   float rest_height = 1.0f;

@@ -25,7 +25,8 @@ void CharacterRetargeter::Restart() {
   const bool was_busy = job_.Cancel();
   const std::shared_ptr<const LoadedCharacter> character = document_->character();
   const Clip* displayed = document_->displayed_clip();
-  if (document_->character_dance().clip != nullptr || !document_->character_dance().note.isEmpty()) {
+  if (document_->character_dance().clip != nullptr ||
+      !document_->character_dance().note.isEmpty()) {
     document_->SetCharacterDance({});
   }
   if (character == nullptr || displayed == nullptr || displayed->frame_count() == 0) {

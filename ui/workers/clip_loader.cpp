@@ -7,9 +7,7 @@
 
 #include "core/base/task.h"
 
-#if CHOROS_HAVE_IO
 #include "core/io/clip_io.h"
-#endif
 
 namespace choros::ui {
 
@@ -59,15 +57,9 @@ void ClipLoader::StartNext() {
   job_.Start(
       tr("Loading %1").arg(QFileInfo(request.path).fileName()),
       [result, path](const TaskContext& task) {
-#if CHOROS_HAVE_IO
         LoadOptions options;
         options.task = task;
         *result = LoadClip(path, options);
-#else
-        (void)task;
-        (void)path;
-        *result = Result<Clip>(MakeError("this editor was built without the file readers"));
-#endif
       },
       [this, request, result] { Deliver(request, std::move(**result)); });
 }

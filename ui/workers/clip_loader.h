@@ -62,8 +62,8 @@ class ClipLoader : public QObject {
 
   Handler handler_;
   std::deque<Request> queue_;
-  Request current_;     // the running load's request (valid while job_.running())
-  BackgroundJob job_;   // the running load
+  Request current_;    // the running load's request (valid while job_.running())
+  BackgroundJob job_;  // the running load
   bool busy_shown_ = false;
 };
 

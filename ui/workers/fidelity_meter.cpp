@@ -4,9 +4,7 @@
 
 #include "ui/document.h"
 
-#if CHOROS_HAVE_SYNTHESIS
 #include "core/synthesis/fidelity.h"
-#endif
 
 namespace choros::ui {
 
@@ -16,7 +14,6 @@ FidelityMeter::FidelityMeter(Document* document, QObject* parent)
 }
 
 void FidelityMeter::MeasureCurrent() {
-#if CHOROS_HAVE_SYNTHESIS
   if (job_.running()) {
     // The running measurement is not cancellable half-way: let it end, then measure the newest.
     again_ = true;
@@ -43,7 +40,6 @@ void FidelityMeter::MeasureCurrent() {
         if (current) emit measured();
         if (again_ || !current) MeasureCurrent();
       });
-#endif
 }
 
 }  // namespace choros::ui

@@ -2,12 +2,8 @@
 
 #include <algorithm>
 
-#if CHOROS_HAVE_ANALYSIS
 #include "ui/workers/segmentation_cache.h"
-#endif
-#if CHOROS_HAVE_PROJECT
 #include "core/project/pipeline.h"
-#endif
 
 namespace choros::ui {
 
@@ -26,24 +22,17 @@ const char* PipelineStageLabel(PipelineStage stage) {
 bool PipelineResult::has_dance() const { return dance_clip() != nullptr; }
 
 const Clip* PipelineResult::dance_clip() const {
-#if CHOROS_HAVE_SYNTHESIS
   if (dance) return &dance->clip;
-#endif
   return nullptr;
 }
 
 int PipelineResult::DancePatternAt(int frame) const {
-#if CHOROS_HAVE_SYNTHESIS
   if (!dance || frame < 0 || frame >= dance->clip.frame_count()) return -1;
   const auto& walk = dance->walk.patterns;
   // seams[i] is the first frame of walk entry i + 1.
   const auto it = std::upper_bound(dance->seams.begin(), dance->seams.end(), frame);
   const size_t entry = static_cast<size_t>(it - dance->seams.begin());
   return entry < walk.size() ? walk[entry] : -1;
-#else
-  (void)frame;
-  return -1;
-#endif
 }
 
 int PipelineResult::TakeSegmentAt(int take, int frame) const {
@@ -66,7 +55,6 @@ int PipelineResult::PatternIdOf(int take, int segment) const {
 
 namespace {
 
-#if CHOROS_HAVE_ANALYSIS
 Status RunSegmentation(const PipelineInput& input, const TaskContext& task, PipelineResult& out) {
   const size_t takes = input.takes.size();
   if (input.segmentation_cache) input.segmentation_cache->Retain(input.takes);  // frees gone takes
@@ -87,9 +75,7 @@ Status RunSegmentation(const PipelineInput& input, const TaskContext& task, Pipe
   }
   return Status::Ok();
 }
-#endif
 
-#if CHOROS_HAVE_PROJECT
 // The beat plan stage, as RunProjectWithTakes runs it: `settings` gets the plan's entry lengths
 // and output length. The analysis comes from the input, the previous result or the file.
 Status RunBeatPlan(const PipelineInput& input, const TaskContext& task, double frame_rate_hz,
@@ -122,9 +108,7 @@ Status RunBeatPlan(const PipelineInput& input, const TaskContext& task, double f
   out.beat_plan = std::move(plan).value();
   return Status::Ok();
 }
-#endif
 
-#if CHOROS_HAVE_SYNTHESIS
 Status RunSynthesis(const PipelineInput& input, const TaskContext& task, PipelineResult& out) {
   std::vector<Clip> takes;
   int total_frames = 0;
@@ -134,7 +118,6 @@ Status RunSynthesis(const PipelineInput& input, const TaskContext& task, Pipelin
   }
   SynthesisSettings settings = input.settings.synthesis;
   TaskContext synthesis_task = task;
-#if CHOROS_HAVE_PROJECT
   const bool sync = input.settings.music && input.settings.music->beat_sync;
   if (sync) {
     // A constant tempo without a file lasts as long as the takes; with a file, as the music.
@@ -146,9 +129,6 @@ Status RunSynthesis(const PipelineInput& input, const TaskContext& task, Pipelin
     if (!status.ok()) return status;
     synthesis_task = task.Sub(0.2, 1.0);
   }
-#else
-  const bool sync = false;
-#endif
   if (!sync && settings.output_frames <= 0) settings.output_frames = total_frames;
   // The previous dance's analysis of the takes (contacts, accelerations); SynthesizeDance makes
   // a new one when the takes changed.
@@ -161,7 +141,6 @@ Status RunSynthesis(const PipelineInput& input, const TaskContext& task, Pipelin
   out.dance = std::make_shared<const Dance>(std::move(dance).value());
   return Status::Ok();
 }
-#endif
 
 }  // namespace
 
@@ -171,17 +150,10 @@ Result<PipelineResult> RunPipeline(const PipelineInput& input, const TaskContext
   const bool reuse = input.first_stage > PipelineStage::kSegmentation && input.previous != nullptr;
   if (reuse) {
     out.boundaries = input.previous->boundaries;
-#if CHOROS_HAVE_ANALYSIS
     out.segmentations = input.previous->segmentations;
-#endif
   } else {
-#if CHOROS_HAVE_ANALYSIS
     const Status status = RunSegmentation(input, task.Sub(0.0, 0.6), out);
     if (!status.ok()) return status.error();
-#else
-    out.boundaries.assign(input.takes.size(), {});
-    out.notes.emplace_back("segmentation is not built into this editor");
-#endif
   }
   if (task.Cancelled()) return CancelledError();
   for (size_t t = 0; t < input.boundary_overrides.size() && t < out.boundaries.size(); ++t) {
@@ -189,17 +161,12 @@ Result<PipelineResult> RunPipeline(const PipelineInput& input, const TaskContext
   }
   const bool have_boundaries = std::all_of(out.boundaries.begin(), out.boundaries.end(),
                                            [](const std::vector<int>& b) { return b.size() >= 2; });
-#if CHOROS_HAVE_SYNTHESIS
   if (have_boundaries) {
     const Status status = RunSynthesis(input, task.Sub(reuse ? 0.0 : 0.6, 1.0), out);
     if (!status.ok()) return status.error();
   } else {
     out.notes.emplace_back("no segmentation: synthesis skipped");
   }
-#else
-  (void)have_boundaries;
-  out.notes.emplace_back("synthesis is not built into this editor");
-#endif
   task.Report(1.0);
   return out;
 }

@@ -12,25 +12,17 @@
 #include "core/base/task.h"
 #include "core/motion/clip.h"
 
-#if CHOROS_HAVE_ANALYSIS
 #include "core/analysis/segmentation.h"
-#endif
-#if CHOROS_HAVE_SYNTHESIS
 #include "core/synthesis/synthesize.h"
-#endif
-#if CHOROS_HAVE_PROJECT
 #include <optional>
 
 #include "core/project/project.h"
 #include "core/synthesis/beat_sync.h"
 #include "ui/workers/music_loader.h"
-#endif
 
 namespace choros::ui {
 
-#if CHOROS_HAVE_ANALYSIS
 class SegmentationCache;
-#endif
 
 // Stages in pipeline order. A change invalidates its stage and every later one.
 enum class PipelineStage { kSegmentation = 0, kSynthesis = 1, kDone = 2 };
@@ -44,17 +36,11 @@ struct PipelineResult {
   // Per take, parallel to PipelineInput::takes. Boundaries are what synthesis used (user overrides
   // included); empty when segmentation is not available.
   std::vector<std::vector<int>> boundaries;
-#if CHOROS_HAVE_ANALYSIS
   std::vector<Segmentation> segmentations;
-#endif
-#if CHOROS_HAVE_SYNTHESIS
   std::shared_ptr<const Dance> dance;  // null when synthesis was skipped
-#endif
-#if CHOROS_HAVE_PROJECT
   // With beat sync: the tempo analysis the dance followed and the beat grid it was laid on.
   std::shared_ptr<const MusicAnalysis> music_analysis;
   std::optional<BeatSyncPlan> beat_plan;
-#endif
   std::vector<std::string> notes;  // why a stage was skipped, for the status bar
   [[nodiscard]] bool has_dance() const;
   [[nodiscard]] const Clip* dance_clip() const;
@@ -72,22 +58,18 @@ struct PipelineInput {
   std::vector<std::vector<int>> boundary_overrides;
   // Per take: frames the optimiser must make boundaries (replaces settings.segmentation's pins).
   std::vector<std::vector<int>> pinned_boundaries;
-#if CHOROS_HAVE_ANALYSIS
   // Per-take problems and pin-edit solvers kept between runs (segmentation_cache.h), so a pin edit
   // re-solves in milliseconds; null: every take is segmented from scratch (the same results).
   // Used only by the thread running the pipeline (PipelineWorker owns the editor's).
   std::shared_ptr<SegmentationCache> segmentation_cache;
-#endif
   PipelineSettings settings;
   PipelineStage first_stage = PipelineStage::kSegmentation;
   // Results of the stages before first_stage (required when first_stage > kSegmentation).
   std::shared_ptr<const PipelineResult> previous;
-#if CHOROS_HAVE_PROJECT
   // Analyses shared with the MusicController (Document::music_cache): the beat stage takes the
   // music's analysis from it, or waits for the one being made, instead of analysing twice. Null:
   // the stage analyses the file itself (or reuses previous's).
   std::shared_ptr<MusicAnalysisCache> music_cache;
-#endif
 };
 
 // Runs the stages from input.first_stage. Returns CancelledError() when the task is cancelled.

@@ -4,9 +4,7 @@
 #include <QElapsedTimer>
 #include <QMutexLocker>
 
-#if CHOROS_HAVE_ANALYSIS
 #include "ui/workers/segmentation_cache.h"
-#endif
 
 #ifdef __linux__
 #include <sys/resource.h>
@@ -19,10 +17,8 @@ namespace choros::ui {
 PipelineWorker::PipelineWorker(QObject* parent, Runner runner)
     : QThread(parent),
       runner_(runner ? std::move(runner) : Runner(&RunPipeline))
-#if CHOROS_HAVE_ANALYSIS
       ,
       segmentation_cache_(std::make_shared<SegmentationCache>())
-#endif
 {
   qRegisterMetaType<std::shared_ptr<const PipelineResult>>();
   qRegisterMetaType<choros::ui::PipelineStage>();
@@ -81,7 +77,6 @@ bool PipelineWorker::WaitForRequest(QMutexLocker<QMutex>& lock) {
   for (;;) {
     if (quit_) return false;
     if (pending_) return true;
-#if CHOROS_HAVE_ANALYSIS
     if (release_caches_) {
       release_caches_ = false;
       lock.unlock();
@@ -109,9 +104,6 @@ bool PipelineWorker::WaitForRequest(QMutexLocker<QMutex>& lock) {
       // A step cancelled by Cancel() alone (nothing pending) resumes on the next pass.
       continue;
     }
-#else
-    release_caches_ = false;
-#endif
     condition_.wait(&mutex_);
   }
 }
@@ -148,9 +140,7 @@ void PipelineWorker::run() {
       last_fraction = fraction;
       emit progressed(generation, fraction);
     });
-#if CHOROS_HAVE_ANALYSIS
     if (!input.segmentation_cache) input.segmentation_cache = segmentation_cache_;
-#endif
     Result<PipelineResult> result = runner_(input, task);
 
     bool stale = false;
@@ -168,8 +158,7 @@ void PipelineWorker::run() {
     } else if (!result.ok()) {
       emit failed(generation, QString::fromStdString(result.error().Format()));
     } else {
-      emit finished(generation,
-                    std::make_shared<const PipelineResult>(std::move(result).value()));
+      emit finished(generation, std::make_shared<const PipelineResult>(std::move(result).value()));
     }
   }
 }

@@ -72,15 +72,13 @@ class PipelineWorker : public QThread {
   QMutex mutex_;
   QWaitCondition condition_;
   std::optional<PipelineInput> pending_;  // guarded by mutex_
-  quint64 pending_generation_ = 0;         // guarded by mutex_
-  bool quit_ = false;                      // guarded by mutex_
-  bool release_caches_ = false;            // guarded by mutex_
-  bool idle_running_ = false;              // guarded by mutex_
-#if CHOROS_HAVE_ANALYSIS
+  quint64 pending_generation_ = 0;        // guarded by mutex_
+  bool quit_ = false;                     // guarded by mutex_
+  bool release_caches_ = false;           // guarded by mutex_
+  bool idle_running_ = false;             // guarded by mutex_
   std::shared_ptr<SegmentationCache> segmentation_cache_;  // used on the worker thread only
-#endif
-  QDeadlineTimer idle_after_{0};  // idle work waits for this (worker thread only)
-  std::atomic<bool> interrupt_{false};     // restart or abort: read by the running stage
+  QDeadlineTimer idle_after_{0};        // idle work waits for this (worker thread only)
+  std::atomic<bool> interrupt_{false};  // restart or abort: read by the running stage
   std::atomic<bool> user_cancel_{false};
   std::atomic<bool> busy_{false};
   std::atomic<quint64> latest_generation_{0};

@@ -22,7 +22,9 @@ void ProjectLoader::Load(Project project, const QString& name, Done done) {
   SetBusy(true);
   job_.Start(
       tr("Loading %1").arg(name),
-      [result, loading](const TaskContext& task) { *result = LoadProjectForEditor(*loading, task); },
+      [result, loading](const TaskContext& task) {
+        *result = LoadProjectForEditor(*loading, task);
+      },
       [this, result, done = std::move(done)] {
         // Idle before `done` runs: it may show a modal dialog (a nested event loop) or start the
         // next load itself (the recovery file of the project just opened).

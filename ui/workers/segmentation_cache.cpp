@@ -1,6 +1,5 @@
 #include "ui/workers/segmentation_cache.h"
 
-#if CHOROS_HAVE_ANALYSIS
 
 #include <algorithm>
 #include <cassert>
@@ -193,4 +192,3 @@ std::size_t SegmentationCache::solver_bytes() const {
 
 }  // namespace choros::ui
 
-#endif  // CHOROS_HAVE_ANALYSIS

@@ -22,7 +22,6 @@
 // next pin edit).
 #pragma once
 
-#if CHOROS_HAVE_ANALYSIS
 
 #include <cstddef>
 #include <cstdint>
@@ -119,4 +118,3 @@ class SegmentationCache {
 
 }  // namespace choros::ui
 
-#endif  // CHOROS_HAVE_ANALYSIS
