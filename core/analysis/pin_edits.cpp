@@ -732,11 +732,17 @@ Result<Segmentation> PinEditSolver::SolveUnchecked(const std::vector<int>& pinne
   std::vector<int> clip_pins;
   Result<std::vector<int>> pins = internal::AnalysisPins(d, pinned_frames, clip_pins);
   if (!pins) return pins.error();
+  if (Status s = internal::CheckPins(d, periods_, clip_pins); !s) return s.error();
+  const PinRule rule = internal::RuleOf(d, periods_);
   const Layout layout = MakeLayout(d, settings_.checkpoint_spacing);
   const PinContext pc = MakePinContext(d, *pins);
   std::vector<SearchResult> results;
   for (size_t i = 0; i < tables_.size(); ++i) {
     const Tables& t = *tables_[i];
+    if (!PinsFeasible(rule, *pins, t.q)) {
+      results.emplace_back();  // the rule's verdict: no search
+      continue;
+    }
     const TaskContext sub = ctx.Sub(static_cast<double>(i) / tables_.size(),
                                     static_cast<double>(i + 1) / tables_.size());
     int x = 0, y = 0;

@@ -20,12 +20,6 @@ std::string FormatNumber(double value) {
   return text;
 }
 
-std::string JoinFrames(const std::vector<int>& frames) {
-  std::string text;
-  for (size_t i = 0; i < frames.size(); ++i) text += (i ? ", " : "") + std::to_string(frames[i]);
-  return text;
-}
-
 using internal::EndRanges;
 using internal::Ends;
 using internal::Feasible;
@@ -340,6 +334,28 @@ Result<std::vector<int>> AnalysisPins(const SegmentationProblem::Data& d,
   return pins;
 }
 
+PinRule RuleOf(const SegmentationProblem::Data& d, const std::vector<int>& candidates) {
+  PinRule rule;
+  rule.frame_count = d.frame_count;
+  rule.clip_frame_count = d.clip_frame_count;
+  rule.decimation = d.decimation;
+  rule.min_length = d.min_length;
+  rule.max_length = d.max_length;
+  rule.free_start = d.free_start;
+  rule.lead_in = d.lead_in;
+  rule.tail = d.tail;
+  rule.periods = candidates;
+  return rule;
+}
+
+Status CheckPins(const SegmentationProblem::Data& d, const std::vector<int>& candidates,
+                 const std::vector<int>& clip_pins) {
+  const PinRule rule = RuleOf(d, candidates);
+  const PinVerdict verdict = CheckPinFeasibility(rule, clip_pins);
+  if (verdict.feasible()) return Status::Ok();
+  return MakeError(PinVerdictMessage(rule, verdict));
+}
+
 Result<std::vector<int>> SolveCandidates(const SegmentationProblem::Data& d,
                                          std::optional<int> periods) {
   if (!periods) return d.candidates;
@@ -374,30 +390,15 @@ Result<Segmentation> FinishSolve(const SegmentationProblem::Data& d,
     results.push_back(std::move(all[c]));
   }
   if (results.empty()) {
-    const int q = candidates.size() == 1 ? candidates[0] : candidates[candidates.size() / 2];
-    if (!pins.empty() && (d.lead_in > 0 || d.tail > 0)) {
-      for (const int clip_pin : clip_pins) {
-        const int pin =
-            std::min(n, static_cast<int>(std::lround(static_cast<double>(clip_pin) / f)));
-        if (pin >= d.lead_in && pin <= n - d.tail) continue;
-        const bool lead = pin < d.lead_in;
-        const int from = lead ? 0 : (n - d.tail) * f,
-                  to = lead ? d.lead_in * f : d.clip_frame_count;
-        return MakeError(
-            "infeasible pins: pinned frame " + std::to_string(clip_pin) + " lies in the " +
-            (lead ? "lead-in" : "tail") + " that is trimmed (frames " + std::to_string(from) +
-            " to " + std::to_string(to) +
-            ", where the dancer barely moves); pin a frame of the dance or lower the lead-in "
-            "speed (0 keeps the whole take)");
-      }
+    // The rule refuses before any search; a search finding nothing where it allows one is a bug,
+    // still reported with the rule's sentence.
+    const PinRule rule = RuleOf(d, candidates);
+    PinVerdict verdict = CheckPinFeasibility(rule, clip_pins);
+    if (verdict.feasible()) {
+      verdict.code =
+          pins.empty() ? PinVerdict::Code::kBoundsInfeasible : PinVerdict::Code::kNoBoundarySet;
     }
-    if (!pins.empty()) {
-      return MakeError(
-          "infeasible pins: no segmentation into " + std::to_string(q) + " periods of " +
-          std::to_string(d.min_length) + " to " + std::to_string(d.max_length) +
-          " frames has a boundary at every pinned frame (" + JoinFrames(clip_pins) + ")");
-    }
-    return MakeError("infeasible bounds: " + BoundsText(q, d.min_length, d.max_length, n));
+    return MakeError(PinVerdictMessage(rule, verdict));
   }
   // p-1/p/p+1 rule (see SegmentationSettings::q_rule_tolerance): start from the smallest q; a
   // larger q replaces the current choice only when its mean pair energy is within the tolerance of
@@ -476,10 +477,16 @@ Result<Segmentation> SegmentationProblem::SolveUnchecked(const std::vector<int>&
   if (!pins) return pins.error();
   Result<std::vector<int>> candidates = internal::SolveCandidates(d, periods);
   if (!candidates) return candidates.error();
+  if (Status s = internal::CheckPins(d, *candidates, clip_pins); !s) return s.error();
+  const PinRule rule = internal::RuleOf(d, *candidates);
   std::vector<SearchResult> results;
   for (size_t c = 0; c < candidates->size(); ++c) {
     const TaskContext sub = ctx.Sub(static_cast<double>(c) / candidates->size(),
                                     static_cast<double>(c + 1) / candidates->size());
+    if (!PinsFeasible(rule, *pins, (*candidates)[c])) {
+      results.emplace_back();  // the rule's verdict: no search
+      continue;
+    }
     Result<SearchResult> r = internal::FullSearch(d, (*candidates)[c], *pins, sub);
     if (!r) return r.error();
     results.push_back(std::move(r).value());

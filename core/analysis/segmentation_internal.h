@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/analysis/distance_table.h"
+#include "core/analysis/pin_feasibility.h"
 #include "core/analysis/segmentation.h"
 
 namespace choros {
@@ -93,6 +94,14 @@ Result<std::vector<int>> AnalysisPins(const SegmentationProblem::Data& d,
 // candidates.
 Result<std::vector<int>> SolveCandidates(const SegmentationProblem::Data& d,
                                          std::optional<int> periods);
+
+// The pin rule (pin_feasibility.h) of the problem for the counts `candidates`.
+PinRule RuleOf(const SegmentationProblem::Data& d, const std::vector<int>& candidates);
+
+// Ok when some count of `candidates` can hold every pin (clip frames, sorted and unique); else the
+// rule's refusal, the error every solve returns for these pins.
+Status CheckPins(const SegmentationProblem::Data& d, const std::vector<int>& candidates,
+                 const std::vector<int>& clip_pins);
 
 // Builds the Segmentation from one search result per candidate (parallel to `candidates`;
 // infeasible ones are skipped): applies the p-1/p/p+1 rule, the pair energies and the clip-frame
