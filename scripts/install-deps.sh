@@ -2,7 +2,8 @@
 # Installs the system packages Choros needs, only those missing. Debian/Ubuntu (apt-get).
 #   scripts/install-deps.sh build   compiler, CMake, Qt 6 and the libraries (what ./run.sh needs)
 #   scripts/install-deps.sh test    the above plus Xvfb, Blender, Node.js, the pinned glTF validator,
-#                                   and clang with libFuzzer and llvm-symbolizer (the fuzz preset)
+#                                   clang-format (the style test), and clang with libFuzzer and
+#                                   llvm-symbolizer (the fuzz preset)
 # As root it runs apt-get; otherwise sudo when available; otherwise it prints the one command to run.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,7 +16,7 @@ build_packages=(
   libeigen3-dev libfftw3-dev libassimp-dev libtinygltf-dev nlohmann-json3-dev
   libaubio-dev libsndfile1-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
-test_packages=(xvfb xauth mesa-utils assimp-utils blender python3-numpy nodejs npm
+test_packages=(xvfb xauth mesa-utils assimp-utils blender python3-numpy nodejs npm clang-format
   clang libclang-rt-14-dev llvm-14)
 
 packages=("${build_packages[@]}")

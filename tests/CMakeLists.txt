@@ -15,3 +15,7 @@ set_tests_properties(Layering.CoreIsQtFree PROPERTIES LABELS core)
 add_test(NAME Layering.EverySourceIsListed
   COMMAND ${CMAKE_COMMAND} -DROOT_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/source_lists.cmake)
 set_tests_properties(Layering.EverySourceIsListed PROPERTIES LABELS core)
+
+add_test(NAME Style.ClangFormat
+  COMMAND ${CMAKE_COMMAND} -DROOT_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/clang_format.cmake)
+set_tests_properties(Style.ClangFormat PROPERTIES LABELS core)
