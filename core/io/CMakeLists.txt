@@ -1,9 +1,12 @@
-# File formats: BVH (own parser and writer), glTF/GLB export (tinygltf), import through Assimp.
+# File formats: BVH (own parser and writer), glTF/GLB export (tinygltf), binary FBX export (own
+# writer), import through Assimp.
 set(io_sources
   assimp_reader.cpp
   bvh_reader.cpp
   bvh_writer.cpp
   clip_io.cpp
+  fbx_records.cpp
+  fbx_writer.cpp
   gltf_buffers.cpp
   gltf_writer.cpp
 )

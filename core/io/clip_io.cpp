@@ -6,6 +6,7 @@
 #include "core/io/assimp_reader.h"
 #include "core/io/bvh_reader.h"
 #include "core/io/bvh_writer.h"
+#include "core/io/fbx_writer.h"
 #include "core/io/gltf_buffers.h"
 #include "core/io/gltf_writer.h"
 
@@ -34,7 +35,7 @@ std::vector<std::string> LoadableExtensions() {
   for (const std::string& e : AssimpLoadableExtensions()) extensions.push_back(e);
   return extensions;
 }
-std::vector<std::string> SavableExtensions() { return {"bvh", "gltf", "glb"}; }
+std::vector<std::string> SavableExtensions() { return {"bvh", "gltf", "glb", "fbx"}; }
 
 Result<LoadedClip> LoadClipWithWarnings(const std::string& path, const LoadOptions& options) {
   const std::string ext = FileExtension(path);
@@ -102,6 +103,11 @@ Status SaveClip(const std::string& path, const Clip& clip, const SaveOptions& op
     gltf.metres_per_unit = options.scale;  // unset: guessed from the skeleton's height
     gltf.mesh = options.mesh;
     return WriteGltfFile(clip, path, gltf, options.task);
+  }
+  if (ext == "fbx") {
+    Result<FbxScene> scene = FbxSceneFromClip(clip, options.scale);
+    if (!scene.ok()) return MakeFileError(path, 0, 0, "cannot write FBX: " + scene.error().message);
+    return WriteFbxFile(path, *scene, options.task);
   }
   return UnsupportedFormat(path, "save", SavableExtensions());
 }

@@ -1,6 +1,7 @@
 // Format-independent clip loading and saving, dispatched on the file extension (case-insensitive).
 // Loads .bvh (our reader) and every format Assimp imports (FBX, COLLADA, glTF/GLB, ...: see
-// AssimpLoadableExtensions); saves .bvh, .gltf (with its .bin) and .glb. An unknown extension is
+// AssimpLoadableExtensions); saves .bvh, .gltf (with its .bin), .glb and .fbx (binary FBX 7.4,
+// fbx_writer.h). An unknown extension is
 // an error naming the supported ones.
 #pragma once
 

@@ -135,12 +135,13 @@ TEST(CliConvert, ReportsUnsupportedAndBrokenFiles) {
   EXPECT_NE(broken.err.find(dir + "/broken.fbx"), std::string::npos) << broken.err;
   EXPECT_NE(broken.err.find("Assimp cannot read the file"), std::string::npos) << broken.err;
   if (!testing::SharedDataAvailable()) return;
-  const testing::CliRun to_fbx = RunChorosCli(
+  const testing::CliRun to_dae = RunChorosCli(
       {"convert",
        testing::SharedDataPath("bandai-namco-motiondataset/dataset-1_run_normal_001.bvh"),
-       dir + "/out.fbx"});
-  EXPECT_EQ(to_fbx.exit_code, 1);
-  EXPECT_NE(to_fbx.err.find("supported: .bvh, .gltf, .glb"), std::string::npos) << to_fbx.err;
+       dir + "/out.dae"});
+  EXPECT_EQ(to_dae.exit_code, 1);
+  EXPECT_NE(to_dae.err.find("supported: .bvh, .gltf, .glb, .fbx"), std::string::npos)
+      << to_dae.err;
 }
 
 }  // namespace
