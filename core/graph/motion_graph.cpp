@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <string>
 #include <tuple>
+#include <unordered_set>
 #include <utility>
 
+#include "core/graph/cheapest_edges.h"
 #include "core/graph/scc.h"
 #include "core/motion/kinematics.h"
 #include "core/motion/rotation.h"
@@ -42,9 +45,6 @@ bool MinOutDegreeMet(const std::vector<int>& out_degree, const std::vector<bool>
   }
   return true;
 }
-
-Result<MotionGraph> BuildFromCosts(Eigen::MatrixXd owned_costs, const GraphSettings& settings,
-                                   const GraphEdits& edits, const TaskContext& task);
 
 }  // namespace
 
@@ -102,18 +102,57 @@ Eigen::VectorXd PoseFeature(const Clip& clip, int frame, bool heading_invariant,
   return Eigen::Map<const Eigen::VectorXd>(relative.data(), relative.size());
 }
 
-Eigen::MatrixXd TransitionCosts(const PatternSet& patterns, const GraphSettings& settings) {
-  const int n = patterns.size();
-  std::vector<Eigen::VectorXd> last(n), first(n);
-  for (int k = 0; k < n; ++k) {
-    const Pattern& p = patterns.patterns[k];
-    const Clip& clip = patterns.takes[p.take];
-    last[k] = PoseFeature(clip, p.frames.end - 1, settings.heading_invariant, settings.up_axis);
-    first[k] = PoseFeature(clip, p.frames.begin, settings.heading_invariant, settings.up_axis);
+namespace {
+
+// W(u, v) = distance of u's last and v's first pose feature, one row at a time (the n x n matrix
+// is never held).
+class FeatureRows final : public CostRows {
+ public:
+  FeatureRows(const PatternSet& patterns, const GraphSettings& settings)
+      : last_(static_cast<size_t>(patterns.size())), first_(static_cast<size_t>(patterns.size())) {
+    for (int k = 0; k < patterns.size(); ++k) {
+      const Pattern& p = patterns.patterns[k];
+      const Clip& clip = patterns.takes[p.take];
+      last_[k] = PoseFeature(clip, p.frames.end - 1, settings.heading_invariant, settings.up_axis);
+      first_[k] = PoseFeature(clip, p.frames.begin, settings.heading_invariant, settings.up_axis);
+    }
   }
+  [[nodiscard]] int size() const override { return static_cast<int>(last_.size()); }
+  void Row(int u, double* row) const override {
+    for (int v = 0; v < size(); ++v) row[v] = Cost(u, v);
+  }
+  [[nodiscard]] double Cost(int u, int v) const override { return (last_[u] - first_[v]).norm(); }
+
+ private:
+  std::vector<Eigen::VectorXd> last_, first_;
+};
+
+class MatrixRows final : public CostRows {
+ public:
+  explicit MatrixRows(const Eigen::MatrixXd& costs) : costs_(costs) {}
+  [[nodiscard]] int size() const override { return static_cast<int>(costs_.rows()); }
+  void Row(int u, double* row) const override {
+    for (int v = 0; v < size(); ++v) row[v] = costs_(u, v);
+  }
+  [[nodiscard]] double Cost(int u, int v) const override { return costs_(u, v); }
+
+ private:
+  const Eigen::MatrixXd& costs_;
+};
+
+Result<MotionGraph> BuildFromRows(const CostRows& rows, const GraphSettings& settings,
+                                  const GraphEdits& edits, const TaskContext& task);
+
+}  // namespace
+
+Eigen::MatrixXd TransitionCosts(const PatternSet& patterns, const GraphSettings& settings) {
+  const FeatureRows rows(patterns, settings);
+  const int n = rows.size();
   Eigen::MatrixXd costs(n, n);
+  std::vector<double> row(static_cast<size_t>(n));
   for (int u = 0; u < n; ++u) {
-    for (int v = 0; v < n; ++v) costs(u, v) = (last[u] - first[v]).norm();
+    rows.Row(u, row.data());
+    costs.row(u) = Eigen::Map<const Eigen::RowVectorXd>(row.data(), n);
   }
   return costs;
 }
@@ -126,32 +165,67 @@ Result<MotionGraph> BuildMotionGraph(const PatternSet& patterns, const GraphSett
                      std::to_string(patterns.size()));
   }
   if (task.Cancelled()) return CancelledError();
-  return BuildFromCosts(TransitionCosts(patterns, settings), settings, edits, task);
+  const FeatureRows rows(patterns, settings);
+  return BuildFromRows(rows, settings, edits, task);
 }
 
 Result<MotionGraph> BuildMotionGraphFromCosts(const Eigen::MatrixXd& costs,
                                               const GraphSettings& settings,
                                               const GraphEdits& edits, const TaskContext& task) {
-  return BuildFromCosts(costs, settings, edits, task);
+  if (costs.rows() >= 2 && (costs.cols() != costs.rows() || !costs.allFinite())) {
+    if (Status s = settings.Validate(); !s.ok()) return s.error();
+    return MakeError("transition costs must be a finite square matrix");
+  }
+  const MatrixRows rows(costs);
+  return BuildFromRows(rows, settings, edits, task);
 }
 
 namespace {
 
-// The graph takes over `owned_costs` (n x n doubles: moved, not copied, from TransitionCosts).
-Result<MotionGraph> BuildFromCosts(Eigen::MatrixXd owned_costs, const GraphSettings& settings,
-                                   const GraphEdits& edits, const TaskContext& task) {
+// Candidates each source selects from its row before the first refill: enough for the D edges
+// most sources end with, plus the ones a full target rejects.
+int FirstChunk(const GraphSettings& settings) { return 4 * settings.max_degree + 16; }
+
+bool Contains(const std::vector<int>& list, int x) {
+  return std::find(list.begin(), list.end(), x) != list.end();
+}
+
+// The `count` cheapest candidates of `from` in (W, v) order that are not in `skip` (the edges it
+// has) or `forbidden` (sorted), into active targets.
+std::vector<CandidateEdge> CheapestOutEdges(const CostRows& rows, int from, int count,
+                                            const std::vector<bool>& active,
+                                            const std::vector<int>& forbidden,
+                                            const std::vector<int>& skip) {
+  const int n = rows.size();
+  std::vector<double> row(static_cast<size_t>(n));
+  rows.Row(from, row.data());
+  std::vector<CandidateEdge> candidates;
+  for (int v = 0; v < n; ++v) {
+    if (!active[v] || std::binary_search(forbidden.begin(), forbidden.end(), v) ||
+        Contains(skip, v)) {
+      continue;
+    }
+    candidates.push_back({row[static_cast<size_t>(v)], from, v});
+  }
+  const size_t keep = std::min(candidates.size(), static_cast<size_t>(std::max(0, count)));
+  std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(keep),
+                    candidates.end(), CheaperEdge);
+  candidates.resize(keep);
+  return candidates;
+}
+
+// The construction of the header on costs read row by row: the candidates come from CheapestEdges
+// in the order of the full sort, so every pass sees them as the sorted n^2 pairs would give them
+// and the graph is the same, without the n x n matrix, the sorted pairs or their flags.
+Result<MotionGraph> BuildFromRows(const CostRows& rows, const GraphSettings& settings,
+                                  const GraphEdits& edits, const TaskContext& task) {
   if (Status s = settings.Validate(); !s.ok()) return s.error();
-  const int n = static_cast<int>(owned_costs.rows());
+  const int n = rows.size();
   if (n < 2) {
     return MakeError("need at least 2 patterns to build a motion graph, got " + std::to_string(n));
   }
-  if (owned_costs.cols() != n || !owned_costs.allFinite()) {
-    return MakeError("transition costs must be a finite square matrix");
-  }
   MotionGraph graph;
   graph.node_count = n;
-  graph.costs = std::move(owned_costs);
-  const Eigen::MatrixXd& costs = graph.costs;
   graph.excluded.assign(n, false);
   for (int x : edits.excluded_patterns) {
     if (x < 0 || x >= n) {
@@ -167,7 +241,8 @@ Result<MotionGraph> BuildFromCosts(Eigen::MatrixXd owned_costs, const GraphSetti
   if (active == 1) {
     return MakeError("only 1 pattern is not excluded; a motion graph needs at least 2");
   }
-  std::vector<bool> forbidden(static_cast<size_t>(n) * n, false);
+  // Per source, the targets that are never candidates (removed and user edges), ascending.
+  std::vector<std::vector<int>> forbidden(static_cast<size_t>(n));
   auto check_edge = [&](const EdgeRef& e, const char* what) -> Status {
     for (int node : {e.from, e.to}) {
       if (node < 0 || node >= n) {
@@ -180,59 +255,59 @@ Result<MotionGraph> BuildFromCosts(Eigen::MatrixXd owned_costs, const GraphSetti
   };
   for (const EdgeRef& e : edits.removed_edges) {
     if (Status s = check_edge(e, "removed edge"); !s.ok()) return s.error();
-    forbidden[static_cast<size_t>(e.from) * n + e.to] = true;
+    forbidden[e.from].push_back(e.to);
   }
   std::vector<EdgeRef> user_edges;
+  std::unordered_set<int64_t> seen_user_edges;
   for (const EdgeRef& e : edits.added_edges) {
     if (Status s = check_edge(e, "added edge"); !s.ok()) return s.error();
     if (graph.excluded[e.from] || graph.excluded[e.to]) {
       return MakeError("added edge " + std::to_string(e.from) + "->" + std::to_string(e.to) +
                        " touches an excluded pattern");
     }
-    if (std::find(user_edges.begin(), user_edges.end(), e) == user_edges.end()) {
+    if (seen_user_edges.insert(static_cast<int64_t>(e.from) * n + e.to).second) {
       user_edges.push_back(e);
     }
-    forbidden[static_cast<size_t>(e.from) * n + e.to] = true;  // never twice
+    forbidden[e.from].push_back(e.to);  // never twice
   }
-
-  // All candidate pairs, sorted stably on (W, u, v).
-  std::vector<EdgeRef> pairs;
-  pairs.reserve(static_cast<size_t>(n) * n);
-  for (int u = 0; u < n; ++u) {
-    for (int v = 0; v < n; ++v) {
-      if (graph.excluded[u] || graph.excluded[v] || forbidden[static_cast<size_t>(u) * n + v]) {
-        continue;
-      }
-      pairs.push_back({u, v});
-    }
+  for (std::vector<int>& list : forbidden) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
   }
-  std::stable_sort(pairs.begin(), pairs.end(), [&](const EdgeRef& a, const EdgeRef& b) {
-    return std::make_tuple(costs(a.from, a.to), a.from, a.to) <
-           std::make_tuple(costs(b.from, b.to), b.from, b.to);
-  });
-
-  // First pass: the order in which capped insertion accepts edges (independent of the stop).
-  Builder base(n);
-  for (const EdgeRef& e : user_edges) base.Add(e.from, e.to);
-  std::vector<EdgeRef> accepted;
-  std::vector<bool> taken(pairs.size(), false);
-  for (size_t i = 0; i < pairs.size(); ++i) {
-    const EdgeRef& e = pairs[i];
-    if (base.out_degree[e.from] >= settings.max_degree ||
-        base.in_degree[e.to] >= settings.max_degree) {
-      continue;
-    }
-    base.Add(e.from, e.to);
-    accepted.push_back(e);
-    taken[i] = true;
-  }
-  if (task.Cancelled()) return CancelledError();
-
   const std::vector<bool> active_nodes = [&] {
     std::vector<bool> a(n);
     for (int u = 0; u < n; ++u) a[u] = !graph.excluded[u];
     return a;
   }();
+
+  // First pass: the order in which capped insertion accepts edges (independent of the stop). A
+  // source with D out-edges and a target with D in-edges take no more, so the order drops them.
+  Builder base(n);
+  for (const EdgeRef& e : user_edges) base.Add(e.from, e.to);
+  std::vector<CandidateEdge> accepted;
+  std::vector<std::vector<int>> taken(static_cast<size_t>(n));  // accepted (and relaxed) heads
+  bool finite = true;
+  {
+    CheapestEdges order(rows, active_nodes, forbidden, FirstChunk(settings), task);
+    for (int u = 0; u < n; ++u) {
+      if (base.out_degree[u] >= settings.max_degree) order.Drop(u);
+      if (base.in_degree[u] >= settings.max_degree) order.CloseTarget(u);
+    }
+    CandidateEdge e;
+    while (order.Next(e)) {
+      base.Add(e.from, e.to);
+      accepted.push_back(e);
+      taken[e.from].push_back(e.to);
+      if (base.out_degree[e.from] >= settings.max_degree) order.Drop(e.from);
+      if (base.in_degree[e.to] >= settings.max_degree) order.CloseTarget(e.to);
+      if (accepted.size() % 4096 == 0 && task.Cancelled()) return CancelledError();
+    }
+    if (order.cancelled()) return CancelledError();
+    finite = order.finite();
+  }
+  if (task.Cancelled()) return CancelledError();
+  if (!finite) return MakeError("transition costs must be a finite square matrix");
+
   auto prefix_ok = [&](size_t length) {
     Builder b(n);
     for (const EdgeRef& e : user_edges) b.Add(e.from, e.to);
@@ -256,33 +331,47 @@ Result<MotionGraph> BuildFromCosts(Eigen::MatrixXd owned_costs, const GraphSetti
   Builder final_graph(n);
   for (const EdgeRef& e : user_edges) {
     final_graph.Add(e.from, e.to);
-    graph.edges.push_back({e.from, e.to, costs(e.from, e.to), EdgeOrigin::kUser});
+    graph.edges.push_back({e.from, e.to, rows.Cost(e.from, e.to), EdgeOrigin::kUser});
   }
   for (size_t i = 0; i < keep; ++i) {
     final_graph.Add(accepted[i].from, accepted[i].to);
-    graph.edges.push_back({accepted[i].from, accepted[i].to,
-                           costs(accepted[i].from, accepted[i].to), EdgeOrigin::kAutomatic});
+    graph.edges.push_back(
+        {accepted[i].from, accepted[i].to, accepted[i].cost, EdgeOrigin::kAutomatic});
   }
   // Capped-out fallback: ignore the cap, add only edges joining different components (cheapest
   // first), then the cheapest missing out-edges of nodes still below k_min.
   if (keep == accepted.size()) {
-    auto relax = [&](const EdgeRef& e) {
+    auto relax = [&](const CandidateEdge& e) {
       final_graph.Add(e.from, e.to);
-      graph.edges.push_back({e.from, e.to, costs(e.from, e.to), EdgeOrigin::kRelaxed});
-      graph.relaxed_edges.push_back(e);
+      graph.edges.push_back({e.from, e.to, e.cost, EdgeOrigin::kRelaxed});
+      graph.relaxed_edges.push_back({e.from, e.to});
+      taken[e.from].push_back(e.to);
     };
     IncrementalComponents components(final_graph.adjacency, active_nodes);
-    for (size_t i = 0; i < pairs.size() && components.count() > 1; ++i) {
-      if (taken[i] || components.Same(pairs[i].from, pairs[i].to)) continue;
-      relax(pairs[i]);
-      taken[i] = true;
-      components.AddEdge(pairs[i].from, pairs[i].to);
+    if (components.count() > 1) {
+      CheapestEdges order(rows, active_nodes, forbidden, FirstChunk(settings), task);
+      CandidateEdge e;
+      size_t read = 0;
+      while (components.count() > 1 && order.Next(e)) {
+        if (++read % 65536 == 0 && task.Cancelled()) return CancelledError();
+        if (Contains(taken[e.from], e.to) || components.Same(e.from, e.to)) continue;
+        relax(e);
+        components.AddEdge(e.from, e.to);
+      }
+      if (order.cancelled()) return CancelledError();
     }
-    for (size_t i = 0; i < pairs.size(); ++i) {
-      if (taken[i] || final_graph.out_degree[pairs[i].from] >= settings.min_out_degree) continue;
-      relax(pairs[i]);
-      taken[i] = true;
+    // Each node's missing out-edges depend only on its own edges: collect them per node, then add
+    // them in the order of the full sort.
+    std::vector<CandidateEdge> missing;
+    for (int u = 0; u < n; ++u) {
+      if (!active_nodes[u] || final_graph.out_degree[u] >= settings.min_out_degree) continue;
+      const std::vector<CandidateEdge> cheapest =
+          CheapestOutEdges(rows, u, settings.min_out_degree - final_graph.out_degree[u],
+                           active_nodes, forbidden[u], taken[u]);
+      missing.insert(missing.end(), cheapest.begin(), cheapest.end());
     }
+    std::sort(missing.begin(), missing.end(), CheaperEdge);
+    for (const CandidateEdge& e : missing) relax(e);
   }
   graph.out.assign(n, {});
   for (size_t e = 0; e < graph.edges.size(); ++e)

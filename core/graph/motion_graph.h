@@ -7,6 +7,8 @@
 // node has out-degree >= k_min. When the cap makes that impossible, a second pass ignores the cap
 // and adds only edges joining different strongly connected components ("relaxed" edges, reported).
 // User edits (added / removed edges, excluded patterns) are applied on top of the automatic graph.
+// The pairs are never all sorted or held: CheapestEdges (cheapest_edges.h) hands them out in that
+// order one row of costs at a time, so memory stays linear in the patterns.
 #pragma once
 
 #include <Eigen/Core>
@@ -55,7 +57,6 @@ struct GraphEdge {
 
 struct MotionGraph {
   int node_count = 0;
-  Eigen::MatrixXd costs;               // node_count x node_count, W(u, v) for every ordered pair
   std::vector<GraphEdge> edges;        // in insertion order (automatic, relaxed, then user)
   std::vector<std::vector<int>> out;   // out[u] = indices into edges, ascending cost then target
   std::vector<bool> excluded;          // per node
@@ -76,14 +77,15 @@ Eigen::VectorXd PoseFeature(const Clip& clip, int frame, bool heading_invariant,
 // Yaw of the root about `up_axis` in a frame, degrees (the heading of the dancer).
 double RootHeadingDegrees(const Clip& clip, int frame, int up_axis);
 
-// W(u, v) for every ordered pair: distance of u's last frame and v's first frame features.
+// W(u, v) for every ordered pair: distance of u's last frame and v's first frame features (the n x
+// n matrix, for tests and small sets; BuildMotionGraph computes the same values row by row).
 Eigen::MatrixXd TransitionCosts(const PatternSet& patterns, const GraphSettings& settings);
 
 // The automatic graph with the edits applied. Errors: fewer than 2 patterns, invalid settings,
 // edits naming patterns that do not exist, every pattern (or all but one) excluded.
 Result<MotionGraph> BuildMotionGraph(const PatternSet& patterns, const GraphSettings& settings,
                                      const GraphEdits& edits, const TaskContext& task);
-// Same from precomputed costs (the editor caches them across edits that keep the patterns).
+// Same from precomputed costs (a finite square matrix).
 Result<MotionGraph> BuildMotionGraphFromCosts(const Eigen::MatrixXd& costs,
                                               const GraphSettings& settings,
                                               const GraphEdits& edits, const TaskContext& task);

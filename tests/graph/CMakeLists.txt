@@ -1,4 +1,5 @@
 set(graph_test_sources
+  cheapest_edges_test.cpp
   incremental_components_test.cpp
   motion_graph_test.cpp
   pattern_test.cpp

@@ -34,13 +34,11 @@ inline Clip TinyClip(int frames, double frame_rate_hz = 30.0) {
 inline MotionGraph MakeGraph(int n, const std::vector<GraphEdge>& edges) {
   MotionGraph g;
   g.node_count = n;
-  g.costs = Eigen::MatrixXd::Constant(n, n, 100.0);
   g.excluded = std::vector<bool>(static_cast<size_t>(std::max(n, 1)), false);
   g.excluded.resize(static_cast<size_t>(n));
   g.edges = edges;
   g.out.assign(n, {});
   for (size_t e = 0; e < edges.size(); ++e) {
-    g.costs(edges[e].from, edges[e].to) = edges[e].cost;
     g.out[edges[e].from].push_back(static_cast<int>(e));
   }
   for (auto& list : g.out) {
