@@ -1,8 +1,7 @@
 #include "core/analysis/pin_edits.h"
 
 #include <algorithm>
-#include <atomic>
-#include <barrier>
+#include <cmath>
 #include <cstdint>
 #include <iterator>
 #include <limits>
@@ -11,7 +10,6 @@
 #include <string>
 
 #include "core/analysis/segmentation_internal.h"
-#include "core/analysis/worker_team.h"
 
 namespace choros {
 
@@ -21,6 +19,67 @@ using Data = SegmentationProblem::Data;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::uint8_t kTerminal = 255;  // back pointer: a first (F) or last (W) segment; R <= 255
+
+// A pin set in analysis frames, as the searches use it.
+struct PinContext {
+  std::vector<int> next_pin;  // smallest pin > a (n + 1 when none)
+  internal::Ends ends;        // narrowed by the first and last pin
+  int n = 0;
+  int last_max = 0;  // internal::LastSegmentMaxLength
+  [[nodiscard]] bool Valid(int a, int c) const {
+    return c <= next_pin[static_cast<size_t>(a)] && (c != n || c - a <= last_max);
+  }
+  [[nodiscard]] bool Start(int a) const { return a >= ends.start_lo && a <= ends.start_hi; }
+  [[nodiscard]] bool End(int c) const { return c >= ends.end_lo && c <= ends.end_hi; }
+};
+
+PinContext MakePinContext(const Data& d, const std::vector<int>& pins) {
+  const int n = d.frame_count;
+  PinContext pc;
+  pc.n = n;
+  pc.last_max = internal::LastSegmentMaxLength(d);
+  pc.ends = internal::EndRanges(d);
+  if (!pins.empty()) {
+    pc.ends.start_hi = std::min(pc.ends.start_hi, pins.front());
+    pc.ends.end_lo = std::max(pc.ends.end_lo, pins.back());
+  }
+  pc.next_pin.assign(static_cast<size_t>(n + 1), n + 1);
+  size_t p = pins.size();
+  for (int a = n; a >= 0; --a) {
+    while (p > 0 && pins[p - 1] > a) --p;
+    pc.next_pin[static_cast<size_t>(a)] = p < pins.size() ? pins[p] : n + 1;
+  }
+  return pc;
+}
+
+// One row per frame of R values and R back pointers: F(c, j) (segment [c - L_j, c) the last so
+// far) or W(a, j) (segment [a, a + L_j) the first of the rest).
+struct Rows {
+  int first = 0;  // frame of row 0
+  int range = 0;
+  std::vector<double> values;
+  std::vector<std::uint8_t> back;
+  void Reset(int from, int to, int r) {  // rows [from, to], every value +infinity
+    first = from;
+    range = r;
+    const size_t size = static_cast<size_t>(std::max(0, to - from + 1)) * r;
+    values.assign(size, kInf);
+    back.assign(size, kTerminal);
+  }
+  [[nodiscard]] double* Value(int frame) {
+    return values.data() + static_cast<size_t>(frame - first) * range;
+  }
+  [[nodiscard]] const double* Value(int frame) const {
+    return values.data() + static_cast<size_t>(frame - first) * range;
+  }
+  [[nodiscard]] std::uint8_t* Back(int frame) {
+    return back.data() + static_cast<size_t>(frame - first) * range;
+  }
+  [[nodiscard]] const std::uint8_t* Back(int frame) const {
+    return back.data() + static_cast<size_t>(frame - first) * range;
+  }
+};
 
 // best[j] = min_l dist[j * range + l] + w[l] (float distances, double sums), arg[j] = the first
 // such l; false when every w[l] is infinite. The backward counterpart of internal::MinPlusRow.
@@ -46,585 +105,123 @@ CHOROS_CLONE_FOR_AVX2 bool MinPlusColumn(const double* w, const float* dist, int
   return true;
 }
 
-// Runs body(step, part, parts) for step in [0, count) on up to `threads` workers and between(step)
-// on one of them after each step; stops (returning false) when between returns false. An exception
-// of body or between (std::bad_alloc) stops the steps and is rethrown here.
-template <typename Body, typename Between>
-bool RunSteps(int count, int threads, Body body, Between between) {
-  if (count <= 0) return true;
-  if (threads <= 1) {
-    for (int s = 0; s < count; ++s) {
-      body(s, 0, 1);
-      if (!between(s)) return false;
+// Penalised forward values F(c, j) = lambda + min(0 when c - L_j starts a path, min_i F(b, i) +
+// d(b - L_i, b, c)) with b = c - L_j, for rows c in (from, to] of `out`; rows <= from come from
+// `before` (unchanged there, see pin_edits.h). False when cancelled.
+bool ForwardRows(const Data& d, const PinContext& pc, double lambda, int from, int to,
+                 const Rows* before, Rows& out, const TaskContext& ctx) {
+  const int lmin = d.min_length, lmax = d.max_length, range = lmax - lmin + 1;
+  std::vector<double> best(static_cast<size_t>(range)), arg(static_cast<size_t>(range));
+  const int b_first = std::max(0, from + 1 - lmax), b_last = to - lmin;
+  for (int b = b_first; b <= b_last; ++b) {
+    if ((b & 255) == 0) {
+      ctx.Report(static_cast<double>(b - b_first) / (b_last - b_first + 1));
+      if (ctx.Cancelled()) return false;
     }
-    return true;
+    const double* u = b > from ? out.Value(b) : before->Value(b);
+    if (!d.table.Has(b) || !internal::MinPlusRow(u, d.table.At(b), range, best.data(), arg.data()))
+      std::fill(best.begin(), best.end(), kInf);
+    const bool start = pc.Start(b);
+    for (int j = 0; j < range; ++j) {
+      const int c = b + lmin + j;
+      if (c <= from) continue;
+      if (c > to) break;
+      if (!pc.Valid(b, c)) continue;
+      const double via = best[static_cast<size_t>(j)];
+      const bool first = start && !(via < 0.0);
+      const double v = first ? 0.0 : via;
+      if (v == kInf) continue;
+      out.Value(c)[j] = v + lambda;
+      out.Back(c)[j] = first ? kTerminal : static_cast<std::uint8_t>(arg[static_cast<size_t>(j)]);
+    }
   }
-  std::atomic<bool> stop{false};
-  internal::FirstError error;  // of a step: every worker still arrives, then all stop
-  int step = 0;
-  auto completion = [&]() noexcept {
-    try {
-      if (error.failed() || !between(step)) stop.store(true);
-    } catch (...) {
-      error.Capture();
-      stop.store(true);
-    }
-    ++step;
-  };
-  std::optional<std::barrier<decltype(completion)>> sync;
-  internal::RunTeam(
-      threads, [&](int team) { sync.emplace(team, completion); },
-      [&](int id, int team) {
-        for (int s = 0; s < count; ++s) {
-          if (stop.load()) return;
-          try {
-            body(s, id, team);
-          } catch (...) {
-            error.Capture();
-          }
-          sync->arrive_and_wait();
-        }
-      });
-  error.Rethrow();
-  return !stop.load();
+  return true;
 }
 
-// Frames whose values one side keeps: rank[b] = kept frames before b (size n + 2).
-struct KeptFrames {
-  std::vector<int> rank;
-  [[nodiscard]] bool Kept(int b) const {
-    return rank[static_cast<size_t>(b) + 1] > rank[static_cast<size_t>(b)];
+// Penalised backward values W(a, j) = lambda + min(0 when a + L_j ends a path, min_l d(a, c,
+// c + L_l) + W(c, l)) with c = a + L_j, for rows a < until (rows >= until already hold W). False
+// when cancelled.
+bool BackwardRows(const Data& d, const PinContext& pc, double lambda, int until, Rows& w,
+                  const TaskContext& ctx) {
+  const int n = d.frame_count, lmin = d.min_length, lmax = d.max_length, range = lmax - lmin + 1;
+  std::vector<double> best(static_cast<size_t>(range));
+  std::vector<std::uint8_t> arg(static_cast<size_t>(range));
+  const int c_first = std::min(n, until - 1 + lmax);
+  for (int c = c_first; c >= lmin; --c) {
+    if ((c & 255) == 0) {
+      ctx.Report(static_cast<double>(c_first - c) / (c_first - lmin + 1));
+      if (ctx.Cancelled()) return false;
+    }
+    if (!d.table.Has(c) ||
+        !MinPlusColumn(w.Value(c), d.table.At(c), range, best.data(), arg.data()))
+      std::fill(best.begin(), best.end(), kInf);
+    const bool end = pc.End(c);
+    for (int j = 0; j < range; ++j) {
+      const int a = c - lmin - j;
+      if (a >= until) continue;
+      if (a < 0) break;
+      if (!pc.Valid(a, c)) continue;
+      const double via = best[static_cast<size_t>(j)];
+      const bool last = end && !(via < 0.0);
+      const double v = last ? 0.0 : via;
+      if (v == kInf) continue;
+      w.Value(a)[j] = v + lambda;
+      w.Back(a)[j] = last ? kTerminal : arg[static_cast<size_t>(j)];
+    }
   }
-  [[nodiscard]] int Count(int lo, int hi) const {
-    return lo > hi ? 0 : rank[static_cast<size_t>(hi) + 1] - rank[static_cast<size_t>(lo)];
-  }
-};
+  return true;
+}
 
-KeptFrames MakeKept(int n, int spacing, int lmax, bool forward) {
-  std::vector<char> kept(static_cast<size_t>(n + 1), 0);
-  for (int t = forward ? spacing : 0; t <= n; t += spacing) {
-    // Forward strips (t - L_max, t], backward strips [t, t + L_max).
-    const int lo = forward ? std::max(0, t - lmax + 1) : t;
-    const int hi = forward ? t : std::min(n, t + lmax - 1);
-    for (int b = lo; b <= hi; ++b) kept[static_cast<size_t>(b)] = 1;
+// Boundaries b_0..b_k of the path whose segment k is [c - L_j, c), through the F back pointers.
+template <typename BackAt>
+std::vector<int> TraceBack(int lmin, int c, int j, BackAt back_at) {
+  std::vector<int> out{c};
+  for (;;) {
+    const int b = c - lmin - j;
+    out.push_back(b);
+    const std::uint8_t i = back_at(c)[j];
+    if (i == kTerminal) break;
+    c = b;
+    j = i;
   }
-  KeptFrames out;
-  out.rank.assign(static_cast<size_t>(n + 2), 0);
-  for (int b = 0; b <= n; ++b)
-    out.rank[static_cast<size_t>(b) + 1] =
-        out.rank[static_cast<size_t>(b)] + kept[static_cast<size_t>(b)];
+  std::reverse(out.begin(), out.end());
   return out;
 }
 
-// A pin set in analysis frames, as the searches use it.
-struct PinContext {
-  std::vector<int> next_pin;  // smallest pin > a (n + 1 when none)
-  internal::Ends ends;        // narrowed by the first and last pin
-  int n = 0;
-  int last_max = 0;  // internal::LastSegmentMaxLength
-  [[nodiscard]] bool Valid(int a, int c) const {
-    return c <= next_pin[static_cast<size_t>(a)] && (c != n || c - a <= last_max);
-  }
-};
-
-PinContext MakePinContext(const Data& d, const std::vector<int>& pins) {
-  const int n = d.frame_count;
-  PinContext pc;
-  pc.n = n;
-  pc.last_max = internal::LastSegmentMaxLength(d);
-  pc.ends = internal::EndRanges(d);
-  if (!pins.empty()) {
-    pc.ends.start_hi = std::min(pc.ends.start_hi, pins.front());
-    pc.ends.end_lo = std::max(pc.ends.end_lo, pins.back());
-  }
-  pc.next_pin.assign(static_cast<size_t>(n + 1), n + 1);
-  size_t p = pins.size();
-  for (int a = n; a >= 0; --a) {
-    while (p > 0 && pins[p - 1] > a) --p;
-    pc.next_pin[static_cast<size_t>(a)] = p < pins.size() ? pins[p] : n + 1;
-  }
-  return pc;
-}
-
-}  // namespace
-
-// Forward and backward DP values of one period count under the base pins (see pin_edits.h).
-struct PinEditSolver::Tables {
-  int q = 0;
-  bool windows_ok = false;           // every layer window non-empty
-  std::vector<int> lo, hi;           // b_k window without pins, k = 0..q
-  std::vector<size_t> offset;        // first state of layer k in back_f / back_w
-  std::vector<std::uint8_t> back_f;  // F_k(c, j): length index of segment k - 1 (k >= 2)
-  std::vector<std::uint8_t> back_w;  // W_k(a, j): length index of segment k + 2 (k <= q - 2)
-  std::vector<std::vector<double>> f_values, w_values;  // per layer: kept frames x R
-  SearchResult base;                                    // optimum under the base pins
-  std::vector<int> base_pins;                           // analysis frames, sorted
-  bool stale = true;  // values unusable (never built, or an update was interrupted)
-
-  [[nodiscard]] std::uint8_t* BackF(int k, int c, int range) {
-    return back_f.data() + offset[static_cast<size_t>(k)] +
-           static_cast<size_t>(c - lo[static_cast<size_t>(k)]) * range;
-  }
-  [[nodiscard]] std::uint8_t* BackW(int k, int a, int range) {
-    return back_w.data() + offset[static_cast<size_t>(k)] +
-           static_cast<size_t>(a - lo[static_cast<size_t>(k)]) * range;
-  }
-  [[nodiscard]] const std::uint8_t* BackF(int k, int c, int range) const {
-    return const_cast<Tables*>(this)->BackF(k, c, range);
-  }
-  [[nodiscard]] const std::uint8_t* BackW(int k, int a, int range) const {
-    return const_cast<Tables*>(this)->BackW(k, a, range);
-  }
-  [[nodiscard]] std::size_t Bytes() const {
-    std::size_t bytes = back_f.size() + back_w.size();
-    for (const auto& v : f_values) bytes += v.size() * sizeof(double);
-    for (const auto& v : w_values) bytes += v.size() * sizeof(double);
-    return bytes;
-  }
-};
-
-namespace {
-
-using Tables = PinEditSolver::Tables;
-
-struct Layout {
-  const Data* d;
-  int range;
-  KeptFrames kept_f, kept_w;
-  int spacing;  // frames between checkpoints
-};
-
-const double* KeptValue(const std::vector<double>& values, const KeptFrames& kept, int layer_lo,
-                        int b, int range) {
-  return values.data() + static_cast<size_t>(kept.rank[static_cast<size_t>(b)] -
-                                             kept.rank[static_cast<size_t>(layer_lo)]) *
-                             range;
-}
-
-void InitTables(const Layout& layout, int q, Tables& t) {
-  const Data& d = *layout.d;
-  const int lmin = d.min_length, lmax = d.max_length, range = layout.range;
-  const internal::Ends e = internal::EndRanges(d);
-  t.q = q;
-  t.lo.assign(static_cast<size_t>(q + 1), 0);
-  t.hi.assign(static_cast<size_t>(q + 1), -1);
-  t.offset.assign(static_cast<size_t>(q + 2), 0);
-  t.windows_ok = true;
-  for (int k = 0; k <= q; ++k) {
-    const long long l =
-        std::max<long long>(e.start_lo + 1LL * k * lmin, e.end_lo - 1LL * (q - k) * lmax);
-    const long long h =
-        std::min<long long>(e.start_hi + 1LL * k * lmax, e.end_hi - 1LL * (q - k) * lmin);
-    if (l > h) {
-      t.windows_ok = false;
-      t.lo[static_cast<size_t>(k)] = 0;
-      t.hi[static_cast<size_t>(k)] = -1;
-    } else {
-      t.lo[static_cast<size_t>(k)] = static_cast<int>(l);
-      t.hi[static_cast<size_t>(k)] = static_cast<int>(h);
-    }
-    const size_t width =
-        static_cast<size_t>(t.hi[static_cast<size_t>(k)] - t.lo[static_cast<size_t>(k)] + 1);
-    t.offset[static_cast<size_t>(k) + 1] = t.offset[static_cast<size_t>(k)] + width * range;
-  }
-  t.back_f.assign(t.offset.back(), 0);
-  t.back_w.assign(t.offset.back(), 0);
-  t.f_values.assign(static_cast<size_t>(q + 1), {});
-  t.w_values.assign(static_cast<size_t>(q + 1), {});
-  for (int k = 0; k <= q; ++k) {
-    const int lo = t.lo[static_cast<size_t>(k)], hi = t.hi[static_cast<size_t>(k)];
-    t.f_values[static_cast<size_t>(k)].assign(
-        static_cast<size_t>(layout.kept_f.Count(lo, hi)) * range, kInf);
-    t.w_values[static_cast<size_t>(k)].assign(
-        static_cast<size_t>(layout.kept_w.Count(lo, hi)) * range, kInf);
-  }
-}
-
-// What a forward pass does with each finished layer, and where its back pointers go.
-struct ForwardSink {
-  virtual ~ForwardSink() = default;
-  virtual std::uint8_t* Back(int k, int c) = 0;
-  // Layer k's values at frames [c_lo, c_hi], row-major by frame; runs on one thread.
-  virtual void Layer(int k, int c_lo, int c_hi, const double* values) noexcept = 0;
-};
-
-// Forward values F_k for k = 1..q at frames (from, to] under `pc`. Layer k - 1 values at frames <=
-// from are read from the kept strips (from is 0 or a forward checkpoint <= the first changed pin).
-Status ForwardPass(const Layout& layout, const Tables& t, const PinContext& pc, int from, int to,
-                   int threads, const TaskContext& ctx, ForwardSink& sink) {
-  const Data& d = *layout.d;
-  const int lmin = d.min_length, lmax = d.max_length, range = layout.range, q = t.q;
-  std::vector<double> prev, cur;
-  int prev_lo = 0, cur_lo = 0, cur_hi = -1;
-  const auto region = [&](int k, int& lo, int& hi) {
-    lo = std::max(from + 1, t.lo[static_cast<size_t>(k)]);
-    hi = std::min(to, t.hi[static_cast<size_t>(k)]);
-  };
-  const auto prepare = [&](int k) {
-    prev.swap(cur);
-    prev_lo = cur_lo;
-    region(k, cur_lo, cur_hi);
-    cur.assign(static_cast<size_t>(std::max(0, cur_hi - cur_lo + 1)) * range, kInf);
-  };
-  prepare(1);
-  auto body = [&](int step, int part, int parts) {
-    const int k = step + 1;
-    if (cur_hi < cur_lo) return;
-    if (k == 1) {
-      if (part != 0) return;
-      for (int c = cur_lo; c <= cur_hi; ++c) {
-        for (int j = 0; j < range; ++j) {
-          const int a = c - lmin - j;
-          if (a >= pc.ends.start_lo && a <= pc.ends.start_hi && a >= t.lo[0] && a <= t.hi[0] &&
-              pc.Valid(a, c)) {
-            cur[static_cast<size_t>(c - cur_lo) * range + j] = 0.0;
-          }
-        }
-      }
-      return;
-    }
-    const int b_lo = std::max(cur_lo - lmax, t.lo[static_cast<size_t>(k - 1)]);
-    const int b_hi = std::min(cur_hi - lmin, t.hi[static_cast<size_t>(k - 1)]);
-    if (b_hi < b_lo) return;
-    const int span = b_hi - b_lo + 1;
-    const int my_lo = b_lo + static_cast<int>(1LL * span * part / parts);
-    const int my_hi = b_lo + static_cast<int>(1LL * span * (part + 1) / parts);
-    std::vector<double> best(static_cast<size_t>(range)), arg(static_cast<size_t>(range));
-    const int layer_lo = t.lo[static_cast<size_t>(k - 1)];
-    for (int b = my_lo; b < my_hi; ++b) {
-      if (!d.table.Has(b)) continue;
-      const double* u = b > from ? prev.data() + static_cast<size_t>(b - prev_lo) * range
-                                 : KeptValue(t.f_values[static_cast<size_t>(k - 1)], layout.kept_f,
-                                             layer_lo, b, range);
-      if (!internal::MinPlusRow(u, d.table.At(b), range, best.data(), arg.data())) continue;
-      for (int j = 0; j < range; ++j) {
-        const int c = b + lmin + j;
-        if (c < cur_lo || c > cur_hi || !pc.Valid(b, c)) continue;
-        cur[static_cast<size_t>(c - cur_lo) * range + j] = best[static_cast<size_t>(j)];
-        sink.Back(k, c)[j] = static_cast<std::uint8_t>(arg[static_cast<size_t>(j)]);
-      }
-    }
-  };
-  bool cancelled = false;
-  auto between = [&](int step) {  // may throw std::bad_alloc (prepare): RunSteps rethrows it
-    const int k = step + 1;
-    sink.Layer(k, cur_lo, cur_hi, cur.data());
-    if (k % 8 == 0) {
-      ctx.Report(static_cast<double>(k) / q);
-      if (ctx.Cancelled()) {
-        cancelled = true;
-        return false;
-      }
-    }
-    if (k < q) prepare(k + 1);
-    return true;
-  };
-  RunSteps(q, threads, body, between);
-  if (cancelled) return CancelledError();
-  return Status::Ok();
-}
-
-// Backward values W_k for k = q - 1 down to 1 at frames [0, until) under `pc`, stored in `t`;
-// layer k + 1 values at frames >= until come from the kept strips (until is a backward checkpoint
-// >= the last changed pin, or n + 1).
-Status BackwardPass(const Layout& layout, Tables& t, const PinContext& pc, int until, int threads,
-                    const TaskContext& ctx) {
-  const Data& d = *layout.d;
-  const int lmin = d.min_length, lmax = d.max_length, range = layout.range, q = t.q;
-  std::vector<double> prev, cur;
-  int prev_lo = 0, cur_lo = 0, cur_hi = -1;
-  const auto prepare = [&](int k) {
-    prev.swap(cur);
-    prev_lo = cur_lo;
-    cur_lo = t.lo[static_cast<size_t>(k)];
-    cur_hi = std::min(until - 1, t.hi[static_cast<size_t>(k)]);
-    cur.assign(static_cast<size_t>(std::max(0, cur_hi - cur_lo + 1)) * range, kInf);
-  };
-  const int layers = q - 1;  // k = q - 1 .. 1
-  if (layers <= 0) return Status::Ok();
-  prepare(q - 1);
-  auto body = [&](int step, int part, int parts) {
-    const int k = q - 1 - step;
-    if (cur_hi < cur_lo) return;
-    if (k == q - 1) {
-      if (part != 0) return;
-      for (int a = cur_lo; a <= cur_hi; ++a) {
-        for (int j = 0; j < range; ++j) {
-          const int c = a + lmin + j;
-          if (c >= pc.ends.end_lo && c <= pc.ends.end_hi && c >= t.lo[static_cast<size_t>(q)] &&
-              c <= t.hi[static_cast<size_t>(q)] && pc.Valid(a, c)) {
-            cur[static_cast<size_t>(a - cur_lo) * range + j] = 0.0;
-          }
-        }
-      }
-      return;
-    }
-    const int c_lo = std::max(cur_lo + lmin, t.lo[static_cast<size_t>(k + 1)]);
-    const int c_hi = std::min(cur_hi + lmax, t.hi[static_cast<size_t>(k + 1)]);
-    if (c_hi < c_lo) return;
-    const int span = c_hi - c_lo + 1;
-    const int my_lo = c_lo + static_cast<int>(1LL * span * part / parts);
-    const int my_hi = c_lo + static_cast<int>(1LL * span * (part + 1) / parts);
-    std::vector<double> best(static_cast<size_t>(range));
-    std::vector<std::uint8_t> arg(static_cast<size_t>(range));
-    const int layer_lo = t.lo[static_cast<size_t>(k + 1)];
-    for (int c = my_lo; c < my_hi; ++c) {
-      if (!d.table.Has(c)) continue;
-      const double* w = c < until ? prev.data() + static_cast<size_t>(c - prev_lo) * range
-                                  : KeptValue(t.w_values[static_cast<size_t>(k + 1)], layout.kept_w,
-                                              layer_lo, c, range);
-      if (!MinPlusColumn(w, d.table.At(c), range, best.data(), arg.data())) continue;
-      for (int j = 0; j < range; ++j) {
-        const int a = c - lmin - j;
-        if (a < cur_lo || a > cur_hi || !pc.Valid(a, c)) continue;
-        cur[static_cast<size_t>(a - cur_lo) * range + j] = best[static_cast<size_t>(j)];
-        t.BackW(k, a, range)[j] = arg[static_cast<size_t>(j)];
-      }
-    }
-  };
-  bool cancelled = false;
-  auto between = [&](int step) {  // may throw std::bad_alloc (prepare): RunSteps rethrows it
-    const int k = q - 1 - step;
-    // Keep the strips of this layer.
-    const int layer_lo = t.lo[static_cast<size_t>(k)];
-    for (int a = cur_lo; a <= cur_hi; ++a) {
-      if (!layout.kept_w.Kept(a)) continue;
-      std::copy_n(cur.data() + static_cast<size_t>(a - cur_lo) * range, range,
-                  t.w_values[static_cast<size_t>(k)].data() +
-                      static_cast<size_t>(layout.kept_w.rank[static_cast<size_t>(a)] -
-                                          layout.kept_w.rank[static_cast<size_t>(layer_lo)]) *
-                          range);
-    }
-    if (step % 8 == 7) {
-      ctx.Report(static_cast<double>(step + 1) / layers);
-      if (ctx.Cancelled()) {
-        cancelled = true;
-        return false;
-      }
-    }
-    if (k > 1) prepare(k - 1);
-    return true;
-  };
-  RunSteps(layers, threads, body, between);
-  if (cancelled) return CancelledError();
-  return Status::Ok();
-}
-
-// Rebuild and query sinks -------------------------------------------------------------------------
-
-// Writes back pointers and kept strips into the tables; finds the optimum at the last layer.
-struct StoreSink final : ForwardSink {
-  const Layout& layout;
-  Tables& t;
-  const PinContext& pc;
-  double best = kInf;
-  int best_c = -1, best_j = -1;
-  StoreSink(const Layout& l, Tables& tables, const PinContext& p) : layout(l), t(tables), pc(p) {}
-  std::uint8_t* Back(int k, int c) override { return t.BackF(k, c, layout.range); }
-  void Layer(int k, int c_lo, int c_hi, const double* values) noexcept override {
-    const int range = layout.range;
-    const int layer_lo = t.lo[static_cast<size_t>(k)];
-    for (int c = c_lo; c <= c_hi; ++c) {
-      const double* row = values + static_cast<size_t>(c - c_lo) * range;
-      if (layout.kept_f.Kept(c)) {
-        std::copy_n(row, range,
-                    t.f_values[static_cast<size_t>(k)].data() +
-                        static_cast<size_t>(layout.kept_f.rank[static_cast<size_t>(c)] -
-                                            layout.kept_f.rank[static_cast<size_t>(layer_lo)]) *
-                            range);
-      }
-      if (k == t.q && c >= pc.ends.end_lo && c <= pc.ends.end_hi) {
-        for (int j = 0; j < range; ++j) {
-          if (row[j] < best) {
-            best = row[j];
-            best_c = c;
-            best_j = j;
-          }
-        }
-      }
-    }
-  }
-};
-
-// Keeps the region's back pointers; combines with the stored W over the window, or takes the
-// optimum at the last layer when there is no window.
-struct QuerySink final : ForwardSink {
-  const Layout& layout;
-  const Tables& t;
-  const PinContext& pc;
-  int from, to;
-  int window_lo;  // -1: terminal mode
-  std::vector<size_t> offset;
-  std::vector<int> region_lo;
-  std::vector<std::uint8_t> back;
-  std::vector<double> best_row, arg_row;
-  double best = kInf;
-  int best_k = -1, best_c = -1, best_i = -1, best_j = -1;
-
-  QuerySink(const Layout& l, const Tables& tables, const PinContext& p, int f, int e, int window)
-      : layout(l), t(tables), pc(p), from(f), to(e), window_lo(window) {
-    const int q = t.q;
-    offset.assign(static_cast<size_t>(q + 2), 0);
-    region_lo.assign(static_cast<size_t>(q + 1), 0);
-    for (int k = 0; k <= q; ++k) {
-      const int lo = std::max(from + 1, t.lo[static_cast<size_t>(k)]);
-      const int hi = std::min(to, t.hi[static_cast<size_t>(k)]);
-      region_lo[static_cast<size_t>(k)] = lo;
-      offset[static_cast<size_t>(k) + 1] =
-          offset[static_cast<size_t>(k)] + static_cast<size_t>(std::max(0, hi - lo + 1)) * l.range;
-    }
-    back.assign(offset.back(), 0);
-    best_row.resize(static_cast<size_t>(l.range));
-    arg_row.resize(static_cast<size_t>(l.range));
-  }
-  std::uint8_t* Back(int k, int c) override {
-    return back.data() + offset[static_cast<size_t>(k)] +
-           static_cast<size_t>(c - region_lo[static_cast<size_t>(k)]) * layout.range;
-  }
-  void Layer(int k, int c_lo, int c_hi, const double* values) noexcept override {
-    const int range = layout.range;
-    const Data& d = *layout.d;
-    if (window_lo < 0) {
-      if (k != t.q) return;
-      for (int c = std::max(c_lo, pc.ends.end_lo); c <= std::min(c_hi, pc.ends.end_hi); ++c) {
-        const double* row = values + static_cast<size_t>(c - c_lo) * range;
-        for (int j = 0; j < range; ++j) {
-          if (row[j] < best) {
-            best = row[j];
-            best_k = k;
-            best_c = c;
-            best_i = j;
-          }
-        }
-      }
-      return;
-    }
-    if (k < 1 || k > t.q - 1) return;
-    const int layer_lo = t.lo[static_cast<size_t>(k)];
-    const int lo = std::max(c_lo, window_lo), hi = std::min(c_hi, window_lo + d.max_length - 1);
-    for (int z = lo; z <= hi; ++z) {
-      if (!d.table.Has(z)) continue;
-      const double* u = values + static_cast<size_t>(z - c_lo) * range;
-      if (!internal::MinPlusRow(u, d.table.At(z), range, best_row.data(), arg_row.data())) continue;
-      const double* w =
-          KeptValue(t.w_values[static_cast<size_t>(k)], layout.kept_w, layer_lo, z, range);
-      for (int j = 0; j < range; ++j) {
-        const double v = best_row[static_cast<size_t>(j)] + w[j];
-        if (v < best) {
-          best = v;
-          best_k = k;
-          best_c = z;
-          best_i = static_cast<int>(arg_row[static_cast<size_t>(j)]);
-          best_j = j;
-        }
-      }
-    }
-  }
-};
-
-// Boundaries from segment k = [c - L_j, c) back to b_0, through `back_at(k, c)` pointers.
-template <typename BackAt>
-void TraceBack(int lmin, int k, int c, int j, std::vector<int>& boundaries, BackAt back_at) {
-  boundaries[static_cast<size_t>(k)] = c;
-  for (;;) {
-    const int b = c - lmin - j;
-    boundaries[static_cast<size_t>(k - 1)] = b;
-    if (k == 1) return;
-    j = back_at(k, c)[j];
-    c = b;
-    --k;
-  }
-}
-
-// Boundaries from segment k + 1 = [a, a + L_j) on to b_q, through the stored W back pointers.
-void TraceForward(int lmin, int range, int k, int a, int j, const Tables& t,
-                  std::vector<int>& boundaries) {
-  boundaries[static_cast<size_t>(k)] = a;
+// Appends the boundaries after a, the path going on with segment [a, a + L_j), through W.
+void TraceForward(int lmin, int a, int j, const Rows& w, std::vector<int>& boundaries) {
   for (;;) {
     const int c = a + lmin + j;
-    boundaries[static_cast<size_t>(k + 1)] = c;
-    if (k + 1 == t.q) return;
-    j = t.BackW(k, a, range)[j];
+    boundaries.push_back(c);
+    const std::uint8_t l = w.Back(a)[j];
+    if (l == kTerminal) return;
     a = c;
-    ++k;
+    j = l;
   }
 }
 
-// Largest forward checkpoint <= limit (0 = start from scratch).
-int ForwardCheckpoint(int limit, int spacing) {
-  return limit < spacing ? 0 : limit / spacing * spacing;
-}
-
-Status Rebuild(const Layout& layout, Tables& t, const PinContext& pc, int x, int y,
-               const TaskContext& ctx) {
-  const Data& d = *layout.d;
-  const int n = d.frame_count;
-  const internal::Ends e = internal::EndRanges(d);
-  t.base = {};
-  if (!t.windows_ok) return Status::Ok();
-  // Forward from a checkpoint before x (and before every end state, so the optimum is seen).
-  const int from = ForwardCheckpoint(std::min(x, e.end_lo - 1), layout.spacing);
-  StoreSink store(layout, t, pc);
-  if (Status s = ForwardPass(layout, t, pc, from, n, d.thread_count, ctx.Sub(0.0, 0.5), store); !s)
-    return s;
-  // Backward from a checkpoint after y.
-  int until = n + 1;
-  if (y <= n) {
-    const int t_after = (y + layout.spacing - 1) / layout.spacing * layout.spacing;
-    if (t_after <= n) until = t_after;
+// The best end state of complete F rows: a path, empty when none.
+std::vector<int> BestPath(const Data& d, const PinContext& pc, const Rows& f) {
+  const int range = f.range;
+  double best = kInf;
+  int best_c = -1, best_j = -1;
+  for (int c = pc.ends.end_lo; c <= pc.ends.end_hi; ++c) {
+    for (int j = 0; j < range; ++j) {
+      if (f.Value(c)[j] < best) {
+        best = f.Value(c)[j];
+        best_c = c;
+        best_j = j;
+      }
+    }
   }
-  if (Status s = BackwardPass(layout, t, pc, until, d.thread_count, ctx.Sub(0.5, 1.0)); !s)
-    return s;
-  if (store.best_c >= 0) {
-    t.base.feasible = true;
-    t.base.energy = store.best;
-    t.base.boundaries.assign(static_cast<size_t>(t.q + 1), 0);
-    TraceBack(d.min_length, t.q, store.best_c, store.best_j, t.base.boundaries,
-              [&](int k, int c) { return t.BackF(k, c, layout.range); });
-  }
-  return Status::Ok();
+  if (best_c < 0) return {};
+  return TraceBack(d.min_length, best_c, best_j, [&](int c) { return f.Back(c); });
 }
 
-Result<SearchResult> Query(const Layout& layout, const Tables& t, const PinContext& pc, int x,
-                           int y, const TaskContext& ctx) {
-  const Data& d = *layout.d;
-  const int n = d.frame_count, lmax = d.max_length;
-  SearchResult result;
-  if (!t.windows_ok || pc.ends.start_lo > pc.ends.start_hi || pc.ends.end_lo > pc.ends.end_hi)
-    return result;
-  const internal::Ends e = internal::EndRanges(d);
-  const int from = ForwardCheckpoint(std::min(x, e.end_lo - 1), layout.spacing);
-  // Window: a backward strip [z, z + L_max) after y, strictly inside (start_hi, end_lo), so every
-  // admissible boundary set has an inner boundary there.
-  const int first = std::max({y, e.start_hi + 1, from + 1});
-  const int z = (first + layout.spacing - 1) / layout.spacing * layout.spacing;
-  const int window = z + lmax - 1 <= e.end_lo - 1 ? z : -1;
-  const int to = window >= 0 ? window + lmax - 1 : n;
-  const int threads = to - from > 2000 ? d.thread_count : 1;
-  QuerySink sink(layout, t, pc, from, to, window);
-  if (Status s = ForwardPass(layout, t, pc, from, to, threads, ctx, sink); !s) return s.error();
-  if (sink.best_c < 0 || sink.best == kInf) return result;
-  result.feasible = true;
-  result.energy = sink.best;
-  result.boundaries.assign(static_cast<size_t>(t.q + 1), 0);
-  const auto back_at = [&](int k, int c) -> const std::uint8_t* {
-    return c > from ? sink.Back(k, c) : t.BackF(k, c, layout.range);
-  };
-  TraceBack(d.min_length, sink.best_k, sink.best_c, sink.best_i, result.boundaries, back_at);
-  if (window >= 0)
-    TraceForward(d.min_length, layout.range, sink.best_k, sink.best_c, sink.best_j, t,
-                 result.boundaries);
-  return result;
-}
-
-Layout MakeLayout(const Data& d, int spacing_periods) {
-  Layout layout;
-  layout.d = &d;
-  layout.range = d.max_length - d.min_length + 1;
-  layout.spacing = std::max(1, spacing_periods) * d.max_length;
-  layout.kept_f = MakeKept(d.frame_count, layout.spacing, d.max_length, true);
-  layout.kept_w = MakeKept(d.frame_count, layout.spacing, d.max_length, false);
-  return layout;
+double PathEnergy(const Data& d, const std::vector<int>& b) {
+  double energy = 0.0;
+  for (size_t k = 1; k + 1 < b.size(); ++k) energy += d.table.Distance(b[k - 1], b[k], b[k + 1]);
+  return energy;
 }
 
 // Frames where two sorted pin sets differ: [x, y], or x > y when they are equal.
@@ -642,13 +239,224 @@ void ChangedSpan(const std::vector<int>& a, const std::vector<int>& b, int& x, i
 
 }  // namespace
 
+// The penalised values of one period count under the base pins (see pin_edits.h).
+struct PinEditSolver::Tables {
+  int q = 0;
+  bool has_lambda = false;  // f and w hold the values for lambda under base_pins
+  double lambda = 0.0;
+  Rows f, w;                   // frames 0..n
+  SearchResult base;           // optimum under the base pins
+  std::vector<int> base_pins;  // analysis frames, sorted
+  bool stale = true;           // unusable (never built, or an update was interrupted)
+
+  [[nodiscard]] std::size_t Bytes() const {
+    return (f.values.size() + w.values.size()) * sizeof(double) + f.back.size() + w.back.size();
+  }
+};
+
+namespace {
+
+using Tables = PinEditSolver::Tables;
+
+struct PenalisedPath {
+  int count = -1;  // segments; -1: no path
+  double energy = 0.0;
+  std::vector<int> boundaries;
+};
+
+// Complete F rows for lambda under `pc` and the best path. Error "cancelled".
+Result<PenalisedPath> FullForward(const Data& d, const PinContext& pc, double lambda, Rows& f,
+                                  const TaskContext& ctx) {
+  const int range = d.max_length - d.min_length + 1;
+  f.Reset(0, d.frame_count, range);
+  if (!ForwardRows(d, pc, lambda, -1, d.frame_count, nullptr, f, ctx)) return CancelledError();
+  PenalisedPath path;
+  path.boundaries = BestPath(d, pc, f);
+  if (path.boundaries.empty()) return path;
+  path.count = static_cast<int>(path.boundaries.size()) - 1;
+  path.energy = PathEnergy(d, path.boundaries);
+  return path;
+}
+
+// Rebuilds t for `pins` (analysis frames): a lambda whose penalised optimum has q segments (the
+// exact q-optimum, certified) found by walking the lower convex hull of E(count) as
+// internal::FullSearch does, then the backward values. When no lambda certifies q (q is not a hull
+// vertex, or the fewest or most segments possible), the base optimum comes from the full search
+// and the tables keep the chord's lambda, which later pin sets may certify.
+Status RebuildTables(const Data& d, const std::vector<int>& pins, Tables& t,
+                     const TaskContext& ctx) {
+  const PinContext pc = MakePinContext(d, pins);
+  const int range = d.max_length - d.min_length + 1;
+  t.base = {};
+  t.has_lambda = false;
+  float largest = 0.0f;
+  for (const float v : d.table.values) {
+    if (std::isfinite(v)) largest = std::max(largest, v);
+  }
+  const double extreme =
+      (static_cast<double>(largest) + 1.0) * 4.0 * (d.frame_count / std::max(1, d.min_length) + 2);
+  std::optional<double> lambda;
+  bool certified = false;
+  PenalisedPath low, high, path;
+  // Progress: the walk's passes (their number is not known) to 0.7, W to 0.8, a full search to 1.
+  int passes = 0;
+  const auto pass = [&]() {
+    ++passes;
+    return ctx.Sub(0.7 * (passes - 1) / passes, 0.7 * passes / (passes + 1));
+  };
+  Result<PenalisedPath> r = FullForward(d, pc, extreme, t.f, pass());
+  if (!r) return r.error();
+  low = std::move(r).value();
+  r = FullForward(d, pc, -extreme, t.f, pass());
+  if (!r) return r.error();
+  high = std::move(r).value();
+  const bool inside = low.count >= 0 && low.count < t.q && high.count > t.q;
+  for (int iteration = 0; inside && iteration < 64; ++iteration) {
+    const double chord = (low.energy - high.energy) / (high.count - low.count);
+    lambda = chord;
+    r = FullForward(d, pc, chord, t.f, pass());
+    if (!r) return r.error();
+    path = std::move(r).value();
+    if (path.count == t.q) {
+      certified = true;
+      break;
+    }
+    const double line = low.energy + chord * low.count;
+    const double value = path.energy + chord * path.count;
+    const double slack =
+        1e-12 * (std::abs(line) + std::abs(low.energy) + std::abs(high.energy) + 1.0);
+    PenalisedPath& replaced = path.count < t.q ? low : high;
+    if (path.count < 0 || value >= line - slack ||
+        (path.count == replaced.count && path.energy >= replaced.energy - slack)) {
+      break;  // q on a hull edge or above the hull
+    }
+    replaced = std::move(path);
+  }
+  if (certified) {
+    // q wins for every lambda between the slopes of the hull edges on either side of it; the
+    // middle of that interval keeps q winning under the largest changes of the pins, so that most
+    // edits stay certified. Walk each side to the hull vertex next to q, then move there.
+    const auto slope = [&](const PenalisedPath& a, const PenalisedPath& c) {
+      return (a.energy - c.energy) / (c.count - a.count);
+    };
+    Rows scratch;
+    for (PenalisedPath* side : {&low, &high}) {
+      for (int iteration = 0; iteration < 32; ++iteration) {
+        const bool left = side == &low;
+        const double at = left ? slope(*side, path) : slope(path, *side);
+        r = FullForward(d, pc, at, scratch, pass());
+        if (!r) return r.error();
+        PenalisedPath next = std::move(r).value();
+        const double line = path.energy + at * path.count;
+        const double slack = 1e-12 * (std::abs(line) + 1.0);
+        const bool between = left ? next.count > side->count && next.count < t.q
+                                  : next.count < side->count && next.count > t.q;
+        if (!between || next.energy + at * next.count >= line - slack) break;
+        *side = std::move(next);
+      }
+    }
+    const double middle = 0.5 * (slope(low, path) + slope(path, high));
+    r = FullForward(d, pc, middle, scratch, pass());
+    if (!r) return r.error();
+    if (r->count == t.q) {
+      lambda = middle;
+      path = std::move(r).value();
+      std::swap(t.f, scratch);
+    }
+  }
+  if (!lambda) {
+    // No chord (q at an end of the achievable counts or beyond): queries use the full search.
+    t.f = {};
+    t.w = {};
+  } else {
+    // t.f holds the values of the last lambda tried.
+    t.w.Reset(0, d.frame_count, range);
+    if (!BackwardRows(d, pc, *lambda, d.frame_count + 1, t.w, ctx.Sub(0.7, 0.8)))
+      return CancelledError();
+    t.has_lambda = true;
+    t.lambda = *lambda;
+  }
+  if (certified) {
+    t.base.feasible = true;
+    t.base.boundaries = std::move(path.boundaries);
+    t.base.energy = path.energy;
+  } else {
+    Result<SearchResult> full = internal::FullSearch(d, t.q, pins, ctx.Sub(0.8, 1.0));
+    if (!full) return full.error();
+    t.base = std::move(full).value();
+  }
+  ctx.Report(1.0);
+  return Status::Ok();
+}
+
+// The penalised optimum under the pins of `pc`, which differ from the tables' base only in
+// [x, y]: F recomputed from x to a window of L_max frames after y that every admissible path
+// crosses at an inner boundary, joined there with the stored W (or, with no room for the window,
+// F to the clip end). Its boundaries when it has q segments (then the exact q-optimum), else
+// nullopt.
+std::optional<std::vector<int>> Query(const Data& d, const Tables& t, const PinContext& pc, int x,
+                                      int y, const TaskContext& ctx, bool& cancelled) {
+  const int n = d.frame_count, lmin = d.min_length, lmax = d.max_length, range = lmax - lmin + 1;
+  if (pc.ends.start_lo > pc.ends.start_hi || pc.ends.end_lo > pc.ends.end_hi) return std::nullopt;
+  const int z = std::max({y, pc.ends.start_hi + 1, x + 1});
+  const bool window = z + lmax - 1 <= pc.ends.end_lo - 1;
+  const int to = window ? z + lmax - 1 : n;
+  const int from = std::max(-1, x);
+  Rows f;
+  f.Reset(from + 1, to, range);
+  if (!ForwardRows(d, pc, t.lambda, from, to, &t.f, f, ctx)) {
+    cancelled = true;
+    return std::nullopt;
+  }
+  const auto back_at = [&](int c) { return c > from ? f.Back(c) : t.f.Back(c); };
+  std::vector<int> boundaries;
+  if (!window) {
+    double best = kInf;
+    int best_c = -1, best_j = -1;
+    for (int c = pc.ends.end_lo; c <= pc.ends.end_hi; ++c) {
+      const double* row = c > from ? f.Value(c) : t.f.Value(c);
+      for (int j = 0; j < range; ++j) {
+        if (row[j] < best) {
+          best = row[j];
+          best_c = c;
+          best_j = j;
+        }
+      }
+    }
+    if (best_c < 0) return std::nullopt;
+    boundaries = TraceBack(lmin, best_c, best_j, back_at);
+  } else {
+    std::vector<double> best_row(static_cast<size_t>(range)), arg_row(static_cast<size_t>(range));
+    double best = kInf;
+    int best_b = -1, best_i = -1, best_j = -1;
+    for (int b = z; b <= to; ++b) {
+      if (!d.table.Has(b)) continue;
+      const double* u = b > from ? f.Value(b) : t.f.Value(b);
+      if (!internal::MinPlusRow(u, d.table.At(b), range, best_row.data(), arg_row.data())) continue;
+      const double* w = t.w.Value(b);
+      for (int j = 0; j < range; ++j) {
+        const double v = best_row[static_cast<size_t>(j)] + w[j];
+        if (v < best) {
+          best = v;
+          best_b = b;
+          best_i = static_cast<int>(arg_row[static_cast<size_t>(j)]);
+          best_j = j;
+        }
+      }
+    }
+    if (best_b < 0) return std::nullopt;
+    boundaries = TraceBack(lmin, best_b, best_i, back_at);
+    TraceForward(lmin, best_b, best_j, t.w, boundaries);
+  }
+  if (static_cast<int>(boundaries.size()) - 1 != t.q) return std::nullopt;
+  return boundaries;
+}
+
+}  // namespace
+
 Status PinEditSettings::Validate() const {
   if (periods && *periods < 2)
     return MakeError("the period count must be at least 2, got " + std::to_string(*periods));
-  if (checkpoint_spacing < 1) {
-    return MakeError("the checkpoint spacing must be at least 1 period, got " +
-                     std::to_string(checkpoint_spacing));
-  }
   return Status::Ok();
 }
 
@@ -658,7 +466,7 @@ Result<PinEditSolver> PinEditSolver::Build(const SegmentationProblem& problem,
                                            const TaskContext& ctx) {
   if (Status s = settings.Validate(); !s) return s.error();
   const Data& d = *problem.data_;
-  // Out of memory (the tables, or a worker thread's row buffers) is an answer, not a crash.
+  // Out of memory (the tables) is an answer, not a crash.
   try {
     Result<std::vector<int>> candidates = internal::SolveCandidates(d, settings.periods);
     if (!candidates) return candidates.error();
@@ -669,10 +477,9 @@ Result<PinEditSolver> PinEditSolver::Build(const SegmentationProblem& problem,
     solver.problem_ = problem;
     solver.settings_ = settings;
     solver.periods_ = *candidates;
-    const Layout layout = MakeLayout(d, settings.checkpoint_spacing);
     for (int q : solver.periods_) {
       auto tables = std::make_shared<Tables>();
-      InitTables(layout, q, *tables);
+      tables->q = q;
       solver.tables_.push_back(std::move(tables));
     }
     if (Status s = solver.Rebase(base_pins, ctx); !s) return s.error();
@@ -697,18 +504,17 @@ Status PinEditSolver::RebaseUnchecked(const std::vector<int>& pins_clip, const T
   std::vector<int> clip_pins;
   Result<std::vector<int>> pins = internal::AnalysisPins(d, pins_clip, clip_pins);
   if (!pins) return pins.error();
-  const Layout layout = MakeLayout(d, settings_.checkpoint_spacing);
-  const PinContext pc = MakePinContext(d, *pins);
   for (size_t i = 0; i < tables_.size(); ++i) {
     Tables& t = *tables_[i];
-    int x = 0, y = d.frame_count + 1;  // everything when stale
+    int x = 0, y = d.frame_count + 1;
     if (!t.stale) ChangedSpan(t.base_pins, *pins, x, y);
     if (x > y) continue;
     if (ctx.Cancelled()) return CancelledError();  // between tables: nothing is left half-done
     const TaskContext sub = ctx.Sub(static_cast<double>(i) / tables_.size(),
                                     static_cast<double>(i + 1) / tables_.size());
+    // Rebuilt, not moved: the walk re-centres lambda for the new pins.
     t.stale = true;
-    if (Status s = Rebuild(layout, t, pc, x, y, sub); !s) return s;
+    if (Status s = RebuildTables(d, *pins, t, sub); !s) return s;
     t.base_pins = *pins;
     t.stale = false;
   }
@@ -718,23 +524,24 @@ Status PinEditSolver::RebaseUnchecked(const std::vector<int>& pins_clip, const T
 }
 
 Result<Segmentation> PinEditSolver::Solve(const std::vector<int>& pinned_frames,
-                                          const TaskContext& ctx) const {
+                                          const TaskContext& ctx, PinEditStats* stats) const {
   try {
-    return SolveUnchecked(pinned_frames, ctx);
+    return SolveUnchecked(pinned_frames, ctx, stats);
   } catch (const std::bad_alloc&) {
     return internal::OutOfMemoryError(problem_.data_->clip_frame_count);
   }
 }
 
 Result<Segmentation> PinEditSolver::SolveUnchecked(const std::vector<int>& pinned_frames,
-                                                   const TaskContext& ctx) const {
+                                                   const TaskContext& ctx,
+                                                   PinEditStats* stats) const {
+  PinEditStats counted;
   const Data& d = *problem_.data_;
   std::vector<int> clip_pins;
   Result<std::vector<int>> pins = internal::AnalysisPins(d, pinned_frames, clip_pins);
   if (!pins) return pins.error();
   if (Status s = internal::CheckPins(d, periods_, clip_pins); !s) return s.error();
   const PinRule rule = internal::RuleOf(d, periods_);
-  const Layout layout = MakeLayout(d, settings_.checkpoint_spacing);
   const PinContext pc = MakePinContext(d, *pins);
   std::vector<SearchResult> results;
   for (size_t i = 0; i < tables_.size(); ++i) {
@@ -747,12 +554,31 @@ Result<Segmentation> PinEditSolver::SolveUnchecked(const std::vector<int>& pinne
                                     static_cast<double>(i + 1) / tables_.size());
     int x = 0, y = 0;
     if (!t.stale) ChangedSpan(t.base_pins, *pins, x, y);
-    Result<SearchResult> r = t.stale ? internal::FullSearch(d, t.q, *pins, sub)
-                             : x > y ? Result<SearchResult>(t.base)
-                                     : Query(layout, t, pc, x, y, sub);
+    if (!t.stale && x > y) {
+      results.push_back(t.base);
+      ++counted.local;
+      continue;
+    }
+    if (!t.stale && t.has_lambda) {
+      bool cancelled = false;
+      std::optional<std::vector<int>> path = Query(d, t, pc, x, y, sub, cancelled);
+      if (cancelled) return CancelledError();
+      if (path) {
+        SearchResult r;
+        r.feasible = true;
+        r.certified_by_penalty = true;
+        r.boundaries = std::move(*path);
+        results.push_back(std::move(r));
+        ++counted.local;
+        continue;
+      }
+    }
+    Result<SearchResult> r = internal::FullSearch(d, t.q, *pins, sub);
     if (!r) return r.error();
     results.push_back(std::move(r).value());
+    ++counted.full;
   }
+  if (stats != nullptr) *stats = counted;
   return internal::FinishSolve(d, periods_, std::move(results), *pins, clip_pins);
 }
 

@@ -1,28 +1,32 @@
 // Exact re-solves after pin edits (adding, moving, dragging or removing pinned boundaries) in
-// milliseconds, for the editor.
+// milliseconds, for the editor, in memory linear in the take's length.
 //
-// The search of SegmentationProblem::Solve is a shortest path over states (k, b_k, length of
-// segment k). PinEditSolver keeps, for every period count it covers, the forward values F_k(b, i)
-// (best energy of segments 1..k with segment k = [b - L_i, b)) and the backward values W_k(b, j)
-// (best energy of the pairs after boundary k with segment k + 1 = [b, b + L_j)) of the optimum
-// under a base pin set P, with one back pointer per state. For another pin set P' whose pins differ
-// from P only inside [x, y], F under P' equals F under P at every b <= x and W under P' equals W
-// under P at every b >= y (no path there can see the changed pins). A solve therefore recomputes F
-// only from a checkpoint before x to a checkpoint after y and combines it with the stored W over
-// L_max consecutive frames, which every admissible boundary set crosses:
-//   E*(P') = min over b in the window, k, i, j of F'_k(b, i) + d(b - L_i, b, b + L_j) + W_k(b, j).
-// That is the same minimum as the full search (not an approximation); its cost grows with y - x
-// plus about two checkpoint spacings, not with the clip length. Values are kept only on
-// checkpoint strips (L_max frames every `checkpoint_spacing` L_max frames) to bound memory; back
-// pointers are kept for every state.
+// The layered search of SegmentationProblem::Solve has states (k, b_k, length of segment k): about
+// p x 0.2 n x R of them, so any table over them grows with the square of the take. PinEditSolver
+// drops k the way the penalised search of segmentation_search.cpp does: for a penalty lambda per
+// segment it keeps, for every frame b and length index j, the forward value F(b, j) (least E +
+// lambda x segments of a path from a start whose last segment is [b - L_j, b)) and the backward
+// value W(b, j) (the same for the rest of a path that goes on with [b, b + L_j)), each with one
+// back pointer: (n + 1) x R x 18 bytes per period count. A path minimising E + lambda x segments
+// that has exactly q segments minimises E among all q-segment paths, so when the penalised
+// optimum has q segments it is the exact answer, certified. Build finds, per period count q, a
+// lambda that certifies q under the base pins by walking the lower convex hull of E(count) (as
+// internal::FullSearch does).
+//
+// For another pin set P' whose pins differ from the base only inside [x, y], F under P' equals the
+// stored F at every b <= x and W under P' equals the stored W at every b >= y (no path there sees
+// the changed pins). A solve recomputes F only from x to a window of L_max frames after y, which
+// every admissible boundary set crosses at an inner boundary, and joins it with the stored W:
+//   min over b in the window, i, j of F'(b, i) + d(b - L_i, b, b + L_j) + W(b, j),
+// the penalised optimum under P' in time proportional to y - x + L_max. When it has q segments it
+// is the answer; when it has another count (the edit moved q off the hull's vertex for lambda) the
+// solve runs the full search for that period count instead (exact, slower; counted in SolveStats).
 //
 // Typical editor use (one solver per take, kept next to its SegmentationProblem): Build once per
 // take after the table (or lazily on the first pin edit); Solve for every edit and every drag
 // position (the base stays the pin set at drag start, so a drag never rebases); after a committed
 // edit, Rebase on the new pins when idle so the next edit is local again. Solve and Rebase must not
-// run at the same time (one worker thread). 10-minute take at 30 fps (18,039 frames, 300 periods,
-// default spacing): tables 84 MB for one period count, 251 MB for three; Build 0.8 s / 2.6 s CPU,
-// Rebase 0.3 s / 1.2 s, Solve for one edit 8 ms / 23 ms (bench/bench_segmentation.cpp).
+// run at the same time (one worker thread). Figures: bench/bench_pin_edits.cpp and the README.
 #pragma once
 
 #include <cstddef>
@@ -38,14 +42,17 @@ namespace choros {
 
 struct PinEditSettings {
   // nullopt: every candidate period count of the problem, and Solve re-runs the p-1/p/p+1 rule like
-  // SegmentationProblem::Solve(pins). A value: only that count (about a third of the memory), like
+  // SegmentationProblem::Solve(pins). A value: only that count (a third of the memory), like
   // SegmentationProblem::Solve(pins, periods).
   std::optional<int> periods;
-  // Forward/backward values are kept on strips of L_max frames every checkpoint_spacing * L_max
-  // frames (>= 1; 1 keeps every frame). Larger: less memory, slower solves.
-  int checkpoint_spacing = 4;
 
   [[nodiscard]] Status Validate() const;
+};
+
+// How a Solve answered, per period count searched.
+struct PinEditStats {
+  int local = 0;  // from the tables (certified penalised optimum, or the unchanged base)
+  int full = 0;   // by the full search (no certificate for these pins, or a stale table)
 };
 
 class PinEditSolver {
@@ -56,8 +63,9 @@ class PinEditSolver {
   PinEditSolver& operator=(PinEditSolver&&) noexcept = default;
   ~PinEditSolver() = default;
 
-  // Tables for `base_pins` (clip frames, any order). Costs about two full searches per period count
-  // (progress reported, cancellable). Errors: invalid settings, a pin outside the clip, a period
+  // Tables for `base_pins` (clip frames, any order). Costs a few penalised passes (O(n R^2) each)
+  // per period count, plus a full search for a count no penalty certifies (progress reported,
+  // cancellable). Errors: invalid settings, a pin outside the clip, a period
   // override that does not fit, "cancelled", out of memory (SegmentationProblem's message, also
   // when a worker thread's allocation fails). Infeasible base pins are allowed (they just give no
   // base optimum).
@@ -70,10 +78,12 @@ class PinEditSolver {
   // unless several boundary sets tie). Thread-safe against other Solve calls, not against Rebase.
   // Errors: as SegmentationProblem::Solve.
   [[nodiscard]] Result<Segmentation> Solve(const std::vector<int>& pins,
-                                           const TaskContext& ctx = {}) const;
+                                           const TaskContext& ctx = {},
+                                           PinEditStats* stats = nullptr) const;
 
-  // Moves the base to `pins`, so later solves near them are fast; costs about one full search per
-  // period count (less when the pins change near an end). Each period count's tables move on their
+  // Moves the base to `pins`, so later solves near them are fast (and lambda is re-centred for
+  // them); costs a Build's work for every period count, none when the pins are the base's. Each
+  // period count's tables move on their
   // own: a cancellation between them leaves every table consistent (some on the old base), one
   // during a table's update marks that table stale, and Solve then runs the full search for that
   // period count until a later Rebase rebuilds it; running out of memory does the same (and is
@@ -92,7 +102,8 @@ class PinEditSolver {
   PinEditSolver() = default;
   Status RebaseUnchecked(const std::vector<int>& pins, const TaskContext& ctx);
   [[nodiscard]] Result<Segmentation> SolveUnchecked(const std::vector<int>& pins,
-                                                    const TaskContext& ctx) const;
+                                                    const TaskContext& ctx,
+                                                    PinEditStats* stats) const;
   SegmentationProblem problem_;
   PinEditSettings settings_;
   std::vector<int> periods_;

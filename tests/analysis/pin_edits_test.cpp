@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/analysis/segmentation_reference.h"
+#include "core/sample/sample_dance.h"
 #include "tests/analysis/segmentation_brute_force.h"
 #include "tests/analysis/synthetic_dance.h"
 
@@ -99,13 +100,8 @@ TEST(PinEditSolver, RejectsInvalidSettingsAndPins) {
   Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
   ASSERT_TRUE(problem.ok());
   PinEditSettings bad;
-  bad.checkpoint_spacing = 0;
-  Result<PinEditSolver> solver = PinEditSolver::Build(*problem, {}, bad);
-  ASSERT_FALSE(solver.ok());
-  EXPECT_EQ(solver.error().message, "the checkpoint spacing must be at least 1 period, got 0");
-  bad = {};
   bad.periods = 1;
-  solver = PinEditSolver::Build(*problem, {}, bad);
+  Result<PinEditSolver> solver = PinEditSolver::Build(*problem, {}, bad);
   ASSERT_FALSE(solver.ok());
   EXPECT_EQ(solver.error().message, "the period count must be at least 2, got 1");
   bad.periods = 40;
@@ -129,7 +125,7 @@ TEST(PinEditSolver, RejectsInvalidSettingsAndPins) {
 
 // Random small problems, random pin sets and random edit sequences: every answer equals the brute
 // force minimum, the straightforward reference DP and the full search; with and without rebasing,
-// both distances, free start, fixed and rule-chosen period counts, every checkpoint spacing.
+// both distances, free start, fixed and rule-chosen period counts, three random bases each.
 TEST(PinEditSolver, MatchesBruteForceReferenceAndFullSearchUnderRandomEdits) {
   int feasible = 0, brute_checked = 0, reference_checked = 0;
   std::mt19937 rng(20261212);
@@ -146,18 +142,17 @@ TEST(PinEditSolver, MatchesBruteForceReferenceAndFullSearchUnderRandomEdits) {
         Result<SegmentationProblem> problem = SegmentationProblem::Build(dance.clip, settings);
         ASSERT_TRUE(problem.ok()) << problem.error().message;
         const int n = problem->frame_count();
-        for (int spacing : {1, 2, 5}) {
+        for (int round = 0; round < 3; ++round) {
           for (std::optional<int> periods : {std::optional<int>(), std::optional<int>(5)}) {
             PinEditSettings pe;
             pe.periods = periods;
-            pe.checkpoint_spacing = spacing;
             std::vector<int> pins = RandomEdit({}, n, rng);
             Result<PinEditSolver> solver = PinEditSolver::Build(*problem, pins, pe);
             ASSERT_TRUE(solver.ok()) << solver.error().message;
             for (int step = 0; step < 12; ++step) {
               const std::string where = "seed " + std::to_string(seed) + " free " +
-                                        std::to_string(free_start) + " spacing " +
-                                        std::to_string(spacing) + " step " + std::to_string(step);
+                                        std::to_string(free_start) + " round " +
+                                        std::to_string(round) + " step " + std::to_string(step);
               const std::vector<int> edited = RandomEdit(pins, n, rng);
               ExpectSameAsFullSearch(*problem, *solver, edited, periods, where, feasible);
               if (periods && step % 3 == 0) {
@@ -268,7 +263,6 @@ TEST(PinEditSolver, SmallestPeriodCountsMatchBruteForce) {
       if (!problem->Solve({}, q).ok()) continue;
       PinEditSettings pe;
       pe.periods = q;
-      pe.checkpoint_spacing = 1;
       Result<PinEditSolver> solver = PinEditSolver::Build(*problem, {n / 2}, pe);
       ASSERT_TRUE(solver.ok()) << solver.error().message;
       int feasible = 0;
@@ -423,6 +417,52 @@ TEST(PinEditSolver, CancelledBuildFailsAndCancelledRebasesStayExact) {
   EXPECT_FALSE(solver->stale());
   EXPECT_EQ(solver->base_pins(), std::vector<int>{200});
   expect_exact({200, 400}, "rebased");
+}
+
+// A long take (200 periods of the sample dance): drags of a pin over +-1 period and added pins in
+// the middle are answered from the tables (the penalised optimum certified, no full search) with
+// the full search's energies, and the tables grow linearly with the take (twice the frames, twice
+// the bytes, where the layered tables grew fourfold).
+TEST(PinEditSolver, LongTakeAnswersFromLinearTables) {
+  std::vector<std::size_t> bytes;
+  std::vector<int> frames;
+  for (const int periods : {100, 200}) {
+    SampleDanceSettings s;
+    s.periods = periods;
+    s.turn_deg_per_period = 0.0;
+    Result<SampleDance> dance = GenerateSampleDance(s);
+    ASSERT_TRUE(dance.ok());
+    Result<SegmentationProblem> problem = SegmentationProblem::Build(dance->clip, {});
+    ASSERT_TRUE(problem.ok()) << problem.error().message;
+    Result<Segmentation> unpinned = problem->Solve({});
+    ASSERT_TRUE(unpinned.ok());
+    const std::vector<int>& b = unpinned->boundaries;
+    const std::vector<int> base = {b[b.size() / 4] + 2};
+    Result<PinEditSolver> solver = PinEditSolver::Build(*problem, base);
+    ASSERT_TRUE(solver.ok()) << solver.error().message;
+    bytes.push_back(solver->table_bytes());
+    frames.push_back(problem->frame_count());
+    if (periods != 200) continue;
+    PinEditStats total;
+    int feasible = 0;
+    const int middle = b[b.size() / 2];
+    for (int offset = -60; offset <= 60; offset += 6) {
+      const std::vector<int> edit = {base[0], middle + offset};
+      PinEditStats stats;
+      Result<Segmentation> fast = solver->Solve(edit, {}, &stats);
+      EXPECT_TRUE(fast.ok()) << offset;
+      total.local += stats.local;
+      total.full += stats.full;
+      ExpectSameAsFullSearch(*problem, *solver, edit, std::nullopt,
+                             "drag " + std::to_string(offset), feasible);
+    }
+    EXPECT_GT(feasible, 15);
+    EXPECT_GE(total.local, 9 * total.full) << total.local << " local, " << total.full << " full";
+  }
+  ASSERT_EQ(bytes.size(), 2u);
+  const double ratio = static_cast<double>(bytes[1]) / static_cast<double>(bytes[0]);
+  const double frame_ratio = static_cast<double>(frames[1] + 1) / (frames[0] + 1);
+  EXPECT_NEAR(ratio, frame_ratio, 0.01 * frame_ratio);
 }
 
 }  // namespace
