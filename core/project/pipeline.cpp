@@ -1,9 +1,9 @@
 #include "core/project/pipeline.h"
 
-#include <numeric>
+#include <memory>
 
-#include "core/base/limits.h"
 #include "core/io/clip_io.h"
+#include "core/project/staged_pipeline.h"
 
 namespace choros {
 
@@ -20,29 +20,6 @@ Result<std::vector<Clip>> LoadProjectTakes(const Project& project, const TaskCon
     task.Report(static_cast<double>(i + 1) / static_cast<double>(project.takes.size()));
   }
   return takes;
-}
-
-Result<std::optional<Segmentation>> SegmentTake(const Clip& take, const TakeEdits& edits,
-                                                const SegmentationSettings& settings,
-                                                const TaskContext& task) {
-  if (edits.manual_boundaries) {
-    const std::vector<int>& b = *edits.manual_boundaries;
-    if (b.back() > take.frame_count()) {
-      return MakeError("take '" + take.name + "': manual boundary " + std::to_string(b.back()) +
-                       " is past the last frame (" + std::to_string(take.frame_count()) + ")");
-    }
-    return std::optional<Segmentation>();
-  }
-  SegmentationSettings with_pins = settings;
-  with_pins.pinned_frames = edits.pinned_boundaries;
-  Result<Segmentation> segmentation = SegmentClip(take, with_pins, task);
-  if (!segmentation) {
-    Error error = segmentation.error();
-    if (!IsCancelledError(error) && !take.name.empty())
-      error.message = "take '" + take.name + "': " + error.message;
-    return error;
-  }
-  return std::optional<Segmentation>(std::move(segmentation).value());
 }
 
 Result<SynthesisSettings> ApplyBeatPlan(const SynthesisSettings& settings,
@@ -99,16 +76,6 @@ Result<BeatSyncPlan> PlanBeatGrid(const MusicSettings& music, const tempo::Tempo
   return PlanBeatSync(timing, total_frames / patterns, frame_rate_hz, sync);
 }
 
-Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
-    const MusicSettings& music, const std::vector<std::vector<int>>& boundaries,
-    double frame_rate_hz, std::optional<double> length_s, const TaskContext& task) {
-  Result<tempo::TempoAnalysis> analysis = AnalyzeMusic(music, length_s, task);
-  if (!analysis) return analysis.error();
-  Result<BeatSyncPlan> plan = PlanBeatGrid(music, *analysis, boundaries, frame_rate_hz, length_s);
-  if (!plan) return plan.error();
-  return std::make_pair(std::move(analysis).value(), std::move(plan).value());
-}
-
 Result<ProjectRun> RunProject(const Project& project, const TaskContext& task) {
   if (Status s = project.Validate(); !s) return s.error();
   Result<std::vector<Clip>> takes = LoadProjectTakes(project, task.Sub(0.0, 0.1));
@@ -122,71 +89,39 @@ Result<ProjectRun> RunProjectWithTakes(const Project& project, std::vector<Clip>
   if (takes.empty()) return MakeError("the project has no takes");
   if (takes.size() != project.takes.size())
     return MakeError("one loaded clip is needed per project take");
+  // The takes stay in one vector that synthesis reads in place; the pipeline sees each through an
+  // aliasing pointer into it.
+  auto all = std::make_shared<std::vector<Clip>>(std::move(takes));
   ProjectRun run;
-  run.takes = std::move(takes);
-  for (size_t t = 1; t < run.takes.size(); ++t) {
-    if (Status s = CompareSkeletons(run.takes[0].skeleton, run.takes[t].skeleton); !s) {
-      return MakeError(project.takes[t].path + " has another skeleton than " +
-                       project.takes[0].path + ": " + s.error().message);
+  {
+    PipelineInput input;
+    input.take_vector = all;
+    for (size_t t = 0; t < all->size(); ++t) {
+      input.takes.emplace_back(all, &(*all)[t]);
+      input.take_labels.push_back(project.takes[t].path);
+      const TakeEdits& edits = project.takes[t].edits;
+      input.boundary_overrides.push_back(edits.manual_boundaries.value_or(std::vector<int>{}));
+      input.pinned_boundaries.push_back(edits.pinned_boundaries);
     }
-  }
-
-  // Before segmenting anything: the dance asked for must fit this skeleton.
-  if (Status s = CheckClipSize(project.synthesis.output_frames, run.takes.front().channel_count(),
-                               "the dance");
-      !s) {
-    return s.error();
-  }
-  const double per_take = 0.5 / static_cast<double>(run.takes.size());
-  for (size_t t = 0; t < run.takes.size(); ++t) {
-    const double begin = 0.1 + per_take * static_cast<double>(t);
-    Result<std::optional<Segmentation>> segmentation =
-        SegmentTake(run.takes[t], project.takes[t].edits, project.segmentation,
-                    task.Sub(begin, begin + per_take));
-    if (!segmentation) return segmentation.error();
-    run.boundaries.push_back(*segmentation ? (*segmentation)->boundaries
-                                           : *project.takes[t].edits.manual_boundaries);
-    run.segmentations.push_back(std::move(segmentation).value());
-  }
-
-  SynthesisSettings settings = project.synthesis;
-  const double fps = run.takes.front().frame_rate_hz;
-  // Music that is only carried along (beat_sync off) leaves the dance alone.
-  const bool sync = project.music && project.music->beat_sync;
-  // The default length is the takes' total: summed wide, since many long takes pass an int.
-  const auto total_frames = [&run]() -> Result<int> {
-    double total = 0.0;
-    for (const Clip& take : run.takes) total += take.frame_count();
-    if (Status s = CheckClipSize(total, run.takes.front().channel_count(),
-                                 "the dance (as long as the takes together)");
-        !s) {
-      return s.error();
+    input.segment_overridden_takes = false;
+    input.settings.segmentation = project.segmentation;
+    input.settings.synthesis = project.synthesis;
+    input.settings.music = project.music;
+    Result<PipelineResult> result = RunPipelineKeepingDance(input, task.Sub(0.1, 1.0), run.dance);
+    if (!result) return result.error();
+    run.boundaries = std::move(result->boundaries);
+    for (size_t t = 0; t < result->segmentations.size(); ++t) {
+      Segmentation& segmentation = result->segmentations[t];
+      if (segmentation.boundaries.empty()) {
+        run.segmentations.emplace_back();
+      } else {
+        run.segmentations.emplace_back(std::move(segmentation));
+      }
     }
-    return static_cast<int>(total);
-  };
-  if (sync && project.music->path.empty() && settings.output_frames == 0) {
-    Result<int> total = total_frames();
-    if (!total) return total.error();
-    settings.output_frames = *total;
-  }
-  if (sync) {
-    std::optional<double> length_s;
-    if (settings.output_frames > 0) length_s = settings.output_frames / fps;
-    auto planned = PlanMusic(*project.music, run.boundaries, fps, length_s, task.Sub(0.6, 0.7));
-    if (!planned) return planned.error();
-    run.tempo = std::move(planned->first);
-    run.beat_plan = std::move(planned->second);
-    Result<SynthesisSettings> synced = ApplyBeatPlan(settings, *run.beat_plan);
-    if (!synced) return synced.error();
-    settings = std::move(synced).value();
-  } else if (settings.output_frames == 0) {
-    Result<int> total = total_frames();
-    if (!total) return total.error();
-    settings.output_frames = *total;
-  }
-  Result<Dance> dance = SynthesizeDance(run.takes, run.boundaries, settings, task.Sub(0.7, 1.0));
-  if (!dance) return dance.error();
-  run.dance = std::move(dance).value();
+    if (result->music_analysis) run.tempo = result->music_analysis->tempo;
+    run.beat_plan = std::move(result->beat_plan);
+  }  // the aliasing pointers are gone: the takes can leave the vector
+  run.takes = std::move(*all);
   return run;
 }
 

@@ -1,7 +1,8 @@
-// The whole project pipeline as one pure function: load the takes, segment each (its manual
-// boundaries, or the optimiser with its pins), optionally track the music and plan the beat grid,
-// then synthesise the dance. The CLI and the editor's export both call RunProject, so the same
-// project gives the same bytes from either.
+// A project through the staged pipeline (staged_pipeline.h) as one pure function: load the takes,
+// segment each (its manual boundaries, or the optimiser with its pins), optionally track the music
+// and plan the beat grid, then synthesise the dance. The CLI and the editor's export call
+// RunProject, and the editor's recompute runs the same stages, so the same project gives the same
+// bytes from either. The helpers below are the stages' music steps.
 #pragma once
 
 #include <optional>
@@ -31,11 +32,6 @@ struct ProjectRun {
 // Loads every take of the project (errors name the take's file).
 Result<std::vector<Clip>> LoadProjectTakes(const Project& project, const TaskContext& task = {});
 
-// Segments one take according to its edits. Progress covers the optimiser only.
-Result<std::optional<Segmentation>> SegmentTake(const Clip& take, const TakeEdits& edits,
-                                                const SegmentationSettings& settings,
-                                                const TaskContext& task = {});
-
 // Synthesis settings with the beat plan applied (target lengths and output length), for callers
 // that already hold takes and boundaries.
 Result<SynthesisSettings> ApplyBeatPlan(const SynthesisSettings& settings,
@@ -44,28 +40,25 @@ Result<SynthesisSettings> ApplyBeatPlan(const SynthesisSettings& settings,
 // The tempo settings AnalyzeMusic tracks `music`'s file with (its manual BPM and tempo factor).
 tempo::TempoSettings MusicTempoSettings(const MusicSettings& music);
 
-// The tempo analysis PlanMusic uses for `music` (its file tracked with its manual BPM and tempo
-// factor, or a constant tempo lasting `length_s` when it has no file).
+// The tempo analysis the beat plan stage uses for `music` (its file tracked with its manual BPM and
+// tempo factor, or a constant tempo lasting `length_s` when it has no file).
 Result<tempo::TempoAnalysis> AnalyzeMusic(const MusicSettings& music,
                                           std::optional<double> length_s,
                                           const TaskContext& task = {});
 
 // The beat grid for the given pattern boundaries from an analysis of `music` (AnalyzeMusic), so a
-// caller holding the analysis (the editor) plans exactly what PlanMusic plans.
+// caller holding the analysis (the editor's cache) plans exactly what RunProject plans.
 Result<BeatSyncPlan> PlanBeatGrid(const MusicSettings& music, const tempo::TempoAnalysis& analysis,
                                   const std::vector<std::vector<int>>& boundaries,
                                   double frame_rate_hz, std::optional<double> length_s);
 
-// Tracks the music's tempo and plans the beat grid for the given pattern boundaries.
-Result<std::pair<tempo::TempoAnalysis, BeatSyncPlan>> PlanMusic(
-    const MusicSettings& music, const std::vector<std::vector<int>>& boundaries,
-    double frame_rate_hz, std::optional<double> length_s, const TaskContext& task = {});
-
-// Every stage. Progress: loading 0-10%, segmentation 10-60%, music 60-70%, synthesis 70-100%.
+// Every stage. Progress: loading 0-10%, segmentation 10-60%, music 60-70% and synthesis 70-100%
+// (synthesis 60-100% without music to sync to).
 // `synthesis.output_frames` = 0 means: as long as the music when there is music, else as long as
 // all takes together. Takes must share one skeleton (the error names the first difference).
 Result<ProjectRun> RunProject(const Project& project, const TaskContext& task = {});
 // The same with the takes already loaded (one per project take, in order); progress starts at 10%.
+// Takes with manual boundaries are not segmented (ProjectRun::segmentations holds nullopt).
 Result<ProjectRun> RunProjectWithTakes(const Project& project, std::vector<Clip> takes,
                                        const TaskContext& task = {});
 
