@@ -30,8 +30,6 @@ set(ui_sources
   controllers/project_mapping.h
   controllers/view_controller.cpp
   controllers/view_controller.h
-  controllers/workflow_setup.cpp
-  controllers/workflow_setup.h
   dialogs/export_dialog.cpp
   dialogs/export_dialog.h
   document.cpp

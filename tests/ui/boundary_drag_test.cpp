@@ -16,7 +16,6 @@
 #include "tests/ui/test_support.h"
 #include "ui/commands/boundary_limits.h"
 #include "ui/controllers/edit_controller.h"
-#include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
 #include "ui/views/timeline_view.h"
@@ -26,7 +25,6 @@
 
 namespace choros::ui {
 namespace {
-
 
 class BoundaryDragTest : public ::testing::Test {
  protected:
@@ -40,15 +38,15 @@ class BoundaryDragTest : public ::testing::Test {
     ASSERT_TRUE(test::WaitForDance(*window_));
     timeline_ = window_->findChild<TimelineView*>();
     ASSERT_NE(timeline_, nullptr);
-    edits_ = WorkflowSetup::Of(window_.get())->edits();
+    edits_ = window_->edits();
     document_ = window_->document();
     before_ = document_->result()->boundaries[0];
     ASSERT_GE(before_.size(), 8u);
   }
 
   [[nodiscard]] QPoint At(int frame) const {
-    return QPoint(static_cast<int>(std::lround(timeline_->frameToX(frame))),
-                  static_cast<int>(timeline_->trackRect(0).center().y()));
+    return QPoint(static_cast<int>(std::lround(timeline_->FrameToX(frame))),
+                  static_cast<int>(timeline_->TrackRect(0).center().y()));
   }
   void Press(int frame, Qt::KeyboardModifiers modifiers = {}) {
     QTest::mousePress(timeline_, Qt::LeftButton, modifiers, At(frame));
@@ -86,10 +84,10 @@ TEST_F(BoundaryDragTest, ResizeCursorOverABoundaryOnly) {
   hover(At((before_[4] + before_[5]) / 2));
   EXPECT_NE(timeline_->cursor().shape(), Qt::SizeHorCursor);
   // The take's first and last boundaries are not draggable.
-  EXPECT_FALSE(timeline_->draggableBoundaryAt(At(before_.front())).has_value());
-  EXPECT_FALSE(timeline_->draggableBoundaryAt(At(before_.back())).has_value());
-  ASSERT_TRUE(timeline_->draggableBoundaryAt(At(before_[4])).has_value());
-  EXPECT_EQ(timeline_->draggableBoundaryAt(At(before_[4]))->boundary, 4);
+  EXPECT_FALSE(timeline_->DraggableBoundaryAt(At(before_.front())).has_value());
+  EXPECT_FALSE(timeline_->DraggableBoundaryAt(At(before_.back())).has_value());
+  ASSERT_TRUE(timeline_->DraggableBoundaryAt(At(before_[4])).has_value());
+  EXPECT_EQ(timeline_->DraggableBoundaryAt(At(before_[4]))->boundary, 4);
 }
 
 TEST_F(BoundaryDragTest, DragPinsTheDropFrameAndReoptimisesTheRest) {
@@ -98,10 +96,10 @@ TEST_F(BoundaryDragTest, DragPinsTheDropFrameAndReoptimisesTheRest) {
   QSignalSpy results(document_, &Document::resultChanged);
   const int undo_count = document_->undo_stack()->count();
   Press(before_[index]);
-  ASSERT_TRUE(timeline_->boundaryDrag().has_value());
+  ASSERT_TRUE(timeline_->boundary_drag().has_value());
   MoveThrough(before_[index], target, 14);
-  EXPECT_EQ(timeline_->boundaryDrag()->frame, target);
-  EXPECT_TRUE(timeline_->dragFeasible()) << timeline_->dragFeedback().toStdString();
+  EXPECT_EQ(timeline_->boundary_drag()->frame, target);
+  EXPECT_TRUE(timeline_->drag_feasible()) << timeline_->drag_feedback().toStdString();
   // Mid-drag: the pin is in the document and the recompute of the latest position lands.
   EXPECT_EQ(document_->pinned_boundaries()[0], std::vector<int>({target}));
   ASSERT_TRUE(test::WaitUntil(
@@ -113,7 +111,7 @@ TEST_F(BoundaryDragTest, DragPinsTheDropFrameAndReoptimisesTheRest) {
   test::Pump(200);
   test::SaveScreenshot(window_->GrabImage(), QStringLiteral("boundary_drag_mid"));
   Release(target);
-  EXPECT_FALSE(timeline_->boundaryDrag().has_value());
+  EXPECT_FALSE(timeline_->boundary_drag().has_value());
   ASSERT_TRUE(test::WaitForDance(*window_));
   // One step, named after the drop frame.
   EXPECT_EQ(document_->undo_stack()->count(), undo_count + 1);
@@ -138,8 +136,8 @@ TEST_F(BoundaryDragTest, AltDragMovesOnlyThatBoundary) {
   const int index = 6;
   const int target = before_[index] - 5;
   Press(before_[index], Qt::AltModifier);
-  ASSERT_TRUE(timeline_->boundaryDrag().has_value());
-  EXPECT_TRUE(timeline_->boundaryDrag()->only_this);
+  ASSERT_TRUE(timeline_->boundary_drag().has_value());
+  EXPECT_TRUE(timeline_->boundary_drag()->only_this);
   MoveThrough(before_[index], target, 5);
   Release(target, Qt::AltModifier);
   ASSERT_TRUE(test::WaitForDance(*window_));
@@ -186,7 +184,7 @@ TEST_F(BoundaryDragTest, EscapeCancelsTheDrag) {
   EXPECT_EQ(document_->pinned_boundaries()[0], std::vector<int>({before_[index] + 6}));
   QSignalSpy dropped(timeline_, &TimelineView::boundaryDropped);
   QTest::keyClick(timeline_, Qt::Key_Escape);
-  EXPECT_FALSE(timeline_->boundaryDrag().has_value());
+  EXPECT_FALSE(timeline_->boundary_drag().has_value());
   EXPECT_EQ(window_->statusBar()->currentMessage(), QStringLiteral("Boundary drag cancelled"));
   Release(before_[index] + 6);
   EXPECT_EQ(dropped.count(), 0);
@@ -235,9 +233,9 @@ TEST_F(BoundaryDragTest, BoundaryStaysBetweenItsNeighbours) {
   const int index = 5;
   Press(before_[index]);
   MoveThrough(before_[index], before_[index + 1] + 40, 4);
-  EXPECT_EQ(timeline_->boundaryDrag()->frame, before_[index + 1] - 1);
+  EXPECT_EQ(timeline_->boundary_drag()->frame, before_[index + 1] - 1);
   MoveThrough(before_[index + 1] + 40, before_[index - 1] - 40, 4);
-  EXPECT_EQ(timeline_->boundaryDrag()->frame, before_[index - 1] + 1);
+  EXPECT_EQ(timeline_->boundary_drag()->frame, before_[index - 1] + 1);
   QTest::keyClick(timeline_, Qt::Key_Escape);
   Release(before_[index]);
   EXPECT_EQ(document_->undo_stack()->count(), 0);
@@ -255,10 +253,10 @@ TEST_F(BoundaryDragTest, InfeasibleDropIsRefusedWithAMessage) {
   ASSERT_LT(target - before_[0], segmentation.min_length);
   Press(before_[1]);
   MoveThrough(before_[1], before_[1] - 4, 2);  // feasible first: pushed
-  EXPECT_TRUE(timeline_->dragFeasible());
+  EXPECT_TRUE(timeline_->drag_feasible());
   MoveThrough(before_[1] - 4, target, 6);
-  EXPECT_FALSE(timeline_->dragFeasible());
-  EXPECT_TRUE(timeline_->dragFeedback().startsWith(QStringLiteral("Cannot drop here")));
+  EXPECT_FALSE(timeline_->drag_feasible());
+  EXPECT_TRUE(timeline_->drag_feedback().startsWith(QStringLiteral("Cannot drop here")));
   Release(target);
   ASSERT_GE(messages.count(), 1);
   const QString message = messages.last().at(0).toString();
@@ -393,7 +391,6 @@ TEST(BoundaryLimits, PinVerdictMatchesTheSolverOnADecimatedTake) {
   }
   EXPECT_GT(infeasible, 0);
 }
-
 
 TEST(BoundaryLimits, ManualMoveKeepsBothPatternsInBounds) {
   EXPECT_TRUE(BoundaryLimits::CheckManualMove(20, 30, 0, 25, 50).isEmpty());

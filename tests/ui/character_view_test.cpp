@@ -94,7 +94,7 @@ QRect ChangedBox(const QImage& a, const QImage& b, const QRect& area, int* count
 
 QImage Frame(Viewport& viewport) {
   test::Pump(50);
-  return viewport.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+  return viewport.GrabFramebuffer().convertToFormat(QImage::Format_RGB32);
 }
 
 class CharacterView : public ::testing::Test {

@@ -21,7 +21,6 @@
 #include "tests/ui/test_support.h"
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/project_controller.h"
-#include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
 #include "ui/workers/clip_loader.h"
@@ -33,7 +32,6 @@
 
 namespace choros::ui {
 namespace {
-
 
 constexpr int kBigFrames = 80000;  // x 78 channels: ~60 MB of BVH text
 
@@ -218,7 +216,7 @@ TEST_F(ClipLoadingTest, SecondOpenReplacesTheRunningOne) {
 
 // File > New Project while a take loads: the new, empty project stays empty (the load is void).
 TEST_F(ClipLoadingTest, NewProjectCancelsAPendingLoad) {
-  ProjectController* projects = WorkflowSetup::Of(window_.get())->projects();
+  ProjectController* projects = window_->projects();
   projects->SetRecoveryDir(dir_->filePath(QStringLiteral("recovery_new_project")));
   projects->hooks().ask_save_changes = [] { return ProjectController::SaveChoice::kDiscard; };
   ASSERT_TRUE(test::OpenAndWait(*window_, small_));
@@ -280,7 +278,6 @@ TEST_F(ClipLoadingTest, AssimpFormatCancelsAndLoads) {
   ASSERT_TRUE(test::OpenAndWait(*window_, glb));
   EXPECT_EQ(window_->document()->frame_count(), direct->frame_count());
 }
-
 
 }  // namespace
 }  // namespace choros::ui

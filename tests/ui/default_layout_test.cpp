@@ -91,9 +91,9 @@ TEST_F(DefaultLayout, PlotTextsAreNotElided) {
     auto* plots = window->findChild<PlotsView*>();
     ASSERT_NE(plots, nullptr);
     const std::pair<QWidget*, MarkedChartView*> tabs[] = {
-        {plots->spectrum(), plots->spectrum()->chartView()},
-        {plots->channel(), plots->channel()->chartView()},
-        {plots->energy(), plots->energy()->chartView()},
+        {plots->spectrum(), plots->spectrum()->chart_view()},
+        {plots->channel(), plots->channel()->chart_view()},
+        {plots->energy(), plots->energy()->chart_view()},
     };
     for (const auto& [tab, view] : tabs) {
       plots->setCurrentWidget(tab);
@@ -122,7 +122,7 @@ TEST_F(DefaultLayout, LanguageSwitchKeepsTheStitchingChannel) {
   ASSERT_NE(plots, nullptr);
   plots->setCurrentWidget(plots->channel());
   test::Pump(200);
-  QComboBox* picker = plots->channel()->channelPicker();
+  QComboBox* picker = plots->channel()->channel_picker();
   ASSERT_GT(picker->count(), 8);
   const int default_channel = plots->channel()->channel();
   const int picked_index = picker->currentIndex() == 7 ? 8 : 7;

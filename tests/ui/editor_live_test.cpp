@@ -17,7 +17,7 @@ namespace {
 
 int SourceClips(const TimelineView& timeline) {
   int clips = 0;
-  for (const TimelineView::ClipHit& hit : timeline.clipRects()) clips += hit.track == 0;
+  for (const TimelineView::ClipHit& hit : timeline.ClipRects()) clips += hit.track == 0;
   return clips;
 }
 
@@ -34,7 +34,7 @@ TEST(EditorLive, SampleFillsTimelineAndGraphWithOnePerPattern) {
   ASSERT_NE(timeline, nullptr);
   ASSERT_NE(graph, nullptr);
   EXPECT_EQ(SourceClips(*timeline), periods);
-  EXPECT_EQ(graph->nodeItemCount(), periods);
+  EXPECT_EQ(graph->NodeItemCount(), periods);
 }
 
 TEST(EditorLive, ChangingDegreeOrSeedUpdatesGraphAndDance) {
@@ -76,7 +76,7 @@ TEST(EditorLive, ClickingAGraphNodeSelectsItsClip) {
   ASSERT_NE(timeline, nullptr);
   ASSERT_NE(graph, nullptr);
   QApplication::processEvents();
-  const QPoint at = graph->mapFromScene(graph->nodeCenter(5));
+  const QPoint at = graph->mapFromScene(graph->NodeCenter(5));
   QMouseEvent press(QEvent::MouseButtonPress, at, graph->viewport()->mapToGlobal(at),
                     Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(graph->viewport(), &press);
@@ -85,7 +85,7 @@ TEST(EditorLive, ClickingAGraphNodeSelectsItsClip) {
   QApplication::sendEvent(graph->viewport(), &release);
   QApplication::processEvents();
   EXPECT_EQ(window.document()->selected_pattern(), 5);
-  EXPECT_EQ(timeline->selectedPattern(), 5);
+  EXPECT_EQ(timeline->selected_pattern(), 5);
 }
 
 }  // namespace

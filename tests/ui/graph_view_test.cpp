@@ -36,7 +36,7 @@ class GraphViewTest : public ::testing::Test {
   void SetUp() override {
     ApplyDarkTheme(&view_);
     view_.resize(520, 520);
-    view_.setGraph(MakeGraph());
+    view_.SetGraph(MakeGraph());
     view_.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&view_));
   }
@@ -44,22 +44,22 @@ class GraphViewTest : public ::testing::Test {
 };
 
 TEST_F(GraphViewTest, HasOneItemPerNodeAndEdge) {
-  EXPECT_EQ(view_.nodeItemCount(), 9);
-  EXPECT_EQ(view_.edgeItemCount(), 14);
+  EXPECT_EQ(view_.NodeItemCount(), 9);
+  EXPECT_EQ(view_.EdgeItemCount(), 14);
   // Edges to unknown patterns are dropped rather than drawn to nowhere.
   GraphViewData graph = MakeGraph();
   graph.edges.push_back({2, 42, 1.0, GraphEdgeOrigin::kAutomatic});
-  view_.setGraph(graph);
-  EXPECT_EQ(view_.edgeItemCount(), 14);
+  view_.SetGraph(graph);
+  EXPECT_EQ(view_.EdgeItemCount(), 14);
 }
 
 TEST_F(GraphViewTest, LayoutIsDeterministicAndSpreadsTheNodes) {
-  const QPointF p0 = view_.nodeCenter(0);
-  view_.setGraph(MakeGraph());
-  EXPECT_EQ(view_.nodeCenter(0), p0);
+  const QPointF p0 = view_.NodeCenter(0);
+  view_.SetGraph(MakeGraph());
+  EXPECT_EQ(view_.NodeCenter(0), p0);
   for (int a = 0; a < 9; ++a) {
     for (int b = a + 1; b < 9; ++b) {
-      const QPointF d = view_.nodeCenter(a) - view_.nodeCenter(b);
+      const QPointF d = view_.NodeCenter(a) - view_.NodeCenter(b);
       EXPECT_GT(std::hypot(d.x(), d.y()), 40.0) << a << " " << b;  // two radii apart
     }
   }
@@ -67,7 +67,7 @@ TEST_F(GraphViewTest, LayoutIsDeterministicAndSpreadsTheNodes) {
 
 TEST_F(GraphViewTest, ClickOnNodeEmitsItsId) {
   QSignalSpy clicked(&view_, &GraphView::nodeClicked);
-  const QPoint pos = view_.mapFromScene(view_.nodeCenter(6));
+  const QPoint pos = view_.mapFromScene(view_.NodeCenter(6));
   QTest::mouseClick(view_.viewport(), Qt::LeftButton, {}, pos);
   ASSERT_EQ(clicked.count(), 1);
   EXPECT_EQ(clicked.at(0).at(0).toInt(), 6);
@@ -79,27 +79,27 @@ TEST_F(GraphViewTest, ClickOnNodeEmitsItsId) {
 TEST_F(GraphViewTest, HoverTextShowsDegreesAndWalkCounts) {
   // Walk 0 1 2 6 7 8 0 1 0: 0 is entered 3 times (the start counts); 8->0, 0->1 and 1->0 each
   // leave towards an already-visited node, so F(8) = F(0) = F(1) = 1.
-  view_.setWalk({0, 1, 2, 6, 7, 8, 0, 1, 0});
-  const QString text = view_.nodeToolTip(0);
+  view_.SetWalk({0, 1, 2, 6, 7, 8, 0, 1, 0});
+  const QString text = view_.NodeToolTip(0);
   EXPECT_TRUE(text.contains("M = 3 traversals, F = 1 revisits")) << text.toStdString();
   EXPECT_TRUE(text.contains("in-degree 3, out-degree 1")) << text.toStdString();
-  EXPECT_TRUE(view_.nodeToolTip(1).contains("M = 2 traversals, F = 1 revisits"));
-  EXPECT_TRUE(view_.nodeToolTip(8).contains("M = 1 traversals, F = 1 revisits"));
-  EXPECT_TRUE(view_.nodeToolTip(3).contains("M = 0 traversals, F = 0 revisits"));
+  EXPECT_TRUE(view_.NodeToolTip(1).contains("M = 2 traversals, F = 1 revisits"));
+  EXPECT_TRUE(view_.NodeToolTip(8).contains("M = 1 traversals, F = 1 revisits"));
+  EXPECT_TRUE(view_.NodeToolTip(3).contains("M = 0 traversals, F = 0 revisits"));
 }
 
 TEST_F(GraphViewTest, PlaybackMarksTraversedAndUpcomingEdges) {
-  view_.setWalk({0, 1, 2, 6, 7, 8, 0, 1, 0});
-  EXPECT_EQ(view_.traversedEdgeCount(), 0);
-  EXPECT_EQ(view_.upcomingEdgeCount(), 0);
-  view_.setCurrentWalkIndex(3);  // at node 6; 0->1, 1->2, 2->6 done; 6->7, 7->8, 8->0 next
-  EXPECT_EQ(view_.traversedEdgeCount(), 3);
-  EXPECT_EQ(view_.upcomingEdgeCount(), 3);
-  EXPECT_TRUE(view_.nodeToolTip(6).contains("M = 1, F = 0 at the playhead"));
-  view_.setSelectedPattern(2);
+  view_.SetWalk({0, 1, 2, 6, 7, 8, 0, 1, 0});
+  EXPECT_EQ(view_.TraversedEdgeCount(), 0);
+  EXPECT_EQ(view_.UpcomingEdgeCount(), 0);
+  view_.SetCurrentWalkIndex(3);  // at node 6; 0->1, 1->2, 2->6 done; 6->7, 7->8, 8->0 next
+  EXPECT_EQ(view_.TraversedEdgeCount(), 3);
+  EXPECT_EQ(view_.UpcomingEdgeCount(), 3);
+  EXPECT_TRUE(view_.NodeToolTip(6).contains("M = 1, F = 0 at the playhead"));
+  view_.SetSelectedPattern(2);
   SaveScreenshot(&view_, "graph_view_playback");
-  view_.setCurrentWalkIndex(-1);
-  EXPECT_EQ(view_.traversedEdgeCount(), 0);
+  view_.SetCurrentWalkIndex(-1);
+  EXPECT_EQ(view_.TraversedEdgeCount(), 0);
 }
 
 TEST_F(GraphViewTest, WheelZoomsAndHomeFramesAll) {
@@ -111,7 +111,7 @@ TEST_F(GraphViewTest, WheelZoomsAndHomeFramesAll) {
   EXPECT_NEAR(view_.transform().m11(), framed * 1.44, 1e-6);
   QTest::keyClick(&view_, Qt::Key_Home);
   EXPECT_NEAR(view_.transform().m11(), framed, 1e-9);
-  view_.setSelectedPattern(3);
+  view_.SetSelectedPattern(3);
   QTest::keyClick(&view_, Qt::Key_F);
   EXPECT_GT(view_.transform().m11(), framed);
   SaveScreenshot(&view_, "graph_view_framed_selected");
@@ -134,16 +134,16 @@ TEST(GraphViewLegend, FramedGraphLeavesTheLegendFree) {
       GraphView view;
       ApplyDarkTheme(&view);
       view.resize(size);
-      view.setGraph(graph);
+      view.SetGraph(graph);
       view.show();
       ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
       QApplication::processEvents();
-      const QRect legend = view.legendLayout().panel;
+      const QRect legend = view.LegendLayout().panel;
       ASSERT_TRUE(view.viewport()->rect().contains(legend));
       const double radius_px = 20.0 * view.transform().m11();
       EXPECT_GT(radius_px, 4.0);  // still a readable graph
       for (const GraphNodeInfo& node : graph.nodes) {
-        const QPointF center = view.mapFromScene(view.nodeCenter(node.pattern_id));
+        const QPointF center = view.mapFromScene(view.NodeCenter(node.pattern_id));
         const QRectF disc(center - QPointF(radius_px, radius_px),
                           QSizeF(2 * radius_px, 2 * radius_px));
         EXPECT_FALSE(disc.intersects(QRectF(legend))) << "node " << node.pattern_id;

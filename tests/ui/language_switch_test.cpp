@@ -1,8 +1,14 @@
-// View > Language switches the running editor: Greek menus, dock titles, inspector labels and
-// status text at once, English again after switching back, the choice kept in QSettings.
+// View > Language switches the running editor through QEvent::LanguageChange: every text of the
+// window (actions, menus, docks, labels, buttons, tabs, tool tips, chart texts) is then what a
+// window opened in that language shows, English again after switching back, the choice kept in
+// QSettings.
 #include <gtest/gtest.h>
 
+#include <QAbstractAxis>
+#include <QAbstractSeries>
 #include <QAction>
+#include <QChart>
+#include <QChartView>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
@@ -16,11 +22,17 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QStyle>
 #include <QStyleOptionComboBox>
 #include <QStyleOptionGroupBox>
+#include <QTabWidget>
 #include <QToolButton>
+#include <QUndoView>
+#include <map>
+#include <memory>
+#include <string>
 
 #include "tests/ui/test_support.h"
 #include "ui/controllers/editor_app.h"
@@ -54,6 +66,129 @@ QStringList InspectorLabels(MainWindow& window) {
 
 QAction* LanguageAction(MainWindow& window, const QString& code) {
   return window.findChild<QAction*>(QStringLiteral("language_") + code);
+}
+
+// Where `object` sits under `root`: class and name (or rank among same-class siblings) of each
+// ancestor, so the same widget of two identically built windows gets the same key.
+QString ObjectKey(const QObject* object, const QObject* root) {
+  QStringList parts;
+  for (const QObject* o = object; o != nullptr && o != root; o = o->parent()) {
+    QString part = QString::fromLatin1(o->metaObject()->className());
+    if (!o->objectName().isEmpty()) {
+      part += QLatin1Char('#') + o->objectName();
+    } else if (o->parent() != nullptr) {
+      int rank = 0;
+      for (const QObject* sibling : o->parent()->children()) {
+        if (sibling == o) break;
+        if (sibling->metaObject() == o->metaObject() && sibling->objectName().isEmpty()) ++rank;
+      }
+      part += QLatin1Char('[') + QString::number(rank) + QLatin1Char(']');
+    }
+    parts.prepend(part);
+  }
+  return parts.join(QLatin1Char('/'));
+}
+
+void AddChartTexts(const QString& key, QChart* chart, std::map<QString, QString>& texts) {
+  texts[key + QStringLiteral(":chartTitle")] = chart->title();
+  int i = 0;
+  for (const QAbstractAxis* axis : chart->axes()) {
+    texts[key + QStringLiteral(":axis%1").arg(i++)] = axis->titleText();
+  }
+  i = 0;
+  for (const QAbstractSeries* series : chart->series()) {
+    texts[key + QStringLiteral(":series%1").arg(i++)] = series->name();
+  }
+}
+
+// Every text `root` and its descendants show, by ObjectKey and slot: actions' texts and tool
+// tips, menu titles, window (dock) titles, tool tips, labels, buttons, group boxes, tabs, combo
+// box items, spin box affixes and chart texts of every widget not hidden itself. Generic: no list
+// of expected strings.
+std::map<QString, QString> VisibleTexts(QWidget& root) {
+  std::map<QString, QString> texts;
+  QList<QObject*> objects = root.findChildren<QObject*>();
+  objects.prepend(&root);
+  for (QObject* object : objects) {
+    const QString key = ObjectKey(object, &root);
+    if (auto* action = qobject_cast<QAction*>(object)) {
+      texts[key + QStringLiteral(":text")] = action->text();
+      texts[key + QStringLiteral(":toolTip")] = action->toolTip();
+      texts[key + QStringLiteral(":statusTip")] = action->statusTip();
+      continue;
+    }
+    auto* widget = qobject_cast<QWidget*>(object);
+    if (widget == nullptr) continue;
+    auto* menu = qobject_cast<QMenu*>(widget);
+    // A hidden widget (an idle progress label, the music track without music) shows nothing; its
+    // text is set again before it appears. Menus are popups, hidden until opened.
+    if (menu == nullptr && widget->isHidden()) continue;
+    texts[key + QStringLiteral(":windowTitle")] = widget->windowTitle();
+    texts[key + QStringLiteral(":toolTip")] = widget->toolTip();
+    if (menu != nullptr) {
+      texts[key + QStringLiteral(":title")] = menu->title();
+    } else if (auto* label = qobject_cast<QLabel*>(widget)) {
+      texts[key + QStringLiteral(":text")] = label->text();
+    } else if (auto* button = qobject_cast<QAbstractButton*>(widget)) {
+      texts[key + QStringLiteral(":text")] = button->text();
+    } else if (auto* group = qobject_cast<QGroupBox*>(widget)) {
+      texts[key + QStringLiteral(":title")] = group->title();
+    } else if (auto* tabs = qobject_cast<QTabWidget*>(widget)) {
+      for (int i = 0; i < tabs->count(); ++i) {
+        texts[key + QStringLiteral(":tab%1").arg(i)] = tabs->tabText(i);
+        texts[key + QStringLiteral(":tabToolTip%1").arg(i)] = tabs->tabToolTip(i);
+      }
+    } else if (auto* combo = qobject_cast<QComboBox*>(widget)) {
+      for (int i = 0; i < combo->count(); ++i) {
+        texts[key + QStringLiteral(":item%1").arg(i)] = combo->itemText(i);
+      }
+    } else if (auto* undo_view = qobject_cast<QUndoView*>(widget)) {
+      texts[key + QStringLiteral(":emptyLabel")] = undo_view->emptyLabel();
+    } else if (auto* chart_view = qobject_cast<QChartView*>(widget)) {
+      if (chart_view->chart() != nullptr) AddChartTexts(key, chart_view->chart(), texts);
+    }
+    if (auto* spin = qobject_cast<QAbstractSpinBox*>(widget)) {
+      texts[key + QStringLiteral(":specialValueText")] = spin->specialValueText();
+      if (auto* d = qobject_cast<QDoubleSpinBox*>(widget)) {
+        texts[key + QStringLiteral(":suffix")] = d->prefix() + QStringLiteral("|") + d->suffix();
+      } else if (auto* i = qobject_cast<QSpinBox*>(widget)) {
+        texts[key + QStringLiteral(":suffix")] = i->prefix() + QStringLiteral("|") + i->suffix();
+      }
+    }
+  }
+  return texts;
+}
+
+// The texts of `actual` that differ from `expected` (or exist in only one), one per line.
+std::string TextDifferences(const std::map<QString, QString>& actual,
+                            const std::map<QString, QString>& expected) {
+  QStringList lines;
+  for (const auto& [key, text] : expected) {
+    const auto it = actual.find(key);
+    if (it == actual.end()) {
+      lines << QStringLiteral("%1: missing (expected '%2')").arg(key, text);
+    } else if (it->second != text) {
+      lines << QStringLiteral("%1: '%2', expected '%3'").arg(key, it->second, text);
+    }
+  }
+  for (const auto& [key, text] : actual) {
+    if (expected.find(key) == expected.end()) {
+      lines << QStringLiteral("%1: unexpected '%2'").arg(key, text);
+    }
+  }
+  return lines.join(QLatin1Char('\n')).toStdString();
+}
+
+// A window in the current language with the sample synthesised, as the tests compare it.
+std::unique_ptr<MainWindow> OpenSampleWindow() {
+  auto window = std::make_unique<MainWindow>(test::QuietWindowOptions());
+  window->resize(1400, 900);
+  window->show();
+  EXPECT_TRUE(window->OpenInitial(QString()));
+  EXPECT_TRUE(test::WaitForDance(*window));
+  test::Pump(300);
+  window->statusBar()->clearMessage();  // "Pipeline finished" arrives in the fresh window only
+  return window;
 }
 
 TEST(LanguageSwitch, GreekAndBackWhileRunning) {
@@ -97,7 +232,8 @@ TEST(LanguageSwitch, GreekAndBackWhileRunning) {
   const QStringList greek_labels = InspectorLabels(window);
   EXPECT_FALSE(greek_labels.contains(QStringLiteral("Free start")));
   EXPECT_NE(greek_labels, english_labels);
-  EXPECT_NE(window.statusBar()->currentMessage(), QStringLiteral("Pipeline finished"));
+  // A message in the previous language is not left standing.
+  EXPECT_EQ(window.statusBar()->currentMessage(), QString());
   bool found_save = false;
   for (QAction* action : window.menuBar()->actions()[0]->menu()->actions()) {
     found_save = found_save || action->text() == QStringLiteral("&Αποθήκευση έργου");
@@ -113,23 +249,50 @@ TEST(LanguageSwitch, GreekAndBackWhileRunning) {
   EXPECT_EQ(MenuTitles(window), english_menus);
   EXPECT_EQ(DockTitles(window), english_docks);
   EXPECT_EQ(InspectorLabels(window), english_labels);
-  EXPECT_EQ(window.statusBar()->currentMessage(), QStringLiteral("Pipeline finished"));
   QSettings().remove(QLatin1String(kLanguageSettingKey));
 }
 
-TEST(LanguageSwitch, TemplatesKeepTheirArguments) {
+// English -> Greek -> English while running: after each switch every text of the window is what a
+// window opened in that language shows.
+TEST(LanguageSwitch, EveryTextMatchesAFreshWindowInThatLanguage) {
   ASSERT_EQ(InstallTranslator(QStringLiteral("en")), QStringLiteral("en"));
-  const QString english =
-      QCoreApplication::translate("choros::ui::FileController", "Loaded %1").arg("a.bvh");
-  ASSERT_EQ(english, QStringLiteral("Loaded a.bvh"));
+  std::unique_ptr<MainWindow> window = OpenSampleWindow();
+  const std::map<QString, QString> english = VisibleTexts(*window);
+  ASSERT_GT(english.size(), 300u);
+
+  SwitchLanguage(QStringLiteral("el"));
+  test::Pump(200);
+  const std::map<QString, QString> switched = VisibleTexts(*window);
+  EXPECT_NE(switched, english);
+  {
+    std::unique_ptr<MainWindow> fresh = OpenSampleWindow();  // opened in Greek
+    EXPECT_EQ(TextDifferences(switched, VisibleTexts(*fresh)), "");
+  }
+
+  SwitchLanguage(QStringLiteral("en"));
+  test::Pump(200);
+  EXPECT_EQ(TextDifferences(VisibleTexts(*window), english), "");
+  QSettings().remove(QLatin1String(kLanguageSettingKey));
+}
+
+// Started in Greek, switched to English: the same texts as a window opened in English. Two English
+// sources share one Greek text ("Motion Graph", the dock, and "Motion graph", the inspector's
+// group, are both "Γράφος κίνησης"); mapping the Greek back gave one of them the other's English.
+TEST(LanguageSwitch, GreekStartSwitchedToEnglishMatchesAFreshEnglishWindow) {
   ASSERT_EQ(InstallTranslator(QStringLiteral("el")), QStringLiteral("el"));
-  const QString greek = RetranslateText(english);
-  EXPECT_NE(greek, english);
-  EXPECT_TRUE(greek.contains(QStringLiteral("a.bvh"))) << greek.toStdString();
-  EXPECT_EQ(RetranslateText(QStringLiteral("siganos_take1.bvh")),
-            QStringLiteral("siganos_take1.bvh"));
-  ASSERT_EQ(InstallTranslator(QStringLiteral("en")), QStringLiteral("en"));
-  EXPECT_EQ(RetranslateText(greek), english);
+  std::unique_ptr<MainWindow> window = OpenSampleWindow();
+  SwitchLanguage(QStringLiteral("en"));
+  test::Pump(200);
+  const std::map<QString, QString> switched = VisibleTexts(*window);
+  {
+    std::unique_ptr<MainWindow> fresh = OpenSampleWindow();
+    EXPECT_EQ(TextDifferences(switched, VisibleTexts(*fresh)), "");
+  }
+  auto* dock = window->findChild<QDockWidget*>(QStringLiteral("graphDock"));
+  ASSERT_NE(dock, nullptr);
+  EXPECT_EQ(dock->windowTitle(), QStringLiteral("Motion Graph"));
+  EXPECT_EQ(dock->toggleViewAction()->text(), QStringLiteral("Motion Graph"));
+  QSettings().remove(QLatin1String(kLanguageSettingKey));
 }
 
 // "Motion graph" (the inspector's group) and "Motion Graph" (the main window's dock) are both
@@ -144,7 +307,7 @@ TEST(LanguageSwitch, GreekStartGivesSharedTextsTheirOwnEnglish) {
     auto* dock = window.findChild<QDockWidget*>(QStringLiteral("graphDock"));
     ASSERT_NE(inspector, nullptr);
     ASSERT_NE(dock, nullptr);
-    QGroupBox* graph_group = inspector->group(ParameterGroup::kGraph);
+    QGroupBox* graph_group = inspector->Group(SettingGroup::kGraph);
     const QString shared = QStringLiteral("Γράφος κίνησης");
     ASSERT_EQ(graph_group->title(), shared);
     ASSERT_EQ(dock->windowTitle(), shared);
@@ -301,7 +464,7 @@ TEST(LanguageSwitch, GreekInspectorTextsFitAtTheDefaultSize) {
       SwitchLanguage(QStringLiteral("el"));
       test::Pump(200);
     }
-    ASSERT_EQ(inspector->group(ParameterGroup::kSegmentation)->title(),
+    ASSERT_EQ(inspector->Group(SettingGroup::kSegmentation)->title(),
               QStringLiteral("Τμηματοποίηση"));
     EXPECT_EQ(ClippedInspectorTexts(*inspector).join(QStringLiteral("; ")).toStdString(), "");
     test::SaveScreenshot(window.grab().toImage(), switched

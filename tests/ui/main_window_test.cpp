@@ -175,7 +175,7 @@ TEST(MainWindow, ScreenshotsOfEveryPanel) {
   EXPECT_GT(DistinctColors(transport), 4);
 
   if (window.viewport() != nullptr && window.viewport()->gl_ready()) {
-    const QImage view = window.viewport()->grabFramebuffer();
+    const QImage view = window.viewport()->GrabFramebuffer();
     test::SaveScreenshot(view, QStringLiteral("viewport"));
     // Gradient, grid, shaded bones and HUD text: many colours, not a cleared screen.
     EXPECT_GT(DistinctColors(view), 40);

@@ -278,7 +278,7 @@ struct MusicViews {
     take.name = "take";
     take.frame_count = static_cast<int>(20.0 * kFps);
     data.tracks.push_back(take);
-    timeline.setData(data);
+    timeline.SetData(data);
     track.resize(1200, track.sizeHint().height());
   }
   bool WaitReady(int timeout_ms = 60000) {
@@ -313,7 +313,7 @@ TEST(MusicController, LoadShowsTempoWaveformAndBeatMarkersAtTheClicks) {
   const std::vector<double> clicks = tempo::testing::ClickBeatTimes(files.click);
   const std::vector<double>& beats = v.document.music()->analysis->tempo.beat_times_s;
   for (const double click : clicks) {
-    const int beat = v.track.beatAt(v.track.timeToX(click), v.timeline.pixelsPerFrame());
+    const int beat = v.track.BeatAt(v.track.TimeToX(click), v.timeline.pixels_per_frame());
     ASSERT_GE(beat, 0) << "no beat marker within a frame of the click at " << click;
     EXPECT_LT(std::abs(beats[static_cast<size_t>(beat)] - click), 1.0 / kFps);
   }
@@ -323,7 +323,7 @@ TEST(MusicController, LoadShowsTempoWaveformAndBeatMarkersAtTheClicks) {
   // The painted track: the downbeat colour at a downbeat's column, the waveform at a click.
   const QImage image = v.track.grab().toImage();
   const double downbeat_t = beats[static_cast<size_t>(v.track.downbeats()[1])];
-  const int x = static_cast<int>(std::round(v.track.timeToX(downbeat_t)));
+  const int x = static_cast<int>(std::round(v.track.TimeToX(downbeat_t)));
   const QColor line = image.pixelColor(x, image.height() / 2 - 20);
   EXPECT_GT(line.red(), 200);
   EXPECT_GT(line.green(), 150);

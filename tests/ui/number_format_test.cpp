@@ -84,22 +84,22 @@ TEST(NumberFormat, TimelineClipAndPlayheadLabels) {
   track.clips.push_back({0, 0, 47});
   track.clips.push_back({1, 47, 400});
   data.tracks.push_back(track);
-  timeline.setData(data);
-  timeline.setPlayheadFrame(383);
+  timeline.SetData(data);
+  timeline.SetPlayheadFrame(383);
   UseLanguage(QStringLiteral("el"));
-  EXPECT_EQ(timeline.clipLengthText(47), QStringLiteral("47 κ · 1,57 s"));
-  EXPECT_EQ(timeline.playheadText(), QStringLiteral("383  12,77 s"));
-  EXPECT_EQ(TimelineView::rulerSecondsText(2.5, 0.5), QStringLiteral("2,5 s"));
-  EXPECT_EQ(TimelineView::rulerSecondsText(14.0), QStringLiteral("14 s"));
+  EXPECT_EQ(timeline.ClipLengthText(47), QStringLiteral("47 κ · 1,57 s"));
+  EXPECT_EQ(timeline.PlayheadText(), QStringLiteral("383  12,77 s"));
+  EXPECT_EQ(TimelineView::RulerSecondsText(2.5, 0.5), QStringLiteral("2,5 s"));
+  EXPECT_EQ(TimelineView::RulerSecondsText(14.0), QStringLiteral("14 s"));
   UseLanguage(QStringLiteral("en"));
-  EXPECT_EQ(timeline.clipLengthText(47), QStringLiteral("47 f · 1.57 s"));
-  EXPECT_EQ(timeline.playheadText(), QStringLiteral("383  12.77 s"));
-  EXPECT_EQ(TimelineView::rulerSecondsText(2.5, 0.5), QStringLiteral("2.5 s"));
+  EXPECT_EQ(timeline.ClipLengthText(47), QStringLiteral("47 f · 1.57 s"));
+  EXPECT_EQ(timeline.PlayheadText(), QStringLiteral("383  12.77 s"));
+  EXPECT_EQ(TimelineView::RulerSecondsText(2.5, 0.5), QStringLiteral("2.5 s"));
 }
 
 // Every text of the legend fits the rect it is drawn in, and every rect lies inside the panel.
 void ExpectLegendFits(const GraphView& view) {
-  const GraphLegendLayout layout = view.legendLayout();
+  const GraphLegendLayout layout = view.LegendLayout();
   QFont small = view.font();
   small.setPointSizeF(small.pointSizeF() * 0.85);
   const QFontMetrics metrics(small);
@@ -137,11 +137,11 @@ TEST(NumberFormat, GraphLegendFitsItsGreekTexts) {
   GraphView view;
   ApplyDarkTheme(&view);
   view.resize(420, 360);
-  view.setGraph(SmallGraph());
+  view.SetGraph(SmallGraph());
   view.show();
   UseLanguage(QStringLiteral("el"));
   test::Pump(50);
-  const GraphLegendLayout greek = view.legendLayout();
+  const GraphLegendLayout greek = view.LegendLayout();
   ASSERT_EQ(greek.texts.size(), 8u);
   EXPECT_EQ(greek.texts[3].text, QStringLiteral("προστέθηκε από τον χρήστη"));
   EXPECT_EQ(greek.texts[1].text, QStringLiteral("3,41 - 56,1"));
@@ -149,10 +149,10 @@ TEST(NumberFormat, GraphLegendFitsItsGreekTexts) {
   SaveScreenshot(&view, "number_format_graph_legend_greek");
   UseLanguage(QStringLiteral("en"));
   test::Pump(50);
-  EXPECT_EQ(view.legendLayout().texts[1].text, QStringLiteral("3.41 - 56.1"));
+  EXPECT_EQ(view.LegendLayout().texts[1].text, QStringLiteral("3.41 - 56.1"));
   ExpectLegendFits(view);
   // The English legend is no wider than it must be for its own texts.
-  EXPECT_LT(view.legendLayout().panel.width(), greek.panel.width());
+  EXPECT_LT(view.LegendLayout().panel.width(), greek.panel.width());
 }
 
 // In a dock too narrow for two columns of Greek samples the legend stacks them in one column
@@ -161,18 +161,18 @@ TEST(NumberFormat, GraphLegendStacksInANarrowDock) {
   const RestoreLanguage restore;
   GraphView view;
   ApplyDarkTheme(&view);
-  view.setGraph(SmallGraph());
+  view.SetGraph(SmallGraph());
   view.resize(520, 420);
   view.show();
   UseLanguage(QStringLiteral("el"));
   test::Pump(50);
-  GraphLegendLayout wide = view.legendLayout();
+  GraphLegendLayout wide = view.LegendLayout();
   ASSERT_EQ(wide.texts.size(), 8u);
   EXPECT_EQ(wide.texts[2].rect.top(), wide.texts[3].rect.top());  // side by side
   const int two_column_width = wide.panel.width();
   view.resize(two_column_width, 420);  // the viewport is narrower than the widget (frame)
   test::Pump(50);
-  const GraphLegendLayout narrow = view.legendLayout();
+  const GraphLegendLayout narrow = view.LegendLayout();
   EXPECT_GT(narrow.texts[3].rect.top(), narrow.texts[2].rect.top());  // stacked
   EXPECT_LE(narrow.panel.right(), view.viewport()->width());
   EXPECT_GE(narrow.panel.top(), 0);
@@ -219,17 +219,17 @@ TEST(NumberFormat, LiveLanguageSwitchReformatsTheViews) {
     ASSERT_GE(half_speed, 0);
     EXPECT_EQ(transport->speed_box()->itemText(half_speed),
               FormatSignificant(0.5, 3, locale) + QStringLiteral("×"));
-    EXPECT_TRUE(timeline->playheadText().endsWith(now + QStringLiteral(" s")))
-        << timeline->playheadText().toStdString();
+    EXPECT_TRUE(timeline->PlayheadText().endsWith(now + QStringLiteral(" s")))
+        << timeline->PlayheadText().toStdString();
     const SpectrumData& s = spectrum->spectrum();
-    EXPECT_TRUE(spectrum->chartView()->chart()->title().contains(
+    EXPECT_TRUE(spectrum->chart_view()->chart()->title().contains(
         seconds(s.ChosenPeriodSeconds(), locale) + QStringLiteral(" s")))
-        << spectrum->chartView()->chart()->title().toStdString();
-    EXPECT_EQ(spectrum->chartView()->chart()->locale().decimalPoint(), locale.decimalPoint());
+        << spectrum->chart_view()->chart()->title().toStdString();
+    EXPECT_EQ(spectrum->chart_view()->chart()->locale().decimalPoint(), locale.decimalPoint());
     // The axes still have their numeric labels (a localized chart drops those whose format it
     // cannot read).
     int numeric_labels = 0;
-    for (QGraphicsItem* item : spectrum->chartView()->scene()->items()) {
+    for (QGraphicsItem* item : spectrum->chart_view()->scene()->items()) {
       if (auto* text = dynamic_cast<QGraphicsTextItem*>(item);
           text != nullptr && text->isVisible()) {
         bool ok = false;
@@ -247,7 +247,7 @@ TEST(NumberFormat, LiveLanguageSwitchReformatsTheViews) {
   test::Pump(300);
   ASSERT_EQ(QLocale().decimalPoint(), QStringLiteral(","));
   check(kGreek);
-  EXPECT_TRUE(spectrum->chartView()->chart()->title().contains(QStringLiteral("περίοδος")));
+  EXPECT_TRUE(spectrum->chart_view()->chart()->title().contains(QStringLiteral("περίοδος")));
   test::SaveScreenshot(window.GrabImage(), QStringLiteral("number_format_greek_switched"));
 
   QAction* english = window.findChild<QAction*>(QStringLiteral("language_en"));

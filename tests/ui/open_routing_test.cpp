@@ -23,7 +23,6 @@
 #include "ui/commands/document_commands.h"
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/project_controller.h"
-#include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
 
@@ -65,7 +64,7 @@ class OpenRoutingTest : public ::testing::Test {
   void SetUp() override {
     QSettings().remove(QStringLiteral("recentFiles"));
     window_ = std::make_unique<MainWindow>(test::QuietWindowOptions());
-    projects_ = WorkflowSetup::Of(window_.get())->projects();
+    projects_ = window_->projects();
     projects_->SetRecoveryDir(files_.dir.filePath(QStringLiteral("recovery")));
     projects_->hooks().ask_restore = [](const QString&) { return false; };
     projects_->hooks().ask_save_changes = [] { return ProjectController::SaveChoice::kDiscard; };

@@ -107,21 +107,21 @@ class PlotsViewTest : public ::testing::Test {
 
 TEST_F(PlotsViewTest, ClickOnAnAlternativePeakEmitsItsPeriodCount) {
   view_.setCurrentWidget(view_.spectrum());
-  view_.spectrum()->setSpectrum(MakeSpectrum());
+  view_.spectrum()->SetSpectrum(MakeSpectrum());
   QApplication::processEvents();
   QSignalSpy picked(view_.spectrum(), &SpectrumPlot::periodsPicked);
-  const std::optional<QPointF> peak = view_.spectrum()->peakPosition(32);
+  const std::optional<QPointF> peak = view_.spectrum()->PeakPosition(32);
   ASSERT_TRUE(peak.has_value());
-  QWidget* viewport = view_.spectrum()->chartView()->viewport();
+  QWidget* viewport = view_.spectrum()->chart_view()->viewport();
   ASSERT_TRUE(viewport->rect().contains(peak->toPoint()));
   QTest::mouseClick(viewport, Qt::LeftButton, {}, peak->toPoint() + QPoint(2, -1));
   ASSERT_EQ(picked.count(), 1);
   EXPECT_EQ(picked.at(0).at(0).toInt(), 32);
   // Away from every peak nothing is picked.
-  const QPointF valley = view_.spectrum()->chartView()->valueToViewport(QPointF(12, 30));
+  const QPointF valley = view_.spectrum()->chart_view()->ValueToViewport(QPointF(12, 30));
   QTest::mouseClick(viewport, Qt::LeftButton, {}, valley.toPoint());
   EXPECT_EQ(picked.count(), 1);
-  EXPECT_FALSE(view_.spectrum()->peakPosition(5).has_value());  // not a marked peak
+  EXPECT_FALSE(view_.spectrum()->PeakPosition(5).has_value());  // not a marked peak
   SaveScreenshot(&view_, "plots_spectrum");
 }
 
@@ -134,18 +134,18 @@ TEST(SpectrumPlot, AxisLabelsThinOutInANarrowDockInsteadOfEliding) {
     plot.resize(width, 320);
     plot.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&plot));
-    plot.setSpectrum(MakeSpectrum());
+    plot.SetSpectrum(MakeSpectrum());
     test::Pump(200);
-    MarkedChartView* view = plot.chartView();
-    const auto x_of = [&](double cycles) { return view->valueToViewport(QPointF(cycles, 0)).x(); };
+    MarkedChartView* view = plot.chart_view();
+    const auto x_of = [&](double cycles) { return view->ValueToViewport(QPointF(cycles, 0)).x(); };
     const double px_per_cycle = x_of(2.0) - x_of(1.0);
     ASSERT_GT(px_per_cycle, 0.0);
     // Bottom: ticks at least a three-digit label (plus a gap) apart.
     const QFontMetricsF metrics(plot.font());
-    EXPECT_GE(plot.cycleTickInterval() * px_per_cycle, metrics.horizontalAdvance("000"))
+    EXPECT_GE(plot.CycleTickInterval() * px_per_cycle, metrics.horizontalAdvance("000"))
         << "width " << width;
     // Top: neighbouring period labels do not overlap (8.5 pt labels, centred on their value).
-    const std::vector<std::pair<QString, double>> labels = plot.periodLabels();
+    const std::vector<std::pair<QString, double>> labels = plot.PeriodLabels();
     ASSERT_GE(labels.size(), 2u) << "width " << width;
     QFont label_font = plot.font();
     label_font.setPointSizeF(8.5);
@@ -172,16 +172,16 @@ TEST(SpectrumPlot, ShortPlotDropsAxisTitles) {
   plot.resize(300, 150);
   plot.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&plot));
-  plot.setSpectrum(MakeSpectrum());
+  plot.SetSpectrum(MakeSpectrum());
   test::Pump(200);
-  const QList<QAbstractAxis*> axes = plot.chartView()->chart()->axes();
+  const QList<QAbstractAxis*> axes = plot.chart_view()->chart()->axes();
   ASSERT_EQ(axes.size(), 3);
   for (const QAbstractAxis* axis : axes) EXPECT_FALSE(axis->isTitleVisible());
-  EXPECT_FALSE(plot.chartView()->chart()->legend()->isVisible());
+  EXPECT_FALSE(plot.chart_view()->chart()->legend()->isVisible());
   SaveScreenshot(&plot, "plots_spectrum_short");
   plot.resize(300, 360);
   test::Pump(200);
-  for (const QAbstractAxis* axis : plot.chartView()->chart()->axes()) {
+  for (const QAbstractAxis* axis : plot.chart_view()->chart()->axes()) {
     EXPECT_TRUE(axis->isTitleVisible());
   }
 }
@@ -197,23 +197,23 @@ TEST(SpectrumPlot, SaysWhyTheMarkedPeriodIsNotTheTallestPeak) {
   SpectrumData data = MakeSpectrum();  // tallest at 16
   data.tallest_periods = 16;
   data.fft_periods = 16;
-  plot.setSpectrum(data);
-  EXPECT_EQ(plot.choiceText(), QString());
-  EXPECT_EQ(plot.chartView()->chart()->title(), QStringLiteral("p = 16 periods, period 2.50 s"));
+  plot.SetSpectrum(data);
+  EXPECT_EQ(plot.ChoiceText(), QString());
+  EXPECT_EQ(plot.chart_view()->chart()->title(), QStringLiteral("p = 16 periods, period 2.50 s"));
 
   data.chosen_periods = 32;
   data.fft_periods = 32;
   data.alternative_periods = {16, 8, 24};
   data.choice = SpectrumData::Choice::kRepeats;
-  plot.setSpectrum(data);
+  plot.SetSpectrum(data);
   test::Pump(100);
-  const QString why = plot.choiceText();
+  const QString why = plot.ChoiceText();
   EXPECT_TRUE(why.contains(QStringLiteral("tallest peak p = 16"))) << why.toStdString();
   EXPECT_TRUE(why.contains(QStringLiteral("shorter period repeats"))) << why.toStdString();
   EXPECT_TRUE(why.contains(QStringLiteral("autocorrelation"))) << why.toStdString();
-  EXPECT_TRUE(plot.chartView()->chart()->title().contains(why.toHtmlEscaped()));
+  EXPECT_TRUE(plot.chart_view()->chart()->title().contains(why.toHtmlEscaped()));
   // Said whole, not elided.
-  for (const QGraphicsItem* item : plot.chartView()->scene()->items()) {
+  for (const QGraphicsItem* item : plot.chart_view()->scene()->items()) {
     if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(item)) {
       EXPECT_FALSE(text->toPlainText().contains(QChar(0x2026)))
           << text->toPlainText().toStdString();
@@ -224,14 +224,14 @@ TEST(SpectrumPlot, SaysWhyTheMarkedPeriodIsNotTheTallestPeak) {
   SaveScreenshot(&plot, "plots_spectrum_why_not_tallest");
 
   data.choice = SpectrumData::Choice::kOverride;
-  plot.setSpectrum(data);
-  EXPECT_TRUE(plot.choiceText().contains(QStringLiteral("p set by hand")))
-      << plot.choiceText().toStdString();
+  plot.SetSpectrum(data);
+  EXPECT_TRUE(plot.ChoiceText().contains(QStringLiteral("p set by hand")))
+      << plot.ChoiceText().toStdString();
   data.choice = SpectrumData::Choice::kSegmentation;
   data.chosen_periods = 33;
-  plot.setSpectrum(data);
-  EXPECT_TRUE(plot.choiceText().contains(QStringLiteral("segmentation fits p = 33")))
-      << plot.choiceText().toStdString();
+  plot.SetSpectrum(data);
+  EXPECT_TRUE(plot.ChoiceText().contains(QStringLiteral("segmentation fits p = 33")))
+      << plot.ChoiceText().toStdString();
 }
 
 TEST(SpectrumData, NamesWhyTheSegmentationsPeriodCountIsNotTheTallestPeak) {
@@ -257,30 +257,30 @@ TEST_F(PlotsViewTest, ChannelPlotDefaultsToTheChannelThatJumpsAtTheSeams) {
   std::vector<int> seams;
   auto [before, after] = MakeDanceClips(&seams);
   view_.setCurrentWidget(view_.channel());
-  view_.channel()->setSignals(before, after, seams);
+  view_.channel()->SetSignals(before, after, seams);
   EXPECT_EQ(view_.channel()->channel(), 10);
-  EXPECT_EQ(view_.channel()->channelPicker()->count(), 12);
-  EXPECT_EQ(view_.channel()->channelPicker()->currentText(), "LeftLeg  Xrotation");
-  EXPECT_EQ(view_.channel()->chartView()->markers().size(), 5u);
-  view_.channel()->setPlayheadFrame(120);
-  EXPECT_EQ(view_.channel()->chartView()->markers().size(), 6u);
+  EXPECT_EQ(view_.channel()->channel_picker()->count(), 12);
+  EXPECT_EQ(view_.channel()->channel_picker()->currentText(), "LeftLeg  Xrotation");
+  EXPECT_EQ(view_.channel()->chart_view()->markers().size(), 5u);
+  view_.channel()->SetPlayheadFrame(120);
+  EXPECT_EQ(view_.channel()->chart_view()->markers().size(), 6u);
   SaveScreenshot(&view_, "plots_stitching");
 
   QSignalSpy changed(view_.channel(), &ChannelPlot::channelChanged);
-  view_.channel()->channelPicker()->setCurrentIndex(4);  // Hips Xrotation
+  view_.channel()->channel_picker()->setCurrentIndex(4);  // Hips Xrotation
   ASSERT_EQ(changed.count(), 1);
   EXPECT_EQ(changed.at(0).at(0).toInt(), 4);
-  view_.channel()->showJoint(1);  // LeftUpLeg: its first rotation channel is column 6
+  view_.channel()->ShowJoint(1);  // LeftUpLeg: its first rotation channel is column 6
   EXPECT_EQ(view_.channel()->channel(), 6);
 }
 
 TEST_F(PlotsViewTest, EnergyPlotHasOneBarPerConsecutivePairAndReportsClicks) {
   view_.setCurrentWidget(view_.energy());
-  view_.energy()->setEnergies({{{12.0, 9.5, 14.1, 30.2}, 0}, {{11.0, 10.4, 8.9}, 5}});
-  EXPECT_EQ(view_.energy()->barCount(), 7);
-  view_.energy()->setEnergies({});
-  EXPECT_EQ(view_.energy()->barCount(), 0);
-  view_.energy()->setEnergies({{{12.0, 9.5, 14.1, 30.2}, 0}, {{11.0, 10.4, 8.9}, 5}});
+  view_.energy()->SetEnergies({{{12.0, 9.5, 14.1, 30.2}, 0}, {{11.0, 10.4, 8.9}, 5}});
+  EXPECT_EQ(view_.energy()->bar_count(), 7);
+  view_.energy()->SetEnergies({});
+  EXPECT_EQ(view_.energy()->bar_count(), 0);
+  view_.energy()->SetEnergies({{{12.0, 9.5, 14.1, 30.2}, 0}, {{11.0, 10.4, 8.9}, 5}});
   SaveScreenshot(&view_, "plots_energy");
 }
 

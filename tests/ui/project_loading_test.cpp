@@ -26,7 +26,6 @@
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/project_controller.h"
 #include "ui/controllers/project_mapping.h"
-#include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
 #include "ui/workers/project_loader.h"
@@ -38,7 +37,6 @@
 
 namespace choros::ui {
 namespace {
-
 
 constexpr int kBigFrames = 65000;  // x 78 channels: ~50 MB of BVH text
 constexpr int kSmallFrames = 70;
@@ -88,7 +86,7 @@ class ProjectLoadingTest : public ::testing::Test {
     QSettings().remove(QStringLiteral("recentFiles"));
     window_ = std::make_unique<MainWindow>(test::QuietWindowOptions());
     window_->show();
-    projects_ = WorkflowSetup::Of(window_.get())->projects();
+    projects_ = window_->projects();
     projects_->SetRecoveryDir(recovery_dir_.path());  // per test: no recovery file of another
     projects_->hooks().ask_restore = [](const QString&) { return false; };
     projects_->hooks().ask_save_changes = [] { return ProjectController::SaveChoice::kDiscard; };
@@ -417,7 +415,6 @@ TEST_F(ProjectLoadingTest, RecoveryIsOfferedAfterTheLoadAndRestores) {
   EXPECT_TRUE(messages_.contains(QStringLiteral("Restored unsaved changes")))
       << messages_.join('\n').toStdString();
 }
-
 
 }  // namespace
 }  // namespace choros::ui

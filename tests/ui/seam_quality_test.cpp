@@ -66,27 +66,27 @@ TEST(SeamQualityTimeline, RoughSeamsAreRedWithTheirFiguresInTheToolTip) {
   TimelineView view;
   ApplyDarkTheme(&view);
   view.resize(1100, 180);
-  view.setData(MakeMeasuredTimeline());
+  view.SetData(MakeMeasuredTimeline());
   view.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
   const QImage image = SaveScreenshot(&view, "seam_quality_timeline");
-  const QRectF lane = view.trackRect(1);
-  const int rough_x = static_cast<int>(std::round(view.frameToX(180)));
-  const int plain_x = static_cast<int>(std::round(view.frameToX(120)));
+  const QRectF lane = view.TrackRect(1);
+  const int rough_x = static_cast<int>(std::round(view.FrameToX(180)));
+  const int plain_x = static_cast<int>(std::round(view.FrameToX(120)));
   // The rough seam's marker is red, a plain one's is not.
   EXPECT_TRUE(Reddish(image.pixel(rough_x, static_cast<int>(lane.top()) + 3)));
   EXPECT_FALSE(Reddish(image.pixel(plain_x, static_cast<int>(lane.top()) + 3)));
   EXPECT_TRUE(Reddish(image.pixel(rough_x, static_cast<int>(lane.bottom()) - 3)));
 
-  const std::optional<int> hit = view.seamQualityAt(QPointF(rough_x + 2, lane.center().y()));
+  const std::optional<int> hit = view.SeamQualityAt(QPointF(rough_x + 2, lane.center().y()));
   ASSERT_TRUE(hit.has_value());
   EXPECT_EQ(*hit, 2);
-  const QString tip = view.seamToolTip(view.data().seam_quality[2]);
+  const QString tip = view.SeamToolTip(view.data().seam_quality[2]);
   EXPECT_TRUE(tip.contains(QStringLiteral("frame 180"))) << tip.toStdString();
   EXPECT_TRUE(tip.contains(QStringLiteral("rougher"))) << tip.toStdString();
   EXPECT_TRUE(tip.contains(QStringLiteral("2.50"))) << tip.toStdString();
   EXPECT_TRUE(tip.contains(QStringLiteral("1.75"))) << tip.toStdString();
-  EXPECT_FALSE(view.seamQualityAt(QPointF(view.frameToX(150), lane.center().y())).has_value());
+  EXPECT_FALSE(view.SeamQualityAt(QPointF(view.FrameToX(150), lane.center().y())).has_value());
 }
 
 TEST(SeamQualityTimeline, AStripPerFootShowsThePlantedFrames) {
@@ -98,24 +98,24 @@ TEST(SeamQualityTimeline, AStripPerFootShowsThePlantedFrames) {
     d.foot_contacts = {};
     return d;
   }();
-  view.setData(without);
+  view.SetData(without);
   const int plain_height = view.sizeHint().height();
-  EXPECT_TRUE(view.contactStripRect(0).isEmpty());
-  view.setData(data);
+  EXPECT_TRUE(view.ContactStripRect(0).isEmpty());
+  view.SetData(data);
   EXPECT_GT(view.sizeHint().height(), plain_height);  // room for the strips
   view.resize(1100, view.sizeHint().height());
   view.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
-  const QRectF left = view.contactStripRect(0);
-  const QRectF right = view.contactStripRect(1);
+  const QRectF left = view.ContactStripRect(0);
+  const QRectF right = view.ContactStripRect(1);
   ASSERT_FALSE(left.isEmpty());
   ASSERT_FALSE(right.isEmpty());
-  EXPECT_GE(left.top(), view.trackRect(1).bottom());
+  EXPECT_GE(left.top(), view.TrackRect(1).bottom());
   EXPECT_GE(right.top(), left.bottom());
   EXPECT_LE(right.bottom(), view.height());
   const QImage image = SaveScreenshot(&view, "seam_quality_contacts");
   const auto pixel = [&](const QRectF& strip, int frame) {
-    return image.pixel(static_cast<int>(view.frameToX(frame + 0.5)),
+    return image.pixel(static_cast<int>(view.FrameToX(frame + 0.5)),
                        static_cast<int>(strip.center().y()));
   };
   EXPECT_TRUE(Greenish(pixel(left, 40)));
@@ -130,7 +130,7 @@ TEST(QualityPanel, ListsTheFiguresWithUnitsInTheInterfaceLocale) {
     QualityPanel panel;
     ApplyDarkTheme(&panel);
     panel.resize(360, 380);
-    EXPECT_FALSE(panel.jumpButton()->isEnabled());
+    EXPECT_FALSE(panel.jump_button()->isEnabled());
     DanceQualityData data;
     data.measured = true;
     data.joints_moved_pct = 0.84;
@@ -144,10 +144,10 @@ TEST(QualityPanel, ListsTheFiguresWithUnitsInTheInterfaceLocale) {
     data.knee_speed_ratio = 0.9;
     data.seams = {{60, 0.5, 0.7, 1.0, false}, {120, 2.0, 1.4, 1.1, true}};
     data.worst_seam = 1;
-    panel.setData(data, true);
+    panel.SetData(data, true);
     panel.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
-    const QStringList values = panel.valueTexts();
+    const QStringList values = panel.ValueTexts();
     ASSERT_EQ(values.size(), 9);
     EXPECT_TRUE(values[0].startsWith(QStringLiteral("0,84 %"))) << values[0].toStdString();
     EXPECT_EQ(values[2], QStringLiteral("1,3°"));
@@ -155,24 +155,24 @@ TEST(QualityPanel, ListsTheFiguresWithUnitsInTheInterfaceLocale) {
     EXPECT_EQ(values[5], QStringLiteral("0,97×"));
     EXPECT_EQ(values[7], QStringLiteral("1,40×"));
     // Every text of the panel is Greek.
-    EXPECT_FALSE(panel.summaryText().contains(QStringLiteral("seams")))
-        << panel.summaryText().toStdString();
-    EXPECT_TRUE(panel.summaryText().contains(QStringLiteral("1")))
-        << panel.summaryText().toStdString();
-    EXPECT_NE(panel.jumpButton()->text(), QStringLiteral("Jump to Worst Seam"));
+    EXPECT_FALSE(panel.SummaryText().contains(QStringLiteral("seams")))
+        << panel.SummaryText().toStdString();
+    EXPECT_TRUE(panel.SummaryText().contains(QStringLiteral("1")))
+        << panel.SummaryText().toStdString();
+    EXPECT_NE(panel.jump_button()->text(), QStringLiteral("Jump to Worst Seam"));
     for (QLabel* label : panel.findChildren<QLabel*>()) {
       EXPECT_FALSE(label->text().contains(QStringLiteral("Joints"))) << label->text().toStdString();
       EXPECT_FALSE(label->text().contains(QStringLiteral("speed"))) << label->text().toStdString();
     }
-    ASSERT_TRUE(panel.jumpButton()->isEnabled());
+    ASSERT_TRUE(panel.jump_button()->isEnabled());
     QSignalSpy jump(&panel, &QualityPanel::jumpToWorstSeamRequested);
-    panel.jumpButton()->click();
+    panel.jump_button()->click();
     EXPECT_EQ(jump.count(), 1);
     SaveScreenshot(&panel, "quality_panel_greek");
 
     TimelineView view;
-    view.setData(MakeMeasuredTimeline());
-    const QString tip = view.seamToolTip(view.data().seam_quality[2]);
+    view.SetData(MakeMeasuredTimeline());
+    const QString tip = view.SeamToolTip(view.data().seam_quality[2]);
     EXPECT_TRUE(tip.contains(QStringLiteral("2,50"))) << tip.toStdString();
     EXPECT_FALSE(tip.contains(QStringLiteral("rougher"))) << tip.toStdString();
   }
@@ -208,14 +208,14 @@ TEST(DanceQuality, EachNewDanceIsMeasuredOffTheUiThreadAndJumpGoesToTheWorstSeam
   EXPECT_EQ(timeline->data().foot_contacts[0].size(), dance.contacts[0].size());
   test::Pump(100);
   // Both strips fit in the timeline as docked.
-  EXPECT_LE(timeline->contactStripRect(1).bottom(), timeline->height())
-      << timeline->contactStripRect(1).bottom() << " > " << timeline->height();
+  EXPECT_LE(timeline->ContactStripRect(1).bottom(), timeline->height())
+      << timeline->ContactStripRect(1).bottom() << " > " << timeline->height();
 
   // The panel lists them.
   auto* panel = window.findChild<QualityPanel*>();
   ASSERT_NE(panel, nullptr);
   EXPECT_TRUE(panel->data().measured);
-  EXPECT_NE(panel->valueTexts().value(0), QStringLiteral("–"));
+  EXPECT_NE(panel->ValueTexts().value(0), QStringLiteral("–"));
 
   // Playback > Jump to Worst Seam, with its shortcut in the tool tip.
   QAction* jump = window.findChild<QAction*>(QStringLiteral("jumpToWorstSeamAction"));
@@ -238,10 +238,10 @@ TEST(DanceQuality, EachNewDanceIsMeasuredOffTheUiThreadAndJumpGoesToTheWorstSeam
   EXPECT_TRUE(document->showing_dance());
   EXPECT_EQ(document->current_frame(), worst_frame);
   test::Pump(200);
-  EXPECT_EQ(timeline->playheadFrame(), worst_frame);
+  EXPECT_EQ(timeline->playhead_frame(), worst_frame);
   // The panel's button does the same.
   document->SetCurrentFrame(0);
-  panel->jumpButton()->click();
+  panel->jump_button()->click();
   EXPECT_EQ(document->current_frame(), worst_frame);
   test::SaveScreenshot(window.GrabImage(), QStringLiteral("dance_quality_window"));
 

@@ -18,7 +18,6 @@
 
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/project_controller.h"
-#include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
 #include "ui/workers/recompute_controller.h"
 
@@ -228,11 +227,8 @@ bool OpenAndWait(MainWindow& window, const QString& path, bool add, int timeout_
   };
   const QMetaObject::Connection take_connection =
       QObject::connect(files, &FileController::loadFinished, record);
-  QMetaObject::Connection project_connection;
-  if (WorkflowSetup* setup = WorkflowSetup::Of(&window)) {
-    project_connection =
-        QObject::connect(setup->projects(), &ProjectController::loadFinished, record);
-  }
+  const QMetaObject::Connection project_connection =
+      QObject::connect(window.projects(), &ProjectController::loadFinished, record);
   const bool accepted = add ? files->AddTakeFile(path) : files->OpenFile(path);
   const bool finished = WaitForLoads(window, timeout_ms);
   QObject::disconnect(take_connection);

@@ -50,7 +50,7 @@ class TimelineViewTest : public ::testing::Test {
   void SetUp() override {
     ApplyDarkTheme(&view_);
     view_.resize(1200, 220);
-    view_.setData(MakeSampleTimeline());
+    view_.SetData(MakeSampleTimeline());
     view_.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&view_));
   }
@@ -58,10 +58,10 @@ class TimelineViewTest : public ::testing::Test {
 };
 
 TEST_F(TimelineViewTest, HasOneRectPerClipInsideItsTrack) {
-  const std::vector<TimelineView::ClipHit> hits = view_.clipRects();
+  const std::vector<TimelineView::ClipHit> hits = view_.ClipRects();
   ASSERT_EQ(hits.size(), 5u + 4u + 10u);
   for (const TimelineView::ClipHit& hit : hits) {
-    const QRectF lane = view_.trackRect(hit.track);
+    const QRectF lane = view_.TrackRect(hit.track);
     EXPECT_GE(hit.rect.top(), lane.top());
     EXPECT_LE(hit.rect.bottom(), lane.bottom());
     EXPECT_GT(hit.rect.width(), 1.0);
@@ -74,12 +74,12 @@ TEST_F(TimelineViewTest, HasOneRectPerClipInsideItsTrack) {
 TEST_F(TimelineViewTest, ClickOnClipEmitsItsPatternId) {
   QSignalSpy clicked(&view_, &TimelineView::patternClicked);
   QSignalSpy scrubbed(&view_, &TimelineView::frameScrubbed);
-  const std::vector<TimelineView::ClipHit> hits = view_.clipRects();
+  const std::vector<TimelineView::ClipHit> hits = view_.ClipRects();
   const TimelineView::ClipHit& third_of_take_b = hits[5 + 2];
   QTest::mouseClick(&view_, Qt::LeftButton, {}, third_of_take_b.rect.center().toPoint());
   ASSERT_EQ(clicked.count(), 1);
   EXPECT_EQ(clicked.at(0).at(0).toInt(), 7);
-  EXPECT_EQ(view_.selectedPattern(), 7);
+  EXPECT_EQ(view_.selected_pattern(), 7);
   EXPECT_EQ(scrubbed.count(), 0);
   // The dance track's clips carry the walk's pattern ids.
   const TimelineView::ClipHit& dance_third = hits[9 + 2];
@@ -92,57 +92,57 @@ TEST_F(TimelineViewTest, ClickOnClipEmitsItsPatternId) {
 TEST_F(TimelineViewTest, DraggingTheRulerScrubsFrames) {
   QSignalSpy scrubbed(&view_, &TimelineView::frameScrubbed);
   const int y = 10;  // inside the ruler
-  const QPoint start(static_cast<int>(view_.frameToX(100)), y);
-  const QPoint end(static_cast<int>(view_.frameToX(250)), y);
+  const QPoint start(static_cast<int>(view_.FrameToX(100)), y);
+  const QPoint end(static_cast<int>(view_.FrameToX(250)), y);
   QTest::mousePress(&view_, Qt::LeftButton, {}, start);
   QTest::mouseMove(&view_, end);
   QTest::mouseRelease(&view_, Qt::LeftButton, {}, end);
   ASSERT_GE(scrubbed.count(), 2);
   EXPECT_NEAR(scrubbed.first().at(0).toInt(), 100, 1);
   EXPECT_NEAR(scrubbed.last().at(0).toInt(), 250, 1);
-  EXPECT_EQ(view_.playheadFrame(), scrubbed.last().at(0).toInt());
+  EXPECT_EQ(view_.playhead_frame(), scrubbed.last().at(0).toInt());
   // Scrubbing never leaves the longest track.
   QTest::mousePress(&view_, Qt::LeftButton, {}, QPoint(view_.width() - 2, y));
   QTest::mouseRelease(&view_, Qt::LeftButton, {}, QPoint(view_.width() - 2, y));
-  EXPECT_LE(view_.playheadFrame(), 619 - 1);  // the dance is 619 frames long
+  EXPECT_LE(view_.playhead_frame(), 619 - 1);  // the dance is 619 frames long
 }
 
 TEST_F(TimelineViewTest, WheelZoomKeepsTheFrameUnderTheCursorAndHomeViewsAll) {
-  const double all_ppf = view_.pixelsPerFrame();
-  const double x = view_.frameToX(300);
+  const double all_ppf = view_.pixels_per_frame();
+  const double x = view_.FrameToX(300);
   QWheelEvent wheel(QPointF(x, 80), view_.mapToGlobal(QPointF(x, 80)), QPoint(), QPoint(0, 360),
                     Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(&view_, &wheel);
-  EXPECT_GT(view_.pixelsPerFrame(), all_ppf * 1.5);
-  EXPECT_NEAR(view_.xToFrame(x), 300.0, 0.5);
-  const double first_before_scroll = view_.firstVisibleFrame();
+  EXPECT_GT(view_.pixels_per_frame(), all_ppf * 1.5);
+  EXPECT_NEAR(view_.XToFrame(x), 300.0, 0.5);
+  const double first_before_scroll = view_.first_visible_frame();
   QWheelEvent scroll(QPointF(x, 80), view_.mapToGlobal(QPointF(x, 80)), QPoint(), QPoint(0, -120),
                      Qt::NoButton, Qt::ControlModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(&view_, &scroll);
-  EXPECT_GT(view_.firstVisibleFrame(), first_before_scroll);
-  EXPECT_NEAR(view_.pixelsPerFrame(), all_ppf * std::pow(1.25, 3), 1e-9);
+  EXPECT_GT(view_.first_visible_frame(), first_before_scroll);
+  EXPECT_NEAR(view_.pixels_per_frame(), all_ppf * std::pow(1.25, 3), 1e-9);
   SaveScreenshot(&view_, "timeline_zoomed");
   QTest::keyClick(&view_, Qt::Key_Home);
-  EXPECT_DOUBLE_EQ(view_.pixelsPerFrame(), all_ppf);
-  EXPECT_DOUBLE_EQ(view_.firstVisibleFrame(), 0.0);
-  EXPECT_LE(view_.frameToX(619), view_.width());
+  EXPECT_DOUBLE_EQ(view_.pixels_per_frame(), all_ppf);
+  EXPECT_DOUBLE_EQ(view_.first_visible_frame(), 0.0);
+  EXPECT_LE(view_.FrameToX(619), view_.width());
 }
 
 // Zoomed in past 10 s the ruler labels every half second: no two labels read the same.
 TEST(TimelineRuler, LabelsNeverRepeatWhenZoomedIn) {
   QStringList labels;
   for (double t_s = 20.0; t_s <= 23.0; t_s += 0.5) {
-    labels << TimelineView::rulerSecondsText(t_s, 0.5);
+    labels << TimelineView::RulerSecondsText(t_s, 0.5);
   }
   EXPECT_EQ(labels.join(QStringLiteral(", ")),
             QStringLiteral("20.0 s, 20.5 s, 21.0 s, 21.5 s, 22.0 s, 22.5 s, 23.0 s"));
-  EXPECT_EQ(TimelineView::rulerSecondsText(0.2, 0.1), QStringLiteral("0.2 s"));
-  EXPECT_EQ(TimelineView::rulerSecondsText(30.0, 5.0), QStringLiteral("30 s"));
+  EXPECT_EQ(TimelineView::RulerSecondsText(0.2, 0.1), QStringLiteral("0.2 s"));
+  EXPECT_EQ(TimelineView::RulerSecondsText(30.0, 5.0), QStringLiteral("30 s"));
 }
 
 // Ctrl+Wheel scrolls the zoomed view but never before 0 s.
 TEST_F(TimelineViewTest, CtrlWheelNeverScrollsBeforeTheStart) {
-  const double x = view_.frameToX(100);
+  const double x = view_.FrameToX(100);
   QWheelEvent zoom(QPointF(x, 80), view_.mapToGlobal(QPointF(x, 80)), QPoint(), QPoint(0, 480),
                    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(&view_, &zoom);
@@ -151,49 +151,49 @@ TEST_F(TimelineViewTest, CtrlWheelNeverScrollsBeforeTheStart) {
                        Qt::NoButton, Qt::ControlModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(&view_, &scroll);
   }
-  EXPECT_DOUBLE_EQ(view_.firstVisibleFrame(), 0.0);
-  EXPECT_NEAR(view_.xToFrame(view_.frameToX(0)), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(view_.first_visible_frame(), 0.0);
+  EXPECT_NEAR(view_.XToFrame(view_.FrameToX(0)), 0.0, 1e-9);
 }
 
 TEST_F(TimelineViewTest, UpAndDownVisitTheBoundariesOfTheActiveTrack) {
   QSignalSpy scrubbed(&view_, &TimelineView::frameScrubbed);
-  ASSERT_EQ(view_.activeTrack(), 2);  // the dance by default
-  view_.setPlayheadFrame(70);
+  ASSERT_EQ(view_.ActiveTrack(), 2);  // the dance by default
+  view_.SetPlayheadFrame(70);
   QTest::keyClick(&view_, Qt::Key_Down);
-  EXPECT_EQ(view_.playheadFrame(), 62 + 58);  // end of walk entry 1
+  EXPECT_EQ(view_.playhead_frame(), 62 + 58);  // end of walk entry 1
   QTest::keyClick(&view_, Qt::Key_Up);
-  EXPECT_EQ(view_.playheadFrame(), 62);
+  EXPECT_EQ(view_.playhead_frame(), 62);
   QTest::keyClick(&view_, Qt::Key_Up);
-  EXPECT_EQ(view_.playheadFrame(), 0);
+  EXPECT_EQ(view_.playhead_frame(), 0);
   QTest::keyClick(&view_, Qt::Key_Up);  // nothing before the first boundary
-  EXPECT_EQ(view_.playheadFrame(), 0);
+  EXPECT_EQ(view_.playhead_frame(), 0);
   ASSERT_EQ(scrubbed.count(), 3);
   EXPECT_EQ(scrubbed.at(0).at(0).toInt(), 120);
 
-  view_.setActiveTrack(0);  // the first take starts after a 12-frame lead-in
-  view_.setPlayheadFrame(0);
+  view_.SetActiveTrack(0);  // the first take starts after a 12-frame lead-in
+  view_.SetPlayheadFrame(0);
   view_.goToNextBoundary();
-  EXPECT_EQ(view_.playheadFrame(), 12);
+  EXPECT_EQ(view_.playhead_frame(), 12);
   view_.goToNextBoundary();
-  EXPECT_EQ(view_.playheadFrame(), 74);
+  EXPECT_EQ(view_.playhead_frame(), 74);
 }
 
 TEST_F(TimelineViewTest, BoundaryAtFindsTheNearestBoundaryWithinTolerance) {
-  const double x = view_.frameToX(12 + 62);
-  const std::optional<TimelineView::BoundaryHit> hit = view_.boundaryAt(x + 2, 0);
+  const double x = view_.FrameToX(12 + 62);
+  const std::optional<TimelineView::BoundaryHit> hit = view_.BoundaryAt(x + 2, 0);
   ASSERT_TRUE(hit.has_value());
   EXPECT_EQ(hit->boundary, 1);
   EXPECT_EQ(hit->frame, 74);
-  EXPECT_FALSE(view_.boundaryAt(view_.frameToX(100), 0).has_value());
+  EXPECT_FALSE(view_.BoundaryAt(view_.FrameToX(100), 0).has_value());
 }
 
 TEST_F(TimelineViewTest, ScreenshotWithPinsSeamsAndPlayhead) {
-  view_.setPinnedPatterns({2, 6});
-  view_.setSelectedPattern(3);
-  view_.setPlayheadFrame(200);
+  view_.SetPinnedPatterns({2, 6});
+  view_.SetSelectedPattern(3);
+  view_.SetPlayheadFrame(200);
   const QImage image = SaveScreenshot(&view_, "timeline");
   // The playhead colour is drawn at its frame.
-  const int x = static_cast<int>(std::round(view_.frameToX(200)));
+  const int x = static_cast<int>(std::round(view_.FrameToX(200)));
   const QColor at_playhead = image.pixelColor(x, image.height() - 4);
   EXPECT_GT(at_playhead.red(), 200);
   EXPECT_LT(at_playhead.blue(), 120);

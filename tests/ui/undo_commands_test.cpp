@@ -14,7 +14,6 @@
 #include "ui/commands/edit_operations.h"
 #include "ui/controllers/edit_controller.h"
 #include "ui/controllers/project_mapping.h"
-#include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
 #include "ui/views/inspector.h"
@@ -190,8 +189,8 @@ TEST(UndoCommands, EditMenuContextMenusAndHistoryPanel) {
   Document* document = window.document();
   document->ResetTakes(Take{QStringLiteral("/data/a.bvh"), test::MakeSwingClip(120)});
   ASSERT_TRUE(test::WaitUntil([&] { return document->result() != nullptr; }, 10000));
-  WorkflowSetup* workflow = WorkflowSetup::Of(&window);
-  ASSERT_NE(workflow, nullptr);
+  EditController* edits = window.edits();
+  ASSERT_NE(edits, nullptr);
 
   QMenu* edit = window.menuBar()->actions()[1]->menu();
   QAction* split = FindAction(edit, QStringLiteral("&Split Pattern at Playhead"));
@@ -203,14 +202,14 @@ TEST(UndoCommands, EditMenuContextMenusAndHistoryPanel) {
   ASSERT_TRUE(test::WaitUntil([&] { return document->result()->boundaries[0].size() == 6; }, 5000));
 
   document->SetCurrentFrame(58);  // nearest boundary: 60 (index 3)
-  EXPECT_EQ(workflow->edits()->NearestBoundary(), 3);
-  workflow->edits()->move_boundary_action()->trigger();
+  EXPECT_EQ(edits->NearestBoundary(), 3);
+  edits->move_boundary_action()->trigger();
   EXPECT_EQ(document->pinned_boundaries()[0], std::vector<int>({58}));
 
   document->SetSelectedPattern(1);
-  workflow->edits()->exclude_pattern_action()->trigger();
+  edits->exclude_pattern_action()->trigger();
   EXPECT_EQ(document->settings().synthesis.edits.excluded_patterns, std::vector<int>({1}));
-  workflow->edits()->pin_start_action()->trigger();
+  edits->pin_start_action()->trigger();
   EXPECT_EQ(document->settings().synthesis.walk.start_pattern, std::optional<int>(1));
 
   // The timeline and the graph offer the same actions in their context menus.
@@ -232,15 +231,15 @@ TEST(UndoCommands, EditMenuContextMenusAndHistoryPanel) {
   // An inspector edit is an undoable step; undo puts the widgets back.
   auto* inspector = window.findChild<Inspector*>();
   ASSERT_NE(inspector, nullptr);
-  PipelineParameters parameters = inspector->parameters();
-  const PipelineParameters original = parameters;
-  parameters.graph.max_degree = parameters.graph.max_degree == 3 ? 4 : 3;
-  inspector->setParameters(parameters);
-  emit inspector->settingsChanged(parameters, ParameterGroup::kGraph);
+  PipelineSettings settings = inspector->settings();
+  const PipelineSettings original = settings;
+  settings.synthesis.graph.max_degree = settings.synthesis.graph.max_degree == 3 ? 4 : 3;
+  inspector->SetSettings(settings);
+  emit inspector->settingsChanged(settings, SettingGroup::kGraph);
   EXPECT_EQ(document->undo_stack()->count(), 5);
-  EXPECT_EQ(document->settings().synthesis.graph.max_degree, parameters.graph.max_degree);
+  EXPECT_EQ(document->settings().synthesis.graph.max_degree, settings.synthesis.graph.max_degree);
   document->undo_stack()->undo();
-  EXPECT_EQ(inspector->parameters().graph.max_degree, original.graph.max_degree);
+  EXPECT_EQ(inspector->settings().synthesis.graph.max_degree, original.synthesis.graph.max_degree);
   test::SaveScreenshot(window.GrabImage(), QStringLiteral("history_panel"));
 }
 

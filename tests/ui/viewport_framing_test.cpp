@@ -14,14 +14,12 @@
 
 #include "tests/ui/test_support.h"
 #include "ui/controllers/export_controller.h"
-#include "ui/controllers/workflow_setup.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
 #include "ui/views/viewport.h"
 
 namespace choros::ui {
 namespace {
-
 
 // Pixels of the rendered viewport in strong colour: the bones (orange/blue), the trajectory
 // (cyan). Background and grid are grey.
@@ -48,14 +46,14 @@ TEST(ViewportFraming, SwitchingToTheDanceFramesTheDancer) {
   if (!viewport->gl_ready()) GTEST_SKIP() << "no OpenGL: " << viewport->gl_error().toStdString();
   test::Pump(100);
   EXPECT_FALSE(viewport->DancerOutOfView());
-  const int take_pixels = ColouredPixels(viewport->grabFramebuffer());
+  const int take_pixels = ColouredPixels(viewport->GrabFramebuffer());
   EXPECT_GT(take_pixels, 300) << "the take's dancer is not drawn";
   for (const int frame : {100, 500}) {
     window.document()->SetCurrentFrame(frame);
     window.document()->SetViewSource(ViewSource::kDance);
     test::Pump(100);
     EXPECT_FALSE(viewport->DancerOutOfView()) << "dance frame " << frame;
-    EXPECT_GT(ColouredPixels(viewport->grabFramebuffer()), take_pixels / 3)
+    EXPECT_GT(ColouredPixels(viewport->GrabFramebuffer()), take_pixels / 3)
         << "the dancer is not in the picture at dance frame " << frame;
     window.document()->SetViewSource(ViewSource::kTake);
     test::Pump(100);
@@ -105,7 +103,7 @@ TEST(ViewportFraming, ShortcutsWorkFromNumberFieldsAndFKeepsTheBodyInView) {
   auto* override_box = window.findChild<QSpinBox*>(QStringLiteral("segmentation.periods_override"));
   ASSERT_NE(override_box, nullptr);
   override_box->setFocus();
-  QAction* export_action = WorkflowSetup::Of(&window)->exports()->export_dance_action();
+  QAction* export_action = window.exports()->export_dance_action();
   ASSERT_TRUE(export_action->isEnabled());
   QSignalSpy exported(export_action, &QAction::triggered);
   QTimer::singleShot(200, [] {
@@ -114,7 +112,6 @@ TEST(ViewportFraming, ShortcutsWorkFromNumberFieldsAndFKeepsTheBodyInView) {
   QTest::keyClick(override_box, Qt::Key_E, Qt::ControlModifier);
   EXPECT_EQ(exported.count(), 1);
 }
-
 
 }  // namespace
 }  // namespace choros::ui

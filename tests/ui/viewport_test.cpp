@@ -102,7 +102,7 @@ TEST(Viewport, HudSwatchHasThePatternColor) {
   ASSERT_GE(pattern, 0);
   EXPECT_EQ(viewport.HudPatternColor(), PatternColor(pattern));
   if (!viewport.gl_ready()) GTEST_SKIP() << "no OpenGL: " << viewport.gl_error().toStdString();
-  const QImage image = viewport.grabFramebuffer();
+  const QImage image = viewport.GrabFramebuffer();
   ASSERT_FALSE(image.isNull());
   // The swatch: a 10 x 10 square at the left margin (12 px) below the title line.
   int matching = 0;

@@ -34,9 +34,8 @@ CharacterController::CharacterController(Document* document, Viewport* viewport,
     emit statusMessage(tr("Loading %1 cancelled").arg(QFileInfo(path).fileName()));
   });
 
-  load_ = new QAction(tr("Load &Character…"), this);
+  load_ = new QAction(this);
   load_->setObjectName(QStringLiteral("loadCharacterAction"));
-  load_->setToolTip(tr("Show the dance on a rigged character (glTF/GLB, FBX, DAE or BVH)"));
   connect(load_, &QAction::triggered, this, [this] {
     const QString filter = OpenFilter();
     const QString path =
@@ -45,15 +44,12 @@ CharacterController::CharacterController(Document* document, Viewport* viewport,
             : QFileDialog::getOpenFileName(dialog_parent_, tr("Load Character"), QString(), filter);
     if (!path.isEmpty()) LoadFile(path);
   });
-  unload_ = new QAction(tr("&Unload Character"), this);
+  unload_ = new QAction(this);
   unload_->setObjectName(QStringLiteral("unloadCharacterAction"));
   connect(unload_, &QAction::triggered, this, &CharacterController::Unload);
 
-  export_ = new QAction(tr("Export Dance on &Character…"), this);
+  export_ = new QAction(this);
   export_->setObjectName(QStringLiteral("exportCharacterAction"));
-  export_->setToolTip(
-      tr("Save the clip shown in the viewport, retargeted onto the character, as "
-         "GLB with the character's mesh, skin and textures"));
   connect(export_, &QAction::triggered, this, [this] {
     const QString filter = tr("GLB (*.glb)");
     const QString path =
@@ -67,22 +63,21 @@ CharacterController::CharacterController(Document* document, Viewport* viewport,
   connect(document_, &Document::characterDanceChanged, this, &CharacterController::UpdateActions);
 
   QSettings settings;
-  skeleton_ = new QAction(tr("Character &Skeleton"), this);
+  skeleton_ = new QAction(this);
   skeleton_->setObjectName(QStringLiteral("characterSkeletonAction"));
   skeleton_->setCheckable(true);
   skeleton_->setChecked(
       settings.value(QStringLiteral("viewport/characterSkeleton"), false).toBool());
-  skeleton_->setToolTip(tr("Draw the character's skeleton over its mesh"));
-  overlay_ = new QAction(tr("&Overlay Character"), this);
+  overlay_ = new QAction(this);
   overlay_->setObjectName(QStringLiteral("overlayCharacterAction"));
   overlay_->setCheckable(true);
   overlay_->setChecked(
       settings.value(QStringLiteral("viewport/characterOverlaid"), false).toBool());
-  overlay_->setToolTip(tr("Draw the character where the source dancer is, instead of beside it"));
   connect(skeleton_, &QAction::toggled, this,
           [](bool on) { QSettings().setValue(QStringLiteral("viewport/characterSkeleton"), on); });
   connect(overlay_, &QAction::toggled, this,
           [](bool on) { QSettings().setValue(QStringLiteral("viewport/characterOverlaid"), on); });
+  Retranslate();
   if (viewport_ != nullptr) {
     viewport_->SetShowCharacterSkeleton(skeleton_->isChecked());
     viewport_->SetCharacterOverlaid(overlay_->isChecked());
@@ -91,6 +86,20 @@ CharacterController::CharacterController(Document* document, Viewport* viewport,
   }
   connect(document_, &Document::characterChanged, this, &CharacterController::UpdateActions);
   UpdateActions();
+}
+
+void CharacterController::Retranslate() {
+  load_->setText(tr("Load &Character…"));
+  load_->setToolTip(tr("Show the dance on a rigged character (glTF/GLB, FBX, DAE or BVH)"));
+  unload_->setText(tr("&Unload Character"));
+  export_->setText(tr("Export Dance on &Character…"));
+  export_->setToolTip(
+      tr("Save the clip shown in the viewport, retargeted onto the character, as "
+         "GLB with the character's mesh, skin and textures"));
+  skeleton_->setText(tr("Character &Skeleton"));
+  skeleton_->setToolTip(tr("Draw the character's skeleton over its mesh"));
+  overlay_->setText(tr("&Overlay Character"));
+  overlay_->setToolTip(tr("Draw the character where the source dancer is, instead of beside it"));
 }
 
 CharacterController::~CharacterController() = default;
@@ -172,7 +181,8 @@ void CharacterController::UpdateActions() {
 }
 
 QWidget* CharacterController::CreateStatusWidget(QWidget* parent) {
-  auto* widget = new TaskStatusWidget(this, tr("Stop loading the character"), parent);
+  auto* widget = new TaskStatusWidget(
+      this, [] { return tr("Stop loading the character"); }, parent);
   widget->setObjectName(QStringLiteral("characterStatus"));
   widget->cancel_button()->setObjectName(QStringLiteral("characterCancel"));
   QSizePolicy policy = widget->sizePolicy();

@@ -36,6 +36,8 @@ class CharacterController : public QObject {
 
   QAction* load_action() { return load_; }
   QAction* unload_action() { return unload_; }
+  // Sets the actions' texts with tr() again (the main window calls it on a language change).
+  void Retranslate();
   // File > Export Dance on Character…: the displayed clip retargeted onto the character, saved as
   // GLB with the character's mesh, skin and textures (core SaveCharacterGlb) on a worker. Enabled
   // once the retargeted dance is ready (glTF/GLB characters only).

@@ -17,55 +17,22 @@ namespace choros::ui {
 
 EditController::EditController(Document* document, Inspector* inspector, QObject* parent)
     : QObject(parent), document_(document), inspector_(inspector) {
-  split_ = AddAction(tr("&Split Pattern at Playhead"),
-                     tr("Split the pattern under the playhead in two (manual boundaries)"),
-                     &EditController::Split);
+  split_ = AddAction(&EditController::Split);
   split_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::Key_K));
-  merge_ = AddAction(tr("&Merge at Nearest Boundary"),
-                     tr("Join the two patterns on both sides of the boundary nearest the playhead"),
-                     &EditController::Merge);
+  merge_ = AddAction(&EditController::Merge);
   merge_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::ShiftModifier | Qt::Key_K));
-  move_boundary_ =
-      AddAction(tr("Move Nearest &Boundary to Playhead"),
-                tr("Pin the nearest boundary at the playhead and re-optimise the others"),
-                &EditController::MoveBoundary);
-  move_only_boundary_ =
-      AddAction(tr("Move &Only Nearest Boundary to Playhead"),
-                tr("Move just this boundary (Alt-drag): the take's boundaries become manual"),
-                &EditController::MoveOnlyBoundary);
-  reset_take_ =
-      AddAction(tr("&Reset Take to Automatic"), tr("Drop the take's pins and manual boundaries"),
-                &EditController::ResetTake);
-  exclude_pattern_ = AddAction(tr("E&xclude Selected Pattern"),
-                               tr("Keep the selected pattern (graph node) out of the dance"),
-                               &EditController::ToggleExcluded);
+  move_boundary_ = AddAction(&EditController::MoveBoundary);
+  move_only_boundary_ = AddAction(&EditController::MoveOnlyBoundary);
+  reset_take_ = AddAction(&EditController::ResetTake);
+  exclude_pattern_ = AddAction(&EditController::ToggleExcluded);
   exclude_pattern_->setCheckable(true);
-  pin_start_ =
-      AddAction(tr("Pin Selected Pattern as &Start"),
-                tr("The dance starts with the selected pattern"), &EditController::PinStart);
-  pin_at_position_ = AddAction(tr("Pin Selected Pattern at &Walk Position"),
-                               tr("The walk entry under the playhead must be the selected pattern"),
-                               &EditController::PinAtPosition);
-  pin_end_ = AddAction(tr("Pin Selected Pattern as &Last"),
-                       tr("The dance ends with the selected pattern"), &EditController::PinEnd);
-  clear_pins_ = AddAction(tr("&Clear Walk Pins"),
-                          tr("Unpin the start, the last pattern and every "
-                             "walk position"),
-                          &EditController::ClearPins);
-  add_edge_ = AddAction(tr("&Add Edge from Selected to Playhead Pattern"),
-                        tr("Allow the dance to go from the selected pattern to the pattern under "
-                           "the playhead"),
-                        &EditController::AddEdge);
-  remove_edge_ = AddAction(tr("Remove &Edge into Playhead Pattern"),
-                           tr("Forbid the transition the dance takes into the pattern under the "
-                              "playhead (or from the selected pattern to it)"),
-                           &EditController::RemoveEdge);
-  for (QAction* action : boundary_actions() + graph_actions()) {
-    if (!action->shortcut().isEmpty()) {
-      action->setToolTip(QStringLiteral("%1 (%2)").arg(
-          action->toolTip(), action->shortcut().toString(QKeySequence::NativeText)));
-    }
-  }
+  pin_start_ = AddAction(&EditController::PinStart);
+  pin_at_position_ = AddAction(&EditController::PinAtPosition);
+  pin_end_ = AddAction(&EditController::PinEnd);
+  clear_pins_ = AddAction(&EditController::ClearPins);
+  add_edge_ = AddAction(&EditController::AddEdge);
+  remove_edge_ = AddAction(&EditController::RemoveEdge);
+  Retranslate();
 
   connect(document_, &Document::resultChanged, this, &EditController::UpdateActions);
   connect(document_, &Document::takesChanged, this, &EditController::UpdateActions);
@@ -77,13 +44,59 @@ EditController::EditController(Document* document, Inspector* inspector, QObject
   UpdateActions();
 }
 
-QAction* EditController::AddAction(const QString& text, const QString& tip,
-                                   void (EditController::*slot)()) {
-  auto* action = new QAction(text, this);
-  action->setToolTip(tip);
-  action->setStatusTip(tip);
+QAction* EditController::AddAction(void (EditController::*slot)()) {
+  auto* action = new QAction(this);
   connect(action, &QAction::triggered, this, slot);
   return action;
+}
+
+void EditController::Retranslate() {
+  const std::pair<QAction*, std::pair<QString, QString>> texts[] = {
+      {split_,
+       {tr("&Split Pattern at Playhead"),
+        tr("Split the pattern under the playhead in two (manual boundaries)")}},
+      {merge_,
+       {tr("&Merge at Nearest Boundary"),
+        tr("Join the two patterns on both sides of the boundary nearest the playhead")}},
+      {move_boundary_,
+       {tr("Move Nearest &Boundary to Playhead"),
+        tr("Pin the nearest boundary at the playhead and re-optimise the others")}},
+      {move_only_boundary_,
+       {tr("Move &Only Nearest Boundary to Playhead"),
+        tr("Move just this boundary (Alt-drag): the take's boundaries become manual")}},
+      {reset_take_,
+       {tr("&Reset Take to Automatic"), tr("Drop the take's pins and manual boundaries")}},
+      {exclude_pattern_,
+       {tr("E&xclude Selected Pattern"),
+        tr("Keep the selected pattern (graph node) out of the dance")}},
+      {pin_start_,
+       {tr("Pin Selected Pattern as &Start"), tr("The dance starts with the selected pattern")}},
+      {pin_at_position_,
+       {tr("Pin Selected Pattern at &Walk Position"),
+        tr("The walk entry under the playhead must be the selected pattern")}},
+      {pin_end_,
+       {tr("Pin Selected Pattern as &Last"), tr("The dance ends with the selected pattern")}},
+      {clear_pins_,
+       {tr("&Clear Walk Pins"), tr("Unpin the start, the last pattern and every "
+                                   "walk position")}},
+      {add_edge_,
+       {tr("&Add Edge from Selected to Playhead Pattern"),
+        tr("Allow the dance to go from the selected pattern to the pattern under "
+           "the playhead")}},
+      {remove_edge_,
+       {tr("Remove &Edge into Playhead Pattern"),
+        tr("Forbid the transition the dance takes into the pattern under the "
+           "playhead (or from the selected pattern to it)")}},
+  };
+  for (const auto& [action, text] : texts) {
+    const auto& [label, tip] = text;
+    action->setText(label);
+    action->setStatusTip(tip);
+    action->setToolTip(action->shortcut().isEmpty()
+                           ? tip
+                           : QStringLiteral("%1 (%2)").arg(
+                                 tip, action->shortcut().toString(QKeySequence::NativeText)));
+  }
 }
 
 QList<QAction*> EditController::boundary_actions() const {
@@ -133,14 +146,14 @@ void EditController::OnDragStarted(int track, int boundary, int frame, bool only
   drag_ = EditOperations::DragOrigin(*document_, track, boundary, frame);
   if (!drag_) {
     // The timeline shows a result older than the take's edits (a recompute is on its way).
-    timeline_->cancelBoundaryDrag();
+    timeline_->CancelBoundaryDrag();
     emit statusMessage(tr("The timeline is being updated; drag the boundary again in a moment"));
     return;
   }
   drag_only_this_ = only_this;
   drag_moved_ = false;
   drag_pushed_frame_ = drag_->frame();
-  timeline_->setDragFeedback(
+  timeline_->SetDragFeedback(
       only_this ? tr("Only this boundary moves") : tr("Pinned here, the others re-optimised"),
       true);
 }
@@ -150,7 +163,7 @@ void EditController::OnDragMoved(int track, int boundary, int frame, bool only_t
   const QString problem = EditOperations::MoveProblem(*document_, *drag_, frame, only_this);
   if (!problem.isEmpty()) {
     // Refused: the document keeps the last feasible position until the drop decides.
-    timeline_->setDragFeedback(tr("Cannot drop here: %1").arg(problem), false);
+    timeline_->SetDragFeedback(tr("Cannot drop here: %1").arg(problem), false);
     return;
   }
   // The preview changes the document only: the undo stack gets one step at the drop.
@@ -164,12 +177,12 @@ void EditController::OnDragMoved(int track, int boundary, int frame, bool only_t
   drag_pushed_frame_ = frame;
   if (only_this) {
     const size_t i = static_cast<size_t>(drag_->index);
-    timeline_->setDragFeedback(tr("Only this boundary: %1 f | %2 f")
+    timeline_->SetDragFeedback(tr("Only this boundary: %1 f | %2 f")
                                    .arg(frame - drag_->boundaries[i - 1])
                                    .arg(drag_->boundaries[i + 1] - frame),
                                true);
   } else {
-    timeline_->setDragFeedback(tr("Pinned here, re-optimising the others…"), true);
+    timeline_->SetDragFeedback(tr("Pinned here, re-optimising the others…"), true);
   }
 }
 
@@ -179,7 +192,7 @@ void EditController::OnResultDuringDrag() {
   if (!result || drag_->take >= static_cast<int>(result->boundaries.size())) return;
   const std::vector<int>& b = result->boundaries[static_cast<size_t>(drag_->take)];
   if (std::find(b.begin(), b.end(), drag_pushed_frame_) != b.end()) {
-    timeline_->setDragFeedback(tr("Pinned here, the others re-optimised"), true);
+    timeline_->SetDragFeedback(tr("Pinned here, the others re-optimised"), true);
   }
 }
 

@@ -41,6 +41,9 @@ class EditController : public QObject {
   // Answers the timeline's boundary drags (track t < number of takes is take t).
   void AttachTimeline(TimelineView* timeline);
 
+  // Sets the actions' texts with tr() again (the main window calls it on a language change).
+  void Retranslate();
+
   [[nodiscard]] QList<QAction*> boundary_actions() const;
   [[nodiscard]] QList<QAction*> graph_actions() const;
 
@@ -75,7 +78,7 @@ class EditController : public QObject {
   void OnResultDuringDrag();
   void EndDrag();
 
-  QAction* AddAction(const QString& text, const QString& tip, void (EditController::*slot)());
+  QAction* AddAction(void (EditController::*slot)());
   void UpdateActions();
   void RefreshInspector();
   void Split();

@@ -63,19 +63,25 @@ ExportController::ExportController(Document* document, ProjectMaker make_project
       document_(document),
       make_project_(std::move(make_project)),
       dialog_parent_(dialog_parent) {
-  export_dance_ = new QAction(tr("E&xport Dance…"), this);
+  export_dance_ = new QAction(this);
   export_dance_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::Key_E));
-  export_dance_->setToolTip(tr("Write the dance as BVH, glTF or GLB (scale, mesh, frame range); "
-                               "the same bytes as choros-cli synth (%1)")
-                                .arg(export_dance_->shortcut().toString(QKeySequence::NativeText)));
   connect(export_dance_, &QAction::triggered, this, &ExportController::ShowExportDialog);
-  export_segmentation_ = new QAction(tr("Export Se&gmentation…"), this);
-  export_segmentation_->setToolTip(tr("Write the pattern boundaries of every take as JSON or CSV"));
+  export_segmentation_ = new QAction(this);
   connect(export_segmentation_, &QAction::triggered, this,
           &ExportController::ShowSegmentationDialog);
+  Retranslate();
   connect(document_, &Document::resultChanged, this, &ExportController::UpdateActions);
   connect(document_, &Document::takesChanged, this, &ExportController::UpdateActions);
   UpdateActions();
+}
+
+void ExportController::Retranslate() {
+  export_dance_->setText(tr("E&xport Dance…"));
+  export_dance_->setToolTip(tr("Write the dance as BVH, glTF or GLB (scale, mesh, frame range); "
+                               "the same bytes as choros-cli synth (%1)")
+                                .arg(export_dance_->shortcut().toString(QKeySequence::NativeText)));
+  export_segmentation_->setText(tr("Export Se&gmentation…"));
+  export_segmentation_->setToolTip(tr("Write the pattern boundaries of every take as JSON or CSV"));
 }
 
 void ExportController::UpdateActions() {
@@ -165,7 +171,7 @@ void ExportController::ShowExportDialog() {
   if (!result || !result->has_dance()) return;
   const Clip* dance = result->dance_clip();
   ExportDialog dialog(dance->frame_count(), dance->frame_rate_hz, dialog_parent_);
-  dialog.setOptions(last_options_);
+  dialog.SetOptions(last_options_);
   if (dialog.exec() != QDialog::Accepted) return;
   last_options_ = dialog.options();
   ExportDance(last_options_);

@@ -34,6 +34,8 @@ class ExportController : public QObject {
 
   QAction* export_dance_action() { return export_dance_; }
   QAction* export_segmentation_action() { return export_segmentation_; }
+  // Sets the actions' texts with tr() again (the main window calls it on a language change).
+  void Retranslate();
 
   // Runs the project and writes the dance (pure; any thread).
   static Status ExportProjectDance(const Project& project, const ExportOptions& options,

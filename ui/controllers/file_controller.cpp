@@ -37,31 +37,20 @@ QString MotionPatterns() {
 
 FileController::FileController(Document* document, QWidget* dialog_parent, QObject* parent)
     : QObject(parent), document_(document), dialog_parent_(dialog_parent) {
-  open_ = new QAction(TransportIcon(QStringLiteral("open")), tr("&Open…"), this);
+  open_ = new QAction(TransportIcon(QStringLiteral("open")), QString(), this);
   open_->setShortcut(QKeySequence::Open);
-  open_->setToolTip(tr("Open a take, replacing the current ones (%1)")
-                        .arg(open_->shortcut().toString(QKeySequence::NativeText)));
   connect(open_, &QAction::triggered, this, &FileController::ShowOpenDialog);
 
-  add_take_ = new QAction(tr("&Add Take…"), this);
+  add_take_ = new QAction(this);
   add_take_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::ShiftModifier | Qt::Key_O));
-  add_take_->setToolTip(tr("Add another take of the same dancer; all takes feed one graph"));
   connect(add_take_, &QAction::triggered, this, &FileController::ShowAddTakeDialog);
 
-  open_sample_ = new QAction(tr("Open &Sample Dance"), this);
-  open_sample_->setToolTip(tr("The built-in seeded folk dance (16 periods, 3 figures)"));
+  open_sample_ = new QAction(this);
   connect(open_sample_, &QAction::triggered, this, &FileController::OpenSample);
 
-  export_dance_ = new QAction(tr("&Export Dance…"), this);
-  export_dance_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::Key_E));
-  export_dance_->setEnabled(false);
-  connect(export_dance_, &QAction::triggered, this, &FileController::ShowExportDialog);
-  connect(document_, &Document::resultChanged, this, [this] {
-    export_dance_->setEnabled(document_->result() && document_->result()->has_dance());
-  });
-
-  recent_menu_ = new QMenu(tr("Open &Recent"), dialog_parent_);
+  recent_menu_ = new QMenu(dialog_parent_);
   connect(recent_menu_, &QMenu::aboutToShow, this, &FileController::RebuildRecentMenu);
+  Retranslate();
 
   loader_ = new ClipLoader(
       [this](const ClipLoader::Request& request, Result<Clip> clip) {
@@ -73,6 +62,20 @@ FileController::FileController(Document* document, QWidget* dialog_parent, QObje
   });
 }
 
+void FileController::Retranslate() {
+  open_->setText(tr("&Open…"));
+  const QString shortcut = open_->shortcut().toString(QKeySequence::NativeText);
+  open_->setToolTip(
+      projects_ != nullptr
+          ? tr("Open a project or a take, replacing the current session (%1)").arg(shortcut)
+          : tr("Open a take, replacing the current ones (%1)").arg(shortcut));
+  add_take_->setText(tr("&Add Take…"));
+  add_take_->setToolTip(tr("Add another take of the same dancer; all takes feed one graph"));
+  open_sample_->setText(tr("Open &Sample Dance"));
+  open_sample_->setToolTip(tr("The built-in seeded folk dance (16 periods, 3 figures)"));
+  recent_menu_->setTitle(tr("Open &Recent"));
+}
+
 bool FileController::loading() const {
   return loader_->busy() || (projects_ != nullptr && projects_->loading());
 }
@@ -81,7 +84,7 @@ void FileController::CancelLoading() { loader_->Cancel(); }
 
 QWidget* FileController::CreateStatusWidget(QWidget* parent) {
   auto* widget = new TaskStatusWidget(
-      loader_, tr("Stop loading the take; the document stays as it was"), parent);
+      loader_, [] { return tr("Stop loading the take; the document stays as it was"); }, parent);
   widget->setObjectName(QStringLiteral("loadStatus"));
   // Hidden while idle (the recompute's widget keeps its place; this one appears with a load).
   widget->setVisible(loader_->busy());
@@ -114,17 +117,9 @@ void FileController::ShowAddTakeDialog() {
   }
 }
 
-void FileController::ShowExportDialog() {
-  const QString path =
-      QFileDialog::getSaveFileName(dialog_parent_, tr("Export Dance"), QStringLiteral("dance.bvh"),
-                                   tr("BVH (*.bvh);;glTF binary (*.glb)"));
-  if (!path.isEmpty()) ExportDance(path);
-}
-
 void FileController::AttachProjects(ProjectController* projects) {
   projects_ = projects;
-  open_->setToolTip(tr("Open a project or a take, replacing the current session (%1)")
-                        .arg(open_->shortcut().toString(QKeySequence::NativeText)));
+  Retranslate();  // the tool tip now names projects
   connect(projects, &ProjectController::projectPathChanged, this, [](const QString& path) {
     if (!path.isEmpty()) RememberRecent(QFileInfo(path).absoluteFilePath());
   });
@@ -199,21 +194,6 @@ bool FileController::OpenSample() {
   if (clip.name.empty()) clip.name = "sample dance";
   document_->ResetTakes(Take{QString(), std::make_shared<const Clip>(std::move(clip))});
   emit statusMessage(tr("Built-in sample dance"));
-  return true;
-}
-
-bool FileController::ExportDance(const QString& path) {
-  const auto& result = document_->result();
-  if (!result || !result->has_dance()) {
-    emit errorOccurred(tr("Cannot export"), tr("there is no synthesised dance yet"));
-    return false;
-  }
-  const Status status = SaveClip(path.toStdString(), *result->dance_clip());
-  if (!status.ok()) {
-    emit errorOccurred(tr("Cannot export"), QString::fromStdString(status.error().Format()));
-    return false;
-  }
-  emit statusMessage(tr("Exported %1").arg(QFileInfo(path).fileName()));
   return true;
 }
 

@@ -1,7 +1,7 @@
 // FileController: File menu behaviour. Open (a take starts a new project: the previous project's
 // settings, music included, are reset to the defaults, after the offer to save unsaved changes),
 // Add Take (the explicit way to add a take to the current project), the built-in
-// sample dance, recent files (QSettings "recentFiles"), export of the dance. Every take load goes
+// sample dance, recent files (QSettings "recentFiles"). Every take load goes
 // through core LoadClip on a worker thread (ClipLoader): OpenFile / AddTakeFile return once the
 // load is queued, the window stays responsive, the status bar shows progress and Cancel
 // (CreateStatusWidget), and the loaded clip then enters the document exactly as a synchronous load
@@ -44,9 +44,12 @@ class FileController : public QObject {
   QAction* open_action() { return open_; }
   QAction* add_take_action() { return add_take_; }
   QAction* open_sample_action() { return open_sample_; }
-  QAction* export_dance_action() { return export_dance_; }
   // Filled on demand from QSettings.
   QMenu* recent_menu() { return recent_menu_; }
+
+  // Sets the actions' and menu's texts with tr() again (the main window calls it on a language
+  // change).
+  void Retranslate();
 
   // .choros projects go to `projects` (and join the recent files when opened or saved).
   void AttachProjects(ProjectController* projects);
@@ -73,7 +76,6 @@ class FileController : public QObject {
   // Label, progress bar and Cancel for the status bar (a TaskStatusWidget), shown while loading.
   QWidget* CreateStatusWidget(QWidget* parent);
   bool OpenSample();
-  bool ExportDance(const QString& path);
   [[nodiscard]] static QStringList RecentFiles();
   // File-dialog filter built from core's LoadableExtensions().
   [[nodiscard]] static QString OpenFilter();
@@ -88,7 +90,6 @@ class FileController : public QObject {
  private:
   void ShowOpenDialog();
   void ShowAddTakeDialog();
-  void ShowExportDialog();
   void RebuildRecentMenu();
   void OpenRecent(const QString& path);
   static void RememberRecent(const QString& path);
@@ -102,7 +103,6 @@ class FileController : public QObject {
   QAction* open_ = nullptr;
   QAction* add_take_ = nullptr;
   QAction* open_sample_ = nullptr;
-  QAction* export_dance_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   ClipLoader* loader_ = nullptr;
 };

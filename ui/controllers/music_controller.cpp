@@ -38,11 +38,8 @@ MusicController::MusicController(Document* document, QWidget* dialog_parent, Ins
       inspector_(inspector),
       track_(track) {
   setObjectName(QStringLiteral("musicController"));
-  load_ = new QAction(tr("Load &Music…"), this);
+  load_ = new QAction(this);
   load_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::ShiftModifier | Qt::Key_M));
-  load_->setToolTip(tr("Load a music file: its waveform and beats appear under the timeline, it "
-                       "plays with the dance and the dance follows its beat (%1)")
-                        .arg(load_->shortcut().toString(QKeySequence::NativeText)));
   connect(load_, &QAction::triggered, this, [this] {
     QSettings settings;
     const QString dir = settings.value(QStringLiteral("music/lastDir")).toString();
@@ -53,8 +50,7 @@ MusicController::MusicController(Document* document, QWidget* dialog_parent, Ins
     settings.setValue(QStringLiteral("music/lastDir"), QFileInfo(path).absolutePath());
     LoadFile(path);
   });
-  remove_ = new QAction(tr("Remove Music"), this);
-  remove_->setToolTip(tr("Forget the music: no waveform, no playback, no beat sync"));
+  remove_ = new QAction(this);
   connect(remove_, &QAction::triggered, this, &MusicController::RemoveMusic);
 
   connect(&job_, &BackgroundJob::progressChanged, this, &MusicController::progressChanged);
@@ -65,7 +61,7 @@ MusicController::MusicController(Document* document, QWidget* dialog_parent, Ins
   connect(document_, &Document::musicChanged, this, &MusicController::RefreshViews);
   connect(document_, &Document::resultChanged, this, &MusicController::RefreshViews);
   connect(document_, &Document::currentFrameChanged, this, [this](int frame) {
-    if (track_ != nullptr) track_->setPlayheadFrame(frame);
+    if (track_ != nullptr) track_->SetPlayheadFrame(frame);
   });
   if (track_ != nullptr) {
     connect(track_, &MusicTrack::frameScrubbed, document_, &Document::SetCurrentFrame);
@@ -77,16 +73,24 @@ MusicController::MusicController(Document* document, QWidget* dialog_parent, Ins
                                      tr("Set Downbeat"));
     });
   }
-  if (inspector_ != nullptr) {
-    // The tempo read-out is built here, from several tr() pieces and numbers: build it again in
-    // the new language and locale (the live retranslation cannot match the joined text).
-    connect(inspector_, &Inspector::languageChanged, this, &MusicController::RefreshViews);
-  }
   UpdateActions();
   SyncWithSettings();
+  Retranslate();
 }
 
 MusicController::~MusicController() = default;
+
+void MusicController::Retranslate() {
+  load_->setText(tr("Load &Music…"));
+  load_->setToolTip(tr("Load a music file: its waveform and beats appear under the timeline, it "
+                       "plays with the dance and the dance follows its beat (%1)")
+                        .arg(load_->shortcut().toString(QKeySequence::NativeText)));
+  remove_->setText(tr("Remove Music"));
+  remove_->setToolTip(tr("Forget the music: no waveform, no playback, no beat sync"));
+  // The tempo read-out is built here from several tr() pieces and numbers: again in the new
+  // language and locale.
+  RefreshViews();
+}
 
 bool MusicController::IsAudioPath(const QString& path) {
   static const QStringList kExtensions = {QStringLiteral("wav"),  QStringLiteral("flac"),
@@ -224,7 +228,7 @@ void MusicController::RefreshViews() {
   const std::optional<MusicSettings>& settings = document_->settings().music;
   const BeatSyncPlan* plan = result && result->beat_plan ? &*result->beat_plan : nullptr;
   if (track_ != nullptr) {
-    track_->setMusic(music);
+    track_->SetMusic(music);
     if (music) {
       // Strong markers where patterns start: every b-th beat from the downbeat, b = the plan's
       // beats per pattern (the user's choice, else 4 until a plan exists).
@@ -233,9 +237,9 @@ void MusicController::RefreshViews() {
       // The plan's downbeat is the one its seams follow (the fitted grid when none is set).
       double downbeat_s = settings ? settings->downbeat_s : 0.0;
       if (plan != nullptr) downbeat_s = std::max(plan->downbeat_s, 0.0);
-      track_->setDownbeats(DownbeatIndices(music->analysis->tempo.beat_times_s, downbeat_s, beats));
+      track_->SetDownbeats(DownbeatIndices(music->analysis->tempo.beat_times_s, downbeat_s, beats));
     }
-    track_->setPlayheadFrame(document_->current_frame());
+    track_->SetPlayheadFrame(document_->current_frame());
   }
   if (inspector_ != nullptr) {
     if (!music) {
@@ -260,8 +264,8 @@ void MusicController::RefreshViews() {
 }
 
 QWidget* MusicController::CreateStatusWidget(QWidget* parent) {
-  auto* widget =
-      new TaskStatusWidget(this, tr("Stop analysing the music; the previous music stays"), parent);
+  auto* widget = new TaskStatusWidget(
+      this, [] { return tr("Stop analysing the music; the previous music stays"); }, parent);
   widget->setObjectName(QStringLiteral("musicStatus"));
   widget->cancel_button()->setObjectName(QStringLiteral("musicCancel"));
   // Hidden while idle; keeps its place in the status bar when it hides.

@@ -40,6 +40,9 @@ class MusicController : public QObject {
 
   QAction* load_action() { return load_; }
   QAction* remove_action() { return remove_; }
+  // Sets the actions' texts and the tempo read-out with tr() again (the main window calls it on a
+  // language change).
+  void Retranslate();
 
   // File extensions (lower case, no dot) Load Music and drag-and-drop accept.
   static bool IsAudioPath(const QString& path);

@@ -24,9 +24,9 @@ constexpr qint64 kSettleMs = 300;
 MusicPlayer::MusicPlayer(Document* document, PlaybackController* playback, QObject* parent)
     : QObject(parent), document_(document), playback_(playback) {
   setObjectName(QStringLiteral("musicPlayer"));
-  mute_ = new QAction(tr("Mute Music"), this);
+  mute_ = new QAction(this);
   mute_->setCheckable(true);
-  mute_->setToolTip(tr("Play the dance without its music"));
+  Retranslate();
   connect(mute_, &QAction::toggled, this, [this](bool muted) {
     if (output_ != nullptr) output_->setMuted(muted);
   });
@@ -35,6 +35,11 @@ MusicPlayer::MusicPlayer(Document* document, PlaybackController* playback, QObje
   connect(document_, &Document::displayedClipChanged, this, &MusicPlayer::Update);
   connect(document_, &Document::musicChanged, this, &MusicPlayer::Update);
   connect(document_, &Document::currentFrameChanged, this, &MusicPlayer::Update);
+}
+
+void MusicPlayer::Retranslate() {
+  mute_->setText(tr("Mute Music"));
+  mute_->setToolTip(tr("Play the dance without its music"));
 }
 
 MusicPlayer::~MusicPlayer() {

@@ -35,6 +35,8 @@ class MusicPlayer : public QObject {
   ~MusicPlayer() override;
 
   QAction* mute_action() { return mute_; }
+  // Sets the action's texts with tr() again (the main window calls it on a language change).
+  void Retranslate();
   // False when there is no audio output (or the media backend failed): playback stays silent.
   [[nodiscard]] bool audio_available() const { return player_ != nullptr; }
   // True while the music is meant to sound (the audio may still be starting).

@@ -14,35 +14,32 @@ PlaybackController::PlaybackController(Document* document, QObject* parent)
   timer_.setInterval(8);
   connect(&timer_, &QTimer::timeout, this, &PlaybackController::Tick);
 
-  play_pause_ = MakeAction(tr("Play / Pause"), QKeySequence(Qt::Key_Space), QStringLiteral("play"));
+  play_pause_ = MakeAction(QKeySequence(Qt::Key_Space), QStringLiteral("play"));
   connect(play_pause_, &QAction::triggered, this, &PlaybackController::TogglePlay);
-  shuttle_back_ = MakeAction(tr("Shuttle Backward"), QKeySequence(Qt::Key_J));
+  shuttle_back_ = MakeAction(QKeySequence(Qt::Key_J));
   connect(shuttle_back_, &QAction::triggered, this, &PlaybackController::ShuttleBack);
-  pause_ = MakeAction(tr("Pause"), QKeySequence(Qt::Key_K));
+  pause_ = MakeAction(QKeySequence(Qt::Key_K));
   connect(pause_, &QAction::triggered, this, &PlaybackController::Pause);
-  shuttle_forward_ = MakeAction(tr("Shuttle Forward"), QKeySequence(Qt::Key_L));
+  shuttle_forward_ = MakeAction(QKeySequence(Qt::Key_L));
   connect(shuttle_forward_, &QAction::triggered, this, &PlaybackController::ShuttleForward);
-  step_back_ =
-      MakeAction(tr("Previous Frame"), QKeySequence(Qt::Key_Left), QStringLiteral("step_back"));
+  step_back_ = MakeAction(QKeySequence(Qt::Key_Left), QStringLiteral("step_back"));
   connect(step_back_, &QAction::triggered, this, [this] { Step(-1); });
-  step_forward_ =
-      MakeAction(tr("Next Frame"), QKeySequence(Qt::Key_Right), QStringLiteral("step_forward"));
+  step_forward_ = MakeAction(QKeySequence(Qt::Key_Right), QStringLiteral("step_forward"));
   connect(step_forward_, &QAction::triggered, this, [this] { Step(1); });
-  to_start_ = MakeAction(tr("Go to Start"), QKeySequence(Qt::ShiftModifier | Qt::Key_Left),
-                         QStringLiteral("to_start"));
+  to_start_ =
+      MakeAction(QKeySequence(Qt::ShiftModifier | Qt::Key_Left), QStringLiteral("to_start"));
   connect(to_start_, &QAction::triggered, this, &PlaybackController::GoToStart);
-  to_end_ = MakeAction(tr("Go to End"), QKeySequence(Qt::ShiftModifier | Qt::Key_Right),
-                       QStringLiteral("to_end"));
+  to_end_ = MakeAction(QKeySequence(Qt::ShiftModifier | Qt::Key_Right), QStringLiteral("to_end"));
   connect(to_end_, &QAction::triggered, this, &PlaybackController::GoToEnd);
-  previous_boundary_ = MakeAction(tr("Previous Pattern Boundary"), QKeySequence(Qt::Key_Up));
+  previous_boundary_ = MakeAction(QKeySequence(Qt::Key_Up));
   connect(previous_boundary_, &QAction::triggered, this, &PlaybackController::GoToPreviousBoundary);
-  next_boundary_ = MakeAction(tr("Next Pattern Boundary"), QKeySequence(Qt::Key_Down));
+  next_boundary_ = MakeAction(QKeySequence(Qt::Key_Down));
   connect(next_boundary_, &QAction::triggered, this, &PlaybackController::GoToNextBoundary);
-  loop_action_ = MakeAction(tr("Loop Playback"), QKeySequence(Qt::ControlModifier | Qt::Key_L),
-                            QStringLiteral("loop"));
+  loop_action_ = MakeAction(QKeySequence(Qt::ControlModifier | Qt::Key_L), QStringLiteral("loop"));
   loop_action_->setCheckable(true);
   loop_action_->setChecked(loop_);
   connect(loop_action_, &QAction::toggled, this, &PlaybackController::SetLoop);
+  Retranslate();
 
   connect(document_, &Document::displayedClipChanged, this, [this] {
     if (playing_) StartClock();
@@ -53,14 +50,33 @@ PlaybackController::PlaybackController(Document* document, QObject* parent)
   });
 }
 
-QAction* PlaybackController::MakeAction(const QString& text, const QKeySequence& key,
-                                        const QString& icon) {
-  auto* action = new QAction(text, this);
+QAction* PlaybackController::MakeAction(const QKeySequence& key, const QString& icon) {
+  auto* action = new QAction(this);
   action->setShortcut(key);
   action->setShortcutContext(Qt::WindowShortcut);
-  action->setToolTip(QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
   if (!icon.isEmpty()) action->setIcon(TransportIcon(icon));
   return action;
+}
+
+void PlaybackController::Retranslate() {
+  const std::pair<QAction*, QString> texts[] = {
+      {play_pause_, tr("Play / Pause")},
+      {shuttle_back_, tr("Shuttle Backward")},
+      {pause_, tr("Pause")},
+      {shuttle_forward_, tr("Shuttle Forward")},
+      {step_back_, tr("Previous Frame")},
+      {step_forward_, tr("Next Frame")},
+      {to_start_, tr("Go to Start")},
+      {to_end_, tr("Go to End")},
+      {previous_boundary_, tr("Previous Pattern Boundary")},
+      {next_boundary_, tr("Next Pattern Boundary")},
+      {loop_action_, tr("Loop Playback")},
+  };
+  for (const auto& [action, text] : texts) {
+    action->setText(text);
+    action->setToolTip(
+        QStringLiteral("%1 (%2)").arg(text, action->shortcut().toString(QKeySequence::NativeText)));
+  }
 }
 
 std::vector<QAction*> PlaybackController::actions() const {

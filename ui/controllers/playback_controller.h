@@ -42,6 +42,8 @@ class PlaybackController : public QObject {
   QAction* loop_action() { return loop_action_; }
   // Every action above, in menu order.
   [[nodiscard]] std::vector<QAction*> actions() const;
+  // Sets the actions' texts with tr() again (the main window calls it on a language change).
+  void Retranslate();
 
  public slots:
   void Play();
@@ -63,7 +65,7 @@ class PlaybackController : public QObject {
   void loopChanged(bool loop);
 
  private:
-  QAction* MakeAction(const QString& text, const QKeySequence& key, const QString& icon = {});
+  QAction* MakeAction(const QKeySequence& key, const QString& icon = {});
   void StartClock();
   void Tick();
   void SetPlaying(bool playing);

@@ -39,36 +39,29 @@ ProjectController::ProjectController(Document* document, QWidget* dialog_parent,
   recovery_dir_ = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
                   QStringLiteral("/recovery");
 
-  new_ = new QAction(tr("&New Project"), this);
+  new_ = new QAction(this);
   new_->setShortcut(QKeySequence::New);
-  new_->setToolTip(tr("Close the takes and start an empty project"));
   connect(new_, &QAction::triggered, this, &ProjectController::NewProject);
 
-  open_ = new QAction(tr("Open &Project…"), this);
+  open_ = new QAction(this);
   open_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::AltModifier | Qt::Key_O));
-  open_->setToolTip(tr("Open a .choros project: takes, settings, edits and pins"));
   connect(open_, &QAction::triggered, this, [this] {
     if (!MaybeSave()) return;
     QString path;
     if (RunChooser(false, &path)) OpenProject(path);
   });
 
-  save_ = new QAction(tr("&Save Project"), this);
+  save_ = new QAction(this);
   save_->setShortcut(QKeySequence::Save);
   connect(save_, &QAction::triggered, this, &ProjectController::Save);
 
-  save_as_ = new QAction(tr("Save Project &As…"), this);
+  save_as_ = new QAction(this);
   save_as_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::ShiftModifier | Qt::Key_S));
   connect(save_as_, &QAction::triggered, this, [this] {
     QString path;
     if (RunChooser(true, &path)) SaveAs(path);
   });
-  for (QAction* action : {new_, open_, save_, save_as_}) {
-    const QString tip =
-        action->toolTip().isEmpty() ? action->text().remove(QLatin1Char('&')) : action->toolTip();
-    action->setToolTip(
-        QStringLiteral("%1 (%2)").arg(tip, action->shortcut().toString(QKeySequence::NativeText)));
-  }
+  Retranslate();
   auto update = [this] {
     const bool has_takes = !document_->takes().empty();
     save_->setEnabled(has_takes);
@@ -150,9 +143,26 @@ bool ProjectController::loading() const { return loader_->busy(); }
 
 void ProjectController::CancelLoading() { loader_->Cancel(); }
 
+void ProjectController::Retranslate() {
+  new_->setText(tr("&New Project"));
+  open_->setText(tr("Open &Project…"));
+  save_->setText(tr("&Save Project"));
+  save_as_->setText(tr("Save Project &As…"));
+  const std::pair<QAction*, QString> tips[] = {
+      {new_, tr("Close the takes and start an empty project")},
+      {open_, tr("Open a .choros project: takes, settings, edits and pins")},
+      {save_, save_->text().remove(QLatin1Char('&'))},
+      {save_as_, save_as_->text().remove(QLatin1Char('&'))},
+  };
+  for (const auto& [action, tip] : tips) {
+    action->setToolTip(
+        QStringLiteral("%1 (%2)").arg(tip, action->shortcut().toString(QKeySequence::NativeText)));
+  }
+}
+
 QWidget* ProjectController::CreateStatusWidget(QWidget* parent) {
   auto* widget = new TaskStatusWidget(
-      loader_, tr("Stop opening the project; the document stays as it was"), parent);
+      loader_, [] { return tr("Stop opening the project; the document stays as it was"); }, parent);
   widget->setObjectName(QStringLiteral("projectLoadStatus"));
   // Hidden while idle, like the take loader's widget.
   widget->setVisible(loader_->busy());

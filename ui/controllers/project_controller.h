@@ -57,6 +57,8 @@ class ProjectController : public QObject {
   QAction* open_action() { return open_; }
   QAction* save_action() { return save_; }
   QAction* save_as_action() { return save_as_; }
+  // Sets the actions' texts with tr() again (the main window calls it on a language change).
+  void Retranslate();
 
   Hooks& hooks() { return hooks_; }
   [[nodiscard]] const QString& project_path() const { return project_path_; }

@@ -21,15 +21,13 @@ QString WithShortcut(const QString& text, const QAction* action) {
 ViewController::ViewController(Document* document, Viewport* viewport, QObject* parent)
     : QObject(parent), document_(document), viewport_(viewport) {
   source_group_ = new QActionGroup(this);
-  show_take_ = new QAction(tr("Source &Take"), source_group_);
+  show_take_ = new QAction(source_group_);
   show_take_->setCheckable(true);
   show_take_->setChecked(true);
   show_take_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::Key_1));
-  show_take_->setToolTip(WithShortcut(tr("Show the captured take"), show_take_));
-  show_dance_ = new QAction(tr("Synthesised &Dance"), source_group_);
+  show_dance_ = new QAction(source_group_);
   show_dance_->setCheckable(true);
   show_dance_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::Key_2));
-  show_dance_->setToolTip(WithShortcut(tr("Show the synthesised dance"), show_dance_));
   connect(show_take_, &QAction::triggered, this,
           [this] { document_->SetViewSource(ViewSource::kTake); });
   connect(show_dance_, &QAction::triggered, this,
@@ -38,20 +36,17 @@ ViewController::ViewController(Document* document, Viewport* viewport, QObject* 
   connect(document_, &Document::displayedClipChanged, this, &ViewController::UpdateSourceActions);
 
   QSettings settings;
-  follow_root_ = new QAction(tr("&Follow Root"), this);
+  follow_root_ = new QAction(this);
   follow_root_->setCheckable(true);
   follow_root_->setShortcut(QKeySequence(Qt::ShiftModifier | Qt::Key_F));
-  follow_root_->setToolTip(WithShortcut(tr("Camera travels with the dancer"), follow_root_));
-  trajectory_ = new QAction(tr("Root &Trajectory"), this);
+  trajectory_ = new QAction(this);
   trajectory_->setCheckable(true);
   trajectory_->setChecked(settings.value(QStringLiteral("viewport/trajectory"), true).toBool());
-  trajectory_->setToolTip(tr("Show the path of the root on the ground"));
-  maya_navigation_ = new QAction(tr("&Maya Navigation (Alt+LMB/MMB/RMB)"), this);
+  maya_navigation_ = new QAction(this);
   maya_navigation_->setCheckable(true);
   maya_navigation_->setChecked(
       settings.value(QStringLiteral("viewport/mayaNavigation"), false).toBool());
-  maya_navigation_->setToolTip(
-      tr("Alt+LMB orbit, Alt+MMB pan, Alt+RMB zoom instead of Blender's MMB, Shift+MMB, wheel"));
+  Retranslate();
 
   if (viewport_ != nullptr) {
     connect(follow_root_, &QAction::toggled, viewport_, &Viewport::SetFollowRoot);
@@ -73,6 +68,21 @@ ViewController::ViewController(Document* document, Viewport* viewport, QObject* 
   UpdateSourceActions();
 }
 
+void ViewController::Retranslate() {
+  show_take_->setText(tr("Source &Take"));
+  show_take_->setToolTip(WithShortcut(tr("Show the captured take"), show_take_));
+  show_dance_->setText(tr("Synthesised &Dance"));
+  show_dance_->setToolTip(WithShortcut(tr("Show the synthesised dance"), show_dance_));
+  follow_root_->setText(tr("&Follow Root"));
+  follow_root_->setToolTip(WithShortcut(tr("Camera travels with the dancer"), follow_root_));
+  trajectory_->setText(tr("Root &Trajectory"));
+  trajectory_->setToolTip(tr("Show the path of the root on the ground"));
+  maya_navigation_->setText(tr("&Maya Navigation (Alt+LMB/MMB/RMB)"));
+  maya_navigation_->setToolTip(
+      tr("Alt+LMB orbit, Alt+MMB pan, Alt+RMB zoom instead of Blender's MMB, Shift+MMB, wheel"));
+  if (take_selector_ != nullptr) take_selector_->setToolTip(tr("Current take"));
+}
+
 void ViewController::UpdateSourceActions() {
   const bool has_dance = document_->result() && document_->result()->has_dance();
   show_dance_->setEnabled(has_dance);
@@ -84,6 +94,7 @@ void ViewController::UpdateSourceActions() {
 QComboBox* ViewController::CreateTakeSelector(QWidget* parent) {
   auto* box = new QComboBox(parent);
   box->setObjectName(QStringLiteral("takeSelector"));
+  take_selector_ = box;
   box->setToolTip(tr("Current take"));
   box->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   auto refill = [this, box] {

@@ -26,8 +26,11 @@ class ViewController : public QObject {
   QAction* follow_root_action() { return follow_root_; }
   QAction* trajectory_action() { return trajectory_; }
   QAction* maya_navigation_action() { return maya_navigation_; }
-  // Current-take selector for the tool bar (hidden with a single take).
+  // Current-take selector for the tool bar (disabled with a single take).
   QComboBox* CreateTakeSelector(class QWidget* parent);
+  // Sets the actions' (and the take selector's) texts with tr() again (the main window calls it
+  // on a language change).
+  void Retranslate();
 
  private:
   void UpdateSourceActions();
@@ -40,6 +43,7 @@ class ViewController : public QObject {
   QAction* follow_root_ = nullptr;
   QAction* trajectory_ = nullptr;
   QAction* maya_navigation_ = nullptr;
+  QComboBox* take_selector_ = nullptr;
 };
 
 }  // namespace choros::ui

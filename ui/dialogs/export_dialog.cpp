@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -19,22 +20,24 @@ namespace choros::ui {
 
 ExportDialog::ExportDialog(int frame_count, double frame_rate_hz, QWidget* parent)
     : QDialog(parent), frame_count_(frame_count), frame_rate_hz_(frame_rate_hz) {
-  setWindowTitle(tr("Export Dance"));
   auto* form = new QFormLayout(this);
+  const auto add_row = [this, form](QLabel*& label, auto* field) {
+    label = new QLabel(this);
+    form->addRow(label, field);
+  };
 
   auto* file_row = new QHBoxLayout;
   path_ = new QLineEdit(this);
   path_->setObjectName(QStringLiteral("exportPath"));
-  auto* browse = new QPushButton(tr("Browse…"), this);
-  connect(browse, &QPushButton::clicked, this, &ExportDialog::Browse);
+  browse_ = new QPushButton(this);
+  connect(browse_, &QPushButton::clicked, this, &ExportDialog::Browse);
   file_row->addWidget(path_, 1);
-  file_row->addWidget(browse);
-  form->addRow(tr("File:"), file_row);
+  file_row->addWidget(browse_);
+  add_row(file_label_, file_row);
 
   format_ = new QComboBox(this);
-  format_->addItem(tr("BVH (.bvh)"), QStringLiteral("bvh"));
-  format_->addItem(tr("glTF (.gltf + .bin)"), QStringLiteral("gltf"));
-  format_->addItem(tr("glTF binary (.glb)"), QStringLiteral("glb"));
+  for (const char* ext : {"bvh", "gltf", "glb"})
+    format_->addItem(QString(), QString::fromLatin1(ext));
   connect(format_, &QComboBox::currentIndexChanged, this, [this] {
     const QString ext = format_->currentData().toString();
     QFileInfo info(path_->text());
@@ -44,23 +47,19 @@ ExportDialog::ExportDialog(int frame_count, double frame_rate_hz, QWidget* paren
     }
     mesh_->setEnabled(ext != QStringLiteral("bvh"));
   });
-  form->addRow(tr("Format:"), format_);
+  add_row(format_label_, format_);
 
   scale_ = new QDoubleSpinBox(this);
   scale_->setDecimals(4);
   scale_->setRange(0.0, 1000.0);
   scale_->setSingleStep(0.01);
-  scale_->setSpecialValueText(tr("Default"));
-  scale_->setToolTip(
-      tr("Multiplies every length (0.01: centimetres to metres). Default: the "
-         "format's usual units"));
-  form->addRow(tr("Scale:"), scale_);
+  add_row(scale_label_, scale_);
 
-  mesh_ = new QCheckBox(tr("Include a skinned stick-figure mesh"), this);
+  mesh_ = new QCheckBox(this);
   mesh_->setChecked(true);
   // Only glTF carries a mesh; the format's signal keeps this in step from here on.
   mesh_->setEnabled(format_->currentData().toString() != QStringLiteral("bvh"));
-  form->addRow(tr("Mesh:"), mesh_);
+  add_row(mesh_label_, mesh_);
 
   auto* range_row = new QHBoxLayout;
   first_frame_ = new QSpinBox(this);
@@ -73,19 +72,44 @@ ExportDialog::ExportDialog(int frame_count, double frame_rate_hz, QWidget* paren
   range_row->addWidget(new QLabel(QStringLiteral("–"), this));
   range_row->addWidget(end_frame_);
   range_row->addWidget(range_label_, 1);
-  form->addRow(tr("Frames:"), range_row);
+  add_row(frames_label_, range_row);
   connect(first_frame_, &QSpinBox::valueChanged, this, &ExportDialog::SyncRangeLabel);
   connect(end_frame_, &QSpinBox::valueChanged, this, &ExportDialog::SyncRangeLabel);
-  SyncRangeLabel();
 
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-  buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
+  ok_ = buttons->button(QDialogButtonBox::Ok);
   connect(buttons, &QDialogButtonBox::accepted, this, [this] {
     if (!path_->text().isEmpty() && first_frame_->value() < end_frame_->value()) accept();
   });
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   form->addRow(buttons);
   connect(path_, &QLineEdit::textChanged, this, &ExportDialog::SyncFormat);
+  Retranslate();
+}
+
+void ExportDialog::Retranslate() {
+  setWindowTitle(tr("Export Dance"));
+  browse_->setText(tr("Browse…"));
+  file_label_->setText(tr("File:"));
+  format_->setItemText(format_->findData(QStringLiteral("bvh")), tr("BVH (.bvh)"));
+  format_->setItemText(format_->findData(QStringLiteral("gltf")), tr("glTF (.gltf + .bin)"));
+  format_->setItemText(format_->findData(QStringLiteral("glb")), tr("glTF binary (.glb)"));
+  format_label_->setText(tr("Format:"));
+  scale_->setSpecialValueText(tr("Default"));
+  scale_->setToolTip(
+      tr("Multiplies every length (0.01: centimetres to metres). Default: the "
+         "format's usual units"));
+  scale_label_->setText(tr("Scale:"));
+  mesh_->setText(tr("Include a skinned stick-figure mesh"));
+  mesh_label_->setText(tr("Mesh:"));
+  frames_label_->setText(tr("Frames:"));
+  ok_->setText(tr("Export"));
+  SyncRangeLabel();
+}
+
+void ExportDialog::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) Retranslate();
+  QDialog::changeEvent(event);
 }
 
 void ExportDialog::Browse() {
@@ -106,7 +130,7 @@ void ExportDialog::SyncRangeLabel() {
       tr("%1 frames, %2 s").arg(frames).arg(FormatFixed(frames / frame_rate_hz_, 2)));
 }
 
-void ExportDialog::setOptions(const ExportOptions& options) {
+void ExportDialog::SetOptions(const ExportOptions& options) {
   path_->setText(options.path);
   scale_->setValue(options.scale.value_or(0.0));
   mesh_->setChecked(options.mesh);

@@ -10,6 +10,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 class QSpinBox;
 
 namespace choros::ui {
@@ -31,10 +32,14 @@ class ExportDialog : public QDialog {
  public:
   ExportDialog(int frame_count, double frame_rate_hz, QWidget* parent = nullptr);
 
-  void setOptions(const ExportOptions& options);
+  void SetOptions(const ExportOptions& options);
   [[nodiscard]] ExportOptions options() const;
 
+ protected:
+  void changeEvent(QEvent* event) override;  // LanguageChange: Retranslate()
+
  private:
+  void Retranslate();
   void Browse();
   void SyncFormat();
   void SyncRangeLabel();
@@ -48,6 +53,13 @@ class ExportDialog : public QDialog {
   QSpinBox* first_frame_ = nullptr;
   QSpinBox* end_frame_ = nullptr;
   QLabel* range_label_ = nullptr;
+  QPushButton* browse_ = nullptr;
+  QPushButton* ok_ = nullptr;
+  QLabel* file_label_ = nullptr;
+  QLabel* format_label_ = nullptr;
+  QLabel* scale_label_ = nullptr;
+  QLabel* mesh_label_ = nullptr;
+  QLabel* frames_label_ = nullptr;
 };
 
 }  // namespace choros::ui

@@ -44,7 +44,7 @@ AnalysisBinding::AnalysisBinding(Document* document, TimelineView* timeline, Gra
   }
   if (plots_ != nullptr) {
     connect(plots_->energy(), &EnergyPlot::pairClicked, document_, &Document::SetSelectedPattern);
-    connect(document_, &Document::selectedJointChanged, plots_->channel(), &ChannelPlot::showJoint);
+    connect(document_, &Document::selectedJointChanged, plots_->channel(), &ChannelPlot::ShowJoint);
     connect(plots_->spectrum(), &SpectrumPlot::periodsPicked, this, [this](int periods) {
       if (inspector_ == nullptr) return;
       PipelineParameters parameters = inspector_->parameters();
@@ -100,16 +100,16 @@ void AnalysisBinding::refreshResult() {
   }
   if (graph_ != nullptr) {
     if (result && result->dance) {
-      graph_->setGraph(
+      graph_->SetGraph(
           MakeGraphViewData(*result->dance, document_->settings().synthesis.graph.max_degree));
-      graph_->setWalk(result->dance->walk.patterns);
+      graph_->SetWalk(result->dance->walk.patterns);
     } else {
-      graph_->setGraph({});
-      graph_->setWalk({});
+      graph_->SetGraph({});
+      graph_->SetWalk({});
     }
   }
   if (plots_ != nullptr) {
-    plots_->energy()->setEnergies(result ? MakePairEnergyData(*result)
+    plots_->energy()->SetEnergies(result ? MakePairEnergyData(*result)
                                          : std::vector<PairEnergyData>());
     stitching_plot_stale_ = true;
     refreshStitchingPlot();
@@ -133,11 +133,11 @@ void AnalysisBinding::refreshTimeline() {
     AddSeamQuality(*document_->result()->dance, document_->fidelity().get(), data);
   }
   const bool has_dance = !data.tracks.empty() && data.tracks.back().synthesised;
-  timeline_->setData(std::move(data));
-  timeline_->setActiveTrack(document_->showing_dance() && has_dance
+  timeline_->SetData(std::move(data));
+  timeline_->SetActiveTrack(document_->showing_dance() && has_dance
                                 ? static_cast<int>(document_->takes().size())
                                 : document_->current_take());
-  timeline_->setPlayheadFrame(document_->current_frame());
+  timeline_->SetPlayheadFrame(document_->current_frame());
 }
 
 void AnalysisBinding::refreshSpectrum() {
@@ -146,12 +146,12 @@ void AnalysisBinding::refreshSpectrum() {
   const int take = document_->current_take();
   if (result && take >= 0 && take < static_cast<int>(result->segmentations.size())) {
     const SegmentationSettings& settings = document_->settings().segmentation;
-    plots_->spectrum()->setSpectrum(
+    plots_->spectrum()->SetSpectrum(
         MakeSpectrumData(result->segmentations[static_cast<size_t>(take)], takeFrameRate(),
                          settings.periods.has_value() || settings.period_s.has_value()));
     return;
   }
-  plots_->spectrum()->setSpectrum({});
+  plots_->spectrum()->SetSpectrum({});
 }
 
 void AnalysisBinding::refreshStitchingPlot() {
@@ -174,18 +174,18 @@ void AnalysisBinding::refreshStitchingPlot() {
         AssembleDance(dance->patterns, dance->walk.patterns, dance->clip.frame_count(),
                       settings.target_frames, assembly, TaskContext(), dance->sources.get());
     std::shared_ptr<const Clip> after(dance, &dance->clip);
-    plots_->channel()->setSignals(
+    plots_->channel()->SetSignals(
         before.ok() ? std::make_shared<const Clip>(std::move(before.value().clip)) : nullptr, after,
         dance->seams);
     return;
   }
-  plots_->channel()->setSignals(nullptr, nullptr, {});
+  plots_->channel()->SetSignals(nullptr, nullptr, {});
 }
 
 void AnalysisBinding::refreshFrame(int frame) {
-  if (timeline_ != nullptr) timeline_->setPlayheadFrame(frame);
+  if (timeline_ != nullptr) timeline_->SetPlayheadFrame(frame);
   const bool dance = document_->showing_dance();
-  if (plots_ != nullptr) plots_->channel()->setPlayheadFrame(dance ? frame : -1);
+  if (plots_ != nullptr) plots_->channel()->SetPlayheadFrame(dance ? frame : -1);
   if (graph_ != nullptr) {
     int index = -1;
     const std::shared_ptr<const PipelineResult>& result = document_->result();
@@ -193,13 +193,13 @@ void AnalysisBinding::refreshFrame(int frame) {
       const std::vector<int>& seams = result->dance->seams;
       index = static_cast<int>(std::upper_bound(seams.begin(), seams.end(), frame) - seams.begin());
     }
-    graph_->setCurrentWalkIndex(index);
+    graph_->SetCurrentWalkIndex(index);
   }
 }
 
 void AnalysisBinding::refreshSelection(int pattern) {
-  if (timeline_ != nullptr) timeline_->setSelectedPattern(pattern);
-  if (graph_ != nullptr) graph_->setSelectedPattern(pattern);
+  if (timeline_ != nullptr) timeline_->SetSelectedPattern(pattern);
+  if (graph_ != nullptr) graph_->SetSelectedPattern(pattern);
 }
 
 }  // namespace choros::ui

@@ -11,22 +11,26 @@ namespace choros::ui {
 
 QualityBinding::QualityBinding(Document* document, QualityPanel* panel, QObject* parent)
     : QObject(parent), document_(document), panel_(panel) {
-  jump_ = new QAction(tr("Jump to &Worst Seam"), this);
+  jump_ = new QAction(this);
   jump_->setObjectName(QStringLiteral("jumpToWorstSeamAction"));
-  const QKeySequence key(Qt::ControlModifier | Qt::Key_J);
-  jump_->setShortcut(key);
+  jump_->setShortcut(QKeySequence(Qt::ControlModifier | Qt::Key_J));
   jump_->setShortcutContext(Qt::WindowShortcut);
-  jump_->setToolTip(tr("Move the playhead to the roughest seam of the dance (%1)")
-                        .arg(key.toString(QKeySequence::NativeText)));
+  Retranslate();
   connect(jump_, &QAction::triggered, this, &QualityBinding::jumpToWorstSeam);
   if (panel_ != nullptr) {
-    panel_->jumpButton()->setToolTip(jump_->toolTip());
     connect(panel_, &QualityPanel::jumpToWorstSeamRequested, this,
             &QualityBinding::jumpToWorstSeam);
   }
   connect(document_, &Document::resultChanged, this, &QualityBinding::refresh);
   connect(document_, &Document::fidelityChanged, this, &QualityBinding::refresh);
   refresh();
+}
+
+void QualityBinding::Retranslate() {
+  jump_->setText(tr("Jump to &Worst Seam"));
+  jump_->setToolTip(tr("Move the playhead to the roughest seam of the dance (%1)")
+                        .arg(jump_->shortcut().toString(QKeySequence::NativeText)));
+  if (panel_ != nullptr) panel_->jump_button()->setToolTip(jump_->toolTip());
 }
 
 int QualityBinding::worstSeamFrame() const {
@@ -51,7 +55,7 @@ void QualityBinding::refresh() {
   DanceQualityData data;
   const bool has_dance = document_->result() != nullptr && document_->result()->has_dance();
   if (has_dance && document_->fidelity()) data = MakeDanceQualityData(*document_->fidelity());
-  panel_->setData(std::move(data), has_dance);
+  panel_->SetData(std::move(data), has_dance);
 }
 
 }  // namespace choros::ui

@@ -20,6 +20,9 @@ class QualityBinding : public QObject {
   QualityBinding(Document* document, QualityPanel* panel, QObject* parent = nullptr);
 
   [[nodiscard]] QAction* jump_action() const { return jump_; }
+  // Sets the action's (and the panel button's) tool tip and text with tr() again (the main window
+  // calls it on a language change, after the panel retranslated itself).
+  void Retranslate();
   // The first frame after the dance's roughest seam; -1 without a measured dance or seams.
   [[nodiscard]] int worstSeamFrame() const;
 

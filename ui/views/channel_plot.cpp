@@ -32,7 +32,6 @@ const Clip* Reference(const std::shared_ptr<const Clip>& before,
 
 ChannelPlot::ChannelPlot(QWidget* parent) : QWidget(parent) {
   picker_ = new QComboBox(this);
-  picker_->setToolTip(tr("Joint-angle channel to plot"));
   picker_->setMinimumContentsLength(18);
   picker_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   summary_ = new QLabel(this);
@@ -45,10 +44,10 @@ ChannelPlot::ChannelPlot(QWidget* parent) : QWidget(parent) {
   chart_ = new QChart();
   chart_view_ = new MarkedChartView(chart_, this);
   chart_view_->setRubberBand(QChartView::HorizontalRubberBand);
-  chart_view_->setToolTip(tr("Drag to zoom into frames, right-click to zoom out"));
   auto* header = new QHBoxLayout();
   header->setContentsMargins(6, 4, 6, 0);
-  header->addWidget(new QLabel(tr("Channel"), this));
+  channel_label_ = new QLabel(this);
+  header->addWidget(channel_label_);
   header->addWidget(picker_);
   header->addWidget(summary_, 1);
   auto* layout = new QVBoxLayout(this);
@@ -58,10 +57,11 @@ ChannelPlot::ChannelPlot(QWidget* parent) : QWidget(parent) {
   layout->addWidget(chart_view_, 1);
   connect(picker_, &QComboBox::currentIndexChanged, this, [this](int index) {
     if (index < 0) return;
-    setChannel(picker_->itemData(index).toInt());
+    SetChannel(picker_->itemData(index).toInt());
     emit channelChanged(channel_);
   });
-  rebuildChart();
+  RebuildChart();
+  Retranslate();
 }
 
 int ChannelPlot::MostDiscontinuousChannel(const Clip& clip, const std::vector<int>& seams) {
@@ -89,7 +89,7 @@ int ChannelPlot::MostDiscontinuousChannel(const Clip& clip, const std::vector<in
   return best;
 }
 
-void ChannelPlot::setSignals(std::shared_ptr<const Clip> before, std::shared_ptr<const Clip> after,
+void ChannelPlot::SetSignals(std::shared_ptr<const Clip> before, std::shared_ptr<const Clip> after,
                              std::vector<int> seam_frames) {
   const Clip* old_reference = Reference(before_, after_);
   const int old_channels = old_reference != nullptr ? old_reference->channel_count() : -1;
@@ -104,39 +104,39 @@ void ChannelPlot::setSignals(std::shared_ptr<const Clip> before, std::shared_ptr
     // A new rig (or the first data): start on the channel where the stitching shows most.
     channel_ = MostDiscontinuousChannel(before_ ? *before_ : *reference, seams_);
   }
-  rebuildPicker();
-  rebuildChart();
+  RebuildPicker();
+  RebuildChart();
 }
 
-void ChannelPlot::setChannel(int column) {
+void ChannelPlot::SetChannel(int column) {
   const Clip* reference = Reference(before_, after_);
   if (reference == nullptr || column < 0 || column >= reference->channel_count()) return;
   if (column == channel_ && !chart_->series().isEmpty()) return;
   channel_ = column;
   const QSignalBlocker block(picker_);
   picker_->setCurrentIndex(picker_->findData(column));
-  rebuildChart();
+  RebuildChart();
 }
 
-void ChannelPlot::showJoint(int joint) {
+void ChannelPlot::ShowJoint(int joint) {
   const Clip* reference = Reference(before_, after_);
   if (reference == nullptr || joint < 0 || joint >= reference->skeleton.joint_count()) return;
   const Joint& j = reference->skeleton.joints[static_cast<size_t>(joint)];
   for (size_t c = 0; c < j.channels.size(); ++c) {
     if (IsRotation(j.channels[c])) {
-      setChannel(j.first_channel + static_cast<int>(c));
+      SetChannel(j.first_channel + static_cast<int>(c));
       return;
     }
   }
 }
 
-void ChannelPlot::setPlayheadFrame(int frame) {
+void ChannelPlot::SetPlayheadFrame(int frame) {
   if (frame == playhead_frame_) return;
   playhead_frame_ = frame;
-  updateMarkers();
+  UpdateMarkers();
 }
 
-void ChannelPlot::rebuildPicker() {
+void ChannelPlot::RebuildPicker() {
   const QSignalBlocker block(picker_);
   picker_->clear();
   const Clip* reference = Reference(before_, after_);
@@ -153,7 +153,7 @@ void ChannelPlot::rebuildPicker() {
   picker_->setCurrentIndex(picker_->findData(channel_));
 }
 
-void ChannelPlot::rebuildChart() {
+void ChannelPlot::RebuildChart() {
   chart_->removeAllSeries();
   for (QAbstractAxis* axis : chart_->axes()) {
     chart_->removeAxis(axis);
@@ -164,7 +164,7 @@ void ChannelPlot::rebuildChart() {
   if (reference == nullptr || channel_ < 0) {
     chart_->setTitle(tr("Stitching: no dance synthesised yet"));
     summary_->clear();
-    chart_view_->setMarkers({});
+    chart_view_->SetMarkers({});
     return;
   }
   double lo = 1e300;
@@ -236,13 +236,20 @@ void ChannelPlot::rebuildChart() {
                 .arg(FormatFixed(jump_before, 1))
                 .arg(FormatFixed(jump_after, 1))
           : tr("%1 seams").arg(seams_.size()));
-  updateMarkers();
+  UpdateMarkers();
+}
+
+void ChannelPlot::Retranslate() {
+  picker_->setToolTip(tr("Joint-angle channel to plot"));
+  chart_view_->setToolTip(tr("Drag to zoom into frames, right-click to zoom out"));
+  channel_label_->setText(tr("Channel"));
 }
 
 void ChannelPlot::changeEvent(QEvent* event) {
+  if (chart_ != nullptr && event->type() == QEvent::LanguageChange) Retranslate();
   if (chart_ != nullptr &&
       (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange)) {
-    rebuildChart();
+    RebuildChart();
   }
   QWidget::changeEvent(event);
 }
@@ -254,14 +261,14 @@ void ChannelPlot::resizeEvent(QResizeEvent* event) {
   }
 }
 
-void ChannelPlot::updateMarkers() {
+void ChannelPlot::UpdateMarkers() {
   std::vector<ChartMarker> markers;
   markers.reserve(seams_.size() + 1);
   // Seam s sits between frames s-1 and s.
   for (int seam : seams_) markers.push_back({seam - 0.5, kSeamColor, Qt::DashLine, 1.0, QString()});
   if (playhead_frame_ >= 0)
     markers.push_back({double(playhead_frame_), kPlayheadColor, Qt::SolidLine, 1.5, QString()});
-  chart_view_->setMarkers(std::move(markers));
+  chart_view_->SetMarkers(std::move(markers));
 }
 
 }  // namespace choros::ui

@@ -25,17 +25,17 @@ class ChannelPlot : public QWidget {
 
   // `before` may be null (only the stitched curve is drawn). Both clips share one skeleton and
   // frame count when given; `seam_frames` are frames where a new pattern starts.
-  void setSignals(std::shared_ptr<const Clip> before, std::shared_ptr<const Clip> after,
+  void SetSignals(std::shared_ptr<const Clip> before, std::shared_ptr<const Clip> after,
                   std::vector<int> seam_frames);
-  void setChannel(int column);  // a column of the clips' value matrix
+  void SetChannel(int column);  // a column of the clips' value matrix
   [[nodiscard]] int channel() const { return channel_; }
   // Picks the first rotation channel of a joint (the viewport's selected joint); ignored for
   // joints without rotation channels.
-  void showJoint(int joint);
+  void ShowJoint(int joint);
   // Marks the playhead on the curve (-1 hides it).
-  void setPlayheadFrame(int frame);
-  [[nodiscard]] QComboBox* channelPicker() const { return picker_; }
-  [[nodiscard]] MarkedChartView* chartView() const { return chart_view_; }
+  void SetPlayheadFrame(int frame);
+  [[nodiscard]] QComboBox* channel_picker() const { return picker_; }
+  [[nodiscard]] MarkedChartView* chart_view() const { return chart_view_; }
   // Channel whose stitched signal changes most across the seams (the plot's default).
   [[nodiscard]] static int MostDiscontinuousChannel(const Clip& clip,
                                                     const std::vector<int>& seams);
@@ -48,9 +48,10 @@ class ChannelPlot : public QWidget {
   void resizeEvent(QResizeEvent* event) override;  // axis titles and legend only when tall enough
 
  private:
-  void rebuildPicker();
-  void rebuildChart();
-  void updateMarkers();
+  void Retranslate();  // tool tips and the header's label (RebuildChart does the chart's texts)
+  void RebuildPicker();
+  void RebuildChart();
+  void UpdateMarkers();
 
   std::shared_ptr<const Clip> before_;
   std::shared_ptr<const Clip> after_;
@@ -60,6 +61,7 @@ class ChannelPlot : public QWidget {
   bool decorations_ = true;  // axis titles and legend shown
   QComboBox* picker_ = nullptr;
   QLabel* summary_ = nullptr;
+  QLabel* channel_label_ = nullptr;
   QChart* chart_ = nullptr;
   MarkedChartView* chart_view_ = nullptr;
 };

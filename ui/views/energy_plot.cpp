@@ -20,16 +20,20 @@ namespace choros::ui {
 EnergyPlot::EnergyPlot(QWidget* parent) : QWidget(parent) {
   chart_ = new QChart();
   chart_view_ = new MarkedChartView(chart_, this);
-  chart_view_->setToolTip(
-      tr("Segmentation energy per consecutive pattern pair; click a bar to "
-         "select its first pattern"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(chart_view_);
   rebuild();
+  Retranslate();
 }
 
-void EnergyPlot::setEnergies(std::vector<PairEnergyData> per_take) {
+void EnergyPlot::Retranslate() {
+  chart_view_->setToolTip(
+      tr("Segmentation energy per consecutive pattern pair; click a bar to "
+         "select its first pattern"));
+}
+
+void EnergyPlot::SetEnergies(std::vector<PairEnergyData> per_take) {
   per_take_ = std::move(per_take);
   rebuild();
 }
@@ -150,6 +154,7 @@ void EnergyPlot::resizeEvent(QResizeEvent* event) {
 }
 
 void EnergyPlot::changeEvent(QEvent* event) {
+  if (chart_ != nullptr && event->type() == QEvent::LanguageChange) Retranslate();
   if (chart_ != nullptr &&
       (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange)) {
     rebuild();

@@ -21,9 +21,9 @@ class EnergyPlot : public QWidget {
  public:
   explicit EnergyPlot(QWidget* parent = nullptr);
 
-  void setEnergies(std::vector<PairEnergyData> per_take);
-  [[nodiscard]] int barCount() const { return bar_count_; }
-  [[nodiscard]] MarkedChartView* chartView() const { return chart_view_; }
+  void SetEnergies(std::vector<PairEnergyData> per_take);
+  [[nodiscard]] int bar_count() const { return bar_count_; }
+  [[nodiscard]] MarkedChartView* chart_view() const { return chart_view_; }
 
  signals:
   void pairClicked(int first_pattern_id);
@@ -33,6 +33,7 @@ class EnergyPlot : public QWidget {
   void resizeEvent(QResizeEvent* event) override;  // labels and titles for the new size
 
  private:
+  void Retranslate();  // the tool tip (rebuild() does the chart's texts)
   // How the pair labels fit under their bars: "3-4", only the first pattern "3", or that turned
   // upright (Qt Charts elides a label wider than its bar to "1…").
   enum class PairLabels : std::uint8_t { kPair, kFirst, kFirstUpright };

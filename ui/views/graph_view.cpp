@@ -220,6 +220,10 @@ GraphView::GraphView(QWidget* parent) : QGraphicsView(parent) {
   setDragMode(QGraphicsView::NoDrag);
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
+  Retranslate();
+}
+
+void GraphView::Retranslate() {
   setToolTip(
       tr("Motion graph: click a node to select its pattern.\n"
          "Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected"));
@@ -227,19 +231,19 @@ GraphView::GraphView(QWidget* parent) : QGraphicsView(parent) {
 
 GraphView::~GraphView() = default;
 
-void GraphView::setGraph(GraphViewData graph) {
+void GraphView::SetGraph(GraphViewData graph) {
   graph_ = std::move(graph);
-  rebuildScene();
+  RebuildScene();
 }
 
-void GraphView::setWalk(std::vector<int> walk) {
+void GraphView::SetWalk(std::vector<int> walk) {
   walk_ = std::move(walk);
   current_walk_index_ = std::min(current_walk_index_, static_cast<int>(walk_.size()) - 1);
-  indexWalk();
-  updatePlaybackStyles();
+  IndexWalk();
+  UpdatePlaybackStyles();
 }
 
-void GraphView::indexWalk() {
+void GraphView::IndexWalk() {
   walk_edges_.assign(walk_.size() > 0 ? walk_.size() - 1 : 0, -1);
   first_traversal_.assign(edges_.size(), -1);
   std::map<std::pair<int, int>, int> edge_of;
@@ -259,32 +263,32 @@ void GraphView::indexWalk() {
   walk_totals_ = CountWalk(walk_, max_id + 1, static_cast<int>(walk_.size()) - 1);
 }
 
-void GraphView::setCurrentWalkIndex(int index) {
+void GraphView::SetCurrentWalkIndex(int index) {
   const int clamped = std::clamp(index, -1, static_cast<int>(walk_.size()) - 1);
   if (clamped == current_walk_index_) return;
   current_walk_index_ = clamped;
-  updatePlaybackStyles();
+  UpdatePlaybackStyles();
 }
 
-void GraphView::setSelectedPattern(int pattern_id) {
+void GraphView::SetSelectedPattern(int pattern_id) {
   if (pattern_id == selected_pattern_) return;
   selected_pattern_ = pattern_id;
   for (GraphNodeItem* node : nodes_) node->setSelectedNode(node->pattern_id() == pattern_id);
 }
 
-GraphNodeItem* GraphView::nodeItem(int pattern_id) const {
+GraphNodeItem* GraphView::NodeItem(int pattern_id) const {
   for (GraphNodeItem* node : nodes_) {
     if (node->pattern_id() == pattern_id) return node;
   }
   return nullptr;
 }
 
-QPointF GraphView::nodeCenter(int pattern_id) const {
-  const GraphNodeItem* node = nodeItem(pattern_id);
+QPointF GraphView::NodeCenter(int pattern_id) const {
+  const GraphNodeItem* node = NodeItem(pattern_id);
   return node != nullptr ? node->pos() : QPointF();
 }
 
-void GraphView::rebuildScene() {
+void GraphView::RebuildScene() {
   scene()->clear();
   nodes_.clear();
   edges_.clear();
@@ -323,8 +327,8 @@ void GraphView::rebuildScene() {
     max_cost_ = hi->cost;
   }
   for (const GraphEdgeInfo& info : graph_.edges) {
-    const GraphNodeItem* from = nodeItem(info.from_pattern);
-    const GraphNodeItem* to = nodeItem(info.to_pattern);
+    const GraphNodeItem* from = NodeItem(info.from_pattern);
+    const GraphNodeItem* to = NodeItem(info.to_pattern);
     if (from == nullptr || to == nullptr) continue;
     auto* item = new GraphEdgeItem(info, CostColor(info.cost, min_cost_, max_cost_));
     item->setGeometry(from->pos(), to->pos(), QPointF(0, 0));
@@ -335,14 +339,14 @@ void GraphView::rebuildScene() {
   const QRectF bounds = scene()->itemsBoundingRect();
   const double margin = std::max(bounds.width(), bounds.height()) * 2 + 400;
   scene()->setSceneRect(bounds.adjusted(-margin, -margin, margin, margin));
-  indexWalk();
-  updatePlaybackStyles();
+  IndexWalk();
+  UpdatePlaybackStyles();
   frameAll();
   viewport()->update();
 }
 
-void GraphView::updatePlaybackStyles() {
-  // O(edges) per change of the walk index, via the walk indexed by indexWalk(); items whose look
+void GraphView::UpdatePlaybackStyles() {
+  // O(edges) per change of the walk index, via the walk indexed by IndexWalk(); items whose look
   // stays the same are not touched, so they are not repainted.
   const bool playing = current_walk_index_ >= 0 && !walk_.empty();
   const int current = playing ? walk_[static_cast<size_t>(current_walk_index_)] : -1;
@@ -363,20 +367,20 @@ void GraphView::updatePlaybackStyles() {
   for (size_t e = 0; e < edges_.size(); ++e) edges_[e]->setState(states[e]);
 }
 
-int GraphView::traversedEdgeCount() const {
+int GraphView::TraversedEdgeCount() const {
   return static_cast<int>(std::count_if(edges_.begin(), edges_.end(), [](const GraphEdgeItem* e) {
     return e->state() == EdgeState::kTraversed;
   }));
 }
 
-int GraphView::upcomingEdgeCount() const {
+int GraphView::UpcomingEdgeCount() const {
   return static_cast<int>(std::count_if(edges_.begin(), edges_.end(), [](const GraphEdgeItem* e) {
     return e->state() == EdgeState::kUpcoming;
   }));
 }
 
-QString GraphView::nodeToolTip(int pattern_id) const {
-  const GraphNodeItem* node = nodeItem(pattern_id);
+QString GraphView::NodeToolTip(int pattern_id) const {
+  const GraphNodeItem* node = NodeItem(pattern_id);
   if (node == nullptr) return QString();
   const GraphNodeInfo& info = graph_.nodes[static_cast<size_t>(
       std::find(nodes_.begin(), nodes_.end(), node) - nodes_.begin())];
@@ -419,7 +423,7 @@ bool GraphView::viewportEvent(QEvent* event) {
     const auto* help = static_cast<QHelpEvent*>(event);
     for (QGraphicsItem* item : items(help->pos())) {
       if (auto* node = dynamic_cast<GraphNodeItem*>(item)) {
-        node->setToolTip(nodeToolTip(node->pattern_id()));
+        node->setToolTip(NodeToolTip(node->pattern_id()));
         break;
       }
     }
@@ -432,12 +436,12 @@ void GraphView::scrollContentsBy(int dx, int dy) {
   viewport()->update();  // the legend stays put in the viewport
 }
 
-void GraphView::frameRect(const QRectF& scene_rect) {
+void GraphView::FrameRect(const QRectF& scene_rect) {
   if (scene_rect.isEmpty()) return;
   // The graph goes where the legend is not: above it or right of it, whichever shows it larger
   // (a narrow dock stacks the legend's samples in one tall column).
   const QRectF view = viewport()->rect();
-  const QRect legend = legendLayout().panel;
+  const QRect legend = LegendLayout().panel;
   constexpr double kGap = 4.0;
   const QRectF above(view.left(), view.top(), view.width(), legend.top() - kGap - view.top());
   const QRectF beside(legend.right() + kGap, view.top(), view.right() - legend.right() - kGap,
@@ -465,12 +469,12 @@ void GraphView::frameRect(const QRectF& scene_rect) {
 
 void GraphView::frameAll() {
   const QRectF bounds = scene()->itemsBoundingRect();
-  frameRect(bounds.adjusted(-20, -20, 20, 20));
+  FrameRect(bounds.adjusted(-20, -20, 20, 20));
   framed_all_ = true;
 }
 
 void GraphView::frameSelected() {
-  const GraphNodeItem* node = nodeItem(selected_pattern_);
+  const GraphNodeItem* node = NodeItem(selected_pattern_);
   if (node == nullptr) {
     frameAll();
     return;
@@ -479,11 +483,11 @@ void GraphView::frameSelected() {
   for (const GraphEdgeItem* edge : edges_) {
     if (edge->info().from_pattern == selected_pattern_ ||
         edge->info().to_pattern == selected_pattern_) {
-      rect = rect.united(nodeItem(edge->info().from_pattern)->sceneBoundingRect());
-      rect = rect.united(nodeItem(edge->info().to_pattern)->sceneBoundingRect());
+      rect = rect.united(NodeItem(edge->info().from_pattern)->sceneBoundingRect());
+      rect = rect.united(NodeItem(edge->info().to_pattern)->sceneBoundingRect());
     }
   }
-  frameRect(rect.adjusted(-30, -30, 30, 30));
+  FrameRect(rect.adjusted(-30, -30, 30, 30));
   framed_all_ = false;
 }
 
@@ -586,7 +590,7 @@ void GraphView::drawBackground(QPainter* painter, const QRectF& rect) {
     painter->drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y));
 }
 
-GraphLegendLayout GraphView::legendLayout() const {
+GraphLegendLayout GraphView::LegendLayout() const {
   QFont small = font();
   small.setPointSizeF(small.pointSizeF() * 0.85);
   const QFontMetrics metrics(small);
@@ -648,7 +652,7 @@ GraphLegendLayout GraphView::legendLayout() const {
 
 void GraphView::drawForeground(QPainter* painter, const QRectF&) {
   // The legend in viewport coordinates, bottom left.
-  const GraphLegendLayout layout = legendLayout();
+  const GraphLegendLayout layout = LegendLayout();
   painter->save();
   painter->resetTransform();
   painter->setRenderHint(QPainter::Antialiasing);
@@ -698,6 +702,7 @@ void GraphView::drawForeground(QPainter* painter, const QRectF&) {
 }
 
 void GraphView::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) Retranslate();
   if (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange) {
     viewport()->update();
   }

@@ -6,7 +6,7 @@
 //
 // Navigation (node-editor conventions): wheel zoom around the cursor, MMB drag pan, Home frames
 // everything, F frames the selected node and its neighbours. LMB on a node emits nodeClicked; the
-// owner answers with setSelectedPattern so the selection lives in the document.
+// owner answers with SetSelectedPattern so the selection lives in the document.
 #pragma once
 
 #include <QGraphicsView>
@@ -42,26 +42,26 @@ class GraphView : public QGraphicsView {
   explicit GraphView(QWidget* parent = nullptr);
   ~GraphView() override;
 
-  void setGraph(GraphViewData graph);
+  void SetGraph(GraphViewData graph);
   [[nodiscard]] const GraphViewData& graph() const { return graph_; }
   // The snake walk (pattern ids in order) and the entry being played (-1 = not playing).
-  void setWalk(std::vector<int> walk);
-  void setCurrentWalkIndex(int index);
-  [[nodiscard]] int currentWalkIndex() const { return current_walk_index_; }
-  void setSelectedPattern(int pattern_id);  // -1 = none
-  [[nodiscard]] int selectedPattern() const { return selected_pattern_; }
+  void SetWalk(std::vector<int> walk);
+  void SetCurrentWalkIndex(int index);
+  [[nodiscard]] int current_walk_index() const { return current_walk_index_; }
+  void SetSelectedPattern(int pattern_id);  // -1 = none
+  [[nodiscard]] int selected_pattern() const { return selected_pattern_; }
 
-  [[nodiscard]] int nodeItemCount() const { return static_cast<int>(nodes_.size()); }
-  [[nodiscard]] int edgeItemCount() const { return static_cast<int>(edges_.size()); }
+  [[nodiscard]] int NodeItemCount() const { return static_cast<int>(nodes_.size()); }
+  [[nodiscard]] int EdgeItemCount() const { return static_cast<int>(edges_.size()); }
   // Scene position of a node's centre (a null point for an unknown id).
-  [[nodiscard]] QPointF nodeCenter(int pattern_id) const;
+  [[nodiscard]] QPointF NodeCenter(int pattern_id) const;
   // The hover text of a node: id, take, length, in/out degree, M and F.
-  [[nodiscard]] QString nodeToolTip(int pattern_id) const;
+  [[nodiscard]] QString NodeToolTip(int pattern_id) const;
   // Edges drawn bold (traversed) / dotted (upcoming) for the current walk index.
-  [[nodiscard]] int traversedEdgeCount() const;
-  [[nodiscard]] int upcomingEdgeCount() const;
+  [[nodiscard]] int TraversedEdgeCount() const;
+  [[nodiscard]] int UpcomingEdgeCount() const;
   // The legend as drawForeground paints it: sized so that its widest text fits.
-  [[nodiscard]] GraphLegendLayout legendLayout() const;
+  [[nodiscard]] GraphLegendLayout LegendLayout() const;
 
   [[nodiscard]] QSize sizeHint() const override { return {420, 420}; }
 
@@ -87,11 +87,12 @@ class GraphView : public QGraphicsView {
   void changeEvent(QEvent* event) override;  // repaints the legend for a new language or locale
 
  private:
-  void rebuildScene();
-  void indexWalk();
-  void updatePlaybackStyles();
-  [[nodiscard]] GraphNodeItem* nodeItem(int pattern_id) const;
-  void frameRect(const QRectF& scene_rect);
+  void Retranslate();  // the tool tip (the legend calls tr() when painted)
+  void RebuildScene();
+  void IndexWalk();
+  void UpdatePlaybackStyles();
+  [[nodiscard]] GraphNodeItem* NodeItem(int pattern_id) const;
+  void FrameRect(const QRectF& scene_rect);
 
   GraphViewData graph_;
   std::vector<int> walk_;
@@ -101,7 +102,7 @@ class GraphView : public QGraphicsView {
   double max_cost_ = 1.0;
   std::vector<GraphNodeItem*> nodes_;  // owned by the scene, parallel to graph_.nodes
   std::vector<GraphEdgeItem*> edges_;  // owned by the scene, one per drawn edge
-  // The walk indexed once per walk or graph (indexWalk): the edge item each transition j ->
+  // The walk indexed once per walk or graph (IndexWalk): the edge item each transition j ->
   // j + 1 takes (-1 = not drawn), the first transition through each edge item, and M / F over
   // the whole walk per pattern id.
   std::vector<int> walk_edges_;

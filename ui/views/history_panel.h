@@ -13,6 +13,12 @@ class HistoryPanel : public QUndoView {
 
  public:
   explicit HistoryPanel(QUndoStack* stack, QWidget* parent = nullptr);
+
+ protected:
+  void changeEvent(QEvent* event) override;  // LanguageChange: Retranslate()
+
+ private:
+  void Retranslate();
 };
 
 }  // namespace choros::ui

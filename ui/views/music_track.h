@@ -2,7 +2,7 @@
 // column from precomputed peaks, so painting never touches the samples), its tracked beats as
 // ticks and the downbeats (where patterns start) as stronger lines, and the playhead.
 //
-// It has no time axis of its own: it follows the TimelineView it is given (frameToX, zoom and
+// It has no time axis of its own: it follows the TimelineView it is given (FrameToX, zoom and
 // scroll, the timeline's viewChanged signal), so a beat sits exactly above or below the dance
 // frame it falls on. Music time 0 is frame 0 of the dance.
 //
@@ -27,18 +27,18 @@ class MusicTrack : public QWidget {
   explicit MusicTrack(TimelineView* timeline, QWidget* parent = nullptr);
 
   // Null hides the track.
-  void setMusic(std::shared_ptr<const MusicData> music);
+  void SetMusic(std::shared_ptr<const MusicData> music);
   [[nodiscard]] const std::shared_ptr<const MusicData>& music() const { return music_; }
   // Indices into the music's beat times that are drawn as downbeats.
-  void setDownbeats(std::vector<int> beat_indices);
+  void SetDownbeats(std::vector<int> beat_indices);
   [[nodiscard]] const std::vector<int>& downbeats() const { return downbeats_; }
-  void setPlayheadFrame(int frame);
+  void SetPlayheadFrame(int frame);
 
   // The timeline's transform at the music's time `seconds` (frames at the timeline's rate).
-  [[nodiscard]] double timeToX(double seconds) const;
-  [[nodiscard]] double xToTime(double x) const;
+  [[nodiscard]] double TimeToX(double seconds) const;
+  [[nodiscard]] double XToTime(double x) const;
   // Index of the beat nearest to x within tolerance_px, -1 if none.
-  [[nodiscard]] int beatAt(double x, double tolerance_px = 6.0) const;
+  [[nodiscard]] int BeatAt(double x, double tolerance_px = 6.0) const;
 
   [[nodiscard]] QSize sizeHint() const override;
   [[nodiscard]] QSize minimumSizeHint() const override;
@@ -57,9 +57,10 @@ class MusicTrack : public QWidget {
   void changeEvent(QEvent* event) override;  // repaints for a new language or locale
 
  private:
-  [[nodiscard]] double frameRate() const;
-  [[nodiscard]] double headerWidth() const;
-  void scrubTo(double x);
+  void Retranslate();  // the tool tip (the tempo and the context menu call tr() when shown)
+  [[nodiscard]] double FrameRate() const;
+  [[nodiscard]] double HeaderWidth() const;
+  void ScrubTo(double x);
 
   TimelineView* timeline_;
   std::shared_ptr<const MusicData> music_;

@@ -22,7 +22,11 @@ class PlotsView : public QTabWidget {
   [[nodiscard]] EnergyPlot* energy() const { return energy_; }
   [[nodiscard]] QSize sizeHint() const override { return {640, 300}; }
 
+ protected:
+  void changeEvent(QEvent* event) override;  // LanguageChange: Retranslate()
+
  private:
+  void Retranslate();  // the tab texts and tool tips
   SpectrumPlot* spectrum_ = nullptr;
   ChannelPlot* channel_ = nullptr;
   EnergyPlot* energy_ = nullptr;

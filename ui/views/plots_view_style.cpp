@@ -65,7 +65,7 @@ MarkedChartView::MarkedChartView(QChart* chart, QWidget* parent) : QChartView(ch
   setFrameShape(QFrame::NoFrame);
 }
 
-void MarkedChartView::setMarkers(std::vector<ChartMarker> markers) {
+void MarkedChartView::SetMarkers(std::vector<ChartMarker> markers) {
   // A moving playhead changes one marker per played frame: repaint the two thin strips it left
   // and entered, not the whole chart (every series again).
   QRegion dirty;
@@ -84,7 +84,7 @@ void MarkedChartView::setMarkers(std::vector<ChartMarker> markers) {
         break;
       }
       for (const ChartMarker* m : {&a, &b}) {
-        const double x = valueToViewport(QPointF(m->x, 0)).x();
+        const double x = ValueToViewport(QPointF(m->x, 0)).x();
         const double half = m->width / 2 + 2;
         dirty += QRectF(x - half, plot.top() - 1, 2 * half, plot.height() + 2).toAlignedRect();
       }
@@ -98,12 +98,12 @@ void MarkedChartView::setMarkers(std::vector<ChartMarker> markers) {
   }
 }
 
-void MarkedChartView::setBand(std::optional<ChartBand> band) {
+void MarkedChartView::SetBand(std::optional<ChartBand> band) {
   band_ = band;
   viewport()->update();
 }
 
-QPointF MarkedChartView::valueToViewport(QPointF value) const {
+QPointF MarkedChartView::ValueToViewport(QPointF value) const {
   const QPointF scene = chart()->mapToScene(chart()->mapToPosition(value));
   return mapFromScene(scene);
 }

@@ -44,11 +44,11 @@ class MarkedChartView : public QChartView {
 
  public:
   explicit MarkedChartView(QChart* chart, QWidget* parent = nullptr);
-  void setMarkers(std::vector<ChartMarker> markers);
-  void setBand(std::optional<ChartBand> band);
+  void SetMarkers(std::vector<ChartMarker> markers);
+  void SetBand(std::optional<ChartBand> band);
   [[nodiscard]] const std::vector<ChartMarker>& markers() const { return markers_; }
   // Viewport position of a chart value (for hit tests and tests).
-  [[nodiscard]] QPointF valueToViewport(QPointF value) const;
+  [[nodiscard]] QPointF ValueToViewport(QPointF value) const;
 
  signals:
   void pressedAt(QPointF viewport_pos, Qt::MouseButton button);

@@ -42,19 +42,19 @@ QualityPanel::QualityPanel(QWidget* parent) : QWidget(parent) {
   refresh();
 }
 
-void QualityPanel::setData(DanceQualityData data, bool has_dance) {
+void QualityPanel::SetData(DanceQualityData data, bool has_dance) {
   data_ = std::move(data);
   has_dance_ = has_dance;
   refresh();
 }
 
-QStringList QualityPanel::valueTexts() const {
+QStringList QualityPanel::ValueTexts() const {
   QStringList texts;
   for (const QLabel* value : values_) texts << value->text();
   return texts;
 }
 
-QString QualityPanel::summaryText() const { return summary_->text(); }
+QString QualityPanel::SummaryText() const { return summary_->text(); }
 
 void QualityPanel::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange) refresh();

@@ -21,12 +21,12 @@ class QualityPanel : public QWidget {
   explicit QualityPanel(QWidget* parent = nullptr);
 
   // `has_dance` false: no dance yet; true with data.measured false: being measured.
-  void setData(DanceQualityData data, bool has_dance);
+  void SetData(DanceQualityData data, bool has_dance);
   [[nodiscard]] const DanceQualityData& data() const { return data_; }
   // The value text of each figure, in order (tests read them).
-  [[nodiscard]] QStringList valueTexts() const;
-  [[nodiscard]] QString summaryText() const;
-  [[nodiscard]] QPushButton* jumpButton() const { return jump_; }
+  [[nodiscard]] QStringList ValueTexts() const;
+  [[nodiscard]] QString SummaryText() const;
+  [[nodiscard]] QPushButton* jump_button() const { return jump_; }
 
  signals:
   void jumpToWorstSeamRequested();

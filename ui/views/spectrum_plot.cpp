@@ -31,26 +31,24 @@ double AmplitudeAt(const SpectrumData& s, int k) {
 SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
   chart_ = new QChart();
   chart_view_ = new MarkedChartView(chart_, this);
-  chart_view_->setToolTip(
-      tr("FFT amplitude of the take. Click a marked peak to segment the take "
-         "into that many periods."));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(chart_view_);
-  connect(chart_view_, &MarkedChartView::pressedAt, this, &SpectrumPlot::onPressed);
+  connect(chart_view_, &MarkedChartView::pressedAt, this, &SpectrumPlot::OnPressed);
+  Retranslate();
   // The plot area settles after the chart's own (deferred) layout: re-space the labels then, but
   // only for a new width (new labels may change the area's height, never its width).
   connect(chart_, &QChart::plotAreaChanged, this, [this](const QRectF& area) {
     const bool titles = chart_view_->height() >= 220;
     if (std::abs(area.width() - labelled_plot_px_) > 1.0 ||
         (cycle_axis_ != nullptr && cycle_axis_->isTitleVisible() != titles)) {
-      layoutAxisLabels();
+      LayoutAxisLabels();
     }
   });
   rebuild();
 }
 
-void SpectrumPlot::setSpectrum(SpectrumData spectrum) {
+void SpectrumPlot::SetSpectrum(SpectrumData spectrum) {
   spectrum_ = std::move(spectrum);
   rebuild();
 }
@@ -69,8 +67,8 @@ void SpectrumPlot::rebuild() {
   const int bins = static_cast<int>(s.amplitude.size());
   if (bins < 2 || s.frame_count <= 0) {
     chart_->setTitle(tr("Spectrum: no take analysed yet"));
-    chart_view_->setMarkers({});
-    chart_view_->setBand(std::nullopt);
+    chart_view_->SetMarkers({});
+    chart_view_->SetBand(std::nullopt);
     return;
   }
   // Show the search band with some context, but not the (uninteresting) high frequencies.
@@ -119,7 +117,7 @@ void SpectrumPlot::rebuild() {
   StyleAxis(x_axis, palette(), tr("cycles in the take (p)"));
   chart_->addAxis(x_axis, Qt::AlignBottom);
 
-  // Top axis: the period length of a bin, at readable round values (placed by layoutAxisLabels).
+  // Top axis: the period length of a bin, at readable round values (placed by LayoutAxisLabels).
   auto* period_axis = new QCategoryAxis();
   period_axis->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
   period_axis->setRange(0.5, last_bin + 0.5);
@@ -129,7 +127,7 @@ void SpectrumPlot::rebuild() {
   cycle_axis_ = x_axis;
   period_axis_ = period_axis;
   last_bin_ = last_bin;
-  layoutAxisLabels();
+  LayoutAxisLabels();
 
   auto* y_axis = new QValueAxis();
   y_axis->setRange(0.0, max_amplitude * 1.12 + 1e-12);
@@ -138,7 +136,7 @@ void SpectrumPlot::rebuild() {
   StyleAxis(y_axis, palette(), tr("amplitude"));
   chart_->addAxis(y_axis, Qt::AlignLeft);
   amplitude_axis_ = y_axis;
-  layoutAxisLabels();
+  LayoutAxisLabels();
   for (QAbstractSeries* series : chart_->series()) {
     series->attachAxis(x_axis);
     series->attachAxis(y_axis);
@@ -148,21 +146,21 @@ void SpectrumPlot::rebuild() {
   const QString title = tr("p = %1 periods, period %2 s")
                             .arg(s.chosen_periods)
                             .arg(FormatFixed(s.ChosenPeriodSeconds(), 2));
-  const QString why = choiceText();
+  const QString why = ChoiceText();
   // The reason on a second, smaller line (the chart title is rich text).
   chart_->setTitle(why.isEmpty() ? title
                                  : QStringLiteral("<div align=\"center\">%1<br><span "
                                                   "style=\"font-size:8pt; font-weight:normal\">"
                                                   "%2</span></div>")
                                        .arg(title.toHtmlEscaped(), why.toHtmlEscaped()));
-  chart_view_->setBand(ChartBand{static_cast<double>(s.search_begin_cycles) - 0.5,
+  chart_view_->SetBand(ChartBand{static_cast<double>(s.search_begin_cycles) - 0.5,
                                  static_cast<double>(s.search_end_cycles) - 0.5,
                                  QColor(120, 180, 230, 22)});
-  chart_view_->setMarkers({ChartMarker{static_cast<double>(s.chosen_periods), kChosenColor,
+  chart_view_->SetMarkers({ChartMarker{static_cast<double>(s.chosen_periods), kChosenColor,
                                        Qt::DashLine, 1.2, QString()}});
 }
 
-void SpectrumPlot::layoutAxisLabels() {
+void SpectrumPlot::LayoutAxisLabels() {
   if (cycle_axis_ == nullptr || period_axis_ == nullptr || last_bin_ < 1) return;
   const SpectrumData& s = spectrum_;
   // The plot area is known only after the chart's layout ran; before that, estimate it from the
@@ -210,7 +208,14 @@ void SpectrumPlot::layoutAxisLabels() {
   }
 }
 
+void SpectrumPlot::Retranslate() {
+  chart_view_->setToolTip(
+      tr("FFT amplitude of the take. Click a marked peak to segment the take "
+         "into that many periods."));
+}
+
 void SpectrumPlot::changeEvent(QEvent* event) {
+  if (chart_ != nullptr && event->type() == QEvent::LanguageChange) Retranslate();
   if (chart_ != nullptr &&
       (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange)) {
     rebuild();
@@ -218,7 +223,7 @@ void SpectrumPlot::changeEvent(QEvent* event) {
   QWidget::changeEvent(event);
 }
 
-QString SpectrumPlot::choiceText() const {
+QString SpectrumPlot::ChoiceText() const {
   // Short: it shares the title's width with nothing, but a narrow dock elides what is longer.
   const SpectrumData& s = spectrum_;
   if (s.chosen_periods <= 0 || s.tallest_periods <= 0) return {};
@@ -240,11 +245,11 @@ QString SpectrumPlot::choiceText() const {
   return {};
 }
 
-double SpectrumPlot::cycleTickInterval() const {
+double SpectrumPlot::CycleTickInterval() const {
   return cycle_axis_ != nullptr ? cycle_axis_->tickInterval() : 0.0;
 }
 
-std::vector<std::pair<QString, double>> SpectrumPlot::periodLabels() const {
+std::vector<std::pair<QString, double>> SpectrumPlot::PeriodLabels() const {
   std::vector<std::pair<QString, double>> labels;
   if (period_axis_ == nullptr) return labels;
   for (const QString& label : period_axis_->categoriesLabels()) {
@@ -253,22 +258,22 @@ std::vector<std::pair<QString, double>> SpectrumPlot::periodLabels() const {
   return labels;
 }
 
-std::optional<QPointF> SpectrumPlot::peakPosition(int periods) const {
+std::optional<QPointF> SpectrumPlot::PeakPosition(int periods) const {
   const bool drawn =
       periods == spectrum_.chosen_periods ||
       std::find(spectrum_.alternative_periods.begin(), spectrum_.alternative_periods.end(),
                 periods) != spectrum_.alternative_periods.end();
   if (!drawn || chart_->series().isEmpty()) return std::nullopt;
-  return chart_view_->valueToViewport(QPointF(periods, AmplitudeAt(spectrum_, periods)));
+  return chart_view_->ValueToViewport(QPointF(periods, AmplitudeAt(spectrum_, periods)));
 }
 
-std::optional<int> SpectrumPlot::peakAt(QPointF viewport_pos, double tolerance_px) const {
+std::optional<int> SpectrumPlot::PeakAt(QPointF viewport_pos, double tolerance_px) const {
   std::optional<int> best;
   double best_distance = tolerance_px;
   std::vector<int> candidates = spectrum_.alternative_periods;
   candidates.push_back(spectrum_.chosen_periods);
   for (int p : candidates) {
-    const std::optional<QPointF> pos = peakPosition(p);
+    const std::optional<QPointF> pos = PeakPosition(p);
     if (!pos) continue;
     const double distance = std::hypot(pos->x() - viewport_pos.x(), pos->y() - viewport_pos.y());
     if (distance <= best_distance) {
@@ -279,9 +284,9 @@ std::optional<int> SpectrumPlot::peakAt(QPointF viewport_pos, double tolerance_p
   return best;
 }
 
-void SpectrumPlot::onPressed(QPointF viewport_pos, Qt::MouseButton button) {
+void SpectrumPlot::OnPressed(QPointF viewport_pos, Qt::MouseButton button) {
   if (button != Qt::LeftButton) return;
-  if (const std::optional<int> p = peakAt(viewport_pos)) emit periodsPicked(*p);
+  if (const std::optional<int> p = PeakAt(viewport_pos)) emit periodsPicked(*p);
 }
 
 }  // namespace choros::ui

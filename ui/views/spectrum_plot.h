@@ -27,19 +27,19 @@ class SpectrumPlot : public QWidget {
  public:
   explicit SpectrumPlot(QWidget* parent = nullptr);
 
-  void setSpectrum(SpectrumData spectrum);  // an empty amplitude clears the plot
+  void SetSpectrum(SpectrumData spectrum);  // an empty amplitude clears the plot
   [[nodiscard]] const SpectrumData& spectrum() const { return spectrum_; }
-  [[nodiscard]] MarkedChartView* chartView() const { return chart_view_; }
-  // Viewport position (of chartView()) of the point drawn for a period count, if drawn.
-  [[nodiscard]] std::optional<QPointF> peakPosition(int periods) const;
+  [[nodiscard]] MarkedChartView* chart_view() const { return chart_view_; }
+  // Viewport position (of chart_view()) of the point drawn for a period count, if drawn.
+  [[nodiscard]] std::optional<QPointF> PeakPosition(int periods) const;
   // The clickable peak within `tolerance_px` of a viewport position.
-  [[nodiscard]] std::optional<int> peakAt(QPointF viewport_pos, double tolerance_px = 10.0) const;
+  [[nodiscard]] std::optional<int> PeakAt(QPointF viewport_pos, double tolerance_px = 10.0) const;
   // The axis labels as laid out for the current width (tests check they never crowd): the bottom
   // axis' tick interval in cycles, and the top axis' labels at their cycle positions.
-  [[nodiscard]] double cycleTickInterval() const;
-  [[nodiscard]] std::vector<std::pair<QString, double>> periodLabels() const;
+  [[nodiscard]] double CycleTickInterval() const;
+  [[nodiscard]] std::vector<std::pair<QString, double>> PeriodLabels() const;
   // Why the marked p is not the tallest peak (empty when it is), as the plot's title says it.
-  [[nodiscard]] QString choiceText() const;
+  [[nodiscard]] QString ChoiceText() const;
 
  signals:
   void periodsPicked(int periods);
@@ -48,12 +48,13 @@ class SpectrumPlot : public QWidget {
   void changeEvent(QEvent* event) override;  // rebuilds the texts for a new language or locale
 
  private:
+  void Retranslate();  // the tool tip (rebuild() does the chart's texts)
   void rebuild();
   // Spaces the bottom ticks and the top period labels for the plot's width, and drops the axis
   // titles when the plot is short, so that a small dock shows fewer labels instead of elided
   // ones ("2…").
-  void layoutAxisLabels();
-  void onPressed(QPointF viewport_pos, Qt::MouseButton button);
+  void LayoutAxisLabels();
+  void OnPressed(QPointF viewport_pos, Qt::MouseButton button);
 
   SpectrumData spectrum_;
   QChart* chart_ = nullptr;

@@ -37,23 +37,24 @@ constexpr double kBoundaryGrabPx = 4.0;
 
 }  // namespace
 
-QString TimelineView::rulerSecondsText(double seconds, double step_s) {
+QString TimelineView::RulerSecondsText(double seconds, double step_s) {
   // Every ruler step is a multiple of 0.1 s: one decimal whenever the step is below a second, so
   // neighbouring labels never read the same.
   return QStringLiteral("%1 s").arg(FormatFixed(seconds, step_s < 1.0 - 1e-9 ? 1 : 0));
 }
 
-QString TimelineView::clipLengthText(int frames) const {
+QString TimelineView::ClipLengthText(int frames) const {
   return tr("%1 f · %2 s").arg(frames).arg(FormatFixed(frames / data_.frame_rate_hz, 2));
 }
 
-QString TimelineView::playheadText() const {
+QString TimelineView::PlayheadText() const {
   return tr("%1  %2 s")
       .arg(playhead_frame_)
       .arg(FormatFixed(playhead_frame_ / data_.frame_rate_hz, 2));
 }
 
 void TimelineView::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) Retranslate();
   if (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange) update();
   QWidget::changeEvent(event);
 }
@@ -62,6 +63,10 @@ TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
   setAttribute(Qt::WA_OpaquePaintEvent);
+  Retranslate();
+}
+
+void TimelineView::Retranslate() {
   setToolTip(
       tr("Timeline: click the ruler to scrub, click a pattern to select it.\n"
          "Drag a boundary to pin it there and re-optimise the others,\n"
@@ -70,7 +75,7 @@ TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
          "Up/Down: previous/next pattern boundary"));
 }
 
-void TimelineView::setData(TimelineData data) {
+void TimelineView::SetData(TimelineData data) {
   const bool had_contacts = data_.has_contacts();
   data_ = std::move(data);
   if (data_.has_contacts() != had_contacts) updateGeometry();  // the strips need room
@@ -79,39 +84,39 @@ void TimelineView::setData(TimelineData data) {
     const int track = drag_->hit.track;
     if (track >= static_cast<int>(data_.tracks.size()) ||
         data_.tracks[static_cast<size_t>(track)].synthesised) {
-      cancelBoundaryDrag();
+      CancelBoundaryDrag();
     }
   }
-  playhead_frame_ = clampFrame(playhead_frame_);
+  playhead_frame_ = ClampFrame(playhead_frame_);
   if (viewed_all_) {
     viewAll();
   } else {
-    clampView();
+    ClampView();
     update();
   }
 }
 
-void TimelineView::setPlayheadFrame(int frame) {
-  const int clamped = clampFrame(frame);
+void TimelineView::SetPlayheadFrame(int frame) {
+  const int clamped = ClampFrame(frame);
   if (clamped == playhead_frame_) return;
   playhead_frame_ = clamped;
   update();
 }
 
-void TimelineView::setSelectedPattern(int pattern_id) {
+void TimelineView::SetSelectedPattern(int pattern_id) {
   if (selected_pattern_ == pattern_id) return;
   selected_pattern_ = pattern_id;
   update();
 }
 
-void TimelineView::setPinnedPatterns(std::vector<int> pattern_ids) {
+void TimelineView::SetPinnedPatterns(std::vector<int> pattern_ids) {
   pinned_patterns_ = std::move(pattern_ids);
   update();
 }
 
-void TimelineView::setActiveTrack(int track) { active_track_ = track; }
+void TimelineView::SetActiveTrack(int track) { active_track_ = track; }
 
-int TimelineView::activeTrack() const {
+int TimelineView::ActiveTrack() const {
   const int track_count = static_cast<int>(data_.tracks.size());
   if (active_track_ >= 0 && active_track_ < track_count) return active_track_;
   for (int i = 0; i < track_count; ++i) {
@@ -120,17 +125,17 @@ int TimelineView::activeTrack() const {
   return track_count > 0 ? 0 : -1;
 }
 
-double TimelineView::frameToX(double frame) const {
+double TimelineView::FrameToX(double frame) const {
   return kHeaderWidthPx + (frame - first_visible_frame_) * pixels_per_frame_;
 }
 
-double TimelineView::xToFrame(double x) const {
+double TimelineView::XToFrame(double x) const {
   return first_visible_frame_ + (x - kHeaderWidthPx) / pixels_per_frame_;
 }
 
-double TimelineView::lastVisibleFrame() const { return xToFrame(width()); }
+double TimelineView::LastVisibleFrame() const { return XToFrame(width()); }
 
-int TimelineView::totalFrames() const {
+int TimelineView::TotalFrames() const {
   int frames = 0;
   for (const TimelineTrack& track : data_.tracks) {
     frames = std::max(frames, track.frame_count);
@@ -139,15 +144,15 @@ int TimelineView::totalFrames() const {
   return frames;
 }
 
-int TimelineView::clampFrame(double frame) const {
-  const int last = std::max(totalFrames() - 1, 0);
+int TimelineView::ClampFrame(double frame) const {
+  const int last = std::max(TotalFrames() - 1, 0);
   if (!std::isfinite(frame)) return 0;
   return std::clamp(static_cast<int>(std::floor(frame)), 0, last);
 }
 
 void TimelineView::viewAll() {
   const double lane_px = std::max(width() - kHeaderWidthPx - 12.0, 50.0);
-  const int frames = std::max(totalFrames(), 1);
+  const int frames = std::max(TotalFrames(), 1);
   pixels_per_frame_ = std::min(lane_px / frames, kMaxPixelsPerFrame);
   first_visible_frame_ = 0.0;
   viewed_all_ = true;
@@ -155,9 +160,9 @@ void TimelineView::viewAll() {
   emit viewChanged();
 }
 
-void TimelineView::clampView() {
+void TimelineView::ClampView() {
   const double lane_px = std::max(width() - kHeaderWidthPx, 50.0);
-  const int frames = std::max(totalFrames(), 1);
+  const int frames = std::max(TotalFrames(), 1);
   const double min_ppf = 0.5 * lane_px / frames;
   pixels_per_frame_ =
       std::clamp(pixels_per_frame_, std::min(min_ppf, kMaxPixelsPerFrame), kMaxPixelsPerFrame);
@@ -168,56 +173,56 @@ void TimelineView::clampView() {
   emit viewChanged();
 }
 
-void TimelineView::zoomAround(double x, double factor) {
+void TimelineView::ZoomAround(double x, double factor) {
   if (!(factor > 0.0)) return;
-  const double anchor_frame = xToFrame(x);
+  const double anchor_frame = XToFrame(x);
   pixels_per_frame_ *= factor;
-  clampView();
+  ClampView();
   first_visible_frame_ = anchor_frame - (x - kHeaderWidthPx) / pixels_per_frame_;
-  clampView();
+  ClampView();
   viewed_all_ = false;
   update();
 }
 
-void TimelineView::scrollByPixels(double dx) {
+void TimelineView::ScrollByPixels(double dx) {
   first_visible_frame_ += dx / pixels_per_frame_;
-  clampView();
+  ClampView();
   viewed_all_ = false;
   update();
 }
 
-QRectF TimelineView::trackRect(int track) const {
+QRectF TimelineView::TrackRect(int track) const {
   const double top = kRulerHeightPx + kTrackGapPx + track * (kTrackHeightPx + kTrackGapPx);
   return {kHeaderWidthPx, top, std::max(width() - kHeaderWidthPx, 0.0), kTrackHeightPx};
 }
 
-int TimelineView::danceTrack() const {
+int TimelineView::DanceTrack() const {
   for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) {
     if (data_.tracks[static_cast<size_t>(t)].synthesised) return t;
   }
   return -1;
 }
 
-QRectF TimelineView::contactStripRect(int foot) const {
-  const int dance = danceTrack();
+QRectF TimelineView::ContactStripRect(int foot) const {
+  const int dance = DanceTrack();
   if (dance < 0 || foot < 0 || foot > 1) return {};
   if (data_.foot_contacts[static_cast<size_t>(foot)].empty()) return {};
   // In the gap under the dance lane (the dance is the last track, so nothing else is drawn there).
-  const QRectF lane = trackRect(dance);
+  const QRectF lane = TrackRect(dance);
   const double top = lane.bottom() + kContactGapPx + foot * (kContactStripPx + kContactGapPx);
   return {lane.left(), top, lane.width(), kContactStripPx};
 }
 
-std::optional<int> TimelineView::seamQualityAt(QPointF pos) const {
-  const int dance = danceTrack();
+std::optional<int> TimelineView::SeamQualityAt(QPointF pos) const {
+  const int dance = DanceTrack();
   if (dance < 0 || pos.x() < kHeaderWidthPx) return std::nullopt;
-  const QRectF lane = trackRect(dance);
+  const QRectF lane = TrackRect(dance);
   if (pos.y() < lane.top() - 2 || pos.y() > lane.bottom() + 2) return std::nullopt;
   const std::vector<SeamQualityInfo>& seams = data_.seam_quality;
   std::optional<int> best;
   double best_distance = kSeamHitPx;
   for (int i = 0; i < static_cast<int>(seams.size()); ++i) {
-    const double distance = std::abs(frameToX(seams[static_cast<size_t>(i)].frame) - pos.x());
+    const double distance = std::abs(FrameToX(seams[static_cast<size_t>(i)].frame) - pos.x());
     // Rough seams win ties: they are the ones worth reading.
     if (distance < best_distance ||
         (best && distance == best_distance && seams[static_cast<size_t>(i)].rough)) {
@@ -228,7 +233,7 @@ std::optional<int> TimelineView::seamQualityAt(QPointF pos) const {
   return best;
 }
 
-QString TimelineView::seamToolTip(const SeamQualityInfo& seam) const {
+QString TimelineView::SeamToolTip(const SeamQualityInfo& seam) const {
   const QString title = seam.rough ? tr("Seam at frame %1: rougher than the recording")
                                    : tr("Seam at frame %1: as smooth as the recording");
   return title.arg(seam.frame) + QLatin1Char('\n') +
@@ -241,18 +246,18 @@ QString TimelineView::seamToolTip(const SeamQualityInfo& seam) const {
          tr("Foot sliding: %1× the recording's").arg(FormatFixed(seam.foot_sliding_ratio, 2));
 }
 
-bool TimelineView::showToolTipAt(const QPoint& pos, const QPoint& global_pos) {
-  if (danceTrack() < 0) return false;
-  if (const std::optional<int> seam = seamQualityAt(pos)) {
-    QToolTip::showText(global_pos, seamToolTip(data_.seam_quality[static_cast<size_t>(*seam)]),
+bool TimelineView::ShowToolTipAt(const QPoint& pos, const QPoint& global_pos) {
+  if (DanceTrack() < 0) return false;
+  if (const std::optional<int> seam = SeamQualityAt(pos)) {
+    QToolTip::showText(global_pos, SeamToolTip(data_.seam_quality[static_cast<size_t>(*seam)]),
                        this);
     return true;
   }
   for (int foot = 0; foot < 2; ++foot) {
-    const QRectF strip = contactStripRect(foot).adjusted(0, -1, 0, 1);
+    const QRectF strip = ContactStripRect(foot).adjusted(0, -1, 0, 1);
     if (strip.isEmpty() || !strip.contains(pos)) continue;
     const std::vector<std::uint8_t>& planted = data_.foot_contacts[static_cast<size_t>(foot)];
-    const int frame = clampFrame(xToFrame(pos.x()));
+    const int frame = ClampFrame(XToFrame(pos.x()));
     const bool down =
         frame < static_cast<int>(planted.size()) && planted[static_cast<size_t>(frame)];
     const QString text = foot == 0 ? (down ? tr("Left foot planted at frame %1")
@@ -265,15 +270,15 @@ bool TimelineView::showToolTipAt(const QPoint& pos, const QPoint& global_pos) {
   return false;
 }
 
-std::vector<TimelineView::ClipHit> TimelineView::clipRects() const {
+std::vector<TimelineView::ClipHit> TimelineView::ClipRects() const {
   std::vector<ClipHit> hits;
   for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) {
-    const QRectF lane = trackRect(t);
+    const QRectF lane = TrackRect(t);
     const std::vector<TimelineClip>& clips = data_.tracks[static_cast<size_t>(t)].clips;
     for (int c = 0; c < static_cast<int>(clips.size()); ++c) {
       const TimelineClip& clip = clips[static_cast<size_t>(c)];
-      const double x0 = frameToX(clip.begin_frame);
-      const double x1 = frameToX(clip.end_frame);
+      const double x0 = FrameToX(clip.begin_frame);
+      const double x1 = FrameToX(clip.end_frame);
       hits.push_back(
           {t, c, clip.pattern_id, QRectF(x0, lane.top() + 2, x1 - x0, lane.height() - 4)});
     }
@@ -281,9 +286,9 @@ std::vector<TimelineView::ClipHit> TimelineView::clipRects() const {
   return hits;
 }
 
-std::optional<TimelineView::ClipHit> TimelineView::clipAt(QPointF pos) const {
+std::optional<TimelineView::ClipHit> TimelineView::ClipAt(QPointF pos) const {
   if (pos.x() < kHeaderWidthPx) return std::nullopt;
-  for (const ClipHit& hit : clipRects()) {
+  for (const ClipHit& hit : ClipRects()) {
     // Clips are half-open: the right edge belongs to the next clip.
     const QRectF& r = hit.rect;
     if (pos.x() >= r.left() && pos.x() < r.right() && pos.y() >= r.top() && pos.y() < r.bottom()) {
@@ -303,13 +308,13 @@ std::vector<int> TimelineView::boundaries(int track) const {
   return frames;
 }
 
-std::optional<TimelineView::BoundaryHit> TimelineView::boundaryAt(double x, int track,
+std::optional<TimelineView::BoundaryHit> TimelineView::BoundaryAt(double x, int track,
                                                                   double tolerance_px) const {
   const std::vector<int> frames = boundaries(track);
   std::optional<BoundaryHit> best;
   double best_distance = tolerance_px;
   for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
-    const double distance = std::abs(frameToX(frames[static_cast<size_t>(i)]) - x);
+    const double distance = std::abs(FrameToX(frames[static_cast<size_t>(i)]) - x);
     if (distance <= best_distance) {
       best_distance = distance;
       best = BoundaryHit{track, i, frames[static_cast<size_t>(i)]};
@@ -318,13 +323,13 @@ std::optional<TimelineView::BoundaryHit> TimelineView::boundaryAt(double x, int 
   return best;
 }
 
-std::optional<TimelineView::BoundaryHit> TimelineView::draggableBoundaryAt(QPointF pos) const {
+std::optional<TimelineView::BoundaryHit> TimelineView::DraggableBoundaryAt(QPointF pos) const {
   if (pos.x() < kHeaderWidthPx) return std::nullopt;
   for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) {
     if (data_.tracks[static_cast<size_t>(t)].synthesised) continue;
-    const QRectF lane = trackRect(t);
+    const QRectF lane = TrackRect(t);
     if (pos.y() < lane.top() || pos.y() >= lane.bottom()) continue;
-    const std::optional<BoundaryHit> hit = boundaryAt(pos.x(), t, kBoundaryGrabPx);
+    const std::optional<BoundaryHit> hit = BoundaryAt(pos.x(), t, kBoundaryGrabPx);
     const int count = static_cast<int>(boundaries(t).size());
     if (hit && hit->boundary > 0 && hit->boundary < count - 1) return hit;
     return std::nullopt;
@@ -332,13 +337,13 @@ std::optional<TimelineView::BoundaryHit> TimelineView::draggableBoundaryAt(QPoin
   return std::nullopt;
 }
 
-void TimelineView::setDragFeedback(const QString& text, bool feasible) {
+void TimelineView::SetDragFeedback(const QString& text, bool feasible) {
   drag_feedback_ = text;
   drag_feasible_ = feasible;
   if (drag_) update();
 }
 
-void TimelineView::cancelBoundaryDrag() {
+void TimelineView::CancelBoundaryDrag() {
   if (!drag_) return;
   const BoundaryHit hit = drag_->hit;
   drag_.reset();
@@ -346,8 +351,8 @@ void TimelineView::cancelBoundaryDrag() {
   emit boundaryDragCancelled(hit.track, hit.boundary);
 }
 
-void TimelineView::updateHoverCursor(QPointF pos) {
-  const bool over = draggableBoundaryAt(pos).has_value();
+void TimelineView::UpdateHoverCursor(QPointF pos) {
+  const bool over = DraggableBoundaryAt(pos).has_value();
   if (over == resize_cursor_) return;
   resize_cursor_ = over;
   if (over) {
@@ -357,25 +362,25 @@ void TimelineView::updateHoverCursor(QPointF pos) {
   }
 }
 
-std::optional<int> TimelineView::previousBoundary(int frame) const {
-  const std::vector<int> frames = boundaries(activeTrack());
+std::optional<int> TimelineView::PreviousBoundary(int frame) const {
+  const std::vector<int> frames = boundaries(ActiveTrack());
   for (auto it = frames.rbegin(); it != frames.rend(); ++it) {
     if (*it < frame) return *it;
   }
   return std::nullopt;
 }
 
-std::optional<int> TimelineView::nextBoundary(int frame) const {
-  for (int boundary : boundaries(activeTrack())) {
+std::optional<int> TimelineView::NextBoundary(int frame) const {
+  for (int boundary : boundaries(ActiveTrack())) {
     // The end of the last clip is exclusive; the playhead stops on its last frame.
-    const int reachable = clampFrame(boundary);
+    const int reachable = ClampFrame(boundary);
     if (reachable > frame) return reachable;
   }
   return std::nullopt;
 }
 
 void TimelineView::goToPreviousBoundary() {
-  if (const std::optional<int> frame = previousBoundary(playhead_frame_)) {
+  if (const std::optional<int> frame = PreviousBoundary(playhead_frame_)) {
     playhead_frame_ = *frame;
     update();
     emit frameScrubbed(*frame);
@@ -383,7 +388,7 @@ void TimelineView::goToPreviousBoundary() {
 }
 
 void TimelineView::goToNextBoundary() {
-  if (const std::optional<int> frame = nextBoundary(playhead_frame_)) {
+  if (const std::optional<int> frame = NextBoundary(playhead_frame_)) {
     playhead_frame_ = *frame;
     update();
     emit frameScrubbed(*frame);
@@ -392,7 +397,7 @@ void TimelineView::goToNextBoundary() {
 
 QSize TimelineView::sizeHint() const {
   const int tracks = std::max(static_cast<int>(data_.tracks.size()), 2);
-  const int dance = danceTrack();
+  const int dance = DanceTrack();
   const double strips =
       dance >= 0 && data_.has_contacts() ? 2 * (kContactStripPx + kContactGapPx) : 0.0;
   return {960,
@@ -403,8 +408,8 @@ QSize TimelineView::minimumSizeHint() const {
   return {320, static_cast<int>(kRulerHeightPx + kTrackHeightPx + 2 * kTrackGapPx)};
 }
 
-void TimelineView::scrubTo(double x) {
-  const int frame = clampFrame(xToFrame(x) + 0.5);
+void TimelineView::ScrubTo(double x) {
+  const int frame = ClampFrame(XToFrame(x) + 0.5);
   if (frame == playhead_frame_ && scrubbing_) return;
   playhead_frame_ = frame;
   update();
@@ -421,7 +426,7 @@ void TimelineView::mousePressEvent(QMouseEvent* event) {
   }
   if (event->button() != Qt::LeftButton || pos.x() < kHeaderWidthPx) return;
   if (drag_) return;
-  if (const std::optional<BoundaryHit> hit = draggableBoundaryAt(pos)) {
+  if (const std::optional<BoundaryHit> hit = DraggableBoundaryAt(pos)) {
     const std::vector<int> frames = boundaries(hit->track);
     const size_t i = static_cast<size_t>(hit->boundary);
     drag_ = BoundaryDrag{*hit, hit->frame, frames[i - 1] + 1, frames[i + 1] - 1,
@@ -435,7 +440,7 @@ void TimelineView::mousePressEvent(QMouseEvent* event) {
     return;
   }
   if (pos.y() >= kRulerHeightPx) {
-    if (const std::optional<ClipHit> hit = clipAt(pos)) {
+    if (const std::optional<ClipHit> hit = ClipAt(pos)) {
       selected_pattern_ = hit->pattern_id;
       update();
       emit patternClicked(hit->pattern_id);
@@ -444,17 +449,17 @@ void TimelineView::mousePressEvent(QMouseEvent* event) {
   }
   // The first frame of a scrub always emits, even when the playhead is already there.
   scrubbing_ = false;
-  scrubTo(pos.x());
+  ScrubTo(pos.x());
   scrubbing_ = true;
 }
 
 void TimelineView::mouseMoveEvent(QMouseEvent* event) {
   const QPointF pos = event->position();
   if (panning_) {
-    scrollByPixels(pan_last_x_ - pos.x());
+    ScrollByPixels(pan_last_x_ - pos.x());
     pan_last_x_ = pos.x();
   } else if (drag_) {
-    const double wanted = std::round(xToFrame(pos.x()));
+    const double wanted = std::round(XToFrame(pos.x()));
     const int frame =
         std::isfinite(wanted)
             ? static_cast<int>(std::clamp(wanted, static_cast<double>(drag_->min_frame),
@@ -466,9 +471,9 @@ void TimelineView::mouseMoveEvent(QMouseEvent* event) {
       emit boundaryDragMoved(drag_->hit.track, drag_->hit.boundary, frame, drag_->only_this);
     }
   } else if (scrubbing_) {
-    scrubTo(pos.x());
+    ScrubTo(pos.x());
   } else if (event->buttons() == Qt::NoButton) {
-    updateHoverCursor(pos);
+    UpdateHoverCursor(pos);
   }
 }
 
@@ -483,7 +488,7 @@ void TimelineView::mouseReleaseEvent(QMouseEvent* event) {
       const BoundaryDrag drag = *drag_;
       drag_.reset();
       resize_cursor_ = false;
-      updateHoverCursor(event->position());
+      UpdateHoverCursor(event->position());
       update();
       emit boundaryDropped(drag.hit.track, drag.hit.boundary, drag.frame, drag.only_this);
     }
@@ -493,7 +498,7 @@ void TimelineView::mouseReleaseEvent(QMouseEvent* event) {
 bool TimelineView::event(QEvent* event) {
   if (event->type() == QEvent::ToolTip) {
     const auto* help = static_cast<QHelpEvent*>(event);
-    if (showToolTipAt(help->pos(), help->globalPos())) return true;
+    if (ShowToolTipAt(help->pos(), help->globalPos())) return true;
   }
   // Escape during a drag is the drag's, not the window's (Pipeline > Cancel has it as a shortcut).
   if (event->type() == QEvent::ShortcutOverride && drag_ &&
@@ -512,23 +517,23 @@ void TimelineView::wheelEvent(QWheelEvent* event) {
   const double notches = steps_eighths / 120.0;
   const Qt::KeyboardModifiers mods = event->modifiers();
   if (mods & Qt::AltModifier) {
-    const int frame = clampFrame(playhead_frame_ + (notches > 0 ? 1 : -1));
+    const int frame = ClampFrame(playhead_frame_ + (notches > 0 ? 1 : -1));
     if (frame != playhead_frame_) {
       playhead_frame_ = frame;
       update();
       emit frameScrubbed(frame);
     }
   } else if (mods & Qt::ControlModifier) {
-    scrollByPixels(-notches * 80.0);
+    ScrollByPixels(-notches * 80.0);
   } else {
-    zoomAround(event->position().x(), std::pow(1.25, notches));
+    ZoomAround(event->position().x(), std::pow(1.25, notches));
   }
   event->accept();
 }
 
 void TimelineView::keyPressEvent(QKeyEvent* event) {
   if (drag_ && event->key() == Qt::Key_Escape) {
-    cancelBoundaryDrag();
+    CancelBoundaryDrag();
     resize_cursor_ = false;
     unsetCursor();
     event->accept();
@@ -556,7 +561,7 @@ void TimelineView::resizeEvent(QResizeEvent* event) {
   if (viewed_all_) {
     viewAll();
   } else {
-    clampView();
+    ClampView();
   }
 }
 
@@ -568,9 +573,9 @@ void TimelineView::paintEvent(QPaintEvent*) {
   const QPalette& pal = palette();
   painter.fillRect(rect(), pal.color(QPalette::Base));
 
-  for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) paintTrack(painter, t);
-  paintContacts(painter);
-  paintRuler(painter);
+  for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) PaintTrack(painter, t);
+  PaintContacts(painter);
+  PaintRuler(painter);
 
   // Header column (drawn last among the static parts so clips scroll under it).
   const QRectF header(0, 0, kHeaderWidthPx, height());
@@ -580,9 +585,9 @@ void TimelineView::paintEvent(QPaintEvent*) {
   QFont name_font = font();
   for (int t = 0; t < static_cast<int>(data_.tracks.size()); ++t) {
     const TimelineTrack& track = data_.tracks[static_cast<size_t>(t)];
-    const QRectF lane = trackRect(t);
+    const QRectF lane = TrackRect(t);
     const QRectF label(8, lane.top(), kHeaderWidthPx - 14, lane.height());
-    name_font.setBold(t == activeTrack());
+    name_font.setBold(t == ActiveTrack());
     painter.setFont(name_font);
     painter.setPen(pal.color(QPalette::WindowText));
     // The dance track is named when painted, so it follows the interface language.
@@ -599,7 +604,7 @@ void TimelineView::paintEvent(QPaintEvent*) {
     painter.drawText(label.adjusted(0, 0, 0, -4), Qt::AlignLeft | Qt::AlignBottom, detail);
   }
   for (int foot = 0; foot < 2; ++foot) {
-    const QRectF strip = contactStripRect(foot);
+    const QRectF strip = ContactStripRect(foot);
     if (strip.isEmpty()) continue;
     QFont tiny = font();
     tiny.setPixelSize(static_cast<int>(kContactStripPx + kContactGapPx));
@@ -616,10 +621,10 @@ void TimelineView::paintEvent(QPaintEvent*) {
                    Qt::AlignLeft | Qt::AlignVCenter,
                    tr("%1 fps").arg(FormatSignificant(data_.frame_rate_hz, 4)));
 
-  paintDrag(painter);
+  PaintDrag(painter);
 
   // Playhead over everything.
-  const double x = frameToX(playhead_frame_);
+  const double x = FrameToX(playhead_frame_);
   if (x >= kHeaderWidthPx - 1) {
     painter.setPen(QPen(kPlayheadColor, 1.5));
     painter.drawLine(QPointF(x, kRulerHeightPx - 8), QPointF(x, height()));
@@ -634,7 +639,7 @@ void TimelineView::paintEvent(QPaintEvent*) {
     QFont small = font();
     small.setPointSizeF(small.pointSizeF() * 0.85);
     painter.setFont(small);
-    const QString label = playheadText();
+    const QString label = PlayheadText();
     const QRectF label_rect(x + 8, kRulerHeightPx - 17, 120, 14);
     painter.fillRect(
         label_rect.adjusted(-2, 0, -120 + painter.fontMetrics().horizontalAdvance(label) + 4, 0),
@@ -648,17 +653,17 @@ void TimelineView::paintEvent(QPaintEvent*) {
   }
 }
 
-void TimelineView::paintDrag(QPainter& painter) const {
+void TimelineView::PaintDrag(QPainter& painter) const {
   if (!drag_) return;
-  const QRectF lane = trackRect(drag_->hit.track);
+  const QRectF lane = TrackRect(drag_->hit.track);
   const QColor color = drag_feasible_ ? kDragColor : kRefusedColor;
   painter.save();
   painter.setClipRect(QRectF(kHeaderWidthPx, 0, width() - kHeaderWidthPx, height()));
   // Where the boundary was at the press, then where it is now.
-  const double origin_x = frameToX(drag_->hit.frame);
+  const double origin_x = FrameToX(drag_->hit.frame);
   painter.setPen(QPen(palette().color(QPalette::WindowText), 1, Qt::DashLine));
   painter.drawLine(QPointF(origin_x, lane.top()), QPointF(origin_x, lane.bottom()));
-  const double x = frameToX(drag_->frame);
+  const double x = FrameToX(drag_->frame);
   painter.setPen(QPen(color, 2.5));
   painter.drawLine(QPointF(x, kRulerHeightPx), QPointF(x, lane.bottom() + 4));
   QPainterPath grip;
@@ -700,7 +705,7 @@ void TimelineView::paintDrag(QPainter& painter) const {
   painter.restore();
 }
 
-void TimelineView::paintRuler(QPainter& painter) const {
+void TimelineView::PaintRuler(QPainter& painter) const {
   const QPalette& pal = palette();
   const QRectF ruler(kHeaderWidthPx, 0, width() - kHeaderWidthPx, kRulerHeightPx);
   painter.fillRect(ruler, pal.color(QPalette::Window).lighter(112));
@@ -719,8 +724,8 @@ void TimelineView::paintRuler(QPainter& painter) const {
   }
   const double minor_s = step_s / 5.0;
   const double first_s =
-      std::max(0.0, std::floor(xToFrame(kHeaderWidthPx) / fps / minor_s) * minor_s);
-  const double last_s = xToFrame(width()) / fps;
+      std::max(0.0, std::floor(XToFrame(kHeaderWidthPx) / fps / minor_s) * minor_s);
+  const double last_s = XToFrame(width()) / fps;
   QFont small = font();
   small.setPointSizeF(small.pointSizeF() * 0.85);
   painter.setFont(small);
@@ -729,14 +734,14 @@ void TimelineView::paintRuler(QPainter& painter) const {
   for (int i = 0;; ++i) {
     const double t_s = first_s + i * minor_s;
     if (t_s > last_s) break;
-    const double x = std::round(frameToX(t_s * fps)) + 0.5;
+    const double x = std::round(FrameToX(t_s * fps)) + 0.5;
     const double major_ratio = t_s / step_s;
     const bool major = std::abs(major_ratio - std::round(major_ratio)) < 1e-6;
     painter.setPen(major ? pal.color(QPalette::WindowText) : pal.color(QPalette::Mid));
     painter.drawLine(QPointF(x, kRulerHeightPx - (major ? 12 : 5)), QPointF(x, kRulerHeightPx - 1));
     if (major) {
       painter.setPen(pal.color(QPalette::WindowText));
-      painter.drawText(QPointF(x + 4, 13), rulerSecondsText(t_s, step_s));
+      painter.drawText(QPointF(x + 4, 13), RulerSecondsText(t_s, step_s));
       painter.setPen(pal.color(QPalette::PlaceholderText));
       painter.drawText(QPointF(x + 4, 25),
                        QString::number(static_cast<long long>(std::llround(t_s * fps))));
@@ -745,9 +750,9 @@ void TimelineView::paintRuler(QPainter& painter) const {
   painter.restore();
 }
 
-void TimelineView::paintTrack(QPainter& painter, int t) const {
+void TimelineView::PaintTrack(QPainter& painter, int t) const {
   const TimelineTrack& track = data_.tracks[static_cast<size_t>(t)];
-  const QRectF lane = trackRect(t);
+  const QRectF lane = TrackRect(t);
   const QPalette& pal = palette();
   painter.save();
   painter.setClipRect(lane.adjusted(0, -2, 0, 2));
@@ -755,14 +760,14 @@ void TimelineView::paintTrack(QPainter& painter, int t) const {
   // The take's extent, including frames no pattern covers (lead-in, tail).
   const int frames =
       std::max(track.frame_count, track.clips.empty() ? 0 : track.clips.back().end_frame);
-  const QRectF extent(frameToX(0), lane.top() + 2, frames * pixels_per_frame_, lane.height() - 4);
+  const QRectF extent(FrameToX(0), lane.top() + 2, frames * pixels_per_frame_, lane.height() - 4);
   painter.fillRect(extent, pal.color(QPalette::Window).lighter(125));
   // What free start left out, named where there is room for the word.
   const TrimmedRanges trimmed = TrimmedRangesOf(track);
   painter.setPen(pal.color(QPalette::PlaceholderText));
   const QFontMetrics metrics(font());
   const auto label = [&](int begin, int end, const QString& text) {
-    const QRectF gap(frameToX(begin), lane.top() + 2, (end - begin) * pixels_per_frame_,
+    const QRectF gap(FrameToX(begin), lane.top() + 2, (end - begin) * pixels_per_frame_,
                      lane.height() - 4);
     if (gap.width() >= metrics.horizontalAdvance(text) + 8)
       painter.drawText(gap, Qt::AlignCenter, text);
@@ -770,16 +775,16 @@ void TimelineView::paintTrack(QPainter& painter, int t) const {
   if (trimmed.has_lead_in()) label(0, trimmed.lead_in_end, tr("lead-in"));
   if (trimmed.has_tail()) label(trimmed.tail_begin, trimmed.frame_count, tr("tail"));
   for (const TimelineClip& clip : track.clips) {
-    const double x0 = frameToX(clip.begin_frame);
-    const double x1 = frameToX(clip.end_frame);
+    const double x0 = FrameToX(clip.begin_frame);
+    const double x1 = FrameToX(clip.end_frame);
     if (x1 < kHeaderWidthPx || x0 > width()) continue;
-    paintClip(painter, clip, QRectF(x0, lane.top() + 2, x1 - x0, lane.height() - 4));
+    PaintClip(painter, clip, QRectF(x0, lane.top() + 2, x1 - x0, lane.height() - 4));
   }
-  if (track.synthesised) paintSeams(painter, track, lane);
+  if (track.synthesised) PaintSeams(painter, track, lane);
   painter.restore();
 }
 
-void TimelineView::paintSeams(QPainter& painter, const TimelineTrack& track,
+void TimelineView::PaintSeams(QPainter& painter, const TimelineTrack& track,
                               const QRectF& lane) const {
   const auto mark = [&](double x, const QColor& color, double half_width, double depth) {
     painter.setPen(QPen(color, 1.5));
@@ -791,11 +796,11 @@ void TimelineView::paintSeams(QPainter& painter, const TimelineTrack& track,
     marker.closeSubpath();
     painter.fillPath(marker, color);
   };
-  for (int seam : track.seam_frames) mark(frameToX(seam), kSeamColor, 4, 6);
+  for (int seam : track.seam_frames) mark(FrameToX(seam), kSeamColor, 4, 6);
   // Rough seams over the plain ones, larger and with a foot triangle too, so they read at a glance.
   for (const SeamQualityInfo& seam : data_.seam_quality) {
     if (!seam.rough) continue;
-    const double x = frameToX(seam.frame);
+    const double x = FrameToX(seam.frame);
     if (x < kHeaderWidthPx - 8 || x > width() + 8) continue;
     mark(x, kRoughSeamColor, 6, 10);
     QPainterPath foot;
@@ -807,18 +812,18 @@ void TimelineView::paintSeams(QPainter& painter, const TimelineTrack& track,
   }
 }
 
-void TimelineView::paintContacts(QPainter& painter) const {
-  const int first = std::max(0, static_cast<int>(std::floor(xToFrame(kHeaderWidthPx))));
-  const int last_visible = static_cast<int>(std::ceil(lastVisibleFrame()));
+void TimelineView::PaintContacts(QPainter& painter) const {
+  const int first = std::max(0, static_cast<int>(std::floor(XToFrame(kHeaderWidthPx))));
+  const int last_visible = static_cast<int>(std::ceil(LastVisibleFrame()));
   painter.save();
   painter.setClipRect(QRectF(kHeaderWidthPx, 0, width() - kHeaderWidthPx, height()));
   for (int foot = 0; foot < 2; ++foot) {
-    const QRectF strip = contactStripRect(foot);
+    const QRectF strip = ContactStripRect(foot);
     if (strip.isEmpty()) continue;
     const std::vector<std::uint8_t>& planted = data_.foot_contacts[static_cast<size_t>(foot)];
     const int end = std::min(static_cast<int>(planted.size()), last_visible + 1);
-    const double x_end = frameToX(static_cast<double>(planted.size()));
-    painter.fillRect(QRectF(frameToX(0), strip.top(), x_end - frameToX(0), strip.height()),
+    const double x_end = FrameToX(static_cast<double>(planted.size()));
+    painter.fillRect(QRectF(FrameToX(0), strip.top(), x_end - FrameToX(0), strip.height()),
                      palette().color(QPalette::AlternateBase));
     // One rectangle per run of planted frames, so a zoomed-out strip costs no more than its runs.
     for (int f = first; f < end;) {
@@ -830,7 +835,7 @@ void TimelineView::paintContacts(QPainter& painter) const {
       while (run_end < static_cast<int>(planted.size()) && planted[static_cast<size_t>(run_end)]) {
         ++run_end;
       }
-      const double x0 = frameToX(f), x1 = frameToX(run_end);
+      const double x0 = FrameToX(f), x1 = FrameToX(run_end);
       painter.fillRect(QRectF(x0, strip.top(), std::max(x1 - x0, 1.0), strip.height()),
                        kPlantedColor);
       f = run_end;
@@ -839,7 +844,7 @@ void TimelineView::paintContacts(QPainter& painter) const {
   painter.restore();
 }
 
-void TimelineView::paintClip(QPainter& painter, const TimelineClip& clip,
+void TimelineView::PaintClip(QPainter& painter, const TimelineClip& clip,
                              const QRectF& rect) const {
   const bool selected = clip.pattern_id == selected_pattern_;
   QColor fill = PatternColor(clip.pattern_id);
@@ -876,7 +881,7 @@ void TimelineView::paintClip(QPainter& painter, const TimelineClip& clip,
   painter.setFont(small);
   painter.setPen(QColor(235, 235, 235, 220));
   const int frames = clip.length_frames();
-  QString length = clipLengthText(frames);
+  QString length = ClipLengthText(frames);
   if (painter.fontMetrics().horizontalAdvance(length) > text_rect.width())
     length = QString::number(frames);
   if (painter.fontMetrics().horizontalAdvance(length) <= text_rect.width()) {

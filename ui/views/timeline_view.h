@@ -12,9 +12,9 @@
 //
 // Boundary drags: over an interior boundary of a take track the cursor becomes a resize cursor;
 // LMB drags it (Alt held at the press: "only this boundary"). The view draws the dragged line with
-// a frame readout and the owner's feedback (setDragFeedback), keeps the frame strictly between the
+// a frame readout and the owner's feedback (SetDragFeedback), keeps the frame strictly between the
 // boundary's neighbours as they were at the press, and reports boundaryDragStarted / Moved (once
-// per new frame) / Dropped; Escape or cancelBoundaryDrag() ends it with boundaryDragCancelled. New
+// per new frame) / Dropped; Escape or CancelBoundaryDrag() ends it with boundaryDragCancelled. New
 // data arriving mid-drag (the re-optimised result) is drawn under the line; the drag goes on.
 #pragma once
 
@@ -44,45 +44,45 @@ class TimelineView : public QWidget {
 
   explicit TimelineView(QWidget* parent = nullptr);
 
-  void setData(TimelineData data);
+  void SetData(TimelineData data);
   [[nodiscard]] const TimelineData& data() const { return data_; }
   // Does not emit frameScrubbed (it is how the document moves the playhead during playback).
-  void setPlayheadFrame(int frame);
-  [[nodiscard]] int playheadFrame() const { return playhead_frame_; }
-  void setSelectedPattern(int pattern_id);  // -1 = none
-  [[nodiscard]] int selectedPattern() const { return selected_pattern_; }
-  void setPinnedPatterns(std::vector<int> pattern_ids);
+  void SetPlayheadFrame(int frame);
+  [[nodiscard]] int playhead_frame() const { return playhead_frame_; }
+  void SetSelectedPattern(int pattern_id);  // -1 = none
+  [[nodiscard]] int selected_pattern() const { return selected_pattern_; }
+  void SetPinnedPatterns(std::vector<int> pattern_ids);
   // Track whose boundaries Up/Down visit; defaults to the dance if present, else the first take.
-  void setActiveTrack(int track);
-  [[nodiscard]] int activeTrack() const;
+  void SetActiveTrack(int track);
+  [[nodiscard]] int ActiveTrack() const;
 
   // View transform: x = header width + (frame - first visible frame) * pixels per frame.
-  [[nodiscard]] double frameToX(double frame) const;
-  [[nodiscard]] double xToFrame(double x) const;
-  [[nodiscard]] double pixelsPerFrame() const { return pixels_per_frame_; }
-  [[nodiscard]] double firstVisibleFrame() const { return first_visible_frame_; }
-  [[nodiscard]] double lastVisibleFrame() const;
-  void zoomAround(double x, double factor);
-  void scrollByPixels(double dx);
+  [[nodiscard]] double FrameToX(double frame) const;
+  [[nodiscard]] double XToFrame(double x) const;
+  [[nodiscard]] double pixels_per_frame() const { return pixels_per_frame_; }
+  [[nodiscard]] double first_visible_frame() const { return first_visible_frame_; }
+  [[nodiscard]] double LastVisibleFrame() const;
+  void ZoomAround(double x, double factor);
+  void ScrollByPixels(double dx);
 
-  [[nodiscard]] QRectF trackRect(int track) const;  // the clip lane of a track
+  [[nodiscard]] QRectF TrackRect(int track) const;  // the clip lane of a track
   // The strip of foot `foot` (0 left, 1 right) under the dance track where its planted frames are
   // drawn; empty without a dance or without contacts.
-  [[nodiscard]] QRectF contactStripRect(int foot) const;
+  [[nodiscard]] QRectF ContactStripRect(int foot) const;
   // Index into the dance track's seam_quality of the seam mark at `pos` (nullopt: none there).
-  [[nodiscard]] std::optional<int> seamQualityAt(QPointF pos) const;
+  [[nodiscard]] std::optional<int> SeamQualityAt(QPointF pos) const;
   // The tool tip of a seam mark: its figures, in the interface locale.
-  [[nodiscard]] QString seamToolTip(const SeamQualityInfo& seam) const;
-  [[nodiscard]] std::vector<ClipHit> clipRects() const;
-  [[nodiscard]] std::optional<ClipHit> clipAt(QPointF pos) const;
+  [[nodiscard]] QString SeamToolTip(const SeamQualityInfo& seam) const;
+  [[nodiscard]] std::vector<ClipHit> ClipRects() const;
+  [[nodiscard]] std::optional<ClipHit> ClipAt(QPointF pos) const;
   // The boundary of `track` nearest to x within tolerance_px (for boundary dragging).
-  [[nodiscard]] std::optional<BoundaryHit> boundaryAt(double x, int track,
+  [[nodiscard]] std::optional<BoundaryHit> BoundaryAt(double x, int track,
                                                       double tolerance_px = 4.0) const;
   // Boundaries of the active track strictly before / after `frame` (nullopt at the ends).
-  [[nodiscard]] std::optional<int> previousBoundary(int frame) const;
-  [[nodiscard]] std::optional<int> nextBoundary(int frame) const;
+  [[nodiscard]] std::optional<int> PreviousBoundary(int frame) const;
+  [[nodiscard]] std::optional<int> NextBoundary(int frame) const;
   // The interior take boundary a press at `pos` would drag (nullopt: none there).
-  [[nodiscard]] std::optional<BoundaryHit> draggableBoundaryAt(QPointF pos) const;
+  [[nodiscard]] std::optional<BoundaryHit> DraggableBoundaryAt(QPointF pos) const;
 
   // The boundary drag in progress.
   struct BoundaryDrag {
@@ -92,21 +92,21 @@ class TimelineView : public QWidget {
     int max_frame = 0;
     bool only_this = false;  // Alt-drag
   };
-  [[nodiscard]] const std::optional<BoundaryDrag>& boundaryDrag() const { return drag_; }
+  [[nodiscard]] const std::optional<BoundaryDrag>& boundary_drag() const { return drag_; }
   // Text under the frame readout while dragging; `feasible` false draws the line as refused.
-  void setDragFeedback(const QString& text, bool feasible);
-  [[nodiscard]] const QString& dragFeedback() const { return drag_feedback_; }
-  [[nodiscard]] bool dragFeasible() const { return drag_feasible_; }
+  void SetDragFeedback(const QString& text, bool feasible);
+  [[nodiscard]] const QString& drag_feedback() const { return drag_feedback_; }
+  [[nodiscard]] bool drag_feasible() const { return drag_feasible_; }
   // Ends the drag without a drop (emits boundaryDragCancelled). No-op when not dragging.
-  void cancelBoundaryDrag();
+  void CancelBoundaryDrag();
 
   // The texts painted for a clip of `frames` frames ("42 f · 1,40 s" in Greek), at the playhead
   // ("320  10,67 s") and on the ruler for `seconds`: numbers in the current locale (tests read
   // them).
-  [[nodiscard]] QString clipLengthText(int frames) const;
-  [[nodiscard]] QString playheadText() const;
+  [[nodiscard]] QString ClipLengthText(int frames) const;
+  [[nodiscard]] QString PlayheadText() const;
   // `step_s`: the ruler's label spacing (labels keep a decimal while it is below a second).
-  [[nodiscard]] static QString rulerSecondsText(double seconds, double step_s = 1.0);
+  [[nodiscard]] static QString RulerSecondsText(double seconds, double step_s = 1.0);
 
   [[nodiscard]] QSize sizeHint() const override;
   [[nodiscard]] QSize minimumSizeHint() const override;
@@ -139,20 +139,21 @@ class TimelineView : public QWidget {
   void changeEvent(QEvent* event) override;  // repaints for a new language or locale
 
  private:
-  [[nodiscard]] int totalFrames() const;
+  void Retranslate();  // the tool tip (the tracks' texts call tr() when painted)
+  [[nodiscard]] int TotalFrames() const;
   [[nodiscard]] std::vector<int> boundaries(int track) const;
-  [[nodiscard]] int clampFrame(double frame) const;
-  void scrubTo(double x);
-  void clampView();
-  void paintRuler(QPainter& painter) const;
-  void paintTrack(QPainter& painter, int track) const;
-  void paintClip(QPainter& painter, const TimelineClip& clip, const QRectF& rect) const;
-  void paintSeams(QPainter& painter, const TimelineTrack& track, const QRectF& lane) const;
-  void paintContacts(QPainter& painter) const;
-  [[nodiscard]] int danceTrack() const;  // index of the synthesised track, -1 without one
-  [[nodiscard]] bool showToolTipAt(const QPoint& pos, const QPoint& global_pos);
-  void paintDrag(QPainter& painter) const;
-  void updateHoverCursor(QPointF pos);
+  [[nodiscard]] int ClampFrame(double frame) const;
+  void ScrubTo(double x);
+  void ClampView();
+  void PaintRuler(QPainter& painter) const;
+  void PaintTrack(QPainter& painter, int track) const;
+  void PaintClip(QPainter& painter, const TimelineClip& clip, const QRectF& rect) const;
+  void PaintSeams(QPainter& painter, const TimelineTrack& track, const QRectF& lane) const;
+  void PaintContacts(QPainter& painter) const;
+  [[nodiscard]] int DanceTrack() const;  // index of the synthesised track, -1 without one
+  [[nodiscard]] bool ShowToolTipAt(const QPoint& pos, const QPoint& global_pos);
+  void PaintDrag(QPainter& painter) const;
+  void UpdateHoverCursor(QPointF pos);
 
   TimelineData data_;
   std::vector<int> pinned_patterns_;

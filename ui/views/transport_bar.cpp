@@ -34,9 +34,6 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName(QStringLiteral("frameSlider"));
   slider_->setFocusPolicy(Qt::NoFocus);
-  slider_->setToolTip(
-      tr("Current frame (Left/Right step, Shift+Left/Right start/end, "
-         "Up/Down pattern boundaries, Alt+wheel in the viewport scrubs)"));
   rows->addWidget(slider_);
   auto* layout = new QHBoxLayout();
   layout->setSpacing(4);
@@ -55,7 +52,6 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   // the whole window re-layout (and, with software OpenGL, repaint) on every frame.
   frame_box_ = new QSpinBox(this);
   frame_box_->setObjectName(QStringLiteral("frameBox"));
-  frame_box_->setToolTip(tr("Current frame (0-based)"));
   frame_box_->setKeyboardTracking(false);
   frame_box_->setAlignment(Qt::AlignRight);
   frame_box_->setButtonSymbols(QAbstractSpinBox::NoButtons);
@@ -83,7 +79,6 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   speed_box_ = new QComboBox(this);
   speed_box_->setObjectName(QStringLiteral("speedBox"));
   speed_box_->setFocusPolicy(Qt::NoFocus);
-  speed_box_->setToolTip(tr("Playback speed (J/K/L shuttle multiplies it)"));
   for (const double speed : PlaybackController::SpeedPresets()) {
     speed_box_->addItem(SpeedText(speed), speed);
   }
@@ -93,7 +88,6 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   rate_label_->setFixedSize(
       std::max(56, rate_label_->fontMetrics().horizontalAdvance(QStringLiteral("◀ 16×")) + 8),
       rate_label_->sizeHint().height());
-  rate_label_->setToolTip(tr("Shuttle rate"));
   layout->addWidget(rate_label_);
 
   connect(slider_, &QSlider::valueChanged, document_, &Document::SetCurrentFrame);
@@ -107,6 +101,7 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   connect(playback_, &PlaybackController::playingChanged, this, &TransportBar::OnRateChanged);
   OnClipChanged();
   OnRateChanged();
+  Retranslate();
 }
 
 QToolButton* TransportBar::AddButton(QAction* action) {
@@ -150,9 +145,18 @@ void TransportBar::OnRateChanged() {
                             : QString());
 }
 
+void TransportBar::Retranslate() {
+  slider_->setToolTip(
+      tr("Current frame (Left/Right step, Shift+Left/Right start/end, "
+         "Up/Down pattern boundaries, Alt+wheel in the viewport scrubs)"));
+  frame_box_->setToolTip(tr("Current frame (0-based)"));
+  speed_box_->setToolTip(tr("Playback speed (J/K/L shuttle multiplies it)"));
+  rate_label_->setToolTip(tr("Shuttle rate"));
+}
+
 void TransportBar::changeEvent(QEvent* event) {
-  // The texts hold numbers: rebuild them in the new locale (the language switch would only carry
-  // the old digits over).
+  if (speed_box_ != nullptr && event->type() == QEvent::LanguageChange) Retranslate();
+  // The texts hold numbers: rebuild them in the new locale.
   if (speed_box_ != nullptr &&
       (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange)) {
     for (int i = 0; i < speed_box_->count(); ++i) {

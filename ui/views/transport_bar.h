@@ -31,6 +31,8 @@ class TransportBar : public QWidget {
   void changeEvent(QEvent* event) override;
 
  private:
+  // Sets the tool tips with tr() again (on QEvent::LanguageChange).
+  void Retranslate();
   void OnClipChanged();
   void OnFrameChanged(int frame);
   void OnRateChanged();

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <iterator>
 
 #include "ui/document.h"
 #include "ui/models/pattern_palette.h"
@@ -219,30 +220,40 @@ Viewport::~Viewport() {
 }
 
 void Viewport::CreateActions() {
-  auto add = [this](const QString& text, const QKeySequence& key, auto slot) {
-    auto* action = new QAction(text, this);
+  auto add = [this](const QKeySequence& key, auto slot) {
+    auto* action = new QAction(this);
     action->setShortcut(key);
     action->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    action->setToolTip(QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
     connect(action, &QAction::triggered, this, slot);
     addAction(action);
     camera_actions_.push_back(action);
   };
-  add(tr("Frame Selected"), QKeySequence(Qt::Key_F), [this] { FrameSelected(); });
+  add(QKeySequence(Qt::Key_F), [this] { FrameSelected(); });
   // F frames the dancer from anywhere in the window (the transport's frame field included); views
   // with their own F (the graph) claim it while they have focus.
   camera_actions_.back()->setShortcutContext(Qt::WindowShortcut);
-  add(tr("Frame All"), QKeySequence(Qt::Key_Home), [this] { FrameAll(); });
-  add(tr("Front View"), QKeySequence(Qt::KeypadModifier | Qt::Key_1),
-      [this] { ApplyPreset(CameraPreset::kFront); });
-  add(tr("Back View"), QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_1),
+  add(QKeySequence(Qt::Key_Home), [this] { FrameAll(); });
+  add(QKeySequence(Qt::KeypadModifier | Qt::Key_1), [this] { ApplyPreset(CameraPreset::kFront); });
+  add(QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_1),
       [this] { ApplyPreset(CameraPreset::kBack); });
-  add(tr("Side View"), QKeySequence(Qt::KeypadModifier | Qt::Key_3),
-      [this] { ApplyPreset(CameraPreset::kSide); });
-  add(tr("Other Side View"), QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_3),
+  add(QKeySequence(Qt::KeypadModifier | Qt::Key_3), [this] { ApplyPreset(CameraPreset::kSide); });
+  add(QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_3),
       [this] { ApplyPreset(CameraPreset::kOtherSide); });
-  add(tr("Top View"), QKeySequence(Qt::KeypadModifier | Qt::Key_7),
-      [this] { ApplyPreset(CameraPreset::kTop); });
+  add(QKeySequence(Qt::KeypadModifier | Qt::Key_7), [this] { ApplyPreset(CameraPreset::kTop); });
+  RetranslateActions();
+}
+
+void Viewport::RetranslateActions() {
+  // In the order CreateActions made them.
+  const QString texts[] = {tr("Frame Selected"), tr("Frame All"), tr("Front View"),
+                           tr("Back View"),      tr("Side View"), tr("Other Side View"),
+                           tr("Top View")};
+  for (size_t i = 0; i < camera_actions_.size() && i < std::size(texts); ++i) {
+    QAction* action = camera_actions_[i];
+    action->setText(texts[i]);
+    action->setToolTip(QStringLiteral("%1 (%2)").arg(
+        texts[i], action->shortcut().toString(QKeySequence::NativeText)));
+  }
 }
 
 bool Viewport::gl_ready() const {
@@ -504,7 +515,7 @@ void Viewport::paintEvent(QPaintEvent*) {
   PaintAxisGizmo(painter);
 }
 
-QImage Viewport::grabFramebuffer() { return grab().toImage(); }
+QImage Viewport::GrabFramebuffer() { return grab().toImage(); }
 
 void Viewport::PaintScene(const QSize& size_px) {
   // Upside down (a y-flipped projection, the background's colours swapped): glReadPixels returns
@@ -616,6 +627,7 @@ QStringList Viewport::HudLines() const {
 }
 
 void Viewport::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) RetranslateActions();
   if (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange) update();
   QWidget::changeEvent(event);
 }

@@ -101,7 +101,7 @@ class Viewport : public QWidget {
   // The dancer's root is outside the view (e.g. a recomputed dance starts elsewhere).
   [[nodiscard]] bool DancerOutOfView() const;
   // The viewport as shown: scene and HUD (renders a frame now).
-  QImage grabFramebuffer();
+  QImage GrabFramebuffer();
 
   // Camera actions (F, Home, numpad presets); also listed in the View menu.
   [[nodiscard]] std::vector<QAction*> camera_actions() const { return camera_actions_; }
@@ -127,6 +127,7 @@ class Viewport : public QWidget {
  private:
   enum class Drag { kNone, kOrbit, kPan, kZoom };
   void CreateActions();
+  void RetranslateActions();  // the camera actions' texts (the HUD calls tr() when painted)
   void OnClipChanged();
   void OnFrameChanged();
   void UpdatePose();

@@ -1,5 +1,6 @@
 #include "ui/workers/task_status_widget.h"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
@@ -51,10 +52,13 @@ void TaskStatusWidget::ShowProgress(double fraction, const QString& label) {
 }
 
 TaskStatusWidget::TaskStatusWidget(RecomputeController* recompute, QWidget* parent)
-    : TaskStatusWidget(recompute, tr("Stop the running recompute; the last result stays on screen"),
-                       parent) {}
+    : TaskStatusWidget(
+          recompute,
+          [] { return tr("Stop the running recompute; the last result stays on screen"); },
+          parent) {}
 
-void TaskStatusWidget::Build(const QString& cancel_tip) {
+void TaskStatusWidget::Build(std::function<QString()> cancel_tip) {
+  cancel_tip_ = std::move(cancel_tip);
   setObjectName(QStringLiteral("taskStatus"));
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -68,8 +72,7 @@ void TaskStatusWidget::Build(const QString& cancel_tip) {
   progress_ = new ProgressStrip(this);
   progress_->setFixedSize(160, 12);
   cancel_ = new QToolButton(this);
-  cancel_->setText(tr("Cancel"));
-  cancel_->setToolTip(cancel_tip);
+  Retranslate();
   cancel_->setAutoRaise(true);
   cancel_->setFixedSize(cancel_->sizeHint());
   for (QWidget* child : {static_cast<QWidget*>(label_), static_cast<QWidget*>(progress_),
@@ -84,6 +87,16 @@ void TaskStatusWidget::Build(const QString& cancel_tip) {
   // shown and hidden, the status bar and with it the whole window would re-layout each time.)
   setFixedSize(layout->sizeHint());
   SetBusy(false);
+}
+
+void TaskStatusWidget::Retranslate() {
+  cancel_->setText(tr("Cancel"));
+  cancel_->setToolTip(cancel_tip_ ? cancel_tip_() : QString());
+}
+
+void TaskStatusWidget::changeEvent(QEvent* event) {
+  if (cancel_ != nullptr && event->type() == QEvent::LanguageChange) Retranslate();
+  QWidget::changeEvent(event);
 }
 
 }  // namespace choros::ui

@@ -8,6 +8,8 @@
 
 #include <QToolButton>
 #include <QWidget>
+#include <functional>
+#include <utility>
 
 class QLabel;
 
@@ -38,12 +40,12 @@ class TaskStatusWidget : public QWidget {
  public:
   explicit TaskStatusWidget(RecomputeController* recompute, QWidget* parent = nullptr);
   // The same face for another task: `Source` has the signals busyChanged(bool) and
-  // progressChanged(double fraction, const QString& label) and a Cancel() member; `cancel_tip` is
-  // the Cancel button's tool tip.
+  // progressChanged(double fraction, const QString& label) and a Cancel() member; `cancel_tip`
+  // gives the Cancel button's tool tip (called again, with tr() inside, on a language change).
   template <typename Source>
-  TaskStatusWidget(Source* source, const QString& cancel_tip, QWidget* parent = nullptr)
+  TaskStatusWidget(Source* source, std::function<QString()> cancel_tip, QWidget* parent = nullptr)
       : QWidget(parent) {
-    Build(cancel_tip);
+    Build(std::move(cancel_tip));
     connect(cancel_, &QToolButton::clicked, source, &Source::Cancel);
     connect(source, &Source::busyChanged, this, &TaskStatusWidget::SetBusy);
     connect(source, &Source::progressChanged, this, &TaskStatusWidget::ShowProgress);
@@ -54,13 +56,18 @@ class TaskStatusWidget : public QWidget {
   // True while the stage name, bar and Cancel show.
   [[nodiscard]] bool busy_shown() const { return cancel_->isVisibleTo(this); }
 
+ protected:
+  void changeEvent(QEvent* event) override;  // LanguageChange: Retranslate()
+
  private:
-  void Build(const QString& cancel_tip);
+  void Build(std::function<QString()> cancel_tip);
+  void Retranslate();
   void SetBusy(bool busy);
   void ShowProgress(double fraction, const QString& label);
   QLabel* label_ = nullptr;
   ProgressStrip* progress_ = nullptr;
   QToolButton* cancel_ = nullptr;
+  std::function<QString()> cancel_tip_;
 };
 
 }  // namespace choros::ui
