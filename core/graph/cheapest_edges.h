@@ -25,6 +25,10 @@ class CostRows {
   // Writes W(u, v) for every v in [0, size()) to row[v].
   virtual void Row(int u, double* row) const = 0;
   [[nodiscard]] virtual double Cost(int u, int v) const = 0;
+  // Optional: writes a lower bound of every W(u, v) (never above Cost(u, v)) to bound[v], cheaper
+  // than Row, and returns true; then a refill computes Cost only where the bound cannot rule a
+  // target out. Without it (false), every refill computes the whole Row.
+  virtual bool LowerBoundRow(int /*u*/, double* /*bound*/) const { return false; }
 };
 
 struct CandidateEdge {
@@ -81,7 +85,9 @@ class CheapestEdges {
     }
   };
 
-  // Refills `from`'s buffer with the candidates after `after` (all of them when null).
+  // Refills `from`'s buffer with the candidates after `after` (all of them when null). With lower
+  // bounds, exact costs are computed in ascending bound order until the bound exceeds the
+  // chunk-th best cost so far.
   void Refill(int from, const Candidate* after);
   // Moves `from` past its returned head and queues its next candidate, if any.
   void Advance(int from);
@@ -95,7 +101,8 @@ class CheapestEdges {
   std::priority_queue<CandidateEdge, std::vector<CandidateEdge>, Later> heap_;
   std::vector<double> row_;
   std::vector<Candidate> scratch_;
-  int pending_ = -1;  // source of the candidate Next returned last, not yet advanced
+  std::vector<Candidate> bounds_;  // (lower bound, target), a heap during a bounded refill
+  int pending_ = -1;               // source of the candidate Next returned last, not yet advanced
   bool finite_ = true;
   bool cancelled_ = false;
   std::size_t rows_computed_ = 0;
