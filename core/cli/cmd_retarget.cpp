@@ -1,7 +1,8 @@
 // choros-cli retarget IN CHARACTER -o OUT [--map MAP.json] [--write-map MAP.json]: the dance of IN
 // on the skeleton of CHARACTER (glTF/GLB, FBX/DAE or a BVH skeleton), written as BVH, as the
 // character itself dancing (.glb of a glTF/GLB character: its mesh, skin, materials and textures
-// with the dance as a new animation, SaveCharacterGlb) or as glTF/GLB with the stick figure, with
+// with the dance as a new animation, SaveCharacterGlb; .fbx of any character: its skeleton, and a
+// glTF/GLB character's mesh and skin, SaveCharacterFbx) or as glTF/GLB with the stick figure, with
 // the joint mapping and the quality figures printed.
 #include <cstdio>
 #include <iostream>
@@ -90,7 +91,14 @@ int RunRetarget(const RetargetOptions& options) {
     if (Status s = WriteJointMap(options.write_map, *map); !s) return ReportError(s.error());
   }
   const bool with_mesh = WritesCharacter(options.output, *character);
-  if (with_mesh) {
+  const bool fbx = FileExtension(options.output) == "fbx";
+  if (fbx) {
+    CharacterExportOptions export_options;
+    if (Status s = SaveCharacterFbx(options.output, *character, result->clip, export_options, task);
+        !s) {
+      return ReportError(s.error());
+    }
+  } else if (with_mesh) {
     CharacterExportOptions export_options;
     export_options.keep_clips = !options.drop_clips;
     if (Status s = SaveCharacterGlb(options.output, *character, result->clip, export_options, task);
@@ -136,7 +144,9 @@ int RunRetarget(const RetargetOptions& options) {
               result->report.locked_runs, result->report.unreachable_frames);
   std::printf("wrote %s (%d frames, %d joints%s)\n", options.output.c_str(),
               result->clip.frame_count(), result->clip.skeleton.animated_joint_count(),
-              !with_mesh           ? ""
+              fbx ? (character->format == CharacterFormat::kGltf ? ", FBX with the character's mesh"
+                                                                 : ", FBX of the skeleton")
+              : !with_mesh         ? ""
               : options.drop_clips ? ", the character's mesh, the dance as its only clip"
                                    : ", the character's mesh and clips, the dance added");
   if (!options.write_map.empty()) std::printf("wrote %s\n", options.write_map.c_str());
@@ -152,7 +162,8 @@ std::function<int()> SetupRetarget(CLI::App& app) {
       ->required();
   app.add_option("-o,--output", options->output,
                  "File to write: .bvh; .glb of a glTF/GLB character: the character with its mesh "
-                 "dancing; otherwise .glb/.gltf with a stick figure")
+                 "dancing; .fbx: the character's skeleton dancing (with the mesh and skin of a "
+                 "glTF/GLB character); otherwise .glb/.gltf with a stick figure")
       ->required();
   app.add_flag("--drop-clips", options->drop_clips,
                "Leave the character's own animations out of its .glb (kept by default)");

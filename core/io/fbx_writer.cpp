@@ -314,6 +314,7 @@ Status FbxScene::Validate() const {
     return MakeError("the FBX root needs a name without NUL bytes");
   }
   if (bones.empty()) return MakeError("an FBX scene needs at least one bone");
+  if (!AllFinite(root_transform)) return MakeError("the FBX root has a bad transform");
   std::set<std::string> names;
   for (size_t b = 0; b < bones.size(); ++b) {
     const FbxBone& bone = bones[b];
@@ -407,8 +408,9 @@ Result<std::string> EncodeFbx(const FbxScene& scene, const TaskContext& task) {
     for (size_t b = 0; b < bones; ++b) {
       const FbxBone& bone = scene.bones[b];
       const Eigen::Matrix4d local = Compose(bone.rest);
-      bound.bind_world[b] =
-          bone.parent < 0 ? local : bound.bind_world[static_cast<size_t>(bone.parent)] * local;
+      bound.bind_world[b] = (bone.parent < 0 ? Compose(scene.root_transform)
+                                             : bound.bind_world[static_cast<size_t>(bone.parent)]) *
+                            local;
     }
   }
 
@@ -416,7 +418,7 @@ Result<std::string> EncodeFbx(const FbxScene& scene, const TaskContext& task) {
   FbxRecord objects("Objects");
   FbxRecord connections("Connections");
   const std::int64_t root = ids.Next();
-  AddModel(objects, root, scene.root_name, "Null", FbxTransform{});
+  AddModel(objects, root, scene.root_name, "Null", scene.root_transform);
   const std::int64_t root_attribute = ids.Next();
   AddNodeAttribute(objects, root_attribute, scene.root_name, "Null", "Null");
   Connect(connections, root, 0);
@@ -434,7 +436,7 @@ Result<std::string> EncodeFbx(const FbxScene& scene, const TaskContext& task) {
   }
   std::vector<std::int64_t> mesh_ids;
   for (const FbxMesh& mesh : scene.meshes) {
-    mesh_ids.push_back(AddMesh(objects, connections, ids, bound, mesh, bone_ids, root));
+    mesh_ids.push_back(AddMesh(objects, connections, ids, bound, mesh, bone_ids, 0));
   }
   if (!scene.meshes.empty()) {
     FbxRecord& pose = AddObject(objects, "Pose", ids.Next(), "BindPose", "Pose", "BindPose");

@@ -5,12 +5,13 @@
 //  - GlobalSettings: +Y up, +Z front, +X right (the scene space of our clips and of glTF), the
 //    unit (UnitScaleFactor = centimetres per file unit, from `metres_per_unit`), a custom frame
 //    rate (TimeMode 14, CustomFrameRate) and the time span.
-//  - Models: a Null `root_name` at the scene root holding the skeleton, one LimbNode per bone in
+//  - Models: a Null `root_name` at the scene root (transform `root_transform`) holding the
+//    skeleton, one LimbNode per bone in
 //    the bones' order (each with a LimbNode NodeAttribute), Lcl Translation / Rotation / Scaling =
 //    the bone's rest TRS, rotations as Euler XYZ in degrees (R = Rz Ry Rx, FBX's default
 //    RotationOrder) with no pre/post rotation or pivots, so a bone's world transform is
 //    parent * T * R * S.
-//  - Per mesh: a Mesh Model below the root Null with identity transform, a Geometry (Vertices,
+//  - Per mesh: a Mesh Model at the scene root with identity transform, a Geometry (Vertices,
 //    triangles in PolygonVertexIndex, normals by vertex, UVs by polygon vertex, one material), a
 //    Phong Material (the base colour) with, when the mesh has one, a Texture and a Video holding
 //    the image's bytes (embedded), a Skin deformer and one Cluster per bone that weighs any vertex
@@ -66,6 +67,7 @@ struct FbxMesh {
 
 struct FbxScene {
   std::string root_name = "Armature";
+  FbxTransform root_transform;  // the root Null's own TRS (what sits above the skeleton)
   std::vector<FbxBone> bones;
   // Scene-space bind matrix of every bone (where the meshes were bound); empty = the rest pose.
   std::vector<Eigen::Matrix4d> bind_world;

@@ -4,6 +4,7 @@ set(retarget_sources
   character.cpp
   character_assimp.cpp
   character_export.cpp
+  character_fbx.cpp
   character_gltf.cpp
   character_mesh.cpp
   joint_map.cpp

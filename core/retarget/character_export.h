@@ -38,4 +38,19 @@ struct CharacterExportOptions {
 Status SaveCharacterGlb(const std::string& path, const Character& character, const Clip& clip,
                         const CharacterExportOptions& options = {}, const TaskContext& task = {});
 
+// The character dancing as binary FBX 7.4 (core/io/fbx_writer.h), any character format:
+//  - Bones: the character's joints (End Sites left out) with their rest TRS below a Null named
+//    after the file, whose transform is root_parent_world (CesiumMan's Z-up and Armature nodes);
+//    the dance is CharacterLocalPose of every frame as T/R/S curves (animation_name).
+//  - glTF/GLB characters also carry their meshes as LoadCharacterMesh reads them (skinned and
+//    bone-attached primitives, normals, UVs, base colour, the base colour texture embedded), each
+//    a Mesh at the scene root with a Skin whose clusters bind it where the file's inverse bind
+//    matrices do (TransformLink = inverse(inverse_bind)). FBX/DAE and BVH characters are written
+//    as the skeleton dancing. `keep_clips` does not apply: the file holds the dance only.
+// Units: metres for glTF; otherwise GuessMetresPerUnit of the clip. Written atomically; errors name
+// the file: an output that is not .fbx, a clip of another skeleton, a character whose mesh no
+// longer reads, a sheared transform above the root, two joints with one name.
+Status SaveCharacterFbx(const std::string& path, const Character& character, const Clip& clip,
+                        const CharacterExportOptions& options = {}, const TaskContext& task = {});
+
 }  // namespace choros

@@ -1,6 +1,7 @@
-# Interop tests: glTF export checked by the Khronos validator and by Blender, Assimp import, and
-# choros-cli convert. The validator and Blender tests FAIL (never skip) when node, the validator's
-# node_modules (`npm ci --prefix tests/interop/validator`) or blender are missing.
+# Interop tests: glTF export checked by the Khronos validator and by Blender, FBX export by Blender
+# and Assimp, Assimp import, and choros-cli convert. The validator and Blender tests FAIL (never
+# skip) when node, the validator's node_modules (`npm ci --prefix tests/interop/validator`) or
+# blender are missing.
 find_program(CHOROS_NODE_EXECUTABLE node)
 find_program(CHOROS_BLENDER_EXECUTABLE blender)
 set(interop_test_sources
@@ -8,6 +9,7 @@ set(interop_test_sources
   blender_test.cpp
   character_export_test.cpp
   cli_convert_test.cpp
+  fbx_export_test.cpp
   gltf_validator_test.cpp
   gltf_writer_test.cpp
 )

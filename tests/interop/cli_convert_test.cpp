@@ -140,8 +140,7 @@ TEST(CliConvert, ReportsUnsupportedAndBrokenFiles) {
        testing::SharedDataPath("bandai-namco-motiondataset/dataset-1_run_normal_001.bvh"),
        dir + "/out.dae"});
   EXPECT_EQ(to_dae.exit_code, 1);
-  EXPECT_NE(to_dae.err.find("supported: .bvh, .gltf, .glb, .fbx"), std::string::npos)
-      << to_dae.err;
+  EXPECT_NE(to_dae.err.find("supported: .bvh, .gltf, .glb, .fbx"), std::string::npos) << to_dae.err;
 }
 
 }  // namespace

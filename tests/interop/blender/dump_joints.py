@@ -1,13 +1,17 @@
-"""Imports a .glb/.gltf or .bvh into an empty Blender scene and dumps world joint positions.
+"""Imports a .glb/.gltf, .fbx or .bvh into an empty Blender scene and dumps world joint positions.
 
 Run: blender -b --factory-startup --python dump_joints.py -- IN OUT.json FPS FRAME [FRAME ...]
 FPS is the file's exact frame rate; the scene gets round(FPS). FRAME values are 0-based frames of
 the file; they map to Blender frame FRAME + 1 for BVH (first data line = frame 1, one line per
 frame) and, for glTF, to time FRAME / FPS times the scene's integer fps (what the importer uses),
-evaluated with a subframe when FPS is not an integer. OUT.json gets
+evaluated with a subframe when FPS is not an integer; for FBX likewise, plus 1 (the importer's
+start frame). OUT.json gets
   {"armatures": n, "frame_range": [start, end], "bones": {name: {"head": [..] per sample,
-   "tail": [..] per sample, "children": k}}}
-in Blender world space (Z up). The C++ test compares it with our forward kinematics.
+   "tail": [..] per sample, "children": k}},
+   "meshes": {name: {"armature": name of its Armature modifier's object or null,
+   "vertex_groups": n, "vertices": [[[x, y, z] per vertex] per sample]}}}
+in Blender world space (Z up); mesh vertices as the modifiers deform them. The C++ tests compare
+them with our forward kinematics and skinning.
 """
 import builtins
 import json
@@ -43,12 +47,21 @@ def main():
                                 update_scene_fps=False, update_scene_duration=True,
                                 rotate_mode="NATIVE")
         to_blender = lambda f: f + 1.0
+    elif path.lower().endswith(".fbx"):
+        bpy.ops.import_scene.fbx(filepath=path)
+        to_blender = lambda f: f / exact_fps * fps + 1.0
     else:
         bpy.ops.import_scene.gltf(filepath=path, bone_heuristic="BLENDER",
                                   guess_original_bind_pose=False)
         to_blender = lambda f: f / exact_fps * fps
     armatures = [o for o in scene.objects if o.type == "ARMATURE"]
-    result = {"armatures": len(armatures), "bones": {}, "frame_range": None}
+    meshes = [o for o in scene.objects if o.type == "MESH"]
+    result = {"armatures": len(armatures), "bones": {}, "frame_range": None, "meshes": {}}
+    for mesh in meshes:
+        modifier = next((m for m in mesh.modifiers if m.type == "ARMATURE"), None)
+        result["meshes"][mesh.name] = {
+            "armature": modifier.object.name if modifier and modifier.object else None,
+            "vertex_groups": len(mesh.vertex_groups), "vertices": []}
     if armatures:
         arm = armatures[0]
         action = arm.animation_data.action if arm.animation_data else None
@@ -62,6 +75,14 @@ def main():
             for pb in arm.pose.bones:
                 bones[pb.name]["head"].append(list(arm.matrix_world @ pb.head))
                 bones[pb.name]["tail"].append(list(arm.matrix_world @ pb.tail))
+            if path.lower().endswith(".fbx"):
+                depsgraph = bpy.context.evaluated_depsgraph_get()
+                for mesh in meshes:
+                    evaluated = mesh.evaluated_get(depsgraph)
+                    data = evaluated.to_mesh()
+                    result["meshes"][mesh.name]["vertices"].append(
+                        [list(evaluated.matrix_world @ v.co) for v in data.vertices])
+                    evaluated.to_mesh_clear()
         result["bones"] = bones
     with open(out_path, "w") as f:
         json.dump(result, f)
