@@ -190,9 +190,10 @@ void MainWindow::CreateControllers() {
   files_->AttachProjects(projects_);
   music_ = new MusicController(document_, this, inspector_, music_track_, this);
   player_ = new MusicPlayer(document_, playback_, this);
-  // Errors and messages go the main window's way (dialog + status bar + errorShown).
-  connect(projects_, &ProjectController::errorOccurred, this, &MainWindow::ShowError);
-  connect(exports_, &ExportController::errorOccurred, this, &MainWindow::ShowError);
+  // Errors and messages go the main window's way (dialog + status bar + errorShown), the files'
+  // signals included.
+  connect(projects_, &ProjectController::errorOccurred, files_, &FileController::errorOccurred);
+  connect(exports_, &ExportController::errorOccurred, files_, &FileController::errorOccurred);
   connect(music_, &MusicController::errorOccurred, this, &MainWindow::ShowError);
   connect(projects_, &ProjectController::statusMessage, files_, &FileController::statusMessage);
   connect(exports_, &ExportController::statusMessage, files_, &FileController::statusMessage);
