@@ -1,9 +1,9 @@
 // Synthesis from many takes: N copies of the sample take (766 frames, its 16 true periods as the
 // boundaries) into a 20 s dance, each run in a forked child for its own CPU time and peak memory.
-// The patterns grow with N, so whatever is quadratic in the pattern count (the transition costs,
-// the sorted candidate edges of the motion graph, its capped-out fallback) shows as a per-take
-// cost that grows with N: BM_SynthesisScalingWithTakes reports 400 against 50 copies in the same
-// run (linear: both ratios 8).
+// The patterns grow with N, so whatever is quadratic in the pattern count shows as a per-take cost
+// that grows with N: BM_SynthesisScalingWithTakes reports 400 against 50 copies in the same run
+// (linear: both ratios 8). The motion graph holds linear state (no n x n costs, no sorted pairs),
+// but it still reads a lower bound of every pair's cost, a quadratic term with a small constant.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
