@@ -2,12 +2,9 @@
 // that an infeasible position never reaches the pipeline (no error dialog in the middle of a drag,
 // no pin the optimiser has to reject after the fact).
 //
-// - Pinned move (plain drag): the optimiser's own rule, computed exactly from the take's last
-//   segmentation. Segments of L_min..L_max analysis frames tile the take (or, with free start, the
-//   take minus a lead-in and a tail shorter than L_max); every pin must be a boundary; the number
-//   of periods must be one the optimiser tries (p-1, p, p+1 of the spectrum peak, or the override).
-//   Between two consecutive fixed points the feasible segment counts form an interval, so the whole
-//   test is a sum of intervals: O(pins), exact, and the same verdict as SegmentationProblem::Solve.
+// - Pinned move (plain drag): the solver's own rule (CheckPinFeasibility, core/analysis/
+//   pin_feasibility.h) on the take's last segmentation; this class only turns its coded verdict
+//   into a translated sentence.
 // - Manual move (Alt-drag): the two patterns next to the boundary keep a length in
 //   [L_min, L_max] clip frames; the others do not move.
 //
@@ -18,7 +15,8 @@
 #include <QString>
 #include <vector>
 
-#include "ui/workers/pipeline.h"
+#include "core/analysis/pin_feasibility.h"
+#include "core/analysis/segmentation.h"
 
 namespace choros::ui {
 
@@ -31,6 +29,10 @@ class BoundaryLimits {
   // frames that would be pinned.
   static QString CheckPins(const Segmentation& segmentation, const SegmentationSettings& settings,
                            int clip_frames, const std::vector<int>& pins);
+  // The sentence for a verdict (empty when feasible); `current_periods` is named instead of the
+  // verdict's count when the solver tries it.
+  static QString Explain(const PinVerdict& verdict, const std::vector<int>& tried_periods,
+                         int current_periods);
   // Lengths [previous, frame) and [frame, next) against [min_length, max_length] clip frames.
   static QString CheckManualMove(int min_length, int max_length, int previous, int frame, int next);
 };
