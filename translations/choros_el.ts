@@ -43,18 +43,6 @@
 <context>
     <name>choros::ui::ChannelPlot</name>
     <message>
-        <source>Joint-angle channel to plot</source>
-        <translation>Κανάλι γωνίας άρθρωσης για το διάγραμμα</translation>
-    </message>
-    <message>
-        <source>Drag to zoom into frames, right-click to zoom out</source>
-        <translation>Σύρετε για μεγέθυνση σε καρέ, δεξί κλικ για σμίκρυνση</translation>
-    </message>
-    <message>
-        <source>Channel</source>
-        <translation>Κανάλι</translation>
-    </message>
-    <message>
         <source>Stitching: no dance synthesised yet</source>
         <translation>Συρραφή: δεν έχει συντεθεί ακόμη χορός</translation>
     </message>
@@ -90,12 +78,36 @@
         <source>%1 seams</source>
         <translation>%1 ραφές</translation>
     </message>
+    <message>
+        <source>Joint-angle channel to plot</source>
+        <translation>Κανάλι γωνίας άρθρωσης για το διάγραμμα</translation>
+    </message>
+    <message>
+        <source>Drag to zoom into frames, right-click to zoom out</source>
+        <translation>Σύρετε για μεγέθυνση σε καρέ, δεξί κλικ για σμίκρυνση</translation>
+    </message>
+    <message>
+        <source>Channel</source>
+        <translation>Κανάλι</translation>
+    </message>
 </context>
 <context>
     <name>choros::ui::CharacterController</name>
     <message>
         <source>Loading %1 cancelled</source>
         <translation>Η φόρτωση του %1 ακυρώθηκε</translation>
+    </message>
+    <message>
+        <source>Load Character</source>
+        <translation>Φόρτωση χαρακτήρα</translation>
+    </message>
+    <message>
+        <source>GLB (*.glb)</source>
+        <translation>GLB (*.glb)</translation>
+    </message>
+    <message>
+        <source>Export Dance on Character</source>
+        <translation>Εξαγωγή χορού στον χαρακτήρα</translation>
     </message>
     <message>
         <source>Load &amp;Character…</source>
@@ -106,12 +118,16 @@
         <translation>Δείτε τον χορό πάνω σε χαρακτήρα με σκελετό (glTF/GLB, FBX, DAE ή BVH)</translation>
     </message>
     <message>
-        <source>Load Character</source>
-        <translation>Φόρτωση χαρακτήρα</translation>
-    </message>
-    <message>
         <source>&amp;Unload Character</source>
         <translation>Α&amp;φαίρεση χαρακτήρα</translation>
+    </message>
+    <message>
+        <source>Joint &amp;Map…</source>
+        <translation>&amp;Αντιστοίχιση αρθρώσεων…</translation>
+    </message>
+    <message>
+        <source>Show and edit which joint of the dance each joint of the character follows</source>
+        <translation>Δείτε και αλλάξτε ποια άρθρωση του χορού ακολουθεί κάθε άρθρωση του χαρακτήρα</translation>
     </message>
     <message>
         <source>Export Dance on &amp;Character…</source>
@@ -120,14 +136,6 @@
     <message>
         <source>Save the clip shown in the viewport, retargeted onto the character, as GLB with the character's mesh, skin and textures</source>
         <translation>Αποθήκευση του κλιπ που εμφανίζεται στην προβολή, μεταφερμένου στον χαρακτήρα, ως GLB με το πλέγμα, το δέρμα και τις υφές του χαρακτήρα</translation>
-    </message>
-    <message>
-        <source>GLB (*.glb)</source>
-        <translation>GLB (*.glb)</translation>
-    </message>
-    <message>
-        <source>Export Dance on Character</source>
-        <translation>Εξαγωγή χορού στον χαρακτήρα</translation>
     </message>
     <message>
         <source>Character &amp;Skeleton</source>
@@ -150,6 +158,10 @@
         <translation>Χαρακτήρες (*.glb *.gltf *.fbx *.dae *.bvh);;glTF (*.glb *.gltf);;FBX (*.fbx);;COLLADA (*.dae);;Σκελετός BVH (*.bvh);;Όλα τα αρχεία (*)</translation>
     </message>
     <message>
+        <source>Unload Character</source>
+        <translation>Αφαίρεση χαρακτήρα</translation>
+    </message>
+    <message>
         <source>Character unloaded</source>
         <translation>Ο χαρακτήρας αφαιρέθηκε</translation>
     </message>
@@ -168,6 +180,10 @@
     <message>
         <source>Cannot load the character</source>
         <translation>Ο χαρακτήρας δεν μπορεί να φορτωθεί</translation>
+    </message>
+    <message>
+        <source>Load Character %1</source>
+        <translation>Φόρτωση χαρακτήρα %1</translation>
     </message>
     <message>
         <source>Character %1: %2 joints, %3 triangles</source>
@@ -608,8 +624,16 @@
 <context>
     <name>choros::ui::FileController</name>
     <message>
+        <source>Loading %1 cancelled</source>
+        <translation>Η φόρτωση του %1 ακυρώθηκε</translation>
+    </message>
+    <message>
         <source>&amp;Open…</source>
         <translation>&amp;Άνοιγμα…</translation>
+    </message>
+    <message>
+        <source>Open a project or a take, replacing the current session (%1)</source>
+        <translation>Άνοιγμα έργου ή λήψης, αντικαθιστώντας την τρέχουσα συνεδρία (%1)</translation>
     </message>
     <message>
         <source>Open a take, replacing the current ones (%1)</source>
@@ -632,16 +656,8 @@
         <translation>Ο ενσωματωμένος παραδοσιακός χορός με σπόρο (16 περίοδοι, 3 φιγούρες)</translation>
     </message>
     <message>
-        <source>&amp;Export Dance…</source>
-        <translation>&amp;Εξαγωγή χορού…</translation>
-    </message>
-    <message>
         <source>Open &amp;Recent</source>
         <translation>Άνοιγμα &amp;πρόσφατου</translation>
-    </message>
-    <message>
-        <source>Loading %1 cancelled</source>
-        <translation>Η φόρτωση του %1 ακυρώθηκε</translation>
     </message>
     <message>
         <source>Stop loading the take; the document stays as it was</source>
@@ -664,18 +680,6 @@
         <translation>Προσθήκη λήψεων</translation>
     </message>
     <message>
-        <source>Export Dance</source>
-        <translation>Εξαγωγή χορού</translation>
-    </message>
-    <message>
-        <source>BVH (*.bvh);;glTF binary (*.glb)</source>
-        <translation>BVH (*.bvh);;Δυαδικό glTF (*.glb)</translation>
-    </message>
-    <message>
-        <source>Open a project or a take, replacing the current session (%1)</source>
-        <translation>Άνοιγμα έργου ή λήψης, αντικαθιστώντας την τρέχουσα συνεδρία (%1)</translation>
-    </message>
-    <message>
         <source>Cannot add take</source>
         <translation>Αδύνατη η προσθήκη λήψης</translation>
     </message>
@@ -688,10 +692,6 @@
         <translation>Αδύνατο το άνοιγμα της λήψης</translation>
     </message>
     <message>
-        <source>%1: this editor was built without the file readers</source>
-        <translation>%1: αυτός ο επεξεργαστής δημιουργήθηκε χωρίς αναγνώστες αρχείων</translation>
-    </message>
-    <message>
         <source>Loaded %1</source>
         <translation>Φορτώθηκε το %1</translation>
     </message>
@@ -702,26 +702,6 @@
     <message>
         <source>Built-in sample dance</source>
         <translation>Ενσωματωμένος χορός-δείγμα</translation>
-    </message>
-    <message>
-        <source>this editor was built without the sample dance</source>
-        <translation>αυτός ο επεξεργαστής δημιουργήθηκε χωρίς τον χορό-δείγμα</translation>
-    </message>
-    <message>
-        <source>Cannot export</source>
-        <translation>Αδύνατη η εξαγωγή</translation>
-    </message>
-    <message>
-        <source>there is no synthesised dance yet</source>
-        <translation>δεν υπάρχει ακόμη συντεθειμένος χορός</translation>
-    </message>
-    <message>
-        <source>Exported %1</source>
-        <translation>Εξήχθη το %1</translation>
-    </message>
-    <message>
-        <source>this editor was built without the file writers</source>
-        <translation>αυτός ο επεξεργαστής δημιουργήθηκε χωρίς εγγραφείς αρχείων</translation>
     </message>
     <message>
         <source>Cannot open recent file</source>
@@ -803,412 +783,76 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
 <context>
     <name>choros::ui::Inspector</name>
     <message>
-        <source>Reset the %1 parameters to their defaults</source>
-        <translation>Επαναφορά των παραμέτρων %1 στις προεπιλογές</translation>
-    </message>
-    <message>
         <source>Segmentation</source>
         <translation>Τμηματοποίηση</translation>
-    </message>
-    <message>
-        <source>How each take is cut into motion patterns (one per period)</source>
-        <translation>Πώς κόβεται κάθε λήψη σε μοτίβα κίνησης (ένα ανά περίοδο)</translation>
-    </message>
-    <message>
-        <source>Number of periods p of each take. Auto uses the FFT peak and the p-1/p/p+1 rule; setting it clears the period length.</source>
-        <translation>Πλήθος περιόδων p κάθε λήψης. Το Αυτόματο χρησιμοποιεί την κορυφή FFT και τον κανόνα p-1/p/p+1· ο ορισμός του καθαρίζει τη διάρκεια περιόδου.</translation>
-    </message>
-    <message>
-        <source>Auto</source>
-        <translation>Αυτόματο</translation>
-    </message>
-    <message>
-        <source>Periods p</source>
-        <translation>Περίοδοι p</translation>
-    </message>
-    <message>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <source>Nominal period length; p follows from the take length. Setting it clears the period count.</source>
-        <translation>Ονομαστική διάρκεια περιόδου· το p προκύπτει από τη διάρκεια της λήψης. Ο ορισμός της καθαρίζει το πλήθος περιόδων.</translation>
-    </message>
-    <message>
-        <source>Period length</source>
-        <translation>Διάρκεια περιόδου</translation>
-    </message>
-    <message>
-        <source> %</source>
-        <translation> %</translation>
-    </message>
-    <message>
-        <source>delta: segment lengths may deviate this much from the nominal period</source>
-        <translation>delta: πόσο μπορούν να αποκλίνουν οι διάρκειες τμημάτων από την ονομαστική περίοδο</translation>
-    </message>
-    <message>
-        <source>20 %</source>
-        <translation>20 %</translation>
-    </message>
-    <message>
-        <source>Tolerance</source>
-        <translation>Ανοχή</translation>
-    </message>
-    <message>
-        <source>Distance between consecutive segments. Lag-MSE is a fast approximation for live previews.</source>
-        <translation>Απόσταση διαδοχικών τμημάτων. Το Lag-MSE είναι γρήγορη προσέγγιση για ζωντανή προεπισκόπηση.</translation>
-    </message>
-    <message>
-        <source>Resample-MSE</source>
-        <translation>Resample-MSE</translation>
-    </message>
-    <message>
-        <source>Resample-MSE (exact)</source>
-        <translation>Resample-MSE (ακριβές)</translation>
-    </message>
-    <message>
-        <source>Lag-MSE (fast preview)</source>
-        <translation>Lag-MSE (γρήγορη προεπισκόπηση)</translation>
-    </message>
-    <message>
-        <source>Distance</source>
-        <translation>Απόσταση</translation>
-    </message>
-    <message>
-        <source>Ends float</source>
-        <translation>Ελεύθερα άκρα</translation>
-    </message>
-    <message>
-        <source>Let the first period start, and the last end, anywhere within one period of where the dance starts and ends (instead of exactly there)</source>
-        <translation>Η πρώτη περίοδος μπορεί να αρχίζει, και η τελευταία να τελειώνει, οπουδήποτε μέσα σε μία περίοδο από εκεί όπου αρχίζει και τελειώνει ο χορός (αντί για ακριβώς εκεί)</translation>
-    </message>
-    <message>
-        <source>off</source>
-        <translation>ανενεργό</translation>
-    </message>
-    <message>
-        <source>Free start</source>
-        <translation>Ελεύθερη αρχή</translation>
-    </message>
-    <message>
-        <source> × median</source>
-        <translation> × διάμεση</translation>
-    </message>
-    <message>
-        <source>Where the dancer moves slower than this fraction of the take's median speed at the start and end of the take, that is lead-in and tail, never a period. Lower it to keep a slow start; 0 = off (the whole take is danced).</source>
-        <translation>Όπου ο χορευτής κινείται πιο αργά από αυτό το κλάσμα της διάμεσης ταχύτητας της λήψης στην αρχή και στο τέλος της, εκεί είναι εισαγωγή και ουρά, ποτέ περίοδος. Μειώστε το για να κρατήσετε μια αργή αρχή· 0 = ανενεργό (χορεύεται όλη η λήψη).</translation>
-    </message>
-    <message>
-        <source>0.30</source>
-        <translation>0,30</translation>
-    </message>
-    <message>
-        <source>Off</source>
-        <translation>Ανενεργή</translation>
-    </message>
-    <message>
-        <source>Lead-in speed</source>
-        <translation>Ταχύτητα εισαγωγής</translation>
-    </message>
-    <message>
-        <source>Shortest period the FFT search considers</source>
-        <translation>Η μικρότερη περίοδος που εξετάζει η αναζήτηση FFT</translation>
-    </message>
-    <message>
-        <source>0.80 s</source>
-        <translation>0,80 s</translation>
-    </message>
-    <message>
-        <source>Min period</source>
-        <translation>Ελάχιστη περίοδος</translation>
-    </message>
-    <message>
-        <source>Longest period the FFT search considers</source>
-        <translation>Η μεγαλύτερη περίοδος που εξετάζει η αναζήτηση FFT</translation>
-    </message>
-    <message>
-        <source>12.00 s</source>
-        <translation>12,00 s</translation>
-    </message>
-    <message>
-        <source>Max period</source>
-        <translation>Μέγιστη περίοδος</translation>
-    </message>
-    <message>
-        <source>Step anchoring: how strongly consecutive periods must start with the feet in the same state (same foot lifting or planted). 0 = off: boundaries follow the whole-body pose only. Loosely periodic step dances (salsa) get more consistent starts at about 0.15; use it with Free start, without which their seams get rougher.</source>
-        <translation>Αγκύρωση βημάτων: πόσο αυστηρά οι διαδοχικές περίοδοι πρέπει να ξεκινούν με τα πόδια στην ίδια κατάσταση (το ίδιο πόδι να σηκώνεται ή να πατά). 0 = ανενεργή: τα όρια ακολουθούν μόνο τη στάση όλου του σώματος. Οι χαλαρά περιοδικοί χοροί με βήματα (σάλσα) αποκτούν πιο συνεπείς αρχές γύρω στο 0,15· χρησιμοποιήστε την μαζί με την ελεύθερη αρχή, χωρίς την οποία οι ραφές τους γίνονται τραχύτερες.</translation>
-    </message>
-    <message>
-        <source>Step anchoring</source>
-        <translation>Αγκύρωση βημάτων</translation>
     </message>
     <message>
         <source>Motion graph</source>
         <translation>Γράφος κίνησης</translation>
     </message>
     <message>
-        <source>Which transitions between patterns the walk may take</source>
-        <translation>Ποιες μεταβάσεις μεταξύ μοτίβων μπορεί να πάρει η διαδρομή</translation>
-    </message>
-    <message>
-        <source>D: cap on the in- and out-degree of every node while the cheapest edges are inserted</source>
-        <translation>D: όριο στον βαθμό εισόδου και εξόδου κάθε κόμβου κατά την εισαγωγή των φθηνότερων ακμών</translation>
-    </message>
-    <message>
-        <source>Max degree D</source>
-        <translation>Μέγιστος βαθμός D</translation>
-    </message>
-    <message>
-        <source>k_min: keep inserting edges until every node has at least this many successors (1 = stop at strong connectivity)</source>
-        <translation>k_min: συνέχιση της εισαγωγής ακμών μέχρι κάθε κόμβος να έχει τουλάχιστον τόσους διαδόχους (1 = διακοπή στην ισχυρή συνεκτικότητα)</translation>
-    </message>
-    <message>
-        <source>Min out-degree</source>
-        <translation>Ελάχιστος βαθμός εξόδου</translation>
-    </message>
-    <message>
-        <source>Ignore facing direction</source>
-        <translation>Αγνόηση της κατεύθυνσης</translation>
-    </message>
-    <message>
-        <source>Remove the root yaw before comparing poses, so a figure may follow one danced facing elsewhere</source>
-        <translation>Αφαίρεση της περιστροφής της ρίζας πριν από τη σύγκριση στάσεων, ώστε μια φιγούρα να μπορεί να ακολουθήσει άλλη που χορεύτηκε με άλλη κατεύθυνση</translation>
-    </message>
-    <message>
-        <source>Heading</source>
-        <translation>Κατεύθυνση</translation>
-    </message>
-    <message>
         <source>Walk</source>
         <translation>Διαδρομή</translation>
-    </message>
-    <message>
-        <source>The snake walk that orders the patterns of the new dance</source>
-        <translation>Η διαδρομή φιδιού που διατάσσει τα μοτίβα του νέου χορού</translation>
-    </message>
-    <message>
-        <source>Chooses the start pattern (unless one is set) and breaks ties in seeded-random mode</source>
-        <translation>Επιλέγει το αρχικό μοτίβο (αν δεν έχει οριστεί) και λύνει τις ισοπαλίες στην τυχαία λειτουργία</translation>
-    </message>
-    <message>
-        <source>Seed</source>
-        <translation>Σπόρος</translation>
-    </message>
-    <message>
-        <source>Pattern the dance starts with</source>
-        <translation>Το μοτίβο με το οποίο αρχίζει ο χορός</translation>
-    </message>
-    <message>
-        <source>the pinned pattern, else from the seed</source>
-        <translation>το καρφιτσωμένο μοτίβο, αλλιώς από τον σπόρο</translation>
-    </message>
-    <message>
-        <source>Start pattern</source>
-        <translation>Αρχικό μοτίβο</translation>
-    </message>
-    <message>
-        <source>Pinned, else from seed</source>
-        <translation>Καρφιτσωμένο ή από σπόρο</translation>
-    </message>
-    <message>
-        <source>Equal snake scores: take the cheapest transition, or a seeded random one</source>
-        <translation>Ίσες βαθμολογίες φιδιού: η φθηνότερη μετάβαση ή μια τυχαία με σπόρο</translation>
-    </message>
-    <message>
-        <source>Cheapest</source>
-        <translation>Φθηνότερη</translation>
-    </message>
-    <message>
-        <source>Cheapest transition</source>
-        <translation>Φθηνότερη μετάβαση</translation>
-    </message>
-    <message>
-        <source>Seeded random</source>
-        <translation>Τυχαία με σπόρο</translation>
-    </message>
-    <message>
-        <source>Tie-break</source>
-        <translation>Λύση ισοπαλίας</translation>
-    </message>
-    <message>
-        <source>Seamless loop</source>
-        <translation>Συνεχής βρόχος</translation>
-    </message>
-    <message>
-        <source>The walk returns to its first pattern through an edge of the graph and the last frame flows into the first; the length is rounded to whole patterns when no closed walk lasts exactly as long</source>
-        <translation>Η διαδρομή επιστρέφει στο πρώτο της μοτίβο μέσω μιας ακμής του γράφου και το τελευταίο καρέ συνεχίζει ομαλά στο πρώτο· η διάρκεια στρογγυλεύεται σε ολόκληρα μοτίβα όταν καμία κλειστή διαδρομή δεν διαρκεί ακριβώς τόσο</translation>
-    </message>
-    <message>
-        <source>Loop</source>
-        <translation>Βρόχος</translation>
     </message>
     <message>
         <source>Stitching</source>
         <translation>Συρραφή</translation>
     </message>
     <message>
-        <source>How the seams between patterns are hidden; away from seams the dance is the recording</source>
-        <translation>Πώς κρύβονται οι ραφές ανάμεσα στα μοτίβα· μακριά από τις ραφές ο χορός είναι η ηχογράφηση της κίνησης</translation>
-    </message>
-    <message>
-        <source>Seam transition. Inertialization: a short transition on rotations around each seam only. Raised cosine: a blend of every channel. Euler low-pass: the blend, then the paper's filter per Euler channel over the whole dance (tilts turning dancers; for comparison).</source>
-        <translation>Μετάβαση ραφής. Αδρανειακή: σύντομη μετάβαση στις περιστροφές μόνο γύρω από κάθε ραφή. Υψωμένο συνημίτονο: ανάμειξη κάθε καναλιού. Χαμηλοπερατό Euler: η ανάμειξη και μετά το φίλτρο της δημοσίευσης ανά κανάλι Euler σε όλο τον χορό (γέρνει τους χορευτές που στρίβουν· για σύγκριση).</translation>
-    </message>
-    <message>
-        <source>Inertialization</source>
-        <translation>Αδρανειακή</translation>
-    </message>
-    <message>
-        <source>Raised cosine</source>
-        <translation>Υψωμένο συνημίτονο</translation>
-    </message>
-    <message>
-        <source>Euler low-pass</source>
-        <translation>Χαμηλοπερατό Euler</translation>
-    </message>
-    <message>
-        <source>Transition</source>
-        <translation>Μετάβαση</translation>
-    </message>
-    <message>
-        <source>Longest time a transition takes on either side of a seam (shorter where the poses agree)</source>
-        <translation>Ο μέγιστος χρόνος μιας μετάβασης σε κάθε πλευρά της ραφής (λιγότερος όπου οι στάσεις συμφωνούν)</translation>
-    </message>
-    <message>
-        <source>0.30 s</source>
-        <translation>0,30 s</translation>
-    </message>
-    <message>
-        <source>Transition length</source>
-        <translation>Διάρκεια μετάβασης</translation>
-    </message>
-    <message>
-        <source>Keep planted feet planted</source>
-        <translation>Τα πατημένα πόδια μένουν πατημένα</translation>
-    </message>
-    <message>
-        <source>Hold each foot where the recording plants it while the transitions move the legs (two-bone leg IK)</source>
-        <translation>Κάθε πόδι μένει εκεί όπου το πατά η ηχογράφηση ενώ οι μεταβάσεις κινούν τα πόδια (αντίστροφη κινηματική δύο οστών)</translation>
-    </message>
-    <message>
-        <source>on</source>
-        <translation>ενεργό</translation>
-    </message>
-    <message>
-        <source>Feet</source>
-        <translation>Πόδια</translation>
-    </message>
-    <message>
-        <source>Denoise</source>
-        <translation>Αποθορυβοποίηση</translation>
-    </message>
-    <message>
-        <source>For noisy (markerless) input: the paper's FFT low-pass over the whole dance, on rotations, then foot locking</source>
-        <translation>Για θορυβώδη είσοδο (χωρίς δείκτες): το χαμηλοπερατό FFT της δημοσίευσης σε όλο τον χορό, στις περιστροφές, και μετά κλείδωμα ποδιών</translation>
-    </message>
-    <message>
-        <source>Filter</source>
-        <translation>Φίλτρο</translation>
-    </message>
-    <message>
-        <source> Hz</source>
-        <translation> Hz</translation>
-    </message>
-    <message>
-        <source>Denoising cutoff for the root orientation (paper: 10% of the spectrum)</source>
-        <translation>Συχνότητα αποκοπής αποθορυβοποίησης για τον προσανατολισμό της ρίζας (δημοσίευση: 10% του φάσματος)</translation>
-    </message>
-    <message>
-        <source>3.00 Hz</source>
-        <translation>3,00 Hz</translation>
-    </message>
-    <message>
-        <source>Root turn cutoff</source>
-        <translation>Αποκοπή στροφής ρίζας</translation>
-    </message>
-    <message>
-        <source>Denoising cutoff for the root position</source>
-        <translation>Συχνότητα αποκοπής αποθορυβοποίησης για τη θέση της ρίζας</translation>
-    </message>
-    <message>
-        <source>Root path cutoff</source>
-        <translation>Αποκοπή διαδρομής ρίζας</translation>
-    </message>
-    <message>
-        <source>Denoising cutoff for every other joint (paper: 20%)</source>
-        <translation>Συχνότητα αποκοπής αποθορυβοποίησης για κάθε άλλη άρθρωση (δημοσίευση: 20%)</translation>
-    </message>
-    <message>
-        <source>6.00 Hz</source>
-        <translation>6,00 Hz</translation>
-    </message>
-    <message>
-        <source>Joint cutoff</source>
-        <translation>Αποκοπή αρθρώσεων</translation>
-    </message>
-    <message>
-        <source>Dance in place</source>
-        <translation>Χορός επί τόπου</translation>
-    </message>
-    <message>
-        <source>Keep the horizontal root position fixed</source>
-        <translation>Σταθερή οριζόντια θέση της ρίζας</translation>
-    </message>
-    <message>
-        <source>Root</source>
-        <translation>Ρίζα</translation>
-    </message>
-    <message>
         <source>Output</source>
         <translation>Έξοδος</translation>
-    </message>
-    <message>
-        <source>Length of the synthesised dance, and how its file carries the travel</source>
-        <translation>Διάρκεια του συντιθέμενου χορού και πώς το αρχείο του μεταφέρει τη μετακίνηση</translation>
-    </message>
-    <message>
-        <source>Length of the new dance; the walk stops once it is reached. Auto = as long as all takes together.</source>
-        <translation>Διάρκεια του νέου χορού· η διαδρομή σταματά μόλις τη φτάσει. Αυτόματο = όσο όλες οι λήψεις μαζί.</translation>
-    </message>
-    <message>
-        <source>Length</source>
-        <translation>Διάρκεια</translation>
-    </message>
-    <message>
-        <source> frames</source>
-        <translation> καρέ</translation>
-    </message>
-    <message>
-        <source>in frames</source>
-        <translation>σε καρέ</translation>
-    </message>
-    <message>
-        <source>How the written dance carries its travel: on the hips, in place (the hips keep their first horizontal position, height and heading kept), or on a root bone at the floor that carries the horizontal motion and heading (Unreal/Unity)</source>
-        <translation>Πώς μεταφέρει ο γραμμένος χορός τη μετακίνησή του: στη λεκάνη, επί τόπου (η λεκάνη κρατά την πρώτη οριζόντια θέση της, με το ύψος και τον προσανατολισμό να διατηρούνται) ή σε οστό ρίζας στο δάπεδο που φέρει την οριζόντια κίνηση και τον προσανατολισμό (Unreal/Unity)</translation>
-    </message>
-    <message>
-        <source>On the hips</source>
-        <translation>Στη λεκάνη</translation>
-    </message>
-    <message>
-        <source>In place</source>
-        <translation>Επί τόπου</translation>
-    </message>
-    <message>
-        <source>Root bone</source>
-        <translation>Οστό ρίζας</translation>
-    </message>
-    <message>
-        <source>Root motion</source>
-        <translation>Κίνηση ρίζας</translation>
     </message>
     <message>
         <source>Beat sync</source>
         <translation>Συγχρονισμός με τον ρυθμό</translation>
     </message>
     <message>
+        <source>How each take is cut into motion patterns (one per period)</source>
+        <translation>Πώς κόβεται κάθε λήψη σε μοτίβα κίνησης (ένα ανά περίοδο)</translation>
+    </message>
+    <message>
+        <source>Which transitions between patterns the walk may take</source>
+        <translation>Ποιες μεταβάσεις μεταξύ μοτίβων μπορεί να πάρει η διαδρομή</translation>
+    </message>
+    <message>
+        <source>The snake walk that orders the patterns of the new dance</source>
+        <translation>Η διαδρομή φιδιού που διατάσσει τα μοτίβα του νέου χορού</translation>
+    </message>
+    <message>
+        <source>How the seams between patterns are hidden; away from seams the dance is the recording</source>
+        <translation>Πώς κρύβονται οι ραφές ανάμεσα στα μοτίβα· μακριά από τις ραφές ο χορός είναι η ηχογράφηση της κίνησης</translation>
+    </message>
+    <message>
+        <source>Length of the synthesised dance, and how its file carries the travel</source>
+        <translation>Διάρκεια του συντιθέμενου χορού και πώς το αρχείο του μεταφέρει τη μετακίνηση</translation>
+    </message>
+    <message>
         <source>Resample the patterns so the dance follows the music's tempo</source>
         <translation>Επαναδειγματοληψία των μοτίβων ώστε ο χορός να ακολουθεί το τέμπο της μουσικής</translation>
+    </message>
+    <message>
+        <source>Reset the %1 parameters to their defaults</source>
+        <translation>Επαναφορά των παραμέτρων %1 στις προεπιλογές</translation>
+    </message>
+    <message>
+        <source>Range: %1 to %2%3</source>
+        <translation>Εύρος: %1 έως %2%3</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>ενεργό</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>ανενεργό</translation>
+    </message>
+    <message>
+        <source>Default: %1</source>
+        <translation>Προεπιλογή: %1</translation>
+    </message>
+    <message>
+        <source>Music</source>
+        <translation>Μουσική</translation>
     </message>
     <message>
         <source>no music: File &gt; Load Music</source>
@@ -1227,96 +871,16 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Επιλογή αρχείου μουσικής</translation>
     </message>
     <message>
-        <source>Music</source>
-        <translation>Μουσική</translation>
-    </message>
-    <message>
-        <source>Follow the beat</source>
-        <translation>Ακολούθηση του ρυθμού</translation>
-    </message>
-    <message>
-        <source>Lay the pattern seams on the music's beat grid; off keeps the music for playback only</source>
-        <translation>Οι ραφές των μοτίβων πέφτουν στο πλέγμα χτύπων της μουσικής· ανενεργό κρατά τη μουσική μόνο για αναπαραγωγή</translation>
-    </message>
-    <message>
-        <source>Sync</source>
-        <translation>Συγχρονισμός</translation>
-    </message>
-    <message>
-        <source>no music</source>
-        <translation>χωρίς μουσική</translation>
+        <source>Tempo</source>
+        <translation>Τέμπο</translation>
     </message>
     <message>
         <source>The tempo the dance follows and the tracker's estimate</source>
         <translation>Το τέμπο που ακολουθεί ο χορός και η εκτίμηση του ανιχνευτή</translation>
     </message>
     <message>
-        <source>Tempo</source>
-        <translation>Τέμπο</translation>
-    </message>
-    <message>
-        <source> BPM</source>
-        <translation> BPM</translation>
-    </message>
-    <message>
-        <source>Tempo to follow instead of the tracked one (20-400 BPM); the beats are tracked again at this tempo</source>
-        <translation>Τέμπο που ακολουθείται αντί του ανιχνευμένου (20-400 BPM)· οι χτύποι ανιχνεύονται ξανά σε αυτό το τέμπο</translation>
-    </message>
-    <message>
-        <source>Detected</source>
-        <translation>Ανιχνεύθηκε</translation>
-    </message>
-    <message>
-        <source>Override</source>
-        <translation>Παράκαμψη</translation>
-    </message>
-    <message>
-        <source>Correct a tempo tracked at half or double speed</source>
-        <translation>Διόρθωση τέμπο που ανιχνεύθηκε στη μισή ή τη διπλή ταχύτητα</translation>
-    </message>
-    <message>
-        <source>×2 (double)</source>
-        <translation>×2 (διπλό)</translation>
-    </message>
-    <message>
-        <source>×½ (half)</source>
-        <translation>×½ (μισό)</translation>
-    </message>
-    <message>
-        <source>Octave</source>
-        <translation>Οκτάβα</translation>
-    </message>
-    <message>
-        <source>Constant tempo: a regular grid at the BPM. Beat-locked: each pattern spans tracked beats, following tempo changes</source>
-        <translation>Σταθερό τέμπο: κανονικό πλέγμα στα BPM. Κλείδωμα στους χτύπους: κάθε μοτίβο καλύπτει ανιχνευμένους χτύπους και ακολουθεί τις αλλαγές τέμπο</translation>
-    </message>
-    <message>
-        <source>Constant tempo</source>
-        <translation>Σταθερό τέμπο</translation>
-    </message>
-    <message>
-        <source>Beat-locked</source>
-        <translation>Κλειδωμένο στους χτύπους</translation>
-    </message>
-    <message>
-        <source>Mode</source>
-        <translation>Λειτουργία</translation>
-    </message>
-    <message>
-        <source>Beats one pattern spans; Auto picks the value that stretches the motion least</source>
-        <translation>Χτύποι που καλύπτει ένα μοτίβο· το Αυτόματο διαλέγει την τιμή που τεντώνει λιγότερο την κίνηση</translation>
-    </message>
-    <message>
-        <source>Beats / pattern</source>
-        <translation>Χτύποι / μοτίβο</translation>
-    </message>
-    <message>
-        <source>Music time where a pattern starts (right-click a beat on the music track to pick one)</source>
-        <translation>Χρόνος της μουσικής όπου ξεκινά ένα μοτίβο (δεξί κλικ σε χτύπο στο κανάλι μουσικής για επιλογή)</translation>
-    </message>
-    <message>
-        <source>Downbeat</source>
-        <translation>Ισχυρός χρόνος</translation>
+        <source>no music</source>
+        <translation>χωρίς μουσική</translation>
     </message>
     <message>
         <source>Music for beat sync</source>
@@ -1325,6 +889,141 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <message>
         <source>Audio (*.wav *.flac *.ogg *.mp3 *.aiff);;All files (*)</source>
         <translation>Ήχος (*.wav *.flac *.ogg *.mp3 *.aiff);;Όλα τα αρχεία (*)</translation>
+    </message>
+</context>
+<context>
+    <name>choros::ui::JointMapDialog</name>
+    <message>
+        <source>Joint map (*.json)</source>
+        <translation>Αντιστοίχιση αρθρώσεων (*.json)</translation>
+    </message>
+    <message>
+        <source>Joint Map</source>
+        <translation>Αντιστοίχιση αρθρώσεων</translation>
+    </message>
+    <message>
+        <source>Character joint</source>
+        <translation>Άρθρωση χαρακτήρα</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>Ρόλος</translation>
+    </message>
+    <message>
+        <source>Source joint</source>
+        <translation>Άρθρωση πηγής</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Κατάσταση</translation>
+    </message>
+    <message>
+        <source>Load Map…</source>
+        <translation>Φόρτωση αντιστοίχισης…</translation>
+    </message>
+    <message>
+        <source>Read a joint map file (the JSON choros-cli --map reads)</source>
+        <translation>Ανάγνωση αρχείου αντιστοίχισης αρθρώσεων (το JSON που διαβάζει το choros-cli --map)</translation>
+    </message>
+    <message>
+        <source>Save Map…</source>
+        <translation>Αποθήκευση αντιστοίχισης…</translation>
+    </message>
+    <message>
+        <source>Write the map shown as JSON, for choros-cli --map</source>
+        <translation>Εγγραφή της αντιστοίχισης που εμφανίζεται ως JSON, για το choros-cli --map</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Αυτόματη</translation>
+    </message>
+    <message>
+        <source>Forget the edits: map the joints by name and structure again</source>
+        <translation>Ξεχάστε τις αλλαγές: οι αρθρώσεις αντιστοιχίζονται ξανά από το όνομα και τη δομή</translation>
+    </message>
+    <message>
+        <source>Load Joint Map</source>
+        <translation>Φόρτωση αντιστοίχισης αρθρώσεων</translation>
+    </message>
+    <message>
+        <source>Save Joint Map</source>
+        <translation>Αποθήκευση αντιστοίχισης αρθρώσεων</translation>
+    </message>
+    <message>
+        <source>Load a character to map its joints.</source>
+        <translation>Φορτώστε έναν χαρακτήρα για να αντιστοιχίσετε τις αρθρώσεις του.</translation>
+    </message>
+    <message>
+        <source>Open a take to map its joints.</source>
+        <translation>Ανοίξτε μια λήψη για να αντιστοιχίσετε τις αρθρώσεις της.</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(κανένα)</translation>
+    </message>
+    <message>
+        <source>mapped</source>
+        <translation>αντιστοιχισμένη</translation>
+    </message>
+    <message>
+        <source>unmapped: keeps its rest pose</source>
+        <translation>χωρίς αντιστοίχιση: κρατά τη στάση ηρεμίας</translation>
+    </message>
+    <message>
+        <source>The joint of the takes' skeleton that %1 follows</source>
+        <translation>Η άρθρωση του σκελετού των λήψεων που ακολουθεί η %1</translation>
+    </message>
+    <message>
+        <source>%1 of %2 deforming joints of %3 mapped from %4 (%5).</source>
+        <translation>%1 από %2 αρθρώσεις παραμόρφωσης του %3 αντιστοιχισμένες από το %4 (%5).</translation>
+    </message>
+    <message>
+        <source>edited map</source>
+        <translation>επεξεργασμένη αντιστοίχιση</translation>
+    </message>
+    <message>
+        <source>automatic map</source>
+        <translation>αυτόματη αντιστοίχιση</translation>
+    </message>
+    <message>
+        <source>Unmapped joints keep their rest pose.</source>
+        <translation>Οι αρθρώσεις χωρίς αντιστοίχιση κρατούν τη στάση ηρεμίας τους.</translation>
+    </message>
+    <message>
+        <source>Retargeting failed: %1</source>
+        <translation>Η μεταφορά της κίνησης απέτυχε: %1</translation>
+    </message>
+    <message>
+        <source>Unmap %1</source>
+        <translation>Αφαίρεση αντιστοίχισης της %1</translation>
+    </message>
+    <message>
+        <source>Map %1 from %2</source>
+        <translation>Αντιστοίχιση της %1 από την %2</translation>
+    </message>
+    <message>
+        <source>Cannot load the joint map</source>
+        <translation>Η αντιστοίχιση αρθρώσεων δεν μπορεί να φορτωθεί</translation>
+    </message>
+    <message>
+        <source>Load Joint Map %1</source>
+        <translation>Φόρτωση αντιστοίχισης αρθρώσεων %1</translation>
+    </message>
+    <message>
+        <source>Joint map %1 loaded</source>
+        <translation>Η αντιστοίχιση αρθρώσεων %1 φορτώθηκε</translation>
+    </message>
+    <message>
+        <source>Cannot save the joint map</source>
+        <translation>Η αντιστοίχιση αρθρώσεων δεν μπορεί να αποθηκευτεί</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Αποθηκεύτηκε το %1</translation>
+    </message>
+    <message>
+        <source>Automatic Joint Map</source>
+        <translation>Αυτόματη αντιστοίχιση αρθρώσεων</translation>
     </message>
 </context>
 <context>
@@ -1343,86 +1042,6 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
     <message>
         <source>Recompute failed</source>
         <translation>Ο επανυπολογισμός απέτυχε</translation>
-    </message>
-    <message>
-        <source>&amp;File</source>
-        <translation>&amp;Αρχείο</translation>
-    </message>
-    <message>
-        <source>&amp;Quit</source>
-        <translation>&amp;Έξοδος</translation>
-    </message>
-    <message>
-        <source>&amp;Edit</source>
-        <translation>&amp;Επεξεργασία</translation>
-    </message>
-    <message>
-        <source>&amp;Undo</source>
-        <translation>&amp;Αναίρεση</translation>
-    </message>
-    <message>
-        <source>&amp;Redo</source>
-        <translation>&amp;Επανάληψη</translation>
-    </message>
-    <message>
-        <source>&amp;Undo %1</source>
-        <translation>&amp;Αναίρεση %1</translation>
-    </message>
-    <message>
-        <source>&amp;Redo %1</source>
-        <translation>&amp;Επανάληψη %1</translation>
-    </message>
-    <message>
-        <source>&amp;View</source>
-        <translation>&amp;Προβολή</translation>
-    </message>
-    <message>
-        <source>&amp;Camera</source>
-        <translation>&amp;Κάμερα</translation>
-    </message>
-    <message>
-        <source>&amp;Panels</source>
-        <translation>&amp;Πάνελ</translation>
-    </message>
-    <message>
-        <source>&amp;Playback</source>
-        <translation>&amp;Αναπαραγωγή</translation>
-    </message>
-    <message>
-        <source>P&amp;ipeline</source>
-        <translation>Δ&amp;ιεργασία</translation>
-    </message>
-    <message>
-        <source>&amp;Recompute All</source>
-        <translation>&amp;Επανυπολογισμός όλων</translation>
-    </message>
-    <message>
-        <source>&amp;Cancel</source>
-        <translation>&amp;Ακύρωση</translation>
-    </message>
-    <message>
-        <source>&amp;Help</source>
-        <translation>&amp;Βοήθεια</translation>
-    </message>
-    <message>
-        <source>&amp;About Choros</source>
-        <translation>&amp;Σχετικά με το Choros</translation>
-    </message>
-    <message>
-        <source>About Choros</source>
-        <translation>Σχετικά με το Choros</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;Choros&lt;/b&gt; %1&lt;br&gt;Segments a periodic dance into its patterns and synthesises new seamless dances from them.</source>
-        <translation>&lt;b&gt;Choros&lt;/b&gt; %1&lt;br&gt;Τεμαχίζει έναν περιοδικό χορό στα μοτίβα του και συνθέτει από αυτά νέους χορούς χωρίς ραφές.</translation>
-    </message>
-    <message>
-        <source>Test characters: CesiumMan by Cesium, CC BY 4.0; the KayKit Knight by Kay Lousberg, CC0.</source>
-        <translation>Χαρακτήρες δοκιμών: CesiumMan από την Cesium, CC BY 4.0· ο Ιππότης του KayKit από τον Kay Lousberg, CC0.</translation>
-    </message>
-    <message>
-        <source>Main Tool Bar</source>
-        <translation>Κύρια γραμμή εργαλείων</translation>
     </message>
     <message>
         <source>Inspector</source>
@@ -1445,6 +1064,90 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Ποιότητα χορού</translation>
     </message>
     <message>
+        <source>History</source>
+        <translation>Ιστορικό</translation>
+    </message>
+    <message>
+        <source>About Choros</source>
+        <translation>Σχετικά με το Choros</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Choros&lt;/b&gt; %1&lt;br&gt;Segments a periodic dance into its patterns and synthesises new seamless dances from them.</source>
+        <translation>&lt;b&gt;Choros&lt;/b&gt; %1&lt;br&gt;Τεμαχίζει έναν περιοδικό χορό στα μοτίβα του και συνθέτει από αυτά νέους χορούς χωρίς ραφές.</translation>
+    </message>
+    <message>
+        <source>Test characters: CesiumMan by Cesium, CC BY 4.0; the KayKit Knight by Kay Lousberg, CC0.</source>
+        <translation>Χαρακτήρες δοκιμών: CesiumMan από την Cesium, CC BY 4.0· ο Ιππότης του KayKit από τον Kay Lousberg, CC0.</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Αναίρεση %1</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Αναίρεση</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Επανάληψη %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Επανάληψη</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Αρχείο</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Επεξεργασία</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Προβολή</translation>
+    </message>
+    <message>
+        <source>&amp;Camera</source>
+        <translation>&amp;Κάμερα</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Πάνελ</translation>
+    </message>
+    <message>
+        <source>&amp;Playback</source>
+        <translation>&amp;Αναπαραγωγή</translation>
+    </message>
+    <message>
+        <source>P&amp;ipeline</source>
+        <translation>Δ&amp;ιεργασία</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Βοήθεια</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Έξοδος</translation>
+    </message>
+    <message>
+        <source>&amp;Recompute All</source>
+        <translation>&amp;Επανυπολογισμός όλων</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Ακύρωση</translation>
+    </message>
+    <message>
+        <source>&amp;About Choros</source>
+        <translation>&amp;Σχετικά με το Choros</translation>
+    </message>
+    <message>
+        <source>Main Tool Bar</source>
+        <translation>Κύρια γραμμή εργαλείων</translation>
+    </message>
+    <message>
         <source>Choros</source>
         <translation>Choros</translation>
     </message>
@@ -1460,14 +1163,6 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
 <context>
     <name>choros::ui::MusicController</name>
     <message>
-        <source>Load &amp;Music…</source>
-        <translation>Φόρτωση &amp;μουσικής…</translation>
-    </message>
-    <message>
-        <source>Load a music file: its waveform and beats appear under the timeline, it plays with the dance and the dance follows its beat (%1)</source>
-        <translation>Φόρτωση αρχείου μουσικής: η κυματομορφή και οι χτύποι του εμφανίζονται κάτω από τη γραμμή χρόνου, παίζει μαζί με τον χορό και ο χορός ακολουθεί τον ρυθμό του (%1)</translation>
-    </message>
-    <message>
         <source>Load Music</source>
         <translation>Φόρτωση μουσικής</translation>
     </message>
@@ -1476,16 +1171,24 @@ Wheel: zoom, MMB drag: pan, Home: frame all, F: frame selected</source>
         <translation>Ήχος (*.wav *.flac *.ogg *.oga *.opus *.mp3 *.aiff *.aif);;Όλα τα αρχεία (*)</translation>
     </message>
     <message>
+        <source>Set Downbeat</source>
+        <translation>Ορισμός ισχυρού χρόνου</translation>
+    </message>
+    <message>
+        <source>Load &amp;Music…</source>
+        <translation>Φόρτωση &amp;μουσικής…</translation>
+    </message>
+    <message>
+        <source>Load a music file: its waveform and beats appear under the timeline, it plays with the dance and the dance follows its beat (%1)</source>
+        <translation>Φόρτωση αρχείου μουσικής: η κυματομορφή και οι χτύποι του εμφανίζονται κάτω από τη γραμμή χρόνου, παίζει μαζί με τον χορό και ο χορός ακολουθεί τον ρυθμό του (%1)</translation>
+    </message>
+    <message>
         <source>Remove Music</source>
         <translation>Αφαίρεση μουσικής</translation>
     </message>
     <message>
         <source>Forget the music: no waveform, no playback, no beat sync</source>
         <translation>Αφαίρεση της μουσικής: χωρίς κυματομορφή, αναπαραγωγή ή συγχρονισμό με τον ρυθμό</translation>
-    </message>
-    <message>
-        <source>Set Downbeat</source>
-        <translation>Ορισμός ισχυρού χρόνου</translation>
     </message>
     <message>
         <source>Music removed</source>
@@ -1651,30 +1354,6 @@ right-click a beat to make it the downbeat</source>
         <translation>Έργο Choros (*.choros)</translation>
     </message>
     <message>
-        <source>&amp;New Project</source>
-        <translation>&amp;Νέο έργο</translation>
-    </message>
-    <message>
-        <source>Close the takes and start an empty project</source>
-        <translation>Κλείσιμο των λήψεων και έναρξη κενού έργου</translation>
-    </message>
-    <message>
-        <source>Open &amp;Project…</source>
-        <translation>Άνοιγμα έ&amp;ργου…</translation>
-    </message>
-    <message>
-        <source>Open a .choros project: takes, settings, edits and pins</source>
-        <translation>Άνοιγμα έργου .choros: λήψεις, ρυθμίσεις, αλλαγές και καρφίτσες</translation>
-    </message>
-    <message>
-        <source>&amp;Save Project</source>
-        <translation>&amp;Αποθήκευση έργου</translation>
-    </message>
-    <message>
-        <source>Save Project &amp;As…</source>
-        <translation>Αποθήκευση έργου &amp;ως…</translation>
-    </message>
-    <message>
         <source>Loading %1 cancelled</source>
         <translation>Η φόρτωση του %1 ακυρώθηκε</translation>
     </message>
@@ -1693,6 +1372,30 @@ right-click a beat to make it the downbeat</source>
     <message>
         <source>Save the changes to the project first?</source>
         <translation>Να αποθηκευτούν πρώτα οι αλλαγές του έργου;</translation>
+    </message>
+    <message>
+        <source>&amp;New Project</source>
+        <translation>&amp;Νέο έργο</translation>
+    </message>
+    <message>
+        <source>Open &amp;Project…</source>
+        <translation>Άνοιγμα έ&amp;ργου…</translation>
+    </message>
+    <message>
+        <source>&amp;Save Project</source>
+        <translation>&amp;Αποθήκευση έργου</translation>
+    </message>
+    <message>
+        <source>Save Project &amp;As…</source>
+        <translation>Αποθήκευση έργου &amp;ως…</translation>
+    </message>
+    <message>
+        <source>Close the takes and start an empty project</source>
+        <translation>Κλείσιμο των λήψεων και έναρξη κενού έργου</translation>
+    </message>
+    <message>
+        <source>Open a .choros project: takes, settings, edits and pins</source>
+        <translation>Άνοιγμα έργου .choros: λήψεις, ρυθμίσεις, αλλαγές και καρφίτσες</translation>
     </message>
     <message>
         <source>Stop opening the project; the document stays as it was</source>
@@ -1933,10 +1636,6 @@ right-click a beat to make it the downbeat</source>
 <context>
     <name>choros::ui::SpectrumPlot</name>
     <message>
-        <source>FFT amplitude of the take. Click a marked peak to segment the take into that many periods.</source>
-        <translation>Πλάτος FFT της λήψης. Κάντε κλικ σε μια σημειωμένη κορυφή για να τμηματοποιηθεί η λήψη σε τόσες περιόδους.</translation>
-    </message>
-    <message>
         <source>Spectrum: no take analysed yet</source>
         <translation>Φάσμα: δεν έχει αναλυθεί ακόμη λήψη</translation>
     </message>
@@ -1967,6 +1666,10 @@ right-click a beat to make it the downbeat</source>
     <message>
         <source>p = %1 periods, period %2 s</source>
         <translation>p = %1 περίοδοι, περίοδος %2 s</translation>
+    </message>
+    <message>
+        <source>FFT amplitude of the take. Click a marked peak to segment the take into that many periods.</source>
+        <translation>Πλάτος FFT της λήψης. Κάντε κλικ σε μια σημειωμένη κορυφή για να τμηματοποιηθεί η λήψη σε τόσες περιόδους.</translation>
     </message>
     <message>
         <source>p set by hand; the tallest peak is p = %1</source>
@@ -2098,6 +1801,10 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
 <context>
     <name>choros::ui::TransportBar</name>
     <message>
+        <source>%1 / %2 s</source>
+        <translation>%1 / %2 s</translation>
+    </message>
+    <message>
         <source>Current frame (Left/Right step, Shift+Left/Right start/end, Up/Down pattern boundaries, Alt+wheel in the viewport scrubs)</source>
         <translation>Τρέχον καρέ (Αριστερά/Δεξιά βήμα, Shift+Αριστερά/Δεξιά αρχή/τέλος, Πάνω/Κάτω όρια μοτίβων, Alt+ροδέλα στην προβολή για κύλιση)</translation>
     </message>
@@ -2112,10 +1819,6 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
     <message>
         <source>Shuttle rate</source>
         <translation>Ρυθμός κύλισης</translation>
-    </message>
-    <message>
-        <source>%1 / %2 s</source>
-        <translation>%1 / %2 s</translation>
     </message>
 </context>
 <context>
@@ -2269,13 +1972,6 @@ Alt+σύρσιμο μετακινεί μόνο αυτό το όριο, το Esca
     <message>
         <source>Everything else works; run on a display with OpenGL 3.3 to see the dancer.</source>
         <translation>Όλα τα άλλα λειτουργούν· εκτελέστε σε οθόνη με OpenGL 3.3 για να δείτε τον χορευτή.</translation>
-    </message>
-</context>
-<context>
-    <name>choros::ui::WorkflowSetup</name>
-    <message>
-        <source>History</source>
-        <translation>Ιστορικό</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Fills choros_el.ts (and qualifies its contexts) with the Greek texts of greek.py (run after lupdate):
-   /usr/lib/qt6/bin/lupdate -no-obsolete -locations none ui app -ts translations/choros_el.ts
+   /usr/lib/qt6/bin/lupdate -no-obsolete -locations none ui app core/project/settings.cpp -ts translations/choros_el.ts
    python3 translations/fill_ts.py
 Exits non-zero and lists the sources that have no translation yet."""
 import os
@@ -17,7 +17,7 @@ root.set("language", "el_GR")
 # lupdate 6.4 does not see C++17 nested namespaces ("namespace choros::ui {"), so it names the
 # context of a Q_OBJECT class without its namespace, while tr() looks it up qualified. Contexts
 # given literally (Q_DECLARE_TR_FUNCTIONS, QCoreApplication::translate) stay as they are.
-LITERAL_CONTEXTS = {"EditOperations", "LanguageText", "QObject"}
+LITERAL_CONTEXTS = {"EditOperations", "LanguageText", "QObject", "SettingTable"}
 for context in root.iter("context"):
     name = context.find("name")
     if "::" not in name.text and name.text not in LITERAL_CONTEXTS:

@@ -565,4 +565,16 @@ EL = {
 'Exporting %1': 'Εξαγωγή %1',
 'Export failed': 'Η εξαγωγή απέτυχε',
 'Retargeting onto %1': 'Μεταφορά της κίνησης στον χαρακτήρα %1',
+# The settings table's units and texts (core/project/settings.cpp, context SettingTable) and the
+# inspector generated from it.
+'Range: %1 to %2%3': 'Εύρος: %1 έως %2%3',
+'Default: %1': 'Προεπιλογή: %1',
+'s': 's',
+'%': '%',
+'× median': '× διάμεσος',
+'Hz': 'Hz',
+'frames': 'καρέ',
+'BPM': 'BPM',
+'A seamless loop: the walk returns to its first pattern through an edge of the graph and the last frame flows into the first; the length is rounded to whole patterns when no closed walk lasts exactly as long': 'Συνεχής βρόχος: η διαδρομή επιστρέφει στο πρώτο της μοτίβο μέσω μιας ακμής του γράφου και το τελευταίο καρέ ρέει στο πρώτο· η διάρκεια στρογγυλεύεται σε ολόκληρα μοτίβα όταν καμία κλειστή διαδρομή δεν διαρκεί ακριβώς τόσο',
+'Music time where a pattern starts; Auto: the constant grid whose phase fits the tracked beats best': 'Χρόνος της μουσικής όπου ξεκινά ένα μοτίβο· Αυτόματο: το σταθερό πλέγμα του οποίου η φάση ταιριάζει καλύτερα στους ανιχνευμένους χτύπους',
 }

@@ -42,8 +42,6 @@ set(ui_sources
   models/core_adapters.h
   models/pattern_palette.cpp
   models/pattern_palette.h
-  models/pipeline_parameters.cpp
-  models/pipeline_parameters.h
   models/quality_adapters.cpp
   models/quality_adapters.h
   models/quality_binding.cpp
@@ -124,7 +122,8 @@ target_link_libraries(choros_ui
   PRIVATE choros_warnings)
 target_link_libraries(choros_ui PUBLIC choros_io choros_sample choros_analysis choros_graph
   choros_synthesis choros_tempo choros_project choros_retarget)
-# Greek translation: translations/choros_el.ts (lupdate over ui/ and app/, filled in by hand) is
-# compiled by lrelease and embedded as :/i18n/choros_el.qm (ui/controllers/language.h loads it).
+# Greek translation: translations/choros_el.ts (lupdate over ui/, app/ and the settings table's
+# texts in core/project/settings.cpp, filled from translations/greek.py by fill_ts.py) is compiled
+# by lrelease and embedded as :/i18n/choros_el.qm (ui/controllers/language.h loads it).
 qt_add_translations(choros_ui TS_FILES ${PROJECT_SOURCE_DIR}/translations/choros_el.ts
                     RESOURCE_PREFIX /i18n LRELEASE_OPTIONS -silent)

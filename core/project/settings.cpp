@@ -46,17 +46,7 @@ constexpr SettingType TypeOf() {
   }
 }
 
-double AsDouble(const SettingValue& value) {
-  return std::visit(
-      [](const auto& v) -> double {
-        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>) {
-          return 0.0;
-        } else {
-          return static_cast<double>(v);
-        }
-      },
-      value);
-}
+double AsDouble(const SettingValue& value) { return SettingValueNumber(value); }
 
 std::int64_t AsInt(const SettingValue& value) {
   if (const auto* i = std::get_if<std::int64_t>(&value)) return *i;
@@ -273,6 +263,7 @@ std::vector<SettingSpec> BuildTable() {
       .ui_step = 0.1,
       .ui_decimals = 2,
       .ui_max = 60,
+      .ui_below = "segmentation.max_period_s",
       .cli_flag = "--min-period-seconds",
       .cli_commands = kCliSegment | kCliSynth,
   });
@@ -352,6 +343,7 @@ std::vector<SettingSpec> BuildTable() {
                             "successors (1 = stop at strong connectivity)"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Min out-degree"),
       .ui_max = 99,
+      .ui_below = "synthesis.graph.max_degree",
       .cli_flag = "--min-out-degree",
       .cli_commands = kCliSynth,
   });
@@ -398,6 +390,7 @@ std::vector<SettingSpec> BuildTable() {
       .help = QT_TRANSLATE_NOOP("SettingTable", "Pattern the dance starts with"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Start pattern"),
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Pinned, else from seed"),
+      .ui_pattern_id = true,
       .cli_flag = "--start",
       .cli_commands = kCliSynth,
       .cli_help = "Pattern id the dance starts with (see --report; default: the pinned pattern, "
@@ -591,6 +584,7 @@ std::vector<SettingSpec> BuildTable() {
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Auto"),
       .special_min = true,
       .ui_max = 10'000'000,
+      .ui_seconds_label = QT_TRANSLATE_NOOP("SettingTable", "Length"),
   });
   // Beat sync (the music file itself is not a setting: Project, --music, File > Load Music).
   t.push_back({
@@ -646,6 +640,7 @@ std::vector<SettingSpec> BuildTable() {
           "Constant tempo: a regular grid at the BPM. Beat-locked: each pattern spans "
           "tracked beats, following tempo changes"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Mode"),
+      .ui_enabled_by = "music.beat_sync",
       .cli_flag = "--beat-locked",
       .cli_commands = kCliSynth,
       .cli_help = "Start each pattern on a tracked beat (default: a constant tempo grid)",
@@ -662,6 +657,7 @@ std::vector<SettingSpec> BuildTable() {
           "least"),
       .label = QT_TRANSLATE_NOOP("SettingTable", "Beats / pattern"),
       .auto_text = QT_TRANSLATE_NOOP("SettingTable", "Auto"),
+      .ui_enabled_by = "music.beat_sync",
       .cli_flag = "--beats-per-pattern",
       .cli_commands = kCliSynth,
   });
@@ -681,6 +677,7 @@ std::vector<SettingSpec> BuildTable() {
       .ui_step = 0.01,
       .ui_decimals = 3,
       .ui_max = 36000,
+      .ui_enabled_by = "music.beat_sync",
       .cli_flag = "--downbeat",
       .cli_commands = kCliSynth,
   });
@@ -739,6 +736,18 @@ const SettingSpec* FindSetting(std::string_view key) {
     if (spec.key == key) return &spec;
   }
   return nullptr;
+}
+
+double SettingValueNumber(const SettingValue& value) {
+  return std::visit(
+      [](const auto& v) -> double {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>) {
+          return 0.0;
+        } else {
+          return static_cast<double>(v);
+        }
+      },
+      value);
 }
 
 SettingValue DefaultSettingValue(const SettingSpec& spec) {

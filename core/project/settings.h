@@ -1,17 +1,16 @@
 // The pipeline settings table: every user-facing setting declared once, with its project-file
 // key, type, range, unit, help text, CLI flag and inspector row. The project file (project.cpp),
-// the CLI options of `segment` and `synth` (core/cli/setting_options.h), validation and change
-// detection are generated from PipelineSettingTable(). The editor's inspector still mirrors the
-// settings (ui/models/pipeline_parameters.h, its defaults read from the core structs); the
-// inspector fields here (label, check_text, auto_text, ui_*) are for generating it.
+// the CLI options of `segment` and `synth` (core/cli/setting_options.h), validation, change
+// detection and the editor's inspector (ui/views/inspector.h: one widget per entry with a label)
+// are generated from PipelineSettingTable().
 //
 // A setting's default is the default member initialiser of its core struct (SegmentationSettings,
 // SynthesisSettings, MusicSettings): the table reads it from a default-constructed struct, so it
 // is written in exactly one place.
 //
 // Adding a setting: add the field to the stage's settings struct (and use it there), then add one
-// entry to the table in settings.cpp. The project file, the CLI flag, validation and the cache keys
-// follow; until the inspector is generated, showing it in the editor takes a widget there too.
+// entry to the table in settings.cpp. The project file, the CLI flag, validation, the cache keys
+// and, with a label, the inspector's widget follow (its texts go to translations/greek.py).
 #pragma once
 
 #include <cstdint>
@@ -118,6 +117,15 @@ struct SettingSpec {
   double ui_step = 1.0;
   int ui_decimals = 0;
   double ui_max = kUnbounded;
+  // More of the inspector's row. ui_pattern_id: the value is a pattern id, offered as a list of
+  // the document's patterns (P0, P1, ...) after auto_text. ui_below: the key of a setting this one
+  // stays below (at most, for integers); an edit that crosses it moves the other. ui_enabled_by:
+  // the key of a bool setting without which this one does nothing (its widget is disabled then).
+  // ui_seconds_label: a setting in frames is also shown in seconds, on a row with this label.
+  bool ui_pattern_id = false;
+  std::string_view ui_below = {};
+  std::string_view ui_enabled_by = {};
+  std::string_view ui_seconds_label = {};
   // The CLI: the flag(s) as CLI11 spells them ("--period,--period-seconds"; "" = none), the
   // commands that take it, and for a flag without a value the value it sets (bools: true when
   // unset here). cli_excludes: the key of a setting that is another way to say the same thing
@@ -151,6 +159,9 @@ const SettingSpec* FindSetting(std::string_view key);
 
 // The value of a default-constructed struct.
 SettingValue DefaultSettingValue(const SettingSpec& spec);
+
+// The number a value holds (a bool as 0 or 1, a choice as its index); 0 when unset.
+double SettingValueNumber(const SettingValue& value);
 
 // "" when `value` is valid for `spec`; else what is wrong, e.g. "must be at least 0, got -1".
 std::string CheckSettingValue(const SettingSpec& spec, const SettingValue& value);

@@ -181,6 +181,25 @@ TEST(SettingTable, KeysAreUniqueAndEveryEntryIsComplete) {
     if (!spec.cli_excludes.empty()) {
       EXPECT_NE(FindSetting(spec.cli_excludes), nullptr) << spec.key;
     }
+    // The inspector's relations name entries it can apply them to.
+    if (!spec.ui_below.empty()) {
+      const SettingSpec* upper = FindSetting(spec.ui_below);
+      ASSERT_NE(upper, nullptr) << spec.key;
+      EXPECT_EQ(upper->type(), spec.type()) << spec.key;
+      EXPECT_TRUE(upper->in_inspector()) << spec.key;
+    }
+    if (!spec.ui_enabled_by.empty()) {
+      const SettingSpec* gate = FindSetting(spec.ui_enabled_by);
+      ASSERT_NE(gate, nullptr) << spec.key;
+      EXPECT_EQ(gate->type(), SettingType::kBool) << spec.key;
+    }
+    if (spec.ui_pattern_id) {
+      EXPECT_EQ(spec.type(), SettingType::kInt) << spec.key;
+      EXPECT_TRUE(spec.optional()) << spec.key;
+    }
+    if (spec.in_inspector() && (spec.optional() || spec.special_min)) {
+      EXPECT_FALSE(spec.auto_text.empty()) << spec.key << ": its automatic state needs a text";
+    }
   }
   EXPECT_EQ(FindSetting("segmentation.no_such_setting"), nullptr);
 }

@@ -140,39 +140,21 @@ TEST(MusicAnalysisCache, ConcurrentAsksForOneMusicAnalyseItOnce) {
   EXPECT_TRUE(IsCancelledError(waited.error()));
 }
 
-TEST(BeatSyncParameters, MapOntoTheProjectMusicAndBack) {
-  PipelineParameters p;
-  p.beat_sync.music_path = "/music/click.wav";
-  p.beat_sync.enabled = false;
-  p.beat_sync.bpm_override = 126.0;
-  p.beat_sync.tempo_factor = 2.0;
-  p.beat_sync.beats_per_pattern = 6;
-  p.beat_sync.beat_locked = true;
-  p.beat_sync.downbeat_s = 1.25;
-  ASSERT_TRUE(p.Validate().ok());
+TEST(BeatSyncSettings, InvalidValuesNameTheirKey) {
   PipelineSettings settings;
-  ApplyToSettings(p, kFps, settings);
-  ASSERT_TRUE(settings.music.has_value());
-  EXPECT_EQ(settings.music->path, "/music/click.wav");
-  EXPECT_FALSE(settings.music->beat_sync);
-  EXPECT_EQ(settings.music->bpm, 126.0);
-  EXPECT_EQ(settings.music->beats_per_pattern, 6);
-  EXPECT_TRUE(settings.music->Validate().ok());
-  EXPECT_EQ(FromSettings(settings, kFps).beat_sync, p.beat_sync);
-  p.beat_sync.music_path.clear();
-  ApplyToSettings(p, kFps, settings);
-  EXPECT_FALSE(settings.music.has_value());
-  // Invalid fields name themselves.
-  p = {};
-  p.beat_sync.bpm_override = 5.0;
-  ASSERT_FALSE(p.Validate().ok());
-  EXPECT_NE(p.Validate().error().message.find("BPM override"), std::string::npos);
-  p = {};
-  p.beat_sync.tempo_factor = 3.0;
-  EXPECT_FALSE(p.Validate().ok());
-  p = {};
-  p.beat_sync.downbeat_s = -1.0;
-  EXPECT_FALSE(p.Validate().ok());
+  settings.music.emplace();
+  settings.music->path = "/music/click.wav";
+  ASSERT_TRUE(ValidateSettings(settings).ok());
+  PipelineSettings bad = settings;
+  bad.music->bpm = 5.0;
+  ASSERT_FALSE(ValidateSettings(bad).ok());
+  EXPECT_NE(ValidateSettings(bad).error().message.find("music.bpm"), std::string::npos);
+  bad = settings;
+  bad.music->tempo_factor = 3.0;
+  EXPECT_FALSE(ValidateSettings(bad).ok());
+  bad = settings;
+  bad.music->downbeat_s = -1.0;
+  EXPECT_FALSE(ValidateSettings(bad).ok());
 }
 
 // ---- Loading ----------------------------------------------------------------------------------
@@ -339,10 +321,8 @@ TEST(MusicController, LoadShowsTempoWaveformAndBeatMarkersAtTheClicks) {
   ASSERT_NE(v.document.music(), nullptr);
 
   // A manual tempo re-tracks the beats at it; the read-out follows.
-  PipelineParameters p = FromSettings(v.document.settings(), kFps);
-  p.beat_sync.bpm_override = 60.0;
   PipelineSettings settings = v.document.settings();
-  ApplyToSettings(p, kFps, settings);
+  settings.music->bpm = 60.0;
   v.document.SetSettings(settings, PipelineStage::kSynthesis);
   ASSERT_TRUE(v.music.busy());
   ASSERT_TRUE(v.WaitReady());
@@ -532,8 +512,9 @@ TEST(MusicEditor, ProjectRoundTripKeepsTheMusicAndItsSettings) {
   EXPECT_EQ(window.document()->music()->path, files.click_path.toStdString());
   auto* inspector = window.findChild<Inspector*>();
   ASSERT_NE(inspector, nullptr);
-  EXPECT_TRUE(inspector->parameters().beat_sync.beat_locked);
-  EXPECT_EQ(inspector->parameters().beat_sync.downbeat_s, 1.0);
+  ASSERT_TRUE(inspector->settings().music.has_value());
+  EXPECT_TRUE(inspector->settings().music->beat_locked);
+  EXPECT_EQ(inspector->settings().music->downbeat_s, 1.0);
 }
 
 TEST(MusicEditor, PlaybackWithoutAnAudioDeviceStaysSilentAndKeepsPlaying) {
@@ -617,7 +598,7 @@ TEST(MusicEditor, ScreenshotOfTheTimelineWithWaveformAndBeats) {
   test::SaveScreenshot(window.GrabImage(), QStringLiteral("music_window"));
   auto* inspector = window.findChild<Inspector*>();
   ASSERT_NE(inspector, nullptr);
-  inspector->ensureWidgetVisible(inspector->group(ParameterGroup::kBeatSync));
+  inspector->ensureWidgetVisible(inspector->Group(SettingGroup::kBeatSync));
   test::Pump(100);
   test::SaveScreenshot(inspector->grab().toImage(), QStringLiteral("music_inspector"));
   EXPECT_FALSE(QImage(path).isNull());
@@ -643,7 +624,7 @@ TEST(MusicEditor, TempoLineIsWholeAndFollowsTheLanguage) {
   ASSERT_NE(inspector, nullptr);
   ASSERT_NE(tempo_label, nullptr);
   const auto expect_whole = [&](const char* when) {
-    inspector->ensureWidgetVisible(inspector->group(ParameterGroup::kBeatSync));
+    inspector->ensureWidgetVisible(inspector->Group(SettingGroup::kBeatSync));
     test::Pump(200);
     const int needed = tempo_label->heightForWidth(tempo_label->contentsRect().width());
     EXPECT_LE(needed, tempo_label->contentsRect().height())

@@ -100,7 +100,7 @@ TEST(ViewportFraming, ShortcutsWorkFromNumberFieldsAndFKeepsTheBodyInView) {
       << "F on a joint must keep the whole body in view";
 
   // Ctrl+E with a spin box focused: the Export action runs (its dialog is closed at once).
-  auto* override_box = window.findChild<QSpinBox*>(QStringLiteral("segmentation.periods_override"));
+  auto* override_box = window.findChild<QSpinBox*>(QStringLiteral("segmentation.periods"));
   ASSERT_NE(override_box, nullptr);
   override_box->setFocus();
   QAction* export_action = window.exports()->export_dance_action();

@@ -49,19 +49,19 @@ std::vector<int> EditOperations::CurrentBoundaries(const Document& document, int
   return {};
 }
 
-QString EditOperations::SettingsText(ParameterGroup group) {
+QString EditOperations::SettingsText(SettingGroup group) {
   switch (group) {
-    case ParameterGroup::kSegmentation:
+    case SettingGroup::kSegmentation:
       return tr("Change Segmentation Settings");
-    case ParameterGroup::kGraph:
+    case SettingGroup::kGraph:
       return tr("Change Graph Settings");
-    case ParameterGroup::kWalk:
+    case SettingGroup::kWalk:
       return tr("Change Walk Settings");
-    case ParameterGroup::kStitching:
+    case SettingGroup::kStitching:
       return tr("Change Stitching Settings");
-    case ParameterGroup::kOutput:
+    case SettingGroup::kOutput:
       return tr("Change Output Settings");
-    case ParameterGroup::kBeatSync:
+    case SettingGroup::kBeatSync:
       return tr("Change Beat Sync Settings");
   }
   return tr("Change Settings");

@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
+#include "core/project/settings.h"
 #include "ui/document.h"
-#include "ui/models/pipeline_parameters.h"
 
 namespace choros::ui {
 
@@ -36,7 +36,7 @@ class EditOperations {
   static std::vector<int> CurrentBoundaries(const Document& document, int take);
 
   // History text of an inspector edit of `group` ("Change Graph Settings").
-  static QString SettingsText(ParameterGroup group);
+  static QString SettingsText(SettingGroup group);
   // Inspector and other settings edits. `merge_key` >= 0 merges quick successive edits with the
   // same key (typing in one field) into one step.
   static bool ChangeSettings(Document& document, const PipelineSettings& settings,

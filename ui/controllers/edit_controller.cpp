@@ -278,12 +278,9 @@ void EditController::UpdateActions() {
 
 void EditController::RefreshInspector() {
   if (inspector_ == nullptr) return;
-  const Take* take = document_->current_take_ptr();
-  const double rate = take != nullptr && take->clip ? take->clip->frame_rate_hz : 30.0;
-  PipelineParameters parameters = FromSettings(document_->settings(), rate);
   // Equal while the user types (the edit came from the inspector): leave the widgets alone.
-  if (parameters == inspector_->parameters()) return;
-  inspector_->setParameters(parameters);
+  if (document_->settings() == inspector_->settings()) return;
+  inspector_->SetSettings(document_->settings());
 }
 
 void EditController::Split() {

@@ -243,7 +243,7 @@ void MusicController::RefreshViews() {
   }
   if (inspector_ != nullptr) {
     if (!music) {
-      inspector_->setTempoInfo(QString());
+      inspector_->SetTempoInfo(QString());
     } else {
       const tempo::TempoAnalysis& tempo = music->analysis->tempo;
       QString text = tr("%1 BPM").arg(FormatFixed(tempo.bpm, 2));
@@ -258,7 +258,7 @@ void MusicController::RefreshViews() {
                     .arg(plan->beats_per_pattern)
                     .arg(FormatFixed(plan->stretch, 2));
       }
-      inspector_->setTempoInfo(text);
+      inspector_->SetTempoInfo(text);
     }
   }
 }

@@ -46,23 +46,20 @@ AnalysisBinding::AnalysisBinding(Document* document, TimelineView* timeline, Gra
     connect(plots_->energy(), &EnergyPlot::pairClicked, document_, &Document::SetSelectedPattern);
     connect(document_, &Document::selectedJointChanged, plots_->channel(), &ChannelPlot::ShowJoint);
     connect(plots_->spectrum(), &SpectrumPlot::periodsPicked, this, [this](int periods) {
-      if (inspector_ == nullptr) return;
-      PipelineParameters parameters = inspector_->parameters();
-      parameters.segmentation.periods_override = periods;
-      parameters.segmentation.period_override_s = 0.0;
-      inspector_->setParameters(parameters);
-      applyParameters();
+      PipelineSettings settings = document_->settings();
+      settings.segmentation.periods = periods;
+      settings.segmentation.period_s.reset();
+      EditOperations::ChangeSettings(*document_, settings, PipelineStage::kSegmentation,
+                                     EditOperations::SettingsText(SettingGroup::kSegmentation));
     });
     connect(plots_, &QTabWidget::currentChanged, this, [this] {
       if (stitching_plot_stale_) refreshStitchingPlot();
     });
   }
   if (inspector_ != nullptr) {
-    inspector_->setParameters(FromSettings(document_->settings(), takeFrameRate()));
+    inspector_->SetSettings(document_->settings());
     connect(inspector_, &Inspector::settingsChanged, this,
-            [this](const PipelineParameters&, ParameterGroup group) {
-              PipelineSettings settings = document_->settings();
-              ApplyToSettings(inspector_->parameters(), takeFrameRate(), settings);
+            [this](const PipelineSettings& settings, SettingGroup group) {
               // Undoable: one step per group, quick successive edits merge (ui/commands).
               EditOperations::ChangeSettings(*document_, settings, StageOf(group),
                                              EditOperations::SettingsText(group),
@@ -77,13 +74,6 @@ double AnalysisBinding::takeFrameRate() const {
   return take != nullptr && take->clip ? take->clip->frame_rate_hz : 30.0;
 }
 
-void AnalysisBinding::applyParameters() {
-  PipelineSettings settings = document_->settings();
-  ApplyToSettings(inspector_->parameters(), takeFrameRate(), settings);
-  EditOperations::ChangeSettings(*document_, settings, PipelineStage::kSegmentation,
-                                 EditOperations::SettingsText(ParameterGroup::kSegmentation));
-}
-
 void AnalysisBinding::refreshResult() {
   const std::shared_ptr<const PipelineResult>& result = document_->result();
   refreshTimeline();
@@ -95,8 +85,8 @@ void AnalysisBinding::refreshResult() {
     }
   }
   if (inspector_ != nullptr) {
-    inspector_->setFrameRate(takeFrameRate());
-    inspector_->setPatternCount(pattern_count);
+    inspector_->SetFrameRate(takeFrameRate());
+    inspector_->SetPatternCount(pattern_count);
   }
   if (graph_ != nullptr) {
     if (result && result->dance) {

@@ -29,7 +29,6 @@ class AnalysisBinding : public QObject {
   void refreshStitchingPlot();
   void refreshFrame(int frame);
   void refreshSelection(int pattern);
-  void applyParameters();
   [[nodiscard]] double takeFrameRate() const;
 
   Document* document_;

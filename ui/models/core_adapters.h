@@ -1,27 +1,19 @@
 // Conversions between the core / pipeline types and the analysis views' plain data, so the views
 // stay testable without a pipeline run and the main window wires them with one call each.
-// Also the mapping of the inspector's PipelineParameters onto the core settings structs.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "ui/models/pipeline_parameters.h"
+#include "core/project/settings.h"
 #include "ui/models/view_data.h"
 #include "ui/workers/pipeline.h"
 
 namespace choros::ui {
 
 // The stage a change of `group` re-runs (segmentation changes re-run everything).
-PipelineStage StageOf(ParameterGroup group);
-
-// Writes every field into `settings` (beat sync becomes settings.music: none without a music
-// file). `frame_rate_hz` converts the output length to frames.
-void ApplyToSettings(const PipelineParameters& parameters, double frame_rate_hz,
-                     PipelineSettings& settings);
-// The inverse, for showing the document's settings.
-PipelineParameters FromSettings(const PipelineSettings& settings, double frame_rate_hz);
+PipelineStage StageOf(SettingGroup group);
 
 // One track per take (its patterns as clips) and, with a dance, a synthesised track.
 TimelineData MakeTimelineData(const std::vector<std::string>& take_names,

@@ -11,6 +11,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QScrollBar>
 #include <QSpinBox>
 #include <QStyle>
@@ -23,52 +24,79 @@
 namespace choros::ui {
 namespace {
 
-QString WithDefault(const QString& text, const QString& default_text) {
-  return QStringLiteral("%1\nDefault: %2").arg(text, default_text);
+// A text of the settings table in the current language.
+QString TableText(std::string_view text) {
+  if (text.empty()) return {};
+  const QByteArray source(text.data(), static_cast<qsizetype>(text.size()));
+  return QCoreApplication::translate("SettingTable", source.constData());
 }
 
-QSpinBox* MakeSpin(const char* name, int min, int max, const QString& suffix,
-                   const QString& tooltip) {
-  auto* spin = new QSpinBox();
-  spin->setObjectName(name);
-  spin->setRange(min, max);
-  spin->setSuffix(suffix);
-  spin->setToolTip(tooltip);
-  spin->setKeyboardTracking(false);  // emit on Enter / focus out / arrows, not per keystroke
-  spin->setAccelerated(true);
-  return spin;
+// `x` as a value of the entry's type.
+SettingValue MakeValue(const SettingSpec& spec, double x) {
+  switch (spec.type()) {
+    case SettingType::kBool:
+      return x != 0.0;
+    case SettingType::kChoice:
+    case SettingType::kInt:
+      return static_cast<std::int64_t>(std::llround(x));
+    case SettingType::kUnsigned:
+      return static_cast<std::uint64_t>(std::max<long long>(0, std::llround(x)));
+    case SettingType::kDouble:
+      return x;
+  }
+  return x;
 }
 
-QDoubleSpinBox* MakeDoubleSpin(const char* name, double min, double max, double step, int decimals,
-                               const QString& suffix, const QString& tooltip) {
-  auto* spin = new QDoubleSpinBox();
-  spin->setObjectName(name);
-  spin->setRange(min, max);
-  spin->setSingleStep(step);
-  spin->setDecimals(decimals);
-  spin->setSuffix(suffix);
-  spin->setToolTip(tooltip);
-  spin->setKeyboardTracking(false);
-  spin->setAccelerated(true);
-  return spin;
+bool IsInteger(const SettingSpec& spec) {
+  return spec.type() == SettingType::kInt || spec.type() == SettingType::kUnsigned;
 }
 
-QCheckBox* MakeCheck(const char* name, const QString& text, const QString& tooltip) {
-  auto* check = new QCheckBox(text);
-  check->setObjectName(name);
-  check->setToolTip(tooltip);
-  return check;
+bool IsCombo(const SettingSpec& spec) {
+  return spec.type() == SettingType::kChoice || !spec.choices.empty() || spec.ui_pattern_id;
 }
 
-QComboBox* MakeCombo(const char* name, const QString& tooltip) {
-  auto* combo = new QComboBox();
-  combo->setObjectName(name);
-  combo->setToolTip(tooltip);
-  return combo;
+bool IsCheck(const SettingSpec& spec) {
+  return spec.type() == SettingType::kBool && !IsCombo(spec);
 }
 
-QFormLayout* FormOf(QGroupBox* box) {
-  return qobject_cast<QFormLayout*>(box->layout()->itemAt(0)->layout());
+// A spin box's values, in display units (the value times ui_scale).
+struct SpinRange {
+  double lo = 0.0;      // the lowest valid value
+  double hi = 0.0;      // the highest value offered
+  double bottom = 0.0;  // the widget's minimum: lo, or below it the optional's auto state
+  double tick = 1.0;    // the smallest displayed difference
+};
+
+SpinRange RangeOf(const SettingSpec& spec, double frame_rate_hz) {
+  SpinRange r;
+  const double scale = spec.ui_scale;
+  r.tick = IsInteger(spec) ? 1.0 : std::pow(10.0, -spec.ui_decimals);
+  double hi = std::min(spec.max, spec.ui_max);
+  // Frequencies above the Nyquist frequency of the takes filter nothing.
+  if (spec.unit == "Hz" && frame_rate_hz > 0.0) hi = std::min(spec.max, frame_rate_hz / 2.0);
+  if (!std::isfinite(hi)) hi = IsInteger(spec) ? INT_MAX : 1e6;
+  r.hi = hi * scale;
+  if (spec.max_open && r.hi >= spec.max * scale) r.hi = spec.max * scale - r.tick;
+  const double unbounded_lo = spec.type() == SettingType::kUnsigned ? 0.0 : -r.hi;
+  r.lo = std::isfinite(spec.min) ? spec.min * scale : unbounded_lo;
+  if (spec.min_open) r.lo += r.tick;
+  if (IsInteger(spec)) {
+    r.hi = std::min<double>(r.hi, INT_MAX);
+    r.lo = std::max<double>(r.lo, INT_MIN + 1.0);
+  }
+  r.bottom = r.lo;
+  if (spec.optional()) {
+    r.bottom = spec.min_open ? spec.min * scale : r.lo - std::max(spec.ui_step, r.tick);
+  }
+  return r;
+}
+
+QString UnitSuffix(const SettingSpec& spec) {
+  return spec.unit.empty() ? QString() : QLatin1Char(' ') + TableText(spec.unit);
+}
+
+QString Number(double display_value, int decimals) {
+  return QLocale().toString(display_value, 'f', decimals);
 }
 
 }  // namespace
@@ -78,15 +106,10 @@ Inspector::Inspector(QWidget* parent) : QScrollArea(parent) {
   layout_ = new QVBoxLayout(content);
   layout_->setContentsMargins(6, 6, 6, 6);
   layout_->setSpacing(8);
-  groups_.resize(kParameterGroupCount, nullptr);
-  buildSegmentation();
-  buildGraph();
-  buildWalk();
-  buildStitching();
-  buildOutput();
-  buildBeatSync();
+  groups_.resize(kSettingGroupCount);
+  writing_ = true;  // setting up the widgets' ranges and texts is not an edit
+  for (int g = 0; g < kSettingGroupCount; ++g) AddGroup(static_cast<SettingGroup>(g));
   layout_->addStretch(1);
-  alignLabels(content);
   for (QWidget* field : content->findChildren<QWidget*>()) {
     if (qobject_cast<QAbstractSpinBox*>(field) != nullptr ||
         qobject_cast<QComboBox*>(field) != nullptr) {
@@ -95,15 +118,266 @@ Inspector::Inspector(QWidget* parent) : QScrollArea(parent) {
   }
   setWidget(content);
   setWidgetResizable(true);
-  fitWidth();
   setFrameShape(QFrame::NoFrame);
   setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  writeWidgets();
+  Retranslate();
+  AlignLabels(content);
+  FitWidth();
+  writing_ = false;
+  WriteWidgets();
 }
 
-QGroupBox* Inspector::group(ParameterGroup g) const { return groups_[static_cast<size_t>(g)]; }
+QGroupBox* Inspector::Group(SettingGroup g) const { return groups_[static_cast<size_t>(g)].box; }
 
-void Inspector::alignLabels(QWidget* content) {
+const Inspector::Row* Inspector::RowOf(std::string_view key) const {
+  for (const Row& row : rows_) {
+    if (row.spec->key == key) return &row;
+  }
+  return nullptr;
+}
+
+QWidget* Inspector::Field(const SettingSpec& spec) const {
+  const Row* row = RowOf(spec.key);
+  return row != nullptr ? row->field : nullptr;
+}
+
+QLabel* Inspector::FieldLabel(const SettingSpec& spec) const {
+  const Row* row = RowOf(spec.key);
+  return row != nullptr ? row->label : nullptr;
+}
+
+void Inspector::AddGroup(SettingGroup g) {
+  auto* box = new QGroupBox();
+  box->setObjectName(QLatin1String(SettingGroupName(g)));
+  auto* outer = new QVBoxLayout(box);
+  outer->setContentsMargins(8, 8, 8, 8);
+  outer->setSpacing(4);
+  // The reset button sits in the title row (top-right corner), kept there by eventFilter.
+  auto* reset = new QToolButton(box);
+  reset->setObjectName(QStringLiteral("reset.%1").arg(QLatin1String(SettingGroupName(g))));
+  reset->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
+  reset->setIconSize(QSize(14, 14));
+  reset->setAutoRaise(true);
+  connect(reset, &QToolButton::clicked, this, [this, g] { resetGroup(g); });
+  box->installEventFilter(this);
+  auto* form = new QFormLayout();
+  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  form->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  form->setHorizontalSpacing(8);
+  form->setVerticalSpacing(4);
+  outer->addLayout(form);
+  layout_->addWidget(box);
+  groups_[static_cast<size_t>(g)] = {box, reset};
+  if (g == SettingGroup::kBeatSync) AddMusicRows(form);
+  for (const SettingSpec& spec : PipelineSettingTable()) {
+    if (spec.group == g && spec.in_inspector()) AddRow(spec, form);
+  }
+}
+
+void Inspector::AddRow(const SettingSpec& spec, QFormLayout* form) {
+  Row row;
+  row.spec = &spec;
+  const QString name = QString::fromUtf8(spec.key.data(), static_cast<qsizetype>(spec.key.size()));
+  if (!spec.ui_seconds_label.empty()) {
+    // The same setting in seconds, above it: a view of the frames at the takes' frame rate.
+    auto* seconds = new QDoubleSpinBox();
+    seconds->setObjectName(name + QStringLiteral(".seconds"));
+    seconds->setDecimals(2);
+    seconds->setKeyboardTracking(false);
+    seconds->setAccelerated(true);
+    row.seconds = seconds;
+    row.seconds_label = new QLabel();
+    form->addRow(row.seconds_label, seconds);
+  }
+  if (IsCheck(spec)) {
+    auto* check = new QCheckBox();
+    row.field = check;
+  } else if (IsCombo(spec)) {
+    row.field = new QComboBox();
+  } else if (IsInteger(spec)) {
+    auto* spin = new QSpinBox();
+    spin->setKeyboardTracking(false);  // emit on Enter / focus out / arrows, not per keystroke
+    spin->setAccelerated(true);
+    row.field = spin;
+  } else {
+    auto* spin = new QDoubleSpinBox();
+    spin->setDecimals(spec.ui_decimals);
+    spin->setKeyboardTracking(false);
+    spin->setAccelerated(true);
+    row.field = spin;
+  }
+  row.field->setObjectName(name);
+  row.label = new QLabel();
+  row.label->setBuddy(row.field);
+  form->addRow(row.label, row.field);
+  rows_.push_back(row);
+  const size_t index = rows_.size() - 1;
+  const auto edited = [this, index] { OnEdited(rows_[index]); };
+  if (auto* check = qobject_cast<QCheckBox*>(row.field)) {
+    connect(check, &QCheckBox::toggled, this, edited);
+  } else if (auto* combo = qobject_cast<QComboBox*>(row.field)) {
+    connect(combo, &QComboBox::currentIndexChanged, this, edited);
+  } else if (auto* spin = qobject_cast<QSpinBox*>(row.field)) {
+    connect(spin, &QSpinBox::valueChanged, this, edited);
+  } else if (auto* dspin = qobject_cast<QDoubleSpinBox*>(row.field)) {
+    connect(dspin, &QDoubleSpinBox::valueChanged, this, edited);
+  }
+  if (auto* seconds = qobject_cast<QDoubleSpinBox*>(row.seconds)) {
+    connect(seconds, &QDoubleSpinBox::valueChanged, this,
+            [this, index] { OnSecondsEdited(rows_[index]); });
+  }
+  ApplyRange(row);
+  if (IsCombo(spec)) FillChoices(row);
+}
+
+void Inspector::AddMusicRows(QFormLayout* form) {
+  music_path_ = new QLineEdit();
+  music_path_->setObjectName("beat_sync.music_path");
+  music_path_->setClearButtonEnabled(true);
+  browse_ = new QToolButton();
+  browse_->setText(QStringLiteral("…"));
+  connect(browse_, &QToolButton::clicked, this, &Inspector::BrowseMusic);
+  auto* line = new QHBoxLayout();
+  line->setSpacing(2);
+  line->addWidget(music_path_, 1);
+  line->addWidget(browse_);
+  music_label_ = new QLabel();
+  form->addRow(music_label_, line);
+  tempo_info_ = new QLabel();
+  tempo_info_->setObjectName("beat_sync.tempo");
+  tempo_info_->setWordWrap(true);
+  tempo_info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  tempo_label_ = new QLabel();
+  form->addRow(tempo_label_, tempo_info_);
+  connect(music_path_, &QLineEdit::editingFinished, this, &Inspector::OnMusicPathEdited);
+  connect(music_path_, &QLineEdit::textChanged, this, [this](const QString& text) {
+    if (text.isEmpty()) OnMusicPathEdited();  // the clear button
+  });
+}
+
+void Inspector::ApplyRange(const Row& row) {
+  const SettingSpec& spec = *row.spec;
+  const SpinRange r = RangeOf(spec, frame_rate_hz_);
+  if (auto* spin = qobject_cast<QSpinBox*>(row.field)) {
+    spin->setRange(static_cast<int>(r.bottom), static_cast<int>(r.hi));
+    spin->setSingleStep(std::max(1, static_cast<int>(std::lround(spec.ui_step))));
+  } else if (auto* dspin = qobject_cast<QDoubleSpinBox*>(row.field)) {
+    dspin->setRange(r.bottom, r.hi);
+    dspin->setSingleStep(spec.ui_step);
+  }
+  if (auto* seconds = qobject_cast<QDoubleSpinBox*>(row.seconds)) {
+    seconds->setRange(0.0, std::floor(r.hi / std::max(frame_rate_hz_, 1.0)));
+    seconds->setSingleStep(1.0);
+  }
+}
+
+void Inspector::FillChoices(const Row& row) {
+  auto* combo = qobject_cast<QComboBox*>(row.field);
+  if (combo == nullptr) return;
+  const SettingSpec& spec = *row.spec;
+  combo->clear();
+  if (spec.ui_pattern_id) {
+    combo->addItem(TableText(spec.auto_text), -1);
+    for (int id = 0; id < pattern_count_; ++id) combo->addItem(QStringLiteral("P%1").arg(id), id);
+  } else if (spec.type() == SettingType::kChoice) {
+    for (size_t i = 0; i < spec.choices.size(); ++i) {
+      combo->addItem(TableText(spec.choices[i].label), static_cast<int>(i));
+    }
+  } else {
+    for (const SettingChoice& choice : spec.choices) {
+      combo->addItem(TableText(choice.label), choice.value);
+    }
+  }
+}
+
+void Inspector::Retranslate() {
+  // Group titles and what each group decides, in pipeline order (SettingGroup).
+  const QString titles[kSettingGroupCount] = {tr("Segmentation"), tr("Motion graph"),
+                                              tr("Walk"),         tr("Stitching"),
+                                              tr("Output"),       tr("Beat sync")};
+  const QString tips[kSettingGroupCount] = {
+      tr("How each take is cut into motion patterns (one per period)"),
+      tr("Which transitions between patterns the walk may take"),
+      tr("The snake walk that orders the patterns of the new dance"),
+      tr("How the seams between patterns are hidden; away from seams the dance is the recording"),
+      tr("Length of the synthesised dance, and how its file carries the travel"),
+      tr("Resample the patterns so the dance follows the music's tempo")};
+  for (int g = 0; g < kSettingGroupCount; ++g) {
+    const GroupBox& group = groups_[static_cast<size_t>(g)];
+    group.box->setTitle(titles[g]);
+    group.box->setToolTip(tips[g]);
+    group.reset->setToolTip(
+        tr("Reset the %1 parameters to their defaults").arg(titles[g].toLower()));
+  }
+  const bool was_writing = writing_;
+  writing_ = true;  // refilling the lists is not an edit
+  for (const Row& row : rows_) {
+    const SettingSpec& spec = *row.spec;
+    row.label->setText(TableText(spec.label));
+    if (auto* check = qobject_cast<QCheckBox*>(row.field))
+      check->setText(TableText(spec.check_text));
+    if (auto* spin = qobject_cast<QAbstractSpinBox*>(row.field)) {
+      if (spec.optional() || spec.special_min) spin->setSpecialValueText(TableText(spec.auto_text));
+    }
+    if (auto* spin = qobject_cast<QSpinBox*>(row.field)) spin->setSuffix(UnitSuffix(spec));
+    if (auto* dspin = qobject_cast<QDoubleSpinBox*>(row.field)) dspin->setSuffix(UnitSuffix(spec));
+    if (auto* combo = qobject_cast<QComboBox*>(row.field)) {
+      const int current = combo->currentIndex();
+      FillChoices(row);
+      if (spec.ui_pattern_id) {
+        WriteField(row);  // restores an id beyond the list
+      } else {
+        combo->setCurrentIndex(current);
+      }
+    }
+    // The tooltip: the help, the range offered and the default.
+    QStringList tip{TableText(spec.help)};
+    if (qobject_cast<QAbstractSpinBox*>(row.field) != nullptr) {
+      const SpinRange r = RangeOf(spec, frame_rate_hz_);
+      tip << tr("Range: %1 to %2%3")
+                 .arg(Number(r.lo, spec.ui_decimals), Number(r.hi, spec.ui_decimals),
+                      UnitSuffix(spec));
+    }
+    const SettingValue fallback = DefaultSettingValue(spec);
+    QString default_text;
+    if (std::holds_alternative<std::monostate>(fallback) ||
+        (spec.special_min && SettingValueNumber(fallback) == spec.min)) {
+      default_text = TableText(spec.auto_text);
+    } else if (IsCheck(spec)) {
+      default_text = std::get<bool>(fallback) ? tr("on") : tr("off");
+    } else if (spec.type() == SettingType::kChoice) {
+      default_text =
+          TableText(spec.choices[static_cast<size_t>(SettingValueNumber(fallback))].label);
+    } else if (!spec.choices.empty()) {
+      for (const SettingChoice& choice : spec.choices) {
+        if (choice.value == SettingValueNumber(fallback)) default_text = TableText(choice.label);
+      }
+    } else {
+      default_text =
+          Number(SettingValueNumber(fallback) * spec.ui_scale, spec.ui_decimals) + UnitSuffix(spec);
+    }
+    tip << tr("Default: %1").arg(default_text);
+    row.field->setToolTip(tip.join(QLatin1Char('\n')));
+    if (row.seconds != nullptr) {
+      row.seconds_label->setText(TableText(spec.ui_seconds_label));
+      auto* seconds = qobject_cast<QDoubleSpinBox*>(row.seconds);
+      seconds->setSuffix(QLatin1Char(' ') + TableText("s"));
+      seconds->setSpecialValueText(TableText(spec.auto_text));
+      seconds->setToolTip(row.field->toolTip());
+    }
+  }
+  writing_ = was_writing;
+  music_label_->setText(tr("Music"));
+  music_path_->setPlaceholderText(tr("no music: File > Load Music"));
+  music_path_->setToolTip(QStringLiteral("%1\n%2").arg(
+      tr("Audio file whose beats the dance follows"), tr("Default: %1").arg(tr("none"))));
+  browse_->setToolTip(tr("Choose a music file"));
+  tempo_label_->setText(tr("Tempo"));
+  tempo_info_->setToolTip(tr("The tempo the dance follows and the tracker's estimate"));
+  tempo_info_->setText(tempo_text_.isEmpty() ? tr("no music") : tempo_text_);
+}
+
+void Inspector::AlignLabels(QWidget* content) {
   // One label column width for every group, so the fields line up down the whole inspector.
   const QList<QFormLayout*> forms = content->findChildren<QFormLayout*>();
   std::vector<QWidget*> labels;
@@ -121,73 +395,33 @@ void Inspector::alignLabels(QWidget* content) {
   for (QWidget* label : labels) label->setMinimumWidth(label_width);
 }
 
-void Inspector::fitWidth() {
+void Inspector::FitWidth() {
   // Never narrower than the labels and fields need: the horizontal scroll bar is off, so clip
   // nothing. The dock follows this minimum, also when a language switch lengthens the labels.
   QWidget* content = widget();
   // Right after new texts the layouts still hold the old sizes (their update is posted): measure
   // each group, then the column of groups.
-  for (QGroupBox* box : groups_) box->layout()->activate();
+  for (const GroupBox& group : groups_) group.box->layout()->activate();
   content->layout()->invalidate();
   content->layout()->activate();
   setMinimumWidth(content->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width());
 }
 
 void Inspector::changeEvent(QEvent* event) {
-  // Posted after a language switch has rewritten the texts (SwitchLanguage): the labels have
-  // their new lengths.
   if (event->type() == QEvent::LanguageChange && widget() != nullptr) {
+    Retranslate();
     // A combo box measures its items once and keeps that size (also for the minimum size the
-    // inspector's width comes from): with the new, longer item texts it would cut them
-    // ("Καρφιτσωμένο, αλλιώς από το"). A style change is what makes it measure again.
+    // inspector's width comes from): with the new, longer item texts it would cut them. A style
+    // change is what makes it measure again.
     for (QComboBox* combo : widget()->findChildren<QComboBox*>()) {
       QEvent style_change(QEvent::StyleChange);
       QCoreApplication::sendEvent(combo, &style_change);
     }
-    for (QGroupBox* box : groups_) {
-      if (auto* reset = box->findChild<QToolButton*>(QString(), Qt::FindDirectChildrenOnly)) {
-        reset->setToolTip(resetToolTip(box->title()));
-      }
-    }
-    alignLabels(widget());
-    fitWidth();
+    AlignLabels(widget());
+    FitWidth();
     emit languageChanged();
   }
   QScrollArea::changeEvent(event);
-}
-
-QString Inspector::resetToolTip(const QString& title) {
-  return tr("Reset the %1 parameters to their defaults").arg(title.toLower());
-}
-
-QGroupBox* Inspector::addGroup(ParameterGroup g, const QString& title, const QString& tooltip) {
-  auto* box = new QGroupBox(title);
-  // Named like its fields ("graph" for "graph.max_degree"), the same in every language.
-  static constexpr const char* kGroupNames[kParameterGroupCount] = {
-      "segmentation", "graph", "walk", "stitching", "output", "beat_sync"};
-  box->setObjectName(QLatin1String(kGroupNames[static_cast<size_t>(g)]));
-  box->setToolTip(tooltip);
-  auto* outer = new QVBoxLayout(box);
-  outer->setContentsMargins(8, 8, 8, 8);
-  outer->setSpacing(4);
-  // The reset button sits in the title row (top-right corner), kept there by eventFilter.
-  auto* reset = new QToolButton(box);
-  reset->setObjectName(QStringLiteral("reset.%1").arg(static_cast<int>(g)));
-  reset->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
-  reset->setIconSize(QSize(14, 14));
-  reset->setAutoRaise(true);
-  reset->setToolTip(resetToolTip(title));
-  connect(reset, &QToolButton::clicked, this, [this, g] { resetGroup(g); });
-  box->installEventFilter(this);
-  auto* form = new QFormLayout();
-  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-  form->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  form->setHorizontalSpacing(8);
-  form->setVerticalSpacing(4);
-  outer->addLayout(form);
-  layout_->addWidget(box);
-  groups_[static_cast<size_t>(g)] = box;
-  return box;
 }
 
 bool Inspector::eventFilter(QObject* watched, QEvent* event) {
@@ -214,482 +448,194 @@ bool Inspector::eventFilter(QObject* watched, QEvent* event) {
   return QScrollArea::eventFilter(watched, event);
 }
 
-void Inspector::buildSegmentation() {
-  QGroupBox* box = addGroup(ParameterGroup::kSegmentation, tr("Segmentation"),
-                            tr("How each take is cut into motion patterns (one per period)"));
-  QFormLayout* form = FormOf(box);
-  periods_override_ = MakeSpin("segmentation.periods_override", 0, 999, QString(),
-                               WithDefault(tr("Number of periods p of each take. Auto uses the "
-                                              "FFT peak and the p-1/p/p+1 rule; setting it clears "
-                                              "the period length."),
-                                           tr("Auto")));
-  periods_override_->setSpecialValueText(tr("Auto"));
-  form->addRow(tr("Periods p"), periods_override_);
-  period_override_s_ = MakeDoubleSpin(
-      "segmentation.period_override_s", 0.0, 120.0, 0.05, 2, tr(" s"),
-      WithDefault(tr("Nominal period length; p follows from the take length. Setting it clears "
-                     "the period count."),
-                  tr("Auto")));
-  period_override_s_->setSpecialValueText(tr("Auto"));
-  form->addRow(tr("Period length"), period_override_s_);
-  tolerance_percent_ = MakeSpin("segmentation.tolerance", 1, 90, tr(" %"),
-                                WithDefault(tr("delta: segment lengths may deviate this much "
-                                               "from the nominal period"),
-                                            tr("20 %")));
-  tolerance_percent_->setPrefix(QStringLiteral("± "));
-  form->addRow(tr("Tolerance"), tolerance_percent_);
-  distance_ = MakeCombo("segmentation.distance",
-                        WithDefault(tr("Distance between consecutive segments. Lag-MSE is a fast "
-                                       "approximation for live previews."),
-                                    tr("Resample-MSE")));
-  distance_->addItem(tr("Resample-MSE (exact)"), static_cast<int>(SegmentDistance::kResampleMse));
-  distance_->addItem(tr("Lag-MSE (fast preview)"), static_cast<int>(SegmentDistance::kLagMse));
-  form->addRow(tr("Distance"), distance_);
-  free_start_ = MakeCheck("segmentation.free_start", tr("Ends float"),
-                          WithDefault(tr("Let the first period start, and the last end, anywhere "
-                                         "within one period of where the dance starts and ends "
-                                         "(instead of exactly there)"),
-                                      tr("off")));
-  form->addRow(tr("Free start"), free_start_);
-  lead_in_speed_ = MakeDoubleSpin(
-      "segmentation.lead_in_speed", 0.0, 0.95, 0.05, 2, tr(" × median"),
-      WithDefault(tr("Where the dancer moves slower than this fraction of the take's median "
-                     "speed at the start and end of the take, that is lead-in and tail, never a "
-                     "period. Lower it to keep a slow start; 0 = off (the whole take is danced)."),
-                  tr("0.30")));
-  lead_in_speed_->setSpecialValueText(tr("Off"));
-  form->addRow(tr("Lead-in speed"), lead_in_speed_);
-  min_period_s_ =
-      MakeDoubleSpin("segmentation.min_period_s", 0.1, 60.0, 0.1, 2, tr(" s"),
-                     WithDefault(tr("Shortest period the FFT search considers"), tr("0.80 s")));
-  form->addRow(tr("Min period"), min_period_s_);
-  max_period_s_ =
-      MakeDoubleSpin("segmentation.max_period_s", 0.2, 120.0, 0.5, 2, tr(" s"),
-                     WithDefault(tr("Longest period the FFT search considers"), tr("12.00 s")));
-  form->addRow(tr("Max period"), max_period_s_);
-  step_weight_ = MakeDoubleSpin(
-      "segmentation.step_weight", 0.0, 5.0, 0.05, 2, QString(),
-      WithDefault(tr("Step anchoring: how strongly consecutive periods must start with the feet in "
-                     "the same state (same foot lifting or planted). 0 = off: boundaries follow "
-                     "the whole-body pose only. Loosely periodic step dances (salsa) get more "
-                     "consistent starts at about 0.15; use it with Free start, without which "
-                     "their seams get rougher."),
-                  tr("off")));
-  step_weight_->setSpecialValueText(tr("Off"));
-  form->addRow(tr("Step anchoring"), step_weight_);
-  for (QSpinBox* spin : {periods_override_, tolerance_percent_}) {
-    connect(spin, &QSpinBox::valueChanged, this, &Inspector::onEdited);
-  }
-  for (QDoubleSpinBox* spin :
-       {period_override_s_, min_period_s_, max_period_s_, step_weight_, lead_in_speed_}) {
-    connect(spin, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
-  }
-  connect(distance_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
-  connect(free_start_, &QCheckBox::toggled, this, &Inspector::onEdited);
-}
-
-void Inspector::buildGraph() {
-  QGroupBox* box = addGroup(ParameterGroup::kGraph, tr("Motion graph"),
-                            tr("Which transitions between patterns the walk may take"));
-  QFormLayout* form = FormOf(box);
-  max_degree_ = MakeSpin("graph.max_degree", 1, 99, QString(),
-                         WithDefault(tr("D: cap on the in- and out-degree of every node while "
-                                        "the cheapest edges are inserted"),
-                                     QStringLiteral("10")));
-  form->addRow(tr("Max degree D"), max_degree_);
-  min_out_degree_ = MakeSpin("graph.min_out_degree", 1, 99, QString(),
-                             WithDefault(tr("k_min: keep inserting edges until every node has at "
-                                            "least this many successors (1 = stop at strong "
-                                            "connectivity)"),
-                                         QStringLiteral("1")));
-  form->addRow(tr("Min out-degree"), min_out_degree_);
-  heading_invariant_ = MakeCheck("graph.heading_invariant", tr("Ignore facing direction"),
-                                 WithDefault(tr("Remove the root yaw before comparing poses, so "
-                                                "a figure may follow one danced facing elsewhere"),
-                                             tr("off")));
-  form->addRow(tr("Heading"), heading_invariant_);
-  connect(max_degree_, &QSpinBox::valueChanged, this, &Inspector::onEdited);
-  connect(min_out_degree_, &QSpinBox::valueChanged, this, &Inspector::onEdited);
-  connect(heading_invariant_, &QCheckBox::toggled, this, &Inspector::onEdited);
-}
-
-void Inspector::buildWalk() {
-  QGroupBox* box = addGroup(ParameterGroup::kWalk, tr("Walk"),
-                            tr("The snake walk that orders the patterns of the new dance"));
-  QFormLayout* form = FormOf(box);
-  seed_ = MakeSpin("walk.seed", 0, INT_MAX, QString(),
-                   WithDefault(tr("Chooses the start pattern (unless one is set) and breaks "
-                                  "ties in seeded-random mode"),
-                               QStringLiteral("1")));
-  form->addRow(tr("Seed"), seed_);
-  start_pattern_ =
-      MakeCombo("walk.start_pattern", WithDefault(tr("Pattern the dance starts with"),
-                                                  tr("the pinned pattern, else from the seed")));
-  form->addRow(tr("Start pattern"), start_pattern_);
-  start_pattern_->addItem(tr("Pinned, else from seed"), -1);
-  tie_break_ = MakeCombo("walk.tie_break",
-                         WithDefault(tr("Equal snake scores: take the cheapest transition, or a "
-                                        "seeded random one"),
-                                     tr("Cheapest")));
-  tie_break_->addItem(tr("Cheapest transition"), static_cast<int>(WalkTieBreak::kCheapest));
-  tie_break_->addItem(tr("Seeded random"), static_cast<int>(WalkTieBreak::kSeededRandom));
-  form->addRow(tr("Tie-break"), tie_break_);
-  loop_ = MakeCheck("walk.loop", tr("Seamless loop"),
-                    WithDefault(tr("The walk returns to its first pattern through an edge of the "
-                                   "graph and the last frame flows into the first; the length is "
-                                   "rounded to whole patterns when no closed walk lasts exactly "
-                                   "as long"),
-                                tr("off")));
-  form->addRow(tr("Loop"), loop_);
-  connect(seed_, &QSpinBox::valueChanged, this, &Inspector::onEdited);
-  connect(loop_, &QCheckBox::toggled, this, &Inspector::onEdited);
-  connect(start_pattern_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
-  connect(tie_break_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
-}
-
-void Inspector::buildStitching() {
-  QGroupBox* box = addGroup(ParameterGroup::kStitching, tr("Stitching"),
-                            tr("How the seams between patterns are hidden; away from seams the "
-                               "dance is the recording"));
-  QFormLayout* form = FormOf(box);
-  transition_ = MakeCombo("stitching.transition",
-                          WithDefault(tr("Seam transition. Inertialization: a short transition on "
-                                         "rotations around each seam only. Raised cosine: a blend "
-                                         "of every channel. Euler low-pass: the blend, then the "
-                                         "paper's filter per Euler channel over the whole dance "
-                                         "(tilts turning dancers; for comparison)."),
-                                      tr("Inertialization")));
-  transition_->addItem(tr("Inertialization"), static_cast<int>(StitchTransition::kInertialize));
-  transition_->addItem(tr("Raised cosine"), static_cast<int>(StitchTransition::kRaisedCosine));
-  transition_->addItem(tr("Euler low-pass"), static_cast<int>(StitchTransition::kEulerLowPass));
-  form->addRow(tr("Transition"), transition_);
-  transition_s_ = MakeDoubleSpin("stitching.transition_s", 0.0, 2.0, 0.05, 2, tr(" s"),
-                                 WithDefault(tr("Longest time a transition takes on either side "
-                                                "of a seam (shorter where the poses agree)"),
-                                             tr("0.30 s")));
-  form->addRow(tr("Transition length"), transition_s_);
-  foot_lock_ = MakeCheck("stitching.foot_lock", tr("Keep planted feet planted"),
-                         WithDefault(tr("Hold each foot where the recording plants it while the "
-                                        "transitions move the legs (two-bone leg IK)"),
-                                     tr("on")));
-  form->addRow(tr("Feet"), foot_lock_);
-  denoise_ = MakeCheck("stitching.denoise", tr("Denoise"),
-                       WithDefault(tr("For noisy (markerless) input: the paper's FFT low-pass over "
-                                      "the whole dance, on rotations, then foot locking"),
-                                   tr("off")));
-  form->addRow(tr("Filter"), denoise_);
-  root_orientation_cutoff_hz_ = MakeDoubleSpin(
-      "stitching.root_orientation_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
-      WithDefault(tr("Denoising cutoff for the root orientation (paper: 10% of the spectrum)"),
-                  tr("3.00 Hz")));
-  form->addRow(tr("Root turn cutoff"), root_orientation_cutoff_hz_);
-  root_translation_cutoff_hz_ =
-      MakeDoubleSpin("stitching.root_translation_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
-                     WithDefault(tr("Denoising cutoff for the root position"), tr("3.00 Hz")));
-  form->addRow(tr("Root path cutoff"), root_translation_cutoff_hz_);
-  joint_cutoff_hz_ = MakeDoubleSpin(
-      "stitching.joint_cutoff_hz", 0.1, 15.0, 0.25, 2, tr(" Hz"),
-      WithDefault(tr("Denoising cutoff for every other joint (paper: 20%)"), tr("6.00 Hz")));
-  form->addRow(tr("Joint cutoff"), joint_cutoff_hz_);
-  in_place_ = MakeCheck("stitching.in_place", tr("Dance in place"),
-                        WithDefault(tr("Keep the horizontal root position fixed"), tr("off")));
-  form->addRow(tr("Root"), in_place_);
-  connect(transition_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
-  connect(transition_s_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
-  connect(foot_lock_, &QCheckBox::toggled, this, &Inspector::onEdited);
-  connect(denoise_, &QCheckBox::toggled, this, &Inspector::onEdited);
-  connect(root_orientation_cutoff_hz_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
-  connect(root_translation_cutoff_hz_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
-  connect(joint_cutoff_hz_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
-  connect(in_place_, &QCheckBox::toggled, this, &Inspector::onEdited);
-}
-
-void Inspector::buildOutput() {
-  QGroupBox* box =
-      addGroup(ParameterGroup::kOutput, tr("Output"),
-               tr("Length of the synthesised dance, and how its file carries the travel"));
-  QFormLayout* form = FormOf(box);
-  const QString tip = WithDefault(tr("Length of the new dance; the walk stops once it is "
-                                     "reached. Auto = as long as all takes together."),
-                                  tr("Auto"));
-  length_s_ = MakeDoubleSpin("output.length_s", 0.0, 36000.0, 1.0, 2, tr(" s"), tip);
-  length_s_->setSpecialValueText(tr("Auto"));
-  form->addRow(tr("Length"), length_s_);
-  length_frames_ = MakeSpin("output.length_frames", 0, 10'000'000, tr(" frames"), tip);
-  length_frames_->setSpecialValueText(tr("Auto"));
-  form->addRow(tr("in frames"), length_frames_);
-  root_motion_ = MakeCombo(
-      "output.root_motion",
-      WithDefault(tr("How the written dance carries its travel: on the hips, in place (the hips "
-                     "keep their first horizontal position, height and heading kept), or on a "
-                     "root bone at the floor that carries the horizontal motion and heading "
-                     "(Unreal/Unity)"),
-                  tr("On the hips")));
-  root_motion_->addItem(tr("On the hips"), static_cast<int>(RootMotion::kHips));
-  root_motion_->addItem(tr("In place"), static_cast<int>(RootMotion::kInPlace));
-  root_motion_->addItem(tr("Root bone"), static_cast<int>(RootMotion::kRootBone));
-  form->addRow(tr("Root motion"), root_motion_);
-  connect(root_motion_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
-  connect(length_s_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
-  connect(length_frames_, &QSpinBox::valueChanged, this, [this](int frames) {
-    if (writing_) return;
-    // Frames are a view of the seconds: convert, then edit as if the seconds were typed.
-    length_s_->setValue(frames / frame_rate_hz_);
-  });
-}
-
-void Inspector::buildBeatSync() {
-  QGroupBox* box = addGroup(ParameterGroup::kBeatSync, tr("Beat sync"),
-                            tr("Resample the patterns so the dance follows the music's tempo"));
-  QFormLayout* form = FormOf(box);
-  music_path_ = new QLineEdit();
-  music_path_->setObjectName("beat_sync.music_path");
-  music_path_->setPlaceholderText(tr("no music: File > Load Music"));
-  music_path_->setClearButtonEnabled(true);
-  music_path_->setToolTip(WithDefault(tr("Audio file whose beats the dance follows"), tr("none")));
-  auto* browse = new QToolButton();
-  browse->setText(QStringLiteral("…"));
-  browse->setToolTip(tr("Choose a music file"));
-  connect(browse, &QToolButton::clicked, this, &Inspector::browseMusic);
-  auto* row = new QHBoxLayout();
-  row->setSpacing(2);
-  row->addWidget(music_path_, 1);
-  row->addWidget(browse);
-  form->addRow(tr("Music"), row);
-  sync_enabled_ = MakeCheck("beat_sync.enabled", tr("Follow the beat"),
-                            WithDefault(tr("Lay the pattern seams on the music's beat grid; off "
-                                           "keeps the music for playback only"),
-                                        tr("on")));
-  form->addRow(tr("Sync"), sync_enabled_);
-  tempo_info_ = new QLabel(tr("no music"));
-  tempo_info_->setObjectName("beat_sync.tempo");
-  tempo_info_->setWordWrap(true);
-  tempo_info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  tempo_info_->setToolTip(tr("The tempo the dance follows and the tracker's estimate"));
-  form->addRow(tr("Tempo"), tempo_info_);
-  bpm_override_ =
-      MakeDoubleSpin("beat_sync.bpm_override", 0.0, 400.0, 0.5, 2, tr(" BPM"),
-                     WithDefault(tr("Tempo to follow instead of the tracked one (20-400 BPM); "
-                                    "the beats are tracked again at this tempo"),
-                                 tr("Detected")));
-  bpm_override_->setSpecialValueText(tr("Detected"));
-  form->addRow(tr("Override"), bpm_override_);
-  tempo_factor_ = MakeCombo(
-      "beat_sync.tempo_factor",
-      WithDefault(tr("Correct a tempo tracked at half or double speed"), QStringLiteral("×1")));
-  tempo_factor_->addItem(QStringLiteral("×1"), 1.0);
-  tempo_factor_->addItem(tr("×2 (double)"), 2.0);
-  tempo_factor_->addItem(tr("×½ (half)"), 0.5);
-  form->addRow(tr("Octave"), tempo_factor_);
-  mode_ = MakeCombo("beat_sync.mode",
-                    WithDefault(tr("Constant tempo: a regular grid at the BPM. Beat-locked: each "
-                                   "pattern spans tracked beats, following tempo changes"),
-                                tr("Constant tempo")));
-  mode_->addItem(tr("Constant tempo"), false);
-  mode_->addItem(tr("Beat-locked"), true);
-  form->addRow(tr("Mode"), mode_);
-  beats_per_pattern_ = MakeCombo("beat_sync.beats_per_pattern",
-                                 WithDefault(tr("Beats one pattern spans; Auto picks the value "
-                                                "that stretches the motion least"),
-                                             tr("Auto")));
-  beats_per_pattern_->addItem(tr("Auto"), 0);
-  for (int beats : kBeatsPerPatternChoices)
-    beats_per_pattern_->addItem(QString::number(beats), beats);
-  form->addRow(tr("Beats / pattern"), beats_per_pattern_);
-  downbeat_s_ = MakeDoubleSpin(
-      "beat_sync.downbeat_s", 0.0, 36000.0, 0.01, 3, tr(" s"),
-      WithDefault(tr("Music time where a pattern starts (right-click a beat on the music track "
-                     "to pick one)"),
-                  tr("Auto")));
-  // Auto: the constant grid whose phase fits the tracked beats best (BeatSyncSettings).
-  downbeat_s_->setSpecialValueText(tr("Auto"));
-  form->addRow(tr("Downbeat"), downbeat_s_);
-  connect(music_path_, &QLineEdit::editingFinished, this, &Inspector::onEdited);
-  connect(music_path_, &QLineEdit::textChanged, this, [this](const QString& text) {
-    if (text.isEmpty()) onEdited();  // the clear button
-  });
-  connect(sync_enabled_, &QCheckBox::toggled, this, &Inspector::onEdited);
-  connect(bpm_override_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
-  connect(tempo_factor_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
-  connect(mode_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
-  connect(beats_per_pattern_, &QComboBox::currentIndexChanged, this, &Inspector::onEdited);
-  connect(downbeat_s_, &QDoubleSpinBox::valueChanged, this, &Inspector::onEdited);
-}
-
-void Inspector::setTempoInfo(const QString& text) {
+void Inspector::SetTempoInfo(const QString& text) {
+  tempo_text_ = text;
   tempo_info_->setText(text.isEmpty() ? tr("no music") : text);
 }
 
-void Inspector::browseMusic() {
+void Inspector::BrowseMusic() {
   const QString path =
       QFileDialog::getOpenFileName(this, tr("Music for beat sync"), music_path_->text(),
                                    tr("Audio (*.wav *.flac *.ogg *.mp3 *.aiff);;All files (*)"));
   if (path.isEmpty()) return;
   music_path_->setText(path);
-  onEdited();
+  OnMusicPathEdited();
 }
 
-void Inspector::setParameters(const PipelineParameters& parameters) {
-  parameters_ = parameters;
-  writeWidgets();
+void Inspector::SetSettings(const PipelineSettings& settings) {
+  settings_ = settings;
+  WriteWidgets();
 }
 
-void Inspector::setFrameRate(double frame_rate_hz) {
-  if (!(frame_rate_hz > 0.0)) return;
+void Inspector::SetFrameRate(double frame_rate_hz) {
+  if (!(frame_rate_hz > 0.0) || frame_rate_hz == frame_rate_hz_) return;
   frame_rate_hz_ = frame_rate_hz;
-  // Cutoffs above Nyquist mean "no filtering"; keep them meaningful.
-  const double nyquist_hz = frame_rate_hz / 2.0;
   writing_ = true;
-  root_orientation_cutoff_hz_->setMaximum(nyquist_hz);
-  root_translation_cutoff_hz_->setMaximum(nyquist_hz);
-  joint_cutoff_hz_->setMaximum(nyquist_hz);
+  for (const Row& row : rows_) ApplyRange(row);
   writing_ = false;
-  writeWidgets();
+  Retranslate();  // the ranges in the tooltips
+  WriteWidgets();
 }
 
-void Inspector::setPatternCount(int pattern_count) {
+void Inspector::SetPatternCount(int pattern_count) {
+  pattern_count_ = std::max(0, pattern_count);
   writing_ = true;
-  start_pattern_->clear();
-  start_pattern_->addItem(tr("Pinned, else from seed"), -1);
-  for (int id = 0; id < pattern_count; ++id)
-    start_pattern_->addItem(QStringLiteral("P%1").arg(id), id);
-  writing_ = false;
-  writeWidgets();
-}
-
-void Inspector::setBeatSyncAvailable(bool available) {
-  group(ParameterGroup::kBeatSync)->setVisible(available);
-}
-
-void Inspector::writeWidgets() {
-  writing_ = true;
-  const PipelineParameters& p = parameters_;
-  periods_override_->setValue(p.segmentation.periods_override);
-  period_override_s_->setValue(p.segmentation.period_override_s);
-  tolerance_percent_->setValue(
-      static_cast<int>(std::lround(p.segmentation.period_tolerance_fraction * 100)));
-  distance_->setCurrentIndex(distance_->findData(static_cast<int>(p.segmentation.distance)));
-  free_start_->setChecked(p.segmentation.free_start);
-  lead_in_speed_->setValue(p.segmentation.lead_in_speed);
-  min_period_s_->setValue(p.segmentation.min_period_s);
-  max_period_s_->setValue(p.segmentation.max_period_s);
-  step_weight_->setValue(p.segmentation.step_weight);
-  max_degree_->setValue(p.graph.max_degree);
-  min_out_degree_->setMaximum(p.graph.max_degree);
-  min_out_degree_->setValue(p.graph.min_out_degree);
-  heading_invariant_->setChecked(p.graph.heading_invariant);
-  seed_->setValue(static_cast<int>(std::min<std::uint32_t>(p.walk.seed, INT_MAX)));
-  int start_index = start_pattern_->findData(p.walk.start_pattern);
-  if (start_index < 0) {
-    // A pattern id beyond the current list (e.g. before the segmentation ran): keep it visible.
-    start_pattern_->addItem(QStringLiteral("P%1").arg(p.walk.start_pattern), p.walk.start_pattern);
-    start_index = start_pattern_->count() - 1;
-  }
-  start_pattern_->setCurrentIndex(start_index);
-  tie_break_->setCurrentIndex(tie_break_->findData(static_cast<int>(p.walk.tie_break)));
-  loop_->setChecked(p.walk.loop);
-  root_motion_->setCurrentIndex(root_motion_->findData(static_cast<int>(p.output.root_motion)));
-  transition_->setCurrentIndex(transition_->findData(static_cast<int>(p.stitching.transition)));
-  transition_s_->setValue(p.stitching.transition_s);
-  foot_lock_->setChecked(p.stitching.foot_lock);
-  denoise_->setChecked(p.stitching.denoise);
-  root_orientation_cutoff_hz_->setValue(p.stitching.root_orientation_cutoff_hz);
-  root_translation_cutoff_hz_->setValue(p.stitching.root_translation_cutoff_hz);
-  joint_cutoff_hz_->setValue(p.stitching.joint_cutoff_hz);
-  in_place_->setChecked(p.stitching.in_place);
-  length_s_->setValue(p.output.length_s);
-  length_frames_->setValue(p.output.LengthFrames(frame_rate_hz_));
-  const BeatSyncParameters& b = p.beat_sync;
-  music_path_->setText(QString::fromStdString(b.music_path));
-  sync_enabled_->setChecked(b.enabled);
-  bpm_override_->setValue(b.bpm_override);
-  tempo_factor_->setCurrentIndex(std::max(0, tempo_factor_->findData(b.tempo_factor)));
-  mode_->setCurrentIndex(mode_->findData(b.beat_locked));
-  beats_per_pattern_->setCurrentIndex(beats_per_pattern_->findData(b.beats_per_pattern));
-  downbeat_s_->setValue(b.downbeat_s);
-  for (QWidget* w : std::initializer_list<QWidget*>{sync_enabled_, bpm_override_, tempo_factor_}) {
-    w->setEnabled(b.has_music());
-  }
-  for (QWidget* w : std::initializer_list<QWidget*>{mode_, beats_per_pattern_, downbeat_s_}) {
-    w->setEnabled(b.active());
+  for (const Row& row : rows_) {
+    if (row.spec->ui_pattern_id) FillChoices(row);
   }
   writing_ = false;
+  WriteWidgets();
 }
 
-PipelineParameters Inspector::readWidgets() const {
-  PipelineParameters p = parameters_;
-  p.segmentation.periods_override = periods_override_->value();
-  p.segmentation.period_override_s = period_override_s_->value();
-  p.segmentation.period_tolerance_fraction = tolerance_percent_->value() / 100.0;
-  p.segmentation.distance = static_cast<SegmentDistance>(distance_->currentData().toInt());
-  p.segmentation.free_start = free_start_->isChecked();
-  p.segmentation.lead_in_speed = lead_in_speed_->value();
-  p.segmentation.min_period_s = min_period_s_->value();
-  p.segmentation.max_period_s = max_period_s_->value();
-  p.segmentation.step_weight = step_weight_->value();
-  p.graph.max_degree = max_degree_->value();
-  p.graph.min_out_degree = std::min(min_out_degree_->value(), p.graph.max_degree);
-  p.graph.heading_invariant = heading_invariant_->isChecked();
-  p.walk.seed = static_cast<std::uint32_t>(seed_->value());
-  p.walk.start_pattern = start_pattern_->currentData().toInt();
-  p.walk.tie_break = static_cast<WalkTieBreak>(tie_break_->currentData().toInt());
-  p.walk.loop = loop_->isChecked();
-  p.output.root_motion = static_cast<RootMotion>(root_motion_->currentData().toInt());
-  p.stitching.transition = static_cast<StitchTransition>(transition_->currentData().toInt());
-  p.stitching.transition_s = transition_s_->value();
-  p.stitching.foot_lock = foot_lock_->isChecked();
-  p.stitching.denoise = denoise_->isChecked();
-  p.stitching.root_orientation_cutoff_hz = root_orientation_cutoff_hz_->value();
-  p.stitching.root_translation_cutoff_hz = root_translation_cutoff_hz_->value();
-  p.stitching.joint_cutoff_hz = joint_cutoff_hz_->value();
-  p.stitching.in_place = in_place_->isChecked();
-  p.output.length_s = length_s_->value();
-  BeatSyncParameters& b = p.beat_sync;
-  b.music_path = music_path_->text().trimmed().toStdString();
-  b.enabled = sync_enabled_->isChecked();
-  // 0 is "detected"; a typed tempo below the tracker's range is raised to its floor.
-  b.bpm_override = bpm_override_->value() > 0.0 ? std::max(bpm_override_->value(), 20.0) : 0.0;
-  b.tempo_factor = tempo_factor_->currentData().toDouble();
-  b.beat_locked = mode_->currentData().toBool();
-  b.beats_per_pattern = beats_per_pattern_->currentData().toInt();
-  b.downbeat_s = downbeat_s_->value();
-  return p;
+void Inspector::SetBeatSyncAvailable(bool available) {
+  Group(SettingGroup::kBeatSync)->setVisible(available);
 }
 
-void Inspector::onEdited() {
+bool Inspector::HasMusic() const { return settings_.music && !settings_.music->path.empty(); }
+
+SettingValue Inspector::FieldValue(const SettingSpec& spec) const {
+  const Row* row = RowOf(spec.key);
+  if (row == nullptr) return std::monostate{};
+  if (auto* check = qobject_cast<QCheckBox*>(row->field)) return check->isChecked();
+  if (auto* combo = qobject_cast<QComboBox*>(row->field)) {
+    const double data = combo->currentData().toDouble();
+    if (spec.ui_pattern_id && data < 0.0) return std::monostate{};
+    return MakeValue(spec, data);
+  }
+  double shown = 0.0;
+  if (auto* spin = qobject_cast<QSpinBox*>(row->field)) shown = spin->value();
+  if (auto* dspin = qobject_cast<QDoubleSpinBox*>(row->field)) shown = dspin->value();
+  const SpinRange r = RangeOf(spec, frame_rate_hz_);
+  if (spec.optional() && shown < r.bottom + r.tick / 2) return std::monostate{};
+  // Between the auto state and the lowest valid value (a typed 5 BPM): the lowest valid value.
+  shown = std::clamp(shown, r.lo, std::max(r.lo, r.hi));
+  return MakeValue(spec, shown / spec.ui_scale);
+}
+
+void Inspector::WriteField(const Row& row) {
+  const SettingSpec& spec = *row.spec;
+  const SettingValue value = spec.Get(settings_);
+  const bool unset = std::holds_alternative<std::monostate>(value);
+  if (auto* check = qobject_cast<QCheckBox*>(row.field)) {
+    check->setChecked(!unset && SettingValueNumber(value) != 0.0);
+  } else if (auto* combo = qobject_cast<QComboBox*>(row.field)) {
+    const double data = unset ? -1.0 : SettingValueNumber(value);
+    int index = combo->findData(spec.type() == SettingType::kChoice || spec.ui_pattern_id
+                                    ? QVariant(static_cast<int>(data))
+                                    : QVariant(data));
+    if (index < 0 && spec.ui_pattern_id) {
+      // A pattern id beyond the current list (e.g. before the segmentation ran): keep it visible.
+      combo->addItem(QStringLiteral("P%1").arg(static_cast<int>(data)), static_cast<int>(data));
+      index = combo->count() - 1;
+    }
+    combo->setCurrentIndex(std::max(0, index));
+  } else {
+    const SpinRange r = RangeOf(spec, frame_rate_hz_);
+    const double shown = unset ? r.bottom : SettingValueNumber(value) * spec.ui_scale;
+    if (auto* spin = qobject_cast<QSpinBox*>(row.field)) {
+      spin->setValue(static_cast<int>(std::clamp<double>(std::round(shown), INT_MIN, INT_MAX)));
+    }
+    if (auto* dspin = qobject_cast<QDoubleSpinBox*>(row.field)) dspin->setValue(shown);
+  }
+  if (auto* seconds = qobject_cast<QDoubleSpinBox*>(row.seconds)) {
+    seconds->setValue(unset ? 0.0 : SettingValueNumber(value) / frame_rate_hz_);
+  }
+  bool enabled = !spec.access.music || HasMusic();
+  if (enabled && !spec.ui_enabled_by.empty()) {
+    const SettingSpec* gate = FindSetting(spec.ui_enabled_by);
+    enabled = gate != nullptr && SettingValueNumber(gate->Get(settings_)) != 0.0;
+  }
+  row.field->setEnabled(enabled);
+  if (row.seconds != nullptr) row.seconds->setEnabled(enabled);
+}
+
+void Inspector::WriteWidgets() {
+  const bool was_writing = writing_;
+  writing_ = true;
+  for (const Row& row : rows_) WriteField(row);
+  music_path_->setText(HasMusic() ? QString::fromStdString(settings_.music->path) : QString());
+  writing_ = was_writing;
+}
+
+void Inspector::OnEdited(const Row& row) {
   if (writing_) return;
-  PipelineParameters next = readWidgets();
-  // The period count and the period length are two ways to say one thing: the edited one wins.
-  SegmentationParameters& s = next.segmentation;
-  const SegmentationParameters& before = parameters_.segmentation;
-  // One period is no segmentation: stepping skips from Auto (0) straight to 2 and back.
-  if (s.periods_override == 1) s.periods_override = before.periods_override == 0 ? 2 : 0;
-  if (s.periods_override != before.periods_override && s.periods_override > 0) {
-    s.period_override_s = 0.0;
-  } else if (s.period_override_s != before.period_override_s && s.period_override_s > 0.0) {
-    s.periods_override = 0;
+  const SettingSpec& spec = *row.spec;
+  if (spec.access.music && !HasMusic()) return;  // disabled: only a programmatic change
+  PipelineSettings next = settings_;
+  spec.Set(next, FieldValue(spec));
+  ApplyRules(spec, next);
+  Commit(next);
+}
+
+void Inspector::OnSecondsEdited(const Row& row) {
+  if (writing_) return;
+  const SettingSpec& spec = *row.spec;
+  const double seconds = qobject_cast<QDoubleSpinBox*>(row.seconds)->value();
+  PipelineSettings next = settings_;
+  spec.Set(next, MakeValue(spec, std::round(seconds * frame_rate_hz_)));
+  Commit(next);
+}
+
+void Inspector::OnMusicPathEdited() {
+  if (writing_) return;
+  const std::string path = music_path_->text().trimmed().toStdString();
+  PipelineSettings next = settings_;
+  if (path.empty()) {
+    // Resetting to no file; a tempo without a file (from a CLI project) is kept.
+    if (next.music && !next.music->path.empty()) next.music.reset();
+  } else {
+    if (!next.music) next.music.emplace();
+    next.music->path = path;
   }
-  // Keep the FFT search band non-empty whichever end moved.
-  if (s.min_period_s >= s.max_period_s) {
-    if (s.min_period_s != before.min_period_s) {
-      s.max_period_s = std::min(s.min_period_s + 0.1, max_period_s_->maximum());
-    } else {
-      s.min_period_s = std::max(s.max_period_s - 0.1, min_period_s_->minimum());
+  Commit(next);
+}
+
+void Inspector::ApplyRules(const SettingSpec& edited, PipelineSettings& next) const {
+  // Two ways to say one thing (the period count and the period length): the edited one wins.
+  if (!std::holds_alternative<std::monostate>(edited.Get(next))) {
+    for (const SettingSpec& other : PipelineSettingTable()) {
+      if (other.key == edited.cli_excludes || other.cli_excludes == edited.key) {
+        other.Set(next, DefaultSettingValue(other));
+      }
     }
   }
-  const std::optional<ParameterGroup> changed = FirstChangedGroup(parameters_, next);
-  parameters_ = next;
-  writeWidgets();  // reflects the adjustments above
-  if (changed) emit settingsChanged(parameters_, *changed);
+  // lower < upper (lower <= upper for integers): whichever end moved, the other follows.
+  const auto keep_order = [&](const SettingSpec& lower, const SettingSpec& upper,
+                              bool lower_moved) {
+    const double gap = IsInteger(lower) ? 0.0 : lower.ui_step / lower.ui_scale;
+    const double a = SettingValueNumber(lower.Get(next)), b = SettingValueNumber(upper.Get(next));
+    if (IsInteger(lower) ? a <= b : a < b) return;
+    const SpinRange upper_range = RangeOf(upper, frame_rate_hz_);
+    const SpinRange lower_range = RangeOf(lower, frame_rate_hz_);
+    const double upper_max = upper_range.hi / upper.ui_scale;
+    if (lower_moved && a + gap <= upper_max) {
+      upper.Set(next, MakeValue(upper, a + gap));
+    } else {
+      lower.Set(next, MakeValue(lower, std::max(b - gap, lower_range.lo / lower.ui_scale)));
+    }
+  };
+  if (!edited.ui_below.empty()) {
+    if (const SettingSpec* upper = FindSetting(edited.ui_below)) keep_order(edited, *upper, true);
+  }
+  for (const SettingSpec& lower : PipelineSettingTable()) {
+    if (lower.ui_below == edited.key) keep_order(lower, edited, false);
+  }
 }
 
-void Inspector::resetGroup(ParameterGroup g) {
-  PipelineParameters next = parameters_;
+void Inspector::Commit(const PipelineSettings& next) {
+  std::optional<SettingGroup> changed = FirstChangedGroup(settings_, next);
+  settings_ = next;
+  WriteWidgets();  // reflects the rules' adjustments
+  if (changed) emit settingsChanged(settings_, *changed);
+}
+
+void Inspector::resetGroup(SettingGroup g) {
+  PipelineSettings next = settings_;
   ResetGroup(next, g);
-  if (next == parameters_) return;
-  parameters_ = next;
-  writeWidgets();
-  emit settingsChanged(parameters_, g);
+  if (next == settings_) return;
+  settings_ = next;
+  WriteWidgets();
+  emit settingsChanged(settings_, g);
 }
 
 }  // namespace choros::ui
