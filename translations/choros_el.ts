@@ -1634,6 +1634,393 @@ right-click a beat to make it the downbeat</source>
     </message>
 </context>
 <context>
+    <name>SettingTable</name>
+    <message>
+        <source>Number of periods p of each take. Auto uses the FFT peak and the p-1/p/p+1 rule; setting it clears the period length.</source>
+        <translation>Πλήθος περιόδων p κάθε λήψης. Το Αυτόματο χρησιμοποιεί την κορυφή FFT και τον κανόνα p-1/p/p+1· ο ορισμός του καθαρίζει τη διάρκεια περιόδου.</translation>
+    </message>
+    <message>
+        <source>Periods p</source>
+        <translation>Περίοδοι p</translation>
+    </message>
+    <message>
+        <source>Auto</source>
+        <translation>Αυτόματο</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>Nominal period length; p follows from the take length. Setting it clears the period count.</source>
+        <translation>Ονομαστική διάρκεια περιόδου· το p προκύπτει από τη διάρκεια της λήψης. Ο ορισμός της καθαρίζει το πλήθος περιόδων.</translation>
+    </message>
+    <message>
+        <source>Period length</source>
+        <translation>Διάρκεια περιόδου</translation>
+    </message>
+    <message>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <source>delta: segment lengths may deviate this much from the nominal period</source>
+        <translation>delta: πόσο μπορούν να αποκλίνουν οι διάρκειες τμημάτων από την ονομαστική περίοδο</translation>
+    </message>
+    <message>
+        <source>Tolerance</source>
+        <translation>Ανοχή</translation>
+    </message>
+    <message>
+        <source>Resample-MSE (exact)</source>
+        <translation>Resample-MSE (ακριβές)</translation>
+    </message>
+    <message>
+        <source>Lag-MSE (fast preview)</source>
+        <translation>Lag-MSE (γρήγορη προεπισκόπηση)</translation>
+    </message>
+    <message>
+        <source>Distance between consecutive segments. Lag-MSE is a fast approximation for live previews.</source>
+        <translation>Απόσταση διαδοχικών τμημάτων. Το Lag-MSE είναι γρήγορη προσέγγιση για ζωντανή προεπισκόπηση.</translation>
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation>Απόσταση</translation>
+    </message>
+    <message>
+        <source>Let the first period start, and the last end, anywhere within one period of where the dance starts and ends (instead of exactly there)</source>
+        <translation>Η πρώτη περίοδος μπορεί να αρχίζει, και η τελευταία να τελειώνει, οπουδήποτε μέσα σε μία περίοδο από εκεί όπου αρχίζει και τελειώνει ο χορός (αντί για ακριβώς εκεί)</translation>
+    </message>
+    <message>
+        <source>Free start</source>
+        <translation>Ελεύθερη αρχή</translation>
+    </message>
+    <message>
+        <source>Ends float</source>
+        <translation>Ελεύθερα άκρα</translation>
+    </message>
+    <message>
+        <source>× median</source>
+        <translation>× διάμεσος</translation>
+    </message>
+    <message>
+        <source>Where the dancer moves slower than this fraction of the take's median speed at the start and end of the take, that is lead-in and tail, never a period. Lower it to keep a slow start; 0 = off (the whole take is danced).</source>
+        <translation>Όπου ο χορευτής κινείται πιο αργά από αυτό το κλάσμα της διάμεσης ταχύτητας της λήψης στην αρχή και στο τέλος της, εκεί είναι εισαγωγή και ουρά, ποτέ περίοδος. Μειώστε το για να κρατήσετε μια αργή αρχή· 0 = ανενεργό (χορεύεται όλη η λήψη).</translation>
+    </message>
+    <message>
+        <source>Lead-in speed</source>
+        <translation>Ταχύτητα εισαγωγής</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>Ανενεργή</translation>
+    </message>
+    <message>
+        <source>Shortest period the FFT search considers</source>
+        <translation>Η μικρότερη περίοδος που εξετάζει η αναζήτηση FFT</translation>
+    </message>
+    <message>
+        <source>Min period</source>
+        <translation>Ελάχιστη περίοδος</translation>
+    </message>
+    <message>
+        <source>Longest period the FFT search considers</source>
+        <translation>Η μεγαλύτερη περίοδος που εξετάζει η αναζήτηση FFT</translation>
+    </message>
+    <message>
+        <source>Max period</source>
+        <translation>Μέγιστη περίοδος</translation>
+    </message>
+    <message>
+        <source>Step anchoring: how strongly consecutive periods must start with the feet in the same state (same foot lifting or planted). 0 = off: boundaries follow the whole-body pose only. Loosely periodic step dances (salsa) get more consistent starts at about 0.15; use it with Free start, without which their seams get rougher.</source>
+        <translation>Αγκύρωση βημάτων: πόσο αυστηρά οι διαδοχικές περίοδοι πρέπει να ξεκινούν με τα πόδια στην ίδια κατάσταση (το ίδιο πόδι να σηκώνεται ή να πατά). 0 = ανενεργή: τα όρια ακολουθούν μόνο τη στάση όλου του σώματος. Οι χαλαρά περιοδικοί χοροί με βήματα (σάλσα) αποκτούν πιο συνεπείς αρχές γύρω στο 0,15· χρησιμοποιήστε την μαζί με την ελεύθερη αρχή, χωρίς την οποία οι ραφές τους γίνονται τραχύτερες.</translation>
+    </message>
+    <message>
+        <source>Step anchoring</source>
+        <translation>Αγκύρωση βημάτων</translation>
+    </message>
+    <message>
+        <source>D: cap on the in- and out-degree of every node while the cheapest edges are inserted</source>
+        <translation>D: όριο στον βαθμό εισόδου και εξόδου κάθε κόμβου κατά την εισαγωγή των φθηνότερων ακμών</translation>
+    </message>
+    <message>
+        <source>Max degree D</source>
+        <translation>Μέγιστος βαθμός D</translation>
+    </message>
+    <message>
+        <source>k_min: keep inserting edges until every node has at least this many successors (1 = stop at strong connectivity)</source>
+        <translation>k_min: συνέχιση της εισαγωγής ακμών μέχρι κάθε κόμβος να έχει τουλάχιστον τόσους διαδόχους (1 = διακοπή στην ισχυρή συνεκτικότητα)</translation>
+    </message>
+    <message>
+        <source>Min out-degree</source>
+        <translation>Ελάχιστος βαθμός εξόδου</translation>
+    </message>
+    <message>
+        <source>Remove the root yaw before comparing poses, so a figure may follow one danced facing elsewhere</source>
+        <translation>Αφαίρεση της περιστροφής της ρίζας πριν από τη σύγκριση στάσεων, ώστε μια φιγούρα να μπορεί να ακολουθήσει άλλη που χορεύτηκε με άλλη κατεύθυνση</translation>
+    </message>
+    <message>
+        <source>Heading</source>
+        <translation>Κατεύθυνση</translation>
+    </message>
+    <message>
+        <source>Ignore facing direction</source>
+        <translation>Αγνόηση της κατεύθυνσης</translation>
+    </message>
+    <message>
+        <source>Chooses the start pattern (unless one is set) and breaks ties in seeded-random mode</source>
+        <translation>Επιλέγει το αρχικό μοτίβο (αν δεν έχει οριστεί) και λύνει τις ισοπαλίες στην τυχαία λειτουργία</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Σπόρος</translation>
+    </message>
+    <message>
+        <source>Pattern the dance starts with</source>
+        <translation>Το μοτίβο με το οποίο αρχίζει ο χορός</translation>
+    </message>
+    <message>
+        <source>Start pattern</source>
+        <translation>Αρχικό μοτίβο</translation>
+    </message>
+    <message>
+        <source>Pinned, else from seed</source>
+        <translation>Καρφιτσωμένο ή από σπόρο</translation>
+    </message>
+    <message>
+        <source>Cheapest transition</source>
+        <translation>Φθηνότερη μετάβαση</translation>
+    </message>
+    <message>
+        <source>Seeded random</source>
+        <translation>Τυχαία με σπόρο</translation>
+    </message>
+    <message>
+        <source>Equal snake scores: take the cheapest transition, or a seeded random one</source>
+        <translation>Ίσες βαθμολογίες φιδιού: η φθηνότερη μετάβαση ή μια τυχαία με σπόρο</translation>
+    </message>
+    <message>
+        <source>Tie-break</source>
+        <translation>Λύση ισοπαλίας</translation>
+    </message>
+    <message>
+        <source>A seamless loop: the walk returns to its first pattern through an edge of the graph and the last frame flows into the first; the length is rounded to whole patterns when no closed walk lasts exactly as long</source>
+        <translation>Συνεχής βρόχος: η διαδρομή επιστρέφει στο πρώτο της μοτίβο μέσω μιας ακμής του γράφου και το τελευταίο καρέ ρέει στο πρώτο· η διάρκεια στρογγυλεύεται σε ολόκληρα μοτίβα όταν καμία κλειστή διαδρομή δεν διαρκεί ακριβώς τόσο</translation>
+    </message>
+    <message>
+        <source>Loop</source>
+        <translation>Βρόχος</translation>
+    </message>
+    <message>
+        <source>Seamless loop</source>
+        <translation>Συνεχής βρόχος</translation>
+    </message>
+    <message>
+        <source>Inertialization</source>
+        <translation>Αδρανειακή</translation>
+    </message>
+    <message>
+        <source>Raised cosine</source>
+        <translation>Υψωμένο συνημίτονο</translation>
+    </message>
+    <message>
+        <source>Euler low-pass</source>
+        <translation>Χαμηλοπερατό Euler</translation>
+    </message>
+    <message>
+        <source>Seam transition. Inertialization: a short transition on rotations around each seam only. Raised cosine: a blend of every channel. Euler low-pass: the blend, then the paper's filter per Euler channel over the whole dance (tilts turning dancers; for comparison).</source>
+        <translation>Μετάβαση ραφής. Αδρανειακή: σύντομη μετάβαση στις περιστροφές μόνο γύρω από κάθε ραφή. Υψωμένο συνημίτονο: ανάμειξη κάθε καναλιού. Χαμηλοπερατό Euler: η ανάμειξη και μετά το φίλτρο της δημοσίευσης ανά κανάλι Euler σε όλο τον χορό (γέρνει τους χορευτές που στρίβουν· για σύγκριση).</translation>
+    </message>
+    <message>
+        <source>Transition</source>
+        <translation>Μετάβαση</translation>
+    </message>
+    <message>
+        <source>Longest time a transition takes on either side of a seam (shorter where the poses agree)</source>
+        <translation>Ο μέγιστος χρόνος μιας μετάβασης σε κάθε πλευρά της ραφής (λιγότερος όπου οι στάσεις συμφωνούν)</translation>
+    </message>
+    <message>
+        <source>Transition length</source>
+        <translation>Διάρκεια μετάβασης</translation>
+    </message>
+    <message>
+        <source>Hold each foot where the recording plants it while the transitions move the legs (two-bone leg IK)</source>
+        <translation>Κάθε πόδι μένει εκεί όπου το πατά η ηχογράφηση ενώ οι μεταβάσεις κινούν τα πόδια (αντίστροφη κινηματική δύο οστών)</translation>
+    </message>
+    <message>
+        <source>Feet</source>
+        <translation>Πόδια</translation>
+    </message>
+    <message>
+        <source>Keep planted feet planted</source>
+        <translation>Τα πατημένα πόδια μένουν πατημένα</translation>
+    </message>
+    <message>
+        <source>For noisy (markerless) input: the paper's FFT low-pass over the whole dance, on rotations, then foot locking</source>
+        <translation>Για θορυβώδη είσοδο (χωρίς δείκτες): το χαμηλοπερατό FFT της δημοσίευσης σε όλο τον χορό, στις περιστροφές, και μετά κλείδωμα ποδιών</translation>
+    </message>
+    <message>
+        <source>Filter</source>
+        <translation>Φίλτρο</translation>
+    </message>
+    <message>
+        <source>Denoise</source>
+        <translation>Αποθορυβοποίηση</translation>
+    </message>
+    <message>
+        <source>Hz</source>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <source>Denoising cutoff for the root orientation (paper: 10% of the spectrum)</source>
+        <translation>Συχνότητα αποκοπής αποθορυβοποίησης για τον προσανατολισμό της ρίζας (δημοσίευση: 10% του φάσματος)</translation>
+    </message>
+    <message>
+        <source>Root turn cutoff</source>
+        <translation>Αποκοπή στροφής ρίζας</translation>
+    </message>
+    <message>
+        <source>Denoising cutoff for the root position</source>
+        <translation>Συχνότητα αποκοπής αποθορυβοποίησης για τη θέση της ρίζας</translation>
+    </message>
+    <message>
+        <source>Root path cutoff</source>
+        <translation>Αποκοπή διαδρομής ρίζας</translation>
+    </message>
+    <message>
+        <source>Denoising cutoff for every other joint (paper: 20%)</source>
+        <translation>Συχνότητα αποκοπής αποθορυβοποίησης για κάθε άλλη άρθρωση (δημοσίευση: 20%)</translation>
+    </message>
+    <message>
+        <source>Joint cutoff</source>
+        <translation>Αποκοπή αρθρώσεων</translation>
+    </message>
+    <message>
+        <source>Keep the horizontal root position fixed</source>
+        <translation>Σταθερή οριζόντια θέση της ρίζας</translation>
+    </message>
+    <message>
+        <source>Root</source>
+        <translation>Ρίζα</translation>
+    </message>
+    <message>
+        <source>Dance in place</source>
+        <translation>Χορός επί τόπου</translation>
+    </message>
+    <message>
+        <source>On the hips</source>
+        <translation>Στη λεκάνη</translation>
+    </message>
+    <message>
+        <source>In place</source>
+        <translation>Επί τόπου</translation>
+    </message>
+    <message>
+        <source>Root bone</source>
+        <translation>Οστό ρίζας</translation>
+    </message>
+    <message>
+        <source>How the written dance carries its travel: on the hips, in place (the hips keep their first horizontal position, height and heading kept), or on a root bone at the floor that carries the horizontal motion and heading (Unreal/Unity)</source>
+        <translation>Πώς μεταφέρει ο γραμμένος χορός τη μετακίνησή του: στη λεκάνη, επί τόπου (η λεκάνη κρατά την πρώτη οριζόντια θέση της, με το ύψος και τον προσανατολισμό να διατηρούνται) ή σε οστό ρίζας στο δάπεδο που φέρει την οριζόντια κίνηση και τον προσανατολισμό (Unreal/Unity)</translation>
+    </message>
+    <message>
+        <source>Root motion</source>
+        <translation>Κίνηση ρίζας</translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation>καρέ</translation>
+    </message>
+    <message>
+        <source>Length of the new dance; the walk stops once it is reached. Auto = as long as all takes together.</source>
+        <translation>Διάρκεια του νέου χορού· η διαδρομή σταματά μόλις τη φτάσει. Αυτόματο = όσο όλες οι λήψεις μαζί.</translation>
+    </message>
+    <message>
+        <source>in frames</source>
+        <translation>σε καρέ</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Διάρκεια</translation>
+    </message>
+    <message>
+        <source>Lay the pattern seams on the music's beat grid; off keeps the music for playback only</source>
+        <translation>Οι ραφές των μοτίβων πέφτουν στο πλέγμα χτύπων της μουσικής· ανενεργό κρατά τη μουσική μόνο για αναπαραγωγή</translation>
+    </message>
+    <message>
+        <source>Sync</source>
+        <translation>Συγχρονισμός</translation>
+    </message>
+    <message>
+        <source>Follow the beat</source>
+        <translation>Ακολούθηση του ρυθμού</translation>
+    </message>
+    <message>
+        <source>BPM</source>
+        <translation>BPM</translation>
+    </message>
+    <message>
+        <source>Tempo to follow instead of the tracked one (20-400 BPM); the beats are tracked again at this tempo</source>
+        <translation>Τέμπο που ακολουθείται αντί του ανιχνευμένου (20-400 BPM)· οι χτύποι ανιχνεύονται ξανά σε αυτό το τέμπο</translation>
+    </message>
+    <message>
+        <source>Override</source>
+        <translation>Παράκαμψη</translation>
+    </message>
+    <message>
+        <source>Detected</source>
+        <translation>Ανιχνεύθηκε</translation>
+    </message>
+    <message>
+        <source>×2 (double)</source>
+        <translation>×2 (διπλό)</translation>
+    </message>
+    <message>
+        <source>×½ (half)</source>
+        <translation>×½ (μισό)</translation>
+    </message>
+    <message>
+        <source>Correct a tempo tracked at half or double speed</source>
+        <translation>Διόρθωση τέμπο που ανιχνεύθηκε στη μισή ή τη διπλή ταχύτητα</translation>
+    </message>
+    <message>
+        <source>Octave</source>
+        <translation>Οκτάβα</translation>
+    </message>
+    <message>
+        <source>Constant tempo</source>
+        <translation>Σταθερό τέμπο</translation>
+    </message>
+    <message>
+        <source>Beat-locked</source>
+        <translation>Κλειδωμένο στους χτύπους</translation>
+    </message>
+    <message>
+        <source>Constant tempo: a regular grid at the BPM. Beat-locked: each pattern spans tracked beats, following tempo changes</source>
+        <translation>Σταθερό τέμπο: κανονικό πλέγμα στα BPM. Κλείδωμα στους χτύπους: κάθε μοτίβο καλύπτει ανιχνευμένους χτύπους και ακολουθεί τις αλλαγές τέμπο</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Λειτουργία</translation>
+    </message>
+    <message>
+        <source>Beats one pattern spans; Auto picks the value that stretches the motion least</source>
+        <translation>Χτύποι που καλύπτει ένα μοτίβο· το Αυτόματο διαλέγει την τιμή που τεντώνει λιγότερο την κίνηση</translation>
+    </message>
+    <message>
+        <source>Beats / pattern</source>
+        <translation>Χτύποι / μοτίβο</translation>
+    </message>
+    <message>
+        <source>Music time where a pattern starts; Auto: the constant grid whose phase fits the tracked beats best</source>
+        <translation>Χρόνος της μουσικής όπου ξεκινά ένα μοτίβο· Αυτόματο: το σταθερό πλέγμα του οποίου η φάση ταιριάζει καλύτερα στους ανιχνευμένους χτύπους</translation>
+    </message>
+    <message>
+        <source>Downbeat</source>
+        <translation>Ισχυρός χρόνος</translation>
+    </message>
+</context>
+<context>
     <name>choros::ui::SpectrumPlot</name>
     <message>
         <source>Spectrum: no take analysed yet</source>

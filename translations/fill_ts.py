@@ -22,6 +22,10 @@ for context in root.iter("context"):
     name = context.find("name")
     if "::" not in name.text and name.text not in LITERAL_CONTEXTS:
         name.text = "choros::ui::" + name.text
+# The settings table's texts (the inspector's labels, units and tooltips) come from lupdate over
+# core/project/settings.cpp: without it they would silently stay English.
+if not any(c.find("name").text == "SettingTable" for c in root.iter("context")):
+    sys.exit("no SettingTable context: run lupdate with core/project/settings.cpp as shown above")
 missing = []
 for message in root.iter("message"):
     source = message.find("source").text or ""
