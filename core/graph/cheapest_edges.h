@@ -9,6 +9,7 @@
 // target closed once no edge into it is wanted (a full in-degree), which later refills skip.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <queue>
 #include <vector>
@@ -29,6 +30,20 @@ class CostRows {
   // than Row, and returns true; then a refill computes Cost only where the bound cannot rule a
   // target out. Without it (false), every refill computes the whole Row.
   virtual bool LowerBoundRow(int /*u*/, double* /*bound*/) const { return false; }
+};
+
+// The rows of a dense n x n matrix (borrowed).
+class MatrixCostRows final : public CostRows {
+ public:
+  explicit MatrixCostRows(const Eigen::MatrixXd& costs) : costs_(costs) {}
+  [[nodiscard]] int size() const override { return static_cast<int>(costs_.rows()); }
+  void Row(int u, double* row) const override {
+    for (int v = 0; v < size(); ++v) row[v] = costs_(u, v);
+  }
+  [[nodiscard]] double Cost(int u, int v) const override { return costs_(u, v); }
+
+ private:
+  const Eigen::MatrixXd& costs_;
 };
 
 struct CandidateEdge {

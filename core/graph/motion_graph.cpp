@@ -175,19 +175,6 @@ class FeatureRows final : public CostRows {
   bool finite_ = true;
 };
 
-class MatrixRows final : public CostRows {
- public:
-  explicit MatrixRows(const Eigen::MatrixXd& costs) : costs_(costs) {}
-  [[nodiscard]] int size() const override { return static_cast<int>(costs_.rows()); }
-  void Row(int u, double* row) const override {
-    for (int v = 0; v < size(); ++v) row[v] = costs_(u, v);
-  }
-  [[nodiscard]] double Cost(int u, int v) const override { return costs_(u, v); }
-
- private:
-  const Eigen::MatrixXd& costs_;
-};
-
 Result<MotionGraph> BuildFromRows(const CostRows& rows, const GraphSettings& settings,
                                   const GraphEdits& edits, const TaskContext& task);
 
@@ -225,7 +212,7 @@ Result<MotionGraph> BuildMotionGraphFromCosts(const Eigen::MatrixXd& costs,
     if (Status s = settings.Validate(); !s.ok()) return s.error();
     return MakeError("transition costs must be a finite square matrix");
   }
-  const MatrixRows rows(costs);
+  const MatrixCostRows rows(costs);
   return BuildFromRows(rows, settings, edits, task);
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/graph/motion_graph.h"
 #include "core/graph/scc.h"
+#include "tests/graph/arm_clip.h"
 
 namespace choros {
 namespace {
@@ -159,19 +160,6 @@ void ExpectSameGraph(const MotionGraph& graph, const ReferenceGraph& reference) 
   EXPECT_EQ(graph.strongly_connected, reference.strongly_connected);
 }
 
-class MatrixRows final : public CostRows {
- public:
-  explicit MatrixRows(const Eigen::MatrixXd& costs) : costs_(costs) {}
-  [[nodiscard]] int size() const override { return static_cast<int>(costs_.rows()); }
-  void Row(int u, double* row) const override {
-    for (int v = 0; v < size(); ++v) row[v] = costs_(u, v);
-  }
-  [[nodiscard]] double Cost(int u, int v) const override { return costs_(u, v); }
-
- private:
-  const Eigen::MatrixXd& costs_;
-};
-
 // The same with lower bounds: a fixed share of each cost (0, a half, 0.9 or all of it).
 class BoundedMatrixRows final : public CostRows {
  public:
@@ -251,7 +239,7 @@ TEST(CheapestEdges, HandsOutEveryCandidateInTheOrderOfTheFullSort) {
       }
     }
     std::sort(expected.begin(), expected.end(), CheaperEdge);
-    const MatrixRows plain(costs);
+    const MatrixCostRows plain(costs);
     const BoundedMatrixRows bounded(costs, rng);
     for (const CostRows* rows :
          {static_cast<const CostRows*>(&plain), static_cast<const CostRows*>(&bounded)}) {
@@ -276,7 +264,7 @@ TEST(CheapestEdges, DroppedSourcesAndClosedTargetsGiveNoMore) {
   const int n = 12;
   const Eigen::MatrixXd costs = TiedCosts(n, 3, rng);
   const std::vector<bool> active(static_cast<size_t>(n), true);
-  const MatrixRows rows(costs);
+  const MatrixCostRows rows(costs);
   CheapestEdges order(rows, active, {}, 2, {});
   std::vector<int> from_count(static_cast<size_t>(n), 0), to_count(static_cast<size_t>(n), 0);
   CandidateEdge last{-1.0, -1, -1};
@@ -300,7 +288,7 @@ TEST(CheapestEdges, ReportsCostsThatAreNotFinite) {
   Eigen::MatrixXd costs = Eigen::MatrixXd::Ones(3, 3);
   costs(1, 2) = std::numeric_limits<double>::infinity();
   const std::vector<bool> active(3, true);
-  const MatrixRows rows(costs);
+  const MatrixCostRows rows(costs);
   const CheapestEdges order(rows, active, {}, 4, {});
   EXPECT_FALSE(order.finite());
 }
@@ -308,7 +296,7 @@ TEST(CheapestEdges, ReportsCostsThatAreNotFinite) {
 TEST(CheapestEdges, StopsWhenCancelled) {
   const Eigen::MatrixXd costs = Eigen::MatrixXd::Ones(4, 4);
   const std::vector<bool> active(4, true);
-  const MatrixRows rows(costs);
+  const MatrixCostRows rows(costs);
   std::atomic<bool> cancel{true};
   CheapestEdges order(rows, active, {}, 4, TaskContext(&cancel, {}));
   EXPECT_TRUE(order.cancelled());
@@ -340,21 +328,8 @@ TEST(MotionGraph, SameGraphAsSortingAllPairs) {
 // Identical copies of one take: every transition cost comes in exact ties across the copies, the
 // case of many takes of one dance (and of the many-take benchmark).
 TEST(MotionGraph, SameGraphAsSortingAllPairsOnCopiesOfATake) {
-  Clip clip;
-  Joint root{"root",
-             -1,
-             {0, 0, 0},
-             {Channel::kXposition, Channel::kYposition, Channel::kZposition, Channel::kZrotation,
-              Channel::kYrotation, Channel::kXrotation},
-             0,
-             false};
-  Joint arm{"arm", 0,    {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation},
-            0,     false};
-  Joint tip{"arm_end", 1, {1, 0, 0}, {}, 0, true};
-  clip.skeleton.joints = {root, arm, tip};
-  clip.skeleton.AssignChannelColumns();
   const int frames = 120;
-  clip.values = Eigen::MatrixXd::Zero(frames, 9);
+  Clip clip = testing::ArmClip(frames);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-2.0, 2.0);
   for (int f = 0; f < frames; ++f) {

@@ -3,28 +3,15 @@
 #include <gtest/gtest.h>
 
 #include "core/graph/motion_graph.h"
+#include "tests/graph/arm_clip.h"
 
 namespace choros {
 namespace {
 
-// Root (6 channels, Y up) -> arm -> End Site; `frames` frames of a slow arm swing.
+// `frames` frames of a slow arm swing.
 Clip ArmClip(int frames, double arm_length = 1.0) {
-  Clip clip;
-  Joint root{"root",
-             -1,
-             {0, 0, 0},
-             {Channel::kXposition, Channel::kYposition, Channel::kZposition, Channel::kZrotation,
-              Channel::kYrotation, Channel::kXrotation},
-             0,
-             false};
-  Joint arm{"arm", 0,    {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation},
-            0,     false};
-  Joint tip{"arm_end", 1, {arm_length, 0, 0}, {}, 0, true};
-  clip.skeleton.joints = {root, arm, tip};
-  clip.skeleton.AssignChannelColumns();
-  clip.values = Eigen::MatrixXd::Zero(frames, 9);
+  Clip clip = testing::ArmClip(frames, arm_length);
   for (int f = 0; f < frames; ++f) clip.values(f, 6) = 3.0 * f;
-  clip.name = "arm";
   return clip;
 }
 
