@@ -21,9 +21,9 @@ QualityBinding::QualityBinding(Document* document, QualityPanel* panel, QObject*
     connect(panel_, &QualityPanel::jumpToWorstSeamRequested, this,
             &QualityBinding::jumpToWorstSeam);
   }
-  connect(document_, &Document::resultChanged, this, &QualityBinding::refresh);
-  connect(document_, &Document::fidelityChanged, this, &QualityBinding::refresh);
-  refresh();
+  connect(document_, &Document::resultChanged, this, &QualityBinding::Refresh);
+  connect(document_, &Document::fidelityChanged, this, &QualityBinding::Refresh);
+  Refresh();
 }
 
 void QualityBinding::Retranslate() {
@@ -33,7 +33,7 @@ void QualityBinding::Retranslate() {
   if (panel_ != nullptr) panel_->jump_button()->setToolTip(jump_->toolTip());
 }
 
-int QualityBinding::worstSeamFrame() const {
+int QualityBinding::WorstSeamFrame() const {
   const std::shared_ptr<const FidelityReport>& report = document_->fidelity();
   if (!report) return -1;
   const int worst = report->WorstSeam();
@@ -42,15 +42,15 @@ int QualityBinding::worstSeamFrame() const {
 }
 
 void QualityBinding::jumpToWorstSeam() {
-  const int frame = worstSeamFrame();
+  const int frame = WorstSeamFrame();
   if (frame < 0) return;
   // The seam is a frame of the dance, not of a take.
   document_->SetViewSource(ViewSource::kDance);
   document_->SetCurrentFrame(frame);
 }
 
-void QualityBinding::refresh() {
-  jump_->setEnabled(worstSeamFrame() >= 0);
+void QualityBinding::Refresh() {
+  jump_->setEnabled(WorstSeamFrame() >= 0);
   if (panel_ == nullptr) return;
   DanceQualityData data;
   const bool has_dance = document_->result() != nullptr && document_->result()->has_dance();

@@ -24,13 +24,13 @@ class QualityBinding : public QObject {
   // calls it on a language change, after the panel retranslated itself).
   void Retranslate();
   // The first frame after the dance's roughest seam; -1 without a measured dance or seams.
-  [[nodiscard]] int worstSeamFrame() const;
+  [[nodiscard]] int WorstSeamFrame() const;
 
  public slots:
   void jumpToWorstSeam();
 
  private:
-  void refresh();
+  void Refresh();
 
   Document* document_;
   QualityPanel* panel_;

@@ -23,7 +23,7 @@ EnergyPlot::EnergyPlot(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(chart_view_);
-  rebuild();
+  Rebuild();
   Retranslate();
 }
 
@@ -35,10 +35,10 @@ void EnergyPlot::Retranslate() {
 
 void EnergyPlot::SetEnergies(std::vector<PairEnergyData> per_take) {
   per_take_ = std::move(per_take);
-  rebuild();
+  Rebuild();
 }
 
-void EnergyPlot::rebuild() {
+void EnergyPlot::Rebuild() {
   chart_->removeAllSeries();
   for (QAbstractAxis* axis : chart_->axes()) {
     chart_->removeAxis(axis);
@@ -147,7 +147,7 @@ void EnergyPlot::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);  // the layout has already resized the chart view
   if (bar_count_ == 0) return;
   if (FittingPairLabels() != pair_labels_) {
-    rebuild();
+    Rebuild();
   } else if ((chart_view_->height() >= kChartDecorationsMinHeight) != decorations_) {
     decorations_ = FitChartDecorations(chart_, chart_view_->height());
   }
@@ -157,7 +157,7 @@ void EnergyPlot::changeEvent(QEvent* event) {
   if (chart_ != nullptr && event->type() == QEvent::LanguageChange) Retranslate();
   if (chart_ != nullptr &&
       (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange)) {
-    rebuild();
+    Rebuild();
   }
   QWidget::changeEvent(event);
 }

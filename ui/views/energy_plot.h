@@ -33,11 +33,11 @@ class EnergyPlot : public QWidget {
   void resizeEvent(QResizeEvent* event) override;  // labels and titles for the new size
 
  private:
-  void Retranslate();  // the tool tip (rebuild() does the chart's texts)
+  void Retranslate();  // the tool tip (Rebuild() does the chart's texts)
   // How the pair labels fit under their bars: "3-4", only the first pattern "3", or that turned
   // upright (Qt Charts elides a label wider than its bar to "1…").
   enum class PairLabels : std::uint8_t { kPair, kFirst, kFirstUpright };
-  void rebuild();
+  void Rebuild();
   [[nodiscard]] PairLabels FittingPairLabels() const;
 
   std::vector<PairEnergyData> per_take_;

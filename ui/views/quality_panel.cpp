@@ -39,13 +39,13 @@ QualityPanel::QualityPanel(QWidget* parent) : QWidget(parent) {
   connect(jump_, &QPushButton::clicked, this, &QualityPanel::jumpToWorstSeamRequested);
   layout->addWidget(jump_, 0, Qt::AlignLeft);
   layout->addStretch(1);
-  refresh();
+  Refresh();
 }
 
 void QualityPanel::SetData(DanceQualityData data, bool has_dance) {
   data_ = std::move(data);
   has_dance_ = has_dance;
-  refresh();
+  Refresh();
 }
 
 QStringList QualityPanel::ValueTexts() const {
@@ -57,11 +57,11 @@ QStringList QualityPanel::ValueTexts() const {
 QString QualityPanel::SummaryText() const { return summary_->text(); }
 
 void QualityPanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange) refresh();
+  if (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange) Refresh();
   QWidget::changeEvent(event);
 }
 
-void QualityPanel::refresh() {
+void QualityPanel::Refresh() {
   // Names, their explanations and the values, rebuilt from tr() so they follow the language.
   const QString names[kFigureCount] = {
       tr("Joints moved"), tr("Joints moved away from seams"),

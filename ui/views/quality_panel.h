@@ -35,7 +35,7 @@ class QualityPanel : public QWidget {
   void changeEvent(QEvent* event) override;  // new language or locale: texts and numbers again
 
  private:
-  void refresh();
+  void Refresh();
 
   DanceQualityData data_;
   bool has_dance_ = false;

@@ -45,15 +45,15 @@ SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
       LayoutAxisLabels();
     }
   });
-  rebuild();
+  Rebuild();
 }
 
 void SpectrumPlot::SetSpectrum(SpectrumData spectrum) {
   spectrum_ = std::move(spectrum);
-  rebuild();
+  Rebuild();
 }
 
-void SpectrumPlot::rebuild() {
+void SpectrumPlot::Rebuild() {
   cycle_axis_ = nullptr;
   period_axis_ = nullptr;
   amplitude_axis_ = nullptr;
@@ -218,7 +218,7 @@ void SpectrumPlot::changeEvent(QEvent* event) {
   if (chart_ != nullptr && event->type() == QEvent::LanguageChange) Retranslate();
   if (chart_ != nullptr &&
       (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange)) {
-    rebuild();
+    Rebuild();
   }
   QWidget::changeEvent(event);
 }

@@ -48,8 +48,8 @@ class SpectrumPlot : public QWidget {
   void changeEvent(QEvent* event) override;  // rebuilds the texts for a new language or locale
 
  private:
-  void Retranslate();  // the tool tip (rebuild() does the chart's texts)
-  void rebuild();
+  void Retranslate();  // the tool tip (Rebuild() does the chart's texts)
+  void Rebuild();
   // Spaces the bottom ticks and the top period labels for the plot's width, and drops the axis
   // titles when the plot is short, so that a small dock shows fewer labels instead of elided
   // ones ("2…").
