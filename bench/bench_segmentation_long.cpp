@@ -6,13 +6,17 @@
 // Baseline in the same run: the single pass that keeps a back pointer for every (k, b_k, length)
 // state, the search before the penalised certificate and checkpointed recovery.
 #include <benchmark/benchmark.h>
+#include <time.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <map>
 
 #include "bench/child_run.h"
 
+#include "core/analysis/pin_edits.h"
 #include "core/analysis/segmentation.h"
 #include "core/analysis/segmentation_internal.h"
 #include "core/sample/sample_dance.h"
@@ -115,6 +119,138 @@ BENCHMARK(BM_SearchLongTakeAgainstFullTable)
     ->Arg(60)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
+
+double CpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Figures {
+  double frames = 0.0, tables_mb = 0.0, build_mb = 0.0, build_s = 0.0, edit_ms = 0.0;
+};
+
+// Pin edits on long takes: PinEditSolver's memory must grow linearly with the take and a re-solve
+// after an edit stay in milliseconds. The 10-minute take is the baseline measured in the same run;
+// the longer takes report their figures as ratios against it (linear: the frame ratio).
+//
+// Per take (the sample dance at 30 fps, LongTake above; the p-1/p/p+1 rule, three tables): the
+// solver is built on one pin at a quarter of the take, then each edit adds a pin near the middle
+// dragged over +-1 period, as the editor does during a drag (the base stays). Counters: the
+// tables' bytes and the build's peak memory (in a forked child), the build's CPU, CPU ms per edit
+// (mean and worst; and the mean over edits answered from the tables alone), the share of edits
+// and of period counts answered from the tables, the full search on the same edits and its ratio,
+// whether both give the same energies, and a rebase after the edit.
+void BM_PinEditsLongTake(benchmark::State& state) {
+  static std::map<int, Figures> measured;  // the baseline (10 minutes) for the ratios
+  const int minutes = static_cast<int>(state.range(0));
+  const Clip& clip = LongTake(minutes);
+  Result<SegmentationProblem> problem = SegmentationProblem::Build(clip, {});
+  if (!problem) {
+    state.SkipWithError(problem.error().message.c_str());
+    return;
+  }
+  Result<Segmentation> first = problem->Solve({});
+  if (!first) {
+    state.SkipWithError(first.error().message.c_str());
+    return;
+  }
+  const std::vector<int>& b = first->boundaries;
+  const std::vector<int> base = {b[b.size() / 4] + 2};
+  const int middle = b[b.size() / 2];
+  std::vector<std::vector<int>> edits;
+  for (int offset = -60; offset <= 60; offset += 8) edits.push_back({base[0], middle + offset});
+
+  const bench::ChildRun child = bench::InChild([&] {
+    Result<PinEditSolver> built = PinEditSolver::Build(*problem, base);
+    return built ? static_cast<double>(built->table_bytes()) : -1.0;
+  });
+  double t0 = CpuSeconds();
+  Result<PinEditSolver> solver = PinEditSolver::Build(*problem, base);
+  const double build_s = CpuSeconds() - t0;
+  if (!solver || !child.ok) {
+    state.SkipWithError(solver ? "the build failed in the child" : solver.error().message.c_str());
+    return;
+  }
+  double total_s = 0.0, worst_s = 0.0, local_s = 0.0;
+  int solves = 0, local_solves = 0;
+  PinEditStats counted;
+  size_t i = 0;
+  for (auto _ : state) {
+    PinEditStats stats;
+    t0 = CpuSeconds();
+    Result<Segmentation> r = solver->Solve(edits[i], {}, &stats);
+    const double dt = CpuSeconds() - t0;
+    if (!r) state.SkipWithError(r.error().message.c_str());
+    benchmark::DoNotOptimize(r);
+    total_s += dt;
+    worst_s = std::max(worst_s, dt);
+    if (stats.full == 0) {
+      local_s += dt;
+      ++local_solves;
+    }
+    counted.local += stats.local;
+    counted.full += stats.full;
+    ++solves;
+    i = (i + 1) % edits.size();
+  }
+  // The full search on a few of the same edits (baseline of the speed-up); both must agree.
+  double full_s = 0.0;
+  int full_count = 0;
+  bool same = true;
+  for (size_t e = 0; e<edits.size(); e += minutes> 10 ? edits.size() : 5) {
+    t0 = CpuSeconds();
+    Result<Segmentation> full = problem->Solve(edits[e]);
+    full_s += CpuSeconds() - t0;
+    ++full_count;
+    Result<Segmentation> fast = solver->Solve(edits[e]);
+    same = same && full && fast && full->periods == fast->periods &&
+           std::abs(full->energy - fast->energy) <= 1e-9 * (1.0 + full->energy);
+  }
+  t0 = CpuSeconds();
+  const Status rebased = solver->Rebase(edits[0]);
+  const double rebase_s = CpuSeconds() - t0;
+  if (!rebased.ok()) state.SkipWithError(rebased.error().message.c_str());
+
+  Figures f;
+  f.frames = clip.frame_count();
+  f.tables_mb = static_cast<double>(solver->table_bytes()) / (1024.0 * 1024.0);
+  f.build_mb = child.added_mb;
+  f.build_s = build_s;
+  f.edit_ms = 1e3 * total_s / std::max(1, solves);
+  state.counters["frames"] = f.frames;
+  state.counters["tables_MB"] = f.tables_mb;
+  state.counters["build_peak_MB"] = f.build_mb;
+  state.counters["build_cpu_s"] = build_s;
+  state.counters["edit_ms"] = f.edit_ms;
+  state.counters["edit_worst_ms"] = 1e3 * worst_s;
+  // Edits whose every period count came from the tables (the others ran a full search for one).
+  state.counters["edit_from_tables_ms"] = 1e3 * local_s / std::max(1, local_solves);
+  state.counters["edits_from_tables"] = static_cast<double>(local_solves) / std::max(1, solves);
+  state.counters["from_tables"] =
+      static_cast<double>(counted.local) / std::max(1, counted.local + counted.full);
+  state.counters["full_search_ms"] = 1e3 * full_s / std::max(1, full_count);
+  state.counters["speedup"] = f.edit_ms > 0.0 ? 1e3 * full_s / full_count / f.edit_ms : 0.0;
+  state.counters["same_energy"] = same ? 1 : 0;
+  state.counters["rebase_cpu_s"] = rebase_s;
+  if (minutes == 10) {
+    measured[10] = f;
+  } else if (measured.count(10) != 0) {
+    const Figures& at10 = measured[10];
+    state.counters["frames_ratio"] = f.frames / at10.frames;
+    state.counters["tables_ratio"] = f.tables_mb / at10.tables_mb;
+    state.counters["build_peak_ratio"] = at10.build_mb > 0.0 ? f.build_mb / at10.build_mb : 0.0;
+    state.counters["build_cpu_ratio"] = f.build_s / at10.build_s;
+    state.counters["edit_ratio"] = f.edit_ms / at10.edit_ms;
+  }
+}
+BENCHMARK(BM_PinEditsLongTake)
+    ->Arg(10)
+    ->Arg(60)
+    ->Iterations(48)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace choros
