@@ -72,8 +72,8 @@ std::function<int()> SetupConvert(CLI::App& app) {
   return [options] { return RunConvert(*options); };
 }
 
-const bool kRegistered =
-    RegisterCommand({"convert", "Convert BVH/FBX/DAE/glTF/GLB to BVH, glTF or GLB", SetupConvert});
+const bool kRegistered = RegisterCommand(
+    {"convert", "Convert BVH/FBX/DAE/glTF/GLB to BVH, glTF, GLB or FBX", SetupConvert});
 
 }  // namespace
 }  // namespace choros::cli

@@ -1,6 +1,7 @@
 #include "core/io/fbx_records.h"
 
 #include <cstring>
+#include <iterator>
 #include <limits>
 
 namespace choros {
@@ -36,56 +37,29 @@ bool NamesFit(const FbxRecord& record) {
 
 }  // namespace
 
-FbxRecord& FbxRecord::Bool(bool value) {
-  properties_ += 'C';
-  properties_ += value ? '\1' : '\0';
-  ++property_count_;
-  return *this;
-}
-FbxRecord& FbxRecord::Int16(std::int16_t value) {
-  properties_ += 'Y';
+template <typename T>
+FbxRecord& FbxRecord::Scalar(char type, T value) {
+  properties_ += type;
   Put(properties_, value);
   ++property_count_;
   return *this;
 }
-FbxRecord& FbxRecord::Int32(std::int32_t value) {
-  properties_ += 'I';
-  Put(properties_, value);
-  ++property_count_;
-  return *this;
-}
-FbxRecord& FbxRecord::Int64(std::int64_t value) {
-  properties_ += 'L';
-  Put(properties_, value);
-  ++property_count_;
-  return *this;
-}
-FbxRecord& FbxRecord::Float(float value) {
-  properties_ += 'F';
-  Put(properties_, value);
-  ++property_count_;
-  return *this;
-}
-FbxRecord& FbxRecord::Double(double value) {
-  properties_ += 'D';
-  Put(properties_, value);
-  ++property_count_;
-  return *this;
-}
-FbxRecord& FbxRecord::String(std::string_view value) {
-  properties_ += 'S';
-  Put(properties_, static_cast<std::uint32_t>(value.size()));
-  properties_.append(value);
-  ++property_count_;
-  return *this;
-}
-FbxRecord& FbxRecord::Raw(std::string_view bytes) {
-  properties_ += 'R';
+
+FbxRecord& FbxRecord::Bool(bool value) { return Scalar('C', static_cast<std::uint8_t>(value ? 1 : 0)); }
+FbxRecord& FbxRecord::Int16(std::int16_t value) { return Scalar('Y', value); }
+FbxRecord& FbxRecord::Int32(std::int32_t value) { return Scalar('I', value); }
+FbxRecord& FbxRecord::Int64(std::int64_t value) { return Scalar('L', value); }
+FbxRecord& FbxRecord::Float(float value) { return Scalar('F', value); }
+FbxRecord& FbxRecord::Double(double value) { return Scalar('D', value); }
+FbxRecord& FbxRecord::Bytes(char type, std::string_view bytes) {
+  properties_ += type;
   Put(properties_, static_cast<std::uint32_t>(bytes.size()));
   properties_.append(bytes);
   ++property_count_;
   return *this;
 }
+FbxRecord& FbxRecord::String(std::string_view value) { return Bytes('S', value); }
+FbxRecord& FbxRecord::Raw(std::string_view bytes) { return Bytes('R', bytes); }
 
 void FbxRecord::Array(char type, std::uint32_t count, const void* data, std::size_t bytes) {
   properties_ += type;
@@ -156,19 +130,16 @@ std::string FbxObjectName(std::string_view name, std::string_view object_class) 
   return out;
 }
 
-Result<std::string> EncodeFbxDocument(const std::vector<FbxRecord>& records) {
+Result<std::string> EncodeFbxDocument(std::vector<FbxRecord> records) {
   // FileId and CreationTime after the first record (FBXHeaderExtension), as the FBX SDK writes
   // them: Assimp's parser refuses a file whose last top-level record has no children.
-  std::vector<FbxRecord> all;
-  all.reserve(records.size() + 2);
-  for (size_t i = 0; i < records.size(); ++i) {
-    all.push_back(records[i]);
-    if (i == 0) {
-      all.emplace_back("FileId").Raw(
-          std::string_view(reinterpret_cast<const char*>(kFileId), sizeof kFileId));
-      all.emplace_back("CreationTime").String(kCreationTime);
-    }
-  }
+  std::vector<FbxRecord> ids;
+  ids.emplace_back("FileId").Raw(
+      std::string_view(reinterpret_cast<const char*>(kFileId), sizeof kFileId));
+  ids.emplace_back("CreationTime").String(kCreationTime);
+  records.insert(records.begin() + (records.empty() ? 0 : 1), std::make_move_iterator(ids.begin()),
+                 std::make_move_iterator(ids.end()));
+  const std::vector<FbxRecord>& all = records;
   std::uint64_t size = sizeof kMagic + 4 + kNullRecordBytes + 256;
   for (const FbxRecord& record : all) {
     if (!NamesFit(record)) return MakeError("an FBX record name is longer than 255 bytes");

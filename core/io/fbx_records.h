@@ -56,6 +56,9 @@ class FbxRecord {
   void Encode(std::string& out, std::uint64_t offset) const;
 
  private:
+  template <typename T>
+  FbxRecord& Scalar(char type, T value);
+  FbxRecord& Bytes(char type, std::string_view bytes);
   void Array(char type, std::uint32_t count, const void* data, std::size_t bytes);
 
   std::string name_;
@@ -75,7 +78,7 @@ std::string FbxObjectName(std::string_view name, std::string_view object_class);
 // The whole file: header, `records` (FileId and CreationTime inserted after the first), the null
 // record and the footer. The last record must have children (Assimp's parser needs a closing
 // bracket at the end). Errors: a name longer than 255 bytes, a document past 4 GiB.
-Result<std::string> EncodeFbxDocument(const std::vector<FbxRecord>& records);
+Result<std::string> EncodeFbxDocument(std::vector<FbxRecord> records);
 
 inline constexpr std::uint32_t kFbxVersion = 7400;
 

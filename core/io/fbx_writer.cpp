@@ -134,8 +134,9 @@ void AddNodeAttribute(FbxRecord& objects, std::int64_t id, const std::string& na
 
 // Geometry, material, texture, skin and clusters of one mesh; returns the mesh model's id.
 std::int64_t AddMesh(FbxRecord& objects, FbxRecord& connections, IdSource& ids,
-                     const FbxScene& scene, const FbxMesh& mesh,
-                     const std::vector<std::int64_t>& bone_ids, std::int64_t parent) {
+                     const FbxScene& scene, const std::vector<Eigen::Matrix4d>& bind_world,
+                     const FbxMesh& mesh, const std::vector<std::int64_t>& bone_ids,
+                     std::int64_t parent) {
   const std::int64_t model = ids.Next();
   AddModel(objects, model, mesh.name, "Mesh", FbxTransform{});
   Connect(connections, model, parent);
@@ -261,7 +262,7 @@ std::int64_t AddMesh(FbxRecord& objects, FbxRecord& connections, IdSource& ids,
     c.Add("UserData").String("").String("");
     c.Add("Indexes").Int32Array(indexes[b]);
     c.Add("Weights").DoubleArray(weights[b]);
-    const Eigen::Matrix4d& link = scene.bind_world[b];
+    const Eigen::Matrix4d& link = bind_world[b];
     c.Add("Transform").DoubleArray(MatrixValues(link.inverse()));
     c.Add("TransformLink").DoubleArray(MatrixValues(link));
     Connect(connections, cluster, skin);
@@ -402,15 +403,15 @@ Result<std::string> EncodeFbx(const FbxScene& scene, const TaskContext& task) {
     times[f] = static_cast<std::int64_t>(
         std::llround(static_cast<double>(f) / scene.frame_rate_hz * kKTimePerSecond));
   }
-  FbxScene bound = scene;  // bind matrices default to the rest pose
-  if (bound.bind_world.empty()) {
-    bound.bind_world.resize(bones);
+  std::vector<Eigen::Matrix4d> bind_world = scene.bind_world;  // default: the rest pose
+  if (bind_world.empty()) {
+    bind_world.resize(bones);
     for (size_t b = 0; b < bones; ++b) {
       const FbxBone& bone = scene.bones[b];
       const Eigen::Matrix4d local = Compose(bone.rest);
-      bound.bind_world[b] = (bone.parent < 0 ? Compose(scene.root_transform)
-                                             : bound.bind_world[static_cast<size_t>(bone.parent)]) *
-                            local;
+      bind_world[b] = (bone.parent < 0 ? Compose(scene.root_transform)
+                                       : bind_world[static_cast<size_t>(bone.parent)]) *
+                      local;
     }
   }
 
@@ -436,7 +437,7 @@ Result<std::string> EncodeFbx(const FbxScene& scene, const TaskContext& task) {
   }
   std::vector<std::int64_t> mesh_ids;
   for (const FbxMesh& mesh : scene.meshes) {
-    mesh_ids.push_back(AddMesh(objects, connections, ids, bound, mesh, bone_ids, 0));
+    mesh_ids.push_back(AddMesh(objects, connections, ids, scene, bind_world, mesh, bone_ids, 0));
   }
   if (!scene.meshes.empty()) {
     FbxRecord& pose = AddObject(objects, "Pose", ids.Next(), "BindPose", "Pose", "BindPose");
@@ -446,7 +447,7 @@ Result<std::string> EncodeFbx(const FbxScene& scene, const TaskContext& task) {
     for (size_t b = 0; b < bones; ++b) {
       FbxRecord& node = pose.Add("PoseNode");
       node.Add("Node").Int64(bone_ids[b]);
-      node.Add("Matrix").DoubleArray(MatrixValues(bound.bind_world[b]));
+      node.Add("Matrix").DoubleArray(MatrixValues(bind_world[b]));
     }
     for (std::int64_t mesh : mesh_ids) {
       FbxRecord& node = pose.Add("PoseNode");
@@ -515,7 +516,7 @@ Result<std::string> EncodeFbx(const FbxScene& scene, const TaskContext& task) {
   records.push_back(std::move(objects));
   records.push_back(std::move(connections));
   records.emplace_back("Takes").Add("Current").String("");
-  return EncodeFbxDocument(records);
+  return EncodeFbxDocument(std::move(records));
 }
 
 Status WriteFbxFile(const std::string& path, const FbxScene& scene, const TaskContext& task) {

@@ -22,22 +22,13 @@ namespace {
 
 constexpr int kFrames = 48;
 
-double CharacterHeight(const Character& character) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (int j = 0; j < character.joint_count(); ++j) {
-    lo = lo.cwiseMin(character.RestPosition(j));
-    hi = hi.cwiseMax(character.RestPosition(j));
-  }
-  return (hi - lo).maxCoeff();
-}
-
 // The rest pose with every deforming joint swinging about its X channel and the root travelling
 // along X: a clip on the character's skeleton, as retargeting makes.
 Clip SwingingClip(const Character& character) {
   const Clip rest = CharacterRestClip(character, 30.0);
   Clip clip = rest;
   clip.values = rest.values.replicate(kFrames, 1);
-  const double height = CharacterHeight(character);
+  const double height = testing::CharacterHeight(character);
   for (int j = 0; j < character.joint_count(); ++j) {
     if (j > 0 && !character.joints[static_cast<size_t>(j)].deforming) continue;
     const int column = clip.skeleton.ChannelColumn(j, Channel::kXrotation);
@@ -61,7 +52,7 @@ Eigen::Matrix3Xd OurWorldPositions(const Character& character, const Clip& clip,
 // head where our forward kinematics puts the joint (0.1 % of the character's height).
 void ExpectBlenderShowsOurFk(const std::string& path, const Character& character, const Clip& clip,
                              const std::string& name, double file_gap) {
-  const double height = CharacterHeight(character);
+  const double height = testing::CharacterHeight(character);
   const int last = clip.frame_count() - 1;
   const std::vector<int> frames{0, last / 4, last / 2, 3 * last / 4, last};
   const nlohmann::json dump = testing::DumpJointsInBlender(path, clip.frame_rate_hz, frames);
@@ -91,7 +82,7 @@ void ExpectCharacterDances(const std::string& name) {
   Result<Character> character = LoadCharacter(source);
   ASSERT_TRUE(character.ok()) << character.error().Format();
   const Clip clip = SwingingClip(*character);
-  const double height = CharacterHeight(*character);
+  const double height = testing::CharacterHeight(*character);
   const std::string dir = testing::MakeUniqueTempDir("character_export");
   for (bool keep : {true, false}) {
     SCOPED_TRACE(name + (keep ? " keeping its clips" : " without its clips"));

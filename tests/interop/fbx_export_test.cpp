@@ -127,15 +127,6 @@ TEST(FbxExport, SharedTakesInBlenderAndAssimp) {
                          "bandai_walk");
 }
 
-double CharacterHeight(const Character& character) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (int j = 0; j < character.joint_count(); ++j) {
-    lo = lo.cwiseMin(character.RestPosition(j));
-    hi = hi.cwiseMax(character.RestPosition(j));
-  }
-  return (hi - lo).maxCoeff();
-}
-
 // A CMU salsa take retargeted onto a test character, written as FBX: Blender's bones and skinned
 // vertices against our FK and CPU skinning, Assimp's joints against our FK.
 void ExpectCharacterFbxDances(const std::string& character_name) {
@@ -158,7 +149,7 @@ void ExpectCharacterFbxDances(const std::string& character_name) {
   Result<CharacterMeshData> mesh = LoadCharacterMesh(*character);
   ASSERT_TRUE(mesh.ok()) << mesh.error().Format();
 
-  const double height = CharacterHeight(*character);
+  const double height = testing::CharacterHeight(*character);
   const std::vector<int> frames = SampleFrames(clip.frame_count());
   const nlohmann::json dump = testing::DumpJointsInBlender(path, clip.frame_rate_hz, frames);
   ASSERT_TRUE(dump.is_object());

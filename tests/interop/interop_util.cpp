@@ -98,4 +98,13 @@ nlohmann::json DumpJointsInBlender(const std::string& path, double frame_rate_hz
   }
 }
 
+double CharacterHeight(const Character& character) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (int j = 0; j < character.joint_count(); ++j) {
+    lo = lo.cwiseMin(character.RestPosition(j));
+    hi = hi.cwiseMax(character.RestPosition(j));
+  }
+  return (hi - lo).maxCoeff();
+}
+
 }  // namespace choros::testing

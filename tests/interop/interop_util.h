@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/retarget/character.h"
 #include "tests/cli/cli_runner.h"  // RunProcess, ProcessRun
 
 namespace choros::testing {
@@ -30,6 +31,9 @@ void ExpectGltfValidatorAccepts(const std::string& path);
 // failure) when Blender is missing or fails. `frames` are 0-based frames of the file.
 nlohmann::json DumpJointsInBlender(const std::string& path, double frame_rate_hz,
                                    const std::vector<int>& frames);
+
+// The largest extent of a character's rest joint positions (its height, for standing characters).
+double CharacterHeight(const Character& character);
 
 // glTF / our +Y up world to Blender's +Z up world.
 inline Eigen::Vector3d ToBlender(const Eigen::Vector3d& y_up) {
