@@ -45,7 +45,9 @@ FbxRecord& FbxRecord::Scalar(char type, T value) {
   return *this;
 }
 
-FbxRecord& FbxRecord::Bool(bool value) { return Scalar('C', static_cast<std::uint8_t>(value ? 1 : 0)); }
+FbxRecord& FbxRecord::Bool(bool value) {
+  return Scalar('C', static_cast<std::uint8_t>(value ? 1 : 0));
+}
 FbxRecord& FbxRecord::Int16(std::int16_t value) { return Scalar('Y', value); }
 FbxRecord& FbxRecord::Int32(std::int32_t value) { return Scalar('I', value); }
 FbxRecord& FbxRecord::Int64(std::int64_t value) { return Scalar('L', value); }
