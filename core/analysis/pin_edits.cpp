@@ -392,8 +392,8 @@ Status RebuildTables(const Data& d, const std::vector<int>& pins, Tables& t,
 // The penalised optimum under the pins of `pc`, which differ from the tables' base only in
 // [x, y]: F recomputed from x to a window of L_max frames after y that every admissible path
 // crosses at an inner boundary, joined there with the stored W (or, with no room for the window,
-// F to the clip end). Its boundaries when it has q segments (then the exact q-optimum), else
-// nullopt.
+// F to the clip end). Its boundaries (the exact optimum for its own number of segments, whichever
+// that is), nullopt when there is none or the query was cancelled.
 std::optional<std::vector<int>> Query(const Data& d, const Tables& t, const PinContext& pc, int x,
                                       int y, const TaskContext& ctx, bool& cancelled) {
   const int n = d.frame_count, lmin = d.min_length, lmax = d.max_length, range = lmax - lmin + 1;
@@ -448,7 +448,6 @@ std::optional<std::vector<int>> Query(const Data& d, const Tables& t, const PinC
     boundaries = TraceBack(lmin, best_b, best_i, back_at);
     TraceForward(lmin, best_b, best_j, t.w, boundaries);
   }
-  if (static_cast<int>(boundaries.size()) - 1 != t.q) return std::nullopt;
   return boundaries;
 }
 
@@ -543,6 +542,23 @@ Result<Segmentation> PinEditSolver::SolveUnchecked(const std::vector<int>& pinne
   if (Status s = internal::CheckPins(d, periods_, clip_pins); !s) return s.error();
   const PinRule rule = internal::RuleOf(d, periods_);
   const PinContext pc = MakePinContext(d, *pins);
+  // The penalised optimum under the pins for every table's lambda: whichever has q segments is the
+  // exact q-optimum, so a count whose own lambda no longer certifies it may still be answered by a
+  // neighbouring count's table.
+  std::vector<std::vector<int>> local(tables_.size());
+  std::vector<char> unchanged(tables_.size(), 0);
+  for (size_t i = 0; i < tables_.size(); ++i) {
+    const Tables& t = *tables_[i];
+    if (t.stale) continue;
+    int x = 0, y = 0;
+    ChangedSpan(t.base_pins, *pins, x, y);
+    unchanged[i] = x > y ? 1 : 0;
+    if (unchanged[i] || !t.has_lambda) continue;
+    bool cancelled = false;
+    std::optional<std::vector<int>> path = Query(d, t, pc, x, y, ctx, cancelled);
+    if (cancelled) return CancelledError();
+    if (path) local[i] = std::move(*path);
+  }
   std::vector<SearchResult> results;
   for (size_t i = 0; i < tables_.size(); ++i) {
     const Tables& t = *tables_[i];
@@ -550,29 +566,25 @@ Result<Segmentation> PinEditSolver::SolveUnchecked(const std::vector<int>& pinne
       results.emplace_back();  // the rule's verdict: no search
       continue;
     }
-    const TaskContext sub = ctx.Sub(static_cast<double>(i) / tables_.size(),
-                                    static_cast<double>(i + 1) / tables_.size());
-    int x = 0, y = 0;
-    if (!t.stale) ChangedSpan(t.base_pins, *pins, x, y);
-    if (!t.stale && x > y) {
+    if (unchanged[i]) {
       results.push_back(t.base);
       ++counted.local;
       continue;
     }
-    if (!t.stale && t.has_lambda) {
-      bool cancelled = false;
-      std::optional<std::vector<int>> path = Query(d, t, pc, x, y, sub, cancelled);
-      if (cancelled) return CancelledError();
-      if (path) {
-        SearchResult r;
-        r.feasible = true;
-        r.certified_by_penalty = true;
-        r.boundaries = std::move(*path);
-        results.push_back(std::move(r));
-        ++counted.local;
-        continue;
-      }
+    const auto certified = std::find_if(local.begin(), local.end(), [&](const std::vector<int>& b) {
+      return static_cast<int>(b.size()) - 1 == t.q;
+    });
+    if (certified != local.end()) {
+      SearchResult r;
+      r.feasible = true;
+      r.certified_by_penalty = true;
+      r.boundaries = *certified;
+      results.push_back(std::move(r));
+      ++counted.local;
+      continue;
     }
+    const TaskContext sub = ctx.Sub(static_cast<double>(i) / tables_.size(),
+                                    static_cast<double>(i + 1) / tables_.size());
     Result<SearchResult> r = internal::FullSearch(d, t.q, *pins, sub);
     if (!r) return r.error();
     results.push_back(std::move(r).value());
