@@ -3,6 +3,7 @@
 // rebuilt from the written Models and curves equal to ours at every frame.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 
 #include "chain_clip.h"
@@ -276,6 +277,12 @@ TEST(FbxWriter, SaveClipWritesFbxAtomicallyAndNamesTheFile) {
   Status s = SaveClip(missing, clip);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().file, missing);
+  // A cancelled write leaves the file as it was and reports the cancel.
+  const std::atomic<bool> cancel{true};
+  s = SaveClip(path, testing::MakeChainClip(2, 10, 30.0), SaveOptions{{}, true, 6, {&cancel, {}}});
+  ASSERT_FALSE(s.ok());
+  EXPECT_TRUE(IsCancelledError(s.error()));
+  EXPECT_EQ(ReadFileBytes(path).value(), *bytes);
   // A scene the writer refuses names the output file and the reason.
   FbxScene bad = SmallScene();
   bad.frame_rate_hz = -1.0;
