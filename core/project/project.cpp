@@ -332,6 +332,24 @@ void ReadSynthesisEdits(Reader& r, const json& s, SynthesisSettings& out) {
   }
 }
 
+// "character": its path (resolved against the project folder) and its inline joint map.
+void ReadCharacter(Reader& r, const json& doc, const std::string& file_name,
+                   const std::string& project_dir, Project& project) {
+  const json* c = r.Object(doc, "character", "");
+  if (c == nullptr) return;
+  ProjectCharacter character;
+  r.String(*c, "path", "character.", character.path);
+  if (r.ok() && character.path.empty()) return r.Fail("character.path", "must name the file");
+  character.path = Resolve(character.path, project_dir);
+  if (r.ok() && c->contains("joint_map")) {
+    Result<JointMap> map =
+        ParseJointMap(c->at("joint_map").dump(), file_name, "character.joint_map.");
+    if (!map.ok()) return r.FailWith(map.error().message);
+    character.joint_map = std::move(*map);
+  }
+  if (r.ok()) project.character = std::move(character);
+}
+
 // 1-based line and column of a byte offset.
 std::pair<int, int> LineColumn(std::string_view text, std::size_t offset) {
   int line = 1, column = 1;
@@ -392,6 +410,18 @@ Status Project::Validate() const {
         return MakeError(where + ": pinned boundary " + std::to_string(pin) + " is negative");
     }
   }
+  if (character) {
+    if (character->path.empty()) return MakeError("the character has no file path");
+    if (character->joint_map) {
+      std::vector<std::string> targets;
+      for (const JointPair& pair : character->joint_map->pairs) targets.push_back(pair.target);
+      std::sort(targets.begin(), targets.end());
+      const auto twice = std::adjacent_find(targets.begin(), targets.end());
+      if (twice != targets.end()) {
+        return MakeError("the character's joint map maps target joint '" + *twice + "' twice");
+      }
+    }
+  }
   if (synthesis.output_frames < 0) return MakeError("output length must not be negative");
   if (Status s = CheckClipSize(synthesis.output_frames, 1, "the dance"); !s) {
     return MakeError("output length: " + s.error().message);
@@ -428,6 +458,17 @@ std::string SerializeProject(const Project& project, const std::string& project_
     pins.push_back({{"position", pin.position}, {"pattern", pin.pattern}});
   doc["synthesis"]["walk"]["pins"] = pins;
   if (project.music) doc["music"]["path"] = RelativeTo(project.music->path, project_dir);
+  if (project.character) {
+    json& character = doc["character"];
+    character["path"] = RelativeTo(project.character->path, project_dir);
+    if (project.character->joint_map) {
+      JointMap pairs_only = *project.character->joint_map;
+      pairs_only.unmapped_targets.clear();
+      json map = json::parse(JointMapJson(pairs_only), nullptr, false);
+      map.erase("unmapped_targets");
+      character["joint_map"] = std::move(map);
+    }
+  }
   // Invalid UTF-8 cannot be written as JSON; SaveProject refuses it first, other callers (the
   // editor's snapshots) get U+FFFD instead of an exception.
   return doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
@@ -513,6 +554,7 @@ Result<Project> ParseProject(std::string_view text, const std::string& file_name
       project.music->path = Resolve(project.music->path, project_dir);
     }
   }
+  if (r.ok() && doc.contains("character")) ReadCharacter(r, doc, file_name, project_dir, project);
   for (const SettingSpec& spec : PipelineSettingTable()) {
     if (!spec.access.music || project.music) ReadSetting(r, doc, spec, project);
   }
@@ -541,6 +583,16 @@ Status SaveProject(const std::string& path, const Project& project) {
     if (Status s = CheckUtf8(project.music->path, "the music file name"); !s)
       return MakeFileError(path, 0, 0, s.error().message);
   }
+  if (project.character) {
+    Status s = CheckUtf8(project.character->path, "the character file name");
+    if (s && project.character->joint_map) {
+      for (const JointPair& pair : project.character->joint_map->pairs) {
+        if (s) s = CheckUtf8(pair.source, "the joint map's source joint");
+        if (s) s = CheckUtf8(pair.target, "the joint map's target joint");
+      }
+    }
+    if (!s) return MakeFileError(path, 0, 0, s.error().message);
+  }
   const std::string dir = fs::absolute(fs::path(path)).parent_path().string();
   return WriteFileAtomically(path, SerializeProject(project, dir));
 }
@@ -558,6 +610,18 @@ std::vector<int> MissingTakes(const Project& project) {
     if (!fs::is_regular_file(project.takes[i].path, ec)) missing.push_back(static_cast<int>(i));
   }
   return missing;
+}
+
+bool MissingCharacter(const Project& project) {
+  if (!project.character) return false;
+  std::error_code ec;
+  return !fs::is_regular_file(project.character->path, ec);
+}
+
+std::string MissingCharacterMessage(const std::string& project_file, const Project& project) {
+  const std::string file = project.character ? project.character->path : std::string();
+  return project_file + ": the character '" + file +
+         "' was not found; the project opens without it";
 }
 
 bool IsProjectPath(const std::string& path) { return FileExtension(path) == "choros"; }

@@ -1,12 +1,15 @@
 // A Choros project: the takes (by path), every pipeline parameter, the user's edits and pins, the
-// seed and the music. Saved as JSON (.choros) with a schema version; take and music paths are
-// stored relative to the project file so a project folder can be moved as a whole.
+// seed, the music and the character. Saved as JSON (.choros) with a schema version; take, music
+// and character paths are stored relative to the project file so a project folder can be moved as
+// a whole.
 //
 // Validity rules (ParseProject checks them, Validate re-checks an in-memory project):
 //  - schema_version <= kProjectSchemaVersion (a newer file is refused, never half-read);
 //  - every setting passes ValidateSettings (settings.h); per-take boundaries are strictly
 //  increasing;
-//  - take paths are non-empty. Whether the files exist is not a validity rule (MissingTakes).
+//  - take paths and the character's path are non-empty; the character's joint map names no target
+//    twice. Whether the files exist is not a validity rule (MissingTakes, MissingCharacter), nor
+//    whether the map's joints exist (that needs both skeletons: CheckJointMap).
 #pragma once
 
 #include <optional>
@@ -17,6 +20,7 @@
 #include "core/analysis/segmentation.h"
 #include "core/base/result.h"
 #include "core/project/settings.h"
+#include "core/retarget/joint_map.h"
 #include "core/synthesis/synthesize.h"
 
 namespace choros {
@@ -38,10 +42,25 @@ struct ProjectTake {
   TakeEdits edits;
 };
 
+// The rigged character the dance is shown on and exported onto. On disk:
+//   "character": {"path": "chars/Knight.glb",
+//                 "joint_map": {"choros_joint_map": 1, "joints": [{"source": ..., "target": ...}]}}
+// The map is stored inline, in the format choros-cli's --map reads: it is part of the project's
+// editable state (undone, autosaved, compared for unsaved changes like every edit) and is small
+// (one entry per mapped joint), and a second file would have to be saved and moved with the
+// project. The editor's Save Map... writes the same text to a file for --map.
+struct ProjectCharacter {
+  std::string path;  // absolute while in memory; relative to the project folder on disk
+  // The user's mapping (no "joint_map" key = the automatic map, AutoMapJoints). unmapped_targets
+  // is not stored: it follows from the pairs and the character (ListUnmappedTargets).
+  std::optional<JointMap> joint_map;
+};
+
 // The settings (segmentation, synthesis, music: settings.h) plus the takes and their edits.
 struct Project : PipelineSettings {
   int schema_version = kProjectSchemaVersion;
   std::vector<ProjectTake> takes;
+  std::optional<ProjectCharacter> character;
 
   [[nodiscard]] Status Validate() const;
 };
@@ -64,6 +83,11 @@ std::string AutosavePath(const std::string& project_path, const std::string& rec
 
 // Indices of the takes whose files do not exist (the editor asks for their new place).
 std::vector<int> MissingTakes(const Project& project);
+// True when the project names a character whose file does not exist.
+bool MissingCharacter(const Project& project);
+// The message for a character file not found when `project_file` opens (the project opens
+// without it): "PROJECT: the character 'FILE' was not found; the project opens without it".
+std::string MissingCharacterMessage(const std::string& project_file, const Project& project);
 
 // True when `path` names a project file (by extension).
 bool IsProjectPath(const std::string& path);

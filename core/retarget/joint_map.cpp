@@ -616,37 +616,115 @@ std::string JointMapJson(const JointMap& map) {
   return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
-Result<JointMap> ReadJointMap(const std::string& path, const RigView& source,
-                              const RigView& target) {
-  Result<std::string> bytes = ReadFileBytes(path, 64ull << 20);
-  if (!bytes.ok()) return bytes.error();
-  nlohmann::json doc = nlohmann::json::parse(*bytes, nullptr, false);
-  if (doc.is_discarded()) return MakeFileError(path, 0, 0, "not valid JSON");
+Result<JointMap> ParseJointMap(std::string_view text, const std::string& file,
+                               const std::string& key_prefix) {
+  nlohmann::json doc = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
+  if (doc.is_discarded()) return MakeFileError(file, 0, 0, "not valid JSON");
   if (!doc.is_object() || !doc.contains("joints") || !doc["joints"].is_array()) {
-    return MakeFileError(path, 0, 0, "expected an object with a \"joints\" array");
+    if (key_prefix.empty()) {
+      return MakeFileError(file, 0, 0, "expected an object with a \"joints\" array");
+    }
+    return MakeFileError(file, 0, 0,
+                         "'" + key_prefix.substr(0, key_prefix.size() - 1) +
+                             "' must be an object with a \"joints\" array");
   }
   JointMap map;
   const nlohmann::json& joints = doc["joints"];
   for (size_t i = 0; i < joints.size(); ++i) {
     const nlohmann::json& j = joints[i];
-    const std::string entry = "joints[" + std::to_string(i) + "]: ";
+    const std::string entry = key_prefix + "joints[" + std::to_string(i) + "]: ";
     if (!j.is_object() || !j.contains("source") || !j.contains("target") ||
         !j["source"].is_string() || !j["target"].is_string()) {
-      return MakeFileError(path, 0, 0, entry + "expected {\"source\": NAME, \"target\": NAME}");
+      return MakeFileError(file, 0, 0, entry + "expected {\"source\": NAME, \"target\": NAME}");
     }
     JointPair p{j["source"].get<std::string>(), j["target"].get<std::string>(), ""};
     if (j.contains("role") && j["role"].is_string()) p.role = j["role"].get<std::string>();
     map.pairs.push_back(std::move(p));
   }
-  if (Status s = CheckJointMap(map, source, target, path); !s) return s.error();
+  return map;
+}
+
+void ListUnmappedTargets(JointMap& map, const RigView& target) {
   std::set<std::string> mapped;
   for (const JointPair& p : map.pairs) mapped.insert(p.target);
+  map.unmapped_targets.clear();
   for (int j = 0; j < target.size(); ++j) {
     if (target.usable[static_cast<size_t>(j)] &&
         mapped.count(target.names[static_cast<size_t>(j)]) == 0) {
       map.unmapped_targets.push_back(target.names[static_cast<size_t>(j)]);
     }
   }
+}
+
+namespace {
+
+// The role the target's structure gives each joint ("" where none, or when roles cannot be found).
+std::vector<std::string> TargetRoles(const RigView& target) {
+  std::vector<std::string> roles(static_cast<size_t>(target.size()));
+  Result<HumanoidRoles> found = FindHumanoidRoles(target);
+  if (!found.ok()) return roles;
+  for (int j = 0; j < target.size(); ++j) roles[static_cast<size_t>(j)] = found->RoleOf(j);
+  return roles;
+}
+
+}  // namespace
+
+std::vector<JointMapRow> JointMapTable(const JointMap& map, const RigView& target) {
+  const std::vector<std::string> roles = TargetRoles(target);
+  std::vector<JointMapRow> rows;
+  for (int j = 0; j < target.size(); ++j) {
+    if (!target.usable[static_cast<size_t>(j)]) continue;
+    JointMapRow row{target.names[static_cast<size_t>(j)], roles[static_cast<size_t>(j)], ""};
+    for (const JointPair& p : map.pairs) {
+      if (p.target != row.target) continue;
+      row.source = p.source;
+      if (!p.role.empty()) row.role = p.role;
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+JointMap WithJointPair(const JointMap& map, const std::string& target, const std::string& source,
+                       const RigView& target_rig) {
+  JointMap out;
+  std::string role;
+  for (const JointPair& p : map.pairs) {
+    if (p.target == target) {
+      role = p.role;
+      continue;
+    }
+    out.pairs.push_back(p);
+  }
+  if (!source.empty()) {
+    if (role.empty()) {
+      const auto at = std::find(target_rig.names.begin(), target_rig.names.end(), target);
+      if (at != target_rig.names.end()) {
+        role = TargetRoles(target_rig)[static_cast<size_t>(at - target_rig.names.begin())];
+      }
+    }
+    // In the target's joint order, so a map edited back to what it was reads the same.
+    const auto position = [&](const std::string& name) {
+      return std::find(target_rig.names.begin(), target_rig.names.end(), name) -
+             target_rig.names.begin();
+    };
+    const auto before = std::find_if(out.pairs.begin(), out.pairs.end(), [&](const JointPair& p) {
+      return position(p.target) > position(target);
+    });
+    out.pairs.insert(before, JointPair{source, target, role});
+  }
+  ListUnmappedTargets(out, target_rig);
+  return out;
+}
+
+Result<JointMap> ReadJointMap(const std::string& path, const RigView& source,
+                              const RigView& target) {
+  Result<std::string> bytes = ReadFileBytes(path, 64ull << 20);
+  if (!bytes.ok()) return bytes.error();
+  Result<JointMap> map = ParseJointMap(*bytes, path);
+  if (!map.ok()) return map.error();
+  if (Status s = CheckJointMap(*map, source, target, path); !s) return s.error();
+  ListUnmappedTargets(*map, target);
   return map;
 }
 

@@ -23,6 +23,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/base/result.h"
@@ -94,6 +95,28 @@ Status CheckJointMap(const JointMap& map, const RigView& source, const RigView& 
 
 // JSON text of a map, and the map of a JSON file (checked against the rigs).
 std::string JointMapJson(const JointMap& map);
+// The map in JSON text of the file format, not checked against any rig (CheckJointMap) and with
+// no unmapped_targets (ListUnmappedTargets). Errors name `file` and the entry, as
+// `key_prefix` + "joints[i]" ("character.joint_map." for a map inside a project).
+Result<JointMap> ParseJointMap(std::string_view text, const std::string& file,
+                               const std::string& key_prefix = "");
+// Sets map.unmapped_targets: the target's usable (deforming) joints that no pair maps to.
+void ListUnmappedTargets(JointMap& map, const RigView& target);
+
+// One row of a mapping table (the editor's joint map): a deforming target joint, its role (the
+// pair's, else the one the target's structure gives it, else "") and the source joint mapped onto
+// it ("" = unmapped), in the target's joint order.
+struct JointMapRow {
+  std::string target;
+  std::string role;
+  std::string source;
+};
+std::vector<JointMapRow> JointMapTable(const JointMap& map, const RigView& target);
+// The map with `target` taken from `source` ("" = unmapped), the role kept or taken from the
+// target's structure, and unmapped_targets listed again. A source already mapped elsewhere may map
+// onto several targets; a target is never mapped twice.
+JointMap WithJointPair(const JointMap& map, const std::string& target, const std::string& source,
+                       const RigView& target_rig);
 Result<JointMap> ReadJointMap(const std::string& path, const RigView& source,
                               const RigView& target);
 Status WriteJointMap(const std::string& path, const JointMap& map);
