@@ -196,7 +196,6 @@ TEST_F(InspectorTest, EveryLabelledTableEntryHasAWidgetThatAgreesWithTheTable) {
 TEST(InspectorDocument, EachWidgetChangesExactlyItsKeyInOneUndoStep) {
   Document document;
   Inspector inspector;
-  inspector.SetPatternCount(9);
   AnalysisBinding binding(&document, nullptr, nullptr, nullptr, &inspector);
   // The editor keeps the inspector in step with the document (EditController::RefreshInspector).
   QObject::connect(&document, &Document::settingsChanged, &inspector, [&] {
@@ -204,6 +203,7 @@ TEST(InspectorDocument, EachWidgetChangesExactlyItsKeyInOneUndoStep) {
   });
   document.SetSettings(WithMusic(), PipelineStage::kSynthesis);
   ASSERT_TRUE(inspector.settings() == document.settings());
+  inspector.SetPatternCount(9);  // as if segmented (the binding set the document's 0)
   QUndoStack* stack = document.undo_stack();
   for (const SettingSpec& spec : PipelineSettingTable()) {
     if (!spec.in_inspector()) continue;
@@ -215,6 +215,7 @@ TEST(InspectorDocument, EachWidgetChangesExactlyItsKeyInOneUndoStep) {
     EXPECT_EQ(stack->index(), steps + 1) << key << ": not one undo step";
     EXPECT_FALSE(spec.Get(before) == spec.Get(after)) << key << " did not change";
     for (const SettingSpec& other : PipelineSettingTable()) {
+      if (&other == &spec) continue;
       EXPECT_TRUE(other.Get(before) == other.Get(after))
           << "editing " << key << " changed " << other.key;
     }
