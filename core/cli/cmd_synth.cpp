@@ -81,6 +81,10 @@ nlohmann::json LoopReport(const Dance& dance, const WrittenDance& written, int a
   return {
       {"frames", dance.walk.frames},
       {"asked_frames", asked_frames > 0 ? nlohmann::json(asked_frames) : nlohmann::json(nullptr)},
+      // Why the loop lasts `frames` (walk.h, LoopLengthChoice); null beyond the searched horizon.
+      {"length_reason", dance.walk.loop_choice.lengths_tried > 0
+                            ? nlohmann::json(dance.walk.loop_choice.Reason(dance.walk.frames))
+                            : nlohmann::json(nullptr)},
       {"root_joint", written.clip.skeleton.joints[static_cast<size_t>(d.root_joint)].name},
       {"pivot", vector(d.pivot)},
       {"translation", vector(d.translation)},
@@ -306,8 +310,8 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
         dance.walk.frames,
         project->synthesis.output_frames > 0 &&
                 dance.walk.frames != project->synthesis.output_frames
-            ? (" (asked " + std::to_string(project->synthesis.output_frames) +
-               ": the nearest length a closed walk has)")
+            ? (" (asked " + std::to_string(project->synthesis.output_frames) + ": " +
+               dance.walk.loop_choice.Reason(dance.walk.frames) + ")")
                   .c_str()
             : "",
         d.translation.x(), d.translation.y(), d.translation.z(), d.heading_deg);

@@ -113,6 +113,82 @@ Status CheckPattern(const MotionGraph& graph, int pattern, const std::string& wh
   return Status::Ok();
 }
 
+// The loop lengths to try (LoopLengthChoice): every r a closed walk from `start` has
+// (closes[r][start]) within the window of `asked`, nearest first, the longer first on a tie.
+// Empty when no closed walk exists within the horizon.
+struct LoopSearch {
+  std::vector<int> lengths;
+  int window_frames = 0;
+};
+
+LoopSearch LoopLengthCandidates(const std::vector<std::vector<char>>& closes, int start, int asked,
+                                const PatternSet& patterns, const MotionGraph& graph) {
+  const int horizon = static_cast<int>(closes.size()) - 1;
+  LoopSearch search;
+  int nearest = -1;
+  for (int r = 1; r <= horizon; ++r) {
+    if (closes[static_cast<size_t>(r)][static_cast<size_t>(start)] &&
+        (nearest < 0 || std::abs(r - asked) <= std::abs(nearest - asked))) {
+      nearest = r;
+    }
+  }
+  if (nearest < 0) return search;
+  std::vector<int> lengths;
+  for (int u = 0; u < graph.node_count; ++u) {
+    if (!graph.excluded[u]) lengths.push_back(patterns.FramesOf(u));
+  }
+  std::sort(lengths.begin(), lengths.end());
+  const int median = lengths.empty() ? 0 : lengths[lengths.size() / 2];
+  search.window_frames = std::max(median / 2, std::abs(nearest - asked));
+  for (int r = std::max(1, asked - search.window_frames);
+       r <= std::min(horizon, asked + search.window_frames); ++r) {
+    if (closes[static_cast<size_t>(r)][static_cast<size_t>(start)]) search.lengths.push_back(r);
+  }
+  std::sort(search.lengths.begin(), search.lengths.end(), [asked](int a, int b) {
+    return std::abs(a - asked) != std::abs(b - asked) ? std::abs(a - asked) < std::abs(b - asked)
+                                                      : a > b;
+  });
+  return search;
+}
+
+int DistinctPatterns(const std::vector<int>& walk) {
+  std::vector<int> sorted = walk;
+  std::sort(sorted.begin(), sorted.end());
+  return static_cast<int>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+}
+
+// Walks every candidate length (`walk_to(frames, task)`) and keeps the walk with the most distinct
+// patterns; candidates come nearest first, so a tie keeps the nearer length. When no candidate can
+// be walked (pins in the way), the nearest one's error is returned.
+template <typename WalkTo>
+Result<Walk> ChooseLoop(const LoopSearch& search, int asked, const TaskContext& task,
+                        WalkTo&& walk_to) {
+  std::optional<Walk> best;
+  std::optional<Error> first_error;
+  LoopLengthChoice choice;
+  choice.asked_frames = asked;
+  choice.nearest_frames = search.lengths.front();
+  choice.window_frames = search.window_frames;
+  choice.lengths_tried = static_cast<int>(search.lengths.size());
+  const double count = static_cast<double>(search.lengths.size());
+  for (size_t i = 0; i < search.lengths.size(); ++i) {
+    Result<Walk> walk =
+        walk_to(search.lengths[i], task.Sub(static_cast<double>(i) / count, (i + 1) / count));
+    if (!walk.ok()) {
+      if (IsCancelledError(walk.error())) return walk.error();
+      if (!first_error) first_error = walk.error();
+      continue;
+    }
+    const int distinct = DistinctPatterns(walk->patterns);
+    if (i == 0) choice.nearest_patterns = distinct;
+    if (!best || distinct > DistinctPatterns(best->patterns)) best = std::move(*walk);
+  }
+  if (!best) return *first_error;
+  choice.chosen_patterns = DistinctPatterns(best->patterns);
+  best->loop_choice = choice;
+  task.Report(1.0);
+  return std::move(*best);
+}
 }  // namespace
 
 Status WalkSettings::Validate() const {
@@ -129,6 +205,26 @@ Status WalkSettings::Validate() const {
     return MakeError("two pins at walk position " + std::to_string(*twice));
   }
   return Status::Ok();
+}
+
+std::string LoopLengthChoice::Reason(long long chosen_frames) const {
+  if (lengths_tried == 0) {
+    return chosen_frames == asked_frames
+               ? "the asked length"
+               : "the nearest length the walk could close at (beyond the lengths searched)";
+  }
+  if (chosen_frames == asked_frames && chosen_frames == nearest_frames) {
+    return "the asked length";
+  }
+  if (chosen_frames == nearest_frames) {
+    return "the nearest length a closed walk has (" + std::to_string(lengths_tried) +
+           " lengths within " + std::to_string(window_frames) +
+           " frames tried, none plays more patterns)";
+  }
+  return "of the " + std::to_string(lengths_tried) + " lengths closed walks have within " +
+         std::to_string(window_frames) + " frames (half a median pattern) of the asked one, it " +
+         "plays the most patterns: " + std::to_string(chosen_patterns) + ", against " +
+         std::to_string(nearest_patterns) + " at " + std::to_string(nearest_frames) + " frames";
 }
 
 double SnakeScore(int out_degree, int visits, int failures) {
@@ -238,9 +334,9 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
   // Loop: closes[r][v] = a walk whose entry v starts with exactly r frames left ends exactly at
   // the output's end with a pattern that has an edge back to the start (natural lengths).
   // Beyond the horizon the graph is assumed flexible enough; within it (twice the output, so the
-  // nearest longer loop is seen too) the target length is rounded to the nearest one a closed
-  // walk reaches when the asked one is not.
-  long long target_frames = output_frames;
+  // nearest longer loop is seen too) the loop's length is chosen among the lengths closed walks
+  // have near the asked one (LoopLengthChoice, ChooseLoop).
+  LoopSearch loop_search;
   int loop_horizon = 0;
   std::vector<std::vector<char>> closes;
   if (settings.loop) {
@@ -278,17 +374,12 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
         closes[r][v] = ok ? 1 : 0;
       }
     }
-    if (output_frames <= loop_horizon && !closes[output_frames][*start]) {
-      int best = -1;
-      for (int r = 1; r <= loop_horizon; ++r) {
-        if (!closes[r][*start]) continue;
-        if (best < 0 || std::abs(r - output_frames) <= std::abs(best - output_frames)) best = r;
-      }
-      if (best < 0) {
+    if (output_frames <= loop_horizon) {
+      loop_search = LoopLengthCandidates(closes, *start, output_frames, patterns, graph);
+      if (loop_search.lengths.empty()) {
         return MakeError("no closed walk through the motion graph returns to pattern " +
                          std::to_string(*start));
       }
-      target_frames = best;
     }
   }
   // Nearest length within the loop horizon a closed walk starting with `v` reaches, or -1.
@@ -301,104 +392,114 @@ Result<Walk> SnakeWalk(const MotionGraph& graph, const PatternSet& patterns,
     return best;
   };
 
-  Walk walk;
-  walk.visits.assign(n, 0);
-  walk.failures.assign(n, 0);
-  int c = *start;
-  walk.patterns.push_back(c);
-  walk.visits[c] = 1;
-  if (end_pinned && !end_allows(output_frames, c)) {
-    return MakeError("the last pattern " + std::to_string(*settings.end_pattern) +
-                     " cannot end a dance of " + std::to_string(output_frames) +
-                     " frames that starts with pattern " + std::to_string(c));
-  }
-  long long covered = length_of(0, c);
-  size_t next_pin = 0;
-  std::vector<int> tied;
-  while (covered < target_frames) {
-    if (walk.patterns.size() % 1024 == 0) {
-      if (task.Cancelled()) return CancelledError();
-      task.Report(static_cast<double>(covered) / output_frames);
+  const std::mt19937_64 rng_after_start = rng;
+  auto walk_to = [&](long long target_frames, const TaskContext& walk_task) -> Result<Walk> {
+    std::mt19937_64 walk_rng = rng_after_start;
+    Walk walk;
+    walk.visits.assign(n, 0);
+    walk.failures.assign(n, 0);
+    int c = *start;
+    walk.patterns.push_back(c);
+    walk.visits[c] = 1;
+    if (end_pinned && !end_allows(output_frames, c)) {
+      return MakeError("the last pattern " + std::to_string(*settings.end_pattern) +
+                       " cannot end a dance of " + std::to_string(output_frames) +
+                       " frames that starts with pattern " + std::to_string(c));
     }
-    const size_t entry = walk.patterns.size();
-    if (graph.out[c].empty()) {
-      return MakeError("pattern " + std::to_string(c) +
-                       " has no outgoing edge; the motion graph is not strongly connected");
-    }
-    int chosen = -1;
-    const bool pinned = next_pin < pins.size();
-    const int remaining = pinned ? pins[next_pin].position - static_cast<int>(entry) + 1 : 0;
-    // Tight: the pin is exactly as many hops away as steps remain; follow the cheapest such path.
-    if (pinned && pin_trees[next_pin].hops[c] >= remaining) chosen = pin_trees[next_pin].next[c];
-    if (chosen < 0) {
-      double best = -1.0;
-      tied.clear();
-      for (int e : graph.out[c]) {
-        const int q = graph.edges[e].to;
-        if (pinned && !pin_reach[next_pin].at(remaining - 1)[static_cast<size_t>(q)]) continue;
-        if (!pinned && !end_allows(output_frames - covered, q)) continue;
-        const long long left = target_frames - covered;
-        if (settings.loop && left <= loop_horizon && !closes[static_cast<size_t>(left)][q])
-          continue;
-        const double score = SnakeScore(graph.out_degree(q), walk.visits[q], walk.failures[q]);
-        if (score > best * (1.0 + 1e-12)) {
-          best = score;
-          tied.assign(1, e);
-        } else if (score >= best * (1.0 - 1e-12)) {
-          tied.push_back(e);
-        }
+    long long covered = length_of(0, c);
+    size_t next_pin = 0;
+    std::vector<int> tied;
+    while (covered < target_frames) {
+      if (walk.patterns.size() % 1024 == 0) {
+        if (walk_task.Cancelled()) return CancelledError();
+        walk_task.Report(static_cast<double>(covered) / output_frames);
       }
-      if (tied.empty() && settings.loop && !pinned) {
-        // No successor closes the loop at the length asked: round it to the nearest one a
-        // successor's closed walk reaches.
-        int best_left = -1;
-        const long long left = target_frames - covered;
+      const size_t entry = walk.patterns.size();
+      if (graph.out[c].empty()) {
+        return MakeError("pattern " + std::to_string(c) +
+                         " has no outgoing edge; the motion graph is not strongly connected");
+      }
+      int chosen = -1;
+      const bool pinned = next_pin < pins.size();
+      const int remaining = pinned ? pins[next_pin].position - static_cast<int>(entry) + 1 : 0;
+      // Tight: the pin is exactly as many hops away as steps remain; follow the cheapest such path.
+      if (pinned && pin_trees[next_pin].hops[c] >= remaining) chosen = pin_trees[next_pin].next[c];
+      if (chosen < 0) {
+        double best = -1.0;
+        tied.clear();
         for (int e : graph.out[c]) {
-          const int r = nearest_close(left, graph.edges[e].to);
-          if (r < 0) continue;
-          if (best_left < 0 || std::abs(r - left) < std::abs(best_left - left)) {
-            best_left = r;
+          const int q = graph.edges[e].to;
+          if (pinned && !pin_reach[next_pin].at(remaining - 1)[static_cast<size_t>(q)]) continue;
+          if (!pinned && !end_allows(output_frames - covered, q)) continue;
+          const long long left = target_frames - covered;
+          if (settings.loop && left <= loop_horizon && !closes[static_cast<size_t>(left)][q])
+            continue;
+          const double score = SnakeScore(graph.out_degree(q), walk.visits[q], walk.failures[q]);
+          if (score > best * (1.0 + 1e-12)) {
+            best = score;
             tied.assign(1, e);
+          } else if (score >= best * (1.0 - 1e-12)) {
+            tied.push_back(e);
           }
         }
-        if (best_left > 0) target_frames = covered + best_left;
+        if (tied.empty() && settings.loop && !pinned) {
+          // No successor closes the loop at the length asked: round it to the nearest one a
+          // successor's closed walk reaches.
+          int best_left = -1;
+          const long long left = target_frames - covered;
+          for (int e : graph.out[c]) {
+            const int r = nearest_close(left, graph.edges[e].to);
+            if (r < 0) continue;
+            if (best_left < 0 || std::abs(r - left) < std::abs(best_left - left)) {
+              best_left = r;
+              tied.assign(1, e);
+            }
+          }
+          if (best_left > 0) target_frames = covered + best_left;
+        }
+        if (tied.empty()) return MakeError("the walk is stuck at pattern " + std::to_string(c));
+        if (settings.tie_break == TieBreak::kSeededRandom) {
+          chosen = graph.edges[tied[walk_rng() % tied.size()]].to;
+        } else {
+          // out[c] is sorted by (cost, target): the first tied edge is the cheapest.
+          chosen = graph.edges[tied.front()].to;
+        }
       }
-      if (tied.empty()) return MakeError("the walk is stuck at pattern " + std::to_string(c));
-      if (settings.tie_break == TieBreak::kSeededRandom) {
-        chosen = graph.edges[tied[rng() % tied.size()]].to;
-      } else {
-        // out[c] is sorted by (cost, target): the first tied edge is the cheapest.
-        chosen = graph.edges[tied.front()].to;
+      if (walk.visits[chosen] > 0) ++walk.failures[c];
+      ++walk.visits[chosen];
+      c = chosen;
+      walk.patterns.push_back(c);
+      covered += length_of(entry, c);
+      if (pinned && static_cast<int>(entry) == pins[next_pin].position) ++next_pin;
+    }
+    if (next_pin < pins.size()) {
+      return MakeError("the output ends before walk position " +
+                       std::to_string(pins[next_pin].position) + " (pinned to pattern " +
+                       std::to_string(pins[next_pin].pattern) + ")");
+    }
+    if (end_pinned && walk.patterns.back() != *settings.end_pattern) {
+      return MakeError("the last pattern " + std::to_string(*settings.end_pattern) +
+                       " cannot end a dance of " + std::to_string(output_frames) +
+                       " frames here; try another length or start");
+    }
+    if (settings.loop) {
+      bool closed = false;
+      for (int e : graph.out[walk.patterns.back()]) closed = closed || graph.edges[e].to == *start;
+      if (!closed || covered != target_frames) {
+        return MakeError("the loop cannot return to pattern " + std::to_string(*start) +
+                         " with these pins; try another length or start");
       }
     }
-    if (walk.visits[chosen] > 0) ++walk.failures[c];
-    ++walk.visits[chosen];
-    c = chosen;
-    walk.patterns.push_back(c);
-    covered += length_of(entry, c);
-    if (pinned && static_cast<int>(entry) == pins[next_pin].position) ++next_pin;
+    walk.frames = covered;
+    walk_task.Report(1.0);
+    return walk;
+  };
+  if (loop_search.lengths.empty()) {
+    Result<Walk> plain = walk_to(output_frames, task);
+    if (plain.ok() && settings.loop) plain->loop_choice.asked_frames = output_frames;
+    return plain;
   }
-  if (next_pin < pins.size()) {
-    return MakeError("the output ends before walk position " +
-                     std::to_string(pins[next_pin].position) + " (pinned to pattern " +
-                     std::to_string(pins[next_pin].pattern) + ")");
-  }
-  if (end_pinned && walk.patterns.back() != *settings.end_pattern) {
-    return MakeError("the last pattern " + std::to_string(*settings.end_pattern) +
-                     " cannot end a dance of " + std::to_string(output_frames) +
-                     " frames here; try another length or start");
-  }
-  if (settings.loop) {
-    bool closed = false;
-    for (int e : graph.out[walk.patterns.back()]) closed = closed || graph.edges[e].to == *start;
-    if (!closed || covered != target_frames) {
-      return MakeError("the loop cannot return to pattern " + std::to_string(*start) +
-                       " with these pins; try another length or start");
-    }
-  }
-  walk.frames = covered;
-  task.Report(1.0);
-  return walk;
+  return ChooseLoop(loop_search, output_frames, task, walk_to);
 }
 
 }  // namespace choros

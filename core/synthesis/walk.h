@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/base/result.h"
@@ -39,12 +40,31 @@ struct WalkSettings {
   // can be filled by a walk ending with it (exact for natural pattern lengths).
   std::optional<int> end_pattern;
   // A closed loop: the entries, each at its own length, cover the output exactly and the last
-  // pattern has an edge back to the first, so the dance can repeat through a graph edge. When no
-  // closed walk of whole patterns lasts exactly output_frames, the nearest length one reaches is
-  // used (the longer on a tie; Walk::frames says which). Not with end_pattern or entry lengths.
+  // pattern has an edge back to the first, so the dance can repeat through a graph edge. Its
+  // length is chosen among the lengths closed walks have near output_frames (LoopLengthChoice):
+  // the one whose walk plays the most distinct patterns, the nearest (then the longer) on a tie.
+  // Walk::frames says which. Not with end_pattern or entry lengths.
   bool loop = false;
   [[nodiscard]] Status Validate() const;
   friend bool operator==(const WalkSettings&, const WalkSettings&) = default;
+};
+
+// How a loop's length was chosen. A closed walk of whole patterns rarely lasts exactly the asked
+// length, and the nearest length one has can be reachable only through a few patterns (a dance
+// of 47-49 frame patterns asked for 600 frames: 588 = twelve 49-frame patterns). So every length
+// a closed walk has within `window_frames` of the asked one is walked, and the walk that plays the
+// most distinct patterns wins. The window is half the median pattern length: rounding to whole
+// patterns of equal length already moves a loop that far, so the choice never costs more length
+// than the rounding does; it widens to the nearest length when none lies closer.
+struct LoopLengthChoice {
+  long long asked_frames = 0;
+  long long nearest_frames = 0;  // the nearest length a closed walk has (the longer on a tie)
+  int nearest_patterns = 0;      // distinct patterns the walk of that length plays
+  int window_frames = 0;
+  int lengths_tried = 0;  // closed-walk lengths within the window
+  int chosen_patterns = 0;
+  // "the asked length", "the nearest length a closed walk has", or why another one won.
+  [[nodiscard]] std::string Reason(long long chosen_frames) const;
 };
 
 struct Walk {
@@ -52,6 +72,8 @@ struct Walk {
   std::vector<int> visits;    // M(q) at the end, per node
   std::vector<int> failures;  // F(q) at the end, per node
   long long frames = 0;       // frames the entries cover (a loop: exactly its length)
+  // A loop within the searched horizon: how its length was chosen (lengths_tried == 0 otherwise).
+  LoopLengthChoice loop_choice;
 };
 
 // Walks until the entries cover at least `output_frames` frames. Entry i lasts

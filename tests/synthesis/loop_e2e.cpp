@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -66,7 +67,8 @@ void ExpectLoopShape(const Dance& dance, int asked_frames) {
   EXPECT_TRUE(dance.looped);
   EXPECT_EQ(dance.clip.frame_count(), dance.walk.frames);
   EXPECT_EQ(walk.front(), walk.back());  // the first pattern's two halves
-  // The asked length when a closed walk lasts it, else the nearest (brute force).
+  // A length a closed walk has (brute force), within the window of the asked one: half a median
+  // pattern, or out to the nearest closed length when none lies closer.
   const std::vector<char> closed =
       testing::ClosedLoopLengths(dance.graph, dance.patterns, walk.front(), 3 * asked_frames);
   int nearest = -1;
@@ -76,7 +78,19 @@ void ExpectLoopShape(const Dance& dance, int asked_frames) {
       nearest = r;
     }
   }
-  EXPECT_EQ(dance.clip.frame_count(), nearest);
+  std::vector<int> lengths;
+  for (int p = 0; p < dance.patterns.size(); ++p) lengths.push_back(dance.patterns.FramesOf(p));
+  std::sort(lengths.begin(), lengths.end());
+  const int window = std::max(lengths[lengths.size() / 2] / 2, std::abs(nearest - asked_frames));
+  const LoopLengthChoice& choice = dance.walk.loop_choice;
+  if (choice.lengths_tried > 0) {  // else beyond the searched horizon: the walk rounds as it goes
+    EXPECT_EQ(choice.nearest_frames, nearest);
+    EXPECT_EQ(choice.window_frames, window);
+  }
+  ASSERT_LT(dance.clip.frame_count(), static_cast<int>(closed.size()));
+  EXPECT_TRUE(closed[static_cast<size_t>(dance.clip.frame_count())]);
+  EXPECT_LE(std::abs(dance.clip.frame_count() - asked_frames), window);
+  EXPECT_GE(choice.chosen_patterns, choice.nearest_patterns);
   for (size_t i = 1; i < walk.size(); ++i) {
     EXPECT_TRUE(dance.graph.HasEdge(walk[i - 1], walk[i]));  // the last: the cycle's wrap edge
   }
@@ -102,6 +116,70 @@ Result<Dance> SampleLoop(int periods, int takes, int extra, SynthesisSettings se
   settings.output_frames = takes * source->clip.frame_count() + extra;
   settings.walk.loop = true;
   return SynthesizeDance({source->clip}, {boundaries}, settings, {});
+}
+
+// Every BVH take under ../shared/data, sorted; empty when the data is absent.
+std::vector<std::string> SharedTakes() {
+  std::vector<std::string> takes;
+  const fs::path root = fs::path(CHOROS_SHARED_DIR) / "data";
+  if (!fs::exists(root)) return takes;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".bvh") {
+      takes.push_back(entry.path().string());
+    }
+  }
+  std::sort(takes.begin(), takes.end());
+  return takes;
+}
+
+// Calls `measure(name, clip, boundaries)` for every shared take the default segmentation cuts;
+// returns how many.
+template <typename Measure>
+int ForEachSegmentedTake(const std::vector<std::string>& takes, Measure&& measure) {
+  int count = 0;
+  for (const std::string& path : takes) {
+    Result<Clip> clip = LoadClip(path);
+    EXPECT_TRUE(clip.ok()) << (clip.ok() ? "" : clip.error().message);
+    if (!clip.ok()) continue;
+    Result<Segmentation> segmentation = SegmentClip(*clip, SegmentationSettings{}, {});
+    if (!segmentation.ok()) continue;
+    const std::string name = fs::path(path).stem().string();
+    SCOPED_TRACE(name);
+    measure(name, *clip, segmentation->boundaries);
+    ++count;
+  }
+  return count;
+}
+
+// Coverage of a 20 s loop and of a 20 s dance (no loop) of `clip` cut at `boundaries`, seed 1.
+struct CoverageFigures {
+  double loop = 0.0;
+  double nearest = 0.0;  // the walk at the nearest closed length (the choice before coverage)
+  double dance = 0.0;
+  int loop_frames = 0;
+  int patterns = 0;
+  std::string reason;
+};
+
+CoverageFigures MeasureCoverage(const Clip& clip, const std::vector<int>& boundaries) {
+  CoverageFigures out;
+  SynthesisSettings settings;
+  settings.output_frames = static_cast<int>(std::lround(20.0 * clip.frame_rate_hz));
+  settings.walk.seed = 1;
+  Result<Dance> dance = SynthesizeDance({clip}, {boundaries}, settings, {});
+  EXPECT_TRUE(dance.ok()) << (dance.ok() ? "" : dance.error().message);
+  settings.walk.loop = true;
+  Result<Dance> loop = SynthesizeDance({clip}, {boundaries}, settings, {});
+  EXPECT_TRUE(loop.ok()) << (loop.ok() ? "" : loop.error().message);
+  if (!dance.ok() || !loop.ok()) return out;
+  out.dance = dance->metrics.coverage;
+  out.loop = loop->metrics.coverage;
+  out.nearest =
+      static_cast<double>(loop->walk.loop_choice.nearest_patterns) / loop->patterns.size();
+  out.loop_frames = loop->clip.frame_count();
+  out.patterns = loop->patterns.size();
+  out.reason = loop->walk.loop_choice.Reason(loop->walk.frames);
+  return out;
 }
 
 }  // namespace
@@ -153,32 +231,19 @@ TEST(RepeatLoop, EveryRepetitionIsTheFirstMovedByTheDisplacement) {
 }
 
 TEST(FidelityRealTakes, LoopWrapIsAsSmoothAsTheOtherSeams) {
-  std::vector<std::string> takes;
-  const fs::path root = fs::path(CHOROS_SHARED_DIR) / "data";
-  if (!fs::exists(root)) GTEST_SKIP() << "shared data not available";
-  for (const auto& entry : fs::recursive_directory_iterator(root)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".bvh") {
-      takes.push_back(entry.path().string());
-    }
-  }
-  std::sort(takes.begin(), takes.end());
+  const std::vector<std::string> takes = SharedTakes();
+  if (takes.empty()) GTEST_SKIP() << "shared data not available";
   std::printf(
       "| take | frames asked / loop | wrap jump | worst other jump | wrap accel | worst other "
       "accel | seam speed once / twice | seam accel once / twice | travel per loop (units) | "
       "turn per loop deg |\n");
-  int measured = 0;
-  for (const std::string& path : takes) {
-    Result<Clip> clip = LoadClip(path);
-    ASSERT_TRUE(clip.ok()) << clip.error().message;
-    Result<Segmentation> segmentation = SegmentClip(*clip, SegmentationSettings{}, {});
-    if (!segmentation.ok()) continue;
-    const std::string name = fs::path(path).stem().string();
-    SCOPED_TRACE(name);
+  const int measured = ForEachSegmentedTake(takes, [](const std::string& name, const Clip& take,
+                                                      const std::vector<int>& boundaries) {
     SynthesisSettings settings;
-    settings.output_frames = static_cast<int>(std::lround(20.0 * clip->frame_rate_hz));
+    settings.output_frames = static_cast<int>(std::lround(20.0 * take.frame_rate_hz));
     settings.walk.seed = 1;
     settings.walk.loop = true;
-    Result<Dance> dance = SynthesizeDance({*clip}, {segmentation->boundaries}, settings, {});
+    Result<Dance> dance = SynthesizeDance({take}, {boundaries}, settings, {});
     ASSERT_TRUE(dance.ok()) << dance.error().message;
     ExpectLoopShape(*dance, settings.output_frames);
     const FidelityReport once =
@@ -192,7 +257,6 @@ TEST(FidelityRealTakes, LoopWrapIsAsSmoothAsTheOtherSeams) {
         once.seam_speed_ratio, twice.fidelity.seam_speed_ratio, once.seam_acceleration_ratio,
         twice.fidelity.seam_acceleration_ratio, dance->loop.translation.norm(),
         dance->loop.heading_deg);
-    ++measured;
     // The wrap plays the recording on: no rougher than the recording or than the dance's other
     // seams; the loop played twice is judged like the loop once.
     EXPECT_LE(twice.wrap.pose_jump_ratio, std::max(1.1, twice.worst_jump));
@@ -200,13 +264,60 @@ TEST(FidelityRealTakes, LoopWrapIsAsSmoothAsTheOtherSeams) {
     EXPECT_LE(twice.fidelity.seam_speed_ratio, once.seam_speed_ratio * 1.02 + 1e-9);
     EXPECT_LE(twice.fidelity.seam_acceleration_ratio, once.seam_acceleration_ratio * 1.02 + 1e-9);
     EXPECT_LE(twice.fidelity.knee_speed_ratio, once.knee_speed_ratio * 1.02 + 1e-9);
-  }
+  });
   EXPECT_GT(measured, 10);
 }
 
 }  // namespace choros
 
 namespace choros {
+
+// A loop's length is chosen among the lengths near the asked one for the patterns its walk plays
+// (LoopLengthChoice). On the built-in sample (16 patterns of 47-49 frames, segmented as
+// choros-cli does) the nearest 20 s loop, 611 frames = thirteen 47-frame patterns, repeated one
+// pattern (coverage 0.06). A 20 s dance without --loop plays 13 patterns, 8 of them distinct
+// (0.5): the loop must come within 80 % of that.
+TEST(LoopCoverage, SampleDanceLoopPlaysAsManyPatternsAsADanceOfItsLength) {
+  Result<SampleDance> sample = GenerateSampleDance({});
+  ASSERT_TRUE(sample.ok()) << sample.error().message;
+  Result<Segmentation> segmentation = SegmentClip(sample->clip, SegmentationSettings{}, {});
+  ASSERT_TRUE(segmentation.ok()) << segmentation.error().message;
+  const CoverageFigures figures = MeasureCoverage(sample->clip, segmentation->boundaries);
+  std::printf(
+      "sample: %d patterns, 20 s loop %d frames, coverage %.3f (nearest length %.3f, "
+      "dance %.3f): %s\n",
+      figures.patterns, figures.loop_frames, figures.loop, figures.nearest, figures.dance,
+      figures.reason.c_str());
+  EXPECT_GE(figures.loop, 0.8 * figures.dance);
+  EXPECT_GT(figures.loop, 2.0 * figures.nearest);
+  EXPECT_LE(std::abs(figures.loop_frames - 600), 24);  // half a 48-frame pattern
+}
+
+// The same on every real take in ../shared/data: a 20 s loop plays at least 80 % of the patterns a
+// 20 s dance does.
+TEST(LoopCoverage, RealTakeLoopsPlayAsManyPatternsAsADanceOfTheirLength) {
+  const std::vector<std::string> takes = SharedTakes();
+  if (takes.empty()) GTEST_SKIP() << "shared data not available";
+  std::printf(
+      "| take | patterns | loop frames (asked 20 s) | coverage at the nearest length | loop "
+      "coverage | dance coverage | why |\n");
+  double worst_ratio = 1e9;
+  const int measured = ForEachSegmentedTake(
+      takes, [&](const std::string& name, const Clip& take, const std::vector<int>& boundaries) {
+        const CoverageFigures figures = MeasureCoverage(take, boundaries);
+        std::printf("| %s | %d | %d | %.3f | %.3f | %.3f | %s |\n", name.c_str(), figures.patterns,
+                    figures.loop_frames, figures.nearest, figures.loop, figures.dance,
+                    figures.reason.c_str());
+        if (figures.dance > 0) worst_ratio = std::min(worst_ratio, figures.loop / figures.dance);
+        // A loop is a dance of about the same length that must also close: it may lose a pattern or
+        // two of a dozen to that, not more (at the nearest length 61_01 played 9 of 12, 0.75, and
+        // dataset-1_walk_normal_001 3 of 6).
+        EXPECT_GE(figures.loop, 0.8 * figures.dance);
+        EXPECT_GE(figures.loop, figures.nearest);
+      });
+  std::printf("worst loop / dance coverage: %.3f\n", worst_ratio);
+  EXPECT_GT(measured, 10);
+}
 
 TEST(LoopEndToEnd, WrittenLoopsCarryTheirRootMotionAsEnginesExpect) {
   SynthesisSettings settings;

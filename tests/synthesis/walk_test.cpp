@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+#include <cstdio>
 #include <random>
 #include <set>
 
@@ -237,12 +240,48 @@ PatternSet PatternsOfLengths(const std::vector<int>& lengths) {
   return BuildPatternSet({testing::TinyClip(boundaries.back())}, {boundaries}).value();
 }
 
+// Brute force over (frames covered, last pattern, patterns played so far): the most distinct
+// patterns any closed walk from `start` plays, per length r <= limit (-1: no closed walk).
+// Patterns <= 10.
+std::vector<int> MostPatternsPerLoopLength(const MotionGraph& g, const PatternSet& patterns,
+                                           int start, int limit) {
+  const int n = g.node_count;
+  const size_t masks = size_t{1} << n;
+  std::vector<std::vector<std::vector<char>>> reach(
+      static_cast<size_t>(limit) + 1,
+      std::vector<std::vector<char>>(static_cast<size_t>(n), std::vector<char>(masks, 0)));
+  if (patterns.FramesOf(start) <= limit) reach[patterns.FramesOf(start)][start][1u << start] = 1;
+  std::vector<int> most(static_cast<size_t>(limit) + 1, -1);
+  for (int r = 1; r <= limit; ++r) {
+    for (int v = 0; v < n; ++v) {
+      for (size_t mask = 0; mask < masks; ++mask) {
+        if (!reach[r][v][mask]) continue;
+        for (int e : g.out[v]) {
+          const int w = g.edges[e].to;
+          if (w == start) most[r] = std::max(most[r], std::popcount(mask));
+          const int next = r + patterns.FramesOf(w);
+          if (next <= limit) reach[next][w][mask | (size_t{1} << w)] = 1;
+        }
+      }
+    }
+  }
+  return most;
+}
+
+int MedianPatternFrames(const PatternSet& patterns) {
+  std::vector<int> lengths;
+  for (int p = 0; p < patterns.size(); ++p) lengths.push_back(patterns.FramesOf(p));
+  std::sort(lengths.begin(), lengths.end());
+  return lengths[lengths.size() / 2];
+}
+
 }  // namespace
 
-TEST(SnakeWalkLoop, ClosesThroughAnEdgeAtTheExactLengthOrTheNearest) {
+TEST(SnakeWalkLoop, ClosesThroughAnEdgeAtALengthNearTheAskedOne) {
   const std::vector<int> lengths{9, 10, 11, 10, 12, 8, 10, 11};
   const PatternSet patterns = PatternsOfLengths(lengths);
-  int exact = 0, rounded = 0;
+  const int half_pattern = MedianPatternFrames(patterns) / 2;
+  int exact = 0, rounded = 0, moved_for_patterns = 0, best_of_all = 0, searched = 0;
   for (unsigned seed = 1; seed <= 12; ++seed) {
     GraphSettings graph_settings;
     graph_settings.max_degree = 2;
@@ -265,25 +304,96 @@ TEST(SnakeWalkLoop, ClosesThroughAnEdgeAtTheExactLengthOrTheNearest) {
       EXPECT_TRUE(g->HasEdge(walk->patterns.back(), walk->patterns.front()));  // the wrap
       const std::vector<char> closed =
           testing::ClosedLoopLengths(*g, patterns, *settings.start_pattern, 2 * frames + 200);
-      if (closed[static_cast<size_t>(frames)]) {
-        EXPECT_EQ(walk->frames, frames);
-        ++exact;
-      } else if (frames <= 100) {
-        // Within the horizon: the nearest length any closed walk has (the longer on a tie).
-        int nearest = -1;
-        for (int r = 1; r < static_cast<int>(closed.size()); ++r) {
-          if (closed[static_cast<size_t>(r)] &&
-              (nearest < 0 || std::abs(r - frames) <= std::abs(nearest - frames))) {
-            nearest = r;
-          }
+      // The nearest length any closed walk has (the longer on a tie), by brute force.
+      int nearest = -1;
+      for (int r = 1; r < static_cast<int>(closed.size()); ++r) {
+        if (closed[static_cast<size_t>(r)] &&
+            (nearest < 0 || std::abs(r - frames) <= std::abs(nearest - frames))) {
+          nearest = r;
         }
-        EXPECT_EQ(walk->frames, nearest);
-        ++rounded;
+      }
+      const int window = std::max(half_pattern, std::abs(nearest - frames));
+      ASSERT_TRUE(closed[static_cast<size_t>(walk->frames)]);
+      EXPECT_LE(std::abs(walk->frames - frames), window);
+      const LoopLengthChoice& choice = walk->loop_choice;
+      if (choice.lengths_tried == 0) {
+        // Beyond the searched horizon (4 x the longest pattern x the patterns): the graph is
+        // taken to be flexible enough there, and the asked length is met.
+        EXPECT_GT(frames, 4 * 12 * 8);
+        if (closed[static_cast<size_t>(frames)]) {
+          EXPECT_EQ(walk->frames, frames);
+          ++exact;
+        }
+        continue;
+      }
+      EXPECT_EQ(choice.asked_frames, frames);
+      EXPECT_EQ(choice.nearest_frames, nearest);
+      EXPECT_EQ(choice.window_frames, window);
+      const int distinct =
+          static_cast<int>(std::set<int>(walk->patterns.begin(), walk->patterns.end()).size());
+      EXPECT_EQ(choice.chosen_patterns, distinct);
+      EXPECT_GE(choice.chosen_patterns, choice.nearest_patterns);  // never fewer than the nearest
+      if (walk->frames == nearest) {
+        EXPECT_EQ(choice.chosen_patterns, choice.nearest_patterns);
+        ++(closed[static_cast<size_t>(frames)] ? exact : rounded);
+      } else {
+        EXPECT_GT(choice.chosen_patterns, choice.nearest_patterns);  // moved only to play more
+        ++moved_for_patterns;
+      }
+      if (frames <= 100) {
+        // Against every closed walk within the window: how close the snake's choice comes.
+        const std::vector<int> most =
+            MostPatternsPerLoopLength(*g, patterns, *settings.start_pattern, frames + window);
+        int best = 0;
+        for (int r = std::max(1, frames - window); r <= frames + window; ++r) {
+          best = std::max(best, most[static_cast<size_t>(r)]);
+        }
+        EXPECT_GE(most[static_cast<size_t>(walk->frames)], distinct);
+        best_of_all += distinct == best ? 1 : 0;
+        ++searched;
       }
     }
   }
-  EXPECT_GT(exact, 20);
+  std::printf(
+      "loops: %d at the asked length, %d at the nearest, %d moved to play more patterns; "
+      "%d of %d short loops play as many patterns as the best closed walk in the window\n",
+      exact, rounded, moved_for_patterns, best_of_all, searched);
+  EXPECT_GT(exact, 10);
   EXPECT_GT(rounded, 5);  // 7 frames is shorter than any pattern
+  EXPECT_GT(moved_for_patterns, 0);
+  EXPECT_GE(best_of_all, searched * 3 / 4);
+}
+
+// The sample dance's case in small: from pattern 0 (12 frames) with three 10-frame patterns, 48
+// frames close only as 0 0 0 0 (one pattern); 52 = 12 + 4 x 10 plays all four, 4 frames away
+// (within half a median pattern, 5), 44 = 2 x 12 + 2 x 10 three and 46 = 3 x 12 + 10 two.
+TEST(SnakeWalkLoop, PrefersANearbyLengthThatPlaysMorePatterns) {
+  std::vector<GraphEdge> edges;
+  for (int u = 0; u < 4; ++u) {
+    for (int v = 0; v < 4; ++v) edges.push_back({u, v, 1.0 + 0.1 * u + 0.01 * v});
+  }
+  const MotionGraph g = MakeGraph(4, edges);
+  const PatternSet patterns = PatternsOfLengths({12, 10, 10, 10});
+  WalkSettings settings;
+  settings.start_pattern = 0;
+  settings.loop = true;
+  Result<Walk> walk = SnakeWalk(g, patterns, settings, 48, {}, {});
+  ASSERT_TRUE(walk.ok()) << walk.error().message;
+  EXPECT_EQ(walk->frames, 52);
+  EXPECT_EQ(std::set<int>(walk->patterns.begin(), walk->patterns.end()).size(), 4u);
+  EXPECT_TRUE(g.HasEdge(walk->patterns.back(), 0));
+  const LoopLengthChoice& choice = walk->loop_choice;
+  EXPECT_EQ(choice.nearest_frames, 48);
+  EXPECT_EQ(choice.nearest_patterns, 1);
+  EXPECT_EQ(choice.chosen_patterns, 4);
+  EXPECT_EQ(choice.window_frames, 5);
+  EXPECT_EQ(choice.Reason(walk->frames),
+            "of the 4 lengths closed walks have within 5 frames (half a median pattern) of the "
+            "asked one, it plays the most patterns: 4, against 1 at 48 frames");
+  // Seeded: the same settings give the same loop.
+  Result<Walk> again = SnakeWalk(g, patterns, settings, 48, {}, {});
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->patterns, walk->patterns);
 }
 
 TEST(SnakeWalkLoop, EqualPatternsRoundToWholePeriods) {
