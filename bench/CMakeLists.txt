@@ -3,6 +3,7 @@ set(bench_sources
   bench_bvh.cpp
   bench_retarget.cpp
   bench_segmentation.cpp
+  bench_segmentation_cache.cpp
   bench_segmentation_long.cpp
   bench_synthesis.cpp
   bench_synthesis_many_takes.cpp
