@@ -2,6 +2,8 @@
 set(ui_sources
   commands/boundary_limits.cpp
   commands/boundary_limits.h
+  commands/character_commands.cpp
+  commands/character_commands.h
   commands/document_commands.cpp
   commands/document_commands.h
   commands/edit_operations.cpp
@@ -62,6 +64,8 @@ set(ui_sources
   views/history_panel.h
   views/inspector.cpp
   views/inspector.h
+  views/joint_map_dialog.cpp
+  views/joint_map_dialog.h
   views/music_track.cpp
   views/music_track.h
   views/plots_view.cpp

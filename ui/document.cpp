@@ -163,6 +163,12 @@ void Document::SetCharacter(std::shared_ptr<const LoadedCharacter> character) {
   emit characterChanged();
 }
 
+void Document::SetCharacterMap(std::shared_ptr<const JointMap> map) {
+  if (map == character_map_) return;
+  character_map_ = std::move(map);
+  emit characterMapChanged();
+}
+
 void Document::SetCharacterDance(CharacterDance dance) {
   character_dance_ = std::move(dance);
   emit characterDanceChanged();

@@ -15,6 +15,7 @@
 
 namespace choros {
 struct FidelityReport;  // core/synthesis/fidelity.h
+struct JointMap;        // core/retarget/joint_map.h
 }  // namespace choros
 
 namespace choros::ui {
@@ -114,12 +115,18 @@ class Document : public QObject {
   }
 
   // --- Character ---------------------------------------------------------------------------------
-  // The rigged character the dance is shown on (File > Load Character); null when none. Not part
-  // of the undo history or the project: loading one replaces the previous one.
+  // The rigged character the dance is shown on (File > Load Character); null when none. Saved in
+  // the project (its path) with character_map(); loading one replaces the previous one.
   [[nodiscard]] const std::shared_ptr<const LoadedCharacter>& character() const {
     return character_;
   }
   void SetCharacter(std::shared_ptr<const LoadedCharacter> character);  // null unloads
+  // The user's joint map from the takes' skeleton onto the character (File > Joint Map, edits go
+  // through ui/commands); null = the automatic map (AutoMapJoints). Saved in the project.
+  [[nodiscard]] const std::shared_ptr<const JointMap>& character_map() const {
+    return character_map_;
+  }
+  void SetCharacterMap(std::shared_ptr<const JointMap> map);
   // The displayed clip retargeted onto the character (CharacterRetargeter), for the clip
   // `retargeted_from` (compared with displayed_clip(): a clip of another source is not shown).
   // Null while none is ready: the character stands at rest. A new character or displayed clip
@@ -151,6 +158,7 @@ class Document : public QObject {
   void musicChanged();
   void characterChanged();
   void characterDanceChanged();
+  void characterMapChanged();
 
  private:
   // ResetTakes and ClearTakes: `takes` (none or one) replace every take; results, edits,
@@ -173,6 +181,7 @@ class Document : public QObject {
   std::shared_ptr<MusicAnalysisCache> music_cache_ = std::make_shared<MusicAnalysisCache>();
   std::shared_ptr<const LoadedCharacter> character_;
   CharacterDance character_dance_;
+  std::shared_ptr<const JointMap> character_map_;
   QUndoStack undo_stack_;
 };
 

@@ -210,7 +210,8 @@ void MainWindow::CreateMenus() {
   file_menu_->addMenu(files_->recent_menu());
   file_menu_->addActions({files_->add_take_action(), files_->open_sample_action(),
                           music_->load_action(), music_->remove_action(),
-                          characters_->load_action(), characters_->unload_action()});
+                          characters_->load_action(), characters_->unload_action(),
+                          characters_->joint_map_action()});
   file_menu_->addSeparator();
   file_menu_->addActions({exports_->export_dance_action(), exports_->export_segmentation_action(),
                           characters_->export_action()});

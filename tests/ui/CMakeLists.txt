@@ -10,6 +10,7 @@ set(ui_test_sources
   export_controller_test.cpp
   graph_view_test.cpp
   inspector_test.cpp
+  joint_map_test.cpp
   language_switch_test.cpp
   language_test.cpp
   main_window_test.cpp

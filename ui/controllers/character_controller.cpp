@@ -9,7 +9,9 @@
 
 #include "core/base/task.h"
 #include "core/retarget/character_export.h"
+#include "ui/commands/character_commands.h"
 #include "ui/document.h"
+#include "ui/views/joint_map_dialog.h"
 #include "ui/views/viewport.h"
 #include "ui/workers/character_loader.h"
 #include "ui/workers/character_retargeter.h"
@@ -47,6 +49,14 @@ CharacterController::CharacterController(Document* document, Viewport* viewport,
   unload_ = new QAction(this);
   unload_->setObjectName(QStringLiteral("unloadCharacterAction"));
   connect(unload_, &QAction::triggered, this, &CharacterController::Unload);
+  joint_map_ = new QAction(this);
+  joint_map_->setObjectName(QStringLiteral("jointMapAction"));
+  connect(joint_map_, &QAction::triggered, this, [this] {
+    JointMapDialog* dialog = joint_map_dialog();
+    dialog->show();
+    dialog->raise();
+    dialog->activateWindow();
+  });
 
   export_ = new QAction(this);
   export_->setObjectName(QStringLiteral("exportCharacterAction"));
@@ -92,6 +102,9 @@ void CharacterController::Retranslate() {
   load_->setText(tr("Load &Character…"));
   load_->setToolTip(tr("Show the dance on a rigged character (glTF/GLB, FBX, DAE or BVH)"));
   unload_->setText(tr("&Unload Character"));
+  joint_map_->setText(tr("Joint &Map…"));
+  joint_map_->setToolTip(
+      tr("Show and edit which joint of the dance each joint of the character follows"));
   export_->setText(tr("Export Dance on &Character…"));
   export_->setToolTip(
       tr("Save the clip shown in the viewport, retargeted onto the character, as "
@@ -112,9 +125,23 @@ QString CharacterController::OpenFilter() {
 
 void CharacterController::LoadFile(const QString& path) { loader_->Load(path); }
 
+JointMapDialog* CharacterController::joint_map_dialog() {
+  if (joint_map_dialog_ == nullptr) {
+    joint_map_dialog_ = new JointMapDialog(document_, dialog_parent_);
+    joint_map_dialog_->setWindowFlag(Qt::Tool);
+    connect(joint_map_dialog_, &JointMapDialog::errorOccurred, this,
+            &CharacterController::errorOccurred);
+    connect(joint_map_dialog_, &JointMapDialog::statusMessage, this,
+            &CharacterController::statusMessage);
+    connect(this, &QObject::destroyed, joint_map_dialog_, &QObject::deleteLater);
+  }
+  return joint_map_dialog_;
+}
+
 void CharacterController::Unload() {
   if (document_->character() == nullptr) return;
-  document_->SetCharacter(nullptr);
+  document_->undo_stack()->push(
+      new SetCharacterCommand(document_, nullptr, nullptr, tr("Unload Character")));
   emit statusMessage(tr("Character unloaded"));
 }
 
@@ -160,7 +187,8 @@ void CharacterController::Finish(const QString& path, Result<LoadedCharacter> lo
     return;
   }
   auto character = std::make_shared<const LoadedCharacter>(std::move(*loaded));
-  document_->SetCharacter(character);
+  document_->undo_stack()->push(new SetCharacterCommand(
+      document_, character, nullptr, tr("Load Character %1").arg(character->name())));
   QString message = tr("Character %1: %2 joints, %3 triangles")
                         .arg(QFileInfo(path).fileName())
                         .arg(character->character.joint_count())
@@ -173,6 +201,7 @@ void CharacterController::Finish(const QString& path, Result<LoadedCharacter> lo
 void CharacterController::UpdateActions() {
   const bool loaded = document_->character() != nullptr;
   unload_->setEnabled(loaded);
+  joint_map_->setEnabled(loaded);
   export_->setEnabled(loaded &&
                       document_->character()->character.format == CharacterFormat::kGltf &&
                       document_->character_dance().clip != nullptr);

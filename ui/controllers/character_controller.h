@@ -1,6 +1,7 @@
-// CharacterController: File > Load Character... / Unload Character and the viewport's character
-// toggles (View > Character Skeleton, View > Overlay Character, remembered in QSettings like the
-// other view toggles).
+// CharacterController: File > Load Character... / Unload Character / Joint Map... and the
+// viewport's character toggles (View > Character Skeleton, View > Overlay Character, remembered in
+// QSettings like the other view toggles). Loading and unloading are undo steps (the character is
+// part of the project); a new character starts with the automatic joint map.
 //
 // Load Character reads the file on a worker (CharacterLoader: progress and Cancel in the status
 // bar) and puts it in the document only when it could be read, so a broken file changes nothing
@@ -9,6 +10,7 @@
 #pragma once
 
 #include <QObject>
+#include <QPointer>
 #include <QString>
 #include <functional>
 
@@ -22,6 +24,7 @@ namespace choros::ui {
 
 class CharacterLoader;
 class Document;
+class JointMapDialog;
 class Viewport;
 struct LoadedCharacter;
 
@@ -38,6 +41,10 @@ class CharacterController : public QObject {
   QAction* unload_action() { return unload_; }
   // Sets the actions' texts with tr() again (the main window calls it on a language change).
   void Retranslate();
+  // File > Joint Map…: the joint-map table (JointMapDialog), enabled with a character.
+  QAction* joint_map_action() { return joint_map_; }
+  // The table's dialog (created on first use; owned by the controller's dialog parent).
+  JointMapDialog* joint_map_dialog();
   // File > Export Dance on Character…: the displayed clip retargeted onto the character, saved as
   // GLB with the character's mesh, skin and textures (core SaveCharacterGlb) on a worker. Enabled
   // once the retargeted dance is ready (glTF/GLB characters only).
@@ -88,6 +95,8 @@ class CharacterController : public QObject {
   QAction* skeleton_ = nullptr;
   QAction* overlay_ = nullptr;
   QAction* export_ = nullptr;
+  QAction* joint_map_ = nullptr;
+  QPointer<JointMapDialog> joint_map_dialog_;
   std::function<QString(const QString& filter)> open_dialog_;
   std::function<QString(const QString& filter)> save_dialog_;
   BackgroundJob export_job_;

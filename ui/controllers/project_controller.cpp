@@ -176,6 +176,8 @@ bool ProjectController::NewProject() {
   emit sessionReplaced();
   document_->ClearTakes();
   document_->SetSettings(PipelineSettings{}, PipelineStage::kSegmentation);
+  document_->SetCharacterMap(nullptr);
+  document_->SetCharacter(nullptr);
   document_->undo_stack()->clear();
   restored_unsaved_ = false;
   SetProjectPath(QString());
@@ -363,6 +365,13 @@ std::optional<ProjectController::Prepared> ProjectController::Prepare(
     }
     prepared.relocated = true;
   }
+  if (MissingCharacter(project)) {
+    // Not asked for: the character only shows the dance; the project opens without it.
+    prepared.dropped_character =
+        QString::fromStdString(MissingCharacterMessage(file_for_errors.toStdString(), project));
+    project.character.reset();
+    prepared.relocated = true;
+  }
   return prepared;
 }
 
@@ -372,29 +381,39 @@ void ProjectController::StartLoad(Prepared prepared, const QString& path, const 
   emit sessionReplaced();
   const bool relocated = prepared.relocated;
   const QString dropped_music = prepared.dropped_music;
-  loader_->Load(std::move(prepared.project), QFileInfo(path).fileName(),
-                [this, path, title, relocated, dropped_music, offer_recovery,
-                 applied = std::move(applied)](Result<LoadedProject> loaded) {
-                  if (!loaded.ok()) {
-                    emit errorOccurred(title, QString::fromStdString(loaded.error().Format()));
-                    emit loadFinished(path, false);
-                    return;
-                  }
-                  applying_ = true;
-                  ApplyToDocument(std::move(loaded).value(), *document_);
-                  applying_ = false;
-                  // The new places (or the music left out) are saved with the next Save.
-                  restored_unsaved_ = relocated;
-                  apply_note_ =
-                      dropped_music.isEmpty()
-                          ? QString()
-                          : tr("the music %1 was not found and is left out").arg(dropped_music);
-                  applied();
-                  emit loadFinished(path, true);
-                  // An opened project's recovery file, when newer (not after a restore: its file
-                  // stays until the next save and would be offered again).
-                  if (offer_recovery) OfferRecovery();
-                });
+  const QString dropped_character = prepared.dropped_character;
+  loader_->Load(
+      std::move(prepared.project), QFileInfo(path).fileName(),
+      [this, path, title, relocated, dropped_music, dropped_character, offer_recovery,
+       applied = std::move(applied)](Result<LoadedProject> loaded) {
+        if (!loaded.ok()) {
+          emit errorOccurred(title, QString::fromStdString(loaded.error().Format()));
+          emit loadFinished(path, false);
+          return;
+        }
+        const QString unread_character = QString::fromStdString(loaded->character_note);
+        applying_ = true;
+        ApplyToDocument(std::move(loaded).value(), *document_);
+        applying_ = false;
+        // The new places (or the music or character left out) are saved with the next
+        // Save.
+        restored_unsaved_ = relocated || !unread_character.isEmpty();
+        QStringList notes;
+        if (!dropped_music.isEmpty()) {
+          notes << tr("the music %1 was not found and is left out").arg(dropped_music);
+        }
+        if (!dropped_character.isEmpty()) notes << dropped_character;
+        if (!unread_character.isEmpty()) notes << unread_character;
+        apply_note_ = notes.join(QStringLiteral("; "));
+        if (!dropped_character.isEmpty() || !unread_character.isEmpty()) {
+          emit characterLeftOut(dropped_character.isEmpty() ? unread_character : dropped_character);
+        }
+        applied();
+        emit loadFinished(path, true);
+        // An opened project's recovery file, when newer (not after a restore: its file
+        // stays until the next save and would be offered again).
+        if (offer_recovery) OfferRecovery();
+      });
 }
 
 }  // namespace choros::ui

@@ -5,7 +5,9 @@
 //   corrupt file, or a take that cannot be found, reports the exact error and leaves the document
 //   as it was. Takes that moved are asked for (locate_take hook, a file dialog by default); so is
 //   a music file that moved (locate_music), and without one the project opens without its music
-//   (a status message says so, and the project counts as changed).
+//   (a status message says so, and the project counts as changed). A character file that moved
+//   is not asked for: the project opens without it, and characterLeftOut and the status bar name
+//   the project and the file.
 // - The takes load on a worker thread (ProjectLoader) after those questions: OpenProject (and a
 //   restore in OfferRecovery) returns once the load is queued, the status bar shows one progress
 //   bar over all takes with Cancel (CreateStatusWidget), and the loaded project then replaces the
@@ -110,13 +112,17 @@ class ProjectController : public QObject {
   // replaced the document (after errorOccurred when not). Not emitted for cancelled or
   // superseded loads.
   void loadFinished(const QString& path, bool ok);
+  // An opened project's character was left out: its file is missing or unreadable. `message`
+  // names the project and the file (also in the status bar); the project opened without it.
+  void characterLeftOut(const QString& message);
 
  private:
   // A project with its moved files resolved (asked for on the UI thread), ready to load.
   struct Prepared {
     Project project;
-    bool relocated = false;  // takes or music found elsewhere, or the music left out
-    QString dropped_music;   // the music file left out (empty: none)
+    bool relocated = false;     // takes or music found elsewhere, or the music left out
+    QString dropped_music;      // the music file left out (empty: none)
+    QString dropped_character;  // MissingCharacterMessage when the character file is missing
   };
   // Asks for moved takes and music; nullopt after reporting an error (a take not found).
   std::optional<Prepared> Prepare(const Project& project, const QString& file_for_errors,

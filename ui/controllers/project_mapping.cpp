@@ -7,6 +7,7 @@
 
 #include "core/base/task.h"
 #include "core/io/clip_io.h"
+#include "ui/workers/character_loader.h"
 
 namespace choros::ui {
 
@@ -28,6 +29,12 @@ Project DocumentToProject(const Document& document) {
   project.segmentation.pinned_frames.clear();  // per take in a project
   project.synthesis = document.settings().synthesis;
   project.music = document.settings().music;
+  if (const std::shared_ptr<const LoadedCharacter>& character = document.character()) {
+    ProjectCharacter stored;
+    stored.path = character->path.toStdString();
+    if (document.character_map() != nullptr) stored.joint_map = *document.character_map();
+    project.character = std::move(stored);
+  }
   return project;
 }
 
@@ -69,6 +76,20 @@ Result<LoadedProject> LoadProjectForEditor(const Project& project, const TaskCon
   loaded.settings.segmentation = project.segmentation;
   loaded.settings.synthesis = project.synthesis;
   loaded.settings.music = project.music;
+  if (project.character) {
+    Result<LoadedCharacter> character =
+        ReadCharacter(QString::fromStdString(project.character->path), task.Sub(1.0, 1.0));
+    if (!character.ok() && IsCancelledError(character.error())) return character.error();
+    if (character.ok()) {
+      loaded.character = std::make_shared<const LoadedCharacter>(std::move(*character));
+      if (project.character->joint_map) {
+        loaded.character_map = std::make_shared<const JointMap>(*project.character->joint_map);
+      }
+    } else {
+      loaded.character_note =
+          "the character could not be read and is left out: " + character.error().Format();
+    }
+  }
   return loaded;
 }
 
@@ -80,6 +101,8 @@ void ApplyToDocument(LoadedProject loaded, Document& document) {
     document.SetTakeEdits(static_cast<int>(t), loaded.pinned_boundaries[t],
                           loaded.manual_boundaries[t]);
   }
+  document.SetCharacterMap(loaded.character_map);
+  document.SetCharacter(loaded.character);
   document.undo_stack()->clear();
 }
 

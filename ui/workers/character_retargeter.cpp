@@ -15,6 +15,7 @@ CharacterRetargeter::CharacterRetargeter(Document* document, QObject* parent)
   connect(&job_, &BackgroundJob::progressChanged, this, &CharacterRetargeter::progressChanged);
   connect(document_, &Document::characterChanged, this, &CharacterRetargeter::Restart);
   connect(document_, &Document::displayedClipChanged, this, &CharacterRetargeter::Restart);
+  connect(document_, &Document::characterMapChanged, this, &CharacterRetargeter::Restart);
 }
 
 void CharacterRetargeter::Cancel() {
@@ -36,22 +37,32 @@ void CharacterRetargeter::Restart() {
   // The worker needs the clip for as long as it runs, whatever the document does meanwhile.
   auto source = std::make_shared<const Clip>(*displayed);
   auto result = std::make_shared<std::optional<Result<RetargetResult>>>();
+  const std::shared_ptr<const JointMap> edited = document_->character_map();
   if (!was_busy) emit busyChanged(true);
   job_.Start(
       tr("Retargeting onto %1").arg(character->name()),
-      [source, character, result](const TaskContext& task) {
+      [source, character, edited, result](const TaskContext& task) {
         const RigView source_rig = MakeRigView(source->skeleton, "the displayed clip");
         const RigView target_rig = MakeRigView(character->character);
-        Result<JointMap> map = AutoMapJoints(source_rig, target_rig);
+        Result<JointMap> map =
+            edited != nullptr ? Result<JointMap>(*edited) : AutoMapJoints(source_rig, target_rig);
+        if (edited != nullptr) {
+          if (Status s = CheckJointMap(*edited, source_rig, target_rig, "the joint map"); !s) {
+            map = s.error();
+          }
+        }
         if (!map.ok()) {
           *result = Result<RetargetResult>(map.error());
           return;
         }
         *result = Retarget(*source, character->character, *map, RetargetSettings{}, task);
       },
-      [this, displayed, character, result] {
+      [this, displayed, character, edited, result] {
         emit busyChanged(false);
-        if (document_->character() != character || document_->displayed_clip() != displayed) return;
+        if (document_->character() != character || document_->displayed_clip() != displayed ||
+            document_->character_map() != edited) {
+          return;
+        }
         Result<RetargetResult> retargeted = std::move(**result);
         if (!retargeted.ok() && IsCancelledError(retargeted.error())) return;
         Document::CharacterDance dance;
