@@ -102,16 +102,12 @@ set(ui_sources
   workers/fidelity_meter.h
   workers/music_loader.cpp
   workers/music_loader.h
-  workers/pipeline.cpp
-  workers/pipeline.h
   workers/pipeline_worker.cpp
   workers/pipeline_worker.h
   workers/project_loader.cpp
   workers/project_loader.h
   workers/recompute_controller.cpp
   workers/recompute_controller.h
-  workers/segmentation_cache.cpp
-  workers/segmentation_cache.h
   workers/task_status_widget.cpp
   workers/task_status_widget.h
 )

@@ -140,7 +140,10 @@ void Document::SetPipelineResult(std::shared_ptr<const PipelineResult> result) {
 
 PipelineInput Document::MakePipelineInput(PipelineStage first_stage) const {
   PipelineInput input;
-  for (const Take& take : takes_) input.takes.push_back(take.clip);
+  for (const Take& take : takes_) {
+    input.takes.push_back(take.clip);
+    input.take_labels.push_back(take.path.toStdString());  // errors name the file
+  }
   input.boundary_overrides = boundary_overrides_;
   input.pinned_boundaries = pinned_boundaries_;
   input.settings = settings_;

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/motion/clip.h"
-#include "ui/workers/pipeline.h"
+#include "core/project/staged_pipeline.h"
 
 namespace choros {
 struct FidelityReport;  // core/synthesis/fidelity.h
@@ -22,7 +22,6 @@ namespace choros::ui {
 
 struct LoadedCharacter;    // ui/workers/character_loader.h
 struct MusicData;          // ui/workers/music_loader.h
-class MusicAnalysisCache;  // ui/workers/music_loader.h
 
 // What the viewport and the transport show.
 enum class ViewSource { kTake, kDance };
@@ -146,7 +145,7 @@ class Document : public QObject {
   void takesChanged();
   void currentTakeChanged(int take);
   // A pipeline re-run is needed from `first_stage` on.
-  void recomputeRequested(choros::ui::PipelineStage first_stage);
+  void recomputeRequested(choros::PipelineStage first_stage);
   void settingsChanged();
   void takeEditsChanged(int take);
   void resultChanged();

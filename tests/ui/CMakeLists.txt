@@ -23,7 +23,6 @@ set(ui_test_sources
   project_loading_test.cpp
   screenshot_test.cpp
   seam_quality_test.cpp
-  segmentation_cache_test.cpp
   theme_test.cpp
   timeline_view_test.cpp
   transport_test.cpp

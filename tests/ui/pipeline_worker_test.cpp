@@ -1,5 +1,6 @@
-// The background recompute: stale results dropped, cancel, clean shutdown, and a UI thread that
-// keeps serving events while a long segmentation runs.
+// The background recompute: stale results dropped, cancel, clean shutdown, a UI thread that keeps
+// serving events while a long segmentation runs, idle solver builds that yield to new requests, and
+// pin edits answered from the segmentation cache.
 #include "ui/workers/pipeline_worker.h"
 
 #include <gtest/gtest.h>
@@ -16,6 +17,8 @@
 #include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -26,7 +29,6 @@
 #include "ui/views/channel_plot.h"
 #include "ui/views/plots_view.h"
 #include "ui/views/viewport.h"
-#include "ui/workers/pipeline.h"
 #include "ui/workers/recompute_controller.h"
 #include "ui/workers/task_status_widget.h"
 
@@ -369,6 +371,172 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   window.recompute()->Cancel();
   ASSERT_TRUE(test::WaitUntil([&] { return !window.recompute()->worker()->busy(); }, 5000));
   EXPECT_LT(clock.elapsed(), 3000);
+}
+
+// A generated take of `periods` periods (the sample dance).
+std::shared_ptr<const Clip> SampleTake(int periods, double frame_rate_hz = 30.0,
+                                       std::uint64_t seed = 1, double period_s = 1.6) {
+  SampleDanceSettings settings;
+  settings.periods = periods;
+  settings.period_s = period_s;
+  settings.frame_rate_hz = frame_rate_hz;
+  settings.seed = seed;
+  Result<SampleDance> sample = GenerateSampleDance(settings);
+  EXPECT_TRUE(sample.ok()) << sample.error().message;
+  if (!sample.ok()) return nullptr;
+  return std::make_shared<const Clip>(std::move(sample->clip));
+}
+
+// The worker: once a result is out, it builds the solver in the background; a new request cancels
+// that at once, and its own result comes first.
+TEST(PipelineWorker, NewRequestCancelsIdleSolverBuild) {
+  const std::shared_ptr<const Clip> take = SampleTake(100);
+  ASSERT_NE(take, nullptr);
+  PipelineWorker worker;
+  QSignalSpy finished(&worker, &PipelineWorker::finished);
+  // When each idle step starts and ends (ms on `clock`), recorded on the worker thread itself so
+  // the UI thread's event delivery is not part of the figures.
+  QElapsedTimer clock;
+  clock.start();
+  std::mutex log_mutex;
+  std::vector<qint64> idle_starts, idle_ends;
+  std::vector<bool> idle_completed, idle_more;
+  QObject::connect(
+      &worker, &PipelineWorker::idleWorkStarted, &worker,
+      [&] {
+        const std::lock_guard lock(log_mutex);
+        idle_starts.push_back(clock.elapsed());
+      },
+      Qt::DirectConnection);
+  QObject::connect(
+      &worker, &PipelineWorker::idleWorkFinished, &worker,
+      [&](bool completed, bool more) {
+        const std::lock_guard lock(log_mutex);
+        idle_ends.push_back(clock.elapsed());
+        idle_completed.push_back(completed);
+        idle_more.push_back(more);
+      },
+      Qt::DirectConnection);
+  const auto locked = [&](const std::function<bool()>& condition) {
+    return [&, condition] {
+      const std::lock_guard lock(log_mutex);
+      return condition();
+    };
+  };
+  PipelineInput input;
+  input.takes = {take};
+  input.pinned_boundaries = {{}};
+  worker.Submit(input);
+  ASSERT_TRUE(test::WaitUntil([&] { return finished.count() == 1; }, 60000));
+  ASSERT_TRUE(test::WaitUntil(locked([&] { return idle_starts.size() == 1; }), 10000));
+  test::Pump(30);  // the build is under way
+  ASSERT_TRUE(locked([&] { return idle_ends.empty(); })())
+      << "the solver build finished within 30 ms: take too short";
+  const qint64 submitted_ms = clock.elapsed();
+  input.pinned_boundaries = {{take->frame_count() / 2}};
+  worker.Submit(input);
+  ASSERT_TRUE(test::WaitUntil([&] { return finished.count() == 2; }, 60000));
+  const qint64 result_ms = clock.elapsed();
+  // Then the build restarts on the new pins and completes.
+  ASSERT_TRUE(test::WaitUntil(
+      locked([&] { return !idle_completed.empty() && idle_completed.back() && !idle_more.back(); }),
+      60000));
+  const std::lock_guard lock(log_mutex);
+  ASSERT_GE(idle_ends.size(), 2u);
+  EXPECT_FALSE(idle_completed[0]);  // cancelled by the request
+  const qint64 stop_ms = idle_ends[0] - submitted_ms;
+  ASSERT_GE(idle_starts.size(), 2u);
+  const qint64 build_ms = idle_ends.back() - idle_starts.back();
+  std::printf(
+      "[ figures  ] worker: idle solver build %lld ms; stopped %lld ms after a new "
+      "request (%.3f of the build), whose result came %lld ms after it\n",
+      static_cast<long long>(build_ms), static_cast<long long>(stop_ms),
+      static_cast<double>(stop_ms) / static_cast<double>(build_ms),
+      static_cast<long long>(result_ms - submitted_ms));
+  // The worker thread is niced: on a loaded machine it also notices late; the cache-level test
+  // above measures the cancellation itself.
+  EXPECT_LT(stop_ms * 2, build_ms);
+  auto result = finished.at(1).at(1).value<std::shared_ptr<const PipelineResult>>();
+  ASSERT_NE(result, nullptr);
+  SegmentationSettings settings;
+  settings.pinned_frames = {take->frame_count() / 2};
+  Result<Segmentation> want = SegmentClip(*take, settings);
+  ASSERT_TRUE(want.ok());
+  ASSERT_EQ(result->segmentations.size(), 1u);
+  EXPECT_EQ(result->segmentations[0].boundaries, want->boundaries);
+  EXPECT_EQ(result->segmentations[0].energy, want->energy);
+}
+
+// The editor's path: a pin edit (Document::SetTakeEdits, as the timeline does) after the solver
+// is ready comes back from the cache and equals SegmentClip; a drag starts no rebase.
+TEST(RecomputeController, PinEditResultsComeFromTheCacheAndEqualSegmentClip) {
+  const std::shared_ptr<const Clip> take = SampleTake(60, 30.0, 1, 3.0);
+  ASSERT_NE(take, nullptr);
+  Document document;
+  RecomputeController recompute(&document);
+  std::vector<std::pair<bool, bool>> idle;  // (completed, more) of every idle step
+  QObject::connect(recompute.worker(), &PipelineWorker::idleWorkFinished, &recompute,
+                   [&](bool completed, bool more) { idle.emplace_back(completed, more); });
+  const auto solver_ready = [&] { return !idle.empty() && idle.back() == std::pair(true, false); };
+  int idle_starts = 0;
+  QObject::connect(recompute.worker(), &PipelineWorker::idleWorkStarted, &recompute,
+                   [&] { ++idle_starts; });
+  QElapsedTimer clock;
+  clock.start();
+  document.ResetTakes(Take{QString(), take});
+  ASSERT_TRUE(
+      test::WaitUntil([&] { return recompute.idle() && document.result() != nullptr; }, 120000))
+      << recompute.last_error().toStdString();
+  const qint64 first_ms = clock.elapsed();
+  ASSERT_TRUE(test::WaitUntil(solver_ready, 60000));
+  const std::vector<int> b = document.result()->segmentations.at(0).boundaries;
+  std::vector<qint64> edit_ms;
+  std::vector<int> pins;
+  for (int edit = 0; edit < 3; ++edit) {
+    pins = edit == 0   ? std::vector<int>{b[40] + 6}
+           : edit == 1 ? std::vector<int>{b[40] + 9}  // dragged on
+                       : std::vector<int>{b[40] + 9, b[15] - 5};
+    const auto before = document.result();
+    idle.clear();
+    clock.restart();
+    document.SetTakeEdits(0, pins, {});
+    ASSERT_TRUE(test::WaitUntil(
+        [&] { return recompute.idle() && document.result() != before && document.result(); },
+        60000))
+        << recompute.last_error().toStdString();
+    edit_ms.push_back(clock.elapsed());
+    ASSERT_TRUE(test::WaitUntil(solver_ready, 60000));  // the rebase after the edit
+  }
+  SegmentationSettings settings = document.settings().segmentation;
+  settings.pinned_frames = pins;
+  Result<Segmentation> want = SegmentClip(*take, settings);
+  ASSERT_TRUE(want.ok());
+  EXPECT_EQ(document.result()->segmentations.at(0).boundaries, want->boundaries);
+  EXPECT_EQ(document.result()->segmentations.at(0).energy, want->energy);
+  // How much faster the edits are than the first result is measured without the event loop in
+  // bench/bench_segmentation_cache.cpp (BM_PipelinePinEditAgainstFirstRun).
+  std::printf("[ figures  ] recompute: first result %lld ms, pin edits %lld / %lld / %lld ms\n",
+              static_cast<long long>(first_ms), static_cast<long long>(edit_ms[0]),
+              static_cast<long long>(edit_ms[1]), static_cast<long long>(edit_ms[2]));
+
+  // A drag: a new position every ~40 ms. No rebase starts in between (it would be cancelled
+  // half-way and leave a stale table); every position is answered, the last one exactly.
+  idle_starts = 0;
+  for (int offset = 1; offset <= 6; ++offset) {
+    const auto before = document.result();
+    pins = {b[40] + 9, b[15] - 5 + offset};
+    document.SetTakeEdits(0, pins, {});
+    ASSERT_TRUE(test::WaitUntil(
+        [&] { return recompute.idle() && document.result() != before && document.result(); },
+        60000));
+    test::Pump(40);
+  }
+  EXPECT_EQ(idle_starts, 0);
+  settings.pinned_frames = pins;
+  want = SegmentClip(*take, settings);
+  ASSERT_TRUE(want.ok());
+  EXPECT_EQ(document.result()->segmentations.at(0).boundaries, want->boundaries);
+  EXPECT_EQ(document.result()->segmentations.at(0).energy, want->energy);
 }
 
 }  // namespace

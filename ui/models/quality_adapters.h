@@ -2,8 +2,8 @@
 // quality panel's figures and the timeline's seam marks and foot-contact strips.
 #pragma once
 
+#include "core/project/staged_pipeline.h"
 #include "ui/models/view_data.h"
-#include "ui/workers/pipeline.h"
 
 #include "core/synthesis/fidelity.h"
 

@@ -10,10 +10,13 @@
 
 #include "ui/workers/background_job.h"
 
+namespace choros {
+struct PipelineResult;  // core/project/staged_pipeline.h
+}  // namespace choros
+
 namespace choros::ui {
 
 class Document;
-struct PipelineResult;
 
 class FidelityMeter : public QObject {
   Q_OBJECT

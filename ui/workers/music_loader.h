@@ -3,23 +3,20 @@
 // thread (MusicController) and in tests; no Qt.
 //
 // The analysis is the one choros-cli makes for the same project (core/project/pipeline.h
-// MusicTempoSettings + tempo::AnalyzeTempo on the same decoded signal), so the editor's beat-synced
-// dance and its export equal the CLI's.
+// MusicTempoSettings + tempo::AnalyzeTempo on the same decoded signal), shared with the recompute
+// pipeline through core/project/music_analysis_cache.h, so the editor's beat-synced dance and its
+// export equal the CLI's.
 #pragma once
 
-#include <condition_variable>
-#include <functional>
 #include <memory>
-#include <mutex>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/base/result.h"
 #include "core/base/task.h"
+#include "core/project/music_analysis_cache.h"
 #include "core/project/project.h"
-#include "core/tempo/tempo.h"
 
 namespace choros::ui {
 
@@ -52,44 +49,6 @@ class WaveformPeaks {
   std::vector<Level> levels_;
   double sample_rate_hz_ = 0.0;
   long long sample_count_ = 0;
-};
-
-// The tempo analysis of one music file for one manual tempo and tempo factor.
-struct MusicAnalysis {
-  std::string path;
-  std::optional<double> bpm;  // the manual tempo it was made with
-  double tempo_factor = 1.0;
-  tempo::TempoAnalysis tempo;
-  // True when it was made for what `music` asks (path, manual tempo, factor).
-  [[nodiscard]] bool Matches(const MusicSettings& music) const;
-  // The analysis `tempo` of `music`, tagged with what it was made for.
-  static std::shared_ptr<MusicAnalysis> Of(const MusicSettings& music, tempo::TempoAnalysis tempo);
-};
-
-// Tempo analyses shared by the MusicController and the recompute pipeline (both on worker
-// threads): the first to ask for a music analyses it, whoever asks for the same music meanwhile
-// waits for that result instead of analysing again (a song takes seconds). Keyed by path, manual
-// tempo, factor and the file's size and modification time; keeps the last kKeep analyses.
-class MusicAnalysisCache {
- public:
-  static constexpr size_t kKeep = 4;
-  using Compute = std::function<Result<tempo::TempoAnalysis>()>;
-
-  // `music.path` must not be empty. Waiting polls task's cancellation; errors are not cached.
-  Result<std::shared_ptr<const MusicAnalysis>> GetOrCompute(const MusicSettings& music,
-                                                            const Compute& compute,
-                                                            const TaskContext& task = {});
-  // The finished analysis for `music`, null if none.
-  [[nodiscard]] std::shared_ptr<const MusicAnalysis> Find(const MusicSettings& music) const;
-
- private:
-  struct Entry {
-    std::string stamp;                              // path, tempo, factor, file size and time
-    std::shared_ptr<const MusicAnalysis> analysis;  // null while being computed
-  };
-  mutable std::mutex mutex_;
-  std::condition_variable finished_;
-  std::vector<Entry> entries_;  // oldest first
 };
 
 // A music file as the editor holds it.

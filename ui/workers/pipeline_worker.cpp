@@ -4,7 +4,7 @@
 #include <QElapsedTimer>
 #include <QMutexLocker>
 
-#include "ui/workers/segmentation_cache.h"
+#include "core/project/segmentation_cache.h"
 
 #ifdef __linux__
 #include <sys/resource.h>
@@ -16,12 +16,10 @@ namespace choros::ui {
 
 PipelineWorker::PipelineWorker(QObject* parent, Runner runner)
     : QThread(parent),
-      runner_(runner ? std::move(runner) : Runner(&RunPipeline))
-      ,
-      segmentation_cache_(std::make_shared<SegmentationCache>())
-{
+      runner_(runner ? std::move(runner) : Runner(&RunPipeline)),
+      segmentation_cache_(std::make_shared<SegmentationCache>()) {
   qRegisterMetaType<std::shared_ptr<const PipelineResult>>();
-  qRegisterMetaType<choros::ui::PipelineStage>();
+  qRegisterMetaType<choros::PipelineStage>();
 }
 
 PipelineWorker::~PipelineWorker() {

@@ -24,7 +24,7 @@
 #include <memory>
 #include <optional>
 
-#include "ui/workers/pipeline.h"
+#include "core/project/staged_pipeline.h"
 
 namespace choros::ui {
 
@@ -49,10 +49,10 @@ class PipelineWorker : public QThread {
   void ReleaseCaches();
 
  signals:
-  void started(quint64 generation, choros::ui::PipelineStage first_stage);
+  void started(quint64 generation, choros::PipelineStage first_stage);
   // fraction in [0, 1]; throttled to a few updates per second.
   void progressed(quint64 generation, double fraction);
-  void finished(quint64 generation, std::shared_ptr<const choros::ui::PipelineResult> result);
+  void finished(quint64 generation, std::shared_ptr<const choros::PipelineResult> result);
   void failed(quint64 generation, const QString& message);
   void cancelled(quint64 generation);
   // Idle work: a step (solver build or rebase) starts; it ended, `completed` false when a request
@@ -71,11 +71,11 @@ class PipelineWorker : public QThread {
   Runner runner_;
   QMutex mutex_;
   QWaitCondition condition_;
-  std::optional<PipelineInput> pending_;  // guarded by mutex_
-  quint64 pending_generation_ = 0;        // guarded by mutex_
-  bool quit_ = false;                     // guarded by mutex_
-  bool release_caches_ = false;           // guarded by mutex_
-  bool idle_running_ = false;             // guarded by mutex_
+  std::optional<PipelineInput> pending_;                   // guarded by mutex_
+  quint64 pending_generation_ = 0;                         // guarded by mutex_
+  bool quit_ = false;                                      // guarded by mutex_
+  bool release_caches_ = false;                            // guarded by mutex_
+  bool idle_running_ = false;                              // guarded by mutex_
   std::shared_ptr<SegmentationCache> segmentation_cache_;  // used on the worker thread only
   QDeadlineTimer idle_after_{0};        // idle work waits for this (worker thread only)
   std::atomic<bool> interrupt_{false};  // restart or abort: read by the running stage
@@ -86,4 +86,4 @@ class PipelineWorker : public QThread {
 
 }  // namespace choros::ui
 
-Q_DECLARE_METATYPE(std::shared_ptr<const choros::ui::PipelineResult>)
+Q_DECLARE_METATYPE(std::shared_ptr<const choros::PipelineResult>)

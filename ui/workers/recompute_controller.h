@@ -35,7 +35,7 @@ class RecomputeController : public QObject {
   FidelityMeter* fidelity_meter() { return fidelity_; }
 
  public slots:
-  void Request(choros::ui::PipelineStage first_stage);
+  void Request(choros::PipelineStage first_stage);
   void Cancel();
 
  signals:

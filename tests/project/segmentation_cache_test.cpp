@@ -1,31 +1,21 @@
-// The editor's segmentation cache: every path (cached problem, pin-edit solver, reused result)
-// gives exactly SegmentClip's result; settings and take changes invalidate; a pin edit on a ready
-// solver is an order of magnitude faster than the full solve; idle work yields to new requests.
+// The segmentation cache: every path (cached problem, pin-edit solver, reused result) gives
+// exactly SegmentClip's result; settings and take changes invalidate; the solver budget; idle work
+// that is cancelled leaves results exact. Its speed (a pin edit against the full solve, how fast a
+// cancelled step stops) is measured in bench/bench_segmentation_cache.cpp.
+#include "core/project/segmentation_cache.h"
+
 #include <gtest/gtest.h>
 
-#include <QElapsedTimer>
-#include <QSignalSpy>
 #include <algorithm>
 #include <atomic>
-#include <chrono>
-#include <cstdio>
 #include <functional>
-#include <mutex>
 #include <random>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include "tests/ui/test_support.h"
-#include "ui/document.h"
-#include "ui/workers/pipeline.h"
-#include "ui/workers/pipeline_worker.h"
-#include "ui/workers/recompute_controller.h"
-
 #include "core/sample/sample_dance.h"
-#include "ui/workers/segmentation_cache.h"
 
-namespace choros::ui {
+namespace choros {
 namespace {
 
 std::shared_ptr<const Clip> SampleTake(int periods, double frame_rate_hz = 30.0,
@@ -91,12 +81,6 @@ void RunIdleWorkToEnd(SegmentationCache& cache) {
     ASSERT_TRUE(status.ok()) << status.error().message;
   }
   EXPECT_FALSE(cache.has_idle_work());
-}
-
-double SecondsOf(const std::function<void()>& work) {
-  const auto t0 = std::chrono::steady_clock::now();
-  work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 struct Variant {
@@ -304,21 +288,19 @@ TEST(SegmentationCache, SolverBudgetDropsTheLeastRecentlyEditedSolver) {
   EXPECT_EQ(cache.counters().problem_solves, 1);
 }
 
-// A 4-minute take: the full solve (what every pin edit cost before) against pin edits on a ready
-// solver, in this run. Figures are printed for the report.
-TEST(SegmentationCache, PinEditOnAReadySolverIsAnOrderOfMagnitudeFasterThanTheFullSolve) {
+// A 4-minute take: a drag and a second pin on a ready solver, each answered by the solver with
+// the pins among the boundaries, the last exactly SegmentClip's.
+TEST(SegmentationCache, PinEditsOnAReadySolverOfALongTakeAreExact) {
   const std::shared_ptr<const Clip> take = SampleTake(150);
   ASSERT_NE(take, nullptr);
   SegmentationSettings settings;
-  Result<Segmentation> full = MakeError("not run");
-  const double full_s = SecondsOf([&] { full = SegmentClip(*take, settings); });
+  Result<Segmentation> full = SegmentClip(*take, settings);
   ASSERT_TRUE(full.ok());
   SegmentationCache cache;
   ExpectIdentical(cache.Segment(take, settings), full, "first");
-  const double build_s = SecondsOf([&] { RunIdleWorkToEnd(cache); });
+  RunIdleWorkToEnd(cache);
   ASSERT_TRUE(cache.solver_ready(take.get()));
   const std::vector<int>& b = full->boundaries;
-  std::vector<double> edit_s;
   std::vector<std::vector<int>> edits;
   for (int offset = -20; offset <= 20; offset += 5) edits.push_back({b[75] + offset});  // a drag
   edits.push_back({b[75] + 20, b[120] + 3});  // a second pin added
@@ -328,8 +310,7 @@ TEST(SegmentationCache, PinEditOnAReadySolverIsAnOrderOfMagnitudeFasterThanTheFu
     // The editor rebases when idle after each committed edit: after the drag, after the add.
     if (i + 2 >= edits.size()) RunIdleWorkToEnd(cache);
     settings.pinned_frames = pins;
-    Result<Segmentation> got = MakeError("not run");
-    edit_s.push_back(SecondsOf([&] { got = cache.Segment(take, settings); }));
+    Result<Segmentation> got = cache.Segment(take, settings);
     ASSERT_TRUE(got.ok()) << got.error().message;
     for (int pin : pins) {
       EXPECT_NE(std::find(got->boundaries.begin(), got->boundaries.end(), pin),
@@ -339,54 +320,32 @@ TEST(SegmentationCache, PinEditOnAReadySolverIsAnOrderOfMagnitudeFasterThanTheFu
   EXPECT_EQ(cache.counters().solver_solves, static_cast<int>(edits.size()));
   // Exactness on the last edit (the full solve is too slow to repeat for every one).
   ExpectIdentical(cache.Segment(take, settings), SegmentClip(*take, settings), "last edit");
-  std::sort(edit_s.begin(), edit_s.end());
-  const double median_s = edit_s[edit_s.size() / 2];
-  const double worst_s = edit_s.back();
-  std::printf(
-      "[ figures  ] %d frames: full solve %.0f ms, solver build %.0f ms, pin edit median "
-      "%.1f ms, worst %.1f ms, median/full %.4f, worst/full %.4f, tables %.0f MB\n",
-      take->frame_count(), 1e3 * full_s, 1e3 * build_s, 1e3 * median_s, 1e3 * worst_s,
-      median_s / full_s, worst_s / full_s,
-      static_cast<double>(cache.solver_bytes()) / (1024.0 * 1024.0));
-  EXPECT_LT(median_s, full_s / 10.0);
-  EXPECT_LT(worst_s, full_s / 3.0);
 }
 
-TEST(SegmentationCache, CancelledIdleStepsStopQuicklyAndKeepResultsExact) {
+// A step cancelled part of the way in (as a new request does) builds nothing and stays to do;
+// a rebase cancelled part of the way leaves the solver exact. The cancel is raised from the step's
+// own progress, so where it lands does not depend on the machine's speed.
+TEST(SegmentationCache, CancelledIdleStepsKeepResultsExact) {
   const std::shared_ptr<const Clip> take = SampleTake(250);  // 6.7 minutes
   ASSERT_NE(take, nullptr);
   SegmentationCache cache;
   SegmentationSettings settings;
   ASSERT_TRUE(cache.Segment(take, settings).ok());
-  // The complete build, for scale.
-  SegmentationCache reference;
-  ASSERT_TRUE(reference.Segment(take, settings).ok());
-  const double build_s = SecondsOf([&] { RunIdleWorkToEnd(reference); });
-  // Cancelled a fifth of the way in (as a new request does): it returns promptly, builds nothing.
   std::atomic<bool> cancel{false};
-  Status status = Status::Ok();
-  std::chrono::steady_clock::time_point cancelled_at;
-  const auto started = std::chrono::steady_clock::now();
-  std::thread step([&] { status = cache.RunIdleStep(TaskContext(&cancel, nullptr)); });
-  std::this_thread::sleep_for(std::chrono::duration<double>(build_s / 5.0));
-  cancelled_at = std::chrono::steady_clock::now();
-  cancel = true;
-  step.join();
-  const double latency_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - cancelled_at).count();
+  std::atomic<double> cancelled_at{-1.0};
+  const auto cancel_after = [&](double fraction) {
+    return TaskContext(&cancel, [&cancel, &cancelled_at, fraction](double f) {
+      if (f >= fraction && !cancel.exchange(true)) cancelled_at = f;
+    });
+  };
+  Status status = cache.RunIdleStep(cancel_after(0.2));
   ASSERT_FALSE(status.ok());
   EXPECT_TRUE(IsCancelledError(status.error()));
+  EXPECT_GE(cancelled_at.load(), 0.2);
+  EXPECT_LT(cancelled_at.load(), 1.0);
   EXPECT_FALSE(cache.solver_ready(take.get()));
   EXPECT_TRUE(cache.has_idle_work());
   EXPECT_EQ(cache.counters().cancelled_steps, 1);
-  std::printf(
-      "[ figures  ] solver build %.0f ms, cancelled after %.0f ms, stopped %.1f ms after "
-      "the cancel (%.3f of the build)\n",
-      1e3 * build_s, 1e3 * std::chrono::duration<double>(cancelled_at - started).count(),
-      1e3 * latency_s, latency_s / build_s);
-  // Cancelled a fifth in, it must stop long before the build would have ended (a cancel that is
-  // only honoured at the end would take 0.8 of the build); the margin absorbs a loaded machine.
-  EXPECT_LT(latency_s, build_s / 2.0);
   // Still exact without a solver; then built, a rebase cancelled mid-way leaves it exact too.
   settings.pinned_frames = {take->frame_count() / 2};
   ExpectIdentical(cache.Segment(take, settings), SegmentClip(*take, settings), "after cancel");
@@ -396,10 +355,8 @@ TEST(SegmentationCache, CancelledIdleStepsStopQuicklyAndKeepResultsExact) {
   ExpectIdentical(cache.Segment(take, settings), SegmentClip(*take, settings), "solver");
   ASSERT_TRUE(cache.has_idle_work());  // the rebase onto the new pins
   cancel = false;
-  std::thread rebase([&] { status = cache.RunIdleStep(TaskContext(&cancel, nullptr)); });
-  std::this_thread::sleep_for(std::chrono::duration<double>(build_s / 10.0));
-  cancel = true;
-  rebase.join();
+  cancelled_at = -1.0;
+  (void)cache.RunIdleStep(cancel_after(0.1));
   for (const std::vector<int>& pins :
        {std::vector<int>{take->frame_count() / 3 + 7}, std::vector<int>{}}) {
     settings.pinned_frames = pins;
@@ -407,167 +364,5 @@ TEST(SegmentationCache, CancelledIdleStepsStopQuicklyAndKeepResultsExact) {
   }
 }
 
-// The worker: once a result is out, it builds the solver in the background; a new request cancels
-// that at once, and its own result comes first.
-TEST(PipelineWorker, NewRequestCancelsIdleSolverBuild) {
-  const std::shared_ptr<const Clip> take = SampleTake(100);
-  ASSERT_NE(take, nullptr);
-  PipelineWorker worker;
-  QSignalSpy finished(&worker, &PipelineWorker::finished);
-  // When each idle step starts and ends (ms on `clock`), recorded on the worker thread itself so
-  // the UI thread's event delivery is not part of the figures.
-  QElapsedTimer clock;
-  clock.start();
-  std::mutex log_mutex;
-  std::vector<qint64> idle_starts, idle_ends;
-  std::vector<bool> idle_completed, idle_more;
-  QObject::connect(
-      &worker, &PipelineWorker::idleWorkStarted, &worker,
-      [&] {
-        const std::lock_guard lock(log_mutex);
-        idle_starts.push_back(clock.elapsed());
-      },
-      Qt::DirectConnection);
-  QObject::connect(
-      &worker, &PipelineWorker::idleWorkFinished, &worker,
-      [&](bool completed, bool more) {
-        const std::lock_guard lock(log_mutex);
-        idle_ends.push_back(clock.elapsed());
-        idle_completed.push_back(completed);
-        idle_more.push_back(more);
-      },
-      Qt::DirectConnection);
-  const auto locked = [&](const std::function<bool()>& condition) {
-    return [&, condition] {
-      const std::lock_guard lock(log_mutex);
-      return condition();
-    };
-  };
-  PipelineInput input;
-  input.takes = {take};
-  input.pinned_boundaries = {{}};
-  worker.Submit(input);
-  ASSERT_TRUE(test::WaitUntil([&] { return finished.count() == 1; }, 60000));
-  ASSERT_TRUE(test::WaitUntil(locked([&] { return idle_starts.size() == 1; }), 10000));
-  test::Pump(30);  // the build is under way
-  ASSERT_TRUE(locked([&] { return idle_ends.empty(); })())
-      << "the solver build finished within 30 ms: take too short";
-  const qint64 submitted_ms = clock.elapsed();
-  input.pinned_boundaries = {{take->frame_count() / 2}};
-  worker.Submit(input);
-  ASSERT_TRUE(test::WaitUntil([&] { return finished.count() == 2; }, 60000));
-  const qint64 result_ms = clock.elapsed();
-  // Then the build restarts on the new pins and completes.
-  ASSERT_TRUE(test::WaitUntil(
-      locked([&] { return !idle_completed.empty() && idle_completed.back() && !idle_more.back(); }),
-      60000));
-  const std::lock_guard lock(log_mutex);
-  ASSERT_GE(idle_ends.size(), 2u);
-  EXPECT_FALSE(idle_completed[0]);  // cancelled by the request
-  const qint64 stop_ms = idle_ends[0] - submitted_ms;
-  ASSERT_GE(idle_starts.size(), 2u);
-  const qint64 build_ms = idle_ends.back() - idle_starts.back();
-  std::printf(
-      "[ figures  ] worker: idle solver build %lld ms; stopped %lld ms after a new "
-      "request (%.3f of the build), whose result came %lld ms after it\n",
-      static_cast<long long>(build_ms), static_cast<long long>(stop_ms),
-      static_cast<double>(stop_ms) / static_cast<double>(build_ms),
-      static_cast<long long>(result_ms - submitted_ms));
-  // The worker thread is niced: on a loaded machine it also notices late; the cache-level test
-  // above measures the cancellation itself.
-  EXPECT_LT(stop_ms * 2, build_ms);
-  auto result = finished.at(1).at(1).value<std::shared_ptr<const PipelineResult>>();
-  ASSERT_NE(result, nullptr);
-  SegmentationSettings settings;
-  settings.pinned_frames = {take->frame_count() / 2};
-  Result<Segmentation> want = SegmentClip(*take, settings);
-  ASSERT_TRUE(want.ok());
-  ASSERT_EQ(result->segmentations.size(), 1u);
-  EXPECT_EQ(result->segmentations[0].boundaries, want->boundaries);
-  EXPECT_EQ(result->segmentations[0].energy, want->energy);
-}
-
-// The editor's path: a pin edit (Document::SetTakeEdits, as the timeline does) after the solver
-// is ready comes back much faster than the take's first recompute, and equals SegmentClip.
-TEST(RecomputeController, PinEditResultArrivesMuchFasterThanTheFirstSegmentation) {
-  const std::shared_ptr<const Clip> take = SampleTake(60, 30.0, 1, 3.0);
-  ASSERT_NE(take, nullptr);
-  Document document;
-  RecomputeController recompute(&document);
-  std::vector<std::pair<bool, bool>> idle;  // (completed, more) of every idle step
-  QObject::connect(recompute.worker(), &PipelineWorker::idleWorkFinished, &recompute,
-                   [&](bool completed, bool more) { idle.emplace_back(completed, more); });
-  const auto solver_ready = [&] { return !idle.empty() && idle.back() == std::pair(true, false); };
-  int idle_starts = 0;
-  QObject::connect(recompute.worker(), &PipelineWorker::idleWorkStarted, &recompute,
-                   [&] { ++idle_starts; });
-  QElapsedTimer clock;
-  clock.start();
-  document.ResetTakes(Take{QString(), take});
-  ASSERT_TRUE(
-      test::WaitUntil([&] { return recompute.idle() && document.result() != nullptr; }, 120000))
-      << recompute.last_error().toStdString();
-  const qint64 first_ms = clock.elapsed();
-  ASSERT_TRUE(test::WaitUntil(solver_ready, 60000));
-  const std::vector<int> b = document.result()->segmentations.at(0).boundaries;
-  std::vector<qint64> edit_ms;
-  std::vector<int> pins;
-  for (int edit = 0; edit < 3; ++edit) {
-    pins = edit == 0   ? std::vector<int>{b[40] + 6}
-           : edit == 1 ? std::vector<int>{b[40] + 9}  // dragged on
-                       : std::vector<int>{b[40] + 9, b[15] - 5};
-    const auto before = document.result();
-    idle.clear();
-    clock.restart();
-    document.SetTakeEdits(0, pins, {});
-    ASSERT_TRUE(test::WaitUntil(
-        [&] { return recompute.idle() && document.result() != before && document.result(); },
-        60000))
-        << recompute.last_error().toStdString();
-    edit_ms.push_back(clock.elapsed());
-    ASSERT_TRUE(test::WaitUntil(solver_ready, 60000));  // the rebase after the edit
-  }
-  SegmentationSettings settings = document.settings().segmentation;
-  settings.pinned_frames = pins;
-  Result<Segmentation> want = SegmentClip(*take, settings);
-  ASSERT_TRUE(want.ok());
-  EXPECT_EQ(document.result()->segmentations.at(0).boundaries, want->boundaries);
-  EXPECT_EQ(document.result()->segmentations.at(0).energy, want->energy);
-  const qint64 worst_ms = *std::max_element(edit_ms.begin(), edit_ms.end());
-  std::printf(
-      "[ figures  ] recompute: first result %lld ms, pin edits %lld / %lld / %lld ms "
-      "(worst/first %.3f)\n",
-      static_cast<long long>(first_ms), static_cast<long long>(edit_ms[0]),
-      static_cast<long long>(edit_ms[1]), static_cast<long long>(edit_ms[2]),
-      static_cast<double>(worst_ms) / static_cast<double>(first_ms));
-  // Both include the synthesis, which is not cached (about 40 ms of each edit here). The median
-  // edit is asserted (one edit may meet a scheduling hiccup on a loaded machine), the worst is
-  // still bounded by half the first result.
-  std::vector<qint64> sorted_ms = edit_ms;
-  std::sort(sorted_ms.begin(), sorted_ms.end());
-  EXPECT_LT(sorted_ms[sorted_ms.size() / 2] * 3, first_ms);
-  EXPECT_LT(worst_ms * 2, first_ms);
-
-  // A drag: a new position every ~40 ms. No rebase starts in between (it would be cancelled
-  // half-way and leave a stale table); every position is answered, the last one exactly.
-  idle_starts = 0;
-  for (int offset = 1; offset <= 6; ++offset) {
-    const auto before = document.result();
-    pins = {b[40] + 9, b[15] - 5 + offset};
-    document.SetTakeEdits(0, pins, {});
-    ASSERT_TRUE(test::WaitUntil(
-        [&] { return recompute.idle() && document.result() != before && document.result(); },
-        60000));
-    test::Pump(40);
-  }
-  EXPECT_EQ(idle_starts, 0);
-  settings.pinned_frames = pins;
-  want = SegmentClip(*take, settings);
-  ASSERT_TRUE(want.ok());
-  EXPECT_EQ(document.result()->segmentations.at(0).boundaries, want->boundaries);
-  EXPECT_EQ(document.result()->segmentations.at(0).energy, want->energy);
-}
-
 }  // namespace
-}  // namespace choros::ui
-
+}  // namespace choros
