@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "core/project/settings.h"
+#include "core/project/staged_pipeline.h"
 #include "ui/models/view_data.h"
-#include "ui/workers/pipeline.h"
 
 namespace choros::ui {
 
