@@ -159,21 +159,17 @@ std::map<QString, QString> VisibleTexts(QWidget& root) {
   return texts;
 }
 
-// The texts of `actual` that differ from `expected` (or exist in only one), one per line.
+// The texts of `actual` that differ from `expected`, one per line. A slot one window lacks counts
+// as empty: widgets made on first use (a combo box's popup) have no texts.
 std::string TextDifferences(const std::map<QString, QString>& actual,
                             const std::map<QString, QString>& expected) {
+  std::map<QString, std::pair<QString, QString>> both;
+  for (const auto& [key, text] : actual) both[key].first = text;
+  for (const auto& [key, text] : expected) both[key].second = text;
   QStringList lines;
-  for (const auto& [key, text] : expected) {
-    const auto it = actual.find(key);
-    if (it == actual.end()) {
-      lines << QStringLiteral("%1: missing (expected '%2')").arg(key, text);
-    } else if (it->second != text) {
-      lines << QStringLiteral("%1: '%2', expected '%3'").arg(key, it->second, text);
-    }
-  }
-  for (const auto& [key, text] : actual) {
-    if (expected.find(key) == expected.end()) {
-      lines << QStringLiteral("%1: unexpected '%2'").arg(key, text);
+  for (const auto& [key, texts] : both) {
+    if (texts.first != texts.second) {
+      lines << QStringLiteral("%1: '%2', expected '%3'").arg(key, texts.first, texts.second);
     }
   }
   return lines.join(QLatin1Char('\n')).toStdString();
