@@ -322,12 +322,13 @@ void Inspector::Retranslate() {
     if (auto* spin = qobject_cast<QSpinBox*>(row.field)) spin->setSuffix(UnitSuffix(spec));
     if (auto* dspin = qobject_cast<QDoubleSpinBox*>(row.field)) dspin->setSuffix(UnitSuffix(spec));
     if (auto* combo = qobject_cast<QComboBox*>(row.field)) {
-      const int current = combo->currentIndex();
-      FillChoices(row);
+      // In place: refilling would change the selection and build the popup a fresh window has not.
       if (spec.ui_pattern_id) {
-        WriteField(row);  // restores an id beyond the list
+        combo->setItemText(0, TableText(spec.auto_text));
       } else {
-        combo->setCurrentIndex(current);
+        for (int i = 0; i < combo->count() && i < static_cast<int>(spec.choices.size()); ++i) {
+          combo->setItemText(i, TableText(spec.choices[static_cast<size_t>(i)].label));
+        }
       }
     }
     // The tooltip: the help, the range offered and the default.
