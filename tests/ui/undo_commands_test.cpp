@@ -144,14 +144,14 @@ TEST(UndoCommands, QuickEditsOfOneSettingsGroupMerge) {
     PipelineSettings settings = document.settings();
     settings.synthesis.walk.seed = static_cast<std::uint64_t>(seed);
     EditOperations::ChangeSettings(document, settings, PipelineStage::kSynthesis,
-                                   QStringLiteral("seed"), static_cast<int>(ParameterGroup::kWalk));
+                                   QStringLiteral("seed"), static_cast<int>(SettingGroup::kWalk));
   }
   EXPECT_EQ(document.undo_stack()->count(), 1);
   PipelineSettings settings = document.settings();
   settings.synthesis.graph.max_degree = 4;
   EditOperations::ChangeSettings(document, settings, PipelineStage::kSynthesis,
                                  QStringLiteral("degree"),
-                                 static_cast<int>(ParameterGroup::kGraph));
+                                 static_cast<int>(SettingGroup::kGraph));
   EXPECT_EQ(document.undo_stack()->count(), 2);
   document.undo_stack()->undo();
   EXPECT_EQ(document.settings().synthesis.walk.seed, 5u);
