@@ -235,7 +235,6 @@ TEST(JointMapDialog, TheProjectKeepsTheCharacterAndItsMapAndOpensWithoutAMissing
   EXPECT_TRUE(projects.dirty());
   const QString path = dir.filePath(QStringLiteral("dance.choros"));
   ASSERT_TRUE(projects.SaveAs(path));
-  const std::string state = DocumentStateText(f.document);
   QFile saved(path);
   ASSERT_TRUE(saved.open(QIODevice::ReadOnly));
   const QByteArray text = saved.readAll();
@@ -250,7 +249,13 @@ TEST(JointMapDialog, TheProjectKeepsTheCharacterAndItsMapAndOpensWithoutAMissing
     ASSERT_TRUE(test::OpenProjectAndWait(opener, path));
     ASSERT_NE(other.character(), nullptr);
     ASSERT_NE(other.character_map(), nullptr);
-    EXPECT_EQ(DocumentStateText(other), state);
+    // The same character and map (the generated take was written beside the project).
+    EXPECT_EQ(other.character()->path.toStdString(), DocumentToProject(f.document).character->path);
+    const auto pairs_only = [](JointMap map) {  // unmapped_targets is derived, not stored
+      map.unmapped_targets.clear();
+      return JointMapJson(map);
+    };
+    EXPECT_EQ(pairs_only(*other.character_map()), pairs_only(*f.document.character_map()));
     EXPECT_FALSE(opener.dirty());
     EXPECT_TRUE(test::WaitUntil([&] { return other.character_dance().clip != nullptr; }, 60000));
   }
