@@ -52,7 +52,7 @@ if [[ "$preset" == tsan ]]; then
   run+=(-R '^(TaskContext|PipelineWorker|RecomputeController|TaskStatusWidget|ClipLoadingTest|ProjectLoadingTest|SegmentationCache|MusicLoader|MusicAnalysisCache|MusicController|DanceQuality|ViewportClipLifetime)\.')
   # Left out: tests that time the UI thread or compare speeds, and the big-file loads, which TSan's
   # 5-15x slowdown turns into failures or timeouts that say nothing about threads.
-  run+=(-E 'BigBvhLoads|BigProjectLoads|UiThreadStaysResponsive|MuchFaster|OrderOfMagnitude|RealSalsaTake')
+  run+=(-E 'BigBvhLoads|BigProjectLoads|UiThreadStaysResponsive|RealSalsaTake')
 fi
 ((quick)) && run+=(-L '^(core|cli)$')
 run+=("${ctest_args[@]}")

@@ -20,8 +20,8 @@ struct JointMap;        // core/retarget/joint_map.h
 
 namespace choros::ui {
 
-struct LoadedCharacter;    // ui/workers/character_loader.h
-struct MusicData;          // ui/workers/music_loader.h
+struct LoadedCharacter;  // ui/workers/character_loader.h
+struct MusicData;        // ui/workers/music_loader.h
 
 // What the viewport and the transport show.
 enum class ViewSource { kTake, kDance };

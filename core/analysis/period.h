@@ -11,7 +11,7 @@ namespace choros {
 struct PeriodSettings {
   double min_period_s = 0.8;   // shortest period searched (upper end of the bin band)
   double max_period_s = 12.0;  // longest period searched (lower end of the bin band)
-  // Autocorrelation confirmation [ours, issue 3]. Real takes have a pink spectrum (slow drift and
+  // Autocorrelation confirmation [ours]. Real takes have a pink spectrum (slow drift and
   // posture changes), so the plain maximum of A(k) tends to the longest period allowed. With this
   // set, the period is the shortest lag in the band, at most n / 2, whose autocorrelation peak is
   // within `autocorrelation_margin` of the highest one (a multiple of the period correlates about

@@ -47,7 +47,7 @@ struct SegmentationSettings {
   // figure variants and jitter ~1.2x on the synthetic dances). Both finite and >= 0.
   double q_rule_tolerance = 0.05;
   double q_rule_extra_pair_factor = 1.5;
-  // Step-state term [ours, issue 3]: d(S[a, b), S[b, c)) gains
+  // Step-state term [ours]: d(S[a, b), S[b, c)) gains
   //   step_weight * (m / 8) * (|phi(a) - phi(b)|^2 + |phi(b) - phi(c)|^2) / 2,
   // phi(t) = both feet's heights and vertical velocities, each z-scored over the clip, m the median
   // segment distance of the clip (8 = the mean |phi(x) - phi(y)|^2 of two random frames), so that
@@ -55,11 +55,8 @@ struct SegmentationSettings {
   // planted) rather than wherever whole-body poses matched. The pose comparison alone lets the
   // boundaries of loosely periodic dances (free figures over a basic step) drift through the step
   // cycle. Applies when FindFootJoints finds both feet (the signal's up_axis is up); 0 = off.
-  // Finite, >= 0. Off by default: at 0.15 the CMU salsa takes' period starts spread 0.53-0.69
-  // instead of 0.69-1.01 in foot state, but two seams of the synthesised salsa dance were then up
-  // to 1.4x rougher than the source's 99.5th speed percentile (tests/synthesis/synthesis_e2e.cpp),
-  // and above 0.2 the generated sample dances lost boundaries; see README "Segmentation of real
-  // takes".
+  // Finite, >= 0. Off by default; why (its effect on the real takes' seams and on the generated
+  // dances) is measured in README "Segmentation of real takes".
   double step_weight = 0.0;
   int thread_count = 2;  // distance table workers (>= 1)
   // Frames averaged into one analysis frame (>= 0; 0 = auto: floor(fps / 30), so 120 fps takes are

@@ -20,7 +20,7 @@ enum class SignalRepresentation {
   // detrend_root_orientation is set): spins and turns do not enter the signal.
   kRotationLog,
   // The raw Euler channels, one column per rotation channel: unwrapped, Euler flips repaired, the
-  // root joint's channels linearly detrended. What Choros used before issue 3; kept for comparison.
+  // root joint's channels linearly detrended. The earlier signal, kept for comparison.
   kEulerAngles,
 };
 
@@ -36,7 +36,7 @@ struct SignalSettings {
   // Euler angles: subtract the least-squares line from every root rotation channel.
   bool detrend_root_orientation = true;
   int up_axis = 1;  // vertical axis of the skeleton: 0 X, 1 Y (BVH default), 2 Z
-  // Periodicity weights [ours, issue 3]: every joint's columns are multiplied by 0.5 + 0.5 s_j,
+  // Periodicity weights [ours]: every joint's columns are multiplied by 0.5 + 0.5 s_j,
   // s_j in [0, 1] the joint's periodicity score: the highest autocorrelation peak of the joint's
   // columns (taken together, as a band-passed velocity with drift slower than
   // periodic_max_period_s removed) at lags in [periodic_min_period_s, periodic_max_period_s]. A
@@ -71,7 +71,7 @@ std::vector<int> BodyRootJoints(const Clip& clip);
 // frame_count / f, as the segmentation analyses the clip). `feet` must be found().
 Eigen::MatrixXd FootHeights(const Clip& clip, FootJoints feet, int up_axis, int decimation);
 
-// Where the dancer dances [ours, issue 3]: the half-open span of frames from the first to the last
+// Where the dancer dances [ours]: the half-open span of frames from the first to the last
 // stretch of at least `min_run_s` in which the signal's speed (|x(t+1) - x(t)| per second, a
 // centred 0.5 s mean) stays at or above `speed_fraction` times its median over the clip. What lies
 // before and after is lead-in and tail: standing, or stepping in and out at a fraction of the

@@ -53,7 +53,7 @@ TEST(SampleDanceSegmentation, FindsTruePeriodsAndBoundaries) {
 
 // With 6 figures the "spin" adds a full yaw turn inside some periods. The Euler signal (root yaw
 // linearly detrended) kept the turn and its FFT maximum fell on a slow bin; the rotation-log signal
-// removes the heading (issue 3). Both are run here; the old one is asserted to fail so the case
+// removes the heading. Both are run here; the old one is asserted to fail so the case
 // stays a real test of the change.
 TEST(SampleDanceSegmentation, SpinFigureNoLongerHidesThePeriod) {
   int euler_right = 0;

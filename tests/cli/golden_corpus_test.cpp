@@ -68,8 +68,9 @@ json Fingerprint(const Clip& clip) {
       const double v = clip.values(f, c);
       magnitude += std::abs(v);
       for (size_t k = 0; k < projections.size(); ++k) {
-        projections[k] += v * std::sin(0.37 * static_cast<double>(f) + 1.71 * static_cast<double>(c) +
-                                       2.13 * static_cast<double>(k));
+        projections[k] +=
+            v * std::sin(0.37 * static_cast<double>(f) + 1.71 * static_cast<double>(c) +
+                         2.13 * static_cast<double>(k));
       }
     }
   }

@@ -150,8 +150,7 @@ TEST(UndoCommands, QuickEditsOfOneSettingsGroupMerge) {
   PipelineSettings settings = document.settings();
   settings.synthesis.graph.max_degree = 4;
   EditOperations::ChangeSettings(document, settings, PipelineStage::kSynthesis,
-                                 QStringLiteral("degree"),
-                                 static_cast<int>(SettingGroup::kGraph));
+                                 QStringLiteral("degree"), static_cast<int>(SettingGroup::kGraph));
   EXPECT_EQ(document.undo_stack()->count(), 2);
   document.undo_stack()->undo();
   EXPECT_EQ(document.settings().synthesis.walk.seed, 5u);
