@@ -102,8 +102,8 @@
         <translation>Φόρτωση χαρακτήρα</translation>
     </message>
     <message>
-        <source>GLB (*.glb)</source>
-        <translation>GLB (*.glb)</translation>
+        <source>GLB (*.glb);;FBX (*.fbx)</source>
+        <translation>GLB (*.glb);;FBX (*.fbx)</translation>
     </message>
     <message>
         <source>Export Dance on Character</source>

@@ -562,6 +562,7 @@ EL = {
 "Save the clip shown in the viewport, retargeted onto the character, as GLB with the character's mesh, skin and textures": 'Αποθήκευση του κλιπ που εμφανίζεται στην προβολή, μεταφερμένου στον χαρακτήρα, ως GLB με το πλέγμα, το δέρμα και τις υφές του χαρακτήρα',
 'Export Dance on Character': 'Εξαγωγή χορού στον χαρακτήρα',
 'GLB (*.glb)': 'GLB (*.glb)',
+'GLB (*.glb);;FBX (*.fbx)': 'GLB (*.glb);;FBX (*.fbx)',
 'Exporting %1': 'Εξαγωγή %1',
 'Export failed': 'Η εξαγωγή απέτυχε',
 'Retargeting onto %1': 'Μεταφορά της κίνησης στον χαρακτήρα %1',

@@ -5,11 +5,13 @@
 
 #include <QAction>
 #include <QColor>
+#include <QFile>
 #include <QImage>
 #include <QSignalSpy>
 #include <QTest>
 #include <filesystem>
 
+#include "core/io/clip_io.h"
 #include "core/retarget/character.h"
 #include "core/retarget/character_mesh.h"
 #include "tests/ui/test_support.h"
@@ -294,6 +296,24 @@ TEST_F(CharacterView, TheKnightDancesTheSampleAndExports) {
   EXPECT_NE(std::find(written->clip_names.begin(), written->clip_names.end(), "dance"),
             written->clip_names.end());
   EXPECT_EQ(written->joint_count(), window_->document()->character()->character.joint_count());
+
+  // The same action with a .fbx name writes binary FBX, which reads back with the same joints.
+  const QString fbx = test::WriteTempFile(QStringLiteral("knight_dance.fbx"), QByteArray());
+  window_->characters()->SetSaveDialog([fbx](const QString& filter) {
+    EXPECT_TRUE(filter.contains(QStringLiteral("*.fbx"))) << filter.toStdString();
+    return fbx;
+  });
+  exported.clear();
+  window_->characters()->export_action()->trigger();
+  ASSERT_TRUE(test::WaitUntil([&] { return !exported.isEmpty(); }, 60000));
+  ASSERT_TRUE(exported.front().front().toBool());
+  QFile fbx_file(fbx);
+  ASSERT_TRUE(fbx_file.open(QIODevice::ReadOnly));
+  EXPECT_TRUE(fbx_file.read(18) == QByteArrayLiteral("Kaydara FBX Binary"));
+  fbx_file.close();
+  Result<Clip> written_fbx = LoadClip(fbx.toStdString());
+  ASSERT_TRUE(written_fbx.ok()) << written_fbx.error().Format();
+  EXPECT_EQ(written_fbx->frame_count(), window_->document()->character_dance().clip->frame_count());
 }
 
 }  // namespace

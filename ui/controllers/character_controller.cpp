@@ -61,7 +61,7 @@ CharacterController::CharacterController(Document* document, Viewport* viewport,
   export_ = new QAction(this);
   export_->setObjectName(QStringLiteral("exportCharacterAction"));
   connect(export_, &QAction::triggered, this, [this] {
-    const QString filter = tr("GLB (*.glb)");
+    const QString filter = tr("GLB (*.glb);;FBX (*.fbx)");
     const QString path =
         save_dialog_ ? save_dialog_(filter)
                      : QFileDialog::getSaveFileName(dialog_parent_, tr("Export Dance on Character"),
@@ -161,9 +161,14 @@ bool CharacterController::ExportTo(const QString& path) {
   emit busyChanged(true);
   export_job_.Start(
       tr("Exporting %1").arg(QFileInfo(path).fileName()),
-      [character, clip, native, status](const TaskContext& task) {
-        *status =
-            SaveCharacterGlb(native, character->character, *clip, CharacterExportOptions{}, task);
+      [character, clip, native,
+       fbx = QFileInfo(path).suffix().compare(QStringLiteral("fbx"), Qt::CaseInsensitive) == 0,
+       status](const TaskContext& task) {
+        // .fbx: binary FBX (any character); anything else: the glTF character's own GLB.
+        *status = fbx ? SaveCharacterFbx(native, character->character, *clip,
+                                         CharacterExportOptions{}, task)
+                      : SaveCharacterGlb(native, character->character, *clip,
+                                         CharacterExportOptions{}, task);
       },
       [this, path, status] {
         emit busyChanged(loader_->busy());
