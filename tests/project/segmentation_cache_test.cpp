@@ -14,22 +14,12 @@
 #include <vector>
 
 #include "core/sample/sample_dance.h"
+#include "tests/support/sample_take.h"
 
 namespace choros {
 namespace {
 
-std::shared_ptr<const Clip> SampleTake(int periods, double frame_rate_hz = 30.0,
-                                       std::uint64_t seed = 1, double period_s = 1.6) {
-  SampleDanceSettings settings;
-  settings.periods = periods;
-  settings.period_s = period_s;
-  settings.frame_rate_hz = frame_rate_hz;
-  settings.seed = seed;
-  Result<SampleDance> sample = GenerateSampleDance(settings);
-  EXPECT_TRUE(sample.ok()) << sample.error().message;
-  if (!sample.ok()) return nullptr;
-  return std::make_shared<const Clip>(std::move(sample->clip));
-}
+using choros::testing::SampleTake;
 
 // Bit-for-bit the same answer (or the same error).
 void ExpectIdentical(const Result<Segmentation>& got, const Result<Segmentation>& want,

@@ -33,6 +33,7 @@
 #include "ui/workers/task_status_widget.h"
 
 #include "core/sample/sample_dance.h"
+#include "tests/support/sample_take.h"
 
 namespace choros::ui {
 namespace {
@@ -373,19 +374,7 @@ TEST(RecomputeController, UiThreadStaysResponsiveDuringALongRecompute) {
   EXPECT_LT(clock.elapsed(), 3000);
 }
 
-// A generated take of `periods` periods (the sample dance).
-std::shared_ptr<const Clip> SampleTake(int periods, double frame_rate_hz = 30.0,
-                                       std::uint64_t seed = 1, double period_s = 1.6) {
-  SampleDanceSettings settings;
-  settings.periods = periods;
-  settings.period_s = period_s;
-  settings.frame_rate_hz = frame_rate_hz;
-  settings.seed = seed;
-  Result<SampleDance> sample = GenerateSampleDance(settings);
-  EXPECT_TRUE(sample.ok()) << sample.error().message;
-  if (!sample.ok()) return nullptr;
-  return std::make_shared<const Clip>(std::move(sample->clip));
-}
+using choros::testing::SampleTake;
 
 // The worker: once a result is out, it builds the solver in the background; a new request cancels
 // that at once, and its own result comes first.
