@@ -11,7 +11,7 @@
 
 #include "core/graph/motion_graph.h"
 #include "core/graph/scc.h"
-#include "tests/graph/arm_clip.h"
+#include "tests/support/arm_clip.h"
 
 namespace choros {
 namespace {

@@ -3,14 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "core/graph/motion_graph.h"
-#include "tests/graph/arm_clip.h"
+#include "tests/support/arm_clip.h"
 
 namespace choros {
 namespace {
 
 // `frames` frames of a slow arm swing.
 Clip ArmClip(int frames, double arm_length = 1.0) {
-  Clip clip = testing::ArmClip(frames, arm_length);
+  Clip clip = testing::ArmClip(frames, testing::kRootRotationZyx, arm_length);
   for (int f = 0; f < frames; ++f) clip.values(f, 6) = 3.0 * f;
   return clip;
 }

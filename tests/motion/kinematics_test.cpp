@@ -2,26 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/arm_clip.h"
+
 namespace choros {
 namespace {
-// Root (6 channels, ZYX) -> arm (3 channels, ZXY) -> End Site.
+// Two frames of the arm take: the second moves the root 5 along X, turns it 90 degrees about Z and
+// twists the arm 90 degrees about Y.
 Clip TwoBoneClip() {
-  Clip clip;
-  Joint root{"root",
-             -1,
-             {0, 0, 0},
-             {Channel::kXposition, Channel::kYposition, Channel::kZposition, Channel::kZrotation,
-              Channel::kYrotation, Channel::kXrotation},
-             0,
-             false};
-  Joint arm{"arm", 0,    {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation},
-            0,     false};
-  Joint tip{"arm_end", 1, {1, 0, 0}, {}, 0, true};
-  clip.skeleton.joints = {root, arm, tip};
-  clip.skeleton.AssignChannelColumns();
-  clip.values = Eigen::MatrixXd::Zero(2, 9);
-  clip.values.row(1) << 5, 0, 0, 90, 0, 0, 0, 0,
-      90;  // root yaw about Z by 90, arm twist about Y by 90
+  Clip clip = testing::ArmClip(2);
+  clip.values.row(1) << 5, 0, 0, 90, 0, 0, 0, 0, 90;
   return clip;
 }
 }  // namespace

@@ -9,11 +9,11 @@
 namespace choros {
 namespace {
 
-// Columns of TinyClip: 0-2 root X Y Z position, 3 root Y (yaw), 4 root X, 5 root Z, 6-8 arm Z X Y.
-// One take, two patterns of 10 frames: pattern 0 walks +Z facing +Z (yaw 0), pattern 1 walks +X
-// facing +X (yaw 90). Height oscillates.
+// Columns of ArmClip(n, kRootRotationYxz): 0-2 root X Y Z position, 3 root Y (yaw), 4 root X, 5
+// root Z, 6-8 arm Z X Y. One take, two patterns of 10 frames: pattern 0 walks +Z facing +Z (yaw 0),
+// pattern 1 walks +X facing +X (yaw 90). Height oscillates.
 PatternSet WalkingPatterns() {
-  Clip clip = testing::TinyClip(20);
+  Clip clip = testing::ArmClip(20, testing::kRootRotationYxz);
   for (int f = 0; f < 20; ++f) {
     clip.values(f, 1) = 1.0 + 0.1 * (f % 3);
     if (f < 10) {
@@ -74,7 +74,7 @@ TEST(AssembleDance, InPlaceKeepsTheHorizontalRootFixed) {
 }
 
 TEST(AssembleDance, UnwrapsAnglesAcrossSeamsAndPicksTheEquivalentEulerTriple) {
-  Clip clip = testing::TinyClip(20);
+  Clip clip = testing::ArmClip(20, testing::kRootRotationYxz);
   for (int f = 0; f < 10; ++f) clip.values.row(f).segment<3>(6) << 179.0, 20.0, 30.0;
   // The arm rotation (180, 20, 30), one degree on, written as its flipped triple (0, 160, -150).
   for (int f = 10; f < 20; ++f) clip.values.row(f).segment<3>(6) << 0.0, 160.0, -150.0;
@@ -90,7 +90,7 @@ TEST(AssembleDance, UnwrapsAnglesAcrossSeamsAndPicksTheEquivalentEulerTriple) {
 }
 
 TEST(AssembleDance, ResamplesEntriesToTargetLengths) {
-  Clip clip = testing::TinyClip(21);
+  Clip clip = testing::ArmClip(21, testing::kRootRotationYxz);
   for (int f = 0; f < 21; ++f) clip.values(f, 7) = 2.0 * f;
   const PatternSet patterns = BuildPatternSet({clip}, {{0, 10, 21}}).value();
   Result<AssembledDance> dance = AssembleDance(patterns, {0, 0}, 40, {20, 20}, NoBlend(), {});
@@ -101,7 +101,7 @@ TEST(AssembleDance, ResamplesEntriesToTargetLengths) {
 }
 
 TEST(AssembleDance, SeamBlendRemovesTheStepButKeepsTheVelocity) {
-  Clip clip = testing::TinyClip(60);
+  Clip clip = testing::ArmClip(60, testing::kRootRotationYxz);
   for (int f = 0; f < 60; ++f) clip.values(f, 7) = f < 30 ? 1.0 * f : 40.0 + 1.0 * (f - 30);
   const PatternSet patterns = BuildPatternSet({clip}, {{0, 30, 60}}).value();
   AssemblySettings settings;

@@ -128,7 +128,7 @@ TEST(RootMotion, InPlaceHasNoHorizontalTravelAndKeepsThePose) {
 }
 
 TEST(RootMotion, ClearErrors) {
-  Clip clip = testing::TinyClip(5);
+  Clip clip = testing::ArmClip(5, testing::kRootRotationYxz);
   RootMotionSettings settings;
   settings.mode = RootMotion::kRootBone;
   settings.root_name = "arm";

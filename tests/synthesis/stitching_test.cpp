@@ -57,7 +57,7 @@ TEST(LowPassSeries, SmoothsAStep) {
 }
 
 TEST(StitchClip, SteadyRotationThrough180DegreesGivesNoPop) {
-  Clip clip = testing::TinyClip(200);
+  Clip clip = testing::ArmClip(200, testing::kRootRotationYxz);
   for (int f = 0; f < 200; ++f) {
     const double angle = 100.0 + 1.5 * f;             // 100 .. 398.5 degrees, steady
     clip.values(f, 6) = NearestAlias(angle, 0.0);     // wrapped into (-180, 180]
@@ -73,7 +73,7 @@ TEST(StitchClip, SteadyRotationThrough180DegreesGivesNoPop) {
 }
 
 TEST(StitchClip, ReportsRmsChangeAwayFromSeams) {
-  Clip clip = testing::TinyClip(300);
+  Clip clip = testing::ArmClip(300, testing::kRootRotationYxz);
   for (int f = 0; f < 300; ++f)
     clip.values(f, 6) = 2.0 * std::cos(2.0 * M_PI * 10.0 * (f + 0.5) / 30.0);
   Result<StitchReport> report = StitchClip(clip, {150}, {}, {}, 5);
@@ -83,7 +83,7 @@ TEST(StitchClip, ReportsRmsChangeAwayFromSeams) {
 }
 
 TEST(StitchClip, RejectsBadCutoffs) {
-  Clip clip = testing::TinyClip(10);
+  Clip clip = testing::ArmClip(10, testing::kRootRotationYxz);
   StitchSettings settings;
   settings.joint_cutoff_hz = 0.0;
   EXPECT_EQ(StitchClip(clip, {}, settings, {}).error().message,

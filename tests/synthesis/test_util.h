@@ -7,28 +7,9 @@
 #include "core/graph/motion_graph.h"
 #include "core/graph/pattern.h"
 #include "core/motion/clip.h"
+#include "tests/support/arm_clip.h"
 
 namespace choros::testing {
-
-// Root (Xpos Ypos Zpos Yrot Xrot Zrot, Y up) -> arm (Zrot Xrot Yrot) -> End Site, all zero.
-inline Clip TinyClip(int frames, double frame_rate_hz = 30.0) {
-  Clip clip;
-  Joint root{"root",
-             -1,
-             {0, 0, 0},
-             {Channel::kXposition, Channel::kYposition, Channel::kZposition, Channel::kYrotation,
-              Channel::kXrotation, Channel::kZrotation},
-             0,
-             false};
-  Joint arm{"arm", 0,    {0, 1, 0}, {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation},
-            0,     false};
-  Joint tip{"arm_end", 1, {1, 0, 0}, {}, 0, true};
-  clip.skeleton.joints = {root, arm, tip};
-  clip.skeleton.AssignChannelColumns();
-  clip.values = Eigen::MatrixXd::Zero(frames, 9);
-  clip.frame_rate_hz = frame_rate_hz;
-  return clip;
-}
 
 // A graph with exactly the given edges (costs as given); out lists sorted by (cost, target).
 inline MotionGraph MakeGraph(int n, const std::vector<GraphEdge>& edges) {
@@ -55,7 +36,7 @@ inline MotionGraph MakeGraph(int n, const std::vector<GraphEdge>& edges) {
 inline PatternSet EqualPatterns(int count, int frames) {
   std::vector<int> boundaries;
   for (int k = 0; k <= count; ++k) boundaries.push_back(k * frames);
-  return BuildPatternSet({TinyClip(count * frames)}, {boundaries}).value();
+  return BuildPatternSet({ArmClip(count * frames, kRootRotationYxz)}, {boundaries}).value();
 }
 
 // Brute force: the lengths r <= limit of closed walks v0 -> ... -> v0 (whole patterns, the first

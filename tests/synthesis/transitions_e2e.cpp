@@ -40,7 +40,7 @@ TEST(TransitionWeights, StartAtTheCutAndVanishSmoothly) {
 // Two constant halves joined at frame 30: the arm's Z rotation jumps from 10 to 40 degrees, the
 // root height from 1.0 to 1.2. The continuation frames say each side would have stayed put.
 Clip SteppedClip(std::vector<SeamFrames>& seams) {
-  Clip clip = testing::TinyClip(60);
+  Clip clip = testing::ArmClip(60, testing::kRootRotationYxz);
   for (int f = 0; f < 60; ++f) {
     clip.values(f, 1) = f < 30 ? 1.0 : 1.2;
     clip.values(f, 6) = f < 30 ? 10.0 : 40.0;

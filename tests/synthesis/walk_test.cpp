@@ -237,7 +237,9 @@ namespace {
 PatternSet PatternsOfLengths(const std::vector<int>& lengths) {
   std::vector<int> boundaries{0};
   for (int length : lengths) boundaries.push_back(boundaries.back() + length);
-  return BuildPatternSet({testing::TinyClip(boundaries.back())}, {boundaries}).value();
+  return BuildPatternSet({testing::ArmClip(boundaries.back(), testing::kRootRotationYxz)},
+                         {boundaries})
+      .value();
 }
 
 // Brute force over (frames covered, last pattern, patterns played so far): the most distinct
