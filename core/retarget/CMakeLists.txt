@@ -7,6 +7,7 @@ set(retarget_sources
   character_fbx.cpp
   character_gltf.cpp
   character_mesh.cpp
+  character_mesh_assimp.cpp
   joint_map.cpp
   pose_kernels.cpp
   retarget.cpp

@@ -9,12 +9,12 @@
 
 #include "core/base/file_util.h"
 #include "core/io/assimp_reader.h"
+#include "core/retarget/character_assimp_scene.h"
 #include "core/retarget/character_internal.h"
 
 namespace choros::retarget_internal {
-namespace {
 
-Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
+Eigen::Matrix4d AssimpToEigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d out;
   for (int r = 0; r < 4; ++r) {
     for (int c = 0; c < 4; ++c) out(r, c) = m[static_cast<unsigned>(r)][static_cast<unsigned>(c)];
@@ -22,24 +22,22 @@ Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
   return out;
 }
 
-void CollectNodes(const aiNode* node, int parent, std::vector<const aiNode*>& nodes,
-                  std::vector<int>& parent_of) {
+void CollectAssimpNodes(const aiNode* node, int parent, std::vector<const aiNode*>& nodes,
+                        std::vector<int>& parent_of) {
   const int index = static_cast<int>(nodes.size());
   nodes.push_back(node);
   parent_of.push_back(parent);
   for (unsigned c = 0; c < node->mNumChildren; ++c)
-    CollectNodes(node->mChildren[c], index, nodes, parent_of);
+    CollectAssimpNodes(node->mChildren[c], index, nodes, parent_of);
 }
 
-}  // namespace
-
-Result<Character> LoadAssimpCharacter(const std::string& path) {
+Result<const aiScene*> ReadAssimpScene(Assimp::Importer& importer, const std::string& path,
+                                       unsigned post_processing) {
   if (Status s = CheckRegularFile(path); !s) return s.error();
-  Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   const aiScene* scene = nullptr;
   try {
-    scene = importer.ReadFile(path, 0);
+    scene = importer.ReadFile(path, post_processing);
   } catch (const std::bad_alloc&) {
     return MakeFileError(path, 0, 0,
                          "out of memory while Assimp read the file (damaged or too large?)");
@@ -52,9 +50,17 @@ Result<Character> LoadAssimpCharacter(const std::string& path) {
         path, 0, 0,
         "Assimp cannot read the file: " + (why.empty() ? std::string("no scene") : why));
   }
+  return scene;
+}
+
+Result<Character> LoadAssimpCharacter(const std::string& path) {
+  Assimp::Importer importer;
+  Result<const aiScene*> read = ReadAssimpScene(importer, path, 0);
+  if (!read.ok()) return read.error();
+  const aiScene* scene = *read;
   std::vector<const aiNode*> nodes;
   std::vector<int> parent_of;
-  CollectNodes(scene->mRootNode, -1, nodes, parent_of);
+  CollectAssimpNodes(scene->mRootNode, -1, nodes, parent_of);
   std::map<std::string, int> node_of_name;
   for (size_t n = 0; n < nodes.size(); ++n)
     node_of_name.emplace(nodes[n]->mName.C_Str(), static_cast<int>(n));
@@ -72,7 +78,7 @@ Result<Character> LoadAssimpCharacter(const std::string& path) {
                              std::string("bone '") + bone->mName.C_Str() + "' has no node");
       }
       wanted.push_back(it->second);
-      offsets[it->second] = ToEigen(bone->mOffsetMatrix);
+      offsets[it->second] = AssimpToEigen(bone->mOffsetMatrix);
       bool any = false;
       for (unsigned w = 0; w < bone->mNumWeights; ++w)
         any = any || bone->mWeights[w].mWeight > 0.0f;
@@ -106,7 +112,7 @@ Result<Character> LoadAssimpCharacter(const std::string& path) {
   for (int n = parent_of[static_cast<size_t>(root)]; n >= 0;
        n = parent_of[static_cast<size_t>(n)]) {
     character.root_parent_world =
-        ToEigen(nodes[static_cast<size_t>(n)]->mTransformation) * character.root_parent_world;
+        AssimpToEigen(nodes[static_cast<size_t>(n)]->mTransformation) * character.root_parent_world;
   }
   for (int n : members) {
     CharacterJoint joint;
@@ -114,8 +120,8 @@ Result<Character> LoadAssimpCharacter(const std::string& path) {
     if (joint.name.empty()) joint.name = "node" + std::to_string(n);
     joint.parent = n == root ? -1 : joint_of_node.at(parent_of[static_cast<size_t>(n)]);
     joint.source_node = n;
-    DecomposeTrs(ToEigen(nodes[static_cast<size_t>(n)]->mTransformation), joint.rest_translation,
-                 joint.rest_rotation, joint.rest_scale);
+    DecomposeTrs(AssimpToEigen(nodes[static_cast<size_t>(n)]->mTransformation),
+                 joint.rest_translation, joint.rest_rotation, joint.rest_scale);
     auto offset = offsets.find(n);
     if (offset != offsets.end()) {
       joint.in_skin = true;

@@ -42,11 +42,12 @@ Status SaveCharacterGlb(const std::string& path, const Character& character, con
 //  - Bones: the character's joints (End Sites left out) with their rest TRS below a Null named
 //    after the file, whose transform is root_parent_world (CesiumMan's Z-up and Armature nodes);
 //    the dance is CharacterLocalPose of every frame as T/R/S curves (animation_name).
-//  - glTF/GLB characters also carry their meshes as LoadCharacterMesh reads them (skinned and
-//    bone-attached primitives, normals, UVs, base colour, the base colour texture embedded), each
-//    a Mesh at the scene root with a Skin whose clusters bind it where the file's inverse bind
-//    matrices do (TransformLink = inverse(inverse_bind)). FBX/DAE and BVH characters are written
-//    as the skeleton dancing. `keep_clips` does not apply: the file holds the dance only.
+//  - glTF/GLB, FBX, DAE (any Assimp format) characters also carry their meshes as
+//    LoadCharacterMesh reads them (skinned and bone-attached primitives, normals, UVs, base
+//    colour, the base colour texture embedded), each a Mesh at the scene root with a Skin whose
+//    clusters bind it where the file's inverse bind matrices do (TransformLink =
+//    inverse(inverse_bind)). BVH characters are written as the skeleton dancing. `keep_clips` does
+//    not apply: the file holds the dance only.
 // Units: metres for glTF; otherwise GuessMetresPerUnit of the clip. Written atomically; errors name
 // the file: an output that is not .fbx, a clip of another skeleton, a character whose mesh no
 // longer reads, a sheared transform above the root, two joints with one name.

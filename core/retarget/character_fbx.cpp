@@ -85,8 +85,9 @@ Status SaveCharacterFbx(const std::string& path, const Character& character, con
     for (int j : joint_of) frame.push_back(ToFbx((*pose)[static_cast<size_t>(j)]));
   }
 
-  // Meshes: glTF characters' skinned and bone-attached primitives (LoadCharacterMesh).
-  if (character.format == CharacterFormat::kGltf) {
+  // Meshes: the skinned and bone-attached primitives of glTF and Assimp characters
+  // (LoadCharacterMesh).
+  if (character.format != CharacterFormat::kBvh) {
     Result<CharacterMeshData> data = LoadCharacterMesh(character);
     if (!data.ok()) return data.error();
     for (const CharacterPrimitive& primitive : data->primitives) {

@@ -4,12 +4,16 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/base/result.h"
 #include "core/retarget/character.h"
+#include "core/retarget/character_mesh.h"
 
 namespace tinygltf {
 class Model;
@@ -48,7 +52,22 @@ Eigen::Matrix4d GltfNodeLocal(const tinygltf::Node& node);
 // two parents is an error naming the file.
 Result<std::vector<int>> GltfNodeParents(const tinygltf::Model& model, const std::string& path);
 
+// Area-weighted unit vertex normals of a triangle list (+Y where a vertex has no area).
+std::vector<Eigen::Vector3f> ComputeVertexNormals(const std::vector<Eigen::Vector3f>& positions,
+                                                  const std::vector<std::uint32_t>& indices);
+// The four largest (weight, joint) influences of a vertex, normalised to sum to 1, into `joints`
+// and `weights` (unused slots joint 0, weight 0); false when no weight is positive.
+bool KeepFourLargest(std::vector<std::pair<double, int>>& influences, std::array<int, 4>& joints,
+                     Eigen::Vector4f& weights);
+// Binds the `selected` vertices of a primitive (positions and normals in the space of a node
+// whose rest scene transform is `node_world`) rigidly to `joint`: bind-space positions that the
+// skinning formula puts where the node does at rest, weight 1 on the joint.
+void AttachRigidly(const Character& character, int joint, const Eigen::Matrix4d& node_world,
+                   const std::vector<char>& selected, CharacterPrimitive& primitive);
+
 Result<Character> LoadGltfCharacter(const std::string& path);
 Result<Character> LoadAssimpCharacter(const std::string& path);
+// LoadCharacterMesh of a character read through Assimp (character_mesh_assimp.cpp).
+Result<CharacterMeshData> LoadAssimpCharacterMesh(const Character& character);
 
 }  // namespace choros::retarget_internal

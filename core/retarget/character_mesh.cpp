@@ -37,22 +37,6 @@ class AccessorReader {
   const std::string& path_;
 };
 
-// Area-weighted vertex normals of a triangle list (for primitives without NORMAL).
-std::vector<Eigen::Vector3f> ComputeNormals(const std::vector<Eigen::Vector3f>& positions,
-                                            const std::vector<std::uint32_t>& indices) {
-  std::vector<Eigen::Vector3f> normals(positions.size(), Eigen::Vector3f::Zero());
-  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
-    const Eigen::Vector3f& a = positions[indices[t]];
-    const Eigen::Vector3f n = (positions[indices[t + 1]] - a).cross(positions[indices[t + 2]] - a);
-    for (size_t k = 0; k < 3; ++k) normals[indices[t + k]] += n;
-  }
-  for (Eigen::Vector3f& n : normals) {
-    const float length = n.norm();
-    n = length > 0.0f ? Eigen::Vector3f(n / length) : Eigen::Vector3f::UnitY();
-  }
-  return normals;
-}
-
 struct MeshContext {
   const tinygltf::Model& model;
   const Character& character;
@@ -165,20 +149,10 @@ Status ReadWeights(MeshContext& context, const tinygltf::Primitive& primitive,
   out.joints.assign(vertices, {0, 0, 0, 0});
   out.weights.assign(vertices, Eigen::Vector4f::Zero());
   for (size_t v = 0; v < vertices; ++v) {
-    std::vector<std::pair<double, int>>& list = influences[v];
-    std::sort(list.begin(), list.end(),
-              [](const auto& a, const auto& b) { return a.first > b.first; });
-    if (list.size() > 4) list.resize(4);
-    double sum = 0.0;
-    for (const auto& [w, j] : list) sum += w;
-    if (!(sum > 0.0)) {
+    if (!retarget_internal::KeepFourLargest(influences[v], out.joints[v], out.weights[v])) {
       return MakeFileError(
           context.path, 0, 0,
           "mesh '" + out.name + "': vertex " + std::to_string(v) + " has no joint weight");
-    }
-    for (size_t k = 0; k < list.size(); ++k) {
-      out.joints[v][k] = list[k].second;
-      out.weights[v][static_cast<Eigen::Index>(k)] = static_cast<float>(list[k].first / sum);
     }
   }
   return Status::Ok();
@@ -245,7 +219,7 @@ Status ReadPrimitive(MeshContext& context, const tinygltf::Primitive& primitive,
                                             : Eigen::Vector3f::UnitY());
     }
   } else {
-    out.normals = ComputeNormals(out.positions, out.indices);
+    out.normals = retarget_internal::ComputeVertexNormals(out.positions, out.indices);
   }
   const auto texcoord = primitive.attributes.find("TEXCOORD_0");
   if (texcoord != primitive.attributes.end()) {
@@ -265,27 +239,72 @@ Status ReadPrimitive(MeshContext& context, const tinygltf::Primitive& primitive,
   if (skin != nullptr) {
     if (Status s = ReadWeights(context, primitive, *skin, out); !s) return s;
   } else {
-    // Rigid: bind-space positions B v with world * inverse_bind * B = node_world at rest.
-    const CharacterJoint& joint = context.character.joints[static_cast<size_t>(rigid_joint)];
-    const Eigen::Matrix4d to_bind =
-        joint.inverse_bind.inverse() * joint.rest_world.inverse() * node_world;
-    const Eigen::Matrix3d normal_matrix = to_bind.block<3, 3>(0, 0).inverse().transpose();
-    for (size_t v = 0; v < vertices; ++v) {
-      const Eigen::Vector4d p =
-          to_bind *
-          Eigen::Vector4d(out.positions[v].x(), out.positions[v].y(), out.positions[v].z(), 1.0);
-      out.positions[v] = p.head<3>().cast<float>();
-      out.normals[v] = (normal_matrix * out.normals[v].cast<double>()).normalized().cast<float>();
-    }
+    std::vector<char> all(vertices, 1);
+    retarget_internal::AttachRigidly(context.character, rigid_joint, node_world, all, out);
     out.rigid = true;
-    out.joints.assign(vertices, {rigid_joint, 0, 0, 0});
-    out.weights.assign(vertices, Eigen::Vector4f(1.0f, 0.0f, 0.0f, 0.0f));
   }
   ReadMaterial(context, primitive, data, out);
   return Status::Ok();
 }
 
 }  // namespace
+
+namespace retarget_internal {
+
+std::vector<Eigen::Vector3f> ComputeVertexNormals(const std::vector<Eigen::Vector3f>& positions,
+                                                  const std::vector<std::uint32_t>& indices) {
+  std::vector<Eigen::Vector3f> normals(positions.size(), Eigen::Vector3f::Zero());
+  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const Eigen::Vector3f& a = positions[indices[t]];
+    const Eigen::Vector3f n = (positions[indices[t + 1]] - a).cross(positions[indices[t + 2]] - a);
+    for (size_t k = 0; k < 3; ++k) normals[indices[t + k]] += n;
+  }
+  for (Eigen::Vector3f& n : normals) {
+    const float length = n.norm();
+    n = length > 0.0f ? Eigen::Vector3f(n / length) : Eigen::Vector3f::UnitY();
+  }
+  return normals;
+}
+
+bool KeepFourLargest(std::vector<std::pair<double, int>>& influences, std::array<int, 4>& joints,
+                     Eigen::Vector4f& weights) {
+  std::sort(influences.begin(), influences.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  if (influences.size() > 4) influences.resize(4);
+  double sum = 0.0;
+  for (const auto& [w, j] : influences) sum += w;
+  if (!(sum > 0.0)) return false;
+  joints = {0, 0, 0, 0};
+  weights.setZero();
+  for (size_t k = 0; k < influences.size(); ++k) {
+    joints[k] = influences[k].second;
+    weights[static_cast<Eigen::Index>(k)] = static_cast<float>(influences[k].first / sum);
+  }
+  return true;
+}
+
+void AttachRigidly(const Character& character, int joint, const Eigen::Matrix4d& node_world,
+                   const std::vector<char>& selected, CharacterPrimitive& primitive) {
+  // Bind-space positions B v with rest_world * inverse_bind * B = node_world.
+  const CharacterJoint& attached = character.joints[static_cast<size_t>(joint)];
+  const Eigen::Matrix4d to_bind =
+      attached.inverse_bind.inverse() * attached.rest_world.inverse() * node_world;
+  const Eigen::Matrix3d normal_matrix = to_bind.block<3, 3>(0, 0).inverse().transpose();
+  const size_t vertices = primitive.positions.size();
+  primitive.joints.resize(vertices, {0, 0, 0, 0});
+  primitive.weights.resize(vertices, Eigen::Vector4f::Zero());
+  for (size_t v = 0; v < vertices && v < selected.size(); ++v) {
+    if (!selected[v]) continue;
+    const Eigen::Vector4d p = to_bind * primitive.positions[v].cast<double>().homogeneous();
+    primitive.positions[v] = p.head<3>().cast<float>();
+    primitive.normals[v] =
+        (normal_matrix * primitive.normals[v].cast<double>()).normalized().cast<float>();
+    primitive.joints[v] = {joint, 0, 0, 0};
+    primitive.weights[v] = Eigen::Vector4f(1.0f, 0.0f, 0.0f, 0.0f);
+  }
+}
+
+}  // namespace retarget_internal
 
 int CharacterMeshData::vertex_count() const {
   int count = 0;
@@ -301,13 +320,12 @@ int CharacterMeshData::triangle_count() const {
 
 Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
   const std::string& path = character.source_path;
-  if (character.format != CharacterFormat::kGltf) {
-    return MakeFileError(
-        path, 0, 0,
-        std::string("drawing the mesh of a ") +
-            (character.format == CharacterFormat::kBvh ? "BVH skeleton (which has none)"
-                                                       : "character read through Assimp") +
-            " is not supported; only glTF/GLB meshes are drawn");
+  if (character.format == CharacterFormat::kAssimp) {
+    return retarget_internal::LoadAssimpCharacterMesh(character);
+  }
+  if (character.format == CharacterFormat::kBvh) {
+    return MakeFileError(path, 0, 0,
+                         "drawing the mesh of a BVH skeleton (which has none) is not supported");
   }
   tinygltf::Model model;
   if (Status s = retarget_internal::ReadGltfModel(path, model); !s) return s.error();

@@ -17,8 +17,15 @@
 //    the skeleton are left out (listed in `notes`).
 //  - Material: the base colour factor, and the base colour texture as the file's encoded image
 //    (PNG or JPEG bytes; the caller decodes it) with TEXCOORD_0, when the material has one.
-// glTF/GLB only: other formats (FBX/DAE through Assimp, BVH skeletons) give an error naming the
-// file and format, and the caller draws the skeleton instead.
+// FBX, DAE and the other Assimp formats (character_mesh_assimp.cpp) give the same: every mesh of a
+// node, triangles only (Assimp triangulates polygons and joins identical vertices), normals
+// (computed when the file has none), the first UV set flipped to glTF's v-down; the bones'
+// weights (the four largest, normalised) with bind space where Character::joints[].inverse_bind
+// (aiBone::mOffsetMatrix) puts it; a skinned mesh's vertices without any weight, and meshes
+// without bones below a joint, follow the mesh node's nearest joint rigidly; the material's base
+// colour (else diffuse colour and opacity) and its base colour or diffuse texture, embedded ("*N"
+// or by file name) or a PNG/JPEG file beside the model (else a note, drawn untextured).
+// BVH skeletons have no mesh: an error naming the file, and the caller draws the skeleton.
 #pragma once
 
 #include <Eigen/Core>
@@ -62,8 +69,8 @@ struct CharacterMeshData {
   [[nodiscard]] int triangle_count() const;
 };
 
-// Reads the mesh of `character` from character.source_path (a .glb/.gltf the character was loaded
-// from). Errors name the file: unreadable, no skinned or bone-attached mesh, a broken accessor
+// Reads the mesh of `character` from character.source_path (the .glb/.gltf, .fbx, .dae, ... the
+// character was loaded from). Errors name the file: unreadable, no skinned or bone-attached mesh, a broken accessor
 // (missing, wrong type, past the end of its buffer), indices beyond the vertices, bad weights.
 Result<CharacterMeshData> LoadCharacterMesh(const Character& character);
 

@@ -1,0 +1,132 @@
+// The meshes of characters read through Assimp (LoadCharacterMesh on FBX). Test material is made
+// here: CesiumMan (by Cesium, CC BY 4.0) and the KayKit Knight (CC0) from ../shared/data/characters
+// written as FBX by SaveCharacterFbx. Ground truth: the glTF mesh. Assimp splits and reorders
+// vertices, so the meshes are compared as point sets: every skinned vertex of one has a vertex of
+// the other within 1e-4 of the height (at rest and in a dance pose), with the same texture
+// coordinates there; triangle counts, base colours and texture bytes are equal.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/retarget/character.h"
+#include "core/retarget/character_export.h"
+#include "core/retarget/character_mesh.h"
+#include "mesh_compare.h"
+
+namespace choros {
+namespace {
+
+std::string SharedFile(const std::string& relative) {
+  return std::string(CHOROS_SHARED_DIR) + "/data/" + relative;
+}
+
+std::string TempDir(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("choros_mesh_assimp_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+// The character's rest clip, one frame longer so that it is a dance of two frames.
+Clip RestDance(const Character& character) {
+  Clip clip = CharacterRestClip(character, 30.0);
+  clip.values = clip.values.replicate(2, 1).eval();
+  return clip;
+}
+
+struct Loaded {
+  Character character;
+  CharacterMeshData mesh;
+};
+
+::testing::AssertionResult Load(const std::string& path, Loaded& out) {
+  Result<Character> character = LoadCharacter(path);
+  if (!character.ok()) return ::testing::AssertionFailure() << character.error().Format();
+  Result<CharacterMeshData> mesh = LoadCharacterMesh(*character);
+  if (!mesh.ok()) return ::testing::AssertionFailure() << mesh.error().Format();
+  out.character = std::move(*character);
+  out.mesh = std::move(*mesh);
+  return ::testing::AssertionSuccess();
+}
+
+// The glTF character as FBX (SaveCharacterFbx at rest), read back through Assimp: same skinned
+// mesh at rest and in a pose, same materials and textures; and that FBX character written as FBX
+// again keeps its mesh.
+void ExpectFbxKeepsTheMesh(const std::string& name) {
+  const std::string source = SharedFile("characters/" + name + ".glb");
+  if (!std::filesystem::exists(source)) GTEST_SKIP() << source << " absent";
+  Loaded gltf;
+  ASSERT_TRUE(Load(source, gltf));
+  const std::string dir = TempDir(name);
+  const std::string fbx_path = dir + "/" + name + ".fbx";
+  const Status saved = SaveCharacterFbx(fbx_path, gltf.character, RestDance(gltf.character));
+  ASSERT_TRUE(saved.ok()) << saved.error().Format();
+  Loaded fbx;
+  ASSERT_TRUE(Load(fbx_path, fbx));
+  EXPECT_EQ(fbx.character.format, CharacterFormat::kAssimp);
+  EXPECT_EQ(fbx.mesh.primitives.size(), gltf.mesh.primitives.size());
+  EXPECT_EQ(fbx.mesh.triangle_count(), gltf.mesh.triangle_count());
+  EXPECT_TRUE(fbx.mesh.notes.empty()) << fbx.mesh.notes.front();
+
+  const double height = mesh_compare::RestSkinHeight(gltf.character, gltf.mesh);
+  const std::vector<std::vector<JointLocalTransform>> poses =
+      mesh_compare::TestPoses(gltf.character, height);
+  for (size_t p = 0; p < poses.size(); ++p) {
+    SCOPED_TRACE(p == 0 ? "at rest" : "in a dance pose");
+    const mesh_compare::SkinnedPoints expected = mesh_compare::SkinAll(
+        gltf.character, gltf.mesh, CharacterWorldMatrices(gltf.character, poses[p]));
+    Result<std::vector<Eigen::Matrix4d>> world =
+        mesh_compare::WorldByName(fbx.character, gltf.character, poses[p], height);
+    ASSERT_TRUE(world.ok()) << world.error().message;
+    const mesh_compare::SkinnedPoints actual =
+        mesh_compare::SkinAll(fbx.character, fbx.mesh, *world);
+    const mesh_compare::PointSetGap gap =
+        mesh_compare::ComparePointSets(expected, actual, 1e-4 * height);
+    EXPECT_LT(gap.worst_position, 1e-4 * height);
+    EXPECT_LT(gap.worst_texcoord, 1e-4);
+    EXPECT_EQ(gap.unmatched, 0);
+    EXPECT_LT(gap.worst_normal_deg, 1.0);
+    std::printf(
+        "%s as FBX through Assimp, %s: %d vs %d vertices, worst gap %.2e of height, UV %.2e, "
+        "normal %.3f deg\n",
+        name.c_str(), p == 0 ? "rest" : "pose", static_cast<int>(expected.positions.size()),
+        static_cast<int>(actual.positions.size()), gap.worst_position / height, gap.worst_texcoord,
+        gap.worst_normal_deg);
+  }
+  mesh_compare::ExpectSameMaterials(gltf.mesh, fbx.mesh);
+
+  // The FBX character written as FBX again (its mesh from LoadCharacterMesh through Assimp).
+  const std::string again_path = dir + "/" + name + "_again.fbx";
+  const Status again = SaveCharacterFbx(again_path, fbx.character, RestDance(fbx.character));
+  ASSERT_TRUE(again.ok()) << again.error().Format();
+  Loaded back;
+  ASSERT_TRUE(Load(again_path, back));
+  EXPECT_EQ(back.mesh.triangle_count(), gltf.mesh.triangle_count());
+  const mesh_compare::SkinnedPoints expected = mesh_compare::SkinAll(
+      gltf.character, gltf.mesh, CharacterWorldMatrices(gltf.character, poses.back()));
+  Result<std::vector<Eigen::Matrix4d>> world =
+      mesh_compare::WorldByName(back.character, gltf.character, poses.back(), height);
+  ASSERT_TRUE(world.ok()) << world.error().message;
+  const mesh_compare::PointSetGap gap = mesh_compare::ComparePointSets(
+      expected, mesh_compare::SkinAll(back.character, back.mesh, *world), 1e-4 * height);
+  EXPECT_LT(gap.worst_position, 1e-4 * height);
+  EXPECT_EQ(gap.unmatched, 0);
+  mesh_compare::ExpectSameMaterials(gltf.mesh, back.mesh);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CharacterMeshAssimp, CesiumManAsFbxKeepsItsSkinAndTexture) {
+  ExpectFbxKeepsTheMesh("CesiumMan");
+}
+
+TEST(CharacterMeshAssimp, KnightAsFbxKeepsItsSkinRigidPartsAndTexture) {
+  ExpectFbxKeepsTheMesh("KayKit_Knight");
+}
+
+}  // namespace
+}  // namespace choros
