@@ -1,7 +1,9 @@
 #include "core/retarget/pose_kernels.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "core/motion/kinematics.h"
@@ -13,71 +15,93 @@ namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
+// Cephes' sine and cosine of r in [-pi/4, pi/4] (plus a hair).
+double SineNearZero(double r) {
+  const double z = r * r;
+  return r + r * z *
+                 (((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z +
+                     2.75573136213857245213e-6) *
+                        z -
+                    1.98412698295895385996e-4) *
+                       z +
+                   8.33333333332211858878e-3) *
+                      z -
+                  1.66666666666666307295e-1);
+}
+double CosineNearZero(double r) {
+  const double z = r * r;
+  return 1.0 - 0.5 * z +
+         z * z *
+             (((((-1.13585365213876817300e-11 * z + 2.08757008419747316778e-9) * z -
+                 2.75573141792967388112e-7) *
+                    z +
+                2.48015872888517045348e-5) *
+                   z -
+               1.38888888888730564116e-3) *
+                  z +
+              4.16666666666665929218e-2);
+}
+
+bool InRange(double degrees) { return std::abs(degrees) < 1e15; }
+
+// The reduction and the quadrant's swap and signs as bit masks, with no branch and no conversion
+// to an integer register, so that a loop of them vectorises: the nearest quarter turn k is rounded
+// by adding and subtracting 1.5 * 2^52 (exact for the |k| < 2^51 of the angles in range), whose
+// sum holds k mod 4 in its lowest bits; degrees - 90 k is then exact (Sterbenz) and within 45.
+void SinCosInRange(double degrees, double& sine, double& cosine) {
+  constexpr double kRound = 6755399441055744.0;
+  const double shifted = degrees * (1.0 / 90.0) + kRound;
+  const double k = shifted - kRound;
+  const std::uint64_t quadrant = std::bit_cast<std::uint64_t>(shifted);
+  const double r = (degrees - 90.0 * k) * kDegToRad;
+  const std::uint64_t s = std::bit_cast<std::uint64_t>(SineNearZero(r));
+  const std::uint64_t c = std::bit_cast<std::uint64_t>(CosineNearZero(r));
+  const std::uint64_t swap = std::uint64_t{0} - (quadrant & 1);  // k odd: all ones
+  sine = std::bit_cast<double>(((c & swap) | (s & ~swap)) ^ ((quadrant & 2) << 62));
+  cosine = std::bit_cast<double>(((s & swap) | (c & ~swap)) ^ (((quadrant + 1) & 2) << 62));
+}
+
 }  // namespace
 
 void SinCosDegrees(double degrees, double& sine, double& cosine) {
-  if (!(std::abs(degrees) < 1e15)) {
+  if (InRange(degrees)) {
+    SinCosInRange(degrees, sine, cosine);
+  } else {
     const double r = degrees * kDegToRad;
     sine = std::sin(r);
     cosine = std::cos(r);
-    return;
   }
-  // The nearest quarter turn k; degrees - 90 k is exact (Sterbenz) and within 45.
-  const double scaled = degrees * (1.0 / 90.0);  // k need only be within a hair of the nearest
-  const long long k = static_cast<long long>(scaled + (scaled >= 0.0 ? 0.5 : -0.5));
-  const double r = (degrees - 90.0 * static_cast<double>(k)) * kDegToRad;
-  const double z = r * r;
-  const double s = r + r * z *
-                           (((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z +
-                               2.75573136213857245213e-6) *
-                                  z -
-                              1.98412698295895385996e-4) *
-                                 z +
-                             8.33333333332211858878e-3) *
-                                z -
-                            1.66666666666666307295e-1);
-  const double c = 1.0 - 0.5 * z +
-                   z * z *
-                       (((((-1.13585365213876817300e-11 * z + 2.08757008419747316778e-9) * z -
-                           2.75573141792967388112e-7) *
-                              z +
-                          2.48015872888517045348e-5) *
-                             z -
-                         1.38888888888730564116e-3) *
-                            z +
-                        4.16666666666665929218e-2);
-  switch (k & 3) {
-    case 0:
-      sine = s;
-      cosine = c;
-      break;
-    case 1:
-      sine = c;
-      cosine = -s;
-      break;
-    case 2:
-      sine = -s;
-      cosine = -c;
-      break;
-    default:
-      sine = -c;
-      cosine = s;
-      break;
+}
+
+void SinCosDegrees(const double* degrees, int count, double* sines, double* cosines) {
+  for (int i = 0; i < count; ++i) SinCosInRange(degrees[i], sines[i], cosines[i]);
+  for (int i = 0; i < count; ++i) {
+    if (!InRange(degrees[i])) SinCosDegrees(degrees[i], sines[i], cosines[i]);
   }
 }
 
 namespace {
 
-// m = m * AxisRotation(axis, degrees), touching only the two columns the rotation mixes.
-void TurnAbout(Eigen::Matrix3d& m, int axis, double degrees) {
-  double s = 0.0, c = 1.0;
-  SinCosDegrees(degrees, s, c);
-  const int i = axis == 0 ? 1 : (axis == 1 ? 2 : 0);  // the columns (i, k) of the plane turned
-  const int k = axis == 0 ? 2 : (axis == 1 ? 0 : 1);  // from i towards k
+// m = m * AxisRotation(Axis, angle) from the angle's sine and cosine, touching only the two
+// columns the rotation mixes: (I, K) turned from I towards K.
+template <int Axis>
+void TurnAbout(Eigen::Matrix3d& m, double s, double c) {
+  constexpr int i = Axis == 0 ? 1 : (Axis == 1 ? 2 : 0);
+  constexpr int k = Axis == 0 ? 2 : (Axis == 1 ? 0 : 1);
   const Eigen::Vector3d a = m.col(i);
   const Eigen::Vector3d b = m.col(k);
   m.col(i) = a * c + b * s;
   m.col(k) = b * c - a * s;
+}
+
+void TurnAbout(Eigen::Matrix3d& m, int axis, double s, double c) {
+  if (axis == 0) {
+    TurnAbout<0>(m, s, c);
+  } else if (axis == 1) {
+    TurnAbout<1>(m, s, c);
+  } else {
+    TurnAbout<2>(m, s, c);
+  }
 }
 
 // atan(x) for x in [0, 0.66].
@@ -98,14 +122,20 @@ double AtanSeries(double x) {
   return x * (z * p / q) + x;
 }
 
-// atan(x) for x >= 0, reduced to [0, 0.66] through atan(x) = pi/2 - atan(1/x) above tan(3 pi/8)
-// and pi/4 + atan((x - 1) / (x + 1)) between.
+// atan(x) for x >= 0, reduced to [0, 0.66] through atan(x) = pi/2 + atan(-1/x) above tan(3 pi/8)
+// and pi/4 + atan((x - 1) / (x + 1)) between: one division whichever the range, and the range
+// picks operands rather than code, so that unpredictable ranges cost no mispredictions (below 0.66
+// the sum is atan(x / 1) + 0 + 0, exactly AtanSeries(x)).
 double AtanPositive(double x) {
   constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - double(pi/2)
   constexpr double kTan3Pi8 = 2.41421356237309504880;
-  if (x <= 0.66) return AtanSeries(x);
-  if (x > kTan3Pi8) return std::numbers::pi / 2 - AtanSeries(1.0 / x) + kMoreBits;
-  return std::numbers::pi / 4 + AtanSeries((x - 1.0) / (x + 1.0)) + 0.5 * kMoreBits;
+  const bool high = x > kTan3Pi8;
+  const bool middle = !high && x > 0.66;
+  const double numerator = high ? -1.0 : (middle ? x - 1.0 : x);
+  const double denominator = high ? x : (middle ? x + 1.0 : 1.0);
+  const double base = high ? std::numbers::pi / 2 : (middle ? std::numbers::pi / 4 : 0.0);
+  const double more = high ? kMoreBits : (middle ? 0.5 * kMoreBits : 0.0);
+  return base + AtanSeries(numerator / denominator) + more;
 }
 
 // NearestAlias without the division and rounding when the angle is already within 180 degrees
@@ -127,10 +157,17 @@ Eigen::Vector3d ZxyFromElements(double r21, double r01, double r11, double r20, 
   const double gamma = FastAtan2(-r20, r22);
   Eigen::Vector3d first = Eigen::Vector3d(alpha, beta, gamma) * kRadToDeg;
   Eigen::Vector3d second(first[0] + 180.0, 180.0 - first[1], first[2] + 180.0);
-  for (int i = 0; i < 3; ++i) {
-    first[i] = Alias(first[i], near_degrees[i]);
-    second[i] = Alias(second[i], near_degrees[i]);
+  for (int i = 0; i < 3; ++i) first[i] = Alias(first[i], near_degrees[i]);
+  // The second solution is a half turn away in the first and third angles: when the first is
+  // within 90 of the previous frame in both (and within 90 sqrt(2) overall, with a margin for
+  // rounding), the second lies farther (its squared distance exceeds 2 * 90^2), so it need not be
+  // aliased and compared.
+  const Eigen::Vector3d from_near = first - near_degrees;
+  if (std::abs(from_near[0]) < 90.0 && std::abs(from_near[2]) < 90.0 &&
+      from_near.squaredNorm() < 16000.0) {
+    return first;
   }
+  for (int i = 0; i < 3; ++i) second[i] = Alias(second[i], near_degrees[i]);
   return (first - near_degrees).squaredNorm() <= (second - near_degrees).squaredNorm() ? first
                                                                                        : second;
 }
@@ -142,7 +179,7 @@ constexpr EulerAxes kZxy = {2, 0, 1};
 double FastAtan2(double y, double x) {
   if (!(std::isfinite(x) && std::isfinite(y)) || x == 0.0 || y == 0.0) return std::atan2(y, x);
   const double ratio = y / x;
-  const double q = ratio < 0.0 ? -AtanPositive(-ratio) : AtanPositive(ratio);
+  const double q = std::copysign(AtanPositive(std::abs(ratio)), ratio);  // no sign branch
   if (x > 0.0) return q;
   return q <= 0.0 ? q + std::numbers::pi : q - std::numbers::pi;
 }
@@ -191,6 +228,9 @@ void SkeletonPoser::GatherFrame(const Eigen::MatrixXd& values, int f,
 void SkeletonPoser::Pose(const double* frame, std::vector<Eigen::Matrix3d>& rotations,
                          Eigen::Matrix3Xd& positions) const {
   const size_t n = joints_.size();
+  sines_.resize(static_cast<size_t>(channel_count_));
+  cosines_.resize(static_cast<size_t>(channel_count_));
+  SinCosDegrees(frame, channel_count_, sines_.data(), cosines_.data());
   rotations.resize(n);
   positions.resize(3, static_cast<Eigen::Index>(n));
   for (size_t j = 0; j < n; ++j) {
@@ -216,8 +256,9 @@ void SkeletonPoser::Pose(const double* frame, std::vector<Eigen::Matrix3d>& rota
       continue;
     }
     for (int r = 0; r < plan.rotation_count; ++r) {
-      TurnAbout(world, plan.rotation_axis[static_cast<size_t>(r)],
-                frame[plan.rotation_column[static_cast<size_t>(r)]]);
+      const size_t column = static_cast<size_t>(plan.rotation_column[static_cast<size_t>(r)]);
+      TurnAbout(world, plan.rotation_axis[static_cast<size_t>(r)], sines_[column],
+                cosines_[column]);
     }
   }
 }

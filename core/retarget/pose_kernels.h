@@ -13,8 +13,9 @@
 namespace choros::retarget_internal {
 
 // Forward kinematics of one skeleton. Each world rotation is the parent's multiplied by one axis
-// rotation per rotation channel (12 multiplications each; joints with scale channels take
-// core/motion's general path).
+// rotation per rotation channel (12 multiplications each, the frame's sines and cosines computed
+// together beforehand; joints with scale channels take core/motion's general path). Not for use
+// by two threads at once.
 class SkeletonPoser {
  public:
   explicit SkeletonPoser(const Skeleton& skeleton);
@@ -39,6 +40,10 @@ class SkeletonPoser {
   const Skeleton* skeleton_;
   std::vector<JointPlan> joints_;
   int channel_count_ = 0;
+  // Scratch of Pose: the sines and cosines of every channel of the frame (so one poser serves one
+  // thread).
+  mutable std::vector<double> sines_;
+  mutable std::vector<double> cosines_;
 };
 
 // Arc tangent and arc sine to within a few units in the last place of std::atan2 and std::asin
@@ -49,6 +54,8 @@ double FastAsin(double x);
 // Sine and cosine of an angle in degrees: reduced exactly to within 45 degrees of a multiple of 90
 // (so sin(180) is 0), then Cephes' polynomials; beyond 1e15 degrees the library's.
 void SinCosDegrees(double degrees, double& sine, double& cosine);
+// The same for `count` angles at once (vectorised), with the same values.
+void SinCosDegrees(const double* degrees, int count, double* sines, double* cosines);
 
 // MatrixToEuler({2, 0, 1}, parent^T * world, near_degrees): the Z X Y angles of a joint's rotation
 // relative to its parent, the solution nearest the previous frame's.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "core/motion/kinematics.h"
 #include "core/motion/rotation.h"
@@ -99,6 +100,42 @@ TEST(PoseKernels, SinCosDegreesMatchesTheLibrary) {
   double s = 0.0, c = 0.0;
   SinCosDegrees(std::nan(""), s, c);
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+}
+
+TEST(PoseKernels, SinCosDegreesOfManyAnglesMatchesOneAtATime) {
+  // Random angles, quarter turns, the halfway angles between them and their neighbours, huge
+  // ones, infinities and NaN (the library's).
+  std::mt19937_64 random(16);
+  std::uniform_real_distribution<double> angle(-3600.0, 3600.0);
+  std::vector<double> degrees;
+  for (int i = 0; i < 200000; ++i)
+    degrees.push_back(i % 4 == 0 ? angle(random) * 1e-6 : angle(random));
+  for (int k = -8; k <= 8; ++k) {
+    for (double d : {90.0 * k, 90.0 * k + 45.0}) {
+      degrees.push_back(d);
+      degrees.push_back(std::nextafter(d, -1e9));
+      degrees.push_back(std::nextafter(d, 1e9));
+    }
+  }
+  for (double d : {0.0, -0.0, 9.9e14, -9.9e14, 1e15, -3e17, std::numeric_limits<double>::infinity(),
+                   std::nan("")}) {
+    degrees.push_back(d);
+  }
+  const int count = static_cast<int>(degrees.size());
+  std::vector<double> sines(degrees.size()), cosines(degrees.size());
+  SinCosDegrees(degrees.data(), count, sines.data(), cosines.data());
+  for (size_t i = 0; i < degrees.size(); ++i) {
+    double s = 0.0, c = 0.0;
+    SinCosDegrees(degrees[i], s, c);
+    if (std::isnan(s)) {
+      EXPECT_TRUE(std::isnan(sines[i]) && std::isnan(cosines[i])) << degrees[i];
+      continue;
+    }
+    EXPECT_EQ(sines[i], s) << degrees[i];
+    EXPECT_EQ(cosines[i], c) << degrees[i];
+    EXPECT_EQ(std::signbit(sines[i]), std::signbit(s)) << degrees[i];
+    EXPECT_EQ(std::signbit(cosines[i]), std::signbit(c)) << degrees[i];
+  }
 }
 
 TEST(PoseKernels, EulerZxyMatchesMatrixToEuler) {
