@@ -81,6 +81,45 @@ struct Rows {
   }
 };
 
+// One penalty's F or W as the tables keep it: every back pointer, but values only at checkpoints
+// (F: the L_max rows up to each multiple of the spacing, W: the L_max rows from each multiple),
+// which is all a query needs to recompute the values it reads (at most a spacing's rows away)
+// exactly as the full pass computed them. Rows 0..n.
+struct StoredRows {
+  int spacing = 0;
+  int range = 0;
+  std::vector<std::uint8_t> back;  // (n + 1) x R
+  std::vector<Rows> blocks;        // blocks[k - 1]: checkpoint k x spacing, values only
+  [[nodiscard]] const std::uint8_t* Back(int frame) const {
+    return back.data() + static_cast<size_t>(frame) * range;
+  }
+  [[nodiscard]] std::size_t Bytes() const {
+    std::size_t bytes = back.size();
+    for (const Rows& b : blocks) bytes += b.values.size() * sizeof(double);
+    return bytes;
+  }
+};
+
+// The stored form of complete rows 0..n (moved out of `full`); `forward`: F's checkpoints, else
+// W's.
+StoredRows Store(Rows&& full, int n, int spacing, int block, bool forward) {
+  StoredRows s;
+  s.spacing = spacing;
+  s.range = full.range;
+  for (int k = 1; k * spacing <= n; ++k) {
+    const int c = k * spacing;
+    const int lo = forward ? c - block + 1 : c, hi = forward ? c : std::min(n, c + block - 1);
+    Rows r;
+    r.first = lo;
+    r.range = full.range;
+    r.values.assign(full.Value(lo), full.Value(hi) + full.range);
+    s.blocks.push_back(std::move(r));
+  }
+  s.back = std::move(full.back);
+  full = {};
+  return s;
+}
+
 // best[j] = min_l dist[j * range + l] + w[l] (float distances, double sums), arg[j] = the first
 // such l; false when every w[l] is infinite. The backward counterpart of internal::MinPlusRow.
 CHOROS_CLONE_FOR_AVX2 bool MinPlusColumn(const double* w, const float* dist, int range,
@@ -139,34 +178,34 @@ bool ForwardRows(const Data& d, const PinContext& pc, double lambda, int from, i
 }
 
 // Penalised backward values W(a, j) = lambda + min(0 when a + L_j ends a path, min_l d(a, c,
-// c + L_l) + W(c, l)) with c = a + L_j, for rows a < until (rows >= until already hold W). False
-// when cancelled.
-bool BackwardRows(const Data& d, const PinContext& pc, double lambda, int until, Rows& w,
-                  const TaskContext& ctx) {
+// c + L_l) + W(c, l)) with c = a + L_j, for rows a in [lo, until) of `out`; rows >= until come from
+// `after` (nullptr when until > n). False when cancelled.
+bool BackwardRows(const Data& d, const PinContext& pc, double lambda, int lo, int until,
+                  const Rows* after, Rows& out, const TaskContext& ctx) {
   const int n = d.frame_count, lmin = d.min_length, lmax = d.max_length, range = lmax - lmin + 1;
   std::vector<double> best(static_cast<size_t>(range));
   std::vector<std::uint8_t> arg(static_cast<size_t>(range));
-  const int c_first = std::min(n, until - 1 + lmax);
-  for (int c = c_first; c >= lmin; --c) {
+  const int c_first = std::min(n, until - 1 + lmax), c_last = lo + lmin;
+  for (int c = c_first; c >= c_last; --c) {
     if ((c & 255) == 0) {
-      ctx.Report(static_cast<double>(c_first - c) / (c_first - lmin + 1));
+      ctx.Report(static_cast<double>(c_first - c) / (c_first - c_last + 1));
       if (ctx.Cancelled()) return false;
     }
-    if (!d.table.Has(c) ||
-        !MinPlusColumn(w.Value(c), d.table.At(c), range, best.data(), arg.data()))
+    const double* w = c >= until ? after->Value(c) : out.Value(c);
+    if (!d.table.Has(c) || !MinPlusColumn(w, d.table.At(c), range, best.data(), arg.data()))
       std::fill(best.begin(), best.end(), kInf);
     const bool end = pc.End(c);
     for (int j = 0; j < range; ++j) {
       const int a = c - lmin - j;
       if (a >= until) continue;
-      if (a < 0) break;
+      if (a < lo) break;
       if (!pc.Valid(a, c)) continue;
       const double via = best[static_cast<size_t>(j)];
       const bool last = end && !(via < 0.0);
       const double v = last ? 0.0 : via;
       if (v == kInf) continue;
-      w.Value(a)[j] = v + lambda;
-      w.Back(a)[j] = last ? kTerminal : arg[static_cast<size_t>(j)];
+      out.Value(a)[j] = v + lambda;
+      out.Back(a)[j] = last ? kTerminal : arg[static_cast<size_t>(j)];
     }
   }
   return true;
@@ -189,7 +228,7 @@ std::vector<int> TraceBack(int lmin, int c, int j, BackAt back_at) {
 }
 
 // Appends the boundaries after a, the path going on with segment [a, a + L_j), through W.
-void TraceForward(int lmin, int a, int j, const Rows& w, std::vector<int>& boundaries) {
+void TraceForward(int lmin, int a, int j, const StoredRows& w, std::vector<int>& boundaries) {
   for (;;) {
     const int c = a + lmin + j;
     boundaries.push_back(c);
@@ -237,20 +276,37 @@ void ChangedSpan(const std::vector<int>& a, const std::vector<int>& b, int& x, i
   }
 }
 
+// Checkpoints of the stored values every kCheckpointPeriods x L_max frames: a quarter of the rows'
+// values kept, a query recomputes at most that many rows of F and of W.
+constexpr int kCheckpointPeriods = 4;
+// Penalties kept per period count, as fractions of the interval where the count wins under the base
+// pins: the middle first, then near either end, which edits that shift the neighbouring hull
+// edges towards the middle of the interval still leave inside it.
+constexpr double kPenaltyFractions[] = {0.5, 0.1, 0.9};
+
+// F and W for one penalty under the base pins.
+struct Layer {
+  double lambda = 0.0;
+  StoredRows f, w;
+};
+
 }  // namespace
 
 // The penalised values of one period count under the base pins (see pin_edits.h).
 struct PinEditSolver::Tables {
   int q = 0;
-  bool has_lambda = false;  // f and w hold the values for lambda under base_pins
-  double lambda = 0.0;
-  Rows f, w;                   // frames 0..n
+  // layers[0]: the middle of the interval where q wins under the base pins (or, when no penalty
+  // certifies q, the last chord of the hull walk); the others nearer its ends. Empty: no chord.
+  std::vector<Layer> layers;
+  double extreme = 0.0;        // a penalty that makes the fewest segments win (its negation: most)
   SearchResult base;           // optimum under the base pins
   std::vector<int> base_pins;  // analysis frames, sorted
   bool stale = true;           // unusable (never built, or an update was interrupted)
 
   [[nodiscard]] std::size_t Bytes() const {
-    return (f.values.size() + w.values.size()) * sizeof(double) + f.back.size() + w.back.size();
+    std::size_t bytes = 0;
+    for (const Layer& l : layers) bytes += l.f.Bytes() + l.w.Bytes();
+    return bytes;
   }
 };
 
@@ -278,43 +334,54 @@ Result<PenalisedPath> FullForward(const Data& d, const PinContext& pc, double la
   return path;
 }
 
-// Rebuilds t for `pins` (analysis frames): a lambda whose penalised optimum has q segments (the
-// exact q-optimum, certified) found by walking the lower convex hull of E(count) as
-// internal::FullSearch does, then the backward values. When no lambda certifies q (q is not a hull
-// vertex, or the fewest or most segments possible), the base optimum comes from the full search
-// and the tables keep the chord's lambda, which later pin sets may certify.
-Status RebuildTables(const Data& d, const std::vector<int>& pins, Tables& t,
-                     const TaskContext& ctx) {
-  const PinContext pc = MakePinContext(d, pins);
-  const int range = d.max_length - d.min_length + 1;
-  t.base = {};
-  t.has_lambda = false;
+// The penalty beyond every possible energy that RebuildTables starts its walk from.
+double ExtremePenalty(const Data& d) {
   float largest = 0.0f;
   for (const float v : d.table.values) {
     if (std::isfinite(v)) largest = std::max(largest, v);
   }
-  const double extreme =
-      (static_cast<double>(largest) + 1.0) * 4.0 * (d.frame_count / std::max(1, d.min_length) + 2);
+  return (static_cast<double>(largest) + 1.0) * 4.0 *
+         (d.frame_count / std::max(1, d.min_length) + 2);
+}
+
+// Rebuilds t for `pins` (analysis frames): the interval of penalties whose penalised optimum has q
+// segments (each then the exact q-optimum, certified), found by walking the lower convex hull of
+// E(count) as internal::FullSearch does, and the tables of the penalties kPenaltyFractions of the
+// way along it. When no penalty certifies q (q is not a hull vertex, or the fewest or most segments
+// possible), the base optimum comes from the full search and the tables keep the last chord's
+// penalty, which later pin sets may certify.
+Status RebuildTables(const Data& d, const std::vector<int>& pins, Tables& t,
+                     const TaskContext& ctx) {
+  const PinContext pc = MakePinContext(d, pins);
+  const int n = d.frame_count;
+  const int range = d.max_length - d.min_length + 1;
+  const int spacing = kCheckpointPeriods * d.max_length;
+  t.base = {};
+  t.layers.clear();
+  t.extreme = ExtremePenalty(d);
+  const double extreme = t.extreme;
   std::optional<double> lambda;
   bool certified = false;
   PenalisedPath low, high, path;
-  // Progress: the walk's passes (their number is not known) to 0.7, W to 0.8, a full search to 1.
+  // Progress: the walk's passes (their number is not known) to 0.6, the kept penalties' passes to
+  // 0.8, a full search to 1.
   int passes = 0;
   const auto pass = [&]() {
     ++passes;
-    return ctx.Sub(0.7 * (passes - 1) / passes, 0.7 * passes / (passes + 1));
+    return ctx.Sub(0.6 * (passes - 1) / passes, 0.6 * passes / (passes + 1));
   };
-  Result<PenalisedPath> r = FullForward(d, pc, extreme, t.f, pass());
+  Rows scratch;
+  Result<PenalisedPath> r = FullForward(d, pc, extreme, scratch, pass());
   if (!r) return r.error();
   low = std::move(r).value();
-  r = FullForward(d, pc, -extreme, t.f, pass());
+  r = FullForward(d, pc, -extreme, scratch, pass());
   if (!r) return r.error();
   high = std::move(r).value();
   const bool inside = low.count >= 0 && low.count < t.q && high.count > t.q;
   for (int iteration = 0; inside && iteration < 64; ++iteration) {
     const double chord = (low.energy - high.energy) / (high.count - low.count);
     lambda = chord;
-    r = FullForward(d, pc, chord, t.f, pass());
+    r = FullForward(d, pc, chord, scratch, pass());
     if (!r) return r.error();
     path = std::move(r).value();
     if (path.count == t.q) {
@@ -332,14 +399,15 @@ Status RebuildTables(const Data& d, const std::vector<int>& pins, Tables& t,
     }
     replaced = std::move(path);
   }
+  std::vector<double> kept;  // penalties whose tables are kept, layers[0] first
   if (certified) {
-    // q wins for every lambda between the slopes of the hull edges on either side of it; the
-    // middle of that interval keeps q winning under the largest changes of the pins, so that most
-    // edits stay certified. Walk each side to the hull vertex next to q, then move there.
+    // q wins for every lambda between the slopes of the hull edges on either side of it. Walk each
+    // side to the hull vertex next to q, then keep penalties along that interval: its middle keeps
+    // q winning under the largest changes of the pins, the others catch edits that move an edge
+    // of the interval past the middle.
     const auto slope = [&](const PenalisedPath& a, const PenalisedPath& c) {
       return (a.energy - c.energy) / (c.count - a.count);
     };
-    Rows scratch;
     for (PenalisedPath* side : {&low, &high}) {
       for (int iteration = 0; iteration < 32; ++iteration) {
         const bool left = side == &low;
@@ -355,26 +423,30 @@ Status RebuildTables(const Data& d, const std::vector<int>& pins, Tables& t,
         *side = std::move(next);
       }
     }
-    const double middle = 0.5 * (slope(low, path) + slope(path, high));
-    r = FullForward(d, pc, middle, scratch, pass());
-    if (!r) return r.error();
-    if (r->count == t.q) {
-      lambda = middle;
-      path = std::move(r).value();
-      std::swap(t.f, scratch);
-    }
+    const double lower = slope(path, high), upper = slope(low, path);
+    for (const double fraction : kPenaltyFractions)
+      kept.push_back(lower + fraction * (upper - lower));
   }
-  if (!lambda) {
-    // No chord (q at an end of the achievable counts or beyond): queries use the full search.
-    t.f = {};
-    t.w = {};
-  } else {
-    // t.f holds the values of the last lambda tried.
-    t.w.Reset(0, d.frame_count, range);
-    if (!BackwardRows(d, pc, *lambda, d.frame_count + 1, t.w, ctx.Sub(0.7, 0.8)))
+  if (lambda) kept.push_back(*lambda);  // the chord: used only when no other penalty is kept
+  for (size_t i = 0; i < kept.size(); ++i) {
+    const bool chord = i + 1 == kept.size();
+    if (chord && !t.layers.empty()) break;
+    const TaskContext sub = ctx.Sub(0.6 + 0.2 * i / kept.size(), 0.6 + 0.2 * (i + 1) / kept.size());
+    r = FullForward(d, pc, kept[i], scratch, sub.Sub(0.0, 0.5));
+    if (!r) return r.error();
+    // A penalty of the interval that does not give q (a tie at its end, rounding) certifies
+    // nothing.
+    if (certified && r->count != t.q) continue;
+    if (certified && t.layers.empty()) path = std::move(r).value();  // the base optimum
+    Layer layer;
+    layer.lambda = kept[i];
+    Rows w;
+    w.Reset(0, n, range);
+    if (!BackwardRows(d, pc, kept[i], 0, n + 1, nullptr, w, sub.Sub(0.5, 1.0)))
       return CancelledError();
-    t.has_lambda = true;
-    t.lambda = *lambda;
+    layer.f = Store(std::move(scratch), n, spacing, d.max_length, true);
+    layer.w = Store(std::move(w), n, spacing, d.max_length, false);
+    t.layers.push_back(std::move(layer));
   }
   if (certified) {
     t.base.feasible = true;
@@ -389,32 +461,39 @@ Status RebuildTables(const Data& d, const std::vector<int>& pins, Tables& t,
   return Status::Ok();
 }
 
-// The penalised optimum under the pins of `pc`, which differ from the tables' base only in
-// [x, y]: F recomputed from x to a window of L_max frames after y that every admissible path
-// crosses at an inner boundary, joined there with the stored W (or, with no room for the window,
-// F to the clip end). Its boundaries (the exact optimum for its own number of segments, whichever
-// that is), nullopt when there is none or the query was cancelled.
-std::optional<std::vector<int>> Query(const Data& d, const Tables& t, const PinContext& pc, int x,
-                                      int y, const TaskContext& ctx, bool& cancelled) {
+// The penalised optimum for `layer`'s penalty under the pins of `pc`, which differ from the tables'
+// base only in [x, y]: F recomputed from the last checkpoint at or before x to a window of L_max
+// frames after y that every admissible path crosses at an inner boundary, joined there with W
+// (recomputed in the window from the next checkpoint after it); with no room for the window, F to
+// the clip end. Its boundaries (the exact optimum for its own number of segments, whichever that
+// is), nullopt when there is none or the query was cancelled.
+std::optional<std::vector<int>> Query(const Data& d, const Layer& layer, const PinContext& pc,
+                                      int x, int y, const TaskContext& ctx, bool& cancelled) {
   const int n = d.frame_count, lmin = d.min_length, lmax = d.max_length, range = lmax - lmin + 1;
   if (pc.ends.start_lo > pc.ends.start_hi || pc.ends.end_lo > pc.ends.end_hi) return std::nullopt;
   const int z = std::max({y, pc.ends.start_hi + 1, x + 1});
   const bool window = z + lmax - 1 <= pc.ends.end_lo - 1;
   const int to = window ? z + lmax - 1 : n;
-  const int from = std::max(-1, x);
+  // Without the window every end row is recomputed, so F starts before the first of them too.
+  const int s = layer.f.spacing;
+  const int limit = window ? x : std::min(x, pc.ends.end_lo - 1);
+  const int checkpoint = limit >= s ? limit / s : 0;
+  const int from = checkpoint > 0 ? checkpoint * s : -1;
   Rows f;
   f.Reset(from + 1, to, range);
-  if (!ForwardRows(d, pc, t.lambda, from, to, &t.f, f, ctx)) {
+  const Rows* before =
+      checkpoint > 0 ? &layer.f.blocks[static_cast<size_t>(checkpoint - 1)] : nullptr;
+  if (!ForwardRows(d, pc, layer.lambda, from, to, before, f, ctx)) {
     cancelled = true;
     return std::nullopt;
   }
-  const auto back_at = [&](int c) { return c > from ? f.Back(c) : t.f.Back(c); };
+  const auto back_at = [&](int c) { return c > from ? f.Back(c) : layer.f.Back(c); };
   std::vector<int> boundaries;
   if (!window) {
     double best = kInf;
     int best_c = -1, best_j = -1;
     for (int c = pc.ends.end_lo; c <= pc.ends.end_hi; ++c) {
-      const double* row = c > from ? f.Value(c) : t.f.Value(c);
+      const double* row = f.Value(c);
       for (int j = 0; j < range; ++j) {
         if (row[j] < best) {
           best = row[j];
@@ -424,31 +503,99 @@ std::optional<std::vector<int>> Query(const Data& d, const Tables& t, const PinC
       }
     }
     if (best_c < 0) return std::nullopt;
-    boundaries = TraceBack(lmin, best_c, best_j, back_at);
-  } else {
-    std::vector<double> best_row(static_cast<size_t>(range)), arg_row(static_cast<size_t>(range));
-    double best = kInf;
-    int best_b = -1, best_i = -1, best_j = -1;
-    for (int b = z; b <= to; ++b) {
-      if (!d.table.Has(b)) continue;
-      const double* u = b > from ? f.Value(b) : t.f.Value(b);
-      if (!internal::MinPlusRow(u, d.table.At(b), range, best_row.data(), arg_row.data())) continue;
-      const double* w = t.w.Value(b);
-      for (int j = 0; j < range; ++j) {
-        const double v = best_row[static_cast<size_t>(j)] + w[j];
-        if (v < best) {
-          best = v;
-          best_b = b;
-          best_i = static_cast<int>(arg_row[static_cast<size_t>(j)]);
-          best_j = j;
-        }
+    return TraceBack(lmin, best_c, best_j, back_at);
+  }
+  // W of the window's rows [z, to] (the base's, as every row >= y), from the first checkpoint
+  // after them or, past the last one, from the clip end.
+  const int next = to / s + 1;
+  const bool stored = next * s <= n;
+  const int until = stored ? next * s : n + 1;
+  Rows w;
+  w.Reset(z, until - 1, range);
+  const Rows* after = stored ? &layer.w.blocks[static_cast<size_t>(next - 1)] : nullptr;
+  if (!BackwardRows(d, pc, layer.lambda, z, until, after, w, ctx)) {
+    cancelled = true;
+    return std::nullopt;
+  }
+  std::vector<double> best_row(static_cast<size_t>(range)), arg_row(static_cast<size_t>(range));
+  double best = kInf;
+  int best_b = -1, best_i = -1, best_j = -1;
+  for (int b = z; b <= to; ++b) {
+    if (!d.table.Has(b)) continue;
+    if (!internal::MinPlusRow(f.Value(b), d.table.At(b), range, best_row.data(), arg_row.data()))
+      continue;
+    const double* wb = w.Value(b);
+    for (int j = 0; j < range; ++j) {
+      const double v = best_row[static_cast<size_t>(j)] + wb[j];
+      if (v < best) {
+        best = v;
+        best_b = b;
+        best_i = static_cast<int>(arg_row[static_cast<size_t>(j)]);
+        best_j = j;
       }
     }
-    if (best_b < 0) return std::nullopt;
-    boundaries = TraceBack(lmin, best_b, best_i, back_at);
-    TraceForward(lmin, best_b, best_j, t.w, boundaries);
   }
+  if (best_b < 0) return std::nullopt;
+  boundaries = TraceBack(lmin, best_b, best_i, back_at);
+  TraceForward(lmin, best_b, best_j, layer.w, boundaries);
   return boundaries;
+}
+
+// Passes a walk may take before the full search decides.
+constexpr int kMaxWalkPasses = 6;
+
+// The hull walk of internal::FullSearch for q under the pins of `pc`, over the whole take, started
+// from the optima in `found` with the nearest counts on either side of q (a pass with the extreme
+// penalty where there is none). Every pass's optimum is appended to `found`. True when one has q
+// segments (the exact q-optimum); false when q is on a hull edge, above the hull or at an end of
+// the possible counts, or after kMaxWalkPasses passes. Error "cancelled".
+Result<bool> Walk(const Data& d, const PinContext& pc, int q, double extreme,
+                  std::vector<PenalisedPath>& found, Rows& scratch, const TaskContext& ctx) {
+  std::optional<PenalisedPath> low, high;
+  for (const PenalisedPath& p : found) {
+    if (p.count < q &&
+        (!low || p.count > low->count || (p.count == low->count && p.energy < low->energy)))
+      low = p;
+    if (p.count > q &&
+        (!high || p.count < high->count || (p.count == high->count && p.energy < high->energy)))
+      high = p;
+  }
+  int passes = 0;
+  const auto run = [&](double lambda) {
+    ++passes;
+    return FullForward(d, pc, lambda, scratch,
+                       ctx.Sub(static_cast<double>(passes - 1) / kMaxWalkPasses,
+                               static_cast<double>(passes) / kMaxWalkPasses));
+  };
+  // The extreme penalty fixes the fewest (most) segments but minimises the energy among them only
+  // to its rounding: a bracket, never an answer.
+  for (const bool fewest : {true, false}) {
+    std::optional<PenalisedPath>& side = fewest ? low : high;
+    if (side) continue;
+    Result<PenalisedPath> r = run(fewest ? extreme : -extreme);
+    if (!r) return r.error();
+    if (r->count < 0 || (fewest ? r->count >= q : r->count <= q)) return false;
+    side = std::move(r).value();
+  }
+  while (passes < kMaxWalkPasses) {
+    const double lambda = (low->energy - high->energy) / (high->count - low->count);
+    const double line = low->energy + lambda * low->count;
+    Result<PenalisedPath> r = run(lambda);
+    if (!r) return r.error();
+    if (r->count < 0) return false;
+    found.push_back(*r);
+    if (r->count == q) return true;
+    const double value = r->energy + lambda * r->count;
+    const double slack =
+        1e-12 * (std::abs(line) + std::abs(low->energy) + std::abs(high->energy) + 1.0);
+    std::optional<PenalisedPath>& replaced = r->count < q ? low : high;
+    if (value >= line - slack ||
+        (r->count == replaced->count && r->energy >= replaced->energy - slack)) {
+      return false;  // q on a hull edge or above the hull
+    }
+    replaced = std::move(r).value();
+  }
+  return false;
 }
 
 }  // namespace
@@ -542,27 +689,68 @@ Result<Segmentation> PinEditSolver::SolveUnchecked(const std::vector<int>& pinne
   if (Status s = internal::CheckPins(d, periods_, clip_pins); !s) return s.error();
   const PinRule rule = internal::RuleOf(d, periods_);
   const PinContext pc = MakePinContext(d, *pins);
-  // The penalised optimum under the pins for every table's lambda: whichever has q segments is the
-  // exact q-optimum, so a count whose own lambda no longer certifies it may still be answered by a
-  // neighbouring count's table.
-  std::vector<std::vector<int>> local(tables_.size());
-  std::vector<char> unchanged(tables_.size(), 0);
+  // Every penalised optimum found under the new pins, whatever its count: the one with q segments
+  // is the exact q-optimum, so a count that its own middle penalty no longer certifies may be
+  // answered by another penalty of its tables, by a neighbouring count's tables, or by a few
+  // passes over the take that start from the hull points found so far.
+  std::vector<PenalisedPath> found;
+  const auto add = [&](std::vector<int> boundaries) -> const PenalisedPath& {
+    PenalisedPath path;
+    path.count = static_cast<int>(boundaries.size()) - 1;
+    path.energy = PathEnergy(d, boundaries);
+    path.boundaries = std::move(boundaries);
+    found.push_back(std::move(path));
+    return found.back();
+  };
+  const auto has_count = [&](int q) {
+    return std::any_of(found.begin(), found.end(),
+                       [&](const PenalisedPath& p) { return p.count == q; });
+  };
+  std::vector<char> unchanged(tables_.size(), 0), needed(tables_.size(), 0);
+  std::vector<int> span_x(tables_.size(), 0), span_y(tables_.size(), 0);
+  std::vector<int> middle_count(tables_.size(), -1);
   for (size_t i = 0; i < tables_.size(); ++i) {
     const Tables& t = *tables_[i];
+    needed[i] = PinsFeasible(rule, *pins, t.q) ? 1 : 0;
     if (t.stale) continue;
-    int x = 0, y = 0;
-    ChangedSpan(t.base_pins, *pins, x, y);
-    unchanged[i] = x > y ? 1 : 0;
-    if (unchanged[i] || !t.has_lambda) continue;
+    ChangedSpan(t.base_pins, *pins, span_x[i], span_y[i]);
+    unchanged[i] = span_x[i] > span_y[i] ? 1 : 0;
+    if (unchanged[i] || t.layers.empty()) continue;
     bool cancelled = false;
-    std::optional<std::vector<int>> path = Query(d, t, pc, x, y, ctx, cancelled);
+    std::optional<std::vector<int>> path =
+        Query(d, t.layers[0], pc, span_x[i], span_y[i], ctx, cancelled);
     if (cancelled) return CancelledError();
-    if (path) local[i] = std::move(*path);
+    if (path) middle_count[i] = add(std::move(*path)).count;
+  }
+  // Counts their middle penalty missed: the table's other penalties on the side the count moved to
+  // (a larger penalty when the optimum had more segments than q), nearest first.
+  for (size_t i = 0; i < tables_.size(); ++i) {
+    const Tables& t = *tables_[i];
+    if (!needed[i] || unchanged[i] || middle_count[i] < 0 || has_count(t.q)) continue;
+    ++counted.moved;
+    const bool more = middle_count[i] > t.q;
+    std::vector<const Layer*> side;
+    for (size_t l = 1; l < t.layers.size(); ++l) {
+      if ((t.layers[l].lambda > t.layers[0].lambda) == more) side.push_back(&t.layers[l]);
+    }
+    std::sort(side.begin(), side.end(), [&](const Layer* a, const Layer* b) {
+      return std::abs(a->lambda - t.layers[0].lambda) < std::abs(b->lambda - t.layers[0].lambda);
+    });
+    for (const Layer* layer : side) {
+      bool cancelled = false;
+      std::optional<std::vector<int>> path =
+          Query(d, *layer, pc, span_x[i], span_y[i], ctx, cancelled);
+      if (cancelled) return CancelledError();
+      if (!path) break;
+      const int count = add(std::move(*path)).count;
+      if (count == t.q || (count > t.q) != more) break;  // found, or past q
+    }
   }
   std::vector<SearchResult> results;
+  Rows scratch;
   for (size_t i = 0; i < tables_.size(); ++i) {
     const Tables& t = *tables_[i];
-    if (!PinsFeasible(rule, *pins, t.q)) {
+    if (!needed[i]) {
       results.emplace_back();  // the rule's verdict: no search
       continue;
     }
@@ -571,20 +759,36 @@ Result<Segmentation> PinEditSolver::SolveUnchecked(const std::vector<int>& pinne
       ++counted.local;
       continue;
     }
-    const auto certified = std::find_if(local.begin(), local.end(), [&](const std::vector<int>& b) {
-      return static_cast<int>(b.size()) - 1 == t.q;
-    });
-    if (certified != local.end()) {
+    const TaskContext sub = ctx.Sub(static_cast<double>(i) / tables_.size(),
+                                    static_cast<double>(i + 1) / tables_.size());
+    const auto certified = [&]() -> const PenalisedPath* {
+      for (const PenalisedPath& p : found) {
+        if (p.count == t.q) return &p;
+      }
+      return nullptr;
+    };
+    const PenalisedPath* answer = certified();
+    if (answer != nullptr) {
+      ++counted.local;
+    } else if (!t.stale && !t.layers.empty()) {
+      // The hull walk of the full search, over the whole take under the new pins, but from the
+      // nearest hull points on either side of q that the tables gave (a pass with the extreme
+      // penalty where they gave none): usually one pass.
+      Result<bool> walked = Walk(d, pc, t.q, t.extreme, found, scratch, sub);
+      if (!walked) return walked.error();
+      if (*walked) {
+        answer = certified();
+        ++counted.walked;
+      }
+    }
+    if (answer != nullptr) {
       SearchResult r;
       r.feasible = true;
       r.certified_by_penalty = true;
-      r.boundaries = *certified;
+      r.boundaries = answer->boundaries;
       results.push_back(std::move(r));
-      ++counted.local;
       continue;
     }
-    const TaskContext sub = ctx.Sub(static_cast<double>(i) / tables_.size(),
-                                    static_cast<double>(i + 1) / tables_.size());
     Result<SearchResult> r = internal::FullSearch(d, t.q, *pins, sub);
     if (!r) return r.error();
     results.push_back(std::move(r).value());

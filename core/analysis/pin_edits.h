@@ -7,7 +7,7 @@
 // segment it keeps, for every frame b and length index j, the forward value F(b, j) (least E +
 // lambda x segments of a path from a start whose last segment is [b - L_j, b)) and the backward
 // value W(b, j) (the same for the rest of a path that goes on with [b, b + L_j)), each with one
-// back pointer: (n + 1) x R x 18 bytes per period count. A path minimising E + lambda x segments
+// back pointer. A path minimising E + lambda x segments
 // that has exactly q segments minimises E among all q-segment paths, so when the penalised
 // optimum has q segments it is the exact answer, certified. Build finds, per period count q, a
 // lambda that certifies q under the base pins by walking the lower convex hull of E(count) (as
@@ -18,9 +18,18 @@
 // the changed pins). A solve recomputes F only from x to a window of L_max frames after y, which
 // every admissible boundary set crosses at an inner boundary, and joins it with the stored W:
 //   min over b in the window, i, j of F'(b, i) + d(b - L_i, b, b + L_j) + W(b, j),
-// the penalised optimum under P' in time proportional to y - x + L_max. When it has q segments it
-// is the answer; when it has another count (the edit moved q off the hull's vertex for lambda) the
-// solve runs the full search for that period count instead (exact, slower; counted in SolveStats).
+// the penalised optimum under P' in time proportional to y - x + L_max. The tables keep every back
+// pointer but the values only at checkpoints every 4 L_max frames (L_max rows each), from which a
+// solve recomputes the rows it reads: (n + 1) x R x about 6 bytes per penalty.
+//
+// When the optimum has q segments it is the answer. An edit can move q off the penalty (the hull
+// edges next to q move past it), so each count keeps three penalties: the middle of the interval
+// where q wins under the base pins, and near either end of it. A solve tries the middle one, then
+// the others on the side the count moved to; an optimum with q segments from any count's tables
+// answers q. When none has, the hull walk of the full search runs over the whole take under P',
+// started from the nearest counts those optima gave on either side of q (usually one pass, about
+// what a tenth of the full search costs), and when q is not a hull vertex under P' the full search
+// for that count decides (exact, slower). PinEditStats counts each way.
 //
 // Typical editor use (one solver per take, kept next to its SegmentationProblem): Build once per
 // take after the table (or lazily on the first pin edit); Solve for every edit and every drag
@@ -51,8 +60,10 @@ struct PinEditSettings {
 
 // How a Solve answered, per period count searched.
 struct PinEditStats {
-  int local = 0;  // from the tables (certified penalised optimum, or the unchanged base)
-  int full = 0;   // by the full search (no certificate for these pins, or a stale table)
+  int local = 0;   // from the tables (a certified penalised optimum, or the unchanged base)
+  int walked = 0;  // by penalised passes over the take, started from the tables' optima
+  int full = 0;    // by the full search (no certificate for these pins, or a stale table)
+  int moved = 0;   // counts the edit moved off their middle penalty (answered by any of the three)
 };
 
 class PinEditSolver {

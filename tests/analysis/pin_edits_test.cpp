@@ -462,7 +462,9 @@ TEST(PinEditSolver, LongTakeAnswersFromLinearTables) {
   ASSERT_EQ(bytes.size(), 2u);
   const double ratio = static_cast<double>(bytes[1]) / static_cast<double>(bytes[0]);
   const double frame_ratio = static_cast<double>(frames[1] + 1) / (frames[0] + 1);
-  EXPECT_NEAR(ratio, frame_ratio, 0.01 * frame_ratio);
+  // Within 3 %: the values are kept at whole checkpoints (every 4 L_max frames), about 20 of them
+  // at 100 periods.
+  EXPECT_NEAR(ratio, frame_ratio, 0.03 * frame_ratio);
 }
 
 }  // namespace
