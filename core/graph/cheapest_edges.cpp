@@ -9,11 +9,6 @@ namespace {
 // Rows between two looks at the cancel flag.
 constexpr int kRowsPerCancelCheck = 64;
 
-// (cost, to) order within one source's row.
-bool Less(double a_cost, int a_to, double b_cost, int b_to) {
-  return a_cost < b_cost || (!(b_cost < a_cost) && a_to < b_to);
-}
-
 }  // namespace
 
 CheapestEdges::CheapestEdges(const CostRows& rows, const std::vector<bool>& active,
@@ -24,8 +19,9 @@ CheapestEdges::CheapestEdges(const CostRows& rows, const std::vector<bool>& acti
       forbidden_(forbidden),
       sources_(static_cast<std::size_t>(rows.size())),
       closed_(static_cast<std::size_t>(rows.size()), false),
-      row_(static_cast<std::size_t>(rows.size())) {
+      row_(rows.point_dimension() > 0 ? 0 : static_cast<std::size_t>(rows.size())) {
   const int n = rows.size();
+  if (rows.point_dimension() > 0) index_ = std::make_unique<TargetIndex>(rows, active);
   for (int u = 0; u < n; ++u) {
     if (u % kRowsPerCancelCheck == 0 && task.Cancelled()) {
       cancelled_ = true;
@@ -45,15 +41,24 @@ CheapestEdges::CheapestEdges(const CostRows& rows, const std::vector<bool>& acti
 
 void CheapestEdges::Refill(int from, const Candidate* after) {
   Source& source = sources_[static_cast<std::size_t>(from)];
-  const bool bounded = rows_.LowerBoundRow(from, row_.data());
-  if (!bounded) rows_.Row(from, row_.data());
-  ++rows_computed_;
-  const auto less = [](const Candidate& a, const Candidate& b) {
-    return Less(a.cost, a.to, b.cost, b.to);
-  };
   static const std::vector<int> kNone;
   const std::vector<int>& forbidden =
       forbidden_.empty() ? kNone : forbidden_[static_cast<std::size_t>(from)];
+  if (index_ != nullptr) {
+    ++rows_computed_;
+    source.exhausted = index_->Select(from, after, static_cast<std::size_t>(source.chunk),
+                                      forbidden, source.buffer);
+    for (const Candidate& c : source.buffer) {
+      if (!std::isfinite(c.cost)) finite_ = false;
+    }
+    source.next = 0;
+    source.chunk = 2 * source.chunk;
+    return;
+  }
+  const bool bounded = rows_.LowerBoundRow(from, row_.data());
+  if (!bounded) rows_.Row(from, row_.data());
+  ++rows_computed_;
+  const auto less = [](const Candidate& a, const Candidate& b) { return CheaperTarget(a, b); };
   auto next_forbidden = forbidden.begin();
   scratch_.clear();
   bounds_.clear();
@@ -162,6 +167,9 @@ void CheapestEdges::Drop(int from) {
   source.next = 0;
 }
 
-void CheapestEdges::CloseTarget(int to) { closed_[static_cast<std::size_t>(to)] = true; }
+void CheapestEdges::CloseTarget(int to) {
+  closed_[static_cast<std::size_t>(to)] = true;
+  if (index_ != nullptr) index_->Close(to);
+}
 
 }  // namespace choros

@@ -4,17 +4,22 @@
 // Each source node u keeps the next few of its own candidates in (W, v) order, selected from its
 // row of costs W(u, .) (twice as many at each refill, so a source read to depth k costs
 // O(log k) rows), and a heap merges the sources. Memory: O(n * chunk) besides one row; time: one
-// row per source to start, then O(log n) per candidate read. A source can be dropped once the
-// caller needs none of its remaining candidates (a full out-degree), which frees its buffer, and a
-// target closed once no edge into it is wanted (a full in-degree), which later refills skip.
+// row per source to start, then O(log n) per candidate read. When W is a distance of points
+// (CostRows::point_dimension), a refill asks a k-d tree of the targets (target_index.h) for the
+// next few instead of reading a row: near-linear time when the cheap targets are few or copies. A
+// source can be dropped once the caller needs none of its remaining candidates (a full out-degree),
+// which frees its buffer, and a target closed once no edge into it is wanted (a full in-degree),
+// which later refills skip.
 #pragma once
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <memory>
 #include <queue>
 #include <vector>
 
 #include "core/base/task.h"
+#include "core/graph/target_index.h"
 
 namespace choros {
 
@@ -30,6 +35,13 @@ class CostRows {
   // than Row, and returns true; then a refill computes Cost only where the bound cannot rule a
   // target out. Without it (false), every refill computes the whole Row.
   virtual bool LowerBoundRow(int /*u*/, double* /*bound*/) const { return false; }
+  // Optional: with a dimension above 0, W(u, v) is the Euclidean distance of SourcePoint(u) and
+  // TargetPoint(v) (point_dimension() coordinates each), Cost computing it to within a relative
+  // 1e-9 from the two points' values alone. Then refills search a k-d tree of the target points
+  // (TargetIndex) instead of reading rows or bounds of every target.
+  [[nodiscard]] virtual int point_dimension() const { return 0; }
+  [[nodiscard]] virtual const double* SourcePoint(int /*u*/) const { return nullptr; }
+  [[nodiscard]] virtual const double* TargetPoint(int /*v*/) const { return nullptr; }
 };
 
 // The rows of a dense n x n matrix (borrowed).
@@ -83,10 +95,7 @@ class CheapestEdges {
   [[nodiscard]] std::size_t rows_computed() const { return rows_computed_; }
 
  private:
-  struct Candidate {
-    double cost = 0.0;
-    int to = 0;
-  };
+  using Candidate = RankedTarget;
   struct Source {
     std::vector<Candidate> buffer;  // ascending (cost, to), from `next` on not yet returned
     std::size_t next = 0;
@@ -116,8 +125,9 @@ class CheapestEdges {
   std::priority_queue<CandidateEdge, std::vector<CandidateEdge>, Later> heap_;
   std::vector<double> row_;
   std::vector<Candidate> scratch_;
-  std::vector<Candidate> bounds_;  // (lower bound, target), a heap during a bounded refill
-  int pending_ = -1;               // source of the candidate Next returned last, not yet advanced
+  std::vector<Candidate> bounds_;       // (lower bound, target), a heap during a bounded refill
+  std::unique_ptr<TargetIndex> index_;  // with points: the open targets, closed ones removed
+  int pending_ = -1;  // source of the candidate Next returned last, not yet advanced
   bool finite_ = true;
   bool cancelled_ = false;
   std::size_t rows_computed_ = 0;

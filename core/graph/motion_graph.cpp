@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 #include <string>
 #include <tuple>
 #include <unordered_set>
@@ -104,12 +103,8 @@ Eigen::VectorXd PoseFeature(const Clip& clip, int frame, bool heading_invariant,
 
 namespace {
 
-// Coordinates of the pose features that the lower bounds of W read.
-constexpr int kBoundCoordinates = 12;
-
 // W(u, v) = distance of u's last and v's first pose feature, one row at a time (the n x n matrix
-// is never held). The lower bound is the distance over the kBoundCoordinates coordinates that vary
-// most across the patterns (a part of the sum of squares), shrunk by far more than its rounding.
+// is never held), and the features as the points of that distance for the k-d tree of refills.
 class FeatureRows final : public CostRows {
  public:
   FeatureRows(const PatternSet& patterns, const GraphSettings& settings)
@@ -120,31 +115,11 @@ class FeatureRows final : public CostRows {
       last_[k] = PoseFeature(clip, p.frames.end - 1, settings.heading_invariant, settings.up_axis);
       first_[k] = PoseFeature(clip, p.frames.begin, settings.heading_invariant, settings.up_axis);
     }
-    const int n = size();
-    const int dimension = n > 0 ? static_cast<int>(last_[0].size()) : 0;
     // Beyond this a squared distance could overflow: report the costs as not finite.
     constexpr double kLargestCoordinate = 1e150;
-    Eigen::ArrayXd sum = Eigen::ArrayXd::Zero(dimension), sum_sq = Eigen::ArrayXd::Zero(dimension);
     for (const std::vector<Eigen::VectorXd>* features : {&last_, &first_}) {
       for (const Eigen::VectorXd& f : *features) {
         if (!f.allFinite() || f.cwiseAbs().maxCoeff() > kLargestCoordinate) finite_ = false;
-        sum += f.array();
-        sum_sq += f.array().square();
-      }
-    }
-    if (!finite_ || dimension == 0) return;
-    const Eigen::ArrayXd variance = sum_sq / (2.0 * n) - (sum / (2.0 * n)).square();
-    std::vector<int> order(static_cast<size_t>(dimension));
-    std::iota(order.begin(), order.end(), 0);
-    bound_dims_ = std::min(dimension, kBoundCoordinates);
-    std::partial_sort(order.begin(), order.begin() + bound_dims_, order.end(),
-                      [&](int a, int b) { return variance[a] > variance[b]; });
-    last_part_.resize(static_cast<size_t>(n) * bound_dims_);
-    first_part_.resize(static_cast<size_t>(n) * bound_dims_);
-    for (int k = 0; k < n; ++k) {
-      for (int i = 0; i < bound_dims_; ++i) {
-        last_part_[static_cast<size_t>(k) * bound_dims_ + i] = last_[k][order[i]];
-        first_part_[static_cast<size_t>(k) * bound_dims_ + i] = first_[k][order[i]];
       }
     }
   }
@@ -154,24 +129,14 @@ class FeatureRows final : public CostRows {
     for (int v = 0; v < size(); ++v) row[v] = Cost(u, v);
   }
   [[nodiscard]] double Cost(int u, int v) const override { return (last_[u] - first_[v]).norm(); }
-  bool LowerBoundRow(int u, double* bound) const override {
-    if (bound_dims_ == 0) return false;
-    // Rounding moves a sum of d squares by at most about d ulps; 1e-9 is far more.
-    constexpr double kShrink = 1.0 - 1e-9;
-    const double* a = &last_part_[static_cast<size_t>(u) * bound_dims_];
-    for (int v = 0; v < size(); ++v) {
-      const double* b = &first_part_[static_cast<size_t>(v) * bound_dims_];
-      double sum = 0.0;
-      for (int i = 0; i < bound_dims_; ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-      bound[v] = std::sqrt(sum) * kShrink;
-    }
-    return true;
+  [[nodiscard]] int point_dimension() const override {
+    return finite_ && !last_.empty() ? static_cast<int>(last_[0].size()) : 0;
   }
+  [[nodiscard]] const double* SourcePoint(int u) const override { return last_[u].data(); }
+  [[nodiscard]] const double* TargetPoint(int v) const override { return first_[v].data(); }
 
  private:
   std::vector<Eigen::VectorXd> last_, first_;
-  int bound_dims_ = 0;
-  std::vector<double> last_part_, first_part_;  // per pattern, the bound's coordinates
   bool finite_ = true;
 };
 

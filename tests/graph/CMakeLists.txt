@@ -3,5 +3,6 @@ set(graph_test_sources
   incremental_components_test.cpp
   motion_graph_test.cpp
   pattern_test.cpp
+  target_index_test.cpp
 )
 choros_add_test(test_graph SOURCES ${graph_test_sources} DEPS choros::graph)
