@@ -6,6 +6,10 @@
 #include <cstdint>
 #include <numbers>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "core/motion/kinematics.h"
 #include "core/motion/rotation.h"
 
@@ -145,16 +149,11 @@ double Alias(double degrees, double reference) {
   return std::abs(difference) < 180.0 ? degrees : NearestAlias(degrees, reference);
 }
 
-// MatrixToEuler for axes (Z, X, Y) from the five elements it reads outside gimbal lock; `gimbal`
-// true asks the caller for the general path.
-Eigen::Vector3d ZxyFromElements(double r21, double r01, double r11, double r20, double r22,
-                                const Eigen::Vector3d& near_degrees, bool& gimbal) {
-  const double sin_beta = std::clamp(r21, -1.0, 1.0);
-  gimbal = std::abs(sin_beta) > 1.0 - 1e-12;
-  if (gimbal) return Eigen::Vector3d::Zero();
-  const double beta = FastAsin(sin_beta);
-  const double alpha = FastAtan2(-r01, r11);
-  const double gamma = FastAtan2(-r20, r22);
+// MatrixToEuler for axes (Z, X, Y) outside gimbal lock from its angles alpha = atan2(-r01, r11),
+// beta = asin(r21) and gamma = atan2(-r20, r22) in radians: the solution nearest the previous
+// frame's.
+Eigen::Vector3d NearestZxy(double alpha, double beta, double gamma,
+                           const Eigen::Vector3d& near_degrees) {
   Eigen::Vector3d first = Eigen::Vector3d(alpha, beta, gamma) * kRadToDeg;
   Eigen::Vector3d second(first[0] + 180.0, 180.0 - first[1], first[2] + 180.0);
   for (int i = 0; i < 3; ++i) first[i] = Alias(first[i], near_degrees[i]);
@@ -172,12 +171,40 @@ Eigen::Vector3d ZxyFromElements(double r21, double r01, double r11, double r20, 
                                                                                        : second;
 }
 
+// Gimbal lock, where MatrixToEuler takes its general path.
+bool InGimbalLock(double r21) { return std::abs(std::clamp(r21, -1.0, 1.0)) > 1.0 - 1e-12; }
+
+// MatrixToEuler for axes (Z, X, Y) from the five elements it reads outside gimbal lock; `gimbal`
+// true asks the caller for the general path.
+Eigen::Vector3d ZxyFromElements(double r21, double r01, double r11, double r20, double r22,
+                                const Eigen::Vector3d& near_degrees, bool& gimbal) {
+  gimbal = InGimbalLock(r21);
+  if (gimbal) return Eigen::Vector3d::Zero();
+  return NearestZxy(FastAtan2(-r01, r11), FastAsin(std::clamp(r21, -1.0, 1.0)),
+                    FastAtan2(-r20, r22), near_degrees);
+}
+
 constexpr EulerAxes kZxy = {2, 0, 1};
+
+// Where FastAtan2 and FastAsin hand over to the library: zeros, infinities, NaN.
+bool Atan2NeedsTheLibrary(double y, double x) {
+  return !(std::isfinite(x) && std::isfinite(y)) || x == 0.0 || y == 0.0;
+}
+// atan2 where Atan2NeedsTheLibrary: on an axis (C's exact values: +-0 or +-pi on the x axis by the
+// signs, +-pi/2 on the y axis), else the library's.
+double Atan2Special(double y, double x) {
+  if (std::isfinite(x) && std::isfinite(y)) {
+    if (y == 0.0) return std::copysign(std::signbit(x) ? std::numbers::pi : 0.0, y);
+    if (x == 0.0) return std::copysign(std::numbers::pi / 2, y);
+  }
+  return std::atan2(y, x);
+}
+bool AsinNeedsTheLibrary(double x) { return !(std::abs(x) <= 1.0) || x == 0.0; }
 
 }  // namespace
 
 double FastAtan2(double y, double x) {
-  if (!(std::isfinite(x) && std::isfinite(y)) || x == 0.0 || y == 0.0) return std::atan2(y, x);
+  if (Atan2NeedsTheLibrary(y, x)) return Atan2Special(y, x);
   const double ratio = y / x;
   const double q = std::copysign(AtanPositive(std::abs(ratio)), ratio);  // no sign branch
   if (x > 0.0) return q;
@@ -185,12 +212,144 @@ double FastAtan2(double y, double x) {
 }
 
 double FastAsin(double x) {
-  if (!(std::abs(x) <= 1.0) || x == 0.0) return std::asin(x);
+  if (AsinNeedsTheLibrary(x)) return std::asin(x);
   const double a = std::abs(x);
   const double c =
       std::sqrt((1.0 - a) * (1.0 + a));  // cos(asin(a)), without 1 - a * a's cancellation
   const double r = a > 0.7 ? std::numbers::pi / 2 - AtanPositive(c / a) : AtanPositive(a / c);
   return x < 0.0 ? -r : r;
+}
+
+namespace {
+
+#if defined(__SSE2__)
+// FastAtan2 and FastAsin two at a time: the same operations in the same order on both lanes (so
+// the same values), each choice a mask.
+using Pair = __m128d;
+Pair Both(double v) { return _mm_set1_pd(v); }
+Pair Choose(Pair mask, Pair yes, Pair no) {
+  return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no));
+}
+Pair Magnitude(Pair v) { return _mm_andnot_pd(Both(-0.0), v); }
+Pair SignOf(Pair v) { return _mm_and_pd(Both(-0.0), v); }
+
+Pair AtanSeries(Pair x) {
+  const Pair z = _mm_mul_pd(x, x);
+  Pair p = _mm_sub_pd(_mm_mul_pd(Both(-8.750608600031904122785e-01), z),
+                      Both(1.615753718733365076637e+01));
+  p = _mm_sub_pd(_mm_mul_pd(p, z), Both(7.500855792314704667340e+01));
+  p = _mm_sub_pd(_mm_mul_pd(p, z), Both(1.228866684490136173410e+02));
+  p = _mm_sub_pd(_mm_mul_pd(p, z), Both(6.485021904942025371773e+01));
+  Pair q = _mm_add_pd(z, Both(2.485846490142306297962e+01));
+  q = _mm_add_pd(_mm_mul_pd(q, z), Both(1.650270098316988542046e+02));
+  q = _mm_add_pd(_mm_mul_pd(q, z), Both(4.328810604912902668951e+02));
+  q = _mm_add_pd(_mm_mul_pd(q, z), Both(4.853903996359136964868e+02));
+  q = _mm_add_pd(_mm_mul_pd(q, z), Both(1.945506571482613964425e+02));
+  return _mm_add_pd(_mm_mul_pd(x, _mm_div_pd(_mm_mul_pd(z, p), q)), x);
+}
+
+Pair AtanPositive(Pair x) {
+  constexpr double kMoreBits = 6.123233995736765886130e-17;
+  const Pair high = _mm_cmpgt_pd(x, Both(2.41421356237309504880));
+  const Pair middle = _mm_andnot_pd(high, _mm_cmpgt_pd(x, Both(0.66)));
+  const Pair numerator = Choose(high, Both(-1.0), Choose(middle, _mm_sub_pd(x, Both(1.0)), x));
+  const Pair denominator = Choose(high, x, Choose(middle, _mm_add_pd(x, Both(1.0)), Both(1.0)));
+  const Pair base = Choose(high, Both(std::numbers::pi / 2),
+                           Choose(middle, Both(std::numbers::pi / 4), Both(0.0)));
+  const Pair more = Choose(high, Both(kMoreBits), Choose(middle, Both(0.5 * kMoreBits), Both(0.0)));
+  return _mm_add_pd(_mm_add_pd(base, AtanSeries(_mm_div_pd(numerator, denominator))), more);
+}
+
+Pair Atan2(Pair y, Pair x) {
+  const Pair ratio = _mm_div_pd(y, x);
+  const Pair q = _mm_or_pd(AtanPositive(Magnitude(ratio)), SignOf(ratio));
+  const Pair turned = Choose(_mm_cmple_pd(q, Both(0.0)), _mm_add_pd(q, Both(std::numbers::pi)),
+                             _mm_sub_pd(q, Both(std::numbers::pi)));
+  return Choose(_mm_cmpgt_pd(x, Both(0.0)), q, turned);
+}
+
+Pair Asin(Pair x) {
+  const Pair a = Magnitude(x);
+  const Pair c = _mm_sqrt_pd(_mm_mul_pd(_mm_sub_pd(Both(1.0), a), _mm_add_pd(Both(1.0), a)));
+  const Pair steep = _mm_cmpgt_pd(a, Both(0.7));
+  const Pair t = AtanPositive(_mm_div_pd(Choose(steep, c, a), Choose(steep, a, c)));
+  return _mm_or_pd(Choose(steep, _mm_sub_pd(Both(std::numbers::pi / 2), t), t), SignOf(x));
+}
+#endif
+
+// out[k] = FastAtan2(y[k], x[k]).
+void ManyAtan2(const double* y, const double* x, int count, double* out) {
+  int k = 0;
+#if defined(__SSE2__)
+  for (; k + 2 <= count; k += 2)
+    _mm_storeu_pd(out + k, Atan2(_mm_loadu_pd(y + k), _mm_loadu_pd(x + k)));
+  for (int i = 0; i < k; ++i) {
+    if (Atan2NeedsTheLibrary(y[i], x[i])) out[i] = Atan2Special(y[i], x[i]);
+  }
+#endif
+  for (; k < count; ++k) out[k] = FastAtan2(y[k], x[k]);
+}
+
+// out[k] = FastAsin(x[k]).
+void ManyAsin(const double* x, int count, double* out) {
+  int k = 0;
+#if defined(__SSE2__)
+  for (; k + 2 <= count; k += 2) _mm_storeu_pd(out + k, Asin(_mm_loadu_pd(x + k)));
+  for (int i = 0; i < k; ++i) {
+    if (AsinNeedsTheLibrary(x[i])) out[i] = std::asin(x[i]);
+  }
+#endif
+  for (; k < count; ++k) out[k] = FastAsin(x[k]);
+}
+
+}  // namespace
+
+void ManyEulerZxy(const std::vector<ZxyJob>& jobs, std::vector<double>& scratch) {
+  const size_t n = jobs.size();
+  scratch.resize(9 * n);
+  double* r21 = scratch.data();
+  double* minus_r01 = r21 + n;
+  double* r11 = minus_r01 + n;
+  double* minus_r20 = r11 + n;
+  double* r22 = minus_r20 + n;
+  double* sin_beta = r22 + n;
+  double* alpha = sin_beta + n;
+  double* beta = alpha + n;
+  double* gamma = beta + n;
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Matrix3d& world = *jobs[k].world;
+    if (jobs[k].parent != nullptr) {
+      // Elements (i, c) of parent^T * world: column i of the parent against column c of the joint.
+      const Eigen::Matrix3d& parent = *jobs[k].parent;
+      r21[k] = parent.col(2).dot(world.col(1));
+      minus_r01[k] = -parent.col(0).dot(world.col(1));
+      r11[k] = parent.col(1).dot(world.col(1));
+      minus_r20[k] = -parent.col(2).dot(world.col(0));
+      r22[k] = parent.col(2).dot(world.col(2));
+    } else {
+      r21[k] = world(2, 1);
+      minus_r01[k] = -world(0, 1);
+      r11[k] = world(1, 1);
+      minus_r20[k] = -world(2, 0);
+      r22[k] = world(2, 2);
+    }
+    sin_beta[k] = std::clamp(r21[k], -1.0, 1.0);
+  }
+  const int count = static_cast<int>(n);
+  ManyAtan2(minus_r01, r11, count, alpha);
+  ManyAsin(sin_beta, count, beta);
+  ManyAtan2(minus_r20, r22, count, gamma);
+  for (size_t k = 0; k < n; ++k) {
+    Eigen::Vector3d& euler = *jobs[k].euler;
+    if (!InGimbalLock(r21[k])) {
+      euler = NearestZxy(alpha[k], beta[k], gamma[k], euler);
+    } else if (jobs[k].parent != nullptr) {
+      euler =
+          MatrixToEuler(kZxy, Eigen::Matrix3d(jobs[k].parent->transpose() * *jobs[k].world), euler);
+    } else {
+      euler = MatrixToEuler(kZxy, *jobs[k].world, euler);
+    }
+  }
 }
 
 SkeletonPoser::SkeletonPoser(const Skeleton& skeleton) : skeleton_(&skeleton) {

@@ -64,4 +64,14 @@ Eigen::Vector3d LocalEulerZxy(const Eigen::Matrix3d& parent, const Eigen::Matrix
 // The same for a root (the rotation itself).
 Eigen::Vector3d EulerZxy(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& near_degrees);
 
+// Many joints' LocalEulerZxy (EulerZxy for a null parent) at once, the arc tangents and arc sines
+// two at a time where the processor has SSE2, with the same values: each `euler` holds the
+// previous frame's angles (the `near_degrees`) in and this frame's out. `scratch` is reused.
+struct ZxyJob {
+  const Eigen::Matrix3d* parent = nullptr;
+  const Eigen::Matrix3d* world = nullptr;
+  Eigen::Vector3d* euler = nullptr;
+};
+void ManyEulerZxy(const std::vector<ZxyJob>& jobs, std::vector<double>& scratch);
+
 }  // namespace choros::retarget_internal

@@ -759,6 +759,17 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
     if (slot.rotation >= 0 || slot.position >= 0) moving_slots.push_back(slot);
   }
 
+  // The Euler decompositions of the moving rotations, all of a frame's at once.
+  std::vector<retarget_internal::ZxyJob> euler_jobs;
+  for (const ChannelSlot& slot : moving_slots) {
+    if (slot.rotation < 0) continue;
+    const int parent = out.joints[static_cast<size_t>(slot.joint)].parent;
+    euler_jobs.push_back({parent < 0 ? nullptr : &world[static_cast<size_t>(parent)],
+                          &world[static_cast<size_t>(slot.joint)],
+                          &previous_euler[static_cast<size_t>(slot.joint)]});
+  }
+  std::vector<double> euler_scratch;
+
   // Pass 2: the same poses with the legs solved onto the held ankles.
   for (int f = 0; f < frames; ++f) {
     if ((f & 255) == 0) {
@@ -820,14 +831,12 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
         for (int k = 0; k < 3; ++k) result.clip.values.col(slot.rotation + k).setConstant(euler[k]);
       }
     }
+    retarget_internal::ManyEulerZxy(euler_jobs, euler_scratch);
     for (const ChannelSlot& slot : moving_slots) {
       const int j = slot.joint;
       const int parent = out.joints[static_cast<size_t>(j)].parent;
       if (slot.rotation >= 0) {
-        Eigen::Vector3d& euler = previous_euler[static_cast<size_t>(j)];
-        euler = parent < 0 ? retarget_internal::EulerZxy(world[static_cast<size_t>(j)], euler)
-                           : retarget_internal::LocalEulerZxy(world[static_cast<size_t>(parent)],
-                                                              world[static_cast<size_t>(j)], euler);
+        const Eigen::Vector3d& euler = previous_euler[static_cast<size_t>(j)];
         for (int k = 0; k < 3; ++k) result.clip.values(f, slot.rotation + k) = euler[k];
       }
       if (slot.position >= 0) {

@@ -174,6 +174,49 @@ TEST(PoseKernels, EulerZxyMatchesMatrixToEuler) {
       worst);
 }
 
+TEST(PoseKernels, ManyEulerZxyMatchesOneAtATime) {
+  // Batches of every size up to 9 (odd ones end with a single joint), of local and root
+  // rotations: random ones, ones about single axes (elements exactly 0, where the arc tangent is
+  // the library's), in and near gimbal lock, and previous frames near the answer or anywhere.
+  std::mt19937_64 random(17);
+  std::uniform_real_distribution<double> angle(-720.0, 720.0);
+  const EulerAxes zxy = {2, 0, 1};
+  std::vector<double> scratch;
+  int compared = 0;
+  for (int round = 0; round < 4000; ++round) {
+    const size_t count = static_cast<size_t>(round % 10);
+    std::vector<Eigen::Matrix3d> parents(count), worlds(count);
+    std::vector<Eigen::Vector3d> nears(count), batch(count);
+    std::vector<ZxyJob> jobs(count);
+    for (size_t k = 0; k < count; ++k) {
+      Eigen::Vector3d degrees(angle(random), angle(random), angle(random));
+      const int kind = static_cast<int>((static_cast<size_t>(round) + k) % 5);
+      if (kind == 1) degrees = Eigen::Vector3d(0.0, 0.0, degrees[2]);
+      if (kind == 2) degrees = Eigen::Vector3d(degrees[0], 0.0, 0.0);
+      if (kind == 3) degrees[1] = (k % 2 == 0 ? 90.0 : -90.0) + (round % 3 == 0 ? 0.0 : 1e-7);
+      parents[k] = EulerToMatrix(zxy, Eigen::Vector3d(angle(random), angle(random), 0.0));
+      worlds[k] = parents[k] * EulerToMatrix(zxy, degrees);
+      nears[k] = k % 2 == 0 ? Eigen::Vector3d(degrees + Eigen::Vector3d::Constant(3.0))
+                            : Eigen::Vector3d(angle(random), angle(random), angle(random));
+      batch[k] = nears[k];
+      const bool root = (static_cast<size_t>(round) + k) % 3 == 0;
+      jobs[k] = {root ? nullptr : &parents[k], &worlds[k], &batch[k]};
+    }
+    ManyEulerZxy(jobs, scratch);
+    for (size_t k = 0; k < count; ++k) {
+      const Eigen::Vector3d one = jobs[k].parent == nullptr
+                                      ? EulerZxy(worlds[k], nears[k])
+                                      : LocalEulerZxy(parents[k], worlds[k], nears[k]);
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(batch[k][i], one[i]) << round << " " << k << " " << i;
+        EXPECT_EQ(std::signbit(batch[k][i]), std::signbit(one[i])) << round << " " << k << " " << i;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 18000);
+}
+
 TEST(PoseKernels, PoserMatchesComputeWorldPose) {
   // Every rotation order, position channels on the root and a child, a scale channel (the general
   // path), an End Site.
