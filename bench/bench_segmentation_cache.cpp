@@ -13,7 +13,7 @@
 
 #include "core/project/segmentation_cache.h"
 #include "core/project/staged_pipeline.h"
-#include "core/sample/sample_dance.h"
+#include "tests/support/generated_take.h"
 
 namespace choros {
 namespace {
@@ -24,15 +24,6 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::shared_ptr<const Clip> SampleTake(int periods, double period_s = 1.6) {
-  SampleDanceSettings settings;
-  settings.periods = periods;
-  settings.period_s = period_s;
-  Result<SampleDance> sample = GenerateSampleDance(settings);
-  if (!sample) return nullptr;
-  return std::make_shared<const Clip>(std::move(sample->clip));
-}
-
 void RunIdleWorkToEnd(SegmentationCache& cache) {
   for (int step = 0; step < 20 && cache.has_idle_work(); ++step) (void)cache.RunIdleStep();
 }
@@ -40,8 +31,9 @@ void RunIdleWorkToEnd(SegmentationCache& cache) {
 // A 4-minute take: pin edits (a drag of one pin) on a ready solver; the ratio is the median edit
 // over the full solve (SegmentClip) of the same take. Target: below 0.1.
 void BM_PinEditOnReadySolver(benchmark::State& state) {
-  const std::shared_ptr<const Clip> take = SampleTake(150);
-  if (take == nullptr) return state.SkipWithError("no sample take");
+  const Result<std::shared_ptr<const Clip>> sample = testing::GenerateSampleTake(150);
+  if (!sample) return state.SkipWithError(sample.error().message.c_str());
+  const std::shared_ptr<const Clip> take = *sample;
   SegmentationSettings settings;
   const Clock::time_point full_start = Clock::now();
   Result<Segmentation> full = SegmentClip(*take, settings);
@@ -76,8 +68,9 @@ BENCHMARK(BM_PinEditOnReadySolver)->Unit(benchmark::kMillisecond)->Iterations(9)
 // the ratio is the time from the cancel to the step's return over the whole build. Target: well
 // below 0.5 (a cancel honoured only at the end would give 0.8).
 void BM_CancelledSolverBuildStops(benchmark::State& state) {
-  const std::shared_ptr<const Clip> take = SampleTake(250);
-  if (take == nullptr) return state.SkipWithError("no sample take");
+  const Result<std::shared_ptr<const Clip>> sample = testing::GenerateSampleTake(250);
+  if (!sample) return state.SkipWithError(sample.error().message.c_str());
+  const std::shared_ptr<const Clip> take = *sample;
   SegmentationSettings settings;
   SegmentationCache reference;
   if (!reference.Segment(take, settings)) return state.SkipWithError("segment failed");
@@ -114,8 +107,9 @@ BENCHMARK(BM_CancelledSolverBuildStops)
 // runs after a pin edit once the cache's solver is ready (both include the synthesis, which is not
 // cached). The ratio is the median edit run over the first run. Target: below 1/3.
 void BM_PipelinePinEditAgainstFirstRun(benchmark::State& state) {
-  const std::shared_ptr<const Clip> take = SampleTake(60, 3.0);
-  if (take == nullptr) return state.SkipWithError("no sample take");
+  const Result<std::shared_ptr<const Clip>> sample = testing::GenerateSampleTake(60, 30.0, 1, 3.0);
+  if (!sample) return state.SkipWithError(sample.error().message.c_str());
+  const std::shared_ptr<const Clip> take = *sample;
   PipelineInput input;
   input.takes = {take};
   input.pinned_boundaries = {{}};

@@ -5,10 +5,9 @@
 
 #include <cstdint>
 #include <memory>
-#include <utility>
 
 #include "core/motion/clip.h"
-#include "core/sample/sample_dance.h"
+#include "tests/support/generated_take.h"
 
 namespace choros::testing {
 
@@ -16,15 +15,11 @@ namespace choros::testing {
 // when the generator refuses the settings.
 inline std::shared_ptr<const Clip> SampleTake(int periods, double frame_rate_hz = 30.0,
                                               std::uint64_t seed = 1, double period_s = 1.6) {
-  SampleDanceSettings settings;
-  settings.periods = periods;
-  settings.period_s = period_s;
-  settings.frame_rate_hz = frame_rate_hz;
-  settings.seed = seed;
-  Result<SampleDance> sample = GenerateSampleDance(settings);
-  EXPECT_TRUE(sample.ok()) << sample.error().message;
-  if (!sample.ok()) return nullptr;
-  return std::make_shared<const Clip>(std::move(sample->clip));
+  Result<std::shared_ptr<const Clip>> take =
+      GenerateSampleTake(periods, frame_rate_hz, seed, period_s);
+  EXPECT_TRUE(take.ok()) << take.error().message;
+  if (!take.ok()) return nullptr;
+  return *take;
 }
 
 }  // namespace choros::testing
