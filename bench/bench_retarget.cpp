@@ -10,6 +10,7 @@
 #include "core/io/bvh_writer.h"
 #include "core/retarget/retarget.h"
 #include "core/sample/sample_dance.h"
+#include "tests/support/reproportioned.h"
 
 namespace choros {
 namespace {
@@ -22,17 +23,6 @@ const Clip& TenMinuteDance() {
     return dance.ok() ? dance->clip : Clip{};
   }();
   return clip;
-}
-
-// The dancer's skeleton with longer legs and a shorter back, so nothing cancels out.
-Character Target(const Skeleton& skeleton) {
-  Skeleton other = skeleton;
-  for (Joint& joint : other.joints) {
-    const bool leg =
-        joint.name.find("Leg") != std::string::npos || joint.name.find("Foot") != std::string::npos;
-    joint.offset *= leg ? 1.15 : 0.9;
-  }
-  return CharacterFromSkeleton(other, "target.bvh");
 }
 
 double Seconds(std::chrono::steady_clock::duration d) {
@@ -53,7 +43,7 @@ void BM_RetargetVersusBvhWrite(benchmark::State& state) {
     state.SkipWithError("could not generate the dance");
     return;
   }
-  const Character character = Target(dance.skeleton);
+  const Character character = testing::ReproportionedCharacter(dance.skeleton);
   Result<JointMap> map =
       AutoMapJoints(MakeRigView(dance.skeleton, "dance"), MakeRigView(character));
   if (!map.ok()) {

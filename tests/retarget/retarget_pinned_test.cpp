@@ -19,6 +19,8 @@
 #include "core/io/clip_io.h"
 #include "core/retarget/retarget.h"
 #include "core/sample/sample_dance.h"
+#include "tests/support/reproportioned.h"
+#include "tests/support/shared_data.h"
 
 namespace choros {
 namespace {
@@ -125,17 +127,6 @@ RetargetResult RetargetOnto(const Clip& source, const Character& character) {
   return out.ok() ? *out : RetargetResult{};
 }
 
-// The benchmark's target: longer legs and a shorter back.
-Character Reproportioned(const Skeleton& skeleton) {
-  Skeleton other = skeleton;
-  for (Joint& joint : other.joints) {
-    const bool leg =
-        joint.name.find("Leg") != std::string::npos || joint.name.find("Foot") != std::string::npos;
-    joint.offset *= leg ? 1.15 : 0.9;
-  }
-  return CharacterFromSkeleton(other, "target.bvh");
-}
-
 // The same world rest pose with random rest rotations.
 Character RestRotated(const Character& plain) {
   Character turned = plain;
@@ -167,7 +158,7 @@ TEST(RetargetPinned, SampleOntoReproportionedAndRestRotatedCopies) {
   settings.periods = 6;
   Result<SampleDance> dance = GenerateSampleDance(settings);
   ASSERT_TRUE(dance.ok());
-  const Character reproportioned = Reproportioned(dance->clip.skeleton);
+  const Character reproportioned = testing::ReproportionedCharacter(dance->clip.skeleton);
   ExpectPinned("sample -> reproportioned", RetargetOnto(dance->clip, reproportioned),
                {287,
                 66,
@@ -183,10 +174,6 @@ TEST(RetargetPinned, SampleOntoReproportionedAndRestRotatedCopies) {
        26,
        0,
        1.1499999999999997});
-}
-
-std::string Shared(const std::string& relative) {
-  return std::string(CHOROS_SHARED_DIR) + "/data/" + relative;
 }
 
 TEST(RetargetPinned, RealTakesOntoCharactersAndSkeletons) {
@@ -245,11 +232,12 @@ TEST(RetargetPinned, RealTakesOntoCharactersAndSkeletons) {
         0,
         0.015225534312980023}},
   };
-  if (!std::filesystem::exists(Shared(cases[0].source))) GTEST_SKIP() << "../shared/data absent";
+  if (!std::filesystem::exists(testing::SharedDataPath(cases[0].source)))
+    GTEST_SKIP() << "../shared/data absent";
   for (const Case& c : cases) {
-    Result<Clip> source = LoadClip(Shared(c.source));
+    Result<Clip> source = LoadClip(testing::SharedDataPath(c.source));
     ASSERT_TRUE(source.ok()) << source.error().Format();
-    Result<Character> character = LoadCharacter(Shared(c.target));
+    Result<Character> character = LoadCharacter(testing::SharedDataPath(c.target));
     ASSERT_TRUE(character.ok()) << character.error().Format();
     ExpectPinned(std::string(c.source) + " -> " + c.target, RetargetOnto(*source, *character),
                  c.pinned);
