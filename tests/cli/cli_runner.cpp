@@ -59,12 +59,4 @@ std::string MakeTempDir(const std::string& name) {
   return dir.string();
 }
 
-std::string SharedDataPath(const std::string& relative) {
-  return std::string(CHOROS_SHARED_DIR) + "/data/" + relative;
-}
-
-bool SharedDataAvailable() {
-  return std::filesystem::is_directory(std::string(CHOROS_SHARED_DIR) + "/data");
-}
-
 }  // namespace choros::testing

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/shared_data.h"  // SharedDataPath, SharedDataAvailable
+
 namespace choros::testing {
 
 struct ProcessRun {
@@ -23,8 +25,5 @@ CliRun RunChorosCli(const std::vector<std::string>& args);
 
 // A fresh empty folder under the system temp dir for one test.
 std::string MakeTempDir(const std::string& name);
-
-std::string SharedDataPath(const std::string& relative);  // CHOROS_SHARED_DIR "/data/" + relative
-bool SharedDataAvailable();
 
 }  // namespace choros::testing

@@ -8,13 +8,10 @@
 
 #include "core/motion/kinematics.h"
 #include "core/sample/sample_dance.h"
+#include "tests/support/shared_data.h"
 
 namespace choros {
 namespace {
-
-std::string SharedFile(const std::string& relative) {
-  return std::string(CHOROS_SHARED_DIR) + "/data/" + relative;
-}
 
 #define SKIP_WITHOUT(path) \
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent"
@@ -31,7 +28,7 @@ double RestClipError(const Character& character) {
 }
 
 TEST(Character, CesiumManKeepsMatrixAncestorsAndRestRotations) {
-  const std::string path = SharedFile("characters/CesiumMan.glb");
+  const std::string path = testing::SharedDataPath("characters/CesiumMan.glb");
   SKIP_WITHOUT(path);
   Result<Character> c = LoadCharacter(path);
   ASSERT_TRUE(c.ok()) << c.error().Format();
@@ -56,7 +53,7 @@ TEST(Character, CesiumManKeepsMatrixAncestorsAndRestRotations) {
 }
 
 TEST(Character, KayKitControlBonesDoNotDeform) {
-  const std::string path = SharedFile("characters/KayKit_Knight.glb");
+  const std::string path = testing::SharedDataPath("characters/KayKit_Knight.glb");
   SKIP_WITHOUT(path);
   Result<Character> c = LoadCharacter(path);
   ASSERT_TRUE(c.ok()) << c.error().Format();
@@ -77,7 +74,7 @@ TEST(Character, KayKitControlBonesDoNotDeform) {
 }
 
 TEST(Character, LocalPoseOfRestClipIsTheFilesRestPose) {
-  const std::string path = SharedFile("characters/CesiumMan.glb");
+  const std::string path = testing::SharedDataPath("characters/CesiumMan.glb");
   SKIP_WITHOUT(path);
   Result<Character> c = LoadCharacter(path);
   ASSERT_TRUE(c.ok()) << c.error().Format();
@@ -106,7 +103,7 @@ TEST(Character, BvhSkeletonIsATarget) {
 }
 
 TEST(Character, FbxMocapWithoutSkinIsItsAnimatedSkeleton) {
-  const std::string path = SharedFile("cmu-fbx-isaacgymenvs/07_01_cmu.fbx");
+  const std::string path = testing::SharedDataPath("cmu-fbx-isaacgymenvs/07_01_cmu.fbx");
   SKIP_WITHOUT(path);
   Result<Character> c = LoadCharacter(path);
   ASSERT_TRUE(c.ok()) << c.error().Format();
@@ -118,7 +115,7 @@ TEST(Character, FbxMocapWithoutSkinIsItsAnimatedSkeleton) {
 }
 
 TEST(Character, RefusesFileWithoutSkeleton) {
-  const std::string dir = testing::TempDir();
+  const std::string dir = ::testing::TempDir();
   const std::string path = dir + "/no_skeleton.gltf";
   {
     FILE* f = std::fopen(path.c_str(), "w");

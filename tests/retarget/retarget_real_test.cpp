@@ -8,13 +8,10 @@
 
 #include "core/io/clip_io.h"
 #include "core/retarget/retarget.h"
+#include "tests/support/shared_data.h"
 
 namespace choros {
 namespace {
-
-std::string Shared(const std::string& relative) {
-  return std::string(CHOROS_SHARED_DIR) + "/data/" + relative;
-}
 
 struct Case {
   const char* source;
@@ -34,15 +31,16 @@ TEST(RetargetRealTakes, BoneDirectionsFeetAndFloor) {
       "characters/CesiumMan.glb", "characters/KayKit_Knight.glb",
       "bandai-namco-motiondataset/dataset-2_walk_normal_001.bvh",
       "cmu-cgspeed-jonathanalderson/02_01.bvh", "cmu-salsa-outworldz/60_04_scaled.bvh"};
-  if (!std::filesystem::exists(Shared(sources[0]))) GTEST_SKIP() << "../shared/data absent";
+  if (!std::filesystem::exists(testing::SharedDataPath(sources[0])))
+    GTEST_SKIP() << "../shared/data absent";
   std::printf("%-40s %-34s %7s %7s %7s %7s %7s %8s\n", "source", "target", "med", "p95", "max",
               "slide", "lowT", "lowS");
   for (const std::string& s : sources) {
-    Result<Clip> source = LoadClip(Shared(s));
+    Result<Clip> source = LoadClip(testing::SharedDataPath(s));
     ASSERT_TRUE(source.ok()) << source.error().Format();
     for (const std::string& t : targets) {
       if (t == s) continue;
-      Result<Character> character = LoadCharacter(Shared(t));
+      Result<Character> character = LoadCharacter(testing::SharedDataPath(t));
       ASSERT_TRUE(character.ok()) << character.error().Format();
       Result<JointMap> map =
           AutoMapJoints(MakeRigView(source->skeleton, s), MakeRigView(*character));
