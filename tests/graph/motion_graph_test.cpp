@@ -2,22 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "core/graph/scc.h"
+#include "tests/support/random_costs.h"
 
 namespace choros {
 namespace {
 
-Eigen::MatrixXd RandomCosts(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  Eigen::MatrixXd costs(n, n);
-  for (int u = 0; u < n; ++u) {
-    for (int v = 0; v < n; ++v) costs(u, v) = uniform(rng);
-  }
-  return costs;
-}
+using testing::RandomCosts;
 
 bool IsStronglyConnected(const MotionGraph& g) {
   std::vector<bool> active(g.node_count);

@@ -8,6 +8,7 @@
 #include <random>
 #include <set>
 
+#include "tests/support/random_costs.h"
 #include "tests/synthesis/test_util.h"
 
 namespace choros {
@@ -15,16 +16,7 @@ namespace {
 
 using testing::EqualPatterns;
 using testing::MakeGraph;
-
-Eigen::MatrixXd RandomCosts(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  Eigen::MatrixXd costs(n, n);
-  for (int u = 0; u < n; ++u) {
-    for (int v = 0; v < n; ++v) costs(u, v) = uniform(rng);
-  }
-  return costs;
-}
+using testing::RandomCosts;
 
 }  // namespace
 
