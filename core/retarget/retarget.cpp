@@ -93,8 +93,22 @@ Eigen::Quaterniond MappedRotation(const Plan& plan,
   const Eigen::Vector3d from = r * plan.bone_local[j];
   const Eigen::Vector3d to =
       source_positions.col(plan.src_of[static_cast<size_t>(c)]) - source_positions.col(sj);
-  if (from.norm() < 1e-12 || to.norm() < 1e-12) return Eigen::Quaterniond(r);
-  return Eigen::Quaterniond::FromTwoVectors(from, to) * Eigen::Quaterniond(r);
+  // Eigen's Quaternion::FromTwoVectors(from, to) with the same operations, but each norm taken
+  // once (it takes them again to normalise), and its nearly opposite case left to it.
+  const double from_norm = from.norm();
+  const double to_norm = to.norm();
+  if (from_norm < 1e-12 || to_norm < 1e-12) return Eigen::Quaterniond(r);
+  const Eigen::Vector3d v0 = from / from_norm;
+  const Eigen::Vector3d v1 = to / to_norm;
+  const double cosine = v1.dot(v0);
+  if (cosine < -1.0 + Eigen::NumTraits<double>::dummy_precision())
+    return Eigen::Quaterniond::FromTwoVectors(from, to) * Eigen::Quaterniond(r);
+  const double s = std::sqrt((1.0 + cosine) * 2.0);
+  const double inverse_s = 1.0 / s;
+  Eigen::Quaterniond swing;
+  swing.vec() = v0.cross(v1) * inverse_s;
+  swing.w() = s * 0.5;
+  return swing * Eigen::Quaterniond(r);
 }
 
 // Every mapped joint's world rotation (MappedRotation) into `world`.
