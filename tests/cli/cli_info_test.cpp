@@ -1,11 +1,11 @@
 // choros-cli info, run as a child process.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli_runner.h"
+#include "tests/support/tiny_bvh.h"
 
 namespace choros::testing {
 namespace {
@@ -14,26 +14,18 @@ std::string CorpusFile(const std::string& name) {
   return std::string(CHOROS_SOURCE_DIR) + "/tests/io/corpus/" + name;
 }
 
-// Root (6, ZXY) -> Spine (3, YXZ) -> End Site, 3 frames at 30 fps.
-std::string WriteTinyBvh(const std::string& dir, const std::string& frames_line = "Frames: 3") {
-  const std::string path = dir + "/tiny.bvh";
-  std::ofstream(path, std::ios::binary)
-      << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n"
-         "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-         "  JOINT Upper Spine\n  {\n    OFFSET 0 150 0\n    CHANNELS 3 Yrotation Xrotation "
-         "Zrotation\n"
-         "    End Site\n    {\n      OFFSET 0 20 0\n    }\n  }\n}\nMOTION\n"
-      << frames_line
-      << "\nFrame Time: 0.0333333\n"
-         "0.000000 90.000000 0.000000 0.000000 0.000000 0.000000 10.000000 0.000000 0.000000\n"
-         "1.000000 90.000000 0.000000 5.000000 0.000000 0.000000 20.000000 0.000000 0.000000\n"
-         "2.000000 90.000000 0.000000 9.000000 0.000000 0.000000 30.000000 0.000000 0.000000\n";
-  return path;
+// Hips (6, ZXY) -> Upper Spine (3, YXZ) -> End Site, 3 frames at 30 fps.
+std::string WriteTinyTake(const std::string& dir, const std::string& frames_line = "") {
+  TinyBvh bvh;
+  bvh.chain[0].name = "Upper Spine";
+  bvh.chain[0].channels = "Yrotation Xrotation Zrotation";
+  bvh.frames_line = frames_line;
+  return WriteTinyBvh(dir + "/tiny.bvh", bvh);
 }
 
 TEST(CliInfo, PrintsJsonSummary) {
   const std::string dir = MakeTempDir("cli_info_json");
-  const std::string path = WriteTinyBvh(dir);
+  const std::string path = WriteTinyTake(dir);
   const CliRun run = RunChorosCli({"info", path, "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.err, "");
@@ -56,7 +48,7 @@ TEST(CliInfo, PrintsJsonSummary) {
 
 TEST(CliInfo, PrintsReadableTable) {
   const std::string dir = MakeTempDir("cli_info_table");
-  const CliRun run = RunChorosCli({"info", WriteTinyBvh(dir)});
+  const CliRun run = RunChorosCli({"info", WriteTinyTake(dir)});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("joints         2 (+1 End Sites)\n"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("frames         3\n"), std::string::npos);
@@ -70,7 +62,7 @@ TEST(CliInfo, PrintsReadableTable) {
 
 TEST(CliInfo, ReportsFramesMismatchAsWarning) {
   const std::string dir = MakeTempDir("cli_info_warning");
-  const std::string path = WriteTinyBvh(dir, "Frames: 4");
+  const std::string path = WriteTinyTake(dir, "Frames: 4");
   const CliRun run = RunChorosCli({"info", path, "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);

@@ -18,6 +18,7 @@
 
 #include "core/base/file_util.h"
 #include "tests/cli/cli_runner.h"
+#include "tests/support/tiny_bvh.h"
 
 namespace choros::testing {
 namespace {
@@ -174,10 +175,12 @@ TEST(CliOutputs, AnInterruptedWriteLeavesTheOldFileAndNoTemporaryFile) {
   {
     std::ofstream file(in, std::ios::binary);
     constexpr int kFrames = 2000000;
-    file << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition "
-            "Zrotation Xrotation Yrotation\n  End Site\n  {\n    OFFSET 0 10 0\n  }\n}\nMOTION\n"
-            "Frames: "
-         << kFrames << "\nFrame Time: 0.0333333\n";
+    TinyBvh header;  // the rows follow
+    header.chain.clear();
+    header.end_site = {0, 10, 0};
+    header.frames.clear();
+    header.frames_line = "Frames: " + std::to_string(kFrames);
+    file << TinyBvhText(header);
     const std::string rows = [] {
       std::string text;
       for (int i = 0; i < 1000; ++i) text += "1 2 3 4 5 6\n";

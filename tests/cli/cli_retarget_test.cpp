@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli_runner.h"
+#include "tests/support/tiny_bvh.h"
 
 namespace choros::testing {
 namespace {
@@ -28,20 +29,6 @@ std::string WriteSkinOnlyGltf(const std::string& dir) {
               {"bufferView":1,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,2,0]},
               {"bufferView":2,"componentType":5121,"count":3,"type":"VEC4"},
               {"bufferView":3,"componentType":5126,"count":3,"type":"VEC4"}]})";
-  return path;
-}
-
-// A chain of joints: no legs, no head.
-std::string WriteSnakeBvh(const std::string& dir) {
-  const std::string path = dir + "/snake.bvh";
-  std::ofstream(path, std::ios::binary)
-      << "HIERARCHY\nROOT a\n{\n  OFFSET 0 0 0\n"
-         "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-         "  JOINT b\n  {\n    OFFSET 10 0 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
-         "    JOINT c\n    {\n      OFFSET 10 0 0\n      CHANNELS 3 Zrotation Xrotation Yrotation\n"
-         "      End Site\n      {\n        OFFSET 10 0 0\n      }\n    }\n  }\n}\nMOTION\nFrames: "
-         "2\n"
-         "Frame Time: 0.0333333\n0 0 0 0 0 0 0 0 0 0 0 0\n1 0 0 0 0 0 5 0 0 5 0 0\n";
   return path;
 }
 
@@ -127,7 +114,7 @@ TEST(CliRetarget, BadInputNamesTheFileAndTheProblem) {
   EXPECT_NE(run.err.find(empty), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("no skeleton"), std::string::npos) << run.err;
   // A character whose legs cannot be found, and a source unrelated to a human.
-  const std::string snake = WriteSnakeBvh(dir);
+  const std::string snake = WriteTinyBvh(dir + "/snake.bvh", SnakeBvh());
   run = RunChorosCli({"retarget", source, snake, "-o", out});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find(snake), std::string::npos) << run.err;

@@ -1,12 +1,12 @@
 // End-to-end tests of `choros-cli segment` on synthetic dances written as BVH.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/io/clip_io.h"
 #include "tests/analysis/synthetic_dance.h"
 #include "tests/cli/cli_runner.h"
+#include "tests/support/tiny_bvh.h"
 
 namespace choros {
 namespace {
@@ -148,12 +148,13 @@ TEST(CliSegment, ReportsBadInputAndUsage) {
 
 // A Frame Time of 10^6 s once read past the spectrum; the refusal names the take.
 TEST(CliSegment, RefusesAFrameTimeOfSeconds) {
-  const std::string path = testing::MakeTempDir("cli_segment_frame_time") + "/slow.bvh";
-  std::ofstream(path)
-      << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition "
-         "Zposition Zrotation Xrotation Yrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\n"
-         "MOTION\nFrames: 4\nFrame Time: 1000000\n0 0 0 0 0 0\n1 0 0 5 0 0\n0 0 0 0 0 0\n"
-         "1 0 0 5 0 0\n";
+  testing::TinyBvh bvh;
+  bvh.chain.clear();
+  bvh.end_site = {0, 1, 0};
+  bvh.frame_time = "1000000";
+  bvh.frames = {"0 0 0 0 0 0", "1 0 0 5 0 0", "0 0 0 0 0 0", "1 0 0 5 0 0"};
+  const std::string path =
+      testing::WriteTinyBvh(testing::MakeTempDir("cli_segment_frame_time") + "/slow.bvh", bvh);
   const testing::CliRun run = RunChorosCli({"segment", path});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.err,

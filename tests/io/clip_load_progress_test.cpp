@@ -14,6 +14,7 @@
 #include "core/base/task.h"
 #include "core/io/clip_io.h"
 #include "tests/io/chain_clip.h"
+#include "tests/support/tiny_bvh.h"
 
 namespace choros {
 namespace {
@@ -111,12 +112,13 @@ TEST_F(BvhLoadProgress, CancelledBeforeStartReadsNothing) {
 TEST(BvhLoadProgressErrors, ErrorsWithATaskAreTheSameAsWithout) {
   const fs::path dir = TestDir("errors");
   const std::string bad = (dir / "bad.bvh").string();
-  {
-    std::ofstream out(bad);
-    out << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n"
-           "  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 2\nFrame Time: 0.033\n"
-           "0 0 0\n0 zero 0\n";
-  }
+  testing::TinyBvh bvh;
+  bvh.root_channels = "Xposition Yposition Zposition";
+  bvh.chain.clear();
+  bvh.end_site = {0, 1, 0};
+  bvh.frame_time = "0.033";
+  bvh.frames = {"0 0 0", "0 zero 0"};  // line 15
+  testing::WriteTinyBvh(bad, bvh);
   for (const std::string& path : {bad, (dir / "missing.bvh").string(), (dir / "x.xyz").string()}) {
     Recorder recorder;
     LoadOptions options;

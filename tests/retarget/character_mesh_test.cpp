@@ -8,13 +8,11 @@
 #include <fstream>
 
 #include "core/base/file_util.h"
+#include "tests/support/shared_data.h"
+#include "tests/support/tiny_bvh.h"
 
 namespace choros {
 namespace {
-
-std::string SharedFile(const std::string& relative) {
-  return std::string(CHOROS_SHARED_DIR) + "/data/" + relative;
-}
 
 #define SKIP_WITHOUT(path) \
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent"
@@ -95,13 +93,13 @@ void CheckRestSkin(const std::string& path, int expected_primitives, int expecte
 }
 
 TEST(CharacterMesh, CesiumManRestSkinIsTheBindPose) {
-  const std::string path = SharedFile("characters/CesiumMan.glb");
+  const std::string path = testing::SharedDataPath("characters/CesiumMan.glb");
   SKIP_WITHOUT(path);
   CheckRestSkin(path, 1, 0, 1.3f, 2.0f);
 }
 
 TEST(CharacterMesh, KnightRestSkinIsTheBindPose) {
-  const std::string path = SharedFile("characters/KayKit_Knight.glb");
+  const std::string path = testing::SharedDataPath("characters/KayKit_Knight.glb");
   SKIP_WITHOUT(path);
   // Six skinned body parts; swords, shields, helmet and cape hang from bones.
   CheckRestSkin(path, 15, 9, 1.0f, 3.5f);
@@ -109,7 +107,7 @@ TEST(CharacterMesh, KnightRestSkinIsTheBindPose) {
 
 // A rigid part follows its bone: turning the bone turns the part's vertices about the joint.
 TEST(CharacterMesh, RigidPartsFollowTheirJoint) {
-  const std::string path = SharedFile("characters/KayKit_Knight.glb");
+  const std::string path = testing::SharedDataPath("characters/KayKit_Knight.glb");
   SKIP_WITHOUT(path);
   Result<Character> character = LoadCharacter(path);
   ASSERT_TRUE(character.ok()) << character.error().Format();
@@ -169,12 +167,13 @@ TEST(CharacterMesh, BadInputNamesTheFile) {
   // A skeleton without a mesh (BVH).
   {
     const std::string path = TempPath("skeleton.bvh");
-    {
-      std::ofstream out(path);
-      out << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n"
-             " End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.033333\n0 0 "
-             "0\n";
-    }
+    testing::TinyBvh bvh;
+    bvh.root_channels = "Xposition Yposition Zposition";
+    bvh.chain.clear();
+    bvh.end_site = {0, 1, 0};
+    bvh.frame_time = "0.033333";
+    bvh.frames = {"0 0 0"};
+    testing::WriteTinyBvh(path, bvh);
     Result<Character> character = LoadCharacter(path);
     ASSERT_TRUE(character.ok()) << character.error().Format();
     Result<CharacterMeshData> mesh = LoadCharacterMesh(*character);
@@ -183,7 +182,7 @@ TEST(CharacterMesh, BadInputNamesTheFile) {
     EXPECT_NE(mesh.error().Format().find("not supported"), std::string::npos);
     std::filesystem::remove(path);
   }
-  const std::string knight = SharedFile("characters/KayKit_Knight.glb");
+  const std::string knight = testing::SharedDataPath("characters/KayKit_Knight.glb");
   if (!std::filesystem::exists(knight)) GTEST_SKIP() << knight << " absent";
   Result<std::string> bytes = ReadFileBytes(knight);
   ASSERT_TRUE(bytes.ok());
