@@ -20,3 +20,5 @@ choros_add_test(test_cli SOURCES ${cli_test_sources} cli_runner.cpp
        choros_tempo choros_project choros_cli nlohmann_json::nlohmann_json
   LABEL cli)
 add_dependencies(test_cli choros-cli)
+# Click tracks with known beats for the tempo tests (tests/tempo/click_track.h).
+target_link_libraries(test_cli PRIVATE choros_test_click_track)

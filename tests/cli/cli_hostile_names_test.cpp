@@ -1,10 +1,8 @@
 // choros-cli on names that are not UTF-8 (file names and BVH joint names are bytes, JSON is UTF-8)
 // and on files that are not regular files, run as a child process.
 #include <gtest/gtest.h>
-#include <sndfile.h>
 #include <sys/stat.h>
 
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,6 +10,8 @@
 #include <vector>
 
 #include "tests/cli/cli_runner.h"
+#include "tests/support/tiny_bvh.h"
+#include "tests/tempo/click_track.h"
 
 namespace choros::testing {
 namespace {
@@ -19,43 +19,16 @@ namespace {
 const std::string kLatin1 = "caf\xE9";            // "café" in Latin-1: not UTF-8
 const std::string kReplaced = "caf\xEF\xBF\xBD";  // what JSON shows instead (U+FFFD)
 
-// Root (6 channels) -> one joint named `joint_name` -> End Site, 3 frames at 30 fps.
-std::string WriteTinyBvh(const std::string& path, const std::string& joint_name) {
-  std::ofstream(path, std::ios::binary)
-      << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n"
-         "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-         "  JOINT "
-      << joint_name
-      << "\n  {\n    OFFSET 0 150 0\n    CHANNELS 3 Zrotation Xrotation "
-         "Yrotation\n    End Site\n    {\n      OFFSET 0 20 0\n    }\n  }\n}\nMOTION\nFrames: 3\n"
-         "Frame Time: 0.0333333\n"
-         "0 90 0 0 0 0 10 0 0\n1 90 0 5 0 0 20 0 0\n2 90 0 9 0 0 30 0 0\n";
-  return path;
-}
-
-std::string WriteClicks(const std::string& path, double bpm, double duration_s) {
-  const int rate = 22050;
-  std::vector<float> samples(static_cast<size_t>(duration_s * rate), 0.0f);
-  for (double t = 0.5; t < duration_s; t += 60.0 / bpm) {
-    const auto start = static_cast<size_t>(std::lround(t * rate));
-    for (size_t i = 0; i < 220 && start + i < samples.size(); ++i) {
-      samples[start + i] = static_cast<float>(0.5 * std::exp(-static_cast<double>(i) / 60.0) *
-                                              std::sin(0.285 * static_cast<double>(i)));
-    }
-  }
-  SF_INFO info{};
-  info.samplerate = rate;
-  info.channels = 1;
-  info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-  SNDFILE* file = sf_open(path.c_str(), SFM_WRITE, &info);
-  sf_writef_float(file, samples.data(), static_cast<sf_count_t>(samples.size()));
-  sf_close(file);
-  return path;
+// Hips (6 channels) -> one joint named `joint_name` -> End Site, 3 frames at 30 fps.
+std::string WriteTinyTake(const std::string& path, const std::string& joint_name) {
+  TinyBvh bvh;
+  bvh.chain[0].name = joint_name;
+  return WriteTinyBvh(path, bvh);
 }
 
 TEST(CliHostileNames, InfoJsonShowsANonUtf8FileAndJointName) {
   const std::string dir = MakeTempDir("cli_latin1_info");
-  const std::string path = WriteTinyBvh(dir + "/" + kLatin1 + ".bvh", kLatin1);
+  const std::string path = WriteTinyTake(dir + "/" + kLatin1 + ".bvh", kLatin1);
   const CliRun run = RunChorosCli({"info", path, "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
@@ -65,7 +38,7 @@ TEST(CliHostileNames, InfoJsonShowsANonUtf8FileAndJointName) {
 
 TEST(CliHostileNames, ConvertToGlbNamesTheJointWhoseNameIsNotUtf8) {
   const std::string dir = MakeTempDir("cli_latin1_convert");
-  const std::string path = WriteTinyBvh(dir + "/take.bvh", kLatin1);
+  const std::string path = WriteTinyTake(dir + "/take.bvh", kLatin1);
   const CliRun run = RunChorosCli({"convert", path, dir + "/take.glb"});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.err, dir + "/take.glb: error: the name of joint 1 '" + kReplaced +
@@ -81,7 +54,8 @@ TEST(CliHostileNames, SegmentAndTempoJsonAndTheSynthReportAcceptNonUtf8FileNames
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;
 
-  const std::string music = WriteClicks(dir + "/" + kLatin1 + ".wav", 120.0, 20.0);
+  const std::string music = dir + "/" + kLatin1 + ".wav";
+  ASSERT_TRUE(tempo::testing::WriteClickTrackWav(music, {}));  // 120 bpm for 20 s
   run = RunChorosCli({"tempo", music, "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;

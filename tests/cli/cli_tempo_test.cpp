@@ -1,6 +1,5 @@
-// choros-cli tempo, end to end: click tracks written here, errors, and one real loop.
+// choros-cli tempo, end to end: click tracks with known beats, errors, and one real loop.
 #include <gtest/gtest.h>
-#include <sndfile.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -8,34 +7,24 @@
 #include <vector>
 
 #include "tests/cli/cli_runner.h"
+#include "tests/tempo/click_track.h"
 
 namespace choros {
 namespace {
 
 using testing::RunChorosCli;
 
-// A mono 16-bit WAV: 10 ms 1 kHz bursts every 60 / bpm s from `first_beat_s` (none if bpm == 0).
+// A click track (tests/tempo/click_track.h) at 22.05 kHz in dir/clicks.wav: clicks every 60 / bpm s
+// from `first_beat_s`, none when bpm is 0.
 std::string WriteClicks(const std::string& dir, double bpm, double duration_s,
                         double first_beat_s = 0.25) {
-  const int rate = 22050;
-  std::vector<float> samples(static_cast<size_t>(duration_s * rate), 0.0f);
-  if (bpm > 0.0) {
-    for (double t = first_beat_s; t < duration_s; t += 60.0 / bpm) {
-      const auto start = static_cast<size_t>(std::lround(t * rate));
-      for (size_t i = 0; i < 220 && start + i < samples.size(); ++i) {
-        samples[start + i] = static_cast<float>(0.5 * std::exp(-static_cast<double>(i) / 60.0) *
-                                                std::sin(0.285 * static_cast<double>(i)));
-      }
-    }
-  }
+  tempo::testing::ClickTrack track;
+  track.bpm = bpm;
+  track.first_beat_s = first_beat_s;
+  track.duration_s = duration_s;
+  track.sample_rate_hz = 22050.0;
   const std::string path = dir + "/clicks.wav";
-  SF_INFO info{};
-  info.samplerate = rate;
-  info.channels = 1;
-  info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-  SNDFILE* file = sf_open(path.c_str(), SFM_WRITE, &info);
-  sf_writef_float(file, samples.data(), static_cast<sf_count_t>(samples.size()));
-  sf_close(file);
+  EXPECT_TRUE(tempo::testing::WriteClickTrackWav(path, track)) << path;
   return path;
 }
 

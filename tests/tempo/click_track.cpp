@@ -10,6 +10,7 @@ namespace choros::tempo::testing {
 
 std::vector<double> ClickBeatTimes(const ClickTrack &track) {
   std::vector<double> times;
+  if (!(track.bpm > 0.0)) return times;
   for (double t = track.first_beat_s; t < track.duration_s - 0.05; t += 60.0 / track.bpm) {
     times.push_back(t);
   }
@@ -61,6 +62,10 @@ bool WriteAudio(const std::string &path, const std::vector<float> &mono, double 
   const sf_count_t frames = static_cast<sf_count_t>(mono.size());
   const bool ok = sf_writef_float(file, interleaved.data(), frames) == frames;
   return sf_close(file) == 0 && ok;
+}
+
+bool WriteClickTrackWav(const std::string &path, const ClickTrack &track) {
+  return WriteAudio(path, RenderClickTrack(track), track.sample_rate_hz, "wav", track.channels);
 }
 
 }  // namespace choros::tempo::testing

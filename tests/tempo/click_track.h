@@ -15,9 +15,13 @@ struct ClickTrack {
   bool accent_downbeats = false;  // every 4th click louder
 };
 
-// Mono samples: a 15 ms decaying 1.5 kHz + noise burst at each beat.
+// Mono samples: a 15 ms decaying 1.5 kHz + noise burst at each beat (none when bpm <= 0).
 std::vector<float> RenderClickTrack(const ClickTrack &track);
 std::vector<double> ClickBeatTimes(const ClickTrack &track);
+
+// RenderClickTrack(track) written as a 16-bit WAV; silence when track.bpm is 0 (no beats).
+// Returns false when libsndfile cannot write the file.
+bool WriteClickTrackWav(const std::string &path, const ClickTrack &track);
 
 // Format: "wav", "flac", "ogg" or "mp3". Channels > 1 duplicate the mono
 // signal. Returns false when libsndfile cannot write that format.
