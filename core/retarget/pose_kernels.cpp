@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 
 #if defined(__SSE2__)
@@ -277,14 +278,29 @@ Pair Asin(Pair x) {
 }
 #endif
 
+#if defined(__SSE2__)
+// The sign bit set in lanes beyond `limit` in magnitude or NaN (which compares false), or zero.
+Pair ZeroOrBeyond(Pair v, double limit) {
+  const Pair within = _mm_cmple_pd(Magnitude(v), Both(limit));
+  return _mm_or_pd(_mm_cmpeq_pd(v, Both(0.0)), _mm_andnot_pd(within, Both(-0.0)));
+}
+#endif
+
 // out[k] = FastAtan2(y[k], x[k]).
 void ManyAtan2(const double* y, const double* x, int count, double* out) {
   int k = 0;
 #if defined(__SSE2__)
-  for (; k + 2 <= count; k += 2)
-    _mm_storeu_pd(out + k, Atan2(_mm_loadu_pd(y + k), _mm_loadu_pd(x + k)));
-  for (int i = 0; i < k; ++i) {
-    if (Atan2NeedsTheLibrary(y[i], x[i])) out[i] = Atan2Special(y[i], x[i]);
+  for (; k + 2 <= count; k += 2) {
+    const Pair yy = _mm_loadu_pd(y + k);
+    const Pair xx = _mm_loadu_pd(x + k);
+    _mm_storeu_pd(out + k, Atan2(yy, xx));
+    // The library's cases (zeros, infinities, NaN), rare, one at a time.
+    constexpr double kLargest = std::numeric_limits<double>::max();
+    if (_mm_movemask_pd(_mm_or_pd(ZeroOrBeyond(yy, kLargest), ZeroOrBeyond(xx, kLargest))) != 0) {
+      for (int i = k; i < k + 2; ++i) {
+        if (Atan2NeedsTheLibrary(y[i], x[i])) out[i] = Atan2Special(y[i], x[i]);
+      }
+    }
   }
 #endif
   for (; k < count; ++k) out[k] = FastAtan2(y[k], x[k]);
@@ -294,9 +310,15 @@ void ManyAtan2(const double* y, const double* x, int count, double* out) {
 void ManyAsin(const double* x, int count, double* out) {
   int k = 0;
 #if defined(__SSE2__)
-  for (; k + 2 <= count; k += 2) _mm_storeu_pd(out + k, Asin(_mm_loadu_pd(x + k)));
-  for (int i = 0; i < k; ++i) {
-    if (AsinNeedsTheLibrary(x[i])) out[i] = std::asin(x[i]);
+  for (; k + 2 <= count; k += 2) {
+    const Pair xx = _mm_loadu_pd(x + k);
+    _mm_storeu_pd(out + k, Asin(xx));
+    // Zero or beyond [-1, 1] (NaN included): the library's.
+    if (_mm_movemask_pd(ZeroOrBeyond(xx, 1.0)) != 0) {
+      for (int i = k; i < k + 2; ++i) {
+        if (AsinNeedsTheLibrary(x[i])) out[i] = std::asin(x[i]);
+      }
+    }
   }
 #endif
   for (; k < count; ++k) out[k] = FastAsin(x[k]);
