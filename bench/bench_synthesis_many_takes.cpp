@@ -2,11 +2,13 @@
 // boundaries) into a 20 s dance, each run in a forked child for its own CPU time and peak memory.
 // The patterns grow with N, so whatever is quadratic in the pattern count shows as a per-take cost
 // that grows with N: BM_SynthesisScalingWithTakes reports 400 against 50 copies in the same run
-// (linear: both ratios 8). The motion graph holds linear state (no n x n costs, no sorted pairs),
-// but it still reads a lower bound of every pair's cost, a quadratic term with a small constant.
+// (linear: both ratios 8). Identical copies are one group each in the motion graph's k-d tree;
+// the "noisy" runs add independent capture noise to every copy, so every pattern is its own point
+// and the 400 near-copies of a pattern are found one by one.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -37,9 +39,17 @@ const SampleTake& Take() {
 }
 
 // SynthesizeDance on `copies` copies of the take in a child; the child's answer is the dance's
-// frame count plus its graph's edge count (a checksum that the run did the work).
-ChildRun SynthesizeCopies(int copies) {
-  const std::vector<Clip> takes(static_cast<size_t>(copies), Take().clip);
+// frame count plus its graph's edge count (a checksum that the run did the work). With
+// `noise_deg` > 0 every copy gets its own Gaussian noise of that deviation on every channel.
+ChildRun SynthesizeCopies(int copies, double noise_deg = 0.0) {
+  std::vector<Clip> takes(static_cast<size_t>(copies), Take().clip);
+  if (noise_deg > 0.0) {
+    std::mt19937 rng(7);
+    std::normal_distribution<double> noise(0.0, noise_deg);
+    for (Clip& take : takes) {
+      for (Eigen::Index i = 0; i < take.values.size(); ++i) take.values(i) += noise(rng);
+    }
+  }
   const std::vector<std::vector<int>> boundaries(static_cast<size_t>(copies), Take().boundaries);
   SynthesisSettings settings;
   settings.output_frames = 600;
@@ -92,6 +102,24 @@ void BM_SynthesisScalingWithTakes(benchmark::State& state) {
   state.counters["memory_ratio"] = small.added_mb > 0.0 ? large.added_mb / small.added_mb : 0.0;
 }
 BENCHMARK(BM_SynthesisScalingWithTakes)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The same with 0.3 degrees (and units) of noise on every copy: no two patterns alike.
+void BM_SynthesisScalingWithNoisyTakes(benchmark::State& state) {
+  constexpr double kNoise = 0.3;
+  ChildRun small, large;
+  for (auto _ : state) {
+    small = SynthesizeCopies(50, kNoise);
+    large = SynthesizeCopies(400, kNoise);
+    if (!small.ok || !large.ok || small.answer < 0.0 || large.answer < 0.0) {
+      state.SkipWithError("synthesis failed");
+    }
+  }
+  Report(state, "t50", small, 50);
+  Report(state, "t400", large, 400);
+  state.counters["cpu_ratio"] = small.cpu_s > 0.0 ? large.cpu_s / small.cpu_s : 0.0;
+  state.counters["memory_ratio"] = small.added_mb > 0.0 ? large.added_mb / small.added_mb : 0.0;
+}
+BENCHMARK(BM_SynthesisScalingWithNoisyTakes)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace choros

@@ -13,8 +13,9 @@
 namespace choros {
 namespace {
 
-// Groups per leaf: one box bound costs about as much as one exact cost.
-constexpr int kLeafGroups = 4;
+// Groups per leaf (8 to 16 after the median splits): a query reads most near-copies of a pattern
+// anyway, and a box bound costs about as much as an exact cost.
+constexpr int kLeafGroups = 16;
 
 // The box bounds are shrunk by far more than their rounding (a sum of d squares moves by about d
 // ulps), so they stay below the exact costs however either is rounded.
@@ -149,14 +150,13 @@ double TargetIndex::BoxBound(int node, const double* point) const {
   const std::size_t d = static_cast<std::size_t>(dimension_);
   const double* low = &box_[static_cast<std::size_t>(node) * 2 * d];
   const double* high = low + d;
-  double sum = 0.0;
+  // Four partial sums, so the additions need not wait on each other (any order is a lower bound).
+  double sums[4] = {0.0, 0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < d; ++i) {
-    const double below = low[i] - point[i];
-    const double above = point[i] - high[i];
-    const double gap = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
-    sum += gap * gap;
+    const double gap = std::max({0.0, low[i] - point[i], point[i] - high[i]});
+    sums[i % 4] += gap * gap;
   }
-  return std::sqrt(sum) * kShrink;
+  return std::sqrt((sums[0] + sums[1]) + (sums[2] + sums[3])) * kShrink;
 }
 
 int TargetIndex::NextOpen(int slot) {

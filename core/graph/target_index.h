@@ -7,7 +7,7 @@
 // bound of the distance of every point in it, so subtrees farther than the count-th best target
 // found so far are never opened. Closed targets leave their group (a "next open" forest, so a scan
 // skips them in amortised constant time) and their nodes (open counts, so closed subtrees are
-// skipped). Memory: O(n + nodes * dimension), about 2 * dimension doubles per 4 groups.
+// skipped). Memory: O(n + nodes * dimension), about 2 * dimension doubles per 4 to 8 groups.
 #pragma once
 
 #include <cstddef>

@@ -359,4 +359,33 @@ TEST(MotionGraph, SameGraphAsSortingAllPairsOnCopiesOfATake) {
   }
 }
 
+// Many identical copies (the many-take benchmark's case at a smaller scale): each pattern's copies
+// are one group of the k-d tree, every cost is tied 150 ways, and the capped pass closes whole
+// groups of targets; the graph must still be the full sort's.
+TEST(MotionGraph, SameGraphAsSortingAllPairsOnManyIdenticalCopies) {
+  const int frames = 90;
+  Clip clip = testing::ArmClip(frames);
+  for (int f = 0; f < frames; ++f) {
+    clip.values(f, 4) = 3.0 * f;
+    clip.values(f, 6) = 35.0 * std::sin(0.25 * f);
+    clip.values(f, 7) = 25.0 * std::cos(0.4 * f);
+  }
+  const std::vector<Clip> takes(150, clip);
+  const std::vector<std::vector<int>> boundaries(takes.size(), {0, 15, 33, 50, 71, 90});
+  Result<PatternSet> patterns = BuildPatternSet(takes, boundaries);
+  ASSERT_TRUE(patterns.ok()) << patterns.error().message;
+  ASSERT_EQ(patterns->size(), 750);
+  for (const int max_degree : {3, 10}) {
+    GraphSettings settings;
+    settings.max_degree = max_degree;
+    settings.min_out_degree = 2;
+    GraphEdits edits;
+    edits.excluded_patterns = {4, 404};
+    edits.removed_edges = {{0, 1}, {7, 6}};
+    Result<MotionGraph> graph = BuildMotionGraph(*patterns, settings, edits, {});
+    ASSERT_TRUE(graph.ok()) << graph.error().message;
+    ExpectSameGraph(*graph, BuildReference(TransitionCosts(*patterns, settings), settings, edits));
+  }
+}
+
 }  // namespace choros
