@@ -604,7 +604,9 @@ Result<RetargetResult> Retarget(const Clip& source, const Character& character, 
   result.clip.skeleton = plan.clip_skeleton;
   result.clip.frame_rate_hz = source.frame_rate_hz;
   result.clip.name = source.name;
-  result.clip.values = Eigen::MatrixXd::Zero(frames, result.clip.skeleton.channel_count());
+  // Not zeroed: pass 2 writes every channel (each joint's rotations, constant or per frame, and
+  // its positions; see the channel slots below).
+  result.clip.values.resize(frames, result.clip.skeleton.channel_count());
   const Skeleton& out = result.clip.skeleton;
   std::vector<Eigen::Matrix3d> world(static_cast<size_t>(n));
   Eigen::Matrix3Xd positions(3, n);
