@@ -20,6 +20,7 @@
 #include "core/retarget/retarget.h"
 #include "core/sample/sample_dance.h"
 #include "tests/support/reproportioned.h"
+#include "tests/support/rest_rotated.h"
 #include "tests/support/shared_data.h"
 
 namespace choros {
@@ -36,16 +37,6 @@ struct Fingerprint {
   double scale = 0.0;
 };
 
-// Weights in [-1, 1) from splitmix64, the same on every platform.
-double Weight(std::uint64_t& state) {
-  state += 0x9e3779b97f4a7c15ull;
-  std::uint64_t z = state;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  z ^= z >> 31;
-  return 2.0 * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.0;
-}
-
 Fingerprint Print(const RetargetResult& result) {
   const Eigen::MatrixXd& values = result.clip.values;
   Fingerprint print;
@@ -54,7 +45,8 @@ Fingerprint Print(const RetargetResult& result) {
   for (int k = 0; k < kProjections; ++k) {
     std::uint64_t state = 1000u + static_cast<std::uint64_t>(k);
     double sum = 0.0;
-    for (Eigen::Index i = 0; i < values.size(); ++i) sum += Weight(state) * values.data()[i];
+    for (Eigen::Index i = 0; i < values.size(); ++i)
+      sum += testing::SplitMixWeight(state) * values.data()[i];
     print.projection[static_cast<size_t>(k)] = sum;
   }
   print.locked_runs = result.report.locked_runs;
@@ -127,32 +119,6 @@ RetargetResult RetargetOnto(const Clip& source, const Character& character) {
   return out.ok() ? *out : RetargetResult{};
 }
 
-// The same world rest pose with random rest rotations.
-Character RestRotated(const Character& plain) {
-  Character turned = plain;
-  std::uint64_t state = 7;
-  std::vector<Eigen::Matrix3d> world(turned.joints.size());
-  for (int j = 0; j < turned.joint_count(); ++j) {
-    CharacterJoint& joint = turned.joints[static_cast<size_t>(j)];
-    const double w = Weight(state), x = Weight(state), y = Weight(state), z = Weight(state);
-    joint.rest_rotation = Eigen::Quaterniond(w, x, y, z).normalized();
-    const Eigen::Matrix3d parent =
-        joint.parent < 0 ? Eigen::Matrix3d::Identity() : world[static_cast<size_t>(joint.parent)];
-    world[static_cast<size_t>(j)] = parent * joint.rest_rotation.toRotationMatrix();
-    const Eigen::Vector3d parent_position =
-        joint.parent < 0 ? Eigen::Vector3d::Zero() : plain.RestPosition(joint.parent);
-    joint.rest_translation = parent.transpose() * (plain.RestPosition(j) - parent_position);
-    Eigen::Matrix4d local = Eigen::Matrix4d::Identity();
-    local.block<3, 3>(0, 0) = joint.rest_rotation.toRotationMatrix();
-    local.block<3, 1>(0, 3) = joint.rest_translation;
-    joint.rest_world =
-        (joint.parent < 0 ? Eigen::Matrix4d::Identity()
-                          : turned.joints[static_cast<size_t>(joint.parent)].rest_world) *
-        local;
-  }
-  return turned;
-}
-
 TEST(RetargetPinned, SampleOntoReproportionedAndRestRotatedCopies) {
   SampleDanceSettings settings;
   settings.periods = 6;
@@ -167,7 +133,7 @@ TEST(RetargetPinned, SampleOntoReproportionedAndRestRotatedCopies) {
                 0,
                 1.1499999999999997});
   ExpectPinned(
-      "sample -> rest-rotated", RetargetOnto(dance->clip, RestRotated(reproportioned)),
+      "sample -> rest-rotated", RetargetOnto(dance->clip, testing::RestRotatedCopy(reproportioned)),
       {287,
        66,
        {-1587.2488570439923, -219.34467980062453, -1725.1686864404262, -7708.2920196375208},

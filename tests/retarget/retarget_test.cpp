@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <random>
 
 #include "core/base/file_util.h"
 #include "core/motion/kinematics.h"
 #include "core/sample/sample_dance.h"
+#include "tests/support/rest_rotated.h"
 
 namespace choros {
 namespace {
@@ -84,33 +84,8 @@ TEST(Retarget, OntoAScaledCopyIsTheScaledMotion) {
 TEST(Retarget, OtherRestRotationsSameWorldRestGiveTheSameWorldPositions) {
   const Clip source = Sample();
   const Character plain = CharacterFromSkeleton(source.skeleton, "sample.bvh");
-  Character turned = plain;
-  std::mt19937 random(7);
-  std::uniform_real_distribution<double> coefficient(-1.0, 1.0);
-  std::vector<Eigen::Matrix3d> world(turned.joints.size());
+  const Character turned = testing::RestRotatedCopy(plain);
   for (int j = 0; j < turned.joint_count(); ++j) {
-    CharacterJoint& joint = turned.joints[static_cast<size_t>(j)];
-    const Eigen::Quaterniond q = Eigen::Quaterniond(coefficient(random), coefficient(random),
-                                                    coefficient(random), coefficient(random))
-                                     .normalized();
-    joint.rest_rotation = q;
-    const Eigen::Matrix3d parent =
-        joint.parent < 0 ? Eigen::Matrix3d::Identity() : world[static_cast<size_t>(joint.parent)];
-    world[static_cast<size_t>(j)] = parent * q.toRotationMatrix();
-    const Eigen::Vector3d parent_position =
-        joint.parent < 0 ? Eigen::Vector3d::Zero() : plain.RestPosition(joint.parent);
-    joint.rest_translation = parent.transpose() * (plain.RestPosition(j) - parent_position);
-  }
-  // FinishRestWorld is internal: recompute rest_world the way the loaders do.
-  for (int j = 0; j < turned.joint_count(); ++j) {
-    CharacterJoint& joint = turned.joints[static_cast<size_t>(j)];
-    Eigen::Matrix4d local = Eigen::Matrix4d::Identity();
-    local.block<3, 3>(0, 0) = joint.rest_rotation.toRotationMatrix();
-    local.block<3, 1>(0, 3) = joint.rest_translation;
-    joint.rest_world =
-        (joint.parent < 0 ? Eigen::Matrix4d::Identity()
-                          : turned.joints[static_cast<size_t>(joint.parent)].rest_world) *
-        local;
     ASSERT_LT((turned.RestPosition(j) - plain.RestPosition(j)).norm(), 1e-9);
   }
   const RetargetResult a = RetargetOnto(source, plain, true);
@@ -171,7 +146,7 @@ TEST(Retarget, TPoseSourceOntoAPoseCharacterKeepsArmDirections) {
 TEST(Retarget, MapNamingAbsentJointIsAnErrorNamingFileAndJoint) {
   const Clip source = Sample();
   const Character character = CharacterFromSkeleton(source.skeleton, "target.bvh");
-  const std::string path = testing::TempDir() + "/bad_map.json";
+  const std::string path = ::testing::TempDir() + "/bad_map.json";
   ASSERT_TRUE(WriteFileAtomically(path, R"({"joints": [{"source": "Hips", "target": "Hips"},
     {"source": "NoSuchJoint", "target": "Spine"}]})")
                   .ok());
@@ -201,7 +176,7 @@ TEST(Retarget, MapRoundTripsThroughJson) {
   const RigView t = MakeRigView(character);
   Result<JointMap> map = AutoMapJoints(s, t);
   ASSERT_TRUE(map.ok());
-  const std::string path = testing::TempDir() + "/map.json";
+  const std::string path = ::testing::TempDir() + "/map.json";
   ASSERT_TRUE(WriteJointMap(path, *map).ok());
   Result<JointMap> back = ReadJointMap(path, s, t);
   ASSERT_TRUE(back.ok()) << back.error().Format();
