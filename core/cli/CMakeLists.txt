@@ -1,6 +1,7 @@
 # Every cmd_*.cpp is one subcommand; they self-register, so choros-cli links this whole-archive.
 # setting_options.cpp: the options of the pipeline settings, generated from the settings table.
 set(cli_sources
+  character_output.cpp
   cmd_convert.cpp
   cmd_info.cpp
   cmd_retarget.cpp

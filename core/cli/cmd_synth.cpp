@@ -4,6 +4,11 @@
 // the same pipeline the editor exports with, so both give the same bytes. The settings' options
 // come from the settings table (core/project/settings.h); only the inputs, outputs, the length,
 // graph edits and the music file are declared here.
+// With a character (--character, or the project's own with its joint map), the dance as written
+// (its loop and root motion arrangement) is retargeted onto it and saved as `retarget` saves
+// (character_output.h); the character and the map are checked before the synthesis runs. With
+// --root-motion root-bone the dance is retargeted as the hips carry it and the character's own root
+// bone then takes the travel and heading (character_root_motion.h).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -17,11 +22,13 @@
 #include "core/analysis/segmentation.h"
 #include "core/base/file_util.h"
 #include "core/base/limits.h"
+#include "core/cli/character_output.h"
 #include "core/cli/command.h"
 #include "core/cli/setting_options.h"
 #include "core/io/clip_io.h"
 #include "core/project/pipeline.h"
 #include "core/project/project.h"
+#include "core/retarget/character_root_motion.h"
 #include "core/synthesis/beat_sync.h"
 #include "core/synthesis/fidelity.h"
 #include "core/synthesis/synthesize.h"
@@ -49,6 +56,11 @@ struct SynthOptions {
   std::vector<int> exclude;
   std::string report;
   std::string music;  // beat sync (ALGORITHM.md section 8): follow this music file's beats
+  // The character to write the dance on (character_output.h); a project's own by default.
+  std::string character;
+  std::string map;            // its joint map (JSON), instead of the project's or the automatic one
+  std::string write_map;      // the joint map used, written as JSON
+  bool no_character = false;  // on the recorded skeleton even when the project has a character
   std::shared_ptr<SettingOptions> settings;  // every pipeline setting (settings table)
 };
 
@@ -220,6 +232,39 @@ Result<Project> ProjectFromOptions(const SynthOptions& o, const CLI::App& app) {
   return project;
 }
 
+// Where the dance goes: a character (--character, else the project's own) or, without one, the
+// recorded skeleton. A project whose character file is missing is refused rather than written on
+// the recorded skeleton: the file asked for (the character dancing) cannot be made, and a stick
+// figure where the character was expected would only be noticed in the engine.
+struct CharacterChoice {
+  std::string path;  // empty: the recorded skeleton
+  std::optional<JointMap> inline_map;
+  std::string inline_map_file;
+};
+Result<CharacterChoice> ChooseCharacter(const SynthOptions& o, const Project& project) {
+  CharacterChoice choice;
+  if (o.no_character) return choice;
+  if (!o.character.empty()) {
+    choice.path = o.character;
+  } else if (project.character) {
+    const std::string& file = o.inputs.front();
+    if (MissingCharacter(project)) {
+      return MakeFileError(file, 0, 0,
+                           "the character '" + project.character->path +
+                               "' was not found; give --character to put the dance on another "
+                               "character, or --no-character to write it on the recorded skeleton");
+    }
+    choice.path = project.character->path;
+    choice.inline_map = project.character->joint_map;
+    choice.inline_map_file = file;
+  }
+  if (choice.path.empty() && (!o.map.empty() || !o.write_map.empty())) {
+    return MakeError(std::string(!o.map.empty() ? "--map" : "--write-map") +
+                     " needs a character: give --character CHARACTER or a project with one");
+  }
+  return choice;
+}
+
 int RunSynth(const SynthOptions& options, const CLI::App& app) {
   ConsoleProgress progress("synth");
   const TaskContext task = progress.context();
@@ -233,17 +278,47 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
   }
   if (Status s = project->Validate(); !s) return ReportError(s.error());
   if (Status s = CheckSavable(options.output); !s) return ReportError(s.error());
+  Result<CharacterChoice> choice = ChooseCharacter(options, *project);
+  if (!choice.ok()) return ReportError(choice.error());
+  const bool on_character = !choice->path.empty();
+  // Root motion on a root bone: the character's own (the dance is retargeted as the hips carry it).
+  const bool root_bone = on_character && project->synthesis.root_motion == RootMotion::kRootBone;
   std::vector<std::string> inputs = options.inputs;  // the takes, or the .choros project
   for (const ProjectTake& take : project->takes) {
     for (std::string& file : LoadedFiles(take.path)) inputs.push_back(std::move(file));
   }
   if (project->music && !project->music->path.empty()) inputs.push_back(project->music->path);
+  if (on_character) inputs.push_back(choice->path);
+  if (!options.map.empty()) inputs.push_back(options.map);
   std::vector<OutputFile> outputs;
   for (const std::string& file : SavedFiles(options.output)) outputs.push_back({file, "dance"});
   if (!options.report.empty()) outputs.push_back({options.report, "report"});
+  if (!options.write_map.empty()) outputs.push_back({options.write_map, "joint map"});
   if (Status s = CheckOutputFiles(outputs, inputs); !s) return ReportError(s.error());
+  // The character, its map and a trial retarget of the first take before the synthesis runs.
+  std::optional<CharacterTarget> target;
+  if (on_character) {
+    Result<CharacterTarget> loaded =
+        LoadCharacterTarget(choice->path, options.map, choice->inline_map, choice->inline_map_file);
+    if (!loaded.ok()) return ReportError(loaded.error());
+    target = std::move(loaded).value();
+    if (root_bone) {
+      if (Status s = CheckCharacterRootBone(target->character); !s) {
+        Error error = s.error();
+        error.message += " (--root-motion root-bone); use hips or in-place, or --no-character";
+        return ReportError(error);
+      }
+    }
+  }
   Result<std::vector<Clip>> takes = LoadProjectTakes(*project, task.Sub(0.0, 0.1));
   if (!takes.ok()) return ReportError(takes.error());
+  std::optional<JointMap> map;
+  if (target) {
+    Result<JointMap> resolved =
+        ResolveJointMap(*target, takes->front(), project->takes.front().path);
+    if (!resolved.ok()) return ReportError(resolved.error());
+    map = std::move(resolved).value();
+  }
   if (options.seconds) {
     // Rounded as a double and checked before it becomes an int (no wrap modulo 2^32).
     const double fps = takes->front().frame_rate_hz;
@@ -263,10 +338,23 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
   // The file carries the project's root motion arrangement (the figures below are the dance's).
   Result<WrittenDance> written = DanceAsWritten(dance, project->synthesis);
   if (!written.ok()) return ReportError(written.error());
-  SaveOptions save;
-  save.task = task;
-  if (Status s = SaveClip(options.output, written->clip, save); !s.ok())
-    return ReportError(s.error());
+  std::optional<CharacterWrite> on;
+  if (target) {
+    if (!options.write_map.empty()) {
+      if (Status s = WriteJointMap(options.write_map, *map); !s) return ReportError(s.error());
+    }
+    CharacterWriteOptions write_options;
+    write_options.root_bone = root_bone;
+    Result<CharacterWrite> retargeted = RetargetAndSave(
+        root_bone ? dance.clip : written->clip, *target, *map, options.output, write_options, task);
+    if (!retargeted.ok()) return ReportError(retargeted.error());
+    on = std::move(retargeted).value();
+  } else {
+    SaveOptions save;
+    save.task = task;
+    if (Status s = SaveClip(options.output, written->clip, save); !s.ok())
+      return ReportError(s.error());
+  }
   FidelitySettings fidelity_settings;
   fidelity_settings.up_axis = project->synthesis.graph.up_axis;
   const FidelityReport fidelity = MeasureFidelity(dance.patterns.takes, dance.entries, dance.clip,
@@ -277,15 +365,28 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
     report["beat_sync"] = BeatSyncReport(*run, *project);
     report["root_motion"] = std::string(RootMotionName(project->synthesis.root_motion));
     report["loop"] = LoopReport(dance, *written, project->synthesis.output_frames);
+    if (on) {
+      // What `retarget --json` gives for the written dance (a key only reports on a character
+      // have).
+      nlohmann::json retarget = RetargetJson(*map, *on);
+      retarget["character"] = target->character.source_path;
+      report["retarget"] = std::move(retarget);
+    }
     if (Status s = WriteFileAtomically(options.report, JsonText(report) + "\n", task); !s.ok()) {
       return ReportError(s.error());
     }
   }
   progress.Finish();
   const DanceMetrics& m = dance.metrics;
+  if (on) {
+    PrintRetarget(*map, *on);
+    std::printf("on %s (%d joints%s)\n", target->character.source_path.c_str(),
+                on->result.clip.skeleton.animated_joint_count(), on->what.c_str());
+  }
   std::printf("wrote %s (%d frames, %.3f s) from %d patterns in %zu takes\n",
               options.output.c_str(), dance.clip.frame_count(), dance.clip.duration_s(),
               dance.patterns.size(), run->takes.size());
+  if (!options.write_map.empty()) std::printf("wrote %s\n", options.write_map.c_str());
   std::printf("graph: %zu edges%s, %zu relaxed\n", dance.graph.edges.size(),
               dance.graph.strongly_connected ? ", strongly connected" : ", NOT strongly connected",
               dance.graph.relaxed_edges.size());
@@ -342,7 +443,24 @@ std::function<int()> SetupSynth(CLI::App& app) {
   app.add_option("--music", o->music,
                  "Dance to this music: seams on its beats (wav, flac, ogg, mp3)");
   app.add_option("--report", o->report,
-                 "Write patterns, graph, walk, seams, metrics and seam quality as JSON");
+                 "Write patterns, graph, walk, seams, metrics and seam quality as JSON (with a "
+                 "character, also the joint mapping and the retarget figures)");
+  auto* character =
+      app.add_option("--character", o->character,
+                     "Write the dance on this character (a rigged .glb/.gltf/.fbx/.dae or a .bvh "
+                     "skeleton; default: the project's character). As `retarget` writes: .glb of a "
+                     "glTF/GLB character = its mesh, skin and textures dancing; .fbx = its "
+                     "skeleton (and a glTF/GLB character's mesh); .bvh = its skeleton. With "
+                     "--root-motion root-bone the character's own root bone carries the travel");
+  auto* map = app.add_option("--map", o->map,
+                             "Joint map (JSON) onto the character instead of the project's or the "
+                             "automatic one");
+  auto* write_map = app.add_option("--write-map", o->write_map, "Write the joint map used (JSON)");
+  app.add_flag("--no-character", o->no_character,
+               "Write the dance on the recorded skeleton even when the project has a character")
+      ->excludes(character)
+      ->excludes(map)
+      ->excludes(write_map);
   return [o, &app] { return RunSynth(*o, app); };
 }
 

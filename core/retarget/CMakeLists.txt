@@ -8,6 +8,7 @@ set(retarget_sources
   character_gltf.cpp
   character_mesh.cpp
   character_mesh_assimp.cpp
+  character_root_motion.cpp
   joint_map.cpp
   pose_kernels.cpp
   retarget.cpp
