@@ -86,12 +86,13 @@ BENCHMARK(BM_SynthesizeManyTakes)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
-// 400 against 50 copies in the same run: CPU and memory ratios (8 when linear in the takes).
-void BM_SynthesisScalingWithTakes(benchmark::State& state) {
+// 400 against 50 copies (with `noise_deg` of noise) in the same run: CPU and memory ratios (8 when
+// linear in the takes).
+void ReportScaling(benchmark::State& state, double noise_deg) {
   ChildRun small, large;
   for (auto _ : state) {
-    small = SynthesizeCopies(50);
-    large = SynthesizeCopies(400);
+    small = SynthesizeCopies(50, noise_deg);
+    large = SynthesizeCopies(400, noise_deg);
     if (!small.ok || !large.ok || small.answer < 0.0 || large.answer < 0.0) {
       state.SkipWithError("synthesis failed");
     }
@@ -101,24 +102,12 @@ void BM_SynthesisScalingWithTakes(benchmark::State& state) {
   state.counters["cpu_ratio"] = small.cpu_s > 0.0 ? large.cpu_s / small.cpu_s : 0.0;
   state.counters["memory_ratio"] = small.added_mb > 0.0 ? large.added_mb / small.added_mb : 0.0;
 }
+
+void BM_SynthesisScalingWithTakes(benchmark::State& state) { ReportScaling(state, 0.0); }
 BENCHMARK(BM_SynthesisScalingWithTakes)->Iterations(1)->Unit(benchmark::kSecond);
 
 // The same with 0.3 degrees (and units) of noise on every copy: no two patterns alike.
-void BM_SynthesisScalingWithNoisyTakes(benchmark::State& state) {
-  constexpr double kNoise = 0.3;
-  ChildRun small, large;
-  for (auto _ : state) {
-    small = SynthesizeCopies(50, kNoise);
-    large = SynthesizeCopies(400, kNoise);
-    if (!small.ok || !large.ok || small.answer < 0.0 || large.answer < 0.0) {
-      state.SkipWithError("synthesis failed");
-    }
-  }
-  Report(state, "t50", small, 50);
-  Report(state, "t400", large, 400);
-  state.counters["cpu_ratio"] = small.cpu_s > 0.0 ? large.cpu_s / small.cpu_s : 0.0;
-  state.counters["memory_ratio"] = small.added_mb > 0.0 ? large.added_mb / small.added_mb : 0.0;
-}
+void BM_SynthesisScalingWithNoisyTakes(benchmark::State& state) { ReportScaling(state, 0.3); }
 BENCHMARK(BM_SynthesisScalingWithNoisyTakes)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

@@ -55,61 +55,28 @@ void CheapestEdges::Refill(int from, const Candidate* after) {
     source.chunk = 2 * source.chunk;
     return;
   }
-  const bool bounded = rows_.LowerBoundRow(from, row_.data());
-  if (!bounded) rows_.Row(from, row_.data());
+  rows_.Row(from, row_.data());
   ++rows_computed_;
   const auto less = [](const Candidate& a, const Candidate& b) { return CheaperTarget(a, b); };
   auto next_forbidden = forbidden.begin();
   scratch_.clear();
-  bounds_.clear();
   const int n = rows_.size();
   for (int v = 0; v < n; ++v) {
     const double cost = row_[static_cast<std::size_t>(v)];
-    if (!bounded && !std::isfinite(cost)) finite_ = false;
+    if (!std::isfinite(cost)) finite_ = false;
     while (next_forbidden != forbidden.end() && *next_forbidden < v) ++next_forbidden;
     if (next_forbidden != forbidden.end() && *next_forbidden == v) continue;
     if (!active_[static_cast<std::size_t>(v)] || closed_[static_cast<std::size_t>(v)]) continue;
     const Candidate candidate{cost, v};
-    if (bounded) {
-      // A bound above `after`'s cost puts the target after it; it is checked exactly otherwise.
-      bounds_.push_back(candidate);
-      continue;
-    }
     if (after != nullptr && !less(*after, candidate)) continue;
     scratch_.push_back(candidate);
   }
   const std::size_t chunk = static_cast<std::size_t>(source.chunk);
-  if (bounded) {
-    // Exact costs in ascending bound order; `scratch_` is a max-heap of the best `chunk` so far.
-    const auto later_bound = [](const Candidate& a, const Candidate& b) { return b.cost < a.cost; };
-    std::make_heap(bounds_.begin(), bounds_.end(), later_bound);
-    std::size_t beyond_after = 0;  // candidates after `after` seen so far
-    while (!bounds_.empty()) {
-      const Candidate next = bounds_.front();
-      if (scratch_.size() == chunk && scratch_.front().cost < next.cost) break;
-      std::pop_heap(bounds_.begin(), bounds_.end(), later_bound);
-      bounds_.pop_back();
-      const Candidate exact{rows_.Cost(from, next.to), next.to};
-      if (!std::isfinite(exact.cost)) finite_ = false;
-      if (after != nullptr && !less(*after, exact)) continue;
-      ++beyond_after;
-      if (scratch_.size() < chunk) {
-        scratch_.push_back(exact);
-        std::push_heap(scratch_.begin(), scratch_.end(), less);
-      } else if (less(exact, scratch_.front())) {
-        std::pop_heap(scratch_.begin(), scratch_.end(), less);
-        scratch_.back() = exact;
-        std::push_heap(scratch_.begin(), scratch_.end(), less);
-      }
-    }
-    source.exhausted = bounds_.empty() && beyond_after <= chunk;
-  } else {
-    source.exhausted = scratch_.size() <= chunk;
-    if (!source.exhausted) {
-      std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(chunk),
-                       scratch_.end(), less);
-      scratch_.resize(chunk);
-    }
+  source.exhausted = scratch_.size() <= chunk;
+  if (!source.exhausted) {
+    std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(chunk),
+                     scratch_.end(), less);
+    scratch_.resize(chunk);
   }
   std::sort(scratch_.begin(), scratch_.end(), less);
   source.buffer.assign(scratch_.begin(), scratch_.end());

@@ -31,14 +31,10 @@ class CostRows {
   // Writes W(u, v) for every v in [0, size()) to row[v].
   virtual void Row(int u, double* row) const = 0;
   [[nodiscard]] virtual double Cost(int u, int v) const = 0;
-  // Optional: writes a lower bound of every W(u, v) (never above Cost(u, v)) to bound[v], cheaper
-  // than Row, and returns true; then a refill computes Cost only where the bound cannot rule a
-  // target out. Without it (false), every refill computes the whole Row.
-  virtual bool LowerBoundRow(int /*u*/, double* /*bound*/) const { return false; }
   // Optional: with a dimension above 0, W(u, v) is the Euclidean distance of SourcePoint(u) and
   // TargetPoint(v) (point_dimension() coordinates each), Cost computing it to within a relative
   // 1e-9 from the two points' values alone. Then refills search a k-d tree of the target points
-  // (TargetIndex) instead of reading rows or bounds of every target.
+  // (TargetIndex) instead of reading a whole row; otherwise every refill reads Row.
   [[nodiscard]] virtual int point_dimension() const { return 0; }
   [[nodiscard]] virtual const double* SourcePoint(int /*u*/) const { return nullptr; }
   [[nodiscard]] virtual const double* TargetPoint(int /*v*/) const { return nullptr; }
@@ -109,9 +105,8 @@ class CheapestEdges {
     }
   };
 
-  // Refills `from`'s buffer with the candidates after `after` (all of them when null). With lower
-  // bounds, exact costs are computed in ascending bound order until the bound exceeds the
-  // chunk-th best cost so far.
+  // Refills `from`'s buffer with the candidates after `after` (all of them when null): from the
+  // k-d tree with points, else from the source's row.
   void Refill(int from, const Candidate* after);
   // Moves `from` past its returned head and queues its next candidate, if any.
   void Advance(int from);
@@ -125,7 +120,6 @@ class CheapestEdges {
   std::priority_queue<CandidateEdge, std::vector<CandidateEdge>, Later> heap_;
   std::vector<double> row_;
   std::vector<Candidate> scratch_;
-  std::vector<Candidate> bounds_;       // (lower bound, target), a heap during a bounded refill
   std::unique_ptr<TargetIndex> index_;  // with points: the open targets, closed ones removed
   int pending_ = -1;  // source of the candidate Next returned last, not yet advanced
   bool finite_ = true;

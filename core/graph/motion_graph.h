@@ -8,7 +8,8 @@
 // and adds only edges joining different strongly connected components ("relaxed" edges, reported).
 // User edits (added / removed edges, excluded patterns) are applied on top of the automatic graph.
 // The pairs are never all sorted or held: CheapestEdges (cheapest_edges.h) hands them out in that
-// order one row of costs at a time, so memory stays linear in the patterns.
+// order, each pattern's next few from a k-d tree of the patterns' first poses (target_index.h), so
+// memory stays linear in the patterns and time close to it.
 #pragma once
 
 #include <Eigen/Core>

@@ -160,29 +160,6 @@ void ExpectSameGraph(const MotionGraph& graph, const ReferenceGraph& reference) 
   EXPECT_EQ(graph.strongly_connected, reference.strongly_connected);
 }
 
-// The same with lower bounds: a fixed share of each cost (0, a half, 0.9 or all of it).
-class BoundedMatrixRows final : public CostRows {
- public:
-  BoundedMatrixRows(const Eigen::MatrixXd& costs, std::mt19937& rng)
-      : costs_(costs), share_(costs.rows(), costs.cols()) {
-    const double shares[] = {0.0, 0.5, 0.9, 1.0};
-    for (Eigen::Index i = 0; i < share_.size(); ++i) share_(i) = shares[rng() % 4];
-  }
-  [[nodiscard]] int size() const override { return static_cast<int>(costs_.rows()); }
-  void Row(int u, double* row) const override {
-    for (int v = 0; v < size(); ++v) row[v] = costs_(u, v);
-  }
-  [[nodiscard]] double Cost(int u, int v) const override { return costs_(u, v); }
-  bool LowerBoundRow(int u, double* bound) const override {
-    for (int v = 0; v < size(); ++v) bound[v] = share_(u, v) * costs_(u, v);
-    return true;
-  }
-
- private:
-  const Eigen::MatrixXd& costs_;
-  Eigen::MatrixXd share_;
-};
-
 // Integer costs in [0, levels): many exact ties, so the (u, v) tie-break decides.
 Eigen::MatrixXd TiedCosts(int n, int levels, std::mt19937& rng) {
   Eigen::MatrixXd costs(n, n);
@@ -239,23 +216,19 @@ TEST(CheapestEdges, HandsOutEveryCandidateInTheOrderOfTheFullSort) {
       }
     }
     std::sort(expected.begin(), expected.end(), CheaperEdge);
-    const MatrixCostRows plain(costs);
-    const BoundedMatrixRows bounded(costs, rng);
-    for (const CostRows* rows :
-         {static_cast<const CostRows*>(&plain), static_cast<const CostRows*>(&bounded)}) {
-      // A chunk of 1 refills after every candidate: the refills' "after" bound is exercised.
-      CheapestEdges order(*rows, active, forbidden, 1 + static_cast<int>(rng() % 3), {});
-      std::vector<CandidateEdge> got;
-      CandidateEdge e;
-      while (order.Next(e)) got.push_back(e);
-      ASSERT_EQ(got.size(), expected.size()) << "trial " << trial;
-      for (size_t i = 0; i < got.size(); ++i) {
-        EXPECT_EQ(std::tie(got[i].cost, got[i].from, got[i].to),
-                  std::tie(expected[i].cost, expected[i].from, expected[i].to))
-            << "trial " << trial << " candidate " << i << (rows == &bounded ? " (bounded)" : "");
-      }
-      EXPECT_TRUE(order.finite());
+    const MatrixCostRows rows(costs);
+    // A chunk of 1 refills after every candidate: the refills' "after" bound is exercised.
+    CheapestEdges order(rows, active, forbidden, 1 + static_cast<int>(rng() % 3), {});
+    std::vector<CandidateEdge> got;
+    CandidateEdge e;
+    while (order.Next(e)) got.push_back(e);
+    ASSERT_EQ(got.size(), expected.size()) << "trial " << trial;
+    for (size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(std::tie(got[i].cost, got[i].from, got[i].to),
+                std::tie(expected[i].cost, expected[i].from, expected[i].to))
+          << "trial " << trial << " candidate " << i;
     }
+    EXPECT_TRUE(order.finite());
   }
 }
 

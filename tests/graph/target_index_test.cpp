@@ -88,6 +88,17 @@ std::vector<RankedTarget> AllAfter(const CostRows& rows, int from, const RankedT
   return all;
 }
 
+// The same candidates (cost, from, to) in the same order.
+void ExpectSameOrder(const std::vector<CandidateEdge>& got,
+                     const std::vector<CandidateEdge>& expected, int trial) {
+  ASSERT_EQ(got.size(), expected.size()) << "trial " << trial;
+  for (size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(std::tie(got[i].cost, got[i].from, got[i].to),
+              std::tie(expected[i].cost, expected[i].from, expected[i].to))
+        << "trial " << trial << " candidate " << i;
+  }
+}
+
 }  // namespace
 
 TEST(TargetIndex, SelectsTheCheapestTargetsLikeBruteForce) {
@@ -205,12 +216,7 @@ TEST(TargetIndex, CheapestEdgesOnPointsReadLikeRows) {
       }
       EXPECT_TRUE(order.finite());
     }
-    ASSERT_EQ(read[1].size(), read[0].size()) << "trial " << trial;
-    for (size_t i = 0; i < read[0].size(); ++i) {
-      EXPECT_EQ(std::tie(read[1][i].cost, read[1][i].from, read[1][i].to),
-                std::tie(read[0][i].cost, read[0][i].from, read[0][i].to))
-          << "trial " << trial << " candidate " << i;
-    }
+    ExpectSameOrder(read[1], read[0], trial);
   }
 }
 
@@ -231,12 +237,7 @@ TEST(TargetIndex, CheapestEdgesOnPointsHandOutTheFullSort) {
     std::vector<CandidateEdge> got;
     CandidateEdge e;
     while (order.Next(e)) got.push_back(e);
-    ASSERT_EQ(got.size(), expected.size()) << "trial " << trial;
-    for (size_t i = 0; i < got.size(); ++i) {
-      EXPECT_EQ(std::tie(got[i].cost, got[i].from, got[i].to),
-                std::tie(expected[i].cost, expected[i].from, expected[i].to))
-          << "trial " << trial << " candidate " << i;
-    }
+    ExpectSameOrder(got, expected, trial);
   }
 }
 
