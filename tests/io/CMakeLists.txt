@@ -6,5 +6,6 @@ set(io_test_sources
   clip_load_progress_test.cpp
   fbx_writer_test.cpp
   hostile_files_test.cpp
+  tiny_bvh_test.cpp
 )
 choros_add_test(test_io SOURCES ${io_test_sources} DEPS choros::io)
