@@ -1,6 +1,7 @@
 # choros-bench: every bench/*.cpp is one group of Google Benchmarks in a single executable.
 set(bench_sources
   bench_bvh.cpp
+  bench_pin_edits.cpp
   bench_retarget.cpp
   bench_segmentation.cpp
   bench_segmentation_cache.cpp

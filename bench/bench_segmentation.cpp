@@ -8,33 +8,17 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 
+#include "bench/synthetic_take.h"
 #include "core/analysis/pin_edits.h"
 #include "core/analysis/segmentation.h"
 #include "core/analysis/segmentation_reference.h"
 #include "core/sample/sample_dance.h"
-#include "tests/analysis/synthetic_dance.h"
 
 namespace choros {
 namespace {
 
-// 60 rotation channels (root + 19 joints), 2 s periods, 4 figure variants.
-const testing::SyntheticDance& Dance(int periods) {
-  static std::map<int, testing::SyntheticDance> cache;
-  auto it = cache.find(periods);
-  if (it == cache.end()) {
-    testing::SyntheticDanceSettings s;
-    s.seed = 42;
-    s.periods = periods;
-    s.period_s = 2.0;
-    s.joint_count = 19;
-    s.noise_deg = 1.0;
-    s.period_jitter = 0.05;
-    it = cache.emplace(periods, testing::MakeSyntheticDance(s)).first;
-  }
-  return it->second;
-}
+const testing::SyntheticDance& Dance(int periods) { return bench::SegmentationDance(periods); }
 
 double PeakRssMegabytes() {
   rusage usage{};

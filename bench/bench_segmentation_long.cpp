@@ -185,11 +185,12 @@ void BM_PinEditsLongTake(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
     total_s += dt;
     worst_s = std::max(worst_s, dt);
-    if (stats.full == 0) {
+    if (stats.full == 0 && stats.walked == 0) {
       local_s += dt;
       ++local_solves;
     }
     counted.local += stats.local;
+    counted.walked += stats.walked;
     counted.full += stats.full;
     ++solves;
     i = (i + 1) % edits.size();
@@ -224,11 +225,13 @@ void BM_PinEditsLongTake(benchmark::State& state) {
   state.counters["build_cpu_s"] = build_s;
   state.counters["edit_ms"] = f.edit_ms;
   state.counters["edit_worst_ms"] = 1e3 * worst_s;
-  // Edits whose every period count came from the tables (the others ran a full search for one).
+  // Edits whose every period count came from the tables (the others ran a walk or a full search).
   state.counters["edit_from_tables_ms"] = 1e3 * local_s / std::max(1, local_solves);
   state.counters["edits_from_tables"] = static_cast<double>(local_solves) / std::max(1, solves);
-  state.counters["from_tables"] =
-      static_cast<double>(counted.local) / std::max(1, counted.local + counted.full);
+  state.counters["from_tables"] = static_cast<double>(counted.local) /
+                                  std::max(1, counted.local + counted.walked + counted.full);
+  state.counters["walked"] = static_cast<double>(counted.walked) /
+                             std::max(1, counted.local + counted.walked + counted.full);
   state.counters["full_search_ms"] = 1e3 * full_s / std::max(1, full_count);
   state.counters["speedup"] = f.edit_ms > 0.0 ? 1e3 * full_s / full_count / f.edit_ms : 0.0;
   state.counters["same_energy"] = same ? 1 : 0;
@@ -242,6 +245,9 @@ void BM_PinEditsLongTake(benchmark::State& state) {
     state.counters["build_peak_ratio"] = at10.build_mb > 0.0 ? f.build_mb / at10.build_mb : 0.0;
     state.counters["build_cpu_ratio"] = f.build_s / at10.build_s;
     state.counters["edit_ratio"] = f.edit_ms / at10.edit_ms;
+    // Linear memory: the tables may not grow more than 5 % faster than the frames.
+    if (f.tables_mb / at10.tables_mb > 1.05 * f.frames / at10.frames)
+      state.SkipWithError("the pin-edit tables grow faster than the take");
   }
 }
 BENCHMARK(BM_PinEditsLongTake)

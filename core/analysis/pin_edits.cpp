@@ -770,10 +770,10 @@ Result<Segmentation> PinEditSolver::SolveUnchecked(const std::vector<int>& pinne
     const PenalisedPath* answer = certified();
     if (answer != nullptr) {
       ++counted.local;
-    } else if (!t.stale && !t.layers.empty()) {
+    } else if (!t.stale) {
       // The hull walk of the full search, over the whole take under the new pins, but from the
       // nearest hull points on either side of q that the tables gave (a pass with the extreme
-      // penalty where they gave none): usually one pass.
+      // penalty where they gave none, as after a base no penalty certified): usually one pass.
       Result<bool> walked = Walk(d, pc, t.q, t.extreme, found, scratch, sub);
       if (!walked) return walked.error();
       if (*walked) {

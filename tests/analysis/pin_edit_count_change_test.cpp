@@ -27,7 +27,8 @@ std::string Names(const std::vector<int>& pins) {
 // through each drag as the editor does, some drags committed by a rebase) on noisy synthetic takes,
 // tiled and free start, the rule's three counts and one fixed count: each position's answer has the
 // full search's period count and energy and holds every pin. The count-change path must be taken
-// (some counts moved off their middle penalty) and the full search must stay rare.
+// (some counts moved off their middle penalty, some answered by a walk) and the full search must
+// stay rare.
 TEST(PinEditCountChange, RandomDragsMatchTheFullSearch) {
   std::mt19937 rng(20261220);
   PinEditStats total;
@@ -70,7 +71,7 @@ TEST(PinEditCountChange, RandomDragsMatchTheFullSearch) {
           const int start =
               move ? base[moved] : b[static_cast<size_t>(boundary(rng))] + jitter(rng);
           const int direction = rng() % 2 == 0 ? 1 : -1;
-          std::vector<int> pins;
+          std::vector<int> pins, dropped;  // dropped: the last position the solver could satisfy
           for (int offset = 0; std::abs(offset) <= 3 * period / 2;
                offset += direction * step(rng)) {
             pins = base;
@@ -99,6 +100,7 @@ TEST(PinEditCountChange, RandomDragsMatchTheFullSearch) {
               EXPECT_EQ(fast.error().message, full.error().message) << where;
               continue;
             }
+            dropped = pins;
             EXPECT_EQ(fast->periods, full->periods) << where;
             EXPECT_NEAR(fast->energy, full->energy, 1e-9 * (1.0 + full->energy)) << where;
             EXPECT_EQ(fast->candidate_periods_tried, full->candidate_periods_tried) << where;
@@ -108,9 +110,10 @@ TEST(PinEditCountChange, RandomDragsMatchTheFullSearch) {
                   << where << ": pin " << pin << " is not a boundary";
             }
           }
-          // Every other drag is committed: the tables move to its last position.
-          if (drag % 2 == 0 && !pins.empty()) {
-            ASSERT_TRUE(solver->Rebase(pins).ok()) << "rebase on " << Names(pins);
+          // Every other drag is committed: the tables move to its last feasible position (the
+          // editor refuses a drop that cannot be satisfied).
+          if (drag % 2 == 0 && !dropped.empty()) {
+            ASSERT_TRUE(solver->Rebase(dropped).ok()) << "rebase on " << Names(dropped);
             base = solver->base_pins();
           }
         }
@@ -122,8 +125,11 @@ TEST(PinEditCountChange, RandomDragsMatchTheFullSearch) {
       std::to_string(total.full) + " full, " + std::to_string(total.moved) + " moved, " +
       std::to_string(positions) + " positions in " + std::to_string(drags) + " drags";
   EXPECT_GT(positions, 300) << counts;
+  // The count-change path is taken, walks included; with feasible bases the full search is rare
+  // (none on these takes when this was written: 637 local, 97 walked, 160 moved).
   EXPECT_GT(total.moved, 10) << counts;
-  EXPECT_LE(20 * total.full, total.local + total.walked) << counts;
+  EXPECT_GT(total.walked, 0) << counts;
+  EXPECT_LE(100 * total.full, total.local + total.walked) << counts;
   RecordProperty("answers", counts);
 }
 
