@@ -94,7 +94,9 @@ Result<CharacterWrite> RetargetAndSave(const Clip& dance, const CharacterTarget&
                                        const CharacterWriteOptions& options,
                                        const TaskContext& task) {
   const Character& character = target.character;
-  Result<RetargetResult> result = Retarget(dance, character, map, options.retarget, task);
+  // Progress: retargeting 0-70 %, the file 70-100 %.
+  Result<RetargetResult> result =
+      Retarget(dance, character, map, options.retarget, task.Sub(0.0, 0.7));
   if (!result.ok()) return result.error();
   if (options.root_bone) {
     Result<Clip> carried = CarryRootMotionOnCharacterRoot(character, result->clip);
@@ -105,22 +107,27 @@ Result<CharacterWrite> RetargetAndSave(const Clip& dance, const CharacterTarget&
       MeasureRetarget(dance, character, map, result->clip, options.retarget);
   if (!quality.ok()) return quality.error();
   CharacterWrite write{std::move(result).value(), std::move(quality).value(), ""};
+  const TaskContext save_task = task.Sub(0.7, 1.0);
   const std::string extension = FileExtension(output);
   CharacterExportOptions export_options;
   export_options.keep_clips = options.keep_clips;
   if (extension == "fbx") {
-    if (Status s = SaveCharacterFbx(output, character, write.result.clip, export_options, task); !s)
+    if (Status s =
+            SaveCharacterFbx(output, character, write.result.clip, export_options, save_task);
+        !s)
       return s.error();
     write.what = character.format == CharacterFormat::kGltf ? ", FBX with the character's mesh"
                                                             : ", FBX of the skeleton";
   } else if (extension == "glb" && character.format == CharacterFormat::kGltf) {
-    if (Status s = SaveCharacterGlb(output, character, write.result.clip, export_options, task); !s)
+    if (Status s =
+            SaveCharacterGlb(output, character, write.result.clip, export_options, save_task);
+        !s)
       return s.error();
     write.what = options.keep_clips ? ", the character's mesh and clips, the dance added"
                                     : ", the character's mesh, the dance as its only clip";
   } else {
     SaveOptions save;
-    save.task = task;
+    save.task = save_task;
     if (Status s = SaveClip(output, write.result.clip, save); !s) return s.error();
   }
   return write;

@@ -332,7 +332,10 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
     if (frames < 1) return ReportError(MakeError(asked + " gives no frame"));
     project->synthesis.output_frames = static_cast<int>(frames);
   }
-  Result<ProjectRun> run = RunProjectWithTakes(*project, std::move(takes).value(), task);
+  // With a character, retargeting and its file take the last 15 % of the progress bar.
+  constexpr double kSynthesisEnd = 0.85;
+  Result<ProjectRun> run = RunProjectWithTakes(*project, std::move(takes).value(),
+                                               target ? task.Sub(0.0, kSynthesisEnd) : task);
   if (!run.ok()) return ReportError(run.error());
   const Dance& dance = run->dance;
   // The file carries the project's root motion arrangement (the figures below are the dance's).
@@ -345,8 +348,9 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
     }
     CharacterWriteOptions write_options;
     write_options.root_bone = root_bone;
-    Result<CharacterWrite> retargeted = RetargetAndSave(
-        root_bone ? dance.clip : written->clip, *target, *map, options.output, write_options, task);
+    Result<CharacterWrite> retargeted =
+        RetargetAndSave(root_bone ? dance.clip : written->clip, *target, *map, options.output,
+                        write_options, task.Sub(kSynthesisEnd, 1.0));
     if (!retargeted.ok()) return ReportError(retargeted.error());
     on = std::move(retargeted).value();
   } else {

@@ -3,6 +3,7 @@
 set(retarget_test_sources
   character_mesh_assimp_test.cpp
   character_mesh_test.cpp
+  character_root_motion_test.cpp
   character_test.cpp
   pose_kernels_test.cpp
   retarget_pinned_test.cpp
