@@ -17,6 +17,7 @@
 
 #include "core/base/file_util.h"
 #include "core/retarget/character_internal.h"
+#include "core/retarget/character_mesh.h"
 
 namespace choros {
 namespace {
@@ -257,6 +258,175 @@ void RaiseSkinnedMeshes(tinygltf::Model& model) {
   }
 }
 
+// An accessor of unsigned integers (UNSIGNED_SHORT or UNSIGNED_INT) over `values`.
+template <typename T>
+int AddIntegers(tinygltf::Model& model, const std::vector<T>& values, int type, int target) {
+  const int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type));
+  const size_t offset = Append(model.buffers[0].data, values.data(), values.size() * sizeof(T));
+  tinygltf::Accessor accessor;
+  accessor.bufferView = AddView(model, offset, values.size() * sizeof(T));
+  model.bufferViews.back().target = target;
+  accessor.componentType = sizeof(T) == 2 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT
+                                          : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+  accessor.type = type;
+  accessor.count = values.size() / static_cast<size_t>(components);
+  model.accessors.push_back(accessor);
+  return static_cast<int>(model.accessors.size()) - 1;
+}
+
+int AddVertexFloats(tinygltf::Model& model, const std::vector<float>& values, int type,
+                    bool min_max) {
+  const int accessor = AddFloats(model, values, type, min_max);
+  model.bufferViews.back().target = TINYGLTF_TARGET_ARRAY_BUFFER;
+  return accessor;
+}
+
+void SetTrs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r, const Eigen::Vector3d& s,
+            tinygltf::Node& node) {
+  if (!t.isZero(0.0)) node.translation = {t.x(), t.y(), t.z()};
+  const Eigen::Quaterniond q = r.normalized();
+  if (!q.isApprox(Eigen::Quaterniond::Identity(), 0.0))
+    node.rotation = {q.x(), q.y(), q.z(), q.w()};
+  if (!s.isOnes(0.0)) node.scale = {s.x(), s.y(), s.z()};
+}
+
+// A glTF document for a character that does not come from glTF (FBX, DAE, ... through Assimp):
+// a node named after the file holding root_parent_world, the joints below it with their rest
+// TRS, one skin over every joint (inverse_bind as its inverse bind matrices), and one skinned
+// mesh node at the scene root per primitive of `mesh` (bind-space positions, normals, UVs, four
+// joints and weights, a material with the base colour and the base colour texture).
+// `node_of_joint` receives every joint's node.
+Status BuildCharacterModel(const Character& character, const CharacterMeshData& mesh,
+                           tinygltf::Model& model, std::vector<int>& node_of_joint) {
+  model = tinygltf::Model{};
+  model.asset.version = "2.0";
+  model.buffers.resize(1);
+  tinygltf::Node top;
+  top.name = std::filesystem::path(character.source_path).stem().string();
+  if (top.name.empty()) top.name = "Armature";
+  Eigen::Vector3d t, s;
+  Eigen::Quaterniond r;
+  retarget_internal::DecomposeTrs(character.root_parent_world, t, r, s);
+  if (!retarget_internal::ComposeTrs(t, r, s).isApprox(character.root_parent_world, 1e-9)) {
+    return MakeFileError(character.source_path, 0, 0,
+                         "the transform above the character's root is sheared, which glTF "
+                         "translation, rotation and scale cannot hold");
+  }
+  SetTrs(t, r, s, top);
+  model.nodes.push_back(top);
+  tinygltf::Skin skin;
+  skin.name = "skin";
+  std::vector<int> slot_of_joint(character.joints.size(), -1);
+  std::vector<float> inverse_binds;
+  node_of_joint.assign(character.joints.size(), -1);
+  for (size_t j = 0; j < character.joints.size(); ++j) {
+    const CharacterJoint& joint = character.joints[j];
+    if (joint.end_site) continue;
+    tinygltf::Node node;
+    node.name = joint.name;
+    SetTrs(joint.rest_translation, joint.rest_rotation, joint.rest_scale, node);
+    const int index = static_cast<int>(model.nodes.size());
+    const int parent = joint.parent < 0 ? 0 : node_of_joint[static_cast<size_t>(joint.parent)];
+    model.nodes.push_back(node);
+    model.nodes[static_cast<size_t>(parent)].children.push_back(index);
+    node_of_joint[j] = index;
+    slot_of_joint[j] = static_cast<int>(skin.joints.size());
+    skin.joints.push_back(index);
+    Eigen::Matrix4d inverse_bind = joint.inverse_bind;
+    inverse_bind.row(3) << 0.0, 0.0, 0.0, 1.0;
+    for (int c = 0; c < 4; ++c) {
+      for (int k = 0; k < 4; ++k) inverse_binds.push_back(static_cast<float>(inverse_bind(k, c)));
+    }
+  }
+  skin.skeleton = node_of_joint[0];
+  skin.inverseBindMatrices = AddFloats(model, inverse_binds, TINYGLTF_TYPE_MAT4, false);
+  model.skins.push_back(skin);
+  tinygltf::Scene scene;
+  scene.nodes.push_back(0);
+
+  std::vector<int> texture_of_image(mesh.images.size(), -1);
+  for (const CharacterPrimitive& primitive : mesh.primitives) {
+    const size_t vertices = primitive.positions.size();
+    std::vector<float> positions, normals, texcoords, weights;
+    std::vector<std::uint16_t> joints;
+    for (size_t v = 0; v < vertices; ++v) {
+      for (int a = 0; a < 3; ++a) {
+        positions.push_back(primitive.positions[v][a]);
+        normals.push_back(primitive.normals[v][a]);
+      }
+      if (v < primitive.texcoords.size()) {
+        texcoords.push_back(primitive.texcoords[v].x());
+        texcoords.push_back(primitive.texcoords[v].y());
+      }
+      for (int k = 0; k < 4; ++k) {
+        const float w = primitive.weights[v][k];
+        const int slot =
+            slot_of_joint[static_cast<size_t>(primitive.joints[v][static_cast<size_t>(k)])];
+        if (w > 0.0f && slot < 0) {
+          return MakeFileError(character.source_path, 0, 0,
+                               "mesh '" + primitive.name + "' is weighted to an End Site");
+        }
+        joints.push_back(static_cast<std::uint16_t>(w > 0.0f ? slot : 0));
+        weights.push_back(w);
+      }
+    }
+    tinygltf::Primitive out;
+    out.mode = TINYGLTF_MODE_TRIANGLES;
+    out.attributes["POSITION"] = AddVertexFloats(model, positions, TINYGLTF_TYPE_VEC3, true);
+    out.attributes["NORMAL"] = AddVertexFloats(model, normals, TINYGLTF_TYPE_VEC3, false);
+    const bool textured = texcoords.size() == 2 * vertices && vertices > 0;
+    if (textured) {
+      out.attributes["TEXCOORD_0"] = AddVertexFloats(model, texcoords, TINYGLTF_TYPE_VEC2, false);
+    }
+    out.attributes["JOINTS_0"] =
+        AddIntegers(model, joints, TINYGLTF_TYPE_VEC4, TINYGLTF_TARGET_ARRAY_BUFFER);
+    out.attributes["WEIGHTS_0"] = AddVertexFloats(model, weights, TINYGLTF_TYPE_VEC4, false);
+    out.indices = AddIntegers(model, primitive.indices, TINYGLTF_TYPE_SCALAR,
+                              TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    tinygltf::Material material;
+    material.name = primitive.name;
+    material.pbrMetallicRoughness.baseColorFactor.assign(primitive.base_color.data(),
+                                                         primitive.base_color.data() + 4);
+    material.pbrMetallicRoughness.metallicFactor = 0.0;
+    const int image = primitive.texture;
+    if (textured && image >= 0 && image < static_cast<int>(mesh.images.size())) {
+      if (texture_of_image[static_cast<size_t>(image)] < 0) {
+        const CharacterImage& encoded = mesh.images[static_cast<size_t>(image)];
+        tinygltf::Image out_image;
+        out_image.name = encoded.name;
+        out_image.mimeType = encoded.mime_type;
+        const size_t offset =
+            Append(model.buffers[0].data, encoded.bytes.data(), encoded.bytes.size());
+        out_image.bufferView = AddView(model, offset, encoded.bytes.size());
+        model.images.push_back(out_image);
+        if (model.samplers.empty()) model.samplers.emplace_back();
+        tinygltf::Texture texture;
+        texture.source = static_cast<int>(model.images.size()) - 1;
+        texture.sampler = 0;
+        model.textures.push_back(texture);
+        texture_of_image[static_cast<size_t>(image)] = static_cast<int>(model.textures.size()) - 1;
+      }
+      material.pbrMetallicRoughness.baseColorTexture.index =
+          texture_of_image[static_cast<size_t>(image)];
+    }
+    model.materials.push_back(material);
+    out.material = static_cast<int>(model.materials.size()) - 1;
+    tinygltf::Mesh out_mesh;
+    out_mesh.name = primitive.name;
+    out_mesh.primitives.push_back(out);
+    model.meshes.push_back(out_mesh);
+    tinygltf::Node node;
+    node.name = primitive.name;
+    node.mesh = static_cast<int>(model.meshes.size()) - 1;
+    node.skin = 0;
+    scene.nodes.push_back(static_cast<int>(model.nodes.size()));
+    model.nodes.push_back(node);
+  }
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+  return Status::Ok();
+}
+
 Result<std::string> Serialize(tinygltf::Model& model) {
   try {
     tinygltf::TinyGLTF gltf;
@@ -283,22 +453,30 @@ Status SaveCharacterGlb(const std::string& path, const Character& character, con
   if (Lower(std::filesystem::path(path).extension().string()) != ".glb") {
     return MakeFileError(path, 0, 0, "a character is written as .glb");
   }
-  if (character.format != CharacterFormat::kGltf) {
+  if (character.format == CharacterFormat::kBvh) {
     return MakeFileError(character.source_path, 0, 0,
-                         "only a glTF or GLB character can be written with its mesh");
+                         "only a glTF, GLB, FBX or DAE character can be written with its mesh");
   }
   if (Status s = clip.Validate(); !s.ok()) return s;
   tinygltf::Model model;
-  if (Status s = retarget_internal::ReadGltfModel(character.source_path, model, "character");
-      !s.ok()) {
-    return s;
-  }
-  for (const CharacterJoint& joint : character.joints) {
-    if (!joint.end_site &&
-        (joint.source_node < 0 || joint.source_node >= static_cast<int>(model.nodes.size()))) {
-      return MakeFileError(character.source_path, 0, 0,
-                           "joint '" + joint.name + "' is not a node of the file any more");
+  std::vector<int> node_of_joint;
+  if (character.format == CharacterFormat::kGltf) {
+    if (Status s = retarget_internal::ReadGltfModel(character.source_path, model, "character");
+        !s.ok()) {
+      return s;
     }
+    for (const CharacterJoint& joint : character.joints) {
+      if (!joint.end_site &&
+          (joint.source_node < 0 || joint.source_node >= static_cast<int>(model.nodes.size()))) {
+        return MakeFileError(character.source_path, 0, 0,
+                             "joint '" + joint.name + "' is not a node of the file any more");
+      }
+      node_of_joint.push_back(joint.source_node);
+    }
+  } else {
+    Result<CharacterMeshData> mesh = LoadCharacterMesh(character);
+    if (!mesh.ok()) return mesh.error();
+    if (Status s = BuildCharacterModel(character, *mesh, model, node_of_joint); !s.ok()) return s;
   }
   // Every frame's local pose, checked against the character first.
   const int frames = clip.frame_count();
@@ -311,9 +489,11 @@ Status SaveCharacterGlb(const std::string& path, const Character& character, con
     if (!pose.ok()) return pose.error();
     poses.push_back(std::move(pose).value());
   }
-  if (Status s = MergeBuffers(model, character.source_path); !s.ok()) return s;
-  RaiseSkinnedMeshes(model);
-  if (!options.keep_clips) DropAnimations(model);
+  if (character.format == CharacterFormat::kGltf) {
+    if (Status s = MergeBuffers(model, character.source_path); !s.ok()) return s;
+    RaiseSkinnedMeshes(model);
+    if (!options.keep_clips) DropAnimations(model);
+  }
 
   tinygltf::Animation animation;
   animation.name = options.animation_name;
@@ -362,7 +542,7 @@ Status SaveCharacterGlb(const std::string& path, const Character& character, con
         previous = q;
         for (double v : {q.x(), q.y(), q.z(), q.w()}) values.push_back(static_cast<float>(v));
       }
-      add_track(joint.source_node, values, TINYGLTF_TYPE_VEC4, "rotation");
+      add_track(node_of_joint[static_cast<size_t>(j)], values, TINYGLTF_TYPE_VEC4, "rotation");
     }
     if (moves) {
       std::vector<float> values;
@@ -371,7 +551,7 @@ Status SaveCharacterGlb(const std::string& path, const Character& character, con
         const Eigen::Vector3d& t = pose[static_cast<size_t>(j)].translation;
         for (int a = 0; a < 3; ++a) values.push_back(static_cast<float>(t[a]));
       }
-      add_track(joint.source_node, values, TINYGLTF_TYPE_VEC3, "translation");
+      add_track(node_of_joint[static_cast<size_t>(j)], values, TINYGLTF_TYPE_VEC3, "translation");
     }
   }
   if (animation.channels.empty()) {

@@ -14,7 +14,15 @@
 //    are embedded; a skinned mesh node that has a parent is moved to the scene's root (glTF ignores
 //    the transforms above a skinned mesh, and the validator warns about such nodes), which changes
 //    nothing a viewer draws.
-// Written atomically (WriteFileAtomically). Only glTF/GLB characters: other formats are refused.
+// FBX, DAE and the other Assimp formats: the document is built from the character and its
+// LoadCharacterMesh data: a node named after the file holding root_parent_world, the joints below
+// it with their rest TRS, one skin over every joint (inverse_bind as its inverse bind matrices),
+// and one skinned mesh node at the scene root per primitive (bind-space positions, normals, UVs,
+// JOINTS_0/WEIGHTS_0, a material with the base colour factor, metallic 0, and the base colour
+// texture embedded). The file's units are kept (scene space, as for the clip). The character's
+// own Assimp animations are not carried: the dance is the only animation (`keep_clips` does not
+// apply). BVH skeletons (no mesh) are refused.
+// Written atomically (WriteFileAtomically).
 #pragma once
 
 #include <string>
@@ -33,7 +41,7 @@ struct CharacterExportOptions {
 };
 
 // `clip`: a clip on CharacterClipSkeleton(character, ...) (what Retarget returns). Errors name the
-// file: a character that is not glTF, a source file that no longer reads, a clip of another
+// file: a BVH character, a source file (or its mesh) that no longer reads, a clip of another
 // skeleton, an output path that is not .glb.
 Status SaveCharacterGlb(const std::string& path, const Character& character, const Clip& clip,
                         const CharacterExportOptions& options = {}, const TaskContext& task = {});

@@ -67,7 +67,8 @@ void AttachRigidly(const Character& character, int joint, const Eigen::Matrix4d&
 
 Result<Character> LoadGltfCharacter(const std::string& path);
 Result<Character> LoadAssimpCharacter(const std::string& path);
-// LoadCharacterMesh of a character read through Assimp (character_mesh_assimp.cpp).
+// LoadCharacterMesh of a character read through Assimp (character_mesh_assimp.cpp); the
+// primitives may be empty.
 Result<CharacterMeshData> LoadAssimpCharacterMesh(const Character& character);
 
 }  // namespace choros::retarget_internal

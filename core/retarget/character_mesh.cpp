@@ -318,15 +318,10 @@ int CharacterMeshData::triangle_count() const {
   return count;
 }
 
-Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
+namespace {
+
+Result<CharacterMeshData> LoadGltfCharacterMesh(const Character& character) {
   const std::string& path = character.source_path;
-  if (character.format == CharacterFormat::kAssimp) {
-    return retarget_internal::LoadAssimpCharacterMesh(character);
-  }
-  if (character.format == CharacterFormat::kBvh) {
-    return MakeFileError(path, 0, 0,
-                         "drawing the mesh of a BVH skeleton (which has none) is not supported");
-  }
   tinygltf::Model model;
   if (Status s = retarget_internal::ReadGltfModel(path, model); !s) return s.error();
   const int node_count = static_cast<int>(model.nodes.size());
@@ -400,7 +395,21 @@ Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
       data.primitives.push_back(std::move(out));
     }
   }
-  if (data.primitives.empty()) {
+  return data;
+}
+
+}  // namespace
+
+Result<CharacterMeshData> LoadCharacterMesh(const Character& character) {
+  const std::string& path = character.source_path;
+  if (character.format == CharacterFormat::kBvh) {
+    return MakeFileError(path, 0, 0,
+                         "drawing the mesh of a BVH skeleton (which has none) is not supported");
+  }
+  Result<CharacterMeshData> data = character.format == CharacterFormat::kAssimp
+                                       ? retarget_internal::LoadAssimpCharacterMesh(character)
+                                       : LoadGltfCharacterMesh(character);
+  if (data.ok() && data->primitives.empty()) {
     return MakeFileError(path, 0, 0,
                          "no skinned mesh: the file has no mesh bound to the character's joints");
   }

@@ -319,11 +319,7 @@ Result<CharacterMeshData> LoadAssimpCharacterMesh(const Character& character) {
       data.primitives.push_back(std::move(out));
     }
   }
-  if (data.primitives.empty()) {
-    return MakeFileError(path, 0, 0,
-                         "no skinned mesh: the file has no mesh bound to the character's joints");
-  }
-  return data;
+  return data;  // LoadCharacterMesh refuses an empty one
 }
 
 }  // namespace choros::retarget_internal

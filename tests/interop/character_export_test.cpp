@@ -22,26 +22,6 @@ namespace {
 
 constexpr int kFrames = 48;
 
-// The rest pose with every deforming joint swinging about its X channel and the root travelling
-// along X: a clip on the character's skeleton, as retargeting makes.
-Clip SwingingClip(const Character& character) {
-  const Clip rest = CharacterRestClip(character, 30.0);
-  Clip clip = rest;
-  clip.values = rest.values.replicate(kFrames, 1);
-  const double height = testing::CharacterHeight(character);
-  for (int j = 0; j < character.joint_count(); ++j) {
-    if (j > 0 && !character.joints[static_cast<size_t>(j)].deforming) continue;
-    const int column = clip.skeleton.ChannelColumn(j, Channel::kXrotation);
-    if (column < 0) continue;
-    for (int f = 0; f < kFrames; ++f) {
-      clip.values(f, column) += 25.0 * std::sin(2.0 * M_PI * f / kFrames + j);
-    }
-  }
-  const int x = clip.skeleton.ChannelColumn(0, Channel::kXposition);
-  for (int f = 0; f < kFrames; ++f) clip.values(f, x) += 0.5 * height * f / kFrames;
-  return clip;
-}
-
 Eigen::Matrix3Xd OurWorldPositions(const Character& character, const Clip& clip, int frame) {
   Result<std::vector<JointLocalTransform>> pose = CharacterLocalPose(character, clip, frame);
   EXPECT_TRUE(pose.ok()) << (pose.ok() ? "" : pose.error().message);
@@ -81,7 +61,7 @@ void ExpectCharacterDances(const std::string& name) {
   const std::string source = testing::SharedDataPath("characters/" + name + ".glb");
   Result<Character> character = LoadCharacter(source);
   ASSERT_TRUE(character.ok()) << character.error().Format();
-  const Clip clip = SwingingClip(*character);
+  const Clip clip = testing::SwingingClip(*character, kFrames);
   const double height = testing::CharacterHeight(*character);
   const std::string dir = testing::MakeUniqueTempDir("character_export");
   for (bool keep : {true, false}) {
@@ -189,7 +169,7 @@ TEST(CharacterExport, RefusesWhatItCannotWrite) {
   Character bvh = CharacterFromSkeleton(testing::MakeTestClip().skeleton, "/tmp/x.bvh");
   const Clip rest = CharacterRestClip(bvh, 30.0);
   EXPECT_EQ(SaveCharacterGlb("/tmp/out.glb", bvh, rest).error().Format(),
-            "/tmp/x.bvh: only a glTF or GLB character can be written with its mesh");
+            "/tmp/x.bvh: only a glTF, GLB, FBX or DAE character can be written with its mesh");
   EXPECT_EQ(SaveCharacterGlb("/tmp/out.gltf", bvh, rest).error().Format(),
             "/tmp/out.gltf: a character is written as .glb");
   if (!testing::SharedDataAvailable()) return;
@@ -204,7 +184,9 @@ TEST(CharacterExport, RefusesWhatItCannotWrite) {
   CharacterExportOptions unnamed;
   unnamed.animation_name = "";
   EXPECT_EQ(
-      SaveCharacterGlb(dir + "/a.glb", *cesium, SwingingClip(*cesium), unnamed).error().message,
+      SaveCharacterGlb(dir + "/a.glb", *cesium, testing::SwingingClip(*cesium, kFrames), unnamed)
+          .error()
+          .message,
       "the dance's animation name must not be empty");
 }
 

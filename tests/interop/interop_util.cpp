@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -36,6 +37,7 @@ std::string MakeUniqueTempDir(const std::string& name) {
 
 std::string NodeExecutable() { return FoundOrEmpty(CHOROS_NODE_EXECUTABLE); }
 std::string BlenderExecutable() { return FoundOrEmpty(CHOROS_BLENDER_EXECUTABLE); }
+std::string AssimpExecutable() { return FoundOrEmpty(CHOROS_ASSIMP_EXECUTABLE); }
 std::string ValidatorScript() { return std::string(CHOROS_INTEROP_DIR) + "/validator/validate.js"; }
 bool ValidatorInstalled() {
   return std::filesystem::exists(std::string(CHOROS_INTEROP_DIR) +
@@ -96,6 +98,24 @@ nlohmann::json DumpJointsInBlender(const std::string& path, double frame_rate_hz
                   << run.out << run.err;
     return {};
   }
+}
+
+Clip SwingingClip(const Character& character, int frames) {
+  const Clip rest = CharacterRestClip(character, 30.0);
+  Clip clip = rest;
+  clip.values = rest.values.replicate(frames, 1);
+  const double height = CharacterHeight(character);
+  for (int j = 0; j < character.joint_count(); ++j) {
+    if (j > 0 && !character.joints[static_cast<size_t>(j)].deforming) continue;
+    const int column = clip.skeleton.ChannelColumn(j, Channel::kXrotation);
+    if (column < 0) continue;
+    for (int f = 0; f < frames; ++f) {
+      clip.values(f, column) += 25.0 * std::sin(2.0 * M_PI * f / frames + j);
+    }
+  }
+  const int x = clip.skeleton.ChannelColumn(0, Channel::kXposition);
+  for (int f = 0; f < frames; ++f) clip.values(f, x) += 0.5 * height * f / frames;
+  return clip;
 }
 
 double CharacterHeight(const Character& character) {

@@ -19,6 +19,7 @@ std::string ReadTextFile(const std::string& path);
 // Paths of the external tools found at configure time; empty when missing.
 std::string NodeExecutable();
 std::string BlenderExecutable();
+std::string AssimpExecutable();  // the `assimp` command-line tool (assimp-utils)
 // tests/interop/validator/validate.js, and whether its node_modules were installed.
 std::string ValidatorScript();
 bool ValidatorInstalled();
@@ -31,6 +32,11 @@ void ExpectGltfValidatorAccepts(const std::string& path);
 // failure) when Blender is missing or fails. `frames` are 0-based frames of the file.
 nlohmann::json DumpJointsInBlender(const std::string& path, double frame_rate_hz,
                                    const std::vector<int>& frames);
+
+// The rest pose with every deforming joint swinging about its X channel (25 degrees) and the root
+// travelling half the character's height along X: `frames` frames at 30 Hz on the character's
+// skeleton, as retargeting makes.
+Clip SwingingClip(const Character& character, int frames);
 
 // The largest extent of a character's rest joint positions (its height, for standing characters).
 double CharacterHeight(const Character& character);

@@ -12,17 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "core/base/file_util.h"
 #include "core/retarget/character.h"
 #include "core/retarget/character_export.h"
 #include "core/retarget/character_mesh.h"
 #include "mesh_compare.h"
+#include "tests/support/shared_data.h"
 
 namespace choros {
 namespace {
-
-std::string SharedFile(const std::string& relative) {
-  return std::string(CHOROS_SHARED_DIR) + "/data/" + relative;
-}
 
 std::string TempDir(const std::string& name) {
   const std::filesystem::path dir =
@@ -39,35 +37,22 @@ Clip RestDance(const Character& character) {
   return clip;
 }
 
-struct Loaded {
-  Character character;
-  CharacterMeshData mesh;
-};
-
-::testing::AssertionResult Load(const std::string& path, Loaded& out) {
-  Result<Character> character = LoadCharacter(path);
-  if (!character.ok()) return ::testing::AssertionFailure() << character.error().Format();
-  Result<CharacterMeshData> mesh = LoadCharacterMesh(*character);
-  if (!mesh.ok()) return ::testing::AssertionFailure() << mesh.error().Format();
-  out.character = std::move(*character);
-  out.mesh = std::move(*mesh);
-  return ::testing::AssertionSuccess();
-}
+using mesh_compare::Loaded;
 
 // The glTF character as FBX (SaveCharacterFbx at rest), read back through Assimp: same skinned
 // mesh at rest and in a pose, same materials and textures; and that FBX character written as FBX
 // again keeps its mesh.
 void ExpectFbxKeepsTheMesh(const std::string& name) {
-  const std::string source = SharedFile("characters/" + name + ".glb");
+  const std::string source = testing::SharedDataPath("characters/" + name + ".glb");
   if (!std::filesystem::exists(source)) GTEST_SKIP() << source << " absent";
   Loaded gltf;
-  ASSERT_TRUE(Load(source, gltf));
+  ASSERT_TRUE(mesh_compare::LoadWithMesh(source, gltf));
   const std::string dir = TempDir(name);
   const std::string fbx_path = dir + "/" + name + ".fbx";
   const Status saved = SaveCharacterFbx(fbx_path, gltf.character, RestDance(gltf.character));
   ASSERT_TRUE(saved.ok()) << saved.error().Format();
   Loaded fbx;
-  ASSERT_TRUE(Load(fbx_path, fbx));
+  ASSERT_TRUE(mesh_compare::LoadWithMesh(fbx_path, fbx));
   EXPECT_EQ(fbx.character.format, CharacterFormat::kAssimp);
   EXPECT_EQ(fbx.mesh.primitives.size(), gltf.mesh.primitives.size());
   EXPECT_EQ(fbx.mesh.triangle_count(), gltf.mesh.triangle_count());
@@ -105,7 +90,7 @@ void ExpectFbxKeepsTheMesh(const std::string& name) {
   const Status again = SaveCharacterFbx(again_path, fbx.character, RestDance(fbx.character));
   ASSERT_TRUE(again.ok()) << again.error().Format();
   Loaded back;
-  ASSERT_TRUE(Load(again_path, back));
+  ASSERT_TRUE(mesh_compare::LoadWithMesh(again_path, back));
   EXPECT_EQ(back.mesh.triangle_count(), gltf.mesh.triangle_count());
   const mesh_compare::SkinnedPoints expected = mesh_compare::SkinAll(
       gltf.character, gltf.mesh, CharacterWorldMatrices(gltf.character, poses.back()));
@@ -126,6 +111,47 @@ TEST(CharacterMeshAssimp, CesiumManAsFbxKeepsItsSkinAndTexture) {
 
 TEST(CharacterMeshAssimp, KnightAsFbxKeepsItsSkinRigidPartsAndTexture) {
   ExpectFbxKeepsTheMesh("KayKit_Knight");
+}
+
+// A character whose file has changed since it was loaded, or has gone: errors naming the file.
+TEST(CharacterMeshAssimp, BadInputNamesTheFile) {
+  const std::string cesium = testing::SharedDataPath("characters/CesiumMan.glb");
+  const std::string knight = testing::SharedDataPath("characters/KayKit_Knight.glb");
+  if (!std::filesystem::exists(cesium) || !std::filesystem::exists(knight)) {
+    GTEST_SKIP() << "no shared characters";
+  }
+  const std::string dir = TempDir("bad");
+  const std::string path = dir + "/character.fbx";
+  for (const std::string& glb : {cesium, knight}) {
+    Result<Character> character = LoadCharacter(glb);
+    ASSERT_TRUE(character.ok()) << character.error().Format();
+    ASSERT_TRUE(SaveCharacterFbx(glb == cesium ? path : dir + "/knight.fbx", *character,
+                                 RestDance(*character))
+                    .ok());
+  }
+  Result<Character> character = LoadCharacter(path);
+  ASSERT_TRUE(character.ok()) << character.error().Format();
+  ASSERT_TRUE(LoadCharacterMesh(*character).ok());
+  // Another character's file in its place: its joints are not the file's nodes.
+  std::filesystem::copy_file(dir + "/knight.fbx", path,
+                             std::filesystem::copy_options::overwrite_existing);
+  Result<CharacterMeshData> other = LoadCharacterMesh(*character);
+  ASSERT_FALSE(other.ok());
+  EXPECT_EQ(other.error().Format().rfind(path + ": joint '", 0), 0u) << other.error().Format();
+  EXPECT_NE(other.error().message.find("does not name a node of the file"), std::string::npos);
+  // Gone.
+  std::filesystem::remove(path);
+  Result<CharacterMeshData> gone = LoadCharacterMesh(*character);
+  ASSERT_FALSE(gone.ok());
+  EXPECT_EQ(gone.error().Format().rfind(path, 0), 0u) << gone.error().Format();
+  // Not a model at all.
+  ASSERT_TRUE(WriteFileAtomically(path, std::string("not an FBX file\n")).ok());
+  Result<CharacterMeshData> garbage = LoadCharacterMesh(*character);
+  ASSERT_FALSE(garbage.ok());
+  EXPECT_NE(garbage.error().Format().find(path + ": Assimp cannot read the file"),
+            std::string::npos)
+      << garbage.error().Format();
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -77,6 +77,16 @@ void CompareOneWay(const SkinnedPoints& a, const SkinnedPoints& b, double tolera
 
 }  // namespace
 
+::testing::AssertionResult LoadWithMesh(const std::string& path, Loaded& out) {
+  Result<Character> character = LoadCharacter(path);
+  if (!character.ok()) return ::testing::AssertionFailure() << character.error().Format();
+  Result<CharacterMeshData> mesh = LoadCharacterMesh(*character);
+  if (!mesh.ok()) return ::testing::AssertionFailure() << mesh.error().Format();
+  out.character = std::move(*character);
+  out.mesh = std::move(*mesh);
+  return ::testing::AssertionSuccess();
+}
+
 SkinnedPoints SkinAll(const Character& character, const CharacterMeshData& mesh,
                       const std::vector<Eigen::Matrix4d>& world) {
   const std::vector<Eigen::Matrix4f> skinning = SkinningMatrices(character, world);
@@ -114,6 +124,7 @@ std::vector<std::vector<JointLocalTransform>> TestPoses(const Character& charact
   }
   std::vector<JointLocalTransform> pose = rest;
   for (size_t j = 0; j < pose.size(); ++j) {
+    if (j > 0 && !character.joints[j].deforming) continue;
     const double phase = static_cast<double>(j) + 1.0;
     const Eigen::Vector3d axis =
         Eigen::Vector3d(std::sin(phase), std::cos(2.0 * phase), 0.5).normalized();
@@ -153,7 +164,10 @@ void ExpectSameMaterials(const CharacterMeshData& expected, const CharacterMeshD
   std::map<std::string, const CharacterPrimitive*> by_name;
   for (const CharacterPrimitive& p : actual.primitives) by_name[p.name] = &p;
   for (const CharacterPrimitive& p : expected.primitives) {
-    const auto it = by_name.find(p.name);
+    // Assimp names COLLADA nodes by their XML id, which its exporter prefixes with '_' when the
+    // name starts with a digit (KayKit's 1H_Sword).
+    auto it = by_name.find(p.name);
+    if (it == by_name.end()) it = by_name.find("_" + p.name);
     if (it == by_name.end()) {
       ADD_FAILURE() << "no primitive " << p.name;
       continue;

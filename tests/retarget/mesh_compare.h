@@ -3,6 +3,8 @@
 // mesh tests here and the export tests in tests/interop.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -12,6 +14,14 @@
 #include "core/retarget/character_mesh.h"
 
 namespace choros::mesh_compare {
+
+struct Loaded {
+  Character character;
+  CharacterMeshData mesh;
+};
+
+// LoadCharacter and LoadCharacterMesh of `path` into `out`; the error text on failure.
+::testing::AssertionResult LoadWithMesh(const std::string& path, Loaded& out);
 
 struct SkinnedPoints {
   std::vector<Eigen::Vector3f> positions;
@@ -26,8 +36,8 @@ SkinnedPoints SkinAll(const Character& character, const CharacterMeshData& mesh,
 // Y extent of the rest-pose skin.
 double RestSkinHeight(const Character& character, const CharacterMeshData& mesh);
 
-// Local poses of `character`: the rest pose, then every joint turned by up to 23 degrees about an
-// axis of its own and the root moved by a tenth of `height`.
+// Local poses of `character`: the rest pose, then every deforming joint (what retargeting moves)
+// turned by up to 23 degrees about an axis of its own and the root moved by a tenth of `height`.
 std::vector<std::vector<JointLocalTransform>> TestPoses(const Character& character, double height);
 
 // Scene transforms of `target`'s joints taken by name from `source` in pose `pose`; an error when
@@ -47,7 +57,8 @@ struct PointSetGap {
 // Both directions: every point of `a` against `b` and every point of `b` against `a`.
 PointSetGap ComparePointSets(const SkinnedPoints& a, const SkinnedPoints& b, double tolerance);
 
-// Base colours (within 1e-5) and textures (identical bytes) by primitive name.
+// Base colours (within 1e-5) and textures (identical bytes) by primitive name (or the name with
+// '_' in front, as Assimp's COLLADA reader names nodes whose names start with a digit).
 void ExpectSameMaterials(const CharacterMeshData& expected, const CharacterMeshData& actual);
 
 }  // namespace choros::mesh_compare
