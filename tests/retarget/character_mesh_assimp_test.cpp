@@ -154,5 +154,18 @@ TEST(CharacterMeshAssimp, BadInputNamesTheFile) {
   std::filesystem::remove_all(dir);
 }
 
+// A mocap FBX without a skin is a character (its animated skeleton) without a mesh: the editor
+// draws its skeleton, and the error says why.
+TEST(CharacterMeshAssimp, MocapFbxWithoutSkinHasNoMesh) {
+  const std::string path = testing::SharedDataPath("cmu-fbx-isaacgymenvs/07_01_cmu.fbx");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
+  Result<Character> character = LoadCharacter(path);
+  ASSERT_TRUE(character.ok()) << character.error().Format();
+  Result<CharacterMeshData> mesh = LoadCharacterMesh(*character);
+  ASSERT_FALSE(mesh.ok());
+  EXPECT_EQ(mesh.error().Format(),
+            path + ": no skinned mesh: the character is the skeleton of the file's animation");
+}
+
 }  // namespace
 }  // namespace choros
