@@ -70,8 +70,9 @@ struct CharacterMeshData {
 };
 
 // Reads the mesh of `character` from character.source_path (the .glb/.gltf, .fbx, .dae, ... the
-// character was loaded from). Errors name the file: unreadable, no skinned or bone-attached mesh, a broken accessor
-// (missing, wrong type, past the end of its buffer), indices beyond the vertices, bad weights.
+// character was loaded from). Errors name the file: unreadable, no skinned or bone-attached mesh, a
+// broken accessor (missing, wrong type, past the end of its buffer), indices beyond the vertices,
+// bad weights.
 Result<CharacterMeshData> LoadCharacterMesh(const Character& character);
 
 // Scene-space transforms of every character joint for one local pose (CharacterLocalPose), and at
