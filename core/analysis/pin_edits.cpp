@@ -542,15 +542,17 @@ std::optional<std::vector<int>> Query(const Data& d, const Layer& layer, const P
 }
 
 // Passes a walk may take before the full search decides.
-constexpr int kMaxWalkPasses = 6;
+constexpr int kMaxWalkPasses = 8;
 
 // The hull walk of internal::FullSearch for q under the pins of `pc`, over the whole take, started
-// from the optima in `found` with the nearest counts on either side of q (a pass with the extreme
-// penalty where there is none). Every pass's optimum is appended to `found`. True when one has q
-// segments (the exact q-optimum); false when q is on a hull edge, above the hull or at an end of
-// the possible counts, or after kMaxWalkPasses passes. Error "cancelled".
+// from the optima in `found` with the nearest counts on either side of q (probed where there is
+// none, from the penalties `lambdas` of q's tables). Every pass's optimum is appended to `found`.
+// True when one has q segments (the exact q-optimum); false when q is on a hull edge, above the
+// hull or at an end of the possible counts, or after kMaxWalkPasses passes. Error "cancelled".
 Result<bool> Walk(const Data& d, const PinContext& pc, int q, double extreme,
-                  std::vector<PenalisedPath>& found, Rows& scratch, const TaskContext& ctx) {
+                  std::vector<double> lambdas, std::vector<PenalisedPath>& found, Rows& scratch,
+                  const TaskContext& ctx) {
+  std::sort(lambdas.begin(), lambdas.end());
   std::optional<PenalisedPath> low, high;
   for (const PenalisedPath& p : found) {
     if (p.count < q &&
@@ -567,15 +569,33 @@ Result<bool> Walk(const Data& d, const PinContext& pc, int q, double extreme,
                        ctx.Sub(static_cast<double>(passes - 1) / kMaxWalkPasses,
                                static_cast<double>(passes) / kMaxWalkPasses));
   };
-  // The extreme penalty fixes the fewest (most) segments but minimises the energy among them only
-  // to its rounding: a bracket, never an answer.
+  // A missing side is probed first beyond the table's penalties (by their spread, then twice it):
+  // the hull points there are near q, so the chords close in within a pass or two. Then the extreme
+  // penalty, which fixes the fewest (most) segments but minimises the energy among them only to its
+  // rounding: a bracket, never an answer.
   for (const bool fewest : {true, false}) {
     std::optional<PenalisedPath>& side = fewest ? low : high;
-    if (side) continue;
-    Result<PenalisedPath> r = run(fewest ? extreme : -extreme);
-    if (!r) return r.error();
-    if (r->count < 0 || (fewest ? r->count >= q : r->count <= q)) return false;
-    side = std::move(r).value();
+    for (int probe = 0; !side && probe < 3 && passes < kMaxWalkPasses; ++probe) {
+      const bool last = probe == 2 || lambdas.size() < 2;
+      const double spread =
+          lambdas.empty() ? 0.0 : (lambdas.back() - lambdas.front()) * (1 << probe);
+      const double lambda = last ? (fewest ? extreme : -extreme)
+                                 : (fewest ? lambdas.back() + spread : lambdas.front() - spread);
+      Result<PenalisedPath> r = run(lambda);
+      if (!r) return r.error();
+      if (r->count < 0) return false;
+      if (fewest ? r->count < q : r->count > q) {
+        if (!last) found.push_back(*r);
+        side = std::move(r).value();
+      } else if (last) {
+        return false;  // q is the fewest (most) segments possible, or beyond
+      } else if (r->count == q) {
+        found.push_back(*r);
+        return true;
+      }
+      if (last) break;
+    }
+    if (!side) return false;
   }
   while (passes < kMaxWalkPasses) {
     const double lambda = (low->energy - high->energy) / (high->count - low->count);
@@ -774,7 +794,9 @@ Result<Segmentation> PinEditSolver::SolveUnchecked(const std::vector<int>& pinne
       // The hull walk of the full search, over the whole take under the new pins, but from the
       // nearest hull points on either side of q that the tables gave (a pass with the extreme
       // penalty where they gave none, as after a base no penalty certified): usually one pass.
-      Result<bool> walked = Walk(d, pc, t.q, t.extreme, found, scratch, sub);
+      std::vector<double> lambdas;
+      for (const Layer& layer : t.layers) lambdas.push_back(layer.lambda);
+      Result<bool> walked = Walk(d, pc, t.q, t.extreme, std::move(lambdas), found, scratch, sub);
       if (!walked) return walked.error();
       if (*walked) {
         answer = certified();
