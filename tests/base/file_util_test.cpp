@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <thread>
 
+#include "tests/support/temp_dir.h"
+
 namespace choros {
 
 TEST(FileUtil, AtomicWriteReplacesAndReadsBack) {
@@ -70,10 +72,7 @@ TEST(FileUtil, RefusesFifosDevicesAndDirectories) {
 namespace {
 
 std::filesystem::path FreshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("choros_file_util_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return choros::testing::MakeTempDir("file_util_" + name);
 }
 
 int CountTemporaryFiles(const std::filesystem::path& dir) {

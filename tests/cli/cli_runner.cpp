@@ -52,11 +52,4 @@ CliRun RunChorosCli(const std::vector<std::string>& args) {
   return RunProcess(std::string(CHOROS_BINARY_DIR) + "/bin/choros-cli", args);
 }
 
-std::string MakeTempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("choros_test_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
-
 }  // namespace choros::testing

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tests/support/shared_data.h"  // SharedDataPath, SharedDataAvailable
+#include "tests/support/temp_dir.h"     // MakeTempDir
 
 namespace choros::testing {
 
@@ -22,8 +23,5 @@ ProcessRun RunProcess(const std::string& program, const std::vector<std::string>
 
 // RunProcess on the built choros-cli.
 CliRun RunChorosCli(const std::vector<std::string>& args);
-
-// A fresh empty folder under the system temp dir for one test.
-std::string MakeTempDir(const std::string& name);
 
 }  // namespace choros::testing

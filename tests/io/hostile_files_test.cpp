@@ -16,16 +16,14 @@
 #include "core/io/clip_io.h"
 #include "core/io/gltf_writer.h"
 #include "tests/io/chain_clip.h"
+#include "tests/support/temp_dir.h"
 
 namespace choros {
 namespace {
 namespace fs = std::filesystem;
 
 std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("choros_hostile_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
+  return choros::testing::MakeTempDir("hostile_" + name);
 }
 
 TEST(HostileFiles, AFifoOrADeviceAsATakeIsRefusedAtOnce) {

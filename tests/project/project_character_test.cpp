@@ -6,16 +6,16 @@
 
 #include "core/base/file_util.h"
 #include "core/project/project.h"
+#include "tests/support/temp_dir.h"
 
 namespace choros {
 namespace {
 namespace fs = std::filesystem;
 
 std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("choros_project_character_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir / "chars");
-  return dir.string();
+  const std::string dir = choros::testing::MakeTempDir("project_character_" + name);
+  fs::create_directories(dir + "/chars");
+  return dir;
 }
 
 Project ProjectWithCharacter(const std::string& dir) {

@@ -9,16 +9,16 @@
 #include <fstream>
 
 #include "core/base/file_util.h"
+#include "tests/support/temp_dir.h"
 
 namespace choros {
 namespace {
 namespace fs = std::filesystem;
 
 std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("choros_project_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir / "takes");
-  return dir.string();
+  const std::string dir = choros::testing::MakeTempDir("project_" + name);
+  fs::create_directories(dir + "/takes");
+  return dir;
 }
 
 Project FullProject(const std::string& dir) {

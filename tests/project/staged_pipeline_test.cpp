@@ -17,6 +17,7 @@
 #include "core/project/pipeline.h"
 #include "core/project/segmentation_cache.h"
 #include "core/sample/sample_dance.h"
+#include "tests/support/temp_dir.h"
 #include "tests/tempo/click_track.h"
 
 namespace choros {
@@ -24,10 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("choros_staged_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
+  return choros::testing::MakeTempDir("staged_" + name);
 }
 
 // The bytes `dance` is written as (with the project's root motion), as choros-cli synth does.

@@ -9,16 +9,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/support/temp_dir.h"
 #include "tests/tempo/click_track.h"
 
 namespace choros::tempo {
 namespace {
 
 std::string TempDir(const std::string &name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("choros_tempo_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
+  return choros::testing::MakeTempDir("tempo_" + name);
 }
 
 std::vector<float> Ramp(size_t n) {
