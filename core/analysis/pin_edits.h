@@ -27,9 +27,10 @@
 // where q wins under the base pins, and near either end of it. A solve tries the middle one, then
 // the others on the side the count moved to; an optimum with q segments from any count's tables
 // answers q. When none has, the hull walk of the full search runs over the whole take under P',
-// started from the nearest counts those optima gave on either side of q (usually one pass, about
-// what a tenth of the full search costs), and when q is not a hull vertex under P' the full search
-// for that count decides (exact, slower). PinEditStats counts each way.
+// started from the nearest counts those optima gave on either side of q (a side they did not give
+// is probed beyond q's penalties; one or two passes of O(n R^2), a few percent of the full search
+// on a 10-minute take), and when q is not a hull vertex under P' (or the walk takes more than 8
+// passes) the full search for that count decides (exact, slower). PinEditStats counts each way.
 //
 // Typical editor use (one solver per take, kept next to its SegmentationProblem): Build once per
 // take after the table (or lazily on the first pin edit); Solve for every edit and every drag
