@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "ui/controllers/character_controller.h"
-#include "ui/controllers/editor_app.h"
+#include "ui/editor_app.h"
 #include "ui/main_window.h"
 
 int main(int argc, char* argv[]) {

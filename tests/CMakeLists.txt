@@ -16,6 +16,10 @@ add_test(NAME Layering.EverySourceIsListed
   COMMAND ${CMAKE_COMMAND} -DROOT_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/source_lists.cmake)
 set_tests_properties(Layering.EverySourceIsListed PROPERTIES LABELS core)
 
+add_test(NAME Layering.UiFoldersFormAOneWayGraph
+  COMMAND ${CMAKE_COMMAND} -DUI_DIR=${PROJECT_SOURCE_DIR}/ui -P ${CMAKE_CURRENT_SOURCE_DIR}/ui_folder_graph.cmake)
+set_tests_properties(Layering.UiFoldersFormAOneWayGraph PROPERTIES LABELS core)
+
 add_test(NAME Style.ClangFormat
   COMMAND ${CMAKE_COMMAND} -DROOT_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/clang_format.cmake)
 set_tests_properties(Style.ClangFormat PROPERTIES LABELS core)

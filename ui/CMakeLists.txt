@@ -8,14 +8,18 @@ set(ui_sources
   commands/document_commands.h
   commands/edit_operations.cpp
   commands/edit_operations.h
+  controllers/analysis_binding.cpp
+  controllers/analysis_binding.h
   controllers/character_controller.cpp
   controllers/character_controller.h
+  controllers/character_retargeter.cpp
+  controllers/character_retargeter.h
   controllers/edit_controller.cpp
   controllers/edit_controller.h
-  controllers/editor_app.cpp
-  controllers/editor_app.h
   controllers/export_controller.cpp
   controllers/export_controller.h
+  controllers/fidelity_meter.cpp
+  controllers/fidelity_meter.h
   controllers/file_controller.cpp
   controllers/file_controller.h
   controllers/language.cpp
@@ -28,28 +32,42 @@ set(ui_sources
   controllers/playback_controller.h
   controllers/project_controller.cpp
   controllers/project_controller.h
-  controllers/project_mapping.cpp
-  controllers/project_mapping.h
+  controllers/quality_binding.cpp
+  controllers/quality_binding.h
+  controllers/recompute_controller.cpp
+  controllers/recompute_controller.h
+  controllers/transport_binding.cpp
+  controllers/transport_binding.h
   controllers/view_controller.cpp
   controllers/view_controller.h
+  controllers/viewport_binding.cpp
+  controllers/viewport_binding.h
+  data/character_dance.h
+  data/core_adapters.cpp
+  data/core_adapters.h
+  data/loaded_character.cpp
+  data/loaded_character.h
+  data/music_data.cpp
+  data/music_data.h
+  data/pattern_palette.cpp
+  data/pattern_palette.h
+  data/quality_adapters.cpp
+  data/quality_adapters.h
+  data/take.h
+  data/view_data.cpp
+  data/view_data.h
   dialogs/export_dialog.cpp
   dialogs/export_dialog.h
-  document.cpp
-  document.h
+  dialogs/joint_map_dialog.cpp
+  dialogs/joint_map_dialog.h
+  document/document.cpp
+  document/document.h
+  document/project_mapping.cpp
+  document/project_mapping.h
+  editor_app.cpp
+  editor_app.h
   main_window.cpp
   main_window.h
-  models/analysis_binding.cpp
-  models/analysis_binding.h
-  models/core_adapters.cpp
-  models/core_adapters.h
-  models/pattern_palette.cpp
-  models/pattern_palette.h
-  models/quality_adapters.cpp
-  models/quality_adapters.h
-  models/quality_binding.cpp
-  models/quality_binding.h
-  models/view_data.cpp
-  models/view_data.h
   util/number_format.cpp
   util/number_format.h
   views/channel_plot.cpp
@@ -64,8 +82,6 @@ set(ui_sources
   views/history_panel.h
   views/inspector.cpp
   views/inspector.h
-  views/joint_map_dialog.cpp
-  views/joint_map_dialog.h
   views/music_track.cpp
   views/music_track.h
   views/plots_view.cpp
@@ -77,6 +93,8 @@ set(ui_sources
   views/spectrum_plot.cpp
   views/spectrum_plot.h
   views/studio_lighting.h
+  views/task_status_widget.cpp
+  views/task_status_widget.h
   views/timeline_view.cpp
   views/timeline_view.h
   views/transport_bar.cpp
@@ -90,26 +108,19 @@ set(ui_sources
   views/viewport_character.cpp
   views/viewport_renderer.cpp
   views/viewport_renderer.h
+  views/viewport_source.h
   workers/background_job.cpp
   workers/background_job.h
   workers/character_loader.cpp
   workers/character_loader.h
-  workers/character_retargeter.cpp
-  workers/character_retargeter.h
   workers/clip_loader.cpp
   workers/clip_loader.h
-  workers/fidelity_meter.cpp
-  workers/fidelity_meter.h
   workers/music_loader.cpp
   workers/music_loader.h
   workers/pipeline_worker.cpp
   workers/pipeline_worker.h
   workers/project_loader.cpp
   workers/project_loader.h
-  workers/recompute_controller.cpp
-  workers/recompute_controller.h
-  workers/task_status_widget.cpp
-  workers/task_status_widget.h
 )
 add_library(choros_ui STATIC ${ui_sources} ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 add_library(choros::ui ALIAS choros_ui)

@@ -21,6 +21,8 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "core/project/staged_pipeline.h"
+#include "ui/controllers/analysis_binding.h"
 #include "ui/controllers/character_controller.h"
 #include "ui/controllers/edit_controller.h"
 #include "ui/controllers/export_controller.h"
@@ -30,22 +32,23 @@
 #include "ui/controllers/music_player.h"
 #include "ui/controllers/playback_controller.h"
 #include "ui/controllers/project_controller.h"
+#include "ui/controllers/quality_binding.h"
+#include "ui/controllers/recompute_controller.h"
+#include "ui/controllers/transport_binding.h"
 #include "ui/controllers/view_controller.h"
-#include "ui/document.h"
-#include "ui/models/analysis_binding.h"
-#include "ui/models/quality_binding.h"
+#include "ui/controllers/viewport_binding.h"
+#include "ui/document/document.h"
 #include "ui/views/graph_view.h"
 #include "ui/views/history_panel.h"
 #include "ui/views/inspector.h"
 #include "ui/views/music_track.h"
 #include "ui/views/plots_view.h"
 #include "ui/views/quality_panel.h"
+#include "ui/views/task_status_widget.h"
 #include "ui/views/timeline_view.h"
 #include "ui/views/transport_bar.h"
 #include "ui/views/transport_icons.h"
 #include "ui/views/viewport.h"
-#include "ui/workers/recompute_controller.h"
-#include "ui/workers/task_status_widget.h"
 
 namespace choros::ui {
 
@@ -102,13 +105,13 @@ void MainWindow::CreateCentralArea() {
   layout->setSpacing(0);
   QString reason;
   if (ProbeOpenGl(&reason)) {
-    viewport_ = new Viewport(document_, central);
+    viewport_ = CreateViewport(document_, central);
     viewport_widget_ = viewport_;
   } else {
     viewport_widget_ = new ViewportMessage(reason, central);
   }
   layout->addWidget(viewport_widget_, 1);
-  transport_ = new TransportBar(document_, playback_, central);
+  transport_ = CreateTransportBar(document_, playback_, central);
   layout->addWidget(transport_);
   setCentralWidget(central);
 }
@@ -301,7 +304,8 @@ void MainWindow::CreateStatusBar() {
   statusBar()->addPermanentWidget(projects_->CreateStatusWidget(statusBar()));
   statusBar()->addPermanentWidget(music_->CreateStatusWidget(statusBar()));
   statusBar()->addPermanentWidget(files_->CreateStatusWidget(statusBar()));
-  statusBar()->addPermanentWidget(new TaskStatusWidget(recompute_, statusBar()));
+  statusBar()->addPermanentWidget(
+      new TaskStatusWidget(recompute_, &TaskStatusWidget::RecomputeCancelTip, statusBar()));
   statusBar()->addPermanentWidget(characters_->CreateStatusWidget(statusBar()));
   // A constant height: messages and the progress widget coming and going must never resize the
   // central viewport (with software OpenGL that costs a full repaint of the window).

@@ -13,13 +13,14 @@
 #include <QUndoStack>
 #include <algorithm>
 
+#include "core/project/staged_pipeline.h"
 #include "tests/ui/test_support.h"
 #include "ui/commands/boundary_limits.h"
 #include "ui/controllers/edit_controller.h"
-#include "ui/document.h"
+#include "ui/controllers/recompute_controller.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
 #include "ui/views/timeline_view.h"
-#include "ui/workers/recompute_controller.h"
 
 #include "core/sample/sample_dance.h"
 

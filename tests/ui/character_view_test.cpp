@@ -16,7 +16,7 @@
 #include "core/retarget/character_mesh.h"
 #include "tests/ui/test_support.h"
 #include "ui/controllers/character_controller.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
 #include "ui/views/viewport.h"
 #include "ui/workers/character_loader.h"
@@ -241,7 +241,7 @@ TEST_F(CharacterView, TheKnightDancesTheSampleAndExports) {
   ASSERT_TRUE(test::WaitUntil(
       [&] { return window_->document()->character_dance().clip != nullptr; }, 60000))
       << window_->document()->character_dance().note.toStdString();
-  const Document::CharacterDance& dance = window_->document()->character_dance();
+  const CharacterDance& dance = window_->document()->character_dance();
   EXPECT_EQ(dance.retargeted_from, window_->document()->displayed_clip());
   EXPECT_EQ(dance.clip->frame_count(), window_->document()->displayed_clip()->frame_count());
   EXPECT_TRUE(window_->characters()->export_action()->isEnabled());

@@ -16,8 +16,8 @@
 #include <QSettings>
 
 #include "tests/ui/test_support.h"
-#include "ui/controllers/editor_app.h"
 #include "ui/controllers/language.h"
+#include "ui/editor_app.h"
 #include "ui/main_window.h"
 #include "ui/views/channel_plot.h"
 #include "ui/views/energy_plot.h"

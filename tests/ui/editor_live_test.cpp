@@ -5,12 +5,13 @@
 #include <QApplication>
 #include <QMouseEvent>
 
+#include "core/project/staged_pipeline.h"
 #include "tests/ui/test_support.h"
-#include "ui/document.h"
+#include "ui/controllers/recompute_controller.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
 #include "ui/views/graph_view.h"
 #include "ui/views/timeline_view.h"
-#include "ui/workers/recompute_controller.h"
 
 namespace choros::ui {
 namespace {

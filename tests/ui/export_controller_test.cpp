@@ -17,11 +17,12 @@
 
 #include "core/io/clip_io.h"
 #include "core/project/pipeline.h"
+#include "core/project/staged_pipeline.h"
 #include "tests/tempo/click_track.h"
 #include "tests/ui/test_support.h"
 #include "ui/controllers/project_controller.h"
 #include "ui/dialogs/export_dialog.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
 
 #include "core/sample/sample_dance.h"
 

@@ -1,4 +1,5 @@
 #include "ui/views/inspector.h"
+#include "core/project/staged_pipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -19,8 +20,8 @@
 #include <string>
 
 #include "tests/ui/views_test_util.h"
-#include "ui/document.h"
-#include "ui/models/analysis_binding.h"
+#include "ui/controllers/analysis_binding.h"
+#include "ui/document/document.h"
 
 namespace choros::ui {
 namespace {

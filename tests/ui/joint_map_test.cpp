@@ -21,9 +21,9 @@
 #include "tests/ui/test_support.h"
 #include "ui/controllers/character_controller.h"
 #include "ui/controllers/project_controller.h"
-#include "ui/controllers/project_mapping.h"
-#include "ui/document.h"
-#include "ui/views/joint_map_dialog.h"
+#include "ui/dialogs/joint_map_dialog.h"
+#include "ui/document/document.h"
+#include "ui/document/project_mapping.h"
 #include "ui/workers/character_loader.h"
 
 namespace choros::ui {

@@ -35,8 +35,8 @@
 #include <string>
 
 #include "tests/ui/test_support.h"
-#include "ui/controllers/editor_app.h"
 #include "ui/controllers/language.h"
+#include "ui/editor_app.h"
 #include "ui/main_window.h"
 #include "ui/views/inspector.h"
 

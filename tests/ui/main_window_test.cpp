@@ -12,13 +12,14 @@
 #include <QSettings>
 #include <QUrl>
 
+#include "core/motion/clip.h"
 #include "tests/ui/test_support.h"
 #include "ui/controllers/file_controller.h"
-#include "ui/document.h"
+#include "ui/controllers/recompute_controller.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
 #include "ui/views/transport_bar.h"
 #include "ui/views/viewport.h"
-#include "ui/workers/recompute_controller.h"
 
 namespace choros::ui {
 namespace {

@@ -28,6 +28,7 @@
 #include <thread>
 
 #include "core/project/pipeline.h"
+#include "core/project/staged_pipeline.h"
 #include "tests/tempo/click_track.h"
 #include "tests/ui/test_support.h"
 #include "ui/controllers/language.h"
@@ -35,15 +36,15 @@
 #include "ui/controllers/music_player.h"
 #include "ui/controllers/playback_controller.h"
 #include "ui/controllers/project_controller.h"
-#include "ui/controllers/project_mapping.h"
-#include "ui/document.h"
+#include "ui/controllers/recompute_controller.h"
+#include "ui/data/core_adapters.h"
+#include "ui/document/document.h"
+#include "ui/document/project_mapping.h"
 #include "ui/main_window.h"
-#include "ui/models/core_adapters.h"
 #include "ui/views/inspector.h"
 #include "ui/views/music_track.h"
 #include "ui/views/timeline_view.h"
 #include "ui/workers/music_loader.h"
-#include "ui/workers/recompute_controller.h"
 
 namespace choros::ui {
 namespace {

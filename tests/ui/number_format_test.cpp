@@ -2,6 +2,7 @@
 // spin boxes, a dot in English; the views re-render when the language switches while running. The
 // graph legend is sized from its (longer) Greek texts.
 #include "ui/util/number_format.h"
+#include "core/motion/clip.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@
 #include "tests/ui/test_support.h"
 #include "tests/ui/views_test_util.h"
 #include "ui/controllers/language.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
 #include "ui/views/graph_view.h"
 #include "ui/views/plots_view.h"

@@ -19,11 +19,12 @@
 #include <QUndoStack>
 #include <QUrl>
 
+#include "core/project/staged_pipeline.h"
 #include "tests/ui/test_support.h"
 #include "ui/commands/document_commands.h"
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/project_controller.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
 
 namespace choros::ui {

@@ -2,6 +2,7 @@
 // serving events while a long segmentation runs, idle solver builds that yield to new requests, and
 // pin edits answered from the segmentation cache.
 #include "ui/workers/pipeline_worker.h"
+#include "core/project/staged_pipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -24,13 +25,13 @@
 
 #include "tests/ui/test_support.h"
 #include "ui/controllers/playback_controller.h"
-#include "ui/document.h"
+#include "ui/controllers/recompute_controller.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
 #include "ui/views/channel_plot.h"
 #include "ui/views/plots_view.h"
+#include "ui/views/task_status_widget.h"
 #include "ui/views/viewport.h"
-#include "ui/workers/recompute_controller.h"
-#include "ui/workers/task_status_widget.h"
 
 #include "core/sample/sample_dance.h"
 #include "tests/support/sample_take.h"
@@ -140,7 +141,7 @@ TEST(PipelineWorker, ErrorsAreReportedWithTheirText) {
 TEST(TaskStatusWidget, ShowsProgressWithoutChangingSize) {
   Document document;
   RecomputeController recompute(&document, nullptr, SlowRunner(600));
-  TaskStatusWidget status(&recompute);
+  TaskStatusWidget status(&recompute, &TaskStatusWidget::RecomputeCancelTip);
   status.show();
   const QSize idle_size = status.size();
   EXPECT_FALSE(status.busy_shown());

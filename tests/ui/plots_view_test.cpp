@@ -16,7 +16,7 @@
 
 #include "tests/ui/test_support.h"
 #include "tests/ui/views_test_util.h"
-#include "ui/models/core_adapters.h"
+#include "ui/data/core_adapters.h"
 #include "ui/views/channel_plot.h"
 #include "ui/views/energy_plot.h"
 #include "ui/views/plots_view_style.h"

@@ -1,6 +1,7 @@
 // Projects in the editor: save / open round trip of the whole document state, errors (corrupt,
 // newer, missing take) that leave the document unchanged, takes that moved, autosave and recovery.
 #include "ui/controllers/project_controller.h"
+#include "core/project/staged_pipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +14,8 @@
 
 #include "tests/ui/test_support.h"
 #include "ui/commands/edit_operations.h"
-#include "ui/controllers/project_mapping.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
+#include "ui/document/project_mapping.h"
 
 namespace choros::ui {
 namespace {

@@ -22,15 +22,16 @@
 #include <cstdio>
 #include <vector>
 
+#include "core/project/staged_pipeline.h"
 #include "tests/ui/test_support.h"
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/project_controller.h"
-#include "ui/controllers/project_mapping.h"
-#include "ui/document.h"
+#include "ui/controllers/recompute_controller.h"
+#include "ui/document/document.h"
+#include "ui/document/project_mapping.h"
 #include "ui/main_window.h"
+#include "ui/views/task_status_widget.h"
 #include "ui/workers/project_loader.h"
-#include "ui/workers/recompute_controller.h"
-#include "ui/workers/task_status_widget.h"
 
 #include "core/io/clip_io.h"
 #include "tests/io/chain_clip.h"

@@ -14,14 +14,15 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include "core/project/staged_pipeline.h"
 #include "tests/ui/test_support.h"
 #include "tests/ui/views_test_util.h"
 #include "ui/controllers/language.h"
-#include "ui/document.h"
-#include "ui/models/quality_binding.h"
+#include "ui/controllers/quality_binding.h"
+#include "ui/controllers/recompute_controller.h"
+#include "ui/document/document.h"
 #include "ui/views/quality_panel.h"
 #include "ui/views/timeline_view.h"
-#include "ui/workers/recompute_controller.h"
 
 #include "core/synthesis/fidelity.h"
 

@@ -9,7 +9,7 @@
 #include <QTemporaryDir>
 
 #include "tests/ui/test_support.h"
-#include "ui/controllers/editor_app.h"
+#include "ui/editor_app.h"
 
 namespace {
 

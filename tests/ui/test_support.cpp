@@ -1,4 +1,5 @@
 #include "tests/ui/test_support.h"
+#include "core/project/staged_pipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -18,8 +19,8 @@
 
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/project_controller.h"
-#include "ui/document.h"
-#include "ui/workers/recompute_controller.h"
+#include "ui/controllers/recompute_controller.h"
+#include "ui/document/document.h"
 
 namespace choros::ui::test {
 

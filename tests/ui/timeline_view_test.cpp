@@ -8,7 +8,7 @@
 #include "tests/analysis/synthetic_dance.h"
 #include "tests/ui/test_support.h"
 #include "tests/ui/views_test_util.h"
-#include "ui/models/core_adapters.h"
+#include "ui/data/core_adapters.h"
 
 namespace choros::ui {
 namespace {

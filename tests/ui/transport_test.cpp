@@ -8,12 +8,13 @@
 #include <QSpinBox>
 #include <QTest>
 
+#include "core/project/staged_pipeline.h"
 #include "tests/ui/test_support.h"
 #include "ui/controllers/playback_controller.h"
-#include "ui/document.h"
+#include "ui/controllers/recompute_controller.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
 #include "ui/views/transport_bar.h"
-#include "ui/workers/recompute_controller.h"
 
 namespace choros::ui {
 namespace {

@@ -10,11 +10,12 @@
 #include <QUndoView>
 #include <functional>
 
+#include "core/project/staged_pipeline.h"
 #include "tests/ui/test_support.h"
 #include "ui/commands/edit_operations.h"
 #include "ui/controllers/edit_controller.h"
-#include "ui/controllers/project_mapping.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
+#include "ui/document/project_mapping.h"
 #include "ui/main_window.h"
 #include "ui/views/inspector.h"
 #include "ui/views/timeline_view.h"

@@ -9,7 +9,8 @@
 #include <new>
 
 #include "tests/ui/test_support.h"
-#include "ui/document.h"
+#include "ui/controllers/viewport_binding.h"
+#include "ui/document/document.h"
 #include "ui/views/viewport.h"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -61,7 +62,9 @@ class PoisonedOnRelease {
 
 TEST(ViewportClipLifetime, ReplacingTheTakesNeverReadsTheFreedClip) {
   Document document;
-  Viewport viewport(&document);
+  ViewportBinding source(&document);
+  Viewport viewport(&source);
+  source.Connect(&viewport);
   viewport.resize(640, 480);
   PoisonedOnRelease first(Clip(*test::MakeSwingClip(90)));
   document.ResetTakes(Take{QString(), first.Take()});

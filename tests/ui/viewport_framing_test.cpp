@@ -12,9 +12,10 @@
 #include <QTimer>
 #include <QWheelEvent>
 
+#include "core/motion/clip.h"
 #include "tests/ui/test_support.h"
 #include "ui/controllers/export_controller.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
 #include "ui/views/viewport.h"
 

@@ -4,9 +4,11 @@
 #include <QtMath>
 #include <algorithm>
 
+#include "core/project/staged_pipeline.h"
 #include "tests/ui/test_support.h"
-#include "ui/document.h"
-#include "ui/models/pattern_palette.h"
+#include "ui/controllers/viewport_binding.h"
+#include "ui/data/pattern_palette.h"
+#include "ui/document/document.h"
 #include "ui/views/viewport.h"
 #include "ui/views/viewport_camera.h"
 
@@ -71,7 +73,9 @@ TEST(OrbitCamera, ZoomAndOrbitStayInRange) {
 
 TEST(Viewport, HudNamesTakePatternAndFrame) {
   Document document;
-  Viewport viewport(&document);
+  ViewportBinding source(&document);
+  Viewport viewport(&source);
+  source.Connect(&viewport);
   viewport.resize(640, 480);
   document.ResetTakes(Take{QString(), test::MakeSwingClip(90, 30.0, "waltz")});
   PipelineResult result;
@@ -89,7 +93,9 @@ TEST(Viewport, HudNamesTakePatternAndFrame) {
 // The HUD's pattern swatch has the pattern's colour on the timeline and in the graph.
 TEST(Viewport, HudSwatchHasThePatternColor) {
   Document document;
-  Viewport viewport(&document);
+  ViewportBinding source(&document);
+  Viewport viewport(&source);
+  source.Connect(&viewport);
   viewport.resize(640, 480);
   viewport.show();
   document.ResetTakes(Take{QString(), test::MakeSwingClip(90, 30.0, "waltz")});
@@ -117,7 +123,9 @@ TEST(Viewport, HudSwatchHasThePatternColor) {
 
 TEST(Viewport, RepaintsWhenTheFrameChanges) {
   Document document;
-  Viewport viewport(&document);
+  ViewportBinding source(&document);
+  Viewport viewport(&source);
+  source.Connect(&viewport);
   viewport.resize(640, 480);
   viewport.show();
   document.ResetTakes(Take{QString(), test::MakeSwingClip(90)});
@@ -130,7 +138,9 @@ TEST(Viewport, RepaintsWhenTheFrameChanges) {
 
 TEST(Viewport, ShowsAMessageOrTheSceneNeverNothing) {
   Document document;
-  Viewport viewport(&document);
+  ViewportBinding source(&document);
+  Viewport viewport(&source);
+  source.Connect(&viewport);
   viewport.resize(400, 300);
   viewport.show();
   test::Pump(100);

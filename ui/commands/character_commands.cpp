@@ -1,5 +1,7 @@
 #include "ui/commands/character_commands.h"
 
+#include "ui/document/document.h"
+
 namespace choros::ui {
 
 SetCharacterCommand::SetCharacterCommand(Document* document,

@@ -3,16 +3,18 @@
 // through its setters, so the project counts as changed until it is saved (or the edit undone).
 #pragma once
 
+#include <QString>
 #include <QUndoCommand>
 #include <memory>
 
-#include "ui/document.h"
-
 namespace choros {
-struct JointMap;
+struct JointMap;  // core/retarget/joint_map.h
 }  // namespace choros
 
 namespace choros::ui {
+
+class Document;
+struct LoadedCharacter;  // ui/data/loaded_character.h
 
 // Replaces the character and its joint map (null character: unloaded; null map: automatic).
 class SetCharacterCommand : public QUndoCommand {

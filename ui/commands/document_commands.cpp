@@ -4,6 +4,9 @@
 #include <QDateTime>
 #include <QFileInfo>
 
+#include "core/motion/clip.h"
+#include "ui/document/document.h"
+
 namespace choros::ui {
 
 SetSettingsCommand::SetSettingsCommand(Document* document, PipelineSettings settings,

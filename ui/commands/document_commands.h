@@ -6,12 +6,20 @@
 // The edit operations in edit_operations.h compute the new state and push these commands.
 #pragma once
 
+#include <QString>
 #include <QUndoCommand>
 #include <vector>
 
-#include "ui/document.h"
+#include "core/project/settings.h"
+#include "ui/data/take.h"
+
+namespace choros {
+enum class PipelineStage;  // core/project/staged_pipeline.h
+}  // namespace choros
 
 namespace choros::ui {
+
+class Document;
 
 // Ids for QUndoCommand::id(); commands with the same id and merge key merge.
 enum CommandId {

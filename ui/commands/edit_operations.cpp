@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <memory>
 
+#include "core/project/staged_pipeline.h"
 #include "ui/commands/boundary_limits.h"
 #include "ui/commands/document_commands.h"
+#include "ui/document/document.h"
 
 namespace choros::ui {
 namespace {

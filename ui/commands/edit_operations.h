@@ -10,9 +10,15 @@
 #include <vector>
 
 #include "core/project/settings.h"
-#include "ui/document.h"
+#include "ui/data/take.h"
+
+namespace choros {
+enum class PipelineStage;  // core/project/staged_pipeline.h
+}  // namespace choros
 
 namespace choros::ui {
+
+class Document;
 
 // A boundary as it was when a drag began. Every position of the drag is computed from this state,
 // so re-optimised results landing mid-drag never change which boundary is dragged or its limits.

@@ -10,12 +10,12 @@
 #include "core/base/task.h"
 #include "core/retarget/character_export.h"
 #include "ui/commands/character_commands.h"
-#include "ui/document.h"
-#include "ui/views/joint_map_dialog.h"
+#include "ui/controllers/character_retargeter.h"
+#include "ui/dialogs/joint_map_dialog.h"
+#include "ui/document/document.h"
+#include "ui/views/task_status_widget.h"
 #include "ui/views/viewport.h"
 #include "ui/workers/character_loader.h"
-#include "ui/workers/character_retargeter.h"
-#include "ui/workers/task_status_widget.h"
 
 namespace choros::ui {
 

@@ -7,9 +7,10 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "core/project/staged_pipeline.h"
 #include "ui/commands/edit_operations.h"
-#include "ui/document.h"
-#include "ui/models/core_adapters.h"
+#include "ui/data/core_adapters.h"
+#include "ui/document/document.h"
 #include "ui/views/inspector.h"
 #include "ui/views/timeline_view.h"
 

@@ -19,8 +19,9 @@
 
 #include "core/io/clip_io.h"
 #include "core/project/pipeline.h"
+#include "core/project/staged_pipeline.h"
 #include "ui/commands/edit_operations.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
 
 namespace choros::ui {
 namespace {

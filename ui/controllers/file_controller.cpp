@@ -8,12 +8,13 @@
 #include <QSettings>
 #include <memory>
 
+#include "core/project/staged_pipeline.h"
 #include "ui/commands/edit_operations.h"
 #include "ui/controllers/project_controller.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
+#include "ui/views/task_status_widget.h"
 #include "ui/views/transport_icons.h"
 #include "ui/workers/clip_loader.h"
-#include "ui/workers/task_status_widget.h"
 
 #include "core/io/clip_io.h"
 #include "core/sample/sample_dance.h"

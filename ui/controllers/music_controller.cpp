@@ -9,13 +9,14 @@
 #include <memory>
 #include <optional>
 
+#include "core/project/staged_pipeline.h"
 #include "ui/commands/edit_operations.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
 #include "ui/util/number_format.h"
 #include "ui/views/inspector.h"
 #include "ui/views/music_track.h"
+#include "ui/views/task_status_widget.h"
 #include "ui/workers/music_loader.h"
-#include "ui/workers/task_status_widget.h"
 
 namespace choros::ui {
 namespace {

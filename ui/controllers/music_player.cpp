@@ -9,8 +9,9 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/motion/clip.h"
 #include "ui/controllers/playback_controller.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
 #include "ui/workers/music_loader.h"
 
 namespace choros::ui {

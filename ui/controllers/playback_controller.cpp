@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ui/document.h"
+#include "core/motion/clip.h"
+#include "ui/document/document.h"
 #include "ui/views/transport_icons.h"
 
 namespace choros::ui {

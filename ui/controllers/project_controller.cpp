@@ -9,10 +9,11 @@
 #include <QUndoStack>
 
 #include "core/io/clip_io.h"
-#include "ui/controllers/project_mapping.h"
-#include "ui/document.h"
+#include "core/project/staged_pipeline.h"
+#include "ui/document/document.h"
+#include "ui/document/project_mapping.h"
+#include "ui/views/task_status_widget.h"
 #include "ui/workers/project_loader.h"
-#include "ui/workers/task_status_widget.h"
 
 namespace choros::ui {
 namespace {

@@ -6,7 +6,8 @@
 #include <QSettings>
 #include <QSignalBlocker>
 
-#include "ui/document.h"
+#include "core/project/staged_pipeline.h"
+#include "ui/document/document.h"
 #include "ui/views/viewport.h"
 
 namespace choros::ui {

@@ -11,7 +11,7 @@
 #include <QValueAxis>
 #include <algorithm>
 
-#include "ui/models/pattern_palette.h"
+#include "ui/data/pattern_palette.h"
 #include "ui/util/number_format.h"
 #include "ui/views/plots_view_style.h"
 

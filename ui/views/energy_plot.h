@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "ui/models/view_data.h"
+#include "ui/data/view_data.h"
 
 class QChart;
 

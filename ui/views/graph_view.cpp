@@ -18,7 +18,7 @@
 #include <numbers>
 #include <utility>
 
-#include "ui/models/pattern_palette.h"
+#include "ui/data/pattern_palette.h"
 #include "ui/util/number_format.h"
 
 namespace choros::ui {

@@ -14,7 +14,7 @@
 #include <QString>
 #include <vector>
 
-#include "ui/models/view_data.h"
+#include "ui/data/view_data.h"
 
 namespace choros::ui {
 

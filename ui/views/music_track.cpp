@@ -9,9 +9,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/project/music_analysis_cache.h"
+#include "ui/data/music_data.h"
 #include "ui/util/number_format.h"
 #include "ui/views/timeline_view.h"
-#include "ui/workers/music_loader.h"
 
 namespace choros::ui {
 namespace {

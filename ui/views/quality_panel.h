@@ -6,7 +6,7 @@
 
 #include <QWidget>
 
-#include "ui/models/view_data.h"
+#include "ui/data/view_data.h"
 
 class QFormLayout;
 class QLabel;

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "ui/models/view_data.h"
+#include "ui/data/view_data.h"
 
 class QCategoryAxis;
 class QChart;

@@ -12,7 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ui/models/pattern_palette.h"
+#include "ui/data/pattern_palette.h"
 #include "ui/util/number_format.h"
 
 namespace choros::ui {

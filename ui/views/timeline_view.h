@@ -22,7 +22,7 @@
 #include <optional>
 #include <vector>
 
-#include "ui/models/view_data.h"
+#include "ui/data/view_data.h"
 
 namespace choros::ui {
 

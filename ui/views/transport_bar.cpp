@@ -12,8 +12,6 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "ui/controllers/playback_controller.h"
-#include "ui/document.h"
 #include "ui/util/number_format.h"
 
 namespace choros::ui {
@@ -23,8 +21,9 @@ QString SpeedText(double speed) { return QStringLiteral("%1×").arg(FormatSignif
 
 }  // namespace
 
-TransportBar::TransportBar(Document* document, PlaybackController* playback, QWidget* parent)
-    : QWidget(parent), document_(document), playback_(playback) {
+TransportBar::TransportBar(const TransportActions& actions,
+                           const std::vector<double>& speed_presets, QWidget* parent)
+    : QWidget(parent) {
   setObjectName(QStringLiteral("transportBar"));
   // Two rows: the frame slider alone across the whole width, the controls below it. On one row the
   // controls (about 600 px) left the slider a stub once the docks narrowed the central area.
@@ -39,13 +38,13 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   layout->setSpacing(4);
   rows->addLayout(layout);
 
-  layout->addWidget(AddButton(playback_->to_start_action()));
-  layout->addWidget(AddButton(playback_->step_back_action()));
-  QToolButton* play = AddButton(playback_->play_pause_action());
+  layout->addWidget(AddButton(actions.to_start));
+  layout->addWidget(AddButton(actions.step_back));
+  QToolButton* play = AddButton(actions.play_pause);
   play->setIconSize(QSize(26, 26));
   layout->addWidget(play);
-  layout->addWidget(AddButton(playback_->step_forward_action()));
-  layout->addWidget(AddButton(playback_->to_end_action()));
+  layout->addWidget(AddButton(actions.step_forward));
+  layout->addWidget(AddButton(actions.to_end));
   layout->addSpacing(12);
 
   // Fixed sizes for everything that changes while playing: a widget whose size may change makes
@@ -75,11 +74,11 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
   layout->addWidget(time_label_);
   layout->addStretch(1);
 
-  layout->addWidget(AddButton(playback_->loop_action()));
+  layout->addWidget(AddButton(actions.loop));
   speed_box_ = new QComboBox(this);
   speed_box_->setObjectName(QStringLiteral("speedBox"));
   speed_box_->setFocusPolicy(Qt::NoFocus);
-  for (const double speed : PlaybackController::SpeedPresets()) {
+  for (const double speed : speed_presets) {
     speed_box_->addItem(SpeedText(speed), speed);
   }
   speed_box_->setCurrentIndex(speed_box_->findData(1.0));
@@ -90,17 +89,12 @@ TransportBar::TransportBar(Document* document, PlaybackController* playback, QWi
       rate_label_->sizeHint().height());
   layout->addWidget(rate_label_);
 
-  connect(slider_, &QSlider::valueChanged, document_, &Document::SetCurrentFrame);
-  connect(frame_box_, qOverload<int>(&QSpinBox::valueChanged), document_,
-          &Document::SetCurrentFrame);
+  connect(slider_, &QSlider::valueChanged, this, &TransportBar::frameRequested);
+  connect(frame_box_, qOverload<int>(&QSpinBox::valueChanged), this, &TransportBar::frameRequested);
   connect(speed_box_, qOverload<int>(&QComboBox::currentIndexChanged), this,
-          [this](int index) { playback_->SetSpeed(speed_box_->itemData(index).toDouble()); });
-  connect(document_, &Document::displayedClipChanged, this, &TransportBar::OnClipChanged);
-  connect(document_, &Document::currentFrameChanged, this, &TransportBar::OnFrameChanged);
-  connect(playback_, &PlaybackController::rateChanged, this, &TransportBar::OnRateChanged);
-  connect(playback_, &PlaybackController::playingChanged, this, &TransportBar::OnRateChanged);
-  OnClipChanged();
-  OnRateChanged();
+          [this](int index) { emit speedChosen(speed_box_->itemData(index).toDouble()); });
+  SetClip(0, 0.0, 0);
+  ShowRate();
   Retranslate();
 }
 
@@ -113,33 +107,46 @@ QToolButton* TransportBar::AddButton(QAction* action) {
   return button;
 }
 
-void TransportBar::OnClipChanged() {
-  const int count = document_->frame_count();
+void TransportBar::SetClip(int frame_count, double frame_rate_hz, int current_frame) {
+  frame_count_ = frame_count;
+  frame_rate_hz_ = frame_rate_hz;
+  const int count = frame_count_;
   const QSignalBlocker block_slider(slider_);
   const QSignalBlocker block_box(frame_box_);
   slider_->setRange(0, std::max(0, count - 1));
   frame_box_->setRange(0, std::max(0, count - 1));
   total_label_->setText(QStringLiteral("/ %1").arg(count));
   setEnabled(count > 0);
-  OnFrameChanged(document_->current_frame());
+  SetFrame(current_frame);
 }
 
-void TransportBar::OnFrameChanged(int frame) {
+void TransportBar::SetFrame(int frame) {
+  frame_ = frame;
   {
     const QSignalBlocker block_slider(slider_);
     const QSignalBlocker block_box(frame_box_);
     slider_->setValue(frame);
     frame_box_->setValue(frame);
   }
-  const double fps = document_->frame_rate_hz();
-  time_label_->setText(
-      tr("%1 / %2 s")
-          .arg(FormatFixed(frame / fps, 2), FormatFixed(document_->frame_count() / fps, 2)));
+  ShowTime();
 }
 
-void TransportBar::OnRateChanged() {
-  const double rate = playback_->rate();
-  const bool show = playback_->playing() && (playback_->shuttle() != 1 || rate < 0);
+void TransportBar::SetRate(double rate, bool playing, int shuttle) {
+  rate_ = rate;
+  playing_ = playing;
+  shuttle_ = shuttle;
+  ShowRate();
+}
+
+void TransportBar::ShowTime() {
+  const double fps = frame_rate_hz_ > 0.0 ? frame_rate_hz_ : 1.0;  // no clip: 0 frames anyway
+  time_label_->setText(
+      tr("%1 / %2 s").arg(FormatFixed(frame_ / fps, 2), FormatFixed(frame_count_ / fps, 2)));
+}
+
+void TransportBar::ShowRate() {
+  const double rate = rate_;
+  const bool show = playing_ && (shuttle_ != 1 || rate < 0);
   rate_label_->setText(show ? QStringLiteral("%1%2×").arg(rate < 0 ? "◀ " : "▶ ",
                                                           FormatSignificant(std::abs(rate), 6))
                             : QString());
@@ -162,8 +169,8 @@ void TransportBar::changeEvent(QEvent* event) {
     for (int i = 0; i < speed_box_->count(); ++i) {
       speed_box_->setItemText(i, SpeedText(speed_box_->itemData(i).toDouble()));
     }
-    OnFrameChanged(document_->current_frame());
-    OnRateChanged();
+    ShowTime();
+    ShowRate();
   }
   QWidget::changeEvent(event);
 }

@@ -19,8 +19,7 @@
 #include <cmath>
 #include <iterator>
 
-#include "ui/document.h"
-#include "ui/models/pattern_palette.h"
+#include "ui/data/pattern_palette.h"
 #include "ui/util/number_format.h"
 #include "ui/views/character_renderer.h"
 #include "ui/views/viewport_renderer.h"
@@ -189,20 +188,13 @@ BodySide SideOfJoint(const std::string& name) {
   return BodySide::kCenter;
 }
 
-Viewport::Viewport(Document* document, QWidget* parent) : QWidget(parent), document_(document) {
+Viewport::Viewport(ViewportSource* source, QWidget* parent) : QWidget(parent), source_(source) {
   setAttribute(Qt::WA_OpaquePaintEvent);  // every pixel is painted (scene or message)
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
   setMouseTracking(false);
   setObjectName(QStringLiteral("viewport"));
   CreateActions();
-  connect(document_, &Document::displayedClipChanged, this, &Viewport::OnClipChanged);
-  connect(document_, &Document::currentFrameChanged, this, &Viewport::OnFrameChanged);
-  connect(document_, &Document::resultChanged, this, qOverload<>(&Viewport::update));
-  connect(document_, &Document::selectedJointChanged, this, qOverload<>(&Viewport::update));
-  connect(this, &Viewport::jointPicked, document_, &Document::SetSelectedJoint);
-  connect(document_, &Document::characterChanged, this, &Viewport::OnCharacterChanged);
-  connect(document_, &Document::characterDanceChanged, this, &Viewport::OnCharacterDanceChanged);
   OnClipChanged();
   OnCharacterChanged();
 }
@@ -276,8 +268,8 @@ void Viewport::SetShowTrajectory(bool show) {
 }
 
 void Viewport::OnClipChanged() {
-  const Clip* clip = document_->displayed_clip();
-  // clip_ may be gone already (Document::ReplaceTakes frees the old takes before it signals), so
+  const Clip* clip = source_->displayed_clip();
+  // clip_ may be gone already (the document frees the old takes before it signals), so
   // the rig shown last is compared by its remembered joint count, never through clip_.
   const bool same_rig = clip != nullptr && clip->skeleton.joint_count() == shown_joint_count_;
   clip_ = clip;
@@ -319,8 +311,8 @@ void Viewport::OnClipChanged() {
   UpdatePose();
   // A new rig, a switch between the take and the dance (which travels elsewhere), or a dancer a
   // recompute moved out of sight: frame the dancer. Otherwise the user's view stays as it is.
-  const bool switched = document_->showing_dance() != showed_dance_;
-  showed_dance_ = document_->showing_dance();
+  const bool switched = source_->showing_dance() != showed_dance_;
+  showed_dance_ = source_->showing_dance();
   if (!same_rig || switched || DancerOutOfView()) FrameDancer();
   update();
 }
@@ -343,7 +335,7 @@ void Viewport::OnFrameChanged() {
 void Viewport::UpdatePose() {
   pose_valid_ = false;
   if (clip_ == nullptr || clip_->frame_count() == 0) return;
-  const int frame = std::clamp(document_->current_frame(), 0, clip_->frame_count() - 1);
+  const int frame = std::clamp(source_->current_frame(), 0, clip_->frame_count() - 1);
   ComputeWorldPose(clip_->skeleton, clip_->values.row(frame), pose_);
   pose_valid_ = true;
   UpdateCharacterPose();
@@ -385,7 +377,7 @@ void Viewport::FrameDancer() {
   // With a character beside the dancer, the pair is centred.
   QVector3D middle = root;
   float radius = extent_ * 1.05f;
-  if (document_->character() != nullptr && !character_overlaid_ && !character_world_.empty()) {
+  if (source_->character() != nullptr && !character_overlaid_ && !character_world_.empty()) {
     const Eigen::Matrix4d& character_root = character_world_[0];
     const QVector3D other = CharacterModel().map(QVector3D(
         static_cast<float>(character_root(0, 3)), static_cast<float>(character_root(1, 3)),
@@ -402,7 +394,7 @@ void Viewport::FrameDancer() {
 
 void Viewport::FrameSelected() {
   if (!pose_valid_) return;
-  const int joint = document_->selected_joint();
+  const int joint = source_->selected_joint();
   if (joint >= 0 && joint < pose_.positions.cols()) {
     // Centred on the joint, far enough out that the whole body stays in view.
     const Eigen::Vector3d centre = pose_.positions.col(joint);
@@ -558,7 +550,7 @@ void Viewport::PaintScene(const QSize& size_px) {
     }
     // Frames up to the current one solid, the rest faint.
     const auto split =
-        std::upper_bound(path_frames_.begin(), path_frames_.end(), document_->current_frame());
+        std::upper_bound(path_frames_.begin(), path_frames_.end(), source_->current_frame());
     renderer_->DrawPath(static_cast<int>(split - path_frames_.begin()) - 1, 0.30f / 0.85f);
   }
 
@@ -569,7 +561,7 @@ void Viewport::PaintScene(const QSize& size_px) {
 
 void Viewport::PaintSkeleton(bool x_ray) {
   const Skeleton& skeleton = clip_->skeleton;
-  const int selected = document_->selected_joint();
+  const int selected = source_->selected_joint();
   const float bone_radius = extent_ * 0.019f;
   const float joint_radius = extent_ * 0.027f;
   std::vector<ShadedCapsule> bones;
@@ -604,21 +596,21 @@ void Viewport::PaintSkeleton(bool x_ray) {
 }
 
 QColor Viewport::HudPatternColor() const {
-  const int pattern = document_->current_pattern();
+  const int pattern = source_->current_pattern();
   return pattern >= 0 ? PatternColor(pattern) : QColor(170, 170, 175);
 }
 
 QStringList Viewport::HudLines() const {
   QStringList lines;
   if (clip_ == nullptr) return lines;
-  if (document_->showing_dance()) {
+  if (source_->showing_dance()) {
     lines << tr("Synthesised dance");
   } else {
-    lines << document_->TakeName(document_->current_take());
+    lines << source_->current_take_name();
   }
-  const int pattern = document_->current_pattern();
+  const int pattern = source_->current_pattern();
   lines << (pattern >= 0 ? tr("Pattern %1").arg(pattern) : tr("Pattern –"));
-  const int frame = document_->current_frame();
+  const int frame = source_->current_frame();
   const double fps = clip_->frame_rate_hz;
   lines << tr("Frame %1 / %2").arg(frame).arg(clip_->frame_count());
   lines << tr("%1 s · %2 fps")
@@ -829,7 +821,7 @@ void Viewport::wheelEvent(QWheelEvent* event) {
   const int delta = angle.y() != 0 ? angle.y() : angle.x();
   if (event->modifiers() & Qt::AltModifier) {
     const int frames = delta > 0 ? -1 : (delta < 0 ? 1 : 0);
-    document_->SetCurrentFrame(document_->current_frame() + frames);
+    emit frameRequested(source_->current_frame() + frames);
   } else {
     camera_.Zoom(static_cast<float>(delta) / 120.0f);
     update();

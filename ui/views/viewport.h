@@ -26,6 +26,7 @@
 
 #include "core/motion/kinematics.h"
 #include "ui/views/viewport_camera.h"
+#include "ui/views/viewport_source.h"
 
 class QAction;
 class QOffscreenSurface;
@@ -35,7 +36,6 @@ class QOpenGLFramebufferObject;
 namespace choros::ui {
 
 class CharacterRenderer;
-class Document;
 class ViewportRenderer;
 
 enum class NavigationStyle { kBlender, kMaya };
@@ -60,7 +60,9 @@ class Viewport : public QWidget {
   Q_OBJECT
 
  public:
-  explicit Viewport(Document* document, QWidget* parent = nullptr);
+  // Shows what `source` (which must outlive the viewport) answers; it reads the source again when
+  // told of a change (OnClipChanged, OnFrameChanged, ...) and on every paint.
+  explicit Viewport(ViewportSource* source, QWidget* parent = nullptr);
   ~Viewport() override;
 
   [[nodiscard]] const OrbitCamera& camera() const { return camera_; }
@@ -70,8 +72,8 @@ class Viewport : public QWidget {
   void SetFollowRoot(bool follow);
   void SetShowTrajectory(bool show);
   [[nodiscard]] bool show_trajectory() const { return show_trajectory_; }
-  // The loaded character (Document::character()): drawn skinned beside the source dancer, or on
-  // it when overlaid; its own skeleton drawn over the mesh when asked (viewport_character.cpp).
+  // The loaded character (ViewportSource::character()): drawn skinned beside the source dancer, or
+  // on it when overlaid; its own skeleton drawn over the mesh when asked (viewport_character.cpp).
   void SetShowCharacterSkeleton(bool show);
   [[nodiscard]] bool show_character_skeleton() const { return show_character_skeleton_; }
   void SetCharacterOverlaid(bool overlaid);
@@ -113,8 +115,17 @@ class Viewport : public QWidget {
   void FrameDancer();
   void ApplyPreset(choros::ui::CameraPreset preset);
 
+  // The source's changes: a new displayed clip, playhead, character or retargeted dance (a new
+  // selection or result only needs update()).
+  void OnClipChanged();
+  void OnFrameChanged();
+  void OnCharacterChanged();
+  void OnCharacterDanceChanged();
+
  signals:
   void jointPicked(int joint);
+  // Alt+wheel: the frame the user scrubbed to (not clamped).
+  void frameRequested(int frame);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -128,18 +139,14 @@ class Viewport : public QWidget {
   enum class Drag { kNone, kOrbit, kPan, kZoom };
   void CreateActions();
   void RetranslateActions();  // the camera actions' texts (the HUD calls tr() when painted)
-  void OnClipChanged();
-  void OnFrameChanged();
   void UpdatePose();
   // Creates the context, surface and renderer on first use; false (and gl_error_) if impossible.
   bool EnsureGl();
   // The scene rendered at the widget's size in device pixels, or a null image.
   QImage RenderScene();
   void PaintScene(const QSize& size_px);
-  void OnCharacterChanged();
-  void OnCharacterDanceChanged();
   void UpdateCharacterPose();
-  // The document's retargeted dance when it belongs to the displayed clip, else null.
+  // The source's retargeted dance when it belongs to the displayed clip, else null.
   [[nodiscard]] const Clip* CharacterDanceClip() const;
   void PaintCharacter();
   void PaintSkeleton(bool x_ray);
@@ -150,7 +157,7 @@ class Viewport : public QWidget {
   [[nodiscard]] QPointF Project(const QVector3D& world) const;
   [[nodiscard]] int PickJoint(const QPoint& position_px) const;
 
-  Document* document_;
+  ViewportSource* source_;
   std::unique_ptr<ViewportRenderer> renderer_;
   std::unique_ptr<CharacterRenderer> character_renderer_;
   OrbitCamera camera_;
@@ -170,8 +177,8 @@ class Viewport : public QWidget {
   QImage frame_;                                        // the read-back scene, reused
   int paint_count_ = 0;
 
-  // Per displayed clip. clip_ is the document's and valid only until its next
-  // displayedClipChanged; shown_joint_count_ is its rig's joint count (-1 = none), kept by value.
+  // Per displayed clip. clip_ is the source's and valid only until the next OnClipChanged;
+  // shown_joint_count_ is its rig's joint count (-1 = none), kept by value.
   const Clip* clip_ = nullptr;
   int shown_joint_count_ = -1;
   std::vector<BodySide> sides_;

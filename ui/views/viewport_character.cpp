@@ -6,11 +6,11 @@
 
 #include "core/retarget/character_mesh.h"
 #include "core/retarget/retarget.h"
-#include "ui/document.h"
+#include "ui/data/character_dance.h"
+#include "ui/data/loaded_character.h"
 #include "ui/views/character_renderer.h"
 #include "ui/views/viewport.h"
 #include "ui/views/viewport_renderer.h"
-#include "ui/workers/character_loader.h"
 
 namespace choros::ui {
 namespace {
@@ -32,7 +32,7 @@ void Viewport::SetShowCharacterSkeleton(bool show) {
 
 void Viewport::SetCharacterOverlaid(bool overlaid) {
   character_overlaid_ = overlaid;
-  if (document_->character() != nullptr) FrameDancer();
+  if (source_->character() != nullptr) FrameDancer();
   update();
 }
 
@@ -41,13 +41,13 @@ void Viewport::OnCharacterChanged() {
   character_error_.clear();
   character_world_.clear();
   UpdateCharacterPose();
-  if (document_->character() != nullptr) FrameDancer();
+  if (source_->character() != nullptr) FrameDancer();
   update();
 }
 
 const Clip* Viewport::CharacterDanceClip() const {
-  const Document::CharacterDance& dance = document_->character_dance();
-  const std::shared_ptr<const LoadedCharacter>& loaded = document_->character();
+  const CharacterDance& dance = source_->character_dance();
+  const std::shared_ptr<const LoadedCharacter>& loaded = source_->character();
   if (loaded == nullptr || dance.clip == nullptr || clip_ == nullptr ||
       dance.retargeted_from != clip_ || dance.clip->frame_count() != clip_->frame_count()) {
     return nullptr;
@@ -61,7 +61,7 @@ void Viewport::OnCharacterDanceChanged() {
   if (const Clip* dance = CharacterDanceClip()) {
     // The centre of the character's path: where its joints are on average, over up to 200 frames
     // (its root may stay on the floor while the hips travel).
-    const Character& character = document_->character()->character;
+    const Character& character = source_->character()->character;
     const int step = std::max(1, dance->frame_count() / 200);
     QVector3D sum;
     int count = 0;
@@ -80,13 +80,13 @@ void Viewport::OnCharacterDanceChanged() {
 }
 
 void Viewport::UpdateCharacterPose() {
-  const std::shared_ptr<const LoadedCharacter>& loaded = document_->character();
+  const std::shared_ptr<const LoadedCharacter>& loaded = source_->character();
   if (loaded == nullptr) {
     character_world_.clear();
     return;
   }
   if (const Clip* dance = CharacterDanceClip()) {
-    const int frame = std::clamp(document_->current_frame(), 0, dance->frame_count() - 1);
+    const int frame = std::clamp(source_->current_frame(), 0, dance->frame_count() - 1);
     Result<std::vector<JointLocalTransform>> pose =
         CharacterLocalPose(loaded->character, *dance, frame);
     if (pose.ok()) {
@@ -100,7 +100,7 @@ void Viewport::UpdateCharacterPose() {
 
 QMatrix4x4 Viewport::CharacterModel() const {
   QMatrix4x4 model;
-  const std::shared_ptr<const LoadedCharacter>& loaded = document_->character();
+  const std::shared_ptr<const LoadedCharacter>& loaded = source_->character();
   if (loaded == nullptr || !pose_valid_) return model;
   // Beside the dancer: a body width (about 0.6 of the height, arms included) to its +X side.
   const float beside = character_overlaid_ ? 0.0f : extent_ * 0.6f;
@@ -130,7 +130,7 @@ QMatrix4x4 Viewport::CharacterModel() const {
 }
 
 QPointF Viewport::CharacterScreenCenter() const {
-  const std::shared_ptr<const LoadedCharacter>& loaded = document_->character();
+  const std::shared_ptr<const LoadedCharacter>& loaded = source_->character();
   if (loaded == nullptr) return QPointF(-1, -1);
   if (character_world_.empty()) return QPointF(-1, -1);
   const QVector3D root = Translation(character_world_[0]);
@@ -139,11 +139,11 @@ QPointF Viewport::CharacterScreenCenter() const {
 }
 
 QString Viewport::CharacterHudLine() const {
-  const std::shared_ptr<const LoadedCharacter>& loaded = document_->character();
+  const std::shared_ptr<const LoadedCharacter>& loaded = source_->character();
   if (loaded == nullptr) return {};
   QString line = CharacterDanceClip() != nullptr ? tr("%1 · dancing").arg(loaded->name())
                                                  : tr("%1 · rest pose").arg(loaded->name());
-  const QString& note = document_->character_dance().note;
+  const QString& note = source_->character_dance().note;
   if (!note.isEmpty()) line += QStringLiteral(" · ") + note;
   if (!character_error_.isEmpty()) line += QStringLiteral(" · ") + character_error_;
   return line;
@@ -151,7 +151,7 @@ QString Viewport::CharacterHudLine() const {
 
 void Viewport::PaintCharacter() {
   character_drawn_ = false;
-  const std::shared_ptr<const LoadedCharacter>& loaded = document_->character();
+  const std::shared_ptr<const LoadedCharacter>& loaded = source_->character();
   if (loaded == nullptr) {
     if (character_renderer_ != nullptr && character_renderer_->uploaded())
       character_renderer_->Release();

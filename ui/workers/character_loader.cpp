@@ -42,8 +42,6 @@ void MeasureRest(LoadedCharacter& loaded) {
 
 }  // namespace
 
-QString LoadedCharacter::name() const { return QFileInfo(path).completeBaseName(); }
-
 Result<LoadedCharacter> ReadCharacter(const QString& path, const TaskContext& task) {
   const std::string native = QDir::toNativeSeparators(path).toStdString();
   task.Report(0.05);

@@ -9,7 +9,6 @@
 // LoadedCharacter::mesh_note.
 #pragma once
 
-#include <QImage>
 #include <QObject>
 #include <QString>
 #include <functional>
@@ -19,21 +18,10 @@
 #include "core/base/result.h"
 #include "core/retarget/character.h"
 #include "core/retarget/character_mesh.h"
+#include "ui/data/loaded_character.h"
 #include "ui/workers/background_job.h"
 
 namespace choros::ui {
-
-struct LoadedCharacter {
-  QString path;
-  Character character;
-  CharacterMeshData mesh;      // no primitives when the format's mesh is not drawn
-  std::vector<QImage> images;  // mesh.images decoded (a null image when undecodable)
-  QString mesh_note;           // why there is no mesh, when there is none
-  [[nodiscard]] QString name() const;
-  // Scene-space height of the rest-pose skin (or skeleton without a mesh), and its lowest point.
-  float rest_height = 1.0f;
-  float rest_floor = 0.0f;
-};
 
 // Reads `path` (blocking): what the worker runs. Exposed for tests and the command line.
 Result<LoadedCharacter> ReadCharacter(const QString& path, const TaskContext& task = {});

@@ -13,13 +13,40 @@
 #include <QObject>
 #include <QString>
 #include <functional>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "core/base/result.h"
 #include "core/project/project.h"
-#include "ui/controllers/project_mapping.h"
+#include "core/project/settings.h"
+#include "core/retarget/joint_map.h"
+#include "ui/data/loaded_character.h"
+#include "ui/data/take.h"
 #include "ui/workers/background_job.h"
 
 namespace choros::ui {
+
+// A project with its takes loaded, ready to replace the document's state in one step.
+struct LoadedProject {
+  std::vector<Take> takes;
+  PipelineSettings settings;
+  std::vector<std::vector<int>> pinned_boundaries;  // per take
+  std::vector<std::vector<int>> manual_boundaries;  // per take, empty = none
+  // The project's character, read with the takes; null when there is none or it could not be
+  // read (character_note then says why: the project opens without it).
+  std::shared_ptr<const LoadedCharacter> character;
+  std::shared_ptr<const JointMap> character_map;
+  std::string character_note;
+};
+
+// Loads every take (errors name the take's file) and the character (a character that cannot be
+// read leaves the project without it, with a note); the music goes into settings.music (its file
+// is decoded later by the MusicController, which reports a missing one). Touches no document, so it
+// runs on a worker thread (ProjectLoader). `task`: one progress range over all takes (each take's
+// share is its file size) and cancellation, checked between takes and inside LoadClip; a cancelled
+// load returns CancelledError().
+Result<LoadedProject> LoadProjectForEditor(const Project& project, const TaskContext& task = {});
 
 class ProjectLoader : public QObject {
   Q_OBJECT

@@ -1,10 +1,10 @@
-#include "ui/workers/character_retargeter.h"
+#include "ui/controllers/character_retargeter.h"
 
 #include <optional>
 
 #include "core/retarget/joint_map.h"
 #include "core/retarget/retarget.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
 #include "ui/workers/character_loader.h"
 
 namespace choros::ui {
@@ -65,7 +65,7 @@ void CharacterRetargeter::Restart() {
         }
         Result<RetargetResult> retargeted = std::move(**result);
         if (!retargeted.ok() && IsCancelledError(retargeted.error())) return;
-        Document::CharacterDance dance;
+        CharacterDance dance;
         dance.retargeted_from = displayed;
         if (retargeted.ok()) {
           dance.clip = std::make_shared<const Clip>(std::move(retargeted->clip));

@@ -1,6 +1,6 @@
-// TaskStatusWidget: the status-bar face of the RecomputeController (and of any other background
-// task with the same signals, e.g. the ClipLoader): stage name, progress bar and a Cancel button,
-// visible only while the task runs. Progress reports (up to ten a second) never
+// TaskStatusWidget: the status-bar face of a background task (the RecomputeController, the
+// ClipLoader and the other loaders: anything with their signals): stage name, progress bar and a
+// Cancel button, visible only while the task runs. Progress reports (up to ten a second) never
 // re-layout or synchronously repaint the window: every child has a fixed size, and the bar is a
 // ProgressStrip (QProgressBar::setValue calls repaint(), which with an OpenGL viewport in the
 // window composites the whole window on the spot, on top of the next played frame).
@@ -14,8 +14,6 @@
 class QLabel;
 
 namespace choros::ui {
-
-class RecomputeController;
 
 // A horizontal progress bar drawn with the style's CE_ProgressBar, repainted by update().
 class ProgressStrip : public QWidget {
@@ -38,8 +36,7 @@ class TaskStatusWidget : public QWidget {
   Q_OBJECT
 
  public:
-  explicit TaskStatusWidget(RecomputeController* recompute, QWidget* parent = nullptr);
-  // The same face for another task: `Source` has the signals busyChanged(bool) and
+  // The face of a task: `Source` has the signals busyChanged(bool) and
   // progressChanged(double fraction, const QString& label) and a Cancel() member; `cancel_tip`
   // gives the Cancel button's tool tip (called again, with tr() inside, on a language change).
   template <typename Source>
@@ -50,6 +47,8 @@ class TaskStatusWidget : public QWidget {
     connect(source, &Source::busyChanged, this, &TaskStatusWidget::SetBusy);
     connect(source, &Source::progressChanged, this, &TaskStatusWidget::ShowProgress);
   }
+  // The Cancel button's tool tip for the RecomputeController.
+  static QString RecomputeCancelTip();
   QToolButton* cancel_button() { return cancel_; }
   ProgressStrip* progress_bar() { return progress_; }
   [[nodiscard]] QString label_text() const;

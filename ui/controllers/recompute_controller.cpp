@@ -1,8 +1,9 @@
-#include "ui/workers/recompute_controller.h"
+#include "ui/controllers/recompute_controller.h"
 
 #include <algorithm>
 
-#include "ui/document.h"
+#include "core/project/staged_pipeline.h"
+#include "ui/document/document.h"
 
 namespace choros::ui {
 

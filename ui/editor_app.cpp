@@ -1,4 +1,4 @@
-#include "ui/controllers/editor_app.h"
+#include "ui/editor_app.h"
 
 #include <QAbstractSpinBox>
 #include <QApplication>
@@ -10,13 +10,14 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "core/project/staged_pipeline.h"
 #include "ui/controllers/character_controller.h"
 #include "ui/controllers/file_controller.h"
 #include "ui/controllers/language.h"
-#include "ui/document.h"
+#include "ui/controllers/recompute_controller.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
 #include "ui/views/viewport.h"
-#include "ui/workers/recompute_controller.h"
 
 // Q_INIT_RESOURCE must be used outside any namespace.
 static void InitChorosResources() { Q_INIT_RESOURCE(resources); }

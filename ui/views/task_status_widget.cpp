@@ -1,4 +1,4 @@
-#include "ui/workers/task_status_widget.h"
+#include "ui/views/task_status_widget.h"
 
 #include <QEvent>
 #include <QHBoxLayout>
@@ -9,8 +9,6 @@
 #include <QToolButton>
 #include <algorithm>
 #include <cmath>
-
-#include "ui/workers/recompute_controller.h"
 
 namespace choros::ui {
 
@@ -51,11 +49,9 @@ void TaskStatusWidget::ShowProgress(double fraction, const QString& label) {
   progress_->SetFraction(fraction);
 }
 
-TaskStatusWidget::TaskStatusWidget(RecomputeController* recompute, QWidget* parent)
-    : TaskStatusWidget(
-          recompute,
-          [] { return tr("Stop the running recompute; the last result stays on screen"); },
-          parent) {}
+QString TaskStatusWidget::RecomputeCancelTip() {
+  return tr("Stop the running recompute; the last result stays on screen");
+}
 
 void TaskStatusWidget::Build(std::function<QString()> cancel_tip) {
   cancel_tip_ = std::move(cancel_tip);

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "core/project/staged_pipeline.h"
-#include "ui/models/view_data.h"
+#include "ui/data/view_data.h"
 
 #include "core/synthesis/fidelity.h"
 

@@ -1,8 +1,9 @@
-#include "ui/workers/fidelity_meter.h"
+#include "ui/controllers/fidelity_meter.h"
 
 #include <memory>
 
-#include "ui/document.h"
+#include "core/project/staged_pipeline.h"
+#include "ui/document/document.h"
 
 #include "core/synthesis/fidelity.h"
 

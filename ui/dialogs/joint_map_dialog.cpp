@@ -1,4 +1,4 @@
-#include "ui/views/joint_map_dialog.h"
+#include "ui/dialogs/joint_map_dialog.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -15,9 +15,10 @@
 #include <algorithm>
 #include <memory>
 
+#include "core/motion/clip.h"
 #include "ui/commands/character_commands.h"
-#include "ui/document.h"
-#include "ui/workers/character_loader.h"
+#include "ui/data/loaded_character.h"
+#include "ui/document/document.h"
 
 namespace choros::ui {
 namespace {

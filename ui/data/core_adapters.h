@@ -8,7 +8,7 @@
 
 #include "core/project/settings.h"
 #include "core/project/staged_pipeline.h"
-#include "ui/models/view_data.h"
+#include "ui/data/view_data.h"
 
 namespace choros::ui {
 

@@ -1,4 +1,4 @@
-#include "ui/models/quality_adapters.h"
+#include "ui/data/quality_adapters.h"
 
 #include <algorithm>
 

@@ -1,10 +1,11 @@
-#include "ui/models/quality_binding.h"
+#include "ui/controllers/quality_binding.h"
 
 #include <QAction>
 #include <QPushButton>
 
-#include "ui/document.h"
-#include "ui/models/quality_adapters.h"
+#include "core/project/staged_pipeline.h"
+#include "ui/data/quality_adapters.h"
+#include "ui/document/document.h"
 #include "ui/views/quality_panel.h"
 
 namespace choros::ui {

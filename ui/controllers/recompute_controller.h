@@ -9,7 +9,7 @@
 #include <QTimer>
 #include <memory>
 
-#include "ui/workers/fidelity_meter.h"
+#include "ui/controllers/fidelity_meter.h"
 #include "ui/workers/pipeline_worker.h"
 
 namespace choros::ui {

@@ -1,11 +1,12 @@
-#include "ui/models/analysis_binding.h"
+#include "ui/controllers/analysis_binding.h"
 
 #include <algorithm>
 
+#include "core/project/staged_pipeline.h"
 #include "ui/commands/edit_operations.h"
-#include "ui/document.h"
-#include "ui/models/core_adapters.h"
-#include "ui/models/quality_adapters.h"
+#include "ui/data/core_adapters.h"
+#include "ui/data/quality_adapters.h"
+#include "ui/document/document.h"
 #include "ui/views/channel_plot.h"
 #include "ui/views/energy_plot.h"
 #include "ui/views/graph_view.h"

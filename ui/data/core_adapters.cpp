@@ -1,4 +1,4 @@
-#include "ui/models/core_adapters.h"
+#include "ui/data/core_adapters.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,26 +10,29 @@
 #include <memory>
 #include <vector>
 
-#include "core/motion/clip.h"
-#include "core/project/staged_pipeline.h"
+#include "ui/data/character_dance.h"
+#include "ui/data/take.h"
 
+// Declared only, so that the many files that include this header do not compile the pipeline's
+// headers: include those where their types are used.
 namespace choros {
-struct FidelityReport;  // core/synthesis/fidelity.h
-struct JointMap;        // core/retarget/joint_map.h
+struct Clip;               // core/motion/clip.h
+struct FidelityReport;     // core/synthesis/fidelity.h
+struct JointMap;           // core/retarget/joint_map.h
+class MusicAnalysisCache;  // core/project/music_analysis_cache.h
+struct PipelineInput;      // core/project/staged_pipeline.h
+struct PipelineResult;     // core/project/staged_pipeline.h
+struct PipelineSettings;   // core/project/settings.h
+enum class PipelineStage;  // core/project/staged_pipeline.h
 }  // namespace choros
 
 namespace choros::ui {
 
-struct LoadedCharacter;  // ui/workers/character_loader.h
-struct MusicData;        // ui/workers/music_loader.h
+struct LoadedCharacter;  // ui/data/loaded_character.h
+struct MusicData;        // ui/data/music_data.h
 
 // What the viewport and the transport show.
 enum class ViewSource { kTake, kDance };
-
-struct Take {
-  QString path;  // empty for generated takes (the built-in sample)
-  std::shared_ptr<const Clip> clip;
-};
 
 class Document : public QObject {
   Q_OBJECT
@@ -55,7 +58,7 @@ class Document : public QObject {
   [[nodiscard]] QString TakeName(int take) const;
 
   // --- Pipeline ----------------------------------------------------------------------------------
-  [[nodiscard]] const PipelineSettings& settings() const { return settings_; }
+  [[nodiscard]] const PipelineSettings& settings() const { return *settings_; }
   // Replaces the settings; `first_affected` is the earliest stage whose output they change.
   void SetSettings(const PipelineSettings& settings, PipelineStage first_affected);
   // User-edited boundaries of a take (empty = use the segmentation's). Re-runs synthesis only.
@@ -126,16 +129,8 @@ class Document : public QObject {
     return character_map_;
   }
   void SetCharacterMap(std::shared_ptr<const JointMap> map);
-  // The displayed clip retargeted onto the character (CharacterRetargeter), for the clip
-  // `retargeted_from` (compared with displayed_clip(): a clip of another source is not shown).
-  // Null while none is ready: the character stands at rest. A new character or displayed clip
-  // clears it.
-  struct CharacterDance {
-    const Clip* retargeted_from = nullptr;
-    std::shared_ptr<const Clip> clip;  // on CharacterClipSkeleton(character, ...)
-    double scale = 1.0;                // character leg length / source leg length
-    QString note;                      // why there is none (a retargeting error), if so
-  };
+  // The displayed clip retargeted onto the character (CharacterRetargeter), null while none is
+  // ready; a new character or displayed clip clears it.
   [[nodiscard]] const CharacterDance& character_dance() const { return character_dance_; }
   void SetCharacterDance(CharacterDance dance);
 
@@ -167,7 +162,7 @@ class Document : public QObject {
 
   std::vector<Take> takes_;
   int current_take_ = -1;
-  PipelineSettings settings_;
+  std::unique_ptr<PipelineSettings> settings_;  // never null (held apart for the declaration)
   std::vector<std::vector<int>> boundary_overrides_;
   std::vector<std::vector<int>> pinned_boundaries_;  // parallel to takes_
   std::shared_ptr<const PipelineResult> result_;
@@ -177,7 +172,7 @@ class Document : public QObject {
   int selected_pattern_ = -1;
   int selected_joint_ = -1;
   std::shared_ptr<const MusicData> music_;
-  std::shared_ptr<MusicAnalysisCache> music_cache_ = std::make_shared<MusicAnalysisCache>();
+  std::shared_ptr<MusicAnalysisCache> music_cache_;  // never null
   std::shared_ptr<const LoadedCharacter> character_;
   CharacterDance character_dance_;
   std::shared_ptr<const JointMap> character_map_;

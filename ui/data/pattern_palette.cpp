@@ -1,4 +1,4 @@
-#include "ui/models/pattern_palette.h"
+#include "ui/data/pattern_palette.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,13 +1,20 @@
-#include "ui/document.h"
+#include "ui/document/document.h"
 
 #include <QFileInfo>
 #include <algorithm>
 
-#include "ui/workers/character_loader.h"
+#include "core/motion/clip.h"
+#include "core/project/music_analysis_cache.h"
+#include "core/project/settings.h"
+#include "core/project/staged_pipeline.h"
+#include "ui/data/loaded_character.h"
 
 namespace choros::ui {
 
-Document::Document(QObject* parent) : QObject(parent) {}
+Document::Document(QObject* parent)
+    : QObject(parent),
+      settings_(std::make_unique<PipelineSettings>()),
+      music_cache_(std::make_shared<MusicAnalysisCache>()) {}
 
 Document::~Document() {
   // QUndoStack::~QUndoStack clears the stack and emits canUndoChanged & co. to undo actions whose
@@ -110,7 +117,7 @@ QString Document::TakeName(int take) const {
 }
 
 void Document::SetSettings(const PipelineSettings& settings, PipelineStage first_affected) {
-  settings_ = settings;
+  *settings_ = settings;
   emit settingsChanged();
   if (!takes_.empty()) emit recomputeRequested(first_affected);
 }
@@ -146,7 +153,7 @@ PipelineInput Document::MakePipelineInput(PipelineStage first_stage) const {
   }
   input.boundary_overrides = boundary_overrides_;
   input.pinned_boundaries = pinned_boundaries_;
-  input.settings = settings_;
+  input.settings = *settings_;
   input.previous = result_;
   input.first_stage = result_ ? first_stage : PipelineStage::kSegmentation;
   input.music_cache = music_cache_;

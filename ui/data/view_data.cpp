@@ -1,4 +1,4 @@
-#include "ui/models/view_data.h"
+#include "ui/data/view_data.h"
 
 #include <algorithm>
 
