@@ -61,6 +61,7 @@ struct SynthOptions {
   std::string map;            // its joint map (JSON), instead of the project's or the automatic one
   std::string write_map;      // the joint map used, written as JSON
   bool no_character = false;  // on the recorded skeleton even when the project has a character
+  bool drop_clips = false;    // the character's own animations left out of its .glb
   std::shared_ptr<SettingOptions> settings;  // every pipeline setting (settings table)
 };
 
@@ -348,6 +349,7 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
     }
     CharacterWriteOptions write_options;
     write_options.root_bone = root_bone;
+    write_options.keep_clips = !options.drop_clips;
     Result<CharacterWrite> retargeted =
         RetargetAndSave(root_bone ? dance.clip : written->clip, *target, *map, options.output,
                         write_options, task.Sub(kSynthesisEnd, 1.0));
@@ -460,11 +462,15 @@ std::function<int()> SetupSynth(CLI::App& app) {
                              "Joint map (JSON) onto the character instead of the project's or the "
                              "automatic one");
   auto* write_map = app.add_option("--write-map", o->write_map, "Write the joint map used (JSON)");
+  auto* drop_clips =
+      app.add_flag("--drop-clips", o->drop_clips,
+                   "Leave the character's own animations out of its .glb (kept by default)");
   app.add_flag("--no-character", o->no_character,
                "Write the dance on the recorded skeleton even when the project has a character")
       ->excludes(character)
       ->excludes(map)
-      ->excludes(write_map);
+      ->excludes(write_map)
+      ->excludes(drop_clips);
   return [o, &app] { return RunSynth(*o, app); };
 }
 

@@ -208,6 +208,14 @@ TEST(CliSynthCharacter, MapFileIsWrittenAndReadBack) {
   const nlohmann::json c = ReadJson(dir + "/c.json")["retarget"];
   EXPECT_EQ(c["joints"].size(), joints.size());
   EXPECT_EQ(c["unmapped_targets"], nlohmann::json::array({"Skeleton_arm_joint_L__3_"}));
+  // --drop-clips: the dance is the character's only animation.
+  run = RunChorosCli(
+      Synth({SharedDataPath(kTake)}, dir + "/d.glb", {"--character", character, "--drop-clips"}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  Result<Character> dropped = LoadCharacter(dir + "/d.glb");
+  ASSERT_TRUE(dropped.ok());
+  EXPECT_EQ(dropped->clip_names, std::vector<std::string>{"dance"});
+  EXPECT_NE(run.out.find("the dance as its only clip"), std::string::npos) << run.out;
 }
 
 TEST(CliSynthCharacter, ProjectDancesOnItsCharacterWithItsMap) {
@@ -417,7 +425,8 @@ TEST(CliSynthCharacter, RootBoneOfTheCharacterCarriesTheRootMotion) {
 TEST(CliSynthCharacter, HelpNamesTheCharacterOptions) {
   const CliRun help = RunChorosCli({"synth", "--help"});
   EXPECT_EQ(help.exit_code, 0);
-  for (const char* option : {"--character", "--map", "--write-map", "--no-character"}) {
+  for (const char* option :
+       {"--character", "--map", "--write-map", "--drop-clips", "--no-character"}) {
     EXPECT_NE(help.out.find(option), std::string::npos) << option;
   }
 }
