@@ -79,6 +79,9 @@ struct Character {
   std::vector<CharacterSkin> skins;
   std::vector<std::string> clip_names;  // the file's own animations
   int up_axis = 1;  // of scene space: glTF, FBX/DAE through Assimp and BVH are +Y up
+  // Metres per scene unit as the file declares it: 1 for glTF, an FBX file's UnitScaleFactor / 100
+  // (Assimp keeps FBX coordinates in file units; it scales COLLADA to metres itself), 1 for BVH.
+  double metres_per_unit = 1.0;
 
   [[nodiscard]] int joint_count() const { return static_cast<int>(joints.size()); }
   [[nodiscard]] int FindJoint(std::string_view name) const;  // -1 when absent

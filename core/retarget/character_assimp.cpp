@@ -4,6 +4,7 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include <cmath>
 #include <map>
 #include <new>
 
@@ -53,6 +54,23 @@ Result<const aiScene*> ReadAssimpScene(Assimp::Importer& importer, const std::st
   return scene;
 }
 
+namespace {
+
+// FBX files declare centimetres per unit (GlobalSettings UnitScaleFactor, which Assimp leaves in
+// the scene's metadata without applying it); 1 when absent or unusable.
+double DeclaredMetresPerUnit(const aiScene& scene) {
+  if (scene.mMetaData == nullptr) return 1.0;
+  double centimetres = 0.0;
+  float centimetres_float = 0.0f;
+  if (!scene.mMetaData->Get("UnitScaleFactor", centimetres) &&
+      scene.mMetaData->Get("UnitScaleFactor", centimetres_float)) {
+    centimetres = centimetres_float;
+  }
+  return std::isfinite(centimetres) && centimetres > 0.0 ? centimetres / 100.0 : 1.0;
+}
+
+}  // namespace
+
 Result<Character> LoadAssimpCharacter(const std::string& path) {
   Assimp::Importer importer;
   Result<const aiScene*> read = ReadAssimpScene(importer, path, 0);
@@ -88,6 +106,7 @@ Result<Character> LoadAssimpCharacter(const std::string& path) {
   Character character;
   character.source_path = path;
   character.format = CharacterFormat::kAssimp;
+  character.metres_per_unit = DeclaredMetresPerUnit(*scene);
   for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
     const std::string name = scene->mAnimations[a]->mName.C_Str();
     character.clip_names.push_back(name.empty() ? "animation " + std::to_string(a) : name);
@@ -101,6 +120,7 @@ Result<Character> LoadAssimpCharacter(const std::string& path) {
     if (!clip.ok()) return clip.error();
     Character skeleton = CharacterFromSkeleton(clip->clip.skeleton, path);
     skeleton.format = CharacterFormat::kAssimp;
+    skeleton.metres_per_unit = character.metres_per_unit;
     skeleton.clip_names = character.clip_names;
     return skeleton;
   }

@@ -291,11 +291,11 @@ void SetTrs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r, const Eigen::
 }
 
 // A glTF document for a character that does not come from glTF (FBX, DAE, ... through Assimp):
-// a node named after the file holding root_parent_world, the joints below it with their rest
-// TRS, one skin over every joint (inverse_bind as its inverse bind matrices), and one skinned
-// mesh node at the scene root per primitive of `mesh` (bind-space positions, normals, UVs, four
-// joints and weights, a material with the base colour and the base colour texture).
-// `node_of_joint` receives every joint's node.
+// a node named after the file holding root_parent_world scaled to metres (metres_per_unit), the
+// joints below it with their rest TRS, one skin over every joint (inverse_bind as its inverse bind
+// matrices), and one skinned mesh node at the scene root per primitive of `mesh` (bind-space
+// positions, normals, UVs, four joints and weights, a material with the base colour and the base
+// colour texture). `node_of_joint` receives every joint's node.
 Status BuildCharacterModel(const Character& character, const CharacterMeshData& mesh,
                            tinygltf::Model& model, std::vector<int>& node_of_joint) {
   model = tinygltf::Model{};
@@ -306,8 +306,11 @@ Status BuildCharacterModel(const Character& character, const CharacterMeshData& 
   if (top.name.empty()) top.name = "Armature";
   Eigen::Vector3d t, s;
   Eigen::Quaterniond r;
-  retarget_internal::DecomposeTrs(character.root_parent_world, t, r, s);
-  if (!retarget_internal::ComposeTrs(t, r, s).isApprox(character.root_parent_world, 1e-9)) {
+  // glTF is in metres: the top node also scales the file's units.
+  Eigen::Matrix4d top_world = character.root_parent_world;
+  top_world.topRows<3>() *= character.metres_per_unit;
+  retarget_internal::DecomposeTrs(top_world, t, r, s);
+  if (!retarget_internal::ComposeTrs(t, r, s).isApprox(top_world, 1e-9)) {
     return MakeFileError(character.source_path, 0, 0,
                          "the transform above the character's root is sheared, which glTF "
                          "translation, rotation and scale cannot hold");

@@ -19,10 +19,10 @@
 // it with their rest TRS, one skin over every joint (inverse_bind as its inverse bind matrices),
 // and one skinned mesh node at the scene root per primitive (bind-space positions, normals, UVs,
 // JOINTS_0/WEIGHTS_0, a material with the base colour factor, metallic 0, and the base colour
-// texture embedded). The file's units are kept (scene space, as for the clip). The character's
-// own Assimp animations are not carried: the dance is the only animation (`keep_clips` does not
-// apply). BVH skeletons (no mesh) are refused.
-// Written atomically (WriteFileAtomically).
+// texture embedded). Metres: the top node also scales by metres_per_unit (an FBX in centimetres).
+// The character's own Assimp animations are not carried: the dance is the only animation
+// (`keep_clips` does not apply). BVH skeletons (no mesh) are refused. Written atomically
+// (WriteFileAtomically).
 #pragma once
 
 #include <string>
@@ -56,7 +56,8 @@ Status SaveCharacterGlb(const std::string& path, const Character& character, con
 //    clusters bind it where the file's inverse bind matrices do (TransformLink =
 //    inverse(inverse_bind)). BVH characters are written as the skeleton dancing. `keep_clips` does
 //    not apply: the file holds the dance only.
-// Units: metres for glTF; otherwise GuessMetresPerUnit of the clip. Written atomically; errors name
+// Units: Character::metres_per_unit (metres for glTF, the declared unit of an FBX); for BVH
+// skeletons GuessMetresPerUnit of the clip. Written atomically; errors name
 // the file: an output that is not .fbx, a clip of another skeleton, a character whose mesh no
 // longer reads, a sheared transform above the root, two joints with one name.
 Status SaveCharacterFbx(const std::string& path, const Character& character, const Clip& clip,

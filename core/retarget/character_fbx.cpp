@@ -38,8 +38,9 @@ Status SaveCharacterFbx(const std::string& path, const Character& character, con
   if (scene.root_name.empty()) scene.root_name = "Armature";
   scene.animation_name = options.animation_name;
   scene.frame_rate_hz = clip.frame_rate_hz;
-  scene.metres_per_unit =
-      character.format == CharacterFormat::kGltf ? 1.0 : GuessMetresPerUnit(clip.skeleton);
+  scene.metres_per_unit = character.format == CharacterFormat::kBvh
+                              ? GuessMetresPerUnit(clip.skeleton)
+                              : character.metres_per_unit;
   // What sits above the root (glTF matrix nodes, FBX axis nodes) is the Null's transform.
   retarget_internal::DecomposeTrs(character.root_parent_world, scene.root_transform.translation,
                                   scene.root_transform.rotation, scene.root_transform.scale);

@@ -190,6 +190,51 @@ TEST(AssimpCharacterExport, KnightFromDaeKeepsItsMesh) {
   ExpectAssimpCharacterKeepsItsMesh("KayKit_Knight", "dae");
 }
 
+// An FBX in centimetres (UnitScaleFactor 1, as Mixamo writes; Assimp keeps its coordinates in
+// file units): the GLB scales it to metres, the FBX export keeps the unit.
+TEST(AssimpCharacterExport, CentimetreFbxIsWrittenInMetres) {
+  if (!testing::SharedDataAvailable()) GTEST_SKIP() << "no shared data";
+  Loaded gltf;
+  ASSERT_TRUE(
+      mesh_compare::LoadWithMesh(testing::SharedDataPath("characters/CesiumMan.glb"), gltf));
+  const std::string dir = testing::MakeUniqueTempDir("centimetre_fbx");
+  const std::string fbx = dir + "/cesium_cm.fbx";
+  Clip rest = CharacterRestClip(gltf.character, 30.0);
+  rest.values = rest.values.replicate(2, 1).eval();
+  ASSERT_TRUE(SaveCharacterFbx(fbx, gltf.character, rest).ok());
+  // UnitScaleFactor 100 (metres) becomes 1 (centimetres): the same numbers, now in centimetres.
+  Result<std::string> bytes = ReadFileBytes(fbx);
+  ASSERT_TRUE(bytes.ok());
+  const size_t key = bytes->find("UnitScaleFactor");
+  ASSERT_NE(key, std::string::npos);
+  const double metres = 100.0, centimetres = 1.0;
+  const std::string from(reinterpret_cast<const char*>(&metres), sizeof(double));
+  const size_t at = bytes->find(from, key);
+  ASSERT_LT(at, key + 80);
+  bytes->replace(at, sizeof(double), reinterpret_cast<const char*>(&centimetres), sizeof(double));
+  ASSERT_TRUE(WriteFileAtomically(fbx, *bytes).ok());
+  Loaded source;
+  ASSERT_TRUE(mesh_compare::LoadWithMesh(fbx, source));
+  EXPECT_DOUBLE_EQ(source.character.metres_per_unit, 0.01);
+  const double height = mesh_compare::RestSkinHeight(source.character, source.mesh);
+  EXPECT_NEAR(height, mesh_compare::RestSkinHeight(gltf.character, gltf.mesh), 1e-6 * height);
+
+  const std::string glb = dir + "/cesium_cm.glb";
+  const Status saved =
+      SaveCharacterGlb(glb, source.character, testing::SwingingClip(source.character, kFrames));
+  ASSERT_TRUE(saved.ok()) << saved.error().Format();
+  testing::ExpectGltfValidatorAccepts(glb);
+  Loaded back;
+  ASSERT_TRUE(mesh_compare::LoadWithMesh(glb, back));
+  EXPECT_NEAR(mesh_compare::RestSkinHeight(back.character, back.mesh), 0.01 * height,
+              1e-6 * height);
+  const std::string again = dir + "/cesium_cm_again.fbx";
+  ASSERT_TRUE(SaveCharacterFbx(again, source.character, rest).ok());
+  Result<Character> reread = LoadCharacter(again);
+  ASSERT_TRUE(reread.ok()) << reread.error().Format();
+  EXPECT_DOUBLE_EQ(reread->metres_per_unit, 0.01);
+}
+
 // A DAE whose texture file (written beside it by `assimp export`) has gone: the mesh loads
 // untextured with a note naming the image.
 TEST(AssimpCharacterExport, DaeWithoutItsTextureFileIsDrawnUntextured) {
