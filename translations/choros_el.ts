@@ -166,12 +166,12 @@
         <translation>Ο χαρακτήρας αφαιρέθηκε</translation>
     </message>
     <message>
-        <source>Exporting %1</source>
-        <translation>Εξαγωγή %1</translation>
-    </message>
-    <message>
         <source>Export failed</source>
         <translation>Η εξαγωγή απέτυχε</translation>
+    </message>
+    <message>
+        <source>Exporting %1</source>
+        <translation>Εξαγωγή %1</translation>
     </message>
     <message>
         <source>Exported %1</source>
@@ -1492,8 +1492,8 @@ right-click a beat to make it the downbeat</source>
         <translation>Ένας σκελετός BVH δεν έχει πλέγμα: εμφανίζεται ο σκελετός του.</translation>
     </message>
     <message>
-        <source>Meshes of FBX/DAE characters are not drawn yet: the skeleton is shown.</source>
-        <translation>Τα πλέγματα χαρακτήρων FBX/DAE δεν σχεδιάζονται ακόμη: εμφανίζεται ο σκελετός.</translation>
+        <source>%1: its skeleton is shown.</source>
+        <translation>%1: εμφανίζεται ο σκελετός του.</translation>
     </message>
 </context>
 <context>

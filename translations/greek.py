@@ -555,7 +555,7 @@ EL = {
 'Stop loading the character': 'Διακοπή της φόρτωσης του χαρακτήρα',
 'Loading character %1': 'Φόρτωση χαρακτήρα %1',
 'A BVH skeleton has no mesh: its skeleton is shown.': 'Ένας σκελετός BVH δεν έχει πλέγμα: εμφανίζεται ο σκελετός του.',
-'Meshes of FBX/DAE characters are not drawn yet: the skeleton is shown.': 'Τα πλέγματα χαρακτήρων FBX/DAE δεν σχεδιάζονται ακόμη: εμφανίζεται ο σκελετός.',
+'%1: its skeleton is shown.': '%1: εμφανίζεται ο σκελετός του.',
 '%1 · rest pose': '%1 · στάση ηρεμίας',
 '%1 · dancing': '%1 · χορεύει',
 'Export Dance on &Character…': 'Εξαγωγή χορού στον &χαρακτήρα…',

@@ -111,20 +111,24 @@ Result<CharacterWrite> RetargetAndSave(const Clip& dance, const CharacterTarget&
   const std::string extension = FileExtension(output);
   CharacterExportOptions export_options;
   export_options.keep_clips = options.keep_clips;
+  // glTF characters, and FBX/DAE ones with a skinned mesh (not a mocap file's bare skeleton).
+  const bool has_mesh = character.format == CharacterFormat::kGltf ||
+                        (character.format == CharacterFormat::kAssimp && !character.skins.empty());
   if (extension == "fbx") {
     if (Status s =
             SaveCharacterFbx(output, character, write.result.clip, export_options, save_task);
         !s)
       return s.error();
-    write.what = character.format == CharacterFormat::kGltf ? ", FBX with the character's mesh"
-                                                            : ", FBX of the skeleton";
-  } else if (extension == "glb" && character.format == CharacterFormat::kGltf) {
+    write.what = has_mesh ? ", FBX with the character's mesh" : ", FBX of the skeleton";
+  } else if (extension == "glb" && has_mesh) {
     if (Status s =
             SaveCharacterGlb(output, character, write.result.clip, export_options, save_task);
         !s)
       return s.error();
-    write.what = options.keep_clips ? ", the character's mesh and clips, the dance added"
-                                    : ", the character's mesh, the dance as its only clip";
+    // An FBX/DAE character's own animations are not carried into the GLB.
+    write.what = options.keep_clips && character.format == CharacterFormat::kGltf
+                     ? ", the character's mesh and clips, the dance added"
+                     : ", the character's mesh, the dance as its only clip";
   } else {
     SaveOptions save;
     save.task = save_task;

@@ -285,10 +285,7 @@ int RunSynth(const SynthOptions& options, const CLI::App& app) {
   // Root motion on a root bone: the character's own (the dance is retargeted as the hips carry it).
   const bool root_bone = on_character && project->synthesis.root_motion == RootMotion::kRootBone;
   std::vector<std::string> inputs = options.inputs;  // the takes, or the .choros project
-  for (const ProjectTake& take : project->takes) {
-    for (std::string& file : LoadedFiles(take.path)) inputs.push_back(std::move(file));
-  }
-  if (project->music && !project->music->path.empty()) inputs.push_back(project->music->path);
+  for (std::string& file : ProjectInputFiles(*project)) inputs.push_back(std::move(file));
   if (on_character) inputs.push_back(choice->path);
   if (!options.map.empty()) inputs.push_back(options.map);
   std::vector<OutputFile> outputs;

@@ -9,6 +9,7 @@
 #include "core/base/file_util.h"
 #include "core/base/limits.h"
 #include "core/base/utf8.h"
+#include "core/io/clip_io.h"
 
 namespace choros {
 namespace {
@@ -622,6 +623,16 @@ std::string MissingCharacterMessage(const std::string& project_file, const Proje
   const std::string file = project.character ? project.character->path : std::string();
   return project_file + ": the character '" + file +
          "' was not found; the project opens without it";
+}
+
+std::vector<std::string> ProjectInputFiles(const Project& project) {
+  std::vector<std::string> files;
+  for (const ProjectTake& take : project.takes) {
+    for (std::string& file : LoadedFiles(take.path)) files.push_back(std::move(file));
+  }
+  if (project.music && !project.music->path.empty()) files.push_back(project.music->path);
+  if (project.character) files.push_back(project.character->path);
+  return files;
 }
 
 bool IsProjectPath(const std::string& path) { return FileExtension(path) == "choros"; }

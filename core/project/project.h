@@ -89,6 +89,11 @@ bool MissingCharacter(const Project& project);
 // without it): "PROJECT: the character 'FILE' was not found; the project opens without it".
 std::string MissingCharacterMessage(const std::string& project_file, const Project& project);
 
+// Every file the project reads: each take (LoadedFiles: a .gltf with the buffers it names), the
+// music and the character. A dance written from the project must replace none of them
+// (CheckOutputFiles); choros-cli synth and the editor's exports check against this list.
+std::vector<std::string> ProjectInputFiles(const Project& project);
+
 // True when `path` names a project file (by extension).
 bool IsProjectPath(const std::string& path);
 

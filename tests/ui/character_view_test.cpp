@@ -228,6 +228,34 @@ TEST_F(CharacterView, BrokenCharacterFileNamesItAndChangesNothing) {
   EXPECT_EQ(window_->document()->character(), before);
 }
 
+// Export Dance on Character over the character's own file is refused before the export starts,
+// as choros-cli refuses it, and the file is left as it was (a copy of CesiumMan: the shared
+// file is never at risk).
+TEST_F(CharacterView, ExportRefusesToWriteOverTheCharacter) {
+  QFile original(CesiumManPath());
+  ASSERT_TRUE(original.open(QIODevice::ReadOnly));
+  const QByteArray bytes = original.readAll();
+  const QString copy = test::WriteTempFile(QStringLiteral("cesium_copy.glb"), bytes);
+  ASSERT_TRUE(window_->OpenInitial(QString()));  // the built-in sample take: it has legs
+  ASSERT_TRUE(test::WaitForDance(*window_));
+  ASSERT_TRUE(LoadThroughMenu(*window_, copy));
+  ASSERT_TRUE(test::WaitUntil(
+      [&] { return window_->document()->character_dance().clip != nullptr; }, 60000))
+      << window_->document()->character_dance().note.toStdString();
+  window_->characters()->SetSaveDialog([copy](const QString&) { return copy; });
+  QSignalSpy errors(window_.get(), &MainWindow::errorShown);
+  QSignalSpy exported(window_->characters(), &CharacterController::exportFinished);
+  window_->characters()->export_action()->trigger();
+  ASSERT_EQ(exported.size(), 1);
+  EXPECT_FALSE(exported.front().front().toBool());
+  ASSERT_EQ(errors.size(), 1);
+  EXPECT_TRUE(errors.front().at(1).toString().contains(QStringLiteral("is the input")))
+      << errors.front().at(1).toString().toStdString();
+  QFile after(copy);
+  ASSERT_TRUE(after.open(QIODevice::ReadOnly));
+  EXPECT_TRUE(after.readAll() == bytes);
+}
+
 // The sample dance retargeted onto the Knight: the character dances (its pose follows the frame,
 // drawn where the CPU skinning of the retargeted pose puts it), and Export Dance on Character
 // writes a GLB with the dance among the character's clips.

@@ -200,6 +200,24 @@ TEST(ExportController, FrameRangeAndErrors) {
   EXPECT_TRUE(errors[0].contains(QStringLiteral("xyz"))) << errors[0].toStdString();
 }
 
+// Exporting over one of the project's takes is refused before anything runs, as choros-cli
+// refuses it, and the take is left as it was.
+TEST(ExportController, RefusesToWriteOverATake) {
+  ExportFixture f;
+  const QString take = f.dir.filePath(QStringLiteral("sample.bvh"));
+  const QByteArray before = ReadAll(take);
+  QStringList errors;
+  QObject::connect(&f.exports, &ExportController::errorOccurred,
+                   [&](const QString&, const QString& message) { errors << message; });
+  ExportOptions options;
+  options.path = take;
+  EXPECT_FALSE(f.exports.ExportDance(options, false));
+  ASSERT_EQ(errors.size(), 1);
+  EXPECT_TRUE(errors[0].contains(QStringLiteral("is the input"))) << errors[0].toStdString();
+  EXPECT_TRUE(errors[0].contains(QStringLiteral("sample.bvh"))) << errors[0].toStdString();
+  EXPECT_EQ(ReadAll(take), before);
+}
+
 TEST(ExportController, SegmentationAsJsonAndCsv) {
   Document document;
   document.ResetTakes(Take{QStringLiteral("/data/a.bvh"), test::MakeSwingClip(120, 30.0)});

@@ -7,12 +7,15 @@
 #include <QSettings>
 #include <QToolButton>
 
+#include "core/base/file_util.h"
 #include "core/base/task.h"
+#include "core/project/project.h"
 #include "core/retarget/character_export.h"
 #include "ui/commands/character_commands.h"
 #include "ui/controllers/character_retargeter.h"
 #include "ui/dialogs/joint_map_dialog.h"
 #include "ui/document/document.h"
+#include "ui/document/project_mapping.h"
 #include "ui/views/task_status_widget.h"
 #include "ui/views/viewport.h"
 #include "ui/workers/character_loader.h"
@@ -157,6 +160,15 @@ bool CharacterController::ExportTo(const QString& path) {
   const std::shared_ptr<const Clip> clip = document_->character_dance().clip;
   if (character == nullptr || clip == nullptr) return false;
   const std::string native = QDir::toNativeSeparators(path).toStdString();
+  // Refused before the export starts, as choros-cli does: the file must be writable and none of
+  // the project's takes, music or character.
+  if (Status s =
+          CheckOutputFiles({{native, "dance"}}, ProjectInputFiles(DocumentToProject(*document_)));
+      !s) {
+    emit errorOccurred(tr("Export failed"), QString::fromStdString(s.error().Format()));
+    emit exportFinished(false);
+    return false;
+  }
   auto status = std::make_shared<Status>(Status::Ok());
   emit busyChanged(true);
   export_job_.Start(
@@ -207,9 +219,9 @@ void CharacterController::UpdateActions() {
   const bool loaded = document_->character() != nullptr;
   unload_->setEnabled(loaded);
   joint_map_->setEnabled(loaded);
-  export_->setEnabled(loaded &&
-                      document_->character()->character.format == CharacterFormat::kGltf &&
-                      document_->character_dance().clip != nullptr);
+  // GLB needs a mesh (SaveCharacterGlb refuses a BVH skeleton, naming it); .fbx takes any
+  // character.
+  export_->setEnabled(loaded && document_->character_dance().clip != nullptr);
   skeleton_->setEnabled(viewport_ != nullptr);
   overlay_->setEnabled(viewport_ != nullptr);
 }

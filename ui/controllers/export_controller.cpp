@@ -17,8 +17,10 @@
 #include <atomic>
 #include <memory>
 
+#include "core/base/file_util.h"
 #include "core/io/clip_io.h"
 #include "core/project/pipeline.h"
+#include "core/project/project.h"
 #include "core/project/staged_pipeline.h"
 #include "ui/commands/edit_operations.h"
 #include "ui/document/document.h"
@@ -93,6 +95,13 @@ void ExportController::UpdateActions() {
 
 Status ExportController::ExportProjectDance(const Project& project, const ExportOptions& options,
                                             const TaskContext& task) {
+  // As choros-cli synth checks it, before the pipeline runs: the file can be written and is none
+  // of the project's takes, music or character.
+  std::vector<OutputFile> outputs;
+  for (const std::string& file : SavedFiles(options.path.toStdString())) {
+    outputs.push_back({file, "dance"});
+  }
+  if (Status s = CheckOutputFiles(outputs, ProjectInputFiles(project)); !s) return s;
   Result<ProjectRun> run = RunProject(project, task.Sub(0.0, 0.95));
   if (!run.ok()) return run.error();
   // As choros-cli synth writes it: the project's root motion arrangement applied.

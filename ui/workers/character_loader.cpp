@@ -52,16 +52,19 @@ Result<LoadedCharacter> ReadCharacter(const QString& path, const TaskContext& ta
   LoadedCharacter loaded;
   loaded.path = path;
   loaded.character = std::move(*character);
-  if (loaded.character.format == CharacterFormat::kGltf) {
-    Result<CharacterMeshData> mesh = LoadCharacterMesh(loaded.character);
-    if (!mesh.ok()) return mesh.error();
-    loaded.mesh = std::move(*mesh);
+  if (loaded.character.format == CharacterFormat::kBvh) {
+    loaded.mesh_note = QObject::tr("A BVH skeleton has no mesh: its skeleton is shown.");
   } else {
-    loaded.mesh_note = loaded.character.format == CharacterFormat::kBvh
-                           ? QObject::tr("A BVH skeleton has no mesh: its skeleton is shown.")
-                           : QObject::tr(
-                                 "Meshes of FBX/DAE characters are not drawn yet: the "
-                                 "skeleton is shown.");
+    Result<CharacterMeshData> mesh = LoadCharacterMesh(loaded.character);
+    if (mesh.ok()) {
+      loaded.mesh = std::move(*mesh);
+    } else if (loaded.character.format == CharacterFormat::kGltf) {
+      return mesh.error();
+    } else {
+      // An FBX/DAE without a skinned mesh (a mocap file loaded as its skeleton).
+      loaded.mesh_note = QObject::tr("%1: its skeleton is shown.")
+                             .arg(QString::fromStdString(mesh.error().message));
+    }
   }
   if (task.Cancelled()) return CancelledError();
   task.Report(0.8);
