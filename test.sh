@@ -48,11 +48,15 @@ if [[ "$preset" == tsan ]]; then
   # The threads of the editor: pipeline worker, recompute, take/project/music loaders, solver builds,
   # fidelity meter, and the viewport test whose use-after-free TSan found; TaskContext in test_base.
   # Each suppression in tests/tsan.supp says why it is safe.
-  export TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
+  # history_size=7: enough history to restore both stacks of a report (with the default, the worker
+  # side of a hand-over is often "failed to restore the stack" and no suppression can match it).
+  export TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp second_deadlock_stack=1 history_size=7 ${TSAN_OPTIONS:-}"
   run+=(-R '^(TaskContext|PipelineWorker|RecomputeController|TaskStatusWidget|ClipLoadingTest|ProjectLoadingTest|SegmentationCache|MusicLoader|MusicAnalysisCache|MusicController|DanceQuality|ViewportClipLifetime)\.')
   # Left out: tests that time the UI thread or compare speeds, and the big-file loads, which TSan's
-  # 5-15x slowdown turns into failures or timeouts that say nothing about threads.
-  run+=(-E 'BigBvhLoads|BigProjectLoads|UiThreadStaysResponsive|RealSalsaTake')
+  # 5-15x slowdown turns into failures or timeouts that say nothing about threads. The pin-edit
+  # recompute test expects a drag's edits to come faster than the worker's idle rebase starts: under
+  # TSan each edit takes 2-3 s, so the rebase starts between them (its threads ran clean).
+  run+=(-E 'BigBvhLoads|BigProjectLoads|UiThreadStaysResponsive|RealSalsaTake|PinEditResultsComeFromTheCache')
 fi
 ((quick)) && run+=(-L '^(core|cli)$')
 run+=("${ctest_args[@]}")
