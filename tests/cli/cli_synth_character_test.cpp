@@ -176,6 +176,30 @@ TEST(CliSynthCharacter, WritesBvhOnTheCharactersSkeletonAndFbx) {
   EXPECT_NE(run.out.find("FBX with the character's mesh"), std::string::npos) << run.out;
 }
 
+// An FBX character (the Knight written as FBX by choros-cli itself) keeps its mesh: the .glb of
+// the dance on it is the character dancing, with every mesh of the FBX, not a stick figure.
+TEST(CliSynthCharacter, FbxCharacterDancesWithItsMeshInTheGlb) {
+  if (!SharedDataAvailable()) GTEST_SKIP() << "../shared/data absent";
+  const std::string dir = MakeTempDir("cli_synth_character_fbx");
+  const std::string fbx = dir + "/knight.fbx";
+  const CliRun made =
+      RunChorosCli({"retarget", SharedDataPath(kTake), CharacterPath("KayKit_Knight"), "-o", fbx});
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const std::string out = dir + "/dance.glb";
+  const CliRun run = RunChorosCli(Synth({SharedDataPath(kTake)}, out, {"--character", fbx}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("the character's mesh"), std::string::npos) << run.out;
+  Result<Character> source = LoadCharacter(fbx);
+  Result<Character> back = LoadCharacter(out);
+  ASSERT_TRUE(source.ok()) << source.error().Format();
+  ASSERT_TRUE(back.ok()) << back.error().Format();
+  ASSERT_FALSE(source->meshes.empty());
+  EXPECT_EQ(back->meshes.size(), source->meshes.size());
+  EXPECT_FALSE(back->skins.empty());
+  ASSERT_FALSE(back->clip_names.empty());
+  EXPECT_EQ(back->clip_names.back(), "dance");
+}
+
 TEST(CliSynthCharacter, MapFileIsWrittenAndReadBack) {
   if (!SharedDataAvailable()) GTEST_SKIP() << "../shared/data absent";
   const std::string dir = MakeTempDir("cli_synth_character_map");
