@@ -111,9 +111,7 @@ Result<CharacterWrite> RetargetAndSave(const Clip& dance, const CharacterTarget&
   const std::string extension = FileExtension(output);
   CharacterExportOptions export_options;
   export_options.keep_clips = options.keep_clips;
-  // glTF characters, and FBX/DAE ones with a skinned mesh (not a mocap file's bare skeleton).
-  const bool has_mesh = character.format == CharacterFormat::kGltf ||
-                        (character.format == CharacterFormat::kAssimp && !character.skins.empty());
+  const bool has_mesh = character.has_skinned_mesh();
   if (extension == "fbx") {
     if (Status s =
             SaveCharacterFbx(output, character, write.result.clip, export_options, save_task);

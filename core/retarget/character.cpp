@@ -24,6 +24,10 @@ int Character::deforming_joint_count() const {
                                         [](const CharacterJoint& j) { return j.deforming; }));
 }
 
+bool Character::has_skinned_mesh() const {
+  return format == CharacterFormat::kGltf || (format == CharacterFormat::kAssimp && !skins.empty());
+}
+
 Eigen::Vector3d Character::RestPosition(int joint) const {
   return joints[static_cast<size_t>(joint)].rest_world.block<3, 1>(0, 3);
 }

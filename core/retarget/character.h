@@ -86,6 +86,10 @@ struct Character {
   [[nodiscard]] int joint_count() const { return static_cast<int>(joints.size()); }
   [[nodiscard]] int FindJoint(std::string_view name) const;  // -1 when absent
   [[nodiscard]] int deforming_joint_count() const;
+  // True when the file holds a mesh skinned to the joints, which the exporters carry: a glTF/GLB
+  // character, or an FBX/DAE one with a skin. A BVH skeleton, or a mocap FBX loaded as the
+  // skeleton of its animation, has none and is written as its skeleton.
+  [[nodiscard]] bool has_skinned_mesh() const;
   // Scene-space rest position of a joint.
   [[nodiscard]] Eigen::Vector3d RestPosition(int joint) const;
   [[nodiscard]] Status Validate() const;

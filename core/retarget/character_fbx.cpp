@@ -86,9 +86,9 @@ Status SaveCharacterFbx(const std::string& path, const Character& character, con
     for (int j : joint_of) frame.push_back(ToFbx((*pose)[static_cast<size_t>(j)]));
   }
 
-  // Meshes: the skinned and bone-attached primitives of glTF and Assimp characters
-  // (LoadCharacterMesh).
-  if (character.format != CharacterFormat::kBvh) {
+  // Meshes: the skinned and bone-attached primitives (LoadCharacterMesh) of a character that has
+  // them; a BVH skeleton or a mocap FBX's skeleton is written as its skeleton.
+  if (character.has_skinned_mesh()) {
     Result<CharacterMeshData> data = LoadCharacterMesh(character);
     if (!data.ok()) return data.error();
     for (const CharacterPrimitive& primitive : data->primitives) {

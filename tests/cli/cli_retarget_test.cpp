@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli_runner.h"
+#include "core/io/clip_io.h"
 #include "tests/support/tiny_bvh.h"
 
 namespace choros::testing {
@@ -88,6 +89,25 @@ TEST(CliRetarget, SalsaOntoCesiumManWritesBvhAndMap) {
       RunChorosCli({"retarget", source, character, "-o", again, "--map", map, "--json"});
   ASSERT_EQ(with_map.exit_code, 0) << with_map.err;
   EXPECT_EQ(nlohmann::json::parse(with_map.out)["quality"], j["quality"]);
+}
+
+// A mocap FBX as the character (the sample written as FBX: a skeleton, no skin) is written as its
+// skeleton dancing, in .fbx as in .bvh: no mesh is asked of a character that has none.
+TEST(CliRetarget, OntoASkeletonOnlyFbxWritesItsSkeletonAsFbx) {
+  const std::string dir = MakeTempDir("cli_retarget_skeleton_fbx");
+  const std::string take = dir + "/sample.bvh";
+  ASSERT_EQ(RunChorosCli({"sample", take}).exit_code, 0);
+  const std::string skeleton = dir + "/skeleton.fbx";
+  const CliRun converted = RunChorosCli({"convert", take, skeleton});
+  ASSERT_EQ(converted.exit_code, 0) << converted.err;
+  const std::string out = dir + "/dance.fbx";
+  const CliRun run = RunChorosCli({"retarget", take, skeleton, "-o", out});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("FBX of the skeleton"), std::string::npos) << run.out;
+  Result<Clip> source = LoadClip(take);
+  Result<Clip> back = LoadClip(out);
+  ASSERT_TRUE(source.ok() && back.ok());
+  EXPECT_EQ(back->frame_count(), source->frame_count());
 }
 
 TEST(CliRetarget, BadInputNamesTheFileAndTheProblem) {
