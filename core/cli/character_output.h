@@ -8,9 +8,9 @@
 //     then a trial retarget of the first frames, so that every error Retarget would give (a map
 //     without the legs, a source whose legs cannot be found) comes before a long synthesis.
 //  3. RetargetAndSave: Retarget, MeasureRetarget and the file: .fbx SaveCharacterFbx (any
-//     character), .glb of a glTF/GLB character SaveCharacterGlb (its mesh, skin and textures with
-//     the dance added), anything else SaveClip of the character's skeleton (.bvh; .gltf/.glb with a
-//     stick figure).
+//     character), .glb of a character with a skinned mesh (glTF/GLB, FBX, DAE) SaveCharacterGlb
+//     (its mesh, skin and textures with the dance added), anything else SaveClip of the
+//     character's skeleton (.bvh; .gltf/.glb with a stick figure).
 #pragma once
 
 #include <nlohmann/json.hpp>

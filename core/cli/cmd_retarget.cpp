@@ -1,9 +1,9 @@
 // choros-cli retarget IN CHARACTER -o OUT [--map MAP.json] [--write-map MAP.json]: the dance of IN
 // on the skeleton of CHARACTER (glTF/GLB, FBX/DAE or a BVH skeleton), written as BVH, as the
-// character itself dancing (.glb of a glTF/GLB character: its mesh, skin, materials and textures
-// with the dance as a new animation, SaveCharacterGlb; .fbx of any character: its skeleton, and a
-// glTF/GLB character's mesh and skin, SaveCharacterFbx) or as glTF/GLB with the stick figure, with
-// the joint mapping and the quality figures printed.
+// character itself dancing (.glb of a character with a skinned mesh, glTF/GLB, FBX or DAE: its
+// mesh, skin, materials and textures with the dance as a new animation, SaveCharacterGlb; .fbx of
+// any character: its skeleton, with the mesh and skin of one that has them, SaveCharacterFbx) or as
+// glTF/GLB with the stick figure, with the joint mapping and the quality figures printed.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -87,9 +87,9 @@ std::function<int()> SetupRetarget(CLI::App& app) {
                  "Character to put it on: a rigged .glb/.gltf/.fbx/.dae or a .bvh skeleton")
       ->required();
   app.add_option("-o,--output", options->output,
-                 "File to write: .bvh; .glb of a glTF/GLB character: the character with its mesh "
-                 "dancing; .fbx: the character's skeleton dancing (with the mesh and skin of a "
-                 "glTF/GLB character); otherwise .glb/.gltf with a stick figure")
+                 "File to write: .bvh; .glb of a glTF/GLB, FBX or DAE character: the character "
+                 "with its mesh dancing; .fbx: the character's skeleton dancing (with its mesh and "
+                 "skin when it has them); otherwise .glb/.gltf with a stick figure")
       ->required();
   app.add_flag("--drop-clips", options->drop_clips,
                "Leave the character's own animations out of its .glb (kept by default)");

@@ -452,9 +452,10 @@ std::function<int()> SetupSynth(CLI::App& app) {
       app.add_option("--character", o->character,
                      "Write the dance on this character (a rigged .glb/.gltf/.fbx/.dae or a .bvh "
                      "skeleton; default: the project's character). As `retarget` writes: .glb of a "
-                     "glTF/GLB character = its mesh, skin and textures dancing; .fbx = its "
-                     "skeleton (and a glTF/GLB character's mesh); .bvh = its skeleton. With "
-                     "--root-motion root-bone the character's own root bone carries the travel");
+                     "glTF/GLB, FBX or DAE character = its mesh, skin and textures dancing; .fbx "
+                     "= its skeleton (with its mesh and skin when it has them); .bvh = its "
+                     "skeleton. With --root-motion root-bone the character's own root bone "
+                     "carries the travel");
   auto* map = app.add_option("--map", o->map,
                              "Joint map (JSON) onto the character instead of the project's or the "
                              "automatic one");
