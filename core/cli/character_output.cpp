@@ -66,15 +66,16 @@ Result<CharacterTarget> LoadCharacterTarget(const std::string& path, const std::
 Result<JointMap> ResolveJointMap(const CharacterTarget& target, const Clip& sample,
                                  const std::string& source_file, const RetargetSettings& settings) {
   const RigView source_rig = MakeRigView(sample.skeleton, source_file);
-  Result<JointMap> map = AutoMapJoints(source_rig, target.rig);
+  // The given map checked against both rigs, else the automatic one.
+  Result<JointMap> map = target.given_map ? Result<JointMap>(*target.given_map)
+                                          : AutoMapJoints(source_rig, target.rig);
+  if (!map.ok()) return map.error();
   if (target.given_map) {
-    map = *target.given_map;
     if (Status s = CheckJointMap(*map, source_rig, target.rig, target.map_file); !s) {
       return s.error();
     }
     ListUnmappedTargets(*map, target.rig);
   }
-  if (!map.ok()) return map.error();
   Clip trial = sample.Slice({0, std::min(sample.frame_count(), kTrialFrames)});
   trial.name = source_file;
   Result<RetargetResult> tried = Retarget(trial, target.character, *map, settings);

@@ -4,9 +4,8 @@
 //  1. LoadCharacterTarget: the character file read and its legs and head found, and the joint map
 //     given by file (--map) or by a project read, before any dance is read or made.
 //  2. ResolveJointMap: the map against the dance's skeleton (the automatic one when none was
-//  given),
-//     then a trial retarget of the first frames, so that every error Retarget would give (a map
-//     without the legs, a source whose legs cannot be found) comes before a long synthesis.
+//     given), then a trial retarget of the first frames, so that every error Retarget would give
+//     (a map without the legs, a source whose legs cannot be found) comes before a long synthesis.
 //  3. RetargetAndSave: Retarget, MeasureRetarget and the file: .fbx SaveCharacterFbx (any
 //     character), .glb of a character with a skinned mesh (glTF/GLB, FBX, DAE) SaveCharacterGlb
 //     (its mesh, skin and textures with the dance added), anything else SaveClip of the
@@ -41,8 +40,8 @@ Result<CharacterTarget> LoadCharacterTarget(const std::string& path, const std::
                                             const std::optional<JointMap>& inline_map = {},
                                             const std::string& inline_map_file = "");
 
-// The map onto `target` of a dance on `source_skeleton` (`source_file` names it in messages),
-// checked with a retarget of `sample`'s first frames (a clip on that skeleton).
+// The map onto `target` of a dance on `sample`'s skeleton (`source_file` names it in messages),
+// checked with a retarget of `sample`'s first frames.
 Result<JointMap> ResolveJointMap(const CharacterTarget& target, const Clip& sample,
                                  const std::string& source_file,
                                  const RetargetSettings& settings = {});

@@ -249,7 +249,7 @@ Status ReadAssimpMesh(AssimpMeshContext& context, const aiMesh& mesh, int rigid_
 
 Result<CharacterMeshData> LoadAssimpCharacterMesh(const Character& character) {
   const std::string& path = character.source_path;
-  if (character.skins.empty()) {
+  if (!character.has_skinned_mesh()) {
     // A skeleton read from the file's animation (mocap FBX): its joints are not mesh bones.
     return MakeFileError(path, 0, 0,
                          "no skinned mesh: the character is the skeleton of the file's animation");
