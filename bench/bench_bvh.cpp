@@ -7,11 +7,11 @@
 #include <assimp/Importer.hpp>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <random>
 #include <string>
 
+#include "bench/cpu_time.h"
 #include "core/base/file_util.h"
 #include "core/io/bvh_reader.h"
 #include "core/io/bvh_writer.h"
@@ -60,14 +60,6 @@ const std::string& GeneratedBvhPath() {
   return path;
 }
 
-// CPU time of the calling thread: both parsers are single-threaded, and on a loaded machine wall
-// time mostly measures the neighbours.
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 double FileMegabytes(const std::string& path) {
   std::error_code ec;
   return static_cast<double>(std::filesystem::file_size(path, ec)) / 1e6;
@@ -110,13 +102,13 @@ void BM_BvhSpeedupOverAssimp(benchmark::State& state) {
   double choros_s = 0.0, assimp_s = 0.0, choros_cpu_s = 0.0, assimp_cpu_s = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = ThreadCpuSeconds();
+    const double c0 = bench::ThreadCpuSeconds();
     Result<BvhReadResult> ours = ReadBvhFile(path);
     const auto t1 = std::chrono::steady_clock::now();
-    const double c1 = ThreadCpuSeconds();
+    const double c1 = bench::ThreadCpuSeconds();
     const bool theirs = AssimpImport(path);
     const auto t2 = std::chrono::steady_clock::now();
-    const double c2 = ThreadCpuSeconds();
+    const double c2 = bench::ThreadCpuSeconds();
     choros_cpu_s += c1 - c0;
     assimp_cpu_s += c2 - c1;
     if (!ours.ok() || !theirs) {

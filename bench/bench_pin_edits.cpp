@@ -4,25 +4,19 @@
 // search and the mean within about 0.05 (the quadratic tables' figures: 34 and 22.8 ms against a
 // full search of about 0.44 s), in memory linear in the take (BM_PinEditsLongTake asserts it).
 #include <benchmark/benchmark.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
 
+#include "bench/cpu_time.h"
 #include "bench/synthetic_take.h"
 #include "core/analysis/pin_edits.h"
 #include "core/analysis/segmentation.h"
 
 namespace choros {
 namespace {
-
-double CpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 // The drags on the unpinned optimum's boundaries `b` from the base pins {b[60] + 2, b[240] - 4}
 // (each drag one list of positions, the pins at each): a new pin dragged two frames at a time over
@@ -65,9 +59,9 @@ void BM_PinEditDragsTenMinutes(benchmark::State& state) {
   const std::vector<std::vector<std::vector<int>>> drags = Drags(b, base, period);
   PinEditSettings settings;
   if (state.range(0) == 0) settings.periods = first->periods;
-  double t0 = CpuSeconds();
+  double t0 = bench::ProcessCpuSeconds();
   Result<PinEditSolver> solver = PinEditSolver::Build(*problem, base, settings);
-  const double build_s = CpuSeconds() - t0;
+  const double build_s = bench::ProcessCpuSeconds() - t0;
   if (!solver) {
     state.SkipWithError(solver.error().message.c_str());
     return;
@@ -80,9 +74,9 @@ void BM_PinEditDragsTenMinutes(benchmark::State& state) {
     for (const std::vector<std::vector<int>>& drag : drags) {
       for (const std::vector<int>& pins : drag) {
         PinEditStats stats;
-        t0 = CpuSeconds();
+        t0 = bench::ProcessCpuSeconds();
         Result<Segmentation> fast = solver->Solve(pins, {}, &stats);
-        const double dt = CpuSeconds() - t0;
+        const double dt = bench::ProcessCpuSeconds() - t0;
         if (!fast) {
           state.SkipWithError(fast.error().message.c_str());
           return;
@@ -94,9 +88,9 @@ void BM_PinEditDragsTenMinutes(benchmark::State& state) {
         counted.full += stats.full;
         counted.moved += stats.moved;
         if (positions++ % 8 == 0) {
-          t0 = CpuSeconds();
+          t0 = bench::ProcessCpuSeconds();
           Result<Segmentation> full = problem->Solve(pins, settings.periods);
-          full_s += CpuSeconds() - t0;
+          full_s += bench::ProcessCpuSeconds() - t0;
           ++compared;
           same = same && full && full->periods == fast->periods &&
                  std::abs(full->energy - fast->energy) <= 1e-9 * (1.0 + full->energy);

@@ -4,9 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <ctime>
 #include <filesystem>
 
+#include "bench/cpu_time.h"
 #include "core/io/bvh_writer.h"
 #include "core/retarget/retarget.h"
 #include "core/sample/sample_dance.h"
@@ -27,14 +27,6 @@ const Clip& TenMinuteDance() {
 
 double Seconds(std::chrono::steady_clock::duration d) {
   return std::chrono::duration<double>(d).count();
-}
-
-// CPU time of this thread: the machine running the benchmarks is shared, so the target is judged
-// on CPU time (wall time is reported too).
-double ThreadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 void BM_RetargetVersusBvhWrite(benchmark::State& state) {
@@ -58,13 +50,13 @@ void BM_RetargetVersusBvhWrite(benchmark::State& state) {
   double write_cpu_s = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = ThreadCpuSeconds();
+    const double c0 = bench::ThreadCpuSeconds();
     Result<RetargetResult> out = Retarget(dance, character, *map);
     const auto t1 = std::chrono::steady_clock::now();
-    const double c1 = ThreadCpuSeconds();
+    const double c1 = bench::ThreadCpuSeconds();
     const Status written = WriteBvhFile(path, dance);
     const auto t2 = std::chrono::steady_clock::now();
-    const double c2 = ThreadCpuSeconds();
+    const double c2 = bench::ThreadCpuSeconds();
     retarget_cpu_s += c1 - c0;
     write_cpu_s += c2 - c1;
     if (!out.ok() || !written.ok()) {

@@ -4,11 +4,10 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 
+#include "bench/cpu_time.h"
 #include "bench/synthetic_take.h"
 #include "core/analysis/pin_edits.h"
 #include "core/analysis/segmentation.h"
@@ -18,8 +17,6 @@
 namespace choros {
 namespace {
 
-const testing::SyntheticDance& Dance(int periods) { return bench::SegmentationDance(periods); }
-
 double PeakRssMegabytes() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -27,7 +24,7 @@ double PeakRssMegabytes() {
 }
 
 void BM_SegmentTenMinutes(benchmark::State& state) {
-  const Clip& clip = Dance(300).clip;  // 300 x 2 s = 10 min at 30 fps
+  const Clip& clip = bench::SegmentationDance(300).clip;  // 300 x 2 s = 10 min at 30 fps
   Segmentation last;
   for (auto _ : state) {
     Result<Segmentation> r = SegmentClip(clip, {});
@@ -49,7 +46,7 @@ BENCHMARK(BM_SegmentTenMinutes)
     ->UseRealTime();
 
 void BM_BuildTableTenMinutes(benchmark::State& state) {
-  const Clip& clip = Dance(300).clip;
+  const Clip& clip = bench::SegmentationDance(300).clip;
   std::size_t bytes = 0;
   for (auto _ : state) {
     Result<SegmentationProblem> p = SegmentationProblem::Build(clip, {});
@@ -66,12 +63,6 @@ BENCHMARK(BM_BuildTableTenMinutes)
     ->Iterations(3)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
-
-double ProcessCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // Step anchoring (SegmentationSettings::step_weight, off by default) costs the foot heights
 // (forward kinematics of every frame) and one pass over the table. Ten minutes of the built-in
@@ -94,10 +85,10 @@ void BM_BuildTableTenMinutesStepAnchored(benchmark::State& state) {
   for (auto _ : state) {
     first_anchored = !first_anchored;
     for (const bool anchored : {first_anchored, !first_anchored}) {
-      const double begin = ProcessCpuSeconds();
+      const double begin = bench::ProcessCpuSeconds();
       Result<SegmentationProblem> p = SegmentationProblem::Build(dance->clip, anchored ? on : off);
       if (!p) state.SkipWithError(p.error().message.c_str());
-      (anchored ? with_s : without_s) += ProcessCpuSeconds() - begin;
+      (anchored ? with_s : without_s) += bench::ProcessCpuSeconds() - begin;
     }
   }
   state.counters["frames"] = dance->clip.frame_count();
@@ -111,7 +102,8 @@ BENCHMARK(BM_BuildTableTenMinutesStepAnchored)
 
 // The 10-minute problem (distance table built once, shared by the pin benchmarks).
 Result<SegmentationProblem>& TenMinuteProblem() {
-  static Result<SegmentationProblem> problem = SegmentationProblem::Build(Dance(300).clip, {});
+  static Result<SegmentationProblem> problem =
+      SegmentationProblem::Build(bench::SegmentationDance(300).clip, {});
   return problem;
 }
 
@@ -168,9 +160,9 @@ void BM_PinEditTenMinutes(benchmark::State& state) {
   PinEditSettings settings;
   if (!rule) settings.periods = first->periods;
   const std::optional<int> periods = settings.periods;
-  double t0 = ProcessCpuSeconds();
+  double t0 = bench::ProcessCpuSeconds();
   Result<PinEditSolver> solver = PinEditSolver::Build(*problem, base, settings);
-  const double build_s = ProcessCpuSeconds() - t0;
+  const double build_s = bench::ProcessCpuSeconds() - t0;
   if (!solver) {
     state.SkipWithError(solver.error().message.c_str());
     return;
@@ -180,9 +172,9 @@ void BM_PinEditTenMinutes(benchmark::State& state) {
   int full_count = 0;
   bool same = true;
   for (size_t i = 0; i < edits.size(); i += 3) {
-    t0 = ProcessCpuSeconds();
+    t0 = bench::ProcessCpuSeconds();
     Result<Segmentation> full = problem->Solve(edits[i], periods);
-    full_s += ProcessCpuSeconds() - t0;
+    full_s += bench::ProcessCpuSeconds() - t0;
     ++full_count;
     Result<Segmentation> fast = solver->Solve(edits[i]);
     same = same && full.ok() && fast.ok() &&
@@ -193,9 +185,9 @@ void BM_PinEditTenMinutes(benchmark::State& state) {
   size_t i = 0;
   int solves = 0;
   for (auto _ : state) {
-    t0 = ProcessCpuSeconds();
+    t0 = bench::ProcessCpuSeconds();
     Result<Segmentation> r = solver->Solve(edits[i]);
-    const double dt = ProcessCpuSeconds() - t0;
+    const double dt = bench::ProcessCpuSeconds() - t0;
     if (!r) state.SkipWithError(r.error().message.c_str());
     benchmark::DoNotOptimize(r);
     worst_s = std::max(worst_s, dt);
@@ -204,9 +196,9 @@ void BM_PinEditTenMinutes(benchmark::State& state) {
     i = (i + 1) % edits.size();
   }
   // A committed edit: the tables move to the new pins (in the editor, after the answer is shown).
-  t0 = ProcessCpuSeconds();
+  t0 = bench::ProcessCpuSeconds();
   const Status rebased = solver->Rebase(edits[0]);
-  const double rebase_s = ProcessCpuSeconds() - t0;
+  const double rebase_s = bench::ProcessCpuSeconds() - t0;
   if (!rebased.ok()) state.SkipWithError(rebased.error().message.c_str());
   const double mean_s = total_s / std::max(1, solves);
   state.counters["pin_edit_ms"] = 1e3 * mean_s;
@@ -231,7 +223,7 @@ BENCHMARK(BM_PinEditTenMinutes)
 // (every distance resampled directly in double, a plain DP over all frames, one thread) against
 // SegmentClip. Counters: both times in seconds and their ratio.
 void BM_SpeedupOverReferenceOneMinute(benchmark::State& state) {
-  const Clip& clip = Dance(30).clip;
+  const Clip& clip = bench::SegmentationDance(30).clip;
   double reference_s = 0.0, optimised_s = 0.0;
   bool same = true;
   for (auto _ : state) {

@@ -6,7 +6,6 @@
 // Baseline in the same run: the single pass that keeps a back pointer for every (k, b_k, length)
 // state, the search before the penalised certificate and checkpointed recovery.
 #include <benchmark/benchmark.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +14,7 @@
 #include <map>
 
 #include "bench/child_run.h"
+#include "bench/cpu_time.h"
 
 #include "core/analysis/pin_edits.h"
 #include "core/analysis/segmentation.h"
@@ -120,12 +120,6 @@ BENCHMARK(BM_SearchLongTakeAgainstFullTable)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
-double CpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 struct Figures {
   double frames = 0.0, tables_mb = 0.0, build_mb = 0.0, build_s = 0.0, edit_ms = 0.0;
 };
@@ -165,9 +159,9 @@ void BM_PinEditsLongTake(benchmark::State& state) {
     Result<PinEditSolver> built = PinEditSolver::Build(*problem, base);
     return built ? static_cast<double>(built->table_bytes()) : -1.0;
   });
-  double t0 = CpuSeconds();
+  double t0 = bench::ProcessCpuSeconds();
   Result<PinEditSolver> solver = PinEditSolver::Build(*problem, base);
-  const double build_s = CpuSeconds() - t0;
+  const double build_s = bench::ProcessCpuSeconds() - t0;
   if (!solver || !child.ok) {
     state.SkipWithError(solver ? "the build failed in the child" : solver.error().message.c_str());
     return;
@@ -178,9 +172,9 @@ void BM_PinEditsLongTake(benchmark::State& state) {
   size_t i = 0;
   for (auto _ : state) {
     PinEditStats stats;
-    t0 = CpuSeconds();
+    t0 = bench::ProcessCpuSeconds();
     Result<Segmentation> r = solver->Solve(edits[i], {}, &stats);
-    const double dt = CpuSeconds() - t0;
+    const double dt = bench::ProcessCpuSeconds() - t0;
     if (!r) state.SkipWithError(r.error().message.c_str());
     benchmark::DoNotOptimize(r);
     total_s += dt;
@@ -200,17 +194,17 @@ void BM_PinEditsLongTake(benchmark::State& state) {
   int full_count = 0;
   bool same = true;
   for (size_t e = 0; e<edits.size(); e += minutes> 10 ? edits.size() : 5) {
-    t0 = CpuSeconds();
+    t0 = bench::ProcessCpuSeconds();
     Result<Segmentation> full = problem->Solve(edits[e]);
-    full_s += CpuSeconds() - t0;
+    full_s += bench::ProcessCpuSeconds() - t0;
     ++full_count;
     Result<Segmentation> fast = solver->Solve(edits[e]);
     same = same && full && fast && full->periods == fast->periods &&
            std::abs(full->energy - fast->energy) <= 1e-9 * (1.0 + full->energy);
   }
-  t0 = CpuSeconds();
+  t0 = bench::ProcessCpuSeconds();
   const Status rebased = solver->Rebase(edits[0]);
-  const double rebase_s = CpuSeconds() - t0;
+  const double rebase_s = bench::ProcessCpuSeconds() - t0;
   if (!rebased.ok()) state.SkipWithError(rebased.error().message.c_str());
 
   Figures f;
