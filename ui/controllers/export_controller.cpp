@@ -95,10 +95,11 @@ void ExportController::UpdateActions() {
 
 Status ExportController::ExportProjectDance(const Project& project, const ExportOptions& options,
                                             const TaskContext& task) {
+  const std::string path = options.path.toStdString();
   // As choros-cli synth checks it, before the pipeline runs: the file can be written and is none
   // of the project's takes, music or character.
   std::vector<OutputFile> outputs;
-  for (const std::string& file : SavedFiles(options.path.toStdString())) {
+  for (const std::string& file : SavedFiles(path)) {
     outputs.push_back({file, "dance"});
   }
   if (Status s = CheckOutputFiles(outputs, ProjectInputFiles(project)); !s) return s;
@@ -113,7 +114,7 @@ Status ExportController::ExportProjectDance(const Project& project, const Export
   save.mesh = options.mesh;
   Status status;
   if (options.whole_dance(dance.frame_count())) {
-    status = SaveClip(options.path.toStdString(), dance, save);
+    status = SaveClip(path, dance, save);
   } else {
     const int end = options.end_frame < 0 ? dance.frame_count()
                                           : std::min(options.end_frame, dance.frame_count());
@@ -121,8 +122,7 @@ Status ExportController::ExportProjectDance(const Project& project, const Export
       return MakeError("the frame range " + std::to_string(options.first_frame) + "-" +
                        std::to_string(end) + " holds no frame of the dance");
     }
-    status = SaveClip(options.path.toStdString(), dance.Slice(FrameRange{options.first_frame, end}),
-                      save);
+    status = SaveClip(path, dance.Slice(FrameRange{options.first_frame, end}), save);
   }
   task.Report(1.0);
   return status;

@@ -104,7 +104,6 @@ std::vector<PairEnergyData> MakePairEnergyData(const PipelineResult& result) {
     energies.push_back({result.segmentations[t].pair_energies,
                         std::max(result.PatternIdOf(static_cast<int>(t), 0), 0)});
   }
-  (void)result;
   return energies;
 }
 
